@@ -1,0 +1,2 @@
+add_executable(stripview_bench_core bench_core.cpp)
+target_link_libraries(stripview_bench_core PRIVATE stripview_core benchmark::benchmark)

@@ -1,0 +1,21 @@
+// The `stripview` subcommands. Each registers its options on the CLI11 app and returns the
+// process exit status: 0 success, 2 bad input (one line on stderr, nothing on stdout),
+// 1 any other failure (e.g. no GL context).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace stripview::app {
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+// A registered subcommand: run() is called when CLI11 selected it.
+using CommandRun = std::function<int()>;
+
+CommandRun addDeformCommand(CLI::App& app);
+
+}  // namespace stripview::app

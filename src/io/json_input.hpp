@@ -1,0 +1,42 @@
+// Reading the strip inputs that `stripview deform`, scene files and tests share.
+//
+// Every failure is an InputError whose message names the key path (e.g. "state.phi0: ..."),
+// so the command line can print it as one line and exit with status 2.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/strip.hpp"
+
+namespace stripview {
+
+struct InputError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+using Json = nlohmann::json;
+
+// Parses text as JSON; `source` (a file name or "stdin") leads the message on failure.
+Json parseJson(const std::string& text, const std::string& source);
+
+// A finite number at obj[key]; `path` is the key path of obj for messages ("" at the top).
+double requireNumber(const Json& obj, const char* key, const std::string& path);
+double optionalNumber(const Json& obj, const char* key, double fallback, const std::string& path);
+bool optionalBool(const Json& obj, const char* key, bool fallback, const std::string& path);
+// One of `choices` (the first is the default when the key is absent).
+std::string optionalChoice(const Json& obj, const char* key, const std::vector<std::string>& choices,
+                           const std::string& path);
+glm::dvec3 requireVec3(const Json& obj, const char* key, const std::string& path);
+std::vector<glm::dvec3> requireVec3List(const Json& obj, const char* key, const std::string& path);
+
+// A strip state object: A, B, phi0, phi1, du0, du1 required; f0 g0 f1 g1 default to 0.
+StripState parseStripState(const Json& obj, const std::string& path);
+
+// "mode", "rigid_ends", "normal" keys of obj (all optional).
+DeformOptions parseDeformOptions(const Json& obj, const std::string& path);
+
+}  // namespace stripview

@@ -1,0 +1,49 @@
+// Runs the stripview binary like a user's shell would: stdin from a string, stdout and
+// stderr captured, exit status returned.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace stripview::test {
+
+struct ProcessResult {
+    int status = -1;
+    std::string out, err;
+};
+
+inline std::string readFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+inline std::string shellQuote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+// `args` is passed to the shell as is (quote what needs it with shellQuote).
+inline ProcessResult runStripview(const std::string& args, const std::string& input = "") {
+    char dir[] = "/tmp/stripview-test-XXXXXX";
+    if (!mkdtemp(dir)) return {};
+    const std::string d = dir;
+    std::ofstream(d + "/in", std::ios::binary) << input;
+    const std::string cmd = shellQuote(STRIPVIEW_BIN) + " " + args + " < " + d + "/in > " + d + "/out 2> " + d + "/err";
+    const int raw = std::system(cmd.c_str());
+    ProcessResult r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+    r.out = readFile(d + "/out");
+    r.err = readFile(d + "/err");
+    std::system(("rm -rf " + d).c_str());
+    return r;
+}
+
+}  // namespace stripview::test
