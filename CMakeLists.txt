@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(stripview VERSION 0.1.0 LANGUAGES CXX)
+project(stripview VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,21 +21,64 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Each layer is one folder and one library; its sources are the folder's .cpp files.
+# Dependencies point one way: app -> render -> chain -> core; platform beside render.
+function(stripview_layer name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+endfunction()
 
 # --- core: the strip kinematics, standard C++17 + GLM only (also built by em++) -------------
-add_library(stripview_core STATIC src/core/strip.cpp)
-target_include_directories(stripview_core PUBLIC src)
+stripview_layer(stripview_core src/core)
 target_link_libraries(stripview_core PUBLIC glm::glm)
 
 # --- io: JSON inputs shared by the CLI, scenes and tests ---------------------------------
-find_package(nlohmann_json 3 REQUIRED)
-add_library(stripview_io STATIC src/io/json_input.cpp)
+stripview_layer(stripview_io src/io)
 target_link_libraries(stripview_io PUBLIC stripview_core nlohmann_json::nlohmann_json)
 
+# --- chain: plate meshes, the demo chain, results files ----------------------------------
+file(GLOB chain_sources CONFIGURE_DEPENDS src/chain/*.cpp)
+if(chain_sources)
+  stripview_layer(stripview_chain src/chain)
+  target_link_libraries(stripview_chain PUBLIC stripview_core)
+endif()
+
+# --- render + platform: GLES2 renderer, headless EGL ------------------------------------
+include(cmake/EmbedShaders.cmake OPTIONAL)
+file(GLOB render_sources CONFIGURE_DEPENDS src/render/*.cpp)
+file(GLOB platform_sources CONFIGURE_DEPENDS platform/*.cpp)
+if(platform_sources)
+  find_library(EGL_LIBRARY EGL REQUIRED)
+  find_library(GLESv2_LIBRARY GLESv2 REQUIRED)
+  stripview_layer(stripview_platform platform)
+  target_link_libraries(stripview_platform PUBLIC ${EGL_LIBRARY} ${GLESv2_LIBRARY})
+endif()
+if(render_sources)
+  find_library(GLESv2_LIBRARY GLESv2 REQUIRED)
+  stripview_layer(stripview_render src/render)
+  target_include_directories(stripview_render PUBLIC /usr/include/stb)
+  target_link_libraries(stripview_render PUBLIC stripview_core ${GLESv2_LIBRARY})
+  if(TARGET stripview_chain)
+    target_link_libraries(stripview_render PUBLIC stripview_chain)
+  endif()
+  if(TARGET stripview_shaders)
+    target_link_libraries(stripview_render PUBLIC stripview_shaders)
+  endif()
+endif()
+
 # --- the command line -------------------------------------------------------------------
-find_package(CLI11 REQUIRED)
-add_executable(stripview src/app/main.cpp src/app/deform_command.cpp)
+file(GLOB app_sources CONFIGURE_DEPENDS src/app/*.cpp)
+add_executable(stripview ${app_sources})
 target_link_libraries(stripview PRIVATE stripview_io CLI11::CLI11)
+foreach(layer stripview_chain stripview_render stripview_platform)
+  if(TARGET ${layer})
+    target_link_libraries(stripview PRIVATE ${layer})
+  endif()
+endforeach()
 
 if(STRIPVIEW_TESTS)
   enable_testing()

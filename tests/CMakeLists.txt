@@ -1,22 +1,48 @@
 find_package(GTest REQUIRED)
-include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 include(GoogleTest)
 
-# CPU tests: no GL, run everywhere (also under the sanitizers).
-add_executable(stripview_cpu_tests
-  cpu/test_vectors.cpp
-  cpu/test_kinematics.cpp
-  cpu/test_json_input.cpp)
+# CPU tests (label cpu): no GL, run everywhere, also under the sanitizers.
+file(GLOB cpu_tests CONFIGURE_DEPENDS cpu/*.cpp)
+add_executable(stripview_cpu_tests ${cpu_tests})
+target_include_directories(stripview_cpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stripview_cpu_tests PRIVATE stripview_io GTest::gtest_main)
+if(TARGET stripview_chain)
+  target_link_libraries(stripview_cpu_tests PRIVATE stripview_chain)
+endif()
 target_compile_definitions(stripview_cpu_tests PRIVATE
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(stripview_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
-# CLI tests: run the real binary with stdin/stdout/stderr and exit status.
-add_executable(stripview_cli_tests cli/test_deform_cli.cpp)
+# CLI tests (label cpu): the real binary with stdin/stdout/stderr and exit status.
+file(GLOB cli_tests CONFIGURE_DEPENDS cli/*.cpp)
+add_executable(stripview_cli_tests ${cli_tests})
+target_include_directories(stripview_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stripview_cli_tests PRIVATE stripview_io GTest::gtest_main)
+if(TARGET stripview_chain)
+  target_link_libraries(stripview_cli_tests PRIVATE stripview_chain)
+endif()
 target_compile_definitions(stripview_cli_tests PRIVATE
   STRIPVIEW_BIN="$<TARGET_FILE:stripview>"
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(stripview_cli_tests stripview)
 gtest_discover_tests(stripview_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
+
+# GL tests (label gl): Mesa llvmpipe through headless EGL, run twice: in the default context
+# (ES 3.2 on Mesa, instancing and MSAA available) and in a true ES 2.0 context
+# (MESA_GLES_VERSION_OVERRIDE=2.0: no instancing, so the replicated batches are exercised).
+file(GLOB gl_tests CONFIGURE_DEPENDS gl/*.cpp)
+if(gl_tests AND TARGET stripview_render AND TARGET stripview_platform)
+  add_executable(stripview_gl_tests ${gl_tests})
+  target_include_directories(stripview_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(stripview_gl_tests PRIVATE stripview_render stripview_platform stripview_io
+                        GTest::gtest_main)
+  target_compile_definitions(stripview_gl_tests PRIVATE
+    STRIPVIEW_BIN="$<TARGET_FILE:stripview>"
+    STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    STRIPVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(stripview_gl_tests stripview)
+  gtest_discover_tests(stripview_gl_tests DISCOVERY_TIMEOUT 120 TEST_SUFFIX ".es3"
+                       PROPERTIES LABELS gl)
+  gtest_discover_tests(stripview_gl_tests DISCOVERY_TIMEOUT 120 TEST_SUFFIX ".es2"
+                       PROPERTIES LABELS gl ENVIRONMENT "MESA_GLES_VERSION_OVERRIDE=2.0")
+endif()
