@@ -1,6 +1,8 @@
 // The JSON readers name the key of every failure.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "io/json_input.hpp"
 
 using namespace stripview;
@@ -38,7 +40,7 @@ TEST(JsonInput, ErrorsNameTheKeyPath) {
     j["A"] = {1, 2};
     EXPECT_EQ(errorOf([&] { parseStripState(j, "state"); }), "state.A: expected an array of 3 numbers");
     j = Json::parse(kState);
-    j["B"][1] = 1e400;  // nlohmann reads overflow as inf
+    j["B"][1] = std::numeric_limits<double>::infinity();
     EXPECT_NE(errorOf([&] { parseStripState(j, "strips[3]"); }).find("strips[3].B"), std::string::npos);
     EXPECT_EQ(errorOf([&] { parseJson("{\"a\": ", "scene.json"); }).rfind("scene.json: malformed JSON", 0), 0u);
     EXPECT_EQ(errorOf([&] { parseDeformOptions(Json::parse(R"({"mode":"fast"})"), ""); }),
