@@ -1,0 +1,360 @@
+#include "chain/csv_results.hpp"
+
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string_view>
+
+#include "chain/results_file.hpp"
+
+namespace stripview {
+
+namespace {
+
+using Sv = std::string_view;
+
+// Column order of the state part of a row, as StripState holds it.
+const char* const kStateColumns[] = {"Ax", "Ay", "Az", "Bx", "By", "Bz", "phi0",
+                                     "phi1", "du0", "du1", "f0", "g0", "f1", "g1"};
+constexpr int kStateCount = 14;
+constexpr int kFirstOptional = 10;  // f0 g0 f1 g1 default to 0
+const char* const kTypeFields[] = {"name", "pitch", "length", "height", "thickness", "window_length",
+                                   "window_height"};
+
+Sv trim(Sv s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+    return s;
+}
+
+void split(Sv line, std::vector<Sv>& out) {
+    out.clear();
+    for (;;) {
+        const size_t comma = line.find(',');
+        out.push_back(trim(line.substr(0, comma)));
+        if (comma == Sv::npos) return;
+        line.remove_prefix(comma + 1);
+    }
+}
+
+std::string quoted(Sv s) {
+    constexpr size_t kMax = 40;  // a runaway field stays a short message
+    return "'" + std::string(s.substr(0, kMax)) + (s.size() > kMax ? "...'" : "'");
+}
+
+std::string shortest(double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+double get(const StripState& s, int k) {
+    const double v[kStateCount] = {s.A.x, s.A.y, s.A.z, s.B.x, s.B.y, s.B.z, s.phi0,
+                                   s.phi1, s.du0, s.du1, s.f0,  s.g0,  s.f1,  s.g1};
+    return v[k];
+}
+
+void set(StripState& s, int k, double v) {
+    double* p[kStateCount] = {&s.A.x, &s.A.y, &s.A.z, &s.B.x, &s.B.y, &s.B.z, &s.phi0,
+                              &s.phi1, &s.du0, &s.du1, &s.f0,  &s.g0,  &s.f1,  &s.g1};
+    *p[k] = v;
+}
+
+struct Parser {
+    const std::string& name;
+    size_t line = 0;
+
+    std::string where() const { return name + ": line " + std::to_string(line); }
+    [[noreturn]] void fail(const std::string& msg) const { throw FormatError(where() + ": " + msg); }
+    [[noreturn]] void failAt(const std::string& column, const std::string& msg) const {
+        throw FormatError(where() + ", column " + column + ": " + msg);
+    }
+
+    // The field is a view into a NUL-terminated text and is followed by ',', a space, a line
+    // end or the NUL, none of which continues a number, so strtod stops at its end.
+    double number(Sv field, const std::string& column) const {
+        if (field.empty()) failAt(column, "empty, expected a number");
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(field.data(), &end);
+        if (end != field.data() + field.size()) failAt(column, quoted(field) + " is not a number");
+        if (errno == ERANGE && std::isinf(v)) failAt(column, quoted(field) + " is out of range");
+        return v;  // an underflow to 0 or a denormal is fine
+    }
+    uint64_t index(Sv field, const std::string& column, const char* what) const {
+        uint64_t v = 0;
+        const auto r = std::from_chars(field.data(), field.data() + field.size(), v);
+        if (field.empty() || r.ec != std::errc() || r.ptr != field.data() + field.size())
+            failAt(column, quoted(field) + " is not " + what + " (a non-negative integer)");
+        return v;
+    }
+};
+
+bool isLegend(const std::vector<Sv>& f, const char* const* names, size_t n) {
+    if (f.size() != n + 1) return false;
+    for (size_t i = 0; i < n; ++i)
+        if (f[i + 1] != names[i]) return false;
+    return true;
+}
+
+}  // namespace
+
+std::unique_ptr<MemorySource> readCsvResults(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw FormatError(path + ": cannot open: " + std::strerror(errno));
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) throw FormatError(path + ": read error");
+    return parseCsvResults(ss.str(), path);
+}
+
+std::unique_ptr<MemorySource> parseCsvResults(const std::string& text, const std::string& name) {
+    Parser P{name};
+    ChainInfo info;
+    bool haveField = false, haveHeader = false;
+    std::vector<int> column;  // per field of a row: -3 frame_time, -2 plate, -1 type, else state index
+    std::vector<Sv> f;
+
+    // Frames: rows of the first one are gathered until it ends (its row count is the plate
+    // count); later ones go straight into `states`, lineOf tracking which plates they listed.
+    struct Row {
+        uint64_t plate, type;
+        StripState s;
+        size_t line;
+    };
+    std::vector<Row> first;
+    std::vector<StripState> states;
+    std::vector<size_t> lineOf;
+    size_t frameLine = 0;  // first line of the current frame
+    auto closeFrame = [&] {
+        if (info.frameTimes.empty()) return;
+        const double t = info.frameTimes.back();
+        if (info.frameTimes.size() == 1) {
+            const size_t n = first.size();
+            info.plateType.assign(n, 0);
+            lineOf.assign(n, 0);
+            states.resize(n);
+            const size_t now = P.line;  // messages below name the row's own line
+            for (const Row& r : first) {
+                P.line = r.line;
+                if (r.plate >= n)
+                    P.failAt("plate", "plate " + std::to_string(r.plate) + " out of range: the first frame (time " +
+                                          shortest(t) + ") has " + std::to_string(n) +
+                                          " rows, so plates are numbered 0.." + std::to_string(n - 1));
+                if (lineOf[r.plate])
+                    P.failAt("plate", "plate " + std::to_string(r.plate) + " appears twice in the frame at time " +
+                                          shortest(t) + " (also on line " + std::to_string(lineOf[r.plate]) + ")");
+                lineOf[r.plate] = r.line;
+                info.plateType[r.plate] = uint32_t(r.type);
+                states[r.plate] = r.s;
+            }
+            first.clear();
+            P.line = now;
+            return;
+        }
+        for (size_t i = 0; i < lineOf.size(); ++i)
+            if (!lineOf[i])
+                throw FormatError(name + ": line " + std::to_string(frameLine) + ": the frame at time " +
+                                  shortest(t) + " lacks plate " + std::to_string(i) +
+                                  " (every frame must list the plates of the first)");
+    };
+
+    size_t pos = 0;
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) pos = 3;  // the UTF-8 mark spreadsheets write
+    while (pos < text.size()) {
+        size_t eol = text.find('\n', pos);
+        if (eol == std::string::npos) eol = text.size();
+        Sv line(text.data() + pos, eol - pos);
+        pos = eol + 1;
+        ++P.line;
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        line = trim(line);
+        if (line.empty()) continue;
+
+        if (line.front() == '#') {
+            split(line.substr(1), f);
+            const bool isType = f[0] == "plate_type", isField = f[0] == "field";
+            if (!isType && !isField) continue;  // a comment
+            if (haveHeader) P.fail(std::string(f[0]) + " lines must come before the column names");
+            if (isType) {
+                if (isLegend(f, kTypeFields, 7)) continue;
+                if (f.size() != 8)
+                    P.fail("plate_type: expected 8 fields (plate_type,name,pitch,length,height,thickness,"
+                           "window_length,window_height), got " + std::to_string(f.size()));
+                PlateType t;
+                t.name = std::string(f[1]);
+                double* g[] = {&t.pitch, &t.length, &t.height, &t.thickness, &t.windowLength, &t.windowHeight};
+                for (int i = 0; i < 6; ++i) *g[i] = P.number(f[i + 2], kTypeFields[i + 1]);
+                info.types.push_back(t);
+                ChainInfo check;  // the geometry rules, with this line in the message
+                check.types = info.types;
+                check.plateType = {0};
+                check.frameTimes = {0};
+                validateChainInfo(check, P.where());
+            } else {
+                const char* const legend[] = {"name", "unit"};
+                if (isLegend(f, legend, 2)) continue;
+                if (f.size() != 3) P.fail("field: expected 3 fields (field,name,unit), got " + std::to_string(f.size()));
+                if (haveField) P.fail("a second field line");
+                haveField = true;
+                info.fieldName = std::string(f[1]);
+                info.fieldUnit = std::string(f[2]);
+            }
+            continue;
+        }
+
+        split(line, f);
+        if (!haveHeader) {
+            haveHeader = true;
+            if (info.types.empty())
+                P.fail("no '# plate_type,...' line before the column names (see docs/results-format.md)");
+            column.assign(f.size(), 0);
+            int stateColumn[kStateCount];
+            std::fill(std::begin(stateColumn), std::end(stateColumn), -1);
+            int fixed[3] = {-1, -1, -1};
+            const char* const fixedNames[3] = {"frame_time", "plate", "type"};
+            for (size_t i = 0; i < f.size(); ++i) {
+                int* slot = nullptr;
+                for (int k = 0; k < 3; ++k)
+                    if (f[i] == fixedNames[k]) slot = &fixed[k], column[i] = k - 3;
+                for (int k = 0; k < kStateCount; ++k)
+                    if (f[i] == kStateColumns[k]) slot = &stateColumn[k], column[i] = k;
+                if (!slot)
+                    P.fail("unknown column " + quoted(f[i]) +
+                           " (columns: frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1, optional f0,g0,f1,g1)");
+                if (*slot >= 0) P.fail("column " + std::string(f[i]) + " appears twice");
+                *slot = int(i);
+            }
+            for (int k = 0; k < 3; ++k)
+                if (fixed[k] < 0) P.fail(std::string("missing column ") + fixedNames[k]);
+            for (int k = 0; k < kFirstOptional; ++k)
+                if (stateColumn[k] < 0) P.fail(std::string("missing column ") + kStateColumns[k]);
+            continue;
+        }
+
+        if (f.size() != column.size())
+            P.fail("expected " + std::to_string(column.size()) + " fields, got " + std::to_string(f.size()));
+        double time = 0;
+        uint64_t plate = 0, type = 0;
+        StripState s;
+        s.A = s.B = glm::dvec3(0);
+        for (size_t i = 0; i < f.size(); ++i) {
+            const int c = column[i];
+            if (c == -3) {
+                time = P.number(f[i], "frame_time");
+                if (!std::isfinite(time)) P.failAt("frame_time", quoted(f[i]) + " is not a finite time");
+            } else if (c == -2) {
+                plate = P.index(f[i], "plate", "a plate index");
+            } else if (c == -1) {
+                type = P.index(f[i], "type", "a plate type index");
+                if (type >= info.types.size())
+                    P.failAt("type", "unknown plate type " + std::to_string(type) + " (the plate_type lines define " +
+                                         std::to_string(info.types.size()) + ")");
+            } else {
+                set(s, c, P.number(f[i], kStateColumns[c]));
+            }
+        }
+
+        if (info.frameTimes.empty() || time > info.frameTimes.back()) {
+            closeFrame();
+            info.frameTimes.push_back(time);
+            frameLine = P.line;
+            if (info.frameTimes.size() > 1) {
+                std::fill(lineOf.begin(), lineOf.end(), 0);
+                states.resize(states.size() + lineOf.size());
+            }
+        } else if (time < info.frameTimes.back()) {
+            P.failAt("frame_time", "time " + shortest(time) + " is before the previous frame's " +
+                                       shortest(info.frameTimes.back()) +
+                                       " (rows are grouped by frame, times increasing)");
+        }
+        if (info.frameTimes.size() == 1) {
+            first.push_back({plate, type, s, P.line});
+            continue;
+        }
+        const size_t n = lineOf.size();
+        if (plate >= n)
+            P.failAt("plate", "plate " + std::to_string(plate) + " is not in the first frame (plates 0.." +
+                                  std::to_string(n - 1) + ")");
+        if (lineOf[plate])
+            P.failAt("plate", "plate " + std::to_string(plate) + " appears twice in the frame at time " +
+                                  shortest(time) + " (also on line " + std::to_string(lineOf[plate]) + ")");
+        if (type != info.plateType[plate])
+            P.failAt("type", "plate " + std::to_string(plate) + " has type " + std::to_string(type) + " here but " +
+                                 std::to_string(info.plateType[plate]) + " in the first frame");
+        lineOf[plate] = P.line;
+        states[states.size() - n + plate] = s;
+    }
+    if (!haveHeader) throw FormatError(name + ": no column names and no data (see docs/results-format.md)");
+    if (info.frameTimes.empty()) throw FormatError(name + ": no data rows");
+    closeFrame();
+    validateChainInfo(info, name);
+    return std::make_unique<MemorySource>(std::move(info), std::move(states));
+}
+
+bool hasExtension(const std::string& path, const std::string& ext) {
+    if (path.size() < ext.size() + 1 || path[path.size() - ext.size() - 1] != '.') return false;
+    for (size_t i = 0; i < ext.size(); ++i)
+        if (std::tolower(static_cast<unsigned char>(path[path.size() - ext.size() + i])) != ext[i]) return false;
+    return true;
+}
+
+std::unique_ptr<FrameSource> openResults(const std::string& path) {
+    if (hasExtension(path, "csv")) return readCsvResults(path);
+    return ResultsFile::open(path);
+}
+
+void writeCsvResults(const std::string& path, FrameSource& source,
+                     const std::function<void(size_t done, size_t total)>& progress) {
+    const ChainInfo& info = source.info();
+    validateChainInfo(info, path);
+    auto writable = [&](const std::string& s, const std::string& what) {
+        if (s.find(',') != std::string::npos || trim(s).size() != s.size())
+            throw FormatError(path + ": " + what + " '" + s +
+                              "' cannot be written to CSV (a comma or surrounding spaces)");
+    };
+    writable(info.fieldName, "field name");
+    writable(info.fieldUnit, "field unit");
+    for (size_t t = 0; t < info.types.size(); ++t) writable(info.types[t].name, "plate type " + std::to_string(t) + " name");
+
+    std::string b = "# stripview results, CSV form (docs/results-format.md)\n# field,name,unit\n";
+    b += "# field," + info.fieldName + "," + info.fieldUnit + "\n";
+    b += "# plate_type,name,pitch,length,height,thickness,window_length,window_height\n";
+    for (const PlateType& p : info.types) {
+        b += "# plate_type," + p.name;
+        for (double v : {p.pitch, p.length, p.height, p.thickness, p.windowLength, p.windowHeight})
+            b += "," + shortest(v);
+        b += "\n";
+    }
+    b += "frame_time,plate,type";
+    for (const char* c : kStateColumns) b += std::string(",") + c;
+    b += "\n";
+
+    writeAtomically(path, [&](const PutBytes& put) {
+        put(b);
+        std::vector<StripState> states;
+        for (size_t k = 0; k < info.frameCount(); ++k) {
+            source.readFrame(k, states);
+            if (states.size() != info.plateCount())
+                throw std::runtime_error(path + ": the source gave " + std::to_string(states.size()) +
+                                         " states for frame " + std::to_string(k) + ", expected " +
+                                         std::to_string(info.plateCount()));
+            b.clear();
+            const std::string time = shortest(info.frameTimes[k]);
+            for (size_t i = 0; i < states.size(); ++i) {
+                b += time + "," + std::to_string(i) + "," + std::to_string(info.plateType[i]);
+                for (int c = 0; c < kStateCount; ++c) b += "," + shortest(get(states[i], c));
+                b += "\n";
+            }
+            put(b);
+            if (progress) progress(k + 1, info.frameCount());
+        }
+    });
+}
+
+}  // namespace stripview

@@ -1,0 +1,42 @@
+// The CSV form of a results file, for simulators that cannot write .svr
+// (the form, with an example: docs/results-format.md).
+//
+//   # field,stress,MPa
+//   # plate_type,outer,0.0087,0.0137,0.006,0.0014,0.0104,0.003
+//   frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1,f0,g0,f1,g1
+//   0,0,0,-0.00435,0,0,0.00435,0,0,0,0,0,0,0,0,0,0
+//
+//   auto source = readCsvResults("chain.csv");   // all of it, in memory
+//   writeCsvResults("out.csv", *source);
+//
+// Every error is a FormatError of one line naming the file, the line and the column where
+// they apply: "chain.csv: line 12, column phi1: 'x' is not a number". Numbers that parse
+// but are NaN or Inf in a state are kept, as in .svr files (findInvalidPlates finds them).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "chain/memory_source.hpp"
+
+namespace stripview {
+
+// Reads and checks a whole CSV file. Throws FormatError (also when it cannot be read).
+std::unique_ptr<MemorySource> readCsvResults(const std::string& path);
+// The same over text already in memory; `name` leads every message.
+std::unique_ptr<MemorySource> parseCsvResults(const std::string& text, const std::string& name);
+
+// Either form by the file name: ".csv" (any case) as CSV, anything else as .svr (whose magic
+// tells when it is neither). Throws FormatError.
+std::unique_ptr<FrameSource> openResults(const std::string& path);
+// True when path ends in ".<ext>", any case (ext without the dot, lower case).
+bool hasExtension(const std::string& path, const std::string& ext);
+
+// Writes every frame of `source` in the CSV form, numbers in the shortest form that reads
+// back to the same double. All or nothing, as writeResults. Throws FormatError when a type
+// name cannot be written (a comma, surrounding spaces) or the source breaks validateChainInfo.
+void writeCsvResults(const std::string& path, FrameSource& source,
+                     const std::function<void(size_t done, size_t total)>& progress = {});
+
+}  // namespace stripview
