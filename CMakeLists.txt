@@ -71,12 +71,18 @@ if(render_sources)
 endif()
 
 # --- the command line -------------------------------------------------------------------
+include(cmake/EmbedScenes.cmake)
 file(GLOB app_sources CONFIGURE_DEPENDS src/app/*.cpp)
-add_executable(stripview ${app_sources})
-target_link_libraries(stripview PRIVATE stripview_io CLI11::CLI11)
+list(FILTER app_sources EXCLUDE REGEX "/main\\.cpp$")
+# The app minus main() is a library, so the tests call the very code the CLI runs.
+add_library(stripview_app STATIC ${app_sources} ${CMAKE_BINARY_DIR}/generated/gallery_scenes.cpp)
+target_include_directories(stripview_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stripview_app PUBLIC stripview_io CLI11::CLI11)
+add_executable(stripview src/app/main.cpp)
+target_link_libraries(stripview PRIVATE stripview_app)
 foreach(layer stripview_chain stripview_render stripview_platform)
   if(TARGET ${layer})
-    target_link_libraries(stripview PRIVATE ${layer})
+    target_link_libraries(stripview_app PUBLIC ${layer})
   endif()
 endforeach()
 

@@ -9,6 +9,9 @@ target_link_libraries(stripview_cpu_tests PRIVATE stripview_io GTest::gtest_main
 if(TARGET stripview_chain)
   target_link_libraries(stripview_cpu_tests PRIVATE stripview_chain)
 endif()
+if(TARGET stripview_render)  # cpu/test_image.cpp uses render/image.cpp: no GL calls
+  target_link_libraries(stripview_cpu_tests PRIVATE stripview_render)
+endif()
 target_compile_definitions(stripview_cpu_tests PRIVATE
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(stripview_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
@@ -45,4 +48,18 @@ if(gl_tests AND TARGET stripview_render AND TARGET stripview_platform)
                        PROPERTIES LABELS gl)
   gtest_discover_tests(stripview_gl_tests DISCOVERY_TIMEOUT 120 TEST_SUFFIX ".es2"
                        PROPERTIES LABELS gl ENVIRONMENT "MESA_GLES_VERSION_OVERRIDE=2.0")
+endif()
+
+# Shader validation (label shaders): glslangValidator in strict GLSL ES 1.00 mode at the
+# smallest batch the GLES2 minimum of 128 vertex uniform vectors allows (packing.hpp:
+# (128 - 9 global rows) / 4 rows per strip = 29; test_packing.cpp checks the same number).
+set(STRIPVIEW_MIN_BATCH 29)
+find_program(GLSLANG_VALIDATOR glslangValidator)
+if(GLSLANG_VALIDATOR)
+  add_test(NAME shaders.strict_glsl_es_100
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shaders/validate_shaders.sh
+                   ${PROJECT_SOURCE_DIR}/shaders ${STRIPVIEW_MIN_BATCH})
+  set_tests_properties(shaders.strict_glsl_es_100 PROPERTIES LABELS shaders)
+else()
+  message(WARNING "glslangValidator not found (Debian glslang-tools): shader validation skipped")
 endif()

@@ -1,0 +1,38 @@
+// Offscreen rendering of a Scene through the headless platform: what `stripview render`,
+// `stripview gallery` and the image tests all call.
+#pragma once
+
+#include <string>
+
+#include "app/scene.hpp"
+#include "render/gl_caps.hpp"
+#include "render/image.hpp"
+
+namespace stripview::app {
+
+struct RenderSettings {
+    DeformPath path = DeformPath::Gpu;
+    int samples = 4;            // antialiasing: MSAA where the context has it, else supersampling
+    CapsOverrides caps;         // e.g. force the GLES2 minimum of 128 uniform vectors
+    bool forceReplicated = false;
+};
+
+struct RenderReport {
+    std::string context;   // GL version and renderer
+    std::string batching;  // StripRenderer::describe()
+    DrawStats stats;       // all layers together
+};
+
+// The bounds of the deformed strips of every layer (vertices sampled from the mesh).
+Bounds sceneBounds(const Scene& scene);
+
+// The camera the scene asks for at its image aspect (fitted, or as given).
+Camera sceneCamera(const Scene& scene);
+
+// Throws platform::PlatformError / GlError when GL fails (never returns a black image).
+Image renderSceneOffscreen(const Scene& scene, const RenderSettings& settings, RenderReport* report = nullptr);
+
+// Draws the scene's layers with an existing renderer into the bound framebuffer.
+DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path);
+
+}  // namespace stripview::app

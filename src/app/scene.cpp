@@ -1,0 +1,174 @@
+#include "app/scene.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "chain/plate_mesh.hpp"
+
+namespace stripview::app {
+
+namespace {
+
+glm::vec4 parseColor(const Json& obj, const char* key, glm::vec4 fallback, const std::string& path) {
+    if (!obj.contains(key)) return fallback;
+    const Json& v = obj.at(key);
+    const std::string where = path.empty() ? key : path + "." + key;
+    if (!v.is_array() || (v.size() != 3 && v.size() != 4))
+        throw InputError(where + ": expected [r, g, b] or [r, g, b, a] in 0..1");
+    glm::vec4 c(1);
+    for (size_t i = 0; i < v.size(); ++i) {
+        if (!v[i].is_number()) throw InputError(where + ": expected numbers");
+        const double x = v[i].get<double>();
+        if (!(x >= 0 && x <= 1)) throw InputError(where + ": components must be in 0..1");
+        c[int(i)] = float(x);
+    }
+    return c;
+}
+
+SceneLayer parseLayer(const Json& obj, const LayerStyle& base, const std::string& path) {
+    if (!obj.is_object()) throw InputError(path + ": expected an object");
+    SceneLayer layer;
+    layer.rest = optionalChoice(obj, "shape", {"deformed", "rest"}, path) == "rest";
+    LayerStyle& l = layer.style;
+    l = base;
+    if (obj.contains("mode") || obj.contains("rigid_ends") || obj.contains("normal")) {
+        Json merged = obj;
+        if (!merged.contains("mode")) merged["mode"] = base.kinematics.mode == KinematicsMode::Exact ? "exact" : "simplified";
+        if (!merged.contains("rigid_ends")) merged["rigid_ends"] = base.kinematics.rigidEnds;
+        if (!merged.contains("normal")) merged["normal"] = base.kinematics.normal == NormalMode::Exact ? "exact" : "rotated";
+        l.kinematics = parseDeformOptions(merged, path);
+    }
+    l.zoom = optionalNumber(obj, "zoom", base.zoom, path);
+    if (l.zoom < 0) throw InputError((path.empty() ? "" : path + ".") + "zoom: must be >= 0");
+    l.color = parseColor(obj, "color", base.color, path);
+    l.fieldColors = optionalBool(obj, "field_colors", base.fieldColors, path);
+    return layer;
+}
+
+SceneMesh parseMesh(const Json& obj, const std::string& path) {
+    if (!obj.is_object()) throw InputError(path + ": expected an object");
+    const std::string kind = optionalChoice(obj, "kind", {"box", "plate"}, path);
+    SceneMesh m;
+    try {
+        if (kind == "box") {
+            StripBoxOptions o;
+            o.middleLength = optionalNumber(obj, "l", o.middleLength, path);
+            o.endLength = optionalNumber(obj, "end", o.endLength, path);
+            o.width = optionalNumber(obj, "width", o.width, path);
+            o.thickness = optionalNumber(obj, "thickness", o.thickness, path);
+            o.segmentsAlong = int(optionalNumber(obj, "segments", o.segmentsAlong, path));
+            m.mesh = makeStripBox(o);
+            m.l = o.middleLength;
+        } else {
+            PlateType t;
+            t.pitch = optionalNumber(obj, "pitch", t.pitch, path);
+            t.length = optionalNumber(obj, "length", t.length, path);
+            t.height = optionalNumber(obj, "height", t.height, path);
+            t.thickness = optionalNumber(obj, "thickness", t.thickness, path);
+            t.windowLength = optionalNumber(obj, "window_length", t.windowLength, path);
+            t.windowHeight = optionalNumber(obj, "window_height", t.windowHeight, path);
+            const std::string tess = optionalChoice(obj, "tessellation", {"default", "coarse", "fine"}, path);
+            m.mesh = makePlateMesh(t, tessellation(tess));
+            m.l = t.pitch;
+        }
+    } catch (const std::invalid_argument& e) {
+        throw InputError(path + ": " + e.what());
+    }
+    return m;
+}
+
+CameraSpec parseCamera(const Json& obj, const std::string& path) {
+    CameraSpec c;
+    if (!obj.is_object()) throw InputError(path + ": expected an object");
+    c.camera.fovY = optionalNumber(obj, "fov", 30, path);
+    if (!(c.camera.fovY > 1 && c.camera.fovY < 170)) throw InputError(path + ".fov: must be in (1, 170) degrees");
+    if (obj.contains("up")) c.up = c.camera.up = requireVec3(obj, "up", path);
+    if (obj.contains("eye") || obj.contains("target")) {
+        c.fit = false;
+        c.camera.eye = requireVec3(obj, "eye", path);
+        c.camera.target = requireVec3(obj, "target", path);
+        c.camera.up = c.up;
+        const double d = glm::length(c.camera.eye - c.camera.target);
+        if (!(d > 0)) throw InputError(path + ": eye and target must differ");
+        c.camera.nearPlane = optionalNumber(obj, "near", d * 0.01, path);
+        c.camera.farPlane = optionalNumber(obj, "far", d * 100, path);
+    } else if (obj.contains("direction")) {
+        c.direction = requireVec3(obj, "direction", path);
+    }
+    if (glm::length(c.direction) == 0) throw InputError(path + ".direction: must not be zero");
+    return c;
+}
+
+}  // namespace
+
+Scene parseScene(const Json& doc, const std::string& fileName) {
+    try {
+        if (!doc.is_object()) throw InputError("document: expected an object");
+        Scene s;
+        if (!doc.contains("mesh")) throw InputError("mesh: missing");
+        s.meshes.push_back(parseMesh(doc.at("mesh"), "mesh"));
+
+        if (!doc.contains("strips")) throw InputError("strips: missing");
+        const Json& strips = doc.at("strips");
+        if (!strips.is_array() || strips.empty()) throw InputError("strips: expected a non-empty array of states");
+        for (size_t i = 0; i < strips.size(); ++i) {
+            s.strips.states.push_back(parseStripState(strips[i], "strips[" + std::to_string(i) + "]"));
+            s.strips.meshOfStrip.push_back(0);
+        }
+
+        const SceneLayer firstLayer = parseLayer(doc, LayerStyle{}, "");
+        const LayerStyle& first = firstLayer.style;
+        if (doc.contains("layers")) {
+            const Json& layers = doc.at("layers");
+            if (!layers.is_array() || layers.empty()) throw InputError("layers: expected a non-empty array");
+            for (size_t i = 0; i < layers.size(); ++i)
+                s.layers.push_back(parseLayer(layers[i], first, "layers[" + std::to_string(i) + "]"));
+        } else {
+            s.layers.push_back(firstLayer);
+            if (doc.contains("overlay")) {
+                LayerStyle base = first;
+                base.color = glm::vec4(1.0f, 0.85f, 0.1f, 0.45f);  // the paper's translucent yellow
+                s.layers.push_back(parseLayer(doc.at("overlay"), base, "overlay"));
+            }
+        }
+
+        if (doc.contains("field")) {
+            const Json& f = doc.at("field");
+            if (!f.is_object()) throw InputError("field: expected an object");
+            try {
+                s.field.map = parseColorMap(optionalChoice(f, "colormap", {"viridis", "coolwarm"}, "field"));
+            } catch (const std::invalid_argument& e) {
+                throw InputError(std::string("field.colormap: ") + e.what());
+            }
+            if (f.contains("range")) {
+                const Json& r = f.at("range");
+                if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
+                    throw InputError("field.range: expected [min, max]");
+                s.field.min = r[0].get<double>();
+                s.field.max = r[1].get<double>();
+                if (!(s.field.max > s.field.min)) throw InputError("field.range: max must be > min");
+            }
+            for (SceneLayer& l : s.layers)
+                if (!doc.contains("field_colors") && l.style.color.a >= 1.0f) l.style.fieldColors = true;
+        }
+        if (doc.contains("camera")) s.camera = parseCamera(doc.at("camera"), "camera");
+        s.background = parseColor(doc, "background", s.background, "");
+        s.width = int(optionalNumber(doc, "width", s.width, ""));
+        s.height = int(optionalNumber(doc, "height", s.height, ""));
+        if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
+            throw InputError("width/height: must be in 1..16384");
+        return s;
+    } catch (const InputError& e) {
+        throw InputError(fileName + ": " + e.what());
+    }
+}
+
+Scene loadScene(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot open");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return parseScene(parseJson(ss.str(), path), path);
+}
+
+}  // namespace stripview::app

@@ -1,0 +1,63 @@
+// A scene file for `stripview render` and the gallery: one mesh, a list of strip states, and
+// layers (how the strips are deformed and shaded), a camera, an image size.
+//
+//   {"mesh": {"kind": "box", "l": 1, "end": 0.25, "width": 0.3, "thickness": 0.04, "segments": 96},
+//    "strips": [{"A": [...], "B": [...], "phi0": 0, "phi1": 0, "du0": 0, "du1": 0}, ...],
+//    "zoom": 1, "mode": "exact", "rigid_ends": true, "normal": "exact",
+//    "color": [0.72, 0.72, 0.74, 1],
+//    "overlay": {"zoom": 0, "color": [0.2, 0.8, 0.3, 0.35]},
+//    "field": {"colormap": "viridis", "range": [0, 1]},
+//    "camera": {"direction": [0.3, -1, 0.8], "up": [0, 0, 1], "fov": 30},
+//    "background": [1, 1, 1, 1], "width": 640, "height": 400}
+//
+// The top-level deformation and colour keys make the first layer; "overlay" (same keys,
+// missing ones taken from the first layer) is drawn after it, translucent when its alpha < 1;
+// "layers" (a list) replaces both for full control. "camera" with "eye"/"target" is used as
+// given, with "direction" it is fitted to the deformed scene. Every key is documented in the
+// README; every error names the file and the key path.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "chain/chain.hpp"
+#include "chain/mesh.hpp"
+#include "io/json_input.hpp"
+#include "render/camera.hpp"
+#include "render/strip_renderer.hpp"
+
+namespace stripview::app {
+
+struct SceneMesh {
+    Mesh mesh;
+    double l = 1;
+};
+
+struct CameraSpec {
+    bool fit = true;  // fit to the scene from `direction`
+    glm::dvec3 direction{0.35, -1.0, 0.75}, up{0, 0, 1};
+    Camera camera;    // when !fit
+};
+
+// A layer draws every strip with its style; "shape": "rest" draws the undeformed mesh in
+// place of the states (the paper's Fig. 9 green overlay).
+struct SceneLayer {
+    LayerStyle style;
+    bool rest = false;
+};
+
+struct Scene {
+    std::vector<SceneMesh> meshes;
+    StripDraw strips;
+    std::vector<SceneLayer> layers;
+    FieldStyle field;
+    CameraSpec camera;
+    glm::vec4 background{1, 1, 1, 1};
+    int width = 640, height = 400;
+};
+
+// Throws InputError "<file>: <key path>: <problem>".
+Scene parseScene(const Json& doc, const std::string& fileName);
+Scene loadScene(const std::string& path);
+
+}  // namespace stripview::app

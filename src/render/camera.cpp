@@ -1,0 +1,58 @@
+#include "render/camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace stripview {
+
+Camera fitCamera(const Bounds& b, const glm::dvec3& direction, const glm::dvec3& up, double fovY,
+                 double aspect) {
+    Camera c;
+    c.fovY = fovY;
+    c.up = up;
+    if (b.empty()) return c;
+    // View basis: f from the target towards the eye, right and true up across the view.
+    const glm::dvec3 f = glm::normalize(direction);
+    glm::dvec3 right = glm::cross(-f, up);
+    if (glm::length(right) < 1e-9) right = glm::cross(-f, glm::dvec3(0, 1, 0));
+    right = glm::normalize(right);
+    const glm::dvec3 upView = glm::cross(right, -f);
+    glm::dvec3 corners[8];
+    for (int i = 0; i < 8; ++i)
+        corners[i] = glm::dvec3(i & 1 ? b.hi.x : b.lo.x, i & 2 ? b.hi.y : b.lo.y, i & 4 ? b.hi.z : b.lo.z);
+    // Centre the box across the view, then back off until every corner is inside the frustum.
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const glm::dvec3& p : corners) {
+        const glm::dvec3 v = p - b.centre();
+        x0 = std::min(x0, glm::dot(v, right));
+        x1 = std::max(x1, glm::dot(v, right));
+        y0 = std::min(y0, glm::dot(v, upView));
+        y1 = std::max(y1, glm::dot(v, upView));
+    }
+    c.target = b.centre() + right * (x0 + x1) / 2.0 + upView * (y0 + y1) / 2.0;
+    const double tanY = std::tan(glm::radians(fovY) / 2), tanX = tanY * aspect;
+    double distance = 0;
+    for (const glm::dvec3& p : corners) {
+        const glm::dvec3 v = p - c.target;
+        const double z = glm::dot(v, f);
+        distance = std::max({distance, z + std::abs(glm::dot(v, right)) / tanX, z + std::abs(glm::dot(v, upView)) / tanY});
+    }
+    distance = std::max(distance * 1.06, 1e-9);  // a small margin around the scene
+    c.eye = c.target + f * distance;
+    const double r = std::max(b.radius(), 1e-9);
+    c.nearPlane = std::max(distance - 2 * r, distance * 1e-3);
+    c.farPlane = distance + 2 * r;
+    return c;
+}
+
+glm::mat4 viewMatrix(const Camera& c, const glm::dvec3& origin) {
+    return glm::mat4(glm::lookAt(c.eye - origin, c.target - origin, c.up));
+}
+
+glm::mat4 projectionMatrix(const Camera& c, double aspect) {
+    return glm::mat4(glm::perspective(glm::radians(c.fovY), aspect, c.nearPlane, c.farPlane));
+}
+
+}  // namespace stripview

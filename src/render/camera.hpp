@@ -1,0 +1,34 @@
+// A look-at camera in double (chain coordinates are large next to the deformations), and
+// fitting it to a scene's bounds. The renderer subtracts a scene origin before going to
+// float, so view matrices are built relative to that origin.
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace stripview {
+
+struct Bounds {
+    glm::dvec3 lo{1e300}, hi{-1e300};
+    void add(const glm::dvec3& p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
+    void add(const Bounds& b) { if (!b.empty()) { add(b.lo); add(b.hi); } }
+    bool empty() const { return lo.x > hi.x; }
+    glm::dvec3 centre() const { return (lo + hi) * 0.5; }
+    double radius() const { return empty() ? 0.0 : 0.5 * glm::length(hi - lo); }
+};
+
+struct Camera {
+    glm::dvec3 eye{0, -3, 2}, target{0, 0, 0}, up{0, 0, 1};
+    double fovY = 30;  // degrees
+    double nearPlane = 0.01, farPlane = 100;
+};
+
+// Looks at the bounds' centre from `direction` (target -> eye) so that the bounding sphere
+// fills the view of the given aspect, with a small margin.
+Camera fitCamera(const Bounds& b, const glm::dvec3& direction, const glm::dvec3& up, double fovY,
+                 double aspect);
+
+// View matrix with the scene origin moved to 0 (what the shader's positions are relative to).
+glm::mat4 viewMatrix(const Camera& c, const glm::dvec3& origin);
+glm::mat4 projectionMatrix(const Camera& c, double aspect);
+
+}  // namespace stripview

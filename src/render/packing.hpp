@@ -1,0 +1,31 @@
+// The uniform-array layout of strip.vert: what one strip costs in uniform rows, how many
+// strips fit a batch under GL_MAX_VERTEX_UNIFORM_VECTORS, and packing a strip's zoomed state
+// into its 4 vec4 rows (layout documented in shaders/strip.vert and the README).
+//
+//   StripFrame<double> f = prepareStrip(state, l, zoom);   // zoom in double (core)
+//   packStrip(f, sceneOrigin, plateIndex + 1, rows);        // 16 floats
+#pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "core/strip.hpp"
+
+namespace stripview {
+
+constexpr int kRowsPerStrip = 4;
+// Vertex-stage uniforms besides the strip array: u_modelView (4 rows), u_projection (4),
+// u_mesh (1). The GL test sums the active uniforms to check this.
+constexpr int kGlobalVertexUniformRows = 9;
+constexpr int kFloatsPerStrip = kRowsPerStrip * 4;
+
+// Largest batch the limit allows (at least 1), capped at `cap`.
+int stripsPerBatch(int maxVertexUniformVectors, int cap = 1024);
+
+// Writes the 16 floats of one strip. The midpoint is stored relative to `origin` (in
+// double, before the cast) so float keeps its precision for chains far from the origin;
+// pickId is the plate index + 1 (0 means none).
+void packStrip(const StripFrame<double>& f, const glm::dvec3& origin, uint32_t pickId, float* out);
+
+}  // namespace stripview

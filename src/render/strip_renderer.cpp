@@ -1,0 +1,343 @@
+#include "render/strip_renderer.hpp"
+
+#include <algorithm>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "shaders/embedded_shaders.hpp"
+#include "render/packing.hpp"
+
+namespace stripview {
+
+namespace {
+
+constexpr GLuint kPosition = 0, kNormal = 1, kTexcoord = 2, kSlot = 3, kParityPixel = 4;
+constexpr GLuint kFieldPick = 3;  // passthrough.vert
+constexpr size_t kMaxShortIndexVertices = 65535;
+
+const char* requireShader(const char* name) {
+    const char* s = shaders::shaderSource(name);
+    if (!s) throw GlError(std::string("embedded shader not found: ") + name);
+    return s;
+}
+
+// Per vertex of the GPU path: position, normal, texcoord (+ slot when replicated).
+void appendVertex(std::vector<float>& out, const Mesh& m, size_t i) {
+    const glm::vec3& p = m.positions[i];
+    const glm::vec3& n = m.normals[i];
+    const glm::vec2 t = i < m.texcoords.size() ? m.texcoords[i] : glm::vec2(0);
+    out.insert(out.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y});
+}
+
+void setAttribute(GLuint location, int components, GLsizei stride, size_t offsetFloats) {
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetFloats * sizeof(float)));
+}
+
+std::vector<uint16_t> replicatedIndices(const Mesh& m, int copies) {
+    std::vector<uint16_t> idx;
+    idx.reserve(m.indices.size() * size_t(copies));
+    for (int c = 0; c < copies; ++c)
+        for (uint32_t i : m.indices) idx.push_back(uint16_t(i + size_t(c) * m.vertexCount()));
+    return idx;
+}
+
+}  // namespace
+
+std::string withDefines(const char* source, const std::vector<std::string>& defines) {
+    std::string s = source;
+    const size_t eol = s.find('\n');
+    if (s.rfind("#version", 0) != 0 || eol == std::string::npos)
+        throw GlError("shader source does not start with a #version line");
+    std::string block;
+    for (const std::string& d : defines) block += "#define " + d + "\n";
+    return s.substr(0, eol + 1) + block + s.substr(eol + 1);
+}
+
+StripRenderer::StripRenderer(const GlCaps& caps, const RendererOptions& options)
+    : caps_(caps), options_(options) {
+    instanced_ = caps.instancing && !options.forceReplicated;
+    batchSize_ = stripsPerBatch(caps.maxVertexUniformVectors, options.maxStripsPerBatch);
+}
+
+std::string StripRenderer::describe() const {
+    std::ostringstream s;
+    s << "batches of up to " << batchSize_ << " strips ("
+      << (instanced_ ? "instanced, " + caps_.instancingSource : std::string("replicated mesh"))
+      << "), " << caps_.maxVertexUniformVectors << " vertex uniform vectors";
+    return s.str();
+}
+
+uint32_t StripRenderer::addMesh(const Mesh& mesh, double l) {
+    if (mesh.vertexCount() == 0 || mesh.indices.empty()) throw std::invalid_argument("addMesh: empty mesh");
+    if (!(l > 0)) throw std::invalid_argument("addMesh: l must be > 0");
+    GpuMesh g;
+    g.l = l;
+    g.vertexCount = mesh.vertexCount();
+    g.indexCount = mesh.indices.size();
+    g.source = mesh;
+    if (g.vertexCount > kMaxShortIndexVertices)
+        throw std::invalid_argument("addMesh: more than 65535 vertices in one plate mesh");
+
+    std::vector<float> vertices;
+    if (instanced_) {
+        g.copies = 1;
+        for (size_t i = 0; i < g.vertexCount; ++i) appendVertex(vertices, mesh, i);
+        std::vector<float> slots(static_cast<size_t>(batchSize_));
+        for (int i = 0; i < batchSize_; ++i) slots[size_t(i)] = float(i);
+        g.slots = Buffer::create();
+        g.slots.upload(GL_ARRAY_BUFFER, slots.data(), slots.size() * sizeof(float), GL_STATIC_DRAW);
+    } else {
+        g.copies = int(std::min<size_t>(size_t(batchSize_), kMaxShortIndexVertices / g.vertexCount));
+        for (int c = 0; c < g.copies; ++c)
+            for (size_t i = 0; i < g.vertexCount; ++i) {
+                appendVertex(vertices, mesh, i);
+                vertices.push_back(float(c));
+            }
+    }
+    g.vertices = Buffer::create();
+    g.vertices.upload(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float), GL_STATIC_DRAW);
+    const std::vector<uint16_t> idx = replicatedIndices(mesh, g.copies);
+    g.indices = Buffer::create();
+    g.indices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
+    checkGl("upload strip mesh");
+    meshes_.push_back(std::move(g));
+    return uint32_t(meshes_.size() - 1);
+}
+
+const Program& StripRenderer::program(const DeformOptions& k, bool parity, const char* fragment,
+                                      const std::vector<std::string>& fs) {
+    const bool cpu = fragment == nullptr;  // the CPU path's pass-through program
+    std::vector<std::string> vs = {"STRIPS_PER_BATCH " + std::to_string(batchSize_)};
+    if (k.mode == KinematicsMode::Simplified) vs.push_back("STRIP_SIMPLIFIED");
+    if (!k.rigidEnds) vs.push_back("STRIP_NO_RIGID_ENDS");
+    if (k.normal == NormalMode::Rotated) vs.push_back("STRIP_ROTATED_NORMAL");
+    if (parity) vs.push_back("STRIP_PARITY");
+    const char* frag = cpu ? "strip.frag" : fragment;
+
+    std::string key = std::string(cpu ? "passthrough.vert" : "strip.vert") + "|" + frag;
+    for (const auto& d : cpu ? std::vector<std::string>{} : vs) key += "|" + d;
+    for (const auto& d : fs) key += "|" + d;
+    auto it = programs_.find(key);
+    if (it != programs_.end()) return it->second;
+
+    Program p;
+    if (cpu) {
+        p = Program::link(requireShader("passthrough.vert"), withDefines(requireShader(frag), fs),
+                          {{"a_position", kPosition}, {"a_normal", kNormal}, {"a_texcoord", kTexcoord},
+                           {"a_fieldPick", kFieldPick}});
+    } else {
+        p = Program::link(withDefines(requireShader("strip.vert"), vs), withDefines(requireShader(frag), fs),
+                          {{"a_position", kPosition}, {"a_normal", kNormal}, {"a_texcoord", kTexcoord},
+                           {"a_slot", kSlot}, {"a_parityPixel", kParityPixel}});
+    }
+    return programs_.emplace(key, std::move(p)).first->second;
+}
+
+std::vector<std::vector<size_t>> StripRenderer::stripsByMesh(const StripDraw& d) const {
+    if (d.meshOfStrip.size() != d.states.size())
+        throw std::invalid_argument("StripDraw: meshOfStrip and states differ in size");
+    if (!d.visible.empty() && d.visible.size() != d.states.size())
+        throw std::invalid_argument("StripDraw: visible and states differ in size");
+    std::vector<std::vector<size_t>> groups(meshes_.size());
+    for (size_t i = 0; i < d.states.size(); ++i) {
+        if (!d.visible.empty() && !d.visible[i]) continue;
+        if (d.meshOfStrip[i] >= meshes_.size())
+            throw std::invalid_argument("StripDraw: strip " + std::to_string(i) + " names mesh " +
+                                        std::to_string(d.meshOfStrip[i]) + " of " +
+                                        std::to_string(meshes_.size()));
+        groups[d.meshOfStrip[i]].push_back(i);
+    }
+    return groups;
+}
+
+void StripRenderer::setShading(const Program& p, const LayerStyle& layer, const FieldStyle& field,
+                               const ViewParams& view) {
+    glUniformMatrix4fv(p.uniformLocation("u_modelView"), 1, GL_FALSE, glm::value_ptr(view.modelView));
+    glUniformMatrix4fv(p.uniformLocation("u_projection"), 1, GL_FALSE, glm::value_ptr(view.projection));
+    glUniform4fv(p.uniformLocation("u_color"), 1, glm::value_ptr(layer.color));
+    glUniform3fv(p.uniformLocation("u_lightDir"), 1, glm::value_ptr(glm::normalize(view.lightDirEye)));
+    glUniform4fv(p.uniformLocation("u_material"), 1, glm::value_ptr(layer.material));
+    if (layer.fieldColors) {
+        auto it = colorMaps_.find(field.map);
+        if (it == colorMaps_.end()) {
+            Texture t = Texture::create();
+            t.bind();
+            const auto table = colorMapTable(field.map);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 256, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, table.data());
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+            it = colorMaps_.emplace(field.map, std::move(t)).first;
+        }
+        glActiveTexture(GL_TEXTURE0);
+        it->second.bind();
+        glUniform1i(p.uniformLocation("u_colorMap"), 0);
+        const double span = field.max - field.min;
+        glUniform2f(p.uniformLocation("u_fieldRange"), float(field.min),
+                    float(span != 0 ? 1.0 / span : 0.0));
+    }
+}
+
+void StripRenderer::beginBlend(const LayerStyle& layer) {
+    if (layer.color.a >= 1.0f) return;
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);  // translucent overlays must not hide what is drawn after them
+    // An overlay often coincides with the opaque strip (rigid ends, the rest shape under a
+    // pure compression): pull it towards the eye so it wins the depth test everywhere rather
+    // than z-fighting in a speckle.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(-1.0f, -1.0f);
+    glDepthFunc(GL_LEQUAL);
+    // Only the near side of a closed translucent body, or it is tinted twice.
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+}
+
+void StripRenderer::endBlend(const LayerStyle& layer) {
+    if (layer.color.a >= 1.0f) return;
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+}
+
+DrawStats StripRenderer::draw(const StripDraw& strips, const LayerStyle& layer, const FieldStyle& field,
+                              const ViewParams& view, DeformPath path) {
+    const bool cpu = path == DeformPath::Cpu;
+    const std::vector<std::string> fs = layer.fieldColors ? std::vector<std::string>{"FIELD_COLORS"}
+                                                          : std::vector<std::string>{};
+    const Program& p = program(layer.kinematics, false, cpu ? nullptr : "strip.frag", fs);
+    p.use();
+    setShading(p, layer, field, view);
+    beginBlend(layer);
+    const DrawStats s = cpu ? drawCpu(strips, layer, view, p) : drawGpu(strips, layer, view, p);
+    endBlend(layer);
+    checkGl(cpu ? "draw strips (CPU deform)" : "draw strips");
+    return s;
+}
+
+DrawStats StripRenderer::drawPickIds(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view) {
+    const Program& p = program(layer.kinematics, false, "pick.frag");
+    p.use();
+    glUniformMatrix4fv(p.uniformLocation("u_modelView"), 1, GL_FALSE, glm::value_ptr(view.modelView));
+    glUniformMatrix4fv(p.uniformLocation("u_projection"), 1, GL_FALSE, glm::value_ptr(view.projection));
+    const DrawStats s = drawGpu(strips, layer, view, p);
+    checkGl("draw pick ids");
+    return s;
+}
+
+DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
+                                 const Program& p) {
+    DrawStats stats;
+    const GLint meshLoc = p.uniformLocation("u_mesh");
+    const GLint stripsLoc = p.uniformLocation("u_strips");
+    const auto groups = stripsByMesh(strips);
+    for (size_t m = 0; m < groups.size(); ++m) {
+        const std::vector<size_t>& ids = groups[m];
+        if (ids.empty()) continue;
+        const GpuMesh& g = meshes_[m];
+        glUniform4f(meshLoc, float(g.l), 0, 0, 0);
+
+        // Zoom + chord frame in double, then float rows (the only per-frame data).
+        packed_.resize(ids.size() * kFloatsPerStrip);
+        for (size_t k = 0; k < ids.size(); ++k)
+            packStrip(prepareStrip(strips.states[ids[k]], g.l, layer.zoom), view.origin,
+                      uint32_t(ids[k] + 1), &packed_[k * kFloatsPerStrip]);
+
+        const GLsizei stride = GLsizei((instanced_ ? 8 : 9) * sizeof(float));
+        g.vertices.bind(GL_ARRAY_BUFFER);
+        setAttribute(kPosition, 3, stride, 0);
+        setAttribute(kNormal, 3, stride, 3);
+        setAttribute(kTexcoord, 2, stride, 6);
+        if (instanced_) {
+            g.slots.bind(GL_ARRAY_BUFFER);
+            setAttribute(kSlot, 1, sizeof(float), 0);
+            caps_.vertexAttribDivisor(kSlot, 1);
+        } else {
+            setAttribute(kSlot, 1, stride, 8);
+        }
+        g.indices.bind(GL_ELEMENT_ARRAY_BUFFER);
+
+        const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(g.copies);
+        for (size_t start = 0; start < ids.size(); start += perDraw) {
+            const size_t count = std::min(perDraw, ids.size() - start);
+            glUniform4fv(stripsLoc, GLsizei(count * kRowsPerStrip), &packed_[start * kFloatsPerStrip]);
+            if (instanced_)
+                caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(g.indexCount), GL_UNSIGNED_SHORT, nullptr,
+                                            GLsizei(count));
+            else
+                glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * count), GL_UNSIGNED_SHORT, nullptr);
+            stats.drawCalls += 1;
+            stats.strips += count;
+            stats.vertices += g.vertexCount * count;
+            stats.bytesUploaded += count * kFloatsPerStrip * sizeof(float) + 16;  // + u_mesh
+        }
+        if (instanced_) caps_.vertexAttribDivisor(kSlot, 0);
+        for (GLuint a : {kPosition, kNormal, kTexcoord, kSlot}) glDisableVertexAttribArray(a);
+    }
+    return stats;
+}
+
+DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
+                                 const Program&) {
+    DrawStats stats;
+    constexpr int kFloats = 10;  // position 3, normal 3, field + pick id 2, texcoord 2
+    const auto groups = stripsByMesh(strips);
+    for (size_t m = 0; m < groups.size(); ++m) {
+        const std::vector<size_t>& ids = groups[m];
+        if (ids.empty()) continue;
+        GpuMesh& g = meshes_[m];
+        if (g.cpuCopies == 0) {
+            g.cpuCopies = int(std::max<size_t>(1, kMaxShortIndexVertices / g.vertexCount));
+            const std::vector<uint16_t> idx = replicatedIndices(g.source, g.cpuCopies);
+            g.cpuIndices = Buffer::create();
+            g.cpuIndices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
+            g.cpuVertices = Buffer::create();
+        }
+        const float l = float(g.l);
+        for (size_t start = 0; start < ids.size(); start += size_t(g.cpuCopies)) {
+            const size_t count = std::min(size_t(g.cpuCopies), ids.size() - start);
+            cpuScratch_.resize(count * g.vertexCount * kFloats);
+            float* out = cpuScratch_.data();
+            for (size_t k = 0; k < count; ++k) {
+                StripFrame<double> fd = prepareStrip(strips.states[ids[start + k]], g.l, layer.zoom);
+                fd.M -= view.origin;
+                const StripFrame<float> f = toFloat(fd);
+                const float pick = float(ids[start + k] + 1);
+                for (size_t i = 0; i < g.vertexCount; ++i) {
+                    const DeformedVertex<float> v =
+                        deformVertex(f, l, g.source.positions[i], g.source.normals[i], layer.kinematics);
+                    const glm::vec2 t = i < g.source.texcoords.size() ? g.source.texcoords[i] : glm::vec2(0);
+                    const float row[kFloats] = {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y,
+                                                v.normal.z,   v.field,      pick,         t.x,        t.y};
+                    out = std::copy(std::begin(row), std::end(row), out);
+                }
+            }
+            const size_t bytes = cpuScratch_.size() * sizeof(float);
+            g.cpuVertices.upload(GL_ARRAY_BUFFER, cpuScratch_.data(), bytes, GL_STREAM_DRAW);
+            const GLsizei stride = kFloats * sizeof(float);
+            setAttribute(kPosition, 3, stride, 0);
+            setAttribute(kNormal, 3, stride, 3);
+            setAttribute(kFieldPick, 2, stride, 6);
+            setAttribute(kTexcoord, 2, stride, 8);
+            g.cpuIndices.bind(GL_ELEMENT_ARRAY_BUFFER);
+            glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * count), GL_UNSIGNED_SHORT, nullptr);
+            stats.drawCalls += 1;
+            stats.strips += count;
+            stats.vertices += g.vertexCount * count;
+            stats.bytesUploaded += bytes;
+        }
+        for (GLuint a : {kPosition, kNormal, kTexcoord, kFieldPick}) glDisableVertexAttribArray(a);
+    }
+    return stats;
+}
+
+}  // namespace stripview

@@ -1,0 +1,140 @@
+// Draws many strips with strip.vert: per plate a few vec4 uniforms, per vertex the
+// undeformed mesh. This is the renderer the CLI, the viewers and the tests share.
+//
+// How to use (a GL context current, see platform/context.hpp):
+//   GlCaps caps = detectCaps(ctx.procAddress());
+//   StripRenderer r(caps);
+//   uint32_t plate = r.addMesh(makePlateMesh(type, {}), type.pitch);  // once per plate type
+//   StripDraw d{states, meshOfStrip};     // per frame: states[i] is drawn with mesh meshOfStrip[i]
+//   ViewParams v = ...;                   // camera matrices relative to v.origin
+//   DrawStats s = r.draw(d, LayerStyle{}, FieldStyle{}, v);
+//
+// Batching (README, "Uniform-array layout"): strips are drawn in batches of batchSize(), which
+// comes from GL_MAX_VERTEX_UNIFORM_VECTORS at run time. With instancing (ES 3, or
+// EXT/ANGLE_instanced_arrays) one mesh copy is drawn batchSize() times with a per-instance
+// slot; without it the mesh is replicated once per slot in one vertex buffer (16-bit
+// indices, so at most 65535 vertices per batch, as Mali-400 class GPUs need).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "chain/mesh.hpp"
+#include "core/strip.hpp"
+#include "render/colormap.hpp"
+#include "render/gl_objects.hpp"
+
+namespace stripview {
+
+struct RendererOptions {
+    bool forceReplicated = false;  // ignore instancing even where the context has it
+    int maxStripsPerBatch = 1024;  // upper cap on top of the uniform limit
+};
+
+// What to draw: states[i] with mesh meshOfStrip[i]; visible (optional, same size) skips
+// strips whose state is invalid in this frame.
+struct StripDraw {
+    std::vector<StripState> states;
+    std::vector<uint32_t> meshOfStrip;
+    std::vector<uint8_t> visible;
+};
+
+// One pass over the strips: how they are deformed and shaded.
+struct LayerStyle {
+    DeformOptions kinematics;
+    double zoom = 1.0;
+    glm::vec4 color{0.72f, 0.72f, 0.74f, 1.0f};  // alpha < 1: translucent (blended, no depth write)
+    glm::vec4 material{0.22f, 0.78f, 0.45f, 40.0f};  // ambient, diffuse, specular, shininess
+    bool fieldColors = false;
+};
+
+struct FieldStyle {
+    ColorMap map = ColorMap::Viridis;
+    double min = 0, max = 1;
+};
+
+struct ViewParams {
+    glm::mat4 modelView{1.0f};   // world -> eye, with the scene origin moved to 0
+    glm::mat4 projection{1.0f};
+    glm::dvec3 origin{0.0};      // subtracted from every strip position in double
+    glm::vec3 lightDirEye = glm::normalize(glm::vec3(0.3f, 0.5f, 1.0f));
+};
+
+enum class DeformPath {
+    Gpu,  // strip.vert: the paper's approach
+    Cpu,  // the C++ core deforms every vertex, uploaded each draw, drawn by passthrough.vert
+};
+
+struct DrawStats {
+    int drawCalls = 0;
+    size_t strips = 0;
+    size_t vertices = 0;        // vertices processed by the vertex stage
+    size_t bytesUploaded = 0;   // uniform + buffer bytes sent to GL by this draw
+    void add(const DrawStats& o) {
+        drawCalls += o.drawCalls;
+        strips += o.strips;
+        vertices += o.vertices;
+        bytesUploaded += o.bytesUploaded;
+    }
+};
+
+class StripRenderer {
+public:
+    explicit StripRenderer(const GlCaps& caps, const RendererOptions& options = {});
+
+    // Uploads a mesh (undeformed, object frame) whose middle part has length l. Returns its id.
+    uint32_t addMesh(const Mesh& mesh, double l);
+
+    DrawStats draw(const StripDraw& strips, const LayerStyle& layer, const FieldStyle& field,
+                   const ViewParams& view, DeformPath path = DeformPath::Gpu);
+    // Colour-ID pass (pick.frag): strip i is drawn as the 24-bit colour i + 1.
+    DrawStats drawPickIds(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view);
+
+    int batchSize() const { return batchSize_; }
+    bool instanced() const { return instanced_; }
+    std::string describe() const;
+
+    // The program for a variant, compiled on first use (public for the GL tests, which read
+    // the active uniforms of the smallest batch and the parity variant).
+    // fragment == nullptr selects the CPU path's passthrough.vert + strip.frag.
+    const Program& program(const DeformOptions& kinematics, bool parity, const char* fragment,
+                           const std::vector<std::string>& fragmentDefines = {});
+
+private:
+    struct GpuMesh {
+        double l = 1;
+        size_t vertexCount = 0, indexCount = 0;  // of one copy
+        int copies = 1;                          // replicated: slots per draw
+        Buffer vertices, indices, slots;
+        Buffer cpuVertices, cpuIndices;          // CPU path: streamed vertices, indices of cpuCopies
+        int cpuCopies = 0;
+        Mesh source;                             // undeformed, for the CPU path
+    };
+
+    DrawStats drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
+                      const Program& program);
+    DrawStats drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
+                      const Program& program);
+    void setShading(const Program& p, const LayerStyle& layer, const FieldStyle& field,
+                    const ViewParams& view);
+    void beginBlend(const LayerStyle& layer);
+    void endBlend(const LayerStyle& layer);
+    std::vector<std::vector<size_t>> stripsByMesh(const StripDraw& strips) const;
+
+    const GlCaps& caps_;
+    RendererOptions options_;
+    bool instanced_ = false;
+    int batchSize_ = 1;
+    std::vector<GpuMesh> meshes_;
+    std::map<std::string, Program> programs_;
+    std::map<ColorMap, Texture> colorMaps_;
+    std::vector<float> packed_;       // per draw: 16 floats per strip
+    std::vector<float> cpuScratch_;   // CPU path: deformed vertices of one chunk
+};
+
+// The shader text with `defines` inserted after its #version line.
+std::string withDefines(const char* source, const std::vector<std::string>& defines);
+
+}  // namespace stripview
