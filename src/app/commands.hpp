@@ -17,5 +17,7 @@ constexpr int kExitBadInput = 2;
 using CommandRun = std::function<int()>;
 
 CommandRun addDeformCommand(CLI::App& app);
+CommandRun addInfoCommand(CLI::App& app);     // info_command.cpp
+CommandRun addConvertCommand(CLI::App& app);  // convert_command.cpp
 
 }  // namespace stripview::app

@@ -1,0 +1,93 @@
+// `stripview convert IN -o OUT`: between the two forms of a results file, .svr and .csv
+// (either direction, or the same form rewritten), by the file names' extensions.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "app/commands.hpp"
+#include "chain/csv_results.hpp"
+#include "chain/results_file.hpp"
+
+namespace stripview::app {
+
+namespace {
+
+constexpr uintmax_t kProgressBytes = 16u << 20;  // as `info`: worth showing on a terminal
+
+// Passes frames through and counts the plates that are not finite, for the warning.
+class CheckedSource final : public FrameSource {
+public:
+    CheckedSource(FrameSource& inner, std::string name) : inner_(inner), name_(std::move(name)) {}
+    const ChainInfo& info() const override { return inner_.info(); }
+    void readFrame(size_t frame, std::vector<StripState>& out) override {
+        inner_.readFrame(frame, out);
+        const std::vector<PlateIssue> bad = findInvalidPlates(out);
+        if (!bad.empty() && invalid == 0) first = describeIssue(name_, frame, bad.front());
+        invalid += bad.size();
+    }
+    size_t invalid = 0;
+    std::string first;
+
+private:
+    FrameSource& inner_;
+    std::string name_;
+};
+
+bool knownForm(const std::string& path) { return hasExtension(path, "svr") || hasExtension(path, "csv"); }
+
+int runConvert(const std::string& in, const std::string& out) {
+    for (const std::string* p : {&in, &out})
+        if (!knownForm(*p)) {
+            std::cerr << "stripview convert: " << *p << ": unknown form (the name must end in .svr or .csv)\n";
+            return kExitBadInput;
+        }
+    try {
+        std::unique_ptr<FrameSource> source = openResults(in);
+        CheckedSource checked(*source, in);
+        std::error_code ec;
+        const bool big = std::filesystem::file_size(in, ec) > kProgressBytes && !ec;
+        std::function<void(size_t, size_t)> progress;
+        int shown = -1;
+        if (big && ::isatty(STDERR_FILENO))
+            progress = [&shown](size_t done, size_t total) {
+                const int percent = int(100 * done / total);
+                if (percent == shown) return;
+                shown = percent;
+                std::fprintf(stderr, "\rstripview convert: %d%%", percent);
+                if (done == total) std::fprintf(stderr, "\r%*s\r", 30, "");
+                std::fflush(stderr);
+            };
+        if (hasExtension(out, "csv"))
+            writeCsvResults(out, checked, progress);
+        else
+            writeResults(out, checked, progress);
+        if (checked.invalid)
+            std::cerr << "stripview convert: warning: " << checked.invalid
+                      << " plate states are not finite and were written as they are (first: " << checked.first
+                      << "); the renderer skips them\n";
+        return kExitOk;
+    } catch (const FormatError& e) {
+        std::cerr << "stripview convert: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        std::cerr << "stripview convert: " << e.what() << "\n";
+        return kExitFailure;
+    }
+}
+
+}  // namespace
+
+CommandRun addConvertCommand(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand("convert", "Convert a results file between .svr and .csv (by extension)");
+    auto in = std::make_shared<std::string>();
+    auto out = std::make_shared<std::string>();
+    cmd->add_option("IN", *in, "input results file, .svr or .csv")->required();
+    cmd->add_option("-o,--output", *out, "output file, .svr or .csv; written whole or not at all")->required();
+    return [in, out] { return runConvert(*in, *out); };
+}
+
+}  // namespace stripview::app
