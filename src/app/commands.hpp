@@ -17,6 +17,7 @@ constexpr int kExitBadInput = 2;
 using CommandRun = std::function<int()>;
 
 CommandRun addDeformCommand(CLI::App& app);
+CommandRun addDemoCommand(CLI::App& app);    // demo_command.cpp
 CommandRun addInfoCommand(CLI::App& app);     // info_command.cpp
 CommandRun addConvertCommand(CLI::App& app);  // convert_command.cpp
 

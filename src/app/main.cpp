@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     std::map<std::string, CommandRun> commands;
     commands["deform"] = addDeformCommand(app);
+    commands["demo"] = addDemoCommand(app);
     commands["info"] = addInfoCommand(app);
     commands["convert"] = addConvertCommand(app);
     try {

@@ -1,0 +1,76 @@
+// `stripview demo -o chain.svr [--plates N | --links L] [--across W --frames F --duration T
+// --ratio R --seed S]`: writes the built-in demo chain (chain/demo_chain.hpp) as a results
+// file, so the embedded default scene can be inspected, converted or rendered like any other.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "app/commands.hpp"
+#include "chain/demo_chain.hpp"
+#include "chain/results_file.hpp"
+
+namespace stripview::app {
+
+namespace {
+
+// DemoParams names the bad parameter first; say it as the option the user typed.
+std::string asOption(const std::string& message) {
+    static const std::pair<const char*, const char*> kNames[] = {
+        {"platesAcross: ", "--across: "}, {"plates: ", "--plates: "},     {"links: ", "--links: "},
+        {"frames: ", "--frames: "},       {"duration: ", "--duration: "}, {"ratio: ", "--ratio: "},
+    };
+    for (const auto& [param, option] : kNames)
+        if (message.rfind(param, 0) == 0) return option + message.substr(std::string(param).size());
+    return message;
+}
+
+int runDemo(const std::string& out, const DemoParams& params) {
+    std::unique_ptr<DemoChain> chain;
+    try {
+        chain = std::make_unique<DemoChain>(params);
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "stripview demo: " << asOption(e.what()) << "\n";
+        return kExitBadInput;
+    }
+    try {
+        std::function<void(size_t, size_t)> progress;
+        int shown = -1;
+        if (::isatty(STDERR_FILENO))
+            progress = [&shown](size_t done, size_t total) {
+                const int percent = int(100 * done / total);
+                if (percent == shown) return;
+                shown = percent;
+                std::fprintf(stderr, "\rstripview demo: %d%%", percent);
+                if (done == total) std::fprintf(stderr, "\r%*s\r", 30, "");
+                std::fflush(stderr);
+            };
+        writeResults(out, *chain, progress);
+        return kExitOk;
+    } catch (const std::exception& e) {
+        std::cerr << "stripview demo: " << e.what() << "\n";
+        return kExitFailure;
+    }
+}
+
+}  // namespace
+
+CommandRun addDemoCommand(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand("demo", "Write the built-in demo chain as a results file (.svr)");
+    auto out = std::make_shared<std::string>();
+    auto p = std::make_shared<DemoParams>();
+    cmd->add_option("-o,--output", *out, "output results file (.svr); written whole or not at all")->required();
+    cmd->add_option("--plates", p->plates, "plate count target: sets links to the even number nearest plates/across");
+    cmd->add_option("--links", p->links, "links around the chain (even, >= 50)")->capture_default_str();
+    cmd->add_option("--across", p->platesAcross, "plates per link across the width")->capture_default_str();
+    cmd->add_option("--frames", p->frames, "frames to write")->capture_default_str();
+    cmd->add_option("--duration", p->duration, "seconds the frames cover")->capture_default_str();
+    cmd->add_option("--ratio", p->ratio, "R_driven / R_driver, 0.4..2.5")->capture_default_str();
+    cmd->add_option("--seed", p->seed, "seed of the pitch sequence and the pin scatter")->capture_default_str();
+    return [out, p] { return runDemo(*out, *p); };
+}
+
+}  // namespace stripview::app
