@@ -37,7 +37,7 @@ file(GLOB gl_tests CONFIGURE_DEPENDS gl/*.cpp)
 if(gl_tests AND TARGET stripview_render AND TARGET stripview_platform)
   add_executable(stripview_gl_tests ${gl_tests})
   target_include_directories(stripview_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(stripview_gl_tests PRIVATE stripview_render stripview_platform stripview_io
+  target_link_libraries(stripview_gl_tests PRIVATE stripview_app stripview_render stripview_platform stripview_io
                         GTest::gtest_main)
   target_compile_definitions(stripview_gl_tests PRIVATE
     STRIPVIEW_BIN="$<TARGET_FILE:stripview>"

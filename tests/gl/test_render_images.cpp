@@ -1,0 +1,196 @@
+// Rendered images on Mesa llvmpipe: batching variants give the same picture, the CPU and
+// GPU deform paths agree, the gallery matches its golden images, the CLI reports errors.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "app/gallery_scenes.hpp"
+#include "app/render_scene.hpp"
+#include "render/image.hpp"
+#include "support/run_process.hpp"
+
+using namespace stripview;
+using namespace stripview::app;
+using stripview::test::runStripview;
+using stripview::test::shellQuote;
+
+namespace {
+
+// A grid of bent, twisted, stretched strips: enough of them to need several batches at the
+// GLES2 minimum of 29 strips per draw.
+Scene gridScene(int n) {
+    Json doc = Json::parse(R"({"mesh": {"kind": "box", "l": 1, "end": 0.2, "width": 0.25, "thickness": 0.04,
+                               "segments": 48}, "strips": [], "zoom": 3,
+                               "camera": {"direction": [0.3, -1, 1.2]}, "width": 320, "height": 240})");
+    const int side = int(std::ceil(std::sqrt(double(n))));
+    for (int i = 0; i < n; ++i) {
+        const double x = (i % side) * 1.8, y = (i / side) * 0.6, s = 0.02 * ((i * 7) % 11 - 5);
+        doc["strips"].push_back({{"A", {x - 0.5 * (1 + s), y, 0}}, {"B", {x + 0.5 * (1 + s), y + 0.05 * s, 0.02 * s}},
+                                 {"phi0", -0.1 * s}, {"phi1", 0.1 * s}, {"du0", 0.05 * s}, {"du1", -0.04 * s}});
+    }
+    return parseScene(doc, "grid");
+}
+
+Image render(const Scene& s, RenderSettings settings, RenderReport* report = nullptr) {
+    return renderSceneOffscreen(s, settings, report);
+}
+
+std::string outputDir() {
+    const std::string d = "golden-output";
+    mkdir(d.c_str(), 0755);
+    return d;
+}
+
+// Writes actual + diff next to the test's working directory when a comparison fails.
+void expectSimilar(const Image& expected, const Image& actual, int threshold, double maxOutlierFraction,
+                   const std::string& name) {
+    ASSERT_EQ(expected.width, actual.width) << name;
+    ASSERT_EQ(expected.height, actual.height) << name;
+    const ImageDiff d = compareImages(expected, actual, threshold);
+    const double fraction = double(d.differingPixels) / (actual.width * actual.height);
+    std::printf("%s: %d pixels over %d (%.3f%%), max %d, mean %.4f\n", name.c_str(), d.differingPixels, threshold,
+                100 * fraction, d.maxChannelDiff, d.meanChannelDiff);
+    if (fraction > maxOutlierFraction) {
+        writePng(actual, outputDir() + "/" + name + ".actual.png");
+        writePng(d.diffImage, outputDir() + "/" + name + ".diff.png");
+    }
+    EXPECT_LE(fraction, maxOutlierFraction) << name << ": see build/tests/golden-output/" << name << ".diff.png";
+}
+
+int nonBackgroundPixels(const Image& img) {
+    int n = 0;
+    for (size_t i = 0; i < img.rgba.size(); i += 4)
+        if (img.rgba[i] < 250 || img.rgba[i + 1] < 250 || img.rgba[i + 2] < 250) ++n;
+    return n;
+}
+
+}  // namespace
+
+TEST(RenderImages, EveryBatchingVariantGivesTheSameImage) {
+    const Scene scene = gridScene(100);
+    RenderReport full, small, replicated, smallReplicated;
+    RenderSettings s;
+    const Image a = render(scene, s, &full);
+    s.caps.maxVertexUniformVectors = 128;
+    const Image b = render(scene, s, &small);
+    s.forceReplicated = true;
+    const Image c = render(scene, s, &smallReplicated);
+    s.caps.maxVertexUniformVectors = 0;
+    const Image d = render(scene, s, &replicated);
+    EXPECT_GT(nonBackgroundPixels(a), 5000);
+    EXPECT_EQ(small.stats.drawCalls, 4) << small.batching;  // ceil(100 / 29)
+    EXPECT_LT(full.stats.drawCalls, small.stats.drawCalls) << full.batching;
+    EXPECT_GE(smallReplicated.stats.drawCalls, 4) << smallReplicated.batching;
+    for (const RenderReport* r : {&full, &small, &replicated, &smallReplicated}) EXPECT_EQ(r->stats.strips, 100u);
+    for (const Image* other : {&b, &c, &d}) {
+        const ImageDiff diff = compareImages(a, *other, 0);
+        EXPECT_EQ(diff.differingPixels, 0) << "max channel diff " << diff.maxChannelDiff;
+    }
+}
+
+TEST(RenderImages, CpuAndGpuDeformAgree) {
+    const Scene scene = gridScene(30);
+    RenderSettings gpu, cpu;
+    cpu.path = DeformPath::Cpu;
+    RenderReport rg, rc;
+    const Image a = render(scene, gpu, &rg), b = render(scene, cpu, &rc);
+    EXPECT_GT(nonBackgroundPixels(a), 3000);
+    expectSimilar(a, b, 8, 0.002, "cpu-vs-gpu");
+    // What the paper's approach saves: uniforms vs every deformed vertex.
+    EXPECT_LT(rg.stats.bytesUploaded * 20, rc.stats.bytesUploaded);
+}
+
+TEST(RenderImages, ZoomChangesThePicture) {
+    Scene scene = gridScene(9);
+    scene.camera.fit = false;
+    scene.camera.camera = fitCamera(sceneBounds(scene), scene.camera.direction, scene.camera.up, 30, 4.0 / 3);
+    const Image a = render(scene, {});
+    for (SceneLayer& l : scene.layers) l.style.zoom = 1;
+    const Image b = render(scene, {});
+    EXPECT_GT(compareImages(a, b, 16).differingPixels, 500);
+}
+
+// Golden images of the paper's figures. Regenerate (after checking the new pictures by eye):
+//   scripts/update-goldens.sh
+TEST(RenderImages, GalleryMatchesGoldenImages) {
+    const auto& scenes = gallery::scenes();
+    ASSERT_GE(scenes.size(), 8u);
+    for (const gallery::EmbeddedScene& e : scenes) {
+        const std::string golden = std::string(STRIPVIEW_SOURCE_DIR) + "/tests/golden/" + e.name + ".png";
+        const Scene scene = parseScene(parseJson(e.json, e.name), e.name);
+        RenderSettings oneSample;  // MSAA (ES 3) and supersampling (ES 2) differ at edges
+        oneSample.samples = 1;
+        const Image actual = render(scene, oneSample);
+        Image expected;
+        try {
+            expected = readPng(golden);
+        } catch (const std::exception& ex) {
+            writePng(actual, outputDir() + "/" + e.name + ".actual.png");
+            ADD_FAILURE() << "no golden image " << golden << " (" << ex.what() << "); run scripts/update-goldens.sh";
+            continue;
+        }
+        // A threshold per pixel plus a small budget of outliers, for other rasterisers.
+        expectSimilar(expected, actual, 24, 0.005, e.name);
+    }
+}
+
+TEST(RenderCli, VerbosePrintsDrawCallsOfA1000StripScene) {
+    Scene s = gridScene(1);
+    Json doc = Json::parse(R"({"mesh": {"kind": "box", "segments": 16}, "strips": [], "width": 200, "height": 150})");
+    for (int i = 0; i < 1000; ++i)
+        doc["strips"].push_back({{"A", {(i % 40) * 1.5 - 0.5, (i / 40) * 0.5, 0}}, {"B", {(i % 40) * 1.5 + 0.5, (i / 40) * 0.5, 0}},
+                                 {"phi0", 0}, {"phi1", 0.01 * (i % 7)}, {"du0", 0.001 * (i % 5)}, {"du1", 0}});
+    const std::string scene = "scene-1000.json", out = "scene-1000.png";
+    std::ofstream(scene) << doc.dump();
+    std::remove(out.c_str());
+    auto r = runStripview("render " + scene + " -o " + out + " --verbose --max-uniform-vectors 128");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("draw calls: 35"), std::string::npos) << r.err;  // ceil(1000 / 29)
+    EXPECT_NE(r.err.find("strips drawn: 1000"), std::string::npos) << r.err;
+    EXPECT_GT(nonBackgroundPixels(readPng(out)), 1000);
+    r = runStripview("render " + scene + " -o " + out + " --verbose");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("draw calls: 1,"), std::string::npos) << r.err;  // 4096 vectors: one batch
+}
+
+TEST(RenderCli, BadScenesNameFileAndKeyAndWriteNothing) {
+    const std::string out = "bad-scene.png";
+    struct Case { std::string json, expect; };
+    const Case cases[] = {
+        {"{", "malformed JSON"},
+        {R"({"strips": [{"A":[0,0,0],"B":[1,0,0],"phi0":0,"phi1":0,"du0":0,"du1":0}]})", "mesh: missing"},
+        {R"({"mesh": {"kind": "sphere"}, "strips": []})", "mesh.kind: expected one of box|plate"},
+        {R"({"mesh": {}, "strips": []})", "strips: expected a non-empty array"},
+        {R"({"mesh": {}, "strips": [{"A":[0,0,0],"B":[1,0,0],"phi0":0,"phi1":0,"du0":0}]})", "strips[0].du1: missing"},
+        {R"({"mesh": {"l": -1}, "strips": [{"A":[0,0,0],"B":[1,0,0],"phi0":0,"phi1":0,"du0":0,"du1":0}]})", "mesh:"},
+        {R"({"mesh": {}, "color": [2,0,0], "strips": [{"A":[0,0,0],"B":[1,0,0],"phi0":0,"phi1":0,"du0":0,"du1":0}]})", "color: components must be in 0..1"},
+        {R"({"mesh": {}, "overlay": {"zoom": -1}, "strips": [{"A":[0,0,0],"B":[1,0,0],"phi0":0,"phi1":0,"du0":0,"du1":0}]})", "overlay.zoom: must be >= 0"},
+        {R"({"mesh": {}, "field": {"range": [1, 0]}, "strips": [{"A":[0,0,0],"B":[1,0,0],"phi0":0,"phi1":0,"du0":0,"du1":0}]})", "field.range: max must be > min"},
+        {R"({"mesh": {}, "camera": {"eye": [0,0,0], "target": [0,0,0]}, "strips": [{"A":[0,0,0],"B":[1,0,0],"phi0":0,"phi1":0,"du0":0,"du1":0}]})", "camera: eye and target must differ"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.json);
+        std::ofstream("bad-scene.json") << c.json;
+        std::remove(out.c_str());
+        const auto r = runStripview("render bad-scene.json -o " + out);
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_NE(r.err.find("bad-scene.json: "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+        struct stat st;
+        EXPECT_NE(stat(out.c_str(), &st), 0) << "an output was written";
+    }
+    const auto missing = runStripview("render no-such-scene.json -o " + out);
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_NE(missing.err.find("no-such-scene.json: cannot open"), std::string::npos) << missing.err;
+}
+
+TEST(RenderCli, UnwritableOutputFailsCleanly) {
+    std::ofstream("ok-scene.json") << R"({"mesh": {}, "strips": [{"A":[-0.5,0,0],"B":[0.5,0,0],"phi0":0,"phi1":0,"du0":0,"du1":0}]})";
+    const auto r = runStripview("render ok-scene.json -o /nonexistent-dir/out.png");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("/nonexistent-dir/out.png"), std::string::npos) << r.err;
+}
