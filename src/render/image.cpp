@@ -1,0 +1,133 @@
+#include "render/image.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+// The one translation unit with the stb implementations (Debian libstb-dev headers; the
+// library libstb.so is not linked, so the build does not depend on its ABI).
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
+#endif
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#include <stb_image.h>
+#include <stb_image_write.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+namespace stripview {
+
+namespace {
+
+void checkImage(const Image& img, const char* what) {
+    if (img.width <= 0 || img.height <= 0 ||
+        img.rgba.size() != static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 4) {
+        throw ImageError(std::string(what) + ": invalid image " + std::to_string(img.width) +
+                         "x" + std::to_string(img.height) + " with " +
+                         std::to_string(img.rgba.size()) + " bytes");
+    }
+}
+
+}  // namespace
+
+Image makeImage(int width, int height, uint8_t r, uint8_t g, uint8_t b, uint8_t a) {
+    if (width <= 0 || height <= 0) {
+        throw ImageError("makeImage: size must be > 0, got " + std::to_string(width) + "x" +
+                         std::to_string(height));
+    }
+    Image img;
+    img.width = width;
+    img.height = height;
+    img.rgba.resize(static_cast<size_t>(width) * static_cast<size_t>(height) * 4);
+    for (size_t i = 0; i < img.rgba.size(); i += 4) {
+        img.rgba[i] = r;
+        img.rgba[i + 1] = g;
+        img.rgba[i + 2] = b;
+        img.rgba[i + 3] = a;
+    }
+    return img;
+}
+
+void writePng(const Image& image, const std::string& path) {
+    checkImage(image, ("writePng " + path).c_str());
+    const std::string tmp = path + ".tmp";
+    errno = 0;
+    if (!stbi_write_png(tmp.c_str(), image.width, image.height, 4, image.rgba.data(),
+                        image.width * 4)) {
+        const int e = errno;
+        std::remove(tmp.c_str());  // stb may have written part of it
+        throw ImageError("writePng: cannot write " + tmp +
+                         (e ? std::string(": ") + std::strerror(e) : std::string()));
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const int e = errno;
+        std::remove(tmp.c_str());
+        throw ImageError("writePng: cannot rename " + tmp + " to " + path + ": " +
+                         std::strerror(e));
+    }
+}
+
+Image readPng(const std::string& path) {
+    int w = 0, h = 0, channels = 0;
+    unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+    if (!data) {
+        throw ImageError("readPng: cannot read " + path + ": " + stbi_failure_reason());
+    }
+    Image img;
+    img.width = w;
+    img.height = h;
+    img.rgba.assign(data, data + static_cast<size_t>(w) * static_cast<size_t>(h) * 4);
+    stbi_image_free(data);
+    return img;
+}
+
+ImageDiff compareImages(const Image& a, const Image& b, int perPixelThreshold) {
+    checkImage(a, "compareImages (first)");
+    checkImage(b, "compareImages (second)");
+    if (a.width != b.width || a.height != b.height) {
+        throw ImageError("compareImages: size mismatch " + std::to_string(a.width) + "x" +
+                         std::to_string(a.height) + " vs " + std::to_string(b.width) + "x" +
+                         std::to_string(b.height));
+    }
+    ImageDiff d;
+    d.diffImage = makeImage(a.width, a.height);
+    uint64_t sum = 0;
+    for (size_t i = 0; i < a.rgba.size(); i += 4) {
+        int maxDiff = 0;
+        for (size_t c = 0; c < 4; ++c) {
+            const int diff = std::abs(int(a.rgba[i + c]) - int(b.rgba[i + c]));
+            sum += static_cast<uint64_t>(diff);
+            maxDiff = std::max(maxDiff, diff);
+        }
+        d.maxChannelDiff = std::max(d.maxChannelDiff, maxDiff);
+        uint8_t* out = &d.diffImage.rgba[i];
+        const auto bright = static_cast<uint8_t>(128 + maxDiff / 2);
+        if (maxDiff == 0) {
+            // Rec. 601 luma, integer weights summing to 1000.
+            const int luma = (299 * a.rgba[i] + 587 * a.rgba[i + 1] + 114 * a.rgba[i + 2]) / 1000;
+            out[0] = out[1] = out[2] = static_cast<uint8_t>(luma / 4);
+        } else if (maxDiff <= perPixelThreshold) {
+            out[0] = out[1] = bright;
+            out[2] = 0;
+        } else {
+            out[0] = bright;
+            out[1] = out[2] = 0;
+            ++d.differingPixels;
+        }
+        out[3] = 255;
+    }
+    d.meanChannelDiff = static_cast<double>(sum) / static_cast<double>(a.rgba.size());
+    return d;
+}
+
+}  // namespace stripview
