@@ -1,0 +1,437 @@
+#include "chain/plate_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace stripview {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+using glm::dvec2;
+using glm::dvec3;
+
+std::string number(double v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << v;
+    return s.str();
+}
+
+// Collects vertices in double next to the float mesh, so that winding is decided from exact
+// positions (a thin sliver's float cross product could flip its sign).
+struct Builder {
+    Mesh mesh;
+    std::vector<dvec3> exact;
+    double pitch = 1;   // texcoord p = x/pitch + 1/2
+    double across = 1;  // texcoord v = y/across + 1/2
+
+    uint32_t vertex(const dvec3& p, const dvec3& n) {
+        mesh.positions.emplace_back(p);
+        mesh.normals.emplace_back(glm::normalize(n));
+        mesh.texcoords.emplace_back(p.x / pitch + 0.5, p.y / across + 0.5);
+        exact.push_back(p);
+        return static_cast<uint32_t>(exact.size() - 1);
+    }
+    // Turned so the geometric normal agrees with `outward`, the face's own normal.
+    void triangle(uint32_t a, uint32_t b, uint32_t c, const dvec3& outward) {
+        const dvec3 g = glm::cross(exact[b] - exact[a], exact[c] - exact[a]);
+        if (glm::dot(g, outward) < 0) std::swap(b, c);
+        mesh.indices.insert(mesh.indices.end(), {a, b, c});
+    }
+    void quad(uint32_t a, uint32_t b, uint32_t c, uint32_t d, const dvec3& outward) {
+        triangle(a, b, c, outward);
+        triangle(a, c, d, outward);
+    }
+};
+
+// n + 1 values from a to b, both ends exact.
+std::vector<double> linspace(double a, double b, int n) {
+    std::vector<double> v(n + 1);
+    for (int i = 0; i <= n; ++i) v[i] = a + (b - a) * i / n;
+    v[n] = b;
+    return v;
+}
+
+// A grid face: vertex (i, j) at pos(us[i], vs[j]), all with normal n.
+template <class Pos>
+void gridFace(Builder& b, const std::vector<double>& us, const std::vector<double>& vs, Pos pos,
+              const dvec3& n) {
+    const uint32_t first = static_cast<uint32_t>(b.exact.size());
+    for (double u : us)
+        for (double v : vs) b.vertex(pos(u, v), n);
+    const uint32_t nv = static_cast<uint32_t>(vs.size());
+    for (uint32_t i = 0; i + 1 < us.size(); ++i)
+        for (uint32_t j = 0; j + 1 < nv; ++j) {
+            const uint32_t a = first + i * nv + j;
+            b.quad(a, a + nv, a + nv + 1, a + 1, n);
+        }
+}
+
+void requireSegments(int value, const char* name) {
+    if (value < 1 || value > 100000)
+        throw std::invalid_argument(std::string(name) + " must be within [1, 100000], got " +
+                                    std::to_string(value));
+}
+
+// ---- the plate contour ------------------------------------------------------------------
+
+// One x-monotone piece of a contour, y = y(x) on [lo, hi], written in the upper-right quadrant
+// and mirrored by (mx, my). The normal points out of the material.
+struct Branch {
+    enum class Kind { Arc, Flat, Waist } kind = Kind::Flat;
+    double x0 = 0, x1 = 0;  // quadrant range
+    dvec2 c{0};             // Arc: centre; Flat: c.y is the height
+    double r = 0;           // Arc: radius
+    double half = 1;        // Arc: +1 upper half of the circle, -1 lower half
+    double side = 1;        // Arc: +1 normal away from the centre, -1 towards; Flat: normal y
+    double a0 = 0, a1 = 0;  // Arc: angle range, for placing columns
+    double top = 0, depth = 0, xc = 1;  // Waist
+    double mx = 1, my = 1;
+
+    double lo() const { return mx > 0 ? x0 : -x1; }
+    double hi() const { return mx > 0 ? x1 : -x0; }
+
+    void eval(double x, double& y, dvec2& n) const {
+        const double xb = std::clamp(mx * x, x0, x1);
+        double yb = c.y;
+        dvec2 nb(0, side);
+        if (kind == Kind::Arc) {
+            // At a vertical tangent sqrt() turns rounding into ~1e-8 r; snap it to the tangent.
+            const double dx = xb - c.x, gap = r - std::abs(dx);
+            const double dy = gap <= 1e-12 * r ? 0 : half * std::sqrt(gap * (r + std::abs(dx)));
+            yb = c.y + dy;
+            nb = side * glm::normalize(dvec2(dx, dy));
+        } else if (kind == Kind::Waist) {
+            yb = top - depth * (1 + std::cos(kPi * xb / xc)) / 2;
+            const double slope = depth * kPi / (2 * xc) * std::sin(kPi * xb / xc);
+            nb = glm::normalize(dvec2(-slope, 1));
+        }
+        y = my * yb;
+        n = dvec2(mx * nb.x, my * nb.y);
+    }
+    double y(double x) const {
+        double v;
+        dvec2 n;
+        eval(x, v, n);
+        return v;
+    }
+};
+
+Branch arc(dvec2 c, double r, double half, double side, double x0, double x1, double a0, double a1) {
+    Branch b;
+    b.kind = Branch::Kind::Arc;
+    b.c = c, b.r = r, b.half = half, b.side = side, b.x0 = x0, b.x1 = x1, b.a0 = a0, b.a1 = a1;
+    return b;
+}
+
+// Quadrant heights of the outer contour and the window's upper boundary, for the fit check.
+double outerTop(const PlateOutline& o, double x) {
+    const double xc = o.halfLength - o.cornerRadius;
+    if (x <= xc) return o.halfHeight - o.waistDepth * (1 + std::cos(kPi * x / xc)) / 2;
+    const double dx = std::min(x - xc, o.cornerRadius);
+    return o.halfHeight - o.cornerRadius + std::sqrt(o.cornerRadius * o.cornerRadius - dx * dx);
+}
+double windowTop(const PlateOutline& o, double x) {
+    const double cx = o.windowHalfLength - o.windowRadius;
+    if (x <= cx) return o.windowHalfHeight;
+    const double dx = std::min(x - cx, o.windowRadius);
+    return o.windowHalfHeight - o.windowRadius + std::sqrt(o.windowRadius * o.windowRadius - dx * dx);
+}
+
+}  // namespace
+
+Mesh makeStripBox(const StripBoxOptions& o) {
+    auto positive = [](double v, const char* name, bool zeroOk) {
+        if (!std::isfinite(v) || v < 0 || (!zeroOk && v == 0))
+            throw std::invalid_argument(std::string("StripBoxOptions.") + name + " must be " +
+                                        (zeroOk ? ">= 0" : "> 0") + ", got " + number(v));
+    };
+    positive(o.middleLength, "middleLength", false);
+    positive(o.endLength, "endLength", true);
+    positive(o.width, "width", false);
+    positive(o.thickness, "thickness", false);
+    requireSegments(o.segmentsAlong, "StripBoxOptions.segmentsAlong");
+    requireSegments(o.segmentsAcross, "StripBoxOptions.segmentsAcross");
+
+    const double half = o.middleLength / 2, xe = half + o.endLength;
+    // Each part gets its own even columns, so columns fall exactly on the pins with no sliver
+    // beside them; rounding up keeps every column within (total length)/segmentsAlong.
+    auto parts = [&](double part) {
+        return std::max(1, static_cast<int>(std::ceil(o.segmentsAlong * part / (2 * xe) - 1e-9)));
+    };
+    const int nEnd = o.endLength > 0 ? parts(o.endLength) : 0;
+    const int nMid = parts(o.middleLength);
+    std::vector<double> xs;
+    if (nEnd > 0) {
+        xs = linspace(-xe, -half, nEnd);
+        xs.pop_back();
+    }
+    for (double x : linspace(-half, half, nMid)) xs.push_back(x);
+    if (nEnd > 0) {
+        const std::vector<double> right = linspace(half, xe, nEnd);
+        xs.insert(xs.end(), right.begin() + 1, right.end());
+    }
+    const double w2 = o.width / 2, t2 = o.thickness / 2;
+    const std::vector<double> ys = linspace(-w2, w2, o.segmentsAcross);
+    const std::vector<double> zs = linspace(-t2, t2, o.segmentsAcross);
+
+    Builder b;
+    b.pitch = o.middleLength;
+    b.across = o.width;
+    for (double s : {1.0, -1.0}) {
+        gridFace(b, xs, ys, [&](double x, double y) { return dvec3(x, y, s * t2); }, {0, 0, s});
+        gridFace(b, xs, zs, [&](double x, double z) { return dvec3(x, s * w2, z); }, {0, s, 0});
+        gridFace(b, ys, zs, [&](double y, double z) { return dvec3(s * xe, y, z); }, {s, 0, 0});
+    }
+    return std::move(b.mesh);
+}
+
+PlateMeshOptions tessellation(std::string_view name) {
+    if (name == "coarse") return {12, 3};
+    if (name == "default") return {48, 12};
+    if (name == "fine") return {128, 24};
+    throw std::invalid_argument("unknown tessellation preset '" + std::string(name) +
+                                "' (coarse, default, fine)");
+}
+
+PlateOutline plateOutline(const PlateType& t) {
+    auto fail = [&](const std::string& what) {
+        throw std::invalid_argument("PlateType '" + t.name + "': " + what);
+    };
+    const std::pair<const char*, double> lengths[] = {
+        {"pitch", t.pitch},   {"length", t.length},         {"height", t.height},
+        {"thickness", t.thickness}, {"windowLength", t.windowLength}, {"windowHeight", t.windowHeight}};
+    for (const auto& [name, v] : lengths)
+        if (!std::isfinite(v) || v <= 0) fail(std::string(name) + " must be > 0, got " + number(v));
+    if (!(t.length > t.windowLength))
+        fail("length (" + number(t.length) + ") must exceed windowLength (" + number(t.windowLength) + ")");
+    if (!(t.height > t.windowHeight))
+        fail("height (" + number(t.height) + ") must exceed windowHeight (" + number(t.windowHeight) + ")");
+    if (t.windowLength < t.windowHeight)
+        fail("windowLength (" + number(t.windowLength) + ") must be at least windowHeight (" +
+             number(t.windowHeight) + ")");
+    if (t.pitch > t.windowLength || t.pitch < t.windowLength - t.windowHeight)
+        fail("pitch (" + number(t.pitch) + ") must lie within [windowLength - windowHeight, windowLength] = [" +
+             number(t.windowLength - t.windowHeight) + ", " + number(t.windowLength) +
+             "]: the pins bear on the window's end contour");
+
+    PlateOutline o;
+    o.halfLength = t.length / 2;
+    o.halfHeight = t.height / 2;
+    o.cornerRadius = 0.45 * std::min(t.length, t.height);
+    o.waistDepth = 0.04 * t.height;
+    o.pinX = t.pitch / 2;
+    o.windowHalfLength = t.windowLength / 2;
+    o.windowHalfHeight = t.windowHeight / 2;
+    const double d = std::max(0.0, o.windowHalfLength - o.pinX), h = o.windowHalfHeight;
+    // Lobe and nose circles of one radius r, externally tangent: |Cl - Cn| = 2r (file comment).
+    o.windowRadius = std::min(h, 2 * d + h - std::sqrt(3 * d * d + 4 * d * h));
+
+    // The ligament between window and outer contour must stay open everywhere.
+    const int n = 1024;
+    for (int i = 0; i <= n; ++i) {
+        const double x = o.windowHalfLength * i / n;
+        if (!(outerTop(o, x) > windowTop(o, x)))
+            fail("the window (windowLength " + number(t.windowLength) + " x windowHeight " +
+                 number(t.windowHeight) + ") does not fit inside the outer contour (length " +
+                 number(t.length) + " x height " + number(t.height) + ")");
+    }
+    return o;
+}
+
+Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options) {
+    requireSegments(options.segmentsAlong, "PlateMeshOptions.segmentsAlong");
+    requireSegments(options.arcSegments, "PlateMeshOptions.arcSegments");
+    const PlateOutline o = plateOutline(type);
+
+    const double L2 = o.halfLength, H2 = o.halfHeight, rc = o.cornerRadius;
+    const double xc = L2 - rc, yv = H2 - rc;
+    const double h = o.windowHalfHeight, xw = o.windowHalfLength, xp = o.pinX, r = o.windowRadius;
+    const dvec2 lobe(xw - r, h - r), nose(xp + r, 0), touch = (lobe + nose) * 0.5;
+    const double tolX = 1e-9 * L2, tolY = 1e-9 * H2;
+
+    // Quadrant pieces (x >= 0, y >= 0), then mirrored into all four quadrants.
+    std::vector<Branch> quadrant;
+    {
+        Branch waist;
+        waist.kind = Branch::Kind::Waist;
+        waist.x0 = 0, waist.x1 = xc, waist.top = H2, waist.depth = o.waistDepth, waist.xc = xc;
+        quadrant.push_back(waist);
+        quadrant.push_back(arc({xc, yv}, rc, 1, 1, xc, L2, 0, kPi / 2));
+        Branch edge;
+        edge.c = {0, h}, edge.side = -1, edge.x0 = 0, edge.x1 = lobe.x;
+        quadrant.push_back(edge);
+        quadrant.push_back(arc(lobe, r, 1, -1, lobe.x, xw, 0, kPi / 2));
+        const dvec2 tl = touch - lobe, tn = touch - nose;
+        quadrant.push_back(arc(lobe, r, -1, -1, touch.x, xw, std::atan2(tl.y, tl.x), 0));
+        quadrant.push_back(arc(nose, r, 1, 1, xp, touch.x, std::atan2(tn.y, tn.x), kPi));
+    }
+    std::vector<Branch> branches;
+    for (const Branch& q : quadrant) {
+        if (!(q.x1 - q.x0 > tolX)) continue;  // d = 0: no nose; square window: no straight edge
+        for (double mx : {1.0, -1.0})
+            for (double my : {1.0, -1.0}) {
+                Branch b = q;
+                b.mx = mx, b.my = my;
+                branches.push_back(b);
+            }
+    }
+
+    // Columns: every piece's ends (so each piece spans whole columns; the pin lines are the
+    // noses' ends), the arcs at even angles (smooth contours), then even filling of wide gaps.
+    // Candidates are (tolerance, x): an arc sample closer than its tolerance to a column already
+    // taken is dropped, so arcs of different circles leave no sliver columns side by side.
+    std::vector<std::pair<double, double>> candidates;
+    for (double x : {0.0, xp, touch.x, lobe.x, xw, xc, L2}) {
+        candidates.push_back({0, x});
+        candidates.push_back({0, -x});
+    }
+    const double step = kPi / 2 / options.arcSegments;
+    for (const Branch& q : quadrant) {
+        if (q.kind != Branch::Kind::Arc || !(q.x1 - q.x0 > tolX)) continue;
+        auto add = [&](double angle) {
+            const double x = q.c.x + q.r * std::cos(angle);
+            // A fifth of the local sample spacing (r step |sin|, r step^2 / 2 at a tangent).
+            const double tol = 0.2 * q.r * step * std::max(std::abs(std::sin(angle)), step / 2);
+            candidates.push_back({tol, x});
+            candidates.push_back({tol, -x});
+        };
+        if (q.a0 == 0 || q.a1 == 0) {
+            // Steps counted from angle 0: the lobe's upper and lower halves then share columns.
+            const double far = std::abs(q.a0 == 0 ? q.a1 : q.a0);
+            for (int k = 1; k * step < far - 0.3 * step; ++k) add(k * step);
+        } else {
+            const int n = static_cast<int>(std::ceil(std::abs(q.a1 - q.a0) / step - 1e-9));
+            for (int k = 1; k < n; ++k) add(q.a0 + (q.a1 - q.a0) * k / n);
+        }
+    }
+    std::sort(candidates.begin(), candidates.end());  // pieces' ends first, then tightest samples
+    std::set<double> taken;
+    for (const auto& [tol, x] : candidates) {
+        if (tol > 0) {
+            auto above = taken.lower_bound(x);
+            if (above != taken.end() && *above - x < std::max(tol, tolX)) continue;
+            if (above != taken.begin() && x - *std::prev(above) < std::max(tol, tolX)) continue;
+        }
+        taken.insert(x);
+    }
+    const std::vector<double> kept(taken.begin(), taken.end());
+    std::vector<double> X;
+    const double maxGap = 2 * L2 / options.segmentsAlong;
+    for (size_t i = 0; i < kept.size(); ++i) {
+        if (i > 0) {
+            const double a = kept[i - 1], gap = kept[i] - a;
+            const int n = static_cast<int>(std::ceil(gap / maxGap * (1 - 1e-12)));
+            for (int k = 1; k < n; ++k) X.push_back(a + gap * k / n);
+        }
+        X.push_back(kept[i]);
+    }
+
+    // Contour points on every column, bottom to top.
+    const size_t N = X.size();
+    auto covers = [&](const Branch& b, double x) { return b.lo() - tolX <= x && x <= b.hi() + tolX; };
+    std::vector<std::vector<double>> pts(N);
+    for (size_t i = 0; i < N; ++i) {
+        std::vector<double> ys;
+        for (const Branch& b : branches)
+            if (covers(b, X[i])) ys.push_back(b.y(X[i]));
+        std::sort(ys.begin(), ys.end());
+        for (double y : ys)
+            if (pts[i].empty() || y - pts[i].back() > tolY) pts[i].push_back(y);
+    }
+    auto find = [&](size_t i, double y) {
+        const std::vector<double>& p = pts[i];
+        size_t best = 0;
+        for (size_t k = 1; k < p.size(); ++k)
+            if (std::abs(p[k] - y) < std::abs(p[best] - y)) best = k;
+        return best;
+    };
+
+    Builder b;
+    b.pitch = type.pitch;
+    b.across = type.height;
+    const double t2 = type.thickness / 2;
+
+    // Front and back: per strip between two columns, each material interval is a convex
+    // trapezoid whose vertical sides may carry extra contour points (turning points of the other
+    // side); a zipper triangulates it, so neighbouring strips share every edge.
+    for (int face = 0; face < 2; ++face) {
+        const double z = face == 0 ? t2 : -t2;
+        const dvec3 normal(0, 0, face == 0 ? 1 : -1);
+        std::vector<std::vector<int64_t>> ids(N);
+        for (size_t i = 0; i < N; ++i) ids[i].assign(pts[i].size(), -1);
+        auto id = [&](size_t i, size_t k) {
+            if (ids[i][k] < 0) ids[i][k] = b.vertex({X[i], pts[i][k], z}, normal);
+            return static_cast<uint32_t>(ids[i][k]);
+        };
+        for (size_t i = 0; i + 1 < N; ++i) {
+            const double xa = X[i], xb = X[i + 1], xm = (xa + xb) / 2;
+            std::vector<std::pair<double, const Branch*>> active;
+            for (const Branch& br : branches)
+                if (covers(br, xa) && covers(br, xb)) active.push_back({br.y(xm), &br});
+            std::sort(active.begin(), active.end(),
+                      [](const auto& p, const auto& q) { return p.first < q.first; });
+            if (active.size() % 2 != 0) throw std::logic_error("makePlateMesh: open contour");
+            for (size_t k = 0; k < active.size(); k += 2) {
+                const Branch& lo = *active[k].second;
+                const Branch& hi = *active[k + 1].second;
+                size_t l = find(i, lo.y(xa)), lEnd = find(i, hi.y(xa));
+                size_t rr = find(i + 1, lo.y(xb)), rEnd = find(i + 1, hi.y(xb));
+                while (l < lEnd || rr < rEnd) {
+                    const bool advanceLeft =
+                        rr == rEnd || (l < lEnd && pts[i][l + 1] < pts[i + 1][rr + 1]);
+                    if (advanceLeft) {
+                        b.triangle(id(i, l), id(i + 1, rr), id(i, l + 1), normal);
+                        ++l;
+                    } else {
+                        b.triangle(id(i, l), id(i + 1, rr), id(i + 1, rr + 1), normal);
+                        ++rr;
+                    }
+                }
+            }
+        }
+    }
+
+    // Walls: one strip of quads per piece, smooth normals from the contour. Where two pieces
+    // meet they are tangent, so they share the vertices.
+    std::vector<std::vector<int64_t>> wallIds(N);
+    for (size_t i = 0; i < N; ++i) wallIds[i].assign(pts[i].size(), -1);
+    auto wallVertex = [&](size_t i, size_t k, const dvec2& n) {  // top; bottom is top + 1
+        int64_t& id = wallIds[i][k];
+        if (id < 0 || glm::dot(dvec2(glm::vec2(b.mesh.normals[id])), n) < 1 - 1e-6) {
+            id = b.vertex({X[i], pts[i][k], t2}, {n.x, n.y, 0});
+            b.vertex({X[i], pts[i][k], -t2}, {n.x, n.y, 0});
+        }
+        return static_cast<uint32_t>(id);
+    };
+    for (const Branch& br : branches) {
+        uint32_t prev = 0;
+        dvec2 prevN(0);
+        bool first = true;
+        for (size_t i = 0; i < N; ++i) {
+            if (!covers(br, X[i])) continue;
+            double y;
+            dvec2 n;
+            br.eval(X[i], y, n);
+            const uint32_t v = wallVertex(i, find(i, y), n);
+            if (!first) b.quad(prev, v, v + 1, prev + 1, dvec3(prevN + n, 0));
+            prev = v, prevN = n, first = false;
+        }
+    }
+    if (yv > tolY)
+        for (size_t i : {size_t(0), N - 1}) {
+            const dvec2 n(X[i] > 0 ? 1 : -1, 0);
+            const uint32_t v0 = wallVertex(i, find(i, -yv), n), v1 = wallVertex(i, find(i, yv), n);
+            b.quad(v0, v1, v1 + 1, v0 + 1, {n, 0});
+        }
+    return std::move(b.mesh);
+}
+
+}  // namespace stripview
