@@ -20,5 +20,7 @@ CommandRun addDeformCommand(CLI::App& app);
 CommandRun addDemoCommand(CLI::App& app);    // demo_command.cpp
 CommandRun addInfoCommand(CLI::App& app);     // info_command.cpp
 CommandRun addConvertCommand(CLI::App& app);  // convert_command.cpp
+CommandRun addRenderCommand(CLI::App& app);
+CommandRun addGalleryCommand(CLI::App& app);
 
 }  // namespace stripview::app

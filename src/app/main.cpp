@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
     commands["demo"] = addDemoCommand(app);
     commands["info"] = addInfoCommand(app);
     commands["convert"] = addConvertCommand(app);
+    commands["render"] = addRenderCommand(app);
+    commands["gallery"] = addGalleryCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

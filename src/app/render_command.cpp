@@ -1,8 +1,14 @@
-// `stripview render SCENE.json -o out.png`: one scene file to one PNG, offscreen.
+// `stripview render [INPUT] -o out.png`: a scene file (.json), a results file (.svr, .csv),
+// or with no INPUT the built-in demo chain, rendered offscreen to one PNG.
+#include <cmath>
 #include <iostream>
 
+#include "app/chain_view.hpp"
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"
+#include "chain/csv_results.hpp"
+#include "chain/demo_chain.hpp"
+#include "chain/results_file.hpp"
 #include "platform/context.hpp"
 
 namespace stripview::app {
@@ -10,63 +16,180 @@ namespace stripview::app {
 namespace {
 
 struct RenderArgs {
-    std::string scene, output;
+    std::string input, output;
     int width = 0, height = 0, samples = 4, maxUniformVectors = 0;
     std::string deform = "gpu";
     bool noInstancing = false, verbose = false;
+    // chains
+    int frame = -1;
+    double time = NAN;
+    std::string zoom = "100", mode = "exact", normal = "exact", range = "global", colormap = "viridis";
+    std::string view = "iso", tessellation = "default";
+    double autoFraction = 0.1, rangeMin = NAN, rangeMax = NAN;
+    bool noRigidEnds = false, overlay = false, noField = false, noLegend = false;
 };
 
-int runRender(const RenderArgs& a) {
-    Scene scene;
-    try {
-        scene = loadScene(a.scene);
-    } catch (const InputError& e) {
-        std::cerr << "stripview render: " << e.what() << "\n";
-        return kExitBadInput;
+bool endsWith(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+ChainView chainViewFrom(const RenderArgs& a) {
+    ChainView v;
+    if (a.zoom == "auto") {
+        v.autoZoom = true;
+    } else {
+        char* end = nullptr;
+        v.zoom = std::strtod(a.zoom.c_str(), &end);
+        if (end == a.zoom.c_str() || *end != '\0' || !std::isfinite(v.zoom) || v.zoom < 0)
+            throw InputError("--zoom: expected a factor >= 0 or 'auto', got '" + a.zoom + "'");
     }
-    if (a.width > 0) scene.width = a.width;
-    if (a.height > 0) scene.height = a.height;
+    if (!(a.autoFraction > 0 && a.autoFraction <= 1)) throw InputError("--auto-fraction: must be in (0, 1]");
+    v.autoFraction = a.autoFraction;
+    v.kinematics.mode = a.mode == "exact" ? KinematicsMode::Exact : KinematicsMode::Simplified;
+    v.kinematics.rigidEnds = !a.noRigidEnds;
+    v.kinematics.normal = a.normal == "exact" ? NormalMode::Exact : NormalMode::Rotated;
+    v.undeformedOverlay = a.overlay;
+    v.fieldColors = !a.noField;
+    v.range = a.range == "frame" ? RangeMode::Frame : a.range == "fixed" ? RangeMode::Fixed : RangeMode::Global;
+    if (v.range == RangeMode::Fixed) {
+        if (std::isnan(a.rangeMin) || std::isnan(a.rangeMax) || !(a.rangeMax > a.rangeMin))
+            throw InputError("--range fixed: needs --range-min < --range-max");
+        v.fixedMin = a.rangeMin;
+        v.fixedMax = a.rangeMax;
+    }
+    v.map = parseColorMap(a.colormap);
+    v.tessellation = a.tessellation;
+    v.view = a.view;
+    if (a.width > 0) v.width = a.width;
+    if (a.height > 0) v.height = a.height;
+    return v;
+}
+
+RenderSettings settingsFrom(const RenderArgs& a) {
     RenderSettings s;
     s.path = a.deform == "cpu" ? DeformPath::Cpu : DeformPath::Gpu;
     s.samples = a.samples;
     s.caps.maxVertexUniformVectors = a.maxUniformVectors;
     s.caps.disableInstancing = a.noInstancing;
     s.forceReplicated = a.noInstancing;
+    return s;
+}
+
+void printReport(const RenderArgs& a, const RenderReport& r, const Image& image) {
+    if (!a.verbose) return;
+    std::cerr << "context: " << r.context << "\n"
+              << "batching: " << r.batching << "\n"
+              << "deform: " << a.deform << ", strips drawn: " << r.stats.strips << ", draw calls: " << r.stats.drawCalls
+              << ", vertices: " << r.stats.vertices << ", bytes sent: " << r.stats.bytesUploaded << "\n"
+              << "wrote " << a.output << " (" << image.width << "x" << image.height << ")\n";
+}
+
+int renderSceneFile(const RenderArgs& a) {
+    Scene scene;
     try {
+        scene = loadScene(a.input);
+    } catch (const InputError& e) {
+        std::cerr << "stripview render: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    if (a.width > 0) scene.width = a.width;
+    if (a.height > 0) scene.height = a.height;
+    RenderReport report;
+    const Image image = renderSceneOffscreen(scene, settingsFrom(a), &report);
+    writePng(image, a.output);
+    printReport(a, report, image);
+    return kExitOk;
+}
+
+int renderChain(const RenderArgs& a) {
+    std::unique_ptr<FrameSource> source;
+    std::string name = a.input.empty() ? "demo" : a.input;
+    ChainView view;
+    double time = 0;
+    try {
+        view = chainViewFrom(a);
+        source = a.input.empty() ? std::make_unique<DemoChain>(DemoParams{}) : openResults(a.input);
+        const ChainInfo& info = source->info();
+        if (a.frame >= 0 && !std::isnan(a.time)) throw InputError("--frame and --time: give one of them");
+        if (a.frame >= 0) {
+            if (size_t(a.frame) >= info.frameCount())
+                throw InputError("--frame: " + std::to_string(a.frame) + " is past the last frame " +
+                                 std::to_string(info.frameCount() - 1));
+            time = info.frameTimes[size_t(a.frame)];
+        } else if (!std::isnan(a.time)) {
+            time = a.time;
+        } else {
+            time = info.frameTimes.front();
+        }
+        FrameCache cache;
+        ChainFrame frame = chainFrame(*source, name, time, view, cache, plateMeshes(info, view.tessellation));
+        for (const std::string& w : frame.warnings) std::cerr << "warning: " << w << "\n";
         RenderReport report;
-        const Image image = renderSceneOffscreen(scene, s, &report);
+        Image image = renderSceneOffscreen(frame.scene, settingsFrom(a), &report);
+        if (!a.noLegend) drawLegend(image, frame.legend);
         writePng(image, a.output);
+        printReport(a, report, image);
         if (a.verbose)
-            std::cerr << "context: " << report.context << "\n"
-                      << "batching: " << report.batching << "\n"
-                      << "deform: " << a.deform << ", strips drawn: " << report.stats.strips
-                      << ", draw calls: " << report.stats.drawCalls << ", vertices: " << report.stats.vertices
-                      << ", bytes sent: " << report.stats.bytesUploaded << "\n"
-                      << "wrote " << a.output << " (" << image.width << "x" << image.height << ")\n";
-    } catch (const std::exception& e) {
+            std::cerr << "zoom: " << frame.zoom << ", field range: " << frame.fieldRange.min << " .. "
+                      << frame.fieldRange.max << "\n";
+    } catch (const InputError& e) {
+        std::cerr << "stripview render: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const FormatError& e) {
+        std::cerr << "stripview render: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "stripview render: " << name << ": " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    return kExitOk;
+}
+
+int runRender(const RenderArgs& a) {
+    try {
+        return endsWith(a.input, ".json") ? renderSceneFile(a) : renderChain(a);
+    } catch (const std::exception& e) {  // GL or platform failures, an unwritable output
         std::cerr << "stripview render: " << e.what() << "\n";
         return kExitFailure;
     }
-    return kExitOk;
 }
 
 }  // namespace
 
 CommandRun addRenderCommand(CLI::App& app) {
-    auto args = std::make_shared<RenderArgs>();
-    CLI::App* cmd = app.add_subcommand("render", "Render a scene file to a PNG (offscreen, headless EGL)");
-    cmd->add_option("scene", args->scene, "Scene JSON (see README)")->required();
-    cmd->add_option("-o,--output", args->output, "Output PNG")->required();
-    cmd->add_option("--width", args->width, "Image width (default: the scene's)")->check(CLI::Range(1, 16384));
-    cmd->add_option("--height", args->height, "Image height (default: the scene's)")->check(CLI::Range(1, 16384));
-    cmd->add_option("--samples", args->samples, "Antialiasing samples (1 = off)")->check(CLI::Range(1, 16));
-    cmd->add_option("--deform", args->deform, "gpu: strip shader; cpu: C++ core + pass-through shader")
+    auto a = std::make_shared<RenderArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "render", "Render a scene (.json), a results file (.svr, .csv) or, with no input, the demo chain to a PNG");
+    cmd->add_option("input", a->input, "Scene JSON or results file; none: the built-in demo chain");
+    cmd->add_option("-o,--output", a->output, "Output PNG")->required();
+    cmd->add_option("--width", a->width, "Image width (default: the scene's; chains 1280)")->check(CLI::Range(1, 16384));
+    cmd->add_option("--height", a->height, "Image height (default: the scene's; chains 720)")->check(CLI::Range(1, 16384));
+    cmd->add_option("--samples", a->samples, "Antialiasing samples (1 = off)")->check(CLI::Range(1, 16));
+    cmd->add_option("--deform", a->deform, "gpu: strip shader; cpu: C++ core + pass-through shader")
         ->check(CLI::IsMember({"gpu", "cpu"}));
-    cmd->add_option("--max-uniform-vectors", args->maxUniformVectors,
+    cmd->add_option("--max-uniform-vectors", a->maxUniformVectors,
                     "Cap GL_MAX_VERTEX_UNIFORM_VECTORS (128 = the GLES2 minimum)")->check(CLI::Range(16, 1 << 20));
-    cmd->add_flag("--no-instancing", args->noInstancing, "Replicate the mesh per slot even where instancing exists");
-    cmd->add_flag("-v,--verbose", args->verbose, "Print context, batching and draw calls");
-    return [args] { return runRender(*args); };
+    cmd->add_flag("--no-instancing", a->noInstancing, "Replicate the mesh per slot even where instancing exists");
+    cmd->add_flag("-v,--verbose", a->verbose, "Print context, batching, draw calls, zoom and range");
+    auto* frame = cmd->add_option("--frame", a->frame, "Chains: frame index (default: the first)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--time", a->time, "Chains: time in s, interpolated between frames")->excludes(frame);
+    cmd->add_option("--zoom", a->zoom, "Chains: deformation zoom factor, or 'auto' (default 100)");
+    cmd->add_option("--auto-fraction", a->autoFraction, "Chains: auto zoom shows the largest deformation as this fraction of a pitch (0.1)");
+    cmd->add_option("--mode", a->mode, "exact | simplified kinematics")->check(CLI::IsMember({"exact", "simplified"}));
+    cmd->add_flag("--no-rigid-ends", a->noRigidEnds, "Ends follow the cubic instead of staying rigid");
+    cmd->add_option("--normal", a->normal, "exact | rotated normals")->check(CLI::IsMember({"exact", "rotated"}));
+    cmd->add_flag("--overlay", a->overlay, "Chains: the undeformed chain, translucent green");
+    cmd->add_flag("--no-field", a->noField, "Chains: plain grey, no field colours");
+    cmd->add_flag("--no-legend", a->noLegend, "Chains: no legend in the image");
+    cmd->add_option("--range", a->range, "Chains: field colour range: global (all frames) | frame | fixed")
+        ->check(CLI::IsMember({"global", "frame", "fixed"}));
+    cmd->add_option("--range-min", a->rangeMin, "With --range fixed");
+    cmd->add_option("--range-max", a->rangeMax, "With --range fixed");
+    cmd->add_option("--colormap", a->colormap, "viridis | coolwarm")->check(CLI::IsMember({"viridis", "coolwarm"}));
+    cmd->add_option("--view", a->view, "Chains: iso | top | front | side")->check(CLI::IsMember({"iso", "top", "front", "side"}));
+    cmd->add_option("--tessellation", a->tessellation, "Chains: coarse | default | fine plate meshes")
+        ->check(CLI::IsMember({"coarse", "default", "fine"}));
+    return [a] { return runRender(*a); };
 }
 
 }  // namespace stripview::app

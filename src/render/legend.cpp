@@ -1,0 +1,88 @@
+#include "render/legend.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#define STB_EASY_FONT_IMPLEMENTATION
+#include <stb_easy_font.h>
+
+namespace stripview {
+
+namespace {
+
+void fillRect(Image& img, int x0, int y0, int x1, int y1, const uint8_t rgb[3], uint8_t alpha = 255) {
+    x0 = std::max(x0, 0);
+    y0 = std::max(y0, 0);
+    x1 = std::min(x1, img.width);
+    y1 = std::min(y1, img.height);
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            uint8_t* p = &img.rgba[(size_t(y) * img.width + x) * 4];
+            for (int c = 0; c < 3; ++c) p[c] = uint8_t((rgb[c] * alpha + p[c] * (255 - alpha)) / 255);
+            p[3] = std::max(p[3], alpha);
+        }
+}
+
+// stb_easy_font emits axis-aligned quads (4 vertices of 16 bytes); fill them scaled.
+void drawText(Image& img, int x, int y, const std::string& text, int scale, const uint8_t rgb[3]) {
+    static char buffer[64 * 1024];
+    const int quads = stb_easy_font_print(0, 0, const_cast<char*>(text.c_str()), nullptr, buffer, sizeof buffer);
+    for (int q = 0; q < quads; ++q) {
+        const float* v = reinterpret_cast<const float*>(buffer + q * 64);
+        const float qx0 = v[0], qy0 = v[1], qx1 = v[8], qy1 = v[9];  // corners 0 and 2
+        fillRect(img, x + int(qx0 * scale), y + int(qy0 * scale), x + int(qx1 * scale), y + int(qy1 * scale), rgb);
+    }
+}
+
+}  // namespace
+
+int textWidth(const std::string& text, int scale) {
+    return stb_easy_font_width(const_cast<char*>(text.c_str())) * scale;
+}
+
+std::string formatTick(double v) {
+    char buf[32];
+    const double a = std::abs(v);
+    if (a != 0 && (a < 1e-2 || a >= 1e5)) std::snprintf(buf, sizeof buf, "%.2e", v);
+    else std::snprintf(buf, sizeof buf, "%.4g", v);
+    return buf;
+}
+
+void drawLegend(Image& img, const Legend& legend) {
+    const uint8_t ink[3] = {20, 20, 24}, paper[3] = {255, 255, 255};
+    const int s = std::max(1, legend.scale), lineHeight = 12 * s, pad = 4 * s;
+
+    // Text lines, top-left, on a light box so they read on any background.
+    if (!legend.lines.empty()) {
+        int w = 0;
+        for (const std::string& l : legend.lines) w = std::max(w, textWidth(l, s));
+        fillRect(img, pad, pad, pad + w + 2 * pad, pad + int(legend.lines.size()) * lineHeight + pad, paper, 200);
+        for (size_t i = 0; i < legend.lines.size(); ++i)
+            drawText(img, 2 * pad, 2 * pad + int(i) * lineHeight, legend.lines[i], s, ink);
+    }
+    if (legend.title.empty()) return;
+
+    // Colour bar on the right: max at the top, with min, middle and max labelled.
+    const int barW = 10 * s, barH = std::min(img.height - 8 * lineHeight, 120 * s);
+    std::string labels[3] = {formatTick(legend.max), formatTick((legend.min + legend.max) / 2), formatTick(legend.min)};
+    int labelW = textWidth(legend.title, s) - barW - pad;
+    for (const std::string& l : labels) labelW = std::max(labelW, textWidth(l, s));
+    const int x1 = img.width - pad, x0 = x1 - barW - pad - labelW - 2 * pad;
+    const int y0 = pad + lineHeight + pad, yBar = y0 + pad;
+    if (barH < 4 * lineHeight || x0 < 0) return;  // too small an image for a legend
+    fillRect(img, x0, pad, x1, yBar + barH + pad + lineHeight / 2, paper, 200);
+    drawText(img, x0 + pad, pad + pad / 2, legend.title, s, ink);
+    for (int y = 0; y < barH; ++y) {
+        const glm::vec3 c = sampleColorMap(legend.map, 1.0f - float(y) / float(barH - 1));
+        const uint8_t rgb[3] = {uint8_t(c.r * 255 + 0.5f), uint8_t(c.g * 255 + 0.5f), uint8_t(c.b * 255 + 0.5f)};
+        fillRect(img, x0 + pad, yBar + y, x0 + pad + barW, yBar + y + 1, rgb);
+    }
+    for (int i = 0; i < 3; ++i) {
+        const int ty = yBar + i * (barH - 1) / 2;
+        fillRect(img, x0 + pad + barW, ty, x0 + pad + barW + pad, ty + std::max(1, s / 2), ink);
+        drawText(img, x0 + 2 * pad + barW + pad / 2, ty - 3 * s, labels[i], s, ink);
+    }
+}
+
+}  // namespace stripview

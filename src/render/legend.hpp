@@ -1,0 +1,30 @@
+// A legend burnt into a rendered image (CPU side, after readback): the colour bar of the
+// field with its range and unit, and text lines such as the zoom factor and the time, so a
+// PNG says what it shows. Text uses stb_easy_font (Debian libstb-dev).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/colormap.hpp"
+#include "render/image.hpp"
+
+namespace stripview {
+
+struct Legend {
+    std::string title;               // e.g. "stress [MPa]"; empty: no colour bar
+    ColorMap map = ColorMap::Viridis;
+    double min = 0, max = 1;
+    std::vector<std::string> lines;  // drawn top-left, e.g. "zoom 100x", "t = 0.250 s"
+    int scale = 2;                   // text pixel size
+};
+
+void drawLegend(Image& image, const Legend& legend);
+
+// Width in pixels of `text` at `scale` (for layout and tests).
+int textWidth(const std::string& text, int scale);
+
+// "1.23e+02"-style short labels for tick values.
+std::string formatTick(double v);
+
+}  // namespace stripview
