@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the main job.
+# Installs what is missing, builds, and runs the main job: the built-in demo chain (1000
+# plates) rendered at zoom 1 and zoom 100, whole and as a close-up of the tight span.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)" --target stripview
-echo '{"l": 2.0,
- "state": {"A":[-1,0,0], "B":[1,0,0], "phi0":0, "phi1":0.2, "du0":0.1, "du1":-0.05},
- "zoom": 10, "points": [[-1.2,0.1,0.02],[0.3,-0.2,0.01]], "normals": [[0,0,1],[0,1,0]]}' \
- | build/stripview deform
+mkdir -p out
+for zoom in 1 100; do
+  build/stripview render -o "out/chain-zoom$zoom.png" --zoom "$zoom" --verbose
+  build/stripview render -o "out/chain-tight-span-zoom$zoom.png" --zoom "$zoom" --focus 790:829 \
+    --width 960 --height 540
+done
+echo "wrote out/chain-zoom1.png, out/chain-zoom100.png and the tight-span close-ups"

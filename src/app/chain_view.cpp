@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "chain/plate_mesh.hpp"
+#include "app/render_scene.hpp"
 #include "chain/results_file.hpp"
 
 namespace stripview::app {
@@ -119,6 +120,21 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
     viewDirection(view.view, s.camera.direction, s.camera.up);
     s.camera.fit = true;
     s.camera.camera.fovY = 30;
+    if (view.focusCount > 0) {
+        if (view.focusFirst + view.focusCount > s.strips.states.size())
+            throw InputError("focus: plates " + std::to_string(view.focusFirst) + ".." +
+                             std::to_string(view.focusFirst + view.focusCount - 1) + " past the last plate " +
+                             std::to_string(s.strips.states.size() - 1));
+        Scene part = s;
+        part.strips.states.assign(s.strips.states.begin() + long(view.focusFirst),
+                                  s.strips.states.begin() + long(view.focusFirst + view.focusCount));
+        part.strips.meshOfStrip.assign(s.strips.meshOfStrip.begin() + long(view.focusFirst),
+                                       s.strips.meshOfStrip.begin() + long(view.focusFirst + view.focusCount));
+        part.strips.visible.clear();
+        s.camera.camera = fitCamera(sceneBounds(part), s.camera.direction, s.camera.up, 30,
+                                    double(s.width) / s.height);
+        s.camera.fit = false;
+    }
 
     char line[128];
     std::snprintf(line, sizeof line, "zoom %.4gx%s", f.zoom, view.autoZoom ? " (auto)" : "");

@@ -29,6 +29,7 @@ struct ChainView {
     ColorMap map = ColorMap::Viridis;
     std::string tessellation = "default";
     std::string view = "iso";     // iso | top | front | side
+    size_t focusFirst = 0, focusCount = 0;  // > 0: the camera frames only these plates
     int width = 1280, height = 720;
 };
 

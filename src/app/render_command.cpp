@@ -1,6 +1,7 @@
 // `stripview render [INPUT] -o out.png`: a scene file (.json), a results file (.svr, .csv),
 // or with no INPUT the built-in demo chain, rendered offscreen to one PNG.
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "app/chain_view.hpp"
@@ -24,7 +25,7 @@ struct RenderArgs {
     int frame = -1;
     double time = NAN;
     std::string zoom = "100", mode = "exact", normal = "exact", range = "global", colormap = "viridis";
-    std::string view = "iso", tessellation = "default";
+    std::string view = "iso", tessellation = "default", focus;
     double autoFraction = 0.1, rangeMin = NAN, rangeMax = NAN;
     bool noRigidEnds = false, overlay = false, noField = false, noLegend = false;
 };
@@ -60,6 +61,14 @@ ChainView chainViewFrom(const RenderArgs& a) {
     v.map = parseColorMap(a.colormap);
     v.tessellation = a.tessellation;
     v.view = a.view;
+    if (!a.focus.empty()) {
+        unsigned long first = 0, last = 0;
+        char tail = 0;
+        if (std::sscanf(a.focus.c_str(), "%lu:%lu%c", &first, &last, &tail) != 2 || last < first)
+            throw InputError("--focus: expected FIRST:LAST plate indices, got '" + a.focus + "'");
+        v.focusFirst = first;
+        v.focusCount = last - first + 1;
+    }
     if (a.width > 0) v.width = a.width;
     if (a.height > 0) v.height = a.height;
     return v;
@@ -187,6 +196,7 @@ CommandRun addRenderCommand(CLI::App& app) {
     cmd->add_option("--range-max", a->rangeMax, "With --range fixed");
     cmd->add_option("--colormap", a->colormap, "viridis | coolwarm")->check(CLI::IsMember({"viridis", "coolwarm"}));
     cmd->add_option("--view", a->view, "Chains: iso | top | front | side")->check(CLI::IsMember({"iso", "top", "front", "side"}));
+    cmd->add_option("--focus", a->focus, "Chains: frame the camera on plates FIRST:LAST (a close-up)");
     cmd->add_option("--tessellation", a->tessellation, "Chains: coarse | default | fine plate meshes")
         ->check(CLI::IsMember({"coarse", "default", "fine"}));
     return [a] { return runRender(*a); };

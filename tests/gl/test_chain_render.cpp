@@ -1,0 +1,145 @@
+// `stripview render` of chains: the demo as the embedded default, results files with a bad
+// plate, zoom and range options, and the legend.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <cmath>
+
+#include "app/chain_view.hpp"
+#include "chain/demo_chain.hpp"
+#include "chain/memory_source.hpp"
+#include "chain/results_file.hpp"
+#include "render/image.hpp"
+#include "render/legend.hpp"
+#include "support/run_process.hpp"
+
+using namespace stripview;
+using stripview::test::runStripview;
+
+namespace {
+
+bool exists(const std::string& p) {
+    struct stat st;
+    return stat(p.c_str(), &st) == 0;
+}
+
+// Pixels that are neither background white nor legend ink: the chain.
+int colouredPixels(const Image& img) {
+    int n = 0;
+    for (size_t i = 0; i < img.rgba.size(); i += 4) {
+        const int r = img.rgba[i], g = img.rgba[i + 1], b = img.rgba[i + 2];
+        if (std::max({r, g, b}) - std::min({r, g, b}) > 30) ++n;
+    }
+    return n;
+}
+
+// A small results file whose plate 3 has a NaN twist in every frame.
+std::string fileWithABadPlate() {
+    DemoParams p;
+    p.links = 50;
+    p.platesAcross = 2;
+    p.frames = 3;
+    DemoChain demo(p);
+    std::vector<StripState> all, frame;
+    for (size_t k = 0; k < demo.info().frameCount(); ++k) {
+        demo.readFrame(k, frame);
+        frame[3].phi1 = NAN;
+        all.insert(all.end(), frame.begin(), frame.end());
+    }
+    MemorySource source(demo.info(), all);
+    const std::string path = "bad-plate.svr";
+    writeResults(path, source);
+    return path;
+}
+
+}  // namespace
+
+TEST(ChainRender, NoInputRendersTheDemoChainWithALegend) {
+    std::remove("demo.png");
+    const auto r = runStripview("render -o demo.png --width 480 --height 270 --verbose");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("strips drawn: 1000"), std::string::npos) << r.err;
+    const Image img = readPng("demo.png");
+    EXPECT_EQ(img.width, 480);
+    EXPECT_GT(colouredPixels(img), 5000);  // field colours on the plates and the colour bar
+}
+
+TEST(ChainRender, ZoomMakesTheDeformationVisible) {
+    for (const char* z : {"1", "100"}) {
+        const auto r = runStripview(std::string("render -o tight") + z + ".png --zoom " + z +
+                                    " --focus 790:829 --width 480 --height 270 --no-legend");
+        ASSERT_EQ(r.status, 0) << r.err;
+    }
+    const ImageDiff d = compareImages(readPng("tight1.png"), readPng("tight100.png"), 16);
+    EXPECT_GT(d.differingPixels, 200);
+}
+
+TEST(ChainRender, AutoZoomIsWrittenInTheLegend) {
+    DemoChain demo(DemoParams{});
+    std::vector<StripState> s;
+    demo.readFrame(0, s);
+    const double k = app::autoZoomFactor(demo.info(), s, 0.1);
+    EXPECT_GT(k, 10);
+    EXPECT_LT(k, 1e4);
+    EXPECT_NEAR(app::largestDeformation(demo.info(), s) * k, 0.1 * 0.0095, 1e-9);
+    const auto r = runStripview("render -o auto.png --zoom auto --width 320 --height 180 --verbose");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err.find("zoom: 100\n"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("zoom: "), std::string::npos) << r.err;
+}
+
+TEST(ChainRender, APlateWithNaNIsSkippedWithAWarning) {
+    const std::string file = fileWithABadPlate();
+    const auto r = runStripview("render " + file + " -o skipped.png --width 320 --height 180 --frame 1");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("warning: bad-plate.svr: frame 1, plate 3: phi1 is NaN (skipped)"), std::string::npos) << r.err;
+    EXPECT_TRUE(exists("skipped.png"));
+}
+
+TEST(ChainRender, BadOptionsAndInputsExitWith2AndWriteNothing) {
+    const std::string file = fileWithABadPlate();
+    struct Case { std::string args, expect; };
+    const Case cases[] = {
+        {"--frame 999", "--frame: 999 is past the last frame 119"},
+        {"--zoom lots", "--zoom: expected a factor >= 0 or 'auto'"},
+        {"--zoom -2", "--zoom: expected a factor >= 0"},
+        {"--range fixed", "--range fixed: needs --range-min < --range-max"},
+        {"--range fixed --range-min 2 --range-max 1", "--range fixed"},
+        {"--auto-fraction 3 --zoom auto", "--auto-fraction"},
+        {"--focus 10:5", "--focus: expected FIRST:LAST"},
+        {"--focus 0:100000", "focus: plates"},
+        {"--frame 1 --time 0.5", "excludes"},
+        {"--view sideways", "--view"},
+        {"no-such-file.svr", "no-such-file.svr"},
+        {"bad-plate.svr --frame 5", "--frame: 5 is past the last frame 2"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.args);
+        std::remove("never.png");
+        const auto r = runStripview("render " + c.args + " -o never.png --width 64 --height 64");
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+        EXPECT_FALSE(exists("never.png"));
+    }
+}
+
+TEST(Legend, DrawsTheColourBarAndText) {
+    Image img;
+    img.width = 400;
+    img.height = 300;
+    img.rgba.assign(size_t(img.width) * img.height * 4, 255);
+    Legend l;
+    l.title = "stress [MPa]";
+    l.min = -27;
+    l.max = 86;
+    l.lines = {"zoom 100x", "t = 0.5000 s"};
+    drawLegend(img, l);
+    EXPECT_GT(colouredPixels(img), 1000);  // the viridis bar
+    int dark = 0;
+    for (size_t i = 0; i < img.rgba.size(); i += 4) dark += img.rgba[i] < 60 && img.rgba[i + 1] < 60;
+    EXPECT_GT(dark, 200);  // text
+    EXPECT_EQ(formatTick(86.1818), "86.18");
+    EXPECT_EQ(formatTick(1.5e-4), "1.50e-04");
+    EXPECT_EQ(textWidth("zoom", 2), 2 * textWidth("zoom", 1));
+}
