@@ -14,3 +14,6 @@ echo "== CPU and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSTRIPVIEW_SANITIZE=ON -DSTRIPVIEW_BENCHMARKS=OFF
 cmake --build build-asan -j"$JOBS" --target stripview stripview_cpu_tests stripview_cli_tests
 ctest --test-dir build-asan --output-on-failure -j"$JOBS" -L cpu
+
+echo "== fuzz the results readers (bounded; FUZZ_SECONDS, default 60)"
+bash scripts/fuzz.sh

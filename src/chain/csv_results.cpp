@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string_view>
@@ -107,6 +108,8 @@ bool isLegend(const std::vector<Sv>& f, const char* const* names, size_t n) {
 std::unique_ptr<MemorySource> readCsvResults(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw FormatError(path + ": cannot open: " + std::strerror(errno));
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw FormatError(path + ": is a directory");
     std::ostringstream ss;
     ss << in.rdbuf();
     if (in.bad()) throw FormatError(path + ": read error");

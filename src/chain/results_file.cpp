@@ -246,7 +246,7 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std
     char magic[8];
     h.read(magic, 8, "magic");
     if (std::memcmp(magic, kResultsMagic, 8) != 0)
-        throw FormatError(n + ": not a stripview results file (wrong magic; expected \"STRIPVWR\")");
+        throw FormatError(n + ": not a stripview results file (wrong magic; expected \"STRIPVWR\"; a CSV must be named *.csv)");
     const uint32_t version = h.u32("version");
     if (version != kResultsVersion)
         throw FormatError(n + ": unknown version " + std::to_string(version) + " (this stripview reads version " +

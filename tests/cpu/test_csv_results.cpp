@@ -46,6 +46,11 @@ void expectError(const std::string& text, std::initializer_list<std::string> par
     }
 }
 
+std::string readDoc() {
+    std::ifstream in(std::string(STRIPVIEW_TEST_DATA) + "/../../docs/results-format.md");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
     const size_t at = s.find(from);
     if (at == std::string::npos) throw std::logic_error("no " + from);
@@ -74,6 +79,19 @@ TEST(CsvResults, ReadsTheDocumentedForm) {
     EXPECT_EQ(s[1].du1, -2e-4);
     EXPECT_EQ(s[1].f1, 20);
     EXPECT_EQ(s[1].g1, -1);
+}
+
+TEST(CsvResults, TheExampleOfTheFormatDocumentReads) {
+    const std::string doc = readDoc();
+    const size_t begin = doc.find("```csv\n"), end = doc.find("```", begin + 7);
+    ASSERT_NE(begin, std::string::npos);
+    const auto src = parseCsvResults(doc.substr(begin + 7, end - begin - 7), "results-format.md");
+    EXPECT_EQ(src->info().plateCount(), 2u);
+    EXPECT_EQ(src->info().frameCount(), 2u);
+    EXPECT_EQ(src->info().types[1].name, "inner");
+    std::vector<StripState> s;
+    src->readFrame(1, s);
+    EXPECT_NEAR(glm::length(s[1].B - s[1].A) / 0.0081 - 1, -1e-4, 1e-12);
 }
 
 TEST(CsvResults, ToleratesOrderSpacesCrlfBomAndOptionalFieldColumns) {
