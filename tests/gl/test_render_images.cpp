@@ -154,7 +154,10 @@ TEST(RenderCli, VerbosePrintsDrawCallsOfA1000StripScene) {
     EXPECT_GT(nonBackgroundPixels(readPng(out)), 1000);
     r = runStripview("render " + scene + " -o " + out + " --verbose");
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.err.find("draw calls: 1,"), std::string::npos) << r.err;  // 4096 vectors: one batch
+    // 4096 vectors: one batch when instanced; replicated, 16-bit indices cap a batch at
+    // 65535 / 430 vertices = 152 plates, so 7 draws.
+    const bool instanced = r.err.find("(instanced") != std::string::npos;
+    EXPECT_NE(r.err.find(instanced ? "draw calls: 1," : "draw calls: 7,"), std::string::npos) << r.err;
 }
 
 TEST(RenderCli, BadScenesNameFileAndKeyAndWriteNothing) {
