@@ -18,8 +18,14 @@
 // without a surface (EGL_KHR_surfaceless_context) or with a 1x1 pbuffer. There is no
 // default framebuffer worth drawing into: width() x height() is the size the caller asked
 // for, to be used for its own FBO.
+//
+// Emscripten (platform/emscripten_webgl.cpp): a WebGL context on the canvas options.canvas
+// (html5.h), every extension enabled, again after a restore; defaultFramebuffer() 0 is the
+// canvas, width() x height() its drawing buffer now; present() is a no-op (the browser shows
+// the frame when the callback returns). Failures name the html5.h call and its result.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -30,11 +36,27 @@ struct PlatformError : std::runtime_error {
     using runtime_error::runtime_error;
 };
 
-enum class Backend { Headless };  // more later (X11, Wayland, DRM, Emscripten)
+enum class Backend { Headless, Emscripten };  // more later (X11, Wayland, DRM)
+
+// The browser may take a WebGL context away (GPU reset, too many contexts) and give it back.
+// After Restored every GL object made before the loss is gone: rebuild them all, caps too.
+enum class ContextEvent { Lost, Restored };
+
+// Headless only: which EGL display to use. Auto tries them in this order; the others force
+// one (tests use them to exercise every path) and fail with PlatformError when it does not
+// initialise.
+enum class HeadlessDisplay { Auto, Surfaceless, Device, Default };
 
 struct ContextOptions {
     Backend backend = Backend::Headless;
     int width = 1, height = 1;  // > 0
+    HeadlessDisplay headlessDisplay = HeadlessDisplay::Auto;
+    bool forcePbuffer = false;  // headless: a 1x1 pbuffer even where surfaceless works
+    // Emscripten (platform/emscripten_webgl.cpp): the canvas as a CSS selector, its drawing
+    // buffer set to width x height; WebGL 2 first when asked, else (and as fallback) WebGL 1.
+    std::string canvas = "#canvas";
+    bool preferWebGl2 = false;
+    std::function<void(ContextEvent)> onEvent;  // loss and restore; never called headless
 };
 
 // RAII, move-only. A moved-from Context owns nothing; calling it throws PlatformError.

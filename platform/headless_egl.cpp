@@ -76,6 +76,7 @@ void releaseDisplay(EGLDisplay d) {
     if (--it->second == 0) {
         displayUsers.erase(it);
         eglTerminate(d);
+        eglReleaseThread();  // and this thread's EGL state with it
     }
 }
 
@@ -92,7 +93,9 @@ struct OpenedDisplay {
 bool tryInitialize(EGLDisplay d, const char* platform, OpenedDisplay& out,
                    std::vector<std::string>& failures) {
     if (d == EGL_NO_DISPLAY) {
-        failures.push_back(std::string(platform) + ": " + eglFailure("eglGetPlatformDisplay"));
+        const bool isDefault = std::strcmp(platform, "default") == 0;
+        failures.push_back(std::string(platform) + ": " +
+                           eglFailure(isDefault ? "eglGetDisplay" : "eglGetPlatformDisplayEXT"));
         return false;
     }
     EGLint major = 0, minor = 0;
@@ -105,13 +108,19 @@ bool tryInitialize(EGLDisplay d, const char* platform, OpenedDisplay& out,
     return true;
 }
 
-OpenedDisplay openDisplay() {
+OpenedDisplay openDisplay(HeadlessDisplay which) {
+    const bool any = which == HeadlessDisplay::Auto;
     std::vector<std::string> failures;
     OpenedDisplay out;
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
         eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    if (getPlatformDisplay && hasExtension(client, "EGL_EXT_platform_base")) {
+    const bool platformBase = getPlatformDisplay && hasExtension(client, "EGL_EXT_platform_base");
+    if (!platformBase && which != HeadlessDisplay::Default) {
+        failures.push_back("EGL_EXT_platform_base missing: no surfaceless or device display");
+    }
+
+    if (platformBase && (any || which == HeadlessDisplay::Surfaceless)) {
         if (hasExtension(client, "EGL_MESA_platform_surfaceless")) {
             EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
                                               nullptr);
@@ -119,6 +128,9 @@ OpenedDisplay openDisplay() {
         } else {
             failures.push_back("surfaceless: EGL_MESA_platform_surfaceless missing");
         }
+    }
+
+    if (platformBase && (any || which == HeadlessDisplay::Device)) {
         auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(
             eglGetProcAddress("eglQueryDevicesEXT"));
         if (queryDevices && hasExtension(client, "EGL_EXT_platform_device")) {
@@ -126,6 +138,7 @@ OpenedDisplay openDisplay() {
             EGLint count = 0;
             if (!queryDevices(16, devices, &count)) {
                 failures.push_back("device: " + eglFailure("eglQueryDevicesEXT"));
+                count = 0;
             }
             for (EGLint i = 0; i < count; ++i) {
                 EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
@@ -136,11 +149,12 @@ OpenedDisplay openDisplay() {
         } else {
             failures.push_back("device: EGL_EXT_platform_device missing");
         }
-    } else {
-        failures.push_back("EGL_EXT_platform_base missing: only the default display is tried");
     }
-    EGLDisplay d = eglGetDisplay(EGL_DEFAULT_DISPLAY);
-    if (tryInitialize(d, "default", out, failures)) return out;
+
+    if (any || which == HeadlessDisplay::Default) {
+        EGLDisplay d = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+        if (tryInitialize(d, "default", out, failures)) return out;
+    }
 
     std::string message = "no EGL display could be initialised:";
     for (const auto& f : failures) message += "\n  " + f;
@@ -219,14 +233,15 @@ Context Context::create(const ContextOptions& options) {
     impl->width = options.width;
     impl->height = options.height;
 
-    const OpenedDisplay opened = openDisplay();
+    const OpenedDisplay opened = openDisplay(options.headlessDisplay);
     impl->display = opened.display;
     retainDisplay(impl->display);  // from here on ~Impl cleans up
 
     if (!eglBindAPI(EGL_OPENGL_ES_API)) throw PlatformError(eglFailure("eglBindAPI(ES)"));
 
     const char* displayExtensions = eglQueryString(impl->display, EGL_EXTENSIONS);
-    const bool surfaceless = hasExtension(displayExtensions, "EGL_KHR_surfaceless_context");
+    const bool surfaceless = !options.forcePbuffer &&
+                             hasExtension(displayExtensions, "EGL_KHR_surfaceless_context");
     EGLConfig config = chooseConfig(impl->display, EGL_PBUFFER_BIT);
     if (!config && surfaceless) config = chooseConfig(impl->display, EGL_DONT_CARE);
     if (!config) {

@@ -433,3 +433,46 @@ TEST_F(Gl, FloatTargetRefusesWhenUnsupported) {
     const std::string e = glErrorOf([&] { FloatTarget(without, 2, 2); });
     EXPECT_EQ(e.rfind("float render targets unsupported", 0), 0u) << e;
 }
+
+// Every headless path the Auto order can fall back to, forced one at a time: each either gives
+// a working 8/8/8/8 context or a PlatformError naming the EGL failure.
+TEST(Context, EveryHeadlessPathWorksOrSaysWhy) {
+    using platform::HeadlessDisplay;
+    struct Case {
+        HeadlessDisplay display;
+        const char* name;
+        bool mustWork;  // surfaceless and device are measured to work on Mesa here
+    };
+    for (const Case c : {Case{HeadlessDisplay::Surfaceless, "surfaceless", true},
+                         Case{HeadlessDisplay::Device, "device", true},
+                         Case{HeadlessDisplay::Default, "default", false}}) {
+        for (const bool pbuffer : {false, true}) {
+            SCOPED_TRACE(std::string(c.name) + (pbuffer ? " + pbuffer" : ""));
+            platform::ContextOptions o;
+            o.headlessDisplay = c.display;
+            o.forcePbuffer = pbuffer;
+            std::optional<platform::Context> ctx;
+            try {
+                ctx.emplace(platform::Context::create(o));
+            } catch (const platform::PlatformError& e) {
+                std::cout << "[context] " << c.name << (pbuffer ? " + pbuffer" : "")
+                          << ": " << e.what() << "\n";
+                EXPECT_FALSE(c.mustWork) << e.what();
+                EXPECT_TRUE(contains(e.what(), "EGL_")) << e.what();  // names the EGL error
+                continue;
+            }
+            const std::string d = ctx->describe();
+            std::cout << "[context] " << d << "\n";
+            EXPECT_TRUE(contains(d, pbuffer ? "1x1 pbuffer" : "surfaceless context")) << d;
+            const GlCaps caps = detectCaps(ctx->procAddress());
+            RenderTarget rt(caps, 4, 4, 1);
+            rt.bind();
+            glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            const Image img = rt.readPixels();
+            EXPECT_EQ(pixelAt(img, 1, 1)[0], 51);
+            EXPECT_EQ(pixelAt(img, 1, 1)[1], 102);
+            EXPECT_EQ(pixelAt(img, 1, 1)[2], 153);
+        }
+    }
+}
