@@ -9,6 +9,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev                            # tests, micro-benchmarks
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri      # headless EGL + Mesa llvmpipe
   glslang-tools                                            # strict GLSL ES 1.00 validation
+  libx11-dev xvfb xdotool                                  # the viewer's X11 window; its tests
   clang libfuzzer-14-dev                                   # scripts/fuzz.sh (libFuzzer)
 )
 missing=()

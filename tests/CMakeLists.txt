@@ -63,3 +63,19 @@ if(GLSLANG_VALIDATOR)
 else()
   message(WARNING "glslangValidator not found (Debian glslang-tools): shader validation skipped")
 endif()
+
+# X11 viewer tests (label x11): a real window under Xvfb, keys from xdotool.
+find_program(XVFB_RUN xvfb-run)
+find_program(XDOTOOL xdotool)
+if(TARGET stripview_render)
+  add_executable(compare_png x11/compare_png.cpp)
+  target_link_libraries(compare_png PRIVATE stripview_render)
+  if(XVFB_RUN AND XDOTOOL)
+    add_test(NAME x11.view_window_and_keys
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+                     ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_x11_test.sh $<TARGET_FILE:stripview> $<TARGET_FILE:compare_png>)
+    set_tests_properties(x11.view_window_and_keys PROPERTIES LABELS x11 TIMEOUT 300)
+  else()
+    message(WARNING "xvfb-run or xdotool not found (Debian xvfb, xdotool): X11 viewer tests skipped")
+  endif()
+endif()

@@ -22,5 +22,6 @@ CommandRun addInfoCommand(CLI::App& app);     // info_command.cpp
 CommandRun addConvertCommand(CLI::App& app);  // convert_command.cpp
 CommandRun addRenderCommand(CLI::App& app);
 CommandRun addGalleryCommand(CLI::App& app);
+CommandRun addViewCommand(CLI::App& app);  // view_command.cpp
 
 }  // namespace stripview::app

@@ -47,6 +47,48 @@ Camera fitCamera(const Bounds& b, const glm::dvec3& direction, const glm::dvec3&
     return c;
 }
 
+Orbit orbitFrom(const Camera& c, double sceneRadius) {
+    Orbit o;
+    const glm::dvec3 d = c.eye - c.target;
+    o.target = c.target;
+    o.distance = std::max(glm::length(d), 1e-12);
+    o.yaw = std::atan2(d.y, d.x);
+    o.pitch = std::asin(std::clamp(d.z / o.distance, -1.0, 1.0));
+    o.fovY = c.fovY;
+    o.radius = std::max(sceneRadius, 1e-12);
+    return o;
+}
+
+Camera cameraFrom(const Orbit& o) {
+    Camera c;
+    c.target = o.target;
+    c.eye = o.target + o.distance * glm::dvec3(std::cos(o.pitch) * std::cos(o.yaw), std::cos(o.pitch) * std::sin(o.yaw),
+                                               std::sin(o.pitch));
+    c.up = {0, 0, 1};
+    c.fovY = o.fovY;
+    c.nearPlane = std::max(o.distance - 2 * o.radius, o.distance * 1e-3);
+    c.farPlane = o.distance + 2 * o.radius;
+    return c;
+}
+
+void orbitRotate(Orbit& o, double dx, double dy) {
+    o.yaw -= dx * M_PI;
+    // Stop short of the poles, where z-up orbiting flips.
+    o.pitch = std::clamp(o.pitch + dy * M_PI, -1.55, 1.55);
+}
+
+void orbitPan(Orbit& o, double dx, double dy) {
+    const Camera c = cameraFrom(o);
+    const glm::dvec3 forward = glm::normalize(c.target - c.eye);
+    const glm::dvec3 right = glm::normalize(glm::cross(forward, c.up));
+    const glm::dvec3 up = glm::cross(right, forward);
+    // A drag across the whole view height moves the target by the visible height.
+    const double visible = 2 * o.distance * std::tan(glm::radians(o.fovY) / 2);
+    o.target += (-dx * right + dy * up) * visible;
+}
+
+void orbitDolly(Orbit& o, double steps) { o.distance *= std::pow(0.9, steps); }
+
 glm::mat4 viewMatrix(const Camera& c, const glm::dvec3& origin) {
     return glm::mat4(glm::lookAt(c.eye - origin, c.target - origin, c.up));
 }

@@ -31,4 +31,22 @@ Camera fitCamera(const Bounds& b, const glm::dvec3& direction, const glm::dvec3&
 glm::mat4 viewMatrix(const Camera& c, const glm::dvec3& origin);
 glm::mat4 projectionMatrix(const Camera& c, double aspect);
 
+// An orbit around a target (three.js OrbitControls convention, as the web viewer): drag with
+// the left button orbits, with the right button (or shift + left) pans, the wheel dollies.
+// z is up; yaw about z, pitch above the xy plane, both in radians.
+struct Orbit {
+    glm::dvec3 target{0.0};
+    double distance = 1, yaw = 0, pitch = 0.5;
+    double fovY = 30;
+    double radius = 1;  // of the scene, for the near and far planes
+};
+
+Orbit orbitFrom(const Camera& c, double sceneRadius);
+Camera cameraFrom(const Orbit& o);
+// dx, dy: pointer motion as a fraction of the view height.
+void orbitRotate(Orbit& o, double dx, double dy);
+void orbitPan(Orbit& o, double dx, double dy);
+// steps > 0 moves closer (each step 10%).
+void orbitDolly(Orbit& o, double steps);
+
 }  // namespace stripview

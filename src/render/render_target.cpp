@@ -183,3 +183,23 @@ std::vector<float> FloatTarget::readFloats() {
 }
 
 }  // namespace stripview
+
+namespace stripview {
+
+Image readFramebuffer(GLuint framebuffer, int width, int height) {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    Image img;
+    img.width = width;
+    img.height = height;
+    std::vector<uint8_t> raw(size_t(width) * height * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+    checkGl("readFramebuffer: glReadPixels");
+    img.rgba.resize(raw.size());
+    const size_t row = size_t(width) * 4;
+    for (int y = 0; y < height; ++y)  // GL rows are bottom-up, Image rows top-down
+        std::memcpy(&img.rgba[size_t(height - 1 - y) * row], &raw[size_t(y) * row], row);
+    return img;
+}
+
+}  // namespace stripview

@@ -86,4 +86,7 @@ private:
     Renderbuffer depth_;
 };
 
+// Reads the colour of `framebuffer` (0: a window's back buffer, before present), top-down.
+Image readFramebuffer(GLuint framebuffer, int width, int height);
+
 }  // namespace stripview
