@@ -29,11 +29,16 @@ Camera sceneCamera(const Scene& scene) {
                      double(scene.width) / scene.height);
 }
 
-DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path) {
+ViewParams sceneView(const Scene& scene, const Camera& camera) {
     ViewParams view;
     view.origin = camera.target;
     view.modelView = viewMatrix(camera, view.origin);
     view.projection = projectionMatrix(camera, double(scene.width) / scene.height);
+    return view;
+}
+
+DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path) {
+    const ViewParams view = sceneView(scene, camera);
     glEnable(GL_DEPTH_TEST);
     glClearColor(scene.background.r, scene.background.g, scene.background.b, scene.background.a);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -32,6 +32,10 @@ Camera sceneCamera(const Scene& scene);
 // Throws platform::PlatformError / GlError when GL fails (never returns a black image).
 Image renderSceneOffscreen(const Scene& scene, const RenderSettings& settings, RenderReport* report = nullptr);
 
+// The renderer's view of `camera` at the scene's aspect, origin at the camera target: what
+// drawScene draws with, for extra passes over the same picture (picking, a highlight).
+ViewParams sceneView(const Scene& scene, const Camera& camera);
+
 // Draws the scene's layers with an existing renderer into the bound framebuffer.
 DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path);
 
