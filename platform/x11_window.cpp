@@ -1,5 +1,5 @@
 // The X11 window backend: Xlib window + EGL on the X11 platform, GLES 2 context.
-#include "platform/window.hpp"
+#include "platform/window_backends.hpp"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -33,16 +33,7 @@ constexpr const char* kOthers = "; try --backend headless (offscreen, with --scr
 
 }  // namespace
 
-const char* windowBackendName(WindowBackend b) {
-    switch (b) {
-        case WindowBackend::X11: return "x11";
-        case WindowBackend::Wayland: return "wayland";
-        case WindowBackend::Drm: return "drm";
-    }
-    return "?";
-}
-
-struct Window::Impl {
+struct X11Window {
     ::Display* x = nullptr;
     ::Window window = 0;
     Atom wmDelete = 0;
@@ -52,7 +43,7 @@ struct Window::Impl {
     int width = 0, height = 0;
     std::string description;
 
-    ~Impl() {
+    ~X11Window() {
         if (display != EGL_NO_DISPLAY) {
             eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
             if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
@@ -66,17 +57,8 @@ struct Window::Impl {
     }
 };
 
-Window::Window(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-Window::~Window() = default;
-Window::Window(Window&&) noexcept = default;
-Window& Window::operator=(Window&&) noexcept = default;
-
-Window Window::create(const WindowOptions& o) {
-    if (o.backend != WindowBackend::X11)
-        throw PlatformError(std::string("window backend '") + windowBackendName(o.backend) +
-                            "' is not built in this version; built: x11" + kOthers);
-    if (o.width <= 0 || o.height <= 0) throw PlatformError("window size must be > 0");
-    auto impl = std::make_unique<Impl>();
+std::unique_ptr<X11Window, BackendDeleter> createX11Window(const WindowOptions& o) {
+    std::unique_ptr<X11Window, BackendDeleter> impl(new X11Window);
     const char* name = std::getenv("DISPLAY");
     if (!name || !*name) throw PlatformError(std::string("x11: DISPLAY is not set (no X server)") + kOthers);
     impl->x = XOpenDisplay(name);
@@ -118,27 +100,25 @@ Window Window::create(const WindowOptions& o) {
     impl->height = o.height;
     impl->description = std::string("X11 ") + name + ", EGL " + std::to_string(major) + "." + std::to_string(minor) +
                         " (" + eglQueryString(impl->display, EGL_VENDOR) + ")";
-    return Window(std::move(impl));
+    return impl;
 }
 
-void Window::makeCurrent() { eglMakeCurrent(impl_->display, impl_->surface, impl_->surface, impl_->context); }
-int Window::width() const { return impl_->width; }
-int Window::height() const { return impl_->height; }
-void Window::present() { eglSwapBuffers(impl_->display, impl_->surface); }
-void Window::setTitle(const std::string& title) {
-    XStoreName(impl_->x, impl_->window, title.c_str());
-    XFlush(impl_->x);
+void destroy(X11Window* w) { delete w; }
+void makeCurrent(X11Window& w) { eglMakeCurrent(w.display, w.surface, w.surface, w.context); }
+int width(const X11Window& w) { return w.width; }
+int height(const X11Window& w) { return w.height; }
+void present(X11Window& w) { eglSwapBuffers(w.display, w.surface); }
+void setTitle(X11Window& w, const std::string& title) {
+    XStoreName(w.x, w.window, title.c_str());
+    XFlush(w.x);
 }
-void* (*Window::procAddress() const)(const char*) {
-    return reinterpret_cast<void* (*)(const char*)>(&eglGetProcAddress);
-}
-std::string Window::describe() const { return impl_->description; }
+std::string describe(const X11Window& w) { return w.description; }
 
-std::vector<InputEvent> Window::pollEvents() {
+std::vector<InputEvent> pollEvents(X11Window& w) {
     std::vector<InputEvent> events;
-    while (XPending(impl_->x)) {
+    while (XPending(w.x)) {
         XEvent xe;
-        XNextEvent(impl_->x, &xe);
+        XNextEvent(w.x, &xe);
         InputEvent e;
         switch (xe.type) {
             case KeyPress: {
@@ -189,17 +169,17 @@ std::vector<InputEvent> Window::pollEvents() {
                 events.push_back(e);
                 break;
             case ConfigureNotify:
-                if (xe.xconfigure.width != impl_->width || xe.xconfigure.height != impl_->height) {
-                    impl_->width = xe.xconfigure.width;
-                    impl_->height = xe.xconfigure.height;
+                if (xe.xconfigure.width != w.width || xe.xconfigure.height != w.height) {
+                    w.width = xe.xconfigure.width;
+                    w.height = xe.xconfigure.height;
                     e.type = InputEvent::Resize;
-                    e.x = impl_->width;
-                    e.y = impl_->height;
+                    e.x = w.width;
+                    e.y = w.height;
                     events.push_back(e);
                 }
                 break;
             case ClientMessage:
-                if (Atom(xe.xclient.data.l[0]) == impl_->wmDelete) {
+                if (Atom(xe.xclient.data.l[0]) == w.wmDelete) {
                     e.type = InputEvent::Close;
                     events.push_back(e);
                 }

@@ -10,6 +10,7 @@ PACKAGES=(
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri      # headless EGL + Mesa llvmpipe
   glslang-tools                                            # strict GLSL ES 1.00 validation
   libx11-dev xvfb xdotool                                  # the viewer's X11 window; its tests
+  libdrm-dev libgbm-dev                                    # the viewer on DRM/KMS (boards)
   clang libfuzzer-14-dev                                   # scripts/fuzz.sh (libFuzzer)
 )
 missing=()

@@ -1,0 +1,249 @@
+// The DRM/KMS backend for boards without a window system: full screen on the first connected
+// output through GBM + EGL (EGL_PLATFORM_GBM_KHR), page flipping, keys from evdev.
+// Needs read/write access to /dev/dri/card* (group video) and /dev/input/event* (group input).
+#include "platform/window_backends.hpp"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <fcntl.h>
+#include <gbm.h>
+#include <linux/input.h>
+#include <unistd.h>
+#include <xf86drm.h>
+#include <xf86drmMode.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace stripview::platform {
+
+namespace {
+
+constexpr const char* kOthers = "; try --backend x11 (a desktop) or headless (offscreen, with --screenshot)";
+
+std::string eglError(const char* what) { return std::string("drm: ") + what + " failed (EGL error " + std::to_string(eglGetError()) + ")"; }
+
+int keyFromEvdev(int code) {
+    switch (code) {
+        case KEY_SPACE: return ' ';
+        case KEY_EQUAL: case KEY_KPPLUS: return '+';
+        case KEY_MINUS: case KEY_KPMINUS: return '-';
+        case KEY_LEFT: return KeyLeft;
+        case KEY_RIGHT: return KeyRight;
+        case KEY_UP: return KeyUp;
+        case KEY_DOWN: return KeyDown;
+        case KEY_HOME: return KeyHome;
+        case KEY_END: return KeyEnd;
+        case KEY_ESC: return KeyEscape;
+        case KEY_1: return '1';
+        case KEY_2: return '2';
+        case KEY_3: return '3';
+        case KEY_4: return '4';
+        default: break;
+    }
+    // Letters: evdev codes follow the keyboard rows, not the alphabet.
+    static const struct { int code; char c; } letters[] = {
+        {KEY_Q, 'q'}, {KEY_E, 'e'}, {KEY_R, 'r'}, {KEY_O, 'o'}, {KEY_N, 'n'}, {KEY_C, 'c'},
+        {KEY_M, 'm'}, {KEY_F, 'f'}, {KEY_S, 's'}, {KEY_L, 'l'},
+    };
+    for (const auto& l : letters)
+        if (l.code == code) return l.c;
+    return 0;
+}
+
+}  // namespace
+
+struct DrmWindow {
+    int fd = -1;
+    uint32_t connector = 0, crtc = 0;
+    drmModeModeInfo mode{};
+    drmModeCrtc* savedCrtc = nullptr;
+    gbm_device* gbm = nullptr;
+    gbm_surface* surface = nullptr;
+    gbm_bo* shown = nullptr;
+    uint32_t shownFb = 0;
+    EGLDisplay display = EGL_NO_DISPLAY;
+    EGLContext context = EGL_NO_CONTEXT;
+    EGLSurface eglSurface = EGL_NO_SURFACE;
+    std::vector<int> inputs;  // evdev keyboards
+    std::string description;
+
+    ~DrmWindow() {
+        for (int in : inputs) close(in);
+        if (display != EGL_NO_DISPLAY) {
+            eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+            if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
+            if (eglSurface != EGL_NO_SURFACE) eglDestroySurface(display, eglSurface);
+            eglTerminate(display);
+        }
+        if (savedCrtc) {  // give the console its mode back
+            drmModeSetCrtc(fd, savedCrtc->crtc_id, savedCrtc->buffer_id, savedCrtc->x, savedCrtc->y, &connector, 1,
+                           &savedCrtc->mode);
+            drmModeFreeCrtc(savedCrtc);
+        }
+        if (shownFb) drmModeRmFB(fd, shownFb);
+        if (shown) gbm_surface_release_buffer(surface, shown);
+        if (surface) gbm_surface_destroy(surface);
+        if (gbm) gbm_device_destroy(gbm);
+        if (fd >= 0) close(fd);
+    }
+};
+
+namespace {
+
+// The first card with a connected output: its connector, preferred mode and a CRTC.
+void openOutput(DrmWindow& w) {
+    std::string tried;
+    for (int i = 0; i < 8 && w.fd < 0; ++i) {
+        const std::string path = "/dev/dri/card" + std::to_string(i);
+        const int fd = open(path.c_str(), O_RDWR | O_CLOEXEC);
+        if (fd < 0) {
+            if (errno != ENOENT) tried += (tried.empty() ? "" : ", ") + path + ": " + std::strerror(errno);
+            continue;
+        }
+        drmModeRes* res = drmModeGetResources(fd);
+        if (!res) {
+            tried += (tried.empty() ? "" : ", ") + path + ": no KMS resources";
+            close(fd);
+            continue;
+        }
+        for (int c = 0; c < res->count_connectors && w.fd < 0; ++c) {
+            drmModeConnector* conn = drmModeGetConnector(fd, res->connectors[c]);
+            if (conn && conn->connection == DRM_MODE_CONNECTED && conn->count_modes > 0) {
+                w.mode = conn->modes[0];
+                for (int m = 0; m < conn->count_modes; ++m)
+                    if (conn->modes[m].type & DRM_MODE_TYPE_PREFERRED) w.mode = conn->modes[m];
+                drmModeEncoder* enc = conn->encoder_id ? drmModeGetEncoder(fd, conn->encoder_id) : nullptr;
+                if (enc && enc->crtc_id) w.crtc = enc->crtc_id;
+                else if (res->count_crtcs > 0) w.crtc = res->crtcs[0];
+                if (enc) drmModeFreeEncoder(enc);
+                w.connector = conn->connector_id;
+                w.fd = fd;
+                w.description = path + ", " + w.mode.name;
+            }
+            if (conn) drmModeFreeConnector(conn);
+        }
+        drmModeFreeResources(res);
+        if (w.fd < 0) {
+            tried += (tried.empty() ? "" : ", ") + path + ": no connected output";
+            close(fd);
+        }
+    }
+    if (w.fd < 0)
+        throw PlatformError("drm: no usable DRM device (" + (tried.empty() ? std::string("no /dev/dri/card*") : tried) +
+                            ")" + kOthers);
+}
+
+void openKeyboards(DrmWindow& w) {
+    for (int i = 0; i < 32; ++i) {
+        const std::string path = "/dev/input/event" + std::to_string(i);
+        const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+        if (fd < 0) continue;
+        unsigned long keys[KEY_MAX / (8 * sizeof(unsigned long)) + 1] = {};
+        ioctl(fd, EVIOCGBIT(EV_KEY, sizeof keys), keys);
+        const bool hasQ = keys[KEY_Q / (8 * sizeof(unsigned long))] & (1UL << (KEY_Q % (8 * sizeof(unsigned long))));
+        if (hasQ) w.inputs.push_back(fd);
+        else close(fd);
+    }
+}
+
+uint32_t framebufferFor(DrmWindow& w, gbm_bo* bo) {
+    uint32_t fb = 0;
+    const uint32_t handle = gbm_bo_get_handle(bo).u32, stride = gbm_bo_get_stride(bo);
+    if (drmModeAddFB(w.fd, gbm_bo_get_width(bo), gbm_bo_get_height(bo), 24, 32, stride, handle, &fb) != 0)
+        throw PlatformError(std::string("drm: drmModeAddFB failed: ") + std::strerror(errno));
+    return fb;
+}
+
+void onFlip(int, unsigned, unsigned, unsigned, void* data) { *static_cast<bool*>(data) = false; }
+
+}  // namespace
+
+std::unique_ptr<DrmWindow, BackendDeleter> createDrmWindow(const WindowOptions&) {
+    std::unique_ptr<DrmWindow, BackendDeleter> w(new DrmWindow);
+    openOutput(*w);
+    w->gbm = gbm_create_device(w->fd);
+    if (!w->gbm) throw PlatformError("drm: gbm_create_device failed");
+    w->surface = gbm_surface_create(w->gbm, w->mode.hdisplay, w->mode.vdisplay, GBM_FORMAT_XRGB8888,
+                                    GBM_BO_USE_SCANOUT | GBM_BO_USE_RENDERING);
+    if (!w->surface) throw PlatformError("drm: gbm_surface_create failed");
+
+    auto getPlatformDisplay =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    w->display = getPlatformDisplay ? getPlatformDisplay(EGL_PLATFORM_GBM_KHR, w->gbm, nullptr)
+                                    : eglGetDisplay(reinterpret_cast<EGLNativeDisplayType>(w->gbm));
+    if (w->display == EGL_NO_DISPLAY || !eglInitialize(w->display, nullptr, nullptr))
+        throw PlatformError(eglError("eglInitialize (GBM platform)"));
+    const EGLint attributes[] = {EGL_SURFACE_TYPE, EGL_WINDOW_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT,
+                                 EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE};
+    // The config whose native visual is the GBM surface's format (XRGB8888).
+    EGLint count = 0;
+    eglChooseConfig(w->display, attributes, nullptr, 0, &count);
+    std::vector<EGLConfig> configs(size_t(std::max(count, 0)));
+    eglChooseConfig(w->display, attributes, configs.data(), count, &count);
+    EGLConfig config = nullptr;
+    for (EGLConfig c : configs) {
+        EGLint visual = 0;
+        eglGetConfigAttrib(w->display, c, EGL_NATIVE_VISUAL_ID, &visual);
+        if (uint32_t(visual) == GBM_FORMAT_XRGB8888) config = c;
+        if (config) break;
+    }
+    if (!config) throw PlatformError("drm: no EGL config for GBM_FORMAT_XRGB8888 with depth 24");
+    eglBindAPI(EGL_OPENGL_ES_API);
+    const EGLint contextAttributes[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
+    w->context = eglCreateContext(w->display, config, EGL_NO_CONTEXT, contextAttributes);
+    if (w->context == EGL_NO_CONTEXT) throw PlatformError(eglError("eglCreateContext"));
+    w->eglSurface = eglCreateWindowSurface(w->display, config, reinterpret_cast<EGLNativeWindowType>(w->surface), nullptr);
+    if (w->eglSurface == EGL_NO_SURFACE) throw PlatformError(eglError("eglCreateWindowSurface"));
+    if (!eglMakeCurrent(w->display, w->eglSurface, w->eglSurface, w->context)) throw PlatformError(eglError("eglMakeCurrent"));
+    w->savedCrtc = drmModeGetCrtc(w->fd, w->crtc);
+    openKeyboards(*w);
+    w->description = "DRM/KMS " + w->description + ", " + std::to_string(w->inputs.size()) + " keyboard(s)";
+    return w;
+}
+
+void destroy(DrmWindow* w) { delete w; }
+void makeCurrent(DrmWindow& w) { eglMakeCurrent(w.display, w.eglSurface, w.eglSurface, w.context); }
+int width(const DrmWindow& w) { return w.mode.hdisplay; }
+int height(const DrmWindow& w) { return w.mode.vdisplay; }
+std::string describe(const DrmWindow& w) { return w.description; }
+
+void present(DrmWindow& w) {
+    eglSwapBuffers(w.display, w.eglSurface);
+    gbm_bo* next = gbm_surface_lock_front_buffer(w.surface);
+    if (!next) throw PlatformError("drm: gbm_surface_lock_front_buffer failed");
+    const uint32_t fb = framebufferFor(w, next);
+    if (!w.shown) {  // the first frame sets the mode; later ones flip on vblank
+        if (drmModeSetCrtc(w.fd, w.crtc, fb, 0, 0, &w.connector, 1, &w.mode) != 0)
+            throw PlatformError(std::string("drm: drmModeSetCrtc failed: ") + std::strerror(errno));
+    } else {
+        bool pending = true;
+        if (drmModePageFlip(w.fd, w.crtc, fb, DRM_MODE_PAGE_FLIP_EVENT, &pending) != 0)
+            throw PlatformError(std::string("drm: drmModePageFlip failed: ") + std::strerror(errno));
+        drmEventContext events{};
+        events.version = 2;
+        events.page_flip_handler = onFlip;
+        while (pending) drmHandleEvent(w.fd, &events);
+        drmModeRmFB(w.fd, w.shownFb);
+        gbm_surface_release_buffer(w.surface, w.shown);
+    }
+    w.shown = next;
+    w.shownFb = fb;
+}
+
+std::vector<InputEvent> pollEvents(DrmWindow& w) {
+    std::vector<InputEvent> events;
+    for (int fd : w.inputs) {
+        input_event ev;
+        while (read(fd, &ev, sizeof ev) == ssize_t(sizeof ev)) {
+            if (ev.type != EV_KEY || ev.value == 0) continue;  // presses and repeats
+            InputEvent e;
+            e.type = InputEvent::KeyDown;
+            e.key = keyFromEvdev(ev.code);
+            if (e.key) events.push_back(e);
+        }
+    }
+    return events;
+}
+
+}  // namespace stripview::platform
