@@ -22,6 +22,7 @@ CommandRun addInfoCommand(CLI::App& app);     // info_command.cpp
 CommandRun addConvertCommand(CLI::App& app);  // convert_command.cpp
 CommandRun addRenderCommand(CLI::App& app);
 CommandRun addGalleryCommand(CLI::App& app);
+CommandRun addExportCommand(CLI::App& app);   // export_command.cpp
 CommandRun addViewCommand(CLI::App& app);  // view_command.cpp
 
 }  // namespace stripview::app

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     commands["convert"] = addConvertCommand(app);
     commands["render"] = addRenderCommand(app);
     commands["gallery"] = addGalleryCommand(app);
+    commands["export"] = addExportCommand(app);
     commands["view"] = addViewCommand(app);
     try {
         app.parse(argc, argv);

@@ -1,0 +1,320 @@
+// `stripview export [INPUT] -o out.ply|out.obj|out.vtp [--frame N | --time T]` and
+// `stripview export [INPUT] --all-frames -o out.pvd`: the deformed chain (CPU core, the same
+// zoom and kinematics options as render) as a mesh for Blender (PLY, OBJ) or ParaView (VTP, or
+// one .vtp per frame and a .pvd collection that plays them). No INPUT: the built-in demo chain.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/chain_view.hpp"
+#include "app/commands.hpp"
+#include "chain/csv_results.hpp"
+#include "chain/demo_chain.hpp"
+#include "chain/interpolate.hpp"
+#include "chain/mesh_export.hpp"
+#include "chain/results_file.hpp"
+#include "render/colormap.hpp"
+
+namespace stripview::app {
+
+namespace {
+
+struct ExportArgs {
+    std::string input, output, format;
+    int frame = -1;
+    double time = NAN;
+    bool allFrames = false;
+    std::string zoom = "100", mode = "exact", normal = "exact", tessellation = "default";
+    std::string range = "global", colormap = "viridis";
+    double autoFraction = 0.1;
+    bool noRigidEnds = false, noColor = false, ascii = false, verbose = false;
+};
+
+// "stripview export: 42%" on a terminal, over the whole export.
+struct Progress {
+    bool on = ::isatty(STDERR_FILENO) != 0;
+    int shown = -1;
+    void operator()(double fraction) {
+        if (!on) return;
+        const int percent = int(100 * fraction);
+        if (percent == shown) return;
+        shown = percent;
+        std::fprintf(stderr, "\rstripview export: %d%%", percent);
+        std::fflush(stderr);
+    }
+    void clear() {
+        if (on && shown >= 0) std::fprintf(stderr, "\r%*s\r", 30, "");
+        shown = -1;
+    }
+};
+
+struct Plan {
+    MeshFormat format = MeshFormat::Ply;
+    bool autoZoom = false;
+    double zoom = 100;
+    DeformOptions kinematics;
+    bool colors = false;
+    ColorMap map = ColorMap::Viridis;
+    VtpEncoding encoding = VtpEncoding::Base64;
+};
+
+// Every option checked before any work, each error naming the option.
+Plan planFrom(const ExportArgs& a) {
+    Plan p;
+    const bool pvd = hasExtension(a.output, "pvd");
+    const char* known[] = {"ply", "obj", "vtp"};
+    std::string ext;
+    for (const char* e : known)
+        if (hasExtension(a.output, e)) ext = e;
+    if (!a.format.empty()) {
+        try {
+            p.format = parseMeshFormat(a.format);
+        } catch (const std::invalid_argument& e) {
+            throw InputError(std::string("--format: ") + e.what());
+        }
+        if (a.allFrames && p.format != MeshFormat::Vtp)
+            throw InputError("--all-frames: writes .vtp files and a .pvd collection, not --format " + a.format);
+        if (!ext.empty() && ext != a.format)
+            throw InputError("-o: " + a.output + " does not end in ." + a.format + " (--format " + a.format + ")");
+        if (pvd && p.format != MeshFormat::Vtp)
+            throw InputError("-o: " + a.output + " is a .pvd collection, of .vtp files, not --format " + a.format);
+    } else if (pvd) {
+        p.format = MeshFormat::Vtp;
+    } else if (!ext.empty()) {
+        p.format = parseMeshFormat(ext);
+    } else {
+        throw InputError("-o: " + a.output + ": cannot tell the format (end the name in .ply, .obj, .vtp or .pvd, or give --format)");
+    }
+    if (a.allFrames) {
+        if (p.format != MeshFormat::Vtp)
+            throw InputError(std::string("--all-frames: writes .vtp files and a .pvd collection, not --format ") +
+                             meshFormatName(p.format));
+        if (!pvd) throw InputError("--all-frames: -o names the .pvd collection, got '" + a.output + "'");
+    } else if (pvd) {
+        throw InputError("-o: " + a.output + ": a .pvd collection needs --all-frames");
+    }
+    if (a.ascii && p.format != MeshFormat::Vtp) throw InputError("--ascii: only for vtp");
+    p.encoding = a.ascii ? VtpEncoding::Ascii : VtpEncoding::Base64;
+
+    if (a.zoom == "auto") {
+        p.autoZoom = true;
+    } else {
+        char* end = nullptr;
+        p.zoom = std::strtod(a.zoom.c_str(), &end);
+        if (end == a.zoom.c_str() || *end != '\0' || !std::isfinite(p.zoom) || p.zoom < 0)
+            throw InputError("--zoom: expected a factor >= 0 or 'auto', got '" + a.zoom + "'");
+    }
+    if (!(a.autoFraction > 0 && a.autoFraction <= 1)) throw InputError("--auto-fraction: must be in (0, 1]");
+    p.kinematics.mode = a.mode == "exact" ? KinematicsMode::Exact : KinematicsMode::Simplified;
+    p.kinematics.rigidEnds = !a.noRigidEnds;
+    p.kinematics.normal = a.normal == "exact" ? NormalMode::Exact : NormalMode::Rotated;
+    p.colors = p.format != MeshFormat::Vtp && !a.noColor;  // ParaView maps the field itself
+    p.map = parseColorMap(a.colormap);
+    return p;
+}
+
+// The colour range as chainFrame makes it: never empty, never zero wide.
+FieldRange usable(FieldRange r) {
+    if (r.empty()) r = {0, 1};
+    if (r.max <= r.min) r.max = r.min + 1;
+    return r;
+}
+
+void colorize(DeformedMesh& m, ColorMap map, const FieldRange& r) {
+    m.colors.resize(m.vertexCount());
+    for (size_t i = 0; i < m.vertexCount(); ++i)
+        m.colors[i] = sampleColorMap(map, float((m.field[i] - r.min) / (r.max - r.min)));
+}
+
+void warnInvalid(const std::vector<StripState>& states, const std::string& name, size_t frame, Progress& progress) {
+    for (const PlateIssue& issue : findInvalidPlates(states)) {
+        progress.clear();
+        std::cerr << "stripview export: warning: " << describeIssue(name, frame, issue) << " (skipped)\n";
+    }
+}
+
+std::vector<Mesh> typeMeshes(const ChainInfo& info, const std::string& tessellation) {
+    std::vector<Mesh> meshes;
+    for (SceneMesh& m : plateMeshes(info, tessellation)) meshes.push_back(std::move(m.mesh));
+    return meshes;
+}
+
+MeshExportMeta metaFor(const ChainInfo& info, const std::string& name, double time, double zoom) {
+    MeshExportMeta meta;
+    meta.source = name;
+    meta.fieldName = info.fieldName;
+    meta.fieldUnit = info.fieldUnit;
+    meta.time = time;
+    meta.zoom = zoom;
+    return meta;
+}
+
+int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std::string& name) {
+    const ChainInfo& info = source.info();
+    double time = info.frameTimes.front();
+    if (a.frame >= 0) {
+        if (size_t(a.frame) >= info.frameCount())
+            throw InputError("--frame: " + std::to_string(a.frame) + " is past the last frame " +
+                             std::to_string(info.frameCount() - 1));
+        time = info.frameTimes[size_t(a.frame)];
+    } else if (!std::isnan(a.time)) {
+        if (!std::isfinite(a.time)) throw InputError("--time: must be finite");
+        time = a.time;
+    }
+    const std::vector<Mesh> meshes = typeMeshes(info, a.tessellation);
+    const auto start = std::chrono::steady_clock::now();
+    Progress progress;
+    std::vector<StripState> states;
+    statesAtTime(source, time, states);
+    const std::vector<double>& times = info.frameTimes;
+    const size_t nearest = size_t(std::lower_bound(times.begin(), times.end(), time) - times.begin());
+    warnInvalid(states, name, std::min(nearest, times.size() - 1), progress);
+
+    const double zoom = p.autoZoom ? autoZoomFactor(info, states, a.autoFraction) : p.zoom;
+    DeformedMesh mesh = deformPlates(info, meshes, states, zoom, p.kinematics,
+                                     [&](size_t done, size_t total) { progress(0.9 * double(done) / double(total)); });
+    if (p.colors)
+        colorize(mesh, p.map, usable(a.range == "frame" ? frameFieldRange(states) : sourceFieldRange(source)));
+    exportMesh(a.output, p.format, mesh, metaFor(info, name, time, zoom), p.encoding);
+    progress.clear();
+    if (a.verbose)
+        std::cerr << "stripview export: wrote " << a.output << ": " << info.plateCount() << " plates, "
+                  << mesh.vertexCount() << " vertices, " << mesh.triangleCount() << " triangles, t = " << time
+                  << " s, zoom " << zoom << ", "
+                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+    return kExitOk;
+}
+
+// One .vtp per frame next to the .pvd. Each is written atomically under a ".part" name and all
+// are renamed to their names only when every frame is written, the .pvd last: a failure leaves
+// neither a collection nor a partial set of frames.
+int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std::string& name) {
+    const ChainInfo& info = source.info();
+    const std::vector<Mesh> meshes = typeMeshes(info, a.tessellation);
+    const auto start = std::chrono::steady_clock::now();
+    Progress progress;
+    std::vector<StripState> states;
+
+    // One zoom for the whole run, so the animation does not breathe: the auto zoom of the frame
+    // with the largest deformation (frames without any deformation do not count).
+    double zoom = p.zoom;
+    if (p.autoZoom) {
+        zoom = 0;
+        for (size_t k = 0; k < info.frameCount(); ++k) {
+            source.readFrame(k, states);
+            if (largestDeformation(info, states) > 0) {
+                const double z = autoZoomFactor(info, states, a.autoFraction);
+                zoom = zoom == 0 ? z : std::min(zoom, z);
+            }
+        }
+        if (zoom == 0) zoom = 1;
+    }
+
+    const std::string stem = a.output.substr(0, a.output.size() - 4);  // without ".pvd"
+    const std::string stemName = std::filesystem::path(stem).filename().string();
+    const int digits = int(std::to_string(info.frameCount() - 1).size());
+    std::vector<PvdEntry> entries;
+    std::vector<std::string> staged, renamed;  // ".part" files written so far, frames in place
+    size_t vertices = 0;
+    try {
+        for (size_t k = 0; k < info.frameCount(); ++k) {
+            source.readFrame(k, states);
+            warnInvalid(states, name, k, progress);
+            const DeformedMesh mesh =
+                deformPlates(info, meshes, states, zoom, p.kinematics, [&](size_t done, size_t total) {
+                    progress((double(k) + 0.8 * double(done) / double(total)) / double(info.frameCount()));
+                });
+            char number[32];
+            std::snprintf(number, sizeof number, "_%0*zu.vtp", digits, k);
+            const std::string part = stem + number + ".part";
+            exportMesh(part, MeshFormat::Vtp, mesh, metaFor(info, name, info.frameTimes[k], zoom), p.encoding);
+            staged.push_back(part);
+            entries.push_back({info.frameTimes[k], stemName + number});
+            vertices += mesh.vertexCount();
+        }
+        for (const std::string& part : staged) {
+            const std::string target = part.substr(0, part.size() - 5);
+            if (std::rename(part.c_str(), target.c_str()) != 0)
+                throw std::runtime_error("cannot rename " + part + " to " + target + ": " + std::strerror(errno));
+            renamed.push_back(target);
+        }
+        writeAtomically(a.output, [&](const PutBytes& put) { writePvd(entries, put); });
+    } catch (...) {
+        // Frames of this run without their .pvd would be a partial result: none of them stays.
+        progress.clear();
+        for (const std::string& part : staged) std::remove(part.c_str());
+        for (const std::string& target : renamed) std::remove(target.c_str());
+        throw;
+    }
+    progress.clear();
+    if (a.verbose)
+        std::cerr << "stripview export: wrote " << a.output << " and " << entries.size() << " .vtp files: "
+                  << info.plateCount() << " plates, " << vertices << " vertices in all, zoom " << zoom << ", "
+                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+    return kExitOk;
+}
+
+int runExport(const ExportArgs& a) {
+    const std::string name = a.input.empty() ? "demo" : a.input;
+    try {
+        const Plan plan = planFrom(a);
+        std::unique_ptr<FrameSource> source =
+            a.input.empty() ? std::make_unique<DemoChain>(DemoParams{}) : openResults(a.input);
+        return a.allFrames ? exportAll(a, plan, *source, name) : exportOne(a, plan, *source, name);
+    } catch (const InputError& e) {
+        std::cerr << "stripview export: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const FormatError& e) {
+        std::cerr << "stripview export: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const std::invalid_argument& e) {  // plate geometry the mesh generator refuses
+        std::cerr << "stripview export: " << name << ": " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const std::exception& e) {  // an unwritable output
+        std::cerr << "stripview export: " << e.what() << "\n";
+        return kExitFailure;
+    }
+}
+
+}  // namespace
+
+CommandRun addExportCommand(CLI::App& app) {
+    auto a = std::make_shared<ExportArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "export", "Write the deformed chain as a mesh: PLY/OBJ (Blender), VTP or a .pvd of every frame (ParaView)");
+    cmd->add_option("input", a->input, "Results file (.svr, .csv); none: the built-in demo chain");
+    cmd->add_option("-o,--output", a->output, "Output .ply, .obj, .vtp, or .pvd with --all-frames")->required();
+    cmd->add_option("--format", a->format, "ply | obj | vtp (default: from the output name)");
+    auto* frame = cmd->add_option("--frame", a->frame, "Frame index (default: the first)")->check(CLI::NonNegativeNumber);
+    auto* time = cmd->add_option("--time", a->time, "Time in s, interpolated between frames")->excludes(frame);
+    cmd->add_flag("--all-frames", a->allFrames, "vtp: one <stem>_<frame>.vtp per frame and the .pvd collection")
+        ->excludes(frame)
+        ->excludes(time);
+    cmd->add_option("--zoom", a->zoom, "Deformation zoom factor, or 'auto' (default 100)");
+    cmd->add_option("--auto-fraction", a->autoFraction, "Auto zoom shows the largest deformation as this fraction of a pitch (0.1)");
+    cmd->add_option("--mode", a->mode, "exact | simplified kinematics")->check(CLI::IsMember({"exact", "simplified"}));
+    cmd->add_flag("--no-rigid-ends", a->noRigidEnds, "Ends follow the cubic instead of staying rigid");
+    cmd->add_option("--normal", a->normal, "exact | rotated normals")->check(CLI::IsMember({"exact", "rotated"}));
+    cmd->add_option("--tessellation", a->tessellation, "coarse | default | fine plate meshes")
+        ->check(CLI::IsMember({"coarse", "default", "fine"}));
+    cmd->add_option("--range", a->range, "ply/obj colours: field range of all frames (global) or this frame")
+        ->check(CLI::IsMember({"global", "frame"}));
+    cmd->add_option("--colormap", a->colormap, "ply/obj colours: viridis | coolwarm")
+        ->check(CLI::IsMember({"viridis", "coolwarm"}));
+    cmd->add_flag("--no-color", a->noColor, "ply/obj: no vertex colours");
+    cmd->add_flag("--ascii", a->ascii, "vtp: ASCII data arrays instead of base64");
+    cmd->add_flag("-v,--verbose", a->verbose, "Print counts, zoom and time taken");
+    return [a] { return runExport(*a); };
+}
+
+}  // namespace stripview::app

@@ -1,0 +1,381 @@
+#include "chain/mesh_export.hpp"
+
+#include <charconv>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string_view>
+
+namespace stripview {
+
+namespace {
+
+constexpr size_t kChunk = 1 << 20;  // bytes handed to put at a time
+constexpr size_t kMaxVertices = size_t(std::numeric_limits<int32_t>::max());  // PLY int, VTP Int32
+
+// Output buffered into ~1 MiB pieces; numbers little-endian whatever the host is.
+class Out {
+public:
+    explicit Out(const PutBytes& put) : put_(put) { buf_.reserve(kChunk + 4096); }
+    ~Out() = default;
+
+    void text(std::string_view s) {
+        buf_.append(s);
+        if (buf_.size() >= kChunk) flush();
+    }
+    void byte(uint8_t b) { buf_.push_back(char(b)); }
+    void u32(uint32_t u) {
+        const char b[4] = {char(u & 0xff), char((u >> 8) & 0xff), char((u >> 16) & 0xff), char(u >> 24)};
+        buf_.append(b, 4);
+    }
+    void f32(float v) {
+        uint32_t u;
+        std::memcpy(&u, &v, 4);
+        u32(u);
+    }
+    // The shortest text that reads back to the same value.
+    template <class T>
+    void num(T v) {
+        char b[40];
+        const auto r = std::to_chars(b, b + sizeof b, v);
+        buf_.append(b, r.ptr);
+    }
+    void endRecord() {
+        if (buf_.size() >= kChunk) flush();
+    }
+    void flush() {
+        if (!buf_.empty()) put_(buf_);
+        buf_.clear();
+    }
+    std::string& buffer() { return buf_; }
+
+private:
+    const PutBytes& put_;
+    std::string buf_;
+};
+
+// One base64 stream into Out: bytes are grouped in threes across calls, so a header and the
+// values that follow it are encoded together, as VTK's writer does.
+class Base64 {
+public:
+    explicit Base64(Out& out) : out_(out) {}
+    void byte(uint8_t b) {
+        pending_[n_++] = b;
+        if (n_ == 3) emit();
+    }
+    void u32(uint32_t u) {
+        for (int i = 0; i < 4; ++i) byte(uint8_t(u >> (8 * i)));
+    }
+    void u64(uint64_t u) {
+        for (int i = 0; i < 8; ++i) byte(uint8_t(u >> (8 * i)));
+    }
+    void value(float v) {
+        uint32_t u;
+        std::memcpy(&u, &v, 4);
+        u32(u);
+    }
+    void value(int32_t v) { u32(uint32_t(v)); }
+    // Pads the last group with '=' (one or two bytes left over).
+    void finish() {
+        if (n_ == 0) return;
+        for (size_t i = n_; i < 3; ++i) pending_[i] = 0;
+        char c[4];
+        encode(c);
+        for (size_t i = n_ + 1; i < 4; ++i) c[i] = '=';
+        out_.buffer().append(c, 4);
+        n_ = 0;
+    }
+
+private:
+    void encode(char c[4]) const {
+        static const char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        const uint32_t v = uint32_t(pending_[0]) << 16 | uint32_t(pending_[1]) << 8 | pending_[2];
+        c[0] = kAlphabet[v >> 18];
+        c[1] = kAlphabet[(v >> 12) & 63];
+        c[2] = kAlphabet[(v >> 6) & 63];
+        c[3] = kAlphabet[v & 63];
+    }
+    void emit() {
+        char c[4];
+        encode(c);
+        out_.buffer().append(c, 4);
+        n_ = 0;
+        if (++groups_ % 4096 == 0) out_.endRecord();
+    }
+    Out& out_;
+    uint8_t pending_[3] = {0, 0, 0};
+    size_t n_ = 0, groups_ = 0;
+};
+
+// Header comments are single lines.
+std::string oneLine(const std::string& s) {
+    std::string r = s;
+    for (char& c : r)
+        if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+    return r;
+}
+
+std::string xmlEscape(const std::string& s) {
+    std::string r;
+    for (char c : oneLine(s)) switch (c) {
+            case '&': r += "&amp;"; break;
+            case '<': r += "&lt;"; break;
+            case '>': r += "&gt;"; break;
+            case '"': r += "&quot;"; break;
+            case '\'': r += "&apos;"; break;
+            default: r += c;
+        }
+    return r;
+}
+
+// XML comments may not hold "--".
+std::string xmlComment(const std::string& s) {
+    std::string r = oneLine(s);
+    for (size_t i = r.find("--"); i != std::string::npos; i = r.find("--", i)) r[i + 1] = ' ';
+    return r;
+}
+
+std::string numberText(double v) {
+    char b[40];
+    const auto r = std::to_chars(b, b + sizeof b, v);
+    return std::string(b, r.ptr);
+}
+
+std::string fieldLabel(const MeshExportMeta& meta) {
+    return oneLine(meta.fieldName) + (meta.fieldUnit.empty() ? "" : " [" + oneLine(meta.fieldUnit) + "]");
+}
+
+std::string describe(const MeshExportMeta& meta) {
+    return oneLine(meta.source) + ", t = " + numberText(meta.time) + " s, zoom " + numberText(meta.zoom);
+}
+
+void check(const DeformedMesh& m, const char* writer) {
+    const size_t n = m.vertexCount();
+    auto fail = [&](const std::string& what) { throw std::invalid_argument(std::string(writer) + ": " + what); };
+    if (m.normals.size() != n || m.field.size() != n || m.plate.size() != n)
+        fail("normals, field and plate must have one entry per vertex");
+    if (!m.colors.empty() && m.colors.size() != n) fail("colors must be empty or one per vertex");
+    if (m.triangles.size() % 3 != 0) fail("triangles must hold 3 indices each");
+    if (n > kMaxVertices) fail(std::to_string(n) + " vertices are more than 2^31 - 1");
+    if (m.triangles.size() > kMaxVertices) fail("more than 2^31 - 1 triangle indices");
+    for (uint32_t i : m.triangles)
+        if (i >= n) fail("triangle index " + std::to_string(i) + " past the last vertex");
+}
+
+uint8_t colorByte(float c) {
+    const float v = c < 0 ? 0 : c > 1 ? 1 : c;
+    return uint8_t(v * 255.0f + 0.5f);
+}
+
+template <class T, class Get>
+void dataArray(Out& o, const char* type, const std::string& name, int components, size_t values, VtpEncoding enc,
+               const Get& get) {
+    o.text("        <DataArray type=\"");
+    o.text(type);
+    o.text("\" Name=\"" + xmlEscape(name) + "\"");
+    if (components > 1) o.text(" NumberOfComponents=\"" + std::to_string(components) + "\"");
+    o.text(enc == VtpEncoding::Ascii ? " format=\"ascii\">\n" : " format=\"binary\">\n");
+    if (enc == VtpEncoding::Base64) {
+        Base64 b(o);
+        b.u64(uint64_t(values) * sizeof(T));
+        for (size_t i = 0; i < values; ++i) b.value(T(get(i)));
+        b.finish();
+        o.text("\n");
+    } else {
+        const size_t perLine = components > 1 ? size_t(components) : 9;
+        for (size_t i = 0; i < values; ++i) {
+            o.num(T(get(i)));
+            o.byte((i + 1) % perLine == 0 || i + 1 == values ? '\n' : ' ');
+            o.endRecord();
+        }
+    }
+    o.text("        </DataArray>\n");
+}
+
+}  // namespace
+
+DeformedMesh deformPlates(const ChainInfo& info, const std::vector<Mesh>& typeMeshes,
+                          const std::vector<StripState>& states, double zoom, const DeformOptions& options,
+                          const std::function<void(size_t done, size_t total)>& progress) {
+    if (states.size() != info.plateCount())
+        throw std::invalid_argument("deformPlates: " + std::to_string(states.size()) + " states for " +
+                                    std::to_string(info.plateCount()) + " plates");
+    if (typeMeshes.size() != info.types.size())
+        throw std::invalid_argument("deformPlates: " + std::to_string(typeMeshes.size()) + " meshes for " +
+                                    std::to_string(info.types.size()) + " plate types");
+    size_t vertices = 0, indices = 0;
+    for (size_t i = 0; i < states.size(); ++i) {
+        if (info.plateType[i] >= typeMeshes.size())
+            throw std::invalid_argument("deformPlates: plate " + std::to_string(i) + " has no plate type");
+        if (!isFinite(states[i])) continue;
+        vertices += typeMeshes[info.plateType[i]].vertexCount();
+        indices += typeMeshes[info.plateType[i]].indices.size();
+    }
+    if (vertices > kMaxVertices)
+        throw std::invalid_argument("deformPlates: " + std::to_string(vertices) + " vertices are more than 2^31 - 1");
+
+    DeformedMesh m;
+    m.positions.reserve(vertices);
+    m.normals.reserve(vertices);
+    m.field.reserve(vertices);
+    m.plate.reserve(vertices);
+    m.triangles.reserve(indices);
+    for (size_t i = 0; i < states.size(); ++i) {
+        if (isFinite(states[i])) {
+            const Mesh& mesh = typeMeshes[info.plateType[i]];
+            const double l = info.types[info.plateType[i]].pitch;
+            const StripFrame<double> f = prepareStrip(states[i], l, zoom);
+            const uint32_t base = uint32_t(m.positions.size());
+            for (size_t v = 0; v < mesh.vertexCount(); ++v) {
+                const DeformedVertex<double> d =
+                    deformVertex(f, l, glm::dvec3(mesh.positions[v]), glm::dvec3(mesh.normals[v]), options);
+                m.positions.emplace_back(d.position);
+                m.normals.emplace_back(d.normal);
+                m.field.push_back(float(d.field));
+                m.plate.push_back(uint32_t(i));
+            }
+            for (uint32_t index : mesh.indices) m.triangles.push_back(base + index);
+        }
+        if (progress) progress(i + 1, states.size());
+    }
+    return m;
+}
+
+MeshFormat parseMeshFormat(const std::string& name) {
+    if (name == "ply") return MeshFormat::Ply;
+    if (name == "obj") return MeshFormat::Obj;
+    if (name == "vtp") return MeshFormat::Vtp;
+    throw std::invalid_argument("expected ply|obj|vtp, got '" + name + "'");
+}
+
+const char* meshFormatName(MeshFormat format) {
+    switch (format) {
+        case MeshFormat::Ply: return "ply";
+        case MeshFormat::Obj: return "obj";
+        case MeshFormat::Vtp: return "vtp";
+    }
+    return "?";
+}
+
+void writePly(const DeformedMesh& m, const MeshExportMeta& meta, const PutBytes& put) {
+    check(m, "writePly");
+    const bool colors = !m.colors.empty();
+    Out o(put);
+    o.text("ply\nformat binary_little_endian 1.0\ncomment stripview: " + describe(meta) + "\ncomment field: " +
+           fieldLabel(meta) + " (the vertex property \"field\")\nelement vertex " +
+           std::to_string(m.vertexCount()) +
+           "\nproperty float x\nproperty float y\nproperty float z\n"
+           "property float nx\nproperty float ny\nproperty float nz\n"
+           "property float field\nproperty int plate\n");
+    if (colors) o.text("property uchar red\nproperty uchar green\nproperty uchar blue\n");
+    o.text("element face " + std::to_string(m.triangleCount()) +
+           "\nproperty list uchar int vertex_indices\nend_header\n");
+    for (size_t i = 0; i < m.vertexCount(); ++i) {
+        for (int k = 0; k < 3; ++k) o.f32(m.positions[i][k]);
+        for (int k = 0; k < 3; ++k) o.f32(m.normals[i][k]);
+        o.f32(m.field[i]);
+        o.u32(m.plate[i]);
+        if (colors)
+            for (int k = 0; k < 3; ++k) o.byte(colorByte(m.colors[i][k]));
+        o.endRecord();
+    }
+    for (size_t t = 0; t < m.triangleCount(); ++t) {
+        o.byte(3);
+        for (int k = 0; k < 3; ++k) o.u32(m.triangles[3 * t + size_t(k)]);
+        o.endRecord();
+    }
+    o.flush();
+}
+
+void writeObj(const DeformedMesh& m, const MeshExportMeta& meta, const PutBytes& put) {
+    check(m, "writeObj");
+    const bool colors = !m.colors.empty();
+    Out o(put);
+    o.text("# stripview: " + describe(meta) + "\n# field: " + fieldLabel(meta) +
+           (colors ? " in the vertex colours (v x y z r g b)\n" : " (not written: OBJ has no vertex scalars)\n") +
+           "# " + std::to_string(m.vertexCount()) + " vertices, " + std::to_string(m.triangleCount()) +
+           " triangles, one group per plate\no stripview\n");
+    for (size_t i = 0; i < m.vertexCount(); ++i) {
+        o.text("v");
+        for (int k = 0; k < 3; ++k) o.byte(' '), o.num(m.positions[i][k]);
+        if (colors)
+            for (int k = 0; k < 3; ++k) o.byte(' '), o.num(m.colors[i][k]);
+        o.byte('\n');
+        o.endRecord();
+    }
+    for (size_t i = 0; i < m.vertexCount(); ++i) {
+        o.text("vn");
+        for (int k = 0; k < 3; ++k) o.byte(' '), o.num(m.normals[i][k]);
+        o.byte('\n');
+        o.endRecord();
+    }
+    for (size_t t = 0; t < m.triangleCount(); ++t) {
+        if (t == 0 || m.trianglePlate(t) != m.trianglePlate(t - 1)) {
+            o.text("g plate_");
+            o.num(m.trianglePlate(t));
+            o.byte('\n');
+        }
+        o.byte('f');
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t v = m.triangles[3 * t + size_t(k)] + 1;
+            o.byte(' ');
+            o.num(v);
+            o.text("//");
+            o.num(v);
+        }
+        o.byte('\n');
+        o.endRecord();
+    }
+    o.flush();
+}
+
+void writeVtp(const DeformedMesh& m, const MeshExportMeta& meta, const PutBytes& put, VtpEncoding enc) {
+    check(m, "writeVtp");
+    const std::string field = meta.fieldName.empty() ? "field" : meta.fieldName;
+    const size_t nv = m.vertexCount(), nt = m.triangleCount();
+    Out o(put);
+    o.text("<?xml version=\"1.0\"?>\n<!-- stripview: " + xmlComment(describe(meta) + "; field: " + fieldLabel(meta)) +
+           " -->\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+           "  <PolyData>\n    <FieldData>\n"
+           "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">" +
+           numberText(meta.time) +
+           "</DataArray>\n    </FieldData>\n"
+           "    <Piece NumberOfPoints=\"" + std::to_string(nv) +
+           "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" + std::to_string(nt) +
+           "\">\n      <PointData Scalars=\"" + xmlEscape(field) + "\" Normals=\"Normals\">\n");
+    dataArray<float>(o, "Float32", "Normals", 3, 3 * nv, enc, [&](size_t i) { return m.normals[i / 3][int(i % 3)]; });
+    dataArray<float>(o, "Float32", field, 1, nv, enc, [&](size_t i) { return m.field[i]; });
+    o.text("      </PointData>\n      <CellData Scalars=\"plate\">\n");
+    dataArray<int32_t>(o, "Int32", "plate", 1, nt, enc, [&](size_t t) { return m.trianglePlate(t); });
+    o.text("      </CellData>\n      <Points>\n");
+    dataArray<float>(o, "Float32", "Points", 3, 3 * nv, enc, [&](size_t i) { return m.positions[i / 3][int(i % 3)]; });
+    o.text("      </Points>\n      <Polys>\n");
+    dataArray<int32_t>(o, "Int32", "connectivity", 1, 3 * nt, enc, [&](size_t i) { return m.triangles[i]; });
+    dataArray<int32_t>(o, "Int32", "offsets", 1, nt, enc, [&](size_t t) { return 3 * (t + 1); });
+    o.text("      </Polys>\n    </Piece>\n  </PolyData>\n</VTKFile>\n");
+    o.flush();
+}
+
+void writePvd(const std::vector<PvdEntry>& entries, const PutBytes& put) {
+    Out o(put);
+    o.text("<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+           "  <Collection>\n");
+    for (const PvdEntry& e : entries)
+        o.text("    <DataSet timestep=\"" + numberText(e.time) + "\" group=\"\" part=\"0\" file=\"" + xmlEscape(e.file) +
+               "\"/>\n");
+    o.text("  </Collection>\n</VTKFile>\n");
+    o.flush();
+}
+
+void exportMesh(const std::string& path, MeshFormat format, const DeformedMesh& mesh, const MeshExportMeta& meta,
+                VtpEncoding encoding) {
+    writeAtomically(path, [&](const PutBytes& put) {
+        switch (format) {
+            case MeshFormat::Ply: writePly(mesh, meta, put); break;
+            case MeshFormat::Obj: writeObj(mesh, meta, put); break;
+            case MeshFormat::Vtp: writeVtp(mesh, meta, put, encoding); break;
+        }
+    });
+}
+
+}  // namespace stripview

@@ -1,0 +1,109 @@
+// The deformed chain as one triangle mesh, and writers that take it to other tools: PLY and OBJ
+// for Blender, VTK XML PolyData (.vtp) and a .pvd time collection for ParaView.
+//
+// How to use:
+//   std::vector<Mesh> meshes = ...;                     // one per plate type (makePlateMesh)
+//   DeformedMesh m = deformPlates(info, meshes, states, zoom, DeformOptions{});
+//   MeshExportMeta meta;                                // field name, time, zoom for the headers
+//   exportMesh("chain.ply", MeshFormat::Ply, m, meta);  // all or nothing (writeAtomically)
+//   writeVtp(m, meta, put);                             // or any writer into any PutBytes
+//
+// deformPlates runs the CPU core (prepareStrip with the zoom, deformVertex on every vertex of
+// the plate type's mesh), so what a file holds is what the reference kinematics computes.
+// Plates whose state is not finite are left out (findInvalidPlates names them for a warning).
+//
+// The layouts (every number little-endian, positions in metres):
+//
+// * PLY, binary_little_endian 1.0:
+//     comment stripview: <source>, t = <time> s, zoom <K>
+//     comment field: <name> [<unit>]     (the values are the vertex property "field")
+//     element vertex N
+//     property float x, y, z, nx, ny, nz, field   (one line each)
+//     property int plate                          (index of the plate in the chain)
+//     property uchar red, green, blue             (only when the mesh has colours)
+//     element face M
+//     property list uchar int vertex_indices      (always 3)
+//     end_header
+//   then N vertex records of 32 (35 with colours) bytes and M face records of 13 bytes.
+// * OBJ: comments (source, time, zoom, field, counts), "o stripview", then every vertex as
+//   "v x y z" ("v x y z r g b", colours 0..1, when the mesh has them), every normal "vn",
+//   and the faces "f a//a b//b c//c" (1-based), a "g plate_<i>" line before each plate's faces.
+//   OBJ has no per-vertex scalars: the field is in the colours only.
+// * VTP, VTKFile type="PolyData" version="1.0" header_type="UInt64": FieldData TimeValue (the
+//   time, so ParaView shows it), one Piece with Points (Float32 x3), PointData "Normals"
+//   (Float32 x3) and the field under its own name (Float32), CellData "plate" (Int32), and Polys
+//   connectivity + offsets (Int32, offsets are the ends of each triangle: 3, 6, 9, ...). Data
+//   arrays are format="binary" (base64 of a UInt64 byte count followed by the values, encoded
+//   as one stream, as VTK's writer does) or format="ascii".
+// * PVD: VTKFile type="Collection" with one <DataSet timestep="t" group="" part="0" file="..."/>
+//   per entry, in the order given.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "chain/chain.hpp"
+#include "chain/mesh.hpp"
+#include "chain/results_file.hpp"
+
+namespace stripview {
+
+// Every plate's deformed vertices, plate after plate. Each plate keeps its own vertices (no
+// welding between plates), so `plate` per vertex also gives the plate of every triangle.
+struct DeformedMesh {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;    // unit
+    std::vector<float> field;
+    std::vector<uint32_t> plate;       // per vertex: index of its plate in the chain
+    std::vector<uint32_t> triangles;   // 3 vertex indices each, counter-clockwise from outside
+    std::vector<glm::vec3> colors;     // empty, or sRGB 0..1 per vertex (PLY and OBJ write them)
+
+    size_t vertexCount() const { return positions.size(); }
+    size_t triangleCount() const { return triangles.size() / 3; }
+    uint32_t trianglePlate(size_t t) const { return plate[triangles[3 * t]]; }
+};
+
+// The mesh of every plate with a finite state, deformed at `zoom`: typeMeshes[info.plateType[i]]
+// with l = that type's pitch. Throws std::invalid_argument when states or typeMeshes do not
+// match info. progress(done, total) is called after each plate.
+DeformedMesh deformPlates(const ChainInfo& info, const std::vector<Mesh>& typeMeshes,
+                          const std::vector<StripState>& states, double zoom, const DeformOptions& options,
+                          const std::function<void(size_t done, size_t total)>& progress = {});
+
+// What the headers say about the mesh.
+struct MeshExportMeta {
+    std::string source = "stripview";  // the chain it came from
+    std::string fieldName = "field", fieldUnit;
+    double time = 0;                   // seconds
+    double zoom = 1;
+};
+
+enum class MeshFormat { Ply, Obj, Vtp };
+enum class VtpEncoding { Base64, Ascii };
+
+// "ply" | "obj" | "vtp" (the extension, lower case); throws std::invalid_argument otherwise.
+MeshFormat parseMeshFormat(const std::string& name);
+const char* meshFormatName(MeshFormat format);
+
+// Each writer produces the whole file through put, in pieces of about 1 MiB. Throws
+// std::invalid_argument for a mesh whose arrays do not match (or more than 2^31 vertices).
+void writePly(const DeformedMesh& mesh, const MeshExportMeta& meta, const PutBytes& put);
+void writeObj(const DeformedMesh& mesh, const MeshExportMeta& meta, const PutBytes& put);
+void writeVtp(const DeformedMesh& mesh, const MeshExportMeta& meta, const PutBytes& put,
+              VtpEncoding encoding = VtpEncoding::Base64);
+
+struct PvdEntry {
+    double time = 0;
+    std::string file;  // relative to the .pvd (ParaView resolves it from there)
+};
+void writePvd(const std::vector<PvdEntry>& entries, const PutBytes& put);
+
+// The writer for `format` into path, through writeAtomically: a failure leaves no partial file.
+void exportMesh(const std::string& path, MeshFormat format, const DeformedMesh& mesh, const MeshExportMeta& meta,
+                VtpEncoding encoding = VtpEncoding::Base64);
+
+}  // namespace stripview

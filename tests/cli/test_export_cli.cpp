@@ -1,0 +1,326 @@
+// `stripview export` as a user runs it: the files it writes read back by the independent readers
+// of support/mesh_readers.hpp and compared with the CPU core on the same results file, the
+// --all-frames collection, exit codes and one-line messages, and no output left by a failure.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "chain/demo_chain.hpp"
+#include "chain/plate_mesh.hpp"
+#include "chain/results_file.hpp"
+#include "support/mesh_readers.hpp"
+#include "support/run_process.hpp"
+
+using namespace stripview;
+using stripview::test::runStripview;
+using stripview::test::shellQuote;
+namespace t = stripview::test;
+
+namespace {
+
+const char* kCsv =
+    "# field,stress,MPa\n"
+    "# plate_type,outer,0.0087,0.0137,0.006,0.0014,0.0104,0.003\n"
+    "# plate_type,inner,0.0081,0.0129,0.006,0.0014,0.0098,0.003\n"
+    "frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1,f0,g0,f1,g1\n"
+    "0,0,0,-0.00435,0,0,0.00435087,0,0,0,0.0001,1e-4,-1e-4,10,0,12,0\n"
+    "0,1,1,0.00435,0,0,0.012450405,0,0,0.1,0.1,0,2e-4,5,0,6,0\n"
+    "0.001,0,0,-0.00435,0.0001,0,0.004350435,0.0001,0,0,0.0002,1e-4,-1e-4,11,0,13,0\n"
+    "0.001,1,1,0.00435,0.0001,0,0.01244919,0.0001,0,0,nan,0,0,5,0,6,0\n";
+
+struct TempDir {
+    std::string path;
+    TempDir() {
+        char d[] = "/tmp/stripview-export-XXXXXX";
+        path = mkdtemp(d) ? d : "";
+    }
+    ~TempDir() { std::system(("rm -rf " + shellQuote(path)).c_str()); }
+    std::string file(const std::string& name, const std::string& content) const {
+        std::ofstream(path + "/" + name, std::ios::binary) << content;
+        return path + "/" + name;
+    }
+    std::string operator/(const std::string& name) const { return path + "/" + name; }
+    std::set<std::string> names() const {
+        std::set<std::string> r;
+        for (const auto& e : std::filesystem::directory_iterator(path)) r.insert(e.path().filename().string());
+        return r;
+    }
+};
+
+bool exists(const std::string& p) {
+    struct stat st {};
+    return ::stat(p.c_str(), &st) == 0;
+}
+
+// The small demo file of the task: 50 links x 2 plates, 3 frames.
+std::string smallDemo(const TempDir& d) {
+    const std::string svr = d / "x.svr";
+    const auto r = runStripview("demo -o " + shellQuote(svr) + " --links 50 --across 2 --frames 3");
+    EXPECT_EQ(r.status, 0) << r.err;
+    return svr;
+}
+
+size_t meshVertices(const ChainInfo& info, const char* preset) {
+    std::vector<size_t> perType;
+    for (const PlateType& type : info.types) perType.push_back(makePlateMesh(type, tessellation(preset)).vertexCount());
+    size_t n = 0;
+    for (uint32_t type : info.plateType) n += perType[type];
+    return n;
+}
+
+t::XmlElement readXmlFile(const std::string& path) {
+    t::XmlElement root;
+    EXPECT_EQ(t::parseXml(t::readFileBytes(path), root), "") << path;
+    return root;
+}
+
+const t::XmlElement& piece(const t::XmlElement& vtp) {
+    static const t::XmlElement none;
+    const t::XmlElement* poly = vtp.child("PolyData");
+    return poly && poly->child("Piece") ? *poly->child("Piece") : none;
+}
+
+double timeValue(const t::XmlElement& vtp) {
+    std::vector<double> v;
+    const t::XmlElement* fd = vtp.child("PolyData") ? vtp.child("PolyData")->child("FieldData") : nullptr;
+    if (!fd || !fd->child("DataArray") || t::vtkArrayValues(*fd->child("DataArray"), v) != "" || v.size() != 1) return NAN;
+    return v[0];
+}
+
+void expectOneLineError(const t::ProcessResult& r, const std::string& part) {
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+}  // namespace
+
+// The PLY of frame 1 of a results file holds, vertex for vertex, the CPU core's deformation of
+// the coarse plate meshes with the file's states at zoom 50.
+TEST(ExportCli, PlyOfAResultsFileIsTheCoreResult) {
+    TempDir d;
+    const std::string svr = smallDemo(d), ply = d / "a.ply";
+    const auto r = runStripview("export " + shellQuote(svr) + " --frame 1 --zoom 50 --tessellation coarse -o " +
+                                shellQuote(ply));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err, "");
+    EXPECT_FALSE(exists(ply + ".tmp"));
+
+    auto file = ResultsFile::open(svr);
+    const ChainInfo& info = file->info();
+    std::vector<StripState> states;
+    file->readFrame(1, states);
+    std::vector<Mesh> meshes;
+    for (const PlateType& type : info.types) meshes.push_back(makePlateMesh(type, tessellation("coarse")));
+
+    const t::PlyFile f = t::readPly(t::readFileBytes(ply));
+    ASSERT_EQ(f.error, "");
+    EXPECT_EQ(f.bytesLeft, 0u);
+    ASSERT_EQ(f.elements.size(), 2u);
+    ASSERT_EQ(f.elements[0].count, meshVertices(info, "coarse"));
+    ASSERT_EQ(f.vertex.count("red"), 1u) << "colours by default";
+    EXPECT_NE(f.comments.at(0).find("zoom 50"), std::string::npos);
+    EXPECT_NE(f.comments.at(1).find("stress [MPa]"), std::string::npos);
+    size_t v = 0, faces = 0;
+    for (uint32_t p = 0; p < info.plateCount(); ++p) {
+        const Mesh& mesh = meshes[info.plateType[p]];
+        const double l = info.types[info.plateType[p]].pitch;
+        const StripFrame<double> frame = prepareStrip(states[p], l, 50);
+        for (size_t i = 0; i < mesh.vertexCount(); ++i, ++v) {
+            const DeformedVertex<double> c =
+                deformVertex(frame, l, glm::dvec3(mesh.positions[i]), glm::dvec3(mesh.normals[i]), DeformOptions{});
+            ASSERT_EQ(float(f.vertex.at("x")[v]), float(c.position.x)) << p << " " << i;
+            ASSERT_EQ(float(f.vertex.at("y")[v]), float(c.position.y));
+            ASSERT_EQ(float(f.vertex.at("z")[v]), float(c.position.z));
+            ASSERT_EQ(float(f.vertex.at("nx")[v]), float(c.normal.x));
+            ASSERT_EQ(float(f.vertex.at("field")[v]), float(c.field));
+            ASSERT_EQ(f.vertex.at("plate")[v], double(p));
+        }
+        faces += mesh.triangleCount();
+    }
+    EXPECT_EQ(f.elements[1].count, faces);
+}
+
+TEST(ExportCli, ObjAndVtpOfOneTime) {
+    TempDir d;
+    const std::string svr = smallDemo(d);
+    const size_t vertices = meshVertices(ResultsFile::open(svr)->info(), "coarse");
+
+    auto r = runStripview("export " + shellQuote(svr) + " --time 0.5 --tessellation coarse --zoom 0 -o " +
+                          shellQuote(d / "a.obj"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const t::ObjFile obj = t::readObj(t::readFileBytes(d / "a.obj"));
+    ASSERT_EQ(obj.error, "");
+    EXPECT_EQ(obj.v.size(), vertices);
+    EXPECT_EQ(obj.vn.size(), vertices);
+    EXPECT_EQ(obj.v.at(0).size(), 6u) << "colours by default";
+    EXPECT_EQ(obj.groups.size(), 100u);
+    EXPECT_NE(obj.comments.at(0).find("t = 0.5 s, zoom 0"), std::string::npos) << obj.comments.at(0);
+
+    r = runStripview("export " + shellQuote(svr) + " --no-color --tessellation coarse -o " + shellQuote(d / "b.obj"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(t::readObj(t::readFileBytes(d / "b.obj")).v.at(0).size(), 3u);
+
+    for (const char* extra : {"", "--ascii"}) {
+        SCOPED_TRACE(extra);
+        r = runStripview("export " + shellQuote(svr) + " --time 0.5 --tessellation coarse " + extra + " -o " +
+                         shellQuote(d / "a.vtp"));
+        ASSERT_EQ(r.status, 0) << r.err;
+        const t::XmlElement vtp = readXmlFile(d / "a.vtp");
+        EXPECT_EQ(piece(vtp).attr("NumberOfPoints"), std::to_string(vertices));
+        EXPECT_EQ(timeValue(vtp), 0.5);
+        const t::XmlElement* pointData = piece(vtp).child("PointData");
+        ASSERT_NE(pointData, nullptr);
+        std::set<std::string> names;
+        for (const t::XmlElement* a : pointData->all("DataArray")) {
+            names.insert(a->attr("Name"));
+            EXPECT_EQ(a->attr("format"), *extra ? "ascii" : "binary");
+        }
+        EXPECT_EQ(names, (std::set<std::string>{"Normals", "stress"}));
+    }
+    // --format names the format whatever the file is called.
+    r = runStripview("export " + shellQuote(svr) + " --format vtp --tessellation coarse -o " + shellQuote(d / "mesh.xml"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(piece(readXmlFile(d / "mesh.xml")).attr("NumberOfPoints"), std::to_string(vertices));
+}
+
+TEST(ExportCli, NoInputIsTheDemoChain) {
+    TempDir d;
+    const auto r = runStripview("export --tessellation coarse --zoom auto -o " + shellQuote(d / "demo.vtp"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const t::XmlElement vtp = readXmlFile(d / "demo.vtp");
+    const DemoChain demo{DemoParams{}};
+    EXPECT_EQ(demo.info().plateCount(), 1000u);
+    EXPECT_EQ(piece(vtp).attr("NumberOfPoints"), std::to_string(meshVertices(demo.info(), "coarse")));
+}
+
+TEST(ExportCli, AllFramesWritesOneVtpPerFrameAndTheCollection) {
+    TempDir d;
+    const std::string svr = smallDemo(d), pvd = d / "run.pvd";
+    const auto r = runStripview("export " + shellQuote(svr) + " --all-frames --zoom auto --tessellation coarse -o " +
+                                shellQuote(pvd));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(d.names(), (std::set<std::string>{"x.svr", "run.pvd", "run_0.vtp", "run_1.vtp", "run_2.vtp"}));
+
+    const ChainInfo info = ResultsFile::open(svr)->info();
+    const t::XmlElement root = readXmlFile(pvd);
+    EXPECT_EQ(root.attr("type"), "Collection");
+    ASSERT_NE(root.child("Collection"), nullptr);
+    const auto sets = root.child("Collection")->all("DataSet");
+    ASSERT_EQ(sets.size(), info.frameCount());
+    std::set<std::string> zooms;
+    for (size_t k = 0; k < sets.size(); ++k) {
+        SCOPED_TRACE(k);
+        const double time = std::stod(sets[k]->attr("timestep"));
+        EXPECT_EQ(time, info.frameTimes[k]);
+        if (k > 0) {
+            EXPECT_GT(time, std::stod(sets[k - 1]->attr("timestep")));
+        }
+        EXPECT_EQ(sets[k]->attr("file"), "run_" + std::to_string(k) + ".vtp");
+        const std::string text = t::readFileBytes(d / sets[k]->attr("file"));
+        const t::XmlElement vtp = readXmlFile(d / sets[k]->attr("file"));
+        EXPECT_EQ(piece(vtp).attr("NumberOfPoints"), std::to_string(meshVertices(info, "coarse")));
+        EXPECT_EQ(timeValue(vtp), info.frameTimes[k]);
+        const size_t z = text.find("zoom ");
+        zooms.insert(text.substr(z, text.find(';', z) - z));
+    }
+    // One zoom for the whole run (the auto zoom of the most deformed frame), not 100.
+    EXPECT_EQ(zooms.size(), 1u);
+    EXPECT_EQ(zooms.count("zoom 100"), 0u);
+}
+
+TEST(ExportCli, PlatesThatAreNotFiniteAreSkippedWithAWarning) {
+    TempDir d;
+    const std::string csv = d.file("nan.csv", kCsv);
+    const auto r = runStripview("export " + shellQuote(csv) + " --frame 1 -o " + shellQuote(d / "a.ply"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "stripview export: warning: " + csv + ": frame 1, plate 1: phi1 is NaN (skipped)\n");
+    const t::PlyFile f = t::readPly(t::readFileBytes(d / "a.ply"));
+    ASSERT_EQ(f.error, "");
+    PlateType outer;
+    outer.pitch = 0.0087;
+    outer.length = 0.0137;
+    outer.windowLength = 0.0104;
+    EXPECT_EQ(f.elements.at(0).count, makePlateMesh(outer, tessellation("default")).vertexCount());
+    EXPECT_EQ(std::set<double>(f.vertex.at("plate").begin(), f.vertex.at("plate").end()), std::set<double>{0});
+}
+
+TEST(ExportCli, BadInputExitsWithTwoAndWritesNothing) {
+    TempDir d;
+    const std::string svr = smallDemo(d), csv = d.file("bad.csv", "not,a,results,file\n");
+    const std::string in = shellQuote(svr);
+    const std::pair<std::string, std::string> cases[] = {
+        {in + " --format stl -o " + shellQuote(d / "a.ply"), "--format: expected ply|obj|vtp, got 'stl'"},
+        {in + " --all-frames -o " + shellQuote(d / "a.ply"), "--all-frames: writes .vtp files and a .pvd collection, not --format ply"},
+        {in + " --all-frames --format ply -o " + shellQuote(d / "a.pvd"), "--all-frames: writes .vtp files"},
+        {in + " --all-frames -o " + shellQuote(d / "a.vtp"), "--all-frames: -o names the .pvd collection"},
+        {in + " -o " + shellQuote(d / "a.pvd"), "a.pvd: a .pvd collection needs --all-frames"},
+        {in + " -o " + shellQuote(d / "a.stl"), "a.stl: cannot tell the format"},
+        {in + " --format ply -o " + shellQuote(d / "a.obj"), "a.obj does not end in .ply (--format ply)"},
+        {in + " --frame 3 -o " + shellQuote(d / "a.ply"), "--frame: 3 is past the last frame 2"},
+        {in + " --zoom big -o " + shellQuote(d / "a.ply"), "--zoom: expected a factor >= 0 or 'auto', got 'big'"},
+        {in + " --ascii -o " + shellQuote(d / "a.ply"), "--ascii: only for vtp"},
+        {in + " --auto-fraction 2 --zoom auto -o " + shellQuote(d / "a.ply"), "--auto-fraction: must be in (0, 1]"},
+        {shellQuote(d / "missing.svr") + " -o " + shellQuote(d / "a.ply"), "missing.svr: cannot open"},
+        {shellQuote(d.file("junk.svr", "not a results file")) + " -o " + shellQuote(d / "a.vtp"),
+         "junk.svr: not a stripview results file"},
+        {shellQuote(csv) + " --all-frames -o " + shellQuote(d / "a.pvd"), "bad.csv"},
+    };
+    for (const auto& [args, message] : cases) {
+        SCOPED_TRACE(args);
+        expectOneLineError(runStripview("export " + args), message);
+        EXPECT_EQ(d.names(), (std::set<std::string>{"x.svr", "bad.csv", "junk.svr"}));
+    }
+    // CLI11's own checks: exit 2 naming the option.
+    for (const char* args : {"--frame 1 --time 0.1", "--all-frames --frame 1", "--tessellation huge", "--mode odd"}) {
+        SCOPED_TRACE(args);
+        const auto r = runStripview("export " + in + " " + args + " -o " + shellQuote(d / "a.ply"));
+        EXPECT_EQ(r.status, 2);
+        EXPECT_NE(r.err.find(std::string(args).substr(0, std::string(args).find(' '))), std::string::npos) << r.err;
+        EXPECT_FALSE(exists(d / "a.ply"));
+    }
+    const auto noOutput = runStripview("export " + in);
+    EXPECT_EQ(noOutput.status, 2);
+    EXPECT_NE(noOutput.err.find("--output"), std::string::npos) << noOutput.err;
+}
+
+TEST(ExportCli, UnwritableOutputExitsWithOneNamingIt) {
+    TempDir d;
+    const std::string svr = smallDemo(d);
+    for (const char* out : {"/nonexistent-dir/a.ply", "/nonexistent-dir/a.pvd"}) {
+        SCOPED_TRACE(out);
+        const bool all = std::string(out).find(".pvd") != std::string::npos;
+        const auto r = runStripview("export " + shellQuote(svr) + " --tessellation coarse " +
+                                    (all ? "--all-frames " : "") + "-o " + out);
+        EXPECT_EQ(r.status, 1) << r.err;
+        EXPECT_EQ(r.out, "");
+        EXPECT_NE(r.err.find("/nonexistent-dir/a"), std::string::npos) << r.err;
+    }
+    EXPECT_EQ(d.names(), std::set<std::string>{"x.svr"});
+}
+
+// A frame that cannot be put in place (a directory in the way) fails the whole collection:
+// no frame of this run stays, no staged file, and the old .pvd is untouched.
+TEST(ExportCli, FailedAllFramesLeavesNothingOfTheRun) {
+    TempDir d;
+    const std::string svr = smallDemo(d);
+    d.file("run.pvd", "old collection");
+    ASSERT_TRUE(std::filesystem::create_directory(d / "run_1.vtp"));
+    const auto r = runStripview("export " + shellQuote(svr) + " --all-frames --tessellation coarse -o " +
+                                shellQuote(d / "run.pvd"));
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("run_1.vtp"), std::string::npos) << r.err;
+    EXPECT_EQ(d.names(), (std::set<std::string>{"x.svr", "run.pvd", "run_1.vtp"}));
+    EXPECT_EQ(t::readFileBytes(d / "run.pvd"), "old collection");
+}
