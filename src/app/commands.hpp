@@ -24,5 +24,6 @@ CommandRun addRenderCommand(CLI::App& app);
 CommandRun addGalleryCommand(CLI::App& app);
 CommandRun addExportCommand(CLI::App& app);   // export_command.cpp
 CommandRun addViewCommand(CLI::App& app);  // view_command.cpp
+CommandRun addBenchCommand(CLI::App& app);    // bench_command.cpp
 
 }  // namespace stripview::app

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     commands["gallery"] = addGalleryCommand(app);
     commands["export"] = addExportCommand(app);
     commands["view"] = addViewCommand(app);
+    commands["bench"] = addBenchCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 #include "render/strip_renderer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
@@ -17,6 +18,12 @@ namespace {
 constexpr GLuint kPosition = 0, kNormal = 1, kTexcoord = 2, kSlot = 3, kParityPixel = 4;
 constexpr GLuint kFieldPick = 3;  // passthrough.vert
 constexpr size_t kMaxShortIndexVertices = 65535;
+constexpr int kCpuFloats = 10;  // CPU path vertex: position 3, normal 3, field + pick id 2, texcoord 2
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point since) {
+    return std::chrono::duration<double>(Clock::now() - since).count();
+}
 
 const char* requireShader(const char* name) {
     const char* s = shaders::shaderSource(name);
@@ -247,10 +254,12 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         glUniform4f(meshLoc, float(g.l), 0, 0, 0);
 
         // Zoom + chord frame in double, then float rows (the only per-frame data).
+        const auto t0 = Clock::now();
         packed_.resize(ids.size() * kFloatsPerStrip);
         for (size_t k = 0; k < ids.size(); ++k)
             packStrip(prepareStrip(strips.states[ids[k]], g.l, layer.zoom), view.origin,
                       uint32_t(ids[k] + 1), &packed_[k * kFloatsPerStrip]);
+        stats.cpuSeconds += seconds(t0);
 
         const GLsizei stride = GLsizei((instanced_ ? 8 : 9) * sizeof(float));
         g.vertices.bind(GL_ARRAY_BUFFER);
@@ -286,50 +295,63 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
     return stats;
 }
 
+void StripRenderer::ensureCpuIndices(GpuMesh& g) {
+    if (g.cpuCopies != 0) return;
+    g.cpuCopies = int(std::max<size_t>(1, kMaxShortIndexVertices / g.vertexCount));
+    const std::vector<uint16_t> idx = replicatedIndices(g.source, g.cpuCopies);
+    g.cpuIndices = Buffer::create();
+    g.cpuIndices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
+    g.cpuVertices = Buffer::create();
+}
+
+void StripRenderer::deformChunk(const GpuMesh& g, const StripDraw& strips, const size_t* ids, size_t count,
+                                const LayerStyle& layer, const glm::dvec3& origin) {
+    const float l = float(g.l);
+    cpuScratch_.resize(count * g.vertexCount * kCpuFloats);
+    float* out = cpuScratch_.data();
+    for (size_t k = 0; k < count; ++k) {
+        StripFrame<double> fd = prepareStrip(strips.states[ids[k]], g.l, layer.zoom);
+        fd.M -= origin;
+        const StripFrame<float> f = toFloat(fd);
+        const float pick = float(ids[k] + 1);
+        for (size_t i = 0; i < g.vertexCount; ++i) {
+            const DeformedVertex<float> v =
+                deformVertex(f, l, g.source.positions[i], g.source.normals[i], layer.kinematics);
+            const glm::vec2 t = i < g.source.texcoords.size() ? g.source.texcoords[i] : glm::vec2(0);
+            const float row[kCpuFloats] = {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y,
+                                           v.normal.z,   v.field,      pick,         t.x,        t.y};
+            out = std::copy(std::begin(row), std::end(row), out);
+        }
+    }
+}
+
+void StripRenderer::drawCpuChunk(const GpuMesh& g, size_t count) {
+    const GLsizei stride = kCpuFloats * sizeof(float);
+    setAttribute(kPosition, 3, stride, 0);
+    setAttribute(kNormal, 3, stride, 3);
+    setAttribute(kFieldPick, 2, stride, 6);
+    setAttribute(kTexcoord, 2, stride, 8);
+    g.cpuIndices.bind(GL_ELEMENT_ARRAY_BUFFER);
+    glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * count), GL_UNSIGNED_SHORT, nullptr);
+}
+
 DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
                                  const Program&) {
     DrawStats stats;
-    constexpr int kFloats = 10;  // position 3, normal 3, field + pick id 2, texcoord 2
     const auto groups = stripsByMesh(strips);
     for (size_t m = 0; m < groups.size(); ++m) {
         const std::vector<size_t>& ids = groups[m];
         if (ids.empty()) continue;
         GpuMesh& g = meshes_[m];
-        if (g.cpuCopies == 0) {
-            g.cpuCopies = int(std::max<size_t>(1, kMaxShortIndexVertices / g.vertexCount));
-            const std::vector<uint16_t> idx = replicatedIndices(g.source, g.cpuCopies);
-            g.cpuIndices = Buffer::create();
-            g.cpuIndices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
-            g.cpuVertices = Buffer::create();
-        }
-        const float l = float(g.l);
+        ensureCpuIndices(g);
         for (size_t start = 0; start < ids.size(); start += size_t(g.cpuCopies)) {
             const size_t count = std::min(size_t(g.cpuCopies), ids.size() - start);
-            cpuScratch_.resize(count * g.vertexCount * kFloats);
-            float* out = cpuScratch_.data();
-            for (size_t k = 0; k < count; ++k) {
-                StripFrame<double> fd = prepareStrip(strips.states[ids[start + k]], g.l, layer.zoom);
-                fd.M -= view.origin;
-                const StripFrame<float> f = toFloat(fd);
-                const float pick = float(ids[start + k] + 1);
-                for (size_t i = 0; i < g.vertexCount; ++i) {
-                    const DeformedVertex<float> v =
-                        deformVertex(f, l, g.source.positions[i], g.source.normals[i], layer.kinematics);
-                    const glm::vec2 t = i < g.source.texcoords.size() ? g.source.texcoords[i] : glm::vec2(0);
-                    const float row[kFloats] = {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y,
-                                                v.normal.z,   v.field,      pick,         t.x,        t.y};
-                    out = std::copy(std::begin(row), std::end(row), out);
-                }
-            }
+            const auto t0 = Clock::now();
+            deformChunk(g, strips, &ids[start], count, layer, view.origin);
+            stats.cpuSeconds += seconds(t0);
             const size_t bytes = cpuScratch_.size() * sizeof(float);
             g.cpuVertices.upload(GL_ARRAY_BUFFER, cpuScratch_.data(), bytes, GL_STREAM_DRAW);
-            const GLsizei stride = kFloats * sizeof(float);
-            setAttribute(kPosition, 3, stride, 0);
-            setAttribute(kNormal, 3, stride, 3);
-            setAttribute(kFieldPick, 2, stride, 6);
-            setAttribute(kTexcoord, 2, stride, 8);
-            g.cpuIndices.bind(GL_ELEMENT_ARRAY_BUFFER);
-            glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * count), GL_UNSIGNED_SHORT, nullptr);
+            drawCpuChunk(g, count);
             stats.drawCalls += 1;
             stats.strips += count;
             stats.vertices += g.vertexCount * count;
@@ -337,6 +359,56 @@ DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& laye
         }
         for (GLuint a : {kPosition, kNormal, kTexcoord, kFieldPick}) glDisableVertexAttribArray(a);
     }
+    return stats;
+}
+
+StaticStrips StripRenderer::bakeStatic(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view) {
+    StaticStrips snap;
+    snap.origin = view.origin;
+    const auto groups = stripsByMesh(strips);
+    for (size_t m = 0; m < groups.size(); ++m) {
+        const std::vector<size_t>& ids = groups[m];
+        if (ids.empty()) continue;
+        GpuMesh& g = meshes_[m];
+        ensureCpuIndices(g);
+        for (size_t start = 0; start < ids.size(); start += size_t(g.cpuCopies)) {
+            StaticStrips::Chunk c;
+            c.mesh = uint32_t(m);
+            c.strips = std::min(size_t(g.cpuCopies), ids.size() - start);
+            deformChunk(g, strips, &ids[start], c.strips, layer, view.origin);
+            const size_t bytes = cpuScratch_.size() * sizeof(float);
+            c.vertices = Buffer::create();
+            c.vertices.upload(GL_ARRAY_BUFFER, cpuScratch_.data(), bytes, GL_STATIC_DRAW);
+            snap.bytes += bytes;
+            snap.chunks.push_back(std::move(c));
+        }
+    }
+    checkGl("bake static strips");
+    return snap;
+}
+
+DrawStats StripRenderer::drawStatic(const StaticStrips& snap, const LayerStyle& layer, const FieldStyle& field,
+                                    const ViewParams& view) {
+    if (view.origin != snap.origin)
+        throw std::invalid_argument("drawStatic: the view origin differs from the one baked with");
+    const std::vector<std::string> fs = layer.fieldColors ? std::vector<std::string>{"FIELD_COLORS"}
+                                                          : std::vector<std::string>{};
+    const Program& p = program(layer.kinematics, false, nullptr, fs);
+    p.use();
+    setShading(p, layer, field, view);
+    beginBlend(layer);
+    DrawStats stats;
+    for (const StaticStrips::Chunk& c : snap.chunks) {
+        const GpuMesh& g = meshes_.at(c.mesh);
+        c.vertices.bind(GL_ARRAY_BUFFER);
+        drawCpuChunk(g, c.strips);
+        stats.drawCalls += 1;
+        stats.strips += c.strips;
+        stats.vertices += g.vertexCount * c.strips;
+    }
+    for (GLuint a : {kPosition, kNormal, kTexcoord, kFieldPick}) glDisableVertexAttribArray(a);
+    endBlend(layer);
+    checkGl("draw static strips");
     return stats;
 }
 

@@ -9,6 +9,11 @@
 //   ViewParams v = ...;                   // camera matrices relative to v.origin
 //   DrawStats s = r.draw(d, LayerStyle{}, FieldStyle{}, v);
 //
+// A frozen snapshot (the `static` limit of `stripview bench`): deformed once on the CPU,
+// then drawn every frame with nothing sent to GL:
+//   StaticStrips snap = r.bakeStatic(d, layer, v);
+//   r.drawStatic(snap, layer, FieldStyle{}, v);   // v.origin must be the one baked with
+//
 // Batching (README, "Uniform-array layout"): strips are drawn in batches of batchSize(), which
 // comes from GL_MAX_VERTEX_UNIFORM_VECTORS at run time. With instancing (ES 3, or
 // EXT/ANGLE_instanced_arrays) one mesh copy is drawn batchSize() times with a per-instance
@@ -72,12 +77,30 @@ struct DrawStats {
     size_t strips = 0;
     size_t vertices = 0;        // vertices processed by the vertex stage
     size_t bytesUploaded = 0;   // uniform + buffer bytes sent to GL by this draw
+    // Wall time (steady_clock) of the per-strip CPU work inside the draw, GL calls excluded:
+    // zoom + chord frame + packing on the GPU path, that plus every vertex's deformation on
+    // the CPU path. For `stripview bench`.
+    double cpuSeconds = 0;
     void add(const DrawStats& o) {
         drawCalls += o.drawCalls;
         strips += o.strips;
         vertices += o.vertices;
         bytesUploaded += o.bytesUploaded;
+        cpuSeconds += o.cpuSeconds;
     }
+};
+
+// Strips deformed once on the CPU and kept in GL vertex buffers (StripRenderer::bakeStatic),
+// drawn by passthrough.vert with nothing sent per frame. Move-only: it owns the buffers.
+struct StaticStrips {
+    struct Chunk {
+        uint32_t mesh = 0;
+        size_t strips = 0;  // copies of the mesh in `vertices`
+        Buffer vertices;
+    };
+    std::vector<Chunk> chunks;
+    glm::dvec3 origin{0.0};  // the view origin the positions are relative to
+    size_t bytes = 0;        // uploaded once by bakeStatic
 };
 
 class StripRenderer {
@@ -91,6 +114,13 @@ public:
                    const ViewParams& view, DeformPath path = DeformPath::Gpu);
     // Colour-ID pass (pick.frag): strip i is drawn as the 24-bit colour i + 1.
     DrawStats drawPickIds(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view);
+
+    // The CPU path's vertices of every visible strip at this layer's zoom, uploaded once.
+    StaticStrips bakeStatic(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view);
+    // Draws a snapshot of this renderer's meshes; throws std::invalid_argument when
+    // view.origin differs from the one it was baked with.
+    DrawStats drawStatic(const StaticStrips& snapshot, const LayerStyle& layer, const FieldStyle& field,
+                         const ViewParams& view);
 
     int batchSize() const { return batchSize_; }
     bool instanced() const { return instanced_; }
@@ -117,6 +147,12 @@ private:
                       const Program& program);
     DrawStats drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
                       const Program& program);
+    void ensureCpuIndices(GpuMesh& g);
+    // Fills cpuScratch_ with the deformed vertices of strips ids[0..count) (CPU path layout).
+    void deformChunk(const GpuMesh& g, const StripDraw& strips, const size_t* ids, size_t count,
+                     const LayerStyle& layer, const glm::dvec3& origin);
+    // Draws `count` copies of g from the bound CPU-layout vertex buffer.
+    void drawCpuChunk(const GpuMesh& g, size_t count);
     void setShading(const Program& p, const LayerStyle& layer, const FieldStyle& field,
                     const ViewParams& view);
     void beginBlend(const LayerStyle& layer);

@@ -1,0 +1,606 @@
+// `stripview bench`: frame times of the renderer on the demo chain, every configuration in
+// one run so that ratios compare like with like (BENCHMARKS.md has the method and figures).
+//
+//   stripview bench                                   # the full sweep, a table on stdout
+//   stripview bench --json > bench.json               # JSON on stdout, the table on stderr
+//   stripview bench --plates 1000 --tessellation default --configs gpu,static --frames 50
+//
+// Configurations:
+//   gpu                  strip.vert, uniform arrays, instanced where the context has it
+//   gpu-replicated       strip.vert, the mesh replicated per slot (no instancing)
+//   gpu-128              gpu with GL_MAX_VERTEX_UNIFORM_VECTORS capped at 128 (29 per batch)
+//   gpu-replicated-128   both
+//   cpu                  the core deforms every vertex each frame, VBO upload, passthrough.vert
+//   static               passthrough.vert on a VBO deformed once: nothing changes per frame,
+//                        the limit a per-frame deformation can approach
+//
+// Cases: plate counts (DemoParams::plates; below 500 plates the chain has fewer plates across,
+// as the demo needs 50 links) times tessellations, as a cross (every plate count at the default
+// tessellation, every tessellation at 1000 plates) or with --sweep grid every pair.
+//
+// Per frame (gpu, cpu): the time advances by --time-step, the states are interpolated from a
+// recording of the demo held in memory (statesAtTime on a MemorySource), the target cleared,
+// the strips drawn, then glFinish. Frame time is wall time around all of that, process CPU
+// time (every thread, llvmpipe's included) beside it; the CPU parts are timed on their own
+// (interpolation around statesAtTime; zoom + packing, or the CPU deform, by
+// DrawStats::cpuSeconds). `static` draws and finishes only. The configurations of a case take
+// turns frame by frame, so a change in the load of a shared machine hits them alike.
+// Warm-up rounds (shader compile, first uploads) are not measured. A case stops after
+// --frames rounds or once its measured frames took configs x --budget seconds, whichever
+// comes first (but not before --min-frames rounds), so slow cases (10000 plates) cannot
+// stretch the run; the frames actually measured are reported (a * in the table).
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "app/chain_view.hpp"
+#include "app/commands.hpp"
+#include "app/render_scene.hpp"
+#include "chain/demo_chain.hpp"
+#include "chain/memory_source.hpp"
+#include "io/json_input.hpp"
+#include "platform/context.hpp"
+#include "render/render_target.hpp"
+
+namespace stripview::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// CPU time of the whole process, every thread (llvmpipe's rasterizer threads included): on a
+// machine shared with other jobs it counts the work done, where wall time also counts waiting.
+double processSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+const std::vector<std::string> kConfigs = {"gpu", "gpu-replicated", "gpu-128", "gpu-replicated-128", "cpu", "static"};
+
+struct BenchArgs {
+    int frames = 30, warmup = 3, minFrames = 3;
+    double budget = 0.4;  // s of measured frames per configuration
+    std::vector<int> plates = {100, 1000, 10000};
+    std::vector<std::string> tessellations = {"coarse", "default", "fine"};
+    std::vector<std::string> configs = kConfigs;
+    int width = 640, height = 360, samples = 1;
+    double zoom = 100, timeStep = 1.0 / 144;  // not a multiple of the 1/60 s recording: frames interpolate
+    std::string sweep = "cross";
+    bool json = false;
+};
+
+struct Spread {
+    double median = 0, p10 = 0, p90 = 0;
+};
+
+double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    const double pos = q * double(v.size() - 1);
+    const size_t i = size_t(pos);
+    const double frac = pos - double(i);
+    return i + 1 < v.size() ? v[i] + frac * (v[i + 1] - v[i]) : v[i];
+}
+
+Spread spreadOf(const std::vector<double>& v) { return {quantile(v, 0.5), quantile(v, 0.1), quantile(v, 0.9)}; }
+
+struct Result {
+    int plates = 0, links = 0, platesAcross = 0;
+    std::string tessellation, config, batching;
+    size_t verticesPerPlate = 0;
+    int frames = 0, warmupFrames = 0;
+    bool cappedByBudget = false;
+    Spread frameMs, processMs, interpolateUs, packUs;  // processMs: process CPU time; packUs: zoom + packing (gpu), + deform (cpu)
+    double cpuUs = 0;                       // median of interpolate + pack per frame
+    DrawStats perFrame;                     // of the last measured frame (the same every frame)
+    size_t staticBytes = 0;                 // static: uploaded once, before the frames
+    double verticesPerSecond = 0;           // per frame / median frame time
+};
+
+// The demo chain recorded at 60 frames/s for long enough that the run never wraps (it does
+// wrap, cleanly, if --frames asks for more).
+struct Recording {
+    std::unique_ptr<MemorySource> source;
+    int links = 0, platesAcross = 0;
+    double duration = 0;
+};
+
+Recording record(int plates, const BenchArgs& a) {
+    DemoParams p;
+    // The demo needs at least 50 links: fewer plates across the chain below 500 plates.
+    p.platesAcross = std::clamp(plates / 50, 1, 10);
+    p.plates = plates;
+    const int totalFrames = a.warmup + a.frames + 1;
+    const double needed = totalFrames * a.timeStep;
+    p.frames = std::max(2, int(std::ceil(needed * 60)) + 1);
+    p.duration = p.frames / 60.0;
+    DemoChain chain(p);
+    const ChainInfo& info = chain.info();
+    std::vector<StripState> all, frame;
+    all.reserve(info.frameCount() * info.plateCount());
+    for (size_t k = 0; k < info.frameCount(); ++k) {
+        chain.readFrame(k, frame);
+        all.insert(all.end(), frame.begin(), frame.end());
+    }
+    Recording r;
+    r.links = chain.links();
+    r.platesAcross = chain.platesAcross();
+    r.duration = info.frameTimes.back();
+    r.source = std::make_unique<MemorySource>(info, std::move(all));
+    return r;
+}
+
+struct ConfigSpec {
+    bool staticPath = false, replicated = false;
+    DeformPath path = DeformPath::Gpu;
+    int maxUniformVectors = 0;
+};
+
+ConfigSpec specOf(const std::string& name) {
+    ConfigSpec s;
+    if (name == "cpu") s.path = DeformPath::Cpu;
+    if (name == "static") s.staticPath = true;
+    if (name.find("replicated") != std::string::npos) s.replicated = true;
+    if (name.size() > 4 && name.compare(name.size() - 4, 4, "-128") == 0) s.maxUniformVectors = 128;
+    return s;
+}
+
+struct Case {
+    const Recording* rec = nullptr;
+    std::string tessellation;
+    std::vector<SceneMesh> meshes;
+    StripDraw strips;  // at the first time; the frames overwrite the states
+    LayerStyle layer;
+    FieldStyle field;
+    ViewParams view;
+};
+
+Case makeCase(const Recording& rec, const std::string& tessellation, const BenchArgs& a) {
+    Case c;
+    c.rec = &rec;
+    c.tessellation = tessellation;
+    c.meshes = plateMeshes(rec.source->info(), tessellation);
+    ChainView v;
+    v.zoom = a.zoom;
+    v.range = RangeMode::Frame;
+    v.tessellation = tessellation;
+    v.width = a.width;
+    v.height = a.height;
+    FrameCache cache;
+    const ChainFrame f = chainFrame(*rec.source, "demo", 0.0, v, cache, c.meshes);
+    c.strips = f.scene.strips;
+    c.strips.visible.clear();  // the demo has no invalid plates
+    c.layer = f.scene.layers.at(0).style;
+    c.field = f.scene.field;
+    const Camera cam = sceneCamera(f.scene);
+    c.view.origin = cam.target;
+    c.view.modelView = viewMatrix(cam, c.view.origin);
+    c.view.projection = projectionMatrix(cam, double(a.width) / a.height);
+    return c;
+}
+
+// One configuration of a case: its caps, renderer and (static) snapshot, and its samples.
+class Runner {
+public:
+    Runner(platform::Context& ctx, Case& c, const std::string& config)
+        : c_(c), spec_(specOf(config)), caps_(detectCaps(ctx.procAddress(), overridesOf(spec_))),
+          renderer_(caps_, optionsOf(spec_)) {
+        for (const SceneMesh& m : c.meshes) renderer_.addMesh(m.mesh, m.l);
+        r_.plates = int(c.strips.states.size());
+        r_.links = c.rec->links;
+        r_.platesAcross = c.rec->platesAcross;
+        r_.tessellation = c.tessellation;
+        r_.config = config;
+        r_.verticesPerPlate = c.meshes.at(0).mesh.vertexCount();
+        r_.batching = spec_.staticPath                ? "pre-deformed VBO, passthrough.vert"
+                      : spec_.path == DeformPath::Cpu ? "CPU deform, streamed VBO, passthrough.vert"
+                                                      : renderer_.describe();
+        if (spec_.staticPath) {
+            snapshot_ = renderer_.bakeStatic(c.strips, c.layer, c.view);
+            r_.staticBytes = snapshot_->bytes;
+            glFinish();
+        }
+    }
+
+    // Frame `index` of the run (its time is index * timeStep); returns its wall time.
+    double frame(int index, const BenchArgs& a, bool measure) {
+        const double t = std::fmod(index * a.timeStep, c_.rec->duration);
+        const double p0 = processSeconds();
+        const auto t0 = Clock::now();
+        double interp = 0;
+        DrawStats s;
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        if (spec_.staticPath) {
+            s = renderer_.drawStatic(*snapshot_, c_.layer, c_.field, c_.view);
+        } else {
+            statesAtTime(*c_.rec->source, t, c_.strips.states, cache_);
+            interp = secondsSince(t0);
+            s = renderer_.draw(c_.strips, c_.layer, c_.field, c_.view, spec_.path);
+        }
+        glFinish();
+        const double wall = secondsSince(t0);
+        const double process = processSeconds() - p0;
+        if (!measure) {
+            r_.warmupFrames += 1;
+            return wall;
+        }
+        r_.frames += 1;
+        frameMs_.push_back(wall * 1e3);
+        processMs_.push_back(process * 1e3);
+        interpUs_.push_back(interp * 1e6);
+        packUs_.push_back(s.cpuSeconds * 1e6);
+        cpuUs_.push_back((interp + s.cpuSeconds) * 1e6);
+        r_.perFrame = s;
+        return wall;
+    }
+
+    Result result(const BenchArgs& a) {
+        checkGl("bench frames");
+        r_.cappedByBudget = r_.frames < a.frames;
+        r_.frameMs = spreadOf(frameMs_);
+        r_.processMs = spreadOf(processMs_);
+        r_.interpolateUs = spreadOf(interpUs_);
+        r_.packUs = spreadOf(packUs_);
+        r_.cpuUs = quantile(cpuUs_, 0.5);
+        r_.verticesPerSecond =
+            r_.frameMs.median > 0 ? double(r_.perFrame.vertices) / (r_.frameMs.median * 1e-3) : 0;
+        return r_;
+    }
+
+private:
+    static CapsOverrides overridesOf(const ConfigSpec& s) {
+        CapsOverrides o;
+        o.maxVertexUniformVectors = s.maxUniformVectors;
+        return o;
+    }
+    static RendererOptions optionsOf(const ConfigSpec& s) {
+        RendererOptions o;
+        o.forceReplicated = s.replicated;
+        return o;
+    }
+
+    Case& c_;
+    ConfigSpec spec_;
+    GlCaps caps_;  // before renderer_, which keeps a reference
+    StripRenderer renderer_;
+    std::optional<StaticStrips> snapshot_;
+    FrameCache cache_;
+    Result r_;
+    std::vector<double> frameMs_, processMs_, interpUs_, packUs_, cpuUs_;
+};
+
+// Every configuration of a case, frame by frame in turn (gpu, cpu, static, gpu, ...), so
+// that a change in the machine's load hits them alike and their ratios hold. Stops after
+// --frames rounds, or once the measured frames of all configurations took
+// configs x --budget seconds (after at least --min-frames rounds).
+std::vector<Result> runCase(platform::Context& ctx, RenderTarget& target, Case& c, const BenchArgs& a,
+                            const std::function<void(const std::string&)>& progress) {
+    target.bind();
+    glEnable(GL_DEPTH_TEST);
+    glClearColor(1, 1, 1, 1);
+    std::vector<std::unique_ptr<Runner>> runners;
+    for (const std::string& config : a.configs) {
+        progress(config + " setup");
+        runners.push_back(std::make_unique<Runner>(ctx, c, config));
+    }
+    progress("warm-up");
+    const auto warmStart = Clock::now();
+    for (int k = 0; k < a.warmup && (k == 0 || secondsSince(warmStart) < a.budget * runners.size() / 2); ++k)
+        for (auto& r : runners) r->frame(k, a, false);
+    progress("frames");
+    const int first = a.warmup;  // warm-up frames that were skipped leave the times as they are
+    double measured = 0;
+    for (int k = 0; k < a.frames; ++k) {
+        if (k >= a.minFrames && measured > a.budget * runners.size()) break;
+        for (auto& r : runners) measured += r->frame(first + k, a, true);
+    }
+    std::vector<Result> results;
+    for (auto& r : runners) results.push_back(r->result(a));
+    return results;
+}
+
+const Result* find(const std::vector<Result>& rs, int plates, const std::string& tess, const std::string& config) {
+    for (const Result& r : rs)
+        if (r.plates == plates && r.tessellation == tess && r.config == config) return &r;
+    return nullptr;
+}
+
+struct Ratios {
+    int plates = 0;
+    std::string tessellation;
+    std::optional<double> gpuOverStatic, cpuOverGpu, bytesCpuOverGpu, gpuBytesPerPlate, gpuCpuUs;
+    std::optional<double> gpuOverStaticProcess, cpuOverGpuProcess;  // the same by process CPU time
+};
+
+std::vector<Ratios> ratiosOf(const std::vector<Result>& rs) {
+    std::vector<Ratios> out;
+    for (const Result& r : rs) {
+        if (std::any_of(out.begin(), out.end(),
+                        [&](const Ratios& q) { return q.plates == r.plates && q.tessellation == r.tessellation; }))
+            continue;
+        Ratios q;
+        q.plates = r.plates;
+        q.tessellation = r.tessellation;
+        const Result* gpu = find(rs, r.plates, r.tessellation, "gpu");
+        const Result* cpu = find(rs, r.plates, r.tessellation, "cpu");
+        const Result* st = find(rs, r.plates, r.tessellation, "static");
+        if (gpu && st) q.gpuOverStatic = gpu->frameMs.median / st->frameMs.median;
+        if (gpu && cpu) q.cpuOverGpu = cpu->frameMs.median / gpu->frameMs.median;
+        if (gpu && st) q.gpuOverStaticProcess = gpu->processMs.median / st->processMs.median;
+        if (gpu && cpu) q.cpuOverGpuProcess = cpu->processMs.median / gpu->processMs.median;
+        if (gpu && cpu) q.bytesCpuOverGpu = double(cpu->perFrame.bytesUploaded) / double(gpu->perFrame.bytesUploaded);
+        if (gpu) q.gpuBytesPerPlate = double(gpu->perFrame.bytesUploaded) / gpu->plates;
+        if (gpu) q.gpuCpuUs = gpu->cpuUs;
+        out.push_back(q);
+    }
+    return out;
+}
+
+const Ratios* findRatios(const std::vector<Ratios>& rs, int plates, const std::string& tess) {
+    for (const Ratios& r : rs)
+        if (r.plates == plates && r.tessellation == tess) return &r;
+    return nullptr;
+}
+
+// The goals, at 1000 plates and the default tessellation; unknown when a needed
+// configuration was not run.
+struct Goal {
+    std::string name, target;
+    std::optional<double> value;
+    std::optional<bool> met;
+};
+
+std::vector<Goal> goalsOf(const std::vector<Ratios>& rs) {
+    std::vector<Goal> g;
+    const Ratios* d = findRatios(rs, 1000, "default");
+    auto value = [&](std::optional<double> Ratios::*field) { return d ? d->*field : std::nullopt; };
+    Goal a{"gpu / static frame time, 1000 plates, default", "<= 1.25", value(&Ratios::gpuOverStatic), {}};
+    if (a.value) a.met = *a.value <= 1.25;
+    Goal b{"cpu / gpu frame time, 1000 plates, default", ">= 3", value(&Ratios::cpuOverGpu), {}};
+    if (b.value) b.met = *b.value >= 3;
+    Goal c{"cpu / gpu grows with tessellation, 1000 plates", "coarse < default < fine", {}, {}};
+    const Ratios* co = findRatios(rs, 1000, "coarse");
+    const Ratios* fi = findRatios(rs, 1000, "fine");
+    if (co && d && fi && co->cpuOverGpu && d->cpuOverGpu && fi->cpuOverGpu) {
+        c.value = *fi->cpuOverGpu / *co->cpuOverGpu;  // fine over coarse
+        c.met = *co->cpuOverGpu < *d->cpuOverGpu && *d->cpuOverGpu < *fi->cpuOverGpu;
+    }
+    Goal e{"gpu bytes per plate per frame, 1000 plates, default", "<= 64", value(&Ratios::gpuBytesPerPlate), {}};
+    if (e.value) e.met = *e.value <= 64;
+    Goal f{"gpu CPU time per frame (interpolate + zoom + pack) us, 1000 plates, default", "< 100",
+           value(&Ratios::gpuCpuUs), {}};
+    if (f.value) f.met = *f.value < 100;
+    return {a, b, c, e, f};
+}
+
+std::string fmt(const char* format, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, format, v);
+    return b;
+}
+
+std::string opt(const std::optional<double>& v, const char* format = "%.2f") { return v ? fmt(format, *v) : "-"; }
+
+std::string metText(const std::optional<bool>& m) { return !m ? "unknown" : *m ? "met" : "NOT met"; }
+
+void printTable(std::ostream& out, const std::vector<Result>& rs, const std::vector<Ratios>& ratios,
+                const std::vector<Goal>& goals, const std::string& context, const BenchArgs& a, double runS) {
+    out << "stripview bench: " << context << ", " << a.width << "x" << a.height << ", samples " << a.samples
+        << ", zoom " << a.zoom << "\n";
+    std::string lastCase;
+    char line[256];
+    for (const Result& r : rs) {
+        const std::string key = std::to_string(r.plates) + "/" + r.tessellation;
+        if (key != lastCase) {
+            lastCase = key;
+            out << "\n" << r.plates << " plates (" << r.links << " links x " << r.platesAcross << "), " << r.tessellation
+                << " tessellation, " << r.verticesPerPlate << " vertices per plate\n";
+            std::snprintf(line, sizeof line, "  %-19s %6s %9s %9s %9s %9s %9s %9s %11s %6s %8s\n", "config",
+                          "frames", "median ms", "p10 ms", "p90 ms", "proc ms", "interp us", "pack us",
+                          "bytes/frame", "draws", "Mvert/s");
+            out << line;
+        }
+        std::snprintf(line, sizeof line, "  %-19s %5d%s %9.3f %9.3f %9.3f %9.3f %9.1f %9.1f %11zu %6d %8.2f\n",
+                      r.config.c_str(), r.frames, r.cappedByBudget ? "*" : " ", r.frameMs.median, r.frameMs.p10,
+                      r.frameMs.p90, r.processMs.median, r.interpolateUs.median, r.packUs.median, r.perFrame.bytesUploaded,
+                      r.perFrame.drawCalls, r.verticesPerSecond / 1e6);
+        out << line;
+        if (const Ratios* q = findRatios(ratios, r.plates, r.tessellation);
+            q && (&r == &rs.back() || (&r + 1)->plates != r.plates || (&r + 1)->tessellation != r.tessellation))
+            out << "  gpu/static " << opt(q->gpuOverStatic) << " (process CPU " << opt(q->gpuOverStaticProcess)
+                << "), cpu/gpu " << opt(q->cpuOverGpu) << " (process CPU " << opt(q->cpuOverGpuProcess)
+                << "), bytes cpu/gpu " << opt(q->bytesCpuOverGpu, "%.0f") << ", gpu bytes/plate "
+                << opt(q->gpuBytesPerPlate, "%.1f") << "\n";
+    }
+    out << "\n* fewer frames than --frames: stopped by the time budget (configs x " << a.budget
+        << " s of measured frames per case)\n\ngoals:\n";
+    for (const Goal& g : goals)
+        out << "  " << g.name << ": " << opt(g.value) << " (" << g.target << "): " << metText(g.met) << "\n";
+    out << "run: " << fmt("%.1f", runS) << " s\n";
+}
+
+Json spreadJson(const Spread& s) { return {{"median", s.median}, {"p10", s.p10}, {"p90", s.p90}}; }
+
+Json optJson(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+
+Json toJson(const std::vector<Result>& rs, const std::vector<Ratios>& ratios, const std::vector<Goal>& goals,
+            const GlCaps& caps, const BenchArgs& a, double runS) {
+    Json j;
+    j["schema"] = "stripview-bench/1";
+    j["context"] = {{"gl_version", caps.version}, {"gl_renderer", caps.renderer}, {"gl_vendor", caps.vendor}};
+    j["settings"] = {{"sweep", a.sweep},         {"width", a.width},         {"height", a.height},     {"samples", a.samples},
+                     {"frames", a.frames},       {"warmup", a.warmup},     {"min_frames", a.minFrames},
+                     {"budget_s", a.budget},     {"zoom", a.zoom},         {"time_step_s", a.timeStep}};
+    j["results"] = Json::array();
+    for (const Result& r : rs)
+        j["results"].push_back({{"plates", r.plates},
+                                {"links", r.links},
+                                {"plates_across", r.platesAcross},
+                                {"tessellation", r.tessellation},
+                                {"vertices_per_plate", r.verticesPerPlate},
+                                {"config", r.config},
+                                {"batching", r.batching},
+                                {"frames", r.frames},
+                                {"warmup_frames", r.warmupFrames},
+                                {"capped_by_budget", r.cappedByBudget},
+                                {"frame_ms", spreadJson(r.frameMs)},
+                {"process_cpu_ms", spreadJson(r.processMs)},
+                                {"interpolate_us", spreadJson(r.interpolateUs)},
+                                {"pack_us", spreadJson(r.packUs)},
+                                {"cpu_us", r.cpuUs},
+                                {"bytes_per_frame", r.perFrame.bytesUploaded},
+                                {"static_bytes", r.staticBytes},
+                                {"draw_calls_per_frame", r.perFrame.drawCalls},
+                                {"strips_per_frame", r.perFrame.strips},
+                                {"vertices_per_frame", r.perFrame.vertices},
+                                {"vertices_per_s", r.verticesPerSecond}});
+    j["ratios"] = Json::array();
+    for (const Ratios& q : ratios)
+        j["ratios"].push_back({{"plates", q.plates},
+                               {"tessellation", q.tessellation},
+                               {"gpu_over_static", optJson(q.gpuOverStatic)},
+                               {"cpu_over_gpu", optJson(q.cpuOverGpu)},
+                               {"gpu_over_static_process_cpu", optJson(q.gpuOverStaticProcess)},
+                               {"cpu_over_gpu_process_cpu", optJson(q.cpuOverGpuProcess)},
+                               {"bytes_cpu_over_gpu", optJson(q.bytesCpuOverGpu)},
+                               {"gpu_bytes_per_plate", optJson(q.gpuBytesPerPlate)}});
+    j["goals"] = Json::array();
+    for (const Goal& g : goals)
+        j["goals"].push_back({{"name", g.name},
+                              {"target", g.target},
+                              {"value", optJson(g.value)},
+                              {"met", g.met ? Json(*g.met) : Json(nullptr)}});
+    j["run_s"] = runS;
+    return j;
+}
+
+// grid: every plate count with every tessellation. cross: every plate count at the middle
+// tessellation given ("default" when it is among them) and every tessellation at the middle
+// plate count given (1000 by default), the centre once: five cases instead of nine.
+std::vector<std::pair<int, std::string>> sweepCases(const BenchArgs& a) {
+    std::vector<std::pair<int, std::string>> cases;
+    auto add = [&](int p, const std::string& t) {
+        if (std::find(cases.begin(), cases.end(), std::make_pair(p, t)) == cases.end()) cases.emplace_back(p, t);
+    };
+    if (a.sweep == "grid") {
+        for (int p : a.plates)
+            for (const std::string& t : a.tessellations) add(p, t);
+        return cases;
+    }
+    std::vector<int> plates = a.plates;
+    std::sort(plates.begin(), plates.end());
+    const int midPlates = plates[(plates.size() - 1) / 2];
+    const bool hasDefault = std::count(a.tessellations.begin(), a.tessellations.end(), "default") > 0;
+    const std::string midTess = hasDefault ? "default" : a.tessellations[(a.tessellations.size() - 1) / 2];
+    for (int p : a.plates) {
+        if (p == midPlates)
+            for (const std::string& t : a.tessellations) add(p, t);
+        else
+            add(p, midTess);
+    }
+    return cases;
+}
+
+int runBench(BenchArgs a) {
+    std::vector<std::string> configs;  // each once, in the order given
+    for (const std::string& c : a.configs)
+        if (std::find(configs.begin(), configs.end(), c) == configs.end()) configs.push_back(c);
+    a.configs = configs;
+    a.minFrames = std::min(a.minFrames, a.frames);
+    for (int p : a.plates)
+        if (p < 50) {
+            std::cerr << "stripview bench: --plates: " << p << " is below 50 (the demo's smallest chain)\n";
+            return kExitBadInput;
+        }
+    const auto runStart = Clock::now();
+    const bool progress = isatty(STDERR_FILENO);
+    try {
+        platform::ContextOptions o;
+        o.width = a.width;
+        o.height = a.height;
+        platform::Context ctx = platform::Context::create(o);
+        const GlCaps caps = detectCaps(ctx.procAddress());
+        RenderTarget target(caps, a.width, a.height, a.samples);
+        std::vector<Result> results;
+        std::map<int, Recording> recordings;
+        for (const auto& [plates, tess] : sweepCases(a)) {
+            auto it = recordings.find(plates);
+            if (it == recordings.end()) {
+                try {
+                    it = recordings.emplace(plates, record(plates, a)).first;
+                } catch (const std::invalid_argument& e) {
+                    std::cerr << "stripview bench: --plates " << plates << ": " << e.what() << "\n";
+                    return kExitBadInput;
+                }
+            }
+            Case c = makeCase(it->second, tess, a);
+            auto show = [&, plates = plates, tess = tess](const std::string& what) {
+                if (progress) std::cerr << "\r" << plates << " plates, " << tess << ": " << what << "            ";
+            };
+            for (Result& r : runCase(ctx, target, c, a, show)) results.push_back(std::move(r));
+        }
+        if (progress) std::cerr << "\r" << std::string(60, ' ') << "\r";
+        const std::vector<Ratios> ratios = ratiosOf(results);
+        const std::vector<Goal> goals = goalsOf(ratios);
+        const double runS = secondsSince(runStart);
+        const std::string context = caps.version + " / " + caps.renderer;
+        if (a.json) {
+            printTable(std::cerr, results, ratios, goals, context, a, runS);
+            std::cout << toJson(results, ratios, goals, caps, a, runS).dump(2) << "\n";
+        } else {
+            printTable(std::cout, results, ratios, goals, context, a, runS);
+        }
+    } catch (const std::exception& e) {  // no GL context, a GL error
+        std::cerr << "stripview bench: " << e.what() << "\n";
+        return kExitFailure;
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+CommandRun addBenchCommand(CLI::App& app) {
+    auto a = std::make_shared<BenchArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "bench", "Frame times of the demo chain: strip shader vs CPU deform vs a static buffer (BENCHMARKS.md)");
+    cmd->add_option("--frames", a->frames, "Measured frames per configuration, at most (30)")->check(CLI::Range(1, 100000));
+    cmd->add_option("--warmup", a->warmup, "Unmeasured frames first (3)")->check(CLI::Range(0, 1000));
+    cmd->add_option("--min-frames", a->minFrames, "Measured frames even past the budget (3)")->check(CLI::Range(1, 1000));
+    cmd->add_option("--budget", a->budget, "Seconds of measured frames per configuration before it stops (0.4)")
+        ->check(CLI::Range(0.0, 3600.0));
+    cmd->add_option("--plates", a->plates, "Plate counts, comma separated (100,1000,10000)")
+        ->delimiter(',')
+        ->check(CLI::Range(1, 1280000));
+    cmd->add_option("--tessellation", a->tessellations, "coarse,default,fine (all)")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"coarse", "default", "fine"}));
+    cmd->add_option("--configs", a->configs, "gpu,gpu-replicated,gpu-128,gpu-replicated-128,cpu,static (all)")
+        ->delimiter(',')
+        ->check(CLI::IsMember(kConfigs));
+    cmd->add_option("--width", a->width, "Target width (640)")->check(CLI::Range(1, 16384));
+    cmd->add_option("--height", a->height, "Target height (360)")->check(CLI::Range(1, 16384));
+    cmd->add_option("--samples", a->samples, "Antialiasing samples, 1 = off (1)")->check(CLI::Range(1, 16));
+    cmd->add_option("--zoom", a->zoom, "Deformation zoom (100)")->check(CLI::Range(0.0, 1e6));
+    cmd->add_option("--time-step", a->timeStep, "Seconds the demo advances per frame (1/144)")
+        ->check(CLI::Range(0.0, 1.0));
+    cmd->add_option("--sweep", a->sweep, "cross: plates at the middle tessellation + tessellations at the middle "
+                                         "plate count (default); grid: every pair")
+        ->check(CLI::IsMember({"cross", "grid"}));
+    cmd->add_flag("--json", a->json, "JSON on stdout (stable keys, schema stripview-bench/1); the table on stderr");
+    return [a] { return runBench(*a); };
+}
+
+}  // namespace stripview::app

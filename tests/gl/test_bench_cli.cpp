@@ -1,0 +1,37 @@
+// `stripview bench` runs end to end and its JSON has the stable keys. No timing is asserted:
+// the figures belong in BENCHMARKS.md, not in a test on a shared machine.
+#include <gtest/gtest.h>
+
+#include "io/json_input.hpp"
+#include "support/run_process.hpp"
+
+using stripview::Json;
+using stripview::test::runStripview;
+
+TEST(BenchCli, ShortRunPrintsJsonWithTheStableKeys) {
+    const auto r = runStripview("bench --frames 2 --warmup 1 --plates 100 --configs gpu,cpu --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Json j = Json::parse(r.out);  // throws (fails the test) on anything but JSON
+    EXPECT_EQ(j.at("schema"), "stripview-bench/1");
+    for (const char* k : {"context", "settings", "results", "ratios", "goals", "run_s"}) EXPECT_TRUE(j.contains(k)) << k;
+    ASSERT_EQ(j["results"].size(), 6u);  // 3 tessellations x 2 configurations
+    for (const Json& res : j["results"]) {
+        for (const char* k : {"plates", "tessellation", "config", "frames", "frame_ms", "process_cpu_ms",
+                              "interpolate_us", "pack_us", "cpu_us", "bytes_per_frame", "draw_calls_per_frame",
+                              "vertices_per_frame", "vertices_per_s"})
+            EXPECT_TRUE(res.contains(k)) << k;
+        for (const char* k : {"median", "p10", "p90"}) EXPECT_TRUE(res["frame_ms"].contains(k)) << k;
+        EXPECT_EQ(res["plates"], 100);
+        EXPECT_EQ(res["frames"], 2);
+        EXPECT_GT(res["bytes_per_frame"].get<double>(), 0);
+        EXPECT_GT(res["vertices_per_frame"].get<double>(), 0);
+    }
+    const Json& ratio = j["ratios"].at(0);
+    EXPECT_TRUE(ratio["cpu_over_gpu"].is_number());
+    EXPECT_TRUE(ratio["gpu_over_static"].is_null());  // static was not run
+}
+
+TEST(BenchCli, BadOptionsExitWithTwo) {
+    EXPECT_EQ(runStripview("bench --configs gpu,nope").status, 2);
+    EXPECT_EQ(runStripview("bench --plates 10 --configs gpu").status, 2);
+}
