@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
+#include "app/chain_input.hpp"
 #include "app/chain_view.hpp"
 #include "app/commands.hpp"
 #include "chain/csv_results.hpp"
-#include "chain/demo_chain.hpp"
 #include "chain/interpolate.hpp"
 #include "chain/mesh_export.hpp"
 #include "chain/results_file.hpp"
@@ -30,14 +30,11 @@ namespace stripview::app {
 namespace {
 
 struct ExportArgs {
-    std::string input, output, format;
-    int frame = -1;
-    double time = NAN;
+    ChainInputArgs chain;  // input, time, zoom, kinematics (shared with render and view)
+    std::string output, format;
     bool allFrames = false;
-    std::string zoom = "100", mode = "exact", normal = "exact", tessellation = "default";
     std::string range = "global", colormap = "viridis";
-    double autoFraction = 0.1;
-    bool noRigidEnds = false, noColor = false, ascii = false, verbose = false;
+    bool noColor = false, ascii = false, verbose = false;
 };
 
 // "stripview export: 42%" on a terminal, over the whole export.
@@ -106,18 +103,10 @@ Plan planFrom(const ExportArgs& a) {
     if (a.ascii && p.format != MeshFormat::Vtp) throw InputError("--ascii: only for vtp");
     p.encoding = a.ascii ? VtpEncoding::Ascii : VtpEncoding::Base64;
 
-    if (a.zoom == "auto") {
-        p.autoZoom = true;
-    } else {
-        char* end = nullptr;
-        p.zoom = std::strtod(a.zoom.c_str(), &end);
-        if (end == a.zoom.c_str() || *end != '\0' || !std::isfinite(p.zoom) || p.zoom < 0)
-            throw InputError("--zoom: expected a factor >= 0 or 'auto', got '" + a.zoom + "'");
-    }
-    if (!(a.autoFraction > 0 && a.autoFraction <= 1)) throw InputError("--auto-fraction: must be in (0, 1]");
-    p.kinematics.mode = a.mode == "exact" ? KinematicsMode::Exact : KinematicsMode::Simplified;
-    p.kinematics.rigidEnds = !a.noRigidEnds;
-    p.kinematics.normal = a.normal == "exact" ? NormalMode::Exact : NormalMode::Rotated;
+    const ZoomChoice zoom = parseZoom(a.chain);
+    p.autoZoom = zoom.autoZoom;
+    p.zoom = zoom.zoom;
+    p.kinematics = kinematicsOf(a.chain);
     p.colors = p.format != MeshFormat::Vtp && !a.noColor;  // ParaView maps the field itself
     p.map = parseColorMap(a.colormap);
     return p;
@@ -161,26 +150,15 @@ MeshExportMeta metaFor(const ChainInfo& info, const std::string& name, double ti
 
 int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std::string& name) {
     const ChainInfo& info = source.info();
-    double time = info.frameTimes.front();
-    if (a.frame >= 0) {
-        if (size_t(a.frame) >= info.frameCount())
-            throw InputError("--frame: " + std::to_string(a.frame) + " is past the last frame " +
-                             std::to_string(info.frameCount() - 1));
-        time = info.frameTimes[size_t(a.frame)];
-    } else if (!std::isnan(a.time)) {
-        if (!std::isfinite(a.time)) throw InputError("--time: must be finite");
-        time = a.time;
-    }
-    const std::vector<Mesh> meshes = typeMeshes(info, a.tessellation);
+    const double time = chainTime(info, a.chain);
+    const std::vector<Mesh> meshes = typeMeshes(info, a.chain.tessellation);
     const auto start = std::chrono::steady_clock::now();
     Progress progress;
     std::vector<StripState> states;
     statesAtTime(source, time, states);
-    const std::vector<double>& times = info.frameTimes;
-    const size_t nearest = size_t(std::lower_bound(times.begin(), times.end(), time) - times.begin());
-    warnInvalid(states, name, std::min(nearest, times.size() - 1), progress);
+    warnInvalid(states, name, nearestFrame(info, time), progress);
 
-    const double zoom = p.autoZoom ? autoZoomFactor(info, states, a.autoFraction) : p.zoom;
+    const double zoom = p.autoZoom ? autoZoomFactor(info, states, a.chain.autoFraction) : p.zoom;
     DeformedMesh mesh = deformPlates(info, meshes, states, zoom, p.kinematics,
                                      [&](size_t done, size_t total) { progress(0.9 * double(done) / double(total)); });
     if (p.colors)
@@ -200,7 +178,7 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
 // neither a collection nor a partial set of frames.
 int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std::string& name) {
     const ChainInfo& info = source.info();
-    const std::vector<Mesh> meshes = typeMeshes(info, a.tessellation);
+    const std::vector<Mesh> meshes = typeMeshes(info, a.chain.tessellation);
     const auto start = std::chrono::steady_clock::now();
     Progress progress;
     std::vector<StripState> states;
@@ -213,7 +191,7 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
         for (size_t k = 0; k < info.frameCount(); ++k) {
             source.readFrame(k, states);
             if (largestDeformation(info, states) > 0) {
-                const double z = autoZoomFactor(info, states, a.autoFraction);
+                const double z = autoZoomFactor(info, states, a.chain.autoFraction);
                 zoom = zoom == 0 ? z : std::min(zoom, z);
             }
         }
@@ -265,11 +243,10 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
 }
 
 int runExport(const ExportArgs& a) {
-    const std::string name = a.input.empty() ? "demo" : a.input;
+    const std::string name = chainInputName(a.chain);
     try {
         const Plan plan = planFrom(a);
-        std::unique_ptr<FrameSource> source =
-            a.input.empty() ? std::make_unique<DemoChain>(DemoParams{}) : openResults(a.input);
+        std::unique_ptr<FrameSource> source = openChainInput(a.chain);
         return a.allFrames ? exportAll(a, plan, *source, name) : exportOne(a, plan, *source, name);
     } catch (const InputError& e) {
         std::cerr << "stripview export: " << e.what() << "\n";
@@ -292,21 +269,12 @@ CommandRun addExportCommand(CLI::App& app) {
     auto a = std::make_shared<ExportArgs>();
     CLI::App* cmd = app.add_subcommand(
         "export", "Write the deformed chain as a mesh: PLY/OBJ (Blender), VTP or a .pvd of every frame (ParaView)");
-    cmd->add_option("input", a->input, "Results file (.svr, .csv); none: the built-in demo chain");
+    addChainInputOptions(cmd, a->chain);
     cmd->add_option("-o,--output", a->output, "Output .ply, .obj, .vtp, or .pvd with --all-frames")->required();
     cmd->add_option("--format", a->format, "ply | obj | vtp (default: from the output name)");
-    auto* frame = cmd->add_option("--frame", a->frame, "Frame index (default: the first)")->check(CLI::NonNegativeNumber);
-    auto* time = cmd->add_option("--time", a->time, "Time in s, interpolated between frames")->excludes(frame);
     cmd->add_flag("--all-frames", a->allFrames, "vtp: one <stem>_<frame>.vtp per frame and the .pvd collection")
-        ->excludes(frame)
-        ->excludes(time);
-    cmd->add_option("--zoom", a->zoom, "Deformation zoom factor, or 'auto' (default 100)");
-    cmd->add_option("--auto-fraction", a->autoFraction, "Auto zoom shows the largest deformation as this fraction of a pitch (0.1)");
-    cmd->add_option("--mode", a->mode, "exact | simplified kinematics")->check(CLI::IsMember({"exact", "simplified"}));
-    cmd->add_flag("--no-rigid-ends", a->noRigidEnds, "Ends follow the cubic instead of staying rigid");
-    cmd->add_option("--normal", a->normal, "exact | rotated normals")->check(CLI::IsMember({"exact", "rotated"}));
-    cmd->add_option("--tessellation", a->tessellation, "coarse | default | fine plate meshes")
-        ->check(CLI::IsMember({"coarse", "default", "fine"}));
+        ->excludes(cmd->get_option("--frame"))
+        ->excludes(cmd->get_option("--time"));
     cmd->add_option("--range", a->range, "ply/obj colours: field range of all frames (global) or this frame")
         ->check(CLI::IsMember({"global", "frame"}));
     cmd->add_option("--colormap", a->colormap, "ply/obj colours: viridis | coolwarm")

@@ -4,11 +4,10 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/chain_input.hpp"
 #include "app/chain_view.hpp"
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"
-#include "chain/csv_results.hpp"
-#include "chain/demo_chain.hpp"
 #include "chain/results_file.hpp"
 #include "platform/context.hpp"
 
@@ -17,17 +16,15 @@ namespace stripview::app {
 namespace {
 
 struct RenderArgs {
-    std::string input, output;
+    ChainInputArgs chain;  // input, time, zoom, kinematics (shared with export and view)
+    std::string output;
     int width = 0, height = 0, samples = 4, maxUniformVectors = 0;
     std::string deform = "gpu";
     bool noInstancing = false, verbose = false;
     // chains
-    int frame = -1;
-    double time = NAN;
-    std::string zoom = "100", mode = "exact", normal = "exact", range = "global", colormap = "viridis";
-    std::string view = "iso", tessellation = "default", focus;
-    double autoFraction = 0.1, rangeMin = NAN, rangeMax = NAN;
-    bool noRigidEnds = false, overlay = false, noField = false, noLegend = false;
+    std::string range = "global", colormap = "viridis", view = "iso", focus;
+    double rangeMin = NAN, rangeMax = NAN;
+    bool overlay = false, noField = false, noLegend = false;
 };
 
 bool endsWith(const std::string& s, const std::string& suffix) {
@@ -36,19 +33,11 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 ChainView chainViewFrom(const RenderArgs& a) {
     ChainView v;
-    if (a.zoom == "auto") {
-        v.autoZoom = true;
-    } else {
-        char* end = nullptr;
-        v.zoom = std::strtod(a.zoom.c_str(), &end);
-        if (end == a.zoom.c_str() || *end != '\0' || !std::isfinite(v.zoom) || v.zoom < 0)
-            throw InputError("--zoom: expected a factor >= 0 or 'auto', got '" + a.zoom + "'");
-    }
-    if (!(a.autoFraction > 0 && a.autoFraction <= 1)) throw InputError("--auto-fraction: must be in (0, 1]");
-    v.autoFraction = a.autoFraction;
-    v.kinematics.mode = a.mode == "exact" ? KinematicsMode::Exact : KinematicsMode::Simplified;
-    v.kinematics.rigidEnds = !a.noRigidEnds;
-    v.kinematics.normal = a.normal == "exact" ? NormalMode::Exact : NormalMode::Rotated;
+    const ZoomChoice zoom = parseZoom(a.chain);
+    v.autoZoom = zoom.autoZoom;
+    v.zoom = zoom.zoom;
+    v.autoFraction = a.chain.autoFraction;
+    v.kinematics = kinematicsOf(a.chain);
     v.undeformedOverlay = a.overlay;
     v.fieldColors = !a.noField;
     v.range = a.range == "frame" ? RangeMode::Frame : a.range == "fixed" ? RangeMode::Fixed : RangeMode::Global;
@@ -59,7 +48,7 @@ ChainView chainViewFrom(const RenderArgs& a) {
         v.fixedMax = a.rangeMax;
     }
     v.map = parseColorMap(a.colormap);
-    v.tessellation = a.tessellation;
+    v.tessellation = a.chain.tessellation;
     v.view = a.view;
     if (!a.focus.empty()) {
         unsigned long first = 0, last = 0;
@@ -96,7 +85,7 @@ void printReport(const RenderArgs& a, const RenderReport& r, const Image& image)
 int renderSceneFile(const RenderArgs& a) {
     Scene scene;
     try {
-        scene = loadScene(a.input);
+        scene = loadScene(a.chain.input);
     } catch (const InputError& e) {
         std::cerr << "stripview render: " << e.what() << "\n";
         return kExitBadInput;
@@ -111,25 +100,12 @@ int renderSceneFile(const RenderArgs& a) {
 }
 
 int renderChain(const RenderArgs& a) {
-    std::unique_ptr<FrameSource> source;
-    std::string name = a.input.empty() ? "demo" : a.input;
-    ChainView view;
-    double time = 0;
+    const std::string name = chainInputName(a.chain);
     try {
-        view = chainViewFrom(a);
-        source = a.input.empty() ? std::make_unique<DemoChain>(DemoParams{}) : openResults(a.input);
+        const ChainView view = chainViewFrom(a);
+        std::unique_ptr<FrameSource> source = openChainInput(a.chain);
         const ChainInfo& info = source->info();
-        if (a.frame >= 0 && !std::isnan(a.time)) throw InputError("--frame and --time: give one of them");
-        if (a.frame >= 0) {
-            if (size_t(a.frame) >= info.frameCount())
-                throw InputError("--frame: " + std::to_string(a.frame) + " is past the last frame " +
-                                 std::to_string(info.frameCount() - 1));
-            time = info.frameTimes[size_t(a.frame)];
-        } else if (!std::isnan(a.time)) {
-            time = a.time;
-        } else {
-            time = info.frameTimes.front();
-        }
+        const double time = chainTime(info, a.chain);
         FrameCache cache;
         ChainFrame frame = chainFrame(*source, name, time, view, cache, plateMeshes(info, view.tessellation));
         for (const std::string& w : frame.warnings) std::cerr << "warning: " << w << "\n";
@@ -156,7 +132,7 @@ int renderChain(const RenderArgs& a) {
 
 int runRender(const RenderArgs& a) {
     try {
-        return endsWith(a.input, ".json") ? renderSceneFile(a) : renderChain(a);
+        return endsWith(a.chain.input, ".json") ? renderSceneFile(a) : renderChain(a);
     } catch (const std::exception& e) {  // GL or platform failures, an unwritable output
         std::cerr << "stripview render: " << e.what() << "\n";
         return kExitFailure;
@@ -169,7 +145,8 @@ CommandRun addRenderCommand(CLI::App& app) {
     auto a = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand(
         "render", "Render a scene (.json), a results file (.svr, .csv) or, with no input, the demo chain to a PNG");
-    cmd->add_option("input", a->input, "Scene JSON or results file; none: the built-in demo chain");
+    addChainInputOptions(cmd, a->chain);
+    cmd->get_option("input")->description("Scene (.json), results file (.svr, .csv); none: the built-in demo chain");
     cmd->add_option("-o,--output", a->output, "Output PNG")->required();
     cmd->add_option("--width", a->width, "Image width (default: the scene's; chains 1280)")->check(CLI::Range(1, 16384));
     cmd->add_option("--height", a->height, "Image height (default: the scene's; chains 720)")->check(CLI::Range(1, 16384));
@@ -180,13 +157,6 @@ CommandRun addRenderCommand(CLI::App& app) {
                     "Cap GL_MAX_VERTEX_UNIFORM_VECTORS (128 = the GLES2 minimum)")->check(CLI::Range(16, 1 << 20));
     cmd->add_flag("--no-instancing", a->noInstancing, "Replicate the mesh per slot even where instancing exists");
     cmd->add_flag("-v,--verbose", a->verbose, "Print context, batching, draw calls, zoom and range");
-    auto* frame = cmd->add_option("--frame", a->frame, "Chains: frame index (default: the first)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--time", a->time, "Chains: time in s, interpolated between frames")->excludes(frame);
-    cmd->add_option("--zoom", a->zoom, "Chains: deformation zoom factor, or 'auto' (default 100)");
-    cmd->add_option("--auto-fraction", a->autoFraction, "Chains: auto zoom shows the largest deformation as this fraction of a pitch (0.1)");
-    cmd->add_option("--mode", a->mode, "exact | simplified kinematics")->check(CLI::IsMember({"exact", "simplified"}));
-    cmd->add_flag("--no-rigid-ends", a->noRigidEnds, "Ends follow the cubic instead of staying rigid");
-    cmd->add_option("--normal", a->normal, "exact | rotated normals")->check(CLI::IsMember({"exact", "rotated"}));
     cmd->add_flag("--overlay", a->overlay, "Chains: the undeformed chain, translucent green");
     cmd->add_flag("--no-field", a->noField, "Chains: plain grey, no field colours");
     cmd->add_flag("--no-legend", a->noLegend, "Chains: no legend in the image");
@@ -197,8 +167,6 @@ CommandRun addRenderCommand(CLI::App& app) {
     cmd->add_option("--colormap", a->colormap, "viridis | coolwarm")->check(CLI::IsMember({"viridis", "coolwarm"}));
     cmd->add_option("--view", a->view, "Chains: iso | top | front | side")->check(CLI::IsMember({"iso", "top", "front", "side"}));
     cmd->add_option("--focus", a->focus, "Chains: frame the camera on plates FIRST:LAST (a close-up)");
-    cmd->add_option("--tessellation", a->tessellation, "Chains: coarse | default | fine plate meshes")
-        ->check(CLI::IsMember({"coarse", "default", "fine"}));
     return [a] { return runRender(*a); };
 }
 

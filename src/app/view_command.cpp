@@ -14,11 +14,10 @@
 #include <iostream>
 #include <optional>
 
+#include "app/chain_input.hpp"
 #include "app/chain_view.hpp"
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"
-#include "chain/csv_results.hpp"
-#include "chain/demo_chain.hpp"
 #include "chain/results_file.hpp"
 #include "platform/context.hpp"
 #include "platform/window.hpp"
@@ -112,9 +111,11 @@ struct Output {
 
 int runView(const ViewArgs& a) {
     std::unique_ptr<FrameSource> source;
-    const std::string name = a.input.empty() ? "demo" : a.input;
+    ChainInputArgs input;
+    input.input = a.input;
+    const std::string name = chainInputName(input);
     try {
-        source = a.input.empty() ? std::make_unique<DemoChain>(DemoParams{}) : openResults(a.input);
+        source = openChainInput(input);
     } catch (const std::exception& e) {
         std::cerr << "stripview view: " << e.what() << "\n";
         return kExitBadInput;
