@@ -246,12 +246,15 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
     DrawStats stats;
     const GLint meshLoc = p.uniformLocation("u_mesh");
     const GLint stripsLoc = p.uniformLocation("u_strips");
+    const auto tg = Clock::now();
     const auto groups = stripsByMesh(strips);
+    stats.cpuSeconds += seconds(tg);
     for (size_t m = 0; m < groups.size(); ++m) {
         const std::vector<size_t>& ids = groups[m];
         if (ids.empty()) continue;
         const GpuMesh& g = meshes_[m];
         glUniform4f(meshLoc, float(g.l), 0, 0, 0);
+        stats.bytesUploaded += 16;
 
         // Zoom + chord frame in double, then float rows (the only per-frame data).
         const auto t0 = Clock::now();
@@ -287,7 +290,7 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
             stats.drawCalls += 1;
             stats.strips += count;
             stats.vertices += g.vertexCount * count;
-            stats.bytesUploaded += count * kFloatsPerStrip * sizeof(float) + 16;  // + u_mesh
+            stats.bytesUploaded += count * kFloatsPerStrip * sizeof(float);
         }
         if (instanced_) caps_.vertexAttribDivisor(kSlot, 0);
         for (GLuint a : {kPosition, kNormal, kTexcoord, kSlot}) glDisableVertexAttribArray(a);
@@ -338,7 +341,9 @@ void StripRenderer::drawCpuChunk(const GpuMesh& g, size_t count) {
 DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
                                  const Program&) {
     DrawStats stats;
+    const auto tg = Clock::now();
     const auto groups = stripsByMesh(strips);
+    stats.cpuSeconds += seconds(tg);
     for (size_t m = 0; m < groups.size(); ++m) {
         const std::vector<size_t>& ids = groups[m];
         if (ids.empty()) continue;

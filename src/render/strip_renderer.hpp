@@ -77,9 +77,9 @@ struct DrawStats {
     size_t strips = 0;
     size_t vertices = 0;        // vertices processed by the vertex stage
     size_t bytesUploaded = 0;   // uniform + buffer bytes sent to GL by this draw
-    // Wall time (steady_clock) of the per-strip CPU work inside the draw, GL calls excluded:
-    // zoom + chord frame + packing on the GPU path, that plus every vertex's deformation on
-    // the CPU path. For `stripview bench`.
+    // Wall time (steady_clock) of the renderer's own CPU work inside the draw, GL calls
+    // excluded: grouping by mesh, zoom + chord frame + packing on the GPU path; grouping,
+    // zoom and every vertex's deformation on the CPU path. For `stripview bench`.
     double cpuSeconds = 0;
     void add(const DrawStats& o) {
         drawCalls += o.drawCalls;
