@@ -130,7 +130,9 @@ ChordFrame<double> chordFrame(const glm::dvec3& A, const glm::dvec3& B) {
     ChordFrame<double> c;
     c.L = glm::length(B - A);
     c.tau = c.L > 0 && std::isfinite(c.L) ? (B - A) / c.L : glm::dvec3(1, 0, 0);
-    const double planar = std::hypot(c.tau.x, c.tau.y);
+    // sqrt, not std::hypot: tau is a unit vector, so x^2 + y^2 neither overflows nor
+    // underflows where it matters (planar > 1e-12), and hypot costs several times more.
+    const double planar = std::sqrt(c.tau.x * c.tau.x + c.tau.y * c.tau.y);
     if (planar > 1e-12) {
         const glm::dvec3 tperp(c.tau.x / planar, c.tau.y / planar, 0);
         c.nu = glm::dvec3(-tperp.y, tperp.x, 0);  // k x tperp
@@ -141,10 +143,12 @@ ChordFrame<double> chordFrame(const glm::dvec3& A, const glm::dvec3& B) {
     return c;
 }
 
-StripState zoomState(const StripState& s, double l, double zoom) {
+namespace {
+
+// zoomState with the chord frame of s already at hand (prepareStrip needs it too).
+StripState zoomWithChord(const StripState& s, double l, double zoom, const ChordFrame<double>& c) {
     if (zoom == 1.0) return s;  // exactly the identity, not l + (L - l) rounded
     zoom = std::min(zoom, kMaxZoom);
-    const ChordFrame<double> c = chordFrame(s.A, s.B);
     const glm::dvec3 M = (s.A + s.B) * 0.5;
     const double LK = std::max(0.0, l + zoom * (c.L - l));
     StripState z = s;
@@ -158,16 +162,24 @@ StripState zoomState(const StripState& s, double l, double zoom) {
     return z;
 }
 
+}  // namespace
+
+StripState zoomState(const StripState& s, double l, double zoom) {
+    if (zoom == 1.0) return s;
+    return zoomWithChord(s, l, zoom, chordFrame(s.A, s.B));
+}
+
 StripFrame<double> prepareStrip(const StripState& s, double l, double zoom) {
     // The direction comes from the unzoomed chord, so a zoom that shrinks L_K to 0 keeps it.
     const ChordFrame<double> c = chordFrame(s.A, s.B);
-    const StripState z = zoomState(s, l, zoom);
+    const StripState z = zoomWithChord(s, l, zoom, c);
     StripFrame<double> f;
     f.M = (z.A + z.B) * 0.5;
     f.chord = c;
     f.chord.L = zoom == 1.0 ? c.L : glm::length(z.B - z.A);
     // Keep the angle small: float sin/cos lose accuracy far from 0 (platform notes, Trig).
-    f.phi0 = std::remainder(z.phi0, 2 * M_PI);
+    // remainder(x, 2 pi) is x itself for |x| <= pi (the usual case) and costs ~20 ns.
+    f.phi0 = std::abs(z.phi0) <= M_PI ? z.phi0 : std::remainder(z.phi0, 2 * M_PI);
     f.dphi = z.phi1 - z.phi0;
     f.du0 = z.du0;
     f.du1 = z.du1;
