@@ -113,6 +113,7 @@ uint32_t StripRenderer::addMesh(const Mesh& mesh, double l) {
     g.indices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
     checkGl("upload strip mesh");
     meshes_.push_back(std::move(g));
+    groupsValid_ = false;  // the groups are sized by the mesh count
     return uint32_t(meshes_.size() - 1);
 }
 
@@ -145,11 +146,13 @@ const Program& StripRenderer::program(const DeformOptions& k, bool parity, const
     return programs_.emplace(key, std::move(p)).first->second;
 }
 
-std::vector<std::vector<size_t>> StripRenderer::stripsByMesh(const StripDraw& d) const {
+const std::vector<std::vector<size_t>>& StripRenderer::stripsByMesh(const StripDraw& d) {
     if (d.meshOfStrip.size() != d.states.size())
         throw std::invalid_argument("StripDraw: meshOfStrip and states differ in size");
     if (!d.visible.empty() && d.visible.size() != d.states.size())
         throw std::invalid_argument("StripDraw: visible and states differ in size");
+    if (groupsValid_ && d.meshOfStrip == groupedMeshOfStrip_ && d.visible == groupedVisible_) return groups_;
+    groupsValid_ = false;
     std::vector<std::vector<size_t>> groups(meshes_.size());
     for (size_t i = 0; i < d.states.size(); ++i) {
         if (!d.visible.empty() && !d.visible[i]) continue;
@@ -159,7 +162,11 @@ std::vector<std::vector<size_t>> StripRenderer::stripsByMesh(const StripDraw& d)
                                         std::to_string(meshes_.size()));
         groups[d.meshOfStrip[i]].push_back(i);
     }
-    return groups;
+    groups_ = std::move(groups);
+    groupedMeshOfStrip_ = d.meshOfStrip;
+    groupedVisible_ = d.visible;
+    groupsValid_ = true;
+    return groups_;
 }
 
 void StripRenderer::setShading(const Program& p, const LayerStyle& layer, const FieldStyle& field,
@@ -247,7 +254,7 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
     const GLint meshLoc = p.uniformLocation("u_mesh");
     const GLint stripsLoc = p.uniformLocation("u_strips");
     const auto tg = Clock::now();
-    const auto groups = stripsByMesh(strips);
+    const auto& groups = stripsByMesh(strips);
     stats.cpuSeconds += seconds(tg);
     for (size_t m = 0; m < groups.size(); ++m) {
         const std::vector<size_t>& ids = groups[m];
@@ -342,7 +349,7 @@ DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& laye
                                  const Program&) {
     DrawStats stats;
     const auto tg = Clock::now();
-    const auto groups = stripsByMesh(strips);
+    const auto& groups = stripsByMesh(strips);
     stats.cpuSeconds += seconds(tg);
     for (size_t m = 0; m < groups.size(); ++m) {
         const std::vector<size_t>& ids = groups[m];
@@ -370,7 +377,7 @@ DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& laye
 StaticStrips StripRenderer::bakeStatic(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view) {
     StaticStrips snap;
     snap.origin = view.origin;
-    const auto groups = stripsByMesh(strips);
+    const auto& groups = stripsByMesh(strips);
     for (size_t m = 0; m < groups.size(); ++m) {
         const std::vector<size_t>& ids = groups[m];
         if (ids.empty()) continue;

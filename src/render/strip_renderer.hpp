@@ -157,7 +157,10 @@ private:
                     const ViewParams& view);
     void beginBlend(const LayerStyle& layer);
     void endBlend(const LayerStyle& layer);
-    std::vector<std::vector<size_t>> stripsByMesh(const StripDraw& strips) const;
+    // Visible strip indices per mesh. Kept from the last call while meshOfStrip and visible
+    // are unchanged (a chain's plates keep their meshes from frame to frame), so a frame
+    // compares two small arrays instead of regrouping.
+    const std::vector<std::vector<size_t>>& stripsByMesh(const StripDraw& strips);
 
     const GlCaps& caps_;
     RendererOptions options_;
@@ -167,6 +170,10 @@ private:
     std::map<std::string, Program> programs_;
     std::map<ColorMap, Texture> colorMaps_;
     std::vector<float> packed_;       // per draw: 16 floats per strip
+    std::vector<std::vector<size_t>> groups_;  // stripsByMesh, for groupedMeshOfStrip_ / Visible_
+    std::vector<uint32_t> groupedMeshOfStrip_;
+    std::vector<uint8_t> groupedVisible_;
+    bool groupsValid_ = false;
     std::vector<float> cpuScratch_;   // CPU path: deformed vertices of one chunk
 };
 
