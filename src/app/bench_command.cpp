@@ -36,6 +36,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -78,8 +79,8 @@ struct BenchArgs {
     std::vector<std::string> configs = kConfigs;
     int width = 640, height = 360, samples = 1;
     double zoom = 100, timeStep = 1.0 / 144;  // not a multiple of the 1/60 s recording: frames interpolate
-    std::string sweep = "cross";
-    bool json = false;
+    std::string sweep = "cross", markdown;
+    bool json = false, cull = false;
 };
 
 struct Spread {
@@ -290,6 +291,12 @@ std::vector<Result> runCase(platform::Context& ctx, RenderTarget& target, Case& 
                             const std::function<void(const std::string&)>& progress) {
     target.bind();
     glEnable(GL_DEPTH_TEST);
+    if (a.cull) {
+        glEnable(GL_CULL_FACE);  // the layer is opaque: the renderer leaves culling as it is
+        glCullFace(GL_BACK);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
     glClearColor(1, 1, 1, 1);
     std::vector<std::unique_ptr<Runner>> runners;
     for (const std::string& config : a.configs) {
@@ -361,28 +368,41 @@ struct Goal {
     std::string name, target;
     std::optional<double> value;
     std::optional<bool> met;
+    std::optional<double> processValue;  // frame-time goals: the same by process CPU time
+    std::optional<bool> processMet;
 };
 
 std::vector<Goal> goalsOf(const std::vector<Ratios>& rs) {
-    std::vector<Goal> g;
     const Ratios* d = findRatios(rs, 1000, "default");
     auto value = [&](std::optional<double> Ratios::*field) { return d ? d->*field : std::nullopt; };
-    Goal a{"gpu / static frame time, 1000 plates, default", "<= 1.25", value(&Ratios::gpuOverStatic), {}};
-    if (a.value) a.met = *a.value <= 1.25;
-    Goal b{"cpu / gpu frame time, 1000 plates, default", ">= 3", value(&Ratios::cpuOverGpu), {}};
-    if (b.value) b.met = *b.value >= 3;
-    Goal c{"cpu / gpu grows with tessellation, 1000 plates", "coarse < default < fine", {}, {}};
+    auto check = [](const std::optional<double>& v, auto pass) { return v ? std::optional<bool>(pass(*v)) : std::nullopt; };
+    auto atMost = [](double limit) { return [limit](double v) { return v <= limit; }; };
+    auto atLeast = [](double limit) { return [limit](double v) { return v >= limit; }; };
+
+    Goal a{"gpu / static frame time, 1000 plates, default", "<= 1.25", value(&Ratios::gpuOverStatic), {},
+           value(&Ratios::gpuOverStaticProcess), {}};
+    a.met = check(a.value, atMost(1.25));
+    a.processMet = check(a.processValue, atMost(1.25));
+    Goal b{"cpu / gpu frame time, 1000 plates, default", ">= 3", value(&Ratios::cpuOverGpu), {},
+           value(&Ratios::cpuOverGpuProcess), {}};
+    b.met = check(b.value, atLeast(3));
+    b.processMet = check(b.processValue, atLeast(3));
+    // Value: the fine ratio over the coarse one; met when coarse < default < fine.
+    Goal c{"cpu / gpu grows with tessellation, 1000 plates (fine / coarse)", "coarse < default < fine", {}, {}, {}, {}};
     const Ratios* co = findRatios(rs, 1000, "coarse");
     const Ratios* fi = findRatios(rs, 1000, "fine");
-    if (co && d && fi && co->cpuOverGpu && d->cpuOverGpu && fi->cpuOverGpu) {
-        c.value = *fi->cpuOverGpu / *co->cpuOverGpu;  // fine over coarse
-        c.met = *co->cpuOverGpu < *d->cpuOverGpu && *d->cpuOverGpu < *fi->cpuOverGpu;
-    }
-    Goal e{"gpu bytes per plate per frame, 1000 plates, default", "<= 64", value(&Ratios::gpuBytesPerPlate), {}};
-    if (e.value) e.met = *e.value <= 64;
-    Goal f{"gpu CPU time per frame (interpolate + zoom + pack) us, 1000 plates, default", "< 100",
-           value(&Ratios::gpuCpuUs), {}};
-    if (f.value) f.met = *f.value < 100;
+    auto grows = [&](std::optional<double> Ratios::*field, std::optional<double>& v, std::optional<bool>& met) {
+        if (!co || !d || !fi || !(co->*field) || !(d->*field) || !(fi->*field)) return;
+        v = *(fi->*field) / *(co->*field);
+        met = *(co->*field) < *(d->*field) && *(d->*field) < *(fi->*field);
+    };
+    grows(&Ratios::cpuOverGpu, c.value, c.met);
+    grows(&Ratios::cpuOverGpuProcess, c.processValue, c.processMet);
+    Goal e{"gpu bytes per plate per frame, 1000 plates, default", "<= 64", value(&Ratios::gpuBytesPerPlate), {}, {}, {}};
+    e.met = check(e.value, atMost(64));
+    Goal f{"gpu CPU time per frame, interpolate + zoom + pack (us), 1000 plates, default", "< 100",
+           value(&Ratios::gpuCpuUs), {}, {}, {}};
+    f.met = check(f.value, [](double v) { return v < 100; });
     return {a, b, c, e, f};
 }
 
@@ -427,9 +447,50 @@ void printTable(std::ostream& out, const std::vector<Result>& rs, const std::vec
     }
     out << "\n* fewer frames than --frames: stopped by the time budget (configs x " << a.budget
         << " s of measured frames per case)\n\ngoals:\n";
-    for (const Goal& g : goals)
-        out << "  " << g.name << ": " << opt(g.value) << " (" << g.target << "): " << metText(g.met) << "\n";
+    for (const Goal& g : goals) {
+        out << "  " << g.name << ": " << opt(g.value) << " (" << g.target << "): " << metText(g.met);
+        if (g.processValue) out << "; by process CPU " << opt(g.processValue) << ": " << metText(g.processMet);
+        out << "\n";
+    }
     out << "run: " << fmt("%.1f", runS) << " s\n";
+}
+
+// The figures as Markdown tables, for BENCHMARKS.md (scripts/bench.sh splices them in).
+void writeMarkdown(std::ostream& out, const std::vector<Result>& rs, const std::vector<Ratios>& ratios,
+                   const std::vector<Goal>& goals, const std::string& context, const BenchArgs& a, double runS) {
+    out << "Context: " << context << "; " << a.width << "x" << a.height << ", samples " << a.samples << ", zoom "
+        << a.zoom << ", time step " << fmt("%.5f", a.timeStep) << " s, back-face culling " << (a.cull ? "on" : "off")
+        << "; up to " << a.frames << " frames per configuration (at least " << a.minFrames << ", budget "
+        << a.budget << " s each), " << a.warmup << " warm-up; the whole run took " << fmt("%.0f", runS)
+        << " s.\n";
+    std::string lastCase;
+    for (const Result& r : rs) {
+        const std::string key = std::to_string(r.plates) + "/" + r.tessellation;
+        if (key != lastCase) {
+            lastCase = key;
+            out << "\n#### " << r.plates << " plates (" << r.links << " links x " << r.platesAcross << "), "
+                << r.tessellation << " tessellation, " << r.verticesPerPlate << " vertices per plate\n\n"
+                << "| config | frames | median ms | p10 ms | p90 ms | process CPU ms | interp us | pack us | "
+                   "bytes / frame | draws | M vertices / s |\n"
+                << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+        }
+        out << "| " << r.config << " | " << r.frames << " | " << fmt("%.1f", r.frameMs.median) << " | "
+            << fmt("%.1f", r.frameMs.p10) << " | " << fmt("%.1f", r.frameMs.p90) << " | "
+            << fmt("%.1f", r.processMs.median) << " | " << fmt("%.0f", r.interpolateUs.median) << " | "
+            << fmt(r.config == "cpu" ? "%.0f" : "%.0f", r.packUs.median) << " | " << r.perFrame.bytesUploaded << " | "
+            << r.perFrame.drawCalls << " | " << fmt("%.2f", r.verticesPerSecond / 1e6) << " |\n";
+        const bool last = &r == &rs.back() || (&r + 1)->plates != r.plates || (&r + 1)->tessellation != r.tessellation;
+        if (const Ratios* q = findRatios(ratios, r.plates, r.tessellation); q && last)
+            out << "\nRatios: gpu / static " << opt(q->gpuOverStatic) << " (process CPU "
+                << opt(q->gpuOverStaticProcess) << "), cpu / gpu " << opt(q->cpuOverGpu) << " (process CPU "
+                << opt(q->cpuOverGpuProcess) << "), bytes per frame cpu / gpu " << opt(q->bytesCpuOverGpu, "%.0f")
+                << ", gpu bytes per plate " << opt(q->gpuBytesPerPlate, "%.2f") << ".\n";
+    }
+    out << "\n#### Goals (issue 7)\n\n| goal | target | frame time | met | process CPU | met |\n"
+        << "| --- | --- | ---: | --- | ---: | --- |\n";
+    for (const Goal& g : goals)
+        out << "| " << g.name << " | " << g.target << " | " << opt(g.value) << " | " << metText(g.met) << " | "
+            << opt(g.processValue) << " | " << (g.processValue ? metText(g.processMet) : std::string("-")) << " |\n";
 }
 
 Json spreadJson(const Spread& s) { return {{"median", s.median}, {"p10", s.p10}, {"p90", s.p90}}; }
@@ -443,7 +504,7 @@ Json toJson(const std::vector<Result>& rs, const std::vector<Ratios>& ratios, co
     j["context"] = {{"gl_version", caps.version}, {"gl_renderer", caps.renderer}, {"gl_vendor", caps.vendor}};
     j["settings"] = {{"sweep", a.sweep},         {"width", a.width},         {"height", a.height},     {"samples", a.samples},
                      {"frames", a.frames},       {"warmup", a.warmup},     {"min_frames", a.minFrames},
-                     {"budget_s", a.budget},     {"zoom", a.zoom},         {"time_step_s", a.timeStep}};
+                     {"budget_s", a.budget},     {"zoom", a.zoom},         {"time_step_s", a.timeStep}, {"cull", a.cull}};
     j["results"] = Json::array();
     for (const Result& r : rs)
         j["results"].push_back({{"plates", r.plates},
@@ -482,7 +543,9 @@ Json toJson(const std::vector<Result>& rs, const std::vector<Ratios>& ratios, co
         j["goals"].push_back({{"name", g.name},
                               {"target", g.target},
                               {"value", optJson(g.value)},
-                              {"met", g.met ? Json(*g.met) : Json(nullptr)}});
+                              {"met", g.met ? Json(*g.met) : Json(nullptr)},
+                              {"process_cpu_value", optJson(g.processValue)},
+                              {"process_cpu_met", g.processMet ? Json(*g.processMet) : Json(nullptr)}});
     j["run_s"] = runS;
     return j;
 }
@@ -557,6 +620,11 @@ int runBench(BenchArgs a) {
         const std::vector<Goal> goals = goalsOf(ratios);
         const double runS = secondsSince(runStart);
         const std::string context = caps.version + " / " + caps.renderer;
+        if (!a.markdown.empty()) {
+            std::ofstream md(a.markdown);
+            writeMarkdown(md, results, ratios, goals, context, a, runS);
+            if (!md) throw std::runtime_error("--markdown: cannot write " + a.markdown);
+        }
         if (a.json) {
             printTable(std::cerr, results, ratios, goals, context, a, runS);
             std::cout << toJson(results, ratios, goals, caps, a, runS).dump(2) << "\n";
@@ -599,6 +667,8 @@ CommandRun addBenchCommand(CLI::App& app) {
     cmd->add_option("--sweep", a->sweep, "cross: plates at the middle tessellation + tessellations at the middle "
                                          "plate count (default); grid: every pair")
         ->check(CLI::IsMember({"cross", "grid"}));
+    cmd->add_flag("--cull", a->cull, "Back-face culling (the plates are closed and opaque): half the triangles");
+    cmd->add_option("--markdown", a->markdown, "Also write the tables as Markdown to this file (BENCHMARKS.md)");
     cmd->add_flag("--json", a->json, "JSON on stdout (stable keys, schema stripview-bench/1); the table on stderr");
     return [a] { return runBench(*a); };
 }
