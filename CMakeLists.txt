@@ -56,12 +56,24 @@ if(platform_sources)
   find_library(GLESv2_LIBRARY GLESv2 REQUIRED)
   stripview_layer(stripview_platform platform)
   target_link_libraries(stripview_platform PUBLIC ${EGL_LIBRARY} ${GLESv2_LIBRARY})
-  if(NOT EMSCRIPTEN)  # the viewer's window backends (platform/x11_window.cpp, drm_window.cpp)
+  if(NOT EMSCRIPTEN)  # the viewer's window backends (platform/*_window.cpp)
     find_package(X11 REQUIRED)
     find_package(PkgConfig REQUIRED)
     pkg_check_modules(DRM REQUIRED IMPORTED_TARGET libdrm gbm)  # platform/drm_window.cpp
-    target_include_directories(stripview_platform PRIVATE ${X11_INCLUDE_DIR})
-    target_link_libraries(stripview_platform PUBLIC ${X11_LIBRARIES} PkgConfig::DRM)
+    pkg_check_modules(WAYLAND REQUIRED IMPORTED_TARGET wayland-client wayland-egl)
+    pkg_get_variable(WAYLAND_PROTOCOLS_DIR wayland-protocols pkgdatadir)
+    find_program(WAYLAND_SCANNER wayland-scanner REQUIRED)
+    # xdg-shell's client code, generated from the protocol XML (platform/wayland_window.cpp).
+    set(xdg_xml ${WAYLAND_PROTOCOLS_DIR}/stable/xdg-shell/xdg-shell.xml)
+    set(xdg_out ${CMAKE_BINARY_DIR}/generated/wayland)
+    file(MAKE_DIRECTORY ${xdg_out})
+    add_custom_command(OUTPUT ${xdg_out}/xdg-shell-client-protocol.h ${xdg_out}/xdg-shell-protocol.c
+      COMMAND ${WAYLAND_SCANNER} client-header ${xdg_xml} ${xdg_out}/xdg-shell-client-protocol.h
+      COMMAND ${WAYLAND_SCANNER} private-code ${xdg_xml} ${xdg_out}/xdg-shell-protocol.c
+      DEPENDS ${xdg_xml} VERBATIM)
+    target_sources(stripview_platform PRIVATE ${xdg_out}/xdg-shell-protocol.c ${xdg_out}/xdg-shell-client-protocol.h)
+    target_include_directories(stripview_platform PRIVATE ${X11_INCLUDE_DIR} ${xdg_out})
+    target_link_libraries(stripview_platform PUBLIC ${X11_LIBRARIES} PkgConfig::DRM PkgConfig::WAYLAND)
   endif()
 endif()
 if(render_sources)

@@ -1,6 +1,7 @@
 // The DRM/KMS backend for boards without a window system: full screen on the first connected
 // output through GBM + EGL (EGL_PLATFORM_GBM_KHR), page flipping, keys from evdev.
 // Needs read/write access to /dev/dri/card* (group video) and /dev/input/event* (group input).
+#include "platform/evdev_keys.hpp"
 #include "platform/window_backends.hpp"
 
 #include <EGL/egl.h>
@@ -22,34 +23,6 @@ namespace {
 constexpr const char* kOthers = "; try --backend x11 (a desktop) or headless (offscreen, with --screenshot)";
 
 std::string eglError(const char* what) { return std::string("drm: ") + what + " failed (EGL error " + std::to_string(eglGetError()) + ")"; }
-
-int keyFromEvdev(int code) {
-    switch (code) {
-        case KEY_SPACE: return ' ';
-        case KEY_EQUAL: case KEY_KPPLUS: return '+';
-        case KEY_MINUS: case KEY_KPMINUS: return '-';
-        case KEY_LEFT: return KeyLeft;
-        case KEY_RIGHT: return KeyRight;
-        case KEY_UP: return KeyUp;
-        case KEY_DOWN: return KeyDown;
-        case KEY_HOME: return KeyHome;
-        case KEY_END: return KeyEnd;
-        case KEY_ESC: return KeyEscape;
-        case KEY_1: return '1';
-        case KEY_2: return '2';
-        case KEY_3: return '3';
-        case KEY_4: return '4';
-        default: break;
-    }
-    // Letters: evdev codes follow the keyboard rows, not the alphabet.
-    static const struct { int code; char c; } letters[] = {
-        {KEY_Q, 'q'}, {KEY_E, 'e'}, {KEY_R, 'r'}, {KEY_O, 'o'}, {KEY_N, 'n'}, {KEY_C, 'c'},
-        {KEY_M, 'm'}, {KEY_F, 'f'}, {KEY_S, 's'}, {KEY_L, 'l'},
-    };
-    for (const auto& l : letters)
-        if (l.code == code) return l.c;
-    return 0;
-}
 
 }  // namespace
 

@@ -9,6 +9,7 @@ struct Window::Impl {
     WindowBackend backend = WindowBackend::X11;
     std::unique_ptr<X11Window, BackendDeleter> x11;
     std::unique_ptr<DrmWindow, BackendDeleter> drm;
+    std::unique_ptr<WaylandWindow, BackendDeleter> wayland;
 };
 
 const char* windowBackendName(WindowBackend b) {
@@ -32,14 +33,13 @@ Window Window::create(const WindowOptions& o) {
     switch (o.backend) {
         case WindowBackend::X11: impl->x11 = createX11Window(o); break;
         case WindowBackend::Drm: impl->drm = createDrmWindow(o); break;
-        case WindowBackend::Wayland:
-            throw PlatformError("window backend 'wayland' is not built in this version; try --backend x11 "
-                                "(XWayland), drm (no window system) or headless");
+        case WindowBackend::Wayland: impl->wayland = createWaylandWindow(o); break;
     }
     return Window(std::move(impl));
 }
 
-#define STRIPVIEW_FORWARD(call) (impl_->x11 ? call(*impl_->x11) : call(*impl_->drm))
+#define STRIPVIEW_FORWARD(call) \
+    (impl_->x11 ? call(*impl_->x11) : impl_->wayland ? call(*impl_->wayland) : call(*impl_->drm))
 
 void Window::makeCurrent() { STRIPVIEW_FORWARD(platform::makeCurrent); }
 int Window::width() const { return STRIPVIEW_FORWARD(platform::width); }
@@ -49,6 +49,7 @@ std::vector<InputEvent> Window::pollEvents() { return STRIPVIEW_FORWARD(platform
 std::string Window::describe() const { return STRIPVIEW_FORWARD(platform::describe); }
 void Window::setTitle(const std::string& title) {
     if (impl_->x11) platform::setTitle(*impl_->x11, title);  // a KMS screen has no title bar
+    if (impl_->wayland) platform::setTitle(*impl_->wayland, title);
 }
 void* (*Window::procAddress() const)(const char*) {
     return reinterpret_cast<void* (*)(const char*)>(&eglGetProcAddress);

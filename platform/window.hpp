@@ -10,8 +10,9 @@
 //       w.present();                                    // eglSwapBuffers
 //   }
 //
-// Backends: X11 (Xlib + EGL on the X11 platform, platform/x11_window.cpp). Wayland and
-// DRM/KMS are not built yet: create() says so and names the backends that are.
+// Backends, chosen at run time: X11 (Xlib + EGL, platform/x11_window.cpp), Wayland
+// (xdg-shell + wayland-egl, wayland_window.cpp), DRM/KMS for boards without a window system
+// (GBM + EGL, page flips, evdev keys, drm_window.cpp). A backend that cannot start says why.
 #pragma once
 
 #include <memory>

@@ -12,14 +12,17 @@ namespace stripview::platform {
 
 struct X11Window;   // platform/x11_window.cpp
 struct DrmWindow;   // platform/drm_window.cpp
+struct WaylandWindow;  // platform/wayland_window.cpp
 
 void destroy(X11Window* w);
 void destroy(DrmWindow* w);
+void destroy(WaylandWindow* w);
 
 // unique_ptr deleters for the incomplete types.
 struct BackendDeleter {
     void operator()(X11Window* w) const { destroy(w); }
     void operator()(DrmWindow* w) const { destroy(w); }
+    void operator()(WaylandWindow* w) const { destroy(w); }
 };
 
 std::unique_ptr<X11Window, BackendDeleter> createX11Window(const WindowOptions& o);
@@ -38,5 +41,14 @@ std::vector<InputEvent> pollEvents(DrmWindow& w);
 int width(const DrmWindow& w);
 int height(const DrmWindow& w);
 std::string describe(const DrmWindow& w);
+
+std::unique_ptr<WaylandWindow, BackendDeleter> createWaylandWindow(const WindowOptions& o);
+void makeCurrent(WaylandWindow& w);
+void present(WaylandWindow& w);
+void setTitle(WaylandWindow& w, const std::string& title);
+std::vector<InputEvent> pollEvents(WaylandWindow& w);
+int width(const WaylandWindow& w);
+int height(const WaylandWindow& w);
+std::string describe(const WaylandWindow& w);
 
 }  // namespace stripview::platform

@@ -11,6 +11,7 @@ PACKAGES=(
   glslang-tools                                            # strict GLSL ES 1.00 validation
   libx11-dev xvfb xdotool                                  # the viewer's X11 window; its tests
   libdrm-dev libgbm-dev                                    # the viewer on DRM/KMS (boards)
+  libwayland-dev wayland-protocols libwayland-bin weston   # the viewer on Wayland; its test
   clang libfuzzer-14-dev                                   # scripts/fuzz.sh (libFuzzer)
 )
 missing=()

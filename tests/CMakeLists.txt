@@ -73,8 +73,10 @@ if(TARGET stripview_render)
   add_test(NAME view.headless_and_errors
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_headless_test.sh $<TARGET_FILE:stripview> $<TARGET_FILE:compare_png>)
   add_test(NAME view.drm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_drm_test.sh $<TARGET_FILE:stripview>)
-  set_tests_properties(view.headless_and_errors view.drm PROPERTIES LABELS gl TIMEOUT 300)
-  set_tests_properties(view.drm PROPERTIES SKIP_RETURN_CODE 77)
+  add_test(NAME view.wayland
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_wayland_test.sh $<TARGET_FILE:stripview> $<TARGET_FILE:compare_png>)
+  set_tests_properties(view.headless_and_errors view.drm view.wayland PROPERTIES LABELS gl TIMEOUT 300)
+  set_tests_properties(view.drm view.wayland PROPERTIES SKIP_RETURN_CODE 77)
   if(XVFB_RUN AND XDOTOOL)
     add_test(NAME x11.view_window_and_keys
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"

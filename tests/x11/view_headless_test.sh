@@ -13,7 +13,7 @@ env -u DISPLAY "$stripview" view --backend headless --paused --time 0.25 --frame
 "$compare" "$work/render.png" "$work/view.png" 8 0.002 || failed=$((failed + 1))
 msg=$(env -u DISPLAY "$stripview" view --frames 1 2>&1) && failed=$((failed + 1))
 echo "$msg" | grep -q "DISPLAY is not set" || { echo "FAIL: auto without a display: $msg"; failed=$((failed + 1)); }
-msg=$("$stripview" view --backend wayland --frames 1 2>&1) && failed=$((failed + 1))
-echo "$msg" | grep -q "not built" || { echo "FAIL: wayland: $msg"; failed=$((failed + 1)); }
+msg=$(env -u WAYLAND_DISPLAY XDG_RUNTIME_DIR=/nonexistent "$stripview" view --backend wayland --frames 1 2>&1) && failed=$((failed + 1))
+echo "$msg" | grep -q "wayland: cannot connect" || { echo "FAIL: wayland: $msg"; failed=$((failed + 1)); }
 echo "$((4 - failed)) passed, $failed failed"
 [ "$failed" -eq 0 ]
