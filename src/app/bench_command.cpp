@@ -101,7 +101,7 @@ Spread spreadOf(const std::vector<double>& v) { return {quantile(v, 0.5), quanti
 struct Result {
     int plates = 0, links = 0, platesAcross = 0;
     std::string tessellation, config, batching;
-    size_t verticesPerPlate = 0;
+    size_t verticesPerPlate = 0, trianglesPerPlate = 0;
     int frames = 0, warmupFrames = 0;
     bool cappedByBudget = false;
     Spread frameMs, processMs, interpolateUs, packUs;  // processMs: process CPU time; packUs: zoom + packing (gpu), + deform (cpu)
@@ -206,6 +206,7 @@ public:
         r_.tessellation = c.tessellation;
         r_.config = config;
         r_.verticesPerPlate = c.meshes.at(0).mesh.vertexCount();
+        r_.trianglesPerPlate = c.meshes.at(0).mesh.triangleCount();
         r_.batching = spec_.staticPath                ? "pre-deformed VBO, passthrough.vert"
                       : spec_.path == DeformPath::Cpu ? "CPU deform, streamed VBO, passthrough.vert"
                                                       : renderer_.describe();
@@ -427,7 +428,8 @@ void printTable(std::ostream& out, const std::vector<Result>& rs, const std::vec
         if (key != lastCase) {
             lastCase = key;
             out << "\n" << r.plates << " plates (" << r.links << " links x " << r.platesAcross << "), " << r.tessellation
-                << " tessellation, " << r.verticesPerPlate << " vertices per plate\n";
+                << " tessellation, " << r.verticesPerPlate << " vertices and " << r.trianglesPerPlate
+                << " triangles per plate\n";
             std::snprintf(line, sizeof line, "  %-19s %6s %9s %9s %9s %9s %9s %9s %11s %6s %8s\n", "config",
                           "frames", "median ms", "p10 ms", "p90 ms", "proc ms", "interp us", "pack us",
                           "bytes/frame", "draws", "Mvert/s");
@@ -469,7 +471,8 @@ void writeMarkdown(std::ostream& out, const std::vector<Result>& rs, const std::
         if (key != lastCase) {
             lastCase = key;
             out << "\n#### " << r.plates << " plates (" << r.links << " links x " << r.platesAcross << "), "
-                << r.tessellation << " tessellation, " << r.verticesPerPlate << " vertices per plate\n\n"
+                << r.tessellation << " tessellation, " << r.verticesPerPlate << " vertices and "
+                << r.trianglesPerPlate << " triangles per plate\n\n"
                 << "| config | frames | median ms | p10 ms | p90 ms | process CPU ms | interp us | pack us | "
                    "bytes / frame | draws | M vertices / s |\n"
                 << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
@@ -512,6 +515,7 @@ Json toJson(const std::vector<Result>& rs, const std::vector<Ratios>& ratios, co
                                 {"plates_across", r.platesAcross},
                                 {"tessellation", r.tessellation},
                                 {"vertices_per_plate", r.verticesPerPlate},
+                {"triangles_per_plate", r.trianglesPerPlate},
                                 {"config", r.config},
                                 {"batching", r.batching},
                                 {"frames", r.frames},
