@@ -224,14 +224,13 @@ public:
         const auto t0 = Clock::now();
         double interp = 0;
         DrawStats s;
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        if (spec_.staticPath) {
-            s = renderer_.drawStatic(*snapshot_, c_.layer, c_.field, c_.view);
-        } else {
+        if (!spec_.staticPath) {
             statesAtTime(*c_.rec->source, t, c_.strips.states, cache_);
             interp = secondsSince(t0);
-            s = renderer_.draw(c_.strips, c_.layer, c_.field, c_.view, spec_.path);
         }
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        s = spec_.staticPath ? renderer_.drawStatic(*snapshot_, c_.layer, c_.field, c_.view)
+                             : renderer_.draw(c_.strips, c_.layer, c_.field, c_.view, spec_.path);
         glFinish();
         const double wall = secondsSince(t0);
         const double process = processSeconds() - p0;
