@@ -174,9 +174,11 @@ StripFrame<double> prepareStrip(const StripState& s, double l, double zoom) {
     const ChordFrame<double> c = chordFrame(s.A, s.B);
     const StripState z = zoomWithChord(s, l, zoom, c);
     StripFrame<double> f;
-    f.M = (z.A + z.B) * 0.5;
+    // Zoom keeps the midpoint and the direction and sets the length to L_K: take them as
+    // they are rather than back from z.A, z.B (rounded, and a square root more).
+    f.M = (s.A + s.B) * 0.5;
     f.chord = c;
-    f.chord.L = zoom == 1.0 ? c.L : glm::length(z.B - z.A);
+    if (zoom != 1.0) f.chord.L = std::max(0.0, l + std::min(zoom, kMaxZoom) * (c.L - l));
     // Keep the angle small: float sin/cos lose accuracy far from 0 (platform notes, Trig).
     // remainder(x, 2 pi) is x itself for |x| <= pi (the usual case) and costs ~20 ns.
     f.phi0 = std::abs(z.phi0) <= M_PI ? z.phi0 : std::remainder(z.phi0, 2 * M_PI);
