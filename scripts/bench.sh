@@ -24,6 +24,10 @@ load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 "$BUILD/bench/stripview_bench_core" --benchmark_min_time=0.5 --benchmark_out="$OUT/bench_core.json" \
   --benchmark_out_format=json | tee "$OUT/bench_core.txt"
 "$BUILD/stripview" bench --json --markdown "$OUT/bench.md" "$@" >"$OUT/bench.json"
+# The same centre case with back-face culling (closed opaque plates): what the shared
+# pipeline costs when half the triangles are dropped before setup.
+"$BUILD/stripview" bench --json --markdown "$OUT/bench-cull.md" --plates 1000 --tessellation default \
+  --configs gpu,cpu,static --cull "$@" >"$OUT/bench-cull.json"
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 
 section=$OUT/section.md
@@ -42,6 +46,10 @@ section=$OUT/section.md
   echo "### stripview bench"
   echo
   cat "$OUT/bench.md"
+  echo
+  echo "### stripview bench --cull (1000 plates, default tessellation)"
+  echo
+  sed '/^#### Goals/,$d' "$OUT/bench-cull.md"
   echo
   echo "### Google Benchmark: the CPU side of a frame, 1000 plates (bench/bench_frame.cpp)"
   echo

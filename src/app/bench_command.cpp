@@ -26,9 +26,10 @@
 // DrawStats::cpuSeconds). `static` draws and finishes only. The configurations of a case take
 // turns frame by frame, so a change in the load of a shared machine hits them alike.
 // Warm-up rounds (shader compile, first uploads) are not measured. A case stops after
-// --frames rounds or once its measured frames took configs x --budget seconds, whichever
-// comes first (but not before --min-frames rounds), so slow cases (10000 plates) cannot
-// stretch the run; the frames actually measured are reported (a * in the table).
+// --frames rounds or once its measured frames took --budget seconds, whichever comes first
+// (but not before --min-frames rounds), so slow cases (10000 plates) cannot stretch the run;
+// the case the goals are read at (1000 plates, default tessellation) gets twice the budget.
+// The frames actually measured are reported (a * in the table).
 #include <time.h>
 #include <unistd.h>
 
@@ -73,7 +74,7 @@ const std::vector<std::string> kConfigs = {"gpu", "gpu-replicated", "gpu-128", "
 
 struct BenchArgs {
     int frames = 30, warmup = 3, minFrames = 3;
-    double budget = 0.4;  // s of measured frames per configuration
+    double budget = 4;  // s of measured frames per case (all its configurations together)
     std::vector<int> plates = {100, 1000, 10000};
     std::vector<std::string> tessellations = {"coarse", "default", "fine"};
     std::vector<std::string> configs = kConfigs;
@@ -286,9 +287,9 @@ private:
 // Every configuration of a case, frame by frame in turn (gpu, cpu, static, gpu, ...), so
 // that a change in the machine's load hits them alike and their ratios hold. Stops after
 // --frames rounds, or once the measured frames of all configurations took
-// configs x --budget seconds (after at least --min-frames rounds).
+// `budget` seconds (after at least --min-frames rounds).
 std::vector<Result> runCase(platform::Context& ctx, RenderTarget& target, Case& c, const BenchArgs& a,
-                            const std::function<void(const std::string&)>& progress) {
+                            double budget, const std::function<void(const std::string&)>& progress) {
     target.bind();
     glEnable(GL_DEPTH_TEST);
     if (a.cull) {
@@ -305,13 +306,13 @@ std::vector<Result> runCase(platform::Context& ctx, RenderTarget& target, Case& 
     }
     progress("warm-up");
     const auto warmStart = Clock::now();
-    for (int k = 0; k < a.warmup && (k == 0 || secondsSince(warmStart) < a.budget * runners.size() / 2); ++k)
+    for (int k = 0; k < a.warmup && (k == 0 || secondsSince(warmStart) < budget / 2); ++k)
         for (auto& r : runners) r->frame(k, a, false);
     progress("frames");
     const int first = a.warmup;  // warm-up frames that were skipped leave the times as they are
     double measured = 0;
     for (int k = 0; k < a.frames; ++k) {
-        if (k >= a.minFrames && measured > a.budget * runners.size()) break;
+        if (k >= a.minFrames && measured > budget) break;
         for (auto& r : runners) measured += r->frame(first + k, a, true);
     }
     std::vector<Result> results;
@@ -387,14 +388,16 @@ std::vector<Goal> goalsOf(const std::vector<Ratios>& rs) {
            value(&Ratios::cpuOverGpuProcess), {}};
     b.met = check(b.value, atLeast(3));
     b.processMet = check(b.processValue, atLeast(3));
-    // Value: the fine ratio over the coarse one; met when coarse < default < fine.
-    Goal c{"cpu / gpu grows with tessellation, 1000 plates (fine / coarse)", "coarse < default < fine", {}, {}, {}, {}};
+    // Value: the fine ratio over the coarse one; met when coarse < default < fine and the
+    // fine one is at least 10 % above the coarse one (less is within a shared machine's noise).
+    Goal c{"cpu / gpu grows with tessellation, 1000 plates (fine / coarse)", "coarse < default < fine, >= 1.1",
+           {}, {}, {}, {}};
     const Ratios* co = findRatios(rs, 1000, "coarse");
     const Ratios* fi = findRatios(rs, 1000, "fine");
     auto grows = [&](std::optional<double> Ratios::*field, std::optional<double>& v, std::optional<bool>& met) {
         if (!co || !d || !fi || !(co->*field) || !(d->*field) || !(fi->*field)) return;
         v = *(fi->*field) / *(co->*field);
-        met = *(co->*field) < *(d->*field) && *(d->*field) < *(fi->*field);
+        met = *(co->*field) < *(d->*field) && *(d->*field) < *(fi->*field) && *v >= 1.1;
     };
     grows(&Ratios::cpuOverGpu, c.value, c.met);
     grows(&Ratios::cpuOverGpuProcess, c.processValue, c.processMet);
@@ -446,8 +449,8 @@ void printTable(std::ostream& out, const std::vector<Result>& rs, const std::vec
                 << "), bytes cpu/gpu " << opt(q->bytesCpuOverGpu, "%.0f") << ", gpu bytes/plate "
                 << opt(q->gpuBytesPerPlate, "%.1f") << "\n";
     }
-    out << "\n* fewer frames than --frames: stopped by the time budget (configs x " << a.budget
-        << " s of measured frames per case)\n\ngoals:\n";
+    out << "\n* fewer frames than --frames: stopped by the time budget (" << a.budget
+        << " s of measured frames per case, twice that at 1000 plates, default)\n\ngoals:\n";
     for (const Goal& g : goals) {
         out << "  " << g.name << ": " << opt(g.value) << " (" << g.target << "): " << metText(g.met);
         if (g.processValue) out << "; by process CPU " << opt(g.processValue) << ": " << metText(g.processMet);
@@ -461,8 +464,9 @@ void writeMarkdown(std::ostream& out, const std::vector<Result>& rs, const std::
                    const std::vector<Goal>& goals, const std::string& context, const BenchArgs& a, double runS) {
     out << "Context: " << context << "; " << a.width << "x" << a.height << ", samples " << a.samples << ", zoom "
         << a.zoom << ", time step " << fmt("%.5f", a.timeStep) << " s, back-face culling " << (a.cull ? "on" : "off")
-        << "; up to " << a.frames << " frames per configuration (at least " << a.minFrames << ", budget "
-        << a.budget << " s each), " << a.warmup << " warm-up; the whole run took " << fmt("%.0f", runS)
+        << "; up to " << a.frames << " frames per configuration (at least " << a.minFrames << "; a budget of "
+        << a.budget << " s of measured frames per case, twice that at 1000 plates, default), up to " << a.warmup
+        << " warm-up; the whole run took " << fmt("%.0f", runS)
         << " s.\n";
     std::string lastCase;
     for (const Result& r : rs) {
@@ -616,7 +620,8 @@ int runBench(BenchArgs a) {
             auto show = [&, plates = plates, tess = tess](const std::string& what) {
                 if (progress) std::cerr << "\r" << plates << " plates, " << tess << ": " << what << "            ";
             };
-            for (Result& r : runCase(ctx, target, c, a, show)) results.push_back(std::move(r));
+            const double budget = plates == 1000 && tess == "default" ? 2 * a.budget : a.budget;
+            for (Result& r : runCase(ctx, target, c, a, budget, show)) results.push_back(std::move(r));
         }
         if (progress) std::cerr << "\r" << std::string(60, ' ') << "\r";
         const std::vector<Ratios> ratios = ratiosOf(results);
@@ -650,7 +655,7 @@ CommandRun addBenchCommand(CLI::App& app) {
     cmd->add_option("--frames", a->frames, "Measured frames per configuration, at most (30)")->check(CLI::Range(1, 100000));
     cmd->add_option("--warmup", a->warmup, "Unmeasured frames first (3)")->check(CLI::Range(0, 1000));
     cmd->add_option("--min-frames", a->minFrames, "Measured frames even past the budget (3)")->check(CLI::Range(1, 1000));
-    cmd->add_option("--budget", a->budget, "Seconds of measured frames per configuration before it stops (0.4)")
+    cmd->add_option("--budget", a->budget, "Seconds of measured frames per case before it stops (4; 1000 plates, default: 8)")
         ->check(CLI::Range(0.0, 3600.0));
     cmd->add_option("--plates", a->plates, "Plate counts, comma separated (100,1000,10000)")
         ->delimiter(',')
