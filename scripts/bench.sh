@@ -36,7 +36,7 @@ section=$OUT/section.md
   echo
   dirty=""
   git diff --quiet HEAD -- src shaders bench platform 2>/dev/null || dirty=" with uncommitted changes"
-  echo "Measured $(date -u '+%Y-%m-%d %H:%M') UTC at commit $(git rev-parse --short HEAD)$dirty by \`scripts/bench.sh $*\`."
+  echo "Measured $(date -u '+%Y-%m-%d %H:%M') UTC at commit $(git rev-parse --short HEAD)$dirty by \`scripts/bench.sh${*:+ $*}\`."
   echo
   echo "Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores," \
        "$(free -g | awk '/^Mem:/ {print $2}') GiB, Linux $(uname -r), $(c++ --version | head -1)," \
