@@ -342,11 +342,7 @@ void writeCsvResults(const std::string& path, FrameSource& source,
         put(b);
         std::vector<StripState> states;
         for (size_t k = 0; k < info.frameCount(); ++k) {
-            source.readFrame(k, states);
-            if (states.size() != info.plateCount())
-                throw std::runtime_error(path + ": the source gave " + std::to_string(states.size()) +
-                                         " states for frame " + std::to_string(k) + ", expected " +
-                                         std::to_string(info.plateCount()));
+            readFrameForWriting(source, k, states, path);
             b.clear();
             const std::string time = shortest(info.frameTimes[k]);
             for (size_t i = 0; i < states.size(); ++i) {

@@ -338,6 +338,15 @@ void ResultsFile::readFrame(size_t frame, std::vector<StripState>& out) {
     }
 }
 
+void readFrameForWriting(FrameSource& source, size_t k, std::vector<StripState>& states,
+                         const std::string& destination) {
+    source.readFrame(k, states);
+    const size_t plates = source.info().plateCount();
+    if (states.size() != plates)
+        throw std::runtime_error(destination + ": the source gave " + std::to_string(states.size()) +
+                                 " states for frame " + std::to_string(k) + ", expected " + std::to_string(plates));
+}
+
 void writeResults(const std::string& path, FrameSource& source,
                   const std::function<void(size_t done, size_t total)>& progress) {
     const ChainInfo& info = source.info();
@@ -361,11 +370,7 @@ void writeResults(const std::string& path, FrameSource& source,
         put(b);
         std::vector<StripState> states;
         for (size_t k = 0; k < info.frameCount(); ++k) {
-            source.readFrame(k, states);
-            if (states.size() != info.plateCount())
-                throw std::runtime_error(path + ": the source gave " + std::to_string(states.size()) +
-                                         " states for frame " + std::to_string(k) + ", expected " +
-                                         std::to_string(info.plateCount()));
+            readFrameForWriting(source, k, states, path);
             b.clear();
             for (size_t i = 0; i < states.size(); ++i) {
                 const StripState& s = states[i];

@@ -93,6 +93,11 @@ private:
     std::vector<unsigned char> buffer_;  // one frame, reused
 };
 
+// Reads frame k into `states` and checks it has one state per plate (a writer's source must
+// be consistent); throws std::runtime_error naming `destination` and the frame otherwise.
+void readFrameForWriting(FrameSource& source, size_t k, std::vector<StripState>& states,
+                         const std::string& destination);
+
 // Writes every frame of `source` to `path`: first to path + ".tmp", renamed over `path` only
 // when all of it is written, so a failure never leaves a partial file. Non-finite states are
 // written as they are. Throws FormatError when the source breaks validateChainInfo or a finite
