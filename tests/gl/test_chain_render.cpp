@@ -16,6 +16,7 @@
 
 using namespace stripview;
 using stripview::test::runStripview;
+using stripview::test::scratch;
 
 namespace {
 
@@ -48,7 +49,7 @@ std::string fileWithABadPlate() {
         all.insert(all.end(), frame.begin(), frame.end());
     }
     MemorySource source(demo.info(), all);
-    const std::string path = "bad-plate.svr";
+    const std::string path = scratch("bad-plate.svr");
     writeResults(path, source);
     return path;
 }
@@ -56,22 +57,22 @@ std::string fileWithABadPlate() {
 }  // namespace
 
 TEST(ChainRender, NoInputRendersTheDemoChainWithALegend) {
-    std::remove("demo.png");
-    const auto r = runStripview("render -o demo.png --width 480 --height 270 --verbose");
+    const std::string out = scratch("demo.png");
+    const auto r = runStripview("render -o " + out + " --width 480 --height 270 --verbose");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.err.find("strips drawn: 1000"), std::string::npos) << r.err;
-    const Image img = readPng("demo.png");
+    const Image img = readPng(out);
     EXPECT_EQ(img.width, 480);
     EXPECT_GT(colouredPixels(img), 5000);  // field colours on the plates and the colour bar
 }
 
 TEST(ChainRender, ZoomMakesTheDeformationVisible) {
     for (const char* z : {"1", "100"}) {
-        const auto r = runStripview(std::string("render -o tight") + z + ".png --zoom " + z +
+        const auto r = runStripview("render -o " + scratch(std::string("tight") + z + ".png") + " --zoom " + z +
                                     " --focus 790:829 --width 480 --height 270 --no-legend");
         ASSERT_EQ(r.status, 0) << r.err;
     }
-    const ImageDiff d = compareImages(readPng("tight1.png"), readPng("tight100.png"), 16);
+    const ImageDiff d = compareImages(readPng(scratch("tight1.png")), readPng(scratch("tight100.png")), 16);
     EXPECT_GT(d.differingPixels, 200);
 }
 
@@ -83,7 +84,7 @@ TEST(ChainRender, AutoZoomIsWrittenInTheLegend) {
     EXPECT_GT(k, 10);
     EXPECT_LT(k, 1e4);
     EXPECT_NEAR(app::largestDeformation(demo.info(), s) * k, 0.1 * 0.0095, 1e-9);
-    const auto r = runStripview("render -o auto.png --zoom auto --width 320 --height 180 --verbose");
+    const auto r = runStripview("render -o " + scratch("auto.png") + " --zoom auto --width 320 --height 180 --verbose");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err.find("zoom: 100\n"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("zoom: "), std::string::npos) << r.err;
@@ -91,10 +92,10 @@ TEST(ChainRender, AutoZoomIsWrittenInTheLegend) {
 
 TEST(ChainRender, APlateWithNaNIsSkippedWithAWarning) {
     const std::string file = fileWithABadPlate();
-    const auto r = runStripview("render " + file + " -o skipped.png --width 320 --height 180 --frame 1");
+    const auto r = runStripview("render " + file + " -o " + scratch("skipped.png") + " --width 320 --height 180 --frame 1");
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.err.find("warning: bad-plate.svr: frame 1, plate 3: phi1 is NaN (skipped)"), std::string::npos) << r.err;
-    EXPECT_TRUE(exists("skipped.png"));
+    EXPECT_NE(r.err.find("warning: " + file + ": frame 1, plate 3: phi1 is NaN (skipped)"), std::string::npos) << r.err;
+    EXPECT_TRUE(exists(scratch("skipped.png")));
 }
 
 TEST(ChainRender, BadOptionsAndInputsExitWith2AndWriteNothing) {
@@ -112,15 +113,16 @@ TEST(ChainRender, BadOptionsAndInputsExitWith2AndWriteNothing) {
         {"--frame 1 --time 0.5", "excludes"},
         {"--view sideways", "--view"},
         {"no-such-file.svr", "no-such-file.svr"},
-        {"bad-plate.svr --frame 5", "--frame: 5 is past the last frame 2"},
+        {file + " --frame 5", "--frame: 5 is past the last frame 2"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.args);
-        std::remove("never.png");
-        const auto r = runStripview("render " + c.args + " -o never.png --width 64 --height 64");
+        const std::string never = scratch("never.png");
+        std::remove(never.c_str());
+        const auto r = runStripview("render " + c.args + " -o " + never + " --width 64 --height 64");
         EXPECT_EQ(r.status, 2) << r.err;
         EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
-        EXPECT_FALSE(exists("never.png"));
+        EXPECT_FALSE(exists(never));
     }
 }
 

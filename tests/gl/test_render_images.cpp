@@ -16,6 +16,7 @@
 using namespace stripview;
 using namespace stripview::app;
 using stripview::test::runStripview;
+using stripview::test::scratch;
 using stripview::test::shellQuote;
 
 namespace {
@@ -144,7 +145,7 @@ TEST(RenderCli, VerbosePrintsDrawCallsOfA1000StripScene) {
     for (int i = 0; i < 1000; ++i)
         doc["strips"].push_back({{"A", {(i % 40) * 1.5 - 0.5, (i / 40) * 0.5, 0}}, {"B", {(i % 40) * 1.5 + 0.5, (i / 40) * 0.5, 0}},
                                  {"phi0", 0}, {"phi1", 0.01 * (i % 7)}, {"du0", 0.001 * (i % 5)}, {"du1", 0}});
-    const std::string scene = "scene-1000.json", out = "scene-1000.png";
+    const std::string scene = scratch("scene-1000.json"), out = scratch("scene-1000.png");
     std::ofstream(scene) << doc.dump();
     std::remove(out.c_str());
     auto r = runStripview("render " + scene + " -o " + out + " --verbose --max-uniform-vectors 128");
@@ -161,7 +162,7 @@ TEST(RenderCli, VerbosePrintsDrawCallsOfA1000StripScene) {
 }
 
 TEST(RenderCli, BadScenesNameFileAndKeyAndWriteNothing) {
-    const std::string out = "bad-scene.png";
+    const std::string out = scratch("bad-scene.png"), bad = scratch("bad-scene.json");
     struct Case { std::string json, expect; };
     const Case cases[] = {
         {"{", "malformed JSON"},
@@ -177,23 +178,24 @@ TEST(RenderCli, BadScenesNameFileAndKeyAndWriteNothing) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.json);
-        std::ofstream("bad-scene.json") << c.json;
+        std::ofstream(bad) << c.json;
         std::remove(out.c_str());
-        const auto r = runStripview("render bad-scene.json -o " + out);
+        const auto r = runStripview("render " + bad + " -o " + out);
         EXPECT_EQ(r.status, 2) << r.err;
         EXPECT_NE(r.err.find("bad-scene.json: "), std::string::npos) << r.err;
         EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
         struct stat st;
         EXPECT_NE(stat(out.c_str(), &st), 0) << "an output was written";
     }
-    const auto missing = runStripview("render no-such-scene.json -o " + out);
+    const auto missing = runStripview("render no-such-scene.json -o " + out);  // relative: not found
     EXPECT_EQ(missing.status, 2);
     EXPECT_NE(missing.err.find("no-such-scene.json: cannot open"), std::string::npos) << missing.err;
 }
 
 TEST(RenderCli, UnwritableOutputFailsCleanly) {
-    std::ofstream("ok-scene.json") << R"({"mesh": {}, "strips": [{"A":[-0.5,0,0],"B":[0.5,0,0],"phi0":0,"phi1":0,"du0":0,"du1":0}]})";
-    const auto r = runStripview("render ok-scene.json -o /nonexistent-dir/out.png");
+    const std::string ok = scratch("ok-scene.json");
+    std::ofstream(ok) << R"({"mesh": {}, "strips": [{"A":[-0.5,0,0],"B":[0.5,0,0],"phi0":0,"phi1":0,"du0":0,"du1":0}]})";
+    const auto r = runStripview("render " + ok + " -o /nonexistent-dir/out.png");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("/nonexistent-dir/out.png"), std::string::npos) << r.err;
 }

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -16,6 +17,24 @@ struct ProcessResult {
     int status = -1;
     std::string out, err;
 };
+
+// A directory of this test process's own (created once, under /tmp): ctest runs the GL
+// tests of both contexts at the same time, so files they write must not share a name.
+// Removed when the process ends.
+inline std::string scratch(const std::string& name) {
+    struct Dir {
+        std::string path;
+        Dir() {
+            char d[] = "/tmp/stripview-scratch-XXXXXX";
+            path = mkdtemp(d) ? d : "/tmp";
+        }
+        ~Dir() {
+            if (path != "/tmp") std::filesystem::remove_all(path);
+        }
+    };
+    static const Dir dir;
+    return dir.path + "/" + name;
+}
 
 inline std::string readFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
