@@ -1,0 +1,36 @@
+# The browser viewer (emcmake only): build-web/site/ is a static folder any server can host:
+# index.html, viewer.js, viewer.css (this folder, copied) + stripview.js, stripview.wasm.
+set(STRIPVIEW_WEB_DIR ${CMAKE_BINARY_DIR}/site)
+
+add_executable(stripview_web main.cpp viewer.cpp)
+target_include_directories(stripview_web PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(stripview_web PRIVATE stripview_app)
+set_target_properties(stripview_web PROPERTIES
+  OUTPUT_NAME stripview
+  RUNTIME_OUTPUT_DIRECTORY ${STRIPVIEW_WEB_DIR})
+# MODULARIZE: one factory (createStripview) and no globals beside it, so the page's own
+# script names cannot clash with the runtime's (platform notes: a page variable `out` broke
+# a non-modular build). WebGL 1 is the baseline; WebGL 2 is linked in for ?webgl=2.
+target_link_options(stripview_web PRIVATE
+  -sMODULARIZE=1
+  -sEXPORT_NAME=createStripview
+  -sENVIRONMENT=web
+  -sALLOW_MEMORY_GROWTH=1
+  -sMIN_WEBGL_VERSION=1
+  -sMAX_WEBGL_VERSION=2
+  "-sEXPORTED_FUNCTIONS=_malloc,_free"
+  "-sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,HEAPU8")
+
+# The page: copied on every build when changed (configure_file would need a re-configure).
+set(_web_assets index.html viewer.js viewer.css)
+set(_web_copies "")
+foreach(asset ${_web_assets})
+  add_custom_command(
+    OUTPUT ${STRIPVIEW_WEB_DIR}/${asset}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/${asset} ${STRIPVIEW_WEB_DIR}/${asset}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${asset}
+    VERBATIM)
+  list(APPEND _web_copies ${STRIPVIEW_WEB_DIR}/${asset})
+endforeach()
+add_custom_target(stripview_web_page ALL DEPENDS ${_web_copies})
+add_dependencies(stripview_web stripview_web_page)

@@ -1,0 +1,389 @@
+// The browser viewer's entry point: the WebGL context (platform::Context, Backend::Emscripten),
+// pointer input (html5.h) turned into Viewer calls, the animation-frame loop, results files
+// read from the browser's File by slices, and the C functions web/viewer.js calls (ccall).
+//
+// Pointer convention (three.js OrbitControls): left drag orbits, right drag (or shift / ctrl /
+// meta + left) pans, middle drag and the wheel dolly; one finger orbits, two pinch (dolly) and
+// pan; a click or a tap without motion picks the plate under it.
+//
+// Strings returned to JS live until the next call that returns one.
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <emscripten.h>
+#include <emscripten/html5.h>
+
+#include "chain/csv_results.hpp"
+#include "chain/results_file.hpp"
+#include "io/json_input.hpp"
+#include "platform/context.hpp"
+#include "web/viewer.hpp"
+
+using stripview::web::PendingRead;
+using stripview::web::Viewer;
+
+// The page side of streaming (web/viewer.js, Module.svFiles): copy bytes that have arrived
+// into the heap (-1 when they have not), and ask for a range to be read from the File.
+EM_JS(int, js_read_at, (int file, double offset, void* dst, int n), {
+    return Module.svFiles.readAt(file, offset, dst, n);
+});
+EM_JS(void, js_request, (int file, double offset, int n), { Module.svFiles.request(file, offset, n); });
+EM_JS(void, js_changed, (), {
+    if (Module.svChanged) Module.svChanged();
+});
+EM_JS(void, js_console_error, (const char* text), { console.error(UTF8ToString(text)); });
+
+namespace {
+
+struct Pointer {
+    enum Mode { None, Orbit, Pan, Dolly } mode = None;
+    double lastX = 0, lastY = 0, downX = 0, downY = 0;  // client (page) pixels
+    double canvasX = 0, canvasY = 0;                    // the press, canvas pixels
+    bool moved = false;
+};
+
+struct Touch {
+    long id = 0;
+    double x = 0, y = 0;
+};
+
+struct App {
+    std::string canvas;
+    int fixedWidth = 0, fixedHeight = 0;  // ?canvas=WxH: a drawing buffer of exactly this size
+    std::optional<stripview::platform::Context> context;
+    std::unique_ptr<Viewer> viewer;
+    std::string text, message, lastConsoleError;
+    std::vector<uint8_t> png;
+    Pointer pointer;
+    std::vector<Touch> touches;
+    bool tapCandidate = false;
+    double tapX = 0, tapY = 0;
+};
+
+App* app = nullptr;
+
+void reportError(const std::string& what) {
+    if (what == app->lastConsoleError) return;  // once per distinct failure, not every frame
+    app->lastConsoleError = what;
+    js_console_error(("stripview: " + what).c_str());
+}
+
+void cssSize(double& w, double& h) {
+    if (emscripten_get_element_css_size(app->canvas.c_str(), &w, &h) != EMSCRIPTEN_RESULT_SUCCESS) w = h = 0;
+}
+
+// Drawing-buffer size: fixed, or the CSS size times the device pixel ratio.
+void bufferSize(int& w, int& h) {
+    if (app->fixedWidth > 0) {
+        w = app->fixedWidth;
+        h = app->fixedHeight;
+        return;
+    }
+    double cw = 0, ch = 0;
+    cssSize(cw, ch);
+    const double dpr = emscripten_get_device_pixel_ratio();
+    w = std::max(1, int(std::lround(cw * dpr)));
+    h = std::max(1, int(std::lround(ch * dpr)));
+}
+
+void pickAtCss(double x, double y) {
+    double cw = 0, ch = 0;
+    cssSize(cw, ch);
+    if (cw <= 0 || ch <= 0) return;
+    const int w = app->context->width(), h = app->context->height();
+    try {
+        app->viewer->pick(int(x * w / cw), int(y * h / ch));
+        js_changed();
+    } catch (const std::exception& e) {
+        reportError(e.what());
+    }
+}
+
+// Pointer motion in CSS pixels, as fractions of the view height.
+void drag(Pointer::Mode mode, double dx, double dy) {
+    double cw = 0, ch = 0;
+    cssSize(cw, ch);
+    if (ch <= 0) return;
+    dx /= ch;
+    dy /= ch;
+    switch (mode) {
+        case Pointer::Orbit: app->viewer->orbit(dx, dy); break;
+        case Pointer::Pan: app->viewer->pan(dx, dy); break;
+        case Pointer::Dolly: app->viewer->dolly(-dy * 10); break;
+        case Pointer::None: break;
+    }
+}
+
+EM_BOOL onMouseDown(int, const EmscriptenMouseEvent* e, void*) {
+    Pointer& p = app->pointer;
+    const bool modified = e->shiftKey || e->ctrlKey || e->metaKey;
+    p.mode = e->button == 1 ? Pointer::Dolly
+             : e->button == 2 || (e->button == 0 && modified) ? Pointer::Pan
+             : e->button == 0 ? Pointer::Orbit : Pointer::None;
+    p.lastX = p.downX = double(e->clientX);
+    p.lastY = p.downY = double(e->clientY);
+    p.canvasX = double(e->targetX);
+    p.canvasY = double(e->targetY);
+    p.moved = false;
+    return EM_TRUE;
+}
+
+EM_BOOL onMouseMove(int, const EmscriptenMouseEvent* e, void*) {
+    Pointer& p = app->pointer;
+    if (p.mode == Pointer::None) return EM_FALSE;
+    const double x = double(e->clientX), y = double(e->clientY);
+    if (std::hypot(x - p.downX, y - p.downY) > 3) p.moved = true;
+    if (p.moved) drag(p.mode, x - p.lastX, y - p.lastY);
+    p.lastX = x;
+    p.lastY = y;
+    return EM_TRUE;
+}
+
+EM_BOOL onMouseUp(int, const EmscriptenMouseEvent*, void*) {
+    Pointer& p = app->pointer;
+    const bool click = p.mode == Pointer::Orbit && !p.moved;
+    p.mode = Pointer::None;
+    if (click) pickAtCss(p.canvasX, p.canvasY);  // no motion: where it was pressed
+    return EM_FALSE;
+}
+
+EM_BOOL onWheel(int, const EmscriptenWheelEvent* e, void*) {
+    const double perStep = e->deltaMode == DOM_DELTA_PIXEL ? 100 : e->deltaMode == DOM_DELTA_LINE ? 3 : 1;
+    app->viewer->dolly(-e->deltaY / perStep);
+    return EM_TRUE;  // the page does not scroll under the canvas
+}
+
+EM_BOOL onTouch(int type, const EmscriptenTouchEvent* e, void*) {
+    std::vector<Touch> now;
+    for (int i = 0; i < e->numTouches; ++i) {
+        const EmscriptenTouchPoint& t = e->touches[i];
+        const bool gone = (type == EMSCRIPTEN_EVENT_TOUCHEND || type == EMSCRIPTEN_EVENT_TOUCHCANCEL) && t.isChanged;
+        if (!gone) now.push_back({t.identifier, double(t.targetX), double(t.targetY)});
+    }
+    std::vector<Touch>& before = app->touches;
+    if (type == EMSCRIPTEN_EVENT_TOUCHSTART) {
+        app->tapCandidate = now.size() == 1 && before.empty();
+        if (app->tapCandidate) app->tapX = now[0].x, app->tapY = now[0].y;
+        if (now.size() > 1) app->tapCandidate = false;
+    } else if (type == EMSCRIPTEN_EVENT_TOUCHMOVE && now.size() == before.size() && !now.empty()) {
+        if (now.size() == 1) {
+            if (std::hypot(now[0].x - app->tapX, now[0].y - app->tapY) > 6) app->tapCandidate = false;
+            if (!app->tapCandidate) drag(Pointer::Orbit, now[0].x - before[0].x, now[0].y - before[0].y);
+        } else {
+            app->tapCandidate = false;
+            const double d0 = std::hypot(before[1].x - before[0].x, before[1].y - before[0].y);
+            const double d1 = std::hypot(now[1].x - now[0].x, now[1].y - now[0].y);
+            if (d0 > 0 && d1 > 0) app->viewer->dolly(std::log(d1 / d0) / std::log(1 / 0.9));
+            drag(Pointer::Pan, (now[0].x + now[1].x - before[0].x - before[1].x) / 2,
+                 (now[0].y + now[1].y - before[0].y - before[1].y) / 2);
+        }
+    } else if (type == EMSCRIPTEN_EVENT_TOUCHEND && now.empty() && app->tapCandidate) {
+        app->tapCandidate = false;
+        pickAtCss(app->tapX, app->tapY);
+    }
+    before = now;
+    return EM_TRUE;
+}
+
+EM_BOOL onFrame(double timeMs, void*) {
+    int w = 0, h = 0;
+    bufferSize(w, h);
+    if (w != app->context->width() || h != app->context->height())
+        emscripten_set_canvas_element_size(app->canvas.c_str(), w, h);
+    try {
+        if (app->viewer->tick(timeMs / 1000, w, h)) js_changed();
+    } catch (const std::exception& e) {
+        reportError(e.what());
+        js_changed();
+    }
+    return EM_TRUE;
+}
+
+std::string optionValue(const std::string& options, const std::string& key) {
+    const std::string k = key + "=";
+    size_t at = 0;
+    while (at < options.size()) {
+        const size_t end = std::min(options.find('&', at), options.size());
+        if (options.compare(at, k.size(), k) == 0) return options.substr(at + k.size(), end - at - k.size());
+        at = end + 1;
+    }
+    return "";
+}
+
+const char* keep(std::string s) {
+    app->text = std::move(s);
+    return app->text.c_str();
+}
+
+int fail(const std::string& what) {
+    app->message = what;
+    return 1;
+}
+
+}  // namespace
+
+extern "C" {
+
+// Creates the context on `canvas` (a CSS selector) and the viewer on the demo chain, and
+// starts drawing. options: "batch=N" (cap GL_MAX_VERTEX_UNIFORM_VECTORS, 128 = the GLES2
+// minimum), "instancing=0", "webgl=2" (try WebGL 2 first), "canvas=WxH" (a fixed drawing
+// buffer), "links=N", "across=N" (the demo chain's size, as `stripview demo`). Returns 0, or 1
+// with sv_message() saying why.
+EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
+    if (app && app->viewer) return fail("sv_start: already started");
+    if (!app) app = new App;
+    app->canvas = canvas;
+    const std::string opts = options ? options : "";
+    try {
+        stripview::web::ViewerOptions vo;
+        if (const std::string b = optionValue(opts, "batch"); !b.empty()) vo.caps.maxVertexUniformVectors = std::atoi(b.c_str());
+        if (const std::string l = optionValue(opts, "links"); !l.empty()) vo.demo.links = std::atoi(l.c_str());
+        if (const std::string a = optionValue(opts, "across"); !a.empty()) vo.demo.platesAcross = std::atoi(a.c_str());
+        if (optionValue(opts, "instancing") == "0") {
+            vo.caps.disableInstancing = true;
+            vo.forceReplicated = true;
+        }
+        if (const std::string c = optionValue(opts, "canvas"); !c.empty()) {
+            if (std::sscanf(c.c_str(), "%dx%d", &app->fixedWidth, &app->fixedHeight) != 2 || app->fixedWidth <= 0 ||
+                app->fixedHeight <= 0 || app->fixedWidth > 8192 || app->fixedHeight > 8192)
+                throw std::runtime_error("canvas: expected WxH, got '" + c + "'");
+        }
+        stripview::platform::ContextOptions co;
+        co.backend = stripview::platform::Backend::Emscripten;
+        co.canvas = app->canvas;
+        co.preferWebGl2 = optionValue(opts, "webgl") == "2";
+        bufferSize(co.width, co.height);
+        co.onEvent = [](stripview::platform::ContextEvent ev) {
+            if (!app || !app->viewer) return;
+            try {
+                if (ev == stripview::platform::ContextEvent::Lost) app->viewer->contextLost();
+                else app->viewer->contextRestored(app->context->procAddress());
+            } catch (const std::exception& e) {
+                reportError(e.what());
+            }
+            js_changed();
+        };
+        app->context = stripview::platform::Context::create(co);
+        app->viewer = std::make_unique<Viewer>(app->context->procAddress(), vo);
+    } catch (const std::exception& e) {
+        app->viewer.reset();
+        app->context.reset();
+        reportError(e.what());
+        return fail(e.what());
+    }
+    const char* c = app->canvas.c_str();
+    emscripten_set_mousedown_callback(c, nullptr, EM_TRUE, onMouseDown);
+    emscripten_set_mousemove_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, EM_TRUE, onMouseMove);
+    emscripten_set_mouseup_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, EM_TRUE, onMouseUp);
+    emscripten_set_wheel_callback(c, nullptr, EM_TRUE, onWheel);
+    emscripten_set_touchstart_callback(c, nullptr, EM_TRUE, onTouch);
+    emscripten_set_touchmove_callback(c, nullptr, EM_TRUE, onTouch);
+    emscripten_set_touchend_callback(c, nullptr, EM_TRUE, onTouch);
+    emscripten_set_touchcancel_callback(c, nullptr, EM_TRUE, onTouch);
+    emscripten_request_animation_frame_loop(onFrame, nullptr);
+    return 0;
+}
+
+EMSCRIPTEN_KEEPALIVE const char* sv_message() { return app ? app->message.c_str() : "not started"; }
+
+EMSCRIPTEN_KEEPALIVE const char* sv_state() { return keep(app->viewer->state()); }
+
+// Applies a URL hash; returns the problems of the keys it skipped ("" when none).
+EMSCRIPTEN_KEEPALIVE const char* sv_set_state(const char* state) { return keep(app->viewer->setState(state)); }
+
+EMSCRIPTEN_KEEPALIVE int sv_set(const char* key, const char* value) {
+    try {
+        app->viewer->set(key, value);
+        return 0;
+    } catch (const std::exception& e) {
+        return fail(e.what());
+    }
+}
+
+EMSCRIPTEN_KEEPALIVE int sv_command(const char* name) {
+    try {
+        app->viewer->command(name);
+        return 0;
+    } catch (const std::exception& e) {
+        return fail(e.what());
+    }
+}
+
+EMSCRIPTEN_KEEPALIVE const char* sv_info() {
+    nlohmann::json j = app->viewer->info();
+    j["platform"] = app->context->describe();
+    j["consoleError"] = app->lastConsoleError;
+    return keep(j.dump());
+}
+
+// Picks at CSS pixels from the canvas's top left; returns the plate or -1.
+EMSCRIPTEN_KEEPALIVE int sv_pick(double x, double y) {
+    pickAtCss(x, y);
+    const nlohmann::json j = app->viewer->info();
+    return j["picked"].is_null() ? -1 : j["picked"]["plate"].get<int>();
+}
+
+// How a file is read, by its name (as `stripview` decides): "csv" whole, "svr" by slices.
+EMSCRIPTEN_KEEPALIVE const char* sv_file_kind(const char* name) {
+    return stripview::hasExtension(name, "csv") ? "csv" : "svr";
+}
+
+// A CSV results file, all of it (bytes at data, owned by the caller). 0, or 1 with sv_message().
+EMSCRIPTEN_KEEPALIVE int sv_open_csv(const char* name, const char* data, int size) {
+    try {
+        auto source = stripview::parseCsvResults(std::string(data, size_t(size)), name);
+        app->viewer->open(std::move(source), name);
+        return 0;
+    } catch (const std::exception& e) {
+        return fail(e.what());
+    }
+}
+
+// A .svr results file of `size` bytes that viewer.js holds as file number `file` and reads by
+// slices. 0: open; 1: bad file (sv_message()), the previous chain stays; 2: bytes requested,
+// call again once they arrived.
+EMSCRIPTEN_KEEPALIVE int sv_open_svr(int file, const char* name, double size) {
+    stripview::ReadAt readAt = [file](uint64_t offset, void* dst, size_t n) -> size_t {
+        const int got = js_read_at(file, double(offset), dst, int(n));
+        if (got < 0) {
+            js_request(file, double(offset), int(n));
+            throw PendingRead{};
+        }
+        return size_t(got);
+    };
+    try {
+        auto results = stripview::ResultsFile::open(readAt, uint64_t(size), name);
+        const uint64_t first = results->frameOffset(0), bytes = results->frameBytes();
+        auto prefetch = [file, first, bytes](size_t frame) {
+            js_request(file, double(first + frame * bytes), int(bytes));
+        };
+        app->viewer->open(std::move(results), name, prefetch);
+        return 0;
+    } catch (const PendingRead&) {
+        return 2;
+    } catch (const std::exception& e) {
+        return fail(e.what());
+    }
+}
+
+EMSCRIPTEN_KEEPALIVE void sv_data_arrived() { app->viewer->dataArrived(); }
+
+// PNG bytes of the current view at width x height (antialiased offscreen render); their
+// address, 0 on failure (sv_message()). sv_screenshot_size() is their count.
+EMSCRIPTEN_KEEPALIVE const uint8_t* sv_screenshot(int width, int height, int transparent, int legend) {
+    try {
+        app->png = app->viewer->screenshotPng(width, height, transparent != 0, legend != 0);
+        return app->png.data();
+    } catch (const std::exception& e) {
+        fail(e.what());
+        return nullptr;
+    }
+}
+
+EMSCRIPTEN_KEEPALIVE int sv_screenshot_size() { return int(app->png.size()); }
+
+}  // extern "C"

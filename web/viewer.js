@@ -1,0 +1,296 @@
+// The page glue: HTML controls -> the C++ viewer (web/main.cpp, through ccall) and back.
+// Every decision lives in C++; this file moves values, files and bytes.
+//
+// URL: ?batch=128 (the GLES2 minimum of vertex uniform vectors), ?instancing=0, ?webgl=2,
+// ?canvas=WxH (a fixed drawing buffer), ?links=N&across=N (the demo's size) start the viewer;
+// #zoom=..&time=..&cam=.. is the view state (sv_state / sv_set_state), kept up to date while
+// you work, so a link shares a view.
+//
+// window.stripview is the page's API (the browser tests use it too): ready (a promise),
+// set(key, value), command(name), state(), info(), pick(x, y), screenshot(w, h, options),
+// openFile(file).
+'use strict';
+
+(() => {
+  const $ = (id) => document.getElementById(id);
+  const params = new URLSearchParams(location.search);
+  let M = null;  // the Emscripten module
+
+  // ---- streaming results files (C++ asks through js_read_at / js_request) ----------------
+  const kChunk = 1 << 20;          // small reads (header, small frames) fetch this much
+  const kBudget = 256 * 1024 * 1024;  // bytes of File slices kept in JS memory
+  const files = new Map();         // id -> {file, size, chunks: [{offset, bytes, used}], inflight}
+  let nextFile = 1, useTick = 0;
+
+  const svFiles = {
+    readAt(id, offset, dst, n) {
+      const f = files.get(id);
+      if (!f || offset >= f.size) return 0;
+      const want = Math.min(n, f.size - offset);
+      for (const c of f.chunks) {
+        if (c.offset <= offset && offset + want <= c.offset + c.bytes.length) {
+          M.HEAPU8.set(c.bytes.subarray(offset - c.offset, offset - c.offset + want), dst);
+          c.used = ++useTick;
+          return want;
+        }
+      }
+      return -1;
+    },
+    request(id, offset, n) {
+      const f = files.get(id);
+      if (!f || offset >= f.size) return;
+      const end = Math.min(f.size, offset + Math.max(n, n < 65536 ? kChunk : n));
+      const want = Math.min(f.size, offset + n);
+      for (const c of f.chunks) if (c.offset <= offset && want <= c.offset + c.bytes.length) return;
+      for (const r of f.inflight) if (r.offset <= offset && want <= r.end) return;
+      const r = { offset, end };
+      r.done = f.file.slice(offset, end).arrayBuffer().then((buf) => {
+        f.chunks.push({ offset, bytes: new Uint8Array(buf), used: ++useTick });
+        f.held += buf.byteLength;
+        while (f.held > kBudget && f.chunks.length > 1) {  // least recently used goes first
+          let old = 0;
+          for (let i = 1; i < f.chunks.length; ++i) if (f.chunks[i].used < f.chunks[old].used) old = i;
+          f.held -= f.chunks[old].bytes.length;
+          f.chunks.splice(old, 1);
+        }
+      }, (e) => { f.error = e; }).finally(() => {
+        f.inflight.delete(r);
+        if (M) M._sv_data_arrived();
+      });
+      f.inflight.add(r);
+    },
+  };
+
+  // ---- calls into C++ ---------------------------------------------------------------------
+  const message = (text, isError) => {
+    const m = $('message');
+    m.textContent = text;
+    m.hidden = !text;
+    m.classList.toggle('error', !!isError);
+  };
+  const set = (key, value) => {
+    if (M.ccall('sv_set', 'number', ['string', 'string'], [key, String(value)])) {
+      message(M.ccall('sv_message', 'string', [], []), true);
+      return false;
+    }
+    sync();
+    return true;
+  };
+  const command = (name) => {
+    if (M.ccall('sv_command', 'number', ['string'], [name])) message(M.ccall('sv_message', 'string', [], []), true);
+    sync();
+  };
+  const state = () => M.ccall('sv_state', 'string', [], []);
+  const info = () => JSON.parse(M.ccall('sv_info', 'string', [], []));
+
+  async function openFile(file) {
+    message(`Opening ${file.name} …`);
+    const kind = M.ccall('sv_file_kind', 'string', ['string'], [file.name]);
+    try {
+      if (kind === 'csv') {
+        const bytes = new Uint8Array(await file.arrayBuffer());
+        const ptr = M._malloc(Math.max(1, bytes.length));
+        M.HEAPU8.set(bytes, ptr);
+        const rc = M.ccall('sv_open_csv', 'number', ['string', 'number', 'number'], [file.name, ptr, bytes.length]);
+        M._free(ptr);
+        if (rc) return fail(file.name);
+      } else {
+        const id = nextFile++;
+        const f = { file, size: file.size, chunks: [], held: 0, inflight: new Set(), error: null };
+        files.set(id, f);
+        for (;;) {
+          const rc = M.ccall('sv_open_svr', 'number', ['number', 'string', 'number'], [id, file.name, file.size]);
+          if (rc === 0) break;
+          if (rc === 1 || f.error || f.inflight.size === 0) {
+            files.delete(id);
+            return fail(file.name, f.error);
+          }
+          await Promise.all([...f.inflight].map((r) => r.done));
+        }
+        for (const old of [...files.keys()]) if (old !== id) files.delete(old);
+      }
+      message('');
+      $('source').textContent = file.name;
+      sync();
+      return true;
+    } catch (e) {
+      return fail(file.name, e);
+    }
+  }
+  function fail(name, error) {
+    const why = error ? `${name}: ${error.message || error}` : M.ccall('sv_message', 'string', [], []);
+    message(`Could not open ${name}: ${why} — still showing the previous results.`, true);
+    return false;
+  }
+
+  function screenshot(width, height, options = {}) {
+    const ptr = M.ccall('sv_screenshot', 'number', ['number', 'number', 'number', 'number'],
+                        [width, height, options.transparent ? 1 : 0, options.legend === false ? 0 : 1]);
+    if (!ptr) throw new Error(M.ccall('sv_message', 'string', [], []));
+    return M.HEAPU8.slice(ptr, ptr + M._sv_screenshot_size());
+  }
+
+  // ---- C++ -> controls ---------------------------------------------------------------------
+  const fmt = (v, digits = 4) => (v === null || v === undefined ? '–' :
+    Math.abs(v) !== 0 && (Math.abs(v) < 1e-3 || Math.abs(v) >= 1e5) ? v.toExponential(digits - 1) : v.toPrecision(digits));
+  let lastHash = '', hashTimer = 0;
+
+  function setControl(id, value) {
+    const el = $(id);
+    if (!el || el === document.activeElement) return;  // never fight the user's hand
+    if (el.type === 'checkbox') el.checked = value === '1';
+    else el.value = value;
+  }
+
+  function sync() {
+    if (!M) return;
+    const s = Object.fromEntries(new URLSearchParams(state()));
+    const i = info();
+    if (s.zoom !== 'auto') {
+      setControl('zoom-value', s.zoom);
+      setControl('zoom', Math.log10(Math.min(1000, Math.max(1, Number(s.zoom)))).toFixed(3));
+    }
+    for (const k of ['mode', 'normal', 'rigid', 'overlay', 'field', 'map', 'range', 'loop', 'speed']) setControl(k, s[k]);
+    const time = $('time');
+    time.min = i.t0;
+    time.max = i.t1;
+    setControl('time', i.time);
+    $('time-value').textContent = `t = ${i.time.toFixed(4)} s · frame ${i.frame + 1} / ${i.frames}`;
+    const play = $('play');
+    play.textContent = i.playing ? 'Pause' : 'Play';
+    play.setAttribute('aria-pressed', String(i.playing));
+
+    const legend = $('legend');
+    legend.hidden = !i.legend;
+    if (i.legend) {
+      $('legend-title').textContent = i.legend.title;
+      $('legend-bar').style.background = i.legend.gradient;
+      const ticks = $('legend-ticks').children;
+      for (let k = 0; k < 3; ++k) ticks[k].textContent = i.legend.ticks[k];
+      $('legend-range').textContent = i.legend.range === 'global'
+        ? (i.scan.done ? 'range over all frames' : `range over ${i.scan.frames} of ${i.frames} frames so far`)
+        : 'range of this frame';
+    }
+
+    const dl = $('picked');
+    dl.replaceChildren();
+    const row = (k, v) => {
+      const dt = document.createElement('dt'); dt.textContent = k;
+      const dd = document.createElement('dd'); dd.textContent = v;
+      dl.append(dt, dd);
+    };
+    const p = i.picked;
+    if (!p) {
+      row('none', 'click a plate');
+    } else {
+      row('plate', `${p.plate} (${p.type})`);
+      row('strain', fmt(p.strain));
+      row('twist', `${fmt(p.twist)} rad`);
+      row('slopes', `${fmt(p.du0)}, ${fmt(p.du1)} rad`);
+      row(p.field || 'field', `${fmt(p.f0)} … ${fmt(p.f1)} ${p.unit}`);
+      if (!p.valid) row('note', 'not finite in this frame (not drawn)');
+    }
+
+    const st = i.stats;
+    let status = `${i.plates} plates · ${st.drawCalls} draw calls · ${st.ms.toFixed(1)} ms · ` +
+                 `zoom ${fmt(i.zoom)}× · ${i.batching} · ${i.context}`;
+    if (i.lost) status = 'WebGL context lost: waiting for the browser to restore it · ' + status;
+    if (i.waiting) status = 'reading the file… · ' + status;
+    if (i.restores) status += ` · context restored ${i.restores}×`;
+    $('status').textContent = status;
+    if (i.error) message(i.error, true);
+
+    const hash = state();
+    if (hash !== lastHash && !hashTimer) {  // at most 4 URL updates a second
+      hashTimer = setTimeout(() => {
+        hashTimer = 0;
+        lastHash = state();
+        history.replaceState(null, '', '#' + lastHash);
+      }, 250);
+    }
+  }
+
+  // ---- controls -> C++ ---------------------------------------------------------------------
+  function wire() {
+    for (const id of ['first', 'prev', 'next', 'last', 'fit']) $(id).addEventListener('click', () => command(id));
+    $('play').addEventListener('click', () => command('toggle'));
+    for (const b of document.querySelectorAll('[data-view]')) b.addEventListener('click', () => set('view', b.dataset.view));
+    $('time').addEventListener('input', (e) => set('time', e.target.value));
+    $('zoom').addEventListener('input', (e) => {
+      const z = Math.pow(10, Number(e.target.value));
+      $('zoom-value').value = z.toPrecision(4);
+      set('zoom', z.toPrecision(4));
+    });
+    $('zoom-value').addEventListener('change', (e) => set('zoom', e.target.value));
+    for (const id of ['mode', 'normal', 'map', 'range', 'speed']) $(id).addEventListener('change', (e) => set(id, e.target.value));
+    for (const id of ['rigid', 'overlay', 'field', 'loop']) $(id).addEventListener('change', (e) => set(id, e.target.checked ? 1 : 0));
+    $('shot').addEventListener('click', () => {
+      try {
+        const png = screenshot(Number($('shot-width').value), Number($('shot-height').value),
+                               { transparent: $('shot-transparent').checked, legend: $('shot-legend').checked });
+        const a = document.createElement('a');
+        a.href = URL.createObjectURL(new Blob([png], { type: 'image/png' }));
+        a.download = 'stripview.png';
+        a.click();
+        setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+      } catch (e) {
+        message(e.message, true);
+      }
+    });
+    $('file').addEventListener('change', (e) => { if (e.target.files[0]) openFile(e.target.files[0]); e.target.value = ''; });
+
+    const overlay = $('drop-overlay');
+    document.addEventListener('dragover', (e) => { e.preventDefault(); overlay.hidden = false; });
+    document.addEventListener('dragleave', (e) => { if (!e.relatedTarget) overlay.hidden = true; });
+    document.addEventListener('drop', (e) => {
+      e.preventDefault();
+      overlay.hidden = true;
+      if (e.dataTransfer.files[0]) openFile(e.dataTransfer.files[0]);
+    });
+    $('canvas').addEventListener('contextmenu', (e) => e.preventDefault());  // right drag pans
+    document.addEventListener('keydown', (e) => {
+      if (e.target.closest('input, select, textarea') || e.altKey || e.ctrlKey || e.metaKey) return;
+      const keys = { ' ': 'toggle', ArrowLeft: 'prev', ArrowRight: 'next', Home: 'first', End: 'last' };
+      if (keys[e.key]) { e.preventDefault(); command(keys[e.key]); }
+    });
+    window.addEventListener('hashchange', () => {
+      if (location.hash.slice(1) === lastHash) return;
+      applyHash();
+    });
+  }
+
+  function applyHash() {
+    const problems = M.ccall('sv_set_state', 'string', ['string'], [decodeURIComponent(location.hash.slice(1))]);
+    if (problems) message(`Some of the view in the URL was not applied: ${problems}`, true);
+    sync();
+  }
+
+  const ready = (async () => {
+    const canvasSize = params.get('canvas');
+    if (canvasSize && /^\d+x\d+$/.test(canvasSize)) {
+      const [w, h] = canvasSize.split('x').map(Number);
+      const c = $('canvas');
+      c.classList.add('fixed');
+      c.style.width = `${w}px`;
+      c.style.height = `${h}px`;
+    }
+    M = await createStripview({ svFiles, svChanged: () => sync() });
+    const options = ['batch', 'instancing', 'webgl', 'canvas', 'links', 'across']
+      .filter((k) => params.has(k)).map((k) => `${k}=${params.get(k)}`).join('&');
+    if (M.ccall('sv_start', 'number', ['string', 'string'], ['#canvas', options])) {
+      const why = M.ccall('sv_message', 'string', [], []);
+      $('status').textContent = 'The viewer could not start: ' + why;
+      message('The viewer could not start: ' + why, true);
+      throw new Error(why);
+    }
+    wire();
+    if (location.hash.length > 1) applyHash();
+    sync();
+  })();
+
+  window.stripview = {
+    ready, set, command, state, info, openFile, screenshot,
+    pick: (x, y) => { const r = M.ccall('sv_pick', 'number', ['number', 'number'], [x, y]); sync(); return r; },
+    module: () => M,
+  };
+})();
