@@ -13,7 +13,10 @@ PACKAGES=(
   libdrm-dev libgbm-dev                                    # the viewer on DRM/KMS (boards)
   libwayland-dev wayland-protocols libwayland-bin weston   # the viewer on Wayland; its test
   clang libfuzzer-14-dev                                   # scripts/fuzz.sh (libFuzzer)
+  emscripten chromium                                      # the web viewer and its browser tests
 )
+# npm installs the browser tests' driver (playwright-core); a Node from elsewhere brings its own.
+command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

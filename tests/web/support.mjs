@@ -1,0 +1,120 @@
+// Shared by the browser tests: Debian's chromium through playwright-core (never a downloaded
+// browser), the viewer served from 127.0.0.1, PNG decoding and image comparison.
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+
+import { serve } from '../../web/serve.mjs';
+
+export const repo = resolve(import.meta.dirname ?? new URL('.', import.meta.url).pathname, '../..');
+export const siteDir = process.env.STRIPVIEW_WEB_DIR || join(repo, 'build-web/site');
+export const nativeBin = process.env.STRIPVIEW_BIN || join(repo, 'build/stripview');
+export const outDir = process.env.STRIPVIEW_WEB_OUT || join(repo, 'build-web/test-output');
+
+// The flags that work for WebGL in headless Chromium here (SwiftShader through ANGLE).
+const kFlags = ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
+  '--disable-dev-shm-usage'];
+
+// One browser with a fresh profile; close() removes it.
+export async function startBrowser() {
+  const profile = mkdtempSync(join(tmpdir(), 'stripview-chromium-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    headless: true,
+    args: kFlags,
+    viewport: { width: 1200, height: 800 },
+  });
+  const { server, url } = await serve(siteDir, 0);
+  return {
+    context,
+    url,
+    async close() {
+      await context.close();
+      server.close();
+      rmSync(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+// Opens the viewer at `query` + `hash` and waits until it has drawn, then opens `file`
+// (a path) through the file input when given; collects console errors, page errors and
+// failed requests in page.problems.
+export async function openViewer(browser, { query = '', hash = '', file = '' } = {}) {
+  const page = await browser.context.newPage();
+  page.problems = [];
+  page.on('console', (m) => { if (m.type() === 'error') page.problems.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => page.problems.push(`page error: ${e.message}`));
+  page.on('requestfailed', (r) => page.problems.push(`request failed: ${r.url()}`));
+  await page.goto(`${browser.url}${query ? '?' + query : ''}${hash ? '#' + hash : ''}`);
+  await page.evaluate(() => window.stripview.ready);
+  await waitFor(page, (i) => i.stats.frames > 0 && i.scan.done && !i.waiting);
+  if (file) {
+    const before = await info(page);
+    await page.setInputFiles('#file', file);
+    const name = file.split('/').pop();
+    await waitFor(page, (i) => i.source === name && i.stats.frames > before.stats.frames && i.scan.done && !i.waiting);
+  }
+  return page;
+}
+
+export const info = (page) => page.evaluate(() => window.stripview.info());
+
+// Polls the viewer's info() until pred(info) holds.
+export async function waitFor(page, pred, timeoutMs = 60000) {
+  const t0 = Date.now();
+  for (;;) {
+    const i = await info(page);
+    if (pred(i)) return i;
+    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting; last info: ${JSON.stringify(i).slice(0, 800)}`);
+    await page.waitForTimeout(50);
+  }
+}
+
+// The viewer's offscreen screenshot (the renderer's own pixels) as a decoded PNG.
+export async function screenshot(page, width, height, options = {}) {
+  const bytes = await page.evaluate(([w, h, o]) => Array.from(window.stripview.screenshot(w, h, o)),
+                                    [width, height, options]);
+  return PNG.sync.read(Buffer.from(bytes));
+}
+
+export const decodePng = (buffer) => PNG.sync.read(buffer);
+export const encodePng = (png) => PNG.sync.write(png);
+
+// Per-pixel comparison in the manner of the native image tests (compareImages): a pixel
+// differs when a colour channel is off by more than `threshold`.
+export function compare(a, b, threshold) {
+  if (a.width !== b.width || a.height !== b.height)
+    throw new Error(`sizes differ: ${a.width}x${a.height} vs ${b.width}x${b.height}`);
+  let differing = 0, sum = 0, max = 0;
+  const diff = new PNG({ width: a.width, height: a.height });
+  for (let i = 0; i < a.data.length; i += 4) {
+    let d = 0;
+    for (let c = 0; c < 3; ++c) {
+      const e = Math.abs(a.data[i + c] - b.data[i + c]);
+      d = Math.max(d, e);
+      sum += e;
+    }
+    max = Math.max(max, d);
+    if (d > threshold) ++differing;
+    const grey = (a.data[i] + a.data[i + 1] + a.data[i + 2]) / 12;
+    diff.data[i] = d > threshold ? 128 + d / 2 : d > 0 ? 128 + d / 2 : grey;
+    diff.data[i + 1] = d > threshold ? 0 : d > 0 ? 128 + d / 2 : grey;
+    diff.data[i + 2] = d > 0 ? 0 : grey;
+    diff.data[i + 3] = 255;
+  }
+  return { differing, fraction: differing / (a.width * a.height), max, mean: sum / (a.width * a.height * 3), diff };
+}
+
+// Pixels that differ from the background colour (the first pixel's) by more than 16.
+export function foregroundPixels(png) {
+  const bg = png.data.slice(0, 3);
+  let n = 0;
+  for (let i = 0; i < png.data.length; i += 4) {
+    if (Math.abs(png.data[i] - bg[0]) + Math.abs(png.data[i + 1] - bg[1]) + Math.abs(png.data[i + 2] - bg[2]) > 16) ++n;
+  }
+  return n;
+}

@@ -1,0 +1,365 @@
+// Browser tests of the web viewer (build-web/site) in Debian's headless chromium, where the
+// shaders meet a strict GLSL ES 1.00 compiler (ANGLE): a compile error shows as a console
+// error and fails the first test. Run by scripts/test-web.sh (node --test).
+//
+// Needs: the emscripten build in build-web/site, and the native stripview (STRIPVIEW_BIN,
+// default build/stripview) for the reference render and the test files.
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+
+import {
+  compare, decodePng, encodePng, foregroundPixels, info, nativeBin, openViewer, outDir, screenshot,
+  startBrowser, waitFor,
+} from './support.mjs';
+
+// SwiftShader draws the 1000-plate demo (1.8 M vertices) in seconds on a small CI machine,
+// so only the first test uses it; the others show a 100-plate demo (?links=50&across=2) or
+// open a 100-plate file made by `stripview demo`.
+const W = 480, H = 300;
+const kFull = `canvas=${W}x${H}`;
+const kCanvas = `${kFull}&links=50&across=2`;
+let browser, small;
+
+const save = (name, png) => writeFileSync(join(outDir, name), encodePng(png));
+const state = (page) => page.evaluate(() => window.stripview.state());
+const set = (page, k, v) => page.evaluate(([key, value]) => window.stripview.set(key, value), [k, v]);
+const command = (page, c) => page.evaluate((name) => window.stripview.command(name), c);
+const native = (args, env = {}) => execFileSync(nativeBin, args, { env: { ...process.env, ...env }, stdio: 'pipe' });
+
+// Waits until the viewer has drawn `n` more frames than in `i` and nothing is pending.
+async function redrawn(page, i, n = 1) {
+  return waitFor(page, (j) => j.stats.frames >= i.stats.frames + n && !j.waiting && j.scan.done);
+}
+
+async function canvasPixels(page) {
+  return decodePng(await page.locator('#canvas').screenshot());
+}
+
+before(async () => {
+  mkdirSync(outDir, { recursive: true });
+  assert.ok(existsSync(nativeBin), `native stripview missing at ${nativeBin} (set STRIPVIEW_BIN)`);
+  small = join(outDir, 'small.svr');
+  native(['demo', '-o', small, '--links', '50', '--across', '2', '--frames', '12', '--duration', '0.2']);
+  browser = await startBrowser();
+});
+
+after(async () => {
+  await browser?.close();
+});
+
+test('opens on the demo chain with no console errors and draws it', async () => {
+  const page = await openViewer(browser, { query: kFull });
+  const i = await info(page);
+  assert.equal(i.plates, 1000);
+  assert.equal(i.frames, 120);
+  assert.equal(i.width, W);
+  assert.equal(i.height, H);
+  assert.ok(i.stats.drawCalls > 0 && i.stats.strips >= 1000, JSON.stringify(i.stats));
+  assert.match(i.context, /WebGL 1\.0/);
+  assert.equal(i.instanced, true, 'ANGLE_instanced_arrays is enabled and used');
+  // What the page shows: the canvas as composited, not blank.
+  const shown = await canvasPixels(page);
+  save('canvas.png', shown);
+  const fg = foregroundPixels(shown);
+  assert.ok(fg > 0.05 * W * H, `only ${fg} pixels differ from the background`);
+  assert.equal(await page.locator('#legend').isVisible(), true);
+  assert.equal(await page.locator('#legend-title').textContent(), 'stress [MPa]');
+  assert.match(await page.locator('#status').textContent(), /^1000 plates · \d+ draw calls/);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('matches the native render of the same view', async () => {
+  const page = await openViewer(browser, { query: kCanvas, file: small });
+  await set(page, 'time', '0.07');  // between frames: interpolated states
+  const i = await info(page);
+  await set(page, 'view', 'iso');  // fit at this time, as `stripview render` does
+  await redrawn(page, i);
+  const web = await screenshot(page, W, H, { legend: false });
+  // The ES 2 context: supersampled antialiasing, as WebGL 1 has it (no MSAA renderbuffers).
+  const file = join(outDir, 'native.png');
+  native(['render', small, '-o', file, '--width', String(W), '--height', String(H), '--no-legend', '--zoom', '100',
+          '--time', '0.07', '--view', 'iso'], { MESA_GLES_VERSION_OVERRIDE: '2.0' });
+  const ref = decodePng(readFileSync(file));
+  const d = compare(ref, web, 24);
+  save('web.png', web);
+  save('native-vs-web.diff.png', d.diff);
+  console.log(`native vs browser: ${d.differing} of ${W * H} pixels differ by > 24 (${(100 * d.fraction).toFixed(3)} %),` +
+              ` mean channel difference ${d.mean.toFixed(3)}, max ${d.max}`);
+  assert.ok(foregroundPixels(web) > 0.05 * W * H);
+  assert.ok(d.fraction < 0.005, `${d.differing} pixels differ (diff: ${outDir}/native-vs-web.diff.png)`);
+  assert.ok(d.mean < 1.0, `mean channel difference ${d.mean}`);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('moving the zoom slider changes the image', async () => {
+  const page = await openViewer(browser, { query: kCanvas });
+  const before100 = await screenshot(page, W, H, { legend: false });
+  const i = await info(page);
+  await page.locator('#zoom').fill('3');  // 10^3
+  const j = await redrawn(page, i);
+  assert.equal(j.zoom, 1000);
+  assert.match(await state(page), /(^|&)zoom=1000(&|$)/);
+  assert.equal(await page.locator('#zoom-value').inputValue(), '1000');
+  const at1000 = await screenshot(page, W, H, { legend: false });
+  const d = compare(before100, at1000, 24);
+  assert.ok(d.fraction > 0.01, `zoom 100 -> 1000 changed only ${d.differing} pixels`);
+  // The typed value too.
+  await page.locator('#zoom-value').fill('1');
+  await page.locator('#zoom-value').press('Enter');
+  await waitFor(page, (k) => k.zoom === 1);
+  assert.equal(Number(await page.locator('#zoom').inputValue()), 0);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('opens .svr and .csv files through the file input; a bad file keeps the scene', async () => {
+  const svr = join(outDir, 'input.svr'), csv = join(outDir, 'input.csv');
+  native(['demo', '-o', svr, '--links', '50', '--across', '2', '--frames', '4']);
+  native(['convert', svr, '-o', csv]);
+  const bad = join(outDir, 'bad.svr');
+  writeFileSync(bad, 'this is not a results file at all, not even close');
+  const badCsv = join(outDir, 'bad.csv');
+  writeFileSync(badCsv, 'frame_time,plate,type\n0,0,x\n');
+
+  const page = await openViewer(browser, { query: kCanvas });
+  await page.setInputFiles('#file', svr);
+  let i = await waitFor(page, (j) => j.source === 'input.svr' && j.stats.frames > 0 && !j.waiting && j.scan.done);
+  assert.equal(i.plates, 100);
+  assert.equal(i.frames, 4);
+  assert.equal(await page.locator('#source').textContent(), 'input.svr');
+  assert.equal(await page.locator('#message').isVisible(), false);
+  // Frames come from File slices; step through all of them.
+  for (const c of ['next', 'next', 'last', 'prev', 'first']) {
+    const k = await info(page);
+    await command(page, c);
+    await redrawn(page, k);
+  }
+  const drawn = await screenshot(page, W, H, { legend: false });
+  assert.ok(foregroundPixels(drawn) > 0.02 * W * H);
+
+  await page.setInputFiles('#file', bad);
+  await page.locator('#message.error').waitFor();
+  const text = await page.locator('#message').textContent();
+  assert.match(text, /bad\.svr/);
+  assert.match(text, /not a stripview results file/);
+  assert.match(text, /still showing the previous results/);
+  i = await info(page);
+  assert.equal(i.source, 'input.svr');
+  assert.equal(i.plates, 100);
+  const after = await screenshot(page, W, H, { legend: false });
+  assert.equal(compare(drawn, after, 0).differing, 0, 'the previous scene is still drawn');
+
+  await page.setInputFiles('#file', csv);
+  i = await waitFor(page, (j) => j.source === 'input.csv' && !j.waiting && j.scan.done);
+  assert.equal(i.plates, 100);
+  assert.equal(i.frames, 4);
+  const fromCsv = await screenshot(page, W, H, { legend: false });
+  assert.equal(compare(drawn, fromCsv, 2).differing, 0, 'the CSV form draws the same chain');
+
+  await page.setInputFiles('#file', badCsv);
+  await waitFor(page, () => true);
+  await page.waitForFunction(() => /bad\.csv/.test(document.getElementById('message').textContent));
+  assert.match(await page.locator('#message').textContent(), /bad\.csv: line \d+/);
+  assert.equal((await info(page)).source, 'input.csv');
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('clicking a plate picks it and shows its values', async () => {
+  const page = await openViewer(browser, { query: kCanvas });
+  const plain = await screenshot(page, W, H, { legend: false });
+  // A pixel well inside the chain (its neighbours too: mouse events come in whole CSS pixels).
+  const bg = plain.data.slice(0, 3);
+  const fg = (x, y) => {
+    const o = 4 * (y * W + x);
+    return Math.abs(plain.data[o] - bg[0]) + Math.abs(plain.data[o + 1] - bg[1]) + Math.abs(plain.data[o + 2] - bg[2]) > 60;
+  };
+  const spots = [];
+  for (let y = 4; y < H - 4; y += 2)
+    for (let x = 4; x < W - 4; x += 2) {
+      let inside = true;
+      for (let dy = -3; dy <= 3 && inside; ++dy) for (let dx = -3; dx <= 3 && inside; ++dx) inside = fg(x + dx, y + dy);
+      if (inside) spots.push([x, y]);
+    }
+  assert.ok(spots.length > 10, `${spots.length} spots inside the chain`);
+  const [x, y] = spots[Math.floor(spots.length / 2)];
+  const box = await page.locator('#canvas').boundingBox();
+  await page.mouse.click(box.x + x + 0.5, box.y + y + 0.5);
+  const i = await waitFor(page, (j) => j.picked !== null);
+  const p = i.picked;
+  assert.ok(p.plate >= 0 && p.plate < 100);
+  for (const k of ['strain', 'twist', 'du0', 'du1', 'f0', 'f1']) assert.ok(Number.isFinite(p[k]), k);
+  assert.ok(Math.abs(p.strain) < 1e-2 && Math.abs(p.strain) > 0, `strain ${p.strain}`);
+  assert.equal(p.unit, 'MPa');
+  const panel = await page.locator('#picked').textContent();
+  assert.match(panel, new RegExp(`plate${p.plate} \\(`));
+  assert.match(panel, /strain/);
+  assert.match(panel, /MPa/);
+  const highlighted = await screenshot(page, W, H, { legend: false });
+  assert.ok(compare(plain, highlighted, 24).differing > 20, 'the picked plate is highlighted');
+  // The same pick through the API, and the background clears it.
+  assert.equal(await page.evaluate(([a, b]) => window.stripview.pick(a, b), [x + 0.5, y + 0.5]), p.plate);
+  assert.equal(await page.evaluate(() => window.stripview.pick(1, 1)), -1);
+  assert.equal((await info(page)).picked, null);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('a forced small uniform batch (128 vectors) and no instancing still draw every plate', async () => {
+  const ref = await openViewer(browser, { query: kCanvas });
+  const expected = await screenshot(ref, W, H, { legend: false });
+  const refInfo = await info(ref);
+  await ref.close();
+  for (const query of ['batch=128', 'batch=128&instancing=0']) {
+    const page = await openViewer(browser, { query: `${kCanvas}&${query}` });
+    const i = await info(page);
+    assert.equal(i.maxVertexUniformVectors, 128);
+    assert.equal(i.batchSize, 29);  // (128 - 9) / 4
+    assert.equal(i.instanced, !query.includes('instancing=0'));
+    assert.equal(i.stats.strips, refInfo.stats.strips);
+    assert.ok(i.stats.drawCalls >= Math.ceil(100 / 29), `${i.stats.drawCalls} draw calls`);
+    const got = await screenshot(page, W, H, { legend: false });
+    const d = compare(expected, got, 2);
+    assert.equal(d.differing, 0, `${query}: ${d.differing} pixels differ from the default batching`);
+    assert.deepEqual(page.problems, []);
+    await page.close();
+  }
+});
+
+test('a lost WebGL context is restored with every GL object rebuilt', async () => {
+  const page = await openViewer(browser, { query: kCanvas });
+  const before = await screenshot(page, W, H, { legend: false });
+  await page.evaluate(() => {
+    const gl = document.getElementById('canvas').getContext('webgl');
+    window.loseContext = gl.getExtension('WEBGL_lose_context');
+    window.loseContext.loseContext();
+  });
+  await waitFor(page, (i) => i.lost);
+  assert.match(await page.locator('#status').textContent(), /context lost/);
+  const i = await info(page);
+  await page.evaluate(() => window.loseContext.restoreContext());
+  const j = await waitFor(page, (k) => !k.lost && k.restores === 1 && k.stats.frames > i.stats.frames);
+  assert.equal(j.instanced, true, 'ANGLE_instanced_arrays enabled again');
+  const after = await screenshot(page, W, H, { legend: false });
+  assert.equal(compare(before, after, 2).differing, 0, 'the same picture after the restore');
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('the view state goes to the URL and back', async () => {
+  const page = await openViewer(browser, { query: kCanvas });
+  for (const [k, v] of [['zoom', '250'], ['time', '0.07'], ['view', 'top'], ['mode', 'simplified'], ['map', 'coolwarm'],
+                        ['overlay', '1']])
+    assert.equal(await set(page, k, v), true, k);
+  const i = await info(page);
+  await redrawn(page, i);
+  await page.waitForFunction(() => /cam=/.test(location.hash));
+  const hash = await page.evaluate(() => location.hash.slice(1));
+  assert.match(hash, /zoom=250&time=0\.07&mode=simplified/);
+  const shot = await screenshot(page, W, H, { legend: false });
+  await page.close();
+
+  const again = await openViewer(browser, { query: kCanvas, hash });
+  assert.equal(await state(again), hash);
+  assert.equal(await again.locator('#mode').inputValue(), 'simplified');
+  assert.equal(await again.locator('#overlay').isChecked(), true);
+  const shot2 = await screenshot(again, W, H, { legend: false });
+  assert.equal(compare(shot, shot2, 2).differing, 0, 'the shared link shows the same picture');
+  assert.deepEqual(again.problems, []);
+  await again.close();
+});
+
+test('mouse orbit, pan and dolly move the camera; fit and presets bring it back', async () => {
+  const page = await openViewer(browser, { query: kCanvas });
+  const fitted = await screenshot(page, W, H, { legend: false });
+  const box = await page.locator('#canvas').boundingBox();
+  const cx = box.x + W / 2, cy = box.y + H / 2;
+  const camOf = async () => new URLSearchParams(await state(page)).get('cam');
+  const cam0 = await camOf();
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  await page.mouse.move(cx + 80, cy + 30, { steps: 5 });
+  await page.mouse.up();
+  const cam1 = await camOf();
+  assert.notEqual(cam1, cam0, 'left drag orbits');
+  await page.mouse.move(cx, cy);
+  await page.mouse.down({ button: 'right' });
+  await page.mouse.move(cx - 40, cy, { steps: 4 });
+  await page.mouse.up({ button: 'right' });
+  const cam2 = await camOf();
+  assert.notEqual(cam2, cam1, 'right drag pans');
+  const e1 = cam2.split(',').map(Number), t1 = e1.slice(3, 6), t2 = cam1.split(',').map(Number).slice(3, 6);
+  assert.notDeepEqual(t1, t2, 'pan moves the target');
+  await page.mouse.wheel(0, -300);
+  await waitFor(page, () => true);
+  const cam3 = await camOf();
+  const dist = (c) => { const n = c.split(',').map(Number); return Math.hypot(n[0] - n[3], n[1] - n[4], n[2] - n[5]); };
+  assert.ok(dist(cam3) < dist(cam2) * 0.8, 'the wheel dollies in');
+  assert.equal((await info(page)).picked, null, 'drags do not pick');
+  const i = await info(page);
+  await page.locator('#fit').click();
+  await redrawn(page, i);
+  const refit = await screenshot(page, W, H, { legend: false });
+  assert.equal(compare(fitted, refit, 2).differing, 0, 'fit returns to the fitted view');
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('VCR controls: play advances time, the buttons step frames', async () => {
+  const page = await openViewer(browser, { query: kCanvas });
+  await page.locator('#play').click();
+  await waitFor(page, (i) => i.playing && i.time > 0.02);
+  assert.equal(await page.locator('#play').textContent(), 'Pause');
+  await page.locator('#play').click();
+  const paused = await waitFor(page, (i) => !i.playing);
+  await page.waitForTimeout(200);
+  assert.equal((await info(page)).time, paused.time, 'paused time stays');
+  await page.locator('#first').click();
+  assert.equal((await info(page)).time, 0);
+  await page.locator('#next').click();
+  assert.equal((await info(page)).frame, 1);
+  await page.locator('#last').click();
+  let i = await info(page);
+  assert.equal(i.time, i.t1);
+  await page.locator('#prev').click();
+  i = await info(page);
+  assert.equal(i.frame, i.frames - 2);
+  // The time slider sets any time between frames (interpolated states).
+  await page.locator('#time').fill('0.0123');
+  i = await waitFor(page, (j) => Math.abs(j.time - 0.0123) < 1e-9);
+  assert.match(await page.locator('#time-value').textContent(), /t = 0\.0123 s/);
+  // Loop off: playback stops at the last frame.
+  await page.locator('#loop').uncheck();
+  await set(page, 'speed', '0.5');
+  await set(page, 'time', String(i.t1 - 0.01));
+  await command(page, 'play');
+  i = await waitFor(page, (j) => !j.playing);
+  assert.equal(i.time, i.t1);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('screenshots of any size, opaque or transparent, with the legend', async () => {
+  const page = await openViewer(browser, { query: kCanvas });
+  const opaque = await screenshot(page, 300, 200, { legend: false });
+  assert.equal(opaque.width, 300);
+  assert.equal(opaque.height, 200);
+  assert.equal(opaque.data[3], 255);
+  const clear = await screenshot(page, 600, 360, { transparent: true, legend: false });
+  assert.equal(clear.width, 600);
+  assert.equal(clear.data[3], 0, 'transparent background');
+  assert.ok(foregroundPixels(clear) > 0, 'the chain is in it');
+  let opaqueChain = 0;
+  for (let k = 3; k < clear.data.length; k += 4) if (clear.data[k] === 255) ++opaqueChain;
+  assert.ok(opaqueChain > 0.01 * 600 * 360, `${opaqueChain} opaque pixels`);
+  const legend = await screenshot(page, W, H, { legend: true });
+  const plain = await screenshot(page, W, H, { legend: false });
+  assert.ok(compare(plain, legend, 24).differing > 500, 'the legend is burnt in');
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
