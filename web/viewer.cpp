@@ -1,6 +1,7 @@
 #include "web/viewer.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -39,10 +40,12 @@ bool flag(const std::string& key, const std::string& text) {
     throw InputError(key + ": expected 1 or 0, got '" + text + "'");
 }
 
-std::string fmt(const char* format, double v) {
+// The shortest text that reads back to the same double: a shared link reproduces the view
+// exactly.
+std::string exact(double v) {
     char b[64];
-    std::snprintf(b, sizeof b, format, v);
-    return b;
+    const auto r = std::to_chars(b, b + sizeof b, v);
+    return std::string(b, r.ptr);
 }
 
 // The picked plate's highlight: drawn over it, translucent (StripRenderer offsets translucent
@@ -184,8 +187,8 @@ std::string Viewer::setState(const std::string& state) {
 
 std::string Viewer::state() const {
     const app::ChainView& v = view_;
-    std::string s = "zoom=" + (v.autoZoom ? std::string("auto") : fmt("%.6g", v.zoom));
-    s += "&time=" + fmt("%.9g", time_);
+    std::string s = "zoom=" + (v.autoZoom ? std::string("auto") : exact(v.zoom));
+    s += "&time=" + exact(time_);
     s += std::string("&mode=") + (v.kinematics.mode == KinematicsMode::Exact ? "exact" : "simplified");
     s += std::string("&rigid=") + (v.kinematics.rigidEnds ? "1" : "0");
     s += std::string("&overlay=") + (v.undeformedOverlay ? "1" : "0");
@@ -194,13 +197,13 @@ std::string Viewer::state() const {
     s += std::string("&map=") + colorMapName(v.map);
     s += std::string("&range=") + (v.range == app::RangeMode::Global ? "global" : "frame");
     s += "&view=" + v.view;
-    s += "&speed=" + fmt("%.6g", speed_);
+    s += "&speed=" + exact(speed_);
     s += std::string("&loop=") + (loop_ ? "1" : "0");
     if (haveCamera_ && !fitRequested_) {
         const Camera& c = camera_;
         s += "&cam=";
         const double n[9] = {c.eye.x, c.eye.y, c.eye.z, c.target.x, c.target.y, c.target.z, c.up.x, c.up.y, c.up.z};
-        for (int i = 0; i < 9; ++i) s += (i ? "," : "") + fmt("%.9g", n[i]);
+        for (int i = 0; i < 9; ++i) s += (i ? "," : "") + exact(n[i]);
     }
     return s;
 }
@@ -296,7 +299,7 @@ void Viewer::scanStep() {
                 s.range.add(f.max);
             }
             ++s.scanned;
-            if (view_.range == app::RangeMode::Global && (s.scanDone() || s.scanned % 16 == 0)) dirty_ = true;
+            if (view_.range == app::RangeMode::Global && (s.scanDone() || s.scanned % 64 == 0)) dirty_ = true;
         }
     } catch (const PendingRead&) {
         // the bytes are on their way; dataArrived() brings the next step

@@ -70,7 +70,9 @@ public:
 
     // Advances playback to `now` and draws if anything changed. Returns true when it drew.
     bool tick(double nowSeconds, int width, int height);
-    void dataArrived() { dirty_ = true; }
+    // Bytes of a streaming source arrived: draw again if a frame was waiting for them (the
+    // field-range scan of the other frames picks them up by itself).
+    void dataArrived() { dirty_ = dirty_ || waiting_; }
 
     // Colour-ID pass at (x, y) drawing-buffer pixels from the top left; selects that plate (or
     // none on the background). Returns the plate index or -1.

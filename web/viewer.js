@@ -17,7 +17,7 @@
   let M = null;  // the Emscripten module
 
   // ---- streaming results files (C++ asks through js_read_at / js_request) ----------------
-  const kChunk = 1 << 20;          // small reads (header, small frames) fetch this much
+  const kChunk = 1 << 20;          // each File slice reads at least this much (header, frames ahead)
   const kBudget = 256 * 1024 * 1024;  // bytes of File slices kept in JS memory
   const files = new Map();         // id -> {file, size, chunks: [{offset, bytes, used}], inflight}
   let nextFile = 1, useTick = 0;
@@ -39,7 +39,7 @@
     request(id, offset, n) {
       const f = files.get(id);
       if (!f || offset >= f.size) return;
-      const end = Math.min(f.size, offset + Math.max(n, n < 65536 ? kChunk : n));
+      const end = Math.min(f.size, offset + Math.max(n, kChunk));
       const want = Math.min(f.size, offset + n);
       for (const c of f.chunks) if (c.offset <= offset && want <= c.offset + c.bytes.length) return;
       for (const r of f.inflight) if (r.offset <= offset && want <= r.end) return;
