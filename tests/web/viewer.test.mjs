@@ -312,8 +312,11 @@ test('mouse orbit, pan and dolly move the camera; fit and presets bring it back'
 
 test('VCR controls: play advances time, the buttons step frames', async () => {
   const page = await openViewer(browser, { query: kCanvas });
+  const camOf = async () => new URLSearchParams(await state(page)).get('cam');
+  const cam = await camOf();
   await page.locator('#play').click();
   await waitFor(page, (i) => i.playing && i.time > 0.02);
+  assert.equal(await camOf(), cam, 'the camera does not move with time');
   assert.equal(await page.locator('#play').textContent(), 'Pause');
   await page.locator('#play').click();
   const paused = await waitFor(page, (i) => !i.playing);
