@@ -249,21 +249,9 @@ void Viewer::stepFrame(int direction) {
     }
 }
 
-// The camera as an orbit. Straight down (the top view) has no yaw of its own: take it from
-// the up vector, so the first drag does not turn the picture, and stay off the pole.
-static Orbit orbitOf(const Camera& c, double radius) {
-    Orbit o = orbitFrom(c, radius);
-    if (std::abs(o.pitch) > 1.55) {
-        const glm::dvec3 u = o.pitch > 0 ? -c.up : c.up;
-        if (std::hypot(u.x, u.y) > 1e-9) o.yaw = std::atan2(u.y, u.x);
-        o.pitch = std::clamp(o.pitch, -1.55, 1.55);
-    }
-    return o;
-}
-
 void Viewer::orbit(double dx, double dy) {
     if (!haveCamera_ || fitRequested_ || clipPending_) return;
-    Orbit o = orbitOf(camera_, sceneRadius_);
+    Orbit o = orbitFrom(camera_, sceneRadius_);
     orbitRotate(o, dx, dy);
     camera_ = cameraFrom(o);
     dirty_ = true;
@@ -271,7 +259,7 @@ void Viewer::orbit(double dx, double dy) {
 
 void Viewer::pan(double dx, double dy) {
     if (!haveCamera_ || fitRequested_ || clipPending_) return;
-    Orbit o = orbitOf(camera_, sceneRadius_);
+    Orbit o = orbitFrom(camera_, sceneRadius_);
     orbitPan(o, dx, dy);
     camera_ = cameraFrom(o);
     dirty_ = true;
@@ -279,7 +267,7 @@ void Viewer::pan(double dx, double dy) {
 
 void Viewer::dolly(double steps) {
     if (!haveCamera_ || fitRequested_ || clipPending_) return;
-    Orbit o = orbitOf(camera_, sceneRadius_);
+    Orbit o = orbitFrom(camera_, sceneRadius_);
     orbitDolly(o, steps);
     camera_ = cameraFrom(o);
     dirty_ = true;

@@ -54,6 +54,13 @@ Orbit orbitFrom(const Camera& c, double sceneRadius) {
     o.distance = std::max(glm::length(d), 1e-12);
     o.yaw = std::atan2(d.y, d.x);
     o.pitch = std::asin(std::clamp(d.z / o.distance, -1.0, 1.0));
+    // A view straight down (or up) has no yaw of its own: take it from the up vector, so the
+    // first drag does not turn the picture, and stay off the pole where z-up lookAt fails.
+    if (std::abs(o.pitch) > 1.55) {
+        const glm::dvec3 u = o.pitch > 0 ? -c.up : c.up;
+        if (std::hypot(u.x, u.y) > 1e-9) o.yaw = std::atan2(u.y, u.x);
+        o.pitch = std::clamp(o.pitch, -1.55, 1.55);
+    }
     o.fovY = c.fovY;
     o.radius = std::max(sceneRadius, 1e-12);
     return o;

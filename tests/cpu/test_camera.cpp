@@ -1,6 +1,8 @@
 // Camera fitting and the orbit controls (no GL).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "render/camera.hpp"
 
 using namespace stripview;
@@ -38,4 +40,19 @@ TEST(Orbit, RoundTripsTheCameraAndMovesAsDocumented) {
     EXPECT_NEAR(glm::dot(o.target - t, glm::dvec3(0, 0, 1)), 0.0, 1e-12);  // a sideways pan stays level
     orbitRotate(o, 0, 10);
     EXPECT_LE(o.pitch, 1.55);  // clamped short of the pole
+}
+
+TEST(Orbit, AViewStraightDownStaysAUsableCamera) {
+    Camera top;
+    top.eye = {0, 0, 5};
+    top.target = {0, 0, 0};
+    top.up = {0, 1, 0};
+    const Camera c = cameraFrom(orbitFrom(top, 1.0));
+    const glm::mat4 v = viewMatrix(c, glm::dvec3(0));
+    for (int i = 0; i < 4; ++i)
+        for (int k = 0; k < 4; ++k) ASSERT_TRUE(std::isfinite(v[i][k]));
+    EXPECT_GT(glm::normalize(c.eye - c.target).z, 0.99);  // still looking down
+    // ... with the screen's up where the top camera had it (+y), not turned by a guessed yaw.
+    const glm::vec4 upOnScreen = v * glm::vec4(0, 1, 0, 0);
+    EXPECT_GT(upOnScreen.y, 0.9f);
 }
