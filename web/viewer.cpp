@@ -457,6 +457,7 @@ nlohmann::json Viewer::info() const {
     j["autoZoom"] = view_.autoZoom;
     j["scan"] = {{"done", source_->scanDone()}, {"frames", source_->scanned}};
     j["waiting"] = waiting_;
+    j["dirty"] = dirty_;  // a change not drawn yet
     j["lost"] = lost_;
     j["restores"] = restores_;
     j["error"] = error_;

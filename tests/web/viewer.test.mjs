@@ -30,8 +30,17 @@ const command = (page, c) => page.evaluate((name) => window.stripview.command(na
 const native = (args, env = {}) => execFileSync(nativeBin, args, { env: { ...process.env, ...env }, stdio: 'pipe' });
 
 // Waits until the viewer has drawn `n` more frames than in `i` and nothing is pending.
+// Until the viewer has drawn n more frames with nothing left pending, or, when nothing was
+// pending as `i` was taken, until it stays idle for half a second: it redraws only on change,
+// so a frame nothing asks for never comes (waiting for one raced the range scan's last redraw).
 async function redrawn(page, i, n = 1) {
-  return waitFor(page, (j) => j.stats.frames >= i.stats.frames + n && !j.waiting && j.scan.done);
+  let calm = 0;
+  return waitFor(page, (j) => {
+    const settled = !j.waiting && j.scan.done && !j.dirty;
+    if (settled && j.stats.frames >= i.stats.frames + n) return true;
+    calm = settled && !i.dirty ? calm + 1 : 0;
+    return calm >= 10;
+  });
 }
 
 async function canvasPixels(page) {
