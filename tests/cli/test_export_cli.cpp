@@ -22,6 +22,7 @@
 using namespace stripview;
 using stripview::test::runStripview;
 using stripview::test::shellQuote;
+using stripview::test::TempDir;
 namespace t = stripview::test;
 
 namespace {
@@ -35,25 +36,6 @@ const char* kCsv =
     "0,1,1,0.00435,0,0,0.012450405,0,0,0.1,0.1,0,2e-4,5,0,6,0\n"
     "0.001,0,0,-0.00435,0.0001,0,0.004350435,0.0001,0,0,0.0002,1e-4,-1e-4,11,0,13,0\n"
     "0.001,1,1,0.00435,0.0001,0,0.01244919,0.0001,0,0,nan,0,0,5,0,6,0\n";
-
-struct TempDir {
-    std::string path;
-    TempDir() {
-        char d[] = "/tmp/stripview-export-XXXXXX";
-        path = mkdtemp(d) ? d : "";
-    }
-    ~TempDir() { std::system(("rm -rf " + shellQuote(path)).c_str()); }
-    std::string file(const std::string& name, const std::string& content) const {
-        std::ofstream(path + "/" + name, std::ios::binary) << content;
-        return path + "/" + name;
-    }
-    std::string operator/(const std::string& name) const { return path + "/" + name; }
-    std::set<std::string> names() const {
-        std::set<std::string> r;
-        for (const auto& e : std::filesystem::directory_iterator(path)) r.insert(e.path().filename().string());
-        return r;
-    }
-};
 
 bool exists(const std::string& p) {
     struct stat st {};

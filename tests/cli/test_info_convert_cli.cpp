@@ -12,6 +12,7 @@
 using stripview::test::readFile;
 using stripview::test::runStripview;
 using stripview::test::shellQuote;
+using stripview::test::TempDir;
 
 namespace {
 
@@ -24,20 +25,6 @@ const char* kCsv =
     "0,1,1,0.00435,0,0,0.012450405,0,0,0.1,0.1,0,2e-4,5,0,6,0\n"
     "0.001,0,0,-0.00435,0.0001,0,0.004350435,0.0001,0,0,0.0002,1e-4,-1e-4,11,0,13,0\n"
     "0.001,1,1,0.00435,0.0001,0,0.01244919,0.0001,0,0,-0.0001,0,0,5,0,6,0\n";
-
-struct TempDir {
-    std::string path;
-    TempDir() {
-        char d[] = "/tmp/stripview-cli-XXXXXX";
-        path = mkdtemp(d) ? d : "";
-    }
-    ~TempDir() { std::system(("rm -rf " + shellQuote(path)).c_str()); }
-    std::string file(const std::string& name, const std::string& content) const {
-        std::ofstream(path + "/" + name, std::ios::binary) << content;
-        return path + "/" + name;
-    }
-    std::string operator/(const std::string& name) const { return path + "/" + name; }
-};
 
 bool exists(const std::string& p) {
     struct stat st {};

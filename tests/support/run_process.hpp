@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -35,6 +36,32 @@ inline std::string scratch(const std::string& name) {
     static const Dir dir;
     return dir.path + "/" + name;
 }
+
+// A temporary directory for one test, removed with it.
+struct TempDir {
+    std::string path;
+    TempDir() {
+        char d[] = "/tmp/stripview-test-XXXXXX";
+        path = mkdtemp(d) ? d : "";
+    }
+    ~TempDir() {
+        if (!path.empty()) std::filesystem::remove_all(path);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    // Writes `content` to NAME in the directory and returns its path.
+    std::string file(const std::string& name, const std::string& content) const {
+        std::ofstream(path + "/" + name, std::ios::binary) << content;
+        return path + "/" + name;
+    }
+    std::string operator/(const std::string& name) const { return path + "/" + name; }
+    // The names of the files in it.
+    std::set<std::string> names() const {
+        std::set<std::string> r;
+        for (const auto& e : std::filesystem::directory_iterator(path)) r.insert(e.path().filename().string());
+        return r;
+    }
+};
 
 inline std::string readFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
