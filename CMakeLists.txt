@@ -103,6 +103,10 @@ if(render_sources)
   endif()
 endif()
 
+# --- viewer: the one controller every front end drives (also built by em++) ----------------
+stripview_layer(stripview_viewer src/viewer)
+target_link_libraries(stripview_viewer PUBLIC stripview_render stripview_chain stripview_io)
+
 # --- the command line -------------------------------------------------------------------
 include(cmake/EmbedScenes.cmake)
 file(GLOB app_sources CONFIGURE_DEPENDS src/app/*.cpp)
@@ -110,7 +114,7 @@ list(FILTER app_sources EXCLUDE REGEX "/main\\.cpp$")
 # The app minus main() is a library, so the tests call the very code the CLI runs.
 add_library(stripview_app STATIC ${app_sources} ${CMAKE_BINARY_DIR}/generated/gallery_scenes.cpp)
 target_include_directories(stripview_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stripview_app PUBLIC stripview_io CLI11::CLI11)
+target_link_libraries(stripview_app PUBLIC stripview_viewer stripview_io CLI11::CLI11)
 foreach(layer stripview_chain stripview_render stripview_platform)
   if(TARGET ${layer})
     target_link_libraries(stripview_app PUBLIC ${layer})

@@ -9,9 +9,8 @@ target_link_libraries(stripview_cpu_tests PRIVATE stripview_io GTest::gtest_main
 if(TARGET stripview_chain)
   target_link_libraries(stripview_cpu_tests PRIVATE stripview_chain)
 endif()
-if(TARGET stripview_render)  # cpu/test_image.cpp uses render/image.cpp: no GL calls
-  target_link_libraries(stripview_cpu_tests PRIVATE stripview_render)
-endif()
+# render/image.cpp and the viewer's settings and playback: no GL calls.
+target_link_libraries(stripview_cpu_tests PRIVATE stripview_render stripview_viewer)
 target_compile_definitions(stripview_cpu_tests PRIVATE
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(stripview_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)

@@ -2,9 +2,9 @@
 # index.html, viewer.js, viewer.css (this folder, copied) + stripview.js, stripview.wasm.
 set(STRIPVIEW_WEB_DIR ${CMAKE_BINARY_DIR}/site)
 
-add_executable(stripview_web main.cpp viewer.cpp)
+add_executable(stripview_web main.cpp)
 target_include_directories(stripview_web PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(stripview_web PRIVATE stripview_app)
+target_link_libraries(stripview_web PRIVATE stripview_viewer stripview_platform)
 set_target_properties(stripview_web PROPERTIES
   OUTPUT_NAME stripview
   RUNTIME_OUTPUT_DIRECTORY ${STRIPVIEW_WEB_DIR})

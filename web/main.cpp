@@ -15,16 +15,18 @@
 #include <vector>
 
 #include <emscripten.h>
+#include <nlohmann/json.hpp>
 #include <emscripten/html5.h>
 
 #include "chain/csv_results.hpp"
+#include "chain/demo_chain.hpp"
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
 #include "platform/context.hpp"
-#include "web/viewer.hpp"
+#include "viewer/viewer.hpp"
 
-using stripview::web::PendingRead;
-using stripview::web::Viewer;
+using stripview::PendingRead;
+using stripview::Viewer;
 
 // The page side of streaming (web/viewer.js, Module.svFiles): copy bytes that have arrived
 // into the heap (-1 when they have not), and ask for a range to be read from the File.
@@ -195,7 +197,7 @@ EM_BOOL onFrame(double timeMs, void*) {
     if (w != app->context->width() || h != app->context->height())
         emscripten_set_canvas_element_size(app->canvas.c_str(), w, h);
     try {
-        if (app->viewer->tick(timeMs / 1000, w, h)) js_changed();
+        if (app->viewer->tick(timeMs / 1000, {0, w, h})) js_changed();
     } catch (const std::exception& e) {
         reportError(e.what());
         js_changed();
@@ -239,10 +241,11 @@ EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
     app->canvas = canvas;
     const std::string opts = options ? options : "";
     try {
-        stripview::web::ViewerOptions vo;
+        stripview::ViewerOptions vo;
+        stripview::DemoParams demo;
         if (const std::string b = optionValue(opts, "batch"); !b.empty()) vo.caps.maxVertexUniformVectors = std::atoi(b.c_str());
-        if (const std::string l = optionValue(opts, "links"); !l.empty()) vo.demo.links = std::atoi(l.c_str());
-        if (const std::string a = optionValue(opts, "across"); !a.empty()) vo.demo.platesAcross = std::atoi(a.c_str());
+        if (const std::string l = optionValue(opts, "links"); !l.empty()) demo.links = std::atoi(l.c_str());
+        if (const std::string a = optionValue(opts, "across"); !a.empty()) demo.platesAcross = std::atoi(a.c_str());
         if (optionValue(opts, "instancing") == "0") {
             vo.caps.disableInstancing = true;
             vo.forceReplicated = true;
@@ -269,6 +272,7 @@ EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
         };
         app->context = stripview::platform::Context::create(co);
         app->viewer = std::make_unique<Viewer>(app->context->procAddress(), vo);
+        app->viewer->open(std::make_unique<stripview::DemoChain>(demo), "demo chain");
     } catch (const std::exception& e) {
         app->viewer.reset();
         app->context.reset();
@@ -306,7 +310,7 @@ EMSCRIPTEN_KEEPALIVE int sv_set(const char* key, const char* value) {
 
 EMSCRIPTEN_KEEPALIVE int sv_command(const char* name) {
     try {
-        app->viewer->command(name);
+        app->viewer->command(stripview::parseCommand(name));
         return 0;
     } catch (const std::exception& e) {
         return fail(e.what());
@@ -314,7 +318,7 @@ EMSCRIPTEN_KEEPALIVE int sv_command(const char* name) {
 }
 
 EMSCRIPTEN_KEEPALIVE const char* sv_info() {
-    nlohmann::json j = app->viewer->info();
+    nlohmann::json j = nlohmann::json::parse(stripview::statusJson(app->viewer->status()));
     j["platform"] = app->context->describe();
     j["consoleError"] = app->lastConsoleError;
     return keep(j.dump());
@@ -323,8 +327,8 @@ EMSCRIPTEN_KEEPALIVE const char* sv_info() {
 // Picks at CSS pixels from the canvas's top left; returns the plate or -1.
 EMSCRIPTEN_KEEPALIVE int sv_pick(double x, double y) {
     pickAtCss(x, y);
-    const nlohmann::json j = app->viewer->info();
-    return j["picked"].is_null() ? -1 : j["picked"]["plate"].get<int>();
+    const auto picked = app->viewer->status().picked;
+    return picked ? picked->plate : -1;
 }
 
 // How a file is read, by its name (as `stripview` decides): "csv" whole, "svr" by slices.

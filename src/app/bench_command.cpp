@@ -45,7 +45,7 @@
 #include <optional>
 #include <sstream>
 
-#include "app/chain_view.hpp"
+#include "viewer/chain_view.hpp"
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"
 #include "chain/demo_chain.hpp"

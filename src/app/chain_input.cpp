@@ -1,47 +1,96 @@
 #include "app/chain_input.hpp"
 
-#include <algorithm>
+#include <fstream>
+#include <sstream>
 
 #include "chain/csv_results.hpp"
 #include "chain/demo_chain.hpp"
 #include "io/json_input.hpp"
+#include "viewer/playback.hpp"
 
 namespace stripview::app {
+
+CLI::Option* addSettingOption(CLI::App* cmd, ChainInputArgs& a, const std::string& names, const std::string& key,
+                              const std::string& help) {
+    CLI::Option* o = cmd->add_option(names, help)->type_name("VALUE");
+    const std::string option = o->get_name();
+    o->each([&a, option, key](const std::string& v) { a.given.push_back({option, key, v}); });
+    return o;
+}
+
+namespace {
+
+// A flag that sets the settings key `key` to `value`.
+void settingFlag(CLI::App* cmd, ChainInputArgs& a, const std::string& name, const std::string& key,
+                 const std::string& value, const std::string& help) {
+    cmd->add_flag_callback(name, [&a, name, key, value] { a.given.push_back({name, key, value}); }, help);
+}
+
+// "key: problem" -> "--option: problem".
+InputError renamed(const InputError& e, const std::string& key, const std::string& option) {
+    const std::string m = e.what();
+    if (m.compare(0, key.size() + 1, key + ":") == 0) return InputError(option + m.substr(key.size()));
+    return InputError(option + ": " + m);
+}
+
+std::string stateText(const std::string& state) {
+    if (state.empty() || state[0] != '@') return state;
+    const std::string path = state.substr(1);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError("--state: cannot read " + path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (text.str().size() > (1u << 16)) throw InputError("--state: " + path + " is larger than a view file (64 KiB)");
+    return text.str();
+}
+
+}  // namespace
 
 void addChainInputOptions(CLI::App* cmd, ChainInputArgs& a) {
     cmd->add_option("input", a.input, "Results file (.svr, .csv); none: the built-in demo chain");
     auto* frame = cmd->add_option("--frame", a.frame, "Frame index (default: the first)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--time", a.time, "Time in s, interpolated between frames")->excludes(frame);
-    cmd->add_option("--zoom", a.zoom, "Deformation zoom factor, or 'auto' (default 100)");
-    cmd->add_option("--auto-fraction", a.autoFraction,
-                    "Auto zoom shows the largest deformation as this fraction of a pitch (0.1)");
-    cmd->add_option("--mode", a.mode, "exact | simplified kinematics")->check(CLI::IsMember({"exact", "simplified"}));
-    cmd->add_flag("--no-rigid-ends", a.noRigidEnds, "Ends follow the cubic instead of staying rigid");
-    cmd->add_option("--normal", a.normal, "exact | rotated normals")->check(CLI::IsMember({"exact", "rotated"}));
-    cmd->add_option("--tessellation", a.tessellation, "coarse | default | fine plate meshes")
-        ->check(CLI::IsMember({"coarse", "default", "fine"}));
+    addSettingOption(cmd, a, "--time", "time", "Time in s, interpolated between frames")->excludes(frame);
+    addSettingOption(cmd, a, "--zoom", "zoom", "Deformation zoom factor, or 'auto' (default 100)");
+    addSettingOption(cmd, a, "--auto-fraction", "fraction",
+                  "Auto zoom shows the largest deformation as this fraction of a pitch (0.1)");
+    addSettingOption(cmd, a, "--mode", "mode", "exact | simplified kinematics");
+    settingFlag(cmd, a, "--no-rigid-ends", "rigid", "0", "Ends follow the cubic instead of staying rigid");
+    addSettingOption(cmd, a, "--normal", "normal", "exact | rotated normals");
+    addSettingOption(cmd, a, "--tessellation", "tess", "coarse | default | fine plate meshes");
+    cmd->add_option("--state", a.state,
+                    "View settings 'zoom=250&mode=simplified&cam=...' (a web viewer link's #hash), or @FILE "
+                    "(a saved view); options given beside it win");
 }
 
-ZoomChoice parseZoom(const ChainInputArgs& a) {
-    ZoomChoice z;
-    if (a.zoom == "auto") {
-        z.autoZoom = true;
-    } else {
-        char* end = nullptr;
-        z.zoom = std::strtod(a.zoom.c_str(), &end);
-        if (end == a.zoom.c_str() || *end != '\0' || !std::isfinite(z.zoom) || z.zoom < 0)
-            throw InputError("--zoom: expected a factor >= 0 or 'auto', got '" + a.zoom + "'");
+void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a) {
+    settingFlag(cmd, a, "--overlay", "overlay", "1", "The undeformed chain, translucent green");
+    settingFlag(cmd, a, "--no-field", "field", "0", "Plain grey, no field colours");
+    addSettingOption(cmd, a, "--range", "range", "Field colour range: global (all frames) | frame | fixed");
+    addSettingOption(cmd, a, "--range-min", "min", "With --range fixed");
+    addSettingOption(cmd, a, "--range-max", "max", "With --range fixed");
+    addSettingOption(cmd, a, "--colormap", "map", "viridis | coolwarm");
+    addSettingOption(cmd, a, "--view", "view", "iso | top | front | side");
+    addSettingOption(cmd, a, "--focus", "focus", "Frame the camera on plates FIRST:LAST (a close-up)");
+}
+
+ViewSettings chainSettings(const ChainInputArgs& a) {
+    ViewSettings s;
+    std::vector<std::string> keys;
+    const std::string errors = applySettings(s, stateText(a.state), &keys);
+    if (!errors.empty()) throw InputError("--state: " + errors);
+    bool bounds = false;
+    for (const std::string& k : keys) bounds = bounds || k == "min" || k == "max";
+    for (const ChainInputArgs::Given& g : a.given) {
+        try {
+            applySetting(s, g.key, g.value);
+        } catch (const InputError& e) {
+            throw renamed(e, g.key, g.option);
+        }
+        bounds = bounds || g.key == "min" || g.key == "max";
     }
-    if (!(a.autoFraction > 0 && a.autoFraction <= 1)) throw InputError("--auto-fraction: must be in (0, 1]");
-    return z;
-}
-
-DeformOptions kinematicsOf(const ChainInputArgs& a) {
-    DeformOptions k;
-    k.mode = a.mode == "exact" ? KinematicsMode::Exact : KinematicsMode::Simplified;
-    k.rigidEnds = !a.noRigidEnds;
-    k.normal = a.normal == "exact" ? NormalMode::Exact : NormalMode::Rotated;
-    return k;
+    if (s.view.range == RangeMode::Fixed && (!bounds || !(s.view.fixedMax > s.view.fixedMin)))
+        throw InputError("--range fixed: needs --range-min < --range-max");
+    return s;
 }
 
 std::string chainInputName(const ChainInputArgs& a) { return a.input.empty() ? "demo" : a.input; }
@@ -51,23 +100,16 @@ std::unique_ptr<FrameSource> openChainInput(const ChainInputArgs& a) {
     return openResults(a.input);
 }
 
-double chainTime(const ChainInfo& info, const ChainInputArgs& a) {
+double chainTime(const ChainInfo& info, const ChainInputArgs& a, const ViewSettings& s) {
     if (a.frame >= 0) {
         if (size_t(a.frame) >= info.frameCount())
             throw InputError("--frame: " + std::to_string(a.frame) + " is past the last frame " +
                              std::to_string(info.frameCount() - 1));
         return info.frameTimes[size_t(a.frame)];
     }
-    if (!std::isnan(a.time)) {
-        if (!std::isfinite(a.time)) throw InputError("--time: must be finite");
-        return a.time;
-    }
-    return info.frameTimes.front();
+    return std::isnan(s.time) ? info.frameTimes.front() : s.time;
 }
 
-size_t nearestFrame(const ChainInfo& info, double time) {
-    const std::vector<double>& t = info.frameTimes;
-    return std::min(size_t(std::lower_bound(t.begin(), t.end(), time) - t.begin()), t.size() - 1);
-}
+size_t nearestFrame(const ChainInfo& info, double time) { return frameAtOrAfter(info.frameTimes, time); }
 
 }  // namespace stripview::app

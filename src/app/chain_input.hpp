@@ -1,47 +1,51 @@
 // The options every chain command shares (render, export, view): which input (a results
-// file, a CSV, or the built-in demo), which time, which zoom and kinematics. One definition,
-// so the commands accept the same words and give the same messages.
+// file, a CSV, or the built-in demo), which time, and the view settings. Each option is a word
+// of the settings vocabulary (viewer/settings.hpp): `--zoom 250` is `zoom=250`, `--state`
+// takes many at once, so the commands, the viewers and a shared link accept the same words
+// and give the same messages.
 #pragma once
 
 #include <CLI/CLI.hpp>
 
-#include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "chain/chain.hpp"
-#include "core/strip.hpp"
+#include "viewer/settings.hpp"
 
 namespace stripview::app {
 
 struct ChainInputArgs {
     std::string input;  // empty: the demo chain
-    int frame = -1;
-    double time = NAN;
-    std::string zoom = "100";
-    double autoFraction = 0.1;
-    std::string mode = "exact", normal = "exact", tessellation = "default";
-    bool noRigidEnds = false;
+    int frame = -1;     // --frame: a stored frame, in place of the settings' time
+    std::string state;  // --state: "k=v&k=v", or @FILE for a saved view
+    struct Given {
+        std::string option, key, value;  // "--zoom", "zoom", "250"
+    };
+    std::vector<Given> given;  // the options given (by option, then in command-line order)
 };
 
 // input, --frame, --time, --zoom, --auto-fraction, --mode, --no-rigid-ends, --normal,
-// --tessellation.
+// --tessellation, --state.
 void addChainInputOptions(CLI::App* cmd, ChainInputArgs& a);
+// The display options of the pictures (render, view): --overlay, --no-field, --range,
+// --range-min, --range-max, --colormap, --view, --focus.
+void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a);
 
-struct ZoomChoice {
-    bool autoZoom = false;
-    double zoom = 100;
-};
-// Throws InputError naming --zoom or --auto-fraction.
-ZoomChoice parseZoom(const ChainInputArgs& a);
-DeformOptions kinematicsOf(const ChainInputArgs& a);
+// An option of another command that is the settings key `key` (e.g. view's --speed).
+CLI::Option* addSettingOption(CLI::App* cmd, ChainInputArgs& a, const std::string& names, const std::string& key,
+                              const std::string& help);
+
+// The settings the options say: the defaults, then --state, then every option given. Throws InputError naming the option (or --state) and the problem.
+ViewSettings chainSettings(const ChainInputArgs& a);
 
 // "demo" or the file name, for messages.
 std::string chainInputName(const ChainInputArgs& a);
 // The demo chain, or the file by its extension; throws FormatError.
 std::unique_ptr<FrameSource> openChainInput(const ChainInputArgs& a);
-// The time --frame or --time asks for (the first frame by default); throws InputError.
-double chainTime(const ChainInfo& info, const ChainInputArgs& a);
+// The time --frame or the settings ask for (the first frame by default); throws InputError.
+double chainTime(const ChainInfo& info, const ChainInputArgs& a, const ViewSettings& s);
 // The frame at or after `time` (the last one past the end), for messages.
 size_t nearestFrame(const ChainInfo& info, double time);
 

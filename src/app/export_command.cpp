@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "app/chain_input.hpp"
-#include "app/chain_view.hpp"
+#include "viewer/chain_view.hpp"
 #include "app/commands.hpp"
 #include "chain/csv_results.hpp"
 #include "chain/interpolate.hpp"
@@ -57,9 +57,7 @@ struct Progress {
 
 struct Plan {
     MeshFormat format = MeshFormat::Ply;
-    bool autoZoom = false;
-    double zoom = 100;
-    DeformOptions kinematics;
+    ViewSettings settings;  // zoom, auto fraction, kinematics, tessellation, time
     bool colors = false;
     ColorMap map = ColorMap::Viridis;
     VtpEncoding encoding = VtpEncoding::Base64;
@@ -103,10 +101,7 @@ Plan planFrom(const ExportArgs& a) {
     if (a.ascii && p.format != MeshFormat::Vtp) throw InputError("--ascii: only for vtp");
     p.encoding = a.ascii ? VtpEncoding::Ascii : VtpEncoding::Base64;
 
-    const ZoomChoice zoom = parseZoom(a.chain);
-    p.autoZoom = zoom.autoZoom;
-    p.zoom = zoom.zoom;
-    p.kinematics = kinematicsOf(a.chain);
+    p.settings = chainSettings(a.chain);
     p.colors = p.format != MeshFormat::Vtp && !a.noColor;  // ParaView maps the field itself
     p.map = parseColorMap(a.colormap);
     return p;
@@ -150,16 +145,17 @@ MeshExportMeta metaFor(const ChainInfo& info, const std::string& name, double ti
 
 int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std::string& name) {
     const ChainInfo& info = source.info();
-    const double time = chainTime(info, a.chain);
-    const std::vector<Mesh> meshes = typeMeshes(info, a.chain.tessellation);
+    const ChainView& v = p.settings.view;
+    const double time = chainTime(info, a.chain, p.settings);
+    const std::vector<Mesh> meshes = typeMeshes(info, v.tessellation);
     const auto start = std::chrono::steady_clock::now();
     Progress progress;
     std::vector<StripState> states;
     statesAtTime(source, time, states);
     warnInvalid(states, name, nearestFrame(info, time), progress);
 
-    const double zoom = p.autoZoom ? autoZoomFactor(info, states, a.chain.autoFraction) : p.zoom;
-    DeformedMesh mesh = deformPlates(info, meshes, states, zoom, p.kinematics,
+    const double zoom = v.autoZoom ? autoZoomFactor(info, states, v.autoFraction) : v.zoom;
+    DeformedMesh mesh = deformPlates(info, meshes, states, zoom, v.kinematics,
                                      [&](size_t done, size_t total) { progress(0.9 * double(done) / double(total)); });
     if (p.colors)
         colorize(mesh, p.map, usable(a.range == "frame" ? frameFieldRange(states) : sourceFieldRange(source)));
@@ -178,20 +174,21 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
 // neither a collection nor a partial set of frames.
 int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std::string& name) {
     const ChainInfo& info = source.info();
-    const std::vector<Mesh> meshes = typeMeshes(info, a.chain.tessellation);
+    const ChainView& v = p.settings.view;
+    const std::vector<Mesh> meshes = typeMeshes(info, v.tessellation);
     const auto start = std::chrono::steady_clock::now();
     Progress progress;
     std::vector<StripState> states;
 
     // One zoom for the whole run, so the animation does not breathe: the auto zoom of the frame
     // with the largest deformation (frames without any deformation do not count).
-    double zoom = p.zoom;
-    if (p.autoZoom) {
+    double zoom = v.zoom;
+    if (v.autoZoom) {
         zoom = 0;
         for (size_t k = 0; k < info.frameCount(); ++k) {
             source.readFrame(k, states);
             if (largestDeformation(info, states) > 0) {
-                const double z = autoZoomFactor(info, states, a.chain.autoFraction);
+                const double z = autoZoomFactor(info, states, v.autoFraction);
                 zoom = zoom == 0 ? z : std::min(zoom, z);
             }
         }
@@ -209,7 +206,7 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
             source.readFrame(k, states);
             warnInvalid(states, name, k, progress);
             const DeformedMesh mesh =
-                deformPlates(info, meshes, states, zoom, p.kinematics, [&](size_t done, size_t total) {
+                deformPlates(info, meshes, states, zoom, v.kinematics, [&](size_t done, size_t total) {
                     progress((double(k) + 0.8 * double(done) / double(total)) / double(info.frameCount()));
                 });
             char number[32];

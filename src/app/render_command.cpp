@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "app/chain_input.hpp"
-#include "app/chain_view.hpp"
+#include "viewer/chain_view.hpp"
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"
 #include "chain/results_file.hpp"
@@ -16,51 +16,15 @@ namespace stripview::app {
 namespace {
 
 struct RenderArgs {
-    ChainInputArgs chain;  // input, time, zoom, kinematics (shared with export and view)
+    ChainInputArgs chain;  // input, time, view settings (shared with export and view)
     std::string output;
     int width = 0, height = 0, samples = 4, maxUniformVectors = 0;
     std::string deform = "gpu";
-    bool noInstancing = false, verbose = false;
-    // chains
-    std::string range = "global", colormap = "viridis", view = "iso", focus;
-    double rangeMin = NAN, rangeMax = NAN;
-    bool overlay = false, noField = false, noLegend = false;
+    bool noInstancing = false, verbose = false, noLegend = false;
 };
 
 bool endsWith(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-ChainView chainViewFrom(const RenderArgs& a) {
-    ChainView v;
-    const ZoomChoice zoom = parseZoom(a.chain);
-    v.autoZoom = zoom.autoZoom;
-    v.zoom = zoom.zoom;
-    v.autoFraction = a.chain.autoFraction;
-    v.kinematics = kinematicsOf(a.chain);
-    v.undeformedOverlay = a.overlay;
-    v.fieldColors = !a.noField;
-    v.range = a.range == "frame" ? RangeMode::Frame : a.range == "fixed" ? RangeMode::Fixed : RangeMode::Global;
-    if (v.range == RangeMode::Fixed) {
-        if (std::isnan(a.rangeMin) || std::isnan(a.rangeMax) || !(a.rangeMax > a.rangeMin))
-            throw InputError("--range fixed: needs --range-min < --range-max");
-        v.fixedMin = a.rangeMin;
-        v.fixedMax = a.rangeMax;
-    }
-    v.map = parseColorMap(a.colormap);
-    v.tessellation = a.chain.tessellation;
-    v.view = a.view;
-    if (!a.focus.empty()) {
-        unsigned long first = 0, last = 0;
-        char tail = 0;
-        if (std::sscanf(a.focus.c_str(), "%lu:%lu%c", &first, &last, &tail) != 2 || last < first)
-            throw InputError("--focus: expected FIRST:LAST plate indices, got '" + a.focus + "'");
-        v.focusFirst = first;
-        v.focusCount = last - first + 1;
-    }
-    if (a.width > 0) v.width = a.width;
-    if (a.height > 0) v.height = a.height;
-    return v;
 }
 
 RenderSettings settingsFrom(const RenderArgs& a) {
@@ -102,12 +66,16 @@ int renderSceneFile(const RenderArgs& a) {
 int renderChain(const RenderArgs& a) {
     const std::string name = chainInputName(a.chain);
     try {
-        const ChainView view = chainViewFrom(a);
+        const ViewSettings settings = chainSettings(a.chain);
+        ChainView view = settings.view;
+        if (a.width > 0) view.width = a.width;
+        if (a.height > 0) view.height = a.height;
         std::unique_ptr<FrameSource> source = openChainInput(a.chain);
         const ChainInfo& info = source->info();
-        const double time = chainTime(info, a.chain);
+        const double time = chainTime(info, a.chain, settings);
         FrameCache cache;
         ChainFrame frame = chainFrame(*source, name, time, view, cache, plateMeshes(info, view.tessellation));
+        applyViewCamera(frame.scene, settings);
         for (const std::string& w : frame.warnings) std::cerr << "warning: " << w << "\n";
         RenderReport report;
         Image image = renderSceneOffscreen(frame.scene, settingsFrom(a), &report);
@@ -157,16 +125,8 @@ CommandRun addRenderCommand(CLI::App& app) {
                     "Cap GL_MAX_VERTEX_UNIFORM_VECTORS (128 = the GLES2 minimum)")->check(CLI::Range(16, 1 << 20));
     cmd->add_flag("--no-instancing", a->noInstancing, "Replicate the mesh per slot even where instancing exists");
     cmd->add_flag("-v,--verbose", a->verbose, "Print context, batching, draw calls, zoom and range");
-    cmd->add_flag("--overlay", a->overlay, "Chains: the undeformed chain, translucent green");
-    cmd->add_flag("--no-field", a->noField, "Chains: plain grey, no field colours");
     cmd->add_flag("--no-legend", a->noLegend, "Chains: no legend in the image");
-    cmd->add_option("--range", a->range, "Chains: field colour range: global (all frames) | frame | fixed")
-        ->check(CLI::IsMember({"global", "frame", "fixed"}));
-    cmd->add_option("--range-min", a->rangeMin, "With --range fixed");
-    cmd->add_option("--range-max", a->rangeMax, "With --range fixed");
-    cmd->add_option("--colormap", a->colormap, "viridis | coolwarm")->check(CLI::IsMember({"viridis", "coolwarm"}));
-    cmd->add_option("--view", a->view, "Chains: iso | top | front | side")->check(CLI::IsMember({"iso", "top", "front", "side"}));
-    cmd->add_option("--focus", a->focus, "Chains: frame the camera on plates FIRST:LAST (a close-up)");
+    addChainDisplayOptions(cmd, a->chain);
     return [a] { return runRender(*a); };
 }
 

@@ -1,57 +1,9 @@
 #include "app/render_scene.hpp"
 
-#include <algorithm>
-
 #include "platform/context.hpp"
 #include "render/render_target.hpp"
 
 namespace stripview::app {
-
-Bounds sceneBounds(const Scene& scene) {
-    Bounds b;
-    for (size_t i = 0; i < scene.strips.states.size(); ++i) {
-        const SceneMesh& m = scene.meshes.at(scene.strips.meshOfStrip[i]);
-        const size_t n = m.mesh.vertexCount();
-        const size_t step = std::max<size_t>(1, n / 64);
-        for (const SceneLayer& layer : scene.layers) {
-            const StripState& state = layer.rest ? restState(m.l) : scene.strips.states[i];
-            const StripFrame<double> f = prepareStrip(state, m.l, layer.style.zoom);
-            for (size_t v = 0; v < n; v += step)
-                b.add(deformPosition(f, m.l, glm::dvec3(m.mesh.positions[v]), layer.style.kinematics));
-        }
-    }
-    return b;
-}
-
-Camera sceneCamera(const Scene& scene) {
-    if (!scene.camera.fit) return scene.camera.camera;
-    return fitCamera(sceneBounds(scene), scene.camera.direction, scene.camera.up, scene.camera.camera.fovY,
-                     double(scene.width) / scene.height);
-}
-
-ViewParams sceneView(const Scene& scene, const Camera& camera) {
-    ViewParams view;
-    view.origin = camera.target;
-    view.modelView = viewMatrix(camera, view.origin);
-    view.projection = projectionMatrix(camera, double(scene.width) / scene.height);
-    return view;
-}
-
-DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path) {
-    const ViewParams view = sceneView(scene, camera);
-    glEnable(GL_DEPTH_TEST);
-    glClearColor(scene.background.r, scene.background.g, scene.background.b, scene.background.a);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    StripDraw rest = scene.strips;
-    for (size_t i = 0; i < rest.states.size(); ++i) rest.states[i] = restState(scene.meshes.at(rest.meshOfStrip[i]).l);
-    DrawStats stats;
-    // Opaque layers first: translucent ones blend over them without writing depth.
-    for (int translucent = 0; translucent < 2; ++translucent)
-        for (const SceneLayer& layer : scene.layers)
-            if ((layer.style.color.a < 1.0f) == bool(translucent))
-                stats.add(renderer.draw(layer.rest ? rest : scene.strips, layer.style, scene.field, view, path));
-    return stats;
-}
 
 Image renderSceneOffscreen(const Scene& scene, const RenderSettings& settings, RenderReport* report) {
     platform::ContextOptions o;

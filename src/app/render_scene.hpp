@@ -1,10 +1,11 @@
-// Offscreen rendering of a Scene through the headless platform: what `stripview render`,
-// `stripview gallery` and the image tests all call.
+// Offscreen rendering of a Scene through the headless platform (a context of its own, an
+// antialiased target, read back): what `stripview render`, `stripview gallery` and the image
+// tests call. Drawing itself is viewer/draw_scene.hpp's.
 #pragma once
 
 #include <string>
 
-#include "app/scene.hpp"
+#include "viewer/draw_scene.hpp"
 #include "render/gl_caps.hpp"
 #include "render/image.hpp"
 
@@ -23,20 +24,7 @@ struct RenderReport {
     DrawStats stats;       // all layers together
 };
 
-// The bounds of the deformed strips of every layer (vertices sampled from the mesh).
-Bounds sceneBounds(const Scene& scene);
-
-// The camera the scene asks for at its image aspect (fitted, or as given).
-Camera sceneCamera(const Scene& scene);
-
 // Throws platform::PlatformError / GlError when GL fails (never returns a black image).
 Image renderSceneOffscreen(const Scene& scene, const RenderSettings& settings, RenderReport* report = nullptr);
-
-// The renderer's view of `camera` at the scene's aspect, origin at the camera target: what
-// drawScene draws with, for extra passes over the same picture (picking, a highlight).
-ViewParams sceneView(const Scene& scene, const Camera& camera);
-
-// Draws the scene's layers with an existing renderer into the bound framebuffer.
-DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path);
 
 }  // namespace stripview::app

@@ -1,105 +1,103 @@
-// `stripview view [FILE]`: the interactive native viewer (the demo chain with no FILE).
-// Same scene, defaults and controls as the web viewer where they make sense:
-//   space play/pause   left/right step a frame   home/end first/last   l loop
-//   + / - zoom x2 / /2   e exact/simplified   r rigid ends   o undeformed overlay
+// `stripview view [FILE]`: the interactive native viewer (the demo chain with no FILE), a thin
+// front end over the viewer core (src/viewer/viewer.hpp) that the web page drives too: a
+// table of keys, the mouse, and the window loop.
+//   space play/pause   left/right the next/previous stored frame   home/end first/last
+//   l loop   + / - zoom x2 / /2   e exact/simplified   r rigid ends   o undeformed overlay
 //   n exact/rotated normals   c field colours   m colour map   f fit   1-4 iso/top/front/side
-//   s screenshot (stripview-N.png)   q / Esc quit
-//   mouse: left drag orbit, right (or shift + left) drag pan, wheel dolly (three.js convention)
+//   s screenshot (stripview-N.png)   w save the view (stripview-N.view, its state printed)
+//   q / Esc quit
+//   mouse: left drag orbit, right (or shift + left) drag pan, middle drag or wheel dolly
+//   (three.js convention); a left click without motion picks a plate (title line, --verbose)
 // Scripted runs: --frames N (quit after N frames), --screenshot out.png (after the last frame),
-// --fps (print frame times), --paused, --time T.
+// --fps (draw every frame and print its time), --paused, --state, every chain option of render.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <optional>
+#include <thread>
 
 #include "app/chain_input.hpp"
-#include "app/chain_view.hpp"
 #include "app/commands.hpp"
-#include "app/render_scene.hpp"
 #include "chain/results_file.hpp"
+#include "io/json_input.hpp"
 #include "platform/context.hpp"
 #include "platform/window.hpp"
+#include "render/legend.hpp"
 #include "render/render_target.hpp"
+#include "viewer/viewer.hpp"
 
 namespace stripview::app {
 
 namespace {
 
 struct ViewArgs {
-    std::string input, backend = "auto", screenshot;
+    ChainInputArgs chain;  // input, time, every view setting (shared with render and export)
+    std::string backend = "auto", screenshot;
     int frames = 0, width = 1280, height = 720;
-    double zoom = 100, time = NAN, speed = 1;
     bool fps = false, paused = false, verbose = false;
 };
 
-const char* kViews[] = {"iso", "top", "front", "side"};
+// --- keys --------------------------------------------------------------------------------
 
-struct Viewer {
-    ChainView view;
-    double time = 0, speed = 1;
-    bool playing = true, loop = true;
-    Orbit orbit;
-    bool dragging = false, panning = false;
-    int lastX = 0, lastY = 0;
-    int screenshots = 0;
-    bool quit = false, fitRequested = false;
+struct KeyAction {
+    int key;
+    std::string (*act)(Viewer& v);  // the line --verbose prints
 };
 
-// One key -> one change of the viewer state; returns a line for --verbose.
-std::string applyKey(Viewer& v, const ChainInfo& info, int key) {
-    const double first = info.frameTimes.front(), last = info.frameTimes.back();
-    const double step = info.frameCount() > 1 ? (last - first) / double(info.frameCount() - 1) : 0;
-    switch (key) {
-        case ' ': v.playing = !v.playing; return v.playing ? "play" : "pause";
-        case platform::KeyRight: v.playing = false; v.time = std::min(last, v.time + step); return "next frame";
-        case platform::KeyLeft: v.playing = false; v.time = std::max(first, v.time - step); return "previous frame";
-        case platform::KeyHome: v.time = first; return "first frame";
-        case platform::KeyEnd: v.time = last; return "last frame";
-        case 'l': v.loop = !v.loop; return v.loop ? "loop on" : "loop off";
-        case '+': case '=': v.view.zoom = std::min(v.view.zoom * 2, 1e6); v.view.autoZoom = false;
-            return "zoom " + formatTick(v.view.zoom);
-        case '-': v.view.zoom = v.view.zoom / 2; v.view.autoZoom = false; return "zoom " + formatTick(v.view.zoom);
-        case 'e': v.view.kinematics.mode = v.view.kinematics.mode == KinematicsMode::Exact ? KinematicsMode::Simplified
-                                                                                          : KinematicsMode::Exact;
-            return v.view.kinematics.mode == KinematicsMode::Exact ? "exact" : "simplified";
-        case 'r': v.view.kinematics.rigidEnds = !v.view.kinematics.rigidEnds;
-            return v.view.kinematics.rigidEnds ? "rigid ends" : "no rigid ends";
-        case 'o': v.view.undeformedOverlay = !v.view.undeformedOverlay; return "overlay";
-        case 'n': v.view.kinematics.normal = v.view.kinematics.normal == NormalMode::Exact ? NormalMode::Rotated
-                                                                                         : NormalMode::Exact;
-            return v.view.kinematics.normal == NormalMode::Exact ? "exact normals" : "rotated normals";
-        case 'c': v.view.fieldColors = !v.view.fieldColors; return "field colours";
-        case 'm': v.view.map = v.view.map == ColorMap::Viridis ? ColorMap::CoolWarm : ColorMap::Viridis;
-            return colorMapName(v.view.map);
-        case 'f': v.fitRequested = true; return "fit";
-        case '1': case '2': case '3': case '4': v.view.view = kViews[key - '1']; v.fitRequested = true;
-            return "view " + v.view.view;
-        case 'q': case platform::KeyEscape: v.quit = true; return "quit";
-        default: return "";
-    }
+std::string toggle(Viewer& v, const char* key, bool on, const char* ifOn, const char* ifOff) {
+    v.set(key, on ? "0" : "1");
+    return on ? ifOff : ifOn;
 }
 
-void applyPointer(Viewer& v, const platform::InputEvent& e, int height) {
-    using E = platform::InputEvent;
-    if (e.type == E::ButtonDown && (e.button == 1 || e.button == 3)) {
-        v.dragging = true;
-        v.panning = e.button == 3 || e.shift;
-        v.lastX = e.x;
-        v.lastY = e.y;
-    } else if (e.type == E::ButtonUp) {
-        v.dragging = false;
-    } else if (e.type == E::Motion && v.dragging) {
-        const double dx = double(e.x - v.lastX) / height, dy = double(e.y - v.lastY) / height;
-        if (v.panning) orbitPan(v.orbit, dx, dy);
-        else orbitRotate(v.orbit, dx, dy);
-        v.lastX = e.x;
-        v.lastY = e.y;
-    } else if (e.type == E::Wheel) {
-        orbitDolly(v.orbit, e.wheel);
-    }
+std::string zoomBy(Viewer& v, double factor) {
+    const double z = std::clamp(v.status().zoom * factor, 0.0, 1e6);  // from the factor drawn (auto too)
+    v.set("zoom", exactNumber(z));
+    return "zoom " + formatTick(z);
 }
+
+std::string preset(Viewer& v, const char* view) {
+    v.set("view", view);
+    return std::string("view ") + view;
+}
+
+const KeyAction kKeys[] = {
+    {' ', [](Viewer& v) { v.command(Command::Toggle); return std::string(v.status().playing ? "play" : "pause"); }},
+    {platform::KeyRight, [](Viewer& v) { v.command(Command::Next); return std::string("next frame"); }},
+    {platform::KeyLeft, [](Viewer& v) { v.command(Command::Previous); return std::string("previous frame"); }},
+    {platform::KeyHome, [](Viewer& v) { v.command(Command::First); return std::string("first frame"); }},
+    {platform::KeyEnd, [](Viewer& v) { v.command(Command::Last); return std::string("last frame"); }},
+    {'l', [](Viewer& v) { return toggle(v, "loop", v.settings().loop, "loop on", "loop off"); }},
+    {'+', [](Viewer& v) { return zoomBy(v, 2); }},
+    {'=', [](Viewer& v) { return zoomBy(v, 2); }},
+    {'-', [](Viewer& v) { return zoomBy(v, 0.5); }},
+    {'e', [](Viewer& v) {
+         const bool exact = v.settings().view.kinematics.mode == KinematicsMode::Exact;
+         v.set("mode", exact ? "simplified" : "exact");
+         return std::string(exact ? "simplified" : "exact");
+     }},
+    {'r', [](Viewer& v) { return toggle(v, "rigid", v.settings().view.kinematics.rigidEnds, "rigid ends", "no rigid ends"); }},
+    {'o', [](Viewer& v) { return toggle(v, "overlay", v.settings().view.undeformedOverlay, "overlay", "no overlay"); }},
+    {'n', [](Viewer& v) {
+         const bool exact = v.settings().view.kinematics.normal == NormalMode::Exact;
+         v.set("normal", exact ? "rotated" : "exact");
+         return std::string(exact ? "rotated normals" : "exact normals");
+     }},
+    {'c', [](Viewer& v) { return toggle(v, "field", v.settings().view.fieldColors, "field colours", "no field colours"); }},
+    {'m', [](Viewer& v) {
+         v.set("map", v.settings().view.map == ColorMap::Viridis ? "coolwarm" : "viridis");
+         return std::string(colorMapName(v.settings().view.map));
+     }},
+    {'f', [](Viewer& v) { v.command(Command::Fit); return std::string("fit"); }},
+    {'1', [](Viewer& v) { return preset(v, "iso"); }},
+    {'2', [](Viewer& v) { return preset(v, "top"); }},
+    {'3', [](Viewer& v) { return preset(v, "front"); }},
+    {'4', [](Viewer& v) { return preset(v, "side"); }},
+};
+
+// --- the loop ----------------------------------------------------------------------------
 
 // Where the frames go: a window, or an offscreen target (headless backend).
 struct Output {
@@ -107,163 +105,239 @@ struct Output {
     std::optional<platform::Context> context;
     std::optional<RenderTarget> offscreen;
     int width = 0, height = 0;
+    DrawTarget target() const { return {offscreen ? offscreen->framebuffer() : 0u, width, height}; }
 };
 
-int runView(const ViewArgs& a) {
-    std::unique_ptr<FrameSource> source;
-    ChainInputArgs input;
-    input.input = a.input;
-    const std::string name = chainInputName(input);
-    try {
-        source = openChainInput(input);
-    } catch (const std::exception& e) {
-        std::cerr << "stripview view: " << e.what() << "\n";
-        return kExitBadInput;
-    }
-    const ChainInfo& info = source->info();
+struct Session {
+    Viewer& viewer;
+    Output& out;
+    const ViewArgs& args;
+    std::string name;
+    bool quit = false;
+    int saved = 0;  // screenshots and views written
+    // The pointer: a left press that does not move is a pick.
+    int button = 0, lastX = 0, lastY = 0, downX = 0, downY = 0;
+    bool shift = false, moved = false;
+};
 
+std::string savedName(Session& s, const char* ext) { return "stripview-" + std::to_string(++s.saved) + ext; }
+
+void say(const Session& s, const std::string& line) {
+    if (s.args.verbose && !line.empty()) std::cout << line << std::endl;
+}
+
+void onKey(Session& s, int key) {
+    if (key == 'q' || key == platform::KeyEscape) {
+        s.quit = true;
+        say(s, "quit");
+    } else if (key == 's') {
+        const std::string path = savedName(s, ".png");
+        writePng(s.viewer.screenshot(s.out.width, s.out.height, false, true), path);
+        std::cout << "wrote " << path << std::endl;
+    } else if (key == 'w') {
+        const std::string path = savedName(s, ".view");
+        std::ofstream(path) << "# stripview view state: stripview render " << s.name << " --state @" << path << "\n"
+                            << s.viewer.state() << "\n";
+        std::cout << "wrote " << path << ": " << s.viewer.state() << std::endl;
+    } else {
+        for (const KeyAction& k : kKeys)
+            if (k.key == key) say(s, k.act(s.viewer));
+    }
+}
+
+void onPointer(Session& s, const platform::InputEvent& e) {
+    using E = platform::InputEvent;
+    const double h = std::max(1, s.out.height);
+    if (e.type == E::ButtonDown) {
+        s.button = e.button;
+        s.shift = e.shift;
+        s.lastX = s.downX = e.x;
+        s.lastY = s.downY = e.y;
+        s.moved = false;
+    } else if (e.type == E::ButtonUp) {
+        if (s.button == 1 && !s.moved) {
+            const int plate = s.viewer.pick(e.x, e.y);
+            const ViewerStatus st = s.viewer.status();
+            say(s, st.picked ? describePick(*st.picked) : plate < 0 ? "no plate" : "");
+        }
+        s.button = 0;
+    } else if (e.type == E::Motion && s.button != 0) {
+        if (std::abs(e.x - s.downX) + std::abs(e.y - s.downY) > 3) s.moved = true;
+        if (!s.moved) return;
+        const double dx = (e.x - s.lastX) / h, dy = (e.y - s.lastY) / h;
+        if (s.button == 2) s.viewer.dolly(-dy * 10);
+        else if (s.button == 3 || s.shift) s.viewer.pan(dx, dy);
+        else s.viewer.orbit(dx, dy);
+        s.lastX = e.x;
+        s.lastY = e.y;
+    } else if (e.type == E::Wheel) {
+        s.viewer.dolly(e.wheel);
+    }
+}
+
+void pollWindow(Session& s) {
+    for (const platform::InputEvent& e : s.out.window->pollEvents()) {
+        if (e.type == platform::InputEvent::Close) {
+            s.quit = true;
+        } else if (e.type == platform::InputEvent::KeyDown) {
+            try {
+                onKey(s, e.key);
+            } catch (const std::exception& ex) {  // a screenshot that cannot be written
+                std::cerr << "stripview view: " << ex.what() << "\n";
+            }
+        } else if (e.type == platform::InputEvent::Resize) {
+            s.out.width = e.x;
+            s.out.height = e.y;
+        } else {
+            onPointer(s, e);
+        }
+    }
+}
+
+std::string titleOf(const Session& s, double ms) {
+    const ViewerStatus st = s.viewer.status();
+    char title[400];
+    std::snprintf(title, sizeof title, "stripview - %s - t %.3f s - zoom %gx - %.1f ms, %d draws%s%s", s.name.c_str(),
+                  st.time, st.zoom, ms, st.stats.drawCalls, st.picked ? " - " : "",
+                  st.picked ? describePick(*st.picked).c_str() : "");
+    return title;
+}
+
+// The last frame as it is on the screen (the window's back buffer, drawn again since a swap
+// may leave it undefined), or the offscreen target, with the legend.
+void writeScreenshot(Session& s) {
+    Image img;
+    if (s.out.window) {
+        s.viewer.redraw(s.out.target());
+        img = readFramebuffer(0, s.out.width, s.out.height);
+    } else {
+        img = s.out.offscreen->readPixels();
+    }
+    drawLegend(img, s.viewer.legend());
+    writePng(img, s.args.screenshot);
+    if (s.args.verbose) std::cerr << "wrote " << s.args.screenshot << "\n";
+}
+
+void run(Session& s) {
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point start = Clock::now();
+    std::vector<double> frameMs;
+    for (int n = 0; !s.quit && (s.args.frames == 0 || n < s.args.frames); ++n) {
+        if (s.out.window) pollWindow(s);
+        const Clock::time_point t0 = Clock::now();
+        const double now = std::chrono::duration<double>(t0 - start).count();
+        bool drew = s.viewer.tick(now, s.out.target());
+        if (!drew && s.args.fps) {
+            s.viewer.redraw(s.out.target());
+            drew = true;
+        }
+        if (drew) glFinish();  // the frame time includes the GL work
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        if (drew && s.out.window) {
+            s.out.window->setTitle(titleOf(s, ms));
+            s.out.window->present();
+            if (n == 0) say(s, "showing " + s.name);
+        } else if (!drew && s.out.window) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(15));  // nothing changed: wait for input
+        }
+        if (drew && s.args.fps) {
+            frameMs.push_back(ms);
+            std::cout << "frame " << n << ": " << ms << " ms" << std::endl;
+        }
+    }
+    if (!s.args.screenshot.empty()) writeScreenshot(s);
+    if (!frameMs.empty()) {
+        std::sort(frameMs.begin(), frameMs.end());
+        std::cout << "median frame time: " << frameMs[frameMs.size() / 2] << " ms over " << frameMs.size()
+                  << " frames" << std::endl;
+    }
+}
+
+// --- setting up --------------------------------------------------------------------------
+
+// The backend --backend names (auto: X11 where DISPLAY is set); throws PlatformError.
+Output openOutput(const ViewArgs& a, GlCaps& caps) {
     std::string backend = a.backend;
     if (backend == "auto") {
         const char* display = std::getenv("DISPLAY");
-        if (display && *display) backend = "x11";
-        else {
-            std::cerr << "stripview view: no display (DISPLAY is not set); try --backend headless with "
-                         "--screenshot, or run under X11 (e.g. xvfb-run)\n";
-            return kExitFailure;
-        }
+        if (!display || !*display)
+            throw platform::PlatformError("no display (DISPLAY is not set); try --backend headless with --screenshot, "
+                                          "or run under X11 (e.g. xvfb-run)");
+        backend = "x11";
     }
-
     Output out;
     out.width = a.width;
     out.height = a.height;
-    GlCaps caps;
+    if (backend == "headless") {
+        platform::ContextOptions o;
+        o.width = a.width;
+        o.height = a.height;
+        out.context.emplace(platform::Context::create(o));
+        caps = detectCaps(out.context->procAddress());
+        out.offscreen.emplace(caps, a.width, a.height, 4);
+    } else {
+        platform::WindowOptions o;
+        o.backend = backend == "x11"       ? platform::WindowBackend::X11
+                    : backend == "wayland" ? platform::WindowBackend::Wayland
+                                           : platform::WindowBackend::Drm;
+        o.width = a.width;
+        o.height = a.height;
+        out.window.emplace(platform::Window::create(o));
+        if (a.verbose) std::cerr << out.window->describe() << "\n";
+    }
+    return out;
+}
+
+// The chain, the settings and the start time, as render takes them. Throws InputError,
+// FormatError, std::invalid_argument.
+void openChain(Viewer& viewer, const ViewArgs& a, const std::string& name) {
+    const ViewSettings settings = chainSettings(a.chain);
+    std::unique_ptr<FrameSource> source = openChainInput(a.chain);
+    const double time = chainTime(source->info(), a.chain, settings);
+    viewer.setState(formatSettings(settings));  // checked already: nothing is skipped
+    viewer.open(std::move(source), name);
+    viewer.set("time", exactNumber(time));
+    viewer.finishScan();  // local files: the global field range at once
+    if (!a.paused) viewer.command(Command::Play);
+}
+
+int runView(const ViewArgs& a) {
+    const std::string name = chainInputName(a.chain);
+    if (a.frames == 0 && a.backend == "headless") {
+        std::cerr << "stripview view: --backend headless needs --frames N (nothing could close it)\n";
+        return kExitBadInput;
+    }
     try {
-        if (backend == "headless") {
-            platform::ContextOptions o;
-            o.width = a.width;
-            o.height = a.height;
-            out.context.emplace(platform::Context::create(o));
-            caps = detectCaps(out.context->procAddress());
-            out.offscreen.emplace(caps, a.width, a.height, 4);
-        } else {
-            platform::WindowOptions o;
-            o.backend = backend == "x11" ? platform::WindowBackend::X11
-                        : backend == "wayland" ? platform::WindowBackend::Wayland
-                                               : platform::WindowBackend::Drm;
-            o.width = a.width;
-            o.height = a.height;
-            out.window.emplace(platform::Window::create(o));
-            caps = detectCaps(out.window->procAddress());
-        }
+        chainSettings(a.chain);  // bad options are bad input before any window opens
+    } catch (const InputError& e) {
+        std::cerr << "stripview view: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    GlCaps caps;
+    std::optional<Output> out;
+    try {
+        out.emplace(openOutput(a, caps));
     } catch (const std::exception& e) {
         std::cerr << "stripview view: " << e.what() << "\n";
         return kExitFailure;
     }
-
-    Viewer v;
-    v.view.zoom = a.zoom;
-    v.view.width = a.width;
-    v.view.height = a.height;
-    v.speed = a.speed;
-    v.playing = !a.paused;
-    v.time = std::isnan(a.time) ? info.frameTimes.front() : a.time;
-
     try {
-        StripRenderer renderer(caps);
-        const std::vector<SceneMesh> meshes = plateMeshes(info, v.view.tessellation);
-        for (const SceneMesh& m : meshes) renderer.addMesh(m.mesh, m.l);
-        const FieldRange range = sourceFieldRange(*source);
-        FrameCache cache;
-        ChainFrame frame = chainFrame(*source, name, v.time, v.view, cache, meshes, &range);
-        for (const std::string& w : frame.warnings) std::cerr << "warning: " << w << "\n";
-        // The camera is fitted once (and on 'f'): it never jumps between frames.
-        v.orbit = orbitFrom(sceneCamera(frame.scene), sceneBounds(frame.scene).radius());
-        if (a.verbose && out.window) std::cerr << out.window->describe() << "\n" << renderer.describe() << "\n";
-
-        std::vector<double> frameMs;
-        auto previous = std::chrono::steady_clock::now();
-        for (int n = 0; !v.quit && (a.frames == 0 || n < a.frames); ++n) {
-            if (out.window) {
-                for (const platform::InputEvent& e : out.window->pollEvents()) {
-                    if (e.type == platform::InputEvent::Close) v.quit = true;
-                    else if (e.type == platform::InputEvent::KeyDown) {
-                        const std::string what = applyKey(v, info, e.key);
-                        if (a.verbose && !what.empty()) std::cout << what << std::endl;
-                        if (e.key == 's') {
-                            const std::string path = "stripview-" + std::to_string(++v.screenshots) + ".png";
-                            RenderTarget shot(caps, out.window->width(), out.window->height(), 4);
-                            shot.bind();
-                            frame.scene.width = out.window->width();
-                            frame.scene.height = out.window->height();
-                            drawScene(renderer, frame.scene, cameraFrom(v.orbit), DeformPath::Gpu);
-                            Image img = shot.readPixels();
-                            drawLegend(img, frame.legend);
-                            writePng(img, path);
-                            std::cout << "wrote " << path << std::endl;
-                        }
-                    } else if (e.type == platform::InputEvent::Resize) {
-                        out.width = e.x;
-                        out.height = e.y;
-                    } else {
-                        applyPointer(v, e, out.height);
-                    }
-                }
-            }
-            const auto now = std::chrono::steady_clock::now();
-            const double dt = std::chrono::duration<double>(now - previous).count();
-            previous = now;
-            if (v.playing && n > 0) {
-                v.time += dt * v.speed;
-                if (v.time > info.frameTimes.back())
-                    v.time = v.loop ? info.frameTimes.front() : info.frameTimes.back();
-            }
-            v.view.width = out.width;
-            v.view.height = out.height;
-            frame = chainFrame(*source, name, v.time, v.view, cache, meshes, &range);
-            if (v.fitRequested) {
-                v.orbit = orbitFrom(sceneCamera(frame.scene), sceneBounds(frame.scene).radius());
-                v.fitRequested = false;
-            }
-            const auto start = std::chrono::steady_clock::now();
-            if (out.offscreen) out.offscreen->bind();
-            else {
-                glBindFramebuffer(GL_FRAMEBUFFER, 0);
-                glViewport(0, 0, out.width, out.height);
-            }
-            const DrawStats stats = drawScene(renderer, frame.scene, cameraFrom(v.orbit), DeformPath::Gpu);
-            glFinish();
-            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-            frameMs.push_back(ms);
-            if (out.window) {
-                char title[160];
-                std::snprintf(title, sizeof title, "stripview - %s - t %.3f s - zoom %gx - %.1f ms, %d draws",
-                              name.c_str(), v.time, frame.zoom, ms, stats.drawCalls);
-                out.window->setTitle(title);
-                out.window->present();
-            }
-            if (a.fps) std::cout << "frame " << n << ": " << ms << " ms" << std::endl;
+        Viewer viewer(out->window ? out->window->procAddress() : out->context->procAddress(), {});
+        try {
+            openChain(viewer, a, name);
+        } catch (const InputError& e) {
+            std::cerr << "stripview view: " << e.what() << "\n";
+            return kExitBadInput;
+        } catch (const FormatError& e) {
+            std::cerr << "stripview view: " << e.what() << "\n";
+            return kExitBadInput;
+        } catch (const std::invalid_argument& e) {  // plate geometry the mesh generator refuses
+            std::cerr << "stripview view: " << name << ": " << e.what() << "\n";
+            return kExitBadInput;
         }
-        if (!a.screenshot.empty()) {
-            // What the last frame put on the screen (the window's back buffer, drawn again
-            // since a swap may leave it undefined), or the offscreen target.
-            Image img;
-            if (out.window) {
-                glBindFramebuffer(GL_FRAMEBUFFER, 0);
-                glViewport(0, 0, out.width, out.height);
-                drawScene(renderer, frame.scene, cameraFrom(v.orbit), DeformPath::Gpu);
-                img = readFramebuffer(0, out.width, out.height);
-            } else {
-                img = out.offscreen->readPixels();
-            }
-            drawLegend(img, frame.legend);
-            writePng(img, a.screenshot);
-            if (a.verbose) std::cerr << "wrote " << a.screenshot << "\n";
-        }
-        if (a.fps && !frameMs.empty()) {
-            std::sort(frameMs.begin(), frameMs.end());
-            std::cout << "median frame time: " << frameMs[frameMs.size() / 2] << " ms over " << frameMs.size()
-                      << " frames" << std::endl;
-        }
+        Session session{viewer, *out, a, name};
+        run(session);
+        for (const std::string& w : viewer.status().warnings) std::cerr << "warning: " << w << "\n";
     } catch (const std::exception& e) {
         std::cerr << "stripview view: " << e.what() << "\n";
         return kExitFailure;
@@ -275,20 +349,19 @@ int runView(const ViewArgs& a) {
 
 CommandRun addViewCommand(CLI::App& app) {
     auto a = std::make_shared<ViewArgs>();
-    CLI::App* cmd = app.add_subcommand("view", "Interactive viewer (X11 window; headless for scripted runs)");
-    cmd->add_option("input", a->input, "Results file (.svr, .csv); none: the built-in demo chain");
+    CLI::App* cmd = app.add_subcommand("view", "Interactive viewer (X11, Wayland, DRM/KMS; headless for scripted runs)");
+    addChainInputOptions(cmd, a->chain);
+    addChainDisplayOptions(cmd, a->chain);
     cmd->add_option("--backend", a->backend, "auto | x11 | wayland | drm | headless")
         ->check(CLI::IsMember({"auto", "x11", "wayland", "drm", "headless"}));
     cmd->add_option("--frames", a->frames, "Quit after N frames (0: run until closed)")->check(CLI::NonNegativeNumber);
     cmd->add_option("--screenshot", a->screenshot, "Write a PNG of the last frame");
-    cmd->add_flag("--fps", a->fps, "Print each frame's time");
+    cmd->add_flag("--fps", a->fps, "Draw every frame and print its time");
     cmd->add_flag("--paused", a->paused, "Start paused");
-    cmd->add_option("--time", a->time, "Start time in s");
-    cmd->add_option("--speed", a->speed, "Playback speed (1: real time)")->check(CLI::PositiveNumber);
-    cmd->add_option("--zoom", a->zoom, "Deformation zoom (+/- keys change it)")->check(CLI::NonNegativeNumber);
+    addSettingOption(cmd, a->chain, "--speed", "speed", "Playback speed (1: real time)");
     cmd->add_option("--width", a->width, "Window width")->check(CLI::Range(16, 16384));
     cmd->add_option("--height", a->height, "Window height")->check(CLI::Range(16, 16384));
-    cmd->add_flag("-v,--verbose", a->verbose, "Print each key's action");
+    cmd->add_flag("-v,--verbose", a->verbose, "Print each key's action and the picked plate");
     return [a] { return runView(*a); };
 }
 

@@ -77,6 +77,20 @@ void writePng(const Image& image, const std::string& path) {
     }
 }
 
+std::vector<uint8_t> encodePng(const Image& image) {
+    checkImage(image, "encodePng");
+    std::vector<uint8_t> png;
+    const auto append = [](void* out, void* data, int size) {
+        auto* bytes = static_cast<uint8_t*>(data);
+        static_cast<std::vector<uint8_t>*>(out)->insert(static_cast<std::vector<uint8_t>*>(out)->end(), bytes,
+                                                        bytes + size);
+    };
+    if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4))
+        throw ImageError("encodePng: stb could not encode " + std::to_string(image.width) + "x" +
+                         std::to_string(image.height));
+    return png;
+}
+
 Image readPng(const std::string& path) {
     int w = 0, h = 0, channels = 0;
     unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);

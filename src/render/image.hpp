@@ -45,6 +45,8 @@ inline const uint8_t* pixelAt(const Image& img, int x, int y) {
 // Writes path + ".tmp", then renames it to path, so a failure never leaves a half-written
 // `path` (nor the .tmp). Throws ImageError with the path.
 void writePng(const Image& image, const std::string& path);
+// The PNG bytes of `image`, in memory (no file). Throws ImageError for an invalid image.
+std::vector<uint8_t> encodePng(const Image& image);
 // Any PNG, converted to RGBA8. Throws ImageError with the path and stb's reason.
 Image readPng(const std::string& path);
 

@@ -251,7 +251,7 @@ TEST(ExportCli, BadInputExitsWithTwoAndWritesNothing) {
         {in + " -o " + shellQuote(d / "a.stl"), "a.stl: cannot tell the format"},
         {in + " --format ply -o " + shellQuote(d / "a.obj"), "a.obj does not end in .ply (--format ply)"},
         {in + " --frame 3 -o " + shellQuote(d / "a.ply"), "--frame: 3 is past the last frame 2"},
-        {in + " --zoom big -o " + shellQuote(d / "a.ply"), "--zoom: expected a factor >= 0 or 'auto', got 'big'"},
+        {in + " --zoom big -o " + shellQuote(d / "a.ply"), "--zoom: expected a factor 0..1e6 or 'auto', got 'big'"},
         {in + " --ascii -o " + shellQuote(d / "a.ply"), "--ascii: only for vtp"},
         {in + " --auto-fraction 2 --zoom auto -o " + shellQuote(d / "a.ply"), "--auto-fraction: must be in (0, 1]"},
         {shellQuote(d / "missing.svr") + " -o " + shellQuote(d / "a.ply"), "missing.svr: cannot open"},

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "app/chain_view.hpp"
+#include "viewer/chain_view.hpp"
 #include "chain/demo_chain.hpp"
 #include "chain/memory_source.hpp"
 #include "chain/results_file.hpp"
@@ -80,10 +80,10 @@ TEST(ChainRender, AutoZoomIsWrittenInTheLegend) {
     DemoChain demo(DemoParams{});
     std::vector<StripState> s;
     demo.readFrame(0, s);
-    const double k = app::autoZoomFactor(demo.info(), s, 0.1);
+    const double k = autoZoomFactor(demo.info(), s, 0.1);
     EXPECT_GT(k, 10);
     EXPECT_LT(k, 1e4);
-    EXPECT_NEAR(app::largestDeformation(demo.info(), s) * k, 0.1 * 0.0095, 1e-9);
+    EXPECT_NEAR(largestDeformation(demo.info(), s) * k, 0.1 * 0.0095, 1e-9);
     const auto r = runStripview("render -o " + scratch("auto.png") + " --zoom auto --width 320 --height 180 --verbose");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err.find("zoom: 100\n"), std::string::npos) << r.err;
@@ -103,8 +103,12 @@ TEST(ChainRender, BadOptionsAndInputsExitWith2AndWriteNothing) {
     struct Case { std::string args, expect; };
     const Case cases[] = {
         {"--frame 999", "--frame: 999 is past the last frame 119"},
-        {"--zoom lots", "--zoom: expected a factor >= 0 or 'auto'"},
-        {"--zoom -2", "--zoom: expected a factor >= 0"},
+        {"--zoom lots", "--zoom: expected a factor 0..1e6 or 'auto', got 'lots'"},
+        {"--zoom -2", "--zoom: expected a factor 0..1e6"},
+        {"--time nan", "--time: expected a number, got 'nan'"},
+        {"--state zooom=1", "--state: zooom: unknown key"},
+        {"--state 'zoom=2&mode=odd'", "--state: mode: expected exact | simplified, got 'odd'"},
+        {"--state @no-such-view", "--state: cannot read no-such-view"},
         {"--range fixed", "--range fixed: needs --range-min < --range-max"},
         {"--range fixed --range-min 2 --range-max 1", "--range fixed"},
         {"--auto-fraction 3 --zoom auto", "--auto-fraction"},

@@ -1,11 +1,11 @@
-#include "app/scene.hpp"
+#include "viewer/scene.hpp"
 
 #include <fstream>
 #include <sstream>
 
 #include "chain/plate_mesh.hpp"
 
-namespace stripview::app {
+namespace stripview {
 
 namespace {
 
@@ -171,4 +171,4 @@ Scene loadScene(const std::string& path) {
     return parseScene(parseJson(ss.str(), path), path);
 }
 
-}  // namespace stripview::app
+}  // namespace stripview

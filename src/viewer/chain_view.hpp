@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "app/scene.hpp"
+#include "viewer/scene.hpp"
 #include "chain/chain.hpp"
 #include "chain/interpolate.hpp"
 #include "render/legend.hpp"
 
-namespace stripview::app {
+namespace stripview {
 
 enum class RangeMode { Frame, Global, Fixed };
 
@@ -70,4 +70,4 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
                       FrameCache& cache, const std::vector<SceneMesh>& meshes,
                       const FieldRange* globalRange = nullptr);
 
-}  // namespace stripview::app
+}  // namespace stripview

@@ -1,13 +1,13 @@
-#include "app/chain_view.hpp"
+#include "viewer/chain_view.hpp"
 
 #include <cmath>
 #include <cstdio>
 
 #include "chain/plate_mesh.hpp"
-#include "app/render_scene.hpp"
+#include "viewer/draw_scene.hpp"
 #include "chain/results_file.hpp"
 
-namespace stripview::app {
+namespace stripview {
 
 FieldRange frameFieldRange(const std::vector<StripState>& states) {
     FieldRange r;
@@ -153,4 +153,4 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
     return f;
 }
 
-}  // namespace stripview::app
+}  // namespace stripview

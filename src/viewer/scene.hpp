@@ -26,7 +26,7 @@
 #include "render/camera.hpp"
 #include "render/strip_renderer.hpp"
 
-namespace stripview::app {
+namespace stripview {
 
 struct SceneMesh {
     Mesh mesh;
@@ -54,10 +54,11 @@ struct Scene {
     CameraSpec camera;
     glm::vec4 background{1, 1, 1, 1};
     int width = 640, height = 400;
+    int highlight = -1;  // a strip drawn once more over the layers, translucent orange (picked)
 };
 
 // Throws InputError "<file>: <key path>: <problem>".
 Scene parseScene(const Json& doc, const std::string& fileName);
 Scene loadScene(const std::string& path);
 
-}  // namespace stripview::app
+}  // namespace stripview

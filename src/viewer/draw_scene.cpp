@@ -1,0 +1,91 @@
+#include "viewer/draw_scene.hpp"
+
+#include <algorithm>
+
+
+namespace stripview {
+
+namespace {
+
+// The picked strip: drawn over itself, translucent (StripRenderer offsets translucent layers
+// towards the eye, so it wins the depth test on the plate itself).
+constexpr glm::vec4 kHighlight{1.0f, 0.42f, 0.05f, 0.6f};
+
+DrawStats drawHighlight(StripRenderer& renderer, const Scene& scene, const ViewParams& view, DeformPath path) {
+    const size_t i = size_t(scene.highlight);
+    if (i >= scene.strips.states.size() || scene.layers.empty()) return {};
+    if (!scene.strips.visible.empty() && !scene.strips.visible[i]) return {};
+    StripDraw one;
+    one.states = {scene.strips.states[i]};
+    one.meshOfStrip = {scene.strips.meshOfStrip[i]};
+    LayerStyle style = scene.layers.front().style;
+    style.fieldColors = false;
+    style.color = kHighlight;
+    return renderer.draw(one, style, scene.field, view, path);
+}
+
+}  // namespace
+
+Bounds sceneBounds(const Scene& scene) {
+    Bounds b;
+    for (size_t i = 0; i < scene.strips.states.size(); ++i) {
+        const SceneMesh& m = scene.meshes.at(scene.strips.meshOfStrip[i]);
+        const size_t n = m.mesh.vertexCount();
+        const size_t step = std::max<size_t>(1, n / 64);
+        for (const SceneLayer& layer : scene.layers) {
+            const StripState& state = layer.rest ? restState(m.l) : scene.strips.states[i];
+            const StripFrame<double> f = prepareStrip(state, m.l, layer.style.zoom);
+            for (size_t v = 0; v < n; v += step)
+                b.add(deformPosition(f, m.l, glm::dvec3(m.mesh.positions[v]), layer.style.kinematics));
+        }
+    }
+    return b;
+}
+
+Camera sceneCamera(const Scene& scene) {
+    if (!scene.camera.fit) return scene.camera.camera;
+    return fitCamera(sceneBounds(scene), scene.camera.direction, scene.camera.up, scene.camera.camera.fovY,
+                     double(scene.width) / scene.height);
+}
+
+Camera clippedCamera(Camera c, double sceneRadius) {
+    const double d = glm::length(c.eye - c.target), r = std::max(sceneRadius, 1e-12);
+    c.nearPlane = std::max(d - 2 * r, d * 1e-3);
+    c.farPlane = d + 2 * r;
+    return c;
+}
+
+void applyViewCamera(Scene& scene, const ViewSettings& s) {
+    if (s.camera) {
+        scene.camera.fit = false;
+        scene.camera.camera = clippedCamera(*s.camera, sceneBounds(scene).radius());
+    }
+    if (s.picked >= 0 && size_t(s.picked) < scene.strips.states.size()) scene.highlight = s.picked;
+}
+
+ViewParams sceneView(const Scene& scene, const Camera& camera) {
+    ViewParams view;
+    view.origin = camera.target;
+    view.modelView = viewMatrix(camera, view.origin);
+    view.projection = projectionMatrix(camera, double(scene.width) / scene.height);
+    return view;
+}
+
+DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path) {
+    const ViewParams view = sceneView(scene, camera);
+    glEnable(GL_DEPTH_TEST);
+    glClearColor(scene.background.r, scene.background.g, scene.background.b, scene.background.a);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    StripDraw rest = scene.strips;
+    for (size_t i = 0; i < rest.states.size(); ++i) rest.states[i] = restState(scene.meshes.at(rest.meshOfStrip[i]).l);
+    DrawStats stats;
+    // Opaque layers first: translucent ones blend over them without writing depth.
+    for (int translucent = 0; translucent < 2; ++translucent)
+        for (const SceneLayer& layer : scene.layers)
+            if ((layer.style.color.a < 1.0f) == bool(translucent))
+                stats.add(renderer.draw(layer.rest ? rest : scene.strips, layer.style, scene.field, view, path));
+    if (scene.highlight >= 0) stats.add(drawHighlight(renderer, scene, view, path));
+    return stats;
+}
+
+}  // namespace stripview

@@ -1,0 +1,35 @@
+// Drawing a Scene with an existing renderer into whatever framebuffer is bound: the camera
+// fit, the view matrices, the layers in order. `stripview render`, both viewers and the tests
+// draw through these; src/app/render_scene.hpp adds the offscreen context around them.
+#pragma once
+
+#include "render/camera.hpp"
+#include "render/strip_renderer.hpp"
+#include "viewer/scene.hpp"
+#include "viewer/settings.hpp"
+
+namespace stripview {
+
+// The bounds of the deformed strips of every layer (vertices sampled from the mesh).
+Bounds sceneBounds(const Scene& scene);
+
+// The camera the scene asks for at its image aspect (fitted, or as given).
+Camera sceneCamera(const Scene& scene);
+
+// `camera` with near and far planes around a scene of this radius, as cameraFrom(Orbit) sets
+// them: what a camera given as eye/target/up (a view state) is drawn with.
+Camera clippedCamera(Camera camera, double sceneRadius);
+
+// A view state's camera (clipped to the scene) and picked plate applied to a chain frame's
+// scene, as the viewer draws them: what `stripview render --state` renders.
+void applyViewCamera(Scene& scene, const ViewSettings& s);
+
+// The renderer's view of `camera` at the scene's aspect, origin at the camera target: what
+// drawScene draws with, for extra passes over the same picture (picking, a highlight).
+ViewParams sceneView(const Scene& scene, const Camera& camera);
+
+// Clears to the scene's background and draws its layers (opaque first, then translucent) and
+// the highlighted strip into the bound framebuffer, whose viewport the caller has set.
+DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path);
+
+}  // namespace stripview

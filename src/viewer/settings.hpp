@@ -1,0 +1,69 @@
+// The one vocabulary of view settings: what a URL hash of the web viewer, `stripview render
+// --state`, `stripview view --state`, a saved view file and the tests all speak. Parsed and
+// written here only, so a view made in one front end opens the same in another.
+//
+//   zoom=250&time=0.07&mode=simplified&rigid=1&overlay=0&normal=exact&field=1&map=viridis
+//   &range=global&view=iso&speed=1&loop=1&cam=EX,EY,EZ,TX,TY,TZ,UX,UY,UZ
+//
+// How to use:
+//   ViewSettings s;                                    // the defaults of every front end
+//   applySetting(s, "zoom", "auto");                  // one key; throws InputError("zoom: ...")
+//   std::string problems = applySettings(s, text);    // "k=v&k=v" (or one per line); "" when fine
+//   std::string text = formatSettings(s);             // reads back to the same s, exactly
+//
+// Keys (values as written by formatSettings):
+//   zoom      a factor 0..1e6, or auto         fraction  auto zoom: largest deformation / pitch, (0, 1]
+//   time      s (finite), between frames ok    mode      exact | simplified
+//   rigid     1 | 0 (rigid plate ends)         normal    exact | rotated
+//   overlay   1 | 0 (undeformed, translucent)  field     1 | 0 (field colours)
+//   map       viridis | coolwarm               range     global | frame | fixed (with min, max)
+//   min, max  the fixed colour range           view      iso | top | front | side (fits the camera)
+//   focus     FIRST:LAST plates framed, or ""  tess      coarse | default | fine
+//   speed     playback, 0 < s <= 100           loop      1 | 0
+//   cam       eye, target, up (9 numbers, and optionally the vertical field of view in degrees)
+//   pick      the picked plate, or -1
+// Booleans also take true/false/on/off. formatSettings writes zoom..loop (and cam when set)
+// always, the rest only when not at their defaults.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/camera.hpp"
+#include "viewer/chain_view.hpp"
+
+namespace stripview {
+
+struct ViewSettings {
+    ChainView view;               // zoom, kinematics, colours, camera preset, focus (its size unused)
+    double time = NAN;            // s; NaN: the first frame
+    double speed = 1;             // simulation seconds per second
+    bool loop = true;             // past the last frame: back to the first, else stop there
+    std::optional<Camera> camera; // eye, target, up, fov; none: fitted from view.view
+    int picked = -1;              // plate, -1 none
+};
+
+// One key. Throws InputError "<key>: <problem>" for an unknown key or a bad value; `s` is
+// unchanged then. Checks between keys are checkSettings'.
+void applySetting(ViewSettings& s, const std::string& key, const std::string& value);
+// Checks between keys (range=fixed needs min < max); throws InputError "range: ...".
+void checkSettings(const ViewSettings& s);
+
+// Many keys, "k=v&k=v" (a URL hash, percent-decoded) or one "k=v" per line (a saved view file;
+// lines starting with # are comments). Every good key is applied; the problems of the others
+// are returned joined by "; " ("" when there are none). Cross-key checks (range=fixed needs
+// min < max) are made once all keys are in. `applied`, when given, gets the keys applied, in
+// order (a front end reacts to some: view refits the camera, tess rebuilds the meshes).
+std::string applySettings(ViewSettings& s, const std::string& text, std::vector<std::string>* applied = nullptr);
+
+// The same, all or nothing: throws InputError "<what>: <problems>" and leaves `s` unchanged.
+void applySettingsStrict(ViewSettings& s, const std::string& text, const std::string& what);
+
+// Every key, in the order above; numbers as the shortest text that reads back exactly.
+std::string formatSettings(const ViewSettings& s);
+
+// The shortest decimal text of `v` that reads back to the same double.
+std::string exactNumber(double v);
+
+}  // namespace stripview

@@ -1,0 +1,557 @@
+#include "viewer/viewer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "chain/results_file.hpp"
+#include "io/json_input.hpp"
+#include "render/colormap.hpp"
+#include "render/legend.hpp"
+#include "viewer/draw_scene.hpp"
+#include "viewer/playback.hpp"
+
+namespace stripview {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// The field-range scan of a streamed file gives back control after this long per tick.
+constexpr double kScanSliceMs = 8;
+
+}  // namespace
+
+struct Viewer::Source {
+    std::unique_ptr<FrameSource> frames;
+    std::string name;
+    std::function<void(size_t)> prefetch;
+    std::vector<SceneMesh> meshes;
+    FrameCache cache;
+    size_t scanned = 0;  // frames whose field range is in `range`
+    FieldRange range;    // over the frames scanned so far
+    bool scanDone() const { return scanned >= frames->info().frameCount(); }
+    const std::vector<double>& times() const { return frames->info().frameTimes; }
+};
+
+Command parseCommand(const std::string& name) {
+    static const std::pair<const char*, Command> names[] = {
+        {"play", Command::Play}, {"pause", Command::Pause}, {"toggle", Command::Toggle}, {"first", Command::First},
+        {"prev", Command::Previous}, {"next", Command::Next}, {"last", Command::Last}, {"fit", Command::Fit}};
+    for (const auto& [n, c] : names)
+        if (name == n) return c;
+    throw InputError(name + ": unknown command (play, pause, toggle, first, prev, next, last, fit)");
+}
+
+Viewer::Viewer(GetProc getProc, const ViewerOptions& options) : options_(options) {
+    caps_ = detectCaps(getProc, options_.caps);
+}
+
+Viewer::~Viewer() = default;
+
+const ChainInfo& Viewer::info() const { return source_->frames->info(); }
+
+// --- the source ------------------------------------------------------------------------
+
+void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, std::function<void(size_t)> prefetch) {
+    auto s = std::make_unique<Source>();
+    const ChainInfo& info = frames->info();
+    validateChainInfo(info, name);
+    s->meshes = plateMeshes(info, settings_.view.tessellation);  // std::invalid_argument for a bad plate
+    const double wanted = std::isnan(settings_.time) ? info.frameTimes.front() : settings_.time;
+    const double t = std::clamp(wanted, info.frameTimes.front(), info.frameTimes.back());
+    std::vector<StripState> first;
+    statesAtTime(*frames, t, first, s->cache);  // PendingRead, FormatError: nothing changed yet
+    s->frames = std::move(frames);
+    s->name = name;
+    s->prefetch = std::move(prefetch);
+
+    std::unique_ptr<StripRenderer> renderer = lost_ ? nullptr : makeRenderer(s->meshes);
+    const bool firstSource = !source_;
+    source_ = std::move(s);
+    renderer_ = std::move(renderer);
+    settings_.time = t;
+    settings_.picked = -1;
+    haveFrame_ = false;
+    error_.clear();
+    if (!firstSource) {  // a new chain: frame it (the first keeps a camera set before it)
+        fitRequested_ = true;
+        orbiting_ = false;
+    }
+    dirty_ = true;
+}
+
+std::unique_ptr<StripRenderer> Viewer::makeRenderer(const std::vector<SceneMesh>& meshes) const {
+    RendererOptions ro;
+    ro.forceReplicated = options_.forceReplicated;
+    auto r = std::make_unique<StripRenderer>(caps_, ro);
+    for (const SceneMesh& m : meshes) r->addMesh(m.mesh, m.l);
+    return r;
+}
+
+// --- settings and commands ---------------------------------------------------------------
+
+void Viewer::set(const std::string& key, const std::string& value) {
+    ViewSettings next = settings_;
+    applySetting(next, key, value);
+    checkSettings(next);
+    adopt(std::move(next), {key});
+}
+
+std::string Viewer::setState(const std::string& state) {
+    ViewSettings next = settings_;
+    std::vector<std::string> keys;
+    const std::string errors = applySettings(next, state, &keys);
+    try {
+        adopt(std::move(next), keys);
+    } catch (const std::exception& e) {
+        return errors + (errors.empty() ? "" : "; ") + e.what();
+    }
+    return errors;
+}
+
+// Takes settings that passed the vocabulary's checks, with what the keys set imply here.
+void Viewer::adopt(ViewSettings next, const std::vector<std::string>& keys) {
+    if (next.view.tessellation != settings_.view.tessellation && source_) {
+        std::vector<SceneMesh> meshes = plateMeshes(info(), next.view.tessellation);
+        std::unique_ptr<StripRenderer> renderer = lost_ ? nullptr : makeRenderer(meshes);
+        source_->meshes = std::move(meshes);
+        renderer_ = std::move(renderer);
+    }
+    for (const std::string& key : keys) {
+        if (key == "view" || key == "focus") {  // a preset view or a close-up: fitted
+            fitRequested_ = true;
+            orbiting_ = false;
+        } else if (key == "cam" && next.camera) {
+            camera_ = *next.camera;
+            haveCamera_ = true;
+            orbiting_ = fitRequested_ = false;
+            clipPending_ = true;  // near and far follow from the scene at the next draw
+        }
+    }
+    if (source_ && !std::isnan(next.time))
+        next.time = std::clamp(next.time, source_->times().front(), source_->times().back());
+    if (source_ && next.picked >= int(info().plateCount())) next.picked = -1;
+    settings_ = std::move(next);
+    dirty_ = true;
+}
+
+std::string Viewer::state() const {
+    ViewSettings s = settings_;
+    s.camera.reset();
+    if (haveCamera_ && !fitRequested_) s.camera = camera();
+    return formatSettings(s);
+}
+
+void Viewer::command(Command c) {
+    if (!source_) return;
+    const std::vector<double>& times = source_->times();
+    double& time = settings_.time;
+    switch (c) {
+        case Command::Play:
+            if (!settings_.loop && time >= times.back()) time = times.front();
+            playing_ = true;
+            break;
+        case Command::Pause: playing_ = false; break;
+        case Command::Toggle: command(playing_ ? Command::Pause : Command::Play); return;
+        case Command::First: playing_ = false; time = times.front(); break;
+        case Command::Last: playing_ = false; time = times.back(); break;
+        case Command::Next: playing_ = false; time = nextFrameTime(times, time); break;
+        case Command::Previous: playing_ = false; time = previousFrameTime(times, time); break;
+        case Command::Fit: fitRequested_ = true; orbiting_ = false; break;
+    }
+    lastNow_ = -1;  // playback restarts from now, not from the last tick
+    dirty_ = true;
+}
+
+// --- the camera --------------------------------------------------------------------------
+
+Camera Viewer::camera() const { return orbiting_ ? cameraFrom(orbit_) : camera_; }
+
+Orbit& Viewer::beginOrbit() {
+    if (!orbiting_) {
+        orbit_ = orbitFrom(camera_, sceneRadius_);
+        orbiting_ = true;
+    }
+    dirty_ = true;
+    return orbit_;
+}
+
+void Viewer::orbit(double dx, double dy) {
+    if (cameraReady()) orbitRotate(beginOrbit(), dx, dy);
+}
+
+void Viewer::pan(double dx, double dy) {
+    if (cameraReady()) orbitPan(beginOrbit(), dx, dy);
+}
+
+void Viewer::dolly(double steps) {
+    if (cameraReady()) orbitDolly(beginOrbit(), steps);
+}
+
+void Viewer::fit() {
+    sceneRadius_ = sceneBounds(frame_.scene).radius();
+    camera_ = sceneCamera(frame_.scene);  // the fit `stripview render` makes
+    haveCamera_ = true;
+    orbiting_ = fitRequested_ = false;
+}
+
+// --- frames ------------------------------------------------------------------------------
+
+void Viewer::scanStep() {
+    if (!source_ || source_->scanDone()) return;
+    Source& s = *source_;
+    const Clock::time_point t0 = Clock::now();
+    std::vector<StripState> states;
+    try {
+        while (!s.scanDone() && msSince(t0) < kScanSliceMs) {
+            s.frames->readFrame(s.scanned, states);
+            const FieldRange f = frameFieldRange(states);
+            if (!f.empty()) {
+                s.range.add(f.min);
+                s.range.add(f.max);
+            }
+            ++s.scanned;
+            if (settings_.view.range == RangeMode::Global && (s.scanDone() || s.scanned % 64 == 0)) dirty_ = true;
+        }
+    } catch (const PendingRead&) {
+        // the bytes are on their way; dataArrived() brings the next step
+    } catch (const std::exception& e) {
+        error_ = e.what();
+        s.scanned = s.frames->info().frameCount();
+        dirty_ = true;
+    }
+}
+
+void Viewer::finishScan() {
+    while (source_ && !source_->scanDone()) {
+        const size_t before = source_->scanned;
+        scanStep();
+        if (source_->scanned == before) return;  // a streamed source waiting for bytes
+    }
+}
+
+bool Viewer::rebuildFrame(int width, int height) {
+    Source& s = *source_;
+    ChainView view = settings_.view;
+    view.width = width;
+    view.height = height;
+    try {
+        frame_ = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.meshes,
+                            view.range == RangeMode::Global ? &s.range : nullptr);
+        haveFrame_ = true;
+        waiting_ = false;
+    } catch (const PendingRead&) {
+        waiting_ = true;
+        return false;
+    } catch (const std::exception& e) {  // a frame that cannot be read: keep the last picture
+        error_ = e.what();
+        return false;
+    }
+    if (playing_) prefetchAhead();
+    return true;
+}
+
+void Viewer::prefetchAhead() {
+    Source& s = *source_;
+    if (!s.prefetch) return;
+    const std::vector<double>& t = s.times();
+    const size_t k = size_t(std::upper_bound(t.begin(), t.end(), settings_.time) - t.begin());
+    for (size_t i = k; i < std::min(t.size(), k + 3); ++i) s.prefetch(i);
+    if (settings_.loop && k + 3 > t.size()) s.prefetch(0);
+}
+
+bool Viewer::prepare(int width, int height) {
+    const bool fresh = rebuildFrame(width, height);
+    if (!haveFrame_) return false;
+    Scene& scene = frame_.scene;
+    scene.width = width;  // a frame kept while the next one loads may be of the old size
+    scene.height = height;
+    scene.highlight = settings_.picked;
+    if (fresh && (fitRequested_ || !haveCamera_)) fit();
+    if (!haveCamera_) return false;
+    if (clipPending_) {  // a camera given as eye/target/up
+        sceneRadius_ = sceneBounds(scene).radius();
+        camera_ = clippedCamera(camera_, sceneRadius_);
+        clipPending_ = false;
+    }
+    if (fresh) error_.clear();
+    return true;
+}
+
+// --- drawing -----------------------------------------------------------------------------
+
+bool Viewer::tick(double now, const DrawTarget& target) {
+    if (!source_) return false;
+    if (lastNow_ >= 0 && playing_ && !waiting_) {
+        const PlaybackStep step =
+            advancePlayback(source_->times(), settings_.time, now - lastNow_, settings_.speed, settings_.loop);
+        settings_.time = step.time;
+        if (step.stopped) playing_ = false;
+        dirty_ = true;
+    }
+    lastNow_ = now;
+    if (target.width != width_ || target.height != height_ || target.framebuffer != framebuffer_) dirty_ = true;
+    scanStep();
+    if (lost_ || !dirty_ || target.width <= 0 || target.height <= 0) return false;
+    draw(target);
+    return true;
+}
+
+void Viewer::redraw(const DrawTarget& target) {
+    if (!source_ || lost_ || target.width <= 0 || target.height <= 0) return;
+    draw(target);
+}
+
+void Viewer::draw(const DrawTarget& target) {
+    const Clock::time_point t0 = Clock::now();
+    dirty_ = false;
+    width_ = target.width;
+    height_ = target.height;
+    framebuffer_ = target.framebuffer;
+    if (!prepare(target.width, target.height)) return;
+    const Scene& scene = frame_.scene;
+    const Camera cam = camera();
+    try {
+        glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+        glViewport(0, 0, target.width, target.height);
+        stats_ = drawScene(*renderer_, scene, cam, DeformPath::Gpu);
+        ++framesDrawn_;
+    } catch (const std::exception& e) {
+        error_ = e.what();
+        throw;  // the front end reports it
+    }
+    drawMs_ = msSince(t0);
+}
+
+int Viewer::pick(int x, int y) {
+    if (!source_ || lost_ || width_ <= 0 || height_ <= 0 || x < 0 || y < 0 || x >= width_ || y >= height_) return -1;
+    if ((dirty_ || !haveFrame_) && !prepare(width_, height_)) return -1;  // what the next frame shows
+    if (!pickTarget_ || pickTarget_->width() != width_ || pickTarget_->height() != height_)
+        pickTarget_ = std::make_unique<RenderTarget>(caps_, width_, height_, 1);  // exact ids: no antialiasing
+    Scene& scene = frame_.scene;
+    scene.width = width_;
+    scene.height = height_;
+    pickTarget_->bind();
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    renderer_->drawPickIds(scene.strips, scene.layers.front().style, sceneView(scene, camera()));
+    unsigned char px[4] = {0, 0, 0, 0};
+    glReadPixels(x, height_ - 1 - y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    checkGl("pick: read the id");
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    const long id = long(px[0]) + 256L * px[1] + 65536L * px[2];
+    settings_.picked = id > 0 && size_t(id) <= scene.strips.states.size() ? int(id - 1) : -1;
+    scene.highlight = settings_.picked;
+    dirty_ = true;
+    return settings_.picked;
+}
+
+Image Viewer::screenshot(int width, int height, bool transparent, bool legend) {
+    if (lost_) throw std::runtime_error("screenshot: the GL context is lost; try again once it is restored");
+    if (!source_ || width_ <= 0 || ((dirty_ || !haveFrame_) && !prepare(width_, height_)))  // the state as set
+        throw std::runtime_error("screenshot: nothing to show yet (the file is still being read?)");
+    RenderTarget target(caps_, width, height, 4);
+    target.bind();
+    Scene scene = frame_.scene;
+    scene.width = width;
+    scene.height = height;
+    if (transparent) scene.background = {1, 1, 1, 0};
+    drawScene(*renderer_, scene, camera(), DeformPath::Gpu);
+    Image image = target.readPixels();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    if (legend) drawLegend(image, frame_.legend);
+    dirty_ = true;
+    return image;
+}
+
+std::vector<uint8_t> Viewer::screenshotPng(int width, int height, bool transparent, bool legend) {
+    return encodePng(screenshot(width, height, transparent, legend));
+}
+
+void Viewer::contextLost() {
+    lost_ = true;
+    renderer_.reset();  // glDelete* of a lost context do nothing
+    pickTarget_.reset();
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
+    }
+}
+
+void Viewer::contextRestored(GetProc getProc) {
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
+    }
+    caps_ = detectCaps(getProc, options_.caps);
+    if (source_) renderer_ = makeRenderer(source_->meshes);
+    lost_ = false;
+    ++restores_;
+    dirty_ = true;
+}
+
+// --- status ------------------------------------------------------------------------------
+
+namespace {
+
+PickedPlate pickedPlate(const ChainInfo& ci, const StripState& s, int plate) {
+    PickedPlate p;
+    const PlateType& type = ci.types.at(ci.plateType.at(size_t(plate)));
+    p.plate = plate;
+    p.type = type.name;
+    p.pitch = type.pitch;
+    p.strain = glm::length(s.B - s.A) / type.pitch - 1;
+    p.twist = s.phi1 - s.phi0;
+    p.phi0 = s.phi0;
+    p.phi1 = s.phi1;
+    p.du0 = s.du0;
+    p.du1 = s.du1;
+    p.f0 = s.f0;
+    p.f1 = s.f1;
+    p.field = ci.fieldName;
+    p.unit = ci.fieldUnit;
+    p.midpoint = (s.A + s.B) * 0.5;
+    p.valid = isFinite(s);
+    return p;
+}
+
+}  // namespace
+
+ViewerStatus Viewer::status() const {
+    ViewerStatus st;
+    st.dirty = dirty_;
+    st.lost = lost_;
+    st.restores = restores_;
+    st.error = error_;
+    st.width = width_;
+    st.height = height_;
+    st.stats = stats_;
+    st.drawMs = drawMs_;
+    st.framesDrawn = framesDrawn_;
+    st.playing = playing_;
+    st.loop = settings_.loop;
+    st.speed = settings_.speed;
+    st.autoZoom = settings_.view.autoZoom;
+    st.range = settings_.view.range;
+    st.context = caps_.version + " / " + caps_.renderer;
+    st.maxVertexUniformVectors = caps_.maxVertexUniformVectors;
+    if (renderer_) {
+        st.batching = renderer_->describe();
+        st.batchSize = renderer_->batchSize();
+        st.instanced = renderer_->instanced();
+    }
+    if (!source_) return st;
+    const ChainInfo& ci = info();
+    const std::vector<double>& t = ci.frameTimes;
+    st.source = source_->name;
+    st.plates = ci.plateCount();
+    st.types = ci.types.size();
+    st.frames = ci.frameCount();
+    st.t0 = t.front();
+    st.t1 = t.back();
+    st.time = settings_.time;
+    st.frame = frameAtOrAfter(t, settings_.time);
+    st.zoom = haveFrame_ ? frame_.zoom : settings_.view.zoom;
+    st.scanned = source_->scanned;
+    st.scanDone = source_->scanDone();
+    st.waiting = waiting_;
+    if (!haveFrame_) return st;
+    st.warnings = frame_.warnings;
+    if (settings_.view.fieldColors) st.legend = frame_.legend;
+    const int p = settings_.picked;
+    if (p >= 0 && size_t(p) < frame_.scene.strips.states.size())
+        st.picked = pickedPlate(ci, frame_.scene.strips.states[size_t(p)], p);
+    return st;
+}
+
+std::string describePick(const PickedPlate& p) {
+    char line[256];
+    if (!p.valid) {
+        std::snprintf(line, sizeof line, "plate %d: no valid state in this frame", p.plate);
+        return line;
+    }
+    std::snprintf(line, sizeof line, "plate %d (%s): strain %.3g, twist %.3g rad, slopes %.3g %.3g, %s %.4g..%.4g %s",
+                  p.plate, p.type.c_str(), p.strain, p.twist, p.du0, p.du1, p.field.c_str(), p.f0, p.f1,
+                  p.unit.c_str());
+    std::string s = line;
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s;
+}
+
+namespace {
+
+// The legend's colour map as a CSS gradient, for the page's HTML legend.
+std::string cssGradient(ColorMap map) {
+    std::string gradient = "linear-gradient(to right";
+    for (int i = 0; i <= 10; ++i) {
+        const glm::vec3 c = sampleColorMap(map, float(i) / 10.0f);
+        char stop[64];
+        std::snprintf(stop, sizeof stop, ", rgb(%d, %d, %d) %d%%", int(std::lround(c.r * 255)),
+                      int(std::lround(c.g * 255)), int(std::lround(c.b * 255)), i * 10);
+        gradient += stop;
+    }
+    return gradient + ")";
+}
+
+nlohmann::json pickJson(const PickedPlate& p, double time) {
+    return {{"plate", p.plate}, {"type", p.type}, {"pitch", p.pitch}, {"time", time}, {"strain", p.strain},
+            {"twist", p.twist}, {"phi0", p.phi0}, {"phi1", p.phi1}, {"du0", p.du0}, {"du1", p.du1},
+            {"f0", p.f0}, {"f1", p.f1}, {"field", p.field}, {"unit", p.unit},
+            {"midpoint", {p.midpoint.x, p.midpoint.y, p.midpoint.z}}, {"valid", p.valid}};
+}
+
+}  // namespace
+
+std::string statusJson(const ViewerStatus& s) {
+    using nlohmann::json;
+    json j;
+    j["source"] = s.source;
+    j["plates"] = s.plates;
+    j["types"] = s.types;
+    j["frames"] = s.frames;
+    j["t0"] = s.t0;
+    j["t1"] = s.t1;
+    j["time"] = s.time;
+    j["frame"] = s.frame;
+    j["playing"] = s.playing;
+    j["loop"] = s.loop;
+    j["speed"] = s.speed;
+    j["zoom"] = s.zoom;
+    j["autoZoom"] = s.autoZoom;
+    j["scan"] = {{"done", s.scanDone}, {"frames", s.scanned}};
+    j["waiting"] = s.waiting;
+    j["dirty"] = s.dirty;  // a change not drawn yet
+    j["lost"] = s.lost;
+    j["restores"] = s.restores;
+    j["error"] = s.error;
+    j["warnings"] = s.warnings;
+    j["width"] = s.width;
+    j["height"] = s.height;
+    j["stats"] = {{"drawCalls", s.stats.drawCalls}, {"strips", s.stats.strips}, {"vertices", s.stats.vertices},
+                  {"ms", s.drawMs}, {"frames", s.framesDrawn}};
+    j["batching"] = s.batching;
+    j["batchSize"] = s.batchSize;
+    j["instanced"] = s.instanced;
+    j["context"] = s.context;
+    j["maxVertexUniformVectors"] = s.maxVertexUniformVectors;
+    if (s.legend) {
+        const Legend& l = *s.legend;
+        j["legend"] = {{"title", l.title},
+                       {"map", colorMapName(l.map)},
+                       {"min", l.min},
+                       {"max", l.max},
+                       {"ticks", {formatTick(l.min), formatTick((l.min + l.max) / 2), formatTick(l.max)}},
+                       {"gradient", cssGradient(l.map)},
+                       {"range", s.range == RangeMode::Global ? "global" : s.range == RangeMode::Frame ? "frame" : "fixed"}};
+    } else {
+        j["legend"] = nullptr;
+    }
+    j["picked"] = s.picked ? pickJson(*s.picked, s.time) : json(nullptr);
+    return j.dump();
+}
+
+}  // namespace stripview

@@ -1,0 +1,211 @@
+// The one viewer controller that every front end drives: the native window (`stripview
+// view`), the browser page (web/main.cpp), scripted headless runs and programs that embed
+// stripview. It owns the chain source, time and playback, the camera, every display option,
+// the field-range scan, picking and screenshots; a front end only turns its events into these
+// calls and says where to draw. Knows no window system: it draws into the framebuffer given.
+//
+// How to use (a GL ES 2 / WebGL context current):
+//   Viewer v(getProcAddress, {});
+//   v.open(std::make_unique<DemoChain>(DemoParams{}), "demo");   // or any FrameSource
+//   v.setState("zoom=250&mode=simplified");      // the settings vocabulary (viewer/settings.hpp)
+//   v.command(Command::Play);                    // play, pause, step over the real frame times
+//   while (running) {
+//       v.orbit(dx, dy);                          // pointer input, as fractions of the height
+//       if (v.tick(nowSeconds, {fbo, width, height})) present();   // draws only when changed
+//   }
+//   int plate = v.pick(x, y);                    // colour-ID pass at a pixel of the last draw
+//   std::vector<uint8_t> png = v.screenshotPng(3840, 2160, false, true);
+//   std::string link = v.state();                // the same view in another front end
+//
+// GL state: a draw binds the target framebuffer, sets its viewport and clears it to the
+// background; everything else the renderer changes it restores (render/strip_renderer.hpp).
+// Errors: open() and set() throw (FormatError, InputError, std::invalid_argument) and leave the
+// viewer as it was; a frame that cannot be read keeps the last picture and is reported in
+// status().error.
+//
+// Streaming sources (a results file read from the browser's File by slices) throw
+// PendingRead from FrameSource::readFrame while the bytes are not there yet; the viewer keeps
+// showing what it has, and draws again after dataArrived().
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "chain/demo_chain.hpp"
+#include "render/camera.hpp"
+#include "render/gl_caps.hpp"
+#include "render/image.hpp"
+#include "render/render_target.hpp"
+#include "render/strip_renderer.hpp"
+#include "viewer/chain_view.hpp"
+#include "viewer/settings.hpp"
+
+namespace stripview {
+
+// Thrown by a streaming ReadAt when the requested bytes are still on their way. Not a
+// std::exception on purpose: no generic handler may mistake it for bad data.
+struct PendingRead {};
+
+struct ViewerOptions {
+    CapsOverrides caps;            // e.g. maxVertexUniformVectors = 128 (the GLES2 minimum)
+    bool forceReplicated = false;  // no instancing even where the context has it
+};
+
+// Where a draw goes: a framebuffer (0: the window or canvas) of width x height pixels.
+struct DrawTarget {
+    unsigned framebuffer = 0;
+    int width = 0, height = 0;
+};
+
+enum class Command { Play, Pause, Toggle, First, Previous, Next, Last, Fit };
+// "play", "pause", "toggle", "first", "prev", "next", "last", "fit"; throws InputError.
+Command parseCommand(const std::string& name);
+
+// The picked plate at the current time.
+struct PickedPlate {
+    int plate = -1;
+    std::string type;
+    double pitch = 0, strain = 0, twist = 0, phi0 = 0, phi1 = 0, du0 = 0, du1 = 0, f0 = 0, f1 = 0;
+    std::string field, unit;
+    glm::dvec3 midpoint{0.0};
+    bool valid = true;  // false: the state is NaN/Inf in this frame (not drawn)
+};
+// "plate 561 (8.7 mm): strain 2.31e-04, twist 1.0e-03 rad, ..." for a title line or a log.
+std::string describePick(const PickedPlate& p);
+
+struct ViewerStatus {
+    std::string source;
+    size_t plates = 0, types = 0, frames = 0, frame = 0;  // frame: at or after the time
+    double t0 = 0, t1 = 0, time = 0, speed = 1, zoom = 1;  // zoom: the factor drawn (auto resolved)
+    bool playing = false, loop = true, autoZoom = false;
+    size_t scanned = 0;            // frames in the global field range so far
+    bool scanDone = false, waiting = false, dirty = false, lost = false;
+    int restores = 0;              // context restores survived
+    std::string error;             // the last failure while drawing
+    std::vector<std::string> warnings;  // plates skipped in this frame
+    int width = 0, height = 0;     // of the last draw
+    DrawStats stats;
+    double drawMs = 0;             // CPU side of the last draw
+    int framesDrawn = 0;
+    std::string batching, context;
+    int batchSize = 0, maxVertexUniformVectors = 0;
+    bool instanced = false;
+    std::optional<Legend> legend;  // when field colours are on
+    RangeMode range = RangeMode::Global;
+    std::optional<PickedPlate> picked;
+};
+
+// The status as JSON text (the web page's sv_info; tests), legend gradient included.
+std::string statusJson(const ViewerStatus& s);
+
+class Viewer {
+public:
+    using GetProc = void* (*)(const char*);
+    Viewer(GetProc getProc, const ViewerOptions& options);
+    ~Viewer();
+    Viewer(const Viewer&) = delete;
+    Viewer& operator=(const Viewer&) = delete;
+
+    // Replaces the chain; all or nothing: on any exception (FormatError, a plate type the mesh
+    // generator rejects, PendingRead while its first frame is read) the previous one stays.
+    // prefetch(frame), when given, is told which frames playback will need next.
+    void open(std::unique_ptr<FrameSource> source, const std::string& name,
+              std::function<void(size_t frame)> prefetch = {});
+    bool hasSource() const { return source_ != nullptr; }
+    const ChainInfo& info() const;  // of the open source (precondition: hasSource())
+
+    // One key of the settings vocabulary; throws InputError("<key>: ...") and changes nothing.
+    void set(const std::string& key, const std::string& value);
+    // Many keys ("k=v&k=v", a URL hash or a saved view). Good keys apply; the problems of the
+    // others are returned joined ("" when none).
+    std::string setState(const std::string& state);
+    std::string state() const;
+    const ViewSettings& settings() const { return settings_; }
+
+    void command(Command c);
+
+    // Pointer input, as fractions of the view height (three.js OrbitControls convention).
+    void orbit(double dx, double dy);
+    void pan(double dx, double dy);
+    void dolly(double steps);  // > 0 closer
+
+    // Advances playback to `now` (seconds on any steady clock) and draws into `target` if
+    // anything changed since the last draw (or the target's size did). True when it drew.
+    bool tick(double nowSeconds, const DrawTarget& target);
+    // Draws now, changed or not (a window whose back buffer a swap left undefined).
+    void redraw(const DrawTarget& target);
+    // Reads every remaining frame for the global field range at once (native front ends;
+    // the browser scans a slice per tick instead).
+    void finishScan();
+    // Bytes of a streaming source arrived: draw again if a frame was waiting for them.
+    void dataArrived() { dirty_ = dirty_ || waiting_; }
+
+    // Colour-ID pass at (x, y) pixels of the last draw from the top left; selects that plate
+    // (or none on the background). Returns the plate index or -1.
+    int pick(int x, int y);
+
+    ViewerStatus status() const;
+    // The legend of the picture drawn last (zoom, time, plates; the colour bar when field
+    // colours are on), to burn into a read-back image.
+    Legend legend() const { return haveFrame_ ? frame_.legend : Legend{}; }
+
+    // The current view rendered offscreen at any size (antialiased), with the legend burnt in
+    // when asked. Throws std::runtime_error when there is nothing to show yet.
+    Image screenshot(int width, int height, bool transparent, bool legend);
+    std::vector<uint8_t> screenshotPng(int width, int height, bool transparent, bool legend);
+
+    // WebGL context loss: drop every GL object (the calls are no-ops on a lost context);
+    // restore: detect the caps again and rebuild them all.
+    void contextLost();
+    void contextRestored(GetProc getProc);
+
+private:
+    struct Source;
+
+    std::unique_ptr<StripRenderer> makeRenderer(const std::vector<SceneMesh>& meshes) const;
+    void adopt(ViewSettings next, const std::vector<std::string>& keys);
+    void scanStep();
+    bool rebuildFrame(int width, int height);  // false when a read is pending
+    bool prepare(int width, int height);       // frame + camera of the current state
+    void draw(const DrawTarget& target);
+    void fit();
+    Camera camera() const;  // what is drawn
+    bool cameraReady() const { return haveCamera_ && !fitRequested_ && !clipPending_; }
+    Orbit& beginOrbit();
+    void prefetchAhead();
+
+    ViewerOptions options_;
+    GlCaps caps_;
+    std::unique_ptr<StripRenderer> renderer_;
+    std::unique_ptr<RenderTarget> pickTarget_;
+    bool lost_ = false;
+    int restores_ = 0;
+
+    std::unique_ptr<Source> source_;
+    ViewSettings settings_;     // its time is the time shown once a source is open
+    bool playing_ = false;
+    double lastNow_ = -1;
+
+    bool haveFrame_ = false;
+    ChainFrame frame_;
+    // The camera: as given (a state, or the fit), until the first drag makes it an orbit,
+    // which from then on is the state (no conversion back and forth per event).
+    Camera camera_;
+    Orbit orbit_;
+    bool haveCamera_ = false, orbiting_ = false, fitRequested_ = true, clipPending_ = false;
+    double sceneRadius_ = 0;
+
+    bool dirty_ = true, waiting_ = false;
+    std::string error_;
+    DrawStats stats_;
+    double drawMs_ = 0;
+    int width_ = 0, height_ = 0;
+    unsigned framebuffer_ = 0;
+    int framesDrawn_ = 0;
+};
+
+}  // namespace stripview

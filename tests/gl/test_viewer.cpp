@@ -1,0 +1,238 @@
+// The viewer core (viewer/viewer.hpp) in a headless context, driven the way the front ends
+// drive it: draws only when something changed, steps over non-uniform frame times, loop on
+// and off at the end, speed, a camera given as a state string, picking, screenshots, and
+// changes that fail leaving everything as it was.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "chain/demo_chain.hpp"
+#include "chain/memory_source.hpp"
+#include "io/json_input.hpp"
+#include "platform/context.hpp"
+#include "render/image.hpp"
+#include "render/render_target.hpp"
+#include "viewer/playback.hpp"
+#include "viewer/viewer.hpp"
+
+using namespace stripview;
+
+namespace {
+
+constexpr int kW = 320, kH = 200;
+
+DemoParams smallDemo() {
+    DemoParams p;
+    p.links = 50;
+    p.platesAcross = 1;
+    p.frames = 12;
+    p.duration = 0.2;
+    return p;
+}
+
+// The small demo's first frames again, at non-uniform times.
+std::unique_ptr<FrameSource> unevenSource(const std::vector<double>& times) {
+    DemoChain demo(smallDemo());
+    ChainInfo info = demo.info();
+    info.frameTimes = times;
+    std::vector<StripState> all, frame;
+    for (size_t k = 0; k < times.size(); ++k) {
+        demo.readFrame(k, frame);
+        all.insert(all.end(), frame.begin(), frame.end());
+    }
+    return std::make_unique<MemorySource>(info, all);
+}
+
+platform::Context makeContext() {
+    platform::ContextOptions o;
+    o.width = kW;
+    o.height = kH;
+    return platform::Context::create(o);
+}
+
+class ViewerTest : public ::testing::Test {
+protected:
+    platform::Context context = makeContext();
+    GlCaps caps = detectCaps(context.procAddress());
+    RenderTarget target{caps, kW, kH, 1};
+    Viewer viewer{context.procAddress(), {}};
+
+    void SetUp() override { viewer.open(std::make_unique<DemoChain>(smallDemo()), "small demo"); }
+    DrawTarget drawTarget() { return {target.framebuffer(), kW, kH}; }
+    Image drawn() {
+        viewer.redraw(drawTarget());
+        return target.readPixels();
+    }
+};
+
+int differing(const Image& a, const Image& b) { return compareImages(a, b, 2).differingPixels; }
+
+}  // namespace
+
+TEST_F(ViewerTest, DrawsOnlyWhenSomethingChanged) {
+    EXPECT_TRUE(viewer.tick(0.0, drawTarget()));
+    EXPECT_FALSE(viewer.tick(0.1, drawTarget()));  // paused, nothing changed
+    viewer.set("zoom", "400");
+    EXPECT_TRUE(viewer.tick(0.2, drawTarget()));
+    EXPECT_FALSE(viewer.tick(0.3, drawTarget()));
+    EXPECT_TRUE(viewer.tick(0.4, {target.framebuffer(), kW - 20, kH}));  // a resize
+    viewer.command(Command::Play);
+    EXPECT_TRUE(viewer.tick(0.5, drawTarget()));
+    EXPECT_TRUE(viewer.tick(0.6, drawTarget()));  // playing: every tick is a new time
+    EXPECT_EQ(viewer.status().framesDrawn, 5);
+}
+
+TEST_F(ViewerTest, StepsOverNonUniformFrameTimes) {
+    const std::vector<double> times = {0.0, 0.01, 0.05, 0.055, 0.2};
+    viewer.open(unevenSource(times), "uneven");
+    viewer.set("time", "0.03");
+    viewer.command(Command::Next);
+    EXPECT_EQ(viewer.status().time, 0.05);
+    viewer.command(Command::Next);
+    EXPECT_EQ(viewer.status().time, 0.055);
+    viewer.command(Command::Next);
+    EXPECT_EQ(viewer.status().time, 0.2);
+    viewer.command(Command::Next);
+    EXPECT_EQ(viewer.status().time, 0.2);
+    viewer.command(Command::Previous);
+    EXPECT_EQ(viewer.status().time, 0.055);
+    viewer.command(Command::First);
+    EXPECT_EQ(viewer.status().time, 0.0);
+    viewer.command(Command::Last);
+    EXPECT_EQ(viewer.status().time, 0.2);
+    EXPECT_EQ(viewer.status().frame, 4u);
+    // After playing for a while, a step still lands on a stored frame.
+    viewer.command(Command::First);
+    viewer.command(Command::Play);
+    viewer.tick(0.0, drawTarget());
+    viewer.tick(0.023, drawTarget());
+    viewer.command(Command::Next);
+    EXPECT_FALSE(viewer.status().playing);
+    EXPECT_EQ(viewer.status().time, 0.05);
+}
+
+TEST_F(ViewerTest, LoopOnWrapsRoundLoopOffStopsAtTheEnd) {
+    const double last = viewer.info().frameTimes.back();
+    viewer.set("time", exactNumber(last - 0.01));
+    viewer.command(Command::Play);
+    viewer.tick(10.0, drawTarget());
+    viewer.tick(10.05, drawTarget());  // 0.04 past the end: round to 0.04 after the first
+    EXPECT_TRUE(viewer.status().playing);
+    EXPECT_NEAR(viewer.status().time, 0.04, 1e-9);
+
+    viewer.set("loop", "0");
+    viewer.set("time", exactNumber(last - 0.01));
+    viewer.command(Command::Play);
+    viewer.tick(20.0, drawTarget());
+    viewer.tick(20.05, drawTarget());
+    EXPECT_FALSE(viewer.status().playing);
+    EXPECT_EQ(viewer.status().time, last);
+    EXPECT_FALSE(viewer.tick(20.1, drawTarget()));  // stopped: nothing more to draw
+    viewer.command(Command::Play);  // play at the end starts again from the first frame
+    EXPECT_EQ(viewer.status().time, viewer.info().frameTimes.front());
+    EXPECT_TRUE(viewer.status().playing);
+}
+
+TEST_F(ViewerTest, SpeedScalesPlaybackAndALongGapIsBounded) {
+    viewer.set("speed", "0.5");
+    viewer.command(Command::Play);
+    viewer.tick(1.0, drawTarget());
+    viewer.tick(1.1, drawTarget());
+    EXPECT_NEAR(viewer.status().time, 0.05, 1e-12);
+    viewer.tick(100.0, drawTarget());  // a background tab, a debugger
+    EXPECT_NEAR(viewer.status().time, 0.05 + 0.5 * kMaxTickSeconds, 1e-12);
+}
+
+TEST_F(ViewerTest, ACameraFromAStateStringGivesTheSamePictureInAnotherViewer) {
+    const Image fitted = drawn();
+    viewer.orbit(0.2, -0.1);
+    viewer.dolly(3);
+    const Image moved = drawn();
+    EXPECT_GT(differing(fitted, moved), 1000);
+    const std::string state = viewer.state();
+    ASSERT_NE(state.find("&cam="), std::string::npos) << state;
+
+    Viewer other(context.procAddress(), {});
+    other.open(std::make_unique<DemoChain>(smallDemo()), "small demo");
+    EXPECT_EQ(other.setState(state), "");
+    EXPECT_EQ(other.state(), state);
+    other.redraw(drawTarget());
+    EXPECT_EQ(differing(moved, target.readPixels()), 0);
+
+    // A preset view fits the camera again: the first picture.
+    viewer.set("view", "iso");
+    EXPECT_EQ(viewer.state().find("&cam="), std::string::npos);
+    EXPECT_EQ(differing(fitted, drawn()), 0);
+}
+
+TEST_F(ViewerTest, PicksThePlateUnderAPixelAndHighlightsIt) {
+    const Image before = drawn();
+    // The first pixel of the chain on the middle row.
+    int x = -1;
+    for (int i = 0; i < kW && x < 0; ++i) {
+        const uint8_t* p = pixelAt(before, i, kH / 2);
+        if (p[0] < 200 || p[1] < 200 || p[2] < 200) x = i + 2;
+    }
+    ASSERT_GE(x, 0) << "no chain on the middle row";
+    const int plate = viewer.pick(x, kH / 2);
+    ASSERT_GE(plate, 0);
+    const ViewerStatus st = viewer.status();
+    ASSERT_TRUE(st.picked);
+    EXPECT_EQ(st.picked->plate, plate);
+    EXPECT_TRUE(st.picked->valid);
+    std::vector<StripState> states;
+    DemoChain(smallDemo()).readFrame(0, states);
+    const StripState& s = states[size_t(plate)];
+    EXPECT_NEAR(st.picked->strain, glm::length(s.B - s.A) / st.picked->pitch - 1, 1e-12);
+    EXPECT_EQ(st.picked->twist, s.phi1 - s.phi0);
+    EXPECT_NE(viewer.state().find("&pick=" + std::to_string(plate)), std::string::npos);
+    EXPECT_GT(differing(before, drawn()), 20);  // the highlight
+
+    EXPECT_EQ(viewer.pick(0, 0), -1);  // the background clears it
+    EXPECT_FALSE(viewer.status().picked);
+    EXPECT_EQ(differing(before, drawn()), 0);
+    EXPECT_EQ(viewer.pick(kW + 5, 0), -1);  // outside the last draw
+}
+
+TEST_F(ViewerTest, AScreenshotIsAPngOfTheSizeAskedFor) {
+    viewer.tick(0, drawTarget());
+    const std::vector<uint8_t> png = viewer.screenshotPng(640, 360, false, true);
+    ASSERT_GT(png.size(), 33u);
+    const uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    EXPECT_TRUE(std::equal(signature, signature + 8, png.begin()));
+    auto be32 = [&](size_t at) { return (png[at] << 24) | (png[at + 1] << 16) | (png[at + 2] << 8) | png[at + 3]; };
+    EXPECT_EQ(std::string(png.begin() + 12, png.begin() + 16), "IHDR");
+    EXPECT_EQ(be32(16), 640);
+    EXPECT_EQ(be32(20), 360);
+    // The view itself is left as it was.
+    EXPECT_FALSE(viewer.status().error.size());
+}
+
+TEST_F(ViewerTest, ChangesThatFailLeaveEverythingAsItWas) {
+    viewer.set("zoom", "250");
+    const std::string state = viewer.state();
+    EXPECT_THROW(viewer.set("zoom", "big"), InputError);
+    EXPECT_THROW(viewer.set("range", "fixed&min=3"), InputError);
+    EXPECT_THROW(viewer.set("nonsense", "1"), InputError);
+    EXPECT_EQ(viewer.state(), state);
+
+    // A chain whose plate geometry the mesh generator refuses: the old chain stays.
+    DemoChain demo(smallDemo());
+    ChainInfo info = demo.info();
+    info.types[0].height = -1;
+    std::vector<StripState> frame;
+    demo.readFrame(0, frame);
+    info.frameTimes = {0};
+    EXPECT_ANY_THROW(viewer.open(std::make_unique<MemorySource>(info, frame), "bad"));
+    EXPECT_EQ(viewer.status().source, "small demo");
+    EXPECT_TRUE(viewer.tick(0, drawTarget()));
+}
+
+TEST_F(ViewerTest, ATessellationChangeRebuildsTheMeshes) {
+    viewer.tick(0, drawTarget());
+    const size_t vertices = viewer.status().stats.vertices;
+    viewer.set("tess", "coarse");
+    viewer.tick(0.1, drawTarget());
+    EXPECT_LT(viewer.status().stats.vertices, vertices / 2);
+}
