@@ -48,9 +48,11 @@ double largestDeformation(const ChainInfo& info, const std::vector<StripState>& 
 
 double autoZoomFactor(const ChainInfo& info, const std::vector<StripState>& states, double fraction) {
     const double d = largestDeformation(info, states);
-    if (!(d > 0) || info.types.empty()) return 1.0;
     double pitch = 0;
     for (const PlateType& t : info.types) pitch = std::max(pitch, t.pitch);
+    // Below a millionth of a pitch is rounding (a chord stored in float is good to ~6e-8 of
+    // it), not a deformation to magnify a million times.
+    if (!(d > 1e-6 * pitch)) return 1.0;
     return std::clamp(fraction * pitch / d, 1.0, 1e6);
 }
 

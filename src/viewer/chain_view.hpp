@@ -48,6 +48,8 @@ FieldRange sourceFieldRange(FrameSource& source);
 // extension |L - l|, the bending deflection (~ l (|du0| + |du1|) / 4) and the twist
 // (|phi1 - phi0| times half the plate height).
 double largestDeformation(const ChainInfo& info, const std::vector<StripState>& states);
+// 1 when the largest deformation is below a millionth of the largest pitch (rounding), and
+// clamped to 1..1e6.
 double autoZoomFactor(const ChainInfo& info, const std::vector<StripState>& states, double fraction);
 
 // The iso/top/front/side view directions and up vectors; throws InputError for others.

@@ -76,13 +76,14 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
     source_ = std::move(s);
     renderer_ = std::move(renderer);
     settings_.time = t;
-    settings_.picked = -1;
     haveFrame_ = false;
     error_.clear();
-    if (!firstSource) {  // a new chain: frame it (the first keeps a camera set before it)
+    if (!firstSource) {  // a new chain: frame it (the first keeps a camera and pick set before it)
         fitRequested_ = true;
         orbiting_ = false;
+        settings_.picked = -1;
     }
+    if (settings_.picked >= int(info.plateCount())) settings_.picked = -1;
     dirty_ = true;
 }
 

@@ -76,14 +76,8 @@ TEST(ChainRender, ZoomMakesTheDeformationVisible) {
     EXPECT_GT(d.differingPixels, 200);
 }
 
+// The factor itself is tested in the CPU suite (test_chain_view.cpp).
 TEST(ChainRender, AutoZoomIsWrittenInTheLegend) {
-    DemoChain demo(DemoParams{});
-    std::vector<StripState> s;
-    demo.readFrame(0, s);
-    const double k = autoZoomFactor(demo.info(), s, 0.1);
-    EXPECT_GT(k, 10);
-    EXPECT_LT(k, 1e4);
-    EXPECT_NEAR(largestDeformation(demo.info(), s) * k, 0.1 * 0.0095, 1e-9);
     const auto r = runStripview("render -o " + scratch("auto.png") + " --zoom auto --width 320 --height 180 --verbose");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err.find("zoom: 100\n"), std::string::npos) << r.err;

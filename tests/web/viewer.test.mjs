@@ -283,6 +283,40 @@ test('the view state goes to the URL and back', async () => {
   await again.close();
 });
 
+test('a view state from the URL gives the same picture in stripview render --state', async () => {
+  const page = await openViewer(browser, { query: kCanvas, file: small });
+  for (const [k, v] of [['zoom', '400'], ['time', '0.07'], ['mode', 'simplified'], ['map', 'coolwarm'],
+                        ['range', 'frame']])
+    assert.equal(await set(page, k, v), true, k);
+  let i = await info(page);
+  await redrawn(page, i);
+  const box = await page.locator('#canvas').boundingBox();
+  await page.mouse.move(box.x + W / 2, box.y + H / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + W / 2 + 60, box.y + H / 2 - 25, { steps: 4 });
+  await page.mouse.up();
+  await page.mouse.wheel(0, -300);
+  i = await info(page);
+  await redrawn(page, i);
+  // The URL is updated at most 4 times a second: wait until it has the state drawn.
+  await page.waitForFunction(() => /cam=/.test(location.hash) &&
+                                   decodeURIComponent(location.hash.slice(1)) === window.stripview.state());
+  const hash = await page.evaluate(() => decodeURIComponent(location.hash.slice(1)));
+  const web = await screenshot(page, W, H, { legend: false });
+  await page.close();
+  const file = join(outDir, 'native-state.png');
+  native(['render', small, '--state', hash, '-o', file, '--width', String(W), '--height', String(H), '--no-legend'],
+         { MESA_GLES_VERSION_OVERRIDE: '2.0' });
+  const ref = decodePng(readFileSync(file));
+  const d = compare(ref, web, 24);
+  save('web-state.png', web);
+  save('native-state-vs-web.diff.png', d.diff);
+  console.log(`render --state vs browser: ${d.differing} pixels differ by > 24 (${(100 * d.fraction).toFixed(3)} %)`);
+  assert.ok(foregroundPixels(web) > 0.05 * W * H);
+  assert.ok(d.fraction < 0.005, `${d.differing} pixels differ (diff: ${outDir}/native-state-vs-web.diff.png)`);
+  assert.ok(d.mean < 1.0, `mean channel difference ${d.mean}`);
+});
+
 test('mouse orbit, pan and dolly move the camera; fit and presets bring it back', async () => {
   const page = await openViewer(browser, { query: kCanvas });
   const fitted = await screenshot(page, W, H, { legend: false });

@@ -6,7 +6,7 @@
 #  2. keys typed by a real X client (xdotool) change the viewer: '+' doubles the zoom, 'q' quits.
 # usage: view_x11_test.sh STRIPVIEW COMPARE_TOOL
 set -euo pipefail
-stripview=$1
+stripview=$(realpath "$1")
 compare=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"; [ -n "${viewer:-}" ] && kill "$viewer" 2>/dev/null || true' EXIT
@@ -19,22 +19,33 @@ check() { if "$@"; then passed=$((passed + 1)); else echo "FAIL: $*"; failed=$((
 "$stripview" render --time 0.5 --width 480 --height 270 --samples 1 -o "$work/headless.png"
 check "$compare" "$work/headless.png" "$work/window.png" 24 0.01
 
-# 2. keys from a real X client
-"$stripview" view --paused --frames 100000 --width 320 --height 180 --verbose > "$work/keys.log" 2>&1 &
+# 2. keys and a click from a real X client; each waits for the viewer's answer in its log.
+#    A close-up (--focus), so the middle of the window is on a plate.
+answered() {  # PATTERN: true once the log has it (30 s at most)
+  for _ in $(seq 1 150); do grep -q "$1" "$work/keys.log" && return 0; sleep 0.2; done
+  echo "no '$1' in the viewer's log"; return 1
+}
+(cd "$work" && exec "$stripview" view --paused --frames 1000000 --width 320 --height 180 --focus 500:509 --verbose) \
+  > "$work/keys.log" 2>&1 &
 viewer=$!
-if xdotool search --sync --name "stripview" > "$work/wid" 2>/dev/null; then
+if timeout 60 xdotool search --sync --name "stripview" > "$work/wid" 2>/dev/null && answered "showing demo"; then
   wid=$(head -n 1 "$work/wid")
-  sleep 1
   xdotool key --window "$wid" plus
-  sleep 2
+  check answered "zoom 200"
   xdotool key --window "$wid" e
-  sleep 2
+  check answered "simplified"
+  xdotool mousemove --window "$wid" 160 90 click 1
+  check answered "^plate [0-9]* (pitch [0-9.]* mm): strain"
+  xdotool key --window "$wid" w
+  check answered "wrote stripview-1.view: zoom=200&.*&mode=simplified&.*&focus=500:509&pick=[0-9]"
   xdotool key --window "$wid" q
+  check answered "quit"
+else
+  check false "the viewer window did not show"
 fi
 for _ in $(seq 1 60); do kill -0 "$viewer" 2>/dev/null || break; sleep 1; done
-check grep -q "zoom 200" "$work/keys.log"
-check grep -q "simplified" "$work/keys.log"
-check grep -q "quit" "$work/keys.log"
+# The saved view opens in render as the window showed it: the plate picked there is highlighted.
+check "$stripview" render --state "@$work/stripview-1.view" --width 320 --height 180 -o "$work/saved.png"
 if kill -0 "$viewer" 2>/dev/null; then echo "FAIL: the viewer did not quit on 'q'"; failed=$((failed + 1)); fi
 viewer=""
 [ "$failed" -eq 0 ] || cat "$work/keys.log"
