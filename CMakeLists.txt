@@ -8,8 +8,24 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(STRIPVIEW_TESTS "Build the tests" ON)
-option(STRIPVIEW_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+# Built as a subproject (add_subdirectory), stripview builds its libraries only by default.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(_top ON)
+else()
+  set(_top OFF)
+endif()
+option(STRIPVIEW_APP "Build the stripview command line (needs CLI11)" ${_top})
+option(STRIPVIEW_TESTS "Build the tests (needs STRIPVIEW_APP)" ${_top})
+option(STRIPVIEW_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ${_top})
+# The viewer's window backends (platform/*_window.cpp); a board without a window system
+# needs only DRM: -DSTRIPVIEW_WITH_X11=OFF -DSTRIPVIEW_WITH_WAYLAND=OFF.
+option(STRIPVIEW_WITH_X11 "The X11 window backend (Xlib + EGL)" ON)
+option(STRIPVIEW_WITH_WAYLAND "The Wayland window backend (xdg-shell + wayland-egl)" ON)
+option(STRIPVIEW_WITH_DRM "The DRM/KMS backend (GBM + EGL, evdev keys)" ON)
+if(STRIPVIEW_TESTS AND NOT STRIPVIEW_APP AND NOT EMSCRIPTEN)
+  message(FATAL_ERROR "STRIPVIEW_TESTS needs STRIPVIEW_APP (the tests run the stripview binary)")
+endif()
+include(GNUInstallDirs)
 option(STRIPVIEW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
 if(STRIPVIEW_SANITIZE)
@@ -25,22 +41,41 @@ if(EMSCRIPTEN)  # emcmake: the browser viewer in web/ (cmake/Emscripten.cmake)
 else()
   find_package(glm REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
-  find_package(CLI11 REQUIRED)
+  find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)  # Debian libstb-dev
 endif()
 
-# Each layer is one folder and one library; its sources are the folder's .cpp files.
-# Dependencies point one way: app -> render -> chain -> core; platform beside render.
+# Each layer is one folder and one library; its sources are the folder's .cpp files. Each has
+# an ALIAS stripview::<layer> (what find_package(stripview) gives an embedding program too).
+# Dependencies point one way: app -> viewer -> render -> chain -> core; platform beside render.
 # platform/emscripten_*.cpp are the browser's backends: built there alone, never natively.
+set(STRIPVIEW_LAYERS "")
+# stripview_layer(NAME DIR [EXCLUDE file.cpp...]): EXCLUDE leaves files of DIR out.
 function(stripview_layer name dir)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "EXCLUDE")
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.cpp)
   if(EMSCRIPTEN AND dir STREQUAL "platform")
     list(FILTER sources INCLUDE REGEX "/emscripten_[^/]*\\.cpp$")
   else()
     list(FILTER sources EXCLUDE REGEX "/emscripten_[^/]*\\.cpp$")
   endif()
+  foreach(f ${arg_EXCLUDE})
+    list(FILTER sources EXCLUDE REGEX "/${f}$")
+  endforeach()
   add_library(${name} STATIC ${sources})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  string(REPLACE "stripview_" "" short ${name})
+  add_library(stripview::${short} ALIAS ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${short})
+  # One include root: src/ (core/, chain/, ...) and the top (platform/) in the tree, and
+  # <prefix>/include/stripview once installed.
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                            $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:include/stripview>)
+  set(STRIPVIEW_LAYERS ${STRIPVIEW_LAYERS} ${name} PARENT_SCOPE)
 endfunction()
+
+# EGL and GLES 2 as imported targets (stripview::EGL, stripview::GLESv2), found the same way
+# here and by an installed stripviewConfig.cmake.
+include(cmake/StripviewGL.cmake)
 
 # --- core: the strip kinematics, standard C++17 + GLM only (also built by em++) -------------
 stripview_layer(stripview_core src/core)
@@ -51,80 +86,58 @@ stripview_layer(stripview_io src/io)
 target_link_libraries(stripview_io PUBLIC stripview_core nlohmann_json::nlohmann_json)
 
 # --- chain: plate meshes, the demo chain, results files ----------------------------------
-file(GLOB chain_sources CONFIGURE_DEPENDS src/chain/*.cpp)
-if(chain_sources)
-  stripview_layer(stripview_chain src/chain)
-  target_link_libraries(stripview_chain PUBLIC stripview_core)
-endif()
+stripview_layer(stripview_chain src/chain)
+target_link_libraries(stripview_chain PUBLIC stripview_core)
 
-# --- render + platform: GLES2 renderer, headless EGL ------------------------------------
-include(cmake/EmbedShaders.cmake OPTIONAL)
-file(GLOB render_sources CONFIGURE_DEPENDS src/render/*.cpp)
-file(GLOB platform_sources CONFIGURE_DEPENDS platform/*.cpp)
-if(EMSCRIPTEN)  # WebGL comes with the Emscripten runtime: no EGL, no libGLESv2
-  set(EGL_LIBRARY "")
-  set(GLESv2_LIBRARY "")
-elseif(platform_sources OR render_sources)
-  find_library(EGL_LIBRARY EGL REQUIRED)
-  find_library(GLESv2_LIBRARY GLESv2 REQUIRED)
-endif()
-if(platform_sources)
-  stripview_layer(stripview_platform platform)
-  target_link_libraries(stripview_platform PUBLIC ${EGL_LIBRARY} ${GLESv2_LIBRARY})
-  if(NOT EMSCRIPTEN)  # the viewer's window backends (platform/*_window.cpp)
-    find_package(X11 REQUIRED)
-    find_package(PkgConfig REQUIRED)
-    pkg_check_modules(DRM REQUIRED IMPORTED_TARGET libdrm gbm)  # platform/drm_window.cpp
-    pkg_check_modules(WAYLAND REQUIRED IMPORTED_TARGET wayland-client wayland-egl)
-    pkg_get_variable(WAYLAND_PROTOCOLS_DIR wayland-protocols pkgdatadir)
-    find_program(WAYLAND_SCANNER wayland-scanner REQUIRED)
-    # xdg-shell's client code, generated from the protocol XML (platform/wayland_window.cpp).
-    set(xdg_xml ${WAYLAND_PROTOCOLS_DIR}/stable/xdg-shell/xdg-shell.xml)
-    set(xdg_out ${CMAKE_BINARY_DIR}/generated/wayland)
-    file(MAKE_DIRECTORY ${xdg_out})
-    add_custom_command(OUTPUT ${xdg_out}/xdg-shell-client-protocol.h ${xdg_out}/xdg-shell-protocol.c
-      COMMAND ${WAYLAND_SCANNER} client-header ${xdg_xml} ${xdg_out}/xdg-shell-client-protocol.h
-      COMMAND ${WAYLAND_SCANNER} private-code ${xdg_xml} ${xdg_out}/xdg-shell-protocol.c
-      DEPENDS ${xdg_xml} VERBATIM)
-    target_sources(stripview_platform PRIVATE ${xdg_out}/xdg-shell-protocol.c ${xdg_out}/xdg-shell-client-protocol.h)
-    target_include_directories(stripview_platform PRIVATE ${X11_INCLUDE_DIR} ${xdg_out})
-    target_link_libraries(stripview_platform PUBLIC ${X11_LIBRARIES} PkgConfig::DRM PkgConfig::WAYLAND)
-  endif()
-endif()
-if(render_sources)
-  stripview_layer(stripview_render src/render)
-  target_include_directories(stripview_render PUBLIC /usr/include/stb)
-  target_link_libraries(stripview_render PUBLIC stripview_core ${GLESv2_LIBRARY})
-  if(TARGET stripview_chain)
-    target_link_libraries(stripview_render PUBLIC stripview_chain)
-  endif()
-  if(TARGET stripview_shaders)
-    target_link_libraries(stripview_render PUBLIC stripview_shaders)
-  endif()
-endif()
+# --- render + platform: GLES2 renderer, headless EGL, the window backends ------------------
+include(cmake/EmbedShaders.cmake)
+include(cmake/Platform.cmake)
+
+stripview_layer(stripview_render src/render)
+target_include_directories(stripview_render PRIVATE ${STB_INCLUDE_DIR})  # image.cpp, legend.cpp
+target_link_libraries(stripview_render PUBLIC stripview_core stripview_chain stripview_shaders stripview::GLESv2)
 
 # --- viewer: the one controller every front end drives (also built by em++) ----------------
 stripview_layer(stripview_viewer src/viewer)
 target_link_libraries(stripview_viewer PUBLIC stripview_render stripview_chain stripview_io)
 
-# --- the command line -------------------------------------------------------------------
-include(cmake/EmbedScenes.cmake)
-file(GLOB app_sources CONFIGURE_DEPENDS src/app/*.cpp)
-list(FILTER app_sources EXCLUDE REGEX "/main\\.cpp$")
-# The app minus main() is a library, so the tests call the very code the CLI runs.
-add_library(stripview_app STATIC ${app_sources} ${CMAKE_BINARY_DIR}/generated/gallery_scenes.cpp)
-target_include_directories(stripview_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stripview_app PUBLIC stripview_viewer stripview_io CLI11::CLI11)
-foreach(layer stripview_chain stripview_render stripview_platform)
-  if(TARGET ${layer})
-    target_link_libraries(stripview_app PUBLIC ${layer})
-  endif()
-endforeach()
-if(EMSCRIPTEN)
-  add_subdirectory(web)  # the browser viewer: the same app library, shaders and renderer
-else()
+# --- the command line (native only; STRIPVIEW_APP=OFF for the libraries alone) --------------
+if(STRIPVIEW_APP AND NOT EMSCRIPTEN)
+  find_package(CLI11 REQUIRED)
+  include(cmake/EmbedScenes.cmake)
+  file(GLOB app_sources CONFIGURE_DEPENDS src/app/*.cpp)
+  list(FILTER app_sources EXCLUDE REGEX "/main\\.cpp$")
+  # The app minus main() is a library, so the tests call the very code the CLI runs.
+  add_library(stripview_app STATIC ${app_sources} ${PROJECT_BINARY_DIR}/generated/gallery_scenes.cpp)
+  target_include_directories(stripview_app PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+  target_link_libraries(stripview_app PUBLIC stripview_viewer stripview_platform CLI11::CLI11)
   add_executable(stripview src/app/main.cpp)
   target_link_libraries(stripview PRIVATE stripview_app)
+  install(TARGETS stripview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+if(EMSCRIPTEN)
+  add_subdirectory(web)  # the browser viewer: the viewer library, its renderer and shaders
+endif()
+
+# --- install: the libraries, their headers under include/stripview, find_package(stripview) -
+if(NOT EMSCRIPTEN)
+  include(CMakePackageConfigHelpers)
+  install(TARGETS ${STRIPVIEW_LAYERS} stripview_shaders EXPORT stripviewTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  foreach(dir core io chain render viewer)
+    install(DIRECTORY src/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/${dir} FILES_MATCHING PATTERN "*.hpp")
+  endforeach()
+  install(FILES platform/context.hpp platform/window.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/platform)
+  install(FILES ${PROJECT_BINARY_DIR}/generated/shaders/embedded_shaders.hpp
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/shaders)
+  set(_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/stripview)
+  install(EXPORT stripviewTargets NAMESPACE stripview:: DESTINATION ${_cmake_dir})
+  configure_package_config_file(cmake/stripviewConfig.cmake.in ${PROJECT_BINARY_DIR}/stripviewConfig.cmake
+                                INSTALL_DESTINATION ${_cmake_dir})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/stripviewConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/stripviewConfig.cmake ${PROJECT_BINARY_DIR}/stripviewConfigVersion.cmake
+                cmake/StripviewGL.cmake DESTINATION ${_cmake_dir})
 endif()
 
 if(STRIPVIEW_TESTS)

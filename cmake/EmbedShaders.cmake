@@ -5,17 +5,17 @@
 #   const char* fs = stripview::shaders::shaderSource("strip.frag");   // nullptr if unknown
 #
 # Generated at build time by cmake/EmbedShadersScript.cmake (pure CMake, so it runs the same
-# under emcmake) into ${CMAKE_BINARY_DIR}/generated/shaders/embedded_shaders.{hpp,cpp}. The
+# under emcmake) into ${PROJECT_BINARY_DIR}/generated/shaders/embedded_shaders.{hpp,cpp}. The
 # outputs are rewritten only when their content changes, so editing one shader recompiles
 # only embedded_shaders.cpp, and nothing that includes the header unless a file is added or
 # removed. The glob is CONFIGURE_DEPENDS: a new shader file is picked up by the next build.
 
 file(GLOB STRIPVIEW_SHADER_FILES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert
-     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag)
+     ${PROJECT_SOURCE_DIR}/shaders/*.vert
+     ${PROJECT_SOURCE_DIR}/shaders/*.frag)
 list(SORT STRIPVIEW_SHADER_FILES)
 
-set(_shaders_out ${CMAKE_BINARY_DIR}/generated/shaders)
+set(_shaders_out ${PROJECT_BINARY_DIR}/generated/shaders)
 set(_shaders_list ${_shaders_out}/shader_files.cmake)
 set(_shaders_script ${CMAKE_CURRENT_LIST_DIR}/EmbedShadersScript.cmake)
 
@@ -40,4 +40,6 @@ add_custom_command(
 add_library(stripview_shaders STATIC
   ${_shaders_out}/embedded_shaders.cpp ${_shaders_out}/embedded_shaders.hpp
   ${_shaders_out}/embedded_shaders.stamp)
-target_include_directories(stripview_shaders PUBLIC ${CMAKE_BINARY_DIR}/generated)
+set_target_properties(stripview_shaders PROPERTIES EXPORT_NAME shaders)
+target_include_directories(stripview_shaders PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+                                                    $<INSTALL_INTERFACE:include/stripview>)

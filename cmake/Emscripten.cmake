@@ -1,7 +1,7 @@
 # The browser build (emcmake cmake -S . -B build-web), included by the top-level CMakeLists
 # in place of the find_package calls of the native build.
 #
-# - glm, nlohmann-json and CLI11 are header-only Debian packages in /usr/include. Emscripten's
+# - glm, nlohmann-json and stb are header-only Debian packages in /usr/include. Emscripten's
 #   toolchain finds packages only in its own sysroot, and -I/usr/include would put glibc's
 #   headers before Emscripten's libc, so each library's own folder is linked into
 #   generated/host-headers/ and that alone is the include path (the same headers as native).
@@ -12,19 +12,20 @@
 #   `cmake --build` works without it in the environment.
 # - Its libc++ 13 has no floating-point std::to_chars: emscripten/charconv_float.hpp adds it.
 
-set(_host_headers ${CMAKE_BINARY_DIR}/generated/host-headers)
+set(_host_headers ${PROJECT_BINARY_DIR}/generated/host-headers)
 file(MAKE_DIRECTORY ${_host_headers})
-foreach(dir glm nlohmann CLI)
+foreach(dir glm nlohmann stb)
   if(NOT EXISTS /usr/include/${dir})
     message(FATAL_ERROR "/usr/include/${dir} missing: run scripts/deps.sh (Debian libglm-dev, "
-                        "nlohmann-json3-dev, libcli11-dev)")
+                        "nlohmann-json3-dev, libstb-dev)")
   endif()
   if(NOT EXISTS ${_host_headers}/${dir})
     file(CREATE_LINK /usr/include/${dir} ${_host_headers}/${dir} SYMBOLIC)
   endif()
 endforeach()
 
-foreach(lib glm::glm nlohmann_json::nlohmann_json CLI11::CLI11)
+set(STB_INCLUDE_DIR ${_host_headers}/stb)
+foreach(lib glm::glm nlohmann_json::nlohmann_json)
   add_library(${lib} INTERFACE IMPORTED)
   set_target_properties(${lib} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${_host_headers})
 endforeach()

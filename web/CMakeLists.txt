@@ -1,6 +1,6 @@
 # The browser viewer (emcmake only): build-web/site/ is a static folder any server can host:
 # index.html, viewer.js, viewer.css (this folder, copied) + stripview.js, stripview.wasm.
-set(STRIPVIEW_WEB_DIR ${CMAKE_BINARY_DIR}/site)
+set(STRIPVIEW_WEB_DIR ${PROJECT_BINARY_DIR}/site)
 
 add_executable(stripview_web main.cpp)
 target_include_directories(stripview_web PRIVATE ${PROJECT_SOURCE_DIR})
