@@ -54,7 +54,7 @@ target_link_libraries(stripview_io PUBLIC stripview_core nlohmann_json::nlohmann
 file(GLOB chain_sources CONFIGURE_DEPENDS src/chain/*.cpp)
 if(chain_sources)
   stripview_layer(stripview_chain src/chain)
-  target_link_libraries(stripview_chain PUBLIC stripview_core)
+  target_link_libraries(stripview_chain PUBLIC stripview_core stripview_io)
 endif()
 
 # --- render + platform: GLES2 renderer, headless EGL ------------------------------------
@@ -94,7 +94,7 @@ endif()
 if(render_sources)
   stripview_layer(stripview_render src/render)
   target_include_directories(stripview_render PUBLIC /usr/include/stb)
-  target_link_libraries(stripview_render PUBLIC stripview_core ${GLESv2_LIBRARY})
+  target_link_libraries(stripview_render PUBLIC stripview_core stripview_io ${GLESv2_LIBRARY})
   if(TARGET stripview_chain)
     target_link_libraries(stripview_render PUBLIC stripview_chain)
   endif()

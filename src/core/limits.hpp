@@ -1,0 +1,20 @@
+// The bounds every reader applies to the numbers of a strip state (docs/limits.md). A value
+// past them is treated like NaN: a results file's plate is skipped with a warning, a scene or
+// `stripview deform` input is refused. They keep every product the kinematics forms (zoom
+// times deformation, positions minus the scene origin in float) finite and meaningful.
+#pragma once
+
+namespace stripview::limits {
+
+// |A|, |B| components and deform points, in metres: a chain is metres across, not 1e6 m.
+constexpr double kMaxCoordinate = 1e6;
+// |phi0|, |phi1|, |du0|, |du1|: radians and slopes; beyond this they have no geometric meaning.
+constexpr double kMaxAngle = 1e6;
+// |f0|, |g0|, |f1|, |g1|: field values and slopes (a stress in MPa is far below this).
+constexpr double kMaxField = 1e30;
+// The middle length l of `stripview deform` and of a scene mesh, in metres.
+constexpr double kMinLength = 1e-9, kMaxLength = 1e6;
+// The deformation zoom K (auto zoom clamps to the same).
+constexpr double kMaxZoom = 1e6;
+
+}  // namespace stripview::limits
