@@ -6,12 +6,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string_view>
 
 #include "chain/results_file.hpp"
+#include "io/input_file.hpp"
+#include "io/text.hpp"
 
 namespace stripview {
 
@@ -43,9 +42,10 @@ void split(Sv line, std::vector<Sv>& out) {
     }
 }
 
+// Escaped (io/text.hpp): a field may hold terminal escapes or a NUL.
 std::string quoted(Sv s) {
     constexpr size_t kMax = 40;  // a runaway field stays a short message
-    return "'" + std::string(s.substr(0, kMax)) + (s.size() > kMax ? "...'" : "'");
+    return "'" + printable(s, kMax) + "'";
 }
 
 std::string shortest(double v) {
@@ -103,201 +103,237 @@ bool isLegend(const std::vector<Sv>& f, const char* const* names, size_t n) {
     return true;
 }
 
-}  // namespace
+// The reader's stages, one line at a time: the '#' lines (plate types and the field), the
+// column names, then the rows. Rows of the first frame are gathered until it ends (its row
+// count is the plate count); later ones go straight into `states`, lineOf tracking which
+// plates the current frame listed.
+class CsvReader {
+public:
+    explicit CsvReader(const std::string& name) : P{name} {}
 
-std::unique_ptr<MemorySource> readCsvResults(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FormatError(path + ": cannot open: " + std::strerror(errno));
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw FormatError(path + ": is a directory");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) throw FormatError(path + ": read error");
-    return parseCsvResults(ss.str(), path);
-}
+    void line(Sv text) {
+        ++P.line;
+        if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
+        text = trim(text);
+        if (text.empty()) return;
+        if (text.front() == '#') return metaLine(text.substr(1));
+        split(text, f_);
+        if (!haveHeader_) return header();
+        row();
+    }
 
-std::unique_ptr<MemorySource> parseCsvResults(const std::string& text, const std::string& name) {
-    Parser P{name};
-    ChainInfo info;
-    bool haveField = false, haveHeader = false;
-    std::vector<int> column;  // per field of a row: -3 frame_time, -2 plate, -1 type, else state index
-    std::vector<Sv> f;
+    std::unique_ptr<MemorySource> finish() {
+        if (!haveHeader_) throw FormatError(P.name + ": no column names and no data (see docs/results-format.md)");
+        if (info_.frameTimes.empty()) throw FormatError(P.name + ": no data rows");
+        closeFrame();
+        validateChainInfo(info_, P.name);
+        return std::make_unique<MemorySource>(std::move(info_), std::move(states_));
+    }
 
-    // Frames: rows of the first one are gathered until it ends (its row count is the plate
-    // count); later ones go straight into `states`, lineOf tracking which plates they listed.
+private:
     struct Row {
         uint64_t plate, type;
         StripState s;
         size_t line;
     };
-    std::vector<Row> first;
-    std::vector<StripState> states;
-    std::vector<size_t> lineOf;
-    size_t frameLine = 0;  // first line of the current frame
-    auto closeFrame = [&] {
-        if (info.frameTimes.empty()) return;
-        const double t = info.frameTimes.back();
-        if (info.frameTimes.size() == 1) {
-            const size_t n = first.size();
-            info.plateType.assign(n, 0);
-            lineOf.assign(n, 0);
-            states.resize(n);
-            const size_t now = P.line;  // messages below name the row's own line
-            for (const Row& r : first) {
-                P.line = r.line;
-                if (r.plate >= n)
-                    P.failAt("plate", "plate " + std::to_string(r.plate) + " out of range: the first frame (time " +
-                                          shortest(t) + ") has " + std::to_string(n) +
-                                          " rows, so plates are numbered 0.." + std::to_string(n - 1));
-                if (lineOf[r.plate])
-                    P.failAt("plate", "plate " + std::to_string(r.plate) + " appears twice in the frame at time " +
-                                          shortest(t) + " (also on line " + std::to_string(lineOf[r.plate]) + ")");
-                lineOf[r.plate] = r.line;
-                info.plateType[r.plate] = uint32_t(r.type);
-                states[r.plate] = r.s;
+
+    // "# plate_type,..." and "# field,..." lines; any other '#' line is a comment.
+    void metaLine(Sv text) {
+        split(text, f_);
+        const bool isType = f_[0] == "plate_type", isField = f_[0] == "field";
+        if (!isType && !isField) return;
+        if (haveHeader_) P.fail(std::string(f_[0]) + " lines must come before the column names");
+        if (isType) return plateType();
+        const char* const legend[] = {"name", "unit"};
+        if (isLegend(f_, legend, 2)) return;
+        if (f_.size() != 3) P.fail("field: expected 3 fields (field,name,unit), got " + std::to_string(f_.size()));
+        if (haveField_) P.fail("a second field line");
+        haveField_ = true;
+        info_.fieldName = std::string(f_[1]);
+        info_.fieldUnit = std::string(f_[2]);
+    }
+
+    void plateType() {
+        if (isLegend(f_, kTypeFields, 7)) return;
+        if (f_.size() != 8)
+            P.fail("plate_type: expected 8 fields (plate_type,name,pitch,length,height,thickness,"
+                   "window_length,window_height), got " + std::to_string(f_.size()));
+        PlateType t;
+        t.name = std::string(f_[1]);
+        double* g[] = {&t.pitch, &t.length, &t.height, &t.thickness, &t.windowLength, &t.windowHeight};
+        for (int i = 0; i < 6; ++i) *g[i] = P.number(f_[i + 2], kTypeFields[i + 1]);
+        // The geometry rules with this line in the message: this type alone, so that n type
+        // lines cost n checks, not n^2 / 2.
+        ChainInfo check;
+        check.types = {t};
+        check.plateType = {0};
+        check.frameTimes = {0};
+        try {
+            validateChainInfo(check, P.where());
+        } catch (const FormatError& e) {  // it says "plate type 0": this one's index
+            std::string m = e.what();
+            const std::string zero = "plate type 0";
+            if (const size_t at = m.find(zero, P.where().size()); at != std::string::npos)
+                m.replace(at, zero.size(), "plate type " + std::to_string(info_.types.size()));
+            throw FormatError(m);
+        }
+        info_.types.push_back(std::move(t));
+    }
+
+    void header() {
+        haveHeader_ = true;
+        if (info_.types.empty()) P.fail("no '# plate_type,...' line before the column names (see docs/results-format.md)");
+        column_.assign(f_.size(), 0);
+        int stateColumn[kStateCount];
+        std::fill(std::begin(stateColumn), std::end(stateColumn), -1);
+        int fixed[3] = {-1, -1, -1};
+        const char* const fixedNames[3] = {"frame_time", "plate", "type"};
+        for (size_t i = 0; i < f_.size(); ++i) {
+            int* slot = nullptr;
+            for (int k = 0; k < 3; ++k)
+                if (f_[i] == fixedNames[k]) slot = &fixed[k], column_[i] = k - 3;
+            for (int k = 0; k < kStateCount; ++k)
+                if (f_[i] == kStateColumns[k]) slot = &stateColumn[k], column_[i] = k;
+            if (!slot)
+                P.fail("unknown column " + quoted(f_[i]) +
+                       " (columns: frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1, optional f0,g0,f1,g1)");
+            if (*slot >= 0) P.fail("column " + printable(f_[i]) + " appears twice");
+            *slot = int(i);
+        }
+        for (int k = 0; k < 3; ++k)
+            if (fixed[k] < 0) P.fail(std::string("missing column ") + fixedNames[k]);
+        for (int k = 0; k < kFirstOptional; ++k)
+            if (stateColumn[k] < 0) P.fail(std::string("missing column ") + kStateColumns[k]);
+    }
+
+    // One data row: its fields parsed, then placed in its frame.
+    void row() {
+        if (f_.size() != column_.size())
+            P.fail("expected " + std::to_string(column_.size()) + " fields, got " + std::to_string(f_.size()));
+        double time = 0;
+        uint64_t plate = 0, type = 0;
+        StripState s;
+        s.A = s.B = glm::dvec3(0);
+        for (size_t i = 0; i < f_.size(); ++i) {
+            const int c = column_[i];
+            if (c == -3) {
+                time = P.number(f_[i], "frame_time");
+                if (!std::isfinite(time)) P.failAt("frame_time", quoted(f_[i]) + " is not a finite time");
+            } else if (c == -2) {
+                plate = P.index(f_[i], "plate", "a plate index");
+            } else if (c == -1) {
+                type = P.index(f_[i], "type", "a plate type index");
+                if (type >= info_.types.size())
+                    P.failAt("type", "unknown plate type " + std::to_string(type) + " (the plate_type lines define " +
+                                         std::to_string(info_.types.size()) + ")");
+            } else {
+                set(s, c, P.number(f_[i], kStateColumns[c]));
             }
-            first.clear();
-            P.line = now;
+        }
+        place(time, plate, type, s);
+    }
+
+    void place(double time, uint64_t plate, uint64_t type, const StripState& s) {
+        std::vector<double>& times = info_.frameTimes;
+        if (times.empty() || time > times.back()) {
+            closeFrame();
+            times.push_back(time);
+            frameLine_ = P.line;
+            if (times.size() > 1) {
+                std::fill(lineOf_.begin(), lineOf_.end(), 0);
+                states_.resize(states_.size() + lineOf_.size());
+            }
+        } else if (time < times.back()) {
+            P.failAt("frame_time", "time " + shortest(time) + " is before the previous frame's " + shortest(times.back()) +
+                                       " (rows are grouped by frame, times increasing)");
+        }
+        if (times.size() == 1) {
+            first_.push_back({plate, type, s, P.line});
             return;
         }
-        for (size_t i = 0; i < lineOf.size(); ++i)
-            if (!lineOf[i])
-                throw FormatError(name + ": line " + std::to_string(frameLine) + ": the frame at time " +
-                                  shortest(t) + " lacks plate " + std::to_string(i) +
-                                  " (every frame must list the plates of the first)");
-    };
+        const size_t n = lineOf_.size();
+        if (plate >= n)
+            P.failAt("plate", "plate " + std::to_string(plate) + " is not in the first frame (plates 0.." +
+                                  std::to_string(n - 1) + ")");
+        if (lineOf_[plate])
+            P.failAt("plate", "plate " + std::to_string(plate) + " appears twice in the frame at time " +
+                                  shortest(time) + " (also on line " + std::to_string(lineOf_[plate]) + ")");
+        if (type != info_.plateType[plate])
+            P.failAt("type", "plate " + std::to_string(plate) + " has type " + std::to_string(type) + " here but " +
+                                 std::to_string(info_.plateType[plate]) + " in the first frame");
+        lineOf_[plate] = P.line;
+        states_[states_.size() - n + plate] = s;
+    }
 
+    void closeFrame() {
+        if (info_.frameTimes.empty()) return;
+        if (info_.frameTimes.size() == 1) return closeFirstFrame();
+        for (size_t i = 0; i < lineOf_.size(); ++i)
+            if (!lineOf_[i])
+                throw FormatError(P.name + ": line " + std::to_string(frameLine_) + ": the frame at time " +
+                                  shortest(info_.frameTimes.back()) + " lacks plate " + std::to_string(i) +
+                                  " (every frame must list the plates of the first)");
+    }
+
+    // The first frame's rows fix the plate count and every plate's type.
+    void closeFirstFrame() {
+        const double t = info_.frameTimes.back();
+        const size_t n = first_.size();
+        info_.plateType.assign(n, 0);
+        lineOf_.assign(n, 0);
+        states_.resize(n);
+        const size_t now = P.line;  // messages below name the row's own line
+        for (const Row& r : first_) {
+            P.line = r.line;
+            if (r.plate >= n)
+                P.failAt("plate", "plate " + std::to_string(r.plate) + " out of range: the first frame (time " +
+                                      shortest(t) + ") has " + std::to_string(n) + " rows, so plates are numbered 0.." +
+                                      std::to_string(n - 1));
+            if (lineOf_[r.plate])
+                P.failAt("plate", "plate " + std::to_string(r.plate) + " appears twice in the frame at time " +
+                                      shortest(t) + " (also on line " + std::to_string(lineOf_[r.plate]) + ")");
+            lineOf_[r.plate] = r.line;
+            info_.plateType[r.plate] = uint32_t(r.type);
+            states_[r.plate] = r.s;
+        }
+        first_.clear();
+        P.line = now;
+    }
+
+    Parser P;
+    ChainInfo info_;
+    bool haveField_ = false, haveHeader_ = false;
+    std::vector<int> column_;  // per field of a row: -3 frame_time, -2 plate, -1 type, else state index
+    std::vector<Sv> f_;
+    std::vector<Row> first_;
+    std::vector<StripState> states_;
+    std::vector<size_t> lineOf_;
+    size_t frameLine_ = 0;  // first line of the current frame
+};
+
+}  // namespace
+
+std::unique_ptr<MemorySource> readCsvResults(const std::string& path) {
+    std::string text;
+    try {  // never blocks, regular files only, at most kMaxCsvBytes (io/input_file.hpp)
+        text = readTextFile(path, kMaxCsvBytes);
+    } catch (const InputFileError& e) {
+        throw FormatError(e.what());
+    }
+    return parseCsvResults(text, printable(path));
+}
+
+std::unique_ptr<MemorySource> parseCsvResults(const std::string& text, const std::string& name) {
+    CsvReader reader(name);
     size_t pos = 0;
     if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) pos = 3;  // the UTF-8 mark spreadsheets write
     while (pos < text.size()) {
         size_t eol = text.find('\n', pos);
         if (eol == std::string::npos) eol = text.size();
-        Sv line(text.data() + pos, eol - pos);
+        reader.line(Sv(text.data() + pos, eol - pos));
         pos = eol + 1;
-        ++P.line;
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        line = trim(line);
-        if (line.empty()) continue;
-
-        if (line.front() == '#') {
-            split(line.substr(1), f);
-            const bool isType = f[0] == "plate_type", isField = f[0] == "field";
-            if (!isType && !isField) continue;  // a comment
-            if (haveHeader) P.fail(std::string(f[0]) + " lines must come before the column names");
-            if (isType) {
-                if (isLegend(f, kTypeFields, 7)) continue;
-                if (f.size() != 8)
-                    P.fail("plate_type: expected 8 fields (plate_type,name,pitch,length,height,thickness,"
-                           "window_length,window_height), got " + std::to_string(f.size()));
-                PlateType t;
-                t.name = std::string(f[1]);
-                double* g[] = {&t.pitch, &t.length, &t.height, &t.thickness, &t.windowLength, &t.windowHeight};
-                for (int i = 0; i < 6; ++i) *g[i] = P.number(f[i + 2], kTypeFields[i + 1]);
-                info.types.push_back(t);
-                ChainInfo check;  // the geometry rules, with this line in the message
-                check.types = info.types;
-                check.plateType = {0};
-                check.frameTimes = {0};
-                validateChainInfo(check, P.where());
-            } else {
-                const char* const legend[] = {"name", "unit"};
-                if (isLegend(f, legend, 2)) continue;
-                if (f.size() != 3) P.fail("field: expected 3 fields (field,name,unit), got " + std::to_string(f.size()));
-                if (haveField) P.fail("a second field line");
-                haveField = true;
-                info.fieldName = std::string(f[1]);
-                info.fieldUnit = std::string(f[2]);
-            }
-            continue;
-        }
-
-        split(line, f);
-        if (!haveHeader) {
-            haveHeader = true;
-            if (info.types.empty())
-                P.fail("no '# plate_type,...' line before the column names (see docs/results-format.md)");
-            column.assign(f.size(), 0);
-            int stateColumn[kStateCount];
-            std::fill(std::begin(stateColumn), std::end(stateColumn), -1);
-            int fixed[3] = {-1, -1, -1};
-            const char* const fixedNames[3] = {"frame_time", "plate", "type"};
-            for (size_t i = 0; i < f.size(); ++i) {
-                int* slot = nullptr;
-                for (int k = 0; k < 3; ++k)
-                    if (f[i] == fixedNames[k]) slot = &fixed[k], column[i] = k - 3;
-                for (int k = 0; k < kStateCount; ++k)
-                    if (f[i] == kStateColumns[k]) slot = &stateColumn[k], column[i] = k;
-                if (!slot)
-                    P.fail("unknown column " + quoted(f[i]) +
-                           " (columns: frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1, optional f0,g0,f1,g1)");
-                if (*slot >= 0) P.fail("column " + std::string(f[i]) + " appears twice");
-                *slot = int(i);
-            }
-            for (int k = 0; k < 3; ++k)
-                if (fixed[k] < 0) P.fail(std::string("missing column ") + fixedNames[k]);
-            for (int k = 0; k < kFirstOptional; ++k)
-                if (stateColumn[k] < 0) P.fail(std::string("missing column ") + kStateColumns[k]);
-            continue;
-        }
-
-        if (f.size() != column.size())
-            P.fail("expected " + std::to_string(column.size()) + " fields, got " + std::to_string(f.size()));
-        double time = 0;
-        uint64_t plate = 0, type = 0;
-        StripState s;
-        s.A = s.B = glm::dvec3(0);
-        for (size_t i = 0; i < f.size(); ++i) {
-            const int c = column[i];
-            if (c == -3) {
-                time = P.number(f[i], "frame_time");
-                if (!std::isfinite(time)) P.failAt("frame_time", quoted(f[i]) + " is not a finite time");
-            } else if (c == -2) {
-                plate = P.index(f[i], "plate", "a plate index");
-            } else if (c == -1) {
-                type = P.index(f[i], "type", "a plate type index");
-                if (type >= info.types.size())
-                    P.failAt("type", "unknown plate type " + std::to_string(type) + " (the plate_type lines define " +
-                                         std::to_string(info.types.size()) + ")");
-            } else {
-                set(s, c, P.number(f[i], kStateColumns[c]));
-            }
-        }
-
-        if (info.frameTimes.empty() || time > info.frameTimes.back()) {
-            closeFrame();
-            info.frameTimes.push_back(time);
-            frameLine = P.line;
-            if (info.frameTimes.size() > 1) {
-                std::fill(lineOf.begin(), lineOf.end(), 0);
-                states.resize(states.size() + lineOf.size());
-            }
-        } else if (time < info.frameTimes.back()) {
-            P.failAt("frame_time", "time " + shortest(time) + " is before the previous frame's " +
-                                       shortest(info.frameTimes.back()) +
-                                       " (rows are grouped by frame, times increasing)");
-        }
-        if (info.frameTimes.size() == 1) {
-            first.push_back({plate, type, s, P.line});
-            continue;
-        }
-        const size_t n = lineOf.size();
-        if (plate >= n)
-            P.failAt("plate", "plate " + std::to_string(plate) + " is not in the first frame (plates 0.." +
-                                  std::to_string(n - 1) + ")");
-        if (lineOf[plate])
-            P.failAt("plate", "plate " + std::to_string(plate) + " appears twice in the frame at time " +
-                                  shortest(time) + " (also on line " + std::to_string(lineOf[plate]) + ")");
-        if (type != info.plateType[plate])
-            P.failAt("type", "plate " + std::to_string(plate) + " has type " + std::to_string(type) + " here but " +
-                                 std::to_string(info.plateType[plate]) + " in the first frame");
-        lineOf[plate] = P.line;
-        states[states.size() - n + plate] = s;
     }
-    if (!haveHeader) throw FormatError(name + ": no column names and no data (see docs/results-format.md)");
-    if (info.frameTimes.empty()) throw FormatError(name + ": no data rows");
-    closeFrame();
-    validateChainInfo(info, name);
-    return std::make_unique<MemorySource>(std::move(info), std::move(states));
+    return reader.finish();
 }
 
 bool hasExtension(const std::string& path, const std::string& ext) {
@@ -313,12 +349,12 @@ std::unique_ptr<FrameSource> openResults(const std::string& path) {
 }
 
 void writeCsvResults(const std::string& path, FrameSource& source,
-                     const std::function<void(size_t done, size_t total)>& progress) {
+                     const std::function<void(size_t done, size_t total)>& progress, const OutputOptions& options) {
     const ChainInfo& info = source.info();
     validateChainInfo(info, path);
     auto writable = [&](const std::string& s, const std::string& what) {
         if (s.find(',') != std::string::npos || trim(s).size() != s.size())
-            throw FormatError(path + ": " + what + " '" + s +
+            throw FormatError(printable(path) + ": " + what + " '" + printable(s) +
                               "' cannot be written to CSV (a comma or surrounding spaces)");
     };
     writable(info.fieldName, "field name");
@@ -353,7 +389,7 @@ void writeCsvResults(const std::string& path, FrameSource& source,
             put(b);
             if (progress) progress(k + 1, info.frameCount());
         }
-    });
+    }, options);
 }
 
 }  // namespace stripview

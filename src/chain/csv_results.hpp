@@ -19,10 +19,12 @@
 #include <string>
 
 #include "chain/memory_source.hpp"
+#include "io/output_file.hpp"
 
 namespace stripview {
 
-// Reads and checks a whole CSV file. Throws FormatError (also when it cannot be read).
+// Reads and checks a whole CSV file, at most kMaxCsvBytes (io/input_file.hpp). Throws
+// FormatError (also when it cannot be read, or is not a regular file).
 std::unique_ptr<MemorySource> readCsvResults(const std::string& path);
 // The same over text already in memory; `name` leads every message.
 std::unique_ptr<MemorySource> parseCsvResults(const std::string& text, const std::string& name);
@@ -37,6 +39,7 @@ bool hasExtension(const std::string& path, const std::string& ext);
 // back to the same double. All or nothing, as writeResults. Throws FormatError when a type
 // name cannot be written (a comma, surrounding spaces) or the source breaks validateChainInfo.
 void writeCsvResults(const std::string& path, FrameSource& source,
-                     const std::function<void(size_t done, size_t total)>& progress = {});
+                     const std::function<void(size_t done, size_t total)>& progress = {},
+                     const OutputOptions& options = {});
 
 }  // namespace stripview

@@ -1,5 +1,7 @@
 #include "chain/mesh_export.hpp"
 
+#include "io/text.hpp"
+
 #include <charconv>
 #include <cstring>
 #include <limits>
@@ -115,9 +117,11 @@ std::string oneLine(const std::string& s) {
     return r;
 }
 
+// Names come from files and the command line: bytes that are not printable UTF-8 (which XML
+// 1.0 may not hold) are escaped to \xNN text first (io/text.hpp), then the XML specials.
 std::string xmlEscape(const std::string& s) {
     std::string r;
-    for (char c : oneLine(s)) switch (c) {
+    for (char c : printable(s, s.size())) switch (c) {
             case '&': r += "&amp;"; break;
             case '<': r += "&lt;"; break;
             case '>': r += "&gt;"; break;
@@ -130,7 +134,7 @@ std::string xmlEscape(const std::string& s) {
 
 // XML comments may not hold "--".
 std::string xmlComment(const std::string& s) {
-    std::string r = oneLine(s);
+    std::string r = printable(s, s.size());
     for (size_t i = r.find("--"); i != std::string::npos; i = r.find("--", i)) r[i + 1] = ' ';
     return r;
 }
@@ -207,7 +211,7 @@ DeformedMesh deformPlates(const ChainInfo& info, const std::vector<Mesh>& typeMe
     for (size_t i = 0; i < states.size(); ++i) {
         if (info.plateType[i] >= typeMeshes.size())
             throw std::invalid_argument("deformPlates: plate " + std::to_string(i) + " has no plate type");
-        if (!isFinite(states[i])) continue;
+        if (!isDrawable(states[i])) continue;
         vertices += typeMeshes[info.plateType[i]].vertexCount();
         indices += typeMeshes[info.plateType[i]].indices.size();
     }
@@ -221,7 +225,7 @@ DeformedMesh deformPlates(const ChainInfo& info, const std::vector<Mesh>& typeMe
     m.plate.reserve(vertices);
     m.triangles.reserve(indices);
     for (size_t i = 0; i < states.size(); ++i) {
-        if (isFinite(states[i])) {
+        if (isDrawable(states[i])) {
             const Mesh& mesh = typeMeshes[info.plateType[i]];
             const double l = info.types[info.plateType[i]].pitch;
             const StripFrame<double> f = prepareStrip(states[i], l, zoom);
@@ -368,14 +372,14 @@ void writePvd(const std::vector<PvdEntry>& entries, const PutBytes& put) {
 }
 
 void exportMesh(const std::string& path, MeshFormat format, const DeformedMesh& mesh, const MeshExportMeta& meta,
-                VtpEncoding encoding) {
+                VtpEncoding encoding, const OutputOptions& options) {
     writeAtomically(path, [&](const PutBytes& put) {
         switch (format) {
             case MeshFormat::Ply: writePly(mesh, meta, put); break;
             case MeshFormat::Obj: writeObj(mesh, meta, put); break;
             case MeshFormat::Vtp: writeVtp(mesh, meta, put, encoding); break;
         }
-    });
+    }, options);
 }
 
 }  // namespace stripview

@@ -104,6 +104,6 @@ void writePvd(const std::vector<PvdEntry>& entries, const PutBytes& put);
 
 // The writer for `format` into path, through writeAtomically: a failure leaves no partial file.
 void exportMesh(const std::string& path, MeshFormat format, const DeformedMesh& mesh, const MeshExportMeta& meta,
-                VtpEncoding encoding = VtpEncoding::Base64);
+                VtpEncoding encoding = VtpEncoding::Base64, const OutputOptions& options = {});
 
 }  // namespace stripview

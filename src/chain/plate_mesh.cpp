@@ -1,6 +1,7 @@
 #include "chain/plate_mesh.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <iterator>
 #include <set>
@@ -201,27 +202,37 @@ PlateMeshOptions tessellation(std::string_view name) {
                                 "' (coarse, default, fine)");
 }
 
-PlateOutline plateOutline(const PlateType& t) {
-    auto fail = [&](const std::string& what) {
-        throw std::invalid_argument("PlateType '" + t.name + "': " + what);
-    };
-    const std::pair<const char*, double> lengths[] = {
-        {"pitch", t.pitch},   {"length", t.length},         {"height", t.height},
-        {"thickness", t.thickness}, {"windowLength", t.windowLength}, {"windowHeight", t.windowHeight}};
-    for (const auto& [name, v] : lengths)
-        if (!std::isfinite(v) || v <= 0) fail(std::string(name) + " must be > 0, got " + number(v));
-    if (!(t.length > t.windowLength))
-        fail("length (" + number(t.length) + ") must exceed windowLength (" + number(t.windowLength) + ")");
-    if (!(t.height > t.windowHeight))
-        fail("height (" + number(t.height) + ") must exceed windowHeight (" + number(t.windowHeight) + ")");
-    if (t.windowLength < t.windowHeight)
-        fail("windowLength (" + number(t.windowLength) + ") must be at least windowHeight (" +
-             number(t.windowHeight) + ")");
-    if (t.pitch > t.windowLength || t.pitch < t.windowLength - t.windowHeight)
-        fail("pitch (" + number(t.pitch) + ") must lie within [windowLength - windowHeight, windowLength] = [" +
-             number(t.windowLength - t.windowHeight) + ", " + number(t.windowLength) +
-             "]: the pins bear on the window's end contour");
+namespace {
 
+std::string num9(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    return buf;
+}
+
+// The outline of a type validatePlateType accepted, with its last rule (the ligament).
+PlateOutline outlineOf(const PlateType& t) {
+    auto need = [](bool ok, const std::string& rule) {
+        if (!ok) throw std::invalid_argument(rule);
+    };
+    const std::pair<const char*, double> fields[] = {
+        {"pitch", t.pitch},   {"length", t.length},       {"height", t.height},
+        {"thickness", t.thickness}, {"window_length", t.windowLength}, {"window_height", t.windowHeight}};
+    for (const auto& [name, v] : fields) need(std::isfinite(v), std::string(name) + " is " + num9(v));
+    need(t.pitch > 0, "pitch is " + num9(t.pitch) + ", must be > 0");
+    need(t.length >= t.pitch, "length " + num9(t.length) + " is shorter than the pitch " + num9(t.pitch));
+    need(t.height > 0, "height is " + num9(t.height) + ", must be > 0");
+    need(t.thickness > 0, "thickness is " + num9(t.thickness) + ", must be > 0");
+    need(t.windowLength > 0 && t.windowLength < t.length,
+         "window_length " + num9(t.windowLength) + " must be > 0 and < length " + num9(t.length));
+    need(t.windowHeight > 0 && t.windowHeight < t.height,
+         "window_height " + num9(t.windowHeight) + " must be > 0 and < height " + num9(t.height));
+    need(t.windowLength >= t.windowHeight, "window_length " + num9(t.windowLength) +
+                                               " must be at least window_height " + num9(t.windowHeight));
+    need(t.pitch <= t.windowLength && t.pitch >= t.windowLength - t.windowHeight,
+         "pitch " + num9(t.pitch) + " must lie within [window_length - window_height, window_length] = [" +
+             num9(t.windowLength - t.windowHeight) + ", " + num9(t.windowLength) +
+             "]: the pins bear on the window's end contour");
     PlateOutline o;
     o.halfLength = t.length / 2;
     o.halfHeight = t.height / 2;
@@ -239,11 +250,23 @@ PlateOutline plateOutline(const PlateType& t) {
     for (int i = 0; i <= n; ++i) {
         const double x = o.windowHalfLength * i / n;
         if (!(outerTop(o, x) > windowTop(o, x)))
-            fail("the window (windowLength " + number(t.windowLength) + " x windowHeight " +
-                 number(t.windowHeight) + ") does not fit inside the outer contour (length " +
-                 number(t.length) + " x height " + number(t.height) + ")");
+            throw std::invalid_argument("the window (window_length " + num9(t.windowLength) + " x window_height " +
+                                        num9(t.windowHeight) + ") does not fit inside the outer contour (length " +
+                                        num9(t.length) + " x height " + num9(t.height) + ")");
     }
     return o;
+}
+
+}  // namespace
+
+void validatePlateType(const PlateType& t) { (void)outlineOf(t); }
+
+PlateOutline plateOutline(const PlateType& t) {
+    try {
+        return outlineOf(t);
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("PlateType '" + t.name + "': " + e.what());
+    }
 }
 
 Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options) {

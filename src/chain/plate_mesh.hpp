@@ -74,6 +74,12 @@ struct PlateOutline {
 };
 PlateOutline plateOutline(const PlateType& type);
 
+// The one validation of a plate type, the rules above, used by the mesh generator and by every
+// reader (validateChainInfo): throws std::invalid_argument naming the field in the file's words
+// ("window_length 0.5 must be > 0 and < length 0.0137"). plateOutline and makePlateMesh prefix
+// "PlateType '<name>': ".
+void validatePlateType(const PlateType& type);
+
 // The plate mesh of the file comment. Throws std::invalid_argument naming a bad PlateType field
 // or option.
 Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options = {});

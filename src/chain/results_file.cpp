@@ -10,6 +10,15 @@
 #include <cstdio>
 #include <cstring>
 
+#include <algorithm>
+#include <iterator>
+
+#include "chain/plate_mesh.hpp"
+#include "core/limits.hpp"
+#include "io/input_file.hpp"
+#include "io/output_file.hpp"
+#include "io/text.hpp"
+
 namespace stripview {
 
 namespace {
@@ -123,6 +132,8 @@ void checkString(const std::string& s, const std::string& what, const std::strin
     for (unsigned char c : s)
         if (c < 0x20 || c == 0x7f)  // would break the one-line messages and the CSV form
             throw FormatError(source + ": " + what + " contains a control character");
+    if (!isValidUtf8(s))  // the .vtp and the messages must stay well-formed text
+        throw FormatError(source + ": " + what + " is not valid UTF-8 (" + printable(s, 40) + ")");
 }
 
 float toF32(double v, size_t frame, size_t plate, const char* field, const std::string& path) {
@@ -145,14 +156,30 @@ struct Fd {
 
 }  // namespace
 
+namespace {
+
+// The bound of state value k (kStateFields order): positions, then angles and slopes, then fields.
+double boundOf(int k) {
+    return k < 6 ? limits::kMaxCoordinate : k < 10 ? limits::kMaxAngle : limits::kMaxField;
+}
+
+}  // namespace
+
+bool isDrawable(const StripState& s) {
+    double v[14];
+    stateValues(s, v);
+    for (int k = 0; k < 14; ++k)
+        if (!(std::fabs(v[k]) <= boundOf(k))) return false;  // NaN fails too
+    return true;
+}
+
 std::vector<PlateIssue> findInvalidPlates(const std::vector<StripState>& states) {
     std::vector<PlateIssue> issues;
     for (size_t i = 0; i < states.size(); ++i) {
-        if (isFinite(states[i])) continue;
         double v[14];
         stateValues(states[i], v);
         for (int k = 0; k < 14; ++k)
-            if (!std::isfinite(v[k])) {
+            if (!(std::fabs(v[k]) <= boundOf(k))) {
                 issues.push_back({uint32_t(i), kStateFields[k], v[k]});
                 break;
             }
@@ -161,9 +188,26 @@ std::vector<PlateIssue> findInvalidPlates(const std::vector<StripState>& states)
 }
 
 std::string describeIssue(const std::string& source, size_t frame, const PlateIssue& issue) {
-    const char* what = std::isnan(issue.value) ? "NaN" : issue.value > 0 ? "Inf" : "-Inf";
+    std::string what = std::isnan(issue.value) ? "NaN" : std::isinf(issue.value) ? (issue.value > 0 ? "Inf" : "-Inf") : "";
+    if (what.empty()) {  // finite but past its bound (core/limits.hpp)
+        char buf[64];
+        const int k = int(std::find_if(std::begin(kStateFields), std::end(kStateFields),
+                                       [&](const char* f) { return f == issue.field; }) - std::begin(kStateFields));
+        std::snprintf(buf, sizeof buf, "%.6g, beyond the bound of %g", issue.value, boundOf(k < 14 ? k : 13));
+        what = buf;
+    }
     return source + ": frame " + std::to_string(frame) + ", plate " + std::to_string(issue.plate) + ": " +
            issue.field + " is " + what;
+}
+
+std::string summarizeIssues(const std::string& source, size_t frame, const std::vector<PlateIssue>& issues,
+                            size_t shown) {
+    if (issues.empty()) return "";
+    std::string line = describeIssue(source, frame, issues.front());
+    for (size_t i = 1; i < issues.size() && i < shown; ++i)
+        line += std::string("; plate ") + std::to_string(issues[i].plate) + ": " + issues[i].field;
+    if (issues.size() > shown) line += " and " + std::to_string(issues.size() - shown) + " more plates";
+    return line;
 }
 
 void validateChainInfo(const ChainInfo& info, const std::string& source) {
@@ -174,24 +218,12 @@ void validateChainInfo(const ChainInfo& info, const std::string& source) {
         const PlateType& p = info.types[t];
         const std::string what = "plate type " + std::to_string(t);
         checkString(p.name, what + " name", source);
-        const std::string where = source + ": " + what + (p.name.empty() ? "" : " (" + p.name + ")") + ": ";
-        const std::pair<const char*, double> fields[] = {
-            {"pitch", p.pitch},          {"length", p.length},
-            {"height", p.height},        {"thickness", p.thickness},
-            {"window_length", p.windowLength}, {"window_height", p.windowHeight}};
-        for (const auto& [n, v] : fields)
-            if (!std::isfinite(v)) throw FormatError(where + n + " is " + num(v));
-        auto need = [&](bool ok, const std::string& rule) {
-            if (!ok) throw FormatError(where + rule);
-        };
-        need(p.pitch > 0, "pitch is " + num(p.pitch) + ", must be > 0");
-        need(p.length >= p.pitch, "length " + num(p.length) + " is shorter than the pitch " + num(p.pitch));
-        need(p.height > 0, "height is " + num(p.height) + ", must be > 0");
-        need(p.thickness > 0, "thickness is " + num(p.thickness) + ", must be > 0");
-        need(p.windowLength >= 0 && p.windowLength < p.length,
-             "window_length " + num(p.windowLength) + " must be >= 0 and < length " + num(p.length));
-        need(p.windowHeight >= 0 && p.windowHeight < p.height,
-             "window_height " + num(p.windowHeight) + " must be >= 0 and < height " + num(p.height));
+        const std::string where = source + ": " + what + (p.name.empty() ? "" : " (" + printable(p.name) + ")") + ": ";
+        try {
+            validatePlateType(p);  // the mesh generator's rules: what reads also renders
+        } catch (const std::invalid_argument& e) {
+            throw FormatError(where + e.what());
+        }
     }
     for (size_t i = 0; i < info.plateType.size(); ++i)
         if (info.plateType[i] >= info.types.size())
@@ -212,12 +244,15 @@ void validateChainInfo(const ChainInfo& info, const std::string& source) {
 }
 
 std::unique_ptr<ResultsFile> ResultsFile::open(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw FormatError(path + ": cannot open: " + std::strerror(errno));
-    auto owner = std::make_shared<Fd>(fd);
-    struct stat st {};
-    if (::fstat(fd, &st) != 0) throw FormatError(path + ": cannot stat: " + std::strerror(errno));
-    if (!S_ISREG(st.st_mode)) throw FormatError(path + ": not a regular file");
+    uint64_t size = 0;
+    std::shared_ptr<Fd> owner;
+    try {  // never blocks, regular files only (io/input_file.hpp)
+        InputFile in = InputFile::open(path);
+        size = in.size();
+        owner = std::make_shared<Fd>(in.release());
+    } catch (const InputFileError& e) {
+        throw FormatError(e.what());
+    }
     ReadAt readAt = [owner, path](uint64_t offset, void* dst, size_t n) -> size_t {
         size_t done = 0;
         while (done < n) {
@@ -230,7 +265,7 @@ std::unique_ptr<ResultsFile> ResultsFile::open(const std::string& path) {
         }
         return done;
     };
-    return open(std::move(readAt), uint64_t(st.st_size), path);
+    return open(std::move(readAt), size, printable(path));
 }
 
 std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std::string name) {
@@ -347,8 +382,15 @@ void readFrameForWriting(FrameSource& source, size_t k, std::vector<StripState>&
                                  " states for frame " + std::to_string(k) + ", expected " + std::to_string(plates));
 }
 
+uint64_t resultsFileBytes(const ChainInfo& info) {
+    uint64_t b = 8 + 4 + 4 + 8 + 8 + 4 + info.fieldName.size() + 4 + info.fieldUnit.size();
+    for (const PlateType& p : info.types) b += 4 + p.name.size() + 6 * 8;
+    b += 4 * uint64_t(info.plateCount()) + 8 * uint64_t(info.frameCount());
+    return b + kStateBytes * uint64_t(info.plateCount()) * uint64_t(info.frameCount());
+}
+
 void writeResults(const std::string& path, FrameSource& source,
-                  const std::function<void(size_t done, size_t total)>& progress) {
+                  const std::function<void(size_t done, size_t total)>& progress, const OutputOptions& options) {
     const ChainInfo& info = source.info();
     validateChainInfo(info, path);
 
@@ -366,6 +408,8 @@ void writeResults(const std::string& path, FrameSource& source,
     putString(b, info.fieldName);
     putString(b, info.fieldUnit);
 
+    checkOutputName(path, options);
+    requireFreeSpace(path, resultsFileBytes(info));  // a run of hours must not end at ENOSPC
     writeAtomically(path, [&](const PutBytes& put) {
         put(b);
         std::vector<StripState> states;
@@ -388,34 +432,14 @@ void writeResults(const std::string& path, FrameSource& source,
             put(b);
             if (progress) progress(k + 1, info.frameCount());
         }
-    });
+    }, options);
 }
 
-void writeAtomically(const std::string& path, const std::function<void(const PutBytes& put)>& produce) {
-    const std::string tmp = path + ".tmp";
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
-    auto fail = [&](const std::string& what) {
-        const std::string reason = std::strerror(errno);
-        if (f) std::fclose(f);
-        f = nullptr;  // the catch below must not close it again
-        std::remove(tmp.c_str());
-        throw std::runtime_error(what + ": " + reason);
-    };
-    try {
-        produce([&](const std::string& bytes) {
-            if (std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size()) fail("cannot write " + tmp);
-        });
-    } catch (...) {
-        if (f) std::fclose(f);
-        std::remove(tmp.c_str());
-        throw;
-    }
-    if (std::fflush(f) != 0 || std::ferror(f)) fail("cannot write " + tmp);
-    const int rc = std::fclose(f);
-    f = nullptr;
-    if (rc != 0) fail("cannot write " + tmp);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename " + tmp + " to " + path);
+void writeAtomically(const std::string& path, const std::function<void(const PutBytes& put)>& produce,
+                     const OutputOptions& options) {
+    OutputFile out = OutputFile::create(path, options);  // removes its temporary if produce throws
+    produce([&](const std::string& bytes) { out.write(bytes); });
+    out.commit();
 }
 
 }  // namespace stripview

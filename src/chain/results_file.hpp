@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "chain/chain.hpp"
+#include "io/output_file.hpp"
 
 namespace stripview {
 
@@ -41,18 +42,26 @@ constexpr uint32_t kResultsVersion = 1;
 constexpr uint64_t kStateBytes = 68;      // one plate in one frame
 constexpr uint32_t kMaxStringBytes = 1024;  // type names, field name and unit
 
-// The first non-finite number of one plate's state in a frame.
+// The first number of one plate's state in a frame that is NaN, Inf, or past its bound
+// (core/limits.hpp: |A|, |B| <= 1e6 m, angles and slopes <= 1e6, fields <= 1e30). Such a plate
+// is not drawn, exported, fitted into the camera or counted by the auto zoom.
 struct PlateIssue {
     uint32_t plate;
     const char* field;  // "A.x", "phi1", ... (a static string)
-    double value;       // NaN or +-Inf
+    double value;       // NaN, +-Inf, or a finite value past its bound
 };
 
-// Plates of `states` with a NaN or Inf, in plate order, one entry per plate.
+// True when every number of the state is finite and within its bound.
+bool isDrawable(const StripState& state);
+
+// Plates of `states` that are not drawable, in plate order, one entry per plate.
 std::vector<PlateIssue> findInvalidPlates(const std::vector<StripState>& states);
 
-// "chain.svr: frame 12, plate 403: phi1 is NaN".
+// "chain.svr: frame 12, plate 403: phi1 is NaN", "...: A.x is 1e+308, beyond the bound of 1e+06".
 std::string describeIssue(const std::string& source, size_t frame, const PlateIssue& issue);
+// One line for many: the first described, the next few named, then "and N more plates".
+std::string summarizeIssues(const std::string& source, size_t frame, const std::vector<PlateIssue>& issues,
+                            size_t shown = 3);
 
 // Checks what every source must satisfy and throws FormatError("<source>: ...") otherwise:
 // at least one type, plate and frame; plate geometry (finite, pitch > 0, pitch <= length,
@@ -98,19 +107,24 @@ private:
 void readFrameForWriting(FrameSource& source, size_t k, std::vector<StripState>& states,
                          const std::string& destination);
 
-// Writes every frame of `source` to `path`: first to path + ".tmp", renamed over `path` only
-// when all of it is written, so a failure never leaves a partial file. Non-finite states are
-// written as they are. Throws FormatError when the source breaks validateChainInfo or a finite
-// number does not fit a float32 field, std::runtime_error naming the path on I/O errors.
-// progress(done, total) is called after each frame.
-void writeResults(const std::string& path, FrameSource& source,
-                  const std::function<void(size_t done, size_t total)>& progress = {});
+// The exact size writeResults gives `info` (header and every frame).
+uint64_t resultsFileBytes(const ChainInfo& info);
 
-// The all-or-nothing output both writers use: produce(put) writes through put(bytes) into
-// path + ".tmp", which is renamed over path when produce returns. If produce or any write
-// throws, the temporary is removed and the exception passes on; I/O errors throw
-// std::runtime_error naming the path.
+// Writes every frame of `source` to `path` through writeAtomically, so a failure never leaves
+// a partial file. Non-finite states are written as they are. Checks the output name and the
+// free space (resultsFileBytes) before reading a frame. Throws FormatError when the source
+// breaks validateChainInfo or a finite number does not fit a float32 field, OutputError naming
+// the path on I/O errors. progress(done, total) is called after each frame.
+void writeResults(const std::string& path, FrameSource& source,
+                  const std::function<void(size_t done, size_t total)>& progress = {},
+                  const OutputOptions& options = {});
+
+// The all-or-nothing output every writer uses (io/output_file.hpp): produce(put) writes
+// through put(bytes) into a unique temporary beside path, renamed over path when produce
+// returns. If produce or any write throws, the temporary is removed and the exception passes
+// on; I/O errors throw OutputError naming the path.
 using PutBytes = std::function<void(const std::string& bytes)>;
-void writeAtomically(const std::string& path, const std::function<void(const PutBytes& put)>& produce);
+void writeAtomically(const std::string& path, const std::function<void(const PutBytes& put)>& produce,
+                     const OutputOptions& options = {});
 
 }  // namespace stripview

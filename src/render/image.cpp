@@ -1,5 +1,7 @@
 #include "render/image.hpp"
 
+#include "io/output_file.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -58,22 +60,26 @@ Image makeImage(int width, int height, uint8_t r, uint8_t g, uint8_t b, uint8_t 
     return img;
 }
 
-void writePng(const Image& image, const std::string& path) {
+std::vector<uint8_t> encodePng(const Image& image) {
+    checkImage(image, "encodePng");
+    std::vector<uint8_t> bytes;
+    const auto append = [](void* context, void* data, int size) {
+        auto* out = static_cast<std::vector<uint8_t>*>(context);
+        const auto* p = static_cast<const uint8_t*>(data);
+        out->insert(out->end(), p, p + size);
+    };
+    if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 4, image.rgba.data(), image.width * 4))
+        throw ImageError("encodePng: stb could not encode a " + std::to_string(image.width) + "x" +
+                         std::to_string(image.height) + " image");
+    return bytes;
+}
+
+void writePng(const Image& image, const std::string& path, const OutputOptions& options) {
     checkImage(image, ("writePng " + path).c_str());
-    const std::string tmp = path + ".tmp";
-    errno = 0;
-    if (!stbi_write_png(tmp.c_str(), image.width, image.height, 4, image.rgba.data(),
-                        image.width * 4)) {
-        const int e = errno;
-        std::remove(tmp.c_str());  // stb may have written part of it
-        throw ImageError("writePng: cannot write " + tmp +
-                         (e ? std::string(": ") + std::strerror(e) : std::string()));
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const int e = errno;
-        std::remove(tmp.c_str());
-        throw ImageError("writePng: cannot rename " + tmp + " to " + path + ": " +
-                         std::strerror(e));
+    try {
+        writeFileAtomically(path, encodePng(image), options);
+    } catch (const OutputError& e) {
+        throw ImageError(e.what());
     }
 }
 

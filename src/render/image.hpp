@@ -2,7 +2,8 @@
 //
 // How to use:
 //   Image img = target.readPixels();            // top-down rows, 4 bytes per pixel
-//   writePng(img, "out/strip.png");             // via out/strip.png.tmp + rename
+//   std::vector<uint8_t> png = encodePng(img);  // the PNG bytes, in memory
+//   writePng(img, "out/strip.png");             // encodePng + writeFileAtomically
 //   Image expected = readPng("tests/golden/strip.png");
 //   ImageDiff d = compareImages(expected, img, 2);   // a pixel differs if a channel is off by > 2
 //   EXPECT_LE(d.differingPixels, 10);            // outlier budget
@@ -16,6 +17,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "io/output_file.hpp"
 
 namespace stripview {
 
@@ -42,9 +45,12 @@ inline const uint8_t* pixelAt(const Image& img, int x, int y) {
                               static_cast<size_t>(x)) * 4;
 }
 
-// Writes path + ".tmp", then renames it to path, so a failure never leaves a half-written
-// `path` (nor the .tmp). Throws ImageError with the path.
-void writePng(const Image& image, const std::string& path);
+// The image as PNG file bytes. Throws ImageError for an invalid Image.
+std::vector<uint8_t> encodePng(const Image& image);
+// encodePng through the one write path (io/output_file.hpp): a unique temporary beside path,
+// every write checked, renamed over path; "-" is standard output when options allow it.
+// Throws ImageError for an invalid Image, or naming the path when it cannot be written.
+void writePng(const Image& image, const std::string& path, const OutputOptions& options = {});
 // Any PNG, converted to RGBA8. Throws ImageError with the path and stb's reason.
 Image readPng(const std::string& path);
 

@@ -481,12 +481,12 @@ TEST(PlateMesh, BadParametersThrowNamingTheParameter) {
         EXPECT_THROW_NAMING(makePlateMesh(with([&](PlateType& t) { t.height = bad; })), "': height");
         EXPECT_THROW_NAMING(makePlateMesh(with([&](PlateType& t) { t.thickness = bad; })), "': thickness");
         EXPECT_THROW_NAMING(makePlateMesh(with([&](PlateType& t) { t.windowLength = bad; })),
-                            "': windowLength");
+                            "': window_length");
         EXPECT_THROW_NAMING(makePlateMesh(with([&](PlateType& t) { t.windowHeight = bad; })),
-                            "': windowHeight");
+                            "': window_height");
     }
-    EXPECT_THROW_NAMING(makePlateMesh(with([](PlateType& t) { t.length = t.windowLength; })), "': length");
-    EXPECT_THROW_NAMING(makePlateMesh(with([](PlateType& t) { t.height = t.windowHeight; })), "': height");
+    EXPECT_THROW_NAMING(makePlateMesh(with([](PlateType& t) { t.length = t.windowLength; })), "': window_length");
+    EXPECT_THROW_NAMING(makePlateMesh(with([](PlateType& t) { t.height = t.windowHeight; })), "': window_height");
     EXPECT_THROW_NAMING(makePlateMesh(with([](PlateType& t) { t.pitch = t.windowLength * 1.01; })), "': pitch");
     EXPECT_THROW_NAMING(makePlateMesh(with([](PlateType& t) {
                             t.pitch = (t.windowLength - t.windowHeight) * 0.99;
@@ -496,9 +496,9 @@ TEST(PlateMesh, BadParametersThrowNamingTheParameter) {
                             t.windowLength = 0.0025;  // shorter than high
                             t.pitch = 0.0025;
                         })),
-                        "': windowLength");
+                        "': window_length");
     // Taller window than the waisted plate leaves room for.
-    EXPECT_THROW_NAMING(makePlateMesh(with([](PlateType& t) { t.windowHeight = 0.0057; })), "windowHeight");
+    EXPECT_THROW_NAMING(makePlateMesh(with([](PlateType& t) { t.windowHeight = 0.0057; })), "window_height");
     EXPECT_THROW_NAMING(makePlateMesh(plate87(), {0, 12}), "segmentsAlong");
     EXPECT_THROW_NAMING(makePlateMesh(plate87(), {48, 0}), "arcSegments");
     // The edges of the valid pitch range are valid.
