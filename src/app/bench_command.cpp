@@ -51,6 +51,7 @@
 #include "chain/demo_chain.hpp"
 #include "chain/memory_source.hpp"
 #include "io/json_input.hpp"
+#include "io/output_file.hpp"
 #include "platform/context.hpp"
 #include "render/render_target.hpp"
 
@@ -629,9 +630,9 @@ int runBench(BenchArgs a) {
         const double runS = secondsSince(runStart);
         const std::string context = caps.version + " / " + caps.renderer;
         if (!a.markdown.empty()) {
-            std::ofstream md(a.markdown);
+            std::ostringstream md;  // then one checked write (io/output_file.hpp)
             writeMarkdown(md, results, ratios, goals, context, a, runS);
-            if (!md) throw std::runtime_error("--markdown: cannot write " + a.markdown);
+            writeFileAtomically(a.markdown, md.str().data(), md.str().size());
         }
         if (a.json) {
             printTable(std::cerr, results, ratios, goals, context, a, runS);
@@ -639,6 +640,7 @@ int runBench(BenchArgs a) {
         } else {
             printTable(std::cout, results, ratios, goals, context, a, runS);
         }
+        flushStandardOutput();  // `>/dev/full` is a failure, not a silent success
     } catch (const std::exception& e) {  // no GL context, a GL error
         std::cerr << "stripview bench: " << e.what() << "\n";
         return kExitFailure;

@@ -5,13 +5,17 @@
 #include "chain/csv_results.hpp"
 #include "chain/demo_chain.hpp"
 #include "io/json_input.hpp"
+#include "core/limits.hpp"
+#include "io/text.hpp"
 
 namespace stripview::app {
 
 void addChainInputOptions(CLI::App* cmd, ChainInputArgs& a) {
     cmd->add_option("input", a.input, "Results file (.svr, .csv); none: the built-in demo chain");
     auto* frame = cmd->add_option("--frame", a.frame, "Frame index (default: the first)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--time", a.time, "Time in s, interpolated between frames")->excludes(frame);
+    cmd->add_option("--time", a.time, "Time in s, interpolated between frames")
+        ->excludes(frame)
+        ->each([&a](const std::string&) { a.timeGiven = true; });
     cmd->add_option("--zoom", a.zoom, "Deformation zoom factor, or 'auto' (default 100)");
     cmd->add_option("--auto-fraction", a.autoFraction,
                     "Auto zoom shows the largest deformation as this fraction of a pitch (0.1)");
@@ -30,7 +34,8 @@ ZoomChoice parseZoom(const ChainInputArgs& a) {
         char* end = nullptr;
         z.zoom = std::strtod(a.zoom.c_str(), &end);
         if (end == a.zoom.c_str() || *end != '\0' || !std::isfinite(z.zoom) || z.zoom < 0)
-            throw InputError("--zoom: expected a factor >= 0 or 'auto', got '" + a.zoom + "'");
+            throw InputError("--zoom: expected a factor >= 0 or 'auto', got '" + printable(a.zoom, 40) + "'");
+        if (z.zoom > limits::kMaxZoom) throw InputError("--zoom: at most 1e6 (docs/limits.md)");
     }
     if (!(a.autoFraction > 0 && a.autoFraction <= 1)) throw InputError("--auto-fraction: must be in (0, 1]");
     return z;
@@ -58,8 +63,8 @@ double chainTime(const ChainInfo& info, const ChainInputArgs& a) {
                              std::to_string(info.frameCount() - 1));
         return info.frameTimes[size_t(a.frame)];
     }
-    if (!std::isnan(a.time)) {
-        if (!std::isfinite(a.time)) throw InputError("--time: must be finite");
+    if (a.timeGiven || !std::isnan(a.time)) {
+        if (!std::isfinite(a.time)) throw InputError("--time: must be a finite number of seconds");
         return a.time;
     }
     return info.frameTimes.front();

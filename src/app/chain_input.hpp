@@ -18,6 +18,7 @@ struct ChainInputArgs {
     std::string input;  // empty: the demo chain
     int frame = -1;
     double time = NAN;
+    bool timeGiven = false;  // --time was on the command line (so "--time nan" is refused)
     std::string zoom = "100";
     double autoFraction = 0.1;
     std::string mode = "exact", normal = "exact", tessellation = "default";

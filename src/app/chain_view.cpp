@@ -12,7 +12,7 @@ namespace stripview::app {
 FieldRange frameFieldRange(const std::vector<StripState>& states) {
     FieldRange r;
     for (const StripState& s : states)
-        if (isFinite(s)) {
+        if (isDrawable(s)) {
             r.add(s.f0);
             r.add(s.f1);
         }
@@ -37,7 +37,7 @@ double largestDeformation(const ChainInfo& info, const std::vector<StripState>& 
     double d = 0;
     for (size_t i = 0; i < states.size() && i < info.plateType.size(); ++i) {
         const StripState& s = states[i];
-        if (!isFinite(s)) continue;
+        if (!isDrawable(s)) continue;
         const PlateType& t = info.types.at(info.plateType[i]);
         const double L = glm::length(s.B - s.A);
         d = std::max({d, std::abs(L - t.pitch), t.pitch * (std::abs(s.du0) + std::abs(s.du1)) / 4,
@@ -64,9 +64,22 @@ void viewDirection(const std::string& view, glm::dvec3& direction, glm::dvec3& u
 }
 
 std::vector<SceneMesh> plateMeshes(const ChainInfo& info, const std::string& tessellation) {
+    // Only types some plate uses get a real mesh: a file may list thousands it never uses.
+    // The others hold one degenerate triangle, so indices stay the file's and no renderer
+    // refuses an empty mesh; no strip ever draws it.
+    std::vector<uint8_t> used(info.types.size(), 0);
+    for (uint32_t t : info.plateType)
+        if (t < used.size()) used[t] = 1;
+    Mesh placeholder;
+    placeholder.positions.assign(3, glm::vec3(0));
+    placeholder.normals.assign(3, glm::vec3(0, 0, 1));
+    placeholder.texcoords.assign(3, glm::vec2(0));
+    placeholder.indices = {0, 1, 2};
     std::vector<SceneMesh> meshes;
+    meshes.reserve(info.types.size());
     const PlateMeshOptions options = stripview::tessellation(tessellation);
-    for (const PlateType& t : info.types) meshes.push_back({makePlateMesh(t, options), t.pitch});
+    for (size_t t = 0; t < info.types.size(); ++t)
+        meshes.push_back({used[t] ? makePlateMesh(info.types[t], options) : placeholder, info.types[t].pitch});
     return meshes;
 }
 
@@ -86,10 +99,11 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
     s.strips.visible.assign(s.strips.states.size(), 1);
     const std::vector<double>& times = info.frameTimes;
     const size_t nearest = size_t(std::lower_bound(times.begin(), times.end(), time) - times.begin());
-    for (const PlateIssue& issue : findInvalidPlates(s.strips.states)) {
-        s.strips.visible[issue.plate] = 0;
-        f.warnings.push_back(describeIssue(sourceName, std::min(nearest, times.size() - 1), issue) + " (skipped)");
-    }
+    const std::vector<PlateIssue> issues = findInvalidPlates(s.strips.states);
+    for (const PlateIssue& issue : issues) s.strips.visible[issue.plate] = 0;
+    if (!issues.empty())  // one line however many: 1000 NaN plates are not 1000 warnings
+        f.warnings.push_back(summarizeIssues(sourceName, std::min(nearest, times.size() - 1), issues) +
+                             (issues.size() > 1 ? " (" + std::to_string(issues.size()) + " plates skipped)" : " (skipped)"));
 
     f.zoom = view.autoZoom ? autoZoomFactor(info, s.strips.states, view.autoFraction) : view.zoom;
     LayerStyle deformed;
@@ -130,7 +144,8 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
                                   s.strips.states.begin() + long(view.focusFirst + view.focusCount));
         part.strips.meshOfStrip.assign(s.strips.meshOfStrip.begin() + long(view.focusFirst),
                                        s.strips.meshOfStrip.begin() + long(view.focusFirst + view.focusCount));
-        part.strips.visible.clear();
+        part.strips.visible.assign(s.strips.visible.begin() + long(view.focusFirst),
+                                   s.strips.visible.begin() + long(view.focusFirst + view.focusCount));
         s.camera.camera = fitCamera(sceneBounds(part), s.camera.direction, s.camera.up, 30,
                                     double(s.width) / s.height);
         s.camera.fit = false;

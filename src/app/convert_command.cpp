@@ -11,6 +11,7 @@
 #include "app/commands.hpp"
 #include "chain/csv_results.hpp"
 #include "chain/results_file.hpp"
+#include "io/text.hpp"
 
 namespace stripview::app {
 
@@ -42,10 +43,11 @@ bool knownForm(const std::string& path) { return hasExtension(path, "svr") || ha
 int runConvert(const std::string& in, const std::string& out) {
     for (const std::string* p : {&in, &out})
         if (!knownForm(*p)) {
-            std::cerr << "stripview convert: " << *p << ": unknown form (the name must end in .svr or .csv)\n";
+            std::cerr << "stripview convert: " << printable(*p) << ": unknown form (the name must end in .svr or .csv)\n";
             return kExitBadInput;
         }
     try {
+        checkOutputName(out);  // before reading a byte
         std::unique_ptr<FrameSource> source = openResults(in);
         CheckedSource checked(*source, in);
         std::error_code ec;
@@ -67,7 +69,7 @@ int runConvert(const std::string& in, const std::string& out) {
             writeResults(out, checked, progress);
         if (checked.invalid)
             std::cerr << "stripview convert: warning: " << checked.invalid
-                      << " plate states are not finite and were written as they are (first: " << checked.first
+                      << " plate states are not finite or past the bounds of docs/limits.md and were written as they are (first: " << checked.first
                       << "); the renderer skips them\n";
         return kExitOk;
     } catch (const FormatError& e) {

@@ -1,13 +1,17 @@
 // `stripview deform`: one JSON document on stdin -> deformed points on stdout.
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <iterator>
-#include <sstream>
 #include <string>
 
 #include "app/commands.hpp"
 #include "core/strip.hpp"
+#include "core/limits.hpp"
+#include "io/input_file.hpp"
 #include "io/json_input.hpp"
+#include "io/output_file.hpp"
 
 namespace stripview::app {
 
@@ -24,15 +28,23 @@ struct DeformRequest {
 
 DeformRequest parseRequest(const Json& doc) {
     if (!doc.is_object()) throw InputError("document: expected an object");
+    requireKnownKeys(doc, {"l", "state", "zoom", "mode", "rigid_ends", "normal", "points", "normals"}, "");
     DeformRequest r;
     r.l = requireNumber(doc, "l", "");
     if (r.l <= 0) throw InputError("l: must be > 0");
+    // 1e-320 would make every ratio to l infinite (docs/limits.md).
+    if (r.l < limits::kMinLength || r.l > limits::kMaxLength) throw InputError("l: must be in 1e-9..1e6 m");
     if (!doc.contains("state")) throw InputError("state: missing");
     r.state = parseStripState(doc.at("state"), "state");
     r.zoom = optionalNumber(doc, "zoom", 1.0, "");
-    if (r.zoom < 0) throw InputError("zoom: must be >= 0");
+    if (r.zoom < 0 || r.zoom > limits::kMaxZoom) throw InputError("zoom: must be >= 0 and at most 1e6");
     r.options = parseDeformOptions(doc, "");
     r.points = requireVec3List(doc, "points", "");
+    for (size_t i = 0; i < r.points.size(); ++i)
+        for (int c = 0; c < 3; ++c)
+            if (std::fabs(r.points[i][c]) > limits::kMaxCoordinate)
+                throw InputError("points[" + std::to_string(i) + "][" + std::to_string(c) +
+                                 "]: beyond the bound of 1e6 m (docs/limits.md)");
     if (doc.contains("normals")) {
         r.hasNormals = true;
         r.normals = requireVec3List(doc, "normals", "");
@@ -58,13 +70,22 @@ void printVec3List(std::string& out, const char* key, const std::vector<glm::dve
     out += "]";
 }
 
+bool finite(const std::vector<glm::dvec3>& v) {
+    for (const glm::dvec3& p : v)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
+    return true;
+}
+
 int runDeform() {
-    const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
     DeformRequest req;
     try {
+        const std::string text = readTextStream(STDIN_FILENO, "stdin", kMaxDeformBytes);
         const Json doc = parseJson(text, "stdin");
         req = parseRequest(doc);
     } catch (const InputError& e) {
+        std::cerr << "stripview deform: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const InputFileError& e) {
         std::cerr << "stripview deform: " << e.what() << "\n";
         return kExitBadInput;
     }
@@ -78,6 +99,16 @@ int runDeform() {
         points.push_back(v.position);
         if (req.hasNormals) normals.push_back(v.normal);
         field.push_back(v.field);
+    }
+
+    // JSON has no Inf or NaN: a state the bounds let through but the kinematics cannot take
+    // (e.g. a huge du with a huge zoom) is refused rather than printed.
+    bool ok = finite(points) && finite(normals);
+    for (double f : field) ok = ok && std::isfinite(f);
+    if (!ok) {
+        std::cerr << "stripview deform: state: the deformed points are not finite (the state, zoom and l "
+                     "together are too large)\n";
+        return kExitBadInput;
     }
 
     // The whole document is built first so that nothing is printed unless all of it is.
@@ -94,7 +125,12 @@ int runDeform() {
         out += buf;
     }
     out += "]}\n";
-    std::fwrite(out.data(), 1, out.size(), stdout);
+    try {
+        writeStandardOutput(out);  // `>/dev/full` is a failure, not a silent success
+    } catch (const OutputError& e) {
+        std::cerr << "stripview deform: " << e.what() << "\n";
+        return kExitFailure;
+    }
     return kExitOk;
 }
 

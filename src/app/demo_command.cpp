@@ -48,7 +48,8 @@ int runDemo(const std::string& out, const DemoParams& params) {
                 if (done == total) std::fprintf(stderr, "\r%*s\r", 30, "");
                 std::fflush(stderr);
             };
-        writeResults(out, *chain, progress);
+        // -o - streams the file to standard output; a file is checked for free space first.
+        writeResults(out, *chain, progress, OutputOptions{true});
         return kExitOk;
     } catch (const std::exception& e) {
         std::cerr << "stripview demo: " << e.what() << "\n";
@@ -62,7 +63,7 @@ CommandRun addDemoCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("demo", "Write the built-in demo chain as a results file (.svr)");
     auto out = std::make_shared<std::string>();
     auto p = std::make_shared<DemoParams>();
-    cmd->add_option("-o,--output", *out, "output results file (.svr); written whole or not at all")->required();
+    cmd->add_option("-o,--output", *out, "output results file (.svr), or - for standard output; written whole or not at all")->required();
     cmd->add_option("--plates", p->plates, "plate count target: sets links to the even number nearest plates/across");
     cmd->add_option("--links", p->links, "links around the chain (even, >= 50)")->capture_default_str();
     cmd->add_option("--across", p->platesAcross, "plates per link across the width")->capture_default_str();

@@ -2,6 +2,7 @@
 // `stripview export [INPUT] --all-frames -o out.pvd`: the deformed chain (CPU core, the same
 // zoom and kinematics options as render) as a mesh for Blender (PLY, OBJ) or ParaView (VTP, or
 // one .vtp per frame and a .pvd collection that plays them). No INPUT: the built-in demo chain.
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -23,6 +24,9 @@
 #include "chain/interpolate.hpp"
 #include "chain/mesh_export.hpp"
 #include "chain/results_file.hpp"
+#include "io/interrupt.hpp"
+#include "io/output_file.hpp"
+#include "io/text.hpp"
 #include "render/colormap.hpp"
 
 namespace stripview::app {
@@ -125,11 +129,13 @@ void colorize(DeformedMesh& m, ColorMap map, const FieldRange& r) {
         m.colors[i] = sampleColorMap(map, float((m.field[i] - r.min) / (r.max - r.min)));
 }
 
+// One line per frame however many plates are skipped.
 void warnInvalid(const std::vector<StripState>& states, const std::string& name, size_t frame, Progress& progress) {
-    for (const PlateIssue& issue : findInvalidPlates(states)) {
-        progress.clear();
-        std::cerr << "stripview export: warning: " << describeIssue(name, frame, issue) << " (skipped)\n";
-    }
+    const std::vector<PlateIssue> issues = findInvalidPlates(states);
+    if (issues.empty()) return;
+    progress.clear();
+    std::cerr << "stripview export: warning: " << summarizeIssues(name, frame, issues)
+              << (issues.size() > 1 ? " (" + std::to_string(issues.size()) + " plates skipped)" : " (skipped)") << "\n";
 }
 
 std::vector<Mesh> typeMeshes(const ChainInfo& info, const std::string& tessellation) {
@@ -163,7 +169,7 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
                                      [&](size_t done, size_t total) { progress(0.9 * double(done) / double(total)); });
     if (p.colors)
         colorize(mesh, p.map, usable(a.range == "frame" ? frameFieldRange(states) : sourceFieldRange(source)));
-    exportMesh(a.output, p.format, mesh, metaFor(info, name, time, zoom), p.encoding);
+    exportMesh(a.output, p.format, mesh, metaFor(info, name, time, zoom), p.encoding, OutputOptions{true});
     progress.clear();
     if (a.verbose)
         std::cerr << "stripview export: wrote " << a.output << ": " << info.plateCount() << " plates, "
@@ -203,6 +209,7 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     const int digits = int(std::to_string(info.frameCount() - 1).size());
     std::vector<PvdEntry> entries;
     std::vector<std::string> staged, renamed;  // ".part" files written so far, frames in place
+    std::vector<RegisteredTemporary> interruptible;  // both kinds, removed by Ctrl-C until the .pvd is in place
     size_t vertices = 0;
     try {
         for (size_t k = 0; k < info.frameCount(); ++k) {
@@ -217,6 +224,12 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
             const std::string part = stem + number + ".part";
             exportMesh(part, MeshFormat::Vtp, mesh, metaFor(info, name, info.frameTimes[k], zoom), p.encoding);
             staged.push_back(part);
+            interruptible.emplace_back(part);
+            if (k == 0) {  // the frames are about the same size: all of them must fit
+                struct stat st {};
+                if (::stat(part.c_str(), &st) == 0)
+                    requireFreeSpace(part, uint64_t(st.st_size) * (info.frameCount() - 1) + (uint64_t(1) << 20));
+            }
             entries.push_back({info.frameTimes[k], stemName + number});
             vertices += mesh.vertexCount();
         }
@@ -225,6 +238,7 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
             if (std::rename(part.c_str(), target.c_str()) != 0)
                 throw std::runtime_error("cannot rename " + part + " to " + target + ": " + std::strerror(errno));
             renamed.push_back(target);
+            interruptible.emplace_back(target);
         }
         writeAtomically(a.output, [&](const PutBytes& put) { writePvd(entries, put); });
     } catch (...) {
@@ -243,9 +257,10 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
 }
 
 int runExport(const ExportArgs& a) {
-    const std::string name = chainInputName(a.chain);
+    const std::string name = printable(chainInputName(a.chain));
     try {
         const Plan plan = planFrom(a);
+        checkOutputName(a.output, OutputOptions{!a.allFrames});  // before any work
         std::unique_ptr<FrameSource> source = openChainInput(a.chain);
         return a.allFrames ? exportAll(a, plan, *source, name) : exportOne(a, plan, *source, name);
     } catch (const InputError& e) {

@@ -1,11 +1,14 @@
 // `stripview gallery -o DIR`: the paper's comparison figures (Fig. 5, 7, 9a-f) as PNGs.
 #include <sys/stat.h>
 
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 
 #include "app/commands.hpp"
 #include "app/gallery_scenes.hpp"
 #include "app/render_scene.hpp"
+#include "io/text.hpp"
 
 namespace stripview::app {
 
@@ -18,8 +21,15 @@ struct GalleryArgs {
 };
 
 int runGallery(const GalleryArgs& a) {
+    // A bad --only is bad input: said before anything, not after an empty directory exists.
+    bool known = a.only.empty();
+    for (const gallery::EmbeddedScene& e : gallery::scenes()) known = known || e.name == a.only;
+    if (!known) {
+        std::cerr << "stripview gallery: --only: no scene named '" << printable(a.only) << "'\n";
+        return kExitBadInput;
+    }
     if (mkdir(a.dir.c_str(), 0755) != 0 && errno != EEXIST) {
-        std::cerr << "stripview gallery: cannot create " << a.dir << "\n";
+        std::cerr << "stripview gallery: cannot create " << printable(a.dir) << ": " << std::strerror(errno) << "\n";
         return kExitFailure;
     }
     RenderSettings s;
@@ -31,18 +41,14 @@ int runGallery(const GalleryArgs& a) {
             const Scene scene = parseScene(parseJson(e.json, e.name + ".json"), e.name + ".json");
             const std::string path = a.dir + "/" + e.name + ".png";
             writePng(renderSceneOffscreen(scene, s), path);
-            std::cerr << "wrote " << path << "\n";
+            std::cerr << "wrote " << printable(path) << "\n";
             ++written;
         } catch (const std::exception& ex) {
             std::cerr << "stripview gallery: " << e.name << ": " << ex.what() << "\n";
             return kExitFailure;
         }
     }
-    if (written == 0) {
-        std::cerr << "stripview gallery: no scene named '" << a.only << "'\n";
-        return kExitBadInput;
-    }
-    return kExitOk;
+    return written > 0 ? kExitOk : kExitFailure;
 }
 
 }  // namespace

@@ -14,6 +14,8 @@
 #include "app/commands.hpp"
 #include "chain/csv_results.hpp"
 #include "chain/results_file.hpp"
+#include "io/output_file.hpp"
+#include "io/text.hpp"
 
 namespace stripview::app {
 
@@ -56,7 +58,7 @@ std::string report(const std::string& path, FrameSource& source, bool progress) 
         const std::vector<PlateIssue> bad = findInvalidPlates(states);
         if (!bad.empty()) {
             if (progress) std::fprintf(stderr, "\r%*s\r", 30, "");
-            throw FormatError(describeIssue(path, k, bad.front()));
+            throw FormatError(describeIssue(printable(path), k, bad.front()));
         }
         for (size_t i = 0; i < states.size(); ++i) {
             const StripState& s = states[i];
@@ -80,13 +82,13 @@ std::string report(const std::string& path, FrameSource& source, bool progress) 
     }
     if (progress) std::fprintf(stderr, "\r%*s\r", 30, "");
 
-    std::string out = path + ": " + (csv ? "stripview results, CSV form" : "stripview results, version 1");
+    std::string out = printable(path) + ": " + (csv ? "stripview results, CSV form" : "stripview results, version 1");
     if (!ec) out += fmt(", %ju bytes", bytes);
     out += "\n";
     out += fmt("plates        %zu\n", info.plateCount());
     out += fmt("frames        %zu, time %.9g .. %.9g s\n", info.frameCount(), info.frameTimes.front(),
                info.frameTimes.back());
-    out += "field         " + info.fieldName + " [" + info.fieldUnit + "]\n";
+    out += "field         " + printable(info.fieldName) + " [" + printable(info.fieldUnit) + "]\n";
     out += fmt("plate types   %zu (lengths in m)\n", info.types.size());
     out += fmt("  %-4s %-12s %10s %10s %10s %10s %10s %10s %8s\n", "#", "name", "pitch", "length", "height",
                "thickness", "window_l", "window_h", "plates");
@@ -95,7 +97,7 @@ std::string report(const std::string& path, FrameSource& source, bool progress) 
     for (size_t t = 0; t < info.types.size(); ++t) {
         const PlateType& p = info.types[t];
         out += fmt("  %-4zu %-12s %10.6g %10.6g %10.6g %10.6g %10.6g %10.6g %8zu\n", t,
-                   p.name.empty() ? "-" : p.name.c_str(), p.pitch, p.length, p.height, p.thickness,
+                   p.name.empty() ? "-" : printable(p.name, 40).c_str(), p.pitch, p.length, p.height, p.thickness,
                    p.windowLength, p.windowHeight, count[t]);
     }
     out += "bounding box of A and B (m)\n";
@@ -118,11 +120,12 @@ int runInfo(const std::string& path) {
         std::error_code ec;
         const bool big = std::filesystem::file_size(path, ec) > kProgressBytes && !ec;
         const std::string out = report(path, *source, big && ::isatty(STDERR_FILENO));
-        std::fwrite(out.data(), 1, out.size(), stdout);
+        writeStandardOutput(out);  // `>/dev/full` is a failure, not a silent success
         return kExitOk;
     } catch (const FormatError& e) {
         std::cerr << "stripview info: " << e.what() << "\n";
         return kExitBadInput;
+
     } catch (const std::exception& e) {
         std::cerr << "stripview info: " << e.what() << "\n";
         return kExitFailure;

@@ -5,6 +5,8 @@
 #include <map>
 
 #include "app/commands.hpp"
+#include "io/interrupt.hpp"
+#include "io/text.hpp"
 
 int main(int argc, char** argv) {
     using namespace stripview::app;
@@ -23,9 +25,15 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int rc = app.exit(e);
-        return rc == 0 ? kExitOk : kExitBadInput;
+        if (e.get_exit_code() == 0) return app.exit(e);  // --help: CLI11 prints it
+        // One line (CLI11 would add a second, its help hint), escaped: argv may hold anything.
+        std::string who = "stripview";
+        for (const CLI::App* sub : app.get_subcommands()) who += " " + sub->get_name();
+        std::cerr << who << ": " << stripview::printable(e.what(), 300) << " (see " << who << " --help)\n";
+        return kExitBadInput;
     }
+    // Ctrl-C or a kill removes the temporary files of the run (io/interrupt.hpp), exit 130/143.
+    stripview::installInterruptCleanup();
     for (CLI::App* sub : app.get_subcommands())
         if (auto it = commands.find(sub->get_name()); it != commands.end()) return it->second();
     return kExitFailure;

@@ -9,6 +9,8 @@
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"
 #include "chain/results_file.hpp"
+#include "io/output_file.hpp"
+#include "io/text.hpp"
 #include "platform/context.hpp"
 
 namespace stripview::app {
@@ -26,6 +28,9 @@ struct RenderArgs {
     double rangeMin = NAN, rangeMax = NAN;
     bool overlay = false, noField = false, noLegend = false;
 };
+
+// `-o -` writes the PNG to standard output (e.g. piped into a viewer).
+constexpr OutputOptions kPngOutput{true};
 
 bool endsWith(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -79,7 +84,7 @@ void printReport(const RenderArgs& a, const RenderReport& r, const Image& image)
               << "batching: " << r.batching << "\n"
               << "deform: " << a.deform << ", strips drawn: " << r.stats.strips << ", draw calls: " << r.stats.drawCalls
               << ", vertices: " << r.stats.vertices << ", bytes sent: " << r.stats.bytesUploaded << "\n"
-              << "wrote " << a.output << " (" << image.width << "x" << image.height << ")\n";
+              << "wrote " << printable(a.output) << " (" << image.width << "x" << image.height << ")\n";
 }
 
 int renderSceneFile(const RenderArgs& a) {
@@ -94,7 +99,7 @@ int renderSceneFile(const RenderArgs& a) {
     if (a.height > 0) scene.height = a.height;
     RenderReport report;
     const Image image = renderSceneOffscreen(scene, settingsFrom(a), &report);
-    writePng(image, a.output);
+    writePng(image, a.output, kPngOutput);
     printReport(a, report, image);
     return kExitOk;
 }
@@ -108,11 +113,11 @@ int renderChain(const RenderArgs& a) {
         const double time = chainTime(info, a.chain);
         FrameCache cache;
         ChainFrame frame = chainFrame(*source, name, time, view, cache, plateMeshes(info, view.tessellation));
-        for (const std::string& w : frame.warnings) std::cerr << "warning: " << w << "\n";
+        for (const std::string& w : frame.warnings) std::cerr << "stripview render: warning: " << w << "\n";
         RenderReport report;
         Image image = renderSceneOffscreen(frame.scene, settingsFrom(a), &report);
         if (!a.noLegend) drawLegend(image, frame.legend);
-        writePng(image, a.output);
+        writePng(image, a.output, kPngOutput);
         printReport(a, report, image);
         if (a.verbose)
             std::cerr << "zoom: " << frame.zoom << ", field range: " << frame.fieldRange.min << " .. "
@@ -132,6 +137,7 @@ int renderChain(const RenderArgs& a) {
 
 int runRender(const RenderArgs& a) {
     try {
+        checkOutputName(a.output, kPngOutput);  // before minutes of rendering
         return endsWith(a.chain.input, ".json") ? renderSceneFile(a) : renderChain(a);
     } catch (const std::exception& e) {  // GL or platform failures, an unwritable output
         std::cerr << "stripview render: " << e.what() << "\n";

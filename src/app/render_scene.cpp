@@ -10,6 +10,8 @@ namespace stripview::app {
 Bounds sceneBounds(const Scene& scene) {
     Bounds b;
     for (size_t i = 0; i < scene.strips.states.size(); ++i) {
+        // Only what is drawn: a skipped (NaN, Inf or absurd) plate must not stretch the fit.
+        if (i < scene.strips.visible.size() && !scene.strips.visible[i]) continue;
         const SceneMesh& m = scene.meshes.at(scene.strips.meshOfStrip[i]);
         const size_t n = m.mesh.vertexCount();
         const size_t step = std::max<size_t>(1, n / 64);

@@ -1,9 +1,11 @@
 #include "app/scene.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <cmath>
 
 #include "chain/plate_mesh.hpp"
+#include "core/limits.hpp"
+#include "io/input_file.hpp"
+#include "io/text.hpp"
 
 namespace stripview::app {
 
@@ -27,6 +29,8 @@ glm::vec4 parseColor(const Json& obj, const char* key, glm::vec4 fallback, const
 
 SceneLayer parseLayer(const Json& obj, const LayerStyle& base, const std::string& path) {
     if (!obj.is_object()) throw InputError(path + ": expected an object");
+    if (!path.empty())  // the top level's keys are checked by parseScene
+        requireKnownKeys(obj, {"shape", "mode", "rigid_ends", "normal", "zoom", "color", "field_colors"}, path);
     SceneLayer layer;
     layer.rest = optionalChoice(obj, "shape", {"deformed", "rest"}, path) == "rest";
     LayerStyle& l = layer.style;
@@ -39,7 +43,8 @@ SceneLayer parseLayer(const Json& obj, const LayerStyle& base, const std::string
         l.kinematics = parseDeformOptions(merged, path);
     }
     l.zoom = optionalNumber(obj, "zoom", base.zoom, path);
-    if (l.zoom < 0) throw InputError((path.empty() ? "" : path + ".") + "zoom: must be >= 0");
+    if (l.zoom < 0 || l.zoom > limits::kMaxZoom)
+        throw InputError((path.empty() ? "" : path + ".") + "zoom: must be >= 0 and at most 1e6");
     l.color = parseColor(obj, "color", base.color, path);
     l.fieldColors = optionalBool(obj, "field_colors", base.fieldColors, path);
     return layer;
@@ -48,6 +53,11 @@ SceneLayer parseLayer(const Json& obj, const LayerStyle& base, const std::string
 SceneMesh parseMesh(const Json& obj, const std::string& path) {
     if (!obj.is_object()) throw InputError(path + ": expected an object");
     const std::string kind = optionalChoice(obj, "kind", {"box", "plate"}, path);
+    if (kind == "box")
+        requireKnownKeys(obj, {"kind", "l", "end", "width", "thickness", "segments"}, path);
+    else
+        requireKnownKeys(obj, {"kind", "pitch", "length", "height", "thickness", "window_length", "window_height",
+                               "tessellation"}, path);
     SceneMesh m;
     try {
         if (kind == "box") {
@@ -56,7 +66,12 @@ SceneMesh parseMesh(const Json& obj, const std::string& path) {
             o.endLength = optionalNumber(obj, "end", o.endLength, path);
             o.width = optionalNumber(obj, "width", o.width, path);
             o.thickness = optionalNumber(obj, "thickness", o.thickness, path);
-            o.segmentsAlong = int(optionalNumber(obj, "segments", o.segmentsAlong, path));
+            const double segments = optionalNumber(obj, "segments", o.segmentsAlong, path);
+            if (!(segments >= 1 && segments <= kMaxSceneSegments) || segments != std::floor(segments))
+                throw InputError(path + ".segments: must be a whole number in 1.." + std::to_string(kMaxSceneSegments));
+            if (!(o.middleLength >= limits::kMinLength && o.middleLength <= limits::kMaxLength))
+                throw InputError(path + ".l: must be in 1e-9..1e6 m");
+            o.segmentsAlong = int(segments);
             m.mesh = makeStripBox(o);
             m.l = o.middleLength;
         } else {
@@ -74,12 +89,16 @@ SceneMesh parseMesh(const Json& obj, const std::string& path) {
     } catch (const std::invalid_argument& e) {
         throw InputError(path + ": " + e.what());
     }
+    if (m.mesh.vertexCount() > kMaxMeshVertices)  // the renderer's 16-bit indices
+        throw InputError(path + ": " + std::to_string(m.mesh.vertexCount()) + " vertices, more than the " +
+                         std::to_string(kMaxMeshVertices) + " one mesh may have (fewer segments)");
     return m;
 }
 
 CameraSpec parseCamera(const Json& obj, const std::string& path) {
     CameraSpec c;
     if (!obj.is_object()) throw InputError(path + ": expected an object");
+    requireKnownKeys(obj, {"fov", "up", "eye", "target", "near", "far", "direction"}, path);
     c.camera.fovY = optionalNumber(obj, "fov", 30, path);
     if (!(c.camera.fovY > 1 && c.camera.fovY < 170)) throw InputError(path + ".fov: must be in (1, 170) degrees");
     if (obj.contains("up")) c.up = c.camera.up = requireVec3(obj, "up", path);
@@ -92,10 +111,17 @@ CameraSpec parseCamera(const Json& obj, const std::string& path) {
         if (!(d > 0)) throw InputError(path + ": eye and target must differ");
         c.camera.nearPlane = optionalNumber(obj, "near", d * 0.01, path);
         c.camera.farPlane = optionalNumber(obj, "far", d * 100, path);
+        if (!(c.camera.nearPlane > 0)) throw InputError(path + ".near: must be > 0");
+        if (!(c.camera.farPlane > c.camera.nearPlane)) throw InputError(path + ".far: must be > near");
     } else if (obj.contains("direction")) {
         c.direction = requireVec3(obj, "direction", path);
     }
     if (glm::length(c.direction) == 0) throw InputError(path + ".direction: must not be zero");
+    // A view needs an up that is not along it (lookAt would divide by zero: a blank image).
+    const glm::dvec3 view = c.fit ? c.direction : c.camera.eye - c.camera.target;
+    if (!(glm::length(c.up) > 0)) throw InputError(path + ".up: must not be zero");
+    if (glm::length(glm::cross(glm::normalize(view), glm::normalize(c.up))) < 1e-6)
+        throw InputError(path + ".up: must not be parallel to the view direction");
     return c;
 }
 
@@ -104,6 +130,9 @@ CameraSpec parseCamera(const Json& obj, const std::string& path) {
 Scene parseScene(const Json& doc, const std::string& fileName) {
     try {
         if (!doc.is_object()) throw InputError("document: expected an object");
+        requireKnownKeys(doc, {"about", "mesh", "strips", "shape", "zoom", "mode", "rigid_ends", "normal", "color",
+                               "field_colors", "overlay", "layers", "field", "camera", "background", "width",
+                               "height"}, "");
         Scene s;
         if (!doc.contains("mesh")) throw InputError("mesh: missing");
         s.meshes.push_back(parseMesh(doc.at("mesh"), "mesh"));
@@ -111,6 +140,9 @@ Scene parseScene(const Json& doc, const std::string& fileName) {
         if (!doc.contains("strips")) throw InputError("strips: missing");
         const Json& strips = doc.at("strips");
         if (!strips.is_array() || strips.empty()) throw InputError("strips: expected a non-empty array of states");
+        if (strips.size() > kMaxSceneStrips)
+            throw InputError("strips: " + std::to_string(strips.size()) + " states, more than the " +
+                             std::to_string(kMaxSceneStrips) + " a scene may have (a chain belongs in a results file)");
         for (size_t i = 0; i < strips.size(); ++i) {
             s.strips.states.push_back(parseStripState(strips[i], "strips[" + std::to_string(i) + "]"));
             s.strips.meshOfStrip.push_back(0);
@@ -135,6 +167,7 @@ Scene parseScene(const Json& doc, const std::string& fileName) {
         if (doc.contains("field")) {
             const Json& f = doc.at("field");
             if (!f.is_object()) throw InputError("field: expected an object");
+            requireKnownKeys(f, {"colormap", "range"}, "field");
             try {
                 s.field.map = parseColorMap(optionalChoice(f, "colormap", {"viridis", "coolwarm"}, "field"));
             } catch (const std::invalid_argument& e) {
@@ -164,11 +197,14 @@ Scene parseScene(const Json& doc, const std::string& fileName) {
 }
 
 Scene loadScene(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return parseScene(parseJson(ss.str(), path), path);
+    std::string text;
+    try {  // never blocks, regular files only, at most kMaxSceneBytes (io/input_file.hpp)
+        text = readTextFile(path, kMaxSceneBytes);
+    } catch (const InputFileError& e) {
+        throw InputError(e.what());
+    }
+    const std::string name = printable(path);
+    return parseScene(parseJson(text, name), name);
 }
 
 }  // namespace stripview::app

@@ -56,6 +56,12 @@ struct Scene {
     int width = 640, height = 400;
 };
 
+// The bounds of a scene (docs/limits.md): strips, segments of a box mesh, and the vertices of
+// one mesh (the renderer draws a mesh with 16-bit indices). Unknown keys are refused.
+constexpr size_t kMaxSceneStrips = 4096;
+constexpr int kMaxSceneSegments = 2048;
+constexpr size_t kMaxMeshVertices = 65535;
+
 // Throws InputError "<file>: <key path>: <problem>".
 Scene parseScene(const Json& doc, const std::string& fileName);
 Scene loadScene(const std::string& path);

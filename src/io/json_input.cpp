@@ -1,6 +1,10 @@
 #include "io/json_input.hpp"
 
 #include <cmath>
+#include <cstdio>
+
+#include "core/limits.hpp"
+#include "io/text.hpp"
 
 namespace stripview {
 
@@ -33,7 +37,29 @@ const Json& require(const Json& obj, const char* key, const std::string& path) {
     return *it;
 }
 
+// |value| <= bound, checked on a number already known to be finite.
+double bounded(double v, double bound, const std::string& where, const char* unit) {
+    if (std::fabs(v) > bound) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, ": %.6g is beyond the bound of %g%s (docs/limits.md)", v, bound, unit);
+        throw InputError(where + buf);
+    }
+    return v;
+}
+
 }  // namespace
+
+void requireKnownKeys(const Json& obj, const std::vector<std::string>& known, const std::string& path) {
+    if (!obj.is_object()) return;
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+        bool ok = false;
+        for (const std::string& k : known) ok = ok || it.key() == k;
+        if (ok) continue;
+        const std::string near = closestName(it.key(), known);
+        throw InputError(join(path, printable(it.key(), 60)) + ": unknown key" +
+                         (near.empty() ? "" : " (did you mean " + join(path, near) + "?)"));
+    }
+}
 
 Json parseJson(const std::string& text, const std::string& source) {
     // The parser reports a byte offset; the last key it read makes the message findable.
@@ -99,17 +125,23 @@ std::vector<glm::dvec3> requireVec3List(const Json& obj, const char* key, const 
 
 StripState parseStripState(const Json& obj, const std::string& path) {
     if (!obj.is_object()) throw InputError((path.empty() ? "state" : path) + ": expected an object");
+    requireKnownKeys(obj, {"A", "B", "phi0", "phi1", "du0", "du1", "f0", "g0", "f1", "g1"}, path);
     StripState s;
     s.A = requireVec3(obj, "A", path);
     s.B = requireVec3(obj, "B", path);
-    s.phi0 = requireNumber(obj, "phi0", path);
-    s.phi1 = requireNumber(obj, "phi1", path);
-    s.du0 = requireNumber(obj, "du0", path);
-    s.du1 = requireNumber(obj, "du1", path);
-    s.f0 = optionalNumber(obj, "f0", 0, path);
-    s.g0 = optionalNumber(obj, "g0", 0, path);
-    s.f1 = optionalNumber(obj, "f1", 0, path);
-    s.g1 = optionalNumber(obj, "g1", 0, path);
+    for (const char* key : {"A", "B"})
+        for (int c = 0; c < 3; ++c)
+            bounded((key[0] == 'A' ? s.A : s.B)[c], limits::kMaxCoordinate,
+                    join(path, key) + "[" + std::to_string(c) + "]", " m");
+    const std::string p = path;
+    s.phi0 = bounded(requireNumber(obj, "phi0", path), limits::kMaxAngle, join(p, "phi0"), "");
+    s.phi1 = bounded(requireNumber(obj, "phi1", path), limits::kMaxAngle, join(p, "phi1"), "");
+    s.du0 = bounded(requireNumber(obj, "du0", path), limits::kMaxAngle, join(p, "du0"), "");
+    s.du1 = bounded(requireNumber(obj, "du1", path), limits::kMaxAngle, join(p, "du1"), "");
+    s.f0 = bounded(optionalNumber(obj, "f0", 0, path), limits::kMaxField, join(p, "f0"), "");
+    s.g0 = bounded(optionalNumber(obj, "g0", 0, path), limits::kMaxField, join(p, "g0"), "");
+    s.f1 = bounded(optionalNumber(obj, "f1", 0, path), limits::kMaxField, join(p, "f1"), "");
+    s.g1 = bounded(optionalNumber(obj, "g1", 0, path), limits::kMaxField, join(p, "g1"), "");
     return s;
 }
 

@@ -23,6 +23,10 @@ using Json = nlohmann::json;
 // Parses text as JSON; `source` (a file name or "stdin") leads the message on failure.
 Json parseJson(const std::string& text, const std::string& source);
 
+// Refuses a key of obj that is not in `known`, naming it (escaped) and the closest known key:
+// "zooom: unknown key (did you mean zoom?)". One misspelt key must not be ignored silently.
+void requireKnownKeys(const Json& obj, const std::vector<std::string>& known, const std::string& path);
+
 // A finite number at obj[key]; `path` is the key path of obj for messages ("" at the top).
 double requireNumber(const Json& obj, const char* key, const std::string& path);
 double optionalNumber(const Json& obj, const char* key, double fallback, const std::string& path);
@@ -33,7 +37,9 @@ std::string optionalChoice(const Json& obj, const char* key, const std::vector<s
 glm::dvec3 requireVec3(const Json& obj, const char* key, const std::string& path);
 std::vector<glm::dvec3> requireVec3List(const Json& obj, const char* key, const std::string& path);
 
-// A strip state object: A, B, phi0, phi1, du0, du1 required; f0 g0 f1 g1 default to 0.
+// A strip state object: A, B, phi0, phi1, du0, du1 required; f0 g0 f1 g1 default to 0; no
+// other key. Values past core/limits.hpp (|A|, |B| <= 1e6 m, angles and slopes <= 1e6, fields
+// <= 1e30) are refused like NaN.
 StripState parseStripState(const Json& obj, const std::string& path);
 
 // "mode", "rigid_ends", "normal" keys of obj (all optional).

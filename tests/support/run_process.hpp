@@ -2,8 +2,13 @@
 // stderr captured, exit status returned.
 #pragma once
 
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <cstdlib>
 #include <filesystem>
@@ -76,13 +81,15 @@ inline std::string shellQuote(const std::string& s) {
     return q + "'";
 }
 
-// `args` is passed to the shell as is (quote what needs it with shellQuote).
-inline ProcessResult runStripview(const std::string& args, const std::string& input = "") {
+// `args` is passed to the shell as is (quote what needs it with shellQuote). A run longer than
+// timeoutSeconds is killed (status 137), so a test of something that could hang never does.
+inline ProcessResult runStripview(const std::string& args, const std::string& input = "", int timeoutSeconds = 120) {
     char dir[] = "/tmp/stripview-test-XXXXXX";
     if (!mkdtemp(dir)) return {};
     const std::string d = dir;
     std::ofstream(d + "/in", std::ios::binary) << input;
-    const std::string cmd = shellQuote(STRIPVIEW_BIN) + " " + args + " < " + d + "/in > " + d + "/out 2> " + d + "/err";
+    const std::string cmd = "timeout -s KILL " + std::to_string(timeoutSeconds) + " " + shellQuote(STRIPVIEW_BIN) +
+                            " " + args + " < " + d + "/in > " + d + "/out 2> " + d + "/err";
     const int raw = std::system(cmd.c_str());
     ProcessResult r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
@@ -90,6 +97,72 @@ inline ProcessResult runStripview(const std::string& args, const std::string& in
     r.err = readFile(d + "/err");
     std::system(("rm -rf " + d).c_str());
     return r;
+}
+
+// A stripview started in the background: `sh -c 'exec stripview ARGS'`, stdout and stderr
+// into files of its own directory, so the test can signal it while it runs.
+struct Background {
+    pid_t pid = -1;
+    std::string dir;
+};
+
+inline Background startStripview(const std::string& args) {
+    Background b;
+    char dir[] = "/tmp/stripview-test-XXXXXX";
+    if (!mkdtemp(dir)) return b;
+    b.dir = dir;
+    const std::string cmd = "exec " + shellQuote(STRIPVIEW_BIN) + " " + args + " < /dev/null > " + b.dir + "/out 2> " +
+                            b.dir + "/err";
+    b.pid = fork();
+    if (b.pid == 0) {
+        execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    return b;
+}
+
+// What the process of a measured run used: its own rusage (wait4), not the test's.
+struct Measured {
+    ProcessResult result;
+    long maxRssKb = 0;
+    double seconds = 0;
+};
+
+// Waits for b (killing it after timeoutSeconds) and collects its output and rusage.
+inline Measured finish(const Background& b, int timeoutSeconds = 120) {
+    Measured m;
+    if (b.pid <= 0) return m;
+    const auto start = std::chrono::steady_clock::now();
+    int raw = 0;
+    rusage ru {};
+    for (;;) {
+        const pid_t done = wait4(b.pid, &raw, WNOHANG, &ru);
+        if (done == b.pid) break;
+        if (std::chrono::steady_clock::now() - start > std::chrono::seconds(timeoutSeconds)) {
+            kill(b.pid, SIGKILL);
+            wait4(b.pid, &raw, 0, &ru);
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    m.maxRssKb = ru.ru_maxrss;
+    m.result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+    m.result.out = readFile(b.dir + "/out");
+    m.result.err = readFile(b.dir + "/err");
+    std::filesystem::remove_all(b.dir);
+    return m;
+}
+
+inline Measured runMeasured(const std::string& args, int timeoutSeconds = 120) {
+    return finish(startStripview(args), timeoutSeconds);
+}
+
+// The shell's exit status of `cmd` with stripview as STRIPVIEW in it (e.g. "$STRIPVIEW info x >/dev/full").
+inline int runShell(const std::string& cmd) {
+    const std::string full = "STRIPVIEW=" + shellQuote(STRIPVIEW_BIN) + "; " + cmd;
+    const int raw = std::system(full.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
 }
 
 }  // namespace stripview::test
