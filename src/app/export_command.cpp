@@ -138,6 +138,18 @@ void warnInvalid(const std::vector<StripState>& states, const std::string& name,
               << (issues.size() > 1 ? " (" + std::to_string(issues.size()) + " plates skipped)" : " (skipped)") << "\n";
 }
 
+// A DeformedMesh holds about 44 bytes a vertex (docs/limits.md): 128 M vertices, 5.6 GB.
+constexpr size_t kMaxExportVertices = 128000000;
+
+void checkExportVertices(const ChainInfo& info, const std::vector<Mesh>& meshes, const std::vector<StripState>& states) {
+    size_t n = 0;
+    for (size_t i = 0; i < states.size() && i < info.plateType.size(); ++i)
+        if (isDrawable(states[i])) n += meshes.at(info.plateType[i]).vertexCount();
+    if (n > kMaxExportVertices)
+        throw InputError(std::to_string(n) + " vertices in one mesh, more than the " + std::to_string(kMaxExportVertices) +
+                         " an export may have (--tessellation coarse)");
+}
+
 std::vector<Mesh> typeMeshes(const ChainInfo& info, const std::string& tessellation) {
     std::vector<Mesh> meshes;
     for (SceneMesh& m : plateMeshes(info, tessellation)) meshes.push_back(std::move(m.mesh));
@@ -164,6 +176,7 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     statesAtTime(source, time, states);
     warnInvalid(states, name, nearestFrame(info, time), progress);
 
+    checkExportVertices(info, meshes, states);
     const double zoom = p.autoZoom ? autoZoomFactor(info, states, a.chain.autoFraction) : p.zoom;
     DeformedMesh mesh = deformPlates(info, meshes, states, zoom, p.kinematics,
                                      [&](size_t done, size_t total) { progress(0.9 * double(done) / double(total)); });
@@ -215,6 +228,7 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
         for (size_t k = 0; k < info.frameCount(); ++k) {
             source.readFrame(k, states);
             warnInvalid(states, name, k, progress);
+            checkExportVertices(info, meshes, states);
             const DeformedMesh mesh =
                 deformPlates(info, meshes, states, zoom, p.kinematics, [&](size_t done, size_t total) {
                     progress((double(k) + 0.8 * double(done) / double(total)) / double(info.frameCount()));

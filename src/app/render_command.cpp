@@ -87,6 +87,19 @@ void printReport(const RenderArgs& a, const RenderReport& r, const Image& image)
               << "wrote " << printable(a.output) << " (" << image.width << "x" << image.height << ")\n";
 }
 
+// A chain's picture costs memory and time in proportion to the vertices drawn (docs/limits.md).
+constexpr size_t kMaxChainVertices = 256000000;
+
+void checkDrawnVertices(const Scene& s) {
+    size_t drawn = 0;
+    for (size_t i = 0; i < s.strips.states.size(); ++i)
+        if (s.strips.visible.empty() || s.strips.visible[i]) drawn += s.meshes[s.strips.meshOfStrip[i]].mesh.vertexCount();
+    drawn *= s.layers.size();
+    if (drawn > kMaxChainVertices)
+        throw InputError(std::to_string(drawn) + " vertices to draw, more than the " + std::to_string(kMaxChainVertices) +
+                         " one image may have (--tessellation coarse, or --focus A:B)");
+}
+
 int renderSceneFile(const RenderArgs& a) {
     Scene scene;
     try {
@@ -113,6 +126,7 @@ int renderChain(const RenderArgs& a) {
         const double time = chainTime(info, a.chain);
         FrameCache cache;
         ChainFrame frame = chainFrame(*source, name, time, view, cache, plateMeshes(info, view.tessellation));
+        checkDrawnVertices(frame.scene);
         for (const std::string& w : frame.warnings) std::cerr << "stripview render: warning: " << w << "\n";
         RenderReport report;
         Image image = renderSceneOffscreen(frame.scene, settingsFrom(a), &report);

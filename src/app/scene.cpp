@@ -153,6 +153,8 @@ Scene parseScene(const Json& doc, const std::string& fileName) {
         if (doc.contains("layers")) {
             const Json& layers = doc.at("layers");
             if (!layers.is_array() || layers.empty()) throw InputError("layers: expected a non-empty array");
+            if (layers.size() > kMaxSceneLayers)
+                throw InputError("layers: at most " + std::to_string(kMaxSceneLayers));
             for (size_t i = 0; i < layers.size(); ++i)
                 s.layers.push_back(parseLayer(layers[i], first, "layers[" + std::to_string(i) + "]"));
         } else {
@@ -184,6 +186,13 @@ Scene parseScene(const Json& doc, const std::string& fileName) {
             for (SceneLayer& l : s.layers)
                 if (!doc.contains("field_colors") && l.style.color.a >= 1.0f) l.style.fieldColors = true;
         }
+        const size_t drawn = s.strips.states.size() * s.meshes[0].mesh.vertexCount() * s.layers.size();
+        if (drawn > kMaxSceneVertices)
+            throw InputError("strips: " + std::to_string(s.strips.states.size()) + " strips x " +
+                             std::to_string(s.meshes[0].mesh.vertexCount()) + " mesh vertices x " +
+                             std::to_string(s.layers.size()) + " layers = " + std::to_string(drawn) +
+                             " vertices to draw, more than the " + std::to_string(kMaxSceneVertices) +
+                             " a scene may have (fewer strips or mesh.segments)");
         if (doc.contains("camera")) s.camera = parseCamera(doc.at("camera"), "camera");
         s.background = parseColor(doc, "background", s.background, "");
         s.width = int(optionalNumber(doc, "width", s.width, ""));

@@ -61,6 +61,10 @@ struct Scene {
 constexpr size_t kMaxSceneStrips = 4096;
 constexpr int kMaxSceneSegments = 2048;
 constexpr size_t kMaxMeshVertices = 65535;
+constexpr size_t kMaxSceneLayers = 16;
+// strips x mesh vertices x layers: what the vertex stage processes per image. Memory and time
+// grow with it (llvmpipe: about 100 bytes and 2 us a vertex, docs/limits.md).
+constexpr size_t kMaxSceneVertices = 8000000;
 
 // Throws InputError "<file>: <key path>: <problem>".
 Scene parseScene(const Json& doc, const std::string& fileName);

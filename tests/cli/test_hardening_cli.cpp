@@ -337,6 +337,11 @@ TEST(HardeningCli, SceneAndDeformKeysAreValidatedOnce) {
     for (int i = 0; i < 5000; ++i)
         many += std::string(i ? "," : "") + R"({"A":[0,0,0],"B":[1,0,0],"phi0":0,"phi1":0,"du0":0,"du1":0})";
     expectOneLine(render(many + "]}"), 2, "strips: 5000 states, more than the 4096");
+    // 4096 strips of a 2048-segment box took 214 s and 2.4 GB: what is drawn is bounded too.
+    many = R"({"mesh": {"kind": "box", "segments": 2048}, "strips": [)";
+    for (int i = 0; i < 4096; ++i)
+        many += std::string(i ? "," : "") + R"({"A":[0,0,0],"B":[1,0,0],"phi0":0,"phi1":0,"du0":0,"du1":0})";
+    expectOneLine(render(many + "]}"), 2, "vertices to draw, more than the 8000000 a scene may have");
 
     const auto r = runStripview("deform", R"({"l": 1, "zooom": 2, "state": {"A": [-0.5,0,0], "B": [0.5,0,0],
         "phi0": 0, "phi1": 0, "du0": 0, "du1": 0}, "points": [[0,0,0]]})");
