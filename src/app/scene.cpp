@@ -70,7 +70,7 @@ SceneMesh parseMesh(const Json& obj, const std::string& path) {
             if (!(segments >= 1 && segments <= kMaxSceneSegments) || segments != std::floor(segments))
                 throw InputError(path + ".segments: must be a whole number in 1.." + std::to_string(kMaxSceneSegments));
             if (!(o.middleLength >= limits::kMinLength && o.middleLength <= limits::kMaxLength))
-                throw InputError(path + ".l: must be in 1e-9..1e6 m");
+                throw InputError(path + ": l must be in 1e-9..1e6 m");
             o.segmentsAlong = int(segments);
             m.mesh = makeStripBox(o);
             m.l = o.middleLength;
