@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <sys/mount.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "chain/memory_source.hpp"
 #include "chain/results_file.hpp"
@@ -147,14 +149,22 @@ TEST(HardeningCli, AnOutputThatIsNotARegularFileIsRefused) {
     const std::string fifo = d / "fifo.svr";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
     ::mkdir((d / "dir.svr").c_str(), 0755);
-    for (const std::string& out : {std::string("/dev/null"), fifo, d / "dir.svr"}) {
+    // A private null device, never the system's /dev/null: a binary with the bug, run as root,
+    // would replace whatever device it is given by a regular file.
+    std::vector<std::string> outputs = {fifo, d / "dir.svr"};
+    const std::string null = d / "null";
+    const bool device = ::mknod(null.c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0;
+    if (device) outputs.push_back(null);
+    for (const std::string& out : outputs) {
         SCOPED_TRACE(out);
         const auto r = runStripview("demo -o " + shellQuote(out) + " --links 50 --across 2 --frames 3", "", 30);
         expectOneLine(r, 1, "the output must be a regular file");
     }
     struct stat st {};
-    ASSERT_EQ(::stat("/dev/null", &st), 0);
-    EXPECT_TRUE(S_ISCHR(st.st_mode));
+    if (device) {
+        ASSERT_EQ(::stat(null.c_str(), &st), 0);
+        EXPECT_TRUE(S_ISCHR(st.st_mode));
+    }
     // convert has no standard-output form (the form is the name's extension).
     expectOneLine(runStripview("convert " + shellQuote(d.file("c.csv", kCsv)) + " -o -"), 2, "unknown form");
     // demo writes to standard output on request.

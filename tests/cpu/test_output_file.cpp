@@ -3,6 +3,9 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#ifndef __EMSCRIPTEN__
+#include <sys/sysmacros.h>
+#endif
 #include <unistd.h>
 
 #include <algorithm>
@@ -136,8 +139,10 @@ TEST(OutputFile, NonRegularOutputsAreRefused) {
     Dir d;
     fs::create_directory(d.path / "sub");
     EXPECT_NE(errorOf([&] { OutputFile::create(d / "sub"); }).find("sub: is a directory"), std::string::npos);
-    EXPECT_NE(errorOf([&] { OutputFile::create("/dev/null"); }).find("/dev/null: is a character device"),
-              std::string::npos);
+    // A private null device (never the system's: a regression would replace it with a file).
+    if (::mknod((d / "null").c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0)
+        EXPECT_NE(errorOf([&] { OutputFile::create(d / "null"); }).find("null: is a character device"),
+                  std::string::npos);
     ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0644), 0);
     EXPECT_NE(errorOf([&] { OutputFile::create(d / "fifo"); }).find("is a FIFO"), std::string::npos);
     EXPECT_NE(errorOf([&] { OutputFile::create("-"); }).find("standard output"), std::string::npos);
