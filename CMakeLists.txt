@@ -87,7 +87,7 @@ target_link_libraries(stripview_io PUBLIC stripview_core nlohmann_json::nlohmann
 
 # --- chain: plate meshes, the demo chain, results files ----------------------------------
 stripview_layer(stripview_chain src/chain)
-target_link_libraries(stripview_chain PUBLIC stripview_core)
+target_link_libraries(stripview_chain PUBLIC stripview_core stripview_io)
 
 # --- render + platform: GLES2 renderer, headless EGL, the window backends ------------------
 include(cmake/EmbedShaders.cmake)
@@ -95,7 +95,8 @@ include(cmake/Platform.cmake)
 
 stripview_layer(stripview_render src/render)
 target_include_directories(stripview_render PRIVATE ${STB_INCLUDE_DIR})  # image.cpp, legend.cpp
-target_link_libraries(stripview_render PUBLIC stripview_core stripview_chain stripview_shaders stripview::GLESv2)
+target_link_libraries(stripview_render PUBLIC stripview_core stripview_chain stripview_io stripview_shaders
+                                              stripview::GLESv2)
 
 # --- viewer: the one controller every front end drives (also built by em++) ----------------
 stripview_layer(stripview_viewer src/viewer)

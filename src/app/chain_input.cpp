@@ -1,10 +1,9 @@
 #include "app/chain_input.hpp"
 
-#include <fstream>
-#include <sstream>
 
 #include "chain/csv_results.hpp"
 #include "chain/demo_chain.hpp"
+#include "io/input_file.hpp"
 #include "io/json_input.hpp"
 #include "viewer/playback.hpp"
 
@@ -35,13 +34,11 @@ InputError renamed(const InputError& e, const std::string& key, const std::strin
 
 std::string stateText(const std::string& state) {
     if (state.empty() || state[0] != '@') return state;
-    const std::string path = state.substr(1);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError("--state: cannot read " + path);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (text.str().size() > (1u << 16)) throw InputError("--state: " + path + " is larger than a view file (64 KiB)");
-    return text.str();
+    try {
+        return readTextFile(state.substr(1), kMaxViewFileBytes);
+    } catch (const std::exception& e) {
+        throw InputError(std::string("--state: ") + e.what());
+    }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // `stripview export [INPUT] --all-frames -o out.pvd`: the deformed chain (CPU core, the same
 // zoom and kinematics options as render) as a mesh for Blender (PLY, OBJ) or ParaView (VTP, or
 // one .vtp per frame and a .pvd collection that plays them). No INPUT: the built-in demo chain.
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -23,6 +24,9 @@
 #include "chain/interpolate.hpp"
 #include "chain/mesh_export.hpp"
 #include "chain/results_file.hpp"
+#include "io/interrupt.hpp"
+#include "io/output_file.hpp"
+#include "io/text.hpp"
 #include "render/colormap.hpp"
 
 namespace stripview::app {
@@ -120,11 +124,25 @@ void colorize(DeformedMesh& m, ColorMap map, const FieldRange& r) {
         m.colors[i] = sampleColorMap(map, float((m.field[i] - r.min) / (r.max - r.min)));
 }
 
+// One line per frame however many plates are skipped.
 void warnInvalid(const std::vector<StripState>& states, const std::string& name, size_t frame, Progress& progress) {
-    for (const PlateIssue& issue : findInvalidPlates(states)) {
-        progress.clear();
-        std::cerr << "stripview export: warning: " << describeIssue(name, frame, issue) << " (skipped)\n";
-    }
+    const std::vector<PlateIssue> issues = findInvalidPlates(states);
+    if (issues.empty()) return;
+    progress.clear();
+    std::cerr << "stripview export: warning: " << summarizeIssues(name, frame, issues)
+              << (issues.size() > 1 ? " (" + std::to_string(issues.size()) + " plates skipped)" : " (skipped)") << "\n";
+}
+
+// A DeformedMesh holds about 44 bytes a vertex (docs/limits.md): 128 M vertices, 5.6 GB.
+constexpr size_t kMaxExportVertices = 128000000;
+
+void checkExportVertices(const ChainInfo& info, const std::vector<Mesh>& meshes, const std::vector<StripState>& states) {
+    size_t n = 0;
+    for (size_t i = 0; i < states.size() && i < info.plateType.size(); ++i)
+        if (isDrawable(states[i])) n += meshes.at(info.plateType[i]).vertexCount();
+    if (n > kMaxExportVertices)
+        throw InputError(std::to_string(n) + " vertices in one mesh, more than the " + std::to_string(kMaxExportVertices) +
+                         " an export may have (--tessellation coarse)");
 }
 
 std::vector<Mesh> typeMeshes(const ChainInfo& info, const std::string& tessellation) {
@@ -154,12 +172,13 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     statesAtTime(source, time, states);
     warnInvalid(states, name, nearestFrame(info, time), progress);
 
+    checkExportVertices(info, meshes, states);
     const double zoom = v.autoZoom ? autoZoomFactor(info, states, v.autoFraction) : v.zoom;
     DeformedMesh mesh = deformPlates(info, meshes, states, zoom, v.kinematics,
                                      [&](size_t done, size_t total) { progress(0.9 * double(done) / double(total)); });
     if (p.colors)
         colorize(mesh, p.map, usable(a.range == "frame" ? frameFieldRange(states) : sourceFieldRange(source)));
-    exportMesh(a.output, p.format, mesh, metaFor(info, name, time, zoom), p.encoding);
+    exportMesh(a.output, p.format, mesh, metaFor(info, name, time, zoom), p.encoding, OutputOptions{true});
     progress.clear();
     if (a.verbose)
         std::cerr << "stripview export: wrote " << a.output << ": " << info.plateCount() << " plates, "
@@ -200,11 +219,13 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     const int digits = int(std::to_string(info.frameCount() - 1).size());
     std::vector<PvdEntry> entries;
     std::vector<std::string> staged, renamed;  // ".part" files written so far, frames in place
+    std::vector<RegisteredTemporary> interruptible;  // both kinds, removed by Ctrl-C until the .pvd is in place
     size_t vertices = 0;
     try {
         for (size_t k = 0; k < info.frameCount(); ++k) {
             source.readFrame(k, states);
             warnInvalid(states, name, k, progress);
+            checkExportVertices(info, meshes, states);
             const DeformedMesh mesh =
                 deformPlates(info, meshes, states, zoom, v.kinematics, [&](size_t done, size_t total) {
                     progress((double(k) + 0.8 * double(done) / double(total)) / double(info.frameCount()));
@@ -214,6 +235,12 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
             const std::string part = stem + number + ".part";
             exportMesh(part, MeshFormat::Vtp, mesh, metaFor(info, name, info.frameTimes[k], zoom), p.encoding);
             staged.push_back(part);
+            interruptible.emplace_back(part);
+            if (k == 0) {  // the frames are about the same size: all of them must fit
+                struct stat st {};
+                if (::stat(part.c_str(), &st) == 0)
+                    requireFreeSpace(part, uint64_t(st.st_size) * (info.frameCount() - 1) + (uint64_t(1) << 20));
+            }
             entries.push_back({info.frameTimes[k], stemName + number});
             vertices += mesh.vertexCount();
         }
@@ -222,6 +249,7 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
             if (std::rename(part.c_str(), target.c_str()) != 0)
                 throw std::runtime_error("cannot rename " + part + " to " + target + ": " + std::strerror(errno));
             renamed.push_back(target);
+            interruptible.emplace_back(target);
         }
         writeAtomically(a.output, [&](const PutBytes& put) { writePvd(entries, put); });
     } catch (...) {
@@ -240,9 +268,10 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
 }
 
 int runExport(const ExportArgs& a) {
-    const std::string name = chainInputName(a.chain);
+    const std::string name = printable(chainInputName(a.chain));
     try {
         const Plan plan = planFrom(a);
+        checkOutputName(a.output, OutputOptions{!a.allFrames});  // before any work
         std::unique_ptr<FrameSource> source = openChainInput(a.chain);
         return a.allFrames ? exportAll(a, plan, *source, name) : exportOne(a, plan, *source, name);
     } catch (const InputError& e) {

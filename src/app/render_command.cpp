@@ -9,6 +9,8 @@
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"
 #include "chain/results_file.hpp"
+#include "io/output_file.hpp"
+#include "io/text.hpp"
 #include "platform/context.hpp"
 
 namespace stripview::app {
@@ -22,6 +24,9 @@ struct RenderArgs {
     std::string deform = "gpu";
     bool noInstancing = false, verbose = false, noLegend = false;
 };
+
+// `-o -` writes the PNG to standard output (e.g. piped into a viewer).
+constexpr OutputOptions kPngOutput{true};
 
 bool endsWith(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -43,7 +48,20 @@ void printReport(const RenderArgs& a, const RenderReport& r, const Image& image)
               << "batching: " << r.batching << "\n"
               << "deform: " << a.deform << ", strips drawn: " << r.stats.strips << ", draw calls: " << r.stats.drawCalls
               << ", vertices: " << r.stats.vertices << ", bytes sent: " << r.stats.bytesUploaded << "\n"
-              << "wrote " << a.output << " (" << image.width << "x" << image.height << ")\n";
+              << "wrote " << printable(a.output) << " (" << image.width << "x" << image.height << ")\n";
+}
+
+// A chain's picture costs memory and time in proportion to the vertices drawn (docs/limits.md).
+constexpr size_t kMaxChainVertices = 256000000;
+
+void checkDrawnVertices(const Scene& s) {
+    size_t drawn = 0;
+    for (size_t i = 0; i < s.strips.states.size(); ++i)
+        if (s.strips.visible.empty() || s.strips.visible[i]) drawn += s.meshes[s.strips.meshOfStrip[i]].mesh.vertexCount();
+    drawn *= s.layers.size();
+    if (drawn > kMaxChainVertices)
+        throw InputError(std::to_string(drawn) + " vertices to draw, more than the " + std::to_string(kMaxChainVertices) +
+                         " one image may have (--tessellation coarse, or --focus A:B)");
 }
 
 int renderSceneFile(const RenderArgs& a) {
@@ -58,7 +76,7 @@ int renderSceneFile(const RenderArgs& a) {
     if (a.height > 0) scene.height = a.height;
     RenderReport report;
     const Image image = renderSceneOffscreen(scene, settingsFrom(a), &report);
-    writePng(image, a.output);
+    writePng(image, a.output, kPngOutput);
     printReport(a, report, image);
     return kExitOk;
 }
@@ -76,11 +94,12 @@ int renderChain(const RenderArgs& a) {
         FrameCache cache;
         ChainFrame frame = chainFrame(*source, name, time, view, cache, plateMeshes(info, view.tessellation));
         applyViewCamera(frame.scene, settings);
-        for (const std::string& w : frame.warnings) std::cerr << "warning: " << w << "\n";
+        checkDrawnVertices(frame.scene);
+        for (const std::string& w : frame.warnings) std::cerr << "stripview render: warning: " << w << "\n";
         RenderReport report;
         Image image = renderSceneOffscreen(frame.scene, settingsFrom(a), &report);
         if (!a.noLegend) drawLegend(image, frame.legend);
-        writePng(image, a.output);
+        writePng(image, a.output, kPngOutput);
         printReport(a, report, image);
         if (a.verbose)
             std::cerr << "zoom: " << frame.zoom << ", field range: " << frame.fieldRange.min << " .. "
@@ -100,6 +119,7 @@ int renderChain(const RenderArgs& a) {
 
 int runRender(const RenderArgs& a) {
     try {
+        checkOutputName(a.output, kPngOutput);  // before minutes of rendering
         return endsWith(a.chain.input, ".json") ? renderSceneFile(a) : renderChain(a);
     } catch (const std::exception& e) {  // GL or platform failures, an unwritable output
         std::cerr << "stripview render: " << e.what() << "\n";

@@ -1,5 +1,7 @@
 #include "render/image.hpp"
 
+#include "io/output_file.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -58,37 +60,27 @@ Image makeImage(int width, int height, uint8_t r, uint8_t g, uint8_t b, uint8_t 
     return img;
 }
 
-void writePng(const Image& image, const std::string& path) {
-    checkImage(image, ("writePng " + path).c_str());
-    const std::string tmp = path + ".tmp";
-    errno = 0;
-    if (!stbi_write_png(tmp.c_str(), image.width, image.height, 4, image.rgba.data(),
-                        image.width * 4)) {
-        const int e = errno;
-        std::remove(tmp.c_str());  // stb may have written part of it
-        throw ImageError("writePng: cannot write " + tmp +
-                         (e ? std::string(": ") + std::strerror(e) : std::string()));
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const int e = errno;
-        std::remove(tmp.c_str());
-        throw ImageError("writePng: cannot rename " + tmp + " to " + path + ": " +
-                         std::strerror(e));
-    }
-}
-
 std::vector<uint8_t> encodePng(const Image& image) {
     checkImage(image, "encodePng");
-    std::vector<uint8_t> png;
-    const auto append = [](void* out, void* data, int size) {
-        auto* bytes = static_cast<uint8_t*>(data);
-        static_cast<std::vector<uint8_t>*>(out)->insert(static_cast<std::vector<uint8_t>*>(out)->end(), bytes,
-                                                        bytes + size);
+    std::vector<uint8_t> bytes;
+    const auto append = [](void* context, void* data, int size) {
+        auto* out = static_cast<std::vector<uint8_t>*>(context);
+        const auto* p = static_cast<const uint8_t*>(data);
+        out->insert(out->end(), p, p + size);
     };
-    if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4))
-        throw ImageError("encodePng: stb could not encode " + std::to_string(image.width) + "x" +
-                         std::to_string(image.height));
-    return png;
+    if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 4, image.rgba.data(), image.width * 4))
+        throw ImageError("encodePng: stb could not encode a " + std::to_string(image.width) + "x" +
+                         std::to_string(image.height) + " image");
+    return bytes;
+}
+
+void writePng(const Image& image, const std::string& path, const OutputOptions& options) {
+    checkImage(image, ("writePng " + path).c_str());
+    try {
+        writeFileAtomically(path, encodePng(image), options);
+    } catch (const OutputError& e) {
+        throw ImageError(e.what());
+    }
 }
 
 Image readPng(const std::string& path) {

@@ -8,24 +8,29 @@
 #include <vector>
 
 #include "io/json_input.hpp"
+#include "io/text.hpp"
 #include "render/colormap.hpp"
 
 namespace stripview {
 
 namespace {
 
+const std::vector<std::string> kKeys = {"zoom", "fraction", "time", "mode",  "rigid", "overlay", "normal",
+                                        "field", "map",     "range", "min",  "max",   "view",    "focus",
+                                        "tess", "speed",   "loop",  "cam",  "pick"};
+
 double number(const std::string& key, const std::string& text) {
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
     if (text.empty() || *end != '\0' || !std::isfinite(v))
-        throw InputError(key + ": expected a number, got '" + text + "'");
+        throw InputError(key + ": expected a number, got '" + printable(text, 40) + "'");
     return v;
 }
 
 bool flag(const std::string& key, const std::string& text) {
     if (text == "1" || text == "true" || text == "on") return true;
     if (text == "0" || text == "false" || text == "off") return false;
-    throw InputError(key + ": expected 1 or 0, got '" + text + "'");
+    throw InputError(key + ": expected 1 or 0, got '" + printable(text, 40) + "'");
 }
 
 const char* onOff(bool b) { return b ? "1" : "0"; }
@@ -36,7 +41,7 @@ std::string choice(const std::string& key, const std::string& value, std::initia
         if (value == o) return value;
         list += (list.empty() ? "" : " | ") + std::string(o);
     }
-    throw InputError(key + ": expected " + list + ", got '" + value + "'");
+    throw InputError(key + ": expected " + list + ", got '" + printable(value, 40) + "'");
 }
 
 const char* rangeName(RangeMode m) {
@@ -70,7 +75,7 @@ void parseFocus(ChainView& v, const std::string& value) {
     unsigned long first = 0, last = 0;
     char tail = 0;
     if (value[0] == '-' || std::sscanf(value.c_str(), "%lu:%lu%c", &first, &last, &tail) != 2 || last < first)
-        throw InputError("focus: expected FIRST:LAST plate indices, got '" + value + "'");
+        throw InputError("focus: expected FIRST:LAST plate indices, got '" + printable(value, 40) + "'");
     v.focusFirst = first;
     v.focusCount = last - first + 1;
 }
@@ -84,13 +89,13 @@ bool applyViewKey(ChainView& v, const std::string& key, const std::string& value
             char* end = nullptr;
             const double z = std::strtod(value.c_str(), &end);
             if (value.empty() || *end != '\0' || !(z >= 0 && z <= 1e6))
-                throw InputError("zoom: expected a factor 0..1e6 or 'auto', got '" + value + "'");
+                throw InputError("zoom: expected a factor 0..1e6 or 'auto', got '" + printable(value, 40) + "'");
             v.zoom = z;
             v.autoZoom = false;
         }
     } else if (key == "fraction") {
         const double f = number(key, value);
-        if (!(f > 0 && f <= 1)) throw InputError("fraction: must be in (0, 1], got '" + value + "'");
+        if (!(f > 0 && f <= 1)) throw InputError("fraction: must be in (0, 1], got '" + printable(value, 40) + "'");
         v.autoFraction = f;
     } else if (key == "mode") {
         v.kinematics.mode = choice(key, value, {"exact", "simplified"}) == "exact" ? KinematicsMode::Exact
@@ -134,7 +139,7 @@ void applyOne(ViewSettings& s, const std::string& key, const std::string& value)
         s.time = number(key, value);
     } else if (key == "speed") {
         const double v = number(key, value);
-        if (!(v > 0 && v <= 100)) throw InputError("speed: expected 0 < speed <= 100, got '" + value + "'");
+        if (!(v > 0 && v <= 100)) throw InputError("speed: expected 0 < speed <= 100, got '" + printable(value, 40) + "'");
         s.speed = v;
     } else if (key == "loop") {
         s.loop = flag(key, value);
@@ -145,8 +150,10 @@ void applyOne(ViewSettings& s, const std::string& key, const std::string& value)
         if (p != std::floor(p) || p < -1 || p > 1e9) throw InputError("pick: expected a plate index or -1");
         s.picked = int(p);
     } else {
-        throw InputError(key + ": unknown key (zoom, fraction, time, mode, rigid, overlay, normal, field, map, range, "
-                               "min, max, view, focus, tess, speed, loop, cam, pick)");
+        const std::string near = closestName(key, kKeys);
+        throw InputError(printable(key, 40) + ": unknown key" + (near.empty() ? "" : " (did you mean " + near + "?)") +
+                         " (zoom, fraction, time, mode, rigid, overlay, normal, field, map, range, min, max, view, "
+                         "focus, tess, speed, loop, cam, pick)");
     }
 }
 

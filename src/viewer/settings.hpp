@@ -26,6 +26,7 @@
 // always, the rest only when not at their defaults.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,9 @@
 #include "viewer/chain_view.hpp"
 
 namespace stripview {
+
+// A saved view file is a few hundred bytes; this bounds what --state @FILE reads.
+constexpr uint64_t kMaxViewFileBytes = 64 << 10;
 
 struct ViewSettings {
     ChainView view;               // zoom, kinematics, colours, camera preset, focus (its size unused)

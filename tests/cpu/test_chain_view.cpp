@@ -64,8 +64,8 @@ TEST(ChainView, AutoZoomOfARigidChainIsOneAndInvalidPlatesDoNotCount) {
     const double k = autoZoomFactor(demo.info(), s, 0.1);
     s[3].du0 = NAN;
     EXPECT_EQ(autoZoomFactor(demo.info(), s, 0.1), k);  // a NaN plate is skipped, not the largest
-    s[4].du0 = 1e9;  // absurd: the factor stays within its bounds
-    EXPECT_EQ(autoZoomFactor(demo.info(), s, 0.1), 1.0);
+    s[4].du0 = 1e9;  // absurd (core/limits.hpp): skipped like NaN
+    EXPECT_EQ(autoZoomFactor(demo.info(), s, 0.1), k);
 }
 
 TEST(ChainView, FieldRangeModes) {

@@ -102,7 +102,7 @@ TEST(ChainRender, BadOptionsAndInputsExitWith2AndWriteNothing) {
         {"--time nan", "--time: expected a number, got 'nan'"},
         {"--state zooom=1", "--state: zooom: unknown key"},
         {"--state 'zoom=2&mode=odd'", "--state: mode: expected exact | simplified, got 'odd'"},
-        {"--state @no-such-view", "--state: cannot read no-such-view"},
+        {"--state @no-such-view", "--state: no-such-view: cannot open"},
         {"--range fixed", "--range fixed: needs --range-min < --range-max"},
         {"--range fixed --range-min 2 --range-max 1", "--range fixed"},
         {"--auto-fraction 3 --zoom auto", "--auto-fraction"},
