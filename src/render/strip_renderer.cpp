@@ -53,6 +53,72 @@ std::vector<uint16_t> replicatedIndices(const Mesh& m, int copies) {
     return idx;
 }
 
+// A number per distinct program: the fields that select no #define (the CPU path's kinematics,
+// the field flag outside Shade, the parity output outside Parity) are left out, so variants
+// that compile to the same program share it.
+unsigned variantKey(const ProgramVariant& v) {
+    const bool cpu = v.path == DeformPath::Cpu;
+    unsigned key = unsigned(v.pass) | (cpu ? 1u : 0u) << 2;
+    if (!cpu)
+        key |= (v.kinematics.mode == KinematicsMode::Simplified ? 1u : 0u) << 3 |
+               (v.kinematics.rigidEnds ? 0u : 1u) << 4 | (v.kinematics.normal == NormalMode::Rotated ? 1u : 0u) << 5;
+    if (v.pass == ShaderPass::Shade && v.fieldColors) key |= 1u << 6;
+    if (v.pass == ShaderPass::Parity) key |= unsigned(v.parity) << 7;
+    return key;
+}
+
+std::vector<std::string> vertexDefines(const ProgramVariant& v, int batchSize) {
+    std::vector<std::string> vs = {"STRIPS_PER_BATCH " + std::to_string(batchSize)};
+    if (v.kinematics.mode == KinematicsMode::Simplified) vs.push_back("STRIP_SIMPLIFIED");
+    if (!v.kinematics.rigidEnds) vs.push_back("STRIP_NO_RIGID_ENDS");
+    if (v.kinematics.normal == NormalMode::Rotated) vs.push_back("STRIP_ROTATED_NORMAL");
+    if (v.pass == ShaderPass::Parity) vs.push_back("STRIP_PARITY");
+    return vs;
+}
+
+std::vector<std::string> fragmentDefines(const ProgramVariant& v) {
+    if (v.pass == ShaderPass::Shade && v.fieldColors) return {"FIELD_COLORS"};
+    if (v.pass == ShaderPass::Parity && v.parity == ParityOutput::Normal) return {"PARITY_NORMAL"};
+    if (v.pass == ShaderPass::Parity && v.parity == ParityOutput::Field) return {"PARITY_FIELD"};
+    return {};
+}
+
+const char* fragmentShader(ShaderPass pass) {
+    switch (pass) {
+        case ShaderPass::Pick: return "pick.frag";
+        case ShaderPass::Parity: return "parity.frag";
+        case ShaderPass::Shade: break;
+    }
+    return "strip.frag";
+}
+
+Program linkVariant(const ProgramVariant& v, int batchSize) {
+    const std::string frag = withDefines(requireShader(fragmentShader(v.pass)), fragmentDefines(v));
+    if (v.path == DeformPath::Cpu) {
+        if (v.pass != ShaderPass::Shade) throw std::invalid_argument("the CPU path has only ShaderPass::Shade");
+        return Program::link(requireShader("passthrough.vert"), frag,
+                             {{"a_position", kPosition}, {"a_normal", kNormal}, {"a_texcoord", kTexcoord},
+                              {"a_fieldPick", kFieldPick}});
+    }
+    return Program::link(withDefines(requireShader("strip.vert"), vertexDefines(v, batchSize)), frag,
+                         {{"a_position", kPosition}, {"a_normal", kNormal}, {"a_texcoord", kTexcoord},
+                          {"a_slot", kSlot}, {"a_parityPixel", kParityPixel}});
+}
+
+StripUniforms locateUniforms(const Program& p) {
+    StripUniforms u;
+    u.modelView = p.uniformLocation("u_modelView");
+    u.projection = p.uniformLocation("u_projection");
+    u.mesh = p.uniformLocation("u_mesh");
+    u.strips = p.uniformLocation("u_strips");
+    u.color = p.uniformLocation("u_color");
+    u.lightDir = p.uniformLocation("u_lightDir");
+    u.material = p.uniformLocation("u_material");
+    u.colorMap = p.uniformLocation("u_colorMap");
+    u.fieldRange = p.uniformLocation("u_fieldRange");
+    return u;
+}
+
 }  // namespace
 
 std::string withDefines(const char* source, const std::vector<std::string>& defines) {
@@ -117,32 +183,13 @@ uint32_t StripRenderer::addMesh(const Mesh& mesh, double l) {
     return uint32_t(meshes_.size() - 1);
 }
 
-const Program& StripRenderer::program(const DeformOptions& k, bool parity, const char* fragment,
-                                      const std::vector<std::string>& fs) {
-    const bool cpu = fragment == nullptr;  // the CPU path's pass-through program
-    std::vector<std::string> vs = {"STRIPS_PER_BATCH " + std::to_string(batchSize_)};
-    if (k.mode == KinematicsMode::Simplified) vs.push_back("STRIP_SIMPLIFIED");
-    if (!k.rigidEnds) vs.push_back("STRIP_NO_RIGID_ENDS");
-    if (k.normal == NormalMode::Rotated) vs.push_back("STRIP_ROTATED_NORMAL");
-    if (parity) vs.push_back("STRIP_PARITY");
-    const char* frag = cpu ? "strip.frag" : fragment;
-
-    std::string key = std::string(cpu ? "passthrough.vert" : "strip.vert") + "|" + frag;
-    for (const auto& d : cpu ? std::vector<std::string>{} : vs) key += "|" + d;
-    for (const auto& d : fs) key += "|" + d;
+const StripProgram& StripRenderer::program(const ProgramVariant& v) {
+    const unsigned key = variantKey(v);
     auto it = programs_.find(key);
     if (it != programs_.end()) return it->second;
-
-    Program p;
-    if (cpu) {
-        p = Program::link(requireShader("passthrough.vert"), withDefines(requireShader(frag), fs),
-                          {{"a_position", kPosition}, {"a_normal", kNormal}, {"a_texcoord", kTexcoord},
-                           {"a_fieldPick", kFieldPick}});
-    } else {
-        p = Program::link(withDefines(requireShader("strip.vert"), vs), withDefines(requireShader(frag), fs),
-                          {{"a_position", kPosition}, {"a_normal", kNormal}, {"a_texcoord", kTexcoord},
-                           {"a_slot", kSlot}, {"a_parityPixel", kParityPixel}});
-    }
+    StripProgram p;
+    p.program = linkVariant(v, batchSize_);
+    p.uniforms = locateUniforms(p.program);
     return programs_.emplace(key, std::move(p)).first->second;
 }
 
@@ -169,13 +216,21 @@ const std::vector<std::vector<size_t>>& StripRenderer::stripsByMesh(const StripD
     return groups_;
 }
 
-void StripRenderer::setShading(const Program& p, const LayerStyle& layer, const FieldStyle& field,
+const StripProgram& StripRenderer::shadeProgram(const LayerStyle& layer, DeformPath path) {
+    ProgramVariant v;
+    v.kinematics = layer.kinematics;
+    v.path = path;
+    v.fieldColors = layer.fieldColors;
+    return program(v);
+}
+
+void StripRenderer::setShading(const StripUniforms& u, const LayerStyle& layer, const FieldStyle& field,
                                const ViewParams& view) {
-    glUniformMatrix4fv(p.uniformLocation("u_modelView"), 1, GL_FALSE, glm::value_ptr(view.modelView));
-    glUniformMatrix4fv(p.uniformLocation("u_projection"), 1, GL_FALSE, glm::value_ptr(view.projection));
-    glUniform4fv(p.uniformLocation("u_color"), 1, glm::value_ptr(layer.color));
-    glUniform3fv(p.uniformLocation("u_lightDir"), 1, glm::value_ptr(glm::normalize(view.lightDirEye)));
-    glUniform4fv(p.uniformLocation("u_material"), 1, glm::value_ptr(layer.material));
+    glUniformMatrix4fv(u.modelView, 1, GL_FALSE, glm::value_ptr(view.modelView));
+    glUniformMatrix4fv(u.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
+    glUniform4fv(u.color, 1, glm::value_ptr(layer.color));
+    glUniform3fv(u.lightDir, 1, glm::value_ptr(glm::normalize(view.lightDirEye)));
+    glUniform4fv(u.material, 1, glm::value_ptr(layer.material));
     if (layer.fieldColors) {
         auto it = colorMaps_.find(field.map);
         if (it == colorMaps_.end()) {
@@ -191,9 +246,9 @@ void StripRenderer::setShading(const Program& p, const LayerStyle& layer, const 
         }
         glActiveTexture(GL_TEXTURE0);
         it->second.bind();
-        glUniform1i(p.uniformLocation("u_colorMap"), 0);
+        glUniform1i(u.colorMap, 0);
         const double span = field.max - field.min;
-        glUniform2f(p.uniformLocation("u_fieldRange"), float(field.min),
+        glUniform2f(u.fieldRange, float(field.min),
                     float(span != 0 ? 1.0 / span : 0.0));
     }
 }
@@ -226,33 +281,32 @@ void StripRenderer::endBlend(const LayerStyle& layer) {
 DrawStats StripRenderer::draw(const StripDraw& strips, const LayerStyle& layer, const FieldStyle& field,
                               const ViewParams& view, DeformPath path) {
     const bool cpu = path == DeformPath::Cpu;
-    const std::vector<std::string> fs = layer.fieldColors ? std::vector<std::string>{"FIELD_COLORS"}
-                                                          : std::vector<std::string>{};
-    const Program& p = program(layer.kinematics, false, cpu ? nullptr : "strip.frag", fs);
-    p.use();
-    setShading(p, layer, field, view);
+    const StripProgram& p = shadeProgram(layer, path);
+    p.program.use();
+    setShading(p.uniforms, layer, field, view);
     beginBlend(layer);
-    const DrawStats s = cpu ? drawCpu(strips, layer, view, p) : drawGpu(strips, layer, view, p);
+    const DrawStats s = cpu ? drawCpu(strips, layer, view) : drawGpu(strips, layer, view, p.uniforms);
     endBlend(layer);
     checkGl(cpu ? "draw strips (CPU deform)" : "draw strips");
     return s;
 }
 
 DrawStats StripRenderer::drawPickIds(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view) {
-    const Program& p = program(layer.kinematics, false, "pick.frag");
-    p.use();
-    glUniformMatrix4fv(p.uniformLocation("u_modelView"), 1, GL_FALSE, glm::value_ptr(view.modelView));
-    glUniformMatrix4fv(p.uniformLocation("u_projection"), 1, GL_FALSE, glm::value_ptr(view.projection));
-    const DrawStats s = drawGpu(strips, layer, view, p);
+    ProgramVariant v;
+    v.kinematics = layer.kinematics;
+    v.pass = ShaderPass::Pick;
+    const StripProgram& p = program(v);
+    p.program.use();
+    glUniformMatrix4fv(p.uniforms.modelView, 1, GL_FALSE, glm::value_ptr(view.modelView));
+    glUniformMatrix4fv(p.uniforms.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
+    const DrawStats s = drawGpu(strips, layer, view, p.uniforms);
     checkGl("draw pick ids");
     return s;
 }
 
 DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                                 const Program& p) {
+                                 const StripUniforms& u) {
     DrawStats stats;
-    const GLint meshLoc = p.uniformLocation("u_mesh");
-    const GLint stripsLoc = p.uniformLocation("u_strips");
     const auto tg = Clock::now();
     const auto& groups = stripsByMesh(strips);
     stats.cpuSeconds += seconds(tg);
@@ -260,7 +314,7 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         const std::vector<size_t>& ids = groups[m];
         if (ids.empty()) continue;
         const GpuMesh& g = meshes_[m];
-        glUniform4f(meshLoc, float(g.l), 0, 0, 0);
+        glUniform4f(u.mesh, float(g.l), 0, 0, 0);
         stats.bytesUploaded += 16;
 
         // Zoom + chord frame in double, then float rows (the only per-frame data).
@@ -288,7 +342,7 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(g.copies);
         for (size_t start = 0; start < ids.size(); start += perDraw) {
             const size_t count = std::min(perDraw, ids.size() - start);
-            glUniform4fv(stripsLoc, GLsizei(count * kRowsPerStrip), &packed_[start * kFloatsPerStrip]);
+            glUniform4fv(u.strips, GLsizei(count * kRowsPerStrip), &packed_[start * kFloatsPerStrip]);
             if (instanced_)
                 caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(g.indexCount), GL_UNSIGNED_SHORT, nullptr,
                                             GLsizei(count));
@@ -345,8 +399,7 @@ void StripRenderer::drawCpuChunk(const GpuMesh& g, size_t count) {
     glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * count), GL_UNSIGNED_SHORT, nullptr);
 }
 
-DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                                 const Program&) {
+DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view) {
     DrawStats stats;
     const auto tg = Clock::now();
     const auto& groups = stripsByMesh(strips);
@@ -403,11 +456,9 @@ DrawStats StripRenderer::drawStatic(const StaticStrips& snap, const LayerStyle& 
                                     const ViewParams& view) {
     if (view.origin != snap.origin)
         throw std::invalid_argument("drawStatic: the view origin differs from the one baked with");
-    const std::vector<std::string> fs = layer.fieldColors ? std::vector<std::string>{"FIELD_COLORS"}
-                                                          : std::vector<std::string>{};
-    const Program& p = program(layer.kinematics, false, nullptr, fs);
-    p.use();
-    setShading(p, layer, field, view);
+    const StripProgram& p = shadeProgram(layer, DeformPath::Cpu);
+    p.program.use();
+    setShading(p.uniforms, layer, field, view);
     beginBlend(layer);
     DrawStats stats;
     for (const StaticStrips::Chunk& c : snap.chunks) {

@@ -72,6 +72,37 @@ enum class DeformPath {
     Cpu,  // the C++ core deforms every vertex, uploaded each draw, drawn by passthrough.vert
 };
 
+// Which fragment stage a program has, and so which pass it draws.
+enum class ShaderPass {
+    Shade,   // strip.frag: light, colour, translucency, optionally field colours
+    Pick,    // pick.frag: the strip's 24-bit id (drawPickIds)
+    Parity,  // tests only: strip.vert with STRIP_PARITY + parity.frag, one output per program
+};
+enum class ParityOutput { Position, Normal, Field };  // parity.frag: -, PARITY_NORMAL, PARITY_FIELD
+
+// One program of the renderer: every #define it is compiled with follows from these fields.
+struct ProgramVariant {
+    DeformOptions kinematics;           // strip.vert's defines; the CPU path has none
+    DeformPath path = DeformPath::Gpu;  // Cpu: passthrough.vert (ShaderPass::Shade only)
+    ShaderPass pass = ShaderPass::Shade;
+    bool fieldColors = false;           // Shade: FIELD_COLORS
+    ParityOutput parity = ParityOutput::Position;  // Parity only
+};
+
+// Uniform locations of one program, looked up once when it is linked; -1 where the program
+// has no such (active) uniform, which glUniform* ignores.
+struct StripUniforms {
+    GLint modelView = -1, projection = -1;  // every program
+    GLint mesh = -1, strips = -1;           // strip.vert: u_mesh, u_strips
+    GLint color = -1, lightDir = -1, material = -1;  // strip.frag
+    GLint colorMap = -1, fieldRange = -1;            // strip.frag with FIELD_COLORS
+};
+
+struct StripProgram {
+    Program program;
+    StripUniforms uniforms;
+};
+
 struct DrawStats {
     int drawCalls = 0;
     size_t strips = 0;
@@ -126,11 +157,11 @@ public:
     bool instanced() const { return instanced_; }
     std::string describe() const;
 
-    // The program for a variant, compiled on first use (public for the GL tests, which read
-    // the active uniforms of the smallest batch and the parity variant).
-    // fragment == nullptr selects the CPU path's passthrough.vert + strip.frag.
-    const Program& program(const DeformOptions& kinematics, bool parity, const char* fragment,
-                           const std::vector<std::string>& fragmentDefines = {});
+    // The program of a variant, compiled, linked and its uniforms located on first use, then
+    // kept (public for the GL tests, which read the active uniforms of the smallest batch and
+    // draw the parity variant). Throws GlError with the driver's info log when it does not
+    // build.
+    const StripProgram& program(const ProgramVariant& variant);
 
 private:
     struct GpuMesh {
@@ -144,16 +175,16 @@ private:
     };
 
     DrawStats drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                      const Program& program);
-    DrawStats drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                      const Program& program);
+                      const StripUniforms& uniforms);
+    DrawStats drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view);
     void ensureCpuIndices(GpuMesh& g);
     // Fills cpuScratch_ with the deformed vertices of strips ids[0..count) (CPU path layout).
     void deformChunk(const GpuMesh& g, const StripDraw& strips, const size_t* ids, size_t count,
                      const LayerStyle& layer, const glm::dvec3& origin);
     // Draws `count` copies of g from the bound CPU-layout vertex buffer.
     void drawCpuChunk(const GpuMesh& g, size_t count);
-    void setShading(const Program& p, const LayerStyle& layer, const FieldStyle& field,
+    const StripProgram& shadeProgram(const LayerStyle& layer, DeformPath path);
+    void setShading(const StripUniforms& u, const LayerStyle& layer, const FieldStyle& field,
                     const ViewParams& view);
     void beginBlend(const LayerStyle& layer);
     void endBlend(const LayerStyle& layer);
@@ -167,7 +198,7 @@ private:
     bool instanced_ = false;
     int batchSize_ = 1;
     std::vector<GpuMesh> meshes_;
-    std::map<std::string, Program> programs_;
+    std::map<unsigned, StripProgram> programs_;  // by variantKey()
     std::map<ColorMap, Texture> colorMaps_;
     std::vector<float> packed_;       // per draw: 16 floats per strip
     std::vector<std::vector<size_t>> groups_;  // stripsByMesh, for groupedMeshOfStrip_ / Visible_

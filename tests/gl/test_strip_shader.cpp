@@ -101,18 +101,17 @@ TEST(StripShader, SmallestBatchFitsTheGles2UniformMinimum) {
     EXPECT_EQ(r.batchSize(), stripsPerBatch(128));
     EXPECT_EQ(r.batchSize(), 29);  // the number tests/shaders/validate_shaders.sh checks with
     for (const DeformOptions& v : kVariants)
-        for (const char* frag : {"strip.frag", "pick.frag"})
+        for (const ShaderPass pass : {ShaderPass::Shade, ShaderPass::Pick})
             for (bool field : {false, true}) {
-                if (field && std::strcmp(frag, "pick.frag") == 0) continue;
-                SCOPED_TRACE(variantName(v) + " " + frag + (field ? " field" : ""));
-                const UniformBudget b = budgetOf(
-                    r.program(v, false, frag, field ? std::vector<std::string>{"FIELD_COLORS"} : std::vector<std::string>{}));
+                if (field && pass == ShaderPass::Pick) continue;
+                SCOPED_TRACE(variantName(v) + (pass == ShaderPass::Pick ? " pick" : " shade") + (field ? " field" : ""));
+                const UniformBudget b = budgetOf(r.program({v, DeformPath::Gpu, pass, field}).program);
                 EXPECT_LE(b.vertexRows, 128);
                 EXPECT_EQ(b.vertexRows, kGlobalVertexUniformRows + r.batchSize() * kRowsPerStrip);
                 EXPECT_LE(b.fragmentRows, 16);
                 EXPECT_LE(b.attributes, 8);
             }
-    const UniformBudget parity = budgetOf(r.program(kVariants[0], true, "parity.frag"));
+    const UniformBudget parity = budgetOf(r.program({kVariants[0], DeformPath::Gpu, ShaderPass::Parity}).program);
     EXPECT_LE(parity.vertexRows, 128);
     for (const char* s : {"strip.vert", "passthrough.vert"}) EXPECT_LE(varyingRows(shaders::shaderSource(s)), 8) << s;
     EXPECT_GT(varyingRows(shaders::strip_vert), 0);  // the parser saw them
@@ -124,6 +123,40 @@ TEST(StripShader, BatchSizeFollowsTheDriverLimit) {
     StripRenderer r(caps);
     EXPECT_EQ(r.batchSize(), stripsPerBatch(caps.maxVertexUniformVectors));
     EXPECT_GT(r.batchSize(), 29);  // Mesa: 4096 vectors -> 1021 strips per draw
+}
+
+// Each variant is linked once, its uniforms located then; variants whose fields select no
+// #define share a program.
+TEST(StripShader, ProgramsAreBuiltOnceWithTheirUniformLocations) {
+    platform::Context ctx = makeContext();
+    const GlCaps caps = detectCaps(ctx.procAddress());
+    StripRenderer r(caps);
+    const ProgramVariant fieldShade{kVariants[0], DeformPath::Gpu, ShaderPass::Shade, true};
+    const StripProgram& a = r.program(fieldShade);
+    EXPECT_EQ(&a, &r.program(fieldShade));
+    const GLuint id = a.program.id();
+    EXPECT_EQ(a.uniforms.modelView, glGetUniformLocation(id, "u_modelView"));
+    EXPECT_EQ(a.uniforms.strips, glGetUniformLocation(id, "u_strips"));
+    EXPECT_EQ(a.uniforms.fieldRange, glGetUniformLocation(id, "u_fieldRange"));
+    for (GLint loc : {a.uniforms.modelView, a.uniforms.projection, a.uniforms.mesh, a.uniforms.strips,
+                      a.uniforms.color, a.uniforms.lightDir, a.uniforms.material, a.uniforms.colorMap,
+                      a.uniforms.fieldRange})
+        EXPECT_GE(loc, 0);
+
+    const StripProgram& plain = r.program({kVariants[0]});
+    EXPECT_NE(&plain, &a);
+    EXPECT_EQ(plain.uniforms.colorMap, -1);
+    EXPECT_NE(&r.program({kVariants[1]}), &plain);  // another kinematics: another program
+    EXPECT_EQ(&r.program({kVariants[0], DeformPath::Gpu, ShaderPass::Pick, true}),
+              &r.program({kVariants[0], DeformPath::Gpu, ShaderPass::Pick, false}));
+    EXPECT_EQ(r.program({kVariants[0], DeformPath::Gpu, ShaderPass::Pick}).uniforms.color, -1);
+
+    const StripProgram& cpu = r.program({kVariants[0], DeformPath::Cpu});
+    EXPECT_EQ(&cpu, &r.program({kVariants[7], DeformPath::Cpu}));  // passthrough.vert has no kinematics
+    EXPECT_EQ(cpu.uniforms.strips, -1);
+    EXPECT_GE(cpu.uniforms.color, 0);
+    EXPECT_THROW(r.program({kVariants[0], DeformPath::Cpu, ShaderPass::Pick}), std::invalid_argument);
+    checkGl("program variants");
 }
 
 // Every vertex of many random states and every mode through the real strip.vert, read back
@@ -180,14 +213,17 @@ TEST(StripShader, ParityWithTheCppCore) {
                 offset += size_t(sizes[a]);
             }
             std::vector<float> out[3];
-            const std::vector<std::string> outputs[3] = {{}, {"PARITY_NORMAL"}, {"PARITY_FIELD"}};
+            const ParityOutput outputs[3] = {ParityOutput::Position, ParityOutput::Normal, ParityOutput::Field};
             for (int output = 0; output < 3; ++output) {
-                const Program& p = renderer.program(v, true, "parity.frag", outputs[output]);
-                p.use();
+                const StripProgram& p =
+                    renderer.program({v, DeformPath::Gpu, ShaderPass::Parity, false, outputs[output]});
+                p.program.use();
                 const glm::mat4 identity(1.0f);
-                glUniformMatrix4fv(p.uniformLocation("u_modelView"), 1, GL_FALSE, &identity[0][0]);
-                glUniform4f(p.requireUniform("u_mesh"), float(l), 0, 0, 0);
-                glUniform4fv(p.requireUniform("u_strips"), batch * kRowsPerStrip, packed.data());
+                ASSERT_GE(p.uniforms.mesh, 0);
+                ASSERT_GE(p.uniforms.strips, 0);
+                glUniformMatrix4fv(p.uniforms.modelView, 1, GL_FALSE, &identity[0][0]);
+                glUniform4f(p.uniforms.mesh, float(l), 0, 0, 0);
+                glUniform4fv(p.uniforms.strips, batch * kRowsPerStrip, packed.data());
                 target.bind();
                 glClearColor(0, 0, 0, 0);
                 glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
