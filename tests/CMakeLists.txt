@@ -33,6 +33,8 @@ gtest_discover_tests(stripview_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 # GL tests (label gl): Mesa llvmpipe through headless EGL, run twice: in the default context
 # (ES 3.2 on Mesa, instancing and MSAA available) and in a true ES 2.0 context
 # (MESA_GLES_VERSION_OVERRIDE=2.0: no instancing, so the replicated batches are exercised).
+# Their draws check for GL errors: gl/test_renderer_guest.cpp turns glChecks() on for the
+# whole binary and for the stripview processes it starts.
 file(GLOB gl_tests CONFIGURE_DEPENDS gl/*.cpp)
 if(gl_tests AND TARGET stripview_render AND TARGET stripview_platform)
   add_executable(stripview_gl_tests ${gl_tests})
@@ -75,13 +77,16 @@ if(TARGET stripview_render)
   add_test(NAME view.drm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_drm_test.sh $<TARGET_FILE:stripview>)
   add_test(NAME view.wayland
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_wayland_test.sh $<TARGET_FILE:stripview> $<TARGET_FILE:compare_png>)
-  set_tests_properties(view.headless_and_errors view.drm view.wayland PROPERTIES LABELS gl TIMEOUT 300)
+  # STRIPVIEW_GL_CHECKS=1: the viewer's draws check for GL errors (render/gl_caps.hpp: glChecks).
+  set_tests_properties(view.headless_and_errors view.drm view.wayland PROPERTIES LABELS gl TIMEOUT 300
+                       ENVIRONMENT STRIPVIEW_GL_CHECKS=1)
   set_tests_properties(view.drm view.wayland PROPERTIES SKIP_RETURN_CODE 77)
   if(XVFB_RUN AND XDOTOOL)
     add_test(NAME x11.view_window_and_keys
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
                      ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_x11_test.sh $<TARGET_FILE:stripview> $<TARGET_FILE:compare_png>)
-    set_tests_properties(x11.view_window_and_keys PROPERTIES LABELS x11 TIMEOUT 300)
+    set_tests_properties(x11.view_window_and_keys PROPERTIES LABELS x11 TIMEOUT 300
+                         ENVIRONMENT STRIPVIEW_GL_CHECKS=1)
   else()
     message(WARNING "xvfb-run or xdotool not found (Debian xvfb, xdotool): X11 viewer tests skipped")
   endif()

@@ -1,6 +1,9 @@
 #include "render/gl_caps.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
 #include <sstream>
 
 namespace stripview {
@@ -42,6 +45,37 @@ void checkGl(const char* what) {
         names += glErrorName(e);
     }
     if (!names.empty()) throw GlError(std::string(what) + ": " + names);
+}
+
+namespace {
+
+std::atomic<int> glChecksState{-1};  // -1: not decided yet, else 0 / 1
+
+bool defaultGlChecks() {
+    const char* env = std::getenv("STRIPVIEW_GL_CHECKS");
+    if (env && *env) return std::strcmp(env, "0") != 0;
+#ifdef NDEBUG
+    return false;
+#else
+    return true;
+#endif
+}
+
+}  // namespace
+
+bool glChecks() {
+    int state = glChecksState.load(std::memory_order_relaxed);
+    if (state < 0) {
+        state = defaultGlChecks() ? 1 : 0;
+        glChecksState.store(state, std::memory_order_relaxed);
+    }
+    return state == 1;
+}
+
+void setGlChecks(bool on) { glChecksState.store(on ? 1 : 0, std::memory_order_relaxed); }
+
+void debugCheckGl(const char* what) {
+    if (glChecks()) checkGl(what);
 }
 
 void checkFramebufferComplete(const char* what, GLenum target) {

@@ -5,6 +5,7 @@
 //   if (caps.instancing) caps.vertexAttribDivisor(loc, 1);  // else replicate per batch
 //   if (caps.msaa) ...                                      // else supersample
 //   ... glDraw...; checkGl("draw strips");                  // throws GlError "draw strips: GL_INVALID_..."
+//   debugCheckGl("draw strips");                            // the same, only where glChecks() is on
 //
 // Tests force the GLES2-minimum paths on any driver with CapsOverrides, e.g.
 //   detectCaps(getProc, {/*disableInstancing*/ true, /*disableMsaa*/ true, 128});
@@ -48,6 +49,22 @@ const char* framebufferStatusName(GLenum status);
 // Throws GlError "<what>: GL_INVALID_OPERATION[, ...]" if glGetError reports anything (all
 // pending error flags are drained and named).
 void checkGl(const char* what);
+// Error checks after draws. glGetError makes the driver answer for all the work queued before
+// it (in a browser, a round trip to the GPU process: MDN "WebGL best practices"), and it takes
+// error flags that belong to whoever else draws in the context. So the renderer's draws, mesh
+// uploads and program builds check only through debugCheckGl, which does nothing unless
+// glChecks() is on:
+//   - on in builds without NDEBUG (Debug), off in Release;
+//   - STRIPVIEW_GL_CHECKS=1 (or 0) in the environment, read at the first call, overrides that
+//     (the GL tests set it, for themselves and the stripview processes they start);
+//   - setGlChecks(on) overrides both, for the rest of the process.
+// Compile and link failures throw regardless (GL_COMPILE_STATUS / GL_LINK_STATUS, with the
+// info log), and so do resource creation (render targets, caps) and readbacks, which run once
+// or wait for the GPU anyway.
+bool glChecks();
+void setGlChecks(bool on);
+void debugCheckGl(const char* what);
+
 // Throws GlError "<what>: framebuffer incomplete: GL_FRAMEBUFFER_..." unless the framebuffer
 // bound to `target` is complete.
 void checkFramebufferComplete(const char* what, GLenum target = GL_FRAMEBUFFER);

@@ -101,7 +101,7 @@ Shader Shader::compile(GLenum stage, std::string_view source) {
     if (ok != GL_TRUE) {
         throw GlError(stageName + " shader compile failed:\n" + shaderInfoLog(shader.id()));
     }
-    checkGl(("compile " + stageName + " shader").c_str());
+    debugCheckGl(("compile " + stageName + " shader").c_str());
     return shader;
 }
 
@@ -119,7 +119,7 @@ Program Program::link(std::string_view vertexSource, std::string_view fragmentSo
     for (const AttributeBinding& b : attributeBindings) {
         glBindAttribLocation(program.id(), b.location, b.name.c_str());
     }
-    checkGl("glBindAttribLocation");
+    debugCheckGl("glBindAttribLocation");
     glLinkProgram(program.id());
     GLint ok = GL_FALSE;
     glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
@@ -129,7 +129,7 @@ Program Program::link(std::string_view vertexSource, std::string_view fragmentSo
     // The shaders are flagged for deletion with the program; detaching frees them now.
     glDetachShader(program.id(), vs.id());
     glDetachShader(program.id(), fs.id());
-    checkGl("link program");
+    debugCheckGl("link program");
     return program;
 }
 

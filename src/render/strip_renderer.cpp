@@ -177,7 +177,7 @@ uint32_t StripRenderer::addMesh(const Mesh& mesh, double l) {
     const std::vector<uint16_t> idx = replicatedIndices(mesh, g.copies);
     g.indices = Buffer::create();
     g.indices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
-    checkGl("upload strip mesh");
+    debugCheckGl("upload strip mesh");
     meshes_.push_back(std::move(g));
     groupsValid_ = false;  // the groups are sized by the mesh count
     return uint32_t(meshes_.size() - 1);
@@ -287,7 +287,7 @@ DrawStats StripRenderer::draw(const StripDraw& strips, const LayerStyle& layer, 
     beginBlend(layer);
     const DrawStats s = cpu ? drawCpu(strips, layer, view) : drawGpu(strips, layer, view, p.uniforms);
     endBlend(layer);
-    checkGl(cpu ? "draw strips (CPU deform)" : "draw strips");
+    debugCheckGl(cpu ? "draw strips (CPU deform)" : "draw strips");
     return s;
 }
 
@@ -300,7 +300,7 @@ DrawStats StripRenderer::drawPickIds(const StripDraw& strips, const LayerStyle& 
     glUniformMatrix4fv(p.uniforms.modelView, 1, GL_FALSE, glm::value_ptr(view.modelView));
     glUniformMatrix4fv(p.uniforms.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
     const DrawStats s = drawGpu(strips, layer, view, p.uniforms);
-    checkGl("draw pick ids");
+    debugCheckGl("draw pick ids");
     return s;
 }
 
@@ -448,7 +448,7 @@ StaticStrips StripRenderer::bakeStatic(const StripDraw& strips, const LayerStyle
             snap.chunks.push_back(std::move(c));
         }
     }
-    checkGl("bake static strips");
+    debugCheckGl("bake static strips");
     return snap;
 }
 
@@ -471,7 +471,7 @@ DrawStats StripRenderer::drawStatic(const StaticStrips& snap, const LayerStyle& 
     }
     for (GLuint a : {kPosition, kNormal, kTexcoord, kFieldPick}) glDisableVertexAttribArray(a);
     endBlend(layer);
-    checkGl("draw static strips");
+    debugCheckGl("draw static strips");
     return stats;
 }
 
