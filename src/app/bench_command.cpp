@@ -291,13 +291,7 @@ private:
 std::vector<Result> runCase(platform::Context& ctx, RenderTarget& target, Case& c, const BenchArgs& a,
                             double budget, const std::function<void(const std::string&)>& progress) {
     target.bind();
-    glEnable(GL_DEPTH_TEST);
-    if (a.cull) {
-        glEnable(GL_CULL_FACE);  // the layer is opaque: the renderer leaves culling as it is
-        glCullFace(GL_BACK);
-    } else {
-        glDisable(GL_CULL_FACE);
-    }
+    c.layer.cullBackFaces = a.cull;  // the layer is opaque
     glClearColor(1, 1, 1, 1);
     std::vector<std::unique_ptr<Runner>> runners;
     for (const std::string& config : a.configs) {

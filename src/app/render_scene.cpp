@@ -37,11 +37,22 @@ ViewParams sceneView(const Scene& scene, const Camera& camera) {
     return view;
 }
 
-DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path) {
-    const ViewParams view = sceneView(scene, camera);
-    glEnable(GL_DEPTH_TEST);
-    glClearColor(scene.background.r, scene.background.g, scene.background.b, scene.background.a);
+namespace {
+
+void clearToBackground(const glm::vec4& background) {
+    GLfloat previous[4] = {0, 0, 0, 0};
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, previous);
+    glClearColor(background.r, background.g, background.b, background.a);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClearColor(previous[0], previous[1], previous[2], previous[3]);
+}
+
+}  // namespace
+
+DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path,
+                    SceneClear clear) {
+    const ViewParams view = sceneView(scene, camera);
+    if (clear == SceneClear::Background) clearToBackground(scene.background);
     StripDraw rest = scene.strips;
     for (size_t i = 0; i < rest.states.size(); ++i) rest.states[i] = restState(scene.meshes.at(rest.meshOfStrip[i]).l);
     DrawStats stats;

@@ -36,7 +36,20 @@ Image renderSceneOffscreen(const Scene& scene, const RenderSettings& settings, R
 // drawScene draws with, for extra passes over the same picture (picking, a highlight).
 ViewParams sceneView(const Scene& scene, const Camera& camera);
 
-// Draws the scene's layers with an existing renderer into the bound framebuffer.
-DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path);
+// What drawScene does to the bound framebuffer before it draws.
+enum class SceneClear {
+    Background,  // colour to scene.background, depth to 1: a picture of its own (the CLI, the
+                 // viewers, the goldens)
+    None,        // nothing: the strips go over what is there, hidden by what its depth buffer
+                 // holds (a guest in another program's frame)
+};
+
+// Draws the scene's layers with an existing renderer into the bound framebuffer, through its
+// viewport: opaque layers first, then translucent ones. The renderer itself never clears
+// (strip_renderer.hpp, "In someone else's GL frame"); `clear` is the caller's choice, and a
+// Background clear follows the colour/depth masks and scissor the caller has set, like any
+// glClear. Leaves the GL state as it was (the clear colour too).
+DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path,
+                    SceneClear clear = SceneClear::Background);
 
 }  // namespace stripview::app

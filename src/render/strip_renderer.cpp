@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <initializer_list>
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "shaders/embedded_shaders.hpp"
+#include "render/gl_state.hpp"
 #include "render/packing.hpp"
 
 namespace stripview {
@@ -17,6 +19,7 @@ namespace {
 
 constexpr GLuint kPosition = 0, kNormal = 1, kTexcoord = 2, kSlot = 3, kParityPixel = 4;
 constexpr GLuint kFieldPick = 3;  // passthrough.vert
+constexpr int kAttributeCount = 5;  // locations 0..kParityPixel, saved and restored by each draw
 constexpr size_t kMaxShortIndexVertices = 65535;
 constexpr int kCpuFloats = 10;  // CPU path vertex: position 3, normal 3, field + pick id 2, texcoord 2
 
@@ -44,6 +47,63 @@ void setAttribute(GLuint location, int components, GLsizei stride, size_t offset
     glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, stride,
                           reinterpret_cast<const void*>(offsetFloats * sizeof(float)));
 }
+
+// The 256 x 1 lookup table of a colour map, left bound to the active unit. Its upload reads the
+// host's pixel unpack state (GL defaults assumed: strip_renderer.hpp).
+Texture colorMapTexture(ColorMap map) {
+    Texture t = Texture::create();
+    t.bind();
+    const auto table = colorMapTable(map);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 256, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, table.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return t;
+}
+
+// Divisors of the attributes a draw reads: 0 but for the slot of an instanced draw. Set each
+// time: the host may have left its own divisors on these locations.
+void setDivisors(GlVertexAttribDivisorFn divisor, std::initializer_list<GLuint> locations, GLuint slotDivisor) {
+    if (!divisor) return;
+    for (GLuint a : locations) divisor(a, a == kSlot ? slotDivisor : 0);
+}
+
+// Back faces culled, counter-clockwise front faces (the meshes' winding).
+void cullBackFaces(bool on) {
+    if (!on) {
+        glDisable(GL_CULL_FACE);
+        return;
+    }
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+}
+
+// The fixed-function state of a pass (strip_renderer.hpp, "In someone else's GL frame").
+void setPassState(bool translucent, bool cull) {
+    glEnable(GL_DEPTH_TEST);
+    if (!translucent) {
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+        glDepthFunc(GL_LESS);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        cullBackFaces(cull);
+        return;
+    }
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);  // translucent overlays must not hide what is drawn after them
+    // An overlay often coincides with the opaque strip (rigid ends, the rest shape under a
+    // pure compression): pull it towards the eye so it wins the depth test everywhere rather
+    // than z-fighting in a speckle.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(-1.0f, -1.0f);
+    glDepthFunc(GL_LEQUAL);
+    cullBackFaces(true);  // only the near side of a closed translucent body, or it is tinted twice
+}
+
+void setPassState(const LayerStyle& layer) { setPassState(layer.color.a < 1.0f, layer.cullBackFaces); }
 
 std::vector<uint16_t> replicatedIndices(const Mesh& m, int copies) {
     std::vector<uint16_t> idx;
@@ -155,6 +215,7 @@ uint32_t StripRenderer::addMesh(const Mesh& mesh, double l) {
     g.source = mesh;
     if (g.vertexCount > kMaxShortIndexVertices)
         throw std::invalid_argument("addMesh: more than 65535 vertices in one plate mesh");
+    GlBufferBackup saved;
 
     std::vector<float> vertices;
     if (instanced_) {
@@ -232,19 +293,9 @@ void StripRenderer::setShading(const StripUniforms& u, const LayerStyle& layer, 
     glUniform3fv(u.lightDir, 1, glm::value_ptr(glm::normalize(view.lightDirEye)));
     glUniform4fv(u.material, 1, glm::value_ptr(layer.material));
     if (layer.fieldColors) {
+        glActiveTexture(GL_TEXTURE0);  // the one unit the draw's state backup restores
         auto it = colorMaps_.find(field.map);
-        if (it == colorMaps_.end()) {
-            Texture t = Texture::create();
-            t.bind();
-            const auto table = colorMapTable(field.map);
-            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 256, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, table.data());
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-            it = colorMaps_.emplace(field.map, std::move(t)).first;
-        }
-        glActiveTexture(GL_TEXTURE0);
+        if (it == colorMaps_.end()) it = colorMaps_.emplace(field.map, colorMapTexture(field.map)).first;
         it->second.bind();
         glUniform1i(u.colorMap, 0);
         const double span = field.max - field.min;
@@ -253,40 +304,18 @@ void StripRenderer::setShading(const StripUniforms& u, const LayerStyle& layer, 
     }
 }
 
-void StripRenderer::beginBlend(const LayerStyle& layer) {
-    if (layer.color.a >= 1.0f) return;
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glDepthMask(GL_FALSE);  // translucent overlays must not hide what is drawn after them
-    // An overlay often coincides with the opaque strip (rigid ends, the rest shape under a
-    // pure compression): pull it towards the eye so it wins the depth test everywhere rather
-    // than z-fighting in a speckle.
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(-1.0f, -1.0f);
-    glDepthFunc(GL_LEQUAL);
-    // Only the near side of a closed translucent body, or it is tinted twice.
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-}
-
-void StripRenderer::endBlend(const LayerStyle& layer) {
-    if (layer.color.a >= 1.0f) return;
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);
-}
-
 DrawStats StripRenderer::draw(const StripDraw& strips, const LayerStyle& layer, const FieldStyle& field,
                               const ViewParams& view, DeformPath path) {
     const bool cpu = path == DeformPath::Cpu;
-    const StripProgram& p = shadeProgram(layer, path);
-    p.program.use();
-    setShading(p.uniforms, layer, field, view);
-    beginBlend(layer);
-    const DrawStats s = cpu ? drawCpu(strips, layer, view) : drawGpu(strips, layer, view, p.uniforms);
-    endBlend(layer);
+    DrawStats s;
+    {
+        GlStateBackup saved(kAttributeCount, caps_.vertexAttribDivisor);
+        const StripProgram& p = shadeProgram(layer, path);
+        p.program.use();
+        setShading(p.uniforms, layer, field, view);
+        setPassState(layer);
+        s = cpu ? drawCpu(strips, layer, view) : drawGpu(strips, layer, view, p.uniforms);
+    }
     debugCheckGl(cpu ? "draw strips (CPU deform)" : "draw strips");
     return s;
 }
@@ -295,11 +324,16 @@ DrawStats StripRenderer::drawPickIds(const StripDraw& strips, const LayerStyle& 
     ProgramVariant v;
     v.kinematics = layer.kinematics;
     v.pass = ShaderPass::Pick;
-    const StripProgram& p = program(v);
-    p.program.use();
-    glUniformMatrix4fv(p.uniforms.modelView, 1, GL_FALSE, glm::value_ptr(view.modelView));
-    glUniformMatrix4fv(p.uniforms.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
-    const DrawStats s = drawGpu(strips, layer, view, p.uniforms);
+    DrawStats s;
+    {
+        GlStateBackup saved(kAttributeCount, caps_.vertexAttribDivisor);
+        const StripProgram& p = program(v);
+        p.program.use();
+        glUniformMatrix4fv(p.uniforms.modelView, 1, GL_FALSE, glm::value_ptr(view.modelView));
+        glUniformMatrix4fv(p.uniforms.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
+        setPassState(false, layer.cullBackFaces);  // ids are never blended
+        s = drawGpu(strips, layer, view, p.uniforms);
+    }
     debugCheckGl("draw pick ids");
     return s;
 }
@@ -333,10 +367,10 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         if (instanced_) {
             g.slots.bind(GL_ARRAY_BUFFER);
             setAttribute(kSlot, 1, sizeof(float), 0);
-            caps_.vertexAttribDivisor(kSlot, 1);
         } else {
             setAttribute(kSlot, 1, stride, 8);
         }
+        setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kTexcoord, kSlot}, instanced_ ? 1 : 0);
         g.indices.bind(GL_ELEMENT_ARRAY_BUFFER);
 
         const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(g.copies);
@@ -353,8 +387,6 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
             stats.vertices += g.vertexCount * count;
             stats.bytesUploaded += count * kFloatsPerStrip * sizeof(float);
         }
-        if (instanced_) caps_.vertexAttribDivisor(kSlot, 0);
-        for (GLuint a : {kPosition, kNormal, kTexcoord, kSlot}) glDisableVertexAttribArray(a);
     }
     return stats;
 }
@@ -395,6 +427,7 @@ void StripRenderer::drawCpuChunk(const GpuMesh& g, size_t count) {
     setAttribute(kNormal, 3, stride, 3);
     setAttribute(kFieldPick, 2, stride, 6);
     setAttribute(kTexcoord, 2, stride, 8);
+    setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kFieldPick, kTexcoord}, 0);
     g.cpuIndices.bind(GL_ELEMENT_ARRAY_BUFFER);
     glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * count), GL_UNSIGNED_SHORT, nullptr);
 }
@@ -422,7 +455,6 @@ DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& laye
             stats.vertices += g.vertexCount * count;
             stats.bytesUploaded += bytes;
         }
-        for (GLuint a : {kPosition, kNormal, kTexcoord, kFieldPick}) glDisableVertexAttribArray(a);
     }
     return stats;
 }
@@ -430,6 +462,7 @@ DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& laye
 StaticStrips StripRenderer::bakeStatic(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view) {
     StaticStrips snap;
     snap.origin = view.origin;
+    GlBufferBackup saved;
     const auto& groups = stripsByMesh(strips);
     for (size_t m = 0; m < groups.size(); ++m) {
         const std::vector<size_t>& ids = groups[m];
@@ -456,21 +489,22 @@ DrawStats StripRenderer::drawStatic(const StaticStrips& snap, const LayerStyle& 
                                     const ViewParams& view) {
     if (view.origin != snap.origin)
         throw std::invalid_argument("drawStatic: the view origin differs from the one baked with");
-    const StripProgram& p = shadeProgram(layer, DeformPath::Cpu);
-    p.program.use();
-    setShading(p.uniforms, layer, field, view);
-    beginBlend(layer);
     DrawStats stats;
-    for (const StaticStrips::Chunk& c : snap.chunks) {
-        const GpuMesh& g = meshes_.at(c.mesh);
-        c.vertices.bind(GL_ARRAY_BUFFER);
-        drawCpuChunk(g, c.strips);
-        stats.drawCalls += 1;
-        stats.strips += c.strips;
-        stats.vertices += g.vertexCount * c.strips;
+    {
+        GlStateBackup saved(kAttributeCount, caps_.vertexAttribDivisor);
+        const StripProgram& p = shadeProgram(layer, DeformPath::Cpu);
+        p.program.use();
+        setShading(p.uniforms, layer, field, view);
+        setPassState(layer);
+        for (const StaticStrips::Chunk& c : snap.chunks) {
+            const GpuMesh& g = meshes_.at(c.mesh);
+            c.vertices.bind(GL_ARRAY_BUFFER);
+            drawCpuChunk(g, c.strips);
+            stats.drawCalls += 1;
+            stats.strips += c.strips;
+            stats.vertices += g.vertexCount * c.strips;
+        }
     }
-    for (GLuint a : {kPosition, kNormal, kTexcoord, kFieldPick}) glDisableVertexAttribArray(a);
-    endBlend(layer);
     debugCheckGl("draw static strips");
     return stats;
 }

@@ -19,6 +19,32 @@
 // EXT/ANGLE_instanced_arrays) one mesh copy is drawn batchSize() times with a per-instance
 // slot; without it the mesh is replicated once per slot in one vertex buffer (16-bit
 // indices, so at most 65535 vertices per batch, as Mali-400 class GPUs need).
+//
+// In someone else's GL frame (an embedding program owns the context and draws around us):
+//   - The caller owns the target: draws go to the bound framebuffer, through its viewport,
+//     scissor, colour mask and stencil state, none of which the renderer changes. Nothing is
+//     ever cleared: clearing is the caller's (app::drawScene clears when asked to).
+//   - Each draw, drawPickIds and drawStatic sets what its pass needs: depth test on; opaque:
+//     blend off, depth func GL_LESS, depth writes on, no polygon offset, no culling (back
+//     faces with GL_CCW front faces where LayerStyle::cullBackFaces);
+//     translucent (LayerStyle::color.a < 1): blend SRC_ALPHA / ONE_MINUS_SRC_ALPHA, depth
+//     func GL_LEQUAL, no depth writes, polygon offset (-1, -1), back faces culled with
+//     GL_CCW front faces; pick ids: as opaque. It binds its program, its vertex and index
+//     buffers, vertex attributes 0-4 (and their instancing divisors where the context has
+//     instancing) and, with field colours, the colour map on texture unit 0.
+//   - All of that is put back as it was before the call (render/gl_state.hpp: GlStateBackup
+//     lists what is saved): blend enable and factors, depth test, func and mask, cull face
+//     enable, mode and front face, polygon offset, the program, the GL_ARRAY_BUFFER and
+//     GL_ELEMENT_ARRAY_BUFFER bindings, attributes 0-4 (enabled, pointer, buffer, divisor),
+//     the active texture unit and unit 0's GL_TEXTURE_2D. addMesh and bakeStatic put back the
+//     two buffer bindings. Uniform values belong to the renderer's own programs.
+//   - The host's vertex array object, if one is bound, is used and left as it was. Expected
+//     as GL leaves them: divisors on 0-4 where the context has no instancing entry point
+//     (CapsOverrides::disableInstancing), and the pixel unpack state (alignment, ES 3 unpack
+//     buffer) at the first draw with each colour map, which uploads its table.
+//   - No glGetError unless glChecks() (render/gl_caps.hpp), no glFinish, no glReadPixels:
+//     a draw only queues work. Programs are built on a variant's first draw; a compile or
+//     link failure throws GlError with the info log.
 #pragma once
 
 #include <cstdint>
@@ -53,6 +79,9 @@ struct LayerStyle {
     glm::vec4 color{0.72f, 0.72f, 0.74f, 1.0f};  // alpha < 1: translucent (blended, no depth write)
     glm::vec4 material{0.22f, 0.78f, 0.45f, 40.0f};  // ambient, diffuse, specular, shininess
     bool fieldColors = false;
+    // Opaque layers: cull back faces (the plates are closed; half the triangles). Off by
+    // default: cut views see inside. Translucent layers always cull.
+    bool cullBackFaces = false;
 };
 
 struct FieldStyle {
@@ -186,8 +215,6 @@ private:
     const StripProgram& shadeProgram(const LayerStyle& layer, DeformPath path);
     void setShading(const StripUniforms& u, const LayerStyle& layer, const FieldStyle& field,
                     const ViewParams& view);
-    void beginBlend(const LayerStyle& layer);
-    void endBlend(const LayerStyle& layer);
     // Visible strip indices per mesh. Kept from the last call while meshOfStrip and visible
     // are unchanged (a chain's plates keep their meshes from frame to frame), so a frame
     // compares two small arrays instead of regrouping.

@@ -3,8 +3,13 @@
 // it changes (strip_renderer.hpp lists them) and clears nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
+#include <functional>
+#include <iostream>
 #include <optional>
+#include <vector>
 
 #include "app/render_scene.hpp"
 #include "app/scene.hpp"
@@ -12,6 +17,7 @@
 #include "render/gl_caps.hpp"
 #include "render/render_target.hpp"
 #include "render/strip_renderer.hpp"
+#include "shaders/embedded_shaders.hpp"
 
 using namespace stripview;
 
@@ -81,4 +87,222 @@ TEST_F(Guest, DrawsLeaveTheHostsErrorFlagsUnlessChecking) {
         EXPECT_EQ(std::string(e.what()), "draw strips: GL_INVALID_ENUM");
     }
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+namespace {
+
+// A host's GL state, as unlike the renderer's own and GL's defaults as ES 2 allows.
+struct HostState {
+    Program program;
+    Buffer vertices, indices;
+    Texture unit0, unit3;
+    bool divisors = false;
+};
+
+constexpr GLenum kBlend[4] = {GL_CONSTANT_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_SRC_ALPHA_SATURATE, GL_DST_COLOR};
+
+void setHostState(HostState& h, const GlCaps& caps) {
+    h.program = Program::link(shaders::test_solid_vert, shaders::test_solid_frag, {{"a_position", 0}});
+    const std::vector<uint8_t> zeros(1 << 16, 0);
+    h.indices = Buffer::create();
+    h.indices.upload(GL_ELEMENT_ARRAY_BUFFER, zeros.data(), zeros.size(), GL_STATIC_DRAW);
+    h.vertices = Buffer::create();
+    h.vertices.upload(GL_ARRAY_BUFFER, zeros.data(), zeros.size(), GL_STATIC_DRAW);
+    h.unit0 = Texture::create();
+    h.unit3 = Texture::create();
+    glActiveTexture(GL_TEXTURE0);
+    h.unit0.bind();
+    glActiveTexture(GL_TEXTURE3);
+    h.unit3.bind();
+
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(kBlend[0], kBlend[1], kBlend[2], kBlend[3]);
+    glDisable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GEQUAL);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_FRONT_AND_BACK);
+    glFrontFace(GL_CW);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.5f, 3.0f);
+    h.program.use();
+    // Attributes 0-4 are the renderer's locations, 5 is beyond them: enabled, disabled, odd
+    // formats, offsets into the host's buffer.
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 12, reinterpret_cast<const void*>(4));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(2, 2, GL_UNSIGNED_BYTE, GL_TRUE, 0, reinterpret_cast<const void*>(8));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(3, 1, GL_SHORT, GL_FALSE, 6, reinterpret_cast<const void*>(16));
+    glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(4);
+    glVertexAttribPointer(5, 2, GL_FLOAT, GL_FALSE, 8, nullptr);
+    glEnableVertexAttribArray(5);
+    h.divisors = caps.vertexAttribDivisor != nullptr;
+    if (h.divisors) {
+        caps.vertexAttribDivisor(3, 2);  // the renderer's slot: 1 while it draws instanced
+        caps.vertexAttribDivisor(1, 3);
+    }
+    checkGl("host state");
+}
+
+GLint integer(GLenum name) {
+    GLint v = -1;
+    glGetIntegerv(name, &v);
+    return v;
+}
+
+GLint attrib(GLuint index, GLenum name) {
+    GLint v = -1;
+    glGetVertexAttribiv(index, name, &v);
+    return v;
+}
+
+// Reads every piece back with glGet* (not with GlStateBackup) and compares with setHostState.
+void expectHostState(const HostState& h) {
+    EXPECT_TRUE(glIsEnabled(GL_BLEND));
+    EXPECT_EQ(integer(GL_BLEND_SRC_RGB), GLint(kBlend[0]));
+    EXPECT_EQ(integer(GL_BLEND_DST_RGB), GLint(kBlend[1]));
+    EXPECT_EQ(integer(GL_BLEND_SRC_ALPHA), GLint(kBlend[2]));
+    EXPECT_EQ(integer(GL_BLEND_DST_ALPHA), GLint(kBlend[3]));
+    EXPECT_FALSE(glIsEnabled(GL_DEPTH_TEST));
+    EXPECT_EQ(integer(GL_DEPTH_FUNC), GL_GEQUAL);
+    GLboolean mask = GL_TRUE;
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &mask);
+    EXPECT_EQ(mask, GL_FALSE);
+    EXPECT_TRUE(glIsEnabled(GL_CULL_FACE));
+    EXPECT_EQ(integer(GL_CULL_FACE_MODE), GL_FRONT_AND_BACK);
+    EXPECT_EQ(integer(GL_FRONT_FACE), GL_CW);
+    EXPECT_TRUE(glIsEnabled(GL_POLYGON_OFFSET_FILL));
+    GLfloat factor = 0, units = 0;
+    glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &factor);
+    glGetFloatv(GL_POLYGON_OFFSET_UNITS, &units);
+    EXPECT_EQ(factor, 2.5f);
+    EXPECT_EQ(units, 3.0f);
+    EXPECT_EQ(integer(GL_CURRENT_PROGRAM), GLint(h.program.id()));
+    EXPECT_EQ(integer(GL_ARRAY_BUFFER_BINDING), GLint(h.vertices.id()));
+    EXPECT_EQ(integer(GL_ELEMENT_ARRAY_BUFFER_BINDING), GLint(h.indices.id()));
+    EXPECT_EQ(integer(GL_ACTIVE_TEXTURE), GL_TEXTURE3);
+    EXPECT_EQ(integer(GL_TEXTURE_BINDING_2D), GLint(h.unit3.id()));
+    glActiveTexture(GL_TEXTURE0);
+    EXPECT_EQ(integer(GL_TEXTURE_BINDING_2D), GLint(h.unit0.id()));
+    glActiveTexture(GL_TEXTURE3);
+
+    const GLint buffer = GLint(h.vertices.id());
+    struct Expected {
+        GLint enabled, size, type, normalized, stride, buffer;
+        uintptr_t offset;
+    };
+    const Expected expected[6] = {
+        {1, 3, GL_FLOAT, 0, 12, buffer, 4},        {0, 4, GL_FLOAT, 0, 0, 0, 0},
+        {1, 2, GL_UNSIGNED_BYTE, 1, 0, buffer, 8}, {0, 1, GL_SHORT, 0, 6, buffer, 16},
+        {1, 4, GL_FLOAT, 0, 0, buffer, 0},         {1, 2, GL_FLOAT, 0, 8, buffer, 0},
+    };
+    for (GLuint i = 0; i < 6; ++i) {
+        SCOPED_TRACE("attribute " + std::to_string(i));
+        const Expected& e = expected[i];
+        EXPECT_EQ(attrib(i, GL_VERTEX_ATTRIB_ARRAY_ENABLED), e.enabled);
+        EXPECT_EQ(attrib(i, GL_VERTEX_ATTRIB_ARRAY_SIZE), e.size);
+        EXPECT_EQ(attrib(i, GL_VERTEX_ATTRIB_ARRAY_TYPE), e.type);
+        EXPECT_EQ(attrib(i, GL_VERTEX_ATTRIB_ARRAY_NORMALIZED), e.normalized);
+        EXPECT_EQ(attrib(i, GL_VERTEX_ATTRIB_ARRAY_STRIDE), e.stride);
+        EXPECT_EQ(attrib(i, GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING), e.buffer);
+        void* pointer = nullptr;
+        glGetVertexAttribPointerv(i, GL_VERTEX_ATTRIB_ARRAY_POINTER, &pointer);
+        EXPECT_EQ(reinterpret_cast<uintptr_t>(pointer), e.offset);
+        if (h.divisors) {
+            EXPECT_EQ(attrib(i, GL_VERTEX_ATTRIB_ARRAY_DIVISOR), i == 3 ? 2 : i == 1 ? 3 : 0);
+        }
+    }
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+}  // namespace
+
+// Every entry point that touches GL, on the instanced path where the context has it and on the
+// replicated one, GPU and CPU deform, opaque and translucent with field colours: each leaves
+// the host's state exactly as the host set it.
+TEST_F(Guest, EveryCallPutsTheHostsStateBack) {
+    const ViewParams view = app::sceneView(scene, app::sceneCamera(scene));
+    LayerStyle opaque = scene.layers.front().style;
+    ASSERT_TRUE(opaque.fieldColors);
+    LayerStyle overlay = opaque;
+    overlay.color.a = 0.35f;
+    overlay.fieldColors = false;
+    RendererOptions replicated;
+    replicated.forceReplicated = true;
+    StripRenderer other(caps, replicated);
+    other.addMesh(scene.meshes.front().mesh, scene.meshes.front().l);
+    std::cout << "[guest] " << renderer->describe() << "; " << other.describe() << "\n";
+
+    HostState host;
+    setHostState(host, caps);
+    expectHostState(host);
+    for (StripRenderer* r : {&*renderer, &other}) {
+        SCOPED_TRACE(r->instanced() ? "instanced" : "replicated");
+        const struct {
+            const char* name;
+            std::function<void()> call;
+        } calls[] = {
+            {"draw opaque (gpu, field colours)", [&] { r->draw(scene.strips, opaque, scene.field, view); }},
+            {"draw translucent (gpu)", [&] { r->draw(scene.strips, overlay, scene.field, view); }},
+            {"draw opaque (cpu, field colours)",
+             [&] { r->draw(scene.strips, opaque, scene.field, view, DeformPath::Cpu); }},
+            {"draw translucent (cpu)", [&] { r->draw(scene.strips, overlay, scene.field, view, DeformPath::Cpu); }},
+            {"drawPickIds", [&] { r->drawPickIds(scene.strips, opaque, view); }},
+            {"bakeStatic + drawStatic",
+             [&] {
+                 const StaticStrips snap = r->bakeStatic(scene.strips, opaque, view);
+                 expectHostState(host);
+                 r->drawStatic(snap, opaque, scene.field, view);
+             }},
+            {"addMesh", [&] { r->addMesh(scene.meshes.front().mesh, 2.0); }},
+        };
+        for (const auto& c : calls) {
+            SCOPED_TRACE(c.name);
+            c.call();
+            expectHostState(host);
+        }
+    }
+}
+
+// Without clearing, what the host drew stays wherever no plate covers it, and the host's depth
+// buffer hides the strips behind what it holds; with a Background clear the picture is the
+// scene's own, and the host's clear colour is left as it was.
+TEST_F(Guest, ClearingIsTheCallersChoice) {
+    const Camera camera = app::sceneCamera(scene);
+    glClearColor(1, 0, 1, 1);
+    app::drawScene(*renderer, scene, camera, DeformPath::Gpu);  // SceneClear::Background
+    GLfloat clearColor[4] = {0, 0, 0, 0};
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, clearColor);
+    EXPECT_EQ(clearColor[0], 1.0f);
+    EXPECT_EQ(clearColor[1], 0.0f);
+    const Image own = target->readPixels();
+
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);  // the host's magenta
+    app::drawScene(*renderer, scene, camera, DeformPath::Gpu, app::SceneClear::None);
+    const Image guest = target->readPixels();
+    int background = 0, covered = 0, wrong = 0;
+    for (size_t i = 0; i < own.rgba.size(); i += 4) {
+        const uint8_t* o = &own.rgba[i];
+        const uint8_t* g = &guest.rgba[i];
+        const bool isBackground = o[0] == 255 && o[1] == 255 && o[2] == 255 && o[3] == 255;
+        (isBackground ? background : covered) += 1;
+        const bool ok = isBackground ? (g[0] == 255 && g[1] == 0 && g[2] == 255)
+                                     : std::equal(o, o + 4, g);
+        wrong += ok ? 0 : 1;
+    }
+    std::cout << "[guest] " << covered << " pixels covered, " << background << " background\n";
+    EXPECT_GT(covered, 100);
+    EXPECT_GT(background, 100);
+    EXPECT_EQ(wrong, 0);
+
+    glClearDepthf(0);  // the host's nearest depth everywhere: nothing of ours may show
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClearDepthf(1);
+    app::drawScene(*renderer, scene, camera, DeformPath::Gpu, app::SceneClear::None);
+    const Image hidden = target->readPixels();
+    int notMagenta = 0;
+    for (size_t i = 0; i < hidden.rgba.size(); i += 4)
+        notMagenta += hidden.rgba[i] == 255 && hidden.rgba[i + 1] == 0 && hidden.rgba[i + 2] == 255 ? 0 : 1;
+    EXPECT_EQ(notMagenta, 0);
 }
