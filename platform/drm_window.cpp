@@ -1,11 +1,11 @@
-// The DRM/KMS backend for boards without a window system: full screen on the first connected
-// output through GBM + EGL (EGL_PLATFORM_GBM_KHR), page flipping, keys from evdev.
+// The DRM/KMS backend of platform::Surface for boards without a window system: full screen
+// on the first connected output through GBM + EGL (EGL_PLATFORM_GBM_KHR, egl_common.hpp), page
+// flipping, keys from evdev.
 // Needs read/write access to /dev/dri/card* (group video) and /dev/input/event* (group input).
+#include "platform/egl_common.hpp"
 #include "platform/evdev_keys.hpp"
-#include "platform/window_backends.hpp"
+#include "platform/surface_backends.hpp"
 
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
 #include <fcntl.h>
 #include <gbm.h>
 #include <linux/input.h>
@@ -22,8 +22,6 @@ namespace {
 
 constexpr const char* kOthers = "; try --backend x11 (a desktop) or headless (offscreen, with --screenshot)";
 
-std::string eglError(const char* what) { return std::string("drm: ") + what + " failed (EGL error " + std::to_string(eglGetError()) + ")"; }
-
 }  // namespace
 
 struct DrmWindow {
@@ -35,20 +33,13 @@ struct DrmWindow {
     gbm_surface* surface = nullptr;
     gbm_bo* shown = nullptr;
     uint32_t shownFb = 0;
-    EGLDisplay display = EGL_NO_DISPLAY;
-    EGLContext context = EGL_NO_CONTEXT;
-    EGLSurface eglSurface = EGL_NO_SURFACE;
+    Egl egl;
     std::vector<int> inputs;  // evdev keyboards
     std::string description;
 
     ~DrmWindow() {
         for (int in : inputs) close(in);
-        if (display != EGL_NO_DISPLAY) {
-            eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-            if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
-            if (eglSurface != EGL_NO_SURFACE) eglDestroySurface(display, eglSurface);
-            eglTerminate(display);
-        }
+        egl.reset();  // before the GBM surface and device it draws on
         if (savedCrtc) {  // give the console its mode back
             drmModeSetCrtc(fd, savedCrtc->crtc_id, savedCrtc->buffer_id, savedCrtc->x, savedCrtc->y, &connector, 1,
                            &savedCrtc->mode);
@@ -132,8 +123,8 @@ void onFlip(int, unsigned, unsigned, unsigned, void* data) { *static_cast<bool*>
 
 }  // namespace
 
-std::unique_ptr<DrmWindow, BackendDeleter> createDrmWindow(const WindowOptions&) {
-    std::unique_ptr<DrmWindow, BackendDeleter> w(new DrmWindow);
+BackendPtr<DrmWindow> createDrmWindow(const SurfaceOptions&) {
+    BackendPtr<DrmWindow> w(new DrmWindow);
     openOutput(*w);
     w->gbm = gbm_create_device(w->fd);
     if (!w->gbm) throw PlatformError("drm: gbm_create_device failed");
@@ -141,48 +132,27 @@ std::unique_ptr<DrmWindow, BackendDeleter> createDrmWindow(const WindowOptions&)
                                     GBM_BO_USE_SCANOUT | GBM_BO_USE_RENDERING);
     if (!w->surface) throw PlatformError("drm: gbm_surface_create failed");
 
-    auto getPlatformDisplay =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    w->display = getPlatformDisplay ? getPlatformDisplay(EGL_PLATFORM_GBM_KHR, w->gbm, nullptr)
-                                    : eglGetDisplay(reinterpret_cast<EGLNativeDisplayType>(w->gbm));
-    if (w->display == EGL_NO_DISPLAY || !eglInitialize(w->display, nullptr, nullptr))
-        throw PlatformError(eglError("eglInitialize (GBM platform)"));
-    const EGLint attributes[] = {EGL_SURFACE_TYPE, EGL_WINDOW_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT,
-                                 EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE};
-    // The config whose native visual is the GBM surface's format (XRGB8888).
-    EGLint count = 0;
-    eglChooseConfig(w->display, attributes, nullptr, 0, &count);
-    std::vector<EGLConfig> configs(size_t(std::max(count, 0)));
-    eglChooseConfig(w->display, attributes, configs.data(), count, &count);
-    EGLConfig config = nullptr;
-    for (EGLConfig c : configs) {
-        EGLint visual = 0;
-        eglGetConfigAttrib(w->display, c, EGL_NATIVE_VISUAL_ID, &visual);
-        if (uint32_t(visual) == GBM_FORMAT_XRGB8888) config = c;
-        if (config) break;
-    }
-    if (!config) throw PlatformError("drm: no EGL config for GBM_FORMAT_XRGB8888 with depth 24");
-    eglBindAPI(EGL_OPENGL_ES_API);
-    const EGLint contextAttributes[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
-    w->context = eglCreateContext(w->display, config, EGL_NO_CONTEXT, contextAttributes);
-    if (w->context == EGL_NO_CONTEXT) throw PlatformError(eglError("eglCreateContext"));
-    w->eglSurface = eglCreateWindowSurface(w->display, config, reinterpret_cast<EGLNativeWindowType>(w->surface), nullptr);
-    if (w->eglSurface == EGL_NO_SURFACE) throw PlatformError(eglError("eglCreateWindowSurface"));
-    if (!eglMakeCurrent(w->display, w->eglSurface, w->eglSurface, w->context)) throw PlatformError(eglError("eglMakeCurrent"));
+    w->egl.initialize(platformDisplay(EGL_PLATFORM_GBM_KHR, w->gbm), "drm (GBM platform)", kOthers);
+    // The config whose native visual is the GBM surface's format: XRGB8888, so no alpha.
+    w->egl.createContext({EGL_WINDOW_BIT, 0, EGLint(GBM_FORMAT_XRGB8888)}, "drm");
+    w->egl.createWindowSurface(reinterpret_cast<EGLNativeWindowType>(w->surface), "drm");
+    w->egl.makeCurrent("drm");
     w->savedCrtc = drmModeGetCrtc(w->fd, w->crtc);
     openKeyboards(*w);
-    w->description = "DRM/KMS " + w->description + ", " + std::to_string(w->inputs.size()) + " keyboard(s)";
+    w->description = w->egl.describe("drm " + w->description + ", " + std::to_string(w->inputs.size()) +
+                                      " keyboard(s)");
     return w;
 }
 
 void destroy(DrmWindow* w) { delete w; }
-void makeCurrent(DrmWindow& w) { eglMakeCurrent(w.display, w.eglSurface, w.eglSurface, w.context); }
+void makeCurrent(DrmWindow& w) { w.egl.makeCurrent("drm"); }
 int width(const DrmWindow& w) { return w.mode.hdisplay; }
 int height(const DrmWindow& w) { return w.mode.vdisplay; }
+void setTitle(DrmWindow&, const std::string&) {}  // a KMS screen has no title bar
 std::string describe(const DrmWindow& w) { return w.description; }
 
 void present(DrmWindow& w) {
-    eglSwapBuffers(w.display, w.eglSurface);
+    w.egl.swapBuffers();
     gbm_bo* next = gbm_surface_lock_front_buffer(w.surface);
     if (!next) throw PlatformError("drm: gbm_surface_lock_front_buffer failed");
     const uint32_t fb = framebufferFor(w, next);

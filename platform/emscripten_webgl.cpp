@@ -1,12 +1,14 @@
-// The browser backend: a WebGL context on a canvas through html5.h (Emscripten).
+// The browser backend of platform::Surface (the only one built by em++): a WebGL context on a
+// canvas through html5.h (Emscripten). Input comes from the page (web/main.cpp), so
+// pollEvents() is empty and setTitle() does nothing.
 //
 // WebGL 1 is the baseline (the shaders are GLSL ES 1.00); WebGL 2 is tried first only when
-// ContextOptions::preferWebGl2. Extensions in WebGL exist only once enabled (getExtension),
+// SurfaceOptions::preferWebGl2. Extensions in WebGL exist only once enabled (getExtension),
 // so every supported one is enabled at creation, and again after a restore: the extension
 // objects of a lost context are dead (the instanced entry points Emscripten installs for
 // ANGLE_instanced_arrays included). Loss is announced with preventDefault, without which the
 // browser never restores (KhronosGroup/WebGL#3018).
-#include "platform/context.hpp"
+#include "platform/surface.hpp"
 
 #include <cstdlib>
 #include <cstring>
@@ -63,7 +65,7 @@ std::string glString(GLenum name) {
 
 }  // namespace
 
-struct Context::Impl {
+struct Surface::Impl {
     EMSCRIPTEN_WEBGL_CONTEXT_HANDLE handle = 0;
     std::string canvas;
     int webglVersion = 1;
@@ -93,12 +95,13 @@ struct Context::Impl {
     }
 };
 
-Context Context::create(const ContextOptions& options) {
+Surface Surface::create(const SurfaceOptions& options) {
     if (options.backend != Backend::Emscripten) {
-        throw PlatformError("Context::create: only Backend::Emscripten is built for the browser");
+        throw PlatformError(std::string("Surface::create: only Backend::Emscripten is built for the browser, not ") +
+                            backendName(options.backend));
     }
     if (options.width <= 0 || options.height <= 0) {
-        throw PlatformError("Context::create: width and height must be > 0, got " +
+        throw PlatformError("Surface::create: width and height must be > 0, got " +
                             std::to_string(options.width) + "x" + std::to_string(options.height));
     }
     auto impl = std::make_unique<Impl>();
@@ -147,49 +150,66 @@ Context Context::create(const ContextOptions& options) {
       << glString(GL_RENDERER) << "; GL_SHADING_LANGUAGE_VERSION "
       << glString(GL_SHADING_LANGUAGE_VERSION);
     impl->description = d.str();
-    return Context(std::move(impl));
+    return Surface(std::move(impl));
 }
 
-Context::Context(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-Context::~Context() = default;
-Context::Context(Context&&) noexcept = default;
-Context& Context::operator=(Context&&) noexcept = default;
+Surface::Surface(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Surface::~Surface() = default;
+Surface::Surface(Surface&&) noexcept = default;
+Surface& Surface::operator=(Surface&&) noexcept = default;
 
-const Context::Impl& Context::impl() const {
-    if (!impl_) throw PlatformError("use of a moved-from platform::Context");
+Surface::Impl& Surface::impl() const {
+    if (!impl_) throw PlatformError("use of a moved-from platform::Surface");
     return *impl_;
 }
 
-void Context::makeCurrent() {
+Backend Surface::backend() const {
+    impl();
+    return Backend::Emscripten;
+}
+
+bool Surface::offscreen() const {
+    impl();
+    return false;
+}
+
+void Surface::makeCurrent() {
     check(emscripten_webgl_make_context_current(impl().handle), "emscripten_webgl_make_context_current");
 }
 
-int Context::width() const {
+int Surface::width() const {
     int w = 0, h = 0;
     check(emscripten_get_canvas_element_size(impl().canvas.c_str(), &w, &h),
           "emscripten_get_canvas_element_size");
     return w;
 }
 
-int Context::height() const {
+int Surface::height() const {
     int w = 0, h = 0;
     check(emscripten_get_canvas_element_size(impl().canvas.c_str(), &w, &h),
           "emscripten_get_canvas_element_size");
     return h;
 }
 
-unsigned Context::defaultFramebuffer() const {
+unsigned Surface::framebuffer() const {
     impl();
     return 0;
 }
 
-void Context::present() { impl(); }  // the browser composites when the frame callback returns
+void Surface::present() { impl(); }  // the browser composites when the frame callback returns
 
-void* (*Context::procAddress() const)(const char*) {
+void Surface::setTitle(const std::string&) { impl(); }  // the page owns its title
+
+std::vector<InputEvent> Surface::pollEvents() {
+    impl();
+    return {};  // the page forwards its events to the viewer (web/main.cpp)
+}
+
+void* (*Surface::procAddress() const)(const char*) {
     impl();
     return &getProc;
 }
 
-std::string Context::describe() const { return impl().description; }
+std::string Surface::describe() const { return impl().description; }
 
 }  // namespace stripview::platform

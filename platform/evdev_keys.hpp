@@ -4,7 +4,7 @@
 
 #include <linux/input-event-codes.h>
 
-#include "platform/window.hpp"
+#include "platform/surface.hpp"
 
 namespace stripview::platform {
 

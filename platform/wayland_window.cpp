@@ -1,10 +1,10 @@
-// The Wayland window backend: wl_compositor + xdg-shell toplevel, wayland-egl surface, EGL on
-// the Wayland platform, GLES 2; keys and pointer from wl_seat (evdev key codes).
+// The Wayland window backend of platform::Surface: wl_compositor + xdg-shell toplevel,
+// wayland-egl surface, EGL on the Wayland platform (platform/egl_common.hpp), GLES 2; keys and
+// pointer from wl_seat (evdev key codes).
+#include "platform/egl_common.hpp"
 #include "platform/evdev_keys.hpp"
-#include "platform/window_backends.hpp"
+#include "platform/surface_backends.hpp"
 
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
 #include <poll.h>
 #include <unistd.h>
 #include <wayland-client.h>
@@ -33,9 +33,7 @@ struct WaylandWindow {
     xdg_surface* xdgSurface = nullptr;
     xdg_toplevel* toplevel = nullptr;
     wl_egl_window* eglWindow = nullptr;
-    EGLDisplay egl = EGL_NO_DISPLAY;
-    EGLContext context = EGL_NO_CONTEXT;
-    EGLSurface eglSurface = EGL_NO_SURFACE;
+    Egl egl;
     int width = 0, height = 0;
     bool configured = false;
     int pointerX = 0, pointerY = 0;
@@ -43,12 +41,7 @@ struct WaylandWindow {
     std::string description;
 
     ~WaylandWindow() {
-        if (egl != EGL_NO_DISPLAY) {
-            eglMakeCurrent(egl, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-            if (context != EGL_NO_CONTEXT) eglDestroyContext(egl, context);
-            if (eglSurface != EGL_NO_SURFACE) eglDestroySurface(egl, eglSurface);
-            eglTerminate(egl);
-        }
+        egl.reset();  // before the wl_egl_window and the connection it draws on
         if (eglWindow) wl_egl_window_destroy(eglWindow);
         if (toplevel) xdg_toplevel_destroy(toplevel);
         if (xdgSurface) xdg_surface_destroy(xdgSurface);
@@ -178,14 +171,10 @@ void registryGlobal(void* data, wl_registry* registry, uint32_t name, const char
 void registryRemove(void*, wl_registry*, uint32_t) {}
 const wl_registry_listener kRegistry = {registryGlobal, registryRemove};
 
-std::string eglError(const char* what) {
-    return std::string("wayland: ") + what + " failed (EGL error " + std::to_string(eglGetError()) + ")";
-}
-
 }  // namespace
 
-std::unique_ptr<WaylandWindow, BackendDeleter> createWaylandWindow(const WindowOptions& o) {
-    std::unique_ptr<WaylandWindow, BackendDeleter> w(new WaylandWindow);
+BackendPtr<WaylandWindow> createWaylandWindow(const SurfaceOptions& o) {
+    BackendPtr<WaylandWindow> w(new WaylandWindow);
     const char* name = std::getenv("WAYLAND_DISPLAY");
     w->display = wl_display_connect(nullptr);
     if (!w->display)
@@ -211,36 +200,19 @@ std::unique_ptr<WaylandWindow, BackendDeleter> createWaylandWindow(const WindowO
     w->pending.clear();  // the first configure is the initial size, not a resize
 
     w->eglWindow = wl_egl_window_create(w->surface, w->width, w->height);
-    auto getPlatformDisplay =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    w->egl = getPlatformDisplay ? getPlatformDisplay(EGL_PLATFORM_WAYLAND_KHR, w->display, nullptr)
-                                : eglGetDisplay(reinterpret_cast<EGLNativeDisplayType>(w->display));
-    EGLint major = 0, minor = 0;
-    if (w->egl == EGL_NO_DISPLAY || !eglInitialize(w->egl, &major, &minor)) throw PlatformError(eglError("eglInitialize"));
-    const EGLint attributes[] = {EGL_SURFACE_TYPE, EGL_WINDOW_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT,
-                                 EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-                                 EGL_DEPTH_SIZE, 24, EGL_NONE};
-    EGLConfig config = nullptr;
-    EGLint count = 0;
-    if (!eglChooseConfig(w->egl, attributes, &config, 1, &count) || count == 0)
-        throw PlatformError("wayland: no 8/8/8/8 + depth 24 window config");
-    eglBindAPI(EGL_OPENGL_ES_API);
-    const EGLint contextAttributes[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
-    w->context = eglCreateContext(w->egl, config, EGL_NO_CONTEXT, contextAttributes);
-    if (w->context == EGL_NO_CONTEXT) throw PlatformError(eglError("eglCreateContext"));
-    w->eglSurface = eglCreateWindowSurface(w->egl, config, reinterpret_cast<EGLNativeWindowType>(w->eglWindow), nullptr);
-    if (w->eglSurface == EGL_NO_SURFACE) throw PlatformError(eglError("eglCreateWindowSurface"));
-    if (!eglMakeCurrent(w->egl, w->eglSurface, w->eglSurface, w->context)) throw PlatformError(eglError("eglMakeCurrent"));
-    w->description = std::string("Wayland ") + (name ? name : "wayland-0") + ", EGL " + std::to_string(major) + "." +
-                     std::to_string(minor) + " (" + eglQueryString(w->egl, EGL_VENDOR) + ")";
+    w->egl.initialize(platformDisplay(EGL_PLATFORM_WAYLAND_KHR, w->display), "wayland", kOthers);
+    w->egl.createContext({EGL_WINDOW_BIT}, "wayland");
+    w->egl.createWindowSurface(reinterpret_cast<EGLNativeWindowType>(w->eglWindow), "wayland");
+    w->egl.makeCurrent("wayland");
+    w->description = w->egl.describe(std::string("wayland ") + (name ? name : "wayland-0"));
     return w;
 }
 
 void destroy(WaylandWindow* w) { delete w; }
-void makeCurrent(WaylandWindow& w) { eglMakeCurrent(w.egl, w.eglSurface, w.eglSurface, w.context); }
+void makeCurrent(WaylandWindow& w) { w.egl.makeCurrent("wayland"); }
 int width(const WaylandWindow& w) { return w.width; }
 int height(const WaylandWindow& w) { return w.height; }
-void present(WaylandWindow& w) { eglSwapBuffers(w.egl, w.eglSurface); }
+void present(WaylandWindow& w) { w.egl.swapBuffers(); }
 void setTitle(WaylandWindow& w, const std::string& title) { xdg_toplevel_set_title(w.toplevel, title.c_str()); }
 std::string describe(const WaylandWindow& w) { return w.description; }
 

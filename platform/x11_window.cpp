@@ -1,8 +1,8 @@
-// The X11 window backend: Xlib window + EGL on the X11 platform, GLES 2 context.
-#include "platform/window_backends.hpp"
+// The X11 window backend of platform::Surface: an Xlib window, EGL on its X11 display
+// (platform/egl_common.hpp), GLES 2 context.
+#include "platform/egl_common.hpp"
+#include "platform/surface_backends.hpp"
 
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 #include <X11/keysym.h>
@@ -12,44 +12,19 @@
 namespace stripview::platform {
 
 namespace {
-
-std::string eglErrorString() {
-    const EGLint e = eglGetError();
-    switch (e) {
-        case EGL_SUCCESS: return "EGL_SUCCESS";
-        case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-        case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-        case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-        case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-        case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-        case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-        case EGL_BAD_NATIVE_WINDOW: return "EGL_BAD_NATIVE_WINDOW";
-        case EGL_BAD_SURFACE: return "EGL_BAD_SURFACE";
-        default: return "EGL error " + std::to_string(e);
-    }
-}
-
 constexpr const char* kOthers = "; try --backend headless (offscreen, with --screenshot)";
-
 }  // namespace
 
 struct X11Window {
     ::Display* x = nullptr;
     ::Window window = 0;
     Atom wmDelete = 0;
-    EGLDisplay display = EGL_NO_DISPLAY;
-    EGLContext context = EGL_NO_CONTEXT;
-    EGLSurface surface = EGL_NO_SURFACE;
+    Egl egl;
     int width = 0, height = 0;
     std::string description;
 
     ~X11Window() {
-        if (display != EGL_NO_DISPLAY) {
-            eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-            if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
-            if (surface != EGL_NO_SURFACE) eglDestroySurface(display, surface);
-            eglTerminate(display);
-        }
+        egl.reset();  // before the window and the connection it draws on
         if (x) {
             if (window) XDestroyWindow(x, window);
             XCloseDisplay(x);
@@ -57,8 +32,8 @@ struct X11Window {
     }
 };
 
-std::unique_ptr<X11Window, BackendDeleter> createX11Window(const WindowOptions& o) {
-    std::unique_ptr<X11Window, BackendDeleter> impl(new X11Window);
+BackendPtr<X11Window> createX11Window(const SurfaceOptions& o) {
+    BackendPtr<X11Window> impl(new X11Window);
     const char* name = std::getenv("DISPLAY");
     if (!name || !*name) throw PlatformError(std::string("x11: DISPLAY is not set (no X server)") + kOthers);
     impl->x = XOpenDisplay(name);
@@ -76,38 +51,21 @@ std::unique_ptr<X11Window, BackendDeleter> createX11Window(const WindowOptions& 
     XMapWindow(impl->x, impl->window);
     XFlush(impl->x);
 
-    impl->display = eglGetDisplay(reinterpret_cast<EGLNativeDisplayType>(impl->x));
-    EGLint major = 0, minor = 0;
-    if (impl->display == EGL_NO_DISPLAY || !eglInitialize(impl->display, &major, &minor))
-        throw PlatformError("x11: eglInitialize failed: " + eglErrorString() + kOthers);
-    // 8/8/8/8 explicitly: Mesa hands out RGB565 otherwise.
-    const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_WINDOW_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT,
-                                       EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-                                       EGL_DEPTH_SIZE, 24, EGL_NONE};
-    EGLConfig config = nullptr;
-    EGLint count = 0;
-    if (!eglChooseConfig(impl->display, configAttributes, &config, 1, &count) || count == 0)
-        throw PlatformError("x11: no 8/8/8/8 + depth 24 window config: " + eglErrorString());
-    eglBindAPI(EGL_OPENGL_ES_API);
-    const EGLint contextAttributes[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
-    impl->context = eglCreateContext(impl->display, config, EGL_NO_CONTEXT, contextAttributes);
-    if (impl->context == EGL_NO_CONTEXT) throw PlatformError("x11: eglCreateContext failed: " + eglErrorString());
-    impl->surface = eglCreateWindowSurface(impl->display, config, static_cast<EGLNativeWindowType>(impl->window), nullptr);
-    if (impl->surface == EGL_NO_SURFACE) throw PlatformError("x11: eglCreateWindowSurface failed: " + eglErrorString());
-    if (!eglMakeCurrent(impl->display, impl->surface, impl->surface, impl->context))
-        throw PlatformError("x11: eglMakeCurrent failed: " + eglErrorString());
+    impl->egl.initialize(platformDisplay(EGL_PLATFORM_X11_KHR, impl->x), "x11", kOthers);
+    impl->egl.createContext({EGL_WINDOW_BIT}, "x11");
+    impl->egl.createWindowSurface(static_cast<EGLNativeWindowType>(impl->window), "x11");
+    impl->egl.makeCurrent("x11");
     impl->width = o.width;
     impl->height = o.height;
-    impl->description = std::string("X11 ") + name + ", EGL " + std::to_string(major) + "." + std::to_string(minor) +
-                        " (" + eglQueryString(impl->display, EGL_VENDOR) + ")";
+    impl->description = impl->egl.describe(std::string("x11 ") + name);
     return impl;
 }
 
 void destroy(X11Window* w) { delete w; }
-void makeCurrent(X11Window& w) { eglMakeCurrent(w.display, w.surface, w.surface, w.context); }
+void makeCurrent(X11Window& w) { w.egl.makeCurrent("x11"); }
 int width(const X11Window& w) { return w.width; }
 int height(const X11Window& w) { return w.height; }
-void present(X11Window& w) { eglSwapBuffers(w.display, w.surface); }
+void present(X11Window& w) { w.egl.swapBuffers(); }
 void setTitle(X11Window& w, const std::string& title) {
     XStoreName(w.x, w.window, title.c_str());
     XFlush(w.x);

@@ -1,4 +1,4 @@
-// The browser viewer's entry point: the WebGL context (platform::Context, Backend::Emscripten),
+// The browser viewer's entry point: the WebGL context (platform::Surface, Backend::Emscripten),
 // pointer input (html5.h) turned into Viewer calls, the animation-frame loop, results files
 // read from the browser's File by slices, and the C functions web/viewer.js calls (ccall).
 //
@@ -20,7 +20,7 @@
 #include "chain/csv_results.hpp"
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
-#include "platform/context.hpp"
+#include "platform/surface.hpp"
 #include "web/viewer.hpp"
 
 using stripview::web::PendingRead;
@@ -54,7 +54,7 @@ struct Touch {
 struct App {
     std::string canvas;
     int fixedWidth = 0, fixedHeight = 0;  // ?canvas=WxH: a drawing buffer of exactly this size
-    std::optional<stripview::platform::Context> context;
+    std::optional<stripview::platform::Surface> context;
     std::unique_ptr<Viewer> viewer;
     std::string text, message, lastConsoleError;
     std::vector<uint8_t> png;
@@ -252,7 +252,7 @@ EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
                 app->fixedHeight <= 0 || app->fixedWidth > 8192 || app->fixedHeight > 8192)
                 throw std::runtime_error("canvas: expected WxH, got '" + c + "'");
         }
-        stripview::platform::ContextOptions co;
+        stripview::platform::SurfaceOptions co;
         co.backend = stripview::platform::Backend::Emscripten;
         co.canvas = app->canvas;
         co.preferWebGl2 = optionValue(opts, "webgl") == "2";
@@ -267,7 +267,7 @@ EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
             }
             js_changed();
         };
-        app->context = stripview::platform::Context::create(co);
+        app->context = stripview::platform::Surface::create(co);
         app->viewer = std::make_unique<Viewer>(app->context->procAddress(), vo);
     } catch (const std::exception& e) {
         app->viewer.reset();

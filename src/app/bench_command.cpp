@@ -51,7 +51,7 @@
 #include "chain/demo_chain.hpp"
 #include "chain/memory_source.hpp"
 #include "io/json_input.hpp"
-#include "platform/context.hpp"
+#include "platform/surface.hpp"
 #include "render/render_target.hpp"
 
 namespace stripview::app {
@@ -197,7 +197,7 @@ Case makeCase(const Recording& rec, const std::string& tessellation, const Bench
 // One configuration of a case: its caps, renderer and (static) snapshot, and its samples.
 class Runner {
 public:
-    Runner(platform::Context& ctx, Case& c, const std::string& config)
+    Runner(platform::Surface& ctx, Case& c, const std::string& config)
         : c_(c), spec_(specOf(config)), caps_(detectCaps(ctx.procAddress(), overridesOf(spec_))),
           renderer_(caps_, optionsOf(spec_)) {
         for (const SceneMesh& m : c.meshes) renderer_.addMesh(m.mesh, m.l);
@@ -288,7 +288,7 @@ private:
 // that a change in the machine's load hits them alike and their ratios hold. Stops after
 // --frames rounds, or once the measured frames of all configurations took
 // `budget` seconds (after at least --min-frames rounds).
-std::vector<Result> runCase(platform::Context& ctx, RenderTarget& target, Case& c, const BenchArgs& a,
+std::vector<Result> runCase(platform::Surface& ctx, RenderTarget& target, Case& c, const BenchArgs& a,
                             double budget, const std::function<void(const std::string&)>& progress) {
     target.bind();
     c.layer.cullBackFaces = a.cull;  // the layer is opaque
@@ -592,10 +592,10 @@ int runBench(BenchArgs a) {
     const auto runStart = Clock::now();
     const bool progress = isatty(STDERR_FILENO);
     try {
-        platform::ContextOptions o;
+        platform::SurfaceOptions o;
         o.width = a.width;
         o.height = a.height;
-        platform::Context ctx = platform::Context::create(o);
+        platform::Surface ctx = platform::Surface::create(o);
         const GlCaps caps = detectCaps(ctx.procAddress());
         RenderTarget target(caps, a.width, a.height, a.samples);
         std::vector<Result> results;

@@ -9,7 +9,7 @@
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"
 #include "chain/results_file.hpp"
-#include "platform/context.hpp"
+#include "platform/surface.hpp"
 
 namespace stripview::app {
 

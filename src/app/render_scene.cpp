@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "platform/context.hpp"
+#include "platform/surface.hpp"
 #include "render/render_target.hpp"
 
 namespace stripview::app {
@@ -65,10 +65,10 @@ DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& c
 }
 
 Image renderSceneOffscreen(const Scene& scene, const RenderSettings& settings, RenderReport* report) {
-    platform::ContextOptions o;
+    platform::SurfaceOptions o;
     o.width = scene.width;
     o.height = scene.height;
-    platform::Context context = platform::Context::create(o);
+    platform::Surface context = platform::Surface::create(o);
     const GlCaps caps = detectCaps(context.procAddress(), settings.caps);
     RendererOptions ro;
     ro.forceReplicated = settings.forceReplicated;

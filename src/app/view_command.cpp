@@ -19,8 +19,7 @@
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"
 #include "chain/results_file.hpp"
-#include "platform/context.hpp"
-#include "platform/window.hpp"
+#include "platform/surface.hpp"
 #include "render/render_target.hpp"
 
 namespace stripview::app {
@@ -103,9 +102,8 @@ void applyPointer(Viewer& v, const platform::InputEvent& e, int height) {
 
 // Where the frames go: a window, or an offscreen target (headless backend).
 struct Output {
-    std::optional<platform::Window> window;
-    std::optional<platform::Context> context;
-    std::optional<RenderTarget> offscreen;
+    std::optional<platform::Surface> surface;
+    std::optional<RenderTarget> offscreen;  // the headless surface has nothing to draw into
     int width = 0, height = 0;
 };
 
@@ -138,23 +136,16 @@ int runView(const ViewArgs& a) {
     out.height = a.height;
     GlCaps caps;
     try {
-        if (backend == "headless") {
-            platform::ContextOptions o;
-            o.width = a.width;
-            o.height = a.height;
-            out.context.emplace(platform::Context::create(o));
-            caps = detectCaps(out.context->procAddress());
-            out.offscreen.emplace(caps, a.width, a.height, 4);
-        } else {
-            platform::WindowOptions o;
-            o.backend = backend == "x11" ? platform::WindowBackend::X11
-                        : backend == "wayland" ? platform::WindowBackend::Wayland
-                                               : platform::WindowBackend::Drm;
-            o.width = a.width;
-            o.height = a.height;
-            out.window.emplace(platform::Window::create(o));
-            caps = detectCaps(out.window->procAddress());
-        }
+        platform::SurfaceOptions o;
+        o.backend = backend == "headless" ? platform::Backend::Headless
+                    : backend == "x11"    ? platform::Backend::X11
+                    : backend == "wayland" ? platform::Backend::Wayland
+                                           : platform::Backend::Drm;
+        o.width = a.width;
+        o.height = a.height;
+        out.surface.emplace(platform::Surface::create(o));
+        caps = detectCaps(out.surface->procAddress());
+        if (out.surface->offscreen()) out.offscreen.emplace(caps, a.width, a.height, 4);
     } catch (const std::exception& e) {
         std::cerr << "stripview view: " << e.what() << "\n";
         return kExitFailure;
@@ -178,23 +169,23 @@ int runView(const ViewArgs& a) {
         for (const std::string& w : frame.warnings) std::cerr << "warning: " << w << "\n";
         // The camera is fitted once (and on 'f'): it never jumps between frames.
         v.orbit = orbitFrom(sceneCamera(frame.scene), sceneBounds(frame.scene).radius());
-        if (a.verbose && out.window) std::cerr << out.window->describe() << "\n" << renderer.describe() << "\n";
+        if (a.verbose) std::cerr << out.surface->describe() << "\n" << renderer.describe() << "\n";
 
         std::vector<double> frameMs;
         auto previous = std::chrono::steady_clock::now();
         for (int n = 0; !v.quit && (a.frames == 0 || n < a.frames); ++n) {
-            if (out.window) {
-                for (const platform::InputEvent& e : out.window->pollEvents()) {
+            if (out.surface) {
+                for (const platform::InputEvent& e : out.surface->pollEvents()) {
                     if (e.type == platform::InputEvent::Close) v.quit = true;
                     else if (e.type == platform::InputEvent::KeyDown) {
                         const std::string what = applyKey(v, info, e.key);
                         if (a.verbose && !what.empty()) std::cout << what << std::endl;
                         if (e.key == 's') {
                             const std::string path = "stripview-" + std::to_string(++v.screenshots) + ".png";
-                            RenderTarget shot(caps, out.window->width(), out.window->height(), 4);
+                            RenderTarget shot(caps, out.surface->width(), out.surface->height(), 4);
                             shot.bind();
-                            frame.scene.width = out.window->width();
-                            frame.scene.height = out.window->height();
+                            frame.scene.width = out.surface->width();
+                            frame.scene.height = out.surface->height();
                             drawScene(renderer, frame.scene, cameraFrom(v.orbit), DeformPath::Gpu);
                             Image img = shot.readPixels();
                             drawLegend(img, frame.legend);
@@ -227,19 +218,19 @@ int runView(const ViewArgs& a) {
             const auto start = std::chrono::steady_clock::now();
             if (out.offscreen) out.offscreen->bind();
             else {
-                glBindFramebuffer(GL_FRAMEBUFFER, 0);
+                glBindFramebuffer(GL_FRAMEBUFFER, out.surface->framebuffer());
                 glViewport(0, 0, out.width, out.height);
             }
             const DrawStats stats = drawScene(renderer, frame.scene, cameraFrom(v.orbit), DeformPath::Gpu);
             glFinish();
             const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             frameMs.push_back(ms);
-            if (out.window) {
+            if (out.surface) {
                 char title[160];
                 std::snprintf(title, sizeof title, "stripview - %s - t %.3f s - zoom %gx - %.1f ms, %d draws",
                               name.c_str(), v.time, frame.zoom, ms, stats.drawCalls);
-                out.window->setTitle(title);
-                out.window->present();
+                out.surface->setTitle(title);
+                out.surface->present();
             }
             if (a.fps) std::cout << "frame " << n << ": " << ms << " ms" << std::endl;
         }
@@ -247,11 +238,11 @@ int runView(const ViewArgs& a) {
             // What the last frame put on the screen (the window's back buffer, drawn again
             // since a swap may leave it undefined), or the offscreen target.
             Image img;
-            if (out.window) {
-                glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            if (!out.offscreen) {
+                glBindFramebuffer(GL_FRAMEBUFFER, out.surface->framebuffer());
                 glViewport(0, 0, out.width, out.height);
                 drawScene(renderer, frame.scene, cameraFrom(v.orbit), DeformPath::Gpu);
-                img = readFramebuffer(0, out.width, out.height);
+                img = readFramebuffer(out.surface->framebuffer(), out.width, out.height);
             } else {
                 img = out.offscreen->readPixels();
             }

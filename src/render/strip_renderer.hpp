@@ -1,7 +1,7 @@
 // Draws many strips with strip.vert: per plate a few vec4 uniforms, per vertex the
 // undeformed mesh. This is the renderer the CLI, the viewers and the tests share.
 //
-// How to use (a GL context current, see platform/context.hpp):
+// How to use (a GL context current, see platform/surface.hpp):
 //   GlCaps caps = detectCaps(ctx.procAddress());
 //   StripRenderer r(caps);
 //   uint32_t plate = r.addMesh(makePlateMesh(type, {}), type.pitch);  // once per plate type

@@ -12,7 +12,8 @@
 #include <optional>
 #include <sstream>
 
-#include "platform/context.hpp"
+#include "platform/egl_common.hpp"
+#include "platform/surface.hpp"
 #include "render/gl.hpp"
 #include "render/gl_caps.hpp"
 #include "render/gl_objects.hpp"
@@ -29,11 +30,11 @@ bool es2Override() {
     return v && std::strcmp(v, "2.0") == 0;
 }
 
-platform::Context makeContext(int w = 64, int h = 64) {
-    platform::ContextOptions o;
+platform::Surface makeContext(int w = 64, int h = 64) {
+    platform::SurfaceOptions o;
     o.width = w;
     o.height = h;
-    return platform::Context::create(o);
+    return platform::Surface::create(o);
 }
 
 class Gl : public ::testing::Test {
@@ -42,7 +43,7 @@ protected:
         context.emplace(makeContext());
         caps = detectCaps(context->procAddress());
     }
-    std::optional<platform::Context> context;
+    std::optional<platform::Surface> context;
     GlCaps caps;
 };
 
@@ -85,11 +86,15 @@ bool contains(const std::string& s, const std::string& part) {
 // --- context -----------------------------------------------------------------------------
 
 TEST(Context, CreatesAndDescribes) {
-    platform::Context ctx = makeContext(32, 16);
+    platform::Surface ctx = makeContext(32, 16);
     EXPECT_EQ(ctx.width(), 32);
     EXPECT_EQ(ctx.height(), 16);
-    EXPECT_EQ(ctx.defaultFramebuffer(), 0u);
-    ctx.present();  // headless: a no-op that must not throw
+    EXPECT_EQ(ctx.framebuffer(), 0u);
+    EXPECT_EQ(ctx.backend(), platform::Backend::Headless);
+    EXPECT_TRUE(ctx.offscreen());
+    ctx.present();  // headless: no-ops that must not throw
+    ctx.setTitle("ignored");
+    EXPECT_TRUE(ctx.pollEvents().empty());
     const std::string d = ctx.describe();
     std::cout << "[context] " << d << "\n";
     EXPECT_TRUE(contains(d, "EGL ")) << d;
@@ -103,14 +108,14 @@ TEST(Context, CreatesAndDescribes) {
 }
 
 TEST(Context, RejectsABadSize) {
-    platform::ContextOptions o;
+    platform::SurfaceOptions o;
     o.width = 0;
-    EXPECT_THROW(platform::Context::create(o), platform::PlatformError);
+    EXPECT_THROW(platform::Surface::create(o), platform::PlatformError);
 }
 
 TEST(Context, MovedFromThrowsAndMovedToWorks) {
-    platform::Context a = makeContext();
-    platform::Context b = std::move(a);
+    platform::Surface a = makeContext();
+    platform::Surface b = std::move(a);
     EXPECT_THROW(a.makeCurrent(), platform::PlatformError);  // NOLINT(bugprone-use-after-move)
     b.makeCurrent();
     EXPECT_EQ(b.width(), 64);
@@ -119,8 +124,8 @@ TEST(Context, MovedFromThrowsAndMovedToWorks) {
 // Mesa returns one EGLDisplay per platform: destroying one Context must not terminate the
 // display under the other.
 TEST(Context, TwoContextsCoexist) {
-    std::optional<platform::Context> first(makeContext());
-    platform::Context second = makeContext();
+    std::optional<platform::Surface> first(makeContext());
+    platform::Surface second = makeContext();
     first.reset();
     second.makeCurrent();
     const GlCaps caps = detectCaps(second.procAddress());
@@ -130,6 +135,82 @@ TEST(Context, TwoContextsCoexist) {
     glClear(GL_COLOR_BUFFER_BIT);
     const Image img = rt.readPixels();
     EXPECT_EQ(pixelAt(img, 2, 2)[0], 255);
+}
+
+TEST(Context, BackendsNotBuiltSayWhich) {
+    platform::SurfaceOptions o;
+    o.backend = platform::Backend::Emscripten;
+    try {
+        platform::Surface::create(o);
+        ADD_FAILURE() << "no PlatformError";
+    } catch (const platform::PlatformError& e) {
+        EXPECT_TRUE(contains(e.what(), "browser")) << e.what();
+    }
+    EXPECT_STREQ(platform::backendName(platform::Backend::Wayland), "wayland");
+    EXPECT_STREQ(platform::backendName(platform::Backend::Headless), "headless");
+}
+
+// The one EGL layer every native backend uses (platform/egl_common.hpp).
+TEST(Egl, ChoosesExactlyRgba8888WithDepth24) {
+    platform::Egl egl;
+    std::string why;
+    ASSERT_TRUE(egl.tryInitialize(platform::platformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY), &why))
+        << why;
+    auto attrib = [&](EGLConfig c, EGLint name) {
+        EGLint v = -1;
+        eglGetConfigAttrib(egl.display, c, name, &v);
+        return v;
+    };
+    // Mesa lists 10/10/10/2 (and, without sizes asked, RGB565) before 8/8/8/8: the first
+    // answer of a plain eglChooseConfig is not what the backends want.
+    const EGLint loose[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
+    EGLConfig first = nullptr;
+    EGLint count = 0;
+    ASSERT_TRUE(eglChooseConfig(egl.display, loose, &first, 1, &count));
+    ASSERT_EQ(count, 1);
+    std::cout << "[egl] eglChooseConfig's first: R" << attrib(first, EGL_RED_SIZE) << "G" << attrib(first, EGL_GREEN_SIZE)
+              << "B" << attrib(first, EGL_BLUE_SIZE) << "A" << attrib(first, EGL_ALPHA_SIZE) << " D"
+              << attrib(first, EGL_DEPTH_SIZE) << "\n";
+
+    const EGLConfig c = platform::chooseConfig(egl.display, {EGL_PBUFFER_BIT});
+    ASSERT_NE(c, nullptr);
+    for (EGLint name : {EGL_RED_SIZE, EGL_GREEN_SIZE, EGL_BLUE_SIZE, EGL_ALPHA_SIZE}) EXPECT_EQ(attrib(c, name), 8);
+    EXPECT_GE(attrib(c, EGL_DEPTH_SIZE), 24);
+    const EGLConfig opaque = platform::chooseConfig(egl.display, {EGL_PBUFFER_BIT, 0});
+    if (opaque) {
+        EXPECT_EQ(attrib(opaque, EGL_ALPHA_SIZE), 0);
+    }
+    EXPECT_EQ(platform::chooseConfig(egl.display, {EGL_PBUFFER_BIT, 8, 0x7fffffff}), nullptr);  // no such visual
+
+    egl.createContext({EGL_PBUFFER_BIT}, "test");
+    egl.createPbuffer("test");
+    egl.makeCurrent("test");
+    const std::string d = egl.describe("surfaceless");
+    EXPECT_TRUE(contains(d, "platform surfaceless, config R8G8B8A8 D")) << d;
+    EXPECT_TRUE(contains(d, "GL_VERSION OpenGL ES ")) << d;
+    egl.reset();
+    EXPECT_EQ(egl.display, EGL_NO_DISPLAY);
+    EXPECT_EQ(eglGetCurrentContext(), EGL_NO_CONTEXT);
+}
+
+TEST(Egl, ErrorsAreNamed) {
+    EXPECT_STREQ(platform::eglErrorName(EGL_BAD_MATCH), "EGL_BAD_MATCH");
+    EXPECT_STREQ(platform::eglErrorName(EGL_BAD_NATIVE_WINDOW), "EGL_BAD_NATIVE_WINDOW");
+    EXPECT_STREQ(platform::eglErrorName(0x1234), "unknown EGL error");
+    eglMakeCurrent(EGL_NO_DISPLAY, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);  // sets EGL_BAD_DISPLAY
+    eglInitialize(EGL_NO_DISPLAY, nullptr, nullptr);
+    EXPECT_EQ(platform::eglFailure("eglInitialize"), "eglInitialize failed: EGL_BAD_DISPLAY (0x3008)");
+    platform::Egl egl;
+    try {
+        egl.initialize(EGL_NO_DISPLAY, "x11", "; try headless");
+        ADD_FAILURE() << "no PlatformError";
+    } catch (const platform::PlatformError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("x11: ", 0), 0u) << e.what();
+        EXPECT_TRUE(contains(e.what(), "; try headless")) << e.what();
+    }
+    EXPECT_TRUE(platform::hasEglExtension("EGL_A EGL_B_c", "EGL_B_c"));
+    EXPECT_FALSE(platform::hasEglExtension("EGL_A EGL_B_c", "EGL_B"));
+    EXPECT_FALSE(platform::hasEglExtension(nullptr, "EGL_B"));
 }
 
 // --- caps --------------------------------------------------------------------------------
@@ -448,12 +529,12 @@ TEST(Context, EveryHeadlessPathWorksOrSaysWhy) {
                          Case{HeadlessDisplay::Default, "default", false}}) {
         for (const bool pbuffer : {false, true}) {
             SCOPED_TRACE(std::string(c.name) + (pbuffer ? " + pbuffer" : ""));
-            platform::ContextOptions o;
+            platform::SurfaceOptions o;
             o.headlessDisplay = c.display;
             o.forcePbuffer = pbuffer;
-            std::optional<platform::Context> ctx;
+            std::optional<platform::Surface> ctx;
             try {
-                ctx.emplace(platform::Context::create(o));
+                ctx.emplace(platform::Surface::create(o));
             } catch (const platform::PlatformError& e) {
                 std::cout << "[context] " << c.name << (pbuffer ? " + pbuffer" : "")
                           << ": " << e.what() << "\n";

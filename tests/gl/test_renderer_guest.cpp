@@ -13,7 +13,7 @@
 
 #include "app/render_scene.hpp"
 #include "app/scene.hpp"
-#include "platform/context.hpp"
+#include "platform/surface.hpp"
 #include "render/gl_caps.hpp"
 #include "render/render_target.hpp"
 #include "render/strip_renderer.hpp"
@@ -48,8 +48,8 @@ class Guest : public ::testing::Test {
 protected:
     void SetUp() override {
         ASSERT_TRUE(kChecksOn && glChecks());
-        platform::ContextOptions o;
-        context.emplace(platform::Context::create(o));
+        platform::SurfaceOptions o;
+        context.emplace(platform::Surface::create(o));
         caps = detectCaps(context->procAddress());
         scene = smallScene();
         renderer.emplace(caps);
@@ -59,7 +59,7 @@ protected:
     }
     void TearDown() override { setGlChecks(true); }
 
-    std::optional<platform::Context> context;
+    std::optional<platform::Surface> context;
     GlCaps caps;
     app::Scene scene;
     std::optional<StripRenderer> renderer;

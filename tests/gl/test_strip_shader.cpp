@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "core/strip.hpp"
-#include "platform/context.hpp"
+#include "platform/surface.hpp"
 #include "render/packing.hpp"
 #include "render/render_target.hpp"
 #include "render/strip_renderer.hpp"
@@ -21,11 +21,11 @@ using namespace stripview;
 
 namespace {
 
-platform::Context makeContext() {
-    platform::ContextOptions o;
+platform::Surface makeContext() {
+    platform::SurfaceOptions o;
     o.width = 64;
     o.height = 64;
-    return platform::Context::create(o);
+    return platform::Surface::create(o);
 }
 
 const DeformOptions kVariants[] = {
@@ -93,7 +93,7 @@ int varyingRows(const char* source) {
 }  // namespace
 
 TEST(StripShader, SmallestBatchFitsTheGles2UniformMinimum) {
-    platform::Context ctx = makeContext();
+    platform::Surface ctx = makeContext();
     CapsOverrides o;
     o.maxVertexUniformVectors = 128;
     const GlCaps caps = detectCaps(ctx.procAddress(), o);
@@ -118,7 +118,7 @@ TEST(StripShader, SmallestBatchFitsTheGles2UniformMinimum) {
 }
 
 TEST(StripShader, BatchSizeFollowsTheDriverLimit) {
-    platform::Context ctx = makeContext();
+    platform::Surface ctx = makeContext();
     const GlCaps caps = detectCaps(ctx.procAddress());
     StripRenderer r(caps);
     EXPECT_EQ(r.batchSize(), stripsPerBatch(caps.maxVertexUniformVectors));
@@ -128,7 +128,7 @@ TEST(StripShader, BatchSizeFollowsTheDriverLimit) {
 // Each variant is linked once, its uniforms located then; variants whose fields select no
 // #define share a program.
 TEST(StripShader, ProgramsAreBuiltOnceWithTheirUniformLocations) {
-    platform::Context ctx = makeContext();
+    platform::Surface ctx = makeContext();
     const GlCaps caps = detectCaps(ctx.procAddress());
     StripRenderer r(caps);
     const ProgramVariant fieldShade{kVariants[0], DeformPath::Gpu, ShaderPass::Shade, true};
@@ -162,7 +162,7 @@ TEST(StripShader, ProgramsAreBuiltOnceWithTheirUniformLocations) {
 // Every vertex of many random states and every mode through the real strip.vert, read back
 // from a float render target, against the C++ core in double.
 TEST(StripShader, ParityWithTheCppCore) {
-    platform::Context ctx = makeContext();
+    platform::Surface ctx = makeContext();
     const GlCaps caps = detectCaps(ctx.procAddress());
     if (!caps.floatRenderTarget) GTEST_SKIP() << "no float render target in this context: " << caps.version;
     StripRenderer renderer(caps);
