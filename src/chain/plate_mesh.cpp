@@ -246,33 +246,47 @@ PlateOutline plateOutline(const PlateType& t) {
     return o;
 }
 
-Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options) {
-    requireSegments(options.segmentsAlong, "PlateMeshOptions.segmentsAlong");
-    requireSegments(options.arcSegments, "PlateMeshOptions.arcSegments");
-    const PlateOutline o = plateOutline(type);
+namespace {
 
-    const double L2 = o.halfLength, H2 = o.halfHeight, rc = o.cornerRadius;
-    const double xc = L2 - rc, yv = H2 - rc;
-    const double h = o.windowHalfHeight, xw = o.windowHalfLength, xp = o.pinX, r = o.windowRadius;
-    const dvec2 lobe(xw - r, h - r), nose(xp + r, 0), touch = (lobe + nose) * 0.5;
-    const double tolX = 1e-9 * L2, tolY = 1e-9 * H2;
+// The outline's key points in the upper-right quadrant, and the tolerances below which two
+// coordinates are one.
+struct QuadrantPoints {
+    double L2, H2, rc, xc, yv;  // half length and height, corner radius, corner centre
+    double h, xw, xp, r;        // window half height and length, pin x, window radius
+    dvec2 lobe, nose, touch;    // window lobe centre, nose centre, where they touch
+    double tolX, tolY;
+};
 
-    // Quadrant pieces (x >= 0, y >= 0), then mirrored into all four quadrants.
+QuadrantPoints quadrantPoints(const PlateOutline& o) {
+    QuadrantPoints q;
+    q.L2 = o.halfLength, q.H2 = o.halfHeight, q.rc = o.cornerRadius;
+    q.xc = q.L2 - q.rc, q.yv = q.H2 - q.rc;
+    q.h = o.windowHalfHeight, q.xw = o.windowHalfLength, q.xp = o.pinX, q.r = o.windowRadius;
+    q.lobe = dvec2(q.xw - q.r, q.h - q.r), q.nose = dvec2(q.xp + q.r, 0), q.touch = (q.lobe + q.nose) * 0.5;
+    q.tolX = 1e-9 * q.L2, q.tolY = 1e-9 * q.H2;
+    return q;
+}
+
+// Quadrant pieces (x >= 0, y >= 0): waist, corner, window edge, lobe, nose.
+std::vector<Branch> quadrantPieces(const PlateOutline& o, const QuadrantPoints& q) {
     std::vector<Branch> quadrant;
-    {
-        Branch waist;
-        waist.kind = Branch::Kind::Waist;
-        waist.x0 = 0, waist.x1 = xc, waist.top = H2, waist.depth = o.waistDepth, waist.xc = xc;
-        quadrant.push_back(waist);
-        quadrant.push_back(arc({xc, yv}, rc, 1, 1, xc, L2, 0, kPi / 2));
-        Branch edge;
-        edge.c = {0, h}, edge.side = -1, edge.x0 = 0, edge.x1 = lobe.x;
-        quadrant.push_back(edge);
-        quadrant.push_back(arc(lobe, r, 1, -1, lobe.x, xw, 0, kPi / 2));
-        const dvec2 tl = touch - lobe, tn = touch - nose;
-        quadrant.push_back(arc(lobe, r, -1, -1, touch.x, xw, std::atan2(tl.y, tl.x), 0));
-        quadrant.push_back(arc(nose, r, 1, 1, xp, touch.x, std::atan2(tn.y, tn.x), kPi));
-    }
+    Branch waist;
+    waist.kind = Branch::Kind::Waist;
+    waist.x0 = 0, waist.x1 = q.xc, waist.top = q.H2, waist.depth = o.waistDepth, waist.xc = q.xc;
+    quadrant.push_back(waist);
+    quadrant.push_back(arc({q.xc, q.yv}, q.rc, 1, 1, q.xc, q.L2, 0, kPi / 2));
+    Branch edge;
+    edge.c = {0, q.h}, edge.side = -1, edge.x0 = 0, edge.x1 = q.lobe.x;
+    quadrant.push_back(edge);
+    quadrant.push_back(arc(q.lobe, q.r, 1, -1, q.lobe.x, q.xw, 0, kPi / 2));
+    const dvec2 tl = q.touch - q.lobe, tn = q.touch - q.nose;
+    quadrant.push_back(arc(q.lobe, q.r, -1, -1, q.touch.x, q.xw, std::atan2(tl.y, tl.x), 0));
+    quadrant.push_back(arc(q.nose, q.r, 1, 1, q.xp, q.touch.x, std::atan2(tn.y, tn.x), kPi));
+    return quadrant;
+}
+
+// The quadrant pieces mirrored into all four quadrants, empty ones left out.
+std::vector<Branch> mirroredPieces(const std::vector<Branch>& quadrant, double tolX) {
     std::vector<Branch> branches;
     for (const Branch& q : quadrant) {
         if (!(q.x1 - q.x0 > tolX)) continue;  // d = 0: no nose; square window: no straight edge
@@ -283,33 +297,37 @@ Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options) {
                 branches.push_back(b);
             }
     }
+    return branches;
+}
 
-    // Columns: every piece's ends (so each piece spans whole columns; the pin lines are the
-    // noses' ends), the arcs at even angles (smooth contours), then even filling of wide gaps.
-    // Candidates are (tolerance, x): an arc sample closer than its tolerance to a column already
-    // taken is dropped, so arcs of different circles leave no sliver columns side by side.
+// Columns: every piece's ends (so each piece spans whole columns; the pin lines are the
+// noses' ends), the arcs at even angles (smooth contours), then even filling of wide gaps.
+// Candidates are (tolerance, x): an arc sample closer than its tolerance to a column already
+// taken is dropped, so arcs of different circles leave no sliver columns side by side.
+std::vector<double> columnsOf(const std::vector<Branch>& quadrant, const QuadrantPoints& q,
+                              const PlateMeshOptions& options) {
     std::vector<std::pair<double, double>> candidates;
-    for (double x : {0.0, xp, touch.x, lobe.x, xw, xc, L2}) {
+    for (double x : {0.0, q.xp, q.touch.x, q.lobe.x, q.xw, q.xc, q.L2}) {
         candidates.push_back({0, x});
         candidates.push_back({0, -x});
     }
     const double step = kPi / 2 / options.arcSegments;
-    for (const Branch& q : quadrant) {
-        if (q.kind != Branch::Kind::Arc || !(q.x1 - q.x0 > tolX)) continue;
+    for (const Branch& a : quadrant) {
+        if (a.kind != Branch::Kind::Arc || !(a.x1 - a.x0 > q.tolX)) continue;
         auto add = [&](double angle) {
-            const double x = q.c.x + q.r * std::cos(angle);
+            const double x = a.c.x + a.r * std::cos(angle);
             // A fifth of the local sample spacing (r step |sin|, r step^2 / 2 at a tangent).
-            const double tol = 0.2 * q.r * step * std::max(std::abs(std::sin(angle)), step / 2);
+            const double tol = 0.2 * a.r * step * std::max(std::abs(std::sin(angle)), step / 2);
             candidates.push_back({tol, x});
             candidates.push_back({tol, -x});
         };
-        if (q.a0 == 0 || q.a1 == 0) {
+        if (a.a0 == 0 || a.a1 == 0) {
             // Steps counted from angle 0: the lobe's upper and lower halves then share columns.
-            const double far = std::abs(q.a0 == 0 ? q.a1 : q.a0);
+            const double far = std::abs(a.a0 == 0 ? a.a1 : a.a0);
             for (int k = 1; k * step < far - 0.3 * step; ++k) add(k * step);
         } else {
-            const int n = static_cast<int>(std::ceil(std::abs(q.a1 - q.a0) / step - 1e-9));
-            for (int k = 1; k < n; ++k) add(q.a0 + (q.a1 - q.a0) * k / n);
+            const int n = static_cast<int>(std::ceil(std::abs(a.a1 - a.a0) / step - 1e-9));
+            for (int k = 1; k < n; ++k) add(a.a0 + (a.a1 - a.a0) * k / n);
         }
     }
     std::sort(candidates.begin(), candidates.end());  // pieces' ends first, then tightest samples
@@ -317,14 +335,14 @@ Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options) {
     for (const auto& [tol, x] : candidates) {
         if (tol > 0) {
             auto above = taken.lower_bound(x);
-            if (above != taken.end() && *above - x < std::max(tol, tolX)) continue;
-            if (above != taken.begin() && x - *std::prev(above) < std::max(tol, tolX)) continue;
+            if (above != taken.end() && *above - x < std::max(tol, q.tolX)) continue;
+            if (above != taken.begin() && x - *std::prev(above) < std::max(tol, q.tolX)) continue;
         }
         taken.insert(x);
     }
     const std::vector<double> kept(taken.begin(), taken.end());
     std::vector<double> X;
-    const double maxGap = 2 * L2 / options.segmentsAlong;
+    const double maxGap = 2 * q.L2 / options.segmentsAlong;
     for (size_t i = 0; i < kept.size(); ++i) {
         if (i > 0) {
             const double a = kept[i - 1], gap = kept[i] - a;
@@ -333,35 +351,48 @@ Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options) {
         }
         X.push_back(kept[i]);
     }
+    return X;
+}
 
-    // Contour points on every column, bottom to top.
-    const size_t N = X.size();
-    auto covers = [&](const Branch& b, double x) { return b.lo() - tolX <= x && x <= b.hi() + tolX; };
-    std::vector<std::vector<double>> pts(N);
-    for (size_t i = 0; i < N; ++i) {
-        std::vector<double> ys;
-        for (const Branch& b : branches)
-            if (covers(b, X[i])) ys.push_back(b.y(X[i]));
-        std::sort(ys.begin(), ys.end());
-        for (double y : ys)
-            if (pts[i].empty() || y - pts[i].back() > tolY) pts[i].push_back(y);
-    }
-    auto find = [&](size_t i, double y) {
+// The columns and the contour points on every one, bottom to top.
+struct ContourGrid {
+    std::vector<double> X;
+    std::vector<std::vector<double>> pts;
+    double tolX = 0;
+
+    bool covers(const Branch& b, double x) const { return b.lo() - tolX <= x && x <= b.hi() + tolX; }
+    size_t find(size_t i, double y) const {
         const std::vector<double>& p = pts[i];
         size_t best = 0;
         for (size_t k = 1; k < p.size(); ++k)
             if (std::abs(p[k] - y) < std::abs(p[best] - y)) best = k;
         return best;
-    };
+    }
+};
 
-    Builder b;
-    b.pitch = type.pitch;
-    b.across = type.height;
-    const double t2 = type.thickness / 2;
+ContourGrid contourGrid(std::vector<double> X, const std::vector<Branch>& branches, const QuadrantPoints& q) {
+    ContourGrid g;
+    g.X = std::move(X);
+    g.tolX = q.tolX;
+    g.pts.resize(g.X.size());
+    for (size_t i = 0; i < g.X.size(); ++i) {
+        std::vector<double> ys;
+        for (const Branch& b : branches)
+            if (g.covers(b, g.X[i])) ys.push_back(b.y(g.X[i]));
+        std::sort(ys.begin(), ys.end());
+        for (double y : ys)
+            if (g.pts[i].empty() || y - g.pts[i].back() > q.tolY) g.pts[i].push_back(y);
+    }
+    return g;
+}
 
-    // Front and back: per strip between two columns, each material interval is a convex
-    // trapezoid whose vertical sides may carry extra contour points (turning points of the other
-    // side); a zipper triangulates it, so neighbouring strips share every edge.
+// Front and back: per strip between two columns, each material interval is a convex
+// trapezoid whose vertical sides may carry extra contour points (turning points of the other
+// side); a zipper triangulates it, so neighbouring strips share every edge.
+void addFrontAndBack(Builder& b, const ContourGrid& g, const std::vector<Branch>& branches, double t2) {
+    const std::vector<double>& X = g.X;
+    const auto& pts = g.pts;
+    const size_t N = X.size();
     for (int face = 0; face < 2; ++face) {
         const double z = face == 0 ? t2 : -t2;
         const dvec3 normal(0, 0, face == 0 ? 1 : -1);
@@ -375,15 +406,15 @@ Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options) {
             const double xa = X[i], xb = X[i + 1], xm = (xa + xb) / 2;
             std::vector<std::pair<double, const Branch*>> active;
             for (const Branch& br : branches)
-                if (covers(br, xa) && covers(br, xb)) active.push_back({br.y(xm), &br});
+                if (g.covers(br, xa) && g.covers(br, xb)) active.push_back({br.y(xm), &br});
             std::sort(active.begin(), active.end(),
                       [](const auto& p, const auto& q) { return p.first < q.first; });
             if (active.size() % 2 != 0) throw std::logic_error("makePlateMesh: open contour");
             for (size_t k = 0; k < active.size(); k += 2) {
                 const Branch& lo = *active[k].second;
                 const Branch& hi = *active[k + 1].second;
-                size_t l = find(i, lo.y(xa)), lEnd = find(i, hi.y(xa));
-                size_t rr = find(i + 1, lo.y(xb)), rEnd = find(i + 1, hi.y(xb));
+                size_t l = g.find(i, lo.y(xa)), lEnd = g.find(i, hi.y(xa));
+                size_t rr = g.find(i + 1, lo.y(xb)), rEnd = g.find(i + 1, hi.y(xb));
                 while (l < lEnd || rr < rEnd) {
                     const bool advanceLeft =
                         rr == rEnd || (l < lEnd && pts[i][l + 1] < pts[i + 1][rr + 1]);
@@ -398,16 +429,21 @@ Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options) {
             }
         }
     }
+}
 
-    // Walls: one strip of quads per piece, smooth normals from the contour. Where two pieces
-    // meet they are tangent, so they share the vertices.
+// Walls: one strip of quads per piece, smooth normals from the contour. Where two pieces
+// meet they are tangent, so they share the vertices. The flat ends at x = +-L2 close them.
+void addWalls(Builder& b, const ContourGrid& g, const std::vector<Branch>& branches, double t2,
+              const QuadrantPoints& q) {
+    const std::vector<double>& X = g.X;
+    const size_t N = X.size();
     std::vector<std::vector<int64_t>> wallIds(N);
-    for (size_t i = 0; i < N; ++i) wallIds[i].assign(pts[i].size(), -1);
+    for (size_t i = 0; i < N; ++i) wallIds[i].assign(g.pts[i].size(), -1);
     auto wallVertex = [&](size_t i, size_t k, const dvec2& n) {  // top; bottom is top + 1
         int64_t& id = wallIds[i][k];
         if (id < 0 || glm::dot(dvec2(glm::vec2(b.mesh.normals[id])), n) < 1 - 1e-6) {
-            id = b.vertex({X[i], pts[i][k], t2}, {n.x, n.y, 0});
-            b.vertex({X[i], pts[i][k], -t2}, {n.x, n.y, 0});
+            id = b.vertex({X[i], g.pts[i][k], t2}, {n.x, n.y, 0});
+            b.vertex({X[i], g.pts[i][k], -t2}, {n.x, n.y, 0});
         }
         return static_cast<uint32_t>(id);
     };
@@ -416,21 +452,40 @@ Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options) {
         dvec2 prevN(0);
         bool first = true;
         for (size_t i = 0; i < N; ++i) {
-            if (!covers(br, X[i])) continue;
+            if (!g.covers(br, X[i])) continue;
             double y;
             dvec2 n;
             br.eval(X[i], y, n);
-            const uint32_t v = wallVertex(i, find(i, y), n);
+            const uint32_t v = wallVertex(i, g.find(i, y), n);
             if (!first) b.quad(prev, v, v + 1, prev + 1, dvec3(prevN + n, 0));
             prev = v, prevN = n, first = false;
         }
     }
-    if (yv > tolY)
+    if (q.yv > q.tolY)
         for (size_t i : {size_t(0), N - 1}) {
             const dvec2 n(X[i] > 0 ? 1 : -1, 0);
-            const uint32_t v0 = wallVertex(i, find(i, -yv), n), v1 = wallVertex(i, find(i, yv), n);
+            const uint32_t v0 = wallVertex(i, g.find(i, -q.yv), n), v1 = wallVertex(i, g.find(i, q.yv), n);
             b.quad(v0, v1, v1 + 1, v0 + 1, {n, 0});
         }
+}
+
+}  // namespace
+
+Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options) {
+    requireSegments(options.segmentsAlong, "PlateMeshOptions.segmentsAlong");
+    requireSegments(options.arcSegments, "PlateMeshOptions.arcSegments");
+    const PlateOutline o = plateOutline(type);
+    const QuadrantPoints q = quadrantPoints(o);
+    const std::vector<Branch> quadrant = quadrantPieces(o, q);
+    const std::vector<Branch> branches = mirroredPieces(quadrant, q.tolX);
+    const ContourGrid grid = contourGrid(columnsOf(quadrant, q, options), branches, q);
+
+    Builder b;
+    b.pitch = type.pitch;
+    b.across = type.height;
+    const double t2 = type.thickness / 2;
+    addFrontAndBack(b, grid, branches, t2);
+    addWalls(b, grid, branches, t2, q);
     return std::move(b.mesh);
 }
 

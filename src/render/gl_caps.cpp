@@ -155,21 +155,10 @@ std::string probeFloatTarget(GLenum internalFormat) {
 
 }  // namespace
 
-GlCaps detectCaps(void* (*getProc)(const char*), const CapsOverrides& overrides) {
-    if (!getProc) throw GlError("detectCaps: no getProc function");
-    GlCaps c;
-    c.version = glString(GL_VERSION);
-    if (c.version.empty()) throw GlError("detectCaps: glGetString(GL_VERSION) failed: no current context?");
-    checkGl("detectCaps: errors pending before detection");
-    c.renderer = glString(GL_RENDERER);
-    c.vendor = glString(GL_VENDOR);
-    c.shadingLanguageVersion = glString(GL_SHADING_LANGUAGE_VERSION);
-    c.es3 = c.version.rfind("OpenGL ES 3", 0) == 0;
-    c.overrides = overrides;
+namespace {
 
-    std::istringstream ext(glString(GL_EXTENSIONS));
-    for (std::string e; ext >> e;) c.extensions.push_back(e);
-
+// GL_MAX_* limits, maxVertexUniformVectors capped by the override.
+void detectLimits(GlCaps& c, const CapsOverrides& overrides) {
     c.driverMaxVertexUniformVectors = glInt(GL_MAX_VERTEX_UNIFORM_VECTORS);
     c.maxVertexUniformVectors = c.driverMaxVertexUniformVectors;
     if (overrides.maxVertexUniformVectors > 0) {
@@ -180,55 +169,59 @@ GlCaps detectCaps(void* (*getProc)(const char*), const CapsOverrides& overrides)
     c.maxVaryingVectors = glInt(GL_MAX_VARYING_VECTORS);
     c.maxTextureSize = glInt(GL_MAX_TEXTURE_SIZE);
     c.maxRenderbufferSize = glInt(GL_MAX_RENDERBUFFER_SIZE);
+}
 
+// ES 3 core, else EXT, else ANGLE: the first whose version or extension says so and whose three
+// entry points all load (gl_caps.hpp, "Rules of detection").
+void detectInstancing(GlCaps& c, void* (*getProc)(const char*), const CapsOverrides& overrides) {
     if (overrides.disableInstancing) {
         c.instancingSource = "disabled by CapsOverrides";
-    } else {
-        struct Variant {
-            bool available;
-            const char* source;
-            const char* suffix;
-        };
-        const Variant variants[] = {
-            {c.es3, "ES 3 core", ""},
-            {c.hasExtension("GL_EXT_instanced_arrays"), "GL_EXT_instanced_arrays", "EXT"},
-            {c.hasExtension("GL_ANGLE_instanced_arrays"), "GL_ANGLE_instanced_arrays", "ANGLE"},
-        };
-        c.instancingSource = "none";
-        for (const Variant& v : variants) {
-            if (!v.available) continue;
-            const std::string s = v.suffix;
-            auto divisor = load<GlVertexAttribDivisorFn>(getProc, ("glVertexAttribDivisor" + s).c_str());
-            auto arrays = load<GlDrawArraysInstancedFn>(getProc, ("glDrawArraysInstanced" + s).c_str());
-            auto elements =
-                load<GlDrawElementsInstancedFn>(getProc, ("glDrawElementsInstanced" + s).c_str());
-            if (divisor && arrays && elements) {
-                c.instancing = true;
-                c.instancingSource = v.source;
-                c.vertexAttribDivisor = divisor;
-                c.drawArraysInstanced = arrays;
-                c.drawElementsInstanced = elements;
-                break;
-            }
+        return;
+    }
+    struct Variant {
+        bool available;
+        const char* source;
+        const char* suffix;
+    };
+    const Variant variants[] = {
+        {c.es3, "ES 3 core", ""},
+        {c.hasExtension("GL_EXT_instanced_arrays"), "GL_EXT_instanced_arrays", "EXT"},
+        {c.hasExtension("GL_ANGLE_instanced_arrays"), "GL_ANGLE_instanced_arrays", "ANGLE"},
+    };
+    c.instancingSource = "none";
+    for (const Variant& v : variants) {
+        if (!v.available) continue;
+        const std::string s = v.suffix;
+        auto divisor = load<GlVertexAttribDivisorFn>(getProc, ("glVertexAttribDivisor" + s).c_str());
+        auto arrays = load<GlDrawArraysInstancedFn>(getProc, ("glDrawArraysInstanced" + s).c_str());
+        auto elements = load<GlDrawElementsInstancedFn>(getProc, ("glDrawElementsInstanced" + s).c_str());
+        if (divisor && arrays && elements) {
+            c.instancing = true;
+            c.instancingSource = v.source;
+            c.vertexAttribDivisor = divisor;
+            c.drawArraysInstanced = arrays;
+            c.drawElementsInstanced = elements;
+            return;
         }
     }
+}
 
-    if (c.es3 && !overrides.disableMsaa) {
-        c.renderbufferStorageMultisample =
-            load<GlRenderbufferStorageMultisampleFn>(getProc, "glRenderbufferStorageMultisample");
-        c.blitFramebuffer = load<GlBlitFramebufferFn>(getProc, "glBlitFramebuffer");
-        c.maxSamples = glInt(GL_MAX_SAMPLES);
-        c.msaa = c.renderbufferStorageMultisample && c.blitFramebuffer && c.maxSamples > 1;
-        if (!c.msaa) {
-            c.renderbufferStorageMultisample = nullptr;
-            c.blitFramebuffer = nullptr;
-            c.maxSamples = 0;
-        }
+void detectMsaa(GlCaps& c, void* (*getProc)(const char*), const CapsOverrides& overrides) {
+    if (!c.es3 || overrides.disableMsaa) return;
+    c.renderbufferStorageMultisample =
+        load<GlRenderbufferStorageMultisampleFn>(getProc, "glRenderbufferStorageMultisample");
+    c.blitFramebuffer = load<GlBlitFramebufferFn>(getProc, "glBlitFramebuffer");
+    c.maxSamples = glInt(GL_MAX_SAMPLES);
+    c.msaa = c.renderbufferStorageMultisample && c.blitFramebuffer && c.maxSamples > 1;
+    if (!c.msaa) {
+        c.renderbufferStorageMultisample = nullptr;
+        c.blitFramebuffer = nullptr;
+        c.maxSamples = 0;
     }
+}
 
-    c.elementIndexUint = c.es3 || c.hasExtension("GL_OES_element_index_uint");
-    c.depth24 = c.es3 || c.hasExtension("GL_OES_depth24");
-
+// The format the version and extensions offer, then probed (probeFloatTarget).
+void detectFloatTarget(GlCaps& c) {
     if (c.es3 && c.hasExtension("GL_EXT_color_buffer_float")) {
         c.floatInternalFormat = GL_RGBA32F;
         c.floatRenderTargetSource = "ES 3 + GL_EXT_color_buffer_float (RGBA32F)";
@@ -244,7 +237,30 @@ GlCaps detectCaps(void* (*getProc)(const char*), const CapsOverrides& overrides)
         if (!failure.empty()) c.floatRenderTargetSource += ": " + failure;
     }
     if (!c.floatRenderTarget) c.floatInternalFormat = 0;
+}
 
+}  // namespace
+
+GlCaps detectCaps(void* (*getProc)(const char*), const CapsOverrides& overrides) {
+    if (!getProc) throw GlError("detectCaps: no getProc function");
+    GlCaps c;
+    c.version = glString(GL_VERSION);
+    if (c.version.empty()) throw GlError("detectCaps: glGetString(GL_VERSION) failed: no current context?");
+    checkGl("detectCaps: errors pending before detection");
+    c.renderer = glString(GL_RENDERER);
+    c.vendor = glString(GL_VENDOR);
+    c.shadingLanguageVersion = glString(GL_SHADING_LANGUAGE_VERSION);
+    c.es3 = c.version.rfind("OpenGL ES 3", 0) == 0;
+    c.overrides = overrides;
+    std::istringstream ext(glString(GL_EXTENSIONS));
+    for (std::string e; ext >> e;) c.extensions.push_back(e);
+
+    detectLimits(c, overrides);
+    detectInstancing(c, getProc, overrides);
+    detectMsaa(c, getProc, overrides);
+    c.elementIndexUint = c.es3 || c.hasExtension("GL_OES_element_index_uint");
+    c.depth24 = c.es3 || c.hasExtension("GL_OES_depth24");
+    detectFloatTarget(c);
     checkGl("detectCaps");
     return c;
 }
