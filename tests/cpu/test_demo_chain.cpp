@@ -427,8 +427,12 @@ TEST(DemoChain, InvalidParamsThrowNamingTheParameter) {
     EXPECT_THROW(c.statesAt(INFINITY, s), std::invalid_argument);
 }
 
+// The default chain's headline numbers, printed, and the relations DemoParams promises
+// between them: the plate count, the mixed pitch, R2 = ratio R1, C a quarter of the chain, the
+// open-belt span, and strain (elastic, linear in the span tensions) from slack to tight.
 TEST(DemoChain, Summary) {
     const DemoChain& c = defaultChain();
+    const DemoParams p;
     const DemoPose pose = c.poseAt(0);
     const auto [lo, hi] = std::minmax_element(pose.strain.begin(), pose.strain.end());
     const DemoGeometry& g = c.nominalGeometry();
@@ -436,6 +440,20 @@ TEST(DemoChain, Summary) {
                 "span %.1f mm, strain %.3g..%.3g\n",
                 c.info().plateCount(), c.links(), c.platesAcross(), c.chainLength(), g.driverRadius * 1e3,
                 g.drivenRadius * 1e3, g.centreDistance * 1e3, g.spanLength * 1e3, *lo, *hi);
+    EXPECT_EQ(c.links(), p.links);
+    EXPECT_EQ(c.platesAcross(), p.platesAcross);
+    EXPECT_EQ(c.info().plateCount(), size_t(p.links) * size_t(p.platesAcross));
+    // Mixed 8.7 and 9.5 mm links: strictly between the all-short and all-long chains.
+    EXPECT_GT(c.chainLength(), p.links * 0.0087);
+    EXPECT_LT(c.chainLength(), p.links * 0.0095);
+    EXPECT_NEAR(g.drivenRadius / g.driverRadius, p.ratio, 1e-9);
+    EXPECT_NEAR(g.centreDistance, 0.25 * c.chainLength(), 1e-12);
+    EXPECT_LT(g.driverRadius + g.drivenRadius, g.centreDistance);  // the pulleys do not touch
+    const double dr = g.drivenRadius - g.driverRadius;
+    EXPECT_NEAR(g.spanLength, std::sqrt(g.centreDistance * g.centreDistance - dr * dr), 1e-12);
+    EXPECT_GT(*lo, 0);     // every link under tension
+    EXPECT_LT(*hi, 1e-3);  // and elastic: strain of the order of 1e-4
+    EXPECT_NEAR(*hi / *lo, p.tightTension / p.slackTension, 0.15 * p.tightTension / p.slackTension);
 }
 
 TEST(DemoChain, WritesAsAResultsFile) {
