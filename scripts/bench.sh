@@ -49,7 +49,7 @@ section=$OUT/section.md
   echo
   echo "### stripview bench --cull (1000 plates, default tessellation)"
   echo
-  sed '/^#### Goals/,$d' "$OUT/bench-cull.md"
+  cat "$OUT/bench-cull.md"
   echo
   echo "### Google Benchmark: the CPU side of a frame, 1000 plates (bench/bench_frame.cpp)"
   echo

@@ -28,8 +28,9 @@
 // Warm-up rounds (shader compile, first uploads) are not measured. A case stops after
 // --frames rounds or once its measured frames took --budget seconds, whichever comes first
 // (but not before --min-frames rounds), so slow cases (10000 plates) cannot stretch the run;
-// the case the goals are read at (1000 plates, default tessellation) gets twice the budget.
-// The frames actually measured are reported (a * in the table).
+// the centre case (1000 plates, default tessellation) gets twice the budget.
+// The frames actually measured are reported (a * in the table). It prints measurements only:
+// what they mean against the project's goals is BENCHMARKS.md's to say.
 #include <time.h>
 #include <unistd.h>
 
@@ -323,7 +324,7 @@ const Result* find(const std::vector<Result>& rs, int plates, const std::string&
 struct Ratios {
     int plates = 0;
     std::string tessellation;
-    std::optional<double> gpuOverStatic, cpuOverGpu, bytesCpuOverGpu, gpuBytesPerPlate, gpuCpuUs;
+    std::optional<double> gpuOverStatic, cpuOverGpu, bytesCpuOverGpu, gpuBytesPerPlate;
     std::optional<double> gpuOverStaticProcess, cpuOverGpuProcess;  // the same by process CPU time
 };
 
@@ -345,7 +346,6 @@ std::vector<Ratios> ratiosOf(const std::vector<Result>& rs) {
         if (gpu && cpu) q.cpuOverGpuProcess = cpu->processMs.median / gpu->processMs.median;
         if (gpu && cpu) q.bytesCpuOverGpu = double(cpu->perFrame.bytesUploaded) / double(gpu->perFrame.bytesUploaded);
         if (gpu) q.gpuBytesPerPlate = double(gpu->perFrame.bytesUploaded) / gpu->plates;
-        if (gpu) q.gpuCpuUs = gpu->cpuUs;
         out.push_back(q);
     }
     return out;
@@ -357,52 +357,6 @@ const Ratios* findRatios(const std::vector<Ratios>& rs, int plates, const std::s
     return nullptr;
 }
 
-// The issue's goals, at 1000 plates and the default tessellation; unknown when a needed
-// configuration was not run.
-struct Goal {
-    std::string name, target;
-    std::optional<double> value;
-    std::optional<bool> met;
-    std::optional<double> processValue;  // frame-time goals: the same by process CPU time
-    std::optional<bool> processMet;
-};
-
-std::vector<Goal> goalsOf(const std::vector<Ratios>& rs) {
-    const Ratios* d = findRatios(rs, 1000, "default");
-    auto value = [&](std::optional<double> Ratios::*field) { return d ? d->*field : std::nullopt; };
-    auto check = [](const std::optional<double>& v, auto pass) { return v ? std::optional<bool>(pass(*v)) : std::nullopt; };
-    auto atMost = [](double limit) { return [limit](double v) { return v <= limit; }; };
-    auto atLeast = [](double limit) { return [limit](double v) { return v >= limit; }; };
-
-    Goal a{"gpu / static frame time, 1000 plates, default", "<= 1.25", value(&Ratios::gpuOverStatic), {},
-           value(&Ratios::gpuOverStaticProcess), {}};
-    a.met = check(a.value, atMost(1.25));
-    a.processMet = check(a.processValue, atMost(1.25));
-    Goal b{"cpu / gpu frame time, 1000 plates, default", ">= 3", value(&Ratios::cpuOverGpu), {},
-           value(&Ratios::cpuOverGpuProcess), {}};
-    b.met = check(b.value, atLeast(3));
-    b.processMet = check(b.processValue, atLeast(3));
-    // Value: the fine ratio over the coarse one; met when coarse < default < fine and the
-    // fine one is at least 10 % above the coarse one (less is within a shared machine's noise).
-    Goal c{"cpu / gpu grows with tessellation, 1000 plates (fine / coarse)", "coarse < default < fine, >= 1.1",
-           {}, {}, {}, {}};
-    const Ratios* co = findRatios(rs, 1000, "coarse");
-    const Ratios* fi = findRatios(rs, 1000, "fine");
-    auto grows = [&](std::optional<double> Ratios::*field, std::optional<double>& v, std::optional<bool>& met) {
-        if (!co || !d || !fi || !(co->*field) || !(d->*field) || !(fi->*field)) return;
-        v = *(fi->*field) / *(co->*field);
-        met = *(co->*field) < *(d->*field) && *(d->*field) < *(fi->*field) && *v >= 1.1;
-    };
-    grows(&Ratios::cpuOverGpu, c.value, c.met);
-    grows(&Ratios::cpuOverGpuProcess, c.processValue, c.processMet);
-    Goal e{"gpu bytes per plate per frame, 1000 plates, default", "<= 64", value(&Ratios::gpuBytesPerPlate), {}, {}, {}};
-    e.met = check(e.value, atMost(64));
-    Goal f{"gpu CPU time per frame, interpolate + zoom + pack (us), 1000 plates, default", "< 100",
-           value(&Ratios::gpuCpuUs), {}, {}, {}};
-    f.met = check(f.value, [](double v) { return v < 100; });
-    return {a, b, c, e, f};
-}
-
 std::string fmt(const char* format, double v) {
     char b[64];
     std::snprintf(b, sizeof b, format, v);
@@ -411,10 +365,8 @@ std::string fmt(const char* format, double v) {
 
 std::string opt(const std::optional<double>& v, const char* format = "%.2f") { return v ? fmt(format, *v) : "-"; }
 
-std::string metText(const std::optional<bool>& m) { return !m ? "unknown" : *m ? "met" : "NOT met"; }
-
 void printTable(std::ostream& out, const std::vector<Result>& rs, const std::vector<Ratios>& ratios,
-                const std::vector<Goal>& goals, const std::string& context, const BenchArgs& a, double runS) {
+                const std::string& context, const BenchArgs& a, double runS) {
     out << "stripview bench: " << context << ", " << a.width << "x" << a.height << ", samples " << a.samples
         << ", zoom " << a.zoom << "\n";
     std::string lastCase;
@@ -444,18 +396,13 @@ void printTable(std::ostream& out, const std::vector<Result>& rs, const std::vec
                 << opt(q->gpuBytesPerPlate, "%.1f") << "\n";
     }
     out << "\n* fewer frames than --frames: stopped by the time budget (" << a.budget
-        << " s of measured frames per case, twice that at 1000 plates, default)\n\ngoals:\n";
-    for (const Goal& g : goals) {
-        out << "  " << g.name << ": " << opt(g.value) << " (" << g.target << "): " << metText(g.met);
-        if (g.processValue) out << "; by process CPU " << opt(g.processValue) << ": " << metText(g.processMet);
-        out << "\n";
-    }
+        << " s of measured frames per case, twice that at 1000 plates, default)\n";
     out << "run: " << fmt("%.1f", runS) << " s\n";
 }
 
 // The figures as Markdown tables, for BENCHMARKS.md (scripts/bench.sh splices them in).
 void writeMarkdown(std::ostream& out, const std::vector<Result>& rs, const std::vector<Ratios>& ratios,
-                   const std::vector<Goal>& goals, const std::string& context, const BenchArgs& a, double runS) {
+                   const std::string& context, const BenchArgs& a, double runS) {
     out << "Context: " << context << "; " << a.width << "x" << a.height << ", samples " << a.samples << ", zoom "
         << a.zoom << ", time step " << fmt("%.5f", a.timeStep) << " s, back-face culling " << (a.cull ? "on" : "off")
         << "; up to " << a.frames << " frames per configuration (at least " << a.minFrames << "; a budget of "
@@ -486,21 +433,16 @@ void writeMarkdown(std::ostream& out, const std::vector<Result>& rs, const std::
                 << opt(q->cpuOverGpuProcess) << "), bytes per frame cpu / gpu " << opt(q->bytesCpuOverGpu, "%.0f")
                 << ", gpu bytes per plate " << opt(q->gpuBytesPerPlate, "%.2f") << ".\n";
     }
-    out << "\n#### Goals (issue 7)\n\n| goal | target | frame time | met | process CPU | met |\n"
-        << "| --- | --- | ---: | --- | ---: | --- |\n";
-    for (const Goal& g : goals)
-        out << "| " << g.name << " | " << g.target << " | " << opt(g.value) << " | " << metText(g.met) << " | "
-            << opt(g.processValue) << " | " << (g.processValue ? metText(g.processMet) : std::string("-")) << " |\n";
 }
 
 Json spreadJson(const Spread& s) { return {{"median", s.median}, {"p10", s.p10}, {"p90", s.p90}}; }
 
 Json optJson(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
-Json toJson(const std::vector<Result>& rs, const std::vector<Ratios>& ratios, const std::vector<Goal>& goals,
-            const GlCaps& caps, const BenchArgs& a, double runS) {
+Json toJson(const std::vector<Result>& rs, const std::vector<Ratios>& ratios, const GlCaps& caps,
+            const BenchArgs& a, double runS) {
     Json j;
-    j["schema"] = "stripview-bench/1";
+    j["schema"] = "stripview-bench/2";  // 2: no "goals" (verdicts are BENCHMARKS.md's)
     j["context"] = {{"gl_version", caps.version}, {"gl_renderer", caps.renderer}, {"gl_vendor", caps.vendor}};
     j["settings"] = {{"sweep", a.sweep},         {"width", a.width},         {"height", a.height},     {"samples", a.samples},
                      {"frames", a.frames},       {"warmup", a.warmup},     {"min_frames", a.minFrames},
@@ -539,14 +481,6 @@ Json toJson(const std::vector<Result>& rs, const std::vector<Ratios>& ratios, co
                                {"cpu_over_gpu_process_cpu", optJson(q.cpuOverGpuProcess)},
                                {"bytes_cpu_over_gpu", optJson(q.bytesCpuOverGpu)},
                                {"gpu_bytes_per_plate", optJson(q.gpuBytesPerPlate)}});
-    j["goals"] = Json::array();
-    for (const Goal& g : goals)
-        j["goals"].push_back({{"name", g.name},
-                              {"target", g.target},
-                              {"value", optJson(g.value)},
-                              {"met", g.met ? Json(*g.met) : Json(nullptr)},
-                              {"process_cpu_value", optJson(g.processValue)},
-                              {"process_cpu_met", g.processMet ? Json(*g.processMet) : Json(nullptr)}});
     j["run_s"] = runS;
     return j;
 }
@@ -619,19 +553,18 @@ int runBench(BenchArgs a) {
         }
         if (progress) std::cerr << "\r" << std::string(60, ' ') << "\r";
         const std::vector<Ratios> ratios = ratiosOf(results);
-        const std::vector<Goal> goals = goalsOf(ratios);
         const double runS = secondsSince(runStart);
         const std::string context = caps.version + " / " + caps.renderer;
         if (!a.markdown.empty()) {
             std::ofstream md(a.markdown);
-            writeMarkdown(md, results, ratios, goals, context, a, runS);
+            writeMarkdown(md, results, ratios, context, a, runS);
             if (!md) throw std::runtime_error("--markdown: cannot write " + a.markdown);
         }
         if (a.json) {
-            printTable(std::cerr, results, ratios, goals, context, a, runS);
-            std::cout << toJson(results, ratios, goals, caps, a, runS).dump(2) << "\n";
+            printTable(std::cerr, results, ratios, context, a, runS);
+            std::cout << toJson(results, ratios, caps, a, runS).dump(2) << "\n";
         } else {
-            printTable(std::cout, results, ratios, goals, context, a, runS);
+            printTable(std::cout, results, ratios, context, a, runS);
         }
     } catch (const std::exception& e) {  // no GL context, a GL error
         std::cerr << "stripview bench: " << e.what() << "\n";

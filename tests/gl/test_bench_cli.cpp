@@ -12,8 +12,11 @@ TEST(BenchCli, ShortRunPrintsJsonWithTheStableKeys) {
     const auto r = runStripview("bench --frames 2 --warmup 1 --plates 100 --configs gpu,cpu --json");
     ASSERT_EQ(r.status, 0) << r.err;
     const Json j = Json::parse(r.out);  // throws (fails the test) on anything but JSON
-    EXPECT_EQ(j.at("schema"), "stripview-bench/1");
-    for (const char* k : {"context", "settings", "results", "ratios", "goals", "run_s"}) EXPECT_TRUE(j.contains(k)) << k;
+    EXPECT_EQ(j.at("schema"), "stripview-bench/2");
+    for (const char* k : {"context", "settings", "results", "ratios", "run_s"}) EXPECT_TRUE(j.contains(k)) << k;
+    EXPECT_FALSE(j.contains("goals"));  // measurements only: the verdicts are in BENCHMARKS.md
+    EXPECT_EQ(r.err.find("goals"), std::string::npos) << r.err;  // nor in the table on stderr
+    EXPECT_EQ(r.err.find("NOT met"), std::string::npos) << r.err;
     ASSERT_EQ(j["results"].size(), 6u);  // 3 tessellations x 2 configurations
     for (const Json& res : j["results"]) {
         for (const char* k : {"plates", "tessellation", "config", "frames", "frame_ms", "process_cpu_ms",
