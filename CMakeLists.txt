@@ -128,7 +128,7 @@ if(NOT EMSCRIPTEN)
   foreach(dir core io chain render viewer)
     install(DIRECTORY src/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/${dir} FILES_MATCHING PATTERN "*.hpp")
   endforeach()
-  install(FILES platform/context.hpp platform/window.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/platform)
+  install(FILES platform/surface.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/platform)
   install(FILES ${PROJECT_BINARY_DIR}/generated/shaders/embedded_shaders.hpp
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/shaders)
   set(_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/stripview)

@@ -11,7 +11,7 @@
 #include "chain/results_file.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
-#include "platform/context.hpp"
+#include "platform/surface.hpp"
 
 namespace stripview::app {
 

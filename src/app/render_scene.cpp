@@ -1,15 +1,15 @@
 #include "app/render_scene.hpp"
 
-#include "platform/context.hpp"
+#include "platform/surface.hpp"
 #include "render/render_target.hpp"
 
 namespace stripview::app {
 
 Image renderSceneOffscreen(const Scene& scene, const RenderSettings& settings, RenderReport* report) {
-    platform::ContextOptions o;
+    platform::SurfaceOptions o;
     o.width = scene.width;
     o.height = scene.height;
-    platform::Context context = platform::Context::create(o);
+    platform::Surface context = platform::Surface::create(o);
     const GlCaps caps = detectCaps(context.procAddress(), settings.caps);
     RendererOptions ro;
     ro.forceReplicated = settings.forceReplicated;

@@ -23,8 +23,7 @@
 #include "app/commands.hpp"
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
-#include "platform/context.hpp"
-#include "platform/window.hpp"
+#include "platform/surface.hpp"
 #include "render/legend.hpp"
 #include "render/render_target.hpp"
 #include "viewer/viewer.hpp"
@@ -99,13 +98,13 @@ const KeyAction kKeys[] = {
 
 // --- the loop ----------------------------------------------------------------------------
 
-// Where the frames go: a window, or an offscreen target (headless backend).
+// Where the frames go: a window's back buffer, or (headless) an offscreen target of our own.
 struct Output {
-    std::optional<platform::Window> window;
-    std::optional<platform::Context> context;
+    std::optional<platform::Surface> surface;
     std::optional<RenderTarget> offscreen;
     int width = 0, height = 0;
-    DrawTarget target() const { return {offscreen ? offscreen->framebuffer() : 0u, width, height}; }
+    bool window() const { return !offscreen; }
+    DrawTarget target() const { return {offscreen ? offscreen->framebuffer() : surface->framebuffer(), width, height}; }
 };
 
 struct Session {
@@ -176,7 +175,7 @@ void onPointer(Session& s, const platform::InputEvent& e) {
 }
 
 void pollWindow(Session& s) {
-    for (const platform::InputEvent& e : s.out.window->pollEvents()) {
+    for (const platform::InputEvent& e : s.out.surface->pollEvents()) {
         if (e.type == platform::InputEvent::Close) {
             s.quit = true;
         } else if (e.type == platform::InputEvent::KeyDown) {
@@ -207,9 +206,9 @@ std::string titleOf(const Session& s, double ms) {
 // may leave it undefined), or the offscreen target, with the legend.
 void writeScreenshot(Session& s) {
     Image img;
-    if (s.out.window) {
+    if (s.out.window()) {
         s.viewer.redraw(s.out.target());
-        img = readFramebuffer(0, s.out.width, s.out.height);
+        img = readFramebuffer(s.out.surface->framebuffer(), s.out.width, s.out.height);
     } else {
         img = s.out.offscreen->readPixels();
     }
@@ -223,7 +222,7 @@ void run(Session& s) {
     const Clock::time_point start = Clock::now();
     std::vector<double> frameMs;
     for (int n = 0; !s.quit && (s.args.frames == 0 || n < s.args.frames); ++n) {
-        if (s.out.window) pollWindow(s);
+        pollWindow(s);
         const Clock::time_point t0 = Clock::now();
         const double now = std::chrono::duration<double>(t0 - start).count();
         bool drew = s.viewer.tick(now, s.out.target());
@@ -233,11 +232,11 @@ void run(Session& s) {
         }
         if (drew) glFinish();  // the frame time includes the GL work
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        if (drew && s.out.window) {
-            s.out.window->setTitle(titleOf(s, ms));
-            s.out.window->present();
+        if (drew && s.out.window()) {
+            s.out.surface->setTitle(titleOf(s, ms));
+            s.out.surface->present();
             if (n == 0) say(s, "showing " + s.name);
-        } else if (!drew && s.out.window) {
+        } else if (!drew && s.out.window()) {
             std::this_thread::sleep_for(std::chrono::milliseconds(15));  // nothing changed: wait for input
         }
         if (drew && s.args.fps) {
@@ -268,23 +267,17 @@ Output openOutput(const ViewArgs& a, GlCaps& caps) {
     Output out;
     out.width = a.width;
     out.height = a.height;
-    if (backend == "headless") {
-        platform::ContextOptions o;
-        o.width = a.width;
-        o.height = a.height;
-        out.context.emplace(platform::Context::create(o));
-        caps = detectCaps(out.context->procAddress());
-        out.offscreen.emplace(caps, a.width, a.height, 4);
-    } else {
-        platform::WindowOptions o;
-        o.backend = backend == "x11"       ? platform::WindowBackend::X11
-                    : backend == "wayland" ? platform::WindowBackend::Wayland
-                                           : platform::WindowBackend::Drm;
-        o.width = a.width;
-        o.height = a.height;
-        out.window.emplace(platform::Window::create(o));
-        if (a.verbose) std::cerr << out.window->describe() << "\n";
-    }
+    platform::SurfaceOptions o;
+    o.backend = backend == "headless" ? platform::Backend::Headless
+                : backend == "x11"    ? platform::Backend::X11
+                : backend == "wayland" ? platform::Backend::Wayland
+                                       : platform::Backend::Drm;
+    o.width = a.width;
+    o.height = a.height;
+    out.surface.emplace(platform::Surface::create(o));
+    caps = detectCaps(out.surface->procAddress());
+    if (out.surface->offscreen()) out.offscreen.emplace(caps, a.width, a.height, 4);
+    if (a.verbose) std::cerr << out.surface->describe() << "\n";
     return out;
 }
 
@@ -322,7 +315,7 @@ int runView(const ViewArgs& a) {
         return kExitFailure;
     }
     try {
-        Viewer viewer(out->window ? out->window->procAddress() : out->context->procAddress(), {});
+        Viewer viewer(out->surface->procAddress(), {});
         try {
             openChain(viewer, a, name);
         } catch (const InputError& e) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <initializer_list>
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "shaders/embedded_shaders.hpp"
+#include "render/gl_state.hpp"
 #include "render/packing.hpp"
 
 namespace stripview {
@@ -17,6 +19,7 @@ namespace {
 
 constexpr GLuint kPosition = 0, kNormal = 1, kTexcoord = 2, kSlot = 3, kParityPixel = 4;
 constexpr GLuint kFieldPick = 3;  // passthrough.vert
+constexpr int kAttributeCount = 5;  // locations 0..kParityPixel, saved and restored by each draw
 constexpr size_t kMaxShortIndexVertices = 65535;
 constexpr int kCpuFloats = 10;  // CPU path vertex: position 3, normal 3, field + pick id 2, texcoord 2
 
@@ -45,12 +48,135 @@ void setAttribute(GLuint location, int components, GLsizei stride, size_t offset
                           reinterpret_cast<const void*>(offsetFloats * sizeof(float)));
 }
 
+// The 256 x 1 lookup table of a colour map, left bound to the active unit. Its upload reads the
+// host's pixel unpack state (GL defaults assumed: strip_renderer.hpp).
+Texture colorMapTexture(ColorMap map) {
+    Texture t = Texture::create();
+    t.bind();
+    const auto table = colorMapTable(map);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 256, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, table.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return t;
+}
+
+// Divisors of the attributes a draw reads: 0 but for the slot of an instanced draw. Set each
+// time: the host may have left its own divisors on these locations.
+void setDivisors(GlVertexAttribDivisorFn divisor, std::initializer_list<GLuint> locations, GLuint slotDivisor) {
+    if (!divisor) return;
+    for (GLuint a : locations) divisor(a, a == kSlot ? slotDivisor : 0);
+}
+
+// Back faces culled, counter-clockwise front faces (the meshes' winding).
+void cullBackFaces(bool on) {
+    if (!on) {
+        glDisable(GL_CULL_FACE);
+        return;
+    }
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+}
+
+// The fixed-function state of a pass (strip_renderer.hpp, "In someone else's GL frame").
+void setPassState(bool translucent, bool cull) {
+    glEnable(GL_DEPTH_TEST);
+    if (!translucent) {
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+        glDepthFunc(GL_LESS);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        cullBackFaces(cull);
+        return;
+    }
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);  // translucent overlays must not hide what is drawn after them
+    // An overlay often coincides with the opaque strip (rigid ends, the rest shape under a
+    // pure compression): pull it towards the eye so it wins the depth test everywhere rather
+    // than z-fighting in a speckle.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(-1.0f, -1.0f);
+    glDepthFunc(GL_LEQUAL);
+    cullBackFaces(true);  // only the near side of a closed translucent body, or it is tinted twice
+}
+
+void setPassState(const LayerStyle& layer) { setPassState(layer.color.a < 1.0f, layer.cullBackFaces); }
+
 std::vector<uint16_t> replicatedIndices(const Mesh& m, int copies) {
     std::vector<uint16_t> idx;
     idx.reserve(m.indices.size() * size_t(copies));
     for (int c = 0; c < copies; ++c)
         for (uint32_t i : m.indices) idx.push_back(uint16_t(i + size_t(c) * m.vertexCount()));
     return idx;
+}
+
+// A number per distinct program: the fields that select no #define (the CPU path's kinematics,
+// the field flag outside Shade, the parity output outside Parity) are left out, so variants
+// that compile to the same program share it.
+unsigned variantKey(const ProgramVariant& v) {
+    const bool cpu = v.path == DeformPath::Cpu;
+    unsigned key = unsigned(v.pass) | (cpu ? 1u : 0u) << 2;
+    if (!cpu)
+        key |= (v.kinematics.mode == KinematicsMode::Simplified ? 1u : 0u) << 3 |
+               (v.kinematics.rigidEnds ? 0u : 1u) << 4 | (v.kinematics.normal == NormalMode::Rotated ? 1u : 0u) << 5;
+    if (v.pass == ShaderPass::Shade && v.fieldColors) key |= 1u << 6;
+    if (v.pass == ShaderPass::Parity) key |= unsigned(v.parity) << 7;
+    return key;
+}
+
+std::vector<std::string> vertexDefines(const ProgramVariant& v, int batchSize) {
+    std::vector<std::string> vs = {"STRIPS_PER_BATCH " + std::to_string(batchSize)};
+    if (v.kinematics.mode == KinematicsMode::Simplified) vs.push_back("STRIP_SIMPLIFIED");
+    if (!v.kinematics.rigidEnds) vs.push_back("STRIP_NO_RIGID_ENDS");
+    if (v.kinematics.normal == NormalMode::Rotated) vs.push_back("STRIP_ROTATED_NORMAL");
+    if (v.pass == ShaderPass::Parity) vs.push_back("STRIP_PARITY");
+    return vs;
+}
+
+std::vector<std::string> fragmentDefines(const ProgramVariant& v) {
+    if (v.pass == ShaderPass::Shade && v.fieldColors) return {"FIELD_COLORS"};
+    if (v.pass == ShaderPass::Parity && v.parity == ParityOutput::Normal) return {"PARITY_NORMAL"};
+    if (v.pass == ShaderPass::Parity && v.parity == ParityOutput::Field) return {"PARITY_FIELD"};
+    return {};
+}
+
+const char* fragmentShader(ShaderPass pass) {
+    switch (pass) {
+        case ShaderPass::Pick: return "pick.frag";
+        case ShaderPass::Parity: return "parity.frag";
+        case ShaderPass::Shade: break;
+    }
+    return "strip.frag";
+}
+
+Program linkVariant(const ProgramVariant& v, int batchSize) {
+    const std::string frag = withDefines(requireShader(fragmentShader(v.pass)), fragmentDefines(v));
+    if (v.path == DeformPath::Cpu) {
+        if (v.pass != ShaderPass::Shade) throw std::invalid_argument("the CPU path has only ShaderPass::Shade");
+        return Program::link(requireShader("passthrough.vert"), frag,
+                             {{"a_position", kPosition}, {"a_normal", kNormal}, {"a_texcoord", kTexcoord},
+                              {"a_fieldPick", kFieldPick}});
+    }
+    return Program::link(withDefines(requireShader("strip.vert"), vertexDefines(v, batchSize)), frag,
+                         {{"a_position", kPosition}, {"a_normal", kNormal}, {"a_texcoord", kTexcoord},
+                          {"a_slot", kSlot}, {"a_parityPixel", kParityPixel}});
+}
+
+StripUniforms locateUniforms(const Program& p) {
+    StripUniforms u;
+    u.modelView = p.uniformLocation("u_modelView");
+    u.projection = p.uniformLocation("u_projection");
+    u.mesh = p.uniformLocation("u_mesh");
+    u.strips = p.uniformLocation("u_strips");
+    u.color = p.uniformLocation("u_color");
+    u.lightDir = p.uniformLocation("u_lightDir");
+    u.material = p.uniformLocation("u_material");
+    u.colorMap = p.uniformLocation("u_colorMap");
+    u.fieldRange = p.uniformLocation("u_fieldRange");
+    return u;
 }
 
 }  // namespace
@@ -89,6 +215,7 @@ uint32_t StripRenderer::addMesh(const Mesh& mesh, double l) {
     g.source = mesh;
     if (g.vertexCount > kMaxShortIndexVertices)
         throw std::invalid_argument("addMesh: more than 65535 vertices in one plate mesh");
+    GlBufferBackup saved;
 
     std::vector<float> vertices;
     if (instanced_) {
@@ -111,38 +238,19 @@ uint32_t StripRenderer::addMesh(const Mesh& mesh, double l) {
     const std::vector<uint16_t> idx = replicatedIndices(mesh, g.copies);
     g.indices = Buffer::create();
     g.indices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
-    checkGl("upload strip mesh");
+    debugCheckGl("upload strip mesh");
     meshes_.push_back(std::move(g));
     groupsValid_ = false;  // the groups are sized by the mesh count
     return uint32_t(meshes_.size() - 1);
 }
 
-const Program& StripRenderer::program(const DeformOptions& k, bool parity, const char* fragment,
-                                      const std::vector<std::string>& fs) {
-    const bool cpu = fragment == nullptr;  // the CPU path's pass-through program
-    std::vector<std::string> vs = {"STRIPS_PER_BATCH " + std::to_string(batchSize_)};
-    if (k.mode == KinematicsMode::Simplified) vs.push_back("STRIP_SIMPLIFIED");
-    if (!k.rigidEnds) vs.push_back("STRIP_NO_RIGID_ENDS");
-    if (k.normal == NormalMode::Rotated) vs.push_back("STRIP_ROTATED_NORMAL");
-    if (parity) vs.push_back("STRIP_PARITY");
-    const char* frag = cpu ? "strip.frag" : fragment;
-
-    std::string key = std::string(cpu ? "passthrough.vert" : "strip.vert") + "|" + frag;
-    for (const auto& d : cpu ? std::vector<std::string>{} : vs) key += "|" + d;
-    for (const auto& d : fs) key += "|" + d;
+const StripProgram& StripRenderer::program(const ProgramVariant& v) {
+    const unsigned key = variantKey(v);
     auto it = programs_.find(key);
     if (it != programs_.end()) return it->second;
-
-    Program p;
-    if (cpu) {
-        p = Program::link(requireShader("passthrough.vert"), withDefines(requireShader(frag), fs),
-                          {{"a_position", kPosition}, {"a_normal", kNormal}, {"a_texcoord", kTexcoord},
-                           {"a_fieldPick", kFieldPick}});
-    } else {
-        p = Program::link(withDefines(requireShader("strip.vert"), vs), withDefines(requireShader(frag), fs),
-                          {{"a_position", kPosition}, {"a_normal", kNormal}, {"a_texcoord", kTexcoord},
-                           {"a_slot", kSlot}, {"a_parityPixel", kParityPixel}});
-    }
+    StripProgram p;
+    p.program = linkVariant(v, batchSize_);
+    p.uniforms = locateUniforms(p.program);
     return programs_.emplace(key, std::move(p)).first->second;
 }
 
@@ -169,90 +277,70 @@ const std::vector<std::vector<size_t>>& StripRenderer::stripsByMesh(const StripD
     return groups_;
 }
 
-void StripRenderer::setShading(const Program& p, const LayerStyle& layer, const FieldStyle& field,
+const StripProgram& StripRenderer::shadeProgram(const LayerStyle& layer, DeformPath path) {
+    ProgramVariant v;
+    v.kinematics = layer.kinematics;
+    v.path = path;
+    v.fieldColors = layer.fieldColors;
+    return program(v);
+}
+
+void StripRenderer::setShading(const StripUniforms& u, const LayerStyle& layer, const FieldStyle& field,
                                const ViewParams& view) {
-    glUniformMatrix4fv(p.uniformLocation("u_modelView"), 1, GL_FALSE, glm::value_ptr(view.modelView));
-    glUniformMatrix4fv(p.uniformLocation("u_projection"), 1, GL_FALSE, glm::value_ptr(view.projection));
-    glUniform4fv(p.uniformLocation("u_color"), 1, glm::value_ptr(layer.color));
-    glUniform3fv(p.uniformLocation("u_lightDir"), 1, glm::value_ptr(glm::normalize(view.lightDirEye)));
-    glUniform4fv(p.uniformLocation("u_material"), 1, glm::value_ptr(layer.material));
+    glUniformMatrix4fv(u.modelView, 1, GL_FALSE, glm::value_ptr(view.modelView));
+    glUniformMatrix4fv(u.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
+    glUniform4fv(u.color, 1, glm::value_ptr(layer.color));
+    glUniform3fv(u.lightDir, 1, glm::value_ptr(glm::normalize(view.lightDirEye)));
+    glUniform4fv(u.material, 1, glm::value_ptr(layer.material));
     if (layer.fieldColors) {
+        glActiveTexture(GL_TEXTURE0);  // the one unit the draw's state backup restores
         auto it = colorMaps_.find(field.map);
-        if (it == colorMaps_.end()) {
-            Texture t = Texture::create();
-            t.bind();
-            const auto table = colorMapTable(field.map);
-            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 256, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, table.data());
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-            it = colorMaps_.emplace(field.map, std::move(t)).first;
-        }
-        glActiveTexture(GL_TEXTURE0);
+        if (it == colorMaps_.end()) it = colorMaps_.emplace(field.map, colorMapTexture(field.map)).first;
         it->second.bind();
-        glUniform1i(p.uniformLocation("u_colorMap"), 0);
+        glUniform1i(u.colorMap, 0);
         const double span = field.max - field.min;
-        glUniform2f(p.uniformLocation("u_fieldRange"), float(field.min),
+        glUniform2f(u.fieldRange, float(field.min),
                     float(span != 0 ? 1.0 / span : 0.0));
     }
-}
-
-void StripRenderer::beginBlend(const LayerStyle& layer) {
-    if (layer.color.a >= 1.0f) return;
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glDepthMask(GL_FALSE);  // translucent overlays must not hide what is drawn after them
-    // An overlay often coincides with the opaque strip (rigid ends, the rest shape under a
-    // pure compression): pull it towards the eye so it wins the depth test everywhere rather
-    // than z-fighting in a speckle.
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(-1.0f, -1.0f);
-    glDepthFunc(GL_LEQUAL);
-    // Only the near side of a closed translucent body, or it is tinted twice.
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-}
-
-void StripRenderer::endBlend(const LayerStyle& layer) {
-    if (layer.color.a >= 1.0f) return;
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);
 }
 
 DrawStats StripRenderer::draw(const StripDraw& strips, const LayerStyle& layer, const FieldStyle& field,
                               const ViewParams& view, DeformPath path) {
     const bool cpu = path == DeformPath::Cpu;
-    const std::vector<std::string> fs = layer.fieldColors ? std::vector<std::string>{"FIELD_COLORS"}
-                                                          : std::vector<std::string>{};
-    const Program& p = program(layer.kinematics, false, cpu ? nullptr : "strip.frag", fs);
-    p.use();
-    setShading(p, layer, field, view);
-    beginBlend(layer);
-    const DrawStats s = cpu ? drawCpu(strips, layer, view, p) : drawGpu(strips, layer, view, p);
-    endBlend(layer);
-    checkGl(cpu ? "draw strips (CPU deform)" : "draw strips");
+    DrawStats s;
+    {
+        GlStateBackup saved(kAttributeCount, caps_.vertexAttribDivisor);
+        const StripProgram& p = shadeProgram(layer, path);
+        p.program.use();
+        setShading(p.uniforms, layer, field, view);
+        setPassState(layer);
+        s = cpu ? drawCpu(strips, layer, view) : drawGpu(strips, layer, view, p.uniforms);
+    }
+    debugCheckGl(cpu ? "draw strips (CPU deform)" : "draw strips");
     return s;
 }
 
 DrawStats StripRenderer::drawPickIds(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view) {
-    const Program& p = program(layer.kinematics, false, "pick.frag");
-    p.use();
-    glUniformMatrix4fv(p.uniformLocation("u_modelView"), 1, GL_FALSE, glm::value_ptr(view.modelView));
-    glUniformMatrix4fv(p.uniformLocation("u_projection"), 1, GL_FALSE, glm::value_ptr(view.projection));
-    const DrawStats s = drawGpu(strips, layer, view, p);
-    checkGl("draw pick ids");
+    ProgramVariant v;
+    v.kinematics = layer.kinematics;
+    v.pass = ShaderPass::Pick;
+    DrawStats s;
+    {
+        GlStateBackup saved(kAttributeCount, caps_.vertexAttribDivisor);
+        const StripProgram& p = program(v);
+        p.program.use();
+        glUniformMatrix4fv(p.uniforms.modelView, 1, GL_FALSE, glm::value_ptr(view.modelView));
+        glUniformMatrix4fv(p.uniforms.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
+        setPassState(false, layer.cullBackFaces);  // ids are never blended
+        s = drawGpu(strips, layer, view, p.uniforms);
+    }
+    debugCheckGl("draw pick ids");
     return s;
 }
 
 DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                                 const Program& p) {
+                                 const StripUniforms& u) {
     DrawStats stats;
-    const GLint meshLoc = p.uniformLocation("u_mesh");
-    const GLint stripsLoc = p.uniformLocation("u_strips");
     const auto tg = Clock::now();
     const auto& groups = stripsByMesh(strips);
     stats.cpuSeconds += seconds(tg);
@@ -260,7 +348,7 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         const std::vector<size_t>& ids = groups[m];
         if (ids.empty()) continue;
         const GpuMesh& g = meshes_[m];
-        glUniform4f(meshLoc, float(g.l), 0, 0, 0);
+        glUniform4f(u.mesh, float(g.l), 0, 0, 0);
         stats.bytesUploaded += 16;
 
         // Zoom + chord frame in double, then float rows (the only per-frame data).
@@ -279,16 +367,16 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         if (instanced_) {
             g.slots.bind(GL_ARRAY_BUFFER);
             setAttribute(kSlot, 1, sizeof(float), 0);
-            caps_.vertexAttribDivisor(kSlot, 1);
         } else {
             setAttribute(kSlot, 1, stride, 8);
         }
+        setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kTexcoord, kSlot}, instanced_ ? 1 : 0);
         g.indices.bind(GL_ELEMENT_ARRAY_BUFFER);
 
         const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(g.copies);
         for (size_t start = 0; start < ids.size(); start += perDraw) {
             const size_t count = std::min(perDraw, ids.size() - start);
-            glUniform4fv(stripsLoc, GLsizei(count * kRowsPerStrip), &packed_[start * kFloatsPerStrip]);
+            glUniform4fv(u.strips, GLsizei(count * kRowsPerStrip), &packed_[start * kFloatsPerStrip]);
             if (instanced_)
                 caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(g.indexCount), GL_UNSIGNED_SHORT, nullptr,
                                             GLsizei(count));
@@ -299,8 +387,6 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
             stats.vertices += g.vertexCount * count;
             stats.bytesUploaded += count * kFloatsPerStrip * sizeof(float);
         }
-        if (instanced_) caps_.vertexAttribDivisor(kSlot, 0);
-        for (GLuint a : {kPosition, kNormal, kTexcoord, kSlot}) glDisableVertexAttribArray(a);
     }
     return stats;
 }
@@ -341,12 +427,12 @@ void StripRenderer::drawCpuChunk(const GpuMesh& g, size_t count) {
     setAttribute(kNormal, 3, stride, 3);
     setAttribute(kFieldPick, 2, stride, 6);
     setAttribute(kTexcoord, 2, stride, 8);
+    setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kFieldPick, kTexcoord}, 0);
     g.cpuIndices.bind(GL_ELEMENT_ARRAY_BUFFER);
     glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * count), GL_UNSIGNED_SHORT, nullptr);
 }
 
-DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                                 const Program&) {
+DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view) {
     DrawStats stats;
     const auto tg = Clock::now();
     const auto& groups = stripsByMesh(strips);
@@ -369,7 +455,6 @@ DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& laye
             stats.vertices += g.vertexCount * count;
             stats.bytesUploaded += bytes;
         }
-        for (GLuint a : {kPosition, kNormal, kTexcoord, kFieldPick}) glDisableVertexAttribArray(a);
     }
     return stats;
 }
@@ -377,6 +462,7 @@ DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& laye
 StaticStrips StripRenderer::bakeStatic(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view) {
     StaticStrips snap;
     snap.origin = view.origin;
+    GlBufferBackup saved;
     const auto& groups = stripsByMesh(strips);
     for (size_t m = 0; m < groups.size(); ++m) {
         const std::vector<size_t>& ids = groups[m];
@@ -395,7 +481,7 @@ StaticStrips StripRenderer::bakeStatic(const StripDraw& strips, const LayerStyle
             snap.chunks.push_back(std::move(c));
         }
     }
-    checkGl("bake static strips");
+    debugCheckGl("bake static strips");
     return snap;
 }
 
@@ -403,24 +489,23 @@ DrawStats StripRenderer::drawStatic(const StaticStrips& snap, const LayerStyle& 
                                     const ViewParams& view) {
     if (view.origin != snap.origin)
         throw std::invalid_argument("drawStatic: the view origin differs from the one baked with");
-    const std::vector<std::string> fs = layer.fieldColors ? std::vector<std::string>{"FIELD_COLORS"}
-                                                          : std::vector<std::string>{};
-    const Program& p = program(layer.kinematics, false, nullptr, fs);
-    p.use();
-    setShading(p, layer, field, view);
-    beginBlend(layer);
     DrawStats stats;
-    for (const StaticStrips::Chunk& c : snap.chunks) {
-        const GpuMesh& g = meshes_.at(c.mesh);
-        c.vertices.bind(GL_ARRAY_BUFFER);
-        drawCpuChunk(g, c.strips);
-        stats.drawCalls += 1;
-        stats.strips += c.strips;
-        stats.vertices += g.vertexCount * c.strips;
+    {
+        GlStateBackup saved(kAttributeCount, caps_.vertexAttribDivisor);
+        const StripProgram& p = shadeProgram(layer, DeformPath::Cpu);
+        p.program.use();
+        setShading(p.uniforms, layer, field, view);
+        setPassState(layer);
+        for (const StaticStrips::Chunk& c : snap.chunks) {
+            const GpuMesh& g = meshes_.at(c.mesh);
+            c.vertices.bind(GL_ARRAY_BUFFER);
+            drawCpuChunk(g, c.strips);
+            stats.drawCalls += 1;
+            stats.strips += c.strips;
+            stats.vertices += g.vertexCount * c.strips;
+        }
     }
-    for (GLuint a : {kPosition, kNormal, kTexcoord, kFieldPick}) glDisableVertexAttribArray(a);
-    endBlend(layer);
-    checkGl("draw static strips");
+    debugCheckGl("draw static strips");
     return stats;
 }
 

@@ -1,7 +1,7 @@
 // Draws many strips with strip.vert: per plate a few vec4 uniforms, per vertex the
 // undeformed mesh. This is the renderer the CLI, the viewers and the tests share.
 //
-// How to use (a GL context current, see platform/context.hpp):
+// How to use (a GL context current, see platform/surface.hpp):
 //   GlCaps caps = detectCaps(ctx.procAddress());
 //   StripRenderer r(caps);
 //   uint32_t plate = r.addMesh(makePlateMesh(type, {}), type.pitch);  // once per plate type
@@ -19,6 +19,32 @@
 // EXT/ANGLE_instanced_arrays) one mesh copy is drawn batchSize() times with a per-instance
 // slot; without it the mesh is replicated once per slot in one vertex buffer (16-bit
 // indices, so at most 65535 vertices per batch, as Mali-400 class GPUs need).
+//
+// In someone else's GL frame (an embedding program owns the context and draws around us):
+//   - The caller owns the target: draws go to the bound framebuffer, through its viewport,
+//     scissor, colour mask and stencil state, none of which the renderer changes. Nothing is
+//     ever cleared: clearing is the caller's (app::drawScene clears when asked to).
+//   - Each draw, drawPickIds and drawStatic sets what its pass needs: depth test on; opaque:
+//     blend off, depth func GL_LESS, depth writes on, no polygon offset, no culling (back
+//     faces with GL_CCW front faces where LayerStyle::cullBackFaces);
+//     translucent (LayerStyle::color.a < 1): blend SRC_ALPHA / ONE_MINUS_SRC_ALPHA, depth
+//     func GL_LEQUAL, no depth writes, polygon offset (-1, -1), back faces culled with
+//     GL_CCW front faces; pick ids: as opaque. It binds its program, its vertex and index
+//     buffers, vertex attributes 0-4 (and their instancing divisors where the context has
+//     instancing) and, with field colours, the colour map on texture unit 0.
+//   - All of that is put back as it was before the call (render/gl_state.hpp: GlStateBackup
+//     lists what is saved): blend enable and factors, depth test, func and mask, cull face
+//     enable, mode and front face, polygon offset, the program, the GL_ARRAY_BUFFER and
+//     GL_ELEMENT_ARRAY_BUFFER bindings, attributes 0-4 (enabled, pointer, buffer, divisor),
+//     the active texture unit and unit 0's GL_TEXTURE_2D. addMesh and bakeStatic put back the
+//     two buffer bindings. Uniform values belong to the renderer's own programs.
+//   - The host's vertex array object, if one is bound, is used and left as it was. Expected
+//     as GL leaves them: divisors on 0-4 where the context has no instancing entry point
+//     (CapsOverrides::disableInstancing), and the pixel unpack state (alignment, ES 3 unpack
+//     buffer) at the first draw with each colour map, which uploads its table.
+//   - No glGetError unless glChecks() (render/gl_caps.hpp), no glFinish, no glReadPixels:
+//     a draw only queues work. Programs are built on a variant's first draw; a compile or
+//     link failure throws GlError with the info log.
 #pragma once
 
 #include <cstdint>
@@ -53,6 +79,9 @@ struct LayerStyle {
     glm::vec4 color{0.72f, 0.72f, 0.74f, 1.0f};  // alpha < 1: translucent (blended, no depth write)
     glm::vec4 material{0.22f, 0.78f, 0.45f, 40.0f};  // ambient, diffuse, specular, shininess
     bool fieldColors = false;
+    // Opaque layers: cull back faces (the plates are closed; half the triangles). Off by
+    // default: cut views see inside. Translucent layers always cull.
+    bool cullBackFaces = false;
 };
 
 struct FieldStyle {
@@ -70,6 +99,37 @@ struct ViewParams {
 enum class DeformPath {
     Gpu,  // strip.vert: the paper's approach
     Cpu,  // the C++ core deforms every vertex, uploaded each draw, drawn by passthrough.vert
+};
+
+// Which fragment stage a program has, and so which pass it draws.
+enum class ShaderPass {
+    Shade,   // strip.frag: light, colour, translucency, optionally field colours
+    Pick,    // pick.frag: the strip's 24-bit id (drawPickIds)
+    Parity,  // tests only: strip.vert with STRIP_PARITY + parity.frag, one output per program
+};
+enum class ParityOutput { Position, Normal, Field };  // parity.frag: -, PARITY_NORMAL, PARITY_FIELD
+
+// One program of the renderer: every #define it is compiled with follows from these fields.
+struct ProgramVariant {
+    DeformOptions kinematics;           // strip.vert's defines; the CPU path has none
+    DeformPath path = DeformPath::Gpu;  // Cpu: passthrough.vert (ShaderPass::Shade only)
+    ShaderPass pass = ShaderPass::Shade;
+    bool fieldColors = false;           // Shade: FIELD_COLORS
+    ParityOutput parity = ParityOutput::Position;  // Parity only
+};
+
+// Uniform locations of one program, looked up once when it is linked; -1 where the program
+// has no such (active) uniform, which glUniform* ignores.
+struct StripUniforms {
+    GLint modelView = -1, projection = -1;  // every program
+    GLint mesh = -1, strips = -1;           // strip.vert: u_mesh, u_strips
+    GLint color = -1, lightDir = -1, material = -1;  // strip.frag
+    GLint colorMap = -1, fieldRange = -1;            // strip.frag with FIELD_COLORS
+};
+
+struct StripProgram {
+    Program program;
+    StripUniforms uniforms;
 };
 
 struct DrawStats {
@@ -126,11 +186,11 @@ public:
     bool instanced() const { return instanced_; }
     std::string describe() const;
 
-    // The program for a variant, compiled on first use (public for the GL tests, which read
-    // the active uniforms of the smallest batch and the parity variant).
-    // fragment == nullptr selects the CPU path's passthrough.vert + strip.frag.
-    const Program& program(const DeformOptions& kinematics, bool parity, const char* fragment,
-                           const std::vector<std::string>& fragmentDefines = {});
+    // The program of a variant, compiled, linked and its uniforms located on first use, then
+    // kept (public for the GL tests, which read the active uniforms of the smallest batch and
+    // draw the parity variant). Throws GlError with the driver's info log when it does not
+    // build.
+    const StripProgram& program(const ProgramVariant& variant);
 
 private:
     struct GpuMesh {
@@ -144,19 +204,17 @@ private:
     };
 
     DrawStats drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                      const Program& program);
-    DrawStats drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                      const Program& program);
+                      const StripUniforms& uniforms);
+    DrawStats drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view);
     void ensureCpuIndices(GpuMesh& g);
     // Fills cpuScratch_ with the deformed vertices of strips ids[0..count) (CPU path layout).
     void deformChunk(const GpuMesh& g, const StripDraw& strips, const size_t* ids, size_t count,
                      const LayerStyle& layer, const glm::dvec3& origin);
     // Draws `count` copies of g from the bound CPU-layout vertex buffer.
     void drawCpuChunk(const GpuMesh& g, size_t count);
-    void setShading(const Program& p, const LayerStyle& layer, const FieldStyle& field,
+    const StripProgram& shadeProgram(const LayerStyle& layer, DeformPath path);
+    void setShading(const StripUniforms& u, const LayerStyle& layer, const FieldStyle& field,
                     const ViewParams& view);
-    void beginBlend(const LayerStyle& layer);
-    void endBlend(const LayerStyle& layer);
     // Visible strip indices per mesh. Kept from the last call while meshOfStrip and visible
     // are unchanged (a chain's plates keep their meshes from frame to frame), so a frame
     // compares two small arrays instead of regrouping.
@@ -167,7 +225,7 @@ private:
     bool instanced_ = false;
     int batchSize_ = 1;
     std::vector<GpuMesh> meshes_;
-    std::map<std::string, Program> programs_;
+    std::map<unsigned, StripProgram> programs_;  // by variantKey()
     std::map<ColorMap, Texture> colorMaps_;
     std::vector<float> packed_;       // per draw: 16 floats per strip
     std::vector<std::vector<size_t>> groups_;  // stripsByMesh, for groupedMeshOfStrip_ / Visible_

@@ -28,8 +28,20 @@ void applyViewCamera(Scene& scene, const ViewSettings& s);
 // drawScene draws with, for extra passes over the same picture (picking, a highlight).
 ViewParams sceneView(const Scene& scene, const Camera& camera);
 
-// Clears to the scene's background and draws its layers (opaque first, then translucent) and
-// the highlighted strip into the bound framebuffer, whose viewport the caller has set.
-DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path);
+// What drawScene does to the bound framebuffer before it draws.
+enum class SceneClear {
+    Background,  // colour to scene.background, depth to 1: a picture of its own (the CLI, the
+                 // viewers, the goldens)
+    None,        // nothing: the strips go over what is there, hidden by what its depth buffer
+                 // holds (a guest in another program's frame)
+};
+
+// Draws the scene's layers (opaque first, then translucent) and the highlighted strip into the
+// bound framebuffer, through the viewport the caller has set. The renderer itself never clears
+// (render/strip_renderer.hpp, "In someone else's GL frame"); `clear` is the caller's choice,
+// and a Background clear follows the colour/depth masks and scissor the caller has set, like
+// any glClear. Leaves the GL state as it was (the clear colour too).
+DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path,
+                    SceneClear clear = SceneClear::Background);
 
 }  // namespace stripview

@@ -10,7 +10,7 @@
 #include "chain/demo_chain.hpp"
 #include "chain/memory_source.hpp"
 #include "io/json_input.hpp"
-#include "platform/context.hpp"
+#include "platform/surface.hpp"
 #include "render/image.hpp"
 #include "render/render_target.hpp"
 #include "viewer/playback.hpp"
@@ -44,16 +44,16 @@ std::unique_ptr<FrameSource> unevenSource(const std::vector<double>& times) {
     return std::make_unique<MemorySource>(info, all);
 }
 
-platform::Context makeContext() {
-    platform::ContextOptions o;
+platform::Surface makeContext() {
+    platform::SurfaceOptions o;
     o.width = kW;
     o.height = kH;
-    return platform::Context::create(o);
+    return platform::Surface::create(o);
 }
 
 class ViewerTest : public ::testing::Test {
 protected:
-    platform::Context context = makeContext();
+    platform::Surface context = makeContext();
     GlCaps caps = detectCaps(context.procAddress());
     RenderTarget target{caps, kW, kH, 1};
     Viewer viewer{context.procAddress(), {}};
