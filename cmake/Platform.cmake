@@ -1,7 +1,7 @@
 # stripview_platform (platform/): headless EGL, and the viewer's window backends that the
 # STRIPVIEW_WITH_* options keep (one file each); under Emscripten the WebGL backend alone.
-# Each kept backend defines STRIPVIEW_WITH_<NAME>=1 for platform/window.cpp; a backend left
-# out says so when asked for.
+# STRIPVIEW_WITH_<NAME> is 1 or 0 in platform/ (absent_backends.cpp: a backend left out says
+# so when asked for, and names those the build has).
 set(_backend_files "")
 if(NOT EMSCRIPTEN)
   if(NOT STRIPVIEW_WITH_X11)
@@ -19,19 +19,21 @@ target_link_libraries(stripview_platform PUBLIC stripview::EGL stripview::GLESv2
 if(EMSCRIPTEN)
   return()
 endif()
+foreach(b X11 WAYLAND DRM)
+  target_compile_definitions(stripview_platform PRIVATE STRIPVIEW_WITH_${b}=$<BOOL:${STRIPVIEW_WITH_${b}}>)
+endforeach()
 
-find_package(PkgConfig REQUIRED)
 if(STRIPVIEW_WITH_X11)
   find_package(X11 REQUIRED)
   target_link_libraries(stripview_platform PRIVATE X11::X11)
-  target_compile_definitions(stripview_platform PRIVATE STRIPVIEW_WITH_X11=1)
 endif()
 if(STRIPVIEW_WITH_DRM)
+  find_package(PkgConfig REQUIRED)
   pkg_check_modules(DRM REQUIRED IMPORTED_TARGET libdrm gbm)  # platform/drm_window.cpp
   target_link_libraries(stripview_platform PRIVATE PkgConfig::DRM)
-  target_compile_definitions(stripview_platform PRIVATE STRIPVIEW_WITH_DRM=1)
 endif()
 if(STRIPVIEW_WITH_WAYLAND)
+  find_package(PkgConfig REQUIRED)
   pkg_check_modules(WAYLAND REQUIRED IMPORTED_TARGET wayland-client wayland-egl)
   pkg_get_variable(WAYLAND_PROTOCOLS_DIR wayland-protocols pkgdatadir)
   find_program(WAYLAND_SCANNER wayland-scanner REQUIRED)
@@ -46,5 +48,4 @@ if(STRIPVIEW_WITH_WAYLAND)
   target_sources(stripview_platform PRIVATE ${xdg_out}/xdg-shell-protocol.c ${xdg_out}/xdg-shell-client-protocol.h)
   target_include_directories(stripview_platform PRIVATE ${xdg_out})
   target_link_libraries(stripview_platform PRIVATE PkgConfig::WAYLAND)
-  target_compile_definitions(stripview_platform PRIVATE STRIPVIEW_WITH_WAYLAND=1)
 endif()

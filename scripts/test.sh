@@ -9,6 +9,7 @@ echo "== build (Release) and run all tests"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$JOBS"
 ctest --test-dir build --output-on-failure -j"$JOBS"
+bash scripts/test-embed.sh  # cmake --install, then examples/embed through find_package(stripview)
 bash scripts/test-web.sh  # the web viewer: Emscripten build, CPU tests as wasm, headless chromium
 
 echo "== CPU and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer"

@@ -73,14 +73,19 @@ if(TARGET stripview_render)
   target_link_libraries(compare_png PRIVATE stripview_render)
   add_test(NAME view.headless_and_errors
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_headless_test.sh $<TARGET_FILE:stripview> $<TARGET_FILE:compare_png>)
-  add_test(NAME view.drm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_drm_test.sh $<TARGET_FILE:stripview>)
-  add_test(NAME view.wayland
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_wayland_test.sh $<TARGET_FILE:stripview> $<TARGET_FILE:compare_png>)
+  set_tests_properties(view.headless_and_errors PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT STRIPVIEW_GL_CHECKS=1)
   # STRIPVIEW_GL_CHECKS=1: the viewer's draws check for GL errors (render/gl_caps.hpp: glChecks).
-  set_tests_properties(view.headless_and_errors view.drm view.wayland PROPERTIES LABELS gl TIMEOUT 300
-                       ENVIRONMENT STRIPVIEW_GL_CHECKS=1)
-  set_tests_properties(view.drm view.wayland PROPERTIES SKIP_RETURN_CODE 77)
-  if(XVFB_RUN AND XDOTOOL)
+  if(STRIPVIEW_WITH_DRM)
+    add_test(NAME view.drm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_drm_test.sh $<TARGET_FILE:stripview>)
+    set_tests_properties(view.drm PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT STRIPVIEW_GL_CHECKS=1 SKIP_RETURN_CODE 77)
+  endif()
+  if(STRIPVIEW_WITH_WAYLAND)
+    add_test(NAME view.wayland
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_wayland_test.sh $<TARGET_FILE:stripview> $<TARGET_FILE:compare_png>)
+    set_tests_properties(view.wayland PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT STRIPVIEW_GL_CHECKS=1
+                         SKIP_RETURN_CODE 77)
+  endif()
+  if(XVFB_RUN AND XDOTOOL AND STRIPVIEW_WITH_X11)
     add_test(NAME x11.view_window_and_keys
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
                      ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_x11_test.sh $<TARGET_FILE:stripview> $<TARGET_FILE:compare_png>)
