@@ -233,9 +233,9 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
             char number[32];
             std::snprintf(number, sizeof number, "_%0*zu.vtp", digits, k);
             const std::string part = stem + number + ".part";
+            interruptible.emplace_back(part);  // before it exists: Ctrl-C between the rename and here
             exportMesh(part, MeshFormat::Vtp, mesh, metaFor(info, name, info.frameTimes[k], zoom), p.encoding);
             staged.push_back(part);
-            interruptible.emplace_back(part);
             if (k == 0) {  // the frames are about the same size: all of them must fit
                 struct stat st {};
                 if (::stat(part.c_str(), &st) == 0)
@@ -246,10 +246,11 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
         }
         for (const std::string& part : staged) {
             const std::string target = part.substr(0, part.size() - 5);
+            const InterruptsHeld held;  // renamed and registered as one step for Ctrl-C
+            interruptible.emplace_back(target);
             if (std::rename(part.c_str(), target.c_str()) != 0)
                 throw std::runtime_error("cannot rename " + part + " to " + target + ": " + std::strerror(errno));
             renamed.push_back(target);
-            interruptible.emplace_back(target);
         }
         writeAtomically(a.output, [&](const PutBytes& put) { writePvd(entries, put); });
     } catch (...) {

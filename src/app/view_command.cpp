@@ -14,7 +14,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <thread>
@@ -23,6 +22,7 @@
 #include "app/commands.hpp"
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
+#include "io/output_file.hpp"
 #include "platform/surface.hpp"
 #include "render/legend.hpp"
 #include "render/render_target.hpp"
@@ -134,10 +134,11 @@ void onKey(Session& s, int key) {
         writePng(s.viewer.screenshot(s.out.width, s.out.height, false, true), path);
         std::cout << "wrote " << path << std::endl;
     } else if (key == 'w') {
-        const std::string path = savedName(s, ".view");
-        std::ofstream(path) << "# stripview view state: stripview render " << s.name << " --state @" << path << "\n"
-                            << s.viewer.state() << "\n";
-        std::cout << "wrote " << path << ": " << s.viewer.state() << std::endl;
+        const std::string path = savedName(s, ".view"), state = s.viewer.state();
+        const std::string text = "# stripview view: stripview render " + (s.args.chain.input.empty() ? "" : s.name + " ") +
+                                 "--state @" + path + "\n" + state + "\n";
+        writeFileAtomically(path, text.data(), text.size());
+        std::cout << "wrote " << path << ": " << state << std::endl;
     } else {
         for (const KeyAction& k : kKeys)
             if (k.key == key) say(s, k.act(s.viewer));

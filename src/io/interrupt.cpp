@@ -107,4 +107,19 @@ size_t registeredTemporaryCount() {
     return n;
 }
 
+#ifndef __EMSCRIPTEN__
+InterruptsHeld::InterruptsHeld() {
+    static_assert(sizeof(sigset_t) <= sizeof saved_, "a sigset_t fits");
+    sigset_t held;
+    sigemptyset(&held);
+    sigaddset(&held, SIGINT);
+    sigaddset(&held, SIGTERM);
+    sigprocmask(SIG_BLOCK, &held, reinterpret_cast<sigset_t*>(saved_));
+}
+InterruptsHeld::~InterruptsHeld() { sigprocmask(SIG_SETMASK, reinterpret_cast<sigset_t*>(saved_), nullptr); }
+#else
+InterruptsHeld::InterruptsHeld() : saved_{} {}
+InterruptsHeld::~InterruptsHeld() = default;
+#endif
+
 }  // namespace stripview

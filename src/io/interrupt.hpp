@@ -38,6 +38,19 @@ private:
     void* slot_ = nullptr;  // a std::atomic<char*> of the table
 };
 
+// SIGINT and SIGTERM held back for its lifetime (delivered when it ends), so that creating a
+// file and registering it is one step for the handler: it never sees the file unregistered.
+class InterruptsHeld {
+public:
+    InterruptsHeld();
+    ~InterruptsHeld();
+    InterruptsHeld(const InterruptsHeld&) = delete;
+    InterruptsHeld& operator=(const InterruptsHeld&) = delete;
+
+private:
+    unsigned char saved_[128];  // the previous sigset_t (this header includes no POSIX one)
+};
+
 // How many paths are registered now (for tests).
 size_t registeredTemporaryCount();
 

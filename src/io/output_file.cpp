@@ -99,6 +99,7 @@ OutputFile OutputFile::create(const std::string& path, const OutputOptions& opti
     const std::string base = baseOf(path).substr(0, 200);
     for (int attempt = 0; attempt < 100; ++attempt) {
         const std::string temp = dir + "/." + base + "." + randomSuffix() + ".tmp";
+        const InterruptsHeld held;  // created and registered as one step for Ctrl-C
         const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
         if (fd >= 0) {
             f.registered_ = RegisteredTemporary(temp);

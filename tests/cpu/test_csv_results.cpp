@@ -11,6 +11,7 @@
 
 #include "chain/csv_results.hpp"
 #include "chain/results_file.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace stripview;
 
@@ -157,9 +158,8 @@ TEST(CsvResults, WriteThenReadIsExact) {
     }
     states[7].f1 = INFINITY;
     MemorySource src(info, states);
-    char dir[] = "/tmp/stripview-csv-XXXXXX";
-    ASSERT_TRUE(mkdtemp(dir));
-    const std::string path = std::string(dir) + "/out.csv";
+    const test::TempDir dir;
+    const std::string path = dir / "out.csv";
     size_t calls = 0;
     writeCsvResults(path, src, [&](size_t, size_t) { ++calls; });
     EXPECT_EQ(calls, 3u);
@@ -181,7 +181,6 @@ TEST(CsvResults, WriteThenReadIsExact) {
     MemorySource comma(info, states);
     EXPECT_THROW(writeCsvResults(path, comma), FormatError);
     EXPECT_NE(::stat(path.c_str(), &st), 0);
-    ::rmdir(dir);
 }
 
 TEST(CsvResults, MissingUnknownAndRepeatedColumns) {

@@ -19,6 +19,7 @@
 #include "chain/mesh_export.hpp"
 #include "chain/plate_mesh.hpp"
 #include "support/mesh_readers.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace stripview;
 using namespace stripview::test;
@@ -436,9 +437,8 @@ TEST(MeshExport, WritersRejectInconsistentMeshes) {
 }
 
 TEST(MeshExport, ExportMeshIsAllOrNothing) {
-    char dir[] = "/tmp/stripview-mesh-export-XXXXXX";
-    ASSERT_NE(mkdtemp(dir), nullptr);
-    const std::string d = dir;
+    const test::TempDir dir;
+    const std::string d = dir.path;
     struct stat st {};
     const DeformedMesh m = tinyMesh(5, true);
     exportMesh(d + "/a.ply", MeshFormat::Ply, m, meta());
@@ -454,5 +454,4 @@ TEST(MeshExport, ExportMeshIsAllOrNothing) {
     EXPECT_NE(::stat((d + "/b.obj").c_str(), &st), 0);
     EXPECT_NE(::stat((d + "/b.obj.tmp").c_str(), &st), 0);
     EXPECT_THROW(exportMesh(d + "/missing/c.ply", MeshFormat::Ply, m, meta()), std::runtime_error);
-    std::system(("rm -rf " + d).c_str());
 }

@@ -13,16 +13,11 @@
 
 #include "chain/memory_source.hpp"
 #include "chain/results_file.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace stripview;
 
 namespace {
-
-std::string tempDir() {
-    char dir[] = "/tmp/stripview-results-XXXXXX";
-    if (!mkdtemp(dir)) throw std::runtime_error("mkdtemp");
-    return dir;
-}
 
 bool exists(const std::string& p) {
     struct stat st {};
@@ -99,12 +94,11 @@ struct Small {
 
 Small smallFile() {
     MemorySource src = randomChain(3, 4, 7);
-    const std::string dir = tempDir();
+    const test::TempDir tmp;
+    const std::string dir = tmp.path;
     writeResults(dir + "/small.svr", src);
     Small s;
     s.bytes = readBytes(dir + "/small.svr");
-    std::remove((dir + "/small.svr").c_str());
-    ::rmdir(dir.c_str());
     return s;
 }
 
@@ -164,7 +158,8 @@ TEST(ResultsFile, SmallFileLayoutIsAsDocumented) {
 TEST(ResultsFile, RoundTripKeepsAStrainOf1e4ToOnePercentAtChainPositions) {
     std::vector<double> strains;
     MemorySource src = randomChain(400, 30, 1, &strains);
-    const std::string dir = tempDir(), path = dir + "/chain.svr";
+    const test::TempDir tmp;
+    const std::string dir = tmp.path, path = dir + "/chain.svr";
     size_t progressCalls = 0;
     writeResults(path, src, [&](size_t done, size_t total) {
         EXPECT_EQ(total, 30u);
@@ -219,13 +214,12 @@ TEST(ResultsFile, RoundTripKeepsAStrainOf1e4ToOnePercentAtChainPositions) {
     }
     // float32 chord components: about 1e-3 of the strain, far inside the 1 %.
     EXPECT_LT(worst, 2e-3);
-    std::remove(path.c_str());
-    ::rmdir(dir.c_str());
 }
 
 TEST(ResultsFile, ReadingFrameKReadsOnlyThatFrame) {
     MemorySource src = randomChain(1000, 50, 2);
-    const std::string dir = tempDir(), path = dir + "/chain.svr";
+    const test::TempDir tmp;
+    const std::string dir = tmp.path, path = dir + "/chain.svr";
     writeResults(path, src);
     const std::string bytes = readBytes(path);
     size_t read = 0, calls = 0;
@@ -246,8 +240,6 @@ TEST(ResultsFile, ReadingFrameKReadsOnlyThatFrame) {
         for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(std::memcmp(&a[i], &b[i], sizeof a[i]), 0);
     }
     EXPECT_THROW(f->readFrame(50, a), std::out_of_range);
-    std::remove(path.c_str());
-    ::rmdir(dir.c_str());
 }
 
 TEST(ResultsFile, AFailedWriteLeavesNoFileAndKeepsTheOldOne) {
@@ -260,7 +252,8 @@ TEST(ResultsFile, AFailedWriteLeavesNoFileAndKeepsTheOldOne) {
             inner.readFrame(k, out);
         }
     } failing;
-    const std::string dir = tempDir(), path = dir + "/out.svr";
+    const test::TempDir tmp;
+    const std::string dir = tmp.path, path = dir + "/out.svr";
     EXPECT_THROW(writeResults(path, failing), FormatError);
     EXPECT_FALSE(exists(path));
     EXPECT_FALSE(exists(path + ".tmp"));
@@ -269,8 +262,6 @@ TEST(ResultsFile, AFailedWriteLeavesNoFileAndKeepsTheOldOne) {
     EXPECT_THROW(writeResults(path, failing), FormatError);
     EXPECT_EQ(readBytes(path), "old");
     EXPECT_FALSE(exists(path + ".tmp"));
-    std::remove(path.c_str());
-    ::rmdir(dir.c_str());
 }
 
 TEST(ResultsFile, WriteErrorsNameThePath) {
@@ -288,7 +279,8 @@ TEST(ResultsFile, WriterRejectsNumbersBeyondFloat32AndInvalidChains) {
     std::vector<StripState> states(6, restState(0.0087));
     states[4].du0 = 1e39;  // frame 1, plate 1
     MemorySource big(info, states);
-    const std::string dir = tempDir(), path = dir + "/out.svr";
+    const test::TempDir tmp;
+    const std::string dir = tmp.path, path = dir + "/out.svr";
     try {
         writeResults(path, big);
         ADD_FAILURE();
@@ -306,7 +298,6 @@ TEST(ResultsFile, WriterRejectsNumbersBeyondFloat32AndInvalidChains) {
             << e.what();
     }
     EXPECT_FALSE(exists(path));
-    ::rmdir(dir.c_str());
 }
 
 TEST(ResultsFile, NonFiniteStatesAreWrittenAndReportedPerPlate) {
@@ -316,7 +307,8 @@ TEST(ResultsFile, NonFiniteStatesAreWrittenAndReportedPerPlate) {
     states[4 * 1 + 0].g1 = -INFINITY;       // frame 1, plate 0
     states[4 * 1 + 2].B.y = INFINITY;       // frame 1, plate 2
     MemorySource src(info, states);
-    const std::string dir = tempDir(), path = dir + "/chain.svr";
+    const test::TempDir tmp;
+    const std::string dir = tmp.path, path = dir + "/chain.svr";
     writeResults(path, src);
     const auto f = ResultsFile::open(path);
     std::vector<StripState> out;
@@ -333,8 +325,6 @@ TEST(ResultsFile, NonFiniteStatesAreWrittenAndReportedPerPlate) {
     EXPECT_EQ(describeIssue("x", 1, bad[0]), "x: frame 1, plate 0: g1 is -Inf");
     EXPECT_EQ(bad[1].plate, 2u);  // B.y = Inf is stored as midpoint and chord: A.y reads as NaN
     EXPECT_LT(glm::length(out[1].A - states[5].A), 1e-9) << "other plates of the frame read normally";
-    std::remove(path.c_str());
-    ::rmdir(dir.c_str());
 }
 
 TEST(ResultsFile, CorruptStateValuesNameFramePlateAndField) {

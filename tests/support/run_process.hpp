@@ -17,55 +17,13 @@
 #include <sstream>
 #include <string>
 
+#include "support/temp_dir.hpp"
+
 namespace stripview::test {
 
 struct ProcessResult {
     int status = -1;
     std::string out, err;
-};
-
-// A directory of this test process's own (created once, under /tmp): ctest runs the GL
-// tests of both contexts at the same time, so files they write must not share a name.
-// Removed when the process ends.
-inline std::string scratch(const std::string& name) {
-    struct Dir {
-        std::string path;
-        Dir() {
-            char d[] = "/tmp/stripview-scratch-XXXXXX";
-            path = mkdtemp(d) ? d : "/tmp";
-        }
-        ~Dir() {
-            if (path != "/tmp") std::filesystem::remove_all(path);
-        }
-    };
-    static const Dir dir;
-    return dir.path + "/" + name;
-}
-
-// A temporary directory for one test, removed with it.
-struct TempDir {
-    std::string path;
-    TempDir() {
-        char d[] = "/tmp/stripview-test-XXXXXX";
-        path = mkdtemp(d) ? d : "";
-    }
-    ~TempDir() {
-        if (!path.empty()) std::filesystem::remove_all(path);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    // Writes `content` to NAME in the directory and returns its path.
-    std::string file(const std::string& name, const std::string& content) const {
-        std::ofstream(path + "/" + name, std::ios::binary) << content;
-        return path + "/" + name;
-    }
-    std::string operator/(const std::string& name) const { return path + "/" + name; }
-    // The names of the files in it.
-    std::set<std::string> names() const {
-        std::set<std::string> r;
-        for (const auto& e : std::filesystem::directory_iterator(path)) r.insert(e.path().filename().string());
-        return r;
-    }
 };
 
 inline std::string readFile(const std::string& path) {
