@@ -176,6 +176,12 @@ const wl_registry_listener kRegistry = {registryGlobal, registryRemove};
 BackendPtr<WaylandWindow> createWaylandWindow(const SurfaceOptions& o) {
     BackendPtr<WaylandWindow> w(new WaylandWindow);
     const char* name = std::getenv("WAYLAND_DISPLAY");
+    // libwayland prints its own line when it has no XDG_RUNTIME_DIR to find the socket in
+    // (an absolute WAYLAND_DISPLAY needs none): say it once, ourselves.
+    const char* runtimeDir = std::getenv("XDG_RUNTIME_DIR");
+    if ((!runtimeDir || !*runtimeDir) && !(name && name[0] == '/'))
+        throw PlatformError(std::string("wayland: XDG_RUNTIME_DIR is not set, so the compositor's socket cannot be "
+                                        "found") + kOthers);
     w->display = wl_display_connect(nullptr);
     if (!w->display)
         throw PlatformError(std::string("wayland: cannot connect to '") + (name ? name : "wayland-0") +

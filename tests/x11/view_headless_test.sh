@@ -28,5 +28,9 @@ msg=$(env -u DISPLAY "$stripview" view --frames 1 2>&1) && failed=$((failed + 1)
 echo "$msg" | grep -q "DISPLAY is not set" || { echo "FAIL: auto without a display: $msg"; failed=$((failed + 1)); }
 msg=$(env -u WAYLAND_DISPLAY XDG_RUNTIME_DIR=/nonexistent "$stripview" view --backend wayland --frames 1 2>&1) && failed=$((failed + 1))
 echo "$msg" | grep -q "wayland: cannot connect" || { echo "FAIL: wayland: $msg"; failed=$((failed + 1)); }
-echo "$((9 - failed)) passed, $failed failed"
+# Without XDG_RUNTIME_DIR: one line of ours, not libwayland's own first.
+msg=$(env -u WAYLAND_DISPLAY -u XDG_RUNTIME_DIR "$stripview" view --backend wayland --frames 1 2>&1) && failed=$((failed + 1))
+[ "$(echo "$msg" | wc -l)" -eq 1 ] && echo "$msg" | grep -q "XDG_RUNTIME_DIR is not set" ||
+  { echo "FAIL: wayland without XDG_RUNTIME_DIR: $msg"; failed=$((failed + 1)); }
+echo "$((10 - failed)) passed, $failed failed"
 [ "$failed" -eq 0 ]
