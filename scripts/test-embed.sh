@@ -16,6 +16,11 @@ cmake -S "$work/src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_
   || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/build" -j"$JOBS" > "$work/build.log" || { cat "$work/build.log"; exit 1; }
 
+# The other way in: this tree as a subproject (configured only; a full build of the libraries
+# again would double the native build's time).
+cmake -S "$work/src" -B "$work/sub" -DSTRIPVIEW_SOURCE_DIR="$PWD" > "$work/sub.log" 2>&1 || { cat "$work/sub.log"; exit 1; }
+if grep -q "^CLI11_DIR\|^STRIPVIEW_APP:BOOL=ON" "$work/sub/CMakeCache.txt"; then echo "FAIL: a subproject builds the CLI"; exit 1; fi
+
 env -u DISPLAY "$work/build/embed_chain" "$work/embed.png" 0.5 200
 build/stripview render --time 0.5 --zoom 200 --width 960 --height 540 --samples 1 -o "$work/render.png"
 build/tests/compare_png "$work/render.png" "$work/embed.png" 8 0.002

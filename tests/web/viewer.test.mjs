@@ -315,6 +315,15 @@ test('a view state from the URL gives the same picture in stripview render --sta
   assert.ok(foregroundPixels(web) > 0.05 * W * H);
   assert.ok(d.fraction < 0.005, `${d.differing} pixels differ (diff: ${outDir}/native-state-vs-web.diff.png)`);
   assert.ok(d.mean < 1.0, `mean channel difference ${d.mean}`);
+  // The native viewer, headless, from the same link: the picture render makes (legends both).
+  const size = ['--width', String(W), '--height', String(H)];
+  const es2 = { MESA_GLES_VERSION_OVERRIDE: '2.0' };
+  native(['render', small, '--state', hash, '-o', join(outDir, 'render-state.png'), ...size], es2);
+  native(['view', small, '--backend', 'headless', '--paused', '--frames', '2', '--state', hash, '--screenshot',
+          join(outDir, 'view-state.png'), ...size], es2);
+  const v = compare(decodePng(readFileSync(join(outDir, 'render-state.png'))),
+                    decodePng(readFileSync(join(outDir, 'view-state.png'))), 8);
+  assert.equal(v.differing, 0, 'view --backend headless --state draws what render --state draws');
 });
 
 test('mouse orbit, pan and dolly move the camera; fit and presets bring it back', async () => {
