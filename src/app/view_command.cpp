@@ -104,7 +104,11 @@ struct Output {
     std::optional<RenderTarget> offscreen;
     int width = 0, height = 0;
     bool window() const { return !offscreen; }
-    DrawTarget target() const { return {offscreen ? offscreen->framebuffer() : surface->framebuffer(), width, height}; }
+    // Offscreen: the draw size, which supersampling (ES 2, WebGL 1) makes k times the image's.
+    DrawTarget target() const {
+        if (offscreen) return {offscreen->framebuffer(), offscreen->drawWidth(), offscreen->drawHeight()};
+        return {surface->framebuffer(), width, height};
+    }
 };
 
 struct Session {

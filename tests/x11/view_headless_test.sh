@@ -17,6 +17,11 @@ env -u DISPLAY "$stripview" view --backend headless --paused --state "$state" --
   --screenshot "$work/view-state.png"
 "$stripview" render --state "$state" --width 400 --height 240 -o "$work/render-state.png"
 "$compare" "$work/render-state.png" "$work/view-state.png" 8 0.002 || failed=$((failed + 1))
+# The same in a true ES 2.0 context, where the headless target is supersampled.
+MESA_GLES_VERSION_OVERRIDE=2.0 env -u DISPLAY "$stripview" view --backend headless --paused --state "$state" --frames 2 \
+  --width 400 --height 240 --screenshot "$work/view-state-es2.png"
+MESA_GLES_VERSION_OVERRIDE=2.0 "$stripview" render --state "$state" --width 400 --height 240 -o "$work/render-state-es2.png"
+"$compare" "$work/render-state-es2.png" "$work/view-state-es2.png" 8 0.002 || failed=$((failed + 1))
 "$compare" "$work/render.png" "$work/render-state.png" 8 0.01 && { echo "FAIL: the state changed nothing"; failed=$((failed + 1)); }
 # A saved view file says the same.
 printf '# saved\n%s\n' "$state" > "$work/saved.view"
@@ -32,5 +37,5 @@ echo "$msg" | grep -q "wayland: cannot connect" || { echo "FAIL: wayland: $msg";
 msg=$(env -u WAYLAND_DISPLAY -u XDG_RUNTIME_DIR "$stripview" view --backend wayland --frames 1 2>&1) && failed=$((failed + 1))
 [ "$(echo "$msg" | wc -l)" -eq 1 ] && echo "$msg" | grep -q "XDG_RUNTIME_DIR is not set" ||
   { echo "FAIL: wayland without XDG_RUNTIME_DIR: $msg"; failed=$((failed + 1)); }
-echo "$((10 - failed)) passed, $failed failed"
+echo "$((11 - failed)) passed, $failed failed"
 [ "$failed" -eq 0 ]
