@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
 
 namespace stripview::app {
 
@@ -15,6 +16,12 @@ constexpr int kExitBadInput = 2;
 
 // A registered subcommand: run() is called when CLI11 selected it.
 using CommandRun = std::function<int()>;
+
+// Runs a command's work and turns what it throws into the exit status and one line on stderr,
+// "stripview <command>: <what>": bad input (InputError, FormatError, InputFileError, and
+// std::invalid_argument, a plate the mesh generator refuses, after the input's name) exits 2;
+// anything else (no GL context, an unwritable output) exits 1.
+int reportFailures(const char* command, const std::string& inputName, const std::function<int()>& work);
 
 CommandRun addDeformCommand(CLI::App& app);
 CommandRun addDemoCommand(CLI::App& app);    // demo_command.cpp

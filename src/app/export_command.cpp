@@ -270,24 +270,12 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
 
 int runExport(const ExportArgs& a) {
     const std::string name = printable(chainInputName(a.chain));
-    try {
+    return reportFailures("export", name, [&] {
         const Plan plan = planFrom(a);
         checkOutputName(a.output, OutputOptions{!a.allFrames});  // before any work
         std::unique_ptr<FrameSource> source = openChainInput(a.chain);
         return a.allFrames ? exportAll(a, plan, *source, name) : exportOne(a, plan, *source, name);
-    } catch (const InputError& e) {
-        std::cerr << "stripview export: " << e.what() << "\n";
-        return kExitBadInput;
-    } catch (const FormatError& e) {
-        std::cerr << "stripview export: " << e.what() << "\n";
-        return kExitBadInput;
-    } catch (const std::invalid_argument& e) {  // plate geometry the mesh generator refuses
-        std::cerr << "stripview export: " << name << ": " << e.what() << "\n";
-        return kExitBadInput;
-    } catch (const std::exception& e) {  // an unwritable output
-        std::cerr << "stripview export: " << e.what() << "\n";
-        return kExitFailure;
-    }
+    });
 }
 
 }  // namespace

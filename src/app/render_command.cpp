@@ -65,13 +65,7 @@ void checkDrawnVertices(const Scene& s) {
 }
 
 int renderSceneFile(const RenderArgs& a) {
-    Scene scene;
-    try {
-        scene = loadScene(a.chain.input);
-    } catch (const InputError& e) {
-        std::cerr << "stripview render: " << e.what() << "\n";
-        return kExitBadInput;
-    }
+    Scene scene = loadScene(a.chain.input);
     if (a.width > 0) scene.width = a.width;
     if (a.height > 0) scene.height = a.height;
     RenderReport report;
@@ -83,48 +77,34 @@ int renderSceneFile(const RenderArgs& a) {
 
 int renderChain(const RenderArgs& a) {
     const std::string name = chainInputName(a.chain);
-    try {
-        const ViewSettings settings = chainSettings(a.chain);
-        ChainView view = settings.view;
-        if (a.width > 0) view.width = a.width;
-        if (a.height > 0) view.height = a.height;
-        std::unique_ptr<FrameSource> source = openChainInput(a.chain);
-        const ChainInfo& info = source->info();
-        const double time = chainTime(info, a.chain, settings);
-        FrameCache cache;
-        ChainFrame frame = chainFrame(*source, name, time, view, cache, plateMeshes(info, view.tessellation));
-        applyViewCamera(frame.scene, settings);
-        checkDrawnVertices(frame.scene);
-        for (const std::string& w : frame.warnings) std::cerr << "stripview render: warning: " << w << "\n";
-        RenderReport report;
-        Image image = renderSceneOffscreen(frame.scene, settingsFrom(a), &report);
-        if (!a.noLegend) drawLegend(image, frame.legend);
-        writePng(image, a.output, kPngOutput);
-        printReport(a, report, image);
-        if (a.verbose)
-            std::cerr << "zoom: " << frame.zoom << ", field range: " << frame.fieldRange.min << " .. "
-                      << frame.fieldRange.max << "\n";
-    } catch (const InputError& e) {
-        std::cerr << "stripview render: " << e.what() << "\n";
-        return kExitBadInput;
-    } catch (const FormatError& e) {
-        std::cerr << "stripview render: " << e.what() << "\n";
-        return kExitBadInput;
-    } catch (const std::invalid_argument& e) {
-        std::cerr << "stripview render: " << name << ": " << e.what() << "\n";
-        return kExitBadInput;
-    }
+    const ViewSettings settings = chainSettings(a.chain);
+    ChainView view = settings.view;
+    if (a.width > 0) view.width = a.width;
+    if (a.height > 0) view.height = a.height;
+    std::unique_ptr<FrameSource> source = openChainInput(a.chain);
+    const ChainInfo& info = source->info();
+    const double time = chainTime(info, a.chain, settings);
+    FrameCache cache;
+    ChainFrame frame = chainFrame(*source, name, time, view, cache, plateMeshes(info, view.tessellation));
+    applyViewCamera(frame.scene, settings);
+    checkDrawnVertices(frame.scene);
+    for (const std::string& w : frame.warnings) std::cerr << "stripview render: warning: " << w << "\n";
+    RenderReport report;
+    Image image = renderSceneOffscreen(frame.scene, settingsFrom(a), &report);
+    if (!a.noLegend) drawLegend(image, frame.legend);
+    writePng(image, a.output, kPngOutput);
+    printReport(a, report, image);
+    if (a.verbose)
+        std::cerr << "zoom: " << frame.zoom << ", field range: " << frame.fieldRange.min << " .. "
+                  << frame.fieldRange.max << "\n";
     return kExitOk;
 }
 
 int runRender(const RenderArgs& a) {
-    try {
+    return reportFailures("render", printable(chainInputName(a.chain)), [&] {
         checkOutputName(a.output, kPngOutput);  // before minutes of rendering
         return endsWith(a.chain.input, ".json") ? renderSceneFile(a) : renderChain(a);
-    } catch (const std::exception& e) {  // GL or platform failures, an unwritable output
-        std::cerr << "stripview render: " << e.what() << "\n";
-        return kExitFailure;
-    }
+    });
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
 #include "io/output_file.hpp"
+#include "io/text.hpp"
 #include "platform/surface.hpp"
 #include "render/legend.hpp"
 #include "render/render_target.hpp"
@@ -305,42 +306,17 @@ int runView(const ViewArgs& a) {
         std::cerr << "stripview view: --backend headless needs --frames N (nothing could close it)\n";
         return kExitBadInput;
     }
-    try {
+    return reportFailures("view", printable(name), [&] {
         chainSettings(a.chain);  // bad options are bad input before any window opens
-    } catch (const InputError& e) {
-        std::cerr << "stripview view: " << e.what() << "\n";
-        return kExitBadInput;
-    }
-    GlCaps caps;
-    std::optional<Output> out;
-    try {
-        out.emplace(openOutput(a, caps));
-    } catch (const std::exception& e) {
-        std::cerr << "stripview view: " << e.what() << "\n";
-        return kExitFailure;
-    }
-    try {
-        Viewer viewer(out->surface->procAddress(), {});
-        try {
-            openChain(viewer, a, name);
-        } catch (const InputError& e) {
-            std::cerr << "stripview view: " << e.what() << "\n";
-            return kExitBadInput;
-        } catch (const FormatError& e) {
-            std::cerr << "stripview view: " << e.what() << "\n";
-            return kExitBadInput;
-        } catch (const std::invalid_argument& e) {  // plate geometry the mesh generator refuses
-            std::cerr << "stripview view: " << name << ": " << e.what() << "\n";
-            return kExitBadInput;
-        }
-        Session session{viewer, *out, a, name};
+        GlCaps caps;
+        Output out = openOutput(a, caps);
+        Viewer viewer(out.surface->procAddress(), {});
+        openChain(viewer, a, name);
+        Session session{viewer, out, a, name};
         run(session);
-        for (const std::string& w : viewer.status().warnings) std::cerr << "warning: " << w << "\n";
-    } catch (const std::exception& e) {
-        std::cerr << "stripview view: " << e.what() << "\n";
-        return kExitFailure;
-    }
-    return kExitOk;
+        for (const std::string& w : viewer.status().warnings) std::cerr << "stripview view: warning: " << w << "\n";
+        return kExitOk;
+    });
 }
 
 }  // namespace
