@@ -527,6 +527,7 @@ int runBench(BenchArgs a) {
     const auto runStart = Clock::now();
     const bool progress = isatty(STDERR_FILENO);
     try {
+        if (!a.markdown.empty()) checkOutputName(a.markdown);  // before minutes of measuring
         platform::SurfaceOptions o;
         o.width = a.width;
         o.height = a.height;

@@ -82,6 +82,14 @@ void checkOutputName(const std::string& path, const OutputOptions& options) {
     if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
         throw OutputError(shown + ": is " + fileKindName(st.st_mode) + "; the output must be a regular file" +
                           (options.allowStdout ? " (or - for standard output)" : ""));
+#ifndef __EMSCRIPTEN__
+    // The directory that will hold it, found and writable now rather than after the work.
+    const std::string dir = parentOf(path);
+    if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+        const int e = errno;
+        throw OutputError(shown + ": cannot create a file in " + printable(dir) + ": " + std::strerror(e));
+    }
+#endif
 }
 
 OutputFile OutputFile::create(const std::string& path, const OutputOptions& options) {

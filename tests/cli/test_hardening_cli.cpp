@@ -173,6 +173,19 @@ TEST(HardeningCli, AnOutputThatIsNotARegularFileIsRefused) {
     EXPECT_EQ(r.out.substr(0, 8), "STRIPVWR");
 }
 
+// A directory that is missing is found before the work: before even the input is read (a
+// missing input would otherwise be the first complaint).
+TEST(HardeningCli, AnOutputDirectoryThatCannotTakeTheFileIsRefusedFirst) {
+    TempDir d;
+    const std::string missing = d / "no-such-dir", input = shellQuote(d / "no-such-input.svr");
+    for (const std::string& args : {"render " + input + " -o " + shellQuote(missing + "/x.png"),
+                                     "export " + input + " -o " + shellQuote(missing + "/x.ply")}) {
+        SCOPED_TRACE(args);
+        expectOneLine(runStripview(args), 1, "no-such-dir: No such file or directory");
+    }
+    EXPECT_EQ(d.names(), std::set<std::string>{});
+}
+
 TEST(HardeningCli, InterruptsRemoveTheTemporaryFilesAndExit130Or143) {
     for (int sig : {SIGINT, SIGTERM}) {
         SCOPED_TRACE(sig);
