@@ -85,6 +85,93 @@ std::vector<SceneMesh> plateMeshes(const ChainInfo& info, const std::string& tes
     return meshes;
 }
 
+namespace {
+
+// Plates with NaN/Inf (or absurd values) in this frame are skipped; the rest still render.
+// One warning line however many: 1000 NaN plates are not 1000 warnings.
+void skipInvalidPlates(ChainFrame& f, const ChainInfo& info, const std::string& sourceName) {
+    StripDraw& strips = f.scene.strips;
+    strips.visible.assign(strips.states.size(), 1);
+    const std::vector<PlateIssue> issues = findInvalidPlates(strips.states);
+    for (const PlateIssue& issue : issues) strips.visible[issue.plate] = 0;
+    if (issues.empty()) return;
+    const std::vector<double>& times = info.frameTimes;
+    const size_t nearest = size_t(std::lower_bound(times.begin(), times.end(), f.time) - times.begin());
+    f.warnings.push_back(summarizeIssues(sourceName, std::min(nearest, times.size() - 1), issues) +
+                         (issues.size() > 1 ? " (" + std::to_string(issues.size()) + " plates skipped)" : " (skipped)"));
+}
+
+// The deformed chain, and the rigidly placed rest shape over it when asked (translucent green).
+void addLayers(Scene& s, const ChainView& view, double zoom) {
+    LayerStyle deformed;
+    deformed.kinematics = view.kinematics;
+    deformed.zoom = zoom;
+    deformed.fieldColors = view.fieldColors;
+    deformed.material = {0.25f, 0.75f, 0.5f, 48.0f};
+    s.layers.push_back({deformed, false});
+    if (view.undeformedOverlay) {
+        LayerStyle rest = deformed;
+        rest.zoom = 0;
+        rest.fieldColors = false;
+        rest.color = {0.25f, 0.85f, 0.35f, 0.35f};
+        s.layers.push_back({rest, false});
+    }
+}
+
+// What the colours map: never empty, never zero wide (a constant field).
+FieldRange colourRange(FrameSource& source, const std::vector<StripState>& states, const ChainView& view,
+                       const FieldRange* globalRange) {
+    FieldRange r;
+    switch (view.range) {
+        case RangeMode::Fixed: r.min = view.fixedMin; r.max = view.fixedMax; break;
+        case RangeMode::Frame: r = frameFieldRange(states); break;
+        case RangeMode::Global: r = globalRange ? *globalRange : sourceFieldRange(source); break;
+    }
+    if (r.empty()) r = {0, 1};
+    if (r.max <= r.min) r.max = r.min + 1;
+    return r;
+}
+
+// The camera of the preset view, fitted to the whole chain when drawn or, for a close-up, to
+// the focused plates now.
+void chooseCamera(Scene& s, const ChainView& view) {
+    viewDirection(view.view, s.camera.direction, s.camera.up);
+    s.camera.fit = true;
+    s.camera.camera.fovY = 30;
+    if (view.focusCount == 0) return;
+    const size_t first = view.focusFirst, end = view.focusFirst + view.focusCount;
+    if (end > s.strips.states.size())
+        throw InputError("focus: plates " + std::to_string(first) + ".." + std::to_string(end - 1) +
+                         " past the last plate " + std::to_string(s.strips.states.size() - 1));
+    Scene part = s;
+    part.strips.states.assign(s.strips.states.begin() + long(first), s.strips.states.begin() + long(end));
+    part.strips.meshOfStrip.assign(s.strips.meshOfStrip.begin() + long(first), s.strips.meshOfStrip.begin() + long(end));
+    part.strips.visible.assign(s.strips.visible.begin() + long(first), s.strips.visible.begin() + long(end));
+    s.camera.camera = fitCamera(sceneBounds(part), s.camera.direction, s.camera.up, 30, double(s.width) / s.height);
+    s.camera.fit = false;
+}
+
+Legend legendOf(const ChainFrame& f, const ChainInfo& info, const ChainView& view) {
+    Legend l;
+    char line[128];
+    std::snprintf(line, sizeof line, "zoom %.4gx%s", f.zoom, view.autoZoom ? " (auto)" : "");
+    l.lines.push_back(line);
+    std::snprintf(line, sizeof line, "t = %.4f s", f.time);
+    l.lines.push_back(line);
+    std::snprintf(line, sizeof line, "%zu plates%s", f.scene.strips.states.size(),
+                  view.kinematics.mode == KinematicsMode::Simplified ? ", simplified" : "");
+    l.lines.push_back(line);
+    if (view.fieldColors) {
+        l.title = info.fieldName + (info.fieldUnit.empty() ? "" : " [" + info.fieldUnit + "]");
+        l.map = view.map;
+        l.min = f.fieldRange.min;
+        l.max = f.fieldRange.max;
+    }
+    return l;
+}
+
+}  // namespace
+
 ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double time, const ChainView& view,
                       FrameCache& cache, const std::vector<SceneMesh>& meshes, const FieldRange* globalRange) {
     const ChainInfo& info = source.info();
@@ -96,77 +183,13 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
     s.height = view.height;
     statesAtTime(source, time, s.strips.states, cache);
     s.strips.meshOfStrip = info.plateType;
-
-    // Plates with NaN/Inf in this frame are skipped; the rest still render.
-    s.strips.visible.assign(s.strips.states.size(), 1);
-    const std::vector<double>& times = info.frameTimes;
-    const size_t nearest = size_t(std::lower_bound(times.begin(), times.end(), time) - times.begin());
-    const std::vector<PlateIssue> issues = findInvalidPlates(s.strips.states);
-    for (const PlateIssue& issue : issues) s.strips.visible[issue.plate] = 0;
-    if (!issues.empty())  // one line however many: 1000 NaN plates are not 1000 warnings
-        f.warnings.push_back(summarizeIssues(sourceName, std::min(nearest, times.size() - 1), issues) +
-                             (issues.size() > 1 ? " (" + std::to_string(issues.size()) + " plates skipped)" : " (skipped)"));
-
+    skipInvalidPlates(f, info, sourceName);
     f.zoom = view.autoZoom ? autoZoomFactor(info, s.strips.states, view.autoFraction) : view.zoom;
-    LayerStyle deformed;
-    deformed.kinematics = view.kinematics;
-    deformed.zoom = f.zoom;
-    deformed.fieldColors = view.fieldColors;
-    deformed.material = {0.25f, 0.75f, 0.5f, 48.0f};
-    s.layers.push_back({deformed, false});
-    if (view.undeformedOverlay) {
-        LayerStyle rest = deformed;
-        rest.zoom = 0;
-        rest.fieldColors = false;
-        rest.color = {0.25f, 0.85f, 0.35f, 0.35f};
-        s.layers.push_back({rest, false});
-    }
-
-    switch (view.range) {
-        case RangeMode::Fixed: f.fieldRange.min = view.fixedMin; f.fieldRange.max = view.fixedMax; break;
-        case RangeMode::Frame: f.fieldRange = frameFieldRange(s.strips.states); break;
-        case RangeMode::Global: f.fieldRange = globalRange ? *globalRange : sourceFieldRange(source); break;
-    }
-    if (f.fieldRange.empty()) f.fieldRange = {0, 1};
-    if (f.fieldRange.max <= f.fieldRange.min) f.fieldRange.max = f.fieldRange.min + 1;  // a constant field
-    s.field.map = view.map;
-    s.field.min = f.fieldRange.min;
-    s.field.max = f.fieldRange.max;
-
-    viewDirection(view.view, s.camera.direction, s.camera.up);
-    s.camera.fit = true;
-    s.camera.camera.fovY = 30;
-    if (view.focusCount > 0) {
-        if (view.focusFirst + view.focusCount > s.strips.states.size())
-            throw InputError("focus: plates " + std::to_string(view.focusFirst) + ".." +
-                             std::to_string(view.focusFirst + view.focusCount - 1) + " past the last plate " +
-                             std::to_string(s.strips.states.size() - 1));
-        Scene part = s;
-        part.strips.states.assign(s.strips.states.begin() + long(view.focusFirst),
-                                  s.strips.states.begin() + long(view.focusFirst + view.focusCount));
-        part.strips.meshOfStrip.assign(s.strips.meshOfStrip.begin() + long(view.focusFirst),
-                                       s.strips.meshOfStrip.begin() + long(view.focusFirst + view.focusCount));
-        part.strips.visible.assign(s.strips.visible.begin() + long(view.focusFirst),
-                                   s.strips.visible.begin() + long(view.focusFirst + view.focusCount));
-        s.camera.camera = fitCamera(sceneBounds(part), s.camera.direction, s.camera.up, 30,
-                                    double(s.width) / s.height);
-        s.camera.fit = false;
-    }
-
-    char line[128];
-    std::snprintf(line, sizeof line, "zoom %.4gx%s", f.zoom, view.autoZoom ? " (auto)" : "");
-    f.legend.lines.push_back(line);
-    std::snprintf(line, sizeof line, "t = %.4f s", time);
-    f.legend.lines.push_back(line);
-    std::snprintf(line, sizeof line, "%zu plates%s", s.strips.states.size(),
-                  view.kinematics.mode == KinematicsMode::Simplified ? ", simplified" : "");
-    f.legend.lines.push_back(line);
-    if (view.fieldColors) {
-        f.legend.title = info.fieldName + (info.fieldUnit.empty() ? "" : " [" + info.fieldUnit + "]");
-        f.legend.map = view.map;
-        f.legend.min = f.fieldRange.min;
-        f.legend.max = f.fieldRange.max;
-    }
+    addLayers(s, view, f.zoom);
+    f.fieldRange = colourRange(source, s.strips.states, view, globalRange);
+    s.field = {view.map, f.fieldRange.min, f.fieldRange.max};
+    chooseCamera(s, view);
+    f.legend = legendOf(f, info, view);
     return f;
 }
 
