@@ -22,7 +22,7 @@ struct RenderArgs {
     std::string output;
     int width = 0, height = 0, samples = 4, maxUniformVectors = 0;
     std::string deform = "gpu";
-    bool noInstancing = false, verbose = false, noLegend = false;
+    bool noInstancing = false, noCulling = false, verbose = false, noLegend = false;
 };
 
 // `-o -` writes the PNG to standard output (e.g. piped into a viewer).
@@ -39,6 +39,7 @@ RenderSettings settingsFrom(const RenderArgs& a) {
     s.caps.maxVertexUniformVectors = a.maxUniformVectors;
     s.caps.disableInstancing = a.noInstancing;
     s.forceReplicated = a.noInstancing;
+    s.frustumCulling = !a.noCulling;
     return s;
 }
 
@@ -46,7 +47,8 @@ void printReport(const RenderArgs& a, const RenderReport& r, const Image& image)
     if (!a.verbose) return;
     std::cerr << "context: " << r.context << "\n"
               << "batching: " << r.batching << "\n"
-              << "deform: " << a.deform << ", strips drawn: " << r.stats.strips << ", draw calls: " << r.stats.drawCalls
+              << "deform: " << a.deform << ", strips drawn: " << r.stats.strips << " (" << r.stats.culled
+              << " outside the view), draw calls: " << r.stats.drawCalls
               << ", vertices: " << r.stats.vertices << ", bytes sent: " << r.stats.bytesUploaded << "\n"
               << "wrote " << printable(a.output) << " (" << image.width << "x" << image.height << ")\n";
 }
@@ -124,6 +126,7 @@ CommandRun addRenderCommand(CLI::App& app) {
     cmd->add_option("--max-uniform-vectors", a->maxUniformVectors,
                     "Cap GL_MAX_VERTEX_UNIFORM_VECTORS (128 = the GLES2 minimum)")->check(CLI::Range(16, 1 << 20));
     cmd->add_flag("--no-instancing", a->noInstancing, "Replicate the mesh per slot even where instancing exists");
+    cmd->add_flag("--no-culling", a->noCulling, "Send every strip, in view or not (the same picture; for measuring)");
     cmd->add_flag("-v,--verbose", a->verbose, "Print context, batching, draw calls, zoom and range");
     cmd->add_flag("--no-legend", a->noLegend, "Chains: no legend in the image");
     addChainDisplayOptions(cmd, a->chain);

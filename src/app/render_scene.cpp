@@ -13,6 +13,7 @@ Image renderSceneOffscreen(const Scene& scene, const RenderSettings& settings, R
     const GlCaps caps = detectCaps(context.procAddress(), settings.caps);
     RendererOptions ro;
     ro.forceReplicated = settings.forceReplicated;
+    ro.frustumCulling = settings.frustumCulling;
     StripRenderer renderer(caps, ro);
     for (const SceneMesh& m : scene.meshes) renderer.addMesh(m.mesh, m.l);
     RenderTarget target(caps, scene.width, scene.height, settings.samples);

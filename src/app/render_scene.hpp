@@ -16,6 +16,7 @@ struct RenderSettings {
     int samples = 4;            // antialiasing: MSAA where the context has it, else supersampling
     CapsOverrides caps;         // e.g. force the GLES2 minimum of 128 uniform vectors
     bool forceReplicated = false;
+    bool frustumCulling = true;
 };
 
 struct RenderReport {

@@ -37,7 +37,7 @@ struct ViewArgs {
     ChainInputArgs chain;  // input, time, every view setting (shared with render and export)
     std::string backend = "auto", screenshot;
     int frames = 0, width = 1280, height = 720;
-    bool fps = false, paused = false, verbose = false;
+    bool fps = false, paused = false, verbose = false, noCulling = false;
 };
 
 // --- keys --------------------------------------------------------------------------------
@@ -310,7 +310,9 @@ int runView(const ViewArgs& a) {
         chainSettings(a.chain);  // bad options are bad input before any window opens
         GlCaps caps;
         Output out = openOutput(a, caps);
-        Viewer viewer(out.surface->procAddress(), {});
+        ViewerOptions options;
+        options.frustumCulling = !a.noCulling;
+        Viewer viewer(out.surface->procAddress(), options);
         openChain(viewer, a, name);
         Session session{viewer, out, a, name};
         run(session);
@@ -332,6 +334,7 @@ CommandRun addViewCommand(CLI::App& app) {
     cmd->add_option("--screenshot", a->screenshot, "Write a PNG of the last frame");
     cmd->add_flag("--fps", a->fps, "Draw every frame and print its time");
     cmd->add_flag("--paused", a->paused, "Start paused");
+    cmd->add_flag("--no-culling", a->noCulling, "Send every strip, in view or not (the same picture; for measuring)");
     addSettingOption(cmd, a->chain, "--speed", "speed", "Playback speed (1: real time)");
     cmd->add_option("--width", a->width, "Window width")->check(CLI::Range(16, 16384));
     cmd->add_option("--height", a->height, "Window height")->check(CLI::Range(16, 16384));

@@ -213,6 +213,7 @@ uint32_t StripRenderer::addMesh(const Mesh& mesh, double l) {
     g.vertexCount = mesh.vertexCount();
     g.indexCount = mesh.indices.size();
     g.source = mesh;
+    g.extent = meshExtent(mesh, l);
     if (g.vertexCount > kMaxShortIndexVertices)
         throw std::invalid_argument("addMesh: more than 65535 vertices in one plate mesh");
     GlBufferBackup saved;
@@ -338,9 +339,18 @@ DrawStats StripRenderer::drawPickIds(const StripDraw& strips, const LayerStyle& 
     return s;
 }
 
+bool StripRenderer::culledStrip(const StripFrame<double>& f, const GpuMesh& g, const LayerStyle& layer,
+                                const ViewParams& view, const Frustum& frustum) const {
+    if (!options_.frustumCulling) return false;
+    // A hair larger than the bound: the test runs in float, relative to the scene origin.
+    const double r = stripBoundRadius(f, g.extent, layer.kinematics);
+    return sphereOutside(frustum, glm::vec3(f.M - view.origin), float(r * 1.001 + 1e-6 * g.l));
+}
+
 DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
                                  const StripUniforms& u) {
     DrawStats stats;
+    const Frustum frustum = frustumOf(view.projection, view.modelView);
     const auto tg = Clock::now();
     const auto& groups = stripsByMesh(strips);
     stats.cpuSeconds += seconds(tg);
@@ -351,13 +361,19 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         glUniform4f(u.mesh, float(g.l), 0, 0, 0);
         stats.bytesUploaded += 16;
 
-        // Zoom + chord frame in double, then float rows (the only per-frame data).
+        // Zoom + chord frame in double, then float rows (the only per-frame data) of the
+        // strips in view.
         const auto t0 = Clock::now();
         packed_.resize(ids.size() * kFloatsPerStrip);
-        for (size_t k = 0; k < ids.size(); ++k)
-            packStrip(prepareStrip(strips.states[ids[k]], g.l, layer.zoom), view.origin,
-                      uint32_t(ids[k] + 1), &packed_[k * kFloatsPerStrip]);
+        size_t kept = 0;
+        for (size_t id : ids) {
+            const StripFrame<double> f = prepareStrip(strips.states[id], g.l, layer.zoom);
+            if (culledStrip(f, g, layer, view, frustum)) continue;
+            packStrip(f, view.origin, uint32_t(id + 1), &packed_[kept++ * kFloatsPerStrip]);
+        }
+        stats.culled += ids.size() - kept;
         stats.cpuSeconds += seconds(t0);
+        if (kept == 0) continue;
 
         const GLsizei stride = GLsizei((instanced_ ? 8 : 9) * sizeof(float));
         g.vertices.bind(GL_ARRAY_BUFFER);
@@ -374,8 +390,8 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         g.indices.bind(GL_ELEMENT_ARRAY_BUFFER);
 
         const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(g.copies);
-        for (size_t start = 0; start < ids.size(); start += perDraw) {
-            const size_t count = std::min(perDraw, ids.size() - start);
+        for (size_t start = 0; start < kept; start += perDraw) {
+            const size_t count = std::min(perDraw, kept - start);
             glUniform4fv(u.strips, GLsizei(count * kRowsPerStrip), &packed_[start * kFloatsPerStrip]);
             if (instanced_)
                 caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(g.indexCount), GL_UNSIGNED_SHORT, nullptr,
@@ -436,11 +452,15 @@ DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& laye
     DrawStats stats;
     const auto tg = Clock::now();
     const auto& groups = stripsByMesh(strips);
+    const Frustum frustum = frustumOf(view.projection, view.modelView);
     stats.cpuSeconds += seconds(tg);
     for (size_t m = 0; m < groups.size(); ++m) {
-        const std::vector<size_t>& ids = groups[m];
-        if (ids.empty()) continue;
         GpuMesh& g = meshes_[m];
+        std::vector<size_t> ids;  // the strips of this mesh in view
+        for (size_t id : groups[m])
+            if (!culledStrip(prepareStrip(strips.states[id], g.l, layer.zoom), g, layer, view, frustum)) ids.push_back(id);
+        stats.culled += groups[m].size() - ids.size();
+        if (ids.empty()) continue;
         ensureCpuIndices(g);
         for (size_t start = 0; start < ids.size(); start += size_t(g.cpuCopies)) {
             const size_t count = std::min(size_t(g.cpuCopies), ids.size() - start);

@@ -55,12 +55,16 @@
 #include "chain/mesh.hpp"
 #include "core/strip.hpp"
 #include "render/colormap.hpp"
+#include "render/culling.hpp"
 #include "render/gl_objects.hpp"
 
 namespace stripview {
 
 struct RendererOptions {
     bool forceReplicated = false;  // ignore instancing even where the context has it
+    // Strips wholly outside the view are not sent (render/culling.hpp: a conservative sphere
+    // per strip from its zoomed state); the picture is the same either way.
+    bool frustumCulling = true;
     int maxStripsPerBatch = 1024;  // upper cap on top of the uniform limit
 };
 
@@ -137,6 +141,7 @@ struct DrawStats {
     size_t strips = 0;
     size_t vertices = 0;        // vertices processed by the vertex stage
     size_t bytesUploaded = 0;   // uniform + buffer bytes sent to GL by this draw
+    size_t culled = 0;          // strips left out as wholly outside the view
     // Wall time (steady_clock) of the renderer's own CPU work inside the draw, GL calls
     // excluded: grouping by mesh, zoom + chord frame + packing on the GPU path; grouping,
     // zoom and every vertex's deformation on the CPU path. For `stripview bench`.
@@ -146,6 +151,7 @@ struct DrawStats {
         strips += o.strips;
         vertices += o.vertices;
         bytesUploaded += o.bytesUploaded;
+        culled += o.culled;
         cpuSeconds += o.cpuSeconds;
     }
 };
@@ -201,12 +207,16 @@ private:
         Buffer cpuVertices, cpuIndices;          // CPU path: streamed vertices, indices of cpuCopies
         int cpuCopies = 0;
         Mesh source;                             // undeformed, for the CPU path
+        MeshExtent extent;                       // for the culling bound
     };
 
     DrawStats drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
                       const StripUniforms& uniforms);
     DrawStats drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view);
     void ensureCpuIndices(GpuMesh& g);
+    // Whether frustum culling leaves this strip out (never when it is off).
+    bool culledStrip(const StripFrame<double>& f, const GpuMesh& g, const LayerStyle& layer, const ViewParams& view,
+                     const Frustum& frustum) const;
     // Fills cpuScratch_ with the deformed vertices of strips ids[0..count) (CPU path layout).
     void deformChunk(const GpuMesh& g, const StripDraw& strips, const size_t* ids, size_t count,
                      const LayerStyle& layer, const glm::dvec3& origin);

@@ -90,6 +90,7 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
 std::unique_ptr<StripRenderer> Viewer::makeRenderer(const std::vector<SceneMesh>& meshes) const {
     RendererOptions ro;
     ro.forceReplicated = options_.forceReplicated;
+    ro.frustumCulling = options_.frustumCulling;
     auto r = std::make_unique<StripRenderer>(caps_, ro);
     for (const SceneMesh& m : meshes) r->addMesh(m.mesh, m.l);
     return r;
@@ -532,7 +533,8 @@ std::string statusJson(const ViewerStatus& s) {
     j["warnings"] = s.warnings;
     j["width"] = s.width;
     j["height"] = s.height;
-    j["stats"] = {{"drawCalls", s.stats.drawCalls}, {"strips", s.stats.strips}, {"vertices", s.stats.vertices},
+    j["stats"] = {{"drawCalls", s.stats.drawCalls}, {"strips", s.stats.strips}, {"culled", s.stats.culled},
+                  {"vertices", s.stats.vertices},
                   {"ms", s.drawMs}, {"frames", s.framesDrawn}};
     j["batching"] = s.batching;
     j["batchSize"] = s.batchSize;

@@ -53,6 +53,7 @@ struct PendingRead {};
 struct ViewerOptions {
     CapsOverrides caps;            // e.g. maxVertexUniformVectors = 128 (the GLES2 minimum)
     bool forceReplicated = false;  // no instancing even where the context has it
+    bool frustumCulling = true;    // strips outside the view are not sent (same picture)
 };
 
 // Where a draw goes: a framebuffer (0: the window or canvas) of width x height pixels.

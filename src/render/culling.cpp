@@ -1,0 +1,64 @@
+#include "render/culling.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stripview {
+
+namespace {
+
+// The bending deflection's Hermite weights of the slopes (spec section 5).
+double h1(double p) { return p - 2 * p * p + p * p * p; }
+double h3(double p) { return -p * p + p * p * p; }
+
+}  // namespace
+
+MeshExtent meshExtent(const Mesh& mesh, double l) {
+    MeshExtent e;
+    e.l = l;
+    double xMax = l / 2;
+    for (const glm::vec3& v : mesh.positions) {
+        xMax = std::max(xMax, double(std::abs(v.x)));
+        e.sectionRadius = std::max(e.sectionRadius, std::hypot(double(v.y), double(v.z)));
+    }
+    e.overhang = xMax - l / 2;
+    // Sampled over the mesh's whole p range (the cubic continues past the pins when the ends
+    // are not rigid), with a margin for what falls between samples.
+    const double a = e.overhang / l;
+    const int n = 512;
+    for (int i = 0; i <= n; ++i) {
+        const double p = -a + (1 + 2 * a) * i / n;
+        e.hermite = std::max({e.hermite, std::abs(h1(p)), std::abs(h3(p))});
+    }
+    e.hermite *= 1.05;
+    return e;
+}
+
+double stripBoundRadius(const StripFrame<double>& f, const MeshExtent& e, const DeformOptions& k) {
+    // A vertex = axis point + its offset in the cross-section (rotated, so no longer than
+    // sectionRadius). The axis point: along the chord within L/2 of M (L (1/2 + a) where the
+    // cubic runs on past the pins), plus the deflection |u| <= L (|du0| + |du1|) hermite;
+    // rigid ends leave the pins (where u = 0) along a rigid end at most `overhang` long.
+    const double L = f.chord.L, slopes = std::abs(f.du0) + std::abs(f.du1);
+    const double a = e.overhang / e.l;
+    const double along = k.rigidEnds ? L / 2 + e.overhang : L * (0.5 + a);
+    return along + L * slopes * e.hermite + e.sectionRadius;
+}
+
+Frustum frustumOf(const glm::mat4& projection, const glm::mat4& modelView) {
+    const glm::mat4 c = projection * modelView;
+    // Gribb & Hartmann: the planes are row 4 +- rows 1..3 of the clip matrix.
+    const glm::vec4 r0(c[0][0], c[1][0], c[2][0], c[3][0]), r1(c[0][1], c[1][1], c[2][1], c[3][1]),
+        r2(c[0][2], c[1][2], c[2][2], c[3][2]), r3(c[0][3], c[1][3], c[2][3], c[3][3]);
+    Frustum f{{r3 + r0, r3 - r0, r3 + r1, r3 - r1, r3 + r2, r3 - r2}};
+    for (glm::vec4& p : f.planes) p /= std::max(glm::length(glm::vec3(p)), 1e-30f);
+    return f;
+}
+
+bool sphereOutside(const Frustum& f, const glm::vec3& centre, float radius) {
+    for (const glm::vec4& p : f.planes)
+        if (glm::dot(glm::vec3(p), centre) + p.w < -radius) return true;
+    return false;
+}
+
+}  // namespace stripview

@@ -1,0 +1,83 @@
+// Frustum culling in the renderer: close-ups from many random cameras give the same pixels
+// with culling on and off, while most strips are left out; the whole fitted chain loses none.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "chain/demo_chain.hpp"
+#include "platform/surface.hpp"
+#include "render/render_target.hpp"
+#include "viewer/chain_view.hpp"
+#include "viewer/draw_scene.hpp"
+
+using namespace stripview;
+
+namespace {
+
+constexpr int kW = 240, kH = 160;
+
+platform::Surface makeSurface() {
+    platform::SurfaceOptions o;
+    o.width = kW;
+    o.height = kH;
+    return platform::Surface::create(o);
+}
+
+}  // namespace
+
+TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
+    platform::Surface surface = makeSurface();
+    const GlCaps caps = detectCaps(surface.procAddress());
+    DemoParams p;
+    p.links = 50;
+    p.platesAcross = 2;
+    p.frames = 2;
+    DemoChain demo(p);
+    FrameCache cache;
+    ChainView view;
+    view.width = kW;
+    view.height = kH;
+    view.zoom = 300;
+    view.undeformedOverlay = true;  // a translucent layer too
+    ChainFrame frame = chainFrame(demo, "demo", 0, view, cache, plateMeshes(demo.info(), "coarse"));
+    RendererOptions on, off;
+    off.frustumCulling = false;
+    StripRenderer culling(caps, on), plain(caps, off);
+    for (const SceneMesh& m : frame.scene.meshes) {
+        culling.addMesh(m.mesh, m.l);
+        plain.addMesh(m.mesh, m.l);
+    }
+    RenderTarget target(caps, kW, kH, 1);
+    const Camera fitted = sceneCamera(frame.scene);
+    const double radius = sceneBounds(frame.scene).radius();
+    auto draw = [&](StripRenderer& r, const Camera& c, DrawStats* stats) {
+        target.bind();
+        const DrawStats s = drawScene(r, frame.scene, c, DeformPath::Gpu);
+        if (stats) *stats = s;
+        return target.readPixels();
+    };
+
+    DrawStats whole;
+    draw(culling, fitted, &whole);
+    EXPECT_EQ(whole.culled, 0u) << "the fitted whole chain is all in view";
+
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0, 1);
+    size_t culled = 0, strips = 0;
+    for (int i = 0; i < 16; ++i) {
+        Orbit o = orbitFrom(fitted, radius);
+        o.yaw += 6.3 * u(rng);
+        o.pitch = -0.3 + 1.4 * u(rng);
+        o.distance *= 0.05 + 0.3 * u(rng);  // close: much of the chain is off screen
+        o.target += glm::dvec3(u(rng) - 0.5, u(rng) - 0.5, 0) * radius;
+        const Camera c = cameraFrom(o);
+        DrawStats s;
+        const Image a = draw(culling, c, &s), b = draw(plain, c, nullptr);
+        const ImageDiff d = compareImages(a, b, 0);
+        EXPECT_EQ(d.differingPixels, 0) << "camera " << i << ": " << s.culled << " strips culled";
+        culled += s.culled;
+        strips += s.culled + s.strips;
+    }
+    std::printf("close-ups: %zu of %zu strips culled\n", culled, strips);
+    EXPECT_GT(culled, strips / 3);
+}
