@@ -13,6 +13,10 @@
 //   cpu                  the core deforms every vertex each frame, VBO upload, passthrough.vert
 //   static               passthrough.vert on a VBO deformed once: nothing changes per frame,
 //                        the limit a per-frame deformation can approach
+//   gpu-nocull           gpu sending every strip, in view or not (not in the default set; with
+//                        --focus it measures frustum culling)
+//
+// --focus A:B frames the camera on plates A..B (a close-up, as `render --focus`).
 //
 // Cases: plate counts (DemoParams::plates; below 500 plates the chain has fewer plates across,
 // as the demo needs 50 links) times tessellations, as a cross (every plate count at the default
@@ -47,6 +51,7 @@
 #include <sstream>
 
 #include "viewer/chain_view.hpp"
+#include "viewer/settings.hpp"
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"
 #include "chain/demo_chain.hpp"
@@ -73,6 +78,8 @@ double processSeconds() {
 }
 
 const std::vector<std::string> kConfigs = {"gpu", "gpu-replicated", "gpu-128", "gpu-replicated-128", "cpu", "static"};
+const std::vector<std::string> kAllConfigs = {"gpu",    "gpu-replicated", "gpu-128",   "gpu-replicated-128",
+                                              "cpu",    "static",         "gpu-nocull"};
 
 struct BenchArgs {
     int frames = 30, warmup = 3, minFrames = 3;
@@ -82,7 +89,7 @@ struct BenchArgs {
     std::vector<std::string> configs = kConfigs;
     int width = 640, height = 360, samples = 1;
     double zoom = 100, timeStep = 1.0 / 144;  // not a multiple of the 1/60 s recording: frames interpolate
-    std::string sweep = "cross", markdown;
+    std::string sweep = "cross", markdown, focus;
     bool json = false, cull = false;
 };
 
@@ -148,7 +155,7 @@ Recording record(int plates, const BenchArgs& a) {
 }
 
 struct ConfigSpec {
-    bool staticPath = false, replicated = false;
+    bool staticPath = false, replicated = false, noCulling = false;
     DeformPath path = DeformPath::Gpu;
     int maxUniformVectors = 0;
 };
@@ -158,6 +165,7 @@ ConfigSpec specOf(const std::string& name) {
     if (name == "cpu") s.path = DeformPath::Cpu;
     if (name == "static") s.staticPath = true;
     if (name.find("replicated") != std::string::npos) s.replicated = true;
+    if (name == "gpu-nocull") s.noCulling = true;
     if (name.size() > 4 && name.compare(name.size() - 4, 4, "-128") == 0) s.maxUniformVectors = 128;
     return s;
 }
@@ -183,6 +191,12 @@ Case makeCase(const Recording& rec, const std::string& tessellation, const Bench
     v.tessellation = tessellation;
     v.width = a.width;
     v.height = a.height;
+    if (!a.focus.empty()) {
+        ViewSettings s;
+        applySetting(s, "focus", a.focus);  // throws InputError("focus: ...")
+        v.focusFirst = s.view.focusFirst;
+        v.focusCount = s.view.focusCount;
+    }
     FrameCache cache;
     const ChainFrame f = chainFrame(*rec.source, "demo", 0.0, v, cache, c.meshes);
     c.strips = f.scene.strips;
@@ -273,6 +287,7 @@ private:
     static RendererOptions optionsOf(const ConfigSpec& s) {
         RendererOptions o;
         o.forceReplicated = s.replicated;
+        o.frustumCulling = !s.noCulling;
         return o;
     }
 
@@ -447,7 +462,8 @@ Json toJson(const std::vector<Result>& rs, const std::vector<Ratios>& ratios, co
     j["context"] = {{"gl_version", caps.version}, {"gl_renderer", caps.renderer}, {"gl_vendor", caps.vendor}};
     j["settings"] = {{"sweep", a.sweep},         {"width", a.width},         {"height", a.height},     {"samples", a.samples},
                      {"frames", a.frames},       {"warmup", a.warmup},     {"min_frames", a.minFrames},
-                     {"budget_s", a.budget},     {"zoom", a.zoom},         {"time_step_s", a.timeStep}, {"cull", a.cull}};
+                     {"budget_s", a.budget},     {"zoom", a.zoom},         {"time_step_s", a.timeStep}, {"cull", a.cull},
+                     {"focus", a.focus}};
     j["results"] = Json::array();
     for (const Result& r : rs)
         j["results"].push_back({{"plates", r.plates},
@@ -595,7 +611,7 @@ CommandRun addBenchCommand(CLI::App& app) {
         ->check(CLI::IsMember({"coarse", "default", "fine"}));
     cmd->add_option("--configs", a->configs, "gpu,gpu-replicated,gpu-128,gpu-replicated-128,cpu,static (all)")
         ->delimiter(',')
-        ->check(CLI::IsMember(kConfigs));
+        ->check(CLI::IsMember(kAllConfigs));
     cmd->add_option("--width", a->width, "Target width (640)")->check(CLI::Range(1, 16384));
     cmd->add_option("--height", a->height, "Target height (360)")->check(CLI::Range(1, 16384));
     cmd->add_option("--samples", a->samples, "Antialiasing samples, 1 = off (1)")->check(CLI::Range(1, 16));
@@ -606,6 +622,7 @@ CommandRun addBenchCommand(CLI::App& app) {
                                          "plate count (default); grid: every pair")
         ->check(CLI::IsMember({"cross", "grid"}));
     cmd->add_flag("--cull", a->cull, "Back-face culling (the plates are closed and opaque): half the triangles");
+    cmd->add_option("--focus", a->focus, "Frame the camera on plates FIRST:LAST (a close-up)");
     cmd->add_option("--markdown", a->markdown, "Also write the tables as Markdown to this file (BENCHMARKS.md)");
     cmd->add_flag("--json", a->json, "JSON on stdout (stable keys, schema stripview-bench/1); the table on stderr");
     return [a] { return runBench(*a); };
