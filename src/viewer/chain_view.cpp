@@ -108,9 +108,11 @@ void addLayers(Scene& s, const ChainView& view, double zoom) {
     deformed.zoom = zoom;
     deformed.fieldColors = view.fieldColors;
     deformed.material = {0.25f, 0.75f, 0.5f, 48.0f};
+    deformed.cullBackFaces = true;  // closed, opaque plates: their inside is never seen
     s.layers.push_back({deformed, false});
     if (view.undeformedOverlay) {
         LayerStyle rest = deformed;
+        rest.cullBackFaces = false;  // translucent: its far side shows through
         rest.zoom = 0;
         rest.fieldColors = false;
         rest.color = {0.25f, 0.85f, 0.35f, 0.35f};

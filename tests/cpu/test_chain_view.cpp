@@ -151,5 +151,11 @@ TEST(ChainView, TheLegendSaysZoomTimeAndPlates) {
     EXPECT_TRUE(f.legend.title.empty());  // no colour bar without field colours
     EXPECT_EQ(f.scene.layers.size(), 1u);
     v.undeformedOverlay = true;
-    EXPECT_EQ(chainFrame(demo, "demo", 0, v, cache, plateMeshes(demo.info(), "coarse")).scene.layers.size(), 2u);
+    const Scene both = chainFrame(demo, "demo", 0, v, cache, plateMeshes(demo.info(), "coarse")).scene;
+    ASSERT_EQ(both.layers.size(), 2u);
+    // The plates are closed and opaque: their back faces are culled; the translucent overlay
+    // shows its far side.
+    EXPECT_TRUE(both.layers[0].style.cullBackFaces);
+    EXPECT_FALSE(both.layers[1].style.cullBackFaces);
+    EXPECT_LT(both.layers[1].style.color.a, 1.0f);
 }

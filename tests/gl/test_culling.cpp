@@ -81,3 +81,39 @@ TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
     std::printf("close-ups: %zu of %zu strips culled\n", culled, strips);
     EXPECT_GT(culled, strips / 3);
 }
+
+// Back faces of the closed, opaque plates are culled (chainFrame's deformed layer): the picture
+// loses only what antialiasing at silhouettes took from the hidden inside.
+TEST(Culling, BackFaceCullingOfTheOpaquePlatesKeepsThePicture) {
+    platform::Surface surface = makeSurface();
+    const GlCaps caps = detectCaps(surface.procAddress());
+    DemoParams p;
+    p.links = 50;
+    p.platesAcross = 2;
+    p.frames = 2;
+    DemoChain demo(p);
+    FrameCache cache;
+    ChainView view;
+    view.width = kW;
+    view.height = kH;
+    for (size_t focus : {size_t(0), size_t(8)}) {
+        view.focusFirst = 40;
+        view.focusCount = focus;
+        ChainFrame frame = chainFrame(demo, "demo", 0, view, cache, plateMeshes(demo.info(), "coarse"));
+        ASSERT_TRUE(frame.scene.layers.at(0).style.cullBackFaces);
+        StripRenderer r(caps);
+        for (const SceneMesh& m : frame.scene.meshes) r.addMesh(m.mesh, m.l);
+        RenderTarget target(caps, kW, kH, 4);
+        const Camera c = sceneCamera(frame.scene);
+        target.bind();
+        const DrawStats culled = drawScene(r, frame.scene, c, DeformPath::Gpu);
+        const Image a = target.readPixels();
+        frame.scene.layers[0].style.cullBackFaces = false;
+        target.bind();
+        drawScene(r, frame.scene, c, DeformPath::Gpu);
+        const Image b = target.readPixels();
+        const ImageDiff d = compareImages(a, b, 24);
+        EXPECT_LE(d.differingPixels, kW * kH / 1000) << (focus ? "close-up" : "whole chain");
+        EXPECT_GT(culled.strips, 0u);
+    }
+}
