@@ -15,6 +15,7 @@
 //                        the limit a per-frame deformation can approach
 //   gpu-nocull           gpu sending every strip, in view or not (not in the default set; with
 //                        --focus it measures frustum culling)
+//   gpu-unsorted         gpu without the front-to-back order of the opaque strips (neither)
 //
 // --focus A:B frames the camera on plates A..B (a close-up, as `render --focus`).
 //
@@ -79,7 +80,7 @@ double processSeconds() {
 
 const std::vector<std::string> kConfigs = {"gpu", "gpu-replicated", "gpu-128", "gpu-replicated-128", "cpu", "static"};
 const std::vector<std::string> kAllConfigs = {"gpu",    "gpu-replicated", "gpu-128",   "gpu-replicated-128",
-                                              "cpu",    "static",         "gpu-nocull"};
+                                              "cpu",    "static",         "gpu-nocull", "gpu-unsorted"};
 
 struct BenchArgs {
     int frames = 30, warmup = 3, minFrames = 3;
@@ -155,7 +156,7 @@ Recording record(int plates, const BenchArgs& a) {
 }
 
 struct ConfigSpec {
-    bool staticPath = false, replicated = false, noCulling = false;
+    bool staticPath = false, replicated = false, noCulling = false, unsorted = false;
     DeformPath path = DeformPath::Gpu;
     int maxUniformVectors = 0;
 };
@@ -166,6 +167,7 @@ ConfigSpec specOf(const std::string& name) {
     if (name == "static") s.staticPath = true;
     if (name.find("replicated") != std::string::npos) s.replicated = true;
     if (name == "gpu-nocull") s.noCulling = true;
+    if (name == "gpu-unsorted") s.unsorted = true;
     if (name.size() > 4 && name.compare(name.size() - 4, 4, "-128") == 0) s.maxUniformVectors = 128;
     return s;
 }
@@ -288,6 +290,7 @@ private:
         RendererOptions o;
         o.forceReplicated = s.replicated;
         o.frustumCulling = !s.noCulling;
+        o.frontToBack = !s.unsorted;
         return o;
     }
 

@@ -339,6 +339,32 @@ DrawStats StripRenderer::drawPickIds(const StripDraw& strips, const LayerStyle& 
     return s;
 }
 
+const std::vector<size_t>& StripRenderer::drawOrder(const std::vector<size_t>& ids, const StripDraw& strips,
+                                                   const LayerStyle& layer, const ViewParams& view) {
+    if (!options_.frontToBack || layer.color.a < 1.0f || ids.size() < 2) return ids;
+    // Distance along the view of each chord midpoint (A + B) / 2, which zoom keeps (relative
+    // to the origin in double first: the coordinates may be large); the eye looks down -z.
+    const glm::dvec3 row(view.modelView[0][2], view.modelView[1][2], view.modelView[2][2]);
+    depth_.resize(ids.size());
+    float nearest = INFINITY, farthest = -INFINITY;
+    for (size_t k = 0; k < ids.size(); ++k) {
+        const StripState& s = strips.states[ids[k]];
+        depth_[k] = -float(glm::dot(row, (s.A + s.B) * 0.5 - view.origin));
+        nearest = std::min(nearest, depth_[k]);
+        farthest = std::max(farthest, depth_[k]);
+    }
+    // Roughly front to back, in linear time: a counting sort into depth slabs (the order
+    // inside a slab is the given one), all the early depth test needs.
+    constexpr int kSlabs = 32;
+    const float scale = farthest > nearest ? (kSlabs - 0.001f) / (farthest - nearest) : 0.0f;
+    size_t start[kSlabs + 1] = {};
+    for (float d : depth_) ++start[int((d - nearest) * scale) + 1];
+    for (int b = 0; b < kSlabs; ++b) start[b + 1] += start[b];
+    ordered_.resize(ids.size());
+    for (size_t k = 0; k < ids.size(); ++k) ordered_[start[int((depth_[k] - nearest) * scale)]++] = ids[k];
+    return ordered_;
+}
+
 bool StripRenderer::culledStrip(const StripFrame<double>& f, const GpuMesh& g, const LayerStyle& layer,
                                 const ViewParams& view, const Frustum& frustum) const {
     if (!options_.frustumCulling) return false;
@@ -366,7 +392,7 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         const auto t0 = Clock::now();
         packed_.resize(ids.size() * kFloatsPerStrip);
         size_t kept = 0;
-        for (size_t id : ids) {
+        for (size_t id : drawOrder(ids, strips, layer, view)) {
             const StripFrame<double> f = prepareStrip(strips.states[id], g.l, layer.zoom);
             if (culledStrip(f, g, layer, view, frustum)) continue;
             packStrip(f, view.origin, uint32_t(id + 1), &packed_[kept++ * kFloatsPerStrip]);

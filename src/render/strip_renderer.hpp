@@ -65,6 +65,9 @@ struct RendererOptions {
     // Strips wholly outside the view are not sent (render/culling.hpp: a conservative sphere
     // per strip from its zoomed state); the picture is the same either way.
     bool frustumCulling = true;
+    // Opaque strips are sent roughly nearest first, so the depth test rejects what they hide
+    // before it is shaded (translucent ones keep their order: blending depends on it).
+    bool frontToBack = true;
     int maxStripsPerBatch = 1024;  // upper cap on top of the uniform limit
 };
 
@@ -214,6 +217,9 @@ private:
                       const StripUniforms& uniforms);
     DrawStats drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view);
     void ensureCpuIndices(GpuMesh& g);
+    // `ids` roughly nearest first for an opaque layer (front to back), else as they are.
+    const std::vector<size_t>& drawOrder(const std::vector<size_t>& ids, const StripDraw& strips,
+                                         const LayerStyle& layer, const ViewParams& view);
     // Whether frustum culling leaves this strip out (never when it is off).
     bool culledStrip(const StripFrame<double>& f, const GpuMesh& g, const LayerStyle& layer, const ViewParams& view,
                      const Frustum& frustum) const;
@@ -238,6 +244,8 @@ private:
     std::map<unsigned, StripProgram> programs_;  // by variantKey()
     std::map<ColorMap, Texture> colorMaps_;
     std::vector<float> packed_;       // per draw: 16 floats per strip
+    std::vector<float> depth_;     // per strip of one mesh: distance along the view
+    std::vector<size_t> ordered_;  // the strips of one mesh, roughly nearest first
     std::vector<std::vector<size_t>> groups_;  // stripsByMesh, for groupedMeshOfStrip_ / Visible_
     std::vector<uint32_t> groupedMeshOfStrip_;
     std::vector<uint8_t> groupedVisible_;

@@ -1,5 +1,7 @@
-// Frustum culling in the renderer: close-ups from many random cameras give the same pixels
-// with culling on and off, while most strips are left out; the whole fitted chain loses none.
+// Frustum culling and the front-to-back order in the renderer: close-ups from many random
+// cameras give the same pixels with culling on and off, while most strips are left out (the
+// whole fitted chain loses none); the order changes at most which of two surfaces that touch
+// (laced plates at the pins) wins the depth test on a few pixels.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -40,12 +42,14 @@ TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
     view.zoom = 300;
     view.undeformedOverlay = true;  // a translucent layer too
     ChainFrame frame = chainFrame(demo, "demo", 0, view, cache, plateMeshes(demo.info(), "coarse"));
-    RendererOptions on, off;
-    off.frustumCulling = false;
-    StripRenderer culling(caps, on), plain(caps, off);
+    RendererOptions on, noCull, neither;
+    noCull.frustumCulling = neither.frustumCulling = false;
+    neither.frontToBack = false;
+    StripRenderer culling(caps, on), plain(caps, noCull), unordered(caps, neither);
     for (const SceneMesh& m : frame.scene.meshes) {
         culling.addMesh(m.mesh, m.l);
         plain.addMesh(m.mesh, m.l);
+        unordered.addMesh(m.mesh, m.l);
     }
     RenderTarget target(caps, kW, kH, 1);
     const Camera fitted = sceneCamera(frame.scene);
@@ -72,9 +76,9 @@ TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
         o.target += glm::dvec3(u(rng) - 0.5, u(rng) - 0.5, 0) * radius;
         const Camera c = cameraFrom(o);
         DrawStats s;
-        const Image a = draw(culling, c, &s), b = draw(plain, c, nullptr);
-        const ImageDiff d = compareImages(a, b, 0);
-        EXPECT_EQ(d.differingPixels, 0) << "camera " << i << ": " << s.culled << " strips culled";
+        const Image a = draw(culling, c, &s), b = draw(plain, c, nullptr), u = draw(unordered, c, nullptr);
+        EXPECT_EQ(compareImages(a, b, 0).differingPixels, 0) << "camera " << i << ": " << s.culled << " culled";
+        EXPECT_LE(compareImages(a, u, 0).differingPixels, kW * kH / 2000) << "camera " << i << ": the order";
         culled += s.culled;
         strips += s.culled + s.strips;
     }
