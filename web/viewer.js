@@ -192,7 +192,9 @@
     }
 
     const st = i.stats;
-    let status = `${i.plates} plates · ${st.drawCalls} draw calls · ${st.ms.toFixed(1)} ms · ` +
+    // fps: frames the page presented over the last second; ms: the CPU side of the last one.
+    let status = `${i.plates} plates · ${st.drawCalls} draw calls · ${st.fps.toFixed(1)} fps · ` +
+                 `${st.ms.toFixed(1)} ms CPU · ` +
                  `zoom ${fmt(i.zoom)}× · ${i.batching} · ${i.context}`;
     if (i.lost) status = 'WebGL context lost: waiting for the browser to restore it · ' + status;
     if (i.waiting) status = 'reading the file… · ' + status;

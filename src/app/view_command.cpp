@@ -202,8 +202,8 @@ void pollWindow(Session& s) {
 std::string titleOf(const Session& s, double ms) {
     const ViewerStatus st = s.viewer.status();
     char title[400];
-    std::snprintf(title, sizeof title, "stripview - %s - t %.3f s - zoom %gx - %.1f ms, %d draws%s%s", s.name.c_str(),
-                  st.time, st.zoom, ms, st.stats.drawCalls, st.picked ? " - " : "",
+    std::snprintf(title, sizeof title, "stripview - %s - t %.3f s - zoom %gx - %.1f fps, %.1f ms, %d draws%s%s",
+                  s.name.c_str(), st.time, st.zoom, st.framesPerSecond, ms, st.stats.drawCalls, st.picked ? " - " : "",
                   st.picked ? describePick(*st.picked).c_str() : "");
     return title;
 }
@@ -233,7 +233,7 @@ void run(Session& s) {
         const double now = std::chrono::duration<double>(t0 - start).count();
         bool drew = s.viewer.tick(now, s.out.target());
         if (!drew && s.args.fps) {
-            s.viewer.redraw(s.out.target());
+            s.viewer.redraw(s.out.target(), now);
             drew = true;
         }
         if (drew) glFinish();  // the frame time includes the GL work

@@ -302,12 +302,23 @@ bool Viewer::tick(double now, const DrawTarget& target) {
     scanStep();
     if (lost_ || !dirty_ || target.width <= 0 || target.height <= 0) return false;
     draw(target);
+    countFrame(now);
     return true;
 }
 
-void Viewer::redraw(const DrawTarget& target) {
+void Viewer::countFrame(double now) {
+    if (!drawTimes_.empty() && now < drawTimes_.back()) drawTimes_.clear();  // another clock
+    drawTimes_.push_back(now);
+    // Keep about a second (and never fewer than the last two).
+    size_t drop = 0;
+    while (drawTimes_.size() - drop > 2 && now - drawTimes_[drop] > 1.0) ++drop;
+    drawTimes_.erase(drawTimes_.begin(), drawTimes_.begin() + long(drop));
+}
+
+void Viewer::redraw(const DrawTarget& target, double now) {
     if (!source_ || lost_ || target.width <= 0 || target.height <= 0) return;
     draw(target);
+    if (now >= 0) countFrame(now);
 }
 
 void Viewer::draw(const DrawTarget& target) {
@@ -434,6 +445,8 @@ ViewerStatus Viewer::status() const {
     st.stats = stats_;
     st.drawMs = drawMs_;
     st.framesDrawn = framesDrawn_;
+    if (drawTimes_.size() >= 2 && drawTimes_.back() > drawTimes_.front())
+        st.framesPerSecond = double(drawTimes_.size() - 1) / (drawTimes_.back() - drawTimes_.front());
     st.playing = playing_;
     st.loop = settings_.loop;
     st.speed = settings_.speed;
@@ -535,7 +548,7 @@ std::string statusJson(const ViewerStatus& s) {
     j["height"] = s.height;
     j["stats"] = {{"drawCalls", s.stats.drawCalls}, {"strips", s.stats.strips}, {"culled", s.stats.culled},
                   {"vertices", s.stats.vertices},
-                  {"ms", s.drawMs}, {"frames", s.framesDrawn}};
+                  {"ms", s.drawMs}, {"frames", s.framesDrawn}, {"fps", s.framesPerSecond}};
     j["batching"] = s.batching;
     j["batchSize"] = s.batchSize;
     j["instanced"] = s.instanced;

@@ -92,6 +92,9 @@ struct ViewerStatus {
     DrawStats stats;
     double drawMs = 0;             // CPU side of the last draw
     int framesDrawn = 0;
+    // Frames drawn per second over about the last second of ticks (0 until two): what the
+    // screen showed, whatever the GL work behind each cost.
+    double framesPerSecond = 0;
     std::string batching, context;
     int batchSize = 0, maxVertexUniformVectors = 0;
     bool instanced = false;
@@ -137,8 +140,9 @@ public:
     // Advances playback to `now` (seconds on any steady clock) and draws into `target` if
     // anything changed since the last draw (or the target's size did). True when it drew.
     bool tick(double nowSeconds, const DrawTarget& target);
-    // Draws now, changed or not (a window whose back buffer a swap left undefined).
-    void redraw(const DrawTarget& target);
+    // Draws now, changed or not (a window whose back buffer a swap left undefined; `--fps`).
+    // With `now`, the draw counts as a presented frame for the frame rate.
+    void redraw(const DrawTarget& target, double nowSeconds = -1);
     // Reads every remaining frame for the global field range at once (native front ends;
     // the browser scans a slice per tick instead).
     void finishScan();
@@ -207,6 +211,8 @@ private:
     int width_ = 0, height_ = 0;
     unsigned framebuffer_ = 0;
     int framesDrawn_ = 0;
+    std::vector<double> drawTimes_;  // `now` of the recent draws, for framesPerSecond
+    void countFrame(double now);
 };
 
 }  // namespace stripview

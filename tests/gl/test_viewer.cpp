@@ -236,3 +236,15 @@ TEST_F(ViewerTest, ATessellationChangeRebuildsTheMeshes) {
     viewer.tick(0.1, drawTarget());
     EXPECT_LT(viewer.status().stats.vertices, vertices / 2);
 }
+
+TEST_F(ViewerTest, TheFrameRateIsOfTheFramesDrawn) {
+    EXPECT_EQ(viewer.status().framesPerSecond, 0);
+    viewer.command(Command::Play);
+    for (int k = 0; k <= 30; ++k) viewer.tick(0.05 * k, drawTarget());  // 20 frames a second
+    EXPECT_NEAR(viewer.status().framesPerSecond, 20, 1e-6);
+    viewer.command(Command::Pause);
+    for (int k = 31; k <= 40; ++k) viewer.tick(0.05 * k, drawTarget());  // nothing drawn
+    EXPECT_NEAR(viewer.status().framesPerSecond, 20, 1e-6) << "the last frames drawn, not ticks";
+    viewer.redraw(drawTarget(), 2.5);  // a forced draw with a time counts
+    EXPECT_LT(viewer.status().framesPerSecond, 20);
+}

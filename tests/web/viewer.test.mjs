@@ -76,7 +76,7 @@ test('opens on the demo chain with no console errors and draws it', async () => 
   assert.ok(fg > 0.05 * W * H, `only ${fg} pixels differ from the background`);
   assert.equal(await page.locator('#legend').isVisible(), true);
   assert.equal(await page.locator('#legend-title').textContent(), 'stress [MPa]');
-  assert.match(await page.locator('#status').textContent(), /^1000 plates · \d+ draw calls/);
+  assert.match(await page.locator('#status').textContent(), /^1000 plates · \d+ draw calls · \d+\.\d fps · \d+\.\d ms CPU · /);
   assert.deepEqual(page.problems, []);
   await page.close();
 });
