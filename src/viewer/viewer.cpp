@@ -84,6 +84,7 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
         settings_.picked = -1;
     }
     if (settings_.picked >= int(info.plateCount())) settings_.picked = -1;
+    radiusPending_ = true;
     dirty_ = true;
 }
 
@@ -126,6 +127,10 @@ void Viewer::adopt(ViewSettings next, const std::vector<std::string>& keys) {
         renderer_ = std::move(renderer);
     }
     for (const std::string& key : keys) {
+        // What changes the chain's extent moves the near and far planes with it.
+        if (key == "zoom" || key == "fraction" || key == "mode" || key == "rigid" || key == "overlay" ||
+            key == "tess")
+            radiusPending_ = true;
         if (key == "view" || key == "focus") {  // a preset view or a close-up: fitted
             fitRequested_ = true;
             orbiting_ = false;
@@ -173,7 +178,7 @@ void Viewer::command(Command c) {
 
 // --- the camera --------------------------------------------------------------------------
 
-Camera Viewer::camera() const { return orbiting_ ? cameraFrom(orbit_) : camera_; }
+Camera Viewer::camera() const { return clippedCamera(orbiting_ ? cameraFrom(orbit_) : camera_, sceneRadius_); }
 
 Orbit& Viewer::beginOrbit() {
     if (!orbiting_) {
@@ -200,7 +205,7 @@ void Viewer::fit() {
     sceneRadius_ = sceneBounds(frame_.scene).radius();
     camera_ = sceneCamera(frame_.scene);  // the fit `stripview render` makes
     haveCamera_ = true;
-    orbiting_ = fitRequested_ = false;
+    orbiting_ = fitRequested_ = radiusPending_ = false;
 }
 
 // --- frames ------------------------------------------------------------------------------
@@ -277,10 +282,12 @@ bool Viewer::prepare(int width, int height) {
     scene.highlight = settings_.picked;
     if (fresh && (fitRequested_ || !haveCamera_)) fit();
     if (!haveCamera_) return false;
-    if (clipPending_) {  // a camera given as eye/target/up
+    // Near and far come from the scene's radius as the settings now make it, whatever came
+    // before (a camera given as eye/target/up, or a change since the fit), so the same state
+    // gives the same depth values and so the same picture in any viewer.
+    if (clipPending_ || (fresh && radiusPending_)) {
         sceneRadius_ = sceneBounds(scene).radius();
-        camera_ = clippedCamera(camera_, sceneRadius_);
-        clipPending_ = false;
+        clipPending_ = radiusPending_ = false;
     }
     if (fresh) error_.clear();
     return true;

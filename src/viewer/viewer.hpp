@@ -201,7 +201,7 @@ private:
     // which from then on is the state (no conversion back and forth per event).
     Camera camera_;
     Orbit orbit_;
-    bool haveCamera_ = false, orbiting_ = false, fitRequested_ = true, clipPending_ = false;
+    bool haveCamera_ = false, orbiting_ = false, fitRequested_ = true, clipPending_ = false, radiusPending_ = false;
     double sceneRadius_ = 0;
 
     bool dirty_ = true, waiting_ = false;

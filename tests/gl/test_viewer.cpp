@@ -248,3 +248,20 @@ TEST_F(ViewerTest, TheFrameRateIsOfTheFramesDrawn) {
     viewer.redraw(drawTarget(), 2.5);  // a forced draw with a time counts
     EXPECT_LT(viewer.status().framesPerSecond, 20);
 }
+
+// The same state gives the same near and far planes, so the same depth values, however the
+// first viewer got there (here: the fit, then a setting that changes the chain's extent).
+TEST_F(ViewerTest, AStateDrawsTheSameDepthsWhateverCameBefore) {
+    viewer.set("view", "top");
+    viewer.set("zoom", "250");
+    drawn();                     // fitted at zoom 250 ...
+    viewer.set("overlay", "1");  // ... then the rest shape joins: the extent changes
+    viewer.set("zoom", "1000");
+    const Image a = drawn();
+    Viewer other(context.procAddress(), {});
+    other.open(std::make_unique<DemoChain>(smallDemo()), "small demo");
+    ASSERT_EQ(other.setState(viewer.state()), "");
+    other.redraw(drawTarget());
+    const Image b = target.readPixels();
+    EXPECT_EQ(compareImages(a, b, 0).differingPixels, 0);
+}
