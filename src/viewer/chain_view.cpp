@@ -5,6 +5,7 @@
 
 #include "chain/plate_mesh.hpp"
 #include "viewer/draw_scene.hpp"
+#include "viewer/playback.hpp"
 #include "chain/results_file.hpp"
 
 namespace stripview {
@@ -95,9 +96,7 @@ void skipInvalidPlates(ChainFrame& f, const ChainInfo& info, const std::string& 
     const std::vector<PlateIssue> issues = findInvalidPlates(strips.states);
     for (const PlateIssue& issue : issues) strips.visible[issue.plate] = 0;
     if (issues.empty()) return;
-    const std::vector<double>& times = info.frameTimes;
-    const size_t nearest = size_t(std::lower_bound(times.begin(), times.end(), f.time) - times.begin());
-    f.warnings.push_back(summarizeIssues(sourceName, std::min(nearest, times.size() - 1), issues) +
+    f.warnings.push_back(summarizeIssues(sourceName, frameAtOrAfter(info.frameTimes, f.time), issues) +
                          (issues.size() > 1 ? " (" + std::to_string(issues.size()) + " plates skipped)" : " (skipped)"));
 }
 

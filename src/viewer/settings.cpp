@@ -151,9 +151,10 @@ void applyOne(ViewSettings& s, const std::string& key, const std::string& value)
         s.picked = int(p);
     } else {
         const std::string near = closestName(key, kKeys);
+        std::string known;
+        for (const std::string& k : kKeys) known += (known.empty() ? "" : ", ") + k;
         throw InputError(printable(key, 40) + ": unknown key" + (near.empty() ? "" : " (did you mean " + near + "?)") +
-                         " (zoom, fraction, time, mode, rigid, overlay, normal, field, map, range, min, max, view, "
-                         "focus, tess, speed, loop, cam, pick)");
+                         " (" + known + ")");
     }
 }
 

@@ -25,20 +25,29 @@ platform::Surface makeSurface() {
     return platform::Surface::create(o);
 }
 
+DemoParams smallDemo() {
+    DemoParams p;
+    p.links = 50;
+    p.platesAcross = 2;
+    p.frames = 2;
+    return p;
+}
+
+ChainView smallView() {
+    ChainView view;
+    view.width = kW;
+    view.height = kH;
+    return view;
+}
+
 }  // namespace
 
 TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
     platform::Surface surface = makeSurface();
     const GlCaps caps = detectCaps(surface.procAddress());
-    DemoParams p;
-    p.links = 50;
-    p.platesAcross = 2;
-    p.frames = 2;
-    DemoChain demo(p);
+    DemoChain demo(smallDemo());
     FrameCache cache;
-    ChainView view;
-    view.width = kW;
-    view.height = kH;
+    ChainView view = smallView();
     view.zoom = 300;
     view.undeformedOverlay = true;  // a translucent layer too
     ChainFrame frame = chainFrame(demo, "demo", 0, view, cache, plateMeshes(demo.info(), "coarse"));
@@ -91,15 +100,9 @@ TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
 TEST(Culling, BackFaceCullingOfTheOpaquePlatesKeepsThePicture) {
     platform::Surface surface = makeSurface();
     const GlCaps caps = detectCaps(surface.procAddress());
-    DemoParams p;
-    p.links = 50;
-    p.platesAcross = 2;
-    p.frames = 2;
-    DemoChain demo(p);
+    DemoChain demo(smallDemo());
     FrameCache cache;
-    ChainView view;
-    view.width = kW;
-    view.height = kH;
+    ChainView view = smallView();
     for (size_t focus : {size_t(0), size_t(8)}) {
         view.focusFirst = 40;
         view.focusCount = focus;
