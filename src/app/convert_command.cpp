@@ -24,8 +24,8 @@ class CheckedSource final : public FrameSource {
 public:
     CheckedSource(FrameSource& inner, std::string name) : inner_(inner), name_(std::move(name)) {}
     const ChainInfo& info() const override { return inner_.info(); }
-    void readFrame(size_t frame, std::vector<StripState>& out) override {
-        inner_.readFrame(frame, out);
+    void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override {
+        inner_.readFrame(frame, out, field);
         const std::vector<PlateIssue> bad = findInvalidPlates(out);
         if (!bad.empty() && invalid == 0) first = describeIssue(name_, frame, bad.front());
         invalid += bad.size();

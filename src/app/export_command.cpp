@@ -154,8 +154,8 @@ std::vector<Mesh> typeMeshes(const ChainInfo& info, const std::string& tessellat
 MeshExportMeta metaFor(const ChainInfo& info, const std::string& name, double time, double zoom) {
     MeshExportMeta meta;
     meta.source = name;
-    meta.fieldName = info.fieldName;
-    meta.fieldUnit = info.fieldUnit;
+    meta.fieldName = info.fields[0].name;
+    meta.fieldUnit = info.fields[0].unit;
     meta.time = time;
     meta.zoom = zoom;
     return meta;

@@ -88,7 +88,7 @@ std::string report(const std::string& path, FrameSource& source, bool progress) 
     out += fmt("plates        %zu\n", info.plateCount());
     out += fmt("frames        %zu, time %.9g .. %.9g s\n", info.frameCount(), info.frameTimes.front(),
                info.frameTimes.back());
-    out += "field         " + printable(info.fieldName) + " [" + printable(info.fieldUnit) + "]\n";
+    out += "field         " + printable(info.fields[0].name) + " [" + printable(info.fields[0].unit) + "]\n";
     out += fmt("plate types   %zu (lengths in m)\n", info.types.size());
     out += fmt("  %-4s %-12s %10s %10s %10s %10s %10s %10s %8s\n", "#", "name", "pitch", "length", "height",
                "thickness", "window_l", "window_h", "plates");

@@ -1,13 +1,17 @@
-// Chain data: plate types (mesh geometry and middle length l), which type each plate is,
-// and frames of strip states over time. Where frames come from (a results file streamed
-// from disk, a CSV, the built-in demo generator) hides behind FrameSource, so the renderer,
-// the CLI and the web viewer read any of them the same way.
+// Chain data: plate types (mesh geometry and middle length l), which type each plate is, the
+// plates' fields, rigid bodies (rocker pins, pulley sheaves, meshes) and frames of states over
+// time. Where frames come from (a results file streamed from disk, a CSV, the built-in demo
+// generator) hides behind FrameSource, so the renderer, the CLI and the web viewer read any of
+// them the same way.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "core/strip.hpp"
 
@@ -26,25 +30,90 @@ struct PlateType {
     double windowHeight = 0.0030;  // inner window, along y
 };
 
+// One scalar field the plates carry: per plate and frame its Hermite numbers f0 g0 f1 g1
+// (the StripState's), in `unit`. A chain has at least one; the first is the default.
+struct FieldInfo {
+    std::string name = "stress";
+    std::string unit = "MPa";
+};
+
+// The shapes of rigid bodies (format v2), in metres, in the body's object frame.
+enum class BodyKind : uint32_t {
+    Pin = 1,     // a rocker pin: `outline` (x, y, counter-clockwise) extruded along z,
+                 // -length/2 <= z <= length/2
+    Sheave = 2,  // a pulley sheave, axis along z: a conical working face facing +z from
+                 // innerRadius (at z = 0) to outerRadius, receding by tan(coneHalfAngle) per
+                 // metre of radius (the V of the groove opens outward), a flat back, and a hub
+                 // (a cylinder of hubRadius from z = 0 to z = -hubLength) on the axis
+    Mesh = 3,    // any rigid part: a triangle mesh given inline (counter-clockwise outside)
+};
+
+struct BodyType {
+    std::string name;
+    BodyKind kind = BodyKind::Pin;
+    // Pin
+    std::vector<glm::dvec2> outline;  // >= 3 points, a simple polygon
+    double length = 0;                // > 0
+    // Sheave
+    double coneHalfAngle = 0;   // rad, 0 < a < pi/2 (about 0.19, 11 degrees, in a CVT)
+    double innerRadius = 0;     // >= 0, where the working face starts
+    double outerRadius = 0;     // > innerRadius
+    double hubRadius = 0;       // 0 <= hubRadius <= innerRadius (0: no hub)
+    double hubLength = 0;       // >= 0
+    // Mesh
+    std::vector<glm::vec3> vertices;
+    std::vector<uint32_t> triangles;  // 3 indices per triangle, < vertices.size()
+};
+
+// Where a rigid body is at one frame: its object frame moved by `orientation` (a unit
+// quaternion) then `position`, and its field value (0 when the chain's bodies have none).
+struct BodyPose {
+    glm::dvec3 position{0.0};
+    glm::dquat orientation{1.0, 0.0, 0.0, 0.0};  // w, x, y, z
+    double field = 0;
+};
+
 // Everything about a chain that does not change over time.
 struct ChainInfo {
+    uint32_t version = 2;  // of the file format it came from (1 or 2; 2 for generated sources)
     std::vector<PlateType> types;
     std::vector<uint32_t> plateType;  // per plate: index into types
     std::vector<double> frameTimes;   // seconds, strictly increasing
-    std::string fieldName = "stress";
-    std::string fieldUnit = "MPa";
+    std::vector<FieldInfo> fields{FieldInfo{}};  // the plates' fields, at least one
+    std::vector<BodyType> bodyTypes;  // rigid body types (may be empty)
+    std::vector<uint32_t> bodyType;   // per body: index into bodyTypes
+    bool bodiesHaveField = false;     // whether BodyPose::field carries a value
+    FieldInfo bodyField{"", ""};      // its name and unit when it does
 
     size_t plateCount() const { return plateType.size(); }
     size_t frameCount() const { return frameTimes.size(); }
+    size_t fieldCount() const { return fields.size(); }
+    size_t bodyCount() const { return bodyType.size(); }
+    // Index of the field called `name`, or fieldCount() when there is none.
+    size_t fieldIndex(const std::string& name) const {
+        for (size_t i = 0; i < fields.size(); ++i)
+            if (fields[i].name == name) return i;
+        return fields.size();
+    }
 };
 
-// A source of frames. readFrame fills `out` with plateCount() states of frame `frame`.
-// Implementations throw FormatError (see results_file.hpp) on bad data.
+// A source of frames. Implementations throw FormatError (see results_file.hpp) on bad data.
 class FrameSource {
 public:
     virtual ~FrameSource() = default;
     virtual const ChainInfo& info() const = 0;
-    virtual void readFrame(size_t frame, std::vector<StripState>& out) = 0;
+
+    // Fills `out` with plateCount() states of `frame`, field number `field` (< fieldCount())
+    // in their f0 g0 f1 g1. Throws std::out_of_range for a frame or field out of range.
+    void readFrame(size_t frame, std::vector<StripState>& out, size_t field = 0) {
+        readPlates(frame, field, out);
+    }
+    // Fills `out` with bodyCount() poses of `frame` (nothing for a chain without bodies).
+    void readBodyPoses(size_t frame, std::vector<BodyPose>& out) { readBodies(frame, out); }
+
+protected:
+    virtual void readPlates(size_t frame, size_t field, std::vector<StripState>& out) = 0;
+    virtual void readBodies(size_t frame, std::vector<BodyPose>& out);
 };
 
 }  // namespace stripview

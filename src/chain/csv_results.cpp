@@ -149,8 +149,8 @@ private:
         if (f_.size() != 3) P.fail("field: expected 3 fields (field,name,unit), got " + std::to_string(f_.size()));
         if (haveField_) P.fail("a second field line");
         haveField_ = true;
-        info_.fieldName = std::string(f_[1]);
-        info_.fieldUnit = std::string(f_[2]);
+        info_.fields[0].name = std::string(f_[1]);
+        info_.fields[0].unit = std::string(f_[2]);
     }
 
     void plateType() {
@@ -357,12 +357,12 @@ void writeCsvResults(const std::string& path, FrameSource& source,
             throw FormatError(printable(path) + ": " + what + " '" + printable(s) +
                               "' cannot be written to CSV (a comma or surrounding spaces)");
     };
-    writable(info.fieldName, "field name");
-    writable(info.fieldUnit, "field unit");
+    writable(info.fields[0].name, "field name");
+    writable(info.fields[0].unit, "field unit");
     for (size_t t = 0; t < info.types.size(); ++t) writable(info.types[t].name, "plate type " + std::to_string(t) + " name");
 
     std::string b = "# stripview results, CSV form (docs/results-format.md)\n# field,name,unit\n";
-    b += "# field," + info.fieldName + "," + info.fieldUnit + "\n";
+    b += "# field," + info.fields[0].name + "," + info.fields[0].unit + "\n";
     b += "# plate_type,name,pitch,length,height,thickness,window_length,window_height\n";
     for (const PlateType& p : info.types) {
         b += "# plate_type," + p.name;

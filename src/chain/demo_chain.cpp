@@ -371,8 +371,7 @@ DemoChain::DemoChain(const DemoParams& params) : params_(params) {
         }
     for (int f = 0; f < params_.frames; ++f)
         info_.frameTimes.push_back(params_.duration * f / params_.frames);
-    info_.fieldName = "stress";
-    info_.fieldUnit = "MPa";
+    info_.fields = {FieldInfo{"stress", "MPa"}};
 
     // Radii: R2 = ratio R1 and the loaded chain closes at t = 0. The smooth belt length
     // (bisection) gives the starting point; the polygon (chords) is a little shorter.
@@ -457,10 +456,13 @@ void DemoChain::statesAt(double time, std::vector<StripState>& out) const {
     statesFromPose(poseAt(time), out);
 }
 
-void DemoChain::readFrame(size_t frame, std::vector<StripState>& out) {
+void DemoChain::readPlates(size_t frame, size_t field, std::vector<StripState>& out) {
     if (frame >= info_.frameCount())
         throw std::out_of_range("demo chain: frame " + std::to_string(frame) + " of " +
                                 std::to_string(info_.frameCount()));
+    if (field >= info_.fieldCount())
+        throw std::out_of_range(std::string("demo chain") + ": field " + std::to_string(field) + " of " +
+                                std::to_string(info_.fieldCount()));
     statesAt(info_.frameTimes[frame], out);
 }
 

@@ -128,7 +128,7 @@ public:
     explicit DemoChain(const DemoParams& params);
 
     const ChainInfo& info() const override { return info_; }
-    void readFrame(size_t frame, std::vector<StripState>& out) override;
+    void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override;
 
     // The states at any finite time (throws std::invalid_argument otherwise).
     void statesAt(double time, std::vector<StripState>& out) const;

@@ -13,10 +13,13 @@ MemorySource::MemorySource(ChainInfo info, std::vector<StripState> states)
                                     std::to_string(info_.plateCount()) + " plates");
 }
 
-void MemorySource::readFrame(size_t k, std::vector<StripState>& out) {
+void MemorySource::readPlates(size_t k, size_t field, std::vector<StripState>& out) {
     if (k >= info_.frameCount())
         throw std::out_of_range("MemorySource: frame " + std::to_string(k) + " of " +
                                 std::to_string(info_.frameCount()));
+    if (field >= info_.fieldCount())
+        throw std::out_of_range(std::string("MemorySource") + ": field " + std::to_string(field) + " of " +
+                                std::to_string(info_.fieldCount()));
     const StripState* f = frame(k);
     out.assign(f, f + info_.plateCount());
 }

@@ -19,7 +19,7 @@ public:
 
     const ChainInfo& info() const override { return info_; }
     // Throws std::out_of_range for frame >= frameCount().
-    void readFrame(size_t frame, std::vector<StripState>& out) override;
+    void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override;
 
     // Frame k without a copy: plateCount() states.
     const StripState* frame(size_t k) const { return states_.data() + k * info_.plateCount(); }

@@ -239,8 +239,8 @@ void validateChainInfo(const ChainInfo& info, const std::string& source) {
                               " is not after frame " + std::to_string(k - 1) + "'s " +
                               num(info.frameTimes[k - 1]) + " (times must increase strictly)");
     }
-    checkString(info.fieldName, "field name", source);
-    checkString(info.fieldUnit, "field unit", source);
+    checkString(info.fields[0].name, "field name", source);
+    checkString(info.fields[0].unit, "field unit", source);
 }
 
 std::unique_ptr<ResultsFile> ResultsFile::open(const std::string& path) {
@@ -327,8 +327,10 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std
     info.frameTimes.resize(size_t(frames));
     for (size_t k = 0; k < frames; ++k) info.frameTimes[k] = getF64(raw.data() + 8 * k);
 
-    info.fieldName = h.str("field name");
-    info.fieldUnit = h.str("field unit");
+    info.version = 1;
+    info.fields = {FieldInfo{}};
+    info.fields[0].name = h.str("field name");
+    info.fields[0].unit = h.str("field unit");
     file->headerBytes_ = h.pos;
     validateChainInfo(info, n);
 
@@ -346,10 +348,13 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std
     return file;
 }
 
-void ResultsFile::readFrame(size_t frame, std::vector<StripState>& out) {
+void ResultsFile::readPlates(size_t frame, size_t field, std::vector<StripState>& out) {
     if (frame >= info_.frameCount())
         throw std::out_of_range(name_ + ": frame " + std::to_string(frame) + " of " +
                                 std::to_string(info_.frameCount()));
+    if (field >= info_.fieldCount())
+        throw std::out_of_range(name_ + ": field " + std::to_string(field) + " of " +
+                                std::to_string(info_.fieldCount()));
     const size_t n = size_t(frameBytes());
     buffer_.resize(n);
     if (readAt_(frameOffset(frame), buffer_.data(), n) != n)
@@ -383,7 +388,7 @@ void readFrameForWriting(FrameSource& source, size_t k, std::vector<StripState>&
 }
 
 uint64_t resultsFileBytes(const ChainInfo& info) {
-    uint64_t b = 8 + 4 + 4 + 8 + 8 + 4 + info.fieldName.size() + 4 + info.fieldUnit.size();
+    uint64_t b = 8 + 4 + 4 + 8 + 8 + 4 + info.fields[0].name.size() + 4 + info.fields[0].unit.size();
     for (const PlateType& p : info.types) b += 4 + p.name.size() + 6 * 8;
     b += 4 * uint64_t(info.plateCount()) + 8 * uint64_t(info.frameCount());
     return b + kStateBytes * uint64_t(info.plateCount()) * uint64_t(info.frameCount());
@@ -405,8 +410,8 @@ void writeResults(const std::string& path, FrameSource& source,
     for (uint32_t t : info.plateType) putU32(b, t);
     putU64(b, info.frameCount());
     for (double t : info.frameTimes) putF64(b, t);
-    putString(b, info.fieldName);
-    putString(b, info.fieldUnit);
+    putString(b, info.fields[0].name);
+    putString(b, info.fields[0].unit);
 
     checkOutputName(path, options);
     requireFreeSpace(path, resultsFileBytes(info));  // a run of hours must not end at ENOSPC

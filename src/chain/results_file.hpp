@@ -85,7 +85,7 @@ public:
     // Exactly one readAt call of frameBytes() at frameOffset(frame). Throws std::out_of_range
     // for frame >= frameCount, FormatError when the data ends early; non-finite numbers are
     // returned as stored (see findInvalidPlates).
-    void readFrame(size_t frame, std::vector<StripState>& out) override;
+    void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override;
 
     const std::string& name() const { return name_; }
     uint64_t fileBytes() const { return size_; }

@@ -163,7 +163,7 @@ Legend legendOf(const ChainFrame& f, const ChainInfo& info, const ChainView& vie
                   view.kinematics.mode == KinematicsMode::Simplified ? ", simplified" : "");
     l.lines.push_back(line);
     if (view.fieldColors) {
-        l.title = info.fieldName + (info.fieldUnit.empty() ? "" : " [" + info.fieldUnit + "]");
+        l.title = info.fields[0].name + (info.fields[0].unit.empty() ? "" : " [" + info.fields[0].unit + "]");
         l.map = view.map;
         l.min = f.fieldRange.min;
         l.max = f.fieldRange.max;

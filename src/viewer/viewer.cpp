@@ -432,8 +432,8 @@ PickedPlate pickedPlate(const ChainInfo& ci, const StripState& s, int plate) {
     p.du1 = s.du1;
     p.f0 = s.f0;
     p.f1 = s.f1;
-    p.field = ci.fieldName;
-    p.unit = ci.fieldUnit;
+    p.field = ci.fields[0].name;
+    p.unit = ci.fields[0].unit;
     p.midpoint = (s.A + s.B) * 0.5;
     p.valid = isFinite(s);
     return p;

@@ -69,8 +69,8 @@ TEST(CsvResults, ReadsTheDocumentedForm) {
     EXPECT_EQ(info.types[0].windowHeight, 0.003);
     EXPECT_EQ(info.plateType, (std::vector<uint32_t>{0, 1}));
     EXPECT_EQ(info.frameTimes, (std::vector<double>{0, 0.5}));
-    EXPECT_EQ(info.fieldName, "stress");
-    EXPECT_EQ(info.fieldUnit, "MPa");
+    EXPECT_EQ(info.fields[0].name, "stress");
+    EXPECT_EQ(info.fields[0].unit, "MPa");
     std::vector<StripState> s;
     src->readFrame(1, s);
     ASSERT_EQ(s.size(), 2u);
@@ -106,7 +106,7 @@ TEST(CsvResults, ToleratesOrderSpacesCrlfBomAndOptionalFieldColumns) {
                        "1,2.5,0,31,32,33,34,35,36,37,38,39,40";  // no final newline
     const auto src = parseCsvResults(text, "x.csv");
     EXPECT_EQ(src->info().types[0].name, "outer");
-    EXPECT_EQ(src->info().fieldName, "stress") << "the default when there is no field line";
+    EXPECT_EQ(src->info().fields[0].name, "stress") << "the default when there is no field line";
     std::vector<StripState> s;
     src->readFrame(0, s);
     EXPECT_EQ(s[1].B, glm::dvec3(1, 2, 3));
@@ -139,8 +139,8 @@ TEST(CsvResults, WriteThenReadIsExact) {
     info.types[1].name = "";
     info.plateType = {0, 1, 1, 0, 0};
     info.frameTimes = {0, 1e-3, 2e-3};
-    info.fieldName = "strain energy";
-    info.fieldUnit = "J/m^3";
+    info.fields[0].name = "strain energy";
+    info.fields[0].unit = "J/m^3";
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> u(-0.2, 0.2);
     std::vector<StripState> states(15);
@@ -168,8 +168,8 @@ TEST(CsvResults, WriteThenReadIsExact) {
     const auto back = readCsvResults(path);
     EXPECT_EQ(back->info().plateType, info.plateType);
     EXPECT_EQ(back->info().frameTimes, info.frameTimes);
-    EXPECT_EQ(back->info().fieldName, "strain energy");
-    EXPECT_EQ(back->info().fieldUnit, "J/m^3");
+    EXPECT_EQ(back->info().fields[0].name, "strain energy");
+    EXPECT_EQ(back->info().fields[0].unit, "J/m^3");
     EXPECT_EQ(back->info().types[1].name, "");
     EXPECT_EQ(back->info().types[1].windowLength, t.windowLength);
     for (size_t k = 0; k < 3; ++k)

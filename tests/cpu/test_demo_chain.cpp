@@ -55,8 +55,8 @@ TEST(DemoChain, PlateCountAndLacing) {
     ASSERT_EQ(info.types.size(), 2u);
     EXPECT_DOUBLE_EQ(info.types[0].pitch, 0.0087);
     EXPECT_DOUBLE_EQ(info.types[1].pitch, 0.0095);
-    EXPECT_EQ(info.fieldName, "stress");
-    EXPECT_EQ(info.fieldUnit, "MPa");
+    EXPECT_EQ(info.fields[0].name, "stress");
+    EXPECT_EQ(info.fields[0].unit, "MPa");
 
     std::vector<std::set<int>> slots(links);
     for (size_t i = 0; i < info.plateCount(); ++i) {

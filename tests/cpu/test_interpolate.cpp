@@ -19,7 +19,7 @@ struct Counting : FrameSource {
     std::vector<size_t> reads;
     explicit Counting(MemorySource m) : inner(std::move(m)), reads(inner.info().frameCount()) {}
     const ChainInfo& info() const override { return inner.info(); }
-    void readFrame(size_t k, std::vector<StripState>& out) override {
+    void readPlates(size_t k, size_t, std::vector<StripState>& out) override {
         ++reads.at(k);
         inner.readFrame(k, out);
     }
@@ -191,7 +191,7 @@ TEST(StatesAtTime, AFailedReadLeavesNoStaleFrame) {
         MemorySource inner = chain(3, {0, 1, 2}, 5);
         bool fail = true;
         const ChainInfo& info() const override { return inner.info(); }
-        void readFrame(size_t k, std::vector<StripState>& out) override {
+        void readPlates(size_t k, size_t, std::vector<StripState>& out) override {
             if (fail && k == 1) throw std::runtime_error("read error");
             inner.readFrame(k, out);
         }

@@ -152,7 +152,7 @@ TEST(ResultsFile, SmallFileLayoutIsAsDocumented) {
     std::memcpy(&pitch, &s.bytes[s.type1Pitch], 8);
     EXPECT_EQ(pitch, 0.0081);
     EXPECT_EQ(s.bytes.substr(s.fieldName + 4, 6), "stress");
-    EXPECT_EQ(f->info().fieldUnit, "MPa");
+    EXPECT_EQ(f->info().fields[0].unit, "MPa");
 }
 
 TEST(ResultsFile, RoundTripKeepsAStrainOf1e4ToOnePercentAtChainPositions) {
@@ -183,7 +183,7 @@ TEST(ResultsFile, RoundTripKeepsAStrainOf1e4ToOnePercentAtChainPositions) {
     }
     EXPECT_EQ(b.plateType, a.plateType);
     EXPECT_EQ(b.frameTimes, a.frameTimes);
-    EXPECT_EQ(b.fieldName, a.fieldName);
+    EXPECT_EQ(b.fields[0].name, a.fields[0].name);
 
     std::vector<StripState> in, out;
     double worst = 0;
@@ -247,7 +247,7 @@ TEST(ResultsFile, AFailedWriteLeavesNoFileAndKeepsTheOldOne) {
     struct Failing : FrameSource {
         MemorySource inner = randomChain(5, 6, 3);
         const ChainInfo& info() const override { return inner.info(); }
-        void readFrame(size_t k, std::vector<StripState>& out) override {
+        void readPlates(size_t k, size_t, std::vector<StripState>& out) override {
             if (k == 3) throw FormatError("in.csv: line 40: broken");
             inner.readFrame(k, out);
         }
