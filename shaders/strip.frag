@@ -2,7 +2,9 @@
 // Lit strip surface: Blinn-Phong, two-sided, light in eye space; optional field colour map
 // (a 256 x 1 texture, range set by the caller); translucent when u_color.a < 1.
 //
-// Prepended at run time: FIELD_COLORS (colour by v_fieldTexcoord.x through u_colorMap).
+// Prepended at run time: FIELD_COLORS (colour by v_fieldTexcoord.x through u_colorMap);
+// CLIP_PLANE (a cut-away: fragments on the negative side of u_clipPlane, in eye space, are
+// dropped; the rigid renderer cuts pulleys in half with it).
 
 #ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
@@ -22,8 +24,14 @@ varying vec3 v_eyePosition;
 varying vec3 v_eyeNormal;
 varying vec3 v_fieldTexcoord;
 varying float v_pickId;
+#ifdef CLIP_PLANE
+uniform vec4 u_clipPlane;    // xyz: unit normal, w: offset; kept where dot(n, p) + w >= 0
+#endif
 
 void main() {
+#ifdef CLIP_PLANE
+    if (dot(u_clipPlane.xyz, v_eyePosition) + u_clipPlane.w < 0.0) discard;
+#endif
     vec3 N = normalize(v_eyeNormal);
     if (!gl_FrontFacing) N = -N;   // two-sided: back faces of thin plates and cut views
     vec3 V = normalize(-v_eyePosition);

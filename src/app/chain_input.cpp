@@ -66,6 +66,9 @@ void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a) {
     addSettingOption(cmd, a, "--range-min", "min", "With --range fixed");
     addSettingOption(cmd, a, "--range-max", "max", "With --range fixed");
     addSettingOption(cmd, a, "--colormap", "map", "viridis | coolwarm");
+    addSettingOption(cmd, a, "--field,--color-by", "colorby", "The field the colours show, by name (default the first)");
+    settingFlag(cmd, a, "--no-pins", "pins", "0", "Leave out the rocker pins (and other rigid bodies but pulleys)");
+    addSettingOption(cmd, a, "--pulleys", "pulleys", "off | translucent | opaque | cut (default: cut in half)");
     addSettingOption(cmd, a, "--view", "view", "iso | top | front | side");
     addSettingOption(cmd, a, "--focus", "focus", "Frame the camera on plates FIRST:LAST (a close-up)");
 }

@@ -47,8 +47,8 @@ void printReport(const RenderArgs& a, const RenderReport& r, const Image& image)
     if (!a.verbose) return;
     std::cerr << "context: " << r.context << "\n"
               << "batching: " << r.batching << "\n"
-              << "deform: " << a.deform << ", strips drawn: " << r.stats.strips << " (" << r.stats.culled
-              << " outside the view), draw calls: " << r.stats.drawCalls
+              << "deform: " << a.deform << ", strips drawn: " << r.stats.strips << ", bodies drawn: " << r.stats.bodies
+              << " (" << r.stats.culled << " outside the view), draw calls: " << r.stats.drawCalls
               << ", vertices: " << r.stats.vertices << ", bytes sent: " << r.stats.bytesUploaded << "\n"
               << "wrote " << printable(a.output) << " (" << image.width << "x" << image.height << ")\n";
 }
@@ -87,7 +87,8 @@ int renderChain(const RenderArgs& a) {
     const ChainInfo& info = source->info();
     const double time = chainTime(info, a.chain, settings);
     FrameCache cache;
-    ChainFrame frame = chainFrame(*source, name, time, view, cache, plateMeshes(info, view.tessellation));
+    const std::vector<Mesh> bodies = bodyMeshes(info);
+    ChainFrame frame = chainFrame(*source, name, time, view, cache, plateMeshes(info, view.tessellation), nullptr, &bodies);
     applyViewCamera(frame.scene, settings);
     checkDrawnVertices(frame.scene);
     for (const std::string& w : frame.warnings) std::cerr << "stripview render: warning: " << w << "\n";

@@ -16,9 +16,12 @@ Image renderSceneOffscreen(const Scene& scene, const RenderSettings& settings, R
     ro.frustumCulling = settings.frustumCulling;
     StripRenderer renderer(caps, ro);
     for (const SceneMesh& m : scene.meshes) renderer.addMesh(m.mesh, m.l);
+    BodyRenderer bodies(caps, ro);
+    for (const Mesh& m : scene.bodies.meshes) bodies.addMesh(m);
     RenderTarget target(caps, scene.width, scene.height, settings.samples);
     target.bind();
-    const DrawStats stats = drawScene(renderer, scene, sceneCamera(scene), settings.path);
+    const DrawStats stats =
+        drawScene(renderer, scene, sceneCamera(scene), settings.path, SceneClear::Background, &bodies);
     Image image = target.readPixels();
     if (report) {
         report->context = caps.version + " / " + caps.renderer;

@@ -43,8 +43,9 @@ enum class BodyKind : uint32_t {
                  // -length/2 <= z <= length/2
     Sheave = 2,  // a pulley sheave, axis along z: a conical working face facing +z from
                  // innerRadius (at z = 0) to outerRadius, receding by tan(coneHalfAngle) per
-                 // metre of radius (the V of the groove opens outward), a flat back, and a hub
-                 // (a cylinder of hubRadius from z = 0 to z = -hubLength) on the axis
+                 // metre of radius (the V of the groove opens outward), a rim and a flat back
+                 // (chain/body_mesh.hpp), and a hub: the shaft, a cylinder of hubRadius from
+                 // z = 0 to z = +hubLength, across the groove
     Mesh = 3,    // any rigid part: a triangle mesh given inline (counter-clockwise outside)
 };
 

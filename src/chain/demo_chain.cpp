@@ -20,8 +20,41 @@ constexpr int kMinLinks = 50;
 constexpr int kMaxLinks = 20000;
 constexpr int kMaxAcross = 64;
 constexpr int kMaxFrames = 1000000;
-constexpr double kMaxStrain = 1e-3;         // the model is linear-elastic, small strain
+constexpr double kMaxStrain = 4e-3;         // linear-elastic: below the yield of plate steel (~1500 MPa)
 constexpr double kMinRadiusPitches = 2;     // smaller radii make a polygon, not a wrap
+constexpr double kConeHalfAngle = 11 * kPi / 180;  // of the pulley sheaves
+constexpr double kPinThickness = 0.8e-3, kPinHeight = 2.8e-3;  // m, each pin of a pair
+constexpr double kPinOverhang = 1e-3;       // m beyond the outermost plates, each side
+
+// A rocker pin's cross-section in its frame (x along the chain, y across, from the joint at
+// x = 0 back to x = kPinThickness): the rolling face a flat arc bulging to x = 0, the back
+// corners rounded.
+std::vector<glm::dvec2> rockerPinOutline() {
+    std::vector<glm::dvec2> o;
+    const double h = 0.5 * kPinHeight, t = kPinThickness, r = 0.3e-3, bulge = 0.12e-3;
+    constexpr int kFace = 10, kCorner = 4;
+    for (int i = 0; i <= kFace; ++i) {  // rolling face, from the bottom to the top
+        const double y = -h + kPinHeight * i / kFace;
+        o.emplace_back(bulge * (y / h) * (y / h), y);
+    }
+    for (int i = 0; i <= kCorner; ++i) {  // top back corner
+        const double a = 0.5 * kPi * i / kCorner;
+        o.emplace_back(t - r + r * std::sin(a), h - r + r * std::cos(a));
+    }
+    for (int i = 0; i <= kCorner; ++i) {  // bottom back corner
+        const double a = 0.5 * kPi * i / kCorner;
+        o.emplace_back(t - r + r * std::cos(a), -h + r - r * std::sin(a));
+    }
+    std::reverse(o.begin(), o.end());  // counter-clockwise
+    return o;
+}
+
+// The turn taking the body frame's z to the pulley axis (z), its x to angle `turn`, and for
+// the moving sheave (facing -z) z to -z.
+glm::dquat sheaveOrientation(double turn, bool facingMinusZ) {
+    const glm::dquat spin = glm::angleAxis(turn, glm::dvec3(0, 0, 1));
+    return facingMinusZ ? spin * glm::angleAxis(kPi, glm::dvec3(1, 0, 0)) : spin;
+}
 
 [[noreturn]] void fail(const std::string& name, const std::string& why) {
     throw std::invalid_argument(name + ": " + why);
@@ -371,7 +404,8 @@ DemoChain::DemoChain(const DemoParams& params) : params_(params) {
         }
     for (int f = 0; f < params_.frames; ++f)
         info_.frameTimes.push_back(params_.duration * f / params_.frames);
-    info_.fields = {FieldInfo{"stress", "MPa"}};
+    info_.fields = {FieldInfo{"stress", "MPa"}, FieldInfo{"stress_minus_z", "MPa"}, FieldInfo{"tension", "N"}};
+    pinLength_ = 2 * (zMax + 0.5 * shortPlate.thickness + kPinOverhang);
 
     // Radii: R2 = ratio R1 and the loaded chain closes at t = 0. The smooth belt length
     // (bisection) gives the starting point; the polygon (chords) is a little shorter.
@@ -403,6 +437,37 @@ DemoChain::DemoChain(const DemoParams& params) : params_(params) {
     drivenRadius_ = ratio * r1;
     centreDistance_ = C;
     nominal_ = makePath(C, driverRadius_, drivenRadius_).g;
+    addBodyTypes();
+}
+
+void DemoChain::addBodyTypes() {
+    if (params_.pulleys) {
+        const double rMin = std::min(driverRadius_, drivenRadius_), rMax = std::max(driverRadius_, drivenRadius_);
+        for (double R : {driverRadius_, drivenRadius_}) {
+            BodyType t;
+            t.name = R == driverRadius_ ? "driver sheave" : "driven sheave";
+            t.kind = BodyKind::Sheave;
+            t.coneHalfAngle = kConeHalfAngle;
+            t.innerRadius = 0.55 * rMin;
+            t.outerRadius = rMax + 0.6 * info_.types[0].height;
+            t.hubRadius = 0.8 * t.innerRadius;
+            // The shaft crosses the groove to the other sheave: the groove's width at innerRadius.
+            t.hubLength = std::max(0.0, pinLength_ - 2 * (R - t.innerRadius) * std::tan(kConeHalfAngle));
+            const uint32_t type = uint32_t(info_.bodyTypes.size());
+            info_.bodyTypes.push_back(t);
+            info_.bodyType.insert(info_.bodyType.end(), {type, type});  // fixed and moving sheave
+        }
+    }
+    if (params_.pins) {
+        BodyType pin;
+        pin.name = "rocker pin";
+        pin.kind = BodyKind::Pin;
+        pin.outline = rockerPinOutline();
+        pin.length = pinLength_;
+        pinType_ = uint32_t(info_.bodyTypes.size());
+        info_.bodyTypes.push_back(pin);
+        info_.bodyType.insert(info_.bodyType.end(), 2 * size_t(params_.links), pinType_);
+    }
 }
 
 DemoPose DemoChain::poseAt(double time) const {
@@ -423,7 +488,10 @@ DemoPose DemoChain::poseAt(double time) const {
     return pose;
 }
 
-void DemoChain::statesFromPose(const DemoPose& pose, std::vector<StripState>& out) const {
+void DemoChain::statesFromPose(const DemoPose& pose, std::vector<StripState>& out, size_t field) const {
+    if (field >= info_.fieldCount())
+        throw std::out_of_range("demo chain: field " + std::to_string(field) + " of " +
+                                std::to_string(info_.fieldCount()));
     const size_t links = pose.pins.size(), across = size_t(params_.platesAcross);
     const double thickness = info_.types[0].thickness;
     out.resize(links * across);
@@ -443,8 +511,14 @@ void DemoChain::statesFromPose(const DemoPose& pose, std::vector<StripState>& ou
             s.phi1 = b.tilt;
             s.du0 = (a.lateralSlope - chordSlope) * widthFactor_[i];
             s.du1 = (b.lateralSlope - chordSlope) * widthFactor_[i];
-            // +z face: sigma = E (strain - (t/2) u''), u'' = (du0 H1'' + du1 H3'') / L.
-            const double c = kYoungMPa * thickness / (2 * glm::length(s.B - s.A));
+            if (field == 2) {  // tension, N
+                s.f0 = s.f1 = kYoung * netArea_[k] * pose.strain[k];
+                s.g0 = s.g1 = 0;
+                continue;
+            }
+            // +z face: sigma = E (strain - (t/2) u''), u'' = (du0 H1'' + du1 H3'') / L; the
+            // -z face (field 1) has the bending term's opposite sign.
+            const double c = (field == 1 ? -1 : 1) * kYoungMPa * thickness / (2 * glm::length(s.B - s.A));
             s.f0 = strainStress + c * (4 * s.du0 + 2 * s.du1);
             s.f1 = strainStress - c * (2 * s.du0 + 4 * s.du1);
             s.g0 = s.g1 = s.f1 - s.f0;
@@ -452,18 +526,61 @@ void DemoChain::statesFromPose(const DemoPose& pose, std::vector<StripState>& ou
     }
 }
 
-void DemoChain::statesAt(double time, std::vector<StripState>& out) const {
-    statesFromPose(poseAt(time), out);
+void DemoChain::statesAt(double time, std::vector<StripState>& out, size_t field) const {
+    statesFromPose(poseAt(time), out, field);
+}
+
+void DemoChain::bodiesFromPose(const DemoPose& pose, std::vector<BodyPose>& out) const {
+    out.clear();
+    out.reserve(info_.bodyCount());
+    if (params_.pulleys) {
+        const DemoGeometry& g = pose.geometry;
+        const double travel = params_.speed * pose.time;  // along the pitch line
+        const glm::dvec2 centres[2] = {g.driverCentre, g.drivenCentre};
+        const double radii[2] = {driverRadius_, drivenRadius_}, planes[2] = {0, params_.misalignment};
+        for (int p = 0; p < 2; ++p) {
+            const BodyType& t = info_.bodyTypes[info_.bodyType[out.size()]];
+            // The face at the running radius is at half the pins' length from the groove plane.
+            const double offset = 0.5 * pinLength_ - (radii[p] - t.innerRadius) * std::tan(kConeHalfAngle);
+            const double turn = travel / radii[p];  // both turn counter-clockwise with the chain
+            for (int side = 0; side < 2; ++side) {
+                BodyPose b;
+                b.position = glm::dvec3(centres[p], planes[p] + (side == 0 ? -offset : offset));
+                b.orientation = sheaveOrientation(turn, side == 1);
+                out.push_back(b);
+            }
+        }
+    }
+    if (!params_.pins) return;
+    const size_t links = pose.pins.size();
+    for (size_t k = 0; k < links; ++k) {
+        const DemoPin& pin = pose.pins[k];
+        const glm::dvec3 d = pose.pins[(k + 1) % links].position - pose.pins[(k + links - 1) % links].position;
+        const double along = std::atan2(d.y, d.x);  // the chain's direction at the joint
+        const glm::dquat frame = glm::angleAxis(along, glm::dvec3(0, 0, 1)) * glm::angleAxis(pin.tilt, glm::dvec3(1, 0, 0));
+        for (int side = 0; side < 2; ++side) {  // the pair back to back across the joint
+            BodyPose b;
+            b.position = pin.position;
+            b.orientation = side == 0 ? frame : frame * glm::angleAxis(kPi, glm::dvec3(0, 1, 0));
+            out.push_back(b);
+        }
+    }
+}
+
+void DemoChain::bodiesAt(double time, std::vector<BodyPose>& out) const { bodiesFromPose(poseAt(time), out); }
+
+void DemoChain::readBodies(size_t frame, std::vector<BodyPose>& out) {
+    if (frame >= info_.frameCount())
+        throw std::out_of_range("demo chain: frame " + std::to_string(frame) + " of " +
+                                std::to_string(info_.frameCount()));
+    bodiesAt(info_.frameTimes[frame], out);
 }
 
 void DemoChain::readPlates(size_t frame, size_t field, std::vector<StripState>& out) {
     if (frame >= info_.frameCount())
         throw std::out_of_range("demo chain: frame " + std::to_string(frame) + " of " +
                                 std::to_string(info_.frameCount()));
-    if (field >= info_.fieldCount())
-        throw std::out_of_range(std::string("demo chain") + ": field " + std::to_string(field) + " of " +
-                                std::to_string(info_.fieldCount()));
-    statesAt(info_.frameTimes[frame], out);
+    statesAt(info_.frameTimes[frame], out, field);
 }
 
 }  // namespace stripview

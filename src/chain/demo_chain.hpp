@@ -45,9 +45,17 @@
 //   pinTilt in the wraps (sin^2 over the wrap, opposite signs on the two pulleys), plus a
 //   fixed per-pin scatter. phi0, phi1 are the tilts of the plate's two pins. The contact
 //   points are placed on the untilted pin (the tilt moves them by at most z * tilt ~ 15 um).
-// * Field: the axial stress on the plate's +z face, sigma(p) = E (strain - (t/2) u''), with
-//   u'' from the Hermite bending (linear in p), so f0, f1 are its end values and
-//   g0 = g1 = f1 - f0.
+// * Fields: `stress`, the axial stress on the plate's +z face, sigma(p) = E (strain -
+//   (t/2) u''), with u'' from the Hermite bending (linear in p), so f0, f1 are its end values
+//   and g0 = g1 = f1 - f0; `stress_minus_z`, the same on the -z face (E (strain + (t/2) u''));
+//   `tension`, the plate's axial force E A strain in N (constant along it).
+// * Rigid bodies (pins, pulleys; each can be left out). Sheaves first: the driver's fixed and
+//   moving sheave, then the driven's; a cone of 11 degrees each, placed so that the groove is
+//   the pins' length wide at the pulley's running radius (the moving sheave's axial position
+//   is what sets a CVT's ratio) and turning at speed / radius. Then per joint k (pin k) a
+//   rocker pin pair: two D-shaped pins, 0.8 mm x 2.8 mm, 2 mm longer than the chain is wide,
+//   back to back across the joint, their axes along z tilted by the pin's tilt, x along the
+//   chain at the joint.
 #pragma once
 
 #include <cstdint>
@@ -69,9 +77,10 @@ struct DemoParams {
     double centreDistance = 0;  // m between the pulley axes; 0: a quarter of the chain length
     double speed = 0.2;         // m/s along the pitch line, 0..100: slow motion (a real chain
                                 // runs at 5..30 m/s, several pitches per frame)
-    double tightTension = 200;  // N per plate in the tight span (chain tension / platesAcross:
-                                // the transmitted torque scales with the chain width)
-    double slackTension = 30;   // N per plate in the slack span, 0 < slack <= tight (1 - ripple)
+    double tightTension = 1500; // N per plate in the tight span (chain tension / platesAcross:
+                                // the transmitted torque scales with the chain width); 1500 N
+                                // is ~360 MPa on the net section, a working chain's load
+    double slackTension = 150;  // N per plate in the slack span, 0 < slack <= tight (1 - ripple)
     double torqueRipple = 0.1;  // relative amplitude of the tight tension's ripple, 0..0.5
     double rippleFrequency = 1.5;  // Hz, >= 0
     double misalignment = 1.5e-3;  // m: the driven groove plane's z offset, |.| <= 5 mm (a CVT's
@@ -81,6 +90,8 @@ struct DemoParams {
     uint64_t seed = 1;             // of the pitch sequence and the pin scatter
     bool mixedPitch = true;        // mix 9.5 mm links into the 8.7 mm ones
     double longFraction = 0.4;     // share of 9.5 mm links when mixedPitch, 0..1
+    bool pins = true;              // rigid bodies: a rocker pin pair in every joint
+    bool pulleys = true;           // rigid bodies: the fixed and moving sheave of both pulleys
 };
 
 // Throws std::invalid_argument whose message starts with the parameter's name ("ratio: ...")
@@ -128,12 +139,14 @@ public:
     explicit DemoChain(const DemoParams& params);
 
     const ChainInfo& info() const override { return info_; }
-    void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override;
-
-    // The states at any finite time (throws std::invalid_argument otherwise).
-    void statesAt(double time, std::vector<StripState>& out) const;
+    // The states at any finite time (throws std::invalid_argument otherwise), field number
+    // `field` of info().fields in f0 g0 f1 g1.
+    void statesAt(double time, std::vector<StripState>& out, size_t field = 0) const;
     DemoPose poseAt(double time) const;
-    void statesFromPose(const DemoPose& pose, std::vector<StripState>& out) const;
+    void statesFromPose(const DemoPose& pose, std::vector<StripState>& out, size_t field = 0) const;
+    // The rigid bodies (info().bodyType order) at a time or pose.
+    void bodiesAt(double time, std::vector<BodyPose>& out) const;
+    void bodiesFromPose(const DemoPose& pose, std::vector<BodyPose>& out) const;
 
     const DemoParams& params() const { return params_; }  // links resolved from plates
     int links() const { return params_.links; }
@@ -145,7 +158,12 @@ public:
     int plateSlot(size_t plate) const { return slot_[plate]; }
     double plateZ(size_t plate) const { return z_[plate]; }
 
+protected:
+    void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override;
+    void readBodies(size_t frame, std::vector<BodyPose>& out) override;
+
 private:
+    void addBodyTypes();
     DemoParams params_;
     ChainInfo info_;
     std::vector<double> pitch_, netArea_;  // per link
@@ -155,6 +173,8 @@ private:
     double driverRadius_ = 0, drivenRadius_ = 0, centreDistance_ = 0;
     DemoGeometry nominal_;
     double chainLength_ = 0;
+    double pinLength_ = 0;        // m, along z
+    uint32_t pinType_ = 0;        // index into info_.bodyTypes
 };
 
 }  // namespace stripview

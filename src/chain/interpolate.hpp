@@ -2,6 +2,9 @@
 //
 //   FrameCache cache;                                   // one per source, kept by the caller
 //   statesAtTime(source, t, states, cache);             // t anywhere; clamped to the frames
+//   statesAtTime(source, t, states, cache, 2);          // the same with field 2
+//   BodyCache bodies;
+//   bodiesAtTime(source, t, poses, bodies);             // pins, sheaves: rigid poses at t
 //
 // Linear in time. Frames of a chain simulation are dense (a plate moves a small part of its
 // pitch between frames) and twist and bending are small (1e-4), so a higher-order curve
@@ -34,21 +37,33 @@ namespace stripview {
 StripState lerp(const StripState& a, const StripState& b, double t);
 
 // The two frames last read, so continuous playback reads each frame once. Bound to the
-// first source it is used with and reset by statesAtTime when used with another; reset it
-// (cache = {}) yourself when a new source may reuse the old one's address.
-struct FrameCache {
+// first source (and field) it is used with and reset by statesAtTime when used with another;
+// reset it (cache = {}) yourself when a new source may reuse the old one's address.
+template <class T>
+struct TwoFrameCache {
     static constexpr size_t kNone = std::numeric_limits<size_t>::max();
     const FrameSource* source = nullptr;
+    size_t field = 0;  // plates: the field read into f0 g0 f1 g1
     size_t frame[2] = {kNone, kNone};
-    std::vector<StripState> states[2];
-    size_t reads = 0;  // readFrame calls made so far
+    std::vector<T> states[2];
+    size_t reads = 0;  // frame reads made so far
 };
+using FrameCache = TwoFrameCache<StripState>;
+using BodyCache = TwoFrameCache<BodyPose>;
 
-// The states at `time` (seconds): frame k exactly at its time, lerp between the two frames
-// that bracket it, the first or last frame before or after the range. Throws
-// std::invalid_argument for a NaN time or a source without frames.
-void statesAtTime(FrameSource& source, double time, std::vector<StripState>& out, FrameCache& cache);
+// The states at `time` (seconds), field number `field` in f0 g0 f1 g1: frame k exactly at its
+// time, lerp between the two frames that bracket it, the first or last frame before or after
+// the range. Throws std::invalid_argument for a NaN time or a source without frames.
+void statesAtTime(FrameSource& source, double time, std::vector<StripState>& out, FrameCache& cache,
+                  size_t field = 0);
 // The same without a cache: reads one or two frames per call.
-void statesAtTime(FrameSource& source, double time, std::vector<StripState>& out);
+void statesAtTime(FrameSource& source, double time, std::vector<StripState>& out, size_t field = 0);
+
+// A rigid body between two frames: position and field linearly, orientation by spherical
+// interpolation along the shorter arc (q and -q are the same turn). t = 0, 1 give a, b exactly.
+BodyPose lerp(const BodyPose& a, const BodyPose& b, double t);
+
+// The rigid bodies' poses at `time`, as statesAtTime (nothing for a chain without bodies).
+void bodiesAtTime(FrameSource& source, double time, std::vector<BodyPose>& out, BodyCache& cache);
 
 }  // namespace stripview

@@ -20,4 +20,19 @@ void packStrip(const StripFrame<double>& f, const glm::dvec3& origin, uint32_t p
     std::copy(std::begin(rows), std::end(rows), out);
 }
 
+int bodiesPerBatch(int maxVertexUniformVectors, int cap) {
+    return std::clamp((maxVertexUniformVectors - kGlobalBodyUniformRows) / kRowsPerBody, 1, cap);
+}
+
+void packBody(const BodyPose& pose, const glm::dvec3& origin, uint32_t pickId, float* out) {
+    const glm::dvec3 p = pose.position - origin;
+    const glm::dquat& q = pose.orientation;
+    const float rows[kFloatsPerBody] = {
+        float(p.x), float(p.y), float(p.z), float(pose.field),
+        float(q.x), float(q.y), float(q.z), float(q.w),
+        float(pickId), 0.0f, 0.0f, 0.0f,
+    };
+    std::copy(std::begin(rows), std::end(rows), out);
+}
+
 }  // namespace stripview

@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "chain/chain.hpp"
 #include "core/strip.hpp"
 
 namespace stripview {
@@ -27,5 +28,15 @@ int stripsPerBatch(int maxVertexUniformVectors, int cap = 1024);
 // double, before the cast) so float keeps its precision for chains far from the origin;
 // pickId is the plate index + 1 (0 means none).
 void packStrip(const StripFrame<double>& f, const glm::dvec3& origin, uint32_t pickId, float* out);
+
+// The rigid bodies' layout (shaders/body.vert): 3 rows per body, u_modelView and u_projection.
+constexpr int kRowsPerBody = 3;
+constexpr int kGlobalBodyUniformRows = 8;
+constexpr int kFloatsPerBody = kRowsPerBody * 4;
+int bodiesPerBatch(int maxVertexUniformVectors, int cap = 1024);
+
+// Writes the 12 floats of one body: position relative to `origin` (in double, then cast), its
+// field, the orientation (x, y, z, w) and the pick id.
+void packBody(const BodyPose& pose, const glm::dvec3& origin, uint32_t pickId, float* out);
 
 }  // namespace stripview

@@ -144,7 +144,8 @@ struct DrawStats {
     size_t strips = 0;
     size_t vertices = 0;        // vertices processed by the vertex stage
     size_t bytesUploaded = 0;   // uniform + buffer bytes sent to GL by this draw
-    size_t culled = 0;          // strips left out as wholly outside the view
+    size_t culled = 0;          // strips (or bodies) left out as wholly outside the view
+    size_t bodies = 0;          // rigid bodies drawn (render/body_renderer.hpp)
     // Wall time (steady_clock) of the renderer's own CPU work inside the draw, GL calls
     // excluded: grouping by mesh, zoom + chord frame + packing on the GPU path; grouping,
     // zoom and every vertex's deformation on the CPU path. For `stripview bench`.
@@ -155,6 +156,7 @@ struct DrawStats {
         vertices += o.vertices;
         bytesUploaded += o.bytesUploaded;
         culled += o.culled;
+        bodies += o.bodies;
         cpuSeconds += o.cpuSeconds;
     }
 };

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "chain/body_mesh.hpp"
 #include "chain/plate_mesh.hpp"
+#include "io/text.hpp"
 #include "viewer/draw_scene.hpp"
 #include "viewer/playback.hpp"
 #include "chain/results_file.hpp"
@@ -20,11 +22,11 @@ FieldRange frameFieldRange(const std::vector<StripState>& states) {
     return r;
 }
 
-FieldRange sourceFieldRange(FrameSource& source) {
+FieldRange sourceFieldRange(FrameSource& source, size_t field) {
     FieldRange r;
     std::vector<StripState> states;
     for (size_t k = 0; k < source.info().frameCount(); ++k) {
-        source.readFrame(k, states);
+        source.readFrame(k, states, field);
         const FieldRange f = frameFieldRange(states);
         if (!f.empty()) {
             r.add(f.min);
@@ -64,6 +66,23 @@ void viewDirection(const std::string& view, glm::dvec3& direction, glm::dvec3& u
     else if (view == "front") direction = {0, -1, 0.02};
     else if (view == "side") direction = {1, 0, 0.02};
     else throw InputError("view: expected one of iso|top|front|side");
+}
+
+size_t colorField(const ChainInfo& info, const ChainView& view) {
+    if (view.colorBy.empty()) return 0;
+    const std::string name = view.colorBy.rfind("field:", 0) == 0 ? view.colorBy.substr(6) : view.colorBy;
+    const size_t i = info.fieldIndex(name);
+    if (i < info.fieldCount()) return i;
+    std::string names;
+    for (const FieldInfo& f : info.fields) names += (names.empty() ? "" : ", ") + printable(f.name, 40);
+    throw InputError("color-by: no field '" + printable(name, 40) + "' (fields: " + names + ")");
+}
+
+std::vector<Mesh> bodyMeshes(const ChainInfo& info) {
+    std::vector<Mesh> meshes;
+    meshes.reserve(info.bodyTypes.size());
+    for (const BodyType& t : info.bodyTypes) meshes.push_back(makeBodyMesh(t));
+    return meshes;
 }
 
 std::vector<SceneMesh> plateMeshes(const ChainInfo& info, const std::string& tessellation) {
@@ -121,12 +140,12 @@ void addLayers(Scene& s, const ChainView& view, double zoom) {
 
 // What the colours map: never empty, never zero wide (a constant field).
 FieldRange colourRange(FrameSource& source, const std::vector<StripState>& states, const ChainView& view,
-                       const FieldRange* globalRange) {
+                       const FieldRange* globalRange, size_t field) {
     FieldRange r;
     switch (view.range) {
         case RangeMode::Fixed: r.min = view.fixedMin; r.max = view.fixedMax; break;
         case RangeMode::Frame: r = frameFieldRange(states); break;
-        case RangeMode::Global: r = globalRange ? *globalRange : sourceFieldRange(source); break;
+        case RangeMode::Global: r = globalRange ? *globalRange : sourceFieldRange(source, field); break;
     }
     if (r.empty()) r = {0, 1};
     if (r.max <= r.min) r.max = r.min + 1;
@@ -145,11 +164,44 @@ void chooseCamera(Scene& s, const ChainView& view) {
         throw InputError("focus: plates " + std::to_string(first) + ".." + std::to_string(end - 1) +
                          " past the last plate " + std::to_string(s.strips.states.size() - 1));
     Scene part = s;
+    part.bodies = SceneBodies{};  // the plates only
     part.strips.states.assign(s.strips.states.begin() + long(first), s.strips.states.begin() + long(end));
     part.strips.meshOfStrip.assign(s.strips.meshOfStrip.begin() + long(first), s.strips.meshOfStrip.begin() + long(end));
     part.strips.visible.assign(s.strips.visible.begin() + long(first), s.strips.visible.begin() + long(end));
     s.camera.camera = fitCamera(sceneBounds(part), s.camera.direction, s.camera.up, 30, double(s.width) / s.height);
     s.camera.fit = false;
+}
+
+// The chain's mid-plane for cut pulleys: through the centroid of the plate midpoints, normal to
+// the loop they run round (the area vector of the polygon through them).
+void chainMidPlane(SceneBodies& b, const std::vector<StripState>& states, const std::vector<uint8_t>& visible) {
+    glm::dvec3 c(0.0), area(0.0);
+    std::vector<glm::dvec3> mids;
+    for (size_t i = 0; i < states.size(); ++i)
+        if (visible.empty() || visible[i]) mids.push_back(0.5 * (states[i].A + states[i].B));
+    if (mids.empty()) return;
+    for (const glm::dvec3& m : mids) c += m / double(mids.size());
+    for (size_t i = 0; i < mids.size(); ++i) area += glm::cross(mids[i] - c, mids[(i + 1) % mids.size()] - c);
+    b.cutCentre = c;
+    if (glm::length(area) > 0) b.cutNormal = glm::normalize(area);
+}
+
+void addBodies(ChainFrame& f, FrameSource& source, const ChainView& view, const std::vector<Mesh>& meshes,
+               BodyCache* cache) {
+    const ChainInfo& info = source.info();
+    if (info.bodyCount() == 0) return;
+    SceneBodies& b = f.scene.bodies;
+    b.meshes = meshes;
+    BodyCache local;
+    bodiesAtTime(source, f.time, b.draw.poses, cache ? *cache : local);
+    b.draw.meshOfBody = info.bodyType;
+    b.draw.firstPickId = uint32_t(info.plateCount());
+    b.isPulley.resize(info.bodyCount());
+    for (size_t i = 0; i < info.bodyCount(); ++i)
+        b.isPulley[i] = info.bodyTypes.at(info.bodyType[i]).kind == BodyKind::Sheave;
+    b.pins = view.pins;
+    b.pulleys = view.pulleys;
+    chainMidPlane(b, f.scene.strips.states, f.scene.strips.visible);
 }
 
 Legend legendOf(const ChainFrame& f, const ChainInfo& info, const ChainView& view) {
@@ -163,7 +215,8 @@ Legend legendOf(const ChainFrame& f, const ChainInfo& info, const ChainView& vie
                   view.kinematics.mode == KinematicsMode::Simplified ? ", simplified" : "");
     l.lines.push_back(line);
     if (view.fieldColors) {
-        l.title = info.fields[0].name + (info.fields[0].unit.empty() ? "" : " [" + info.fields[0].unit + "]");
+        const FieldInfo& field = info.fields.at(colorField(info, view));
+        l.title = field.name + (field.unit.empty() ? "" : " [" + field.unit + "]");
         l.map = view.map;
         l.min = f.fieldRange.min;
         l.max = f.fieldRange.max;
@@ -174,7 +227,8 @@ Legend legendOf(const ChainFrame& f, const ChainInfo& info, const ChainView& vie
 }  // namespace
 
 ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double time, const ChainView& view,
-                      FrameCache& cache, const std::vector<SceneMesh>& meshes, const FieldRange* globalRange) {
+                      FrameCache& cache, const std::vector<SceneMesh>& meshes, const FieldRange* globalRange,
+                      const std::vector<Mesh>* bodies, BodyCache* bodyCache) {
     const ChainInfo& info = source.info();
     ChainFrame f;
     f.time = time;
@@ -182,12 +236,14 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
     s.meshes = meshes;
     s.width = view.width;
     s.height = view.height;
-    statesAtTime(source, time, s.strips.states, cache);
+    const size_t field = colorField(info, view);
+    statesAtTime(source, time, s.strips.states, cache, field);
     s.strips.meshOfStrip = info.plateType;
     skipInvalidPlates(f, info, sourceName);
+    if (bodies) addBodies(f, source, view, *bodies, bodyCache);
     f.zoom = view.autoZoom ? autoZoomFactor(info, s.strips.states, view.autoFraction) : view.zoom;
     addLayers(s, view, f.zoom);
-    f.fieldRange = colourRange(source, s.strips.states, view, globalRange);
+    f.fieldRange = colourRange(source, s.strips.states, view, globalRange, field);
     s.field = {view.map, f.fieldRange.min, f.fieldRange.max};
     chooseCamera(s, view);
     f.legend = legendOf(f, info, view);

@@ -31,7 +31,14 @@ struct ChainView {
     std::string view = "iso";     // iso | top | front | side
     size_t focusFirst = 0, focusCount = 0;  // > 0: the camera frames only these plates
     int width = 1280, height = 720;
+    std::string colorBy;          // what the colours show: "field:NAME" or "NAME"; "" the first field
+    bool pins = true;             // rigid bodies other than pulleys (pins, meshes)
+    PulleyDisplay pulleys = PulleyDisplay::Cut;
 };
+
+// The field number `view.colorBy` names in `info`: 0 when empty; throws InputError
+// "color-by: no field 'X' (fields: stress, tension)" when there is none of that name.
+size_t colorField(const ChainInfo& info, const ChainView& view);
 
 struct FieldRange {
     double min = 1e300, max = -1e300;
@@ -41,8 +48,8 @@ struct FieldRange {
 
 // Over the end values f0, f1 of the valid plates (the Hermite curve between stays close).
 FieldRange frameFieldRange(const std::vector<StripState>& states);
-// Over every frame of the source (reads them all once).
-FieldRange sourceFieldRange(FrameSource& source);
+// Over every frame of the source (reads them all once), field number `field`.
+FieldRange sourceFieldRange(FrameSource& source, size_t field = 0);
 
 // The largest deformation of any plate at zoom 1, as a length: max over plates of the
 // extension |L - l|, the bending deflection (~ l (|du0| + |du1|) / 4) and the twist
@@ -66,10 +73,15 @@ struct ChainFrame {
 
 // Meshes of every plate type at a tessellation preset, built once per source.
 std::vector<SceneMesh> plateMeshes(const ChainInfo& info, const std::string& tessellation);
+// Meshes of every rigid body type (chain/body_mesh.hpp), built once per source.
+std::vector<Mesh> bodyMeshes(const ChainInfo& info);
 
-// `sourceName` leads warnings; `globalRange` (optional) avoids re-reading all frames.
+// `sourceName` leads warnings; `globalRange` (optional) avoids re-reading all frames. With
+// `bodies` (bodyMeshes of the source) the scene has the rigid bodies too, read through
+// `bodyCache` (one of the caller's, as `cache`; without one each call reads its frames).
 ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double time, const ChainView& view,
                       FrameCache& cache, const std::vector<SceneMesh>& meshes,
-                      const FieldRange* globalRange = nullptr);
+                      const FieldRange* globalRange = nullptr, const std::vector<Mesh>* bodies = nullptr,
+                      BodyCache* bodyCache = nullptr);
 
 }  // namespace stripview

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "chain/body_mesh.hpp"
+
 
 namespace stripview {
 
@@ -24,6 +26,17 @@ DrawStats drawHighlight(StripRenderer& renderer, const Scene& scene, const ViewP
     return renderer.draw(one, style, scene.field, view, path);
 }
 
+// The bodies of one group (pulleys or the rest) as they are shown; empty when hidden.
+BodyDraw bodyGroup(const SceneBodies& b, bool pulleys) {
+    BodyDraw d = b.draw;
+    const bool shown = pulleys ? b.pulleys != PulleyDisplay::Off : b.pins;
+    d.visible.assign(d.poses.size(), 0);
+    for (size_t i = 0; i < d.poses.size(); ++i)
+        d.visible[i] = shown && (i < b.isPulley.size() && b.isPulley[i]) == pulleys &&
+                       (b.draw.visible.empty() || b.draw.visible[i]);
+    return d;
+}
+
 void clearToBackground(const glm::vec4& background) {
     GLfloat previous[4] = {0, 0, 0, 0};
     glGetFloatv(GL_COLOR_CLEAR_VALUE, previous);
@@ -34,8 +47,35 @@ void clearToBackground(const glm::vec4& background) {
 
 }  // namespace
 
+BodyStyle bodyStyle(const Scene& scene, bool pulleys, const Camera& camera) {
+    BodyStyle style;
+    if (!pulleys) return style;  // pins: steel, opaque
+    style.color = {0.46f, 0.52f, 0.6f, 1.0f};
+    const SceneBodies& b = scene.bodies;
+    if (b.pulleys == PulleyDisplay::Translucent) style.color.a = 0.3f;
+    if (b.pulleys == PulleyDisplay::Cut) {
+        // Keep the side of the mid-plane away from the eye.
+        glm::dvec3 n = glm::normalize(b.cutNormal);
+        if (glm::dot(n, b.cutCentre - camera.eye) < 0) n = -n;
+        style.clip = true;
+        style.clipPlane = glm::dvec4(n, -glm::dot(n, b.cutCentre));
+    }
+    return style;
+}
+
 Bounds sceneBounds(const Scene& scene) {
     Bounds b;
+    const SceneBodies& bodies = scene.bodies;
+    for (int pulleys = 0; pulleys < 2; ++pulleys) {
+        const BodyDraw d = bodyGroup(bodies, bool(pulleys));
+        for (size_t i = 0; i < d.poses.size(); ++i) {
+            if (!d.visible[i]) continue;
+            const Mesh& m = bodies.meshes.at(d.meshOfBody[i]);
+            const size_t step = std::max<size_t>(1, m.vertexCount() / 256);
+            for (size_t v = 0; v < m.vertexCount(); v += step)
+                b.add(placePoint(d.poses[i], glm::dvec3(m.positions[v])));
+        }
+    }
     for (size_t i = 0; i < scene.strips.states.size(); ++i) {
         // Only what is drawn: a skipped (NaN, Inf or absurd) plate must not stretch the fit.
         if (i < scene.strips.visible.size() && !scene.strips.visible[i]) continue;
@@ -82,19 +122,43 @@ ViewParams sceneView(const Scene& scene, const Camera& camera) {
 }
 
 DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path,
-                    SceneClear clear) {
+                    SceneClear clear, BodyRenderer* bodies) {
     const ViewParams view = sceneView(scene, camera);
     if (clear == SceneClear::Background) clearToBackground(scene.background);
     StripDraw rest = scene.strips;
     for (size_t i = 0; i < rest.states.size(); ++i) rest.states[i] = restState(scene.meshes.at(rest.meshOfStrip[i]).l);
+    BodyDraw groups[2];
+    BodyStyle styles[2];
+    if (bodies)
+        for (int pulleys = 0; pulleys < 2; ++pulleys) {
+            groups[pulleys] = bodyGroup(scene.bodies, bool(pulleys));
+            styles[pulleys] = bodyStyle(scene, bool(pulleys), camera);
+        }
     DrawStats stats;
     // Opaque layers first: translucent ones blend over them without writing depth.
-    for (int translucent = 0; translucent < 2; ++translucent)
+    for (int translucent = 0; translucent < 2; ++translucent) {
         for (const SceneLayer& layer : scene.layers)
             if ((layer.style.color.a < 1.0f) == bool(translucent))
                 stats.add(renderer.draw(layer.rest ? rest : scene.strips, layer.style, scene.field, view, path));
+        for (int g = 0; g < 2 && bodies; ++g)
+            if ((styles[g].color.a < 1.0f) == bool(translucent) && !groups[g].poses.empty())
+                stats.add(bodies->draw(groups[g], styles[g], scene.field, view));
+    }
     if (scene.highlight >= 0) stats.add(drawHighlight(renderer, scene, view, path));
     return stats;
+}
+
+void drawScenePickIds(StripRenderer& renderer, BodyRenderer* bodies, const Scene& scene, const Camera& camera) {
+    const ViewParams view = sceneView(scene, camera);
+    clearToBackground(glm::vec4(0.0f));
+    if (!scene.layers.empty()) renderer.drawPickIds(scene.strips, scene.layers.front().style, view);
+    if (!bodies) return;
+    for (int pulleys = 0; pulleys < 2; ++pulleys) {
+        const BodyStyle style = bodyStyle(scene, bool(pulleys), camera);
+        if (style.color.a < 1.0f) continue;  // see-through: picks what is behind
+        const BodyDraw d = bodyGroup(scene.bodies, bool(pulleys));
+        if (!d.poses.empty()) bodies->drawPickIds(d, style, view);
+    }
 }
 
 }  // namespace stripview

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "render/camera.hpp"
+#include "render/body_renderer.hpp"
 #include "render/strip_renderer.hpp"
 #include "viewer/scene.hpp"
 #include "viewer/settings.hpp"
@@ -41,7 +42,16 @@ enum class SceneClear {
 // (render/strip_renderer.hpp, "In someone else's GL frame"); `clear` is the caller's choice,
 // and a Background clear follows the colour/depth masks and scissor the caller has set, like
 // any glClear. Leaves the GL state as it was (the clear colour too).
+// `bodies` draws scene.bodies (pins with the opaque layers, pulleys per their display, the
+// translucent ones after everything opaque); without one they are left out.
 DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path,
-                    SceneClear clear = SceneClear::Background);
+                    SceneClear clear = SceneClear::Background, BodyRenderer* bodies = nullptr);
+
+// The pick pass of a whole scene into the bound framebuffer (cleared to id 0): plate i as
+// i + 1, body j as plateCount + j + 1, as drawScene shows them.
+void drawScenePickIds(StripRenderer& renderer, BodyRenderer* bodies, const Scene& scene, const Camera& camera);
+
+// The style of the pins or the pulleys of a scene (BodyStyle) for this camera.
+BodyStyle bodyStyle(const Scene& scene, bool pulleys, const Camera& camera);
 
 }  // namespace stripview

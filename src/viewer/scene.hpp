@@ -24,6 +24,7 @@
 #include "chain/mesh.hpp"
 #include "io/json_input.hpp"
 #include "render/camera.hpp"
+#include "render/body_renderer.hpp"
 #include "render/strip_renderer.hpp"
 
 namespace stripview {
@@ -46,9 +47,31 @@ struct SceneLayer {
     bool rest = false;
 };
 
+// How the pulley sheaves are drawn.
+enum class PulleyDisplay {
+    Off,
+    Translucent,  // see-through: the wrapped chain shows
+    Opaque,
+    Cut,          // only the half behind the chain's mid-plane, as the camera sees it, so the
+                  // wrapped chain lies on the far sheaves in full view (the default)
+};
+
+// The rigid bodies of a chain (pins, sheaves, meshes): one mesh per body type, the poses at
+// this time, and how they are shown.
+struct SceneBodies {
+    std::vector<Mesh> meshes;      // per body type (chain/body_mesh.hpp)
+    BodyDraw draw;                 // meshOfBody = the body's type; firstPickId = plate count
+    std::vector<uint8_t> isPulley; // per body: a sheave (drawn per `pulleys`, the rest per `pins`)
+    bool pins = true;
+    PulleyDisplay pulleys = PulleyDisplay::Cut;
+    // The chain's mid-plane (Cut keeps what lies beyond it from the camera).
+    glm::dvec3 cutCentre{0.0}, cutNormal{0.0, 0.0, 1.0};
+};
+
 struct Scene {
     std::vector<SceneMesh> meshes;
     StripDraw strips;
+    SceneBodies bodies;
     std::vector<SceneLayer> layers;
     FieldStyle field;
     CameraSpec camera;

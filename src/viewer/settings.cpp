@@ -17,7 +17,18 @@ namespace {
 
 const std::vector<std::string> kKeys = {"zoom", "fraction", "time", "mode",  "rigid", "overlay", "normal",
                                         "field", "map",     "range", "min",  "max",   "view",    "focus",
-                                        "tess", "speed",   "loop",  "cam",  "pick"};
+                                        "tess", "speed",   "loop",  "cam",  "pick",  "colorby", "pins",
+                                        "pulleys"};
+
+const char* pulleyName(PulleyDisplay p) {
+    switch (p) {
+        case PulleyDisplay::Off: return "off";
+        case PulleyDisplay::Translucent: return "translucent";
+        case PulleyDisplay::Opaque: return "opaque";
+        case PulleyDisplay::Cut: return "cut";
+    }
+    return "cut";
+}
 
 double number(const std::string& key, const std::string& text) {
     char* end = nullptr;
@@ -124,6 +135,17 @@ bool applyViewKey(ChainView& v, const std::string& key, const std::string& value
         parseFocus(v, value);
     } else if (key == "tess") {
         v.tessellation = choice(key, value, {"coarse", "default", "fine"});
+    } else if (key == "colorby") {
+        if (value.size() > 1024 || !isValidUtf8(value) || value.find_first_of("&=\n\r") != std::string::npos)
+            throw InputError("colorby: expected a field name without '&', '=' or line breaks, got '" +
+                             printable(value, 40) + "'");
+        v.colorBy = value;  // checked against the chain's fields when drawn (chain_view.hpp)
+    } else if (key == "pins") {
+        v.pins = flag(key, value);
+    } else if (key == "pulleys") {
+        const std::string p = choice(key, value, {"off", "translucent", "opaque", "cut"});
+        v.pulleys = p == "off" ? PulleyDisplay::Off : p == "translucent" ? PulleyDisplay::Translucent
+                  : p == "opaque" ? PulleyDisplay::Opaque : PulleyDisplay::Cut;
     } else {
         return false;
     }
@@ -246,6 +268,9 @@ std::string formatSettings(const ViewSettings& s) {
     const ChainView defaults;
     if (v.autoFraction != defaults.autoFraction) t += "&fraction=" + exactNumber(v.autoFraction);
     if (v.tessellation != defaults.tessellation) t += "&tess=" + v.tessellation;
+    if (!v.colorBy.empty()) t += "&colorby=" + v.colorBy;
+    if (v.pins != defaults.pins) t += std::string("&pins=") + onOff(v.pins);
+    if (v.pulleys != defaults.pulleys) t += std::string("&pulleys=") + pulleyName(v.pulleys);
     if (v.focusCount > 0)
         t += "&focus=" + std::to_string(v.focusFirst) + ":" + std::to_string(v.focusFirst + v.focusCount - 1);
     if (s.picked >= 0) t += "&pick=" + std::to_string(s.picked);

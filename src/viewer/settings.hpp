@@ -22,6 +22,9 @@
 //   speed     playback, 0 < s <= 100           loop      1 | 0
 //   cam       eye, target, up (9 numbers, and optionally the vertical field of view in degrees)
 //   pick      the picked plate, or -1
+//   colorby   what the colours show: a field's name (or field:NAME); default the first field
+//   pins      1 | 0 (rigid bodies other than pulleys)
+//   pulleys   off | translucent | opaque | cut (the half behind the chain's mid-plane)
 // Booleans also take true/false/on/off. formatSettings writes zoom..loop (and cam when set)
 // always, the rest only when not at their defaults.
 #pragma once

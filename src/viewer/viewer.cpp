@@ -1,5 +1,7 @@
 #include "viewer/viewer.hpp"
 
+#include "chain/body_mesh.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,7 +34,9 @@ struct Viewer::Source {
     std::string name;
     std::function<void(size_t)> prefetch;
     std::vector<SceneMesh> meshes;
+    std::vector<Mesh> bodyMeshes;  // per body type
     FrameCache cache;
+    BodyCache bodyCache;
     size_t scanned = 0;  // frames whose field range is in `range`
     FieldRange range;    // over the frames scanned so far
     bool scanDone() const { return scanned >= frames->info().frameCount(); }
@@ -63,6 +67,7 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
     const ChainInfo& info = frames->info();
     validateChainInfo(info, name);
     s->meshes = plateMeshes(info, settings_.view.tessellation);  // std::invalid_argument for a bad plate
+    s->bodyMeshes = bodyMeshes(info);
     const double wanted = std::isnan(settings_.time) ? info.frameTimes.front() : settings_.time;
     const double t = std::clamp(wanted, info.frameTimes.front(), info.frameTimes.back());
     std::vector<StripState> first;
@@ -72,9 +77,12 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
     s->prefetch = std::move(prefetch);
 
     std::unique_ptr<StripRenderer> renderer = lost_ ? nullptr : makeRenderer(s->meshes);
+    std::unique_ptr<BodyRenderer> bodies = lost_ ? nullptr : makeBodyRenderer(s->bodyMeshes);
     const bool firstSource = !source_;
     source_ = std::move(s);
     renderer_ = std::move(renderer);
+    bodyRenderer_ = std::move(bodies);
+    pickedBody_ = -1;
     settings_.time = t;
     haveFrame_ = false;
     error_.clear();
@@ -94,6 +102,15 @@ std::unique_ptr<StripRenderer> Viewer::makeRenderer(const std::vector<SceneMesh>
     ro.frustumCulling = options_.frustumCulling;
     auto r = std::make_unique<StripRenderer>(caps_, ro);
     for (const SceneMesh& m : meshes) r->addMesh(m.mesh, m.l);
+    return r;
+}
+
+std::unique_ptr<BodyRenderer> Viewer::makeBodyRenderer(const std::vector<Mesh>& meshes) const {
+    RendererOptions ro;
+    ro.forceReplicated = options_.forceReplicated;
+    ro.frustumCulling = options_.frustumCulling;
+    auto r = std::make_unique<BodyRenderer>(caps_, ro);
+    for (const Mesh& m : meshes) r->addMesh(m);
     return r;
 }
 
@@ -129,8 +146,13 @@ void Viewer::adopt(ViewSettings next, const std::vector<std::string>& keys) {
     for (const std::string& key : keys) {
         // What changes the chain's extent moves the near and far planes with it.
         if (key == "zoom" || key == "fraction" || key == "mode" || key == "rigid" || key == "overlay" ||
-            key == "tess")
+            key == "tess" || key == "pins" || key == "pulleys")
             radiusPending_ = true;
+        if (key == "colorby" && source_ && next.view.colorBy != settings_.view.colorBy) {
+            colorField(info(), next.view);  // InputError for a name the chain lacks: nothing changes
+            source_->scanned = 0;           // the global range of the other field
+            source_->range = FieldRange{};
+        }
         if (key == "view" || key == "focus") {  // a preset view or a close-up: fitted
             fitRequested_ = true;
             orbiting_ = false;
@@ -217,7 +239,7 @@ void Viewer::scanStep() {
     std::vector<StripState> states;
     try {
         while (!s.scanDone() && msSince(t0) < kScanSliceMs) {
-            s.frames->readFrame(s.scanned, states);
+            s.frames->readFrame(s.scanned, states, colorField(info(), settings_.view));
             const FieldRange f = frameFieldRange(states);
             if (!f.empty()) {
                 s.range.add(f.min);
@@ -250,7 +272,7 @@ bool Viewer::rebuildFrame(int width, int height) {
     view.height = height;
     try {
         frame_ = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.meshes,
-                            view.range == RangeMode::Global ? &s.range : nullptr);
+                            view.range == RangeMode::Global ? &s.range : nullptr, &s.bodyMeshes, &s.bodyCache);
         haveFrame_ = true;
         waiting_ = false;
     } catch (const PendingRead&) {
@@ -340,7 +362,7 @@ void Viewer::draw(const DrawTarget& target) {
     try {
         glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
         glViewport(0, 0, target.width, target.height);
-        stats_ = drawScene(*renderer_, scene, cam, DeformPath::Gpu);
+        stats_ = drawScene(*renderer_, scene, cam, DeformPath::Gpu, SceneClear::Background, bodyRenderer_.get());
         ++framesDrawn_;
     } catch (const std::exception& e) {
         error_ = e.what();
@@ -358,17 +380,15 @@ int Viewer::pick(int x, int y) {
     scene.width = width_;
     scene.height = height_;
     pickTarget_->bind();
-    glDisable(GL_BLEND);
-    glEnable(GL_DEPTH_TEST);
-    glClearColor(0, 0, 0, 0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    renderer_->drawPickIds(scene.strips, scene.layers.front().style, sceneView(scene, camera()));
+    drawScenePickIds(*renderer_, bodyRenderer_.get(), scene, camera());
     unsigned char px[4] = {0, 0, 0, 0};
     glReadPixels(x, height_ - 1 - y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
     checkGl("pick: read the id");
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     const long id = long(px[0]) + 256L * px[1] + 65536L * px[2];
-    settings_.picked = id > 0 && size_t(id) <= scene.strips.states.size() ? int(id - 1) : -1;
+    const size_t plates = scene.strips.states.size();
+    settings_.picked = id > 0 && size_t(id) <= plates ? int(id - 1) : -1;
+    pickedBody_ = size_t(id) > plates && size_t(id) <= plates + scene.bodies.draw.poses.size() ? int(id - 1 - long(plates)) : -1;
     scene.highlight = settings_.picked;
     dirty_ = true;
     return settings_.picked;
@@ -384,7 +404,7 @@ Image Viewer::screenshot(int width, int height, bool transparent, bool legend) {
     scene.width = width;
     scene.height = height;
     if (transparent) scene.background = {1, 1, 1, 0};
-    drawScene(*renderer_, scene, camera(), DeformPath::Gpu);
+    drawScene(*renderer_, scene, camera(), DeformPath::Gpu, SceneClear::Background, bodyRenderer_.get());
     Image image = target.readPixels();
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     if (legend) drawLegend(image, frame_.legend);
@@ -399,6 +419,7 @@ std::vector<uint8_t> Viewer::screenshotPng(int width, int height, bool transpare
 void Viewer::contextLost() {
     lost_ = true;
     renderer_.reset();  // glDelete* of a lost context do nothing
+    bodyRenderer_.reset();
     pickTarget_.reset();
     for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
     }
@@ -408,7 +429,10 @@ void Viewer::contextRestored(GetProc getProc) {
     for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
     }
     caps_ = detectCaps(getProc, options_.caps);
-    if (source_) renderer_ = makeRenderer(source_->meshes);
+    if (source_) {
+        renderer_ = makeRenderer(source_->meshes);
+        bodyRenderer_ = makeBodyRenderer(source_->bodyMeshes);
+    }
     lost_ = false;
     ++restores_;
     dirty_ = true;
@@ -418,7 +442,7 @@ void Viewer::contextRestored(GetProc getProc) {
 
 namespace {
 
-PickedPlate pickedPlate(const ChainInfo& ci, const StripState& s, int plate) {
+PickedPlate pickedPlate(const ChainInfo& ci, const StripState& s, int plate, size_t field) {
     PickedPlate p;
     const PlateType& type = ci.types.at(ci.plateType.at(size_t(plate)));
     p.plate = plate;
@@ -432,8 +456,8 @@ PickedPlate pickedPlate(const ChainInfo& ci, const StripState& s, int plate) {
     p.du1 = s.du1;
     p.f0 = s.f0;
     p.f1 = s.f1;
-    p.field = ci.fields[0].name;
-    p.unit = ci.fields[0].unit;
+    p.field = ci.fields.at(field).name;
+    p.unit = ci.fields.at(field).unit;
     p.midpoint = (s.A + s.B) * 0.5;
     p.valid = isFinite(s);
     return p;
@@ -486,7 +510,18 @@ ViewerStatus Viewer::status() const {
     if (settings_.view.fieldColors) st.legend = frame_.legend;
     const int p = settings_.picked;
     if (p >= 0 && size_t(p) < frame_.scene.strips.states.size())
-        st.picked = pickedPlate(ci, frame_.scene.strips.states[size_t(p)], p);
+        st.picked = pickedPlate(ci, frame_.scene.strips.states[size_t(p)], p, colorField(ci, settings_.view));
+    st.bodies = ci.bodyCount();
+    if (pickedBody_ >= 0 && size_t(pickedBody_) < ci.bodyCount()) {
+        const BodyType& t = ci.bodyTypes.at(ci.bodyType[size_t(pickedBody_)]);
+        st.pickedBody = pickedBody_;
+        st.pickedBodyType = t.name;
+        st.pickedBodyKind = bodyKindName(t.kind);
+    }
+    const size_t shown = colorField(ci, settings_.view);
+    st.fields.push_back(ci.fields.at(shown).name);
+    for (size_t i = 0; i < ci.fieldCount(); ++i)
+        if (i != shown) st.fields.push_back(ci.fields[i].name);
     return st;
 }
 
@@ -553,7 +588,8 @@ std::string statusJson(const ViewerStatus& s) {
     j["warnings"] = s.warnings;
     j["width"] = s.width;
     j["height"] = s.height;
-    j["stats"] = {{"drawCalls", s.stats.drawCalls}, {"strips", s.stats.strips}, {"culled", s.stats.culled},
+    j["stats"] = {{"drawCalls", s.stats.drawCalls}, {"strips", s.stats.strips}, {"bodies", s.stats.bodies},
+                  {"culled", s.stats.culled},
                   {"vertices", s.stats.vertices},
                   {"ms", s.drawMs}, {"frames", s.framesDrawn}, {"fps", s.framesPerSecond}};
     j["batching"] = s.batching;
@@ -574,6 +610,10 @@ std::string statusJson(const ViewerStatus& s) {
         j["legend"] = nullptr;
     }
     j["picked"] = s.picked ? pickJson(*s.picked, s.time) : json(nullptr);
+    j["bodies"] = s.bodies;
+    j["fields"] = s.fields;
+    j["pickedBody"] = s.pickedBody < 0 ? json(nullptr)
+                                       : json{{"body", s.pickedBody}, {"type", s.pickedBodyType}, {"kind", s.pickedBodyKind}};
     return j.dump();
 }
 

@@ -101,6 +101,12 @@ struct ViewerStatus {
     std::optional<Legend> legend;  // when field colours are on
     RangeMode range = RangeMode::Global;
     std::optional<PickedPlate> picked;
+    // The rigid body under the last pick, when a pick hit one (a pin, a sheave): its index in
+    // the chain's bodies, its type's name and kind ("pin", "sheave", "mesh").
+    int pickedBody = -1;
+    std::string pickedBodyType, pickedBodyKind;
+    size_t bodies = 0;  // rigid bodies in the chain
+    std::vector<std::string> fields;  // the plates' field names, the shown one first
 };
 
 // The status as JSON text (the web page's sv_info; tests), legend gradient included.
@@ -172,6 +178,7 @@ private:
     struct Source;
 
     std::unique_ptr<StripRenderer> makeRenderer(const std::vector<SceneMesh>& meshes) const;
+    std::unique_ptr<BodyRenderer> makeBodyRenderer(const std::vector<Mesh>& meshes) const;
     void adopt(ViewSettings next, const std::vector<std::string>& keys);
     void scanStep();
     bool rebuildFrame(int width, int height);  // false when a read is pending
@@ -186,6 +193,8 @@ private:
     ViewerOptions options_;
     GlCaps caps_;
     std::unique_ptr<StripRenderer> renderer_;
+    std::unique_ptr<BodyRenderer> bodyRenderer_;
+    int pickedBody_ = -1;  // the body under the last pick, or -1
     std::unique_ptr<RenderTarget> pickTarget_;
     bool lost_ = false;
     int restores_ = 0;

@@ -95,7 +95,7 @@ TEST(DemoChain, ChordLengthsFollowTheTension) {
             const size_t k = i / across;
             const double strain = glm::length(states[i].B - states[i].A) / pinPitch(c, k) - 1;
             ASSERT_GE(strain, 0.0) << "plate " << i << " t " << t;
-            ASSERT_LE(strain, 5e-4) << "plate " << i << " t " << t;
+            ASSERT_LE(strain, 3e-3) << "plate " << i << " t " << t;
             ASSERT_NEAR(strain, pose.strain[k], 1e-11) << "plate " << i;
             if (bothPinsOn(pose, k, DemoSegment::TightSpan)) tight += strain, ++nTight;
             if (bothPinsOn(pose, k, DemoSegment::SlackSpan)) slack += strain, ++nSlack;
@@ -404,7 +404,7 @@ TEST(DemoChain, InvalidParamsThrowNamingTheParameter) {
         {"speed", [](DemoParams& p) { p.speed = -1; }},
         {"tightTension", [](DemoParams& p) { p.tightTension = 1e5; }},
         {"slackTension", [](DemoParams& p) { p.slackTension = 0; }},
-        {"slackTension", [](DemoParams& p) { p.slackTension = 195; }},
+        {"slackTension", [](DemoParams& p) { p.slackTension = 1400; }},  // > tight (1 - ripple)
         {"torqueRipple", [](DemoParams& p) { p.torqueRipple = 0.9; }},
         {"misalignment", [](DemoParams& p) { p.misalignment = 0.1; }},
         {"pinTilt", [](DemoParams& p) { p.pinTilt = 1; }},
@@ -452,7 +452,8 @@ TEST(DemoChain, Summary) {
     const double dr = g.drivenRadius - g.driverRadius;
     EXPECT_NEAR(g.spanLength, std::sqrt(g.centreDistance * g.centreDistance - dr * dr), 1e-12);
     EXPECT_GT(*lo, 0);     // every link under tension
-    EXPECT_LT(*hi, 1e-3);  // and elastic: strain of the order of 1e-4
+    EXPECT_LT(*hi, 4e-3);  // and elastic: a working chain's 1e-3 (several hundred MPa)
+    EXPECT_GT(*hi, 1e-3);
     EXPECT_NEAR(*hi / *lo, p.tightTension / p.slackTension, 0.15 * p.tightTension / p.slackTension);
 }
 

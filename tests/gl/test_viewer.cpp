@@ -71,6 +71,7 @@ int differing(const Image& a, const Image& b) { return compareImages(a, b, 2).di
 }  // namespace
 
 TEST_F(ViewerTest, DrawsOnlyWhenSomethingChanged) {
+    viewer.finishScan();  // a scan slice that ends on a loaded machine would redraw a tick later
     EXPECT_TRUE(viewer.tick(0.0, drawTarget()));
     EXPECT_FALSE(viewer.tick(0.1, drawTarget()));  // paused, nothing changed
     viewer.set("zoom", "400");
@@ -167,6 +168,7 @@ TEST_F(ViewerTest, ACameraFromAStateStringGivesTheSamePictureInAnotherViewer) {
 }
 
 TEST_F(ViewerTest, PicksThePlateUnderAPixelAndHighlightsIt) {
+    viewer.set("pulleys", "off");  // the first thing on the row is then a plate
     const Image before = drawn();
     // The first pixel of the chain on the middle row.
     int x = -1;
@@ -193,6 +195,30 @@ TEST_F(ViewerTest, PicksThePlateUnderAPixelAndHighlightsIt) {
     EXPECT_FALSE(viewer.status().picked);
     EXPECT_EQ(differing(before, drawn()), 0);
     EXPECT_EQ(viewer.pick(kW + 5, 0), -1);  // outside the last draw
+}
+
+// A pick on a pulley sheave names the body; the plates' pick is cleared.
+TEST_F(ViewerTest, PicksARigidBodyAndNamesIt) {
+    viewer.set("pulleys", "opaque");
+    const Image before = drawn();
+    int x = -1;
+    for (int i = 0; i < kW && x < 0; ++i) {
+        const uint8_t* p = pixelAt(before, i, kH / 2);
+        if (p[0] < 200 || p[1] < 200 || p[2] < 200) x = i + 2;
+    }
+    ASSERT_GE(x, 0);
+    EXPECT_EQ(viewer.pick(x, kH / 2), -1);
+    const ViewerStatus st = viewer.status();
+    EXPECT_FALSE(st.picked);
+    ASSERT_GE(st.pickedBody, 0);
+    EXPECT_LT(size_t(st.pickedBody), 4u);  // the demo's bodies start with its four sheaves
+    EXPECT_EQ(st.pickedBodyKind, "sheave");
+    EXPECT_EQ(st.bodies, 4u + 2u * 50u);  // and a pin pair per joint
+    EXPECT_NE(statusJson(st).find("\"kind\":\"sheave\""), std::string::npos);
+    viewer.set("pulleys", "off");  // the same pixel without them is background or a plate
+    viewer.pick(x, kH / 2);
+    EXPECT_LT(viewer.status().pickedBody, 4);
+    EXPECT_TRUE(viewer.status().pickedBody < 0 || viewer.status().pickedBodyKind == "pin");
 }
 
 TEST_F(ViewerTest, AScreenshotIsAPngOfTheSizeAskedFor) {

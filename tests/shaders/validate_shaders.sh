@@ -42,6 +42,9 @@ for vert in "$shaders"/*.vert; do
         done
       done
     done
+  elif grep -q BODIES_PER_BATCH "$vert"; then
+    validate "$vert" "$here/gles2-vertex.conf" "BODIES_PER_BATCH $batch"
+    validate "$vert" "$here/gles2-vertex.conf" "BODIES_PER_BATCH $batch" BODY_PARITY
   else
     validate "$vert" "$here/gles2-vertex.conf"
   fi
@@ -49,6 +52,10 @@ done
 for frag in "$shaders"/*.frag; do
   validate "$frag" "$here/gles2-fragment.conf"
   if grep -q FIELD_COLORS "$frag"; then validate "$frag" "$here/gles2-fragment.conf" FIELD_COLORS; fi
+  if grep -q CLIP_PLANE "$frag"; then
+    validate "$frag" "$here/gles2-fragment.conf" CLIP_PLANE
+    if grep -q FIELD_COLORS "$frag"; then validate "$frag" "$here/gles2-fragment.conf" CLIP_PLANE FIELD_COLORS; fi
+  fi
 done
 for bad in "$here"/must_fail/*.frag; do
   checked=$((checked + 1))

@@ -1,0 +1,218 @@
+#include "render/body_renderer.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/gl_pass.hpp"
+#include "render/gl_state.hpp"
+#include "render/packing.hpp"
+
+namespace stripview {
+
+namespace {
+
+constexpr GLuint kPosition = 0, kNormal = 1, kSlot = 3, kParityPixel = 4;
+constexpr int kAttributeCount = 5;  // locations 0..kParityPixel, saved and restored by each draw
+constexpr size_t kMaxShortIndexVertices = 65535;
+
+unsigned variantKey(const BodyProgramVariant& v) {
+    unsigned key = unsigned(v.pass);
+    if (v.pass == BodyPass::Shade && v.fieldColors) key |= 1u << 2;
+    if (v.pass != BodyPass::Parity && v.clip) key |= 1u << 3;
+    if (v.pass == BodyPass::Parity) key |= unsigned(v.parity) << 4;
+    return key;
+}
+
+Program linkVariant(const BodyProgramVariant& v, int batchSize) {
+    std::vector<std::string> vs = {"BODIES_PER_BATCH " + std::to_string(batchSize)}, fs;
+    const char* frag = "strip.frag";
+    if (v.pass == BodyPass::Parity) {
+        vs.push_back("BODY_PARITY");
+        frag = "parity.frag";
+        if (v.parity == BodyParityOutput::Normal) fs.push_back("PARITY_NORMAL");
+    } else {
+        if (v.pass == BodyPass::Pick) frag = "pick.frag";
+        if (v.pass == BodyPass::Shade && v.fieldColors) fs.push_back("FIELD_COLORS");
+        if (v.clip) fs.push_back("CLIP_PLANE");
+    }
+    return Program::link(withDefines(requireShader("body.vert"), vs), withDefines(requireShader(frag), fs),
+                         {{"a_position", kPosition}, {"a_normal", kNormal}, {"a_slot", kSlot},
+                          {"a_parityPixel", kParityPixel}});
+}
+
+BodyUniforms locateUniforms(const Program& p) {
+    BodyUniforms u;
+    u.modelView = p.uniformLocation("u_modelView");
+    u.projection = p.uniformLocation("u_projection");
+    u.bodies = p.uniformLocation("u_bodies");
+    u.color = p.uniformLocation("u_color");
+    u.lightDir = p.uniformLocation("u_lightDir");
+    u.material = p.uniformLocation("u_material");
+    u.colorMap = p.uniformLocation("u_colorMap");
+    u.fieldRange = p.uniformLocation("u_fieldRange");
+    u.clipPlane = p.uniformLocation("u_clipPlane");
+    return u;
+}
+
+}  // namespace
+
+BodyRenderer::BodyRenderer(const GlCaps& caps, const RendererOptions& options) : caps_(caps), options_(options) {
+    instanced_ = caps.instancing && !options.forceReplicated;
+    batchSize_ = bodiesPerBatch(caps.maxVertexUniformVectors, options.maxStripsPerBatch);
+}
+
+uint32_t BodyRenderer::addMesh(const Mesh& mesh) {
+    if (mesh.vertexCount() == 0 || mesh.indices.empty()) throw std::invalid_argument("addMesh: empty body mesh");
+    if (mesh.vertexCount() > kMaxShortIndexVertices)
+        throw std::invalid_argument("addMesh: more than 65535 vertices in one body mesh");
+    GpuMesh g;
+    g.vertexCount = mesh.vertexCount();
+    g.indexCount = mesh.indices.size();
+    for (const glm::vec3& p : mesh.positions) g.radius = std::max(g.radius, glm::length(p));
+    GlBufferBackup saved;
+    g.copies = instanced_ ? 1 : int(std::min<size_t>(size_t(batchSize_), kMaxShortIndexVertices / g.vertexCount));
+    std::vector<float> vertices;
+    for (int c = 0; c < g.copies; ++c)
+        for (size_t i = 0; i < g.vertexCount; ++i) {
+            const glm::vec3 &p = mesh.positions[i], &n = mesh.normals[i];
+            vertices.insert(vertices.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+            if (!instanced_) vertices.push_back(float(c));
+        }
+    if (instanced_) {
+        std::vector<float> slots(static_cast<size_t>(batchSize_));
+        for (int i = 0; i < batchSize_; ++i) slots[size_t(i)] = float(i);
+        g.slots = Buffer::create();
+        g.slots.upload(GL_ARRAY_BUFFER, slots.data(), slots.size() * sizeof(float), GL_STATIC_DRAW);
+    }
+    g.vertices = Buffer::create();
+    g.vertices.upload(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float), GL_STATIC_DRAW);
+    const std::vector<uint16_t> idx = replicatedIndices(mesh.indices, g.vertexCount, g.copies);
+    g.indices = Buffer::create();
+    g.indices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
+    debugCheckGl("upload body mesh");
+    meshes_.push_back(std::move(g));
+    return uint32_t(meshes_.size() - 1);
+}
+
+const BodyRenderer::ProgramEntry& BodyRenderer::program(const BodyProgramVariant& v) {
+    const unsigned key = variantKey(v);
+    auto it = programs_.find(key);
+    if (it != programs_.end()) return it->second;
+    ProgramEntry e;
+    e.program = linkVariant(v, batchSize_);
+    e.uniforms = locateUniforms(e.program);
+    return programs_.emplace(key, std::move(e)).first->second;
+}
+
+void BodyRenderer::setClip(const BodyUniforms& u, const BodyStyle& style, const ViewParams& view) {
+    if (!style.clip) return;
+    // World plane -> relative to the origin -> eye space: planes map by the inverse transpose.
+    const glm::dvec3 n(style.clipPlane);
+    const glm::dvec4 relative(n, style.clipPlane.w + glm::dot(n, view.origin));
+    const glm::dvec4 eye = glm::transpose(glm::inverse(glm::dmat4(view.modelView))) * relative;
+    glUniform4f(u.clipPlane, float(eye.x), float(eye.y), float(eye.z), float(eye.w));
+}
+
+void BodyRenderer::setShading(const BodyUniforms& u, const BodyStyle& style, const FieldStyle& field,
+                              const ViewParams& view) {
+    glUniformMatrix4fv(u.modelView, 1, GL_FALSE, glm::value_ptr(view.modelView));
+    glUniformMatrix4fv(u.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
+    glUniform4fv(u.color, 1, glm::value_ptr(style.color));
+    glUniform3fv(u.lightDir, 1, glm::value_ptr(glm::normalize(view.lightDirEye)));
+    glUniform4fv(u.material, 1, glm::value_ptr(style.material));
+    setClip(u, style, view);
+    if (!style.fieldColors) return;
+    glActiveTexture(GL_TEXTURE0);  // the one unit the draw's state backup restores
+    auto it = colorMaps_.find(field.map);
+    if (it == colorMaps_.end()) it = colorMaps_.emplace(field.map, colorMapTexture(field.map)).first;
+    it->second.bind();
+    glUniform1i(u.colorMap, 0);
+    const double span = field.max - field.min;
+    glUniform2f(u.fieldRange, float(field.min), float(span != 0 ? 1.0 / span : 0.0));
+}
+
+DrawStats BodyRenderer::draw(const BodyDraw& bodies, const BodyStyle& style, const FieldStyle& field,
+                             const ViewParams& view) {
+    DrawStats s;
+    {
+        GlStateBackup saved(kAttributeCount, caps_.vertexAttribDivisor);
+        const ProgramEntry& p = program({BodyPass::Shade, style.fieldColors, style.clip});
+        p.program.use();
+        setShading(p.uniforms, style, field, view);
+        setPassState(style.color.a < 1.0f, style.cullBackFaces && !style.clip);
+        s = drawBatches(bodies, p.uniforms, view);
+    }
+    debugCheckGl("draw bodies");
+    return s;
+}
+
+DrawStats BodyRenderer::drawPickIds(const BodyDraw& bodies, const BodyStyle& style, const ViewParams& view) {
+    DrawStats s;
+    {
+        GlStateBackup saved(kAttributeCount, caps_.vertexAttribDivisor);
+        const ProgramEntry& p = program({BodyPass::Pick, false, style.clip});
+        p.program.use();
+        glUniformMatrix4fv(p.uniforms.modelView, 1, GL_FALSE, glm::value_ptr(view.modelView));
+        glUniformMatrix4fv(p.uniforms.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
+        setClip(p.uniforms, style, view);
+        setPassState(false, style.cullBackFaces && !style.clip);  // ids are never blended
+        s = drawBatches(bodies, p.uniforms, view);
+    }
+    debugCheckGl("draw body pick ids");
+    return s;
+}
+
+DrawStats BodyRenderer::drawBatches(const BodyDraw& d, const BodyUniforms& u, const ViewParams& view) {
+    if (d.meshOfBody.size() != d.poses.size())
+        throw std::invalid_argument("BodyDraw: meshOfBody and poses differ in size");
+    if (!d.visible.empty() && d.visible.size() != d.poses.size())
+        throw std::invalid_argument("BodyDraw: visible and poses differ in size");
+    DrawStats stats;
+    const Frustum frustum = frustumOf(view.projection, view.modelView);
+    for (size_t m = 0; m < meshes_.size(); ++m) {
+        const GpuMesh& g = meshes_[m];
+        packed_.clear();
+        size_t count = 0;
+        for (size_t i = 0; i < d.poses.size(); ++i) {
+            if (d.meshOfBody[i] != m || (!d.visible.empty() && !d.visible[i])) continue;
+            const glm::vec3 centre(d.poses[i].position - view.origin);
+            if (options_.frustumCulling && sphereOutside(frustum, centre, g.radius * 1.001f)) {
+                ++stats.culled;
+                continue;
+            }
+            packed_.resize((count + 1) * kFloatsPerBody);
+            packBody(d.poses[i], view.origin, uint32_t(d.firstPickId + i + 1), &packed_[count++ * kFloatsPerBody]);
+        }
+        if (count == 0) continue;
+        const GLsizei stride = GLsizei((instanced_ ? 6 : 7) * sizeof(float));
+        g.vertices.bind(GL_ARRAY_BUFFER);
+        setAttribute(kPosition, 3, stride, 0);
+        setAttribute(kNormal, 3, stride, 3);
+        if (instanced_) {
+            g.slots.bind(GL_ARRAY_BUFFER);
+            setAttribute(kSlot, 1, sizeof(float), 0);
+        } else {
+            setAttribute(kSlot, 1, stride, 6);
+        }
+        setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kSlot}, kSlot, instanced_ ? 1 : 0);
+        g.indices.bind(GL_ELEMENT_ARRAY_BUFFER);
+        const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(g.copies);
+        for (size_t start = 0; start < count; start += perDraw) {
+            const size_t n = std::min(perDraw, count - start);
+            glUniform4fv(u.bodies, GLsizei(n * kRowsPerBody), &packed_[start * kFloatsPerBody]);
+            if (instanced_)
+                caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(g.indexCount), GL_UNSIGNED_SHORT, nullptr, GLsizei(n));
+            else
+                glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * n), GL_UNSIGNED_SHORT, nullptr);
+            stats.drawCalls += 1;
+            stats.bodies += n;
+            stats.vertices += g.vertexCount * n;
+            stats.bytesUploaded += n * kFloatsPerBody * sizeof(float);
+        }
+    }
+    return stats;
+}
+
+}  // namespace stripview

@@ -1,0 +1,105 @@
+// Draws rigid bodies (rocker pins, pulley sheaves, meshes) with body.vert: per body 3 vec4
+// uniforms (position, orientation, pick id), per vertex its undeformed mesh; shaded by
+// strip.frag with the strips' lighting and colour maps, picked by pick.frag.
+//
+// How to use (a GL context current):
+//   BodyRenderer r(caps);
+//   uint32_t pin = r.addMesh(makeBodyMesh(pinType));  // once per body type
+//   BodyDraw d{poses, meshOfBody};                    // per frame
+//   d.firstPickId = plateCount;                       // body i picks as plateCount + i + 1
+//   r.draw(d, BodyStyle{}, FieldStyle{}, view);
+//
+// Batching is the strips' (strip_renderer.hpp): batchSize() bodies per draw from
+// GL_MAX_VERTEX_UNIFORM_VECTORS (uniform layout in shaders/body.vert); with instancing one mesh
+// copy drawn batchSize() times, without it the mesh replicated once per slot (16-bit indices).
+// The GL state it sets and puts back is the strip renderer's (see there), with attribute
+// locations 0, 1, 3, 4 (position, normal, slot, parity pixel). Bodies wholly outside the view
+// are not sent (a sphere around each mesh).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "chain/chain.hpp"
+#include "chain/mesh.hpp"
+#include "render/strip_renderer.hpp"
+
+namespace stripview {
+
+struct BodyDraw {
+    std::vector<BodyPose> poses;
+    std::vector<uint32_t> meshOfBody;  // per body: an addMesh id
+    std::vector<uint8_t> visible;      // optional, same size: 0 leaves the body out
+    uint32_t firstPickId = 0;          // body i has the pick id firstPickId + i + 1
+};
+
+struct BodyStyle {
+    glm::vec4 color{0.62f, 0.64f, 0.68f, 1.0f};       // alpha < 1: translucent
+    glm::vec4 material{0.25f, 0.7f, 0.6f, 60.0f};     // ambient, diffuse, specular, shininess
+    bool fieldColors = false;                          // by BodyPose::field
+    bool cullBackFaces = true;                         // the meshes are closed (not when cut)
+    // A cut-away: only what lies where dot(clipPlane.xyz, p) + clipPlane.w >= 0 (world
+    // coordinates) is drawn and picked.
+    bool clip = false;
+    glm::dvec4 clipPlane{0.0, 0.0, 1.0, 0.0};
+};
+
+enum class BodyPass { Shade, Pick, Parity };
+enum class BodyParityOutput { Position, Normal };
+
+struct BodyProgramVariant {
+    BodyPass pass = BodyPass::Shade;
+    bool fieldColors = false;  // Shade
+    bool clip = false;         // Shade, Pick
+    BodyParityOutput parity = BodyParityOutput::Position;
+};
+
+struct BodyUniforms {
+    GLint modelView = -1, projection = -1, bodies = -1;
+    GLint color = -1, lightDir = -1, material = -1, colorMap = -1, fieldRange = -1, clipPlane = -1;
+};
+
+class BodyRenderer {
+public:
+    explicit BodyRenderer(const GlCaps& caps, const RendererOptions& options = {});
+
+    // Uploads a body mesh (object frame). Returns its id.
+    uint32_t addMesh(const Mesh& mesh);
+
+    DrawStats draw(const BodyDraw& bodies, const BodyStyle& style, const FieldStyle& field, const ViewParams& view);
+    // Colour-ID pass: body i drawn as the 24-bit colour firstPickId + i + 1.
+    DrawStats drawPickIds(const BodyDraw& bodies, const BodyStyle& style, const ViewParams& view);
+
+    int batchSize() const { return batchSize_; }
+    bool instanced() const { return instanced_; }
+
+    // Compiled and located on first use (public for the GL tests).
+    struct ProgramEntry {
+        Program program;
+        BodyUniforms uniforms;
+    };
+    const ProgramEntry& program(const BodyProgramVariant& variant);
+
+private:
+    struct GpuMesh {
+        size_t vertexCount = 0, indexCount = 0;
+        int copies = 1;
+        Buffer vertices, indices, slots;
+        float radius = 0;  // of the sphere about the body origin holding every vertex
+    };
+    DrawStats drawBatches(const BodyDraw& bodies, const BodyUniforms& u, const ViewParams& view);
+    void setShading(const BodyUniforms& u, const BodyStyle& style, const FieldStyle& field, const ViewParams& view);
+    void setClip(const BodyUniforms& u, const BodyStyle& style, const ViewParams& view);
+
+    const GlCaps& caps_;
+    RendererOptions options_;
+    bool instanced_ = false;
+    int batchSize_ = 1;
+    std::vector<GpuMesh> meshes_;
+    std::map<unsigned, ProgramEntry> programs_;
+    std::map<ColorMap, Texture> colorMaps_;
+    std::vector<float> packed_;
+};
+
+}  // namespace stripview

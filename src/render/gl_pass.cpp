@@ -1,0 +1,82 @@
+#include "render/gl_pass.hpp"
+
+#include "shaders/embedded_shaders.hpp"
+
+namespace stripview {
+
+const char* requireShader(const char* name) {
+    const char* s = shaders::shaderSource(name);
+    if (!s) throw GlError(std::string("embedded shader not found: ") + name);
+    return s;
+}
+
+namespace {
+
+// Back faces culled, counter-clockwise front faces (the meshes' winding).
+void cullBackFaces(bool on) {
+    if (!on) {
+        glDisable(GL_CULL_FACE);
+        return;
+    }
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+}
+
+}  // namespace
+
+void setPassState(bool translucent, bool cull) {
+    glEnable(GL_DEPTH_TEST);
+    if (!translucent) {
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+        glDepthFunc(GL_LESS);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        cullBackFaces(cull);
+        return;
+    }
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);  // translucent overlays must not hide what is drawn after them
+    // An overlay often coincides with the opaque strip (rigid ends, the rest shape under a
+    // pure compression): pull it towards the eye so it wins the depth test everywhere rather
+    // than z-fighting in a speckle.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(-1.0f, -1.0f);
+    glDepthFunc(GL_LEQUAL);
+    cullBackFaces(true);  // only the near side of a closed translucent body, or it is tinted twice
+}
+
+void setAttribute(GLuint location, int components, GLsizei stride, size_t offsetFloats) {
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetFloats * sizeof(float)));
+}
+
+void setDivisors(GlVertexAttribDivisorFn divisor, std::initializer_list<GLuint> locations, GLuint slot,
+                 GLuint slotDivisor) {
+    if (!divisor) return;
+    for (GLuint a : locations) divisor(a, a == slot ? slotDivisor : 0);
+}
+
+Texture colorMapTexture(ColorMap map) {
+    Texture t = Texture::create();
+    t.bind();
+    const auto table = colorMapTable(map);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 256, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, table.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return t;
+}
+
+std::vector<uint16_t> replicatedIndices(const std::vector<uint32_t>& indices, size_t vertexCount, int copies) {
+    std::vector<uint16_t> idx;
+    idx.reserve(indices.size() * size_t(copies));
+    for (int c = 0; c < copies; ++c)
+        for (uint32_t i : indices) idx.push_back(uint16_t(i + size_t(c) * vertexCount));
+    return idx;
+}
+
+}  // namespace stripview

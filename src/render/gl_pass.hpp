@@ -1,0 +1,40 @@
+// The fixed-function state and vertex plumbing a draw pass of the renderer sets, shared by
+// the strip and the rigid-body renderers (what each sets is listed in strip_renderer.hpp,
+// "In someone else's GL frame"; the caller holds a GlStateBackup around it).
+#pragma once
+
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include "render/colormap.hpp"
+#include "render/gl_caps.hpp"
+#include "render/gl_objects.hpp"
+
+namespace stripview {
+
+// An embedded shader's text; throws GlError when there is none of that name.
+const char* requireShader(const char* name);
+
+// Depth test on. Opaque: no blend, GL_LESS, depth writes, no polygon offset, back faces
+// culled when `cull`. Translucent: alpha blend, GL_LEQUAL, no depth writes, polygon offset
+// (-1, -1), back faces culled (a closed body is tinted once).
+void setPassState(bool translucent, bool cull);
+
+// A float attribute at `location` from the bound GL_ARRAY_BUFFER, enabled.
+void setAttribute(GLuint location, int components, GLsizei stride, size_t offsetFloats);
+
+// Divisors of the attributes a draw reads: 0, but `slotDivisor` for `slot`. Set each time: the
+// host may have left its own divisors there. Nothing without an instancing entry point.
+void setDivisors(GlVertexAttribDivisorFn divisor, std::initializer_list<GLuint> locations, GLuint slot,
+                 GLuint slotDivisor);
+
+// The 256 x 1 lookup table of a colour map, left bound to the active unit. Its upload reads
+// the host's pixel unpack state (GL defaults assumed).
+Texture colorMapTexture(ColorMap map);
+
+// Triangle indices of `copies` copies of a mesh of `vertexCount` vertices, copy c offset by
+// c * vertexCount (the replicated batch layout; 16-bit, so copies * vertexCount <= 65536).
+std::vector<uint16_t> replicatedIndices(const std::vector<uint32_t>& indices, size_t vertexCount, int copies);
+
+}  // namespace stripview
