@@ -48,6 +48,9 @@ enum class BodyKind : uint32_t {
     Mesh = 3,    // any rigid part: a triangle mesh given inline (counter-clockwise outside)
 };
 
+// "pin", "sheave", "mesh" (the CSV form's and `info --json`'s names), nullptr for any other value.
+const char* bodyKindName(BodyKind kind);
+
 struct BodyType {
     std::string name;
     BodyKind kind = BodyKind::Pin;

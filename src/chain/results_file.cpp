@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include <algorithm>
+#include <array>
 #include <iterator>
 
 #include "chain/plate_mesh.hpp"
@@ -143,6 +144,15 @@ float toF32(double v, size_t frame, size_t plate, const char* field, const std::
     return float(v);
 }
 
+uint64_t satMul(uint64_t a, uint64_t b) {
+    uint64_t r;
+    return __builtin_mul_overflow(a, b, &r) ? ~uint64_t(0) : r;
+}
+uint64_t satAdd(uint64_t a, uint64_t b) {
+    uint64_t r;
+    return __builtin_add_overflow(a, b, &r) ? ~uint64_t(0) : r;
+}
+
 // Owns the descriptor shared by the ReadAt of a file-backed ResultsFile.
 struct Fd {
     int fd = -1;
@@ -164,6 +174,156 @@ double boundOf(int k) {
 }
 
 }  // namespace
+
+namespace {
+
+bool finiteWithin(double v, double bound) { return std::fabs(v) <= bound; }  // NaN fails
+
+// Orientation of three points: > 0 counter-clockwise, 0 collinear.
+double cross(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+bool onSegment(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& p) {
+    return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+           p.y <= std::max(a.y, b.y);
+}
+// Closed segments ab and cd share a point.
+bool segmentsMeet(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, const glm::dvec2& d) {
+    const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
+    if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+    return (d1 == 0 && onSegment(c, d, a)) || (d2 == 0 && onSegment(c, d, b)) || (d3 == 0 && onSegment(a, b, c)) ||
+           (d4 == 0 && onSegment(a, b, d));
+}
+
+void checkLength(double v, const char* name, bool zeroOk) {
+    if (!std::isfinite(v) || v < 0 || (!zeroOk && v == 0) || v > limits::kMaxLength)
+        throw std::invalid_argument(std::string(name) + " is " + num(v) + ", must be " + (zeroOk ? ">= 0" : "> 0") +
+                                    " and at most 1e+06 m");
+}
+
+void validatePin(const BodyType& t) {
+    const auto& o = t.outline;
+    if (o.size() < 3 || o.size() > limits::kMaxOutlinePoints)
+        throw std::invalid_argument("outline has " + std::to_string(o.size()) + " points, must have 3 .. " +
+                                    std::to_string(limits::kMaxOutlinePoints));
+    for (size_t i = 0; i < o.size(); ++i)
+        if (!finiteWithin(o[i].x, limits::kMaxLength) || !finiteWithin(o[i].y, limits::kMaxLength))
+            throw std::invalid_argument("outline point " + std::to_string(i) + " is (" + num(o[i].x) + ", " +
+                                        num(o[i].y) + "), not finite or beyond 1e+06 m");
+    double area2 = 0;
+    for (size_t i = 0; i < o.size(); ++i) area2 += cross(glm::dvec2(0), o[i], o[(i + 1) % o.size()]);
+    if (!(area2 > 0))
+        throw std::invalid_argument("outline is not counter-clockwise (signed area " + num(area2 / 2) + " m^2)");
+    const size_t n = o.size();
+    for (size_t i = 0; i < n; ++i) {
+        const glm::dvec2 &a = o[i], &b = o[(i + 1) % n];
+        if (a == b) throw std::invalid_argument("outline points " + std::to_string(i) + " and " +
+                                                std::to_string((i + 1) % n) + " are the same");
+        // The next edge may only share b, never fold back along this one.
+        const glm::dvec2& c = o[(i + 2) % n];
+        if (cross(a, b, c) == 0 && glm::dot(b - a, c - b) < 0)
+            throw std::invalid_argument("outline folds back on itself at point " + std::to_string((i + 1) % n));
+        for (size_t j = i + 2; j < n; ++j) {
+            if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+            if (segmentsMeet(a, b, o[j], o[(j + 1) % n]))
+                throw std::invalid_argument("outline is not a simple polygon: edge " + std::to_string(i) +
+                                            " meets edge " + std::to_string(j));
+        }
+    }
+    checkLength(t.length, "length", false);
+}
+
+void validateSheave(const BodyType& t) {
+    if (!(t.coneHalfAngle > 0 && t.coneHalfAngle < M_PI / 2))
+        throw std::invalid_argument("cone half angle is " + num(t.coneHalfAngle) + " rad, must be in (0, pi/2)");
+    checkLength(t.innerRadius, "inner radius", true);
+    checkLength(t.outerRadius, "outer radius", false);
+    if (!(t.outerRadius > t.innerRadius))
+        throw std::invalid_argument("outer radius " + num(t.outerRadius) + " is not beyond the inner radius " +
+                                    num(t.innerRadius));
+    checkLength(t.hubRadius, "hub radius", true);
+    if (t.hubRadius > t.innerRadius)
+        throw std::invalid_argument("hub radius " + num(t.hubRadius) + " is beyond the inner radius " +
+                                    num(t.innerRadius));
+    checkLength(t.hubLength, "hub length", true);
+}
+
+void validateMesh(const BodyType& t) {
+    if (t.vertices.empty() || t.vertices.size() > limits::kMaxMeshVertices)
+        throw std::invalid_argument("mesh has " + std::to_string(t.vertices.size()) + " vertices, must have 1 .. " +
+                                    std::to_string(limits::kMaxMeshVertices));
+    const size_t triangles = t.triangles.size() / 3;
+    if (t.triangles.size() % 3 != 0 || triangles == 0 || triangles > limits::kMaxMeshTriangles)
+        throw std::invalid_argument("mesh has " + std::to_string(t.triangles.size()) +
+                                    " triangle indices, must be 3 per triangle, 1 .. " +
+                                    std::to_string(limits::kMaxMeshTriangles) + " triangles");
+    for (size_t i = 0; i < t.vertices.size(); ++i)
+        for (int c = 0; c < 3; ++c)
+            if (!finiteWithin(t.vertices[i][c], limits::kMaxCoordinate))
+                throw std::invalid_argument("vertex " + std::to_string(i) + " is not finite or beyond 1e+06 m");
+    for (size_t i = 0; i < t.triangles.size(); ++i)
+        if (t.triangles[i] >= t.vertices.size())
+            throw std::invalid_argument("triangle " + std::to_string(i / 3) + ": index " +
+                                        std::to_string(t.triangles[i]) + " out of range (" +
+                                        std::to_string(t.vertices.size()) + " vertices)");
+}
+
+}  // namespace
+
+void validateBodyType(const BodyType& t) {
+    switch (t.kind) {
+        case BodyKind::Pin: return validatePin(t);
+        case BodyKind::Sheave: return validateSheave(t);
+        case BodyKind::Mesh: return validateMesh(t);
+    }
+    throw std::invalid_argument("unknown kind " + std::to_string(uint32_t(t.kind)) + " (1 pin, 2 sheave, 3 mesh)");
+}
+
+std::string bodyPoseIssue(const BodyPose& p, bool hasField) {
+    const char* axis[] = {"x", "y", "z"};
+    for (int c = 0; c < 3; ++c)
+        if (!finiteWithin(p.position[c], limits::kMaxCoordinate))
+            return std::string("position.") + axis[c] + " is " + num(p.position[c]) +
+                   (std::isfinite(p.position[c]) ? ", beyond the bound of 1e+06" : "");
+    const glm::dquat& q = p.orientation;
+    const std::string wxyz = "(" + num(q.w) + ", " + num(q.x) + ", " + num(q.y) + ", " + num(q.z) + ")";
+    for (double v : {q.w, q.x, q.y, q.z})
+        if (!std::isfinite(v)) return "orientation " + wxyz + " is not finite";
+    if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) return "orientation " + wxyz + " has zero length";
+    if (hasField && !finiteWithin(p.field, limits::kMaxField))
+        return "field is " + num(p.field) + (std::isfinite(p.field) ? ", beyond the bound of 1e+30" : "");
+    return "";
+}
+
+namespace {
+double lengthOf(const glm::dquat& q) { return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z); }
+
+}  // namespace
+
+glm::dquat unitOrientation(const glm::dquat& q) {
+    return std::fabs(lengthOf(q) - 1) <= kUnitQuaternionTolerance ? q : normalizedOrientation(q);
+}
+
+// The float32 w, x, y, z a writer stores: unit within the tolerance after rounding, so that
+// the reader returns them as they are.
+namespace {
+std::array<float, 4> storedOrientation(const glm::dquat& q) {
+    auto round = [](const glm::dquat& u) {
+        return std::array<float, 4>{float(u.w), float(u.x), float(u.y), float(u.z)};
+    };
+    std::array<float, 4> r = round(unitOrientation(q));
+    if (std::fabs(lengthOf(glm::dquat(r[0], r[1], r[2], r[3])) - 1) > kUnitQuaternionTolerance)
+        r = round(normalizedOrientation(q));  // q was just within: its rounding is not
+    return r;
+}
+}  // namespace
+
+glm::dquat normalizedOrientation(const glm::dquat& q) {
+    const double m = std::max({std::fabs(q.w), std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
+    const glm::dquat s(q.w / m, q.x / m, q.y / m, q.z / m);  // |s| in [1, 2]: no overflow, no underflow
+    const double l = std::sqrt(s.w * s.w + s.x * s.x + s.y * s.y + s.z * s.z);
+    return glm::dquat(s.w / l, s.x / l, s.y / l, s.z / l);
+}
 
 bool isDrawable(const StripState& s) {
     double v[14];
@@ -239,9 +399,138 @@ void validateChainInfo(const ChainInfo& info, const std::string& source) {
                               " is not after frame " + std::to_string(k - 1) + "'s " +
                               num(info.frameTimes[k - 1]) + " (times must increase strictly)");
     }
-    checkString(info.fields[0].name, "field name", source);
-    checkString(info.fields[0].unit, "field unit", source);
+    if (info.fields.empty()) throw FormatError(source + ": no fields (a chain has at least one)");
+    if (info.fields.size() > limits::kMaxFields)
+        throw FormatError(source + ": " + std::to_string(info.fields.size()) + " fields, beyond the bound of " +
+                          std::to_string(limits::kMaxFields) + " (docs/limits.md)");
+    for (size_t c = 0; c < info.fields.size(); ++c) {
+        // Version 1's messages named "field name": keep them for the one field.
+        const std::string what = info.fields.size() == 1 ? "field" : "field " + std::to_string(c);
+        checkString(info.fields[c].name, what + " name", source);
+        checkString(info.fields[c].unit, what + " unit", source);
+        for (size_t d = 0; d < c; ++d)
+            if (info.fields[d].name == info.fields[c].name)
+                throw FormatError(source + ": field " + std::to_string(c) + ": name '" + printable(info.fields[c].name) +
+                                  "' is field " + std::to_string(d) + "'s too (names pick a field: they must differ)");
+    }
+    if (info.bodyTypes.size() > limits::kMaxBodyTypes)
+        throw FormatError(source + ": " + std::to_string(info.bodyTypes.size()) + " body types, beyond the bound of " +
+                          std::to_string(limits::kMaxBodyTypes) + " (docs/limits.md)");
+    for (size_t t = 0; t < info.bodyTypes.size(); ++t) {
+        const BodyType& b = info.bodyTypes[t];
+        const std::string what = "body type " + std::to_string(t);
+        checkString(b.name, what + " name", source);
+        try {
+            validateBodyType(b);
+        } catch (const std::invalid_argument& e) {
+            throw FormatError(source + ": " + what + (b.name.empty() ? "" : " (" + printable(b.name) + ")") + ": " +
+                              e.what());
+        }
+    }
+    if (info.bodyType.size() > limits::kMaxBodies)
+        throw FormatError(source + ": " + std::to_string(info.bodyType.size()) + " bodies, beyond the bound of " +
+                          std::to_string(limits::kMaxBodies) + " (docs/limits.md)");
+    for (size_t i = 0; i < info.bodyType.size(); ++i)
+        if (info.bodyType[i] >= info.bodyTypes.size())
+            throw FormatError(source + ": body " + std::to_string(i) + ": type index " +
+                              std::to_string(info.bodyType[i]) + " out of range (" +
+                              std::to_string(info.bodyTypes.size()) + " body types)");
+    if (info.bodiesHaveField) {
+        checkString(info.bodyField.name, "body field name", source);
+        checkString(info.bodyField.unit, "body field unit", source);
+    }
 }
+
+namespace {
+
+// `count` items of `itemBytes` each must fit what is left of the header before they are
+// allocated; `bound` is core/limits.hpp's.
+void checkCount(const HeaderReader& h, uint64_t count, uint64_t itemBytes, size_t bound, const std::string& what) {
+    if (count > bound)
+        throw FormatError(h.name + ": " + what + " " + std::to_string(count) + " is beyond the bound of " +
+                          std::to_string(bound) + " (docs/limits.md)");
+    if (count > h.left() / itemBytes)
+        throw FormatError(h.name + ": " + what + " " + std::to_string(count) + " does not fit the file (" +
+                          std::to_string(h.size) + " bytes; truncated, or a corrupt count)");
+}
+
+void readBodyType(HeaderReader& h, BodyType& b, const std::string& what) {
+    b.name = h.str(what + " name");
+    const uint32_t kind = h.u32(what + " kind");
+    b.kind = BodyKind(kind);
+    std::vector<unsigned char> raw;
+    switch (b.kind) {
+        case BodyKind::Pin: {
+            const uint32_t points = h.u32(what + " outline point count");
+            checkCount(h, points, 16, limits::kMaxOutlinePoints, what + " outline point count");
+            raw.resize(size_t(points) * 16);
+            h.read(raw.data(), raw.size(), what + " outline");
+            b.outline.resize(points);
+            for (size_t i = 0; i < points; ++i) b.outline[i] = {getF64(&raw[16 * i]), getF64(&raw[16 * i + 8])};
+            b.length = h.f64(what + " length");
+            return;
+        }
+        case BodyKind::Sheave: {
+            unsigned char g[40];
+            h.read(g, 40, what + " geometry");
+            double* v[] = {&b.coneHalfAngle, &b.innerRadius, &b.outerRadius, &b.hubRadius, &b.hubLength};
+            for (int i = 0; i < 5; ++i) *v[i] = getF64(g + 8 * i);
+            return;
+        }
+        case BodyKind::Mesh: {
+            const uint32_t vertices = h.u32(what + " vertex count");
+            checkCount(h, vertices, 12, limits::kMaxMeshVertices, what + " vertex count");
+            raw.resize(size_t(vertices) * 12);
+            h.read(raw.data(), raw.size(), what + " vertices");
+            b.vertices.resize(vertices);
+            for (size_t i = 0; i < vertices; ++i)
+                b.vertices[i] = {getF32(&raw[12 * i]), getF32(&raw[12 * i + 4]), getF32(&raw[12 * i + 8])};
+            const uint32_t triangles = h.u32(what + " triangle count");
+            checkCount(h, triangles, 12, limits::kMaxMeshTriangles, what + " triangle count");
+            raw.resize(size_t(triangles) * 12);
+            h.read(raw.data(), raw.size(), what + " triangles");
+            b.triangles.resize(size_t(triangles) * 3);
+            for (size_t i = 0; i < b.triangles.size(); ++i) b.triangles[i] = getU32(&raw[4 * i]);
+            return;
+        }
+    }
+    // The kind decides what follows: nothing after an unknown one can be read.
+    throw FormatError(h.name + ": " + what + (b.name.empty() ? "" : " (" + printable(b.name) + ")") +
+                      ": unknown kind " + std::to_string(kind) + " (1 pin, 2 sheave, 3 mesh)");
+}
+
+// Version 2's header after the frame times: fields, body types, bodies, the body field.
+void readVersion2Header(HeaderReader& h, ChainInfo& info) {
+    const uint32_t fields = h.u32("field count");
+    if (fields == 0) throw FormatError(h.name + ": no fields (a chain has at least one)");
+    checkCount(h, fields, 8, limits::kMaxFields, "field count");
+    info.fields.resize(fields);
+    for (uint32_t c = 0; c < fields; ++c) {
+        info.fields[c].name = h.str("field " + std::to_string(c) + " name");
+        info.fields[c].unit = h.str("field " + std::to_string(c) + " unit");
+    }
+    const uint32_t types = h.u32("body type count");
+    checkCount(h, types, 16, limits::kMaxBodyTypes, "body type count");
+    info.bodyTypes.resize(types);
+    for (uint32_t t = 0; t < types; ++t) readBodyType(h, info.bodyTypes[t], "body type " + std::to_string(t));
+    const uint64_t bodies = h.u64("body count");
+    checkCount(h, bodies, 4, limits::kMaxBodies, "body count");
+    std::vector<unsigned char> raw(size_t(bodies) * 4);
+    h.read(raw.data(), raw.size(), "body type indices");
+    info.bodyType.resize(size_t(bodies));
+    for (size_t i = 0; i < bodies; ++i) info.bodyType[i] = getU32(raw.data() + 4 * i);
+    const uint32_t hasField = h.u32("body field flag");
+    if (hasField > 1)
+        throw FormatError(h.name + ": body field flag is " + std::to_string(hasField) + ", must be 0 or 1");
+    info.bodiesHaveField = hasField == 1;
+    info.bodyField = FieldInfo{"", ""};
+    if (info.bodiesHaveField) {
+        info.bodyField.name = h.str("body field name");
+        info.bodyField.unit = h.str("body field unit");
+    }
+}
+
+}  // namespace
 
 std::unique_ptr<ResultsFile> ResultsFile::open(const std::string& path) {
     uint64_t size = 0;
@@ -283,8 +572,8 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std
     if (std::memcmp(magic, kResultsMagic, 8) != 0)
         throw FormatError(n + ": not a stripview results file (wrong magic; expected \"STRIPVWR\"; a CSV must be named *.csv)");
     const uint32_t version = h.u32("version");
-    if (version != kResultsVersion)
-        throw FormatError(n + ": unknown version " + std::to_string(version) + " (this stripview reads version " +
+    if (version != 1 && version != 2)
+        throw FormatError(n + ": unknown version " + std::to_string(version) + " (this stripview reads versions 1 and " +
                           std::to_string(kResultsVersion) + ")");
 
     const uint32_t typeCount = h.u32("plate type count");
@@ -315,7 +604,8 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std
 
     const uint64_t frames = h.u64("frame count");
     if (frames == 0) throw FormatError(n + ": no frames");
-    // 68 * plates * frames must not overflow before it is compared with the file size.
+    // 68 * plates * frames (the least a frame holds, in either version) must not overflow
+    // before it is compared with the file size.
     if (plates > kMaxBytes / kStateBytes || frames > (kMaxBytes - h.pos) / (kStateBytes * plates))
         throw FormatError(n + ": counts overflow: " + std::to_string(plates) + " plates x " + std::to_string(frames) +
                           " frames exceed 2^63 bytes");
@@ -327,26 +617,68 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std
     info.frameTimes.resize(size_t(frames));
     for (size_t k = 0; k < frames; ++k) info.frameTimes[k] = getF64(raw.data() + 8 * k);
 
-    info.version = 1;
-    info.fields = {FieldInfo{}};
-    info.fields[0].name = h.str("field name");
-    info.fields[0].unit = h.str("field unit");
+    info.version = version;
+    if (version == 1) {
+        info.fields = {FieldInfo{}};
+        info.fields[0].name = h.str("field name");
+        info.fields[0].unit = h.str("field unit");
+    } else {
+        readVersion2Header(h, info);
+    }
     file->headerBytes_ = h.pos;
     validateChainInfo(info, n);
 
-    const uint64_t frameBytes = file->frameBytes();
-    const uint64_t need = frameBytes * frames;  // no overflow: checked above
+    // Per frame: plates x (kinematics + fields) + bodies x pose, in saturating arithmetic so
+    // that no corrupt count can wrap around before the comparison with the file size.
+    const uint64_t plateBytes = version == 1 ? kStateBytes : kKinematicsBytes + kFieldBytes * info.fieldCount();
+    const uint64_t frameBytes = satAdd(satMul(plateBytes, plates), satMul(file->bodyPoseBytes(), info.bodyCount()));
+    const uint64_t need = satMul(frameBytes, frames);
+    if (need > kMaxBytes)
+        throw FormatError(n + ": counts overflow: " + std::to_string(plates) + " plates, " +
+                          std::to_string(info.fieldCount()) + " fields, " + std::to_string(info.bodyCount()) +
+                          " bodies x " + std::to_string(frames) + " frames exceed 2^63 bytes");
     const uint64_t have = size - h.pos;
     if (have < need)
         throw FormatError(n + ": truncated: " + std::to_string(frames) + " frames of " + std::to_string(plates) +
-                          " plates need " + std::to_string(need) + " bytes after the header, the file has " +
-                          std::to_string(have) + " (frame " + std::to_string(have / frameBytes) +
-                          " is incomplete)");
+                          " plates" + (info.fieldCount() > 1 ? ", " + std::to_string(info.fieldCount()) + " fields" : "") +
+                          (info.bodyCount() ? ", " + std::to_string(info.bodyCount()) + " bodies" : "") + " need " +
+                          std::to_string(need) + " bytes after the header, the file has " + std::to_string(have) +
+                          " (frame " + std::to_string(have / frameBytes) + " is incomplete)");
     if (have > need)
         throw FormatError(n + ": " + std::to_string(have - need) +
                           " bytes after the last frame (counts disagree with the file size)");
+    file->frameBytes_ = frameBytes;
     return file;
 }
+
+namespace {
+
+// One plate's kinematics record (the first 52 bytes of a v1 plate record, all of a v2 one).
+void decodeKinematics(const unsigned char* p, StripState& s) {
+    const glm::dvec3 M(getF64(p), getF64(p + 8), getF64(p + 16));
+    const glm::dvec3 d(getF32(p + 24), getF32(p + 28), getF32(p + 32));
+    s.A = M - 0.5 * d;
+    s.B = M + 0.5 * d;
+    s.phi0 = getF32(p + 36);
+    s.phi1 = s.phi0 + double(getF32(p + 40));
+    s.du0 = getF32(p + 44);
+    s.du1 = getF32(p + 48);
+}
+
+void decodeField(const unsigned char* p, StripState& s) {
+    s.f0 = getF32(p);
+    s.g0 = getF32(p + 4);
+    s.f1 = getF32(p + 8);
+    s.g1 = getF32(p + 12);
+}
+
+}  // namespace
+
+uint64_t ResultsFile::fieldOffset(size_t frame, size_t field) const {
+    return frameOffset(frame) + (kKinematicsBytes + kFieldBytes * field) * info_.plateCount();
+}
+
+uint64_t ResultsFile::bodiesOffset(size_t frame) const { return fieldOffset(frame, info_.fieldCount()); }
 
 void ResultsFile::readPlates(size_t frame, size_t field, std::vector<StripState>& out) {
     if (frame >= info_.frameCount())
@@ -355,50 +687,117 @@ void ResultsFile::readPlates(size_t frame, size_t field, std::vector<StripState>
     if (field >= info_.fieldCount())
         throw std::out_of_range(name_ + ": field " + std::to_string(field) + " of " +
                                 std::to_string(info_.fieldCount()));
-    const size_t n = size_t(frameBytes());
-    buffer_.resize(n);
-    if (readAt_(frameOffset(frame), buffer_.data(), n) != n)
+    const size_t plates = info_.plateCount();
+    auto read = [&](uint64_t offset, size_t n, size_t at) {
+        if (readAt_(offset, buffer_.data() + at, n) != n)
+            throw FormatError(name_ + ": frame " + std::to_string(frame) + ": truncated (the file shrank?)");
+    };
+    out.resize(plates);
+    if (info_.version == 1) {
+        buffer_.resize(size_t(kStateBytes) * plates);
+        read(frameOffset(frame), buffer_.size(), 0);
+        for (size_t i = 0; i < plates; ++i) {
+            decodeKinematics(&buffer_[kStateBytes * i], out[i]);
+            decodeField(&buffer_[kStateBytes * i + kKinematicsBytes], out[i]);
+        }
+        return;
+    }
+    // Field 0 follows the kinematics: one read. Any other: the two blocks, two reads.
+    const size_t kin = size_t(kKinematicsBytes) * plates, fieldBytes = size_t(kFieldBytes) * plates;
+    buffer_.resize(kin + fieldBytes);
+    if (field == 0) {
+        read(frameOffset(frame), kin + fieldBytes, 0);
+    } else {
+        read(frameOffset(frame), kin, 0);
+        read(fieldOffset(frame, field), fieldBytes, kin);
+    }
+    for (size_t i = 0; i < plates; ++i) {
+        decodeKinematics(&buffer_[kKinematicsBytes * i], out[i]);
+        decodeField(&buffer_[kin + kFieldBytes * i], out[i]);
+    }
+}
+
+void ResultsFile::readBodies(size_t frame, std::vector<BodyPose>& out) {
+    if (frame >= info_.frameCount())
+        throw std::out_of_range(name_ + ": frame " + std::to_string(frame) + " of " +
+                                std::to_string(info_.frameCount()));
+    const size_t bodies = info_.bodyCount(), each = size_t(bodyPoseBytes());
+    out.resize(bodies);
+    if (bodies == 0) return;
+    buffer_.resize(bodies * each);
+    if (readAt_(bodiesOffset(frame), buffer_.data(), buffer_.size()) != buffer_.size())
         throw FormatError(name_ + ": frame " + std::to_string(frame) + ": truncated (the file shrank?)");
-    out.resize(info_.plateCount());
-    for (size_t i = 0; i < out.size(); ++i) {
-        const unsigned char* p = buffer_.data() + kStateBytes * i;
-        const glm::dvec3 M(getF64(p), getF64(p + 8), getF64(p + 16));
-        const glm::dvec3 d(getF32(p + 24), getF32(p + 28), getF32(p + 32));
-        StripState& s = out[i];
-        s.A = M - 0.5 * d;
-        s.B = M + 0.5 * d;
-        s.phi0 = getF32(p + 36);
-        s.phi1 = s.phi0 + double(getF32(p + 40));
-        s.du0 = getF32(p + 44);
-        s.du1 = getF32(p + 48);
-        s.f0 = getF32(p + 52);
-        s.g0 = getF32(p + 56);
-        s.f1 = getF32(p + 60);
-        s.g1 = getF32(p + 64);
+    for (size_t i = 0; i < bodies; ++i) {
+        const unsigned char* p = &buffer_[each * i];
+        BodyPose& b = out[i];
+        b.position = {getF64(p), getF64(p + 8), getF64(p + 16)};
+        b.orientation = glm::dquat(getF32(p + 24), getF32(p + 28), getF32(p + 32), getF32(p + 36));
+        b.field = info_.bodiesHaveField ? double(getF32(p + 40)) : 0.0;
+        const std::string issue = bodyPoseIssue(b, info_.bodiesHaveField);
+        if (!issue.empty())
+            throw FormatError(name_ + ": frame " + std::to_string(frame) + ", body " + std::to_string(i) + ": " + issue);
+        b.orientation = unitOrientation(b.orientation);  // as stored, when our writer stored it
     }
 }
 
 void readFrameForWriting(FrameSource& source, size_t k, std::vector<StripState>& states,
-                         const std::string& destination) {
-    source.readFrame(k, states);
+                         const std::string& destination, size_t field) {
+    source.readFrame(k, states, field);
     const size_t plates = source.info().plateCount();
     if (states.size() != plates)
         throw std::runtime_error(destination + ": the source gave " + std::to_string(states.size()) +
                                  " states for frame " + std::to_string(k) + ", expected " + std::to_string(plates));
 }
 
-uint64_t resultsFileBytes(const ChainInfo& info) {
-    uint64_t b = 8 + 4 + 4 + 8 + 8 + 4 + info.fields[0].name.size() + 4 + info.fields[0].unit.size();
-    for (const PlateType& p : info.types) b += 4 + p.name.size() + 6 * 8;
-    b += 4 * uint64_t(info.plateCount()) + 8 * uint64_t(info.frameCount());
-    return b + kStateBytes * uint64_t(info.plateCount()) * uint64_t(info.frameCount());
+void readBodiesForWriting(FrameSource& source, size_t k, std::vector<BodyPose>& poses,
+                          const std::string& destination) {
+    const ChainInfo& info = source.info();
+    source.readBodyPoses(k, poses);
+    if (poses.size() != info.bodyCount())
+        throw std::runtime_error(destination + ": the source gave " + std::to_string(poses.size()) +
+                                 " body poses for frame " + std::to_string(k) + ", expected " +
+                                 std::to_string(info.bodyCount()));
+    for (size_t i = 0; i < poses.size(); ++i) {
+        const std::string issue = bodyPoseIssue(poses[i], info.bodiesHaveField);
+        if (!issue.empty())
+            throw FormatError(destination + ": frame " + std::to_string(k) + ", body " + std::to_string(i) + ": " + issue);
+    }
 }
 
-void writeResults(const std::string& path, FrameSource& source,
-                  const std::function<void(size_t done, size_t total)>& progress, const OutputOptions& options) {
-    const ChainInfo& info = source.info();
-    validateChainInfo(info, path);
+namespace {
 
+uint64_t bodyTypeBytes(const BodyType& b) {
+    uint64_t n = 4 + b.name.size() + 4;
+    switch (b.kind) {
+        case BodyKind::Pin: return n + 4 + 16 * uint64_t(b.outline.size()) + 8;
+        case BodyKind::Sheave: return n + 40;
+        case BodyKind::Mesh: return n + 4 + 12 * uint64_t(b.vertices.size()) + 4 + 4 * uint64_t(b.triangles.size());
+    }
+    return n;
+}
+
+void putBodyType(std::string& b, const BodyType& t) {
+    putString(b, t.name);
+    putU32(b, uint32_t(t.kind));
+    switch (t.kind) {
+        case BodyKind::Pin:
+            putU32(b, uint32_t(t.outline.size()));
+            for (const glm::dvec2& p : t.outline) putF64(b, p.x), putF64(b, p.y);
+            putF64(b, t.length);
+            return;
+        case BodyKind::Sheave:
+            for (double v : {t.coneHalfAngle, t.innerRadius, t.outerRadius, t.hubRadius, t.hubLength}) putF64(b, v);
+            return;
+        case BodyKind::Mesh:
+            putU32(b, uint32_t(t.vertices.size()));
+            for (const glm::vec3& v : t.vertices) putF32(b, v.x), putF32(b, v.y), putF32(b, v.z);
+            putU32(b, uint32_t(t.triangles.size() / 3));
+            for (uint32_t i : t.triangles) putU32(b, i);
+            return;
+    }
+}
+
+std::string header(const ChainInfo& info) {
     std::string b(kResultsMagic, 8);
     putU32(b, kResultsVersion);
     putU32(b, uint32_t(info.types.size()));
@@ -410,18 +809,53 @@ void writeResults(const std::string& path, FrameSource& source,
     for (uint32_t t : info.plateType) putU32(b, t);
     putU64(b, info.frameCount());
     for (double t : info.frameTimes) putF64(b, t);
-    putString(b, info.fields[0].name);
-    putString(b, info.fields[0].unit);
+    putU32(b, uint32_t(info.fieldCount()));
+    for (const FieldInfo& f : info.fields) putString(b, f.name), putString(b, f.unit);
+    putU32(b, uint32_t(info.bodyTypes.size()));
+    for (const BodyType& t : info.bodyTypes) putBodyType(b, t);
+    putU64(b, info.bodyCount());
+    for (uint32_t t : info.bodyType) putU32(b, t);
+    putU32(b, info.bodiesHaveField ? 1 : 0);
+    if (info.bodiesHaveField) putString(b, info.bodyField.name), putString(b, info.bodyField.unit);
+    return b;
+}
+
+uint64_t frameBytesOf(const ChainInfo& info) {
+    return (kKinematicsBytes + kFieldBytes * info.fieldCount()) * info.plateCount() +
+           (kBodyPoseBytes + (info.bodiesHaveField ? kBodyFieldBytes : 0)) * info.bodyCount();
+}
+
+}  // namespace
+
+uint64_t resultsFileBytes(const ChainInfo& info) {
+    uint64_t b = 8 + 4 + 4 + 8 + 8 + 4 + 4 + 8 + 4;  // magic .. counts and the body field flag
+    for (const PlateType& p : info.types) b += 4 + p.name.size() + 6 * 8;
+    b += 4 * uint64_t(info.plateCount()) + 8 * uint64_t(info.frameCount());
+    for (const FieldInfo& f : info.fields) b += 4 + f.name.size() + 4 + f.unit.size();
+    for (const BodyType& t : info.bodyTypes) b += bodyTypeBytes(t);
+    b += 4 * uint64_t(info.bodyCount());
+    if (info.bodiesHaveField) b += 4 + info.bodyField.name.size() + 4 + info.bodyField.unit.size();
+    return b + frameBytesOf(info) * uint64_t(info.frameCount());
+}
+
+void writeResults(const std::string& path, FrameSource& source,
+                  const std::function<void(size_t done, size_t total)>& progress, const OutputOptions& options) {
+    const ChainInfo& info = source.info();
+    validateChainInfo(info, path);
+    std::string b = header(info);
 
     checkOutputName(path, options);
     requireFreeSpace(path, resultsFileBytes(info));  // a run of hours must not end at ENOSPC
     writeAtomically(path, [&](const PutBytes& put) {
         put(b);
         std::vector<StripState> states;
+        std::vector<BodyPose> poses;
+        const size_t plates = info.plateCount();
         for (size_t k = 0; k < info.frameCount(); ++k) {
             readFrameForWriting(source, k, states, path);
             b.clear();
-            for (size_t i = 0; i < states.size(); ++i) {
+            b.reserve(size_t(frameBytesOf(info)));
+            for (size_t i = 0; i < plates; ++i) {
                 const StripState& s = states[i];
                 const glm::dvec3 M = (s.A + s.B) * 0.5;
                 const glm::dvec3 d = s.B - s.A;
@@ -430,9 +864,34 @@ void writeResults(const std::string& path, FrameSource& source,
                 putF64(b, M.z);
                 const std::pair<const char*, double> f32[] = {
                     {"B.x - A.x", d.x}, {"B.y - A.y", d.y}, {"B.z - A.z", d.z}, {"phi0", s.phi0},
-                    {"phi1 - phi0", s.phi1 - s.phi0}, {"du0", s.du0}, {"du1", s.du1}, {"f0", s.f0},
-                    {"g0", s.g0}, {"f1", s.f1}, {"g1", s.g1}};
+                    {"phi1 - phi0", s.phi1 - s.phi0}, {"du0", s.du0}, {"du1", s.du1}};
                 for (const auto& [name, v] : f32) putF32(b, toF32(v, k, i, name, path));
+            }
+            for (size_t c = 0; c < info.fieldCount(); ++c) {
+                if (c > 0) readFrameForWriting(source, k, states, path, c);
+                for (size_t i = 0; i < plates; ++i) {
+                    const StripState& s = states[i];
+                    const std::pair<const char*, double> f32[] = {{"f0", s.f0}, {"g0", s.g0}, {"f1", s.f1}, {"g1", s.g1}};
+                    for (const auto& [name, v] : f32) {
+                        if (std::isfinite(v) && std::fabs(v) > double(FLT_MAX))  // the message names the field
+                            toF32(v, k, i, (info.fieldCount() > 1 ? info.fields[c].name + "." + name : name).c_str(), path);
+                        putF32(b, float(v));
+                    }
+                }
+            }
+            readBodiesForWriting(source, k, poses, path);
+            for (size_t i = 0; i < poses.size(); ++i) {
+                const BodyPose& p = poses[i];
+                putF64(b, p.position.x);
+                putF64(b, p.position.y);
+                putF64(b, p.position.z);
+                for (float v : storedOrientation(p.orientation)) putF32(b, v);
+                if (info.bodiesHaveField) {
+                    if (std::fabs(p.field) > double(FLT_MAX))
+                        throw FormatError(path + ": frame " + std::to_string(k) + ", body " + std::to_string(i) +
+                                          ": field = " + num(p.field) + " does not fit the file's float32");
+                    putF32(b, float(p.field));
+                }
             }
             put(b);
             if (progress) progress(k + 1, info.frameCount());

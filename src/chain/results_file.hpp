@@ -1,12 +1,15 @@
-// The binary results file (.svr): a chain's plate types, plates and frames of strip states,
-// laid out so that frame k sits at a computable offset and is read on its own
-// (byte layout: docs/results-format.md).
+// The binary results file (.svr): a chain's plate types, plates, fields, rigid bodies and
+// frames, laid out so that frame k sits at a computable offset and is read on its own
+// (byte layout: docs/results-format.md). Version 2 is written; versions 1 and 2 are read.
 //
 // How to use:
-//   writeResults("chain.svr", source);                  // any FrameSource -> file
+//   writeResults("chain.svr", source);                  // any FrameSource -> file (version 2)
 //   auto file = ResultsFile::open("chain.svr");          // reads and checks the header only
 //   std::vector<StripState> states;
-//   file->readFrame(k, states);                          // one seek + one read of frame k
+//   file->readFrame(k, states);                          // field 0: one read of frame k
+//   file->readFrame(k, states, 2);                       // field 2: two reads (kinematics, field)
+//   std::vector<BodyPose> poses;
+//   file->readBodyPoses(k, poses);                       // one read; throws on a bad pose
 //   for (const PlateIssue& p : findInvalidPlates(states))  // NaN/Inf plates: skip them
 //       warn(describeIssue(file->name(), k, p));
 //
@@ -16,7 +19,13 @@
 // are stored; findInvalidPlates (any FrameSource, the CSV too) lists the plates to skip, and
 // `stripview info` reports the first one as an error. Everything about the header is checked
 // by open(): counts against the file size before anything is allocated, frame times, type
-// indices, plate geometry.
+// indices, plate and body geometry.
+//
+// Bad body poses. A body pose is frame data, but unlike a plate a body has no partial form
+// to skip to: a quaternion of zero length (or a non-finite number) is a writer's bug, not a
+// diverged plate. readBodyPoses throws FormatError naming file, frame and body for it
+// (bodyPoseIssue), `info` and `convert` stop on it with exit 2, and writeResults refuses to
+// write one.
 #pragma once
 
 #include <cstdint>
@@ -38,9 +47,13 @@ struct FormatError : std::runtime_error {
 };
 
 constexpr char kResultsMagic[8] = {'S', 'T', 'R', 'I', 'P', 'V', 'W', 'R'};
-constexpr uint32_t kResultsVersion = 1;
-constexpr uint64_t kStateBytes = 68;      // one plate in one frame
-constexpr uint32_t kMaxStringBytes = 1024;  // type names, field name and unit
+constexpr uint32_t kResultsVersion = 2;       // what writeResults writes; 1 and 2 are read
+constexpr uint64_t kStateBytes = 68;          // version 1: one plate in one frame
+constexpr uint64_t kKinematicsBytes = 52;     // version 2: one plate's kinematics in a frame
+constexpr uint64_t kFieldBytes = 16;          // version 2: one plate's f0 g0 f1 g1 of one field
+constexpr uint64_t kBodyPoseBytes = 40;       // version 2: one body's position and orientation
+constexpr uint64_t kBodyFieldBytes = 4;       // ... and its field value, when bodies carry one
+constexpr uint32_t kMaxStringBytes = 1024;    // type names, field names and units
 
 // The first number of one plate's state in a frame that is NaN, Inf, or past its bound
 // (core/limits.hpp: |A|, |B| <= 1e6 m, angles and slopes <= 1e6, fields <= 1e30). Such a plate
@@ -66,8 +79,32 @@ std::string summarizeIssues(const std::string& source, size_t frame, const std::
 // Checks what every source must satisfy and throws FormatError("<source>: ...") otherwise:
 // at least one type, plate and frame; plate geometry (finite, pitch > 0, pitch <= length,
 // height and thickness > 0, 0 <= window < contour); type indices in range; frame times
-// finite and strictly increasing; strings at most kMaxStringBytes without control characters.
+// finite and strictly increasing; strings at most kMaxStringBytes without control characters;
+// 1 .. kMaxFields fields with distinct names; body types (validateBodyType), at most
+// kMaxBodyTypes of them and kMaxBodies bodies, every body's type index in range.
 void validateChainInfo(const ChainInfo& info, const std::string& source);
+
+// The rules of chain.hpp's BodyType, per kind, with the bounds of core/limits.hpp; throws
+// std::invalid_argument with the broken rule ("outline has 2 points, at least 3").
+// Pin: 3 .. kMaxOutlinePoints finite points (|x| <= 1e6 m) of a simple counter-clockwise
+// polygon, 0 < length <= 1e6 m. Sheave: 0 < coneHalfAngle < pi/2, 0 <= innerRadius <
+// outerRadius <= 1e6 m, 0 <= hubRadius <= innerRadius, 0 <= hubLength <= 1e6 m. Mesh: 1 ..
+// kMaxMeshVertices finite vertices (|x| <= 1e6 m), 1 .. kMaxMeshTriangles triangles whose
+// indices are < the vertex count. A kind that is none of these is refused.
+void validateBodyType(const BodyType& type);
+
+// What is wrong with a body pose, or "" when it is good: a position component not finite or
+// past kMaxCoordinate, an orientation that is not finite or of zero length, a field (when
+// `hasField`) not finite or past kMaxField. "orientation (0, 0, 0, 0) has zero length".
+std::string bodyPoseIssue(const BodyPose& pose, bool hasField);
+// The unit quaternion of q (q / |q|, without overflow for huge components); q must have
+// passed bodyPoseIssue.
+glm::dquat normalizedOrientation(const glm::dquat& q);
+// q itself when its length is within kUnitQuaternionTolerance of 1 (a unit quaternion rounded
+// to float32 is), else normalizedOrientation(q): what readers return and writers store, so
+// that reading and writing again gives the same bytes.
+constexpr double kUnitQuaternionTolerance = 1.0 / (1 << 22);  // 2.4e-7, 2 float32 steps at 1
+glm::dquat unitOrientation(const glm::dquat& q);
 
 // Reads n bytes at offset into dst and returns how many it read: fewer than n only past the
 // end of the data. May throw (an I/O error). The browser implements it over File.slice.
@@ -82,39 +119,58 @@ public:
     static std::unique_ptr<ResultsFile> open(ReadAt readAt, uint64_t size, std::string name);
 
     const ChainInfo& info() const override { return info_; }
-    // Exactly one readAt call of frameBytes() at frameOffset(frame). Throws std::out_of_range
-    // for frame >= frameCount, FormatError when the data ends early; non-finite numbers are
-    // returned as stored (see findInvalidPlates).
+    // Field 0 (and any field of a version 1 file): one readAt call at frameOffset(frame) of
+    // the kinematics and field 0, which are contiguous. Field c > 0: two, the kinematics and
+    // field c's block at fieldOffset. Throws std::out_of_range for a frame or field out of
+    // range, FormatError when the data ends early; non-finite numbers are returned as stored
+    // (see findInvalidPlates).
     void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override;
+    // One readAt call of bodyCount() poses at bodiesOffset(frame), none without bodies.
+    // Orientations come back through unitOrientation (unit to 2.4e-7). Throws FormatError naming file, frame and
+    // body for a pose bodyPoseIssue refuses.
+    void readBodies(size_t frame, std::vector<BodyPose>& out) override;
 
     const std::string& name() const { return name_; }
     uint64_t fileBytes() const { return size_; }
     uint64_t headerBytes() const { return headerBytes_; }
-    uint64_t frameBytes() const { return kStateBytes * info_.plateCount(); }
-    uint64_t frameOffset(size_t frame) const { return headerBytes_ + frame * frameBytes(); }
+    // The whole of one frame (every field and the bodies): what a prefetch should fetch.
+    uint64_t frameBytes() const { return frameBytes_; }
+    uint64_t frameOffset(size_t frame) const { return headerBytes_ + frame * frameBytes_; }
+    // Version 2: where field `field`'s block (16 bytes per plate) and the bodies' block start.
+    uint64_t fieldOffset(size_t frame, size_t field) const;
+    uint64_t bodiesOffset(size_t frame) const;
+    uint64_t bodyPoseBytes() const { return kBodyPoseBytes + (info_.bodiesHaveField ? kBodyFieldBytes : 0); }
 
 private:
     ResultsFile() = default;
     ReadAt readAt_;
-    uint64_t size_ = 0, headerBytes_ = 0;
+    uint64_t size_ = 0, headerBytes_ = 0, frameBytes_ = 0;
     std::string name_;
     ChainInfo info_;
     std::vector<unsigned char> buffer_;  // one frame, reused
 };
 
-// Reads frame k into `states` and checks it has one state per plate (a writer's source must
-// be consistent); throws std::runtime_error naming `destination` and the frame otherwise.
+// Reads field `field` of frame k into `states` and checks it has one state per plate (a
+// writer's source must be consistent); throws std::runtime_error naming `destination` and the
+// frame otherwise.
 void readFrameForWriting(FrameSource& source, size_t k, std::vector<StripState>& states,
-                         const std::string& destination);
+                         const std::string& destination, size_t field = 0);
+// The same for the body poses of frame k: bodyCount() of them, each passing bodyPoseIssue
+// (FormatError "<destination>: frame 3, body 7: orientation ... has zero length" otherwise).
+void readBodiesForWriting(FrameSource& source, size_t k, std::vector<BodyPose>& poses,
+                          const std::string& destination);
 
-// The exact size writeResults gives `info` (header and every frame).
+// The exact size writeResults gives `info` (header and every frame, version 2).
 uint64_t resultsFileBytes(const ChainInfo& info);
 
-// Writes every frame of `source` to `path` through writeAtomically, so a failure never leaves
-// a partial file. Non-finite states are written as they are. Checks the output name and the
-// free space (resultsFileBytes) before reading a frame. Throws FormatError when the source
-// breaks validateChainInfo or a finite number does not fit a float32 field, OutputError naming
-// the path on I/O errors. progress(done, total) is called after each frame.
+// Writes every frame of `source` to `path` (version 2: every field, the bodies from
+// readBodyPoses) through writeAtomically, so a failure never leaves a partial file.
+// Non-finite plate states are written as they are. Orientations are stored as a unit
+// quaternion (unitOrientation; a nonzero quaternion of any length is accepted). Checks the output name and the free space
+// (resultsFileBytes) before reading a frame. Throws FormatError when the source breaks
+// validateChainInfo, a body pose breaks bodyPoseIssue, or a finite number does not fit a
+// float32 field, OutputError naming the path on I/O errors. progress(done, total) is called
+// after each frame.
 void writeResults(const std::string& path, FrameSource& source,
                   const std::function<void(size_t done, size_t total)>& progress = {},
                   const OutputOptions& options = {});

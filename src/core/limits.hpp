@@ -4,6 +4,8 @@
 // times deformation, positions minus the scene origin in float) finite and meaningful.
 #pragma once
 
+#include <cstddef>
+
 namespace stripview::limits {
 
 // |A|, |B| components and deform points, in metres: a chain is metres across, not 1e6 m.
@@ -16,5 +18,14 @@ constexpr double kMaxField = 1e30;
 constexpr double kMinLength = 1e-9, kMaxLength = 1e6;
 // The deformation zoom K (auto zoom clamps to the same).
 constexpr double kMaxZoom = 1e6;
+
+// Results format v2 (docs/limits.md): counts a header may give, checked before anything is
+// allocated (and, where frames hold them, against the file size as well).
+constexpr size_t kMaxFields = 256;           // plate fields: each costs 16 bytes per plate and frame
+constexpr size_t kMaxBodyTypes = 65536;
+constexpr size_t kMaxBodies = size_t(1) << 24;
+constexpr size_t kMaxOutlinePoints = 4096;   // a pin's cross-section (simplicity check is n^2)
+constexpr size_t kMaxMeshVertices = 65535;   // the renderer's 16-bit indices, as a scene mesh
+constexpr size_t kMaxMeshTriangles = size_t(1) << 18;
 
 }  // namespace stripview::limits

@@ -81,15 +81,20 @@ MemorySource randomChain(size_t plates, size_t frames, uint64_t seed, std::vecto
     return MemorySource(info, states);
 }
 
-// A valid file of 3 plates, 4 frames, 2 types ("outer", "inner"), as bytes, and where each
-// header field starts (computed from the layout in docs/results-format.md).
+// A valid version 2 file of 3 plates, 4 frames, 2 types ("outer", "inner"), one field and no
+// bodies, as bytes, and where each header field starts (computed from the layout in
+// docs/results-format.md: version 1's header up to the frame times, then the field count, the
+// field "stress" [MPa], 0 body types, 0 bodies, the body field flag 0).
 struct Small {
     std::string bytes;
     size_t version = 8, typeCount = 12, type0Name = 16, type0Pitch = 25, type1Name = 73, type1Pitch = 82,
            type1Thickness = 82 + 24, plateCount = 130, indices = 138, frameCount = 150, times = 158,
-           fieldName = 190, header = 207;
+           fieldCount = 190, fieldName = 194, fieldUnit = 204, bodyTypeCount = 211, bodyCount = 215,
+           bodyFieldFlag = 223, header = 227;
     size_t frameBytes = 3 * 68;
-    size_t state(size_t frame, size_t plate) const { return header + frame * frameBytes + plate * 68; }
+    // A plate's kinematics record (52 bytes) and its field 0 record (16 bytes) in a frame.
+    size_t state(size_t frame, size_t plate) const { return header + frame * frameBytes + plate * 52; }
+    size_t field(size_t frame, size_t plate) const { return header + frame * frameBytes + 3 * 52 + plate * 16; }
 };
 
 Small smallFile() {
@@ -151,8 +156,32 @@ TEST(ResultsFile, SmallFileLayoutIsAsDocumented) {
     double pitch;
     std::memcpy(&pitch, &s.bytes[s.type1Pitch], 8);
     EXPECT_EQ(pitch, 0.0081);
+    uint32_t version = 0, fieldCount = 0, bodyTypes = 9, flag = 9;
+    uint64_t bodies = 9;
+    std::memcpy(&version, &s.bytes[s.version], 4);
+    std::memcpy(&fieldCount, &s.bytes[s.fieldCount], 4);
+    std::memcpy(&bodyTypes, &s.bytes[s.bodyTypeCount], 4);
+    std::memcpy(&bodies, &s.bytes[s.bodyCount], 8);
+    std::memcpy(&flag, &s.bytes[s.bodyFieldFlag], 4);
+    EXPECT_EQ(version, 2u);
+    EXPECT_EQ(fieldCount, 1u);
+    EXPECT_EQ(bodyTypes, 0u);
+    EXPECT_EQ(bodies, 0u);
+    EXPECT_EQ(flag, 0u);
     EXPECT_EQ(s.bytes.substr(s.fieldName + 4, 6), "stress");
+    EXPECT_EQ(s.bytes.substr(s.fieldUnit + 4, 3), "MPa");
     EXPECT_EQ(f->info().fields[0].unit, "MPa");
+    EXPECT_EQ(f->info().version, 2u);
+    EXPECT_EQ(resultsFileBytes(f->info()), s.bytes.size());
+    // Frame 2, plate 1 at its documented offsets: midpoint x (f64) and f1 of field 0 (f32).
+    std::vector<StripState> states;
+    f->readFrame(2, states);
+    double mx;
+    float f1;
+    std::memcpy(&mx, &s.bytes[s.state(2, 1)], 8);
+    std::memcpy(&f1, &s.bytes[s.field(2, 1) + 8], 4);
+    EXPECT_EQ(mx, (states[1].A.x + states[1].B.x) / 2);
+    EXPECT_EQ(double(f1), states[1].f1);
 }
 
 TEST(ResultsFile, RoundTripKeepsAStrainOf1e4ToOnePercentAtChainPositions) {
@@ -331,7 +360,7 @@ TEST(ResultsFile, CorruptStateValuesNameFramePlateAndField) {
     Small s = smallFile();
     poke(s.bytes, s.state(2, 1) + 40, std::nanf(""));  // the phi1 - phi0 float
     poke(s.bytes, s.state(3, 2) + 0, INFINITY * 1.0);   // midpoint x
-    poke(s.bytes, s.state(0, 0) + 56, -INFINITY);       // g0
+    poke(s.bytes, s.field(0, 0) + 4, -INFINITY);        // g0
     const auto f = openBytes(s.bytes);
     std::vector<StripState> out;
     const std::pair<size_t, std::string> expected[] = {{0, "chain.svr: frame 0, plate 0: g0 is -Inf"},
@@ -352,8 +381,8 @@ TEST(ResultsFile, WrongMagicAndVersion) {
     b[3] = 'X';
     expectFormatError(b, {"not a stripview results file", "magic"});
     b = s.bytes;
-    poke(b, s.version, uint32_t(2));
-    expectFormatError(b, {"unknown version 2", "reads version 1"});
+    poke(b, s.version, uint32_t(3));
+    expectFormatError(b, {"unknown version 3", "reads versions 1 and 2"});
     expectFormatError("a,b,c\n1,2,3\n", {"magic"});
 }
 
@@ -371,7 +400,8 @@ TEST(ResultsFile, EveryTruncationIsAFormatError) {
         }
     }
     expectFormatError(s.bytes.substr(0, 100), {"plate type count 2 does not fit the file (100 bytes; truncated"});
-    expectFormatError(s.bytes.substr(0, 190), {"truncated header: field name length needs 4 bytes at offset 190"});
+    expectFormatError(s.bytes.substr(0, 190), {"truncated header: field count needs 4 bytes at offset 190"});
+    expectFormatError(s.bytes.substr(0, 194), {"field count 1 does not fit the file (194 bytes; truncated"});
     expectFormatError(s.bytes.substr(0, s.header + 2 * s.frameBytes + 10),
                       {"truncated", "frame 2 is incomplete"});
     expectFormatError(s.bytes + "12345", {"5 bytes after the last frame", "counts disagree with the file size"});
@@ -402,7 +432,7 @@ TEST(ResultsFile, CountsThatDoNotFitOrOverflow) {
     expectFormatError(b, {"no plate types"});
     b = s.bytes;
     poke(b, s.fieldName, uint32_t(5000));
-    expectFormatError(b, {"field name is 5000 bytes long"});
+    expectFormatError(b, {"field 0 name is 5000 bytes long"});
     b = s.bytes;
     poke(b, s.type0Name, uint32_t(0x7fffffff));
     expectFormatError(b, {"plate type 0 name is 2147483647 bytes long"});
