@@ -1,5 +1,6 @@
 #include "chain/csv_results.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -9,6 +10,7 @@
 #include <string_view>
 
 #include "chain/results_file.hpp"
+#include "core/limits.hpp"
 #include "io/input_file.hpp"
 #include "io/text.hpp"
 
@@ -103,10 +105,15 @@ bool isLegend(const std::vector<Sv>& f, const char* const* names, size_t n) {
     return true;
 }
 
-// The reader's stages, one line at a time: the '#' lines (plate types and the field), the
-// column names, then the rows. Rows of the first frame are gathered until it ends (its row
-// count is the plate count); later ones go straight into `states`, lineOf tracking which
-// plates the current frame listed.
+const char* const kFieldParts[] = {"f0", "g0", "f1", "g1"};
+const char* const kBodyColumns[] = {"x", "y", "z", "qw", "qx", "qy", "qz", "field"};
+constexpr int kBodyColumnCount = 8;  // the last, field, is optional
+
+// The reader's stages, one line at a time: the '#' lines (plate types, fields, body types,
+// the body field), the plate table's column names, its rows, then optionally the body table's
+// column names and rows. Rows of the first frame of a table are gathered until it ends (its
+// row count is the plate or body count); later ones go straight into their place, lineOf
+// tracking which plates (bodies) the current frame listed.
 class CsvReader {
 public:
     explicit CsvReader(const std::string& name) : P{name} {}
@@ -119,6 +126,9 @@ public:
         if (text.front() == '#') return metaLine(text.substr(1));
         split(text, f_);
         if (!haveHeader_) return header();
+        if (inBodies_) return bodyRow();
+        // Plate rows are numbers only: a line with the column name "body" starts the body table.
+        if (std::find(f_.begin(), f_.end(), Sv("body")) != f_.end()) return bodyHeader();
         row();
     }
 
@@ -126,31 +136,63 @@ public:
         if (!haveHeader_) throw FormatError(P.name + ": no column names and no data (see docs/results-format.md)");
         if (info_.frameTimes.empty()) throw FormatError(P.name + ": no data rows");
         closeFrame();
+        if (inBodies_) {
+            if (bodyFrame_ < 0) throw FormatError(P.name + ": line " + std::to_string(bodyHeaderLine_) +
+                                                  ": the body table has no rows");
+            closeBodyFrame();
+            if (size_t(bodyFrame_) + 1 < info_.frameCount())
+                throw FormatError(P.name + ": line " + std::to_string(P.line) + ": the body rows end with frame " +
+                                  std::to_string(bodyFrame_) + " (time " + shortest(info_.frameTimes[bodyFrame_]) +
+                                  "); frame " + std::to_string(bodyFrame_ + 1) + " (time " +
+                                  shortest(info_.frameTimes[bodyFrame_ + 1]) +
+                                  ") and later lack their bodies (every frame lists the bodies of the first)");
+        }
         validateChainInfo(info_, P.name);
-        return std::make_unique<MemorySource>(std::move(info_), std::move(states_));
+        return std::make_unique<MemorySource>(std::move(info_), std::move(states_), std::move(fields_),
+                                              std::move(poses_));
     }
 
 private:
     struct Row {
         uint64_t plate, type;
         StripState s;
+        std::vector<glm::dvec4> extra;  // fields 1 ..
+        size_t line;
+    };
+    struct BodyRow {
+        uint64_t body, type;
+        BodyPose pose;
         size_t line;
     };
 
-    // "# plate_type,..." and "# field,..." lines; any other '#' line is a comment.
+    // "# plate_type,...", "# field,...", "# body_type,...", "# body_field,..." lines; any
+    // other '#' line is a comment.
     void metaLine(Sv text) {
         split(text, f_);
-        const bool isType = f_[0] == "plate_type", isField = f_[0] == "field";
-        if (!isType && !isField) return;
-        if (haveHeader_) P.fail(std::string(f_[0]) + " lines must come before the column names");
-        if (isType) return plateType();
+        const Sv kind = f_[0];
+        if (kind != "plate_type" && kind != "field" && kind != "body_type" && kind != "body_field") return;
+        if (haveHeader_) P.fail(std::string(kind) + " lines must come before the column names");
+        if (kind == "plate_type") return plateType();
+        if (kind == "body_type") return bodyType();
         const char* const legend[] = {"name", "unit"};
         if (isLegend(f_, legend, 2)) return;
-        if (f_.size() != 3) P.fail("field: expected 3 fields (field,name,unit), got " + std::to_string(f_.size()));
-        if (haveField_) P.fail("a second field line");
-        haveField_ = true;
-        info_.fields[0].name = std::string(f_[1]);
-        info_.fields[0].unit = std::string(f_[2]);
+        if (f_.size() != 3)
+            P.fail(std::string(kind) + ": expected 3 fields (" + std::string(kind) + ",name,unit), got " +
+                   std::to_string(f_.size()));
+        const FieldInfo field{std::string(f_[1]), std::string(f_[2])};
+        if (kind == "body_field") {
+            if (info_.bodiesHaveField) P.fail("a second body_field line");
+            info_.bodiesHaveField = true;
+            info_.bodyField = field;
+            return;
+        }
+        if (fieldLines_.size() >= limits::kMaxFields)
+            P.fail("more than " + std::to_string(limits::kMaxFields) + " field lines (docs/limits.md)");
+        for (size_t c = 0; c < fieldLines_.size(); ++c)
+            if (fieldLines_[c].name == field.name)
+                P.fail("field " + quoted(field.name) + " is defined twice (field " + std::to_string(c) +
+                       "): names pick a field, they must differ");
+        fieldLines_.push_back(field);
     }
 
     void plateType() {
@@ -180,12 +222,77 @@ private:
         info_.types.push_back(std::move(t));
     }
 
+    // # body_type,NAME,pin,LENGTH,X0,Y0,X1,Y1,...
+    // # body_type,NAME,sheave,CONE_HALF_ANGLE,INNER_RADIUS,OUTER_RADIUS,HUB_RADIUS,HUB_LENGTH
+    // # body_type,NAME,mesh,VERTEX_COUNT,X0,Y0,Z0,...,I0,J0,K0,...
+    void bodyType() {
+        if (f_.size() >= 3 && f_[1] == "name" && f_[2] == "kind") return;  // the legend
+        if (f_.size() < 4) P.fail("body_type: expected body_type,NAME,KIND,... (KIND pin, sheave or mesh)");
+        if (info_.bodyTypes.size() >= limits::kMaxBodyTypes)
+            P.fail("more than " + std::to_string(limits::kMaxBodyTypes) + " body_type lines (docs/limits.md)");
+        BodyType t;
+        t.name = std::string(f_[1]);
+        const size_t n = f_.size() - 3;  // numbers after the kind
+        if (f_[2] == "pin") {
+            t.kind = BodyKind::Pin;
+            if (n % 2 != 1)
+                P.fail("body_type pin: expected the length, then x,y pairs of the outline; got " + std::to_string(n) +
+                       " numbers");
+            t.length = P.number(f_[3], "length");
+            for (size_t i = 0; i + 1 < n; i += 2)
+                t.outline.push_back({P.number(f_[4 + i], "outline x" + std::to_string(i / 2)),
+                                     P.number(f_[5 + i], "outline y" + std::to_string(i / 2))});
+        } else if (f_[2] == "sheave") {
+            t.kind = BodyKind::Sheave;
+            if (n != 5)
+                P.fail("body_type sheave: expected 5 numbers (cone_half_angle,inner_radius,outer_radius,hub_radius,"
+                       "hub_length), got " + std::to_string(n));
+            const char* names[] = {"cone_half_angle", "inner_radius", "outer_radius", "hub_radius", "hub_length"};
+            double* g[] = {&t.coneHalfAngle, &t.innerRadius, &t.outerRadius, &t.hubRadius, &t.hubLength};
+            for (int i = 0; i < 5; ++i) *g[i] = P.number(f_[3 + i], names[i]);
+        } else if (f_[2] == "mesh") {
+            t.kind = BodyKind::Mesh;
+            const uint64_t v = P.index(f_[3], "vertex_count", "a vertex count");
+            if (v > limits::kMaxMeshVertices || 3 * v > n - 1 || (n - 1 - 3 * v) % 3 != 0)
+                P.fail("body_type mesh: " + std::to_string(v) + " vertices need 3 numbers each, then 3 indices per "
+                       "triangle; got " + std::to_string(n - 1) + " numbers after the count");
+            for (size_t i = 0; i < v; ++i) {
+                glm::vec3 p;
+                for (int c = 0; c < 3; ++c)
+                    p[c] = float(P.number(f_[4 + 3 * i + c], "vertex " + std::to_string(i) + " " + "xyz"[c]));
+                t.vertices.push_back(p);
+            }
+            for (size_t i = 4 + 3 * v; i < f_.size(); ++i) {
+                const uint64_t index = P.index(f_[i], "index " + std::to_string(i - 4 - 3 * v), "a vertex index");
+                t.triangles.push_back(uint32_t(std::min<uint64_t>(index, UINT32_MAX)));
+            }
+        } else {
+            P.failAt("kind", quoted(f_[2]) + " is not a body kind (pin, sheave, mesh)");
+        }
+        try {
+            validateBodyType(t);
+        } catch (const std::invalid_argument& e) {
+            P.fail("body type " + std::to_string(info_.bodyTypes.size()) +
+                   (t.name.empty() ? "" : " (" + printable(t.name) + ")") + ": " + e.what());
+        }
+        info_.bodyTypes.push_back(std::move(t));
+    }
+
     void header() {
         haveHeader_ = true;
         if (info_.types.empty()) P.fail("no '# plate_type,...' line before the column names (see docs/results-format.md)");
+        if (!fieldLines_.empty()) info_.fields = fieldLines_;
+        extra_ = info_.fieldCount() - 1;
+        // Field columns: NAME.f0 .. NAME.g1 for every field, and f0 .. g1 for a single one.
+        std::vector<std::pair<std::string, int>> fieldColumns;
+        for (size_t c = 0; c < info_.fieldCount(); ++c)
+            for (int n = 0; n < 4; ++n)
+                fieldColumns.push_back({info_.fields[c].name + "." + kFieldParts[n],
+                                        c == 0 ? kFirstOptional + n : 100 + int(4 * (c - 1)) + n});
         column_.assign(f_.size(), 0);
-        int stateColumn[kStateCount];
-        std::fill(std::begin(stateColumn), std::end(stateColumn), -1);
+        header_.clear();
+        for (Sv name : f_) header_.push_back(printable(name, 60));
+        std::vector<int> slotOf(size_t(kStateCount) + 4 * extra_, -1);  // per code: its column
         int fixed[3] = {-1, -1, -1};
         const char* const fixedNames[3] = {"frame_time", "plate", "type"};
         for (size_t i = 0; i < f_.size(); ++i) {
@@ -193,17 +300,29 @@ private:
             for (int k = 0; k < 3; ++k)
                 if (f_[i] == fixedNames[k]) slot = &fixed[k], column_[i] = k - 3;
             for (int k = 0; k < kStateCount; ++k)
-                if (f_[i] == kStateColumns[k]) slot = &stateColumn[k], column_[i] = k;
-            if (!slot)
-                P.fail("unknown column " + quoted(f_[i]) +
-                       " (columns: frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1, optional f0,g0,f1,g1)");
-            if (*slot >= 0) P.fail("column " + printable(f_[i]) + " appears twice");
+                if (f_[i] == kStateColumns[k] && (k < kFirstOptional || extra_ == 0))
+                    slot = &slotOf[k], column_[i] = k;
+            for (const auto& [name, code] : fieldColumns)
+                if (f_[i] == name) {
+                    column_[i] = code;
+                    slot = &slotOf[code < 100 ? code : kStateCount + (code - 100)];
+                }
+            if (!slot) {
+                std::string known = "frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1, optional ";
+                known += extra_ == 0 ? "f0,g0,f1,g1 or " : "";
+                known += printable(info_.fields[0].name, 40) + ".f0,...";
+                if (extra_ > 0) known += " for each field";
+                P.fail("unknown column " + quoted(f_[i]) + " (columns: " + known + ")");
+            }
+            if (*slot >= 0)
+                P.fail("column " + printable(f_[i]) + " appears twice" +
+                       (f_[*slot] != f_[i] ? " (as " + printable(f_[*slot]) + ")" : ""));
             *slot = int(i);
         }
         for (int k = 0; k < 3; ++k)
             if (fixed[k] < 0) P.fail(std::string("missing column ") + fixedNames[k]);
         for (int k = 0; k < kFirstOptional; ++k)
-            if (stateColumn[k] < 0) P.fail(std::string("missing column ") + kStateColumns[k]);
+            if (slotOf[k] < 0) P.fail(std::string("missing column ") + kStateColumns[k]);
     }
 
     // One data row: its fields parsed, then placed in its frame.
@@ -214,6 +333,7 @@ private:
         uint64_t plate = 0, type = 0;
         StripState s;
         s.A = s.B = glm::dvec3(0);
+        extraRow_.assign(extra_, glm::dvec4(0));
         for (size_t i = 0; i < f_.size(); ++i) {
             const int c = column_[i];
             if (c == -3) {
@@ -226,6 +346,8 @@ private:
                 if (type >= info_.types.size())
                     P.failAt("type", "unknown plate type " + std::to_string(type) + " (the plate_type lines define " +
                                          std::to_string(info_.types.size()) + ")");
+            } else if (c >= 100) {
+                extraRow_[size_t(c - 100) / 4][(c - 100) % 4] = P.number(f_[i], header_[i]);
             } else {
                 set(s, c, P.number(f_[i], kStateColumns[c]));
             }
@@ -242,13 +364,14 @@ private:
             if (times.size() > 1) {
                 std::fill(lineOf_.begin(), lineOf_.end(), 0);
                 states_.resize(states_.size() + lineOf_.size());
+                fields_.resize(fields_.size() + lineOf_.size() * extra_);
             }
         } else if (time < times.back()) {
             P.failAt("frame_time", "time " + shortest(time) + " is before the previous frame's " + shortest(times.back()) +
                                        " (rows are grouped by frame, times increasing)");
         }
         if (times.size() == 1) {
-            first_.push_back({plate, type, s, P.line});
+            first_.push_back({plate, type, s, extraRow_, P.line});
             return;
         }
         const size_t n = lineOf_.size();
@@ -263,10 +386,11 @@ private:
                                  std::to_string(info_.plateType[plate]) + " in the first frame");
         lineOf_[plate] = P.line;
         states_[states_.size() - n + plate] = s;
+        std::copy(extraRow_.begin(), extraRow_.end(), fields_.end() - (n - plate) * extra_);
     }
 
     void closeFrame() {
-        if (info_.frameTimes.empty()) return;
+        if (info_.frameTimes.empty() || platesClosed_) return;
         if (info_.frameTimes.size() == 1) return closeFirstFrame();
         for (size_t i = 0; i < lineOf_.size(); ++i)
             if (!lineOf_[i])
@@ -282,6 +406,7 @@ private:
         info_.plateType.assign(n, 0);
         lineOf_.assign(n, 0);
         states_.resize(n);
+        fields_.resize(n * extra_);
         const size_t now = P.line;  // messages below name the row's own line
         for (const Row& r : first_) {
             P.line = r.line;
@@ -295,20 +420,181 @@ private:
             lineOf_[r.plate] = r.line;
             info_.plateType[r.plate] = uint32_t(r.type);
             states_[r.plate] = r.s;
+            std::copy(r.extra.begin(), r.extra.end(), fields_.begin() + r.plate * extra_);
         }
         first_.clear();
         P.line = now;
     }
 
+    // The body table's column names: frame_time,body,type,x,y,z,qw,qx,qy,qz and, when a
+    // body_field line named one, optionally field.
+    void bodyHeader() {
+        if (info_.frameTimes.empty()) P.fail("the body table comes after the plate rows, and there are none");
+        closeFrame();
+        platesClosed_ = true;
+        inBodies_ = true;
+        bodyHeaderLine_ = P.line;
+        bodyColumn_.assign(f_.size(), 0);
+        int slot[3 + kBodyColumnCount];
+        std::fill(std::begin(slot), std::end(slot), -1);
+        const char* const fixedNames[3] = {"frame_time", "body", "type"};
+        for (size_t i = 0; i < f_.size(); ++i) {
+            int code = -100;
+            for (int k = 0; k < 3; ++k)
+                if (f_[i] == fixedNames[k]) code = k - 3;
+            for (int k = 0; k < kBodyColumnCount; ++k)
+                if (f_[i] == kBodyColumns[k] && (k < 7 || info_.bodiesHaveField)) code = k;
+            if (code == -100)
+                P.fail("unknown column " + quoted(f_[i]) + " in the body table (columns: frame_time,body,type,x,y,z,"
+                       "qw,qx,qy,qz" + (info_.bodiesHaveField ? ", optional field)" : "; field only after a '# body_field' line)"));
+            int& s = slot[code + 3];
+            if (s >= 0) P.fail("column " + printable(f_[i]) + " appears twice");
+            s = int(i);
+            bodyColumn_[i] = code;
+        }
+        for (int k = 0; k < 3 + 7; ++k)
+            if (slot[k] < 0)
+                P.fail(std::string("missing column ") + (k < 3 ? fixedNames[k] : kBodyColumns[k - 3]) + " in the body table");
+    }
+
+    void bodyRow() {
+        if (f_.size() != bodyColumn_.size())
+            P.fail("expected " + std::to_string(bodyColumn_.size()) + " fields (the body table), got " +
+                   std::to_string(f_.size()));
+        double time = 0;
+        uint64_t body = 0, type = 0;
+        BodyPose p;
+        double q[4] = {0, 0, 0, 0};
+        for (size_t i = 0; i < f_.size(); ++i) {
+            const int c = bodyColumn_[i];
+            if (c == -3) {
+                time = P.number(f_[i], "frame_time");
+                if (!std::isfinite(time)) P.failAt("frame_time", quoted(f_[i]) + " is not a finite time");
+            } else if (c == -2) {
+                body = P.index(f_[i], "body", "a body index");
+            } else if (c == -1) {
+                type = P.index(f_[i], "type", "a body type index");
+                if (type >= info_.bodyTypes.size())
+                    P.failAt("type", "unknown body type " + std::to_string(type) + " (the body_type lines define " +
+                                         std::to_string(info_.bodyTypes.size()) + ")");
+            } else {
+                const double v = P.number(f_[i], kBodyColumns[c]);
+                if (c < 3) {
+                    if (!(std::fabs(v) <= limits::kMaxCoordinate))
+                        P.failAt(kBodyColumns[c], quoted(f_[i]) + " is not a finite position within 1e+06 m");
+                    p.position[c] = v;
+                } else if (c < 7) {
+                    if (!std::isfinite(v)) P.failAt(kBodyColumns[c], quoted(f_[i]) + " is not finite");
+                    q[c - 3] = v;
+                } else {
+                    if (!(std::fabs(v) <= limits::kMaxField))
+                        P.failAt("field", quoted(f_[i]) + " is not finite or beyond the bound of 1e+30");
+                    p.field = v;
+                }
+            }
+        }
+        if (q[0] == 0 && q[1] == 0 && q[2] == 0 && q[3] == 0)
+            P.failAt("qw", "the orientation (0, 0, 0, 0) has zero length (a unit quaternion: w,x,y,z)");
+        p.orientation = glm::dquat(q[0], q[1], q[2], q[3]);
+        placeBody(time, body, type, p);
+    }
+
+    void placeBody(double time, uint64_t body, uint64_t type, const BodyPose& p) {
+        const std::vector<double>& times = info_.frameTimes;
+        if (bodyFrame_ < 0 || time > times[size_t(bodyFrame_)]) {
+            closeBodyFrame();
+            ++bodyFrame_;
+            if (size_t(bodyFrame_) >= times.size())
+                P.failAt("frame_time", "time " + shortest(time) + " is after the last frame of the plate rows (" +
+                                           shortest(times.back()) + ")");
+            if (time != times[size_t(bodyFrame_)])
+                P.failAt("frame_time", "time " + shortest(time) + " is not frame " + std::to_string(bodyFrame_) +
+                                           "'s (" + shortest(times[size_t(bodyFrame_)]) +
+                                           "): the body rows list every frame of the plate rows, in order");
+            bodyFrameLine_ = P.line;
+            if (bodyFrame_ > 0) {
+                std::fill(bodyLineOf_.begin(), bodyLineOf_.end(), 0);
+                poses_.resize(poses_.size() + bodyLineOf_.size());
+            }
+        } else if (time < times[size_t(bodyFrame_)]) {
+            P.failAt("frame_time", "time " + shortest(time) + " is before the previous frame's " +
+                                       shortest(times[size_t(bodyFrame_)]) + " (rows are grouped by frame, times increasing)");
+        }
+        if (bodyFrame_ == 0) {
+            bodyFirst_.push_back({body, type, p, P.line});
+            return;
+        }
+        const size_t n = bodyLineOf_.size();
+        if (body >= n)
+            P.failAt("body", "body " + std::to_string(body) + " is not in the first frame (bodies 0.." +
+                                 std::to_string(n - 1) + ")");
+        if (bodyLineOf_[body])
+            P.failAt("body", "body " + std::to_string(body) + " appears twice in the frame at time " + shortest(time) +
+                                 " (also on line " + std::to_string(bodyLineOf_[body]) + ")");
+        if (type != info_.bodyType[body])
+            P.failAt("type", "body " + std::to_string(body) + " has type " + std::to_string(type) + " here but " +
+                                 std::to_string(info_.bodyType[body]) + " in the first frame");
+        bodyLineOf_[body] = P.line;
+        poses_[poses_.size() - n + body] = p;
+    }
+
+    void closeBodyFrame() {
+        if (bodyFrame_ < 0) return;
+        if (bodyFrame_ == 0 && !bodyFirst_.empty()) return closeFirstBodyFrame();
+        for (size_t i = 0; i < bodyLineOf_.size(); ++i)
+            if (!bodyLineOf_[i])
+                throw FormatError(P.name + ": line " + std::to_string(bodyFrameLine_) + ": the body rows at time " +
+                                  shortest(info_.frameTimes[size_t(bodyFrame_)]) + " lack body " + std::to_string(i) +
+                                  " (every frame must list the bodies of the first)");
+    }
+
+    void closeFirstBodyFrame() {
+        const size_t n = bodyFirst_.size();
+        if (n > limits::kMaxBodies)
+            throw FormatError(P.name + ": " + std::to_string(n) + " bodies, beyond the bound of " +
+                              std::to_string(limits::kMaxBodies) + " (docs/limits.md)");
+        info_.bodyType.assign(n, 0);
+        bodyLineOf_.assign(n, 0);
+        poses_.resize(n);
+        const size_t now = P.line;
+        for (const BodyRow& r : bodyFirst_) {
+            P.line = r.line;
+            if (r.body >= n)
+                P.failAt("body", "body " + std::to_string(r.body) + " out of range: the first frame's body rows are " +
+                                     std::to_string(n) + ", so bodies are numbered 0.." + std::to_string(n - 1));
+            if (bodyLineOf_[r.body])
+                P.failAt("body", "body " + std::to_string(r.body) + " appears twice in the first frame (also on line " +
+                                     std::to_string(bodyLineOf_[r.body]) + ")");
+            bodyLineOf_[r.body] = r.line;
+            info_.bodyType[r.body] = uint32_t(r.type);
+            poses_[r.body] = r.pose;
+        }
+        bodyFirst_.clear();
+        P.line = now;
+    }
+
     Parser P;
     ChainInfo info_;
-    bool haveField_ = false, haveHeader_ = false;
-    std::vector<int> column_;  // per field of a row: -3 frame_time, -2 plate, -1 type, else state index
+    std::vector<FieldInfo> fieldLines_;
+    bool haveHeader_ = false, inBodies_ = false, platesClosed_ = false;
+    size_t extra_ = 0;         // fields after the first
+    std::vector<int> column_;  // per field of a row: -3 frame_time, -2 plate, -1 type, < 100 state
+                               // index, 100 + 4 (c - 1) + n part n of field c
     std::vector<Sv> f_;
+    std::vector<std::string> header_;  // the plate table's column names, for messages
+    std::vector<glm::dvec4> extraRow_;
     std::vector<Row> first_;
     std::vector<StripState> states_;
+    std::vector<glm::dvec4> fields_;  // frame, plate, field (MemorySource's order)
     std::vector<size_t> lineOf_;
     size_t frameLine_ = 0;  // first line of the current frame
+    // The body table.
+    std::vector<int> bodyColumn_;  // -3 frame_time, -2 body, -1 type, else kBodyColumns index
+    std::vector<BodyRow> bodyFirst_;
+    std::vector<BodyPose> poses_;
+    std::vector<size_t> bodyLineOf_;
+    long bodyFrame_ = -1;
+    size_t bodyFrameLine_ = 0, bodyHeaderLine_ = 0;
 };
 
 }  // namespace
@@ -357,12 +643,22 @@ void writeCsvResults(const std::string& path, FrameSource& source,
             throw FormatError(printable(path) + ": " + what + " '" + printable(s) +
                               "' cannot be written to CSV (a comma or surrounding spaces)");
     };
-    writable(info.fields[0].name, "field name");
-    writable(info.fields[0].unit, "field unit");
+    const bool oneField = info.fieldCount() == 1;
+    for (size_t c = 0; c < info.fieldCount(); ++c) {
+        const std::string what = oneField ? "field" : "field " + std::to_string(c);
+        writable(info.fields[c].name, what + " name");
+        writable(info.fields[c].unit, what + " unit");
+    }
     for (size_t t = 0; t < info.types.size(); ++t) writable(info.types[t].name, "plate type " + std::to_string(t) + " name");
+    for (size_t t = 0; t < info.bodyTypes.size(); ++t)
+        writable(info.bodyTypes[t].name, "body type " + std::to_string(t) + " name");
+    if (info.bodiesHaveField) {
+        writable(info.bodyField.name, "body field name");
+        writable(info.bodyField.unit, "body field unit");
+    }
 
     std::string b = "# stripview results, CSV form (docs/results-format.md)\n# field,name,unit\n";
-    b += "# field," + info.fields[0].name + "," + info.fields[0].unit + "\n";
+    for (const FieldInfo& f : info.fields) b += "# field," + f.name + "," + f.unit + "\n";
     b += "# plate_type,name,pitch,length,height,thickness,window_length,window_height\n";
     for (const PlateType& p : info.types) {
         b += "# plate_type," + p.name;
@@ -370,24 +666,77 @@ void writeCsvResults(const std::string& path, FrameSource& source,
             b += "," + shortest(v);
         b += "\n";
     }
+    if (!info.bodyTypes.empty()) {
+        b += "# body_type,name,kind,... (pin: length,x0,y0,x1,y1,...; sheave: cone_half_angle,inner_radius,"
+             "outer_radius,hub_radius,hub_length; mesh: vertex_count,x0,y0,z0,...,i0,j0,k0,...)\n";
+        for (const BodyType& t : info.bodyTypes) {
+            b += "# body_type," + t.name + "," + bodyKindName(t.kind);
+            if (t.kind == BodyKind::Pin) {
+                b += "," + shortest(t.length);
+                for (const glm::dvec2& p : t.outline) b += "," + shortest(p.x) + "," + shortest(p.y);
+            } else if (t.kind == BodyKind::Sheave) {
+                for (double v : {t.coneHalfAngle, t.innerRadius, t.outerRadius, t.hubRadius, t.hubLength})
+                    b += "," + shortest(v);
+            } else {
+                b += "," + std::to_string(t.vertices.size());
+                for (const glm::vec3& v : t.vertices)
+                    for (int c = 0; c < 3; ++c) b += "," + shortest(double(v[c]));  // exact: float -> double
+                for (uint32_t i : t.triangles) b += "," + std::to_string(i);
+            }
+            b += "\n";
+        }
+    }
+    if (info.bodiesHaveField) b += "# body_field,name,unit\n# body_field," + info.bodyField.name + "," + info.bodyField.unit + "\n";
     b += "frame_time,plate,type";
-    for (const char* c : kStateColumns) b += std::string(",") + c;
+    for (int c = 0; c < kFirstOptional; ++c) b += std::string(",") + kStateColumns[c];
+    for (const FieldInfo& f : info.fields)
+        for (const char* part : kFieldParts) b += "," + (oneField ? std::string() : f.name + ".") + part;
     b += "\n";
 
+    const size_t frames = info.frameCount(), bodies = info.bodyCount();
+    const size_t steps = bodies ? 2 * frames : frames;  // the plate table, then the body table
     writeAtomically(path, [&](const PutBytes& put) {
         put(b);
         std::vector<StripState> states;
-        for (size_t k = 0; k < info.frameCount(); ++k) {
+        std::vector<std::string> rows(info.plateCount());
+        for (size_t k = 0; k < frames; ++k) {
             readFrameForWriting(source, k, states, path);
-            b.clear();
             const std::string time = shortest(info.frameTimes[k]);
             for (size_t i = 0; i < states.size(); ++i) {
-                b += time + "," + std::to_string(i) + "," + std::to_string(info.plateType[i]);
-                for (int c = 0; c < kStateCount; ++c) b += "," + shortest(get(states[i], c));
+                std::string& r = rows[i];
+                r = time + "," + std::to_string(i) + "," + std::to_string(info.plateType[i]);
+                for (int c = 0; c < kStateCount; ++c) r += "," + shortest(get(states[i], c));
+            }
+            for (size_t f = 1; f < info.fieldCount(); ++f) {
+                readFrameForWriting(source, k, states, path, f);
+                for (size_t i = 0; i < states.size(); ++i)
+                    for (double v : {states[i].f0, states[i].g0, states[i].f1, states[i].g1}) rows[i] += "," + shortest(v);
+            }
+            b.clear();
+            for (const std::string& r : rows) b += r + "\n";
+            put(b);
+            if (progress) progress(k + 1, steps);
+        }
+        if (!bodies) return;
+        b = "frame_time,body,type,x,y,z,qw,qx,qy,qz";
+        b += info.bodiesHaveField ? ",field\n" : "\n";
+        put(b);
+        std::vector<BodyPose> poses;
+        for (size_t k = 0; k < frames; ++k) {
+            readBodiesForWriting(source, k, poses, path);
+            const std::string time = shortest(info.frameTimes[k]);
+            b.clear();
+            for (size_t j = 0; j < poses.size(); ++j) {
+                const BodyPose& p = poses[j];
+                b += time + "," + std::to_string(j) + "," + std::to_string(info.bodyType[j]);
+                for (double v : {p.position.x, p.position.y, p.position.z, p.orientation.w, p.orientation.x,
+                                 p.orientation.y, p.orientation.z})
+                    b += "," + shortest(v);
+                if (info.bodiesHaveField) b += "," + shortest(p.field);
                 b += "\n";
             }
             put(b);
-            if (progress) progress(k + 1, info.frameCount());
+            if (progress) progress(frames + k + 1, steps);
         }
     }, options);
 }

@@ -237,7 +237,7 @@ TEST(CsvResults, HeaderLines) {
                 {"line 1, column window_height: 'zero' is not a number"});
     expectError("#\n# plate_type,outer,-0.0087,0.0137,0.006,0.0014,0.0104,0.003\n",
                 {"line 2: plate type 0 (outer): pitch is -0.0087, must be > 0"});
-    expectError("# field,stress,MPa\n# field,stress,MPa\n", {"line 2: a second field line"});
+    expectError("# field,stress,MPa\n# field,stress,MPa\n", {"line 2: field 'stress' is defined twice (field 0)"});
     expectError("# field,stress\n", {"line 1: field: expected 3 fields"});
     expectError(kHeader + std::string(kColumns), {"no data rows"});
     expectError("", {"no column names"});
