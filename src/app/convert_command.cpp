@@ -19,17 +19,23 @@ namespace {
 
 constexpr uintmax_t kProgressBytes = 16u << 20;  // as `info`: worth showing on a terminal
 
-// Passes frames through and counts the plates that are not finite, for the warning.
+// Passes frames (every field) and body poses through and counts the plates that are not
+// finite, for the warning (a bad body pose is a FormatError of the reader or the writer).
 class CheckedSource final : public FrameSource {
 public:
     CheckedSource(FrameSource& inner, std::string name) : inner_(inner), name_(std::move(name)) {}
     const ChainInfo& info() const override { return inner_.info(); }
     void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override {
         inner_.readFrame(frame, out, field);
-        const std::vector<PlateIssue> bad = findInvalidPlates(out);
-        if (!bad.empty() && invalid == 0) first = describeIssue(name_, frame, bad.front());
-        invalid += bad.size();
+        for (const PlateIssue& p : findInvalidPlates(out)) {
+            // Every field's read carries the kinematics: count theirs once, with field 0.
+            const bool fieldValue = p.field[0] == 'f' || p.field[0] == 'g';
+            if (field > 0 && !fieldValue) continue;
+            if (invalid++ == 0)
+                first = describeIssue(name_, frame, p) + (field > 0 ? " (field " + inner_.info().fields[field].name + ")" : "");
+        }
     }
+    void readBodies(size_t frame, std::vector<BodyPose>& out) override { inner_.readBodyPoses(frame, out); }
     size_t invalid = 0;
     std::string first;
 

@@ -1,5 +1,6 @@
-// `stripview info FILE`: reads every frame of a results file (.svr or .csv), checks it and
-// prints what a person wants to know before rendering it.
+// `stripview info FILE [--json]`: reads every frame of a results file (.svr or .csv), every
+// field and the body poses, checks them and prints what a person wants to know before
+// rendering it, as text or as a JSON summary (the keys: docs/results-format.md).
 #include <unistd.h>
 
 #include <cmath>
@@ -10,6 +11,8 @@
 #include <limits>
 #include <memory>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
 #include "chain/csv_results.hpp"
@@ -44,34 +47,56 @@ std::string fmt(const char* f, ...) {
     return buf;
 }
 
-std::string report(const std::string& path, FrameSource& source, bool progress) {
-    const ChainInfo& info = source.info();
-    const bool csv = hasExtension(path, "csv");
-    std::error_code ec;
-    const uintmax_t bytes = std::filesystem::file_size(path, ec);
+// Everything one streamed pass over the frames finds.
+struct Summary {
+    Range box[3], strain, twist, du0, du1;
+    std::vector<Range> f0, f1;  // per field
+    Range bodyBox[3], bodyField;
+};
 
-    Range box[3], strain, twist, du0, du1, f0, f1;
+Summary scan(const std::string& path, FrameSource& source, bool progress) {
+    const ChainInfo& info = source.info();
+    Summary m;
+    m.f0.resize(info.fieldCount());
+    m.f1.resize(info.fieldCount());
     std::vector<StripState> states;
+    std::vector<BodyPose> poses;
     int shown = -1;
+    auto fail = [&](const std::string& message) {
+        if (progress) std::fprintf(stderr, "\r%*s\r", 30, "");
+        throw FormatError(message);
+    };
     for (size_t k = 0; k < info.frameCount(); ++k) {
-        source.readFrame(k, states);
-        const std::vector<PlateIssue> bad = findInvalidPlates(states);
-        if (!bad.empty()) {
-            if (progress) std::fprintf(stderr, "\r%*s\r", 30, "");
-            throw FormatError(describeIssue(printable(path), k, bad.front()));
-        }
-        for (size_t i = 0; i < states.size(); ++i) {
-            const StripState& s = states[i];
-            for (int c = 0; c < 3; ++c) {
-                box[c].add(s.A[c], k, i);
-                box[c].add(s.B[c], k, i);
+        for (size_t c = 0; c < info.fieldCount(); ++c) {
+            source.readFrame(k, states, c);
+            const std::vector<PlateIssue> bad = findInvalidPlates(states);
+            if (!bad.empty())
+                fail(describeIssue(printable(path), k, bad.front()) +
+                     (info.fieldCount() > 1 && (bad.front().field[0] == 'f' || bad.front().field[0] == 'g')
+                          ? " (field " + printable(info.fields[c].name) + ")" : ""));
+            for (size_t i = 0; i < states.size(); ++i) {
+                const StripState& s = states[i];
+                m.f0[c].add(s.f0, k, i);
+                m.f1[c].add(s.f1, k, i);
+                if (c > 0) continue;  // the kinematics are the same in every field's read
+                for (int a = 0; a < 3; ++a) {
+                    m.box[a].add(s.A[a], k, i);
+                    m.box[a].add(s.B[a], k, i);
+                }
+                m.strain.add(glm::length(s.B - s.A) / info.types[info.plateType[i]].pitch - 1, k, i);
+                m.twist.add(s.phi1 - s.phi0, k, i);
+                m.du0.add(s.du0, k, i);
+                m.du1.add(s.du1, k, i);
             }
-            strain.add(glm::length(s.B - s.A) / info.types[info.plateType[i]].pitch - 1, k, i);
-            twist.add(s.phi1 - s.phi0, k, i);
-            du0.add(s.du0, k, i);
-            du1.add(s.du1, k, i);
-            f0.add(s.f0, k, i);
-            f1.add(s.f1, k, i);
+        }
+        try {
+            source.readBodyPoses(k, poses);  // a bad pose is a FormatError naming frame and body
+        } catch (const FormatError& e) {
+            fail(e.what());
+        }
+        for (size_t j = 0; j < poses.size(); ++j) {
+            for (int a = 0; a < 3; ++a) m.bodyBox[a].add(poses[j].position[a], k, j);
+            m.bodyField.add(poses[j].field, k, j);
         }
         const int percent = int(100 * (k + 1) / info.frameCount());
         if (progress && percent != shown) {
@@ -81,14 +106,45 @@ std::string report(const std::string& path, FrameSource& source, bool progress) 
         }
     }
     if (progress) std::fprintf(stderr, "\r%*s\r", 30, "");
+    return m;
+}
 
-    std::string out = printable(path) + ": " + (csv ? "stripview results, CSV form" : "stripview results, version 1");
+std::string unitOf(const FieldInfo& f) { return printable(f.name) + " [" + printable(f.unit) + "]"; }
+
+std::string bodyGeometry(const BodyType& t) {
+    switch (t.kind) {
+        case BodyKind::Pin: return fmt("outline of %zu points, length %.6g", t.outline.size(), t.length);
+        case BodyKind::Sheave:
+            return fmt("cone half angle %.6g rad, radii %.6g .. %.6g, hub %.6g x %.6g", t.coneHalfAngle, t.innerRadius,
+                       t.outerRadius, t.hubRadius, t.hubLength);
+        case BodyKind::Mesh: return fmt("%zu vertices, %zu triangles", t.vertices.size(), t.triangles.size() / 3);
+    }
+    return "";
+}
+
+std::string rangeRow(const std::string& name, const Range& r) {
+    return fmt("  %-25s %14.6g %-16s %14.6g %s\n", printable(name, 25).c_str(), r.lo,
+               fmt("(%zu, %zu)", r.loFrame, r.loPlate).c_str(), r.hi, fmt("(%zu, %zu)", r.hiFrame, r.hiPlate).c_str());
+}
+
+std::string textReport(const std::string& path, const ChainInfo& info, const Summary& m) {
+    const bool csv = hasExtension(path, "csv");
+    std::error_code ec;
+    const uintmax_t bytes = std::filesystem::file_size(path, ec);
+    std::string out = printable(path) + ": " +
+                      (csv ? std::string("stripview results, CSV form") : fmt("stripview results, version %u", info.version));
     if (!ec) out += fmt(", %ju bytes", bytes);
     out += "\n";
     out += fmt("plates        %zu\n", info.plateCount());
     out += fmt("frames        %zu, time %.9g .. %.9g s\n", info.frameCount(), info.frameTimes.front(),
                info.frameTimes.back());
-    out += "field         " + printable(info.fields[0].name) + " [" + printable(info.fields[0].unit) + "]\n";
+    if (info.fieldCount() == 1) {
+        out += "field         " + unitOf(info.fields[0]) + "\n";
+    } else {
+        out += fmt("fields        %zu:", info.fieldCount());
+        for (size_t c = 0; c < info.fieldCount(); ++c) out += (c ? ", " : " ") + unitOf(info.fields[c]);
+        out += "\n";
+    }
     out += fmt("plate types   %zu (lengths in m)\n", info.types.size());
     out += fmt("  %-4s %-12s %10s %10s %10s %10s %10s %10s %8s\n", "#", "name", "pitch", "length", "height",
                "thickness", "window_l", "window_h", "plates");
@@ -100,26 +156,98 @@ std::string report(const std::string& path, FrameSource& source, bool progress) 
                    p.name.empty() ? "-" : printable(p.name, 40).c_str(), p.pitch, p.length, p.height, p.thickness,
                    p.windowLength, p.windowHeight, count[t]);
     }
+    if (info.bodyTypes.empty() && info.bodyType.empty()) {
+        out += "bodies        none\n";
+    } else {
+        out += fmt("bodies        %zu of %zu types", info.bodyCount(), info.bodyTypes.size());
+        out += info.bodiesHaveField ? ", field " + unitOf(info.bodyField) + "\n" : ", no field\n";
+        out += fmt("  %-4s %-12s %-7s %8s  %s\n", "#", "name", "kind", "bodies", "geometry (m, rad)");
+        std::vector<size_t> n(info.bodyTypes.size());
+        for (uint32_t t : info.bodyType) ++n[t];
+        for (size_t t = 0; t < info.bodyTypes.size(); ++t) {
+            const BodyType& b = info.bodyTypes[t];
+            out += fmt("  %-4zu %-12s %-7s %8zu  %s\n", t, b.name.empty() ? "-" : printable(b.name, 40).c_str(),
+                       bodyKindName(b.kind), n[t], bodyGeometry(b).c_str());
+        }
+    }
     out += "bounding box of A and B (m)\n";
     const char* axis[] = {"x", "y", "z"};
-    for (int c = 0; c < 3; ++c) out += fmt("  %s  %.9g .. %.9g\n", axis[c], box[c].lo, box[c].hi);
-    out += fmt("over all frames and plates  %14s %-16s %14s %s\n", "min", "(frame, plate)", "max",
-               "(frame, plate)");
-    const std::pair<const char*, const Range*> rows[] = {
-        {"strain L/pitch - 1", &strain}, {"twist phi1 - phi0", &twist}, {"slope du0", &du0},
-        {"slope du1", &du1},             {"field f0", &f0},             {"field f1", &f1}};
-    for (const auto& [name, r] : rows)
-        out += fmt("  %-25s %14.6g %-16s %14.6g %s\n", name, r->lo, fmt("(%zu, %zu)", r->loFrame, r->loPlate).c_str(),
-                   r->hi, fmt("(%zu, %zu)", r->hiFrame, r->hiPlate).c_str());
+    for (int c = 0; c < 3; ++c) out += fmt("  %s  %.9g .. %.9g\n", axis[c], m.box[c].lo, m.box[c].hi);
+    if (info.bodyCount()) {
+        out += "bounding box of the body positions (m)\n";
+        for (int c = 0; c < 3; ++c) out += fmt("  %s  %.9g .. %.9g\n", axis[c], m.bodyBox[c].lo, m.bodyBox[c].hi);
+    }
+    out += fmt("over all frames and plates  %14s %-16s %14s %s\n", "min", "(frame, plate)", "max", "(frame, plate)");
+    out += rangeRow("strain L/pitch - 1", m.strain) + rangeRow("twist phi1 - phi0", m.twist) +
+           rangeRow("slope du0", m.du0) + rangeRow("slope du1", m.du1);
+    for (size_t c = 0; c < info.fieldCount(); ++c) {
+        const std::string name = info.fieldCount() == 1 ? "field" : info.fields[c].name;
+        out += rangeRow(name + " f0", m.f0[c]) + rangeRow(name + " f1", m.f1[c]);
+    }
+    if (info.bodiesHaveField && info.bodyCount()) {
+        out += fmt("over all frames and bodies  %14s %-16s %14s %s\n", "min", "(frame, body)", "max", "(frame, body)");
+        out += rangeRow(info.bodyField.name.empty() ? "body field" : info.bodyField.name, m.bodyField);
+    }
     return out;
 }
 
-int runInfo(const std::string& path) {
+// The JSON summary: the keys are documented in docs/results-format.md ("stripview info").
+std::string jsonReport(const std::string& path, const ChainInfo& info, const Summary& m) {
+    using json = nlohmann::ordered_json;  // the keys in the order a person reads them
+    std::error_code ec;
+    const uintmax_t bytes = std::filesystem::file_size(path, ec);
+    json j;
+    j["file"] = printable(path);
+    j["form"] = hasExtension(path, "csv") ? "csv" : "svr";
+    j["version"] = info.version;
+    j["bytes"] = ec ? json() : json(bytes);
+    j["plates"] = info.plateCount();
+    j["frames"] = info.frameCount();
+    j["time_range"] = {info.frameTimes.front(), info.frameTimes.back()};
+    std::vector<size_t> plates(info.types.size());
+    for (uint32_t t : info.plateType) ++plates[t];
+    json types = json::array();
+    for (size_t t = 0; t < info.types.size(); ++t) {
+        const PlateType& p = info.types[t];
+        types.push_back({{"name", printable(p.name)}, {"pitch", p.pitch}, {"length", p.length}, {"height", p.height},
+                         {"thickness", p.thickness}, {"window_length", p.windowLength},
+                         {"window_height", p.windowHeight}, {"count", plates[t]}});
+    }
+    j["plate_types"] = types;
+    json fields = json::array();
+    for (size_t c = 0; c < info.fieldCount(); ++c)  // min and max of f0 and f1 (the values at the ends)
+        fields.push_back({{"name", printable(info.fields[c].name)}, {"unit", printable(info.fields[c].unit)},
+                          {"min", std::min(m.f0[c].lo, m.f1[c].lo)}, {"max", std::max(m.f0[c].hi, m.f1[c].hi)}});
+    j["fields"] = fields;
+    std::vector<size_t> bodies(info.bodyTypes.size());
+    for (uint32_t t : info.bodyType) ++bodies[t];
+    json list = json::array();
+    for (size_t t = 0; t < info.bodyTypes.size(); ++t)
+        list.push_back({{"type", printable(info.bodyTypes[t].name)}, {"kind", bodyKindName(info.bodyTypes[t].kind)},
+                        {"index", t}, {"count", bodies[t]}});
+    j["bodies"] = list;
+    j["body_count"] = info.bodyCount();
+    if (info.bodiesHaveField && info.bodyCount())
+        j["body_field"] = {{"name", printable(info.bodyField.name)}, {"unit", printable(info.bodyField.unit)},
+                           {"min", m.bodyField.lo}, {"max", m.bodyField.hi}};
+    else if (info.bodiesHaveField)
+        j["body_field"] = {{"name", printable(info.bodyField.name)}, {"unit", printable(info.bodyField.unit)},
+                           {"min", nullptr}, {"max", nullptr}};
+    else
+        j["body_field"] = nullptr;
+    j["bounding_box"] = {{"min", {m.box[0].lo, m.box[1].lo, m.box[2].lo}},
+                         {"max", {m.box[0].hi, m.box[1].hi, m.box[2].hi}}};
+    j["strain"] = {{"min", m.strain.lo}, {"max", m.strain.hi}};
+    return j.dump(2) + "\n";
+}
+
+int runInfo(const std::string& path, bool asJson) {
     try {
         std::unique_ptr<FrameSource> source = openResults(path);
         std::error_code ec;
         const bool big = std::filesystem::file_size(path, ec) > kProgressBytes && !ec;
-        const std::string out = report(path, *source, big && ::isatty(STDERR_FILENO));
+        const Summary m = scan(path, *source, big && ::isatty(STDERR_FILENO));
+        const std::string out = asJson ? jsonReport(path, source->info(), m) : textReport(path, source->info(), m);
         writeStandardOutput(out);  // `>/dev/full` is a failure, not a silent success
         return kExitOk;
     } catch (const FormatError& e) {
@@ -137,8 +265,10 @@ int runInfo(const std::string& path) {
 CommandRun addInfoCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("info", "Check every frame of a results file (.svr or .csv) and summarize it");
     auto path = std::make_shared<std::string>();
+    auto json = std::make_shared<bool>(false);
     cmd->add_option("FILE", *path, "results file: .svr, or .csv (docs/results-format.md)")->required();
-    return [path] { return runInfo(*path); };
+    cmd->add_flag("--json", *json, "print a JSON summary (version, plates, frames, time_range, fields, bodies, ...)");
+    return [path, json] { return runInfo(*path, *json); };
 }
 
 }  // namespace stripview::app

@@ -1,0 +1,157 @@
+// `stripview info` and `convert` of version 2 files: fields and bodies in the text form, the
+// JSON summary (`info --json`), a v1 file of the last v1 release, and bad v2 input as one
+// line naming file, frame, body or field with exit status 2.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <cstring>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "chain/results_file.hpp"
+#include "support/run_process.hpp"
+#include "support/v2_chain.hpp"
+
+using stripview::test::readFile;
+using stripview::test::runStripview;
+using stripview::test::shellQuote;
+using stripview::test::TempDir;
+using namespace stripview;
+
+namespace {
+
+std::string writeV2(const TempDir& d, const std::string& name) {
+    MemorySource src = test::v2Chain();
+    writeResults(d / name, src);
+    return d / name;
+}
+
+void expectOneLineError(const test::ProcessResult& r, const std::string& part) {
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+bool exists(const std::string& p) {
+    struct stat st {};
+    return ::stat(p.c_str(), &st) == 0;
+}
+
+}  // namespace
+
+TEST(InfoV2Cli, JsonSummaryOfFieldsAndBodies) {
+    TempDir d;
+    const std::string svr = writeV2(d, "chain.svr");
+    const auto r = runStripview("info " + shellQuote(svr) + " --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["version"], 2);
+    EXPECT_EQ(j["form"], "svr");
+    EXPECT_EQ(j["plates"], 3);
+    EXPECT_EQ(j["frames"], 3);
+    EXPECT_EQ(j["time_range"], nlohmann::json({0.25, 0.252}));
+    EXPECT_EQ(j["bytes"], 1982);
+    ASSERT_EQ(j["fields"].size(), 3u);
+    // test::v2State: f0 = 100 + 10 k + i, f1 = 200 + 10 k + i; test::v2Field(c): f0 = 1000 c +
+    // 10 k + i, f1 = f0 + 0.5, for frames k and plates i in 0..2.
+    EXPECT_EQ(j["fields"][0], nlohmann::json({{"name", "stress"}, {"unit", "MPa"}, {"min", 100.0}, {"max", 222.0}}));
+    EXPECT_EQ(j["fields"][1], nlohmann::json({{"name", "contact"}, {"unit", "N"}, {"min", 1000.0}, {"max", 1022.5}}));
+    EXPECT_EQ(j["fields"][2]["min"], 2000.0);
+    EXPECT_EQ(j["fields"][2]["max"], 2022.5);
+    ASSERT_EQ(j["bodies"].size(), 3u);
+    EXPECT_EQ(j["bodies"][0], nlohmann::json({{"type", "rocker pin"}, {"kind", "pin"}, {"index", 0}, {"count", 2}}));
+    EXPECT_EQ(j["bodies"][1]["kind"], "sheave");
+    EXPECT_EQ(j["bodies"][1]["count"], 1);
+    EXPECT_EQ(j["bodies"][2]["type"], "block");
+    EXPECT_EQ(j["bodies"][2]["kind"], "mesh");
+    EXPECT_EQ(j["body_count"], 4);
+    // test::v2Pose: field = 3 j + k / 8.
+    EXPECT_EQ(j["body_field"], nlohmann::json({{"name", "force"}, {"unit", "N"}, {"min", 0.0}, {"max", 9.25}}));
+}
+
+TEST(InfoV2Cli, TextListsFieldsAndBodies) {
+    TempDir d;
+    const std::string svr = writeV2(d, "chain.svr");
+    const auto r = runStripview("info " + shellQuote(svr));
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* part : {"stripview results, version 2, 1982 bytes", "fields        3: stress [MPa], contact [N], bending [MPa]",
+                             "bodies        4 of 3 types, field force [N]", "rocker pin   pin            2  outline of 4 points, length 0.025",
+                             "fixed sheave sheave         1  cone half angle 0.19 rad, radii 0.03 .. 0.1, hub 0.02 x 0.03",
+                             "block        mesh           1  4 vertices, 4 triangles",
+                             "bounding box of the body positions (m)", "  x  0 .. 0.150002", "contact f1",
+                             "bending f0", "over all frames and bodies"})
+        EXPECT_NE(r.out.find(part), std::string::npos) << part << " in\n" << r.out;
+}
+
+TEST(InfoV2Cli, AVersion1FileOfTheLastV1ReleaseStillOpens) {
+    const std::string v1 = std::string(STRIPVIEW_TEST_DATA) + "/v1-demo.svr";
+    auto r = runStripview("info " + shellQuote(v1));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("stripview results, version 1, 27809 bytes"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("bodies        none"), std::string::npos) << r.out;
+    // What the v1 binary printed for it (8fba96d): the field's range.
+    EXPECT_NE(r.out.find("field f0                        -95.2783 (0, 1)                  150.485 (2, 57)"),
+              std::string::npos) << r.out;
+    r = runStripview("info " + shellQuote(v1) + " --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["version"], 1);
+    EXPECT_EQ(j["plates"], 100);
+    EXPECT_EQ(j["fields"].size(), 1u);
+    EXPECT_EQ(j["fields"][0]["name"], "stress");
+    EXPECT_TRUE(j["bodies"].empty());
+    EXPECT_TRUE(j["body_field"].is_null());
+}
+
+TEST(InfoV2Cli, BadV2InputIsOneLineAndExit2) {
+    TempDir d;
+    const std::string good = readFile(writeV2(d, "good.svr"));
+    // Offsets of test::v2Chain()'s file (tests/cpu/test_results_v2.cpp works them out).
+    const size_t header = 554, frameBytes = 476, bodies = 300, fieldCount = 182, bodyIndices = 520;
+    std::string b = good;
+    std::memset(&b[header + frameBytes * 1 + bodies + 44 * 2 + 24], 0, 16);  // frame 1, body 2: (0, 0, 0, 0)
+    const std::string zero = d.file("zero.svr", b);
+    expectOneLineError(runStripview("info " + shellQuote(zero)),
+                       "stripview info: " + zero + ": frame 1, body 2: orientation (0, 0, 0, 0) has zero length");
+    const auto c = runStripview("convert " + shellQuote(zero) + " -o " + shellQuote(d / "out.csv"));
+    expectOneLineError(c, zero + ": frame 1, body 2: orientation (0, 0, 0, 0) has zero length");
+    EXPECT_FALSE(exists(d / "out.csv"));
+
+    b = good;
+    const uint32_t seven = 7;
+    std::memcpy(&b[bodyIndices + 4 * 3], &seven, 4);
+    const std::string type = d.file("type.svr", b);
+    expectOneLineError(runStripview("info " + shellQuote(type)), type + ": body 3: type index 7 out of range (3 body types)");
+
+    b = good;
+    const uint32_t many = 250;
+    std::memcpy(&b[fieldCount], &many, 4);
+    const std::string fields = d.file("fields.svr", b);
+    expectOneLineError(runStripview("info " + shellQuote(fields) + " --json"),
+                       fields + ": field count 250 does not fit the file (1982 bytes");
+}
+
+TEST(ConvertV2Cli, SvrToCsvToSvrKeepsEveryByte) {
+    TempDir d;
+    const std::string svr = writeV2(d, "chain.svr");
+    auto r = runStripview("convert " + shellQuote(svr) + " -o " + shellQuote(d / "chain.csv"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    const std::string csv = readFile(d / "chain.csv");
+    EXPECT_NE(csv.find("\n# body_type,block,mesh,4,"), std::string::npos);
+    EXPECT_NE(csv.find("\nframe_time,body,type,x,y,z,qw,qx,qy,qz,field\n"), std::string::npos);
+    r = runStripview("convert " + shellQuote(d / "chain.csv") + " -o " + shellQuote(d / "back.svr"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(readFile(svr) == readFile(d / "back.svr"));
+    // A v1 file converts to v2 with the same states (info prints the same ranges).
+    const std::string v1 = std::string(STRIPVIEW_TEST_DATA) + "/v1-demo.svr";
+    r = runStripview("convert " + shellQuote(v1) + " -o " + shellQuote(d / "v2.svr"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto a = runStripview("info " + shellQuote(v1)), b = runStripview("info " + shellQuote(d / "v2.svr"));
+    ASSERT_EQ(b.status, 0) << b.err;
+    EXPECT_EQ(a.out.substr(a.out.find("\nplates")), b.out.substr(b.out.find("\nplates")));
+}
