@@ -13,7 +13,7 @@ mkdir -p "$OUT/corpus"
 CXX="${FUZZ_CXX:-clang++}"
 "$CXX" -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
   -Isrc -I. -o "$OUT/fuzz_results" \
-  tests/fuzz/fuzz_results.cpp src/chain/results_file.cpp src/chain/csv_results.cpp \
+  tests/fuzz/fuzz_results.cpp src/chain/chain.cpp src/chain/results_file.cpp src/chain/csv_results.cpp \
   src/chain/memory_source.cpp src/chain/interpolate.cpp src/chain/plate_mesh.cpp src/core/strip.cpp \
   src/io/input_file.cpp src/io/output_file.cpp src/io/interrupt.cpp src/io/text.cpp
 

@@ -96,6 +96,7 @@ struct HeaderReader {
                           std::to_string(size));
     }
     void read(void* dst, uint64_t n, const std::string& what) {
+        if (n == 0) return;  // an empty list (no bodies): dst may be null, nothing to ask readAt
         if (n > left()) truncated(what, n);
         if (readAt(pos, dst, size_t(n)) != n) truncated(what, n);
         pos += n;

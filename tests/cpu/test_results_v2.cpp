@@ -62,6 +62,9 @@ std::string v2Bytes() { return v2Bytes(test::v2Chain()); }
 
 ReadAt memoryReader(const std::string& bytes, std::vector<std::pair<uint64_t, size_t>>* reads = nullptr) {
     return [&bytes, reads](uint64_t offset, void* dst, size_t n) -> size_t {
+        // An empty list (no bodies) must not reach readAt with the null data() of an empty
+        // vector: the browser's and the fuzzer's readers memcpy into dst.
+        EXPECT_NE(dst, nullptr) << "readAt(" << offset << ", nullptr, " << n << ")";
         if (reads) reads->push_back({offset, n});
         if (offset >= bytes.size()) return 0;
         const size_t k = std::min<uint64_t>(n, bytes.size() - offset);

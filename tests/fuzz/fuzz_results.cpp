@@ -1,6 +1,6 @@
 // libFuzzer target over both results readers (scripts/fuzz.sh builds and runs it): any bytes
-// opened as a .svr through the offset reader, and as CSV text, then every frame read and a
-// few interpolated times. Bad input must end in a FormatError; anything else (another
+// opened as a .svr through the offset reader, and as CSV text, then every frame read (every
+// field, the body poses) and a few interpolated times. Bad input must end in a FormatError; anything else (another
 // exception, a sanitizer report, a huge allocation) is a bug.
 #include <cstdint>
 #include <cstring>
@@ -17,11 +17,22 @@ namespace {
 
 void readAll(FrameSource& source) {
     std::vector<StripState> states;
+    std::vector<BodyPose> poses;
     const ChainInfo& info = source.info();
     for (size_t k = 0; k < info.frameCount(); ++k) {
-        source.readFrame(k, states);
-        if (states.size() != info.plateCount()) __builtin_trap();
-        for (const PlateIssue& p : findInvalidPlates(states)) (void)describeIssue("fuzz", k, p);
+        for (size_t c = 0; c < info.fieldCount(); ++c) {
+            source.readFrame(k, states, c);
+            if (states.size() != info.plateCount()) __builtin_trap();
+            for (const PlateIssue& p : findInvalidPlates(states)) (void)describeIssue("fuzz", k, p);
+        }
+        try {
+            source.readBodyPoses(k, poses);  // a bad pose is a FormatError of this frame only
+        } catch (const FormatError&) {
+            continue;
+        }
+        if (poses.size() != info.bodyCount()) __builtin_trap();
+        for (const BodyPose& p : poses)
+            if (!bodyPoseIssue(p, info.bodiesHaveField).empty()) __builtin_trap();  // readers refuse those
     }
     const double t0 = info.frameTimes.front(), t1 = info.frameTimes.back();
     FrameCache cache;
