@@ -269,6 +269,10 @@ private:
         } else {
             P.failAt("kind", quoted(f_[2]) + " is not a body kind (pin, sheave, mesh)");
         }
+        if (t.kind == BodyKind::Pin) outlinePoints_ += t.outline.size();
+        if (outlinePoints_ > limits::kMaxOutlinePointsTotal)
+            P.fail("the pin outlines have " + std::to_string(outlinePoints_) + " points together, beyond the bound of " +
+                   std::to_string(limits::kMaxOutlinePointsTotal) + " (docs/limits.md)");
         try {
             validateBodyType(t);
         } catch (const std::invalid_argument& e) {
@@ -578,6 +582,7 @@ private:
     std::vector<FieldInfo> fieldLines_;
     bool haveHeader_ = false, inBodies_ = false, platesClosed_ = false;
     size_t extra_ = 0;         // fields after the first
+    size_t outlinePoints_ = 0;  // of every pin type so far
     std::vector<int> column_;  // per field of a row: -3 frame_time, -2 plate, -1 type, < 100 state
                                // index, 100 + 4 (c - 1) + n part n of field c
     std::vector<Sv> f_;

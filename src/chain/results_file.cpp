@@ -417,6 +417,13 @@ void validateChainInfo(const ChainInfo& info, const std::string& source) {
     if (info.bodyTypes.size() > limits::kMaxBodyTypes)
         throw FormatError(source + ": " + std::to_string(info.bodyTypes.size()) + " body types, beyond the bound of " +
                           std::to_string(limits::kMaxBodyTypes) + " (docs/limits.md)");
+    size_t outlinePoints = 0;
+    for (const BodyType& b : info.bodyTypes)
+        if (b.kind == BodyKind::Pin) outlinePoints += b.outline.size();
+    if (outlinePoints > limits::kMaxOutlinePointsTotal)
+        throw FormatError(source + ": the pin outlines have " + std::to_string(outlinePoints) +
+                          " points together, beyond the bound of " + std::to_string(limits::kMaxOutlinePointsTotal) +
+                          " (docs/limits.md)");
     for (size_t t = 0; t < info.bodyTypes.size(); ++t) {
         const BodyType& b = info.bodyTypes[t];
         const std::string what = "body type " + std::to_string(t);

@@ -86,7 +86,7 @@ void validateChainInfo(const ChainInfo& info, const std::string& source);
 
 // The rules of chain.hpp's BodyType, per kind, with the bounds of core/limits.hpp; throws
 // std::invalid_argument with the broken rule ("outline has 2 points, at least 3").
-// Pin: 3 .. kMaxOutlinePoints finite points (|x| <= 1e6 m) of a simple counter-clockwise
+// Pin: 3 .. kMaxOutlinePoints (1024) finite points (|x| <= 1e6 m) of a simple counter-clockwise
 // polygon, 0 < length <= 1e6 m. Sheave: 0 < coneHalfAngle < pi/2, 0 <= innerRadius <
 // outerRadius <= 1e6 m, 0 <= hubRadius <= innerRadius, 0 <= hubLength <= 1e6 m. Mesh: 1 ..
 // kMaxMeshVertices finite vertices (|x| <= 1e6 m), 1 .. kMaxMeshTriangles triangles whose

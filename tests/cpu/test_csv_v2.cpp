@@ -164,7 +164,7 @@ TEST(CsvV2, WriteThenReadIsExactAndSvrThroughCsvKeepsTheBytes) {
 TEST(CsvV2, BadBodyTypeLines) {
     const std::string plate = "# plate_type,outer,0.0087,0.0137,0.006,0.0014,0.0104,0.003\n";
     expectError(plate + "# body_type,p,pin,0.025,0,0,0.003,0\n",
-                {"line 2: body type 0 (p): outline has 2 points, must have 3 .. 4096"});
+                {"line 2: body type 0 (p): outline has 2 points, must have 3 .. 1024"});
     expectError(plate + "# body_type,p,pin,0.025,0,0,0.003\n", {"line 2: body_type pin: expected the length, then x,y pairs"});
     expectError(plate + "# body_type,p,pin,0.025,0,0,x,0,0,1\n", {"line 2, column outline x1: 'x' is not a number"});
     expectError(plate + "# body_type,s,sheave,0.19,0.03,0.02,0.02,0.03\n",

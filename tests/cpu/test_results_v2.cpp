@@ -332,13 +332,25 @@ TEST(ResultsV2, WriterChecksTheChain) {
     refuses(info, ": 300 fields, beyond the bound of 256");
     info = test::v2ChainInfo();
     info.bodyTypes[0].outline.resize(2);
-    refuses(info, ": body type 0 (rocker pin): outline has 2 points, must have 3 .. 4096");
+    refuses(info, ": body type 0 (rocker pin): outline has 2 points, must have 3 .. 1024");
     info = test::v2ChainInfo();
     std::reverse(info.bodyTypes[0].outline.begin(), info.bodyTypes[0].outline.end());
     refuses(info, ": body type 0 (rocker pin): outline is not counter-clockwise");
     info = test::v2ChainInfo();
     info.bodyTypes[0].outline = {{0, 0}, {4e-3, 0}, {4e-3, 4e-3}, {0, 4e-3}, {2e-3, -2e-3}};  // crosses edge 0
     refuses(info, "outline is not a simple polygon");
+    info = test::v2ChainInfo();
+    BodyType round = info.bodyTypes[0];
+    round.outline.clear();
+    for (int i = 0; i < 1024; ++i)
+        round.outline.push_back({1e-3 * std::cos(2 * M_PI * i / 1024), 1e-3 * std::sin(2 * M_PI * i / 1024)});
+    info.bodyTypes.assign(64, round);
+    {
+        MemorySource within = test::v2Chain(info);  // 64 x 1024 = 65536 points: the bound itself
+        EXPECT_NO_THROW(writeResults(path, within));
+    }
+    info.bodyTypes.push_back(round);
+    refuses(info, ": the pin outlines have 66560 points together, beyond the bound of 65536");
     info = test::v2ChainInfo();
     info.bodyTypes[1].coneHalfAngle = 1.6;
     refuses(info, ": body type 1 (fixed sheave): cone half angle is 1.6 rad, must be in (0, pi/2)");
@@ -374,10 +386,10 @@ TEST(ResultsV2, BadHeadersNameTheBodyOrField) {
     b = good;
     poke(b, V2::pinPoints, uint32_t(2));
     b.erase(V2::pinOutline + 32, 32);
-    expectOpenError(b, {"chain.svr: body type 0 (rocker pin): outline has 2 points, must have 3 .. 4096"});
+    expectOpenError(b, {"chain.svr: body type 0 (rocker pin): outline has 2 points, must have 3 .. 1024"});
     b = good;
     poke(b, V2::pinPoints, uint32_t(100000));
-    expectOpenError(b, {"chain.svr: body type 0 outline point count 100000 is beyond the bound of 4096"});
+    expectOpenError(b, {"chain.svr: body type 0 outline point count 100000 is beyond the bound of 1024"});
     b = good;
     poke(b, V2::bodyFieldFlag, uint32_t(2));
     expectOpenError(b, {"chain.svr: body field flag is 2, must be 0 or 1"});
