@@ -1,10 +1,14 @@
 // The CSV form of a results file, for simulators that cannot write .svr
-// (the form, with an example: docs/results-format.md).
+// (the form, with examples: docs/results-format.md).
 //
 //   # field,stress,MPa
 //   # plate_type,outer,0.0087,0.0137,0.006,0.0014,0.0104,0.003
 //   frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1,f0,g0,f1,g1
 //   0,0,0,-0.00435,0,0,0.00435,0,0,0,0,0,0,0,0,0,0
+//
+// Several fields name their columns (stress.f0 ... contact.g1, one '# field' line each);
+// bodies come as '# body_type,NAME,pin|sheave|mesh,...' lines and a second table after the
+// plate rows: frame_time,body,type,x,y,z,qw,qx,qy,qz[,field].
 //
 //   auto source = readCsvResults("chain.csv");   // all of it, in memory
 //   writeCsvResults("out.csv", *source);

@@ -25,8 +25,9 @@ constexpr size_t kMaxFields = 256;           // plate fields: each costs 16 byte
 constexpr size_t kMaxBodyTypes = 65536;
 constexpr size_t kMaxBodies = size_t(1) << 24;
 constexpr size_t kMaxOutlinePoints = 1024;   // a pin's cross-section (tens of points in practice)
-// All pin outlines together: the simplicity check is n^2 per outline, so this keeps opening a
-// hostile file under 0.1 s (64 outlines of 1024 points: 3.4e7 edge pairs).
+// All pin outlines together: the simplicity check is n^2 per outline, so this bounds what a
+// hostile file costs to open (64 outlines of 1024 points, 3.4e7 edge pairs: 0.25 s measured,
+// Release, load 13 on 2 cores).
 constexpr size_t kMaxOutlinePointsTotal = 65536;
 constexpr size_t kMaxMeshVertices = 65535;   // the renderer's 16-bit indices, as a scene mesh
 constexpr size_t kMaxMeshTriangles = size_t(1) << 18;
