@@ -48,7 +48,7 @@ struct Demo {
         }
         duration = chain.info().frameTimes.back();
         for (uint32_t t : chain.info().plateType) l.push_back(chain.info().types[t].pitch);
-        source = std::make_unique<MemorySource>(chain.info(), std::move(all));
+        source = std::make_unique<MemorySource>(platesOnly(chain.info()), std::move(all));
         source->readFrame(0, states);
     }
 };

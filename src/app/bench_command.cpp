@@ -151,7 +151,7 @@ Recording record(int plates, const BenchArgs& a) {
     r.links = chain.links();
     r.platesAcross = chain.platesAcross();
     r.duration = info.frameTimes.back();
-    r.source = std::make_unique<MemorySource>(info, std::move(all));
+    r.source = std::make_unique<MemorySource>(platesOnly(info), std::move(all));
     return r;
 }
 

@@ -11,62 +11,12 @@ namespace {
 
 using glm::dvec2;
 
-[[noreturn]] void fail(const BodyType& t, const std::string& what) {
-    throw std::invalid_argument(std::string(bodyKindName(t.kind)) + " '" + t.name + "': " + what);
-}
-
-bool finite(double v) { return std::isfinite(v); }
-
 double cross2(dvec2 a, dvec2 b) { return a.x * b.y - a.y * b.x; }
 
 double signedArea(const std::vector<dvec2>& p) {
     double a = 0;
     for (size_t i = 0; i < p.size(); ++i) a += cross2(p[i], p[(i + 1) % p.size()]);
     return 0.5 * a;
-}
-
-// Proper crossing of segments ab and cd (shared end points of neighbours excluded by the caller).
-bool segmentsCross(dvec2 a, dvec2 b, dvec2 c, dvec2 d) {
-    const double d1 = cross2(b - a, c - a), d2 = cross2(b - a, d - a);
-    const double d3 = cross2(d - c, a - c), d4 = cross2(d - c, b - c);
-    return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
-}
-
-void validatePin(const BodyType& t) {
-    const auto& p = t.outline;
-    if (p.size() < 3) fail(t, "outline has " + std::to_string(p.size()) + " points (at least 3)");
-    for (size_t i = 0; i < p.size(); ++i)
-        if (!finite(p[i].x) || !finite(p[i].y)) fail(t, "outline point " + std::to_string(i) + " is not finite");
-    if (!(std::abs(signedArea(p)) > 0)) fail(t, "outline has zero area");
-    for (size_t i = 0; i < p.size(); ++i)
-        for (size_t j = i + 2; j < p.size(); ++j) {
-            if (i == 0 && j == p.size() - 1) continue;  // neighbours through the closing edge
-            if (segmentsCross(p[i], p[(i + 1) % p.size()], p[j], p[(j + 1) % p.size()]))
-                fail(t, "outline edges " + std::to_string(i) + " and " + std::to_string(j) + " cross");
-        }
-    if (!(t.length > 0) || !finite(t.length)) fail(t, "length must be finite and > 0");
-}
-
-void validateSheave(const BodyType& t) {
-    if (!(t.coneHalfAngle > 0 && t.coneHalfAngle < M_PI / 2))
-        fail(t, "cone half angle must be between 0 and pi/2 rad");
-    if (!(t.innerRadius >= 0) || !finite(t.innerRadius)) fail(t, "inner radius must be finite and >= 0");
-    if (!(t.outerRadius > t.innerRadius) || !finite(t.outerRadius))
-        fail(t, "outer radius must be finite and > the inner radius");
-    if (!(t.hubRadius >= 0 && t.hubRadius <= t.innerRadius)) fail(t, "hub radius must be 0..inner radius");
-    if (!(t.hubLength >= 0) || !finite(t.hubLength)) fail(t, "hub length must be finite and >= 0");
-}
-
-void validateMesh(const BodyType& t) {
-    if (t.triangles.empty() || t.triangles.size() % 3 != 0)
-        fail(t, "needs whole triangles (" + std::to_string(t.triangles.size()) + " indices)");
-    for (size_t i = 0; i < t.vertices.size(); ++i)
-        if (!std::isfinite(t.vertices[i].x) || !std::isfinite(t.vertices[i].y) || !std::isfinite(t.vertices[i].z))
-            fail(t, "vertex " + std::to_string(i) + " is not finite");
-    for (size_t i = 0; i < t.triangles.size(); ++i)
-        if (t.triangles[i] >= t.vertices.size())
-            fail(t, "index " + std::to_string(i) + " is " + std::to_string(t.triangles[i]) + ", past " +
-                        std::to_string(t.vertices.size()) + " vertices");
 }
 
 void addVertex(Mesh& m, glm::dvec3 p, glm::dvec3 n) {
@@ -153,7 +103,7 @@ Mesh pinMesh(const BodyType& t) {
 void addBand(Mesh& m, int segments, dvec2 a, dvec2 na, dvec2 b, dvec2 nb) {
     const uint32_t base = uint32_t(m.vertexCount());
     for (int i = 0; i <= segments; ++i) {
-        const double th = 2 * M_PI * i / segments;
+        const double th = 2 * M_PI * (i % segments) / segments;  // the seam: exactly the first ring
         const glm::dvec3 radial(std::cos(th), std::sin(th), 0);
         addVertex(m, radial * a.x + glm::dvec3(0, 0, a.y), radial * na.x + glm::dvec3(0, 0, na.y));
         addVertex(m, radial * b.x + glm::dvec3(0, 0, b.y), radial * nb.x + glm::dvec3(0, 0, nb.y));
@@ -205,24 +155,6 @@ Mesh triangleMesh(const BodyType& t) {
 
 }  // namespace
 
-const char* bodyKindName(BodyKind kind) {
-    switch (kind) {
-        case BodyKind::Pin: return "pin";
-        case BodyKind::Sheave: return "sheave";
-        case BodyKind::Mesh: return "mesh";
-    }
-    return "body";
-}
-
-void validateBodyType(const BodyType& t) {
-    switch (t.kind) {
-        case BodyKind::Pin: return validatePin(t);
-        case BodyKind::Sheave: return validateSheave(t);
-        case BodyKind::Mesh: return validateMesh(t);
-    }
-    fail(t, "unknown body kind " + std::to_string(uint32_t(t.kind)));
-}
-
 Mesh makeBodyMesh(const BodyType& t, const BodyMeshOptions& o) {
     if (o.segmentsAround < 8) throw std::invalid_argument("segmentsAround must be >= 8");
     switch (t.kind) {
@@ -230,7 +162,7 @@ Mesh makeBodyMesh(const BodyType& t, const BodyMeshOptions& o) {
         case BodyKind::Sheave: return sheaveMesh(t, o.segmentsAround);
         case BodyKind::Mesh: return triangleMesh(t);
     }
-    fail(t, "unknown body kind");
+    throw std::invalid_argument("makeBodyMesh: unknown body kind " + std::to_string(uint32_t(t.kind)));
 }
 
 }  // namespace stripview

@@ -3,7 +3,6 @@
 //
 //   Mesh pin    = makeBodyMesh(pinType);          // the outline extruded along z
 //   Mesh sheave = makeBodyMesh(sheaveType, {64});  // 64 segments around the axis
-//   validateBodyType(type);                        // std::invalid_argument naming the number
 //
 // Every mesh is closed, counter-clockwise seen from outside, with unit normals: per face where
 // there is a crease, shared where a surface is smooth (a pin outline turning by less than
@@ -27,12 +26,9 @@ constexpr double kSmoothTurn = 0.6;
 // Sheave rim height as a share of the outer radius (the back is flat below it).
 constexpr double kSheaveRimShare = 0.06;
 
-// Throws std::invalid_argument "<kind> '<name>': <what>" when the type breaks the rules of
-// chain.hpp: an outline of fewer than 3 points, not finite, self-intersecting or of zero area;
-// a length <= 0; sheave radii and angle out of range; mesh indices out of range or no triangles.
-void validateBodyType(const BodyType& type);
-
-// The mesh of a valid body type (validateBodyType first).
+// The mesh of a valid body type (validateBodyType, chain/results_file.hpp, checks one; every
+// source's ChainInfo passes validateChainInfo before it is drawn). Throws
+// std::invalid_argument for segmentsAround < 8 or an unknown kind.
 Mesh makeBodyMesh(const BodyType& type, const BodyMeshOptions& options = {});
 
 // Where a point of the body's object frame is at `pose` (turned, then moved): the CPU
@@ -40,8 +36,5 @@ Mesh makeBodyMesh(const BodyType& type, const BodyMeshOptions& options = {});
 inline glm::dvec3 placePoint(const BodyPose& pose, const glm::dvec3& p) {
     return pose.position + pose.orientation * p;
 }
-
-// "pin", "sheave", "mesh".
-const char* bodyKindName(BodyKind kind);
 
 }  // namespace stripview

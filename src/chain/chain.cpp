@@ -2,6 +2,15 @@
 
 namespace stripview {
 
+ChainInfo platesOnly(ChainInfo info) {
+    info.fields.resize(1);
+    info.bodyTypes.clear();
+    info.bodyType.clear();
+    info.bodiesHaveField = false;
+    info.bodyField = FieldInfo{"", ""};
+    return info;
+}
+
 const char* bodyKindName(BodyKind kind) {
     switch (kind) {
         case BodyKind::Pin: return "pin";

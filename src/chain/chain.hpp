@@ -101,6 +101,10 @@ struct ChainInfo {
     }
 };
 
+// The same chain with its first field only and no rigid bodies: what a copy of its plate
+// states alone (a MemorySource of readFrame's states) describes.
+ChainInfo platesOnly(ChainInfo info);
+
 // A source of frames. Implementations throw FormatError (see results_file.hpp) on bad data.
 class FrameSource {
 public:

@@ -104,7 +104,7 @@ TEST(ChainView, InvalidPlatesAreSkippedWithOneWarningEach) {
         frame[7].phi1 = NAN;
         all.insert(all.end(), frame.begin(), frame.end());
     }
-    MemorySource src(demo.info(), all);
+    MemorySource src(platesOnly(demo.info()), all);
     FrameCache cache;
     const ChainFrame f = chainFrame(src, "run.svr", demo.info().frameTimes[1], ChainView{}, cache,
                                     plateMeshes(demo.info(), "coarse"));

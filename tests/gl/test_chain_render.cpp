@@ -48,7 +48,7 @@ std::string fileWithABadPlate() {
         frame[3].phi1 = NAN;
         all.insert(all.end(), frame.begin(), frame.end());
     }
-    MemorySource source(demo.info(), all);
+    MemorySource source(platesOnly(demo.info()), all);
     const std::string path = scratch("bad-plate.svr");
     writeResults(path, source);
     return path;

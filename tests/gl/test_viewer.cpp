@@ -34,7 +34,7 @@ DemoParams smallDemo() {
 // The small demo's first frames again, at non-uniform times.
 std::unique_ptr<FrameSource> unevenSource(const std::vector<double>& times) {
     DemoChain demo(smallDemo());
-    ChainInfo info = demo.info();
+    ChainInfo info = platesOnly(demo.info());
     info.frameTimes = times;
     std::vector<StripState> all, frame;
     for (size_t k = 0; k < times.size(); ++k) {
