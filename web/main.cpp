@@ -191,13 +191,56 @@ EM_BOOL onTouch(int type, const EmscriptenTouchEvent* e, void*) {
     return EM_TRUE;
 }
 
+// GPU time of the frames drawn, where the context has EXT_disjoint_timer_query (WebGL 1) or
+// EXT_disjoint_timer_query_webgl2: a TIME_ELAPSED query around each tick, read back frames
+// later when its result is available (never waited for). Module.svGpu.ms is the last one, for
+// the status line; Module.svGpu.supported says whether there is any.
+EM_JS(void, js_gpu_timer, (int phase, int drew), {
+    const gl = GL.currentContext && GL.currentContext.GLctx;
+    if (!gl) return;
+    let t = Module.svGpu;
+    if (!t || t.gl !== gl) {
+        const webgl2 = typeof WebGL2RenderingContext !== 'undefined' && gl instanceof WebGL2RenderingContext;
+        const ext = gl.getExtension(webgl2 ? 'EXT_disjoint_timer_query_webgl2' : 'EXT_disjoint_timer_query');
+        t = Module.svGpu = { gl, ext, webgl2, supported: !!ext, ms: null, pending: [], open: null };
+    }
+    const ext = t.ext;
+    if (!ext) return;
+    const api = t.webgl2
+        ? { create: () => gl.createQuery(), begin: (q) => gl.beginQuery(ext.TIME_ELAPSED_EXT, q),
+            end: () => gl.endQuery(ext.TIME_ELAPSED_EXT), ready: (q) => gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE),
+            value: (q) => gl.getQueryParameter(q, gl.QUERY_RESULT), del: (q) => gl.deleteQuery(q) }
+        : { create: () => ext.createQueryEXT(), begin: (q) => ext.beginQueryEXT(ext.TIME_ELAPSED_EXT, q),
+            end: () => ext.endQueryEXT(ext.TIME_ELAPSED_EXT),
+            ready: (q) => ext.getQueryObjectEXT(q, ext.QUERY_RESULT_AVAILABLE_EXT),
+            value: (q) => ext.getQueryObjectEXT(q, ext.QUERY_RESULT_EXT), del: (q) => ext.deleteQueryEXT(q) };
+    if (phase === 0) {
+        if (t.pending.length < 8) { t.open = api.create(); api.begin(t.open); }
+        return;
+    }
+    if (t.open) {
+        api.end();
+        if (drew) t.pending.push(t.open); else api.del(t.open);
+        t.open = null;
+    }
+    const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT);
+    while (t.pending.length && api.ready(t.pending[0])) {
+        const q = t.pending.shift();
+        if (!disjoint) t.ms = Number(api.value(q)) / 1e6;
+        api.del(q);
+    }
+});
+
 EM_BOOL onFrame(double timeMs, void*) {
     int w = 0, h = 0;
     bufferSize(w, h);
     if (w != app->context->width() || h != app->context->height())
         emscripten_set_canvas_element_size(app->canvas.c_str(), w, h);
     try {
-        if (app->viewer->tick(timeMs / 1000, {0, w, h})) js_changed();
+        js_gpu_timer(0, 0);
+        const bool drew = app->viewer->tick(timeMs / 1000, {0, w, h});
+        js_gpu_timer(1, drew);
+        if (drew) js_changed();
     } catch (const std::exception& e) {
         reportError(e.what());
         js_changed();

@@ -151,6 +151,7 @@
       setControl('zoom', Math.log10(Math.min(1000, Math.max(1, Number(s.zoom)))).toFixed(3));
     }
     for (const k of ['mode', 'normal', 'rigid', 'overlay', 'field', 'map', 'range', 'loop', 'speed']) setControl(k, s[k]);
+    setControl('lod', s.lod === 'off' ? '0' : '1');
     const time = $('time');
     time.min = i.t0;
     time.max = i.t1;
@@ -193,8 +194,12 @@
 
     const st = i.stats;
     // fps: frames the page presented over the last second; ms: the CPU side of the last one.
+    // GPU: EXT_disjoint_timer_query's time of the last frame read back, where the context has it.
+    const gpu = M.svGpu;
+    const gpuText = !gpu ? '' : !gpu.supported ? 'GPU time n/a (no EXT_disjoint_timer_query) · '
+      : gpu.ms === null ? '' : `${gpu.ms.toFixed(1)} ms GPU · `;
     let status = `${i.plates} plates · ${st.drawCalls} draw calls · ${st.fps.toFixed(1)} fps · ` +
-                 `${st.ms.toFixed(1)} ms CPU · ` +
+                 `${st.ms.toFixed(1)} ms CPU · ${gpuText}` +
                  `zoom ${fmt(i.zoom)}× · ${i.batching} · ${i.context}`;
     if (i.lost) status = 'WebGL context lost: waiting for the browser to restore it · ' + status;
     if (i.waiting) status = 'reading the file… · ' + status;
@@ -226,6 +231,7 @@
     $('zoom-value').addEventListener('change', (e) => set('zoom', e.target.value));
     for (const id of ['mode', 'normal', 'map', 'range', 'speed']) $(id).addEventListener('change', (e) => set(id, e.target.value));
     for (const id of ['rigid', 'overlay', 'field', 'loop']) $(id).addEventListener('change', (e) => set(id, e.target.checked ? 1 : 0));
+    $('lod').addEventListener('change', (e) => set('lod', e.target.checked ? 'auto' : 'off'));
     $('shot').addEventListener('click', () => {
       try {
         const png = screenshot(Number($('shot-width').value), Number($('shot-height').value),

@@ -16,6 +16,11 @@
 //   gpu-nocull           gpu sending every strip, in view or not (not in the default set; with
 //                        --focus it measures frustum culling)
 //   gpu-unsorted         gpu without the front-to-back order of the opaque strips (neither)
+//   gpu-lod              gpu with the level of detail per plate (render/lod.hpp)
+//   viewer               what `stripview view` and the web viewer run per frame, through the
+//                        Viewer class: the time set, interpolation, the chain frame, camera,
+//                        packing, level of detail (lod=auto), culling, the draw
+//   viewer-nolod         viewer with lod=off: every plate at the finest level
 //
 // --focus A:B frames the camera on plates A..B (a close-up, as `render --focus`).
 //
@@ -55,6 +60,7 @@
 #include "viewer/settings.hpp"
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"
+#include "viewer/viewer.hpp"
 #include "chain/demo_chain.hpp"
 #include "chain/memory_source.hpp"
 #include "io/json_input.hpp"
@@ -78,9 +84,11 @@ double processSeconds() {
     return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
-const std::vector<std::string> kConfigs = {"gpu", "gpu-replicated", "gpu-128", "gpu-replicated-128", "cpu", "static"};
-const std::vector<std::string> kAllConfigs = {"gpu",    "gpu-replicated", "gpu-128",   "gpu-replicated-128",
-                                              "cpu",    "static",         "gpu-nocull", "gpu-unsorted"};
+const std::vector<std::string> kConfigs = {"gpu", "gpu-replicated", "gpu-128", "gpu-replicated-128",
+                                           "cpu", "static", "viewer"};
+const std::vector<std::string> kAllConfigs = {"gpu",          "gpu-replicated", "gpu-128", "gpu-replicated-128",
+                                              "cpu",          "static",         "gpu-nocull", "gpu-unsorted",
+                                              "gpu-lod",      "viewer",         "viewer-nolod"};
 
 struct BenchArgs {
     int frames = 30, warmup = 3, minFrames = 3;
@@ -156,7 +164,8 @@ Recording record(int plates, const BenchArgs& a) {
 }
 
 struct ConfigSpec {
-    bool staticPath = false, replicated = false, noCulling = false, unsorted = false;
+    bool staticPath = false, replicated = false, noCulling = false, unsorted = false, lod = false;
+    bool viewer = false;  // through the Viewer class (lod: lod=auto)
     DeformPath path = DeformPath::Gpu;
     int maxUniformVectors = 0;
 };
@@ -168,6 +177,8 @@ ConfigSpec specOf(const std::string& name) {
     if (name.find("replicated") != std::string::npos) s.replicated = true;
     if (name == "gpu-nocull") s.noCulling = true;
     if (name == "gpu-unsorted") s.unsorted = true;
+    if (name == "gpu-lod" || name == "viewer") s.lod = true;
+    if (name == "viewer" || name == "viewer-nolod") s.viewer = true;
     if (name.size() > 4 && name.compare(name.size() - 4, 4, "-128") == 0) s.maxUniformVectors = 128;
     return s;
 }
@@ -204,21 +215,24 @@ Case makeCase(const Recording& rec, const std::string& tessellation, const Bench
     c.strips = f.scene.strips;
     c.strips.visible.clear();  // the demo has no invalid plates
     c.layer = f.scene.layers.at(0).style;
+    c.layer.levelOfDetail = false;  // gpu-lod turns it on
     c.field = f.scene.field;
-    const Camera cam = sceneCamera(f.scene);
-    c.view.origin = cam.target;
-    c.view.modelView = viewMatrix(cam, c.view.origin);
-    c.view.projection = projectionMatrix(cam, double(a.width) / a.height);
+    c.view = sceneView(f.scene, sceneCamera(f.scene));
     return c;
 }
 
 // One configuration of a case: its caps, renderer and (static) snapshot, and its samples.
 class Runner {
 public:
-    Runner(platform::Surface& ctx, Case& c, const std::string& config)
+    Runner(platform::Surface& ctx, Case& c, const std::string& config, const BenchArgs& a)
         : c_(c), spec_(specOf(config)), caps_(detectCaps(ctx.procAddress(), overridesOf(spec_))),
-          renderer_(caps_, optionsOf(spec_)) {
-        for (const SceneMesh& m : c.meshes) renderer_.addMesh(m.mesh, m.l);
+          renderer_(caps_, optionsOf(spec_)), layer_(c.layer) {
+        layer_.levelOfDetail = spec_.lod;
+        if (spec_.lod)
+            addSceneMeshes(renderer_, c.meshes);
+        else
+            for (const SceneMesh& m : c.meshes) renderer_.addMesh(m.mesh, m.l);
+        if (spec_.viewer) openViewer(ctx, a);
         r_.plates = int(c.strips.states.size());
         r_.links = c.rec->links;
         r_.platesAcross = c.rec->platesAcross;
@@ -226,33 +240,47 @@ public:
         r_.config = config;
         r_.verticesPerPlate = c.meshes.at(0).mesh.vertexCount();
         r_.trianglesPerPlate = c.meshes.at(0).mesh.triangleCount();
-        r_.batching = spec_.staticPath                ? "pre-deformed VBO, passthrough.vert"
+        r_.batching = spec_.viewer                    ? "Viewer: " + renderer_.describe()
+                      : spec_.staticPath              ? "pre-deformed VBO, passthrough.vert"
                       : spec_.path == DeformPath::Cpu ? "CPU deform, streamed VBO, passthrough.vert"
                                                       : renderer_.describe();
         if (spec_.staticPath) {
-            snapshot_ = renderer_.bakeStatic(c.strips, c.layer, c.view);
+            snapshot_ = renderer_.bakeStatic(c.strips, layer_, c.view);
             r_.staticBytes = snapshot_->bytes;
             glFinish();
         }
     }
 
     // Frame `index` of the run (its time is index * timeStep); returns its wall time.
-    double frame(int index, const BenchArgs& a, bool measure) {
+    double frame(int index, const BenchArgs& a, bool measure, RenderTarget& target) {
         const double t = std::fmod(index * a.timeStep, c_.rec->duration);
         const double p0 = processSeconds();
         const auto t0 = Clock::now();
         double interp = 0;
         DrawStats s;
-        if (!spec_.staticPath) {
+        if (spec_.viewer) {
+            viewer_->set("time", exactNumber(t));
+            viewer_->redraw({target.framebuffer(), target.drawWidth(), target.drawHeight()});
+        } else if (spec_.staticPath) {
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            s = renderer_.drawStatic(*snapshot_, layer_, c_.field, c_.view);
+        } else {
             statesAtTime(*c_.rec->source, t, c_.strips.states, cache_);
             interp = secondsSince(t0);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            s = renderer_.draw(c_.strips, layer_, c_.field, c_.view, spec_.path);
         }
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        s = spec_.staticPath ? renderer_.drawStatic(*snapshot_, c_.layer, c_.field, c_.view)
-                             : renderer_.draw(c_.strips, c_.layer, c_.field, c_.view, spec_.path);
         glFinish();
         const double wall = secondsSince(t0);
         const double process = processSeconds() - p0;
+        if (spec_.viewer) {
+            // All of the viewer's frame: what it does outside the renderer's packing goes in
+            // the interpolation column (interpolation, chain frame, camera, GL calls).
+            const ViewerStatus st = viewer_->status();
+            if (!st.error.empty()) throw std::runtime_error("viewer: " + st.error);
+            s = st.stats;
+            interp = std::max(0.0, st.drawMs * 1e-3 - s.cpuSeconds);
+        }
         if (!measure) {
             r_.warmupFrames += 1;
             return wall;
@@ -294,10 +322,31 @@ private:
         return o;
     }
 
+    // The viewer on a copy of the recording, with the case's settings: zoom, per-frame colour
+    // range, the camera fitted as the other configurations have it.
+    void openViewer(platform::Surface& ctx, const BenchArgs& a) {
+        ViewerOptions o;
+        o.caps = overridesOf(spec_);
+        o.forceReplicated = spec_.replicated;
+        o.frustumCulling = !spec_.noCulling;
+        viewer_ = std::make_unique<Viewer>(ctx.procAddress(), o);
+        const MemorySource& rec = *c_.rec->source;
+        const ChainInfo& info = rec.info();
+        std::vector<StripState> all(rec.frame(0), rec.frame(0) + info.frameCount() * info.plateCount());
+        viewer_->open(std::make_unique<MemorySource>(info, std::move(all)), "demo");
+        std::string state = "zoom=" + exactNumber(a.zoom) + "&range=frame&tess=" + c_.tessellation +
+                            "&lod=" + (spec_.lod ? "auto" : "off");
+        if (!a.focus.empty()) state += "&focus=" + a.focus;
+        const std::string problems = viewer_->setState(state);
+        if (!problems.empty()) throw std::runtime_error("viewer settings: " + problems);
+    }
+
     Case& c_;
     ConfigSpec spec_;
     GlCaps caps_;  // before renderer_, which keeps a reference
     StripRenderer renderer_;
+    LayerStyle layer_;
+    std::unique_ptr<Viewer> viewer_;
     std::optional<StaticStrips> snapshot_;
     FrameCache cache_;
     Result r_;
@@ -316,18 +365,18 @@ std::vector<Result> runCase(platform::Surface& ctx, RenderTarget& target, Case& 
     std::vector<std::unique_ptr<Runner>> runners;
     for (const std::string& config : a.configs) {
         progress(config + " setup");
-        runners.push_back(std::make_unique<Runner>(ctx, c, config));
+        runners.push_back(std::make_unique<Runner>(ctx, c, config, a));
     }
     progress("warm-up");
     const auto warmStart = Clock::now();
     for (int k = 0; k < a.warmup && (k == 0 || secondsSince(warmStart) < budget / 2); ++k)
-        for (auto& r : runners) r->frame(k, a, false);
+        for (auto& r : runners) r->frame(k, a, false, target);
     progress("frames");
     const int first = a.warmup;  // warm-up frames that were skipped leave the times as they are
     double measured = 0;
     for (int k = 0; k < a.frames; ++k) {
         if (k >= a.minFrames && measured > budget) break;
-        for (auto& r : runners) measured += r->frame(first + k, a, true);
+        for (auto& r : runners) measured += r->frame(first + k, a, true, target);
     }
     std::vector<Result> results;
     for (auto& r : runners) results.push_back(r->result(a));
@@ -612,7 +661,8 @@ CommandRun addBenchCommand(CLI::App& app) {
     cmd->add_option("--tessellation", a->tessellations, "coarse,default,fine (all)")
         ->delimiter(',')
         ->check(CLI::IsMember({"coarse", "default", "fine"}));
-    cmd->add_option("--configs", a->configs, "gpu,gpu-replicated,gpu-128,gpu-replicated-128,cpu,static (all)")
+    cmd->add_option("--configs", a->configs, "gpu,gpu-replicated,gpu-128,gpu-replicated-128,cpu,static,viewer (these by default); "
+                                          "gpu-nocull, gpu-unsorted, gpu-lod, viewer-nolod")
         ->delimiter(',')
         ->check(CLI::IsMember(kAllConfigs));
     cmd->add_option("--width", a->width, "Target width (640)")->check(CLI::Range(1, 16384));

@@ -68,6 +68,8 @@ void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a) {
     addSettingOption(cmd, a, "--colormap", "map", "viridis | coolwarm");
     addSettingOption(cmd, a, "--view", "view", "iso | top | front | side");
     addSettingOption(cmd, a, "--focus", "focus", "Frame the camera on plates FIRST:LAST (a close-up)");
+    addSettingOption(cmd, a, "--lod", "lod", "auto | off: each plate at the coarsest level of detail that looks "
+                                             "the same (auto), or always the finest");
 }
 
 ViewSettings chainSettings(const ChainInputArgs& a) {

@@ -49,7 +49,8 @@ void printReport(const RenderArgs& a, const RenderReport& r, const Image& image)
               << "batching: " << r.batching << "\n"
               << "deform: " << a.deform << ", strips drawn: " << r.stats.strips << " (" << r.stats.culled
               << " outside the view), draw calls: " << r.stats.drawCalls
-              << ", vertices: " << r.stats.vertices << ", bytes sent: " << r.stats.bytesUploaded << "\n"
+              << ", vertices: " << r.stats.vertices << " (" << r.stats.coarser
+              << " strips at a coarser level of detail), bytes sent: " << r.stats.bytesUploaded << "\n"
               << "wrote " << printable(a.output) << " (" << image.width << "x" << image.height << ")\n";
 }
 

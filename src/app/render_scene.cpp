@@ -15,7 +15,7 @@ Image renderSceneOffscreen(const Scene& scene, const RenderSettings& settings, R
     ro.forceReplicated = settings.forceReplicated;
     ro.frustumCulling = settings.frustumCulling;
     StripRenderer renderer(caps, ro);
-    for (const SceneMesh& m : scene.meshes) renderer.addMesh(m.mesh, m.l);
+    addSceneMeshes(renderer, scene.meshes);
     RenderTarget target(caps, scene.width, scene.height, settings.samples);
     target.bind();
     const DrawStats stats = drawScene(renderer, scene, sceneCamera(scene), settings.path);

@@ -3,7 +3,8 @@
 // table of keys, the mouse, and the window loop.
 //   space play/pause   left/right the next/previous stored frame   home/end first/last
 //   l loop   + / - zoom x2 / /2   e exact/simplified   r rigid ends   o undeformed overlay
-//   n exact/rotated normals   c field colours   m colour map   f fit   1-4 iso/top/front/side
+//   n exact/rotated normals   c field colours   m colour map   d level of detail auto/off
+//   f fit   1-4 iso/top/front/side
 //   s screenshot (stripview-N.png)   w save the view (stripview-N.view, its state printed)
 //   q / Esc quit
 //   mouse: left drag orbit, right (or shift + left) drag pan, middle drag or wheel dolly
@@ -89,6 +90,11 @@ const KeyAction kKeys[] = {
     {'m', [](Viewer& v) {
          v.set("map", v.settings().view.map == ColorMap::Viridis ? "coolwarm" : "viridis");
          return std::string(colorMapName(v.settings().view.map));
+     }},
+    {'d', [](Viewer& v) {
+         const bool lod = v.settings().view.levelOfDetail;
+         v.set("lod", lod ? "off" : "auto");
+         return std::string(lod ? "level of detail off" : "level of detail auto");
      }},
     {'f', [](Viewer& v) { v.command(Command::Fit); return std::string("fit"); }},
     {'1', [](Viewer& v) { return preset(v, "iso"); }},

@@ -512,4 +512,48 @@ Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options) {
     return std::move(b.mesh);
 }
 
+double plateOutlineError(const PlateType& type, const PlateMeshOptions& options) {
+    requireSegments(options.segmentsAlong, "PlateMeshOptions.segmentsAlong");
+    requireSegments(options.arcSegments, "PlateMeshOptions.arcSegments");
+    const PlateOutline o = plateOutline(type);
+    const QuadrantPoints q = quadrantPoints(o);
+    const std::vector<Branch> quadrant = quadrantPieces(o, q);
+    const std::vector<double> X = columnsOf(quadrant, q, options);
+    // Between two columns the mesh's contour is the straight chord of every piece that spans
+    // them: the largest distance of the exact piece from its chord, sampled. One quadrant says it all (the outline is mirrored).
+    double worst = 0;
+    for (const Branch& b : quadrant) {
+        if (!(b.x1 - b.x0 > q.tolX)) continue;
+        for (size_t i = 0; i + 1 < X.size(); ++i) {
+            const double xa = X[i], xb = X[i + 1];
+            if (xa < b.x0 - q.tolX || xb > b.x1 + q.tolX) continue;
+            const dvec2 pa(xa, b.y(xa)), chord = dvec2(xb, b.y(xb)) - pa;
+            const double len = glm::length(chord);
+            if (!(len > 0)) continue;
+            for (int k = 1; k < 16; ++k) {
+                const double x = xa + (xb - xa) * k / 16;
+                const dvec2 d = dvec2(x, b.y(x)) - pa;
+                worst = std::max(worst, std::abs(d.x * chord.y - d.y * chord.x) / len);
+            }
+        }
+    }
+    return worst;
+}
+
+std::vector<PlateLevel> plateLevels(const PlateType& type, const PlateMeshOptions& finest) {
+    std::vector<PlateLevel> levels;
+    PlateMeshOptions o = finest;
+    for (;;) {
+        Mesh m = makePlateMesh(type, o);
+        if (levels.empty() || m.vertexCount() < levels.back().mesh.vertexCount())  // else no coarser
+            levels.push_back({o, std::move(m), plateOutlineError(type, o)});
+        if (o.segmentsAlong == 1 && o.arcSegments == 1) break;
+        // Both halved, the arcs no lower than 2 until the last level, {1, 1}: fewer columns
+        // along with a finer outline measured worse pictures (the lighting of long triangles).
+        o.arcSegments = o.segmentsAlong == 1 ? 1 : std::max(std::min(2, o.arcSegments), o.arcSegments / 2);
+        o.segmentsAlong = std::max(1, o.segmentsAlong / 2);
+    }
+    return levels;
+}
+
 }  // namespace stripview

@@ -5,6 +5,9 @@
 //   Mesh plate = makePlateMesh(PlateType{}, tessellation("default"));
 //   PlateOutline o = plateOutline(PlateType{});                 // the shape's exact numbers
 //
+// Levels of detail (coarser tessellations of one plate, finest first, for the renderer):
+//   std::vector<PlateLevel> levels = plateLevels(PlateType{}, tessellation("default"));
+//
 // Both meshes lie in the strip's object frame (axis x, middle part -l/2 <= x <= l/2), are closed,
 // have per-face vertices where a crease is (own normal per face), unit normals, texcoords
 // (p = x/l + 1/2, v = y/height + 1/2) and counter-clockwise triangles seen from outside. The
@@ -83,5 +86,25 @@ void validatePlateType(const PlateType& type);
 // The plate mesh of the file comment. Throws std::invalid_argument naming a bad PlateType field
 // or option.
 Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options = {});
+
+// How far the polygonal outline of a tessellation can stray from the exact contour, in metres:
+// the largest distance of a piece of the contour from its chord between two columns (sampled). The level-of-detail choice adds it to the bending's sampling error.
+double plateOutlineError(const PlateType& type, const PlateMeshOptions& options);
+
+// One level of detail of a plate type: its mesh and plateOutlineError.
+struct PlateLevel {
+    PlateMeshOptions options;
+    Mesh mesh;
+    double outlineError = 0;
+};
+
+// The plate at `finest`, then coarser levels, fewer vertices each: segmentsAlong and
+// arcSegments halved together (the arcs no lower than 2 until the last level, {1, 1}), down to
+// the floor of this generator, whose every outline piece ends on a column (13 of them): the
+// default plate has 1848, 1000, 552, 376, 344 and 232 vertices. Every level is a makePlateMesh, so
+// it keeps what the file comment says every plate mesh has: a column on each pin line (the
+// window noses' ends), the kink of the rigid ends there, the ends beyond the pins; the strip
+// shader bends them all alike.
+std::vector<PlateLevel> plateLevels(const PlateType& type, const PlateMeshOptions& finest);
 
 }  // namespace stripview

@@ -11,6 +11,7 @@
 
 #include "shaders/embedded_shaders.hpp"
 #include "render/gl_state.hpp"
+#include "render/lod.hpp"
 #include "render/packing.hpp"
 
 namespace stripview {
@@ -21,6 +22,7 @@ constexpr GLuint kPosition = 0, kNormal = 1, kTexcoord = 2, kSlot = 3, kParityPi
 constexpr GLuint kFieldPick = 3;  // passthrough.vert
 constexpr int kAttributeCount = 5;  // locations 0..kParityPixel, saved and restored by each draw
 constexpr size_t kMaxShortIndexVertices = 65535;
+constexpr int kMaxLevels = 16;  // of detail, per mesh
 constexpr int kCpuFloats = 10;  // CPU path vertex: position 3, normal 3, field + pick id 2, texcoord 2
 
 using Clock = std::chrono::steady_clock;
@@ -205,44 +207,69 @@ std::string StripRenderer::describe() const {
     return s.str();
 }
 
-uint32_t StripRenderer::addMesh(const Mesh& mesh, double l) {
+StripRenderer::GpuLevel StripRenderer::uploadLevel(const Mesh& mesh, double l, double outlineError) const {
     if (mesh.vertexCount() == 0 || mesh.indices.empty()) throw std::invalid_argument("addMesh: empty mesh");
-    if (!(l > 0)) throw std::invalid_argument("addMesh: l must be > 0");
-    GpuMesh g;
-    g.l = l;
-    g.vertexCount = mesh.vertexCount();
-    g.indexCount = mesh.indices.size();
-    g.source = mesh;
-    g.extent = meshExtent(mesh, l);
-    if (g.vertexCount > kMaxShortIndexVertices)
+    GpuLevel lv;
+    lv.vertexCount = mesh.vertexCount();
+    lv.indexCount = mesh.indices.size();
+    lv.lod = lodLevel(mesh, l, outlineError);
+    if (lv.vertexCount > kMaxShortIndexVertices)
         throw std::invalid_argument("addMesh: more than 65535 vertices in one plate mesh");
-    GlBufferBackup saved;
-
     std::vector<float> vertices;
     if (instanced_) {
-        g.copies = 1;
-        for (size_t i = 0; i < g.vertexCount; ++i) appendVertex(vertices, mesh, i);
-        std::vector<float> slots(static_cast<size_t>(batchSize_));
-        for (int i = 0; i < batchSize_; ++i) slots[size_t(i)] = float(i);
-        g.slots = Buffer::create();
-        g.slots.upload(GL_ARRAY_BUFFER, slots.data(), slots.size() * sizeof(float), GL_STATIC_DRAW);
+        lv.copies = 1;
+        for (size_t i = 0; i < lv.vertexCount; ++i) appendVertex(vertices, mesh, i);
     } else {
-        g.copies = int(std::min<size_t>(size_t(batchSize_), kMaxShortIndexVertices / g.vertexCount));
-        for (int c = 0; c < g.copies; ++c)
-            for (size_t i = 0; i < g.vertexCount; ++i) {
+        lv.copies = int(std::min<size_t>(size_t(batchSize_), kMaxShortIndexVertices / lv.vertexCount));
+        for (int c = 0; c < lv.copies; ++c)
+            for (size_t i = 0; i < lv.vertexCount; ++i) {
                 appendVertex(vertices, mesh, i);
                 vertices.push_back(float(c));
             }
     }
-    g.vertices = Buffer::create();
-    g.vertices.upload(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float), GL_STATIC_DRAW);
-    const std::vector<uint16_t> idx = replicatedIndices(mesh, g.copies);
-    g.indices = Buffer::create();
-    g.indices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
+    lv.vertices = Buffer::create();
+    lv.vertices.upload(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float), GL_STATIC_DRAW);
+    const std::vector<uint16_t> idx = replicatedIndices(mesh, lv.copies);
+    lv.indices = Buffer::create();
+    lv.indices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
     debugCheckGl("upload strip mesh");
+    return lv;
+}
+
+uint32_t StripRenderer::addMesh(const Mesh& mesh, double l) {
+    if (mesh.vertexCount() == 0 || mesh.indices.empty()) throw std::invalid_argument("addMesh: empty mesh");
+    if (!(l > 0)) throw std::invalid_argument("addMesh: l must be > 0");
+    GlBufferBackup saved;
+    GpuMesh g;
+    g.l = l;
+    g.levels.push_back(uploadLevel(mesh, l, 0));
+    g.lods.push_back(g.levels.back().lod);
+    g.vertexCount = mesh.vertexCount();
+    g.indexCount = mesh.indices.size();
+    g.source = mesh;
+    g.extent = meshExtent(mesh, l);
+    if (instanced_) {
+        std::vector<float> slots(static_cast<size_t>(batchSize_));
+        for (int i = 0; i < batchSize_; ++i) slots[size_t(i)] = float(i);
+        g.slots = Buffer::create();
+        g.slots.upload(GL_ARRAY_BUFFER, slots.data(), slots.size() * sizeof(float), GL_STATIC_DRAW);
+    }
     meshes_.push_back(std::move(g));
     groupsValid_ = false;  // the groups are sized by the mesh count
     return uint32_t(meshes_.size() - 1);
+}
+
+void StripRenderer::addLevel(uint32_t mesh, const Mesh& coarser, double outlineError) {
+    if (mesh >= meshes_.size()) throw std::invalid_argument("addLevel: no mesh " + std::to_string(mesh));
+    GpuMesh& g = meshes_[mesh];
+    const MeshExtent e = meshExtent(coarser, g.l);
+    // The culling bound is the finest level's: a coarser one must not reach further.
+    if (e.overhang > g.extent.overhang * 1.001 + 1e-9 * g.l || e.sectionRadius > g.extent.sectionRadius * 1.001 + 1e-9 * g.l)
+        throw std::invalid_argument("addLevel: the coarser mesh reaches beyond the finest");
+    if (g.levels.size() >= size_t(kMaxLevels)) throw std::invalid_argument("addLevel: at most 16 levels per mesh");
+    GlBufferBackup saved;
+    g.levels.push_back(uploadLevel(coarser, g.l, outlineError));
+    g.lods.push_back(g.levels.back().lod);
 }
 
 const StripProgram& StripRenderer::program(const ProgramVariant& v) {
@@ -315,7 +342,7 @@ DrawStats StripRenderer::draw(const StripDraw& strips, const LayerStyle& layer, 
         p.program.use();
         setShading(p.uniforms, layer, field, view);
         setPassState(layer);
-        s = cpu ? drawCpu(strips, layer, view) : drawGpu(strips, layer, view, p.uniforms);
+        s = cpu ? drawCpu(strips, layer, view) : drawGpu(strips, layer, view, p.uniforms, &field);
     }
     debugCheckGl(cpu ? "draw strips (CPU deform)" : "draw strips");
     return s;
@@ -373,10 +400,54 @@ bool StripRenderer::culledStrip(const StripFrame<double>& f, const GpuMesh& g, c
     return sphereOutside(frustum, glm::vec3(f.M - view.origin), float(r * 1.001 + 1e-6 * g.l));
 }
 
+int StripRenderer::levelOf(uint8_t& last, const StripFrame<double>& f, const GpuMesh& g, const LayerStyle& layer,
+                           const LodScale& scale, const ViewParams& view, double fieldRange) const {
+    const double radius = stripBoundRadius(f, g.extent, layer.kinematics);
+    const double ppm = pixelsPerMetre(scale, f.M - view.origin, radius);
+    const int k = chooseLevel(g.lods, f, layer.kinematics, ppm, options_.lodPixels, last == 255 ? -1 : last,
+                              fieldRange);
+    last = uint8_t(k);
+    return k;
+}
+
+void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, const float* rows, size_t kept,
+                              const StripUniforms& u, DrawStats& stats) {
+    const GLsizei stride = GLsizei((instanced_ ? 8 : 9) * sizeof(float));
+    lv.vertices.bind(GL_ARRAY_BUFFER);
+    setAttribute(kPosition, 3, stride, 0);
+    setAttribute(kNormal, 3, stride, 3);
+    setAttribute(kTexcoord, 2, stride, 6);
+    if (instanced_) {
+        g.slots.bind(GL_ARRAY_BUFFER);
+        setAttribute(kSlot, 1, sizeof(float), 0);
+    } else {
+        setAttribute(kSlot, 1, stride, 8);
+    }
+    setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kTexcoord, kSlot}, instanced_ ? 1 : 0);
+    lv.indices.bind(GL_ELEMENT_ARRAY_BUFFER);
+
+    const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(lv.copies);
+    for (size_t start = 0; start < kept; start += perDraw) {
+        const size_t count = std::min(perDraw, kept - start);
+        glUniform4fv(u.strips, GLsizei(count * kRowsPerStrip), rows + start * kFloatsPerStrip);
+        if (instanced_)
+            caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(lv.indexCount), GL_UNSIGNED_SHORT, nullptr,
+                                        GLsizei(count));
+        else
+            glDrawElements(GL_TRIANGLES, GLsizei(lv.indexCount * count), GL_UNSIGNED_SHORT, nullptr);
+        stats.drawCalls += 1;
+        stats.strips += count;
+        stats.vertices += lv.vertexCount * count;
+        stats.bytesUploaded += count * kFloatsPerStrip * sizeof(float);
+    }
+}
+
 DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                                 const StripUniforms& u) {
+                                 const StripUniforms& u, const FieldStyle* field) {
     DrawStats stats;
+    const double fieldRange = field && layer.fieldColors ? std::abs(field->max - field->min) : 0;
     const Frustum frustum = frustumOf(view.projection, view.modelView);
+    const LodScale scale = lodScale(view.projection, view.modelView, view.viewport);
     const auto tg = Clock::now();
     const auto& groups = stripsByMesh(strips);
     stats.cpuSeconds += seconds(tg);
@@ -388,47 +459,32 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         stats.bytesUploaded += 16;
 
         // Zoom + chord frame in double, then float rows (the only per-frame data) of the
-        // strips in view.
+        // strips in view, one list per level of detail (in the draw order within each).
         const auto t0 = Clock::now();
-        packed_.resize(ids.size() * kFloatsPerStrip);
+        const bool lod = layer.levelOfDetail && g.levels.size() > 1 && scale.valid;
+        const size_t levelCount = lod ? g.levels.size() : 1;
+        if (packedLevels_.size() < levelCount) packedLevels_.resize(levelCount);
+        size_t keptByLevel[kMaxLevels] = {};
+        std::vector<uint8_t>* last = nullptr;
+        if (lod) {
+            if (lastLevel_.size() > 8 && !lastLevel_.count(strips.states.size())) lastLevel_.clear();
+            last = &lastLevel_[strips.states.size()];
+            if (last->size() != strips.states.size()) last->assign(strips.states.size(), 255);
+        }
+        for (size_t k = 0; k < levelCount; ++k) packedLevels_[k].resize(ids.size() * kFloatsPerStrip);
         size_t kept = 0;
         for (size_t id : drawOrder(ids, strips, layer, view)) {
             const StripFrame<double> f = prepareStrip(strips.states[id], g.l, layer.zoom);
             if (culledStrip(f, g, layer, view, frustum)) continue;
-            packStrip(f, view.origin, uint32_t(id + 1), &packed_[kept++ * kFloatsPerStrip]);
+            const size_t k = lod ? size_t(levelOf((*last)[id], f, g, layer, scale, view, fieldRange)) : 0;
+            packStrip(f, view.origin, uint32_t(id + 1), &packedLevels_[k][keptByLevel[k]++ * kFloatsPerStrip]);
+            ++kept;
         }
         stats.culled += ids.size() - kept;
+        stats.coarser += kept - keptByLevel[0];
         stats.cpuSeconds += seconds(t0);
-        if (kept == 0) continue;
-
-        const GLsizei stride = GLsizei((instanced_ ? 8 : 9) * sizeof(float));
-        g.vertices.bind(GL_ARRAY_BUFFER);
-        setAttribute(kPosition, 3, stride, 0);
-        setAttribute(kNormal, 3, stride, 3);
-        setAttribute(kTexcoord, 2, stride, 6);
-        if (instanced_) {
-            g.slots.bind(GL_ARRAY_BUFFER);
-            setAttribute(kSlot, 1, sizeof(float), 0);
-        } else {
-            setAttribute(kSlot, 1, stride, 8);
-        }
-        setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kTexcoord, kSlot}, instanced_ ? 1 : 0);
-        g.indices.bind(GL_ELEMENT_ARRAY_BUFFER);
-
-        const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(g.copies);
-        for (size_t start = 0; start < kept; start += perDraw) {
-            const size_t count = std::min(perDraw, kept - start);
-            glUniform4fv(u.strips, GLsizei(count * kRowsPerStrip), &packed_[start * kFloatsPerStrip]);
-            if (instanced_)
-                caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(g.indexCount), GL_UNSIGNED_SHORT, nullptr,
-                                            GLsizei(count));
-            else
-                glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * count), GL_UNSIGNED_SHORT, nullptr);
-            stats.drawCalls += 1;
-            stats.strips += count;
-            stats.vertices += g.vertexCount * count;
-            stats.bytesUploaded += count * kFloatsPerStrip * sizeof(float);
-        }
+        for (size_t k = 0; k < levelCount; ++k)
+            if (keptByLevel[k] > 0) drawLevel(g, g.levels[k], packedLevels_[k].data(), keptByLevel[k], u, stats);
     }
     return stats;
 }

@@ -9,6 +9,12 @@
 //   ViewParams v = ...;                   // camera matrices relative to v.origin
 //   DrawStats s = r.draw(d, LayerStyle{}, FieldStyle{}, v);
 //
+// Level of detail (render/lod.hpp): coarser tessellations of a mesh, coarsest last, drawn by
+// the same strip shader; a layer with levelOfDetail draws each strip at the coarsest level
+// whose error stays under RendererOptions::lodPixels on screen (ViewParams::viewport says how
+// big a pixel is), strips of one level batched together:
+//   for (const PlateLevel& lv : levels) r.addLevel(plate, lv.mesh, lv.outlineError);
+//
 // A frozen snapshot (the `static` limit of `stripview bench`): deformed once on the CPU,
 // then drawn every frame with nothing sent to GL:
 //   StaticStrips snap = r.bakeStatic(d, layer, v);
@@ -56,6 +62,7 @@
 #include "core/strip.hpp"
 #include "render/colormap.hpp"
 #include "render/culling.hpp"
+#include "render/lod.hpp"
 #include "render/gl_objects.hpp"
 
 namespace stripview {
@@ -69,6 +76,11 @@ struct RendererOptions {
     // before it is shaded (translucent ones keep their order: blending depends on it).
     bool frontToBack = true;
     int maxStripsPerBatch = 1024;  // upper cap on top of the uniform limit
+    // Level of detail: the largest error on screen, in pixels, a coarser level may make. A
+    // quarter: any change of the outline moves some antialiasing samples, and at 0.25 the demo's
+    // close-up of the tight span stays the same to the pixel (at 1: 758 pixels over 24 differ
+    // at 960x540), the whole chain within 0.2 % (tests/gl/test_lod.cpp).
+    double lodPixels = 0.25;
 };
 
 // What to draw: states[i] with mesh meshOfStrip[i]; visible (optional, same size) skips
@@ -89,6 +101,9 @@ struct LayerStyle {
     // Opaque layers: cull back faces (the plates are closed; half the triangles). Off by
     // default: cut views see inside. Translucent layers always cull.
     bool cullBackFaces = false;
+    // Each strip at the coarsest of its mesh's levels (addLevel) that looks the same to a
+    // pixel; off: always the finest. The GPU path only (the CPU path deforms the finest).
+    bool levelOfDetail = false;
 };
 
 struct FieldStyle {
@@ -101,6 +116,7 @@ struct ViewParams {
     glm::mat4 projection{1.0f};
     glm::dvec3 origin{0.0};      // subtracted from every strip position in double
     glm::vec3 lightDirEye = glm::normalize(glm::vec3(0.3f, 0.5f, 1.0f));
+    glm::ivec2 viewport{0};      // pixels the projection maps to; 0: unknown, no level of detail
 };
 
 enum class DeformPath {
@@ -145,6 +161,7 @@ struct DrawStats {
     size_t vertices = 0;        // vertices processed by the vertex stage
     size_t bytesUploaded = 0;   // uniform + buffer bytes sent to GL by this draw
     size_t culled = 0;          // strips left out as wholly outside the view
+    size_t coarser = 0;         // strips drawn at a coarser level than their mesh's finest
     // Wall time (steady_clock) of the renderer's own CPU work inside the draw, GL calls
     // excluded: grouping by mesh, zoom + chord frame + packing on the GPU path; grouping,
     // zoom and every vertex's deformation on the CPU path. For `stripview bench`.
@@ -155,6 +172,7 @@ struct DrawStats {
         vertices += o.vertices;
         bytesUploaded += o.bytesUploaded;
         culled += o.culled;
+        coarser += o.coarser;
         cpuSeconds += o.cpuSeconds;
     }
 };
@@ -178,6 +196,10 @@ public:
 
     // Uploads a mesh (undeformed, object frame) whose middle part has length l. Returns its id.
     uint32_t addMesh(const Mesh& mesh, double l);
+    // A coarser tessellation of mesh `mesh` (same l, same object frame), coarser than every
+    // level added before; outlineError: how far its outline strays from the exact shape (m).
+    void addLevel(uint32_t mesh, const Mesh& coarser, double outlineError);
+    int levelCount(uint32_t mesh) const { return int(meshes_.at(mesh).levels.size()); }
 
     DrawStats draw(const StripDraw& strips, const LayerStyle& layer, const FieldStyle& field,
                    const ViewParams& view, DeformPath path = DeformPath::Gpu);
@@ -202,21 +224,37 @@ public:
     const StripProgram& program(const ProgramVariant& variant);
 
 private:
-    struct GpuMesh {
-        double l = 1;
+    // One tessellation of a mesh in GL buffers.
+    struct GpuLevel {
         size_t vertexCount = 0, indexCount = 0;  // of one copy
         int copies = 1;                          // replicated: slots per draw
-        Buffer vertices, indices, slots;
+        Buffer vertices, indices;
+        LodLevel lod;
+    };
+    struct GpuMesh {
+        double l = 1;
+        std::vector<GpuLevel> levels;            // [0]: the mesh of addMesh, then coarser
+        std::vector<LodLevel> lods;              // levels[k].lod, for chooseLevel
+        size_t vertexCount = 0, indexCount = 0;  // of levels[0]
+        Buffer slots;                            // instanced: the slot of each instance
         Buffer cpuVertices, cpuIndices;          // CPU path: streamed vertices, indices of cpuCopies
         int cpuCopies = 0;
         Mesh source;                             // undeformed, for the CPU path
         MeshExtent extent;                       // for the culling bound
     };
 
+    // field: the colour range (for the level of detail) where the layer has field colours.
     DrawStats drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                      const StripUniforms& uniforms);
+                      const StripUniforms& uniforms, const FieldStyle* field = nullptr);
     DrawStats drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view);
     void ensureCpuIndices(GpuMesh& g);
+    GpuLevel uploadLevel(const Mesh& mesh, double l, double outlineError) const;
+    // The level of a strip; `last` its level in the last frame (255: none), updated.
+    int levelOf(uint8_t& last, const StripFrame<double>& f, const GpuMesh& g, const LayerStyle& layer,
+                const LodScale& scale, const ViewParams& view, double fieldRange) const;
+    // Sets the vertex attributes and draws `kept` strips of packed rows with one level.
+    void drawLevel(const GpuMesh& g, const GpuLevel& lv, const float* rows, size_t kept, const StripUniforms& u,
+                   DrawStats& stats);
     // `ids` roughly nearest first for an opaque layer (front to back), else as they are.
     const std::vector<size_t>& drawOrder(const std::vector<size_t>& ids, const StripDraw& strips,
                                          const LayerStyle& layer, const ViewParams& view);
@@ -243,7 +281,10 @@ private:
     std::vector<GpuMesh> meshes_;
     std::map<unsigned, StripProgram> programs_;  // by variantKey()
     std::map<ColorMap, Texture> colorMaps_;
-    std::vector<float> packed_;       // per draw: 16 floats per strip
+    std::vector<std::vector<float>> packedLevels_;  // per draw: 16 floats per strip, per level
+    // The level of each strip last drawn, per strip count of the StripDraw (a chain and its
+    // one-strip highlight keep their own), for the hysteresis. 255: none yet.
+    std::map<size_t, std::vector<uint8_t>> lastLevel_;
     std::vector<float> depth_;     // per strip of one mesh: distance along the view
     std::vector<size_t> ordered_;  // the strips of one mesh, roughly nearest first
     std::vector<std::vector<size_t>> groups_;  // stripsByMesh, for groupedMeshOfStrip_ / Visible_

@@ -81,8 +81,16 @@ std::vector<SceneMesh> plateMeshes(const ChainInfo& info, const std::string& tes
     std::vector<SceneMesh> meshes;
     meshes.reserve(info.types.size());
     const PlateMeshOptions options = stripview::tessellation(tessellation);
-    for (size_t t = 0; t < info.types.size(); ++t)
-        meshes.push_back({used[t] ? makePlateMesh(info.types[t], options) : placeholder, info.types[t].pitch});
+    for (size_t t = 0; t < info.types.size(); ++t) {
+        if (!used[t]) {
+            meshes.push_back({placeholder, info.types[t].pitch, {}});
+            continue;
+        }
+        std::vector<PlateLevel> levels = plateLevels(info.types[t], options);
+        SceneMesh m{std::move(levels.front().mesh), info.types[t].pitch, {}};
+        m.coarser.assign(std::make_move_iterator(levels.begin() + 1), std::make_move_iterator(levels.end()));
+        meshes.push_back(std::move(m));
+    }
     return meshes;
 }
 
@@ -108,6 +116,7 @@ void addLayers(Scene& s, const ChainView& view, double zoom) {
     deformed.fieldColors = view.fieldColors;
     deformed.material = {0.25f, 0.75f, 0.5f, 48.0f};
     deformed.cullBackFaces = true;  // closed, opaque plates: their inside is never seen
+    deformed.levelOfDetail = view.levelOfDetail;
     s.layers.push_back({deformed, false});
     if (view.undeformedOverlay) {
         LayerStyle rest = deformed;

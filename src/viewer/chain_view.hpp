@@ -28,6 +28,7 @@ struct ChainView {
     double fixedMin = 0, fixedMax = 1;
     ColorMap map = ColorMap::Viridis;
     std::string tessellation = "default";
+    bool levelOfDetail = true;    // lod=auto: each plate at the coarsest level that looks the same
     std::string view = "iso";     // iso | top | front | side
     size_t focusFirst = 0, focusCount = 0;  // > 0: the camera frames only these plates
     int width = 1280, height = 720;
@@ -64,7 +65,8 @@ struct ChainFrame {
     Legend legend;
 };
 
-// Meshes of every plate type at a tessellation preset, built once per source.
+// Meshes of every plate type at a tessellation preset, with their coarser levels of detail
+// (SceneMesh::coarser), built once per source.
 std::vector<SceneMesh> plateMeshes(const ChainInfo& info, const std::string& tessellation);
 
 // `sourceName` leads warnings; `globalRange` (optional) avoids re-reading all frames.

@@ -34,6 +34,13 @@ void clearToBackground(const glm::vec4& background) {
 
 }  // namespace
 
+void addSceneMeshes(StripRenderer& renderer, const std::vector<SceneMesh>& meshes) {
+    for (const SceneMesh& m : meshes) {
+        const uint32_t id = renderer.addMesh(m.mesh, m.l);
+        for (const PlateLevel& lv : m.coarser) renderer.addLevel(id, lv.mesh, lv.outlineError);
+    }
+}
+
 Bounds sceneBounds(const Scene& scene) {
     Bounds b;
     for (size_t i = 0; i < scene.strips.states.size(); ++i) {
@@ -78,6 +85,7 @@ ViewParams sceneView(const Scene& scene, const Camera& camera) {
     view.origin = camera.target;
     view.modelView = viewMatrix(camera, view.origin);
     view.projection = projectionMatrix(camera, double(scene.width) / scene.height);
+    view.viewport = {scene.width, scene.height};
     return view;
 }
 

@@ -10,6 +10,10 @@
 
 namespace stripview {
 
+// Uploads the scene's meshes with their levels of detail; mesh i of the scene is mesh i of
+// the renderer when it had none before.
+void addSceneMeshes(StripRenderer& renderer, const std::vector<SceneMesh>& meshes);
+
 // The bounds of the deformed strips of every layer (vertices sampled from the mesh).
 Bounds sceneBounds(const Scene& scene);
 

@@ -22,6 +22,7 @@
 
 #include "chain/chain.hpp"
 #include "chain/mesh.hpp"
+#include "chain/plate_mesh.hpp"
 #include "io/json_input.hpp"
 #include "render/camera.hpp"
 #include "render/strip_renderer.hpp"
@@ -31,6 +32,7 @@ namespace stripview {
 struct SceneMesh {
     Mesh mesh;
     double l = 1;
+    std::vector<PlateLevel> coarser;  // levels of detail after `mesh`, coarsest last (plateMeshes)
 };
 
 struct CameraSpec {

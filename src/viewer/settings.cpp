@@ -17,7 +17,7 @@ namespace {
 
 const std::vector<std::string> kKeys = {"zoom", "fraction", "time", "mode",  "rigid", "overlay", "normal",
                                         "field", "map",     "range", "min",  "max",   "view",    "focus",
-                                        "tess", "speed",   "loop",  "cam",  "pick"};
+                                        "tess", "lod",   "speed", "loop",  "cam",  "pick"};
 
 double number(const std::string& key, const std::string& text) {
     char* end = nullptr;
@@ -124,6 +124,8 @@ bool applyViewKey(ChainView& v, const std::string& key, const std::string& value
         parseFocus(v, value);
     } else if (key == "tess") {
         v.tessellation = choice(key, value, {"coarse", "default", "fine"});
+    } else if (key == "lod") {
+        v.levelOfDetail = choice(key, value, {"auto", "off"}) == "auto";
     } else {
         return false;
     }
@@ -246,6 +248,7 @@ std::string formatSettings(const ViewSettings& s) {
     const ChainView defaults;
     if (v.autoFraction != defaults.autoFraction) t += "&fraction=" + exactNumber(v.autoFraction);
     if (v.tessellation != defaults.tessellation) t += "&tess=" + v.tessellation;
+    if (v.levelOfDetail != defaults.levelOfDetail) t += std::string("&lod=") + (v.levelOfDetail ? "auto" : "off");
     if (v.focusCount > 0)
         t += "&focus=" + std::to_string(v.focusFirst) + ":" + std::to_string(v.focusFirst + v.focusCount - 1);
     if (s.picked >= 0) t += "&pick=" + std::to_string(s.picked);

@@ -93,7 +93,7 @@ std::unique_ptr<StripRenderer> Viewer::makeRenderer(const std::vector<SceneMesh>
     ro.forceReplicated = options_.forceReplicated;
     ro.frustumCulling = options_.frustumCulling;
     auto r = std::make_unique<StripRenderer>(caps_, ro);
-    for (const SceneMesh& m : meshes) r->addMesh(m.mesh, m.l);
+    addSceneMeshes(*r, meshes);
     return r;
 }
 
@@ -554,6 +554,7 @@ std::string statusJson(const ViewerStatus& s) {
     j["width"] = s.width;
     j["height"] = s.height;
     j["stats"] = {{"drawCalls", s.stats.drawCalls}, {"strips", s.stats.strips}, {"culled", s.stats.culled},
+                  {"coarser", s.stats.coarser},
                   {"vertices", s.stats.vertices},
                   {"ms", s.drawMs}, {"frames", s.framesDrawn}, {"fps", s.framesPerSecond}};
     j["batching"] = s.batching;

@@ -519,3 +519,59 @@ TEST(PlateMesh, OutlineMatchesTheDocumentedShape) {
     EXPECT_LT(o.windowRadius, o.windowHalfHeight);
     EXPECT_DOUBLE_EQ(plateOutline(semicircleEnds()).windowRadius, 0.0030 / 2);
 }
+
+// ---- levels of detail -------------------------------------------------------------------------
+
+TEST(PlateLevels, CoarserDownToTheGeneratorsFloorKeepingPinsAndEnds) {
+    for (const PlateType& t : plateVariants())
+        for (const char* preset : kPresets) {
+            SCOPED_TRACE(t.name + " " + preset);
+            const std::vector<PlateLevel> levels = plateLevels(t, tessellation(preset));
+            ASSERT_GE(levels.size(), 3u);
+            const Mesh finest = makePlateMesh(t, tessellation(preset));
+            EXPECT_EQ(levels[0].mesh.positions, finest.positions) << "level 0 is the preset itself";
+            const Box3 full = bounds(finest);
+            double previousError = 0;
+            for (size_t k = 0; k < levels.size(); ++k) {
+                const PlateLevel& lv = levels[k];
+                SCOPED_TRACE("level " + std::to_string(k));
+                EXPECT_TRUE(closedAndConsistent(lv.mesh, 1e-6 * t.length));
+                if (k > 0) {
+                    EXPECT_LT(lv.mesh.vertexCount(), levels[k - 1].mesh.vertexCount());
+                }
+                EXPECT_GE(lv.outlineError, previousError);
+                previousError = lv.outlineError;
+                // The pin lines, where the rigid ends kink, and the ends beyond them.
+                const float xp = float(t.pitch / 2), tol = float(1e-6 * t.length);
+                EXPECT_TRUE(hasVertexAtX(lv.mesh, xp, tol) && hasVertexAtX(lv.mesh, -xp, tol));
+                const Box3 b = bounds(lv.mesh);
+                EXPECT_NEAR(b.lo.x, full.lo.x, tol);
+                EXPECT_NEAR(b.hi.x, full.hi.x, tol);
+                EXPECT_LE(b.hi.y, full.hi.y + tol);  // no coarser level reaches beyond the finest
+                EXPECT_GT(signedVolume(lv.mesh), 0.8 * signedVolume(finest));
+            }
+            // The floor of makePlateMesh: the 13 columns every piece of the outline ends on.
+            EXPECT_LE(levels.back().mesh.vertexCount(), 300u);
+            std::printf("%s %s: vertices per level", t.name.c_str(), preset);
+            for (const PlateLevel& lv : levels) std::printf(" %zu", lv.mesh.vertexCount());
+            std::printf("\n");
+        }
+}
+
+TEST(PlateLevels, OutlineErrorIsTheChordsDistanceFromTheContour) {
+    const PlateType t = plate87();
+    const PlateOutline o = plateOutline(t);
+    // An arc of radius r split into chords no wider than w strays at most w^2 / (8 r) +
+    // O(w^4); the corner at the default preset: columns at most length / 48 apart.
+    const double rc = o.cornerRadius, w = t.length / 48;
+    EXPECT_LE(plateOutlineError(t, {48, 1000}), 1.01 * w * w / (8 * std::min(rc, o.windowRadius)));
+    // {1, 1}: at least the corner's sagitta between its own two columns at most.
+    EXPECT_GT(plateOutlineError(t, {1, 1}), 0.01 * rc);
+    EXPECT_LE(plateOutlineError(t, {1, 1}), o.halfHeight);
+    // Finer in either direction: no larger, and at the presets well under a tenth of a millimetre.
+    for (const auto& [coarse, fine] : std::vector<std::pair<PlateMeshOptions, PlateMeshOptions>>{
+             {{48, 3}, {48, 12}}, {{6, 12}, {48, 12}}, {{1, 1}, {12, 3}}, {{12, 3}, {48, 12}}})
+        EXPECT_LE(plateOutlineError(t, fine), plateOutlineError(t, coarse));
+    EXPECT_LT(plateOutlineError(t, tessellation("default")), 2e-5);
+    EXPECT_THROW(plateOutlineError(t, {0, 1}), std::invalid_argument);
+}

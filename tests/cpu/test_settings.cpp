@@ -28,6 +28,7 @@ ViewSettings randomSettings(std::mt19937_64& rng) {
     applySetting(s, "map", pick({"viridis", "coolwarm"}));
     applySetting(s, "view", pick({"iso", "top", "front", "side"}));
     applySetting(s, "tess", pick({"coarse", "default", "fine"}));
+    applySetting(s, "lod", pick({"auto", "off"}));
     applySetting(s, "speed", exactNumber(0.001 + 99 * std::abs(u(rng))));
     applySetting(s, "loop", pick({"0", "1"}));
     if (rng() % 2) applySetting(s, "focus", std::to_string(rng() % 100) + ":" + std::to_string(100 + rng() % 100));
@@ -58,6 +59,7 @@ void expectSame(const ViewSettings& a, const ViewSettings& b) {
     EXPECT_EQ(a.view.fieldColors, b.view.fieldColors);
     EXPECT_EQ(a.view.map, b.view.map);
     EXPECT_EQ(a.view.range, b.view.range);
+    EXPECT_EQ(a.view.levelOfDetail, b.view.levelOfDetail);
     if (a.view.range == RangeMode::Fixed) {
         EXPECT_EQ(a.view.fixedMin, b.view.fixedMin);
         EXPECT_EQ(a.view.fixedMax, b.view.fixedMax);
@@ -114,7 +116,7 @@ TEST(Settings, BadValuesNameTheKeyAndChangeNothing) {
         {"time", "inf"}, {"time", ""}, {"time", "1s"}, {"mode", "fast"}, {"rigid", "yes"}, {"normal", "flat"},
         {"overlay", "2"}, {"field", ""}, {"map", "jet"}, {"range", "all"}, {"min", "x"}, {"max", "1e999"},
         {"view", "left"}, {"focus", "5:2"}, {"focus", "-1:3"}, {"focus", "1:2:3"}, {"focus", "a:b"},
-        {"tess", "huge"}, {"speed", "0"}, {"speed", "101"}, {"loop", "maybe"}, {"cam", "1,2,3"},
+        {"tess", "huge"}, {"lod", "on"}, {"lod", "1"}, {"speed", "0"}, {"speed", "101"}, {"loop", "maybe"}, {"cam", "1,2,3"},
         {"cam", "0,0,0,0,0,0,0,0,1"}, {"cam", "0,-1,0,0,0,0,0,-1,0"}, {"cam", "0,-1,0,0,0,0,0,0,1,200"},
         {"cam", "0,-1,0,0,0,0,0,0,1,30,1"}, {"pick", "1.5"}, {"pick", "-2"}, {"zooom", "1"}, {"", "1"}};
     ViewSettings s;

@@ -1,0 +1,139 @@
+// Level of detail per plate (render/lod.hpp) on Mesa llvmpipe: the pictures `stripview render`
+// makes with --lod auto and --lod off (the demo chain whole and the tight-span close-up), every
+// level through the GLES2 budgets and against the CPU deform, and the level choice itself.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "app/render_scene.hpp"
+#include "chain/demo_chain.hpp"
+#include "chain/plate_mesh.hpp"
+#include "render/image.hpp"
+#include "support/run_process.hpp"
+#include "support/temp_dir.hpp"
+#include "viewer/chain_view.hpp"
+
+using namespace stripview;
+using namespace stripview::app;
+using stripview::test::runStripview;
+using stripview::test::scratch;
+
+namespace {
+
+ImageDiff renderBoth(const std::string& options, const std::string& name, int* width, int* height) {
+    const std::string off = scratch(name + "-off.png"), on = scratch(name + "-auto.png");
+    const auto a = runStripview("render -o " + off + " --lod off " + options);
+    const auto b = runStripview("render -o " + on + " --lod auto --verbose " + options);
+    EXPECT_EQ(a.status, 0) << a.err;
+    EXPECT_EQ(b.status, 0) << b.err;
+    std::printf("%s", b.err.c_str());
+    const Image x = readPng(off), y = readPng(on);
+    *width = x.width;
+    *height = x.height;
+    return compareImages(x, y, 24);
+}
+
+// A small demo chain's frame with the meshes of one level only (or all levels).
+ChainFrame smallFrame(int level, bool lod, int width = 320, int height = 240) {
+    static DemoChain demo([] {
+        DemoParams p;
+        p.links = 50;
+        p.platesAcross = 2;
+        p.frames = 2;
+        return p;
+    }());
+    FrameCache cache;
+    ChainView view;
+    view.width = width;
+    view.height = height;
+    view.levelOfDetail = lod;
+    std::vector<SceneMesh> meshes = plateMeshes(demo.info(), "default");
+    if (level >= 0)
+        for (SceneMesh& m : meshes)
+            if (!m.coarser.empty()) {
+                if (level > 0) m.mesh = m.coarser.at(size_t(level - 1)).mesh;
+                m.coarser.clear();
+            }
+    return chainFrame(demo, "demo", 0, view, cache, meshes);
+}
+
+int nonBackgroundPixels(const Image& img) {
+    int n = 0;
+    for (size_t i = 0; i < img.rgba.size(); i += 4)
+        if (img.rgba[i] < 250 || img.rgba[i + 1] < 250 || img.rgba[i + 2] < 250) ++n;
+    return n;
+}
+
+}  // namespace
+
+// The goal, as a golden test: the whole demo chain at 1280x720 differs on at most
+// 0.5 % of its pixels (channel difference > 24), the tight-span close-up not at all.
+TEST(Lod, AutoLooksLikeOffOnTheWholeChainAndTheSameInTheCloseUp) {
+    int w = 0, h = 0;
+    const ImageDiff whole = renderBoth("--width 1280 --height 720", "lod-whole", &w, &h);
+    const double fraction = double(whole.differingPixels) / (w * h);
+    std::printf("whole chain: %d of %d pixels over 24 (%.3f%%), max %d\n", whole.differingPixels, w * h,
+                100 * fraction, whole.maxChannelDiff);
+    EXPECT_LE(fraction, 0.005);
+    const ImageDiff close = renderBoth("--focus 790:829 --width 960 --height 540", "lod-close", &w, &h);
+    std::printf("close-up: %d pixels over 24, max %d\n", close.differingPixels, close.maxChannelDiff);
+    EXPECT_EQ(close.differingPixels, 0);
+}
+
+// --verbose names the vertices drawn: a third or fewer with --lod auto in the whole view.
+TEST(Lod, TheWholeChainIsDrawnWithFarFewerVertices) {
+    auto vertices = [](const std::string& lod) {
+        const auto r = runStripview("render -o " + scratch("lod-count.png") + " --verbose --lod " + lod +
+                                    " --width 1280 --height 720");
+        EXPECT_EQ(r.status, 0) << r.err;
+        const size_t at = r.err.find("vertices: ");
+        return at == std::string::npos ? 0.0 : std::stod(r.err.substr(at + 10));
+    };
+    const double off = vertices("off"), on = vertices("auto");
+    std::printf("vertices: off %.0f, auto %.0f\n", off, on);
+    EXPECT_GT(off, 1e6);
+    EXPECT_LT(on * 3, off);
+}
+
+// Every level through the batching variants (the GLES2 minimum of 128 vertex uniform vectors,
+// the replicated mesh without instancing): the same picture; and the GPU path against the CPU
+// deform of the same level.
+TEST(Lod, EveryLevelAtTheGles2LimitsAndAgainstTheCpuDeform) {
+    const int levels = int(plateLevels(PlateType{}, tessellation("default")).size());
+    for (int level = 0; level < levels; ++level) {
+        SCOPED_TRACE("level " + std::to_string(level));
+        const ChainFrame f = smallFrame(level, false);
+        RenderSettings s;
+        s.samples = 1;
+        RenderReport full, small;
+        const Image a = renderSceneOffscreen(f.scene, s, &full);
+        s.caps.maxVertexUniformVectors = 128;
+        s.forceReplicated = true;
+        const Image b = renderSceneOffscreen(f.scene, s, &small);
+        EXPECT_GT(nonBackgroundPixels(a), 3000);
+        EXPECT_GT(small.stats.drawCalls, full.stats.drawCalls);
+        EXPECT_EQ(compareImages(a, b, 0).differingPixels, 0) << small.batching;
+        RenderSettings cpu;
+        cpu.samples = 1;
+        cpu.path = DeformPath::Cpu;
+        const Image c = renderSceneOffscreen(f.scene, cpu);
+        const ImageDiff d = compareImages(a, c, 8);
+        EXPECT_LE(d.differingPixels, a.width * a.height / 500) << "GPU vs CPU, max " << d.maxChannelDiff;
+    }
+}
+
+// With the level of detail on, the choice is the same under every batching: the same picture.
+TEST(Lod, TheChoiceIsTheSameUnderEveryBatching) {
+    const ChainFrame f = smallFrame(-1, true, 240, 160);
+    RenderSettings s;
+    s.samples = 1;
+    RenderReport full, small;
+    const Image a = renderSceneOffscreen(f.scene, s, &full);
+    s.caps.maxVertexUniformVectors = 128;
+    s.forceReplicated = true;
+    const Image b = renderSceneOffscreen(f.scene, s, &small);
+    EXPECT_GT(full.stats.coarser, 0u) << "a small picture draws coarser levels";
+    EXPECT_EQ(full.stats.coarser, small.stats.coarser);
+    EXPECT_EQ(full.stats.vertices, small.stats.vertices);
+    EXPECT_EQ(compareImages(a, b, 0).differingPixels, 0) << small.batching;
+}
