@@ -200,6 +200,10 @@ public:
     // level added before; outlineError: how far its outline strays from the exact shape (m).
     void addLevel(uint32_t mesh, const Mesh& coarser, double outlineError);
     int levelCount(uint32_t mesh) const { return int(meshes_.at(mesh).levels.size()); }
+    // Forgets the levels of the last frames (the hysteresis): the next draw chooses afresh, as
+    // a new renderer would. For a jump (a new view state, another picture size), so that the
+    // same state gives the same picture whatever came before.
+    void forgetLevels() { lastLevel_.clear(); }
 
     DrawStats draw(const StripDraw& strips, const LayerStyle& layer, const FieldStyle& field,
                    const ViewParams& view, DeformPath path = DeformPath::Gpu);

@@ -91,7 +91,12 @@ ViewParams sceneView(const Scene& scene, const Camera& camera) {
 
 DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path,
                     SceneClear clear) {
-    const ViewParams view = sceneView(scene, camera);
+    ViewParams view = sceneView(scene, camera);
+    // The level of detail counts the pixels drawn, which a supersampled target (ES 2) has more
+    // of than the scene's image: the caller's viewport says (a state query, no stall).
+    GLint viewport[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    if (viewport[2] > 0 && viewport[3] > 0) view.viewport = {viewport[2], viewport[3]};
     if (clear == SceneClear::Background) clearToBackground(scene.background);
     StripDraw rest = scene.strips;
     for (size_t i = 0; i < rest.states.size(); ++i) rest.states[i] = restState(scene.meshes.at(rest.meshOfStrip[i]).l);

@@ -120,6 +120,7 @@ std::string Viewer::setState(const std::string& state) {
 
 // Takes settings that passed the vocabulary's checks, with what the keys set imply here.
 void Viewer::adopt(ViewSettings next, const std::vector<std::string>& keys) {
+    if (renderer_) renderer_->forgetLevels();  // a new state: its picture, whatever came before
     if (next.view.tessellation != settings_.view.tessellation && source_) {
         std::vector<SceneMesh> meshes = plateMeshes(info(), next.view.tessellation);
         std::unique_ptr<StripRenderer> renderer = lost_ ? nullptr : makeRenderer(meshes);
@@ -384,7 +385,9 @@ Image Viewer::screenshot(int width, int height, bool transparent, bool legend) {
     scene.width = width;
     scene.height = height;
     if (transparent) scene.background = {1, 1, 1, 0};
+    renderer_->forgetLevels();  // another size: the screenshot and the next frame choose afresh
     drawScene(*renderer_, scene, camera(), DeformPath::Gpu);
+    renderer_->forgetLevels();
     Image image = target.readPixels();
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     if (legend) drawLegend(image, frame_.legend);

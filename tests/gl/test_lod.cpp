@@ -3,6 +3,7 @@
 // level through the GLES2 budgets and against the CPU deform, and the level choice itself.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/render_scene.hpp"
@@ -84,7 +85,7 @@ TEST(Lod, AutoLooksLikeOffOnTheWholeChainAndTheSameInTheCloseUp) {
 TEST(Lod, TheWholeChainIsDrawnWithFarFewerVertices) {
     auto vertices = [](const std::string& lod) {
         const auto r = runStripview("render -o " + scratch("lod-count.png") + " --verbose --lod " + lod +
-                                    " --width 1280 --height 720");
+                                    " --width 1280 --height 720 --samples 1");  // ES 2 supersamples otherwise: more pixels
         EXPECT_EQ(r.status, 0) << r.err;
         const size_t at = r.err.find("vertices: ");
         return at == std::string::npos ? 0.0 : std::stod(r.err.substr(at + 10));
@@ -111,7 +112,7 @@ TEST(Lod, EveryLevelAtTheGles2LimitsAndAgainstTheCpuDeform) {
         s.forceReplicated = true;
         const Image b = renderSceneOffscreen(f.scene, s, &small);
         EXPECT_GT(nonBackgroundPixels(a), 3000);
-        EXPECT_GT(small.stats.drawCalls, full.stats.drawCalls);
+        EXPECT_GE(small.stats.drawCalls, std::max(full.stats.drawCalls, 4));  // 100 plates, 29 a batch
         EXPECT_EQ(compareImages(a, b, 0).differingPixels, 0) << small.batching;
         RenderSettings cpu;
         cpu.samples = 1;

@@ -230,6 +230,7 @@ TEST_F(ViewerTest, ChangesThatFailLeaveEverythingAsItWas) {
 }
 
 TEST_F(ViewerTest, ATessellationChangeRebuildsTheMeshes) {
+    viewer.set("lod", "off");  // every plate at the finest level: the tessellation's own count
     viewer.tick(0, drawTarget());
     const size_t vertices = viewer.status().stats.vertices;
     viewer.set("tess", "coarse");
