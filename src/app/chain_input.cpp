@@ -71,6 +71,8 @@ void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a) {
     addSettingOption(cmd, a, "--pulleys", "pulleys", "off | translucent | opaque | cut (default: cut in half)");
     addSettingOption(cmd, a, "--view", "view", "iso | top | front | side");
     addSettingOption(cmd, a, "--focus", "focus", "Frame the camera on plates FIRST:LAST (a close-up)");
+    addSettingOption(cmd, a, "--lod", "lod", "auto | off: each plate at the coarsest level of detail that looks "
+                                             "the same (auto), or always the finest");
 }
 
 ViewSettings chainSettings(const ChainInputArgs& a) {

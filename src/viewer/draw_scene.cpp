@@ -63,6 +63,13 @@ BodyStyle bodyStyle(const Scene& scene, bool pulleys, const Camera& camera) {
     return style;
 }
 
+void addSceneMeshes(StripRenderer& renderer, const std::vector<SceneMesh>& meshes) {
+    for (const SceneMesh& m : meshes) {
+        const uint32_t id = renderer.addMesh(m.mesh, m.l);
+        for (const PlateLevel& lv : m.coarser) renderer.addLevel(id, lv.mesh, lv.outlineError);
+    }
+}
+
 Bounds sceneBounds(const Scene& scene) {
     Bounds b;
     const SceneBodies& bodies = scene.bodies;
@@ -118,12 +125,18 @@ ViewParams sceneView(const Scene& scene, const Camera& camera) {
     view.origin = camera.target;
     view.modelView = viewMatrix(camera, view.origin);
     view.projection = projectionMatrix(camera, double(scene.width) / scene.height);
+    view.viewport = {scene.width, scene.height};
     return view;
 }
 
 DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& camera, DeformPath path,
                     SceneClear clear, BodyRenderer* bodies) {
-    const ViewParams view = sceneView(scene, camera);
+    ViewParams view = sceneView(scene, camera);
+    // The level of detail counts the pixels drawn, which a supersampled target (ES 2) has more
+    // of than the scene's image: the caller's viewport says (a state query, no stall).
+    GLint viewport[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    if (viewport[2] > 0 && viewport[3] > 0) view.viewport = {viewport[2], viewport[3]};
     if (clear == SceneClear::Background) clearToBackground(scene.background);
     StripDraw rest = scene.strips;
     for (size_t i = 0; i < rest.states.size(); ++i) rest.states[i] = restState(scene.meshes.at(rest.meshOfStrip[i]).l);

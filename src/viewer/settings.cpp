@@ -17,8 +17,8 @@ namespace {
 
 const std::vector<std::string> kKeys = {"zoom", "fraction", "time", "mode",  "rigid", "overlay", "normal",
                                         "field", "map",     "range", "min",  "max",   "view",    "focus",
-                                        "tess", "speed",   "loop",  "cam",  "pick",  "colorby", "pins",
-                                        "pulleys"};
+                                        "tess", "lod",   "speed", "loop",  "cam",  "pick",  "colorby",
+                                        "pins",  "pulleys"};
 
 const char* pulleyName(PulleyDisplay p) {
     switch (p) {
@@ -146,6 +146,8 @@ bool applyViewKey(ChainView& v, const std::string& key, const std::string& value
         const std::string p = choice(key, value, {"off", "translucent", "opaque", "cut"});
         v.pulleys = p == "off" ? PulleyDisplay::Off : p == "translucent" ? PulleyDisplay::Translucent
                   : p == "opaque" ? PulleyDisplay::Opaque : PulleyDisplay::Cut;
+    } else if (key == "lod") {
+        v.levelOfDetail = choice(key, value, {"auto", "off"}) == "auto";
     } else {
         return false;
     }
@@ -271,6 +273,7 @@ std::string formatSettings(const ViewSettings& s) {
     if (!v.colorBy.empty()) t += "&colorby=" + v.colorBy;
     if (v.pins != defaults.pins) t += std::string("&pins=") + onOff(v.pins);
     if (v.pulleys != defaults.pulleys) t += std::string("&pulleys=") + pulleyName(v.pulleys);
+    if (v.levelOfDetail != defaults.levelOfDetail) t += std::string("&lod=") + (v.levelOfDetail ? "auto" : "off");
     if (v.focusCount > 0)
         t += "&focus=" + std::to_string(v.focusFirst) + ":" + std::to_string(v.focusFirst + v.focusCount - 1);
     if (s.picked >= 0) t += "&pick=" + std::to_string(s.picked);

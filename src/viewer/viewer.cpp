@@ -101,7 +101,7 @@ std::unique_ptr<StripRenderer> Viewer::makeRenderer(const std::vector<SceneMesh>
     ro.forceReplicated = options_.forceReplicated;
     ro.frustumCulling = options_.frustumCulling;
     auto r = std::make_unique<StripRenderer>(caps_, ro);
-    for (const SceneMesh& m : meshes) r->addMesh(m.mesh, m.l);
+    addSceneMeshes(*r, meshes);
     return r;
 }
 
@@ -137,6 +137,7 @@ std::string Viewer::setState(const std::string& state) {
 
 // Takes settings that passed the vocabulary's checks, with what the keys set imply here.
 void Viewer::adopt(ViewSettings next, const std::vector<std::string>& keys) {
+    if (renderer_) renderer_->forgetLevels();  // a new state: its picture, whatever came before
     if (next.view.tessellation != settings_.view.tessellation && source_) {
         std::vector<SceneMesh> meshes = plateMeshes(info(), next.view.tessellation);
         std::unique_ptr<StripRenderer> renderer = lost_ ? nullptr : makeRenderer(meshes);
@@ -404,7 +405,9 @@ Image Viewer::screenshot(int width, int height, bool transparent, bool legend) {
     scene.width = width;
     scene.height = height;
     if (transparent) scene.background = {1, 1, 1, 0};
+    renderer_->forgetLevels();  // another size: the screenshot and the next frame choose afresh
     drawScene(*renderer_, scene, camera(), DeformPath::Gpu, SceneClear::Background, bodyRenderer_.get());
+    renderer_->forgetLevels();
     Image image = target.readPixels();
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     if (legend) drawLegend(image, frame_.legend);
@@ -589,7 +592,7 @@ std::string statusJson(const ViewerStatus& s) {
     j["width"] = s.width;
     j["height"] = s.height;
     j["stats"] = {{"drawCalls", s.stats.drawCalls}, {"strips", s.stats.strips}, {"bodies", s.stats.bodies},
-                  {"culled", s.stats.culled},
+                  {"culled", s.stats.culled}, {"coarser", s.stats.coarser},
                   {"vertices", s.stats.vertices},
                   {"ms", s.drawMs}, {"frames", s.framesDrawn}, {"fps", s.framesPerSecond}};
     j["batching"] = s.batching;
