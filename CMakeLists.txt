@@ -102,6 +102,18 @@ target_link_libraries(stripview_render PUBLIC stripview_core stripview_chain str
 stripview_layer(stripview_viewer src/viewer)
 target_link_libraries(stripview_viewer PUBLIC stripview_render stripview_chain stripview_io)
 
+# --- video: MP4 (H.264), WebM (VP9), GIF from RGBA frames through Debian's FFmpeg libraries.
+# Native only (the browser records with WebCodecs), and not installed: an embedding program
+# gets the viewer's frames and encodes them as it likes.
+if(NOT EMSCRIPTEN)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavfilter libswscale libavutil)
+  file(GLOB video_sources CONFIGURE_DEPENDS src/video/*.cpp)
+  add_library(stripview_video STATIC ${video_sources})
+  target_include_directories(stripview_video PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(stripview_video PUBLIC stripview_render stripview_io PRIVATE PkgConfig::FFMPEG)
+endif()
+
 # --- the command line (native only; STRIPVIEW_APP=OFF for the libraries alone) --------------
 if(STRIPVIEW_APP AND NOT EMSCRIPTEN)
   find_package(CLI11 REQUIRED)
@@ -111,7 +123,7 @@ if(STRIPVIEW_APP AND NOT EMSCRIPTEN)
   # The app minus main() is a library, so the tests call the very code the CLI runs.
   add_library(stripview_app STATIC ${app_sources} ${PROJECT_BINARY_DIR}/generated/gallery_scenes.cpp)
   target_include_directories(stripview_app PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-  target_link_libraries(stripview_app PUBLIC stripview_viewer stripview_platform CLI11::CLI11)
+  target_link_libraries(stripview_app PUBLIC stripview_viewer stripview_platform stripview_video CLI11::CLI11)
   add_executable(stripview src/app/main.cpp)
   target_link_libraries(stripview PRIVATE stripview_app)
   install(TARGETS stripview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

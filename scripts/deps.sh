@@ -8,6 +8,7 @@ PACKAGES=(
   libglm-dev nlohmann-json3-dev libcli11-dev libstb-dev    # core, io, CLI, PNG
   libgtest-dev libbenchmark-dev                            # tests, micro-benchmarks
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri      # headless EGL + Mesa llvmpipe
+  libavcodec-dev libavformat-dev libavfilter-dev libswscale-dev ffmpeg  # stripview video; ffprobe in its tests
   glslang-tools                                            # strict GLSL ES 1.00 validation
   libx11-dev xvfb xdotool                                  # the viewer's X11 window; its tests
   libdrm-dev libgbm-dev                                    # the viewer on DRM/KMS (boards)

@@ -68,6 +68,8 @@ void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a) {
     addSettingOption(cmd, a, "--colormap", "map", "viridis | coolwarm");
     addSettingOption(cmd, a, "--view", "view", "iso | top | front | side");
     addSettingOption(cmd, a, "--focus", "focus", "Frame the camera on plates FIRST:LAST (a close-up)");
+    addSettingOption(cmd, a, "--track", "track", "The camera moves with this plate's chord frame (it stays put)");
+    settingFlag(cmd, a, "--track-position", "follow", "position", "With --track: follow the midpoint only, no turning");
 }
 
 ViewSettings chainSettings(const ChainInputArgs& a) {

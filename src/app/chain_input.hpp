@@ -30,7 +30,7 @@ struct ChainInputArgs {
 // --tessellation, --state.
 void addChainInputOptions(CLI::App* cmd, ChainInputArgs& a);
 // The display options of the pictures (render, view): --overlay, --no-field, --range,
-// --range-min, --range-max, --colormap, --view, --focus.
+// --range-min, --range-max, --colormap, --view, --focus, --track, --track-position.
 void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a);
 
 // An option of another command that is the settings key `key` (e.g. view's --speed).

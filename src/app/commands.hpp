@@ -32,5 +32,6 @@ CommandRun addGalleryCommand(CLI::App& app);
 CommandRun addExportCommand(CLI::App& app);   // export_command.cpp
 CommandRun addViewCommand(CLI::App& app);  // view_command.cpp
 CommandRun addBenchCommand(CLI::App& app);    // bench_command.cpp
+CommandRun addVideoCommand(CLI::App& app);    // video_command.cpp
 
 }  // namespace stripview::app

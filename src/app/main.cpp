@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     commands["export"] = addExportCommand(app);
     commands["view"] = addViewCommand(app);
     commands["bench"] = addBenchCommand(app);
+    commands["video"] = addVideoCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

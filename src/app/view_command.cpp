@@ -5,6 +5,7 @@
 //   l loop   + / - zoom x2 / /2   e exact/simplified   r rigid ends   o undeformed overlay
 //   n exact/rotated normals   c field colours   m colour map   f fit   1-4 iso/top/front/side
 //   s screenshot (stripview-N.png)   w save the view (stripview-N.view, its state printed)
+//   v record a video of the whole chain from this view (stripview-N.mp4, as `stripview video`)
 //   q / Esc quit
 //   mouse: left drag orbit, right (or shift + left) drag pan, middle drag or wheel dolly
 //   (three.js convention); a left click without motion picks a plate (title line, --verbose)
@@ -20,6 +21,7 @@
 
 #include "app/chain_input.hpp"
 #include "app/commands.hpp"
+#include "app/video_output.hpp"
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
 #include "io/output_file.hpp"
@@ -130,6 +132,31 @@ void say(const Session& s, const std::string& line) {
     if (s.args.verbose && !line.empty()) std::cout << line << std::endl;
 }
 
+// The whole chain from the current view and settings at the window's size (even, for H.264),
+// 30 fps at the playback speed: what `stripview video --state <this view>` writes.
+void recordVideo(Session& s) {
+    const ChainInfo& info = s.viewer.info();
+    VideoPlan plan;
+    plan.from = info.frameTimes.front();
+    plan.to = info.frameTimes.back();
+    plan.speed = s.viewer.settings().speed;
+    VideoOutput out;
+    out.path = savedName(s, ".mp4");
+    out.params.width = std::max(16, s.out.width & ~1);
+    out.params.height = std::max(16, s.out.height & ~1);
+    FrameProgress progress("view");
+    out.progress = [&progress](int done, int total) { progress(done, total); };
+    say(s, "recording " + out.path);
+    try {
+        writeVideo(s.viewer, plan, out);
+    } catch (...) {
+        progress.clear();
+        throw;
+    }
+    progress.clear();
+    std::cout << "wrote " << out.path << std::endl;
+}
+
 void onKey(Session& s, int key) {
     if (key == 'q' || key == platform::KeyEscape) {
         s.quit = true;
@@ -138,6 +165,8 @@ void onKey(Session& s, int key) {
         const std::string path = savedName(s, ".png");
         writePng(s.viewer.screenshot(s.out.width, s.out.height, false, true), path);
         std::cout << "wrote " << path << std::endl;
+    } else if (key == 'v') {
+        recordVideo(s);
     } else if (key == 'w') {
         const std::string path = savedName(s, ".view"), state = s.viewer.state();
         const std::string text = "# stripview view: stripview render " + (s.args.chain.input.empty() ? "" : s.name + " ") +

@@ -157,6 +157,14 @@ void OutputFile::write(const void* data, size_t n) {
     if (!writeAll(fd_, data, n)) fail("cannot write", errno);
 }
 
+int64_t OutputFile::seek(int64_t offset, int whence) {
+    if (committed_ || fd_ < 0) throw OutputError(printable(path_) + ": seek after commit");
+    if (toStdout_) throw OutputError("standard output: cannot seek");
+    const off_t at = ::lseek(fd_, off_t(offset), whence);
+    if (at < 0) fail("cannot seek", errno);
+    return int64_t(at);
+}
+
 void OutputFile::commit() {
     if (committed_) throw OutputError(printable(path_) + ": committed twice");
     if (toStdout_) {

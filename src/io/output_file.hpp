@@ -57,6 +57,9 @@ public:
     void write(std::string_view bytes) { write(bytes.data(), bytes.size()); }
     // fsync, close and rename over the name (standard output: only checked). Throws OutputError.
     void commit();
+    // Moves the write position (lseek(2) whence): a container whose header is filled in at
+    // the end (MP4, WebM). Not for standard output. Returns the new offset; throws OutputError.
+    int64_t seek(int64_t offset, int whence);
 
     const std::string& path() const { return path_; }
     const std::string& temporaryPath() const { return temp_; }  // empty for standard output

@@ -17,7 +17,7 @@ namespace {
 
 const std::vector<std::string> kKeys = {"zoom", "fraction", "time", "mode",  "rigid", "overlay", "normal",
                                         "field", "map",     "range", "min",  "max",   "view",    "focus",
-                                        "tess", "speed",   "loop",  "cam",  "pick"};
+                                        "tess", "speed",   "loop",  "cam",  "pick",  "track",   "follow"};
 
 double number(const std::string& key, const std::string& text) {
     char* end = nullptr;
@@ -149,6 +149,12 @@ void applyOne(ViewSettings& s, const std::string& key, const std::string& value)
         const double p = number(key, value);
         if (p != std::floor(p) || p < -1 || p > 1e9) throw InputError("pick: expected a plate index or -1");
         s.picked = int(p);
+    } else if (key == "track") {
+        const double p = number(key, value);
+        if (p != std::floor(p) || p < -1 || p > 1e9) throw InputError("track: expected a plate index or -1");
+        s.track = int(p);
+    } else if (key == "follow") {
+        s.trackPosition = choice(key, value, {"frame", "position"}) == "position";
     } else {
         const std::string near = closestName(key, kKeys);
         std::string known;
@@ -249,6 +255,8 @@ std::string formatSettings(const ViewSettings& s) {
     if (v.focusCount > 0)
         t += "&focus=" + std::to_string(v.focusFirst) + ":" + std::to_string(v.focusFirst + v.focusCount - 1);
     if (s.picked >= 0) t += "&pick=" + std::to_string(s.picked);
+    if (s.track >= 0) t += "&track=" + std::to_string(s.track);
+    if (s.trackPosition) t += "&follow=position";
     if (s.camera) {
         const Camera& c = *s.camera;
         t += "&cam=";

@@ -22,6 +22,8 @@
 //   speed     playback, 0 < s <= 100           loop      1 | 0
 //   cam       eye, target, up (9 numbers, and optionally the vertical field of view in degrees)
 //   pick      the picked plate, or -1
+//   track     the plate the camera moves with (its chord frame: it stays put on screen), or -1
+//   follow    frame | position (with track: turn with the plate, or follow its midpoint only)
 // Booleans also take true/false/on/off. formatSettings writes zoom..loop (and cam when set)
 // always, the rest only when not at their defaults.
 #pragma once
@@ -46,6 +48,10 @@ struct ViewSettings {
     bool loop = true;             // past the last frame: back to the first, else stop there
     std::optional<Camera> camera; // eye, target, up, fov; none: fitted from view.view
     int picked = -1;              // plate, -1 none
+    // The tracking camera: the camera (as given, or fitted) is the view at the time it was set;
+    // from there it moves with this plate's chord frame (trackPosition: its midpoint only).
+    int track = -1;               // plate, -1 none
+    bool trackPosition = false;
 };
 
 // One key. Throws InputError "<key>: <problem>" for an unknown key or a bad value; `s` is

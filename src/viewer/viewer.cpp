@@ -12,6 +12,7 @@
 #include "render/colormap.hpp"
 #include "render/legend.hpp"
 #include "viewer/draw_scene.hpp"
+#include "core/strip.hpp"
 #include "viewer/playback.hpp"
 
 namespace stripview {
@@ -84,6 +85,8 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
         settings_.picked = -1;
     }
     if (settings_.picked >= int(info.plateCount())) settings_.picked = -1;
+    if (settings_.track >= int(info.plateCount())) settings_.track = -1;
+    anchorPending_ = true;
     radiusPending_ = true;
     dirty_ = true;
 }
@@ -120,6 +123,9 @@ std::string Viewer::setState(const std::string& state) {
 
 // Takes settings that passed the vocabulary's checks, with what the keys set imply here.
 void Viewer::adopt(ViewSettings next, const std::vector<std::string>& keys) {
+    if (source_ && next.track >= int(info().plateCount()))
+        throw InputError("track: plate " + std::to_string(next.track) + " is past the last plate " +
+                         std::to_string(info().plateCount() - 1));
     if (next.view.tessellation != settings_.view.tessellation && source_) {
         std::vector<SceneMesh> meshes = plateMeshes(info(), next.view.tessellation);
         std::unique_ptr<StripRenderer> renderer = lost_ ? nullptr : makeRenderer(meshes);
@@ -140,6 +146,7 @@ void Viewer::adopt(ViewSettings next, const std::vector<std::string>& keys) {
             orbiting_ = fitRequested_ = false;
             clipPending_ = true;  // near and far follow from the scene at the next draw
         }
+        if (key == "cam" || key == "track" || key == "follow") anchorPending_ = true;
     }
     if (source_ && !std::isnan(next.time))
         next.time = std::clamp(next.time, source_->times().front(), source_->times().back());
@@ -178,9 +185,56 @@ void Viewer::command(Command c) {
 
 // --- the camera --------------------------------------------------------------------------
 
-Camera Viewer::camera() const { return clippedCamera(orbiting_ ? cameraFrom(orbit_) : camera_, sceneRadius_); }
+Camera Viewer::camera() const {
+    return clippedCamera(tracked(orbiting_ ? cameraFrom(orbit_) : camera_), sceneRadius_);
+}
+
+bool Viewer::platePose(PlatePose& out) const {
+    const int p = settings_.track;
+    const Scene& scene = frame_.scene;
+    if (p < 0 || size_t(p) >= scene.strips.states.size()) return false;
+    if (!scene.strips.visible.empty() && !scene.strips.visible[size_t(p)]) return false;  // NaN in this frame
+    const StripState& state = scene.strips.states[size_t(p)];
+    const double l = scene.meshes[scene.strips.meshOfStrip[size_t(p)]].l;
+    // The plate as drawn: zoomed, so the tracked plate stays put at any zoom.
+    const StripFrame<double> f = prepareStrip(state, l, frame_.zoom);
+    out.origin = f.M;
+    out.axes = settings_.trackPosition ? glm::dmat3(1.0) : glm::dmat3(f.chord.tau, f.chord.nu, f.chord.n);
+    return true;
+}
+
+// After a fresh frame: the plate's pose now, and the anchor where the camera was just set.
+void Viewer::updateTrack() {
+    if (settings_.track < 0) {
+        trackAnchor_.reset();
+        trackNow_.reset();
+        return;
+    }
+    PlatePose pose;
+    if (!platePose(pose)) return;  // an invalid state: the camera stays where it was
+    trackNow_ = pose;
+    if (anchorPending_ || !trackAnchor_) {
+        trackAnchor_ = pose;
+        anchorPending_ = false;
+    }
+}
+
+Camera Viewer::tracked(Camera c) const {
+    if (settings_.track < 0 || !trackAnchor_ || !trackNow_) return c;
+    const glm::dmat3 r = trackNow_->axes * glm::transpose(trackAnchor_->axes);
+    c.eye = r * (c.eye - trackAnchor_->origin) + trackNow_->origin;
+    c.target = r * (c.target - trackAnchor_->origin) + trackNow_->origin;
+    c.up = r * c.up;
+    return c;
+}
 
 Orbit& Viewer::beginOrbit() {
+    // Tracking: a drag starts from the camera as drawn now, which becomes the set one.
+    if (trackAnchor_ && trackNow_ && !(*trackAnchor_ == *trackNow_)) {
+        camera_ = tracked(orbiting_ ? cameraFrom(orbit_) : camera_);
+        trackAnchor_ = trackNow_;
+        orbiting_ = false;
+    }
     if (!orbiting_) {
         orbit_ = orbitFrom(camera_, sceneRadius_);
         orbiting_ = true;
@@ -205,6 +259,7 @@ void Viewer::fit() {
     sceneRadius_ = sceneBounds(frame_.scene).radius();
     camera_ = sceneCamera(frame_.scene);  // the fit `stripview render` makes
     haveCamera_ = true;
+    anchorPending_ = true;
     orbiting_ = fitRequested_ = radiusPending_ = false;
 }
 
@@ -282,6 +337,7 @@ bool Viewer::prepare(int width, int height) {
     scene.highlight = settings_.picked;
     if (fresh && (fitRequested_ || !haveCamera_)) fit();
     if (!haveCamera_) return false;
+    if (fresh) updateTrack();
     // Near and far come from the scene's radius as the settings now make it, whatever came
     // before (a camera given as eye/target/up, or a change since the fit), so the same state
     // gives the same depth values and so the same picture in any viewer.

@@ -154,6 +154,10 @@ public:
     int pick(int x, int y);
 
     ViewerStatus status() const;
+    // The camera of the next draw (the tracking camera moved with its plate), near and far
+    // set: what a test projects points with.
+    Camera viewCamera() const { return camera(); }
+    const GlCaps& caps() const { return caps_; }
     // The legend of the picture drawn last (zoom, time, plates; the colour bar when field
     // colours are on), to burn into a read-back image.
     Legend legend() const { return haveFrame_ ? frame_.legend : Legend{}; }
@@ -182,6 +186,16 @@ private:
     bool cameraReady() const { return haveCamera_ && !fitRequested_ && !clipPending_; }
     Orbit& beginOrbit();
     void prefetchAhead();
+    // The tracking camera (settings `track`): a plate's pose, the one the camera was set at
+    // (the anchor) and the one drawn now; the drawn camera is the set one moved by now * anchor^-1.
+    struct PlatePose {
+        glm::dvec3 origin{0.0};
+        glm::dmat3 axes{1.0};
+        bool operator==(const PlatePose& o) const { return origin == o.origin && axes == o.axes; }
+    };
+    bool platePose(PlatePose& out) const;  // false: no valid state of the plate in this frame
+    void updateTrack();
+    Camera tracked(Camera c) const;
 
     ViewerOptions options_;
     GlCaps caps_;
@@ -203,6 +217,8 @@ private:
     Orbit orbit_;
     bool haveCamera_ = false, orbiting_ = false, fitRequested_ = true, clipPending_ = false, radiusPending_ = false;
     double sceneRadius_ = 0;
+    std::optional<PlatePose> trackAnchor_, trackNow_;
+    bool anchorPending_ = true;  // the next fresh frame is where the camera was set
 
     bool dirty_ = true, waiting_ = false;
     std::string error_;

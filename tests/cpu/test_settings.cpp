@@ -32,6 +32,8 @@ ViewSettings randomSettings(std::mt19937_64& rng) {
     applySetting(s, "loop", pick({"0", "1"}));
     if (rng() % 2) applySetting(s, "focus", std::to_string(rng() % 100) + ":" + std::to_string(100 + rng() % 100));
     applySetting(s, "pick", std::to_string(int(rng() % 2000) - 1));
+    applySetting(s, "track", std::to_string(int(rng() % 2000) - 1));
+    applySetting(s, "follow", pick({"frame", "position"}));
     const double lo = u(rng) * 1e3;
     applySetting(s, "min", exactNumber(lo));
     applySetting(s, "max", exactNumber(lo + 1e-3 + std::abs(u(rng))));
@@ -69,6 +71,8 @@ void expectSame(const ViewSettings& a, const ViewSettings& b) {
     EXPECT_EQ(a.speed, b.speed);
     EXPECT_EQ(a.loop, b.loop);
     EXPECT_EQ(a.picked, b.picked);
+    EXPECT_EQ(a.track, b.track);
+    EXPECT_EQ(a.trackPosition, b.trackPosition);
     ASSERT_EQ(bool(a.camera), bool(b.camera));
     if (a.camera) {
         EXPECT_EQ(a.camera->eye, b.camera->eye);
@@ -116,7 +120,8 @@ TEST(Settings, BadValuesNameTheKeyAndChangeNothing) {
         {"view", "left"}, {"focus", "5:2"}, {"focus", "-1:3"}, {"focus", "1:2:3"}, {"focus", "a:b"},
         {"tess", "huge"}, {"speed", "0"}, {"speed", "101"}, {"loop", "maybe"}, {"cam", "1,2,3"},
         {"cam", "0,0,0,0,0,0,0,0,1"}, {"cam", "0,-1,0,0,0,0,0,-1,0"}, {"cam", "0,-1,0,0,0,0,0,0,1,200"},
-        {"cam", "0,-1,0,0,0,0,0,0,1,30,1"}, {"pick", "1.5"}, {"pick", "-2"}, {"zooom", "1"}, {"", "1"}};
+        {"cam", "0,-1,0,0,0,0,0,0,1,30,1"}, {"pick", "1.5"}, {"pick", "-2"}, {"track", "0.5"}, {"track", "-3"},
+        {"follow", "plate"}, {"zooom", "1"}, {"", "1"}};
     ViewSettings s;
     applySetting(s, "zoom", "250");
     const std::string before = formatSettings(s);
