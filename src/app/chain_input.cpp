@@ -92,6 +92,12 @@ ViewSettings chainSettings(const ChainInputArgs& a) {
     return s;
 }
 
+void checkTrackedPlate(const ChainInfo& info, const ViewSettings& s) {
+    if (s.track >= int(info.plateCount()))
+        throw InputError("--track: plate " + std::to_string(s.track) + " is past the last plate " +
+                         std::to_string(info.plateCount() - 1));
+}
+
 std::string chainInputName(const ChainInputArgs& a) { return a.input.empty() ? "demo" : a.input; }
 
 std::unique_ptr<FrameSource> openChainInput(const ChainInputArgs& a) {

@@ -40,6 +40,9 @@ CLI::Option* addSettingOption(CLI::App* cmd, ChainInputArgs& a, const std::strin
 // The settings the options say: the defaults, then --state, then every option given. Throws InputError naming the option (or --state) and the problem.
 ViewSettings chainSettings(const ChainInputArgs& a);
 
+// --track past the chain's last plate: InputError naming --track.
+void checkTrackedPlate(const ChainInfo& info, const ViewSettings& s);
+
 // "demo" or the file name, for messages.
 std::string chainInputName(const ChainInputArgs& a);
 // The demo chain, or the file by its extension; throws FormatError.

@@ -86,6 +86,7 @@ int renderChain(const RenderArgs& a) {
     std::unique_ptr<FrameSource> source = openChainInput(a.chain);
     const ChainInfo& info = source->info();
     const double time = chainTime(info, a.chain, settings);
+    checkTrackedPlate(info, settings);  // one picture is the tracked view at its own time
     FrameCache cache;
     ChainFrame frame = chainFrame(*source, name, time, view, cache, plateMeshes(info, view.tessellation));
     applyViewCamera(frame.scene, settings);

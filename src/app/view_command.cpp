@@ -5,6 +5,7 @@
 //   l loop   + / - zoom x2 / /2   e exact/simplified   r rigid ends   o undeformed overlay
 //   n exact/rotated normals   c field colours   m colour map   f fit   1-4 iso/top/front/side
 //   s screenshot (stripview-N.png)   w save the view (stripview-N.view, its state printed)
+//   t track the picked plate: its chord frame, then its midpoint only, then off
 //   v record a video of the whole chain from this view (stripview-N.mp4, as `stripview video`)
 //   q / Esc quit
 //   mouse: left drag orbit, right (or shift + left) drag pan, middle drag or wheel dolly
@@ -65,6 +66,22 @@ std::string preset(Viewer& v, const char* view) {
     return std::string("view ") + view;
 }
 
+// Off -> the picked plate's chord frame -> its midpoint only -> off.
+std::string cycleTrack(Viewer& v) {
+    const ViewSettings& s = v.settings();
+    if (s.track >= 0 && !s.trackPosition) {
+        v.set("follow", "position");
+        return "tracking plate " + std::to_string(s.track) + ", midpoint only";
+    }
+    if (s.track >= 0) {
+        v.setState("track=-1&follow=frame");
+        return "tracking off";
+    }
+    if (s.picked < 0) return "tracking: pick a plate first";
+    v.setState("track=" + std::to_string(s.picked) + "&follow=frame");
+    return "tracking plate " + std::to_string(v.settings().track);
+}
+
 const KeyAction kKeys[] = {
     {' ', [](Viewer& v) { v.command(Command::Toggle); return std::string(v.status().playing ? "play" : "pause"); }},
     {platform::KeyRight, [](Viewer& v) { v.command(Command::Next); return std::string("next frame"); }},
@@ -93,6 +110,7 @@ const KeyAction kKeys[] = {
          return std::string(colorMapName(v.settings().view.map));
      }},
     {'f', [](Viewer& v) { v.command(Command::Fit); return std::string("fit"); }},
+    {'t', [](Viewer& v) { return cycleTrack(v); }},
     {'1', [](Viewer& v) { return preset(v, "iso"); }},
     {'2', [](Viewer& v) { return preset(v, "top"); }},
     {'3', [](Viewer& v) { return preset(v, "front"); }},
@@ -322,6 +340,7 @@ void openChain(Viewer& viewer, const ViewArgs& a, const std::string& name) {
     const ViewSettings settings = chainSettings(a.chain);
     std::unique_ptr<FrameSource> source = openChainInput(a.chain);
     const double time = chainTime(source->info(), a.chain, settings);
+    checkTrackedPlate(source->info(), settings);
     viewer.setState(formatSettings(settings));  // checked already: nothing is skipped
     viewer.open(std::move(source), name);
     viewer.set("time", exactNumber(time));
