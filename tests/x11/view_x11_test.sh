@@ -3,7 +3,8 @@
 #  1. `view --frames 5 --screenshot` (read back from the window's framebuffer) of a paused
 #     time matches the headless `render` of the same view (same camera fit, same size, one
 #     sample: the window has no multisampling) within a tolerance;
-#  2. keys typed by a real X client (xdotool) change the viewer: '+' doubles the zoom, 'q' quits.
+#  2. keys typed by a real X client (xdotool) change the viewer: '+' doubles the zoom, 't' tracks
+#     the picked plate, 'v' records the chain as an MP4 (ffprobe: codec, size, frames), 'q' quits.
 # usage: view_x11_test.sh STRIPVIEW COMPARE_TOOL
 set -euo pipefail
 stripview=$(realpath "$1")
@@ -21,8 +22,8 @@ check "$compare" "$work/headless.png" "$work/window.png" 24 0.01
 
 # 2. keys and a click from a real X client; each waits for the viewer's answer in its log.
 #    A close-up (--focus), so the middle of the window is on a plate.
-answered() {  # PATTERN: true once the log has it (30 s at most)
-  for _ in $(seq 1 150); do grep -q "$1" "$work/keys.log" && return 0; sleep 0.2; done
+answered() {  # PATTERN [SECONDS]: true once the log has it (30 s by default)
+  for _ in $(seq 1 $((${2:-30} * 5))); do grep -q "$1" "$work/keys.log" && return 0; sleep 0.2; done
   echo "no '$1' in the viewer's log"; return 1
 }
 (cd "$work" && exec "$stripview" view --paused --frames 1000000 --width 320 --height 180 --focus 500:509 --verbose) \
@@ -38,6 +39,10 @@ if timeout 60 xdotool search --sync --name "stripview" > "$work/wid" 2>/dev/null
   check answered "^plate [0-9]* (pitch [0-9.]* mm): strain"
   xdotool key --window "$wid" w
   check answered "wrote stripview-1.view: zoom=200&.*&mode=simplified&.*&focus=500:509&pick=[0-9]"
+  xdotool key --window "$wid" t
+  check answered "^tracking plate [0-9]*$"
+  xdotool key --window "$wid" v
+  check answered "wrote stripview-2.mp4" 600
   xdotool key --window "$wid" q
   check answered "quit"
 else
@@ -46,6 +51,12 @@ fi
 for _ in $(seq 1 60); do kill -0 "$viewer" 2>/dev/null || break; sleep 1; done
 # The saved view opens in render as the window showed it: the plate picked there is highlighted.
 check "$stripview" render --state "@$work/stripview-1.view" --width 320 --height 180 -o "$work/saved.png"
+# The recording: the demo's 0 .. 1.983 s at speed 1 and 30 fps is 60 frames, at the window's size.
+if command -v ffprobe > /dev/null; then
+  probe=$(ffprobe -v error -count_frames -show_entries stream=codec_name,width,height,nb_read_frames -of csv=p=0 \
+          "$work/stripview-2.mp4" 2>&1 || true)
+  check test "$probe" = "h264,320,180,60"
+fi
 if kill -0 "$viewer" 2>/dev/null; then echo "FAIL: the viewer did not quit on 'q'"; failed=$((failed + 1)); fi
 viewer=""
 [ "$failed" -eq 0 ] || cat "$work/keys.log"
