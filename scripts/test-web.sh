@@ -10,6 +10,7 @@ JOBS=${JOBS:-$(nproc)}
 export NODE_PATH=/usr/share/nodejs  # Debian's emcc finds its node-acorn through it
 
 echo "== web: Emscripten build (build-web)"
+npm ci --prefix web --no-audit --no-fund --loglevel=error  # the muxers the page bundles
 emcmake cmake -S . -B build-web -DCMAKE_BUILD_TYPE=Release
 cmake --build build-web -j"$JOBS"
 
@@ -18,4 +19,4 @@ ctest --test-dir build-web --output-on-failure -L wasm
 
 echo "== web: the viewer in headless chromium"
 npm ci --prefix tests/web --no-audit --no-fund --loglevel=error
-STRIPVIEW_BIN=${STRIPVIEW_BIN:-build/stripview} timeout 1200 node --test tests/web/viewer.test.mjs
+STRIPVIEW_BIN=${STRIPVIEW_BIN:-build/stripview} timeout 1800 node --test tests/web/viewer.test.mjs tests/web/video.test.mjs

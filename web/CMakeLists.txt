@@ -32,5 +32,20 @@ foreach(asset ${_web_assets})
     VERBATIM)
   list(APPEND _web_copies ${STRIPVIEW_WEB_DIR}/${asset})
 endforeach()
+# Record video's muxers, bundled from web/node_modules (`npm ci --prefix web`, pinned in
+# web/package-lock.json): their single-file UMD builds are loaded by the page as plain
+# scripts, so nothing is fetched at run time and nothing is vendored in git.
+foreach(muxer mp4-muxer webm-muxer)
+  set(_built ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/${muxer}/build/${muxer}.js)
+  if(NOT EXISTS ${_built})
+    message(FATAL_ERROR "${_built} is missing: run `npm ci --prefix web` (the web viewer bundles ${muxer})")
+  endif()
+  add_custom_command(
+    OUTPUT ${STRIPVIEW_WEB_DIR}/${muxer}.js
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_built} ${STRIPVIEW_WEB_DIR}/${muxer}.js
+    DEPENDS ${_built}
+    VERBATIM)
+  list(APPEND _web_copies ${STRIPVIEW_WEB_DIR}/${muxer}.js)
+endforeach()
 add_custom_target(stripview_web_page ALL DEPENDS ${_web_copies})
 add_dependencies(stripview_web stripview_web_page)

@@ -23,6 +23,7 @@
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
 #include "platform/surface.hpp"
+#include "viewer/recording.hpp"
 #include "viewer/viewer.hpp"
 
 using stripview::PendingRead;
@@ -58,6 +59,8 @@ struct App {
     int fixedWidth = 0, fixedHeight = 0;  // ?canvas=WxH: a drawing buffer of exactly this size
     std::optional<stripview::platform::Surface> context;
     std::unique_ptr<Viewer> viewer;
+    std::unique_ptr<stripview::VideoRecorder> recorder;  // Record video, while it runs
+    stripview::Image frame;                              // its last frame
     std::string text, message, lastConsoleError;
     std::vector<uint8_t> png;
     Pointer pointer;
@@ -389,5 +392,48 @@ EMSCRIPTEN_KEEPALIVE const uint8_t* sv_screenshot(int width, int height, int tra
 }
 
 EMSCRIPTEN_KEEPALIVE int sv_screenshot_size() { return int(app->png.size()); }
+
+// Record video: the frames of a plan (viewer/recording.hpp) drawn offscreen one by one at
+// width x height; the page encodes them (WebCodecs) and muxes them. sv_record_begin returns the
+// frame count (-1: sv_message() says why); sv_record_frame(i) the address of frame i's
+// top-down RGBA (0: sv_message(); "still being read": try again once the bytes arrived);
+// sv_record_end puts the view back as it was.
+EMSCRIPTEN_KEEPALIVE int sv_record_begin(double from, double to, double speed, int fps, int sweep, double sweepZoom,
+                                         double sweepSeconds, int width, int height, int legend) {
+    try {
+        stripview::VideoPlan plan;
+        plan.from = from;
+        plan.to = to;
+        plan.speed = speed;
+        plan.fps = fps;
+        plan.sweep = sweep != 0;
+        plan.sweepZoom = sweepZoom;
+        plan.sweepSeconds = sweepSeconds;
+        if (!(width >= 16 && width <= 8192 && height >= 16 && height <= 8192))
+            throw stripview::InputError("video size: 16..8192 pixels each way");
+        app->recorder.reset();
+        app->recorder = std::make_unique<stripview::VideoRecorder>(*app->viewer, plan, width, height, legend != 0);
+        return app->recorder->frameCount();
+    } catch (const std::exception& e) {
+        fail(e.what());
+        return -1;
+    }
+}
+
+EMSCRIPTEN_KEEPALIVE const uint8_t* sv_record_frame(int i) {
+    try {
+        if (!app->recorder) throw std::runtime_error("no recording");
+        app->frame = app->recorder->frame(i);
+        return app->frame.rgba.data();
+    } catch (const std::exception& e) {
+        fail(e.what());
+        return nullptr;
+    }
+}
+
+EMSCRIPTEN_KEEPALIVE void sv_record_end() {
+    app->recorder.reset();
+    app->frame = {};
+}
 
 }  // extern "C"

@@ -8,7 +8,7 @@
 //
 // window.stripview is the page's API (the browser tests use it too): ready (a promise),
 // set(key, value), command(name), state(), info(), pick(x, y), screenshot(w, h, options),
-// openFile(file).
+// openFile(file), recordVideo(options) (a Blob), videoFormats() (which the browser encodes).
 'use strict';
 
 (() => {
@@ -130,6 +130,132 @@
     return M.HEAPU8.slice(ptr, ptr + M._sv_screenshot_size());
   }
 
+  // ---- Record video: C++ draws each frame (sv_record_frame), WebCodecs encodes, a muxer of
+  // web/package.json (bundled into the site) writes the file ----------------------------------
+  const kFormats = {
+    webm: { codec: 'vp09.00.10.08', type: 'video/webm', name: 'WebM (VP9)' },
+    mp4: { codec: 'avc1.640028', type: 'video/mp4', name: 'MP4 (H.264)' },
+  };
+  let recording = null;  // {cancelled} while one runs
+
+  function encoderConfig(format, width, height, fps) {
+    return { codec: kFormats[format].codec, width, height, framerate: fps, latencyMode: 'quality',
+             bitrate: Math.max(1e6, Math.round(width * height * fps * 0.15)) };
+  }
+  // {webm: true|false, mp4: true|false} for the size and rate asked (or 1280x720 at 30).
+  async function videoFormats(width = 1280, height = 720, fps = 30) {
+    const r = {};
+    for (const f of Object.keys(kFormats)) {
+      try {
+        r[f] = typeof VideoEncoder !== 'undefined' &&
+          (await VideoEncoder.isConfigSupported(encoderConfig(f, width, height, fps))).supported === true;
+      } catch (e) {
+        r[f] = false;
+      }
+    }
+    return r;
+  }
+
+  class Cancelled extends Error {}
+  const tick = () => new Promise((r) => setTimeout(r, 0));
+
+  // options: {format: 'webm' | 'mp4', width, height, fps, sweep: K (0: none), onProgress(done, total)}.
+  async function recordVideo(options) {
+    const { format = 'webm', width = 1280, height = 720, fps = 30, sweep = 0 } = options;
+    if (recording) throw new Error('a recording is running');
+    if (!kFormats[format]) throw new Error(`unknown video format ${format}`);
+    if (typeof VideoEncoder === 'undefined') throw new Error('this browser has no WebCodecs VideoEncoder');
+    const config = encoderConfig(format, width, height, fps);
+    if (!(await VideoEncoder.isConfigSupported(config)).supported) {
+      const other = format === 'webm' ? 'mp4' : 'webm';
+      throw new Error(`this browser cannot encode ${kFormats[format].name} at ${width}x${height}, ${fps} fps; try ${kFormats[other].name}`);
+    }
+    const i0 = info();
+    const n = M.ccall('sv_record_begin', 'number',
+      ['number', 'number', 'number', 'number', 'number', 'number', 'number', 'number', 'number', 'number'],
+      [sweep > 0 ? i0.time : i0.t0, i0.t1, i0.speed, fps, sweep > 0 ? 1 : 0, sweep, 2, width, height, 1]);
+    if (n < 0) throw new Error(M.ccall('sv_message', 'string', [], []));
+    const run = recording = { cancelled: false };
+    const mp4 = format === 'mp4';
+    const target = mp4 ? new Mp4Muxer.ArrayBufferTarget() : new WebMMuxer.ArrayBufferTarget();
+    const muxer = mp4
+      ? new Mp4Muxer.Muxer({ target, video: { codec: 'avc', width, height, frameRate: fps }, fastStart: 'in-memory' })
+      : new WebMMuxer.Muxer({ target, video: { codec: 'V_VP9', width, height, frameRate: fps } });
+    let failure = null;
+    const encoder = new VideoEncoder({ output: (chunk, meta) => muxer.addVideoChunk(chunk, meta), error: (e) => { failure = e; } });
+    try {
+      encoder.configure(config);
+      for (let i = 0; i < n; ++i) {
+        let ptr = 0;
+        for (;;) {
+          if (run.cancelled) throw new Cancelled('cancelled');
+          ptr = M.ccall('sv_record_frame', 'number', ['number'], [i]);
+          if (ptr) break;
+          const why = M.ccall('sv_message', 'string', [], []);
+          if (!/still being read/.test(why)) throw new Error(why);
+          await new Promise((r) => setTimeout(r, 20));  // a streamed file: its bytes are on their way
+        }
+        const frame = new VideoFrame(M.HEAPU8.slice(ptr, ptr + width * height * 4), {
+          format: 'RGBA', codedWidth: width, codedHeight: height,
+          timestamp: Math.round(i * 1e6 / fps), duration: Math.round(1e6 / fps) });
+        encoder.encode(frame, { keyFrame: i % (2 * fps) === 0 });
+        frame.close();
+        if (options.onProgress) options.onProgress(i + 1, n);
+        while (encoder.encodeQueueSize > 2 && !failure) await tick();
+        await tick();  // the page stays responsive: progress, Cancel
+        if (failure) throw failure;
+      }
+      await encoder.flush();
+      if (failure) throw failure;
+      muxer.finalize();
+      return new Blob([target.buffer], { type: kFormats[format].type });
+    } finally {
+      if (encoder.state !== 'closed') encoder.close();
+      M.ccall('sv_record_end', null, [], []);
+      recording = null;
+      sync();
+    }
+  }
+
+  async function wireVideo() {
+    const status = $('video-status'), record = $('record'), cancel = $('record-cancel');
+    const formats = await videoFormats();
+    for (const opt of $('video-format').options) {
+      if (!formats[opt.value]) { opt.disabled = true; opt.textContent += ' (no encoder in this browser)'; }
+    }
+    const usable = Object.keys(formats).filter((f) => formats[f]);
+    if (usable.length === 0) {
+      record.disabled = true;
+      status.textContent = 'This browser has no WebCodecs video encoder: record with `stripview video` instead.';
+      return;
+    }
+    if (!formats[$('video-format').value]) $('video-format').value = usable[0];
+    record.addEventListener('click', async () => {
+      const format = $('video-format').value;
+      record.disabled = true;
+      cancel.disabled = false;
+      try {
+        const blob = await recordVideo({
+          format, width: Number($('video-width').value), height: Number($('video-height').value),
+          fps: Number($('video-fps').value), sweep: Number($('video-sweep').value) || 0,
+          onProgress: (done, total) => { status.textContent = `Recording: frame ${done} of ${total}`; },
+        });
+        status.textContent = `Recorded ${(blob.size / 1e6).toFixed(1)} MB.`;
+        const a = document.createElement('a');
+        a.href = URL.createObjectURL(blob);
+        a.download = `stripview.${format}`;
+        a.click();
+        setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+      } catch (e) {
+        status.textContent = e instanceof Cancelled ? 'Recording cancelled: nothing saved.' : `Recording failed: ${e.message}`;
+      } finally {
+        record.disabled = false;
+        cancel.disabled = true;
+      }
+    });
+    cancel.addEventListener('click', () => { if (recording) recording.cancelled = true; });
+  }
+
   // ---- C++ -> controls ---------------------------------------------------------------------
   const fmt = (v, digits = 4) => (v === null || v === undefined ? '–' :
     Math.abs(v) !== 0 && (Math.abs(v) < 1e-3 || Math.abs(v) >= 1e5) ? v.toExponential(digits - 1) : v.toPrecision(digits));
@@ -151,6 +277,7 @@
       setControl('zoom', Math.log10(Math.min(1000, Math.max(1, Number(s.zoom)))).toFixed(3));
     }
     for (const k of ['mode', 'normal', 'rigid', 'overlay', 'field', 'map', 'range', 'loop', 'speed']) setControl(k, s[k]);
+    setControl('track', !s.track || s.track === '-1' ? 'off' : s.follow === 'position' ? 'position' : 'frame');
     const time = $('time');
     time.min = i.t0;
     time.max = i.t1;
@@ -224,6 +351,14 @@
       set('zoom', z.toPrecision(4));
     });
     $('zoom-value').addEventListener('change', (e) => set('zoom', e.target.value));
+    $('track').addEventListener('change', (e) => {  // the tracking camera: settings track, follow
+      const picked = info().picked;
+      if (e.target.value !== 'off' && !picked) message('Pick a plate to track first.', true);
+      const problems = M.ccall('sv_set_state', 'string', ['string'], [e.target.value === 'off' || !picked
+        ? 'track=-1' : `track=${picked.plate}&follow=${e.target.value}`]);
+      if (problems) message(problems, true);
+      sync();
+    });
     for (const id of ['mode', 'normal', 'map', 'range', 'speed']) $(id).addEventListener('change', (e) => set(id, e.target.value));
     for (const id of ['rigid', 'overlay', 'field', 'loop']) $(id).addEventListener('change', (e) => set(id, e.target.checked ? 1 : 0));
     $('shot').addEventListener('click', () => {
@@ -286,12 +421,13 @@
       throw new Error(why);
     }
     wire();
+    await wireVideo();
     if (location.hash.length > 1) applyHash();
     sync();
   })();
 
   window.stripview = {
-    ready, set, command, state, info, openFile, screenshot,
+    ready, set, command, state, info, openFile, screenshot, recordVideo, videoFormats,
     pick: (x, y) => { const r = M.ccall('sv_pick', 'number', ['number', 'number'], [x, y]); sync(); return r; },
     module: () => M,
   };

@@ -102,17 +102,30 @@ std::unique_ptr<StripRenderer> Viewer::makeRenderer(const std::vector<SceneMesh>
 
 // --- settings and commands ---------------------------------------------------------------
 
+// "track: plate N is past the last plate M", or "" when the plate is there (or none is).
+std::string Viewer::trackProblem(const ViewSettings& s) const {
+    if (!source_ || s.track < int(info().plateCount())) return "";
+    return "track: plate " + std::to_string(s.track) + " is past the last plate " + std::to_string(info().plateCount() - 1);
+}
+
 void Viewer::set(const std::string& key, const std::string& value) {
     ViewSettings next = settings_;
     applySetting(next, key, value);
     checkSettings(next);
+    const std::string problem = trackProblem(next);
+    if (!problem.empty()) throw InputError(problem);
     adopt(std::move(next), {key});
 }
 
 std::string Viewer::setState(const std::string& state) {
     ViewSettings next = settings_;
     std::vector<std::string> keys;
-    const std::string errors = applySettings(next, state, &keys);
+    std::string errors = applySettings(next, state, &keys);
+    const std::string problem = trackProblem(next);
+    if (!problem.empty()) {  // the other keys apply
+        errors += (errors.empty() ? "" : "; ") + problem;
+        next.track = settings_.track;
+    }
     try {
         adopt(std::move(next), keys);
     } catch (const std::exception& e) {
@@ -123,9 +136,13 @@ std::string Viewer::setState(const std::string& state) {
 
 // Takes settings that passed the vocabulary's checks, with what the keys set imply here.
 void Viewer::adopt(ViewSettings next, const std::vector<std::string>& keys) {
-    if (source_ && next.track >= int(info().plateCount()))
-        throw InputError("track: plate " + std::to_string(next.track) + " is past the last plate " +
-                         std::to_string(info().plateCount() - 1));
+    // Another plate tracked, or none: the view goes on from where it is drawn now.
+    if ((next.track != settings_.track || next.trackPosition != settings_.trackPosition) && trackAnchor_ &&
+        trackNow_ && haveCamera_) {
+        camera_ = tracked(orbiting_ ? cameraFrom(orbit_) : camera_);
+        orbiting_ = false;
+        trackAnchor_ = trackNow_;
+    }
     if (next.view.tessellation != settings_.view.tessellation && source_) {
         std::vector<SceneMesh> meshes = plateMeshes(info(), next.view.tessellation);
         std::unique_ptr<StripRenderer> renderer = lost_ ? nullptr : makeRenderer(meshes);

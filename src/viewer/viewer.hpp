@@ -194,6 +194,7 @@ private:
         bool operator==(const PlatePose& o) const { return origin == o.origin && axes == o.axes; }
     };
     bool platePose(PlatePose& out) const;  // false: no valid state of the plate in this frame
+    std::string trackProblem(const ViewSettings& s) const;
     void updateTrack();
     Camera tracked(Camera c) const;
 

@@ -265,3 +265,46 @@ TEST_F(ViewerTest, AStateDrawsTheSameDepthsWhateverCameBefore) {
     const Image b = target.readPixels();
     EXPECT_EQ(compareImages(a, b, 0).differingPixels, 0);
 }
+
+namespace {
+
+// Plate p's chord midpoint (the CPU core, zoomed as drawn) in the camera's frame.
+glm::dvec3 inCameraFrame(const Viewer& v, double time, size_t p, const Camera& c) {
+    DemoChain demo(smallDemo());
+    std::vector<StripState> states;
+    demo.statesAt(time, states);
+    const double l = plateMeshes(demo.info(), "default")[demo.info().plateType[p]].l;
+    const glm::dvec3 m = prepareStrip(states[p], l, v.status().zoom).M;
+    const glm::dvec3 f = glm::normalize(c.target - c.eye), r = glm::normalize(glm::cross(f, c.up)),
+                     u = glm::cross(r, f);
+    return {glm::dot(m - c.eye, r), glm::dot(m - c.eye, u), glm::dot(m - c.eye, f)};
+}
+
+}  // namespace
+
+TEST_F(ViewerTest, TheTrackingCameraMovesWithThePlateAndLetsGoWhereItIs) {
+    const double t0 = viewer.info().frameTimes.front(), t1 = viewer.info().frameTimes.back();
+    ASSERT_EQ(viewer.setState("track=10"), "");
+    drawn();  // the camera as fitted is the view at t0
+    const Camera c0 = viewer.viewCamera();
+    const glm::dvec3 seen0 = inCameraFrame(viewer, t0, 10, c0);
+    viewer.set("time", exactNumber(t1));
+    drawn();
+    const Camera c1 = viewer.viewCamera();
+    EXPECT_GT(glm::length(c1.eye - c0.eye), 1e-3);  // the plate moved, the camera with it
+    EXPECT_LT(glm::length(inCameraFrame(viewer, t1, 10, c1) - seen0), 1e-9);
+    EXPECT_NE(viewer.state().find("track=10"), std::string::npos);
+    // Tracking off: the view stays where it was drawn, and stays there.
+    viewer.set("track", "-1");
+    drawn();
+    EXPECT_LT(glm::length(viewer.viewCamera().eye - c1.eye), 1e-12);
+    viewer.set("time", exactNumber(t0));
+    drawn();
+    EXPECT_LT(glm::length(viewer.viewCamera().eye - c1.eye), 1e-12);
+    // A plate the chain does not have: refused, the other keys apply.
+    EXPECT_THROW(viewer.set("track", "100000"), InputError);
+    EXPECT_NE(viewer.setState("track=100000&zoom=7").find("track: plate 100000 is past the last plate"),
+              std::string::npos);
+    EXPECT_EQ(viewer.settings().view.zoom, 7);
+    EXPECT_EQ(viewer.settings().track, -1);
+}

@@ -1,0 +1,85 @@
+// Record video in Debian's headless chromium: the page draws each frame offscreen through the
+// viewer core, WebCodecs encodes it, the bundled muxer writes the file, and the download is
+// checked by ffprobe (codec, size, frame count); Cancel leaves no download. Run by
+// scripts/test-web.sh after viewer.test.mjs (the same needs: build-web/site, ffprobe).
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+
+import { openViewer, outDir, startBrowser } from './support.mjs';
+
+const kCanvas = 'canvas=480x300&links=50&across=2';  // a 100-plate demo: quick in SwiftShader
+let browser;
+
+function probe(file) {
+  const out = execFileSync('ffprobe', ['-v', 'error', '-count_frames', '-select_streams', 'v:0', '-show_entries',
+    'stream=codec_name,width,height,nb_read_frames', '-of', 'default=noprint_wrappers=1', file]).toString();
+  return Object.fromEntries(out.trim().split('\n').map((l) => l.split('=')));
+}
+
+async function fill(page, fields) {
+  for (const [id, value] of Object.entries(fields)) {
+    if (id === 'video-format') await page.selectOption(`#${id}`, value);
+    else await page.fill(`#${id}`, String(value));
+  }
+}
+
+before(async () => {
+  mkdirSync(outDir, { recursive: true });
+  browser = await startBrowser();
+});
+
+after(async () => {
+  await browser?.close();
+});
+
+test('Record video downloads a file that ffprobe reads as asked', async () => {
+  const page = await openViewer(browser, { query: kCanvas });
+  const formats = await page.evaluate(() => window.stripview.videoFormats(160, 96, 5));
+  assert.ok(formats.webm || formats.mp4, `no encoder: ${JSON.stringify(formats)}`);
+  const t = await page.evaluate(() => window.stripview.info());
+  // The demo's t0 .. t1 at speed 1 and 5 fps.
+  const frames = String(Math.max(1, Math.round((t.t1 - t.t0) * 5)));
+  for (const [format, codec] of [['webm', 'vp9'], ['mp4', 'h264']]) {
+    if (!formats[format]) {
+      // The control says so and the other is offered.
+      const label = await page.locator(`#video-format option[value=${format}]`).textContent();
+      assert.match(label, /no encoder in this browser/);
+      continue;
+    }
+    await fill(page, { 'video-format': format, 'video-width': 160, 'video-height': 96, 'video-fps': 5, 'video-sweep': '' });
+    const download = page.waitForEvent('download', { timeout: 300000 });
+    await page.click('#record');
+    const d = await download;
+    assert.equal(d.suggestedFilename(), `stripview.${format}`);
+    const file = join(outDir, `recorded.${format}`);
+    await d.saveAs(file);
+    const p = probe(file);
+    assert.deepEqual([p.codec_name, p.width, p.height, p.nb_read_frames], [codec, '160', '96', frames], JSON.stringify(p));
+    await page.waitForFunction(() => /Recorded/.test(document.getElementById('video-status').textContent));
+  }
+  // The view is back as it was: the same time as before the recording.
+  assert.equal((await page.evaluate(() => window.stripview.info())).time, t.time);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('Cancel stops a recording and leaves no download', async () => {
+  const page = await openViewer(browser, { query: kCanvas });
+  const formats = await page.evaluate(() => window.stripview.videoFormats(320, 192, 30));
+  await fill(page, { 'video-format': formats.webm ? 'webm' : 'mp4', 'video-width': 320, 'video-height': 192, 'video-fps': 30 });
+  let downloads = 0;
+  page.on('download', () => ++downloads);
+  await page.click('#record');
+  await page.waitForFunction(() => /frame [2-9]/.test(document.getElementById('video-status').textContent),
+    null, { timeout: 120000 });
+  await page.click('#record-cancel');
+  await page.waitForFunction(() => /cancelled/.test(document.getElementById('video-status').textContent));
+  await new Promise((r) => setTimeout(r, 1000));
+  assert.equal(downloads, 0);
+  assert.equal(await page.locator('#record').isDisabled(), false);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
