@@ -421,9 +421,9 @@
       throw new Error(why);
     }
     wire();
-    await wireVideo();
-    if (location.hash.length > 1) applyHash();
+    if (location.hash.length > 1) applyHash();  // before anything awaits: sync() rewrites the hash
     sync();
+    await wireVideo();
   })();
 
   window.stripview = {
