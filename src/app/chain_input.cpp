@@ -73,6 +73,8 @@ void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a) {
     addSettingOption(cmd, a, "--focus", "focus", "Frame the camera on plates FIRST:LAST (a close-up)");
     addSettingOption(cmd, a, "--lod", "lod", "auto | off: each plate at the coarsest level of detail that looks "
                                              "the same (auto), or always the finest");
+    addSettingOption(cmd, a, "--track", "track", "The camera moves with this plate's chord frame (it stays put)");
+    settingFlag(cmd, a, "--track-position", "follow", "position", "With --track: follow the midpoint only, no turning");
 }
 
 ViewSettings chainSettings(const ChainInputArgs& a) {
@@ -93,6 +95,12 @@ ViewSettings chainSettings(const ChainInputArgs& a) {
     if (s.view.range == RangeMode::Fixed && (!bounds || !(s.view.fixedMax > s.view.fixedMin)))
         throw InputError("--range fixed: needs --range-min < --range-max");
     return s;
+}
+
+void checkTrackedPlate(const ChainInfo& info, const ViewSettings& s) {
+    if (s.track >= int(info.plateCount()))
+        throw InputError("--track: plate " + std::to_string(s.track) + " is past the last plate " +
+                         std::to_string(info.plateCount() - 1));
 }
 
 std::string chainInputName(const ChainInputArgs& a) { return a.input.empty() ? "demo" : a.input; }

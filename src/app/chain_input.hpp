@@ -30,7 +30,8 @@ struct ChainInputArgs {
 // --tessellation, --state.
 void addChainInputOptions(CLI::App* cmd, ChainInputArgs& a);
 // The display options of the pictures (render, view): --overlay, --no-field, --range,
-// --range-min, --range-max, --colormap, --view, --focus, --lod.
+// --range-min, --range-max, --colormap, --view, --focus, --lod, --track, --track-position,
+// --field, --no-pins, --pulleys.
 void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a);
 
 // An option of another command that is the settings key `key` (e.g. view's --speed).
@@ -39,6 +40,9 @@ CLI::Option* addSettingOption(CLI::App* cmd, ChainInputArgs& a, const std::strin
 
 // The settings the options say: the defaults, then --state, then every option given. Throws InputError naming the option (or --state) and the problem.
 ViewSettings chainSettings(const ChainInputArgs& a);
+
+// --track past the chain's last plate: InputError naming --track.
+void checkTrackedPlate(const ChainInfo& info, const ViewSettings& s);
 
 // "demo" or the file name, for messages.
 std::string chainInputName(const ChainInputArgs& a);

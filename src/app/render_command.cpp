@@ -87,6 +87,7 @@ int renderChain(const RenderArgs& a) {
     std::unique_ptr<FrameSource> source = openChainInput(a.chain);
     const ChainInfo& info = source->info();
     const double time = chainTime(info, a.chain, settings);
+    checkTrackedPlate(info, settings);  // one picture is the tracked view at its own time
     FrameCache cache;
     const std::vector<Mesh> bodies = bodyMeshes(info);
     ChainFrame frame = chainFrame(*source, name, time, view, cache, plateMeshes(info, view.tessellation), nullptr, &bodies);

@@ -6,6 +6,8 @@
 //   n exact/rotated normals   c field colours   m colour map   d level of detail auto/off
 //   f fit   1-4 iso/top/front/side
 //   s screenshot (stripview-N.png)   w save the view (stripview-N.view, its state printed)
+//   t track the picked plate: its chord frame, then its midpoint only, then off
+//   v record a video of the whole chain from this view (stripview-N.mp4, as `stripview video`)
 //   q / Esc quit
 //   mouse: left drag orbit, right (or shift + left) drag pan, middle drag or wheel dolly
 //   (three.js convention); a left click without motion picks a plate (title line, --verbose)
@@ -21,6 +23,7 @@
 
 #include "app/chain_input.hpp"
 #include "app/commands.hpp"
+#include "app/video_output.hpp"
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
 #include "io/output_file.hpp"
@@ -64,6 +67,22 @@ std::string preset(Viewer& v, const char* view) {
     return std::string("view ") + view;
 }
 
+// Off -> the picked plate's chord frame -> its midpoint only -> off.
+std::string cycleTrack(Viewer& v) {
+    const ViewSettings& s = v.settings();
+    if (s.track >= 0 && !s.trackPosition) {
+        v.set("follow", "position");
+        return "tracking plate " + std::to_string(s.track) + ", midpoint only";
+    }
+    if (s.track >= 0) {
+        v.setState("track=-1&follow=frame");
+        return "tracking off";
+    }
+    if (s.picked < 0) return "tracking: pick a plate first";
+    v.setState("track=" + std::to_string(s.picked) + "&follow=frame");
+    return "tracking plate " + std::to_string(v.settings().track);
+}
+
 const KeyAction kKeys[] = {
     {' ', [](Viewer& v) { v.command(Command::Toggle); return std::string(v.status().playing ? "play" : "pause"); }},
     {platform::KeyRight, [](Viewer& v) { v.command(Command::Next); return std::string("next frame"); }},
@@ -97,6 +116,7 @@ const KeyAction kKeys[] = {
          return std::string(lod ? "level of detail off" : "level of detail auto");
      }},
     {'f', [](Viewer& v) { v.command(Command::Fit); return std::string("fit"); }},
+    {'t', [](Viewer& v) { return cycleTrack(v); }},
     {'1', [](Viewer& v) { return preset(v, "iso"); }},
     {'2', [](Viewer& v) { return preset(v, "top"); }},
     {'3', [](Viewer& v) { return preset(v, "front"); }},
@@ -136,6 +156,31 @@ void say(const Session& s, const std::string& line) {
     if (s.args.verbose && !line.empty()) std::cout << line << std::endl;
 }
 
+// The whole chain from the current view and settings at the window's size (even, for H.264),
+// 30 fps at the playback speed: what `stripview video --state <this view>` writes.
+void recordVideo(Session& s) {
+    const ChainInfo& info = s.viewer.info();
+    VideoPlan plan;
+    plan.from = info.frameTimes.front();
+    plan.to = info.frameTimes.back();
+    plan.speed = s.viewer.settings().speed;
+    VideoOutput out;
+    out.path = savedName(s, ".mp4");
+    out.params.width = std::max(16, s.out.width & ~1);
+    out.params.height = std::max(16, s.out.height & ~1);
+    FrameProgress progress("view");
+    out.progress = [&progress](int done, int total) { progress(done, total); };
+    say(s, "recording " + out.path);
+    try {
+        writeVideo(s.viewer, plan, out);
+    } catch (...) {
+        progress.clear();
+        throw;
+    }
+    progress.clear();
+    std::cout << "wrote " << out.path << std::endl;
+}
+
 void onKey(Session& s, int key) {
     if (key == 'q' || key == platform::KeyEscape) {
         s.quit = true;
@@ -144,6 +189,8 @@ void onKey(Session& s, int key) {
         const std::string path = savedName(s, ".png");
         writePng(s.viewer.screenshot(s.out.width, s.out.height, false, true), path);
         std::cout << "wrote " << path << std::endl;
+    } else if (key == 'v') {
+        recordVideo(s);
     } else if (key == 'w') {
         const std::string path = savedName(s, ".view"), state = s.viewer.state();
         const std::string text = "# stripview view: stripview render " + (s.args.chain.input.empty() ? "" : s.name + " ") +
@@ -299,6 +346,7 @@ void openChain(Viewer& viewer, const ViewArgs& a, const std::string& name) {
     const ViewSettings settings = chainSettings(a.chain);
     std::unique_ptr<FrameSource> source = openChainInput(a.chain);
     const double time = chainTime(source->info(), a.chain, settings);
+    checkTrackedPlate(source->info(), settings);
     viewer.setState(formatSettings(settings));  // checked already: nothing is skipped
     viewer.open(std::move(source), name);
     viewer.set("time", exactNumber(time));

@@ -26,6 +26,8 @@
 //   colorby   what the colours show: a field's name (or field:NAME); default the first field
 //   pins      1 | 0 (rigid bodies other than pulleys)
 //   pulleys   off | translucent | opaque | cut (the half behind the chain's mid-plane)
+//   track     the plate the camera moves with (its chord frame: it stays put on screen), or -1
+//   follow    frame | position (with track: turn with the plate, or follow its midpoint only)
 // Booleans also take true/false/on/off. formatSettings writes zoom..loop (and cam when set)
 // always, the rest only when not at their defaults.
 #pragma once
@@ -50,6 +52,10 @@ struct ViewSettings {
     bool loop = true;             // past the last frame: back to the first, else stop there
     std::optional<Camera> camera; // eye, target, up, fov; none: fitted from view.view
     int picked = -1;              // plate, -1 none
+    // The tracking camera: the camera (as given, or fitted) is the view at the time it was set;
+    // from there it moves with this plate's chord frame (trackPosition: its midpoint only).
+    int track = -1;               // plate, -1 none
+    bool trackPosition = false;
 };
 
 // One key. Throws InputError "<key>: <problem>" for an unknown key or a bad value; `s` is
