@@ -1,8 +1,19 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages stripview builds and tests with (root or sudo).
+#   scripts/deps.sh                 the native build and every test
+#   scripts/deps.sh --cross arm64   what a board build for arm64 (or armhf) needs besides: the
+#                                   cross compiler, the target's EGL/GLES/DRM/GBM/GoogleTest as
+#                                   multiarch packages, Mesa and qemu to run its tests here
+#                                   (cmake/toolchains/, scripts/test-cross.sh)
 set -euo pipefail
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+CROSS=""
+if [ "${1:-}" = "--cross" ]; then
+  CROSS=${2:?"usage: deps.sh [--cross arm64|armhf]"}
+  case "$CROSS" in arm64|armhf) ;; *) echo "deps.sh: --cross takes arm64 or armhf, not '$CROSS'" >&2; exit 2 ;; esac
+fi
+if [ -z "$CROSS" ]; then
 PACKAGES=(
   cmake g++ make pkg-config
   libglm-dev nlohmann-json3-dev libcli11-dev libstb-dev    # core, io, CLI, PNG
@@ -17,6 +28,19 @@ PACKAGES=(
 )
 # npm installs the browser tests' driver (playwright-core); a Node from elsewhere brings its own.
 command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
+else
+# The header-only libraries are the host's (Architecture all, or only headers used: stb);
+# everything linked is the target's. Multi-Arch "same" packages must have the host's version,
+# so apt may upgrade the host's copies (libc6, Mesa) to the same point release.
+A=$CROSS
+PACKAGES=(
+  cmake make pkg-config ccache "crossbuild-essential-$A"  # the cross compiler, libc, libstdc++
+  libglm-dev nlohmann-json3-dev libcli11-dev libstb-dev      # headers, shared with the host
+  "libegl-dev:$A" "libgles-dev:$A" "libdrm-dev:$A" "libgbm-dev:$A" "libgtest-dev:$A"
+  qemu-user-static "libegl-mesa0:$A" "libgl1-mesa-dri:$A"   # the tests: llvmpipe under qemu
+)
+dpkg --print-foreign-architectures | grep -qx "$A" || $SUDO dpkg --add-architecture "$A"
+fi
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
