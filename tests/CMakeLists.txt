@@ -1,6 +1,23 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The stripview binary as the tests start it (through the host's /bin/sh). In a cross build
+# (cmake/toolchains/) the host cannot exec the target's binary (no binfmt_misc handler is
+# assumed), so the tests start a wrapper that runs it under the emulator ctest uses.
+# stripview_test_program(VAR TARGET): VAR is what starts TARGET's program.
+function(stripview_test_program var target)
+  if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
+    list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
+    set(wrapper ${CMAKE_CURRENT_BINARY_DIR}/${target}-emulated)
+    file(GENERATE OUTPUT ${wrapper} CONTENT "#!/bin/sh\nexec ${emulator} '$<TARGET_FILE:${target}>' \"$@\"\n"
+         FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+    set(${var} ${wrapper} PARENT_SCOPE)
+  else()
+    set(${var} $<TARGET_FILE:${target}> PARENT_SCOPE)
+  endif()
+endfunction()
+stripview_test_program(STRIPVIEW_TEST_BIN stripview)
+
 # CPU tests (label cpu): no GL, run everywhere, also under the sanitizers.
 file(GLOB cpu_tests CONFIGURE_DEPENDS cpu/*.cpp)
 add_executable(stripview_cpu_tests ${cpu_tests})
@@ -24,7 +41,7 @@ if(TARGET stripview_chain)
   target_link_libraries(stripview_cli_tests PRIVATE stripview_chain)
 endif()
 target_compile_definitions(stripview_cli_tests PRIVATE
-  STRIPVIEW_BIN="$<TARGET_FILE:stripview>"
+  STRIPVIEW_BIN="${STRIPVIEW_TEST_BIN}"
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(stripview_cli_tests stripview)
 gtest_discover_tests(stripview_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
@@ -41,7 +58,7 @@ if(gl_tests AND TARGET stripview_render AND TARGET stripview_platform)
   target_link_libraries(stripview_gl_tests PRIVATE stripview_app stripview_render stripview_platform stripview_io
                         GTest::gtest_main)
   target_compile_definitions(stripview_gl_tests PRIVATE
-    STRIPVIEW_BIN="$<TARGET_FILE:stripview>"
+    STRIPVIEW_BIN="${STRIPVIEW_TEST_BIN}"
     STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     STRIPVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(stripview_gl_tests stripview)
@@ -71,27 +88,28 @@ find_program(XDOTOOL xdotool)
 if(TARGET stripview_render)
   add_executable(compare_png x11/compare_png.cpp)
   target_link_libraries(compare_png PRIVATE stripview_render)
+  stripview_test_program(COMPARE_PNG_BIN compare_png)
   add_test(NAME view.headless_and_errors
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_headless_test.sh $<TARGET_FILE:stripview> $<TARGET_FILE:compare_png>)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_headless_test.sh ${STRIPVIEW_TEST_BIN} ${COMPARE_PNG_BIN})
   set_tests_properties(view.headless_and_errors PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT STRIPVIEW_GL_CHECKS=1)
   # STRIPVIEW_GL_CHECKS=1: the viewer's draws check for GL errors (render/gl_caps.hpp: glChecks).
   if(STRIPVIEW_WITH_DRM)
-    add_test(NAME view.drm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_drm_test.sh $<TARGET_FILE:stripview>)
+    add_test(NAME view.drm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_drm_test.sh ${STRIPVIEW_TEST_BIN})
     set_tests_properties(view.drm PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT STRIPVIEW_GL_CHECKS=1 SKIP_RETURN_CODE 77)
   endif()
   if(STRIPVIEW_WITH_WAYLAND)
     add_test(NAME view.wayland
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_wayland_test.sh $<TARGET_FILE:stripview> $<TARGET_FILE:compare_png>)
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_wayland_test.sh ${STRIPVIEW_TEST_BIN} ${COMPARE_PNG_BIN})
     set_tests_properties(view.wayland PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT STRIPVIEW_GL_CHECKS=1
                          SKIP_RETURN_CODE 77)
   endif()
   if(XVFB_RUN AND XDOTOOL AND STRIPVIEW_WITH_X11)
     add_test(NAME x11.view_window_and_keys
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
-                     ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_x11_test.sh $<TARGET_FILE:stripview> $<TARGET_FILE:compare_png>)
+                     ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_x11_test.sh ${STRIPVIEW_TEST_BIN} ${COMPARE_PNG_BIN})
     set_tests_properties(x11.view_window_and_keys PROPERTIES LABELS x11 TIMEOUT 300
                          ENVIRONMENT STRIPVIEW_GL_CHECKS=1)
-  else()
+  elseif(STRIPVIEW_WITH_X11)
     message(WARNING "xvfb-run or xdotool not found (Debian xvfb, xdotool): X11 viewer tests skipped")
   endif()
 endif()
