@@ -34,6 +34,11 @@ if(STRIPVIEW_SANITIZE)
 endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra -Wpedantic)
+  # No fused multiply-add contraction: GCC fuses a*b+c by default where the target has FMA
+  # (arm64, armhf), so the same double maths rounded differently there than on x86-64, and the
+  # demo's plate outline failed its ligament check on arm64 (plate_mesh.cpp): every
+  # architecture computes the same doubles (scripts/test-cross.sh checks arm64 and armhf).
+  add_compile_options(-ffp-contract=off)
 endif()
 
 if(EMSCRIPTEN)  # emcmake: the browser viewer in web/ (cmake/Emscripten.cmake)
