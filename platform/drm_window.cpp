@@ -2,6 +2,10 @@
 // on the first connected output through GBM + EGL (EGL_PLATFORM_GBM_KHR, egl_common.hpp), page
 // flipping, keys from evdev.
 // Needs read/write access to /dev/dri/card* (group video) and /dev/input/event* (group input).
+// A display unplugged while it shows (its connector reads disconnected, or a page flip never
+// completes) ends present() with a PlatformError, so the viewer exits 1 and says why instead of
+// drawing into nothing or blocking: a service manager starts it again on the display there is
+// then (examples/kiosk/).
 #include "platform/egl_common.hpp"
 #include "platform/evdev_keys.hpp"
 #include "platform/surface_backends.hpp"
@@ -9,11 +13,13 @@
 #include <fcntl.h>
 #include <gbm.h>
 #include <linux/input.h>
+#include <poll.h>
 #include <unistd.h>
 #include <xf86drm.h>
 #include <xf86drmMode.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 
 namespace stripview::platform {
@@ -36,6 +42,8 @@ struct DrmWindow {
     Egl egl;
     std::vector<int> inputs;  // evdev keyboards
     std::string description;
+    std::string output;  // "/dev/dri/card0, 1920x1080": for messages
+    std::chrono::steady_clock::time_point connectorChecked{};
 
     ~DrmWindow() {
         for (int in : inputs) close(in);
@@ -83,7 +91,8 @@ void openOutput(DrmWindow& w) {
                 if (enc) drmModeFreeEncoder(enc);
                 w.connector = conn->connector_id;
                 w.fd = fd;
-                w.description = path + ", " + w.mode.name;
+                w.output = path + ", " + w.mode.name;
+                w.description = w.output;
             }
             if (conn) drmModeFreeConnector(conn);
         }
@@ -120,6 +129,18 @@ uint32_t framebufferFor(DrmWindow& w, gbm_bo* bo) {
 }
 
 void onFlip(int, unsigned, unsigned, unsigned, void* data) { *static_cast<bool*>(data) = false; }
+
+// Once a second: the connector's state as the kernel last probed it (hotplug interrupts update
+// it; drmModeGetConnectorCurrent does not probe, so it costs no EDID read).
+void checkConnected(DrmWindow& w) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - w.connectorChecked < std::chrono::seconds(1)) return;
+    w.connectorChecked = now;
+    drmModeConnector* conn = drmModeGetConnectorCurrent(w.fd, w.connector);
+    const bool gone = conn && conn->connection == DRM_MODE_DISCONNECTED;
+    if (conn) drmModeFreeConnector(conn);
+    if (gone) throw PlatformError("drm: the display was unplugged (" + w.output + ")");
+}
 
 }  // namespace
 
@@ -166,12 +187,22 @@ void present(DrmWindow& w) {
         drmEventContext events{};
         events.version = 2;
         events.page_flip_handler = onFlip;
-        while (pending) drmHandleEvent(w.fd, &events);
+        // drmHandleEvent blocks in read(2) until an event: a flip that never completes (an
+        // unplugged display whose CRTC the driver stopped) would hang the viewer, keys included.
+        while (pending) {
+            pollfd p{w.fd, POLLIN, 0};
+            const int ready = poll(&p, 1, 1000);
+            if (ready < 0 && errno == EINTR) continue;
+            if (ready <= 0)
+                throw PlatformError("drm: no page flip within 1 s on " + w.output + " (display unplugged?)");
+            drmHandleEvent(w.fd, &events);
+        }
         drmModeRmFB(w.fd, w.shownFb);
         gbm_surface_release_buffer(w.surface, w.shown);
     }
     w.shown = next;
     w.shownFb = fb;
+    checkConnected(w);
 }
 
 std::vector<InputEvent> pollEvents(DrmWindow& w) {
