@@ -3,6 +3,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
+# The board builds' packages first (multiarch arm64/armhf beside amd64; Multi-Arch "same" may
+# move the host's copies to the same point release), so every build below sees one system.
+bash scripts/deps.sh --cross arm64
+bash scripts/deps.sh --cross armhf
 JOBS=$(nproc)
 
 echo "== build (Release) and run all tests"
@@ -11,6 +15,8 @@ cmake --build build -j"$JOBS"
 ctest --test-dir build --output-on-failure -j"$JOBS"
 bash scripts/test-embed.sh  # cmake --install, then examples/embed through find_package(stripview)
 bash scripts/test-web.sh  # the web viewer: Emscripten build, CPU tests as wasm, headless chromium
+bash scripts/test-cross.sh arm64  # the board build for arm64 under qemu: CPU suite, GL subset
+bash scripts/test-cross.sh armhf  # and for armhf: the CPU suite
 
 echo "== CPU and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSTRIPVIEW_SANITIZE=ON -DSTRIPVIEW_BENCHMARKS=OFF
