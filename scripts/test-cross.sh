@@ -39,7 +39,10 @@ if echo "$needed" | grep -Eq 'libX|libxcb|wayland'; then
 fi
 
 echo "== $ARCH: CPU and CLI tests under qemu"
-timeout "$LIMIT" ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" --no-tests=error -L cpu
+# Less the one test that bounds a run time (20 s for what takes well under a second natively):
+# under qemu the plate outline checks' floating point is emulated, and armhf took 62 s.
+timeout "$LIMIT" ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" --no-tests=error -L cpu \
+  -E '^CsvResults\.ManyPlateTypeLinesAreReadInLinearTime$'
 if [ "$ARCH" = arm64 ]; then
   echo "== arm64: GL subset under qemu, Mesa llvmpipe (.es2: MESA_GLES_VERSION_OVERRIDE=2.0)"
   gl='Context\.CreatesAndDescribes|Egl\.ChoosesExactlyRgba8888WithDepth24|Gl\.CapsAreSane'
