@@ -66,14 +66,16 @@ TEST(ChainRender, NoInputRendersTheDemoChainWithALegend) {
     EXPECT_GT(colouredPixels(img), 5000);  // field colours on the plates and the colour bar
 }
 
+// scripts/demo.sh's tight-span close-up: the default zoom shows what zoom 1 hides, on at least
+// a tenth of the picture (issue 11; measured 13.0 % with the demo's working-chain loads).
 TEST(ChainRender, ZoomMakesTheDeformationVisible) {
     for (const char* z : {"1", "100"}) {
         const auto r = runStripview("render -o " + scratch(std::string("tight") + z + ".png") + " --zoom " + z +
-                                    " --focus 790:829 --width 480 --height 270 --no-legend");
+                                    " --focus 790:829 --width 960 --height 540");
         ASSERT_EQ(r.status, 0) << r.err;
     }
-    const ImageDiff d = compareImages(readPng(scratch("tight1.png")), readPng(scratch("tight100.png")), 16);
-    EXPECT_GT(d.differingPixels, 200);
+    const ImageDiff d = compareImages(readPng(scratch("tight1.png")), readPng(scratch("tight100.png")), 24);
+    EXPECT_GE(d.differingPixels, 960 * 540 / 10);
 }
 
 // The factor itself is tested in the CPU suite (test_chain_view.cpp).
