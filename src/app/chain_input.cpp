@@ -59,6 +59,12 @@ void addChainInputOptions(CLI::App* cmd, ChainInputArgs& a) {
                     "(a saved view); options given beside it win");
 }
 
+void addBodyOptions(CLI::App* cmd, ChainInputArgs& a) {
+    addSettingOption(cmd, a, "--field,--color-by", "colorby", "The field the colours show, by name (default the first)");
+    settingFlag(cmd, a, "--no-pins", "pins", "0", "Leave out the rocker pins (and other rigid bodies but pulleys)");
+    addSettingOption(cmd, a, "--pulleys", "pulleys", "off | translucent | opaque | cut (default: cut in half)");
+}
+
 void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a) {
     settingFlag(cmd, a, "--overlay", "overlay", "1", "The undeformed chain, translucent green");
     settingFlag(cmd, a, "--no-field", "field", "0", "Plain grey, no field colours");
@@ -66,9 +72,7 @@ void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a) {
     addSettingOption(cmd, a, "--range-min", "min", "With --range fixed");
     addSettingOption(cmd, a, "--range-max", "max", "With --range fixed");
     addSettingOption(cmd, a, "--colormap", "map", "viridis | coolwarm");
-    addSettingOption(cmd, a, "--field,--color-by", "colorby", "The field the colours show, by name (default the first)");
-    settingFlag(cmd, a, "--no-pins", "pins", "0", "Leave out the rocker pins (and other rigid bodies but pulleys)");
-    addSettingOption(cmd, a, "--pulleys", "pulleys", "off | translucent | opaque | cut (default: cut in half)");
+    addBodyOptions(cmd, a);
     addSettingOption(cmd, a, "--view", "view", "iso | top | front | side");
     addSettingOption(cmd, a, "--focus", "focus", "Frame the camera on plates FIRST:LAST (a close-up)");
     addSettingOption(cmd, a, "--lod", "lod", "auto | off: each plate at the coarsest level of detail that looks "

@@ -33,6 +33,9 @@ void addChainInputOptions(CLI::App* cmd, ChainInputArgs& a);
 // --range-min, --range-max, --colormap, --view, --focus, --lod, --track, --track-position,
 // --field, --no-pins, --pulleys.
 void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a);
+// --field/--color-by, --no-pins, --pulleys: which field, which rigid bodies (part of the above;
+// `export` takes these alone).
+void addBodyOptions(CLI::App* cmd, ChainInputArgs& a);
 
 // An option of another command that is the settings key `key` (e.g. view's --speed).
 CLI::Option* addSettingOption(CLI::App* cmd, ChainInputArgs& a, const std::string& names, const std::string& key,

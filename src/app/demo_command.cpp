@@ -71,6 +71,8 @@ CommandRun addDemoCommand(CLI::App& app) {
     cmd->add_option("--duration", p->duration, "seconds the frames cover")->capture_default_str();
     cmd->add_option("--ratio", p->ratio, "R_driven / R_driver, 0.4..2.5")->capture_default_str();
     cmd->add_option("--seed", p->seed, "seed of the pitch sequence and the pin scatter")->capture_default_str();
+    cmd->add_flag("!--no-pins", p->pins, "no rocker pins (rigid bodies) in the file");
+    cmd->add_flag("!--no-pulleys", p->pulleys, "no pulley sheaves (rigid bodies) in the file");
     return [out, p] { return runDemo(*out, *p); };
 }
 

@@ -118,10 +118,37 @@ FieldRange usable(FieldRange r) {
     return r;
 }
 
-void colorize(DeformedMesh& m, ColorMap map, const FieldRange& r) {
+// Plates by their field; rigid bodies (plate index past the plates) steel grey.
+void colorize(DeformedMesh& m, size_t plates, ColorMap map, const FieldRange& r) {
     m.colors.resize(m.vertexCount());
     for (size_t i = 0; i < m.vertexCount(); ++i)
-        m.colors[i] = sampleColorMap(map, float((m.field[i] - r.min) / (r.max - r.min)));
+        m.colors[i] = m.plate[i] >= plates ? glm::vec3(0.62f, 0.64f, 0.68f)
+                                           : sampleColorMap(map, float((m.field[i] - r.min) / (r.max - r.min)));
+}
+
+// The bodies the view shows: pins (and meshes) unless pins=0, sheaves unless pulleys=off (a
+// cut is the viewers' cut-away; a file gets the whole sheave).
+std::vector<uint8_t> exportedBodies(const ChainInfo& info, const ChainView& v) {
+    std::vector<uint8_t> include(info.bodyCount());
+    for (size_t j = 0; j < include.size(); ++j) {
+        const bool sheave = info.bodyTypes.at(info.bodyType[j]).kind == BodyKind::Sheave;
+        include[j] = sheave ? v.pulleys != PulleyDisplay::Off : v.pins;
+    }
+    return include;
+}
+
+// The plates' mesh at these states, and the bodies at this time.
+DeformedMesh chainMesh(FrameSource& source, const std::vector<Mesh>& meshes, const std::vector<Mesh>& bodies,
+                       const std::vector<StripState>& states, double time, double zoom, const ChainView& v,
+                       const std::function<void(size_t, size_t)>& progress) {
+    const ChainInfo& info = source.info();
+    DeformedMesh mesh = deformPlates(info, meshes, states, zoom, v.kinematics, progress);
+    if (info.bodyCount() == 0) return mesh;
+    std::vector<BodyPose> poses;
+    BodyCache cache;
+    bodiesAtTime(source, time, poses, cache);
+    appendBodies(mesh, info, bodies, poses, exportedBodies(info, v));
+    return mesh;
 }
 
 // One line per frame however many plates are skipped.
@@ -151,11 +178,11 @@ std::vector<Mesh> typeMeshes(const ChainInfo& info, const std::string& tessellat
     return meshes;
 }
 
-MeshExportMeta metaFor(const ChainInfo& info, const std::string& name, double time, double zoom) {
+MeshExportMeta metaFor(const ChainInfo& info, const std::string& name, double time, double zoom, size_t field) {
     MeshExportMeta meta;
     meta.source = name;
-    meta.fieldName = info.fields[0].name;
-    meta.fieldUnit = info.fields[0].unit;
+    meta.fieldName = info.fields.at(field).name;
+    meta.fieldUnit = info.fields.at(field).unit;
     meta.time = time;
     meta.zoom = zoom;
     return meta;
@@ -165,20 +192,22 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     const ChainInfo& info = source.info();
     const ChainView& v = p.settings.view;
     const double time = chainTime(info, a.chain, p.settings);
-    const std::vector<Mesh> meshes = typeMeshes(info, v.tessellation);
+    const std::vector<Mesh> meshes = typeMeshes(info, v.tessellation), bodies = bodyMeshes(info);
+    const size_t field = colorField(info, v);
     const auto start = std::chrono::steady_clock::now();
     Progress progress;
     std::vector<StripState> states;
-    statesAtTime(source, time, states);
+    statesAtTime(source, time, states, field);
     warnInvalid(states, name, nearestFrame(info, time), progress);
 
     checkExportVertices(info, meshes, states);
     const double zoom = v.autoZoom ? autoZoomFactor(info, states, v.autoFraction) : v.zoom;
-    DeformedMesh mesh = deformPlates(info, meshes, states, zoom, v.kinematics,
-                                     [&](size_t done, size_t total) { progress(0.9 * double(done) / double(total)); });
+    DeformedMesh mesh = chainMesh(source, meshes, bodies, states, time, zoom, v,
+                                  [&](size_t done, size_t total) { progress(0.9 * double(done) / double(total)); });
     if (p.colors)
-        colorize(mesh, p.map, usable(a.range == "frame" ? frameFieldRange(states) : sourceFieldRange(source)));
-    exportMesh(a.output, p.format, mesh, metaFor(info, name, time, zoom), p.encoding, OutputOptions{true});
+        colorize(mesh, info.plateCount(), p.map,
+                 usable(a.range == "frame" ? frameFieldRange(states) : sourceFieldRange(source, field)));
+    exportMesh(a.output, p.format, mesh, metaFor(info, name, time, zoom, field), p.encoding, OutputOptions{true});
     progress.clear();
     if (a.verbose)
         std::cerr << "stripview export: wrote " << a.output << ": " << info.plateCount() << " plates, "
@@ -194,7 +223,8 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
 int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std::string& name) {
     const ChainInfo& info = source.info();
     const ChainView& v = p.settings.view;
-    const std::vector<Mesh> meshes = typeMeshes(info, v.tessellation);
+    const std::vector<Mesh> meshes = typeMeshes(info, v.tessellation), bodies = bodyMeshes(info);
+    const size_t field = colorField(info, v);
     const auto start = std::chrono::steady_clock::now();
     Progress progress;
     std::vector<StripState> states;
@@ -223,18 +253,18 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     size_t vertices = 0;
     try {
         for (size_t k = 0; k < info.frameCount(); ++k) {
-            source.readFrame(k, states);
+            source.readFrame(k, states, field);
             warnInvalid(states, name, k, progress);
             checkExportVertices(info, meshes, states);
             const DeformedMesh mesh =
-                deformPlates(info, meshes, states, zoom, v.kinematics, [&](size_t done, size_t total) {
+                chainMesh(source, meshes, bodies, states, info.frameTimes[k], zoom, v, [&](size_t done, size_t total) {
                     progress((double(k) + 0.8 * double(done) / double(total)) / double(info.frameCount()));
                 });
             char number[32];
             std::snprintf(number, sizeof number, "_%0*zu.vtp", digits, k);
             const std::string part = stem + number + ".part";
             interruptible.emplace_back(part);  // before it exists: Ctrl-C between the rename and here
-            exportMesh(part, MeshFormat::Vtp, mesh, metaFor(info, name, info.frameTimes[k], zoom), p.encoding);
+            exportMesh(part, MeshFormat::Vtp, mesh, metaFor(info, name, info.frameTimes[k], zoom, field), p.encoding);
             staged.push_back(part);
             if (k == 0) {  // the frames are about the same size: all of them must fit
                 struct stat st {};
@@ -297,6 +327,7 @@ CommandRun addExportCommand(CLI::App& app) {
     cmd->add_flag("--no-color", a->noColor, "ply/obj: no vertex colours");
     cmd->add_flag("--ascii", a->ascii, "vtp: ASCII data arrays instead of base64");
     cmd->add_flag("-v,--verbose", a->verbose, "Print counts, zoom and time taken");
+    addBodyOptions(cmd, a->chain);
     return [a] { return runExport(*a); };
 }
 

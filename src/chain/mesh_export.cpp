@@ -1,5 +1,7 @@
 #include "chain/mesh_export.hpp"
 
+#include "chain/body_mesh.hpp"
+
 #include "io/text.hpp"
 
 #include <charconv>
@@ -197,6 +199,30 @@ void dataArray(Out& o, const char* type, const std::string& name, int components
 }
 
 }  // namespace
+
+void appendBodies(DeformedMesh& m, const ChainInfo& info, const std::vector<Mesh>& bodyMeshes,
+                  const std::vector<BodyPose>& poses, const std::vector<uint8_t>& include) {
+    if (poses.size() != info.bodyCount() || bodyMeshes.size() != info.bodyTypes.size() ||
+        (!include.empty() && include.size() != poses.size()))
+        throw std::invalid_argument("appendBodies: " + std::to_string(poses.size()) + " poses, " +
+                                    std::to_string(bodyMeshes.size()) + " meshes for " +
+                                    std::to_string(info.bodyCount()) + " bodies of " +
+                                    std::to_string(info.bodyTypes.size()) + " types");
+    for (size_t j = 0; j < poses.size(); ++j) {
+        if (!include.empty() && !include[j]) continue;
+        const Mesh& mesh = bodyMeshes.at(info.bodyType[j]);
+        const uint32_t base = uint32_t(m.vertexCount());
+        if (m.vertexCount() + mesh.vertexCount() > kMaxVertices)
+            throw std::invalid_argument("appendBodies: more than 2^31 - 1 vertices");
+        for (size_t v = 0; v < mesh.vertexCount(); ++v) {
+            m.positions.emplace_back(placePoint(poses[j], glm::dvec3(mesh.positions[v])));
+            m.normals.emplace_back(poses[j].orientation * glm::dvec3(mesh.normals[v]));
+            m.field.push_back(float(poses[j].field));
+            m.plate.push_back(uint32_t(info.plateCount() + j));
+        }
+        for (uint32_t i : mesh.indices) m.triangles.push_back(base + i);
+    }
+}
 
 DeformedMesh deformPlates(const ChainInfo& info, const std::vector<Mesh>& typeMeshes,
                           const std::vector<StripState>& states, double zoom, const DeformOptions& options,

@@ -74,6 +74,13 @@ DeformedMesh deformPlates(const ChainInfo& info, const std::vector<Mesh>& typeMe
                           const std::vector<StripState>& states, double zoom, const DeformOptions& options,
                           const std::function<void(size_t done, size_t total)>& progress = {});
 
+// Appends the rigid bodies whose `include` entry is set (all when empty): body j's mesh
+// (bodyMeshes[info.bodyType[j]], chain/body_mesh.hpp) placed at poses[j], its field the
+// pose's, and `plate` = plateCount + j, so a tool tells pins and sheaves from plates by index.
+// Throws std::invalid_argument when the sizes do not match info.
+void appendBodies(DeformedMesh& m, const ChainInfo& info, const std::vector<Mesh>& bodyMeshes,
+                  const std::vector<BodyPose>& poses, const std::vector<uint8_t>& include = {});
+
 // What the headers say about the mesh.
 struct MeshExportMeta {
     std::string source = "stripview";  // the chain it came from

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "chain/body_mesh.hpp"
 #include "chain/demo_chain.hpp"
 #include "chain/plate_mesh.hpp"
 #include "chain/results_file.hpp"
@@ -42,10 +43,11 @@ bool exists(const std::string& p) {
     return ::stat(p.c_str(), &st) == 0;
 }
 
-// The small demo file of the task: 50 links x 2 plates, 3 frames.
-std::string smallDemo(const TempDir& d) {
+// The small demo file of the task: 50 links x 2 plates, 3 frames; plates only unless `bodies`.
+std::string smallDemo(const TempDir& d, bool bodies = false) {
     const std::string svr = d / "x.svr";
-    const auto r = runStripview("demo -o " + shellQuote(svr) + " --links 50 --across 2 --frames 3");
+    const auto r = runStripview("demo -o " + shellQuote(svr) + " --links 50 --across 2 --frames 3" +
+                                (bodies ? "" : " --no-pins --no-pulleys"));
     EXPECT_EQ(r.status, 0) << r.err;
     return svr;
 }
@@ -133,6 +135,38 @@ TEST(ExportCli, PlyOfAResultsFileIsTheCoreResult) {
     EXPECT_EQ(f.elements[1].count, faces);
 }
 
+// The rigid bodies follow the plates in the mesh: body j as `plate` plateCount + j, its mesh
+// placed at the pose the file holds for that frame; --no-pins and --pulleys off leave them out.
+TEST(ExportCli, PinsAndPulleysFollowThePlates) {
+    TempDir d;
+    const std::string svr = smallDemo(d, true), ply = d / "a.ply";
+    auto r = runStripview("export " + shellQuote(svr) + " --frame 1 --tessellation coarse -o " + shellQuote(ply));
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto file = ResultsFile::open(svr);
+    const ChainInfo& info = file->info();
+    ASSERT_EQ(info.bodyCount(), 4u + 2u * 50u);
+    std::vector<BodyPose> poses;
+    file->readBodyPoses(1, poses);
+    const t::PlyFile f = t::readPly(t::readFileBytes(ply));
+    ASSERT_EQ(f.error, "");
+    size_t v = meshVertices(info, "coarse");
+    for (size_t j = 0; j < info.bodyCount(); ++j) {
+        const Mesh mesh = makeBodyMesh(info.bodyTypes[info.bodyType[j]]);
+        for (size_t i = 0; i < mesh.vertexCount(); ++i, ++v) {
+            ASSERT_LT(v, f.vertex.at("x").size());
+            ASSERT_EQ(f.vertex.at("plate")[v], double(info.plateCount() + j)) << "vertex " << v;
+            const glm::dvec3 p = placePoint(poses[j], glm::dvec3(mesh.positions[i]));
+            const glm::dvec3 got(f.vertex.at("x")[v], f.vertex.at("y")[v], f.vertex.at("z")[v]);
+            ASSERT_LT(glm::length(got - p), 1e-7) << "body " << j << " vertex " << i;
+        }
+    }
+    EXPECT_EQ(v, f.vertex.at("x").size());
+    r = runStripview("export " + shellQuote(svr) + " --frame 1 --tessellation coarse --no-pins --pulleys off -o " +
+                     shellQuote(d / "b.ply"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(t::readPly(t::readFileBytes(d / "b.ply")).vertex.at("x").size(), meshVertices(info, "coarse"));
+}
+
 TEST(ExportCli, ObjAndVtpOfOneTime) {
     TempDir d;
     const std::string svr = smallDemo(d);
@@ -183,7 +217,10 @@ TEST(ExportCli, NoInputIsTheDemoChain) {
     const t::XmlElement vtp = readXmlFile(d / "demo.vtp");
     const DemoChain demo{DemoParams{}};
     EXPECT_EQ(demo.info().plateCount(), 1000u);
-    EXPECT_EQ(piece(vtp).attr("NumberOfPoints"), std::to_string(meshVertices(demo.info(), "coarse")));
+    size_t bodies = 0;  // its pins and sheaves follow the plates
+    for (uint32_t type : demo.info().bodyType) bodies += makeBodyMesh(demo.info().bodyTypes[type]).vertexCount();
+    EXPECT_GT(bodies, 0u);
+    EXPECT_EQ(piece(vtp).attr("NumberOfPoints"), std::to_string(meshVertices(demo.info(), "coarse") + bodies));
 }
 
 TEST(ExportCli, AllFramesWritesOneVtpPerFrameAndTheCollection) {

@@ -180,7 +180,8 @@ test('opens .svr and .csv files through the file input; a bad file keeps the sce
 });
 
 test('clicking a plate picks it and shows its values', async () => {
-  const page = await openViewer(browser, { query: kCanvas });
+  // Without the rigid bodies, so that a spot inside the picture is a plate.
+  const page = await openViewer(browser, { query: kCanvas, hash: 'pulleys=off&pins=0' });
   const plain = await screenshot(page, W, H, { legend: false });
   // A pixel well inside the chain (its neighbours too: mouse events come in whole CSS pixels).
   const bg = plain.data.slice(0, 3);
