@@ -138,6 +138,10 @@ test('opens .svr and .csv files through the file input; a bad file keeps the sce
   const page = await openViewer(browser, { query: kCanvas });
   await page.setInputFiles('#file', svr);
   let i = await waitFor(page, (j) => j.source === 'input.svr' && j.stats.frames > 0 && !j.waiting && j.scan.done);
+  // A version 2 file: three plate fields, a pin pair per joint and four sheaves, drawn.
+  assert.equal(i.bodies, 4 + 2 * 50);
+  assert.deepEqual(i.fields, ['stress', 'stress_minus_z', 'tension']);
+  assert.equal(i.stats.bodies, 4 + 2 * 50);
   assert.equal(i.plates, 100);
   assert.equal(i.frames, 4);
   assert.equal(await page.locator('#source').textContent(), 'input.svr');
