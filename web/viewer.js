@@ -278,6 +278,8 @@
     }
     for (const k of ['mode', 'normal', 'rigid', 'overlay', 'field', 'map', 'range', 'loop', 'speed']) setControl(k, s[k]);
     setControl('lod', s.lod === 'off' ? '0' : '1');
+    setControl('pins', s.pins === '0' ? '0' : '1');
+    setControl('pulleys', s.pulleys || 'cut');
     setControl('track', !s.track || s.track === '-1' ? 'off' : s.follow === 'position' ? 'position' : 'frame');
     const time = $('time');
     time.min = i.t0;
@@ -367,6 +369,8 @@
     for (const id of ['mode', 'normal', 'map', 'range', 'speed']) $(id).addEventListener('change', (e) => set(id, e.target.value));
     for (const id of ['rigid', 'overlay', 'field', 'loop']) $(id).addEventListener('change', (e) => set(id, e.target.checked ? 1 : 0));
     $('lod').addEventListener('change', (e) => set('lod', e.target.checked ? 'auto' : 'off'));
+    $('pins').addEventListener('change', (e) => set('pins', e.target.checked ? 1 : 0));
+    $('pulleys').addEventListener('change', (e) => set('pulleys', e.target.value));
     $('shot').addEventListener('click', () => {
       try {
         const png = screenshot(Number($('shot-width').value), Number($('shot-height').value),

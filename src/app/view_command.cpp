@@ -51,6 +51,14 @@ struct KeyAction {
     std::string (*act)(Viewer& v);  // the line --verbose prints
 };
 
+// cut -> off -> translucent -> opaque -> cut (PulleyDisplay's order, wrapping).
+std::string cyclePulleys(Viewer& v) {
+    static const char* const names[] = {"off", "translucent", "opaque", "cut"};
+    const char* next = names[(int(v.settings().view.pulleys) + 1) % 4];
+    v.set("pulleys", next);
+    return std::string("pulleys ") + next;
+}
+
 std::string toggle(Viewer& v, const char* key, bool on, const char* ifOn, const char* ifOff) {
     v.set(key, on ? "0" : "1");
     return on ? ifOff : ifOn;
@@ -115,6 +123,8 @@ const KeyAction kKeys[] = {
          v.set("lod", lod ? "off" : "auto");
          return std::string(lod ? "level of detail off" : "level of detail auto");
      }},
+    {'i', [](Viewer& v) { return toggle(v, "pins", v.settings().view.pins, "pins", "no pins"); }},
+    {'p', [](Viewer& v) { return cyclePulleys(v); }},
     {'f', [](Viewer& v) { v.command(Command::Fit); return std::string("fit"); }},
     {'t', [](Viewer& v) { return cycleTrack(v); }},
     {'1', [](Viewer& v) { return preset(v, "iso"); }},

@@ -183,6 +183,23 @@ test('opens .svr and .csv files through the file input; a bad file keeps the sce
   await page.close();
 });
 
+test('the pins and pulleys controls set the view and change the picture', async () => {
+  const page = await openViewer(browser, { query: kCanvas });
+  const cut = await screenshot(page, W, H, { legend: false });
+  await page.selectOption('#pulleys', 'off');
+  await waitFor(page, (j) => !j.dirty && j.stats.bodies === 2 * 50);
+  assert.match(await page.evaluate(() => window.stripview.state()), /pulleys=off/);
+  const off = await screenshot(page, W, H, { legend: false });
+  assert.ok(compare(cut, off, 24).differing > 500, 'the sheaves are gone');
+  await page.locator('#pins').uncheck();
+  await waitFor(page, (j) => !j.dirty && j.stats.bodies === 0);
+  assert.match(await page.evaluate(() => window.stripview.state()), /pins=0/);
+  await page.selectOption('#pulleys', 'opaque');
+  await waitFor(page, (j) => !j.dirty && j.stats.bodies === 4);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
 test('clicking a plate picks it and shows its values', async () => {
   // Without the rigid bodies, so that a spot inside the picture is a plate.
   const page = await openViewer(browser, { query: kCanvas, hash: 'pulleys=off&pins=0' });
