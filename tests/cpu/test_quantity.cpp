@@ -131,3 +131,44 @@ TEST(Quantity, FieldIsTheStatesOwnAndSetFieldWritesIt) {
     EXPECT_EQ(s.f1, 7);
     EXPECT_EQ(s.g1, 0);
 }
+
+// ---- chain/quantity_spec.hpp: the names the commands and menus take
+
+#include "chain/quantity_spec.hpp"
+#include "io/json_input.hpp"
+
+TEST(QuantitySpec, ParsesFieldsQuantitiesAndEnvelopes) {
+    ChainInfo info;
+    info.fields = {{"stress", "MPa"}, {"tension", "N"}, {"strain", "-"}};
+    EXPECT_EQ(parseQuantitySpec(info, "").field, 0u);
+    EXPECT_EQ(parseQuantitySpec(info, "tension").field, 1u);
+    EXPECT_EQ(parseQuantitySpec(info, "field:tension").field, 1u);
+    // A field may share a quantity's name: the bare name is the quantity, field: the field.
+    EXPECT_EQ(parseQuantitySpec(info, "strain").quantity, Quantity::Strain);
+    const QuantitySpec f = parseQuantitySpec(info, "field:strain");
+    EXPECT_EQ(f.quantity, Quantity::Field);
+    EXPECT_EQ(f.field, 2u);
+    const QuantitySpec m = parseQuantitySpec(info, "max:curvature");
+    EXPECT_EQ(m.quantity, Quantity::Curvature);
+    EXPECT_EQ(m.envelope, Envelope::Max);
+    EXPECT_EQ(quantitySpecName(info, m), "max:curvature");
+    EXPECT_EQ(quantityTitle(info, m), "max curvature [1/m]");
+    EXPECT_EQ(quantitySpecName(info, parseQuantitySpec(info, "range:tension")), "range:field:tension");
+    EXPECT_EQ(quantityTitle(info, parseQuantitySpec(info, "tension")), "tension [N]");
+    EXPECT_EQ(quantityTitle(info, parseQuantitySpec(info, "strain")), "strain");
+}
+
+TEST(QuantitySpec, AnUnknownNameListsWhatThereIs) {
+    ChainInfo info;
+    info.fields = {{"stress", "MPa"}};
+    for (const char* bad : {"stres", "max:", "field:", "max:max:strain", "mean:strain", "field:twist"}) {
+        try {
+            parseQuantitySpec(info, bad);
+            ADD_FAILURE() << bad;
+        } catch (const InputError& e) {
+            const std::string m = e.what();
+            EXPECT_NE(m.find(std::string("'") + bad + "'"), std::string::npos) << m;
+            EXPECT_NE(m.find("fields: stress; quantities: strain, twist"), std::string::npos) << m;
+        }
+    }
+}

@@ -1,0 +1,79 @@
+#include "chain/quantity_spec.hpp"
+
+#include "io/json_input.hpp"
+#include "io/text.hpp"
+
+namespace stripview {
+
+namespace {
+
+std::string knownNames(const ChainInfo& info) {
+    std::string fields, quantities;
+    for (const FieldInfo& f : info.fields) fields += (fields.empty() ? "" : ", ") + printable(f.name, 40);
+    size_t n = 0;
+    const QuantityInfo* all = kinematicQuantities(n);
+    for (size_t i = 0; i < n; ++i) quantities += (i ? ", " : "") + std::string(all[i].name);
+    return "fields: " + fields + "; quantities: " + quantities + "; envelopes: max:Q, min:Q, range:Q";
+}
+
+// "max:", "min:", "range:" in front; removed from `text`.
+Envelope takeEnvelope(std::string& text) {
+    for (const auto& [prefix, e] : {std::pair<const char*, Envelope>{"max:", Envelope::Max},
+                                    {"min:", Envelope::Min}, {"range:", Envelope::Range}}) {
+        const std::string p = prefix;
+        if (text.rfind(p, 0) == 0) {
+            text = text.substr(p.size());
+            return e;
+        }
+    }
+    return Envelope::None;
+}
+
+const char* envelopeName(Envelope e) {
+    switch (e) {
+        case Envelope::Max: return "max";
+        case Envelope::Min: return "min";
+        case Envelope::Range: return "range";
+        case Envelope::None: break;
+    }
+    return "";
+}
+
+}  // namespace
+
+QuantitySpec parseQuantitySpec(const ChainInfo& info, const std::string& text) {
+    QuantitySpec q;
+    std::string rest = text;
+    q.envelope = takeEnvelope(rest);
+    if (rest.empty() && q.envelope == Envelope::None) return q;  // the first field
+    const bool field = rest.rfind("field:", 0) == 0;
+    const std::string name = field ? rest.substr(6) : rest;
+    if (!field && quantityFromName(name, q.quantity)) return q;
+    q.quantity = Quantity::Field;
+    q.field = info.fieldIndex(name);
+    if (q.field < info.fieldCount()) return q;
+    throw InputError("no field or quantity '" + printable(text, 40) + "' (" + knownNames(info) + ")");
+}
+
+std::string quantitySpecName(const ChainInfo& info, const QuantitySpec& q) {
+    const std::string base = q.quantity == Quantity::Field ? "field:" + info.fields.at(q.field).name
+                                                           : std::string(quantityInfo(q.quantity).name);
+    return q.envelope == Envelope::None ? base : std::string(envelopeName(q.envelope)) + ":" + base;
+}
+
+std::string quantityUnit(const ChainInfo& info, const QuantitySpec& q) {
+    return q.quantity == Quantity::Field ? info.fields.at(q.field).unit : quantityInfo(q.quantity).unit;
+}
+
+std::string quantityTitle(const ChainInfo& info, const QuantitySpec& q) {
+    std::string t = q.quantity == Quantity::Field ? info.fields.at(q.field).name : quantityInfo(q.quantity).name;
+    if (q.envelope != Envelope::None) t = std::string(envelopeName(q.envelope)) + " " + t;
+    const std::string unit = quantityUnit(info, q);
+    return unit.empty() ? t : t + " [" + unit + "]";
+}
+
+HermiteValues plateHermite(const ChainInfo& info, size_t plate, const StripState& s, const QuantitySpec& q) {
+    return quantityHermite(s, info.types.at(info.plateType.at(plate)).pitch, q.quantity);
+}
+
+}  // namespace stripview
