@@ -268,18 +268,32 @@
     else el.value = value;
   }
 
+  // The fields and the kinematic quantities of the open chain, the shown one selected.
+  function colorMenu(i) {
+    const menu = $('colorby');
+    const options = i.colorOptions || [];
+    const key = options.map((o) => o.value).join('\n');
+    if (menu.dataset.options !== key) {
+      menu.replaceChildren(...options.map((o) => new Option(o.label, o.value)));
+      menu.dataset.options = key;
+    }
+    if (i.colorBy) menu.value = i.colorBy;
+  }
+
   function sync() {
     if (!M) return;
     const s = Object.fromEntries(new URLSearchParams(state()));
     const i = info();
-    if (s.zoom !== 'auto') {
-      setControl('zoom-value', s.zoom);
-      setControl('zoom', Math.log10(Math.min(1000, Math.max(1, Number(s.zoom)))).toFixed(3));
-    }
+    // Auto: the controls show the factor drawn.
+    const zoom = s.zoom === 'auto' ? Number(i.zoom.toPrecision(4)) : Number(s.zoom);
+    setControl('zoom-auto', s.zoom === 'auto' ? '1' : '0');
+    setControl('zoom-value', String(zoom));
+    setControl('zoom', Math.log10(Math.min(1000, Math.max(1, zoom))).toFixed(3));
     for (const k of ['mode', 'normal', 'rigid', 'overlay', 'field', 'map', 'range', 'loop', 'speed']) setControl(k, s[k]);
     setControl('lod', s.lod === 'off' ? '0' : '1');
     setControl('pins', s.pins === '0' ? '0' : '1');
     setControl('pulleys', s.pulleys || 'cut');
+    colorMenu(i);
     setControl('track', !s.track || s.track === '-1' ? 'off' : s.follow === 'position' ? 'position' : 'frame');
     const time = $('time');
     time.min = i.t0;
@@ -310,7 +324,10 @@
       dl.append(dt, dd);
     };
     const p = i.picked;
-    if (!p) {
+    const b = i.pickedBody;
+    if (b) {
+      row(b.kind, `${b.body} (${b.type})`);
+    } else if (!p) {
       row('none', 'click a plate');
     } else {
       row('plate', `${p.plate} (${p.type})`);
@@ -358,6 +375,7 @@
       set('zoom', z.toPrecision(4));
     });
     $('zoom-value').addEventListener('change', (e) => set('zoom', e.target.value));
+    $('zoom-auto').addEventListener('change', (e) => set('zoom', e.target.checked ? 'auto' : $('zoom-value').value));
     $('track').addEventListener('change', (e) => {  // the tracking camera: settings track, follow
       const picked = info().picked;
       if (e.target.value !== 'off' && !picked) message('Pick a plate to track first.', true);
@@ -371,6 +389,7 @@
     $('lod').addEventListener('change', (e) => set('lod', e.target.checked ? 'auto' : 'off'));
     $('pins').addEventListener('change', (e) => set('pins', e.target.checked ? 1 : 0));
     $('pulleys').addEventListener('change', (e) => set('pulleys', e.target.value));
+    $('colorby').addEventListener('change', (e) => set('colorby', e.target.value));
     $('shot').addEventListener('click', () => {
       try {
         const png = screenshot(Number($('shot-width').value), Number($('shot-height').value),

@@ -47,9 +47,9 @@ void addChainInputOptions(CLI::App* cmd, ChainInputArgs& a) {
     cmd->add_option("input", a.input, "Results file (.svr, .csv); none: the built-in demo chain");
     auto* frame = cmd->add_option("--frame", a.frame, "Frame index (default: the first)")->check(CLI::NonNegativeNumber);
     addSettingOption(cmd, a, "--time", "time", "Time in s, interpolated between frames")->excludes(frame);
-    addSettingOption(cmd, a, "--zoom", "zoom", "Deformation zoom factor, or 'auto' (default 100)");
+    addSettingOption(cmd, a, "--zoom", "zoom", "Deformation zoom factor, or 'auto' (the default: from the run's largest deformation)");
     addSettingOption(cmd, a, "--auto-fraction", "fraction",
-                  "Auto zoom shows the largest deformation as this fraction of a pitch (0.1)");
+                  "Auto zoom shows the largest deformation as this fraction of a pitch over the run (0.2)");
     addSettingOption(cmd, a, "--mode", "mode", "exact | simplified kinematics");
     settingFlag(cmd, a, "--no-rigid-ends", "rigid", "0", "Ends follow the cubic instead of staying rigid");
     addSettingOption(cmd, a, "--normal", "normal", "exact | rotated normals");
@@ -60,7 +60,7 @@ void addChainInputOptions(CLI::App* cmd, ChainInputArgs& a) {
 }
 
 void addBodyOptions(CLI::App* cmd, ChainInputArgs& a) {
-    addSettingOption(cmd, a, "--field,--color-by", "colorby", "The field the colours show, by name (default the first)");
+    addSettingOption(cmd, a, "--field,--color-by", "colorby", "What the colours show: a field (NAME or field:NAME, default the first) or strain, twist, twist_rate, curvature, slope");
     settingFlag(cmd, a, "--no-pins", "pins", "0", "Leave out the rocker pins (and other rigid bodies but pulleys)");
     addSettingOption(cmd, a, "--pulleys", "pulleys", "off | translucent | opaque | cut (default: cut in half)");
 }

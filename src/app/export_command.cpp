@@ -178,11 +178,11 @@ std::vector<Mesh> typeMeshes(const ChainInfo& info, const std::string& tessellat
     return meshes;
 }
 
-MeshExportMeta metaFor(const ChainInfo& info, const std::string& name, double time, double zoom, size_t field) {
+MeshExportMeta metaFor(const ChainInfo& info, const std::string& name, double time, double zoom, const QuantitySpec& q) {
     MeshExportMeta meta;
     meta.source = name;
-    meta.fieldName = info.fields.at(field).name;
-    meta.fieldUnit = info.fields.at(field).unit;
+    meta.fieldName = q.quantity == Quantity::Field ? info.fields.at(q.field).name : quantityInfo(q.quantity).name;
+    meta.fieldUnit = quantityUnit(info, q);
     meta.time = time;
     meta.zoom = zoom;
     return meta;
@@ -193,21 +193,26 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     const ChainView& v = p.settings.view;
     const double time = chainTime(info, a.chain, p.settings);
     const std::vector<Mesh> meshes = typeMeshes(info, v.tessellation), bodies = bodyMeshes(info);
-    const size_t field = colorField(info, v);
+    const QuantitySpec q = colorQuantity(info, v);
     const auto start = std::chrono::steady_clock::now();
     Progress progress;
     std::vector<StripState> states;
-    statesAtTime(source, time, states, field);
+    statesAtTime(source, time, states, q.field);
+    showQuantity(info, q, states);
     warnInvalid(states, name, nearestFrame(info, time), progress);
 
     checkExportVertices(info, meshes, states);
-    const double zoom = v.autoZoom ? autoZoomFactor(info, states, v.autoFraction) : v.zoom;
+    // The run's zoom and range, as render and the viewers have them (one pass, when needed).
+    const bool needsRun = v.autoZoom || (p.colors && a.range != "frame");
+    const RunScan run = needsRun ? scanRun(source, q) : RunScan{};
+    const double zoom = v.autoZoom ? autoZoomOf(info, std::max(run.deformation, largestDeformation(info, states)), v.autoFraction)
+                                   : v.zoom;
     DeformedMesh mesh = chainMesh(source, meshes, bodies, states, time, zoom, v,
                                   [&](size_t done, size_t total) { progress(0.9 * double(done) / double(total)); });
     if (p.colors)
         colorize(mesh, info.plateCount(), p.map,
-                 usable(a.range == "frame" ? frameFieldRange(states) : sourceFieldRange(source, field)));
-    exportMesh(a.output, p.format, mesh, metaFor(info, name, time, zoom, field), p.encoding, OutputOptions{true});
+                 usable(a.range == "frame" ? frameFieldRange(states) : run.range));
+    exportMesh(a.output, p.format, mesh, metaFor(info, name, time, zoom, q), p.encoding, OutputOptions{true});
     progress.clear();
     if (a.verbose)
         std::cerr << "stripview export: wrote " << a.output << ": " << info.plateCount() << " plates, "
@@ -224,25 +229,13 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     const ChainInfo& info = source.info();
     const ChainView& v = p.settings.view;
     const std::vector<Mesh> meshes = typeMeshes(info, v.tessellation), bodies = bodyMeshes(info);
-    const size_t field = colorField(info, v);
+    const QuantitySpec q = colorQuantity(info, v);
     const auto start = std::chrono::steady_clock::now();
     Progress progress;
     std::vector<StripState> states;
 
-    // One zoom for the whole run, so the animation does not breathe: the auto zoom of the frame
-    // with the largest deformation (frames without any deformation do not count).
-    double zoom = v.zoom;
-    if (v.autoZoom) {
-        zoom = 0;
-        for (size_t k = 0; k < info.frameCount(); ++k) {
-            source.readFrame(k, states);
-            if (largestDeformation(info, states) > 0) {
-                const double z = autoZoomFactor(info, states, v.autoFraction);
-                zoom = zoom == 0 ? z : std::min(zoom, z);
-            }
-        }
-        if (zoom == 0) zoom = 1;
-    }
+    // One zoom for the whole run, so the animation does not breathe (as in the viewers).
+    const double zoom = v.autoZoom ? autoZoomOf(info, scanRun(source, q).deformation, v.autoFraction) : v.zoom;
 
     const std::string stem = a.output.substr(0, a.output.size() - 4);  // without ".pvd"
     const std::string stemName = std::filesystem::path(stem).filename().string();
@@ -253,7 +246,8 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     size_t vertices = 0;
     try {
         for (size_t k = 0; k < info.frameCount(); ++k) {
-            source.readFrame(k, states, field);
+            source.readFrame(k, states, q.field);
+            showQuantity(info, q, states);
             warnInvalid(states, name, k, progress);
             checkExportVertices(info, meshes, states);
             const DeformedMesh mesh =
@@ -264,7 +258,7 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
             std::snprintf(number, sizeof number, "_%0*zu.vtp", digits, k);
             const std::string part = stem + number + ".part";
             interruptible.emplace_back(part);  // before it exists: Ctrl-C between the rename and here
-            exportMesh(part, MeshFormat::Vtp, mesh, metaFor(info, name, info.frameTimes[k], zoom, field), p.encoding);
+            exportMesh(part, MeshFormat::Vtp, mesh, metaFor(info, name, info.frameTimes[k], zoom, q), p.encoding);
             staged.push_back(part);
             if (k == 0) {  // the frames are about the same size: all of them must fit
                 struct stat st {};

@@ -72,8 +72,29 @@ std::string quantityTitle(const ChainInfo& info, const QuantitySpec& q) {
     return unit.empty() ? t : t + " [" + unit + "]";
 }
 
+std::vector<std::pair<std::string, std::string>> quantityChoices(const ChainInfo& info) {
+    std::vector<std::pair<std::string, std::string>> out;
+    QuantitySpec q;
+    for (q.field = 0; q.field < info.fieldCount(); ++q.field)
+        out.emplace_back(quantitySpecName(info, q), quantityTitle(info, q));
+    q.field = 0;
+    size_t n = 0;
+    const QuantityInfo* all = kinematicQuantities(n);
+    for (size_t i = 0; i < n; ++i) {
+        q.quantity = all[i].quantity;
+        out.emplace_back(quantitySpecName(info, q), quantityTitle(info, q));
+    }
+    return out;
+}
+
 HermiteValues plateHermite(const ChainInfo& info, size_t plate, const StripState& s, const QuantitySpec& q) {
     return quantityHermite(s, info.types.at(info.plateType.at(plate)).pitch, q.quantity);
+}
+
+void showQuantity(const ChainInfo& info, const QuantitySpec& q, std::vector<StripState>& states) {
+    if (q.quantity == Quantity::Field) return;
+    for (size_t i = 0; i < states.size() && i < info.plateCount(); ++i)
+        setField(states[i], plateHermite(info, i, states[i], q));
 }
 
 }  // namespace stripview

@@ -13,6 +13,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "chain/chain.hpp"
 #include "core/quantity.hpp"
@@ -39,9 +41,15 @@ std::string quantitySpecName(const ChainInfo& info, const QuantitySpec& q);
 std::string quantityUnit(const ChainInfo& info, const QuantitySpec& q);
 std::string quantityTitle(const ChainInfo& info, const QuantitySpec& q);
 
+// Every instantaneous choice as {name, title}: the fields first, then the kinematic quantities.
+std::vector<std::pair<std::string, std::string>> quantityChoices(const ChainInfo& info);
+
 // The instantaneous quantity of plate `plate` in state `s` (read with field q.field), in the
 // Hermite form the renderer draws; the envelope is ignored.
 HermiteValues plateHermite(const ChainInfo& info, size_t plate, const StripState& s, const QuantitySpec& q);
+// Writes every state's field numbers with the quantity, so that what draws, ranges and picks
+// the field shows the quantity instead (Field: leaves them as read).
+void showQuantity(const ChainInfo& info, const QuantitySpec& q, std::vector<StripState>& states);
 // Its one number per plate (the signed peak along the plate, core/quantity.hpp).
 inline double plateQuantity(const ChainInfo& info, size_t plate, const StripState& s, const QuantitySpec& q) {
     return plateValue(plateHermite(info, plate, s, q));

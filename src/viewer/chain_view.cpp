@@ -23,15 +23,30 @@ FieldRange frameFieldRange(const std::vector<StripState>& states) {
 }
 
 FieldRange sourceFieldRange(FrameSource& source, size_t field) {
-    FieldRange r;
+    QuantitySpec q;
+    q.field = field;
+    return sourceQuantityRange(source, q);
+}
+
+FieldRange sourceQuantityRange(FrameSource& source, const QuantitySpec& q) { return scanRun(source, q).range; }
+
+void RunScan::add(const ChainInfo& info, const std::vector<StripState>& shown) {
+    const FieldRange f = frameFieldRange(shown);
+    if (!f.empty()) {
+        range.add(f.min);
+        range.add(f.max);
+    }
+    deformation = std::max(deformation, largestDeformation(info, shown));
+    ++frames;
+}
+
+RunScan scanRun(FrameSource& source, const QuantitySpec& q) {
+    RunScan r;
     std::vector<StripState> states;
     for (size_t k = 0; k < source.info().frameCount(); ++k) {
-        source.readFrame(k, states, field);
-        const FieldRange f = frameFieldRange(states);
-        if (!f.empty()) {
-            r.add(f.min);
-            r.add(f.max);
-        }
+        source.readFrame(k, states, q.field);
+        showQuantity(source.info(), q, states);
+        r.add(source.info(), states);
     }
     return r;
 }
@@ -50,7 +65,10 @@ double largestDeformation(const ChainInfo& info, const std::vector<StripState>& 
 }
 
 double autoZoomFactor(const ChainInfo& info, const std::vector<StripState>& states, double fraction) {
-    const double d = largestDeformation(info, states);
+    return autoZoomOf(info, largestDeformation(info, states), fraction);
+}
+
+double autoZoomOf(const ChainInfo& info, double d, double fraction) {
     double pitch = 0;
     for (const PlateType& t : info.types) pitch = std::max(pitch, t.pitch);
     // Below a millionth of a pitch is rounding (a chord stored in float is good to ~6e-8 of
@@ -68,14 +86,16 @@ void viewDirection(const std::string& view, glm::dvec3& direction, glm::dvec3& u
     else throw InputError("view: expected one of iso|top|front|side");
 }
 
-size_t colorField(const ChainInfo& info, const ChainView& view) {
-    if (view.colorBy.empty()) return 0;
-    const std::string name = view.colorBy.rfind("field:", 0) == 0 ? view.colorBy.substr(6) : view.colorBy;
-    const size_t i = info.fieldIndex(name);
-    if (i < info.fieldCount()) return i;
-    std::string names;
-    for (const FieldInfo& f : info.fields) names += (names.empty() ? "" : ", ") + printable(f.name, 40);
-    throw InputError("color-by: no field '" + printable(name, 40) + "' (fields: " + names + ")");
+QuantitySpec colorQuantity(const ChainInfo& info, const ChainView& view) {
+    QuantitySpec q;
+    try {
+        q = parseQuantitySpec(info, view.colorBy);
+    } catch (const InputError& e) {
+        throw InputError(std::string("color-by: ") + e.what());
+    }
+    if (q.envelope != Envelope::None)
+        throw InputError("color-by: " + printable(view.colorBy, 40) + ": colouring by an envelope is not built yet");
+    return q;
 }
 
 std::vector<Mesh> bodyMeshes(const ChainInfo& info) {
@@ -148,13 +168,12 @@ void addLayers(Scene& s, const ChainView& view, double zoom) {
 }
 
 // What the colours map: never empty, never zero wide (a constant field).
-FieldRange colourRange(FrameSource& source, const std::vector<StripState>& states, const ChainView& view,
-                       const FieldRange* globalRange, size_t field) {
+FieldRange colourRange(const std::vector<StripState>& states, const ChainView& view, const FieldRange& globalRange) {
     FieldRange r;
     switch (view.range) {
         case RangeMode::Fixed: r.min = view.fixedMin; r.max = view.fixedMax; break;
         case RangeMode::Frame: r = frameFieldRange(states); break;
-        case RangeMode::Global: r = globalRange ? *globalRange : sourceFieldRange(source, field); break;
+        case RangeMode::Global: r = globalRange; break;
     }
     if (r.empty()) r = {0, 1};
     if (r.max <= r.min) r.max = r.min + 1;
@@ -224,8 +243,7 @@ Legend legendOf(const ChainFrame& f, const ChainInfo& info, const ChainView& vie
                   view.kinematics.mode == KinematicsMode::Simplified ? ", simplified" : "");
     l.lines.push_back(line);
     if (view.fieldColors) {
-        const FieldInfo& field = info.fields.at(colorField(info, view));
-        l.title = field.name + (field.unit.empty() ? "" : " [" + field.unit + "]");
+        l.title = quantityTitle(info, colorQuantity(info, view));
         l.map = view.map;
         l.min = f.fieldRange.min;
         l.max = f.fieldRange.max;
@@ -236,7 +254,7 @@ Legend legendOf(const ChainFrame& f, const ChainInfo& info, const ChainView& vie
 }  // namespace
 
 ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double time, const ChainView& view,
-                      FrameCache& cache, const std::vector<SceneMesh>& meshes, const FieldRange* globalRange,
+                      FrameCache& cache, const std::vector<SceneMesh>& meshes, const RunScan* run,
                       const std::vector<Mesh>* bodies, BodyCache* bodyCache) {
     const ChainInfo& info = source.info();
     ChainFrame f;
@@ -245,14 +263,24 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
     s.meshes = meshes;
     s.width = view.width;
     s.height = view.height;
-    const size_t field = colorField(info, view);
-    statesAtTime(source, time, s.strips.states, cache, field);
+    const QuantitySpec q = colorQuantity(info, view);
+    statesAtTime(source, time, s.strips.states, cache, q.field);
+    showQuantity(info, q, s.strips.states);
     s.strips.meshOfStrip = info.plateType;
     skipInvalidPlates(f, info, sourceName);
     if (bodies) addBodies(f, source, view, *bodies, bodyCache);
-    f.zoom = view.autoZoom ? autoZoomFactor(info, s.strips.states, view.autoFraction) : view.zoom;
+    RunScan local;
+    if (!run && (view.autoZoom || view.range == RangeMode::Global)) {
+        local = scanRun(source, q);
+        run = &local;
+    }
+    // The frame shown counts too: a scan still on its way has not seen it yet.
+    if (view.autoZoom)
+        f.zoom = autoZoomOf(info, std::max(run->deformation, largestDeformation(info, s.strips.states)), view.autoFraction);
+    else
+        f.zoom = view.zoom;
     addLayers(s, view, f.zoom);
-    f.fieldRange = colourRange(source, s.strips.states, view, globalRange, field);
+    f.fieldRange = colourRange(s.strips.states, view, run ? run->range : FieldRange{});
     s.field = {view.map, f.fieldRange.min, f.fieldRange.max};
     chooseCamera(s, view);
     f.legend = legendOf(f, info, view);

@@ -11,6 +11,7 @@
 #include "viewer/scene.hpp"
 #include "chain/chain.hpp"
 #include "chain/interpolate.hpp"
+#include "chain/quantity_spec.hpp"
 #include "render/legend.hpp"
 
 namespace stripview {
@@ -18,9 +19,10 @@ namespace stripview {
 enum class RangeMode { Frame, Global, Fixed };
 
 struct ChainView {
-    double zoom = 100;            // deformation zoom K
-    bool autoZoom = false;        // K such that the largest deformation is autoFraction of a pitch
-    double autoFraction = 0.1;
+    double zoom = 100;            // deformation zoom K when not autoZoom
+    // The default: K such that the run's largest deformation is autoFraction of a pitch.
+    bool autoZoom = true;
+    double autoFraction = 0.2;    // ~ zoom 100 on the demo chain, the paper's factor
     DeformOptions kinematics;
     bool undeformedOverlay = false;  // the rigidly placed rest shape (zoom 0), translucent green
     bool fieldColors = true;
@@ -32,14 +34,16 @@ struct ChainView {
     std::string view = "iso";     // iso | top | front | side
     size_t focusFirst = 0, focusCount = 0;  // > 0: the camera frames only these plates
     int width = 1280, height = 720;
-    std::string colorBy;          // what the colours show: "field:NAME" or "NAME"; "" the first field
+    std::string colorBy;          // what the colours show (chain/quantity_spec.hpp); "" the first field
     bool pins = true;             // rigid bodies other than pulleys (pins, meshes)
     PulleyDisplay pulleys = PulleyDisplay::Cut;
 };
 
-// The field number `view.colorBy` names in `info`: 0 when empty; throws InputError
-// "color-by: no field 'X' (fields: stress, tension)" when there is none of that name.
-size_t colorField(const ChainInfo& info, const ChainView& view);
+// What `view.colorBy` names in `info` (the first field when empty); throws InputError
+// "color-by: no field or quantity 'X' (fields: stress, tension; quantities: ...)".
+QuantitySpec colorQuantity(const ChainInfo& info, const ChainView& view);
+// The field to read with the states for it.
+inline size_t colorField(const ChainInfo& info, const ChainView& view) { return colorQuantity(info, view).field; }
 
 struct FieldRange {
     double min = 1e300, max = -1e300;
@@ -51,14 +55,31 @@ struct FieldRange {
 FieldRange frameFieldRange(const std::vector<StripState>& states);
 // Over every frame of the source (reads them all once), field number `field`.
 FieldRange sourceFieldRange(FrameSource& source, size_t field = 0);
+// The same for any quantity (its field numbers as showQuantity writes them).
+FieldRange sourceQuantityRange(FrameSource& source, const QuantitySpec& q);
 
 // The largest deformation of any plate at zoom 1, as a length: max over plates of the
 // extension |L - l|, the bending deflection (~ l (|du0| + |du1|) / 4) and the twist
 // (|phi1 - phi0| times half the plate height).
 double largestDeformation(const ChainInfo& info, const std::vector<StripState>& states);
-// 1 when the largest deformation is below a millionth of the largest pitch (rounding), and
-// clamped to 1..1e6.
+// fraction * pitch / deformation for the largest pitch; 1 when the deformation is below a
+// millionth of it (rounding), and clamped to 1..1e6.
+double autoZoomOf(const ChainInfo& info, double deformation, double fraction);
+// The auto zoom of one frame's states.
 double autoZoomFactor(const ChainInfo& info, const std::vector<StripState>& states, double fraction);
+
+// What one pass over the frames gives: the range of the quantity shown (the global colour
+// range) and the largest deformation, which sets the run's auto zoom: one factor for every
+// frame, so that playing does not breathe. Front ends that scan step by step add frames.
+struct RunScan {
+    FieldRange range;
+    double deformation = 0;  // the largest of largestDeformation over the frames added
+    size_t frames = 0;
+    // One frame's states, read with the quantity's field and shown (showQuantity).
+    void add(const ChainInfo& info, const std::vector<StripState>& shown);
+};
+// Every frame of the source, once.
+RunScan scanRun(FrameSource& source, const QuantitySpec& q);
 
 // The iso/top/front/side view directions and up vectors; throws InputError for others.
 void viewDirection(const std::string& view, glm::dvec3& direction, glm::dvec3& up);
@@ -78,12 +99,14 @@ std::vector<SceneMesh> plateMeshes(const ChainInfo& info, const std::string& tes
 // Meshes of every rigid body type (chain/body_mesh.hpp), built once per source.
 std::vector<Mesh> bodyMeshes(const ChainInfo& info);
 
-// `sourceName` leads warnings; `globalRange` (optional) avoids re-reading all frames. With
+// `sourceName` leads warnings; `run` (optional; partial while a scan goes on) is the run's
+// range and deformation: without it, a view that needs them (global range, auto zoom) reads
+// every frame. With
 // `bodies` (bodyMeshes of the source) the scene has the rigid bodies too, read through
 // `bodyCache` (one of the caller's, as `cache`; without one each call reads its frames).
 ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double time, const ChainView& view,
                       FrameCache& cache, const std::vector<SceneMesh>& meshes,
-                      const FieldRange* globalRange = nullptr, const std::vector<Mesh>* bodies = nullptr,
+                      const RunScan* run = nullptr, const std::vector<Mesh>* bodies = nullptr,
                       BodyCache* bodyCache = nullptr);
 
 }  // namespace stripview

@@ -38,9 +38,8 @@ struct Viewer::Source {
     std::vector<Mesh> bodyMeshes;  // per body type
     FrameCache cache;
     BodyCache bodyCache;
-    size_t scanned = 0;  // frames whose field range is in `range`
-    FieldRange range;    // over the frames scanned so far
-    bool scanDone() const { return scanned >= frames->info().frameCount(); }
+    RunScan run;  // the colour range and the deformation over the frames scanned so far
+    bool scanDone() const { return run.frames >= frames->info().frameCount(); }
     const std::vector<double>& times() const { return frames->info().frameTimes; }
 };
 
@@ -173,9 +172,8 @@ void Viewer::adopt(ViewSettings next, const std::vector<std::string>& keys) {
             key == "tess" || key == "pins" || key == "pulleys")
             radiusPending_ = true;
         if (key == "colorby" && source_ && next.view.colorBy != settings_.view.colorBy) {
-            colorField(info(), next.view);  // InputError for a name the chain lacks: nothing changes
-            source_->scanned = 0;           // the global range of the other field
-            source_->range = FieldRange{};
+            colorQuantity(info(), next.view);  // InputError for a name the chain lacks: nothing changes
+            source_->run = RunScan{};          // the global range of the other quantity
         }
         if (key == "view" || key == "focus") {  // a preset view or a close-up: fitted
             fitRequested_ = true;
@@ -311,30 +309,28 @@ void Viewer::scanStep() {
     const Clock::time_point t0 = Clock::now();
     std::vector<StripState> states;
     try {
+        const QuantitySpec q = colorQuantity(info(), settings_.view);
         while (!s.scanDone() && msSince(t0) < kScanSliceMs) {
-            s.frames->readFrame(s.scanned, states, colorField(info(), settings_.view));
-            const FieldRange f = frameFieldRange(states);
-            if (!f.empty()) {
-                s.range.add(f.min);
-                s.range.add(f.max);
-            }
-            ++s.scanned;
-            if (settings_.view.range == RangeMode::Global && (s.scanDone() || s.scanned % 64 == 0)) dirty_ = true;
+            s.frames->readFrame(s.run.frames, states, q.field);
+            showQuantity(info(), q, states);
+            s.run.add(info(), states);
+            const bool uses = settings_.view.range == RangeMode::Global || settings_.view.autoZoom;
+            if (uses && (s.scanDone() || s.run.frames % 64 == 0)) dirty_ = true;
         }
     } catch (const PendingRead&) {
         // the bytes are on their way; dataArrived() brings the next step
     } catch (const std::exception& e) {
         error_ = e.what();
-        s.scanned = s.frames->info().frameCount();
+        s.run.frames = s.frames->info().frameCount();
         dirty_ = true;
     }
 }
 
 void Viewer::finishScan() {
     while (source_ && !source_->scanDone()) {
-        const size_t before = source_->scanned;
+        const size_t before = source_->run.frames;
         scanStep();
-        if (source_->scanned == before) return;  // a streamed source waiting for bytes
+        if (source_->run.frames == before) return;  // a streamed source waiting for bytes
     }
 }
 
@@ -345,7 +341,7 @@ bool Viewer::rebuildFrame(int width, int height) {
     view.height = height;
     try {
         frame_ = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.meshes,
-                            view.range == RangeMode::Global ? &s.range : nullptr, &s.bodyMeshes, &s.bodyCache);
+                            &s.run, &s.bodyMeshes, &s.bodyCache);
         haveFrame_ = true;
         waiting_ = false;
     } catch (const PendingRead&) {
@@ -518,7 +514,8 @@ void Viewer::contextRestored(GetProc getProc) {
 
 namespace {
 
-PickedPlate pickedPlate(const ChainInfo& ci, const StripState& s, int plate, size_t field) {
+// `s` as drawn: its field numbers are those of the quantity shown (showQuantity).
+PickedPlate pickedPlate(const ChainInfo& ci, const StripState& s, int plate, const QuantitySpec& shown) {
     PickedPlate p;
     const PlateType& type = ci.types.at(ci.plateType.at(size_t(plate)));
     p.plate = plate;
@@ -532,8 +529,8 @@ PickedPlate pickedPlate(const ChainInfo& ci, const StripState& s, int plate, siz
     p.du1 = s.du1;
     p.f0 = s.f0;
     p.f1 = s.f1;
-    p.field = ci.fields.at(field).name;
-    p.unit = ci.fields.at(field).unit;
+    p.field = shown.quantity == Quantity::Field ? ci.fields.at(shown.field).name : quantityInfo(shown.quantity).name;
+    p.unit = quantityUnit(ci, shown);
     p.midpoint = (s.A + s.B) * 0.5;
     p.valid = isFinite(s);
     return p;
@@ -578,7 +575,7 @@ ViewerStatus Viewer::status() const {
     st.time = settings_.time;
     st.frame = frameAtOrAfter(t, settings_.time);
     st.zoom = haveFrame_ ? frame_.zoom : settings_.view.zoom;
-    st.scanned = source_->scanned;
+    st.scanned = source_->run.frames;
     st.scanDone = source_->scanDone();
     st.waiting = waiting_;
     if (!haveFrame_) return st;
@@ -586,7 +583,7 @@ ViewerStatus Viewer::status() const {
     if (settings_.view.fieldColors) st.legend = frame_.legend;
     const int p = settings_.picked;
     if (p >= 0 && size_t(p) < frame_.scene.strips.states.size())
-        st.picked = pickedPlate(ci, frame_.scene.strips.states[size_t(p)], p, colorField(ci, settings_.view));
+        st.picked = pickedPlate(ci, frame_.scene.strips.states[size_t(p)], p, colorQuantity(ci, settings_.view));
     st.bodies = ci.bodyCount();
     if (pickedBody_ >= 0 && size_t(pickedBody_) < ci.bodyCount()) {
         const BodyType& t = ci.bodyTypes.at(ci.bodyType[size_t(pickedBody_)]);
@@ -594,10 +591,12 @@ ViewerStatus Viewer::status() const {
         st.pickedBodyType = t.name;
         st.pickedBodyKind = bodyKindName(t.kind);
     }
-    const size_t shown = colorField(ci, settings_.view);
-    st.fields.push_back(ci.fields.at(shown).name);
+    const QuantitySpec shown = colorQuantity(ci, settings_.view);
+    st.colorBy = quantitySpecName(ci, shown);
+    st.fields.push_back(ci.fields.at(shown.field).name);
     for (size_t i = 0; i < ci.fieldCount(); ++i)
-        if (i != shown) st.fields.push_back(ci.fields[i].name);
+        if (i != shown.field) st.fields.push_back(ci.fields[i].name);
+    st.colorOptions = quantityChoices(ci);
     return st;
 }
 
@@ -688,6 +687,9 @@ std::string statusJson(const ViewerStatus& s) {
     j["picked"] = s.picked ? pickJson(*s.picked, s.time) : json(nullptr);
     j["bodies"] = s.bodies;
     j["fields"] = s.fields;
+    j["colorBy"] = s.colorBy;
+    j["colorOptions"] = json::array();
+    for (const auto& [name, title] : s.colorOptions) j["colorOptions"].push_back({{"value", name}, {"label", title}});
     j["pickedBody"] = s.pickedBody < 0 ? json(nullptr)
                                        : json{{"body", s.pickedBody}, {"type", s.pickedBodyType}, {"kind", s.pickedBodyKind}};
     return j.dump();

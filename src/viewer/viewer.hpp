@@ -106,7 +106,11 @@ struct ViewerStatus {
     int pickedBody = -1;
     std::string pickedBodyType, pickedBodyKind;
     size_t bodies = 0;  // rigid bodies in the chain
-    std::vector<std::string> fields;  // the plates' field names, the shown one first
+    std::vector<std::string> fields;  // the plates' field names, the shown (or read) one first
+    // What the colours show ("field:stress", "curvature"), and every choice with its title
+    // ("stress [MPa]"), fields first: the web page's colour menu.
+    std::string colorBy;
+    std::vector<std::pair<std::string, std::string>> colorOptions;
 };
 
 // The status as JSON text (the web page's sv_info; tests), legend gradient included.

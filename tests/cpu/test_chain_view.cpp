@@ -142,6 +142,7 @@ TEST(ChainView, TheLegendSaysZoomTimeAndPlates) {
     FrameCache cache;
     ChainView v;
     v.zoom = 250;
+    v.autoZoom = false;
     v.kinematics.mode = KinematicsMode::Simplified;
     v.fieldColors = false;
     const ChainFrame f = chainFrame(demo, "demo", demo.info().frameTimes[2], v, cache, plateMeshes(demo.info(), "coarse"));

@@ -89,7 +89,7 @@ void expectSame(const ViewSettings& a, const ViewSettings& b) {
 TEST(Settings, DefaultsAreTheViewersDefaults) {
     const ViewSettings s;
     EXPECT_EQ(formatSettings(s),
-              "zoom=100&mode=exact&rigid=1&overlay=0&normal=exact&field=1&map=viridis&range=global&view=iso"
+              "zoom=auto&mode=exact&rigid=1&overlay=0&normal=exact&field=1&map=viridis&range=global&view=iso"
               "&speed=1&loop=1");
 }
 

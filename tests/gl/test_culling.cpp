@@ -49,6 +49,7 @@ TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
     FrameCache cache;
     ChainView view = smallView();
     view.zoom = 300;
+    view.autoZoom = false;
     view.undeformedOverlay = true;  // a translucent layer too
     ChainFrame frame = chainFrame(demo, "demo", 0, view, cache, plateMeshes(demo.info(), "coarse"));
     RendererOptions on, noCull, neither;

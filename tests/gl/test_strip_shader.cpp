@@ -3,12 +3,14 @@
 // links here proves nothing about a 128-vector device).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <optional>
 #include <regex>
 #include <sstream>
 
+#include "core/quantity.hpp"
 #include "core/strip.hpp"
 #include "platform/surface.hpp"
 #include "render/packing.hpp"
@@ -159,6 +161,68 @@ TEST(StripShader, ProgramsAreBuiltOnceWithTheirUniformLocations) {
     checkGl("program variants");
 }
 
+namespace {
+
+constexpr int kParityW = 64, kParityH = 64;  // one pixel per vertex
+constexpr int kParityVertices = kParityW * kParityH;
+
+// The vertex buffer of a parity draw: vertex i at r[i] with normal n[i], in strip slot
+// i % batch, drawn as a point at pixel i (row-major from the bottom left).
+Buffer parityVertices(const std::vector<glm::dvec3>& points, const std::vector<glm::dvec3>& normals, int batch) {
+    std::vector<float> attribs;  // position 3, normal 3, texcoord 2, slot 1, pixel 2
+    for (int i = 0; i < kParityVertices; ++i) {
+        const glm::dvec3& r = points[size_t(i)];
+        const glm::dvec3& n = normals[size_t(i)];
+        const float px = (2.0f * float(i % kParityW) + 1.0f) / kParityW - 1.0f;
+        const float py = (2.0f * float(i / kParityW) + 1.0f) / kParityH - 1.0f;
+        attribs.insert(attribs.end(), {float(r.x), float(r.y), float(r.z), float(n.x), float(n.y), float(n.z), 0.f,
+                                       0.f, float(i % batch), px, py});
+    }
+    Buffer vbo = Buffer::create();
+    vbo.upload(GL_ARRAY_BUFFER, attribs.data(), attribs.size() * sizeof(float), GL_STATIC_DRAW);
+    return vbo;
+}
+
+// One parity pass of strip.vert over the bound parityVertices: what `output` writes per
+// vertex, read back top-down (readFloats).
+std::vector<float> parityPass(StripRenderer& renderer, FloatTarget& target, const DeformOptions& v,
+                              ParityOutput output, double l, int batch, const std::vector<float>& packed) {
+    const GLsizei stride = 11 * sizeof(float);
+    const GLuint locs[] = {0, 1, 2, 3, 4};
+    const int sizes[] = {3, 3, 2, 1, 2};
+    size_t offset = 0;
+    for (int a = 0; a < 5; ++a) {
+        glEnableVertexAttribArray(locs[a]);
+        glVertexAttribPointer(locs[a], sizes[a], GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<const void*>(offset * sizeof(float)));
+        offset += size_t(sizes[a]);
+    }
+    const StripProgram& p = renderer.program({v, DeformPath::Gpu, ShaderPass::Parity, false, output});
+    p.program.use();
+    const glm::mat4 identity(1.0f);
+    EXPECT_GE(p.uniforms.mesh, 0);
+    EXPECT_GE(p.uniforms.strips, 0);
+    glUniformMatrix4fv(p.uniforms.modelView, 1, GL_FALSE, &identity[0][0]);
+    glUniform4f(p.uniforms.mesh, float(l), 0, 0, 0);
+    glUniform4fv(p.uniforms.strips, batch * kRowsPerStrip, packed.data());
+    target.bind();
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_DEPTH_TEST);
+    glDrawArrays(GL_POINTS, 0, kParityVertices);
+    checkGl("parity draw");
+    for (GLuint a : locs) glDisableVertexAttribArray(a);
+    return target.readFloats();
+}
+
+// Vertex i's four floats in a top-down read-back of the parity target.
+const float* parityPixel(const std::vector<float>& out, int i) {
+    const int row = kParityH - 1 - i / kParityW, col = i % kParityW;
+    return &out[size_t(row * kParityW + col) * 4];
+}
+
+}  // namespace
+
 // Every vertex of many random states and every mode through the real strip.vert, read back
 // from a float render target, against the C++ core in double.
 TEST(StripShader, ParityWithTheCppCore) {
@@ -167,15 +231,12 @@ TEST(StripShader, ParityWithTheCppCore) {
     if (!caps.floatRenderTarget) GTEST_SKIP() << "no float render target in this context: " << caps.version;
     StripRenderer renderer(caps);
     const int batch = std::min(renderer.batchSize(), 64);
-    constexpr int W = 64, H = 64;  // one pixel per vertex
-    constexpr int kVertices = W * H;
-    FloatTarget target(caps, W, H);
+    FloatTarget target(caps, kParityW, kParityH);
 
     test::StateGenerator g(2024);
     double worstPosition = 0, worstNormal = 0, worstField = 0;
     for (int round = 0; round < 4; ++round) {
         const double l = g.length();
-        std::vector<StripState> states;
         std::vector<float> packed(size_t(batch) * kFloatsPerStrip);
         std::vector<StripFrame<double>> frames;
         for (int s = 0; s < batch; ++s) {
@@ -187,69 +248,33 @@ TEST(StripShader, ParityWithTheCppCore) {
             frames.push_back(prepareStrip(st, l, small ? g.uniform(1, 100) : 1.0));
             packStrip(frames.back(), glm::dvec3(0), uint32_t(s + 1), &packed[size_t(s) * kFloatsPerStrip]);
         }
-        std::vector<float> attribs;  // position 3, normal 3, texcoord 2, slot 1, pixel 2
         std::vector<glm::dvec3> points, normals;
-        for (int i = 0; i < kVertices; ++i) {
-            const glm::dvec3 r = g.point(l), n = g.unitVector();
-            points.push_back(glm::dvec3(glm::vec3(r)));  // exactly what the GPU gets
-            normals.push_back(glm::dvec3(glm::vec3(n)));
-            const float px = (2.0f * float(i % W) + 1.0f) / W - 1.0f, py = (2.0f * float(i / W) + 1.0f) / H - 1.0f;
-            attribs.insert(attribs.end(), {float(r.x), float(r.y), float(r.z), float(n.x), float(n.y), float(n.z), 0.f,
-                                           0.f, float(i % batch), px, py});
+        for (int i = 0; i < kParityVertices; ++i) {
+            points.push_back(glm::dvec3(glm::vec3(g.point(l))));  // exactly what the GPU gets
+            normals.push_back(glm::dvec3(glm::vec3(g.unitVector())));
         }
-        Buffer vbo = Buffer::create();
-        vbo.upload(GL_ARRAY_BUFFER, attribs.data(), attribs.size() * sizeof(float), GL_STATIC_DRAW);
+        const Buffer vbo = parityVertices(points, normals, batch);
 
         for (const DeformOptions& v : kVariants) {
             SCOPED_TRACE(variantName(v) + " round " + std::to_string(round));
-            const GLsizei stride = 11 * sizeof(float);
-            const GLuint locs[] = {0, 1, 2, 3, 4};
-            const int sizes[] = {3, 3, 2, 1, 2};
-            size_t offset = 0;
-            for (int a = 0; a < 5; ++a) {
-                glEnableVertexAttribArray(locs[a]);
-                glVertexAttribPointer(locs[a], sizes[a], GL_FLOAT, GL_FALSE, stride,
-                                      reinterpret_cast<const void*>(offset * sizeof(float)));
-                offset += size_t(sizes[a]);
-            }
-            std::vector<float> out[3];
-            const ParityOutput outputs[3] = {ParityOutput::Position, ParityOutput::Normal, ParityOutput::Field};
-            for (int output = 0; output < 3; ++output) {
-                const StripProgram& p =
-                    renderer.program({v, DeformPath::Gpu, ShaderPass::Parity, false, outputs[output]});
-                p.program.use();
-                const glm::mat4 identity(1.0f);
-                ASSERT_GE(p.uniforms.mesh, 0);
-                ASSERT_GE(p.uniforms.strips, 0);
-                glUniformMatrix4fv(p.uniforms.modelView, 1, GL_FALSE, &identity[0][0]);
-                glUniform4f(p.uniforms.mesh, float(l), 0, 0, 0);
-                glUniform4fv(p.uniforms.strips, batch * kRowsPerStrip, packed.data());
-                target.bind();
-                glClearColor(0, 0, 0, 0);
-                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-                glDisable(GL_DEPTH_TEST);
-                glDrawArrays(GL_POINTS, 0, kVertices);
-                checkGl("parity draw");
-                out[output] = target.readFloats();
-            }
-            for (GLuint a : locs) glDisableVertexAttribArray(a);
-
-            for (int i = 0; i < kVertices; ++i) {
-                const int row = H - 1 - i / W, col = i % W;  // readFloats is top-down
-                const float* pos = &out[0][size_t(row * W + col) * 4];
-                const float* nrm = &out[1][size_t(row * W + col) * 4];
-                const float* fld = &out[2][size_t(row * W + col) * 4];
-                ASSERT_EQ(pos[3], 1.0f) << "vertex " << i << " was not rasterised";
+            const std::vector<float> pos = parityPass(renderer, target, v, ParityOutput::Position, l, batch, packed);
+            const std::vector<float> nrm = parityPass(renderer, target, v, ParityOutput::Normal, l, batch, packed);
+            const std::vector<float> fld = parityPass(renderer, target, v, ParityOutput::Field, l, batch, packed);
+            for (int i = 0; i < kParityVertices; ++i) {
+                const float* P = parityPixel(pos, i);
+                const float* N = parityPixel(nrm, i);
+                const float* F = parityPixel(fld, i);
+                ASSERT_EQ(P[3], 1.0f) << "vertex " << i << " was not rasterised";
                 const StripFrame<double>& f = frames[size_t(i % batch)];
                 const DeformedVertex<double> ref = deformVertex(f, l, points[size_t(i)], normals[size_t(i)], v);
-                const double dp = glm::length(glm::dvec3(pos[0], pos[1], pos[2]) - ref.position) / l;
-                const glm::dvec3 gn(nrm[0], nrm[1], nrm[2]);
+                const double dp = glm::length(glm::dvec3(P[0], P[1], P[2]) - ref.position) / l;
+                const glm::dvec3 gn(N[0], N[1], N[2]);
                 const double dn = glm::length(glm::normalize(gn) - ref.normal);
-                const double df = std::abs(double(fld[0]) - ref.field) / (1 + std::abs(ref.field));
+                const double df = std::abs(double(F[0]) - ref.field) / (1 + std::abs(ref.field));
                 ASSERT_LT(dp, 1e-5) << "vertex " << i;
                 ASSERT_LT(dn, 1e-4) << "vertex " << i;
                 ASSERT_LT(df, 1e-5) << "vertex " << i;
-                ASSERT_EQ(fld[1], float(i % batch + 1)) << "pick id of vertex " << i;
+                ASSERT_EQ(F[1], float(i % batch + 1)) << "pick id of vertex " << i;
                 worstPosition = std::max(worstPosition, dp);
                 worstNormal = std::max(worstNormal, dn);
                 worstField = std::max(worstField, df);
@@ -258,4 +283,56 @@ TEST(StripShader, ParityWithTheCppCore) {
     }
     std::printf("GPU vs CPU: worst position %.3g of l, normal %.3g, field %.3g (%s)\n", worstPosition, worstNormal,
                 worstField, caps.version.c_str());
+}
+
+// The kinematic quantities drawn by sending their Hermite form in the field's place: the
+// shader's per-vertex value at every vertex equals the quantity the core computes from the
+// unzoomed state at the vertex's axial coordinate (clamped in the rigid ends), at any zoom.
+TEST(StripShader, QuantitiesThroughTheShaderMatchTheCore) {
+    platform::Surface ctx = makeContext();
+    const GlCaps caps = detectCaps(ctx.procAddress());
+    if (!caps.floatRenderTarget) GTEST_SKIP() << "no float render target in this context: " << caps.version;
+    StripRenderer renderer(caps);
+    const int batch = std::min(renderer.batchSize(), 64);
+    FloatTarget target(caps, kParityW, kParityH);
+    test::StateGenerator g(77);
+    const double l = 0.0087;
+    std::vector<StripState> states;
+    for (int s = 0; s < batch; ++s) {
+        StripState st = restState(l);  // a chain plate's small deformation near the origin
+        st.B.x += g.uniform(-2e-5, 2e-5);
+        st.phi0 = g.uniform(-3e-3, 3e-3), st.phi1 = g.uniform(-3e-3, 3e-3);
+        st.du0 = g.uniform(-2e-3, 2e-3), st.du1 = g.uniform(-2e-3, 2e-3);
+        states.push_back(st);
+    }
+    std::vector<glm::dvec3> points, normals;
+    for (int i = 0; i < kParityVertices; ++i) {
+        points.push_back(glm::dvec3(glm::vec3(g.uniform(-0.8, 0.8) * l, g.uniform(-0.003, 0.003), 0.0007)));
+        normals.push_back({0, 0, 1});
+    }
+    const Buffer vbo = parityVertices(points, normals, batch);
+    size_t count = 0;
+    const QuantityInfo* all = kinematicQuantities(count);
+    for (size_t k = 0; k < count; ++k) {
+        SCOPED_TRACE(all[k].name);
+        std::vector<float> packed(size_t(batch) * kFloatsPerStrip);
+        std::vector<HermiteValues> truth;
+        for (int s = 0; s < batch; ++s) {
+            StripState st = states[size_t(s)];
+            truth.push_back(quantityHermite(st, l, all[k].quantity));
+            setField(st, truth.back());
+            packStrip(prepareStrip(st, l, 100), glm::dvec3(0), uint32_t(s + 1), &packed[size_t(s) * kFloatsPerStrip]);
+        }
+        const std::vector<float> fld = parityPass(renderer, target, kVariants[0], ParityOutput::Field, l, batch, packed);
+        double worst = 0, scale = 0;
+        for (const HermiteValues& h : truth) scale = std::max({scale, std::abs(h.f0), std::abs(h.f1)});
+        ASSERT_GT(scale, 0);
+        for (int i = 0; i < kParityVertices; ++i) {
+            const double p = std::clamp(points[size_t(i)].x / l + 0.5, 0.0, 1.0);
+            const double want = hermiteAt(truth[size_t(i % batch)], p);
+            worst = std::max(worst, std::abs(double(parityPixel(fld, i)[0]) - want) / scale);
+        }
+        EXPECT_LT(worst, 1e-5);
+        std::printf("%s: worst GPU vs core %.3g of the largest value\n", all[k].name, worst);
+    }
 }

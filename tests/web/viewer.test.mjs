@@ -84,13 +84,14 @@ test('opens on the demo chain with no console errors and draws it', async () => 
 test('matches the native render of the same view', async () => {
   const page = await openViewer(browser, { query: kCanvas, file: small });
   await set(page, 'time', '0.07');  // between frames: interpolated states
+  await waitFor(page, (k) => k.scan.done);  // the run's range and auto zoom (both defaults)
   const i = await info(page);
   await set(page, 'view', 'iso');  // fit at this time, as `stripview render` does
   await redrawn(page, i);
   const web = await screenshot(page, W, H, { legend: false });
   // The ES 2 context: supersampled antialiasing, as WebGL 1 has it (no MSAA renderbuffers).
   const file = join(outDir, 'native.png');
-  native(['render', small, '-o', file, '--width', String(W), '--height', String(H), '--no-legend', '--zoom', '100',
+  native(['render', small, '-o', file, '--width', String(W), '--height', String(H), '--no-legend',
           '--time', '0.07', '--view', 'iso'], { MESA_GLES_VERSION_OVERRIDE: '2.0' });
   const ref = decodePng(readFileSync(file));
   const d = compare(ref, web, 24);

@@ -26,7 +26,7 @@ answered() {  # PATTERN [SECONDS]: true once the log has it (30 s by default)
   for _ in $(seq 1 $((${2:-30} * 5))); do grep -q "$1" "$work/keys.log" && return 0; sleep 0.2; done
   echo "no '$1' in the viewer's log"; return 1
 }
-(cd "$work" && exec "$stripview" view --paused --frames 1000000 --width 320 --height 180 --focus 500:509 --verbose) \
+(cd "$work" && exec "$stripview" view --paused --frames 1000000 --width 320 --height 180 --focus 500:509 --zoom 100 --verbose) \
   > "$work/keys.log" 2>&1 &
 viewer=$!
 if timeout 60 xdotool search --sync --name "stripview" > "$work/wid" 2>/dev/null && answered "showing demo"; then
