@@ -68,13 +68,15 @@ TEST(ChainRender, NoInputRendersTheDemoChainWithALegend) {
 
 // scripts/demo.sh's tight-span close-up: the default zoom shows what zoom 1 hides, on at least
 // a tenth of the picture (issue 11; measured 13.0 % with the demo's working-chain loads).
-TEST(ChainRender, ZoomMakesTheDeformationVisible) {
-    for (const char* z : {"1", "100"}) {
-        const auto r = runStripview("render -o " + scratch(std::string("tight") + z + ".png") + " --zoom " + z +
-                                    " --focus 790:829 --width 960 --height 540");
+// The close-up of scripts/demo.sh: the default zoom (auto) against zoom 1.
+TEST(ChainRender, TheDefaultZoomMakesTheDeformationVisible) {
+    for (const std::string z : {"1", "default"}) {
+        const auto r = runStripview("render -o " + scratch("tight-" + z + ".png") + (z == "1" ? " --zoom 1" : "") +
+                                    " --focus 790:829 --width 960 --height 540 --verbose");
         ASSERT_EQ(r.status, 0) << r.err;
+        if (z != "1") EXPECT_NE(r.err.find("zoom: 10"), std::string::npos) << r.err;  // 106.9 for the demo
     }
-    const ImageDiff d = compareImages(readPng(scratch("tight1.png")), readPng(scratch("tight100.png")), 24);
+    const ImageDiff d = compareImages(readPng(scratch("tight-1.png")), readPng(scratch("tight-default.png")), 24);
     EXPECT_GE(d.differingPixels, 960 * 540 / 10);
 }
 
