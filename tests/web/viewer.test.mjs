@@ -201,6 +201,34 @@ test('the pins and pulleys controls set the view and change the picture', async 
   await page.close();
 });
 
+test('the colour menu offers the fields and the kinematic quantities; auto zoom is the default', async () => {
+  const page = await openViewer(browser, { query: kCanvas });
+  const first = await info(page);
+  assert.equal(first.colorBy, 'field:stress');
+  assert.match(await page.evaluate(() => window.stripview.state()), /(^|&)zoom=auto(&|$)/);
+  assert.ok(await page.locator('#zoom-auto').isChecked());
+  assert.ok(first.zoom > 1 && first.zoom !== 100, `auto zoom ${first.zoom}`);
+  const values = await page.locator('#colorby option').evaluateAll((os) => os.map((o) => o.value));
+  for (const v of ['field:stress', 'field:tension', 'strain', 'twist', 'twist_rate', 'curvature', 'slope'])
+    assert.ok(values.includes(v), `${v} in ${values}`);
+  const stress = await screenshot(page, W, H, { legend: false });
+  await page.selectOption('#colorby', 'curvature');
+  const j = await waitFor(page, (k) => !k.dirty && k.legend && k.legend.title === 'curvature [1/m]');
+  assert.equal(j.colorBy, 'curvature');
+  assert.ok(j.legend.min < 0 && j.legend.max > 0, `curvature range ${j.legend.min}..${j.legend.max}`);
+  assert.match(await page.evaluate(() => window.stripview.state()), /colorby=curvature/);
+  assert.ok(compare(stress, await screenshot(page, W, H, { legend: false }), 24).differing > 500, 'the colours changed');
+  // Unticking auto keeps the factor typed; ticking it again brings the run's factor back.
+  await page.locator('#zoom-value').fill('250');
+  await page.locator('#zoom-value').press('Enter');
+  await waitFor(page, (k) => k.zoom === 250 && !k.autoZoom);
+  assert.ok(!(await page.locator('#zoom-auto').isChecked()));
+  await page.locator('#zoom-auto').check();
+  await waitFor(page, (k) => k.autoZoom && Math.abs(k.zoom - first.zoom) < 1e-9);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
 test('clicking a plate picks it and shows its values', async () => {
   // Without the rigid bodies, so that a spot inside the picture is a plate.
   const page = await openViewer(browser, { query: kCanvas, hash: 'pulleys=off&pins=0' });
