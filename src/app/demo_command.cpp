@@ -22,6 +22,8 @@ std::string asOption(const std::string& message) {
     static const std::pair<const char*, const char*> kNames[] = {
         {"platesAcross: ", "--across: "}, {"plates: ", "--plates: "},     {"links: ", "--links: "},
         {"frames: ", "--frames: "},       {"duration: ", "--duration: "}, {"ratio: ", "--ratio: "},
+        {"misalignment: ", "--misalignment: "}, {"tightTension: ", "--tension: "},
+        {"slackTension: ", "--slack-tension: "}, {"youngModulus: ", "--stiffness: "},
     };
     for (const auto& [param, option] : kNames)
         if (message.rfind(param, 0) == 0) return option + message.substr(std::string(param).size());
@@ -70,6 +72,13 @@ CommandRun addDemoCommand(CLI::App& app) {
     cmd->add_option("--frames", p->frames, "frames to write")->capture_default_str();
     cmd->add_option("--duration", p->duration, "seconds the frames cover")->capture_default_str();
     cmd->add_option("--ratio", p->ratio, "R_driven / R_driver, 0.4..2.5")->capture_default_str();
+    // What an analyst varies between two runs to compare (issue: compare two runs).
+    cmd->add_option("--misalignment", p->misalignment, "m: the driven pulley's groove plane offset, |.| <= 0.005")
+        ->capture_default_str();
+    cmd->add_option("--tension", p->tightTension, "N per plate in the tight span (the torque transmitted)")
+        ->capture_default_str();
+    cmd->add_option("--slack-tension", p->slackTension, "N per plate in the slack span")->capture_default_str();
+    cmd->add_option("--stiffness", p->youngModulus, "Pa: the plates' Young's modulus, 5e10..5e11")->capture_default_str();
     cmd->add_option("--seed", p->seed, "seed of the pitch sequence and the pin scatter")->capture_default_str();
     cmd->add_flag("!--no-pins", p->pins, "no rocker pins (rigid bodies) in the file");
     cmd->add_flag("!--no-pulleys", p->pulleys, "no pulley sheaves (rigid bodies) in the file");

@@ -1,5 +1,6 @@
 // `stripview render [INPUT] -o out.png`: a scene file (.json), a results file (.svr, .csv),
 // or with no INPUT the built-in demo chain, rendered offscreen to one PNG.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"
 #include "chain/results_file.hpp"
+#include "viewer/compare.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
 #include "platform/surface.hpp"
@@ -23,6 +25,8 @@ struct RenderArgs {
     int width = 0, height = 0, samples = 4, maxUniformVectors = 0;
     std::string deform = "gpu";
     bool noInstancing = false, noCulling = false, verbose = false, noLegend = false;
+    std::string compare;        // --compare B: a second run of the same chain
+    std::string compareLayout;  // side | single (default: single for diff:Q, else side)
 };
 
 // `-o -` writes the PNG to standard output (e.g. piped into a viewer).
@@ -78,6 +82,31 @@ int renderSceneFile(const RenderArgs& a) {
     return kExitOk;
 }
 
+// One run's frame at `time` with `view` (the chain's camera and tracking settings applied).
+ChainFrame runFrame(FrameSource& source, const std::string& name, double time, const ChainView& view,
+                    const ViewSettings& settings) {
+    FrameCache cache;
+    const std::vector<Mesh> bodies = bodyMeshes(source.info());
+    ChainFrame frame = chainFrame(source, name, time, view, cache, plateMeshes(source.info(), view.tessellation),
+                                  nullptr, &bodies);
+    applyViewCamera(frame.scene, settings);
+    checkDrawnVertices(frame.scene);
+    for (const std::string& w : frame.warnings) std::cerr << "stripview render: warning: " << w << "\n";
+    return frame;
+}
+
+Image drawFrame(const RenderArgs& a, const ChainFrame& frame, RenderReport& report) {
+    Image image = renderSceneOffscreen(frame.scene, settingsFrom(a), &report);
+    if (!a.noLegend) drawLegend(image, frame.legend);
+    return image;
+}
+
+void printFrame(const RenderArgs& a, const ChainFrame& frame) {
+    if (a.verbose)
+        std::cerr << "zoom: " << frame.zoom << ", field range: " << frame.fieldRange.min << " .. "
+                  << frame.fieldRange.max << "\n";
+}
+
 int renderChain(const RenderArgs& a) {
     const std::string name = chainInputName(a.chain);
     const ViewSettings settings = chainSettings(a.chain);
@@ -88,27 +117,87 @@ int renderChain(const RenderArgs& a) {
     const ChainInfo& info = source->info();
     const double time = chainTime(info, a.chain, settings);
     checkTrackedPlate(info, settings);  // one picture is the tracked view at its own time
-    FrameCache cache;
-    const std::vector<Mesh> bodies = bodyMeshes(info);
-    ChainFrame frame = chainFrame(*source, name, time, view, cache, plateMeshes(info, view.tessellation), nullptr, &bodies);
-    applyViewCamera(frame.scene, settings);
-    checkDrawnVertices(frame.scene);
-    for (const std::string& w : frame.warnings) std::cerr << "stripview render: warning: " << w << "\n";
+    const ChainFrame frame = runFrame(*source, name, time, view, settings);
     RenderReport report;
-    Image image = renderSceneOffscreen(frame.scene, settingsFrom(a), &report);
-    if (!a.noLegend) drawLegend(image, frame.legend);
+    const Image image = drawFrame(a, frame, report);
     writePng(image, a.output, kPngOutput);
     printReport(a, report, image);
-    if (a.verbose)
-        std::cerr << "zoom: " << frame.zoom << ", field range: " << frame.fieldRange.min << " .. "
-                  << frame.fieldRange.max << "\n";
+    printFrame(a, frame);
+    return kExitOk;
+}
+
+// Image a on the left, b on the right (the same height).
+Image sideBySide(const Image& a, const Image& b) {
+    Image out = makeImage(a.width + b.width, a.height);
+    for (int y = 0; y < a.height; ++y) {
+        std::copy_n(&a.rgba[size_t(y) * size_t(a.width) * 4], size_t(a.width) * 4, pixelAt(out, 0, y));
+        std::copy_n(&b.rgba[size_t(y) * size_t(b.width) * 4], size_t(b.width) * 4, pixelAt(out, a.width, y));
+    }
+    return out;
+}
+
+// `render A --compare B`: both runs at the same simulation time (each interpolated between its
+// own frames), side by side with one camera and one colour range, or A coloured by A - B.
+int renderComparison(const RenderArgs& a) {
+    const std::string nameA = chainInputName(a.chain), nameB = a.compare;
+    const ViewSettings settings = chainSettings(a.chain);
+    ChainView view = settings.view;
+    if (a.width > 0) view.width = a.width;
+    if (a.height > 0) view.height = a.height;
+    std::unique_ptr<FrameSource> sourceA = openChainInput(a.chain);
+    ChainInputArgs argsB = a.chain;
+    argsB.input = a.compare;
+    std::unique_ptr<FrameSource> sourceB = openChainInput(argsB);
+    checkComparable(sourceA->info(), sourceB->info(), nameA, nameB);
+    const double time = chainTime(sourceA->info(), a.chain, settings);
+    checkTimeInRun(sourceB->info(), time, nameB);
+    checkTrackedPlate(sourceA->info(), settings);
+
+    QuantitySpec q;
+    try {
+        q = parseQuantitySpec(sourceA->info(), view.colorBy);
+    } catch (const InputError& e) {
+        throw InputError(std::string("color-by: ") + e.what());
+    }
+    const bool difference = q.difference;
+    const std::string layout = a.compareLayout.empty() ? (difference ? "single" : "side") : a.compareLayout;
+    if (difference) view.colorBy = view.colorBy.substr(5);  // each run shows Q; A then takes A - B
+    const bool side = layout == "side";
+    if (side && difference)
+        throw InputError("--compare-layout side: diff:Q colours one view, A's plates by A - B (use single)");
+    if (side) view.width = std::max(1, view.width / 2);
+    if (view.autoZoom) {  // one zoom for both: from the larger of the two runs' deformations
+        const QuantitySpec shown = parseQuantitySpec(sourceA->info(), view.colorBy);
+        const double d = std::max(scanRun(*sourceA, shown).deformation, scanRun(*sourceB, shown).deformation);
+        view.zoom = autoZoomOf(sourceA->info(), d, view.autoFraction);
+        view.autoZoom = false;
+    }
+
+    ChainFrame fa = runFrame(*sourceA, nameA, time, view, settings);
+    ChainFrame fb = runFrame(*sourceB, nameB, time, view, settings);
+    shareCameraAndRange(fa, fb);
+    const double largest =
+        difference ? colourByDifference(fa, fb, sourceA->info(), parseQuantitySpec(sourceA->info(), view.colorBy)) : 0;
+    fa.legend.lines.insert(fa.legend.lines.begin(), "A: " + printable(nameA, 60));
+    fb.legend.lines.insert(fb.legend.lines.begin(), "B: " + printable(nameB, 60));
+    if (!side) fa.legend.lines.insert(fa.legend.lines.begin() + 1, "B: " + printable(nameB, 60));
+    RenderReport report;
+    const Image image = side ? sideBySide(drawFrame(a, fa, report), drawFrame(a, fb, report)) : drawFrame(a, fa, report);
+    writePng(image, a.output, kPngOutput);
+    printReport(a, report, image);
+    printFrame(a, fa);
+    if (a.verbose && difference) std::cerr << "largest |A - B|: " << largest << "\n";
     return kExitOk;
 }
 
 int runRender(const RenderArgs& a) {
     return reportFailures("render", printable(chainInputName(a.chain)), [&] {
         checkOutputName(a.output, kPngOutput);  // before minutes of rendering
-        return endsWith(a.chain.input, ".json") ? renderSceneFile(a) : renderChain(a);
+        if (endsWith(a.chain.input, ".json")) {
+            if (!a.compare.empty()) throw InputError("--compare: compares two chains, not scene files");
+            return renderSceneFile(a);
+        }
+        return a.compare.empty() ? renderChain(a) : renderComparison(a);
     });
 }
 
@@ -132,6 +221,12 @@ CommandRun addRenderCommand(CLI::App& app) {
     cmd->add_flag("--no-culling", a->noCulling, "Send every strip, in view or not (the same picture; for measuring)");
     cmd->add_flag("-v,--verbose", a->verbose, "Print context, batching, draw calls, zoom and range");
     cmd->add_flag("--no-legend", a->noLegend, "Chains: no legend in the image");
+    cmd->add_option("--compare", a->compare,
+                    "A second run of the same chain (.svr, .csv), at the same simulation time: side by side, "
+                    "or with --color-by diff:Q the difference A - B");
+    cmd->add_option("--compare-layout", a->compareLayout,
+                    "side: two views, one camera, one colour range (the default); single: A alone (for diff:Q)")
+        ->check(CLI::IsMember({"side", "single"}));
     addChainDisplayOptions(cmd, a->chain);
     return [a] { return runRender(*a); };
 }

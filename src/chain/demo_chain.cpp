@@ -11,8 +11,6 @@ namespace stripview {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kYoung = 210e9;            // Pa, plate steel
-constexpr double kYoungMPa = 210e3;         // the same in MPa, the field's unit
 constexpr double kLongPitch = 0.0095;       // m, the second plate type
 constexpr double kPlateClearance = 1e-4;    // m between neighbouring plates across the width
 constexpr double kEdgeBendingRelief = 0.3;  // edge plates bend this much less than middle ones
@@ -257,7 +255,7 @@ double layLinks(const Path& p, const LinkModel& m, double s0, double time, std::
         const double pitch = m.pitch[k];
         // The link's tension is taken at its middle as laid unloaded (a two-force member).
         const double sRest = advance(p, s, pitch);
-        const double strain = tensionAt(p, 0.5 * (s + sRest), tight, slack) / (kYoung * m.netArea[k]);
+        const double strain = tensionAt(p, 0.5 * (s + sRest), tight, slack) / (m.params.youngModulus * m.netArea[k]);
         const double length = pitch * (1 + strain);
         // Pins have a lateral offset w(s): the in-plane distance is what is left of the link.
         const double w0 = lateralAt(p, s, m.params.misalignment).w;
@@ -349,7 +347,8 @@ void validateDemoParams(const DemoParams& p) {
     requireRange("torqueRipple", p.torqueRipple, 0, 0.5);
     requireRange("rippleFrequency", p.rippleFrequency, 0, 1e3);
     const PlateType plate;
-    const double maxTension = kMaxStrain * kYoung * (plate.height - plate.windowHeight) * plate.thickness;
+    requireRange("youngModulus", p.youngModulus, 50e9, 500e9);
+    const double maxTension = kMaxStrain * p.youngModulus * (plate.height - plate.windowHeight) * plate.thickness;
     requireRange("tightTension", p.tightTension, 0, maxTension);
     if (!(p.slackTension > 0 && p.slackTension <= p.tightTension * (1 - p.torqueRipple)))
         fail("slackTension", "must be in (0, tightTension * (1 - torqueRipple)] = (0, " +
@@ -501,7 +500,8 @@ void DemoChain::statesFromPose(const DemoPose& pose, std::vector<StripState>& ou
         const double sb = k + 1 < links ? b.s : b.s + pose.geometry.pathLength;
         // Plate slopes relative to its chord, from the elastic line through its two pins.
         const double chordSlope = (b.position.z - a.position.z) / (sb - a.s);
-        const double strainStress = kYoungMPa * pose.strain[k];
+        const double youngMPa = params_.youngModulus * 1e-6;  // the stress fields' unit
+        const double strainStress = youngMPa * pose.strain[k];
         for (size_t j = 0; j < across; ++j) {
             const size_t i = k * across + j;
             StripState& s = out[i];
@@ -512,13 +512,13 @@ void DemoChain::statesFromPose(const DemoPose& pose, std::vector<StripState>& ou
             s.du0 = (a.lateralSlope - chordSlope) * widthFactor_[i];
             s.du1 = (b.lateralSlope - chordSlope) * widthFactor_[i];
             if (field == 2) {  // tension, N
-                s.f0 = s.f1 = kYoung * netArea_[k] * pose.strain[k];
+                s.f0 = s.f1 = params_.youngModulus * netArea_[k] * pose.strain[k];
                 s.g0 = s.g1 = 0;
                 continue;
             }
             // +z face: sigma = E (strain - (t/2) u''), u'' = (du0 H1'' + du1 H3'') / L; the
             // -z face (field 1) has the bending term's opposite sign.
-            const double c = (field == 1 ? -1 : 1) * kYoungMPa * thickness / (2 * glm::length(s.B - s.A));
+            const double c = (field == 1 ? -1 : 1) * youngMPa * thickness / (2 * glm::length(s.B - s.A));
             s.f0 = strainStress + c * (4 * s.du0 + 2 * s.du1);
             s.f1 = strainStress - c * (2 * s.du0 + 4 * s.du1);
             s.g0 = s.g1 = s.f1 - s.f0;

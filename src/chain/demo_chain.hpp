@@ -85,6 +85,8 @@ struct DemoParams {
     double rippleFrequency = 1.5;  // Hz, >= 0
     double misalignment = 1.5e-3;  // m: the driven groove plane's z offset, |.| <= 5 mm (a CVT's
                                    // movable sheaves sit on opposite sides, so some is inherent)
+    double youngModulus = 210e9;   // Pa, 50e9..500e9: the plates' stiffness (steel); a stiffer
+                                   // plate stretches and bends less under the same loads
     double pinTilt = 1e-3;         // rad: peak pin tilt in the wraps, |.| <= 0.01
     double pinTiltScatter = 3e-4;  // rad: per-pin tilt scatter (uniform +-), 0..0.01
     uint64_t seed = 1;             // of the pitch sequence and the pin scatter

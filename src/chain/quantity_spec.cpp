@@ -13,7 +13,7 @@ std::string knownNames(const ChainInfo& info) {
     size_t n = 0;
     const QuantityInfo* all = kinematicQuantities(n);
     for (size_t i = 0; i < n; ++i) quantities += (i ? ", " : "") + std::string(all[i].name);
-    return "fields: " + fields + "; quantities: " + quantities + "; envelopes: max:Q, min:Q, range:Q";
+    return "fields: " + fields + "; quantities: " + quantities + "; envelopes: max:Q, min:Q, range:Q; two runs: diff:Q";
 }
 
 // "max:", "min:", "range:" in front; removed from `text`.
@@ -44,8 +44,12 @@ const char* envelopeName(Envelope e) {
 QuantitySpec parseQuantitySpec(const ChainInfo& info, const std::string& text) {
     QuantitySpec q;
     std::string rest = text;
+    if (rest.rfind("diff:", 0) == 0) {
+        q.difference = true;
+        rest = rest.substr(5);
+    }
     q.envelope = takeEnvelope(rest);
-    if (rest.empty() && q.envelope == Envelope::None) return q;  // the first field
+    if (rest.empty() && q.envelope == Envelope::None && !q.difference) return q;  // the first field
     const bool field = rest.rfind("field:", 0) == 0;
     const std::string name = field ? rest.substr(6) : rest;
     if (!field && quantityFromName(name, q.quantity)) return q;
@@ -58,7 +62,8 @@ QuantitySpec parseQuantitySpec(const ChainInfo& info, const std::string& text) {
 std::string quantitySpecName(const ChainInfo& info, const QuantitySpec& q) {
     const std::string base = q.quantity == Quantity::Field ? "field:" + info.fields.at(q.field).name
                                                            : std::string(quantityInfo(q.quantity).name);
-    return q.envelope == Envelope::None ? base : std::string(envelopeName(q.envelope)) + ":" + base;
+    const std::string e = q.envelope == Envelope::None ? base : std::string(envelopeName(q.envelope)) + ":" + base;
+    return q.difference ? "diff:" + e : e;
 }
 
 std::string quantityUnit(const ChainInfo& info, const QuantitySpec& q) {
@@ -68,6 +73,7 @@ std::string quantityUnit(const ChainInfo& info, const QuantitySpec& q) {
 std::string quantityTitle(const ChainInfo& info, const QuantitySpec& q) {
     std::string t = q.quantity == Quantity::Field ? info.fields.at(q.field).name : quantityInfo(q.quantity).name;
     if (q.envelope != Envelope::None) t = std::string(envelopeName(q.envelope)) + " " + t;
+    if (q.difference) t += ", A - B";
     const std::string unit = quantityUnit(info, q);
     return unit.empty() ? t : t + " [" + unit + "]";
 }

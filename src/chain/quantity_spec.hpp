@@ -4,6 +4,7 @@
 //   stress | field:stress   a stored field (a bare name works when it is no quantity's name)
 //   strain | twist | twist_rate | curvature | slope    what the strip state says (core/quantity.hpp)
 //   max:Q | min:Q | range:Q  the envelope of Q over the run, per plate (Q one of the above)
+//   diff:Q                   Q of run A minus Q of run B (comparing two runs, viewer/compare.hpp)
 //
 // How to use:
 //   QuantitySpec q = parseQuantitySpec(info, "max:curvature");   // throws InputError
@@ -27,8 +28,9 @@ struct QuantitySpec {
     Quantity quantity = Quantity::Field;
     size_t field = 0;  // the field read with the states (the shown one for Field, else 0)
     Envelope envelope = Envelope::None;
+    bool difference = false;  // diff:Q
     bool operator==(const QuantitySpec& o) const {
-        return quantity == o.quantity && field == o.field && envelope == o.envelope;
+        return quantity == o.quantity && field == o.field && envelope == o.envelope && difference == o.difference;
     }
 };
 

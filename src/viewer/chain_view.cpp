@@ -93,6 +93,8 @@ QuantitySpec colorQuantity(const ChainInfo& info, const ChainView& view) {
     } catch (const InputError& e) {
         throw InputError(std::string("color-by: ") + e.what());
     }
+    if (q.difference)
+        throw InputError("color-by: " + printable(view.colorBy, 40) + ": a difference needs a second run (--compare B)");
     if (q.envelope != Envelope::None)
         throw InputError("color-by: " + printable(view.colorBy, 40) + ": colouring by an envelope is not built yet");
     return q;

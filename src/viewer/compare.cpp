@@ -1,0 +1,99 @@
+#include "viewer/compare.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "io/json_input.hpp"
+#include "io/text.hpp"
+#include "viewer/settings.hpp"
+#include "viewer/draw_scene.hpp"
+
+namespace stripview {
+
+namespace {
+
+std::string difference(const ChainInfo& a, const ChainInfo& b, const std::string& nameA, const std::string& nameB) {
+    if (a.plateCount() != b.plateCount())
+        return "plates: " + std::to_string(a.plateCount()) + " in " + nameA + ", " + std::to_string(b.plateCount()) +
+               " in " + nameB;
+    for (size_t i = 0; i < a.plateCount(); ++i) {
+        const PlateType& ta = a.types.at(a.plateType[i]);
+        const PlateType& tb = b.types.at(b.plateType[i]);
+        if (ta.pitch != tb.pitch)
+            return "plate " + std::to_string(i) + ": pitch " + exactNumber(ta.pitch * 1e3) + " mm in " + nameA + ", " +
+                   exactNumber(tb.pitch * 1e3) + " mm in " + nameB;
+    }
+    return "";
+}
+
+void addRange(FieldRange& r, const FieldRange& o) {
+    if (o.empty()) return;
+    r.add(o.min);
+    r.add(o.max);
+}
+
+}  // namespace
+
+void checkComparable(const ChainInfo& a, const ChainInfo& b, const std::string& nameA, const std::string& nameB) {
+    const std::string d = difference(a, b, printable(nameA, 80), printable(nameB, 80));
+    if (!d.empty())
+        throw InputError(printable(nameA, 80) + " and " + printable(nameB, 80) + " are not the same chain: " + d);
+}
+
+void checkTimeInRun(const ChainInfo& b, double time, const std::string& nameB) {
+    const double t0 = b.frameTimes.front(), t1 = b.frameTimes.back();
+    if (time < t0 || time > t1)
+        throw InputError("compare: t = " + exactNumber(time) + " s is outside " + printable(nameB, 80) + "'s run (" +
+                         exactNumber(t0) + " .. " + exactNumber(t1) + " s)");
+}
+
+void shareCameraAndRange(ChainFrame& a, ChainFrame& b) {
+    CameraSpec& c = a.scene.camera;
+    if (c.fit) {
+        Bounds both = sceneBounds(a.scene);
+        both.add(sceneBounds(b.scene));
+        c.camera = fitCamera(both, c.direction, c.up, c.camera.fovY, double(a.scene.width) / a.scene.height);
+        c.fit = false;
+    }
+    b.scene.camera = c;
+    FieldRange r = a.fieldRange;
+    addRange(r, b.fieldRange);
+    for (ChainFrame* f : {&a, &b}) {
+        f->fieldRange = r;
+        f->scene.field.min = r.min;
+        f->scene.field.max = r.max;
+        f->legend.min = r.min;
+        f->legend.max = r.max;
+    }
+}
+
+double colourByDifference(ChainFrame& a, const ChainFrame& b, const ChainInfo& info, const QuantitySpec& q) {
+    std::vector<StripState>& sa = a.scene.strips.states;
+    const std::vector<StripState>& sb = b.scene.strips.states;
+    double largest = 0;
+    for (size_t i = 0; i < sa.size() && i < sb.size(); ++i) {
+        StripState& s = sa[i];
+        s.f0 -= sb[i].f0, s.g0 -= sb[i].g0, s.f1 -= sb[i].f1, s.g1 -= sb[i].g1;
+        const bool drawn = a.scene.strips.visible.empty() || a.scene.strips.visible[i];
+        if (!drawn || (!b.scene.strips.visible.empty() && !b.scene.strips.visible[i])) {
+            if (!a.scene.strips.visible.empty()) a.scene.strips.visible[i] = 0;  // no B to subtract
+            continue;
+        }
+        double lo, hi;
+        hermiteRange({s.f0, s.g0, s.f1, s.g1}, lo, hi);
+        largest = std::max({largest, std::abs(lo), std::abs(hi)});
+    }
+    // Zero everywhere stays zero in the middle of the map.
+    const double half = largest > 0 ? largest : 1;
+    a.fieldRange = {-half, half};
+    a.scene.field = {ColorMap::CoolWarm, -half, half};
+    QuantitySpec d = q;
+    d.difference = true;
+    a.legend.title = quantityTitle(info, d);
+    a.legend.map = ColorMap::CoolWarm;
+    a.legend.min = -half;
+    a.legend.max = half;
+    return largest;
+}
+
+}  // namespace stripview

@@ -1,0 +1,37 @@
+// Two runs of the same chain compared (`render A --compare B`; the viewers build on it): the
+// runs are matched by simulation time, not by frame index, each interpolated at the common
+// time; one camera and one colour range for both; or A's plates coloured by A - B.
+//
+// How to use:
+//   checkComparable(a.info(), b.info(), "a.svr", "b.svr");   // InputError naming what differs
+//   ChainFrame fa = chainFrame(a, ...), fb = chainFrame(b, ...);   // the same view and time
+//   shareCameraAndRange(fa, fb);                 // side by side: one camera, one colour scale
+//   colourByDifference(fa, fb, info, q);         // or: A's plates coloured by A - B
+#pragma once
+
+#include <string>
+
+#include "chain/chain.hpp"
+#include "chain/quantity_spec.hpp"
+#include "viewer/chain_view.hpp"
+
+namespace stripview {
+
+// Throws InputError("a.svr and b.svr are not the same chain: plates: 1000 in a.svr, 800 in
+// b.svr") when the plate counts or a plate's type (pitch) differ.
+void checkComparable(const ChainInfo& a, const ChainInfo& b, const std::string& nameA, const std::string& nameB);
+// Throws InputError when `time` is outside B's run (A's is the caller's to check).
+void checkTimeInRun(const ChainInfo& b, double time, const std::string& nameB);
+
+// Both frames drawn with A's camera (fitted to both chains when A's is a fit) and the union of
+// their colour ranges, so that the same colour is the same value on both sides. The scenes'
+// sizes are set first (each its viewport's).
+void shareCameraAndRange(ChainFrame& a, ChainFrame& b);
+
+// A's plates coloured by their quantity minus B's (both frames built with the quantity shown,
+// chain/quantity_spec.hpp showQuantity): the Hermite forms subtract exactly, so the
+// difference is exact at every vertex. A diverging map (cool to warm) centred at zero over
+// the largest |A - B| of the frame, which it returns; the legend says "A - B".
+double colourByDifference(ChainFrame& a, const ChainFrame& b, const ChainInfo& info, const QuantitySpec& q);
+
+}  // namespace stripview
