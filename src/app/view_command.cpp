@@ -1,6 +1,6 @@
 // `stripview view [FILE]`: the interactive native viewer (the demo chain with no FILE), a thin
-// front end over the viewer core (src/viewer/viewer.hpp) that the web page drives too: a
-// table of keys, the mouse, and the window loop.
+// front end over the viewer core (src/viewer/viewer.hpp) that the web page drives too: its
+// keys (the viewer's in src/viewer/keys.hpp, the window's own below), the mouse, the loop.
 //   space play/pause   left/right the next/previous stored frame   home/end first/last
 //   l loop   + / - zoom x2 / /2   e exact/simplified   r rigid ends   o undeformed overlay
 //   n exact/rotated normals   c field colours   m colour map   d level of detail auto/off
@@ -31,6 +31,7 @@
 #include "platform/surface.hpp"
 #include "render/legend.hpp"
 #include "render/render_target.hpp"
+#include "viewer/keys.hpp"
 #include "viewer/viewer.hpp"
 
 namespace stripview::app {
@@ -46,92 +47,16 @@ struct ViewArgs {
 
 // --- keys --------------------------------------------------------------------------------
 
-struct KeyAction {
-    int key;
-    std::string (*act)(Viewer& v);  // the line --verbose prints
-};
-
-// cut -> off -> translucent -> opaque -> cut (PulleyDisplay's order, wrapping).
-std::string cyclePulleys(Viewer& v) {
-    static const char* const names[] = {"off", "translucent", "opaque", "cut"};
-    const char* next = names[(int(v.settings().view.pulleys) + 1) % 4];
-    v.set("pulleys", next);
-    return std::string("pulleys ") + next;
-}
-
-std::string toggle(Viewer& v, const char* key, bool on, const char* ifOn, const char* ifOff) {
-    v.set(key, on ? "0" : "1");
-    return on ? ifOff : ifOn;
-}
-
-std::string zoomBy(Viewer& v, double factor) {
-    const double z = std::clamp(v.status().zoom * factor, 0.0, 1e6);  // from the factor drawn (auto too)
-    v.set("zoom", exactNumber(z));
-    return "zoom " + formatTick(z);
-}
-
-std::string preset(Viewer& v, const char* view) {
-    v.set("view", view);
-    return std::string("view ") + view;
-}
-
-// Off -> the picked plate's chord frame -> its midpoint only -> off.
-std::string cycleTrack(Viewer& v) {
-    const ViewSettings& s = v.settings();
-    if (s.track >= 0 && !s.trackPosition) {
-        v.set("follow", "position");
-        return "tracking plate " + std::to_string(s.track) + ", midpoint only";
+// The platform's key code as the viewer's key name (viewer/keys.hpp), "" for none of them.
+std::string keyName(int key) {
+    switch (key) {
+        case platform::KeyLeft: return "ArrowLeft";
+        case platform::KeyRight: return "ArrowRight";
+        case platform::KeyHome: return "Home";
+        case platform::KeyEnd: return "End";
+        default: return key > 0 && key < 128 ? std::string(1, char(key)) : "";
     }
-    if (s.track >= 0) {
-        v.setState("track=-1&follow=frame");
-        return "tracking off";
-    }
-    if (s.picked < 0) return "tracking: pick a plate first";
-    v.setState("track=" + std::to_string(s.picked) + "&follow=frame");
-    return "tracking plate " + std::to_string(v.settings().track);
 }
-
-const KeyAction kKeys[] = {
-    {' ', [](Viewer& v) { v.command(Command::Toggle); return std::string(v.status().playing ? "play" : "pause"); }},
-    {platform::KeyRight, [](Viewer& v) { v.command(Command::Next); return std::string("next frame"); }},
-    {platform::KeyLeft, [](Viewer& v) { v.command(Command::Previous); return std::string("previous frame"); }},
-    {platform::KeyHome, [](Viewer& v) { v.command(Command::First); return std::string("first frame"); }},
-    {platform::KeyEnd, [](Viewer& v) { v.command(Command::Last); return std::string("last frame"); }},
-    {'l', [](Viewer& v) { return toggle(v, "loop", v.settings().loop, "loop on", "loop off"); }},
-    {'+', [](Viewer& v) { return zoomBy(v, 2); }},
-    {'=', [](Viewer& v) { return zoomBy(v, 2); }},
-    {'-', [](Viewer& v) { return zoomBy(v, 0.5); }},
-    {'e', [](Viewer& v) {
-         const bool exact = v.settings().view.kinematics.mode == KinematicsMode::Exact;
-         v.set("mode", exact ? "simplified" : "exact");
-         return std::string(exact ? "simplified" : "exact");
-     }},
-    {'r', [](Viewer& v) { return toggle(v, "rigid", v.settings().view.kinematics.rigidEnds, "rigid ends", "no rigid ends"); }},
-    {'o', [](Viewer& v) { return toggle(v, "overlay", v.settings().view.undeformedOverlay, "overlay", "no overlay"); }},
-    {'n', [](Viewer& v) {
-         const bool exact = v.settings().view.kinematics.normal == NormalMode::Exact;
-         v.set("normal", exact ? "rotated" : "exact");
-         return std::string(exact ? "rotated normals" : "exact normals");
-     }},
-    {'c', [](Viewer& v) { return toggle(v, "field", v.settings().view.fieldColors, "field colours", "no field colours"); }},
-    {'m', [](Viewer& v) {
-         v.set("map", v.settings().view.map == ColorMap::Viridis ? "coolwarm" : "viridis");
-         return std::string(colorMapName(v.settings().view.map));
-     }},
-    {'d', [](Viewer& v) {
-         const bool lod = v.settings().view.levelOfDetail;
-         v.set("lod", lod ? "off" : "auto");
-         return std::string(lod ? "level of detail off" : "level of detail auto");
-     }},
-    {'i', [](Viewer& v) { return toggle(v, "pins", v.settings().view.pins, "pins", "no pins"); }},
-    {'p', [](Viewer& v) { return cyclePulleys(v); }},
-    {'f', [](Viewer& v) { v.command(Command::Fit); return std::string("fit"); }},
-    {'t', [](Viewer& v) { return cycleTrack(v); }},
-    {'1', [](Viewer& v) { return preset(v, "iso"); }},
-    {'2', [](Viewer& v) { return preset(v, "top"); }},
-    {'3', [](Viewer& v) { return preset(v, "front"); }},
-    {'4', [](Viewer& v) { return preset(v, "side"); }},
-};
 
 // --- the loop ----------------------------------------------------------------------------
 
@@ -208,8 +133,7 @@ void onKey(Session& s, int key) {
         writeFileAtomically(path, text.data(), text.size());
         std::cout << "wrote " << path << ": " << state << std::endl;
     } else {
-        for (const KeyAction& k : kKeys)
-            if (k.key == key) say(s, k.act(s.viewer));
+        if (const std::optional<std::string> said = pressKey(s.viewer, keyName(key))) say(s, *said);
     }
 }
 
