@@ -26,8 +26,10 @@ PACKAGES=(
   libwayland-dev wayland-protocols libwayland-bin weston   # the viewer on Wayland; its test
   clang libfuzzer-14-dev                                   # scripts/fuzz.sh (libFuzzer)
   emscripten chromium                                      # the web viewer and its browser tests
+  firefox-esr                                              # the browser tests' second engine (under xvfb)
 )
-# npm installs the browser tests' driver (playwright-core); a Node from elsewhere brings its own.
+# npm installs the browser tests' drivers (playwright-core for chromium, puppeteer-core for
+# firefox-esr over WebDriver BiDi); a Node from elsewhere brings its own.
 command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
 else
 # The header-only libraries are the host's (Architecture all, or only headers used: stb);

@@ -1,41 +1,33 @@
-// Shared by the browser tests: Debian's chromium through playwright-core (never a downloaded
-// browser), the viewer served from 127.0.0.1, PNG decoding and image comparison.
-import { mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+// Shared by the browser tests: the browser (STRIPVIEW_BROWSER=chromium, the default, or
+// firefox: engines.mjs, never a downloaded browser), the WebGL version asked
+// (STRIPVIEW_WEBGL=2: every page opens with ?webgl=2), the viewer served from 127.0.0.1, PNG
+// decoding and image comparison.
 import { join, resolve } from 'node:path';
 
-import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 
 import { serve } from '../../web/serve.mjs';
+import { launch } from './engines.mjs';
 
 export const repo = resolve(import.meta.dirname ?? new URL('.', import.meta.url).pathname, '../..');
 export const siteDir = process.env.STRIPVIEW_WEB_DIR || join(repo, 'build-web/site');
 export const nativeBin = process.env.STRIPVIEW_BIN || join(repo, 'build/stripview');
 export const outDir = process.env.STRIPVIEW_WEB_OUT || join(repo, 'build-web/test-output');
+export const engine = process.env.STRIPVIEW_BROWSER || 'chromium';
+export const webgl = process.env.STRIPVIEW_WEBGL === '2' ? 2 : 1;
 
-// The flags that work for WebGL in headless Chromium here (SwiftShader through ANGLE).
-const kFlags = ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
-  '--disable-dev-shm-usage'];
-
-// One browser with a fresh profile; close() removes it.
-export async function startBrowser() {
-  const profile = mkdtempSync(join(tmpdir(), 'stripview-chromium-'));
-  const context = await chromium.launchPersistentContext(profile, {
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    headless: true,
-    args: kFlags,
-    viewport: { width: 1200, height: 800 },
-  });
+// One browser with a fresh profile, and the site's server; close() ends both. options: as
+// engines.mjs launch() (viewport, hasTouch, chromiumArgs, firefoxPrefs, ...), and engine.
+export async function startBrowser(options = {}) {
+  const browser = await launch(options.engine || engine, options);
   const { server, url } = await serve(siteDir, 0);
   return {
-    context,
+    context: browser,
+    engine: browser.engine,
     url,
     async close() {
-      await context.close();
+      await browser.close();
       server.close();
-      rmSync(profile, { recursive: true, force: true });
     },
   };
 }
@@ -49,6 +41,7 @@ export async function openViewer(browser, { query = '', hash = '', file = '' } =
   page.on('console', (m) => { if (m.type() === 'error') page.problems.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => page.problems.push(`page error: ${e.message}`));
   page.on('requestfailed', (r) => page.problems.push(`request failed: ${r.url()}`));
+  if (webgl === 2 && !/(^|&)webgl=/.test(query)) query = query ? `${query}&webgl=2` : 'webgl=2';
   await page.goto(`${browser.url}${query ? '?' + query : ''}${hash ? '#' + hash : ''}`);
   await page.evaluate(() => window.stripview.ready);
   await waitFor(page, (i) => i.stats.frames > 0 && i.scan.done && !i.waiting);

@@ -1,6 +1,7 @@
 // Browser tests of the web viewer (build-web/site) in Debian's headless chromium, where the
 // shaders meet a strict GLSL ES 1.00 compiler (ANGLE): a compile error shows as a console
-// error and fails the first test. Run by scripts/test-web.sh (node --test).
+// error and fails the first test. Run by scripts/test-web.sh (node --test) in chromium with
+// WebGL 1 and 2 and in firefox-esr (STRIPVIEW_BROWSER, STRIPVIEW_WEBGL: support.mjs).
 //
 // Needs: the emscripten build in build-web/site, and the native stripview (STRIPVIEW_BIN,
 // default build/stripview) for the reference render and the test files.
@@ -12,7 +13,7 @@ import { after, before, test } from 'node:test';
 
 import {
   compare, decodePng, encodePng, foregroundPixels, info, nativeBin, openViewer, outDir, screenshot,
-  startBrowser, waitFor,
+  startBrowser, waitFor, webgl,
 } from './support.mjs';
 
 // SwiftShader draws the 1000-plate demo (1.8 M vertices) in seconds on a small CI machine,
@@ -27,6 +28,9 @@ const save = (name, png) => writeFileSync(join(outDir, name), encodePng(png));
 const state = (page) => page.evaluate(() => window.stripview.state());
 const set = (page, k, v) => page.evaluate(([key, value]) => window.stripview.set(key, value), [k, v]);
 const command = (page, c) => page.evaluate((name) => window.stripview.command(name), c);
+// The native context whose screenshots antialias as this page's do: ES 2 (supersampling) for
+// WebGL 1, Mesa's default ES 3 (MSAA) for WebGL 2.
+const sameContext = webgl === 2 ? {} : { MESA_GLES_VERSION_OVERRIDE: '2.0' };
 const native = (args, env = {}) => execFileSync(nativeBin, args, { env: { ...process.env, ...env }, stdio: 'pipe' });
 
 // Waits until the viewer has drawn `n` more frames than in `i` and nothing is pending.
@@ -67,7 +71,7 @@ test('opens on the demo chain with no console errors and draws it', async () => 
   assert.equal(i.width, W);
   assert.equal(i.height, H);
   assert.ok(i.stats.drawCalls > 0 && i.stats.strips >= 1000, JSON.stringify(i.stats));
-  assert.match(i.context, /WebGL 1\.0/);
+  assert.match(i.context, webgl === 2 ? /WebGL 2\.0/ : /WebGL 1\.0/);
   assert.equal(i.instanced, true, 'ANGLE_instanced_arrays is enabled and used');
   // What the page shows: the canvas as composited, not blank.
   const shown = await canvasPixels(page);
@@ -88,10 +92,11 @@ test('matches the native render of the same view', async () => {
   await set(page, 'view', 'iso');  // fit at this time, as `stripview render` does
   await redrawn(page, i);
   const web = await screenshot(page, W, H, { legend: false });
-  // The ES 2 context: supersampled antialiasing, as WebGL 1 has it (no MSAA renderbuffers).
+  // The same antialiasing: an ES 2 context supersamples, as WebGL 1 does (no MSAA
+  // renderbuffers); WebGL 2, like Mesa's default ES 3 context, has MSAA.
   const file = join(outDir, 'native.png');
   native(['render', small, '-o', file, '--width', String(W), '--height', String(H), '--no-legend', '--zoom', '100',
-          '--time', '0.07', '--view', 'iso'], { MESA_GLES_VERSION_OVERRIDE: '2.0' });
+          '--time', '0.07', '--view', 'iso'], sameContext);
   const ref = decodePng(readFileSync(file));
   const d = compare(ref, web, 24);
   save('web.png', web);
@@ -265,11 +270,11 @@ test('a forced small uniform batch (128 vectors) and no instancing still draw ev
 test('a lost WebGL context is restored with every GL object rebuilt', async () => {
   const page = await openViewer(browser, { query: kCanvas });
   const before = await screenshot(page, W, H, { legend: false });
-  await page.evaluate(() => {
-    const gl = document.getElementById('canvas').getContext('webgl');
+  await page.evaluate((kind) => {
+    const gl = document.getElementById('canvas').getContext(kind);
     window.loseContext = gl.getExtension('WEBGL_lose_context');
     window.loseContext.loseContext();
-  });
+  }, webgl === 2 ? 'webgl2' : 'webgl');
   await waitFor(page, (i) => i.lost);
   assert.match(await page.locator('#status').textContent(), /context lost/);
   const i = await info(page);
@@ -328,7 +333,7 @@ test('a view state from the URL gives the same picture in stripview render --sta
   await page.close();
   const file = join(outDir, 'native-state.png');
   native(['render', small, '--state', hash, '-o', file, '--width', String(W), '--height', String(H), '--no-legend'],
-         { MESA_GLES_VERSION_OVERRIDE: '2.0' });
+         sameContext);
   const ref = decodePng(readFileSync(file));
   const d = compare(ref, web, 24);
   save('web-state.png', web);
