@@ -131,10 +131,17 @@ Surface Surface::create(const SurfaceOptions& options) {
         a.majorVersion = 1;
         handle = emscripten_webgl_create_context(canvas, &a);
     }
-    if (handle <= 0) {
-        throw PlatformError("emscripten_webgl_create_context(" + impl->canvas + ", WebGL " +
-                            (options.preferWebGl2 ? "2 or 1" : "1") + "): " +
-                            resultName(static_cast<EMSCRIPTEN_RESULT>(handle)));
+    // 0 is getContext() returning null (WebGL off, blocked for the driver, or none at all);
+    // a negative handle is an EMSCRIPTEN_RESULT (an unknown canvas, ...).
+    const std::string asked = impl->canvas + ", WebGL " + (options.preferWebGl2 ? "2 or 1" : "1");
+    if (handle == 0) {
+        throw NoGraphicsError("emscripten_webgl_create_context(" + asked +
+                              "): the browser gave no WebGL context (WebGL turned off, blocked for "
+                              "this graphics driver, or not supported)");
+    }
+    if (handle < 0) {
+        throw PlatformError("emscripten_webgl_create_context(" + asked +
+                            "): " + resultName(static_cast<EMSCRIPTEN_RESULT>(handle)));
     }
     impl->handle = handle;  // from here on ~Impl cleans up
     check(emscripten_webgl_make_context_current(handle), "emscripten_webgl_make_context_current");

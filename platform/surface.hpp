@@ -55,6 +55,12 @@ struct PlatformError : std::runtime_error {
     using runtime_error::runtime_error;
 };
 
+// The system refused the graphics context itself (a browser with WebGL turned off or blocked
+// for its driver): nothing the caller asked for was wrong, and a front end says what to try.
+struct NoGraphicsError : PlatformError {
+    using PlatformError::PlatformError;
+};
+
 enum class Backend { Headless, X11, Wayland, Drm, Emscripten };
 
 // "headless", "x11", "wayland", "drm", "emscripten" (inline: both builds' Surface share it).
