@@ -3,7 +3,13 @@
 # stripview makes the reference renders and test files; STRIPVIEW_BIN overrides its path):
 #   1. the Emscripten build in build-web/ (the viewer in build-web/site, the CPU tests as wasm),
 #   2. the CPU test suite as WebAssembly under Node,
-#   3. the viewer in Debian's headless chromium, driven by playwright-core (tests/web).
+#   3. the viewer in Debian's headless chromium (playwright-core) with WebGL 1: every browser
+#      test, phone and tablet screens with touch, WebGL turned off, keys and labels, loading;
+#   4. the same in chromium with WebGL 2 (?webgl=2), the tests whose outcome depends on the
+#      GL (drawing, the native comparisons, batching, a lost context, picking, screenshots);
+#   5. the viewer in Debian's firefox-esr (puppeteer-core over WebDriver BiDi), windowed under
+#      xvfb-run (headless Firefox has no WebGL): every test that needs no Chromium-only API,
+#      and the WebGL 2 subset. tests/web/engines.mjs gives both engines one driver interface.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${JOBS:-$(nproc)}
@@ -17,6 +23,23 @@ cmake --build build-web -j"$JOBS"
 echo "== web: the CPU tests as WebAssembly under Node"
 ctest --test-dir build-web --output-on-failure -L wasm
 
-echo "== web: the viewer in headless chromium"
 npm ci --prefix tests/web --no-audit --no-fund --loglevel=error
-STRIPVIEW_BIN=${STRIPVIEW_BIN:-build/stripview} timeout 1800 node --test tests/web/viewer.test.mjs tests/web/video.test.mjs
+export STRIPVIEW_BIN=${STRIPVIEW_BIN:-build/stripview}
+T=tests/web
+kWebGl2="demo chain|native render|file input|uniform batch|lost WebGL|picks it|render --state|screenshots"
+timed() {  # timed NAME command...: runs the command, then says how long it took
+  local name=$1 t0=$SECONDS
+  shift
+  "$@"
+  echo "== web: $name took $((SECONDS - t0)) s"
+}
+echo "== web: chromium (headless), WebGL 1"
+timed chromium timeout 1800 node --test $T/viewer.test.mjs $T/video.test.mjs $T/no-webgl.test.mjs $T/keys.test.mjs \
+  $T/screens.test.mjs $T/loading.test.mjs
+echo "== web: chromium (headless), WebGL 2"
+timed chromium-webgl2 env STRIPVIEW_WEBGL=2 timeout 900 node --test --test-name-pattern="$kWebGl2" $T/viewer.test.mjs
+echo "== web: firefox-esr (windowed, xvfb-run), WebGL 1 and 2"
+timed firefox env STRIPVIEW_BROWSER=firefox timeout 1200 xvfb-run -a -s "-screen 0 1280x1024x24" \
+  node --test $T/viewer.test.mjs $T/no-webgl.test.mjs $T/keys.test.mjs
+timed firefox-webgl2 env STRIPVIEW_BROWSER=firefox STRIPVIEW_WEBGL=2 timeout 900 xvfb-run -a -s "-screen 0 1280x1024x24" \
+  node --test --test-name-pattern="$kWebGl2" $T/viewer.test.mjs

@@ -10,7 +10,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$JOBS"
 ctest --test-dir build --output-on-failure -j"$JOBS"
 bash scripts/test-embed.sh  # cmake --install, then examples/embed through find_package(stripview)
-bash scripts/test-web.sh  # the web viewer: Emscripten build, CPU tests as wasm, headless chromium
+bash scripts/test-web.sh  # the web viewer: Emscripten build, CPU tests as wasm, chromium and firefox-esr
 
 echo "== CPU and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSTRIPVIEW_SANITIZE=ON -DSTRIPVIEW_BENCHMARKS=OFF

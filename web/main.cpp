@@ -23,6 +23,7 @@
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
 #include "platform/surface.hpp"
+#include "viewer/keys.hpp"
 #include "viewer/recording.hpp"
 #include "viewer/viewer.hpp"
 
@@ -279,8 +280,9 @@ extern "C" {
 // Creates the context on `canvas` (a CSS selector) and the viewer on the demo chain, and
 // starts drawing. options: "batch=N" (cap GL_MAX_VERTEX_UNIFORM_VECTORS, 128 = the GLES2
 // minimum), "instancing=0", "webgl=2" (try WebGL 2 first), "canvas=WxH" (a fixed drawing
-// buffer), "links=N", "across=N" (the demo chain's size, as `stripview demo`). Returns 0, or 1
-// with sv_message() saying why.
+// buffer), "links=N", "across=N" (the demo chain's size, as `stripview demo`). Returns 0; 2 when
+// the browser gives no WebGL context (the page says what to try); 1 for any other failure;
+// sv_message() says why.
 EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
     if (app && app->viewer) return fail("sv_start: already started");
     if (!app) app = new App;
@@ -323,7 +325,8 @@ EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
         app->viewer.reset();
         app->context.reset();
         reportError(e.what());
-        return fail(e.what());
+        fail(e.what());
+        return dynamic_cast<const stripview::platform::NoGraphicsError*>(&e) ? 2 : 1;
     }
     const char* c = app->canvas.c_str();
     emscripten_set_mousedown_callback(c, nullptr, EM_TRUE, onMouseDown);
@@ -360,6 +363,18 @@ EMSCRIPTEN_KEEPALIVE int sv_command(const char* name) {
         return 0;
     } catch (const std::exception& e) {
         return fail(e.what());
+    }
+}
+
+// A key pressed on the canvas (KeyboardEvent.key): the native viewer's keys (viewer/keys.hpp).
+// 1 when it was one of them (the page then stops its default action), 0 when not, 2 when it
+// failed (sv_message()).
+EMSCRIPTEN_KEEPALIVE int sv_key(const char* key) {
+    try {
+        return stripview::pressKey(*app->viewer, key) ? 1 : 0;
+    } catch (const std::exception& e) {
+        fail(e.what());
+        return 2;
     }
 }
 

@@ -83,8 +83,19 @@
   const state = () => M.ccall('sv_state', 'string', [], []);
   const info = () => JSON.parse(M.ccall('sv_info', 'string', [], []));
 
+  let opening = '';  // the progress line while a file opens
   async function openFile(file) {
     message(`Opening ${file.name} …`);
+    opening = `Opening ${file.name} (${(file.size / 1e6).toFixed(1)} MB)…`;
+    loading(opening);
+    try {
+      return await openFileNow(file);
+    } finally {
+      opening = '';
+      sync();
+    }
+  }
+  async function openFileNow(file) {
     const kind = M.ccall('sv_file_kind', 'string', ['string'], [file.name]);
     try {
       if (kind === 'csv') {
@@ -335,6 +346,13 @@
     if (i.restores) status += ` · context restored ${i.restores}×`;
     $('status').textContent = status;
     if (i.error) message(i.error, true);
+    // Progress over the view: a file's bytes on their way, then the global range scan (the
+    // first frame is drawn before it ends: the legend says how far it got).
+    if (opening) loading(opening);
+    else if (i.waiting) loading(`Reading ${i.source}…`);
+    else if (!i.scan.done && i.legend && i.legend.range === 'global') {
+      loading(`Finding the field range: frame ${i.scan.frames} of ${i.frames}`, i.scan.frames, i.frames);
+    } else loading('');
 
     const hash = state();
     if (hash !== lastHash && !hashTimer) {  // at most 4 URL updates a second
@@ -344,6 +362,68 @@
         history.replaceState(null, '', '#' + lastHash);
       }, 250);
     }
+  }
+
+  // ---- the controls' drawer (narrow and touch screens, viewer.css) and what the view shows
+  // while it loads or when it cannot ---------------------------------------------------------
+  function openPanel(open) {
+    document.body.classList.toggle('panel-open', open);
+    $('panel-toggle').setAttribute('aria-expanded', String(open));
+    if (open) $('panel').querySelector('button, input, select').focus();
+  }
+
+  // A progress line over the view: text, and done of total (an indefinite bar when total is 0).
+  function loading(text, done = 0, total = 0) {
+    const box = $('loading'), bar = $('loading-bar');
+    box.hidden = !text;
+    if (!text) return;
+    $('loading-text').textContent = text;
+    if (total > 0) {
+      bar.max = total;
+      bar.value = Math.min(done, total);
+    } else {
+      bar.removeAttribute('value');
+    }
+  }
+
+  // The view replaced by one sentence (and the detail in the status line) when it cannot run.
+  function unavailable(sentence, detail) {
+    const p = document.createElement('p');
+    p.id = 'unavailable';
+    p.setAttribute('role', 'alert');
+    p.textContent = sentence;
+    $('view').replaceChildren(p);
+    $('panel').hidden = true;
+    $('panel-toggle').hidden = true;
+    $('status').textContent = detail;
+  }
+  const kNoWebGl = 'The 3D view needs WebGL, which this browser has turned off or cannot start here: ' +
+    'turn on hardware acceleration (graphics acceleration) in the browser\'s settings, ' +
+    'or open this page in another browser such as a current Firefox or Chrome.';
+
+  // stripview.wasm fetched with its progress shown, compiled while it streams in (Emscripten's
+  // instantiateWasm hook); a failure rejects `failed`.
+  function wasmLoader(failed) {
+    return (imports, receive) => {
+      (async () => {
+        const response = await fetch('stripview.wasm');
+        if (!response.ok) throw new Error(`stripview.wasm: HTTP ${response.status}`);
+        const total = Number(response.headers.get('content-length')) || 0;
+        let got = 0;
+        const counted = response.body.pipeThrough(new TransformStream({
+          transform(chunk, out) {
+            got += chunk.length;
+            loading(`Loading the viewer: ${(got / 1e6).toFixed(1)} of ${(total / 1e6).toFixed(1)} MB`, got, total);
+            out.enqueue(chunk);
+          },
+        }));
+        const { instance, module } = await WebAssembly.instantiateStreaming(
+          new Response(counted, { headers: { 'content-type': 'application/wasm' } }), imports);
+        loading('Starting WebGL…');
+        receive(instance, module);
+      })().catch(failed);
+      return {};
+    };
   }
 
   // ---- controls -> C++ ---------------------------------------------------------------------
@@ -395,11 +475,23 @@
       if (e.dataTransfer.files[0]) openFile(e.dataTransfer.files[0]);
     });
     $('canvas').addEventListener('contextmenu', (e) => e.preventDefault());  // right drag pans
+    // The native viewer's keys (src/viewer/keys.hpp, through sv_key) on the canvas, or on the
+    // page when nothing has focus; a focused control keeps its own keys (space on a button,
+    // arrows on a slider). s and v are the page's Save PNG and Record video; Escape closes
+    // the controls' drawer.
     document.addEventListener('keydown', (e) => {
-      if (e.target.closest('input, select, textarea') || e.altKey || e.ctrlKey || e.metaKey) return;
-      const keys = { ' ': 'toggle', ArrowLeft: 'prev', ArrowRight: 'next', Home: 'first', End: 'last' };
-      if (keys[e.key]) { e.preventDefault(); command(keys[e.key]); }
+      if (e.altKey || e.ctrlKey || e.metaKey) return;
+      if (e.key === 'Escape' && document.body.classList.contains('panel-open')) { openPanel(false); return; }
+      if (e.target !== $('canvas') && e.target !== document.body) return;
+      const page = { s: 'shot', v: 'record' };
+      if (page[e.key]) { e.preventDefault(); $(page[e.key]).click(); return; }
+      const rc = M.ccall('sv_key', 'number', ['string'], [e.key]);
+      if (rc === 0) return;
+      e.preventDefault();
+      if (rc === 2) message(M.ccall('sv_message', 'string', [], []), true);
+      sync();
     });
+    $('panel-toggle').addEventListener('click', () => openPanel(!document.body.classList.contains('panel-open')));
     window.addEventListener('hashchange', () => {
       if (location.hash.slice(1) === lastHash) return;
       applyHash();
@@ -421,15 +513,35 @@
       c.style.width = `${w}px`;
       c.style.height = `${h}px`;
     }
-    M = await createStripview({ svFiles, svChanged: () => sync() });
+    loading('Loading the viewer…');
+    try {
+      let failed;
+      const failure = new Promise((_, reject) => { failed = reject; });
+      M = await Promise.race([createStripview({ svFiles, svChanged: () => sync(), instantiateWasm: wasmLoader(failed) }),
+                              failure]);
+    } catch (e) {
+      unavailable('The viewer could not load its WebAssembly module: reload the page, or open it in a current browser.',
+                  `stripview.wasm: ${e.message || e}`);
+      throw e;
+    }
+    // The browser's reason for refusing a context (Firefox and Chromium give one), for the status line.
+    let refused = '';
+    $('canvas').addEventListener('webglcontextcreationerror', (e) => { refused = e.statusMessage || ''; });
     const options = ['batch', 'instancing', 'webgl', 'canvas', 'links', 'across']
       .filter((k) => params.has(k)).map((k) => `${k}=${params.get(k)}`).join('&');
-    if (M.ccall('sv_start', 'number', ['string', 'string'], ['#canvas', options])) {
+    const rc = M.ccall('sv_start', 'number', ['string', 'string'], ['#canvas', options]);
+    if (rc) {
       const why = M.ccall('sv_message', 'string', [], []);
-      $('status').textContent = 'The viewer could not start: ' + why;
-      message('The viewer could not start: ' + why, true);
+      if (rc === 2) {
+        unavailable(kNoWebGl, `No WebGL: ${why}${refused ? ` (the browser says: ${refused})` : ''}`);
+      } else {
+        loading('');
+        $('status').textContent = 'The viewer could not start: ' + why;
+        message('The viewer could not start: ' + why, true);
+      }
       throw new Error(why);
     }
+    loading('');
     wire();
     if (location.hash.length > 1) applyHash();  // before anything awaits: sync() rewrites the hash
     sync();
