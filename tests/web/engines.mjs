@@ -36,6 +36,7 @@ export async function launch(engine, options = {}) {
     });
     return {
       engine,
+      profile,  // its processes' command lines name it (memory figures: big-file-bench.mjs)
       newPage: () => context.newPage(),
       async close() {
         await context.close();

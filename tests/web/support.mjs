@@ -24,6 +24,7 @@ export async function startBrowser(options = {}) {
   return {
     context: browser,
     engine: browser.engine,
+    profile: browser.profile,
     url,
     async close() {
       await browser.close();
