@@ -6,7 +6,7 @@
 #   3. the viewer in Debian's headless chromium (playwright-core) with WebGL 1: every browser
 #      test, phone and tablet screens with touch, WebGL turned off, keys and labels, loading;
 #   4. the same in chromium with WebGL 2 (?webgl=2), the tests whose outcome depends on the
-#      GL (drawing, the native comparisons, batching, a lost context, picking, screenshots);
+#      GL most (the two native comparisons, a streamed file, batching, a lost context);
 #   5. the viewer in Debian's firefox-esr (puppeteer-core over WebDriver BiDi), windowed under
 #      xvfb-run (headless Firefox has no WebGL): every test that needs no Chromium-only API,
 #      and the WebGL 2 subset. tests/web/engines.mjs gives both engines one driver interface.
@@ -26,7 +26,7 @@ ctest --test-dir build-web --output-on-failure -L wasm
 npm ci --prefix tests/web --no-audit --no-fund --loglevel=error
 export STRIPVIEW_BIN=${STRIPVIEW_BIN:-build/stripview}
 T=tests/web
-kWebGl2="demo chain|native render|file input|uniform batch|lost WebGL|picks it|render --state|screenshots"
+kWebGl2="native render|file input|uniform batch|lost WebGL|render --state"  # ~40 s each engine
 timed() {  # timed NAME command...: runs the command, then says how long it took
   local name=$1 t0=$SECONDS
   shift

@@ -89,6 +89,7 @@ test('matches the native render of the same view', async () => {
   const page = await openViewer(browser, { query: kCanvas, file: small });
   await set(page, 'time', '0.07');  // between frames: interpolated states
   const i = await info(page);
+  assert.match(i.context, webgl === 2 ? /WebGL 2\.0/ : /WebGL 1\.0/, 'the WebGL version asked');
   await set(page, 'view', 'iso');  // fit at this time, as `stripview render` does
   await redrawn(page, i);
   const web = await screenshot(page, W, H, { legend: false });
@@ -223,7 +224,19 @@ test('clicking a plate picks it and shows its values', async () => {
       if (inside) spots.push([x, y]);
     }
   assert.ok(spots.length > 10, `${spots.length} spots inside the chain`);
-  const [x, y] = spots[Math.floor(spots.length / 2)];
+  // Nearest the middle of the list, one plate a pixel around too (the API check below): a
+  // driver may round the click to whole pixels (puppeteer's WebDriver BiDi actions in Firefox).
+  const pickAt = (a, b) => page.evaluate(([u, v]) => window.stripview.pick(u, v), [a, b]);
+  let x = -1, y = -1;
+  for (let k = 0; k < 40 && x < 0; ++k) {
+    const [sx, sy] = spots[Math.floor(spots.length / 2) + (k % 2 ? k : -k) * Math.floor(spots.length / 100)];
+    const around = [];
+    for (const [dx, dy] of [[0, 0], [-1, -1], [1, -1], [-1, 1], [1, 1]]) around.push(await pickAt(sx + dx + 0.5, sy + dy + 0.5));
+    if (around[0] >= 0 && around.every((q) => q === around[0])) [x, y] = [sx, sy];
+  }
+  assert.ok(x >= 0, 'a spot with one plate a pixel around');
+  await pickAt(1, 1);  // nothing picked again
+  assert.equal((await info(page)).picked, null);
   const box = await page.locator('#canvas').boundingBox();
   await page.mouse.click(box.x + x + 0.5, box.y + y + 0.5);
   const i = await waitFor(page, (j) => j.picked !== null);
