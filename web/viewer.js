@@ -417,8 +417,9 @@
             out.enqueue(chunk);
           },
         }));
-        const { instance, module } = await WebAssembly.instantiateStreaming(
-          new Response(counted, { headers: { 'content-type': 'application/wasm' } }), imports);
+        const { instance, module } = WebAssembly.instantiateStreaming
+          ? await WebAssembly.instantiateStreaming(new Response(counted, { headers: { 'content-type': 'application/wasm' } }), imports)
+          : await WebAssembly.instantiate(await new Response(counted).arrayBuffer(), imports);
         loading('Starting WebGL…');
         receive(instance, module);
       })().catch(failed);
@@ -475,6 +476,8 @@
       if (e.dataTransfer.files[0]) openFile(e.dataTransfer.files[0]);
     });
     $('canvas').addEventListener('contextmenu', (e) => e.preventDefault());  // right drag pans
+    // A press on the view gives it the keys (the pointer handlers' preventDefault would not).
+    $('canvas').addEventListener('pointerdown', () => $('canvas').focus({ preventScroll: true }));
     // The native viewer's keys (src/viewer/keys.hpp, through sv_key) on the canvas, or on the
     // page when nothing has focus; a focused control keeps its own keys (space on a button,
     // arrows on a slider). s and v are the page's Save PNG and Record video; Escape closes

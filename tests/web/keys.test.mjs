@@ -88,6 +88,13 @@ test(`${engine}: the native viewer's keys work on the focused canvas, not on a f
   // Typing in a field is typing: e in the zoom factor's field leaves the kinematics alone.
   await page.locator('#zoom-value').press('e');
   assert.equal((await state(page)).mode, 'simplified', 'typing in a field is no key of the viewer');
+  // A click on the view takes the keys back from the control clicked last.
+  await page.locator('#next').click();
+  const box = await canvas.boundingBox();
+  await page.mouse.click(box.x + 2, box.y + 2);
+  const f = (await info(page)).frame;
+  await page.keyboard.press('ArrowRight');
+  assert.equal((await info(page)).frame, f + 1, 'the key went to the view');
   assert.deepEqual(page.problems, []);
   await page.close();
 });
