@@ -51,7 +51,7 @@ endif()
 
 # Each layer is one folder and one library; its sources are the folder's .cpp files. Each has
 # an ALIAS stripview::<layer> (what find_package(stripview) gives an embedding program too).
-# Dependencies point one way: app -> viewer -> render -> chain -> core; platform beside render.
+# Dependencies point one way: app -> viewer -> analysis -> render -> chain -> core; platform beside render.
 # platform/emscripten_*.cpp are the browser's backends: built there alone, never natively.
 set(STRIPVIEW_LAYERS "")
 # stripview_layer(NAME DIR [EXCLUDE file.cpp...]): EXCLUDE leaves files of DIR out.
@@ -103,6 +103,12 @@ target_include_directories(stripview_render PRIVATE ${STB_INCLUDE_DIR})  # image
 target_link_libraries(stripview_render PUBLIC stripview_core stripview_chain stripview_io stripview_shaders
                                               stripview::GLESv2)
 
+# --- analysis: envelopes, time histories, chain maps and their plots (CPU only; the PNGs
+# through render's image, colour maps and legend text). Between chain and viewer: the viewers'
+# envelope colouring and plots panel use it, it never sees GL.
+stripview_layer(stripview_analysis src/analysis)
+target_link_libraries(stripview_analysis PUBLIC stripview_chain stripview_render stripview_io)
+
 # --- viewer: the one controller every front end drives (also built by em++) ----------------
 stripview_layer(stripview_viewer src/viewer)
 target_link_libraries(stripview_viewer PUBLIC stripview_render stripview_chain stripview_io)
@@ -128,7 +134,7 @@ if(STRIPVIEW_APP AND NOT EMSCRIPTEN)
   # The app minus main() is a library, so the tests call the very code the CLI runs.
   add_library(stripview_app STATIC ${app_sources} ${PROJECT_BINARY_DIR}/generated/gallery_scenes.cpp)
   target_include_directories(stripview_app PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-  target_link_libraries(stripview_app PUBLIC stripview_viewer stripview_platform stripview_video CLI11::CLI11)
+  target_link_libraries(stripview_app PUBLIC stripview_viewer stripview_analysis stripview_platform stripview_video CLI11::CLI11)
   add_executable(stripview src/app/main.cpp)
   target_link_libraries(stripview PRIVATE stripview_app)
   install(TARGETS stripview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -142,7 +148,7 @@ if(NOT EMSCRIPTEN)
   include(CMakePackageConfigHelpers)
   install(TARGETS ${STRIPVIEW_LAYERS} stripview_shaders EXPORT stripviewTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  foreach(dir core io chain render viewer)
+  foreach(dir core io chain render analysis viewer)
     install(DIRECTORY src/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/${dir} FILES_MATCHING PATTERN "*.hpp")
   endforeach()
   install(FILES platform/surface.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/platform)

@@ -27,7 +27,7 @@ if(TARGET stripview_chain)
   target_link_libraries(stripview_cpu_tests PRIVATE stripview_chain)
 endif()
 # render/image.cpp and the viewer's settings and playback: no GL calls.
-target_link_libraries(stripview_cpu_tests PRIVATE stripview_render stripview_viewer)
+target_link_libraries(stripview_cpu_tests PRIVATE stripview_render stripview_analysis stripview_viewer)
 target_compile_definitions(stripview_cpu_tests PRIVATE
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(stripview_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)

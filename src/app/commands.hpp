@@ -33,5 +33,7 @@ CommandRun addExportCommand(CLI::App& app);   // export_command.cpp
 CommandRun addViewCommand(CLI::App& app);  // view_command.cpp
 CommandRun addBenchCommand(CLI::App& app);    // bench_command.cpp
 CommandRun addVideoCommand(CLI::App& app);    // video_command.cpp
+CommandRun addHistoryCommand(CLI::App& app);  // history_command.cpp
+CommandRun addMapCommand(CLI::App& app);      // map_command.cpp
 
 }  // namespace stripview::app

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
     commands["view"] = addViewCommand(app);
     commands["bench"] = addBenchCommand(app);
     commands["video"] = addVideoCommand(app);
+    commands["history"] = addHistoryCommand(app);
+    commands["map"] = addMapCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

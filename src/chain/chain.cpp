@@ -1,5 +1,8 @@
 #include "chain/chain.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace stripview {
 
 ChainInfo platesOnly(ChainInfo info) {
@@ -21,5 +24,17 @@ const char* bodyKindName(BodyKind kind) {
 }
 
 void FrameSource::readBodies(size_t, std::vector<BodyPose>& out) { out.clear(); }
+
+void FrameSource::readSelected(size_t frame, size_t field, const std::vector<size_t>& plates,
+                               std::vector<StripState>& out) {
+    std::vector<StripState> all;
+    readPlates(frame, field, all);
+    out.resize(plates.size());
+    for (size_t j = 0; j < plates.size(); ++j) {
+        if (plates[j] >= all.size())
+            throw std::out_of_range("plate " + std::to_string(plates[j]) + " of " + std::to_string(all.size()));
+        out[j] = all[plates[j]];
+    }
+}
 
 }  // namespace stripview

@@ -116,11 +116,26 @@ public:
     void readFrame(size_t frame, std::vector<StripState>& out, size_t field = 0) {
         readPlates(frame, field, out);
     }
+    // Fills `out` with the states of the plates listed in `plates` (each < plateCount(), in
+    // that order), field `field`: what a time history reads. The default reads the whole
+    // frame; a results file reads only those plates' records (ResultsFile::readSelected).
+    // Throws std::out_of_range for a frame, field or plate out of range.
+    void readPlateStates(size_t frame, const std::vector<size_t>& plates, std::vector<StripState>& out,
+                         size_t field = 0) {
+        readSelected(frame, field, plates, out);
+    }
+    StripState readPlate(size_t frame, size_t plate, size_t field = 0) {
+        std::vector<StripState> one;
+        readSelected(frame, field, {plate}, one);
+        return one.front();
+    }
     // Fills `out` with bodyCount() poses of `frame` (nothing for a chain without bodies).
     void readBodyPoses(size_t frame, std::vector<BodyPose>& out) { readBodies(frame, out); }
 
 protected:
     virtual void readPlates(size_t frame, size_t field, std::vector<StripState>& out) = 0;
+    virtual void readSelected(size_t frame, size_t field, const std::vector<size_t>& plates,
+                              std::vector<StripState>& out);
     virtual void readBodies(size_t frame, std::vector<BodyPose>& out);
 };
 

@@ -725,6 +725,36 @@ void ResultsFile::readPlates(size_t frame, size_t field, std::vector<StripState>
     }
 }
 
+void ResultsFile::readSelected(size_t frame, size_t field, const std::vector<size_t>& plates,
+                               std::vector<StripState>& out) {
+    if (frame >= info_.frameCount())
+        throw std::out_of_range(name_ + ": frame " + std::to_string(frame) + " of " +
+                                std::to_string(info_.frameCount()));
+    if (field >= info_.fieldCount())
+        throw std::out_of_range(name_ + ": field " + std::to_string(field) + " of " +
+                                std::to_string(info_.fieldCount()));
+    unsigned char record[kStateBytes];
+    auto read = [&](uint64_t offset, size_t n, size_t at) {
+        if (readAt_(offset, record + at, n) != n)
+            throw FormatError(name_ + ": frame " + std::to_string(frame) + ": truncated (the file shrank?)");
+    };
+    out.resize(plates.size());
+    for (size_t j = 0; j < plates.size(); ++j) {
+        const size_t i = plates[j];
+        if (i >= info_.plateCount())
+            throw std::out_of_range(name_ + ": plate " + std::to_string(i) + " of " +
+                                    std::to_string(info_.plateCount()));
+        if (info_.version == 1) {
+            read(frameOffset(frame) + kStateBytes * i, kStateBytes, 0);
+        } else {
+            read(frameOffset(frame) + kKinematicsBytes * i, kKinematicsBytes, 0);
+            read(fieldOffset(frame, field) + kFieldBytes * i, kFieldBytes, kKinematicsBytes);
+        }
+        decodeKinematics(record, out[j]);
+        decodeField(record + kKinematicsBytes, out[j]);
+    }
+}
+
 void ResultsFile::readBodies(size_t frame, std::vector<BodyPose>& out) {
     if (frame >= info_.frameCount())
         throw std::out_of_range(name_ + ": frame " + std::to_string(frame) + " of " +

@@ -125,6 +125,11 @@ public:
     // range, FormatError when the data ends early; non-finite numbers are returned as stored
     // (see findInvalidPlates).
     void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override;
+    // Only the listed plates' bytes: per plate one readAt of its 68-byte record (version 1),
+    // or two (version 2: its 52 kinematics bytes and its 16 bytes of field `field`). A time
+    // history of one plate over a 1 GB file reads 68 bytes per frame.
+    void readSelected(size_t frame, size_t field, const std::vector<size_t>& plates,
+                      std::vector<StripState>& out) override;
     // One readAt call of bodyCount() poses at bodiesOffset(frame), none without bodies.
     // Orientations come back through unitOrientation (unit to 2.4e-7). Throws FormatError naming file, frame and
     // body for a pose bodyPoseIssue refuses.

@@ -9,9 +9,7 @@
 
 namespace stripview {
 
-namespace {
-
-void fillRect(Image& img, int x0, int y0, int x1, int y1, const uint8_t rgb[3], uint8_t alpha = 255) {
+void fillRect(Image& img, int x0, int y0, int x1, int y1, const uint8_t rgb[3], uint8_t alpha) {
     x0 = std::max(x0, 0);
     y0 = std::max(y0, 0);
     x1 = std::min(x1, img.width);
@@ -34,8 +32,6 @@ void drawText(Image& img, int x, int y, const std::string& text, int scale, cons
         fillRect(img, x + int(qx0 * scale), y + int(qy0 * scale), x + int(qx1 * scale), y + int(qy1 * scale), rgb);
     }
 }
-
-}  // namespace
 
 int textWidth(const std::string& text, int scale) {
     return stb_easy_font_width(const_cast<char*>(text.c_str())) * scale;

@@ -24,6 +24,12 @@ void drawLegend(Image& image, const Legend& legend);
 // Width in pixels of `text` at `scale` (for layout and tests).
 int textWidth(const std::string& text, int scale);
 
+// The drawing the legend is made of, for other burnt-in pictures (analysis/plot.hpp): a
+// rectangle [x0, x1) x [y0, y1) blended over the image at `alpha`, clipped to it; `text` with
+// its top-left corner at (x, y), stb_easy_font's glyphs (about 7 x 12 pixels) times `scale`.
+void fillRect(Image& img, int x0, int y0, int x1, int y1, const uint8_t rgb[3], uint8_t alpha = 255);
+void drawText(Image& img, int x, int y, const std::string& text, int scale, const uint8_t rgb[3]);
+
 // "1.23e+02"-style short labels for tick values.
 std::string formatTick(double v);
 

@@ -1,0 +1,219 @@
+#include "analysis/chain_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "chain/results_file.hpp"
+#include "io/json_input.hpp"
+
+namespace stripview {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+glm::dvec3 midpoint(const StripState& s) { return 0.5 * (s.A + s.B); }
+
+glm::dvec3 project(const glm::dvec3& p, const PathFrame& f) {
+    return p - glm::dot(p - f.centroid, f.normal) * f.normal;
+}
+
+// The signed value of larger magnitude (NaN loses).
+double peak(double a, double b) {
+    if (std::isnan(a)) return b;
+    if (std::isnan(b)) return a;
+    return std::abs(b) > std::abs(a) ? b : a;
+}
+
+// Empty bins of a row take the nearer filled bin's value (the left one on a tie), round the loop.
+void fillHoles(double* row, size_t n) {
+    std::vector<size_t> filled;
+    for (size_t i = 0; i < n; ++i)
+        if (!std::isnan(row[i])) filled.push_back(i);
+    if (filled.empty() || filled.size() == n) return;
+    std::vector<double> out(row, row + n);
+    for (size_t i = 0; i < n; ++i) {
+        if (!std::isnan(row[i])) continue;
+        size_t best = filled.front(), bestD = n;
+        for (size_t f : filled) {
+            const size_t d = std::min((i + n - f) % n, (f + n - i) % n);
+            if (d < bestD) bestD = d, best = f;
+        }
+        out[i] = row[best];
+    }
+    std::copy(out.begin(), out.end(), row);
+}
+
+}  // namespace
+
+PathFrame pathFrame(const std::vector<StripState>& frame0) {
+    PathFrame f;
+    std::vector<glm::dvec3> m;
+    for (const StripState& s : frame0)
+        if (isDrawable(s)) m.push_back(midpoint(s));
+    if (m.empty()) return f;
+    for (const glm::dvec3& p : m) f.centroid += p;
+    f.centroid /= double(m.size());
+    // Newell's normal of the closed polygon: its area vector, whatever the plane.
+    glm::dvec3 n(0.0);
+    for (size_t i = 0; i < m.size(); ++i) n += glm::cross(m[i] - f.centroid, m[(i + 1) % m.size()] - f.centroid);
+    if (glm::length(n) > 0) f.normal = glm::normalize(n);
+    size_t right = 0;
+    for (size_t i = 1; i < m.size(); ++i)
+        if (m[i].x > m[right].x) right = i;
+    f.reference = project(m[right], f);
+    return f;
+}
+
+std::vector<double> pathPositions(const std::vector<StripState>& states, const PathFrame& path, double& loopLength) {
+    const size_t n = states.size();
+    std::vector<double> pos(n, kNaN);
+    std::vector<size_t> valid;
+    for (size_t i = 0; i < n; ++i)
+        if (isDrawable(states[i])) valid.push_back(i);
+    loopLength = 0;
+    if (valid.empty()) return pos;
+    std::vector<glm::dvec3> p;
+    for (size_t i : valid) p.push_back(project(midpoint(states[i]), path));
+    const size_t m = p.size();
+    std::vector<double> cum(m + 1, 0.0);
+    for (size_t j = 0; j < m; ++j) cum[j + 1] = cum[j] + glm::length(p[(j + 1) % m] - p[j]);
+    loopLength = cum[m];
+    // The point of the loop nearest the reference: over every segment, the closest point.
+    double best = INFINITY, origin = 0;
+    for (size_t j = 0; j < m; ++j) {
+        const glm::dvec3 a = p[j], d = p[(j + 1) % m] - a;
+        const double len2 = glm::dot(d, d);
+        const double t = len2 > 0 ? std::clamp(glm::dot(path.reference - a, d) / len2, 0.0, 1.0) : 0.0;
+        const glm::dvec3 q = a + t * d;
+        const double dist = glm::length(path.reference - q);
+        if (dist < best) best = dist, origin = cum[j] + t * std::sqrt(len2);
+    }
+    for (size_t j = 0; j < m; ++j) {
+        double s = cum[j] - origin;
+        if (loopLength > 0) {
+            s = std::fmod(s, loopLength);
+            if (s < 0) s += loopLength;
+            if (s >= loopLength) s = 0;
+        }
+        pos[valid[j]] = s;
+    }
+    return pos;
+}
+
+ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapAxis by, size_t bins,
+                         const TimeWindow& window, const PassProgress& progress) {
+    const ChainInfo& info = source.info();
+    if (quantity.envelope != Envelope::None)
+        throw InputError(quantitySpecName(info, quantity) + ": an envelope has one value per plate, not a map over time");
+    if (by == MapAxis::Position && (bins < 1 || bins > 100000))
+        throw InputError("bins: " + std::to_string(bins) + " out of range (1 .. 100000)");
+    ChainMap m;
+    m.by = by;
+    m.quantity = quantity;
+    m.columns = by == MapAxis::Plate ? info.plateCount() : bins;
+    const std::vector<size_t> frames = framesInWindow(info, window);
+    std::vector<StripState> states;
+    PathFrame path;
+    if (by == MapAxis::Position) {
+        source.readFrame(0, states, 0);
+        path = pathFrame(states);
+        pathPositions(states, path, m.loopLength);
+        m.reference = path.reference;
+        m.binWidth = m.loopLength > 0 ? m.loopLength / double(bins) : 1;
+    }
+    for (size_t n = 0; n < frames.size(); ++n) {
+        const size_t k = frames[n];
+        source.readFrame(k, states, quantity.field);
+        m.time.push_back(info.frameTimes[k]);
+        m.frame.push_back(k);
+        const size_t row = m.values.size();
+        m.values.resize(row + m.columns, kNaN);
+        double* r = &m.values[row];
+        std::vector<double> pos;
+        double loop = 0;
+        if (by == MapAxis::Position) pos = pathPositions(states, path, loop);
+        for (size_t i = 0; i < states.size() && i < info.plateCount(); ++i) {
+            if (!isDrawable(states[i])) continue;
+            const double v = plateQuantity(info, i, states[i], quantity);
+            if (by == MapAxis::Plate) {
+                r[i] = v;
+                continue;
+            }
+            const size_t b = std::min(bins - 1, size_t(pos[i] / m.binWidth));
+            r[b] = peak(r[b], v);
+        }
+        if (by == MapAxis::Position) fillHoles(r, m.columns);
+        ++m.rows;
+        if (progress && !progress(n + 1, frames.size())) break;
+    }
+    return m;
+}
+
+HeatmapPlot chainMapPlot(const ChainMap& m, const ChainInfo& info, MapRange range, ColorMap map, double fixedMin,
+                         double fixedMax) {
+    HeatmapPlot p;
+    p.title = quantityTitle(info, m.quantity) + (m.by == MapAxis::Plate ? ", by plate" : ", by position") +
+              (range == MapRange::Frame ? " (range per frame)" : range == MapRange::Fixed ? " (fixed range)" : "");
+    p.yLabel = "time [s]";
+    p.xLabel = m.by == MapAxis::Plate ? "plate" : "position along the chain [m]";
+    p.rows = m.rows;
+    p.columns = m.columns;
+    p.values = m.values;
+    p.map = map;
+    if (m.by == MapAxis::Plate) p.xMin = -0.5, p.xMax = double(m.columns) - 0.5;
+    else p.xMin = 0, p.xMax = m.binWidth * double(m.columns);
+    if (!m.time.empty()) {
+        // Rows are frames: row r covers its time +- half a step to the neighbours.
+        const double first = m.time.front(), last = m.time.back();
+        const double step = m.rows > 1 ? (last - first) / double(m.rows - 1) : 1;
+        p.yMin = first - step / 2;
+        p.yMax = last + step / 2;
+    }
+    auto rangeOf = [](const double* v, size_t n, double& lo, double& hi) {
+        lo = INFINITY, hi = -INFINITY;
+        for (size_t i = 0; i < n; ++i)
+            if (std::isfinite(v[i])) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
+        if (!(lo <= hi)) lo = 0, hi = 1;
+        if (hi <= lo) hi = lo + (lo == 0 ? 1 : std::abs(lo) * 1e-6);
+    };
+    switch (range) {
+        case MapRange::Global: rangeOf(m.values.data(), m.values.size(), p.min, p.max); break;
+        case MapRange::Fixed: p.min = fixedMin, p.max = fixedMax; break;
+        case MapRange::Frame:
+            p.rowMin.resize(m.rows);
+            p.rowMax.resize(m.rows);
+            for (size_t r = 0; r < m.rows; ++r) rangeOf(&m.values[r * m.columns], m.columns, p.rowMin[r], p.rowMax[r]);
+            rangeOf(m.values.data(), m.values.size(), p.min, p.max);
+            break;
+    }
+    return p;
+}
+
+std::string chainMapCsv(const ChainMap& m, const ChainInfo& info) {
+    char buf[64];
+    const std::string q = quantityTitle(info, m.quantity);
+    std::string out = "time [s]";
+    for (size_t c = 0; c < m.columns; ++c) {
+        if (m.by == MapAxis::Plate) std::snprintf(buf, sizeof buf, " @ plate %zu", c);
+        else std::snprintf(buf, sizeof buf, " @ s %.9g m", (double(c) + 0.5) * m.binWidth);
+        out += "," + q + buf;
+    }
+    out += "\n";
+    for (size_t r = 0; r < m.rows; ++r) {
+        std::snprintf(buf, sizeof buf, "%.17g", m.time[r]);
+        out += buf;
+        for (size_t c = 0; c < m.columns; ++c) {
+            const double v = m.at(r, c);
+            if (std::isfinite(v)) std::snprintf(buf, sizeof buf, ",%.17g", v);
+            else std::snprintf(buf, sizeof buf, ",");
+            out += buf;
+        }
+        out += "\n";
+    }
+    return out;
+}
+
+}  // namespace stripview

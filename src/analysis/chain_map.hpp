@@ -1,0 +1,76 @@
+// Chain maps: a quantity over time (rows, one per frame) and across the chain (columns),
+// either per plate (--by plate: column i follows plate i as it runs round) or per position
+// along the chain's path (--by position: fixed in space, so the spans and the wraps are
+// stationary bands while the plates move through them).
+//
+// How to use:
+//   ChainMap m = computeChainMap(source, parseQuantitySpec(info, "strain"), MapAxis::Position, 400);
+//   double v = m.at(row, column);              // NaN: no plate there in that frame
+//   HeatmapPlot p = chainMapPlot(m, info, MapRange::Global, ColorMap::Viridis);
+//   writePng(heatmapImage(p, 800, 600), "map.png");
+//
+// The path, per frame: the plates' chord midpoints, in plate index order, closed (the last
+// plate joins the first), projected onto the chain's plane (the plane through frame 0's
+// midpoints' centroid whose normal is their direction of least spread, so the plates side by
+// side across the chain's width, which differ only along that normal, fall on one point).
+// Arc length runs along that polyline in the direction of increasing plate index, from the
+// point of it nearest a fixed reference R: frame 0's midpoint of largest x (projected). R is
+// the same at every frame, and the point of the loop nearest it moves continuously as the
+// plates move, so a bin is the same place at every frame. Bins are frame 0's loop length /
+// bins wide; a position past the last bin (a longer loop) falls in the last one. A bin's
+// value is the signed peak (largest |value|) of the plates in it; a bin no plate falls in
+// takes the nearer non-empty bin of its row (so the picture has no holes when bins are finer
+// than the plates).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/envelope.hpp"
+#include "analysis/plot.hpp"
+#include "chain/chain.hpp"
+#include "chain/quantity_spec.hpp"
+
+namespace stripview {
+
+enum class MapAxis { Plate, Position };
+// The colour range, as render's --range: over every value of the map, per row (frame), or given.
+enum class MapRange { Global, Frame, Fixed };
+
+struct ChainMap {
+    MapAxis by = MapAxis::Plate;
+    QuantitySpec quantity;
+    size_t rows = 0, columns = 0;
+    std::vector<double> values;   // rows * columns, row-major
+    std::vector<double> time;     // per row
+    std::vector<size_t> frame;    // per row
+    double binWidth = 1;          // Position: metres per column (Plate: 1)
+    double loopLength = 0;        // Position: frame 0's loop length, m
+    glm::dvec3 reference{0.0};    // Position: R
+    double at(size_t row, size_t column) const { return values[row * columns + column]; }
+};
+
+// Per frame and plate: the arc length position (m, in [0, loop length)) of the plates' midpoints
+// along the path defined above, with `reference` and `normal` fixed (what computeChainMap uses).
+struct PathFrame {
+    glm::dvec3 centroid{0.0}, normal{0, 0, 1};
+    glm::dvec3 reference{0.0};
+};
+PathFrame pathFrame(const std::vector<StripState>& frame0);
+std::vector<double> pathPositions(const std::vector<StripState>& states, const PathFrame& path, double& loopLength);
+
+// Throws InputError for an envelope quantity or bins out of 1 .. 100000.
+ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapAxis by, size_t bins = 400,
+                         const TimeWindow& window = {}, const PassProgress& progress = {});
+
+// The map as a heatmap with its axes named ("plate", "position along the chain [m]", "time
+// [s]"), the title the quantity's, and the colour range: Global over the map's values,
+// Frame per row, Fixed [fixedMin, fixedMax].
+HeatmapPlot chainMapPlot(const ChainMap& m, const ChainInfo& info, MapRange range, ColorMap map,
+                         double fixedMin = 0, double fixedMax = 1);
+
+// "time [s]" then one column per plate or bin ("strain @ plate 12" / "strain @ s 0.0123 m", the
+// bin's centre), one row per frame; numbers as %.17g, empty where no plate was drawable.
+std::string chainMapCsv(const ChainMap& m, const ChainInfo& info);
+
+}  // namespace stripview

@@ -1,0 +1,70 @@
+// Time histories: per frame the quantities of chosen plates, and of a probe fixed in space
+// (at each frame the plate whose chord midpoint (A + B) / 2 is nearest a point), as a table
+// with CSV and JSON forms and a plot (analysis/plot.hpp).
+//
+// How to use:
+//   HistoryRequest q;
+//   q.plates = {560, 561};
+//   q.quantities = {parseQuantitySpec(info, "strain"), parseQuantitySpec(info, "field:stress")};
+//   q.probe = glm::dvec3(0.1, 0.05, 0);  q.hasProbe = true;     // optional
+//   History h = readHistory(source, q);       // throws InputError for a plate out of range
+//   std::string csv = historyCsv(h);          // time, then one column per plate x quantity
+//   writePng(plotImage(historyPlot(h), 900, 600), "h.png");
+//
+// Only the asked plates are read per frame (FrameSource::readPlateStates: a results file reads
+// their records alone); a probe needs every plate's midpoint, so with one the frame's
+// kinematics are read whole (field 0's read), and the probe plate's other fields by plate.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "analysis/envelope.hpp"
+#include "analysis/plot.hpp"
+#include "chain/chain.hpp"
+#include "chain/quantity_spec.hpp"
+
+namespace stripview {
+
+struct HistoryRequest {
+    std::vector<size_t> plates;
+    std::vector<QuantitySpec> quantities;  // instantaneous (an envelope is refused)
+    bool hasProbe = false;
+    glm::dvec3 probe{0.0};
+    TimeWindow window;
+};
+
+struct HistoryColumn {
+    std::string name;      // "plate 560 stress [MPa]", "probe plate", "probe strain"
+    std::string quantity;  // quantitySpecName: "field:stress", "strain"; "plate" for the probe's index
+    std::string unit;
+    long plate = -1;       // -1: the probe's
+};
+
+struct History {
+    std::vector<double> time;
+    std::vector<size_t> frame;
+    std::vector<HistoryColumn> columns;
+    std::vector<std::vector<double>> values;  // per column, per row (NaN: the plate not drawable then)
+    std::vector<long> probePlate;             // per row (-1: no drawable plate), with a probe
+};
+
+// Throws InputError naming the plate ("plate 5000 out of range (1000 plates)") or the
+// quantity ("max:strain: an envelope has no time history").
+History readHistory(FrameSource& source, const HistoryRequest& request, const PassProgress& progress = {});
+
+// The nearest drawable plate's index to `point` among `states` (chord midpoints), -1 if none;
+// ties go to the lower index.
+long nearestPlate(const std::vector<StripState>& states, const glm::dvec3& point);
+
+// "time [s]" then the columns' names; numbers as %.17g (NaN: empty).
+std::string historyCsv(const History& h);
+// {"columns": [{"name", "quantity", "unit", "plate"}...], "time": [...], "frame": [...],
+//  "values": [[column 0 per row], ...]} (NaN: null).
+std::string historyJson(const History& h, const std::string& source);
+// One panel per quantity, one curve per plate (the probe's as "probe").
+LinePlot historyPlot(const History& h, const std::string& title);
+
+}  // namespace stripview

@@ -1,0 +1,79 @@
+// `stripview history FILE --plates 560,561 --quantity strain,field:stress -o h.csv`: per frame
+// the quantities of the plates (and of a probe's nearest plate), as CSV, JSON, or a plot
+// (PNG, SVG). Reads only the asked plates' bytes per frame from a .svr (analysis/history.hpp).
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "analysis/history.hpp"
+#include "analysis/plot.hpp"
+#include "app/analysis_input.hpp"
+#include "app/commands.hpp"
+#include "chain/csv_results.hpp"
+#include "io/json_input.hpp"
+#include "io/output_file.hpp"
+#include "io/text.hpp"
+#include "render/image.hpp"
+#include "render/legend.hpp"
+
+namespace stripview::app {
+
+namespace {
+
+struct HistoryArgs {
+    std::string input, output, plates, quantity = "strain", probe;
+    double from = -std::numeric_limits<double>::infinity(), to = std::numeric_limits<double>::infinity();
+    int width = 1000, height = 640;
+};
+
+int runHistory(const HistoryArgs& a) {
+    return reportFailures("history", printable(a.input), [&] {
+        const std::string kind = outputKind(a.output, {"csv", "json", "png", "svg"});
+        checkOutputName(a.output);  // before any work
+        if (a.plates.empty() && a.probe.empty()) throw InputError("give --plates, --probe or both");
+        std::unique_ptr<FrameSource> source = openResults(a.input);
+        const ChainInfo& info = source->info();
+        HistoryRequest q;
+        if (!a.plates.empty()) q.plates = parsePlateList(info, a.plates);
+        q.quantities = parseQuantityList(info, "--quantity", a.quantity);
+        if (!a.probe.empty()) q.probe = parsePoint("--probe", a.probe), q.hasProbe = true;
+        q.window = timeWindow(a.from, a.to);
+        if (framesInWindow(info, q.window).empty())
+            throw InputError("--from/--to: no frame in " + formatTick(a.from) + " .. " + formatTick(a.to) + " s");
+        std::error_code ec;
+        ProgressLine progress("history", q.hasProbe && std::filesystem::file_size(a.input, ec) > (16u << 20) && !ec);
+        const History h = readHistory(*source, q, [&](size_t d, size_t t) { return progress(d, t); });
+        progress.clear();
+        const std::string title = std::filesystem::path(a.input).filename().string();
+        if (kind == "csv" || kind == "json" || kind == "svg") {
+            const std::string text = kind == "csv" ? historyCsv(h) : kind == "json" ? historyJson(h, a.input)
+                                                                                    : plotSvg(historyPlot(h, printable(title)), a.width, a.height);
+            writeFileAtomically(a.output, text.data(), text.size());
+        } else {
+            writePng(plotImage(historyPlot(h, printable(title)), a.width, a.height), a.output);
+        }
+        return kExitOk;
+    });
+}
+
+}  // namespace
+
+CommandRun addHistoryCommand(CLI::App& app) {
+    auto a = std::make_shared<HistoryArgs>();
+    CLI::App* cmd = app.add_subcommand("history", "Time histories of plates' quantities (and of a probe fixed in space): CSV, JSON, PNG or SVG");
+    cmd->add_option("FILE", a->input, "results file: .svr or .csv")->required();
+    cmd->add_option("-o,--output", a->output, "output: .csv, .json, .png or .svg (a plot), written whole or not at all")->required();
+    cmd->add_option("--plates", a->plates, "plates, e.g. 560,561 or 600:603");
+    cmd->add_option("--quantity", a->quantity, "quantities, comma separated: strain, twist, twist_rate, curvature, slope, field:NAME")
+        ->capture_default_str();
+    cmd->add_option("--probe", a->probe, "X,Y,Z in m: at each frame the plate whose chord midpoint is nearest");
+    cmd->add_option("--from", a->from, "first time, s (default: the first frame)");
+    cmd->add_option("--to", a->to, "last time, s (default: the last frame)");
+    cmd->add_option("--width", a->width, "plot width, pixels (png, svg)")->capture_default_str()->check(CLI::Range(160, 8192));
+    cmd->add_option("--height", a->height, "plot height, pixels (png, svg)")->capture_default_str()->check(CLI::Range(120, 8192));
+    return [a] { return runHistory(*a); };
+}
+
+}  // namespace stripview::app

@@ -1,0 +1,86 @@
+// `stripview map FILE --quantity strain --by plate|position -o map.png`: a chain map, time
+// down and plates (or positions along the chain's path) across, as a PNG heatmap with axes and
+// colour bar, or as CSV (analysis/chain_map.hpp).
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "analysis/chain_map.hpp"
+#include "analysis/plot.hpp"
+#include "app/analysis_input.hpp"
+#include "app/commands.hpp"
+#include "chain/csv_results.hpp"
+#include "io/json_input.hpp"
+#include "io/output_file.hpp"
+#include "io/text.hpp"
+#include "render/image.hpp"
+
+namespace stripview::app {
+
+namespace {
+
+struct MapArgs {
+    std::string input, output, quantity = "strain", by = "plate", range = "global", colormap = "viridis";
+    double rangeMin = std::numeric_limits<double>::quiet_NaN(), rangeMax = std::numeric_limits<double>::quiet_NaN();
+    double from = -std::numeric_limits<double>::infinity(), to = std::numeric_limits<double>::infinity();
+    int width = 1000, height = 700;
+    size_t bins = 400;
+};
+
+int runMap(const MapArgs& a) {
+    return reportFailures("map", printable(a.input), [&] {
+        const std::string kind = outputKind(a.output, {"png", "csv"});
+        const MapRange range = a.range == "frame" ? MapRange::Frame : a.range == "fixed" ? MapRange::Fixed : MapRange::Global;
+        const bool given = !std::isnan(a.rangeMin) || !std::isnan(a.rangeMax);
+        if (range == MapRange::Fixed && !(a.rangeMin < a.rangeMax))
+            throw InputError("--range fixed: needs --range-min < --range-max");
+        if (range != MapRange::Fixed && given) throw InputError("--range-min/--range-max: only with --range fixed");
+        checkOutputName(a.output);  // before any work
+        std::unique_ptr<FrameSource> source = openResults(a.input);
+        const ChainInfo& info = source->info();
+        const std::vector<QuantitySpec> q = parseQuantityList(info, "--quantity", a.quantity);
+        if (q.size() != 1) throw InputError("--quantity: a map shows one quantity, got '" + printable(a.quantity, 60) + "'");
+        const TimeWindow window = timeWindow(a.from, a.to);
+        if (framesInWindow(info, window).empty()) throw InputError("--from/--to: no frame in the window");
+        std::error_code ec;
+        ProgressLine progress("map", std::filesystem::file_size(a.input, ec) > (16u << 20) && !ec);
+        const ChainMap m = computeChainMap(*source, q.front(), a.by == "position" ? MapAxis::Position : MapAxis::Plate,
+                                           a.bins, window, [&](size_t d, size_t t) { return progress(d, t); });
+        progress.clear();
+        if (kind == "csv") {
+            const std::string text = chainMapCsv(m, info);
+            writeFileAtomically(a.output, text.data(), text.size());
+        } else {
+            const HeatmapPlot plot = chainMapPlot(m, info, range, parseColorMap(a.colormap), a.rangeMin, a.rangeMax);
+            writePng(heatmapImage(plot, a.width, a.height), a.output);
+        }
+        return kExitOk;
+    });
+}
+
+}  // namespace
+
+CommandRun addMapCommand(CLI::App& app) {
+    auto a = std::make_shared<MapArgs>();
+    CLI::App* cmd = app.add_subcommand("map", "A chain map: a quantity over time (down) and plates or positions along the chain (across), PNG or CSV");
+    cmd->add_option("FILE", a->input, "results file: .svr or .csv")->required();
+    cmd->add_option("-o,--output", a->output, "output: .png (heatmap with axes and colour bar) or .csv")->required();
+    cmd->add_option("--quantity", a->quantity, "strain, twist, twist_rate, curvature, slope or field:NAME")->capture_default_str();
+    cmd->add_option("--by", a->by, "plate: a column per plate; position: bins along the chain path, fixed in space")
+        ->check(CLI::IsMember({"plate", "position"}))->capture_default_str();
+    cmd->add_option("--bins", a->bins, "--by position: bins along the path")->capture_default_str()->check(CLI::Range(1, 100000));
+    cmd->add_option("--range", a->range, "colour range: global (all frames), frame (per row), fixed")
+        ->check(CLI::IsMember({"global", "frame", "fixed"}))->capture_default_str();
+    cmd->add_option("--range-min", a->rangeMin, "--range fixed: the low end");
+    cmd->add_option("--range-max", a->rangeMax, "--range fixed: the high end");
+    cmd->add_option("--colormap", a->colormap, "viridis | coolwarm")->check(CLI::IsMember({"viridis", "coolwarm"}))->capture_default_str();
+    cmd->add_option("--from", a->from, "first time, s");
+    cmd->add_option("--to", a->to, "last time, s");
+    cmd->add_option("--width", a->width, "image width, pixels")->capture_default_str()->check(CLI::Range(160, 8192));
+    cmd->add_option("--height", a->height, "image height, pixels")->capture_default_str()->check(CLI::Range(120, 8192));
+    return [a] { return runMap(*a); };
+}
+
+}  // namespace stripview::app
