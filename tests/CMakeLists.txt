@@ -40,6 +40,7 @@ target_link_libraries(stripview_cli_tests PRIVATE stripview_io GTest::gtest_main
 if(TARGET stripview_chain)
   target_link_libraries(stripview_cli_tests PRIVATE stripview_chain)
 endif()
+target_link_libraries(stripview_cli_tests PRIVATE stripview_render)  # readPng: no GL calls
 target_compile_definitions(stripview_cli_tests PRIVATE
   STRIPVIEW_BIN="${STRIPVIEW_TEST_BIN}"
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

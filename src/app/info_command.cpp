@@ -14,7 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/envelope.hpp"
 #include "app/commands.hpp"
+#include "chain/quantity_spec.hpp"
 #include "chain/csv_results.hpp"
 #include "chain/results_file.hpp"
 #include "io/output_file.hpp"
@@ -52,7 +54,20 @@ struct Summary {
     Range box[3], strain, twist, du0, du1;
     std::vector<Range> f0, f1;  // per field
     Range bodyBox[3], bodyField;
+    std::vector<EnvelopeResult> envelopes;  // strain, then each field: the worst plates
 };
+
+// What `info` names the worst plate of: strain and every field.
+std::vector<QuantitySpec> worstQuantities(const ChainInfo& info) {
+    std::vector<QuantitySpec> q;
+    q.push_back(parseQuantitySpec(info, "strain"));
+    for (size_t c = 0; c < info.fieldCount(); ++c) {
+        QuantitySpec f;
+        f.field = c;
+        q.push_back(f);
+    }
+    return q;
+}
 
 Summary scan(const std::string& path, FrameSource& source, bool progress) {
     const ChainInfo& info = source.info();
@@ -61,6 +76,7 @@ Summary scan(const std::string& path, FrameSource& source, bool progress) {
     m.f1.resize(info.fieldCount());
     std::vector<StripState> states;
     std::vector<BodyPose> poses;
+    EnvelopePass worst(info, worstQuantities(info));  // the same pass: no frame read twice
     int shown = -1;
     auto fail = [&](const std::string& message) {
         if (progress) std::fprintf(stderr, "\r%*s\r", 30, "");
@@ -74,6 +90,7 @@ Summary scan(const std::string& path, FrameSource& source, bool progress) {
                 fail(describeIssue(printable(path), k, bad.front()) +
                      (info.fieldCount() > 1 && (bad.front().field[0] == 'f' || bad.front().field[0] == 'g')
                           ? " (field " + printable(info.fields[c].name) + ")" : ""));
+            worst.add(k, c, states);
             for (size_t i = 0; i < states.size(); ++i) {
                 const StripState& s = states[i];
                 m.f0[c].add(s.f0, k, i);
@@ -106,6 +123,7 @@ Summary scan(const std::string& path, FrameSource& source, bool progress) {
         }
     }
     if (progress) std::fprintf(stderr, "\r%*s\r", 30, "");
+    m.envelopes = worst.results();
     return m;
 }
 
@@ -184,6 +202,17 @@ std::string textReport(const std::string& path, const ChainInfo& info, const Sum
         const std::string name = info.fieldCount() == 1 ? "field" : info.fields[c].name;
         out += rangeRow(name + " f0", m.f0[c]) + rangeRow(name + " f1", m.f1[c]);
     }
+    for (const EnvelopeResult& e : m.envelopes) {
+        const WorstPlate w = worstPlate(e, info);
+        const std::string unit = printable(quantityUnit(info, e.quantity));
+        const std::string name = e.quantity.quantity == Quantity::Field ? printable(info.fields[e.quantity.field].name)
+                                                                        : "strain";
+        if (w.found)
+            out += fmt("worst %s: plate %zu, %.6g%s%s at t = %.6g s (frame %zu)\n", name.c_str(), w.plate, w.value,
+                       unit.empty() ? "" : " ", unit.c_str(), w.time, w.frame);
+        else
+            out += "worst " + name + ": no valid plate\n";
+    }
     if (info.bodiesHaveField && info.bodyCount()) {
         out += fmt("over all frames and bodies  %14s %-16s %14s %s\n", "min", "(frame, body)", "max", "(frame, body)");
         out += rangeRow(info.bodyField.name.empty() ? "body field" : info.bodyField.name, m.bodyField);
@@ -238,6 +267,18 @@ std::string jsonReport(const std::string& path, const ChainInfo& info, const Sum
     j["bounding_box"] = {{"min", {m.box[0].lo, m.box[1].lo, m.box[2].lo}},
                          {"max", {m.box[0].hi, m.box[1].hi, m.box[2].hi}}};
     j["strain"] = {{"min", m.strain.lo}, {"max", m.strain.hi}};
+    // The plate of largest |value| of strain and of each field (the signed peak along the
+    // plate, analysis/envelope.hpp), with its frame and time.
+    json worst = json::array();
+    for (const EnvelopeResult& e : m.envelopes) {
+        const WorstPlate w = worstPlate(e, info);
+        json item = {{"quantity", printable(quantitySpecName(info, e.quantity))},
+                     {"unit", printable(quantityUnit(info, e.quantity))}};
+        if (w.found) item.update({{"plate", w.plate}, {"value", w.value}, {"frame", w.frame}, {"time", w.time}});
+        else item.update({{"plate", nullptr}, {"value", nullptr}, {"frame", nullptr}, {"time", nullptr}});
+        worst.push_back(item);
+    }
+    j["worst"] = worst;
     return j.dump(2) + "\n";
 }
 
