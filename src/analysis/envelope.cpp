@@ -66,13 +66,15 @@ void EnvelopePass::add(size_t frame, size_t field, const std::vector<StripState>
         for (size_t i = 0; i < plates; ++i) {
             if (!drawable[i]) continue;
             const HermiteValues h = plateHermite(info_, i, states[i], r.quantity);
-            const double v = plateValue(h);
+            double lo = 0, hi = 0;
+            hermiteRange(h, lo, hi);
+            // plateValue is the extreme of larger magnitude: lo or hi, unless they tie (then
+            // plateValue's own order decides). One pass over the candidates, not two.
+            const double v = std::abs(hi) > std::abs(lo) ? hi : std::abs(lo) > std::abs(hi) ? lo : plateValue(h);
             if (!std::isfinite(v)) continue;
             // NaN compares false: the first valid value always enters.
             if (!(v <= r.max[i])) r.max[i] = v, r.maxFrame[i] = uint32_t(frame);
             if (!(v >= r.min[i])) r.min[i] = v, r.minFrame[i] = uint32_t(frame);
-            double lo = 0, hi = 0;
-            hermiteRange(h, lo, hi);
             if (!(lo >= r.globalMin)) r.globalMin = lo;
             if (!(hi <= r.globalMax)) r.globalMax = hi;
         }
