@@ -51,7 +51,8 @@ endif()
 
 # Each layer is one folder and one library; its sources are the folder's .cpp files. Each has
 # an ALIAS stripview::<layer> (what find_package(stripview) gives an embedding program too).
-# Dependencies point one way: app -> viewer -> analysis -> render -> chain -> core; platform beside render.
+# Dependencies point one way: app -> viewer -> render -> chain -> core, analysis above render
+# (its CPU side) and below app; platform beside render.
 # platform/emscripten_*.cpp are the browser's backends: built there alone, never natively.
 set(STRIPVIEW_LAYERS "")
 # stripview_layer(NAME DIR [EXCLUDE file.cpp...]): EXCLUDE leaves files of DIR out.
