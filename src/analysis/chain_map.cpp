@@ -104,7 +104,7 @@ std::vector<double> pathPositions(const std::vector<StripState>& states, const P
 }
 
 ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapAxis by, size_t bins,
-                         const TimeWindow& window, const PassProgress& progress) {
+                         const TimeWindow& window, const PassProgress& progress, size_t maxRows) {
     const ChainInfo& info = source.info();
     if (quantity.envelope != Envelope::None)
         throw InputError(quantitySpecName(info, quantity) + ": an envelope has one value per plate, not a map over time");
@@ -115,6 +115,11 @@ ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapA
     m.quantity = quantity;
     m.columns = by == MapAxis::Plate ? info.plateCount() : bins;
     const std::vector<size_t> frames = framesInWindow(info, window);
+    const size_t group = maxRows > 0 && frames.size() > maxRows ? (frames.size() + maxRows - 1) / maxRows : 1;
+    const size_t rows = (frames.size() + group - 1) / group;
+    if (double(rows) * double(m.columns) > double(kMaxMapCells))
+        throw InputError("map: " + std::to_string(rows) + " rows x " + std::to_string(m.columns) + " columns, more than " +
+                         std::to_string(kMaxMapCells) + " cells (fewer --bins, --by position, --from/--to, or a PNG)");
     std::vector<StripState> states;
     PathFrame path;
     if (by == MapAxis::Position) {
@@ -124,29 +129,29 @@ ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapA
         m.reference = path.reference;
         m.binWidth = m.loopLength > 0 ? m.loopLength / double(bins) : 1;
     }
+    std::vector<double> row(m.columns);
     for (size_t n = 0; n < frames.size(); ++n) {
         const size_t k = frames[n];
         source.readFrame(k, states, quantity.field);
-        m.time.push_back(info.frameTimes[k]);
-        m.frame.push_back(k);
-        const size_t row = m.values.size();
-        m.values.resize(row + m.columns, kNaN);
-        double* r = &m.values[row];
+        if (n % group == 0) {
+            m.time.push_back(info.frameTimes[k]);
+            m.frame.push_back(k);
+            m.values.resize(m.values.size() + m.columns, kNaN);
+            ++m.rows;
+        }
+        std::fill(row.begin(), row.end(), kNaN);
         std::vector<double> pos;
         double loop = 0;
         if (by == MapAxis::Position) pos = pathPositions(states, path, loop);
         for (size_t i = 0; i < states.size() && i < info.plateCount(); ++i) {
             if (!isDrawable(states[i])) continue;
             const double v = plateQuantity(info, i, states[i], quantity);
-            if (by == MapAxis::Plate) {
-                r[i] = v;
-                continue;
-            }
-            const size_t b = std::min(bins - 1, size_t(pos[i] / m.binWidth));
-            r[b] = peak(r[b], v);
+            const size_t c = by == MapAxis::Plate ? i : std::min(bins - 1, size_t(pos[i] / m.binWidth));
+            row[c] = peak(row[c], v);
         }
-        if (by == MapAxis::Position) fillHoles(r, m.columns);
-        ++m.rows;
+        if (by == MapAxis::Position) fillHoles(row.data(), m.columns);
+        double* r = &m.values[(m.rows - 1) * m.columns];
+        for (size_t c = 0; c < m.columns; ++c) r[c] = peak(r[c], row[c]);
         if (progress && !progress(n + 1, frames.size())) break;
     }
     return m;

@@ -59,9 +59,13 @@ struct PathFrame {
 PathFrame pathFrame(const std::vector<StripState>& frame0);
 std::vector<double> pathPositions(const std::vector<StripState>& states, const PathFrame& path, double& loopLength);
 
-// Throws InputError for an envelope quantity or bins out of 1 .. 100000.
+// maxRows > 0: consecutive frames are taken together so that there are at most that many
+// rows (a picture shows no more rows than its height), each cell the peak (largest |value|)
+// of its frames, the row's time and frame those of its first. Throws InputError for an
+// envelope quantity, bins out of 1 .. 100000, or more than kMaxMapCells cells.
+constexpr size_t kMaxMapCells = 50000000;  // 400 MB of doubles
 ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapAxis by, size_t bins = 400,
-                         const TimeWindow& window = {}, const PassProgress& progress = {});
+                         const TimeWindow& window = {}, const PassProgress& progress = {}, size_t maxRows = 0);
 
 // The map as a heatmap with its axes named ("plate", "position along the chain [m]", "time
 // [s]"), the title the quantity's, and the colour range: Global over the map's values,

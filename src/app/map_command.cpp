@@ -47,7 +47,8 @@ int runMap(const MapArgs& a) {
         std::error_code ec;
         ProgressLine progress("map", std::filesystem::file_size(a.input, ec) > (16u << 20) && !ec);
         const ChainMap m = computeChainMap(*source, q.front(), a.by == "position" ? MapAxis::Position : MapAxis::Plate,
-                                           a.bins, window, [&](size_t d, size_t t) { return progress(d, t); });
+                                           a.bins, window, [&](size_t d, size_t t) { return progress(d, t); },
+                                           kind == "png" ? size_t(a.height) : 0);  // no more rows than pixels
         progress.clear();
         if (kind == "csv") {
             const std::string text = chainMapCsv(m, info);

@@ -1,0 +1,91 @@
+// Chain maps: by plate against the plates' values frame by frame, rows taken together as the
+// peak of their frames, and the path positions of plates on a known loop (a circle) against
+// their arc length from the reference.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/chain_map.hpp"
+#include "chain/demo_chain.hpp"
+#include "chain/memory_source.hpp"
+
+using namespace stripview;
+
+namespace {
+
+DemoParams smallDemo() {
+    DemoParams p;
+    p.links = 50;
+    p.platesAcross = 2;
+    p.frames = 24;
+    p.pins = false;
+    p.pulleys = false;
+    return p;
+}
+
+double peakOf(double a, double b) { return std::abs(b) > std::abs(a) ? b : a; }
+
+}  // namespace
+
+TEST(ChainMap, ByPlateIsEachPlatesValueAndGroupsTakeThePeak) {
+    DemoChain demo(smallDemo());
+    const ChainInfo& info = demo.info();
+    const QuantitySpec q = parseQuantitySpec(info, "field:stress");
+    const ChainMap m = computeChainMap(demo, q, MapAxis::Plate);
+    ASSERT_EQ(m.rows, info.frameCount());
+    ASSERT_EQ(m.columns, info.plateCount());
+    std::vector<StripState> s;
+    std::vector<std::vector<double>> v(info.frameCount());
+    for (size_t k = 0; k < info.frameCount(); ++k) {
+        demo.readFrame(k, s, q.field);
+        for (size_t i = 0; i < s.size(); ++i) {
+            v[k].push_back(plateQuantity(info, i, s[i], q));
+            EXPECT_EQ(m.at(k, i), v[k][i]);
+        }
+    }
+    const ChainMap g = computeChainMap(demo, q, MapAxis::Plate, 400, {}, {}, 5);  // 24 frames -> 5 rows of 5
+    ASSERT_EQ(g.rows, 5u);
+    EXPECT_EQ(g.frame, (std::vector<size_t>{0, 5, 10, 15, 20}));
+    for (size_t r = 0; r < g.rows; ++r)
+        for (size_t i = 0; i < info.plateCount(); ++i) {
+            double p = v[5 * r][i];
+            for (size_t k = 5 * r + 1; k < std::min<size_t>(5 * r + 5, info.frameCount()); ++k) p = peakOf(p, v[k][i]);
+            EXPECT_EQ(g.at(r, i), p) << "row " << r << " plate " << i;
+        }
+}
+
+TEST(ChainMap, PathPositionsOnACircleAreArcLengthsFromTheReference) {
+    // 40 plates on a circle of radius 0.1 in the x-z plane (not the x-y one), counter-clockwise
+    // seen from +y, starting a little past the point of largest x.
+    const size_t n = 40;
+    const double R = 0.1, a0 = 0.3;
+    std::vector<StripState> states(n);
+    for (size_t i = 0; i < n; ++i) {
+        const double a = a0 + 2 * M_PI * double(i) / double(n), b = a + 2 * M_PI / double(n);
+        states[i].A = {R * std::cos(a), 0.0, R * std::sin(a)};
+        states[i].B = {R * std::cos(b), 0.0, R * std::sin(b)};
+    }
+    const PathFrame f = pathFrame(states);
+    EXPECT_NEAR(std::abs(f.normal.y), 1.0, 1e-12);
+    double loop = 0;
+    const std::vector<double> pos = pathPositions(states, f, loop);
+    // The midpoints form a regular 40-gon: side 2 r sin(pi / n), r the midpoints' radius.
+    const double r = R * std::cos(M_PI / double(n)), side = 2 * r * std::sin(M_PI / double(n));
+    EXPECT_NEAR(loop, double(n) * side, 1e-12);
+    // Plate 0's midpoint has the largest x (angle a0 + pi/n): the reference, position 0.
+    EXPECT_NEAR(pos[0], 0.0, 1e-12);
+    for (size_t i = 1; i < n; ++i) EXPECT_NEAR(pos[i], double(i) * side, 1e-12) << "plate " << i;
+    // A frame later the plates moved on by a third of a side: the positions are fixed in space,
+    // so each plate's position grows by that much (the origin is the loop point nearest R).
+    std::vector<StripState> moved = states;
+    const double da = 2 * M_PI / double(n) / 3;
+    for (StripState& s : moved) {
+        const auto turn = [&](glm::dvec3 p) {
+            return glm::dvec3(p.x * std::cos(da) - p.z * std::sin(da), 0.0, p.x * std::sin(da) + p.z * std::cos(da));
+        };
+        s.A = turn(s.A);
+        s.B = turn(s.B);
+    }
+    const std::vector<double> later = pathPositions(moved, f, loop);
+    for (size_t i = 0; i + 1 < n; ++i) EXPECT_NEAR(later[i], pos[i] + side / 3, 0.01 * side) << "plate " << i;
+}
