@@ -56,9 +56,9 @@ TEST(ChainMap, ByPlateIsEachPlatesValueAndGroupsTakeThePeak) {
 
 TEST(ChainMap, PathPositionsOnACircleAreArcLengthsFromTheReference) {
     // 40 plates on a circle of radius 0.1 in the x-z plane (not the x-y one), counter-clockwise
-    // seen from +y, starting a little past the point of largest x.
+    // seen from +y, plate 0's midpoint a little past the point of largest x (angle 0.01 rad).
     const size_t n = 40;
-    const double R = 0.1, a0 = 0.3;
+    const double R = 0.1, a0 = 0.01 - M_PI / double(n);
     std::vector<StripState> states(n);
     for (size_t i = 0; i < n; ++i) {
         const double a = a0 + 2 * M_PI * double(i) / double(n), b = a + 2 * M_PI / double(n);
