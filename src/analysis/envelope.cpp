@@ -39,6 +39,19 @@ WorstPlate worstPlate(const EnvelopeResult& e, const ChainInfo& info) {
     return w;
 }
 
+void applyEnvelope(std::vector<StripState>& states, const EnvelopeResult& e, Envelope which) {
+    for (size_t i = 0; i < states.size() && i < e.max.size(); ++i) setField(states[i], constantHermite(e.value(i, which)));
+}
+
+bool envelopeRange(const EnvelopeResult& e, Envelope which, double& lo, double& hi) {
+    lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < e.max.size(); ++i) {
+        const double v = e.value(i, which);
+        if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    return lo <= hi;
+}
+
 EnvelopePass::EnvelopePass(const ChainInfo& info, std::vector<QuantitySpec> quantities) : info_(info) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (QuantitySpec& q : quantities) {

@@ -72,6 +72,13 @@ struct WorstPlate {
 };
 WorstPlate worstPlate(const EnvelopeResult& e, const ChainInfo& info);
 
+// Colouring by an envelope (`--color-by max:strain`): every plate drawn in one colour, its
+// envelope value (core/quantity.hpp constantHermite through setField), over the colour range
+// of those values. A plate never valid keeps NaN: the renderer skips it like a NaN plate.
+void applyEnvelope(std::vector<StripState>& states, const EnvelopeResult& e, Envelope which);
+// The smallest and largest envelope value over the plates (false when no plate is valid).
+bool envelopeRange(const EnvelopeResult& e, Envelope which, double& lo, double& hi);
+
 // The accumulator of one pass: give it each frame's states once per field it needs.
 class EnvelopePass {
 public:

@@ -104,6 +104,32 @@ TEST(Envelope, EqualsABruteForceMaxOverFrames) {
     EXPECT_EQ(w.time, info.frameTimes[w.frame]);
 }
 
+TEST(Envelope, ColouringByAnEnvelopeIsOneColourPerPlate) {
+    DemoChain demo(smallDemo());
+    const ChainInfo& info = demo.info();
+    const QuantitySpec q = parseQuantitySpec(info, "field:stress");
+    const EnvelopeResult e = computeEnvelope(demo, q);
+    std::vector<StripState> s;
+    demo.readFrame(3, s, 0);
+    const std::vector<StripState> before = s;
+    applyEnvelope(s, e, Envelope::Range);
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < s.size(); ++i) {
+        const double r = e.max[i] - e.min[i];
+        EXPECT_EQ(s[i].f0, r);
+        EXPECT_EQ(s[i].f1, r);
+        EXPECT_EQ(s[i].g0, 0);
+        EXPECT_EQ(s[i].g1, 0);
+        EXPECT_EQ(s[i].A, before[i].A);  // the kinematics untouched
+        lo = std::min(lo, r), hi = std::max(hi, r);
+    }
+    double a = 0, b = 0;
+    ASSERT_TRUE(envelopeRange(e, Envelope::Range, a, b));
+    EXPECT_EQ(a, lo);
+    EXPECT_EQ(b, hi);
+    EXPECT_GT(b, a);
+}
+
 TEST(Envelope, TimeWindowAndCancellation) {
     DemoChain demo(smallDemo());
     const ChainInfo& info = demo.info();
