@@ -112,7 +112,7 @@ target_link_libraries(stripview_analysis PUBLIC stripview_chain stripview_render
 
 # --- viewer: the one controller every front end drives (also built by em++) ----------------
 stripview_layer(stripview_viewer src/viewer)
-target_link_libraries(stripview_viewer PUBLIC stripview_render stripview_chain stripview_io)
+target_link_libraries(stripview_viewer PUBLIC stripview_render stripview_analysis stripview_chain stripview_io)
 
 # --- video: MP4 (H.264), WebM (VP9), GIF from RGBA frames through Debian's FFmpeg libraries.
 # Native only (the browser records with WebCodecs), and not installed: an embedding program

@@ -188,12 +188,21 @@ MeshExportMeta metaFor(const ChainInfo& info, const std::string& name, double ti
     return meta;
 }
 
+// Export writes the field the colours show per vertex; an envelope (one value per plate over
+// the run) is drawn by render and the viewers, not written here yet.
+QuantitySpec instantaneousQuantity(const ChainInfo& info, const ChainView& v) {
+    const QuantitySpec q = colorQuantity(info, v);
+    if (q.envelope != Envelope::None)
+        throw InputError("--color-by: " + quantitySpecName(info, q) + ": export writes instantaneous quantities, not envelopes");
+    return q;
+}
+
 int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std::string& name) {
     const ChainInfo& info = source.info();
     const ChainView& v = p.settings.view;
     const double time = chainTime(info, a.chain, p.settings);
     const std::vector<Mesh> meshes = typeMeshes(info, v.tessellation), bodies = bodyMeshes(info);
-    const QuantitySpec q = colorQuantity(info, v);
+    const QuantitySpec q = instantaneousQuantity(info, v);
     const auto start = std::chrono::steady_clock::now();
     Progress progress;
     std::vector<StripState> states;
@@ -229,7 +238,7 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     const ChainInfo& info = source.info();
     const ChainView& v = p.settings.view;
     const std::vector<Mesh> meshes = typeMeshes(info, v.tessellation), bodies = bodyMeshes(info);
-    const QuantitySpec q = colorQuantity(info, v);
+    const QuantitySpec q = instantaneousQuantity(info, v);
     const auto start = std::chrono::steady_clock::now();
     Progress progress;
     std::vector<StripState> states;

@@ -40,13 +40,22 @@ void RunScan::add(const ChainInfo& info, const std::vector<StripState>& shown) {
     ++frames;
 }
 
+void RunScan::add(const ChainInfo& info, const std::vector<StripState>& shown, const QuantitySpec& q) {
+    if (q.envelope != Envelope::None) {
+        // showQuantity leaves the kinematics and a field as read: Q's value is the same from them.
+        if (!envelope) envelope = std::make_shared<EnvelopePass>(info, std::vector<QuantitySpec>{q});
+        envelope->add(frames, q.field, shown);
+    }
+    add(info, shown);
+}
+
 RunScan scanRun(FrameSource& source, const QuantitySpec& q) {
     RunScan r;
     std::vector<StripState> states;
     for (size_t k = 0; k < source.info().frameCount(); ++k) {
         source.readFrame(k, states, q.field);
         showQuantity(source.info(), q, states);
-        r.add(source.info(), states);
+        r.add(source.info(), states, q);
     }
     return r;
 }
@@ -93,8 +102,6 @@ QuantitySpec colorQuantity(const ChainInfo& info, const ChainView& view) {
     } catch (const InputError& e) {
         throw InputError(std::string("color-by: ") + e.what());
     }
-    if (q.envelope != Envelope::None)
-        throw InputError("color-by: " + printable(view.colorBy, 40) + ": colouring by an envelope is not built yet");
     return q;
 }
 
@@ -251,6 +258,23 @@ Legend legendOf(const ChainFrame& f, const ChainInfo& info, const ChainView& vie
     return l;
 }
 
+// Colouring by an envelope: each plate in one colour, its envelope value over the frames the
+// run has scanned (all of them once the scan is done), the range of those values the global
+// one. A plate with no value yet (a scan on its way) is not drawn in this frame.
+void showEnvelope(ChainFrame& f, const RunScan& run, const QuantitySpec& q, FieldRange& values) {
+    StripDraw& strips = f.scene.strips;
+    if (!run.envelope) {
+        strips.visible.assign(strips.states.size(), 0);
+        return;
+    }
+    const EnvelopeResult e = run.envelope->results().front();
+    applyEnvelope(strips.states, e, q.envelope);
+    for (size_t i = 0; i < strips.states.size(); ++i)
+        if (!std::isfinite(strips.states[i].f0)) strips.visible[i] = 0;
+    double lo = 0, hi = 0;
+    if (envelopeRange(e, q.envelope, lo, hi)) values.add(lo), values.add(hi);
+}
+
 }  // namespace
 
 ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double time, const ChainView& view,
@@ -270,17 +294,20 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
     skipInvalidPlates(f, info, sourceName);
     if (bodies) addBodies(f, source, view, *bodies, bodyCache);
     RunScan local;
-    if (!run && (view.autoZoom || view.range == RangeMode::Global)) {
+    if (!run && (view.autoZoom || view.range == RangeMode::Global || q.envelope != Envelope::None)) {
         local = scanRun(source, q);
         run = &local;
     }
+    FieldRange envelopeValues;
+    if (q.envelope != Envelope::None) showEnvelope(f, *run, q, envelopeValues);
     // The frame shown counts too: a scan still on its way has not seen it yet.
     if (view.autoZoom)
         f.zoom = autoZoomOf(info, std::max(run->deformation, largestDeformation(info, s.strips.states)), view.autoFraction);
     else
         f.zoom = view.zoom;
     addLayers(s, view, f.zoom);
-    f.fieldRange = colourRange(s.strips.states, view, run ? run->range : FieldRange{});
+    f.fieldRange = colourRange(s.strips.states, view,
+                               q.envelope != Envelope::None ? envelopeValues : run ? run->range : FieldRange{});
     s.field = {view.map, f.fieldRange.min, f.fieldRange.max};
     chooseCamera(s, view);
     f.legend = legendOf(f, info, view);

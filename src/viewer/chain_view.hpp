@@ -12,6 +12,7 @@
 #include "chain/chain.hpp"
 #include "chain/interpolate.hpp"
 #include "chain/quantity_spec.hpp"
+#include "analysis/envelope.hpp"
 #include "render/legend.hpp"
 
 namespace stripview {
@@ -75,8 +76,14 @@ struct RunScan {
     FieldRange range;
     double deformation = 0;  // the largest of largestDeformation over the frames added
     size_t frames = 0;
+    // Colouring by an envelope (max:Q, min:Q, range:Q): per plate the envelope of Q over the
+    // frames added so far (analysis/envelope.hpp), made by the first add with such a quantity.
+    std::shared_ptr<EnvelopePass> envelope;
     // One frame's states, read with the quantity's field and shown (showQuantity).
     void add(const ChainInfo& info, const std::vector<StripState>& shown);
+    // The same, and the envelope of q's quantity when q is one (frames are added in order
+    // from frame 0: the scan's frame count is the frame's index).
+    void add(const ChainInfo& info, const std::vector<StripState>& shown, const QuantitySpec& q);
 };
 // Every frame of the source, once.
 RunScan scanRun(FrameSource& source, const QuantitySpec& q);

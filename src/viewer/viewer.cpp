@@ -313,8 +313,9 @@ void Viewer::scanStep() {
         while (!s.scanDone() && msSince(t0) < kScanSliceMs) {
             s.frames->readFrame(s.run.frames, states, q.field);
             showQuantity(info(), q, states);
-            s.run.add(info(), states);
-            const bool uses = settings_.view.range == RangeMode::Global || settings_.view.autoZoom;
+            s.run.add(info(), states, q);
+            const bool uses = settings_.view.range == RangeMode::Global || settings_.view.autoZoom ||
+                              q.envelope != Envelope::None;
             if (uses && (s.scanDone() || s.run.frames % 64 == 0)) dirty_ = true;
         }
     } catch (const PendingRead&) {
