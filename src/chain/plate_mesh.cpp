@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -86,7 +87,7 @@ void requireSegments(int value, const char* name) {
 // One x-monotone piece of a contour, y = y(x) on [lo, hi], written in the upper-right quadrant
 // and mirrored by (mx, my). The normal points out of the material.
 struct Branch {
-    enum class Kind { Arc, Flat, Waist } kind = Kind::Flat;
+    enum class Kind { Arc, Flat, Waist, Line } kind = Kind::Flat;
     double x0 = 0, x1 = 0;  // quadrant range
     dvec2 c{0};             // Arc: centre; Flat: c.y is the height
     double r = 0;           // Arc: radius
@@ -94,6 +95,8 @@ struct Branch {
     double side = 1;        // Arc: +1 normal away from the centre, -1 towards; Flat: normal y
     double a0 = 0, a1 = 0;  // Arc: angle range, for placing columns
     double top = 0, depth = 0, xc = 1;  // Waist
+    double ya = 0, yb = 0;              // Line: heights at x0 and x1
+    dvec2 na{0}, nb{0};                 // Line: the exact contour's normals there (smooth walls)
     double mx = 1, my = 1;
 
     double lo() const { return mx > 0 ? x0 : -x1; }
@@ -109,6 +112,10 @@ struct Branch {
             const double dy = gap <= 1e-12 * r ? 0 : half * std::sqrt(gap * (r + std::abs(dx)));
             yb = c.y + dy;
             nb = side * glm::normalize(dvec2(dx, dy));
+        } else if (kind == Kind::Line) {
+            const double t = x1 > x0 ? (xb - x0) / (x1 - x0) : 0;
+            yb = ya + (this->yb - ya) * t;
+            nb = glm::normalize(na + (this->nb - na) * t);
         } else if (kind == Kind::Waist) {
             yb = top - depth * (1 + std::cos(kPi * xb / xc)) / 2;
             const double slope = depth * kPi / (2 * xc) * std::sin(kPi * xb / xc);
@@ -377,6 +384,98 @@ std::vector<double> columnsOf(const std::vector<Branch>& quadrant, const Quadran
     return X;
 }
 
+// Points of an exact piece where a polygon outline has corners: its ends, `splitX` where it
+// falls inside, and for arcs `arcSegments` chords per quarter turn (even angles).
+std::vector<double> polygonXs(const Branch& a, int arcSegments, double splitX, double tolX) {
+    std::vector<double> xs{a.x0, a.x1};
+    if (a.kind == Branch::Kind::Arc) {
+        const int n = std::max(1, static_cast<int>(std::ceil(std::abs(a.a1 - a.a0) / (kPi / 2) * arcSegments - 1e-9)));
+        for (int k = 1; k < n; ++k) xs.push_back(a.c.x + a.r * std::cos(a.a0 + (a.a1 - a.a0) * k / n));
+    }
+    if (splitX > a.x0 + tolX && splitX < a.x1 - tolX) xs.push_back(splitX);
+    std::sort(xs.begin(), xs.end());
+    std::vector<double> kept;
+    for (double x : xs)
+        if (kept.empty() || x - kept.back() > tolX) kept.push_back(std::clamp(x, a.x0, a.x1));
+    kept.back() = a.x1;
+    return kept;
+}
+
+// The polygon outline (NoWindowPolygon) in the quadrant: each outer piece as lines between its
+// polygonXs, heights and normals taken from the exact piece. The pieces are cut at the pin
+// line, so that the level still has its column there (the kink into the rigid ends).
+std::vector<Branch> polygonPieces(const std::vector<Branch>& exact, const QuadrantPoints& q,
+                                  const PlateMeshOptions& options) {
+    std::vector<Branch> lines;
+    for (size_t i = 0; i < 2; ++i) {  // quadrantPieces: waist, corner, then the window's pieces
+        const Branch& a = exact[i];
+        if (!(a.x1 - a.x0 > q.tolX)) continue;
+        const std::vector<double> xs = polygonXs(a, options.arcSegments, q.xp, q.tolX);
+        for (size_t k = 0; k + 1 < xs.size(); ++k) {
+            Branch l;
+            l.kind = Branch::Kind::Line;
+            l.x0 = xs[k], l.x1 = xs[k + 1];
+            a.eval(l.x0, l.ya, l.na);
+            a.eval(l.x1, l.yb, l.nb);
+            lines.push_back(l);
+        }
+    }
+    return lines;
+}
+
+// Columns of a polygon outline: its corners, mirrored, then even filling of wide gaps.
+std::vector<double> polygonColumns(const std::vector<Branch>& lines, const QuadrantPoints& q,
+                                   const PlateMeshOptions& options) {
+    std::vector<double> xs;
+    for (const Branch& l : lines)
+        for (double x : {l.x0, l.x1}) xs.insert(xs.end(), {x, -x});
+    std::sort(xs.begin(), xs.end());
+    std::vector<double> kept;
+    for (double x : xs)
+        if (kept.empty() || x - kept.back() > q.tolX) kept.push_back(x);
+    std::vector<double> X;
+    const double maxGap = 2 * q.L2 / options.segmentsAlong;
+    for (size_t i = 0; i < kept.size(); ++i) {
+        if (i > 0) {
+            const double a = kept[i - 1], gap = kept[i] - a;
+            const int n = static_cast<int>(std::ceil(gap / maxGap * (1 - 1e-12)));
+            for (int k = 1; k < n; ++k) X.push_back(a + gap * k / n);
+        }
+        X.push_back(kept[i]);
+    }
+    return X;
+}
+
+// Largest distance of the exact outer pieces (sampled; arcs by angle) from the polygon.
+double polygonError(const std::vector<Branch>& exact, const std::vector<Branch>& lines, const QuadrantPoints& q) {
+    auto distance = [&](const dvec2& p) {
+        double best = std::numeric_limits<double>::infinity();
+        for (const Branch& l : lines) {
+            const dvec2 a(l.x0, l.ya), ab = dvec2(l.x1, l.yb) - a;
+            const double t = std::clamp(glm::dot(p - a, ab) / std::max(glm::dot(ab, ab), 1e-300), 0.0, 1.0);
+            best = std::min(best, glm::length(p - (a + t * ab)));
+        }
+        return best;
+    };
+    double worst = 0;
+    for (size_t i = 0; i < 2; ++i) {
+        const Branch& b = exact[i];
+        if (!(b.x1 - b.x0 > q.tolX)) continue;
+        for (int k = 0; k <= 64; ++k) {
+            dvec2 p;
+            if (b.kind == Branch::Kind::Arc) {
+                const double angle = b.a0 + (b.a1 - b.a0) * k / 64;
+                p = b.c + b.r * dvec2(std::cos(angle), std::sin(angle));
+            } else {
+                p.x = b.x0 + (b.x1 - b.x0) * k / 64;
+                p.y = b.y(p.x);
+            }
+            worst = std::max(worst, distance(p));
+        }
+    }
+    return worst;
+}
+
 // The columns and the contour points on every one, bottom to top.
 struct ContourGrid {
     std::vector<double> X;
@@ -499,9 +598,12 @@ Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options) {
     requireSegments(options.arcSegments, "PlateMeshOptions.arcSegments");
     const PlateOutline o = plateOutline(type);
     const QuadrantPoints q = quadrantPoints(o);
-    const std::vector<Branch> quadrant = quadrantPieces(o, q);
+    const std::vector<Branch> exact = quadrantPieces(o, q);
+    const bool polygon = options.outline != PlateOutlineKind::Exact;
+    const std::vector<Branch> quadrant = polygon ? polygonPieces(exact, q, options) : exact;
     const std::vector<Branch> branches = mirroredPieces(quadrant, q.tolX);
-    const ContourGrid grid = contourGrid(columnsOf(quadrant, q, options), branches, q);
+    const ContourGrid grid =
+        contourGrid(polygon ? polygonColumns(quadrant, q, options) : columnsOf(quadrant, q, options), branches, q);
 
     Builder b;
     b.pitch = type.pitch;
@@ -518,6 +620,10 @@ double plateOutlineError(const PlateType& type, const PlateMeshOptions& options)
     const PlateOutline o = plateOutline(type);
     const QuadrantPoints q = quadrantPoints(o);
     const std::vector<Branch> quadrant = quadrantPieces(o, q);
+    if (options.outline != PlateOutlineKind::Exact) {
+        const double e = polygonError(quadrant, polygonPieces(quadrant, q, options), q);
+        return std::max(e, type.windowHeight / 4);
+    }
     const std::vector<double> X = columnsOf(quadrant, q, options);
     // Between two columns the mesh's contour is the straight chord of every piece that spans
     // them: the largest distance of the exact piece from its chord, sampled. One quadrant says it all (the outline is mirrored).
@@ -553,6 +659,13 @@ std::vector<PlateLevel> plateLevels(const PlateType& type, const PlateMeshOption
         o.arcSegments = o.segmentsAlong == 1 ? 1 : std::max(std::min(2, o.arcSegments), o.arcSegments / 2);
         o.segmentsAlong = std::max(1, o.segmentsAlong / 2);
     }
+    // Plates a few pixels long, the window under a pixel: the outer contour alone, 9 columns.
+    // Two chords per quarter turn: one more would not be chosen earlier (the window's quarter
+    // height dominates the error either way), one fewer makes the corners chamfers.
+    const PlateMeshOptions polygon{1, 2, PlateOutlineKind::NoWindowPolygon};
+    Mesh m = makePlateMesh(type, polygon);
+    if (m.vertexCount() < levels.back().mesh.vertexCount())
+        levels.push_back({polygon, std::move(m), plateOutlineError(type, polygon)});
     return levels;
 }
 

@@ -55,9 +55,18 @@ struct StripBoxOptions {
 // Throws std::invalid_argument naming the option that is out of range.
 Mesh makeStripBox(const StripBoxOptions& options = {});
 
+// The outline a mesh follows: the exact contour of the file comment (columns at even arc
+// angles), or, for the farthest level of detail, the outer contour alone (no window) as a
+// polygon through points of it: every piece's ends, the pin lines and arcSegments chords per
+// quarter turn, columns only there (and the segmentsAlong filling). A polygon that keeps the
+// window needs every window piece's ends as columns and so no fewer vertices than the exact
+// levels (measured: 232 at one chord per quarter turn), hence none.
+enum class PlateOutlineKind { Exact, NoWindowPolygon };
+
 struct PlateMeshOptions {
     int segmentsAlong = 48;  // no column of the plate wider than length/segmentsAlong, >= 1
     int arcSegments = 12;    // per quarter turn of every rounded contour, >= 1
+    PlateOutlineKind outline = PlateOutlineKind::Exact;
 };
 
 // "coarse", "default", "fine"; any other name throws std::invalid_argument naming it.
@@ -88,7 +97,11 @@ void validatePlateType(const PlateType& type);
 Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options = {});
 
 // How far the polygonal outline of a tessellation can stray from the exact contour, in metres:
-// the largest distance of a piece of the contour from its chord between two columns (sampled). The level-of-detail choice adds it to the bending's sampling error.
+// the largest distance of a piece of the contour from its chord between two columns (sampled);
+// for NoWindowPolygon the larger of the outer contour's distance from the polygon and a quarter
+// of the window's height (windowHeight / 4): at the default quarter-pixel tolerance the window
+// goes where it covers under a pixel. The level-of-detail
+// choice adds it to the bending's sampling error.
 double plateOutlineError(const PlateType& type, const PlateMeshOptions& options);
 
 // One level of detail of a plate type: its mesh and plateOutlineError.
@@ -100,8 +113,9 @@ struct PlateLevel {
 
 // The plate at `finest`, then coarser levels, fewer vertices each: segmentsAlong and
 // arcSegments halved together (the arcs no lower than 2 until the last level, {1, 1}), down to
-// the floor of this generator, whose every outline piece ends on a column (13 of them): the
-// default plate has 1848, 1000, 552, 376, 344 and 232 vertices. Every level is a makePlateMesh, so
+// the floor of the exact outline, whose every piece ends on a column (13 of them), then
+// {1, 2, NoWindowPolygon} (9 columns). The default plate has 1848, 1000, 552, 376, 344, 232
+// and 72 vertices. Every level is a makePlateMesh, so
 // it keeps what the file comment says every plate mesh has: a column on each pin line (the
 // window noses' ends), the kink of the rigid ends there, the ends beyond the pins; the strip
 // shader bends them all alike.

@@ -550,8 +550,11 @@ TEST(PlateLevels, CoarserDownToTheGeneratorsFloorKeepingPinsAndEnds) {
                 EXPECT_LE(b.hi.y, full.hi.y + tol);  // no coarser level reaches beyond the finest
                 EXPECT_GT(signedVolume(lv.mesh), 0.8 * signedVolume(finest));
             }
-            // The floor of makePlateMesh: the 13 columns every piece of the outline ends on.
-            EXPECT_LE(levels.back().mesh.vertexCount(), 300u);
+            // The floor of the exact outline: the 13 columns every piece of it ends on; then the
+            // outer contour alone as a polygon, a few dozen vertices.
+            ASSERT_EQ(levels.back().options.outline, PlateOutlineKind::NoWindowPolygon);
+            EXPECT_LE(levels[levels.size() - 2].mesh.vertexCount(), 300u);
+            EXPECT_LE(levels.back().mesh.vertexCount(), 100u);
             std::printf("%s %s: vertices per level", t.name.c_str(), preset);
             for (const PlateLevel& lv : levels) std::printf(" %zu", lv.mesh.vertexCount());
             std::printf("\n");
@@ -573,5 +576,10 @@ TEST(PlateLevels, OutlineErrorIsTheChordsDistanceFromTheContour) {
              {{48, 3}, {48, 12}}, {{6, 12}, {48, 12}}, {{1, 1}, {12, 3}}, {{12, 3}, {48, 12}}})
         EXPECT_LE(plateOutlineError(t, fine), plateOutlineError(t, coarse));
     EXPECT_LT(plateOutlineError(t, tessellation("default")), 2e-5);
+    // Without the window: a quarter of its height at least, and the polygon of the outer
+    // contour within a chord's sagitta of the corner (two chords a quarter turn) beyond that.
+    const PlateMeshOptions polygon{1, 2, PlateOutlineKind::NoWindowPolygon};
+    EXPECT_GE(plateOutlineError(t, polygon), t.windowHeight / 4);
+    EXPECT_LE(plateOutlineError(t, polygon), std::max(t.windowHeight / 4, 1.01 * rc * (1 - std::cos(kPi / 8))));
     EXPECT_THROW(plateOutlineError(t, {0, 1}), std::invalid_argument);
 }

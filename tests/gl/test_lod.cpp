@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
+#include <memory>
 
 #include "app/render_scene.hpp"
 #include "chain/demo_chain.hpp"
@@ -34,15 +36,23 @@ ImageDiff renderBoth(const std::string& options, const std::string& name, int* w
     return compareImages(x, y, 24);
 }
 
-// A small demo chain's frame with the meshes of one level only (or all levels).
-ChainFrame smallFrame(int level, bool lod, int width = 320, int height = 240) {
-    static DemoChain demo([] {
+DemoChain& demoOf(int links) {
+    static std::map<int, std::unique_ptr<DemoChain>> demos;
+    std::unique_ptr<DemoChain>& d = demos[links];
+    if (!d) {
         DemoParams p;
-        p.links = 50;
+        p.links = links;
         p.platesAcross = 2;
         p.frames = 2;
-        return p;
-    }());
+        d = std::make_unique<DemoChain>(p);
+    }
+    return *d;
+}
+
+// A small demo chain's frame (`links` links, 2 plates across) with the meshes of one level
+// only (or all levels).
+ChainFrame smallFrame(int level, bool lod, int width = 320, int height = 240, int links = 50) {
+    DemoChain& demo = demoOf(links);
     FrameCache cache;
     ChainView view;
     view.width = width;
@@ -137,4 +147,32 @@ TEST(Lod, TheChoiceIsTheSameUnderEveryBatching) {
     EXPECT_EQ(full.stats.coarser, small.stats.coarser);
     EXPECT_EQ(full.stats.vertices, small.stats.vertices);
     EXPECT_EQ(compareImages(a, b, 0).differingPixels, 0) << small.batching;
+}
+
+// The farthest level (the outer contour alone, its window under a pixel, plate_mesh.hpp) is
+// chosen where plates are a few pixels high (1000 links, 2000 plates at 1280x720), and the
+// picture differs from the finest level's on at most 0.5 % of its pixels (channel difference
+// > 24), the goal for the whole chain.
+TEST(Lod, TheLevelWithoutTheWindowIsChosenSmallAndLooksTheSame) {
+    const std::vector<PlateLevel> levels = plateLevels(PlateType{}, tessellation("default"));
+    ASSERT_EQ(levels.back().options.outline, PlateOutlineKind::NoWindowPolygon);
+    const size_t finest = levels.front().mesh.vertexCount(), farthest = levels.back().mesh.vertexCount();
+    const size_t floorOfExact = levels[levels.size() - 2].mesh.vertexCount();
+    RenderSettings s;
+    s.samples = 1;
+    RenderReport on, off;
+    const int w = 1280, h = 720;  // 2000 plates, about 4 pixels high: windows under a pixel
+    const Image a = renderSceneOffscreen(smallFrame(-1, true, w, h, 1000).scene, s, &on);
+    const Image b = renderSceneOffscreen(smallFrame(-1, false, w, h, 1000).scene, s, &off);
+    const size_t strips = off.stats.strips, bodyVertices = off.stats.vertices - strips * finest;
+    const size_t stripVertices = on.stats.vertices - bodyVertices;
+    std::printf("%zu strips, %zu strip vertices with lod (%zu each at the farthest level)\n", strips,
+                stripVertices, farthest);
+    EXPECT_LT(stripVertices, strips * floorOfExact) << "some plates at the level without the window";
+    const int drawn = nonBackgroundPixels(b);
+    EXPECT_GT(drawn, 2000);  // a thin ring seen from afar
+    const ImageDiff d = compareImages(a, b, 24);
+    // Of the chain's own pixels far more differ (the windows, BENCHMARKS.md): the goal counts the picture's.
+    std::printf("%d of %d pixels over 24 (%d drawn), max %d\n", d.differingPixels, w * h, drawn, d.maxChannelDiff);
+    EXPECT_LE(d.differingPixels, w * h * 5 / 1000);
 }
