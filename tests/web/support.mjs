@@ -45,12 +45,14 @@ export async function openViewer(browser, { query = '', hash = '', file = '' } =
   if (webgl === 2 && !/(^|&)webgl=/.test(query)) query = query ? `${query}&webgl=2` : 'webgl=2';
   await page.goto(`${browser.url}${query ? '?' + query : ''}${hash ? '#' + hash : ''}`);
   await page.evaluate(() => window.stripview.ready);
-  await waitFor(page, (i) => i.stats.frames > 0 && i.scan.done && !i.waiting);
+  // Drawn after the scan: the auto zoom and the global range are the run's from then on.
+  await waitFor(page, (i) => i.stats.frames > 0 && i.scan.done && !i.waiting && !i.dirty);
   if (file) {
     const before = await info(page);
     await page.setInputFiles('#file', file);
     const name = file.split('/').pop();
-    await waitFor(page, (i) => i.source === name && i.stats.frames > before.stats.frames && i.scan.done && !i.waiting);
+    await waitFor(page, (i) => i.source === name && i.stats.frames > before.stats.frames && i.scan.done && !i.waiting &&
+                           !i.dirty);
   }
   return page;
 }

@@ -214,7 +214,7 @@ test('the colour menu offers the fields and the kinematic quantities; auto zoom 
   assert.match(await page.evaluate(() => window.stripview.state()), /(^|&)zoom=auto(&|$)/);
   assert.ok(await page.locator('#zoom-auto').isChecked());
   assert.ok(first.zoom > 1 && first.zoom !== 100, `auto zoom ${first.zoom}`);
-  const values = await page.locator('#colorby option').evaluateAll((os) => os.map((o) => o.value));
+  const values = await page.evaluate(() => [...document.querySelectorAll('#colorby option')].map((o) => o.value));
   for (const v of ['field:stress', 'field:tension', 'strain', 'twist', 'twist_rate', 'curvature', 'slope'])
     assert.ok(values.includes(v), `${v} in ${values}`);
   const stress = await screenshot(page, W, H, { legend: false });
