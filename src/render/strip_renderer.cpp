@@ -9,7 +9,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "shaders/embedded_shaders.hpp"
+#include "render/gl_pass.hpp"
 #include "render/gl_state.hpp"
 #include "render/lod.hpp"
 #include "render/packing.hpp"
@@ -30,12 +30,6 @@ double seconds(Clock::time_point since) {
     return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-const char* requireShader(const char* name) {
-    const char* s = shaders::shaderSource(name);
-    if (!s) throw GlError(std::string("embedded shader not found: ") + name);
-    return s;
-}
-
 // Per vertex of the GPU path: position, normal, texcoord (+ slot when replicated).
 void appendVertex(std::vector<float>& out, const Mesh& m, size_t i) {
     const glm::vec3& p = m.positions[i];
@@ -44,76 +38,7 @@ void appendVertex(std::vector<float>& out, const Mesh& m, size_t i) {
     out.insert(out.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y});
 }
 
-void setAttribute(GLuint location, int components, GLsizei stride, size_t offsetFloats) {
-    glEnableVertexAttribArray(location);
-    glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(offsetFloats * sizeof(float)));
-}
-
-// The 256 x 1 lookup table of a colour map, left bound to the active unit. Its upload reads the
-// host's pixel unpack state (GL defaults assumed: strip_renderer.hpp).
-Texture colorMapTexture(ColorMap map) {
-    Texture t = Texture::create();
-    t.bind();
-    const auto table = colorMapTable(map);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 256, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, table.data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    return t;
-}
-
-// Divisors of the attributes a draw reads: 0 but for the slot of an instanced draw. Set each
-// time: the host may have left its own divisors on these locations.
-void setDivisors(GlVertexAttribDivisorFn divisor, std::initializer_list<GLuint> locations, GLuint slotDivisor) {
-    if (!divisor) return;
-    for (GLuint a : locations) divisor(a, a == kSlot ? slotDivisor : 0);
-}
-
-// Back faces culled, counter-clockwise front faces (the meshes' winding).
-void cullBackFaces(bool on) {
-    if (!on) {
-        glDisable(GL_CULL_FACE);
-        return;
-    }
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
-}
-
-// The fixed-function state of a pass (strip_renderer.hpp, "In someone else's GL frame").
-void setPassState(bool translucent, bool cull) {
-    glEnable(GL_DEPTH_TEST);
-    if (!translucent) {
-        glDisable(GL_BLEND);
-        glDepthMask(GL_TRUE);
-        glDepthFunc(GL_LESS);
-        glDisable(GL_POLYGON_OFFSET_FILL);
-        cullBackFaces(cull);
-        return;
-    }
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glDepthMask(GL_FALSE);  // translucent overlays must not hide what is drawn after them
-    // An overlay often coincides with the opaque strip (rigid ends, the rest shape under a
-    // pure compression): pull it towards the eye so it wins the depth test everywhere rather
-    // than z-fighting in a speckle.
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(-1.0f, -1.0f);
-    glDepthFunc(GL_LEQUAL);
-    cullBackFaces(true);  // only the near side of a closed translucent body, or it is tinted twice
-}
-
-void setPassState(const LayerStyle& layer) { setPassState(layer.color.a < 1.0f, layer.cullBackFaces); }
-
-std::vector<uint16_t> replicatedIndices(const Mesh& m, int copies) {
-    std::vector<uint16_t> idx;
-    idx.reserve(m.indices.size() * size_t(copies));
-    for (int c = 0; c < copies; ++c)
-        for (uint32_t i : m.indices) idx.push_back(uint16_t(i + size_t(c) * m.vertexCount()));
-    return idx;
-}
+void setPassState(const LayerStyle& layer) { stripview::setPassState(layer.color.a < 1.0f, layer.cullBackFaces); }
 
 // A number per distinct program: the fields that select no #define (the CPU path's kinematics,
 // the field flag outside Shade, the parity output outside Parity) are left out, so variants
@@ -229,7 +154,7 @@ StripRenderer::GpuLevel StripRenderer::uploadLevel(const Mesh& mesh, double l, d
     }
     lv.vertices = Buffer::create();
     lv.vertices.upload(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float), GL_STATIC_DRAW);
-    const std::vector<uint16_t> idx = replicatedIndices(mesh, lv.copies);
+    const std::vector<uint16_t> idx = replicatedIndices(mesh.indices, mesh.vertexCount(), lv.copies);
     lv.indices = Buffer::create();
     lv.indices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
     debugCheckGl("upload strip mesh");
@@ -423,7 +348,7 @@ void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, const float*
     } else {
         setAttribute(kSlot, 1, stride, 8);
     }
-    setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kTexcoord, kSlot}, instanced_ ? 1 : 0);
+    setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kTexcoord, kSlot}, kSlot, instanced_ ? 1 : 0);
     lv.indices.bind(GL_ELEMENT_ARRAY_BUFFER);
 
     const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(lv.copies);
@@ -492,7 +417,7 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
 void StripRenderer::ensureCpuIndices(GpuMesh& g) {
     if (g.cpuCopies != 0) return;
     g.cpuCopies = int(std::max<size_t>(1, kMaxShortIndexVertices / g.vertexCount));
-    const std::vector<uint16_t> idx = replicatedIndices(g.source, g.cpuCopies);
+    const std::vector<uint16_t> idx = replicatedIndices(g.source.indices, g.source.vertexCount(), g.cpuCopies);
     g.cpuIndices = Buffer::create();
     g.cpuIndices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
     g.cpuVertices = Buffer::create();
@@ -525,7 +450,7 @@ void StripRenderer::drawCpuChunk(const GpuMesh& g, size_t count) {
     setAttribute(kNormal, 3, stride, 3);
     setAttribute(kFieldPick, 2, stride, 6);
     setAttribute(kTexcoord, 2, stride, 8);
-    setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kFieldPick, kTexcoord}, 0);
+    setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kFieldPick, kTexcoord}, kSlot, 0);
     g.cpuIndices.bind(GL_ELEMENT_ARRAY_BUFFER);
     glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * count), GL_UNSIGNED_SHORT, nullptr);
 }

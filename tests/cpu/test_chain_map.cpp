@@ -8,20 +8,13 @@
 #include "analysis/chain_map.hpp"
 #include "chain/demo_chain.hpp"
 #include "chain/memory_source.hpp"
+#include "support/small_demo.hpp"
 
 using namespace stripview;
 
 namespace {
 
-DemoParams smallDemo() {
-    DemoParams p;
-    p.links = 50;
-    p.platesAcross = 2;
-    p.frames = 24;
-    p.pins = false;
-    p.pulleys = false;
-    return p;
-}
+DemoParams smallDemo() { return test::smallDemo(24, false); }
 
 double peakOf(double a, double b) { return std::abs(b) > std::abs(a) ? b : a; }
 

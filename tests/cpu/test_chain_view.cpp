@@ -8,18 +8,13 @@
 #include "chain/memory_source.hpp"
 #include "io/json_input.hpp"
 #include "viewer/chain_view.hpp"
+#include "support/small_demo.hpp"
 
 using namespace stripview;
 
 namespace {
 
-DemoParams smallDemo() {
-    DemoParams p;
-    p.links = 50;
-    p.platesAcross = 2;
-    p.frames = 4;
-    return p;
-}
+DemoParams smallDemo() { return test::smallDemo(4, true); }
 
 }  // namespace
 

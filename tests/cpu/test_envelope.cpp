@@ -13,20 +13,13 @@
 #include "chain/quantity_spec.hpp"
 #include "chain/results_file.hpp"
 #include "support/temp_dir.hpp"
+#include "support/small_demo.hpp"
 
 using namespace stripview;
 
 namespace {
 
-DemoParams smallDemo() {
-    DemoParams p;
-    p.links = 50;
-    p.platesAcross = 2;
-    p.frames = 24;
-    p.pins = false;
-    p.pulleys = false;
-    return p;
-}
+DemoParams smallDemo() { return test::smallDemo(24, false); }
 
 struct Brute {
     std::vector<double> max, min;

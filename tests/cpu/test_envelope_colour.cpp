@@ -8,20 +8,13 @@
 #include "analysis/envelope.hpp"
 #include "chain/demo_chain.hpp"
 #include "viewer/chain_view.hpp"
+#include "support/small_demo.hpp"
 
 using namespace stripview;
 
 namespace {
 
-DemoParams smallDemo() {
-    DemoParams p;
-    p.links = 50;
-    p.platesAcross = 2;
-    p.frames = 16;
-    p.pins = false;
-    p.pulleys = false;
-    return p;
-}
+DemoParams smallDemo() { return test::smallDemo(16, false); }
 
 }  // namespace
 
