@@ -260,7 +260,8 @@ test('clicking a plate picks it and shows its values', async () => {
   for (let k = 0; k < 40 && x < 0; ++k) {
     const [sx, sy] = spots[Math.floor(spots.length / 2) + (k % 2 ? k : -k) * Math.floor(spots.length / 100)];
     const around = [];
-    for (const [dx, dy] of [[0, 0], [-1, -1], [1, -1], [-1, 1], [1, 1]]) around.push(await pickAt(sx + dx + 0.5, sy + dy + 0.5));
+    // All 9 pixels: the page gets the press as whole pixels from the canvas's (fractional) corner.
+    for (const dy of [0, -1, 1]) for (const dx of [0, -1, 1]) around.push(await pickAt(sx + dx + 0.5, sy + dy + 0.5));
     if (around[0] >= 0 && around.every((q) => q === around[0])) [x, y] = [sx, sy];
   }
   assert.ok(x >= 0, 'a spot with one plate a pixel around');
