@@ -330,6 +330,20 @@ std::vector<Branch> mirroredPieces(const std::vector<Branch>& quadrant, double t
     return branches;
 }
 
+// The columns `kept` (sorted), with gaps wider than maxGap filled evenly.
+std::vector<double> filledColumns(const std::vector<double>& kept, double maxGap) {
+    std::vector<double> X;
+    for (size_t i = 0; i < kept.size(); ++i) {
+        if (i > 0) {
+            const double a = kept[i - 1], gap = kept[i] - a;
+            const int n = static_cast<int>(std::ceil(gap / maxGap * (1 - 1e-12)));
+            for (int k = 1; k < n; ++k) X.push_back(a + gap * k / n);
+        }
+        X.push_back(kept[i]);
+    }
+    return X;
+}
+
 // Columns: every piece's ends (so each piece spans whole columns; the pin lines are the
 // noses' ends), the arcs at even angles (smooth contours), then even filling of wide gaps.
 // Candidates are (tolerance, x): an arc sample closer than its tolerance to a column already
@@ -371,17 +385,7 @@ std::vector<double> columnsOf(const std::vector<Branch>& quadrant, const Quadran
         taken.insert(x);
     }
     const std::vector<double> kept(taken.begin(), taken.end());
-    std::vector<double> X;
-    const double maxGap = 2 * q.L2 / options.segmentsAlong;
-    for (size_t i = 0; i < kept.size(); ++i) {
-        if (i > 0) {
-            const double a = kept[i - 1], gap = kept[i] - a;
-            const int n = static_cast<int>(std::ceil(gap / maxGap * (1 - 1e-12)));
-            for (int k = 1; k < n; ++k) X.push_back(a + gap * k / n);
-        }
-        X.push_back(kept[i]);
-    }
-    return X;
+    return filledColumns(kept, 2 * q.L2 / options.segmentsAlong);
 }
 
 // Points of an exact piece where a polygon outline has corners: its ends, `splitX` where it
@@ -433,17 +437,7 @@ std::vector<double> polygonColumns(const std::vector<Branch>& lines, const Quadr
     std::vector<double> kept;
     for (double x : xs)
         if (kept.empty() || x - kept.back() > q.tolX) kept.push_back(x);
-    std::vector<double> X;
-    const double maxGap = 2 * q.L2 / options.segmentsAlong;
-    for (size_t i = 0; i < kept.size(); ++i) {
-        if (i > 0) {
-            const double a = kept[i - 1], gap = kept[i] - a;
-            const int n = static_cast<int>(std::ceil(gap / maxGap * (1 - 1e-12)));
-            for (int k = 1; k < n; ++k) X.push_back(a + gap * k / n);
-        }
-        X.push_back(kept[i]);
-    }
-    return X;
+    return filledColumns(kept, 2 * q.L2 / options.segmentsAlong);
 }
 
 // Largest distance of the exact outer pieces (sampled; arcs by angle) from the polygon.

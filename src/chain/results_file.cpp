@@ -688,13 +688,17 @@ uint64_t ResultsFile::fieldOffset(size_t frame, size_t field) const {
 
 uint64_t ResultsFile::bodiesOffset(size_t frame) const { return fieldOffset(frame, info_.fieldCount()); }
 
-void ResultsFile::readPlates(size_t frame, size_t field, std::vector<StripState>& out) {
+void ResultsFile::checkFrameAndField(size_t frame, size_t field) const {
     if (frame >= info_.frameCount())
         throw std::out_of_range(name_ + ": frame " + std::to_string(frame) + " of " +
                                 std::to_string(info_.frameCount()));
     if (field >= info_.fieldCount())
         throw std::out_of_range(name_ + ": field " + std::to_string(field) + " of " +
                                 std::to_string(info_.fieldCount()));
+}
+
+void ResultsFile::readPlates(size_t frame, size_t field, std::vector<StripState>& out) {
+    checkFrameAndField(frame, field);
     const size_t plates = info_.plateCount();
     auto read = [&](uint64_t offset, size_t n, size_t at) {
         if (readAt_(offset, buffer_.data() + at, n) != n)
@@ -727,12 +731,7 @@ void ResultsFile::readPlates(size_t frame, size_t field, std::vector<StripState>
 
 void ResultsFile::readSelected(size_t frame, size_t field, const std::vector<size_t>& plates,
                                std::vector<StripState>& out) {
-    if (frame >= info_.frameCount())
-        throw std::out_of_range(name_ + ": frame " + std::to_string(frame) + " of " +
-                                std::to_string(info_.frameCount()));
-    if (field >= info_.fieldCount())
-        throw std::out_of_range(name_ + ": field " + std::to_string(field) + " of " +
-                                std::to_string(info_.fieldCount()));
+    checkFrameAndField(frame, field);
     unsigned char record[kStateBytes];
     auto read = [&](uint64_t offset, size_t n, size_t at) {
         if (readAt_(offset, record + at, n) != n)

@@ -147,6 +147,8 @@ public:
     uint64_t bodyPoseBytes() const { return kBodyPoseBytes + (info_.bodiesHaveField ? kBodyFieldBytes : 0); }
 
 private:
+    // std::out_of_range naming the file for a frame or field past the last.
+    void checkFrameAndField(size_t frame, size_t field) const;
     ResultsFile() = default;
     ReadAt readAt_;
     uint64_t size_ = 0, headerBytes_ = 0, frameBytes_ = 0;
