@@ -103,58 +103,77 @@ std::vector<double> pathPositions(const std::vector<StripState>& states, const P
     return pos;
 }
 
-ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapAxis by, size_t bins,
-                         const TimeWindow& window, const PassProgress& progress, size_t maxRows) {
-    const ChainInfo& info = source.info();
+ChainMapReader::ChainMapReader(const ChainInfo& info, const QuantitySpec& quantity, MapAxis by, size_t bins,
+                               const TimeWindow& window, size_t maxRows)
+    : info_(info), by_(by), bins_(bins) {
     if (quantity.envelope != Envelope::None)
         throw InputError(quantitySpecName(info, quantity) + ": an envelope has one value per plate, not a map over time");
     if (by == MapAxis::Position && (bins < 1 || bins > 100000))
         throw InputError("bins: " + std::to_string(bins) + " out of range (1 .. 100000)");
-    ChainMap m;
-    m.by = by;
-    m.quantity = quantity;
-    m.columns = by == MapAxis::Plate ? info.plateCount() : bins;
-    const std::vector<size_t> frames = framesInWindow(info, window);
-    const size_t group = maxRows > 0 && frames.size() > maxRows ? (frames.size() + maxRows - 1) / maxRows : 1;
-    const size_t rows = (frames.size() + group - 1) / group;
-    if (double(rows) * double(m.columns) > double(kMaxMapCells))
-        throw InputError("map: " + std::to_string(rows) + " rows x " + std::to_string(m.columns) + " columns, more than " +
+    m_.by = by;
+    m_.quantity = quantity;
+    m_.columns = by == MapAxis::Plate ? info.plateCount() : bins;
+    frames_ = framesInWindow(info, window);
+    group_ = maxRows > 0 && frames_.size() > maxRows ? (frames_.size() + maxRows - 1) / maxRows : 1;
+    const size_t rows = (frames_.size() + group_ - 1) / group_;
+    if (double(rows) * double(m_.columns) > double(kMaxMapCells))
+        throw InputError("map: " + std::to_string(rows) + " rows x " + std::to_string(m_.columns) + " columns, more than " +
                          std::to_string(kMaxMapCells) + " cells (fewer --bins, --by position, --from/--to, or a PNG)");
-    std::vector<StripState> states;
-    PathFrame path;
-    if (by == MapAxis::Position) {
-        source.readFrame(0, states, 0);
-        path = pathFrame(states);
-        pathPositions(states, path, m.loopLength);
-        m.reference = path.reference;
-        m.binWidth = m.loopLength > 0 ? m.loopLength / double(bins) : 1;
+    row_.resize(m_.columns);
+}
+
+void ChainMapReader::setPath(const std::vector<StripState>& frame0) {
+    path_ = pathFrame(frame0);
+    pathPositions(frame0, path_, m_.loopLength);
+    m_.reference = path_.reference;
+    m_.binWidth = m_.loopLength > 0 ? m_.loopLength / double(bins_) : 1;
+    havePath_ = true;
+}
+
+void ChainMapReader::add(const std::vector<StripState>& states) {
+    const size_t k = frames_[next_];
+    if (next_ % group_ == 0) {
+        m_.time.push_back(info_.frameTimes[k]);
+        m_.frame.push_back(k);
+        m_.values.resize(m_.values.size() + m_.columns, kNaN);
+        ++m_.rows;
     }
-    std::vector<double> row(m.columns);
-    for (size_t n = 0; n < frames.size(); ++n) {
-        const size_t k = frames[n];
-        source.readFrame(k, states, quantity.field);
-        if (n % group == 0) {
-            m.time.push_back(info.frameTimes[k]);
-            m.frame.push_back(k);
-            m.values.resize(m.values.size() + m.columns, kNaN);
-            ++m.rows;
-        }
-        std::fill(row.begin(), row.end(), kNaN);
-        std::vector<double> pos;
-        double loop = 0;
-        if (by == MapAxis::Position) pos = pathPositions(states, path, loop);
-        for (size_t i = 0; i < states.size() && i < info.plateCount(); ++i) {
-            if (!isDrawable(states[i])) continue;
-            const double v = plateQuantity(info, i, states[i], quantity);
-            const size_t c = by == MapAxis::Plate ? i : std::min(bins - 1, size_t(pos[i] / m.binWidth));
-            row[c] = peak(row[c], v);
-        }
-        if (by == MapAxis::Position) fillHoles(row.data(), m.columns);
-        double* r = &m.values[(m.rows - 1) * m.columns];
-        for (size_t c = 0; c < m.columns; ++c) r[c] = peak(r[c], row[c]);
-        if (progress && !progress(n + 1, frames.size())) break;
+    std::fill(row_.begin(), row_.end(), kNaN);
+    std::vector<double> pos;
+    double loop = 0;
+    if (by_ == MapAxis::Position) pos = pathPositions(states, path_, loop);
+    for (size_t i = 0; i < states.size() && i < info_.plateCount(); ++i) {
+        if (!isDrawable(states[i])) continue;
+        const double v = plateQuantity(info_, i, states[i], m_.quantity);
+        const size_t c = by_ == MapAxis::Plate ? i : std::min(bins_ - 1, size_t(pos[i] / m_.binWidth));
+        row_[c] = peak(row_[c], v);
     }
-    return m;
+    if (by_ == MapAxis::Position) fillHoles(row_.data(), m_.columns);
+    double* r = &m_.values[(m_.rows - 1) * m_.columns];
+    for (size_t c = 0; c < m_.columns; ++c) r[c] = peak(r[c], row_[c]);
+    ++next_;
+}
+
+void ChainMapReader::step(FrameSource& source, size_t frames) {
+    if (needsPath()) {
+        source.readFrame(0, states_, 0);
+        setPath(states_);
+    }
+    for (size_t n = 0; n < frames && !done(); ++n) {
+        source.readFrame(nextFrame(), states_, m_.quantity.field);
+        add(states_);
+    }
+}
+
+ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapAxis by, size_t bins,
+                         const TimeWindow& window, const PassProgress& progress, size_t maxRows) {
+    ChainMapReader r(source.info(), quantity, by, bins, window, maxRows);
+    r.step(source, 0);  // the path (--by position), as before any frame
+    while (!r.done()) {
+        r.step(source, 1);
+        if (progress && !progress(r.framesDone(), r.framesTotal())) break;
+    }
+    return r.map();
 }
 
 HeatmapPlot chainMapPlot(const ChainMap& m, const ChainInfo& info, MapRange range, ColorMap map, double fixedMin,

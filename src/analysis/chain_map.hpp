@@ -67,6 +67,41 @@ constexpr size_t kMaxMapCells = 50000000;  // 400 MB of doubles
 ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapAxis by, size_t bins = 400,
                          const TimeWindow& window = {}, const PassProgress& progress = {}, size_t maxRows = 0);
 
+// computeChainMap frame by frame, for a streamed source whose reads may throw (the
+// browser's PendingRead) and for a pass that reads the frames for more than the map:
+//   ChainMapReader r(info, q, MapAxis::Plate, 400, {}, 300);  // InputError as computeChainMap
+//   while (!r.done()) r.step(source, 8);        // a throw leaves the map as it was; call again
+//   // or: source.readFrame(r.nextFrame(), states, q.field); r.add(states);
+//   const ChainMap& m = r.map();
+class ChainMapReader {
+public:
+    ChainMapReader(const ChainInfo& info, const QuantitySpec& quantity, MapAxis by, size_t bins = 400,
+                   const TimeWindow& window = {}, size_t maxRows = 0);
+    // --by position first needs frame 0 (its path); step reads it, or give it here.
+    bool needsPath() const { return by_ == MapAxis::Position && !havePath_; }
+    void setPath(const std::vector<StripState>& frame0);
+    size_t nextFrame() const { return frames_[next_]; }
+    // The states of nextFrame(), read with quantity.field.
+    void add(const std::vector<StripState>& states);
+    void step(FrameSource& source, size_t frames);
+    bool done() const { return next_ >= frames_.size(); }
+    size_t framesDone() const { return next_; }
+    size_t framesTotal() const { return frames_.size(); }
+    const ChainMap& map() const { return m_; }
+
+private:
+    const ChainInfo& info_;
+    MapAxis by_;
+    size_t bins_;
+    std::vector<size_t> frames_;
+    size_t group_ = 1, next_ = 0;
+    bool havePath_ = false;
+    PathFrame path_;
+    ChainMap m_;
+    std::vector<double> row_;
+    std::vector<StripState> states_;
+};
+
 // The map as a heatmap with its axes named ("plate", "position along the chain [m]", "time
 // [s]"), the title the quantity's, and the colour range: Global over the map's values,
 // Frame per row, Fixed [fixedMin, fixedMax].

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -42,65 +43,74 @@ long nearestPlate(const std::vector<StripState>& states, const glm::dvec3& point
     return best;
 }
 
-History readHistory(FrameSource& source, const HistoryRequest& request, const PassProgress& progress) {
-    const ChainInfo& info = source.info();
-    for (size_t p : request.plates)
+HistoryReader::HistoryReader(const ChainInfo& info, HistoryRequest request) : info_(info), q_(std::move(request)) {
+    for (size_t p : q_.plates)
         if (p >= info.plateCount())
             throw InputError("plate " + std::to_string(p) + " out of range (" + std::to_string(info.plateCount()) +
                              " plates, 0 .. " + std::to_string(info.plateCount() - 1) + ")");
-    for (const QuantitySpec& q : request.quantities)
+    for (const QuantitySpec& q : q_.quantities)
         if (q.envelope != Envelope::None)
             throw InputError(quantitySpecName(info, q) + ": an envelope has no time history (use the quantity itself)");
-    if (request.quantities.empty()) throw InputError("no quantity asked");
-    if (request.plates.empty() && !request.hasProbe) throw InputError("no plate and no probe asked");
+    if (q_.quantities.empty()) throw InputError("no quantity asked");
+    if (q_.plates.empty() && !q_.hasProbe) throw InputError("no plate and no probe asked");
 
-    History h;
-    for (size_t p : request.plates)
-        for (const QuantitySpec& q : request.quantities)
-            h.columns.push_back({columnName("plate " + std::to_string(p), info, q), quantitySpecName(info, q),
-                                 quantityUnit(info, q), long(p)});
-    if (request.hasProbe) {
-        h.columns.push_back({"probe plate", "plate", "", -1});
-        for (const QuantitySpec& q : request.quantities)
-            h.columns.push_back({columnName("probe", info, q), quantitySpecName(info, q), quantityUnit(info, q), -1});
+    for (size_t p : q_.plates)
+        for (const QuantitySpec& q : q_.quantities)
+            h_.columns.push_back({columnName("plate " + std::to_string(p), info, q), quantitySpecName(info, q),
+                                  quantityUnit(info, q), long(p)});
+    if (q_.hasProbe) {
+        h_.columns.push_back({"probe plate", "plate", "", -1});
+        for (const QuantitySpec& q : q_.quantities)
+            h_.columns.push_back({columnName("probe", info, q), quantitySpecName(info, q), quantityUnit(info, q), -1});
     }
-    h.values.resize(h.columns.size());
-    std::vector<size_t> fields;
-    for (const QuantitySpec& q : request.quantities)
-        if (std::find(fields.begin(), fields.end(), q.field) == fields.end()) fields.push_back(q.field);
+    h_.values.resize(h_.columns.size());
+    for (const QuantitySpec& q : q_.quantities)
+        if (std::find(fields_.begin(), fields_.end(), q.field) == fields_.end()) fields_.push_back(q.field);
+    frames_ = framesInWindow(info, q_.window);
+    byField_.resize(info.fieldCount());
+}
 
-    const std::vector<size_t> frames = framesInWindow(info, request.window);
-    std::vector<StripState> selected, all;
-    std::vector<std::vector<StripState>> byField(info.fieldCount());
-    for (size_t n = 0; n < frames.size(); ++n) {
-        const size_t k = frames[n];
-        h.time.push_back(info.frameTimes[k]);
-        h.frame.push_back(k);
-        if (!request.plates.empty())
-            for (size_t f : fields) source.readPlateStates(k, request.plates, byField[f], f);
-        size_t col = 0;
-        for (size_t j = 0; j < request.plates.size(); ++j)
-            for (const QuantitySpec& q : request.quantities) {
-                const StripState& s = byField[q.field][j];
-                h.values[col++].push_back(isDrawable(s) ? plateQuantity(info, request.plates[j], s, q) : kNaN);
+void HistoryReader::step(FrameSource& source, size_t frames) {
+    for (size_t stop = std::min(frames_.size(), next_ + frames); next_ < stop; ++next_) {
+        const size_t k = frames_[next_];
+        // Every read first, then the row: a read that throws leaves the history as it was.
+        std::vector<double> row;
+        row.reserve(h_.columns.size());
+        if (!q_.plates.empty())
+            for (size_t f : fields_) source.readPlateStates(k, q_.plates, byField_[f], f);
+        for (size_t j = 0; j < q_.plates.size(); ++j)
+            for (const QuantitySpec& q : q_.quantities) {
+                const StripState& s = byField_[q.field][j];
+                row.push_back(isDrawable(s) ? plateQuantity(info_, q_.plates[j], s, q) : kNaN);
             }
-        if (request.hasProbe) {
-            source.readFrame(k, all, 0);
-            const long p = nearestPlate(all, request.probe);
-            h.probePlate.push_back(p);
-            h.values[col++].push_back(p < 0 ? kNaN : double(p));
-            for (const QuantitySpec& q : request.quantities) {
+        long probe = -1;
+        if (q_.hasProbe) {
+            source.readFrame(k, all_, 0);
+            probe = nearestPlate(all_, q_.probe);
+            row.push_back(probe < 0 ? kNaN : double(probe));
+            for (const QuantitySpec& q : q_.quantities) {
                 double v = kNaN;
-                if (p >= 0) {
-                    const StripState s = q.field == 0 ? all[size_t(p)] : source.readPlate(k, size_t(p), q.field);
-                    if (isDrawable(s)) v = plateQuantity(info, size_t(p), s, q);
+                if (probe >= 0) {
+                    const StripState s = q.field == 0 ? all_[size_t(probe)] : source.readPlate(k, size_t(probe), q.field);
+                    if (isDrawable(s)) v = plateQuantity(info_, size_t(probe), s, q);
                 }
-                h.values[col++].push_back(v);
+                row.push_back(v);
             }
         }
-        if (progress && !progress(n + 1, frames.size())) break;
+        h_.time.push_back(info_.frameTimes[k]);
+        h_.frame.push_back(k);
+        for (size_t c = 0; c < row.size(); ++c) h_.values[c].push_back(row[c]);
+        if (q_.hasProbe) h_.probePlate.push_back(probe);
     }
-    return h;
+}
+
+History readHistory(FrameSource& source, const HistoryRequest& request, const PassProgress& progress) {
+    HistoryReader r(source.info(), request);
+    while (!r.done()) {
+        r.step(source, 1);
+        if (progress && !progress(r.framesDone(), r.framesTotal())) break;
+    }
+    return r.history();
 }
 
 std::string historyCsv(const History& h) {

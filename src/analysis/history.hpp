@@ -11,6 +11,11 @@
 //   std::string csv = historyCsv(h);          // time, then one column per plate x quantity
 //   writePng(plotImage(historyPlot(h), 900, 600), "h.png");
 //
+// A streamed source whose reads may throw (the browser's PendingRead) reads it step by step:
+//   HistoryReader r(source.info(), q);         // InputError as readHistory
+//   while (!r.done()) r.step(source, 16);      // a throw leaves the rows read so far; call again
+//   const History& h = r.history();
+//
 // Only the asked plates are read per frame (FrameSource::readPlateStates: a results file reads
 // their records alone); a probe needs every plate's midpoint, so with one the frame's
 // kinematics are read whole (field 0's read), and the probe plate's other fields by plate.
@@ -54,6 +59,27 @@ struct History {
 // Throws InputError naming the plate ("plate 5000 out of range (1000 plates)") or the
 // quantity ("max:strain: an envelope has no time history").
 History readHistory(FrameSource& source, const HistoryRequest& request, const PassProgress& progress = {});
+
+// readHistory frame by frame: step() reads up to `frames` more frames; a frame whose read
+// throws adds no row (it is read again from its start by the next step).
+class HistoryReader {
+public:
+    HistoryReader(const ChainInfo& info, HistoryRequest request);  // throws InputError as readHistory
+    void step(FrameSource& source, size_t frames);
+    bool done() const { return next_ >= frames_.size(); }
+    size_t framesDone() const { return next_; }
+    size_t framesTotal() const { return frames_.size(); }
+    const History& history() const { return h_; }
+
+private:
+    const ChainInfo& info_;
+    HistoryRequest q_;
+    std::vector<size_t> frames_, fields_;
+    size_t next_ = 0;
+    History h_;
+    std::vector<std::vector<StripState>> byField_;
+    std::vector<StripState> all_;
+};
 
 // The nearest drawable plate's index to `point` among `states` (chord midpoints), -1 if none;
 // ties go to the lower index.

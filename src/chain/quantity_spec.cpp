@@ -78,7 +78,7 @@ std::string quantityTitle(const ChainInfo& info, const QuantitySpec& q) {
     return unit.empty() ? t : t + " [" + unit + "]";
 }
 
-std::vector<std::pair<std::string, std::string>> quantityChoices(const ChainInfo& info) {
+std::vector<std::pair<std::string, std::string>> quantityChoices(const ChainInfo& info, bool envelopes) {
     std::vector<std::pair<std::string, std::string>> out;
     QuantitySpec q;
     for (q.field = 0; q.field < info.fieldCount(); ++q.field)
@@ -90,6 +90,14 @@ std::vector<std::pair<std::string, std::string>> quantityChoices(const ChainInfo
         q.quantity = all[i].quantity;
         out.emplace_back(quantitySpecName(info, q), quantityTitle(info, q));
     }
+    if (!envelopes) return out;
+    const size_t instantaneous = out.size();
+    for (Envelope e : {Envelope::Max, Envelope::Min, Envelope::Range})
+        for (size_t i = 0; i < instantaneous; ++i) {
+            QuantitySpec spec = parseQuantitySpec(info, out[i].first);
+            spec.envelope = e;
+            out.emplace_back(quantitySpecName(info, spec), quantityTitle(info, spec) + " over the run");
+        }
     return out;
 }
 

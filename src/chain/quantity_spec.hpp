@@ -43,8 +43,9 @@ std::string quantitySpecName(const ChainInfo& info, const QuantitySpec& q);
 std::string quantityUnit(const ChainInfo& info, const QuantitySpec& q);
 std::string quantityTitle(const ChainInfo& info, const QuantitySpec& q);
 
-// Every instantaneous choice as {name, title}: the fields first, then the kinematic quantities.
-std::vector<std::pair<std::string, std::string>> quantityChoices(const ChainInfo& info);
+// Every instantaneous choice as {name, title}: the fields first, then the kinematic quantities;
+// with `envelopes`, then max:Q, min:Q and range:Q of each of them (a viewer's colour menu).
+std::vector<std::pair<std::string, std::string>> quantityChoices(const ChainInfo& info, bool envelopes = false);
 
 // The instantaneous quantity of plate `plate` in state `s` (read with field q.field), in the
 // Hermite form the renderer draws; the envelope is ignored.
