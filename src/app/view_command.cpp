@@ -4,7 +4,7 @@
 //   space play/pause   left/right the next/previous stored frame   home/end first/last
 //   l loop   + / - zoom x2 / /2   e exact/simplified   r rigid ends   o undeformed overlay
 //   n exact/rotated normals   c field colours   m colour map   d level of detail auto/off
-//   f fit   1-4 iso/top/front/side
+//   f fit   1-4 iso/top/front/side   h the chain map overlay
 //   s screenshot (stripview-N.png)   w save the view (stripview-N.view, its state printed)
 //   t track the picked plate: its chord frame, then its midpoint only, then off
 //   v record a video of the whole chain from this view (stripview-N.mp4, as `stripview video`)

@@ -88,6 +88,7 @@ const KeyAction kKeys[] = {
          return std::string(lod ? "level of detail off" : "level of detail auto");
      }},
     {"i", [](Viewer& v) { return toggle(v, "pins", v.settings().view.pins, "pins", "no pins"); }},
+    {"h", [](Viewer& v) { return toggle(v, "chainmap", v.settings().chainMap, "chain map", "no chain map"); }},
     {"p", [](Viewer& v) { return cyclePulleys(v); }},
     {"f", [](Viewer& v) { v.command(Command::Fit); return std::string("fit"); }},
     {"t", [](Viewer& v) { return cycleTrack(v); }},

@@ -18,7 +18,7 @@ namespace {
 const std::vector<std::string> kKeys = {"zoom", "fraction", "time", "mode",  "rigid", "overlay", "normal",
                                         "field", "map",     "range", "min",  "max",   "view",    "focus",
                                         "tess", "lod",   "speed", "loop",  "cam",  "pick",  "colorby",
-                                        "pins",  "pulleys", "track", "follow"};
+                                        "pins",  "pulleys", "track", "follow", "chainmap"};
 
 const char* pulleyName(PulleyDisplay p) {
     switch (p) {
@@ -142,6 +142,7 @@ bool applyViewKey(ChainView& v, const std::string& key, const std::string& value
         v.colorBy = value;  // checked against the chain's fields when drawn (chain_view.hpp)
     } else if (key == "pins") {
         v.pins = flag(key, value);
+
     } else if (key == "pulleys") {
         const std::string p = choice(key, value, {"off", "translucent", "opaque", "cut"});
         v.pulleys = p == "off" ? PulleyDisplay::Off : p == "translucent" ? PulleyDisplay::Translucent
@@ -179,6 +180,8 @@ void applyOne(ViewSettings& s, const std::string& key, const std::string& value)
         s.track = int(p);
     } else if (key == "follow") {
         s.trackPosition = choice(key, value, {"frame", "position"}) == "position";
+    } else if (key == "chainmap") {
+        s.chainMap = flag(key, value);
     } else {
         const std::string near = closestName(key, kKeys);
         std::string known;
@@ -285,6 +288,7 @@ std::string formatSettings(const ViewSettings& s) {
     if (s.picked >= 0) t += "&pick=" + std::to_string(s.picked);
     if (s.track >= 0) t += "&track=" + std::to_string(s.track);
     if (s.trackPosition) t += "&follow=position";
+    if (s.chainMap) t += "&chainmap=1";
     if (s.camera) {
         const Camera& c = *s.camera;
         t += "&cam=";

@@ -28,6 +28,7 @@
 //   pulleys   off | translucent | opaque | cut (the half behind the chain's mid-plane)
 //   track     the plate the camera moves with (its chord frame: it stays put on screen), or -1
 //   follow    frame | position (with track: turn with the plate, or follow its midpoint only)
+//   chainmap  1 | 0 (the viewers' chain map overlay, viewer/map_overlay.hpp; `render` draws none)
 // Booleans also take true/false/on/off. formatSettings writes zoom..loop (and cam when set)
 // always, the rest only when not at their defaults.
 #pragma once
@@ -56,6 +57,7 @@ struct ViewSettings {
     // from there it moves with this plate's chord frame (trackPosition: its midpoint only).
     int track = -1;               // plate, -1 none
     bool trackPosition = false;
+    bool chainMap = false;        // the chain map overlay (viewers only)
 };
 
 // One key. Throws InputError "<key>: <problem>" for an unknown key or a bad value; `s` is

@@ -14,6 +14,7 @@
 #include "render/colormap.hpp"
 #include "render/legend.hpp"
 #include "viewer/draw_scene.hpp"
+#include "viewer/map_overlay.hpp"
 #include "core/strip.hpp"
 #include "viewer/playback.hpp"
 
@@ -60,6 +61,8 @@ Viewer::~Viewer() = default;
 
 const ChainInfo& Viewer::info() const { return source_->frames->info(); }
 
+FrameSource& Viewer::frameSource() { return *source_->frames; }
+
 // --- the source ------------------------------------------------------------------------
 
 void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, std::function<void(size_t)> prefetch) {
@@ -80,6 +83,7 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
     std::unique_ptr<BodyRenderer> bodies = lost_ ? nullptr : makeBodyRenderer(s->bodyMeshes);
     const bool firstSource = !source_;
     source_ = std::move(s);
+    ++opens_;
     renderer_ = std::move(renderer);
     bodyRenderer_ = std::move(bodies);
     pickedBody_ = -1;
@@ -327,6 +331,21 @@ void Viewer::scanStep() {
     }
 }
 
+// A slice of the chain map overlay's pass; true when its picture changed.
+bool Viewer::mapOverlayStep() {
+    if (!source_ || width_ <= 0 || height_ <= 0) return false;
+    if (!mapOverlay_) mapOverlay_ = std::make_unique<MapOverlay>();
+    QuantitySpec q = colorQuantity(info(), settings_.view);
+    q.envelope = Envelope::None;  // max:strain maps strain over time
+    q.difference = false;
+    try {
+        return mapOverlay_->update(*source_->frames, opens_, quantitySpecName(info(), q), width_, height_, kScanSliceMs);
+    } catch (const std::exception& e) {
+        error_ = e.what();
+        return false;
+    }
+}
+
 void Viewer::finishScan() {
     while (source_ && !source_->scanDone()) {
         const size_t before = source_->run.frames;
@@ -400,6 +419,7 @@ bool Viewer::tick(double now, const DrawTarget& target) {
     lastNow_ = now;
     if (target.width != width_ || target.height != height_ || target.framebuffer != framebuffer_) dirty_ = true;
     scanStep();
+    if (settings_.chainMap && mapOverlayStep()) dirty_ = true;
     if (lost_ || !dirty_ || target.width <= 0 || target.height <= 0) return false;
     draw(target);
     countFrame(now);
@@ -434,6 +454,7 @@ void Viewer::draw(const DrawTarget& target) {
         glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
         glViewport(0, 0, target.width, target.height);
         stats_ = drawScene(*renderer_, scene, cam, DeformPath::Gpu, SceneClear::Background, bodyRenderer_.get());
+        if (settings_.chainMap && mapOverlay_) mapOverlay_->draw(caps_, target.width, target.height, settings_.time);
         ++framesDrawn_;
     } catch (const std::exception& e) {
         error_ = e.what();
@@ -494,6 +515,7 @@ void Viewer::contextLost() {
     renderer_.reset();  // glDelete* of a lost context do nothing
     bodyRenderer_.reset();
     pickTarget_.reset();
+    if (mapOverlay_) mapOverlay_->contextLost();
     for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
     }
 }
@@ -597,7 +619,7 @@ ViewerStatus Viewer::status() const {
     st.fields.push_back(ci.fields.at(shown.field).name);
     for (size_t i = 0; i < ci.fieldCount(); ++i)
         if (i != shown.field) st.fields.push_back(ci.fields[i].name);
-    st.colorOptions = quantityChoices(ci);
+    st.colorOptions = quantityChoices(ci, true);  // envelopes too: colour by max:strain
     return st;
 }
 

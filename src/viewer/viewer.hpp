@@ -46,6 +46,8 @@
 
 namespace stripview {
 
+class MapOverlay;
+
 // Thrown by a streaming ReadAt when the requested bytes are still on their way. Not a
 // std::exception on purpose: no generic handler may mistake it for bad data.
 struct PendingRead {};
@@ -131,6 +133,10 @@ public:
               std::function<void(size_t frame)> prefetch = {});
     bool hasSource() const { return source_ != nullptr; }
     const ChainInfo& info() const;  // of the open source (precondition: hasSource())
+    // The open source, for analysis beside the view (viewer/analysis_jobs.hpp); opens()
+    // counts the sources opened, so a job made from an earlier one can tell it is stale.
+    FrameSource& frameSource();
+    size_t opens() const { return opens_; }
 
     // One key of the settings vocabulary; throws InputError("<key>: ...") and changes nothing.
     void set(const std::string& key, const std::string& value);
@@ -219,6 +225,7 @@ private:
     int restores_ = 0;
 
     std::unique_ptr<Source> source_;
+    size_t opens_ = 0;
     ViewSettings settings_;     // its time is the time shown once a source is open
     bool playing_ = false;
     double lastNow_ = -1;
@@ -243,6 +250,9 @@ private:
     int framesDrawn_ = 0;
     std::vector<double> drawTimes_;  // `now` of the recent draws, for framesPerSecond
     void countFrame(double now);
+    // The chain map overlay (settings chainmap=1, viewer/map_overlay.hpp).
+    std::unique_ptr<MapOverlay> mapOverlay_;
+    bool mapOverlayStep();
 };
 
 }  // namespace stripview

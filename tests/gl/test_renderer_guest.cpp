@@ -15,6 +15,7 @@
 #include "viewer/scene.hpp"
 #include "platform/surface.hpp"
 #include "render/gl_caps.hpp"
+#include "render/image_overlay.hpp"
 #include "render/render_target.hpp"
 #include "render/strip_renderer.hpp"
 #include "shaders/embedded_shaders.hpp"
@@ -305,4 +306,17 @@ TEST_F(Guest, ClearingIsTheCallersChoice) {
     for (size_t i = 0; i < hidden.rgba.size(); i += 4)
         notMagenta += hidden.rgba[i] == 255 && hidden.rgba[i + 1] == 0 && hidden.rgba[i + 2] == 255 ? 0 : 1;
     EXPECT_EQ(notMagenta, 0);
+}
+
+// The chain map overlay's picture over someone else's frame (render/image_overlay.hpp): its
+// upload and its draw leave the host's state as the host set it.
+TEST_F(Guest, TheImageOverlayPutsTheHostsStateBack) {
+    HostState host;
+    setHostState(host, caps);
+    ImageOverlay overlay(caps);
+    expectHostState(host);
+    overlay.setImage(makeImage(32, 24, 200, 40, 40));
+    expectHostState(host);
+    overlay.draw({4, 4, 32, 24}, scene.width, scene.height, {{{4, 10, 32, 2}, {1, 0, 1, 1}}});
+    expectHostState(host);
 }

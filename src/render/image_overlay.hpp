@@ -1,0 +1,53 @@
+// A picture drawn flat over what is in the framebuffer (the native viewer's chain map
+// overlay, viewer/map_overlay.hpp), pixel for pixel, with thin marker lines on it.
+//
+// How to use (a context current; the framebuffer and viewport the caller's):
+//   ImageOverlay overlay(caps);
+//   overlay.setImage(picture);                         // uploads when given a new picture
+//   overlay.draw({8, 8, picture.width, picture.height}, viewportWidth, viewportHeight,
+//                {{x, y, 2, h, {1, 0, 1, 1}}});        // the picture, then the marks over it
+//
+// A good guest: depth test, blend, culling, program, texture unit 0's binding, the active
+// texture and attribute 0 are as they were afterwards (GlStateBackup). Its texture upload
+// assumes the GL default unpack alignment (4; RGBA rows are 4-aligned anyway).
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "render/gl_caps.hpp"
+#include "render/gl_objects.hpp"
+#include "render/image.hpp"
+
+namespace stripview {
+
+// Pixels from the viewport's top left, x right, y down.
+struct OverlayRect {
+    int x = 0, y = 0, width = 0, height = 0;
+};
+
+struct OverlayMark {
+    OverlayRect rect;
+    glm::vec4 color{1, 0, 1, 1};
+};
+
+class ImageOverlay {
+public:
+    explicit ImageOverlay(const GlCaps& caps);
+    void setImage(const Image& image);
+    bool hasImage() const { return width_ > 0; }
+    void draw(const OverlayRect& where, int viewportWidth, int viewportHeight, const std::vector<OverlayMark>& marks = {});
+
+private:
+    void quad(const OverlayRect& r, int vw, int vh, const glm::vec4& color) const;
+
+    GlVertexAttribDivisorFn divisor_;
+    Program program_;
+    Buffer corners_;
+    Texture texture_;
+    GLint rect_ = -1, color_ = -1, image_ = -1;
+    int width_ = 0, height_ = 0;
+};
+
+}  // namespace stripview

@@ -1,0 +1,61 @@
+#include "viewer/map_overlay.hpp"
+
+#include <algorithm>
+
+namespace stripview {
+
+namespace {
+
+// Frames read between pictures while the map fills (a picture costs a few milliseconds).
+constexpr size_t kFramesPerPicture = 32;
+
+}  // namespace
+
+OverlayRect MapOverlay::placement(int width, int height) {
+    if (width < 200 || height < 150) return {};
+    const int w = std::clamp(int(width * 0.45), 160, 640), h = std::clamp(int(height * 0.4), 120, 400);
+    return {8, height - h - 8, w, h};
+}
+
+bool MapOverlay::update(FrameSource& source, size_t opens, const std::string& quantity, int width, int height, double ms) {
+    const OverlayRect r = placement(width, height);
+    if (r.width == 0) return false;
+    const bool resized = r.width != rect_.width || r.height != rect_.height;
+    if (!job_ || opens != opens_ || quantity != quantity_ || resized) {
+        job_ = std::make_unique<ChainMapJob>(source, quantity, MapAxis::Plate, 400, size_t(r.height));
+        opens_ = opens;
+        quantity_ = quantity;
+        image_ = {};
+        imageFrames_ = 0;
+    }
+    rect_ = r;
+    if (!job_->done()) job_->step(ms);
+    const size_t frames = job_->framesDone();
+    const bool picture = frames > 0 && (image_.width == 0 || (job_->done() && frames != imageFrames_) ||
+                                        frames >= imageFrames_ + kFramesPerPicture);
+    if (!picture) return false;
+    image_ = job_->image(r.width, r.height, ColorMap::Viridis);
+    imageFrames_ = frames;
+    uploaded_ = false;
+    return true;
+}
+
+void MapOverlay::draw(const GlCaps& caps, int width, int height, double time) {
+    if (image_.width == 0 || rect_.width == 0) return;
+    if (!gl_) gl_ = std::make_unique<ImageOverlay>(caps);
+    if (!uploaded_) gl_->setImage(image_), uploaded_ = true;
+    std::vector<OverlayMark> marks;
+    const ChainMap& m = job_->map();
+    const PlotArea a = job_->area(rect_.width, rect_.height);
+    if (m.rows > 0) {
+        const double t0 = m.time.front(), step = m.rows > 1 ? (m.time.back() - t0) / double(m.rows - 1) : 1;
+        const double f = (time - (t0 - step / 2)) / (step * double(m.rows));
+        if (f >= 0 && f <= 1) {
+            const int y = a.y0 + int(f * (a.y1 - a.y0));
+            marks.push_back({{rect_.x + a.x0, rect_.y + y - 1, a.x1 - a.x0, 2}, {1, 0, 1, 1}});
+        }
+    }
+    gl_->draw(rect_, width, height, marks);
+}
+
+}  // namespace stripview
