@@ -2,7 +2,7 @@
 # index.html, viewer.js, viewer.css (this folder, copied) + stripview.js, stripview.wasm.
 set(STRIPVIEW_WEB_DIR ${PROJECT_BINARY_DIR}/site)
 
-add_executable(stripview_web main.cpp)
+add_executable(stripview_web main.cpp analysis.cpp)
 target_include_directories(stripview_web PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(stripview_web PRIVATE stripview_viewer stripview_platform)
 set_target_properties(stripview_web PROPERTIES
@@ -22,7 +22,7 @@ target_link_options(stripview_web PRIVATE
   "-sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,HEAPU8")
 
 # The page: copied on every build when changed (configure_file would need a re-configure).
-set(_web_assets index.html viewer.js viewer.css)
+set(_web_assets index.html viewer.js viewer.css plots.js chain-map.js plots.css)
 set(_web_copies "")
 foreach(asset ${_web_assets})
   add_custom_command(
@@ -46,6 +46,19 @@ foreach(muxer mp4-muxer webm-muxer)
     DEPENDS ${_built}
     VERBATIM)
   list(APPEND _web_copies ${STRIPVIEW_WEB_DIR}/${muxer}.js)
+endforeach()
+# The plots panel's uPlot (web/package.json), its minified build and style sheet.
+foreach(built uPlot.iife.min.js uPlot.min.css)
+  set(_built ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/uplot/dist/${built})
+  if(NOT EXISTS ${_built})
+    message(FATAL_ERROR "${_built} is missing: run `npm ci --prefix web` (the web viewer bundles uPlot)")
+  endif()
+  add_custom_command(
+    OUTPUT ${STRIPVIEW_WEB_DIR}/${built}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_built} ${STRIPVIEW_WEB_DIR}/${built}
+    DEPENDS ${_built}
+    VERBATIM)
+  list(APPEND _web_copies ${STRIPVIEW_WEB_DIR}/${built})
 endforeach()
 add_custom_target(stripview_web_page ALL DEPENDS ${_web_copies})
 add_dependencies(stripview_web stripview_web_page)

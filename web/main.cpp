@@ -275,6 +275,9 @@ int fail(const std::string& what) {
 
 }  // namespace
 
+// The viewer, for the analysis panel's calls (web/analysis.cpp); nullptr before sv_start.
+stripview::Viewer* webViewer() { return app ? app->viewer.get() : nullptr; }
+
 extern "C" {
 
 // Creates the context on `canvas` (a CSS selector) and the viewer on the demo chain, and

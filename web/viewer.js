@@ -8,7 +8,9 @@
 //
 // window.stripview is the page's API (the browser tests use it too): ready (a promise),
 // set(key, value), command(name), state(), info(), pick(x, y), screenshot(w, h, options),
-// openFile(file), recordVideo(options) (a Blob), videoFormats() (which the browser encodes).
+// openFile(file), recordVideo(options) (a Blob), videoFormats() (which the browser encodes),
+// onSync(fn) (fn(info) after every update: the analysis panel, web/plots.js); plots and
+// chainMap are web/plots.js's and web/chain-map.js's.
 'use strict';
 
 (() => {
@@ -271,6 +273,7 @@
   const fmt = (v, digits = 4) => (v === null || v === undefined ? '–' :
     Math.abs(v) !== 0 && (Math.abs(v) < 1e-3 || Math.abs(v) >= 1e5) ? v.toExponential(digits - 1) : v.toPrecision(digits));
   let lastHash = '', hashTimer = 0;
+  const syncHooks = [];  // the analysis panel's (web/plots.js, web/chain-map.js): fn(info) after each sync
 
   function setControl(id, value) {
     const el = $(id);
@@ -370,6 +373,8 @@
     else if (!i.scan.done && i.legend && i.legend.range === 'global') {
       loading(`Finding the field range: frame ${i.scan.frames} of ${i.frames}`, i.scan.frames, i.frames);
     } else loading('');
+
+    for (const f of syncHooks) f(i);
 
     const hash = state();
     if (hash !== lastHash && !hashTimer) {  // at most 4 URL updates a second
@@ -574,5 +579,6 @@
     ready, set, command, state, info, openFile, screenshot, recordVideo, videoFormats,
     pick: (x, y) => { const r = M.ccall('sv_pick', 'number', ['number', 'number'], [x, y]); sync(); return r; },
     module: () => M,
+    onSync: (f) => { syncHooks.push(f); },
   };
 })();

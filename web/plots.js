@@ -1,0 +1,235 @@
+// The plots panel (next to the 3D view): time histories of the picked plates, drawn with uPlot
+// (web/package.json, bundled into the site), one chart per quantity and one curve per plate.
+// The numbers come from the C++ library (web/analysis.cpp: the code of `stripview history`);
+// this file only asks for them, draws them and links the time both ways: the viewer's time is
+// a magenta line on every chart, a press or drag in a chart sets it.
+//
+// A click on a plate in the 3D view shows its history; shift-click adds a plate (or takes it
+// away again). window.stripview.plots is the panel's API (the browser tests use it).
+'use strict';
+
+(() => {
+  const $ = (id) => document.getElementById(id);
+  const kCursor = '#ff00ff';  // the time line: no curve of the palette below comes near it
+  // matplotlib's tab10, as analysis/plot.hpp's seriesColor.
+  const kPalette = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f',
+    '#bcbd22', '#17becf'];
+  let M = null, sv = null;
+  const st = {
+    plates: [], quantities: ['strain'], charts: [], history: null, job: 0, time: NaN, lastPicked: -1,
+    adding: false, source: '', done: false,
+  };
+
+  const ccall = (name, ret, types, args) => M.ccall(name, ret, types, args);
+  const status = (text) => { $('plots-status').textContent = text; };
+
+  // ---- the history, from C++ -------------------------------------------------------------
+  function refresh() {
+    const job = ++st.job;
+    st.done = false;
+    if (st.plates.length === 0 || st.quantities.length === 0) {
+      st.history = null;
+      draw();
+      status(st.plates.length ? 'tick a quantity' : 'click a plate in the view (shift-click adds one)');
+      return;
+    }
+    if (ccall('sv_history_start', 'number', ['string', 'string'], [st.plates.join(','), st.quantities.join(',')])) {
+      status(ccall('sv_analysis_message', 'string', [], []));
+      return;
+    }
+    const pump = () => {
+      if (job !== st.job) return;  // asked again meanwhile
+      const rc = ccall('sv_history_step', 'number', [], []);
+      if (rc < 0) { status(ccall('sv_analysis_message', 'string', [], [])); return; }
+      if (rc === 0) {
+        status(`reading the history: ${Math.round(100 * ccall('sv_history_progress', 'number', [], []))} %`);
+        setTimeout(pump, 0);
+        return;
+      }
+      st.history = JSON.parse(ccall('sv_history_json', 'string', [], []));
+      st.done = true;
+      status(`plates ${st.plates.join(', ')}`);
+      draw();
+    };
+    pump();
+  }
+
+  // ---- the charts (uPlot) ----------------------------------------------------------------
+  // The viewer's time as a vertical line over the plot area.
+  const cursorPlugin = () => ({
+    hooks: {
+      draw: (u) => {
+        if (!Number.isFinite(st.time)) return;
+        const x = Math.round(u.valToPos(st.time, 'x', true));
+        const { top, height } = u.bbox;
+        const ctx = u.ctx;
+        ctx.save();
+        ctx.fillStyle = kCursor;
+        ctx.fillRect(x - Math.round(devicePixelRatio), top, Math.max(2, Math.round(2 * devicePixelRatio)), height);
+        ctx.restore();
+      },
+    },
+  });
+
+  // A press or a drag in the plot area sets the viewer's time.
+  function linkTime(u) {
+    let down = false;
+    const setFrom = (e) => {
+      const r = u.over.getBoundingClientRect();
+      const t = u.posToVal(Math.min(r.width, Math.max(0, e.clientX - r.left)), 'x');
+      if (Number.isFinite(t)) sv.set('time', t);
+    };
+    u.over.addEventListener('pointerdown', (e) => { down = true; u.over.setPointerCapture(e.pointerId); setFrom(e); });
+    u.over.addEventListener('pointermove', (e) => { if (down) setFrom(e); });
+    u.over.addEventListener('pointerup', () => { down = false; });
+    u.over.addEventListener('pointercancel', () => { down = false; });
+  }
+
+  function draw() {
+    for (const c of st.charts) c.destroy();
+    st.charts = [];
+    const box = $('plots');
+    box.replaceChildren();
+    const h = st.history;
+    if (!h) return;
+    // One chart per quantity, in the columns' order; curves per plate.
+    const order = [];
+    for (const c of h.columns) if (!order.includes(c.quantity)) order.push(c.quantity);
+    const width = Math.max(200, box.clientWidth - 4);
+    const height = Math.max(90, Math.floor((box.clientHeight - 4) / order.length) - 26);  // less its legend
+    for (const q of order) {
+      const cols = h.columns.map((c, i) => ({ ...c, i })).filter((c) => c.quantity === q);
+      const label = cols[0].name.slice(cols[0].name.indexOf(' ', 6) + 1);  // "plate 5 strain" -> "strain"
+      const opts = {
+        width, height,
+        legend: { show: true, live: false },
+        cursor: { drag: { x: false, y: false }, points: { show: false } },
+        scales: { x: { time: false } },
+        axes: [{ label: order.length === 1 || q === order[order.length - 1] ? 'time [s]' : '' , size: 34 },
+               { label, size: 60 }],
+        series: [{ label: 'time [s]' },
+                 ...cols.map((c, k) => ({ label: `plate ${c.plate}`, stroke: kPalette[k % kPalette.length], width: 1.5,
+                                          spanGaps: false, points: { show: false } }))],
+        plugins: [cursorPlugin()],
+      };
+      const data = [h.time, ...cols.map((c) => h.values[c.i].map((v) => (v === null ? null : v)))];
+      const div = document.createElement('div');
+      div.className = 'plot';
+      div.dataset.quantity = q;
+      box.append(div);
+      const u = new uPlot(opts, data, div);
+      linkTime(u);
+      st.charts.push(u);
+    }
+  }
+
+  function csv() {
+    if (!st.done) return '';
+    return ccall('sv_history_csv', 'string', [], []);
+  }
+
+  function download() {
+    const text = csv();
+    if (!text) return;
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(new Blob([text], { type: 'text/csv' }));
+    a.download = `history-plates-${st.plates.join('-')}.csv`;
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+  }
+
+  // ---- the quantities' checkboxes ---------------------------------------------------------
+  function quantityBoxes() {
+    const list = JSON.parse(ccall('sv_quantities', 'string', [], []));
+    const box = $('plots-quantities');
+    const key = list.map((q) => q.value).join('\n');
+    if (box.dataset.options === key) return;
+    box.dataset.options = key;
+    st.quantities = st.quantities.filter((q) => list.some((o) => o.value === q));
+    if (st.quantities.length === 0 && list.length) st.quantities = [list.find((o) => o.value === 'strain')?.value || list[0].value];
+    box.replaceChildren(...list.map((o) => {
+      const label = document.createElement('label');
+      const input = document.createElement('input');
+      input.type = 'checkbox';
+      input.value = o.value;
+      input.checked = st.quantities.includes(o.value);
+      input.addEventListener('change', () => {
+        st.quantities = [...box.querySelectorAll('input:checked')].map((i) => i.value);
+        refresh();
+      });
+      label.append(input, ` ${o.label}`);
+      return label;
+    }));
+  }
+
+  // ---- the viewer -> the panel ------------------------------------------------------------
+  function onSync(i) {
+    const source = `${i.source}|${i.plates}|${i.frames}|${i.t0}|${i.t1}`;
+    if (source !== st.source) {  // another chain: its quantities, no plates yet
+      st.source = source;
+      st.plates = [];
+      st.lastPicked = -1;
+      quantityBoxes();
+      refresh();
+    }
+    const picked = i.picked ? i.picked.plate : -1;
+    if (picked !== st.lastPicked) {
+      st.lastPicked = picked;
+      if (picked >= 0) {
+        if (st.adding) {
+          const at = st.plates.indexOf(picked);
+          if (at >= 0) st.plates.splice(at, 1); else st.plates.push(picked);
+        } else if (!(st.plates.length === 1 && st.plates[0] === picked)) {
+          st.plates = [picked];
+        }
+        refresh();
+      }
+    }
+    if (i.time !== st.time) {
+      st.time = i.time;
+      for (const u of st.charts) u.redraw(false, false);
+    }
+  }
+
+  // shift-click on the view: pick that plate and add it (the view's shift-drag still pans).
+  function wireShiftClick() {
+    const canvas = $('canvas');
+    let down = null;
+    canvas.addEventListener('pointerdown', (e) => { down = e.shiftKey && e.button === 0 ? { x: e.clientX, y: e.clientY } : null; });
+    canvas.addEventListener('pointerup', (e) => {
+      if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 3) return;
+      const r = canvas.getBoundingClientRect();
+      st.adding = true;
+      try {
+        sv.pick(e.clientX - r.left, e.clientY - r.top);
+      } finally {
+        st.adding = false;
+      }
+    });
+  }
+
+  window.stripview.ready.then(() => {
+    sv = window.stripview;
+    M = sv.module();
+    $('plots-csv').addEventListener('click', download);
+    wireShiftClick();
+    new ResizeObserver(() => { if (st.charts.length) draw(); }).observe($('plots'));
+    sv.onSync(onSync);
+    onSync(sv.info());
+  }, () => { $('analysis').hidden = true; });
+
+  window.stripview.plots = {
+    plates: () => [...st.plates],
+    setPlates(list) { st.plates = list.map(Number); refresh(); },
+    quantities: () => [...st.quantities],
+    setQuantities(list) {
+      st.quantities = [...list];
+      for (const i of $('plots-quantities').querySelectorAll('input')) i.checked = st.quantities.includes(i.value);
+      refresh();
+    },
+    done: () => st.done,
+    csv,
+    // Curves drawn per chart (uPlot's series less the x one), for the tests.
+    curves: () => st.charts.map((u) => u.series.length - 1),
+  };
+})();
