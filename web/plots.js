@@ -48,7 +48,7 @@
       }
       st.history = JSON.parse(ccall('sv_history_json', 'string', [], []));
       st.done = true;
-      status(`plates ${st.plates.join(', ')}`);
+      status('shift-click a plate to add it');
       draw();
     };
     pump();
@@ -91,22 +91,23 @@
     const box = $('plots');
     box.replaceChildren();
     const h = st.history;
-    if (!h) return;
+    if (!h) { $('plots-legend').replaceChildren(); return; }
     // One chart per quantity, in the columns' order; curves per plate.
     const order = [];
     for (const c of h.columns) if (!order.includes(c.quantity)) order.push(c.quantity);
     const width = Math.max(200, box.clientWidth - 4);
-    const height = Math.max(90, Math.floor((box.clientHeight - 4) / order.length) - 26);  // less its legend
+    const height = Math.max(90, Math.floor((box.clientHeight - 4) / order.length));
+    legend(h);
     for (const q of order) {
       const cols = h.columns.map((c, i) => ({ ...c, i })).filter((c) => c.quantity === q);
       const label = cols[0].name.slice(cols[0].name.indexOf(' ', 6) + 1);  // "plate 5 strain" -> "strain"
       const opts = {
         width, height,
-        legend: { show: true, live: false },
+        legend: { show: false },  // one legend for every chart: #plots-legend
         cursor: { drag: { x: false, y: false }, points: { show: false } },
         scales: { x: { time: false } },
-        axes: [{ label: order.length === 1 || q === order[order.length - 1] ? 'time [s]' : '' , size: 34 },
-               { label, size: 60 }],
+        axes: q === order[order.length - 1] ? [{ label: 'time [s]', size: 34, labelSize: 16 }, { label, size: 64, labelSize: 16 }]
+                                            : [{ size: 28 }, { label, size: 64, labelSize: 16 }],
         series: [{ label: 'time [s]' },
                  ...cols.map((c, k) => ({ label: `plate ${c.plate}`, stroke: kPalette[k % kPalette.length], width: 1.5,
                                           spanGaps: false, points: { show: false } }))],
@@ -121,6 +122,17 @@
       linkTime(u);
       st.charts.push(u);
     }
+  }
+
+  // The plates' colours, once for every chart.
+  function legend(h) {
+    const plates = [...new Set(h.columns.map((c) => c.plate))];
+    $('plots-legend').replaceChildren(...plates.map((p, k) => {
+      const span = document.createElement('span');
+      span.style.color = kPalette[k % kPalette.length];
+      span.textContent = `\u25a0 plate ${p}`;
+      return span;
+    }));
   }
 
   function csv() {

@@ -33,7 +33,8 @@ test('every input, select and button has an accessible name', { skip: engine !==
 
 test(`${engine}: Tab reaches every enabled control and the canvas`, async () => {
   const page = await openViewer(browser, { query: 'canvas=480x300&links=50&across=2' });
-  const want = await page.evaluate(() => [...document.querySelectorAll('input, select, button, canvas')]
+  // canvas[tabindex]: the 3D view; the plots' and the chain map's canvases are pictures, not controls.
+  const want = await page.evaluate(() => [...document.querySelectorAll('input, select, button, canvas[tabindex]')]
     .filter((e) => !e.disabled && e.getClientRects().length > 0 || e.id === 'file').map((e) => e.id || e.dataset.view || e.textContent));
   const seen = new Set();
   await page.evaluate(() => document.activeElement?.blur());
