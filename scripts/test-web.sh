@@ -4,7 +4,8 @@
 #   1. the Emscripten build in build-web/ (the viewer in build-web/site, the CPU tests as wasm),
 #   2. the CPU test suite as WebAssembly under Node,
 #   3. the viewer in Debian's headless chromium (playwright-core) with WebGL 1: every browser
-#      test, phone and tablet screens with touch, WebGL turned off, keys and labels, loading;
+#      test, phone and tablet screens with touch, WebGL turned off, keys and labels, loading,
+#      the plots panel and chain map;
 #   4. the same in chromium with WebGL 2 (?webgl=2), the tests whose outcome depends on the
 #      GL most (the two native comparisons, a streamed file, batching, a lost context);
 #   5. the viewer in Debian's firefox-esr (puppeteer-core over WebDriver BiDi), windowed under
@@ -35,7 +36,7 @@ timed() {  # timed NAME command...: runs the command, then says how long it took
 }
 echo "== web: chromium (headless), WebGL 1"
 timed chromium timeout 1800 node --test $T/viewer.test.mjs $T/video.test.mjs $T/no-webgl.test.mjs $T/keys.test.mjs \
-  $T/screens.test.mjs $T/loading.test.mjs
+  $T/screens.test.mjs $T/loading.test.mjs $T/plots.test.mjs
 echo "== web: chromium (headless), WebGL 2"
 timed chromium-webgl2 env STRIPVIEW_WEBGL=2 timeout 900 node --test --test-name-pattern="$kWebGl2" $T/viewer.test.mjs
 echo "== web: firefox-esr (windowed, xvfb-run), WebGL 1 and 2"

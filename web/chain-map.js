@@ -10,7 +10,7 @@
 (() => {
   const $ = (id) => document.getElementById(id);
   let M = null, sv = null;
-  const st = { job: 0, info: null, image: null, time: NaN, source: '', width: 0, height: 0 };
+  const st = { job: 0, info: null, image: null, time: NaN, source: '', width: 0, height: 0, pending: false };
   const ccall = (name, ret, types, args) => M.ccall(name, ret, types, args);
   const fmt = (v) => (v === null || !Number.isFinite(v) ? '–' :
     Math.abs(v) !== 0 && (Math.abs(v) < 1e-3 || Math.abs(v) >= 1e5) ? v.toExponential(3) : v.toPrecision(4));
@@ -56,8 +56,9 @@
 
   // The picture, and the viewer's time as a line across the rows.
   function paint() {
-    const ctx = $('chain-map').getContext('2d');
-    if (!st.image) { ctx.clearRect(0, 0, st.width, st.height); return; }
+    const canvas = $('chain-map');
+    const ctx = canvas.getContext('2d');
+    if (!st.image) { ctx.clearRect(0, 0, canvas.width, canvas.height); return; }
     ctx.putImageData(st.image, 0, 0);
     const i = st.info, a = i.area;
     if (!Number.isFinite(st.time) || i.rows === 0) return;
@@ -108,15 +109,27 @@
     });
   }
 
+  // A new chain: its quantities at once, its map once the viewer's own pass over the frames
+  // (the global range) is done, so the two do not share the file's bandwidth.
   function onSync(i) {
     const source = `${i.source}|${i.plates}|${i.frames}|${i.t0}|${i.t1}`;
     if (source !== st.source) {
       st.source = source;
+      st.pending = true;
+      st.job++;
+      st.info = null;
+      st.image = null;
+      $('worst').disabled = true;
+      paint();
       const list = JSON.parse(ccall('sv_quantities', 'string', [], []));
       const menu = $('map-quantity');
       const keep = menu.value;
       menu.replaceChildren(...list.map((o) => new Option(o.label, o.value)));
       menu.value = list.some((o) => o.value === keep) ? keep : (list.find((o) => o.value === 'strain') || list[0]).value;
+      $('map-readout').textContent = 'the map follows the range scan';
+    }
+    if (st.pending && i.scan.done) {
+      st.pending = false;
       start();
     }
     if (i.time !== st.time) {

@@ -1,6 +1,6 @@
 // The browser tests' one driver interface over two engines: the subset of Playwright's Page API
 // the tests use (evaluate, locator(...).fill/click/..., mouse, keyboard.press, setInputFiles, selectOption,
-// waitForFunction, on('console' | 'pageerror' | 'requestfailed')).
+// waitForFunction, on('console' | 'pageerror' | 'requestfailed'), keyboard.down/up, locator().first()).
 //   chromium: Debian's chromium through playwright-core itself (headless, SwiftShader);
 //   firefox:  Debian's firefox-esr through puppeteer-core over WebDriver BiDi, wrapped below in
 //             the same names. Windowed: headless Firefox has no WebGL, so it needs a display
@@ -75,7 +75,8 @@ class FirefoxPage {
       click: (x, y, o = {}) => page.mouse.click(x, y, { button: o.button || 'left' }),
       wheel: (deltaX, deltaY) => page.mouse.wheel({ deltaX, deltaY }),
     };
-    this.keyboard = { press: (key) => page.keyboard.press(key) };
+    this.keyboard = { press: (key) => page.keyboard.press(key), down: (key) => page.keyboard.down(key),
+                      up: (key) => page.keyboard.up(key) };
   }
   on(event, handler) {
     this.page.on(event, handler);  // console messages (type(), text()), errors, requests (url()): the same shapes
@@ -127,6 +128,7 @@ class FirefoxLocator {
       return !!el && el.getClientRects().length > 0 && getComputedStyle(el).visibility !== 'hidden';
     }, this.selector);
   }
+  first() { return this; }  // page.$ is the first match already
   async click() { await (await this.handle()).click(); }
   async check() { if (!(await this.isChecked())) await this.click(); }
   async uncheck() { if (await this.isChecked()) await this.click(); }

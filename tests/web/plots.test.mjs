@@ -16,7 +16,7 @@ import {
 } from './support.mjs';
 
 const W = 480, H = 300;
-const kCanvas = `canvas=${W}x${H}`;
+const kCanvas = `canvas=${W}x${H}&links=50&across=2`;  // the small demo until the file opens
 let browser, small;
 const native = (args, env = {}) => execFileSync(nativeBin, args, { env: { ...process.env, ...env }, stdio: 'pipe' }).toString();
 const sameContext = webgl === 2 ? {} : { MESA_GLES_VERSION_OVERRIDE: '2.0' };
@@ -34,6 +34,7 @@ after(async () => {
 
 const plotsDone = (page) => page.waitForFunction(() => window.stripview.plots.done());
 const mapDone = (page) => page.waitForFunction(() => window.stripview.chainMap.done());
+
 
 // The CSV rows as numbers ('' as NaN), the header apart.
 function parseCsv(text) {
@@ -91,10 +92,11 @@ async function plateSpots(page, n) {
   const step = Math.max(1, Math.floor(inside.length / 60));
   for (let k = 0; k < inside.length && found.length < n; k += step) {
     const [x, y] = inside[k];
-    const around = [];
-    for (const dy of [0, -1, 1]) for (const dx of [0, -1, 1]) around.push(await pickAt(x + dx + 0.5, y + dy + 0.5));
-    if (around[0] >= 0 && around.every((q) => q === around[0]) && !found.some((f) => f.plate === around[0]))
-      found.push({ x: x + 0.5, y: y + 0.5, plate: around[0] });
+    const plate = await pickAt(x + 0.5, y + 0.5);
+    if (plate < 0 || found.some((f) => f.plate === plate)) continue;
+    let same = true;
+    for (const dy of [-1, 0, 1]) for (const dx of [-1, 0, 1]) if (same && (dx || dy)) same = (await pickAt(x + dx + 0.5, y + dy + 0.5)) === plate;
+    if (same) found.push({ x: x + 0.5, y: y + 0.5, plate });
   }
   await pickAt(1, 1);  // the background: nothing picked
   assert.equal(found.length, n, `${found.length} plate spots of ${n}`);
@@ -105,12 +107,14 @@ const chartShot = async (page) => decodePng(await page.locator('#plots canvas').
 test('two picked plates draw two curves per quantity; the CSV download is what stripview history writes', async () => {
   const page = await openViewer(browser, { query: kCanvas, hash: 'pulleys=off&pins=0', file: small });
   const [a, b] = await plateSpots(page, 2);
-  const canvas = page.locator('#canvas');
-  await canvas.click({ position: { x: a.x, y: a.y } });
+  const box = await page.locator('#canvas').boundingBox();
+  await page.mouse.click(box.x + a.x, box.y + a.y);
   await waitFor(page, (i) => i.picked !== null && i.picked.plate === a.plate);
   assert.deepEqual(await page.evaluate(() => window.stripview.plots.plates()), [a.plate]);
   // shift-click adds a plate (the view's shift-drag still pans).
-  await canvas.click({ position: { x: b.x, y: b.y }, modifiers: ['Shift'] });
+  await page.keyboard.down('Shift');
+  await page.mouse.click(box.x + b.x, box.y + b.y);
+  await page.keyboard.up('Shift');
   const plates = await page.evaluate(() => window.stripview.plots.plates());
   assert.equal(plates.length, 2, `plates ${plates}`);
   assert.deepEqual(plates, [a.plate, b.plate]);
@@ -203,7 +207,7 @@ test('a click in the chain map sets the time and picks the plate; go to worst pl
 });
 
 test('colouring by max:strain matches stripview render --color-by max:strain', async () => {
-  const page = await openViewer(browser, { query: `${kCanvas}&links=50&across=2`, file: small });
+  const page = await openViewer(browser, { query: kCanvas, file: small });
   const values = await page.evaluate(() => [...document.querySelectorAll('#colorby option')].map((o) => o.value));
   assert.ok(values.includes('max:strain'), `max:strain in ${values}`);
   await page.selectOption('#colorby', 'max:strain');
