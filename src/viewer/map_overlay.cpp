@@ -35,6 +35,7 @@ bool MapOverlay::update(FrameSource& source, size_t opens, const std::string& qu
                                         frames >= imageFrames_ + kFramesPerPicture);
     if (!picture) return false;
     image_ = job_->image(r.width, r.height, ColorMap::Viridis);
+    area_ = job_->area(r.width, r.height);
     imageFrames_ = frames;
     uploaded_ = false;
     return true;
@@ -46,7 +47,7 @@ void MapOverlay::draw(const GlCaps& caps, int width, int height, double time) {
     if (!uploaded_) gl_->setImage(image_), uploaded_ = true;
     std::vector<OverlayMark> marks;
     const ChainMap& m = job_->map();
-    const PlotArea a = job_->area(rect_.width, rect_.height);
+    const PlotArea& a = area_;
     if (m.rows > 0) {
         const double t0 = m.time.front(), step = m.rows > 1 ? (m.time.back() - t0) / double(m.rows - 1) : 1;
         const double f = (time - (t0 - step / 2)) / (step * double(m.rows));

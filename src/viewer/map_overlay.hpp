@@ -35,6 +35,7 @@ private:
     std::string quantity_;
     OverlayRect rect_;
     Image image_;
+    PlotArea area_{0, 0, 0, 0};  // the cells in image_
     size_t imageFrames_ = 0;  // frames read when image_ was made
     bool uploaded_ = false;
     std::unique_ptr<ImageOverlay> gl_;
