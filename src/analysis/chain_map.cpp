@@ -104,7 +104,8 @@ std::vector<double> pathPositions(const std::vector<StripState>& states, const P
 }
 
 ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapAxis by, size_t bins,
-                         const TimeWindow& window, const PassProgress& progress, size_t maxRows) {
+                         const TimeWindow& window, const PassProgress& progress, size_t maxRows,
+                         const PathFrame* fixedPath) {
     const ChainInfo& info = source.info();
     if (quantity.envelope != Envelope::None)
         throw InputError(quantitySpecName(info, quantity) + ": an envelope has one value per plate, not a map over time");
@@ -124,8 +125,9 @@ ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapA
     PathFrame path;
     if (by == MapAxis::Position) {
         source.readFrame(0, states, 0);
-        path = pathFrame(states);
+        path = fixedPath ? *fixedPath : pathFrame(states);
         pathPositions(states, path, m.loopLength);
+        if (path.loopLength > 0) m.loopLength = path.loopLength;
         m.reference = path.reference;
         m.binWidth = m.loopLength > 0 ? m.loopLength / double(bins) : 1;
     }
@@ -155,6 +157,14 @@ ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapA
         if (progress && !progress(n + 1, frames.size())) break;
     }
     return m;
+}
+
+PathFrame sourcePathFrame(FrameSource& source) {
+    std::vector<StripState> states;
+    source.readFrame(0, states, 0);
+    PathFrame path = pathFrame(states);
+    pathPositions(states, path, path.loopLength);
+    return path;
 }
 
 HeatmapPlot chainMapPlot(const ChainMap& m, const ChainInfo& info, MapRange range, ColorMap map, double fixedMin,

@@ -55,6 +55,7 @@ struct ChainMap {
 struct PathFrame {
     glm::dvec3 centroid{0.0}, normal{0, 0, 1};
     glm::dvec3 reference{0.0};
+    double loopLength = 0;  // > 0: the bins' loop length (computeChainMap's `path`); 0: frame 0's
 };
 PathFrame pathFrame(const std::vector<StripState>& frame0);
 std::vector<double> pathPositions(const std::vector<StripState>& states, const PathFrame& path, double& loopLength);
@@ -62,10 +63,15 @@ std::vector<double> pathPositions(const std::vector<StripState>& states, const P
 // maxRows > 0: consecutive frames are taken together so that there are at most that many
 // rows (a picture shows no more rows than its height), each cell the peak (largest |value|)
 // of its frames, the row's time and frame those of its first. Throws InputError for an
-// envelope quantity, bins out of 1 .. 100000, or more than kMaxMapCells cells.
+// envelope quantity, bins out of 1 .. 100000, or more than kMaxMapCells cells. `path`
+// (Position): another run's path frame, so that two runs' bins are the same places (compare);
+// by default the source's frame 0's.
 constexpr size_t kMaxMapCells = 50000000;  // 400 MB of doubles
 ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapAxis by, size_t bins = 400,
-                         const TimeWindow& window = {}, const PassProgress& progress = {}, size_t maxRows = 0);
+                         const TimeWindow& window = {}, const PassProgress& progress = {}, size_t maxRows = 0,
+                         const PathFrame* path = nullptr);
+// The path frame computeChainMap(source, ..., Position) measures from: frame 0's, with its loop length.
+PathFrame sourcePathFrame(FrameSource& source);
 
 // The map as a heatmap with its axes named ("plate", "position along the chain [m]", "time
 // [s]"), the title the quantity's, and the colour range: Global over the map's values,

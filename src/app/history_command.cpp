@@ -7,10 +7,12 @@
 #include <memory>
 #include <string>
 
+#include "analysis/compare_runs.hpp"
 #include "analysis/history.hpp"
 #include "analysis/plot.hpp"
 #include "app/analysis_input.hpp"
 #include "app/commands.hpp"
+#include "app/compare_input.hpp"
 #include "chain/csv_results.hpp"
 #include "io/json_input.hpp"
 #include "io/output_file.hpp"
@@ -23,7 +25,7 @@ namespace stripview::app {
 namespace {
 
 struct HistoryArgs {
-    std::string input, output, plates, quantity = "strain", probe;
+    std::string input, output, plates, quantity = "strain", probe, compare;
     double from = -std::numeric_limits<double>::infinity(), to = std::numeric_limits<double>::infinity();
     int width = 1000, height = 640;
 };
@@ -42,17 +44,23 @@ int runHistory(const HistoryArgs& a) {
         q.window = timeWindow(a.from, a.to);
         if (framesInWindow(info, q.window).empty())
             throw InputError("--from/--to: no frame in " + formatTick(a.from) + " .. " + formatTick(a.to) + " s");
+        // --compare: B read at A's frame times inside B's run (analysis/compare_runs.hpp).
+        const CompareInput b = openCompare("history", info, a.input, a.compare, q.window);
         std::error_code ec;
         ProgressLine progress("history", q.hasProbe && std::filesystem::file_size(a.input, ec) > (16u << 20) && !ec);
-        const History h = readHistory(*source, q, [&](size_t d, size_t t) { return progress(d, t); });
+        History h = readHistory(*source, q, [&](size_t d, size_t t) { return progress(d, t); });
+        if (b) h = compareHistories(h, readHistory(*b.atA, q, [&](size_t d, size_t t) { return progress(d, t); }));
         progress.clear();
-        const std::string title = std::filesystem::path(a.input).filename().string();
+        std::string title = std::filesystem::path(a.input).filename().string();
+        if (b) title = "A: " + title + ", B: " + std::filesystem::path(a.compare).filename().string();
+        const LinePlot plot = b ? compareHistoryPlot(h, printable(title)) : historyPlot(h, printable(title));
         if (kind == "csv" || kind == "json" || kind == "svg") {
-            const std::string text = kind == "csv" ? historyCsv(h) : kind == "json" ? historyJson(h, a.input)
-                                                                                    : plotSvg(historyPlot(h, printable(title)), a.width, a.height);
+            const std::string text = kind == "csv"    ? historyCsv(h)
+                                     : kind == "json" ? (b ? compareHistoryJson(h, a.input, a.compare) : historyJson(h, a.input))
+                                                      : plotSvg(plot, a.width, a.height);
             writeFileAtomically(a.output, text.data(), text.size());
         } else {
-            writePng(plotImage(historyPlot(h, printable(title)), a.width, a.height), a.output);
+            writePng(plotImage(plot, a.width, a.height), a.output);
         }
         return kExitOk;
     });
@@ -69,6 +77,9 @@ CommandRun addHistoryCommand(CLI::App& app) {
     cmd->add_option("--quantity", a->quantity, "quantities, comma separated: strain, twist, twist_rate, curvature, slope, field:NAME")
         ->capture_default_str();
     cmd->add_option("--probe", a->probe, "X,Y,Z in m: at each frame the plate whose chord midpoint is nearest");
+    cmd->add_option("--compare", a->compare,
+                    "B: a second run of the same chain; columns A, B and A - B, B interpolated at A's frame times "
+                    "(rows: A's frames inside B's run)");
     cmd->add_option("--from", a->from, "first time, s (default: the first frame)");
     cmd->add_option("--to", a->to, "last time, s (default: the last frame)");
     cmd->add_option("--width", a->width, "plot width, pixels (png, svg)")->capture_default_str()->check(CLI::Range(160, 8192));

@@ -8,9 +8,11 @@
 #include <string>
 
 #include "analysis/chain_map.hpp"
+#include "analysis/compare_runs.hpp"
 #include "analysis/plot.hpp"
 #include "app/analysis_input.hpp"
 #include "app/commands.hpp"
+#include "app/compare_input.hpp"
 #include "chain/csv_results.hpp"
 #include "io/json_input.hpp"
 #include "io/output_file.hpp"
@@ -22,7 +24,7 @@ namespace stripview::app {
 namespace {
 
 struct MapArgs {
-    std::string input, output, quantity = "strain", by = "plate", range = "global", colormap = "viridis";
+    std::string input, output, quantity = "strain", by = "plate", range = "global", colormap = "viridis", compare;
     double rangeMin = std::numeric_limits<double>::quiet_NaN(), rangeMax = std::numeric_limits<double>::quiet_NaN();
     double from = -std::numeric_limits<double>::infinity(), to = std::numeric_limits<double>::infinity();
     int width = 1000, height = 700;
@@ -42,19 +44,28 @@ int runMap(const MapArgs& a) {
         const ChainInfo& info = source->info();
         const std::vector<QuantitySpec> q = parseQuantityList(info, "--quantity", a.quantity);
         if (q.size() != 1) throw InputError("--quantity: a map shows one quantity, got '" + printable(a.quantity, 60) + "'");
-        const TimeWindow window = timeWindow(a.from, a.to);
+        TimeWindow window = timeWindow(a.from, a.to);
         if (framesInWindow(info, window).empty()) throw InputError("--from/--to: no frame in the window");
+        // --compare: B read at A's frame times inside B's run (analysis/compare_runs.hpp).
+        const CompareInput b = openCompare("map", info, a.input, a.compare, window);
         std::error_code ec;
         ProgressLine progress("map", std::filesystem::file_size(a.input, ec) > (16u << 20) && !ec);
-        const ChainMap m = computeChainMap(*source, q.front(), a.by == "position" ? MapAxis::Position : MapAxis::Plate,
-                                           a.bins, window, [&](size_t d, size_t t) { return progress(d, t); },
-                                           kind == "png" ? size_t(a.height) : 0);  // no more rows than pixels
+        const MapAxis by = a.by == "position" ? MapAxis::Position : MapAxis::Plate;
+        const size_t maxRows = kind == "png" ? size_t(a.height) : 0;  // no more rows than pixels
+        ChainMap m = computeChainMap(*source, q.front(), by, a.bins, window,
+                                     [&](size_t d, size_t t) { return progress(d, t); }, maxRows);
+        if (b) {
+            const PathFrame path = sourcePathFrame(*source);  // B's bins at A's places
+            m = differenceMap(m, computeChainMap(*b.atA, q.front(), by, a.bins, window,
+                                                 [&](size_t d, size_t t) { return progress(d, t); }, maxRows, &path));
+        }
         progress.clear();
         if (kind == "csv") {
-            const std::string text = chainMapCsv(m, info);
+            const std::string text = b ? differenceMapCsv(m, info) : chainMapCsv(m, info);
             writeFileAtomically(a.output, text.data(), text.size());
         } else {
-            const HeatmapPlot plot = chainMapPlot(m, info, range, parseColorMap(a.colormap), a.rangeMin, a.rangeMax);
+            const HeatmapPlot plot = b ? differenceMapPlot(m, info, range, a.rangeMin, a.rangeMax)
+                                          : chainMapPlot(m, info, range, parseColorMap(a.colormap), a.rangeMin, a.rangeMax);
             writePng(heatmapImage(plot, a.width, a.height), a.output);
         }
         return kExitOk;
@@ -76,7 +87,10 @@ CommandRun addMapCommand(CLI::App& app) {
         ->check(CLI::IsMember({"global", "frame", "fixed"}))->capture_default_str();
     cmd->add_option("--range-min", a->rangeMin, "--range fixed: the low end");
     cmd->add_option("--range-max", a->rangeMax, "--range fixed: the high end");
-    cmd->add_option("--colormap", a->colormap, "viridis | coolwarm")->check(CLI::IsMember({"viridis", "coolwarm"}))->capture_default_str();
+    cmd->add_option("--colormap", a->colormap, "viridis | coolwarm (--compare: always coolwarm, centred at zero)")->check(CLI::IsMember({"viridis", "coolwarm"}))->capture_default_str();
+    cmd->add_option("--compare", a->compare,
+                    "B: a second run of the same chain; the map of A - B (coolwarm, centred at zero), B interpolated "
+                    "at A's frame times (rows: A's frames inside B's run)");
     cmd->add_option("--from", a->from, "first time, s");
     cmd->add_option("--to", a->to, "last time, s");
     cmd->add_option("--width", a->width, "image width, pixels")->capture_default_str()->check(CLI::Range(160, 8192));

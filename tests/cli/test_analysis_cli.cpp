@@ -18,115 +18,19 @@
 #include <nlohmann/json.hpp>
 
 #include "render/image.hpp"
+#include "support/raw_results.hpp"
 #include "support/run_process.hpp"
 
+using stripview::test::hermitePeak;
+using stripview::test::parseRaw;
+using stripview::test::RawFile;
+using stripview::test::readCsv;
 using stripview::test::readFile;
 using stripview::test::runStripview;
 using stripview::test::shellQuote;
 using stripview::test::TempDir;
 
 namespace {
-
-// A .svr (version 2) parsed by the documented layout alone.
-struct RawFile {
-    std::string bytes;
-    std::vector<double> pitch;     // per type
-    std::vector<uint32_t> type;    // per plate
-    std::vector<double> times;
-    std::vector<std::string> fields;
-    uint64_t header = 0, frameBytes = 0, plates = 0, bodies = 0;
-
-    template <class T>
-    T get(uint64_t at) const {
-        T v;
-        std::memcpy(&v, bytes.data() + at, sizeof v);
-        return v;
-    }
-    std::string str(uint64_t& at) const {
-        const uint32_t n = get<uint32_t>(at);
-        std::string s = bytes.substr(at + 4, n);
-        at += 4 + n;
-        return s;
-    }
-    // Plate i of frame k: midpoint, chord vector, and field c's f0 g0 f1 g1.
-    glm::dvec3 midpoint(size_t k, size_t i) const {
-        const uint64_t at = header + frameBytes * k + 52 * i;
-        return {get<double>(at), get<double>(at + 8), get<double>(at + 16)};
-    }
-    glm::dvec3 chord(size_t k, size_t i) const {
-        const uint64_t at = header + frameBytes * k + 52 * i + 24;
-        return {get<float>(at), get<float>(at + 4), get<float>(at + 8)};
-    }
-    std::array<double, 4> field(size_t k, size_t i, size_t c) const {
-        const uint64_t at = header + frameBytes * k + 52 * plates + 16 * plates * c + 16 * i;
-        return {get<float>(at), get<float>(at + 4), get<float>(at + 8), get<float>(at + 12)};
-    }
-};
-
-RawFile parseRaw(const std::string& path) {
-    RawFile f;
-    f.bytes = readFile(path);
-    EXPECT_EQ(f.bytes.substr(0, 8), "STRIPVWR");
-    EXPECT_EQ(f.get<uint32_t>(8), 2u);
-    uint64_t at = 12;
-    const uint32_t types = f.get<uint32_t>(at);
-    at += 4;
-    for (uint32_t t = 0; t < types; ++t) {
-        f.str(at);
-        f.pitch.push_back(f.get<double>(at));
-        at += 48;
-    }
-    f.plates = f.get<uint64_t>(at);
-    at += 8;
-    for (uint64_t i = 0; i < f.plates; ++i, at += 4) f.type.push_back(f.get<uint32_t>(at));
-    const uint64_t frames = f.get<uint64_t>(at);
-    at += 8;
-    for (uint64_t k = 0; k < frames; ++k, at += 8) f.times.push_back(f.get<double>(at));
-    const uint32_t fields = f.get<uint32_t>(at);
-    at += 4;
-    for (uint32_t c = 0; c < fields; ++c) {
-        f.fields.push_back(f.str(at));
-        f.str(at);  // unit
-    }
-    EXPECT_EQ(f.get<uint32_t>(at), 0u) << "the test files have no body types";
-    at += 4;
-    f.bodies = f.get<uint64_t>(at);
-    at += 8 + 4 * f.bodies;
-    EXPECT_EQ(f.get<uint32_t>(at), 0u);  // no body field
-    at += 4;
-    f.header = at;
-    f.frameBytes = (52 + 16 * fields) * f.plates + 40 * f.bodies;
-    EXPECT_EQ(f.bytes.size(), f.header + f.frameBytes * frames);
-    return f;
-}
-
-// The signed peak of a Hermite cubic over p in [0, 1], by sampling (independent of the core's
-// closed form; the ends are samples, the demo's fields are linear).
-double hermitePeak(const std::array<double, 4>& h) {
-    double best = 0;
-    for (int j = 0; j <= 4000; ++j) {
-        const double p = j / 4000.0, p2 = p * p, p3 = p2 * p;
-        const double v = (2 * p3 - 3 * p2 + 1) * h[0] + (p3 - 2 * p2 + p) * h[1] + (-2 * p3 + 3 * p2) * h[2] +
-                         (p3 - p2) * h[3];
-        if (std::abs(v) > std::abs(best)) best = v;
-    }
-    return best;
-}
-
-std::vector<std::vector<std::string>> readCsv(const std::string& text) {
-    std::vector<std::vector<std::string>> rows;
-    std::istringstream in(text);
-    std::string line;
-    while (std::getline(in, line)) {
-        std::vector<std::string> cells;
-        std::string cell;
-        std::istringstream l(line);
-        while (std::getline(l, cell, ',')) cells.push_back(cell);
-        if (!line.empty() && line.back() == ',') cells.push_back("");
-        rows.push_back(cells);
-    }
-    return rows;
-}
 
 // A small demo chain without rigid bodies: 60 links x 2 plates, 40 frames.
 std::string demoFile(const TempDir& d) {
