@@ -26,7 +26,7 @@ struct RenderArgs {
     std::string deform = "gpu";
     bool noInstancing = false, noCulling = false, verbose = false, noLegend = false;
     std::string compare;        // --compare B: a second run of the same chain
-    std::string compareLayout;  // side | single (default: single for diff:Q, else side)
+    std::string compareLayout;  // side | single | overlay (default: single for diff:Q, else side)
 };
 
 // `-o -` writes the PNG to standard output (e.g. piped into a viewer).
@@ -162,9 +162,9 @@ int renderComparison(const RenderArgs& a) {
     const bool difference = q.difference;
     const std::string layout = a.compareLayout.empty() ? (difference ? "single" : "side") : a.compareLayout;
     if (difference) view.colorBy = view.colorBy.substr(5);  // each run shows Q; A then takes A - B
-    const bool side = layout == "side";
-    if (side && difference)
-        throw InputError("--compare-layout side: diff:Q colours one view, A's plates by A - B (use single)");
+    const bool side = layout == "side", overlay = layout == "overlay";
+    if ((side || overlay) && difference)
+        throw InputError("--compare-layout " + layout + ": diff:Q colours one view, A's plates by A - B (use single)");
     if (side) view.width = std::max(1, view.width / 2);
     if (view.autoZoom) {  // one zoom for both: from the larger of the two runs' deformations
         const QuantitySpec shown = parseQuantitySpec(sourceA->info(), view.colorBy);
@@ -180,9 +180,17 @@ int renderComparison(const RenderArgs& a) {
         difference ? colourByDifference(fa, fb, sourceA->info(), parseQuantitySpec(sourceA->info(), view.colorBy)) : 0;
     fa.legend.lines.insert(fa.legend.lines.begin(), "A: " + printable(nameA, 60));
     fb.legend.lines.insert(fb.legend.lines.begin(), "B: " + printable(nameB, 60));
-    if (!side) fa.legend.lines.insert(fa.legend.lines.begin() + 1, "B: " + printable(nameB, 60));
+    if (!side) fa.legend.lines.insert(fa.legend.lines.begin() + 1, (overlay ? "B (orange): " : "B: ") + printable(nameB, 60));
     RenderReport report;
-    const Image image = side ? sideBySide(drawFrame(a, fa, report), drawFrame(a, fb, report)) : drawFrame(a, fa, report);
+    Image image;
+    if (side) {
+        image = sideBySide(drawFrame(a, fa, report), drawFrame(a, fb, report));
+    } else if (overlay) {
+        image = renderOverlayOffscreen(fa.scene, overlayScene(fa.scene, fb.scene), settingsFrom(a), &report);
+        if (!a.noLegend) drawLegend(image, fa.legend);
+    } else {
+        image = drawFrame(a, fa, report);
+    }
     writePng(image, a.output, kPngOutput);
     printReport(a, report, image);
     printFrame(a, fa);
@@ -225,8 +233,9 @@ CommandRun addRenderCommand(CLI::App& app) {
                     "A second run of the same chain (.svr, .csv), at the same simulation time: side by side, "
                     "or with --color-by diff:Q the difference A - B");
     cmd->add_option("--compare-layout", a->compareLayout,
-                    "side: two views, one camera, one colour range (the default); single: A alone (for diff:Q)")
-        ->check(CLI::IsMember({"side", "single"}));
+                    "side: two views, one camera, one colour range (the default); overlay: B a translucent "
+                    "orange ghost over A, one camera; single: A alone (for diff:Q)")
+        ->check(CLI::IsMember({"side", "single", "overlay"}));
     addChainDisplayOptions(cmd, a->chain);
     return [a] { return runRender(*a); };
 }

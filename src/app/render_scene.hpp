@@ -27,5 +27,9 @@ struct RenderReport {
 
 // Throws platform::PlatformError / GlError when GL fails (never returns a black image).
 Image renderSceneOffscreen(const Scene& scene, const RenderSettings& settings, RenderReport* report = nullptr);
+// The same with `ghost` (viewer/compare.hpp overlayScene) drawn over the scene: render
+// --compare-layout overlay.
+Image renderOverlayOffscreen(const Scene& scene, const Scene& ghost, const RenderSettings& settings,
+                             RenderReport* report = nullptr);
 
 }  // namespace stripview::app

@@ -96,4 +96,31 @@ double colourByDifference(ChainFrame& a, const ChainFrame& b, const ChainInfo& i
     return largest;
 }
 
+Scene overlayScene(const Scene& a, Scene b, const glm::vec4& colour) {
+    b.meshes = a.meshes;
+    b.strips.meshOfStrip = a.strips.meshOfStrip;
+    b.bodies = SceneBodies{};
+    b.highlight = -1;
+    b.camera = a.camera;
+    b.width = a.width, b.height = a.height;
+    std::vector<SceneLayer> layers;
+    for (SceneLayer layer : b.layers) {
+        if (layer.rest) continue;  // the rest shape is A's to show
+        layer.style.fieldColors = false;
+        layer.style.color = colour;
+        layers.push_back(layer);
+        break;  // the deformed layer alone: one ghost
+    }
+    b.layers = std::move(layers);
+    return b;
+}
+
+DrawStats drawOverlay(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& ghost,
+                      DeformPath path, SceneClear clear) {
+    const Camera camera = sceneCamera(a);
+    DrawStats stats = drawScene(renderer, a, camera, path, clear, bodies);
+    stats.add(drawScene(renderer, ghost, camera, path, SceneClear::None, nullptr));
+    return stats;
+}
+
 }  // namespace stripview

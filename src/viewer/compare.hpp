@@ -7,6 +7,8 @@
 //   ChainFrame fa = chainFrame(a, ...), fb = chainFrame(b, ...);   // the same view and time
 //   shareCameraAndRange(fa, fb);                 // side by side: one camera, one colour scale
 //   colourByDifference(fa, fb, info, q);         // or: A's plates coloured by A - B
+//   Scene ghost = overlayScene(fa.scene, fb.scene);   // or: B as a translucent ghost over A
+//   drawOverlay(renderer, &bodies, fa.scene, ghost, DeformPath::Gpu);
 #pragma once
 
 #include <string>
@@ -14,6 +16,7 @@
 #include "chain/chain.hpp"
 #include "chain/quantity_spec.hpp"
 #include "viewer/chain_view.hpp"
+#include "viewer/draw_scene.hpp"
 
 namespace stripview {
 
@@ -33,5 +36,19 @@ void shareCameraAndRange(ChainFrame& a, ChainFrame& b);
 // difference is exact at every vertex. A diverging map (cool to warm) centred at zero over
 // the largest |A - B| of the frame, which it returns; the legend says "A - B".
 double colourByDifference(ChainFrame& a, const ChainFrame& b, const ChainInfo& info, const QuantitySpec& q);
+
+// Overlay: B's scene as a ghost to draw over A's with A's camera: its deformed layer in one
+// colour (no field colours; A keeps its own), translucent (kGhostColour's alpha), so A shows
+// through it and B shows where it lies in front of A or on it (depth tested against A, the
+// renderer's translucent pass: GL_LEQUAL with a polygon offset, so where the runs agree B
+// tints A). B's meshes are A's (the same chain, checkComparable: plate i has A's mesh); B's
+// rigid bodies and highlight are left out.
+constexpr glm::vec4 kGhostColour{0.95f, 0.45f, 0.10f, 0.45f};
+Scene overlayScene(const Scene& a, Scene b, const glm::vec4& colour = kGhostColour);
+
+// A's scene (cleared as `clear` says, with `bodies`), then the ghost over it, into the bound
+// framebuffer with A's camera; the GL state left as drawScene leaves it.
+DrawStats drawOverlay(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& ghost,
+                      DeformPath path, SceneClear clear = SceneClear::Background);
 
 }  // namespace stripview

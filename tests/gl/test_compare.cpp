@@ -105,6 +105,19 @@ TEST(Compare, SideBySideDrawsBothRunsWithOneCamera) {
     EXPECT_GT(compareImages(left, blank, 24).differingPixels, 500);
 }
 
+TEST(Compare, OverlayDrawsBOverAWithOneCamera) {
+    // The blending itself is tested pixel by pixel in test_renderer_guest (Guest.AnOverlay...).
+    const std::string a = demoRun("a", "--frames 20"), b = demoRun("mis3", "--frames 20 --misalignment 0.003");
+    const std::string alone = scratch("alone.png"), over = scratch("over.png");
+    ASSERT_EQ(runStripview("render " + a + " --time 0.05 -o " + alone + kPlatesOnly).status, 0);
+    const auto r = runStripview("render " + a + " --compare " + b + " --compare-layout overlay --time 0.05 -o " + over +
+                                kPlatesOnly);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Image imgA = readPng(alone), imgOver = readPng(over);
+    ASSERT_EQ(imgOver.width, 320);  // one view, not two
+    EXPECT_GT(compareImages(imgA, imgOver, 24).differingPixels, 500);  // the ghost over A
+}
+
 TEST(Compare, RunsThatCannotBeComparedExitWith2AndWriteNothing) {
     const std::string a = demoRun("a", "--frames 20"), narrow = demoRun("narrow", "--frames 20", 2),
                       shortRun = demoRun("short", "--frames 5 --duration 0.05");
@@ -115,6 +128,7 @@ TEST(Compare, RunsThatCannotBeComparedExitWith2AndWriteNothing) {
         {a + " --compare " + a + " --color-by diff:stres", "no field or quantity 'diff:stres'"},
         {a + " --color-by diff:stress", "a difference needs a second run (--compare B)"},
         {a + " --compare " + a + " --color-by diff:stress --compare-layout side", "--compare-layout side"},
+        {a + " --compare " + a + " --color-by diff:stress --compare-layout overlay", "--compare-layout overlay"},
         {a + " --compare no-such.svr", "no-such.svr"},
     };
     for (const Case& c : cases) {

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "viewer/compare.hpp"
 #include "viewer/draw_scene.hpp"
 #include "viewer/scene.hpp"
 #include "platform/surface.hpp"
@@ -305,4 +306,64 @@ TEST_F(Guest, ClearingIsTheCallersChoice) {
     for (size_t i = 0; i < hidden.rgba.size(); i += 4)
         notMagenta += hidden.rgba[i] == 255 && hidden.rgba[i + 1] == 0 && hidden.rgba[i + 2] == 255 ? 0 : 1;
     EXPECT_EQ(notMagenta, 0);
+}
+
+// render --compare-layout overlay: B's ghost (viewer/compare.hpp) blends over A with A's
+// camera. Where B is A, the picture is the ghost drawn alone over the background plus
+// (1 - alpha) of what A adds to it: the blend equation, per pixel. Moved aside, B shows where A
+// is not and A where B is not. The host's state is put back.
+TEST_F(Guest, AnOverlayBlendsTheGhostOverTheRunAndPutsTheStateBack) {
+    const Camera camera = sceneCamera(scene);
+    auto picture = [&](const Scene& s) {
+        drawScene(*renderer, s, camera, DeformPath::Gpu);
+        return target->readPixels();
+    };
+    auto overlaid = [&](const Scene& ghost) {
+        drawOverlay(*renderer, nullptr, scene, ghost, DeformPath::Gpu);
+        return target->readPixels();
+    };
+    const float keep = 1.0f - kGhostColour.a;
+    const Scene same = overlayScene(scene, scene);
+    const Image a = picture(scene), ghost = picture(same), both = overlaid(same);
+    int covered = 0, offBlend = 0, notA = 0;
+    for (size_t i = 0; i < a.rgba.size(); i += 4) {
+        const bool background = a.rgba[i] == 255 && a.rgba[i + 1] == 255 && a.rgba[i + 2] == 255;
+        if (background) continue;
+        ++covered;
+        for (int c = 0; c < 3; ++c) {
+            const float want = ghost.rgba[i + c] + keep * (float(a.rgba[i + c]) - 255.0f);
+            offBlend += std::abs(float(both.rgba[i + c]) - want) > 3.0f ? 1 : 0;
+            notA += std::abs(int(both.rgba[i + c]) - int(a.rgba[i + c])) > 12 ? 1 : 0;
+        }
+    }
+    std::cout << "[guest] overlay: " << covered << " pixels covered\n";
+    EXPECT_GT(covered, 100);
+    EXPECT_EQ(offBlend, 0);
+    EXPECT_GT(notA, covered);  // the ghost tints A visibly
+
+    Scene aside = scene;
+    for (StripState& s : aside.strips.states) s.A.x += 0.4, s.B.x += 0.4;
+    const Scene moved = overlayScene(scene, aside);
+    const Image ghostAlone = picture(moved), shifted = overlaid(moved);
+    int onlyA = 0, onlyB = 0, wrong = 0;
+    for (size_t i = 0; i < a.rgba.size(); i += 4) {
+        const auto isBackground = [&](const Image& im) {
+            return im.rgba[i] == 255 && im.rgba[i + 1] == 255 && im.rgba[i + 2] == 255;
+        };
+        const bool inA = !isBackground(a), inB = !isBackground(ghostAlone);
+        if (inA == inB) continue;
+        const Image& want = inA ? a : ghostAlone;
+        (inA ? onlyA : onlyB) += 1;
+        wrong += std::equal(&want.rgba[i], &want.rgba[i] + 3, &shifted.rgba[i]) ? 0 : 1;
+    }
+    EXPECT_GT(onlyA, 50);
+    EXPECT_GT(onlyB, 50);
+    EXPECT_EQ(wrong, 0);
+    EXPECT_GT(compareImages(shifted, a, 12).differingPixels, 50);
+    EXPECT_GT(compareImages(shifted, ghostAlone, 12).differingPixels, 50);
+
+    HostState host;
+    setHostState(host, caps);
+    drawOverlay(*renderer, nullptr, scene, moved, DeformPath::Gpu, SceneClear::None);
+    expectHostState(host);
 }
