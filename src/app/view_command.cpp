@@ -41,6 +41,7 @@ namespace {
 struct ViewArgs {
     ChainInputArgs chain;  // input, time, every view setting (shared with render and export)
     std::string backend = "auto", screenshot;
+    std::string compare;  // --compare B: a second run, side by side or (diff:Q) as A - B
     int frames = 0, width = 1280, height = 720;
     bool fps = false, paused = false, verbose = false, noCulling = false;
 };
@@ -281,8 +282,14 @@ void openChain(Viewer& viewer, const ViewArgs& a, const std::string& name) {
     std::unique_ptr<FrameSource> source = openChainInput(a.chain);
     const double time = chainTime(source->info(), a.chain, settings);
     checkTrackedPlate(source->info(), settings);
+    if (a.compare.empty()) colorQuantity(source->info(), settings.view);  // diff:Q needs --compare B
     viewer.setState(formatSettings(settings));  // checked already: nothing is skipped
     viewer.open(std::move(source), name);
+    if (!a.compare.empty()) {  // the same chain, opened as A is (viewer/compare.hpp)
+        ChainInputArgs b = a.chain;
+        b.input = a.compare;
+        viewer.openCompare(openChainInput(b), a.compare);
+    }
     viewer.set("time", exactNumber(time));
     viewer.finishScan();  // local files: the global field range at once
     if (!a.paused) viewer.command(Command::Play);
@@ -316,6 +323,9 @@ CommandRun addViewCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("view", "Interactive viewer (X11, Wayland, DRM/KMS; headless for scripted runs)");
     addChainInputOptions(cmd, a->chain);
     addChainDisplayOptions(cmd, a->chain);
+    cmd->add_option("--compare", a->compare,
+                    "A second run of the same chain (.svr, .csv) on one clock and one camera: side by side, or "
+                    "with --color-by diff:Q A's plates coloured by A - B");
     cmd->add_option("--backend", a->backend, "auto | x11 | wayland | drm | headless")
         ->check(CLI::IsMember({"auto", "x11", "wayland", "drm", "headless"}));
     cmd->add_option("--frames", a->frames, "Quit after N frames (0: run until closed)")->check(CLI::NonNegativeNumber);

@@ -1,12 +1,15 @@
 #include "viewer/compare.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "chain/results_file.hpp"
 #include "io/json_input.hpp"
 #include "io/text.hpp"
 #include "viewer/settings.hpp"
 #include "viewer/draw_scene.hpp"
+#include "render/gl.hpp"
 
 namespace stripview {
 
@@ -120,6 +123,57 @@ DrawStats drawOverlay(StripRenderer& renderer, BodyRenderer* bodies, const Scene
     const Camera camera = sceneCamera(a);
     DrawStats stats = drawScene(renderer, a, camera, path, clear, bodies);
     stats.add(drawScene(renderer, ghost, camera, path, SceneClear::None, nullptr));
+    return stats;
+}
+
+std::unique_ptr<CompareRun> openCompareRun(const ChainInfo& a, const std::string& nameA,
+                                           std::unique_ptr<FrameSource> b, const std::string& nameB) {
+    checkComparable(a, b->info(), nameA, nameB);
+    validateChainInfo(b->info(), nameB);
+    auto run = std::make_unique<CompareRun>();
+    const ChainInfo& ib = b->info();
+    run->sameBodies = ib.bodyType == a.bodyType && ib.bodyTypes.size() == a.bodyTypes.size();
+    if (run->sameBodies) run->bodyMeshes = bodyMeshes(ib);
+    run->frames = std::move(b);
+    run->name = nameB;
+    return run;
+}
+
+ChainFrame compareFrame(CompareRun& b, double time, const ChainView& view, const RunScan* runOfA,
+                        const std::vector<SceneMesh>& meshesOfA, const ChainFrame& frameOfA) {
+    ChainFrame f = chainFrame(*b.frames, b.name, time, view, b.cache, meshesOfA, runOfA,
+                              b.sameBodies ? &b.bodyMeshes : nullptr, &b.bodyCache);
+    f.scene.strips.meshOfStrip = frameOfA.scene.strips.meshOfStrip;
+    f.scene.meshes = frameOfA.scene.meshes;
+    const std::vector<double>& t = b.frames->info().frameTimes;
+    if (time < t.front() || time > t.back())
+        f.warnings.push_back("compare: t = " + exactNumber(time) + " s is outside " + printable(b.name, 80) +
+                             "'s run (" + exactNumber(t.front()) + " .. " + exactNumber(t.back()) +
+                             " s): B shows its nearest end");
+    return f;
+}
+
+DrawStats drawSideBySide(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& b,
+                         const Camera& camera, int width, int height) {
+    GLint viewport[4], scissor[4];
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    glGetIntegerv(GL_SCISSOR_BOX, scissor);
+    const GLboolean scissorOn = glIsEnabled(GL_SCISSOR_TEST);
+    const int half = std::max(1, width / 2);
+    glEnable(GL_SCISSOR_TEST);
+    DrawStats stats;
+    const struct {
+        const Scene& scene;
+        int x, w;
+    } sides[] = {{a, 0, half}, {b, half, std::max(1, width - half)}};
+    for (const auto& side : sides) {
+        glViewport(side.x, 0, side.w, height);
+        glScissor(side.x, 0, side.w, height);
+        stats.add(drawScene(renderer, side.scene, camera, DeformPath::Gpu, SceneClear::Background, bodies));
+    }
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    glScissor(scissor[0], scissor[1], scissor[2], scissor[3]);
+    if (!scissorOn) glDisable(GL_SCISSOR_TEST);
     return stats;
 }
 

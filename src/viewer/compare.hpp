@@ -11,9 +11,11 @@
 //   drawOverlay(renderer, &bodies, fa.scene, ghost, DeformPath::Gpu);
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "chain/chain.hpp"
+#include "chain/interpolate.hpp"
 #include "chain/quantity_spec.hpp"
 #include "viewer/chain_view.hpp"
 #include "viewer/draw_scene.hpp"
@@ -50,5 +52,31 @@ Scene overlayScene(const Scene& a, Scene b, const glm::vec4& colour = kGhostColo
 // framebuffer with A's camera; the GL state left as drawScene leaves it.
 DrawStats drawOverlay(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& ghost,
                       DeformPath path, SceneClear clear = SceneClear::Background);
+
+// The second run of a viewer comparing two (Viewer::openCompare, `view A --compare B`, the
+// web page's "Compare with"): B's source with its meshes and caches. Its frames take A's view,
+// A's time and A's run scan (one zoom, one colour range); a time outside B's run shows B's
+// nearest end, with a warning.
+struct CompareRun {
+    std::unique_ptr<FrameSource> frames;
+    std::string name;
+    std::vector<Mesh> bodyMeshes;
+    bool sameBodies = false;  // B's rigid bodies are of A's types (else B is drawn without them)
+    FrameCache cache;
+    BodyCache bodyCache;
+};
+// Throws InputError (checkComparable) before anything is read.
+std::unique_ptr<CompareRun> openCompareRun(const ChainInfo& a, const std::string& nameA,
+                                           std::unique_ptr<FrameSource> b, const std::string& nameB);
+// B's frame drawn with A's meshes and renderers: `meshesOfA` (plate i has A's mesh of plate i,
+// checkComparable), B's bodies only where they are of A's body types.
+ChainFrame compareFrame(CompareRun& b, double time, const ChainView& view, const RunScan* runOfA,
+                        const std::vector<SceneMesh>& meshesOfA, const ChainFrame& frameOfA);
+
+// Both runs into the bound framebuffer: A in the left half of `width` x `height`, B in the
+// right, each cleared to its background inside its half only (the scissor test, put back as
+// the caller had it), one camera. The viewports are left as the caller's.
+DrawStats drawSideBySide(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& b,
+                         const Camera& camera, int width, int height);
 
 }  // namespace stripview

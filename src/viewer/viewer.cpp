@@ -13,6 +13,7 @@
 #include "io/json_input.hpp"
 #include "render/colormap.hpp"
 #include "render/legend.hpp"
+#include "viewer/compare.hpp"
 #include "viewer/draw_scene.hpp"
 #include "core/strip.hpp"
 #include "viewer/playback.hpp"
@@ -98,6 +99,28 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
     dirty_ = true;
 }
 
+void Viewer::openCompare(std::unique_ptr<FrameSource> b, const std::string& name) {
+    if (!source_) throw InputError("compare: open a run first");
+    compare_ = openCompareRun(info(), source_->name, std::move(b), name);
+    haveFrame_ = false;
+    dirty_ = true;
+}
+
+void Viewer::closeCompare() {
+    settings_.view = shownView(settings_.view);  // while compare_ is there to say diff:Q is Q
+    compare_.reset();
+    compareFrame_ = ChainFrame{};
+    haveFrame_ = false;
+    dirty_ = true;
+}
+
+bool Viewer::sideBySide() const { return compare_ && settings_.view.colorBy.rfind("diff:", 0) != 0; }
+int Viewer::viewWidth(int width) const { return sideBySide() ? std::max(1, width / 2) : width; }
+ChainView Viewer::shownView(ChainView v) const {
+    if (compare_ && v.colorBy.rfind("diff:", 0) == 0) v.colorBy = v.colorBy.substr(5);
+    return v;
+}
+
 std::unique_ptr<StripRenderer> Viewer::makeRenderer(const std::vector<SceneMesh>& meshes) const {
     RendererOptions ro;
     ro.forceReplicated = options_.forceReplicated;
@@ -172,7 +195,7 @@ void Viewer::adopt(ViewSettings next, const std::vector<std::string>& keys) {
             key == "tess" || key == "pins" || key == "pulleys")
             radiusPending_ = true;
         if (key == "colorby" && source_ && next.view.colorBy != settings_.view.colorBy) {
-            colorQuantity(info(), next.view);  // InputError for a name the chain lacks: nothing changes
+            colorQuantity(info(), shownView(next.view));  // InputError for a name the chain lacks: nothing changes
             source_->run = RunScan{};          // the global range of the other quantity
         }
         if (key == "view" || key == "focus") {  // a preset view or a close-up: fitted
@@ -309,7 +332,7 @@ void Viewer::scanStep() {
     const Clock::time_point t0 = Clock::now();
     std::vector<StripState> states;
     try {
-        const QuantitySpec q = colorQuantity(info(), settings_.view);
+        const QuantitySpec q = colorQuantity(info(), shownView(settings_.view));
         while (!s.scanDone() && msSince(t0) < kScanSliceMs) {
             s.frames->readFrame(s.run.frames, states, q.field);
             showQuantity(info(), q, states);
@@ -341,8 +364,18 @@ bool Viewer::rebuildFrame(int width, int height) {
     view.width = width;
     view.height = height;
     try {
-        frame_ = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.meshes,
-                            &s.run, &s.bodyMeshes, &s.bodyCache);
+        const bool difference = compare_ && !sideBySide();
+        view = shownView(view);
+        ChainFrame a = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.meshes, &s.run,
+                                  &s.bodyMeshes, &s.bodyCache);
+        if (compare_) {  // B at the same time, with A's view, zoom and colour range
+            ChainFrame b = compareFrame(*compare_, settings_.time, view, &s.run, s.meshes, a);
+            if (difference) colourByDifference(a, b, info(), colorQuantity(info(), view));
+            b.scene.field = a.scene.field;
+            a.warnings.insert(a.warnings.end(), b.warnings.begin(), b.warnings.end());
+            compareFrame_ = std::move(b);
+        }
+        frame_ = std::move(a);
         haveFrame_ = true;
         waiting_ = false;
     } catch (const PendingRead&) {
@@ -427,13 +460,19 @@ void Viewer::draw(const DrawTarget& target) {
     width_ = target.width;
     height_ = target.height;
     framebuffer_ = target.framebuffer;
-    if (!prepare(target.width, target.height)) return;
+    if (!prepare(viewWidth(target.width), target.height)) return;
     const Scene& scene = frame_.scene;
     const Camera cam = camera();
     try {
         glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
         glViewport(0, 0, target.width, target.height);
-        stats_ = drawScene(*renderer_, scene, cam, DeformPath::Gpu, SceneClear::Background, bodyRenderer_.get());
+        if (sideBySide()) {
+            compareFrame_.scene.width = scene.width, compareFrame_.scene.height = scene.height;
+            stats_ = drawSideBySide(*renderer_, bodyRenderer_.get(), scene, compareFrame_.scene, cam, target.width,
+                                    target.height);
+        } else {
+            stats_ = drawScene(*renderer_, scene, cam, DeformPath::Gpu, SceneClear::Background, bodyRenderer_.get());
+        }
         ++framesDrawn_;
     } catch (const std::exception& e) {
         error_ = e.what();
@@ -444,11 +483,13 @@ void Viewer::draw(const DrawTarget& target) {
 
 int Viewer::pick(int x, int y) {
     if (!source_ || lost_ || width_ <= 0 || height_ <= 0 || x < 0 || y < 0 || x >= width_ || y >= height_) return -1;
-    if ((dirty_ || !haveFrame_) && !prepare(width_, height_)) return -1;  // what the next frame shows
-    if (!pickTarget_ || pickTarget_->width() != width_ || pickTarget_->height() != height_)
-        pickTarget_ = std::make_unique<RenderTarget>(caps_, width_, height_, 1);  // exact ids: no antialiasing
+    const int w = viewWidth(width_);  // side by side: B's half picks the same place in A
+    if (sideBySide() && x >= w) x -= w;
+    if ((dirty_ || !haveFrame_) && !prepare(w, height_)) return -1;  // what the next frame shows
+    if (!pickTarget_ || pickTarget_->width() != w || pickTarget_->height() != height_)
+        pickTarget_ = std::make_unique<RenderTarget>(caps_, w, height_, 1);  // exact ids: no antialiasing
     Scene& scene = frame_.scene;
-    scene.width = width_;
+    scene.width = w;
     scene.height = height_;
     pickTarget_->bind();
     drawScenePickIds(*renderer_, bodyRenderer_.get(), scene, camera());
@@ -467,7 +508,7 @@ int Viewer::pick(int x, int y) {
 
 Image Viewer::screenshot(int width, int height, bool transparent, bool legend) {
     if (lost_) throw std::runtime_error("screenshot: the GL context is lost; try again once it is restored");
-    if (!source_ || width_ <= 0 || ((dirty_ || !haveFrame_) && !prepare(width_, height_)))  // the state as set
+    if (!source_ || width_ <= 0 || ((dirty_ || !haveFrame_) && !prepare(viewWidth(width_), height_)))  // the state as set
         throw std::runtime_error("screenshot: nothing to show yet (the file is still being read?)");
     RenderTarget target(caps_, width, height, 4);
     target.bind();
@@ -476,7 +517,15 @@ Image Viewer::screenshot(int width, int height, bool transparent, bool legend) {
     scene.height = height;
     if (transparent) scene.background = {1, 1, 1, 0};
     renderer_->forgetLevels();  // another size: the screenshot and the next frame choose afresh
-    drawScene(*renderer_, scene, camera(), DeformPath::Gpu, SceneClear::Background, bodyRenderer_.get());
+    if (sideBySide()) {
+        Scene b = compareFrame_.scene;
+        scene.width = b.width = viewWidth(width);
+        b.height = height;
+        if (transparent) b.background = scene.background;
+        drawSideBySide(*renderer_, bodyRenderer_.get(), scene, b, camera(), width, height);
+    } else {
+        drawScene(*renderer_, scene, camera(), DeformPath::Gpu, SceneClear::Background, bodyRenderer_.get());
+    }
     renderer_->forgetLevels();
     Image image = target.readPixels();
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
@@ -579,12 +628,13 @@ ViewerStatus Viewer::status() const {
     st.scanned = source_->run.frames;
     st.scanDone = source_->scanDone();
     st.waiting = waiting_;
+    if (compare_) st.compare = compare_->name, st.compareLayout = sideBySide() ? "side" : "diff";
     if (!haveFrame_) return st;
     st.warnings = frame_.warnings;
     if (settings_.view.fieldColors) st.legend = frame_.legend;
     const int p = settings_.picked;
     if (p >= 0 && size_t(p) < frame_.scene.strips.states.size())
-        st.picked = pickedPlate(ci, frame_.scene.strips.states[size_t(p)], p, colorQuantity(ci, settings_.view));
+        st.picked = pickedPlate(ci, frame_.scene.strips.states[size_t(p)], p, colorQuantity(ci, shownView(settings_.view)));
     st.bodies = ci.bodyCount();
     if (pickedBody_ >= 0 && size_t(pickedBody_) < ci.bodyCount()) {
         const BodyType& t = ci.bodyTypes.at(ci.bodyType[size_t(pickedBody_)]);
@@ -592,8 +642,8 @@ ViewerStatus Viewer::status() const {
         st.pickedBodyType = t.name;
         st.pickedBodyKind = bodyKindName(t.kind);
     }
-    const QuantitySpec shown = colorQuantity(ci, settings_.view);
-    st.colorBy = quantitySpecName(ci, shown);
+    const QuantitySpec shown = colorQuantity(ci, shownView(settings_.view));
+    st.colorBy = (compare_ && !sideBySide() ? "diff:" : "") + quantitySpecName(ci, shown);
     st.fields.push_back(ci.fields.at(shown.field).name);
     for (size_t i = 0; i < ci.fieldCount(); ++i)
         if (i != shown.field) st.fields.push_back(ci.fields[i].name);
@@ -689,6 +739,8 @@ std::string statusJson(const ViewerStatus& s) {
     j["bodies"] = s.bodies;
     j["fields"] = s.fields;
     j["colorBy"] = s.colorBy;
+    j["compare"] = s.compare;
+    j["compareLayout"] = s.compareLayout;
     j["colorOptions"] = json::array();
     for (const auto& [name, title] : s.colorOptions) j["colorOptions"].push_back({{"value", name}, {"label", title}});
     j["pickedBody"] = s.pickedBody < 0 ? json(nullptr)

@@ -50,6 +50,8 @@ namespace stripview {
 // std::exception on purpose: no generic handler may mistake it for bad data.
 struct PendingRead {};
 
+struct CompareRun;  // viewer/compare.hpp
+
 struct ViewerOptions {
     CapsOverrides caps;            // e.g. maxVertexUniformVectors = 128 (the GLES2 minimum)
     bool forceReplicated = false;  // no instancing even where the context has it
@@ -111,6 +113,9 @@ struct ViewerStatus {
     // ("stress [MPa]"), fields first: the web page's colour menu.
     std::string colorBy;
     std::vector<std::pair<std::string, std::string>> colorOptions;
+    // Comparing two runs (Viewer::openCompare): B's name, and "side" (two views) or "diff"
+    // (colorby=diff:Q: A's plates coloured by A - B); "" when not comparing.
+    std::string compare, compareLayout;
 };
 
 // The status as JSON text (the web page's sv_info; tests), legend gradient included.
@@ -130,6 +135,13 @@ public:
     void open(std::unique_ptr<FrameSource> source, const std::string& name,
               std::function<void(size_t frame)> prefetch = {});
     bool hasSource() const { return source_ != nullptr; }
+    // A second run of the same chain (viewer/compare.hpp), drawn side by side on one clock
+    // and one camera (the left half A, the right half B), or, with colorby=diff:Q, A's plates
+    // coloured by A - B in one view. Throws InputError (not the same chain) and changes
+    // nothing; needs a source open. closeCompare goes back to A alone (diff:Q to Q).
+    void openCompare(std::unique_ptr<FrameSource> b, const std::string& name);
+    void closeCompare();
+    bool comparing() const { return compare_ != nullptr; }
     const ChainInfo& info() const;  // of the open source (precondition: hasSource())
 
     // One key of the settings vocabulary; throws InputError("<key>: ...") and changes nothing.
@@ -219,6 +231,11 @@ private:
     int restores_ = 0;
 
     std::unique_ptr<Source> source_;
+    std::unique_ptr<CompareRun> compare_;  // the second run, while comparing
+    ChainFrame compareFrame_;              // its frame, drawn with frame_
+    bool sideBySide() const;               // comparing, not by difference: two views
+    int viewWidth(int width) const;        // of A's view in a target this wide
+    ChainView shownView(ChainView v) const;  // colorby diff:Q as Q while comparing
     ViewSettings settings_;     // its time is the time shown once a source is open
     bool playing_ = false;
     double lastNow_ = -1;

@@ -118,6 +118,30 @@ TEST(Compare, OverlayDrawsBOverAWithOneCamera) {
     EXPECT_GT(compareImages(imgA, imgOver, 24).differingPixels, 500);  // the ghost over A
 }
 
+TEST(Compare, ViewTakesASecondRun) {
+    // The viewer's side of it is test_viewer_compare.cpp; here the command line that opens it.
+    const std::string a = demoRun("a", "--frames 20"), b = demoRun("mis3", "--frames 20 --misalignment 0.003");
+    const std::string out = scratch("view-side.png");
+    const auto r = runStripview("view " + a + " --compare " + b + " --backend headless --frames 2 --paused --time 0.05"
+                                " --no-pins --pulleys off --width 320 --height 180 --screenshot " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Image img = readPng(out);
+    ASSERT_EQ(img.width, 320);
+    Image left = makeImage(160, 180), right = makeImage(160, 180);
+    for (int y = 0; y < 180; ++y)
+        for (int x = 0; x < 160; ++x)
+            for (int c = 0; c < 4; ++c) {
+                pixelAt(left, x, y)[c] = pixelAt(const_cast<Image&>(img), x, y)[c];
+                pixelAt(right, x, y)[c] = pixelAt(const_cast<Image&>(img), x + 160, y)[c];
+            }
+    const Image blank = makeImage(160, 180, 255, 255, 255);
+    EXPECT_GT(compareImages(right, blank, 24).differingPixels, 500);  // B drawn on the right
+    EXPECT_GT(compareImages(left, right, 24).differingPixels, 20);    // and it is B, not A
+    const auto bad = runStripview("view " + a + " --color-by diff:stress --backend headless --frames 1");
+    EXPECT_EQ(bad.status, 2) << bad.err;
+    EXPECT_NE(bad.err.find("a difference needs a second run (--compare B)"), std::string::npos) << bad.err;
+}
+
 TEST(Compare, RunsThatCannotBeComparedExitWith2AndWriteNothing) {
     const std::string a = demoRun("a", "--frames 20"), narrow = demoRun("narrow", "--frames 20", 2),
                       shortRun = demoRun("short", "--frames 5 --duration 0.05");
