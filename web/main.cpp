@@ -273,6 +273,35 @@ int fail(const std::string& what) {
     return 1;
 }
 
+// sv_open_svr and sv_compare_svr: the file read by slices through viewer.js.
+int openSvr(int file, const char* name, double size, bool compare) {
+    stripview::ReadAt readAt = [file](uint64_t offset, void* dst, size_t n) -> size_t {
+        const int got = js_read_at(file, double(offset), dst, int(n));
+        if (got < 0) {
+            js_request(file, double(offset), int(n));
+            throw PendingRead{};
+        }
+        return size_t(got);
+    };
+    try {
+        auto results = stripview::ResultsFile::open(readAt, uint64_t(size), name);
+        if (compare) {
+            app->viewer->openCompare(std::move(results), name);
+            return 0;
+        }
+        const uint64_t first = results->frameOffset(0), bytes = results->frameBytes();
+        auto prefetch = [file, first, bytes](size_t frame) {
+            js_request(file, double(first + frame * bytes), int(bytes));
+        };
+        app->viewer->open(std::move(results), name, prefetch);
+        return 0;
+    } catch (const PendingRead&) {
+        return 2;
+    } catch (const std::exception& e) {
+        return fail(e.what());
+    }
+}
+
 }  // namespace
 
 extern "C" {
@@ -411,29 +440,20 @@ EMSCRIPTEN_KEEPALIVE int sv_open_csv(const char* name, const char* data, int siz
 // A .svr results file of `size` bytes that viewer.js holds as file number `file` and reads by
 // slices. 0: open; 1: bad file (sv_message()), the previous chain stays; 2: bytes requested,
 // call again once they arrived.
-EMSCRIPTEN_KEEPALIVE int sv_open_svr(int file, const char* name, double size) {
-    stripview::ReadAt readAt = [file](uint64_t offset, void* dst, size_t n) -> size_t {
-        const int got = js_read_at(file, double(offset), dst, int(n));
-        if (got < 0) {
-            js_request(file, double(offset), int(n));
-            throw PendingRead{};
-        }
-        return size_t(got);
-    };
+EMSCRIPTEN_KEEPALIVE int sv_open_svr(int file, const char* name, double size) { return openSvr(file, name, size, false); }
+
+// The same as the second run to compare with (Viewer::openCompare; web/compare.js): 1 also
+// when it is not the same chain as the one shown.
+EMSCRIPTEN_KEEPALIVE int sv_compare_svr(int file, const char* name, double size) { return openSvr(file, name, size, true); }
+EMSCRIPTEN_KEEPALIVE int sv_compare_csv(const char* name, const char* data, int size) {
     try {
-        auto results = stripview::ResultsFile::open(readAt, uint64_t(size), name);
-        const uint64_t first = results->frameOffset(0), bytes = results->frameBytes();
-        auto prefetch = [file, first, bytes](size_t frame) {
-            js_request(file, double(first + frame * bytes), int(bytes));
-        };
-        app->viewer->open(std::move(results), name, prefetch);
+        app->viewer->openCompare(stripview::parseCsvResults(std::string(data, size_t(size)), name), name);
         return 0;
-    } catch (const PendingRead&) {
-        return 2;
     } catch (const std::exception& e) {
         return fail(e.what());
     }
 }
+EMSCRIPTEN_KEEPALIVE void sv_compare_close() { app->viewer->closeCompare(); }
 
 EMSCRIPTEN_KEEPALIVE void sv_data_arrived() { app->viewer->dataArrived(); }
 

@@ -95,33 +95,42 @@
       sync();
     }
   }
-  async function openFileNow(file) {
+  // Reads `file` into the viewer through the C++ entry points `svr` (streamed by slices) or
+  // `csv` (read whole): sv_open_* for the run shown, sv_compare_* for the second one
+  // (web/compare.js). Resolves to the streamed file's id (0 for a CSV); throws with the reason.
+  const viewerError = () => Object.assign(new Error(M.ccall('sv_message', 'string', [], [])), { viewer: true });
+  async function loadResults(file, svr, csv) {
     const kind = M.ccall('sv_file_kind', 'string', ['string'], [file.name]);
-    try {
-      if (kind === 'csv') {
-        const bytes = new Uint8Array(await file.arrayBuffer());
-        const ptr = M._malloc(Math.max(1, bytes.length));
-        M.HEAPU8.set(bytes, ptr);
-        const rc = M.ccall('sv_open_csv', 'number', ['string', 'number', 'number'], [file.name, ptr, bytes.length]);
-        M._free(ptr);
-        if (rc) return fail(file.name);
-      } else {
-        const id = nextFile++;
-        const f = { file, size: file.size, chunks: [], held: 0, inflight: new Set(), error: null };
-        files.set(id, f);
-        for (;;) {
-          const rc = M.ccall('sv_open_svr', 'number', ['number', 'string', 'number'], [id, file.name, file.size]);
-          if (rc === 0) break;
-          if (rc === 1 || f.error || f.inflight.size === 0) {
-            files.delete(id);
-            return fail(file.name, f.error);
-          }
-          await Promise.all([...f.inflight].map((r) => r.done));
-        }
-        for (const old of [...files.keys()]) if (old !== id) files.delete(old);
+    if (kind === 'csv') {
+      const bytes = new Uint8Array(await file.arrayBuffer());
+      const ptr = M._malloc(Math.max(1, bytes.length));
+      M.HEAPU8.set(bytes, ptr);
+      const rc = M.ccall(csv, 'number', ['string', 'number', 'number'], [file.name, ptr, bytes.length]);
+      M._free(ptr);
+      if (rc) throw viewerError();
+      return 0;
+    }
+    const id = nextFile++;
+    const f = { file, size: file.size, chunks: [], held: 0, inflight: new Set(), error: null };
+    files.set(id, f);
+    for (;;) {
+      const rc = M.ccall(svr, 'number', ['number', 'string', 'number'], [id, file.name, file.size]);
+      if (rc === 0) return id;
+      if (rc === 1 || f.error || f.inflight.size === 0) {
+        files.delete(id);
+        throw f.error || viewerError();
       }
+      await Promise.all([...f.inflight].map((r) => r.done));
+    }
+  }
+  async function openFileNow(file) {
+    try {
+      const id = await loadResults(file, 'sv_open_svr', 'sv_open_csv');
+      // The new chain is the only one: a second run compared with the old one is closed too.
+      for (const old of [...files.keys()]) if (old !== id) files.delete(old);
       message('');
       $('source').textContent = file.name;
+      document.dispatchEvent(new CustomEvent('stripview-opened'));
       sync();
       return true;
     } catch (e) {
@@ -129,7 +138,8 @@
     }
   }
   function fail(name, error) {
-    const why = error ? `${name}: ${error.message || error}` : M.ccall('sv_message', 'string', [], []);
+    const why = error?.viewer ? error.message : error ? `${name}: ${error.message || error}`
+                                                     : M.ccall('sv_message', 'string', [], []);
     message(`Could not open ${name}: ${why} — still showing the previous results.`, true);
     return false;
   }
@@ -574,5 +584,7 @@
     ready, set, command, state, info, openFile, screenshot, recordVideo, videoFormats,
     pick: (x, y) => { const r = M.ccall('sv_pick', 'number', ['number', 'number'], [x, y]); sync(); return r; },
     module: () => M,
+    // For web/compare.js: the same reading, and the release of a streamed file's slices.
+    loadResults, releaseFile: (id) => files.delete(id), message, sync,
   };
 })();

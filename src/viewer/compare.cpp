@@ -50,14 +50,18 @@ void checkTimeInRun(const ChainInfo& b, double time, const std::string& nameB) {
                          exactNumber(t0) + " .. " + exactNumber(t1) + " s)");
 }
 
+Camera cameraOfBoth(const Scene& a, const Scene& b) {
+    const CameraSpec& c = a.camera;
+    if (!c.fit) return c.camera;
+    Bounds both = sceneBounds(a);
+    both.add(sceneBounds(b));
+    return fitCamera(both, c.direction, c.up, c.camera.fovY, double(a.width) / a.height);
+}
+
 void shareCameraAndRange(ChainFrame& a, ChainFrame& b) {
     CameraSpec& c = a.scene.camera;
-    if (c.fit) {
-        Bounds both = sceneBounds(a.scene);
-        both.add(sceneBounds(b.scene));
-        c.camera = fitCamera(both, c.direction, c.up, c.camera.fovY, double(a.scene.width) / a.scene.height);
-        c.fit = false;
-    }
+    c.camera = cameraOfBoth(a.scene, b.scene);
+    c.fit = false;
     b.scene.camera = c;
     FieldRange r = a.fieldRange;
     addRange(r, b.fieldRange);
@@ -154,21 +158,22 @@ ChainFrame compareFrame(CompareRun& b, double time, const ChainView& view, const
 }
 
 DrawStats drawSideBySide(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& b,
-                         const Camera& camera, int width, int height) {
+                         const Camera& camera) {
     GLint viewport[4], scissor[4];
-    glGetIntegerv(GL_VIEWPORT, viewport);
+    glGetIntegerv(GL_VIEWPORT, viewport);  // the area to split: a supersampled target's is k times the image
     glGetIntegerv(GL_SCISSOR_BOX, scissor);
     const GLboolean scissorOn = glIsEnabled(GL_SCISSOR_TEST);
+    const int x = viewport[0], y = viewport[1], width = viewport[2], height = viewport[3];
     const int half = std::max(1, width / 2);
     glEnable(GL_SCISSOR_TEST);
     DrawStats stats;
     const struct {
         const Scene& scene;
         int x, w;
-    } sides[] = {{a, 0, half}, {b, half, std::max(1, width - half)}};
+    } sides[] = {{a, x, half}, {b, x + half, std::max(1, width - half)}};
     for (const auto& side : sides) {
-        glViewport(side.x, 0, side.w, height);
-        glScissor(side.x, 0, side.w, height);
+        glViewport(side.x, y, side.w, height);
+        glScissor(side.x, y, side.w, height);
         stats.add(drawScene(renderer, side.scene, camera, DeformPath::Gpu, SceneClear::Background, bodies));
     }
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);

@@ -32,6 +32,8 @@ void checkTimeInRun(const ChainInfo& b, double time, const std::string& nameB);
 // their colour ranges, so that the same colour is the same value on both sides. The scenes'
 // sizes are set first (each its viewport's).
 void shareCameraAndRange(ChainFrame& a, ChainFrame& b);
+// A's camera spec fitted to both scenes' bounds at A's aspect (as given when A's is not a fit).
+Camera cameraOfBoth(const Scene& a, const Scene& b);
 
 // A's plates coloured by their quantity minus B's (both frames built with the quantity shown,
 // chain/quantity_spec.hpp showQuantity): the Hermite forms subtract exactly, so the
@@ -73,10 +75,11 @@ std::unique_ptr<CompareRun> openCompareRun(const ChainInfo& a, const std::string
 ChainFrame compareFrame(CompareRun& b, double time, const ChainView& view, const RunScan* runOfA,
                         const std::vector<SceneMesh>& meshesOfA, const ChainFrame& frameOfA);
 
-// Both runs into the bound framebuffer: A in the left half of `width` x `height`, B in the
-// right, each cleared to its background inside its half only (the scissor test, put back as
-// the caller had it), one camera. The viewports are left as the caller's.
+// Both runs into the bound framebuffer: the viewport the caller set split in two, A in the
+// left half and B in the right, each cleared to its background inside its half only (the
+// scissor test), one camera; the viewport and scissor are put back as the caller had them.
+// The scenes' sizes are their halves' (their aspect).
 DrawStats drawSideBySide(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& b,
-                         const Camera& camera, int width, int height);
+                         const Camera& camera);
 
 }  // namespace stripview

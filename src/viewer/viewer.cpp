@@ -80,6 +80,11 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
     std::unique_ptr<StripRenderer> renderer = lost_ ? nullptr : makeRenderer(s->meshes);
     std::unique_ptr<BodyRenderer> bodies = lost_ ? nullptr : makeBodyRenderer(s->bodyMeshes);
     const bool firstSource = !source_;
+    if (compare_) {  // B was compared with the chain now replaced
+        settings_.view = shownView(settings_.view);
+        compare_.reset();
+        compareFrame_ = ChainFrame{};
+    }
     source_ = std::move(s);
     renderer_ = std::move(renderer);
     bodyRenderer_ = std::move(bodies);
@@ -102,6 +107,8 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
 void Viewer::openCompare(std::unique_ptr<FrameSource> b, const std::string& name) {
     if (!source_) throw InputError("compare: open a run first");
     compare_ = openCompareRun(info(), source_->name, std::move(b), name);
+    fitRequested_ = true;  // two views (or the fit to both runs, as render --compare frames them)
+    orbiting_ = false;
     haveFrame_ = false;
     dirty_ = true;
 }
@@ -319,6 +326,7 @@ void Viewer::dolly(double steps) {
 void Viewer::fit() {
     sceneRadius_ = sceneBounds(frame_.scene).radius();
     camera_ = sceneCamera(frame_.scene);  // the fit `stripview render` makes
+    if (compare_) camera_ = cameraOfBoth(frame_.scene, compareFrame_.scene);  // as render --compare
     haveCamera_ = true;
     anchorPending_ = true;
     orbiting_ = fitRequested_ = radiusPending_ = false;
@@ -468,8 +476,7 @@ void Viewer::draw(const DrawTarget& target) {
         glViewport(0, 0, target.width, target.height);
         if (sideBySide()) {
             compareFrame_.scene.width = scene.width, compareFrame_.scene.height = scene.height;
-            stats_ = drawSideBySide(*renderer_, bodyRenderer_.get(), scene, compareFrame_.scene, cam, target.width,
-                                    target.height);
+            stats_ = drawSideBySide(*renderer_, bodyRenderer_.get(), scene, compareFrame_.scene, cam);
         } else {
             stats_ = drawScene(*renderer_, scene, cam, DeformPath::Gpu, SceneClear::Background, bodyRenderer_.get());
         }
@@ -522,7 +529,7 @@ Image Viewer::screenshot(int width, int height, bool transparent, bool legend) {
         scene.width = b.width = viewWidth(width);
         b.height = height;
         if (transparent) b.background = scene.background;
-        drawSideBySide(*renderer_, bodyRenderer_.get(), scene, b, camera(), width, height);
+        drawSideBySide(*renderer_, bodyRenderer_.get(), scene, b, camera());
     } else {
         drawScene(*renderer_, scene, camera(), DeformPath::Gpu, SceneClear::Background, bodyRenderer_.get());
     }

@@ -138,7 +138,8 @@ public:
     // A second run of the same chain (viewer/compare.hpp), drawn side by side on one clock
     // and one camera (the left half A, the right half B), or, with colorby=diff:Q, A's plates
     // coloured by A - B in one view. Throws InputError (not the same chain) and changes
-    // nothing; needs a source open. closeCompare goes back to A alone (diff:Q to Q).
+    // nothing; needs a source open. closeCompare, or open() of another chain, goes back to A
+    // alone (diff:Q to Q).
     void openCompare(std::unique_ptr<FrameSource> b, const std::string& name);
     void closeCompare();
     bool comparing() const { return compare_ != nullptr; }

@@ -94,6 +94,11 @@ TEST_F(ViewerCompare, BothViewsDrawOnOneClockAndOneCamera) {
     alone.redraw({halfTarget.framebuffer(), half, kH});
     EXPECT_EQ(compareImages(halfTarget.readPixels(), left, 0).differingPixels, 0);
 
+    // A screenshot (antialiased: supersampled in an ES 2 context) splits its own picture alike.
+    const Image shot = viewer.screenshot(kW, kH, false, false);
+    EXPECT_GT(drawnPixels(columns(shot, 0, half)), 500);
+    EXPECT_LE(compareImages(columns(shot, 0, half), columns(shot, half, kW - half), 2).differingPixels, 4);  // measured: 1 at 0
+
     // Time and camera move both views.
     for (const auto& change : {std::function<void()>([&] { viewer.set("time", "0.1"); }),
                                std::function<void()>([&] { viewer.orbit(0.15, 0.05); })}) {
