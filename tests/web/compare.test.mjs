@@ -71,14 +71,17 @@ test('compare with: both views draw on one clock and one camera; A - B as render
   let [left, right, shot] = await sides();
   save('compare-side.png', shot);
   assert.ok(foregroundPixels(left) > 0.05 * half * H && foregroundPixels(right) > 0.05 * half * H);
-  assert.equal(compare(left, right, 0).differing, 0, 'one run, one camera, one time: one picture twice');
+  // One run, one camera, one time: one picture twice (up to a pixel or two of antialiasing at
+  // the split: Firefox measured 1 of 72000 differing).
+  const alike = (l, r) => compare(l, r, 2).differing <= 4;
+  assert.ok(alike(left, right), 'one picture twice');
   // Time and camera move both.
   for (const [k, v] of [['time', '0.07'], ['view', 'top']]) {
     const before = left;
     await changed(page, k, v);
     [left, right] = await sides();
     assert.ok(compare(before, left, 24).differing > 100, `${k}=${v} changed the left view`);
-    assert.equal(compare(left, right, 0).differing, 0, `${k}=${v} moved both views alike`);
+    assert.ok(alike(left, right), `${k}=${v} moved both views alike`);
   }
 
   i = await compareWith(page, b);  // 3 mm of misalignment: B differs on the right
