@@ -36,12 +36,12 @@ timed() {  # timed NAME command...: runs the command, then says how long it took
 }
 echo "== web: chromium (headless), WebGL 1"
 timed chromium timeout 1800 node --test $T/viewer.test.mjs $T/video.test.mjs $T/no-webgl.test.mjs $T/keys.test.mjs \
-  $T/screens.test.mjs $T/loading.test.mjs $T/plots.test.mjs
+  $T/screens.test.mjs $T/loading.test.mjs $T/plots.test.mjs $T/compare.test.mjs
 echo "== web: chromium (headless), WebGL 2"
 timed chromium-webgl2 env STRIPVIEW_WEBGL=2 timeout 900 node --test --test-name-pattern="$kWebGl2" $T/viewer.test.mjs
 echo "== web: firefox-esr (windowed, xvfb-run), WebGL 1 and 2"
 timed firefox env STRIPVIEW_BROWSER=firefox timeout 1200 xvfb-run -a -s "-screen 0 1280x1024x24" \
-  node --test $T/viewer.test.mjs $T/no-webgl.test.mjs $T/keys.test.mjs
+  node --test $T/viewer.test.mjs $T/no-webgl.test.mjs $T/keys.test.mjs $T/compare.test.mjs
 # The plots panel: the time cursor, the chain map, envelope colours (~30 s; the two-plate pick
 # and CSV test, 35 s in firefox, runs in chromium only).
 timed firefox-plots env STRIPVIEW_BROWSER=firefox timeout 600 xvfb-run -a -s "-screen 0 1280x1024x24" \

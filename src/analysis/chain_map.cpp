@@ -122,9 +122,10 @@ ChainMapReader::ChainMapReader(const ChainInfo& info, const QuantitySpec& quanti
     row_.resize(m_.columns);
 }
 
-void ChainMapReader::setPath(const std::vector<StripState>& frame0) {
-    path_ = pathFrame(frame0);
+void ChainMapReader::setPath(const std::vector<StripState>& frame0, const PathFrame* fixed) {
+    path_ = fixed ? *fixed : pathFrame(frame0);
     pathPositions(frame0, path_, m_.loopLength);
+    if (path_.loopLength > 0) m_.loopLength = path_.loopLength;
     m_.reference = path_.reference;
     m_.binWidth = m_.loopLength > 0 ? m_.loopLength / double(bins_) : 1;
     havePath_ = true;
@@ -166,14 +167,27 @@ void ChainMapReader::step(FrameSource& source, size_t frames) {
 }
 
 ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapAxis by, size_t bins,
-                         const TimeWindow& window, const PassProgress& progress, size_t maxRows) {
+                         const TimeWindow& window, const PassProgress& progress, size_t maxRows,
+                         const PathFrame* fixedPath) {
     ChainMapReader r(source.info(), quantity, by, bins, window, maxRows);
-    r.step(source, 0);  // the path (--by position), as before any frame
+    if (r.needsPath()) {
+        std::vector<StripState> frame0;
+        source.readFrame(0, frame0, 0);
+        r.setPath(frame0, fixedPath);
+    }
     while (!r.done()) {
         r.step(source, 1);
         if (progress && !progress(r.framesDone(), r.framesTotal())) break;
     }
     return r.map();
+}
+
+PathFrame sourcePathFrame(FrameSource& source) {
+    std::vector<StripState> states;
+    source.readFrame(0, states, 0);
+    PathFrame path = pathFrame(states);
+    pathPositions(states, path, path.loopLength);
+    return path;
 }
 
 HeatmapPlot chainMapPlot(const ChainMap& m, const ChainInfo& info, MapRange range, ColorMap map, double fixedMin,

@@ -1,12 +1,15 @@
 #include "viewer/compare.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "chain/results_file.hpp"
 #include "io/json_input.hpp"
 #include "io/text.hpp"
 #include "viewer/settings.hpp"
 #include "viewer/draw_scene.hpp"
+#include "render/gl.hpp"
 
 namespace stripview {
 
@@ -47,14 +50,18 @@ void checkTimeInRun(const ChainInfo& b, double time, const std::string& nameB) {
                          exactNumber(t0) + " .. " + exactNumber(t1) + " s)");
 }
 
+Camera cameraOfBoth(const Scene& a, const Scene& b) {
+    const CameraSpec& c = a.camera;
+    if (!c.fit) return c.camera;
+    Bounds both = sceneBounds(a);
+    both.add(sceneBounds(b));
+    return fitCamera(both, c.direction, c.up, c.camera.fovY, double(a.width) / a.height);
+}
+
 void shareCameraAndRange(ChainFrame& a, ChainFrame& b) {
     CameraSpec& c = a.scene.camera;
-    if (c.fit) {
-        Bounds both = sceneBounds(a.scene);
-        both.add(sceneBounds(b.scene));
-        c.camera = fitCamera(both, c.direction, c.up, c.camera.fovY, double(a.scene.width) / a.scene.height);
-        c.fit = false;
-    }
+    c.camera = cameraOfBoth(a.scene, b.scene);
+    c.fit = false;
     b.scene.camera = c;
     FieldRange r = a.fieldRange;
     addRange(r, b.fieldRange);
@@ -94,6 +101,85 @@ double colourByDifference(ChainFrame& a, const ChainFrame& b, const ChainInfo& i
     a.legend.min = -half;
     a.legend.max = half;
     return largest;
+}
+
+Scene overlayScene(const Scene& a, Scene b, const glm::vec4& colour) {
+    b.meshes = a.meshes;
+    b.strips.meshOfStrip = a.strips.meshOfStrip;
+    b.bodies = SceneBodies{};
+    b.highlight = -1;
+    b.camera = a.camera;
+    b.width = a.width, b.height = a.height;
+    std::vector<SceneLayer> layers;
+    for (SceneLayer layer : b.layers) {
+        if (layer.rest) continue;  // the rest shape is A's to show
+        layer.style.fieldColors = false;
+        layer.style.color = colour;
+        layers.push_back(layer);
+        break;  // the deformed layer alone: one ghost
+    }
+    b.layers = std::move(layers);
+    return b;
+}
+
+DrawStats drawOverlay(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& ghost,
+                      DeformPath path, SceneClear clear) {
+    const Camera camera = sceneCamera(a);
+    DrawStats stats = drawScene(renderer, a, camera, path, clear, bodies);
+    stats.add(drawScene(renderer, ghost, camera, path, SceneClear::None, nullptr));
+    return stats;
+}
+
+std::unique_ptr<CompareRun> openCompareRun(const ChainInfo& a, const std::string& nameA,
+                                           std::unique_ptr<FrameSource> b, const std::string& nameB) {
+    checkComparable(a, b->info(), nameA, nameB);
+    validateChainInfo(b->info(), nameB);
+    auto run = std::make_unique<CompareRun>();
+    const ChainInfo& ib = b->info();
+    run->sameBodies = ib.bodyType == a.bodyType && ib.bodyTypes.size() == a.bodyTypes.size();
+    if (run->sameBodies) run->bodyMeshes = bodyMeshes(ib);
+    run->frames = std::move(b);
+    run->name = nameB;
+    return run;
+}
+
+ChainFrame compareFrame(CompareRun& b, double time, const ChainView& view, const RunScan* runOfA,
+                        const std::vector<SceneMesh>& meshesOfA, const ChainFrame& frameOfA) {
+    ChainFrame f = chainFrame(*b.frames, b.name, time, view, b.cache, meshesOfA, runOfA,
+                              b.sameBodies ? &b.bodyMeshes : nullptr, &b.bodyCache);
+    f.scene.strips.meshOfStrip = frameOfA.scene.strips.meshOfStrip;
+    f.scene.meshes = frameOfA.scene.meshes;
+    const std::vector<double>& t = b.frames->info().frameTimes;
+    if (time < t.front() || time > t.back())
+        f.warnings.push_back("compare: t = " + exactNumber(time) + " s is outside " + printable(b.name, 80) +
+                             "'s run (" + exactNumber(t.front()) + " .. " + exactNumber(t.back()) +
+                             " s): B shows its nearest end");
+    return f;
+}
+
+DrawStats drawSideBySide(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& b,
+                         const Camera& camera) {
+    GLint viewport[4], scissor[4];
+    glGetIntegerv(GL_VIEWPORT, viewport);  // the area to split: a supersampled target's is k times the image
+    glGetIntegerv(GL_SCISSOR_BOX, scissor);
+    const GLboolean scissorOn = glIsEnabled(GL_SCISSOR_TEST);
+    const int x = viewport[0], y = viewport[1], width = viewport[2], height = viewport[3];
+    const int half = std::max(1, width / 2);
+    glEnable(GL_SCISSOR_TEST);
+    DrawStats stats;
+    const struct {
+        const Scene& scene;
+        int x, w;
+    } sides[] = {{a, x, half}, {b, x + half, std::max(1, width - half)}};
+    for (const auto& side : sides) {
+        glViewport(side.x, y, side.w, height);
+        glScissor(side.x, y, side.w, height);
+        stats.add(drawScene(renderer, side.scene, camera, DeformPath::Gpu, SceneClear::Background, bodies));
+    }
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    glScissor(scissor[0], scissor[1], scissor[2], scissor[3]);
+    if (!scissorOn) glDisable(GL_SCISSOR_TEST);
+    return stats;
 }
 
 }  // namespace stripview

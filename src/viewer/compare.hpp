@@ -7,13 +7,18 @@
 //   ChainFrame fa = chainFrame(a, ...), fb = chainFrame(b, ...);   // the same view and time
 //   shareCameraAndRange(fa, fb);                 // side by side: one camera, one colour scale
 //   colourByDifference(fa, fb, info, q);         // or: A's plates coloured by A - B
+//   Scene ghost = overlayScene(fa.scene, fb.scene);   // or: B as a translucent ghost over A
+//   drawOverlay(renderer, &bodies, fa.scene, ghost, DeformPath::Gpu);
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "chain/chain.hpp"
+#include "chain/interpolate.hpp"
 #include "chain/quantity_spec.hpp"
 #include "viewer/chain_view.hpp"
+#include "viewer/draw_scene.hpp"
 
 namespace stripview {
 
@@ -27,11 +32,54 @@ void checkTimeInRun(const ChainInfo& b, double time, const std::string& nameB);
 // their colour ranges, so that the same colour is the same value on both sides. The scenes'
 // sizes are set first (each its viewport's).
 void shareCameraAndRange(ChainFrame& a, ChainFrame& b);
+// A's camera spec fitted to both scenes' bounds at A's aspect (as given when A's is not a fit).
+Camera cameraOfBoth(const Scene& a, const Scene& b);
 
 // A's plates coloured by their quantity minus B's (both frames built with the quantity shown,
 // chain/quantity_spec.hpp showQuantity): the Hermite forms subtract exactly, so the
 // difference is exact at every vertex. A diverging map (cool to warm) centred at zero over
 // the largest |A - B| of the frame, which it returns; the legend says "A - B".
 double colourByDifference(ChainFrame& a, const ChainFrame& b, const ChainInfo& info, const QuantitySpec& q);
+
+// Overlay: B's scene as a ghost to draw over A's with A's camera: its deformed layer in one
+// colour (no field colours; A keeps its own), translucent (kGhostColour's alpha), so A shows
+// through it and B shows where it lies in front of A or on it (depth tested against A, the
+// renderer's translucent pass: GL_LEQUAL with a polygon offset, so where the runs agree B
+// tints A). B's meshes are A's (the same chain, checkComparable: plate i has A's mesh); B's
+// rigid bodies and highlight are left out.
+constexpr glm::vec4 kGhostColour{0.95f, 0.45f, 0.10f, 0.45f};
+Scene overlayScene(const Scene& a, Scene b, const glm::vec4& colour = kGhostColour);
+
+// A's scene (cleared as `clear` says, with `bodies`), then the ghost over it, into the bound
+// framebuffer with A's camera; the GL state left as drawScene leaves it.
+DrawStats drawOverlay(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& ghost,
+                      DeformPath path, SceneClear clear = SceneClear::Background);
+
+// The second run of a viewer comparing two (Viewer::openCompare, `view A --compare B`, the
+// web page's "Compare with"): B's source with its meshes and caches. Its frames take A's view,
+// A's time and A's run scan (one zoom, one colour range); a time outside B's run shows B's
+// nearest end, with a warning.
+struct CompareRun {
+    std::unique_ptr<FrameSource> frames;
+    std::string name;
+    std::vector<Mesh> bodyMeshes;
+    bool sameBodies = false;  // B's rigid bodies are of A's types (else B is drawn without them)
+    FrameCache cache;
+    BodyCache bodyCache;
+};
+// Throws InputError (checkComparable) before anything is read.
+std::unique_ptr<CompareRun> openCompareRun(const ChainInfo& a, const std::string& nameA,
+                                           std::unique_ptr<FrameSource> b, const std::string& nameB);
+// B's frame drawn with A's meshes and renderers: `meshesOfA` (plate i has A's mesh of plate i,
+// checkComparable), B's bodies only where they are of A's body types.
+ChainFrame compareFrame(CompareRun& b, double time, const ChainView& view, const RunScan* runOfA,
+                        const std::vector<SceneMesh>& meshesOfA, const ChainFrame& frameOfA);
+
+// Both runs into the bound framebuffer: the viewport the caller set split in two, A in the
+// left half and B in the right, each cleared to its background inside its half only (the
+// scissor test), one camera; the viewport and scissor are put back as the caller had them.
+// The scenes' sizes are their halves' (their aspect).
+DrawStats drawSideBySide(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& b,
+                         const Camera& camera);
 
 }  // namespace stripview
