@@ -65,6 +65,11 @@ double pixelsPerMetre(const LodScale& s, const glm::dvec3& centre, double radius
     return std::max(s.sx, s.sy) / w;
 }
 
+double lodTolerance(double lengthPixels, double floorPixels, double errorLength, double maxPixels) {
+    if (!(lengthPixels > 0) || !std::isfinite(lengthPixels)) return floorPixels;
+    return std::max(floorPixels, std::min(maxPixels, errorLength / lengthPixels));
+}
+
 int chooseLevel(const std::vector<LodLevel>& levels, const StripFrame<double>& f, const DeformOptions& kinematics,
                 double ppm, double tolerance, int previous, double fieldRange) {
     const int n = int(levels.size());

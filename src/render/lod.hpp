@@ -5,7 +5,8 @@
 //   LodLevel lv = lodLevel(mesh, l, outlineError);            // once per level of a mesh
 //   LodScale sc = lodScale(view.projection, view.modelView, view.viewport);   // once per draw
 //   const double ppm = pixelsPerMetre(sc, f.M - view.origin, radius);  // per strip
-//   k = chooseLevel(levels, f, extent, kinematics, ppm, tolerancePx, previousLevel);
+//   const double tol = lodTolerance(ppm * l, 0.25, 12, 0.75);           // per strip
+//   k = chooseLevel(levels, f, extent, kinematics, ppm, tol, previousLevel);
 //
 // The error of a level at one strip (metres, then times pixels per metre at the nearest point
 // of its bounding sphere): the sampling of the bending, the sag of the deflection cubic
@@ -18,6 +19,12 @@
 // With field colours the field's cubic along the strip is interpolated linearly between two
 // columns as well: a level must also keep that within kFieldTolerance of the colour range
 // (fieldError, |f''| dp^2 / 8 over the range).
+//
+// The tolerance per strip (lodTolerance): a quarter of a pixel for a strip long on screen, so
+// that a close-up is the same to the pixel; errorLength / length for a short one, up to a
+// ceiling. The pixels a level can change lie along the outline, about error x outline length,
+// so a short strip then changes no more of them than a long one at the floor (BENCHMARKS.md:
+// the whole demo chain, plates 15 to 25 pixels long, drops from 552 to 344 vertices a plate).
 //
 // Hysteresis: a strip moves to a finer level as soon as its level's error exceeds the
 // tolerance, and to a coarser one only when that one's error is under kCoarsen times it, so
@@ -65,6 +72,11 @@ LodScale lodScale(const glm::mat4& projection, const glm::mat4& modelView, const
 // reaches the eye's plane (nothing but the finest level will do).
 // `centre` is in the space modelView maps from (the view origin subtracted).
 double pixelsPerMetre(const LodScale& scale, const glm::dvec3& centre, double radius);
+
+// The tolerance in pixels for a strip `lengthPixels` long on screen: errorLength /
+// lengthPixels, no less than floorPixels and no more than maxPixels (floorPixels where the
+// length is not finite: nearest the eye).
+double lodTolerance(double lengthPixels, double floorPixels, double errorLength, double maxPixels);
 
 // The level for a strip: `previous` is its level in the last frame (-1: none yet);
 // fieldRange > 0: field colours over that range (0: none).

@@ -11,7 +11,8 @@
 //
 // Level of detail (render/lod.hpp): coarser tessellations of a mesh, coarsest last, drawn by
 // the same strip shader; a layer with levelOfDetail draws each strip at the coarsest level
-// whose error stays under RendererOptions::lodPixels on screen (ViewParams::viewport says how
+// whose error stays under the tolerance of RendererOptions (lodPixels, a quarter of a pixel
+// for long strips, more for short ones) on screen (ViewParams::viewport says how
 // big a pixel is), strips of one level batched together:
 //   for (const PlateLevel& lv : levels) r.addLevel(plate, lv.mesh, lv.outlineError);
 //
@@ -76,11 +77,18 @@ struct RendererOptions {
     // before it is shaded (translucent ones keep their order: blending depends on it).
     bool frontToBack = true;
     int maxStripsPerBatch = 1024;  // upper cap on top of the uniform limit
-    // Level of detail: the largest error on screen, in pixels, a coarser level may make. A
-    // quarter: any change of the outline moves some antialiasing samples, and at 0.25 the demo's
-    // close-up of the tight span stays the same to the pixel (at 1: 758 pixels over 24 differ
-    // at 960x540), the whole chain within 0.2 % (tests/gl/test_lod.cpp).
+    // Level of detail: the largest error on screen, in pixels, a coarser level may make
+    // (render/lod.hpp, lodTolerance). A quarter for a strip longer than lodErrorLength /
+    // lodPixels (48 px): any change of the outline moves some antialiasing samples, and at 0.25
+    // the demo's close-up of the tight span (plates 100 to 170 px long) stays the same to the
+    // pixel (at 0.5: 1391 pixels over 24 differ at 960x540). Shorter strips may be off by
+    // lodErrorLength / length, up to lodMaxPixels: the whole chain at 1280x720 (plates 15 to 25
+    // px) then takes about 348 vertices a plate instead of 552 and differs on 0.30 % of the
+    // pixels (tests/gl/test_lod.cpp; the goal is 0.5 %), at 640x360 on 0.49 % (0.26 % at the
+    // quarter pixel everywhere); a ceiling of 0.75 px gave 0.72 % there.
     double lodPixels = 0.25;
+    double lodErrorLength = 12;  // pixels x pixels
+    double lodMaxPixels = 0.5;
 };
 
 // What to draw: states[i] with mesh meshOfStrip[i]; visible (optional, same size) skips

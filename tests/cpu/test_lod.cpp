@@ -99,6 +99,27 @@ TEST(Lod, SmallerOnScreenMeansCoarserAndNeverPastTheTolerance) {
     EXPECT_EQ(chooseLevel(levels, f, k, INFINITY, 1.0, 3), 0);
 }
 
+// The tolerance per strip: the floor for long strips (a close-up stays the same to the pixel),
+// errorLength / length for short ones, never past the ceiling; the floor where the strip
+// reaches the eye (no finite length).
+TEST(Lod, TheToleranceGrowsForShortStripsBetweenTheFloorAndTheCeiling) {
+    EXPECT_EQ(lodTolerance(1000, 0.25, 12, 0.75), 0.25);
+    EXPECT_EQ(lodTolerance(48, 0.25, 12, 0.75), 0.25);
+    EXPECT_DOUBLE_EQ(lodTolerance(24, 0.25, 12, 0.75), 0.5);
+    EXPECT_DOUBLE_EQ(lodTolerance(20, 0.25, 12, 0.75), 0.6);
+    EXPECT_EQ(lodTolerance(16, 0.25, 12, 0.75), 0.75);
+    EXPECT_EQ(lodTolerance(2, 0.25, 12, 0.75), 0.75);
+    EXPECT_EQ(lodTolerance(INFINITY, 0.25, 12, 0.75), 0.25);
+    EXPECT_EQ(lodTolerance(NAN, 0.25, 12, 0.75), 0.25);
+    EXPECT_EQ(lodTolerance(0, 0.25, 12, 0.75), 0.25);
+    double previous = 0;
+    for (double px = 400; px > 1; px *= 0.8) {
+        const double t = lodTolerance(px, 0.25, 12, 0.75);
+        EXPECT_GE(t, previous) << px;
+        previous = t;
+    }
+}
+
 TEST(Lod, HysteresisKeepsALevelNearItsThreshold) {
     const std::vector<LodLevel> levels = plateLodLevels();
     const StripFrame<double> f = bent(PlateType{}.pitch, 0.02, -0.01, 0.05);
