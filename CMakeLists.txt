@@ -22,6 +22,9 @@ option(STRIPVIEW_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ${_top
 option(STRIPVIEW_WITH_X11 "The X11 window backend (Xlib + EGL)" ON)
 option(STRIPVIEW_WITH_WAYLAND "The Wayland window backend (xdg-shell + wayland-egl)" ON)
 option(STRIPVIEW_WITH_DRM "The DRM/KMS backend (GBM + EGL, evdev keys)" ON)
+# The video layer (FFmpeg): `stripview video` and the viewer's record key. Off for a board
+# build that has no FFmpeg for its architecture or no room for it; both then say so.
+option(STRIPVIEW_WITH_VIDEO "The video layer: stripview video and the record key (FFmpeg)" ON)
 if(STRIPVIEW_TESTS AND NOT STRIPVIEW_APP AND NOT EMSCRIPTEN)
   message(FATAL_ERROR "STRIPVIEW_TESTS needs STRIPVIEW_APP (the tests run the stripview binary)")
 endif()
@@ -116,14 +119,19 @@ target_link_libraries(stripview_viewer PUBLIC stripview_render stripview_analysi
 
 # --- video: MP4 (H.264), WebM (VP9), GIF from RGBA frames through Debian's FFmpeg libraries.
 # Native only (the browser records with WebCodecs), and not installed: an embedding program
-# gets the viewer's frames and encodes them as it likes.
+# gets the viewer's frames and encodes them as it likes. STRIPVIEW_WITH_VIDEO=OFF builds
+# no_video.cpp instead of video_encoder.cpp: the same interface, every call refused.
 if(NOT EMSCRIPTEN)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavfilter libswscale libavutil)
-  file(GLOB video_sources CONFIGURE_DEPENDS src/video/*.cpp)
-  add_library(stripview_video STATIC ${video_sources})
+  if(STRIPVIEW_WITH_VIDEO)
+    find_package(PkgConfig REQUIRED)
+    pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavfilter libswscale libavutil)
+    add_library(stripview_video STATIC src/video/video_encoder.cpp)
+    target_link_libraries(stripview_video PRIVATE PkgConfig::FFMPEG)
+  else()
+    add_library(stripview_video STATIC src/video/no_video.cpp)
+  endif()
   target_include_directories(stripview_video PUBLIC ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(stripview_video PUBLIC stripview_render stripview_io PRIVATE PkgConfig::FFMPEG)
+  target_link_libraries(stripview_video PUBLIC stripview_render stripview_io)
 endif()
 
 # --- the command line (native only; STRIPVIEW_APP=OFF for the libraries alone) --------------

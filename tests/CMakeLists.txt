@@ -43,7 +43,8 @@ endif()
 target_link_libraries(stripview_cli_tests PRIVATE stripview_render)  # readPng: no GL calls
 target_compile_definitions(stripview_cli_tests PRIVATE
   STRIPVIEW_BIN="${STRIPVIEW_TEST_BIN}"
-  STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  STRIPVIEW_WITH_VIDEO=$<BOOL:${STRIPVIEW_WITH_VIDEO}>)  # test_no_video_cli.cpp
 add_dependencies(stripview_cli_tests stripview)
 gtest_discover_tests(stripview_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 

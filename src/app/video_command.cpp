@@ -64,6 +64,10 @@ VideoPlan planFrom(const VideoArgs& a, const ChainInfo& info, const ViewSettings
 }
 
 int runVideo(const VideoArgs& a) {
+    if (!videoBuilt()) {  // a board build: one line, whatever else the command line says
+        std::cerr << "stripview video: " << noVideoMessage() << "\n";
+        return kExitBadInput;
+    }
     const std::string name = chainInputName(a.chain);
     return reportFailures("video", printable(name), [&] {
         // Everything that can be checked before minutes of rendering.

@@ -4,9 +4,12 @@
 
 #include <cstdio>
 
+#include "io/json_input.hpp"
+
 namespace stripview::app {
 
 void writeVideo(Viewer& viewer, const VideoPlan& plan, const VideoOutput& out) {
+    if (!videoBuilt()) throw InputError(noVideoMessage());  // before any frame is drawn
     VideoParams params = out.params;
     params.fps = plan.fps;
     checkVideoPlan(plan, viewer.info());

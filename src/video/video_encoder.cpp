@@ -54,6 +54,9 @@ constexpr int kIoBufferBytes = 1 << 16;
 
 }  // namespace
 
+bool videoBuilt() { return true; }
+const char* noVideoMessage() { return ""; }
+
 VideoFormat videoFormatOf(const std::string& path) {
     const size_t dot = path.find_last_of('.');
     const std::string ext = dot == std::string::npos ? "" : lower(path.substr(dot));

@@ -27,6 +27,13 @@ struct VideoError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// False in a build without the video layer (cmake -DSTRIPVIEW_WITH_VIDEO=OFF: no FFmpeg, as
+// board builds have it; src/video/no_video.cpp): every function below then throws
+// InputError(noVideoMessage()), so `stripview video` and the viewer's record key say so.
+bool videoBuilt();
+// "this stripview was built without video (STRIPVIEW_WITH_VIDEO=OFF: no FFmpeg)".
+const char* noVideoMessage();
+
 enum class VideoFormat { Mp4, Webm, Gif };
 
 // By the output's extension (.mp4, .webm, .gif, any case); throws InputError naming them.
