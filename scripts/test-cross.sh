@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # The board builds: cross-builds stripview for arm64 or armhf with Debian's cross compilers
-# (cmake/toolchains/), DRM/KMS + headless only (no X11, no Wayland), and runs its tests under
+# (cmake/toolchains/), DRM/KMS + headless only (no X11, no Wayland, no video), and runs its tests under
 # qemu user emulation with Mesa llvmpipe of the target architecture:
 #   arm64: the CPU suite (-L cpu: CPU and CLI tests) and a GL subset: context creation, shader
 #          compile and the 128-vector batching in a true ES 2.0 context, GPU/CPU parity, two
 #          gallery goldens and `render` of the demo against the x86-64 picture (tests/golden/);
 #   armhf: the CPU suite.
 #   scripts/test-cross.sh arm64|armhf     (build in build-ARCH; ccache when installed)
-# Each ctest run is bounded (CROSS_TIMEOUT seconds, default 900): a hang under emulation fails.
+# Each ctest run is bounded (CROSS_TIMEOUT seconds, default 600): a hang under emulation fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ARCH=${1:?"usage: test-cross.sh arm64|armhf"}
@@ -19,13 +19,17 @@ esac
 bash scripts/deps.sh --cross "$ARCH"
 JOBS=$(nproc)
 BUILD=build-$ARCH
-LIMIT=${CROSS_TIMEOUT:-900}
+LIMIT=${CROSS_TIMEOUT:-600}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
-echo "== $ARCH: board build (DRM/KMS + headless), cross-compiled"
+echo "== $ARCH: board build (DRM/KMS + headless, no video), cross-compiled"
+# The GL test binary holds only the files of the subset below (test_renderer_guest.cpp also
+# turns the per-draw GL error checks on for the whole binary).
+gl_files="test_gl_plumbing.cpp;test_strip_shader.cpp;test_render_images.cpp;test_renderer_guest.cpp"
 cmake -S . -B "$BUILD" --toolchain "cmake/toolchains/$TOOLCHAIN.cmake" -DCMAKE_BUILD_TYPE=Release \
-  -DSTRIPVIEW_WITH_X11=OFF -DSTRIPVIEW_WITH_WAYLAND=OFF -DSTRIPVIEW_BENCHMARKS=OFF "${launcher[@]}"
+  -DSTRIPVIEW_WITH_X11=OFF -DSTRIPVIEW_WITH_WAYLAND=OFF -DSTRIPVIEW_WITH_VIDEO=OFF -DSTRIPVIEW_BENCHMARKS=OFF \
+  -DSTRIPVIEW_GL_TEST_FILES="$gl_files" "${launcher[@]}"
 targets=(stripview stripview_cpu_tests stripview_cli_tests)
 [ "$ARCH" = arm64 ] && targets+=(stripview_gl_tests)
 cmake --build "$BUILD" -j"$JOBS" --target "${targets[@]}"
@@ -33,8 +37,8 @@ cmake --build "$BUILD" -j"$JOBS" --target "${targets[@]}"
 # The board binary needs no window system: none of X11's or Wayland's libraries.
 needed=$(readelf -d "$BUILD/stripview" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p' | tr '\n' ' ')
 echo "$ARCH stripview: $(stat -c %s "$BUILD/stripview") bytes, NEEDED: $needed"
-if echo "$needed" | grep -Eq 'libX|libxcb|wayland'; then
-  echo "FAIL: the board build links a window system: $needed" >&2
+if echo "$needed" | grep -Eq 'libX|libxcb|wayland|libav|libsw'; then
+  echo "FAIL: the board build links a window system or FFmpeg: $needed" >&2
   exit 1
 fi
 
@@ -44,6 +48,8 @@ echo "== $ARCH: CPU and CLI tests under qemu"
 timeout "$LIMIT" ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" --no-tests=error -L cpu \
   -E '^CsvResults\.ManyPlateTypeLinesAreReadInLinearTime$'
 if [ "$ARCH" = arm64 ]; then
+  # In both contexts: the ES 3 ones need qemu's reserved guest address space
+  # (cmake/toolchains/aarch64-linux-gnu.cmake: -R, llvmpipe's JIT under qemu).
   echo "== arm64: GL subset under qemu, Mesa llvmpipe (.es2: MESA_GLES_VERSION_OVERRIDE=2.0)"
   gl='Context\.CreatesAndDescribes|Egl\.ChoosesExactlyRgba8888WithDepth24|Gl\.CapsAreSane'
   gl+='|StripShader\.(SmallestBatchFitsTheGles2UniformMinimum|ProgramsAreBuiltOnceWithTheirUniformLocations|ParityWithTheCppCore)'

@@ -54,6 +54,16 @@ gtest_discover_tests(stripview_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 # Their draws check for GL errors: gl/test_renderer_guest.cpp turns glChecks() on for the
 # whole binary and for the stripview processes it starts.
 file(GLOB gl_tests CONFIGURE_DEPENDS gl/*.cpp)
+# STRIPVIEW_GL_TEST_FILES (a list of gl/ file names; empty: all) builds only those: the board
+# builds of scripts/test-cross.sh compile the files of the GL subset they run under emulation.
+set(STRIPVIEW_GL_TEST_FILES "" CACHE STRING "Build only these files of tests/gl (empty: all)")
+if(STRIPVIEW_GL_TEST_FILES)
+  list(JOIN STRIPVIEW_GL_TEST_FILES "|" _only)
+  list(FILTER gl_tests INCLUDE REGEX "/(${_only})$")
+endif()
+if(NOT STRIPVIEW_WITH_VIDEO)  # cli/test_no_video_cli.cpp checks what `video` says instead
+  list(FILTER gl_tests EXCLUDE REGEX "/test_video\\.cpp$")
+endif()
 if(gl_tests AND TARGET stripview_render AND TARGET stripview_platform)
   add_executable(stripview_gl_tests ${gl_tests})
   target_include_directories(stripview_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
