@@ -7,7 +7,7 @@
 #          gallery goldens and `render` of the demo against the x86-64 picture (tests/golden/);
 #   armhf: the CPU suite.
 #   scripts/test-cross.sh arm64|armhf     (build in build-ARCH; ccache when installed)
-# Each ctest run is bounded (CROSS_TIMEOUT seconds, default 600): a hang under emulation fails.
+# Each ctest run is bounded (CROSS_TIMEOUT seconds, default 900): a hang under emulation fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ARCH=${1:?"usage: test-cross.sh arm64|armhf"}
@@ -19,7 +19,7 @@ esac
 bash scripts/deps.sh --cross "$ARCH"
 JOBS=$(nproc)
 BUILD=build-$ARCH
-LIMIT=${CROSS_TIMEOUT:-600}
+LIMIT=${CROSS_TIMEOUT:-900}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
@@ -43,10 +43,12 @@ if echo "$needed" | grep -Eq 'libX|libxcb|wayland|libav|libsw'; then
 fi
 
 echo "== $ARCH: CPU and CLI tests under qemu"
-# Less the one test that bounds a run time (20 s for what takes well under a second natively):
-# under qemu the plate outline checks' floating point is emulated, and armhf took 62 s.
+# Less the two tests that bound a run time, which emulation does not keep: CsvResults'
+# 20 s for what takes well under a second natively (armhf took 62 s: the plate outline
+# checks' floating point is emulated) and HardeningCli's 60 s for an export of 20 000 plate
+# types (arm64 took 64 s under qemu at load 12). Both run natively.
 timeout "$LIMIT" ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" --no-tests=error -L cpu \
-  -E '^CsvResults\.ManyPlateTypeLinesAreReadInLinearTime$'
+  -E '^(CsvResults\.ManyPlateTypeLinesAreReadInLinearTime|HardeningCli\.UnusedPlateTypesCostNoMeshes)$'
 if [ "$ARCH" = arm64 ]; then
   # In both contexts: the ES 3 ones need qemu's reserved guest address space
   # (cmake/toolchains/aarch64-linux-gnu.cmake: -R, llvmpipe's JIT under qemu).
