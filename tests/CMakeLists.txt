@@ -43,7 +43,8 @@ endif()
 target_link_libraries(stripview_cli_tests PRIVATE stripview_render)  # readPng: no GL calls
 target_compile_definitions(stripview_cli_tests PRIVATE
   STRIPVIEW_BIN="${STRIPVIEW_TEST_BIN}"
-  STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  STRIPVIEW_WITH_VIDEO=$<BOOL:${STRIPVIEW_WITH_VIDEO}>)  # test_no_video_cli.cpp
 add_dependencies(stripview_cli_tests stripview)
 gtest_discover_tests(stripview_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
@@ -53,6 +54,16 @@ gtest_discover_tests(stripview_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 # Their draws check for GL errors: gl/test_renderer_guest.cpp turns glChecks() on for the
 # whole binary and for the stripview processes it starts.
 file(GLOB gl_tests CONFIGURE_DEPENDS gl/*.cpp)
+# STRIPVIEW_GL_TEST_FILES (a list of gl/ file names; empty: all) builds only those: the board
+# builds of scripts/test-cross.sh compile the files of the GL subset they run under emulation.
+set(STRIPVIEW_GL_TEST_FILES "" CACHE STRING "Build only these files of tests/gl (empty: all)")
+if(STRIPVIEW_GL_TEST_FILES)
+  list(JOIN STRIPVIEW_GL_TEST_FILES "|" _only)
+  list(FILTER gl_tests INCLUDE REGEX "/(${_only})$")
+endif()
+if(NOT STRIPVIEW_WITH_VIDEO)  # cli/test_no_video_cli.cpp checks what `video` says instead
+  list(FILTER gl_tests EXCLUDE REGEX "/test_video\\.cpp$")
+endif()
 if(gl_tests AND TARGET stripview_render AND TARGET stripview_platform)
   add_executable(stripview_gl_tests ${gl_tests})
   target_include_directories(stripview_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
