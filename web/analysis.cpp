@@ -1,7 +1,9 @@
 // The analysis panel's C functions (web/plots.js, web/chain-map.js call them through ccall):
 // the picked plates' time histories and the chain map, computed by viewer/analysis_jobs.hpp
 // (the code of `stripview history` and `stripview map`) a slice per call, so the page keeps
-// drawing and a streamed file's bytes arrive in between.
+// drawing and a streamed file's bytes arrive in between. While the viewer compares two runs
+// (Viewer::compareSource), the histories are A, B and A - B and the map is A - B, as
+// `stripview history/map A --compare B` compute them.
 //
 // Strings returned live until the next call of this file that returns one.
 #include <cstdlib>
@@ -26,7 +28,8 @@ constexpr double kSliceMs = 8;  // per step: the page's frame goes on
 struct Analysis {
     std::unique_ptr<stripview::HistoryJob> history;
     std::unique_ptr<stripview::ChainMapJob> map;
-    size_t historyOpens = 0, mapOpens = 0;  // the viewer's source they read (Viewer::opens)
+    // The viewer's sources they read (Viewer::opens, Viewer::compares): either changed, stale.
+    size_t historyOpens = 0, mapOpens = 0, historyCompares = 0, mapCompares = 0;
     std::string text, message;
     stripview::Image image;
 };
@@ -54,9 +57,9 @@ std::vector<std::string> split(const std::string& list) {
 
 // -1: failed (sv_analysis_message), 0: more to read, 1: complete; a job of an earlier source fails.
 template <class Job>
-int step(std::unique_ptr<Job>& job, size_t opens) {
+int step(std::unique_ptr<Job>& job, size_t opens, size_t compares) {
     stripview::Viewer* v = webViewer();
-    if (!job || !v || v->opens() != opens) {
+    if (!job || !v || v->opens() != opens || v->compares() != compares) {
         job.reset();
         analysis().message = "no analysis running for the open results";
         return -1;
@@ -94,8 +97,9 @@ EMSCRIPTEN_KEEPALIVE int sv_history_start(const char* plates, const char* quanti
         if (!v || !v->hasSource()) throw stripview::InputError("no results open");
         std::vector<size_t> list;
         for (const std::string& p : split(plates)) list.push_back(size_t(std::strtoull(p.c_str(), nullptr, 10)));
-        a.history = std::make_unique<stripview::HistoryJob>(v->frameSource(), list, split(quantities));
+        a.history = std::make_unique<stripview::HistoryJob>(v->frameSource(), list, split(quantities), v->compareSource());
         a.historyOpens = v->opens();
+        a.historyCompares = v->compares();
         return 0;
     } catch (const std::exception& e) {
         a.message = e.what();
@@ -103,7 +107,7 @@ EMSCRIPTEN_KEEPALIVE int sv_history_start(const char* plates, const char* quanti
     }
 }
 
-EMSCRIPTEN_KEEPALIVE int sv_history_step() { return step(analysis().history, analysis().historyOpens); }
+EMSCRIPTEN_KEEPALIVE int sv_history_step() { return step(analysis().history, analysis().historyOpens, analysis().historyCompares); }
 EMSCRIPTEN_KEEPALIVE double sv_history_progress() {
     const auto& h = analysis().history;
     return h && h->framesTotal() ? double(h->framesDone()) / double(h->framesTotal()) : 0;
@@ -129,8 +133,10 @@ EMSCRIPTEN_KEEPALIVE int sv_map_start(const char* quantity, const char* by, int 
         if (axis != "plate" && axis != "position") throw stripview::InputError("by: plate or position, not '" + axis + "'");
         a.map = std::make_unique<stripview::ChainMapJob>(v->frameSource(), quantity,
                                                          axis == "plate" ? stripview::MapAxis::Plate : stripview::MapAxis::Position,
-                                                         size_t(std::max(1, bins)), size_t(std::max(0, maxRows)));
+                                                         size_t(std::max(1, bins)), size_t(std::max(0, maxRows)),
+                                                         v->compareSource());
         a.mapOpens = v->opens();
+        a.mapCompares = v->compares();
         return 0;
     } catch (const std::exception& e) {
         a.message = e.what();
@@ -138,7 +144,7 @@ EMSCRIPTEN_KEEPALIVE int sv_map_start(const char* quantity, const char* by, int 
     }
 }
 
-EMSCRIPTEN_KEEPALIVE int sv_map_step() { return step(analysis().map, analysis().mapOpens); }
+EMSCRIPTEN_KEEPALIVE int sv_map_step() { return step(analysis().map, analysis().mapOpens, analysis().mapCompares); }
 EMSCRIPTEN_KEEPALIVE double sv_map_progress() {
     const auto& m = analysis().map;
     return m && m->framesTotal() ? double(m->framesDone()) / double(m->framesTotal()) : 0;

@@ -4,6 +4,8 @@
 // a cell (plate or position, time, value); a click sets the viewer's time and, by plate,
 // picks that plate in the 3D view. "Go to worst plate" picks the plate of largest |value|
 // over the run and goes to its time. The viewer's time is a magenta line across the map.
+// While two runs are compared the map is A - B (`stripview map A --compare B`: coolwarm,
+// centred at zero), its worst plate that of largest |A - B|; closing the compare, A again.
 // window.stripview.chainMap is the API the browser tests use.
 'use strict';
 
@@ -112,7 +114,7 @@
   // A new chain: its quantities at once, its map once the viewer's own pass over the frames
   // (the global range) is done, so the two do not share the file's bandwidth.
   function onSync(i) {
-    const source = `${i.source}|${i.plates}|${i.frames}|${i.t0}|${i.t1}`;
+    const source = `${i.source}|${i.plates}|${i.frames}|${i.t0}|${i.t1}|${i.compare}`;
     if (source !== st.source) {
       st.source = source;
       st.pending = true;

@@ -5,7 +5,9 @@
 // a magenta line on every chart, a press or drag in a chart sets it.
 //
 // A click on a plate in the 3D view shows its history; shift-click adds a plate (or takes it
-// away again). window.stripview.plots is the panel's API (the browser tests use it).
+// away again). While two runs are compared (web/compare.js) the C++ side gives A, B and A - B
+// (`stripview history A --compare B`'s columns): A solid and B dashed in one chart per
+// quantity, A - B in its own. window.stripview.plots is the panel's API (the browser tests use it).
 'use strict';
 
 (() => {
@@ -17,7 +19,7 @@
   let M = null, sv = null;
   const st = {
     plates: [], quantities: ['strain'], charts: [], history: null, job: 0, time: NaN, lastPicked: -1,
-    adding: false, source: '', done: false,
+    adding: false, source: '', compare: '', done: false,
   };
 
   const ccall = (name, ret, types, args) => M.ccall(name, ret, types, args);
@@ -95,12 +97,15 @@
     // One chart per quantity, in the columns' order; curves per plate.
     const order = [];
     for (const c of h.columns) if (!order.includes(c.quantity)) order.push(c.quantity);
+    const plates = [...new Set(h.columns.map((c) => c.plate))];
+    const run = (c) => (c.name.match(/^(A - B |A |B )/) || [''])[0];  // comparing: whose column
     const width = Math.max(200, box.clientWidth - 4);
     const height = Math.max(90, Math.floor((box.clientHeight - 4) / order.length));
     legend(h);
     for (const q of order) {
       const cols = h.columns.map((c, i) => ({ ...c, i })).filter((c) => c.quantity === q);
-      const label = cols[0].name.slice(cols[0].name.indexOf(' ', 6) + 1);  // "plate 5 strain" -> "strain"
+      const name = cols[0].name.slice(run(cols[0]).length);
+      const label = run(cols[0]).replace(/^[AB] $/, '') + name.slice(name.indexOf(' ', 6) + 1);  // "plate 5 strain" -> "strain"
       const opts = {
         width, height,
         legend: { show: false },  // one legend for every chart: #plots-legend
@@ -109,8 +114,9 @@
         axes: q === order[order.length - 1] ? [{ label: 'time [s]', size: 34, labelSize: 16 }, { label, size: 64, labelSize: 16 }]
                                             : [{ size: 28 }, { label, size: 64, labelSize: 16 }],
         series: [{ label: 'time [s]' },
-                 ...cols.map((c, k) => ({ label: `plate ${c.plate}`, stroke: kPalette[k % kPalette.length], width: 1.5,
-                                          spanGaps: false, points: { show: false } }))],
+                 ...cols.map((c) => ({ label: `${run(c)}plate ${c.plate}`, width: 1.5, spanGaps: false,
+                                       stroke: kPalette[plates.indexOf(c.plate) % kPalette.length],
+                                       dash: run(c) === 'B ' ? [6, 4] : undefined, points: { show: false } }))],
         plugins: [cursorPlugin()],
       };
       const data = [h.time, ...cols.map((c) => h.values[c.i].map((v) => (v === null ? null : v)))];
@@ -127,12 +133,18 @@
   // The plates' colours, once for every chart.
   function legend(h) {
     const plates = [...new Set(h.columns.map((c) => c.plate))];
-    $('plots-legend').replaceChildren(...plates.map((p, k) => {
+    const spans = plates.map((p, k) => {
       const span = document.createElement('span');
       span.style.color = kPalette[k % kPalette.length];
       span.textContent = `\u25a0 plate ${p}`;
       return span;
-    }));
+    });
+    if (h.columns.some((c) => c.name.startsWith('B '))) {
+      const runs = document.createElement('span');
+      runs.textContent = 'A solid, B dashed';
+      spans.push(runs);
+    }
+    $('plots-legend').replaceChildren(...spans);
   }
 
   function csv() {
@@ -179,9 +191,13 @@
     const source = `${i.source}|${i.plates}|${i.frames}|${i.t0}|${i.t1}`;
     if (source !== st.source) {  // another chain: its quantities, no plates yet
       st.source = source;
+      st.compare = i.compare;
       st.plates = [];
       st.lastPicked = -1;
       quantityBoxes();
+      refresh();
+    } else if (i.compare !== st.compare) {  // B opened or closed: the same plates, A (B, A - B)
+      st.compare = i.compare;
       refresh();
     }
     const picked = i.picked ? i.picked.plate : -1;

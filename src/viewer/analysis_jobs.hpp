@@ -15,13 +15,21 @@
 //   PlotArea cells = m.area(480, 300);              // where its cells are, for a hover readout
 //   WorstPlate w = m.worst();                       // the plate of largest |value| over the run
 //
-// A job reads from the source it was made with: make a new one when the viewer opens another.
+// Comparing two runs (Viewer::compareSource()): give B as `compareWith` and the job reads A,
+// then B at A's frame times (analysis/compare_runs.hpp, as `history A --compare B` and
+// `map A --compare B` do): the history's columns are A, B and A - B, the map is A - B (a
+// diverging map centred at zero), its worst plate the one of largest |A - B| (by plate).
+//
+// A job reads from the sources it was made with: make a new one when the viewer opens another.
 #pragma once
+
+#include <memory>
 
 #include <string>
 #include <vector>
 
 #include "analysis/chain_map.hpp"
+#include "analysis/compare_runs.hpp"
 #include "analysis/envelope.hpp"
 #include "analysis/history.hpp"
 #include "analysis/plot.hpp"
@@ -32,42 +40,57 @@ namespace stripview {
 
 class HistoryJob {
 public:
-    HistoryJob(FrameSource& source, std::vector<size_t> plates, const std::vector<std::string>& quantities);
+    // compareWith: B (InputError when no frame of A is inside B's run).
+    HistoryJob(FrameSource& source, std::vector<size_t> plates, const std::vector<std::string>& quantities,
+               FrameSource* compareWith = nullptr);
     // Reads frames for about `ms` milliseconds (at least one frame when its bytes are there);
     // true when the history is complete. A read still waiting for bytes ends the slice.
     bool step(double ms);
-    bool done() const { return reader_.done(); }
-    size_t framesDone() const { return reader_.framesDone(); }
-    size_t framesTotal() const { return reader_.framesTotal(); }
-    const History& history() const { return reader_.history(); }
-    std::string csv() const { return historyCsv(reader_.history()); }
-    std::string json(const std::string& sourceName) const { return historyJson(reader_.history(), sourceName); }
+    bool done() const;
+    size_t framesDone() const;
+    size_t framesTotal() const;
+    // A's so far; once done, when comparing, compareHistories' A, B and A - B.
+    const History& history() const { return compared_ ? *compared_ : reader_.history(); }
+    std::string csv() const { return historyCsv(history()); }
+    std::string json(const std::string& sourceName) const { return historyJson(history(), sourceName); }
 
 private:
     FrameSource& source_;
+    std::unique_ptr<ResampledSource> bAtA_;  // B at A's frame times (comparing)
     HistoryReader reader_;
+    std::unique_ptr<HistoryReader> readerB_;
+    std::unique_ptr<History> compared_;
 };
 
 class ChainMapJob {
 public:
     // quantity: a name of chain/quantity_spec.hpp (instantaneous); maxRows > 0 caps the rows
     // (frames taken together, as `map` does for a picture's height).
-    ChainMapJob(FrameSource& source, const std::string& quantity, MapAxis by, size_t bins, size_t maxRows);
+    // compareWith: B, the map then A - B (InputError when no frame of A is inside B's run).
+    ChainMapJob(FrameSource& source, const std::string& quantity, MapAxis by, size_t bins, size_t maxRows,
+                FrameSource* compareWith = nullptr);
     bool step(double ms);  // as HistoryJob::step
-    bool done() const { return reader_.done(); }
-    size_t framesDone() const { return reader_.framesDone(); }
-    size_t framesTotal() const { return reader_.framesTotal(); }
-    const ChainMap& map() const { return reader_.map(); }
+    bool done() const;
+    size_t framesDone() const;
+    size_t framesTotal() const;
+    // A's so far; once done, when comparing, differenceMap's A - B.
+    const ChainMap& map() const { return difference_ ? *difference_ : reader_.map(); }
     // Over the frames read so far (complete once done()).
     WorstPlate worst() const;
-    HeatmapPlot plot(ColorMap colors) const;  // the global range, as `map --range global`
+    // The global range, as `map --range global`; comparing, differenceMapPlot's (colors unused).
+    HeatmapPlot plot(ColorMap colors) const;
     Image image(int width, int height, ColorMap colors) const { return heatmapImage(plot(colors), width, height); }
     PlotArea area(int width, int height) const { return heatmapArea(plot(ColorMap::Viridis), width, height); }
 
 private:
+    bool stepB(double ms);
     FrameSource& source_;
     QuantitySpec quantity_;
+    TimeWindow window_;
+    std::unique_ptr<ResampledSource> bAtA_;
     ChainMapReader reader_;
+    std::unique_ptr<ChainMapReader> readerB_;
+    std::unique_ptr<ChainMap> difference_;
     EnvelopePass envelope_;
     std::vector<StripState> states_;
 };

@@ -64,6 +64,8 @@ const ChainInfo& Viewer::info() const { return source_->frames->info(); }
 
 FrameSource& Viewer::frameSource() { return *source_->frames; }
 
+FrameSource* Viewer::compareSource() { return compare_ ? compare_->frames.get() : nullptr; }
+
 // --- the source ------------------------------------------------------------------------
 
 void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, std::function<void(size_t)> prefetch) {
@@ -111,6 +113,7 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
 void Viewer::openCompare(std::unique_ptr<FrameSource> b, const std::string& name) {
     if (!source_) throw InputError("compare: open a run first");
     compare_ = openCompareRun(info(), source_->name, std::move(b), name);
+    ++compares_;
     fitRequested_ = true;  // two views (or the fit to both runs, as render --compare frames them)
     orbiting_ = false;
     haveFrame_ = false;
@@ -120,6 +123,7 @@ void Viewer::openCompare(std::unique_ptr<FrameSource> b, const std::string& name
 void Viewer::closeCompare() {
     settings_.view = shownView(settings_.view);  // while compare_ is there to say diff:Q is Q
     compare_.reset();
+    ++compares_;
     compareFrame_ = ChainFrame{};
     haveFrame_ = false;
     dirty_ = true;

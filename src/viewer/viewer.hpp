@@ -150,6 +150,10 @@ public:
     // counts the sources opened, so a job made from an earlier one can tell it is stale.
     FrameSource& frameSource();
     size_t opens() const { return opens_; }
+    // B's source while comparing (else nullptr), for A, B and A - B beside the view;
+    // compares() counts openCompare/closeCompare, so a job reading B can tell it is stale.
+    FrameSource* compareSource();
+    size_t compares() const { return compares_; }
 
     // One key of the settings vocabulary; throws InputError("<key>: ...") and changes nothing.
     void set(const std::string& key, const std::string& value);
@@ -240,6 +244,7 @@ private:
     std::unique_ptr<Source> source_;
     size_t opens_ = 0;
     std::unique_ptr<CompareRun> compare_;  // the second run, while comparing
+    size_t compares_ = 0;
     ChainFrame compareFrame_;              // its frame, drawn with frame_
     bool sideBySide() const;               // comparing, not by difference: two views
     int viewWidth(int width) const;        // of A's view in a target this wide

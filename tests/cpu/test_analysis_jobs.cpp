@@ -1,13 +1,15 @@
 // The viewers' analysis jobs (viewer/analysis_jobs.hpp) on a streamed source whose reads throw
 // PendingRead until their bytes have "arrived": stepped to the end they give what `stripview
 // history` and `stripview map` compute in one go (readHistory, computeChainMap), and the
-// chain map's worst plate is the envelope's.
+// chain map's worst plate is the envelope's; comparing with a second streamed run, what
+// `history/map A --compare B` compute (analysis/compare_runs.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
 #include "analysis/chain_map.hpp"
+#include "analysis/compare_runs.hpp"
 #include "analysis/envelope.hpp"
 #include "analysis/history.hpp"
 #include "chain/demo_chain.hpp"
@@ -102,6 +104,44 @@ TEST(AnalysisJobs, AChainMapOfAStreamedSourceIsTheOneReadInOneGoWithItsWorstPlat
         EXPECT_EQ(w.plate, e.plate);
         EXPECT_EQ(w.frame, e.frame);
         EXPECT_EQ(w.value, e.value);
+    }
+}
+
+// B misaligned, with other frame times and a shorter run: A's frames after B's end are left
+// out, B is interpolated at A's times, as the CLI's --compare reads them.
+TEST(AnalysisJobs, ComparingAStreamedRunGivesWhatCompareComputesInOneGo) {
+    DemoParams pb = smallDemo();
+    pb.misalignment = 3e-3, pb.frames = 7, pb.duration = 0.12;
+    Streamed a(smallDemo()), b(pb);
+    HistoryJob h(a, {3, 17}, {"strain"}, &b);
+    int steps = 0;
+    while (!h.step(50)) ASSERT_LT(++steps, 1000);
+    DemoChain demoA(smallDemo()), demoB(pb);
+    const TimeWindow w = commonWindow(demoA.info(), demoB.info(), {}, "A", "B");
+    ResampledSource bAtA(demoB, frameTimesIn(demoA.info(), w));
+    HistoryRequest q;
+    q.plates = {3, 17};
+    q.quantities = {parseQuantitySpec(demoA.info(), "strain")};
+    q.window = w;
+    const History want = compareHistories(readHistory(demoA, q), readHistory(bAtA, q));
+    EXPECT_LT(want.time.size(), smallDemo().frames);  // some of A's frames are past B's end
+    EXPECT_EQ(h.csv(), historyCsv(want));
+    EXPECT_EQ(h.history().columns[2].name, "A - B plate 3 strain");
+    for (MapAxis by : {MapAxis::Plate, MapAxis::Position}) {
+        SCOPED_TRACE(by == MapAxis::Plate ? "by plate" : "by position");
+        Streamed sa(smallDemo()), sb(pb);
+        ChainMapJob m(sa, "strain", by, 30, 4, &sb);
+        steps = 0;
+        while (!m.step(50)) ASSERT_LT(++steps, 1000);
+        const PathFrame path = sourcePathFrame(demoA);
+        const ChainMap d = differenceMap(computeChainMap(demoA, q.quantities[0], by, 30, w, {}, 4),
+                                         computeChainMap(bAtA, q.quantities[0], by, 30, w, {}, 4, &path));
+        EXPECT_EQ(m.map().time, d.time);
+        ASSERT_EQ(m.map().values.size(), d.values.size());
+        for (size_t i = 0; i < d.values.size(); ++i) EXPECT_TRUE(same(m.map().values[i], d.values[i])) << i;
+        EXPECT_TRUE(m.map().quantity.difference);
+        EXPECT_EQ(m.plot(ColorMap::Viridis).min, -m.plot(ColorMap::Viridis).max);  // centred at zero
+        EXPECT_EQ(m.worst().found, by == MapAxis::Plate);
     }
 }
 

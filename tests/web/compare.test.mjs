@@ -1,7 +1,8 @@
 // The web viewer's "Compare with" (web/compare.js -> Viewer::openCompare): a second file of
 // the same chain splits the canvas, A left and B right, on one clock and one camera; diff:Q
 // colours A by A - B as `stripview render --compare B --color-by diff:Q` does (the same
-// threshold as viewer.test.mjs's native comparison). Run by scripts/test-web.sh in chromium.
+// threshold as viewer.test.mjs's native comparison); the plots panel shows A, B and A - B as
+// `stripview history/map A --compare B` compute them. Run by scripts/test-web.sh in chromium.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -9,7 +10,7 @@ import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 
 import {
-  compare, decodePng, encodePng, foregroundPixels, info, nativeBin, openViewer, outDir, screenshot,
+  compare, decodePng, encodePng, engine, foregroundPixels, info, nativeBin, openViewer, outDir, screenshot,
   startBrowser, waitFor, webgl,
 } from './support.mjs';
 
@@ -22,6 +23,12 @@ const set = (page, k, v) => page.evaluate(([key, value]) => window.stripview.set
 const sameContext = webgl === 2 ? {} : { MESA_GLES_VERSION_OVERRIDE: '2.0' };
 const native = (args, env = {}) => execFileSync(nativeBin, args, { env: { ...process.env, ...env }, stdio: 'pipe' });
 const settled = (j) => !j.waiting && j.scan.done && !j.dirty;
+// A CSV's header and rows as numbers ('' as NaN).
+function parseCsv(text) {
+  const [header, ...rows] = text.trim().split('\n');
+  return { header, rows: rows.map((r) => r.split(',').map((v) => (v === '' ? NaN : Number(v)))) };
+}
+const near = (v, w) => (Number.isNaN(w) ? Number.isNaN(v) : Math.abs(v - w) <= 1e-12 * Math.max(1, Math.abs(w)));
 
 // Columns [x0, x0 + w) of a decoded PNG, as one.
 function columns(png, x0, w) {
@@ -119,5 +126,54 @@ test('compare with: both views draw on one clock and one camera; A - B as render
   i = await waitFor(page, (j) => j.compare === '' && settled(j));
   assert.equal(i.colorBy, 'field:stress');
   assert.deepEqual(page.problems.filter((p) => !/not the same chain/.test(p)), []);
+  await page.close();
+});
+
+test('comparing, the plots show A, B and A - B as stripview history and map --compare B do', async () => {
+  const page = await openViewer(browser, { query: kCanvas, file: a });
+  await compareWith(page, b);
+  const plate = 37;
+  await set(page, 'pick', String(plate));
+  await page.waitForFunction(() => window.stripview.plots.done() && /A - B/.test(window.stripview.plots.csv()));
+  assert.deepEqual(await page.evaluate(() => window.stripview.plots.curves()), [2, 1], 'A and B, then A - B');
+  // The CSV download: `stripview history A --compare B`'s columns and numbers.
+  const wantFile = join(outDir, 'compare-history.csv');
+  native(['history', a, '--compare', b, '--plates', String(plate), '--quantity', 'strain', '-o', wantFile]);
+  let got;
+  if (engine === 'chromium') {
+    const download = page.waitForEvent('download');
+    await page.locator('#plots-csv').click();
+    got = readFileSync(await (await download).path()).toString();
+  } else {
+    got = await page.evaluate(() => window.stripview.plots.csv());
+  }
+  const h = parseCsv(got), want = parseCsv(readFileSync(wantFile).toString());
+  assert.equal(h.header, want.header);
+  assert.equal(h.rows.length, want.rows.length);
+  h.rows.forEach((row, r) => row.forEach((v, c) => assert.ok(near(v, want.rows[r][c]), `row ${r} column ${c}: ${v} vs ${want.rows[r][c]}`)));
+  assert.ok(want.rows.some((row) => Math.abs(row[3]) > 0), 'B differs from A somewhere');
+  // The chain map is A - B: a clicked cell's value is `stripview map A --compare B`'s.
+  await page.waitForFunction(() => window.stripview.chainMap.done() && /A - B/.test(window.stripview.chainMap.info().title));
+  const mapFile = join(outDir, 'compare-map.csv');
+  native(['map', a, '--compare', b, '--quantity', 'strain', '--by', 'plate', '-o', mapFile]);
+  const ref = parseCsv(readFileSync(mapFile).toString());
+  const m = await page.evaluate(() => window.stripview.chainMap.info());
+  assert.equal(m.rows, ref.rows.length);
+  assert.ok(Math.abs(m.min + m.max) < 1e-12 * Math.abs(m.max), `the colours centred at zero: ${m.min} .. ${m.max}`);
+  const [row, column] = [7, 12];
+  const [x, y] = await page.evaluate(([r, c]) => window.stripview.chainMap.cellCenter(r, c), [row, column]);
+  const box = await page.locator('#chain-map').boundingBox();
+  await page.mouse.click(box.x + x, box.y + y);
+  const i = await waitFor(page, (k) => k.picked !== null && k.picked.plate === column);
+  assert.equal(i.time, ref.rows[row][0]);
+  const value = await page.evaluate(([r, c]) => window.stripview.module().ccall('sv_map_value', 'number',
+    ['number', 'number'], [r, c]), [row, column]);
+  assert.ok(near(value, ref.rows[row][column + 1]), `cell ${row}, ${column}: ${value} vs ${ref.rows[row][column + 1]}`);
+  // Compare closed: A alone again.
+  await page.locator('#compare-close').click();
+  await page.waitForFunction(() => window.stripview.plots.done() && window.stripview.chainMap.done() &&
+    !/A - B/.test(window.stripview.plots.csv() + window.stripview.chainMap.info().title));
+  assert.equal(parseCsv(await page.evaluate(() => window.stripview.plots.csv())).header, `time [s],plate ${column} strain`);
+  assert.deepEqual(page.problems, []);
   await page.close();
 });
