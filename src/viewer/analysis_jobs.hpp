@@ -24,7 +24,6 @@
 #pragma once
 
 #include <memory>
-
 #include <string>
 #include <vector>
 
