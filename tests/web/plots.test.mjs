@@ -156,8 +156,12 @@ test('playing moves the time cursor in the plots; a press in a plot sets the tim
   await waitFor(page, (i) => i.time > i0.t0 + 0.3 * (i0.t1 - i0.t0));
   await page.evaluate(() => window.stripview.command('pause'));
   const i1 = await info(page);
-  await page.waitForTimeout(100);
-  const x1 = cursorX(await chartShot(page));
+  // The chart redraws on the page's next sync: under load that can take a while.
+  let x1 = NaN;
+  for (let tries = 0; tries < 50 && !(x1 > x0 + 20); ++tries) {
+    await page.waitForTimeout(100);
+    x1 = cursorX(await chartShot(page));
+  }
   assert.ok(x1 > x0 + 20, `the line moved from x ${x0} to ${x1} (t ${i0.time} -> ${i1.time})`);
   // A press at three quarters of the plot area's width: the time three quarters into the run.
   const over = await page.locator('#plots .u-over').first().boundingBox();
