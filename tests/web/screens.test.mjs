@@ -93,10 +93,18 @@ for (const [name, W, H, dpr] of kScreens) {
         if (all) spots.push([x, y]);
       }
     assert.ok(spots.length > 10, `${spots.length} spots inside the chain`);
-    const [px, py] = spots[Math.floor(spots.length / 2)];
-    const plate = await page.evaluate(([a, b]) => window.stripview.pick(a, b), [px + 0.5, py + 0.5]);
-    assert.ok(plate >= 0, 'the pick API finds a plate there');
-    const picked = [px + 0.5, py + 0.5, plate];
+    // The screenshot is drawn at CSS size, the canvas at the device pixel ratio: the level of
+    // detail may differ (a plate's window shows at one size only), so the spot is one where
+    // the pick API, on the canvas's own picture, finds a plate; from the middle outwards.
+    const mid = Math.floor(spots.length / 2);
+    const order = spots.map((_, k) => mid + (k % 2 ? -1 : 1) * Math.ceil(k / 2)).filter((k) => k >= 0 && k < spots.length);
+    let picked = null;
+    for (const k of order.slice(0, 40)) {
+      const [px, py] = spots[k];
+      const plate = await page.evaluate(([a, b]) => window.stripview.pick(a, b), [px + 0.5, py + 0.5]);
+      if (plate >= 0) { picked = [px + 0.5, py + 0.5, plate]; break; }
+    }
+    assert.ok(picked, 'the pick API finds a plate at one of the spots inside the chain');
     await page.evaluate(() => window.stripview.pick(1, 1));  // cleared again
     assert.equal((await info(page)).picked, null);
     await touch('touchStart', [[picked[0], picked[1]]]);
