@@ -20,6 +20,7 @@ ctest --test-dir build-asan --output-on-failure -j"$JOBS" -L cpu
 echo "== fuzz the results readers (bounded; FUZZ_SECONDS, default 60)"
 bash scripts/fuzz.sh
 
-echo "== board builds: arm64 and armhf cross-built, their tests under qemu (bounded; CROSS_TIMEOUT)"
+echo "== board build: arm64 cross-built, its tests under qemu (bounded; CROSS_TIMEOUT)"
 bash scripts/test-cross.sh arm64  # CPU suite + the GL subset on the target's llvmpipe
-bash scripts/test-cross.sh armhf  # CPU suite
+# armhf (scripts/test-cross.sh armhf: its build and CPU suite, 6 min) is not in this path: with
+# it the whole run took 39 min on a clean clone, too close to CI's 45.
