@@ -117,11 +117,8 @@ LinePlot compareHistoryPlot(const History& h, const std::string& title) {
     LinePlot plot;
     plot.title = title;
     plot.xLabel = "time [s]";
-    // Quantities in the order the columns first name them; the runs' panels, then the differences'.
-    std::vector<std::string> order;
-    for (const HistoryColumn& c : h.columns)
-        if (c.quantity != "plate" && std::find(order.begin(), order.end(), c.quantity) == order.end())
-            order.push_back(c.quantity);
+    // The runs' panels, then the differences'.
+    std::vector<std::string> order = historyQuantities(h);
     std::stable_partition(order.begin(), order.end(), [](const std::string& q) { return q.rfind("diff:", 0) != 0; });
     for (const std::string& q : order) {
         PlotPanel panel;

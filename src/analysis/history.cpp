@@ -146,15 +146,19 @@ std::string historyJson(const History& h, const std::string& source) {
     return j.dump(1) + "\n";
 }
 
-LinePlot historyPlot(const History& h, const std::string& title) {
-    LinePlot plot;
-    plot.title = title;
-    plot.xLabel = "time [s]";
-    // One panel per quantity, in the order the columns first name them.
+std::vector<std::string> historyQuantities(const History& h) {
     std::vector<std::string> order;
     for (const HistoryColumn& c : h.columns)
         if (c.quantity != "plate" && std::find(order.begin(), order.end(), c.quantity) == order.end())
             order.push_back(c.quantity);
+    return order;
+}
+
+LinePlot historyPlot(const History& h, const std::string& title) {
+    LinePlot plot;
+    plot.title = title;
+    plot.xLabel = "time [s]";
+    const std::vector<std::string> order = historyQuantities(h);  // a panel each
     for (const std::string& q : order) {
         PlotPanel panel;
         for (size_t i = 0; i < h.columns.size(); ++i) {

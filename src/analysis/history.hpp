@@ -92,5 +92,8 @@ std::string historyCsv(const History& h);
 std::string historyJson(const History& h, const std::string& source);
 // One panel per quantity, one curve per plate (the probe's as "probe").
 LinePlot historyPlot(const History& h, const std::string& title);
+// The quantities of the columns (not "plate"), in the order the columns first name them:
+// one plot panel each.
+std::vector<std::string> historyQuantities(const History& h);
 
 }  // namespace stripview
