@@ -18,7 +18,7 @@
 namespace stripview::platform {
 
 namespace {
-constexpr const char* kOthers = "; try --backend x11 (XWayland) or headless";
+constexpr const char* kTryX11OrHeadless = "; try --backend x11 (XWayland) or headless";
 }
 
 struct WaylandWindow {
@@ -181,15 +181,15 @@ BackendPtr<WaylandWindow> createWaylandWindow(const SurfaceOptions& o) {
     const char* runtimeDir = std::getenv("XDG_RUNTIME_DIR");
     if ((!runtimeDir || !*runtimeDir) && !(name && name[0] == '/'))
         throw PlatformError(std::string("wayland: XDG_RUNTIME_DIR is not set, so the compositor's socket cannot be "
-                                        "found") + kOthers);
+                                        "found") + kTryX11OrHeadless);
     w->display = wl_display_connect(nullptr);
     if (!w->display)
         throw PlatformError(std::string("wayland: cannot connect to '") + (name ? name : "wayland-0") +
-                            "' (WAYLAND_DISPLAY, XDG_RUNTIME_DIR)" + kOthers);
+                            "' (WAYLAND_DISPLAY, XDG_RUNTIME_DIR)" + kTryX11OrHeadless);
     w->registry = wl_display_get_registry(w->display);
     wl_registry_add_listener(w->registry, &kRegistry, w.get());
     wl_display_roundtrip(w->display);
-    if (!w->compositor || !w->wmBase) throw PlatformError(std::string("wayland: the compositor has no xdg-shell") + kOthers);
+    if (!w->compositor || !w->wmBase) throw PlatformError(std::string("wayland: the compositor has no xdg-shell") + kTryX11OrHeadless);
 
     w->width = o.width;
     w->height = o.height;
@@ -206,7 +206,7 @@ BackendPtr<WaylandWindow> createWaylandWindow(const SurfaceOptions& o) {
     w->pending.clear();  // the first configure is the initial size, not a resize
 
     w->eglWindow = wl_egl_window_create(w->surface, w->width, w->height);
-    w->egl.initialize(platformDisplay(EGL_PLATFORM_WAYLAND_KHR, w->display), "wayland", kOthers);
+    w->egl.initialize(platformDisplay(EGL_PLATFORM_WAYLAND_KHR, w->display), "wayland", kTryX11OrHeadless);
     w->egl.createContext({EGL_WINDOW_BIT}, "wayland");
     w->egl.createWindowSurface(reinterpret_cast<EGLNativeWindowType>(w->eglWindow), "wayland");
     w->egl.makeCurrent("wayland");

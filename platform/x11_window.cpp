@@ -12,7 +12,7 @@
 namespace stripview::platform {
 
 namespace {
-constexpr const char* kOthers = "; try --backend headless (offscreen, with --screenshot)";
+constexpr const char* kTryHeadless = "; try --backend headless (offscreen, with --screenshot)";
 }  // namespace
 
 struct X11Window {
@@ -35,9 +35,9 @@ struct X11Window {
 BackendPtr<X11Window> createX11Window(const SurfaceOptions& o) {
     BackendPtr<X11Window> impl(new X11Window);
     const char* name = std::getenv("DISPLAY");
-    if (!name || !*name) throw PlatformError(std::string("x11: DISPLAY is not set (no X server)") + kOthers);
+    if (!name || !*name) throw PlatformError(std::string("x11: DISPLAY is not set (no X server)") + kTryHeadless);
     impl->x = XOpenDisplay(name);
-    if (!impl->x) throw PlatformError(std::string("x11: cannot open display '") + name + "'" + kOthers);
+    if (!impl->x) throw PlatformError(std::string("x11: cannot open display '") + name + "'" + kTryHeadless);
 
     const int screen = DefaultScreen(impl->x);
     XSetWindowAttributes attributes{};
@@ -51,7 +51,7 @@ BackendPtr<X11Window> createX11Window(const SurfaceOptions& o) {
     XMapWindow(impl->x, impl->window);
     XFlush(impl->x);
 
-    impl->egl.initialize(platformDisplay(EGL_PLATFORM_X11_KHR, impl->x), "x11", kOthers);
+    impl->egl.initialize(platformDisplay(EGL_PLATFORM_X11_KHR, impl->x), "x11", kTryHeadless);
     impl->egl.createContext({EGL_WINDOW_BIT}, "x11");
     impl->egl.createWindowSurface(static_cast<EGLNativeWindowType>(impl->window), "x11");
     impl->egl.makeCurrent("x11");

@@ -17,7 +17,7 @@ namespace stripview::app {
 
 namespace {
 
-constexpr uintmax_t kProgressBytes = 16u << 20;  // as `info`: worth showing on a terminal
+constexpr uintmax_t kConvertProgressBytes = 16u << 20;  // as `info`: worth showing on a terminal
 
 // Passes frames (every field) and body poses through and counts the plates that are not
 // finite, for the warning (a bad body pose is a FormatError of the reader or the writer).
@@ -57,7 +57,7 @@ int runConvert(const std::string& in, const std::string& out) {
         std::unique_ptr<FrameSource> source = openResults(in);
         CheckedSource checked(*source, in);
         std::error_code ec;
-        const bool big = std::filesystem::file_size(in, ec) > kProgressBytes && !ec;
+        const bool big = std::filesystem::file_size(in, ec) > kConvertProgressBytes && !ec;
         std::function<void(size_t, size_t)> progress;
         int shown = -1;
         if (big && ::isatty(STDERR_FILENO))

@@ -27,7 +27,7 @@ namespace stripview::app {
 namespace {
 
 // Files above this take long enough to read that a terminal user wants to see progress.
-constexpr uintmax_t kProgressBytes = 16u << 20;
+constexpr uintmax_t kInfoProgressBytes = 16u << 20;
 
 // Minimum and maximum of one quantity and where they are.
 struct Range {
@@ -39,8 +39,8 @@ struct Range {
     }
 };
 
-std::string fmt(const char* f, ...) __attribute__((format(printf, 1, 2)));
-std::string fmt(const char* f, ...) {
+std::string formatted(const char* f, ...) __attribute__((format(printf, 1, 2)));
+std::string formatted(const char* f, ...) {
     char buf[512];
     va_list ap;
     va_start(ap, f);
@@ -131,18 +131,18 @@ std::string unitOf(const FieldInfo& f) { return printable(f.name) + " [" + print
 
 std::string bodyGeometry(const BodyType& t) {
     switch (t.kind) {
-        case BodyKind::Pin: return fmt("outline of %zu points, length %.6g", t.outline.size(), t.length);
+        case BodyKind::Pin: return formatted("outline of %zu points, length %.6g", t.outline.size(), t.length);
         case BodyKind::Sheave:
-            return fmt("cone half angle %.6g rad, radii %.6g .. %.6g, hub %.6g x %.6g", t.coneHalfAngle, t.innerRadius,
+            return formatted("cone half angle %.6g rad, radii %.6g .. %.6g, hub %.6g x %.6g", t.coneHalfAngle, t.innerRadius,
                        t.outerRadius, t.hubRadius, t.hubLength);
-        case BodyKind::Mesh: return fmt("%zu vertices, %zu triangles", t.vertices.size(), t.triangles.size() / 3);
+        case BodyKind::Mesh: return formatted("%zu vertices, %zu triangles", t.vertices.size(), t.triangles.size() / 3);
     }
     return "";
 }
 
 std::string rangeRow(const std::string& name, const Range& r) {
-    return fmt("  %-25s %14.6g %-16s %14.6g %s\n", printable(name, 25).c_str(), r.lo,
-               fmt("(%zu, %zu)", r.loFrame, r.loPlate).c_str(), r.hi, fmt("(%zu, %zu)", r.hiFrame, r.hiPlate).c_str());
+    return formatted("  %-25s %14.6g %-16s %14.6g %s\n", printable(name, 25).c_str(), r.lo,
+               formatted("(%zu, %zu)", r.loFrame, r.loPlate).c_str(), r.hi, formatted("(%zu, %zu)", r.hiFrame, r.hiPlate).c_str());
 }
 
 std::string textReport(const std::string& path, const ChainInfo& info, const Summary& m) {
@@ -150,52 +150,52 @@ std::string textReport(const std::string& path, const ChainInfo& info, const Sum
     std::error_code ec;
     const uintmax_t bytes = std::filesystem::file_size(path, ec);
     std::string out = printable(path) + ": " +
-                      (csv ? std::string("stripview results, CSV form") : fmt("stripview results, version %u", info.version));
-    if (!ec) out += fmt(", %ju bytes", bytes);
+                      (csv ? std::string("stripview results, CSV form") : formatted("stripview results, version %u", info.version));
+    if (!ec) out += formatted(", %ju bytes", bytes);
     out += "\n";
-    out += fmt("plates        %zu\n", info.plateCount());
-    out += fmt("frames        %zu, time %.9g .. %.9g s\n", info.frameCount(), info.frameTimes.front(),
+    out += formatted("plates        %zu\n", info.plateCount());
+    out += formatted("frames        %zu, time %.9g .. %.9g s\n", info.frameCount(), info.frameTimes.front(),
                info.frameTimes.back());
     if (info.fieldCount() == 1) {
         out += "field         " + unitOf(info.fields[0]) + "\n";
     } else {
-        out += fmt("fields        %zu:", info.fieldCount());
+        out += formatted("fields        %zu:", info.fieldCount());
         for (size_t c = 0; c < info.fieldCount(); ++c) out += (c ? ", " : " ") + unitOf(info.fields[c]);
         out += "\n";
     }
-    out += fmt("plate types   %zu (lengths in m)\n", info.types.size());
-    out += fmt("  %-4s %-12s %10s %10s %10s %10s %10s %10s %8s\n", "#", "name", "pitch", "length", "height",
+    out += formatted("plate types   %zu (lengths in m)\n", info.types.size());
+    out += formatted("  %-4s %-12s %10s %10s %10s %10s %10s %10s %8s\n", "#", "name", "pitch", "length", "height",
                "thickness", "window_l", "window_h", "plates");
     std::vector<size_t> count(info.types.size());
     for (uint32_t t : info.plateType) ++count[t];
     for (size_t t = 0; t < info.types.size(); ++t) {
         const PlateType& p = info.types[t];
-        out += fmt("  %-4zu %-12s %10.6g %10.6g %10.6g %10.6g %10.6g %10.6g %8zu\n", t,
+        out += formatted("  %-4zu %-12s %10.6g %10.6g %10.6g %10.6g %10.6g %10.6g %8zu\n", t,
                    p.name.empty() ? "-" : printable(p.name, 40).c_str(), p.pitch, p.length, p.height, p.thickness,
                    p.windowLength, p.windowHeight, count[t]);
     }
     if (info.bodyTypes.empty() && info.bodyType.empty()) {
         out += "bodies        none\n";
     } else {
-        out += fmt("bodies        %zu of %zu types", info.bodyCount(), info.bodyTypes.size());
+        out += formatted("bodies        %zu of %zu types", info.bodyCount(), info.bodyTypes.size());
         out += info.bodiesHaveField ? ", field " + unitOf(info.bodyField) + "\n" : ", no field\n";
-        out += fmt("  %-4s %-12s %-7s %8s  %s\n", "#", "name", "kind", "bodies", "geometry (m, rad)");
+        out += formatted("  %-4s %-12s %-7s %8s  %s\n", "#", "name", "kind", "bodies", "geometry (m, rad)");
         std::vector<size_t> n(info.bodyTypes.size());
         for (uint32_t t : info.bodyType) ++n[t];
         for (size_t t = 0; t < info.bodyTypes.size(); ++t) {
             const BodyType& b = info.bodyTypes[t];
-            out += fmt("  %-4zu %-12s %-7s %8zu  %s\n", t, b.name.empty() ? "-" : printable(b.name, 40).c_str(),
+            out += formatted("  %-4zu %-12s %-7s %8zu  %s\n", t, b.name.empty() ? "-" : printable(b.name, 40).c_str(),
                        bodyKindName(b.kind), n[t], bodyGeometry(b).c_str());
         }
     }
     out += "bounding box of A and B (m)\n";
     const char* axis[] = {"x", "y", "z"};
-    for (int c = 0; c < 3; ++c) out += fmt("  %s  %.9g .. %.9g\n", axis[c], m.box[c].lo, m.box[c].hi);
+    for (int c = 0; c < 3; ++c) out += formatted("  %s  %.9g .. %.9g\n", axis[c], m.box[c].lo, m.box[c].hi);
     if (info.bodyCount()) {
         out += "bounding box of the body positions (m)\n";
-        for (int c = 0; c < 3; ++c) out += fmt("  %s  %.9g .. %.9g\n", axis[c], m.bodyBox[c].lo, m.bodyBox[c].hi);
+        for (int c = 0; c < 3; ++c) out += formatted("  %s  %.9g .. %.9g\n", axis[c], m.bodyBox[c].lo, m.bodyBox[c].hi);
     }
-    out += fmt("over all frames and plates  %14s %-16s %14s %s\n", "min", "(frame, plate)", "max", "(frame, plate)");
+    out += formatted("over all frames and plates  %14s %-16s %14s %s\n", "min", "(frame, plate)", "max", "(frame, plate)");
     out += rangeRow("strain L/pitch - 1", m.strain) + rangeRow("twist phi1 - phi0", m.twist) +
            rangeRow("slope du0", m.du0) + rangeRow("slope du1", m.du1);
     for (size_t c = 0; c < info.fieldCount(); ++c) {
@@ -208,13 +208,13 @@ std::string textReport(const std::string& path, const ChainInfo& info, const Sum
         const std::string name = e.quantity.quantity == Quantity::Field ? printable(info.fields[e.quantity.field].name)
                                                                         : "strain";
         if (w.found)
-            out += fmt("worst %s: plate %zu, %.6g%s%s at t = %.6g s (frame %zu)\n", name.c_str(), w.plate, w.value,
+            out += formatted("worst %s: plate %zu, %.6g%s%s at t = %.6g s (frame %zu)\n", name.c_str(), w.plate, w.value,
                        unit.empty() ? "" : " ", unit.c_str(), w.time, w.frame);
         else
             out += "worst " + name + ": no valid plate\n";
     }
     if (info.bodiesHaveField && info.bodyCount()) {
-        out += fmt("over all frames and bodies  %14s %-16s %14s %s\n", "min", "(frame, body)", "max", "(frame, body)");
+        out += formatted("over all frames and bodies  %14s %-16s %14s %s\n", "min", "(frame, body)", "max", "(frame, body)");
         out += rangeRow(info.bodyField.name.empty() ? "body field" : info.bodyField.name, m.bodyField);
     }
     return out;
@@ -286,7 +286,7 @@ int runInfo(const std::string& path, bool asJson) {
     try {
         std::unique_ptr<FrameSource> source = openResults(path);
         std::error_code ec;
-        const bool big = std::filesystem::file_size(path, ec) > kProgressBytes && !ec;
+        const bool big = std::filesystem::file_size(path, ec) > kInfoProgressBytes && !ec;
         const Summary m = scan(path, *source, big && ::isatty(STDERR_FILENO));
         const std::string out = asJson ? jsonReport(path, source->info(), m) : textReport(path, source->info(), m);
         writeStandardOutput(out);  // `>/dev/full` is a failure, not a silent success

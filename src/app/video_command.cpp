@@ -41,7 +41,7 @@ bool given(const ChainInputArgs& a, const char* option) {
     return false;
 }
 
-VideoPlan planFrom(const VideoArgs& a, const ChainInfo& info, const ViewSettings& s) {
+VideoPlan videoPlanFrom(const VideoArgs& a, const ChainInfo& info, const ViewSettings& s) {
     VideoPlan p;
     p.fps = a.fps;
     p.speed = s.speed;
@@ -82,7 +82,7 @@ int runVideo(const VideoArgs& a) {
         checkVideoParams(videoFormatOf(a.output), out.params);
         const ViewSettings settings = chainSettings(a.chain);
         std::unique_ptr<FrameSource> source = openChainInput(a.chain);
-        const VideoPlan plan = planFrom(a, source->info(), settings);
+        const VideoPlan plan = videoPlanFrom(a, source->info(), settings);
         checkTrackedPlate(source->info(), settings);
 
         platform::SurfaceOptions so;

@@ -10,7 +10,6 @@ namespace stripview {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kLongPitch = 0.0095;       // m, the second plate type
 constexpr double kPlateClearance = 1e-4;    // m between neighbouring plates across the width
 constexpr double kEdgeBendingRelief = 0.3;  // edge plates bend this much less than middle ones
@@ -20,7 +19,7 @@ constexpr int kMaxAcross = 64;
 constexpr int kMaxFrames = 1000000;
 constexpr double kMaxStrain = 4e-3;         // linear-elastic: below the yield of plate steel (~1500 MPa)
 constexpr double kMinRadiusPitches = 2;     // smaller radii make a polygon, not a wrap
-constexpr double kConeHalfAngle = 11 * kPi / 180;  // of the pulley sheaves
+constexpr double kConeHalfAngle = 11 * M_PI / 180;  // of the pulley sheaves
 constexpr double kPinThickness = 0.8e-3, kPinHeight = 2.8e-3;  // m, each pin of a pair
 constexpr double kPinOverhang = 1e-3;       // m beyond the outermost plates, each side
 
@@ -36,11 +35,11 @@ std::vector<glm::dvec2> rockerPinOutline() {
         o.emplace_back(bulge * (y / h) * (y / h), y);
     }
     for (int i = 0; i <= kCorner; ++i) {  // top back corner
-        const double a = 0.5 * kPi * i / kCorner;
+        const double a = 0.5 * M_PI * i / kCorner;
         o.emplace_back(t - r + r * std::sin(a), h - r + r * std::cos(a));
     }
     for (int i = 0; i <= kCorner; ++i) {  // bottom back corner
-        const double a = 0.5 * kPi * i / kCorner;
+        const double a = 0.5 * M_PI * i / kCorner;
         o.emplace_back(t - r + r * std::cos(a), -h + r - r * std::sin(a));
     }
     std::reverse(o.begin(), o.end());  // counter-clockwise
@@ -51,7 +50,7 @@ std::vector<glm::dvec2> rockerPinOutline() {
 // the moving sheave (facing -z) z to -z.
 glm::dquat sheaveOrientation(double turn, bool facingMinusZ) {
     const glm::dquat spin = glm::angleAxis(turn, glm::dvec3(0, 0, 1));
-    return facingMinusZ ? spin * glm::angleAxis(kPi, glm::dvec3(1, 0, 0)) : spin;
+    return facingMinusZ ? spin * glm::angleAxis(M_PI, glm::dvec3(1, 0, 0)) : spin;
 }
 
 [[noreturn]] void fail(const std::string& name, const std::string& why) {
@@ -105,8 +104,8 @@ Path makePath(double C, double r1, double r2) {
     // Open-belt common tangents: both touch the circles where the outward normal is n.
     const double sb = (r2 - r1) / C, beta = std::asin(sb), cb = std::cos(beta);
     g.spanLength = C * cb;
-    g.driverWrap = kPi - 2 * beta;
-    g.drivenWrap = kPi + 2 * beta;
+    g.driverWrap = M_PI - 2 * beta;
+    g.drivenWrap = M_PI + 2 * beta;
     const glm::dvec2 nTop(-sb, cb), nBottom(-sb, -cb);
     g.segmentStart[0] = r1 * nBottom;
     g.segmentStart[1] = g.drivenCentre + r2 * nBottom;
@@ -114,8 +113,8 @@ Path makePath(double C, double r1, double r2) {
     g.segmentStart[3] = r1 * nTop;
     p.spanDir[0] = {cb, -sb};
     p.spanDir[2] = {-cb, -sb};
-    p.arcAngle[1] = -kPi / 2 - beta;
-    p.arcAngle[3] = kPi / 2 + beta;
+    p.arcAngle[1] = -M_PI / 2 - beta;
+    p.arcAngle[3] = M_PI / 2 + beta;
     p.centre[1] = g.drivenCentre;
     p.centre[3] = g.driverCentre;
     p.radius[1] = r2;
@@ -189,7 +188,7 @@ double advance(const Path& p, double s, double dist) {
             const double rq = glm::length(q);
             const double cv = std::clamp((r * r + rq * rq - dist * dist) / (2 * r * rq), -1.0, 1.0);
             double da = std::atan2(q.y, q.x) + std::acos(cv) - p.arcAngle[seg];  // CCW root
-            da -= 2 * kPi * std::floor((da + kPi / 2) / (2 * kPi));
+            da -= 2 * M_PI * std::floor((da + M_PI / 2) / (2 * M_PI));
             local = r * da;
         }
         return base + std::clamp(local, 0.0, len);
@@ -230,7 +229,7 @@ double tensionAt(const Path& p, double s, double tight, double slack) {
 double wrapTiltAt(const Path& p, double s, double peak) {
     const Located at = locate(p, s);
     if (isSpan(at.seg)) return 0;
-    const double sn = std::sin(kPi * at.local / segmentLength(p, at.seg));
+    const double sn = std::sin(M_PI * at.local / segmentLength(p, at.seg));
     return (at.seg == 3 ? peak : -peak) * sn * sn;
 }
 
@@ -241,7 +240,7 @@ struct LinkModel {
 };
 
 double tightTensionAt(const DemoParams& q, double time) {
-    return q.tightTension * (1 + q.torqueRipple * std::sin(2 * kPi * q.rippleFrequency * time));
+    return q.tightTension * (1 + q.torqueRipple * std::sin(2 * M_PI * q.rippleFrequency * time));
 }
 
 // Lays the loaded links along the pitch line from pin 0 at s0 and returns the path
@@ -313,7 +312,7 @@ double solveSecant(F h, double x0, double x1) {
 // Smooth pitch-line length of an open belt, to start the closure solve near its root.
 double beltLength(double C, double r1, double r2) {
     const double beta = std::asin((r2 - r1) / C);
-    return 2 * C * std::cos(beta) + r1 * (kPi - 2 * beta) + r2 * (kPi + 2 * beta);
+    return 2 * C * std::cos(beta) + r1 * (M_PI - 2 * beta) + r2 * (M_PI + 2 * beta);
 }
 
 }  // namespace
@@ -561,7 +560,7 @@ void DemoChain::bodiesFromPose(const DemoPose& pose, std::vector<BodyPose>& out)
         for (int side = 0; side < 2; ++side) {  // the pair back to back across the joint
             BodyPose b;
             b.position = pin.position;
-            b.orientation = side == 0 ? frame : frame * glm::angleAxis(kPi, glm::dvec3(0, 1, 0));
+            b.orientation = side == 0 ? frame : frame * glm::angleAxis(M_PI, glm::dvec3(0, 1, 0));
             out.push_back(b);
         }
     }

@@ -14,7 +14,6 @@
 namespace stripview {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 using glm::dvec2;
 using glm::dvec3;
@@ -117,8 +116,8 @@ struct Branch {
             yb = ya + (this->yb - ya) * t;
             nb = glm::normalize(na + (this->nb - na) * t);
         } else if (kind == Kind::Waist) {
-            yb = top - depth * (1 + std::cos(kPi * xb / xc)) / 2;
-            const double slope = depth * kPi / (2 * xc) * std::sin(kPi * xb / xc);
+            yb = top - depth * (1 + std::cos(M_PI * xb / xc)) / 2;
+            const double slope = depth * M_PI / (2 * xc) * std::sin(M_PI * xb / xc);
             nb = glm::normalize(dvec2(-slope, 1));
         }
         y = my * yb;
@@ -142,7 +141,7 @@ Branch arc(dvec2 c, double r, double half, double side, double x0, double x1, do
 // Quadrant heights of the outer contour and the window's upper boundary, for the fit check.
 double outerTop(const PlateOutline& o, double x) {
     const double xc = o.halfLength - o.cornerRadius;
-    if (x <= xc) return o.halfHeight - o.waistDepth * (1 + std::cos(kPi * x / xc)) / 2;
+    if (x <= xc) return o.halfHeight - o.waistDepth * (1 + std::cos(M_PI * x / xc)) / 2;
     const double dx = std::min(x - xc, o.cornerRadius);
     return o.halfHeight - o.cornerRadius + std::sqrt(o.cornerRadius * o.cornerRadius - dx * dx);
 }
@@ -304,14 +303,14 @@ std::vector<Branch> quadrantPieces(const PlateOutline& o, const QuadrantPoints& 
     waist.kind = Branch::Kind::Waist;
     waist.x0 = 0, waist.x1 = q.xc, waist.top = q.H2, waist.depth = o.waistDepth, waist.xc = q.xc;
     quadrant.push_back(waist);
-    quadrant.push_back(arc({q.xc, q.yv}, q.rc, 1, 1, q.xc, q.L2, 0, kPi / 2));
+    quadrant.push_back(arc({q.xc, q.yv}, q.rc, 1, 1, q.xc, q.L2, 0, M_PI / 2));
     Branch edge;
     edge.c = {0, q.h}, edge.side = -1, edge.x0 = 0, edge.x1 = q.lobe.x;
     quadrant.push_back(edge);
-    quadrant.push_back(arc(q.lobe, q.r, 1, -1, q.lobe.x, q.xw, 0, kPi / 2));
+    quadrant.push_back(arc(q.lobe, q.r, 1, -1, q.lobe.x, q.xw, 0, M_PI / 2));
     const dvec2 tl = q.touch - q.lobe, tn = q.touch - q.nose;
     quadrant.push_back(arc(q.lobe, q.r, -1, -1, q.touch.x, q.xw, std::atan2(tl.y, tl.x), 0));
-    quadrant.push_back(arc(q.nose, q.r, 1, 1, q.xp, q.touch.x, std::atan2(tn.y, tn.x), kPi));
+    quadrant.push_back(arc(q.nose, q.r, 1, 1, q.xp, q.touch.x, std::atan2(tn.y, tn.x), M_PI));
     return quadrant;
 }
 
@@ -355,7 +354,7 @@ std::vector<double> columnsOf(const std::vector<Branch>& quadrant, const Quadran
         candidates.push_back({0, x});
         candidates.push_back({0, -x});
     }
-    const double step = kPi / 2 / options.arcSegments;
+    const double step = M_PI / 2 / options.arcSegments;
     for (const Branch& a : quadrant) {
         if (a.kind != Branch::Kind::Arc || !(a.x1 - a.x0 > q.tolX)) continue;
         auto add = [&](double angle) {
@@ -393,7 +392,7 @@ std::vector<double> columnsOf(const std::vector<Branch>& quadrant, const Quadran
 std::vector<double> polygonXs(const Branch& a, int arcSegments, double splitX, double tolX) {
     std::vector<double> xs{a.x0, a.x1};
     if (a.kind == Branch::Kind::Arc) {
-        const int n = std::max(1, static_cast<int>(std::ceil(std::abs(a.a1 - a.a0) / (kPi / 2) * arcSegments - 1e-9)));
+        const int n = std::max(1, static_cast<int>(std::ceil(std::abs(a.a1 - a.a0) / (M_PI / 2) * arcSegments - 1e-9)));
         for (int k = 1; k < n; ++k) xs.push_back(a.c.x + a.r * std::cos(a.a0 + (a.a1 - a.a0) * k / n));
     }
     if (splitX > a.x0 + tolX && splitX < a.x1 - tolX) xs.push_back(splitX);

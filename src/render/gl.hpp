@@ -72,4 +72,11 @@ typedef void(GL_APIENTRYP GlBlitFramebufferFn)(GLint srcX0, GLint srcY0, GLint s
                                                GLint dstX1, GLint dstY1, GLbitfield mask,
                                                GLenum filter);
 
+// One integer of glGetIntegerv: a binding, a limit.
+inline GLint glInt(GLenum name) {
+    GLint v = 0;
+    glGetIntegerv(name, &v);
+    return v;
+}
+
 }  // namespace stripview

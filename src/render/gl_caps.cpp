@@ -97,12 +97,6 @@ std::string glString(GLenum name) {
     return s ? reinterpret_cast<const char*>(s) : "";
 }
 
-int glInt(GLenum name) {
-    GLint v = 0;
-    glGetIntegerv(name, &v);
-    return v;
-}
-
 template <typename Fn>
 Fn load(void* (*getProc)(const char*), const char* name) {
     return reinterpret_cast<Fn>(getProc(name));

@@ -6,12 +6,6 @@ namespace stripview {
 
 namespace {
 
-GLint glInt(GLenum name) {
-    GLint v = 0;
-    glGetIntegerv(name, &v);
-    return v;
-}
-
 void setEnabled(GLenum capability, GLboolean on) {
     if (on) glEnable(capability);
     else glDisable(capability);

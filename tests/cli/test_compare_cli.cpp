@@ -49,7 +49,7 @@ void bracket(const RawFile& b, double t, size_t& k, double& w) {
     w = b.times[k] == t ? 0 : (t - b.times[k]) / (b.times[k + 1] - b.times[k]);
 }
 
-void expectOneLineError(const std::string& args, const std::string& part, const TempDir& d) {
+void expectRefused(const std::string& args, const std::string& part, const TempDir& d) {
     size_t before = 0;
     for (const auto& e : std::filesystem::directory_iterator(d.path)) (void)e, ++before;
     const auto r = runStripview(args);
@@ -143,15 +143,15 @@ TEST(HistoryCompareCli, RowsAreClippedToBsRun) {
 
     const std::string other = d / "other.svr";
     ASSERT_EQ(runStripview("demo --links 62 --across 2 --frames 10 --no-pins --no-pulleys -o " + shellQuote(other)).status, 0);
-    expectOneLineError("history " + shellQuote(a) + " --compare " + shellQuote(b) + " --plates 7 --from 1.6 -o " +
+    expectRefused("history " + shellQuote(a) + " --compare " + shellQuote(b) + " --plates 7 --from 1.6 -o " +
                            shellQuote(d / "x.csv"),
                        "no frame of", d);
-    expectOneLineError("history " + shellQuote(a) + " --compare " + shellQuote(other) + " --plates 7 -o " +
+    expectRefused("history " + shellQuote(a) + " --compare " + shellQuote(other) + " --plates 7 -o " +
                            shellQuote(d / "x.csv"),
                        "not the same chain: plates: 120 in", d);
-    expectOneLineError("map " + shellQuote(a) + " --compare " + shellQuote(other) + " -o " + shellQuote(d / "x.png"),
+    expectRefused("map " + shellQuote(a) + " --compare " + shellQuote(other) + " -o " + shellQuote(d / "x.png"),
                        "not the same chain", d);
-    expectOneLineError("map " + shellQuote(a) + " --compare " + shellQuote(d / "missing.svr") + " -o " +
+    expectRefused("map " + shellQuote(a) + " --compare " + shellQuote(d / "missing.svr") + " -o " +
                            shellQuote(d / "x.png"),
                        "missing.svr", d);
 }

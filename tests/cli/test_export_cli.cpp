@@ -25,10 +25,12 @@ using stripview::test::runStripview;
 using stripview::test::shellQuote;
 using stripview::test::TempDir;
 namespace t = stripview::test;
+using stripview::test::exists;
+using stripview::test::expectOneLineError;
 
 namespace {
 
-const char* kCsv =
+const char* kExportCsv =
     "# field,stress,MPa\n"
     "# plate_type,outer,0.0087,0.0137,0.006,0.0014,0.0104,0.003\n"
     "# plate_type,inner,0.0081,0.0129,0.006,0.0014,0.0098,0.003\n"
@@ -37,11 +39,6 @@ const char* kCsv =
     "0,1,1,0.00435,0,0,0.012450405,0,0,0.1,0.1,0,2e-4,5,0,6,0\n"
     "0.001,0,0,-0.00435,0.0001,0,0.004350435,0.0001,0,0,0.0002,1e-4,-1e-4,11,0,13,0\n"
     "0.001,1,1,0.00435,0.0001,0,0.01244919,0.0001,0,0,nan,0,0,5,0,6,0\n";
-
-bool exists(const std::string& p) {
-    struct stat st {};
-    return ::stat(p.c_str(), &st) == 0;
-}
 
 // The small demo file of the task: 50 links x 2 plates, 3 frames; plates only unless `bodies`.
 std::string smallDemo(const TempDir& d, bool bodies = false) {
@@ -77,13 +74,6 @@ double timeValue(const t::XmlElement& vtp) {
     const t::XmlElement* fd = vtp.child("PolyData") ? vtp.child("PolyData")->child("FieldData") : nullptr;
     if (!fd || !fd->child("DataArray") || t::vtkArrayValues(*fd->child("DataArray"), v) != "" || v.size() != 1) return NAN;
     return v[0];
-}
-
-void expectOneLineError(const t::ProcessResult& r, const std::string& part) {
-    EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_EQ(r.out, "");
-    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 }  // namespace
@@ -261,7 +251,7 @@ TEST(ExportCli, AllFramesWritesOneVtpPerFrameAndTheCollection) {
 
 TEST(ExportCli, PlatesThatAreNotFiniteAreSkippedWithAWarning) {
     TempDir d;
-    const std::string csv = d.file("nan.csv", kCsv);
+    const std::string csv = d.file("nan.csv", kExportCsv);
     const auto r = runStripview("export " + shellQuote(csv) + " --frame 1 -o " + shellQuote(d / "a.ply"));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "stripview export: warning: " + csv + ": frame 1, plate 1: phi1 is NaN (skipped)\n");

@@ -27,10 +27,11 @@ using t::readFile;
 using t::runStripview;
 using t::shellQuote;
 using t::TempDir;
+using stripview::test::exists;
 
 namespace {
 
-const char* kCsv =
+const char* kHardeningCsv =
     "# field,stress,MPa\n"
     "# plate_type,outer,0.0087,0.0137,0.006,0.0014,0.0104,0.003\n"
     "frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1,f0,g0,f1,g1\n"
@@ -40,11 +41,6 @@ const char* kCsv =
 const char* kScene =
     R"({"mesh": {"kind": "box", "segments": 16},
         "strips": [{"A": [-0.5, 0, 0], "B": [0.5, 0, 0], "phi0": 0, "phi1": 0, "du0": 0, "du1": 0}]})";
-
-bool exists(const std::string& p) {
-    struct stat st {};
-    return ::lstat(p.c_str(), &st) == 0;
-}
 
 size_t lines(const std::string& s) { return size_t(std::count(s.begin(), s.end(), '\n')); }
 
@@ -82,7 +78,7 @@ struct SmallDisk {
 
 TEST(HardeningCli, FullDiskFailsWithOneLineAndLeavesNothing) {
     TempDir d;
-    const std::string csv = d.file("c.csv", kCsv);
+    const std::string csv = d.file("c.csv", kHardeningCsv);
     SmallDisk disk(d, "64k");
     if (disk.path.empty()) GTEST_SKIP() << "cannot mount a 64k tmpfs here (needs root / CAP_SYS_ADMIN)";
     // The free-space check refuses up front; a file that passes it and then meets ENOSPC
@@ -101,7 +97,7 @@ TEST(HardeningCli, FullDiskFailsWithOneLineAndLeavesNothing) {
 
 TEST(HardeningCli, StandardOutputThatCannotBeWrittenIsAFailure) {
     TempDir d;
-    const std::string csv = d.file("c.csv", kCsv);
+    const std::string csv = d.file("c.csv", kHardeningCsv);
     EXPECT_EQ(t::runShell("$STRIPVIEW info " + shellQuote(csv) + " > /dev/full 2>/dev/null"), 1);
     const std::string doc = d.file("in.json", R"({"l": 1, "state": {"A": [-0.5,0,0], "B": [0.5,0,0], "phi0": 0,
         "phi1": 0, "du0": 0, "du1": 0}, "points": [[0,0,0]]})");
@@ -166,7 +162,7 @@ TEST(HardeningCli, AnOutputThatIsNotARegularFileIsRefused) {
         EXPECT_TRUE(S_ISCHR(st.st_mode));
     }
     // convert has no standard-output form (the form is the name's extension).
-    expectOneLine(runStripview("convert " + shellQuote(d.file("c.csv", kCsv)) + " -o -"), 2, "unknown form");
+    expectOneLine(runStripview("convert " + shellQuote(d.file("c.csv", kHardeningCsv)) + " -o -"), 2, "unknown form");
     // demo writes to standard output on request.
     const auto r = runStripview("demo -o - --links 50 --across 2 --frames 3");
     EXPECT_EQ(r.status, 0) << r.err;
@@ -305,7 +301,7 @@ TEST(HardeningCli, UnusedPlateTypesCostNoMeshes) {
 TEST(HardeningCli, AbsurdAndNonFiniteValuesAreRefusedOrSkipped) {
     TempDir d;
     // An Inf and a 1e308 plate are skipped with one summarised warning; the rest exports.
-    std::string csv = kCsv;
+    std::string csv = kHardeningCsv;
     csv += "0,2,0,1e308,0,0,1e308,0,0,0,0,0,0,0,0,0,0\n";
     csv += "0,3,0,inf,0,0,0.02,0,0,0,0,0,0,0,0,0,0\n";
     const std::string path = d.file("absurd.csv", csv);
@@ -375,7 +371,7 @@ TEST(HardeningCli, InfoRefusesPlateGeometryThatRenderWouldRefuse) {
     TempDir d;
     // Valid by the old reader's rules (window inside the plate), but the pins cannot bear on
     // this window (pitch below window_length - window_height): the mesh generator refuses it.
-    std::string csv = kCsv;
+    std::string csv = kHardeningCsv;
     csv.replace(csv.find("0.0087,0.0137,0.006,0.0014,0.0104,0.003"), 39, "0.0050,0.0137,0.006,0.0014,0.0104,0.003");
     const std::string path = d.file("geom.csv", csv);
     expectOneLine(runStripview("info " + shellQuote(path)), 2, "line 2: plate type 0 (outer): pitch 0.005 must lie within");
@@ -393,7 +389,7 @@ TEST(HardeningCli, ParseErrorsAreOneLine) {
 
 TEST(HardeningCli, FieldsAndNamesAreEchoedEscaped) {
     TempDir d;
-    std::string csv = kCsv;
+    std::string csv = kHardeningCsv;
     csv.replace(csv.find("10,0,12,0"), 2, std::string("\x1b[2J\x07", 5) + std::string(1, '\0') + "x");
     const auto r = runStripview("info " + shellQuote(d.file("esc.csv", csv)));
     expectOneLine(r, 2, "'\\x1B[2J\\x07\\x00x' is not a number");

@@ -13,10 +13,12 @@ using stripview::test::readFile;
 using stripview::test::runStripview;
 using stripview::test::shellQuote;
 using stripview::test::TempDir;
+using stripview::test::exists;
+using stripview::test::expectOneLineError;
 
 namespace {
 
-const char* kCsv =
+const char* kInfoCsv =
     "# field,stress,MPa\n"
     "# plate_type,outer,0.0087,0.0137,0.006,0.0014,0.0104,0.003\n"
     "# plate_type,inner,0.0081,0.0129,0.006,0.0014,0.0098,0.003\n"
@@ -26,23 +28,11 @@ const char* kCsv =
     "0.001,0,0,-0.00435,0.0001,0,0.004350435,0.0001,0,0,0.0002,1e-4,-1e-4,11,0,13,0\n"
     "0.001,1,1,0.00435,0.0001,0,0.01244919,0.0001,0,0,-0.0001,0,0,5,0,6,0\n";
 
-bool exists(const std::string& p) {
-    struct stat st {};
-    return ::stat(p.c_str(), &st) == 0;
-}
-
-void expectOneLineError(const stripview::test::ProcessResult& r, const std::string& part) {
-    EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_EQ(r.out, "");
-    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-}
-
 }  // namespace
 
 TEST(InfoCli, SummarizesACsvFile) {
     TempDir d;
-    const std::string csv = d.file("chain.csv", kCsv);
+    const std::string csv = d.file("chain.csv", kInfoCsv);
     const auto r = runStripview("info " + shellQuote(csv));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "");
@@ -63,7 +53,7 @@ TEST(InfoCli, SummarizesACsvFile) {
 
 TEST(ConvertCli, CsvToSvrToCsvRoundTrip) {
     TempDir d;
-    const std::string csv = d.file("chain.csv", kCsv), svr = d / "chain.svr", back = d / "back.csv";
+    const std::string csv = d.file("chain.csv", kInfoCsv), svr = d / "chain.svr", back = d / "back.csv";
     auto r = runStripview("convert " + shellQuote(csv) + " -o " + shellQuote(svr));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "");
@@ -97,13 +87,13 @@ TEST(InfoCli, BadFilesExitWithTwoAndOneLine) {
     expectOneLineError(runStripview("info " + shellQuote(d / "missing.svr")), "missing.svr: cannot open");
     expectOneLineError(runStripview("info " + shellQuote(d.file("x.svr", "not a results file at all"))),
                        "x.svr: not a stripview results file");
-    std::string bad = kCsv;
+    std::string bad = kInfoCsv;
     bad.replace(bad.find("0.0002"), 6, "2x");
     expectOneLineError(runStripview("info " + shellQuote(d.file("bad.csv", bad))),
                        "bad.csv: line 7, column phi1: '2x' is not a number");
 
     // A NaN plate: info is an error naming frame, plate and field; convert keeps it with a warning.
-    std::string nan = kCsv;
+    std::string nan = kInfoCsv;
     nan.replace(nan.find("-0.0001,0,0,5"), 7, "nan");
     const std::string nanCsv = d.file("nan.csv", nan), nanSvr = d / "nan.svr";
     expectOneLineError(runStripview("info " + shellQuote(nanCsv)), "nan.csv: frame 1, plate 1: phi1 is NaN");
@@ -115,7 +105,7 @@ TEST(InfoCli, BadFilesExitWithTwoAndOneLine) {
 
     // A truncated .svr.
     const std::string svr = d / "chain.svr";
-    ASSERT_EQ(runStripview("convert " + shellQuote(d.file("chain.csv", kCsv)) + " -o " + shellQuote(svr)).status, 0);
+    ASSERT_EQ(runStripview("convert " + shellQuote(d.file("chain.csv", kInfoCsv)) + " -o " + shellQuote(svr)).status, 0);
     const std::string bytes = readFile(svr);
     const std::string cut = d.file("cut.svr", bytes.substr(0, bytes.size() - 30));
     expectOneLineError(runStripview("info " + shellQuote(cut)), "cut.svr: truncated");
@@ -126,14 +116,14 @@ TEST(InfoCli, BadFilesExitWithTwoAndOneLine) {
 
 TEST(ConvertCli, ErrorsLeaveNoOutput) {
     TempDir d;
-    const std::string csv = d.file("chain.csv", kCsv);
+    const std::string csv = d.file("chain.csv", kInfoCsv);
     expectOneLineError(runStripview("convert " + shellQuote(csv) + " -o " + shellQuote(d / "out.txt")),
                        "out.txt: unknown form (the name must end in .svr or .csv)");
     EXPECT_FALSE(exists(d / "out.txt"));
     expectOneLineError(runStripview("convert " + shellQuote(d.file("in.dat", "x")) + " -o " + shellQuote(d / "o.svr")),
                        "in.dat: unknown form");
 
-    std::string bad = kCsv;
+    std::string bad = kInfoCsv;
     bad.replace(bad.find("0.001,1,1"), 9, "0.001,2,1");  // plate 2 is not in the first frame
     for (const char* out : {"out.svr", "out.csv"}) {
         SCOPED_TRACE(out);
@@ -143,7 +133,7 @@ TEST(ConvertCli, ErrorsLeaveNoOutput) {
         EXPECT_FALSE(exists(d / out + ".tmp"));
     }
     // A number beyond float32 fails while writing: the old output stays as it was.
-    std::string huge = kCsv;
+    std::string huge = kInfoCsv;
     huge.replace(huge.find("1e-4,-1e-4,11"), 4, "1e39");
     const std::string old = d.file("old.svr", "previous contents");
     expectOneLineError(runStripview("convert " + shellQuote(d.file("huge.csv", huge)) + " -o " + shellQuote(old)),

@@ -19,6 +19,8 @@ using stripview::test::runStripview;
 using stripview::test::shellQuote;
 using stripview::test::TempDir;
 using namespace stripview;
+using stripview::test::exists;
+using stripview::test::expectOneLineError;
 
 namespace {
 
@@ -26,18 +28,6 @@ std::string writeV2(const TempDir& d, const std::string& name) {
     MemorySource src = test::v2Chain();
     writeResults(d / name, src);
     return d / name;
-}
-
-void expectOneLineError(const test::ProcessResult& r, const std::string& part) {
-    EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_EQ(r.out, "");
-    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-}
-
-bool exists(const std::string& p) {
-    struct stat st {};
-    return ::stat(p.c_str(), &st) == 0;
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ TEST(NoVideoCli, VideoSaysThisBuildHasNoneAndWritesNothing) {
     TempDir d;
     const std::string line =
         "stripview video: this stripview was built without video (cmake -DSTRIPVIEW_WITH_VIDEO=OFF: no FFmpeg)\n";
-    for (const std::string args : {"-o " + shellQuote(d.path + "/run.mp4"),
+    for (const std::string& args : {"-o " + shellQuote(d.path + "/run.mp4"),
                                    "--width 64 --height 48 --fps 5 -o " + shellQuote(d.path + "/run.gif"),
                                    "--frame 3 -o " + shellQuote(d.path + "/run.webm")}) {
         const auto r = runStripview("video " + args);

@@ -20,7 +20,7 @@ using namespace stripview;
 
 namespace {
 
-DemoParams smallDemo() {
+DemoParams jobsDemo() {
     DemoParams p;
     p.links = 50;
     p.platesAcross = 1;
@@ -64,12 +64,12 @@ bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == 
 }  // namespace
 
 TEST(AnalysisJobs, AHistoryOfAStreamedSourceIsTheOneReadInOneGo) {
-    Streamed streamed(smallDemo());
+    Streamed streamed(jobsDemo());
     HistoryJob job(streamed, {3, 17}, {"strain", "field:tension"});
     int steps = 0;
     while (!job.step(50)) ASSERT_LT(++steps, 1000);
     EXPECT_GT(streamed.pending, 0);
-    DemoChain demo(smallDemo());
+    DemoChain demo(jobsDemo());
     HistoryRequest q;
     q.plates = {3, 17};
     q.quantities = {parseQuantitySpec(demo.info(), "strain"), parseQuantitySpec(demo.info(), "field:tension")};
@@ -87,11 +87,11 @@ TEST(AnalysisJobs, AHistoryOfAStreamedSourceIsTheOneReadInOneGo) {
 TEST(AnalysisJobs, AChainMapOfAStreamedSourceIsTheOneReadInOneGoWithItsWorstPlate) {
     for (MapAxis by : {MapAxis::Plate, MapAxis::Position}) {
         SCOPED_TRACE(by == MapAxis::Plate ? "by plate" : "by position");
-        Streamed streamed(smallDemo());
+        Streamed streamed(jobsDemo());
         ChainMapJob job(streamed, "strain", by, 30, 4);  // 9 frames in rows of 3
         int steps = 0;
         while (!job.step(50)) ASSERT_LT(++steps, 1000);
-        DemoChain demo(smallDemo());
+        DemoChain demo(jobsDemo());
         const QuantitySpec strain = parseQuantitySpec(demo.info(), "strain");
         const ChainMap want = computeChainMap(demo, strain, by, 30, {}, {}, 4);
         EXPECT_EQ(job.map().rows, want.rows);
@@ -110,13 +110,13 @@ TEST(AnalysisJobs, AChainMapOfAStreamedSourceIsTheOneReadInOneGoWithItsWorstPlat
 // B misaligned, with other frame times and a shorter run: A's frames after B's end are left
 // out, B is interpolated at A's times, as the CLI's --compare reads them.
 TEST(AnalysisJobs, ComparingAStreamedRunGivesWhatCompareComputesInOneGo) {
-    DemoParams pb = smallDemo();
+    DemoParams pb = jobsDemo();
     pb.misalignment = 3e-3, pb.frames = 7, pb.duration = 0.12;
-    Streamed a(smallDemo()), b(pb);
+    Streamed a(jobsDemo()), b(pb);
     HistoryJob h(a, {3, 17}, {"strain"}, &b);
     int steps = 0;
     while (!h.step(50)) ASSERT_LT(++steps, 1000);
-    DemoChain demoA(smallDemo()), demoB(pb);
+    DemoChain demoA(jobsDemo()), demoB(pb);
     const TimeWindow w = commonWindow(demoA.info(), demoB.info(), {}, "A", "B");
     ResampledSource bAtA(demoB, frameTimesIn(demoA.info(), w));
     HistoryRequest q;
@@ -124,12 +124,12 @@ TEST(AnalysisJobs, ComparingAStreamedRunGivesWhatCompareComputesInOneGo) {
     q.quantities = {parseQuantitySpec(demoA.info(), "strain")};
     q.window = w;
     const History want = compareHistories(readHistory(demoA, q), readHistory(bAtA, q));
-    EXPECT_LT(want.time.size(), smallDemo().frames);  // some of A's frames are past B's end
+    EXPECT_LT(want.time.size(), jobsDemo().frames);  // some of A's frames are past B's end
     EXPECT_EQ(h.csv(), historyCsv(want));
     EXPECT_EQ(h.history().columns[2].name, "A - B plate 3 strain");
     for (MapAxis by : {MapAxis::Plate, MapAxis::Position}) {
         SCOPED_TRACE(by == MapAxis::Plate ? "by plate" : "by position");
-        Streamed sa(smallDemo()), sb(pb);
+        Streamed sa(jobsDemo()), sb(pb);
         ChainMapJob m(sa, "strain", by, 30, 4, &sb);
         steps = 0;
         while (!m.step(50)) ASSERT_LT(++steps, 1000);
@@ -146,7 +146,7 @@ TEST(AnalysisJobs, ComparingAStreamedRunGivesWhatCompareComputesInOneGo) {
 }
 
 TEST(AnalysisJobs, BadRequestsNameWhatIsWrong) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(jobsDemo());
     EXPECT_THROW(HistoryJob(demo, {5000}, {"strain"}), InputError);
     EXPECT_THROW(HistoryJob(demo, {1}, {"nonsense"}), InputError);
     EXPECT_THROW(HistoryJob(demo, {1}, {"max:strain"}), InputError);

@@ -14,14 +14,14 @@ using namespace stripview;
 
 namespace {
 
-DemoParams smallDemo() { return test::smallDemo(24, false); }
+DemoParams mapDemo() { return test::smallDemo(24, false); }
 
 double peakOf(double a, double b) { return std::abs(b) > std::abs(a) ? b : a; }
 
 }  // namespace
 
 TEST(ChainMap, ByPlateIsEachPlatesValueAndGroupsTakeThePeak) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(mapDemo());
     const ChainInfo& info = demo.info();
     const QuantitySpec q = parseQuantitySpec(info, "field:stress");
     const ChainMap m = computeChainMap(demo, q, MapAxis::Plate);

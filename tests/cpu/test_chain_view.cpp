@@ -14,7 +14,7 @@ using namespace stripview;
 
 namespace {
 
-DemoParams smallDemo() { return test::smallDemo(4, true); }
+DemoParams viewDemo() { return test::smallDemo(4, true); }
 
 }  // namespace
 
@@ -43,7 +43,7 @@ TEST(ChainView, AutoZoomShowsTheLargestDeformationAsTheFractionOfAPitch) {
 }
 
 TEST(ChainView, AutoZoomOfARigidChainIsOneAndInvalidPlatesDoNotCount) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(viewDemo());
     std::vector<StripState> s;
     demo.readFrame(0, s);
     std::vector<StripState> rigid = s;
@@ -64,7 +64,7 @@ TEST(ChainView, AutoZoomOfARigidChainIsOneAndInvalidPlatesDoNotCount) {
 }
 
 TEST(ChainView, FieldRangeModes) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(viewDemo());
     ChainView v;
     FrameCache cache;
     const std::vector<SceneMesh> meshes = plateMeshes(demo.info(), "coarse");
@@ -92,7 +92,7 @@ TEST(ChainView, FieldRangeModes) {
 }
 
 TEST(ChainView, InvalidPlatesAreSkippedWithOneWarningEach) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(viewDemo());
     std::vector<StripState> all, frame;
     for (size_t k = 0; k < demo.info().frameCount(); ++k) {
         demo.readFrame(k, frame);
@@ -110,7 +110,7 @@ TEST(ChainView, InvalidPlatesAreSkippedWithOneWarningEach) {
 }
 
 TEST(ChainView, ACloseUpFramesItsPlatesAndAWrongOneNamesThem) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(viewDemo());
     FrameCache cache;
     const std::vector<SceneMesh> meshes = plateMeshes(demo.info(), "coarse");
     ChainView v;
@@ -133,7 +133,7 @@ TEST(ChainView, ACloseUpFramesItsPlatesAndAWrongOneNamesThem) {
 }
 
 TEST(ChainView, TheLegendSaysZoomTimeAndPlates) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(viewDemo());
     FrameCache cache;
     ChainView v;
     v.zoom = 250;

@@ -12,8 +12,10 @@
 #include "chain/csv_results.hpp"
 #include "chain/results_file.hpp"
 #include "support/temp_dir.hpp"
+#include "support/files.hpp"
 
 using namespace stripview;
+using stripview::test::replaced;
 
 namespace {
 
@@ -50,12 +52,6 @@ void expectError(const std::string& text, std::initializer_list<std::string> par
 std::string readDoc() {
     std::ifstream in(std::string(STRIPVIEW_TEST_DATA) + "/../../docs/results-format.md");
     return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-    const size_t at = s.find(from);
-    if (at == std::string::npos) throw std::logic_error("no " + from);
-    return s.replace(at, from.size(), to);
 }
 
 }  // namespace

@@ -11,17 +11,15 @@
 #include "chain/results_file.hpp"
 #include "support/temp_dir.hpp"
 #include "support/v2_chain.hpp"
+#include "support/files.hpp"
 
 using namespace stripview;
+using stripview::test::readFile;
+using stripview::test::replaced;
 
 namespace {
 
-std::string readBytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-const char* kHeader =
+const char* kV2Header =
     "# field,stress,MPa\n"
     "# field,contact,N\n"
     "# plate_type,outer,0.0087,0.0137,0.006,0.0014,0.0104,0.003\n"
@@ -30,7 +28,7 @@ const char* kHeader =
     "# body_type,fixed,sheave,0.19,0.03,0.1,0.02,0.03\n"
     "# body_type,tetra,mesh,4,0,0,0,0.01,0,0,0,0.01,0,0,0,0.01,0,2,1,0,1,3,0,3,2,1,2,3\n"
     "# body_field,force,N\n";
-const char* kColumns =
+const char* kV2Columns =
     "frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1,stress.f0,stress.g0,stress.f1,stress.g1,"
     "contact.f0,contact.g0,contact.f1,contact.g1\n";
 const char* kPlates =
@@ -47,9 +45,9 @@ const char* kBodies =
     "0.5,0,0,0.001,0,0,0.8,0,0,0.6,6\n"
     "0.5,1,1,0.1,0,0,0,0,0,1,0\n";
 
-std::string good() { return kHeader + std::string(kColumns) + kPlates + kBodyColumns + kBodies; }
+std::string goodV2Csv() { return kV2Header + std::string(kV2Columns) + kPlates + kBodyColumns + kBodies; }
 
-void expectError(const std::string& text, std::initializer_list<std::string> parts) {
+void expectCsvV2Error(const std::string& text, std::initializer_list<std::string> parts) {
     try {
         parseCsvResults(text, "chain.csv");
         ADD_FAILURE() << "parsed without an error:\n" << text;
@@ -61,16 +59,10 @@ void expectError(const std::string& text, std::initializer_list<std::string> par
     }
 }
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-    const size_t at = s.find(from);
-    if (at == std::string::npos) throw std::logic_error("no " + from);
-    return s.replace(at, from.size(), to);
-}
-
 }  // namespace
 
 TEST(CsvV2, ReadsFieldsBodyTypesAndTheBodyTable) {
-    const auto src = parseCsvResults(good(), "chain.csv");
+    const auto src = parseCsvResults(goodV2Csv(), "chain.csv");
     const ChainInfo& info = src->info();
     ASSERT_EQ(info.fieldCount(), 2u);
     EXPECT_EQ(info.fields[1].name, "contact");
@@ -114,17 +106,17 @@ TEST(CsvV2, OneFieldReadsInEitherColumnForm) {
     parseCsvResults(named, "b.csv")->readFrame(0, b);
     EXPECT_EQ(a[0].f1, 12);
     EXPECT_EQ(b[0].f1, 12);
-    expectError(head + "frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1,f0,stress.f0\n",
+    expectCsvV2Error(head + "frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1,f0,stress.f0\n",
                 {"line 3: column stress.f0 appears twice (as f0)"});
     // With several fields the bare form is ambiguous.
-    expectError(replaced(good(), "stress.f0,", "f0,"), {"line 9: unknown column 'f0'", "stress.f0,... for each field"});
+    expectCsvV2Error(replaced(goodV2Csv(), "stress.f0,", "f0,"), {"line 9: unknown column 'f0'", "stress.f0,... for each field"});
 }
 
 TEST(CsvV2, WriteThenReadIsExactAndSvrThroughCsvKeepsTheBytes) {
     MemorySource src = test::v2Chain();
     const test::TempDir tmp;
     writeCsvResults(tmp.path + "/a.csv", src);
-    const std::string text = readBytes(tmp.path + "/a.csv");
+    const std::string text = readFile(tmp.path + "/a.csv");
     EXPECT_NE(text.find("\n# field,contact,N\n"), std::string::npos);
     EXPECT_NE(text.find("\n# body_type,fixed sheave,sheave,0.19,0.03,0.1,0.02,0.03\n"), std::string::npos);
     EXPECT_NE(text.find("\n# body_field,force,N\n"), std::string::npos);
@@ -155,55 +147,55 @@ TEST(CsvV2, WriteThenReadIsExactAndSvrThroughCsvKeepsTheBytes) {
     writeCsvResults(tmp.path + "/b.csv", *svr);
     const auto csv = readCsvResults(tmp.path + "/b.csv");
     writeResults(tmp.path + "/b.svr", *csv);
-    EXPECT_TRUE(readBytes(tmp.path + "/a.svr") == readBytes(tmp.path + "/b.svr"));
+    EXPECT_TRUE(readFile(tmp.path + "/a.svr") == readFile(tmp.path + "/b.svr"));
     // .csv -> .csv: the same text.
     writeCsvResults(tmp.path + "/c.csv", *csv);
-    EXPECT_EQ(readBytes(tmp.path + "/b.csv"), readBytes(tmp.path + "/c.csv"));
+    EXPECT_EQ(readFile(tmp.path + "/b.csv"), readFile(tmp.path + "/c.csv"));
 }
 
 TEST(CsvV2, BadBodyTypeLines) {
     const std::string plate = "# plate_type,outer,0.0087,0.0137,0.006,0.0014,0.0104,0.003\n";
-    expectError(plate + "# body_type,p,pin,0.025,0,0,0.003,0\n",
+    expectCsvV2Error(plate + "# body_type,p,pin,0.025,0,0,0.003,0\n",
                 {"line 2: body type 0 (p): outline has 2 points, must have 3 .. 1024"});
-    expectError(plate + "# body_type,p,pin,0.025,0,0,0.003\n", {"line 2: body_type pin: expected the length, then x,y pairs"});
-    expectError(plate + "# body_type,p,pin,0.025,0,0,x,0,0,1\n", {"line 2, column outline x1: 'x' is not a number"});
-    expectError(plate + "# body_type,s,sheave,0.19,0.03,0.02,0.02,0.03\n",
+    expectCsvV2Error(plate + "# body_type,p,pin,0.025,0,0,0.003\n", {"line 2: body_type pin: expected the length, then x,y pairs"});
+    expectCsvV2Error(plate + "# body_type,p,pin,0.025,0,0,x,0,0,1\n", {"line 2, column outline x1: 'x' is not a number"});
+    expectCsvV2Error(plate + "# body_type,s,sheave,0.19,0.03,0.02,0.02,0.03\n",
                 {"line 2: body type 0 (s): outer radius 0.02 is not beyond the inner radius 0.03"});
-    expectError(plate + "# body_type,s,sheave,0.19,0.03\n", {"line 2: body_type sheave: expected 5 numbers"});
-    expectError(plate + "# body_type,m,mesh,3,0,0,0,1,0,0,0,1,0,0,1,3\n",
+    expectCsvV2Error(plate + "# body_type,s,sheave,0.19,0.03\n", {"line 2: body_type sheave: expected 5 numbers"});
+    expectCsvV2Error(plate + "# body_type,m,mesh,3,0,0,0,1,0,0,0,1,0,0,1,3\n",
                 {"line 2: body type 0 (m): triangle 0: index 3 out of range (3 vertices)"});
-    expectError(plate + "# body_type,m,mesh,3,0,0,0,1,0,0,0,1,0,0,1\n", {"line 2: body_type mesh: 3 vertices need"});
-    expectError(plate + "# body_type,c,cube,1\n", {"line 2, column kind: 'cube' is not a body kind (pin, sheave, mesh)"});
-    expectError(plate + "# body_field,force,N\n# body_field,force,N\n", {"line 3: a second body_field line"});
+    expectCsvV2Error(plate + "# body_type,m,mesh,3,0,0,0,1,0,0,0,1,0,0,1\n", {"line 2: body_type mesh: 3 vertices need"});
+    expectCsvV2Error(plate + "# body_type,c,cube,1\n", {"line 2, column kind: 'cube' is not a body kind (pin, sheave, mesh)"});
+    expectCsvV2Error(plate + "# body_field,force,N\n# body_field,force,N\n", {"line 3: a second body_field line"});
 }
 
 TEST(CsvV2, BadBodyRowsNameLineAndColumn) {
     // Line numbers: 8 header lines, the column names on 9, plates 10..13, body columns on 14.
-    expectError(replaced(good(), "0,1,1,0.1,0,0,0,0,0,1,0\n", "0,1,1,0.1,0,0,0,0,0,0,0\n"),
+    expectCsvV2Error(replaced(goodV2Csv(), "0,1,1,0.1,0,0,0,0,0,1,0\n", "0,1,1,0.1,0,0,0,0,0,0,0\n"),
                 {"line 16, column qw: the orientation (0, 0, 0, 0) has zero length"});
-    expectError(replaced(good(), "0,1,1,0.1,0,0,0,0,0,1,0\n", "0,1,1,0.1,0,0,nan,0,0,1,0\n"),
+    expectCsvV2Error(replaced(goodV2Csv(), "0,1,1,0.1,0,0,0,0,0,1,0\n", "0,1,1,0.1,0,0,nan,0,0,1,0\n"),
                 {"line 16, column qw: 'nan' is not finite"});
-    expectError(replaced(good(), "0,1,1,0.1,0,0,0,0,0,1,0\n", "0,1,1,inf,0,0,0,0,0,1,0\n"),
+    expectCsvV2Error(replaced(goodV2Csv(), "0,1,1,0.1,0,0,0,0,0,1,0\n", "0,1,1,inf,0,0,0,0,0,1,0\n"),
                 {"line 16, column x: 'inf' is not a finite position"});
-    expectError(replaced(good(), "0,2,2,0,0.1,", "0,2,5,0,0.1,"),
+    expectCsvV2Error(replaced(goodV2Csv(), "0,2,2,0,0.1,", "0,2,5,0,0.1,"),
                 {"line 17, column type: unknown body type 5 (the body_type lines define 3)"});
-    expectError(replaced(good(), "0.5,0,0,0.001", "0.5,0,1,0.001"),
+    expectCsvV2Error(replaced(goodV2Csv(), "0.5,0,0,0.001", "0.5,0,1,0.001"),
                 {"line 19, column type: body 0 has type 1 here but 0 in the first frame"});
-    expectError(replaced(good(), "0.5,1,1,0.1,0,0,0,0,0,1,0\n", ""), {"line 18: the body rows at time 0.5 lack body 1"});
-    expectError(replaced(good(), "0.5,2,2,", "0.25,2,2,"),
+    expectCsvV2Error(replaced(goodV2Csv(), "0.5,1,1,0.1,0,0,0,0,0,1,0\n", ""), {"line 18: the body rows at time 0.5 lack body 1"});
+    expectCsvV2Error(replaced(goodV2Csv(), "0.5,2,2,", "0.25,2,2,"),
                 {"line 18, column frame_time: time 0.25 is not frame 1's (0.5)"});
-    expectError(std::string(kHeader) + kColumns + kPlates + kBodyColumns + "0,0,0,0,0,0,1,0,0,0,5\n0,1,1,0.1,0,0,0,0,0,1,0\n0,2,2,0,0.1,0,1,0,0,0,0\n",
+    expectCsvV2Error(std::string(kV2Header) + kV2Columns + kPlates + kBodyColumns + "0,0,0,0,0,0,1,0,0,0,5\n0,1,1,0.1,0,0,0,0,0,1,0\n0,2,2,0,0.1,0,1,0,0,0,0\n",
                 {"the body rows end with frame 0 (time 0)", "frame 1 (time 0.5) and later lack their bodies"});
-    expectError(replaced(good(), kBodyColumns, "frame_time,body,type,x,y,z,qw,qx,qy\n"),
+    expectCsvV2Error(replaced(goodV2Csv(), kBodyColumns, "frame_time,body,type,x,y,z,qw,qx,qy\n"),
                 {"line 14: missing column qz in the body table"});
-    expectError(replaced(good(), "# body_field,force,N\n", ""),
+    expectCsvV2Error(replaced(goodV2Csv(), "# body_field,force,N\n", ""),
                 {"line 13: unknown column 'field' in the body table", "only after a '# body_field' line"});
-    expectError(replaced(good(), "0,2,2,0,0.1,0,1,0,0,0,0\n", "0,2,2,0,0.1,0,1,0,0,0\n"),
+    expectCsvV2Error(replaced(goodV2Csv(), "0,2,2,0,0.1,0,1,0,0,0,0\n", "0,2,2,0,0.1,0,1,0,0,0\n"),
                 {"line 17: expected 11 fields (the body table), got 10"});
 }
 
 TEST(CsvV2, RandomMutationsNeverCrash) {
-    const std::string text = good();
+    const std::string text = goodV2Csv();
     std::mt19937_64 rng(3);
     const char alphabet[] = "0123456789.,-+e\n#abnqxyz ";
     std::vector<StripState> s;

@@ -19,7 +19,7 @@ using namespace stripview;
 
 namespace {
 
-DemoParams smallDemo() { return test::smallDemo(24, false); }
+DemoParams envelopeDemo() { return test::smallDemo(24, false); }
 
 struct Brute {
     std::vector<double> max, min;
@@ -72,7 +72,7 @@ std::vector<size_t> allFrames(const ChainInfo& info) {
 }  // namespace
 
 TEST(Envelope, EqualsABruteForceMaxOverFrames) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(envelopeDemo());
     const ChainInfo& info = demo.info();
     const std::vector<QuantitySpec> q = {parseQuantitySpec(info, "strain"), parseQuantitySpec(info, "curvature"),
                                          parseQuantitySpec(info, "field:stress_minus_z"), parseQuantitySpec(info, "twist")};
@@ -98,7 +98,7 @@ TEST(Envelope, EqualsABruteForceMaxOverFrames) {
 }
 
 TEST(Envelope, ColouringByAnEnvelopeIsOneColourPerPlate) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(envelopeDemo());
     const ChainInfo& info = demo.info();
     const QuantitySpec q = parseQuantitySpec(info, "field:stress");
     const EnvelopeResult e = computeEnvelope(demo, q);
@@ -124,7 +124,7 @@ TEST(Envelope, ColouringByAnEnvelopeIsOneColourPerPlate) {
 }
 
 TEST(Envelope, TimeWindowAndCancellation) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(envelopeDemo());
     const ChainInfo& info = demo.info();
     const QuantitySpec strain = parseQuantitySpec(info, "strain");
     const TimeWindow window{info.frameTimes[5], info.frameTimes[11]};
@@ -147,7 +147,7 @@ TEST(Envelope, TimeWindowAndCancellation) {
 }
 
 TEST(Envelope, NonDrawablePlatesAreLeftOut) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(envelopeDemo());
     ChainInfo info = platesOnly(demo.info());
     info.frameTimes.resize(2);
     std::vector<std::vector<StripState>> frames(2);
@@ -225,7 +225,7 @@ void checkSelectedReads(const std::string& path) {
 
 TEST(ReadPlateStates, ResultsFileReadsOnlyThosePlates) {
     test::TempDir d;
-    DemoParams p = smallDemo();
+    DemoParams p = envelopeDemo();
     p.frames = 4;
     DemoChain demo(p);
     writeResults(d / "demo.svr", demo);
@@ -234,7 +234,7 @@ TEST(ReadPlateStates, ResultsFileReadsOnlyThosePlates) {
 }
 
 TEST(ReadPlateStates, DefaultReadsTheWholeFrame) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(envelopeDemo());
     std::vector<StripState> all, some;
     demo.readFrame(5, all, 2);
     demo.readPlateStates(5, {9, 1}, some, 2);

@@ -14,12 +14,12 @@ using namespace stripview;
 
 namespace {
 
-DemoParams smallDemo() { return test::smallDemo(16, false); }
+DemoParams colourDemo() { return test::smallDemo(16, false); }
 
 }  // namespace
 
 TEST(EnvelopeColour, EachPlateShowsItsEnvelopeOverTheRun) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(colourDemo());
     const ChainInfo& info = demo.info();
     FrameCache cache;
     const std::vector<SceneMesh> meshes = plateMeshes(info, "coarse");
@@ -51,7 +51,7 @@ TEST(EnvelopeColour, EachPlateShowsItsEnvelopeOverTheRun) {
 }
 
 TEST(EnvelopeColour, APartialScanColoursWithTheFramesSeen) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(colourDemo());
     const ChainInfo& info = demo.info();
     FrameCache cache;
     const std::vector<SceneMesh> meshes = plateMeshes(info, "coarse");

@@ -25,7 +25,7 @@ struct Counting : FrameSource {
     }
 };
 
-StripState randomState(std::mt19937_64& rng) {
+StripState randomPlateState(std::mt19937_64& rng) {
     std::uniform_real_distribution<double> u(-1, 1);
     StripState s;
     const glm::dvec3 M(0.1 * u(rng), 0.1 * u(rng), 0.01 * u(rng));
@@ -51,11 +51,11 @@ MemorySource chain(size_t plates, const std::vector<double>& times, uint64_t see
     info.frameTimes = times;
     std::mt19937_64 rng(seed);
     std::vector<StripState> states;
-    for (size_t i = 0; i < plates * times.size(); ++i) states.push_back(randomState(rng));
+    for (size_t i = 0; i < plates * times.size(); ++i) states.push_back(randomPlateState(rng));
     return MemorySource(info, states);
 }
 
-bool same(const StripState& a, const StripState& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(const StripState& a, const StripState& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 double length(const StripState& s) { return glm::length(s.B - s.A); }
 
@@ -64,9 +64,9 @@ double length(const StripState& s) { return glm::length(s.B - s.A); }
 TEST(Lerp, EndpointsAreExactAndTheMidpointIsTheAverage) {
     std::mt19937_64 rng(1);
     for (int i = 0; i < 200; ++i) {
-        const StripState a = randomState(rng), b = randomState(rng);
-        EXPECT_TRUE(same(lerp(a, b, 0), a));
-        EXPECT_TRUE(same(lerp(a, b, 1), b));
+        const StripState a = randomPlateState(rng), b = randomPlateState(rng);
+        EXPECT_TRUE(sameBits(lerp(a, b, 0), a));
+        EXPECT_TRUE(sameBits(lerp(a, b, 1), b));
         const StripState m = lerp(a, b, 0.5);
         const double tol = 1e-15;
         EXPECT_NEAR(m.du0, (a.du0 + b.du0) / 2, tol);
@@ -127,7 +127,7 @@ TEST(Lerp, DegenerateChordsAndNonFiniteStates) {
     b = restState(1);
     b.phi1 = std::nan("");
     EXPECT_TRUE(std::isnan(lerp(a, b, 0.5).phi1));
-    EXPECT_TRUE(same(lerp(a, b, 0), a)) << "a NaN in b does not reach t = 0";
+    EXPECT_TRUE(sameBits(lerp(a, b, 0), a)) << "a NaN in b does not reach t = 0";
 }
 
 TEST(StatesAtTime, ExactAtFrameTimesLinearBetweenClampedOutside) {
@@ -137,7 +137,7 @@ TEST(StatesAtTime, ExactAtFrameTimesLinearBetweenClampedOutside) {
     for (size_t k = 0; k < 4; ++k) {
         statesAtTime(src, src.info().frameTimes[k], out, cache);
         ASSERT_EQ(out.size(), 20u);
-        for (size_t i = 0; i < 20; ++i) EXPECT_TRUE(same(out[i], src.frame(k)[i])) << k << " " << i;
+        for (size_t i = 0; i < 20; ++i) EXPECT_TRUE(sameBits(out[i], src.frame(k)[i])) << k << " " << i;
     }
     statesAtTime(src, 0.175, out, cache);
     for (size_t i = 0; i < 20; ++i) {
@@ -154,11 +154,11 @@ TEST(StatesAtTime, ExactAtFrameTimesLinearBetweenClampedOutside) {
     }
     for (double t : {-5.0, -HUGE_VAL}) {
         statesAtTime(src, t, out, cache);
-        EXPECT_TRUE(same(out[7], src.frame(0)[7]));
+        EXPECT_TRUE(sameBits(out[7], src.frame(0)[7]));
     }
     for (double t : {0.31, 1e9, HUGE_VAL}) {
         statesAtTime(src, t, out, cache);
-        EXPECT_TRUE(same(out[7], src.frame(3)[7]));
+        EXPECT_TRUE(sameBits(out[7], src.frame(3)[7]));
     }
     EXPECT_THROW(statesAtTime(src, std::nan(""), out, cache), std::invalid_argument);
 }
@@ -183,7 +183,7 @@ TEST(StatesAtTime, PlaybackReadsEachFrameOnce) {
     // Another source resets the cache instead of answering from the old one.
     MemorySource other = chain(5, times, 4);
     statesAtTime(other, 0.205, out, cache);
-    EXPECT_TRUE(same(out[0], lerp(other.frame(20)[0], other.frame(21)[0], (0.205 - times[20]) / (times[21] - times[20]))));
+    EXPECT_TRUE(sameBits(out[0], lerp(other.frame(20)[0], other.frame(21)[0], (0.205 - times[20]) / (times[21] - times[20]))));
 }
 
 TEST(StatesAtTime, AFailedReadLeavesNoStaleFrame) {
@@ -201,5 +201,5 @@ TEST(StatesAtTime, AFailedReadLeavesNoStaleFrame) {
     EXPECT_THROW(statesAtTime(src, 0.5, out, cache), std::runtime_error);
     src.fail = false;
     statesAtTime(src, 1.0, out, cache);
-    EXPECT_TRUE(same(out[2], src.inner.frame(1)[2]));
+    EXPECT_TRUE(sameBits(out[2], src.inner.frame(1)[2]));
 }

@@ -9,7 +9,7 @@ using namespace stripview;
 
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
+std::string inputErrorOf(const std::function<void()>& f) {
     try {
         f();
     } catch (const InputError& e) {
@@ -32,19 +32,19 @@ TEST(JsonInput, ParsesAStateWithOptionalFieldDefaults) {
 TEST(JsonInput, ErrorsNameTheKeyPath) {
     Json j = Json::parse(kState);
     j.erase("du1");
-    EXPECT_EQ(errorOf([&] { parseStripState(j, "state"); }), "state.du1: missing");
+    EXPECT_EQ(inputErrorOf([&] { parseStripState(j, "state"); }), "state.du1: missing");
     j = Json::parse(kState);
     j["phi0"] = "zero";
-    EXPECT_EQ(errorOf([&] { parseStripState(j, "state"); }), "state.phi0: expected a number, got string");
+    EXPECT_EQ(inputErrorOf([&] { parseStripState(j, "state"); }), "state.phi0: expected a number, got string");
     j = Json::parse(kState);
     j["A"] = {1, 2};
-    EXPECT_EQ(errorOf([&] { parseStripState(j, "state"); }), "state.A: expected an array of 3 numbers");
+    EXPECT_EQ(inputErrorOf([&] { parseStripState(j, "state"); }), "state.A: expected an array of 3 numbers");
     j = Json::parse(kState);
     j["B"][1] = std::numeric_limits<double>::infinity();
-    EXPECT_NE(errorOf([&] { parseStripState(j, "strips[3]"); }).find("strips[3].B"), std::string::npos);
-    EXPECT_EQ(errorOf([&] { parseJson("{\"a\": ", "scene.json"); }).rfind("scene.json: malformed JSON", 0), 0u);
-    EXPECT_EQ(errorOf([&] { parseDeformOptions(Json::parse(R"({"mode":"fast"})"), ""); }),
+    EXPECT_NE(inputErrorOf([&] { parseStripState(j, "strips[3]"); }).find("strips[3].B"), std::string::npos);
+    EXPECT_EQ(inputErrorOf([&] { parseJson("{\"a\": ", "scene.json"); }).rfind("scene.json: malformed JSON", 0), 0u);
+    EXPECT_EQ(inputErrorOf([&] { parseDeformOptions(Json::parse(R"({"mode":"fast"})"), ""); }),
               "mode: expected one of exact|simplified");
-    EXPECT_EQ(errorOf([&] { parseDeformOptions(Json::parse(R"({"rigid_ends":1})"), ""); }),
+    EXPECT_EQ(inputErrorOf([&] { parseDeformOptions(Json::parse(R"({"rigid_ends":1})"), ""); }),
               "rigid_ends: expected true or false, got number");
 }

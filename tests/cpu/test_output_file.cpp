@@ -73,7 +73,7 @@ struct FakeWrite {
     ~FakeWrite() { setWriteCallForTesting(nullptr); }
 };
 
-std::string errorOf(const std::function<void()>& f) {
+std::string outputErrorOf(const std::function<void()>& f) {
     try {
         f();
     } catch (const std::exception& e) {
@@ -105,14 +105,14 @@ TEST(OutputFile, AFullDiskThrowsNamingTheFileAndLeavesNothing) {
     std::ofstream(path) << "old";
     {
         FakeWrite full(10);
-        const std::string e = errorOf([&] { writeFileAtomically(path, std::vector<uint8_t>(100000, 7)); });
+        const std::string e = outputErrorOf([&] { writeFileAtomically(path, std::vector<uint8_t>(100000, 7)); });
         EXPECT_EQ(e, path + ": cannot write: " + std::strerror(ENOSPC));
     }
     EXPECT_EQ(slurp(path), "old");
     EXPECT_EQ(d.entries(), 1u);
     EXPECT_EQ(registeredTemporaryCount(), 0u);
     // The same through writeAtomically, the writers' path, when the producer throws.
-    EXPECT_EQ(errorOf([&] {
+    EXPECT_EQ(outputErrorOf([&] {
                   writeAtomically(d / "y.svr", [](const PutBytes& put) {
                       put("part");
                       throw std::runtime_error("producer failed");
@@ -138,29 +138,30 @@ TEST(OutputFile, EachRunHasItsOwnTemporary) {
 TEST(OutputFile, NonRegularOutputsAreRefused) {
     Dir d;
     fs::create_directory(d.path / "sub");
-    EXPECT_NE(errorOf([&] { OutputFile::create(d / "sub"); }).find("sub: is a directory"), std::string::npos);
+    EXPECT_NE(outputErrorOf([&] { OutputFile::create(d / "sub"); }).find("sub: is a directory"), std::string::npos);
     // A private null device (never the system's: a regression would replace it with a file).
-    if (::mknod((d / "null").c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0)
-        EXPECT_NE(errorOf([&] { OutputFile::create(d / "null"); }).find("null: is a character device"),
+    if (::mknod((d / "null").c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0) {
+        EXPECT_NE(outputErrorOf([&] { OutputFile::create(d / "null"); }).find("null: is a character device"),
                   std::string::npos);
+    }
     ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0644), 0);
-    EXPECT_NE(errorOf([&] { OutputFile::create(d / "fifo"); }).find("is a FIFO"), std::string::npos);
-    EXPECT_NE(errorOf([&] { OutputFile::create("-"); }).find("standard output"), std::string::npos);
-    EXPECT_NE(errorOf([&] { OutputFile::create(d / "missing/x"); }).find("No such file or directory"),
+    EXPECT_NE(outputErrorOf([&] { OutputFile::create(d / "fifo"); }).find("is a FIFO"), std::string::npos);
+    EXPECT_NE(outputErrorOf([&] { OutputFile::create("-"); }).find("standard output"), std::string::npos);
+    EXPECT_NE(outputErrorOf([&] { OutputFile::create(d / "missing/x"); }).find("No such file or directory"),
               std::string::npos);
-    EXPECT_EQ(errorOf([&] { checkOutputName("-", OutputOptions{true}); }), "");
+    EXPECT_EQ(outputErrorOf([&] { checkOutputName("-", OutputOptions{true}); }), "");
 }
 
 TEST(InputFile, RefusesWhatIsNotARegularFileWithoutBlocking) {
     Dir d;
     ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0644), 0);
     // No writer: a blocking open would never return.
-    EXPECT_EQ(errorOf([&] { InputFile::open(d / "fifo"); }), d / "fifo" + ": is a FIFO, not a regular file");
-    EXPECT_EQ(errorOf([&] { readTextFile("/dev/zero", 100); }), "/dev/zero: is a character device, not a regular file");
-    EXPECT_EQ(errorOf([&] { InputFile::open(d.path.string()); }),
+    EXPECT_EQ(outputErrorOf([&] { InputFile::open(d / "fifo"); }), d / "fifo" + ": is a FIFO, not a regular file");
+    EXPECT_EQ(outputErrorOf([&] { readTextFile("/dev/zero", 100); }), "/dev/zero: is a character device, not a regular file");
+    EXPECT_EQ(outputErrorOf([&] { InputFile::open(d.path.string()); }),
               d.path.string() + ": is a directory, not a regular file");
-    EXPECT_NE(errorOf([&] { readCsvResults(d / "fifo"); }).find("is a FIFO"), std::string::npos);
-    EXPECT_NE(errorOf([&] { ResultsFile::open(d / "fifo"); }).find("is a FIFO"), std::string::npos);
+    EXPECT_NE(outputErrorOf([&] { readCsvResults(d / "fifo"); }).find("is a FIFO"), std::string::npos);
+    EXPECT_NE(outputErrorOf([&] { ResultsFile::open(d / "fifo"); }).find("is a FIFO"), std::string::npos);
 }
 #endif
 
@@ -168,7 +169,7 @@ TEST(InputFile, TextInputsAreBounded) {
     Dir d;
     std::ofstream(d / "t.txt") << std::string(101, 'x');
     EXPECT_EQ(readTextFile(d / "t.txt", 101).size(), 101u);
-    EXPECT_NE(errorOf([&] { readTextFile(d / "t.txt", 100); }).find("101 bytes, more than the 100 bytes"),
+    EXPECT_NE(outputErrorOf([&] { readTextFile(d / "t.txt", 100); }).find("101 bytes, more than the 100 bytes"),
               std::string::npos);
 }
 

@@ -23,7 +23,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 dvec3 position(const Mesh& m, uint32_t i) { return dvec3(m.positions[i]); }
 
-double angleDegrees(const dvec3& a, const dvec3& b) {
+double normalAngleDegrees(const dvec3& a, const dvec3& b) {
     const double c = glm::dot(glm::normalize(a), glm::normalize(b));
     return glm::degrees(std::acos(std::clamp(c, -1.0, 1.0)));
 }
@@ -92,7 +92,7 @@ testing::AssertionResult closedAndConsistent(const Mesh& m, double tol) {
 }
 
 // Divergence theorem: (1/3) sum over triangles of (centroid . area normal).
-double signedVolume(const Mesh& m) {
+double enclosedVolume(const Mesh& m) {
     double v = 0;
     for (size_t t = 0; t < m.indices.size(); t += 3) {
         const dvec3 a = position(m, m.indices[t]), b = position(m, m.indices[t + 1]),
@@ -251,7 +251,7 @@ TEST(StripBoxMesh, ClosedWithExactVolumeAndBounds) {
         const Mesh m = makeStripBox(o);
         const double len = o.middleLength + 2 * o.endLength;
         EXPECT_TRUE(closedAndConsistent(m, 1e-7 * len));
-        EXPECT_NEAR(signedVolume(m), len * o.width * o.thickness, 1e-6 * len * o.width * o.thickness);
+        EXPECT_NEAR(enclosedVolume(m), len * o.width * o.thickness, 1e-6 * len * o.width * o.thickness);
         const Box3 b = bounds(m);
         // Compared in float: GCC 12 at -O2 folds a double -> float -> double round trip of a
         // whole glm vector (SLP vectorizer), so dvec3(vec3(d)) may not round.
@@ -272,7 +272,7 @@ TEST(StripBoxMesh, ExactFaceNormalsAndOutwardWinding) {
         for (int k = 0; k < 3; ++k) {
             const dvec3 n(m.normals[m.indices[t + k]]);
             EXPECT_NEAR(glm::length(n), 1.0, 1e-6);
-            EXPECT_LT(angleDegrees(n, g), 1e-3) << "triangle " << t / 3;
+            EXPECT_LT(normalAngleDegrees(n, g), 1e-3) << "triangle " << t / 3;
             // The normal is an axis and points away from the centre on its face.
             const dvec3 p = position(m, m.indices[t + k]);
             EXPECT_GT(glm::dot(n, p), 0);
@@ -335,7 +335,7 @@ TEST(PlateMesh, VolumeIsFaceAreaTimesThicknessAndConverges) {
         double previous = std::numeric_limits<double>::max();
         for (const char* preset : kPresets) {
             const Mesh m = makePlateMesh(t, tessellation(preset));
-            const double v = signedVolume(m);
+            const double v = enclosedVolume(m);
             EXPECT_GT(v, 0) << preset;
             const double error = std::abs(v - expected) / expected;
             EXPECT_LT(error, std::string(preset) == "coarse" ? 2e-2 : 2e-3) << preset;
@@ -360,7 +360,7 @@ TEST(PlateMesh, NormalsAreUnitAndAgreeWithTheirTriangles) {
                 const dvec3 g = geometricNormal(m, k);
                 for (int j = 0; j < 3; ++j) {
                     const dvec3 n(m.normals[m.indices[k + j]]);
-                    const double a = angleDegrees(n, g);
+                    const double a = normalAngleDegrees(n, g);
                     if (std::abs(n.z) > 0.5) {
                         EXPECT_EQ(std::abs(n.z), 1.0);
                         EXPECT_LT(a, 1e-3) << "front/back triangle " << k / 3;
@@ -548,7 +548,7 @@ TEST(PlateLevels, CoarserDownToTheGeneratorsFloorKeepingPinsAndEnds) {
                 EXPECT_NEAR(b.lo.x, full.lo.x, tol);
                 EXPECT_NEAR(b.hi.x, full.hi.x, tol);
                 EXPECT_LE(b.hi.y, full.hi.y + tol);  // no coarser level reaches beyond the finest
-                EXPECT_GT(signedVolume(lv.mesh), 0.8 * signedVolume(finest));
+                EXPECT_GT(enclosedVolume(lv.mesh), 0.8 * enclosedVolume(finest));
             }
             // The floor of the exact outline: the 13 columns every piece of it ends on; then the
             // outer contour alone as a polygon, a few dozen vertices.

@@ -14,20 +14,13 @@
 #include "chain/memory_source.hpp"
 #include "chain/results_file.hpp"
 #include "support/temp_dir.hpp"
+#include "support/files.hpp"
 
 using namespace stripview;
+using stripview::test::exists;
+using stripview::test::readFile;
 
 namespace {
-
-bool exists(const std::string& p) {
-    struct stat st {};
-    return ::stat(p.c_str(), &st) == 0;
-}
-
-std::string readBytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 ChainInfo twoTypes(size_t plates, size_t frames) {
     ChainInfo info;
@@ -103,7 +96,7 @@ Small smallFile() {
     const std::string dir = tmp.path;
     writeResults(dir + "/small.svr", src);
     Small s;
-    s.bytes = readBytes(dir + "/small.svr");
+    s.bytes = readFile(dir + "/small.svr");
     return s;
 }
 
@@ -250,7 +243,7 @@ TEST(ResultsFile, ReadingFrameKReadsOnlyThatFrame) {
     const test::TempDir tmp;
     const std::string dir = tmp.path, path = dir + "/chain.svr";
     writeResults(path, src);
-    const std::string bytes = readBytes(path);
+    const std::string bytes = readFile(path);
     size_t read = 0, calls = 0;
     uint64_t last = 0;
     const auto f = ResultsFile::open(memoryReader(bytes, &read, &calls, &last), bytes.size(), "chain.svr");
@@ -289,7 +282,7 @@ TEST(ResultsFile, AFailedWriteLeavesNoFileAndKeepsTheOldOne) {
 
     std::ofstream(path) << "old";
     EXPECT_THROW(writeResults(path, failing), FormatError);
-    EXPECT_EQ(readBytes(path), "old");
+    EXPECT_EQ(readFile(path), "old");
     EXPECT_FALSE(exists(path + ".tmp"));
 }
 
@@ -371,7 +364,9 @@ TEST(ResultsFile, CorruptStateValuesNameFramePlateAndField) {
         f->readFrame(k, out);
         const auto bad = findInvalidPlates(out);
         ASSERT_EQ(bad.size(), message.empty() ? 0u : 1u) << k;
-        if (!message.empty()) EXPECT_EQ(describeIssue(f->name(), k, bad[0]), message);
+        if (!message.empty()) {
+            EXPECT_EQ(describeIssue(f->name(), k, bad[0]), message);
+        }
     }
 }
 

@@ -14,15 +14,12 @@
 #include "chain/results_file.hpp"
 #include "support/temp_dir.hpp"
 #include "support/v2_chain.hpp"
+#include "support/files.hpp"
 
 using namespace stripview;
+using stripview::test::readFile;
 
 namespace {
-
-std::string readBytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 template <class T>
 T at(const std::string& b, size_t offset) {
@@ -32,7 +29,7 @@ T at(const std::string& b, size_t offset) {
 }
 
 template <class T>
-void poke(std::string& b, size_t offset, T v) {
+void pokeV2(std::string& b, size_t offset, T v) {
     std::memcpy(&b[offset], &v, sizeof v);
 }
 
@@ -55,12 +52,12 @@ std::string v2Bytes(const MemorySource& src) {
     const std::string path = tmp.path + "/chain.svr";
     MemorySource copy = src;
     writeResults(path, copy);
-    return readBytes(path);
+    return readFile(path);
 }
 
 std::string v2Bytes() { return v2Bytes(test::v2Chain()); }
 
-ReadAt memoryReader(const std::string& bytes, std::vector<std::pair<uint64_t, size_t>>* reads = nullptr) {
+ReadAt recordingReader(const std::string& bytes, std::vector<std::pair<uint64_t, size_t>>* reads = nullptr) {
     return [&bytes, reads](uint64_t offset, void* dst, size_t n) -> size_t {
         // An empty list (no bodies) must not reach readAt with the null data() of an empty
         // vector: the browser's and the fuzzer's readers memcpy into dst.
@@ -73,13 +70,13 @@ ReadAt memoryReader(const std::string& bytes, std::vector<std::pair<uint64_t, si
     };
 }
 
-std::unique_ptr<ResultsFile> openBytes(const std::string& bytes) {
-    return ResultsFile::open(memoryReader(bytes), bytes.size(), "chain.svr");
+std::unique_ptr<ResultsFile> openV2(const std::string& bytes) {
+    return ResultsFile::open(recordingReader(bytes), bytes.size(), "chain.svr");
 }
 
 // `what` fails with one line that starts with "chain.svr: " and contains every one of `parts`.
 template <class F>
-void expectError(F&& what, std::initializer_list<std::string> parts) {
+void expectFormatError(F&& what, std::initializer_list<std::string> parts) {
     try {
         what();
         ADD_FAILURE() << "no error";
@@ -92,7 +89,7 @@ void expectError(F&& what, std::initializer_list<std::string> parts) {
 }
 
 void expectOpenError(const std::string& bytes, std::initializer_list<std::string> parts) {
-    expectError([&] { openBytes(bytes); }, parts);
+    expectFormatError([&] { openV2(bytes); }, parts);
 }
 
 }  // namespace
@@ -164,7 +161,7 @@ TEST(ResultsV2, FrameBlocksAreAsDocumented) {
 TEST(ResultsV2, RoundTripOfEveryFieldAndBody) {
     MemorySource src = test::v2Chain();
     const std::string bytes = v2Bytes(src);
-    const auto f = openBytes(bytes);
+    const auto f = openV2(bytes);
     const ChainInfo& a = src.info();
     const ChainInfo& r = f->info();
     EXPECT_EQ(r.version, 2u);
@@ -216,7 +213,7 @@ TEST(ResultsV2, RoundTripOfEveryFieldAndBody) {
     // Read and written again: the same bytes (the quaternions stay as stored).
     const test::TempDir tmp;
     writeResults(tmp.path + "/again.svr", *f);
-    EXPECT_TRUE(readBytes(tmp.path + "/again.svr") == bytes);
+    EXPECT_TRUE(readFile(tmp.path + "/again.svr") == bytes);
     EXPECT_THROW(f->readFrame(0, out, 3), std::out_of_range);
     EXPECT_THROW(f->readBodyPoses(3, poses), std::out_of_range);
 }
@@ -224,7 +221,7 @@ TEST(ResultsV2, RoundTripOfEveryFieldAndBody) {
 TEST(ResultsV2, OneFieldIsAtMostTwoReadsAndTheBodiesOne) {
     const std::string bytes = v2Bytes();
     std::vector<std::pair<uint64_t, size_t>> reads;
-    const auto f = ResultsFile::open(memoryReader(bytes, &reads), bytes.size(), "chain.svr");
+    const auto f = ResultsFile::open(recordingReader(bytes, &reads), bytes.size(), "chain.svr");
     EXPECT_EQ(f->frameBytes(), V2::frameBytes);
     EXPECT_EQ(f->frameOffset(2), V2::frame(2));
     EXPECT_EQ(f->fieldOffset(1, 2), V2::field(1, 2, 0));
@@ -253,7 +250,7 @@ TEST(ResultsV2, OneFieldWithoutBodiesReadsAsVersion1) {
     info.bodyType.clear();
     info.bodiesHaveField = false;
     MemorySource src = test::v2Chain(info);
-    const auto f = openBytes(v2Bytes(src));
+    const auto f = openV2(v2Bytes(src));
     EXPECT_EQ(f->frameBytes(), 68u * 3);
     std::vector<BodyPose> poses(3);
     f->readBodyPoses(1, poses);
@@ -368,49 +365,49 @@ TEST(ResultsV2, WriterChecksTheChain) {
 TEST(ResultsV2, BadHeadersNameTheBodyOrField) {
     const std::string good = v2Bytes();
     std::string b = good;
-    poke(b, V2::bodyIndices + 4 * 3, uint32_t(7));
+    pokeV2(b, V2::bodyIndices + 4 * 3, uint32_t(7));
     expectOpenError(b, {"chain.svr: body 3: type index 7 out of range (3 body types)"});
     b = good;
-    poke(b, V2::meshKind, uint32_t(9));
+    pokeV2(b, V2::meshKind, uint32_t(9));
     expectOpenError(b, {"chain.svr: body type 2 (block): unknown kind 9 (1 pin, 2 sheave, 3 mesh)"});
     b = good;
-    poke(b, V2::meshIndices + 4 * 7, uint32_t(99));
+    pokeV2(b, V2::meshIndices + 4 * 7, uint32_t(99));
     expectOpenError(b, {"chain.svr: body type 2 (block): triangle 2: index 99 out of range (4 vertices)"});
     b = good;
-    poke(b, V2::sheaveGeometry + 16, 0.01);  // outer radius below the inner one
+    pokeV2(b, V2::sheaveGeometry + 16, 0.01);  // outer radius below the inner one
     expectOpenError(b, {"chain.svr: body type 1 (fixed sheave): outer radius 0.01 is not beyond the inner radius 0.03"});
     b = good;
-    poke(b, V2::pinLength, -1.0);
+    pokeV2(b, V2::pinLength, -1.0);
     expectOpenError(b, {"chain.svr: body type 0 (rocker pin): length is -1, must be > 0"});
     // An outline of 2 points: drop point 3 from the bytes and say 2 (everything after stays aligned).
     b = good;
-    poke(b, V2::pinPoints, uint32_t(2));
+    pokeV2(b, V2::pinPoints, uint32_t(2));
     b.erase(V2::pinOutline + 32, 32);
     expectOpenError(b, {"chain.svr: body type 0 (rocker pin): outline has 2 points, must have 3 .. 1024"});
     b = good;
-    poke(b, V2::pinPoints, uint32_t(100000));
+    pokeV2(b, V2::pinPoints, uint32_t(100000));
     expectOpenError(b, {"chain.svr: body type 0 outline point count 100000 is beyond the bound of 1024"});
     b = good;
-    poke(b, V2::bodyFieldFlag, uint32_t(2));
+    pokeV2(b, V2::bodyFieldFlag, uint32_t(2));
     expectOpenError(b, {"chain.svr: body field flag is 2, must be 0 or 1"});
     b = good;
-    poke(b, V2::fieldCount, uint32_t(0));
+    pokeV2(b, V2::fieldCount, uint32_t(0));
     expectOpenError(b, {"chain.svr: no fields"});
     b = good;
-    poke(b, V2::fieldCount, uint32_t(100000));
+    pokeV2(b, V2::fieldCount, uint32_t(100000));
     expectOpenError(b, {"chain.svr: field count 100000 is beyond the bound of 256"});
     b = good;
-    poke(b, V2::fieldCount, uint32_t(250));
+    pokeV2(b, V2::fieldCount, uint32_t(250));
     expectOpenError(b, {"chain.svr: field count 250 does not fit the file (1982 bytes"});
     b = good;
-    poke(b, V2::bodyCount, uint64_t(1) << 40);
+    pokeV2(b, V2::bodyCount, uint64_t(1) << 40);
     expectOpenError(b, {"chain.svr: body count 1099511627776 is beyond the bound of 16777216"});
     b = good;
-    poke(b, V2::bodyTypeCount, uint32_t(60000));
+    pokeV2(b, V2::bodyTypeCount, uint32_t(60000));
     expectOpenError(b, {"chain.svr: body type count 60000 does not fit the file"});
     // A fourth field in the header, named right: the frames are now too short for it.
     b = good;
-    poke(b, V2::fieldCount, uint32_t(4));
+    pokeV2(b, V2::fieldCount, uint32_t(4));
     b.insert(V2::bodyTypeCount, std::string("\x01\0\0\0x\0\0\0\0", 9));
     expectOpenError(b, {"chain.svr: truncated: 3 frames of 3 plates, 4 fields, 4 bodies need 1572 bytes after the "
                         "header, the file has 1428 (frame 2 is incomplete)"});
@@ -418,15 +415,15 @@ TEST(ResultsV2, BadHeadersNameTheBodyOrField) {
 
 TEST(ResultsV2, BadPosesAreFoundOnReadNamingFrameAndBody) {
     std::string b = v2Bytes();
-    for (int n = 0; n < 4; ++n) poke(b, V2::body(1, 2) + 24 + 4 * n, 0.0f);
-    poke(b, V2::body(2, 0) + 28, std::nanf(""));
-    poke(b, V2::body(2, 3) + 8, INFINITY * 1.0);
-    const auto f = openBytes(b);  // the header is fine
+    for (int n = 0; n < 4; ++n) pokeV2(b, V2::body(1, 2) + 24 + 4 * n, 0.0f);
+    pokeV2(b, V2::body(2, 0) + 28, std::nanf(""));
+    pokeV2(b, V2::body(2, 3) + 8, INFINITY * 1.0);
+    const auto f = openV2(b);  // the header is fine
     std::vector<BodyPose> poses;
     f->readBodyPoses(0, poses);
-    expectError([&] { f->readBodyPoses(1, poses); },
+    expectFormatError([&] { f->readBodyPoses(1, poses); },
                 {"chain.svr: frame 1, body 2: orientation (0, 0, 0, 0) has zero length"});
-    expectError([&] { f->readBodyPoses(2, poses); }, {"chain.svr: frame 2, body 0: orientation (", "is not finite"});
+    expectFormatError([&] { f->readBodyPoses(2, poses); }, {"chain.svr: frame 2, body 0: orientation (", "is not finite"});
     std::vector<StripState> states;
     f->readFrame(2, states, 1);  // the plates of that frame still read
     EXPECT_EQ(states.size(), 3u);
@@ -452,7 +449,7 @@ TEST(ResultsV2, RandomCorruptionNeverCrashes) {
         const int flips = 1 + int(rng() % 4);
         for (int i = 0; i < flips; ++i) b[rng() % b.size()] ^= char(1u << (rng() % 8));
         try {
-            const auto f = openBytes(b);
+            const auto f = openV2(b);
             ++opened;
             for (size_t k = 0; k < f->info().frameCount(); ++k) {
                 for (size_t c = 0; c < f->info().fieldCount(); ++c) f->readFrame(k, out, c);

@@ -51,7 +51,9 @@ ViewSettings randomSettings(std::mt19937_64& rng) {
 
 void expectSame(const ViewSettings& a, const ViewSettings& b) {
     EXPECT_EQ(a.view.autoZoom, b.view.autoZoom);
-    if (!a.view.autoZoom) EXPECT_EQ(a.view.zoom, b.view.zoom);
+    if (!a.view.autoZoom) {
+        EXPECT_EQ(a.view.zoom, b.view.zoom);
+    }
     EXPECT_EQ(a.view.autoFraction, b.view.autoFraction);
     EXPECT_EQ(a.time, b.time);
     EXPECT_EQ(a.view.kinematics.mode, b.view.kinematics.mode);

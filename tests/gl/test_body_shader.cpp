@@ -13,17 +13,12 @@
 #include "render/render_target.hpp"
 #include "viewer/chain_view.hpp"
 #include "viewer/draw_scene.hpp"
+#include "support/gl_context.hpp"
 
 using namespace stripview;
+using stripview::test::headlessContext;
 
 namespace {
-
-platform::Surface makeContext(int w = 64, int h = 64) {
-    platform::SurfaceOptions o;
-    o.width = w;
-    o.height = h;
-    return platform::Surface::create(o);
-}
 
 int activeVertexRows(const Program& p) {
     int rows = 0;
@@ -44,7 +39,7 @@ int activeVertexRows(const Program& p) {
 }  // namespace
 
 TEST(BodyShader, SmallestBatchFitsTheGles2UniformMinimum) {
-    platform::Surface ctx = makeContext();
+    platform::Surface ctx = headlessContext();
     CapsOverrides o;
     o.maxVertexUniformVectors = 128;
     const GlCaps caps = detectCaps(ctx.procAddress(), o);
@@ -62,7 +57,7 @@ TEST(BodyShader, SmallestBatchFitsTheGles2UniformMinimum) {
 // Every vertex of random poses through the real body.vert, read back from a float target,
 // against placePoint and the rotated normal in double.
 TEST(BodyShader, ParityWithTheCppPlacement) {
-    platform::Surface ctx = makeContext();
+    platform::Surface ctx = headlessContext();
     const GlCaps caps = detectCaps(ctx.procAddress());
     if (!caps.floatRenderTarget) GTEST_SKIP() << "no float render target in this context: " << caps.version;
     BodyRenderer renderer(caps);
@@ -140,7 +135,7 @@ TEST(BodyShader, ParityWithTheCppPlacement) {
 // small batches, replicated meshes) as in the default batching.
 TEST(BodyShader, SamePictureAtTheGles2MinimumWithoutInstancing) {
     constexpr int W = 320, H = 200;
-    platform::Surface ctx = makeContext(W, H);
+    platform::Surface ctx = headlessContext(W, H);
     DemoParams p;
     p.links = 50;
     p.platesAcross = 2;
@@ -174,7 +169,9 @@ TEST(BodyShader, SamePictureAtTheGles2MinimumWithoutInstancing) {
         const DrawStats s = drawScene(strips, frame.scene, sceneCamera(frame.scene), DeformPath::Gpu,
                                       SceneClear::Background, &b);
         EXPECT_EQ(s.bodies, demo.info().bodyCount());
-        if (k == 1) EXPECT_GE(s.drawCalls, 4);  // 100 pins in batches of at most 40
+        if (k == 1) {
+            EXPECT_GE(s.drawCalls, 4);  // 100 pins in batches of at most 40
+        }
         images[k] = target.readPixels();
     }
     const ImageDiff d = compareImages(images[0], images[1], 0);

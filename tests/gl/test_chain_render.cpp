@@ -17,13 +17,9 @@
 using namespace stripview;
 using stripview::test::runStripview;
 using stripview::test::scratch;
+using stripview::test::exists;
 
 namespace {
-
-bool exists(const std::string& p) {
-    struct stat st;
-    return stat(p.c_str(), &st) == 0;
-}
 
 // Pixels that are neither background white nor legend ink: the chain.
 int colouredPixels(const Image& img) {
@@ -74,7 +70,9 @@ TEST(ChainRender, TheDefaultZoomMakesTheDeformationVisible) {
         const auto r = runStripview("render -o " + scratch("tight-" + z + ".png") + (z == "1" ? " --zoom 1" : "") +
                                     " --focus 790:829 --width 960 --height 540 --verbose");
         ASSERT_EQ(r.status, 0) << r.err;
-        if (z != "1") EXPECT_NE(r.err.find("zoom: 10"), std::string::npos) << r.err;  // 106.9 for the demo
+        if (z != "1") {
+            EXPECT_NE(r.err.find("zoom: 10"), std::string::npos) << r.err;  // 106.9 for the demo
+        }
     }
     const ImageDiff d = compareImages(readPng(scratch("tight-1.png")), readPng(scratch("tight-default.png")), 24);
     EXPECT_GE(d.differingPixels, 960 * 540 / 10);

@@ -9,17 +9,15 @@
 
 #include "render/image.hpp"
 #include "support/run_process.hpp"
+#include "support/pixel_counts.hpp"
 
 using namespace stripview;
 using stripview::test::runStripview;
 using stripview::test::scratch;
+using stripview::test::exists;
+using stripview::test::huedPixels;
 
 namespace {
-
-bool exists(const std::string& p) {
-    struct stat st;
-    return stat(p.c_str(), &st) == 0;
-}
 
 // A small demo run written once per name: 50 links of `across` plates.
 std::string demoRun(const std::string& name, const std::string& options, int across = 4) {
@@ -37,14 +35,6 @@ double largestDifference(const std::string& err) {
     const size_t at = err.find(key);
     EXPECT_NE(at, std::string::npos) << err;
     return at == std::string::npos ? -1 : std::strtod(err.c_str() + at + key.size(), nullptr);
-}
-
-// Pixels with a clear hue from the cool-to-warm map's ends (red or blue over the other).
-int huedPixels(const Image& img) {
-    int n = 0;
-    for (size_t i = 0; i < img.rgba.size(); i += 4)
-        if (std::abs(int(img.rgba[i]) - int(img.rgba[i + 2])) > 40) ++n;
-    return n;
 }
 
 const std::string kPlatesOnly = " --no-pins --pulleys off --no-legend --width 320 --height 180";
@@ -69,7 +59,9 @@ TEST(Compare, OtherFrameTimesGiveTheSameUpToInterpolation) {
                                     " -o " + scratch("times.png") + kPlatesOnly);
         ASSERT_EQ(r.status, 0) << r.err;
         const double d = largestDifference(r.err);
-        if (std::string(t) == "0.25") EXPECT_LT(d, 1e-3) << r.err;  // MPa: float rounding only
+        if (std::string(t) == "0.25") {
+            EXPECT_LT(d, 1e-3) << r.err;  // MPa: float rounding only
+        }
         // Between frames each run is interpolated linearly over its own frames (3.3 mm of chain
         // travel a frame at 60 fps): measured 7.1 MPa of the demo's ~430 MPa peak.
         EXPECT_LT(d, 10.0) << r.err;

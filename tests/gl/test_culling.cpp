@@ -16,16 +16,16 @@ using namespace stripview;
 
 namespace {
 
-constexpr int kW = 240, kH = 160;
+constexpr int kCullW = 240, kCullH = 160;
 
 platform::Surface makeSurface() {
     platform::SurfaceOptions o;
-    o.width = kW;
-    o.height = kH;
+    o.width = kCullW;
+    o.height = kCullH;
     return platform::Surface::create(o);
 }
 
-DemoParams smallDemo() {
+DemoParams cullingDemo() {
     DemoParams p;
     p.links = 50;
     p.platesAcross = 2;
@@ -35,8 +35,8 @@ DemoParams smallDemo() {
 
 ChainView smallView() {
     ChainView view;
-    view.width = kW;
-    view.height = kH;
+    view.width = kCullW;
+    view.height = kCullH;
     return view;
 }
 
@@ -45,7 +45,7 @@ ChainView smallView() {
 TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
     platform::Surface surface = makeSurface();
     const GlCaps caps = detectCaps(surface.procAddress());
-    DemoChain demo(smallDemo());
+    DemoChain demo(cullingDemo());
     FrameCache cache;
     ChainView view = smallView();
     view.zoom = 300;
@@ -61,7 +61,7 @@ TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
         plain.addMesh(m.mesh, m.l);
         unordered.addMesh(m.mesh, m.l);
     }
-    RenderTarget target(caps, kW, kH, 1);
+    RenderTarget target(caps, kCullW, kCullH, 1);
     const Camera fitted = sceneCamera(frame.scene);
     const double radius = sceneBounds(frame.scene).radius();
     auto draw = [&](StripRenderer& r, const Camera& c, DrawStats* stats) {
@@ -88,7 +88,7 @@ TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
         DrawStats s;
         const Image a = draw(culling, c, &s), b = draw(plain, c, nullptr), u = draw(unordered, c, nullptr);
         EXPECT_EQ(compareImages(a, b, 0).differingPixels, 0) << "camera " << i << ": " << s.culled << " culled";
-        EXPECT_LE(compareImages(a, u, 0).differingPixels, kW * kH / 2000) << "camera " << i << ": the order";
+        EXPECT_LE(compareImages(a, u, 0).differingPixels, kCullW * kCullH / 2000) << "camera " << i << ": the order";
         culled += s.culled;
         strips += s.culled + s.strips;
     }
@@ -101,7 +101,7 @@ TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
 TEST(Culling, BackFaceCullingOfTheOpaquePlatesKeepsThePicture) {
     platform::Surface surface = makeSurface();
     const GlCaps caps = detectCaps(surface.procAddress());
-    DemoChain demo(smallDemo());
+    DemoChain demo(cullingDemo());
     FrameCache cache;
     ChainView view = smallView();
     for (size_t focus : {size_t(0), size_t(8)}) {
@@ -111,7 +111,7 @@ TEST(Culling, BackFaceCullingOfTheOpaquePlatesKeepsThePicture) {
         ASSERT_TRUE(frame.scene.layers.at(0).style.cullBackFaces);
         StripRenderer r(caps);
         for (const SceneMesh& m : frame.scene.meshes) r.addMesh(m.mesh, m.l);
-        RenderTarget target(caps, kW, kH, 4);
+        RenderTarget target(caps, kCullW, kCullH, 4);
         const Camera c = sceneCamera(frame.scene);
         target.bind();
         const DrawStats culled = drawScene(r, frame.scene, c, DeformPath::Gpu);
@@ -121,7 +121,7 @@ TEST(Culling, BackFaceCullingOfTheOpaquePlatesKeepsThePicture) {
         drawScene(r, frame.scene, c, DeformPath::Gpu);
         const Image b = target.readPixels();
         const ImageDiff d = compareImages(a, b, 24);
-        EXPECT_LE(d.differingPixels, kW * kH / 1000) << (focus ? "close-up" : "whole chain");
+        EXPECT_LE(d.differingPixels, kCullW * kCullH / 1000) << (focus ? "close-up" : "whole chain");
         EXPECT_GT(culled.strips, 0u);
     }
 }

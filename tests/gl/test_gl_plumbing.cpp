@@ -20,8 +20,10 @@
 #include "render/image.hpp"
 #include "render/render_target.hpp"
 #include "shaders/embedded_shaders.hpp"
+#include "support/gl_context.hpp"
 
 using namespace stripview;
+using stripview::test::headlessContext;
 
 namespace {
 
@@ -30,17 +32,10 @@ bool es2Override() {
     return v && std::strcmp(v, "2.0") == 0;
 }
 
-platform::Surface makeContext(int w = 64, int h = 64) {
-    platform::SurfaceOptions o;
-    o.width = w;
-    o.height = h;
-    return platform::Surface::create(o);
-}
-
 class Gl : public ::testing::Test {
 protected:
     void SetUp() override {
-        context.emplace(makeContext());
+        context.emplace(headlessContext());
         caps = detectCaps(context->procAddress());
     }
     std::optional<platform::Surface> context;
@@ -86,7 +81,7 @@ bool contains(const std::string& s, const std::string& part) {
 // --- context -----------------------------------------------------------------------------
 
 TEST(Context, CreatesAndDescribes) {
-    platform::Surface ctx = makeContext(32, 16);
+    platform::Surface ctx = headlessContext(32, 16);
     EXPECT_EQ(ctx.width(), 32);
     EXPECT_EQ(ctx.height(), 16);
     EXPECT_EQ(ctx.framebuffer(), 0u);
@@ -114,7 +109,7 @@ TEST(Context, RejectsABadSize) {
 }
 
 TEST(Context, MovedFromThrowsAndMovedToWorks) {
-    platform::Surface a = makeContext();
+    platform::Surface a = headlessContext();
     platform::Surface b = std::move(a);
     EXPECT_THROW(a.makeCurrent(), platform::PlatformError);  // NOLINT(bugprone-use-after-move)
     b.makeCurrent();
@@ -124,8 +119,8 @@ TEST(Context, MovedFromThrowsAndMovedToWorks) {
 // Mesa returns one EGLDisplay per platform: destroying one Context must not terminate the
 // display under the other.
 TEST(Context, TwoContextsCoexist) {
-    std::optional<platform::Surface> first(makeContext());
-    platform::Surface second = makeContext();
+    std::optional<platform::Surface> first(headlessContext());
+    platform::Surface second = headlessContext();
     first.reset();
     second.makeCurrent();
     const GlCaps caps = detectCaps(second.procAddress());

@@ -15,11 +15,13 @@
 #include "support/run_process.hpp"
 #include "support/temp_dir.hpp"
 #include "viewer/chain_view.hpp"
+#include "support/pixel_counts.hpp"
 
 using namespace stripview;
 using namespace stripview::app;
 using stripview::test::runStripview;
 using stripview::test::scratch;
+using stripview::test::nonBackgroundPixels;
 
 namespace {
 
@@ -66,13 +68,6 @@ ChainFrame smallFrame(int level, bool lod, int width = 320, int height = 240, in
                 m.coarser.clear();
             }
     return chainFrame(demo, "demo", 0, view, cache, meshes);
-}
-
-int nonBackgroundPixels(const Image& img) {
-    int n = 0;
-    for (size_t i = 0; i < img.rgba.size(); i += 4)
-        if (img.rgba[i] < 250 || img.rgba[i + 1] < 250 || img.rgba[i + 2] < 250) ++n;
-    return n;
 }
 
 }  // namespace

@@ -13,27 +13,22 @@
 #include "viewer/keys.hpp"
 #include "viewer/map_overlay.hpp"
 #include "viewer/viewer.hpp"
+#include "support/gl_context.hpp"
 
 using namespace stripview;
+using stripview::test::headlessContext;
 
 namespace {
 
-constexpr int kW = 400, kH = 300;
+constexpr int kMapW = 400, kMapH = 300;
 
-DemoParams smallDemo() {
+DemoParams overlayDemo() {
     DemoParams p;
     p.links = 50;
     p.platesAcross = 1;
     p.frames = 12;
     p.duration = 0.2;
     return p;
-}
-
-platform::Surface makeContext() {
-    platform::SurfaceOptions o;
-    o.width = kW;
-    o.height = kH;
-    return platform::Surface::create(o);
 }
 
 // Pixels of `a` and `b` that differ (any channel by more than 2) inside / outside rect r.
@@ -56,17 +51,17 @@ Split differingPixels(const Image& a, const Image& b, const OverlayRect& r) {
 
 class MapOverlayTest : public ::testing::Test {
 protected:
-    platform::Surface context = makeContext();
+    platform::Surface context = headlessContext(kMapW, kMapH);
     GlCaps caps = detectCaps(context.procAddress());
-    RenderTarget target{caps, kW, kH, 1};
+    RenderTarget target{caps, kMapW, kMapH, 1};
     Viewer viewer{context.procAddress(), {}};
 
     void SetUp() override {
-        viewer.open(std::make_unique<DemoChain>(smallDemo()), "small demo");
+        viewer.open(std::make_unique<DemoChain>(overlayDemo()), "small demo");
         viewer.setState("colorby=strain&pulleys=off&pins=0");
         viewer.finishScan();
     }
-    DrawTarget drawTarget() { return {target.framebuffer(), kW, kH}; }
+    DrawTarget drawTarget() { return {target.framebuffer(), kMapW, kMapH}; }
     // Ticks until the overlay's map is read (12 frames: a few ticks), then the picture.
     Image settled() {
         for (int i = 0; i < 200; ++i) viewer.tick(i * 0.01, drawTarget());
@@ -83,7 +78,7 @@ TEST_F(MapOverlayTest, TheKeyTogglesTheOverlayInItsCornerOnly) {
     EXPECT_TRUE(viewer.settings().chainMap);
     EXPECT_NE(viewer.state().find("chainmap=1"), std::string::npos);
     const Image on = settled();
-    const OverlayRect r = MapOverlay::placement(kW, kH);
+    const OverlayRect r = MapOverlay::placement(kMapW, kMapH);
     ASSERT_GT(r.width, 0);
     const Split d = differingPixels(before, on, r);
     // The picture's margins are white like the view's background: its cells, a good part, differ.
@@ -99,9 +94,9 @@ TEST_F(MapOverlayTest, ThePictureIsTheMapOfTheShownQuantityWithTheTimeLine) {
     viewer.set("chainmap", "1");
     viewer.set("time", "0");
     const Image early = settled();
-    const OverlayRect r = MapOverlay::placement(kW, kH);
+    const OverlayRect r = MapOverlay::placement(kMapW, kMapH);
     // The same picture `stripview map --quantity strain --by plate` makes at the overlay's size.
-    DemoChain demo(smallDemo());
+    DemoChain demo(overlayDemo());
     ChainMapJob job(demo, "strain", MapAxis::Plate, 400, size_t(r.height));
     while (!job.step(100)) {
     }
@@ -110,7 +105,7 @@ TEST_F(MapOverlayTest, ThePictureIsTheMapOfTheShownQuantityWithTheTimeLine) {
     int same = 0, magenta = 0;
     for (int y = 0; y < r.height; ++y)
         for (int x = 0; x < r.width; ++x) {
-            const uint8_t* p = &early.rgba[4 * (size_t(r.y + y) * kW + size_t(r.x + x))];
+            const uint8_t* p = &early.rgba[4 * (size_t(r.y + y) * kMapW + size_t(r.x + x))];
             const uint8_t* q = &map.rgba[4 * (size_t(y) * size_t(r.width) + size_t(x))];
             if (std::abs(p[0] - q[0]) <= 2 && std::abs(p[1] - q[1]) <= 2 && std::abs(p[2] - q[2]) <= 2) ++same;
             if (p[0] == 255 && p[1] == 0 && p[2] == 255) ++magenta;

@@ -15,12 +15,14 @@
 #include "app/render_scene.hpp"
 #include "render/image.hpp"
 #include "support/run_process.hpp"
+#include "support/pixel_counts.hpp"
 
 using namespace stripview;
 using namespace stripview::app;
 using stripview::test::runStripview;
 using stripview::test::scratch;
 using stripview::test::shellQuote;
+using stripview::test::nonBackgroundPixels;
 
 namespace {
 
@@ -63,13 +65,6 @@ void expectSimilar(const Image& expected, const Image& actual, int threshold, do
         writePng(d.diffImage, outputDir() + "/" + name + ".diff.png");
     }
     EXPECT_LE(fraction, maxOutlierFraction) << name << ": see build/tests/golden-output/" << name << ".diff.png";
-}
-
-int nonBackgroundPixels(const Image& img) {
-    int n = 0;
-    for (size_t i = 0; i < img.rgba.size(); i += 4)
-        if (img.rgba[i] < 250 || img.rgba[i + 1] < 250 || img.rgba[i + 2] < 250) ++n;
-    return n;
 }
 
 }  // namespace

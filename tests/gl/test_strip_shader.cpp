@@ -18,17 +18,12 @@
 #include "render/strip_renderer.hpp"
 #include "shaders/embedded_shaders.hpp"
 #include "support/random_states.hpp"
+#include "support/gl_context.hpp"
 
 using namespace stripview;
+using stripview::test::headlessContext;
 
 namespace {
-
-platform::Surface makeContext() {
-    platform::SurfaceOptions o;
-    o.width = 64;
-    o.height = 64;
-    return platform::Surface::create(o);
-}
 
 const DeformOptions kVariants[] = {
     {KinematicsMode::Exact, true, NormalMode::Exact},       {KinematicsMode::Exact, false, NormalMode::Exact},
@@ -95,7 +90,7 @@ int varyingRows(const char* source) {
 }  // namespace
 
 TEST(StripShader, SmallestBatchFitsTheGles2UniformMinimum) {
-    platform::Surface ctx = makeContext();
+    platform::Surface ctx = headlessContext();
     CapsOverrides o;
     o.maxVertexUniformVectors = 128;
     const GlCaps caps = detectCaps(ctx.procAddress(), o);
@@ -120,7 +115,7 @@ TEST(StripShader, SmallestBatchFitsTheGles2UniformMinimum) {
 }
 
 TEST(StripShader, BatchSizeFollowsTheDriverLimit) {
-    platform::Surface ctx = makeContext();
+    platform::Surface ctx = headlessContext();
     const GlCaps caps = detectCaps(ctx.procAddress());
     StripRenderer r(caps);
     EXPECT_EQ(r.batchSize(), stripsPerBatch(caps.maxVertexUniformVectors));
@@ -130,7 +125,7 @@ TEST(StripShader, BatchSizeFollowsTheDriverLimit) {
 // Each variant is linked once, its uniforms located then; variants whose fields select no
 // #define share a program.
 TEST(StripShader, ProgramsAreBuiltOnceWithTheirUniformLocations) {
-    platform::Surface ctx = makeContext();
+    platform::Surface ctx = headlessContext();
     const GlCaps caps = detectCaps(ctx.procAddress());
     StripRenderer r(caps);
     const ProgramVariant fieldShade{kVariants[0], DeformPath::Gpu, ShaderPass::Shade, true};
@@ -226,7 +221,7 @@ const float* parityPixel(const std::vector<float>& out, int i) {
 // Every vertex of many random states and every mode through the real strip.vert, read back
 // from a float render target, against the C++ core in double.
 TEST(StripShader, ParityWithTheCppCore) {
-    platform::Surface ctx = makeContext();
+    platform::Surface ctx = headlessContext();
     const GlCaps caps = detectCaps(ctx.procAddress());
     if (!caps.floatRenderTarget) GTEST_SKIP() << "no float render target in this context: " << caps.version;
     StripRenderer renderer(caps);
@@ -289,7 +284,7 @@ TEST(StripShader, ParityWithTheCppCore) {
 // shader's per-vertex value at every vertex equals the quantity the core computes from the
 // unzoomed state at the vertex's axial coordinate (clamped in the rigid ends), at any zoom.
 TEST(StripShader, QuantitiesThroughTheShaderMatchTheCore) {
-    platform::Surface ctx = makeContext();
+    platform::Surface ctx = headlessContext();
     const GlCaps caps = detectCaps(ctx.procAddress());
     if (!caps.floatRenderTarget) GTEST_SKIP() << "no float render target in this context: " << caps.version;
     StripRenderer renderer(caps);

@@ -74,7 +74,7 @@ Match compare(const stripview::Image& a, const stripview::Image& b) {
     return {d.meanChannelDiff, double(d.differingPixels) / (double(a.width) * a.height)};
 }
 
-void expectOneLineError(const t::ProcessResult& r, const std::string& part) {
+void expectVideoRefused(const t::ProcessResult& r, const std::string& part) {
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -214,7 +214,9 @@ TEST(VideoCli, ATrackedPlateStaysWithinAPixel) {
         EXPECT_LT(worst, 1.0);
         std::printf("tracked midpoint: within %.3g px; untracked it moves %.1f px\n", worst, untracked);
         EXPECT_GT(untracked, 50.0);
-        if (*follow) EXPECT_LT(turned, 1e-9);  // the midpoint only: the view direction never turns
+        if (*follow) {
+            EXPECT_LT(turned, 1e-9);  // the midpoint only: the view direction never turns
+        }
         else EXPECT_GT(turned, 0.1);           // the chord frame: it turns round the pulleys
     }
 }
@@ -236,7 +238,7 @@ TEST(VideoCli, BadOptionsAreOneLineAndWriteNothing) {
     };
     for (const auto& [args, message] : cases) {
         SCOPED_TRACE(args);
-        expectOneLineError(runStripview("video " + args), message);
+        expectVideoRefused(runStripview("video " + args), message);
     }
     EXPECT_TRUE(d.names().empty());
 }

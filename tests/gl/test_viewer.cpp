@@ -15,14 +15,16 @@
 #include "render/render_target.hpp"
 #include "viewer/playback.hpp"
 #include "viewer/viewer.hpp"
+#include "support/gl_context.hpp"
 
 using namespace stripview;
+using stripview::test::headlessContext;
 
 namespace {
 
-constexpr int kW = 320, kH = 200;
+constexpr int kViewW = 320, kViewH = 200;
 
-DemoParams smallDemo() {
+DemoParams viewerDemo() {
     DemoParams p;
     p.links = 50;
     p.platesAcross = 1;
@@ -33,7 +35,7 @@ DemoParams smallDemo() {
 
 // The small demo's first frames again, at non-uniform times.
 std::unique_ptr<FrameSource> unevenSource(const std::vector<double>& times) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(viewerDemo());
     ChainInfo info = platesOnly(demo.info());
     info.frameTimes = times;
     std::vector<StripState> all, frame;
@@ -44,22 +46,15 @@ std::unique_ptr<FrameSource> unevenSource(const std::vector<double>& times) {
     return std::make_unique<MemorySource>(info, all);
 }
 
-platform::Surface makeContext() {
-    platform::SurfaceOptions o;
-    o.width = kW;
-    o.height = kH;
-    return platform::Surface::create(o);
-}
-
 class ViewerTest : public ::testing::Test {
 protected:
-    platform::Surface context = makeContext();
+    platform::Surface context = headlessContext(kViewW, kViewH);
     GlCaps caps = detectCaps(context.procAddress());
-    RenderTarget target{caps, kW, kH, 1};
+    RenderTarget target{caps, kViewW, kViewH, 1};
     Viewer viewer{context.procAddress(), {}};
 
-    void SetUp() override { viewer.open(std::make_unique<DemoChain>(smallDemo()), "small demo"); }
-    DrawTarget drawTarget() { return {target.framebuffer(), kW, kH}; }
+    void SetUp() override { viewer.open(std::make_unique<DemoChain>(viewerDemo()), "small demo"); }
+    DrawTarget drawTarget() { return {target.framebuffer(), kViewW, kViewH}; }
     Image drawn() {
         viewer.redraw(drawTarget());
         return target.readPixels();
@@ -77,7 +72,7 @@ TEST_F(ViewerTest, DrawsOnlyWhenSomethingChanged) {
     viewer.set("zoom", "400");
     EXPECT_TRUE(viewer.tick(0.2, drawTarget()));
     EXPECT_FALSE(viewer.tick(0.3, drawTarget()));
-    EXPECT_TRUE(viewer.tick(0.4, {target.framebuffer(), kW - 20, kH}));  // a resize
+    EXPECT_TRUE(viewer.tick(0.4, {target.framebuffer(), kViewW - 20, kViewH}));  // a resize
     viewer.command(Command::Play);
     EXPECT_TRUE(viewer.tick(0.5, drawTarget()));
     EXPECT_TRUE(viewer.tick(0.6, drawTarget()));  // playing: every tick is a new time
@@ -155,7 +150,7 @@ TEST_F(ViewerTest, ACameraFromAStateStringGivesTheSamePictureInAnotherViewer) {
     ASSERT_NE(state.find("&cam="), std::string::npos) << state;
 
     Viewer other(context.procAddress(), {});
-    other.open(std::make_unique<DemoChain>(smallDemo()), "small demo");
+    other.open(std::make_unique<DemoChain>(viewerDemo()), "small demo");
     EXPECT_EQ(other.setState(state), "");
     EXPECT_EQ(other.state(), state);
     other.redraw(drawTarget());
@@ -172,19 +167,19 @@ TEST_F(ViewerTest, PicksThePlateUnderAPixelAndHighlightsIt) {
     const Image before = drawn();
     // The first pixel of the chain on the middle row.
     int x = -1;
-    for (int i = 0; i < kW && x < 0; ++i) {
-        const uint8_t* p = pixelAt(before, i, kH / 2);
+    for (int i = 0; i < kViewW && x < 0; ++i) {
+        const uint8_t* p = pixelAt(before, i, kViewH / 2);
         if (p[0] < 200 || p[1] < 200 || p[2] < 200) x = i + 2;
     }
     ASSERT_GE(x, 0) << "no chain on the middle row";
-    const int plate = viewer.pick(x, kH / 2);
+    const int plate = viewer.pick(x, kViewH / 2);
     ASSERT_GE(plate, 0);
     const ViewerStatus st = viewer.status();
     ASSERT_TRUE(st.picked);
     EXPECT_EQ(st.picked->plate, plate);
     EXPECT_TRUE(st.picked->valid);
     std::vector<StripState> states;
-    DemoChain(smallDemo()).readFrame(0, states);
+    DemoChain(viewerDemo()).readFrame(0, states);
     const StripState& s = states[size_t(plate)];
     EXPECT_NEAR(st.picked->strain, glm::length(s.B - s.A) / st.picked->pitch - 1, 1e-12);
     EXPECT_EQ(st.picked->twist, s.phi1 - s.phi0);
@@ -194,7 +189,7 @@ TEST_F(ViewerTest, PicksThePlateUnderAPixelAndHighlightsIt) {
     EXPECT_EQ(viewer.pick(0, 0), -1);  // the background clears it
     EXPECT_FALSE(viewer.status().picked);
     EXPECT_EQ(differing(before, drawn()), 0);
-    EXPECT_EQ(viewer.pick(kW + 5, 0), -1);  // outside the last draw
+    EXPECT_EQ(viewer.pick(kViewW + 5, 0), -1);  // outside the last draw
 }
 
 // A pick on a pulley sheave names the body; the plates' pick is cleared.
@@ -202,12 +197,12 @@ TEST_F(ViewerTest, PicksARigidBodyAndNamesIt) {
     viewer.set("pulleys", "opaque");
     const Image before = drawn();
     int x = -1;
-    for (int i = 0; i < kW && x < 0; ++i) {
-        const uint8_t* p = pixelAt(before, i, kH / 2);
+    for (int i = 0; i < kViewW && x < 0; ++i) {
+        const uint8_t* p = pixelAt(before, i, kViewH / 2);
         if (p[0] < 200 || p[1] < 200 || p[2] < 200) x = i + 2;
     }
     ASSERT_GE(x, 0);
-    EXPECT_EQ(viewer.pick(x, kH / 2), -1);
+    EXPECT_EQ(viewer.pick(x, kViewH / 2), -1);
     const ViewerStatus st = viewer.status();
     EXPECT_FALSE(st.picked);
     ASSERT_GE(st.pickedBody, 0);
@@ -216,7 +211,7 @@ TEST_F(ViewerTest, PicksARigidBodyAndNamesIt) {
     EXPECT_EQ(st.bodies, 4u + 2u * 50u);  // and a pin pair per joint
     EXPECT_NE(statusJson(st).find("\"kind\":\"sheave\""), std::string::npos);
     viewer.set("pulleys", "off");  // the same pixel without them is background or a plate
-    viewer.pick(x, kH / 2);
+    viewer.pick(x, kViewH / 2);
     EXPECT_LT(viewer.status().pickedBody, 4);
     EXPECT_TRUE(viewer.status().pickedBody < 0 || viewer.status().pickedBodyKind == "pin");
 }
@@ -244,7 +239,7 @@ TEST_F(ViewerTest, ChangesThatFailLeaveEverythingAsItWas) {
     EXPECT_EQ(viewer.state(), state);
 
     // A chain whose plate geometry the mesh generator refuses: the old chain stays.
-    DemoChain demo(smallDemo());
+    DemoChain demo(viewerDemo());
     ChainInfo info = demo.info();
     info.types[0].height = -1;
     std::vector<StripState> frame;
@@ -286,7 +281,7 @@ TEST_F(ViewerTest, AStateDrawsTheSameDepthsWhateverCameBefore) {
     viewer.set("zoom", "1000");
     const Image a = drawn();
     Viewer other(context.procAddress(), {});
-    other.open(std::make_unique<DemoChain>(smallDemo()), "small demo");
+    other.open(std::make_unique<DemoChain>(viewerDemo()), "small demo");
     ASSERT_EQ(other.setState(viewer.state()), "");
     other.redraw(drawTarget());
     const Image b = target.readPixels();
@@ -297,7 +292,7 @@ namespace {
 
 // Plate p's chord midpoint (the CPU core, zoomed as drawn) in the camera's frame.
 glm::dvec3 inCameraFrame(const Viewer& v, double time, size_t p, const Camera& c) {
-    DemoChain demo(smallDemo());
+    DemoChain demo(viewerDemo());
     std::vector<StripState> states;
     demo.statesAt(time, states);
     const double l = plateMeshes(demo.info(), "default")[demo.info().plateType[p]].l;

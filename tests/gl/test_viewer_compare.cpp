@@ -12,12 +12,16 @@
 #include "render/image.hpp"
 #include "render/render_target.hpp"
 #include "viewer/viewer.hpp"
+#include "support/pixel_counts.hpp"
+#include "support/gl_context.hpp"
 
 using namespace stripview;
+using stripview::test::huedPixels;
+using stripview::test::headlessContext;
 
 namespace {
 
-constexpr int kW = 320, kH = 200;
+constexpr int kPairW = 320, kPairH = 200;
 
 DemoParams demo(double misalignment = 0) {
     DemoParams p;
@@ -27,13 +31,6 @@ DemoParams demo(double misalignment = 0) {
     p.duration = 0.2;
     p.misalignment = misalignment;
     return p;
-}
-
-platform::Surface makeContext() {
-    platform::SurfaceOptions o;
-    o.width = kW;
-    o.height = kH;
-    return platform::Surface::create(o);
 }
 
 // Columns [x0, x0 + w) of an image.
@@ -48,19 +45,11 @@ int drawnPixels(const Image& img) {
     return compareImages(img, makeImage(img.width, img.height, 255, 255, 255), 24).differingPixels;
 }
 
-// Pixels with a clear hue from the cool-to-warm map's ends (red or blue over the other).
-int huedPixels(const Image& img) {
-    int n = 0;
-    for (size_t i = 0; i < img.rgba.size(); i += 4)
-        if (std::abs(int(img.rgba[i]) - int(img.rgba[i + 2])) > 40) ++n;
-    return n;
-}
-
 class ViewerCompare : public ::testing::Test {
 protected:
-    platform::Surface context = makeContext();
+    platform::Surface context = headlessContext(kPairW, kPairH);
     GlCaps caps = detectCaps(context.procAddress());
-    RenderTarget target{caps, kW, kH, 1};
+    RenderTarget target{caps, kPairW, kPairH, 1};
     Viewer viewer{context.procAddress(), {}};
 
     void SetUp() override {
@@ -68,7 +57,7 @@ protected:
         viewer.setState("pulleys=off&pins=0");
     }
     Image drawn() {
-        viewer.redraw({target.framebuffer(), kW, kH});
+        viewer.redraw({target.framebuffer(), kPairW, kPairH});
         return target.readPixels();
     }
 };
@@ -79,10 +68,10 @@ TEST_F(ViewerCompare, BothViewsDrawOnOneClockAndOneCamera) {
     viewer.openCompare(std::make_unique<DemoChain>(demo()), "a again");
     ASSERT_TRUE(viewer.comparing());
     EXPECT_EQ(viewer.status().compareLayout, "side");
-    const int half = kW / 2;
+    const int half = kPairW / 2;
     const Image first = drawn();
     ASSERT_EQ(viewer.status().error, "");
-    const Image left = columns(first, 0, half), right = columns(first, half, kW - half);
+    const Image left = columns(first, 0, half), right = columns(first, half, kPairW - half);
     EXPECT_GT(drawnPixels(left), 500);
     EXPECT_EQ(compareImages(left, right, 0).differingPixels, 0);  // the same run, one camera, one time
 
@@ -90,14 +79,14 @@ TEST_F(ViewerCompare, BothViewsDrawOnOneClockAndOneCamera) {
     Viewer alone(context.procAddress(), {});
     alone.open(std::make_unique<DemoChain>(demo()), "a");
     alone.setState("pulleys=off&pins=0");
-    RenderTarget halfTarget(caps, half, kH, 1);
-    alone.redraw({halfTarget.framebuffer(), half, kH});
+    RenderTarget halfTarget(caps, half, kPairH, 1);
+    alone.redraw({halfTarget.framebuffer(), half, kPairH});
     EXPECT_EQ(compareImages(halfTarget.readPixels(), left, 0).differingPixels, 0);
 
     // A screenshot (antialiased: supersampled in an ES 2 context) splits its own picture alike.
-    const Image shot = viewer.screenshot(kW, kH, false, false);
+    const Image shot = viewer.screenshot(kPairW, kPairH, false, false);
     EXPECT_GT(drawnPixels(columns(shot, 0, half)), 500);
-    EXPECT_LE(compareImages(columns(shot, 0, half), columns(shot, half, kW - half), 2).differingPixels, 4);  // measured: 1 at 0
+    EXPECT_LE(compareImages(columns(shot, 0, half), columns(shot, half, kPairW - half), 2).differingPixels, 4);  // measured: 1 at 0
 
     // Time and camera move both views.
     for (const auto& change : {std::function<void()>([&] { viewer.set("time", "0.1"); }),
@@ -106,16 +95,16 @@ TEST_F(ViewerCompare, BothViewsDrawOnOneClockAndOneCamera) {
         change();
         const Image after = drawn();
         EXPECT_GT(compareImages(columns(before, 0, half), columns(after, 0, half), 8).differingPixels, 50);
-        EXPECT_EQ(compareImages(columns(after, 0, half), columns(after, half, kW - half), 0).differingPixels, 0);
+        EXPECT_EQ(compareImages(columns(after, 0, half), columns(after, half, kPairW - half), 0).differingPixels, 0);
     }
 }
 
 TEST_F(ViewerCompare, AnotherRunShowsOnTheRightAndInTheDifference) {
     viewer.openCompare(std::make_unique<DemoChain>(demo(0.003)), "misaligned");
-    const int half = kW / 2;
+    const int half = kPairW / 2;
     const Image side = drawn();
-    EXPECT_GT(drawnPixels(columns(side, half, kW - half)), 500);
-    EXPECT_GT(compareImages(columns(side, 0, half), columns(side, half, kW - half), 24).differingPixels, 20);
+    EXPECT_GT(drawnPixels(columns(side, half, kPairW - half)), 500);
+    EXPECT_GT(compareImages(columns(side, 0, half), columns(side, half, kPairW - half), 24).differingPixels, 20);
 
     viewer.set("colorby", "diff:stress");
     EXPECT_GT(huedPixels(drawn()), 200);  // one full-width view, red and blue where they differ

@@ -2,11 +2,14 @@
 // stderr captured, exit status returned.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -17,6 +20,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stripview::test {
@@ -25,13 +29,6 @@ struct ProcessResult {
     int status = -1;
     std::string out, err;
 };
-
-inline std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 
 inline std::string shellQuote(const std::string& s) {
     std::string q = "'";
@@ -55,6 +52,14 @@ inline ProcessResult runStripview(const std::string& args, const std::string& in
     r.err = readFile(d + "/err");
     std::system(("rm -rf " + d).c_str());
     return r;
+}
+
+// A refusal: exit status 2, nothing on stdout, and one line on stderr that contains `part`.
+inline void expectOneLineError(const ProcessResult& r, const std::string& part) {
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 // A stripview started in the background: `sh -c 'exec stripview ARGS'`, stdout and stderr
