@@ -30,6 +30,24 @@ if(STRIPVIEW_TESTS AND NOT STRIPVIEW_APP AND NOT EMSCRIPTEN)
 endif()
 include(GNUInstallDirs)
 option(STRIPVIEW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# Unity builds of the command line and the test programs: their files each parse CLI11, JSON
+# and GoogleTest, most of a clean build's time. Batches of 8 files make one translation unit
+# each. For clean builds (scripts/test.sh, the board builds); a developer's incremental build
+# is quicker without (one changed file recompiles its batch).
+option(STRIPVIEW_UNITY_BUILD "Compile the command line and the tests in batches of files" OFF)
+# stripview_unity(TARGET...): STRIPVIEW_UNITY_BUILD for these targets.
+function(stripview_unity)
+  if(STRIPVIEW_UNITY_BUILD)
+    set_target_properties(${ARGN} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    # A test fixture in a file's anonymous namespace is fine in its own file; GCC warns when
+    # the file is #included into a batch, as if it were a header.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      foreach(t ${ARGN})
+        target_compile_options(${t} PRIVATE -Wno-subobject-linkage)
+      endforeach()
+    endif()
+  endif()
+endfunction()
 
 if(STRIPVIEW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -144,6 +162,7 @@ if(STRIPVIEW_APP AND NOT EMSCRIPTEN)
   add_library(stripview_app STATIC ${app_sources} ${PROJECT_BINARY_DIR}/generated/gallery_scenes.cpp)
   target_include_directories(stripview_app PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
   target_link_libraries(stripview_app PUBLIC stripview_viewer stripview_analysis stripview_platform stripview_video CLI11::CLI11)
+  stripview_unity(stripview_app)
   add_executable(stripview src/app/main.cpp)
   target_link_libraries(stripview PRIVATE stripview_app)
   install(TARGETS stripview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -18,7 +18,7 @@ export NODE_PATH=/usr/share/nodejs  # Debian's emcc finds its node-acorn through
 
 echo "== web: Emscripten build (build-web)"
 npm ci --prefix web --no-audit --no-fund --loglevel=error  # the muxers the page bundles
-emcmake cmake -S . -B build-web -DCMAKE_BUILD_TYPE=Release
+emcmake cmake -S . -B build-web -DCMAKE_BUILD_TYPE=Release -DSTRIPVIEW_UNITY_BUILD=ON
 cmake --build build-web -j"$JOBS"
 
 echo "== web: the CPU tests as WebAssembly under Node"

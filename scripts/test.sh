@@ -6,21 +6,20 @@ bash scripts/deps.sh
 JOBS=$(nproc)
 
 echo "== build (Release) and run all tests"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSTRIPVIEW_UNITY_BUILD=ON  # batches: CMakeLists.txt
 cmake --build build -j"$JOBS"
 ctest --test-dir build --output-on-failure -j"$JOBS"
 bash scripts/test-embed.sh  # cmake --install, then examples/embed through find_package(stripview)
 bash scripts/test-web.sh  # the web viewer: Emscripten build, CPU tests as wasm, chromium and firefox-esr
 
 echo "== CPU and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSTRIPVIEW_SANITIZE=ON -DSTRIPVIEW_BENCHMARKS=OFF
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSTRIPVIEW_SANITIZE=ON -DSTRIPVIEW_BENCHMARKS=OFF -DSTRIPVIEW_UNITY_BUILD=ON
 cmake --build build-asan -j"$JOBS" --target stripview stripview_cpu_tests stripview_cli_tests
 ctest --test-dir build-asan --output-on-failure -j"$JOBS" -L cpu
 
 echo "== fuzz the results readers (bounded; FUZZ_SECONDS, default 60)"
 bash scripts/fuzz.sh
 
-echo "== board build: arm64 cross-built, its tests under qemu (bounded; CROSS_TIMEOUT)"
+echo "== board builds: arm64 and armhf cross-built, their tests under qemu (bounded; CROSS_TIMEOUT)"
 bash scripts/test-cross.sh arm64  # CPU suite + the GL subset on the target's llvmpipe
-# armhf (scripts/test-cross.sh armhf: its build and CPU suite, 6 min) is not in this path: with
-# it the whole run took 39 min on a clean clone, too close to CI's 45.
+bash scripts/test-cross.sh armhf  # CPU suite

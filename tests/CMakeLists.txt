@@ -30,6 +30,7 @@ endif()
 target_link_libraries(stripview_cpu_tests PRIVATE stripview_render stripview_analysis stripview_viewer)
 target_compile_definitions(stripview_cpu_tests PRIVATE
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+stripview_unity(stripview_cpu_tests)
 gtest_discover_tests(stripview_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
 # CLI tests (label cpu): the real binary with stdin/stdout/stderr and exit status.
@@ -46,6 +47,7 @@ target_compile_definitions(stripview_cli_tests PRIVATE
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STRIPVIEW_WITH_VIDEO=$<BOOL:${STRIPVIEW_WITH_VIDEO}>)  # test_no_video_cli.cpp
 add_dependencies(stripview_cli_tests stripview)
+stripview_unity(stripview_cli_tests)
 gtest_discover_tests(stripview_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
 # GL tests (label gl): Mesa llvmpipe through headless EGL, run twice: in the default context
@@ -74,6 +76,7 @@ if(gl_tests AND TARGET stripview_render AND TARGET stripview_platform)
     STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     STRIPVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(stripview_gl_tests stripview)
+  stripview_unity(stripview_gl_tests)
   gtest_discover_tests(stripview_gl_tests DISCOVERY_TIMEOUT 120 TEST_SUFFIX ".es3"
                        PROPERTIES LABELS gl)
   gtest_discover_tests(stripview_gl_tests DISCOVERY_TIMEOUT 120 TEST_SUFFIX ".es2"
