@@ -1,6 +1,12 @@
 #version 100
 // The overlay's picture, or one flat colour where u_color.a > 0 (a marker line).
+// highp where there is one: the viewer's 2x2 downsampling (presentTarget) samples a texture
+// 2560 texels wide at texel corners, beyond mediump's 10-bit mantissa.
+#ifdef GL_FRAGMENT_PRECISION_HIGH
+precision highp float;
+#else
 precision mediump float;
+#endif
 
 uniform sampler2D u_image;
 uniform vec4 u_color;

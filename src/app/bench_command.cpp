@@ -260,7 +260,7 @@ public:
         DrawStats s;
         if (spec_.viewer) {
             viewer_->set("time", exactNumber(t));
-            viewer_->redraw({target.framebuffer(), target.drawWidth(), target.drawHeight()});
+            viewer_->redraw({target.framebuffer(), target.drawWidth(), target.drawHeight(), a.samples});
         } else if (spec_.staticPath) {
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
             s = renderer_.drawStatic(*snapshot_, layer_, c_.field, c_.view);

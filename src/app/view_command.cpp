@@ -12,7 +12,10 @@
 //   mouse: left drag orbit, right (or shift + left) drag pan, middle drag or wheel dolly
 //   (three.js convention); a left click without motion picks a plate (title line, --verbose)
 // Scripted runs: --frames N (quit after N frames), --screenshot out.png (after the last frame),
-// --fps (draw every frame and print its time), --paused, --state, every chain option of render.
+// --fps (draw every frame and print its time), --paused, --state, every chain option of render,
+// --aa auto|on|off (the viewer's antialiasing, viewer/viewer.hpp: a window has no samples of
+// its own, and headless draws into a one-sample target like it, so that --fps measures what a
+// window shows; at rest, and in --screenshot, the picture is render's 4-sample one).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -61,15 +64,15 @@ std::string keyName(int key) {
 
 // --- the loop ----------------------------------------------------------------------------
 
-// Where the frames go: a window's back buffer, or (headless) an offscreen target of our own.
+// Where the frames go: a window's back buffer, or (headless) an offscreen target of our own,
+// one sample like a window's (the viewer antialiases per --aa).
 struct Output {
     std::optional<platform::Surface> surface;
     std::optional<RenderTarget> offscreen;
     int width = 0, height = 0;
     bool window() const { return !offscreen; }
-    // Offscreen: the draw size, which supersampling (ES 2, WebGL 1) makes k times the image's.
     DrawTarget target() const {
-        if (offscreen) return {offscreen->framebuffer(), offscreen->drawWidth(), offscreen->drawHeight()};
+        if (offscreen) return {offscreen->framebuffer(), offscreen->width(), offscreen->height()};
         return {surface->framebuffer(), width, height};
     }
 };
@@ -196,12 +199,12 @@ std::string titleOf(const Session& s, double ms) {
     return title;
 }
 
-// The last frame as it is on the screen (the window's back buffer, drawn again since a swap
-// may leave it undefined), or the offscreen target, with the legend.
+// The last frame as it is on the screen once the view is at rest (drawn again: a swap may
+// leave the back buffer undefined, and the run has stopped moving), with the legend.
 void writeScreenshot(Session& s) {
     Image img;
+    s.viewer.drawAtRest(s.out.target());
     if (s.out.window()) {
-        s.viewer.redraw(s.out.target());
         img = readFramebuffer(s.out.surface->framebuffer(), s.out.width, s.out.height);
     } else {
         img = s.out.offscreen->readPixels();
@@ -242,7 +245,7 @@ void run(Session& s) {
     if (!frameMs.empty()) {
         std::sort(frameMs.begin(), frameMs.end());
         std::cout << "median frame time: " << frameMs[frameMs.size() / 2] << " ms over " << frameMs.size()
-                  << " frames" << std::endl;
+                  << " frames (antialias: " << s.viewer.status().antialias << ")" << std::endl;
     }
 }
 
@@ -270,7 +273,7 @@ Output openOutput(const ViewArgs& a, GlCaps& caps) {
     o.height = a.height;
     out.surface.emplace(platform::Surface::create(o));
     caps = detectCaps(out.surface->procAddress());
-    if (out.surface->offscreen()) out.offscreen.emplace(caps, a.width, a.height, 4);
+    if (out.surface->offscreen()) out.offscreen.emplace(caps, a.width, a.height, 1);
     if (a.verbose) std::cerr << out.surface->describe() << "\n";
     return out;
 }
@@ -334,6 +337,9 @@ CommandRun addViewCommand(CLI::App& app) {
     cmd->add_flag("--paused", a->paused, "Start paused");
     cmd->add_flag("--no-culling", a->noCulling, "Send every strip, in view or not (the same picture; for measuring)");
     addSettingOption(cmd, a->chain, "--speed", "speed", "Playback speed (1: real time)");
+    addSettingOption(cmd, a->chain, "--aa", "aa",
+                     "auto | on | off: antialiasing by the viewer (auto: on a software rasterizer when the "
+                     "picture is at rest, frames while it moves at one sample; on a GPU as the window is)");
     cmd->add_option("--width", a->width, "Window width")->check(CLI::Range(16, 16384));
     cmd->add_option("--height", a->height, "Window height")->check(CLI::Range(16, 16384));
     cmd->add_flag("-v,--verbose", a->verbose, "Print each key's action and the picked plate");

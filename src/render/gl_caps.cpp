@@ -1,6 +1,7 @@
 #include "render/gl_caps.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
@@ -249,6 +250,7 @@ GlCaps detectCaps(void* (*getProc)(const char*), const CapsOverrides& overrides)
     checkGl("detectCaps: errors pending before detection");
     c.renderer = glString(GL_RENDERER);
     c.vendor = glString(GL_VENDOR);
+    c.software = isSoftwareRenderer(c.renderer);
     c.shadingLanguageVersion = glString(GL_SHADING_LANGUAGE_VERSION);
     c.es3 = c.version.rfind("OpenGL ES 3", 0) == 0;
     c.overrides = overrides;
@@ -265,10 +267,18 @@ GlCaps detectCaps(void* (*getProc)(const char*), const CapsOverrides& overrides)
     return c;
 }
 
+bool isSoftwareRenderer(std::string_view renderer) {
+    std::string r(renderer);
+    for (char& ch : r) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    for (const char* name : {"llvmpipe", "softpipe", "swrast", "swiftshader", "software", "basic render"})
+        if (r.find(name) != std::string::npos) return true;
+    return false;
+}
+
 std::string describeCaps(const GlCaps& c) {
     std::ostringstream s;
     s << "GL_VERSION " << c.version << "\n"
-      << "GL_RENDERER " << c.renderer << "\n"
+      << "GL_RENDERER " << c.renderer << (c.software ? " (software)" : "") << "\n"
       << "GL_SHADING_LANGUAGE_VERSION " << c.shadingLanguageVersion << "\n"
       << "es3 " << c.es3 << ", " << c.extensions.size() << " extensions\n"
       << "maxVertexUniformVectors " << c.maxVertexUniformVectors << " (driver "

@@ -77,6 +77,9 @@ struct CapsOverrides {
 struct GlCaps {
     std::string version;  // GL_VERSION, e.g. "OpenGL ES 3.2 Mesa 22.3.6"
     std::string renderer, vendor, shadingLanguageVersion;
+    // GL_RENDERER names a software rasterizer (isSoftwareRenderer). A browser masks it
+    // ("WebKit WebGL"): there the page asks WEBGL_debug_renderer_info instead (web/viewer.js).
+    bool software = false;
     bool es3 = false;
     std::vector<std::string> extensions;  // GL_EXTENSIONS, split
 
@@ -110,6 +113,10 @@ struct GlCaps {
 };
 
 GlCaps detectCaps(void* (*getProc)(const char*), const CapsOverrides& overrides = {});
+
+// Mesa llvmpipe / softpipe / swrast, SwiftShader, Microsoft's "Basic Render Driver", or any
+// renderer calling itself "Software" (case-insensitive): a rasterizer on the CPU.
+bool isSoftwareRenderer(std::string_view renderer);
 
 // Multi-line summary of every field, for logs and test output.
 std::string describeCaps(const GlCaps& caps);

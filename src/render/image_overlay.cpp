@@ -40,21 +40,53 @@ void ImageOverlay::quad(const OverlayRect& r, int vw, int vh, const glm::vec4& c
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 }
 
-void ImageOverlay::draw(const OverlayRect& where, int vw, int vh, const std::vector<OverlayMark>& marks) {
-    if (!hasImage() || vw <= 0 || vh <= 0) return;
-    GlStateBackup saved(1, divisor_);
-    GlBufferBackup buffers;
+void ImageOverlay::bindQuad() const {
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
     glDisable(GL_POLYGON_OFFSET_FILL);
     program_.use();
     glActiveTexture(GL_TEXTURE0);
-    texture_.bind();
     glUniform1i(image_, 0);
     corners_.bind(GL_ARRAY_BUFFER);
     setAttribute(0, 2, 2 * sizeof(float), 0);
     if (divisor_) divisor_(0, 0);
+}
+
+void ImageOverlay::drawTexture(GLuint texture, GLint filter) {
+    GlStateBackup saved(1, divisor_);
+    GlBufferBackup buffers;
+    bindQuad();
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    // Rows bottom-up: the unit square flipped (y0 above y1) shows texture row 0 at the bottom.
+    glUniform4f(rect_, -1, 1, 1, -1);
+    glUniform4f(color_, 0, 0, 0, 0);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
+void presentTarget(RenderTarget& target, ImageOverlay& overlay, GLuint framebuffer) {
+    if (target.msaaSamples() > 0) {
+        target.resolveInto(framebuffer);
+    } else {
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        glViewport(0, 0, target.width(), target.height());
+        const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+        glDisable(GL_SCISSOR_TEST);
+        overlay.drawTexture(target.colorTexture(), target.supersample() > 1 ? GL_LINEAR : GL_NEAREST);
+        if (scissor) glEnable(GL_SCISSOR_TEST);
+        debugCheckGl("presentTarget: the downsampling quad");
+    }
+    glViewport(0, 0, target.width(), target.height());
+}
+
+void ImageOverlay::draw(const OverlayRect& where, int vw, int vh, const std::vector<OverlayMark>& marks) {
+    if (!hasImage() || vw <= 0 || vh <= 0) return;
+    GlStateBackup saved(1, divisor_);
+    GlBufferBackup buffers;
+    bindQuad();
+    glBindTexture(GL_TEXTURE_2D, texture_.id());
     quad(where, vw, vh, {0, 0, 0, 0});
     for (const OverlayMark& m : marks) quad(m.rect, vw, vh, m.color);
 }

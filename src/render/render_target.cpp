@@ -30,7 +30,7 @@ Renderbuffer depthRenderbuffer(const GlCaps& caps, int width, int height, int ms
     return rb;
 }
 
-Texture colorTexture(GLint internalFormat, GLenum type, int width, int height) {
+Texture makeColorTexture(GLint internalFormat, GLenum type, int width, int height) {
     Texture t = Texture::create();
     t.bind();
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -69,7 +69,7 @@ RenderTarget::RenderTarget(const GlCaps& caps, int width, int height, int sample
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                   colorMsaa_.id());
     } else {
-        colorTexture_ = colorTexture(GL_RGBA, GL_UNSIGNED_BYTE, dw, dh);
+        colorTexture_ = makeColorTexture(GL_RGBA, GL_UNSIGNED_BYTE, dw, dh);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
                                colorTexture_.id(), 0);
     }
@@ -100,17 +100,34 @@ void RenderTarget::bind() {
     glViewport(0, 0, drawWidth(), drawHeight());
 }
 
+void RenderTarget::resolve() {
+    // The blit is clipped by the scissor: resolve everything whatever the caller left on.
+    const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_.id());
+    blit_(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (scissor) glEnable(GL_SCISSOR_TEST);
+}
+
+void RenderTarget::resolveInto(GLuint framebuffer) {
+    if (msaaSamples_ <= 0) throw GlError("RenderTarget::resolveInto: not a multisampled target");
+    resolve();
+    const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    blit_(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (scissor) glEnable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    debugCheckGl("RenderTarget::resolveInto (glBlitFramebuffer)");
+}
+
 Image RenderTarget::readPixels() {
     const int rw = msaaSamples_ > 0 ? width_ : drawWidth();
     const int rh = msaaSamples_ > 0 ? height_ : drawHeight();
     if (msaaSamples_ > 0) {
-        // The blit is clipped by the scissor: resolve everything whatever the caller left on.
-        GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
-        glDisable(GL_SCISSOR_TEST);
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_.id());
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_.id());
-        blit_(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-        if (scissor) glEnable(GL_SCISSOR_TEST);
+        resolve();
         checkGl("RenderTarget::readPixels: resolve (glBlitFramebuffer)");
         resolveFbo_.bind();
     } else {
@@ -153,7 +170,7 @@ FloatTarget::FloatTarget(const GlCaps& caps, int width, int height)
     checkSize(caps, width, height, "FloatTarget");
     fbo_ = Framebuffer::create();
     fbo_.bind();
-    color_ = colorTexture(static_cast<GLint>(caps.floatInternalFormat), GL_FLOAT, width, height);
+    color_ = makeColorTexture(static_cast<GLint>(caps.floatInternalFormat), GL_FLOAT, width, height);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_.id(), 0);
     depth_ = depthRenderbuffer(caps, width, height, 0);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());

@@ -5,6 +5,7 @@
 //   target.bind();                       // FBO + viewport (drawWidth x drawHeight)
 //   glClear(...); draw...;
 //   Image img = target.readPixels();     // 256 x 256, top-down rows
+//   // or, on screen: presentTarget(target, overlay, windowFbo) (render/image_overlay.hpp)
 //
 // Antialiasing, chosen from the caps:
 //   - caps.msaa (ES 3): a multisampled colour (GL_RGBA8) + depth (GL_DEPTH_COMPONENT24)
@@ -53,8 +54,16 @@ public:
     int msaaSamples() const { return msaaSamples_; }  // samples allocated, 0 without MSAA
     int supersample() const { return supersample_; }  // k, 1 without supersampling
     GLuint framebuffer() const { return drawFbo_.id(); }
+    // Without MSAA: the colour texture (drawWidth() x drawHeight(), GL rows bottom-up), to draw
+    // on screen (presentTarget); 0 with MSAA.
+    GLuint colorTexture() const { return colorTexture_.id(); }
+    // With MSAA: resolves into the colour buffer of `framebuffer`, width() x height() at its
+    // origin (any single-sample RGBA framebuffer: two blits, the resolve needing identical
+    // formats). Leaves `framebuffer` bound to GL_FRAMEBUFFER, the scissor test as it was.
+    void resolveInto(GLuint framebuffer);
 
 private:
+    void resolve();  // MSAA -> resolveFbo_, scissor off meanwhile; leaves READ/DRAW bindings set
     int width_, height_;
     int msaaSamples_ = 0;
     int supersample_ = 1;

@@ -71,7 +71,7 @@ Image VideoRecorder::frame(int i) {
     const VideoFrameAt at = videoFrameAt(plan_, i);
     viewer_.set("time", num(at.time));
     if (at.zoom >= 0) viewer_.set("zoom", num(at.zoom));
-    viewer_.redraw({target_.framebuffer(), target_.drawWidth(), target_.drawHeight()});
+    viewer_.redraw({target_.framebuffer(), target_.drawWidth(), target_.drawHeight(), 4});  // antialiased already
     const ViewerStatus st = viewer_.status();
     if (st.waiting) throw std::runtime_error("video: the frame at " + num(at.time) + " s is still being read");
     if (!st.error.empty()) throw std::runtime_error("video: " + st.error);

@@ -18,7 +18,7 @@ namespace {
 const std::vector<std::string> kKeys = {"zoom", "fraction", "time", "mode",  "rigid", "overlay", "normal",
                                         "field", "map",     "range", "min",  "max",   "view",    "focus",
                                         "tess", "lod",   "speed", "loop",  "cam",  "pick",  "colorby",
-                                        "pins",  "pulleys", "track", "follow", "chainmap"};
+                                        "pins",  "pulleys", "track", "follow", "chainmap", "aa"};
 
 const char* pulleyName(PulleyDisplay p) {
     switch (p) {
@@ -182,6 +182,9 @@ void applyOne(ViewSettings& s, const std::string& key, const std::string& value)
         s.trackPosition = choice(key, value, {"frame", "position"}) == "position";
     } else if (key == "chainmap") {
         s.chainMap = flag(key, value);
+    } else if (key == "aa") {
+        const std::string a = choice(key, value, {"auto", "on", "off"});
+        s.antialias = a == "auto" ? Antialias::Auto : a == "on" ? Antialias::On : Antialias::Off;
     } else {
         const std::string near = closestName(key, kKeys);
         std::string known;
@@ -208,6 +211,15 @@ std::vector<std::string> pairsOf(const std::string& text) {
 }
 
 }  // namespace
+
+const char* antialiasName(Antialias a) {
+    switch (a) {
+        case Antialias::Auto: return "auto";
+        case Antialias::On: return "on";
+        case Antialias::Off: return "off";
+    }
+    return "auto";
+}
 
 std::string exactNumber(double v) {
     char b[64];
@@ -289,6 +301,7 @@ std::string formatSettings(const ViewSettings& s) {
     if (s.track >= 0) t += "&track=" + std::to_string(s.track);
     if (s.trackPosition) t += "&follow=position";
     if (s.chainMap) t += "&chainmap=1";
+    if (s.antialias != Antialias::Auto) t += std::string("&aa=") + antialiasName(s.antialias);
     if (s.camera) {
         const Camera& c = *s.camera;
         t += "&cam=";

@@ -29,6 +29,8 @@
 //   track     the plate the camera moves with (its chord frame: it stays put on screen), or -1
 //   follow    frame | position (with track: turn with the plate, or follow its midpoint only)
 //   chainmap  1 | 0 (the viewers' chain map overlay, viewer/map_overlay.hpp; `render` draws none)
+//   aa        auto | on | off: the viewers' own antialiasing where their surface has none
+//             (viewer/viewer.hpp; `render`, `gallery`, `export` always draw 4 samples)
 // Booleans also take true/false/on/off. formatSettings writes zoom..loop (and cam when set)
 // always, the rest only when not at their defaults.
 #pragma once
@@ -46,6 +48,13 @@ namespace stripview {
 // A saved view file is a few hundred bytes; this bounds what --state @FILE reads.
 constexpr uint64_t kMaxViewFileBytes = 64 << 10;
 
+// The viewers' antialiasing of a surface that has no multisampling of its own (a canvas made
+// without it, an EGL window with no samples): auto antialiases the picture at rest on a
+// software rasterizer (frames while it moves at one sample) and never on a GPU; on every
+// frame; off never.
+enum class Antialias { Auto, On, Off };
+const char* antialiasName(Antialias a);  // "auto", "on", "off"
+
 struct ViewSettings {
     ChainView view;               // zoom, kinematics, colours, camera preset, focus (its size unused)
     double time = NAN;            // s; NaN: the first frame
@@ -58,6 +67,7 @@ struct ViewSettings {
     int track = -1;               // plate, -1 none
     bool trackPosition = false;
     bool chainMap = false;        // the chain map overlay (viewers only)
+    Antialias antialias = Antialias::Auto;  // viewers only
 };
 
 // One key. Throws InputError "<key>: <problem>" for an unknown key or a bad value; `s` is

@@ -227,6 +227,7 @@ void Viewer::adopt(ViewSettings next, const std::vector<std::string>& keys) {
     if (source_ && !std::isnan(next.time))
         next.time = std::clamp(next.time, source_->times().front(), source_->times().back());
     if (source_ && next.picked >= int(info().plateCount())) next.picked = -1;
+    if (keys.size() == 1 && keys[0] == "time") moving_ = true;  // scrubbing: the time alone, again and again
     settings_ = std::move(next);
     dirty_ = true;
 }
@@ -246,6 +247,7 @@ void Viewer::command(Command c) {
         case Command::Play:
             if (!settings_.loop && time >= times.back()) time = times.front();
             playing_ = true;
+            moving_ = true;  // its first frame too: no frame at rest before the playback's
             break;
         case Command::Pause: playing_ = false; break;
         case Command::Toggle: command(playing_ ? Command::Pause : Command::Play); return;
@@ -316,6 +318,7 @@ Orbit& Viewer::beginOrbit() {
         orbiting_ = true;
     }
     dirty_ = true;
+    moving_ = true;
     return orbit_;
 }
 
@@ -460,13 +463,18 @@ bool Viewer::tick(double now, const DrawTarget& target) {
         settings_.time = step.time;
         if (step.stopped) playing_ = false;
         dirty_ = true;
+        moving_ = true;
     }
     lastNow_ = now;
     if (target.width != width_ || target.height != height_ || target.framebuffer != framebuffer_) dirty_ = true;
     scanStep();
     if (settings_.chainMap && mapOverlayStep()) dirty_ = true;
-    if (lost_ || !dirty_ || target.width <= 0 || target.height <= 0) return false;
-    draw(target);
+    if (lost_ || target.width <= 0 || target.height <= 0) return false;
+    const bool rest = !dirty_ && restPending_ && now - lastMotion_ >= kRestSeconds;
+    if (!dirty_ && !rest) return false;
+    const bool moving = dirty_ && moving_;
+    if (moving) lastMotion_ = now;
+    draw(target, moving);
     countFrame(now);
     return true;
 }
@@ -482,28 +490,75 @@ void Viewer::countFrame(double now) {
 
 void Viewer::redraw(const DrawTarget& target, double now) {
     if (!source_ || lost_ || target.width <= 0 || target.height <= 0) return;
-    draw(target);
+    draw(target, restPending_ || moving_);  // what is on screen: the moving frame, or the one at rest
     if (now >= 0) countFrame(now);
 }
 
-void Viewer::draw(const DrawTarget& target) {
+void Viewer::drawAtRest(const DrawTarget& target) {
+    if (!source_ || lost_ || target.width <= 0 || target.height <= 0) return;
+    draw(target, false);
+}
+
+bool Viewer::ownAntialias(bool moving) const {
+    if (surfaceSamples_ > 1) return false;  // the surface antialiases (a canvas's own MSAA)
+    switch (settings_.antialias) {
+        case Antialias::Off: return false;
+        case Antialias::On: return true;
+        case Antialias::Auto: return softwareGl() && !moving;
+    }
+    return false;
+}
+
+std::string Viewer::antialiasMode() const {
+    if (surfaceSamples_ > 1) return "by the surface (" + std::to_string(surfaceSamples_) + " samples)";
+    const std::string how = caps_.msaa ? "4x MSAA" : "2x2 supersampled";
+    switch (settings_.antialias) {
+        case Antialias::Off: return "off";
+        case Antialias::On: return "every frame (" + how + ")";
+        case Antialias::Auto: return softwareGl() ? "at rest (software GL, " + how + ")" : "off (GPU, aa=auto)";
+    }
+    return "off";
+}
+
+void Viewer::draw(const DrawTarget& target, bool moving) {
     const Clock::time_point t0 = Clock::now();
     dirty_ = false;
+    if (target.samples >= 0) {
+        surfaceSamples_ = target.samples;
+    } else if (surfaceSamples_ < 0 || target.framebuffer != framebuffer_ || target.width != width_ ||
+               target.height != height_) {
+        GLint samples = 0;  // client state: no wait for the GPU (asked again only when the target changes)
+        glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+        glGetIntegerv(GL_SAMPLES, &samples);
+        surfaceSamples_ = samples;
+    }
     width_ = target.width;
     height_ = target.height;
     framebuffer_ = target.framebuffer;
+    moving_ = false;
     if (!prepare(viewWidth(target.width), target.height)) return;
+    const bool own = ownAntialias(moving);
+    restPending_ = moving && ownAntialias(false) != own;
+    lastAntialiased_ = own || surfaceSamples_ > 1;
     const Scene& scene = frame_.scene;
     const Camera cam = camera();
     try {
-        glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-        glViewport(0, 0, target.width, target.height);
+        if (own) {
+            if (!aaTarget_ || aaTarget_->width() != target.width || aaTarget_->height() != target.height)
+                aaTarget_ = std::make_unique<RenderTarget>(caps_, target.width, target.height, 4);  // as render
+            if (aaTarget_->msaaSamples() == 0 && !presenter_) presenter_ = std::make_unique<ImageOverlay>(caps_);
+            aaTarget_->bind();
+        } else {
+            glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+            glViewport(0, 0, target.width, target.height);
+        }
         if (sideBySide()) {
             compareFrame_.scene.width = scene.width, compareFrame_.scene.height = scene.height;
             stats_ = drawSideBySide(*renderer_, bodyRenderer_.get(), scene, compareFrame_.scene, cam);
         } else {
             stats_ = drawScene(*renderer_, scene, cam, DeformPath::Gpu, SceneClear::Background, bodyRenderer_.get());
         }
+        if (own) presentTarget(*aaTarget_, *presenter_, target.framebuffer);
         if (settings_.chainMap && mapOverlay_) mapOverlay_->draw(caps_, target.width, target.height, settings_.time);
         ++framesDrawn_;
     } catch (const std::exception& e) {
@@ -575,6 +630,8 @@ void Viewer::contextLost() {
     renderer_.reset();  // glDelete* of a lost context do nothing
     bodyRenderer_.reset();
     pickTarget_.reset();
+    aaTarget_.reset();
+    presenter_.reset();
     if (mapOverlay_) mapOverlay_->contextLost();
     for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
     }
@@ -623,7 +680,10 @@ PickedPlate pickedPlate(const ChainInfo& ci, const StripState& s, int plate, con
 
 ViewerStatus Viewer::status() const {
     ViewerStatus st;
-    st.dirty = dirty_;
+    st.dirty = dirty_ || restPending_;
+    st.antialias = antialiasMode();
+    st.antialiased = lastAntialiased_;
+    st.surfaceSamples = std::max(0, surfaceSamples_);
     st.lost = lost_;
     st.restores = restores_;
     st.error = error_;
@@ -740,7 +800,8 @@ std::string statusJson(const ViewerStatus& s) {
     j["autoZoom"] = s.autoZoom;
     j["scan"] = {{"done", s.scanDone}, {"frames", s.scanned}};
     j["waiting"] = s.waiting;
-    j["dirty"] = s.dirty;  // a change not drawn yet
+    j["dirty"] = s.dirty;  // a change not drawn yet, or the frame at rest still owed
+    j["antialias"] = {{"mode", s.antialias}, {"last", s.antialiased}, {"surfaceSamples", s.surfaceSamples}};
     j["lost"] = s.lost;
     j["restores"] = s.restores;
     j["error"] = s.error;

@@ -17,6 +17,17 @@
 //   std::vector<uint8_t> png = v.screenshotPng(3840, 2160, false, true);
 //   std::string link = v.state();                // the same view in another front end
 //
+// Antialiasing (settings `aa`, viewer/settings.hpp): where the target framebuffer has no
+// samples of its own (GL_SAMPLES 0: a canvas made without antialias, an EGL window, a plain
+// FBO), the viewer can draw the frame into an offscreen 4-sample RenderTarget (MSAA on ES 3 /
+// WebGL 2, 2x2 supersampling otherwise) and put it on the target (presentTarget), which is
+// the picture `stripview render` makes. aa=on does so every frame, aa=off never; aa=auto
+// (the default) on a software rasterizer only at rest: frames while playing, orbiting or
+// scrubbing the time are drawn straight at one sample, and once nothing has moved for
+// kRestSeconds of ticks one antialiased frame is drawn (then nothing until a change); on a
+// GPU auto changes nothing. status().antialias says which, status().antialiased whether the
+// last frame was; status().dirty stays true while the frame at rest is still owed.
+//
 // GL state: a draw binds the target framebuffer, sets its viewport and clears it to the
 // background; everything else the renderer changes it restores (render/strip_renderer.hpp).
 // Errors: open() and set() throw (FormatError, InputError, std::invalid_argument) and leave the
@@ -39,6 +50,7 @@
 #include "render/camera.hpp"
 #include "render/gl_caps.hpp"
 #include "render/image.hpp"
+#include "render/image_overlay.hpp"
 #include "render/render_target.hpp"
 #include "render/strip_renderer.hpp"
 #include "viewer/chain_view.hpp"
@@ -58,12 +70,22 @@ struct ViewerOptions {
     CapsOverrides caps;            // e.g. maxVertexUniformVectors = 128 (the GLES2 minimum)
     bool forceReplicated = false;  // no instancing even where the context has it
     bool frustumCulling = true;    // strips outside the view are not sent (same picture)
+    // Whether GL is a software rasterizer (for aa=auto): -1 from GL_RENDERER (GlCaps::software);
+    // 0 or 1 where the front end knows better (a browser masks GL_RENDERER).
+    int softwareGl = -1;
 };
+
+// aa=auto: the antialiased frame comes once nothing moved for this long (seconds of ticks),
+// so that a pause between two pointer events of one drag does not cost a frame at rest.
+constexpr double kRestSeconds = 0.25;
 
 // Where a draw goes: a framebuffer (0: the window or canvas) of width x height pixels.
 struct DrawTarget {
     unsigned framebuffer = 0;
     int width = 0, height = 0;
+    // The target's own antialiasing, in samples (a supersampled RenderTarget says 4, as
+    // GL_SAMPLES cannot); -1: GL_SAMPLES of the framebuffer.
+    int samples = -1;
 };
 
 enum class Command { Play, Pause, Toggle, First, Previous, Next, Last, Fit };
@@ -93,6 +115,10 @@ struct ViewerStatus {
     std::string error;             // the last failure while drawing
     std::vector<std::string> warnings;  // plates skipped in this frame
     int width = 0, height = 0;     // of the last draw
+    // "at rest (software GL)", "every frame (4x MSAA)", "by the surface (4 samples)", "off", ...
+    std::string antialias;
+    bool antialiased = false;      // the last frame was (by the viewer or the surface)
+    int surfaceSamples = 0;        // GL_SAMPLES of the last draw's target framebuffer
     DrawStats stats;
     double drawMs = 0;             // CPU side of the last draw
     int framesDrawn = 0;
@@ -176,6 +202,9 @@ public:
     // Draws now, changed or not (a window whose back buffer a swap left undefined; `--fps`).
     // With `now`, the draw counts as a presented frame for the frame rate.
     void redraw(const DrawTarget& target, double nowSeconds = -1);
+    // Draws the frame at rest now (antialiased where the settings ask for it, see above),
+    // whether or not it is owed: a scripted run's last picture.
+    void drawAtRest(const DrawTarget& target);
     // Reads every remaining frame for the global field range at once (native front ends;
     // the browser scans a slice per tick instead).
     void finishScan();
@@ -214,7 +243,10 @@ private:
     void scanStep();
     bool rebuildFrame(int width, int height);  // false when a read is pending
     bool prepare(int width, int height);       // frame + camera of the current state
-    void draw(const DrawTarget& target);
+    void draw(const DrawTarget& target, bool moving);
+    bool softwareGl() const { return options_.softwareGl >= 0 ? options_.softwareGl == 1 : caps_.software; }
+    bool ownAntialias(bool moving) const;  // this frame drawn antialiased by the viewer
+    std::string antialiasMode() const;
     void fit();
     Camera camera() const;  // what is drawn
     bool cameraReady() const { return haveCamera_ && !fitRequested_ && !clipPending_; }
@@ -238,6 +270,14 @@ private:
     std::unique_ptr<BodyRenderer> bodyRenderer_;
     int pickedBody_ = -1;  // the body under the last pick, or -1
     std::unique_ptr<RenderTarget> pickTarget_;
+    // The viewer's own antialiasing: the offscreen frame and the quad that downsamples it.
+    std::unique_ptr<RenderTarget> aaTarget_;
+    std::unique_ptr<ImageOverlay> presenter_;
+    int surfaceSamples_ = -1;      // GL_SAMPLES of framebuffer_, -1 before the first draw
+    bool moving_ = false;          // playback, orbit or a time scrub since the last draw
+    bool restPending_ = false;     // the frame at rest differs from the last one drawn
+    bool lastAntialiased_ = false;
+    double lastMotion_ = 0;        // `now` of the last frame drawn while moving
     bool lost_ = false;
     int restores_ = 0;
 

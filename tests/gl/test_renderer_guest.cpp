@@ -381,3 +381,33 @@ TEST_F(Guest, AnOverlayBlendsTheGhostOverTheRunAndPutsTheStateBack) {
     drawOverlay(*renderer, nullptr, scene, moved, DeformPath::Gpu, SceneClear::None);
     expectHostState(host);
 }
+
+// The viewer's own antialiasing puts an offscreen frame on the host's framebuffer (MSAA:
+// two blits; supersampled: a downsampling quad): the host's state but the framebuffer and
+// viewport, which are the target's, is as it was, the scissor test included.
+TEST_F(Guest, PresentingAnAntialiasedTargetPutsTheHostsStateBack) {
+    GlCaps supersampled = caps;
+    supersampled.msaa = false;  // RenderTarget's ES 2 path in any context
+    for (const GlCaps* c : {&caps, &supersampled}) {
+        RenderTarget offscreen(*c, scene.width, scene.height, 4);
+        ImageOverlay overlay(caps);
+        offscreen.bind();
+        glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        HostState host;
+        setHostState(host, caps);
+        glEnable(GL_SCISSOR_TEST);
+        presentTarget(offscreen, overlay, target->framebuffer());
+        EXPECT_TRUE(glIsEnabled(GL_SCISSOR_TEST));
+        glDisable(GL_SCISSOR_TEST);
+        expectHostState(host);
+        GLint bound = -1;
+        glGetIntegerv(GL_FRAMEBUFFER_BINDING, &bound);
+        EXPECT_EQ(GLuint(bound), target->framebuffer());
+        const Image shown = target->readPixels();
+        const uint8_t* p = pixelAt(shown, scene.width / 2, scene.height / 2);
+        EXPECT_NEAR(p[0], 51, 1) << (c->msaa ? "MSAA" : "supersampled");
+        EXPECT_NEAR(p[2], 153, 1) << (c->msaa ? "MSAA" : "supersampled");
+        checkGl("presentTarget");
+    }
+}

@@ -64,6 +64,10 @@ protected:
         viewer.redraw(drawTarget());
         return target.readPixels();
     }
+    Image atRest() {
+        viewer.drawAtRest(drawTarget());
+        return target.readPixels();
+    }
 };
 
 int differing(const Image& a, const Image& b) { return compareImages(a, b, 2).differingPixels; }
@@ -149,7 +153,7 @@ TEST_F(ViewerTest, ACameraFromAStateStringGivesTheSamePictureInAnotherViewer) {
     const Image fitted = drawn();
     viewer.orbit(0.2, -0.1);
     viewer.dolly(3);
-    const Image moved = drawn();
+    const Image moved = atRest();  // as the other viewer draws it: at rest, not while moving
     EXPECT_GT(differing(fitted, moved), 1000);
     const std::string state = viewer.state();
     ASSERT_NE(state.find("&cam="), std::string::npos) << state;
@@ -334,4 +338,106 @@ TEST_F(ViewerTest, TheTrackingCameraMovesWithThePlateAndLetsGoWhereItIs) {
               std::string::npos);
     EXPECT_EQ(viewer.settings().view.zoom, 7);
     EXPECT_EQ(viewer.settings().track, -1);
+}
+
+// Settings aa (viewer/viewer.hpp): on llvmpipe (a software rasterizer) into a one-sample
+// target, aa=auto draws a frame while the view moves at one sample (the picture of aa=off)
+// and, once nothing moved for kRestSeconds of ticks, one frame at rest that is the 4-sample
+// picture `render` makes (Viewer::screenshot, the same RenderTarget path); then nothing.
+// In an ES 2 context the frame at rest is 2x2 supersampled and downsampled by the GPU's
+// bilinear filter, which differs from render's CPU box filter by rounding only.
+TEST_F(ViewerTest, AutoAntialiasingOnSoftwareGlDrawsTheFrameAtRestAsRenderDoes) {
+    ASSERT_TRUE(caps.software) << caps.renderer;
+    viewer.finishScan();
+    auto oneSample = [&](const std::string& state) {  // the same view, never antialiased
+        Viewer plain(context.procAddress(), {});
+        plain.open(std::make_unique<DemoChain>(smallDemo()), "small demo");
+        EXPECT_EQ(plain.setState(state + "&aa=off"), "");
+        plain.finishScan();
+        plain.redraw(drawTarget());
+        return target.readPixels();
+    };
+    EXPECT_TRUE(viewer.tick(0.0, drawTarget()));  // a first frame: nothing moved, at rest
+    ViewerStatus st = viewer.status();
+    EXPECT_TRUE(st.antialiased);
+    EXPECT_EQ(st.antialias.rfind("at rest (software GL", 0), 0u) << st.antialias;
+    EXPECT_EQ(st.surfaceSamples, 0);
+    EXPECT_FALSE(st.dirty);
+
+    viewer.orbit(0.15, -0.05);
+    EXPECT_TRUE(viewer.tick(1.0, drawTarget()));
+    const Image moving = target.readPixels();
+    st = viewer.status();
+    EXPECT_FALSE(st.antialiased);
+    EXPECT_TRUE(st.dirty);  // the frame at rest is owed
+    // (Levels of detail: the other viewer chooses afresh, this one with hysteresis; hence the
+    // tolerance of tests/x11/view_headless_test.sh, 8 and 0.2 %, here and below.)
+    const int tolerated = int(0.002 * kW * kH);
+    EXPECT_LE(compareImages(moving, oneSample(viewer.state()), 8).differingPixels, tolerated);
+
+    EXPECT_FALSE(viewer.tick(1.0 + kRestSeconds / 2, drawTarget()));  // not at rest yet
+    EXPECT_TRUE(viewer.tick(1.0 + kRestSeconds, drawTarget()));
+    const Image rest = target.readPixels();
+    st = viewer.status();
+    EXPECT_TRUE(st.antialiased);
+    EXPECT_FALSE(st.dirty);
+    EXPECT_FALSE(viewer.tick(2.0, drawTarget()));  // and then nothing until a change
+    const Image shot = viewer.screenshot(kW, kH, false, false);  // render's picture
+    EXPECT_LE(compareImages(rest, shot, 8).differingPixels, tolerated);
+    EXPECT_GT(compareImages(rest, moving, 8).differingPixels, 100);  // antialiasing changed the edges
+
+    // Playing: every frame at one sample; paused, the frame at rest.
+    viewer.command(Command::Play);
+    EXPECT_TRUE(viewer.tick(3.0, drawTarget()));
+    EXPECT_FALSE(viewer.status().antialiased);  // the first frame of playback too
+    EXPECT_TRUE(viewer.tick(3.05, drawTarget()));
+    EXPECT_FALSE(viewer.status().antialiased);
+    viewer.command(Command::Pause);
+    EXPECT_TRUE(viewer.tick(3.1, drawTarget()));
+    EXPECT_TRUE(viewer.status().antialiased);
+
+    // Scrubbing the time moves the view too.
+    viewer.set("time", "0.05");
+    EXPECT_TRUE(viewer.tick(4.0, drawTarget()));
+    EXPECT_FALSE(viewer.status().antialiased);
+    EXPECT_TRUE(viewer.tick(5.0, drawTarget()));
+    EXPECT_TRUE(viewer.status().antialiased);
+    checkGl("antialiased frames");
+}
+
+TEST_F(ViewerTest, AntialiasingOnIsEveryFrameOffIsNeverAndAGpuIsLeftAlone) {
+    viewer.finishScan();
+    viewer.set("aa", "on");
+    EXPECT_EQ(viewer.status().antialias.rfind("every frame", 0), 0u) << viewer.status().antialias;
+    viewer.orbit(0.1, 0);
+    EXPECT_TRUE(viewer.tick(0.0, drawTarget()));
+    EXPECT_TRUE(viewer.status().antialiased);  // moving, antialiased all the same
+    EXPECT_FALSE(viewer.tick(1.0, drawTarget()));  // nothing owed
+
+    viewer.set("aa", "off");
+    EXPECT_EQ(viewer.status().antialias, "off");
+    EXPECT_TRUE(viewer.tick(2.0, drawTarget()));
+    EXPECT_FALSE(viewer.status().antialiased);
+    viewer.orbit(0.1, 0);
+    EXPECT_TRUE(viewer.tick(3.0, drawTarget()));
+    EXPECT_FALSE(viewer.tick(4.0, drawTarget()));  // no frame at rest
+
+    // A GPU (the front end says so: a browser's unmasked renderer): auto changes nothing.
+    ViewerOptions gpu;
+    gpu.softwareGl = 0;
+    Viewer other(context.procAddress(), gpu);
+    other.open(std::make_unique<DemoChain>(smallDemo()), "small demo");
+    other.finishScan();
+    EXPECT_TRUE(other.tick(0.0, drawTarget()));
+    EXPECT_FALSE(other.status().antialiased);
+    EXPECT_EQ(other.status().antialias, "off (GPU, aa=auto)");
+    // A target that antialiases itself (GL_SAMPLES, or said) gets no antialiasing on top.
+    RenderTarget msaa(caps, kW, kH, 4);
+    viewer.set("aa", "on");
+    viewer.redraw({msaa.framebuffer(), msaa.drawWidth(), msaa.drawHeight(), 4});
+    EXPECT_EQ(viewer.status().antialias, "by the surface (4 samples)");
+    EXPECT_TRUE(viewer.status().antialiased);
+    // The setting is in the vocabulary: written when not auto, refused when unknown.
+    EXPECT_NE(viewer.state().find("&aa=on"), std::string::npos) << viewer.state();
+    EXPECT_THROW(viewer.set("aa", "4"), InputError);
 }
