@@ -116,7 +116,7 @@ Surface Surface::create(const SurfaceOptions& options) {
     a.alpha = EM_FALSE;  // an opaque canvas; transparent screenshots come from an FBO
     a.depth = EM_TRUE;
     a.stencil = EM_FALSE;
-    a.antialias = EM_TRUE;
+    a.antialias = options.antialias ? EM_TRUE : EM_FALSE;
     a.premultipliedAlpha = EM_TRUE;
     a.preserveDrawingBuffer = EM_FALSE;
     a.enableExtensionsByDefault = EM_TRUE;
@@ -153,7 +153,7 @@ Surface Surface::create(const SurfaceOptions& options) {
 
     std::ostringstream d;
     d << "WebGL " << impl->webglVersion << " on " << impl->canvas << ", " << impl->extensions
-      << " extensions enabled; GL_VERSION " << glString(GL_VERSION) << "; GL_RENDERER "
+      << " extensions enabled, antialias " << (options.antialias ? "on" : "off") << "; GL_VERSION " << glString(GL_VERSION) << "; GL_RENDERER "
       << glString(GL_RENDERER) << "; GL_SHADING_LANGUAGE_VERSION "
       << glString(GL_SHADING_LANGUAGE_VERSION);
     impl->description = d.str();

@@ -94,6 +94,9 @@ struct SurfaceOptions {
     // WebGL 2 first when asked, else (and as fallback) WebGL 1.
     std::string canvas = "#canvas";
     bool preferWebGl2 = false;
+    // Emscripten: the canvas's own multisampling (WebGL's antialias attribute); the page turns
+    // it off on a software rasterizer, where the viewer antialiases at rest instead.
+    bool antialias = true;
     std::function<void(ContextEvent)> onEvent;  // loss and restore; Emscripten only
 };
 

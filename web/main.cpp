@@ -312,7 +312,10 @@ extern "C" {
 // Creates the context on `canvas` (a CSS selector) and the viewer on the demo chain, and
 // starts drawing. options: "batch=N" (cap GL_MAX_VERTEX_UNIFORM_VECTORS, 128 = the GLES2
 // minimum), "instancing=0", "webgl=2" (try WebGL 2 first), "canvas=WxH" (a fixed drawing
-// buffer), "links=N", "across=N" (the demo chain's size, as `stripview demo`). Returns 0; 2 when
+// buffer), "links=N", "across=N" (the demo chain's size, as `stripview demo`), "softgl=0|1"
+// (the page's finding: WebGL runs on a software rasterizer), "canvasaa=0|1" (the canvas's own
+// multisampling; the page asks for none on software GL), "aa=auto|on|off" (the setting, before
+// the hash's). Returns 0; 2 when
 // the browser gives no WebGL context (the page says what to try); 1 for any other failure;
 // sv_message() says why.
 EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
@@ -339,6 +342,8 @@ EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
         co.backend = stripview::platform::Backend::Emscripten;
         co.canvas = app->canvas;
         co.preferWebGl2 = optionValue(opts, "webgl") == "2";
+        co.antialias = optionValue(opts, "canvasaa") != "0";
+        if (const std::string g = optionValue(opts, "softgl"); !g.empty()) vo.softwareGl = g == "1" ? 1 : 0;
         bufferSize(co.width, co.height);
         co.onEvent = [](stripview::platform::ContextEvent ev) {
             if (!app || !app->viewer) return;
@@ -352,6 +357,7 @@ EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
         };
         app->context = stripview::platform::Surface::create(co);
         app->viewer = std::make_unique<Viewer>(app->context->procAddress(), vo);
+        if (const std::string a = optionValue(opts, "aa"); !a.empty()) app->viewer->set("aa", a);
         app->viewer->open(std::make_unique<stripview::DemoChain>(demo), "demo chain");
     } catch (const std::exception& e) {
         app->viewer.reset();

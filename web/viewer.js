@@ -1,10 +1,14 @@
 // The page glue: HTML controls -> the C++ viewer (web/main.cpp, through ccall) and back.
 // Every decision lives in C++; this file moves values, files and bytes.
 //
-// URL: ?batch=128 (the GLES2 minimum of vertex uniform vectors), ?instancing=0, ?webgl=2,
+// URL: ?batch=128 (the GLES2 minimum of vertex uniform vectors), ?instancing=0, ?webgl=2, ?aa=,
 // ?canvas=WxH (a fixed drawing buffer), ?links=N&across=N (the demo's size) start the viewer;
 // #zoom=..&time=..&cam=.. is the view state (sv_state / sv_set_state), kept up to date while
-// you work, so a link shares a view.
+// you work, so a link shares a view. aa=auto|on|off (hash or query) is the antialiasing:
+// before the context is made, a throwaway canvas's WEBGL_debug_renderer_info says whether
+// WebGL runs on a software rasterizer (SwiftShader, llvmpipe, ...); there the canvas is made
+// without multisampling (it costs 2.3x a frame) and the viewer antialiases the picture at
+// rest (viewer/viewer.hpp); on a GPU the canvas antialiases as before (aa=off: it does not).
 //
 // window.stripview is the page's API (the browser tests use it too): ready (a promise),
 // set(key, value), command(name), state(), info(), pick(x, y), screenshot(w, h, options),
@@ -374,6 +378,7 @@
     if (i.lost) status = 'WebGL context lost: waiting for the browser to restore it · ' + status;
     if (i.waiting) status = 'reading the file… · ' + status;
     if (i.restores) status += ` · context restored ${i.restores}×`;
+    if (i.antialias) status += ` · antialias: ${i.antialias.mode}`;
     $('status').textContent = status;
     if (i.error) message(i.error, true);
     // Progress over the view: a file's bytes on their way, then the global range scan (the
@@ -535,6 +540,20 @@
     });
   }
 
+  // {software, renderer} of WebGL in this browser, from a throwaway context (null: none).
+  function probeRenderer() {
+    try {
+      const gl = document.createElement('canvas').getContext('webgl');
+      if (!gl) return null;
+      const ext = gl.getExtension('WEBGL_debug_renderer_info');
+      const renderer = String(gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : gl.RENDERER) || '');
+      gl.getExtension('WEBGL_lose_context')?.loseContext();  // browsers cap the live contexts
+      return { renderer, software: /swiftshader|llvmpipe|softpipe|swrast|software|basic render/i.test(renderer) };
+    } catch {
+      return null;
+    }
+  }
+
   function applyHash() {
     const problems = M.ccall('sv_set_state', 'string', ['string'], [decodeURIComponent(location.hash.slice(1))]);
     if (problems) message(`Some of the view in the URL was not applied: ${problems}`, true);
@@ -564,8 +583,14 @@
     // The browser's reason for refusing a context (Firefox and Chromium give one), for the status line.
     let refused = '';
     $('canvas').addEventListener('webglcontextcreationerror', (e) => { refused = e.statusMessage || ''; });
-    const options = ['batch', 'instancing', 'webgl', 'canvas', 'links', 'across']
-      .filter((k) => params.has(k)).map((k) => `${k}=${params.get(k)}`).join('&');
+    // The canvas's own antialiasing is fixed when its context is made: aa from the URL first.
+    const probe = probeRenderer();
+    const hashAa = new URLSearchParams(location.hash.slice(1)).get('aa');
+    const aa = params.get('aa') || hashAa || 'auto';
+    const software = probe ? probe.software : false;
+    const options = ['batch', 'instancing', 'webgl', 'canvas', 'links', 'across', 'aa']
+      .filter((k) => params.has(k)).map((k) => `${k}=${params.get(k)}`)
+      .concat([`softgl=${software ? 1 : 0}`, `canvasaa=${!software && aa !== 'off' ? 1 : 0}`]).join('&');
     const rc = M.ccall('sv_start', 'number', ['string', 'string'], ['#canvas', options]);
     if (rc) {
       const why = M.ccall('sv_message', 'string', [], []);

@@ -112,6 +112,45 @@ test('matches the native render of the same view', async () => {
   await page.close();
 });
 
+// On a software rasterizer (SwiftShader here; llvmpipe under Firefox) the page makes the
+// canvas without multisampling and the viewer antialiases the picture at rest itself
+// (viewer/viewer.hpp, settings aa): what the page shows, paused, is native render's picture;
+// while playing, frames are drawn at one sample.
+test('on software WebGL the canvas at rest shows the native render', async () => {
+  const page = await openViewer(browser, { query: kCanvas, file: small });
+  await set(page, 'time', '0.07');
+  await set(page, 'view', 'iso');
+  let i = await redrawn(page, await info(page));
+  assert.match(i.antialias.mode, /^at rest \(software GL, /, 'this machine\'s WebGL is a software rasterizer');
+  assert.equal(i.antialias.surfaceSamples, 0, 'the canvas has no multisampling of its own');
+  assert.equal(i.antialias.last, true, 'the frame at rest is antialiased');
+  assert.match(await page.locator('#status').textContent(), / · antialias: at rest \(software GL/);
+  // The canvas's own pixels: its box clipped out of the page (the element's screenshot rounds
+  // a fractional box out to one row more).
+  const box = await page.locator('#canvas').boundingBox();
+  const shown = decodePng(await page.screenshot({ clip: { x: Math.round(box.x), y: Math.round(box.y), width: W, height: H } }));
+  const file = join(outDir, 'native-rest.png');
+  native(['render', small, '-o', file, '--width', String(W), '--height', String(H), '--no-legend',
+          '--time', '0.07', '--view', 'iso'], sameContext);
+  const d = compare(decodePng(readFileSync(file)), shown, 24);
+  save('canvas-rest.png', shown);
+  save('native-vs-canvas.diff.png', d.diff);
+  console.log(`native vs canvas at rest: ${d.differing} of ${W * H} pixels differ by > 24 ` +
+              `(${(100 * d.fraction).toFixed(3)} %), mean channel difference ${d.mean.toFixed(3)}, max ${d.max}`);
+  assert.ok(foregroundPixels(shown) > 0.05 * W * H);
+  assert.ok(d.fraction < 0.005, `${d.differing} pixels differ (diff: ${outDir}/native-vs-canvas.diff.png)`);
+  assert.ok(d.mean < 1.0, `mean channel difference ${d.mean}`);
+  // Playing: one sample a frame.
+  await command(page, 'play');
+  i = await waitFor(page, (j) => j.playing && j.stats.frames >= i.stats.frames + 2);
+  assert.equal(i.antialias.last, false, 'a frame while playing is not antialiased');
+  await command(page, 'pause');
+  i = await redrawn(page, i);
+  assert.equal(i.antialias.last, true, 'paused: the frame at rest again');
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
 test('moving the zoom slider changes the image', async () => {
   const page = await openViewer(browser, { query: kCanvas });
   const before100 = await screenshot(page, W, H, { legend: false });
