@@ -10,6 +10,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
+import { PNG } from 'pngjs';
 
 import {
   compare, decodePng, encodePng, foregroundPixels, info, nativeBin, openViewer, outDir, screenshot,
@@ -125,10 +126,12 @@ test('on software WebGL the canvas at rest shows the native render', async () =>
   assert.equal(i.antialias.surfaceSamples, 0, 'the canvas has no multisampling of its own');
   assert.equal(i.antialias.last, true, 'the frame at rest is antialiased');
   assert.match(await page.locator('#status').textContent(), / · antialias: at rest \(software GL/);
-  // The canvas's own pixels: its box clipped out of the page (the element's screenshot rounds
-  // a fractional box out to one row more).
-  const box = await page.locator('#canvas').boundingBox();
-  const shown = decodePng(await page.screenshot({ clip: { x: Math.round(box.x), y: Math.round(box.y), width: W, height: H } }));
+  // The canvas's own pixels: the element's screenshot, whose fractional box (y 37.08 here)
+  // takes one row more below, cut to the canvas's size from its top left.
+  const shot = decodePng(await page.locator('#canvas').screenshot());
+  assert.ok(shot.width >= W && shot.height >= H && shot.width <= W + 1 && shot.height <= H + 1, `${shot.width}x${shot.height}`);
+  const shown = new PNG({ width: W, height: H });
+  for (let y = 0; y < H; ++y) shot.data.copy(shown.data, y * W * 4, y * shot.width * 4, (y * shot.width + W) * 4);
   const file = join(outDir, 'native-rest.png');
   native(['render', small, '-o', file, '--width', String(W), '--height', String(H), '--no-legend',
           '--time', '0.07', '--view', 'iso'], sameContext);
