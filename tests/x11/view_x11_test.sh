@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The X11 viewer in a real window under Xvfb (run by ctest through xvfb-run):
 #  1. `view --frames 5 --screenshot` (read back from the window's framebuffer) of a paused
-#     time matches the headless `render` of the same view (same camera fit, same size, one
-#     sample: the window has no multisampling) within a tolerance;
+#     time matches the headless `render` of the same view (same camera fit, same size) within a
+#     tolerance: 4 samples, as the viewer antialiases the window's picture at rest on llvmpipe
+#     (settings aa=auto), and with --aa off one sample (the window has no multisampling);
 #  2. keys typed by a real X client (xdotool) change the viewer: '+' doubles the zoom, 't' tracks
 #     the picked plate, 'v' records the chain as an MP4 (ffprobe: codec, size, frames), 'q' quits.
 # usage: view_x11_test.sh STRIPVIEW COMPARE_TOOL
@@ -17,8 +18,11 @@ check() { if "$@"; then passed=$((passed + 1)); else echo "FAIL: $*"; failed=$((
 
 # 1. window screenshot vs headless render
 "$stripview" view --paused --time 0.5 --frames 5 --width 480 --height 270 --screenshot "$work/window.png"
-"$stripview" render --time 0.5 --width 480 --height 270 --samples 1 -o "$work/headless.png"
+"$stripview" render --time 0.5 --width 480 --height 270 -o "$work/headless.png"
 check "$compare" "$work/headless.png" "$work/window.png" 24 0.01
+"$stripview" view --paused --time 0.5 --frames 5 --width 480 --height 270 --aa off --screenshot "$work/window-1.png"
+"$stripview" render --time 0.5 --width 480 --height 270 --samples 1 -o "$work/headless-1.png"
+check "$compare" "$work/headless-1.png" "$work/window-1.png" 24 0.01
 
 # 2. keys and a click from a real X client; each waits for the viewer's answer in its log.
 #    A close-up (--focus), so the middle of the window is on a plate.
