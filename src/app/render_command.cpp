@@ -24,7 +24,7 @@ struct RenderArgs {
     std::string output;
     int width = 0, height = 0, samples = 4, maxUniformVectors = 0;
     std::string deform = "gpu";
-    bool noInstancing = false, noCulling = false, verbose = false, noLegend = false;
+    bool noInstancing = false, noCulling = false, verbose = false, noLegend = false, lowMemory = false;
     std::string compare;        // --compare B: a second run of the same chain
     std::string compareLayout;  // side | single | overlay (default: single for diff:Q, else side)
 };
@@ -39,7 +39,8 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 RenderSettings settingsFrom(const RenderArgs& a) {
     RenderSettings s;
     s.path = a.deform == "cpu" ? DeformPath::Cpu : DeformPath::Gpu;
-    s.samples = a.samples;
+    s.samples = a.lowMemory ? 1 : a.samples;
+    s.flushEveryStrips = a.lowMemory ? kLowMemoryFlushStrips : 0;
     s.caps.maxVertexUniformVectors = a.maxUniformVectors;
     s.caps.disableInstancing = a.noInstancing;
     s.forceReplicated = a.noInstancing;
@@ -54,7 +55,8 @@ void printReport(const RenderArgs& a, const RenderReport& r, const Image& image)
               << "deform: " << a.deform << ", strips drawn: " << r.stats.strips << ", bodies drawn: " << r.stats.bodies
               << " (" << r.stats.culled << " outside the view), draw calls: " << r.stats.drawCalls
               << ", vertices: " << r.stats.vertices << " (" << r.stats.coarser
-              << " strips at a coarser level of detail), bytes sent: " << r.stats.bytesUploaded << "\n"
+              << " strips at a coarser level of detail), bytes sent: " << r.stats.bytesUploaded
+              << ", flushes: " << r.stats.flushes << "\n"
               << "wrote " << printable(a.output) << " (" << image.width << "x" << image.height << ")\n";
 }
 
@@ -220,7 +222,12 @@ CommandRun addRenderCommand(CLI::App& app) {
     cmd->add_option("-o,--output", a->output, "Output PNG")->required();
     cmd->add_option("--width", a->width, "Image width (default: the scene's; chains 1280)")->check(CLI::Range(1, 16384));
     cmd->add_option("--height", a->height, "Image height (default: the scene's; chains 720)")->check(CLI::Range(1, 16384));
-    cmd->add_option("--samples", a->samples, "Antialiasing samples (1 = off)")->check(CLI::Range(1, 16));
+    CLI::Option* samples =
+        cmd->add_option("--samples", a->samples, "Antialiasing samples (1 = off)")->check(CLI::Range(1, 16));
+    cmd->add_flag("--low-memory", a->lowMemory,
+                  "For small boards: one sample, and the draws flushed every 100 plates (a software "
+                  "rasterizer then holds that many plates' triangles at a time, not the frame's)")
+        ->excludes(samples);
     cmd->add_option("--deform", a->deform, "gpu: strip shader; cpu: C++ core + pass-through shader")
         ->check(CLI::IsMember({"gpu", "cpu"}));
     cmd->add_option("--max-uniform-vectors", a->maxUniformVectors,

@@ -46,7 +46,7 @@ struct ViewArgs {
     std::string backend = "auto", screenshot;
     std::string compare;  // --compare B: a second run, side by side or (diff:Q) as A - B
     int frames = 0, width = 1280, height = 720;
-    bool fps = false, paused = false, verbose = false, noCulling = false;
+    bool fps = false, paused = false, verbose = false, noCulling = false, lowMemory = false;
 };
 
 // --- keys --------------------------------------------------------------------------------
@@ -310,8 +310,10 @@ int runView(const ViewArgs& a) {
         Output out = openOutput(a, caps);
         ViewerOptions options;
         options.frustumCulling = !a.noCulling;
+        if (a.lowMemory) options.flushEveryStrips = kLowMemoryFlushStrips;
         Viewer viewer(out.surface->procAddress(), options);
         openChain(viewer, a, name);
+        if (a.lowMemory) viewer.set("aa", "off");  // no 4-sample target for the frame at rest
         Session session{viewer, out, a, name};
         run(session);
         for (const std::string& w : viewer.status().warnings) std::cerr << "stripview view: warning: " << w << "\n";
@@ -337,9 +339,13 @@ CommandRun addViewCommand(CLI::App& app) {
     cmd->add_flag("--paused", a->paused, "Start paused");
     cmd->add_flag("--no-culling", a->noCulling, "Send every strip, in view or not (the same picture; for measuring)");
     addSettingOption(cmd, a->chain, "--speed", "speed", "Playback speed (1: real time)");
-    addSettingOption(cmd, a->chain, "--aa", "aa",
+    CLI::Option* aa = addSettingOption(cmd, a->chain, "--aa", "aa",
                      "auto | on | off: antialiasing by the viewer (auto: on a software rasterizer when the "
                      "picture is at rest, frames while it moves at one sample; on a GPU as the window is)");
+    cmd->add_flag("--low-memory", a->lowMemory,
+                  "For small boards: no antialiasing by the viewer (--aa off) and the draws flushed every "
+                  "100 plates (a software rasterizer then holds that many plates' triangles, not the frame's)")
+        ->excludes(aa);
     cmd->add_option("--width", a->width, "Window width")->check(CLI::Range(16, 16384));
     cmd->add_option("--height", a->height, "Window height")->check(CLI::Range(16, 16384));
     cmd->add_flag("-v,--verbose", a->verbose, "Print each key's action and the picked plate");

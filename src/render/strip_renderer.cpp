@@ -337,6 +337,16 @@ int StripRenderer::levelOf(uint8_t& last, const StripFrame<double>& f, const Gpu
     return k;
 }
 
+void StripRenderer::flushIfDue(size_t nextStrips, DrawStats& stats) {
+    if (options_.flushEveryStrips == 0) return;
+    if (stripsSinceFlush_ > 0 && stripsSinceFlush_ + nextStrips > options_.flushEveryStrips) {
+        glFlush();  // not glFinish: the rasterizer works on these while the next ones are sent
+        stats.flushes += 1;
+        stripsSinceFlush_ = 0;
+    }
+    stripsSinceFlush_ += nextStrips;
+}
+
 void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, const float* rows, size_t kept,
                               const StripUniforms& u, DrawStats& stats) {
     const GLsizei stride = GLsizei((instanced_ ? 8 : 9) * sizeof(float));
@@ -353,9 +363,11 @@ void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, const float*
     setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kTexcoord, kSlot}, kSlot, instanced_ ? 1 : 0);
     lv.indices.bind(GL_ELEMENT_ARRAY_BUFFER);
 
-    const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(lv.copies);
+    size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(lv.copies);
+    if (options_.flushEveryStrips > 0) perDraw = std::min(perDraw, options_.flushEveryStrips);
     for (size_t start = 0; start < kept; start += perDraw) {
         const size_t count = std::min(perDraw, kept - start);
+        flushIfDue(count, stats);
         glUniform4fv(u.strips, GLsizei(count * kRowsPerStrip), rows + start * kFloatsPerStrip);
         if (instanced_)
             caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(lv.indexCount), GL_UNSIGNED_SHORT, nullptr,

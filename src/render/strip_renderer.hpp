@@ -89,7 +89,15 @@ struct RendererOptions {
     double lodPixels = 0.25;
     double lodErrorLength = 12;  // pixels x pixels
     double lodMaxPixels = 0.5;
+    // Low memory (small boards): a glFlush after every this many strips, 0 never. A software
+    // rasterizer (llvmpipe) bins every triangle of a frame before it rasterizes any, so its
+    // memory grows with the frame's triangles; flushing caps it at this many strips' worth.
+    // Off by default: a tiler GPU pays for each flush with a framebuffer store and reload.
+    size_t flushEveryStrips = 0;
 };
+
+// The flush interval of the low-memory mode (render/view --low-memory).
+constexpr size_t kLowMemoryFlushStrips = 100;
 
 // What to draw: states[i] with mesh meshOfStrip[i]; visible (optional, same size) skips
 // strips whose state is invalid in this frame.
@@ -171,6 +179,7 @@ struct DrawStats {
     size_t culled = 0;          // strips (or bodies) left out as wholly outside the view
     size_t bodies = 0;          // rigid bodies drawn (render/body_renderer.hpp)
     size_t coarser = 0;         // strips drawn at a coarser level than their mesh's finest
+    int flushes = 0;            // glFlush calls of RendererOptions::flushEveryStrips
     // Wall time (steady_clock) of the renderer's own CPU work inside the draw, GL calls
     // excluded: grouping by mesh, zoom + chord frame + packing on the GPU path; grouping,
     // zoom and every vertex's deformation on the CPU path. For `stripview bench`.
@@ -183,6 +192,7 @@ struct DrawStats {
         culled += o.culled;
         bodies += o.bodies;
         coarser += o.coarser;
+        flushes += o.flushes;
         cpuSeconds += o.cpuSeconds;
     }
 };
@@ -267,6 +277,9 @@ private:
     int levelOf(uint8_t& last, const StripFrame<double>& f, const GpuMesh& g, const LayerStyle& layer,
                 const LodScale& scale, const ViewParams& view, double fieldRange) const;
     // Sets the vertex attributes and draws `kept` strips of packed rows with one level.
+    // RendererOptions::flushEveryStrips: flushes the draws so far when the next `nextStrips`
+    // would take them past the interval.
+    void flushIfDue(size_t nextStrips, DrawStats& stats);
     void drawLevel(const GpuMesh& g, const GpuLevel& lv, const float* rows, size_t kept, const StripUniforms& u,
                    DrawStats& stats);
     // `ids` roughly nearest first for an opaque layer (front to back), else as they are.
@@ -292,6 +305,7 @@ private:
     RendererOptions options_;
     bool instanced_ = false;
     int batchSize_ = 1;
+    size_t stripsSinceFlush_ = 0;  // RendererOptions::flushEveryStrips
     std::vector<GpuMesh> meshes_;
     std::map<unsigned, StripProgram> programs_;  // by variantKey()
     std::map<ColorMap, Texture> colorMaps_;

@@ -140,6 +140,7 @@ std::unique_ptr<StripRenderer> Viewer::makeRenderer(const std::vector<SceneMesh>
     RendererOptions ro;
     ro.forceReplicated = options_.forceReplicated;
     ro.frustumCulling = options_.frustumCulling;
+    ro.flushEveryStrips = options_.flushEveryStrips;
     auto r = std::make_unique<StripRenderer>(caps_, ro);
     addSceneMeshes(*r, meshes);
     return r;

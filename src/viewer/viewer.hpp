@@ -73,6 +73,7 @@ struct ViewerOptions {
     // Whether GL is a software rasterizer (for aa=auto): -1 from GL_RENDERER (GlCaps::software);
     // 0 or 1 where the front end knows better (a browser masks GL_RENDERER).
     int softwareGl = -1;
+    size_t flushEveryStrips = 0;   // low memory: RendererOptions::flushEveryStrips
 };
 
 // aa=auto: the antialiased frame comes once nothing moved for this long (seconds of ticks),

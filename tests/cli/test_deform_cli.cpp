@@ -19,7 +19,7 @@ Json request() {
       "normals": [[0,0,1], [0,1,0], [1,0,0]]})");
 }
 
-void expectBadInput(const Json& doc, const std::string& key) {
+void expectDeformRefused(const Json& doc, const std::string& key) {
     const auto r = runStripview("deform", doc.dump());
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(r.out, "");
@@ -90,20 +90,20 @@ TEST(DeformCli, EmptyInput) {
     EXPECT_EQ(r.out, "");
 }
 
-TEST(DeformCli, NotAnObject) { expectBadInput(Json::array({1, 2}), "document"); }
+TEST(DeformCli, NotAnObject) { expectDeformRefused(Json::array({1, 2}), "document"); }
 
 TEST(DeformCli, EachMissingRequiredKey) {
     for (const char* k : {"l", "state", "points"}) {
         Json j = request();
         j.erase(k);
         SCOPED_TRACE(k);
-        expectBadInput(j, std::string(k) + ": missing");
+        expectDeformRefused(j, std::string(k) + ": missing");
     }
     for (const char* k : {"A", "B", "phi0", "phi1", "du0", "du1"}) {
         Json j = request();
         j["state"].erase(k);
         SCOPED_TRACE(k);
-        expectBadInput(j, std::string("state.") + k + ": missing");
+        expectDeformRefused(j, std::string("state.") + k + ": missing");
     }
 }
 
@@ -128,7 +128,7 @@ TEST(DeformCli, WrongTypes) {
         Json j = request();
         j[Json::json_pointer(c.pointer)] = c.value;
         SCOPED_TRACE(c.pointer);
-        expectBadInput(j, c.key);
+        expectDeformRefused(j, c.key);
     }
 }
 

@@ -76,7 +76,7 @@ std::unique_ptr<ResultsFile> openV2(const std::string& bytes) {
 
 // `what` fails with one line that starts with "chain.svr: " and contains every one of `parts`.
 template <class F>
-void expectFormatError(F&& what, std::initializer_list<std::string> parts) {
+void expectThrowsFormatError(F&& what, std::initializer_list<std::string> parts) {
     try {
         what();
         ADD_FAILURE() << "no error";
@@ -89,7 +89,7 @@ void expectFormatError(F&& what, std::initializer_list<std::string> parts) {
 }
 
 void expectOpenError(const std::string& bytes, std::initializer_list<std::string> parts) {
-    expectFormatError([&] { openV2(bytes); }, parts);
+    expectThrowsFormatError([&] { openV2(bytes); }, parts);
 }
 
 }  // namespace
@@ -421,9 +421,9 @@ TEST(ResultsV2, BadPosesAreFoundOnReadNamingFrameAndBody) {
     const auto f = openV2(b);  // the header is fine
     std::vector<BodyPose> poses;
     f->readBodyPoses(0, poses);
-    expectFormatError([&] { f->readBodyPoses(1, poses); },
+    expectThrowsFormatError([&] { f->readBodyPoses(1, poses); },
                 {"chain.svr: frame 1, body 2: orientation (0, 0, 0, 0) has zero length"});
-    expectFormatError([&] { f->readBodyPoses(2, poses); }, {"chain.svr: frame 2, body 0: orientation (", "is not finite"});
+    expectThrowsFormatError([&] { f->readBodyPoses(2, poses); }, {"chain.svr: frame 2, body 0: orientation (", "is not finite"});
     std::vector<StripState> states;
     f->readFrame(2, states, 1);  // the plates of that frame still read
     EXPECT_EQ(states.size(), 3u);

@@ -91,6 +91,24 @@ TEST(RenderImages, EveryBatchingVariantGivesTheSameImage) {
     }
 }
 
+// The low-memory mode's flushes (RendererOptions::flushEveryStrips) split the draws and
+// change no pixel.
+TEST(RenderImages, FlushingEveryFewStripsGivesTheSameImage) {
+    const Scene scene = gridScene(100);
+    RenderSettings s;
+    RenderReport plain, flushed;
+    const Image a = render(scene, s, &plain);
+    s.flushEveryStrips = 30;
+    const Image b = render(scene, s, &flushed);
+    EXPECT_EQ(plain.stats.flushes, 0);
+    EXPECT_GE(flushed.stats.flushes, 3);  // 100 strips, at most 30 between two flushes
+    EXPECT_GE(flushed.stats.drawCalls, 4);
+    EXPECT_EQ(flushed.stats.strips, 100u);
+    EXPECT_GT(nonBackgroundPixels(a), 5000);
+    const ImageDiff diff = compareImages(a, b, 0);
+    EXPECT_EQ(diff.differingPixels, 0) << "max channel diff " << diff.maxChannelDiff;
+}
+
 TEST(RenderImages, CpuAndGpuDeformAgree) {
     const Scene scene = gridScene(30);
     RenderSettings gpu, cpu;
@@ -189,6 +207,22 @@ TEST(RenderCli, VerbosePrintsDrawCallsOfA1000StripScene) {
     // 65535 / 430 vertices = 152 plates, so 7 draws.
     const bool instanced = r.err.find("(instanced") != std::string::npos;
     EXPECT_NE(r.err.find(instanced ? "draw calls: 1," : "draw calls: 7,"), std::string::npos) << r.err;
+}
+
+// --low-memory is one sample plus the flushes: --samples 1's picture, to the pixel; it
+// cannot be asked together with a sample count.
+TEST(RenderCli, LowMemoryIsTheOneSamplePicture) {
+    const std::string one = scratch("demo-1-sample.png"), low = scratch("demo-low-memory.png");
+    auto r = runStripview("render --width 320 --height 200 --samples 1 -o " + one);
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = runStripview("render --width 320 --height 200 --low-memory --verbose -o " + low);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err.find("flushes: 0"), std::string::npos) << r.err;
+    const ImageDiff diff = compareImages(readPng(one), readPng(low), 0);
+    EXPECT_EQ(diff.differingPixels, 0) << "max channel diff " << diff.maxChannelDiff;
+    r = runStripview("render --low-memory --samples 4 -o " + scratch("never.png"));
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("--samples"), std::string::npos) << r.err;
 }
 
 TEST(RenderCli, BadScenesNameFileAndKeyAndWriteNothing) {

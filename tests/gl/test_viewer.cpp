@@ -346,7 +346,7 @@ TEST_F(ViewerTest, AutoAntialiasingOnSoftwareGlDrawsTheFrameAtRestAsRenderDoes) 
     viewer.finishScan();
     auto oneSample = [&](const std::string& state) {  // the same view, never antialiased
         Viewer plain(context.procAddress(), {});
-        plain.open(std::make_unique<DemoChain>(smallDemo()), "small demo");
+        plain.open(std::make_unique<DemoChain>(viewerDemo()), "small demo");
         EXPECT_EQ(plain.setState(state + "&aa=off"), "");
         plain.finishScan();
         plain.redraw(drawTarget());
@@ -367,7 +367,7 @@ TEST_F(ViewerTest, AutoAntialiasingOnSoftwareGlDrawsTheFrameAtRestAsRenderDoes) 
     EXPECT_TRUE(st.dirty);  // the frame at rest is owed
     // (Levels of detail: the other viewer chooses afresh, this one with hysteresis; hence the
     // tolerance of tests/x11/view_headless_test.sh, 8 and 0.2 %, here and below.)
-    const int tolerated = int(0.002 * kW * kH);
+    const int tolerated = int(0.002 * kViewW * kViewH);
     EXPECT_LE(compareImages(moving, oneSample(viewer.state()), 8).differingPixels, tolerated);
 
     EXPECT_FALSE(viewer.tick(1.0 + kRestSeconds / 2, drawTarget()));  // not at rest yet
@@ -377,7 +377,7 @@ TEST_F(ViewerTest, AutoAntialiasingOnSoftwareGlDrawsTheFrameAtRestAsRenderDoes) 
     EXPECT_TRUE(st.antialiased);
     EXPECT_FALSE(st.dirty);
     EXPECT_FALSE(viewer.tick(2.0, drawTarget()));  // and then nothing until a change
-    const Image shot = viewer.screenshot(kW, kH, false, false);  // render's picture
+    const Image shot = viewer.screenshot(kViewW, kViewH, false, false);  // render's picture
     EXPECT_LE(compareImages(rest, shot, 8).differingPixels, tolerated);
     EXPECT_GT(compareImages(rest, moving, 8).differingPixels, 100);  // antialiasing changed the edges
 
@@ -421,13 +421,13 @@ TEST_F(ViewerTest, AntialiasingOnIsEveryFrameOffIsNeverAndAGpuIsLeftAlone) {
     ViewerOptions gpu;
     gpu.softwareGl = 0;
     Viewer other(context.procAddress(), gpu);
-    other.open(std::make_unique<DemoChain>(smallDemo()), "small demo");
+    other.open(std::make_unique<DemoChain>(viewerDemo()), "small demo");
     other.finishScan();
     EXPECT_TRUE(other.tick(0.0, drawTarget()));
     EXPECT_FALSE(other.status().antialiased);
     EXPECT_EQ(other.status().antialias, "off (GPU, aa=auto)");
     // A target that antialiases itself (GL_SAMPLES, or said) gets no antialiasing on top.
-    RenderTarget msaa(caps, kW, kH, 4);
+    RenderTarget msaa(caps, kViewW, kViewH, 4);
     viewer.set("aa", "on");
     viewer.redraw({msaa.framebuffer(), msaa.drawWidth(), msaa.drawHeight(), 4});
     EXPECT_EQ(viewer.status().antialias, "by the surface (4 samples)");
