@@ -11,6 +11,15 @@ env -u DISPLAY "$stripview" view --backend headless --paused --time 0.25 --frame
   --screenshot "$work/view.png"
 "$stripview" render --time 0.25 --width 400 --height 240 -o "$work/render.png"
 "$compare" "$work/render.png" "$work/view.png" 8 0.002 || failed=$((failed + 1))
+# --low-memory (no antialiasing, draws flushed every 100 plates): render --samples 1's picture,
+# not the antialiased one; its frame-time line says so.
+msg=$(env -u DISPLAY "$stripview" view --backend headless --paused --low-memory --time 0.25 --frames 3 --width 400 \
+  --height 240 --fps --screenshot "$work/view-low.png" 2>&1)
+echo "$msg" | grep -q "(antialias: off)" || { echo "FAIL: --low-memory --fps: $msg"; failed=$((failed + 1)); }
+"$stripview" render --time 0.25 --width 400 --height 240 --samples 1 -o "$work/render-1.png"
+"$compare" "$work/render-1.png" "$work/view-low.png" 8 0.002 || failed=$((failed + 1))
+"$compare" "$work/render.png" "$work/view-low.png" 8 0.002 2>/dev/null &&
+  { echo "FAIL: --low-memory drew the antialiased picture"; failed=$((failed + 1)); }
 # A view state (as the web viewer's URL holds it) gives the same picture in view and render.
 state='zoom=250&time=0.07&mode=simplified&rigid=1&overlay=1&normal=exact&field=1&map=coolwarm&range=frame&view=top&speed=1&loop=1&pick=12&cam=0.05,-0.32,0.21,0.02,0.01,-0.01,0,0,1'
 env -u DISPLAY "$stripview" view --backend headless --paused --state "$state" --frames 2 --width 400 --height 240 \
@@ -37,5 +46,5 @@ echo "$msg" | grep -q "wayland: cannot connect" || { echo "FAIL: wayland: $msg";
 msg=$(env -u WAYLAND_DISPLAY -u XDG_RUNTIME_DIR "$stripview" view --backend wayland --frames 1 2>&1) && failed=$((failed + 1))
 [ "$(echo "$msg" | wc -l)" -eq 1 ] && echo "$msg" | grep -q "XDG_RUNTIME_DIR is not set" ||
   { echo "FAIL: wayland without XDG_RUNTIME_DIR: $msg"; failed=$((failed + 1)); }
-echo "$((11 - failed)) passed, $failed failed"
+echo "$((14 - failed)) passed, $failed failed"
 [ "$failed" -eq 0 ]
