@@ -59,7 +59,7 @@ size_t meshVertices(const ChainInfo& info, const char* preset) {
 
 t::XmlElement readXmlFile(const std::string& path) {
     t::XmlElement root;
-    EXPECT_EQ(t::parseXml(t::readFileBytes(path), root), "") << path;
+    EXPECT_EQ(t::parseXml(t::readFile(path), root), "") << path;
     return root;
 }
 
@@ -97,7 +97,7 @@ TEST(ExportCli, PlyOfAResultsFileIsTheCoreResult) {
     std::vector<Mesh> meshes;
     for (const PlateType& type : info.types) meshes.push_back(makePlateMesh(type, tessellation("coarse")));
 
-    const t::PlyFile f = t::readPly(t::readFileBytes(ply));
+    const t::PlyFile f = t::readPly(t::readFile(ply));
     ASSERT_EQ(f.error, "");
     EXPECT_EQ(f.bytesLeft, 0u);
     ASSERT_EQ(f.elements.size(), 2u);
@@ -137,7 +137,7 @@ TEST(ExportCli, PinsAndPulleysFollowThePlates) {
     ASSERT_EQ(info.bodyCount(), 4u + 2u * 50u);
     std::vector<BodyPose> poses;
     file->readBodyPoses(1, poses);
-    const t::PlyFile f = t::readPly(t::readFileBytes(ply));
+    const t::PlyFile f = t::readPly(t::readFile(ply));
     ASSERT_EQ(f.error, "");
     size_t v = meshVertices(info, "coarse");
     for (size_t j = 0; j < info.bodyCount(); ++j) {
@@ -154,7 +154,7 @@ TEST(ExportCli, PinsAndPulleysFollowThePlates) {
     r = runStripview("export " + shellQuote(svr) + " --frame 1 --tessellation coarse --no-pins --pulleys off -o " +
                      shellQuote(d / "b.ply"));
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(t::readPly(t::readFileBytes(d / "b.ply")).vertex.at("x").size(), meshVertices(info, "coarse"));
+    EXPECT_EQ(t::readPly(t::readFile(d / "b.ply")).vertex.at("x").size(), meshVertices(info, "coarse"));
 }
 
 TEST(ExportCli, ObjAndVtpOfOneTime) {
@@ -165,7 +165,7 @@ TEST(ExportCli, ObjAndVtpOfOneTime) {
     auto r = runStripview("export " + shellQuote(svr) + " --time 0.5 --tessellation coarse --zoom 0 -o " +
                           shellQuote(d / "a.obj"));
     ASSERT_EQ(r.status, 0) << r.err;
-    const t::ObjFile obj = t::readObj(t::readFileBytes(d / "a.obj"));
+    const t::ObjFile obj = t::readObj(t::readFile(d / "a.obj"));
     ASSERT_EQ(obj.error, "");
     EXPECT_EQ(obj.v.size(), vertices);
     EXPECT_EQ(obj.vn.size(), vertices);
@@ -175,7 +175,7 @@ TEST(ExportCli, ObjAndVtpOfOneTime) {
 
     r = runStripview("export " + shellQuote(svr) + " --no-color --tessellation coarse -o " + shellQuote(d / "b.obj"));
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(t::readObj(t::readFileBytes(d / "b.obj")).v.at(0).size(), 3u);
+    EXPECT_EQ(t::readObj(t::readFile(d / "b.obj")).v.at(0).size(), 3u);
 
     for (const char* extra : {"", "--ascii"}) {
         SCOPED_TRACE(extra);
@@ -237,7 +237,7 @@ TEST(ExportCli, AllFramesWritesOneVtpPerFrameAndTheCollection) {
             EXPECT_GT(time, std::stod(sets[k - 1]->attr("timestep")));
         }
         EXPECT_EQ(sets[k]->attr("file"), "run_" + std::to_string(k) + ".vtp");
-        const std::string text = t::readFileBytes(d / sets[k]->attr("file"));
+        const std::string text = t::readFile(d / sets[k]->attr("file"));
         const t::XmlElement vtp = readXmlFile(d / sets[k]->attr("file"));
         EXPECT_EQ(piece(vtp).attr("NumberOfPoints"), std::to_string(meshVertices(info, "coarse")));
         EXPECT_EQ(timeValue(vtp), info.frameTimes[k]);
@@ -255,7 +255,7 @@ TEST(ExportCli, PlatesThatAreNotFiniteAreSkippedWithAWarning) {
     const auto r = runStripview("export " + shellQuote(csv) + " --frame 1 -o " + shellQuote(d / "a.ply"));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "stripview export: warning: " + csv + ": frame 1, plate 1: phi1 is NaN (skipped)\n");
-    const t::PlyFile f = t::readPly(t::readFileBytes(d / "a.ply"));
+    const t::PlyFile f = t::readPly(t::readFile(d / "a.ply"));
     ASSERT_EQ(f.error, "");
     PlateType outer;
     outer.pitch = 0.0087;
@@ -331,5 +331,5 @@ TEST(ExportCli, FailedAllFramesLeavesNothingOfTheRun) {
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_NE(r.err.find("run_1.vtp"), std::string::npos) << r.err;
     EXPECT_EQ(d.names(), (std::set<std::string>{"x.svr", "run.pvd", "run_1.vtp"}));
-    EXPECT_EQ(t::readFileBytes(d / "run.pvd"), "old collection");
+    EXPECT_EQ(t::readFile(d / "run.pvd"), "old collection");
 }

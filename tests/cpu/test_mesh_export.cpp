@@ -442,11 +442,11 @@ TEST(MeshExport, ExportMeshIsAllOrNothing) {
     struct stat st {};
     const DeformedMesh m = tinyMesh(5, true);
     exportMesh(d + "/a.ply", MeshFormat::Ply, m, meta());
-    EXPECT_EQ(readFileBytes(d + "/a.ply"), collect([&](const PutBytes& put) { writePly(m, meta(), put); }));
+    EXPECT_EQ(readFile(d + "/a.ply"), collect([&](const PutBytes& put) { writePly(m, meta(), put); }));
     EXPECT_NE(::stat((d + "/a.ply.tmp").c_str(), &st), 0);
     exportMesh(d + "/a.vtp", MeshFormat::Vtp, m, meta(), VtpEncoding::Ascii);
     XmlElement root;
-    EXPECT_EQ(parseXml(readFileBytes(d + "/a.vtp"), root), "");
+    EXPECT_EQ(parseXml(readFile(d + "/a.vtp"), root), "");
 
     DeformedMesh bad = m;
     bad.normals.pop_back();

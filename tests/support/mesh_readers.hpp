@@ -16,14 +16,9 @@
 #include <string>
 #include <vector>
 
-namespace stripview::test {
+#include "support/files.hpp"
 
-inline std::string readFileBytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+namespace stripview::test {
 
 // ---- PLY ---------------------------------------------------------------------------------
 
