@@ -8,6 +8,18 @@ namespace stripview {
 
 namespace {
 
+// A blit is clipped by the scissor: a resolve covers the whole target whatever the caller left
+// on, and puts the caller's scissor test back.
+struct ScissorOff {
+    const GLboolean was = glIsEnabled(GL_SCISSOR_TEST);
+    ScissorOff() { glDisable(GL_SCISSOR_TEST); }
+    ~ScissorOff() {
+        if (was) glEnable(GL_SCISSOR_TEST);
+    }
+    ScissorOff(const ScissorOff&) = delete;
+    ScissorOff& operator=(const ScissorOff&) = delete;
+};
+
 void checkSize(const GlCaps& caps, int width, int height, const char* what) {
     const int limit = std::min(caps.maxTextureSize, caps.maxRenderbufferSize);
     if (width <= 0 || height <= 0 || width > limit || height > limit) {
@@ -100,25 +112,19 @@ void RenderTarget::bind() {
     glViewport(0, 0, drawWidth(), drawHeight());
 }
 
-void RenderTarget::resolve() {
-    // The blit is clipped by the scissor: resolve everything whatever the caller left on.
-    const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
-    glDisable(GL_SCISSOR_TEST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_.id());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_.id());
+void RenderTarget::blitColor(GLuint from, GLuint to) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
     blit_(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    if (scissor) glEnable(GL_SCISSOR_TEST);
 }
 
 void RenderTarget::resolveInto(GLuint framebuffer) {
     if (msaaSamples_ <= 0) throw GlError("RenderTarget::resolveInto: not a multisampled target");
-    resolve();
-    const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
-    glDisable(GL_SCISSOR_TEST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_.id());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
-    blit_(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    if (scissor) glEnable(GL_SCISSOR_TEST);
+    {
+        const ScissorOff whole;
+        blitColor(drawFbo_.id(), resolveFbo_.id());
+        blitColor(resolveFbo_.id(), framebuffer);
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     debugCheckGl("RenderTarget::resolveInto (glBlitFramebuffer)");
 }
@@ -127,7 +133,10 @@ Image RenderTarget::readPixels() {
     const int rw = msaaSamples_ > 0 ? width_ : drawWidth();
     const int rh = msaaSamples_ > 0 ? height_ : drawHeight();
     if (msaaSamples_ > 0) {
-        resolve();
+        {
+            const ScissorOff whole;
+            blitColor(drawFbo_.id(), resolveFbo_.id());
+        }
         checkGl("RenderTarget::readPixels: resolve (glBlitFramebuffer)");
         resolveFbo_.bind();
     } else {

@@ -63,7 +63,9 @@ public:
     void resolveInto(GLuint framebuffer);
 
 private:
-    void resolve();  // MSAA -> resolveFbo_, scissor off meanwhile; leaves READ/DRAW bindings set
+    // The colour of `from` into `to`, width() x height() at the origin (the scissor clips it);
+    // leaves READ/DRAW bound to them.
+    void blitColor(GLuint from, GLuint to);
     int width_, height_;
     int msaaSamples_ = 0;
     int supersample_ = 1;

@@ -528,10 +528,9 @@ void Viewer::draw(const DrawTarget& target, bool moving) {
         surfaceSamples_ = target.samples;
     } else if (surfaceSamples_ < 0 || target.framebuffer != framebuffer_ || target.width != width_ ||
                target.height != height_) {
-        GLint samples = 0;  // client state: no wait for the GPU (asked again only when the target changes)
+        // Client state: no wait for the GPU (asked again only when the target changes).
         glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-        glGetIntegerv(GL_SAMPLES, &samples);
-        surfaceSamples_ = samples;
+        surfaceSamples_ = glInt(GL_SAMPLES);
     }
     width_ = target.width;
     height_ = target.height;
