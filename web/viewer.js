@@ -379,6 +379,7 @@
     if (i.waiting) status = 'reading the file… · ' + status;
     if (i.restores) status += ` · context restored ${i.restores}×`;
     if (i.antialias) status += ` · antialias: ${i.antialias.mode}`;
+    if (i.lod) status += ` · level of detail: ${i.lod.mode}`;
     $('status').textContent = status;
     if (i.error) message(i.error, true);
     // Progress over the view: a file's bytes on their way, then the global range scan (the

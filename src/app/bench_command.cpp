@@ -19,7 +19,9 @@
 //   gpu-lod              gpu with the level of detail per plate (render/lod.hpp)
 //   viewer               what `stripview view` and the web viewer run per frame, through the
 //                        Viewer class: the time set, interpolation, the chain frame, camera,
-//                        packing, level of detail (lod=auto), culling, the draw
+//                        packing, level of detail (lod=auto: on software GL the frames
+//                        while moving, as these are, at kMovingLodPixels), culling, the draw
+//   viewer-fine          viewer with lod=fine: every frame at the still picture's tolerance
 //   viewer-nolod         viewer with lod=off: every plate at the finest level
 //
 // --focus A:B frames the camera on plates A..B (a close-up, as `render --focus`).
@@ -88,7 +90,7 @@ const std::vector<std::string> kConfigs = {"gpu", "gpu-replicated", "gpu-128", "
                                            "cpu", "static", "viewer"};
 const std::vector<std::string> kAllConfigs = {"gpu",          "gpu-replicated", "gpu-128", "gpu-replicated-128",
                                               "cpu",          "static",         "gpu-nocull", "gpu-unsorted",
-                                              "gpu-lod",      "viewer",         "viewer-nolod"};
+                                              "gpu-lod",      "viewer",         "viewer-fine", "viewer-nolod"};
 
 struct BenchArgs {
     int frames = 30, warmup = 3, minFrames = 3;
@@ -165,7 +167,8 @@ Recording record(int plates, const BenchArgs& a) {
 
 struct ConfigSpec {
     bool staticPath = false, replicated = false, noCulling = false, unsorted = false, lod = false;
-    bool viewer = false;  // through the Viewer class (lod: lod=auto)
+    bool viewer = false;  // through the Viewer class (lod: lod=auto, or lod=fine with fine)
+    bool fine = false;
     DeformPath path = DeformPath::Gpu;
     int maxUniformVectors = 0;
 };
@@ -177,8 +180,9 @@ ConfigSpec specOf(const std::string& name) {
     if (name.find("replicated") != std::string::npos) s.replicated = true;
     if (name == "gpu-nocull") s.noCulling = true;
     if (name == "gpu-unsorted") s.unsorted = true;
-    if (name == "gpu-lod" || name == "viewer") s.lod = true;
-    if (name == "viewer" || name == "viewer-nolod") s.viewer = true;
+    if (name == "gpu-lod" || name == "viewer" || name == "viewer-fine") s.lod = true;
+    if (name.rfind("viewer", 0) == 0) s.viewer = true;
+    s.fine = name == "viewer-fine";
     if (name.size() > 4 && name.compare(name.size() - 4, 4, "-128") == 0) s.maxUniformVectors = 128;
     return s;
 }
@@ -335,7 +339,7 @@ private:
         std::vector<StripState> all(rec.frame(0), rec.frame(0) + info.frameCount() * info.plateCount());
         viewer_->open(std::make_unique<MemorySource>(info, std::move(all)), "demo");
         std::string state = "zoom=" + exactNumber(a.zoom) + "&range=frame&tess=" + c_.tessellation +
-                            "&lod=" + (spec_.lod ? "auto" : "off");
+                            "&lod=" + (!spec_.lod ? "off" : spec_.fine ? "fine" : "auto");
         if (!a.focus.empty()) state += "&focus=" + a.focus;
         const std::string problems = viewer_->setState(state);
         if (!problems.empty()) throw std::runtime_error("viewer settings: " + problems);
@@ -662,7 +666,7 @@ CommandRun addBenchCommand(CLI::App& app) {
         ->delimiter(',')
         ->check(CLI::IsMember({"coarse", "default", "fine"}));
     cmd->add_option("--configs", a->configs, "gpu,gpu-replicated,gpu-128,gpu-replicated-128,cpu,static,viewer (these by default); "
-                                          "gpu-nocull, gpu-unsorted, gpu-lod, viewer-nolod")
+                                          "gpu-nocull, gpu-unsorted, gpu-lod, viewer-fine, viewer-nolod")
         ->delimiter(',')
         ->check(CLI::IsMember(kAllConfigs));
     cmd->add_option("--width", a->width, "Target width (640)")->check(CLI::Range(1, 16384));

@@ -75,8 +75,9 @@ void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a) {
     addBodyOptions(cmd, a);
     addSettingOption(cmd, a, "--view", "view", "iso | top | front | side");
     addSettingOption(cmd, a, "--focus", "focus", "Frame the camera on plates FIRST:LAST (a close-up)");
-    addSettingOption(cmd, a, "--lod", "lod", "auto | off: each plate at the coarsest level of detail that looks "
-                                             "the same (auto), or always the finest");
+    addSettingOption(cmd, a, "--lod", "lod", "auto | fine | off: each plate at the coarsest level of detail that "
+                                             "looks the same (auto; the viewers coarser while moving on software "
+                                             "GL, fine: not), or always the finest");
     addSettingOption(cmd, a, "--track", "track", "The camera moves with this plate's chord frame (it stays put)");
     settingFlag(cmd, a, "--track-position", "follow", "position", "With --track: follow the midpoint only, no turning");
 }

@@ -245,7 +245,8 @@ void run(Session& s) {
     if (!frameMs.empty()) {
         std::sort(frameMs.begin(), frameMs.end());
         std::cout << "median frame time: " << frameMs[frameMs.size() / 2] << " ms over " << frameMs.size()
-                  << " frames (antialias: " << s.viewer.status().antialias << ")" << std::endl;
+                  << " frames (antialias: " << s.viewer.status().antialias
+                  << "; level of detail: " << s.viewer.status().levelOfDetail << ")" << std::endl;
     }
 }
 

@@ -329,8 +329,8 @@ int StripRenderer::levelOf(uint8_t& last, const StripFrame<double>& f, const Gpu
                            const LodScale& scale, const ViewParams& view, double fieldRange) const {
     const double radius = stripBoundRadius(f, g.extent, layer.kinematics);
     const double ppm = pixelsPerMetre(scale, f.M - view.origin, radius);
-    const double tolerance =
-        lodTolerance(ppm * g.l, options_.lodPixels, options_.lodErrorLength, options_.lodMaxPixels);
+    const double tolerance = std::max(
+        layer.lodFloorPixels, lodTolerance(ppm * g.l, options_.lodPixels, options_.lodErrorLength, options_.lodMaxPixels));
     const int k = chooseLevel(g.lods, f, layer.kinematics, ppm, tolerance, last == 255 ? -1 : last,
                               fieldRange);
     last = uint8_t(k);

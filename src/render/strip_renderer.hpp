@@ -120,6 +120,10 @@ struct LayerStyle {
     // Each strip at the coarsest of its mesh's levels (addLevel) that looks the same to a
     // pixel; off: always the finest. The GPU path only (the CPU path deforms the finest).
     bool levelOfDetail = false;
+    // With levelOfDetail: the tolerance is at least this many pixels, whatever lodTolerance
+    // gives (0: no floor). The viewers' frames while moving on software GL take
+    // kMovingLodPixels (viewer/viewer.hpp); a still picture takes none.
+    double lodFloorPixels = 0;
 };
 
 struct FieldStyle {

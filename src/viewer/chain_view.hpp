@@ -32,6 +32,9 @@ struct ChainView {
     ColorMap map = ColorMap::Viridis;
     std::string tessellation = "default";
     bool levelOfDetail = true;    // lod=auto: each plate at the coarsest level that looks the same
+    // lod=auto: the viewers draw frames while moving on software GL at a coarser tolerance
+    // (viewer/viewer.hpp, kMovingLodPixels); lod=fine: every frame at the still picture's.
+    bool coarserWhileMoving = true;
     std::string view = "iso";     // iso | top | front | side
     size_t focusFirst = 0, focusCount = 0;  // > 0: the camera frames only these plates
     int width = 1280, height = 720;

@@ -39,6 +39,14 @@ std::string preset(Viewer& v, const char* view) {
     return std::string("view ") + view;
 }
 
+// auto -> on -> off -> auto (settings `aa`, the viewer's own antialiasing).
+std::string cycleAntialias(Viewer& v) {
+    static const char* const names[] = {"auto", "on", "off"};
+    const char* next = names[(int(v.settings().antialias) + 1) % 3];
+    v.set("aa", next);
+    return std::string("antialias ") + next + ": " + v.status().antialias;
+}
+
 // Off -> the picked plate's chord frame -> its midpoint only -> off.
 std::string cycleTrack(Viewer& v) {
     const ViewSettings& s = v.settings();
@@ -87,6 +95,7 @@ const KeyAction kKeys[] = {
          v.set("lod", lod ? "off" : "auto");
          return std::string(lod ? "level of detail off" : "level of detail auto");
      }},
+    {"a", [](Viewer& v) { return cycleAntialias(v); }},
     {"i", [](Viewer& v) { return toggle(v, "pins", v.settings().view.pins, "pins", "no pins"); }},
     {"h", [](Viewer& v) { return toggle(v, "chainmap", v.settings().chainMap, "chain map", "no chain map"); }},
     {"p", [](Viewer& v) { return cyclePulleys(v); }},

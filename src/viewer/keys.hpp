@@ -10,7 +10,8 @@
 //   space play/pause   ArrowLeft/ArrowRight previous/next stored frame   Home/End first/last
 //   l loop   + (or =) / - zoom x2 / /2   e exact/simplified   r rigid ends   o overlay
 //   n exact/rotated normals   c field colours   m colour map   d level of detail auto/off
-//   i pins   p pulleys (cut, off, translucent, opaque)   f fit   1-4 iso/top/front/side
+//   a antialiasing (auto, on, off)   i pins   p pulleys (cut, off, translucent, opaque)   f fit
+//   1-4 iso/top/front/side
 //   t track the picked plate: its chord frame, then its midpoint only, then off
 //   h the chain map overlay (the shown quantity by plate over time, viewer/map_overlay.hpp)
 #pragma once

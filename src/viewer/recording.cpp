@@ -71,7 +71,9 @@ Image VideoRecorder::frame(int i) {
     const VideoFrameAt at = videoFrameAt(plan_, i);
     viewer_.set("time", num(at.time));
     if (at.zoom >= 0) viewer_.set("zoom", num(at.zoom));
-    viewer_.redraw({target_.framebuffer(), target_.drawWidth(), target_.drawHeight(), 4});  // antialiased already
+    // The still picture (what `render` draws), not a frame while moving: a video is looked at
+    // frame by frame. The target antialiases already (4 samples).
+    viewer_.drawAtRest({target_.framebuffer(), target_.drawWidth(), target_.drawHeight(), 4});
     const ViewerStatus st = viewer_.status();
     if (st.waiting) throw std::runtime_error("video: the frame at " + num(at.time) + " s is still being read");
     if (!st.error.empty()) throw std::runtime_error("video: " + st.error);

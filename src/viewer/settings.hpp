@@ -19,7 +19,8 @@
 //   map       viridis | coolwarm               range     global | frame | fixed (with min, max)
 //   min, max  the fixed colour range           view      iso | top | front | side (fits the camera)
 //   focus     FIRST:LAST plates framed, or ""  tess      coarse | default | fine
-//   lod       auto | off (level of detail)     speed     playback, 0 < s <= 100
+//   lod       auto | fine | off (level of detail; fine: no coarser frames while moving)
+//   speed     playback, 0 < s <= 100
 //   loop      1 | 0
 //   cam       eye, target, up (9 numbers, and optionally the vertical field of view in degrees)
 //   pick      the picked plate, or -1

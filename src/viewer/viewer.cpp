@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -521,6 +523,40 @@ std::string Viewer::antialiasMode() const {
     return "off";
 }
 
+bool Viewer::coarseLod(bool moving) const {
+    return moving && settings_.view.levelOfDetail && settings_.view.coarserWhileMoving && softwareGl();
+}
+
+std::string Viewer::lodMode() const {
+    if (!settings_.view.levelOfDetail) return "off";
+    if (!settings_.view.coarserWhileMoving) return "fine";
+    if (!softwareGl()) return "auto";
+    std::ostringstream s;
+    s << "auto (" << kMovingLodPixels << " px while moving: software GL)";
+    return s.str();
+}
+
+namespace {
+
+// The level-of-detail floor of every layer for one draw (LayerStyle::lodFloorPixels), back
+// to none afterwards: a screenshot or a pick of the same scene is a still picture.
+class LodFloor {
+public:
+    LodFloor(std::initializer_list<Scene*> scenes, double pixels) : scenes_(scenes) { set(pixels); }
+    ~LodFloor() { set(0); }
+    LodFloor(const LodFloor&) = delete;
+    LodFloor& operator=(const LodFloor&) = delete;
+
+private:
+    void set(double pixels) {
+        for (Scene* s : scenes_)
+            for (SceneLayer& layer : s->layers) layer.style.lodFloorPixels = pixels;
+    }
+    std::vector<Scene*> scenes_;
+};
+
+}  // namespace
+
 void Viewer::draw(const DrawTarget& target, bool moving) {
     const Clock::time_point t0 = Clock::now();
     dirty_ = false;
@@ -538,8 +574,11 @@ void Viewer::draw(const DrawTarget& target, bool moving) {
     moving_ = false;
     if (!prepare(viewWidth(target.width), target.height)) return;
     const bool own = ownAntialias(moving);
-    restPending_ = moving && ownAntialias(false) != own;
+    const bool coarse = coarseLod(moving);
+    restPending_ = moving && (ownAntialias(false) != own || coarse);
     lastAntialiased_ = own || surfaceSamples_ > 1;
+    lastCoarse_ = coarse;
+    const LodFloor floor({&frame_.scene, &compareFrame_.scene}, coarse ? kMovingLodPixels : 0);
     const Scene& scene = frame_.scene;
     const Camera cam = camera();
     try {
@@ -683,6 +722,8 @@ ViewerStatus Viewer::status() const {
     st.dirty = dirty_ || restPending_;
     st.antialias = antialiasMode();
     st.antialiased = lastAntialiased_;
+    st.levelOfDetail = lodMode();
+    st.coarseFrame = lastCoarse_;
     st.surfaceSamples = std::max(0, surfaceSamples_);
     st.lost = lost_;
     st.restores = restores_;
@@ -802,6 +843,7 @@ std::string statusJson(const ViewerStatus& s) {
     j["waiting"] = s.waiting;
     j["dirty"] = s.dirty;  // a change not drawn yet, or the frame at rest still owed
     j["antialias"] = {{"mode", s.antialias}, {"last", s.antialiased}, {"surfaceSamples", s.surfaceSamples}};
+    j["lod"] = {{"mode", s.levelOfDetail}, {"coarse", s.coarseFrame}};
     j["lost"] = s.lost;
     j["restores"] = s.restores;
     j["error"] = s.error;

@@ -28,6 +28,12 @@
 // GPU auto changes nothing. status().antialias says which, status().antialiased whether the
 // last frame was; status().dirty stays true while the frame at rest is still owed.
 //
+// Level of detail while moving (settings `lod`): lod=auto on a software rasterizer also draws
+// the frames while moving at a coarser tolerance, kMovingLodPixels (fewer vertices: the
+// software vertex pipeline is most of such a frame), and the frame at rest at the still
+// picture's, the one `render` draws; lod=fine draws every frame at the still picture's, and on
+// a GPU auto does too. status().levelOfDetail says which.
+//
 // GL state: a draw binds the target framebuffer, sets its viewport and clears it to the
 // background; everything else the renderer changes it restores (render/strip_renderer.hpp).
 // Errors: open() and set() throw (FormatError, InputError, std::invalid_argument) and leave the
@@ -80,6 +86,12 @@ struct ViewerOptions {
 // so that a pause between two pointer events of one drag does not cost a frame at rest.
 constexpr double kRestSeconds = 0.25;
 
+// lod=auto on software GL: the level-of-detail tolerance of frames while moving, in pixels
+// (LayerStyle::lodFloorPixels). At 1 px the whole demo chain at 1280x720 takes about a fifth
+// fewer vertices than at the still picture's tolerance (BENCHMARKS.md); a frame on screen for
+// a thirtieth of a second does not show a pixel's outline error, the frame at rest has none.
+constexpr double kMovingLodPixels = 1.0;
+
 // Where a draw goes: a framebuffer (0: the window or canvas) of width x height pixels.
 struct DrawTarget {
     unsigned framebuffer = 0;
@@ -119,6 +131,9 @@ struct ViewerStatus {
     // "at rest (software GL)", "every frame (4x MSAA)", "by the surface (4 samples)", "off", ...
     std::string antialias;
     bool antialiased = false;      // the last frame was (by the viewer or the surface)
+    // "auto (1 px while moving: software GL)", "auto", "fine", "off"
+    std::string levelOfDetail;
+    bool coarseFrame = false;      // the last frame was drawn at kMovingLodPixels
     int surfaceSamples = 0;        // GL_SAMPLES of the last draw's target framebuffer
     DrawStats stats;
     double drawMs = 0;             // CPU side of the last draw
@@ -248,6 +263,8 @@ private:
     bool softwareGl() const { return options_.softwareGl >= 0 ? options_.softwareGl == 1 : caps_.software; }
     bool ownAntialias(bool moving) const;  // this frame drawn antialiased by the viewer
     std::string antialiasMode() const;
+    bool coarseLod(bool moving) const;     // this frame drawn at kMovingLodPixels
+    std::string lodMode() const;
     void fit();
     Camera camera() const;  // what is drawn
     bool cameraReady() const { return haveCamera_ && !fitRequested_ && !clipPending_; }
@@ -278,6 +295,7 @@ private:
     bool moving_ = false;          // playback, orbit or a time scrub since the last draw
     bool restPending_ = false;     // the frame at rest differs from the last one drawn
     bool lastAntialiased_ = false;
+    bool lastCoarse_ = false;      // the last frame was drawn at kMovingLodPixels
     double lastMotion_ = 0;        // `now` of the last frame drawn while moving
     bool lost_ = false;
     int restores_ = 0;

@@ -28,7 +28,7 @@ ViewSettings randomSettings(std::mt19937_64& rng) {
     applySetting(s, "map", pick({"viridis", "coolwarm"}));
     applySetting(s, "view", pick({"iso", "top", "front", "side"}));
     applySetting(s, "tess", pick({"coarse", "default", "fine"}));
-    applySetting(s, "lod", pick({"auto", "off"}));
+    applySetting(s, "lod", pick({"auto", "fine", "off"}));
     applySetting(s, "speed", exactNumber(0.001 + 99 * std::abs(u(rng))));
     applySetting(s, "loop", pick({"0", "1"}));
     if (rng() % 2) applySetting(s, "focus", std::to_string(rng() % 100) + ":" + std::to_string(100 + rng() % 100));

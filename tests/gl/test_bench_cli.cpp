@@ -34,6 +34,20 @@ TEST(BenchCli, ShortRunPrintsJsonWithTheStableKeys) {
     EXPECT_TRUE(ratio["gpu_over_static"].is_null());  // static was not run
 }
 
+// The viewer configs on llvmpipe (a software rasterizer): viewer's frames are frames while
+// moving, drawn at the coarser tolerance (lod=auto); viewer-fine's at the still picture's.
+TEST(BenchCli, TheViewerWhileMovingOnSoftwareGlSendsFewerVerticesThanAtTheStillTolerance) {
+    const auto r = runStripview("bench --frames 2 --warmup 1 --plates 1000 --tessellation default "
+                                "--configs viewer,viewer-fine --cull --width 1280 --height 720 --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Json j = Json::parse(r.out);
+    ASSERT_EQ(j["results"].size(), 2u);
+    double vertices[2] = {0, 0};
+    for (const Json& res : j["results"]) vertices[res["config"] == "viewer" ? 0 : 1] = res["vertices_per_frame"];
+    EXPECT_GT(vertices[1], 0);
+    EXPECT_LT(vertices[0], 0.9 * vertices[1]) << vertices[0] << " against " << vertices[1];
+}
+
 TEST(BenchCli, BadOptionsExitWithTwo) {
     EXPECT_EQ(runStripview("bench --configs gpu,nope").status, 2);
     EXPECT_EQ(runStripview("bench --plates 10 --configs gpu").status, 2);

@@ -13,6 +13,8 @@
 #include "platform/surface.hpp"
 #include "render/image.hpp"
 #include "render/render_target.hpp"
+#include "viewer/keys.hpp"
+#include "viewer/recording.hpp"
 #include "viewer/playback.hpp"
 #include "viewer/viewer.hpp"
 #include "support/gl_context.hpp"
@@ -343,6 +345,7 @@ TEST_F(ViewerTest, TheTrackingCameraMovesWithThePlateAndLetsGoWhereItIs) {
 // bilinear filter, which differs from render's CPU box filter by rounding only.
 TEST_F(ViewerTest, AutoAntialiasingOnSoftwareGlDrawsTheFrameAtRestAsRenderDoes) {
     ASSERT_TRUE(caps.software) << caps.renderer;
+    viewer.set("lod", "fine");  // the antialiasing alone (lod=auto coarsens moving frames: below)
     viewer.finishScan();
     auto oneSample = [&](const std::string& state) {  // the same view, never antialiased
         Viewer plain(context.procAddress(), {});
@@ -401,6 +404,7 @@ TEST_F(ViewerTest, AutoAntialiasingOnSoftwareGlDrawsTheFrameAtRestAsRenderDoes) 
 }
 
 TEST_F(ViewerTest, AntialiasingOnIsEveryFrameOffIsNeverAndAGpuIsLeftAlone) {
+    viewer.set("lod", "fine");  // no still frame owed for the level of detail
     viewer.finishScan();
     viewer.set("aa", "on");
     EXPECT_EQ(viewer.status().antialias.rfind("every frame", 0), 0u) << viewer.status().antialias;
@@ -435,4 +439,99 @@ TEST_F(ViewerTest, AntialiasingOnIsEveryFrameOffIsNeverAndAGpuIsLeftAlone) {
     // The setting is in the vocabulary: written when not auto, refused when unknown.
     EXPECT_NE(viewer.state().find("&aa=on"), std::string::npos) << viewer.state();
     EXPECT_THROW(viewer.set("aa", "4"), InputError);
+}
+
+// Settings lod (viewer/viewer.hpp): on llvmpipe, lod=auto draws the frames while the view
+// moves at kMovingLodPixels, fewer vertices than the still picture's tolerance, and owes the
+// frame at rest even where nothing is antialiased (aa=off): the still picture again, the one
+// a screenshot (render's path) makes. lod=fine and a GPU never coarsen.
+TEST_F(ViewerTest, AutoLevelOfDetailOnSoftwareGlCoarsensOnlyTheFramesWhileMoving) {
+    ASSERT_TRUE(caps.software) << caps.renderer;
+    viewer.set("aa", "off");  // the level of detail alone
+    viewer.finishScan();
+    EXPECT_TRUE(viewer.tick(0.0, drawTarget()));  // a first frame: at rest
+    ViewerStatus st = viewer.status();
+    EXPECT_EQ(st.levelOfDetail.rfind("auto (1 px while moving", 0), 0u) << st.levelOfDetail;
+    EXPECT_FALSE(st.coarseFrame);
+    const size_t stillVertices = st.stats.vertices;
+
+    viewer.orbit(0.02, 0);
+    EXPECT_TRUE(viewer.tick(1.0, drawTarget()));
+    const Image moving = target.readPixels();
+    st = viewer.status();
+    EXPECT_TRUE(st.coarseFrame);
+    EXPECT_TRUE(st.dirty);  // the still frame is owed, antialiasing or not
+    EXPECT_LT(double(st.stats.vertices), 0.9 * double(stillVertices));
+    EXPECT_FALSE(viewer.tick(1.0 + kRestSeconds / 2, drawTarget()));
+    EXPECT_TRUE(viewer.tick(1.0 + kRestSeconds, drawTarget()));
+    const Image rest = target.readPixels();
+    st = viewer.status();
+    EXPECT_FALSE(st.coarseFrame);
+    EXPECT_FALSE(st.dirty);
+    EXPECT_GT(double(st.stats.vertices), double(stillVertices) * 0.95);
+    EXPECT_LT(double(st.stats.vertices), double(stillVertices) * 1.05);
+    EXPECT_FALSE(viewer.tick(2.0, drawTarget()));
+    // The frame at rest is the still picture (a fresh viewer of the same state, which chooses
+    // its levels afresh); the moving one differs from it, along outlines, on few pixels.
+    Viewer still(context.procAddress(), {});
+    still.open(std::make_unique<DemoChain>(viewerDemo()), "small demo");
+    EXPECT_EQ(still.setState(viewer.state()), "");
+    still.finishScan();
+    still.redraw(drawTarget());
+    const Image fresh = target.readPixels();
+    EXPECT_LE(compareImages(rest, fresh, 8).differingPixels, int(0.002 * kViewW * kViewH));
+    const int movedPixels = compareImages(moving, fresh, 24).differingPixels;
+    EXPECT_GT(movedPixels, 0);
+    EXPECT_LE(movedPixels, int(0.02 * kViewW * kViewH));
+
+    // lod=fine: the moving frame is at the still tolerance, nothing owed after it.
+    viewer.set("lod", "fine");
+    EXPECT_EQ(viewer.status().levelOfDetail, "fine");
+    EXPECT_NE(viewer.state().find("&lod=fine"), std::string::npos) << viewer.state();
+    viewer.orbit(0.02, 0);
+    EXPECT_TRUE(viewer.tick(3.0, drawTarget()));
+    EXPECT_FALSE(viewer.status().coarseFrame);
+    EXPECT_FALSE(viewer.tick(4.0, drawTarget()));
+    viewer.set("lod", "off");
+    EXPECT_EQ(viewer.status().levelOfDetail, "off");
+    EXPECT_THROW(viewer.set("lod", "coarse"), InputError);
+
+    // A GPU: auto is the still tolerance in every frame.
+    ViewerOptions gpu;
+    gpu.softwareGl = 0;
+    Viewer other(context.procAddress(), gpu);
+    other.open(std::make_unique<DemoChain>(viewerDemo()), "small demo");
+    other.finishScan();
+    EXPECT_EQ(other.status().levelOfDetail, "auto");
+    other.command(Command::Play);
+    EXPECT_TRUE(other.tick(0.0, drawTarget()));
+    EXPECT_TRUE(other.tick(0.05, drawTarget()));
+    EXPECT_FALSE(other.status().coarseFrame);
+    checkGl("coarse frames while moving");
+}
+
+// The key `a` (viewer/keys.hpp) cycles aa: auto -> on -> off -> auto, and says what it chose.
+TEST_F(ViewerTest, TheAKeyCyclesTheAntialiasing) {
+    EXPECT_EQ(pressKey(viewer, "a").value_or("").rfind("antialias on: every frame (", 0), 0u);
+    EXPECT_EQ(viewer.settings().antialias, Antialias::On);
+    EXPECT_EQ(pressKey(viewer, "a").value_or(""), "antialias off: off");
+    EXPECT_EQ(pressKey(viewer, "a").value_or("").rfind("antialias auto: at rest (software GL", 0), 0u);
+    EXPECT_EQ(viewer.settings().antialias, Antialias::Auto);
+}
+
+// A video frame is the still picture (viewer/recording.hpp): not the coarser level of detail
+// of a frame while moving, though each frame sets a new time.
+TEST_F(ViewerTest, AVideoFrameIsTheStillPictureEvenOnSoftwareGl) {
+    ASSERT_TRUE(caps.software) << caps.renderer;
+    viewer.finishScan();
+    VideoPlan plan;
+    plan.from = 0;
+    plan.to = 0.1;
+    plan.fps = 20;
+    VideoRecorder rec(viewer, plan, kViewW, kViewH, false);
+    const Image frame = rec.frame(1);
+    EXPECT_FALSE(viewer.status().coarseFrame);
+    viewer.set("time", "0.05");
+    const Image shot = viewer.screenshot(kViewW, kViewH, false, false);
+    EXPECT_LE(compareImages(frame, shot, 8).differingPixels, int(0.002 * kViewW * kViewH));
 }

@@ -1,6 +1,7 @@
 // Frames per second of the web viewer in headless Chromium (SwiftShader, the CPU), playing the
-// demo chain in a 1280x720 canvas, with the level of detail on (lod=auto, the default) and off,
-// in turns so that a change in a shared machine's load hits both alike. A benchmark, not a
+// demo chain in a 1280x720 canvas, with the level of detail on (lod=auto, the default: on
+// software GL coarser while moving), at the still picture's tolerance in every frame (lod=fine)
+// and off, in turns so that a change in a shared machine's load hits both alike. A benchmark, not a
 // test: it prints what it measured and never fails on a figure (BENCHMARKS.md has them).
 //
 //   node tests/web/bench-fps.mjs [--seconds 8] [--rounds 2] [--size 1280x720] [--query links=50&across=2]
@@ -39,9 +40,9 @@ try {
     const g = window.stripview.module().svGpu;
     return g ? { supported: g.supported, ms: g.ms } : null;
   });
-  const results = { auto: [], off: [] };
+  const results = { auto: [], fine: [], off: [] };
   for (let r = 0; r < rounds; ++r) {
-    for (const lod of ['auto', 'off']) {
+    for (const lod of ['auto', 'fine', 'off']) {
       await page.evaluate((v) => window.stripview.set('lod', v), lod);
       await page.evaluate(() => window.stripview.command('play'));
       // Warm-up: two frames at this setting (the first may compile or upload).
@@ -73,7 +74,7 @@ try {
   const median = (v) => { const s = [...v].sort((x, y) => x - y); return s[Math.floor((s.length - 1) / 2)]; };
   console.log(JSON.stringify({
     schema: 'stripview-web-fps/1', width: W, height: H, plates: first.plates, context: first.context,
-    medianFps: { auto: median(results.auto.map((r) => r.fps)), off: median(results.off.map((r) => r.fps)) }, results,
+    medianFps: Object.fromEntries(Object.entries(results).map(([k, v]) => [k, median(v.map((r) => r.fps))])), results,
   }));
 } finally {
   await browser.close();

@@ -127,6 +127,9 @@ test('on software WebGL the canvas at rest shows the native render', async () =>
   assert.equal(i.antialias.surfaceSamples, 0, 'the canvas has no multisampling of its own');
   assert.equal(i.antialias.last, true, 'the frame at rest is antialiased');
   assert.match(await page.locator('#status').textContent(), / · antialias: at rest \(software GL/);
+  assert.match(i.lod.mode, /^auto \(1 px while moving: software GL\)$/);
+  assert.equal(i.lod.coarse, false, 'the frame at rest is at the still tolerance');
+  assert.match(await page.locator('#status').textContent(), / · level of detail: auto \(1 px while moving/);
   // The canvas's own pixels: the element's screenshot, whose fractional box (y 37.08 here)
   // takes one row more below, cut to the canvas's size from its top left.
   const shot = decodePng(await page.locator('#canvas').screenshot());
@@ -148,9 +151,11 @@ test('on software WebGL the canvas at rest shows the native render', async () =>
   await command(page, 'play');
   i = await waitFor(page, (j) => j.playing && j.stats.frames >= i.stats.frames + 2);
   assert.equal(i.antialias.last, false, 'a frame while playing is not antialiased');
+  assert.equal(i.lod.coarse, true, 'a frame while playing is at the coarser tolerance');
   await command(page, 'pause');
   i = await redrawn(page, i);
   assert.equal(i.antialias.last, true, 'paused: the frame at rest again');
+  assert.equal(i.lod.coarse, false);
   assert.deepEqual(page.problems, []);
   await page.close();
 });

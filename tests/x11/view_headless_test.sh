@@ -15,7 +15,7 @@ env -u DISPLAY "$stripview" view --backend headless --paused --time 0.25 --frame
 # not the antialiased one; its frame-time line says so.
 msg=$(env -u DISPLAY "$stripview" view --backend headless --paused --low-memory --time 0.25 --frames 3 --width 400 \
   --height 240 --fps --screenshot "$work/view-low.png" 2>&1)
-echo "$msg" | grep -q "(antialias: off)" || { echo "FAIL: --low-memory --fps: $msg"; failed=$((failed + 1)); }
+echo "$msg" | grep -q "(antialias: off;" || { echo "FAIL: --low-memory --fps: $msg"; failed=$((failed + 1)); }
 "$stripview" render --time 0.25 --width 400 --height 240 --samples 1 -o "$work/render-1.png"
 "$compare" "$work/render-1.png" "$work/view-low.png" 8 0.002 || failed=$((failed + 1))
 "$compare" "$work/render.png" "$work/view-low.png" 8 0.002 2>/dev/null &&
