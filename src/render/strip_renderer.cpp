@@ -184,7 +184,7 @@ uint32_t StripRenderer::addMesh(const Mesh& mesh, double l) {
     return uint32_t(meshes_.size() - 1);
 }
 
-void StripRenderer::addLevel(uint32_t mesh, const Mesh& coarser, double outlineError) {
+void StripRenderer::addLevel(uint32_t mesh, const Mesh& coarser, double outlineError, LevelShape shape) {
     if (mesh >= meshes_.size()) throw std::invalid_argument("addLevel: no mesh " + std::to_string(mesh));
     GpuMesh& g = meshes_[mesh];
     const MeshExtent e = meshExtent(coarser, g.l);
@@ -194,6 +194,7 @@ void StripRenderer::addLevel(uint32_t mesh, const Mesh& coarser, double outlineE
     if (g.levels.size() >= size_t(kMaxLevels)) throw std::invalid_argument("addLevel: at most 16 levels per mesh");
     GlBufferBackup saved;
     g.levels.push_back(uploadLevel(coarser, g.l, outlineError));
+    g.levels.back().shape = shape;
     g.lods.push_back(g.levels.back().lod);
 }
 
@@ -329,10 +330,13 @@ int StripRenderer::levelOf(uint8_t& last, const StripFrame<double>& f, const Gpu
                            const LodScale& scale, const ViewParams& view, double fieldRange) const {
     const double radius = stripBoundRadius(f, g.extent, layer.kinematics);
     const double ppm = pixelsPerMetre(scale, f.M - view.origin, radius);
-    const double tolerance = std::max(
-        layer.lodFloorPixels, lodTolerance(ppm * g.l, options_.lodPixels, options_.lodErrorLength, options_.lodMaxPixels));
-    const int k = chooseLevel(g.lods, f, layer.kinematics, ppm, tolerance, last == 255 ? -1 : last,
-                              fieldRange);
+    const double still = lodTolerance(ppm * g.l, options_.lodPixels, options_.lodErrorLength, options_.lodMaxPixels);
+    int k = chooseLevel(g.lods, f, layer.kinematics, ppm, std::max(layer.lodFloorPixels, still),
+                        last == 255 ? -1 : last, fieldRange);
+    // A frame while moving may take coarser levels, but no simpler shape than the still
+    // picture's: no window closes while moving to open again at rest.
+    while (k > 0 && g.levels[size_t(k)].shape == LevelShape::Simpler && g.lods[size_t(k)].outlineError * ppm > still)
+        --k;
     last = uint8_t(k);
     return k;
 }

@@ -222,7 +222,11 @@ public:
     uint32_t addMesh(const Mesh& mesh, double l);
     // A coarser tessellation of mesh `mesh` (same l, same object frame), coarser than every
     // level added before; outlineError: how far its outline strays from the exact shape (m).
-    void addLevel(uint32_t mesh, const Mesh& coarser, double outlineError);
+    // LevelShape::Simpler: it leaves holes out (the plate's far level, without the window);
+    // a frame while moving (LayerStyle::lodFloorPixels) takes it only within the still
+    // tolerance, so that no window closes while the view moves and opens again at rest.
+    enum class LevelShape { Same, Simpler };
+    void addLevel(uint32_t mesh, const Mesh& coarser, double outlineError, LevelShape shape = LevelShape::Same);
     int levelCount(uint32_t mesh) const { return int(meshes_.at(mesh).levels.size()); }
     // Forgets the levels of the last frames (the hysteresis): the next draw chooses afresh, as
     // a new renderer would. For a jump (a new view state, another picture size), so that the
@@ -258,6 +262,7 @@ private:
         int copies = 1;                          // replicated: slots per draw
         Buffer vertices, indices;
         LodLevel lod;
+        LevelShape shape = LevelShape::Same;
     };
     struct GpuMesh {
         double l = 1;

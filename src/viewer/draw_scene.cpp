@@ -66,7 +66,10 @@ BodyStyle bodyStyle(const Scene& scene, bool pulleys, const Camera& camera) {
 void addSceneMeshes(StripRenderer& renderer, const std::vector<SceneMesh>& meshes) {
     for (const SceneMesh& m : meshes) {
         const uint32_t id = renderer.addMesh(m.mesh, m.l);
-        for (const PlateLevel& lv : m.coarser) renderer.addLevel(id, lv.mesh, lv.outlineError);
+        for (const PlateLevel& lv : m.coarser)
+            renderer.addLevel(id, lv.mesh, lv.outlineError,
+                              lv.options.outline == PlateOutlineKind::NoWindowPolygon ? StripRenderer::LevelShape::Simpler
+                                                                                     : StripRenderer::LevelShape::Same);
     }
 }
 

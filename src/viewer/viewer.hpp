@@ -30,8 +30,9 @@
 //
 // Level of detail while moving (settings `lod`): lod=auto on a software rasterizer also draws
 // the frames while moving at a coarser tolerance, kMovingLodPixels (fewer vertices: the
-// software vertex pipeline is most of such a frame), and the frame at rest at the still
-// picture's, the one `render` draws; lod=fine draws every frame at the still picture's, and on
+// software vertex pipeline is most of such a frame; no window closes for it: see
+// StripRenderer::LevelShape), and the frame at rest at the still picture's, the one `render`
+// draws; lod=fine draws every frame at the still picture's, and on
 // a GPU auto does too. status().levelOfDetail says which.
 //
 // GL state: a draw binds the target framebuffer, sets its viewport and clears it to the

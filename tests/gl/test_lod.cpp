@@ -171,3 +171,38 @@ TEST(Lod, TheLevelWithoutTheWindowIsChosenSmallAndLooksTheSame) {
     std::printf("%d of %d pixels over 24 (%d drawn), max %d\n", d.differingPixels, w * h, drawn, d.maxChannelDiff);
     EXPECT_LE(d.differingPixels, w * h * 5 / 1000);
 }
+
+// A frame while moving (LayerStyle::lodFloorPixels, the viewers' frames on software GL) takes
+// coarser levels, but not the level without the window where the still picture keeps the
+// window: no window closes while moving. The control: marked as the same shape
+// (LevelShape::Same), the far level is what the floor would take.
+TEST(Lod, AFrameWhileMovingIsCoarserButKeepsTheWindows) {
+    const std::vector<PlateLevel> levels = plateLevels(PlateType{}, tessellation("default"));
+    const size_t floorOfExact = levels[levels.size() - 2].mesh.vertexCount();
+    RenderSettings s;
+    s.samples = 1;
+    auto stripVertices = [&](double floorPixels, bool markedSimpler) {
+        ChainFrame f = smallFrame(-1, true, 640, 360, 100);
+        for (SceneLayer& layer : f.scene.layers) layer.style.lodFloorPixels = floorPixels;
+        if (!markedSimpler)
+            for (SceneMesh& m : f.scene.meshes)
+                for (PlateLevel& lv : m.coarser) lv.options.outline = PlateOutlineKind::Exact;
+        RenderReport r;
+        renderSceneOffscreen(f.scene, s, &r);
+        RenderReport bodies;  // the same without strips: what the pins add
+        f.scene.strips.states.clear();
+        f.scene.strips.meshOfStrip.clear();
+        f.scene.strips.visible.clear();
+        renderSceneOffscreen(f.scene, s, &bodies);
+        return std::make_pair(r.stats.vertices - bodies.stats.vertices, r.stats.strips);
+    };
+    const auto [still, strips] = stripVertices(0, true);
+    const auto moving = stripVertices(1.0, true).first;
+    const auto unmarked = stripVertices(1.0, false).first;
+    std::printf("%zu strips: %zu vertices still, %zu while moving, %zu with the far level allowed\n", strips, still,
+                moving, unmarked);
+    EXPECT_GE(still, strips * floorOfExact);  // the windows are kept in the still picture
+    EXPECT_LT(moving, still);
+    EXPECT_GE(moving, strips * floorOfExact);
+    EXPECT_LT(unmarked, strips * floorOfExact);
+}

@@ -95,11 +95,10 @@ TEST_F(ViewerCompare, BothViewsDrawOnOneClockAndOneCamera) {
         change();
         const Image after = drawn();
         EXPECT_GT(compareImages(columns(before, 0, half), columns(after, 0, half), 8).differingPixels, 50);
-        // A frame while moving is at the coarser level of detail of software GL (all of this
-        // small view at the far level), where the two viewports' rounding moved 1 pixel; the
-        // frame at rest is antialiased, as the screenshot above (measured: 2).
+        // A frame while moving (the coarser level of detail of software GL), then the frame at
+        // rest, antialiased like the screenshot above (measured: 2 at 0).
         EXPECT_TRUE(viewer.status().coarseFrame);
-        EXPECT_LE(compareImages(columns(after, 0, half), columns(after, half, kPairW - half), 0).differingPixels, 4);
+        EXPECT_EQ(compareImages(columns(after, 0, half), columns(after, half, kPairW - half), 0).differingPixels, 0);
         viewer.drawAtRest({target.framebuffer(), kPairW, kPairH});
         const Image still = target.readPixels();
         EXPECT_LE(compareImages(columns(still, 0, half), columns(still, half, kPairW - half), 2).differingPixels, 4);
