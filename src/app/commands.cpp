@@ -1,5 +1,7 @@
 #include "app/commands.hpp"
 
+#include <cstdint>
+#include <filesystem>
 #include <iostream>
 
 #include "chain/results_file.hpp"
@@ -7,6 +9,13 @@
 #include "io/json_input.hpp"
 
 namespace stripview::app {
+
+bool isBigInput(const std::string& path) {
+    constexpr uintmax_t kProgressBytes = 16u << 20;
+    std::error_code ec;
+    const uintmax_t size = std::filesystem::file_size(path, ec);
+    return !ec && size > kProgressBytes;
+}
 
 int reportFailures(const char* command, const std::string& inputName, const std::function<int()>& work) {
     const auto say = [command](const std::string& what) { std::cerr << "stripview " << command << ": " << what << "\n"; };

@@ -23,6 +23,10 @@ using CommandRun = std::function<int()>;
 // anything else (no GL context, an unwritable output) exits 1.
 int reportFailures(const char* command, const std::string& inputName, const std::function<int()>& work);
 
+// Whether an input takes long enough to read that a terminal user wants to see progress: a
+// file over 16 MiB (false when its size cannot be read). `info`, `convert`, `history`.
+bool isBigInput(const std::string& path);
+
 CommandRun addDeformCommand(CLI::App& app);
 CommandRun addDemoCommand(CLI::App& app);    // demo_command.cpp
 CommandRun addInfoCommand(CLI::App& app);     // info_command.cpp

@@ -17,8 +17,6 @@ namespace stripview::app {
 
 namespace {
 
-constexpr uintmax_t kConvertProgressBytes = 16u << 20;  // as `info`: worth showing on a terminal
-
 // Passes frames (every field) and body poses through and counts the plates that are not
 // finite, for the warning (a bad body pose is a FormatError of the reader or the writer).
 class CheckedSource final : public FrameSource {
@@ -56,11 +54,9 @@ int runConvert(const std::string& in, const std::string& out) {
         checkOutputName(out);  // before reading a byte
         std::unique_ptr<FrameSource> source = openResults(in);
         CheckedSource checked(*source, in);
-        std::error_code ec;
-        const bool big = std::filesystem::file_size(in, ec) > kConvertProgressBytes && !ec;
         std::function<void(size_t, size_t)> progress;
         int shown = -1;
-        if (big && ::isatty(STDERR_FILENO))
+        if (isBigInput(in) && ::isatty(STDERR_FILENO))
             progress = [&shown](size_t done, size_t total) {
                 const int percent = int(100 * done / total);
                 if (percent == shown) return;

@@ -46,8 +46,7 @@ int runHistory(const HistoryArgs& a) {
             throw InputError("--from/--to: no frame in " + formatTick(a.from) + " .. " + formatTick(a.to) + " s");
         // --compare: B read at A's frame times inside B's run (analysis/compare_runs.hpp).
         const CompareInput b = openCompare("history", info, a.input, a.compare, q.window);
-        std::error_code ec;
-        ProgressLine progress("history", q.hasProbe && std::filesystem::file_size(a.input, ec) > (16u << 20) && !ec);
+        ProgressLine progress("history", q.hasProbe && isBigInput(a.input));
         History h = readHistory(*source, q, [&](size_t d, size_t t) { return progress(d, t); });
         if (b) h = compareHistories(h, readHistory(*b.atA, q, [&](size_t d, size_t t) { return progress(d, t); }));
         progress.clear();

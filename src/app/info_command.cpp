@@ -26,9 +26,6 @@ namespace stripview::app {
 
 namespace {
 
-// Files above this take long enough to read that a terminal user wants to see progress.
-constexpr uintmax_t kInfoProgressBytes = 16u << 20;
-
 // Minimum and maximum of one quantity and where they are.
 struct Range {
     double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
@@ -285,9 +282,7 @@ std::string jsonReport(const std::string& path, const ChainInfo& info, const Sum
 int runInfo(const std::string& path, bool asJson) {
     try {
         std::unique_ptr<FrameSource> source = openResults(path);
-        std::error_code ec;
-        const bool big = std::filesystem::file_size(path, ec) > kInfoProgressBytes && !ec;
-        const Summary m = scan(path, *source, big && ::isatty(STDERR_FILENO));
+        const Summary m = scan(path, *source, isBigInput(path) && ::isatty(STDERR_FILENO));
         const std::string out = asJson ? jsonReport(path, source->info(), m) : textReport(path, source->info(), m);
         writeStandardOutput(out);  // `>/dev/full` is a failure, not a silent success
         return kExitOk;

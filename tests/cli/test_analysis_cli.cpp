@@ -8,7 +8,6 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -27,6 +26,7 @@ using stripview::test::RawFile;
 using stripview::test::readCsv;
 using stripview::test::readFile;
 using stripview::test::runStripview;
+using stripview::test::expectRefusedRun;
 using stripview::test::shellQuote;
 using stripview::test::TempDir;
 
@@ -39,17 +39,6 @@ std::string demoFile(const TempDir& d) {
                                 shellQuote(path));
     EXPECT_EQ(r.status, 0) << r.err;
     return path;
-}
-
-void expectBadInput(const std::string& args, const std::string& part, const TempDir& d, size_t filesBefore) {
-    const auto r = runStripview(args);
-    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
-    EXPECT_EQ(r.out, "");
-    EXPECT_NE(r.err.find(part), std::string::npos) << args << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    size_t n = 0;
-    for (const auto& e : std::filesystem::directory_iterator(d.path)) (void)e, ++n;
-    EXPECT_EQ(n, filesBefore) << args << ": left a file";
 }
 
 }  // namespace
@@ -215,17 +204,17 @@ TEST(AnalysisCli, BadInputIsOneLineAndNoFile) {
     TempDir d;
     const std::string svr = demoFile(d);
     const std::string f = shellQuote(svr), out = shellQuote(d / "out.csv");
-    expectBadInput("history " + f + " --plates 120 -o " + out, "plate 120 out of range (120 plates", d, 1);
-    expectBadInput("history " + f + " --plates 1,x -o " + out, "--plates: 'x'", d, 1);
-    expectBadInput("history " + f + " --plates 1 --quantity strian -o " + out, "no field or quantity 'strian'", d, 1);
-    expectBadInput("history " + f + " --plates 1 --quantity max:strain -o " + out, "an envelope has no time history", d, 1);
-    expectBadInput("history " + f + " --probe 1,2 -o " + out, "--probe: expected X,Y,Z", d, 1);
-    expectBadInput("history " + f + " --probe 1,2,nan -o " + out, "--probe: expected X,Y,Z", d, 1);
-    expectBadInput("history " + f + " --plates 1 -o " + shellQuote(d / "h.txt"), "end the name in .csv, .json, .png or .svg", d, 1);
-    expectBadInput("history " + f + " -o " + out, "give --plates, --probe or both", d, 1);
-    expectBadInput("history " + shellQuote(d / "missing.svr") + " --plates 1 -o " + out, "missing.svr", d, 1);
-    expectBadInput("map " + f + " --quantity stres -o " + shellQuote(d / "m.png"), "no field or quantity 'stres'", d, 1);
-    expectBadInput("map " + f + " -o " + shellQuote(d / "m.jpg"), "end the name in .png or .csv", d, 1);
-    expectBadInput("map " + f + " --range fixed -o " + shellQuote(d / "m.png"), "--range-min < --range-max", d, 1);
-    expectBadInput("map " + f + " --by time -o " + shellQuote(d / "m.png"), "--by", d, 1);
+    expectRefusedRun("history " + f + " --plates 120 -o " + out, "plate 120 out of range (120 plates", d);
+    expectRefusedRun("history " + f + " --plates 1,x -o " + out, "--plates: 'x'", d);
+    expectRefusedRun("history " + f + " --plates 1 --quantity strian -o " + out, "no field or quantity 'strian'", d);
+    expectRefusedRun("history " + f + " --plates 1 --quantity max:strain -o " + out, "an envelope has no time history", d);
+    expectRefusedRun("history " + f + " --probe 1,2 -o " + out, "--probe: expected X,Y,Z", d);
+    expectRefusedRun("history " + f + " --probe 1,2,nan -o " + out, "--probe: expected X,Y,Z", d);
+    expectRefusedRun("history " + f + " --plates 1 -o " + shellQuote(d / "h.txt"), "end the name in .csv, .json, .png or .svg", d);
+    expectRefusedRun("history " + f + " -o " + out, "give --plates, --probe or both", d);
+    expectRefusedRun("history " + shellQuote(d / "missing.svr") + " --plates 1 -o " + out, "missing.svr", d);
+    expectRefusedRun("map " + f + " --quantity stres -o " + shellQuote(d / "m.png"), "no field or quantity 'stres'", d);
+    expectRefusedRun("map " + f + " -o " + shellQuote(d / "m.jpg"), "end the name in .png or .csv", d);
+    expectRefusedRun("map " + f + " --range fixed -o " + shellQuote(d / "m.png"), "--range-min < --range-max", d);
+    expectRefusedRun("map " + f + " --by time -o " + shellQuote(d / "m.png"), "--by", d);
 }

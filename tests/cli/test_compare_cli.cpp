@@ -18,6 +18,7 @@ using stripview::test::RawFile;
 using stripview::test::readCsv;
 using stripview::test::readFile;
 using stripview::test::runStripview;
+using stripview::test::expectRefusedRun;
 using stripview::test::shellQuote;
 using stripview::test::TempDir;
 
@@ -47,18 +48,6 @@ void bracket(const RawFile& b, double t, size_t& k, double& w) {
     k = 0;
     while (k + 1 < b.times.size() && b.times[k + 1] <= t) ++k;
     w = b.times[k] == t ? 0 : (t - b.times[k]) / (b.times[k + 1] - b.times[k]);
-}
-
-void expectRefused(const std::string& args, const std::string& part, const TempDir& d) {
-    size_t before = 0;
-    for (const auto& e : std::filesystem::directory_iterator(d.path)) (void)e, ++before;
-    const auto r = runStripview(args);
-    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(part), std::string::npos) << args << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    size_t after = 0;
-    for (const auto& e : std::filesystem::directory_iterator(d.path)) (void)e, ++after;
-    EXPECT_EQ(after, before) << args << ": left a file";
 }
 
 }  // namespace
@@ -143,15 +132,15 @@ TEST(HistoryCompareCli, RowsAreClippedToBsRun) {
 
     const std::string other = d / "other.svr";
     ASSERT_EQ(runStripview("demo --links 62 --across 2 --frames 10 --no-pins --no-pulleys -o " + shellQuote(other)).status, 0);
-    expectRefused("history " + shellQuote(a) + " --compare " + shellQuote(b) + " --plates 7 --from 1.6 -o " +
+    expectRefusedRun("history " + shellQuote(a) + " --compare " + shellQuote(b) + " --plates 7 --from 1.6 -o " +
                            shellQuote(d / "x.csv"),
                        "no frame of", d);
-    expectRefused("history " + shellQuote(a) + " --compare " + shellQuote(other) + " --plates 7 -o " +
+    expectRefusedRun("history " + shellQuote(a) + " --compare " + shellQuote(other) + " --plates 7 -o " +
                            shellQuote(d / "x.csv"),
                        "not the same chain: plates: 120 in", d);
-    expectRefused("map " + shellQuote(a) + " --compare " + shellQuote(other) + " -o " + shellQuote(d / "x.png"),
+    expectRefusedRun("map " + shellQuote(a) + " --compare " + shellQuote(other) + " -o " + shellQuote(d / "x.png"),
                        "not the same chain", d);
-    expectRefused("map " + shellQuote(a) + " --compare " + shellQuote(d / "missing.svr") + " -o " +
+    expectRefusedRun("map " + shellQuote(a) + " --compare " + shellQuote(d / "missing.svr") + " -o " +
                            shellQuote(d / "x.png"),
                        "missing.svr", d);
 }
