@@ -84,8 +84,11 @@ int main(int argc, char** argv) {
         viewer.open(std::make_unique<stripview::DemoChain>(stripview::DemoParams{}), "demo chain");
         viewer.set("time", time);  // the settings vocabulary, as in a web viewer link
         viewer.set("zoom", zoom);
+        viewer.set("aa", "off");  // one sample, as `render --samples 1`
         viewer.finishScan();      // the colour range over every frame
-        viewer.redraw({fbo, kWidth, kHeight});
+        // The still picture: redraw would draw what a front end shows after a time change,
+        // which on software GL is a frame while moving (coarser, viewer/viewer.hpp).
+        viewer.drawAtRest({fbo, kWidth, kHeight});
         stripview::Image image = stripview::readFramebuffer(fbo, kWidth, kHeight);
         stripview::drawLegend(image, viewer.legend());
         stripview::writePng(image, argv[1]);

@@ -216,8 +216,10 @@ public:
     // Advances playback to `now` (seconds on any steady clock) and draws into `target` if
     // anything changed since the last draw (or the target's size did). True when it drew.
     bool tick(double nowSeconds, const DrawTarget& target);
-    // Draws now, changed or not (a window whose back buffer a swap left undefined; `--fps`).
-    // With `now`, the draw counts as a presented frame for the frame rate.
+    // Draws now, changed or not, what the screen shows (a window whose back buffer a swap left
+    // undefined; `--fps`): after a change (a time set, an orbit) the frame while moving, with
+    // the lighter antialiasing and level of detail of software GL (above); drawAtRest for the
+    // still picture. With `now`, the draw counts as a presented frame for the frame rate.
     void redraw(const DrawTarget& target, double nowSeconds = -1);
     // Draws the frame at rest now (antialiased where the settings ask for it, see above),
     // whether or not it is owed: a scripted run's last picture.
