@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <initializer_list>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -538,11 +537,12 @@ std::string Viewer::lodMode() const {
 
 namespace {
 
-// The level-of-detail floor of every layer for one draw (LayerStyle::lodFloorPixels), back
-// to none afterwards: a screenshot or a pick of the same scene is a still picture.
+// The level-of-detail floor of every layer of both scenes (the run and the one compared) for
+// one draw (LayerStyle::lodFloorPixels), back to none afterwards: a screenshot or a pick of the
+// same scenes is a still picture.
 class LodFloor {
 public:
-    LodFloor(std::initializer_list<Scene*> scenes, double pixels) : scenes_(scenes) { set(pixels); }
+    LodFloor(Scene& a, Scene& b, double pixels) : scenes_{&a, &b} { set(pixels); }
     ~LodFloor() { set(0); }
     LodFloor(const LodFloor&) = delete;
     LodFloor& operator=(const LodFloor&) = delete;
@@ -552,7 +552,7 @@ private:
         for (Scene* s : scenes_)
             for (SceneLayer& layer : s->layers) layer.style.lodFloorPixels = pixels;
     }
-    std::vector<Scene*> scenes_;
+    Scene* scenes_[2];
 };
 
 }  // namespace
@@ -578,7 +578,7 @@ void Viewer::draw(const DrawTarget& target, bool moving) {
     restPending_ = moving && (ownAntialias(false) != own || coarse);
     lastAntialiased_ = own || surfaceSamples_ > 1;
     lastCoarse_ = coarse;
-    const LodFloor floor({&frame_.scene, &compareFrame_.scene}, coarse ? kMovingLodPixels : 0);
+    const LodFloor floor(frame_.scene, compareFrame_.scene, coarse ? kMovingLodPixels : 0);
     const Scene& scene = frame_.scene;
     const Camera cam = camera();
     try {

@@ -65,6 +65,16 @@ protected:
         viewer.drawAtRest(drawTarget());
         return target.readPixels();
     }
+    // The first frame of a fresh viewer of the small demo in `state`: a still picture, its
+    // levels of detail chosen afresh.
+    Image freshPicture(const std::string& state) {
+        Viewer fresh(context.procAddress(), {});
+        fresh.open(std::make_unique<DemoChain>(viewerDemo()), "small demo");
+        EXPECT_EQ(fresh.setState(state), "");
+        fresh.finishScan();
+        fresh.redraw(drawTarget());
+        return target.readPixels();
+    }
 };
 
 int differing(const Image& a, const Image& b) { return compareImages(a, b, 2).differingPixels; }
@@ -347,14 +357,6 @@ TEST_F(ViewerTest, AutoAntialiasingOnSoftwareGlDrawsTheFrameAtRestAsRenderDoes) 
     ASSERT_TRUE(caps.software) << caps.renderer;
     viewer.set("lod", "fine");  // the antialiasing alone (lod=auto coarsens moving frames: below)
     viewer.finishScan();
-    auto oneSample = [&](const std::string& state) {  // the same view, never antialiased
-        Viewer plain(context.procAddress(), {});
-        plain.open(std::make_unique<DemoChain>(viewerDemo()), "small demo");
-        EXPECT_EQ(plain.setState(state + "&aa=off"), "");
-        plain.finishScan();
-        plain.redraw(drawTarget());
-        return target.readPixels();
-    };
     EXPECT_TRUE(viewer.tick(0.0, drawTarget()));  // a first frame: nothing moved, at rest
     ViewerStatus st = viewer.status();
     EXPECT_TRUE(st.antialiased);
@@ -371,7 +373,8 @@ TEST_F(ViewerTest, AutoAntialiasingOnSoftwareGlDrawsTheFrameAtRestAsRenderDoes) 
     // (Levels of detail: the other viewer chooses afresh, this one with hysteresis; hence the
     // tolerance of tests/x11/view_headless_test.sh, 8 and 0.2 %, here and below.)
     const int tolerated = int(0.002 * kViewW * kViewH);
-    EXPECT_LE(compareImages(moving, oneSample(viewer.state()), 8).differingPixels, tolerated);
+    const Image oneSample = freshPicture(viewer.state() + "&aa=off");  // the same view, never antialiased
+    EXPECT_LE(compareImages(moving, oneSample, 8).differingPixels, tolerated);
 
     EXPECT_FALSE(viewer.tick(1.0 + kRestSeconds / 2, drawTarget()));  // not at rest yet
     EXPECT_TRUE(viewer.tick(1.0 + kRestSeconds, drawTarget()));
@@ -473,12 +476,7 @@ TEST_F(ViewerTest, AutoLevelOfDetailOnSoftwareGlCoarsensOnlyTheFramesWhileMoving
     EXPECT_FALSE(viewer.tick(2.0, drawTarget()));
     // The frame at rest is the still picture (a fresh viewer of the same state, which chooses
     // its levels afresh); the moving one differs from it, along outlines, on few pixels.
-    Viewer still(context.procAddress(), {});
-    still.open(std::make_unique<DemoChain>(viewerDemo()), "small demo");
-    EXPECT_EQ(still.setState(viewer.state()), "");
-    still.finishScan();
-    still.redraw(drawTarget());
-    const Image fresh = target.readPixels();
+    const Image fresh = freshPicture(viewer.state());
     EXPECT_LE(compareImages(rest, fresh, 8).differingPixels, int(0.002 * kViewW * kViewH));
     const int movedPixels = compareImages(moving, fresh, 24).differingPixels;
     EXPECT_GT(movedPixels, 0);

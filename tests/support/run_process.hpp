@@ -62,19 +62,12 @@ inline void expectOneLineError(const ProcessResult& r, const std::string& part) 
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
-// Entries directly in `dir` (a test's TempDir).
-inline size_t entriesIn(const std::string& dir) {
-    size_t n = 0;
-    for (const auto& e : std::filesystem::directory_iterator(dir)) (void)e, ++n;
-    return n;
-}
-
 // A refused run that writes nothing: expectOneLineError, and no new file in the test's folder.
 inline void expectRefusedRun(const std::string& args, const std::string& part, const TempDir& d) {
     SCOPED_TRACE(args);
-    const size_t before = entriesIn(d.path);
+    const size_t before = d.names().size();
     expectOneLineError(runStripview(args), part);
-    EXPECT_EQ(entriesIn(d.path), before) << "left a file";
+    EXPECT_EQ(d.names().size(), before) << "left a file";
 }
 
 // A stripview started in the background: `sh -c 'exec stripview ARGS'`, stdout and stderr
