@@ -148,6 +148,9 @@ test('two picked plates draw two curves per quantity; the CSV download is what s
 test('playing moves the time cursor in the plots; a press in a plot sets the time', async () => {
   const page = await openViewer(browser, { query: kCanvas, file: small });
   await page.evaluate(() => window.stripview.set('pick', 12));
+  // Loop off: playback stops at the end, so the time cannot wrap back to the start between
+  // the wait below and the pause (CI saw t 0.00013 s after a wait for 30 % of the run).
+  await page.evaluate(() => window.stripview.set('loop', '0'));
   await plotsDone(page);
   const i0 = await info(page);
   const x0 = cursorX(await chartShot(page));
