@@ -18,11 +18,13 @@
 //   gpu-unsorted         gpu without the front-to-back order of the opaque strips (neither)
 //   gpu-lod              gpu with the level of detail per plate (render/lod.hpp)
 //   viewer               what `stripview view` and the web viewer run per frame, through the
-//                        Viewer class: the time set, interpolation, the chain frame, camera,
-//                        packing, level of detail (lod=auto: on software GL the frames
-//                        while moving, as these are, at kMovingLodPixels), culling, the draw
+//                        Viewer class, on the whole demo chain as they show it (plates, rocker
+//                        pins, the pulleys cut in half): the time set, interpolation, the chain
+//                        frame, camera, packing, level of detail (lod=auto: on software GL the
+//                        frames while moving, as these are, at kMovingLodPixels), culling, the draw
 //   viewer-fine          viewer with lod=fine: every frame at the still picture's tolerance
 //   viewer-nolod         viewer with lod=off: every plate at the finest level
+//   viewer-plates        viewer with pins=off&pulleys=off: the plates alone, as the gpu configs
 //
 // --focus A:B frames the camera on plates A..B (a close-up, as `render --focus`).
 //
@@ -90,7 +92,8 @@ const std::vector<std::string> kConfigs = {"gpu", "gpu-replicated", "gpu-128", "
                                            "cpu", "static", "viewer"};
 const std::vector<std::string> kAllConfigs = {"gpu",          "gpu-replicated", "gpu-128", "gpu-replicated-128",
                                               "cpu",          "static",         "gpu-nocull", "gpu-unsorted",
-                                              "gpu-lod",      "viewer",         "viewer-fine", "viewer-nolod"};
+                                              "gpu-lod",      "viewer",         "viewer-fine", "viewer-nolod",
+                                              "viewer-plates"};
 
 struct BenchArgs {
     int frames = 30, warmup = 3, minFrames = 3;
@@ -133,9 +136,11 @@ struct Result {
 };
 
 // The demo chain recorded at 60 frames/s for long enough that the run never wraps (it does
-// wrap, cleanly, if --frames asks for more).
+// wrap, cleanly, if --frames asks for more): the plates for the renderer's configurations, and
+// the whole chain (its rigid bodies too) for the viewer's.
 struct Recording {
-    std::unique_ptr<MemorySource> source;
+    std::unique_ptr<MemorySource> source;  // the plates alone (platesOnly)
+    std::unique_ptr<MemorySource> whole;   // plates and bodies, the first field
     int links = 0, platesAcross = 0;
     double duration = 0;
 };
@@ -152,15 +157,22 @@ Recording record(int plates, const BenchArgs& a) {
     DemoChain chain(p);
     const ChainInfo& info = chain.info();
     std::vector<StripState> all, frame;
+    std::vector<BodyPose> poses, framePoses;
     all.reserve(info.frameCount() * info.plateCount());
+    poses.reserve(info.frameCount() * info.bodyCount());
     for (size_t k = 0; k < info.frameCount(); ++k) {
         chain.readFrame(k, frame);
         all.insert(all.end(), frame.begin(), frame.end());
+        chain.readBodyPoses(k, framePoses);
+        poses.insert(poses.end(), framePoses.begin(), framePoses.end());
     }
     Recording r;
     r.links = chain.links();
     r.platesAcross = chain.platesAcross();
     r.duration = info.frameTimes.back();
+    ChainInfo whole = info;
+    whole.fields.resize(1);
+    r.whole = std::make_unique<MemorySource>(whole, all, std::vector<glm::dvec4>{}, std::move(poses));
     r.source = std::make_unique<MemorySource>(platesOnly(info), std::move(all));
     return r;
 }
@@ -169,6 +181,7 @@ struct ConfigSpec {
     bool staticPath = false, replicated = false, noCulling = false, unsorted = false, lod = false;
     bool viewer = false;  // through the Viewer class (lod: lod=auto, or lod=fine with fine)
     bool fine = false;
+    bool platesAlone = false;  // viewer with pins=off&pulleys=off
     DeformPath path = DeformPath::Gpu;
     int maxUniformVectors = 0;
 };
@@ -180,9 +193,10 @@ ConfigSpec specOf(const std::string& name) {
     if (name.find("replicated") != std::string::npos) s.replicated = true;
     if (name == "gpu-nocull") s.noCulling = true;
     if (name == "gpu-unsorted") s.unsorted = true;
-    if (name == "gpu-lod" || name == "viewer" || name == "viewer-fine") s.lod = true;
+    if (name == "gpu-lod" || name == "viewer" || name == "viewer-fine" || name == "viewer-plates") s.lod = true;
     if (name.rfind("viewer", 0) == 0) s.viewer = true;
     s.fine = name == "viewer-fine";
+    s.platesAlone = name == "viewer-plates";
     if (name.size() > 4 && name.compare(name.size() - 4, 4, "-128") == 0) s.maxUniformVectors = 128;
     return s;
 }
@@ -326,20 +340,18 @@ private:
         return o;
     }
 
-    // The viewer on a copy of the recording, with the case's settings: zoom, per-frame colour
-    // range, the camera fitted as the other configurations have it.
+    // The viewer on a copy of the whole recording, with the case's settings: zoom, per-frame
+    // colour range; the camera fitted to what it shows, as `view` fits it.
     void openViewer(platform::Surface& ctx, const BenchArgs& a) {
         ViewerOptions o;
         o.caps = overridesOf(spec_);
         o.forceReplicated = spec_.replicated;
         o.frustumCulling = !spec_.noCulling;
         viewer_ = std::make_unique<Viewer>(ctx.procAddress(), o);
-        const MemorySource& rec = *c_.rec->source;
-        const ChainInfo& info = rec.info();
-        std::vector<StripState> all(rec.frame(0), rec.frame(0) + info.frameCount() * info.plateCount());
-        viewer_->open(std::make_unique<MemorySource>(info, std::move(all)), "demo");
+        viewer_->open(std::make_unique<MemorySource>(*c_.rec->whole), "demo");
         std::string state = "zoom=" + exactNumber(a.zoom) + "&range=frame&tess=" + c_.tessellation +
                             "&lod=" + (!spec_.lod ? "off" : spec_.fine ? "fine" : "auto");
+        if (spec_.platesAlone) state += "&pins=off&pulleys=off";
         if (!a.focus.empty()) state += "&focus=" + a.focus;
         const std::string problems = viewer_->setState(state);
         if (!problems.empty()) throw std::runtime_error("viewer settings: " + problems);
@@ -542,6 +554,7 @@ Json toJson(const std::vector<Result>& rs, const std::vector<Ratios>& ratios, co
                                 {"static_bytes", r.staticBytes},
                                 {"draw_calls_per_frame", r.perFrame.drawCalls},
                                 {"strips_per_frame", r.perFrame.strips},
+                                {"bodies_per_frame", r.perFrame.bodies},
                                 {"vertices_per_frame", r.perFrame.vertices},
                                 {"vertices_per_s", r.verticesPerSecond}});
     j["ratios"] = Json::array();
@@ -666,7 +679,7 @@ CommandRun addBenchCommand(CLI::App& app) {
         ->delimiter(',')
         ->check(CLI::IsMember({"coarse", "default", "fine"}));
     cmd->add_option("--configs", a->configs, "gpu,gpu-replicated,gpu-128,gpu-replicated-128,cpu,static,viewer (these by default); "
-                                          "gpu-nocull, gpu-unsorted, gpu-lod, viewer-fine, viewer-nolod")
+                                          "gpu-nocull, gpu-unsorted, gpu-lod, viewer-fine, viewer-nolod, viewer-plates")
         ->delimiter(',')
         ->check(CLI::IsMember(kAllConfigs));
     cmd->add_option("--width", a->width, "Target width (640)")->check(CLI::Range(1, 16384));

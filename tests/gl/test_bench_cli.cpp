@@ -48,6 +48,21 @@ TEST(BenchCli, TheViewerWhileMovingOnSoftwareGlSendsFewerVerticesThanAtTheStillT
     EXPECT_LT(vertices[0], 0.9 * vertices[1]) << vertices[0] << " against " << vertices[1];
 }
 
+// The viewer configs draw what `view` shows: the demo's rocker pins and cut pulleys with the
+// plates; viewer-plates the plates alone, as the renderer's own configs.
+TEST(BenchCli, TheViewerDrawsTheWholeChainAndViewerPlatesThePlatesAlone) {
+    const auto r = runStripview("bench --frames 1 --warmup 0 --plates 1000 --tessellation coarse "
+                                "--configs viewer,viewer-plates,gpu --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Json j = Json::parse(r.out);
+    ASSERT_EQ(j["results"].size(), 3u);
+    for (const Json& res : j["results"]) {
+        EXPECT_EQ(res["strips_per_frame"], 1000) << res["config"];
+        // 100 links: a pin pair per joint, and two pulleys of two sheaves
+        EXPECT_EQ(res["bodies_per_frame"], res["config"] == "viewer" ? 204 : 0) << res["config"];
+    }
+}
+
 TEST(BenchCli, BadOptionsExitWithTwo) {
     EXPECT_EQ(runStripview("bench --configs gpu,nope").status, 2);
     EXPECT_EQ(runStripview("bench --plates 10 --configs gpu").status, 2);
