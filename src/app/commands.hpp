@@ -27,6 +27,10 @@ int reportFailures(const char* command, const std::string& inputName, const std:
 // file over 16 MiB (false when its size cannot be read). `info`, `convert`, `history`.
 bool isBigInput(const std::string& path);
 
+// The help of --no-culling (render, view, video: RendererOptions::frustumCulling off).
+inline constexpr const char* kNoCullingHelp =
+    "Send every strip and body, in view or not, and cut pulleys whole (the same picture; for measuring)";
+
 CommandRun addDeformCommand(CLI::App& app);
 CommandRun addDemoCommand(CLI::App& app);    // demo_command.cpp
 CommandRun addInfoCommand(CLI::App& app);     // info_command.cpp

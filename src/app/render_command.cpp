@@ -233,7 +233,7 @@ CommandRun addRenderCommand(CLI::App& app) {
     cmd->add_option("--max-uniform-vectors", a->maxUniformVectors,
                     "Cap GL_MAX_VERTEX_UNIFORM_VECTORS (128 = the GLES2 minimum)")->check(CLI::Range(16, 1 << 20));
     cmd->add_flag("--no-instancing", a->noInstancing, "Replicate the mesh per slot even where instancing exists");
-    cmd->add_flag("--no-culling", a->noCulling, "Send every strip, in view or not (the same picture; for measuring)");
+    cmd->add_flag("--no-culling", a->noCulling, kNoCullingHelp);
     cmd->add_flag("-v,--verbose", a->verbose, "Print context, batching, draw calls, zoom and range");
     cmd->add_flag("--no-legend", a->noLegend, "Chains: no legend in the image");
     cmd->add_option("--compare", a->compare,

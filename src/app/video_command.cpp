@@ -146,7 +146,7 @@ CommandRun addVideoCommand(CLI::App& app) {
     cmd->add_option("--max-uniform-vectors", a->maxUniformVectors,
                     "Cap GL_MAX_VERTEX_UNIFORM_VECTORS (128 = the GLES2 minimum)")->check(CLI::Range(16, 1 << 20));
     cmd->add_flag("--no-instancing", a->noInstancing, "Replicate the mesh per slot even where instancing exists");
-    cmd->add_flag("--no-culling", a->noCulling, "Send every strip, in view or not (the same picture; for measuring)");
+    cmd->add_flag("--no-culling", a->noCulling, kNoCullingHelp);
     cmd->add_flag("--no-legend", a->noLegend, "No legend in the frames");
     cmd->add_flag("-v,--verbose", a->verbose, "Print each frame's time, zoom and camera");
     addChainDisplayOptions(cmd, a->chain);

@@ -338,7 +338,7 @@ CommandRun addViewCommand(CLI::App& app) {
     cmd->add_option("--screenshot", a->screenshot, "Write a PNG of the last frame");
     cmd->add_flag("--fps", a->fps, "Draw every frame and print its time");
     cmd->add_flag("--paused", a->paused, "Start paused");
-    cmd->add_flag("--no-culling", a->noCulling, "Send every strip, in view or not (the same picture; for measuring)");
+    cmd->add_flag("--no-culling", a->noCulling, kNoCullingHelp);
     addSettingOption(cmd, a->chain, "--speed", "speed", "Playback speed (1: real time)");
     CLI::Option* aa = addSettingOption(cmd, a->chain, "--aa", "aa",
                      "auto | on | off: antialiasing by the viewer (auto: on a software rasterizer when the "

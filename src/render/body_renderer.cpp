@@ -71,6 +71,7 @@ uint32_t BodyRenderer::addMesh(const Mesh& mesh) {
     g.vertexCount = mesh.vertexCount();
     g.indexCount = mesh.indices.size();
     for (const glm::vec3& p : mesh.positions) g.radius = std::max(g.radius, glm::length(p));
+    g.patches = meshPatches(mesh);
     GlBufferBackup saved;
     g.copies = instanced_ ? 1 : int(std::min<size_t>(size_t(batchSize_), kMaxShortIndexVertices / g.vertexCount));
     std::vector<float> vertices;
@@ -142,7 +143,7 @@ DrawStats BodyRenderer::draw(const BodyDraw& bodies, const BodyStyle& style, con
         p.program.use();
         setShading(p.uniforms, style, field, view);
         setPassState(style.color.a < 1.0f, style.cullBackFaces && !style.clip);
-        s = drawBatches(bodies, p.uniforms, view);
+        s = drawBatches(bodies, p.uniforms, view, style.clip ? &style.clipPlane : nullptr);
     }
     debugCheckGl("draw bodies");
     return s;
@@ -158,22 +159,25 @@ DrawStats BodyRenderer::drawPickIds(const BodyDraw& bodies, const BodyStyle& sty
         glUniformMatrix4fv(p.uniforms.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
         setClip(p.uniforms, style, view);
         setPassState(false, style.cullBackFaces && !style.clip);  // ids are never blended
-        s = drawBatches(bodies, p.uniforms, view);
+        s = drawBatches(bodies, p.uniforms, view, style.clip ? &style.clipPlane : nullptr);
     }
     debugCheckGl("draw body pick ids");
     return s;
 }
 
-DrawStats BodyRenderer::drawBatches(const BodyDraw& d, const BodyUniforms& u, const ViewParams& view) {
+DrawStats BodyRenderer::drawBatches(const BodyDraw& d, const BodyUniforms& u, const ViewParams& view,
+                                    const glm::dvec4* cut) {
     if (d.meshOfBody.size() != d.poses.size())
         throw std::invalid_argument("BodyDraw: meshOfBody and poses differ in size");
     if (!d.visible.empty() && d.visible.size() != d.poses.size())
         throw std::invalid_argument("BodyDraw: visible and poses differ in size");
     DrawStats stats;
     const Frustum frustum = frustumOf(view.projection, view.modelView);
+    std::vector<PartBody> parts;
     for (size_t m = 0; m < meshes_.size(); ++m) {
         const GpuMesh& g = meshes_[m];
         packed_.clear();
+        parts.clear();
         size_t count = 0;
         for (size_t i = 0; i < d.poses.size(); ++i) {
             if (d.meshOfBody[i] != m || (!d.visible.empty() && !d.visible[i])) continue;
@@ -182,35 +186,78 @@ DrawStats BodyRenderer::drawBatches(const BodyDraw& d, const BodyUniforms& u, co
                 ++stats.culled;
                 continue;
             }
+            if (cut && options_.frustumCulling) {
+                KeptPart kept = keptPart(g.patches, d.poses[i], *cut);
+                if (kept.ranges.empty()) {
+                    ++stats.culled;  // wholly cut away
+                    continue;
+                }
+                if (kept.ranges.size() > 1 || kept.ranges[0].count < g.indexCount) {
+                    parts.push_back({i, std::move(kept)});
+                    continue;
+                }
+            }
             packed_.resize((count + 1) * kFloatsPerBody);
             packBody(d.poses[i], view.origin, uint32_t(d.firstPickId + i + 1), &packed_[count++ * kFloatsPerBody]);
         }
-        if (count == 0) continue;
-        const GLsizei stride = GLsizei((instanced_ ? 6 : 7) * sizeof(float));
-        g.vertices.bind(GL_ARRAY_BUFFER);
-        setAttribute(kPosition, 3, stride, 0);
-        setAttribute(kNormal, 3, stride, 3);
-        if (instanced_) {
-            g.slots.bind(GL_ARRAY_BUFFER);
-            setAttribute(kSlot, 1, sizeof(float), 0);
-        } else {
-            setAttribute(kSlot, 1, stride, 6);
-        }
-        setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kSlot}, kSlot, instanced_ ? 1 : 0);
-        g.indices.bind(GL_ELEMENT_ARRAY_BUFFER);
-        const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(g.copies);
-        for (size_t start = 0; start < count; start += perDraw) {
-            const size_t n = std::min(perDraw, count - start);
-            glUniform4fv(u.bodies, GLsizei(n * kRowsPerBody), &packed_[start * kFloatsPerBody]);
-            if (instanced_)
-                caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(g.indexCount), GL_UNSIGNED_SHORT, nullptr, GLsizei(n));
-            else
-                glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * n), GL_UNSIGNED_SHORT, nullptr);
+        if (count == 0 && parts.empty()) continue;
+        bindMesh(g);
+        stats.add(drawPacked(g, u, count));
+        stats.add(drawParts(d, g, u, view, parts));
+    }
+    return stats;
+}
+
+// The `count` bodies in packed_, whole, in batches.
+DrawStats BodyRenderer::drawPacked(const GpuMesh& g, const BodyUniforms& u, size_t count) {
+    DrawStats stats;
+    const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(g.copies);
+    for (size_t start = 0; start < count; start += perDraw) {
+        const size_t n = std::min(perDraw, count - start);
+        glUniform4fv(u.bodies, GLsizei(n * kRowsPerBody), &packed_[start * kFloatsPerBody]);
+        if (instanced_)
+            caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(g.indexCount), GL_UNSIGNED_SHORT, nullptr, GLsizei(n));
+        else
+            glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * n), GL_UNSIGNED_SHORT, nullptr);
+        stats.drawCalls += 1;
+        stats.bodies += n;
+        stats.vertices += g.vertexCount * n;
+        stats.bytesUploaded += n * kFloatsPerBody * sizeof(float);
+    }
+    return stats;
+}
+
+void BodyRenderer::bindMesh(const GpuMesh& g) {
+    const GLsizei stride = GLsizei((instanced_ ? 6 : 7) * sizeof(float));
+    g.vertices.bind(GL_ARRAY_BUFFER);
+    setAttribute(kPosition, 3, stride, 0);
+    setAttribute(kNormal, 3, stride, 3);
+    if (instanced_) {
+        g.slots.bind(GL_ARRAY_BUFFER);
+        setAttribute(kSlot, 1, sizeof(float), 0);
+    } else {
+        setAttribute(kSlot, 1, stride, 6);
+    }
+    setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kSlot}, kSlot, instanced_ ? 1 : 0);
+    g.indices.bind(GL_ELEMENT_ARRAY_BUFFER);
+}
+
+// Each body in slot 0, its kept ranges of the first copy's indices (slot 0 in both layouts).
+DrawStats BodyRenderer::drawParts(const BodyDraw& d, const GpuMesh& g, const BodyUniforms& u,
+                                  const ViewParams& view, const std::vector<PartBody>& parts) {
+    DrawStats stats;
+    float packed[kFloatsPerBody];
+    for (const PartBody& part : parts) {
+        packBody(d.poses[part.body], view.origin, uint32_t(d.firstPickId + part.body + 1), packed);
+        glUniform4fv(u.bodies, kRowsPerBody, packed);
+        for (const IndexRange& r : part.kept.ranges) {
+            const void* offset = reinterpret_cast<const void*>(uintptr_t(r.first) * sizeof(uint16_t));
+            glDrawElements(GL_TRIANGLES, GLsizei(r.count), GL_UNSIGNED_SHORT, offset);
             stats.drawCalls += 1;
-            stats.bodies += n;
-            stats.vertices += g.vertexCount * n;
-            stats.bytesUploaded += n * kFloatsPerBody * sizeof(float);
         }
+        stats.bodies += 1;
+        stats.vertices += std::min(part.kept.vertices, g.vertexCount);
+        stats.bytesUploaded += kFloatsPerBody * sizeof(float);
     }
     return stats;
 }

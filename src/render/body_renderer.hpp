@@ -14,7 +14,10 @@
 // copy drawn batchSize() times, without it the mesh replicated once per slot (16-bit indices).
 // The GL state it sets and puts back is the strip renderer's (see there), with attribute
 // locations 0, 1, 3, 4 (position, normal, slot, parity pixel). Bodies wholly outside the view
-// are not sent (a sphere around each mesh).
+// are not sent (a sphere around each mesh). With a cut-away (BodyStyle::clip), the parts of a
+// body wholly beyond the plane are not sent either (render/culling.hpp, keptPart): such a body
+// is drawn on its own, in the index ranges it keeps; the picture is the same. Both are
+// RendererOptions::frustumCulling.
 #pragma once
 
 #include <cstdint>
@@ -23,6 +26,7 @@
 
 #include "chain/chain.hpp"
 #include "chain/mesh.hpp"
+#include "render/culling.hpp"
 #include "render/strip_renderer.hpp"
 
 namespace stripview {
@@ -87,8 +91,20 @@ private:
         int copies = 1;
         Buffer vertices, indices, slots;
         float radius = 0;  // of the sphere about the body origin holding every vertex
+        std::vector<MeshPatch> patches;  // for a cut-away
     };
-    DrawStats drawBatches(const BodyDraw& bodies, const BodyUniforms& u, const ViewParams& view);
+    // A body of a cut-away drawn alone: what it keeps of its mesh.
+    struct PartBody {
+        size_t body = 0;
+        KeptPart kept;
+    };
+    // `cut`: the world clip plane of a cut-away, or null.
+    DrawStats drawBatches(const BodyDraw& bodies, const BodyUniforms& u, const ViewParams& view,
+                          const glm::dvec4* cut);
+    void bindMesh(const GpuMesh& g);
+    DrawStats drawPacked(const GpuMesh& g, const BodyUniforms& u, size_t count);
+    DrawStats drawParts(const BodyDraw& d, const GpuMesh& g, const BodyUniforms& u, const ViewParams& view,
+                        const std::vector<PartBody>& parts);
     void setShading(const BodyUniforms& u, const BodyStyle& style, const FieldStyle& field, const ViewParams& view);
     void setClip(const BodyUniforms& u, const BodyStyle& style, const ViewParams& view);
 

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_set>
+
+#include "chain/body_mesh.hpp"
 
 namespace stripview {
 
@@ -59,6 +62,57 @@ bool sphereOutside(const Frustum& f, const glm::vec3& centre, float radius) {
     for (const glm::vec4& p : f.planes)
         if (glm::dot(glm::vec3(p), centre) + p.w < -radius) return true;
     return false;
+}
+
+std::vector<MeshPatch> meshPatches(const Mesh& mesh, uint32_t trianglesPerPatch) {
+    const uint32_t step = 3 * std::max<uint32_t>(1, trianglesPerPatch);
+    const uint32_t total = uint32_t(mesh.indices.size());
+    std::vector<MeshPatch> patches;
+    for (uint32_t first = 0; first < total; first += step) {
+        MeshPatch p;
+        p.indices = {first, std::min(step, total - first)};
+        p.lo = p.hi = glm::dvec3(mesh.positions.at(mesh.indices[first]));
+        std::unordered_set<uint32_t> used;
+        for (uint32_t k = first; k < first + p.indices.count; ++k) {
+            const glm::dvec3 v(mesh.positions.at(mesh.indices[k]));
+            p.lo = glm::min(p.lo, v);
+            p.hi = glm::max(p.hi, v);
+            used.insert(mesh.indices[k]);
+        }
+        p.vertices = uint32_t(used.size());
+        patches.push_back(p);
+    }
+    return patches;
+}
+
+namespace {
+
+// Whether the whole box, placed at `pose`, lies beyond the plane by more than a margin for the
+// shader's float arithmetic (a ten-thousandth of the box's size).
+bool boxCutAway(const MeshPatch& p, const BodyPose& pose, const glm::dvec4& plane) {
+    const glm::dvec3 n(plane);
+    const double margin = 1e-4 * glm::length(p.hi - p.lo) * glm::length(n);
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 corner(c & 1 ? p.hi.x : p.lo.x, c & 2 ? p.hi.y : p.lo.y, c & 4 ? p.hi.z : p.lo.z);
+        if (glm::dot(n, placePoint(pose, corner)) + plane.w >= -margin) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+KeptPart keptPart(const std::vector<MeshPatch>& patches, const BodyPose& pose, const glm::dvec4& plane) {
+    KeptPart kept;
+    for (const MeshPatch& p : patches) {
+        if (boxCutAway(p, pose, plane)) continue;
+        kept.vertices += p.vertices;
+        IndexRange* last = kept.ranges.empty() ? nullptr : &kept.ranges.back();
+        if (last && last->first + last->count == p.indices.first)
+            last->count += p.indices.count;
+        else
+            kept.ranges.push_back(p.indices);
+    }
+    return kept;
 }
 
 }  // namespace stripview

@@ -12,6 +12,10 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
+#include <vector>
+
+#include "chain/chain.hpp"
 #include "chain/mesh.hpp"
 #include "core/strip.hpp"
 
@@ -35,5 +39,39 @@ struct Frustum {
 };
 Frustum frustumOf(const glm::mat4& projection, const glm::mat4& modelView);
 bool sphereOutside(const Frustum& f, const glm::vec3& centre, float radius);
+
+// Cut-aways of rigid bodies (the pulleys cut in half): the parts of a body's mesh wholly on
+// the side a clip plane drops need not be drawn at all, where the fragment shader would shade
+// and discard every pixel of them.
+//
+//   const std::vector<MeshPatch> patches = meshPatches(mesh);      // once per mesh
+//   const KeptPart kept = keptPart(patches, pose, plane);          // per body and frame
+
+// A run of a mesh's index buffer, in indices.
+struct IndexRange {
+    uint32_t first = 0, count = 0;
+};
+
+// Consecutive triangles of a mesh (in index order, which the body meshes emit part by part),
+// their bounding box in the object frame and how many vertices they use.
+struct MeshPatch {
+    IndexRange indices;
+    glm::dvec3 lo{0.0}, hi{0.0};
+    uint32_t vertices = 0;
+};
+// The mesh's triangles in patches of at most trianglesPerPatch (>= 1).
+std::vector<MeshPatch> meshPatches(const Mesh& mesh, uint32_t trianglesPerPatch = 64);
+
+// What a body at `pose` keeps of its mesh on the kept side of `plane` (world coordinates;
+// kept where dot(plane.xyz, p) + plane.w >= 0): the index ranges of its patches there, adjacent
+// ones merged (the whole mesh as one range when nothing is wholly cut away, none when
+// everything is), and the patches' vertices. Conservative: a patch is left out only when every
+// corner of its box lies beyond the plane by more than a ten-thousandth of the box's size, so
+// no pixel that the discard would keep is lost.
+struct KeptPart {
+    std::vector<IndexRange> ranges;
+    size_t vertices = 0;  // the kept patches' (a vertex two of them share counts twice)
+};
+KeptPart keptPart(const std::vector<MeshPatch>& patches, const BodyPose& pose, const glm::dvec4& plane);
 
 }  // namespace stripview

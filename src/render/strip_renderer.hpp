@@ -70,8 +70,9 @@ namespace stripview {
 
 struct RendererOptions {
     bool forceReplicated = false;  // ignore instancing even where the context has it
-    // Strips wholly outside the view are not sent (render/culling.hpp: a conservative sphere
-    // per strip from its zoomed state); the picture is the same either way.
+    // Strips and bodies wholly outside the view are not sent (render/culling.hpp: a
+    // conservative sphere per strip from its zoomed state, per body around its mesh), nor the
+    // parts of a cut-away body wholly beyond its clip plane; the picture is the same either way.
     bool frustumCulling = true;
     // Opaque strips are sent roughly nearest first, so the depth test rejects what they hide
     // before it is shaded (translucent ones keep their order: blending depends on it).
@@ -180,7 +181,7 @@ struct DrawStats {
     size_t strips = 0;
     size_t vertices = 0;        // vertices processed by the vertex stage
     size_t bytesUploaded = 0;   // uniform + buffer bytes sent to GL by this draw
-    size_t culled = 0;          // strips (or bodies) left out as wholly outside the view
+    size_t culled = 0;          // strips (or bodies) left out as wholly outside the view (or cut away)
     size_t bodies = 0;          // rigid bodies drawn (render/body_renderer.hpp)
     size_t coarser = 0;         // strips drawn at a coarser level than their mesh's finest
     int flushes = 0;            // glFlush calls of RendererOptions::flushEveryStrips

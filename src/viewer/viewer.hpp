@@ -76,7 +76,7 @@ struct CompareRun;  // viewer/compare.hpp
 struct ViewerOptions {
     CapsOverrides caps;            // e.g. maxVertexUniformVectors = 128 (the GLES2 minimum)
     bool forceReplicated = false;  // no instancing even where the context has it
-    bool frustumCulling = true;    // strips outside the view are not sent (same picture)
+    bool frustumCulling = true;    // what cannot show is not sent (RendererOptions; same picture)
     // Whether GL is a software rasterizer (for aa=auto): -1 from GL_RENDERER (GlCaps::software);
     // 0 or 1 where the front end knows better (a browser masks GL_RENDERER).
     int softwareGl = -1;

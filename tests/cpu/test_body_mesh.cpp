@@ -9,31 +9,13 @@
 #include "chain/demo_chain.hpp"
 #include "chain/interpolate.hpp"
 #include "chain/results_file.hpp"
+#include "support/body_types.hpp"
 
 using namespace stripview;
+using stripview::test::sheaveType;
+using stripview::test::squarePin;
 
 namespace {
-
-BodyType squarePin() {
-    BodyType t;
-    t.name = "square";
-    t.kind = BodyKind::Pin;
-    t.outline = {{0, 0}, {1e-3, 0}, {1e-3, 2e-3}, {0, 2e-3}};
-    t.length = 0.03;
-    return t;
-}
-
-BodyType sheave() {
-    BodyType t;
-    t.name = "sheave";
-    t.kind = BodyKind::Sheave;
-    t.coneHalfAngle = 0.19;
-    t.innerRadius = 0.02;
-    t.outerRadius = 0.08;
-    t.hubRadius = 0.015;
-    t.hubLength = 0.01;
-    return t;
-}
 
 // Every edge of the triangles, by the positions of its ends, is met once in each direction:
 // the surface is closed and consistently wound.
@@ -102,7 +84,7 @@ TEST(BodyMesh, ConcaveOutlineIsTriangulatedInside) {
 }
 
 TEST(BodyMesh, SheaveIsClosedOutwardWithItsConeAndHub) {
-    const BodyType t = sheave();
+    const BodyType t = sheaveType();
     const Mesh m = makeBodyMesh(t, {48});
     expectClosed(m);
     expectNormalsAlongFaces(m);

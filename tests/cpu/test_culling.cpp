@@ -1,12 +1,18 @@
 // Frustum culling's bound (render/culling.hpp): every vertex the CPU core deforms lies inside
 // the sphere, over random states, zooms, kinematics modes, and box and plate meshes; the
-// frustum test keeps what touches the view and drops only what is wholly outside.
+// frustum test keeps what touches the view and drops only what is wholly outside. A cut-away
+// body keeps every triangle with a vertex on the kept side of its plane, over random poses and
+// planes, and leaves out the rest where the patches allow.
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <glm/gtc/quaternion.hpp>
+
+#include "chain/body_mesh.hpp"
 #include "chain/plate_mesh.hpp"
 #include "render/culling.hpp"
+#include "support/body_types.hpp"
 #include "support/random_states.hpp"
 
 using namespace stripview;
@@ -71,4 +77,88 @@ TEST(Culling, TheFrustumKeepsWhatTouchesTheViewAndDropsWhatIsOutside) {
     EXPECT_FALSE(sphereOutside(f, glm::vec3(0, 0, edge + 0.2f), 0.3f));  // straddles the top
     EXPECT_TRUE(sphereOutside(f, glm::vec3(0, 0, edge + 0.5f), 0.3f));   // just above it
     EXPECT_FALSE(sphereOutside(f, glm::vec3(0, 0, edge + 0.5f), 0.6f));  // larger: touches
+}
+
+namespace {
+
+// Whether triangle t (its first index) lies in one of the ranges.
+bool inRanges(const std::vector<IndexRange>& ranges, uint32_t t) {
+    for (const IndexRange& r : ranges)
+        if (t >= r.first && t < r.first + r.count) return true;
+    return false;
+}
+
+}  // namespace
+
+TEST(CutAway, PatchesCoverEveryTriangleOnceAndBoxTheirVertices) {
+    for (const Mesh& m : {makeBodyMesh(test::sheaveType(), {48}), makeBodyMesh(test::squarePin())}) {
+        const std::vector<MeshPatch> patches = meshPatches(m, 20);
+        uint32_t next = 0;
+        for (const MeshPatch& p : patches) {
+            EXPECT_EQ(p.indices.first, next);
+            EXPECT_LE(p.indices.count, 60u);
+            EXPECT_EQ(p.indices.count % 3, 0u);
+            next += p.indices.count;
+            EXPECT_GT(p.vertices, 0u);
+            EXPECT_LE(p.vertices, p.indices.count);
+            for (uint32_t k = p.indices.first; k < p.indices.first + p.indices.count; ++k) {
+                const glm::dvec3 v(m.positions[m.indices[k]]);
+                EXPECT_TRUE(glm::all(glm::lessThanEqual(p.lo, v)) && glm::all(glm::lessThanEqual(v, p.hi)));
+            }
+        }
+        EXPECT_EQ(next, m.indices.size());
+    }
+}
+
+TEST(CutAway, KeepsEveryTriangleWithAVertexOnTheKeptSide) {
+    test::StateGenerator gen(23);
+    const Mesh sheave = makeBodyMesh(test::sheaveType(), {48});
+    const std::vector<MeshPatch> patches = meshPatches(sheave);
+    size_t leftOut = 0, total = 0, partial = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        BodyPose pose;
+        pose.position = glm::dvec3(gen.uniform(-1, 1), gen.uniform(-1, 1), gen.uniform(-1, 1));
+        pose.orientation = glm::angleAxis(gen.uniform(0, 6.3), gen.unitVector());
+        // A plane through the body: normal random, or (half the trials) along its axis, as
+        // the chain's mid-plane cuts a pulley; offset within the body's size.
+        const glm::dvec3 axis = pose.orientation * glm::dvec3(0, 0, 1);
+        const glm::dvec3 n = trial % 2 ? gen.unitVector() : (gen.uniform(0, 1) < 0.5 ? axis : -axis);
+        const glm::dvec3 through = pose.position + axis * gen.uniform(-0.02, 0.02);
+        const glm::dvec4 plane(n, -glm::dot(n, through));
+        const KeptPart kept = keptPart(patches, pose, plane);
+        for (uint32_t t = 0; t < sheave.indices.size(); t += 3) {
+            bool anyKept = false;
+            for (uint32_t k = t; k < t + 3; ++k)
+                anyKept |= glm::dot(n, placePoint(pose, glm::dvec3(sheave.positions[sheave.indices[k]]))) + plane.w >= 0;
+            const bool drawn = inRanges(kept.ranges, t);
+            if (anyKept) {
+                ASSERT_TRUE(drawn) << "trial " << trial << ": triangle " << t / 3 << " has a kept vertex";
+            }
+            leftOut += !drawn;
+            ++total;
+        }
+        partial += !kept.ranges.empty() && kept.vertices < sheave.vertexCount();
+        for (size_t r = 1; r < kept.ranges.size(); ++r)  // merged: no two ranges touch
+            EXPECT_LT(kept.ranges[r - 1].first + kept.ranges[r - 1].count, kept.ranges[r].first);
+    }
+    std::printf("cut-away: %zu of %zu triangles left out, %zu of 400 bodies in part\n", leftOut, total, partial);
+    EXPECT_GT(leftOut, total / 10);  // the axial cuts leave out whole bands
+    EXPECT_GT(partial, 100u);
+}
+
+TEST(CutAway, APlaneBesideTheBodyKeepsAllOrNothingOneThroughItPart) {
+    const Mesh pin = makeBodyMesh(test::squarePin());
+    const std::vector<MeshPatch> patches = meshPatches(pin, 2);  // a side or half an end each
+    ASSERT_GT(patches.size(), 2u);
+    BodyPose pose;
+    pose.position = {0.5, 0, 0};
+    const KeptPart all = keptPart(patches, pose, {1, 0, 0, -0.4});  // the body (x 0.5..0.501): kept
+    ASSERT_EQ(all.ranges.size(), 1u);
+    EXPECT_EQ(all.ranges[0].first, 0u);
+    EXPECT_EQ(all.ranges[0].count, pin.indices.size());
+    EXPECT_GE(all.vertices, pin.vertexCount());
+    EXPECT_TRUE(keptPart(patches, pose, {-1, 0, 0, 0.4}).ranges.empty());  // kept x < 0.4 only
+    // A plane through the middle (x = 0.5005) leaves out the side at x = 0.5 alone.
+    const KeptPart half = keptPart(patches, pose, {1, 0, 0, -(0.5 + 0.5e-3)});
+    EXPECT_EQ(half.vertices, all.vertices - 4);
 }

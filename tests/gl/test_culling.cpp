@@ -1,13 +1,15 @@
 // Frustum culling and the front-to-back order in the renderer: close-ups from many random
 // cameras give the same pixels with culling on and off, while most strips are left out (the
 // whole fitted chain loses none); the order changes at most which of two surfaces that touch
-// (laced plates at the pins) wins the depth test on a few pixels.
+// (laced plates at the pins) wins the depth test on a few pixels. The pulleys cut in half look
+// the same with the parts wholly beyond the cut left out.
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "chain/demo_chain.hpp"
 #include "platform/surface.hpp"
+#include "render/body_renderer.hpp"
 #include "render/render_target.hpp"
 #include "viewer/chain_view.hpp"
 #include "viewer/draw_scene.hpp"
@@ -124,4 +126,56 @@ TEST(Culling, BackFaceCullingOfTheOpaquePlatesKeepsThePicture) {
         EXPECT_LE(d.differingPixels, kCullW * kCullH / 1000) << (focus ? "close-up" : "whole chain");
         EXPECT_GT(culled.strips, 0u);
     }
+}
+
+// The cut pulleys (the default) from cameras all round, above and below the chain: leaving out
+// what lies wholly beyond the cut changes no pixel, and leaves out some of the sheaves.
+TEST(Culling, CutPulleysLookTheSameWithTheirCutAwayPartsLeftOut) {
+    platform::Surface surface = makeSurface();
+    const GlCaps caps = detectCaps(surface.procAddress());
+    DemoChain demo(cullingDemo());
+    FrameCache cache;
+    ChainView view = smallView();
+    ASSERT_EQ(view.pulleys, PulleyDisplay::Cut);
+    const std::vector<Mesh> bodyMeshList = bodyMeshes(demo.info());
+    ChainFrame frame =
+        chainFrame(demo, "demo", 0, view, cache, plateMeshes(demo.info(), "coarse"), nullptr, &bodyMeshList);
+    RendererOptions noCull;
+    noCull.frustumCulling = false;
+    StripRenderer strips(caps);
+    BodyRenderer culling(caps), plain(caps, noCull);
+    for (const SceneMesh& m : frame.scene.meshes) strips.addMesh(m.mesh, m.l);
+    for (const Mesh& m : bodyMeshList) {
+        culling.addMesh(m);
+        plain.addMesh(m);
+    }
+    RenderTarget target(caps, kCullW, kCullH, 1);
+    const Camera fitted = sceneCamera(frame.scene);
+    const double radius = sceneBounds(frame.scene).radius();
+    auto draw = [&](BodyRenderer& b, const Camera& c, DrawStats& stats) {
+        target.bind();
+        stats = drawScene(strips, frame.scene, c, DeformPath::Gpu, SceneClear::Background, &b);
+        return target.readPixels();
+    };
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(0, 1);
+    size_t fewer = 0;
+    for (int i = 0; i < 12; ++i) {
+        Orbit o = orbitFrom(fitted, radius);
+        o.yaw += 6.3 * u(rng);
+        o.pitch = -1.4 + 2.8 * u(rng);  // from below the chain too: the other sheaves are kept
+        o.distance *= 0.4 + 0.8 * u(rng);
+        const Camera c = cameraFrom(o);
+        DrawStats cut, whole;
+        const Image a = draw(culling, c, cut), b = draw(plain, c, whole);
+        EXPECT_EQ(compareImages(a, b, 0).differingPixels, 0) << "camera " << i;
+        target.bind();
+        drawScene(strips, frame.scene, c, DeformPath::Gpu, SceneClear::Background, nullptr);
+        EXPECT_GT(compareImages(a, target.readPixels(), 0).differingPixels, kCullW * kCullH / 50)
+            << "camera " << i << ": the pulleys are in the picture";
+        EXPECT_EQ(cut.strips, whole.strips);
+        EXPECT_LE(cut.vertices, whole.vertices);
+        fewer += cut.vertices < whole.vertices;
+    }
+    EXPECT_EQ(fewer, 12u) << "every camera sees a cut, and the sheaves beyond it lose their discs";
 }
