@@ -1,7 +1,9 @@
 #include "chain/body_mesh.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -153,16 +155,43 @@ Mesh triangleMesh(const BodyType& t) {
     return m;
 }
 
-}  // namespace
+// One vertex for each distinct (position, normal) (the texcoords are all 0 here): the
+// generators above emit a vertex per face corner, and where a surface is smooth (a pin's
+// rounded side, a sheave's seam) the neighbours' copies are the same numbers. The same
+// triangles, fewer vertices to shade.
+Mesh welded(const Mesh& m) {
+    Mesh out;
+    std::map<std::array<float, 6>, uint32_t> index;
+    std::vector<uint32_t> remap(m.vertexCount());
+    for (size_t i = 0; i < m.vertexCount(); ++i) {
+        const glm::vec3 &p = m.positions[i], &n = m.normals[i];
+        const auto [it, added] = index.try_emplace({p.x, p.y, p.z, n.x, n.y, n.z}, uint32_t(out.vertexCount()));
+        if (added) {
+            out.positions.push_back(p);
+            out.normals.push_back(n);
+            out.texcoords.push_back(m.texcoords[i]);
+        }
+        remap[i] = it->second;
+    }
+    out.indices.reserve(m.indices.size());
+    for (uint32_t k : m.indices) out.indices.push_back(remap[k]);
+    return out;
+}
 
-Mesh makeBodyMesh(const BodyType& t, const BodyMeshOptions& o) {
-    if (o.segmentsAround < 8) throw std::invalid_argument("segmentsAround must be >= 8");
+Mesh unwelded(const BodyType& t, const BodyMeshOptions& o) {
     switch (t.kind) {
         case BodyKind::Pin: return pinMesh(t);
         case BodyKind::Sheave: return sheaveMesh(t, o.segmentsAround);
         case BodyKind::Mesh: return triangleMesh(t);
     }
     throw std::invalid_argument("makeBodyMesh: unknown body kind " + std::to_string(uint32_t(t.kind)));
+}
+
+}  // namespace
+
+Mesh makeBodyMesh(const BodyType& t, const BodyMeshOptions& o) {
+    if (o.segmentsAround < 8) throw std::invalid_argument("segmentsAround must be >= 8");
+    return welded(unwelded(t, o));
 }
 
 }  // namespace stripview

@@ -2,7 +2,9 @@
 // they are given; pins where the joints are, sheaves where the groove is as wide as the pins.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <map>
+#include <set>
 #include <tuple>
 
 #include "chain/body_mesh.hpp"
@@ -72,6 +74,30 @@ TEST(BodyMesh, PinIsTheOutlineExtrudedClosedAndOutward) {
     BodyType clockwise = t;
     clockwise.outline.assign(t.outline.rbegin(), t.outline.rend());
     EXPECT_NEAR(signedVolume(makeBodyMesh(clockwise)), 6e-8, 1e-12) << "either winding gives an outward mesh";
+}
+
+// Where the side is smooth, neighbouring quads share their vertices (one per distinct position
+// and normal): the demo's rounded rocker pin has fewer vertices than a quad per edge and two
+// caps would (6 per outline point), and no two vertices repeat each other.
+TEST(BodyMesh, SmoothSurfacesShareTheirVertices) {
+    DemoChain demo(DemoParams{});
+    const ChainInfo& info = demo.info();
+    for (const BodyType& t : info.bodyTypes) {
+        const Mesh m = makeBodyMesh(t, {48});
+        std::set<std::array<float, 6>> seen;
+        for (size_t i = 0; i < m.vertexCount(); ++i) {
+            const glm::vec3 &p = m.positions[i], &n = m.normals[i];
+            EXPECT_TRUE(seen.insert({p.x, p.y, p.z, n.x, n.y, n.z}).second) << t.name << ": vertex " << i;
+        }
+        EXPECT_EQ(m.texcoords.size(), m.vertexCount());
+        expectClosed(m);
+        if (t.kind == BodyKind::Pin) {
+            EXPECT_LT(m.vertexCount(), 6 * t.outline.size() * 3 / 4) << t.name;
+        }
+        if (t.kind == BodyKind::Sheave) {  // rings of 48 (the seam once), the two axis points once
+            EXPECT_EQ((m.vertexCount() - 2) % 48, 0u) << t.name;
+        }
+    }
 }
 
 TEST(BodyMesh, ConcaveOutlineIsTriangulatedInside) {
