@@ -164,7 +164,7 @@ void addLayers(Scene& s, const ChainView& view, double zoom) {
     deformed.fieldColors = view.fieldColors;
     deformed.material = {0.25f, 0.75f, 0.5f, 48.0f};
     deformed.cullBackFaces = true;  // closed, opaque plates: their inside is never seen
-    deformed.levelOfDetail = view.levelOfDetail;
+    deformed.levelOfDetail = view.lod != LodMode::Off;
     s.layers.push_back({deformed, false});
     if (view.undeformedOverlay) {
         LayerStyle rest = deformed;

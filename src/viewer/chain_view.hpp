@@ -19,6 +19,12 @@ namespace stripview {
 
 enum class RangeMode { Frame, Global, Fixed };
 
+// The level of detail (lod=...). Auto and Fine draw each plate at the coarsest level that
+// looks the same; Auto also lets the viewers draw the frames while moving on software GL at a
+// coarser tolerance (viewer/viewer.hpp, kMovingLodPixels), where Fine keeps every frame at the
+// still picture's. Off: every plate at its finest level.
+enum class LodMode { Auto, Fine, Off };
+
 struct ChainView {
     double zoom = 100;            // deformation zoom K when not autoZoom
     // The default: K such that the run's largest deformation is autoFraction of a pitch.
@@ -31,10 +37,7 @@ struct ChainView {
     double fixedMin = 0, fixedMax = 1;
     ColorMap map = ColorMap::Viridis;
     std::string tessellation = "default";
-    bool levelOfDetail = true;    // lod=auto: each plate at the coarsest level that looks the same
-    // lod=auto: the viewers draw frames while moving on software GL at a coarser tolerance
-    // (viewer/viewer.hpp, kMovingLodPixels); lod=fine: every frame at the still picture's.
-    bool coarserWhileMoving = true;
+    LodMode lod = LodMode::Auto;
     std::string view = "iso";     // iso | top | front | side
     size_t focusFirst = 0, focusCount = 0;  // > 0: the camera frames only these plates
     int width = 1280, height = 720;

@@ -91,7 +91,7 @@ const KeyAction kKeys[] = {
          return std::string(colorMapName(v.settings().view.map));
      }},
     {"d", [](Viewer& v) {
-         const bool lod = v.settings().view.levelOfDetail;
+         const bool lod = v.settings().view.lod != LodMode::Off;
          v.set("lod", lod ? "off" : "auto");
          return std::string(lod ? "level of detail off" : "level of detail auto");
      }},

@@ -46,7 +46,7 @@ bool flag(const std::string& key, const std::string& text) {
 
 const char* onOff(bool b) { return b ? "1" : "0"; }
 
-const char* lodName(const ChainView& v) { return !v.levelOfDetail ? "off" : v.coarserWhileMoving ? "auto" : "fine"; }
+const char* lodName(LodMode m) { return m == LodMode::Off ? "off" : m == LodMode::Fine ? "fine" : "auto"; }
 
 std::string choice(const std::string& key, const std::string& value, std::initializer_list<const char*> options) {
     std::string list;
@@ -151,8 +151,7 @@ bool applyViewKey(ChainView& v, const std::string& key, const std::string& value
                   : p == "opaque" ? PulleyDisplay::Opaque : PulleyDisplay::Cut;
     } else if (key == "lod") {
         const std::string lod = choice(key, value, {"auto", "fine", "off"});
-        v.levelOfDetail = lod != "off";
-        v.coarserWhileMoving = lod != "fine";  // off: the default, so that off reads back exactly
+        v.lod = lod == "off" ? LodMode::Off : lod == "fine" ? LodMode::Fine : LodMode::Auto;
     } else {
         return false;
     }
@@ -298,8 +297,7 @@ std::string formatSettings(const ViewSettings& s) {
     if (!v.colorBy.empty()) t += "&colorby=" + v.colorBy;
     if (v.pins != defaults.pins) t += std::string("&pins=") + onOff(v.pins);
     if (v.pulleys != defaults.pulleys) t += std::string("&pulleys=") + pulleyName(v.pulleys);
-    if (v.levelOfDetail != defaults.levelOfDetail || v.coarserWhileMoving != defaults.coarserWhileMoving)
-        t += std::string("&lod=") + lodName(v);
+    if (v.lod != defaults.lod) t += std::string("&lod=") + lodName(v.lod);
     if (v.focusCount > 0)
         t += "&focus=" + std::to_string(v.focusFirst) + ":" + std::to_string(v.focusFirst + v.focusCount - 1);
     if (s.picked >= 0) t += "&pick=" + std::to_string(s.picked);

@@ -523,12 +523,12 @@ std::string Viewer::antialiasMode() const {
 }
 
 bool Viewer::coarseLod(bool moving) const {
-    return moving && settings_.view.levelOfDetail && settings_.view.coarserWhileMoving && softwareGl();
+    return moving && settings_.view.lod == LodMode::Auto && softwareGl();
 }
 
 std::string Viewer::lodMode() const {
-    if (!settings_.view.levelOfDetail) return "off";
-    if (!settings_.view.coarserWhileMoving) return "fine";
+    if (settings_.view.lod == LodMode::Off) return "off";
+    if (settings_.view.lod == LodMode::Fine) return "fine";
     if (!softwareGl()) return "auto";
     std::ostringstream s;
     s << "auto (" << kMovingLodPixels << " px while moving: software GL)";

@@ -63,7 +63,7 @@ void expectSame(const ViewSettings& a, const ViewSettings& b) {
     EXPECT_EQ(a.view.fieldColors, b.view.fieldColors);
     EXPECT_EQ(a.view.map, b.view.map);
     EXPECT_EQ(a.view.range, b.view.range);
-    EXPECT_EQ(a.view.levelOfDetail, b.view.levelOfDetail);
+    EXPECT_EQ(a.view.lod, b.view.lod);
     if (a.view.range == RangeMode::Fixed) {
         EXPECT_EQ(a.view.fixedMin, b.view.fixedMin);
         EXPECT_EQ(a.view.fixedMax, b.view.fixedMax);

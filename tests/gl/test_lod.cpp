@@ -59,7 +59,7 @@ ChainFrame smallFrame(int level, bool lod, int width = 320, int height = 240, in
     ChainView view;
     view.width = width;
     view.height = height;
-    view.levelOfDetail = lod;
+    view.lod = lod ? LodMode::Auto : LodMode::Off;
     std::vector<SceneMesh> meshes = plateMeshes(demo.info(), "default");
     if (level >= 0)
         for (SceneMesh& m : meshes)
