@@ -462,6 +462,10 @@ bool Viewer::tick(double now, const DrawTarget& target) {
     if (lastNow_ >= 0 && playing_ && !waiting_) {
         const PlaybackStep step =
             advancePlayback(source_->times(), settings_.time, now - lastNow_, settings_.speed, settings_.loop);
+        // A new time chooses the levels of detail afresh, as set("time") does: the plates'
+        // own motion changes their errors more than the hysteresis margin, which held on
+        // played frames ratchets them finer (20 % more vertices after two seconds).
+        if (step.time != settings_.time && renderer_) renderer_->forgetLevels();
         settings_.time = step.time;
         if (step.stopped) playing_ = false;
         dirty_ = true;

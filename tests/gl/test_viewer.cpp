@@ -448,6 +448,45 @@ TEST_F(ViewerTest, AntialiasingOnIsEveryFrameOffIsNeverAndAGpuIsLeftAlone) {
 // moves at kMovingLodPixels, fewer vertices than the still picture's tolerance, and owes the
 // frame at rest even where nothing is antialiased (aa=off): the still picture again, the one
 // a screenshot (render's path) makes. lod=fine and a GPU never coarsen.
+// Played frames choose their levels of detail afresh, as a frame after set("time") does: two
+// seconds of the whole demo chain played end where a fresh viewer at that time starts, the
+// same vertices and the same picture (the hysteresis held on played frames made them finer
+// and finer: 335 456 vertices against 279 344, 2015 pixels apart).
+TEST(ViewerLevels, PlayedFramesChooseTheirLevelsAsAFreshViewerAtTheirTime) {
+    constexpr int W = 1280, H = 720;
+    platform::Surface context = headlessContext(W, H);
+    const GlCaps caps = detectCaps(context.procAddress());
+    RenderTarget target(caps, W, H, 1);
+    const DrawTarget to{target.framebuffer(), W, H};
+    auto openDemo = [&](Viewer& v) {
+        v.open(std::make_unique<DemoChain>(DemoParams{}), "demo");
+        v.set("aa", "off");
+        v.set("loop", "off");
+        v.finishScan();
+    };
+    Viewer played(context.procAddress(), {});
+    openDemo(played);
+    played.command(Command::Play);
+    size_t first = 0;
+    for (int k = 0; k <= 55; ++k) {
+        played.tick(k * 0.035, to);
+        if (k == 1) first = played.status().stats.vertices;
+    }
+    const ViewerStatus end = played.status();
+    ASSERT_TRUE(end.coarseFrame);
+    ASSERT_GT(end.time, 1.5);
+    const Image a = target.readPixels();
+
+    Viewer fresh(context.procAddress(), {});
+    openDemo(fresh);
+    ASSERT_EQ(fresh.setState(played.state()), "");
+    fresh.set("time", exactNumber(end.time));
+    fresh.redraw(to);  // after a change: the frame while moving
+    ASSERT_TRUE(fresh.status().coarseFrame);
+    EXPECT_EQ(end.stats.vertices, fresh.status().stats.vertices) << "the first played frame had " << first;
+    EXPECT_EQ(compareImages(a, target.readPixels(), 0).differingPixels, 0);
+}
+
 TEST_F(ViewerTest, AutoLevelOfDetailOnSoftwareGlCoarsensOnlyTheFramesWhileMoving) {
     ASSERT_TRUE(caps.software) << caps.renderer;
     viewer.set("aa", "off");  // the level of detail alone
