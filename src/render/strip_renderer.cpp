@@ -411,15 +411,8 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         std::vector<uint8_t>* last = nullptr;
         if (lod) {
             if (lastLevel_.size() > 8 && !lastLevel_.count(strips.states.size())) lastLevel_.clear();
-            LevelHistory& h = lastLevel_[strips.states.size()];
-            // Another floor (a frame while moving after one at rest, or back): choose afresh, so
-            // that the moving frames are as coarse as their floor allows and the frame at rest
-            // is the still picture, not held at the other's levels by the hysteresis.
-            if (h.levels.size() != strips.states.size() || h.floor != layer.lodFloorPixels) {
-                h.levels.assign(strips.states.size(), 255);
-                h.floor = layer.lodFloorPixels;
-            }
-            last = &h.levels;
+            last = &lastLevel_[strips.states.size()];
+            if (last->size() != strips.states.size()) last->assign(strips.states.size(), 255);
         }
         for (size_t k = 0; k < levelCount; ++k) packedLevels_[k].resize(ids.size() * kFloatsPerStrip);
         size_t kept = 0;

@@ -321,13 +321,8 @@ private:
     std::map<ColorMap, Texture> colorMaps_;
     std::vector<std::vector<float>> packedLevels_;  // per draw: 16 floats per strip, per level
     // The level of each strip last drawn, per strip count of the StripDraw (a chain and its
-    // one-strip highlight keep their own), for the hysteresis, and the floor it was drawn at
-    // (LayerStyle::lodFloorPixels: another floor starts afresh). 255: none yet.
-    struct LevelHistory {
-        double floor = -1;
-        std::vector<uint8_t> levels;
-    };
-    std::map<size_t, LevelHistory> lastLevel_;
+    // one-strip highlight keep their own), for the hysteresis. 255: none yet.
+    std::map<size_t, std::vector<uint8_t>> lastLevel_;
     std::vector<float> depth_;     // per strip of one mesh: distance along the view
     std::vector<size_t> ordered_;  // the strips of one mesh, roughly nearest first
     std::vector<std::vector<size_t>> groups_;  // stripsByMesh, for groupedMeshOfStrip_ / Visible_

@@ -581,6 +581,10 @@ void Viewer::draw(const DrawTarget& target, bool moving) {
     const bool coarse = coarseLod(moving);
     restPending_ = moving && (ownAntialias(false) != own || coarse);
     lastAntialiased_ = own || surfaceSamples_ > 1;
+    // Another floor (a frame while moving after one at rest, or back) chooses afresh: the
+    // moving frames as coarse as their floor allows, the frame at rest the still picture, and
+    // neither held at the other's levels by the hysteresis.
+    if (coarse != lastCoarse_ && renderer_) renderer_->forgetLevels();
     lastCoarse_ = coarse;
     const LodFloor floor(frame_.scene, compareFrame_.scene, coarse ? kMovingLodPixels : 0);
     const Scene& scene = frame_.scene;
