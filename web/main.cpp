@@ -325,6 +325,7 @@ EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
     const std::string opts = options ? options : "";
     try {
         stripview::ViewerOptions vo;
+        vo.ownsContext = true;  // the page's canvas: no state read back in a frame (a wait for the GPU process)
         stripview::DemoParams demo;
         if (const std::string b = optionValue(opts, "batch"); !b.empty()) vo.caps.maxVertexUniformVectors = std::atoi(b.c_str());
         if (const std::string l = optionValue(opts, "links"); !l.empty()) demo.links = std::atoi(l.c_str());

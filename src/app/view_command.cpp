@@ -310,6 +310,7 @@ int runView(const ViewArgs& a) {
         GlCaps caps;
         Output out = openOutput(a, caps);
         ViewerOptions options;
+        options.ownsContext = true;  // its window or headless surface: nobody else draws there
         options.frustumCulling = !a.noCulling;
         if (a.lowMemory) options.flushEveryStrips = kLowMemoryFlushStrips;
         Viewer viewer(out.surface->procAddress(), options);

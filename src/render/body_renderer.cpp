@@ -58,7 +58,8 @@ BodyUniforms locateUniforms(const Program& p) {
 
 }  // namespace
 
-BodyRenderer::BodyRenderer(const GlCaps& caps, const RendererOptions& options) : caps_(caps), options_(options) {
+BodyRenderer::BodyRenderer(const GlCaps& caps, const RendererOptions& options)
+    : caps_(caps), options_(options), stateCache_(options.ownsContext) {
     instanced_ = caps.instancing && !options.forceReplicated;
     batchSize_ = bodiesPerBatch(caps.maxVertexUniformVectors, options.maxStripsPerBatch);
 }
@@ -138,7 +139,7 @@ DrawStats BodyRenderer::draw(const BodyDraw& bodies, const BodyStyle& style, con
                              const ViewParams& view) {
     DrawStats s;
     {
-        GlStateBackup saved(kAttributeCount, caps_.vertexAttribDivisor);
+        GlStateBackup saved(stateCache_, kAttributeCount, caps_.vertexAttribDivisor);
         const ProgramEntry& p = program({BodyPass::Shade, style.fieldColors, style.clip});
         p.program.use();
         setShading(p.uniforms, style, field, view);
@@ -152,7 +153,7 @@ DrawStats BodyRenderer::draw(const BodyDraw& bodies, const BodyStyle& style, con
 DrawStats BodyRenderer::drawPickIds(const BodyDraw& bodies, const BodyStyle& style, const ViewParams& view) {
     DrawStats s;
     {
-        GlStateBackup saved(kAttributeCount, caps_.vertexAttribDivisor);
+        GlStateBackup saved(stateCache_, kAttributeCount, caps_.vertexAttribDivisor);
         const ProgramEntry& p = program({BodyPass::Pick, false, style.clip});
         p.program.use();
         glUniformMatrix4fv(p.uniforms.modelView, 1, GL_FALSE, glm::value_ptr(view.modelView));

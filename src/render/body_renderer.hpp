@@ -110,6 +110,7 @@ private:
 
     const GlCaps& caps_;
     RendererOptions options_;
+    GlStateCache stateCache_;
     bool instanced_ = false;
     int batchSize_ = 1;
     std::vector<GpuMesh> meshes_;

@@ -21,51 +21,32 @@ GlBufferBackup::~GlBufferBackup() {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, GLuint(elementBuffer_));
 }
 
-GlStateBackup::GlStateBackup(int attributes, GlVertexAttribDivisorFn divisor)
-    : attributes_(std::clamp(attributes, 0, kMaxAttributes)), divisor_(divisor) {
-    program_ = glInt(GL_CURRENT_PROGRAM);
-    blend_ = glIsEnabled(GL_BLEND);
-    blendSrcRgb_ = glInt(GL_BLEND_SRC_RGB);
-    blendDstRgb_ = glInt(GL_BLEND_DST_RGB);
-    blendSrcAlpha_ = glInt(GL_BLEND_SRC_ALPHA);
-    blendDstAlpha_ = glInt(GL_BLEND_DST_ALPHA);
-    depthTest_ = glIsEnabled(GL_DEPTH_TEST);
-    depthFunc_ = glInt(GL_DEPTH_FUNC);
-    glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask_);
-    cull_ = glIsEnabled(GL_CULL_FACE);
-    cullFace_ = glInt(GL_CULL_FACE_MODE);
-    frontFace_ = glInt(GL_FRONT_FACE);
-    polygonOffset_ = glIsEnabled(GL_POLYGON_OFFSET_FILL);
-    glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &offsetFactor_);
-    glGetFloatv(GL_POLYGON_OFFSET_UNITS, &offsetUnits_);
-    activeTexture_ = glInt(GL_ACTIVE_TEXTURE);
-    if (activeTexture_ != GL_TEXTURE0) glActiveTexture(GL_TEXTURE0);
-    texture0_ = glInt(GL_TEXTURE_BINDING_2D);
-    if (activeTexture_ != GL_TEXTURE0) glActiveTexture(GLenum(activeTexture_));
-    saveAttributes();
-}
-
-GlStateBackup::~GlStateBackup() {
-    glUseProgram(GLuint(program_));
-    setEnabled(GL_BLEND, blend_);
-    glBlendFuncSeparate(GLenum(blendSrcRgb_), GLenum(blendDstRgb_), GLenum(blendSrcAlpha_), GLenum(blendDstAlpha_));
-    setEnabled(GL_DEPTH_TEST, depthTest_);
-    glDepthFunc(GLenum(depthFunc_));
-    glDepthMask(depthMask_);
-    setEnabled(GL_CULL_FACE, cull_);
-    glCullFace(GLenum(cullFace_));
-    glFrontFace(GLenum(frontFace_));
-    setEnabled(GL_POLYGON_OFFSET_FILL, polygonOffset_);
-    glPolygonOffset(offsetFactor_, offsetUnits_);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, GLuint(texture0_));
-    glActiveTexture(GLenum(activeTexture_));
-    restoreAttributes();
-}  // then buffers_ puts the buffer bindings back
-
-void GlStateBackup::saveAttributes() {
-    for (int i = 0; i < attributes_; ++i) {
-        Attribute& a = saved_[size_t(i)];
+GlState GlState::read(int attributes, GlVertexAttribDivisorFn divisor) {
+    GlState s;
+    s.attributes = std::clamp(attributes, 0, kMaxAttributes);
+    s.arrayBuffer = glInt(GL_ARRAY_BUFFER_BINDING);
+    s.elementBuffer = glInt(GL_ELEMENT_ARRAY_BUFFER_BINDING);
+    s.program = glInt(GL_CURRENT_PROGRAM);
+    s.blend = glIsEnabled(GL_BLEND);
+    s.blendSrcRgb = glInt(GL_BLEND_SRC_RGB);
+    s.blendDstRgb = glInt(GL_BLEND_DST_RGB);
+    s.blendSrcAlpha = glInt(GL_BLEND_SRC_ALPHA);
+    s.blendDstAlpha = glInt(GL_BLEND_DST_ALPHA);
+    s.depthTest = glIsEnabled(GL_DEPTH_TEST);
+    s.depthFunc = glInt(GL_DEPTH_FUNC);
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &s.depthMask);
+    s.cull = glIsEnabled(GL_CULL_FACE);
+    s.cullFace = glInt(GL_CULL_FACE_MODE);
+    s.frontFace = glInt(GL_FRONT_FACE);
+    s.polygonOffset = glIsEnabled(GL_POLYGON_OFFSET_FILL);
+    glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &s.offsetFactor);
+    glGetFloatv(GL_POLYGON_OFFSET_UNITS, &s.offsetUnits);
+    s.activeTexture = glInt(GL_ACTIVE_TEXTURE);
+    if (s.activeTexture != GL_TEXTURE0) glActiveTexture(GL_TEXTURE0);
+    s.texture0 = glInt(GL_TEXTURE_BINDING_2D);
+    if (s.activeTexture != GL_TEXTURE0) glActiveTexture(GLenum(s.activeTexture));
+    for (int i = 0; i < s.attributes; ++i) {
+        Attribute& a = s.attribute[size_t(i)];
         const GLuint index = GLuint(i);
         glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_ENABLED, &a.enabled);
         glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING, &a.buffer);
@@ -75,13 +56,28 @@ void GlStateBackup::saveAttributes() {
         glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_STRIDE, &a.stride);
         glGetVertexAttribPointerv(index, GL_VERTEX_ATTRIB_ARRAY_POINTER, &a.pointer);
         // ES 3 core, EXT_ and ANGLE_instanced_arrays all answer this query (same enum value).
-        if (divisor_) glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_DIVISOR, &a.divisor);
+        if (divisor) glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_DIVISOR, &a.divisor);
     }
+    return s;
 }
 
-void GlStateBackup::restoreAttributes() const {
-    for (int i = 0; i < attributes_; ++i) {
-        const Attribute& a = saved_[size_t(i)];
+void GlState::write(GlVertexAttribDivisorFn divisor) const {
+    glUseProgram(GLuint(program));
+    setEnabled(GL_BLEND, blend);
+    glBlendFuncSeparate(GLenum(blendSrcRgb), GLenum(blendDstRgb), GLenum(blendSrcAlpha), GLenum(blendDstAlpha));
+    setEnabled(GL_DEPTH_TEST, depthTest);
+    glDepthFunc(GLenum(depthFunc));
+    glDepthMask(depthMask);
+    setEnabled(GL_CULL_FACE, cull);
+    glCullFace(GLenum(cullFace));
+    glFrontFace(GLenum(frontFace));
+    setEnabled(GL_POLYGON_OFFSET_FILL, polygonOffset);
+    glPolygonOffset(offsetFactor, offsetUnits);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, GLuint(texture0));
+    glActiveTexture(GLenum(activeTexture));
+    for (int i = 0; i < attributes; ++i) {
+        const Attribute& a = attribute[size_t(i)];
         const GLuint index = GLuint(i);
         // Buffer 0 with a pointer: a client-side array (ES 2); WebGL accepts buffer 0 only with
         // offset 0, which is what an untouched attribute has.
@@ -89,8 +85,27 @@ void GlStateBackup::restoreAttributes() const {
         glVertexAttribPointer(index, a.size, GLenum(a.type), GLboolean(a.normalized), a.stride, a.pointer);
         if (a.enabled) glEnableVertexAttribArray(index);
         else glDisableVertexAttribArray(index);
-        if (divisor_) divisor_(index, GLuint(a.divisor));
+        if (divisor) divisor(index, GLuint(a.divisor));
     }
+    glBindBuffer(GL_ARRAY_BUFFER, GLuint(arrayBuffer));
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, GLuint(elementBuffer));
 }
+
+GlState GlStateCache::state(int attributes, GlVertexAttribDivisorFn divisor) {
+    if (!owned_) return GlState::read(attributes, divisor);
+    if (!rest_ || rest_->attributes < std::clamp(attributes, 0, GlState::kMaxAttributes))
+        rest_ = GlState::read(attributes, divisor);
+    GlState s = *rest_;
+    s.attributes = std::min(s.attributes, std::clamp(attributes, 0, GlState::kMaxAttributes));
+    return s;
+}
+
+GlStateBackup::GlStateBackup(int attributes, GlVertexAttribDivisorFn divisor)
+    : divisor_(divisor), saved_(GlState::read(attributes, divisor)) {}
+
+GlStateBackup::GlStateBackup(GlStateCache& cache, int attributes, GlVertexAttribDivisorFn divisor)
+    : divisor_(divisor), saved_(cache.state(attributes, divisor)) {}
+
+GlStateBackup::~GlStateBackup() { saved_.write(divisor_); }
 
 }  // namespace stripview

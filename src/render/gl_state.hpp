@@ -23,11 +23,20 @@
 // stencil masks, stencil test, blend equation and colour, clear values, pixel store, other
 // texture units, generic vertex attribute values, vertex array object binding.
 //
-// Everything is read with glGet*: answered from client state, no wait for the GPU (unlike
-// glGetError or glReadPixels). Restoring writes back every saved value, changed or not.
+// Restoring writes back every saved value, changed or not.
+//
+// Reading the state (glGet*) costs nothing in a native driver (client state), but in a browser
+// most of those reads are round trips to the GPU process that wait for all the work queued
+// before them: in Chromium with SwiftShader the web viewer spent most of each frame in them
+// (about 200 ms: the previous frame's rasterization; BENCHMARKS.md, "The page waited for the GPU").
+// So a context that one front end owns reads it once: GlStateCache.
+//
+//   GlStateCache cache(options.ownsContext);                    // one per renderer
+//   { GlStateBackup saved(cache, 5, caps.vertexAttribDivisor); ... draw ... }
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "render/gl.hpp"
 
@@ -44,34 +53,58 @@ private:
     GLint arrayBuffer_ = 0, elementBuffer_ = 0;
 };
 
+// The state a GlStateBackup saves and puts back (the list above).
+struct GlState {
+    static constexpr int kMaxAttributes = 8;  // the ES 2 minimum of GL_MAX_VERTEX_ATTRIBS
+    struct Attribute {
+        GLint enabled = 0, buffer = 0, size = 4, type = GL_FLOAT, normalized = 0, stride = 0, divisor = 0;
+        void* pointer = nullptr;
+    };
+    int attributes = 0;  // locations 0 .. attributes-1 are in `attribute`
+    std::array<Attribute, kMaxAttributes> attribute{};
+    GLint arrayBuffer = 0, elementBuffer = 0;  // put back last: the attributes rebind GL_ARRAY_BUFFER
+    GLint program = 0, activeTexture = GL_TEXTURE0, texture0 = 0;
+    GLboolean blend = GL_FALSE, depthTest = GL_FALSE, depthMask = GL_TRUE, cull = GL_FALSE, polygonOffset = GL_FALSE;
+    GLint blendSrcRgb = GL_ONE, blendDstRgb = GL_ZERO, blendSrcAlpha = GL_ONE, blendDstAlpha = GL_ZERO;
+    GLint depthFunc = GL_LESS, cullFace = GL_BACK, frontFace = GL_CCW;
+    GLfloat offsetFactor = 0, offsetUnits = 0;
+
+    // attributes: how many locations from 0 (<= kMaxAttributes); the divisors where `divisor`
+    // is non-null (instancing available).
+    static GlState read(int attributes, GlVertexAttribDivisorFn divisor);
+    void write(GlVertexAttribDivisorFn divisor) const;
+};
+
+// Where backups take the state they put back from. Not owned (a guest in someone else's
+// frame): read at every backup, as the host may change it between two. Owned (the front end's
+// own context, RendererOptions::ownsContext): nobody else changes it, so the state before a
+// backup is the one the last backup put back; it is read at the first and kept.
+class GlStateCache {
+public:
+    explicit GlStateCache(bool owned) : owned_(owned) {}
+    GlState state(int attributes, GlVertexAttribDivisorFn divisor);
+    bool owned() const { return owned_; }
+
+private:
+    bool owned_;
+    std::optional<GlState> rest_;
+};
+
 class GlStateBackup {
 public:
-    static constexpr int kMaxAttributes = 8;  // the ES 2 minimum of GL_MAX_VERTEX_ATTRIBS
+    static constexpr int kMaxAttributes = GlState::kMaxAttributes;
 
-    // attributes: how many locations from 0 to save (<= kMaxAttributes).
+    // attributes: how many locations from 0 to save (<= kMaxAttributes). The first reads the
+    // state now; the second takes it from `cache`.
     GlStateBackup(int attributes, GlVertexAttribDivisorFn divisor);
+    GlStateBackup(GlStateCache& cache, int attributes, GlVertexAttribDivisorFn divisor);
     ~GlStateBackup();
     GlStateBackup(const GlStateBackup&) = delete;
     GlStateBackup& operator=(const GlStateBackup&) = delete;
 
 private:
-    struct Attribute {
-        GLint enabled = 0, buffer = 0, size = 4, type = GL_FLOAT, normalized = 0, stride = 0, divisor = 0;
-        void* pointer = nullptr;
-    };
-    void saveAttributes();
-    void restoreAttributes() const;
-
-    GlBufferBackup buffers_;  // restored last: the attributes rebind GL_ARRAY_BUFFER
-    int attributes_;
     GlVertexAttribDivisorFn divisor_;
-    std::array<Attribute, kMaxAttributes> saved_{};
-    GLint program_ = 0, activeTexture_ = GL_TEXTURE0, texture0_ = 0;
-    GLboolean blend_ = GL_FALSE, depthTest_ = GL_FALSE, depthMask_ = GL_TRUE, cull_ = GL_FALSE,
-              polygonOffset_ = GL_FALSE;
-    GLint blendSrcRgb_ = GL_ONE, blendDstRgb_ = GL_ZERO, blendSrcAlpha_ = GL_ONE, blendDstAlpha_ = GL_ZERO;
-    GLint depthFunc_ = GL_LESS, cullFace_ = GL_BACK, frontFace_ = GL_CCW;
-    GLfloat offsetFactor_ = 0, offsetUnits_ = 0;
+    GlState saved_;
 };
 
 }  // namespace stripview

@@ -5,7 +5,8 @@
 
 namespace stripview {
 
-ImageOverlay::ImageOverlay(const GlCaps& caps) : divisor_(caps.vertexAttribDivisor) {
+ImageOverlay::ImageOverlay(const GlCaps& caps, bool ownsContext)
+    : divisor_(caps.vertexAttribDivisor), stateCache_(ownsContext) {
     program_ = Program::link(requireShader("overlay.vert"), requireShader("overlay.frag"), {{"a_corner", 0}});
     rect_ = program_.requireUniform("u_rect");
     color_ = program_.requireUniform("u_color");
@@ -17,7 +18,7 @@ ImageOverlay::ImageOverlay(const GlCaps& caps) : divisor_(caps.vertexAttribDivis
 }
 
 void ImageOverlay::setImage(const Image& image) {
-    GlStateBackup saved(1, divisor_);  // texture unit 0's binding
+    GlStateBackup saved(stateCache_, 1, divisor_);  // texture unit 0's binding
     glActiveTexture(GL_TEXTURE0);
     if (!texture_) texture_ = Texture::create();
     texture_.bind();
@@ -54,8 +55,7 @@ void ImageOverlay::bindQuad() const {
 }
 
 void ImageOverlay::drawTexture(GLuint texture, GLint filter) {
-    GlStateBackup saved(1, divisor_);
-    GlBufferBackup buffers;
+    GlStateBackup saved(stateCache_, 1, divisor_);  // with the buffer bindings
     bindQuad();
     glBindTexture(GL_TEXTURE_2D, texture);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
@@ -83,8 +83,7 @@ void presentTarget(RenderTarget& target, ImageOverlay& overlay, GLuint framebuff
 
 void ImageOverlay::draw(const OverlayRect& where, int vw, int vh, const std::vector<OverlayMark>& marks) {
     if (!hasImage() || vw <= 0 || vh <= 0) return;
-    GlStateBackup saved(1, divisor_);
-    GlBufferBackup buffers;
+    GlStateBackup saved(stateCache_, 1, divisor_);  // with the buffer bindings
     bindQuad();
     glBindTexture(GL_TEXTURE_2D, texture_.id());
     quad(where, vw, vh, {0, 0, 0, 0});

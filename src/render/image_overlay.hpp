@@ -21,6 +21,7 @@
 
 #include "render/gl_caps.hpp"
 #include "render/gl_objects.hpp"
+#include "render/gl_state.hpp"
 #include "render/image.hpp"
 #include "render/render_target.hpp"
 
@@ -38,7 +39,8 @@ struct OverlayMark {
 
 class ImageOverlay {
 public:
-    explicit ImageOverlay(const GlCaps& caps);
+    // ownsContext: as RendererOptions::ownsContext.
+    explicit ImageOverlay(const GlCaps& caps, bool ownsContext = false);
     void setImage(const Image& image);
     bool hasImage() const { return width_ > 0; }
     void draw(const OverlayRect& where, int viewportWidth, int viewportHeight, const std::vector<OverlayMark>& marks = {});
@@ -51,6 +53,7 @@ private:
     void quad(const OverlayRect& r, int vw, int vh, const glm::vec4& color) const;
 
     GlVertexAttribDivisorFn divisor_;
+    GlStateCache stateCache_;
     Program program_;
     Buffer corners_;
     Texture texture_;

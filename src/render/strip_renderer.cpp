@@ -119,7 +119,7 @@ std::string withDefines(const char* source, const std::vector<std::string>& defi
 }
 
 StripRenderer::StripRenderer(const GlCaps& caps, const RendererOptions& options)
-    : caps_(caps), options_(options) {
+    : caps_(caps), options_(options), stateCache_(options.ownsContext) {
     instanced_ = caps.instancing && !options.forceReplicated;
     batchSize_ = stripsPerBatch(caps.maxVertexUniformVectors, options.maxStripsPerBatch);
 }
@@ -263,7 +263,7 @@ DrawStats StripRenderer::draw(const StripDraw& strips, const LayerStyle& layer, 
     const bool cpu = path == DeformPath::Cpu;
     DrawStats s;
     {
-        GlStateBackup saved(kAttributeCount, caps_.vertexAttribDivisor);
+        GlStateBackup saved(stateCache_, kAttributeCount, caps_.vertexAttribDivisor);
         const StripProgram& p = shadeProgram(layer, path);
         p.program.use();
         setShading(p.uniforms, layer, field, view);
@@ -280,7 +280,7 @@ DrawStats StripRenderer::drawPickIds(const StripDraw& strips, const LayerStyle& 
     v.pass = ShaderPass::Pick;
     DrawStats s;
     {
-        GlStateBackup saved(kAttributeCount, caps_.vertexAttribDivisor);
+        GlStateBackup saved(stateCache_, kAttributeCount, caps_.vertexAttribDivisor);
         const StripProgram& p = program(v);
         p.program.use();
         glUniformMatrix4fv(p.uniforms.modelView, 1, GL_FALSE, glm::value_ptr(view.modelView));
@@ -536,7 +536,7 @@ DrawStats StripRenderer::drawStatic(const StaticStrips& snap, const LayerStyle& 
         throw std::invalid_argument("drawStatic: the view origin differs from the one baked with");
     DrawStats stats;
     {
-        GlStateBackup saved(kAttributeCount, caps_.vertexAttribDivisor);
+        GlStateBackup saved(stateCache_, kAttributeCount, caps_.vertexAttribDivisor);
         const StripProgram& p = shadeProgram(layer, DeformPath::Cpu);
         p.program.use();
         setShading(p.uniforms, layer, field, view);

@@ -40,7 +40,7 @@
 //     buffers, vertex attributes 0-4 (and their instancing divisors where the context has
 //     instancing) and, with field colours, the colour map on texture unit 0.
 //   - All of that is put back as it was before the call (render/gl_state.hpp: GlStateBackup
-//     lists what is saved): blend enable and factors, depth test, func and mask, cull face
+//     lists what is saved; with RendererOptions::ownsContext, as it was before the first): blend enable and factors, depth test, func and mask, cull face
 //     enable, mode and front face, polygon offset, the program, the GL_ARRAY_BUFFER and
 //     GL_ELEMENT_ARRAY_BUFFER bindings, attributes 0-4 (enabled, pointer, buffer, divisor),
 //     the active texture unit and unit 0's GL_TEXTURE_2D. addMesh and bakeStatic put back the
@@ -65,6 +65,7 @@
 #include "render/culling.hpp"
 #include "render/lod.hpp"
 #include "render/gl_objects.hpp"
+#include "render/gl_state.hpp"
 
 namespace stripview {
 
@@ -95,6 +96,11 @@ struct RendererOptions {
     // memory grows with the frame's triangles; flushing caps it at this many strips' worth.
     // Off by default: a tiler GPU pays for each flush with a framebuffer store and reload.
     size_t flushEveryStrips = 0;
+    // The front end owns the GL context (the viewers' windows and canvas): nobody else draws
+    // in it, so the state the draws put back is read once, not before every draw (a round trip
+    // to the GPU process in a browser: render/gl_state.hpp, GlStateCache). Off: a guest in
+    // someone else's frame, which may change the state between two draws.
+    bool ownsContext = false;
 };
 
 // The flush interval of the low-memory mode (render/view --low-memory).
@@ -246,6 +252,7 @@ public:
     DrawStats drawStatic(const StaticStrips& snapshot, const LayerStyle& layer, const FieldStyle& field,
                          const ViewParams& view);
 
+    const RendererOptions& options() const { return options_; }
     int batchSize() const { return batchSize_; }
     bool instanced() const { return instanced_; }
     std::string describe() const;
@@ -313,6 +320,7 @@ private:
 
     const GlCaps& caps_;
     RendererOptions options_;
+    GlStateCache stateCache_;
     bool instanced_ = false;
     int batchSize_ = 1;
     size_t stripsSinceFlush_ = 0;  // RendererOptions::flushEveryStrips

@@ -37,12 +37,14 @@ BodyDraw bodyGroup(const SceneBodies& b, bool pulleys) {
     return d;
 }
 
-void clearToBackground(const glm::vec4& background) {
+// Puts the host's clear colour back, unless the renderer's context is the front end's own
+// (RendererOptions::ownsContext): the query would wait for the GPU in a browser.
+void clearToBackground(const glm::vec4& background, bool ownsContext) {
     GLfloat previous[4] = {0, 0, 0, 0};
-    glGetFloatv(GL_COLOR_CLEAR_VALUE, previous);
+    if (!ownsContext) glGetFloatv(GL_COLOR_CLEAR_VALUE, previous);
     glClearColor(background.r, background.g, background.b, background.a);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glClearColor(previous[0], previous[1], previous[2], previous[3]);
+    if (!ownsContext) glClearColor(previous[0], previous[1], previous[2], previous[3]);
 }
 
 }  // namespace
@@ -140,7 +142,7 @@ DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& c
     GLint viewport[4] = {0, 0, 0, 0};
     glGetIntegerv(GL_VIEWPORT, viewport);
     if (viewport[2] > 0 && viewport[3] > 0) view.viewport = {viewport[2], viewport[3]};
-    if (clear == SceneClear::Background) clearToBackground(scene.background);
+    if (clear == SceneClear::Background) clearToBackground(scene.background, renderer.options().ownsContext);
     StripDraw rest = scene.strips;
     for (size_t i = 0; i < rest.states.size(); ++i) rest.states[i] = restState(scene.meshes.at(rest.meshOfStrip[i]).l);
     BodyDraw groups[2];
@@ -166,7 +168,7 @@ DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& c
 
 void drawScenePickIds(StripRenderer& renderer, BodyRenderer* bodies, const Scene& scene, const Camera& camera) {
     const ViewParams view = sceneView(scene, camera);
-    clearToBackground(glm::vec4(0.0f));
+    clearToBackground(glm::vec4(0.0f), renderer.options().ownsContext);
     if (!scene.layers.empty()) renderer.drawPickIds(scene.strips, scene.layers.front().style, view);
     if (!bodies) return;
     for (int pulleys = 0; pulleys < 2; ++pulleys) {

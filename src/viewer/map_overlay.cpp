@@ -43,7 +43,7 @@ bool MapOverlay::update(FrameSource& source, size_t opens, const std::string& qu
 
 void MapOverlay::draw(const GlCaps& caps, int width, int height, double time) {
     if (image_.width == 0 || rect_.width == 0) return;
-    if (!gl_) gl_ = std::make_unique<ImageOverlay>(caps);
+    if (!gl_) gl_ = std::make_unique<ImageOverlay>(caps, ownsContext_);
     if (!uploaded_) gl_->setImage(image_), uploaded_ = true;
     std::vector<OverlayMark> marks;
     const ChainMap& m = job_->map();

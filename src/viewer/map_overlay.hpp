@@ -20,6 +20,8 @@ namespace stripview {
 
 class MapOverlay {
 public:
+    // ownsContext: as RendererOptions::ownsContext.
+    explicit MapOverlay(bool ownsContext = false) : ownsContext_(ownsContext) {}
     // Where the overlay goes in a view of width x height (nothing below 200 x 150: empty).
     static OverlayRect placement(int width, int height);
     // Reads the map for about `ms` (a new job for another source, quantity or size); true when
@@ -38,6 +40,7 @@ private:
     PlotArea area_{0, 0, 0, 0};  // the cells in image_
     size_t imageFrames_ = 0;  // frames read when image_ was made
     bool uploaded_ = false;
+    bool ownsContext_;
     std::unique_ptr<ImageOverlay> gl_;
 };
 

@@ -142,6 +142,7 @@ std::unique_ptr<StripRenderer> Viewer::makeRenderer(const std::vector<SceneMesh>
     ro.forceReplicated = options_.forceReplicated;
     ro.frustumCulling = options_.frustumCulling;
     ro.flushEveryStrips = options_.flushEveryStrips;
+    ro.ownsContext = options_.ownsContext;
     auto r = std::make_unique<StripRenderer>(caps_, ro);
     addSceneMeshes(*r, meshes);
     return r;
@@ -151,6 +152,7 @@ std::unique_ptr<BodyRenderer> Viewer::makeBodyRenderer(const std::vector<Mesh>& 
     RendererOptions ro;
     ro.forceReplicated = options_.forceReplicated;
     ro.frustumCulling = options_.frustumCulling;
+    ro.ownsContext = options_.ownsContext;
     auto r = std::make_unique<BodyRenderer>(caps_, ro);
     for (const Mesh& m : meshes) r->addMesh(m);
     return r;
@@ -374,7 +376,7 @@ void Viewer::scanStep() {
 // A slice of the chain map overlay's pass; true when its picture changed.
 bool Viewer::mapOverlayStep() {
     if (!source_ || width_ <= 0 || height_ <= 0) return false;
-    if (!mapOverlay_) mapOverlay_ = std::make_unique<MapOverlay>();
+    if (!mapOverlay_) mapOverlay_ = std::make_unique<MapOverlay>(options_.ownsContext);
     QuantitySpec q = colorQuantity(info(), settings_.view);
     q.envelope = Envelope::None;  // max:strain maps strain over time
     q.difference = false;
@@ -593,7 +595,7 @@ void Viewer::draw(const DrawTarget& target, bool moving) {
         if (own) {
             if (!aaTarget_ || aaTarget_->width() != target.width || aaTarget_->height() != target.height)
                 aaTarget_ = std::make_unique<RenderTarget>(caps_, target.width, target.height, 4);  // as render
-            if (aaTarget_->msaaSamples() == 0 && !presenter_) presenter_ = std::make_unique<ImageOverlay>(caps_);
+            if (aaTarget_->msaaSamples() == 0 && !presenter_) presenter_ = std::make_unique<ImageOverlay>(caps_, options_.ownsContext);
             aaTarget_->bind();
         } else {
             glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);

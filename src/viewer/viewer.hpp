@@ -81,6 +81,9 @@ struct ViewerOptions {
     // 0 or 1 where the front end knows better (a browser masks GL_RENDERER).
     int softwareGl = -1;
     size_t flushEveryStrips = 0;   // low memory: RendererOptions::flushEveryStrips
+    // The front end owns the context (its window or canvas; RendererOptions::ownsContext):
+    // no GL state is read back in a frame. Off where the viewer draws in a host's frame.
+    bool ownsContext = false;
 };
 
 // aa=auto: the antialiased frame comes once nothing moved for this long (seconds of ticks),

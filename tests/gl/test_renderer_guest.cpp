@@ -411,3 +411,64 @@ TEST_F(Guest, PresentingAnAntialiasedTargetPutsTheHostsStateBack) {
         checkGl("presentTarget");
     }
 }
+
+// In a context its front end owns (RendererOptions::ownsContext) the renderer reads the state
+// at its first draw only and puts that back after every one: a change behind its back is
+// overwritten, which a guest would keep (so the test tells reading once from reading always).
+// The picture is the guest's; drawScene leaves the background as the clear colour.
+TEST_F(Guest, AnOwnedContextIsReadOnceAndPutBackAsAtTheFirstDraw) {
+    const Camera camera = sceneCamera(scene);
+    drawScene(*renderer, scene, camera, DeformPath::Gpu);
+    const Image guestPicture = target->readPixels();
+    {
+        RendererOptions o;
+        o.ownsContext = true;
+        StripRenderer own(caps, o);
+        for (const SceneMesh& m : scene.meshes) own.addMesh(m.mesh, m.l);
+        glClearColor(1, 0, 1, 1);
+        drawScene(own, scene, camera, DeformPath::Gpu);
+        drawScene(own, scene, camera, DeformPath::Gpu);  // from the state it put back
+        EXPECT_EQ(target->readPixels().rgba, guestPicture.rgba);
+        GLfloat clear[4] = {0, 0, 0, 0};
+        glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+        EXPECT_EQ(clear[1], scene.background.g);  // not put back: not read
+    }
+
+    HostState host;
+    setHostState(host, caps);
+    RendererOptions owned;
+    owned.ownsContext = true;
+    StripRenderer r(caps, owned);
+    for (const SceneMesh& m : scene.meshes) r.addMesh(m.mesh, m.l);
+    ImageOverlay overlay(caps, true);
+    overlay.setImage(makeImage(8, 6, 200, 40, 40));  // its first backup: reads the host's state
+    const ViewParams view = sceneView(scene, camera);
+    const LayerStyle opaque = scene.layers.front().style;
+    const struct {
+        const char* name;
+        std::function<void()> call;
+    } calls[] = {
+        {"draw", [&] { r.draw(scene.strips, opaque, scene.field, view); }},
+        {"drawPickIds", [&] { r.drawPickIds(scene.strips, opaque, view); }},
+        {"overlay", [&] { overlay.draw({4, 4, 8, 6}, scene.width, scene.height); }},
+    };
+    for (const auto& c : calls) {
+        SCOPED_TRACE(c.name);
+        c.call();  // the first reads the host's state
+        expectHostState(host);
+        glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);  // behind the renderer's back
+        glPolygonOffset(7.0f, 7.0f);
+        glDisableVertexAttribArray(0);
+        c.call();  // puts back what it read first
+        expectHostState(host);
+    }
+
+    StripRenderer guest(caps);
+    for (const SceneMesh& m : scene.meshes) guest.addMesh(m.mesh, m.l);
+    guest.draw(scene.strips, opaque, scene.field, view);
+    glPolygonOffset(7.0f, 7.0f);
+    guest.draw(scene.strips, opaque, scene.field, view);
+    GLfloat units = 0;
+    glGetFloatv(GL_POLYGON_OFFSET_UNITS, &units);
+    EXPECT_EQ(units, 7.0f);  // a guest keeps the host's latest state
+}

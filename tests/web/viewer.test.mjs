@@ -517,6 +517,39 @@ test('VCR controls: play advances time, the buttons step frames', async () => {
   await page.close();
 });
 
+// The page owns its WebGL context (ViewerOptions::ownsContext): a played frame reads no GL
+// state back, as each such read may be a round trip to the GPU process that waits for the
+// frames before it (BENCHMARKS.md: in Chromium most of a SwiftShader frame). Left: the
+// viewport and the GPU timer's disjoint flag (EXT_disjoint_timer_query), which Chromium answers
+// without one (microseconds each, measured).
+test('played frames read no GL state back', async () => {
+  const page = await openViewer(browser, { query: kCanvas });
+  await page.evaluate(() => {
+    const reads = (window.__stateReads = {});
+    for (const C of [window.WebGLRenderingContext, window.WebGL2RenderingContext].filter(Boolean)) {
+      for (const name of ['getParameter', 'isEnabled', 'getVertexAttrib', 'getVertexAttribOffset', 'getError']) {
+        const f = C.prototype[name];
+        C.prototype[name] = function (...args) {
+          const kGpuDisjoint = 0x8FBB;
+          if (!(name === 'getParameter' && (args[0] === this.VIEWPORT || args[0] === kGpuDisjoint))) {
+            const key = `${name}(${args.join(', ')})`;
+            reads[key] = (reads[key] || 0) + 1;
+          }
+          return f.apply(this, args);
+        };
+      }
+    }
+  });
+  const i = await info(page);
+  await command(page, 'play');
+  const j = await waitFor(page, (k) => k.stats.frames >= i.stats.frames + 5);
+  await command(page, 'pause');
+  assert.ok(j.time > i.time, 'the frames were played');
+  assert.deepEqual(await page.evaluate(() => window.__stateReads), {});
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
 test('screenshots of any size, opaque or transparent, with the legend', async () => {
   const page = await openViewer(browser, { query: kCanvas });
   const opaque = await screenshot(page, 300, 200, { legend: false });
