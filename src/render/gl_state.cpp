@@ -11,6 +11,30 @@ void setEnabled(GLenum capability, GLboolean on) {
     else glDisable(capability);
 }
 
+GlState::Attribute readAttribute(GLuint index, GlVertexAttribDivisorFn divisor) {
+    GlState::Attribute a;
+    glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_ENABLED, &a.enabled);
+    glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING, &a.buffer);
+    glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_SIZE, &a.size);
+    glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_TYPE, &a.type);
+    glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_NORMALIZED, &a.normalized);
+    glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_STRIDE, &a.stride);
+    glGetVertexAttribPointerv(index, GL_VERTEX_ATTRIB_ARRAY_POINTER, &a.pointer);
+    // ES 3 core, EXT_ and ANGLE_instanced_arrays all answer this query (same enum value).
+    if (divisor) glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_DIVISOR, &a.divisor);
+    return a;
+}
+
+void writeAttribute(GLuint index, const GlState::Attribute& a, GlVertexAttribDivisorFn divisor) {
+    // Buffer 0 with a pointer: a client-side array (ES 2); WebGL accepts buffer 0 only with
+    // offset 0, which is what an untouched attribute has.
+    glBindBuffer(GL_ARRAY_BUFFER, GLuint(a.buffer));
+    glVertexAttribPointer(index, a.size, GLenum(a.type), GLboolean(a.normalized), a.stride, a.pointer);
+    if (a.enabled) glEnableVertexAttribArray(index);
+    else glDisableVertexAttribArray(index);
+    if (divisor) divisor(index, GLuint(a.divisor));
+}
+
 }  // namespace
 
 GlBufferBackup::GlBufferBackup()
@@ -45,19 +69,7 @@ GlState GlState::read(int attributes, GlVertexAttribDivisorFn divisor) {
     if (s.activeTexture != GL_TEXTURE0) glActiveTexture(GL_TEXTURE0);
     s.texture0 = glInt(GL_TEXTURE_BINDING_2D);
     if (s.activeTexture != GL_TEXTURE0) glActiveTexture(GLenum(s.activeTexture));
-    for (int i = 0; i < s.attributes; ++i) {
-        Attribute& a = s.attribute[size_t(i)];
-        const GLuint index = GLuint(i);
-        glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_ENABLED, &a.enabled);
-        glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING, &a.buffer);
-        glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_SIZE, &a.size);
-        glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_TYPE, &a.type);
-        glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_NORMALIZED, &a.normalized);
-        glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_STRIDE, &a.stride);
-        glGetVertexAttribPointerv(index, GL_VERTEX_ATTRIB_ARRAY_POINTER, &a.pointer);
-        // ES 3 core, EXT_ and ANGLE_instanced_arrays all answer this query (same enum value).
-        if (divisor) glGetVertexAttribiv(index, GL_VERTEX_ATTRIB_ARRAY_DIVISOR, &a.divisor);
-    }
+    for (int i = 0; i < s.attributes; ++i) s.attribute[size_t(i)] = readAttribute(GLuint(i), divisor);
     return s;
 }
 
@@ -76,17 +88,7 @@ void GlState::write(GlVertexAttribDivisorFn divisor) const {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, GLuint(texture0));
     glActiveTexture(GLenum(activeTexture));
-    for (int i = 0; i < attributes; ++i) {
-        const Attribute& a = attribute[size_t(i)];
-        const GLuint index = GLuint(i);
-        // Buffer 0 with a pointer: a client-side array (ES 2); WebGL accepts buffer 0 only with
-        // offset 0, which is what an untouched attribute has.
-        glBindBuffer(GL_ARRAY_BUFFER, GLuint(a.buffer));
-        glVertexAttribPointer(index, a.size, GLenum(a.type), GLboolean(a.normalized), a.stride, a.pointer);
-        if (a.enabled) glEnableVertexAttribArray(index);
-        else glDisableVertexAttribArray(index);
-        if (divisor) divisor(index, GLuint(a.divisor));
-    }
+    for (int i = 0; i < attributes; ++i) writeAttribute(GLuint(i), attribute[size_t(i)], divisor);
     glBindBuffer(GL_ARRAY_BUFFER, GLuint(arrayBuffer));
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, GLuint(elementBuffer));
 }
