@@ -540,12 +540,17 @@ test('played frames read no GL state back', async () => {
       }
     }
   });
-  const i = await info(page);
+  // Counted from the third played frame on: the frame at rest after opening (antialiased, it
+  // reads the scissor test around its resolve) may come just before playing starts.
   await command(page, 'play');
+  const h = await info(page);
+  const i = await waitFor(page, (k) => k.playing && k.stats.frames >= h.stats.frames + 2);
+  await page.evaluate(() => { for (const k of Object.keys(window.__stateReads)) delete window.__stateReads[k]; });
   const j = await waitFor(page, (k) => k.stats.frames >= i.stats.frames + 5);
+  const reads = await page.evaluate(() => ({ ...window.__stateReads }));
   await command(page, 'pause');
-  assert.ok(j.time > i.time, 'the frames were played');
-  assert.deepEqual(await page.evaluate(() => window.__stateReads), {});
+  assert.ok(j.playing && j.time > i.time, 'the frames were played');
+  assert.deepEqual(reads, {});
   assert.deepEqual(page.problems, []);
   await page.close();
 });
