@@ -83,7 +83,6 @@ class GlStateCache {
 public:
     explicit GlStateCache(bool owned) : owned_(owned) {}
     GlState state(int attributes, GlVertexAttribDivisorFn divisor);
-    bool owned() const { return owned_; }
 
 private:
     bool owned_;

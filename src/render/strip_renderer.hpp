@@ -40,7 +40,8 @@
 //     buffers, vertex attributes 0-4 (and their instancing divisors where the context has
 //     instancing) and, with field colours, the colour map on texture unit 0.
 //   - All of that is put back as it was before the call (render/gl_state.hpp: GlStateBackup
-//     lists what is saved; with RendererOptions::ownsContext, as it was before the first): blend enable and factors, depth test, func and mask, cull face
+//     lists what is saved; with RendererOptions::ownsContext, as it was before the first
+//     call): blend enable and factors, depth test, func and mask, cull face
 //     enable, mode and front face, polygon offset, the program, the GL_ARRAY_BUFFER and
 //     GL_ELEMENT_ARRAY_BUFFER bindings, attributes 0-4 (enabled, pointer, buffer, divisor),
 //     the active texture unit and unit 0's GL_TEXTURE_2D. addMesh and bakeStatic put back the
