@@ -396,32 +396,88 @@ std::vector<double> polygonXs(const Branch& a, int arcSegments, double splitX, d
         for (int k = 1; k < n; ++k) xs.push_back(a.c.x + a.r * std::cos(a.a0 + (a.a1 - a.a0) * k / n));
     }
     if (splitX > a.x0 + tolX && splitX < a.x1 - tolX) xs.push_back(splitX);
+    return xs;
+}
+
+// An x-monotone run of exact quadrant pieces (quadrantPieces' indices, left to right) and the
+// points of it where a polygon outline has corners.
+struct PolygonChain {
+    std::vector<size_t> pieces;
+    std::vector<double> xs;
+};
+
+// The quadrant pieces of a polygon outline, one chain per run of the exact contour:
+//   NoWindowPolygon: the outer contour (waist, corner) through every piece's polygonXs.
+//   Polygon: three chains, the outer contour, the window's top (edge and upper lobe) and the
+//     nose (nose and lower lobe), through their points at the middle, the pin line (xp), the
+//     lobe's extreme (xw) and the end, plus arcSegments chords per quarter turn of the corner
+//     beyond the window and of the lobe before the pin line. The nose chain's chord from (xp, 0) to (xw, h - r) passes through
+//     the point where nose and lobe touch (the middle of their centres), so the window's
+//     ends keep their shape with two points each.
+std::vector<PolygonChain> polygonChains(const std::vector<Branch>& exact, const QuadrantPoints& q,
+                                        const PlateMeshOptions& options) {
+    if (options.outline == PlateOutlineKind::NoWindowPolygon) {
+        PolygonChain outer{{0, 1}, {}};
+        for (size_t i : outer.pieces) {
+            const std::vector<double> xs = polygonXs(exact[i], options.arcSegments, q.xp, q.tolX);
+            outer.xs.insert(outer.xs.end(), xs.begin(), xs.end());
+        }
+        return {outer};
+    }
+    PolygonChain outer{{0, 1}, {0, q.xp, q.xw, q.L2}};
+    for (double x : polygonXs(exact[1], options.arcSegments, q.xp, q.tolX))
+        if (x > q.xw) outer.xs.push_back(x);
+    // Where the lobe begins before the pin line (semicircular window ends), its corners there.
+    PolygonChain top{{2, 3}, {0, q.xp, q.xw}};
+    for (double x : polygonXs(exact[3], options.arcSegments, q.xp, q.tolX))
+        if (x < q.xp) top.xs.push_back(x);
+    return {outer, top, {{5, 4}, {q.xp, q.xw}}};
+}
+
+// The exact chain at x (the first of its pieces that covers x).
+void chainEval(const std::vector<Branch>& exact, const PolygonChain& chain, double x, double tolX, double& y,
+               dvec2& n) {
+    for (size_t i : chain.pieces) {
+        const Branch& b = exact[i];
+        if (b.x1 - b.x0 > tolX && x >= b.x0 - tolX && x <= b.x1 + tolX) return b.eval(x, y, n);
+    }
+    throw std::logic_error("makePlateMesh: a polygon corner off its chain");
+}
+
+// One chain as lines between its corners (sorted, one per tolX), heights and normals taken
+// from the exact contour there (smooth walls).
+std::vector<Branch> chainLines(const std::vector<Branch>& exact, const PolygonChain& chain, double tolX) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i : chain.pieces)
+        if (exact[i].x1 - exact[i].x0 > tolX) lo = std::min(lo, exact[i].x0), hi = std::max(hi, exact[i].x1);
+    std::vector<double> xs;
+    for (double x : chain.xs)
+        if (x >= lo - tolX && x <= hi + tolX) xs.push_back(std::clamp(x, lo, hi));
     std::sort(xs.begin(), xs.end());
     std::vector<double> kept;
     for (double x : xs)
-        if (kept.empty() || x - kept.back() > tolX) kept.push_back(std::clamp(x, a.x0, a.x1));
-    kept.back() = a.x1;
-    return kept;
+        if (kept.empty() || x - kept.back() > tolX) kept.push_back(x);
+    std::vector<Branch> lines;
+    for (size_t k = 0; k + 1 < kept.size(); ++k) {
+        Branch l;
+        l.kind = Branch::Kind::Line;
+        l.x0 = kept[k], l.x1 = kept[k + 1];
+        chainEval(exact, chain, l.x0, tolX, l.ya, l.na);
+        chainEval(exact, chain, l.x1, tolX, l.yb, l.nb);
+        lines.push_back(l);
+    }
+    return lines;
 }
 
-// The polygon outline (NoWindowPolygon) in the quadrant: each outer piece as lines between its
-// polygonXs, heights and normals taken from the exact piece. The pieces are cut at the pin
-// line, so that the level still has its column there (the kink into the rigid ends).
+// A polygon outline in the quadrant: every chain's lines. Each chain has a corner on the pin
+// line where it crosses it, so that the level still has its column there (the kink into the
+// rigid ends).
 std::vector<Branch> polygonPieces(const std::vector<Branch>& exact, const QuadrantPoints& q,
                                   const PlateMeshOptions& options) {
     std::vector<Branch> lines;
-    for (size_t i = 0; i < 2; ++i) {  // quadrantPieces: waist, corner, then the window's pieces
-        const Branch& a = exact[i];
-        if (!(a.x1 - a.x0 > q.tolX)) continue;
-        const std::vector<double> xs = polygonXs(a, options.arcSegments, q.xp, q.tolX);
-        for (size_t k = 0; k + 1 < xs.size(); ++k) {
-            Branch l;
-            l.kind = Branch::Kind::Line;
-            l.x0 = xs[k], l.x1 = xs[k + 1];
-            a.eval(l.x0, l.ya, l.na);
-            a.eval(l.x1, l.yb, l.nb);
-            lines.push_back(l);
-        }
+    for (const PolygonChain& chain : polygonChains(exact, q, options)) {
+        const std::vector<Branch> l = chainLines(exact, chain, q.tolX);
+        lines.insert(lines.end(), l.begin(), l.end());
     }
     return lines;
 }
@@ -439,31 +495,35 @@ std::vector<double> polygonColumns(const std::vector<Branch>& lines, const Quadr
     return filledColumns(kept, 2 * q.L2 / options.segmentsAlong);
 }
 
-// Largest distance of the exact outer pieces (sampled; arcs by angle) from the polygon.
-double polygonError(const std::vector<Branch>& exact, const std::vector<Branch>& lines, const QuadrantPoints& q) {
-    auto distance = [&](const dvec2& p) {
-        double best = std::numeric_limits<double>::infinity();
-        for (const Branch& l : lines) {
-            const dvec2 a(l.x0, l.ya), ab = dvec2(l.x1, l.yb) - a;
-            const double t = std::clamp(glm::dot(p - a, ab) / std::max(glm::dot(ab, ab), 1e-300), 0.0, 1.0);
-            best = std::min(best, glm::length(p - (a + t * ab)));
-        }
-        return best;
-    };
+// Largest distance of the exact pieces of every chain (sampled; arcs by angle) from that
+// chain's lines.
+double polygonError(const std::vector<Branch>& exact, const QuadrantPoints& q, const PlateMeshOptions& options) {
     double worst = 0;
-    for (size_t i = 0; i < 2; ++i) {
-        const Branch& b = exact[i];
-        if (!(b.x1 - b.x0 > q.tolX)) continue;
-        for (int k = 0; k <= 64; ++k) {
-            dvec2 p;
-            if (b.kind == Branch::Kind::Arc) {
-                const double angle = b.a0 + (b.a1 - b.a0) * k / 64;
-                p = b.c + b.r * dvec2(std::cos(angle), std::sin(angle));
-            } else {
-                p.x = b.x0 + (b.x1 - b.x0) * k / 64;
-                p.y = b.y(p.x);
+    for (const PolygonChain& chain : polygonChains(exact, q, options)) {
+        const std::vector<Branch> lines = chainLines(exact, chain, q.tolX);
+        auto distance = [&](const dvec2& p) {
+            double best = std::numeric_limits<double>::infinity();
+            for (const Branch& l : lines) {
+                const dvec2 a(l.x0, l.ya), ab = dvec2(l.x1, l.yb) - a;
+                const double t = std::clamp(glm::dot(p - a, ab) / std::max(glm::dot(ab, ab), 1e-300), 0.0, 1.0);
+                best = std::min(best, glm::length(p - (a + t * ab)));
             }
-            worst = std::max(worst, distance(p));
+            return best;
+        };
+        for (size_t i : chain.pieces) {
+            const Branch& b = exact[i];
+            if (!(b.x1 - b.x0 > q.tolX)) continue;
+            for (int k = 0; k <= 64; ++k) {
+                dvec2 p;
+                if (b.kind == Branch::Kind::Arc) {
+                    const double angle = b.a0 + (b.a1 - b.a0) * k / 64;
+                    p = b.c + b.r * dvec2(std::cos(angle), std::sin(angle));
+                } else {
+                    p.x = b.x0 + (b.x1 - b.x0) * k / 64;
+                    p.y = b.y(p.x);
+                }
+                worst = std::max(worst, distance(p));
+            }
         }
     }
     return worst;
@@ -614,8 +674,8 @@ double plateOutlineError(const PlateType& type, const PlateMeshOptions& options)
     const QuadrantPoints q = quadrantPoints(o);
     const std::vector<Branch> quadrant = quadrantPieces(o, q);
     if (options.outline != PlateOutlineKind::Exact) {
-        const double e = polygonError(quadrant, polygonPieces(quadrant, q, options), q);
-        return std::max(e, type.windowHeight / 4);
+        const double e = polygonError(quadrant, q, options);
+        return options.outline == PlateOutlineKind::Polygon ? e : std::max(e, type.windowHeight / 4);
     }
     const std::vector<double> X = columnsOf(quadrant, q, options);
     // Between two columns the mesh's contour is the straight chord of every piece that spans
@@ -651,6 +711,18 @@ std::vector<PlateLevel> plateLevels(const PlateType& type, const PlateMeshOption
         // along with a finer outline measured worse pictures (the lighting of long triangles).
         o.arcSegments = o.segmentsAlong == 1 ? 1 : std::max(std::min(2, o.arcSegments), o.arcSegments / 2);
         o.segmentsAlong = std::max(1, o.segmentsAlong / 2);
+    }
+    // The whole outline as chords: the window kept with about half the exact floor's
+    // vertices. A finer level whose outline strays no less is dropped: its only gain would be
+    // columns a little narrower between the pins (the exact floor's corner columns at
+    // +-(length/2 - cornerRadius)).
+    for (int arcs : {2, 1}) {
+        const PlateMeshOptions chords{1, arcs, PlateOutlineKind::Polygon};
+        PlateLevel lv{chords, makePlateMesh(type, chords), plateOutlineError(type, chords)};
+        while (levels.size() > 1 && levels.back().outlineError >= lv.outlineError &&
+               levels.back().mesh.vertexCount() > lv.mesh.vertexCount())
+            levels.pop_back();
+        if (lv.mesh.vertexCount() < levels.back().mesh.vertexCount()) levels.push_back(std::move(lv));
     }
     // Plates a few pixels long, the window under a pixel: the outer contour alone, 9 columns.
     // Two chords per quarter turn: one more would not be chosen earlier (the window's quarter

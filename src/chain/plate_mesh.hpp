@@ -55,13 +55,21 @@ struct StripBoxOptions {
 // Throws std::invalid_argument naming the option that is out of range.
 Mesh makeStripBox(const StripBoxOptions& options = {});
 
-// The outline a mesh follows: the exact contour of the file comment (columns at even arc
-// angles), or, for the farthest level of detail, the outer contour alone (no window) as a
-// polygon through points of it: every piece's ends, the pin lines and arcSegments chords per
-// quarter turn, columns only there (and the segmentsAlong filling). A polygon that keeps the
-// window needs every window piece's ends as columns and so no fewer vertices than the exact
-// levels (measured: 232 at one chord per quarter turn), hence none.
-enum class PlateOutlineKind { Exact, NoWindowPolygon };
+// The outline a mesh follows:
+//   Exact: the exact contour of the file comment, columns at even arc angles and at every
+//     piece's ends (13 at the least), the contour points on the columns.
+//   Polygon: the whole outline, window included, as chords between few points of it: the
+//     middle, the pin lines, the window lobes' extremes and the ends, plus arcSegments chords
+//     per quarter turn of the outer corners beyond the window (and of a lobe that begins
+//     before the pin line); columns only there (and the segmentsAlong filling): a chord may
+//     span several pieces. The default plate at {1, 1}: 7 columns, 104 vertices and
+//     triangles, under the 128 a software rasterizer's batch takes (SwiftShader's
+//     MaxBatchSize: one batch per instanced plate); at {1, 2} 120, with the outline closer
+//     than the exact floor's (0.25 against 0.45 mm).
+//   NoWindowPolygon: for the farthest level of detail, the outer contour alone (no window) as
+//     a polygon through every piece's ends, the pin lines and arcSegments chords per quarter
+//     turn, columns only there (and the segmentsAlong filling).
+enum class PlateOutlineKind { Exact, NoWindowPolygon, Polygon };
 
 struct PlateMeshOptions {
     int segmentsAlong = 48;  // no column of the plate wider than length/segmentsAlong, >= 1
@@ -97,11 +105,11 @@ void validatePlateType(const PlateType& type);
 Mesh makePlateMesh(const PlateType& type, const PlateMeshOptions& options = {});
 
 // How far the polygonal outline of a tessellation can stray from the exact contour, in metres:
-// the largest distance of a piece of the contour from its chord between two columns (sampled);
-// for NoWindowPolygon the larger of the outer contour's distance from the polygon and a quarter
+// the largest distance of a piece of the contour from its chord (sampled); for
+// NoWindowPolygon the larger of the outer contour's distance from the polygon and a quarter
 // of the window's height (windowHeight / 4): at the default quarter-pixel tolerance the window
-// goes where it covers under a pixel. The level-of-detail
-// choice adds it to the bending's sampling error.
+// goes where it covers under a pixel. The level-of-detail choice adds it to the bending's
+// sampling error.
 double plateOutlineError(const PlateType& type, const PlateMeshOptions& options);
 
 // One level of detail of a plate type: its mesh and plateOutlineError.
@@ -113,9 +121,10 @@ struct PlateLevel {
 
 // The plate at `finest`, then coarser levels, fewer vertices each: segmentsAlong and
 // arcSegments halved together (the arcs no lower than 2 until the last level, {1, 1}), down to
-// the floor of the exact outline, whose every piece ends on a column (13 of them), then
-// {1, 2, NoWindowPolygon} (9 columns). The default plate has 1848, 1000, 552, 376, 344, 232
-// and 72 vertices. Every level is a makePlateMesh, so
+// the floor of the exact outline, whose every piece ends on a column (13 of them); then the
+// Polygon outline at {1, 2} and {1, 1} (a finer level whose outline strays as far or farther
+// is left out), then {1, 2, NoWindowPolygon} (9 columns). The default plate has 1848, 1000,
+// 552, 376, 344, 120, 104 and 72 vertices. Every level is a makePlateMesh, so
 // it keeps what the file comment says every plate mesh has: a column on each pin line (the
 // window noses' ends), the kink of the rigid ends there, the ends beyond the pins; the strip
 // shader bends them all alike.

@@ -217,6 +217,59 @@ struct FaceCover {
     }
 };
 
+// Points of the exact contour in the upper-right quadrant (the outline is mirrored), from the
+// documented shape: waist, corner arc and side; window edge, lobe and nose arcs.
+std::vector<dvec2> exactQuadrantContour(const PlateType& t, int n = 200) {
+    const double L2 = t.length / 2, H2 = t.height / 2, rc = 0.45 * std::min(t.length, t.height);
+    const double w = 0.04 * t.height, xc = L2 - rc;
+    const double h = t.windowHeight / 2, xw = t.windowLength / 2, xp = t.pitch / 2, d = xw - xp;
+    const double r = 2 * d + h - std::sqrt(3 * d * d + 4 * d * h);
+    const dvec2 lobe(xw - r, h - r), nose(xp + r, 0), touch = (lobe + nose) * 0.5;
+    std::vector<dvec2> p;
+    auto arc = [&](const dvec2& c, double rad, double a0, double a1) {
+        for (int k = 0; k <= n; ++k) {
+            const double a = a0 + (a1 - a0) * k / n;
+            p.push_back(c + rad * dvec2(std::cos(a), std::sin(a)));
+        }
+    };
+    for (int k = 0; k <= n; ++k) {
+        const double x = xc * k / n;
+        p.push_back({x, H2 - w * (1 + std::cos(kPi * x / xc)) / 2});
+        p.push_back({lobe.x * k / n, h});
+        p.push_back({L2, (H2 - rc) * k / n});
+    }
+    arc({xc, H2 - rc}, rc, 0, kPi / 2);
+    const dvec2 tl = touch - lobe, tn = touch - nose;
+    arc(lobe, r, std::atan2(tl.y, tl.x), kPi / 2);
+    if (d > 0) arc(nose, r, std::atan2(tn.y, tn.x), kPi);
+    return p;
+}
+
+// The front face's boundary edges (used by one front triangle): the outline the mesh draws.
+std::vector<std::array<dvec2, 2>> frontOutline(const Mesh& m) {
+    std::map<std::pair<uint32_t, uint32_t>, int> uses;
+    std::map<std::pair<uint32_t, uint32_t>, std::array<dvec2, 2>> edges;
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        if (m.normals[m.indices[t]].z < 0.99f) continue;
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t a = m.indices[t + k], b = m.indices[t + (k + 1) % 3];
+            const auto key = std::minmax(a, b);
+            ++uses[key];
+            edges[key] = {dvec2(position(m, a)), dvec2(position(m, b))};
+        }
+    }
+    std::vector<std::array<dvec2, 2>> out;
+    for (const auto& [key, n] : uses)
+        if (n == 1) out.push_back(edges[key]);
+    return out;
+}
+
+double distanceToSegment(const dvec2& p, const dvec2& a, const dvec2& b) {
+    const dvec2 ab = b - a;
+    const double t = std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0, 1.0);
+    return glm::length(p - (a + t * ab));
+}
+
 bool throwsNaming(const std::function<void()>& f, const std::string& needle, std::string* message) {
     try {
         f();
@@ -559,6 +612,45 @@ TEST(PlateLevels, CoarserDownToTheGeneratorsFloorKeepingPinsAndEnds) {
             for (const PlateLevel& lv : levels) std::printf(" %zu", lv.mesh.vertexCount());
             std::printf("\n");
         }
+}
+
+TEST(PlateLevels, ThePolygonOutlineKeepsTheWindowWithinItsError) {
+    for (const PlateType& t : plateVariants())
+        for (int arcs : {1, 2}) {
+            SCOPED_TRACE(t.name + " arcs " + std::to_string(arcs));
+            const PlateMeshOptions o{1, arcs, PlateOutlineKind::Polygon};
+            const Mesh m = makePlateMesh(t, o);
+            EXPECT_TRUE(closedAndConsistent(m, 1e-6 * t.length));
+            // The window is a hole; the ligaments above it and the nose where the pins bear are not.
+            const FaceCover cover(m);
+            const double h = t.windowHeight / 2, H2 = t.height / 2, xp = t.pitch / 2, xw = t.windowLength / 2;
+            EXPECT_FALSE(cover.material({0, 0}));
+            EXPECT_FALSE(cover.material({0, 0.9 * h}));
+            EXPECT_TRUE(cover.material({0, (h + 0.96 * H2) / 2}));
+            EXPECT_TRUE(cover.material({0, -(h + 0.96 * H2) / 2}));
+            if (xw - xp > 0.1 * h) EXPECT_TRUE(cover.material({(xp + xw) / 2, 0}));
+            EXPECT_TRUE(hasVertexAtX(m, float(xp), float(1e-6 * t.length)));
+            // The drawn outline against the exact contour, sampled here from the documented shape:
+            // its largest distance is the error the generator reports (which samples its own way).
+            const std::vector<std::array<dvec2, 2>> outline = frontOutline(m);
+            double worst = 0;
+            for (const dvec2& p : exactQuadrantContour(t)) {
+                double best = std::numeric_limits<double>::infinity();
+                for (const auto& e : outline) best = std::min(best, distanceToSegment(p, e[0], e[1]));
+                worst = std::max(worst, best);
+            }
+            const double reported = plateOutlineError(t, o);
+            EXPECT_LE(worst, reported * 1.02 + 1e-6 * t.length);
+            EXPECT_GE(worst, reported * 0.9);
+            EXPECT_LT(reported, t.windowHeight / 2) << "closer than the window's half height";
+        }
+    // The default plate: under the 128 triangles of a software rasterizer's batch (SwiftShader's
+    // MaxBatchSize), with the window, at about half the exact outline's floor.
+    for (int arcs : {1, 2}) {
+        const Mesh m = makePlateMesh(plate87(), {1, arcs, PlateOutlineKind::Polygon});
+        EXPECT_LE(m.triangleCount(), 128u) << arcs;
+        EXPECT_LT(double(m.vertexCount()), 0.55 * double(makePlateMesh(plate87(), {1, 1}).vertexCount())) << arcs;
+    }
 }
 
 TEST(PlateLevels, OutlineErrorIsTheChordsDistanceFromTheContour) {

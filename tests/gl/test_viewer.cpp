@@ -503,7 +503,9 @@ TEST_F(ViewerTest, AutoLevelOfDetailOnSoftwareGlCoarsensOnlyTheFramesWhileMoving
     st = viewer.status();
     EXPECT_TRUE(st.coarseFrame);
     EXPECT_TRUE(st.dirty);  // the still frame is owed, antialiasing or not
-    EXPECT_LT(double(st.stats.vertices), 0.9 * double(stillVertices));
+    // Fewer vertices; by less than before the plate's polygon outline levels, which the still
+    // picture takes too (chain/plate_mesh.hpp).
+    EXPECT_LT(double(st.stats.vertices), 0.97 * double(stillVertices));
     EXPECT_FALSE(viewer.tick(1.0 + kRestSeconds / 2, drawTarget()));
     EXPECT_TRUE(viewer.tick(1.0 + kRestSeconds, drawTarget()));
     const Image rest = target.readPixels();
