@@ -15,12 +15,18 @@ struct KeyAction {
     std::string (*act)(Viewer& v);  // the line --verbose prints
 };
 
+// Sets `key` to the name after names[current] (the setting's enum order), wrapping; returns it.
+template <size_t N>
+const char* cycle(Viewer& v, const char* key, const char* const (&names)[N], int current) {
+    const char* next = names[size_t(current + 1) % N];
+    v.set(key, next);
+    return next;
+}
+
 // cut -> off -> translucent -> opaque -> cut (PulleyDisplay's order, wrapping).
 std::string cyclePulleys(Viewer& v) {
     static const char* const names[] = {"off", "translucent", "opaque", "cut"};
-    const char* next = names[(int(v.settings().view.pulleys) + 1) % 4];
-    v.set("pulleys", next);
-    return std::string("pulleys ") + next;
+    return std::string("pulleys ") + cycle(v, "pulleys", names, int(v.settings().view.pulleys));
 }
 
 std::string toggle(Viewer& v, const char* key, bool on, const char* ifOn, const char* ifOff) {
@@ -42,8 +48,7 @@ std::string preset(Viewer& v, const char* view) {
 // auto -> on -> off -> auto (settings `aa`, the viewer's own antialiasing).
 std::string cycleAntialias(Viewer& v) {
     static const char* const names[] = {"auto", "on", "off"};
-    const char* next = names[(int(v.settings().antialias) + 1) % 3];
-    v.set("aa", next);
+    const char* next = cycle(v, "aa", names, int(v.settings().antialias));
     return std::string("antialias ") + next + ": " + v.status().antialias;
 }
 
