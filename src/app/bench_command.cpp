@@ -25,6 +25,7 @@
 //   viewer-fine          viewer with lod=fine: every frame at the still picture's tolerance
 //   viewer-nolod         viewer with lod=off: every plate at the finest level
 //   viewer-plates        viewer with pins=off&pulleys=off: the plates alone, as the gpu configs
+//   viewer-replicated    viewer with the meshes replicated per slot (no instancing)
 //
 // --focus A:B frames the camera on plates A..B (a close-up, as `render --focus`).
 //
@@ -93,7 +94,7 @@ const std::vector<std::string> kConfigs = {"gpu", "gpu-replicated", "gpu-128", "
 const std::vector<std::string> kAllConfigs = {"gpu",          "gpu-replicated", "gpu-128", "gpu-replicated-128",
                                               "cpu",          "static",         "gpu-nocull", "gpu-unsorted",
                                               "gpu-lod",      "viewer",         "viewer-fine", "viewer-nolod",
-                                              "viewer-plates"};
+                                              "viewer-plates", "viewer-replicated"};
 
 struct BenchArgs {
     int frames = 30, warmup = 3, minFrames = 3;
@@ -193,7 +194,9 @@ ConfigSpec specOf(const std::string& name) {
     if (name.find("replicated") != std::string::npos) s.replicated = true;
     if (name == "gpu-nocull") s.noCulling = true;
     if (name == "gpu-unsorted") s.unsorted = true;
-    if (name == "gpu-lod" || name == "viewer" || name == "viewer-fine" || name == "viewer-plates") s.lod = true;
+    if (name == "gpu-lod" || name == "viewer" || name == "viewer-fine" || name == "viewer-plates" ||
+        name == "viewer-replicated")
+        s.lod = true;
     if (name.rfind("viewer", 0) == 0) s.viewer = true;
     s.fine = name == "viewer-fine";
     s.platesAlone = name == "viewer-plates";
@@ -679,7 +682,8 @@ CommandRun addBenchCommand(CLI::App& app) {
         ->delimiter(',')
         ->check(CLI::IsMember({"coarse", "default", "fine"}));
     cmd->add_option("--configs", a->configs, "gpu,gpu-replicated,gpu-128,gpu-replicated-128,cpu,static,viewer (these by default); "
-                                          "gpu-nocull, gpu-unsorted, gpu-lod, viewer-fine, viewer-nolod, viewer-plates")
+                                          "gpu-nocull, gpu-unsorted, gpu-lod, viewer-fine, viewer-nolod, viewer-plates, "
+                                          "viewer-replicated")
         ->delimiter(',')
         ->check(CLI::IsMember(kAllConfigs));
     cmd->add_option("--width", a->width, "Target width (640)")->check(CLI::Range(1, 16384));

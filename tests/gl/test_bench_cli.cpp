@@ -49,18 +49,23 @@ TEST(BenchCli, TheViewerWhileMovingOnSoftwareGlSendsFewerVerticesThanAtTheStillT
 }
 
 // The viewer configs draw what `view` shows: the demo's rocker pins and cut pulleys with the
-// plates; viewer-plates the plates alone, as the renderer's own configs.
+// plates; viewer-plates the plates alone, as the renderer's own configs; viewer-replicated the
+// whole chain from meshes replicated per slot, the same vertices.
 TEST(BenchCli, TheViewerDrawsTheWholeChainAndViewerPlatesThePlatesAlone) {
     const auto r = runStripview("bench --frames 1 --warmup 0 --plates 1000 --tessellation coarse "
-                                "--configs viewer,viewer-plates,gpu --json");
+                                "--configs viewer,viewer-plates,viewer-replicated,gpu --json");
     ASSERT_EQ(r.status, 0) << r.err;
     const Json j = Json::parse(r.out);
-    ASSERT_EQ(j["results"].size(), 3u);
+    ASSERT_EQ(j["results"].size(), 4u);
     for (const Json& res : j["results"]) {
         EXPECT_EQ(res["strips_per_frame"], 1000) << res["config"];
         // 100 links: a pin pair per joint, and two pulleys of two sheaves
-        EXPECT_EQ(res["bodies_per_frame"], res["config"] == "viewer" ? 204 : 0) << res["config"];
+        const bool whole = res["config"] == "viewer" || res["config"] == "viewer-replicated";
+        EXPECT_EQ(res["bodies_per_frame"], whole ? 204 : 0) << res["config"];
     }
+    EXPECT_EQ(j["results"][2]["vertices_per_frame"], j["results"][0]["vertices_per_frame"]);
+    EXPECT_NE(j["results"][2]["batching"].get<std::string>().find("(replicated mesh)"), std::string::npos)
+        << j["results"][2]["batching"];
 }
 
 TEST(BenchCli, BadOptionsExitWithTwo) {
