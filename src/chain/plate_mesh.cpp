@@ -411,9 +411,9 @@ struct PolygonChain {
 //   Polygon: three chains, the outer contour, the window's top (edge and upper lobe) and the
 //     nose (nose and lower lobe), through their points at the middle, the pin line (xp), the
 //     lobe's extreme (xw) and the end, plus arcSegments chords per quarter turn of the corner
-//     beyond the window and of the lobe before the pin line. The nose chain's chord from (xp, 0) to (xw, h - r) passes through
-//     the point where nose and lobe touch (the middle of their centres), so the window's
-//     ends keep their shape with two points each.
+//     beyond the window and of the lobe before the pin line. The nose chain's chord from
+//     (xp, 0) to (xw, h - r) passes through the point where nose and lobe touch (the middle
+//     of their centres), so the window's ends keep their shape with two points each.
 std::vector<PolygonChain> polygonChains(const std::vector<Branch>& exact, const QuadrantPoints& q,
                                         const PlateMeshOptions& options) {
     if (options.outline == PlateOutlineKind::NoWindowPolygon) {
@@ -679,7 +679,8 @@ double plateOutlineError(const PlateType& type, const PlateMeshOptions& options)
     }
     const std::vector<double> X = columnsOf(quadrant, q, options);
     // Between two columns the mesh's contour is the straight chord of every piece that spans
-    // them: the largest distance of the exact piece from its chord, sampled. One quadrant says it all (the outline is mirrored).
+    // them: the largest distance of the exact piece from its chord, sampled. One quadrant says
+    // it all (the outline is mirrored).
     double worst = 0;
     for (const Branch& b : quadrant) {
         if (!(b.x1 - b.x0 > q.tolX)) continue;
@@ -714,8 +715,8 @@ std::vector<PlateLevel> plateLevels(const PlateType& type, const PlateMeshOption
     }
     // The whole outline as chords: the window kept with about half the exact floor's
     // vertices. A finer level whose outline strays no less is dropped: its only gain would be
-    // columns a little narrower between the pins (the exact floor's corner columns at
-    // +-(length/2 - cornerRadius)).
+    // columns a little narrower between the pins (for the default plate, the exact floor's
+    // corner columns at +-(length/2 - cornerRadius)).
     for (int arcs : {2, 1}) {
         const PlateMeshOptions chords{1, arcs, PlateOutlineKind::Polygon};
         PlateLevel lv{chords, makePlateMesh(type, chords), plateOutlineError(type, chords)};
