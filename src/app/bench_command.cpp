@@ -194,10 +194,8 @@ ConfigSpec specOf(const std::string& name) {
     if (name.find("replicated") != std::string::npos) s.replicated = true;
     if (name == "gpu-nocull") s.noCulling = true;
     if (name == "gpu-unsorted") s.unsorted = true;
-    if (name == "gpu-lod" || name == "viewer" || name == "viewer-fine" || name == "viewer-plates" ||
-        name == "viewer-replicated")
-        s.lod = true;
     if (name.rfind("viewer", 0) == 0) s.viewer = true;
+    s.lod = name == "gpu-lod" || (s.viewer && name != "viewer-nolod");  // every viewer config but nolod
     s.fine = name == "viewer-fine";
     s.platesAlone = name == "viewer-plates";
     if (name.size() > 4 && name.compare(name.size() - 4, 4, "-128") == 0) s.maxUniformVectors = 128;
