@@ -17,6 +17,7 @@ Image render(const Scene& scene, const Scene* ghost, const RenderSettings& setti
     RendererOptions ro;
     ro.forceReplicated = settings.forceReplicated;
     ro.frustumCulling = settings.frustumCulling;
+    ro.faceCulling = settings.faceCulling;
     ro.flushEveryStrips = settings.flushEveryStrips;
     StripRenderer renderer(caps, ro);
     addSceneMeshes(renderer, scene.meshes);

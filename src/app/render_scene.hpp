@@ -17,6 +17,7 @@ struct RenderSettings {
     CapsOverrides caps;         // e.g. force the GLES2 minimum of 128 uniform vectors
     bool forceReplicated = false;
     bool frustumCulling = true;
+    bool faceCulling = true;      // RendererOptions::faceCulling
     size_t flushEveryStrips = 0;  // low memory: RendererOptions::flushEveryStrips
 };
 

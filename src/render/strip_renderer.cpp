@@ -5,6 +5,7 @@
 #include <initializer_list>
 #include <iterator>
 #include <sstream>
+#include <unordered_set>
 #include <stdexcept>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -136,7 +137,6 @@ StripRenderer::GpuLevel StripRenderer::uploadLevel(const Mesh& mesh, double l, d
     if (mesh.vertexCount() == 0 || mesh.indices.empty()) throw std::invalid_argument("addMesh: empty mesh");
     GpuLevel lv;
     lv.vertexCount = mesh.vertexCount();
-    lv.indexCount = mesh.indices.size();
     lv.lod = lodLevel(mesh, l, outlineError);
     if (lv.vertexCount > kMaxShortIndexVertices)
         throw std::invalid_argument("addMesh: more than 65535 vertices in one plate mesh");
@@ -154,9 +154,22 @@ StripRenderer::GpuLevel StripRenderer::uploadLevel(const Mesh& mesh, double l, d
     }
     lv.vertices = Buffer::create();
     lv.vertices.upload(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float), GL_STATIC_DRAW);
-    const std::vector<uint16_t> idx = replicatedIndices(mesh.indices, mesh.vertexCount(), lv.copies);
-    lv.indices = Buffer::create();
-    lv.indices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
+    // Both faces, then where the mesh has both flat faces the runs without one of them
+    // (render/culling.hpp, facesShown), each replicated as the whole is.
+    const FaceSplit split = splitFaces(mesh);
+    const bool oneSided = split.plusZ > 0 && split.minusZ > 0;
+    const size_t n = split.indices.size();
+    const IndexRange runs[3] = {{0, uint32_t(n)}, {split.plusZ, uint32_t(n - split.plusZ)}, {0, uint32_t(n - split.minusZ)}};
+    for (int side = 0; side < (oneSided ? 3 : 1); ++side) {
+        const std::vector<uint32_t> run(split.indices.begin() + runs[side].first,
+                                        split.indices.begin() + runs[side].first + runs[side].count);
+        lv.indexCount[side] = run.size();
+        lv.shownVertices[side] = std::unordered_set<uint32_t>(run.begin(), run.end()).size();
+        const std::vector<uint16_t> idx = replicatedIndices(run, mesh.vertexCount(), lv.copies);
+        lv.indices[side] = Buffer::create();
+        lv.indices[side].upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
+    }
+    lv.oneSided = oneSided;
     debugCheckGl("upload strip mesh");
     return lv;
 }
@@ -268,7 +281,10 @@ DrawStats StripRenderer::draw(const StripDraw& strips, const LayerStyle& layer, 
         p.program.use();
         setShading(p.uniforms, layer, field, view);
         setPassState(layer);
-        s = cpu ? drawCpu(strips, layer, view) : drawGpu(strips, layer, view, p.uniforms, &field);
+        // Translucent layers cull too (gl_pass.hpp), but one-sided strips would be drawn apart
+        // from the rest, out of the order their blending depends on.
+        const bool culls = layer.cullBackFaces && layer.color.a >= 1.0f;
+        s = cpu ? drawCpu(strips, layer, view) : drawGpu(strips, layer, view, p.uniforms, culls, &field);
     }
     debugCheckGl(cpu ? "draw strips (CPU deform)" : "draw strips");
     return s;
@@ -286,7 +302,7 @@ DrawStats StripRenderer::drawPickIds(const StripDraw& strips, const LayerStyle& 
         glUniformMatrix4fv(p.uniforms.modelView, 1, GL_FALSE, glm::value_ptr(view.modelView));
         glUniformMatrix4fv(p.uniforms.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
         setPassState(false, layer.cullBackFaces);  // ids are never blended
-        s = drawGpu(strips, layer, view, p.uniforms);
+        s = drawGpu(strips, layer, view, p.uniforms, layer.cullBackFaces);
     }
     debugCheckGl("draw pick ids");
     return s;
@@ -351,7 +367,7 @@ void StripRenderer::flushIfDue(size_t nextStrips, DrawStats& stats) {
     stripsSinceFlush_ += nextStrips;
 }
 
-void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, const float* rows, size_t kept,
+void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, int side, const float* rows, size_t kept,
                               const StripUniforms& u, DrawStats& stats) {
     const GLsizei stride = GLsizei((instanced_ ? 8 : 9) * sizeof(float));
     lv.vertices.bind(GL_ARRAY_BUFFER);
@@ -365,7 +381,7 @@ void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, const float*
         setAttribute(kSlot, 1, stride, 8);
     }
     setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kTexcoord, kSlot}, kSlot, instanced_ ? 1 : 0);
-    lv.indices.bind(GL_ELEMENT_ARRAY_BUFFER);
+    lv.indices[side].bind(GL_ELEMENT_ARRAY_BUFFER);
 
     size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(lv.copies);
     if (options_.flushEveryStrips > 0) perDraw = std::min(perDraw, options_.flushEveryStrips);
@@ -374,23 +390,25 @@ void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, const float*
         flushIfDue(count, stats);
         glUniform4fv(u.strips, GLsizei(count * kRowsPerStrip), rows + start * kFloatsPerStrip);
         if (instanced_)
-            caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(lv.indexCount), GL_UNSIGNED_SHORT, nullptr,
+            caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(lv.indexCount[side]), GL_UNSIGNED_SHORT, nullptr,
                                         GLsizei(count));
         else
-            glDrawElements(GL_TRIANGLES, GLsizei(lv.indexCount * count), GL_UNSIGNED_SHORT, nullptr);
+            glDrawElements(GL_TRIANGLES, GLsizei(lv.indexCount[side] * count), GL_UNSIGNED_SHORT, nullptr);
         stats.drawCalls += 1;
         stats.strips += count;
-        stats.vertices += lv.vertexCount * count;
+        stats.vertices += lv.shownVertices[side] * count;
+        if (side != 0) stats.oneSided += count;
         stats.bytesUploaded += count * kFloatsPerStrip * sizeof(float);
     }
 }
 
 DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                                 const StripUniforms& u, const FieldStyle* field) {
+                                 const StripUniforms& u, bool culls, const FieldStyle* field) {
     DrawStats stats;
     const double fieldRange = field && layer.fieldColors ? std::abs(field->max - field->min) : 0;
     const Frustum frustum = frustumOf(view.projection, view.modelView);
     const LodScale scale = lodScale(view.projection, view.modelView, view.viewport);
+    const bool perspective = view.projection[2][3] != 0;  // clip w from z_eye
     const auto tg = Clock::now();
     const auto& groups = stripsByMesh(strips);
     stats.cpuSeconds += seconds(tg);
@@ -402,32 +420,39 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         stats.bytesUploaded += 16;
 
         // Zoom + chord frame in double, then float rows (the only per-frame data) of the
-        // strips in view, one list per level of detail (in the draw order within each).
+        // strips in view, one list per level of detail and faces shown (in the draw order
+        // within each): list 3 k + side.
         const auto t0 = Clock::now();
         const bool lod = layer.levelOfDetail && g.levels.size() > 1 && scale.valid;
-        const size_t levelCount = lod ? g.levels.size() : 1;
-        if (packedLevels_.size() < levelCount) packedLevels_.resize(levelCount);
-        size_t keptByLevel[kMaxLevels] = {};
+        const size_t lists = 3 * (lod ? g.levels.size() : 1);
+        if (packedLevels_.size() < lists) packedLevels_.resize(lists);
+        size_t kept[3 * kMaxLevels] = {};
         std::vector<uint8_t>* last = nullptr;
         if (lod) {
             if (lastLevel_.size() > 8 && !lastLevel_.count(strips.states.size())) lastLevel_.clear();
             last = &lastLevel_[strips.states.size()];
             if (last->size() != strips.states.size()) last->assign(strips.states.size(), 255);
         }
-        for (size_t k = 0; k < levelCount; ++k) packedLevels_[k].resize(ids.size() * kFloatsPerStrip);
-        size_t kept = 0;
+        for (size_t k = 0; k < lists; ++k) packedLevels_[k].resize(ids.size() * kFloatsPerStrip);
+        size_t keptAll = 0;
         for (size_t id : drawOrder(ids, strips, layer, view)) {
             const StripFrame<double> f = prepareStrip(strips.states[id], g.l, layer.zoom);
             if (culledStrip(f, g, layer, view, frustum)) continue;
             const size_t k = lod ? size_t(levelOf((*last)[id], f, g, layer, scale, view, fieldRange)) : 0;
-            packStrip(f, view.origin, uint32_t(id + 1), &packedLevels_[k][keptByLevel[k]++ * kFloatsPerStrip]);
-            ++kept;
+            size_t side = 0;
+            if (culls && options_.faceCulling && g.levels[k].oneSided)
+                side = size_t(facesShown(f, g.extent, layer.kinematics, view.modelView, perspective, f.M - view.origin,
+                                         stripBoundRadius(f, g.extent, layer.kinematics)));
+            const size_t list = 3 * k + side;
+            packStrip(f, view.origin, uint32_t(id + 1), &packedLevels_[list][kept[list]++ * kFloatsPerStrip]);
+            ++keptAll;
         }
-        stats.culled += ids.size() - kept;
-        stats.coarser += kept - keptByLevel[0];
+        stats.culled += ids.size() - keptAll;
+        stats.coarser += keptAll - kept[0] - kept[1] - kept[2];
         stats.cpuSeconds += seconds(t0);
-        for (size_t k = 0; k < levelCount; ++k)
-            if (keptByLevel[k] > 0) drawLevel(g, g.levels[k], packedLevels_[k].data(), keptByLevel[k], u, stats);
+        for (size_t list = 0; list < lists; ++list)
+            if (kept[list] > 0)
+                drawLevel(g, g.levels[list / 3], int(list % 3), packedLevels_[list].data(), kept[list], u, stats);
     }
     return stats;
 }

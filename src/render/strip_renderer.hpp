@@ -79,6 +79,10 @@ struct RendererOptions {
     // Opaque strips are sent roughly nearest first, so the depth test rejects what they hide
     // before it is shaded (translucent ones keep their order: blending depends on it).
     bool frontToBack = true;
+    // Where the pass culls back faces, a strip's flat face wholly turned away from the eye (a
+    // plate's front or back, render/culling.hpp: facesShown) is not sent at all; the picture is
+    // the same.
+    bool faceCulling = true;
     int maxStripsPerBatch = 1024;  // upper cap on top of the uniform limit
     // Level of detail: the largest error on screen, in pixels, a coarser level may make
     // (render/lod.hpp, lodTolerance). A quarter for a strip longer than lodErrorLength /
@@ -191,6 +195,7 @@ struct DrawStats {
     size_t culled = 0;          // strips (or bodies) left out as wholly outside the view (or cut away)
     size_t bodies = 0;          // rigid bodies drawn (render/body_renderer.hpp)
     size_t coarser = 0;         // strips drawn at a coarser level than their mesh's finest
+    size_t oneSided = 0;        // strips drawn without their face turned away (faceCulling)
     int flushes = 0;            // glFlush calls of RendererOptions::flushEveryStrips
     // Wall time (steady_clock) of the renderer's own CPU work inside the draw, GL calls
     // excluded: grouping by mesh, zoom + chord frame + packing on the GPU path; grouping,
@@ -204,6 +209,7 @@ struct DrawStats {
         culled += o.culled;
         bodies += o.bodies;
         coarser += o.coarser;
+        oneSided += o.oneSided;
         flushes += o.flushes;
         cpuSeconds += o.cpuSeconds;
     }
@@ -267,9 +273,14 @@ public:
 private:
     // One tessellation of a mesh in GL buffers.
     struct GpuLevel {
-        size_t vertexCount = 0, indexCount = 0;  // of one copy
+        size_t vertexCount = 0;                  // of one copy
         int copies = 1;                          // replicated: slots per draw
-        Buffer vertices, indices;
+        Buffer vertices;
+        // By FacesShown: both faces, the +k face left out, the -k face left out (the last two
+        // where oneSided: the mesh has both flat faces). Indices and vertices of one copy.
+        Buffer indices[3];
+        size_t indexCount[3] = {}, shownVertices[3] = {};
+        bool oneSided = false;
         LodLevel lod;
         LevelShape shape = LevelShape::Same;
     };
@@ -286,8 +297,9 @@ private:
     };
 
     // field: the colour range (for the level of detail) where the layer has field colours.
+    // culls: the pass culls back faces (a face wholly turned away may then be left out).
     DrawStats drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                      const StripUniforms& uniforms, const FieldStyle* field = nullptr);
+                      const StripUniforms& uniforms, bool culls, const FieldStyle* field = nullptr);
     DrawStats drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view);
     void ensureCpuIndices(GpuMesh& g);
     GpuLevel uploadLevel(const Mesh& mesh, double l, double outlineError) const;
@@ -298,8 +310,8 @@ private:
     // RendererOptions::flushEveryStrips: flushes the draws so far when the next `nextStrips`
     // would take them past the interval.
     void flushIfDue(size_t nextStrips, DrawStats& stats);
-    void drawLevel(const GpuMesh& g, const GpuLevel& lv, const float* rows, size_t kept, const StripUniforms& u,
-                   DrawStats& stats);
+    void drawLevel(const GpuMesh& g, const GpuLevel& lv, int side, const float* rows, size_t kept,
+                   const StripUniforms& u, DrawStats& stats);
     // `ids` roughly nearest first for an opaque layer (front to back), else as they are.
     const std::vector<size_t>& drawOrder(const std::vector<size_t>& ids, const StripDraw& strips,
                                          const LayerStyle& layer, const ViewParams& view);
@@ -328,7 +340,7 @@ private:
     std::vector<GpuMesh> meshes_;
     std::map<unsigned, StripProgram> programs_;  // by variantKey()
     std::map<ColorMap, Texture> colorMaps_;
-    std::vector<std::vector<float>> packedLevels_;  // per draw: 16 floats per strip, per level
+    std::vector<std::vector<float>> packedLevels_;  // per draw: 16 floats per strip, per level and faces shown
     // The level of each strip last drawn, per strip count of the StripDraw (a chain and its
     // one-strip highlight keep their own), for the hysteresis. 255: none yet.
     std::map<size_t, std::vector<uint8_t>> lastLevel_;

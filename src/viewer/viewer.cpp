@@ -861,7 +861,7 @@ std::string statusJson(const ViewerStatus& s) {
     j["width"] = s.width;
     j["height"] = s.height;
     j["stats"] = {{"drawCalls", s.stats.drawCalls}, {"strips", s.stats.strips}, {"bodies", s.stats.bodies},
-                  {"culled", s.stats.culled}, {"coarser", s.stats.coarser},
+                  {"culled", s.stats.culled}, {"coarser", s.stats.coarser}, {"oneSided", s.stats.oneSided},
                   {"vertices", s.stats.vertices},
                   {"ms", s.drawMs}, {"frames", s.framesDrawn}, {"fps", s.framesPerSecond}};
     j["batching"] = s.batching;

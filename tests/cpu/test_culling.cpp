@@ -9,6 +9,9 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include <array>
+#include <set>
+
 #include "chain/body_mesh.hpp"
 #include "chain/plate_mesh.hpp"
 #include "render/culling.hpp"
@@ -161,4 +164,78 @@ TEST(CutAway, APlaneBesideTheBodyKeepsAllOrNothingOneThroughItPart) {
     // A plane through the middle (x = 0.5005) leaves out the side at x = 0.5 alone.
     const KeptPart half = keptPart(patches, pose, {1, 0, 0, -(0.5 + 0.5e-3)});
     EXPECT_EQ(half.vertices, all.vertices - 4);
+}
+
+// The faces split (render/culling.hpp): every triangle kept once, the +k face first and the
+// -k face last, both flat faces of a plate found.
+TEST(FaceCulling, TheSplitKeepsEveryTriangleWithTheFlatFacesAtTheEnds) {
+    for (const Case& c : meshes()) {
+        const FaceSplit s = splitFaces(c.mesh);
+        ASSERT_EQ(s.indices.size(), c.mesh.indices.size());
+        auto triangles = [](const std::vector<uint32_t>& idx) {
+            std::multiset<std::array<uint32_t, 3>> t;
+            for (size_t i = 0; i < idx.size(); i += 3) t.insert({idx[i], idx[i + 1], idx[i + 2]});
+            return t;
+        };
+        EXPECT_EQ(triangles(s.indices), triangles(c.mesh.indices));
+        EXPECT_GT(s.plusZ, 0u);
+        EXPECT_GT(s.minusZ, 0u);
+        EXPECT_LT(s.plusZ + s.minusZ, s.indices.size());  // walls between
+        const uint32_t n = uint32_t(s.indices.size());
+        for (uint32_t i = 0; i < n; ++i) {
+            const glm::vec3& p = c.mesh.positions[s.indices[i]];
+            const glm::vec3& nrm = c.mesh.normals[s.indices[i]];
+            if (i < s.plusZ) EXPECT_EQ(nrm, glm::vec3(0, 0, 1)) << "index " << i << " at z " << p.z;
+            if (i >= n - s.minusZ) EXPECT_EQ(nrm, glm::vec3(0, 0, -1)) << "index " << i << " at z " << p.z;
+        }
+    }
+}
+
+// A face left out is turned away from the eye at every triangle, deformed by the CPU core
+// (exact and simplified kinematics, zooms 1 to 1000), from eyes all round at distances of 2
+// to 200 strip lengths, perspective and orthographic; and the test is not timid: it leaves out
+// a face for most of the strips where one is wholly turned away.
+TEST(FaceCulling, AFaceLeftOutIsTurnedAwayFromTheEyeEverywhere) {
+    test::StateGenerator gen(23);
+    int leftOut = 0, turnedAway = 0, cases = 0;
+    for (const Case& c : meshes()) {
+        const MeshExtent e = meshExtent(c.mesh, c.l);
+        const FaceSplit split = splitFaces(c.mesh);
+        const uint32_t n = uint32_t(split.indices.size());
+        for (int i = 0; i < 2000; ++i) {
+            const StripState s = gen.state(c.l);
+            const double zoom = i % 3 == 0 ? 1.0 : i % 3 == 1 ? 100.0 : 1000.0;
+            DeformOptions k;
+            k.mode = i % 2 ? KinematicsMode::Exact : KinematicsMode::Simplified;
+            k.rigidEnds = i % 10 != 0;
+            const StripFrame<double> f = prepareStrip(s, c.l, zoom);
+            const bool perspective = i % 5 != 0;
+            const glm::dvec3 eye = f.M + gen.unitVector() * c.l * gen.uniform(2, 200);
+            const glm::mat4 modelView = glm::lookAt(glm::vec3(eye), glm::vec3(f.M), glm::vec3(0, 0, 1));
+            const FacesShown shown =
+                facesShown(f, e, k, modelView, perspective, f.M, stripBoundRadius(f, e, k));
+            if (!k.rigidEnds) EXPECT_EQ(shown, FacesShown::Both);
+            const glm::dvec3 viewDir = glm::normalize(f.M - eye);  // orthographic: one direction
+            // Whether every triangle of a run faces away (GL would cull it).
+            auto away = [&](uint32_t first, uint32_t end) {
+                for (uint32_t t = first; t < end; t += 3) {
+                    glm::dvec3 v[3];
+                    for (int j = 0; j < 3; ++j)
+                        v[j] = deformPosition(f, c.l, glm::dvec3(c.mesh.positions[split.indices[t + j]]), k);
+                    const glm::dvec3 normal = glm::cross(v[1] - v[0], v[2] - v[0]);
+                    const glm::dvec3 toEye = perspective ? eye - v[0] : -viewDir;
+                    if (glm::dot(normal, toEye) >= 0) return false;
+                }
+                return true;
+            };
+            const bool plusAway = away(0, split.plusZ), minusAway = away(n - split.minusZ, n);
+            ++cases;
+            if (plusAway || minusAway) ++turnedAway;
+            if (shown != FacesShown::Both) ++leftOut;
+            if (shown == FacesShown::PlusZHidden) ASSERT_TRUE(plusAway) << "case " << i << ", zoom " << zoom;
+            if (shown == FacesShown::MinusZHidden) ASSERT_TRUE(minusAway) << "case " << i << ", zoom " << zoom;
+        }
+    }
+    std::printf("faces left out in %d of %d cases; %d had one wholly turned away\n", leftOut, cases, turnedAway);
+    EXPECT_GT(leftOut, turnedAway / 2);
 }

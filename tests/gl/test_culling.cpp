@@ -98,6 +98,57 @@ TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
     EXPECT_GT(culled, strips / 3);
 }
 
+// A plate's face wholly turned away from the eye is not sent (RendererOptions::faceCulling):
+// the same pixels as with every face sent and culled by GL, from cameras all round, above and
+// below, close and far, at every level of detail, the translucent undeformed overlay beside
+// (drawn with both faces: its blending keeps the strips' order); most plates of the deformed
+// layer are drawn one-sided.
+TEST(Culling, PlatesDrawnWithoutTheFaceTurnedAwayLookTheSame) {
+    platform::Surface surface = makeSurface();
+    const GlCaps caps = detectCaps(surface.procAddress());
+    DemoChain demo(cullingDemo());
+    FrameCache cache;
+    ChainView view = smallView();
+    view.undeformedOverlay = true;
+    ChainFrame frame = chainFrame(demo, "demo", 0, view, cache, plateMeshes(demo.info(), "default"));
+    ASSERT_TRUE(frame.scene.layers.at(0).style.levelOfDetail);
+    RendererOptions off;
+    off.faceCulling = false;
+    StripRenderer oneSided(caps), everyFace(caps, off);
+    addSceneMeshes(oneSided, frame.scene.meshes);
+    addSceneMeshes(everyFace, frame.scene.meshes);
+    RenderTarget target(caps, kCullW, kCullH, 1);
+    const Camera fitted = sceneCamera(frame.scene);
+    const double radius = sceneBounds(frame.scene).radius();
+    auto draw = [&](StripRenderer& r, const Camera& c, DrawStats& stats) {
+        target.bind();
+        stats = drawScene(r, frame.scene, c, DeformPath::Gpu);
+        return target.readPixels();
+    };
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(0, 1);
+    size_t drawn = 0, leftOut = 0, coarser = 0;
+    for (int i = 0; i < 12; ++i) {
+        Orbit o = orbitFrom(fitted, radius);
+        o.yaw += 6.3 * u(rng);
+        o.pitch = -1.4 + 2.8 * u(rng);
+        o.distance *= i < 4 ? 1.0 : 0.1 + 0.5 * u(rng);
+        const Camera c = cameraFrom(o);
+        DrawStats a, b;
+        const Image withOut = draw(oneSided, c, a), with = draw(everyFace, c, b);
+        EXPECT_EQ(compareImages(withOut, with, 0).differingPixels, 0) << "camera " << i << ": " << a.oneSided
+                                                                        << " one-sided";
+        EXPECT_EQ(b.oneSided, 0u);
+        EXPECT_LE(a.vertices, b.vertices);
+        drawn += a.strips;
+        leftOut += a.oneSided;
+        coarser += a.coarser;
+    }
+    std::printf("one-sided: %zu of %zu strips drawn (%zu at a coarser level)\n", leftOut, drawn, coarser);
+    EXPECT_GT(leftOut, drawn / 4);  // half the strips drawn are the overlay's
+    EXPECT_GT(coarser, 0u);
+}
+
 // Back faces of the closed, opaque plates are culled (chainFrame's deformed layer): the picture
 // loses only what antialiasing at silhouettes took from the hidden inside.
 TEST(Culling, BackFaceCullingOfTheOpaquePlatesKeepsThePicture) {

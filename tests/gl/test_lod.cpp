@@ -155,6 +155,7 @@ TEST(Lod, TheLevelWithoutTheWindowIsChosenSmallAndLooksTheSame) {
     const size_t floorOfExact = levels[levels.size() - 2].mesh.vertexCount();
     RenderSettings s;
     s.samples = 1;
+    s.faceCulling = false;  // the levels told apart by their vertices: every face sent
     RenderReport on, off;
     const int w = 1280, h = 720;  // 2000 plates, about 4 pixels high: windows under a pixel
     const Image a = renderSceneOffscreen(smallFrame(-1, true, w, h, 1000).scene, s, &on);
@@ -181,6 +182,7 @@ TEST(Lod, AFrameWhileMovingIsCoarserButKeepsTheWindows) {
     const size_t floorOfExact = levels[levels.size() - 2].mesh.vertexCount();
     RenderSettings s;
     s.samples = 1;
+    s.faceCulling = false;  // the levels told apart by their vertices: every face sent
     auto stripVertices = [&](double floorPixels, bool markedSimpler) {
         ChainFrame f = smallFrame(-1, true, 640, 360, 100);
         for (SceneLayer& layer : f.scene.layers) layer.style.lodFloorPixels = floorPixels;
