@@ -117,48 +117,68 @@ KeptPart keptPart(const std::vector<MeshPatch>& patches, const BodyPose& pose, c
 
 FaceSplit splitFaces(const Mesh& mesh) {
     FaceSplit split;
-    std::vector<uint32_t> plus, rest, minus;
+    const double cone = std::cos(kWallCone);
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const uint32_t* tri = &mesh.indices[t];
         const glm::dvec3 a(mesh.positions[tri[0]]), b(mesh.positions[tri[1]]), c(mesh.positions[tri[2]]);
-        const glm::dvec3 n = glm::cross(b - a, c - a);  // outward: counter-clockwise from outside
+        glm::dvec3 n = glm::cross(b - a, c - a);  // outward: counter-clockwise from outside
         const double len = glm::length(n);
-        // Flat in z within float rounding: the plane z = const, its normal +-k.
-        const bool flat = len > 0 && std::abs(n.x) <= 1e-6 * len && std::abs(n.y) <= 1e-6 * len;
-        std::vector<uint32_t>& to = !flat ? rest : n.z > 0 ? plus : minus;
-        to.insert(to.end(), tri, tri + 3);
+        int group = kOtherFaces;
+        if (len > 0) {
+            n /= len;
+            // Flat in z within float rounding: the plane z = const, its normal +-k.
+            if (std::abs(n.x) <= 1e-6 && std::abs(n.y) <= 1e-6) group = n.z > 0 ? kPlusZ : kMinusZ;
+            else if (std::abs(n.y) >= cone) group = n.y > 0 ? kPlusY : kMinusY;
+        }
+        split.groups[group].insert(split.groups[group].end(), tri, tri + 3);
     }
-    split.plusZ = uint32_t(plus.size());
-    split.minusZ = uint32_t(minus.size());
-    split.indices = std::move(plus);
-    split.indices.insert(split.indices.end(), rest.begin(), rest.end());
-    split.indices.insert(split.indices.end(), minus.begin(), minus.end());
     return split;
 }
 
+std::vector<uint32_t> shownIndices(const FaceSplit& split, FacesShown shown) {
+    std::vector<uint32_t> out;
+    for (int g = 0; g < kFaceGroups; ++g) {
+        if ((g == kPlusZ && shown.z == 1) || (g == kMinusZ && shown.z == 2) || (g == kPlusY && shown.y == 1) ||
+            (g == kMinusY && shown.y == 2))
+            continue;
+        out.insert(out.end(), split.groups[g].begin(), split.groups[g].end());
+    }
+    return out;
+}
+
+namespace {
+
+// 1: the + side of `axis` (eye space, unit) is wholly turned away, 2: the - side, 0: neither;
+// `bound` radians how far the sides' normals may stray from the axis.
+uint8_t sideTurnedAway(const glm::dvec3& axis, const glm::dvec3& toEye, double bound) {
+    if (!(bound < 1.5)) return 0;  // nothing certain near a quarter turn
+    // A few hundredths more for what the bound leaves out (the exact kinematics' shear terms, float).
+    const double need = std::sin(bound) + 0.03;
+    const double s = glm::dot(axis, toEye);
+    return s < -need ? 1 : s > need ? 2 : 0;
+}
+
+}  // namespace
+
 FacesShown facesShown(const StripFrame<double>& f, const MeshExtent& e, const DeformOptions& kinematics,
                       const glm::mat4& modelView, bool perspective, const glm::dvec3& centre, double radius) {
-    if (!kinematics.rigidEnds || !(f.chord.L > 0)) return FacesShown::Both;
+    if (!kinematics.rigidEnds || !(f.chord.L > 0)) return {};
     const glm::dmat3 rotation(modelView);
-    const glm::dvec3 normal = rotation * crossSection(f, 0.5, kinematics.mode).P[2];
+    const glm::dmat3 P = crossSection(f, 0.5, kinematics.mode).P;
     glm::dvec3 toEye(0, 0, 1);  // orthographic: the eye looks down -z everywhere
     double spread = 0;          // how far the direction to the eye turns over the sphere
     if (perspective) {
         const glm::dvec3 c = rotation * centre + glm::dvec3(modelView[3]);
         const double d = glm::length(c);
-        if (!(d > radius * 1.01)) return FacesShown::Both;
+        if (!(d > radius * 1.01)) return {};
         toEye = -c / d;
         spread = std::asin(radius / d);
     }
     const double turn = std::abs(f.dphi) * (0.5 + e.sectionRadius / f.chord.L) + 1.25 * (std::abs(f.du0) + std::abs(f.du1));
-    const double bound = turn + spread;
-    if (!(bound < 1.5)) return FacesShown::Both;  // radians: nothing certain near a quarter turn
-    // A few hundredths more for what the bound leaves out (the exact kinematics' shear terms, float).
-    const double need = std::sin(bound) + 0.03;
-    const double s = glm::dot(normal, toEye) / glm::length(normal);
-    if (s > need) return FacesShown::MinusZHidden;
-    if (s < -need) return FacesShown::PlusZHidden;
-    return FacesShown::Both;
+    FacesShown shown;
+    shown.z = sideTurnedAway(glm::normalize(rotation * P[2]), toEye, turn + spread);
+    shown.y = sideTurnedAway(glm::normalize(rotation * P[1]), toEye, turn + spread + kWallCone);
+    return shown;
 }
 
 }  // namespace stripview

@@ -74,30 +74,43 @@ struct KeptPart {
 };
 KeptPart keptPart(const std::vector<MeshPatch>& patches, const BodyPose& pose, const glm::dvec4& plane);
 
-// Back-face culling before the draw: a strip mesh's flat faces (its triangles in planes
-// z = const of the object frame, facing +k or -k: a plate's two sides) where one of them is
-// wholly turned away from the eye. A pass that culls back faces would drop every triangle of
-// it anyway, so the picture is the same without it, and the rasterizer is spared its vertices
-// and triangles (a plate's level of 104 triangles loses 26; SwiftShader takes 128 a batch).
+// Back-face culling before the draw: a strip mesh's triangles in groups by their normal in
+// the object frame: the flat faces in planes z = const facing +k and -k (a plate's two sides),
+// the walls facing within kWallCone of +j and of -j (a plate's long edges, the outer contour's
+// and the window's), and the rest. A pass that culls back faces would drop every triangle of a
+// group wholly turned away from the eye anyway, so the picture is the same without it, and the
+// rasterizer is spared its vertices and triangles (the plate's level of 104 triangles loses 26
+// with a face, up to 18 more with the walls of one side; SwiftShader takes 128 a batch).
 //
-//   const FaceSplit split = splitFaces(mesh);                       // once per mesh
+//   const FaceSplit split = splitFaces(mesh);                                  // once per mesh
 //   const FacesShown s = facesShown(f, e, kinematics, modelView, perspective, f.M - origin, r);
-//   // draw split.indices[split.front ..] (PlusZHidden), [0 .. size - split.back) (MinusZHidden)
+//   draw shownIndices(split, s)                                     // one of 9 runs per mesh
+enum FaceGroup : int { kPlusZ, kMinusZ, kPlusY, kMinusY, kOtherFaces, kFaceGroups };
+constexpr double kWallCone = 0.2;  // radians
+
 struct FaceSplit {
-    std::vector<uint32_t> indices;  // the mesh's triangles: the +k face first, the -k face last
-    uint32_t plusZ = 0, minusZ = 0; // how many indices the two runs hold (0: no such face)
+    std::vector<uint32_t> groups[kFaceGroups];  // the mesh's indices, 3 per triangle, by group
 };
 FaceSplit splitFaces(const Mesh& mesh);
 
-enum class FacesShown : uint8_t { Both, PlusZHidden, MinusZHidden };
+// Of the +-k faces and of the +-j walls, which side is left out: 0 neither, 1 the + side,
+// 2 the - side. variant(): 3 z + y, 0 (everything) to 8.
+struct FacesShown {
+    uint8_t z = 0, y = 0;
+    int variant() const { return 3 * z + y; }
+};
+constexpr int kFaceVariants = 9;
+// The indices of the groups shown, in the order of FaceGroup.
+std::vector<uint32_t> shownIndices(const FaceSplit& split, FacesShown shown);
 
-// Whether the +k or the -k face of a strip is wholly turned away from the eye: the faces'
-// normal at the middle (crossSection at p = 1/2) against the direction to the eye, with a
-// margin that bounds how far the normal turns over the strip (the twist, the bending slopes
-// and the tilt that the twist gives an off-axis face: |dphi| (1/2 + sectionRadius / L) +
-// 1.25 (|du0| + |du1|)) and how far the direction to the eye turns over the strip's bounding
-// sphere (radius `radius` around `centre`, in the space modelView maps from). Both when the
-// ends are not rigid (the cubic's slopes grow beyond the pins) or nothing is certain.
+// Which sides of a strip are wholly turned away from the eye: the faces' normal (and the walls'
+// axis) at the middle, crossSection at p = 1/2, against the direction to the eye, with a
+// margin that bounds how far they turn over the strip (the twist, the bending slopes and the
+// tilt that the twist gives an off-axis face: |dphi| (1/2 + sectionRadius / L) +
+// 1.25 (|du0| + |du1|); for the walls kWallCone more) and how far the direction to the eye
+// turns over the strip's bounding sphere (radius `radius` around `centre`, in the space
+// modelView maps from). Nothing left out when the ends are not rigid (the cubic's slopes grow
+// beyond the pins) or nothing is certain.
 FacesShown facesShown(const StripFrame<double>& f, const MeshExtent& e, const DeformOptions& kinematics,
                       const glm::mat4& modelView, bool perspective, const glm::dvec3& centre, double radius);
 

@@ -154,22 +154,23 @@ StripRenderer::GpuLevel StripRenderer::uploadLevel(const Mesh& mesh, double l, d
     }
     lv.vertices = Buffer::create();
     lv.vertices.upload(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float), GL_STATIC_DRAW);
-    // Both faces, then where the mesh has both flat faces the runs without one of them
-    // (render/culling.hpp, facesShown), each replicated as the whole is.
+    // Every triangle, then the runs without the sides that may be turned away from the eye
+    // (render/culling.hpp, facesShown), each replicated as the whole is. A side the mesh lacks
+    // on either hand (no flat faces, no long walls) is never left out.
     const FaceSplit split = splitFaces(mesh);
-    const bool oneSided = split.plusZ > 0 && split.minusZ > 0;
-    const size_t n = split.indices.size();
-    const IndexRange runs[3] = {{0, uint32_t(n)}, {split.plusZ, uint32_t(n - split.plusZ)}, {0, uint32_t(n - split.minusZ)}};
-    for (int side = 0; side < (oneSided ? 3 : 1); ++side) {
-        const std::vector<uint32_t> run(split.indices.begin() + runs[side].first,
-                                        split.indices.begin() + runs[side].first + runs[side].count);
-        lv.indexCount[side] = run.size();
-        lv.shownVertices[side] = std::unordered_set<uint32_t>(run.begin(), run.end()).size();
-        const std::vector<uint16_t> idx = replicatedIndices(run, mesh.vertexCount(), lv.copies);
-        lv.indices[side] = Buffer::create();
-        lv.indices[side].upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
-    }
-    lv.oneSided = oneSided;
+    lv.faceSides = !split.groups[kPlusZ].empty() && !split.groups[kMinusZ].empty();
+    lv.wallSides = !split.groups[kPlusY].empty() && !split.groups[kMinusY].empty();
+    for (uint8_t z = 0; z < (lv.faceSides ? 3 : 1); ++z)
+        for (uint8_t y = 0; y < (lv.wallSides ? 3 : 1); ++y) {
+            const FacesShown shown{z, y};
+            const std::vector<uint32_t> run = shownIndices(split, shown);
+            const int v = shown.variant();
+            lv.indexCount[v] = run.size();
+            lv.shownVertices[v] = std::unordered_set<uint32_t>(run.begin(), run.end()).size();
+            const std::vector<uint16_t> idx = replicatedIndices(run, mesh.vertexCount(), lv.copies);
+            lv.indices[v] = Buffer::create();
+            lv.indices[v].upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
+        }
     debugCheckGl("upload strip mesh");
     return lv;
 }
@@ -357,6 +358,16 @@ int StripRenderer::levelOf(uint8_t& last, const StripFrame<double>& f, const Gpu
     return k;
 }
 
+int StripRenderer::shownOf(const StripFrame<double>& f, const GpuMesh& g, const GpuLevel& lv, const LayerStyle& layer,
+                           bool culls, const ViewParams& view, bool perspective) const {
+    if (!culls || !options_.faceCulling || !(lv.faceSides || lv.wallSides)) return 0;
+    FacesShown s = facesShown(f, g.extent, layer.kinematics, view.modelView, perspective, f.M - view.origin,
+                              stripBoundRadius(f, g.extent, layer.kinematics));
+    if (!lv.faceSides) s.z = 0;
+    if (!lv.wallSides) s.y = 0;
+    return s.variant();
+}
+
 void StripRenderer::flushIfDue(size_t nextStrips, DrawStats& stats) {
     if (options_.flushEveryStrips == 0) return;
     if (stripsSinceFlush_ > 0 && stripsSinceFlush_ + nextStrips > options_.flushEveryStrips) {
@@ -420,39 +431,44 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         stats.bytesUploaded += 16;
 
         // Zoom + chord frame in double, then float rows (the only per-frame data) of the
-        // strips in view, one list per level of detail and faces shown (in the draw order
-        // within each): list 3 k + side.
+        // strips in view, each with its list: kFaceVariants k + FacesShown::variant() for
+        // level k.
         const auto t0 = Clock::now();
         const bool lod = layer.levelOfDetail && g.levels.size() > 1 && scale.valid;
-        const size_t lists = 3 * (lod ? g.levels.size() : 1);
-        if (packedLevels_.size() < lists) packedLevels_.resize(lists);
-        size_t kept[3 * kMaxLevels] = {};
+        const size_t lists = kFaceVariants * (lod ? g.levels.size() : 1);
         std::vector<uint8_t>* last = nullptr;
         if (lod) {
             if (lastLevel_.size() > 8 && !lastLevel_.count(strips.states.size())) lastLevel_.clear();
             last = &lastLevel_[strips.states.size()];
             if (last->size() != strips.states.size()) last->assign(strips.states.size(), 255);
         }
-        for (size_t k = 0; k < lists; ++k) packedLevels_[k].resize(ids.size() * kFloatsPerStrip);
+        packed_.resize(ids.size() * kFloatsPerStrip);
+        listOf_.resize(ids.size());
+        size_t start[kFaceVariants * kMaxLevels + 1] = {};
         size_t keptAll = 0;
         for (size_t id : drawOrder(ids, strips, layer, view)) {
             const StripFrame<double> f = prepareStrip(strips.states[id], g.l, layer.zoom);
             if (culledStrip(f, g, layer, view, frustum)) continue;
             const size_t k = lod ? size_t(levelOf((*last)[id], f, g, layer, scale, view, fieldRange)) : 0;
-            size_t side = 0;
-            if (culls && options_.faceCulling && g.levels[k].oneSided)
-                side = size_t(facesShown(f, g.extent, layer.kinematics, view.modelView, perspective, f.M - view.origin,
-                                         stripBoundRadius(f, g.extent, layer.kinematics)));
-            const size_t list = 3 * k + side;
-            packStrip(f, view.origin, uint32_t(id + 1), &packedLevels_[list][kept[list]++ * kFloatsPerStrip]);
-            ++keptAll;
+            const size_t list = kFaceVariants * k + size_t(shownOf(f, g, g.levels[k], layer, culls, view, perspective));
+            packStrip(f, view.origin, uint32_t(id + 1), &packed_[keptAll * kFloatsPerStrip]);
+            listOf_[keptAll++] = uint8_t(list);
+            ++start[list + 1];
         }
+        // The rows of one list together, each list in the draw order (a counting sort).
+        for (size_t list = 0; list < lists; ++list) start[list + 1] += start[list];
+        byList_.resize(keptAll * kFloatsPerStrip);
+        size_t next[kFaceVariants * kMaxLevels];
+        std::copy(start, start + lists, next);
+        for (size_t i = 0; i < keptAll; ++i)
+            std::copy_n(&packed_[i * kFloatsPerStrip], kFloatsPerStrip, &byList_[next[listOf_[i]]++ * kFloatsPerStrip]);
         stats.culled += ids.size() - keptAll;
-        stats.coarser += keptAll - kept[0] - kept[1] - kept[2];
+        stats.coarser += keptAll - start[kFaceVariants];
         stats.cpuSeconds += seconds(t0);
         for (size_t list = 0; list < lists; ++list)
-            if (kept[list] > 0)
-                drawLevel(g, g.levels[list / 3], int(list % 3), packedLevels_[list].data(), kept[list], u, stats);
+            if (start[list + 1] > start[list])
+                drawLevel(g, g.levels[list / kFaceVariants], int(list % kFaceVariants),
+                          &byList_[start[list] * kFloatsPerStrip], start[list + 1] - start[list], u, stats);
     }
     return stats;
 }

@@ -79,9 +79,9 @@ struct RendererOptions {
     // Opaque strips are sent roughly nearest first, so the depth test rejects what they hide
     // before it is shaded (translucent ones keep their order: blending depends on it).
     bool frontToBack = true;
-    // Where the pass culls back faces, a strip's flat face wholly turned away from the eye (a
-    // plate's front or back, render/culling.hpp: facesShown) is not sent at all; the picture is
-    // the same.
+    // Where the pass culls back faces, the sides of a strip wholly turned away from the eye (a
+    // plate's front or back, the walls of its long edges on one side; render/culling.hpp:
+    // facesShown) are not sent at all; the picture is the same.
     bool faceCulling = true;
     int maxStripsPerBatch = 1024;  // upper cap on top of the uniform limit
     // Level of detail: the largest error on screen, in pixels, a coarser level may make
@@ -195,7 +195,7 @@ struct DrawStats {
     size_t culled = 0;          // strips (or bodies) left out as wholly outside the view (or cut away)
     size_t bodies = 0;          // rigid bodies drawn (render/body_renderer.hpp)
     size_t coarser = 0;         // strips drawn at a coarser level than their mesh's finest
-    size_t oneSided = 0;        // strips drawn without their face turned away (faceCulling)
+    size_t oneSided = 0;        // strips drawn without a side turned away (faceCulling)
     int flushes = 0;            // glFlush calls of RendererOptions::flushEveryStrips
     // Wall time (steady_clock) of the renderer's own CPU work inside the draw, GL calls
     // excluded: grouping by mesh, zoom + chord frame + packing on the GPU path; grouping,
@@ -276,11 +276,12 @@ private:
         size_t vertexCount = 0;                  // of one copy
         int copies = 1;                          // replicated: slots per draw
         Buffer vertices;
-        // By FacesShown: both faces, the +k face left out, the -k face left out (the last two
-        // where oneSided: the mesh has both flat faces). Indices and vertices of one copy.
-        Buffer indices[3];
-        size_t indexCount[3] = {}, shownVertices[3] = {};
-        bool oneSided = false;
+        // By FacesShown::variant(): every triangle [0], or without the sides turned away from
+        // the eye (render/culling.hpp), where the mesh has both flat faces (faceSides) or both
+        // long walls (wallSides). Indices and vertices of one copy.
+        Buffer indices[kFaceVariants];
+        size_t indexCount[kFaceVariants] = {}, shownVertices[kFaceVariants] = {};
+        bool faceSides = false, wallSides = false;
         LodLevel lod;
         LevelShape shape = LevelShape::Same;
     };
@@ -310,6 +311,9 @@ private:
     // RendererOptions::flushEveryStrips: flushes the draws so far when the next `nextStrips`
     // would take them past the interval.
     void flushIfDue(size_t nextStrips, DrawStats& stats);
+    // The FacesShown::variant() of a strip at level lv: 0 unless the pass culls back faces.
+    int shownOf(const StripFrame<double>& f, const GpuMesh& g, const GpuLevel& lv, const LayerStyle& layer, bool culls,
+                const ViewParams& view, bool perspective) const;
     void drawLevel(const GpuMesh& g, const GpuLevel& lv, int side, const float* rows, size_t kept,
                    const StripUniforms& u, DrawStats& stats);
     // `ids` roughly nearest first for an opaque layer (front to back), else as they are.
@@ -340,7 +344,10 @@ private:
     std::vector<GpuMesh> meshes_;
     std::map<unsigned, StripProgram> programs_;  // by variantKey()
     std::map<ColorMap, Texture> colorMaps_;
-    std::vector<std::vector<float>> packedLevels_;  // per draw: 16 floats per strip, per level and faces shown
+    // Per draw: 16 floats per strip in the draw order, its list (level and faces shown), and
+    // the rows again grouped by list.
+    std::vector<float> packed_, byList_;
+    std::vector<uint8_t> listOf_;
     // The level of each strip last drawn, per strip count of the StripDraw (a chain and its
     // one-strip highlight keep their own), for the hysteresis. 255: none yet.
     std::map<size_t, std::vector<uint8_t>> lastLevel_;

@@ -166,42 +166,51 @@ TEST(CutAway, APlaneBesideTheBodyKeepsAllOrNothingOneThroughItPart) {
     EXPECT_EQ(half.vertices, all.vertices - 4);
 }
 
-// The faces split (render/culling.hpp): every triangle kept once, the +k face first and the
-// -k face last, both flat faces of a plate found.
-TEST(FaceCulling, TheSplitKeepsEveryTriangleWithTheFlatFacesAtTheEnds) {
+// The faces split (render/culling.hpp): every triangle in one group, the flat faces' vertex
+// normals +-k, the walls' triangles within kWallCone of +-j; and the runs shown leave out
+// exactly the groups named.
+TEST(FaceCulling, TheSplitPutsEveryTriangleInOneGroup) {
+    auto triangles = [](const std::vector<uint32_t>& idx) {
+        std::multiset<std::array<uint32_t, 3>> t;
+        for (size_t i = 0; i < idx.size(); i += 3) t.insert({idx[i], idx[i + 1], idx[i + 2]});
+        return t;
+    };
     for (const Case& c : meshes()) {
         const FaceSplit s = splitFaces(c.mesh);
-        ASSERT_EQ(s.indices.size(), c.mesh.indices.size());
-        auto triangles = [](const std::vector<uint32_t>& idx) {
-            std::multiset<std::array<uint32_t, 3>> t;
-            for (size_t i = 0; i < idx.size(); i += 3) t.insert({idx[i], idx[i + 1], idx[i + 2]});
-            return t;
-        };
-        EXPECT_EQ(triangles(s.indices), triangles(c.mesh.indices));
-        EXPECT_GT(s.plusZ, 0u);
-        EXPECT_GT(s.minusZ, 0u);
-        EXPECT_LT(s.plusZ + s.minusZ, s.indices.size());  // walls between
-        const uint32_t n = uint32_t(s.indices.size());
-        for (uint32_t i = 0; i < n; ++i) {
-            const glm::vec3& p = c.mesh.positions[s.indices[i]];
-            const glm::vec3& nrm = c.mesh.normals[s.indices[i]];
-            if (i < s.plusZ) EXPECT_EQ(nrm, glm::vec3(0, 0, 1)) << "index " << i << " at z " << p.z;
-            if (i >= n - s.minusZ) EXPECT_EQ(nrm, glm::vec3(0, 0, -1)) << "index " << i << " at z " << p.z;
+        EXPECT_EQ(triangles(shownIndices(s, {})), triangles(c.mesh.indices));
+        size_t total = 0;
+        for (int g = 0; g < kFaceGroups; ++g) {
+            total += s.groups[g].size();
+            if (g != kOtherFaces) EXPECT_FALSE(s.groups[g].empty()) << "group " << g;
         }
+        EXPECT_EQ(total, c.mesh.indices.size());
+        for (int g : {kPlusZ, kMinusZ})
+            for (uint32_t i : s.groups[g]) EXPECT_EQ(c.mesh.normals[i], glm::vec3(0, 0, g == kPlusZ ? 1 : -1));
+        for (int g : {kPlusY, kMinusY})
+            for (size_t t = 0; t < s.groups[g].size(); t += 3) {
+                const uint32_t* tri = &s.groups[g][t];
+                const glm::dvec3 a(c.mesh.positions[tri[0]]), b(c.mesh.positions[tri[1]]), d(c.mesh.positions[tri[2]]);
+                const glm::dvec3 n = glm::normalize(glm::cross(b - a, d - a));
+                EXPECT_GE(g == kPlusY ? n.y : -n.y, std::cos(kWallCone) - 1e-9);
+            }
+        const size_t n = c.mesh.indices.size();
+        EXPECT_EQ(shownIndices(s, {1, 0}).size(), n - s.groups[kPlusZ].size());
+        EXPECT_EQ(shownIndices(s, {2, 2}).size(), n - s.groups[kMinusZ].size() - s.groups[kMinusY].size());
+        EXPECT_EQ(triangles(shownIndices(s, {0, 1})).count({s.groups[kPlusY][0], s.groups[kPlusY][1], s.groups[kPlusY][2]}),
+                  0u);
     }
 }
 
-// A face left out is turned away from the eye at every triangle, deformed by the CPU core
+// A side left out is turned away from the eye at every triangle, deformed by the CPU core
 // (exact and simplified kinematics, zooms 1 to 1000), from eyes all round at distances of 2
 // to 200 strip lengths, perspective and orthographic; and the test is not timid: it leaves out
-// a face for most of the strips where one is wholly turned away.
-TEST(FaceCulling, AFaceLeftOutIsTurnedAwayFromTheEyeEverywhere) {
+// a side for most of the strips where one is wholly turned away.
+TEST(FaceCulling, ASideLeftOutIsTurnedAwayFromTheEyeEverywhere) {
     test::StateGenerator gen(23);
-    int leftOut = 0, turnedAway = 0, cases = 0;
+    int leftOut[2] = {0, 0}, turnedAway[2] = {0, 0};
     for (const Case& c : meshes()) {
         const MeshExtent e = meshExtent(c.mesh, c.l);
         const FaceSplit split = splitFaces(c.mesh);
-        const uint32_t n = uint32_t(split.indices.size());
         for (int i = 0; i < 2000; ++i) {
             const StripState s = gen.state(c.l);
             const double zoom = i % 3 == 0 ? 1.0 : i % 3 == 1 ? 100.0 : 1000.0;
@@ -214,28 +223,33 @@ TEST(FaceCulling, AFaceLeftOutIsTurnedAwayFromTheEyeEverywhere) {
             const glm::mat4 modelView = glm::lookAt(glm::vec3(eye), glm::vec3(f.M), glm::vec3(0, 0, 1));
             const FacesShown shown =
                 facesShown(f, e, k, modelView, perspective, f.M, stripBoundRadius(f, e, k));
-            if (!k.rigidEnds) EXPECT_EQ(shown, FacesShown::Both);
+            if (!k.rigidEnds) EXPECT_EQ(shown.variant(), 0);
             const glm::dvec3 viewDir = glm::normalize(f.M - eye);  // orthographic: one direction
-            // Whether every triangle of a run faces away (GL would cull it).
-            auto away = [&](uint32_t first, uint32_t end) {
-                for (uint32_t t = first; t < end; t += 3) {
+            // Whether every triangle of a group faces away (GL would cull it).
+            auto away = [&](int group) {
+                const std::vector<uint32_t>& idx = split.groups[group];
+                for (size_t t = 0; t < idx.size(); t += 3) {
                     glm::dvec3 v[3];
-                    for (int j = 0; j < 3; ++j)
-                        v[j] = deformPosition(f, c.l, glm::dvec3(c.mesh.positions[split.indices[t + j]]), k);
+                    for (int j = 0; j < 3; ++j) v[j] = deformPosition(f, c.l, glm::dvec3(c.mesh.positions[idx[t + j]]), k);
                     const glm::dvec3 normal = glm::cross(v[1] - v[0], v[2] - v[0]);
                     const glm::dvec3 toEye = perspective ? eye - v[0] : -viewDir;
                     if (glm::dot(normal, toEye) >= 0) return false;
                 }
                 return true;
             };
-            const bool plusAway = away(0, split.plusZ), minusAway = away(n - split.minusZ, n);
-            ++cases;
-            if (plusAway || minusAway) ++turnedAway;
-            if (shown != FacesShown::Both) ++leftOut;
-            if (shown == FacesShown::PlusZHidden) ASSERT_TRUE(plusAway) << "case " << i << ", zoom " << zoom;
-            if (shown == FacesShown::MinusZHidden) ASSERT_TRUE(minusAway) << "case " << i << ", zoom " << zoom;
+            const uint8_t sides[2] = {shown.z, shown.y};
+            for (int a = 0; a < 2; ++a) {
+                const int plus = a == 0 ? kPlusZ : kPlusY, minus = a == 0 ? kMinusZ : kMinusY;
+                const bool plusAway = away(plus), minusAway = away(minus);
+                if (plusAway || minusAway) ++turnedAway[a];
+                if (sides[a] != 0) ++leftOut[a];
+                if (sides[a] == 1) ASSERT_TRUE(plusAway) << "axis " << a << ", case " << i << ", zoom " << zoom;
+                if (sides[a] == 2) ASSERT_TRUE(minusAway) << "axis " << a << ", case " << i << ", zoom " << zoom;
+            }
         }
     }
-    std::printf("faces left out in %d of %d cases; %d had one wholly turned away\n", leftOut, cases, turnedAway);
-    EXPECT_GT(leftOut, turnedAway / 2);
+    std::printf("faces left out in %d cases of %d with one wholly turned away; walls: %d of %d\n", leftOut[0],
+                turnedAway[0], leftOut[1], turnedAway[1]);
+    EXPECT_GT(leftOut[0], turnedAway[0] / 2);
+    EXPECT_GT(leftOut[1], turnedAway[1] / 3);
 }

@@ -98,12 +98,13 @@ TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
     EXPECT_GT(culled, strips / 3);
 }
 
-// A plate's face wholly turned away from the eye is not sent (RendererOptions::faceCulling):
+// The sides of a plate wholly turned away from the eye (a face, the walls of its long edges on
+// one side) are not sent (RendererOptions::faceCulling):
 // the same pixels as with every face sent and culled by GL, from cameras all round, above and
 // below, close and far, at every level of detail, the translucent undeformed overlay beside
 // (drawn with both faces: its blending keeps the strips' order); most plates of the deformed
 // layer are drawn one-sided.
-TEST(Culling, PlatesDrawnWithoutTheFaceTurnedAwayLookTheSame) {
+TEST(Culling, PlatesDrawnWithoutTheSidesTurnedAwayLookTheSame) {
     platform::Surface surface = makeSurface();
     const GlCaps caps = detectCaps(surface.procAddress());
     DemoChain demo(cullingDemo());
