@@ -332,7 +332,9 @@ EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
         if (const std::string a = optionValue(opts, "across"); !a.empty()) demo.platesAcross = std::atoi(a.c_str());
         if (optionValue(opts, "instancing") == "0") {
             vo.caps.disableInstancing = true;
-            vo.forceReplicated = true;
+            vo.instancing = 0;
+        } else if (optionValue(opts, "instancing") == "1") {
+            vo.instancing = 1;
         }
         if (const std::string c = optionValue(opts, "canvas"); !c.empty()) {
             if (std::sscanf(c.c_str(), "%dx%d", &app->fixedWidth, &app->fixedHeight) != 2 || app->fixedWidth <= 0 ||

@@ -1,7 +1,7 @@
 // The page glue: HTML controls -> the C++ viewer (web/main.cpp, through ccall) and back.
 // Every decision lives in C++; this file moves values, files and bytes.
 //
-// URL: ?batch=128 (the GLES2 minimum of vertex uniform vectors), ?instancing=0, ?webgl=2, ?aa=,
+// URL: ?batch=128 (the GLES2 minimum of vertex uniform vectors), ?instancing=0|1, ?webgl=2, ?aa=,
 // ?canvas=WxH (a fixed drawing buffer), ?links=N&across=N (the demo's size) start the viewer;
 // #zoom=..&time=..&cam=.. is the view state (sv_state / sv_set_state), kept up to date while
 // you work, so a link shares a view. aa=auto|on|off (hash or query) is the antialiasing:

@@ -259,7 +259,7 @@ public:
         r_.config = config;
         r_.verticesPerPlate = c.meshes.at(0).mesh.vertexCount();
         r_.trianglesPerPlate = c.meshes.at(0).mesh.triangleCount();
-        r_.batching = spec_.viewer                    ? "Viewer: " + renderer_.describe()
+        r_.batching = spec_.viewer                    ? "Viewer"  // its own renderer's, after the frames
                       : spec_.staticPath              ? "pre-deformed VBO, passthrough.vert"
                       : spec_.path == DeformPath::Cpu ? "CPU deform, streamed VBO, passthrough.vert"
                                                       : renderer_.describe();
@@ -324,6 +324,7 @@ public:
         r_.cpuUs = quantile(cpuUs_, 0.5);
         r_.verticesPerSecond =
             r_.frameMs.median > 0 ? double(r_.perFrame.vertices) / (r_.frameMs.median * 1e-3) : 0;
+        if (viewer_) r_.batching = "Viewer: " + viewer_->status().batching;
         return r_;
     }
 
@@ -346,7 +347,7 @@ private:
     void openViewer(platform::Surface& ctx, const BenchArgs& a) {
         ViewerOptions o;
         o.caps = overridesOf(spec_);
-        o.forceReplicated = spec_.replicated;
+        o.instancing = spec_.replicated ? 0 : -1;  // viewer: as `view` draws
         o.frustumCulling = !spec_.noCulling;
         viewer_ = std::make_unique<Viewer>(ctx.procAddress(), o);
         viewer_->open(std::make_unique<MemorySource>(*c_.rec->whole), "demo");

@@ -91,7 +91,7 @@ int runVideo(const VideoArgs& a) {
         ViewerOptions options;
         options.caps.maxVertexUniformVectors = a.maxUniformVectors;
         options.caps.disableInstancing = a.noInstancing;
-        options.forceReplicated = a.noInstancing;
+        if (a.noInstancing) options.instancing = 0;
         options.frustumCulling = !a.noCulling;
         Viewer viewer(surface.procAddress(), options);
         viewer.setState(formatSettings(settings));  // checked already: nothing is refused

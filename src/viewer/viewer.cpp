@@ -139,7 +139,7 @@ ChainView Viewer::shownView(ChainView v) const {
 
 std::unique_ptr<StripRenderer> Viewer::makeRenderer(const std::vector<SceneMesh>& meshes) const {
     RendererOptions ro;
-    ro.forceReplicated = options_.forceReplicated;
+    ro.forceReplicated = replicated();
     ro.frustumCulling = options_.frustumCulling;
     ro.flushEveryStrips = options_.flushEveryStrips;
     ro.ownsContext = options_.ownsContext;
@@ -150,7 +150,7 @@ std::unique_ptr<StripRenderer> Viewer::makeRenderer(const std::vector<SceneMesh>
 
 std::unique_ptr<BodyRenderer> Viewer::makeBodyRenderer(const std::vector<Mesh>& meshes) const {
     RendererOptions ro;
-    ro.forceReplicated = options_.forceReplicated;
+    ro.forceReplicated = replicated();
     ro.frustumCulling = options_.frustumCulling;
     ro.ownsContext = options_.ownsContext;
     auto r = std::make_unique<BodyRenderer>(caps_, ro);

@@ -75,7 +75,12 @@ struct CompareRun;  // viewer/compare.hpp
 
 struct ViewerOptions {
     CapsOverrides caps;            // e.g. maxVertexUniformVectors = 128 (the GLES2 minimum)
-    bool forceReplicated = false;  // no instancing even where the context has it
+    // 1: instanced draws where the context has them; 0: meshes replicated per slot; -1 (auto):
+    // replicated on software GL, instanced elsewhere. SwiftShader draws every instance as a
+    // draw of its own, at least one of its 128-triangle batches each, where replicated plates
+    // fill the batches (BENCHMARKS.md, "Replicated plates on software GL"); llvmpipe is as
+    // fast either way.
+    int instancing = -1;
     bool frustumCulling = true;    // what cannot show is not sent (RendererOptions; same picture)
     // Whether GL is a software rasterizer (for aa=auto): -1 from GL_RENDERER (GlCaps::software);
     // 0 or 1 where the front end knows better (a browser masks GL_RENDERER).
@@ -267,6 +272,7 @@ private:
     bool prepare(int width, int height);       // frame + camera of the current state
     void draw(const DrawTarget& target, bool moving);
     bool softwareGl() const { return options_.softwareGl >= 0 ? options_.softwareGl == 1 : caps_.software; }
+    bool replicated() const { return options_.instancing == 0 || (options_.instancing < 0 && softwareGl()); }
     bool ownAntialias(bool moving) const;  // this frame drawn antialiased by the viewer
     std::string antialiasMode() const;
     bool coarseLod(bool moving) const;     // this frame drawn at kMovingLodPixels

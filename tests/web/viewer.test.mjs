@@ -74,7 +74,8 @@ test('opens on the demo chain with no console errors and draws it', async () => 
   assert.equal(i.height, H);
   assert.ok(i.stats.drawCalls > 0 && i.stats.strips >= 1000, JSON.stringify(i.stats));
   assert.match(i.context, webgl === 2 ? /WebGL 2\.0/ : /WebGL 1\.0/);
-  assert.equal(i.instanced, true, 'ANGLE_instanced_arrays is enabled and used');
+  // Software GL (SwiftShader, llvmpipe): meshes replicated per slot (viewer.hpp, instancing).
+  assert.equal(i.instanced, false, 'replicated meshes on software GL');
   // What the page shows: the canvas as composited, not blank.
   const shown = await canvasPixels(page);
   save('canvas.png', shown);
@@ -342,12 +343,12 @@ test('a forced small uniform batch (128 vectors) and no instancing still draw ev
   const expected = await screenshot(ref, W, H, { legend: false });
   const refInfo = await info(ref);
   await ref.close();
-  for (const query of ['batch=128', 'batch=128&instancing=0']) {
+  for (const query of ['batch=128', 'batch=128&instancing=1', 'batch=128&instancing=0']) {
     const page = await openViewer(browser, { query: `${kCanvas}&${query}` });
     const i = await info(page);
     assert.equal(i.maxVertexUniformVectors, 128);
     assert.equal(i.batchSize, 29);  // (128 - 9) / 4
-    assert.equal(i.instanced, !query.includes('instancing=0'));
+    assert.equal(i.instanced, query.includes('instancing=1'), `${query}: ${i.batching}`);
     assert.equal(i.stats.strips, refInfo.stats.strips);
     assert.ok(i.stats.drawCalls >= Math.ceil(100 / 29), `${i.stats.drawCalls} draw calls`);
     const got = await screenshot(page, W, H, { legend: false });
@@ -359,7 +360,7 @@ test('a forced small uniform batch (128 vectors) and no instancing still draw ev
 });
 
 test('a lost WebGL context is restored with every GL object rebuilt', async () => {
-  const page = await openViewer(browser, { query: kCanvas });
+  const page = await openViewer(browser, { query: `${kCanvas}&instancing=1` });  // the extension too
   const before = await screenshot(page, W, H, { legend: false });
   await page.evaluate((kind) => {
     const gl = document.getElementById('canvas').getContext(kind);
