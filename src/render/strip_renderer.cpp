@@ -378,7 +378,7 @@ void StripRenderer::flushIfDue(size_t nextStrips, DrawStats& stats) {
     stripsSinceFlush_ += nextStrips;
 }
 
-void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, int side, const float* rows, size_t kept,
+void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, int variant, const float* rows, size_t kept,
                               const StripUniforms& u, DrawStats& stats) {
     const GLsizei stride = GLsizei((instanced_ ? 8 : 9) * sizeof(float));
     lv.vertices.bind(GL_ARRAY_BUFFER);
@@ -392,7 +392,7 @@ void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, int side, co
         setAttribute(kSlot, 1, stride, 8);
     }
     setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kTexcoord, kSlot}, kSlot, instanced_ ? 1 : 0);
-    lv.indices[side].bind(GL_ELEMENT_ARRAY_BUFFER);
+    lv.indices[variant].bind(GL_ELEMENT_ARRAY_BUFFER);
 
     size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(lv.copies);
     if (options_.flushEveryStrips > 0) perDraw = std::min(perDraw, options_.flushEveryStrips);
@@ -401,14 +401,14 @@ void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, int side, co
         flushIfDue(count, stats);
         glUniform4fv(u.strips, GLsizei(count * kRowsPerStrip), rows + start * kFloatsPerStrip);
         if (instanced_)
-            caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(lv.indexCount[side]), GL_UNSIGNED_SHORT, nullptr,
+            caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(lv.indexCount[variant]), GL_UNSIGNED_SHORT, nullptr,
                                         GLsizei(count));
         else
-            glDrawElements(GL_TRIANGLES, GLsizei(lv.indexCount[side] * count), GL_UNSIGNED_SHORT, nullptr);
+            glDrawElements(GL_TRIANGLES, GLsizei(lv.indexCount[variant] * count), GL_UNSIGNED_SHORT, nullptr);
         stats.drawCalls += 1;
         stats.strips += count;
-        stats.vertices += lv.shownVertices[side] * count;
-        if (side != 0) stats.oneSided += count;
+        stats.vertices += lv.shownVertices[variant] * count;
+        if (variant != 0) stats.oneSided += count;
         stats.bytesUploaded += count * kFloatsPerStrip * sizeof(float);
     }
 }

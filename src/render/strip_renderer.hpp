@@ -307,14 +307,14 @@ private:
     // The level of a strip; `last` its level in the last frame (255: none), updated.
     int levelOf(uint8_t& last, const StripFrame<double>& f, const GpuMesh& g, const LayerStyle& layer,
                 const LodScale& scale, const ViewParams& view, double fieldRange) const;
-    // Sets the vertex attributes and draws `kept` strips of packed rows with one level.
-    // RendererOptions::flushEveryStrips: flushes the draws so far when the next `nextStrips`
-    // would take them past the interval.
-    void flushIfDue(size_t nextStrips, DrawStats& stats);
     // The FacesShown::variant() of a strip at level lv: 0 unless the pass culls back faces.
     int shownOf(const StripFrame<double>& f, const GpuMesh& g, const GpuLevel& lv, const LayerStyle& layer, bool culls,
                 const ViewParams& view, bool perspective) const;
-    void drawLevel(const GpuMesh& g, const GpuLevel& lv, int side, const float* rows, size_t kept,
+    // Sets the vertex attributes and draws `kept` strips of packed rows with one level and
+    // index run (variant). RendererOptions::flushEveryStrips: flushes the draws so far when
+    // the next `nextStrips` would take them past the interval.
+    void flushIfDue(size_t nextStrips, DrawStats& stats);
+    void drawLevel(const GpuMesh& g, const GpuLevel& lv, int variant, const float* rows, size_t kept,
                    const StripUniforms& u, DrawStats& stats);
     // `ids` roughly nearest first for an opaque layer (front to back), else as they are.
     const std::vector<size_t>& drawOrder(const std::vector<size_t>& ids, const StripDraw& strips,
