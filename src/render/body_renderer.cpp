@@ -70,7 +70,6 @@ uint32_t BodyRenderer::addMesh(const Mesh& mesh) {
         throw std::invalid_argument("addMesh: more than 65535 vertices in one body mesh");
     GpuMesh g;
     g.vertexCount = mesh.vertexCount();
-    g.indexCount = mesh.indices.size();
     for (const glm::vec3& p : mesh.positions) g.radius = std::max(g.radius, glm::length(p));
     g.patches = meshPatches(mesh);
     GlBufferBackup saved;
@@ -90,9 +89,7 @@ uint32_t BodyRenderer::addMesh(const Mesh& mesh) {
     }
     g.vertices = Buffer::create();
     g.vertices.upload(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float), GL_STATIC_DRAW);
-    const std::vector<uint16_t> idx = replicatedIndices(mesh.indices, g.vertexCount, g.copies);
-    g.indices = Buffer::create();
-    g.indices.upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
+    g.runs = uploadFaceRuns(mesh, g.copies);
     debugCheckGl("upload body mesh");
     meshes_.push_back(std::move(g));
     return uint32_t(meshes_.size() - 1);
@@ -144,7 +141,9 @@ DrawStats BodyRenderer::draw(const BodyDraw& bodies, const BodyStyle& style, con
         p.program.use();
         setShading(p.uniforms, style, field, view);
         setPassState(style.color.a < 1.0f, style.cullBackFaces && !style.clip);
-        s = drawBatches(bodies, p.uniforms, view, style.clip ? &style.clipPlane : nullptr);
+        // Translucent bodies keep their order (blending), a cut one shows its inside.
+        const bool culls = style.cullBackFaces && !style.clip && style.color.a >= 1.0f;
+        s = drawBatches(bodies, p.uniforms, view, style.clip ? &style.clipPlane : nullptr, culls);
     }
     debugCheckGl("draw bodies");
     return s;
@@ -160,26 +159,27 @@ DrawStats BodyRenderer::drawPickIds(const BodyDraw& bodies, const BodyStyle& sty
         glUniformMatrix4fv(p.uniforms.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
         setClip(p.uniforms, style, view);
         setPassState(false, style.cullBackFaces && !style.clip);  // ids are never blended
-        s = drawBatches(bodies, p.uniforms, view, style.clip ? &style.clipPlane : nullptr);
+        s = drawBatches(bodies, p.uniforms, view, style.clip ? &style.clipPlane : nullptr,
+                        style.cullBackFaces && !style.clip);
     }
     debugCheckGl("draw body pick ids");
     return s;
 }
 
 DrawStats BodyRenderer::drawBatches(const BodyDraw& d, const BodyUniforms& u, const ViewParams& view,
-                                    const glm::dvec4* cut) {
+                                    const glm::dvec4* cut, bool culls) {
     if (d.meshOfBody.size() != d.poses.size())
         throw std::invalid_argument("BodyDraw: meshOfBody and poses differ in size");
     if (!d.visible.empty() && d.visible.size() != d.poses.size())
         throw std::invalid_argument("BodyDraw: visible and poses differ in size");
     DrawStats stats;
     const Frustum frustum = frustumOf(view.projection, view.modelView);
+    const bool perspective = view.projection[2][3] != 0;  // clip w from z_eye
     std::vector<PartBody> parts;
     for (size_t m = 0; m < meshes_.size(); ++m) {
         const GpuMesh& g = meshes_[m];
-        packed_.clear();
+        size_t count[kFaceVariants] = {}, total = 0;  // bodies packed, per FaceRuns variant
         parts.clear();
-        size_t count = 0;
         for (size_t i = 0; i < d.poses.size(); ++i) {
             if (d.meshOfBody[i] != m || (!d.visible.empty() && !d.visible[i])) continue;
             const glm::vec3 centre(d.poses[i].position - view.origin);
@@ -193,36 +193,47 @@ DrawStats BodyRenderer::drawBatches(const BodyDraw& d, const BodyUniforms& u, co
                     ++stats.culled;  // wholly cut away
                     continue;
                 }
-                if (kept.ranges.size() > 1 || kept.ranges[0].count < g.indexCount) {
+                if (kept.ranges.size() > 1 || kept.ranges[0].count < g.runs.indexCount[0]) {
                     parts.push_back({i, std::move(kept)});
                     continue;
                 }
             }
-            packed_.resize((count + 1) * kFloatsPerBody);
-            packBody(d.poses[i], view.origin, uint32_t(d.firstPickId + i + 1), &packed_[count++ * kFloatsPerBody]);
+            const int v = culls && options_.faceCulling
+                              ? g.runs.variant(bodyFacesShown(d.poses[i], view.modelView, perspective,
+                                                              d.poses[i].position - view.origin, g.radius))
+                              : 0;
+            std::vector<float>& to = packed_[v];
+            to.resize((count[v] + 1) * kFloatsPerBody);
+            packBody(d.poses[i], view.origin, uint32_t(d.firstPickId + i + 1), &to[count[v]++ * kFloatsPerBody]);
+            ++total;
         }
-        if (count == 0 && parts.empty()) continue;
+        if (total == 0 && parts.empty()) continue;
         bindMesh(g);
-        stats.add(drawPacked(g, u, count));
+        for (int v = 0; v < kFaceVariants; ++v)
+            if (count[v] > 0) stats.add(drawPacked(g, u, v, count[v]));
+        g.runs.indices[0].bind(GL_ELEMENT_ARRAY_BUFFER);
         stats.add(drawParts(d, g, u, view, parts));
     }
     return stats;
 }
 
-// The `count` bodies in packed_, whole, in batches.
-DrawStats BodyRenderer::drawPacked(const GpuMesh& g, const BodyUniforms& u, size_t count) {
+// The `count` bodies in packed_[variant], whole but for the sides it leaves out, in batches.
+DrawStats BodyRenderer::drawPacked(const GpuMesh& g, const BodyUniforms& u, int variant, size_t count) {
     DrawStats stats;
+    g.runs.indices[variant].bind(GL_ELEMENT_ARRAY_BUFFER);
+    const GLsizei indices = GLsizei(g.runs.indexCount[variant]);
     const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(g.copies);
     for (size_t start = 0; start < count; start += perDraw) {
         const size_t n = std::min(perDraw, count - start);
-        glUniform4fv(u.bodies, GLsizei(n * kRowsPerBody), &packed_[start * kFloatsPerBody]);
+        glUniform4fv(u.bodies, GLsizei(n * kRowsPerBody), &packed_[variant][start * kFloatsPerBody]);
         if (instanced_)
-            caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(g.indexCount), GL_UNSIGNED_SHORT, nullptr, GLsizei(n));
+            caps_.drawElementsInstanced(GL_TRIANGLES, indices, GL_UNSIGNED_SHORT, nullptr, GLsizei(n));
         else
-            glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * n), GL_UNSIGNED_SHORT, nullptr);
+            glDrawElements(GL_TRIANGLES, GLsizei(indices * GLsizei(n)), GL_UNSIGNED_SHORT, nullptr);
         stats.drawCalls += 1;
         stats.bodies += n;
-        stats.vertices += g.vertexCount * n;
+        if (variant != 0) stats.oneSided += n;
+        stats.vertices += g.runs.vertexCount[variant] * n;
         stats.bytesUploaded += n * kFloatsPerBody * sizeof(float);
     }
     return stats;
@@ -240,7 +251,6 @@ void BodyRenderer::bindMesh(const GpuMesh& g) {
         setAttribute(kSlot, 1, stride, 6);
     }
     setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kSlot}, kSlot, instanced_ ? 1 : 0);
-    g.indices.bind(GL_ELEMENT_ARRAY_BUFFER);
 }
 
 // Each body in slot 0, its kept ranges of the first copy's indices (slot 0 in both layouts).

@@ -17,7 +17,9 @@
 // are not sent (a sphere around each mesh). With a cut-away (BodyStyle::clip), the parts of a
 // body wholly beyond the plane are not sent either (render/culling.hpp, keptPart): such a body
 // is drawn on its own, in the index ranges it keeps; the picture is the same. Both are
-// RendererOptions::frustumCulling.
+// RendererOptions::frustumCulling. Where the pass culls back faces (opaque, not cut), the sides
+// of a body wholly turned away from the eye (a pin's end, the walls facing +-j) are not sent
+// (render/culling.hpp, bodyFacesShown; RendererOptions::faceCulling).
 #pragma once
 
 #include <cstdint>
@@ -87,9 +89,10 @@ public:
 
 private:
     struct GpuMesh {
-        size_t vertexCount = 0, indexCount = 0;
+        size_t vertexCount = 0;
         int copies = 1;
-        Buffer vertices, indices, slots;
+        Buffer vertices, slots;
+        FaceRuns runs;  // index buffers (render/gl_pass.hpp); [0] every triangle
         float radius = 0;  // of the sphere about the body origin holding every vertex
         std::vector<MeshPatch> patches;  // for a cut-away
     };
@@ -99,10 +102,12 @@ private:
         KeptPart kept;
     };
     // `cut`: the world clip plane of a cut-away, or null.
+    // culls: the pass culls back faces (the sides wholly turned away may then be left out).
     DrawStats drawBatches(const BodyDraw& bodies, const BodyUniforms& u, const ViewParams& view,
-                          const glm::dvec4* cut);
+                          const glm::dvec4* cut, bool culls);
+    // The mesh's vertex buffer and attributes; the index buffer is each draw's own run.
     void bindMesh(const GpuMesh& g);
-    DrawStats drawPacked(const GpuMesh& g, const BodyUniforms& u, size_t count);
+    DrawStats drawPacked(const GpuMesh& g, const BodyUniforms& u, int variant, size_t count);
     DrawStats drawParts(const BodyDraw& d, const GpuMesh& g, const BodyUniforms& u, const ViewParams& view,
                         const std::vector<PartBody>& parts);
     void setShading(const BodyUniforms& u, const BodyStyle& style, const FieldStyle& field, const ViewParams& view);
@@ -116,7 +121,7 @@ private:
     std::vector<GpuMesh> meshes_;
     std::map<unsigned, ProgramEntry> programs_;
     std::map<ColorMap, Texture> colorMaps_;
-    std::vector<float> packed_;
+    std::vector<float> packed_[kFaceVariants];  // per draw: the rows of the bodies drawn whole, by FaceRuns variant
 };
 
 }  // namespace stripview

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <unordered_set>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "chain/body_mesh.hpp"
 
 namespace stripview {
@@ -160,24 +162,49 @@ uint8_t sideTurnedAway(const glm::dvec3& axis, const glm::dvec3& toEye, double b
 
 }  // namespace
 
+namespace {
+
+// The unit direction from `centre` (the space modelView maps from) to the eye, in eye space,
+// and how far it turns over a sphere of `radius` there; false inside the sphere.
+bool towardsEye(const glm::mat4& modelView, bool perspective, const glm::dvec3& centre, double radius,
+                glm::dvec3& toEye, double& spread) {
+    toEye = glm::dvec3(0, 0, 1);  // orthographic: the eye looks down -z everywhere
+    spread = 0;
+    if (!perspective) return true;
+    const glm::dvec3 c = glm::dmat3(modelView) * centre + glm::dvec3(modelView[3]);
+    const double d = glm::length(c);
+    if (!(d > radius * 1.01)) return false;
+    toEye = -c / d;
+    spread = std::asin(radius / d);
+    return true;
+}
+
+}  // namespace
+
 FacesShown facesShown(const StripFrame<double>& f, const MeshExtent& e, const DeformOptions& kinematics,
                       const glm::mat4& modelView, bool perspective, const glm::dvec3& centre, double radius) {
     if (!kinematics.rigidEnds || !(f.chord.L > 0)) return {};
+    glm::dvec3 toEye;
+    double spread = 0;
+    if (!towardsEye(modelView, perspective, centre, radius, toEye, spread)) return {};
     const glm::dmat3 rotation(modelView);
     const glm::dmat3 P = crossSection(f, 0.5, kinematics.mode).P;
-    glm::dvec3 toEye(0, 0, 1);  // orthographic: the eye looks down -z everywhere
-    double spread = 0;          // how far the direction to the eye turns over the sphere
-    if (perspective) {
-        const glm::dvec3 c = rotation * centre + glm::dvec3(modelView[3]);
-        const double d = glm::length(c);
-        if (!(d > radius * 1.01)) return {};
-        toEye = -c / d;
-        spread = std::asin(radius / d);
-    }
     const double turn = std::abs(f.dphi) * (0.5 + e.sectionRadius / f.chord.L) + 1.25 * (std::abs(f.du0) + std::abs(f.du1));
     FacesShown shown;
     shown.z = sideTurnedAway(glm::normalize(rotation * P[2]), toEye, turn + spread);
     shown.y = sideTurnedAway(glm::normalize(rotation * P[1]), toEye, turn + spread + kWallCone);
+    return shown;
+}
+
+FacesShown bodyFacesShown(const BodyPose& pose, const glm::mat4& modelView, bool perspective, const glm::dvec3& centre,
+                          double radius) {
+    glm::dvec3 toEye;
+    double spread = 0;
+    if (!towardsEye(modelView, perspective, centre, radius, toEye, spread)) return {};
+    const glm::dmat3 rotation = glm::dmat3(modelView) * glm::mat3_cast(pose.orientation);
+    FacesShown shown;
+    shown.z = sideTurnedAway(glm::normalize(rotation[2]), toEye, spread);
+    shown.y = sideTurnedAway(glm::normalize(rotation[1]), toEye, spread + kWallCone);
     return shown;
 }
 

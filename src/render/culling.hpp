@@ -113,5 +113,10 @@ std::vector<uint32_t> shownIndices(const FaceSplit& split, FacesShown shown);
 // beyond the pins) or nothing is certain.
 FacesShown facesShown(const StripFrame<double>& f, const MeshExtent& e, const DeformOptions& kinematics,
                       const glm::mat4& modelView, bool perspective, const glm::dvec3& centre, double radius);
+// The same for a rigid body at `pose`, whose sides keep their directions in the object frame
+// (no margin for turning): `centre` its position in the space modelView maps from, `radius`
+// its bounding sphere's.
+FacesShown bodyFacesShown(const BodyPose& pose, const glm::mat4& modelView, bool perspective, const glm::dvec3& centre,
+                          double radius);
 
 }  // namespace stripview

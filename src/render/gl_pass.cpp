@@ -1,5 +1,7 @@
 #include "render/gl_pass.hpp"
 
+#include <unordered_set>
+
 #include "shaders/embedded_shaders.hpp"
 
 namespace stripview {
@@ -77,6 +79,32 @@ std::vector<uint16_t> replicatedIndices(const std::vector<uint32_t>& indices, si
     for (int c = 0; c < copies; ++c)
         for (uint32_t i : indices) idx.push_back(uint16_t(i + size_t(c) * vertexCount));
     return idx;
+}
+
+FaceRuns uploadFaceRuns(const Mesh& mesh, int copies) {
+    FaceRuns r;
+    const FaceSplit split = splitFaces(mesh);
+    r.faceSides = !split.groups[kPlusZ].empty() && !split.groups[kMinusZ].empty();
+    r.wallSides = !split.groups[kPlusY].empty() && !split.groups[kMinusY].empty();
+    for (uint8_t z = 0; z < (r.faceSides ? 3 : 1); ++z)
+        for (uint8_t y = 0; y < (r.wallSides ? 3 : 1); ++y) {
+            const FacesShown shown{z, y};
+            // Every triangle in the mesh's own order (index ranges of it stay valid: keptPart).
+            const std::vector<uint32_t> run = shown.variant() == 0 ? mesh.indices : shownIndices(split, shown);
+            const int v = shown.variant();
+            r.indexCount[v] = run.size();
+            r.vertexCount[v] = std::unordered_set<uint32_t>(run.begin(), run.end()).size();
+            const std::vector<uint16_t> idx = replicatedIndices(run, mesh.vertexCount(), copies);
+            r.indices[v] = Buffer::create();
+            r.indices[v].upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
+        }
+    return r;
+}
+
+int FaceRuns::variant(FacesShown shown) const {
+    if (!faceSides) shown.z = 0;
+    if (!wallSides) shown.y = 0;
+    return shown.variant();
 }
 
 }  // namespace stripview

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "chain/mesh.hpp"
 #include "render/colormap.hpp"
+#include "render/culling.hpp"
 #include "render/gl_caps.hpp"
 #include "render/gl_objects.hpp"
 
@@ -36,5 +38,19 @@ Texture colorMapTexture(ColorMap map);
 // Triangle indices of `copies` copies of a mesh of `vertexCount` vertices, copy c offset by
 // c * vertexCount (the replicated batch layout; 16-bit, so copies * vertexCount <= 65536).
 std::vector<uint16_t> replicatedIndices(const std::vector<uint32_t>& indices, size_t vertexCount, int copies);
+
+// A mesh's index buffers by FacesShown::variant() (render/culling.hpp): [0] every triangle
+// in the mesh's order, the others without the sides that may be turned away from the eye, where the mesh has both
+// flat faces (faceSides) or both long walls (wallSides); each of `copies` copies as
+// replicatedIndices lays them out. Counts are of one copy. Leaves the new buffer bound to
+// GL_ELEMENT_ARRAY_BUFFER (the caller's GlBufferBackup puts it back).
+struct FaceRuns {
+    Buffer indices[kFaceVariants];
+    size_t indexCount[kFaceVariants] = {}, vertexCount[kFaceVariants] = {};
+    bool faceSides = false, wallSides = false;
+    // The run drawn for `shown`: a side this mesh lacks on either hand is never left out.
+    int variant(FacesShown shown) const;
+};
+FaceRuns uploadFaceRuns(const Mesh& mesh, int copies);
 
 }  // namespace stripview

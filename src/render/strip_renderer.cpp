@@ -5,7 +5,6 @@
 #include <initializer_list>
 #include <iterator>
 #include <sstream>
-#include <unordered_set>
 #include <stdexcept>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -154,23 +153,7 @@ StripRenderer::GpuLevel StripRenderer::uploadLevel(const Mesh& mesh, double l, d
     }
     lv.vertices = Buffer::create();
     lv.vertices.upload(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float), GL_STATIC_DRAW);
-    // Every triangle, then the runs without the sides that may be turned away from the eye
-    // (render/culling.hpp, facesShown), each replicated as the whole is. A side the mesh lacks
-    // on either hand (no flat faces, no long walls) is never left out.
-    const FaceSplit split = splitFaces(mesh);
-    lv.faceSides = !split.groups[kPlusZ].empty() && !split.groups[kMinusZ].empty();
-    lv.wallSides = !split.groups[kPlusY].empty() && !split.groups[kMinusY].empty();
-    for (uint8_t z = 0; z < (lv.faceSides ? 3 : 1); ++z)
-        for (uint8_t y = 0; y < (lv.wallSides ? 3 : 1); ++y) {
-            const FacesShown shown{z, y};
-            const std::vector<uint32_t> run = shownIndices(split, shown);
-            const int v = shown.variant();
-            lv.indexCount[v] = run.size();
-            lv.shownVertices[v] = std::unordered_set<uint32_t>(run.begin(), run.end()).size();
-            const std::vector<uint16_t> idx = replicatedIndices(run, mesh.vertexCount(), lv.copies);
-            lv.indices[v] = Buffer::create();
-            lv.indices[v].upload(GL_ELEMENT_ARRAY_BUFFER, idx.data(), idx.size() * sizeof(uint16_t), GL_STATIC_DRAW);
-        }
+    lv.runs = uploadFaceRuns(mesh, lv.copies);
     debugCheckGl("upload strip mesh");
     return lv;
 }
@@ -360,12 +343,9 @@ int StripRenderer::levelOf(uint8_t& last, const StripFrame<double>& f, const Gpu
 
 int StripRenderer::shownOf(const StripFrame<double>& f, const GpuMesh& g, const GpuLevel& lv, const LayerStyle& layer,
                            bool culls, const ViewParams& view, bool perspective) const {
-    if (!culls || !options_.faceCulling || !(lv.faceSides || lv.wallSides)) return 0;
-    FacesShown s = facesShown(f, g.extent, layer.kinematics, view.modelView, perspective, f.M - view.origin,
-                              stripBoundRadius(f, g.extent, layer.kinematics));
-    if (!lv.faceSides) s.z = 0;
-    if (!lv.wallSides) s.y = 0;
-    return s.variant();
+    if (!culls || !options_.faceCulling || !(lv.runs.faceSides || lv.runs.wallSides)) return 0;
+    return lv.runs.variant(facesShown(f, g.extent, layer.kinematics, view.modelView, perspective, f.M - view.origin,
+                                      stripBoundRadius(f, g.extent, layer.kinematics)));
 }
 
 void StripRenderer::flushIfDue(size_t nextStrips, DrawStats& stats) {
@@ -392,7 +372,7 @@ void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, int variant,
         setAttribute(kSlot, 1, stride, 8);
     }
     setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kTexcoord, kSlot}, kSlot, instanced_ ? 1 : 0);
-    lv.indices[variant].bind(GL_ELEMENT_ARRAY_BUFFER);
+    lv.runs.indices[variant].bind(GL_ELEMENT_ARRAY_BUFFER);
 
     size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(lv.copies);
     if (options_.flushEveryStrips > 0) perDraw = std::min(perDraw, options_.flushEveryStrips);
@@ -401,13 +381,13 @@ void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, int variant,
         flushIfDue(count, stats);
         glUniform4fv(u.strips, GLsizei(count * kRowsPerStrip), rows + start * kFloatsPerStrip);
         if (instanced_)
-            caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(lv.indexCount[variant]), GL_UNSIGNED_SHORT, nullptr,
+            caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(lv.runs.indexCount[variant]), GL_UNSIGNED_SHORT, nullptr,
                                         GLsizei(count));
         else
-            glDrawElements(GL_TRIANGLES, GLsizei(lv.indexCount[variant] * count), GL_UNSIGNED_SHORT, nullptr);
+            glDrawElements(GL_TRIANGLES, GLsizei(lv.runs.indexCount[variant] * count), GL_UNSIGNED_SHORT, nullptr);
         stats.drawCalls += 1;
         stats.strips += count;
-        stats.vertices += lv.shownVertices[variant] * count;
+        stats.vertices += lv.runs.vertexCount[variant] * count;
         if (variant != 0) stats.oneSided += count;
         stats.bytesUploaded += count * kFloatsPerStrip * sizeof(float);
     }

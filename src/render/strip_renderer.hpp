@@ -66,6 +66,7 @@
 #include "render/culling.hpp"
 #include "render/lod.hpp"
 #include "render/gl_objects.hpp"
+#include "render/gl_pass.hpp"
 #include "render/gl_state.hpp"
 
 namespace stripview {
@@ -81,7 +82,7 @@ struct RendererOptions {
     bool frontToBack = true;
     // Where the pass culls back faces, the sides of a strip wholly turned away from the eye (a
     // plate's front or back, the walls of its long edges on one side; render/culling.hpp:
-    // facesShown) are not sent at all; the picture is the same.
+    // facesShown), and of a body (bodyFacesShown), are not sent at all; the picture is the same.
     bool faceCulling = true;
     int maxStripsPerBatch = 1024;  // upper cap on top of the uniform limit
     // Level of detail: the largest error on screen, in pixels, a coarser level may make
@@ -195,7 +196,7 @@ struct DrawStats {
     size_t culled = 0;          // strips (or bodies) left out as wholly outside the view (or cut away)
     size_t bodies = 0;          // rigid bodies drawn (render/body_renderer.hpp)
     size_t coarser = 0;         // strips drawn at a coarser level than their mesh's finest
-    size_t oneSided = 0;        // strips drawn without a side turned away (faceCulling)
+    size_t oneSided = 0;        // strips and bodies drawn without a side turned away (faceCulling)
     int flushes = 0;            // glFlush calls of RendererOptions::flushEveryStrips
     // Wall time (steady_clock) of the renderer's own CPU work inside the draw, GL calls
     // excluded: grouping by mesh, zoom + chord frame + packing on the GPU path; grouping,
@@ -276,12 +277,7 @@ private:
         size_t vertexCount = 0;                  // of one copy
         int copies = 1;                          // replicated: slots per draw
         Buffer vertices;
-        // By FacesShown::variant(): every triangle [0], or without the sides turned away from
-        // the eye (render/culling.hpp), where the mesh has both flat faces (faceSides) or both
-        // long walls (wallSides). Indices and vertices of one copy.
-        Buffer indices[kFaceVariants];
-        size_t indexCount[kFaceVariants] = {}, shownVertices[kFaceVariants] = {};
-        bool faceSides = false, wallSides = false;
+        FaceRuns runs;                           // its index buffers (render/gl_pass.hpp)
         LodLevel lod;
         LevelShape shape = LevelShape::Same;
     };

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "chain/body_mesh.hpp"
+#include "chain/demo_chain.hpp"
 #include "chain/plate_mesh.hpp"
 #include "render/culling.hpp"
 #include "support/body_types.hpp"
@@ -181,7 +182,7 @@ TEST(FaceCulling, TheSplitPutsEveryTriangleInOneGroup) {
         size_t total = 0;
         for (int g = 0; g < kFaceGroups; ++g) {
             total += s.groups[g].size();
-            if (g != kOtherFaces) EXPECT_FALSE(s.groups[g].empty()) << "group " << g;
+            if (g != kOtherFaces) { EXPECT_FALSE(s.groups[g].empty()) << "group " << g; }
         }
         EXPECT_EQ(total, c.mesh.indices.size());
         for (int g : {kPlusZ, kMinusZ})
@@ -223,7 +224,7 @@ TEST(FaceCulling, ASideLeftOutIsTurnedAwayFromTheEyeEverywhere) {
             const glm::mat4 modelView = glm::lookAt(glm::vec3(eye), glm::vec3(f.M), glm::vec3(0, 0, 1));
             const FacesShown shown =
                 facesShown(f, e, k, modelView, perspective, f.M, stripBoundRadius(f, e, k));
-            if (!k.rigidEnds) EXPECT_EQ(shown.variant(), 0);
+            if (!k.rigidEnds) { EXPECT_EQ(shown.variant(), 0); }
             const glm::dvec3 viewDir = glm::normalize(f.M - eye);  // orthographic: one direction
             // Whether every triangle of a group faces away (GL would cull it).
             auto away = [&](int group) {
@@ -243,8 +244,8 @@ TEST(FaceCulling, ASideLeftOutIsTurnedAwayFromTheEyeEverywhere) {
                 const bool plusAway = away(plus), minusAway = away(minus);
                 if (plusAway || minusAway) ++turnedAway[a];
                 if (sides[a] != 0) ++leftOut[a];
-                if (sides[a] == 1) ASSERT_TRUE(plusAway) << "axis " << a << ", case " << i << ", zoom " << zoom;
-                if (sides[a] == 2) ASSERT_TRUE(minusAway) << "axis " << a << ", case " << i << ", zoom " << zoom;
+                if (sides[a] == 1) { ASSERT_TRUE(plusAway) << "axis " << a << ", case " << i << ", zoom " << zoom; }
+                if (sides[a] == 2) { ASSERT_TRUE(minusAway) << "axis " << a << ", case " << i << ", zoom " << zoom; }
             }
         }
     }
@@ -252,4 +253,56 @@ TEST(FaceCulling, ASideLeftOutIsTurnedAwayFromTheEyeEverywhere) {
                 turnedAway[0], leftOut[1], turnedAway[1]);
     EXPECT_GT(leftOut[0], turnedAway[0] / 2);
     EXPECT_GT(leftOut[1], turnedAway[1] / 3);
+}
+
+// The same for rigid bodies (bodyFacesShown): the demo's rocker pin and a square pin in random
+// poses, seen from all round at 2 to 200 times their size, perspective and orthographic: every
+// triangle of a side left out faces away from the eye, and most sides wholly turned away are
+// left out.
+TEST(FaceCulling, ABodySideLeftOutIsTurnedAwayFromTheEye) {
+    DemoParams p;
+    p.links = 50;
+    const ChainInfo info = DemoChain(p).info();
+    std::vector<BodyType> pins = {test::squarePin()};
+    for (const BodyType& t : info.bodyTypes)
+        if (t.kind == BodyKind::Pin) pins.push_back(t);
+    ASSERT_GE(pins.size(), 2u);
+    test::StateGenerator gen(31);
+    int leftOut = 0, turnedAway = 0;
+    for (const BodyType& type : pins) {
+        const Mesh mesh = makeBodyMesh(type);
+        const FaceSplit split = splitFaces(mesh);
+        double radius = 0;
+        for (const glm::vec3& v : mesh.positions) radius = std::max(radius, double(glm::length(v)));
+        for (int i = 0; i < 2000; ++i) {
+            BodyPose pose;
+            pose.position = glm::dvec3(gen.uniform(-1, 1), gen.uniform(-1, 1), gen.uniform(-1, 1));
+            pose.orientation = glm::angleAxis(gen.uniform(0, 6.3), gen.unitVector());
+            const bool perspective = i % 5 != 0;
+            const glm::dvec3 eye = pose.position + gen.unitVector() * radius * gen.uniform(2, 200);
+            const glm::mat4 modelView = glm::lookAt(glm::vec3(eye), glm::vec3(pose.position), glm::vec3(gen.unitVector()));
+            const FacesShown shown = bodyFacesShown(pose, modelView, perspective, pose.position, radius);
+            const glm::dvec3 viewDir = glm::normalize(pose.position - eye);
+            auto away = [&](int group) {
+                const std::vector<uint32_t>& idx = split.groups[group];
+                for (size_t t = 0; t < idx.size(); t += 3) {
+                    glm::dvec3 v[3];
+                    for (int j = 0; j < 3; ++j) v[j] = placePoint(pose, glm::dvec3(mesh.positions[idx[t + j]]));
+                    const glm::dvec3 normal = glm::cross(v[1] - v[0], v[2] - v[0]);
+                    if (glm::dot(normal, perspective ? eye - v[0] : -viewDir) >= 0) return false;
+                }
+                return !idx.empty();
+            };
+            const uint8_t sides[2] = {shown.z, shown.y};
+            for (int a = 0; a < 2; ++a) {
+                const bool plusAway = away(a == 0 ? kPlusZ : kPlusY), minusAway = away(a == 0 ? kMinusZ : kMinusY);
+                turnedAway += plusAway || minusAway;
+                leftOut += sides[a] != 0;
+                if (sides[a] == 1) { ASSERT_TRUE(plusAway) << type.name << " axis " << a << ", case " << i; }
+                if (sides[a] == 2) { ASSERT_TRUE(minusAway) << type.name << " axis " << a << ", case " << i; }
+            }
+        }
+    }
+    std::printf("body sides left out: %d of %d wholly turned away\n", leftOut, turnedAway);
+    EXPECT_GT(leftOut, turnedAway / 2);
 }

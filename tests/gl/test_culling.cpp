@@ -98,37 +98,44 @@ TEST(Culling, CloseUpsLookTheSameWithCullingOnAndOff) {
     EXPECT_GT(culled, strips / 3);
 }
 
-// The sides of a plate wholly turned away from the eye (a face, the walls of its long edges on
-// one side) are not sent (RendererOptions::faceCulling):
-// the same pixels as with every face sent and culled by GL, from cameras all round, above and
-// below, close and far, at every level of detail, the translucent undeformed overlay beside
-// (drawn with both faces: its blending keeps the strips' order); most plates of the deformed
-// layer are drawn one-sided.
-TEST(Culling, PlatesDrawnWithoutTheSidesTurnedAwayLookTheSame) {
+// The sides of plates and pins wholly turned away from the eye (a face, the walls of the long
+// edges on one side; a pin's end) are not sent (RendererOptions::faceCulling): the same pixels
+// as with every face sent and culled by GL, from cameras all round, above and below, close and
+// far, at every level of detail, with the cut pulleys and the translucent undeformed overlay
+// beside (drawn whole: a cut shows the inside, blending keeps the order); most plates of the
+// deformed layer and most pins are drawn one-sided.
+TEST(Culling, PlatesAndPinsDrawnWithoutTheSidesTurnedAwayLookTheSame) {
     platform::Surface surface = makeSurface();
     const GlCaps caps = detectCaps(surface.procAddress());
     DemoChain demo(cullingDemo());
     FrameCache cache;
     ChainView view = smallView();
     view.undeformedOverlay = true;
-    ChainFrame frame = chainFrame(demo, "demo", 0, view, cache, plateMeshes(demo.info(), "default"));
+    const std::vector<Mesh> bodyMeshList = bodyMeshes(demo.info());
+    ChainFrame frame =
+        chainFrame(demo, "demo", 0, view, cache, plateMeshes(demo.info(), "default"), nullptr, &bodyMeshList);
     ASSERT_TRUE(frame.scene.layers.at(0).style.levelOfDetail);
     RendererOptions off;
     off.faceCulling = false;
     StripRenderer oneSided(caps), everyFace(caps, off);
+    BodyRenderer oneSidedBodies(caps), everyFaceBodies(caps, off);
     addSceneMeshes(oneSided, frame.scene.meshes);
     addSceneMeshes(everyFace, frame.scene.meshes);
+    for (const Mesh& m : bodyMeshList) {
+        oneSidedBodies.addMesh(m);
+        everyFaceBodies.addMesh(m);
+    }
     RenderTarget target(caps, kCullW, kCullH, 1);
     const Camera fitted = sceneCamera(frame.scene);
     const double radius = sceneBounds(frame.scene).radius();
-    auto draw = [&](StripRenderer& r, const Camera& c, DrawStats& stats) {
+    auto draw = [&](StripRenderer& r, BodyRenderer& b, const Camera& c, DrawStats& stats) {
         target.bind();
-        stats = drawScene(r, frame.scene, c, DeformPath::Gpu);
+        stats = drawScene(r, frame.scene, c, DeformPath::Gpu, SceneClear::Background, &b);
         return target.readPixels();
     };
     std::mt19937_64 rng(9);
     std::uniform_real_distribution<double> u(0, 1);
-    size_t drawn = 0, leftOut = 0, coarser = 0;
+    size_t drawn = 0, leftOut = 0, coarser = 0, bodies = 0;
     for (int i = 0; i < 12; ++i) {
         Orbit o = orbitFrom(fitted, radius);
         o.yaw += 6.3 * u(rng);
@@ -136,17 +143,19 @@ TEST(Culling, PlatesDrawnWithoutTheSidesTurnedAwayLookTheSame) {
         o.distance *= i < 4 ? 1.0 : 0.1 + 0.5 * u(rng);
         const Camera c = cameraFrom(o);
         DrawStats a, b;
-        const Image withOut = draw(oneSided, c, a), with = draw(everyFace, c, b);
+        const Image withOut = draw(oneSided, oneSidedBodies, c, a), with = draw(everyFace, everyFaceBodies, c, b);
         EXPECT_EQ(compareImages(withOut, with, 0).differingPixels, 0) << "camera " << i << ": " << a.oneSided
                                                                         << " one-sided";
         EXPECT_EQ(b.oneSided, 0u);
-        EXPECT_LE(a.vertices, b.vertices);
+        EXPECT_LT(a.vertices, b.vertices);
         drawn += a.strips;
+        bodies += a.bodies;
         leftOut += a.oneSided;
         coarser += a.coarser;
     }
-    std::printf("one-sided: %zu of %zu strips drawn (%zu at a coarser level)\n", leftOut, drawn, coarser);
-    EXPECT_GT(leftOut, drawn / 4);  // half the strips drawn are the overlay's
+    std::printf("one-sided: %zu of %zu strips and %zu bodies drawn (%zu strips at a coarser level)\n", leftOut,
+                drawn, bodies, coarser);
+    EXPECT_GT(leftOut, drawn / 4 + bodies / 4);  // half the strips drawn are the overlay's; the pulleys
     EXPECT_GT(coarser, 0u);
 }
 
