@@ -160,10 +160,6 @@ uint8_t sideTurnedAway(const glm::dvec3& axis, const glm::dvec3& toEye, double b
     return s < -need ? 1 : s > need ? 2 : 0;
 }
 
-}  // namespace
-
-namespace {
-
 // The unit direction from `centre` (the space modelView maps from) to the eye, in eye space,
 // and how far it turns over a sphere of `radius` there; false inside the sphere.
 bool towardsEye(const glm::mat4& modelView, bool perspective, const glm::dvec3& centre, double radius,
