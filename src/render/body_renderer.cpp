@@ -174,7 +174,7 @@ DrawStats BodyRenderer::drawBatches(const BodyDraw& d, const BodyUniforms& u, co
         throw std::invalid_argument("BodyDraw: visible and poses differ in size");
     DrawStats stats;
     const Frustum frustum = frustumOf(view.projection, view.modelView);
-    const bool perspective = view.projection[2][3] != 0;  // clip w from z_eye
+    const bool perspective = perspectiveProjection(view.projection);
     std::vector<PartBody> parts;
     for (size_t m = 0; m < meshes_.size(); ++m) {
         const GpuMesh& g = meshes_[m];

@@ -113,6 +113,8 @@ std::vector<uint32_t> shownIndices(const FaceSplit& split, FacesShown shown);
 // beyond the pins) or nothing is certain.
 FacesShown facesShown(const StripFrame<double>& f, const MeshExtent& e, const DeformOptions& kinematics,
                       const glm::mat4& modelView, bool perspective, const glm::dvec3& centre, double radius);
+// Whether clip w comes from z_eye (a perspective projection; orthographic: w = 1).
+inline bool perspectiveProjection(const glm::mat4& projection) { return projection[2][3] != 0; }
 // The same for a rigid body at `pose`, whose sides keep their directions in the object frame
 // (no margin for turning): `centre` its position in the space modelView maps from, `radius`
 // its bounding sphere's.

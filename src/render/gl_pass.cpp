@@ -89,9 +89,9 @@ FaceRuns uploadFaceRuns(const Mesh& mesh, int copies) {
     for (uint8_t z = 0; z < (r.faceSides ? 3 : 1); ++z)
         for (uint8_t y = 0; y < (r.wallSides ? 3 : 1); ++y) {
             const FacesShown shown{z, y};
-            // Every triangle in the mesh's own order (index ranges of it stay valid: keptPart).
-            const std::vector<uint32_t> run = shown.variant() == 0 ? mesh.indices : shownIndices(split, shown);
             const int v = shown.variant();
+            // Every triangle in the mesh's own order (index ranges of it stay valid: keptPart).
+            const std::vector<uint32_t> run = v == 0 ? mesh.indices : shownIndices(split, shown);
             r.indexCount[v] = run.size();
             r.vertexCount[v] = std::unordered_set<uint32_t>(run.begin(), run.end()).size();
             const std::vector<uint16_t> idx = replicatedIndices(run, mesh.vertexCount(), copies);

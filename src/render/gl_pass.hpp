@@ -40,9 +40,9 @@ Texture colorMapTexture(ColorMap map);
 std::vector<uint16_t> replicatedIndices(const std::vector<uint32_t>& indices, size_t vertexCount, int copies);
 
 // A mesh's index buffers by FacesShown::variant() (render/culling.hpp): [0] every triangle
-// in the mesh's order, the others without the sides that may be turned away from the eye, where the mesh has both
-// flat faces (faceSides) or both long walls (wallSides); each of `copies` copies as
-// replicatedIndices lays them out. Counts are of one copy. Leaves the new buffer bound to
+// in the mesh's order, the others without the sides that may be turned away from the eye,
+// where the mesh has both flat faces (faceSides) or both long walls (wallSides); each of
+// `copies` copies as replicatedIndices lays them out. Counts are of one copy. Leaves the new buffer bound to
 // GL_ELEMENT_ARRAY_BUFFER (the caller's GlBufferBackup puts it back).
 struct FaceRuns {
     Buffer indices[kFaceVariants];

@@ -318,17 +318,16 @@ const std::vector<size_t>& StripRenderer::drawOrder(const std::vector<size_t>& i
     return ordered_;
 }
 
-bool StripRenderer::culledStrip(const StripFrame<double>& f, const GpuMesh& g, const LayerStyle& layer,
-                                const ViewParams& view, const Frustum& frustum) const {
+bool StripRenderer::culledStrip(const StripFrame<double>& f, double r, const GpuMesh& g, const ViewParams& view,
+                                const Frustum& frustum) const {
     if (!options_.frustumCulling) return false;
     // A hair larger than the bound: the test runs in float, relative to the scene origin.
-    const double r = stripBoundRadius(f, g.extent, layer.kinematics);
     return sphereOutside(frustum, glm::vec3(f.M - view.origin), float(r * 1.001 + 1e-6 * g.l));
 }
 
-int StripRenderer::levelOf(uint8_t& last, const StripFrame<double>& f, const GpuMesh& g, const LayerStyle& layer,
-                           const LodScale& scale, const ViewParams& view, double fieldRange) const {
-    const double radius = stripBoundRadius(f, g.extent, layer.kinematics);
+int StripRenderer::levelOf(uint8_t& last, const StripFrame<double>& f, double radius, const GpuMesh& g,
+                           const LayerStyle& layer, const LodScale& scale, const ViewParams& view,
+                           double fieldRange) const {
     const double ppm = pixelsPerMetre(scale, f.M - view.origin, radius);
     const double still = lodTolerance(ppm * g.l, options_.lodPixels, options_.lodErrorLength, options_.lodMaxPixels);
     int k = chooseLevel(g.lods, f, layer.kinematics, ppm, std::max(layer.lodFloorPixels, still),
@@ -341,11 +340,11 @@ int StripRenderer::levelOf(uint8_t& last, const StripFrame<double>& f, const Gpu
     return k;
 }
 
-int StripRenderer::shownOf(const StripFrame<double>& f, const GpuMesh& g, const GpuLevel& lv, const LayerStyle& layer,
-                           bool culls, const ViewParams& view, bool perspective) const {
+int StripRenderer::shownOf(const StripFrame<double>& f, double radius, const GpuMesh& g, const GpuLevel& lv,
+                           const LayerStyle& layer, bool culls, const ViewParams& view) const {
     if (!culls || !options_.faceCulling || !(lv.runs.faceSides || lv.runs.wallSides)) return 0;
-    return lv.runs.variant(facesShown(f, g.extent, layer.kinematics, view.modelView, perspective, f.M - view.origin,
-                                      stripBoundRadius(f, g.extent, layer.kinematics)));
+    return lv.runs.variant(facesShown(f, g.extent, layer.kinematics, view.modelView,
+                                      perspectiveProjection(view.projection), f.M - view.origin, radius));
 }
 
 void StripRenderer::flushIfDue(size_t nextStrips, DrawStats& stats) {
@@ -399,7 +398,6 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
     const double fieldRange = field && layer.fieldColors ? std::abs(field->max - field->min) : 0;
     const Frustum frustum = frustumOf(view.projection, view.modelView);
     const LodScale scale = lodScale(view.projection, view.modelView, view.viewport);
-    const bool perspective = view.projection[2][3] != 0;  // clip w from z_eye
     const auto tg = Clock::now();
     const auto& groups = stripsByMesh(strips);
     stats.cpuSeconds += seconds(tg);
@@ -428,9 +426,10 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         size_t keptAll = 0;
         for (size_t id : drawOrder(ids, strips, layer, view)) {
             const StripFrame<double> f = prepareStrip(strips.states[id], g.l, layer.zoom);
-            if (culledStrip(f, g, layer, view, frustum)) continue;
-            const size_t k = lod ? size_t(levelOf((*last)[id], f, g, layer, scale, view, fieldRange)) : 0;
-            const size_t list = kFaceVariants * k + size_t(shownOf(f, g, g.levels[k], layer, culls, view, perspective));
+            const double radius = stripBoundRadius(f, g.extent, layer.kinematics);  // culling, level, sides
+            if (culledStrip(f, radius, g, view, frustum)) continue;
+            const size_t k = lod ? size_t(levelOf((*last)[id], f, radius, g, layer, scale, view, fieldRange)) : 0;
+            const size_t list = kFaceVariants * k + size_t(shownOf(f, radius, g, g.levels[k], layer, culls, view));
             packStrip(f, view.origin, uint32_t(id + 1), &packed_[keptAll * kFloatsPerStrip]);
             listOf_[keptAll++] = uint8_t(list);
             ++start[list + 1];
@@ -503,8 +502,10 @@ DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& laye
     for (size_t m = 0; m < groups.size(); ++m) {
         GpuMesh& g = meshes_[m];
         std::vector<size_t> ids;  // the strips of this mesh in view
-        for (size_t id : groups[m])
-            if (!culledStrip(prepareStrip(strips.states[id], g.l, layer.zoom), g, layer, view, frustum)) ids.push_back(id);
+        for (size_t id : groups[m]) {
+            const StripFrame<double> f = prepareStrip(strips.states[id], g.l, layer.zoom);
+            if (!culledStrip(f, stripBoundRadius(f, g.extent, layer.kinematics), g, view, frustum)) ids.push_back(id);
+        }
         stats.culled += groups[m].size() - ids.size();
         if (ids.empty()) continue;
         ensureCpuIndices(g);

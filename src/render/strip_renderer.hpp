@@ -301,11 +301,12 @@ private:
     void ensureCpuIndices(GpuMesh& g);
     GpuLevel uploadLevel(const Mesh& mesh, double l, double outlineError) const;
     // The level of a strip; `last` its level in the last frame (255: none), updated.
-    int levelOf(uint8_t& last, const StripFrame<double>& f, const GpuMesh& g, const LayerStyle& layer,
+    // `radius`: the strip's stripBoundRadius, computed once per strip for these three.
+    int levelOf(uint8_t& last, const StripFrame<double>& f, double radius, const GpuMesh& g, const LayerStyle& layer,
                 const LodScale& scale, const ViewParams& view, double fieldRange) const;
     // The FacesShown::variant() of a strip at level lv: 0 unless the pass culls back faces.
-    int shownOf(const StripFrame<double>& f, const GpuMesh& g, const GpuLevel& lv, const LayerStyle& layer, bool culls,
-                const ViewParams& view, bool perspective) const;
+    int shownOf(const StripFrame<double>& f, double radius, const GpuMesh& g, const GpuLevel& lv,
+                const LayerStyle& layer, bool culls, const ViewParams& view) const;
     // Sets the vertex attributes and draws `kept` strips of packed rows with one level and
     // index run (variant). RendererOptions::flushEveryStrips: flushes the draws so far when
     // the next `nextStrips` would take them past the interval.
@@ -316,7 +317,7 @@ private:
     const std::vector<size_t>& drawOrder(const std::vector<size_t>& ids, const StripDraw& strips,
                                          const LayerStyle& layer, const ViewParams& view);
     // Whether frustum culling leaves this strip out (never when it is off).
-    bool culledStrip(const StripFrame<double>& f, const GpuMesh& g, const LayerStyle& layer, const ViewParams& view,
+    bool culledStrip(const StripFrame<double>& f, double radius, const GpuMesh& g, const ViewParams& view,
                      const Frustum& frustum) const;
     // Fills cpuScratch_ with the deformed vertices of strips ids[0..count) (CPU path layout).
     void deformChunk(const GpuMesh& g, const StripDraw& strips, const size_t* ids, size_t count,

@@ -78,8 +78,8 @@ struct ViewerOptions {
     // 1: instanced draws where the context has them; 0: meshes replicated per slot; -1 (auto):
     // replicated on software GL, instanced elsewhere. SwiftShader draws every instance as a
     // draw of its own, at least one of its 128-triangle batches each, where replicated plates
-    // fill the batches (BENCHMARKS.md, "Replicated plates on software GL"); llvmpipe is as
-    // fast either way.
+    // fill the batches (BENCHMARKS.md, "Sides turned away from the eye, and replicated plates on
+    // software GL"); llvmpipe is as fast either way.
     int instancing = -1;
     bool frustumCulling = true;    // what cannot show is not sent (RendererOptions; same picture)
     // Whether GL is a software rasterizer (for aa=auto): -1 from GL_RENDERER (GlCaps::software);
