@@ -34,6 +34,8 @@ export async function launch(engine, options = {}) {
       isMobile: !!options.isMobile,
       deviceScaleFactor: options.deviceScaleFactor,
     });
+    // Playwright's 30 s default is short for a loaded 2-core CI machine: the 60 s Firefox has.
+    context.setDefaultTimeout(60000);
     return {
       engine,
       profile,  // its processes' command lines name it (memory figures: big-file-bench.mjs)

@@ -75,7 +75,11 @@ test(`${engine}: the native viewer's keys work on the focused canvas, not on a f
   assert.equal(await page.locator('#mode').inputValue(), 'simplified', 'the controls follow');
   assert.equal(await page.locator('#pins').isChecked(), false);
   const cam = s.cam;
-  assert.notEqual((await press('2')).cam, cam, '2: the top view');
+  assert.ok(cam, 'the drawn view has a camera');
+  assert.equal((await press('2')).view, 'top', '2: the top view');
+  await waitFor(page, (j) => !j.dirty);  // the preset's camera is fitted in the next frame
+  const top = (await state(page)).cam;
+  assert.ok(top && top !== cam, `2: the camera moved (${cam} -> ${top})`);
   await press(' ');
   await waitFor(page, (j) => j.playing);
   assert.equal(await page.locator('#play').textContent(), 'Pause');

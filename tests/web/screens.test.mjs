@@ -49,8 +49,8 @@ for (const [name, W, H, dpr] of kScreens) {
     assert.ok(await page.locator('#legend').isVisible(), 'the legend stays shown');
     assert.ok((await page.locator('#legend').boundingBox()).y + legend.height <= sheet.y + 0.5, 'the legend above the sheet');
     await page.locator('#overlay').tap();
-    await waitFor(page, () => true);
-    assert.match(await page.evaluate(() => window.stripview.state()), /overlay=1/);
+    // The tap's click comes once the touch end is handled: wait for it, not one round trip.
+    await page.waitForFunction(() => /overlay=1/.test(window.stripview.state()));
     await page.locator('#overlay').tap();
     await page.locator('#panel-toggle').tap();
     await page.waitForFunction(() => getComputedStyle(document.getElementById('panel')).visibility === 'hidden');

@@ -231,8 +231,8 @@ test('opens .svr and .csv files through the file input; a bad file keeps the sce
   assert.equal(compare(drawn, fromCsv, 2).differing, 0, 'the CSV form draws the same chain');
 
   await page.setInputFiles('#file', badCsv);
-  await waitFor(page, () => true);
-  await page.waitForFunction(() => /bad\.csv/.test(document.getElementById('message').textContent));
+  // "Opening bad.csv …" comes first, as soon as the file is chosen: wait for the error itself.
+  await page.locator('#message.error').waitFor();
   assert.match(await page.locator('#message').textContent(), /bad\.csv: line \d+/);
   assert.equal((await info(page)).source, 'input.csv');
   assert.deepEqual(page.problems, []);
@@ -268,7 +268,7 @@ test('the colour menu offers the fields and the kinematic quantities; auto zoom 
     assert.ok(values.includes(v), `${v} in ${values}`);
   const stress = await screenshot(page, W, H, { legend: false });
   await page.selectOption('#colorby', 'curvature');
-  const j = await waitFor(page, (k) => !k.dirty && k.legend && k.legend.title === 'curvature [1/m]');
+  const j = await waitFor(page, (k) => !k.dirty && k.scan.done && k.legend && k.legend.title === 'curvature [1/m]');
   assert.equal(j.colorBy, 'curvature');
   assert.ok(j.legend.min < 0 && j.legend.max > 0, `curvature range ${j.legend.min}..${j.legend.max}`);
   assert.match(await page.evaluate(() => window.stripview.state()), /colorby=curvature/);
@@ -386,7 +386,9 @@ test('the view state goes to the URL and back', async () => {
     assert.equal(await set(page, k, v), true, k);
   const i = await info(page);
   await redrawn(page, i);
-  await page.waitForFunction(() => /cam=/.test(location.hash));
+  // The URL is updated at most 4 times a second, and the page's first state is there already:
+  // wait until it holds the state drawn.
+  await page.waitForFunction(() => decodeURIComponent(location.hash.slice(1)) === window.stripview.state());
   const hash = await page.evaluate(() => location.hash.slice(1));
   assert.match(hash, /zoom=250&time=0\.07&mode=simplified/);
   const shot = await screenshot(page, W, H, { legend: false });
@@ -414,7 +416,11 @@ test('a view state from the URL gives the same picture in stripview render --sta
   await page.mouse.down();
   await page.mouse.move(box.x + W / 2 + 60, box.y + H / 2 - 25, { steps: 4 });
   await page.mouse.up();
+  // The wheel's event may land after mouse.wheel returns (Firefox sends it through its parent
+  // process): wait until it has moved the camera before waiting for the frame.
+  const dragged = new URLSearchParams(await state(page)).get('cam');
   await page.mouse.wheel(0, -300);
+  await page.waitForFunction((c) => new URLSearchParams(window.stripview.state()).get('cam') !== c, dragged);
   i = await info(page);
   await redrawn(page, i);
   // The URL is updated at most 4 times a second: wait until it has the state drawn.
@@ -467,7 +473,7 @@ test('mouse orbit, pan and dolly move the camera; fit and presets bring it back'
   const e1 = cam2.split(',').map(Number), t1 = e1.slice(3, 6), t2 = cam1.split(',').map(Number).slice(3, 6);
   assert.notDeepEqual(t1, t2, 'pan moves the target');
   await page.mouse.wheel(0, -300);
-  await waitFor(page, () => true);
+  await page.waitForFunction((c) => new URLSearchParams(window.stripview.state()).get('cam') !== c, cam2);
   const cam3 = await camOf();
   const dist = (c) => { const n = c.split(',').map(Number); return Math.hypot(n[0] - n[3], n[1] - n[4], n[2] - n[5]); };
   assert.ok(dist(cam3) < dist(cam2) * 0.8, 'the wheel dollies in');
@@ -550,7 +556,8 @@ test('played frames read no GL state back', async () => {
   const j = await waitFor(page, (k) => k.stats.frames >= i.stats.frames + 5);
   const reads = await page.evaluate(() => ({ ...window.__stateReads }));
   await command(page, 'pause');
-  assert.ok(j.playing && j.time > i.time, 'the frames were played');
+  // Not j.time > i.time: the 2 s demo loops, and 5 SwiftShader frames can take longer than that.
+  assert.ok(j.playing && j.time !== i.time, 'the frames were played');
   assert.deepEqual(reads, {});
   assert.deepEqual(page.problems, []);
   await page.close();
