@@ -73,6 +73,26 @@
     },
   });
 
+  // Tick labels with the digits the step needs, all alike (uPlot's own keep three decimals,
+  // so a strain axis in steps of 0.0005 read 0, 0.001, 0.001, 0.002, 0.002); in powers of ten
+  // where the values are large or small.
+  const decimals = (x) => {
+    let d = 0;
+    while (d < 12 && Math.abs(x * 10 ** d - Math.round(x * 10 ** d)) > 1e-6 * x * 10 ** d) ++d;
+    return d;
+  };
+  function tickLabels(u, splits, axis, space, incr) {
+    const big = Math.max(...splits.map((v) => Math.abs(v ?? 0)));
+    if (!(incr > 0)) return splits.map((v) => (v == null ? '' : String(v)));
+    if (big >= 1e5 || big < 1e-3) {
+      const e = big > 0 ? Math.floor(Math.log10(big)) : 0;
+      const d = decimals(incr / 10 ** e);
+      return splits.map((v) => (v == null ? '' : v === 0 ? '0' : v.toExponential(d)));
+    }
+    const d = decimals(incr);
+    return splits.map((v) => (v == null ? '' : v.toFixed(d)));
+  }
+
   // A press or a drag in the plot area sets the viewer's time.
   function linkTime(u) {
     let down = false;
@@ -111,8 +131,8 @@
         legend: { show: false },  // one legend for every chart: #plots-legend
         cursor: { drag: { x: false, y: false }, points: { show: false } },
         scales: { x: { time: false } },
-        axes: q === order[order.length - 1] ? [{ label: 'time [s]', size: 34, labelSize: 16 }, { label, size: 64, labelSize: 16 }]
-                                            : [{ size: 28 }, { label, size: 64, labelSize: 16 }],
+        axes: q === order[order.length - 1] ? [{ label: 'time [s]', size: 34, labelSize: 16 }, { label, size: 64, labelSize: 16, values: tickLabels }]
+                                            : [{ size: 28 }, { label, size: 64, labelSize: 16, values: tickLabels }],
         series: [{ label: 'time [s]' },
                  ...cols.map((c) => ({ label: `${run(c)}plate ${c.plate}`, width: 1.5, spanGaps: false,
                                        stroke: kPalette[plates.indexOf(c.plate) % kPalette.length],
@@ -259,5 +279,7 @@
     csv,
     // Curves drawn per chart (uPlot's series less the x one), for the tests.
     curves: () => st.charts.map((u) => u.series.length - 1),
+    // The value axis's tick labels as drawn per chart (uPlot's axis._values), for the tests.
+    tickLabels: () => st.charts.map((u) => [...(u.axes[1]._values || [])]),
   };
 })();

@@ -118,6 +118,16 @@ test('two picked plates draw two curves per quantity; the CSV download is what s
   const plates = await page.evaluate(() => window.stripview.plots.plates());
   assert.equal(plates.length, 2, `plates ${plates}`);
   assert.deepEqual(plates, [a.plate, b.plate]);
+  await plotsDone(page);
+  // The strain axis's labels tell its ticks apart (steps of 0.0005 need four decimals):
+  // distinct, evenly spaced when read back.
+  for (const labels of await page.evaluate(() => window.stripview.plots.tickLabels())) {
+    assert.ok(labels.length >= 2, `tick labels ${labels}`);
+    assert.equal(new Set(labels).size, labels.length, `tick labels ${labels}`);
+    const v = labels.map(Number), step = v[1] - v[0];
+    assert.ok(v.every((x, k) => Number.isFinite(x) && Math.abs(x - v[0] - k * step) <= 1e-9 * Math.abs(step) * labels.length),
+              `tick labels ${labels}`);
+  }
   // A second quantity, ticked in the panel: one chart each, a curve per plate in each.
   await page.locator('#plots-quantities input[value="field:stress"]').check();
   await plotsDone(page);

@@ -5,7 +5,7 @@
 //   node tests/web/readme-plots-screenshot.mjs [out.png]
 import { join } from 'node:path';
 
-import { repo, startBrowser, waitFor } from './support.mjs';
+import { info, repo, startBrowser, waitFor } from './support.mjs';
 
 const out = process.argv[2] || join(repo, 'docs/images/web-viewer-plots.png');
 const browser = await startBrowser({ viewport: { width: 1400, height: 1000 } });
@@ -27,10 +27,13 @@ try {
   }
   await page.evaluate(() => window.stripview.plots.setQuantities(['strain', 'field:stress']));
   await page.waitForFunction(() => window.stripview.plots.done(), null, { timeout: 120000 });
+  const f0 = (await info(page)).stats.frames;
   await page.evaluate(() => window.stripview.set('time', 0.6));
   // The hover readout of a cell.
   await page.mouse.move(box.x + m.area.x0 + 0.3 * (m.area.x1 - m.area.x0), box.y + m.area.y0 + 0.4 * (m.area.y1 - m.area.y0));
-  await page.waitForTimeout(3000);
+  // The view drawn at that time, then its composite on the page.
+  await waitFor(page, (i) => i.stats.frames > f0 && !i.dirty, 120000);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await page.screenshot({ path: out });
   console.log(`wrote ${out} (plates ${plates.join(', ')})`);
 } finally {
