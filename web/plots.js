@@ -131,8 +131,8 @@
         legend: { show: false },  // one legend for every chart: #plots-legend
         cursor: { drag: { x: false, y: false }, points: { show: false } },
         scales: { x: { time: false } },
-        axes: q === order[order.length - 1] ? [{ label: 'time [s]', size: 34, labelSize: 16 }, { label, size: 64, labelSize: 16, values: tickLabels }]
-                                            : [{ size: 28 }, { label, size: 64, labelSize: 16, values: tickLabels }],
+        axes: [{ values: tickLabels, ...(q === order[order.length - 1] ? { label: 'time [s]', size: 34, labelSize: 16 } : { size: 28 }) },
+               { label, size: 64, labelSize: 16, values: tickLabels }],
         series: [{ label: 'time [s]' },
                  ...cols.map((c) => ({ label: `${run(c)}plate ${c.plate}`, width: 1.5, spanGaps: false,
                                        stroke: kPalette[plates.indexOf(c.plate) % kPalette.length],
