@@ -30,6 +30,15 @@ const save = (name, png) => writeFileSync(join(outDir, name), encodePng(png));
 const state = (page) => page.evaluate(() => window.stripview.state());
 const set = (page, k, v) => page.evaluate(([key, value]) => window.stripview.set(key, value), [k, v]);
 const command = (page, c) => page.evaluate((name) => window.stripview.command(name), c);
+// Until the camera in the view state differs from `from` (a wheel's event may land after
+// mouse.wheel returns: Firefox sends it through its parent process).
+const cameraMoved = (page, from) =>
+  page.waitForFunction((c) => new URLSearchParams(window.stripview.state()).get('cam') !== c, from);
+// Until the URL holds the state drawn: the page updates it at most 4 times a second, and its
+// first state, camera and all, is there from the start.
+const urlHoldsState = (page) =>
+  page.waitForFunction(() => /cam=/.test(location.hash) &&
+                             decodeURIComponent(location.hash.slice(1)) === window.stripview.state());
 // The native context whose screenshots antialias as this page's do: ES 2 (supersampling) for
 // WebGL 1, Mesa's default ES 3 (MSAA) for WebGL 2.
 const sameContext = webgl === 2 ? {} : { MESA_GLES_VERSION_OVERRIDE: '2.0' };
@@ -386,9 +395,7 @@ test('the view state goes to the URL and back', async () => {
     assert.equal(await set(page, k, v), true, k);
   const i = await info(page);
   await redrawn(page, i);
-  // The URL is updated at most 4 times a second, and the page's first state is there already:
-  // wait until it holds the state drawn.
-  await page.waitForFunction(() => decodeURIComponent(location.hash.slice(1)) === window.stripview.state());
+  await urlHoldsState(page);
   const hash = await page.evaluate(() => location.hash.slice(1));
   assert.match(hash, /zoom=250&time=0\.07&mode=simplified/);
   const shot = await screenshot(page, W, H, { legend: false });
@@ -416,16 +423,12 @@ test('a view state from the URL gives the same picture in stripview render --sta
   await page.mouse.down();
   await page.mouse.move(box.x + W / 2 + 60, box.y + H / 2 - 25, { steps: 4 });
   await page.mouse.up();
-  // The wheel's event may land after mouse.wheel returns (Firefox sends it through its parent
-  // process): wait until it has moved the camera before waiting for the frame.
   const dragged = new URLSearchParams(await state(page)).get('cam');
   await page.mouse.wheel(0, -300);
-  await page.waitForFunction((c) => new URLSearchParams(window.stripview.state()).get('cam') !== c, dragged);
+  await cameraMoved(page, dragged);  // before waiting for the frame
   i = await info(page);
   await redrawn(page, i);
-  // The URL is updated at most 4 times a second: wait until it has the state drawn.
-  await page.waitForFunction(() => /cam=/.test(location.hash) &&
-                                   decodeURIComponent(location.hash.slice(1)) === window.stripview.state());
+  await urlHoldsState(page);
   const hash = await page.evaluate(() => decodeURIComponent(location.hash.slice(1)));
   const web = await screenshot(page, W, H, { legend: false });
   await page.close();
@@ -473,7 +476,7 @@ test('mouse orbit, pan and dolly move the camera; fit and presets bring it back'
   const e1 = cam2.split(',').map(Number), t1 = e1.slice(3, 6), t2 = cam1.split(',').map(Number).slice(3, 6);
   assert.notDeepEqual(t1, t2, 'pan moves the target');
   await page.mouse.wheel(0, -300);
-  await page.waitForFunction((c) => new URLSearchParams(window.stripview.state()).get('cam') !== c, cam2);
+  await cameraMoved(page, cam2);
   const cam3 = await camOf();
   const dist = (c) => { const n = c.split(',').map(Number); return Math.hypot(n[0] - n[3], n[1] - n[4], n[2] - n[5]); };
   assert.ok(dist(cam3) < dist(cam2) * 0.8, 'the wheel dollies in');
