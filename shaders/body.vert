@@ -29,12 +29,24 @@ uniform vec4 u_bodies[BODIES_PER_BATCH * 3];
 varying vec3 v_eyePosition;
 varying vec3 v_eyeNormal;
 varying vec3 v_fieldTexcoord;
-varying float v_pickId;
+varying float v_pickId;    // the id itself (parity tests)
+varying vec3 v_pickColor;  // its bytes (pick.frag)
 
 // q v q*, in the form with two cross products.
 vec3 rotate(vec4 q, vec3 v) {
     vec3 t = 2.0 * cross(q.xyz, v);
     return v + q.w * t + cross(q.xyz, t);
+}
+
+// The pick id (index + 1, below 2^24) as its three bytes over 255, for pick.frag: computed
+// here, where highp holds it exactly; a GLES2 fragment stage may have only mediump, whose
+// floats hold integers exactly only up to 2048.
+vec3 pickColor(float id) {
+    float n = floor(id + 0.5);
+    float high = floor(n / 65536.0);
+    float middle = floor((n - high * 65536.0) / 256.0);
+    float low = n - high * 65536.0 - middle * 256.0;
+    return vec3(low, middle, high) / 255.0;
 }
 
 void main() {
@@ -49,6 +61,7 @@ void main() {
     v_eyeNormal = (u_modelView * vec4(N, 0.0)).xyz;
     v_fieldTexcoord = vec3(b0.w, 0.0, 0.0);
     v_pickId = u_bodies[row + 2].x;
+    v_pickColor = pickColor(v_pickId);
 #ifdef BODY_PARITY
     gl_Position = vec4(a_parityPixel, 0.0, 1.0);
     gl_PointSize = 1.0;

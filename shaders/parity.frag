@@ -6,7 +6,12 @@
 // Driver note (Mesa 22.3 llvmpipe): gl_FragColor is mediump in GLSL ES 1.00, and Mesa keeps
 // it 32-bit only when it is written unconditionally; a write selected by a uniform branch
 // came back rounded to 16-bit floats. So the output is chosen at compile time, not by an if.
+// The comparison needs highp; mediump where there is none keeps the shader valid there.
+#ifdef GL_FRAGMENT_PRECISION_HIGH
 precision highp float;
+#else
+precision mediump float;
+#endif
 
 varying vec3 v_eyePosition;
 varying vec3 v_eyeNormal;

@@ -36,7 +36,19 @@ uniform vec4 u_strips[STRIPS_PER_BATCH * 4];
 varying vec3 v_eyePosition;
 varying vec3 v_eyeNormal;   // not normalised: the fragment stage normalises after interpolation
 varying vec3 v_fieldTexcoord;  // x: field value, yz: texture coordinates
-varying float v_pickId;
+varying float v_pickId;    // the id itself (parity tests)
+varying vec3 v_pickColor;  // its bytes (pick.frag)
+
+// The pick id (index + 1, below 2^24) as its three bytes over 255, for pick.frag: computed
+// here, where highp holds it exactly; a GLES2 fragment stage may have only mediump, whose
+// floats hold integers exactly only up to 2048.
+vec3 pickColor(float id) {
+    float n = floor(id + 0.5);
+    float high = floor(n / 65536.0);
+    float middle = floor((n - high * 65536.0) / 256.0);
+    float low = n - high * 65536.0 - middle * 256.0;
+    return vec3(low, middle, high) / 255.0;
+}
 
 void main() {
     int row = int(a_slot + 0.5) * 4;
@@ -137,6 +149,7 @@ void main() {
     v_eyeNormal = (u_modelView * vec4(N, 0.0)).xyz;
     v_fieldTexcoord = vec3(field, a_texcoord);
     v_pickId = s2.w;
+    v_pickColor = pickColor(v_pickId);
 #ifdef STRIP_PARITY
     gl_Position = vec4(a_parityPixel, 0.0, 1.0);
     gl_PointSize = 1.0;

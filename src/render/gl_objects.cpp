@@ -85,7 +85,15 @@ std::string shaderStageName(GLenum stage) {
     return s.str();
 }
 
+namespace {
+ShaderSourceRewrite fragmentRewrite = nullptr;
+}  // namespace
+
+void setFragmentSourceRewrite(ShaderSourceRewrite rewrite) { fragmentRewrite = rewrite; }
+
 Shader Shader::compile(GLenum stage, std::string_view source) {
+    std::string rewritten;
+    if (stage == GL_FRAGMENT_SHADER && fragmentRewrite) source = rewritten = fragmentRewrite(source);
     const std::string stageName = shaderStageName(stage);
     Shader shader(glCreateShader(stage));
     if (!shader) {

@@ -96,6 +96,12 @@ std::string programInfoLog(GLuint program);
 // "vertex", "fragment", or the enum in hex.
 std::string shaderStageName(GLenum stage);
 
+// Tests only: a rewrite of every fragment shader's source before it is compiled, or null (the
+// default) for none. The GL tests compile the programs as a GLES2 GPU with no highp in the
+// fragment stage would (tests/gl/test_precision.cpp). Set it with no compile in flight.
+using ShaderSourceRewrite = std::string (*)(std::string_view source);
+void setFragmentSourceRewrite(ShaderSourceRewrite rewrite);
+
 class Shader : public GlName<detail::deleteShader> {
 public:
     using GlName::GlName;
