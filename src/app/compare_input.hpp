@@ -6,10 +6,12 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "analysis/compare_runs.hpp"
 #include "analysis/envelope.hpp"
 #include "chain/chain.hpp"
+#include "chain/quantity_spec.hpp"
 
 namespace stripview::app {
 
@@ -23,5 +25,15 @@ struct CompareInput {
 // B is not the same chain or no frame of A is inside B's run.
 CompareInput openCompare(const char* command, const ChainInfo& a, const std::string& nameA, const std::string& nameB,
                          TimeWindow& window);
+
+// A's quantities as B is read for them: a field by its name and unit in B (B may store its
+// fields in another order), the others as they are. InputError (one line, naming the field
+// and B) when B has no such field or stores it in another unit.
+std::vector<QuantitySpec> quantitiesOfB(const ChainInfo& a, const ChainInfo& b, const std::vector<QuantitySpec>& q,
+                                        const std::string& nameB);
+
+// diff:Q in `option`: history and map take A - B from --compare, never from the quantity.
+// InputError naming the option.
+void refuseDifference(const std::vector<QuantitySpec>& q, const ChainInfo& a, const std::string& option);
 
 }  // namespace stripview::app

@@ -45,10 +45,12 @@ int runMap(const MapArgs& a) {
         const std::vector<QuantitySpec> q = parseQuantityList(info, "--quantity", a.quantity);
         if (q.size() != 1) throw InputError("--quantity: a map shows one quantity, got '" + printable(a.quantity, 60) + "'");
         TimeWindow window = timeWindow(a.from, a.to);
+        refuseDifference(q, info, "--quantity");
         if (framesInWindow(info, window).empty()) throw InputError("--from/--to: no frame in the window");
         // --compare: B read at A's frame times inside B's run (analysis/compare_runs.hpp).
         const CompareInput b = openCompare("map", info, a.input, a.compare, window);
         std::error_code ec;
+        const QuantitySpec qb = b ? quantitiesOfB(info, b.atA->info(), q, a.compare).front() : q.front();  // by name
         ProgressLine progress("map", std::filesystem::file_size(a.input, ec) > (16u << 20) && !ec);
         const MapAxis by = a.by == "position" ? MapAxis::Position : MapAxis::Plate;
         const size_t maxRows = kind == "png" ? size_t(a.height) : 0;  // no more rows than pixels
@@ -56,7 +58,7 @@ int runMap(const MapArgs& a) {
                                      [&](size_t d, size_t t) { return progress(d, t); }, maxRows);
         if (b) {
             const PathFrame path = sourcePathFrame(*source);  // B's bins at A's places
-            m = differenceMap(m, computeChainMap(*b.atA, q.front(), by, a.bins, window,
+            m = differenceMap(m, computeChainMap(*b.atA, qb, by, a.bins, window,
                                                  [&](size_t d, size_t t) { return progress(d, t); }, maxRows, &path));
         }
         progress.clear();

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/chain_input.hpp"
+#include "app/compare_input.hpp"
 #include "viewer/chain_view.hpp"
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"
@@ -161,6 +162,10 @@ int renderComparison(const RenderArgs& a) {
     } catch (const InputError& e) {
         throw InputError(std::string("color-by: ") + e.what());
     }
+    // B's field by A's field's name (the default is each run's first field, maybe another one).
+    const ChainInfo& infoA = sourceA->info();
+    if (view.colorBy.empty() && !infoA.fields.front().name.empty()) view.colorBy = "field:" + infoA.fields.front().name;
+    quantitiesOfB(infoA, sourceB->info(), {parseQuantitySpec(infoA, view.colorBy)}, nameB);
     const bool difference = q.difference;
     const std::string layout = a.compareLayout.empty() ? (difference ? "single" : "side") : a.compareLayout;
     if (difference) view.colorBy = view.colorBy.substr(5);  // each run shows Q; A then takes A - B
