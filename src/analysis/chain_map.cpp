@@ -7,6 +7,7 @@
 
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
+#include "io/text.hpp"
 
 namespace stripview {
 
@@ -237,7 +238,7 @@ std::string chainMapCsv(const ChainMap& m, const ChainInfo& info) {
     for (size_t c = 0; c < m.columns; ++c) {
         if (m.by == MapAxis::Plate) std::snprintf(buf, sizeof buf, " @ plate %zu", c);
         else std::snprintf(buf, sizeof buf, " @ s %.9g m", (double(c) + 0.5) * m.binWidth);
-        out += "," + q + buf;
+        out += "," + csvCell(q + buf);  // RFC 4180: a name may hold a comma
     }
     out += "\n";
     for (size_t r = 0; r < m.rows; ++r) {

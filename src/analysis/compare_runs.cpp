@@ -158,16 +158,42 @@ ChainMap differenceMap(const ChainMap& a, const ChainMap& b) {
     return d;
 }
 
+namespace {
+
+// Where the header line of RFC 4180 text ends (its line break outside quotes).
+size_t headerEnd(const std::string& text) {
+    bool quoted = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        if (text[i] == '"') quoted = !quoted;
+        else if (text[i] == '\n' && !quoted) return i;
+    }
+    return text.size();
+}
+
+// The cells of one RFC 4180 line, unquoted.
+std::vector<std::string> csvHeaderCells(const std::string& line) {
+    std::vector<std::string> cells(1);
+    bool quoted = false;
+    for (size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (c == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"') cells.back() += c, ++i;
+        else if (c == '"') quoted = !quoted;
+        else if (c == ',' && !quoted) cells.emplace_back();
+        else cells.back() += c;
+    }
+    return cells;
+}
+
+}  // namespace
+
 std::string differenceMapCsv(const ChainMap& d, const ChainInfo& info) {
     ChainMap plain = d;  // "strain, A - B" has a comma: the columns say "A - B strain" instead
     plain.quantity.difference = false;
     const std::string text = chainMapCsv(plain, info);
-    const size_t eol = text.find('\n');
-    std::string header;
-    size_t at = 0;
-    for (size_t comma; (comma = text.find(',', at)) < eol; at = comma + 1)
-        header += text.substr(at, comma - at) + ",A - B ";
-    header += text.substr(at, eol - at);
+    const size_t eol = headerEnd(text);
+    const std::vector<std::string> cells = csvHeaderCells(text.substr(0, eol));
+    std::string header = csvCell(cells.front());
+    for (size_t i = 1; i < cells.size(); ++i) header += "," + csvCell("A - B " + cells[i]);
     return header + text.substr(eol);
 }
 

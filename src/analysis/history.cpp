@@ -115,7 +115,7 @@ History readHistory(FrameSource& source, const HistoryRequest& request, const Pa
 
 std::string historyCsv(const History& h) {
     std::string out = "time [s]";
-    for (const HistoryColumn& c : h.columns) out += "," + c.name;
+    for (const HistoryColumn& c : h.columns) out += "," + csvCell(c.name);  // RFC 4180
     out += "\n";
     for (size_t r = 0; r < h.time.size(); ++r) {
         out += number(h.time[r]);

@@ -87,4 +87,11 @@ std::string closestName(std::string_view word, const std::vector<std::string>& n
     return best;
 }
 
+std::string csvCell(std::string_view s) {
+    if (s.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(s);
+    std::string out = "\"";
+    for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
+}
+
 }  // namespace stripview

@@ -3,6 +3,7 @@
 //   std::cerr << "bad name " << printable(name);   // "\x1b[2J" stays 7 harmless characters
 //   if (!isValidUtf8(s)) refuse(...);
 //   closestName("zooom", {"zoom", "mode"})        // "zoom" (or "" when nothing is close)
+//   out += "," + csvCell(columnName);             // "a,b" -> "\"a,b\""
 #pragma once
 
 #include <cstddef>
@@ -23,5 +24,9 @@ bool isValidUtf8(std::string_view s);
 // The name in `names` nearest to `word` by edit distance, if it is near enough to be a typo
 // (at most a third of the longer one's length, and at most 3 edits); otherwise "".
 std::string closestName(std::string_view word, const std::vector<std::string>& names);
+
+// One CSV cell per RFC 4180: as it is, or in double quotes (each quote doubled) when it holds
+// a comma, a quote or a line break, so that a header of such names still has its columns.
+std::string csvCell(std::string_view s);
 
 }  // namespace stripview
