@@ -611,6 +611,13 @@ int runBench(BenchArgs a) {
             std::cerr << "stripview bench: --plates: " << p << " is below 50 (the demo's smallest chain)\n";
             return kExitBadInput;
         }
+    try {  // as every front end checks --focus (viewer/settings.hpp), before any GL
+        ViewSettings focus;
+        applySetting(focus, "focus", a.focus);
+    } catch (const InputError& e) {
+        std::cerr << "stripview bench: --" << e.what() << "\n";
+        return kExitBadInput;
+    }
     const auto runStart = Clock::now();
     const bool progress = isatty(STDERR_FILENO);
     try {

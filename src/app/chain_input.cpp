@@ -1,5 +1,6 @@
 #include "app/chain_input.hpp"
 
+#include <algorithm>
 
 #include "chain/csv_results.hpp"
 #include "chain/demo_chain.hpp"
@@ -39,6 +40,24 @@ std::string stateText(const std::string& state) {
     } catch (const std::exception& e) {
         throw InputError(std::string("--state: ") + e.what());
     }
+}
+
+// The option that gave settings key `key` last ("--time"), else "--state".
+std::string optionOf(const ChainInputArgs& a, const std::string& key) {
+    for (auto g = a.given.rbegin(); g != a.given.rend(); ++g)
+        if (g->key == key) return g->option;
+    return "--state " + key;
+}
+
+// A fixed colour range has both bounds given (no default 0 or 1 standing in for one), and
+// bounds come with --range fixed only (as `map` has them): never silently unused.
+void checkFixedRange(const ViewSettings& s, const std::vector<std::string>& keys) {
+    const bool min = std::find(keys.begin(), keys.end(), "min") != keys.end();
+    const bool max = std::find(keys.begin(), keys.end(), "max") != keys.end();
+    if (s.view.range == RangeMode::Fixed && !(min && max && s.view.fixedMax > s.view.fixedMin))
+        throw InputError("--range fixed: needs --range-min < --range-max, both given");
+    if (s.view.range != RangeMode::Fixed && (min || max))
+        throw InputError(std::string(min ? "--range-min" : "--range-max") + ": only with --range fixed (add it)");
 }
 
 }  // namespace
@@ -87,25 +106,27 @@ ViewSettings chainSettings(const ChainInputArgs& a) {
     std::vector<std::string> keys;
     const std::string errors = applySettings(s, stateText(a.state), &keys);
     if (!errors.empty()) throw InputError("--state: " + errors);
-    bool bounds = false;
-    for (const std::string& k : keys) bounds = bounds || k == "min" || k == "max";
     for (const ChainInputArgs::Given& g : a.given) {
         try {
             applySetting(s, g.key, g.value);
         } catch (const InputError& e) {
             throw renamed(e, g.key, g.option);
         }
-        bounds = bounds || g.key == "min" || g.key == "max";
+        keys.push_back(g.key);
     }
-    if (s.view.range == RangeMode::Fixed && (!bounds || !(s.view.fixedMax > s.view.fixedMin)))
-        throw InputError("--range fixed: needs --range-min < --range-max");
+    checkFixedRange(s, keys);
     return s;
 }
 
-void checkTrackedPlate(const ChainInfo& info, const ViewSettings& s) {
-    if (s.track >= int(info.plateCount()))
-        throw InputError("--track: plate " + std::to_string(s.track) + " is past the last plate " +
-                         std::to_string(info.plateCount() - 1));
+void checkPlatesOfView(const ChainInfo& info, const ViewSettings& s) {
+    const size_t last = info.plateCount() - 1;
+    if (s.track >= 0 && size_t(s.track) > last)
+        throw InputError("--track: plate " + std::to_string(s.track) + " is past the last plate " + std::to_string(last));
+    const ChainView& v = s.view;
+    if (v.focusCount > 0 && v.focusFirst + v.focusCount - 1 > last)
+        throw InputError("--focus: plates " + std::to_string(v.focusFirst) + ":" +
+                         std::to_string(v.focusFirst + v.focusCount - 1) + " are past the last plate " +
+                         std::to_string(last));
 }
 
 std::string chainInputName(const ChainInputArgs& a) { return a.input.empty() ? "demo" : a.input; }
@@ -122,7 +143,12 @@ double chainTime(const ChainInfo& info, const ChainInputArgs& a, const ViewSetti
                              std::to_string(info.frameCount() - 1));
         return info.frameTimes[size_t(a.frame)];
     }
-    return std::isnan(s.time) ? info.frameTimes.front() : s.time;
+    if (std::isnan(s.time)) return info.frameTimes.front();
+    const double t0 = info.frameTimes.front(), t1 = info.frameTimes.back();
+    if (!(s.time >= t0 && s.time <= t1))
+        throw InputError(optionOf(a, "time") + ": " + exactNumber(s.time) + " s is outside the run's times " +
+                         exactNumber(t0) + " .. " + exactNumber(t1) + " s");
+    return s.time;
 }
 
 size_t nearestFrame(const ChainInfo& info, double time) { return frameAtOrAfter(info.frameTimes, time); }

@@ -44,14 +44,16 @@ CLI::Option* addSettingOption(CLI::App* cmd, ChainInputArgs& a, const std::strin
 // The settings the options say: the defaults, then --state, then every option given. Throws InputError naming the option (or --state) and the problem.
 ViewSettings chainSettings(const ChainInputArgs& a);
 
-// --track past the chain's last plate: InputError naming --track.
-void checkTrackedPlate(const ChainInfo& info, const ViewSettings& s);
+// --track or --focus past the chain's last plate: InputError naming the option.
+void checkPlatesOfView(const ChainInfo& info, const ViewSettings& s);
 
 // "demo" or the file name, for messages.
 std::string chainInputName(const ChainInputArgs& a);
 // The demo chain, or the file by its extension; throws FormatError.
 std::unique_ptr<FrameSource> openChainInput(const ChainInputArgs& a);
-// The time --frame or the settings ask for (the first frame by default); throws InputError.
+// The time --frame or the settings ask for (the first frame by default); throws InputError
+// naming --frame or --time (or --state) when it is outside the run: no picture labelled with
+// a time it does not show.
 double chainTime(const ChainInfo& info, const ChainInputArgs& a, const ViewSettings& s);
 // The frame at or after `time` (the last one past the end), for messages.
 size_t nearestFrame(const ChainInfo& info, double time);

@@ -119,7 +119,7 @@ int renderChain(const RenderArgs& a) {
     std::unique_ptr<FrameSource> source = openChainInput(a.chain);
     const ChainInfo& info = source->info();
     const double time = chainTime(info, a.chain, settings);
-    checkTrackedPlate(info, settings);  // one picture is the tracked view at its own time
+    checkPlatesOfView(info, settings);  // one picture is the tracked view at its own time
     const ChainFrame frame = runFrame(*source, name, time, view, settings);
     RenderReport report;
     const Image image = drawFrame(a, frame, report);
@@ -154,7 +154,7 @@ int renderComparison(const RenderArgs& a) {
     checkComparable(sourceA->info(), sourceB->info(), nameA, nameB);
     const double time = chainTime(sourceA->info(), a.chain, settings);
     checkTimeInRun(sourceB->info(), time, nameB);
-    checkTrackedPlate(sourceA->info(), settings);
+    checkPlatesOfView(sourceA->info(), settings);
 
     QuantitySpec q;
     try {

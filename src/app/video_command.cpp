@@ -83,7 +83,7 @@ int runVideo(const VideoArgs& a) {
         const ViewSettings settings = chainSettings(a.chain);
         std::unique_ptr<FrameSource> source = openChainInput(a.chain);
         const VideoPlan plan = videoPlanFrom(a, source->info(), settings);
-        checkTrackedPlate(source->info(), settings);
+        checkPlatesOfView(source->info(), settings);
 
         platform::SurfaceOptions so;
         so.backend = platform::Backend::Headless;

@@ -285,7 +285,7 @@ void openChain(Viewer& viewer, const ViewArgs& a, const std::string& name) {
     const ViewSettings settings = chainSettings(a.chain);
     std::unique_ptr<FrameSource> source = openChainInput(a.chain);
     const double time = chainTime(source->info(), a.chain, settings);
-    checkTrackedPlate(source->info(), settings);
+    checkPlatesOfView(source->info(), settings);
     if (a.compare.empty()) colorQuantity(source->info(), settings.view);  // diff:Q needs --compare B
     viewer.setState(formatSettings(settings));  // checked already: nothing is skipped
     viewer.open(std::move(source), name);

@@ -80,15 +80,23 @@ Camera parseCamera(const std::string& value) {
     return cam;
 }
 
+// A plate index as plain digits, at most 1e9 (sscanf's %lu would take "-1" as 2^64 - 1).
+bool plateIndex(const std::string& text, size_t& out) {
+    if (text.empty() || text.size() > 10 || text.find_first_not_of("0123456789") != std::string::npos) return false;
+    out = size_t(std::stoull(text));
+    return out <= 1000000000;
+}
+
 void parseFocus(ChainView& v, const std::string& value) {
     if (value.empty()) {
         v.focusFirst = v.focusCount = 0;
         return;
     }
-    unsigned long first = 0, last = 0;
-    char tail = 0;
-    if (value[0] == '-' || std::sscanf(value.c_str(), "%lu:%lu%c", &first, &last, &tail) != 2 || last < first)
-        throw InputError("focus: expected FIRST:LAST plate indices, got '" + printable(value, 40) + "'");
+    const size_t colon = value.find(':');
+    size_t first = 0, last = 0;
+    if (colon == std::string::npos || !plateIndex(value.substr(0, colon), first) ||
+        !plateIndex(value.substr(colon + 1), last) || last < first)
+        throw InputError("focus: expected FIRST:LAST plate indices, FIRST <= LAST, got '" + printable(value, 40) + "'");
     v.focusFirst = first;
     v.focusCount = last - first + 1;
 }
