@@ -27,6 +27,12 @@ int reportFailures(const char* command, const std::string& inputName, const std:
 // file over 16 MiB (false when its size cannot be read). `info`, `convert`, `history`.
 bool isBigInput(const std::string& path);
 
+// One check per kind of number for every option of `app` and its subcommands, by the type
+// CLI11 parses into: a FLOAT takes finite numbers only (no nan, inf, 1e999), an INT decimal
+// digits with an optional '-', a UINT decimal digits only (CLI11 would take "-1" as 2^64 - 1
+// and "010" as 8). What an option takes beyond that is its own check (CLI::Range).
+void checkNumberOptions(CLI::App& app);
+
 // The help of --no-culling (render, view, video: RendererOptions::frustumCulling off).
 inline constexpr const char* kNoCullingHelp =
     "Send every strip and body, in view or not, and cut pulleys whole (the same picture; for measuring)";
