@@ -10,8 +10,10 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "chain/csv_results.hpp"
 #include "chain/demo_chain.hpp"
 #include "chain/results_file.hpp"
+#include "io/text.hpp"
 
 namespace stripview::app {
 
@@ -30,7 +32,18 @@ std::string asOption(const std::string& message) {
     return message;
 }
 
+// The form the name asks for: "svr" (also "-", standard output), "csv", or "" (refused).
+std::string outputForm(const std::string& out) {
+    if (out == "-" || hasExtension(out, "svr")) return "svr";
+    return hasExtension(out, "csv") ? "csv" : "";
+}
+
 int runDemo(const std::string& out, const DemoParams& params) {
+    const std::string form = outputForm(out);
+    if (form.empty()) {  // before minutes of generating
+        std::cerr << "stripview demo: -o: " << printable(out) << ": end the name in .svr or .csv (or - for standard output)\n";
+        return kExitBadInput;
+    }
     std::unique_ptr<DemoChain> chain;
     try {
         chain = std::make_unique<DemoChain>(params);
@@ -51,7 +64,10 @@ int runDemo(const std::string& out, const DemoParams& params) {
                 std::fflush(stderr);
             };
         // -o - streams the file to standard output; a file is checked for free space first.
-        writeResults(out, *chain, progress, OutputOptions{true});
+        if (form == "csv")
+            writeCsvResults(out, *chain, progress);
+        else
+            writeResults(out, *chain, progress, OutputOptions{true});
         return kExitOk;
     } catch (const std::exception& e) {
         std::cerr << "stripview demo: " << e.what() << "\n";
@@ -62,10 +78,10 @@ int runDemo(const std::string& out, const DemoParams& params) {
 }  // namespace
 
 CommandRun addDemoCommand(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand("demo", "Write the built-in demo chain as a results file (.svr)");
+    CLI::App* cmd = app.add_subcommand("demo", "Write the built-in demo chain as a results file (.svr or .csv, by the name)");
     auto out = std::make_shared<std::string>();
     auto p = std::make_shared<DemoParams>();
-    cmd->add_option("-o,--output", *out, "output results file (.svr), or - for standard output; written whole or not at all")->required();
+    cmd->add_option("-o,--output", *out, "output results file: .svr or .csv (by the name), or - for .svr on standard output; written whole or not at all")->required();
     cmd->add_option("--plates", p->plates, "plate count target: sets links to the even number nearest plates/across");
     cmd->add_option("--links", p->links, "links around the chain (even, >= 50)")->capture_default_str();
     cmd->add_option("--across", p->platesAcross, "plates per link across the width")->capture_default_str();
