@@ -1,6 +1,7 @@
 // `stripview deform`: one JSON document on stdin -> deformed points on stdout.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -25,6 +26,13 @@ struct DeformRequest {
     std::vector<glm::dvec3> points, normals;
     bool hasNormals = false;
 };
+
+// `n` (finite, not zero) scaled to length 1 without overflow or underflow: glm::normalize of
+// [1e200, 0, 0] is [0, 0, 0] (its length is inf).
+glm::dvec3 unitNormal(const glm::dvec3& n) {
+    const double largest = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
+    return glm::normalize(n / largest);
+}
 
 DeformRequest parseRequest(const Json& doc) {
     if (!doc.is_object()) throw InputError("document: expected an object");
@@ -52,7 +60,7 @@ DeformRequest parseRequest(const Json& doc) {
             throw InputError("normals: expected " + std::to_string(r.points.size()) +
                              " entries (one per point), got " + std::to_string(r.normals.size()));
         for (size_t i = 0; i < r.normals.size(); ++i)
-            if (glm::length(r.normals[i]) == 0)
+            if (r.normals[i] == glm::dvec3(0.0))  // not by its length: 1e-200 has none, 1e200 an infinite one
                 throw InputError("normals[" + std::to_string(i) + "]: must not be zero");
     }
     return r;
@@ -94,7 +102,7 @@ int runDeform() {
     std::vector<glm::dvec3> points, normals;
     std::vector<double> field;
     for (size_t i = 0; i < req.points.size(); ++i) {
-        const glm::dvec3 n = req.hasNormals ? glm::normalize(req.normals[i]) : glm::dvec3(0, 0, 1);
+        const glm::dvec3 n = req.hasNormals ? unitNormal(req.normals[i]) : glm::dvec3(0, 0, 1);
         const DeformedVertex<double> v = deformVertex(frame, req.l, req.points[i], n, req.options);
         points.push_back(v.position);
         if (req.hasNormals) normals.push_back(v.normal);
