@@ -133,7 +133,7 @@ CommandRun addVideoCommand(CLI::App& app) {
         "video", "Render a results file (.svr, .csv) or the demo chain to a video: .mp4 (H.264), .webm (VP9), .gif");
     addChainInputOptions(cmd, a->chain);
     cmd->add_option("-o,--output", a->output, "Output video: .mp4 (H.264), .webm (VP9) or .gif")->required();
-    cmd->add_option("--fps", a->fps, "Video frames per second (30)")->check(CLI::Range(1, 240));
+    cmd->add_option("--fps", a->fps, "Video frames per second, 1..240 (a .gif 1..100; 30)")->check(CLI::Range(1, 240));
     cmd->add_option("--from", a->from, "Simulation time of the first frame, s (default: the first frame's)");
     cmd->add_option("--to", a->to, "Simulation time the video ends at, s (default: the last frame's)");
     addSettingOption(cmd, a->chain, "--speed", "speed", "Simulation seconds per video second (1)");

@@ -79,6 +79,10 @@ void checkVideoParams(VideoFormat f, const VideoParams& p) {
                          " (4:2:0) needs an even width and height, got " + std::to_string(p.width) + "x" +
                          std::to_string(p.height));
     if (p.fps < 1 || p.fps > 240) throw InputError("--fps: expected 1..240, got " + std::to_string(p.fps));
+    // A GIF's frame delay is whole hundredths of a second: above 100 fps it would be 0.
+    if (f == VideoFormat::Gif && p.fps > kMaxGifFps)
+        throw InputError("--fps: a .gif is 1.." + std::to_string(kMaxGifFps) +
+                         " frames per second (its frame delays are hundredths of a second), got " + std::to_string(p.fps));
     if (p.crf != -1 && (p.crf < 0 || p.crf > 63)) throw InputError("--crf: expected 0..63, got " + std::to_string(p.crf));
 }
 

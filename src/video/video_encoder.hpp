@@ -49,8 +49,11 @@ struct VideoParams {
     int crf = -1;
 };
 
+// A GIF's frames last whole hundredths of a second, so it plays at most 100 frames a second.
+constexpr int kMaxGifFps = 100;
+
 // Throws InputError when `p` cannot be encoded in `f` (H.264 and VP9 in 4:2:0 need an even
-// width and height; sizes 16..16384; fps 1..240).
+// width and height; sizes 16..16384; fps 1..240, a GIF's 1..kMaxGifFps).
 void checkVideoParams(VideoFormat f, const VideoParams& p);
 
 class VideoEncoder {

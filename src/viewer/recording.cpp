@@ -23,8 +23,9 @@ int videoFrameCount(const VideoPlan& p) {
 void checkVideoPlan(const VideoPlan& p, const ChainInfo& info) {
     const double t0 = info.frameTimes.front(), t1 = info.frameTimes.back();
     if (!(p.fps >= 1 && p.fps <= 240)) throw InputError("--fps: expected 1..240, got " + std::to_string(p.fps));
+    const char* held = p.sweep ? "--time: " : "--from: ";  // the sweep holds --time (or --frame)'s time
     if (!(p.from >= t0 && p.from <= t1))
-        throw InputError("--from: " + num(p.from) + " s is outside the chain's times " + num(t0) + " .. " + num(t1));
+        throw InputError(held + num(p.from) + " s is outside the chain's times " + num(t0) + " .. " + num(t1));
     if (p.sweep) {
         if (!(p.sweepZoom >= 0 && p.sweepZoom <= 1e6))
             throw InputError("--sweep-zoom: expected 0:K with K in 0..1e6, got " + num(p.sweepZoom));
@@ -38,7 +39,7 @@ void checkVideoPlan(const VideoPlan& p, const ChainInfo& info) {
     }
     const double seconds = p.sweep ? p.sweepSeconds : (p.to - p.from) / p.speed;
     if (seconds * p.fps > kMaxVideoFrames)
-        throw InputError("--speed: " + num(seconds) + " s of video at " + std::to_string(p.fps) + " fps is more than " +
+        throw InputError(std::string(p.sweep ? "--duration: " : "--speed: ") + num(seconds) + " s of video at " + std::to_string(p.fps) + " fps is more than " +
                          std::to_string(kMaxVideoFrames) + " frames");
 }
 
