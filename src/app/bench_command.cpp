@@ -681,9 +681,10 @@ CommandRun addBenchCommand(CLI::App& app) {
     cmd->add_option("--min-frames", a->minFrames, "Measured frames even past the budget (3)")->check(CLI::Range(1, 1000));
     cmd->add_option("--budget", a->budget, "Seconds of measured frames per case before it stops (4; 1000 plates, default: 8)")
         ->check(CLI::Range(0.0, 3600.0));
-    cmd->add_option("--plates", a->plates, "Plate counts, comma separated (100,1000,10000)")
+    // The demo's largest chain: kMaxLinks (20000) links of 10 plates across (record()).
+    cmd->add_option("--plates", a->plates, "Plate counts, comma separated, each 50..200000 (100,1000,10000)")
         ->delimiter(',')
-        ->check(CLI::Range(1, 1280000));
+        ->check(CLI::Range(50, 200000));
     cmd->add_option("--tessellation", a->tessellations, "coarse,default,fine (all)")
         ->delimiter(',')
         ->check(CLI::IsMember({"coarse", "default", "fine"}));
