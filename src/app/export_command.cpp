@@ -26,6 +26,7 @@
 #include "chain/results_file.hpp"
 #include "io/interrupt.hpp"
 #include "io/output_file.hpp"
+#include "io/output_folder.hpp"
 #include "io/text.hpp"
 #include "render/colormap.hpp"
 
@@ -231,9 +232,10 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     return kExitOk;
 }
 
-// One .vtp per frame next to the .pvd. Each is written atomically under a ".part" name and all
-// are renamed to their names only when every frame is written, the .pvd last: a failure leaves
-// neither a collection nor a partial set of frames.
+// The frames as .vtp files in a fresh folder beside the .pvd ("run_frames.<hex>/run_0.vtp"),
+// the .pvd written last and exchanged into place (io/output_folder.hpp): a failure or Ctrl-C
+// leaves the previous collection whole, a success replaces it whole, and two runs writing one
+// .pvd never mix their frames.
 int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std::string& name) {
     const ChainInfo& info = source.info();
     const ChainView& v = p.settings.view;
@@ -246,14 +248,12 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     // One zoom for the whole run, so the animation does not breathe (as in the viewers).
     const double zoom = v.autoZoom ? autoZoomOf(info, scanRun(source, q).deformation, v.autoFraction) : v.zoom;
 
-    const std::string stem = a.output.substr(0, a.output.size() - 4);  // without ".pvd"
-    const std::string stemName = std::filesystem::path(stem).filename().string();
+    const std::string stem = std::filesystem::path(a.output).stem().string();  // without ".pvd"
     const int digits = int(std::to_string(info.frameCount() - 1).size());
     std::vector<PvdEntry> entries;
-    std::vector<std::string> staged, renamed;  // ".part" files written so far, frames in place
-    std::vector<RegisteredTemporary> interruptible;  // both kinds, removed by Ctrl-C until the .pvd is in place
     size_t vertices = 0;
     try {
+        OutputFolder frames = OutputFolder::create(a.output, stem);
         for (size_t k = 0; k < info.frameCount(); ++k) {
             source.readFrame(k, states, q.field);
             showQuantity(info, q, states);
@@ -261,36 +261,25 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
             checkExportVertices(info, meshes, states);
             const DeformedMesh mesh =
                 chainMesh(source, meshes, bodies, states, info.frameTimes[k], zoom, v, [&](size_t done, size_t total) {
-                    progress((double(k) + 0.8 * double(done) / double(total)) / double(info.frameCount()));
+                    progress((double(k) + 0.9 * double(done) / double(total)) / double(info.frameCount()));
                 });
             char number[32];
             std::snprintf(number, sizeof number, "_%0*zu.vtp", digits, k);
-            const std::string part = stem + number + ".part";
-            interruptible.emplace_back(part);  // before it exists: Ctrl-C between the rename and here
-            exportMesh(part, MeshFormat::Vtp, mesh, metaFor(info, name, info.frameTimes[k], zoom, q), p.encoding);
-            staged.push_back(part);
+            const std::string file = frames.stem() + number, path = frames.add(file);
+            exportMesh(path, MeshFormat::Vtp, mesh, metaFor(info, name, info.frameTimes[k], zoom, q), p.encoding);
             if (k == 0) {  // the frames are about the same size: all of them must fit
                 struct stat st {};
-                if (::stat(part.c_str(), &st) == 0)
-                    requireFreeSpace(part, uint64_t(st.st_size) * (info.frameCount() - 1) + (uint64_t(1) << 20));
+                if (::stat(path.c_str(), &st) == 0)
+                    requireFreeSpace(path, uint64_t(st.st_size) * (info.frameCount() - 1) + (uint64_t(1) << 20));
             }
-            entries.push_back({info.frameTimes[k], stemName + number});
+            entries.push_back({info.frameTimes[k], frames.relative(file)});
             vertices += mesh.vertexCount();
         }
-        for (const std::string& part : staged) {
-            const std::string target = part.substr(0, part.size() - 5);
-            const InterruptsHeld held;  // renamed and registered as one step for Ctrl-C
-            interruptible.emplace_back(target);
-            if (std::rename(part.c_str(), target.c_str()) != 0)
-                throw std::runtime_error("cannot rename " + part + " to " + target + ": " + std::strerror(errno));
-            renamed.push_back(target);
-        }
-        writeAtomically(a.output, [&](const PutBytes& put) { writePvd(entries, put); });
+        OutputFile index = OutputFile::create(a.output);
+        writePvd(entries, [&](const std::string& bytes) { index.write(bytes); });
+        frames.publishWith(index);
     } catch (...) {
-        // Frames of this run without their .pvd would be a partial result: none of them stays.
-        progress.clear();
-        for (const std::string& part : staged) std::remove(part.c_str());
-        for (const std::string& target : renamed) std::remove(target.c_str());
+        progress.clear();  // the folder and the index's temporary are removed on the way out
         throw;
     }
     progress.clear();
@@ -320,7 +309,8 @@ CommandRun addExportCommand(CLI::App& app) {
     addChainInputOptions(cmd, a->chain);
     cmd->add_option("-o,--output", a->output, "Output .ply, .obj, .vtp, or .pvd with --all-frames")->required();
     cmd->add_option("--format", a->format, "ply | obj | vtp (default: from the output name)");
-    cmd->add_flag("--all-frames", a->allFrames, "vtp: one <stem>_<frame>.vtp per frame and the .pvd collection")
+    cmd->add_flag("--all-frames", a->allFrames,
+                  "vtp: the .pvd collection and one .vtp per frame in a folder beside it (<stem>_frames.<id>/)")
         ->excludes(cmd->get_option("--frame"))
         ->excludes(cmd->get_option("--time"));
     cmd->add_option("--range", a->range, "ply/obj colours: field range of all frames (global) or this frame")

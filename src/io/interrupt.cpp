@@ -48,10 +48,17 @@ std::atomic<char*>* claimSlot(char* path) {
 }
 
 #ifndef __EMSCRIPTEN__
+// The signals that end a run: Ctrl-C, kill, a closed terminal, Ctrl-\.
+constexpr int kEndingSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+
 extern "C" void removeTemporariesAndExit(int sig) {
+    // Files first, then folders (rmdir removes a folder only once its files are gone).
     for (Chunk* c = &firstChunk(); c; c = c->next.load())
         for (auto& s : c->slots)
             if (char* p = s.load()) ::unlink(p);
+    for (Chunk* c = &firstChunk(); c; c = c->next.load())
+        for (auto& s : c->slots)
+            if (char* p = s.load()) ::rmdir(p);
     static const char kMessage[] = "stripview: interrupted\n";
     ssize_t ignored = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
     (void)ignored;
@@ -67,9 +74,8 @@ void installInterruptCleanup() {
     struct sigaction sa {};
     sa.sa_handler = removeTemporariesAndExit;
     sigemptyset(&sa.sa_mask);
-    sigaddset(&sa.sa_mask, SIGINT);
-    sigaddset(&sa.sa_mask, SIGTERM);
-    for (int sig : {SIGINT, SIGTERM}) {
+    for (int sig : kEndingSignals) sigaddset(&sa.sa_mask, sig);
+    for (int sig : kEndingSignals) {
         struct sigaction old {};
         // A shell that started us in the background with SIGINT ignored keeps it ignored.
         if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
@@ -112,8 +118,7 @@ InterruptsHeld::InterruptsHeld() {
     static_assert(sizeof(sigset_t) <= sizeof saved_, "a sigset_t fits");
     sigset_t held;
     sigemptyset(&held);
-    sigaddset(&held, SIGINT);
-    sigaddset(&held, SIGTERM);
+    for (int sig : kEndingSignals) sigaddset(&held, sig);
     sigprocmask(SIG_BLOCK, &held, reinterpret_cast<sigset_t*>(saved_));
 }
 InterruptsHeld::~InterruptsHeld() { sigprocmask(SIG_SETMASK, reinterpret_cast<sigset_t*>(saved_), nullptr); }

@@ -35,7 +35,9 @@ std::string baseOf(const std::string& path) {
     return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-std::string randomSuffix() {
+}  // namespace
+
+std::string randomNameSuffix() {
     static std::mt19937_64 rng = [] {
         std::random_device rd;
         const uint64_t t = uint64_t(std::chrono::steady_clock::now().time_since_epoch().count());
@@ -45,6 +47,8 @@ std::string randomSuffix() {
     std::snprintf(buf, sizeof buf, "%012llx", static_cast<unsigned long long>(rng() & 0xffffffffffffULL));
     return buf;
 }
+
+namespace {
 
 // Every byte of data to fd, retrying short writes and EINTR; false with errno set otherwise.
 bool writeAll(int fd, const void* data, size_t n) {
@@ -106,7 +110,7 @@ OutputFile OutputFile::create(const std::string& path, const OutputOptions& opti
     // Long names are cut so the temporary's name stays within NAME_MAX (255).
     const std::string base = baseOf(path).substr(0, 200);
     for (int attempt = 0; attempt < 100; ++attempt) {
-        const std::string temp = dir + "/." + base + "." + randomSuffix() + ".tmp";
+        const std::string temp = dir + "/." + base + "." + randomNameSuffix() + ".tmp";
         const InterruptsHeld held;  // created and registered as one step for Ctrl-C
         const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
         if (fd >= 0) {
@@ -171,17 +175,51 @@ void OutputFile::commit() {
         committed_ = true;
         return;
     }
-    // The data must be on disk before the name points at it, or a crash could leave an empty
-    // file under the final name (ext4 with delayed allocation).
+    syncAndClose();
+    if (::rename(temp_.c_str(), path_.c_str()) != 0) fail("cannot rename the temporary file onto it", errno);
+    published();
+}
+
+std::string OutputFile::commitExchanging() {
+    if (committed_) throw OutputError(printable(path_) + ": committed twice");
+    if (toStdout_) throw OutputError("standard output: cannot exchange");
+    syncAndClose();
+    for (;;) {
+#if defined(RENAME_EXCHANGE) && !defined(__EMSCRIPTEN__)
+        if (::renameat2(AT_FDCWD, temp_.c_str(), AT_FDCWD, path_.c_str(), RENAME_EXCHANGE) == 0) {
+            const std::string previous = temp_;  // now holds what was at the name
+            published();
+            return previous;
+        }
+        if (errno == ENOENT) {  // nothing there yet: take the name unless another run just did
+            if (::renameat2(AT_FDCWD, temp_.c_str(), AT_FDCWD, path_.c_str(), RENAME_NOREPLACE) == 0) break;
+            if (errno == EEXIST) continue;
+        }
+        if (errno != EINVAL && errno != ENOSYS) fail("cannot rename the temporary file onto it", errno);
+#endif
+        // A file system without renameat2's flags: a plain rename, the previous file lost.
+        if (::rename(temp_.c_str(), path_.c_str()) != 0) fail("cannot rename the temporary file onto it", errno);
+        break;
+    }
+    published();
+    return "";
+}
+
+// The data must be on disk before the name points at it, or a crash could leave an empty
+// file under the final name (ext4 with delayed allocation).
+void OutputFile::syncAndClose() {
     if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS) fail("cannot write", errno);
     const int rc = ::close(fd_);
     fd_ = -1;
     if (rc != 0) fail("cannot write", errno);
-    if (::rename(temp_.c_str(), path_.c_str()) != 0) fail("cannot rename the temporary file onto it", errno);
+}
+
+// After the rename: nothing left to clean up, and the rename itself made durable (best
+// effort: some file systems refuse a directory fsync).
+void OutputFile::published() {
     temp_.clear();
     registered_.release();
     committed_ = true;
-    // The rename itself made durable (best effort: some file systems refuse a directory fsync).
     const int dirFd = ::open(parentOf(path_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dirFd >= 0) {
         (void)::fsync(dirFd);

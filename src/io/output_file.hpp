@@ -57,6 +57,12 @@ public:
     void write(std::string_view bytes) { write(bytes.data(), bytes.size()); }
     // fsync, close and rename over the name (standard output: only checked). Throws OutputError.
     void commit();
+    // As commit(), but exchanges the file with the one at the name in one atomic step
+    // (renameat2 RENAME_EXCHANGE): returns the path where the previous file now is (the
+    // temporary's name; the caller removes it), or "" where there was none. Two runs
+    // committing to one name this way each get a different previous file, so each can clean
+    // up what it displaced. Not for standard output.
+    std::string commitExchanging();
     // Moves the write position (lseek(2) whence): a container whose header is filled in at
     // the end (MP4, WebM). Not for standard output. Returns the new offset; throws OutputError.
     int64_t seek(int64_t offset, int whence);
@@ -67,6 +73,8 @@ public:
 private:
     OutputFile() = default;
     void discard() noexcept;
+    void syncAndClose();
+    void published();
     [[noreturn]] void fail(const std::string& what, int error);
     std::string path_, temp_;
     int fd_ = -1;
@@ -101,3 +109,6 @@ using WriteCall = long (*)(int fd, const void* data, size_t n);
 void setWriteCallForTesting(WriteCall call);
 
 }  // namespace stripview
+// 12 random hex digits, different in every call and process: unique names beside an output.
+std::string randomNameSuffix();
+

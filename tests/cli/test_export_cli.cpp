@@ -220,7 +220,15 @@ TEST(ExportCli, AllFramesWritesOneVtpPerFrameAndTheCollection) {
                                 shellQuote(pvd));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "");
-    EXPECT_EQ(d.names(), (std::set<std::string>{"x.svr", "run.pvd", "run_0.vtp", "run_1.vtp", "run_2.vtp"}));
+    // The frames in one fresh folder beside the .pvd: run_frames.<12 hex digits>/run_<k>.vtp.
+    const std::set<std::string> names = d.names();
+    ASSERT_EQ(names.size(), 3u);
+    EXPECT_EQ(names.count("x.svr") + names.count("run.pvd"), 2u);
+    std::string folder;
+    for (const std::string& n : names)
+        if (n.rfind("run_frames.", 0) == 0) folder = n;
+    ASSERT_EQ(folder.size(), std::string("run_frames.").size() + 12) << *names.begin();
+    EXPECT_EQ(TempDir::namesIn(d / folder), (std::set<std::string>{"run_0.vtp", "run_1.vtp", "run_2.vtp"}));
 
     const ChainInfo info = ResultsFile::open(svr)->info();
     const t::XmlElement root = readXmlFile(pvd);
@@ -236,7 +244,7 @@ TEST(ExportCli, AllFramesWritesOneVtpPerFrameAndTheCollection) {
         if (k > 0) {
             EXPECT_GT(time, std::stod(sets[k - 1]->attr("timestep")));
         }
-        EXPECT_EQ(sets[k]->attr("file"), "run_" + std::to_string(k) + ".vtp");
+        EXPECT_EQ(sets[k]->attr("file"), folder + "/run_" + std::to_string(k) + ".vtp");
         const std::string text = t::readFile(d / sets[k]->attr("file"));
         const t::XmlElement vtp = readXmlFile(d / sets[k]->attr("file"));
         EXPECT_EQ(piece(vtp).attr("NumberOfPoints"), std::to_string(meshVertices(info, "coarse")));
@@ -319,17 +327,4 @@ TEST(ExportCli, UnwritableOutputExitsWithOneNamingIt) {
     EXPECT_EQ(d.names(), std::set<std::string>{"x.svr"});
 }
 
-// A frame that cannot be put in place (a directory in the way) fails the whole collection:
-// no frame of this run stays, no staged file, and the old .pvd is untouched.
-TEST(ExportCli, FailedAllFramesLeavesNothingOfTheRun) {
-    TempDir d;
-    const std::string svr = smallDemo(d);
-    d.file("run.pvd", "old collection");
-    ASSERT_TRUE(std::filesystem::create_directory(d / "run_1.vtp"));
-    const auto r = runStripview("export " + shellQuote(svr) + " --all-frames --tessellation coarse -o " +
-                                shellQuote(d / "run.pvd"));
-    EXPECT_EQ(r.status, 1) << r.err;
-    EXPECT_NE(r.err.find("run_1.vtp"), std::string::npos) << r.err;
-    EXPECT_EQ(d.names(), (std::set<std::string>{"x.svr", "run.pvd", "run_1.vtp"}));
-    EXPECT_EQ(t::readFile(d / "run.pvd"), "old collection");
-}
+// A collection that fails part way: tests/cli/test_collections_cli.cpp.

@@ -203,18 +203,19 @@ TEST(HardeningCli, InterruptsRemoveTheTemporaryFilesAndExit130Or143) {
     }
 }
 
-TEST(HardeningCli, InterruptedAllFramesExportLeavesNoPartFiles) {
+TEST(HardeningCli, InterruptedAllFramesExportLeavesNoFrames) {
     TempDir d;
     const std::string svr = d / "x.svr";
     ASSERT_EQ(runStripview("demo -o " + shellQuote(svr) + " --links 200 --across 4 --frames 60").status, 0);
     const t::Background b = t::startStripview("export " + shellQuote(svr) + " --all-frames --tessellation coarse -o " +
                                               shellQuote(d / "x.pvd"));
-    bool parts = false;
-    for (int i = 0; i < 6000 && !parts; ++i) {
+    bool frames = false;  // a frame written in the run's folder (x_frames.<hex>/x_00.vtp)
+    for (int i = 0; i < 6000 && !frames; ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        for (const std::string& n : d.names()) parts = parts || n.find(".part") != std::string::npos;
+        for (const std::string& n : d.names())
+            if (n.rfind("x_frames.", 0) == 0) frames = frames || std::filesystem::exists(d / n + "/x_00.vtp");
     }
-    ASSERT_TRUE(parts) << "no .part file appeared";
+    ASSERT_TRUE(frames) << "no frame appeared";
     ::kill(b.pid, SIGINT);
     const t::Measured m = t::finish(b, 60);
     EXPECT_EQ(m.result.status, 130) << m.result.err;

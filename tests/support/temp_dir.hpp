@@ -48,9 +48,11 @@ struct TempDir {
     }
     std::string operator/(const std::string& name) const { return path + "/" + name; }
     // The names of the files in it.
-    std::set<std::string> names() const {
+    std::set<std::string> names() const { return namesIn(path); }
+    // The names of the files in any folder.
+    static std::set<std::string> namesIn(const std::string& dir) {
         std::set<std::string> r;
-        for (const auto& e : std::filesystem::directory_iterator(path)) r.insert(e.path().filename().string());
+        for (const auto& e : std::filesystem::directory_iterator(dir)) r.insert(e.path().filename().string());
         return r;
     }
 };
