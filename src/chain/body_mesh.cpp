@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
+#include <cstring>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace stripview {
 
@@ -155,13 +156,30 @@ Mesh triangleMesh(const BodyType& t) {
     return m;
 }
 
+using VertexKey = std::array<float, 6>;  // position, normal
+
+// Equal keys hash alike: -0 is +0 here as it is to ==.
+struct VertexKeyHash {
+    size_t operator()(const VertexKey& k) const {
+        uint64_t h = 1469598103934665603ull;
+        for (float f : k) {
+            uint32_t bits;
+            const float x = f + 0.0f;
+            std::memcpy(&bits, &x, sizeof bits);
+            h = (h ^ bits) * 1099511628211ull;
+        }
+        return size_t(h ^ (h >> 29));
+    }
+};
+
 // One vertex for each distinct (position, normal) (the texcoords are all 0 here): the
 // generators above emit a vertex per face corner, and where a surface is smooth (a pin's
 // rounded side, a sheave's seam) the neighbours' copies are the same numbers. The same
 // triangles, fewer vertices to shade.
 Mesh welded(const Mesh& m) {
     Mesh out;
-    std::map<std::array<float, 6>, uint32_t> index;
+    std::unordered_map<VertexKey, uint32_t, VertexKeyHash> index;  // a mesh body has up to 786 432
+    index.reserve(m.vertexCount());
     std::vector<uint32_t> remap(m.vertexCount());
     for (size_t i = 0; i < m.vertexCount(); ++i) {
         const glm::vec3 &p = m.positions[i], &n = m.normals[i];

@@ -15,7 +15,6 @@ namespace {
 
 constexpr GLuint kPosition = 0, kNormal = 1, kSlot = 3, kParityPixel = 4;
 constexpr int kAttributeCount = 5;  // locations 0..kParityPixel, saved and restored by each draw
-constexpr size_t kMaxShortIndexVertices = 65535;
 
 unsigned variantKey(const BodyProgramVariant& v) {
     unsigned key = unsigned(v.pass);
@@ -66,13 +65,25 @@ BodyRenderer::BodyRenderer(const GlCaps& caps, const RendererOptions& options)
 
 uint32_t BodyRenderer::addMesh(const Mesh& mesh) {
     if (mesh.vertexCount() == 0 || mesh.indices.empty()) throw std::invalid_argument("addMesh: empty body mesh");
-    if (mesh.vertexCount() > kMaxShortIndexVertices)
-        throw std::invalid_argument("addMesh: more than 65535 vertices in one body mesh");
-    GpuMesh g;
-    g.vertexCount = mesh.vertexCount();
-    for (const glm::vec3& p : mesh.positions) g.radius = std::max(g.radius, glm::length(p));
-    g.patches = meshPatches(mesh);
+    float radius = 0;
+    for (const glm::vec3& p : mesh.positions) radius = std::max(radius, glm::length(p));
     GlBufferBackup saved;
+    bool first = true;
+    for (const Mesh& part : shortIndexParts(mesh)) {
+        uploadPart(part, meshCount_, first, radius);
+        first = false;
+    }
+    debugCheckGl("upload body mesh");
+    return meshCount_++;
+}
+
+void BodyRenderer::uploadPart(const Mesh& mesh, uint32_t id, bool first, float radius) {
+    GpuMesh g;
+    g.mesh = id;
+    g.firstPart = first;
+    g.vertexCount = mesh.vertexCount();
+    g.radius = radius;
+    g.patches = meshPatches(mesh);
     g.copies = instanced_ ? 1 : int(std::min<size_t>(size_t(batchSize_), kMaxShortIndexVertices / g.vertexCount));
     std::vector<float> vertices;
     for (int c = 0; c < g.copies; ++c)
@@ -90,9 +101,7 @@ uint32_t BodyRenderer::addMesh(const Mesh& mesh) {
     g.vertices = Buffer::create();
     g.vertices.upload(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float), GL_STATIC_DRAW);
     g.runs = uploadFaceRuns(mesh, g.copies);
-    debugCheckGl("upload body mesh");
     meshes_.push_back(std::move(g));
-    return uint32_t(meshes_.size() - 1);
 }
 
 const BodyRenderer::ProgramEntry& BodyRenderer::program(const BodyProgramVariant& v) {
@@ -173,47 +182,55 @@ DrawStats BodyRenderer::drawBatches(const BodyDraw& d, const BodyUniforms& u, co
     if (!d.visible.empty() && d.visible.size() != d.poses.size())
         throw std::invalid_argument("BodyDraw: visible and poses differ in size");
     DrawStats stats;
+    for (const GpuMesh& g : meshes_) {
+        DrawStats part = drawMeshPart(d, g, u, view, cut, culls);
+        if (!g.firstPart) part.bodies = part.culled = 0;  // counted with the mesh's first part
+        stats.add(part);
+    }
+    return stats;
+}
+
+// The bodies of g's mesh, drawn with part g of it.
+DrawStats BodyRenderer::drawMeshPart(const BodyDraw& d, const GpuMesh& g, const BodyUniforms& u, const ViewParams& view,
+                                 const glm::dvec4* cut, bool culls) {
+    DrawStats stats;
     const Frustum frustum = frustumOf(view.projection, view.modelView);
     const bool perspective = perspectiveProjection(view.projection);
     std::vector<PartBody> parts;
-    for (size_t m = 0; m < meshes_.size(); ++m) {
-        const GpuMesh& g = meshes_[m];
-        size_t count[kFaceVariants] = {}, total = 0;  // bodies packed, per FaceRuns variant
-        parts.clear();
-        for (size_t i = 0; i < d.poses.size(); ++i) {
-            if (d.meshOfBody[i] != m || (!d.visible.empty() && !d.visible[i])) continue;
-            const glm::vec3 centre(d.poses[i].position - view.origin);
-            if (options_.frustumCulling && sphereOutside(frustum, centre, g.radius * 1.001f)) {
-                ++stats.culled;
+    size_t count[kFaceVariants] = {}, total = 0;  // bodies packed, per FaceRuns variant
+    for (size_t i = 0; i < d.poses.size(); ++i) {
+        if (d.meshOfBody[i] != g.mesh || (!d.visible.empty() && !d.visible[i])) continue;
+        const glm::vec3 centre(d.poses[i].position - view.origin);
+        if (options_.frustumCulling && sphereOutside(frustum, centre, g.radius * 1.001f)) {
+            ++stats.culled;
+            continue;
+        }
+        if (cut && options_.frustumCulling) {
+            KeptPart kept = keptPart(g.patches, d.poses[i], *cut);
+            if (kept.ranges.empty()) {
+                ++stats.culled;  // wholly cut away
                 continue;
             }
-            if (cut && options_.frustumCulling) {
-                KeptPart kept = keptPart(g.patches, d.poses[i], *cut);
-                if (kept.ranges.empty()) {
-                    ++stats.culled;  // wholly cut away
-                    continue;
-                }
-                if (kept.ranges.size() > 1 || kept.ranges[0].count < g.runs.indexCount[0]) {
-                    parts.push_back({i, std::move(kept)});
-                    continue;
-                }
+            if (kept.ranges.size() > 1 || kept.ranges[0].count < g.runs.indexCount[0]) {
+                parts.push_back({i, std::move(kept)});
+                continue;
             }
-            const int v = culls && options_.faceCulling
-                              ? g.runs.variant(bodyFacesShown(d.poses[i], view.modelView, perspective,
-                                                              d.poses[i].position - view.origin, g.radius))
-                              : 0;
-            std::vector<float>& to = packed_[v];
-            to.resize((count[v] + 1) * kFloatsPerBody);
-            packBody(d.poses[i], view.origin, uint32_t(d.firstPickId + i + 1), &to[count[v]++ * kFloatsPerBody]);
-            ++total;
         }
-        if (total == 0 && parts.empty()) continue;
-        bindMesh(g);
-        for (int v = 0; v < kFaceVariants; ++v)
-            if (count[v] > 0) stats.add(drawPacked(g, u, v, count[v]));
-        g.runs.indices[0].bind(GL_ELEMENT_ARRAY_BUFFER);
-        stats.add(drawParts(d, g, u, view, parts));
+        const int v = culls && options_.faceCulling
+                          ? g.runs.variant(bodyFacesShown(d.poses[i], view.modelView, perspective,
+                                                          d.poses[i].position - view.origin, g.radius))
+                          : 0;
+        std::vector<float>& to = packed_[v];
+        to.resize((count[v] + 1) * kFloatsPerBody);
+        packBody(d.poses[i], view.origin, uint32_t(d.firstPickId + i + 1), &to[count[v]++ * kFloatsPerBody]);
+        ++total;
     }
+    if (total == 0 && parts.empty()) return stats;
+    bindMesh(g);
+    for (int v = 0; v < kFaceVariants; ++v)
+        if (count[v] > 0) stats.add(drawPacked(g, u, v, count[v]));
+    g.runs.indices[0].bind(GL_ELEMENT_ARRAY_BUFFER);
+    stats.add(drawParts(d, g, u, view, parts));
     return stats;
 }
 

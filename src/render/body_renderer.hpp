@@ -12,6 +12,8 @@
 // Batching is the strips' (strip_renderer.hpp): batchSize() bodies per draw from
 // GL_MAX_VERTEX_UNIFORM_VECTORS (uniform layout in shaders/body.vert); with instancing one mesh
 // copy drawn batchSize() times, without it the mesh replicated once per slot (16-bit indices).
+// A mesh of more than 65535 vertices is drawn in parts that each fit 16-bit indices
+// (gl_pass.hpp: shortIndexParts); its bodies count once in DrawStats::bodies and culled.
 // The GL state it sets and puts back is the strip renderer's (see there), with attribute
 // locations 0, 1, 3, 4 (position, normal, slot, parity pixel). Bodies wholly outside the view
 // are not sent (a sphere around each mesh). With a cut-away (BodyStyle::clip), the parts of a
@@ -70,7 +72,7 @@ class BodyRenderer {
 public:
     explicit BodyRenderer(const GlCaps& caps, const RendererOptions& options = {});
 
-    // Uploads a body mesh (object frame). Returns its id.
+    // Uploads a body mesh (object frame), of any size. Returns its id.
     uint32_t addMesh(const Mesh& mesh);
 
     DrawStats draw(const BodyDraw& bodies, const BodyStyle& style, const FieldStyle& field, const ViewParams& view);
@@ -88,12 +90,15 @@ public:
     const ProgramEntry& program(const BodyProgramVariant& variant);
 
 private:
+    // One part of a body mesh (all of it, where it fits 16-bit indices).
     struct GpuMesh {
+        uint32_t mesh = 0;        // the addMesh id it is a part of
+        bool firstPart = true;    // counts the mesh's bodies in the stats
         size_t vertexCount = 0;
         int copies = 1;
         Buffer vertices, slots;
         FaceRuns runs;  // index buffers (render/gl_pass.hpp); [0] every triangle
-        float radius = 0;  // of the sphere about the body origin holding every vertex
+        float radius = 0;  // of the sphere about the body origin holding every vertex of the mesh
         std::vector<MeshPatch> patches;  // for a cut-away
     };
     // A body of a cut-away drawn alone: what it keeps of its mesh.
@@ -105,6 +110,9 @@ private:
     // culls: the pass culls back faces (the sides wholly turned away may then be left out).
     DrawStats drawBatches(const BodyDraw& bodies, const BodyUniforms& u, const ViewParams& view,
                           const glm::dvec4* cut, bool culls);
+    DrawStats drawMeshPart(const BodyDraw& bodies, const GpuMesh& g, const BodyUniforms& u, const ViewParams& view,
+                       const glm::dvec4* cut, bool culls);
+    void uploadPart(const Mesh& part, uint32_t mesh, bool first, float radius);
     // The mesh's vertex buffer and attributes; the index buffer is each draw's own run.
     void bindMesh(const GpuMesh& g);
     DrawStats drawPacked(const GpuMesh& g, const BodyUniforms& u, int variant, size_t count);
@@ -118,7 +126,8 @@ private:
     GlStateCache stateCache_;
     bool instanced_ = false;
     int batchSize_ = 1;
-    std::vector<GpuMesh> meshes_;
+    std::vector<GpuMesh> meshes_;  // the parts of every mesh, in addMesh order
+    uint32_t meshCount_ = 0;
     std::map<unsigned, ProgramEntry> programs_;
     std::map<ColorMap, Texture> colorMaps_;
     std::vector<float> packed_[kFaceVariants];  // per draw: the rows of the bodies drawn whole, by FaceRuns variant

@@ -1,5 +1,6 @@
 #include "render/gl_pass.hpp"
 
+#include <cstdint>
 #include <unordered_set>
 
 #include "shaders/embedded_shaders.hpp"
@@ -79,6 +80,36 @@ std::vector<uint16_t> replicatedIndices(const std::vector<uint32_t>& indices, si
     for (int c = 0; c < copies; ++c)
         for (uint32_t i : indices) idx.push_back(uint16_t(i + size_t(c) * vertexCount));
     return idx;
+}
+
+std::vector<Mesh> shortIndexParts(const Mesh& mesh, size_t maxVertices) {
+    if (mesh.vertexCount() <= maxVertices) return {mesh};
+    constexpr uint32_t kNone = UINT32_MAX;
+    std::vector<Mesh> parts(1);
+    std::vector<uint32_t> local(mesh.vertexCount(), kNone), used;  // the current part's numbers
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        size_t fresh = 0;
+        for (size_t k = t; k < t + 3; ++k) fresh += local[mesh.indices[k]] == kNone;
+        if (parts.back().vertexCount() + fresh > maxVertices) {
+            for (uint32_t v : used) local[v] = kNone;
+            used.clear();
+            parts.emplace_back();
+        }
+        Mesh& part = parts.back();
+        for (size_t k = t; k < t + 3; ++k) {
+            const uint32_t v = mesh.indices[k];
+            if (local[v] == kNone) {
+                local[v] = uint32_t(part.vertexCount());
+                used.push_back(v);
+                part.positions.push_back(mesh.positions[v]);
+                part.normals.push_back(mesh.normals[v]);
+                if (!mesh.texcoords.empty())  // what appendVertex reads: 0 past the end
+                    part.texcoords.push_back(v < mesh.texcoords.size() ? mesh.texcoords[v] : glm::vec2(0));
+            }
+            part.indices.push_back(local[v]);
+        }
+    }
+    return parts;
 }
 
 FaceRuns uploadFaceRuns(const Mesh& mesh, int copies) {

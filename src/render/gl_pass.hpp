@@ -39,6 +39,15 @@ Texture colorMapTexture(ColorMap map);
 // c * vertexCount (the replicated batch layout; 16-bit, so copies * vertexCount <= 65536).
 std::vector<uint16_t> replicatedIndices(const std::vector<uint32_t>& indices, size_t vertexCount, int copies);
 
+// The most vertices one draw of 16-bit indices addresses (OpenGL ES 2 without
+// OES_element_index_uint, as Mali-400 class GPUs have it).
+constexpr size_t kMaxShortIndexVertices = 65535;
+
+// The mesh's triangles, in their order, in consecutive parts of at most `maxVertices` vertices
+// each, every part numbering its own vertices from 0 (a vertex two parts use is in both): the
+// mesh itself as the one part when it fits.
+std::vector<Mesh> shortIndexParts(const Mesh& mesh, size_t maxVertices = kMaxShortIndexVertices);
+
 // A mesh's index buffers by FacesShown::variant() (render/culling.hpp): [0] every triangle
 // in the mesh's order, the others without the sides that may be turned away from the eye,
 // where the mesh has both flat faces (faceSides) or both long walls (wallSides); each of

@@ -21,7 +21,6 @@ namespace {
 constexpr GLuint kPosition = 0, kNormal = 1, kTexcoord = 2, kSlot = 3, kParityPixel = 4;
 constexpr GLuint kFieldPick = 3;  // passthrough.vert
 constexpr int kAttributeCount = 5;  // locations 0..kParityPixel, saved and restored by each draw
-constexpr size_t kMaxShortIndexVertices = 65535;
 constexpr int kMaxLevels = 16;  // of detail, per mesh
 constexpr int kCpuFloats = 10;  // CPU path vertex: position 3, normal 3, field + pick id 2, texcoord 2
 

@@ -18,6 +18,7 @@
 #include "render/render_target.hpp"
 #include "render/strip_renderer.hpp"
 #include "shaders/embedded_shaders.hpp"
+#include "support/body_types.hpp"
 #include "support/gl_context.hpp"
 #include "viewer/viewer.hpp"
 
@@ -97,6 +98,14 @@ Mesh flatPlate(double l) {
 long idAt(const Image& img, int x, int y) {
     const unsigned char* p = &img.rgba[(size_t(img.height - 1 - y) * size_t(img.width) + size_t(x)) * 4];
     return long(p[0]) + 256L * p[1] + 65536L * p[2];
+}
+
+// Pixels of a pick image with id `id`.
+int pixelsOfId(const Image& img, long id) {
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) n += idAt(img, x, y) == id;
+    return n;
 }
 
 }  // namespace
@@ -216,4 +225,48 @@ TEST(Precision, TheViewerDrawsAndPicksWithAMediumpFragmentStage) {
     EXPECT_EQ(mediump.body, highp.body);
     const ImageDiff d = compareImages(highp.image, mediump.image, 8);
     EXPECT_LT(d.differingPixels, kW * kH / 100) << "max channel difference " << d.maxChannelDiff;
+}
+
+// A body mesh beyond one draw of 16-bit indices (a dome of 64 800 facets: 194 032 vertices) is
+// drawn in parts: seen from above, its pick image covers what a coarser dome's (48 600
+// vertices, one part) does, whole and cut in half, instanced or replicated, and it counts as
+// one body.
+TEST(Precision, ABodyMeshBeyondSixteenBitIndicesIsDrawnWhole) {
+    platform::Surface ctx = headlessContext();
+    const GlCaps caps = detectCaps(ctx.procAddress());
+    const Mesh fine = makeBodyMesh(test::dome(181)), coarse = makeBodyMesh(test::dome(91));
+    ASSERT_GT(fine.vertexCount(), 3 * kMaxShortIndexVertices - 3000);  // three parts
+    ASSERT_LE(coarse.vertexCount(), kMaxShortIndexVertices);
+    RenderTarget target(caps, 200, 200, 1);
+    ViewParams view;
+    view.projection = glm::ortho(-0.02f, 0.02f, -0.02f, 0.02f, -1.0f, 1.0f);
+    view.viewport = {200, 200};
+    for (bool replicated : {false, true})
+        for (bool cut : {false, true}) {
+            SCOPED_TRACE(std::string(replicated ? "replicated" : "instanced") + (cut ? ", cut" : ""));
+            RendererOptions options;
+            options.forceReplicated = replicated;
+            BodyRenderer bodies(caps, options);
+            EXPECT_EQ(bodies.addMesh(fine), 0u);
+            EXPECT_EQ(bodies.addMesh(coarse), 1u);
+            BodyStyle style;
+            style.clip = cut;
+            style.clipPlane = {1, 0, 0, 0};  // keeps x >= 0
+            int covered[2] = {};
+            for (uint32_t mesh : {0u, 1u}) {
+                BodyDraw d;
+                d.poses.resize(1);
+                d.meshOfBody = {mesh};
+                target.bind();
+                glClearColor(0, 0, 0, 0);
+                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                const DrawStats stats = bodies.drawPickIds(d, style, view);
+                EXPECT_EQ(stats.bodies, 1u);
+                EXPECT_GE(stats.drawCalls, mesh == 0 ? 3 : 1);
+                covered[mesh] = pixelsOfId(target.readPixels(), 1);
+            }
+            const int square = 150 * 150 / (cut ? 2 : 1);  // 3 cm of the 4 cm view
+            EXPECT_NEAR(covered[0], square, square / 50);
+            EXPECT_NEAR(covered[0], covered[1], 200);
+        }
 }
