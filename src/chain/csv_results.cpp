@@ -34,8 +34,13 @@ Sv trim(Sv s) {
     return s;
 }
 
+// The fields of a line: one more than its commas (counted without allocating anything).
+size_t fieldCount(Sv line) { return size_t(std::count(line.begin(), line.end(), ',')) + 1; }
+
+// Call with fieldCount(line) checked against the line's bound: every field costs a 16-byte view.
 void split(Sv line, std::vector<Sv>& out) {
     out.clear();
+    out.reserve(fieldCount(line));
     for (;;) {
         const size_t comma = line.find(',');
         out.push_back(trim(line.substr(0, comma)));
@@ -109,6 +114,13 @@ const char* const kFieldParts[] = {"f0", "g0", "f1", "g1"};
 const char* const kBodyColumns[] = {"x", "y", "z", "qw", "qx", "qy", "qz", "field"};
 constexpr int kBodyColumnCount = 8;  // the last, field, is optional
 
+// The most fields a line of each kind can have, checked before it is split (a 100 MB line of
+// commas would be 1.6 GB of views): the plate table's names (frame_time, plate, type, 10 state
+// columns, 4 per field), the body table's, and the '#' lines'.
+constexpr size_t kMaxPlateColumns = 3 + size_t(kFirstOptional) + 4 * limits::kMaxFields;
+constexpr size_t kMaxBodyColumns = 3 + size_t(kBodyColumnCount);
+constexpr size_t kMaxBodyTypeFields = 4 + 3 * limits::kMaxMeshVertices + 3 * limits::kMaxMeshTriangles;
+
 // The reader's stages, one line at a time: the '#' lines (plate types, fields, body types,
 // the body field), the plate table's column names, its rows, then optionally the body table's
 // column names and rows. Rows of the first frame of a table are gathered until it ends (its
@@ -124,6 +136,15 @@ public:
         text = trim(text);
         if (text.empty()) return;
         if (text.front() == '#') return metaLine(text.substr(1));
+        const size_t fields = fieldCount(text);
+        if (!haveHeader_) {
+            refuseBeyond(fields, kMaxPlateColumns, "the column names");
+        } else if (inBodies_ && fields != bodyColumn_.size()) {
+            P.fail("expected " + std::to_string(bodyColumn_.size()) + " fields (the body table), got " +
+                   std::to_string(fields));
+        } else if (!inBodies_ && fields != column_.size() && fields > kMaxBodyColumns) {  // not the body table's names
+            P.fail("expected " + std::to_string(column_.size()) + " fields, got " + std::to_string(fields));
+        }
         split(text, f_);
         if (!haveHeader_) return header();
         if (inBodies_) return bodyRow();
@@ -168,17 +189,23 @@ private:
     // "# plate_type,...", "# field,...", "# body_type,...", "# body_field,..." lines; any
     // other '#' line is a comment.
     void metaLine(Sv text) {
-        split(text, f_);
-        const Sv kind = f_[0];
+        const Sv kind = trim(text.substr(0, text.find(',')));
         if (kind != "plate_type" && kind != "field" && kind != "body_type" && kind != "body_field") return;
         if (haveHeader_) P.fail(std::string(kind) + " lines must come before the column names");
+        // Counted before the split: a line's fields are views of 16 bytes each.
+        const size_t fields = fieldCount(text);
+        if (kind == "plate_type" && fields != 8)
+            P.fail("plate_type: expected 8 fields (plate_type,name,pitch,length,height,thickness,"
+                   "window_length,window_height), got " + std::to_string(fields));
+        if ((kind == "field" || kind == "body_field") && fields != 3)
+            P.fail(std::string(kind) + ": expected 3 fields (" + std::string(kind) + ",name,unit), got " +
+                   std::to_string(fields));
+        if (kind == "body_type") refuseBeyond(fields, kMaxBodyTypeFields, "a body_type line (the largest mesh)");
+        split(text, f_);
         if (kind == "plate_type") return plateType();
         if (kind == "body_type") return bodyType();
         const char* const legend[] = {"name", "unit"};
         if (isLegend(f_, legend, 2)) return;
-        if (f_.size() != 3)
-            P.fail(std::string(kind) + ": expected 3 fields (" + std::string(kind) + ",name,unit), got " +
-                   std::to_string(f_.size()));
         const FieldInfo field{std::string(f_[1]), std::string(f_[2])};
         if (kind == "body_field") {
             if (info_.bodiesHaveField) P.fail("a second body_field line");
@@ -195,11 +222,16 @@ private:
         fieldLines_.push_back(field);
     }
 
+    void refuseBeyond(size_t fields, size_t most, const std::string& what) const {
+        if (fields > most)
+            P.fail(std::to_string(fields) + " fields, more than the " + std::to_string(most) + " " + what +
+                   " may have (docs/limits.md)");
+    }
+
     void plateType() {
         if (isLegend(f_, kTypeFields, 7)) return;
-        if (f_.size() != 8)
-            P.fail("plate_type: expected 8 fields (plate_type,name,pitch,length,height,thickness,"
-                   "window_length,window_height), got " + std::to_string(f_.size()));
+        if (info_.types.size() >= limits::kMaxPlateTypes)
+            P.fail("more than " + std::to_string(limits::kMaxPlateTypes) + " plate_type lines (docs/limits.md)");
         PlateType t;
         t.name = std::string(f_[1]);
         double* g[] = {&t.pitch, &t.length, &t.height, &t.thickness, &t.windowLength, &t.windowHeight};

@@ -375,6 +375,9 @@ void validateChainInfo(const ChainInfo& info, const std::string& source) {
     if (info.types.empty()) throw FormatError(source + ": no plate types");
     if (info.plateType.empty()) throw FormatError(source + ": no plates");
     if (info.frameTimes.empty()) throw FormatError(source + ": no frames");
+    if (info.types.size() > limits::kMaxPlateTypes)
+        throw FormatError(source + ": " + std::to_string(info.types.size()) + " plate types, beyond the bound of " +
+                          std::to_string(limits::kMaxPlateTypes) + " (docs/limits.md)");
     for (size_t t = 0; t < info.types.size(); ++t) {
         const PlateType& p = info.types[t];
         const std::string what = "plate type " + std::to_string(t);
@@ -586,6 +589,9 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std
 
     const uint32_t typeCount = h.u32("plate type count");
     if (typeCount == 0) throw FormatError(n + ": no plate types");
+    if (typeCount > limits::kMaxPlateTypes)
+        throw FormatError(n + ": plate type count " + std::to_string(typeCount) + " is beyond the bound of " +
+                          std::to_string(limits::kMaxPlateTypes) + " (docs/limits.md)");
     if (typeCount > h.left() / (4 + 48))
         throw FormatError(n + ": plate type count " + std::to_string(typeCount) + " does not fit the file (" +
                           std::to_string(size) + " bytes; truncated, or a corrupt count)");

@@ -22,6 +22,9 @@ constexpr double kMaxZoom = 1e6;
 // Results format v2 (docs/limits.md): counts a header may give, checked before anything is
 // allocated (and, where frames hold them, against the file size as well).
 constexpr size_t kMaxFields = 256;           // plate fields: each costs 16 bytes per plate and frame
+// Plate types: each costs ~300 B of memory and a check of its outline (tens of us) to open,
+// used or not (a chain has a handful).
+constexpr size_t kMaxPlateTypes = 65536;
 constexpr size_t kMaxBodyTypes = 65536;
 constexpr size_t kMaxBodies = size_t(1) << 24;
 constexpr size_t kMaxOutlinePoints = 1024;   // a pin's cross-section (tens of points in practice)

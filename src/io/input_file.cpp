@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -62,11 +63,12 @@ std::string readTextFile(const std::string& path, uint64_t maxBytes) {
     if (in.size() > maxBytes)
         throw InputFileError(printable(path) + ": " + std::to_string(in.size()) + " bytes, more than the " +
                              sizeText(maxBytes) + " this input may have (docs/limits.md)");
-    return readTextStream(in.fd(), path, maxBytes);
+    return readTextStream(in.fd(), path, maxBytes, in.size());
 }
 
-std::string readTextStream(int fd, const std::string& name, uint64_t maxBytes) {
+std::string readTextStream(int fd, const std::string& name, uint64_t maxBytes, uint64_t expected) {
     std::string text;
+    text.reserve(size_t(std::min(expected, maxBytes)));
     char buf[65536];
     for (;;) {
         const ssize_t n = ::read(fd, buf, sizeof buf);

@@ -58,7 +58,8 @@ private:
 // The whole file; refused when larger than maxBytes.
 std::string readTextFile(const std::string& path, uint64_t maxBytes);
 // Everything up to end of file from an open descriptor (a pipe, a terminal); refused past
-// maxBytes; `name` leads the messages.
-std::string readTextStream(int fd, const std::string& name, uint64_t maxBytes);
+// maxBytes; `name` leads the messages. `expected` (a regular file's size) is reserved first,
+// so that the text costs its size, not up to twice it while it grows.
+std::string readTextStream(int fd, const std::string& name, uint64_t maxBytes, uint64_t expected = 0);
 
 }  // namespace stripview
