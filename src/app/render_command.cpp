@@ -65,13 +65,10 @@ void printReport(const RenderArgs& a, const RenderReport& r, const Image& image)
 constexpr size_t kMaxChainVertices = 256000000;
 
 void checkDrawnVertices(const Scene& s) {
-    size_t drawn = 0;
-    for (size_t i = 0; i < s.strips.states.size(); ++i)
-        if (s.strips.visible.empty() || s.strips.visible[i]) drawn += s.meshes[s.strips.meshOfStrip[i]].mesh.vertexCount();
-    drawn *= s.layers.size();
+    const size_t drawn = drawnVertices(s);  // the plates' and the bodies'
     if (drawn > kMaxChainVertices)
         throw InputError(std::to_string(drawn) + " vertices to draw, more than the " + std::to_string(kMaxChainVertices) +
-                         " one image may have (--tessellation coarse, or --focus A:B)");
+                         " one image may have (--tessellation coarse, --focus A:B, --no-pins, --pulleys off)");
 }
 
 int renderSceneFile(const RenderArgs& a) {

@@ -107,31 +107,57 @@ QuantitySpec colorQuantity(const ChainInfo& info, const ChainView& view) {
     return q;
 }
 
+namespace {
+
+// Per type: whether some plate (body) has it.
+std::vector<uint8_t> usedTypes(const std::vector<uint32_t>& typeOf, size_t types) {
+    std::vector<uint8_t> used(types, 0);
+    for (uint32_t t : typeOf)
+        if (t < used.size()) used[t] = 1;
+    return used;
+}
+
+const Mesh& meshOf(const Mesh& m) { return m; }
+const Mesh& meshOf(const SceneMesh& m) { return m.mesh; }
+
+// The non-empty meshes of `perType` (those of the used types), in type order, with `index`
+// (per plate or body: its type) made an index among them. Renderers are given these alone:
+// an unused type costs no GPU buffers and no pass over the bodies.
+template <class M>
+std::vector<M> usedMeshes(const std::vector<M>& perType, std::vector<uint32_t>& index) {
+    std::vector<uint32_t> compact(perType.size(), 0);
+    std::vector<M> used;
+    for (size_t t = 0; t < perType.size(); ++t) {
+        compact[t] = uint32_t(used.size());
+        if (meshOf(perType[t]).vertexCount() > 0) used.push_back(perType[t]);
+    }
+    if (used.size() < perType.size())
+        for (uint32_t& i : index) i = compact.at(i);
+    return used;
+}
+
+}  // namespace
+
 std::vector<Mesh> bodyMeshes(const ChainInfo& info) {
-    std::vector<Mesh> meshes;
-    meshes.reserve(info.bodyTypes.size());
-    for (const BodyType& t : info.bodyTypes) meshes.push_back(makeBodyMesh(t));
+    // Only types some body uses get a mesh (a sheave's is about 49 kB; a file may list 65536
+    // types and use one); the others are empty.
+    const std::vector<uint8_t> used = usedTypes(info.bodyType, info.bodyTypes.size());
+    std::vector<Mesh> meshes(info.bodyTypes.size());
+    for (size_t t = 0; t < info.bodyTypes.size(); ++t)
+        if (used[t]) meshes[t] = makeBodyMesh(info.bodyTypes[t]);
     return meshes;
 }
 
 std::vector<SceneMesh> plateMeshes(const ChainInfo& info, const std::string& tessellation) {
-    // Only types some plate uses get a real mesh: a file may list thousands it never uses.
-    // The others hold one degenerate triangle, so indices stay the file's and no renderer
-    // refuses an empty mesh; no strip ever draws it.
-    std::vector<uint8_t> used(info.types.size(), 0);
-    for (uint32_t t : info.plateType)
-        if (t < used.size()) used[t] = 1;
-    Mesh placeholder;
-    placeholder.positions.assign(3, glm::vec3(0));
-    placeholder.normals.assign(3, glm::vec3(0, 0, 1));
-    placeholder.texcoords.assign(3, glm::vec2(0));
-    placeholder.indices = {0, 1, 2};
+    // Only types some plate uses get a mesh: a file may list thousands it never uses. The
+    // others are empty (their pitch kept), and a scene holds the used ones alone.
+    const std::vector<uint8_t> used = usedTypes(info.plateType, info.types.size());
     std::vector<SceneMesh> meshes;
     meshes.reserve(info.types.size());
     const PlateMeshOptions options = stripview::tessellation(tessellation);
     for (size_t t = 0; t < info.types.size(); ++t) {
         if (!used[t]) {
-            meshes.push_back({placeholder, info.types[t].pitch, {}});
+            meshes.push_back({Mesh{}, info.types[t].pitch, {}});
             continue;
         }
         std::vector<PlateLevel> levels = plateLevels(info.types[t], options);
@@ -228,10 +254,10 @@ void addBodies(ChainFrame& f, FrameSource& source, const ChainView& view, const 
     const ChainInfo& info = source.info();
     if (info.bodyCount() == 0) return;
     SceneBodies& b = f.scene.bodies;
-    b.meshes = meshes;
     BodyCache local;
     bodiesAtTime(source, f.time, b.draw.poses, cache ? *cache : local);
     b.draw.meshOfBody = info.bodyType;
+    b.meshes = usedMeshes(meshes, b.draw.meshOfBody);
     b.draw.firstPickId = uint32_t(info.plateCount());
     b.isPulley.resize(info.bodyCount());
     for (size_t i = 0; i < info.bodyCount(); ++i)
@@ -286,13 +312,13 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
     ChainFrame f;
     f.time = time;
     Scene& s = f.scene;
-    s.meshes = meshes;
     s.width = view.width;
     s.height = view.height;
     const QuantitySpec q = colorQuantity(info, view);
     statesAtTime(source, time, s.strips.states, cache, q.field);
     showQuantity(info, q, s.strips.states);
     s.strips.meshOfStrip = info.plateType;
+    s.meshes = usedMeshes(meshes, s.strips.meshOfStrip);
     skipInvalidPlates(f, info, sourceName);
     if (bodies) addBodies(f, source, view, *bodies, bodyCache);
     RunScan local;

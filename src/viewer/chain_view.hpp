@@ -107,9 +107,12 @@ struct ChainFrame {
 };
 
 // Meshes of every plate type at a tessellation preset, with their coarser levels of detail
-// (SceneMesh::coarser), built once per source.
+// (SceneMesh::coarser), built once per source. A type no plate uses has an empty mesh (its
+// pitch kept): chainFrame's scene holds the used ones alone, and addSceneMeshes skips the
+// empty ones, so the renderer's mesh ids are the scene's.
 std::vector<SceneMesh> plateMeshes(const ChainInfo& info, const std::string& tessellation);
-// Meshes of every rigid body type (chain/body_mesh.hpp), built once per source.
+// Meshes of every rigid body type (chain/body_mesh.hpp), built once per source; empty for a
+// type no body uses (the scene and a BodyRenderer hold the used ones alone, as above).
 std::vector<Mesh> bodyMeshes(const ChainInfo& info);
 
 // `sourceName` leads warnings; `run` (optional; partial while a scan goes on) is the run's

@@ -67,12 +67,27 @@ BodyStyle bodyStyle(const Scene& scene, bool pulleys, const Camera& camera) {
 
 void addSceneMeshes(StripRenderer& renderer, const std::vector<SceneMesh>& meshes) {
     for (const SceneMesh& m : meshes) {
+        if (m.mesh.vertexCount() == 0) continue;  // a type no plate uses (plateMeshes): not in the scene
         const uint32_t id = renderer.addMesh(m.mesh, m.l);
         for (const PlateLevel& lv : m.coarser)
             renderer.addLevel(id, lv.mesh, lv.outlineError,
                               lv.options.outline == PlateOutlineKind::NoWindowPolygon ? StripRenderer::LevelShape::Simpler
                                                                                      : StripRenderer::LevelShape::Same);
     }
+}
+
+size_t drawnVertices(const Scene& scene) {
+    size_t strips = 0;
+    for (size_t i = 0; i < scene.strips.states.size(); ++i)
+        if (scene.strips.visible.empty() || scene.strips.visible[i])
+            strips += scene.meshes.at(scene.strips.meshOfStrip[i]).mesh.vertexCount();
+    size_t bodies = 0;
+    for (int pulleys = 0; pulleys < 2; ++pulleys) {
+        const BodyDraw d = bodyGroup(scene.bodies, bool(pulleys));
+        for (size_t i = 0; i < d.poses.size(); ++i)
+            if (d.visible[i]) bodies += scene.bodies.meshes.at(d.meshOfBody[i]).vertexCount();
+    }
+    return strips * scene.layers.size() + bodies;
 }
 
 Bounds sceneBounds(const Scene& scene) {

@@ -11,8 +11,13 @@
 
 namespace stripview {
 
+// The vertices a draw of the scene sends: every shown strip's mesh per layer, and every shown
+// body's (pins and pulleys as the scene shows them). What a picture costs grows with it.
+size_t drawnVertices(const Scene& scene);
+
 // Uploads the scene's meshes with their levels of detail; mesh i of the scene is mesh i of
-// the renderer when it had none before.
+// the renderer when it had none before. Empty meshes (plateMeshes' unused types) are left
+// out, as chainFrame leaves them out of its scene.
 void addSceneMeshes(StripRenderer& renderer, const std::vector<SceneMesh>& meshes);
 
 // The bounds of the deformed strips of every layer (vertices sampled from the mesh).

@@ -61,8 +61,8 @@ enum class PulleyDisplay {
 // The rigid bodies of a chain (pins, sheaves, meshes): one mesh per body type, the poses at
 // this time, and how they are shown.
 struct SceneBodies {
-    std::vector<Mesh> meshes;      // per body type (chain/body_mesh.hpp)
-    BodyDraw draw;                 // meshOfBody = the body's type; firstPickId = plate count
+    std::vector<Mesh> meshes;      // per body type some body uses (chain/body_mesh.hpp)
+    BodyDraw draw;                 // meshOfBody indexes `meshes`; firstPickId = plate count
     std::vector<uint8_t> isPulley; // per body: a sheave (drawn per `pulleys`, the rest per `pins`)
     bool pins = true;
     PulleyDisplay pulleys = PulleyDisplay::Cut;

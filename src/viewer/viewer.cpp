@@ -154,7 +154,8 @@ std::unique_ptr<BodyRenderer> Viewer::makeBodyRenderer(const std::vector<Mesh>& 
     ro.frustumCulling = options_.frustumCulling;
     ro.ownsContext = options_.ownsContext;
     auto r = std::make_unique<BodyRenderer>(caps_, ro);
-    for (const Mesh& m : meshes) r->addMesh(m);
+    for (const Mesh& m : meshes)
+        if (m.vertexCount() > 0) r->addMesh(m);  // a type no body uses (bodyMeshes): not in the scene
     return r;
 }
 
