@@ -7,6 +7,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -142,12 +143,31 @@ std::string rangeRow(const std::string& name, const Range& r) {
                formatted("(%zu, %zu)", r.loFrame, r.loPlate).c_str(), r.hi, formatted("(%zu, %zu)", r.hiFrame, r.hiPlate).c_str());
 }
 
-std::string textReport(const std::string& path, const ChainInfo& info, const Summary& m) {
+// What a report writes to: standard output in pieces of about 1 MiB, so that a file of 2^20
+// plate types is not a 200 MB string (nor a JSON document of them) before the first byte.
+class Sink {
+public:
+    Sink& operator+=(const std::string& s) {
+        buffer_ += s;
+        if (buffer_.size() >= kPiece) flush();
+        return *this;
+    }
+    void flush() {
+        writeStandardOutput(buffer_);  // `>/dev/full` is a failure, not a silent success
+        buffer_.clear();
+    }
+
+private:
+    static constexpr size_t kPiece = size_t(1) << 20;
+    std::string buffer_;
+};
+
+void textReport(Sink& out, const std::string& path, const ChainInfo& info, const Summary& m) {
     const bool csv = hasExtension(path, "csv");
     std::error_code ec;
     const uintmax_t bytes = std::filesystem::file_size(path, ec);
-    std::string out = printable(path) + ": " +
-                      (csv ? std::string("stripview results, CSV form") : formatted("stripview results, version %u", info.version));
+    out += printable(path) + ": " +
+           (csv ? std::string("stripview results, CSV form") : formatted("stripview results, version %u", info.version));
     if (!ec) out += formatted(", %ju bytes", bytes);
     out += "\n";
     out += formatted("plates        %zu\n", info.plateCount());
@@ -214,11 +234,29 @@ std::string textReport(const std::string& path, const ChainInfo& info, const Sum
         out += formatted("over all frames and bodies  %14s %-16s %14s %s\n", "min", "(frame, body)", "max", "(frame, body)");
         out += rangeRow(info.bodyField.name.empty() ? "body field" : info.bodyField.name, m.bodyField);
     }
-    return out;
 }
 
-// The JSON summary: the keys are documented in docs/results-format.md ("stripview info").
-std::string jsonReport(const std::string& path, const ChainInfo& info, const Summary& m) {
+// The members of a JSON object as dump(2) writes them inside it: without its braces.
+std::string members(const nlohmann::ordered_json& j) {
+    const std::string d = j.dump(2);
+    return d.substr(2, d.size() - 4);  // "{\n" ... "\n}"
+}
+
+// `"key": [ items ]` as dump(2) writes it at the top level, one item at a time (a file's
+// 2^20 plate types are not a document of them: about 1 kB each).
+void jsonArray(Sink& out, const char* key, size_t n, const std::function<nlohmann::ordered_json(size_t)>& item) {
+    out += std::string("  \"") + key + "\": [";
+    for (size_t i = 0; i < n; ++i) {
+        std::string d = item(i).dump(2);
+        for (size_t at = d.find('\n'); at != std::string::npos; at = d.find('\n', at + 5)) d.replace(at, 1, "\n    ");
+        out += (i ? ",\n    " : "\n    ") + d;
+    }
+    out += n ? "\n  ]" : "]";
+}
+
+// The JSON summary: the keys are documented in docs/results-format.md ("stripview info"),
+// written as nlohmann's dump(2) of the whole would be.
+void jsonReport(Sink& out, const std::string& path, const ChainInfo& info, const Summary& m) {
     using json = nlohmann::ordered_json;  // the keys in the order a person reads them
     std::error_code ec;
     const uintmax_t bytes = std::filesystem::file_size(path, ec);
@@ -230,28 +268,29 @@ std::string jsonReport(const std::string& path, const ChainInfo& info, const Sum
     j["plates"] = info.plateCount();
     j["frames"] = info.frameCount();
     j["time_range"] = {info.frameTimes.front(), info.frameTimes.back()};
+    out += "{\n" + members(j) + ",\n";
     std::vector<size_t> plates(info.types.size());
     for (uint32_t t : info.plateType) ++plates[t];
-    json types = json::array();
-    for (size_t t = 0; t < info.types.size(); ++t) {
+    jsonArray(out, "plate_types", info.types.size(), [&](size_t t) {
         const PlateType& p = info.types[t];
-        types.push_back({{"name", printable(p.name)}, {"pitch", p.pitch}, {"length", p.length}, {"height", p.height},
-                         {"thickness", p.thickness}, {"window_length", p.windowLength},
-                         {"window_height", p.windowHeight}, {"count", plates[t]}});
-    }
-    j["plate_types"] = types;
+        return json{{"name", printable(p.name)}, {"pitch", p.pitch}, {"length", p.length}, {"height", p.height},
+                    {"thickness", p.thickness}, {"window_length", p.windowLength},
+                    {"window_height", p.windowHeight}, {"count", plates[t]}};
+    });
+    j = json();
     json fields = json::array();
     for (size_t c = 0; c < info.fieldCount(); ++c)  // min and max of f0 and f1 (the values at the ends)
         fields.push_back({{"name", printable(info.fields[c].name)}, {"unit", printable(info.fields[c].unit)},
                           {"min", std::min(m.f0[c].lo, m.f1[c].lo)}, {"max", std::max(m.f0[c].hi, m.f1[c].hi)}});
     j["fields"] = fields;
+    out += ",\n" + members(j) + ",\n";
     std::vector<size_t> bodies(info.bodyTypes.size());
     for (uint32_t t : info.bodyType) ++bodies[t];
-    json list = json::array();
-    for (size_t t = 0; t < info.bodyTypes.size(); ++t)
-        list.push_back({{"type", printable(info.bodyTypes[t].name)}, {"kind", bodyKindName(info.bodyTypes[t].kind)},
-                        {"index", t}, {"count", bodies[t]}});
-    j["bodies"] = list;
+    jsonArray(out, "bodies", info.bodyTypes.size(), [&](size_t t) {
+        return json{{"type", printable(info.bodyTypes[t].name)}, {"kind", bodyKindName(info.bodyTypes[t].kind)},
+                    {"index", t}, {"count", bodies[t]}};
+    });
+    j = json();
     j["body_count"] = info.bodyCount();
     if (info.bodiesHaveField && info.bodyCount())
         j["body_field"] = {{"name", printable(info.bodyField.name)}, {"unit", printable(info.bodyField.unit)},
@@ -276,15 +315,17 @@ std::string jsonReport(const std::string& path, const ChainInfo& info, const Sum
         worst.push_back(item);
     }
     j["worst"] = worst;
-    return j.dump(2) + "\n";
+    out += ",\n" + members(j) + "\n}\n";
 }
 
 int runInfo(const std::string& path, bool asJson) {
     try {
         std::unique_ptr<FrameSource> source = openResults(path);
         const Summary m = scan(path, *source, isBigInput(path) && ::isatty(STDERR_FILENO));
-        const std::string out = asJson ? jsonReport(path, source->info(), m) : textReport(path, source->info(), m);
-        writeStandardOutput(out);  // `>/dev/full` is a failure, not a silent success
+        Sink out;
+        if (asJson) jsonReport(out, path, source->info(), m);
+        else textReport(out, path, source->info(), m);
+        out.flush();
         return kExitOk;
     } catch (const FormatError& e) {
         std::cerr << "stripview info: " << e.what() << "\n";
