@@ -120,6 +120,9 @@ ChainMapReader::ChainMapReader(const ChainInfo& info, const QuantitySpec& quanti
     if (double(rows) * double(m_.columns) > double(kMaxMapCells))
         throw InputError("map: " + std::to_string(rows) + " rows x " + std::to_string(m_.columns) + " columns, more than " +
                          std::to_string(kMaxMapCells) + " cells (fewer --bins, --by position, --from/--to, or a PNG)");
+    m_.values.reserve(rows * m_.columns);  // sized once: no doubling leaves half of it unused
+    m_.time.reserve(rows);
+    m_.frame.reserve(rows);
     row_.resize(m_.columns);
 }
 
@@ -180,7 +183,7 @@ ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapA
         r.step(source, 1);
         if (progress && !progress(r.framesDone(), r.framesTotal())) break;
     }
-    return r.map();
+    return r.take();
 }
 
 PathFrame sourcePathFrame(FrameSource& source) {

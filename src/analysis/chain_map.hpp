@@ -24,6 +24,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/envelope.hpp"
@@ -95,6 +96,7 @@ public:
     size_t framesDone() const { return next_; }
     size_t framesTotal() const { return frames_.size(); }
     const ChainMap& map() const { return m_; }
+    ChainMap take() { return std::move(m_); }  // when done: the cells without a copy
 
 private:
     const ChainInfo& info_;

@@ -67,6 +67,17 @@ HistoryReader::HistoryReader(const ChainInfo& info, HistoryRequest request) : in
     for (const QuantitySpec& q : q_.quantities)
         if (std::find(fields_.begin(), fields_.end(), q.field) == fields_.end()) fields_.push_back(q.field);
     frames_ = framesInWindow(info, q_.window);
+    // Every row is kept (written at the end): refused past the bound, and each vector sized
+    // once, so that no doubling leaves half of it unused.
+    const size_t rows = frames_.size();
+    if (double(rows) * double(h_.columns.size()) > double(kMaxHistoryValues))
+        throw InputError("history: " + std::to_string(rows) + " frames x " + std::to_string(h_.columns.size()) +
+                         " columns, more than " + std::to_string(kMaxHistoryValues) +
+                         " values (fewer plates or quantities, or --from/--to)");
+    h_.time.reserve(rows);
+    h_.frame.reserve(rows);
+    for (std::vector<double>& v : h_.values) v.reserve(rows);
+    if (q_.hasProbe) h_.probePlate.reserve(rows);
     byField_.resize(info.fieldCount());
 }
 
@@ -110,7 +121,7 @@ History readHistory(FrameSource& source, const HistoryRequest& request, const Pa
         r.step(source, 1);
         if (progress && !progress(r.framesDone(), r.framesTotal())) break;
     }
-    return r.history();
+    return r.take();
 }
 
 std::string historyCsv(const History& h) {
@@ -125,7 +136,32 @@ std::string historyCsv(const History& h) {
     return out;
 }
 
+namespace {
+
+// `v` as nlohmann's dump(1) writes an array at `depth`: an item a line, one space deeper.
+template <class T, class Item>
+void appendArray(std::string& out, const std::vector<T>& v, size_t depth, const Item& item) {
+    if (v.empty()) {
+        out += "[]";
+        return;
+    }
+    const std::string in(depth + 1, ' ');
+    out += "[\n";
+    for (size_t i = 0; i < v.size(); ++i) {
+        out += in;
+        item(out, v[i]);
+        out += i + 1 < v.size() ? ",\n" : "\n";
+    }
+    out += std::string(depth, ' ') + "]";
+}
+
+void appendNumber(std::string& out, double x) { out += std::isfinite(x) ? nlohmann::json(x).dump() : "null"; }
+
+}  // namespace
+
 std::string historyJson(const History& h, const std::string& source) {
+    // The head as a document, the rows written straight (a document of them is 16 B a value
+    // more, and 2^24 frames are 2^24 rows); the bytes are dump(1)'s of the whole.
     using json = nlohmann::ordered_json;
     json j;
     j["source"] = printable(source);
@@ -134,16 +170,16 @@ std::string historyJson(const History& h, const std::string& source) {
         columns.push_back({{"name", printable(c.name)}, {"quantity", printable(c.quantity)}, {"unit", printable(c.unit)},
                            {"plate", c.plate < 0 ? json() : json(c.plate)}});
     j["columns"] = columns;
-    j["time"] = h.time;
-    j["frame"] = h.frame;
-    json values = json::array();
-    for (const std::vector<double>& v : h.values) {
-        json col = json::array();
-        for (double x : v) col.push_back(std::isfinite(x) ? json(x) : json());
-        values.push_back(col);
-    }
-    j["values"] = values;
-    return j.dump(1) + "\n";
+    std::string out = j.dump(1);
+    out.resize(out.size() - 2);  // "\n}"
+    out += ",\n \"time\": ";
+    appendArray(out, h.time, 1, appendNumber);
+    out += ",\n \"frame\": ";
+    appendArray(out, h.frame, 1, [](std::string& o, size_t k) { o += std::to_string(k); });
+    out += ",\n \"values\": ";
+    appendArray(out, h.values, 1, [](std::string& o, const std::vector<double>& v) { appendArray(o, v, 2, appendNumber); });
+    out += "\n}\n";
+    return out;
 }
 
 std::vector<std::string> historyQuantities(const History& h) {

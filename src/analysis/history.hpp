@@ -22,6 +22,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -56,8 +57,12 @@ struct History {
     std::vector<long> probePlate;             // per row (-1: no drawable plate), with a probe
 };
 
-// Throws InputError naming the plate ("plate 5000 out of range (1000 plates)") or the
-// quantity ("max:strain: an envelope has no time history").
+// Every row is kept until the end: frames x columns values at most this many (8 B each,
+// 400 MB, as a map's cells; each row's time and frame are 16 B more).
+constexpr size_t kMaxHistoryValues = 50000000;
+
+// Throws InputError naming the plate ("plate 5000 out of range (1000 plates)"), the
+// quantity ("max:strain: an envelope has no time history"), or rows past kMaxHistoryValues.
 History readHistory(FrameSource& source, const HistoryRequest& request, const PassProgress& progress = {});
 
 // readHistory frame by frame: step() reads up to `frames` more frames; a frame whose read
@@ -70,6 +75,7 @@ public:
     size_t framesDone() const { return next_; }
     size_t framesTotal() const { return frames_.size(); }
     const History& history() const { return h_; }
+    History take() { return std::move(h_); }  // when done: the rows without a copy
 
 private:
     const ChainInfo& info_;

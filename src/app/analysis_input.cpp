@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -56,6 +57,11 @@ std::vector<size_t> parsePlateList(const ChainInfo& info, const std::string& tex
 }
 
 std::vector<QuantitySpec> parseQuantityList(const ChainInfo& info, const std::string& option, const std::string& text) {
+    // Counted before the split: every quantity is a column per plate asked (docs/limits.md).
+    const size_t count = size_t(std::count(text.begin(), text.end(), ',')) + 1;
+    if (count > kMaxQuantities)
+        throw InputError(option + ": " + std::to_string(count) + " quantities, more than " +
+                         std::to_string(kMaxQuantities));
     std::vector<QuantitySpec> out;
     for (const std::string& part : splitCommas(text)) {
         if (part.empty()) throw InputError(option + ": an empty quantity in '" + printable(text, 60) + "'");

@@ -16,7 +16,9 @@ namespace stripview::app {
 
 // "560,561,600:603" -> {560, 561, 600, 601, 602, 603}; each < the chain's plate count.
 std::vector<size_t> parsePlateList(const ChainInfo& info, const std::string& text);
-// "strain,field:stress" -> the specs (chain/quantity_spec.hpp), in that order.
+// "strain,field:stress" -> the specs (chain/quantity_spec.hpp), in that order; at most
+// kMaxQuantities (as many as a chain has fields), or InputError naming the option.
+constexpr size_t kMaxQuantities = 256;
 std::vector<QuantitySpec> parseQuantityList(const ChainInfo& info, const std::string& option, const std::string& text);
 // "X,Y,Z" (m, finite, |x| <= 1e6) -> the point.
 glm::dvec3 parsePoint(const std::string& option, const std::string& text);
