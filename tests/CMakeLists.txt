@@ -46,6 +46,9 @@ target_compile_definitions(stripview_cli_tests PRIVATE
   STRIPVIEW_BIN="${STRIPVIEW_TEST_BIN}"
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STRIPVIEW_WITH_VIDEO=$<BOOL:${STRIPVIEW_WITH_VIDEO}>)  # test_no_video_cli.cpp
+if(STRIPVIEW_SANITIZE)  # cli/test_limits_memory_cli.cpp: RSS under ASan is not the release build's
+  target_compile_definitions(stripview_cli_tests PRIVATE STRIPVIEW_SANITIZED=1)
+endif()
 add_dependencies(stripview_cli_tests stripview)
 stripview_unity(stripview_cli_tests)
 gtest_discover_tests(stripview_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)

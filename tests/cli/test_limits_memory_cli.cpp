@@ -1,0 +1,278 @@
+// The memory rows of docs/limits.md, measured: each test runs one command on an input sized
+// to make its per-item cost show, and checks the peak (the process's own max RSS, wait4)
+// against the figure the doc states. Skipped under the sanitizers, which inflate RSS.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "chain/body_mesh.hpp"
+#include "support/run_process.hpp"
+
+namespace t = stripview::test;
+using t::shellQuote;
+using t::TempDir;
+using namespace stripview;
+
+namespace limits_memory {
+
+#if defined(STRIPVIEW_SANITIZED) || defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
+#define SKIP_UNDER_SANITIZERS() \
+    if (kSanitized) GTEST_SKIP() << "RSS under ASan is not the release build's"
+
+// A .svr (version 2, docs/results-format.md) written byte by byte, so that a test can make
+// 2^20 types or frames in a moment: frames of plates only are left as a hole (zero states,
+// sparse), frames with bodies are written (a zero orientation is refused).
+struct Svr {
+    size_t plateTypes = 1;
+    std::vector<uint32_t> plateType{0};
+    size_t frames = 1;
+    size_t sheaveTypes = 0;
+    std::vector<uint32_t> bodyType;
+
+    std::string bytes;
+    template <class T>
+    void put(T v) {
+        bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+    }
+    void str(const std::string& s) {
+        put(uint32_t(s.size()));
+        bytes += s;
+    }
+
+    void write(const std::string& path) {
+        bytes = "STRIPVWR";
+        put(uint32_t(2));
+        put(uint32_t(plateTypes));
+        for (size_t t = 0; t < plateTypes; ++t) {
+            str("");
+            for (double v : {0.0087, 0.0137, 0.0060, 0.0014, 0.0104, 0.0030}) put(v);
+        }
+        put(uint64_t(plateType.size()));
+        for (uint32_t t : plateType) put(t);
+        put(uint64_t(frames));
+        for (size_t k = 0; k < frames; ++k) put(1e-3 * double(k));
+        put(uint32_t(1));
+        str("stress");
+        str("MPa");
+        put(uint32_t(sheaveTypes));
+        for (size_t y = 0; y < sheaveTypes; ++y) {
+            str("");
+            put(uint32_t(2));
+            for (double v : {0.19, 0.03, 0.1, 0.02, 0.03}) put(v);
+        }
+        put(uint64_t(bodyType.size()));
+        for (uint32_t y : bodyType) put(y);
+        put(uint32_t(0));
+        const uint64_t frameBytes = 68 * plateType.size() + 40 * bodyType.size();
+        if (!bodyType.empty()) {
+            for (size_t k = 0; k < frames; ++k) {
+                bytes.append(68 * plateType.size(), '\0');
+                for (size_t j = 0; j < bodyType.size(); ++j) {
+                    for (double v : {0.3 * double(j), 0.0, 0.0}) put(v);
+                    for (float v : {1.0f, 0.0f, 0.0f, 0.0f}) put(v);
+                }
+            }
+        }
+        const int fd = ::open(path.c_str(), O_CREAT | O_TRUNC | O_WRONLY, 0644);
+        ASSERT_GE(fd, 0);
+        ASSERT_EQ(::write(fd, bytes.data(), bytes.size()), ssize_t(bytes.size()));
+        const uint64_t header = bytes.size() - (bodyType.empty() ? 0 : frameBytes * frames);
+        ASSERT_EQ(::ftruncate(fd, off_t(header + frameBytes * frames)), 0);  // the hole: zero states
+        ::close(fd);
+        std::string().swap(bytes);  // not counted in the runs' peaks (see baselineKb)
+    }
+};
+
+// The peak of a run that does next to nothing (a refused option): what every figure sits on.
+// ru_maxrss counts the test process as it was when forked (exec keeps the high-water mark), so
+// a test measures with nothing large of its own alive, and takes the baseline the same way.
+long baselineKb() { return t::runMeasured("info --no-such-option").maxRssKb; }
+
+std::string csvHead() {
+    return "# plate_type,outer,0.0087,0.0137,0.006,0.0014,0.0104,0.003\n";
+}
+const char* const kColumns = "frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1,f0,g0,f1,g1\n";
+const char* const kRow = "0,0,0,-0.00435,0,0,0.00435,0,0,0,0,0,0,0,0,0,0\n";
+
+}  // namespace limits_memory
+using namespace limits_memory;
+
+// A CSV line was split into a 16-byte view per comma before any check: a 100 MB line of
+// commas took 2.2 GB, and as the column names std::bad_alloc. Now the commas are counted
+// first against the most fields a line of its kind can have. 16 MiB of commas: about 400 MB
+// before (the views and their vector's growth), the text alone after.
+TEST(LimitsMemoryCli, ACsvLineOfCommasIsCountedBeforeItIsSplit) {
+    SKIP_UNDER_SANITIZERS();
+    TempDir d;
+    const long base = baselineKb();
+    const size_t commas = 16 << 20;
+    const long textKb = 16 << 10;
+    struct Case {
+        const char* name;
+        std::string before, after;  // the text around the commas
+        std::string error;          // empty: read
+    };
+    const Case cases[] = {
+        {"names.csv", csvHead(), std::string("\n") + kRow, "names.csv: line 2: 16777217 fields, more than the 1037"},
+        {"row.csv", csvHead() + kColumns + kRow, "\n", "row.csv: line 4: expected 17 fields, got 16777217"},
+        {"type.csv", csvHead() + "# body_type,b,mesh", std::string("\n") + kColumns + kRow,
+         "type.csv: line 2: 16777219 fields, more than the 983041 a body_type line"},
+        {"plate_type.csv", csvHead() + "# plate_type", std::string("\n") + kColumns + kRow,
+         "plate_type.csv: line 2: plate_type: expected 8 fields"},
+        {"comment.csv", csvHead() + "# a comment", std::string("\n") + kColumns + kRow, ""},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        const std::string path = d / c.name;
+        {
+            std::ofstream out(path, std::ios::binary);
+            out << c.before;
+            for (size_t i = 0; i < commas; i += 4096) out << std::string(4096, ',');
+            out << c.after;
+        }
+        const t::Measured m = t::runMeasured("info " + shellQuote(path), 60);
+        if (c.error.empty()) {
+            EXPECT_EQ(m.result.status, 0) << m.result.err;
+        } else {
+            t::expectOneLineError(m.result, c.error);
+        }
+        // The text is read whole (<= 1 GiB, docs/limits.md); nothing in proportion to it besides
+        // (before: 16 B a comma, 400 MB here).
+        EXPECT_LT(m.maxRssKb, base + textKb + 8 * 1024) << "max RSS " << m.maxRssKb << " kB, baseline " << base;
+    }
+}
+
+// Body types no body uses cost their header bytes only, as plate types do: 65 536 unused
+// sheave types in a 3.5 MB file took 3.2 GB and 11.6 s (a mesh each, about 49 kB); 16 384
+// here took 820 MB and 14 s to export.
+TEST(LimitsMemoryCli, UnusedBodyTypesCostNoMeshes) {
+    SKIP_UNDER_SANITIZERS();
+    TempDir d;
+    Svr f;
+    f.sheaveTypes = 16384;
+    f.bodyType = {0};
+    f.write(d / "bodies.svr");
+    const long base = baselineKb();
+    for (const std::string cmd : {"export", "info"}) {
+        SCOPED_TRACE(cmd);
+        const t::Measured m =
+            t::runMeasured(cmd + " " + shellQuote(d / "bodies.svr") + (cmd == "export" ? " -o " + shellQuote(d / "x.ply") : ""), 60);
+        EXPECT_EQ(m.result.status, 0) << m.result.err;
+        // The header: ~100 B a type in memory (1.6 MB); the one used sheave's mesh.
+        EXPECT_LT(m.maxRssKb, base + 8 * 1024) << "max RSS " << m.maxRssKb << " kB, baseline " << base;
+        EXPECT_LT(m.seconds, 10);
+    }
+}
+
+// 2^20 plate types of which one is used took 8.3 GB (a mesh, a GL buffer set and a JSON
+// object each). Now plate types are at most 65536, and at that bound the peak is their
+// header records (~80 B each) and an empty mesh slot (~130 B): not a mesh, not a document.
+TEST(LimitsMemoryCli, PlateTypesAreBoundedAndUnusedOnesCostTheirHeader) {
+    SKIP_UNDER_SANITIZERS();
+    TempDir d;
+    Svr f;
+    f.plateTypes = 65536;
+    f.plateType = {0, 0};
+    f.write(d / "types.svr");
+    const long base = baselineKb();
+    for (const std::string cmd : {"export", "info", "info --json"}) {
+        SCOPED_TRACE(cmd);
+        const std::string out = cmd == "export" ? " -o " + shellQuote(d / "x.ply") : "";
+        const t::Measured m = t::runMeasured(cmd + " " + shellQuote(d / "types.svr") + out + " >/dev/null", 60);
+        EXPECT_EQ(m.result.status, 0) << m.result.err;
+        const double perType = double(m.maxRssKb - base) * 1024.0 / double(f.plateTypes);
+        std::printf("%s: %ld kB (baseline %ld), %.0f B per plate type\n", cmd.c_str(), m.maxRssKb, base, perType);
+        EXPECT_LT(perType, 400);  // before: 450 B (export), 1.7 kB (info --json)
+    }
+    f.plateTypes = 65537;
+    f.write(d / "more.svr");
+    t::expectOneLineError(t::runStripview("info " + shellQuote(d / "more.svr")),
+                          "more.svr: plate type count 65537 is beyond the bound of 65536 (docs/limits.md)");
+}
+
+// history and map keep their rows in memory (written at the end); per frame what
+// docs/limits.md says, measured over 2^18 frames of one plate.
+TEST(LimitsMemoryCli, HistoryAndMapCostWhatTheDocSaysPerFrame) {
+    SKIP_UNDER_SANITIZERS();
+    TempDir d;
+    Svr f;
+    f.frames = size_t(1) << 18;
+    f.write(d / "long.svr");
+    const long base = baselineKb();
+    const std::string in = shellQuote(d / "long.svr");
+    struct Case {
+        std::string args;
+        double bytesPerFrame;  // docs/limits.md
+    };
+    const Case cases[] = {
+        // One column: CSV 60 + 24 B, JSON 75 + 40 B, PNG 45 + 23 B (measured 85, 115, 67; before
+        // 103, 211, 74); map to a CSV 70 B (before 93), to a PNG 25 B.
+        {"history " + in + " --plates 0 -o " + shellQuote(d / "h.csv"), 100},
+        {"history " + in + " --plates 0 -o " + shellQuote(d / "h.json"), 130},
+        {"history " + in + " --plates 0 -o " + shellQuote(d / "h.png"), 80},
+        {"map " + in + " -o " + shellQuote(d / "m.csv"), 80},
+        {"map " + in + " -o " + shellQuote(d / "m.png"), 30},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.args);
+        const t::Measured m = t::runMeasured(c.args, 120);
+        EXPECT_EQ(m.result.status, 0) << m.result.err;
+        const double perFrame = double(m.maxRssKb - base) * 1024.0 / double(f.frames);
+        std::printf("%s: %ld kB (baseline %ld), %.1f B per frame, %.1f s\n", c.args.substr(0, 7).c_str(), m.maxRssKb, base,
+                    perFrame, m.seconds);
+        EXPECT_LT(perFrame, c.bytesPerFrame);
+    }
+}
+
+// A --quantity list is a column per plate asked: at most 256 quantities, counted before the
+// list is split.
+TEST(LimitsMemoryCli, AQuantityListIsBounded) {
+    TempDir d;
+    Svr f;
+    f.write(d / "one.svr");
+    std::string many = "strain";
+    for (int i = 1; i < 257; ++i) many += ",strain";
+    t::expectOneLineError(t::runStripview("history " + shellQuote(d / "one.svr") + " --plates 0 --quantity " + many +
+                                          " -o " + shellQuote(d / "h.csv")),
+                          "--quantity: 257 quantities, more than 256");
+    t::expectOneLineError(
+        t::runStripview("map " + shellQuote(d / "one.svr") + " --quantity " + many + " -o " + shellQuote(d / "m.csv")),
+        "--quantity: 257 quantities, more than 256");
+    EXPECT_EQ(d.names().size(), 1u);  // nothing written
+}
+
+// The bound of one picture, 256 M drawn vertices, counts the bodies' as well as the plates'
+// (2^20 bodies were drawn for 30 s while the bound counted plates only): refused before any
+// GL work, naming what it costs.
+TEST(LimitsMemoryCli, DrawnBodiesCountInTheVertexBound) {
+    TempDir d;
+    BodyType sheave;
+    sheave.kind = BodyKind::Sheave;
+    sheave.coneHalfAngle = 0.19;
+    sheave.innerRadius = 0.03;
+    sheave.outerRadius = 0.1;
+    sheave.hubRadius = 0.02;
+    sheave.hubLength = 0.03;
+    const size_t perSheave = makeBodyMesh(sheave).vertexCount();
+    ASSERT_GT(perSheave, 100u);
+    Svr f;
+    f.sheaveTypes = 1;
+    f.bodyType.assign(256000000 / perSheave + 1, 0);
+    f.write(d / "bodies.svr");
+    const auto r = t::runStripview("render " + shellQuote(d / "bodies.svr") + " -o " + shellQuote(d / "x.png"), "", 120);
+    t::expectOneLineError(r, "vertices to draw, more than the 256000000 one image may have");
+    EXPECT_NE(r.err.find("--pulleys off"), std::string::npos) << r.err;
+    EXPECT_EQ(d.names().size(), 1u);
+}
