@@ -153,6 +153,10 @@ Mesh triangleMesh(const BodyType& t) {
         for (const glm::dvec3& p : {a, b, c}) addVertex(m, p, n);
         m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
     }
+    if (m.indices.empty()) {  // every triangle degenerate: the first kept, no pixels, not no mesh
+        for (int k = 0; k < 3; ++k) addVertex(m, glm::dvec3(t.vertices[t.triangles[size_t(k)]]), {0, 0, 1});
+        m.indices = {0, 1, 2};
+    }
     return m;
 }
 

@@ -9,7 +9,9 @@
 // kSmoothTurn between edges, around a sheave). The sheave (axis z; see chain.hpp): the working
 // cone from innerRadius at z = 0 to outerRadius at z = -(outer - inner) tan(coneHalfAngle), a
 // rim of 0.06 outerRadius down to the flat back, and, inside innerRadius, a flat ring at z = 0
-// and the hub (the shaft) from z = 0 to hubLength. A Mesh body is its triangles with face normals.
+// and the hub (the shaft) from z = 0 to hubLength. A Mesh body is its triangles with face normals
+// (the degenerate ones left out; where all are, the first, which covers no pixel: a valid type's
+// mesh is never empty).
 #pragma once
 
 #include "chain/chain.hpp"

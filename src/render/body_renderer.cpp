@@ -64,7 +64,7 @@ BodyRenderer::BodyRenderer(const GlCaps& caps, const RendererOptions& options)
 }
 
 uint32_t BodyRenderer::addMesh(const Mesh& mesh) {
-    if (mesh.vertexCount() == 0 || mesh.indices.empty()) throw std::invalid_argument("addMesh: empty body mesh");
+    if (mesh.vertexCount() == 0 || mesh.indices.empty()) return meshCount_++;  // all degenerate: nothing to draw
     float radius = 0;
     for (const glm::vec3& p : mesh.positions) radius = std::max(radius, glm::length(p));
     GlBufferBackup saved;

@@ -72,7 +72,8 @@ class BodyRenderer {
 public:
     explicit BodyRenderer(const GlCaps& caps, const RendererOptions& options = {});
 
-    // Uploads a body mesh (object frame), of any size. Returns its id.
+    // Uploads a body mesh (object frame), of any size. Returns its id. An empty mesh (a mesh
+    // body whose triangles are all degenerate) has an id and draws nothing.
     uint32_t addMesh(const Mesh& mesh);
 
     DrawStats draw(const BodyDraw& bodies, const BodyStyle& style, const FieldStyle& field, const ViewParams& view);

@@ -79,3 +79,25 @@ TEST(HardeningBodies, AMeshBodyAsLargeAsTheFormatAllowsRenders) {
     EXPECT_NEAR(dome, inkedRows(coarsePicture, 0, 130), dome / 100);
     EXPECT_LT(compareImages(bigPicture, coarsePicture, 40).differingPixels, dome / 100);
 }
+
+// A mesh body whose every triangle is degenerate (the format allows it) draws nothing, and the
+// rest of the picture as without it; it used to stop `render` with exit 1 (an index past the
+// scene's meshes: the empty mesh was taken for an unused type's).
+TEST(HardeningBodies, AMeshBodyOfDegenerateTrianglesRendersAsNothing) {
+    t::TempDir d;
+    BodyType flat;
+    flat.name = "flat";
+    flat.kind = BodyKind::Mesh;
+    flat.vertices = {{0, 0, 0}, {0.01f, 0, 0}, {0.02f, 0, 0}};
+    flat.triangles = {0, 1, 2, 2, 2, 2};
+    const std::string path = d / "flat.svr";
+    writeChainWithBody(path, flat);
+    const std::string common = " --state 'cam=0.013,0.015,0.15,0.013,0.015,0,0,1,0' --no-legend --width 320 --height 240 -o ";
+    const auto r = t::runStripview("render " + t::shellQuote(path) + common + t::shellQuote(d / "flat.png"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto none = t::runStripview("render " + t::shellQuote(path) + " --no-pins" + common + t::shellQuote(d / "none.png"));
+    ASSERT_EQ(none.status, 0) << none.err;
+    EXPECT_EQ(compareImages(readPng(d / "flat.png"), readPng(d / "none.png"), 0).differingPixels, 0);
+    const auto e = t::runStripview("export " + t::shellQuote(path) + " -o " + t::shellQuote(d / "flat.ply"));
+    EXPECT_EQ(e.status, 0) << e.err;
+}

@@ -231,7 +231,7 @@ TEST(Precision, TheViewerDrawsAndPicksWithAMediumpFragmentStage) {
 // drawn in parts: seen from above, its pick image covers what a coarser dome's (48 600
 // vertices, one part) does, whole and cut in half, instanced or replicated, and it counts as
 // one body.
-TEST(Precision, ABodyMeshBeyondSixteenBitIndicesIsDrawnWhole) {
+TEST(BodyMeshes, OneBeyondSixteenBitIndicesIsDrawnWhole) {
     platform::Surface ctx = headlessContext();
     const GlCaps caps = detectCaps(ctx.procAddress());
     const Mesh fine = makeBodyMesh(test::dome(181)), coarse = makeBodyMesh(test::dome(91));
@@ -269,4 +269,28 @@ TEST(Precision, ABodyMeshBeyondSixteenBitIndicesIsDrawnWhole) {
             EXPECT_NEAR(covered[0], square, square / 50);
             EXPECT_NEAR(covered[0], covered[1], 200);
         }
+}
+
+// A mesh body whose triangles are all degenerate has no mesh to draw: it takes an id and draws
+// nothing, the next mesh as before.
+TEST(BodyMeshes, AnEmptyOneDrawsNothing) {
+    platform::Surface ctx = headlessContext();
+    const GlCaps caps = detectCaps(ctx.procAddress());
+    BodyRenderer bodies(caps);
+    EXPECT_EQ(bodies.addMesh(Mesh{}), 0u);
+    EXPECT_EQ(bodies.addMesh(makeBodyMesh(test::dome(11))), 1u);
+    BodyDraw d;
+    d.poses.resize(2);
+    d.meshOfBody = {0, 1};
+    RenderTarget target(caps, 64, 64, 1);
+    target.bind();
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    ViewParams view;
+    view.projection = glm::ortho(-0.02f, 0.02f, -0.02f, 0.02f, -1.0f, 1.0f);
+    const DrawStats stats = bodies.drawPickIds(d, BodyStyle{}, view);
+    EXPECT_EQ(stats.bodies, 1u);
+    const Image img = target.readPixels();
+    EXPECT_EQ(pixelsOfId(img, 1), 0);
+    EXPECT_GT(pixelsOfId(img, 2), 1000);
 }
