@@ -130,6 +130,10 @@ class CsvReader {
 public:
     explicit CsvReader(const std::string& name) : P{name} {}
 
+    // At most `rows` plate rows: their states reserved (address space, touched as rows come),
+    // so that they cost 112 B each, not up to twice that while the vector doubles.
+    void expectRows(size_t rows) { states_.reserve(rows); }
+
     void line(Sv text) {
         ++P.line;
         if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
@@ -648,6 +652,7 @@ std::unique_ptr<MemorySource> readCsvResults(const std::string& path) {
 
 std::unique_ptr<MemorySource> parseCsvResults(const std::string& text, const std::string& name) {
     CsvReader reader(name);
+    reader.expectRows(size_t(std::count(text.begin(), text.end(), '\n')) + 1);
     size_t pos = 0;
     if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) pos = 3;  // the UTF-8 mark spreadsheets write
     while (pos < text.size()) {

@@ -276,3 +276,34 @@ TEST(LimitsMemoryCli, DrawnBodiesCountInTheVertexBound) {
     EXPECT_NE(r.err.find("--pulleys off"), std::string::npos) << r.err;
     EXPECT_EQ(d.names().size(), 1u);
 }
+
+// demo holds one frame of the chain at a time (180 B x P in the doc's first figure; 230 B
+// measured with the demo's own state); export the deformed mesh (44 B per vertex + 12 B per
+// triangle); info of a .csv the text and every frame's states.
+TEST(LimitsMemoryCli, DemoExportAndCsvInfoCostWhatTheDocSays) {
+    SKIP_UNDER_SANITIZERS();
+    TempDir d;
+    const long base = baselineKb();
+    const t::Measured demo =
+        t::runMeasured("demo --plates 200000 --frames 2 --no-pins --no-pulleys -o " + shellQuote(d / "big.svr"), 60);
+    ASSERT_EQ(demo.result.status, 0) << demo.result.err;
+    const double perPlate = double(demo.maxRssKb - base) * 1024.0 / 200000;
+    std::printf("demo: %.0f B per plate\n", perPlate);
+    EXPECT_LT(perPlate, 260);
+
+    ASSERT_EQ(t::runStripview("demo --plates 1000 --frames 2 --no-pins --no-pulleys -o " + shellQuote(d / "e.svr")).status, 0);
+    const t::Measured e = t::runMeasured("export " + shellQuote(d / "e.svr") + " -o " + shellQuote(d / "e.ply"), 60);
+    ASSERT_EQ(e.result.status, 0) << e.result.err;
+    const double perVertex = double(e.maxRssKb - base) * 1024.0 / (1000.0 * 1848);  // the default tessellation
+    std::printf("export: %.0f B per drawn vertex (triangles with them)\n", perVertex);
+    EXPECT_LT(perVertex, 44 + 2 * 12 + 4);  // about two triangles a vertex
+
+    ASSERT_EQ(t::runStripview("demo --plates 10000 --frames 20 --no-pins --no-pulleys -o " + shellQuote(d / "d.csv")).status,
+              0);
+    const double textBytes = double(std::filesystem::file_size(d / "d.csv"));
+    const t::Measured c = t::runMeasured("info " + shellQuote(d / "d.csv"), 60);
+    ASSERT_EQ(c.result.status, 0) << c.result.err;
+    const double perState = (double(c.maxRssKb - base) * 1024.0 - textBytes) / (10000.0 * 20);
+    std::printf("info of a .csv: the text + %.0f B per plate and frame\n", perState);
+    EXPECT_LT(perState, 250);
+}
