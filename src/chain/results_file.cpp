@@ -589,12 +589,12 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std
 
     const uint32_t typeCount = h.u32("plate type count");
     if (typeCount == 0) throw FormatError(n + ": no plate types");
-    if (typeCount > limits::kMaxPlateTypes)
-        throw FormatError(n + ": plate type count " + std::to_string(typeCount) + " is beyond the bound of " +
-                          std::to_string(limits::kMaxPlateTypes) + " (docs/limits.md)");
     if (typeCount > h.left() / (4 + 48))
         throw FormatError(n + ": plate type count " + std::to_string(typeCount) + " does not fit the file (" +
                           std::to_string(size) + " bytes; truncated, or a corrupt count)");
+    if (typeCount > limits::kMaxPlateTypes)  // after the fit: a corrupt count is named as one
+        throw FormatError(n + ": plate type count " + std::to_string(typeCount) + " is beyond the bound of " +
+                          std::to_string(limits::kMaxPlateTypes) + " (docs/limits.md)");
     info.types.resize(typeCount);
     for (uint32_t t = 0; t < typeCount; ++t) {
         PlateType& p = info.types[t];
