@@ -15,12 +15,16 @@
 #include "chain/body_mesh.hpp"
 #include "support/run_process.hpp"
 
+// Everything in a namespace of its own, tests too: in a unity build the next file of the
+// batch sees nothing of this one's.
+namespace limits_memory {
+
 namespace t = stripview::test;
 using t::shellQuote;
 using t::TempDir;
-using namespace stripview;
-
-namespace limits_memory {
+using stripview::BodyKind;
+using stripview::BodyType;
+using stripview::makeBodyMesh;
 
 #if defined(STRIPVIEW_SANITIZED) || defined(__SANITIZE_ADDRESS__)
 constexpr bool kSanitized = true;
@@ -106,8 +110,6 @@ std::string csvHead() {
 const char* const kColumns = "frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1,f0,g0,f1,g1\n";
 const char* const kRow = "0,0,0,-0.00435,0,0,0.00435,0,0,0,0,0,0,0,0,0,0\n";
 
-}  // namespace limits_memory
-using namespace limits_memory;
 
 // A CSV line was split into a 16-byte view per comma before any check: a 100 MB line of
 // commas took 2.2 GB, and as the column names std::bad_alloc. Now the commas are counted
@@ -307,3 +309,7 @@ TEST(LimitsMemoryCli, DemoExportAndCsvInfoCostWhatTheDocSays) {
     std::printf("info of a .csv: the text + %.0f B per plate and frame\n", perState);
     EXPECT_LT(perState, 250);
 }
+
+#undef SKIP_UNDER_SANITIZERS
+
+}  // namespace limits_memory
