@@ -39,6 +39,12 @@ std::string outputForm(const std::string& out) {
 }
 
 int runDemo(const std::string& out, const DemoParams& params) {
+    try {
+        checkOutputName(out, OutputOptions{true});  // a device or folder: what it is, before its name
+    } catch (const std::exception& e) {
+        std::cerr << "stripview demo: " << e.what() << "\n";
+        return kExitFailure;
+    }
     const std::string form = outputForm(out);
     if (form.empty()) {  // before minutes of generating
         std::cerr << "stripview demo: -o: " << printable(out) << ": end the name in .svr or .csv (or - for standard output)\n";
