@@ -131,6 +131,10 @@ void checkPlatesOfView(const ChainInfo& info, const ViewSettings& s) {
 
 std::string chainInputName(const ChainInputArgs& a) { return a.input.empty() ? "demo" : a.input; }
 
+std::vector<std::string> chainInputFiles(const ChainInputArgs& a, const std::string& compare) {
+    return {a.input, a.state.empty() || a.state[0] != '@' ? std::string() : a.state.substr(1), compare};
+}
+
 std::unique_ptr<FrameSource> openChainInput(const ChainInputArgs& a) {
     if (a.input.empty()) return std::make_unique<DemoChain>(DemoParams{});
     return openResults(a.input);

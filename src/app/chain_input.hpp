@@ -49,6 +49,9 @@ void checkPlatesOfView(const ChainInfo& info, const ViewSettings& s);
 
 // "demo" or the file name, for messages.
 std::string chainInputName(const ChainInputArgs& a);
+// The files the options read (the input, --state @FILE, a --compare run; "" for none): no
+// output may be one of them (checkOutputIsNotInput).
+std::vector<std::string> chainInputFiles(const ChainInputArgs& a, const std::string& compare = "");
 // The demo chain, or the file by its extension; throws FormatError.
 std::unique_ptr<FrameSource> openChainInput(const ChainInputArgs& a);
 // The time --frame or the settings ask for (the first frame by default); throws InputError

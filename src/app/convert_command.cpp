@@ -11,6 +11,8 @@
 #include "app/commands.hpp"
 #include "chain/csv_results.hpp"
 #include "chain/results_file.hpp"
+#include "io/input_file.hpp"
+#include "io/output_file.hpp"
 #include "io/text.hpp"
 
 namespace stripview::app {
@@ -52,6 +54,7 @@ int runConvert(const std::string& in, const std::string& out) {
         }
     try {
         checkOutputName(out);  // before reading a byte
+        checkOutputIsNotInput(out, {in});
         std::unique_ptr<FrameSource> source = openResults(in);
         CheckedSource checked(*source, in);
         std::function<void(size_t, size_t)> progress;
@@ -75,6 +78,9 @@ int runConvert(const std::string& in, const std::string& out) {
                       << "); the renderer skips them\n";
         return kExitOk;
     } catch (const FormatError& e) {
+        std::cerr << "stripview convert: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const InputFileError& e) {  // e.g. the output is the input
         std::cerr << "stripview convert: " << e.what() << "\n";
         return kExitBadInput;
     } catch (const std::exception& e) {

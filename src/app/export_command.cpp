@@ -295,6 +295,7 @@ int runExport(const ExportArgs& a) {
     return reportFailures("export", name, [&] {
         const Plan plan = planFrom(a);
         checkOutputName(a.output, OutputOptions{!a.allFrames});  // before any work
+        checkOutputIsNotInput(a.output, chainInputFiles(a.chain));
         std::unique_ptr<FrameSource> source = openChainInput(a.chain);
         return a.allFrames ? exportAll(a, plan, *source, name) : exportOne(a, plan, *source, name);
     });

@@ -34,6 +34,7 @@ int runHistory(const HistoryArgs& a) {
     return reportFailures("history", printable(a.input), [&] {
         const std::string kind = outputKind(a.output, {"csv", "json", "png", "svg"});
         checkOutputName(a.output);  // before any work
+        checkOutputIsNotInput(a.output, {a.input, a.compare});
         if (a.plates.empty() && a.probe.empty()) throw InputError("give --plates, --probe or both");
         std::unique_ptr<FrameSource> source = openResults(a.input);
         const ChainInfo& info = source->info();

@@ -40,6 +40,7 @@ int runMap(const MapArgs& a) {
             throw InputError("--range fixed: needs --range-min < --range-max");
         if (range != MapRange::Fixed && given) throw InputError("--range-min/--range-max: only with --range fixed");
         checkOutputName(a.output);  // before any work
+        checkOutputIsNotInput(a.output, {a.input, a.compare});
         std::unique_ptr<FrameSource> source = openResults(a.input);
         const ChainInfo& info = source->info();
         const std::vector<QuantitySpec> q = parseQuantityList(info, "--quantity", a.quantity);

@@ -205,6 +205,7 @@ int renderComparison(const RenderArgs& a) {
 int runRender(const RenderArgs& a) {
     return reportFailures("render", printable(chainInputName(a.chain)), [&] {
         checkOutputName(a.output, kPngOutput);  // before minutes of rendering
+        checkOutputIsNotInput(a.output, chainInputFiles(a.chain, a.compare));
         if (endsWith(a.chain.input, ".json")) {
             if (!a.compare.empty()) throw InputError("--compare: compares two chains, not scene files");
             return renderSceneFile(a);

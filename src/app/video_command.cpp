@@ -72,6 +72,7 @@ int runVideo(const VideoArgs& a) {
     return reportFailures("video", printable(name), [&] {
         // Everything that can be checked before minutes of rendering.
         checkOutputName(a.output);
+        checkOutputIsNotInput(a.output, chainInputFiles(a.chain));
         VideoOutput out;
         out.path = a.output;
         out.params.width = a.width;

@@ -82,8 +82,8 @@ void checkOutputName(const std::string& path, const OutputOptions& options) {
     }
     const std::string shown = printable(path);
     if (path.back() == '/') throw OutputError(shown + ": names a directory, not a file");
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    struct stat st {};  // lstat: a symlink is replaced by the rename, whatever it points at
+    if (::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode))
         throw OutputError(shown + ": is " + fileKindName(st.st_mode) + "; the output must be a regular file" +
                           (options.allowStdout ? " (or - for standard output)" : ""));
 #ifndef __EMSCRIPTEN__
@@ -94,6 +94,18 @@ void checkOutputName(const std::string& path, const OutputOptions& options) {
         throw OutputError(shown + ": cannot create a file in " + printable(dir) + ": " + std::strerror(e));
     }
 #endif
+}
+
+void checkOutputIsNotInput(const std::string& output, const std::vector<std::string>& inputs) {
+    struct stat out {};
+    if (output.empty() || isStdoutName(output) || ::stat(output.c_str(), &out) != 0) return;  // a new name
+    for (const std::string& input : inputs) {
+        struct stat in {};
+        if (input.empty() || isStdoutName(input) || ::stat(input.c_str(), &in) != 0) continue;
+        if (in.st_dev == out.st_dev && in.st_ino == out.st_ino)
+            throw InputFileError("-o: " + printable(output, 100) + " is the input " + printable(input, 100) +
+                                 " (it would be replaced; name another output)");
+    }
 }
 
 OutputFile OutputFile::create(const std::string& path, const OutputOptions& options) {

@@ -15,9 +15,9 @@
 // a complete file. It is registered for interrupt cleanup (io/interrupt.hpp) while it exists.
 //
 // What an output name may be (docs/limits.md): a new name, or an existing regular file (a
-// symlink is replaced, not followed); "-" is standard output where the caller allows it
-// (OutputOptions::allowStdout). A directory, FIFO, device or socket is refused before anything
-// is written. Every failure is an OutputError of one line naming the output
+// symlink, whatever it points at, is replaced, not followed); "-" is standard output where the
+// caller allows it (OutputOptions::allowStdout). A directory, FIFO, device or socket is refused
+// before anything is written. Every failure is an OutputError of one line naming the output
 // ("out.png: cannot write: No space left on device"): the commands exit with 1 on it.
 #pragma once
 
@@ -97,6 +97,12 @@ void flushStandardOutput();
 // Refuses an output that cannot be a regular file before any work is done (the same check
 // create() makes): a directory, FIFO, device or socket, or "-" where not allowed.
 void checkOutputName(const std::string& path, const OutputOptions& options = {});
+
+// Refuses an output that is one of the inputs: the same file (device and inode, so "./b.svr",
+// a hard link and a symlink either way are caught, not only the same string), which writing
+// it would replace. Throws InputFileError (bad input, exit 2): "-o: b.svr is the input b.svr
+// (it would be replaced; name another output)". "" and "-" in either place are no files.
+void checkOutputIsNotInput(const std::string& output, const std::vector<std::string>& inputs);
 
 // Free bytes for an unprivileged writer in the directory that would hold `path`;
 // UINT64_MAX where the system cannot tell (the browser build).
