@@ -35,4 +35,13 @@ constexpr size_t kMaxOutlinePointsTotal = 65536;
 constexpr size_t kMaxMeshVertices = 65535;   // the renderer's 16-bit indices, as a scene mesh
 constexpr size_t kMaxMeshTriangles = size_t(1) << 18;
 
+// Every JSON input (scenes, `stripview deform`): checked by one pass over the text before the
+// parser builds anything. Whatever walks a document (a copy, a dump) recurses once per level,
+// so the depth is bounded well inside any stack; each value (a container, string, key, number
+// or literal) costs up to ~110 bytes as a document (an empty object), so their count bounds
+// its memory: 4 Mi values 0.45 GB, 256 Ki values 28 MB, besides the strings' own bytes.
+constexpr size_t kMaxJsonDepth = 64;
+constexpr size_t kMaxJsonValues = size_t(1) << 22;       // `deform`: 1 M points [x, y, z]
+constexpr size_t kMaxSceneJsonValues = size_t(1) << 18;  // a scene: 4096 strips are 110 000 at most
+
 }  // namespace stripview::limits

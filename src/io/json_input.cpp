@@ -47,6 +47,39 @@ double bounded(double v, double bound, const std::string& where, const char* uni
     return v;
 }
 
+bool isJsonSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+bool isJsonStructure(char c) { return c == '[' || c == '{' || c == ']' || c == '}' || c == ',' || c == ':'; }
+
+// One pass over the text, building nothing: refuses a nesting deeper than kMaxJsonDepth or
+// more than maxValues values (containers, strings and keys, numbers and literals), at the
+// byte where the bound is passed. Malformed text is left to the parser, which reports it.
+void checkJsonBounds(const std::string& text, const std::string& source, size_t maxValues) {
+    size_t depth = 0, values = 0;
+    bool inString = false, inScalar = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\') ++i;  // the escaped byte cannot end the string
+            else if (c == '"') inString = false;
+            continue;
+        }
+        const bool scalarByte = !isJsonSpace(c) && !isJsonStructure(c) && c != '"';
+        const bool starts = c == '"' || c == '[' || c == '{' || (scalarByte && !inScalar);
+        inScalar = scalarByte;
+        if (c == '"') inString = true;
+        if (c == ']' || c == '}') {
+            if (depth == 0) return;  // unbalanced: the parser says where
+            --depth;
+        }
+        if ((c == '[' || c == '{') && ++depth > limits::kMaxJsonDepth)
+            throw InputError(source + ": JSON nested deeper than " + std::to_string(limits::kMaxJsonDepth) +
+                             " levels at byte " + std::to_string(i) + " (docs/limits.md)");
+        if (starts && ++values > maxValues)
+            throw InputError(source + ": more than " + std::to_string(maxValues) +
+                             " JSON values (docs/limits.md), the one at byte " + std::to_string(i) + " among them");
+    }
+}
+
 }  // namespace
 
 void requireKnownKeys(const Json& obj, const std::vector<std::string>& known, const std::string& path) {
@@ -61,22 +94,48 @@ void requireKnownKeys(const Json& obj, const std::vector<std::string>& known, co
     }
 }
 
-Json parseJson(const std::string& text, const std::string& source) {
-    // The parser reports a byte offset; the last key it read makes the message findable.
+// Reads the text up to its first error, building nothing, for the last key before it.
+struct LastKeyReader : nlohmann::json_sax<Json> {
     std::string lastKey;
-    const Json::parser_callback_t trackKeys = [&](int, Json::parse_event_t event, Json& parsed) {
-        if (event == Json::parse_event_t::key) lastKey = parsed.get<std::string>();
+    bool key(string_t& k) override {
+        lastKey = k;
         return true;
+    }
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override { return true; }
+    bool end_object() override { return true; }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+};
+
+Json parseJson(const std::string& text, const std::string& source, size_t maxValues) {
+    checkJsonBounds(text, source, maxValues);  // before anything is built or recursed over
+    // The parser reports a byte offset; the last key before it makes the message findable. It
+    // is found by a second reading, on failure only: the parser with a callback erases
+    // discarded values by a scan of the parent at each object's end, quadratic in an array of
+    // objects (4 M of "{}" took minutes).
+    const auto where = [&] {
+        LastKeyReader reader;
+        Json::sax_parse(text, &reader);
+        // The key is the input's own text: escaped, so a "\n" or "\u001b" in it stays on the line.
+        return reader.lastKey.empty() ? std::string()
+                                      : " (in the value of \"" + printable(reader.lastKey, 60) + "\")";
     };
-    auto where = [&] { return lastKey.empty() ? std::string() : " (in the value of \"" + lastKey + "\")"; };
     try {
-        return Json::parse(text, trackKeys);
+        return Json::parse(text);
     } catch (const Json::parse_error& e) {
         throw InputError(source + ": malformed JSON at byte " + std::to_string(e.byte) + where());
     } catch (const Json::exception& e) {
         // e.g. out_of_range 406: a number beyond double, which JSON cannot mean as Inf
         const std::string what = e.what();
-        throw InputError(source + ": " + what.substr(what.find(']') + 2) + where());
+        throw InputError(source + ": " + printable(what.substr(what.find(']') + 2), 120) + where());
     }
 }
 
@@ -145,14 +204,15 @@ StripState parseStripState(const Json& obj, const std::string& path) {
     return s;
 }
 
-DeformOptions parseDeformOptions(const Json& obj, const std::string& path) {
-    DeformOptions o;
-    o.mode = optionalChoice(obj, "mode", {"exact", "simplified"}, path) == "exact"
-                 ? KinematicsMode::Exact
-                 : KinematicsMode::Simplified;
-    o.rigidEnds = optionalBool(obj, "rigid_ends", true, path);
-    o.normal = optionalChoice(obj, "normal", {"exact", "rotated"}, path) == "exact" ? NormalMode::Exact
-                                                                                    : NormalMode::Rotated;
+DeformOptions parseDeformOptions(const Json& obj, const std::string& path, const DeformOptions& fallback) {
+    DeformOptions o = fallback;
+    if (obj.contains("mode"))
+        o.mode = optionalChoice(obj, "mode", {"exact", "simplified"}, path) == "exact" ? KinematicsMode::Exact
+                                                                                       : KinematicsMode::Simplified;
+    o.rigidEnds = optionalBool(obj, "rigid_ends", fallback.rigidEnds, path);
+    if (obj.contains("normal"))
+        o.normal = optionalChoice(obj, "normal", {"exact", "rotated"}, path) == "exact" ? NormalMode::Exact
+                                                                                        : NormalMode::Rotated;
     return o;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.hpp"
 #include "core/strip.hpp"
 
 namespace stripview {
@@ -20,8 +21,11 @@ struct InputError : std::runtime_error {
 
 using Json = nlohmann::json;
 
-// Parses text as JSON; `source` (a file name or "stdin") leads the message on failure.
-Json parseJson(const std::string& text, const std::string& source);
+// Parses text as JSON; `source` (a file name or "stdin") leads the message on failure. A text
+// nested deeper than limits::kMaxJsonDepth or of more than maxValues values (containers,
+// strings and keys, numbers, literals) is refused before the parser builds anything
+// (docs/limits.md).
+Json parseJson(const std::string& text, const std::string& source, size_t maxValues = limits::kMaxJsonValues);
 
 // Refuses a key of obj that is not in `known`, naming it (escaped) and the closest known key:
 // "zooom: unknown key (did you mean zoom?)". One misspelt key must not be ignored silently.
@@ -42,7 +46,7 @@ std::vector<glm::dvec3> requireVec3List(const Json& obj, const char* key, const 
 // <= 1e30) are refused like NaN.
 StripState parseStripState(const Json& obj, const std::string& path);
 
-// "mode", "rigid_ends", "normal" keys of obj (all optional).
-DeformOptions parseDeformOptions(const Json& obj, const std::string& path);
+// "mode", "rigid_ends", "normal" keys of obj (all optional: an absent one is fallback's).
+DeformOptions parseDeformOptions(const Json& obj, const std::string& path, const DeformOptions& fallback = {});
 
 }  // namespace stripview

@@ -35,13 +35,7 @@ SceneLayer parseLayer(const Json& obj, const LayerStyle& base, const std::string
     layer.rest = optionalChoice(obj, "shape", {"deformed", "rest"}, path) == "rest";
     LayerStyle& l = layer.style;
     l = base;
-    if (obj.contains("mode") || obj.contains("rigid_ends") || obj.contains("normal")) {
-        Json merged = obj;
-        if (!merged.contains("mode")) merged["mode"] = base.kinematics.mode == KinematicsMode::Exact ? "exact" : "simplified";
-        if (!merged.contains("rigid_ends")) merged["rigid_ends"] = base.kinematics.rigidEnds;
-        if (!merged.contains("normal")) merged["normal"] = base.kinematics.normal == NormalMode::Exact ? "exact" : "rotated";
-        l.kinematics = parseDeformOptions(merged, path);
-    }
+    l.kinematics = parseDeformOptions(obj, path, base.kinematics);  // the keys it lacks are the base's
     l.zoom = optionalNumber(obj, "zoom", base.zoom, path);
     if (l.zoom < 0 || l.zoom > limits::kMaxZoom)
         throw InputError((path.empty() ? "" : path + ".") + "zoom: must be >= 0 and at most 1e6");
@@ -213,7 +207,7 @@ Scene loadScene(const std::string& path) {
         throw InputError(e.what());
     }
     const std::string name = printable(path);
-    return parseScene(parseJson(text, name), name);
+    return parseScene(parseJson(text, name, limits::kMaxSceneJsonValues), name);
 }
 
 }  // namespace stripview
