@@ -168,6 +168,20 @@ std::vector<SceneMesh> plateMeshes(const ChainInfo& info, const std::string& tes
     return meshes;
 }
 
+void checkChainVertices(const ChainInfo& info, const std::vector<SceneMesh>& meshes, const std::vector<Mesh>& bodies,
+                        const ChainView& view) {
+    size_t plates = 0, shownBodies = 0;
+    for (uint32_t t : info.plateType) plates += meshes.at(t).mesh.vertexCount();
+    for (uint32_t t : info.bodyType) {
+        const bool pulley = info.bodyTypes.at(t).kind == BodyKind::Sheave;
+        if (pulley ? view.pulleys != PulleyDisplay::Off : view.pins) shownBodies += bodies.at(t).vertexCount();
+    }
+    const size_t drawn = plates * (view.undeformedOverlay ? 2 : 1) + shownBodies;
+    if (drawn > kMaxDrawnVertices)
+        throw InputError(std::to_string(drawn) + " vertices to draw, more than the " + std::to_string(kMaxDrawnVertices) +
+                         " one image may have (--tessellation coarse, --no-pins, --pulleys off)");
+}
+
 namespace {
 
 // Plates with NaN/Inf (or absurd values) in this frame are skipped; the rest still render.

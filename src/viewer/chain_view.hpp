@@ -115,6 +115,15 @@ std::vector<SceneMesh> plateMeshes(const ChainInfo& info, const std::string& tes
 // type no body uses (the scene and a BodyRenderer hold the used ones alone, as above).
 std::vector<Mesh> bodyMeshes(const ChainInfo& info);
 
+// A picture costs memory and time in proportion to the vertices drawn (docs/limits.md):
+// render refuses a scene past this (drawnVertices), the viewer a chain it opens whose plates
+// (per layer) and shown bodies would pass it.
+constexpr size_t kMaxDrawnVertices = 256000000;
+// The vertices of every plate (its type's mesh, per layer: the overlay is a second) and of
+// every body `view` shows. Throws InputError past kMaxDrawnVertices, naming what lowers it.
+void checkChainVertices(const ChainInfo& info, const std::vector<SceneMesh>& meshes, const std::vector<Mesh>& bodies,
+                        const ChainView& view);
+
 // `sourceName` leads warnings; `run` (optional; partial while a scan goes on) is the run's
 // range and deformation: without it, a view that needs them (global range, auto zoom) reads
 // every frame. With

@@ -75,6 +75,7 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
     validateChainInfo(info, name);
     s->meshes = plateMeshes(info, settings_.view.tessellation);  // std::invalid_argument for a bad plate
     s->bodyMeshes = bodyMeshes(info);
+    checkChainVertices(info, s->meshes, s->bodyMeshes, settings_.view);  // as render's bound, when it opens
     const double wanted = std::isnan(settings_.time) ? info.frameTimes.front() : settings_.time;
     const double t = std::clamp(wanted, info.frameTimes.front(), info.frameTimes.back());
     std::vector<StripState> first;
