@@ -138,6 +138,13 @@ std::unique_ptr<CompareRun> openCompareRun(const ChainInfo& a, const std::string
     const ChainInfo& ib = b->info();
     run->sameBodies = ib.bodyType == a.bodyType && ib.bodyTypes.size() == a.bodyTypes.size();
     if (run->sameBodies) run->bodyMeshes = bodyMeshes(ib);
+    const std::string& first = a.fields.front().name;
+    if (!first.empty()) {  // the default colour is A's first field: B's by name
+        if (ib.fieldIndex(first) == ib.fieldCount())
+            throw InputError(printable(nameB, 80) + " has no field '" + printable(first, 40) + "' (" +
+                             printable(nameA, 80) + "'s first, the default colour)");
+        run->defaultColour = "field:" + first;
+    }
     run->frames = std::move(b);
     run->name = nameB;
     return run;
@@ -145,7 +152,9 @@ std::unique_ptr<CompareRun> openCompareRun(const ChainInfo& a, const std::string
 
 ChainFrame compareFrame(CompareRun& b, double time, const ChainView& view, const RunScan* runOfA,
                         const std::vector<SceneMesh>& meshesOfA, const ChainFrame& frameOfA) {
-    ChainFrame f = chainFrame(*b.frames, b.name, time, view, b.cache, meshesOfA, runOfA,
+    ChainView shown = view;
+    if (shown.colorBy.empty()) shown.colorBy = b.defaultColour;
+    ChainFrame f = chainFrame(*b.frames, b.name, time, shown, b.cache, meshesOfA, runOfA,
                               b.sameBodies ? &b.bodyMeshes : nullptr, &b.bodyCache);
     f.scene.strips.meshOfStrip = frameOfA.scene.strips.meshOfStrip;
     f.scene.meshes = frameOfA.scene.meshes;

@@ -64,10 +64,12 @@ struct CompareRun {
     std::string name;
     std::vector<Mesh> bodyMeshes;
     bool sameBodies = false;  // B's rigid bodies are of A's types (else B is drawn without them)
+    std::string defaultColour;  // "field:NAME" of A's first field: B's own first may be another
     FrameCache cache;
     BodyCache bodyCache;
 };
-// Throws InputError (checkComparable) before anything is read.
+// Throws InputError (checkComparable; B without A's first field, the default colour, by its
+// name) before anything is read.
 std::unique_ptr<CompareRun> openCompareRun(const ChainInfo& a, const std::string& nameA,
                                            std::unique_ptr<FrameSource> b, const std::string& nameB);
 // B's frame drawn with A's meshes and renderers: `meshesOfA` (plate i has A's mesh of plate i,

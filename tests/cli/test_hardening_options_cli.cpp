@@ -169,6 +169,10 @@ TEST(HardeningOptionsCli, RenderCompareRefusesABWithoutAsField) {
                                 shellQuote(d / "x.png"));
     expectOneLineError(r, "no field 'tension'");
     EXPECT_FALSE(t::exists(d / "x.png"));
+    // The viewers alike (viewer/compare.hpp openCompareRun): B would show its own first field.
+    const auto v = runStripview("view " + shellQuote(a) + " --compare " + shellQuote(b) +
+                                " --backend headless --frames 1 --paused");
+    expectOneLineError(v, "no field 'tension'");
 }
 
 TEST(HardeningOptionsCli, DifferenceQuantityNeedsCompare) {
