@@ -22,6 +22,8 @@ endif()
 foreach(b X11 WAYLAND DRM)
   target_compile_definitions(stripview_platform PRIVATE STRIPVIEW_WITH_${b}=$<BOOL:${STRIPVIEW_WITH_${b}}>)
 endforeach()
+# io/text.hpp: a DISPLAY or WAYLAND_DISPLAY in a message is escaped like any input's text.
+target_link_libraries(stripview_platform PRIVATE stripview_io)
 
 if(STRIPVIEW_WITH_X11)
   find_package(X11 REQUIRED)

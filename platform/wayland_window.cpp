@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "io/text.hpp"
 #include "xdg-shell-client-protocol.h"
 
 namespace stripview::platform {
@@ -184,7 +185,7 @@ BackendPtr<WaylandWindow> createWaylandWindow(const SurfaceOptions& o) {
                                         "found") + kTryX11OrHeadless);
     w->display = wl_display_connect(nullptr);
     if (!w->display)
-        throw PlatformError(std::string("wayland: cannot connect to '") + (name ? name : "wayland-0") +
+        throw PlatformError("wayland: cannot connect to '" + printable(name ? name : "wayland-0", 100) +
                             "' (WAYLAND_DISPLAY, XDG_RUNTIME_DIR)" + kTryX11OrHeadless);
     w->registry = wl_display_get_registry(w->display);
     wl_registry_add_listener(w->registry, &kRegistry, w.get());
@@ -210,7 +211,7 @@ BackendPtr<WaylandWindow> createWaylandWindow(const SurfaceOptions& o) {
     w->egl.createContext({EGL_WINDOW_BIT}, "wayland");
     w->egl.createWindowSurface(reinterpret_cast<EGLNativeWindowType>(w->eglWindow), "wayland");
     w->egl.makeCurrent("wayland");
-    w->description = w->egl.describe(std::string("wayland ") + (name ? name : "wayland-0"));
+    w->description = w->egl.describe("wayland " + printable(name ? name : "wayland-0", 100));
     return w;
 }
 

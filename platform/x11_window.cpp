@@ -9,6 +9,8 @@
 
 #include <cstdlib>
 
+#include "io/text.hpp"
+
 namespace stripview::platform {
 
 namespace {
@@ -37,7 +39,7 @@ BackendPtr<X11Window> createX11Window(const SurfaceOptions& o) {
     const char* name = std::getenv("DISPLAY");
     if (!name || !*name) throw PlatformError(std::string("x11: DISPLAY is not set (no X server)") + kTryHeadless);
     impl->x = XOpenDisplay(name);
-    if (!impl->x) throw PlatformError(std::string("x11: cannot open display '") + name + "'" + kTryHeadless);
+    if (!impl->x) throw PlatformError("x11: cannot open display '" + printable(name, 100) + "'" + kTryHeadless);
 
     const int screen = DefaultScreen(impl->x);
     XSetWindowAttributes attributes{};
@@ -57,7 +59,7 @@ BackendPtr<X11Window> createX11Window(const SurfaceOptions& o) {
     impl->egl.makeCurrent("x11");
     impl->width = o.width;
     impl->height = o.height;
-    impl->description = impl->egl.describe(std::string("x11 ") + name);
+    impl->description = impl->egl.describe("x11 " + printable(name, 100));
     return impl;
 }
 

@@ -252,8 +252,15 @@ void checkSettings(const ViewSettings& s) {
 }
 
 std::string applySettings(ViewSettings& s, const std::string& text, std::vector<std::string>* applied) {
+    // The first problems that fit in about 300 characters, then how many more: 9000 unknown
+    // keys are one short line, not 1.7 MB.
+    constexpr size_t kShownChars = 300;
     std::string errors;
-    const auto fail = [&errors](const std::string& e) { errors += (errors.empty() ? "" : "; ") + e; };
+    size_t problems = 0, shown = 0;
+    const auto fail = [&](const std::string& e) {
+        if (shown == problems++ && (errors.empty() || errors.size() + 2 + e.size() <= kShownChars))
+            errors += (errors.empty() ? "" : "; ") + e, ++shown;
+    };
     ViewSettings next = s;
     for (const std::string& pair : pairsOf(text)) {
         const size_t eq = pair.find('=');
@@ -273,6 +280,7 @@ std::string applySettings(ViewSettings& s, const std::string& text, std::vector<
         next.view.fixedMin = s.view.fixedMin;
         next.view.fixedMax = s.view.fixedMax;
     }
+    if (problems > shown) errors += "; and " + std::to_string(problems - shown) + " more";
     s = next;
     return errors;
 }
