@@ -80,8 +80,9 @@ void checkSettings(const ViewSettings& s);
 // Many keys, "k=v&k=v" (a URL hash, percent-decoded) or one "k=v" per line (a saved view file;
 // lines starting with # are comments). Every good key is applied; the problems of the others
 // are returned joined by "; " ("" when there are none; past about 300 characters of them,
-// "; and N more"). Cross-key checks (range=fixed needs min < max) are made once all keys are in. `applied`, when given, gets the keys applied, in
-// order (a front end reacts to some: view refits the camera, tess rebuilds the meshes).
+// "; and N more"). Cross-key checks (range=fixed needs min < max) are made once all keys are
+// in. `applied`, when given, gets the keys applied, in order (a front end reacts to some: view
+// refits the camera, tess rebuilds the meshes).
 std::string applySettings(ViewSettings& s, const std::string& text, std::vector<std::string>* applied = nullptr);
 
 // The same, all or nothing: throws InputError "<what>: <problems>" and leaves `s` unchanged.
