@@ -52,7 +52,8 @@ bool isJsonStructure(char c) { return c == '[' || c == '{' || c == ']' || c == '
 
 // One pass over the text, building nothing: refuses a nesting deeper than kMaxJsonDepth or
 // more than maxValues values (containers, strings and keys, numbers and literals), at the
-// byte where the bound is passed. Malformed text is left to the parser, which reports it.
+// byte where the bound is passed (counted from 1, as the parser's messages count). Malformed
+// text is left to the parser, which reports it.
 void checkJsonBounds(const std::string& text, const std::string& source, size_t maxValues) {
     size_t depth = 0, values = 0;
     bool inString = false, inScalar = false;
@@ -73,10 +74,10 @@ void checkJsonBounds(const std::string& text, const std::string& source, size_t 
         }
         if ((c == '[' || c == '{') && ++depth > limits::kMaxJsonDepth)
             throw InputError(source + ": JSON nested deeper than " + std::to_string(limits::kMaxJsonDepth) +
-                             " levels at byte " + std::to_string(i) + " (docs/limits.md)");
+                             " levels at byte " + std::to_string(i + 1) + " (docs/limits.md)");
         if (starts && ++values > maxValues)
             throw InputError(source + ": more than " + std::to_string(maxValues) +
-                             " JSON values (docs/limits.md), the one at byte " + std::to_string(i) + " among them");
+                             " JSON values (docs/limits.md), the one at byte " + std::to_string(i + 1) + " among them");
     }
 }
 

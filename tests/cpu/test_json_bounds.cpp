@@ -43,9 +43,9 @@ TEST(JsonBounds, DepthUpToTheBoundParsesOneMoreIsRefusedWithItsByte) {
     EXPECT_EQ(boundsErrorOf(nest(limits::kMaxJsonDepth)), "");
     EXPECT_EQ(boundsErrorOf("{\"a\": " + nest(limits::kMaxJsonDepth - 1) + "}"), "");
     EXPECT_EQ(boundsErrorOf(nest(limits::kMaxJsonDepth + 1)),
-              "in.json: JSON nested deeper than 64 levels at byte 64 (docs/limits.md)");
+              "in.json: JSON nested deeper than 64 levels at byte 65 (docs/limits.md)");
     EXPECT_EQ(boundsErrorOf("{\"a\": " + nest(limits::kMaxJsonDepth) + "}"),
-              "in.json: JSON nested deeper than 64 levels at byte 69 (docs/limits.md)");
+              "in.json: JSON nested deeper than 64 levels at byte 70 (docs/limits.md)");
 }
 
 TEST(JsonBounds, BracketsInStringsAndEscapedQuotesAreNotNesting) {
