@@ -307,6 +307,7 @@ int runView(const ViewArgs& a) {
     }
     return reportFailures("view", printable(name), [&] {
         chainSettings(a.chain);  // bad options are bad input before any window opens
+        checkOutputIsNotInput(a.screenshot, chainInputFiles(a.chain, a.compare));
         GlCaps caps;
         Output out = openOutput(a, caps);
         ViewerOptions options;

@@ -239,6 +239,11 @@ TEST(HardeningIoCli, AnOutputThatIsTheInputIsRefusedAndTheInputKept) {
                                     shellQuote(view)),
                        2, " is the input ");
     EXPECT_EQ(readFile(view), "zoom=2");
+    // view's --screenshot is an output too (checked before any window or surface opens).
+    expectOneShortLine(runStripview("view " + shellQuote(svr) + " --backend headless --frames 1 --screenshot " +
+                                    shellQuote(d / "hard.png")),
+                       2, " is the input ");
+    EXPECT_EQ(readFile(svr), svrBytes);
     // A distinct output still works, and so does a new name.
     EXPECT_EQ(runStripview("convert " + shellQuote(svr) + " -o " + shellQuote(d / "c.csv")).status, 0);
 }
