@@ -41,16 +41,16 @@ int runHistory(const HistoryArgs& a) {
         HistoryRequest q;
         if (!a.plates.empty()) q.plates = parsePlateList(info, a.plates);
         q.quantities = parseQuantityList(info, "--quantity", a.quantity);
-        if (!a.probe.empty()) q.probe = parsePoint("--probe", a.probe), q.hasProbe = true;
         refuseDifference(q.quantities, info, "--quantity");
+        if (!a.probe.empty()) q.probe = parsePoint("--probe", a.probe), q.hasProbe = true;
         q.window = timeWindow(a.from, a.to);
         if (framesInWindow(info, q.window).empty())
             throw InputError("--from/--to: no frame in " + formatTick(a.from) + " .. " + formatTick(a.to) + " s");
         // --compare: B read at A's frame times inside B's run (analysis/compare_runs.hpp).
         const CompareInput b = openCompare("history", info, a.input, a.compare, q.window);
-        ProgressLine progress("history", q.hasProbe && isBigInput(a.input));
         HistoryRequest qb = q;  // B's fields by name, not by A's index
         if (b) qb.quantities = quantitiesOfB(info, b.atA->info(), q.quantities, a.compare);
+        ProgressLine progress("history", q.hasProbe && isBigInput(a.input));
         History h = readHistory(*source, q, [&](size_t d, size_t t) { return progress(d, t); });
         if (b) h = compareHistories(h, readHistory(*b.atA, qb, [&](size_t d, size_t t) { return progress(d, t); }));
         progress.clear();

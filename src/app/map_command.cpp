@@ -45,13 +45,13 @@ int runMap(const MapArgs& a) {
         const ChainInfo& info = source->info();
         const std::vector<QuantitySpec> q = parseQuantityList(info, "--quantity", a.quantity);
         if (q.size() != 1) throw InputError("--quantity: a map shows one quantity, got '" + printable(a.quantity, 60) + "'");
-        TimeWindow window = timeWindow(a.from, a.to);
         refuseDifference(q, info, "--quantity");
+        TimeWindow window = timeWindow(a.from, a.to);
         if (framesInWindow(info, window).empty()) throw InputError("--from/--to: no frame in the window");
         // --compare: B read at A's frame times inside B's run (analysis/compare_runs.hpp).
         const CompareInput b = openCompare("map", info, a.input, a.compare, window);
-        std::error_code ec;
         const QuantitySpec qb = b ? quantitiesOfB(info, b.atA->info(), q, a.compare).front() : q.front();  // by name
+        std::error_code ec;
         ProgressLine progress("map", std::filesystem::file_size(a.input, ec) > (16u << 20) && !ec);
         const MapAxis by = a.by == "position" ? MapAxis::Position : MapAxis::Plate;
         const size_t maxRows = kind == "png" ? size_t(a.height) : 0;  // no more rows than pixels

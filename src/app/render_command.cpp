@@ -159,13 +159,13 @@ int renderComparison(const RenderArgs& a) {
     } catch (const InputError& e) {
         throw InputError(std::string("color-by: ") + e.what());
     }
+    const bool difference = q.difference;
+    const std::string layout = a.compareLayout.empty() ? (difference ? "single" : "side") : a.compareLayout;
+    if (difference) view.colorBy = view.colorBy.substr(5);  // each run shows Q; A then takes A - B
     // B's field by A's field's name (the default is each run's first field, maybe another one).
     const ChainInfo& infoA = sourceA->info();
     if (view.colorBy.empty() && !infoA.fields.front().name.empty()) view.colorBy = "field:" + infoA.fields.front().name;
     quantitiesOfB(infoA, sourceB->info(), {parseQuantitySpec(infoA, view.colorBy)}, nameB);
-    const bool difference = q.difference;
-    const std::string layout = a.compareLayout.empty() ? (difference ? "single" : "side") : a.compareLayout;
-    if (difference) view.colorBy = view.colorBy.substr(5);  // each run shows Q; A then takes A - B
     const bool side = layout == "side", overlay = layout == "overlay";
     if ((side || overlay) && difference)
         throw InputError("--compare-layout " + layout + ": diff:Q colours one view, A's plates by A - B (use single)");

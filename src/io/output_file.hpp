@@ -110,11 +110,11 @@ uint64_t freeBytesFor(const std::string& path);
 // Throws OutputError "<path>: needs N bytes, the file system has M free" when it will not fit.
 void requireFreeSpace(const std::string& path, uint64_t bytes);
 
+// 12 random hex digits, different in every call and process: unique names beside an output.
+std::string randomNameSuffix();
+
 // Tests only: the write(2) every OutputFile and writeStandardOutput call; nullptr restores it.
 using WriteCall = long (*)(int fd, const void* data, size_t n);
 void setWriteCallForTesting(WriteCall call);
 
 }  // namespace stripview
-// 12 random hex digits, different in every call and process: unique names beside an output.
-std::string randomNameSuffix();
-
