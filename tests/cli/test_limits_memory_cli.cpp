@@ -310,6 +310,60 @@ TEST(LimitsMemoryCli, DemoExportAndCsvInfoCostWhatTheDocSays) {
     EXPECT_LT(perState, 250);
 }
 
+// The picture commands' rows: render of the demo chain (the row's 280 MB), view as render
+// plus its target, video as render plus a frame and the encoder's lookahead, gallery as the
+// render of a scene, and export --all-frames one frame at a time: its peak does not grow
+// with the frames (4 or 16), and stays near one frame's export (the allocator's reuse of the
+// freed meshes is not perfect).
+TEST(LimitsMemoryCli, PicturesCostWhatTheDocSays) {
+    SKIP_UNDER_SANITIZERS();
+    TempDir d;
+    const auto peakMb = [](const std::string& args) {
+        const t::Measured m = t::runMeasured(args, 120);
+        EXPECT_EQ(m.result.status, 0) << args << ": " << m.result.err;
+        std::printf("%s: %ld MB\n", args.substr(0, args.find(" -o")).c_str(), m.maxRssKb >> 10);
+        return double(m.maxRssKb) / 1024;
+    };
+    const double render = peakMb("render -o " + shellQuote(d / "a.png"));
+    EXPECT_LT(render, 280);
+    EXPECT_LT(peakMb("view --backend headless --frames 3"), render + 80);  // the 1280 x 720 target
+    EXPECT_LT(peakMb("video -o " + shellQuote(d / "v.mp4") + " --to 0.1"), render + 160);  // libx264 at 720p
+    EXPECT_LT(peakMb("gallery -o " + shellQuote(d / "g")), 200);
+
+    for (int frames : {4, 16})
+        ASSERT_EQ(t::runStripview("demo -o " + shellQuote(d / ("x" + std::to_string(frames) + ".svr")) +
+                                  " --links 100 --frames " + std::to_string(frames))
+                      .status,
+                  0);
+    const auto exportOf = [&](int frames, const std::string& out) {
+        return "export " + shellQuote(d / ("x" + std::to_string(frames) + ".svr")) +
+               " --zoom 100 --tessellation coarse -o " + shellQuote(d / out);
+    };
+    const double one = peakMb(exportOf(4, "one.vtp"));
+    const double four = peakMb(exportOf(4, "four.pvd") + " --all-frames");
+    const double sixteen = peakMb(exportOf(16, "sixteen.pvd") + " --all-frames");
+    EXPECT_LT(sixteen, four + 8) << "the frames of an --all-frames export are not one at a time";
+    EXPECT_LT(four, one * 1.5);
+}
+
+// bench holds each plate count's chain (the static config: its vertex buffers in llvmpipe):
+// the row's 4.6 GB at 200 000 plates is about 23 KB a plate, the slope measured here.
+TEST(LimitsMemoryCli, BenchCostsWhatTheDocSaysPerPlate) {
+    SKIP_UNDER_SANITIZERS();
+    const auto peakKb = [](int plates) {
+        const t::Measured m = t::runMeasured("bench --plates " + std::to_string(plates) +
+                                                 " --frames 1 --warmup 0 --min-frames 1 --configs static"
+                                                 " --tessellation coarse --budget 0",
+                                             120);
+        EXPECT_EQ(m.result.status, 0) << m.result.err;
+        return double(m.maxRssKb);
+    };
+    const double perPlateKb = (peakKb(8000) - peakKb(2000)) / 6000;
+    std::printf("bench: %.1f KB a plate\n", perPlateKb);
+    EXPECT_LT(perPlateKb, 25);
+    EXPECT_GT(perPlateKb, 10);  // the figure is what the chain costs, not noise
+}
+
 #undef SKIP_UNDER_SANITIZERS
 
 }  // namespace limits_memory
