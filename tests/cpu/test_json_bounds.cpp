@@ -86,6 +86,9 @@ TEST(JsonBounds, ALayerInheritsTheDeformOptionsItDoesNotGive) {
 }
 
 TEST(JsonBounds, AnOutputIsNoneOfTheInputsByIdentity) {
+#ifdef __EMSCRIPTEN__
+    GTEST_SKIP() << "the command line's check; Node's file system as wasm sees it has no hard links";
+#endif
     const std::string dir = std::filesystem::temp_directory_path() / ("stripview-bounds-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const std::string in = dir + "/in.svr", other = dir + "/other.svr";
