@@ -1,6 +1,7 @@
 #include "app/chain_input.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "chain/csv_results.hpp"
 #include "chain/demo_chain.hpp"
@@ -64,7 +65,9 @@ void checkFixedRange(const ViewSettings& s, const std::vector<std::string>& keys
 
 void addChainInputOptions(CLI::App* cmd, ChainInputArgs& a) {
     cmd->add_option("input", a.input, "Results file (.svr, .csv); none: the built-in demo chain");
-    auto* frame = cmd->add_option("--frame", a.frame, "Frame index (default: the first)")->check(CLI::NonNegativeNumber);
+    // A range, not CLI::NonNegativeNumber: its message prints DBL_MAX in 309 digits.
+    auto* frame = cmd->add_option("--frame", a.frame, "Frame index (default: the first)")
+                      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
     addSettingOption(cmd, a, "--time", "time", "Time in s, interpolated between frames")->excludes(frame);
     addSettingOption(cmd, a, "--zoom", "zoom", "Deformation zoom factor, or 'auto' (the default: from the run's largest deformation)");
     addSettingOption(cmd, a, "--auto-fraction", "fraction",

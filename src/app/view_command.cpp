@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <thread>
 
@@ -336,7 +337,8 @@ CommandRun addViewCommand(CLI::App& app) {
                     "with --color-by diff:Q A's plates coloured by A - B");
     cmd->add_option("--backend", a->backend, "auto | x11 | wayland | drm | headless")
         ->check(CLI::IsMember({"auto", "x11", "wayland", "drm", "headless"}));
-    cmd->add_option("--frames", a->frames, "Quit after N frames (0: run until closed)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--frames", a->frames, "Quit after N frames (0: run until closed)")
+        ->check(CLI::Range(0, std::numeric_limits<int>::max()));
     cmd->add_option("--screenshot", a->screenshot, "Write a PNG of the last frame");
     cmd->add_flag("--fps", a->fps, "Draw every frame and print its time");
     cmd->add_flag("--paused", a->paused, "Start paused");

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -402,4 +403,21 @@ TEST(HardeningOptionsCli, VideoMessagesNameTheOptionGiven) {
     r = runStripview("video " + a + " --speed 0.00001" + gif);
     expectOneLineError(r, "--speed");
     EXPECT_FALSE(t::exists(d / "v.gif"));
+}
+
+// An option past its range is one short line: CLI::NonNegativeNumber's message printed the
+// largest double in 309 digits (`render --frame -1`: 380 characters).
+TEST(HardeningOptionsCli, OutOfRangeOptionsAreOneShortLine) {
+    TempDir d;
+    const std::string png = " -o " + shellQuote(d / "a.png");
+    const std::vector<std::string> mistakes = {
+        "render --frame -1" + png, "view --backend headless --frames -1", "render --width 99999" + png,
+        "video --fps 0 -o " + shellQuote(d / "v.mp4"), "export --frame -2 -o " + shellQuote(d / "a.ply")};
+    for (const std::string& args : mistakes) {
+        SCOPED_TRACE(args);
+        const auto r = runStripview(args);
+        expectOneLineError(r, "not in range");
+        EXPECT_LT(r.err.size(), 200u) << r.err;
+    }
+    EXPECT_EQ(d.names(), std::set<std::string>{});
 }
