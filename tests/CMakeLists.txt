@@ -46,8 +46,14 @@ target_compile_definitions(stripview_cli_tests PRIVATE
   STRIPVIEW_BIN="${STRIPVIEW_TEST_BIN}"
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STRIPVIEW_WITH_VIDEO=$<BOOL:${STRIPVIEW_WITH_VIDEO}>)  # test_no_video_cli.cpp
-if(STRIPVIEW_SANITIZE)  # cli/test_limits_memory_cli.cpp: RSS under ASan is not the release build's
+# support/run_process.hpp kNativeRelease: runs drawn with GL to the end and peak memory are
+# judged in the native Release build only (ASan reports Mesa's allocations as leaks and has
+# RSS of its own; the board builds' tests run under qemu, whose RSS is the emulator's).
+if(STRIPVIEW_SANITIZE)
   target_compile_definitions(stripview_cli_tests PRIVATE STRIPVIEW_SANITIZED=1)
+endif()
+if(CMAKE_CROSSCOMPILING)
+  target_compile_definitions(stripview_cli_tests PRIVATE STRIPVIEW_EMULATED=1)
 endif()
 add_dependencies(stripview_cli_tests stripview)
 stripview_unity(stripview_cli_tests)

@@ -200,6 +200,7 @@ TEST(CollectionsCli, HangupAndQuitRemoveTheTemporaries) {
     for (int sig : {SIGHUP, SIGQUIT}) {
         for (const char* command : {"video", "demo"}) {
             SCOPED_TRACE(std::string(command) + " " + strsignal(sig));
+            if (std::string(command) == "video" && !STRIPVIEW_WITH_VIDEO) continue;  // the board builds
             TempDir d;
             const std::string args =
                 std::string(command) == "video"
@@ -223,6 +224,7 @@ TEST(CollectionsCli, HangupAndQuitRemoveTheTemporaries) {
 // there, the pictures of an earlier gallery are as they were (every picture is published
 // only when all are drawn).
 TEST(CollectionsCli, InterruptedGalleryLeavesNothingOfItself) {
+    STRIPVIEW_NATIVE_RELEASE_ONLY();
     for (bool existing : {false, true}) {
         SCOPED_TRACE(existing);
         TempDir d;

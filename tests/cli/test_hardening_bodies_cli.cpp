@@ -54,6 +54,7 @@ int inkedRows(const Image& img, int first, int last) {
 }  // namespace
 
 TEST(HardeningBodies, AMeshBodyAsLargeAsTheFormatAllowsRenders) {
+    STRIPVIEW_NATIVE_RELEASE_ONLY();
     t::TempDir d;
     const BodyType big = t::dome(181);
     ASSERT_EQ(big.vertices.size(), 32761u);
@@ -84,6 +85,7 @@ TEST(HardeningBodies, AMeshBodyAsLargeAsTheFormatAllowsRenders) {
 // rest of the picture as without it; it used to stop `render` with exit 1 (an index past the
 // scene's meshes: the empty mesh was taken for an unused type's).
 TEST(HardeningBodies, AMeshBodyOfDegenerateTrianglesRendersAsNothing) {
+    STRIPVIEW_NATIVE_RELEASE_ONLY();
     t::TempDir d;
     BodyType flat;
     flat.name = "flat";

@@ -118,6 +118,7 @@ long baselineRssKb() {
 }
 
 TEST(HardeningIoCli, ManyValuesAreRefusedBeforeTheDocumentIsBuilt) {
+    STRIPVIEW_NATIVE_RELEASE_ONLY();
     TempDir d;
     // 60 MiB of empty arrays, inside the depth bound: 20 M values (2.5 GB before).
     std::string big = std::string(kDeformHead) + R"(, "points": [)";
@@ -139,6 +140,7 @@ TEST(HardeningIoCli, ManyValuesAreRefusedBeforeTheDocumentIsBuilt) {
 }
 
 TEST(HardeningIoCli, DeformPeakMemoryAtTheBoundsIsTheDocumentedFigure) {
+    STRIPVIEW_NATIVE_RELEASE_ONLY();
     TempDir d;
     // The costliest document the bounds allow: 64 MiB of input, the most values as empty objects
     // (~110 B each as a document), the rest one string.
@@ -171,6 +173,7 @@ TEST(HardeningIoCli, DeformPeakMemoryAtTheBoundsIsTheDocumentedFigure) {
 }
 
 TEST(HardeningIoCli, ASceneAtItsJsonBoundsCostsTheDocumentedFigure) {
+    STRIPVIEW_NATIVE_RELEASE_ONLY();
     TempDir d;
     // 16 MiB: the most values a scene may have as empty objects, the rest one string; a strip
     // refused once the document is built, so that the peak is the parse's, not the drawing's.

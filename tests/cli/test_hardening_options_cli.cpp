@@ -367,6 +367,7 @@ TEST(HardeningOptionsCli, DeformKeepsHugeAndTinyNormalsUnit) {
 }
 
 TEST(HardeningOptionsCli, GifAbove100FpsIsRefusedBeforeRendering) {
+    if (!STRIPVIEW_WITH_VIDEO) GTEST_SKIP() << "this build has no video";
     TempDir d;
     const std::string a = shellQuote(demoRun(d));
     for (const char* fps : {"101", "120", "240"}) {
@@ -375,6 +376,7 @@ TEST(HardeningOptionsCli, GifAbove100FpsIsRefusedBeforeRendering) {
     }
     EXPECT_FALSE(t::exists(d / "v.gif"));
     // 100 fps, the documented maximum, is written.
+    STRIPVIEW_NATIVE_RELEASE_ONLY();
     const auto r = runStripview("video " + a + " --fps 100 --width 32 --height 32 --from 0 --to 0.05 -o " +
                                 shellQuote(d / "v.gif"));
     ASSERT_EQ(r.status, 0) << r.err;
@@ -391,6 +393,7 @@ TEST(HardeningOptionsCli, BenchPlatesHelpSaysTheBoundItChecks) {
 }
 
 TEST(HardeningOptionsCli, VideoMessagesNameTheOptionGiven) {
+    if (!STRIPVIEW_WITH_VIDEO) GTEST_SKIP() << "this build has no video";
     TempDir d;
     const std::string a = shellQuote(demoRun(d));
     const std::string gif = " -o " + shellQuote(d / "v.gif");

@@ -26,14 +26,7 @@ using stripview::BodyKind;
 using stripview::BodyType;
 using stripview::makeBodyMesh;
 
-#if defined(STRIPVIEW_SANITIZED) || defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-
-#define SKIP_UNDER_SANITIZERS() \
-    if (kSanitized) GTEST_SKIP() << "RSS under ASan is not the release build's"
+#define SKIP_UNDER_SANITIZERS() STRIPVIEW_NATIVE_RELEASE_ONLY()
 
 // A .svr (version 2, docs/results-format.md) written byte by byte, so that a test can make
 // 2^20 types or frames in a moment: frames of plates only are left as a hole (zero states,

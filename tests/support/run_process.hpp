@@ -25,6 +25,18 @@
 
 namespace stripview::test {
 
+// The runs a CLI test may judge only in the native Release build: a run drawn with GL to the
+// end (under the sanitizers Mesa's own allocations are reported as leaks: exit 1) and peak
+// memory (ASan's, or in the board builds qemu's). tests/CMakeLists.txt defines the macros.
+#if defined(STRIPVIEW_SANITIZED) || defined(__SANITIZE_ADDRESS__) || defined(STRIPVIEW_EMULATED)
+inline constexpr bool kNativeRelease = false;
+#else
+inline constexpr bool kNativeRelease = true;
+#endif
+#define STRIPVIEW_NATIVE_RELEASE_ONLY()    \
+    if (!::stripview::test::kNativeRelease) \
+    GTEST_SKIP() << "a GL run to the end or a peak of memory: judged in the native Release build"
+
 struct ProcessResult {
     int status = -1;
     std::string out, err;
