@@ -282,7 +282,8 @@ TEST(HardeningIoCli, ADisplayNameWithANewlineIsEscaped) {
         const ScopedEnv display("DISPLAY", "nohost:99\nsecond line \x1b[2J");
         const ScopedEnv wayland("WAYLAND_DISPLAY", "");
         const auto r = runStripview("view --frames 1", "", 60);
-        if (r.err.find("x11") == std::string::npos) GTEST_SKIP() << "no x11 backend in this build: " << r.err;
+        if (r.err.find("x11") == std::string::npos || r.err.find("built without it") != std::string::npos)
+            GTEST_SKIP() << "no x11 backend in this build: " << r.err;
         expectOneShortLine(r, 1, "x11: cannot open display 'nohost:99\\x0Asecond line \\x1B[2J'");
     }
     const ScopedEnv runtime("XDG_RUNTIME_DIR", d.path);

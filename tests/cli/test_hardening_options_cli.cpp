@@ -101,6 +101,9 @@ int column(const Rows& rows, const std::string& prefix, const std::string& part)
 const std::vector<FieldInfo> kTensionStress = {{"tension", "N"}, {"stress", "MPa"}};
 const std::vector<FieldInfo> kStressTension = {{"stress", "MPa"}, {"tension", "N"}};
 
+// A video command in a build without video (the board builds), which says only that.
+bool noVideo(const std::string& args) { return !STRIPVIEW_WITH_VIDEO && args.rfind("video", 0) == 0; }
+
 }  // namespace
 
 // A: tension 5, stress 100; B the same fields in the other order, stress 40, tension 7. By
@@ -230,6 +233,7 @@ TEST(HardeningOptionsCli, FocusIsTwoPlateIndicesInTheChain) {
              {"render " + a + png, "view " + a + " --backend headless --frames 1", "video " + a + " -o " + shellQuote(d / "v.mp4"),
               std::string("bench --plates 100 --frames 1")}) {
             if (focus == std::string("0:100") && args.rfind("bench", 0) == 0) continue;  // bench checks it in GL
+            if (noVideo(args)) continue;
             const auto r = runStripview(args + " --focus " + focus, "", 60);
             expectOneLineError(r, "--focus");
         }
@@ -249,6 +253,7 @@ TEST(HardeningOptionsCli, TimeOutsideTheRunIsRefused) {
              {"render " + a + " -o " + shellQuote(d / "x.png"), "export " + a + " -o " + shellQuote(d / "x.ply"),
               "view " + a + " --backend headless --frames 1",
               "video " + a + " --sweep-zoom 0:10 -o " + shellQuote(d / "v.gif")}) {
+            if (noVideo(args)) continue;
             const auto r = runStripview(args + " --time " + time);
             expectOneLineError(r, "--time: " + time + " s is outside the run's times 0 .. 1.33");
         }
@@ -269,6 +274,7 @@ TEST(HardeningOptionsCli, FixedRangeNeedsBothBoundsAndBoundsNeedFixed) {
                                              "map " + a + " -o " + shellQuote(d / "m.png")};
     for (const std::string& front : fronts) {
         SCOPED_TRACE(front);
+        if (noVideo(front)) continue;
         expectOneLineError(runStripview(front + " --range fixed --range-max 3"), "--range fixed: needs --range-min < --range-max");
         expectOneLineError(runStripview(front + " --range fixed --range-min -3"), "--range fixed: needs --range-min < --range-max");
         expectOneLineError(runStripview(front + " --range-min -3"), "only with --range fixed");
