@@ -204,17 +204,28 @@ std::string OutputFile::commitExchanging() {
             return previous;
         }
         if (errno == ENOENT) {  // nothing there yet: take the name unless another run just did
-            if (::renameat2(AT_FDCWD, temp_.c_str(), AT_FDCWD, path_.c_str(), RENAME_NOREPLACE) == 0) break;
+            if (::renameat2(AT_FDCWD, temp_.c_str(), AT_FDCWD, path_.c_str(), RENAME_NOREPLACE) == 0) {
+                published();
+                return "";
+            }
             if (errno == EEXIST) continue;
         }
         if (errno != EINVAL && errno != ENOSYS) fail("cannot rename the temporary file onto it", errno);
 #endif
-        // A file system without renameat2's flags: a plain rename, the previous file lost.
-        if (::rename(temp_.c_str(), path_.c_str()) != 0) fail("cannot rename the temporary file onto it", errno);
         break;
     }
+    // A file system (or an emulator: qemu's armhf) without renameat2's flags: the previous
+    // file kept by a hard link under a name of this run's, then a plain rename. Not one step:
+    // a run publishing in between leaves its file unclaimed (never a mixed one).
+    std::string previous = temp_ + ".previous";
+    if (::link(path_.c_str(), previous.c_str()) != 0) previous.clear();
+    if (::rename(temp_.c_str(), path_.c_str()) != 0) {
+        const int e = errno;
+        if (!previous.empty()) ::unlink(previous.c_str());
+        fail("cannot rename the temporary file onto it", e);
+    }
     published();
-    return "";
+    return previous;
 }
 
 // The data must be on disk before the name points at it, or a crash could leave an empty
