@@ -198,11 +198,17 @@ std::string OutputFile::commitExchanging() {
     syncAndClose();
     for (;;) {
 #if defined(RENAME_EXCHANGE) && !defined(__EMSCRIPTEN__)
+        // A link to what is there first: qemu's armhf renameat2 ignores the flag and renames.
+        const std::string snapshot = temp_ + ".previous";
+        const bool linked = ::link(path_.c_str(), snapshot.c_str()) == 0;
         if (::renameat2(AT_FDCWD, temp_.c_str(), AT_FDCWD, path_.c_str(), RENAME_EXCHANGE) == 0) {
-            const std::string previous = temp_;  // now holds what was at the name
+            const bool exchanged = ::access(temp_.c_str(), F_OK) == 0;  // it holds what was at the name
+            std::string previous = exchanged ? temp_ : linked ? snapshot : "";
+            if (exchanged && linked) ::unlink(snapshot.c_str());
             published();
             return previous;
         }
+        if (linked) ::unlink(snapshot.c_str());
         if (errno == ENOENT) {  // nothing there yet: take the name unless another run just did
             if (::renameat2(AT_FDCWD, temp_.c_str(), AT_FDCWD, path_.c_str(), RENAME_NOREPLACE) == 0) {
                 published();

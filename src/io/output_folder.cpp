@@ -1,6 +1,5 @@
 #include "io/output_folder.hpp"
 
-#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -39,25 +38,17 @@ bool isOurFolderName(const std::string& name) {
     return name.find('/') == std::string::npos && name[0] != '.';
 }
 
-bool endsWith(const std::string& s, const char* tail) {
-    const size_t n = std::strlen(tail);
-    return s.size() >= n && s.compare(s.size() - n, n, tail) == 0;
-}
-
-// The .vtp files of one of our folders and then the folder (left where anything else is in it).
+// The .vtp files of one of our folders and then the folder (left where anything else is in
+// it). std::filesystem, not lstat/readdir: a 32-bit build without large-file stat gets
+// EOVERFLOW for a 64-bit inode (armhf).
 void removeOurFolder(const std::string& path) {
-    struct stat st {};
-    if (::lstat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) return;
-    if (DIR* d = ::opendir(path.c_str())) {
-        std::vector<std::string> members;
-        while (const dirent* e = ::readdir(d)) {
-            const std::string name = e->d_name;
-            if (endsWith(name, ".vtp")) members.push_back(path + "/" + name);
-        }
-        ::closedir(d);
-        for (const std::string& m : members)
-            if (::lstat(m.c_str(), &st) == 0 && S_ISREG(st.st_mode)) ::unlink(m.c_str());
-    }
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_directory(fs::symlink_status(path, ec))) return;
+    std::vector<fs::path> members;
+    for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
+        if (it->path().extension() == ".vtp" && fs::is_regular_file(it->symlink_status(ec))) members.push_back(it->path());
+    for (const fs::path& m : members) fs::remove(m, ec);
     ::rmdir(path.c_str());
 }
 
