@@ -18,7 +18,7 @@ namespace {
 const std::vector<std::string> kKeys = {"zoom", "fraction", "time", "mode",  "rigid", "overlay", "normal",
                                         "field", "map",     "range", "min",  "max",   "view",    "focus",
                                         "tess", "lod",   "speed", "loop",  "cam",  "pick",  "colorby",
-                                        "pins",  "pulleys", "track", "follow", "chainmap", "aa"};
+                                        "pins",  "pulleys", "track", "follow", "chainmap", "aa", "layout"};
 
 const char* pulleyName(PulleyDisplay p) {
     switch (p) {
@@ -196,6 +196,10 @@ void applyOne(ViewSettings& s, const std::string& key, const std::string& value)
     } else if (key == "aa") {
         const std::string a = choice(key, value, {"auto", "on", "off"});
         s.antialias = a == "auto" ? Antialias::Auto : a == "on" ? Antialias::On : Antialias::Off;
+    } else if (key == "layout") {
+        const std::string l = choice(key, value, {"auto", "side", "overlay", "single"});
+        s.layout = l == "side" ? CompareLayout::Side : l == "overlay" ? CompareLayout::Overlay
+                 : l == "single" ? CompareLayout::Single : CompareLayout::Auto;
     } else {
         const std::string near = closestName(key, kKeys);
         std::string known;
@@ -228,6 +232,16 @@ const char* antialiasName(Antialias a) {
         case Antialias::Auto: return "auto";
         case Antialias::On: return "on";
         case Antialias::Off: return "off";
+    }
+    return "auto";
+}
+
+const char* compareLayoutName(CompareLayout l) {
+    switch (l) {
+        case CompareLayout::Auto: return "auto";
+        case CompareLayout::Side: return "side";
+        case CompareLayout::Overlay: return "overlay";
+        case CompareLayout::Single: return "single";
     }
     return "auto";
 }
@@ -321,6 +335,7 @@ std::string formatSettings(const ViewSettings& s) {
     if (s.trackPosition) t += "&follow=position";
     if (s.chainMap) t += "&chainmap=1";
     if (s.antialias != Antialias::Auto) t += std::string("&aa=") + antialiasName(s.antialias);
+    if (s.layout != CompareLayout::Auto) t += std::string("&layout=") + compareLayoutName(s.layout);
     if (s.camera) {
         const Camera& c = *s.camera;
         t += "&cam=";

@@ -32,6 +32,8 @@
 //   chainmap  1 | 0 (the viewers' chain map overlay, viewer/map_overlay.hpp; `render` draws none)
 //   aa        auto | on | off: the viewers' own antialiasing where their surface has none
 //             (viewer/viewer.hpp; `render`, `gallery`, `export` always draw 4 samples)
+//   layout    auto | side | overlay | single: how two compared runs are drawn (viewer/compare.hpp;
+//             auto: single for colorby=diff:Q, else side); ignored without a second run
 // Booleans also take true/false/on/off. formatSettings writes zoom..loop (and cam when set)
 // always, the rest only when not at their defaults.
 #pragma once
@@ -56,6 +58,12 @@ constexpr uint64_t kMaxViewFileBytes = 64 << 10;
 enum class Antialias { Auto, On, Off };
 const char* antialiasName(Antialias a);  // "auto", "on", "off"
 
+// How two compared runs are drawn: side by side (two views, one camera, one colour range),
+// B as a translucent ghost over A, or A alone (colorby=diff:Q: A's plates coloured by A - B).
+// Auto: Single for diff:Q, else Side.
+enum class CompareLayout { Auto, Side, Overlay, Single };
+const char* compareLayoutName(CompareLayout l);  // "auto", "side", "overlay", "single"
+
 struct ViewSettings {
     ChainView view;               // zoom, kinematics, colours, camera preset, focus (its size unused)
     double time = NAN;            // s; NaN: the first frame
@@ -69,6 +77,7 @@ struct ViewSettings {
     bool trackPosition = false;
     bool chainMap = false;        // the chain map overlay (viewers only)
     Antialias antialias = Antialias::Auto;  // viewers only
+    CompareLayout layout = CompareLayout::Auto;  // while comparing two runs
 };
 
 // One key. Throws InputError "<key>: <problem>" for an unknown key or a bad value; `s` is

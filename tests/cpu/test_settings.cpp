@@ -35,6 +35,7 @@ ViewSettings randomSettings(std::mt19937_64& rng) {
     applySetting(s, "pick", std::to_string(int(rng() % 2000) - 1));
     applySetting(s, "track", std::to_string(int(rng() % 2000) - 1));
     applySetting(s, "follow", pick({"frame", "position"}));
+    applySetting(s, "layout", pick({"auto", "side", "overlay", "single"}));
     const double lo = u(rng) * 1e3;
     applySetting(s, "min", exactNumber(lo));
     applySetting(s, "max", exactNumber(lo + 1e-3 + std::abs(u(rng))));
@@ -77,6 +78,7 @@ void expectSame(const ViewSettings& a, const ViewSettings& b) {
     EXPECT_EQ(a.picked, b.picked);
     EXPECT_EQ(a.track, b.track);
     EXPECT_EQ(a.trackPosition, b.trackPosition);
+    EXPECT_EQ(a.layout, b.layout);
     ASSERT_EQ(bool(a.camera), bool(b.camera));
     if (a.camera) {
         EXPECT_EQ(a.camera->eye, b.camera->eye);
