@@ -326,6 +326,7 @@ EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
     try {
         stripview::ViewerOptions vo;
         vo.ownsContext = true;  // the page's canvas: no state read back in a frame (a wait for the GPU process)
+        vo.frameLegend = false;  // the page shows the legend as HTML beside the canvas (web/index.html)
         stripview::DemoParams demo;
         if (const std::string b = optionValue(opts, "batch"); !b.empty()) vo.caps.maxVertexUniformVectors = std::atoi(b.c_str());
         if (const std::string l = optionValue(opts, "links"); !l.empty()) demo.links = std::atoi(l.c_str());

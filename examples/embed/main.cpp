@@ -89,8 +89,7 @@ int main(int argc, char** argv) {
         // The still picture: redraw would draw what a front end shows after a time change,
         // which on software GL is a frame while moving (coarser, viewer/viewer.hpp).
         viewer.drawAtRest({fbo, kWidth, kHeight});
-        stripview::Image image = stripview::readFramebuffer(fbo, kWidth, kHeight);
-        stripview::drawLegend(image, viewer.legend());
+        stripview::Image image = stripview::readFramebuffer(fbo, kWidth, kHeight);  // legend drawn in
         stripview::writePng(image, argv[1]);
         const stripview::ViewerStatus st = viewer.status();
         std::printf("embed_chain: %zu plates at t = %g s, zoom %g, %d draw calls -> %s\n", st.plates, st.time, st.zoom,

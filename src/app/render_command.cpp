@@ -12,6 +12,7 @@
 #include "app/render_scene.hpp"
 #include "chain/results_file.hpp"
 #include "viewer/compare.hpp"
+#include "viewer/viewer.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
 #include "platform/surface.hpp"
@@ -61,16 +62,6 @@ void printReport(const RenderArgs& a, const RenderReport& r, const Image& image)
               << "wrote " << printable(a.output) << " (" << image.width << "x" << image.height << ")\n";
 }
 
-// A chain's picture costs memory and time in proportion to the vertices drawn (docs/limits.md).
-constexpr size_t kMaxChainVertices = 256000000;
-
-void checkDrawnVertices(const Scene& s) {
-    const size_t drawn = drawnVertices(s);  // the plates' and the bodies'
-    if (drawn > kMaxChainVertices)
-        throw InputError(std::to_string(drawn) + " vertices to draw, more than the " + std::to_string(kMaxChainVertices) +
-                         " one image may have (--tessellation coarse, --focus A:B, --no-pins, --pulleys off)");
-}
-
 int renderSceneFile(const RenderArgs& a) {
     Scene scene = loadScene(a.chain.input);
     if (a.width > 0) scene.width = a.width;
@@ -82,123 +73,89 @@ int renderSceneFile(const RenderArgs& a) {
     return kExitOk;
 }
 
-// One run's frame at `time` with `view` (the chain's camera and tracking settings applied).
-ChainFrame runFrame(FrameSource& source, const std::string& name, double time, const ChainView& view,
-                    const ViewSettings& settings) {
-    FrameCache cache;
-    const std::vector<Mesh> bodies = bodyMeshes(source.info());
-    ChainFrame frame = chainFrame(source, name, time, view, cache, plateMeshes(source.info(), view.tessellation),
-                                  nullptr, &bodies);
-    applyViewCamera(frame.scene, settings);
-    checkDrawnVertices(frame.scene);
-    for (const std::string& w : frame.warnings) std::cerr << "stripview render: warning: " << w << "\n";
-    return frame;
+// The viewer of a chain: a headless context of its own, the options render takes.
+ViewerOptions viewerOptions(const RenderArgs& a) {
+    ViewerOptions o;
+    o.ownsContext = true;  // nobody else draws in its context
+    o.caps.maxVertexUniformVectors = a.maxUniformVectors;
+    o.caps.disableInstancing = a.noInstancing;
+    // Instanced where the context has them, as render always drew: a replicated batch costs
+    // its strips' copies of the mesh (73 MB more for the demo chain on llvmpipe).
+    o.instancing = a.noInstancing ? 0 : 1;
+    o.frustumCulling = !a.noCulling;
+    o.flushEveryStrips = a.lowMemory ? kLowMemoryFlushStrips : 0;
+    o.deformPath = a.deform == "cpu" ? DeformPath::Cpu : DeformPath::Gpu;
+    o.stillSamples = a.lowMemory ? 1 : a.samples;
+    return o;
 }
 
-Image drawFrame(const RenderArgs& a, const ChainFrame& frame, RenderReport& report) {
-    Image image = renderSceneOffscreen(frame.scene, settingsFrom(a), &report);
-    if (!a.noLegend) drawLegend(image, frame.legend);
-    return image;
-}
-
-void printFrame(const RenderArgs& a, const ChainFrame& frame) {
-    if (a.verbose)
-        std::cerr << "zoom: " << frame.zoom << ", field range: " << frame.fieldRange.min << " .. "
-                  << frame.fieldRange.max << "\n";
-}
-
-int renderChain(const RenderArgs& a) {
-    const std::string name = chainInputName(a.chain);
-    const ViewSettings settings = chainSettings(a.chain);
-    ChainView view = settings.view;
-    if (a.width > 0) view.width = a.width;
-    if (a.height > 0) view.height = a.height;
-    std::unique_ptr<FrameSource> source = openChainInput(a.chain);
-    const ChainInfo& info = source->info();
-    const double time = chainTime(info, a.chain, settings);
-    checkPlatesOfView(info, settings);  // one picture is the tracked view at its own time
-    const ChainFrame frame = runFrame(*source, name, time, view, settings);
-    RenderReport report;
-    const Image image = drawFrame(a, frame, report);
-    writePng(image, a.output, kPngOutput);
-    printReport(a, report, image);
-    printFrame(a, frame);
-    return kExitOk;
-}
-
-// Image a on the left, b on the right (the same height).
-Image sideBySide(const Image& a, const Image& b) {
-    Image out = makeImage(a.width + b.width, a.height);
-    for (int y = 0; y < a.height; ++y) {
-        std::copy_n(&a.rgba[size_t(y) * size_t(a.width) * 4], size_t(a.width) * 4, pixelAt(out, 0, y));
-        std::copy_n(&b.rgba[size_t(y) * size_t(b.width) * 4], size_t(b.width) * 4, pixelAt(out, a.width, y));
-    }
-    return out;
-}
-
-// `render A --compare B`: both runs at the same simulation time (each interpolated between its
-// own frames), side by side with one camera and one colour range, or A coloured by A - B.
-int renderComparison(const RenderArgs& a) {
+// B opened as A is, checked against A before any GL: the same chain, the time in its run,
+// A's colour quantity in it, a layout that can show what the colours say.
+std::unique_ptr<FrameSource> openComparison(const RenderArgs& a, const FrameSource& sourceA, const ViewSettings& settings,
+                                            double time) {
     const std::string nameA = chainInputName(a.chain), nameB = a.compare;
-    const ViewSettings settings = chainSettings(a.chain);
-    ChainView view = settings.view;
-    if (a.width > 0) view.width = a.width;
-    if (a.height > 0) view.height = a.height;
-    std::unique_ptr<FrameSource> sourceA = openChainInput(a.chain);
     ChainInputArgs argsB = a.chain;
     argsB.input = a.compare;
-    std::unique_ptr<FrameSource> sourceB = openChainInput(argsB);
-    checkComparable(sourceA->info(), sourceB->info(), nameA, nameB);
-    const double time = chainTime(sourceA->info(), a.chain, settings);
-    checkTimeInRun(sourceB->info(), time, nameB);
-    checkPlatesOfView(sourceA->info(), settings);
-
+    std::unique_ptr<FrameSource> b = openChainInput(argsB);
+    const ChainInfo& infoA = sourceA.info();
+    checkComparable(infoA, b->info(), nameA, nameB);
+    checkTimeInRun(b->info(), time, nameB);
     QuantitySpec q;
     try {
-        q = parseQuantitySpec(sourceA->info(), view.colorBy);
+        q = parseQuantitySpec(infoA, settings.view.colorBy);
     } catch (const InputError& e) {
         throw InputError(std::string("color-by: ") + e.what());
     }
     const bool difference = q.difference;
-    const std::string layout = a.compareLayout.empty() ? (difference ? "single" : "side") : a.compareLayout;
-    if (difference) view.colorBy = view.colorBy.substr(5);  // each run shows Q; A then takes A - B
     // B's field by A's field's name (the default is each run's first field, maybe another one).
-    const ChainInfo& infoA = sourceA->info();
-    if (view.colorBy.empty() && !infoA.fields.front().name.empty()) view.colorBy = "field:" + infoA.fields.front().name;
-    quantitiesOfB(infoA, sourceB->info(), {parseQuantitySpec(infoA, view.colorBy)}, nameB);
-    const bool side = layout == "side", overlay = layout == "overlay";
-    if ((side || overlay) && difference)
-        throw InputError("--compare-layout " + layout + ": diff:Q colours one view, A's plates by A - B (use single)");
-    if (side) view.width = std::max(1, view.width / 2);
-    if (view.autoZoom) {  // one zoom for both: from the larger of the two runs' deformations
-        const QuantitySpec shown = parseQuantitySpec(sourceA->info(), view.colorBy);
-        const double d = std::max(scanRun(*sourceA, shown).deformation, scanRun(*sourceB, shown).deformation);
-        view.zoom = autoZoomOf(sourceA->info(), d, view.autoFraction);
-        view.autoZoom = false;
-    }
+    std::string shown = difference ? settings.view.colorBy.substr(5) : settings.view.colorBy;
+    if (shown.empty() && !infoA.fields.front().name.empty()) shown = "field:" + infoA.fields.front().name;
+    quantitiesOfB(infoA, b->info(), {parseQuantitySpec(infoA, shown)}, nameB);
+    if (difference && (settings.layout == CompareLayout::Side || settings.layout == CompareLayout::Overlay))
+        throw InputError(std::string("--compare-layout ") + compareLayoutName(settings.layout) +
+                         ": diff:Q colours one view, A's plates by A - B (use single)");
+    return b;
+}
 
-    ChainFrame fa = runFrame(*sourceA, nameA, time, view, settings);
-    ChainFrame fb = runFrame(*sourceB, nameB, time, view, settings);
-    shareCameraAndRange(fa, fb);
-    const double largest =
-        difference ? colourByDifference(fa, fb, sourceA->info(), parseQuantitySpec(sourceA->info(), view.colorBy)) : 0;
-    fa.legend.lines.insert(fa.legend.lines.begin(), "A: " + printable(nameA, 60));
-    fb.legend.lines.insert(fb.legend.lines.begin(), "B: " + printable(nameB, 60));
-    if (!side) fa.legend.lines.insert(fa.legend.lines.begin() + 1, (overlay ? "B (orange): " : "B: ") + printable(nameB, 60));
-    RenderReport report;
-    Image image;
-    if (side) {
-        image = sideBySide(drawFrame(a, fa, report), drawFrame(a, fb, report));
-    } else if (overlay) {
-        image = renderOverlayOffscreen(fa.scene, overlayScene(fa.scene, fb.scene), settingsFrom(a), &report);
-        if (!a.noLegend) drawLegend(image, fa.legend);
-    } else {
-        image = drawFrame(a, fa, report);
-    }
+void printChainReport(const RenderArgs& a, const Viewer& viewer, const Image& image) {
+    const ViewerStatus st = viewer.status();
+    for (const std::string& w : st.warnings) std::cerr << "stripview render: warning: " << w << "\n";
+    if (!a.verbose) return;
+    printReport(a, {st.context, st.batching, st.stats}, image);
+    std::cerr << "zoom: " << st.zoom << ", field range: " << st.fieldRange.min << " .. " << st.fieldRange.max << "\n";
+    if (st.compareLayout == "single" && st.colorBy.rfind("diff:", 0) == 0)
+        std::cerr << "largest |A - B|: " << st.largestDifference << "\n";
+}
+
+// A chain (and `--compare B`, a second run of it): the viewer's still picture of a headless
+// model drawn at rest, the one `view --screenshot`, video frames and the page show for the
+// same settings. Both runs at the same simulation time, each interpolated between its own
+// frames; side by side, B as a ghost over A, or A coloured by A - B (the layout).
+int renderChain(const RenderArgs& a) {
+    const std::string name = chainInputName(a.chain);
+    ViewSettings settings = chainSettings(a.chain);
+    if (a.noLegend) settings.legend = false;
+    if (!a.compareLayout.empty()) applySetting(settings, "layout", a.compareLayout);
+    const int width = a.width > 0 ? a.width : settings.view.width, height = a.height > 0 ? a.height : settings.view.height;
+    std::unique_ptr<FrameSource> source = openChainInput(a.chain);
+    const double time = chainTime(source->info(), a.chain, settings);
+    checkPlatesOfView(source->info(), settings);  // one picture is the tracked view at its own time
+    if (a.compare.empty()) colorQuantity(source->info(), settings.view);  // diff:Q needs --compare B
+    std::unique_ptr<FrameSource> b = a.compare.empty() ? nullptr : openComparison(a, *source, settings, time);
+
+    platform::SurfaceOptions so;
+    so.width = width;
+    so.height = height;
+    platform::Surface context = platform::Surface::create(so);
+    Viewer viewer(context.procAddress(), viewerOptions(a));
+    viewer.setState(formatSettings(settings));  // checked already: nothing is skipped
+    viewer.open(std::move(source), name);
+    if (b) viewer.openCompare(std::move(b), a.compare);
+    viewer.set("time", exactNumber(time));
+    viewer.finishScan();  // the global field range and the run's zoom at once
+    const Image image = viewer.screenshot(width, height, false, true);
     writePng(image, a.output, kPngOutput);
-    printReport(a, report, image);
-    printFrame(a, fa);
-    if (a.verbose && difference) std::cerr << "largest |A - B|: " << largest << "\n";
+    printChainReport(a, viewer, image);
     return kExitOk;
 }
 
@@ -210,7 +167,7 @@ int runRender(const RenderArgs& a) {
             if (!a.compare.empty()) throw InputError("--compare: compares two chains, not scene files");
             return renderSceneFile(a);
         }
-        return a.compare.empty() ? renderChain(a) : renderComparison(a);
+        return renderChain(a);
     });
 }
 

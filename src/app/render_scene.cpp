@@ -2,13 +2,12 @@
 
 #include "platform/surface.hpp"
 #include "render/render_target.hpp"
-#include "viewer/compare.hpp"
 
 namespace stripview::app {
 
 namespace {
 
-Image render(const Scene& scene, const Scene* ghost, const RenderSettings& settings, RenderReport* report) {
+Image render(const Scene& scene, const RenderSettings& settings, RenderReport* report) {
     platform::SurfaceOptions o;
     o.width = scene.width;
     o.height = scene.height;
@@ -25,9 +24,8 @@ Image render(const Scene& scene, const Scene* ghost, const RenderSettings& setti
     for (const Mesh& m : scene.bodies.meshes) bodies.addMesh(m);
     RenderTarget target(caps, scene.width, scene.height, settings.samples);
     target.bind();
-    const DrawStats stats = ghost ? drawOverlay(renderer, &bodies, scene, *ghost, settings.path)
-                                  : drawScene(renderer, scene, sceneCamera(scene), settings.path,
-                                              SceneClear::Background, &bodies);
+    const DrawStats stats =
+        drawScene(renderer, scene, sceneCamera(scene), settings.path, SceneClear::Background, &bodies);
     Image image = target.readPixels();
     if (report) {
         report->context = caps.version + " / " + caps.renderer;
@@ -40,12 +38,7 @@ Image render(const Scene& scene, const Scene* ghost, const RenderSettings& setti
 }  // namespace
 
 Image renderSceneOffscreen(const Scene& scene, const RenderSettings& settings, RenderReport* report) {
-    return render(scene, nullptr, settings, report);
-}
-
-Image renderOverlayOffscreen(const Scene& scene, const Scene& ghost, const RenderSettings& settings,
-                             RenderReport* report) {
-    return render(scene, &ghost, settings, report);
+    return render(scene, settings, report);
 }
 
 }  // namespace stripview::app

@@ -1,6 +1,7 @@
-// Offscreen rendering of a Scene through the headless platform (a context of its own, an
-// antialiased target, read back): what `stripview render`, `stripview gallery` and the image
-// tests call. Drawing itself is viewer/draw_scene.hpp's.
+// Offscreen rendering of a scene file's Scene through the headless platform (a context of its
+// own, an antialiased target, read back): what `stripview render` of a .json, `stripview
+// gallery` and the image tests call. Drawing itself is viewer/draw_scene.hpp's; a chain's
+// picture is the Viewer's (Viewer::screenshot), never this.
 #pragma once
 
 #include <string>
@@ -29,9 +30,5 @@ struct RenderReport {
 
 // Throws platform::PlatformError / GlError when GL fails (never returns a black image).
 Image renderSceneOffscreen(const Scene& scene, const RenderSettings& settings, RenderReport* report = nullptr);
-// The same with `ghost` (viewer/compare.hpp overlayScene) drawn over the scene: render
-// --compare-layout overlay.
-Image renderOverlayOffscreen(const Scene& scene, const Scene& ghost, const RenderSettings& settings,
-                             RenderReport* report = nullptr);
 
 }  // namespace stripview::app

@@ -200,18 +200,11 @@ std::string titleOf(const Session& s, double ms) {
     return title;
 }
 
-// The last frame as it is on the screen once the view is at rest (drawn again: a swap may
-// leave the back buffer undefined, and the run has stopped moving), with the legend.
+// The view as it is once at rest, as the still picture every front end makes of a state
+// (Viewer::screenshot: what `render` draws for the same settings), legend and chain map
+// corner included.
 void writeScreenshot(Session& s) {
-    Image img;
-    s.viewer.drawAtRest(s.out.target());
-    if (s.out.window()) {
-        img = readFramebuffer(s.out.surface->framebuffer(), s.out.width, s.out.height);
-    } else {
-        img = s.out.offscreen->readPixels();
-    }
-    drawLegend(img, s.viewer.legend());
-    writePng(img, s.args.screenshot);
+    writePng(s.viewer.screenshot(s.out.width, s.out.height, false, true), s.args.screenshot);
     if (s.args.verbose) std::cerr << "wrote " << s.args.screenshot << "\n";
 }
 
@@ -315,6 +308,7 @@ int runView(const ViewArgs& a) {
         options.ownsContext = true;  // its window or headless surface: nobody else draws there
         options.frustumCulling = !a.noCulling;
         if (a.lowMemory) options.flushEveryStrips = kLowMemoryFlushStrips;
+        if (a.lowMemory) options.stillSamples = 1;  // its screenshot as render --low-memory's
         Viewer viewer(out.surface->procAddress(), options);
         openChain(viewer, a, name);
         if (a.lowMemory) viewer.set("aa", "off");  // no 4-sample target for the frame at rest

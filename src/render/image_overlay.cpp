@@ -81,10 +81,15 @@ void presentTarget(RenderTarget& target, ImageOverlay& overlay, GLuint framebuff
     glViewport(0, 0, target.width(), target.height());
 }
 
-void ImageOverlay::draw(const OverlayRect& where, int vw, int vh, const std::vector<OverlayMark>& marks) {
+void ImageOverlay::draw(const OverlayRect& where, int vw, int vh, const std::vector<OverlayMark>& marks,
+                        OverlayBlend blend) {
     if (!hasImage() || vw <= 0 || vh <= 0) return;
     GlStateBackup saved(stateCache_, 1, divisor_);  // with the buffer bindings
     bindQuad();
+    if (blend == OverlayBlend::Premultiplied) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    }
     glBindTexture(GL_TEXTURE_2D, texture_.id());
     quad(where, vw, vh, {0, 0, 0, 0});
     for (const OverlayMark& m : marks) quad(m.rect, vw, vh, m.color);

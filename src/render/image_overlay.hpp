@@ -32,6 +32,10 @@ struct OverlayRect {
     int x = 0, y = 0, width = 0, height = 0;
 };
 
+// How a picture lands on the framebuffer: in place of what is there, or blended over it as a
+// premultiplied-alpha picture (out = picture + framebuffer * (1 - alpha): a legend's pieces).
+enum class OverlayBlend { Replace, Premultiplied };
+
 struct OverlayMark {
     OverlayRect rect;
     glm::vec4 color{1, 0, 1, 1};
@@ -43,7 +47,8 @@ public:
     explicit ImageOverlay(const GlCaps& caps, bool ownsContext = false);
     void setImage(const Image& image);
     bool hasImage() const { return width_ > 0; }
-    void draw(const OverlayRect& where, int viewportWidth, int viewportHeight, const std::vector<OverlayMark>& marks = {});
+    void draw(const OverlayRect& where, int viewportWidth, int viewportHeight, const std::vector<OverlayMark>& marks = {},
+              OverlayBlend blend = OverlayBlend::Replace);
     // `texture` (GL rows bottom-up, as an FBO draws them) over the whole viewport of the bound
     // framebuffer, sampled with `filter` (GL_NEAREST, GL_LINEAR); its filter is left so.
     void drawTexture(GLuint texture, GLint filter);

@@ -45,40 +45,85 @@ std::string formatTick(double v) {
     return buf;
 }
 
-void drawLegend(Image& img, const Legend& legend) {
-    const uint8_t ink[3] = {20, 20, 24}, paper[3] = {255, 255, 255};
+namespace {
+
+// A transparent piece covering [x0, x1) x [y0, y1) of the picture.
+LegendPiece piece(int x0, int y0, int x1, int y1) {
+    LegendPiece p;
+    p.x = x0;
+    p.y = y0;
+    p.image = makeImage(std::max(1, x1 - x0), std::max(1, y1 - y0), 0, 0, 0, 0);
+    return p;
+}
+
+const uint8_t kInk[3] = {20, 20, 24}, kPaper[3] = {255, 255, 255};
+
+// The text lines, top-left, on a light box so they read on any background.
+void linesPiece(const Legend& legend, std::vector<LegendPiece>& out) {
+    if (legend.lines.empty()) return;
     const int s = std::max(1, legend.scale), lineHeight = 12 * s, pad = 4 * s;
+    int w = 0;
+    for (const std::string& l : legend.lines) w = std::max(w, textWidth(l, s));
+    LegendPiece p = piece(pad, pad, pad + w + 2 * pad, pad + int(legend.lines.size()) * lineHeight + pad);
+    fillRect(p.image, 0, 0, p.image.width, p.image.height, kPaper, 200);
+    for (size_t i = 0; i < legend.lines.size(); ++i)
+        drawText(p.image, pad, pad + int(i) * lineHeight, legend.lines[i], s, kInk);
+    out.push_back(std::move(p));
+}
 
-    // Text lines, top-left, on a light box so they read on any background.
-    if (!legend.lines.empty()) {
-        int w = 0;
-        for (const std::string& l : legend.lines) w = std::max(w, textWidth(l, s));
-        fillRect(img, pad, pad, pad + w + 2 * pad, pad + int(legend.lines.size()) * lineHeight + pad, paper, 200);
-        for (size_t i = 0; i < legend.lines.size(); ++i)
-            drawText(img, 2 * pad, 2 * pad + int(i) * lineHeight, legend.lines[i], s, ink);
-    }
+// The colour bar on the right: max at the top, with min, middle and max labelled.
+void barPiece(const Legend& legend, int width, int height, std::vector<LegendPiece>& out) {
     if (legend.title.empty()) return;
-
-    // Colour bar on the right: max at the top, with min, middle and max labelled.
-    const int barW = 10 * s, barH = std::min(img.height - 8 * lineHeight, 120 * s);
+    const int s = std::max(1, legend.scale), lineHeight = 12 * s, pad = 4 * s;
+    const int barW = 10 * s, barH = std::min(height - 8 * lineHeight, 120 * s);
     std::string labels[3] = {formatTick(legend.max), formatTick((legend.min + legend.max) / 2), formatTick(legend.min)};
     int labelW = textWidth(legend.title, s) - barW - pad;
     for (const std::string& l : labels) labelW = std::max(labelW, textWidth(l, s));
-    const int x1 = img.width - pad, x0 = x1 - barW - pad - labelW - 2 * pad;
+    const int x1 = width - pad, x0 = x1 - barW - pad - labelW - 2 * pad;
     const int y0 = pad + lineHeight + pad, yBar = y0 + pad;
-    if (barH < 4 * lineHeight || x0 < 0) return;  // too small an image for a legend
-    fillRect(img, x0, pad, x1, yBar + barH + pad + lineHeight / 2, paper, 200);
-    drawText(img, x0 + pad, pad + pad / 2, legend.title, s, ink);
+    if (barH < 4 * lineHeight || x0 < 0) return;  // too small a picture for a legend
+    LegendPiece p = piece(x0, pad, x1, yBar + barH + pad + lineHeight / 2);
+    Image& img = p.image;
+    const int ox = x0, oy = pad;  // the piece's origin in the picture
+    fillRect(img, 0, 0, img.width, img.height, kPaper, 200);
+    drawText(img, x0 + pad - ox, pad + pad / 2 - oy, legend.title, s, kInk);
     for (int y = 0; y < barH; ++y) {
         const glm::vec3 c = sampleColorMap(legend.map, 1.0f - float(y) / float(barH - 1));
         const uint8_t rgb[3] = {uint8_t(c.r * 255 + 0.5f), uint8_t(c.g * 255 + 0.5f), uint8_t(c.b * 255 + 0.5f)};
-        fillRect(img, x0 + pad, yBar + y, x0 + pad + barW, yBar + y + 1, rgb);
+        fillRect(img, x0 + pad - ox, yBar + y - oy, x0 + pad + barW - ox, yBar + y + 1 - oy, rgb);
     }
     for (int i = 0; i < 3; ++i) {
-        const int ty = yBar + i * (barH - 1) / 2;
-        fillRect(img, x0 + pad + barW, ty, x0 + pad + barW + pad, ty + std::max(1, s / 2), ink);
-        drawText(img, x0 + 2 * pad + barW + pad / 2, ty - 3 * s, labels[i], s, ink);
+        const int ty = yBar + i * (barH - 1) / 2 - oy;
+        fillRect(img, x0 + pad + barW - ox, ty, x0 + pad + barW + pad - ox, ty + std::max(1, s / 2), kInk);
+        drawText(img, x0 + 2 * pad + barW + pad / 2 - ox, ty - 3 * s, labels[i], s, kInk);
     }
+    out.push_back(std::move(p));
 }
+
+}  // namespace
+
+std::vector<LegendPiece> legendPieces(const Legend& legend, int width, int height) {
+    std::vector<LegendPiece> pieces;
+    linesPiece(legend, pieces);
+    barPiece(legend, width, height, pieces);
+    return pieces;
+}
+
+void blendPieces(Image& img, const std::vector<LegendPiece>& pieces, int x0, int y0) {
+    for (const LegendPiece& p : pieces)
+        for (int y = 0; y < p.image.height; ++y) {
+            const int iy = y0 + p.y + y;
+            if (iy < 0 || iy >= img.height) continue;
+            for (int x = 0; x < p.image.width; ++x) {
+                const int ix = x0 + p.x + x;
+                if (ix < 0 || ix >= img.width) continue;
+                const uint8_t* src = pixelAt(p.image, x, y);
+                uint8_t* dst = pixelAt(img, ix, iy);
+                for (int c = 0; c < 4; ++c) dst[c] = uint8_t(src[c] + (dst[c] * (255 - src[3]) + 127) / 255);
+            }
+        }
+}
+
+void drawLegend(Image& img, const Legend& legend) { blendPieces(img, legendPieces(legend, img.width, img.height)); }
 
 }  // namespace stripview

@@ -1,6 +1,9 @@
-// A legend burnt into a rendered image (CPU side, after readback): the colour bar of the
-// field with its range and unit, and text lines such as the zoom factor and the time, so a
-// PNG says what it shows. Text uses stb_easy_font (Debian libstb-dev).
+// A picture's legend: the colour bar of the field with its range and unit, and text lines
+// such as the zoom factor and the time, so a picture says what it shows. Laid out and drawn
+// here once, as pieces (premultiplied RGBA images placed in the picture) that the viewer
+// draws over the 3D view with GL (viewer/legend_overlay.hpp: the window, `render`, video
+// frames) and drawLegend blends into an image on the CPU. Text uses stb_easy_font (Debian
+// libstb-dev).
 #pragma once
 
 #include <string>
@@ -17,8 +20,25 @@ struct Legend {
     double min = 0, max = 1;
     std::vector<std::string> lines;  // drawn top-left, e.g. "zoom 100x", "t = 0.250 s"
     int scale = 2;                   // text pixel size
+    bool operator==(const Legend& o) const {
+        return title == o.title && map == o.map && min == o.min && max == o.max && lines == o.lines && scale == o.scale;
+    }
+    bool operator!=(const Legend& o) const { return !(*this == o); }
 };
 
+// One piece of a legend laid out in a picture of some size: its top-left corner there and its
+// pixels, premultiplied by alpha over transparent black (drawn over a picture with
+// out = piece + picture * (1 - alpha): glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA)).
+struct LegendPiece {
+    int x = 0, y = 0;
+    Image image;
+};
+// The text lines' box (top left) and the colour bar's box (top right, when the legend has a
+// title and the picture room for it), for a picture of width x height.
+std::vector<LegendPiece> legendPieces(const Legend& legend, int width, int height);
+// The pieces blended into `image` at (x0, y0) (its left edge and top by default).
+void blendPieces(Image& image, const std::vector<LegendPiece>& pieces, int x0 = 0, int y0 = 0);
+// legendPieces for the image's size, blended into it.
 void drawLegend(Image& image, const Legend& legend);
 
 // Width in pixels of `text` at `scale` (for layout and tests).

@@ -58,11 +58,14 @@ Camera cameraOfBoth(const Scene& a, const Scene& b) {
     return fitCamera(both, c.direction, c.up, c.camera.fovY, double(a.width) / a.height);
 }
 
-void shareCameraAndRange(ChainFrame& a, ChainFrame& b) {
-    CameraSpec& c = a.scene.camera;
-    c.camera = cameraOfBoth(a.scene, b.scene);
-    c.fit = false;
-    b.scene.camera = c;
+RunScan runOfBoth(const RunScan& own, const RunScan& other) {
+    RunScan both = own;
+    addRange(both.range, other.range);
+    both.deformation = std::max(own.deformation, other.deformation);
+    return both;
+}
+
+void shareRange(ChainFrame& a, ChainFrame& b) {
     FieldRange r = a.fieldRange;
     addRange(r, b.fieldRange);
     for (ChainFrame* f : {&a, &b}) {
@@ -123,8 +126,7 @@ Scene overlayScene(const Scene& a, Scene b, const glm::vec4& colour) {
 }
 
 DrawStats drawOverlay(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& ghost,
-                      DeformPath path, SceneClear clear) {
-    const Camera camera = sceneCamera(a);
+                      const Camera& camera, DeformPath path, SceneClear clear) {
     DrawStats stats = drawScene(renderer, a, camera, path, clear, bodies);
     stats.add(drawScene(renderer, ghost, camera, path, SceneClear::None, nullptr));
     return stats;
@@ -167,7 +169,7 @@ ChainFrame compareFrame(CompareRun& b, double time, const ChainView& view, const
 }
 
 DrawStats drawSideBySide(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& b,
-                         const Camera& camera) {
+                         const Camera& camera, DeformPath path) {
     GLint viewport[4], scissor[4];
     glGetIntegerv(GL_VIEWPORT, viewport);  // the area to split: a supersampled target's is k times the image
     glGetIntegerv(GL_SCISSOR_BOX, scissor);
@@ -183,7 +185,7 @@ DrawStats drawSideBySide(StripRenderer& renderer, BodyRenderer* bodies, const Sc
     for (const auto& side : sides) {
         glViewport(side.x, y, side.w, height);
         glScissor(side.x, y, side.w, height);
-        stats.add(drawScene(renderer, side.scene, camera, DeformPath::Gpu, SceneClear::Background, bodies));
+        stats.add(drawScene(renderer, side.scene, camera, path, SceneClear::Background, bodies));
     }
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     glScissor(scissor[0], scissor[1], scissor[2], scissor[3]);

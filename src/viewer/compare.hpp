@@ -1,14 +1,16 @@
-// Two runs of the same chain compared (`render A --compare B`; the viewers build on it): the
+// Two runs of the same chain compared (viewer/viewer.hpp openCompare): the
 // runs are matched by simulation time, not by frame index, each interpolated at the common
 // time; one camera and one colour range for both; or A's plates coloured by A - B.
 //
 // How to use:
 //   checkComparable(a.info(), b.info(), "a.svr", "b.svr");   // InputError naming what differs
 //   ChainFrame fa = chainFrame(a, ...), fb = chainFrame(b, ...);   // the same view and time
-//   shareCameraAndRange(fa, fb);                 // side by side: one camera, one colour scale
+//   shareRange(fa, fb);                          // side by side: one colour scale
 //   colourByDifference(fa, fb, info, q);         // or: A's plates coloured by A - B
 //   Scene ghost = overlayScene(fa.scene, fb.scene);   // or: B as a translucent ghost over A
-//   drawOverlay(renderer, &bodies, fa.scene, ghost, DeformPath::Gpu);
+//   drawOverlay(renderer, &bodies, fa.scene, ghost, camera, DeformPath::Gpu);
+// The Viewer draws every compared picture through these (its layout setting): `view
+// --compare`, `render --compare` (a headless viewer), the page.
 #pragma once
 
 #include <memory>
@@ -28,10 +30,6 @@ void checkComparable(const ChainInfo& a, const ChainInfo& b, const std::string& 
 // Throws InputError when `time` is outside B's run (A's is the caller's to check).
 void checkTimeInRun(const ChainInfo& b, double time, const std::string& nameB);
 
-// Both frames drawn with A's camera (fitted to both chains when A's is a fit) and the union of
-// their colour ranges, so that the same colour is the same value on both sides. The scenes'
-// sizes are set first (each its viewport's).
-void shareCameraAndRange(ChainFrame& a, ChainFrame& b);
 // A's camera spec fitted to both scenes' bounds at A's aspect (as given when A's is not a fit).
 Camera cameraOfBoth(const Scene& a, const Scene& b);
 
@@ -53,7 +51,7 @@ Scene overlayScene(const Scene& a, Scene b, const glm::vec4& colour = kGhostColo
 // A's scene (cleared as `clear` says, with `bodies`), then the ghost over it, into the bound
 // framebuffer with A's camera; the GL state left as drawScene leaves it.
 DrawStats drawOverlay(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& ghost,
-                      DeformPath path, SceneClear clear = SceneClear::Background);
+                      const Camera& camera, DeformPath path, SceneClear clear = SceneClear::Background);
 
 // The second run of a viewer comparing two (Viewer::openCompare, `view A --compare B`, the
 // web page's "Compare with"): B's source with its meshes and caches. Its frames take A's view,
@@ -67,7 +65,15 @@ struct CompareRun {
     std::string defaultColour;  // "field:NAME" of A's first field: B's own first may be another
     FrameCache cache;
     BodyCache bodyCache;
+    RunScan run;  // B's own scan (range, deformation, envelope), joined with A's (runOfBoth)
+    bool scanDone() const { return run.frames >= frames->info().frameCount(); }
 };
+// A's scan joined with B's for the frames of both: one zoom (the larger deformation) and one
+// colour range (the union), the envelope `own`'s (each run's plates coloured by their own).
+RunScan runOfBoth(const RunScan& own, const RunScan& other);
+// Both frames' colour ranges made their union (field, legend), so that the same colour is the
+// same value on both sides: the frames' own ranges per the view (global, frame, envelope).
+void shareRange(ChainFrame& a, ChainFrame& b);
 // Throws InputError (checkComparable; B without A's first field, the default colour, by its
 // name) before anything is read.
 std::unique_ptr<CompareRun> openCompareRun(const ChainInfo& a, const std::string& nameA,
@@ -82,6 +88,6 @@ ChainFrame compareFrame(CompareRun& b, double time, const ChainView& view, const
 // scissor test), one camera; the viewport and scissor are put back as the caller had them.
 // The scenes' sizes are their halves' (their aspect).
 DrawStats drawSideBySide(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& b,
-                         const Camera& camera);
+                         const Camera& camera, DeformPath path = DeformPath::Gpu);
 
 }  // namespace stripview

@@ -41,7 +41,7 @@ bool MapOverlay::update(FrameSource& source, size_t opens, const std::string& qu
     return true;
 }
 
-void MapOverlay::draw(const GlCaps& caps, int width, int height, double time) {
+void MapOverlay::draw(const GlCaps& caps, int width, int height, double time, int k) {
     if (image_.width == 0 || rect_.width == 0) return;
     if (!gl_) gl_ = std::make_unique<ImageOverlay>(caps, ownsContext_);
     if (!uploaded_) gl_->setImage(image_), uploaded_ = true;
@@ -56,7 +56,9 @@ void MapOverlay::draw(const GlCaps& caps, int width, int height, double time) {
             marks.push_back({{rect_.x + a.x0, rect_.y + y - 1, a.x1 - a.x0, 2}, {1, 0, 1, 1}});
         }
     }
-    gl_->draw(rect_, width, height, marks);
+    const auto scaled = [k](OverlayRect r) { return OverlayRect{r.x * k, r.y * k, r.width * k, r.height * k}; };
+    for (OverlayMark& mark : marks) mark.rect = scaled(mark.rect);
+    gl_->draw(scaled(rect_), width * k, height * k, marks);
 }
 
 }  // namespace stripview

@@ -28,7 +28,10 @@ public:
     // the picture changed and the view needs drawing again.
     bool update(FrameSource& source, size_t opens, const std::string& quantity, int width, int height, double ms);
     bool done() const { return job_ && job_->done(); }
-    void draw(const GlCaps& caps, int width, int height, double time);
+    size_t framesDone() const { return job_ ? job_->framesDone() : 0; }
+    // Into the bound framebuffer, whose viewport is the view of width x height drawn k times
+    // larger (a supersampled target).
+    void draw(const GlCaps& caps, int width, int height, double time, int k = 1);
     void contextLost() { gl_.reset(); uploaded_ = false; }
 
 private:

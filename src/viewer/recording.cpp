@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "io/json_input.hpp"
-#include "render/legend.hpp"
 
 namespace stripview {
 
@@ -57,8 +56,8 @@ VideoFrameAt videoFrameAt(const VideoPlan& p, int i) {
 }
 
 VideoRecorder::VideoRecorder(Viewer& viewer, const VideoPlan& plan, int width, int height, bool legend)
-    : viewer_(viewer), plan_(plan), legend_(legend), saved_(viewer.state()), playing_(viewer.status().playing),
-      target_(viewer.caps(), width, height, 4) {
+    : viewer_(viewer), plan_(plan), width_(width), height_(height), legend_(legend), saved_(viewer.state()),
+      playing_(viewer.status().playing) {
     checkVideoPlan(plan_, viewer_.info());
     if (playing_) viewer_.command(Command::Pause);
 }
@@ -73,13 +72,16 @@ Image VideoRecorder::frame(int i) {
     viewer_.set("time", num(at.time));
     if (at.zoom >= 0) viewer_.set("zoom", num(at.zoom));
     // The still picture (what `render` draws), not a frame while moving: a video is looked at
-    // frame by frame. The target antialiases already (4 samples).
-    viewer_.drawAtRest({target_.framebuffer(), target_.drawWidth(), target_.drawHeight(), 4});
+    // frame by frame.
+    Image image;
+    try {
+        image = viewer_.screenshot(width_, height_, false, legend_);
+    } catch (const std::runtime_error&) {
+        if (!viewer_.status().waiting) throw;  // else said below
+    }
     const ViewerStatus st = viewer_.status();
     if (st.waiting) throw std::runtime_error("video: the frame at " + num(at.time) + " s is still being read");
     if (!st.error.empty()) throw std::runtime_error("video: " + st.error);
-    Image image = target_.readPixels();
-    if (legend_) drawLegend(image, viewer_.legend());
     return image;
 }
 

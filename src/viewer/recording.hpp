@@ -8,7 +8,7 @@
 //   VideoPlan plan;                            // from, to (s), speed, fps; or a zoom sweep
 //   plan.from = 0; plan.to = 2; plan.fps = 30;
 //   checkVideoPlan(plan, viewer.info());       // InputError for a bad plan
-//   VideoRecorder rec(viewer, plan, 1280, 720, true);   // true: the legend burnt in
+//   VideoRecorder rec(viewer, plan, 1280, 720, true);   // true: legend and chain map as set
 //   for (int i = 0; i < rec.frameCount(); ++i) encoder.addFrame(rec.frame(i));
 //   // ~VideoRecorder puts the viewer's settings back as they were
 //
@@ -65,10 +65,10 @@ public:
 private:
     Viewer& viewer_;
     VideoPlan plan_;
+    int width_, height_;
     bool legend_;
     std::string saved_;
     bool playing_;
-    RenderTarget target_;
 };
 
 }  // namespace stripview

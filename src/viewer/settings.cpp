@@ -18,7 +18,7 @@ namespace {
 const std::vector<std::string> kKeys = {"zoom", "fraction", "time", "mode",  "rigid", "overlay", "normal",
                                         "field", "map",     "range", "min",  "max",   "view",    "focus",
                                         "tess", "lod",   "speed", "loop",  "cam",  "pick",  "colorby",
-                                        "pins",  "pulleys", "track", "follow", "chainmap", "aa", "layout"};
+                                        "pins",  "pulleys", "track", "follow", "chainmap", "aa", "layout", "legend"};
 
 const char* pulleyName(PulleyDisplay p) {
     switch (p) {
@@ -196,6 +196,8 @@ void applyOne(ViewSettings& s, const std::string& key, const std::string& value)
     } else if (key == "aa") {
         const std::string a = choice(key, value, {"auto", "on", "off"});
         s.antialias = a == "auto" ? Antialias::Auto : a == "on" ? Antialias::On : Antialias::Off;
+    } else if (key == "legend") {
+        s.legend = flag(key, value);
     } else if (key == "layout") {
         const std::string l = choice(key, value, {"auto", "side", "overlay", "single"});
         s.layout = l == "side" ? CompareLayout::Side : l == "overlay" ? CompareLayout::Overlay
@@ -335,6 +337,7 @@ std::string formatSettings(const ViewSettings& s) {
     if (s.trackPosition) t += "&follow=position";
     if (s.chainMap) t += "&chainmap=1";
     if (s.antialias != Antialias::Auto) t += std::string("&aa=") + antialiasName(s.antialias);
+    if (!s.legend) t += "&legend=0";
     if (s.layout != CompareLayout::Auto) t += std::string("&layout=") + compareLayoutName(s.layout);
     if (s.camera) {
         const Camera& c = *s.camera;

@@ -32,6 +32,7 @@
 //   chainmap  1 | 0 (the viewers' chain map overlay, viewer/map_overlay.hpp; `render` draws none)
 //   aa        auto | on | off: the viewers' own antialiasing where their surface has none
 //             (viewer/viewer.hpp; `render`, `gallery`, `export` always draw 4 samples)
+//   legend    1 | 0: the legend and text lines over the view (colour bar, zoom, time, runs)
 //   layout    auto | side | overlay | single: how two compared runs are drawn (viewer/compare.hpp;
 //             auto: single for colorby=diff:Q, else side); ignored without a second run
 // Booleans also take true/false/on/off. formatSettings writes zoom..loop (and cam when set)
@@ -78,6 +79,7 @@ struct ViewSettings {
     bool chainMap = false;        // the chain map overlay (viewers only)
     Antialias antialias = Antialias::Auto;  // viewers only
     CompareLayout layout = CompareLayout::Auto;  // while comparing two runs
+    bool legend = true;           // the legend and text over the view, in every picture
 };
 
 // One key. Throws InputError "<key>: <problem>" for an unknown key or a bad value; `s` is

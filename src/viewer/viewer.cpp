@@ -12,10 +12,12 @@
 
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
+#include "io/text.hpp"
 #include "render/colormap.hpp"
 #include "render/legend.hpp"
 #include "viewer/compare.hpp"
 #include "viewer/draw_scene.hpp"
+#include "viewer/legend_overlay.hpp"
 #include "viewer/map_overlay.hpp"
 #include "core/strip.hpp"
 #include "viewer/playback.hpp"
@@ -131,7 +133,12 @@ void Viewer::closeCompare() {
     dirty_ = true;
 }
 
-bool Viewer::sideBySide() const { return compare_ && settings_.view.colorBy.rfind("diff:", 0) != 0; }
+CompareLayout Viewer::layout() const {
+    if (!compare_) return CompareLayout::Single;
+    if (settings_.view.colorBy.rfind("diff:", 0) == 0) return CompareLayout::Single;  // one view, A - B
+    return settings_.layout == CompareLayout::Auto ? CompareLayout::Side : settings_.layout;
+}
+bool Viewer::sideBySide() const { return layout() == CompareLayout::Side; }
 int Viewer::viewWidth(int width) const { return sideBySide() ? std::max(1, width / 2) : width; }
 ChainView Viewer::shownView(ChainView v) const {
     if (compare_ && v.colorBy.rfind("diff:", 0) == 0) v.colorBy = v.colorBy.substr(5);
@@ -340,8 +347,16 @@ void Viewer::dolly(double steps) {
     if (cameraReady()) orbitDolly(beginOrbit(), steps);
 }
 
+// The radius of what is drawn: near and far planes around both runs when comparing, so that
+// A beside B and B beside A are drawn with the same depth values.
+double Viewer::shownRadius() const {
+    Bounds b = sceneBounds(frame_.scene);
+    if (compare_) b.add(sceneBounds(compareFrame_.scene));
+    return b.radius();
+}
+
 void Viewer::fit() {
-    sceneRadius_ = sceneBounds(frame_.scene).radius();
+    sceneRadius_ = shownRadius();
     camera_ = sceneCamera(frame_.scene);  // the fit `stripview render` makes
     if (compare_) camera_ = cameraOfBoth(frame_.scene, compareFrame_.scene);  // as render --compare
     haveCamera_ = true;
@@ -351,26 +366,46 @@ void Viewer::fit() {
 
 // --- frames ------------------------------------------------------------------------------
 
-void Viewer::scanStep() {
-    if (!source_ || source_->scanDone()) return;
-    Source& s = *source_;
-    const Clock::time_point t0 = Clock::now();
+namespace {
+
+// Adds frames of `source` to `run` for about kScanSliceMs from t0; true when the picture
+// depends on what was added (and so is drawn again).
+bool scanSlice(FrameSource& source, const QuantitySpec& q, RunScan& run, const ChainView& view, Clock::time_point t0) {
+    const ChainInfo& info = source.info();
+    const bool uses = view.range == RangeMode::Global || view.autoZoom || q.envelope != Envelope::None;
+    bool changed = false;
     std::vector<StripState> states;
+    while (run.frames < info.frameCount() && msSince(t0) < kScanSliceMs) {
+        source.readFrame(run.frames, states, q.field);
+        showQuantity(info, q, states);
+        run.add(info, states, q);
+        if (uses && (run.frames == info.frameCount() || run.frames % 64 == 0)) changed = true;
+    }
+    return changed;
+}
+
+}  // namespace
+
+void Viewer::scanStep() {
+    if (!source_) return;
+    const Clock::time_point t0 = Clock::now();
+    const ChainView shown = shownView(settings_.view);
+    // A first, then B (compared runs share one zoom and one colour range: runOfBoth).
+    RunScan& run = !source_->scanDone() ? source_->run : compare_ ? compare_->run : source_->run;
+    if (source_->scanDone() && (!compare_ || compare_->scanDone())) return;
     try {
-        const QuantitySpec q = colorQuantity(info(), shownView(settings_.view));
-        while (!s.scanDone() && msSince(t0) < kScanSliceMs) {
-            s.frames->readFrame(s.run.frames, states, q.field);
-            showQuantity(info(), q, states);
-            s.run.add(info(), states, q);
-            const bool uses = settings_.view.range == RangeMode::Global || settings_.view.autoZoom ||
-                              q.envelope != Envelope::None;
-            if (uses && (s.scanDone() || s.run.frames % 64 == 0)) dirty_ = true;
+        if (&run == &source_->run) {
+            if (scanSlice(*source_->frames, colorQuantity(info(), shown), run, shown, t0)) dirty_ = true;
+        } else {
+            ChainView b = shown;
+            if (b.colorBy.empty()) b.colorBy = compare_->defaultColour;
+            if (scanSlice(*compare_->frames, colorQuantity(compare_->frames->info(), b), run, shown, t0)) dirty_ = true;
         }
     } catch (const PendingRead&) {
         // the bytes are on their way; dataArrived() brings the next step
     } catch (const std::exception& e) {
         error_ = e.what();
-        s.run.frames = s.frames->info().frameCount();
+        run.frames = &run == &source_->run ? info().frameCount() : compare_->frames->info().frameCount();
         dirty_ = true;
     }
 }
@@ -379,23 +414,51 @@ void Viewer::scanStep() {
 bool Viewer::mapOverlayStep() {
     if (!source_ || width_ <= 0 || height_ <= 0) return false;
     if (!mapOverlay_) mapOverlay_ = std::make_unique<MapOverlay>(options_.ownsContext);
-    QuantitySpec q = colorQuantity(info(), settings_.view);
-    q.envelope = Envelope::None;  // max:strain maps strain over time
-    q.difference = false;
     try {
-        return mapOverlay_->update(*source_->frames, opens_, quantitySpecName(info(), q), width_, height_, kScanSliceMs);
+        return mapOverlay_->update(*source_->frames, opens_, mapQuantity(), width_, height_, kScanSliceMs);
     } catch (const std::exception& e) {
         error_ = e.what();
         return false;
     }
 }
 
+std::string Viewer::mapQuantity() const {
+    QuantitySpec q = colorQuantity(info(), shownView(settings_.view));
+    q.envelope = Envelope::None;  // max:strain maps strain over time
+    q.difference = false;
+    return quantitySpecName(info(), q);
+}
+
 void Viewer::finishScan() {
-    while (source_ && !source_->scanDone()) {
-        const size_t before = source_->run.frames;
+    const auto scanned = [this] { return source_->run.frames + (compare_ ? compare_->run.frames : 0); };
+    while (source_ && (!source_->scanDone() || (compare_ && !compare_->scanDone()))) {
+        const size_t before = scanned();
         scanStep();
-        if (source_->run.frames == before) return;  // a streamed source waiting for bytes
+        if (scanned() == before) return;  // a streamed source waiting for bytes
     }
+}
+
+// Both runs at the same time with one zoom and one colour range (runOfBoth, shareRange), each
+// labelled in its legend; by the layout: B beside A, B as A's ghost, or A coloured by A - B.
+void Viewer::compareFrames(const ChainView& view) {
+    Source& s = *source_;
+    const RunScan runA = runOfBoth(s.run, compare_->run), runB = runOfBoth(compare_->run, s.run);
+    ChainFrame a = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.meshes, &runA, &s.bodyMeshes,
+                              &s.bodyCache);
+    ChainFrame b = compareFrame(*compare_, settings_.time, view, &runB, s.meshes, a);
+    const CompareLayout shown = layout();
+    const bool difference = settings_.view.colorBy.rfind("diff:", 0) == 0;
+    largestDifference_ = difference ? colourByDifference(a, b, info(), colorQuantity(info(), view)) : 0;
+    if (!difference) shareRange(a, b);
+    const std::string nameA = printable(s.name, 60), nameB = printable(compare_->name, 60);
+    a.legend.lines.insert(a.legend.lines.begin(), "A: " + nameA);
+    b.legend.lines.insert(b.legend.lines.begin(), "B: " + nameB);
+    if (shown != CompareLayout::Side)
+        a.legend.lines.insert(a.legend.lines.begin() + 1, (shown == CompareLayout::Overlay ? "B (orange): " : "B: ") + nameB);
+    a.warnings.insert(a.warnings.end(), b.warnings.begin(), b.warnings.end());
+    if (shown == CompareLayout::Overlay) b.scene = overlayScene(a.scene, std::move(b.scene));
+    compareFrame_ = std::move(b);
+    frame_ = std::move(a);
 }
 
 bool Viewer::rebuildFrame(int width, int height) {
@@ -404,18 +467,13 @@ bool Viewer::rebuildFrame(int width, int height) {
     view.width = width;
     view.height = height;
     try {
-        const bool difference = compare_ && !sideBySide();
         view = shownView(view);
-        ChainFrame a = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.meshes, &s.run,
-                                  &s.bodyMeshes, &s.bodyCache);
-        if (compare_) {  // B at the same time, with A's view, zoom and colour range
-            ChainFrame b = compareFrame(*compare_, settings_.time, view, &s.run, s.meshes, a);
-            if (difference) colourByDifference(a, b, info(), colorQuantity(info(), view));
-            b.scene.field = a.scene.field;
-            a.warnings.insert(a.warnings.end(), b.warnings.begin(), b.warnings.end());
-            compareFrame_ = std::move(b);
+        if (!compare_) {
+            frame_ = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.meshes, &s.run, &s.bodyMeshes,
+                                &s.bodyCache);
+        } else {
+            compareFrames(view);
         }
-        frame_ = std::move(a);
         haveFrame_ = true;
         waiting_ = false;
     } catch (const PendingRead&) {
@@ -452,7 +510,7 @@ bool Viewer::prepare(int width, int height) {
     // before (a camera given as eye/target/up, or a change since the fit), so the same state
     // gives the same depth values and so the same picture in any viewer.
     if (clipPending_ || (fresh && radiusPending_)) {
-        sceneRadius_ = sceneBounds(scene).radius();
+        sceneRadius_ = shownRadius();
         clipPending_ = radiusPending_ = false;
     }
     if (fresh) error_.clear();
@@ -591,32 +649,66 @@ void Viewer::draw(const DrawTarget& target, bool moving) {
     if (coarse != lastCoarse_ && renderer_) renderer_->forgetLevels();
     lastCoarse_ = coarse;
     const LodFloor floor(frame_.scene, compareFrame_.scene, coarse ? kMovingLodPixels : 0);
-    const Scene& scene = frame_.scene;
-    const Camera cam = camera();
     try {
+        RenderTarget* aa = nullptr;
         if (own) {
             if (!aaTarget_ || aaTarget_->width() != target.width || aaTarget_->height() != target.height)
                 aaTarget_ = std::make_unique<RenderTarget>(caps_, target.width, target.height, 4);  // as render
-            if (aaTarget_->msaaSamples() == 0 && !presenter_) presenter_ = std::make_unique<ImageOverlay>(caps_, options_.ownsContext);
-            aaTarget_->bind();
-        } else {
-            glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-            glViewport(0, 0, target.width, target.height);
+            aa = aaTarget_.get();
         }
-        if (sideBySide()) {
-            compareFrame_.scene.width = scene.width, compareFrame_.scene.height = scene.height;
-            stats_ = drawSideBySide(*renderer_, bodyRenderer_.get(), scene, compareFrame_.scene, cam);
-        } else {
-            stats_ = drawScene(*renderer_, scene, cam, DeformPath::Gpu, SceneClear::Background, bodyRenderer_.get());
-        }
-        if (own) presentTarget(*aaTarget_, *presenter_, target.framebuffer);
-        if (settings_.chainMap && mapOverlay_) mapOverlay_->draw(caps_, target.width, target.height, settings_.time);
+        stats_ = drawPicture(target.framebuffer, target.width, target.height, aa, mapOverlay_.get(), options_.frameLegend);
         ++framesDrawn_;
     } catch (const std::exception& e) {
         error_ = e.what();
         throw;  // the front end reports it
     }
     drawMs_ = msSince(t0);
+}
+
+DrawStats Viewer::drawScenes(const Camera& cam) {
+    const DeformPath path = options_.deformPath;
+    switch (layout()) {
+        case CompareLayout::Side:
+            return drawSideBySide(*renderer_, bodyRenderer_.get(), frame_.scene, compareFrame_.scene, cam, path);
+        case CompareLayout::Overlay:  // B's ghost (compareFrames made it) over A, depth tested against A
+            return drawOverlay(*renderer_, bodyRenderer_.get(), frame_.scene, compareFrame_.scene, cam, path);
+        default:
+            return drawScene(*renderer_, frame_.scene, cam, path, SceneClear::Background, bodyRenderer_.get());
+    }
+}
+
+void Viewer::drawOverlays(int width, int height, int k, MapOverlay* map, bool legend) {
+    if (legend && settings_.legend) {
+        // Laid out at the picture's size, drawn k times larger: a supersampled target's box
+        // filter gives back each legend pixel exactly.
+        const int half = sideBySide() ? std::max(1, width / 2) : width;
+        const auto draw = [&](std::unique_ptr<LegendOverlay>& o, const Legend& legend, int x, int w) {
+            if (!o) o = std::make_unique<LegendOverlay>(options_.ownsContext);
+            o->draw(caps_, legend, {x, 0, w, height}, width, height, k);
+        };
+        draw(legendOverlay_, frame_.legend, 0, half);
+        if (sideBySide()) draw(compareLegendOverlay_, compareFrame_.legend, half, width - half);
+    }
+    if (settings_.chainMap && map) map->draw(caps_, width, height, settings_.time, k);
+}
+
+DrawStats Viewer::drawPicture(unsigned framebuffer, int width, int height, RenderTarget* aa, MapOverlay* map,
+                              bool legend) {
+    if (aa) {
+        aa->bind();
+    } else {
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        glViewport(0, 0, width, height);
+    }
+    const DrawStats stats = drawScenes(camera());
+    // Into the antialiased frame before it is presented: the window at rest and a screenshot
+    // then differ only in the last downsampling.
+    drawOverlays(width, height, aa ? aa->supersample() : 1, map, legend);
+    if (aa) {
+        if (!presenter_) presenter_ = std::make_unique<ImageOverlay>(caps_, options_.ownsContext);
+        presentTarget(*aa, *presenter_, framebuffer);
+    }
+    return stats;
 }
 
 int Viewer::pick(int x, int y) {
@@ -644,30 +736,38 @@ int Viewer::pick(int x, int y) {
     return settings_.picked;
 }
 
-Image Viewer::screenshot(int width, int height, bool transparent, bool legend) {
+void Viewer::setSceneSizes(int width, int height) {
+    frame_.scene.width = compareFrame_.scene.width = viewWidth(width);
+    frame_.scene.height = compareFrame_.scene.height = height;
+}
+
+Image Viewer::screenshot(int width, int height, bool transparent, bool overlays) {
     if (lost_) throw std::runtime_error("screenshot: the GL context is lost; try again once it is restored");
-    if (!source_ || width_ <= 0 || ((dirty_ || !haveFrame_) && !prepare(viewWidth(width_), height_)))  // the state as set
+    if (!source_ || ((dirty_ || !haveFrame_) && !prepare(viewWidth(width), height)))  // the state as set
         throw std::runtime_error("screenshot: nothing to show yet (the file is still being read?)");
-    RenderTarget target(caps_, width, height, 4);
-    target.bind();
-    Scene scene = frame_.scene;
-    scene.width = width;
-    scene.height = height;
-    if (transparent) scene.background = {1, 1, 1, 0};
-    renderer_->forgetLevels();  // another size: the screenshot and the next frame choose afresh
-    if (sideBySide()) {
-        Scene b = compareFrame_.scene;
-        scene.width = b.width = viewWidth(width);
-        b.height = height;
-        if (transparent) b.background = scene.background;
-        drawSideBySide(*renderer_, bodyRenderer_.get(), scene, b, camera());
-    } else {
-        drawScene(*renderer_, scene, camera(), DeformPath::Gpu, SceneClear::Background, bodyRenderer_.get());
+    setSceneSizes(width, height);
+    if (!shotTarget_ || shotTarget_->width() != width || shotTarget_->height() != height) {
+        shotTarget_ = std::make_unique<RenderTarget>(caps_, width, height, 1);
+        shotAa_.reset();
+        if (options_.stillSamples > 1) shotAa_ = std::make_unique<RenderTarget>(caps_, width, height, options_.stillSamples);
     }
+    if (overlays && settings_.chainMap) {  // the whole map, at the picture's size
+        if (!shotMap_) shotMap_ = std::make_unique<MapOverlay>(options_.ownsContext);
+        for (size_t before = size_t(-1); !shotMap_->done() && shotMap_->framesDone() != before;) {
+            before = shotMap_->framesDone();
+            shotMap_->update(*source_->frames, opens_, mapQuantity(), width, height, 50);
+        }
+    }
+    const glm::vec4 background = frame_.scene.background, backgroundB = compareFrame_.scene.background;
+    if (transparent) frame_.scene.background = compareFrame_.scene.background = {1, 1, 1, 0};
+    renderer_->forgetLevels();  // another size: the screenshot and the next frame choose afresh
+    stats_ = drawPicture(shotTarget_->framebuffer(), width, height, shotAa_.get(), overlays ? shotMap_.get() : nullptr,
+                         overlays);
     renderer_->forgetLevels();
-    Image image = target.readPixels();
+    frame_.scene.background = background;
+    compareFrame_.scene.background = backgroundB;
+    Image image = shotTarget_->readPixels();
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    if (legend) drawLegend(image, frame_.legend);
     dirty_ = true;
     return image;
 }
@@ -683,7 +783,12 @@ void Viewer::contextLost() {
     pickTarget_.reset();
     aaTarget_.reset();
     presenter_.reset();
+    shotAa_.reset();
+    shotTarget_.reset();
+    legendOverlay_.reset();
+    compareLegendOverlay_.reset();
     if (mapOverlay_) mapOverlay_->contextLost();
+    if (shotMap_) shotMap_->contextLost();
     for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
     }
 }
@@ -774,9 +879,14 @@ ViewerStatus Viewer::status() const {
     st.scanned = source_->run.frames;
     st.scanDone = source_->scanDone();
     st.waiting = waiting_;
-    if (compare_) st.compare = compare_->name, st.compareLayout = sideBySide() ? "side" : "diff";
+    if (compare_) {
+        st.compare = compare_->name;
+        st.compareLayout = compareLayoutName(layout());
+        st.largestDifference = largestDifference_;
+    }
     if (!haveFrame_) return st;
     st.warnings = frame_.warnings;
+    st.fieldRange = frame_.fieldRange;
     if (settings_.view.fieldColors) st.legend = frame_.legend;
     const int p = settings_.picked;
     if (p >= 0 && size_t(p) < frame_.scene.strips.states.size())
@@ -789,7 +899,8 @@ ViewerStatus Viewer::status() const {
         st.pickedBodyKind = bodyKindName(t.kind);
     }
     const QuantitySpec shown = colorQuantity(ci, shownView(settings_.view));
-    st.colorBy = (compare_ && !sideBySide() ? "diff:" : "") + quantitySpecName(ci, shown);
+    const bool difference = compare_ && settings_.view.colorBy.rfind("diff:", 0) == 0;
+    st.colorBy = (difference ? "diff:" : "") + quantitySpecName(ci, shown);
     st.fields.push_back(ci.fields.at(shown.field).name);
     for (size_t i = 0; i < ci.fieldCount(); ++i)
         if (i != shown.field) st.fields.push_back(ci.fields[i].name);

@@ -65,6 +65,7 @@
 
 namespace stripview {
 
+class LegendOverlay;
 class MapOverlay;
 
 // Thrown by a streaming ReadAt when the requested bytes are still on their way. Not a
@@ -89,6 +90,15 @@ struct ViewerOptions {
     // The front end owns the context (its window or canvas; RendererOptions::ownsContext):
     // no GL state is read back in a frame. Off where the viewer draws in a host's frame.
     bool ownsContext = false;
+    // How the strips are deformed: the strip shader, or the C++ core with a pass-through
+    // shader (render --deform cpu: the same picture by the paper's formulas on the CPU).
+    DeformPath deformPath = DeformPath::Gpu;
+    // Samples of a still picture (screenshot: render, video frames, `s`): 4, as render's
+    // default; 1 draws it straight, without a target of its own (render --low-memory).
+    int stillSamples = 4;
+    // False: the front end shows the legend beside its frames (the web page's HTML legend), so
+    // the frames drawn on its surface have none; screenshots have it as the settings say.
+    bool frameLegend = true;
 };
 
 // aa=auto: the antialiased frame comes once nothing moved for this long (seconds of ticks),
@@ -166,9 +176,13 @@ struct ViewerStatus {
     // ("stress [MPa]"), fields first: the web page's colour menu.
     std::string colorBy;
     std::vector<std::pair<std::string, std::string>> colorOptions;
-    // Comparing two runs (Viewer::openCompare): B's name, and "side" (two views) or "diff"
-    // (colorby=diff:Q: A's plates coloured by A - B); "" when not comparing.
+    // Comparing two runs (Viewer::openCompare): B's name, and the layout drawn: "side" (two
+    // views), "overlay" (B a ghost over A) or "single" (A alone; with colorby=diff:Q, A's
+    // plates coloured by A - B, whose largest |A - B| in this frame is largestDifference);
+    // "" when not comparing.
     std::string compare, compareLayout;
+    double largestDifference = 0;
+    FieldRange fieldRange;  // what the colours map in the last frame
 };
 
 // The status as JSON text (the web page's sv_info; tests), legend gradient included.
@@ -248,11 +262,16 @@ public:
     Camera viewCamera() const { return camera(); }
     const GlCaps& caps() const { return caps_; }
     // The legend of the picture drawn last (zoom, time, plates; the colour bar when field
-    // colours are on), to burn into a read-back image.
+    // colours are on), as the viewer draws it over its pictures (setting `legend`): for a
+    // front end that shows it itself (ViewerOptions::frameLegend).
     Legend legend() const { return haveFrame_ ? frame_.legend : Legend{}; }
 
-    // The current view rendered offscreen at any size (antialiased), with the legend burnt in
-    // when asked. Throws std::runtime_error when there is nothing to show yet.
+    // The current view as a still picture at any size: the frame at rest, antialiased with
+    // options.stillSamples, and, when `overlays`, the legend and text (setting `legend`) and
+    // the chain map corner (setting `chainmap`, read to the end first) drawn over it as in the
+    // window: what `render`, video frames and the viewers' screenshots are. Needs no draw
+    // before it (a headless model drawn at rest). Throws std::runtime_error when there is
+    // nothing to show yet.
     Image screenshot(int width, int height, bool transparent, bool legend);
     std::vector<uint8_t> screenshotPng(int width, int height, bool transparent, bool legend);
 
@@ -269,8 +288,18 @@ private:
     void adopt(ViewSettings next, const std::vector<std::string>& keys);
     void scanStep();
     bool rebuildFrame(int width, int height);  // false when a read is pending
+    void compareFrames(const ChainView& view);
     bool prepare(int width, int height);       // frame + camera of the current state
     void draw(const DrawTarget& target, bool moving);
+    // The picture of the prepared frames into `framebuffer` (width x height): the scenes as the
+    // compare layout places them, through `aa` when given (then presented), and the overlays.
+    DrawStats drawPicture(unsigned framebuffer, int width, int height, RenderTarget* aa, MapOverlay* map, bool legend);
+    DrawStats drawScenes(const Camera& camera);
+    // The legend(s) and the chain map into the bound framebuffer, whose viewport is a picture
+    // of width x height drawn `k` times larger (a supersampled target).
+    void drawOverlays(int width, int height, int k, MapOverlay* map, bool legend);
+    CompareLayout layout() const;  // the compare layout drawn (Side, Overlay or Single)
+    void setSceneSizes(int width, int height);
     bool softwareGl() const { return options_.softwareGl >= 0 ? options_.softwareGl == 1 : caps_.software; }
     bool replicated() const { return options_.instancing == 0 || (options_.instancing < 0 && softwareGl()); }
     bool ownAntialias(bool moving) const;  // this frame drawn antialiased by the viewer
@@ -278,6 +307,7 @@ private:
     bool coarseLod(bool moving) const;     // this frame drawn at kMovingLodPixels
     std::string lodMode() const;
     void fit();
+    double shownRadius() const;
     Camera camera() const;  // what is drawn
     bool cameraReady() const { return haveCamera_ && !fitRequested_ && !clipPending_; }
     Orbit& beginOrbit();
@@ -317,7 +347,8 @@ private:
     std::unique_ptr<CompareRun> compare_;  // the second run, while comparing
     size_t compares_ = 0;
     ChainFrame compareFrame_;              // its frame, drawn with frame_
-    bool sideBySide() const;               // comparing, not by difference: two views
+    bool sideBySide() const;               // comparing in two views (layout side)
+    double largestDifference_ = 0;         // colorby diff:Q: of the last frame
     int viewWidth(int width) const;        // of A's view in a target this wide
     ChainView shownView(ChainView v) const;  // colorby diff:Q as Q while comparing
     ViewSettings settings_;     // its time is the time shown once a source is open
@@ -347,6 +378,13 @@ private:
     // The chain map overlay (settings chainmap=1, viewer/map_overlay.hpp).
     std::unique_ptr<MapOverlay> mapOverlay_;
     bool mapOverlayStep();
+    std::string mapQuantity() const;
+    // What the pictures hold besides the scenes: A's legend (and B's beside it), drawn by GL.
+    std::unique_ptr<LegendOverlay> legendOverlay_, compareLegendOverlay_;
+    // The still picture's targets (screenshot): its antialiased frame, the picture it is
+    // presented into and read back from, and its chain map (read to the end, at its size).
+    std::unique_ptr<RenderTarget> shotAa_, shotTarget_;
+    std::unique_ptr<MapOverlay> shotMap_;
 };
 
 }  // namespace stripview

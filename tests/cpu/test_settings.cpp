@@ -36,6 +36,7 @@ ViewSettings randomSettings(std::mt19937_64& rng) {
     applySetting(s, "track", std::to_string(int(rng() % 2000) - 1));
     applySetting(s, "follow", pick({"frame", "position"}));
     applySetting(s, "layout", pick({"auto", "side", "overlay", "single"}));
+    applySetting(s, "legend", pick({"0", "1"}));
     const double lo = u(rng) * 1e3;
     applySetting(s, "min", exactNumber(lo));
     applySetting(s, "max", exactNumber(lo + 1e-3 + std::abs(u(rng))));
@@ -79,6 +80,7 @@ void expectSame(const ViewSettings& a, const ViewSettings& b) {
     EXPECT_EQ(a.track, b.track);
     EXPECT_EQ(a.trackPosition, b.trackPosition);
     EXPECT_EQ(a.layout, b.layout);
+    EXPECT_EQ(a.legend, b.legend);
     ASSERT_EQ(bool(a.camera), bool(b.camera));
     if (a.camera) {
         EXPECT_EQ(a.camera->eye, b.camera->eye);

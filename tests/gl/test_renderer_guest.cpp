@@ -333,7 +333,7 @@ TEST_F(Guest, AnOverlayBlendsTheGhostOverTheRunAndPutsTheStateBack) {
         return target->readPixels();
     };
     auto overlaid = [&](const Scene& ghost) {
-        drawOverlay(*renderer, nullptr, scene, ghost, DeformPath::Gpu);
+        drawOverlay(*renderer, nullptr, scene, ghost, camera, DeformPath::Gpu);
         return target->readPixels();
     };
     const float keep = 1.0f - kGhostColour.a;
@@ -378,7 +378,7 @@ TEST_F(Guest, AnOverlayBlendsTheGhostOverTheRunAndPutsTheStateBack) {
 
     HostState host;
     setHostState(host, caps);
-    drawOverlay(*renderer, nullptr, scene, moved, DeformPath::Gpu, SceneClear::None);
+    drawOverlay(*renderer, nullptr, scene, moved, sceneCamera(scene), DeformPath::Gpu, SceneClear::None);
     expectHostState(host);
 }
 

@@ -383,7 +383,7 @@ TEST_F(ViewerTest, AutoAntialiasingOnSoftwareGlDrawsTheFrameAtRestAsRenderDoes) 
     EXPECT_TRUE(st.antialiased);
     EXPECT_FALSE(st.dirty);
     EXPECT_FALSE(viewer.tick(2.0, drawTarget()));  // and then nothing until a change
-    const Image shot = viewer.screenshot(kViewW, kViewH, false, false);  // render's picture
+    const Image shot = viewer.screenshot(kViewW, kViewH, false, true);  // render's picture, legend included
     EXPECT_LE(compareImages(rest, shot, 8).differingPixels, tolerated);
     EXPECT_GT(compareImages(rest, moving, 8).differingPixels, 100);  // antialiasing changed the edges
 

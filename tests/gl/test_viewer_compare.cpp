@@ -54,7 +54,8 @@ protected:
 
     void SetUp() override {
         viewer.open(std::make_unique<DemoChain>(demo()), "a");
-        viewer.setState("pulleys=off&pins=0");
+        // No legend: A's and B's name their runs, so the halves would differ by design.
+        viewer.setState("pulleys=off&pins=0&legend=0");
     }
     Image drawn() {
         viewer.redraw({target.framebuffer(), kPairW, kPairH});
@@ -78,7 +79,7 @@ TEST_F(ViewerCompare, BothViewsDrawOnOneClockAndOneCamera) {
     // A's view is what a viewer of A alone draws at half the width.
     Viewer alone(context.procAddress(), {});
     alone.open(std::make_unique<DemoChain>(demo()), "a");
-    alone.setState("pulleys=off&pins=0");
+    alone.setState("pulleys=off&pins=0&legend=0");
     RenderTarget halfTarget(caps, half, kPairH, 1);
     alone.redraw({halfTarget.framebuffer(), half, kPairH});
     EXPECT_EQ(compareImages(halfTarget.readPixels(), left, 0).differingPixels, 0);
@@ -115,7 +116,7 @@ TEST_F(ViewerCompare, AnotherRunShowsOnTheRightAndInTheDifference) {
     viewer.set("colorby", "diff:stress");
     EXPECT_GT(huedPixels(drawn()), 200);  // one full-width view, red and blue where they differ
     const ViewerStatus st = viewer.status();
-    EXPECT_EQ(st.compareLayout, "diff");
+    EXPECT_EQ(st.compareLayout, "single");  // one view: A coloured by A - B
     EXPECT_EQ(st.colorBy, "diff:field:stress");
     ASSERT_TRUE(st.legend);
     EXPECT_NE(st.legend->title.find("A - B"), std::string::npos) << st.legend->title;

@@ -99,7 +99,7 @@ test('compare with: both views draw on one clock and one camera; A - B as render
   await set(page, 'colorby', 'diff:stress');
   await changed(page, 'view', 'iso');  // fitted to both at this time, as render --compare fits
   i = await info(page);
-  assert.equal(i.compareLayout, 'diff');
+  assert.equal(i.compareLayout, 'single');  // A alone, coloured by A - B
   assert.match(i.legend.title, /A - B/);
   const web = await screenshot(page, W, H, { legend: false });
   const file = join(outDir, 'compare-native.png');

@@ -20,9 +20,10 @@ check() { if "$@"; then passed=$((passed + 1)); else echo "FAIL: $*"; failed=$((
 "$stripview" view --paused --time 0.5 --frames 5 --width 480 --height 270 --screenshot "$work/window.png"
 "$stripview" render --time 0.5 --width 480 --height 270 -o "$work/headless.png"
 check "$compare" "$work/headless.png" "$work/window.png" 24 0.01
+# The screenshot is the still picture of the state whatever the window's own antialiasing
+# (aa is the window's frames'): render's, one picture per state.
 "$stripview" view --paused --time 0.5 --frames 5 --width 480 --height 270 --aa off --screenshot "$work/window-1.png"
-"$stripview" render --time 0.5 --width 480 --height 270 --samples 1 -o "$work/headless-1.png"
-check "$compare" "$work/headless-1.png" "$work/window-1.png" 24 0.01
+check "$compare" "$work/headless.png" "$work/window-1.png" 24 0.01
 
 # 2. keys and a click from a real X client; each waits for the viewer's answer in its log.
 #    A close-up (--focus), so the middle of the window is on a plate.
