@@ -28,7 +28,8 @@
 // Reading the state (glGet*) costs nothing in a native driver (client state), but in a browser
 // most of those reads are round trips to the GPU process that wait for all the work queued
 // before them: in Chromium with SwiftShader the web viewer spent most of each frame in them
-// (about 200 ms: the previous frame's rasterization; BENCHMARKS.md, "The page waited for the GPU").
+// (about 200 ms: the previous frame's rasterization; docs/benchmark-history.md, "The page waited
+// for the GPU").
 // So a context that one front end owns reads it once: GlStateCache.
 //
 //   GlStateCache cache(options.ownsContext);                    // one per renderer

@@ -23,7 +23,8 @@
 // The tolerance per strip (lodTolerance): a quarter of a pixel for a strip long on screen, so
 // that a close-up is the same to the pixel; errorLength / length for a short one, up to a
 // ceiling. The pixels a level can change lie along the outline, about error x outline length,
-// so a short strip then changes no more of them than a long one at the floor (BENCHMARKS.md:
+// so a short strip then changes no more of them than a long one at the floor
+// (docs/benchmark-history.md, "What the 1000-plate frame at 1280x720 consists of":
 // the whole demo chain, plates 15 to 25 pixels long, drops from 552 to 344 vertices a plate).
 //
 // Hysteresis: a strip moves to a finer level as soon as its level's error exceeds the

@@ -78,8 +78,8 @@ struct ViewerOptions {
     // 1: instanced draws where the context has them; 0: meshes replicated per slot; -1 (auto):
     // replicated on software GL, instanced elsewhere. SwiftShader draws every instance as a
     // draw of its own, at least one of its 128-triangle batches each, where replicated plates
-    // fill the batches (BENCHMARKS.md, "Sides turned away from the eye, and replicated plates on
-    // software GL"); llvmpipe is as fast either way.
+    // fill the batches (docs/benchmark-history.md, "Sides turned away from the eye, and
+    // replicated plates on software GL"); llvmpipe is as fast either way.
     int instancing = -1;
     bool frustumCulling = true;    // what cannot show is not sent (RendererOptions; same picture)
     // Whether GL is a software rasterizer (for aa=auto): -1 from GL_RENDERER (GlCaps::software);
@@ -97,7 +97,8 @@ constexpr double kRestSeconds = 0.25;
 
 // lod=auto on software GL: the level-of-detail tolerance of frames while moving, in pixels
 // (LayerStyle::lodFloorPixels). At 1 px the whole demo chain at 1280x720 takes about a fifth
-// fewer vertices than at the still picture's tolerance (BENCHMARKS.md); a frame on screen for
+// fewer vertices than at the still picture's tolerance (docs/benchmark-history.md, "A coarser
+// level of detail while moving on software GL"); a frame on screen for
 // a thirtieth of a second does not show a pixel's outline error, the frame at rest has none.
 constexpr double kMovingLodPixels = 1.0;
 

@@ -168,7 +168,8 @@ TEST(Lod, TheLevelWithoutTheWindowIsChosenSmallAndLooksTheSame) {
     const int drawn = nonBackgroundPixels(b);
     EXPECT_GT(drawn, 2000);  // a thin ring seen from afar
     const ImageDiff d = compareImages(a, b, 24);
-    // Of the chain's own pixels far more differ (the windows, BENCHMARKS.md): the goal counts the picture's.
+    // Of the chain's own pixels far more differ (the windows; docs/benchmark-history.md, "Where a
+    // viewer frame goes, and the window-free far level"): the goal counts the picture's.
     std::printf("%d of %d pixels over 24 (%d drawn), max %d\n", d.differingPixels, w * h, drawn, d.maxChannelDiff);
     EXPECT_LE(d.differingPixels, w * h * 5 / 1000);
 }

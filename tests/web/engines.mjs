@@ -38,7 +38,7 @@ export async function launch(engine, options = {}) {
     context.setDefaultTimeout(60000);
     return {
       engine,
-      profile,  // its processes' command lines name it (memory figures: big-file-bench.mjs)
+      profile,  // its processes' command lines name it (memory figures: bench/web/big-file-bench.mjs)
       newPage: () => context.newPage(),
       async close() {
         await context.close();

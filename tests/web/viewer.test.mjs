@@ -529,7 +529,8 @@ test('VCR controls: play advances time, the buttons step frames', async () => {
 
 // The page owns its WebGL context (ViewerOptions::ownsContext): a played frame reads no GL
 // state back, as each such read may be a round trip to the GPU process that waits for the
-// frames before it (BENCHMARKS.md: in Chromium most of a SwiftShader frame). Left: the
+// frames before it (docs/benchmark-history.md, "The page waited for the GPU": in Chromium most
+// of a SwiftShader frame). Left: the
 // viewport and the GPU timer's disjoint flag (EXT_disjoint_timer_query), which Chromium answers
 // without one (microseconds each, measured).
 test('played frames read no GL state back', async () => {

@@ -5,7 +5,7 @@
 // LRU cache (web/viewer.js), so the memory must stay far under the file. A benchmark, not a
 // test: it prints what it measured (BENCHMARKS.md has the figures).
 //
-//   node tests/web/big-file-bench.mjs [--file big.svr] [--frames 9300]
+//   node bench/web/big-file-bench.mjs [--file big.svr] [--frames 9300]
 //
 // Without --file it writes build-web/big.svr with `stripview demo --frames N` (1000 plates;
 // 9300 frames are 1.006 GB). Needs the Emscripten build and `npm ci --prefix tests/web`.
@@ -14,7 +14,7 @@ import { existsSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 
-import { info, nativeBin, openViewer, repo, startBrowser, waitFor } from './support.mjs';
+import { info, nativeBin, openViewer, repo, startBrowser, waitFor } from '../../tests/web/support.mjs';
 
 const { values: opt } = parseArgs({
   options: { file: { type: 'string', default: '' }, frames: { type: 'string', default: '9300' } },

@@ -4,7 +4,7 @@
 // and off, in turns so that a change in a shared machine's load hits both alike. A benchmark, not a
 // test: it prints what it measured and never fails on a figure (BENCHMARKS.md has them).
 //
-//   node tests/web/bench-fps.mjs [--seconds 8] [--rounds 2] [--size 1280x720] [--query links=50&across=2]
+//   node bench/web/bench-fps.mjs [--seconds 8] [--rounds 2] [--size 1280x720] [--query links=50&across=2]
 //
 // Needs the Emscripten build in build-web/site (scripts/test-web.sh builds it) and
 // `npm ci --prefix tests/web`. Per run: the page presents frames while playing (the viewer
@@ -14,7 +14,7 @@
 import { parseArgs } from 'node:util';
 import { execFileSync } from 'node:child_process';
 
-import { info, openViewer, startBrowser, waitFor } from './support.mjs';
+import { info, openViewer, startBrowser, waitFor } from '../../tests/web/support.mjs';
 
 const { values: opt } = parseArgs({
   options: {

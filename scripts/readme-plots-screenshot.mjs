@@ -2,10 +2,10 @@
 // the demo chain coloured by strain, three plates' strain and stress over the run (one picked
 // by a click on the view, two added from the chain map), the chain map of strain by plate and
 // the time line in both. Not a test; run by hand after building the viewer:
-//   node tests/web/readme-plots-screenshot.mjs [out.png]
+//   node scripts/readme-plots-screenshot.mjs [out.png]
 import { join } from 'node:path';
 
-import { info, repo, startBrowser, waitFor } from './support.mjs';
+import { info, repo, startBrowser, waitFor } from '../tests/web/support.mjs';
 
 const out = process.argv[2] || join(repo, 'docs/images/web-viewer-plots.png');
 const browser = await startBrowser({ viewport: { width: 1400, height: 1000 } });

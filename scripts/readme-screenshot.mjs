@@ -1,10 +1,10 @@
 // Takes the README's picture of the web viewer (docs/images/web-viewer.png): the demo chain at
 // zoom 100, field coloured with its legend, a plate picked (its strain over the run below).
 // Not a test; run by hand after building the viewer:
-//   node tests/web/readme-screenshot.mjs [out.png]
+//   node scripts/readme-screenshot.mjs [out.png]
 import { join } from 'node:path';
 
-import { info, repo, screenshot, startBrowser, waitFor } from './support.mjs';
+import { info, repo, screenshot, startBrowser, waitFor } from '../tests/web/support.mjs';
 
 const out = process.argv[2] || join(repo, 'docs/images/web-viewer.png');
 const browser = await startBrowser();

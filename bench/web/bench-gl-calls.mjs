@@ -2,15 +2,15 @@
 // context is wrapped (before the page loads) to add up its calls and wall time, over a few
 // seconds of the demo playing in headless Chromium (SwiftShader), 1280x720. A call that waits
 // for the GPU process shows with a large total; state reads (getParameter) did, before the
-// viewer stopped reading the state back in its own context (BENCHMARKS.md, "The page waited
-// for the GPU"). A benchmark, not a test: it prints what it measured and never fails on it.
+// viewer stopped reading the state back in its own context (docs/benchmark-history.md, "The
+// page waited for the GPU"). A benchmark, not a test: it prints what it measured and never fails on it.
 //
-//   node tests/web/bench-gl-calls.mjs [--seconds 6] [--top 20]
+//   node bench/web/bench-gl-calls.mjs [--seconds 6] [--top 20]
 //
 // Needs the Emscripten build in build-web/site (STRIPVIEW_WEB_DIR to point elsewhere).
 import { parseArgs } from 'node:util';
 
-import { info, startBrowser, waitFor } from './support.mjs';
+import { info, startBrowser, waitFor } from '../../tests/web/support.mjs';
 
 const { values: opt } = parseArgs({
   options: { seconds: { type: 'string', default: '6' }, top: { type: 'string', default: '20' } },

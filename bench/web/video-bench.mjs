@@ -1,7 +1,7 @@
 // The browser's Record video timed (BENCHMARKS.md): the default demo chain (1000 plates) from
 // the fitted iso view, 1280x720 at 30 fps, in Debian's headless chromium (SwiftShader WebGL,
-// its WebCodecs encoders). Usage: node tests/web/video-bench.mjs [webm|mp4 ...]
-import { openViewer, startBrowser } from './support.mjs';
+// its WebCodecs encoders). Usage: node bench/web/video-bench.mjs [webm|mp4 ...]
+import { openViewer, startBrowser } from '../../tests/web/support.mjs';
 
 const formats = process.argv.slice(2).length ? process.argv.slice(2) : ['webm', 'mp4'];
 const browser = await startBrowser();
