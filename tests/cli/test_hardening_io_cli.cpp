@@ -56,9 +56,8 @@ void expectOneShortLine(const t::ProcessResult& r, int status, const std::string
 // `stripview ARGS < input`, measured (runMeasured reads /dev/null).
 t::Measured runMeasuredWithInput(const std::string& args, const std::string& input, int timeoutSeconds = 120) {
     t::Background b;
-    char dir[] = "/tmp/stripview-test-XXXXXX";
-    if (!mkdtemp(dir)) return {};
-    b.dir = dir;
+    b.dir = t::makeTempDir();  // t::finish removes it
+    if (b.dir.empty()) return {};
     const std::string cmd = "exec " + shellQuote(STRIPVIEW_BIN) + " " + args + " < " + shellQuote(input) + " > " +
                             b.dir + "/out 2> " + b.dir + "/err";
     b.pid = fork();

@@ -14,6 +14,7 @@
 
 #include "chain/demo_chain.hpp"
 #include "chain/results_file.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace stripview;
 using glm::dvec2;
@@ -462,7 +463,8 @@ TEST(DemoChain, WritesAsAResultsFile) {
     p.frames = 3;
     DemoChain c(p);
     validateChainInfo(c.info(), "demo");  // throws FormatError on anything a file cannot hold
-    const std::string path = ::testing::TempDir() + "demo_chain_test.svr";
+    const test::TempDir tmp;
+    const std::string path = tmp / "demo_chain_test.svr";
     writeResults(path, c);
     auto file = ResultsFile::open(path);
     ASSERT_EQ(file->info().plateCount(), c.info().plateCount());
@@ -471,5 +473,4 @@ TEST(DemoChain, WritesAsAResultsFile) {
     file->readFrame(2, stored);
     c.readFrame(2, direct);
     for (size_t i = 0; i < direct.size(); ++i) ASSERT_LT(glm::length(stored[i].A - direct[i].A), 1e-7);  // float32
-    std::remove(path.c_str());
 }

@@ -9,27 +9,12 @@
 #include <unistd.h>
 
 #include "render/image.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace stripview;
 namespace fs = std::filesystem;
 
 namespace {
-
-// A fresh directory per test, removed afterwards.
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        path = fs::path(::testing::TempDir()) /
-               ("stripview_image_" + std::to_string(::getpid()) + "_" + info->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
 
 Image gradient(int w, int h) {
     Image img = makeImage(w, h);
@@ -70,9 +55,9 @@ TEST(Image, MakeImageFillsEveryPixel) {
 }
 
 TEST(Image, PngRoundTripIsExactAndLeavesNoTmp) {
-    TempDir dir;
+    const test::TempDir dir;
     const Image img = gradient(37, 21);  // odd width: no row padding may creep in
-    const std::string path = (dir.path / "g.png").string();
+    const std::string path = dir / "g.png";
     writePng(img, path);
     EXPECT_TRUE(fs::exists(path));
     EXPECT_FALSE(fs::exists(path + ".tmp"));
@@ -83,8 +68,8 @@ TEST(Image, PngRoundTripIsExactAndLeavesNoTmp) {
 }
 
 TEST(Image, WritePngReplacesAnExistingFile) {
-    TempDir dir;
-    const std::string path = (dir.path / "r.png").string();
+    const test::TempDir dir;
+    const std::string path = dir / "r.png";
     writePng(makeImage(2, 2, 1, 2, 3), path);
     writePng(makeImage(4, 3, 9, 8, 7), path);
     const Image back = readPng(path);
@@ -94,8 +79,8 @@ TEST(Image, WritePngReplacesAnExistingFile) {
 }
 
 TEST(Image, WritePngIntoAMissingDirectoryThrowsAndLeavesNothing) {
-    TempDir dir;
-    const fs::path missing = dir.path / "no_such_dir";
+    const test::TempDir dir;
+    const fs::path missing = dir / "no_such_dir";
     const std::string path = (missing / "x.png").string();
     const std::string e = errorOf([&] { writePng(makeImage(2, 2), path); });
     EXPECT_NE(e.find(path), std::string::npos) << e;
@@ -106,19 +91,19 @@ TEST(Image, WritePngIntoAMissingDirectoryThrowsAndLeavesNothing) {
 }
 
 TEST(Image, WritePngRejectsAnInconsistentImage) {
-    TempDir dir;
+    const test::TempDir dir;
     Image bad = makeImage(2, 2);
     bad.rgba.pop_back();
-    const std::string path = (dir.path / "bad.png").string();
+    const std::string path = dir / "bad.png";
     EXPECT_NE(errorOf([&] { writePng(bad, path); }).find("invalid image"), std::string::npos);
     EXPECT_TRUE(fs::is_empty(dir.path));
 }
 
 TEST(Image, ReadPngNamesThePathOnFailure) {
-    TempDir dir;
-    const std::string missing = (dir.path / "absent.png").string();
+    const test::TempDir dir;
+    const std::string missing = dir / "absent.png";
     EXPECT_NE(errorOf([&] { readPng(missing); }).find(missing), std::string::npos);
-    const std::string notPng = (dir.path / "text.png").string();
+    const std::string notPng = dir / "text.png";
     FILE* f = std::fopen(notPng.c_str(), "wb");
     ASSERT_NE(f, nullptr);
     std::fputs("not a png", f);

@@ -12,6 +12,7 @@
 #include "io/input_file.hpp"
 #include "io/json_input.hpp"
 #include "io/output_file.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace stripview;
 
@@ -89,8 +90,8 @@ TEST(JsonBounds, AnOutputIsNoneOfTheInputsByIdentity) {
 #ifdef __EMSCRIPTEN__
     GTEST_SKIP() << "the command line's check; Node's file system as wasm sees it has no hard links";
 #endif
-    const std::string dir = std::filesystem::temp_directory_path() / ("stripview-bounds-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
+    const test::TempDir tmp;
+    const std::string& dir = tmp.path;
     const std::string in = dir + "/in.svr", other = dir + "/other.svr";
     std::ofstream(in) << "x";
     std::ofstream(other) << "y";
@@ -105,7 +106,6 @@ TEST(JsonBounds, AnOutputIsNoneOfTheInputsByIdentity) {
     EXPECT_EQ(outputErrorOf(dir + "/new.svr", {in}), "");  // a new name
     EXPECT_EQ(outputErrorOf("-", {"-", in}), "");          // standard output
     EXPECT_EQ(outputErrorOf(in, {"", dir + "/missing"}), "");
-    std::filesystem::remove_all(dir);
 }
 
 }  // namespace json_bounds

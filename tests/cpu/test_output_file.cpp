@@ -26,24 +26,16 @@
 #include "io/interrupt.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace stripview;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Dir {
-    fs::path path;
-    Dir() {
-        path = fs::temp_directory_path() /
-               ("stripview_io_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~Dir() { fs::remove_all(path); }
-    std::string operator/(const std::string& name) const { return (path / name).string(); }
-    size_t entries() const { return size_t(std::distance(fs::directory_iterator(path), fs::directory_iterator())); }
+// A fresh folder per test (support/temp_dir.hpp), with a count of what is in it.
+struct Dir : test::TempDir {
+    size_t entries() const { return names().size(); }
 };
 
 std::string slurp(const std::string& p) {
@@ -137,7 +129,7 @@ TEST(OutputFile, EachRunHasItsOwnTemporary) {
 #ifndef __EMSCRIPTEN__
 TEST(OutputFile, NonRegularOutputsAreRefused) {
     Dir d;
-    fs::create_directory(d.path / "sub");
+    fs::create_directory(d / "sub");
     EXPECT_NE(outputErrorOf([&] { OutputFile::create(d / "sub"); }).find("sub: is a directory"), std::string::npos);
     // A private null device (never the system's: a regression would replace it with a file).
     if (::mknod((d / "null").c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0) {
@@ -158,8 +150,7 @@ TEST(InputFile, RefusesWhatIsNotARegularFileWithoutBlocking) {
     // No writer: a blocking open would never return.
     EXPECT_EQ(outputErrorOf([&] { InputFile::open(d / "fifo"); }), d / "fifo" + ": is a FIFO, not a regular file");
     EXPECT_EQ(outputErrorOf([&] { readTextFile("/dev/zero", 100); }), "/dev/zero: is a character device, not a regular file");
-    EXPECT_EQ(outputErrorOf([&] { InputFile::open(d.path.string()); }),
-              d.path.string() + ": is a directory, not a regular file");
+    EXPECT_EQ(outputErrorOf([&] { InputFile::open(d.path); }), d.path + ": is a directory, not a regular file");
     EXPECT_NE(outputErrorOf([&] { readCsvResults(d / "fifo"); }).find("is a FIFO"), std::string::npos);
     EXPECT_NE(outputErrorOf([&] { ResultsFile::open(d / "fifo"); }).find("is a FIFO"), std::string::npos);
 }

@@ -503,7 +503,8 @@ TEST(ResultsFile, OpenErrors) {
     } catch (const FormatError& e) {
         EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/chain.svr: cannot open", 0), 0u) << e.what();
     }
-    EXPECT_THROW(ResultsFile::open("/tmp"), FormatError);
+    const test::TempDir folder;
+    EXPECT_THROW(ResultsFile::open(folder.path), FormatError);  // a directory
 }
 
 TEST(ResultsFile, AFileThatShrinksAfterOpenIsAFormatError) {

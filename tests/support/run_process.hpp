@@ -51,9 +51,9 @@ inline std::string shellQuote(const std::string& s) {
 // `args` is passed to the shell as is (quote what needs it with shellQuote). A run longer than
 // timeoutSeconds is killed (status 137), so a test of something that could hang never does.
 inline ProcessResult runStripview(const std::string& args, const std::string& input = "", int timeoutSeconds = 120) {
-    char dir[] = "/tmp/stripview-test-XXXXXX";
-    if (!mkdtemp(dir)) return {};
-    const std::string d = dir;
+    const TempDir dir;
+    if (dir.path.empty()) return {};
+    const std::string& d = dir.path;
     std::ofstream(d + "/in", std::ios::binary) << input;
     const std::string cmd = "timeout -s KILL " + std::to_string(timeoutSeconds) + " " + shellQuote(STRIPVIEW_BIN) +
                             " " + args + " < " + d + "/in > " + d + "/out 2> " + d + "/err";
@@ -62,7 +62,6 @@ inline ProcessResult runStripview(const std::string& args, const std::string& in
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
     r.out = readFile(d + "/out");
     r.err = readFile(d + "/err");
-    std::system(("rm -rf " + d).c_str());
     return r;
 }
 
@@ -91,9 +90,8 @@ struct Background {
 
 inline Background startStripview(const std::string& args) {
     Background b;
-    char dir[] = "/tmp/stripview-test-XXXXXX";
-    if (!mkdtemp(dir)) return b;
-    b.dir = dir;
+    b.dir = makeTempDir();  // finish removes it
+    if (b.dir.empty()) return b;
     const std::string cmd = "exec " + shellQuote(STRIPVIEW_BIN) + " " + args + " < /dev/null > " + b.dir + "/out 2> " +
                             b.dir + "/err";
     b.pid = fork();

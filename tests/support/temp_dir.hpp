@@ -1,5 +1,14 @@
-// Temporary directories for tests, removed when the test (TempDir) or the test process
-// (scratch) ends, also when an assertion fails: the destructors run either way.
+// Temporary directories for tests: the one way the tests make them. Each is a fresh directory
+// of its own (mkdtemp) under the system's temporary folder (TMPDIR, else /tmp), removed when
+// the test (TempDir) or the test process (scratch) ends, also when an assertion fails: the
+// destructors run either way.
+//
+// How to use:
+//   const test::TempDir d;                     // one test's folder
+//   const std::string out = d / "out.svr";     // a path in it
+//   d.file("in.csv", "time,plate\n");          // a file written, its path returned
+//   test::scratch("big.svr");                  // a path in this process's folder (shared by its tests)
+//   const std::string dir = test::makeTempDir();  // a folder the caller removes (a child's files)
 #pragma once
 
 #include <stdlib.h>
@@ -11,33 +20,37 @@
 
 namespace stripview::test {
 
-// A directory of this test process's own (created once, under /tmp): ctest runs the GL
-// tests of both contexts at the same time, so files they write must not share a name.
-// Removed when the process ends.
+// Makes a new directory PREFIX-XXXXXX under the temporary folder; "" where it cannot.
+// ctest runs tests (and the GL tests of both contexts) at the same time, so names must not be
+// chosen by hand.
+inline std::string makeTempDir(const std::string& prefix = "stripview-test") {
+    std::error_code ec;
+    std::filesystem::path base = std::filesystem::temp_directory_path(ec);
+    if (ec || base.empty()) base = "/tmp";
+    std::string pattern = (base / (prefix + "-XXXXXX")).string();
+    return mkdtemp(pattern.data()) ? pattern : std::string();
+}
+
+// A path NAME in a directory of this test process's own (made once), removed when the
+// process ends.
 inline std::string scratch(const std::string& name) {
     struct Dir {
-        std::string path;
-        Dir() {
-            char d[] = "/tmp/stripview-scratch-XXXXXX";
-            path = mkdtemp(d) ? d : "/tmp";
-        }
+        std::string path = makeTempDir("stripview-scratch");
         ~Dir() {
-            if (path != "/tmp") std::filesystem::remove_all(path);
+            if (!path.empty()) std::filesystem::remove_all(path);
         }
     };
     static const Dir dir;
-    return dir.path + "/" + name;
+    return (dir.path.empty() ? std::string("/tmp") : dir.path) + "/" + name;
 }
 
 // A temporary directory for one test, removed with it.
 struct TempDir {
     std::string path;
-    TempDir() {
-        char d[] = "/tmp/stripview-test-XXXXXX";
-        path = mkdtemp(d) ? d : "";
-    }
+    TempDir() : path(makeTempDir()) {}
     ~TempDir() {
-        if (!path.empty()) std::filesystem::remove_all(path);
+        std::error_code ec;
+        if (!path.empty()) std::filesystem::remove_all(path, ec);
     }
     TempDir(const TempDir&) = delete;
     TempDir& operator=(const TempDir&) = delete;
