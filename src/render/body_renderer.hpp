@@ -122,7 +122,7 @@ private:
     void setShading(const BodyUniforms& u, const BodyStyle& style, const FieldStyle& field, const ViewParams& view);
     void setClip(const BodyUniforms& u, const BodyStyle& style, const ViewParams& view);
 
-    const GlCaps& caps_;
+    GlCaps caps_;  // a copy, so the renderer outlives the caps it was made from
     RendererOptions options_;
     GlStateCache stateCache_;
     bool instanced_ = false;

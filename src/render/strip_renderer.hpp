@@ -3,7 +3,7 @@
 //
 // How to use (a GL context current, see platform/surface.hpp):
 //   GlCaps caps = detectCaps(ctx.procAddress());
-//   StripRenderer r(caps);
+//   StripRenderer r(caps);                // keeps a copy of caps (a temporary will do)
 //   uint32_t plate = r.addMesh(makePlateMesh(type, {}), type.pitch);  // once per plate type
 //   StripDraw d{states, meshOfStrip};     // per frame: states[i] is drawn with mesh meshOfStrip[i]
 //   ViewParams v = ...;                   // camera matrices relative to v.origin
@@ -332,7 +332,7 @@ private:
     // compares two small arrays instead of regrouping.
     const std::vector<std::vector<size_t>>& stripsByMesh(const StripDraw& strips);
 
-    const GlCaps& caps_;
+    GlCaps caps_;  // a copy: `StripRenderer r(detectCaps(p))` must not keep a dangling reference
     RendererOptions options_;
     GlStateCache stateCache_;
     bool instanced_ = false;

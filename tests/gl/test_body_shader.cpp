@@ -180,3 +180,67 @@ TEST(BodyShader, SamePictureAtTheGles2MinimumWithoutInstancing) {
     for (size_t i = 0; i < images[0].rgba.size(); i += 4) drawn += images[0].rgba[i] < 250;
     EXPECT_GT(drawn, 1000) << "the bodies are on the picture";
 }
+
+namespace body_shader_caps_copy {
+
+int poisonCalls = 0;
+void GL_APIENTRY poisonDivisor(GLuint, GLuint) { ++poisonCalls; }
+void GL_APIENTRY poisonDrawElementsInstanced(GLenum, GLsizei, GLenum, const void*, GLsizei) { ++poisonCalls; }
+
+}  // namespace body_shader_caps_copy
+
+// The renderers keep their own copy of the caps they are made from. `StripRenderer
+// r(detectCaps(p))` compiled when they held a reference, and every draw then read a dead
+// temporary (AddressSanitizer: stack-use-after-scope). Here renderers made from temporaries
+// draw the demo's plates and pins, and renderers whose caps object is changed after they were
+// made (its GL entry points replaced by ones that count their calls) draw the same pixels as
+// untouched ones and never call what the changed object holds.
+TEST(BodyShader, RenderersKeepACopyOfTheCapsTheyAreMadeFrom) {
+    using namespace body_shader_caps_copy;
+    constexpr int W = 160, H = 100;
+    platform::Surface ctx = headlessContext(W, H);
+    DemoParams p;
+    p.links = 50;
+    p.platesAcross = 2;
+    p.frames = 2;
+    DemoChain demo(p);
+    ChainView view;
+    view.width = W;
+    view.height = H;
+    view.pulleys = PulleyDisplay::Opaque;
+    FrameCache cache;
+    const std::vector<Mesh> bodies = bodyMeshes(demo.info());
+    const ChainFrame frame =
+        chainFrame(demo, "demo", 0, view, cache, plateMeshes(demo.info(), "coarse"), nullptr, &bodies);
+    const GlCaps caps = detectCaps(ctx.procAddress());
+    const auto picture = [&](StripRenderer& strips, BodyRenderer& bodyRenderer) {
+        for (const SceneMesh& m : frame.scene.meshes) strips.addMesh(m.mesh, m.l);
+        for (const Mesh& m : bodies) bodyRenderer.addMesh(m);
+        RenderTarget target(caps, W, H, 1);
+        target.bind();
+        drawScene(strips, frame.scene, sceneCamera(frame.scene), DeformPath::Gpu, SceneClear::Background,
+                  &bodyRenderer);
+        return target.readPixels();
+    };
+    StripRenderer referenceStrips(caps);
+    BodyRenderer referenceBodies(caps);
+    const Image reference = picture(referenceStrips, referenceBodies);
+
+    StripRenderer stripsFromTemporary(detectCaps(ctx.procAddress()));
+    BodyRenderer bodiesFromTemporary(detectCaps(ctx.procAddress()));
+    GlCaps changed = detectCaps(ctx.procAddress());
+    StripRenderer stripsFromChanged(changed);
+    BodyRenderer bodiesFromChanged(changed);
+    changed.vertexAttribDivisor = poisonDivisor;
+    changed.drawElementsInstanced = poisonDrawElementsInstanced;
+    changed.maxVertexUniformVectors = 0;
+    const Image a = picture(stripsFromTemporary, bodiesFromChanged);
+    const Image b = picture(stripsFromChanged, bodiesFromTemporary);
+
+    EXPECT_EQ(poisonCalls, 0);
+    EXPECT_EQ(compareImages(reference, a, 0).differingPixels, 0);
+    EXPECT_EQ(compareImages(reference, b, 0).differingPixels, 0);
+    int drawn = 0;
+    for (size_t i = 0; i < reference.rgba.size(); i += 4) drawn += reference.rgba[i] < 250;
+    EXPECT_GT(drawn, 1000) << "the chain is on the picture";
+}
