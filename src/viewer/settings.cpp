@@ -7,6 +7,8 @@
 #include <sstream>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "io/json_input.hpp"
 #include "io/text.hpp"
 #include "render/colormap.hpp"
@@ -14,11 +16,6 @@
 namespace stripview {
 
 namespace {
-
-const std::vector<std::string> kKeys = {"zoom", "fraction", "time", "mode",  "rigid", "overlay", "normal",
-                                        "field", "map",     "range", "min",  "max",   "view",    "focus",
-                                        "tess", "lod",   "speed", "loop",  "cam",  "pick",  "colorby",
-                                        "pins",  "pulleys", "track", "follow", "chainmap", "aa", "layout"};
 
 const char* pulleyName(PulleyDisplay p) {
     switch (p) {
@@ -47,15 +44,6 @@ bool flag(const std::string& key, const std::string& text) {
 const char* onOff(bool b) { return b ? "1" : "0"; }
 
 const char* lodName(LodMode m) { return m == LodMode::Off ? "off" : m == LodMode::Fine ? "fine" : "auto"; }
-
-std::string choice(const std::string& key, const std::string& value, std::initializer_list<const char*> options) {
-    std::string list;
-    for (const char* o : options) {
-        if (value == o) return value;
-        list += (list.empty() ? "" : " | ") + std::string(o);
-    }
-    throw InputError(key + ": expected " + list + ", got '" + printable(value, 40) + "'");
-}
 
 const char* rangeName(RangeMode m) {
     return m == RangeMode::Global ? "global" : m == RangeMode::Frame ? "frame" : "fixed";
@@ -101,112 +89,331 @@ void parseFocus(ChainView& v, const std::string& value) {
     v.focusCount = last - first + 1;
 }
 
-// The keys of ChainView's display and kinematics; false when `key` is none of them.
-bool applyViewKey(ChainView& v, const std::string& key, const std::string& value) {
-    if (key == "zoom") {
-        if (value == "auto") {
-            v.autoZoom = true;
-        } else {
-            char* end = nullptr;
-            const double z = std::strtod(value.c_str(), &end);
-            if (value.empty() || *end != '\0' || !(z >= 0 && z <= 1e6))
-                throw InputError("zoom: expected a factor 0..1e6 or 'auto', got '" + printable(value, 40) + "'");
-            v.zoom = z;
-            v.autoZoom = false;
-        }
-    } else if (key == "fraction") {
-        const double f = number(key, value);
-        if (!(f > 0 && f <= 1)) throw InputError("fraction: must be in (0, 1], got '" + printable(value, 40) + "'");
-        v.autoFraction = f;
-    } else if (key == "mode") {
-        v.kinematics.mode = choice(key, value, {"exact", "simplified"}) == "exact" ? KinematicsMode::Exact
-                                                                                   : KinematicsMode::Simplified;
-    } else if (key == "rigid") {
-        v.kinematics.rigidEnds = flag(key, value);
-    } else if (key == "normal") {
-        v.kinematics.normal = choice(key, value, {"exact", "rotated"}) == "exact" ? NormalMode::Exact
-                                                                                  : NormalMode::Rotated;
-    } else if (key == "overlay") {
-        v.undeformedOverlay = flag(key, value);
-    } else if (key == "field") {
-        v.fieldColors = flag(key, value);
-    } else if (key == "map") {
-        v.map = parseColorMap(choice(key, value, {"viridis", "coolwarm"}));
-    } else if (key == "range") {
-        const std::string r = choice(key, value, {"global", "frame", "fixed"});
-        v.range = r == "global" ? RangeMode::Global : r == "frame" ? RangeMode::Frame : RangeMode::Fixed;
-    } else if (key == "min") {
-        v.fixedMin = number(key, value);
-    } else if (key == "max") {
-        v.fixedMax = number(key, value);
-    } else if (key == "view") {
-        v.view = choice(key, value, {"iso", "top", "front", "side"});
-    } else if (key == "focus") {
-        parseFocus(v, value);
-    } else if (key == "tess") {
-        v.tessellation = choice(key, value, {"coarse", "default", "fine"});
-    } else if (key == "colorby") {
-        if (value.size() > 1024 || !isValidUtf8(value) || value.find_first_of("&=\n\r") != std::string::npos)
-            throw InputError("colorby: expected a field name without '&', '=' or line breaks, got '" +
-                             printable(value, 40) + "'");
-        v.colorBy = value;  // checked against the chain's fields when drawn (chain_view.hpp)
-    } else if (key == "pins") {
-        v.pins = flag(key, value);
+int plateOrNone(const std::string& key, const std::string& value) {
+    const double p = number(key, value);
+    if (p != std::floor(p) || p < -1 || p > 1e9) throw InputError(key + ": expected a plate index or -1");
+    return int(p);
+}
 
-    } else if (key == "pulleys") {
-        const std::string p = choice(key, value, {"off", "translucent", "opaque", "cut"});
-        v.pulleys = p == "off" ? PulleyDisplay::Off : p == "translucent" ? PulleyDisplay::Translucent
-                  : p == "opaque" ? PulleyDisplay::Opaque : PulleyDisplay::Cut;
-    } else if (key == "lod") {
-        const std::string lod = choice(key, value, {"auto", "fine", "off"});
-        v.lod = lod == "off" ? LodMode::Off : lod == "fine" ? LodMode::Fine : LodMode::Auto;
-    } else {
-        return false;
-    }
-    return true;
+std::string cameraText(const ViewSettings& s) {
+    if (!s.camera) return "";
+    const Camera& c = *s.camera;
+    std::string t;
+    const double n[9] = {c.eye.x, c.eye.y, c.eye.z, c.target.x, c.target.y, c.target.z, c.up.x, c.up.y, c.up.z};
+    for (int i = 0; i < 9; ++i) t += (i ? "," : "") + exactNumber(n[i]);
+    if (c.fovY != Camera{}.fovY) t += "," + exactNumber(c.fovY);
+    return t;
+}
+
+using Parse = std::function<void(ViewSettings&, const std::string&)>;
+using Text = std::function<std::string(const ViewSettings&)>;
+
+SettingKey named(const char* name, SettingType type) {
+    SettingKey k;
+    k.name = name;
+    k.type = type;
+    return k;
+}
+
+// A flag key over the bool `ref(s)` returns.
+template <class Ref>
+SettingKey flagKey(const char* name, Ref ref) {
+    SettingKey k = named(name, SettingType::Flag);
+    k.choices = {{"1", "on"}, {"0", "off"}};
+    k.parse = [ref](ViewSettings& s, const std::string& v) { ref(s) = v == "1"; };
+    // ref only reads the flag here: one accessor for both directions.
+    k.text = [ref](const ViewSettings& s) { return std::string(onOff(ref(const_cast<ViewSettings&>(s)))); };
+    return k;
+}
+
+SettingKey choiceKey(const char* name, std::vector<SettingChoice> choices, Parse parse, Text text) {
+    SettingKey k = named(name, SettingType::Choice);
+    k.choices = std::move(choices);
+    k.parse = std::move(parse);
+    k.text = std::move(text);
+    return k;
+}
+
+SettingKey valueKey(const char* name, SettingType type, Parse parse, Text text) {
+    SettingKey k = named(name, type);
+    k.parse = std::move(parse);
+    k.text = std::move(text);
+    return k;
+}
+
+// The rest of a key: what it means, its CLI option, who uses it, what it changes.
+SettingKey with(SettingKey k, const char* about, const char* cli, const char* help, unsigned frontEnds,
+                unsigned effects, bool always = false) {
+    k.about = about;
+    k.cli = cli;
+    k.help = help;
+    k.frontEnds = frontEnds;
+    k.effects = effects;
+    k.always = always;
+    return k;
+}
+
+SettingKey cliFlag(SettingKey k, const char* value) {
+    k.cliValue = value;
+    return k;
+}
+
+// The vocabulary, in the order formatSettings writes it.
+std::vector<SettingKey> makeTable() {
+    std::vector<SettingKey> t;
+    const bool always = true;
+    t.push_back(with(valueKey("zoom", SettingType::Number,
+                              [](ViewSettings& s, const std::string& value) {
+                                  ChainView& v = s.view;
+                                  if (value == "auto") {
+                                      v.autoZoom = true;
+                                      return;
+                                  }
+                                  char* end = nullptr;
+                                  const double z = std::strtod(value.c_str(), &end);
+                                  if (value.empty() || *end != '\0' || !(z >= 0 && z <= 1e6))
+                                      throw InputError("zoom: expected a factor 0..1e6 or 'auto', got '" +
+                                                       printable(value, 40) + "'");
+                                  v.zoom = z;
+                                  v.autoZoom = false;
+                              },
+                              [](const ViewSettings& s) {
+                                  return s.view.autoZoom ? std::string("auto") : exactNumber(s.view.zoom);
+                              }),
+                     "a factor 0..1e6, or `auto` (from the run's largest deformation, `fraction`)", "--zoom",
+                     "Deformation zoom factor, or 'auto' (the default: from the run's largest deformation)",
+                     kEveryFrontEnd, kExtent, always));
+    t.push_back(with(valueKey("time", SettingType::Number,
+                              [](ViewSettings& s, const std::string& value) { s.time = number("time", value); },
+                              [](const ViewSettings& s) { return std::isnan(s.time) ? "" : exactNumber(s.time); }),
+                     "s, any finite time (interpolated between frames); none: the first frame", "--time",
+                     "Time in s, interpolated between frames", kEveryFrontEnd, kRedraw));
+    t.push_back(with(choiceKey("mode", {{"exact", "exact"}, {"simplified", "simplified"}},
+                               [](ViewSettings& s, const std::string& v) {
+                                   s.view.kinematics.mode = v == "exact" ? KinematicsMode::Exact : KinematicsMode::Simplified;
+                               },
+                               [](const ViewSettings& s) {
+                                   return std::string(s.view.kinematics.mode == KinematicsMode::Exact ? "exact" : "simplified");
+                               }),
+                     "the kinematics", "--mode", "exact | simplified kinematics", kEveryFrontEnd, kExtent, always));
+    t.push_back(with(cliFlag(flagKey("rigid", [](ViewSettings& s) -> bool& { return s.view.kinematics.rigidEnds; }), "0"),
+                     "rigid plate ends", "--no-rigid-ends", "Ends follow the cubic instead of staying rigid",
+                     kEveryFrontEnd, kExtent, always));
+    t.push_back(with(cliFlag(flagKey("overlay", [](ViewSettings& s) -> bool& { return s.view.undeformedOverlay; }), "1"),
+                     "the undeformed chain, translucent", "--overlay", "The undeformed chain, translucent green",
+                     kDrawing, kExtent, always));
+    t.push_back(with(choiceKey("normal", {{"exact", "exact"}, {"rotated", "rotated"}},
+                               [](ViewSettings& s, const std::string& v) {
+                                   s.view.kinematics.normal = v == "exact" ? NormalMode::Exact : NormalMode::Rotated;
+                               },
+                               [](const ViewSettings& s) {
+                                   return std::string(s.view.kinematics.normal == NormalMode::Exact ? "exact" : "rotated");
+                               }),
+                     "the normals", "--normal", "exact | rotated normals", kEveryFrontEnd, kRedraw, always));
+    t.push_back(with(cliFlag(flagKey("field", [](ViewSettings& s) -> bool& { return s.view.fieldColors; }), "0"),
+                     "field colours (else plain grey)", "--no-field", "Plain grey, no field colours", kDrawing, kRedraw,
+                     always));
+    t.push_back(with(choiceKey("map", {{"viridis", "viridis"}, {"coolwarm", "cool to warm"}},
+                               [](ViewSettings& s, const std::string& v) { s.view.map = parseColorMap(v); },
+                               [](const ViewSettings& s) { return std::string(colorMapName(s.view.map)); }),
+                     "the colour map", "--colormap", "viridis | coolwarm", kDrawing, kRedraw, always));
+    t.push_back(with(choiceKey("range",
+                               {{"global", "all frames"}, {"frame", "this frame"}, {"fixed", "fixed (min, max)", false}},
+                               [](ViewSettings& s, const std::string& r) {
+                                   s.view.range = r == "global" ? RangeMode::Global
+                                                : r == "frame"  ? RangeMode::Frame
+                                                                : RangeMode::Fixed;
+                               },
+                               [](const ViewSettings& s) { return std::string(rangeName(s.view.range)); }),
+                     "the field colour range: over all frames, this frame, or `min`..`max` (both given, `min` < "
+                     "`max`; the command line refuses bounds without `fixed`)",
+                     "--range", "Field colour range: global (all frames) | frame | fixed", kDrawing, kRedraw, always));
+    const auto fixed = [](const ViewSettings& s) { return s.view.range == RangeMode::Fixed; };
+    SettingKey min = with(valueKey("min", SettingType::Number,
+                                   [](ViewSettings& s, const std::string& v) { s.view.fixedMin = number("min", v); },
+                                   [](const ViewSettings& s) { return exactNumber(s.view.fixedMin); }),
+                          "the fixed colour range's low end (with `range=fixed`)", "--range-min", "With --range fixed",
+                          kDrawing, kRedraw);
+    min.written = fixed;
+    t.push_back(min);
+    SettingKey max = with(valueKey("max", SettingType::Number,
+                                   [](ViewSettings& s, const std::string& v) { s.view.fixedMax = number("max", v); },
+                                   [](const ViewSettings& s) { return exactNumber(s.view.fixedMax); }),
+                          "the fixed colour range's high end (with `range=fixed`)", "--range-max", "With --range fixed",
+                          kDrawing, kRedraw);
+    max.written = fixed;
+    t.push_back(max);
+    t.push_back(with(choiceKey("view", {{"iso", "Iso"}, {"top", "Top"}, {"front", "Front"}, {"side", "Side"}},
+                               [](ViewSettings& s, const std::string& v) {
+                                   s.view.view = v;
+                                   s.camera.reset();  // a preset view is fitted
+                               },
+                               [](const ViewSettings& s) { return s.view.view; }),
+                     "the camera preset (fits the camera)", "--view", "iso | top | front | side", kDrawing, kRefit,
+                     always));
+    SettingKey speed = with(valueKey("speed", SettingType::Number,
+                                     [](ViewSettings& s, const std::string& value) {
+                                         const double v = number("speed", value);
+                                         if (!(v > 0 && v <= 100))
+                                             throw InputError("speed: expected 0 < speed <= 100, got '" +
+                                                              printable(value, 40) + "'");
+                                         s.speed = v;
+                                     },
+                                     [](const ViewSettings& s) { return exactNumber(s.speed); }),
+                            "playback: simulation seconds per second, 0 < s <= 100", "--speed",
+                            "Playback speed (1: real time)", kView | kVideo | kWeb, kRedraw, always);
+    speed.choices = {{"0.1", "0.1×"}, {"0.25", "0.25×"}, {"0.5", "0.5×"}, {"1", "1×"}, {"2", "2×"}, {"4", "4×"}};
+    t.push_back(speed);
+    t.push_back(with(flagKey("loop", [](ViewSettings& s) -> bool& { return s.loop; }),
+                     "playback: past the last frame back to the first, else stop there", "", "", kView | kWeb, kRedraw,
+                     always));
+    t.push_back(with(valueKey("fraction", SettingType::Number,
+                              [](ViewSettings& s, const std::string& value) {
+                                  const double f = number("fraction", value);
+                                  if (!(f > 0 && f <= 1))
+                                      throw InputError("fraction: must be in (0, 1], got '" + printable(value, 40) + "'");
+                                  s.view.autoFraction = f;
+                              },
+                              [](const ViewSettings& s) { return exactNumber(s.view.autoFraction); }),
+                     "auto zoom: the largest deformation as this fraction of a pitch, (0, 1]", "--auto-fraction",
+                     "Auto zoom shows the largest deformation as this fraction of a pitch over the run (0.2)",
+                     kEveryFrontEnd, kExtent));
+    t.push_back(with(choiceKey("tess", {{"coarse", "coarse"}, {"default", "default"}, {"fine", "fine"}},
+                               [](ViewSettings& s, const std::string& v) { s.view.tessellation = v; },
+                               [](const ViewSettings& s) { return s.view.tessellation; }),
+                     "the plate meshes", "--tessellation", "coarse | default | fine plate meshes", kEveryFrontEnd,
+                     kRemesh | kExtent));
+    t.push_back(with(valueKey("colorby", SettingType::Text,
+                              [](ViewSettings& s, const std::string& value) {
+                                  if (value.size() > 1024 || !isValidUtf8(value) ||
+                                      value.find_first_of("&=\n\r") != std::string::npos)
+                                      throw InputError(
+                                          "colorby: expected a field name without '&', '=' or line breaks, got '" +
+                                          printable(value, 40) + "'");
+                                  s.view.colorBy = value;  // checked against the chain's fields when drawn (chain_view.hpp)
+                              },
+                              [](const ViewSettings& s) { return s.view.colorBy; }),
+                     "the field the colours show, by name (`field:NAME` or `NAME`), a kinematic quantity, or an "
+                     "envelope `max:Q`, `min:Q`, `range:Q`; empty: the first field",
+                     "--field,--color-by",
+                     "What the colours show: a field (NAME or field:NAME, default the first) or strain, twist, "
+                     "twist_rate, curvature, slope",
+                     kEveryFrontEnd, kRescan));
+    t.push_back(with(cliFlag(flagKey("pins", [](ViewSettings& s) -> bool& { return s.view.pins; }), "0"),
+                     "the rigid bodies other than pulleys (rocker pins, meshes)", "--no-pins",
+                     "Leave out the rocker pins (and other rigid bodies but pulleys)", kEveryFrontEnd, kExtent));
+    t.push_back(with(choiceKey("pulleys",
+                               {{"off", "off"}, {"translucent", "translucent"}, {"opaque", "opaque"}, {"cut", "cut in half"}},
+                               [](ViewSettings& s, const std::string& p) {
+                                   s.view.pulleys = p == "off"           ? PulleyDisplay::Off
+                                                  : p == "translucent" ? PulleyDisplay::Translucent
+                                                  : p == "opaque"      ? PulleyDisplay::Opaque
+                                                                       : PulleyDisplay::Cut;
+                               },
+                               [](const ViewSettings& s) { return std::string(pulleyName(s.view.pulleys)); }),
+                     "the pulleys; `cut`: only the half behind the chain's mid-plane as the camera sees it, so the "
+                     "wrapped chain lies in full view on the far sheaves",
+                     "--pulleys", "off | translucent | opaque | cut (default: cut in half)", kEveryFrontEnd, kExtent));
+    t.push_back(with(choiceKey("lod", {{"auto", "auto"}, {"fine", "fine"}, {"off", "off"}},
+                               [](ViewSettings& s, const std::string& lod) {
+                                   s.view.lod = lod == "off" ? LodMode::Off : lod == "fine" ? LodMode::Fine : LodMode::Auto;
+                               },
+                               [](const ViewSettings& s) { return std::string(lodName(s.view.lod)); }),
+                     "each plate at the coarsest level of detail that looks the same, or always the finest; with "
+                     "`auto` the viewers draw the frames while moving on software GL at a 1 px tolerance and the "
+                     "frame at rest at the still picture's, `fine` every frame at the still picture's",
+                     "--lod",
+                     "auto | fine | off: each plate at the coarsest level of detail that looks the same (auto; the "
+                     "viewers coarser while moving on software GL, fine: not), or always the finest",
+                     kDrawing, kRedraw));
+    t.push_back(with(valueKey("focus", SettingType::Text,
+                              [](ViewSettings& s, const std::string& value) {
+                                  parseFocus(s.view, value);
+                                  s.camera.reset();  // a close-up is fitted
+                              },
+                              [](const ViewSettings& s) {
+                                  const ChainView& v = s.view;
+                                  return v.focusCount == 0 ? std::string()
+                                                           : std::to_string(v.focusFirst) + ":" +
+                                                                 std::to_string(v.focusFirst + v.focusCount - 1);
+                              }),
+                     "`FIRST:LAST` plates framed (a close-up), or empty", "--focus",
+                     "Frame the camera on plates FIRST:LAST (a close-up)", kDrawing, kRefit));
+    t.push_back(with(valueKey("pick", SettingType::Number,
+                              [](ViewSettings& s, const std::string& v) { s.picked = plateOrNone("pick", v); },
+                              [](const ViewSettings& s) { return std::to_string(s.picked); }),
+                     "the picked plate, highlighted, or -1", "", "", kView | kWeb, kRedraw));
+    SettingKey track = with(valueKey("track", SettingType::Number,
+                                     [](ViewSettings& s, const std::string& v) { s.track = plateOrNone("track", v); },
+                                     [](const ViewSettings& s) { return std::to_string(s.track); }),
+                            "the plate the camera moves with (its chord frame: it stays put on screen), or -1",
+                            "--track", "The camera moves with this plate's chord frame (it stays put)", kDrawing,
+                            kAnchor);
+    track.choices = {{"-1", "off"}};
+    t.push_back(track);
+    t.push_back(with(cliFlag(choiceKey("follow", {{"frame", "turning with it"}, {"position", "its midpoint only"}},
+                                       [](ViewSettings& s, const std::string& v) { s.trackPosition = v == "position"; },
+                                       [](const ViewSettings& s) {
+                                           return std::string(s.trackPosition ? "position" : "frame");
+                                       }),
+                             "position"),
+                     "with `track`: turn with the plate, or follow its midpoint only", "--track-position",
+                     "With --track: follow the midpoint only, no turning", kDrawing, kAnchor));
+    t.push_back(with(flagKey("chainmap", [](ViewSettings& s) -> bool& { return s.chainMap; }),
+                     "the viewers' chain map overlay (the shown quantity by plate over time, viewer/map_overlay.hpp)",
+                     "", "", kView | kWeb, kRedraw));
+    t.push_back(with(choiceKey("aa", {{"auto", "auto"}, {"on", "on"}, {"off", "off"}},
+                               [](ViewSettings& s, const std::string& a) {
+                                   s.antialias = a == "auto" ? Antialias::Auto : a == "on" ? Antialias::On : Antialias::Off;
+                               },
+                               [](const ViewSettings& s) { return std::string(antialiasName(s.antialias)); }),
+                     "the viewers' own antialiasing where their surface has none (a window, `view --backend "
+                     "headless`, a canvas on software GL); auto: at rest on a software rasterizer, nothing on a GPU; "
+                     "`render`, `gallery`, `export`, `video` always draw 4 samples",
+                     "--aa",
+                     "auto | on | off: antialiasing by the viewer (auto: on a software rasterizer when the picture "
+                     "is at rest, frames while it moves at one sample; on a GPU as the window is)",
+                     kView | kWeb, kRedraw));
+    t.push_back(with(choiceKey("layout",
+                               {{"auto", "auto"}, {"side", "side by side"}, {"overlay", "B over A"}, {"single", "A alone"}},
+                               [](ViewSettings& s, const std::string& l) {
+                                   s.layout = l == "side"      ? CompareLayout::Side
+                                            : l == "overlay" ? CompareLayout::Overlay
+                                            : l == "single"  ? CompareLayout::Single
+                                                             : CompareLayout::Auto;
+                               },
+                               [](const ViewSettings& s) { return std::string(compareLayoutName(s.layout)); }),
+                     "how two compared runs are drawn (viewer/compare.hpp): side by side, B as a translucent ghost "
+                     "over A, or A alone; auto: `single` for `colorby=diff:Q`, else `side`; ignored without a second run",
+                     "", "", kRender | kView | kWeb, kRedraw));
+    t.push_back(with(valueKey("cam", SettingType::Text,
+                              [](ViewSettings& s, const std::string& v) { s.camera = parseCamera(v); }, cameraText),
+                     "eye, target, up: 9 numbers (and an optional vertical fov in degrees); none: fitted", "", "",
+                     kDrawing, kCamera | kAnchor));
+    return t;
 }
 
 void applyOne(ViewSettings& s, const std::string& key, const std::string& value) {
-    if (applyViewKey(s.view, key, value)) {
-        if (key == "view" || key == "focus") s.camera.reset();  // a preset view or a close-up is fitted
-        return;
-    }
-    if (key == "time") {
-        s.time = number(key, value);
-    } else if (key == "speed") {
-        const double v = number(key, value);
-        if (!(v > 0 && v <= 100)) throw InputError("speed: expected 0 < speed <= 100, got '" + printable(value, 40) + "'");
-        s.speed = v;
-    } else if (key == "loop") {
-        s.loop = flag(key, value);
-    } else if (key == "cam") {
-        s.camera = parseCamera(value);
-    } else if (key == "pick") {
-        const double p = number(key, value);
-        if (p != std::floor(p) || p < -1 || p > 1e9) throw InputError("pick: expected a plate index or -1");
-        s.picked = int(p);
-    } else if (key == "track") {
-        const double p = number(key, value);
-        if (p != std::floor(p) || p < -1 || p > 1e9) throw InputError("track: expected a plate index or -1");
-        s.track = int(p);
-    } else if (key == "follow") {
-        s.trackPosition = choice(key, value, {"frame", "position"}) == "position";
-    } else if (key == "chainmap") {
-        s.chainMap = flag(key, value);
-    } else if (key == "aa") {
-        const std::string a = choice(key, value, {"auto", "on", "off"});
-        s.antialias = a == "auto" ? Antialias::Auto : a == "on" ? Antialias::On : Antialias::Off;
-    } else if (key == "layout") {
-        const std::string l = choice(key, value, {"auto", "side", "overlay", "single"});
-        s.layout = l == "side" ? CompareLayout::Side : l == "overlay" ? CompareLayout::Overlay
-                 : l == "single" ? CompareLayout::Single : CompareLayout::Auto;
-    } else {
-        const std::string near = closestName(key, kKeys);
+    const SettingKey* k = findSettingKey(key);
+    if (!k) {
+        std::vector<std::string> names;
+        for (const SettingKey& n : settingKeys()) names.push_back(n.name);
+        const std::string near = closestName(key, names);
         std::string known;
-        for (const std::string& k : kKeys) known += (known.empty() ? "" : ", ") + k;
+        for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
         throw InputError(printable(key, 40) + ": unknown key" + (near.empty() ? "" : " (did you mean " + near + "?)") +
                          " (" + known + ")");
     }
+    if (k->type == SettingType::Flag) return k->parse(s, onOff(flag(key, value)));
+    if (k->type == SettingType::Choice) {
+        std::string list;
+        for (const SettingChoice& c : k->choices) {
+            if (value == c.value) return k->parse(s, value);
+            list += (list.empty() ? "" : " | ") + c.value;
+        }
+        throw InputError(key + ": expected " + list + ", got '" + printable(value, 40) + "'");
+    }
+    k->parse(s, value);
 }
 
 // "k=v" pairs split at '&' and at line ends; # starts a comment line.
@@ -307,43 +514,105 @@ void applySettingsStrict(ViewSettings& s, const std::string& text, const std::st
 }
 
 std::string formatSettings(const ViewSettings& s) {
-    const ChainView& v = s.view;
-    std::string t = "zoom=" + (v.autoZoom ? std::string("auto") : exactNumber(v.zoom));
-    if (!std::isnan(s.time)) t += "&time=" + exactNumber(s.time);
-    t += std::string("&mode=") + (v.kinematics.mode == KinematicsMode::Exact ? "exact" : "simplified");
-    t += std::string("&rigid=") + onOff(v.kinematics.rigidEnds);
-    t += std::string("&overlay=") + onOff(v.undeformedOverlay);
-    t += std::string("&normal=") + (v.kinematics.normal == NormalMode::Exact ? "exact" : "rotated");
-    t += std::string("&field=") + onOff(v.fieldColors);
-    t += std::string("&map=") + colorMapName(v.map);
-    t += std::string("&range=") + rangeName(v.range);
-    if (v.range == RangeMode::Fixed) t += "&min=" + exactNumber(v.fixedMin) + "&max=" + exactNumber(v.fixedMax);
-    t += "&view=" + v.view;
-    t += "&speed=" + exactNumber(s.speed);
-    t += std::string("&loop=") + onOff(s.loop);
-    const ChainView defaults;
-    if (v.autoFraction != defaults.autoFraction) t += "&fraction=" + exactNumber(v.autoFraction);
-    if (v.tessellation != defaults.tessellation) t += "&tess=" + v.tessellation;
-    if (!v.colorBy.empty()) t += "&colorby=" + v.colorBy;
-    if (v.pins != defaults.pins) t += std::string("&pins=") + onOff(v.pins);
-    if (v.pulleys != defaults.pulleys) t += std::string("&pulleys=") + pulleyName(v.pulleys);
-    if (v.lod != defaults.lod) t += std::string("&lod=") + lodName(v.lod);
-    if (v.focusCount > 0)
-        t += "&focus=" + std::to_string(v.focusFirst) + ":" + std::to_string(v.focusFirst + v.focusCount - 1);
-    if (s.picked >= 0) t += "&pick=" + std::to_string(s.picked);
-    if (s.track >= 0) t += "&track=" + std::to_string(s.track);
-    if (s.trackPosition) t += "&follow=position";
-    if (s.chainMap) t += "&chainmap=1";
-    if (s.antialias != Antialias::Auto) t += std::string("&aa=") + antialiasName(s.antialias);
-    if (s.layout != CompareLayout::Auto) t += std::string("&layout=") + compareLayoutName(s.layout);
-    if (s.camera) {
-        const Camera& c = *s.camera;
-        t += "&cam=";
-        const double n[9] = {c.eye.x, c.eye.y, c.eye.z, c.target.x, c.target.y, c.target.z, c.up.x, c.up.y, c.up.z};
-        for (int i = 0; i < 9; ++i) t += (i ? "," : "") + exactNumber(n[i]);
-        if (c.fovY != Camera{}.fovY) t += "," + exactNumber(c.fovY);
+    static const ViewSettings defaults;
+    std::string t;
+    for (const SettingKey& k : settingKeys()) {
+        const std::string value = k.text(s);
+        const bool written = k.written ? k.written(s) : k.always ? !value.empty() : value != k.text(defaults);
+        if (written) t += (t.empty() ? "" : "&") + k.name + "=" + value;
     }
     return t;
+}
+
+const char* settingTypeName(SettingType t) {
+    switch (t) {
+        case SettingType::Number: return "number";
+        case SettingType::Flag: return "flag";
+        case SettingType::Choice: return "choice";
+        case SettingType::Text: return "text";
+    }
+    return "text";
+}
+
+const std::vector<SettingKey>& settingKeys() {
+    static const std::vector<SettingKey> table = makeTable();
+    return table;
+}
+
+const SettingKey* findSettingKey(std::string_view name) {
+    for (const SettingKey& k : settingKeys())
+        if (k.name == name) return &k;
+    return nullptr;
+}
+
+std::string settingDefault(const SettingKey& k) {
+    static const ViewSettings defaults;
+    return k.text(defaults);
+}
+
+unsigned settingEffects(std::string_view name) {
+    const SettingKey* k = findSettingKey(name);
+    return k ? k->effects : kRedraw;
+}
+
+namespace {
+
+const std::pair<unsigned, const char*> kFrontEndNames[] = {
+    {kRender, "render"}, {kView, "view"}, {kVideo, "video"}, {kExport, "export"}, {kWeb, "web"}};
+const std::pair<unsigned, const char*> kEffectNames[] = {{kExtent, "extent"}, {kRefit, "refit"},   {kCamera, "camera"},
+                                                         {kAnchor, "anchor"}, {kRemesh, "remesh"}, {kRescan, "rescan"}};
+
+// "`a` \| `b`" of a choice or flag key (every value, the page's menu or not).
+std::string valuesMarkdown(const SettingKey& k) {
+    std::string t;
+    if (k.type == SettingType::Choice || k.type == SettingType::Flag)
+        for (const SettingChoice& c : k.choices) t += (t.empty() ? "`" : " \\| `") + c.value + "`";
+    return t;
+}
+
+}  // namespace
+
+std::string frontEndNames(unsigned frontEnds) {
+    std::string t;
+    for (const auto& [bit, name] : kFrontEndNames)
+        if (frontEnds & bit) t += (t.empty() ? "" : ", ") + std::string(name);
+    return t;
+}
+
+std::string settingsMarkdown() {
+    std::string t = "| key | values | default | CLI option | used by |\n| --- | --- | --- | --- | --- |\n";
+    for (const SettingKey& k : settingKeys()) {
+        const std::string values = valuesMarkdown(k);
+        const std::string d = settingDefault(k);
+        std::string cli;
+        for (size_t at = 0; !k.cli.empty() && at != std::string::npos;) {
+            const size_t comma = k.cli.find(',', at);
+            cli += (cli.empty() ? "`" : ", `") + k.cli.substr(at, comma - at) +
+                   (k.cliValue.empty() ? "" : "` (" + k.name + "=" + k.cliValue + ")") + (k.cliValue.empty() ? "`" : "");
+            at = comma == std::string::npos ? comma : comma + 1;
+        }
+        t += "| `" + k.name + "` | " + values + (values.empty() ? "" : ": ") + k.about + " | " +
+             (d.empty() ? "-" : "`" + d + "`") + " | " + (cli.empty() ? "-" : cli) + " | " + frontEndNames(k.frontEnds) +
+             " |\n";
+    }
+    return t;
+}
+
+std::string settingsJson() {
+    nlohmann::json keys = nlohmann::json::array();
+    for (const SettingKey& k : settingKeys()) {
+        nlohmann::json choices = nlohmann::json::array();
+        for (const SettingChoice& c : k.choices) choices.push_back({{"value", c.value}, {"label", c.label}, {"menu", c.menu}});
+        nlohmann::json frontEnds = nlohmann::json::array(), effects = nlohmann::json::array();
+        for (const auto& [bit, name] : kFrontEndNames)
+            if (k.frontEnds & bit) frontEnds.push_back(name);
+        for (const auto& [bit, name] : kEffectNames)
+            if (k.effects & bit) effects.push_back(name);
+        keys.push_back({{"name", k.name}, {"type", settingTypeName(k.type)}, {"default", settingDefault(k)},
+                        {"choices", choices}, {"about", k.about}, {"cli", k.cli}, {"frontEnds", frontEnds},
+                        {"effects", effects}});
+    }
+    return keys.dump();
 }
 
 }  // namespace stripview

@@ -11,36 +11,23 @@
 //   std::string problems = applySettings(s, text);    // "k=v&k=v" (or one per line); "" when fine
 //   std::string text = formatSettings(s);             // reads back to the same s, exactly
 //
-// Keys (values as written by formatSettings):
-//   zoom      a factor 0..1e6, or auto         fraction  auto zoom: largest deformation / pitch, (0, 1]
-//   time      s (finite), between frames ok    mode      exact | simplified
-//   rigid     1 | 0 (rigid plate ends)         normal    exact | rotated
-//   overlay   1 | 0 (undeformed, translucent)  field     1 | 0 (field colours)
-//   map       viridis | coolwarm               range     global | frame | fixed (with min, max)
-//   min, max  the fixed colour range           view      iso | top | front | side (fits the camera)
-//   focus     FIRST:LAST plates framed, or ""  tess      coarse | default | fine
-//   lod       auto | fine | off (level of detail; fine: no coarser frames while moving)
-//   speed     playback, 0 < s <= 100
-//   loop      1 | 0
-//   cam       eye, target, up (9 numbers, and optionally the vertical field of view in degrees)
-//   pick      the picked plate, or -1
-//   colorby   what the colours show: a field's name (or field:NAME); default the first field
-//   pins      1 | 0 (rigid bodies other than pulleys)
-//   pulleys   off | translucent | opaque | cut (the half behind the chain's mid-plane)
-//   track     the plate the camera moves with (its chord frame: it stays put on screen), or -1
-//   follow    frame | position (with track: turn with the plate, or follow its midpoint only)
-//   chainmap  1 | 0 (the viewers' chain map overlay, viewer/map_overlay.hpp; `render` draws none)
-//   aa        auto | on | off: the viewers' own antialiasing where their surface has none
-//             (viewer/viewer.hpp; `render`, `gallery`, `export` always draw 4 samples)
-//   layout    auto | side | overlay | single: how two compared runs are drawn (viewer/compare.hpp;
-//             auto: single for colorby=diff:Q, else side); ignored without a second run
-// Booleans also take true/false/on/off. formatSettings writes zoom..loop (and cam when set)
-// always, the rest only when not at their defaults.
+// The keys, their values, defaults, CLI options, front ends and effects are one table,
+// settingKeys() below; the parser, the formatter, the unknown-key message, the CLI options of
+// src/app/chain_input.cpp, the key cycles of viewer/keys.cpp, README's settings table
+// (settingsMarkdown(), checked by tests/cpu/test_settings.cpp) and the web page's controls
+// (settingsJson(), web/main.cpp sv_settings_table) are made from it. formatSettings writes the
+// keys in the table's order: zoom..loop always (time, min and max when they apply), the rest
+// only when not at their defaults, cam last. Booleans also take true/false/on/off.
+//
+//   for (const SettingKey& k : settingKeys()) std::cout << k.name << " " << settingDefault(k);
+//   const unsigned e = settingEffects("tess");        // kRemesh | kExtent: what a viewer redoes
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "render/camera.hpp"
@@ -102,5 +89,79 @@ std::string formatSettings(const ViewSettings& s);
 
 // The shortest decimal text of `v` that reads back to the same double.
 std::string exactNumber(double v);
+
+// ---- The vocabulary as one table ----------------------------------------------------------
+
+enum class SettingType { Number, Flag, Choice, Text };
+const char* settingTypeName(SettingType t);  // "number", "flag", "choice", "text"
+
+// What a change of a key makes a viewer redo besides drawing again (Viewer::adopt).
+enum SettingEffect : unsigned {
+    kRedraw = 0,        // the picture only
+    kExtent = 1u << 0,  // the chain's extent: the near and far planes follow it
+    kRefit = 1u << 1,   // the camera fitted again (a preset view, a close-up)
+    kCamera = 1u << 2,  // the camera as given
+    kAnchor = 1u << 3,  // the tracking camera starts again from the view drawn
+    kRemesh = 1u << 4,  // the plate meshes made again
+    kRescan = 1u << 5,  // the run-wide colour range found again
+};
+
+// The front ends that use a key (all of them parse every key).
+enum SettingFrontEnd : unsigned {
+    kRender = 1u << 0,
+    kView = 1u << 1,
+    kVideo = 1u << 2,
+    kExport = 1u << 3,
+    kWeb = 1u << 4,
+    kDrawing = kRender | kView | kVideo | kWeb,
+    kEveryFrontEnd = kDrawing | kExport,
+};
+
+struct SettingChoice {
+    std::string value;  // as written
+    std::string label;  // the web page's menu text
+    bool menu = true;   // offered by the page's menu (range=fixed needs min and max it has no fields for)
+};
+
+struct SettingKey {
+    std::string name;
+    SettingType type = SettingType::Text;
+    // Choice: the values taken, in the order of the error message and of a key's cycle;
+    // Number: the page's presets (speed), else none.
+    std::vector<SettingChoice> choices;
+    std::string about;    // what it means (README); a choice's or flag's values are put before it
+    std::string cli;      // CLI11 names ("--field,--color-by"), "" none
+    std::string cliValue; // a flag's value ("--no-pins": "0"), "" an option with a VALUE
+    std::string help;     // the CLI option's help
+    unsigned frontEnds = 0;  // SettingFrontEnd bits
+    unsigned effects = 0;    // SettingEffect bits
+    // Takes a value already checked as the type says (a flag as "1" or "0", one of the
+    // choices); throws InputError "<name>: ..." for a number or text it refuses.
+    std::function<void(ViewSettings&, const std::string&)> parse;
+    // The value as formatSettings writes it; "" when it has none (time, cam).
+    std::function<std::string(const ViewSettings&)> text;
+    // Written by formatSettings: always (when text is not ""), else when text differs from the
+    // default; `written` decides instead where set (min, max: with range=fixed).
+    bool always = false;
+    std::function<bool(const ViewSettings&)> written;
+};
+
+// Every key, in the order formatSettings writes them.
+const std::vector<SettingKey>& settingKeys();
+// The key named `name`, or nullptr.
+const SettingKey* findSettingKey(std::string_view name);
+// A key's default as written ("" none: time is the first frame, cam fitted, colorby the first field).
+std::string settingDefault(const SettingKey& k);
+// The effects of a key (kRedraw for an unknown one).
+unsigned settingEffects(std::string_view name);
+// "render, view, video, web".
+std::string frontEndNames(unsigned frontEnds);
+
+// README's settings table (markdown), between its markers <!-- settings-table --> and
+// <!-- /settings-table -->; tests/cpu/test_settings.cpp compares the two.
+std::string settingsMarkdown();
+// The table as JSON for the web page's controls: [{"name", "type", "default", "choices":
+// [{"value", "label", "menu"}], "cli", "about", "frontEnds": [...], "effects": [...]}].
+std::string settingsJson();
 
 }  // namespace stripview

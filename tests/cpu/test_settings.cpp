@@ -3,7 +3,12 @@
 // independent, saved view files.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 
 #include "io/json_input.hpp"
 #include "viewer/settings.hpp"
@@ -193,4 +198,151 @@ TEST(Settings, ASavedViewFileHasLinesAndComments) {
     EXPECT_FALSE(s.loop);
     EXPECT_TRUE(std::isnan(s.time));
     EXPECT_EQ(keys, (std::vector<std::string>{"zoom", "mode", "loop"}));
+}
+
+// ---- The table (settingKeys): every key's default, values, effects and documents ----------
+
+namespace settings_table_test {
+
+std::string readFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+const char* const kBegin = "<!-- settings-table: made by settingsMarkdown() (src/viewer/settings.cpp) -->\n";
+const char* const kEnd = "<!-- /settings-table -->";
+
+}  // namespace settings_table_test
+
+TEST(SettingsTable, EveryDefaultIsTheViewSettingsDefault) {
+    const ViewSettings defaults;
+    const std::string written = formatSettings(defaults);
+    ASSERT_FALSE(settingKeys().empty());
+    for (const SettingKey& k : settingKeys()) {
+        const std::string d = settingDefault(k);
+        EXPECT_EQ(k.text(defaults), d) << k.name;
+        if (d.empty()) continue;  // none: time (the first frame), cam (fitted), colorby, focus
+        ViewSettings s;
+        applySetting(s, k.name, d);
+        EXPECT_EQ(formatSettings(s), written) << k.name << "=" << d;
+    }
+    EXPECT_EQ(settingDefault(*findSettingKey("zoom")), "auto");
+    EXPECT_EQ(settingDefault(*findSettingKey("pulleys")), "cut");
+    EXPECT_EQ(settingDefault(*findSettingKey("layout")), "auto");
+    EXPECT_EQ(settingDefault(*findSettingKey("time")), "");
+}
+
+TEST(SettingsTable, EveryChoiceReadsBackAndIsWrittenUnlessTheDefault) {
+    for (const SettingKey& k : settingKeys()) {
+        if (k.type != SettingType::Choice && k.type != SettingType::Flag) continue;
+        ASSERT_GE(k.choices.size(), 2u) << k.name;
+        for (const SettingChoice& c : k.choices) {
+            ViewSettings s;
+            if (k.name == "min" || k.name == "max") continue;
+            applySetting(s, k.name, c.value);
+            EXPECT_EQ(k.text(s), c.value) << k.name;
+            const std::string text = formatSettings(s);
+            const bool written = ("&" + text + "&").find("&" + k.name + "=" + c.value + "&") != std::string::npos;
+            EXPECT_EQ(written, k.always || c.value != settingDefault(k)) << text;
+            EXPECT_FALSE(c.label.empty()) << k.name << "=" << c.value;
+        }
+        // A value that is none of them: the message lists them in the table's order.
+        ViewSettings s;
+        try {
+            applySetting(s, k.name, "nonesuch");
+            ADD_FAILURE() << k.name << " took nonesuch";
+        } catch (const InputError& e) {
+            const std::string first = k.type == SettingType::Flag ? "1" : k.choices[0].value;
+            EXPECT_EQ(std::string(e.what()).rfind(k.name + ": expected " + first, 0), 0u) << e.what();
+        }
+    }
+}
+
+TEST(SettingsTable, FormatSettingsWritesTheTablesOrder) {
+    ViewSettings s;
+    ASSERT_EQ(applySettings(s, "layout=side&aa=on&chainmap=1&follow=position&track=3&pick=2"
+                               "&focus=1:4&lod=fine&pulleys=off&pins=0&colorby=strain&tess=fine&fraction=0.5&loop=0"
+                               "&speed=2&view=top&max=2&min=1&range=fixed&map=coolwarm&field=0&normal=rotated"
+                               "&overlay=1&rigid=0&mode=simplified&time=0.25&zoom=3&cam=0,-1,0,0,0,0,0,0,1"),
+              "");
+    // The same text these settings were written as before the table (links and saved views).
+    EXPECT_EQ(formatSettings(s),
+              "zoom=3&time=0.25&mode=simplified&rigid=0&overlay=1&normal=rotated&field=0&map=coolwarm&range=fixed"
+              "&min=1&max=2&view=top&speed=2&loop=0&fraction=0.5&tess=fine&colorby=strain&pins=0&pulleys=off"
+              "&lod=fine&focus=1:4&pick=2&track=3&follow=position&chainmap=1&aa=on&layout=side&cam=0,-1,0,0,0,0,0,0,1");
+    std::string order;
+    for (const SettingKey& k : settingKeys()) order += k.name + " ";
+    EXPECT_EQ(order, "zoom time mode rigid overlay normal field map range min max view speed loop fraction tess "
+                     "colorby pins pulleys lod focus pick track follow chainmap aa layout cam ");
+}
+
+TEST(SettingsTable, AnUnknownKeyNamesTheClosestAndEveryKey) {
+    ViewSettings s;
+    try {
+        applySetting(s, "pulley", "off");
+        ADD_FAILURE() << "pulley was taken";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_EQ(m.rfind("pulley: unknown key (did you mean pulleys?) (zoom, time, mode,", 0), 0u) << m;
+        std::string every;
+        for (const SettingKey& k : settingKeys()) every += (every.empty() ? "" : ", ") + k.name;
+        EXPECT_EQ(m.substr(m.rfind(" (") + 2), every + ")") << m;
+    }
+}
+
+TEST(SettingsTable, EffectsSayWhatAViewerRedoes) {
+    EXPECT_EQ(settingEffects("tess"), unsigned(kRemesh | kExtent));
+    EXPECT_EQ(settingEffects("zoom"), unsigned(kExtent));
+    EXPECT_EQ(settingEffects("view"), unsigned(kRefit));
+    EXPECT_EQ(settingEffects("focus"), unsigned(kRefit));
+    EXPECT_EQ(settingEffects("cam"), unsigned(kCamera | kAnchor));
+    EXPECT_EQ(settingEffects("colorby"), unsigned(kRescan));
+    EXPECT_EQ(settingEffects("track") & kAnchor, unsigned(kAnchor));
+    EXPECT_EQ(settingEffects("map"), unsigned(kRedraw));
+    EXPECT_EQ(settingEffects("nonesuch"), unsigned(kRedraw));
+    for (const char* extent : {"zoom", "fraction", "mode", "rigid", "overlay", "tess", "pins", "pulleys"})
+        EXPECT_TRUE(settingEffects(extent) & kExtent) << extent;
+}
+
+TEST(SettingsTable, TheJsonIsTheTable) {
+    const nlohmann::json j = nlohmann::json::parse(settingsJson());
+    ASSERT_EQ(j.size(), settingKeys().size());
+    for (size_t i = 0; i < j.size(); ++i) {
+        const SettingKey& k = settingKeys()[i];
+        EXPECT_EQ(j[i]["name"], k.name);
+        EXPECT_EQ(j[i]["type"], settingTypeName(k.type));
+        EXPECT_EQ(j[i]["default"], settingDefault(k));
+        ASSERT_EQ(j[i]["choices"].size(), k.choices.size()) << k.name;
+        for (size_t c = 0; c < k.choices.size(); ++c) {
+            EXPECT_EQ(j[i]["choices"][c]["value"], k.choices[c].value);
+            EXPECT_EQ(j[i]["choices"][c]["label"], k.choices[c].label);
+        }
+    }
+    EXPECT_EQ(j[size_t(findSettingKey("range") - settingKeys().data())]["choices"][2]["menu"], false);
+    EXPECT_EQ(j[size_t(findSettingKey("tess") - settingKeys().data())]["effects"], nlohmann::json({"extent", "remesh"}));
+}
+
+// README's table is settingsMarkdown()'s text. To update it: run this test with
+// STRIPVIEW_UPDATE_README=1, which writes the section between the markers.
+TEST(SettingsTable, TheReadmeTableIsTheTables) {
+    using namespace settings_table_test;
+    const std::string path = std::string(STRIPVIEW_TEST_DATA) + "/../../README.md";
+    std::string readme = readFile(path);
+    const size_t begin = readme.find(kBegin), end = readme.find(kEnd);
+    ASSERT_NE(begin, std::string::npos) << path << " lacks " << kBegin;
+    ASSERT_NE(end, std::string::npos) << path << " lacks " << kEnd;
+    ASSERT_LT(begin, end);
+    const size_t from = begin + std::strlen(kBegin);
+    const std::string want = settingsMarkdown();
+    if (std::getenv("STRIPVIEW_UPDATE_README")) {
+        readme.replace(from, end - from, want);
+        std::ofstream(path, std::ios::binary) << readme;
+        return;
+    }
+    EXPECT_EQ(readme.substr(from, end - from), want)
+        << "README.md's settings table is not settingsMarkdown()'s: run stripview_cpu_tests "
+           "--gtest_filter=SettingsTable.TheReadmeTableIsTheTables with STRIPVIEW_UPDATE_README=1";
+    for (const SettingKey& k : settingKeys()) EXPECT_NE(want.find("| `" + k.name + "` |"), std::string::npos) << k.name;
 }
