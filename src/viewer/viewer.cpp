@@ -204,32 +204,32 @@ void Viewer::adopt(ViewSettings next, const std::vector<std::string>& keys) {
         orbiting_ = false;
         trackAnchor_ = trackNow_;
     }
-    if (next.view.tessellation != settings_.view.tessellation && source_) {
+    unsigned effects = kRedraw;  // of every key given (settings.hpp's table)
+    for (const std::string& key : keys) effects |= settingEffects(key);
+    if ((effects & kRemesh) && next.view.tessellation != settings_.view.tessellation && source_) {
         std::vector<SceneMesh> meshes = plateMeshes(info(), next.view.tessellation);
         std::unique_ptr<StripRenderer> renderer = lost_ ? nullptr : makeRenderer(meshes);
         source_->meshes = std::move(meshes);
         renderer_ = std::move(renderer);
     }
-    for (const std::string& key : keys) {
-        // What changes the chain's extent moves the near and far planes with it.
-        if (key == "zoom" || key == "fraction" || key == "mode" || key == "rigid" || key == "overlay" ||
-            key == "tess" || key == "pins" || key == "pulleys")
-            radiusPending_ = true;
-        if (key == "colorby" && source_ && next.view.colorBy != settings_.view.colorBy) {
-            colorQuantity(info(), shownView(next.view));  // InputError for a name the chain lacks: nothing changes
-            source_->run = RunScan{};          // the global range of the other quantity
-        }
-        if (key == "view" || key == "focus") {  // a preset view or a close-up: fitted
+    if (effects & kExtent) radiusPending_ = true;  // the near and far planes move with the chain's extent
+    if ((effects & kRescan) && source_ && next.view.colorBy != settings_.view.colorBy) {
+        colorQuantity(info(), shownView(next.view));  // InputError for a name the chain lacks: nothing changes
+        source_->run = RunScan{};                     // the global range of the other quantity
+    }
+    for (const std::string& key : keys) {  // in order: the last of a refit and a camera wins
+        const unsigned e = settingEffects(key);
+        if (e & kRefit) {  // a preset view or a close-up: fitted
             fitRequested_ = true;
             orbiting_ = false;
-        } else if (key == "cam" && next.camera) {
+        } else if ((e & kCamera) && next.camera) {
             camera_ = *next.camera;
             haveCamera_ = true;
             orbiting_ = fitRequested_ = false;
             clipPending_ = true;  // near and far follow from the scene at the next draw
         }
-        if (key == "cam" || key == "track" || key == "follow") anchorPending_ = true;
     }
+    if (effects & kAnchor) anchorPending_ = true;
     if (source_ && !std::isnan(next.time))
         next.time = std::clamp(next.time, source_->times().front(), source_->times().back());
     if (source_ && next.picked >= int(info().plateCount())) next.picked = -1;
