@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 #include "chain/csv_results.hpp"
 #include "chain/demo_chain.hpp"
@@ -20,12 +21,6 @@ CLI::Option* addSettingOption(CLI::App* cmd, ChainInputArgs& a, const std::strin
 }
 
 namespace {
-
-// A flag that sets the settings key `key` to `value`.
-void settingFlag(CLI::App* cmd, ChainInputArgs& a, const std::string& name, const std::string& key,
-                 const std::string& value, const std::string& help) {
-    cmd->add_flag_callback(name, [&a, name, key, value] { a.given.push_back({name, key, value}); }, help);
-}
 
 // "key: problem" -> "--option: problem".
 InputError renamed(const InputError& e, const std::string& key, const std::string& option) {
@@ -63,45 +58,34 @@ void checkFixedRange(const ViewSettings& s, const std::vector<std::string>& keys
 
 }  // namespace
 
+CLI::Option* addKeyOption(CLI::App* cmd, ChainInputArgs& a, const std::string& key) {
+    const SettingKey* k = findSettingKey(key);
+    if (!k || k->cli.empty()) throw std::logic_error("settings key " + key + " has no CLI option");
+    if (k->cliValue.empty()) return addSettingOption(cmd, a, k->cli, key, k->help);
+    const std::string name = k->cli, value = k->cliValue;
+    return cmd->add_flag_callback(name, [&a, name, key, value] { a.given.push_back({name, key, value}); }, k->help);
+}
+
 void addChainInputOptions(CLI::App* cmd, ChainInputArgs& a) {
     cmd->add_option("input", a.input, "Results file (.svr, .csv); none: the built-in demo chain");
     // A range, not CLI::NonNegativeNumber: its message prints DBL_MAX in 309 digits.
     auto* frame = cmd->add_option("--frame", a.frame, "Frame index (default: the first)")
                       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
-    addSettingOption(cmd, a, "--time", "time", "Time in s, interpolated between frames")->excludes(frame);
-    addSettingOption(cmd, a, "--zoom", "zoom", "Deformation zoom factor, or 'auto' (the default: from the run's largest deformation)");
-    addSettingOption(cmd, a, "--auto-fraction", "fraction",
-                  "Auto zoom shows the largest deformation as this fraction of a pitch over the run (0.2)");
-    addSettingOption(cmd, a, "--mode", "mode", "exact | simplified kinematics");
-    settingFlag(cmd, a, "--no-rigid-ends", "rigid", "0", "Ends follow the cubic instead of staying rigid");
-    addSettingOption(cmd, a, "--normal", "normal", "exact | rotated normals");
-    addSettingOption(cmd, a, "--tessellation", "tess", "coarse | default | fine plate meshes");
+    addKeyOption(cmd, a, "time")->excludes(frame);
+    for (const char* key : {"zoom", "fraction", "mode", "rigid", "normal", "tess"}) addKeyOption(cmd, a, key);
     cmd->add_option("--state", a.state,
                     "View settings 'zoom=250&mode=simplified&cam=...' (a web viewer link's #hash), or @FILE "
                     "(a saved view); options given beside it win");
 }
 
 void addBodyOptions(CLI::App* cmd, ChainInputArgs& a) {
-    addSettingOption(cmd, a, "--field,--color-by", "colorby", "What the colours show: a field (NAME or field:NAME, default the first) or strain, twist, twist_rate, curvature, slope");
-    settingFlag(cmd, a, "--no-pins", "pins", "0", "Leave out the rocker pins (and other rigid bodies but pulleys)");
-    addSettingOption(cmd, a, "--pulleys", "pulleys", "off | translucent | opaque | cut (default: cut in half)");
+    for (const char* key : {"colorby", "pins", "pulleys"}) addKeyOption(cmd, a, key);
 }
 
 void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a) {
-    settingFlag(cmd, a, "--overlay", "overlay", "1", "The undeformed chain, translucent green");
-    settingFlag(cmd, a, "--no-field", "field", "0", "Plain grey, no field colours");
-    addSettingOption(cmd, a, "--range", "range", "Field colour range: global (all frames) | frame | fixed");
-    addSettingOption(cmd, a, "--range-min", "min", "With --range fixed");
-    addSettingOption(cmd, a, "--range-max", "max", "With --range fixed");
-    addSettingOption(cmd, a, "--colormap", "map", "viridis | coolwarm");
+    for (const char* key : {"overlay", "field", "range", "min", "max", "map"}) addKeyOption(cmd, a, key);
     addBodyOptions(cmd, a);
-    addSettingOption(cmd, a, "--view", "view", "iso | top | front | side");
-    addSettingOption(cmd, a, "--focus", "focus", "Frame the camera on plates FIRST:LAST (a close-up)");
-    addSettingOption(cmd, a, "--lod", "lod", "auto | fine | off: each plate at the coarsest level of detail that "
-                                             "looks the same (auto; the viewers coarser while moving on software "
-                                             "GL, fine: not), or always the finest");
-    addSettingOption(cmd, a, "--track", "track", "The camera moves with this plate's chord frame (it stays put)");
-    settingFlag(cmd, a, "--track-position", "follow", "position", "With --track: follow the midpoint only, no turning");
+    for (const char* key : {"view", "focus", "lod", "track", "follow"}) addKeyOption(cmd, a, key);
 }
 
 ViewSettings chainSettings(const ChainInputArgs& a) {

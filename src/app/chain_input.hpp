@@ -41,6 +41,10 @@ void addBodyOptions(CLI::App* cmd, ChainInputArgs& a);
 CLI::Option* addSettingOption(CLI::App* cmd, ChainInputArgs& a, const std::string& names, const std::string& key,
                               const std::string& help);
 
+// The option of settings key `key` as the settings table has it (viewer/settings.hpp: its names
+// and help; a flag that sets the key's cliValue where it has one), e.g. view's --speed.
+CLI::Option* addKeyOption(CLI::App* cmd, ChainInputArgs& a, const std::string& key);
+
 // The settings the options say: the defaults, then --state, then every option given. Throws InputError naming the option (or --state) and the problem.
 ViewSettings chainSettings(const ChainInputArgs& a);
 

@@ -343,10 +343,8 @@ CommandRun addViewCommand(CLI::App& app) {
     cmd->add_flag("--fps", a->fps, "Draw every frame and print its time");
     cmd->add_flag("--paused", a->paused, "Start paused");
     cmd->add_flag("--no-culling", a->noCulling, kNoCullingHelp);
-    addSettingOption(cmd, a->chain, "--speed", "speed", "Playback speed (1: real time)");
-    CLI::Option* aa = addSettingOption(cmd, a->chain, "--aa", "aa",
-                     "auto | on | off: antialiasing by the viewer (auto: on a software rasterizer when the "
-                     "picture is at rest, frames while it moves at one sample; on a GPU as the window is)");
+    addKeyOption(cmd, a->chain, "speed");
+    CLI::Option* aa = addKeyOption(cmd, a->chain, "aa");
     cmd->add_flag("--low-memory", a->lowMemory,
                   "For small boards: no antialiasing by the viewer (--aa off) and the draws flushed every "
                   "100 plates (a software rasterizer then holds that many plates' triangles, not the frame's)")

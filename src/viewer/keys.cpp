@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "render/colormap.hpp"
 #include "render/legend.hpp"
+#include "viewer/settings.hpp"
 #include "viewer/viewer.hpp"
 
 namespace stripview {
@@ -15,18 +15,17 @@ struct KeyAction {
     std::string (*act)(Viewer& v);  // the line --verbose prints
 };
 
-// Sets `key` to the name after names[current] (the setting's enum order), wrapping; returns it.
-template <size_t N>
-const char* cycle(Viewer& v, const char* key, const char* const (&names)[N], int current) {
-    const char* next = names[size_t(current + 1) % N];
+// Sets `key` to the choice after its current one in the settings table's order (viewer/
+// settings.hpp: pulleys off -> translucent -> opaque -> cut, aa auto -> on -> off), wrapping;
+// returns it.
+std::string cycle(Viewer& v, const char* key) {
+    const SettingKey& k = *findSettingKey(key);
+    const std::string now = k.text(v.settings());
+    size_t i = 0;
+    while (i < k.choices.size() && k.choices[i].value != now) ++i;
+    const std::string next = k.choices[(i + 1) % k.choices.size()].value;
     v.set(key, next);
     return next;
-}
-
-// cut -> off -> translucent -> opaque -> cut (PulleyDisplay's order, wrapping).
-std::string cyclePulleys(Viewer& v) {
-    static const char* const names[] = {"off", "translucent", "opaque", "cut"};
-    return std::string("pulleys ") + cycle(v, "pulleys", names, int(v.settings().view.pulleys));
 }
 
 std::string toggle(Viewer& v, const char* key, bool on, const char* ifOn, const char* ifOff) {
@@ -45,11 +44,9 @@ std::string preset(Viewer& v, const char* view) {
     return std::string("view ") + view;
 }
 
-// auto -> on -> off -> auto (settings `aa`, the viewer's own antialiasing).
 std::string cycleAntialias(Viewer& v) {
-    static const char* const names[] = {"auto", "on", "off"};
-    const char* next = cycle(v, "aa", names, int(v.settings().antialias));
-    return std::string("antialias ") + next + ": " + v.status().antialias;
+    const std::string next = cycle(v, "aa");
+    return "antialias " + next + ": " + v.status().antialias;
 }
 
 // Off -> the picked plate's chord frame -> its midpoint only -> off.
@@ -78,23 +75,12 @@ const KeyAction kKeys[] = {
     {"+", [](Viewer& v) { return zoomBy(v, 2); }},
     {"=", [](Viewer& v) { return zoomBy(v, 2); }},
     {"-", [](Viewer& v) { return zoomBy(v, 0.5); }},
-    {"e", [](Viewer& v) {
-         const bool exact = v.settings().view.kinematics.mode == KinematicsMode::Exact;
-         v.set("mode", exact ? "simplified" : "exact");
-         return std::string(exact ? "simplified" : "exact");
-     }},
+    {"e", [](Viewer& v) { return cycle(v, "mode"); }},
     {"r", [](Viewer& v) { return toggle(v, "rigid", v.settings().view.kinematics.rigidEnds, "rigid ends", "no rigid ends"); }},
     {"o", [](Viewer& v) { return toggle(v, "overlay", v.settings().view.undeformedOverlay, "overlay", "no overlay"); }},
-    {"n", [](Viewer& v) {
-         const bool exact = v.settings().view.kinematics.normal == NormalMode::Exact;
-         v.set("normal", exact ? "rotated" : "exact");
-         return std::string(exact ? "rotated normals" : "exact normals");
-     }},
+    {"n", [](Viewer& v) { return cycle(v, "normal") + " normals"; }},
     {"c", [](Viewer& v) { return toggle(v, "field", v.settings().view.fieldColors, "field colours", "no field colours"); }},
-    {"m", [](Viewer& v) {
-         v.set("map", v.settings().view.map == ColorMap::Viridis ? "coolwarm" : "viridis");
-         return std::string(colorMapName(v.settings().view.map));
-     }},
+    {"m", [](Viewer& v) { return cycle(v, "map"); }},
     {"d", [](Viewer& v) {
          const bool lod = v.settings().view.lod != LodMode::Off;
          v.set("lod", lod ? "off" : "auto");
@@ -103,7 +89,7 @@ const KeyAction kKeys[] = {
     {"a", [](Viewer& v) { return cycleAntialias(v); }},
     {"i", [](Viewer& v) { return toggle(v, "pins", v.settings().view.pins, "pins", "no pins"); }},
     {"h", [](Viewer& v) { return toggle(v, "chainmap", v.settings().chainMap, "chain map", "no chain map"); }},
-    {"p", [](Viewer& v) { return cyclePulleys(v); }},
+    {"p", [](Viewer& v) { return "pulleys " + cycle(v, "pulleys"); }},
     {"f", [](Viewer& v) { v.command(Command::Fit); return std::string("fit"); }},
     {"t", [](Viewer& v) { return cycleTrack(v); }},
     {"1", [](Viewer& v) { return preset(v, "iso"); }},
