@@ -389,6 +389,13 @@ EMSCRIPTEN_KEEPALIVE const char* sv_state() { return keep(app->viewer->state());
 // Applies a URL hash; returns the problems of the keys it skipped ("" when none).
 EMSCRIPTEN_KEEPALIVE const char* sv_set_state(const char* state) { return keep(app->viewer->setState(state)); }
 
+// The settings vocabulary as JSON (viewer/settings.hpp settingsJson): the page's menus and the
+// defaults of its controls are made from it. Callable before sv_start.
+EMSCRIPTEN_KEEPALIVE const char* sv_settings_table() {
+    static const std::string table = stripview::settingsJson();
+    return table.c_str();
+}
+
 EMSCRIPTEN_KEEPALIVE int sv_set(const char* key, const char* value) {
     try {
         app->viewer->set(key, value);

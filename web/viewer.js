@@ -289,6 +289,38 @@
   let lastHash = '', hashTimer = 0;
   const syncHooks = [];  // the analysis panel's (web/plots.js, web/chain-map.js): fn(info) after each sync
 
+  // ---- the settings' controls, made from the vocabulary's table (sv_settings_table,
+  // viewer/settings.hpp): menus, labels and defaults; index.html holds only the elements --------
+  let table = {};  // key -> {type, default, choices: [{value, label, menu}], ...}
+  const kMenus = ['mode', 'normal', 'map', 'range', 'pulleys', 'speed'];  // <select id=KEY>
+  const kFlags = ['rigid', 'overlay', 'field', 'loop', 'pins'];         // <input type=checkbox id=KEY>
+  const settingOf = (s, k) => s[k] ?? table[k].default;  // state() leaves out what is at its default
+
+  function buildControls() {
+    const keys = JSON.parse(M.ccall('sv_settings_table', 'string', [], []));
+    table = Object.fromEntries(keys.map((k) => [k.name, k]));
+    const options = (k) => table[k].choices.filter((c) => c.menu).map((c) => new Option(c.label, c.value));
+    for (const k of kMenus) $(k).replaceChildren(...options(k));
+    // Tracking: none (track=-1), or the picked plate with one of follow's choices.
+    $('track').replaceChildren(new Option(table.track.choices[0].label, 'off'), ...options('follow'));
+    for (const c of table.view.choices) {  // the preset views, before Fit
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.dataset.view = c.value;
+      b.textContent = c.label;
+      $('fit').before(b);
+    }
+    showSettings({});
+  }
+
+  // The settings `s` (state()'s keys) on the controls, the defaults where `s` has none.
+  function showSettings(s) {
+    for (const k of [...kMenus, ...kFlags]) setControl(k, settingOf(s, k));
+    setControl('lod', settingOf(s, 'lod') === 'off' ? '0' : '1');
+    setControl('track', settingOf(s, 'track') === '-1' ? 'off' : settingOf(s, 'follow'));
+    setControl('zoom-auto', settingOf(s, 'zoom') === 'auto' ? '1' : '0');
+  }
+
   function setControl(id, value) {
     const el = $(id);
     if (!el || el === document.activeElement) return;  // never fight the user's hand
@@ -314,15 +346,10 @@
     const i = info();
     // Auto: the controls show the factor drawn.
     const zoom = s.zoom === 'auto' ? Number(i.zoom.toPrecision(4)) : Number(s.zoom);
-    setControl('zoom-auto', s.zoom === 'auto' ? '1' : '0');
     setControl('zoom-value', String(zoom));
     setControl('zoom', Math.log10(Math.min(1000, Math.max(1, zoom))).toFixed(3));
-    for (const k of ['mode', 'normal', 'rigid', 'overlay', 'field', 'map', 'range', 'loop', 'speed']) setControl(k, s[k]);
-    setControl('lod', s.lod === 'off' ? '0' : '1');
-    setControl('pins', s.pins === '0' ? '0' : '1');
-    setControl('pulleys', s.pulleys || 'cut');
+    showSettings(s);
     colorMenu(i);
-    setControl('track', !s.track || s.track === '-1' ? 'off' : s.follow === 'position' ? 'position' : 'frame');
     const time = $('time');
     time.min = i.t0;
     time.max = i.t1;
@@ -587,7 +614,8 @@
     // The canvas's own antialiasing is fixed when its context is made: aa from the URL first.
     const probe = probeRenderer();
     const hashAa = new URLSearchParams(location.hash.slice(1)).get('aa');
-    const aa = params.get('aa') || hashAa || 'auto';
+    buildControls();
+    const aa = params.get('aa') || hashAa || table.aa.default;
     const software = probe ? probe.software : false;
     const options = ['batch', 'instancing', 'webgl', 'canvas', 'links', 'across', 'aa']
       .filter((k) => params.has(k)).map((k) => `${k}=${params.get(k)}`)

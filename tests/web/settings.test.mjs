@@ -1,0 +1,87 @@
+// The page's settings controls are made from the settings table (viewer/settings.hpp,
+// sv_settings_table): every menu's choices, labels and default, every checkbox's default, the
+// preset view buttons; web/index.html holds no <option> list or default of a setting.
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+
+import { engine, openViewer, repo, startBrowser } from './support.mjs';
+
+let browser;
+
+before(async () => {
+  browser = await startBrowser();
+});
+
+after(async () => {
+  await browser?.close();
+});
+
+// The table as C++ gives it, and what the page's controls show.
+const readPage = (page) => page.evaluate(() => {
+  const M = window.stripview.module();
+  const table = Object.fromEntries(JSON.parse(M.ccall('sv_settings_table', 'string', [], [])).map((k) => [k.name, k]));
+  const menu = (id) => ({ value: document.getElementById(id).value,
+    options: [...document.getElementById(id).options].map((o) => ({ value: o.value, label: o.textContent })) });
+  const menus = Object.fromEntries(['mode', 'normal', 'map', 'range', 'pulleys', 'speed', 'track'].map((id) => [id, menu(id)]));
+  const checks = Object.fromEntries(['rigid', 'overlay', 'field', 'loop', 'pins', 'lod', 'zoom-auto']
+    .map((id) => [id, document.getElementById(id).checked]));
+  const views = [...document.querySelectorAll('[data-view]')].map((b) => ({ value: b.dataset.view, label: b.textContent }));
+  return { table, menus, checks, views };
+});
+
+const menuOf = (key) => key.choices.filter((c) => c.menu).map(({ value, label }) => ({ value, label }));
+
+test(`${engine}: the page's menus, labels and defaults are the settings table's`, async () => {
+  const page = await openViewer(browser, { query: 'canvas=480x300&links=50&across=2' });
+  const { table, menus, checks, views } = await readPage(page);
+  assert.ok(Object.keys(table).length >= 28, `${Object.keys(table).length} keys`);
+  for (const key of ['mode', 'normal', 'map', 'range', 'pulleys', 'speed']) {
+    assert.deepEqual(menus[key].options, menuOf(table[key]), `${key}'s options`);
+    assert.equal(menus[key].value, table[key].default, `${key}'s default`);
+  }
+  assert.ok(!menus.range.options.some((o) => o.value === 'fixed'), 'range=fixed is not in the menu (no min, max fields)');
+  assert.equal(menus.pulleys.options.find((o) => o.value === 'cut').label, 'cut in half');
+  // Tracking: the track key's "off", then follow's choices.
+  assert.deepEqual(menus.track.options, [{ value: 'off', label: table.track.choices[0].label }, ...menuOf(table.follow)]);
+  assert.equal(table.track.default, '-1');
+  assert.equal(menus.track.value, 'off');
+  for (const key of ['rigid', 'overlay', 'field', 'loop', 'pins']) {
+    assert.equal(table[key].type, 'flag');
+    assert.equal(checks[key], table[key].default === '1', `${key}'s default`);
+  }
+  assert.equal(checks.lod, table.lod.default !== 'off');
+  assert.equal(checks['zoom-auto'], table.zoom.default === 'auto');
+  assert.deepEqual(views, menuOf(table.view));
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test(`${engine}: a link's settings show on the controls made from the table`, async () => {
+  const page = await openViewer(browser, { query: 'canvas=480x300&links=50&across=2',
+    hash: 'pulleys=off&pins=0&speed=2&lod=off&range=frame&map=coolwarm&loop=0&zoom=50' });
+  const { menus, checks } = await readPage(page);
+  assert.equal(menus.pulleys.value, 'off');
+  assert.equal(menus.speed.value, '2');
+  assert.equal(menus.range.value, 'frame');
+  assert.equal(menus.map.value, 'coolwarm');
+  assert.deepEqual([checks.pins, checks.lod, checks.loop, checks['zoom-auto']], [false, false, false, false]);
+  // And a menu sets its key: back to the table's default, which state() then leaves out.
+  await page.selectOption('#pulleys', 'cut');
+  const state = Object.fromEntries(new URLSearchParams(await page.evaluate(() => window.stripview.state())));
+  assert.equal(state.pulleys, undefined, 'pulleys=cut is the default: not written');
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('web/index.html holds no <option> list or default of a setting', () => {
+  const html = readFileSync(join(repo, 'web/index.html'), 'utf8');
+  for (const id of ['mode', 'normal', 'map', 'range', 'pulleys', 'speed', 'track']) {
+    assert.match(html, new RegExp(`<select id="${id}"></select>`), `#${id} is an empty <select>`);
+  }
+  for (const id of ['rigid', 'overlay', 'field', 'loop', 'pins', 'lod', 'zoom-auto']) {
+    assert.doesNotMatch(html, new RegExp(`id="${id}"[^>]*checked`), `#${id} has no default of its own`);
+  }
+  assert.doesNotMatch(html, /data-view=/, 'the preset views come from the table');
+});
