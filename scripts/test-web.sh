@@ -41,7 +41,7 @@ echo "== web: chromium (headless), WebGL 2"
 timed chromium-webgl2 env STRIPVIEW_WEBGL=2 timeout 900 node --test --test-name-pattern="$kWebGl2" $T/viewer.test.mjs
 echo "== web: firefox-esr (windowed, xvfb-run), WebGL 1 and 2"
 timed firefox env STRIPVIEW_BROWSER=firefox timeout 1200 xvfb-run -a -s "-screen 0 1280x1024x24" \
-  node --test $T/viewer.test.mjs $T/no-webgl.test.mjs $T/keys.test.mjs $T/compare.test.mjs
+  node --test $T/viewer.test.mjs $T/no-webgl.test.mjs $T/keys.test.mjs $T/settings.test.mjs $T/compare.test.mjs
 # The plots panel: the time cursor, the chain map, envelope colours (~30 s; the two-plate pick
 # and CSV test, 35 s in firefox, runs in chromium only).
 timed firefox-plots env STRIPVIEW_BROWSER=firefox timeout 600 xvfb-run -a -s "-screen 0 1280x1024x24" \
