@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,15 +28,16 @@
 #include "viewer/recording.hpp"
 #include "viewer/viewer.hpp"
 
-using stripview::PendingRead;
 using stripview::Viewer;
 
-// The page side of streaming (web/viewer.js, Module.svFiles): copy bytes that have arrived
-// into the heap (-1 when they have not), and ask for a range to be read from the File.
+// The page side of streaming (web/viewer.js, Module.svFiles): whether a range has arrived,
+// copy bytes that have into the heap (-1 when they have not: never asked for), and ask for a
+// range to be read from the File (sv_data_arrived() once it is).
+EM_JS(int, js_arrived, (int file, double offset, double n), { return Module.svFiles.arrived(file, offset, n) ? 1 : 0; });
 EM_JS(int, js_read_at, (int file, double offset, void* dst, int n), {
     return Module.svFiles.readAt(file, offset, dst, n);
 });
-EM_JS(void, js_request, (int file, double offset, int n), { Module.svFiles.request(file, offset, n); });
+EM_JS(void, js_request, (int file, double offset, double n), { Module.svFiles.request(file, offset, n); });
 EM_JS(void, js_changed, (), {
     if (Module.svChanged) Module.svChanged();
 });
@@ -273,30 +275,23 @@ int fail(const std::string& what) {
     return 1;
 }
 
-// sv_open_svr and sv_compare_svr: the file read by slices through viewer.js.
+// sv_open_svr and sv_compare_svr: the file read by slices through viewer.js, a streamed
+// ResultsFile (its frames ready as their slices arrive: FrameSource::frameReady).
 int openSvr(int file, const char* name, double size, bool compare) {
     stripview::ReadAt readAt = [file](uint64_t offset, void* dst, size_t n) -> size_t {
         const int got = js_read_at(file, double(offset), dst, int(n));
-        if (got < 0) {
-            js_request(file, double(offset), int(n));
-            throw PendingRead{};
-        }
+        if (got < 0) throw std::logic_error("bytes at " + std::to_string(offset) + " read before they arrived");
         return size_t(got);
     };
+    stripview::ByteArrival arrival{
+        [file](uint64_t offset, uint64_t n) { return js_arrived(file, double(offset), double(n)) != 0; },
+        [file](uint64_t offset, uint64_t n) { js_request(file, double(offset), double(n)); }};
     try {
-        auto results = stripview::ResultsFile::open(readAt, uint64_t(size), name);
-        if (compare) {
-            app->viewer->openCompare(std::move(results), name);
-            return 0;
-        }
-        const uint64_t first = results->frameOffset(0), bytes = results->frameBytes();
-        auto prefetch = [file, first, bytes](size_t frame) {
-            js_request(file, double(first + frame * bytes), int(bytes));
-        };
-        app->viewer->open(std::move(results), name, prefetch);
+        auto results = stripview::ResultsFile::open(readAt, arrival, uint64_t(size), name);
+        if (!results) return 2;  // the header's bytes are asked for
+        if (compare) app->viewer->openCompare(std::move(results), name);
+        else app->viewer->open(std::move(results), name);  // waiting (status) until frame 0 came
         return 0;
-    } catch (const PendingRead&) {
-        return 2;
     } catch (const std::exception& e) {
         return fail(e.what());
     }
@@ -450,8 +445,9 @@ EMSCRIPTEN_KEEPALIVE int sv_open_csv(const char* name, const char* data, int siz
 }
 
 // A .svr results file of `size` bytes that viewer.js holds as file number `file` and reads by
-// slices. 0: open; 1: bad file (sv_message()), the previous chain stays; 2: bytes requested,
-// call again once they arrived.
+// slices. 0: open (its first frame may still be on its way: sv_info's `waiting`); 1: bad
+// file (sv_message()), the previous chain stays; 2: the header's bytes requested, call again
+// once they arrived.
 EMSCRIPTEN_KEEPALIVE int sv_open_svr(int file, const char* name, double size) { return openSvr(file, name, size, false); }
 
 // The same as the second run to compare with (Viewer::openCompare; web/compare.js): 1 also
@@ -485,9 +481,10 @@ EMSCRIPTEN_KEEPALIVE int sv_screenshot_size() { return int(app->png.size()); }
 
 // Record video: the frames of a plan (viewer/recording.hpp) drawn offscreen one by one at
 // width x height; the page encodes them (WebCodecs) and muxes them. sv_record_begin returns the
-// frame count (-1: sv_message() says why); sv_record_frame(i) the address of frame i's
-// top-down RGBA (0: sv_message(); "still being read": try again once the bytes arrived);
-// sv_record_end puts the view back as it was.
+// frame count (-1: sv_message() says why); sv_record_ready(i) 1 when frame i can be drawn, 0
+// while a streamed file's bytes for it are on their way (asked for: ask again later);
+// sv_record_frame(i) the address of frame i's top-down RGBA (0: sv_message()); sv_record_end
+// puts the view back as it was.
 EMSCRIPTEN_KEEPALIVE int sv_record_begin(double from, double to, double speed, int fps, int sweep, double sweepZoom,
                                          double sweepSeconds, int width, int height, int legend) {
     try {
@@ -508,6 +505,10 @@ EMSCRIPTEN_KEEPALIVE int sv_record_begin(double from, double to, double speed, i
         fail(e.what());
         return -1;
     }
+}
+
+EMSCRIPTEN_KEEPALIVE int sv_record_ready(int i) {
+    return !app->recorder || app->recorder->ready(i) ? 1 : 0;  // no recording: sv_record_frame says so
 }
 
 EMSCRIPTEN_KEEPALIVE const uint8_t* sv_record_frame(int i) {

@@ -22,13 +22,20 @@
   const params = new URLSearchParams(location.search);
   let M = null;  // the Emscripten module
 
-  // ---- streaming results files (C++ asks through js_read_at / js_request) ----------------
+  // ---- streaming results files (C++ asks through js_arrived / js_read_at / js_request) ----
   const kChunk = 1 << 20;          // each File slice reads at least this much (header, frames ahead)
   const kBudget = 256 * 1024 * 1024;  // bytes of File slices kept in JS memory
   const files = new Map();         // id -> {file, size, chunks: [{offset, bytes, used}], inflight}
   let nextFile = 1, useTick = 0;
 
   const svFiles = {
+    // Whether n bytes at offset (those before the end) are in one slice read already.
+    arrived(id, offset, n) {
+      const f = files.get(id);
+      if (!f || offset >= f.size) return true;  // nothing to read: readAt says how little
+      const end = Math.min(f.size, offset + n);
+      return f.chunks.some((c) => c.offset <= offset && end <= c.offset + c.bytes.length);
+    },
     readAt(id, offset, dst, n) {
       const f = files.get(id);
       if (!f || offset >= f.size) return 0;
@@ -214,14 +221,13 @@
       encoder.configure(config);
       for (let i = 0; i < n; ++i) {
         let ptr = 0;
-        for (;;) {
+        while (!M._sv_record_ready(i)) {  // a streamed file: its bytes are asked for and on their way
           if (run.cancelled) throw new Cancelled('cancelled');
-          ptr = M.ccall('sv_record_frame', 'number', ['number'], [i]);
-          if (ptr) break;
-          const why = M.ccall('sv_message', 'string', [], []);
-          if (!/still being read/.test(why)) throw new Error(why);
-          await new Promise((r) => setTimeout(r, 20));  // a streamed file: its bytes are on their way
+          await new Promise((r) => setTimeout(r, 20));
         }
+        if (run.cancelled) throw new Cancelled('cancelled');
+        ptr = M.ccall('sv_record_frame', 'number', ['number'], [i]);
+        if (!ptr) throw new Error(M.ccall('sv_message', 'string', [], []));
         const frame = new VideoFrame(M.HEAPU8.slice(ptr, ptr + width * height * 4), {
           format: 'RGBA', codedWidth: width, codedHeight: height,
           timestamp: Math.round(i * 1e6 / fps), duration: Math.round(1e6 / fps) });

@@ -159,12 +159,15 @@ void ChainMapReader::add(const std::vector<StripState>& states) {
     ++next_;
 }
 
+
 void ChainMapReader::step(FrameSource& source, size_t frames) {
     if (needsPath()) {
+        if (!source.readyOrRequest(0)) return;
         source.readFrame(0, states_, 0);
         setPath(states_);
     }
     for (size_t n = 0; n < frames && !done(); ++n) {
+        if (!source.readyOrRequest(nextFrame())) return;
         source.readFrame(nextFrame(), states_, m_.quantity.field);
         add(states_);
     }

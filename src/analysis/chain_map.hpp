@@ -74,11 +74,12 @@ ChainMap computeChainMap(FrameSource& source, const QuantitySpec& quantity, MapA
 // The path frame computeChainMap(source, ..., Position) measures from: frame 0's, with its loop length.
 PathFrame sourcePathFrame(FrameSource& source);
 
-// computeChainMap frame by frame, for a streamed source whose reads may throw (the
-// browser's PendingRead) and for a pass that reads the frames for more than the map:
+// computeChainMap frame by frame, for a streamed source (frames that arrive later:
+// FrameSource::frameReady) and for a pass that reads the frames for more than the map:
 //   ChainMapReader r(info, q, MapAxis::Plate, 400, {}, 300);  // InputError as computeChainMap
-//   while (!r.done()) r.step(source, 8);        // a throw leaves the map as it was; call again
-//   // or: source.readFrame(r.nextFrame(), states, q.field); r.add(states);
+//   while (!r.done()) r.step(source, 8);        // stops at a frame not ready (asked for); call again
+//   // or, once source.frameReady(r.nextFrame()):
+//   //     source.readFrame(r.nextFrame(), states, q.field); r.add(states);
 //   const ChainMap& m = r.map();
 class ChainMapReader {
 public:

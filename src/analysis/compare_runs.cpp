@@ -43,6 +43,14 @@ ResampledSource::Bracket ResampledSource::bracket(size_t frame) const {
     return r;
 }
 
+bool ResampledSource::frameReady(size_t frame) const {
+    return frame >= info_.frameCount() || framesReadyAt(b_, info_.frameTimes[frame]);
+}
+
+void ResampledSource::requestFrame(size_t frame) {
+    if (frame < info_.frameCount()) requestFramesAt(b_, info_.frameTimes[frame]);
+}
+
 void ResampledSource::readPlates(size_t frame, size_t field, std::vector<StripState>& out) {
     const Bracket r = bracket(frame);
     b_.readFrame(r.k, out, field);

@@ -33,6 +33,9 @@ class ResampledSource : public FrameSource {
 public:
     ResampledSource(FrameSource& b, std::vector<double> times);
     const ChainInfo& info() const override { return info_; }
+    // B's one or two frames around the time (its frame `frame`'s) are ready; asks for them.
+    bool frameReady(size_t frame) const override;
+    void requestFrame(size_t frame) override;
 
 protected:
     void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override;

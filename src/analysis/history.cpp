@@ -84,6 +84,7 @@ HistoryReader::HistoryReader(const ChainInfo& info, HistoryRequest request) : in
 void HistoryReader::step(FrameSource& source, size_t frames) {
     for (size_t stop = std::min(frames_.size(), next_ + frames); next_ < stop; ++next_) {
         const size_t k = frames_[next_];
+        if (!source.readyOrRequest(k)) return;  // streamed: the next step reads it once it arrived
         // Every read first, then the row: a read that throws leaves the history as it was.
         std::vector<double> row;
         row.reserve(h_.columns.size());

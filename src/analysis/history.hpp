@@ -11,9 +11,9 @@
 //   std::string csv = historyCsv(h);          // time, then one column per plate x quantity
 //   writePng(plotImage(historyPlot(h), 900, 600), "h.png");
 //
-// A streamed source whose reads may throw (the browser's PendingRead) reads it step by step:
+// A streamed source (frames that arrive later: FrameSource::frameReady) reads it step by step:
 //   HistoryReader r(source.info(), q);         // InputError as readHistory
-//   while (!r.done()) r.step(source, 16);      // a throw leaves the rows read so far; call again
+//   while (!r.done()) r.step(source, 16);      // stops at a frame not ready; call again later
 //   const History& h = r.history();
 //
 // Only the asked plates are read per frame (FrameSource::readPlateStates: a results file reads
@@ -65,7 +65,8 @@ constexpr size_t kMaxHistoryValues = 50000000;
 // quantity ("max:strain: an envelope has no time history"), or rows past kMaxHistoryValues.
 History readHistory(FrameSource& source, const HistoryRequest& request, const PassProgress& progress = {});
 
-// readHistory frame by frame: step() reads up to `frames` more frames; a frame whose read
+// readHistory frame by frame: step() reads up to `frames` more frames, and stops early at a
+// frame that is not ready (asking for it: FrameSource::requestFrame); a frame whose read
 // throws adds no row (it is read again from its start by the next step).
 class HistoryReader {
 public:

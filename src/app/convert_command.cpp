@@ -25,6 +25,8 @@ class CheckedSource final : public FrameSource {
 public:
     CheckedSource(FrameSource& inner, std::string name) : inner_(inner), name_(std::move(name)) {}
     const ChainInfo& info() const override { return inner_.info(); }
+    bool frameReady(size_t frame) const override { return inner_.frameReady(frame); }
+    void requestFrame(size_t frame) override { inner_.requestFrame(frame); }
     void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override {
         inner_.readFrame(frame, out, field);
         for (const PlateIssue& p : findInvalidPlates(out)) {

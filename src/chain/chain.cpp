@@ -25,6 +25,10 @@ const char* bodyKindName(BodyKind kind) {
 
 void FrameSource::readBodies(size_t, std::vector<BodyPose>& out) { out.clear(); }
 
+void FrameSource::notReady(size_t frame) const {
+    throw std::logic_error("frame " + std::to_string(frame) + " read before it is ready (ask frameReady first)");
+}
+
 void FrameSource::readSelected(size_t frame, size_t field, const std::vector<size_t>& plates,
                                std::vector<StripState>& out) {
     std::vector<StripState> all;

@@ -3,6 +3,17 @@
 // time. Where frames come from (a results file streamed from disk, a CSV, the built-in demo
 // generator) hides behind FrameSource, so the renderer, the CLI and the web viewer read any of
 // them the same way.
+//
+// How to use a source whose frames arrive later (a results file streamed from the browser's
+// File by slices; a run read by URL or still being written):
+//   if (!source.frameReady(k)) {      // its bytes are not here yet
+//       source.requestFrame(k);       // fetch them; the front end says when they arrived
+//       return;                       // (Viewer::dataArrived): ask again then
+//   }                                 // (both in one: if (!source.readyOrRequest(k)) return;)
+//   source.readFrame(k, states);      // never waits and never fails for "not yet"
+// A source in memory or on disk is always ready. Reading a frame that is not ready is a
+// programming error (std::logic_error), not a way to find out: every consumer asks first
+// (framesReadyAt in chain/interpolate.hpp for the frames of a time).
 #pragma once
 
 #include <cstdint>
@@ -111,9 +122,25 @@ public:
     virtual ~FrameSource() = default;
     virtual const ChainInfo& info() const = 0;
 
+    // Whether frame `frame` (its plates in every field and its bodies) can be read now. A
+    // streamed source's frame becomes ready when its bytes have arrived (and may stop being
+    // ready when they are dropped again); anything else is always ready.
+    virtual bool frameReady(size_t /*frame*/) const { return true; }
+    // Asks for a frame that is not ready to be fetched; nothing for a source always ready.
+    // Cheap to repeat: a frame asked for already is not fetched twice.
+    virtual void requestFrame(size_t /*frame*/) {}
+    // frameReady, and when not, requestFrame: what a consumer that waits does.
+    bool readyOrRequest(size_t frame) {
+        if (frameReady(frame)) return true;
+        requestFrame(frame);
+        return false;
+    }
+
     // Fills `out` with plateCount() states of `frame`, field number `field` (< fieldCount())
     // in their f0 g0 f1 g1. Throws std::out_of_range for a frame or field out of range.
+    // Every read throws std::logic_error for a frame that is not ready (frameReady).
     void readFrame(size_t frame, std::vector<StripState>& out, size_t field = 0) {
+        requireReady(frame);
         readPlates(frame, field, out);
     }
     // Fills `out` with the states of the plates listed in `plates` (each < plateCount(), in
@@ -122,21 +149,33 @@ public:
     // Throws std::out_of_range for a frame, field or plate out of range.
     void readPlateStates(size_t frame, const std::vector<size_t>& plates, std::vector<StripState>& out,
                          size_t field = 0) {
+        requireReady(frame);
         readSelected(frame, field, plates, out);
     }
     StripState readPlate(size_t frame, size_t plate, size_t field = 0) {
+        requireReady(frame);
         std::vector<StripState> one;
         readSelected(frame, field, {plate}, one);
         return one.front();
     }
     // Fills `out` with bodyCount() poses of `frame` (nothing for a chain without bodies).
-    void readBodyPoses(size_t frame, std::vector<BodyPose>& out) { readBodies(frame, out); }
+    void readBodyPoses(size_t frame, std::vector<BodyPose>& out) {
+        requireReady(frame);
+        readBodies(frame, out);
+    }
 
 protected:
     virtual void readPlates(size_t frame, size_t field, std::vector<StripState>& out) = 0;
     virtual void readSelected(size_t frame, size_t field, const std::vector<size_t>& plates,
                               std::vector<StripState>& out);
     virtual void readBodies(size_t frame, std::vector<BodyPose>& out);
+
+private:
+    // A frame out of range is left to the reader (std::out_of_range).
+    void requireReady(size_t frame) const {
+        if (frame < info().frameCount() && !frameReady(frame)) notReady(frame);
+    }
+    [[noreturn]] void notReady(size_t frame) const;
 };
 
 }  // namespace stripview

@@ -108,6 +108,17 @@ void statesAtTime(FrameSource& source, double time, std::vector<StripState>& out
     atTime(source, time, out, cache, field);
 }
 
+bool framesReadyAt(const FrameSource& source, double time) {
+    const Bracket b = bracket(source.info().frameTimes, time);
+    return source.frameReady(b.k) && (b.w == 0 || source.frameReady(b.k + 1));
+}
+
+void requestFramesAt(FrameSource& source, double time) {
+    const Bracket b = bracket(source.info().frameTimes, time);
+    for (size_t k = b.k; k <= b.k + (b.w == 0 ? 0 : 1); ++k)
+        if (!source.frameReady(k)) source.requestFrame(k);
+}
+
 void statesAtTime(FrameSource& source, double time, std::vector<StripState>& out, size_t field) {
     FrameCache cache;
     statesAtTime(source, time, out, cache, field);

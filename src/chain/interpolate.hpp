@@ -5,6 +5,7 @@
 //   statesAtTime(source, t, states, cache, 2);          // the same with field 2
 //   BodyCache bodies;
 //   bodiesAtTime(source, t, poses, bodies);             // pins, sheaves: rigid poses at t
+//   if (!framesReadyAt(source, t)) requestFramesAt(source, t);   // a streamed source: ask first
 //
 // Linear in time. Frames of a chain simulation are dense (a plate moves a small part of its
 // pitch between frames) and twist and bending are small (1e-4), so a higher-order curve
@@ -58,6 +59,13 @@ void statesAtTime(FrameSource& source, double time, std::vector<StripState>& out
                   size_t field = 0);
 // The same without a cache: reads one or two frames per call.
 void statesAtTime(FrameSource& source, double time, std::vector<StripState>& out, size_t field = 0);
+
+// Whether the one or two frames statesAtTime and bodiesAtTime read at `time` are ready
+// (FrameSource::frameReady); a source that is not must not be read at that time yet.
+// Throws std::invalid_argument as statesAtTime.
+bool framesReadyAt(const FrameSource& source, double time);
+// Asks for those of them that are not ready (FrameSource::requestFrame).
+void requestFramesAt(FrameSource& source, double time);
 
 // A rigid body between two frames: position and field linearly, orientation by spherical
 // interpolation along the shorter arc (q and -q are the same turn). t = 0, 1 give a, b exactly.

@@ -82,11 +82,17 @@ void stateValues(const StripState& s, double v[14]) {
 
 // Reads the header field by field; every length is checked against what is left of the file
 // before anything is read or allocated.
+// A streamed file's header may not have arrived yet: then the first read missing asks for
+// it and sets `waiting`; every read after it gives zeros, and the parse returns at its next
+// check of a value (`if (h.waiting) return`), so that nothing is refused or allocated for a
+// value that was not read.
 struct HeaderReader {
     const ReadAt& readAt;
     uint64_t size;
     const std::string& name;
+    const ByteArrival* arrival = nullptr;  // a streamed file's
     uint64_t pos = 0;
+    bool waiting = false;
 
     uint64_t left() const { return size - pos; }
 
@@ -97,6 +103,14 @@ struct HeaderReader {
     }
     void read(void* dst, uint64_t n, const std::string& what) {
         if (n == 0) return;  // an empty list (no bodies): dst may be null, nothing to ask readAt
+        if (!waiting && arrival && n <= left() && !arrival->arrived(pos, n)) {
+            arrival->request(pos, n);
+            waiting = true;
+        }
+        if (waiting) {
+            std::memset(dst, 0, size_t(n));
+            return;
+        }
         if (n > left()) truncated(what, n);
         if (readAt(pos, dst, size_t(n)) != n) truncated(what, n);
         pos += n;
@@ -506,6 +520,7 @@ void readBodyType(HeaderReader& h, BodyType& b, const std::string& what) {
         }
     }
     // The kind decides what follows: nothing after an unknown one can be read.
+    if (h.waiting) return;
     throw FormatError(h.name + ": " + what + (b.name.empty() ? "" : " (" + printable(b.name) + ")") +
                       ": unknown kind " + std::to_string(kind) + " (1 pin, 2 sheave, 3 mesh)");
 }
@@ -513,6 +528,7 @@ void readBodyType(HeaderReader& h, BodyType& b, const std::string& what) {
 // Version 2's header after the frame times: fields, body types, bodies, the body field.
 void readVersion2Header(HeaderReader& h, ChainInfo& info) {
     const uint32_t fields = h.u32("field count");
+    if (h.waiting) return;
     if (fields == 0) throw FormatError(h.name + ": no fields (a chain has at least one)");
     checkCount(h, fields, 8, limits::kMaxFields, "field count");
     info.fields.resize(fields);
@@ -531,6 +547,7 @@ void readVersion2Header(HeaderReader& h, ChainInfo& info) {
     info.bodyType.resize(size_t(bodies));
     for (size_t i = 0; i < bodies; ++i) info.bodyType[i] = getU32(raw.data() + 4 * i);
     const uint32_t hasField = h.u32("body field flag");
+    if (h.waiting) return;
     if (hasField > 1)
         throw FormatError(h.name + ": body field flag is " + std::to_string(hasField) + ", must be 0 or 1");
     info.bodiesHaveField = hasField == 1;
@@ -569,25 +586,33 @@ std::unique_ptr<ResultsFile> ResultsFile::open(const std::string& path) {
 }
 
 std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std::string name) {
+    return open(std::move(readAt), ByteArrival{}, size, std::move(name));
+}
+
+std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, ByteArrival arrival, uint64_t size, std::string name) {
     std::unique_ptr<ResultsFile> file(new ResultsFile());
     file->readAt_ = std::move(readAt);
+    file->arrival_ = std::move(arrival);
     file->size_ = size;
     file->name_ = std::move(name);
     const std::string& n = file->name_;
     if (size > kMaxBytes) throw FormatError(n + ": larger than 2^63 bytes");
-    HeaderReader h{file->readAt_, size, n};
+    HeaderReader h{file->readAt_, size, n, file->arrival_.arrived ? &file->arrival_ : nullptr};
     ChainInfo& info = file->info_;
 
     char magic[8];
     h.read(magic, 8, "magic");
+    if (h.waiting) return nullptr;
     if (std::memcmp(magic, kResultsMagic, 8) != 0)
         throw FormatError(n + ": not a stripview results file (wrong magic; expected \"STRIPVWR\"; a CSV must be named *.csv)");
     const uint32_t version = h.u32("version");
+    if (h.waiting) return nullptr;
     if (version != 1 && version != 2)
         throw FormatError(n + ": unknown version " + std::to_string(version) + " (this stripview reads versions 1 and " +
                           std::to_string(kResultsVersion) + ")");
 
     const uint32_t typeCount = h.u32("plate type count");
+    if (h.waiting) return nullptr;
     if (typeCount == 0) throw FormatError(n + ": no plate types");
     if (typeCount > h.left() / (4 + 48))
         throw FormatError(n + ": plate type count " + std::to_string(typeCount) + " does not fit the file (" +
@@ -607,6 +632,7 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std
     }
 
     const uint64_t plates = h.u64("plate count");
+    if (h.waiting) return nullptr;
     if (plates == 0) throw FormatError(n + ": no plates");
     if (plates > h.left() / 4)
         throw FormatError(n + ": plate count " + std::to_string(plates) + " does not fit the file (" +
@@ -617,6 +643,7 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std
     for (size_t i = 0; i < plates; ++i) info.plateType[i] = getU32(raw.data() + 4 * i);
 
     const uint64_t frames = h.u64("frame count");
+    if (h.waiting) return nullptr;
     if (frames == 0) throw FormatError(n + ": no frames");
     // 68 * plates * frames (the least a frame holds, in either version) must not overflow
     // before it is compared with the file size.
@@ -639,6 +666,7 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std
     } else {
         readVersion2Header(h, info);
     }
+    if (h.waiting) return nullptr;
     file->headerBytes_ = h.pos;
     validateChainInfo(info, n);
 
@@ -693,6 +721,14 @@ uint64_t ResultsFile::fieldOffset(size_t frame, size_t field) const {
 }
 
 uint64_t ResultsFile::bodiesOffset(size_t frame) const { return fieldOffset(frame, info_.fieldCount()); }
+
+bool ResultsFile::frameReady(size_t frame) const {
+    return !arrival_.arrived || frame >= info_.frameCount() || arrival_.arrived(frameOffset(frame), frameBytes_);
+}
+
+void ResultsFile::requestFrame(size_t frame) {
+    if (arrival_.request && frame < info_.frameCount()) arrival_.request(frameOffset(frame), frameBytes_);
+}
 
 void ResultsFile::checkFrameAndField(size_t frame, size_t field) const {
     if (frame >= info_.frameCount())

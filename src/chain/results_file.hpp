@@ -13,6 +13,11 @@
 //   for (const PlateIssue& p : findInvalidPlates(states))  // NaN/Inf plates: skip them
 //       warn(describeIssue(file->name(), k, p));
 //
+// Streamed (the browser's File read by slices; bytes that arrive later):
+//   auto file = ResultsFile::open(readAt, arrival, size, name);  // nullptr: header bytes asked for
+//   if (!file) return;                                   // call again when they have arrived
+//   if (!file->frameReady(k)) file->requestFrame(k);     // then read frame k once it is ready
+//
 // Invalid plates. A simulation may produce NaN for one plate in one frame; that must not stop
 // the rest of the chain from rendering. So readFrame throws only for what makes the whole
 // file unusable (bad header, truncation, I/O error) and returns non-finite numbers as they
@@ -110,6 +115,14 @@ glm::dquat unitOrientation(const glm::dquat& q);
 // end of the data. May throw (an I/O error). The browser implements it over File.slice.
 using ReadAt = std::function<size_t(uint64_t offset, void* dst, size_t n)>;
 
+// Where the bytes of a streamed file stand: whether n bytes at offset have arrived (so that
+// ReadAt may be called for them), and a request to fetch them. That they arrived is told by
+// the front end (Viewer::dataArrived), not here.
+struct ByteArrival {
+    std::function<bool(uint64_t offset, uint64_t n)> arrived;
+    std::function<void(uint64_t offset, uint64_t n)> request;
+};
+
 // A results file opened for reading. Holds the header; frames are read on request.
 class ResultsFile final : public FrameSource {
 public:
@@ -117,8 +130,15 @@ public:
     static std::unique_ptr<ResultsFile> open(const std::string& path);
     // Reads `size` bytes of data through readAt; `name` leads every message.
     static std::unique_ptr<ResultsFile> open(ReadAt readAt, uint64_t size, std::string name);
+    // A streamed file: nullptr while bytes of the header have not arrived (those asked for:
+    // call again once they have), FormatError as above; readAt is only called for bytes that
+    // have arrived. Its frames are ready (frameReady) once all their bytes have.
+    static std::unique_ptr<ResultsFile> open(ReadAt readAt, ByteArrival arrival, uint64_t size, std::string name);
 
     const ChainInfo& info() const override { return info_; }
+    // The whole frame (every field and the bodies) arrived; always, but for a streamed file.
+    bool frameReady(size_t frame) const override;
+    void requestFrame(size_t frame) override;
     // Field 0 (and any field of a version 1 file): one readAt call at frameOffset(frame) of
     // the kinematics and field 0, which are contiguous. Field c > 0: two, the kinematics and
     // field c's block at fieldOffset. Throws std::out_of_range for a frame or field out of
@@ -151,6 +171,7 @@ private:
     void checkFrameAndField(size_t frame, size_t field) const;
     ResultsFile() = default;
     ReadAt readAt_;
+    ByteArrival arrival_;  // empty: every byte is there (a file on disk, memory)
     uint64_t size_ = 0, headerBytes_ = 0, frameBytes_ = 0;
     std::string name_;
     ChainInfo info_;

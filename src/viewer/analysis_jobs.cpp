@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 
-#include "viewer/viewer.hpp"
 
 namespace stripview {
 
@@ -31,6 +30,17 @@ HistoryRequest historyRequest(const ChainInfo& info, std::vector<size_t> plates,
     return q;
 }
 
+// Steps `r` for what is left of the slice; false when it stopped at a frame not ready (asked
+// for: a later step goes on once its bytes have arrived).
+bool readFor(HistoryReader& r, FrameSource& source, Clock::time_point t0, double ms) {
+    while (!r.done() && msSince(t0) < ms) {
+        const size_t before = r.framesDone();
+        r.step(source, 1);
+        if (r.framesDone() == before) return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 HistoryJob::HistoryJob(FrameSource& source, std::vector<size_t> plates, const std::vector<std::string>& quantities,
@@ -43,12 +53,7 @@ HistoryJob::HistoryJob(FrameSource& source, std::vector<size_t> plates, const st
 
 bool HistoryJob::step(double ms) {
     const Clock::time_point t0 = Clock::now();
-    try {
-        while (!reader_.done() && msSince(t0) < ms) reader_.step(source_, 1);
-        while (readerB_ && reader_.done() && !readerB_->done() && msSince(t0) < ms) readerB_->step(*bAtA_, 1);
-    } catch (const PendingRead&) {
-        // the bytes are on their way: the next step reads this frame again
-    }
+    if (readFor(reader_, source_, t0, ms) && readerB_ && reader_.done()) readFor(*readerB_, *bAtA_, t0, ms);
     if (readerB_ && readerB_->done() && reader_.done() && !compared_)
         compared_ = std::make_unique<History>(compareHistories(reader_.history(), readerB_->history()));
     return done();
@@ -77,11 +82,13 @@ size_t ChainMapJob::framesTotal() const { return reader_.framesTotal() + (reader
 bool ChainMapJob::stepB(double ms) {
     const Clock::time_point t0 = Clock::now();
     if (readerB_->needsPath()) {
+        if (!source_.readyOrRequest(0) || !bAtA_->readyOrRequest(0)) return false;
         const PathFrame pathOfA = sourcePathFrame(source_);
         bAtA_->readFrame(0, states_, 0);
         readerB_->setPath(states_, &pathOfA);
     }
     while (!readerB_->done() && msSince(t0) < ms) {
+        if (!bAtA_->readyOrRequest(readerB_->nextFrame())) return false;
         bAtA_->readFrame(readerB_->nextFrame(), states_, quantity_.field);
         readerB_->add(states_);
     }
@@ -91,20 +98,19 @@ bool ChainMapJob::stepB(double ms) {
 
 bool ChainMapJob::step(double ms) {
     const Clock::time_point t0 = Clock::now();
-    try {
-        if (reader_.needsPath()) {
-            source_.readFrame(0, states_, 0);
-            reader_.setPath(states_);
-        }
-        while (!reader_.done() && msSince(t0) < ms) {
-            const size_t k = reader_.nextFrame();
-            source_.readFrame(k, states_, quantity_.field);
-            envelope_.add(k, quantity_.field, states_);  // one read for the map and the worst plate
-            reader_.add(states_);
-        }
-        if (readerB_ && reader_.done() && !difference_) return stepB(ms - msSince(t0));
-    } catch (const PendingRead&) {
+    if (reader_.needsPath()) {
+        if (!source_.readyOrRequest(0)) return false;
+        source_.readFrame(0, states_, 0);
+        reader_.setPath(states_);
     }
+    while (!reader_.done() && msSince(t0) < ms) {
+        const size_t k = reader_.nextFrame();
+        if (!source_.readyOrRequest(k)) return false;
+        source_.readFrame(k, states_, quantity_.field);
+        envelope_.add(k, quantity_.field, states_);  // one read for the map and the worst plate
+        reader_.add(states_);
+    }
+    if (readerB_ && reader_.done() && !difference_) return stepB(ms - msSince(t0));
     return done();
 }
 

@@ -1,8 +1,9 @@
 // The analysis beside a viewer's 3D view: the time histories of chosen plates and the chain
 // map of a quantity (with its worst plate), computed by the code of `stripview history` and
 // `stripview map` (analysis/history.hpp, analysis/chain_map.hpp), a slice of time per call so
-// that a front end keeps drawing, and a streamed source (the browser's File read by slices,
-// whose reads throw PendingRead) just waits for its bytes.
+// that a front end keeps drawing, and a streamed source (the browser's File read by slices:
+// FrameSource::frameReady) just waits for its bytes: a step reads no frame that is not ready,
+// asks for it (FrameSource::requestFrame) and ends; once its bytes arrived the next step reads it.
 //
 // How to use (source: the viewer's, Viewer::frameSource()):
 //   HistoryJob h(source, {560, 561}, {"strain", "field:stress"});   // InputError for bad names
@@ -43,7 +44,7 @@ public:
     HistoryJob(FrameSource& source, std::vector<size_t> plates, const std::vector<std::string>& quantities,
                FrameSource* compareWith = nullptr);
     // Reads frames for about `ms` milliseconds (at least one frame when its bytes are there);
-    // true when the history is complete. A read still waiting for bytes ends the slice.
+    // true when the history is complete. A frame not ready yet ends the slice (it is asked for).
     bool step(double ms);
     bool done() const;
     size_t framesDone() const;

@@ -1,6 +1,8 @@
 #include "viewer/recording.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "io/json_input.hpp"
 #include "render/legend.hpp"
@@ -68,15 +70,18 @@ VideoRecorder::~VideoRecorder() {
     if (playing_) viewer_.command(Command::Play);
 }
 
+bool VideoRecorder::ready(int i) { return viewer_.readyAt(videoFrameAt(plan_, i).time); }
+
 Image VideoRecorder::frame(int i) {
     const VideoFrameAt at = videoFrameAt(plan_, i);
+    if (!viewer_.readyAt(at.time))
+        throw std::logic_error("video: frame " + std::to_string(i) + " drawn before it is ready (ask ready(i))");
     viewer_.set("time", num(at.time));
     if (at.zoom >= 0) viewer_.set("zoom", num(at.zoom));
     // The still picture (what `render` draws), not a frame while moving: a video is looked at
     // frame by frame. The target antialiases already (4 samples).
     viewer_.drawAtRest({target_.framebuffer(), target_.drawWidth(), target_.drawHeight(), 4});
     const ViewerStatus st = viewer_.status();
-    if (st.waiting) throw std::runtime_error("video: the frame at " + num(at.time) + " s is still being read");
     if (!st.error.empty()) throw std::runtime_error("video: " + st.error);
     Image image = target_.readPixels();
     if (legend_) drawLegend(image, viewer_.legend());

@@ -10,6 +10,7 @@
 //   checkVideoPlan(plan, viewer.info());       // InputError for a bad plan
 //   VideoRecorder rec(viewer, plan, 1280, 720, true);   // true: the legend burnt in
 //   for (int i = 0; i < rec.frameCount(); ++i) encoder.addFrame(rec.frame(i));
+//   // a streamed file: while (!rec.ready(i)) waitForItsBytes(); before rec.frame(i)
 //   // ~VideoRecorder puts the viewer's settings back as they were
 //
 // Frame i of a time plan shows t = from + i * speed / fps, for round((to - from) / speed * fps)
@@ -58,8 +59,11 @@ public:
     VideoRecorder& operator=(const VideoRecorder&) = delete;
 
     int frameCount() const { return videoFrameCount(plan_); }
-    // Frame i, drawn now (top-down RGBA, width x height). Throws std::runtime_error when the
-    // frame cannot be read (a streamed file still loading), the GL error otherwise.
+    // Whether frame i can be drawn now: the chain's frames at its time are ready (always, but
+    // for a streamed file: then they are asked for; ask again after Viewer::dataArrived).
+    bool ready(int i);
+    // Frame i, drawn now (top-down RGBA, width x height). Throws std::logic_error when it is
+    // not ready (ask ready(i) first), std::runtime_error when it cannot be read or drawn.
     Image frame(int i);
 
 private:

@@ -36,7 +36,6 @@ constexpr double kScanSliceMs = 8;
 struct Viewer::Source {
     std::unique_ptr<FrameSource> frames;
     std::string name;
-    std::function<void(size_t)> prefetch;
     std::vector<SceneMesh> meshes;
     std::vector<Mesh> bodyMeshes;  // per body type
     FrameCache cache;
@@ -69,7 +68,7 @@ FrameSource* Viewer::compareSource() { return compare_ ? compare_->frames.get() 
 
 // --- the source ------------------------------------------------------------------------
 
-void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, std::function<void(size_t)> prefetch) {
+void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name) {
     auto s = std::make_unique<Source>();
     const ChainInfo& info = frames->info();
     validateChainInfo(info, name);
@@ -79,10 +78,11 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
     const double wanted = std::isnan(settings_.time) ? info.frameTimes.front() : settings_.time;
     const double t = std::clamp(wanted, info.frameTimes.front(), info.frameTimes.back());
     std::vector<StripState> first;
-    statesAtTime(*frames, t, first, s->cache);  // PendingRead, FormatError: nothing changed yet
+    const bool ready = framesReadyAt(*frames, t);
+    if (ready) statesAtTime(*frames, t, first, s->cache);  // FormatError: nothing changed yet
+    else requestFramesAt(*frames, t);                     // streamed: waiting until they came
     s->frames = std::move(frames);
     s->name = name;
-    s->prefetch = std::move(prefetch);
 
     std::unique_ptr<StripRenderer> renderer = lost_ ? nullptr : makeRenderer(s->meshes);
     std::unique_ptr<BodyRenderer> bodies = lost_ ? nullptr : makeBodyRenderer(s->bodyMeshes);
@@ -99,6 +99,7 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
     pickedBody_ = -1;
     settings_.time = t;
     haveFrame_ = false;
+    waiting_ = !ready;
     error_.clear();
     if (!firstSource) {  // a new chain: frame it (the first keeps a camera and pick set before it)
         fitRequested_ = true;
@@ -359,6 +360,7 @@ void Viewer::scanStep() {
     try {
         const QuantitySpec q = colorQuantity(info(), shownView(settings_.view));
         while (!s.scanDone() && msSince(t0) < kScanSliceMs) {
+            if (!s.frames->readyOrRequest(s.run.frames)) break;  // dataArrived() brings the next step
             s.frames->readFrame(s.run.frames, states, q.field);
             showQuantity(info(), q, states);
             s.run.add(info(), states, q);
@@ -366,8 +368,6 @@ void Viewer::scanStep() {
                               q.envelope != Envelope::None;
             if (uses && (s.scanDone() || s.run.frames % 64 == 0)) dirty_ = true;
         }
-    } catch (const PendingRead&) {
-        // the bytes are on their way; dataArrived() brings the next step
     } catch (const std::exception& e) {
         error_ = e.what();
         s.run.frames = s.frames->info().frameCount();
@@ -398,8 +398,23 @@ void Viewer::finishScan() {
     }
 }
 
+bool Viewer::readyAt(double time) {
+    if (!source_) return false;
+    bool ready = true;
+    for (FrameSource* f : {source_->frames.get(), compareSource()})
+        if (f && !framesReadyAt(*f, time)) {
+            requestFramesAt(*f, time);
+            ready = false;
+        }
+    return ready;
+}
+
 bool Viewer::rebuildFrame(int width, int height) {
     Source& s = *source_;
+    if (!readyAt(settings_.time)) {  // the last picture stays; dataArrived() draws this one
+        waiting_ = true;
+        return false;
+    }
     ChainView view = settings_.view;
     view.width = width;
     view.height = height;
@@ -418,9 +433,6 @@ bool Viewer::rebuildFrame(int width, int height) {
         frame_ = std::move(a);
         haveFrame_ = true;
         waiting_ = false;
-    } catch (const PendingRead&) {
-        waiting_ = true;
-        return false;
     } catch (const std::exception& e) {  // a frame that cannot be read: keep the last picture
         error_ = e.what();
         return false;
@@ -430,12 +442,11 @@ bool Viewer::rebuildFrame(int width, int height) {
 }
 
 void Viewer::prefetchAhead() {
-    Source& s = *source_;
-    if (!s.prefetch) return;
-    const std::vector<double>& t = s.times();
+    FrameSource& f = *source_->frames;
+    const std::vector<double>& t = source_->times();
     const size_t k = size_t(std::upper_bound(t.begin(), t.end(), settings_.time) - t.begin());
-    for (size_t i = k; i < std::min(t.size(), k + 3); ++i) s.prefetch(i);
-    if (settings_.loop && k + 3 > t.size()) s.prefetch(0);
+    for (size_t i = k; i < std::min(t.size(), k + 3); ++i) f.readyOrRequest(i);
+    if (settings_.loop && k + 3 > t.size()) f.readyOrRequest(0);
 }
 
 bool Viewer::prepare(int width, int height) {

@@ -41,9 +41,12 @@
 // viewer as it was; a frame that cannot be read keeps the last picture and is reported in
 // status().error.
 //
-// Streaming sources (a results file read from the browser's File by slices) throw
-// PendingRead from FrameSource::readFrame while the bytes are not there yet; the viewer keeps
-// showing what it has, and draws again after dataArrived().
+// Streaming sources (a results file read from the browser's File by slices): the viewer reads
+// no frame that is not ready (FrameSource::frameReady) but asks for it (requestFrame, and the
+// frames playback needs next); until it is there status().waiting is true, the last picture
+// stays (nothing is drawn), and playback holds; the front end calls dataArrived() when bytes
+// came, and the next tick draws. open() of a source whose first frame is not ready succeeds:
+// the new chain is the one open, waiting for that frame.
 #pragma once
 
 #include <cstdint>
@@ -66,10 +69,6 @@
 namespace stripview {
 
 class MapOverlay;
-
-// Thrown by a streaming ReadAt when the requested bytes are still on their way. Not a
-// std::exception on purpose: no generic handler may mistake it for bad data.
-struct PendingRead {};
 
 struct CompareRun;  // viewer/compare.hpp
 
@@ -183,10 +182,10 @@ public:
     Viewer& operator=(const Viewer&) = delete;
 
     // Replaces the chain; all or nothing: on any exception (FormatError, a plate type the mesh
-    // generator rejects, PendingRead while its first frame is read) the previous one stays.
-    // prefetch(frame), when given, is told which frames playback will need next.
-    void open(std::unique_ptr<FrameSource> source, const std::string& name,
-              std::function<void(size_t frame)> prefetch = {});
+    // generator rejects, a first frame that cannot be read) the previous one stays. A first
+    // frame that is not ready yet (a streamed source) is asked for: the chain opens, and
+    // status().waiting says so until it has arrived and been drawn.
+    void open(std::unique_ptr<FrameSource> source, const std::string& name);
     bool hasSource() const { return source_ != nullptr; }
     // A second run of the same chain (viewer/compare.hpp), drawn side by side on one clock
     // and one camera (the left half A, the right half B), or, with colorby=diff:Q, A's plates
@@ -237,6 +236,10 @@ public:
     void finishScan();
     // Bytes of a streaming source arrived: draw again if a frame was waiting for them.
     void dataArrived() { dirty_ = dirty_ || waiting_; }
+    // Whether the frames a picture at `time` reads (the run's, and a compared run's) are ready;
+    // asks for those that are not (then dataArrived, and ask again). What a video asks before
+    // each frame (viewer/recording.hpp).
+    bool readyAt(double time);
 
     // Colour-ID pass at (x, y) pixels of the last draw from the top left; selects that plate
     // (or none on the background). Returns the plate index or -1.

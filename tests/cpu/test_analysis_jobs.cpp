@@ -1,5 +1,5 @@
-// The viewers' analysis jobs (viewer/analysis_jobs.hpp) on a streamed source whose reads throw
-// PendingRead until their bytes have "arrived": stepped to the end they give what `stripview
+// The viewers' analysis jobs (viewer/analysis_jobs.hpp) on a streamed source whose frames are
+// not ready until they have been asked for once: stepped to the end they give what `stripview
 // history` and `stripview map` compute in one go (readHistory, computeChainMap), and the
 // chain map's worst plate is the envelope's; comparing with a second streamed run, what
 // `history/map A --compare B` compute (analysis/compare_runs.hpp).
@@ -13,8 +13,8 @@
 #include "analysis/envelope.hpp"
 #include "analysis/history.hpp"
 #include "chain/demo_chain.hpp"
+#include "io/json_input.hpp"
 #include "viewer/analysis_jobs.hpp"
-#include "viewer/viewer.hpp"
 
 using namespace stripview;
 
@@ -29,34 +29,28 @@ DemoParams jobsDemo() {
     return p;
 }
 
-// Each (frame, field) read throws PendingRead the first time, as a browser's File does
-// before its slice has been read.
+// A frame is ready once it has been asked for, as a browser's File slice is by the next
+// step after its request (the reads check readiness: FrameSource::readFrame).
 class Streamed : public FrameSource {
 public:
     explicit Streamed(DemoParams p) : demo_(p) {}
     const ChainInfo& info() const override { return demo_.info(); }
+    bool frameReady(size_t frame) const override { return arrived_.count(frame) > 0; }
+    void requestFrame(size_t frame) override { pending += arrived_.insert(frame).second ? 1 : 0; }
     int pending = 0;
 
 protected:
-    void arrive(size_t frame, size_t field) {
-        if (arrived_.insert({frame, field}).second) {
-            ++pending;
-            throw PendingRead{};
-        }
-    }
     void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override {
-        arrive(frame, field);
         demo_.readFrame(frame, out, field);
     }
     void readSelected(size_t frame, size_t field, const std::vector<size_t>& plates,
                       std::vector<StripState>& out) override {
-        arrive(frame, field);
         demo_.readPlateStates(frame, plates, out, field);
     }
 
 private:
     DemoChain demo_;
-    std::set<std::pair<size_t, size_t>> arrived_;
+    std::set<size_t> arrived_;
 };
 
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
