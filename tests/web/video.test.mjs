@@ -1,14 +1,15 @@
 // Record video in Debian's headless chromium: the page draws each frame offscreen through the
 // viewer core, WebCodecs encodes it, the bundled muxer writes the file, and the download is
-// checked by ffprobe (codec, size, frame count); Cancel leaves no download. Run by
+// checked by ffprobe (codec, size, frame count); Cancel leaves no download; a streamed file's
+// frames are recorded once their slices arrived (sv_record_ready, no message read). Run by
 // scripts/test-web.sh after viewer.test.mjs (the same needs: build-web/site, ffprobe).
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 
-import { openViewer, outDir, startBrowser } from './support.mjs';
+import { info, nativeBin, openViewer, outDir, startBrowser, waitFor } from './support.mjs';
 
 const kCanvas = 'canvas=480x300&links=50&across=2';  // a 100-plate demo: quick in SwiftShader
 let browser;
@@ -80,6 +81,33 @@ test('Cancel stops a recording and leaves no download', async () => {
   await new Promise((r) => setTimeout(r, 1000));
   assert.equal(downloads, 0);
   assert.equal(await page.locator('#record').isDisabled(), false);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test('a streamed file records while its slices still arrive', async () => {
+  const file = join(outDir, 'streamed-video.svr');  // 100 plates x 300 frames, 4.5 MB: several File slices
+  execFileSync(nativeBin, ['demo', '-o', file, '--links', '50', '--across', '2', '--frames', '300', '--duration', '3']);
+  const page = await openViewer(browser, { query: kCanvas });
+  const formats = await page.evaluate(() => window.stripview.videoFormats(160, 96, 5));
+  const format = formats.webm ? 'webm' : formats.mp4 ? 'mp4' : null;
+  assert.ok(format, `no encoder: ${JSON.stringify(formats)}`);
+  await page.setInputFiles('#file', file);
+  const i = await waitFor(page, (j) => j.source === 'streamed-video.svr');
+  console.log(`recording while the scan is at ${JSON.stringify(i.scan)}`);
+  const record = (f, sweep) => page.evaluate(async ([format, sweep, t1]) => {
+    // The sweep holds the time shown: the run's end, whose slice nothing has asked for yet.
+    if (sweep) window.stripview.set('time', t1);
+    const blob = await window.stripview.recordVideo({ format, width: 160, height: 96, fps: 5, sweep });
+    return Array.from(new Uint8Array(await blob.arrayBuffer()));
+  }, [f, sweep, i.t1]);
+  for (const [sweep, frames] of [[40, 10], [0, Math.round((i.t1 - i.t0) * 5)]]) {  // 2 s of sweep; t0 .. t1
+    const out = join(outDir, `streamed-${sweep}.${format}`);
+    writeFileSync(out, Buffer.from(await record(format, sweep)));
+    const p = probe(out);
+    assert.equal(p.nb_read_frames, String(frames), JSON.stringify(p));
+  }
+  assert.equal((await info(page)).source, 'streamed-video.svr');
   assert.deepEqual(page.problems, []);
   await page.close();
 });
