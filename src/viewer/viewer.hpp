@@ -184,7 +184,8 @@ public:
     // Replaces the chain; all or nothing: on any exception (FormatError, a plate type the mesh
     // generator rejects, a first frame that cannot be read) the previous one stays. A first
     // frame that is not ready yet (a streamed source) is asked for: the chain opens, and
-    // status().waiting says so until it has arrived and been drawn.
+    // status().waiting says so until it has arrived and been drawn (a read that fails then
+    // is status().error, as for any frame).
     void open(std::unique_ptr<FrameSource> source, const std::string& name);
     bool hasSource() const { return source_ != nullptr; }
     // A second run of the same chain (viewer/compare.hpp), drawn side by side on one clock
