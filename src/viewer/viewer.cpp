@@ -38,7 +38,6 @@ constexpr double kScanSliceMs = 8;
 struct Viewer::Source {
     std::unique_ptr<FrameSource> frames;
     std::string name;
-    std::function<void(size_t)> prefetch;
     std::vector<SceneMesh> meshes;
     std::vector<Mesh> bodyMeshes;  // per body type
     FrameCache cache;
@@ -71,7 +70,7 @@ FrameSource* Viewer::compareSource() { return compare_ ? compare_->frames.get() 
 
 // --- the source ------------------------------------------------------------------------
 
-void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, std::function<void(size_t)> prefetch) {
+void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name) {
     auto s = std::make_unique<Source>();
     const ChainInfo& info = frames->info();
     validateChainInfo(info, name);
@@ -81,10 +80,11 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
     const double wanted = std::isnan(settings_.time) ? info.frameTimes.front() : settings_.time;
     const double t = std::clamp(wanted, info.frameTimes.front(), info.frameTimes.back());
     std::vector<StripState> first;
-    statesAtTime(*frames, t, first, s->cache);  // PendingRead, FormatError: nothing changed yet
+    const bool ready = framesReadyAt(*frames, t);
+    if (ready) statesAtTime(*frames, t, first, s->cache);  // FormatError: nothing changed yet
+    else requestFramesAt(*frames, t);                     // streamed: waiting until they came
     s->frames = std::move(frames);
     s->name = name;
-    s->prefetch = std::move(prefetch);
 
     std::unique_ptr<StripRenderer> renderer = lost_ ? nullptr : makeRenderer(s->meshes);
     std::unique_ptr<BodyRenderer> bodies = lost_ ? nullptr : makeBodyRenderer(s->bodyMeshes);
@@ -101,6 +101,7 @@ void Viewer::open(std::unique_ptr<FrameSource> frames, const std::string& name, 
     pickedBody_ = -1;
     settings_.time = t;
     haveFrame_ = false;
+    waiting_ = !ready;
     error_.clear();
     if (!firstSource) {  // a new chain: frame it (the first keeps a camera and pick set before it)
         fitRequested_ = true;
@@ -376,6 +377,7 @@ bool scanSlice(FrameSource& source, const QuantitySpec& q, RunScan& run, const C
     bool changed = false;
     std::vector<StripState> states;
     while (run.frames < info.frameCount() && msSince(t0) < kScanSliceMs) {
+        if (!source.readyOrRequest(run.frames)) break;  // dataArrived() brings the next step
         source.readFrame(run.frames, states, q.field);
         showQuantity(info, q, states);
         run.add(info, states, q);
@@ -401,8 +403,6 @@ void Viewer::scanStep() {
             if (b.colorBy.empty()) b.colorBy = compare_->defaultColour;
             if (scanSlice(*compare_->frames, colorQuantity(compare_->frames->info(), b), run, shown, t0)) dirty_ = true;
         }
-    } catch (const PendingRead&) {
-        // the bytes are on their way; dataArrived() brings the next step
     } catch (const std::exception& e) {
         error_ = e.what();
         run.frames = &run == &source_->run ? info().frameCount() : compare_->frames->info().frameCount();
@@ -461,8 +461,23 @@ void Viewer::compareFrames(const ChainView& view) {
     frame_ = std::move(a);
 }
 
+bool Viewer::readyAt(double time) {
+    if (!source_) return false;
+    bool ready = true;
+    for (FrameSource* f : {source_->frames.get(), compareSource()})
+        if (f && !framesReadyAt(*f, time)) {
+            requestFramesAt(*f, time);
+            ready = false;
+        }
+    return ready;
+}
+
 bool Viewer::rebuildFrame(int width, int height) {
     Source& s = *source_;
+    if (!readyAt(settings_.time)) {  // the last picture stays; dataArrived() draws this one
+        waiting_ = true;
+        return false;
+    }
     ChainView view = settings_.view;
     view.width = width;
     view.height = height;
@@ -476,9 +491,6 @@ bool Viewer::rebuildFrame(int width, int height) {
         }
         haveFrame_ = true;
         waiting_ = false;
-    } catch (const PendingRead&) {
-        waiting_ = true;
-        return false;
     } catch (const std::exception& e) {  // a frame that cannot be read: keep the last picture
         error_ = e.what();
         return false;
@@ -488,12 +500,11 @@ bool Viewer::rebuildFrame(int width, int height) {
 }
 
 void Viewer::prefetchAhead() {
-    Source& s = *source_;
-    if (!s.prefetch) return;
-    const std::vector<double>& t = s.times();
+    FrameSource& f = *source_->frames;
+    const std::vector<double>& t = source_->times();
     const size_t k = size_t(std::upper_bound(t.begin(), t.end(), settings_.time) - t.begin());
-    for (size_t i = k; i < std::min(t.size(), k + 3); ++i) s.prefetch(i);
-    if (settings_.loop && k + 3 > t.size()) s.prefetch(0);
+    for (size_t i = k; i < std::min(t.size(), k + 3); ++i) f.readyOrRequest(i);
+    if (settings_.loop && k + 3 > t.size()) f.readyOrRequest(0);
 }
 
 bool Viewer::prepare(int width, int height) {
