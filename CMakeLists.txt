@@ -68,6 +68,9 @@ else()
   find_package(glm REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)  # Debian libstb-dev
+  # {fmt} header-only (Debian libfmt-dev): the headers are the same for every architecture, so
+  # the cross builds use the host's; nothing is linked.
+  find_path(FMT_INCLUDE_DIR fmt/format.h REQUIRED)
 endif()
 
 # Each layer is one folder and one library; its sources are the folder's .cpp files. Each has
@@ -111,6 +114,9 @@ target_link_libraries(stripview_core PUBLIC glm::glm)
 # --- io: JSON inputs shared by the CLI, scenes and tests ---------------------------------
 stripview_layer(stripview_io src/io)
 target_link_libraries(stripview_io PUBLIC stripview_core nlohmann_json::nlohmann_json)
+# io/number_format.cpp alone includes {fmt}; its header does not, so users need no fmt.
+target_include_directories(stripview_io PRIVATE ${FMT_INCLUDE_DIR})
+target_compile_definitions(stripview_io PRIVATE FMT_HEADER_ONLY)
 
 # --- chain: plate meshes, the demo chain, results files ----------------------------------
 stripview_layer(stripview_chain src/chain)

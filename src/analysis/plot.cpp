@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "io/number_format.hpp"
 #include "render/legend.hpp"
 
 namespace stripview {
@@ -41,9 +42,22 @@ Range extent(const std::vector<const std::vector<double>*>& lists, bool pad) {
     return {lo - m, hi + m};
 }
 
-std::string tickLabel(double v, double step) {
-    if (std::abs(v) < step * 1e-9) v = 0;  // -0 and 1e-17 at zero
-    return formatTick(v);
+// An axis's ticks and their labels (io/number_format.hpp: one style for the set).
+struct Ticks {
+    std::vector<double> at;
+    std::vector<std::string> labels;
+};
+
+Ticks axisTicks(double lo, double hi, int maxTicks) {
+    Ticks t;
+    t.at = niceTicks(lo, hi, maxTicks);
+    t.labels = tickLabels(t.at);
+    return t;
+}
+
+// The colour bar's labels of min, middle and max: one tick set, as the legend's.
+std::vector<std::string> barTicks(const HeatmapPlot& map) {
+    return tickLabels({map.min, (map.min + map.max) / 2, map.max});
 }
 
 // A line of about `thickness` pixels: squares stepped along the longer axis.
@@ -83,9 +97,8 @@ LineLayout layoutLines(const LinePlot& plot, int width, int height) {
         std::vector<const std::vector<double>*> y;
         for (const PlotSeries& s : p.series) y.push_back(&s.y);
         ys.push_back(extent(y, true));
-        const std::vector<double> t = niceTicks(ys.back().lo, ys.back().hi, 6);
-        const double step = t.size() > 1 ? t[1] - t[0] : 1;
-        for (double v : t) tickW = std::max(tickW, textWidth(tickLabel(v, step), L.scale));
+        for (const std::string& l : axisTicks(ys.back().lo, ys.back().hi, 6).labels)
+            tickW = std::max(tickW, textWidth(l, L.scale));
     }
     const int left = tickW + 3 * L.pad, right = width - 2 * L.pad;
     const int top = L.pad + (plot.title.empty() ? 0 : L.lineH + L.pad);
@@ -169,21 +182,20 @@ Image plotImage(const LinePlot& plot, int width, int height) {
         const PanelBox& b = L.panels[i];
         const PlotPanel& panel = plot.panels[i];
         drawText(img, b.x0, b.y0 - L.lineH, panel.yLabel, s, kInk);
-        const std::vector<double> yt = niceTicks(b.y.lo, b.y.hi, 6), xt = niceTicks(b.x.lo, b.x.hi, 8);
-        const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1, xstep = xt.size() > 1 ? xt[1] - xt[0] : 1;
-        for (double v : yt) {
-            const int y = int(std::lround(toY(b, v)));
+        const Ticks yt = axisTicks(b.y.lo, b.y.hi, 6), xt = axisTicks(b.x.lo, b.x.hi, 8);
+        for (size_t k = 0; k < yt.at.size(); ++k) {
+            const int y = int(std::lround(toY(b, yt.at[k])));
             fillRect(img, b.x0, y, b.x1, y + 1, kGrid);
             fillRect(img, b.x0 - L.pad / 2, y, b.x0, y + 1, kFrame);
-            const std::string t = tickLabel(v, ystep);
+            const std::string& t = yt.labels[k];
             drawText(img, b.x0 - L.pad - textWidth(t, s), y - 3 * s, t, s, kInk);
         }
-        for (double v : xt) {
-            const int x = int(std::lround(toX(b, v)));
+        for (size_t k = 0; k < xt.at.size(); ++k) {
+            const int x = int(std::lround(toX(b, xt.at[k])));
             fillRect(img, x, b.y0, x + 1, b.y1, kGrid);
             fillRect(img, x, b.y1, x + 1, b.y1 + L.pad / 2, kFrame);
             if (i + 1 == plot.panels.size()) {
-                const std::string t = tickLabel(v, xstep);
+                const std::string& t = xt.labels[k];
                 drawText(img, x - textWidth(t, s) / 2, b.y1 + L.pad, t, s, kInk);
             }
         }
@@ -242,19 +254,18 @@ std::string plotSvg(const LinePlot& plot, int width, int height) {
         const PlotPanel& panel = plot.panels[i];
         o += "<g class=\"panel\">\n";
         text(b.x0, b.y0 - L.pad / 2, panel.yLabel, "start");
-        const std::vector<double> yt = niceTicks(b.y.lo, b.y.hi, 6), xt = niceTicks(b.x.lo, b.x.hi, 8);
-        const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1, xstep = xt.size() > 1 ? xt[1] - xt[0] : 1;
-        for (double v : yt) {
-            const double y = toY(b, v);
+        const Ticks yt = axisTicks(b.y.lo, b.y.hi, 6), xt = axisTicks(b.x.lo, b.x.hi, 8);
+        for (size_t k = 0; k < yt.at.size(); ++k) {
+            const double y = toY(b, yt.at[k]);
             o += "<line x1=\"" + num(b.x0) + "\" y1=\"" + num(y) + "\" x2=\"" + num(b.x1) + "\" y2=\"" + num(y) +
                  "\" stroke=\"" + hexColor(kGrid) + "\"/>\n";
-            text(b.x0 - L.pad, y + fs / 3.0, tickLabel(v, ystep), "end");
+            text(b.x0 - L.pad, y + fs / 3.0, yt.labels[k], "end");
         }
-        for (double v : xt) {
-            const double x = toX(b, v);
+        for (size_t k = 0; k < xt.at.size(); ++k) {
+            const double x = toX(b, xt.at[k]);
             o += "<line x1=\"" + num(x) + "\" y1=\"" + num(b.y0) + "\" x2=\"" + num(x) + "\" y2=\"" + num(b.y1) +
                  "\" stroke=\"" + hexColor(kGrid) + "\"/>\n";
-            if (i + 1 == plot.panels.size()) text(x, b.y1 + L.pad + fs, tickLabel(v, xstep), "middle");
+            if (i + 1 == plot.panels.size()) text(x, b.y1 + L.pad + fs, xt.labels[k], "middle");
         }
         o += "<rect x=\"" + num(b.x0) + "\" y=\"" + num(b.y0) + "\" width=\"" + num(b.x1 - b.x0) + "\" height=\"" +
              num(b.y1 - b.y0) + "\" fill=\"none\" stroke=\"" + hexColor(kFrame) + "\"/>\n";
@@ -304,13 +315,11 @@ std::string plotSvg(const LinePlot& plot, int width, int height) {
 
 PlotArea heatmapArea(const HeatmapPlot& map, int width, int height) {
     const int s = textScale(width, height), lineH = 12 * s, pad = 6 * s;
-    const std::vector<double> yt = niceTicks(std::min(map.yMin, map.yMax), std::max(map.yMin, map.yMax), 8);
-    const double step = yt.size() > 1 ? yt[1] - yt[0] : 1;
     int tickW = textWidth("0", s);
-    for (double v : yt) tickW = std::max(tickW, textWidth(tickLabel(v, step), s));
-    std::string bar[3] = {"row max", formatTick(map.max), formatTick(map.min)};
-    int barLabelW = 0;
-    for (const std::string& t : bar) barLabelW = std::max(barLabelW, textWidth(t, s));
+    for (const std::string& l : axisTicks(std::min(map.yMin, map.yMax), std::max(map.yMin, map.yMax), 8).labels)
+        tickW = std::max(tickW, textWidth(l, s));
+    int barLabelW = textWidth("row max", s);
+    for (const std::string& t : barTicks(map)) barLabelW = std::max(barLabelW, textWidth(t, s));
     PlotArea a;
     a.x0 = tickW + 3 * pad;
     a.y0 = pad + (map.title.empty() ? 0 : lineH + pad) + lineH + pad / 2;
@@ -351,20 +360,18 @@ Image heatmapImage(const HeatmapPlot& map, int width, int height) {
     drawText(img, a.x0, a.y0 - lineH, map.yLabel, s, kInk);
     // Axes: y (time) on the left, x (plate or position) below.
     const double ylo = map.yMin, yhi = map.yMax;
-    const std::vector<double> yt = niceTicks(std::min(ylo, yhi), std::max(ylo, yhi), 8);
-    const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
-    for (double v : yt) {
-        const int y = a.y0 + int(std::lround((v - ylo) / (yhi - ylo) * (a.y1 - 1 - a.y0)));
+    const Ticks yt = axisTicks(std::min(ylo, yhi), std::max(ylo, yhi), 8);
+    for (size_t k = 0; k < yt.at.size(); ++k) {
+        const int y = a.y0 + int(std::lround((yt.at[k] - ylo) / (yhi - ylo) * (a.y1 - 1 - a.y0)));
         fillRect(img, a.x0 - pad / 2, y, a.x0, y + 1, kFrame);
-        const std::string t = tickLabel(v, ystep);
+        const std::string& t = yt.labels[k];
         drawText(img, a.x0 - pad - textWidth(t, s), y - 3 * s, t, s, kInk);
     }
-    const std::vector<double> xt = niceTicks(map.xMin, map.xMax, 8);
-    const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1;
-    for (double v : xt) {
-        const int x = a.x0 + int(std::lround((v - map.xMin) / (map.xMax - map.xMin) * (a.x1 - 1 - a.x0)));
+    const Ticks xt = axisTicks(map.xMin, map.xMax, 8);
+    for (size_t k = 0; k < xt.at.size(); ++k) {
+        const int x = a.x0 + int(std::lround((xt.at[k] - map.xMin) / (map.xMax - map.xMin) * (a.x1 - 1 - a.x0)));
         fillRect(img, x, a.y1, x + 1, a.y1 + pad / 2, kFrame);
-        const std::string t = tickLabel(v, xstep);
+        const std::string& t = xt.labels[k];
         drawText(img, x - textWidth(t, s) / 2, a.y1 + pad, t, s, kInk);
     }
     drawText(img, (a.x0 + a.x1 - textWidth(map.xLabel, s)) / 2, a.y1 + pad + lineH, map.xLabel, s, kInk);
@@ -379,9 +386,8 @@ Image heatmapImage(const HeatmapPlot& map, int width, int height) {
         const uint8_t rgb[3] = {uint8_t(c.r * 255 + 0.5f), uint8_t(c.g * 255 + 0.5f), uint8_t(c.b * 255 + 0.5f)};
         fillRect(img, bx0, y, bx1, y + 1, rgb);
     }
-    const std::string top = perRow ? "row max" : formatTick(map.max), mid = perRow ? "" : formatTick((map.min + map.max) / 2),
-                      bottom = perRow ? "row min" : formatTick(map.min);
-    const std::string labels[3] = {top, mid, bottom};
+    const std::vector<std::string> ticks = barTicks(map);  // min, middle, max
+    const std::string labels[3] = {perRow ? "row max" : ticks[2], perRow ? "" : ticks[1], perRow ? "row min" : ticks[0]};
     for (int i = 0; i < 3; ++i) {
         const int ty = by0 + i * (by1 - 1 - by0) / 2;
         if (labels[i].empty()) continue;

@@ -15,6 +15,7 @@
 #include "app/compare_input.hpp"
 #include "chain/csv_results.hpp"
 #include "io/json_input.hpp"
+#include "io/number_format.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
 #include "render/image.hpp"
@@ -45,7 +46,7 @@ int runHistory(const HistoryArgs& a) {
         if (!a.probe.empty()) q.probe = parsePoint("--probe", a.probe), q.hasProbe = true;
         q.window = timeWindow(a.from, a.to);
         if (framesInWindow(info, q.window).empty())
-            throw InputError("--from/--to: no frame in " + formatTick(a.from) + " .. " + formatTick(a.to) + " s");
+            throw InputError("--from/--to: no frame in " + formatValue(a.from) + " .. " + formatValue(a.to) + " s");
         // --compare: B read at A's frame times inside B's run (analysis/compare_runs.hpp).
         const CompareInput b = openCompare("history", info, a.input, a.compare, q.window);
         HistoryRequest qb = q;  // B's fields by name, not by A's index

@@ -30,6 +30,7 @@
 #include "app/video_output.hpp"
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
+#include "io/number_format.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
 #include "platform/surface.hpp"
@@ -193,11 +194,9 @@ void pollWindow(Session& s) {
 
 std::string titleOf(const Session& s, double ms) {
     const ViewerStatus st = s.viewer.status();
-    char title[400];
-    std::snprintf(title, sizeof title, "stripview - %s - t %.3f s - zoom %gx - %.1f fps, %.1f ms, %d draws%s%s",
-                  s.name.c_str(), st.time, st.zoom, st.framesPerSecond, ms, st.stats.drawCalls, st.picked ? " - " : "",
-                  st.picked ? describePick(*st.picked).c_str() : "");
-    return title;
+    return "stripview - " + s.name + " - t " + formatFixed(st.time, 3) + " s - zoom " + formatValue(st.zoom) + "x - " +
+           formatFixed(st.framesPerSecond, 1) + " fps, " + formatFixed(ms, 1) + " ms, " +
+           std::to_string(st.stats.drawCalls) + " draws" + (st.picked ? " - " + describePick(*st.picked) : "");
 }
 
 // The last frame as it is on the screen once the view is at rest (drawn again: a swap may

@@ -12,6 +12,7 @@
 #include "chain/results_file.hpp"
 #include "core/limits.hpp"
 #include "io/input_file.hpp"
+#include "io/number_format.hpp"
 #include "io/text.hpp"
 
 namespace stripview {
@@ -55,11 +56,7 @@ std::string quoted(Sv s) {
     return "'" + printable(s, kMax) + "'";
 }
 
-std::string shortest(double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
+std::string shortest(double v) { return exactNumber(v); }
 
 double get(const StripState& s, int k) {
     const double v[kStateCount] = {s.A.x, s.A.y, s.A.z, s.B.x, s.B.y, s.B.z, s.phi0,

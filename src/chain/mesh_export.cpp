@@ -2,6 +2,7 @@
 
 #include "chain/body_mesh.hpp"
 
+#include "io/number_format.hpp"
 #include "io/text.hpp"
 
 #include <charconv>
@@ -9,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string_view>
+#include <type_traits>
 
 namespace stripview {
 
@@ -40,9 +42,13 @@ public:
     // The shortest text that reads back to the same value.
     template <class T>
     void num(T v) {
-        char b[40];
-        const auto r = std::to_chars(b, b + sizeof b, v);
-        buf_.append(b, r.ptr);
+        if constexpr (std::is_floating_point_v<T>) {
+            appendExact(buf_, v);
+        } else {
+            char b[24];
+            const auto r = std::to_chars(b, b + sizeof b, v);
+            buf_.append(b, r.ptr);
+        }
     }
     void endRecord() {
         if (buf_.size() >= kChunk) flush();
@@ -141,11 +147,7 @@ std::string xmlComment(const std::string& s) {
     return r;
 }
 
-std::string numberText(double v) {
-    char b[40];
-    const auto r = std::to_chars(b, b + sizeof b, v);
-    return std::string(b, r.ptr);
-}
+std::string numberText(double v) { return exactNumber(v); }
 
 std::string fieldLabel(const MeshExportMeta& meta) {
     return oneLine(meta.fieldName) + (meta.fieldUnit.empty() ? "" : " [" + oneLine(meta.fieldUnit) + "]");

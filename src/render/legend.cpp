@@ -7,6 +7,8 @@
 #define STB_EASY_FONT_IMPLEMENTATION
 #include <stb_easy_font.h>
 
+#include "io/number_format.hpp"
+
 namespace stripview {
 
 void fillRect(Image& img, int x0, int y0, int x1, int y1, const uint8_t rgb[3], uint8_t alpha) {
@@ -37,12 +39,8 @@ int textWidth(const std::string& text, int scale) {
     return stb_easy_font_width(const_cast<char*>(text.c_str())) * scale;
 }
 
-std::string formatTick(double v) {
-    char buf[32];
-    const double a = std::abs(v);
-    if (a != 0 && (a < 1e-2 || a >= 1e5)) std::snprintf(buf, sizeof buf, "%.2e", v);
-    else std::snprintf(buf, sizeof buf, "%.4g", v);
-    return buf;
+std::vector<std::string> legendTicks(const Legend& legend) {
+    return tickLabels({legend.min, (legend.min + legend.max) / 2, legend.max});
 }
 
 void drawLegend(Image& img, const Legend& legend) {
@@ -61,7 +59,8 @@ void drawLegend(Image& img, const Legend& legend) {
 
     // Colour bar on the right: max at the top, with min, middle and max labelled.
     const int barW = 10 * s, barH = std::min(img.height - 8 * lineHeight, 120 * s);
-    std::string labels[3] = {formatTick(legend.max), formatTick((legend.min + legend.max) / 2), formatTick(legend.min)};
+    const std::vector<std::string> ticks = legendTicks(legend);
+    const std::string labels[3] = {ticks[2], ticks[1], ticks[0]};  // max at the top
     int labelW = textWidth(legend.title, s) - barW - pad;
     for (const std::string& l : labels) labelW = std::max(labelW, textWidth(l, s));
     const int x1 = img.width - pad, x0 = x1 - barW - pad - labelW - 2 * pad;

@@ -5,6 +5,7 @@
 
 #include "chain/body_mesh.hpp"
 #include "chain/plate_mesh.hpp"
+#include "io/number_format.hpp"
 #include "io/text.hpp"
 #include "viewer/draw_scene.hpp"
 #include "viewer/playback.hpp"
@@ -283,14 +284,10 @@ void addBodies(ChainFrame& f, FrameSource& source, const ChainView& view, const 
 
 Legend legendOf(const ChainFrame& f, const ChainInfo& info, const ChainView& view) {
     Legend l;
-    char line[128];
-    std::snprintf(line, sizeof line, "zoom %.4gx%s", f.zoom, view.autoZoom ? " (auto)" : "");
-    l.lines.push_back(line);
-    std::snprintf(line, sizeof line, "t = %.4f s", f.time);
-    l.lines.push_back(line);
-    std::snprintf(line, sizeof line, "%zu plates%s", f.scene.strips.states.size(),
-                  view.kinematics.mode == KinematicsMode::Simplified ? ", simplified" : "");
-    l.lines.push_back(line);
+    l.lines.push_back("zoom " + formatValue(f.zoom) + "x" + (view.autoZoom ? " (auto)" : ""));
+    l.lines.push_back("t = " + formatFixed(f.time, 4) + " s");
+    l.lines.push_back(std::to_string(f.scene.strips.states.size()) + " plates" +
+                      (view.kinematics.mode == KinematicsMode::Simplified ? ", simplified" : ""));
     if (view.fieldColors) {
         l.title = quantityTitle(info, colorQuantity(info, view));
         l.map = view.map;

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
+#include "io/number_format.hpp"
 #include "render/colormap.hpp"
-#include "render/legend.hpp"
 #include "viewer/viewer.hpp"
 
 namespace stripview {
@@ -37,7 +37,7 @@ std::string toggle(Viewer& v, const char* key, bool on, const char* ifOn, const 
 std::string zoomBy(Viewer& v, double factor) {
     const double z = std::clamp(v.status().zoom * factor, 0.0, 1e6);  // from the factor drawn (auto too)
     v.set("zoom", exactNumber(z));
-    return "zoom " + formatTick(z);
+    return "zoom " + formatValue(z);
 }
 
 std::string preset(Viewer& v, const char* view) {

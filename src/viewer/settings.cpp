@@ -1,6 +1,5 @@
 #include "viewer/settings.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -244,12 +243,6 @@ const char* compareLayoutName(CompareLayout l) {
         case CompareLayout::Single: return "single";
     }
     return "auto";
-}
-
-std::string exactNumber(double v) {
-    char b[64];
-    const auto r = std::to_chars(b, b + sizeof b, v);
-    return std::string(b, r.ptr);
 }
 
 void applySetting(ViewSettings& s, const std::string& key, const std::string& value) {

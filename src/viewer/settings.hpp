@@ -43,6 +43,7 @@
 #include <string>
 #include <vector>
 
+#include "io/number_format.hpp"  // exactNumber: the numbers of a state
 #include "render/camera.hpp"
 #include "viewer/chain_view.hpp"
 
@@ -99,8 +100,5 @@ void applySettingsStrict(ViewSettings& s, const std::string& text, const std::st
 
 // Every key, in the order above; numbers as the shortest text that reads back exactly.
 std::string formatSettings(const ViewSettings& s);
-
-// The shortest decimal text of `v` that reads back to the same double.
-std::string exactNumber(double v);
 
 }  // namespace stripview

@@ -12,6 +12,7 @@
 
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
+#include "io/number_format.hpp"
 #include "render/colormap.hpp"
 #include "render/legend.hpp"
 #include "viewer/compare.hpp"
@@ -798,15 +799,12 @@ ViewerStatus Viewer::status() const {
 }
 
 std::string describePick(const PickedPlate& p) {
-    char line[256];
-    if (!p.valid) {
-        std::snprintf(line, sizeof line, "plate %d: no valid state in this frame", p.plate);
-        return line;
-    }
-    std::snprintf(line, sizeof line, "plate %d (%s): strain %.3g, twist %.3g rad, slopes %.3g %.3g, %s %.4g..%.4g %s",
-                  p.plate, p.type.c_str(), p.strain, p.twist, p.du0, p.du1, p.field.c_str(), p.f0, p.f1,
-                  p.unit.c_str());
-    std::string s = line;
+    const std::string plate = "plate " + std::to_string(p.plate);
+    if (!p.valid) return plate + ": no valid state in this frame";
+    const auto v3 = [](double v) { return formatValue(v, 3); };
+    std::string s = plate + " (" + p.type + "): strain " + v3(p.strain) + ", twist " + v3(p.twist) + " rad, slopes " +
+                    v3(p.du0) + " " + v3(p.du1) + ", " + p.field + " " + formatValue(p.f0) + ".." + formatValue(p.f1) +
+                    " " + p.unit;
     while (!s.empty() && s.back() == ' ') s.pop_back();
     return s;
 }
@@ -877,7 +875,7 @@ std::string statusJson(const ViewerStatus& s) {
                        {"map", colorMapName(l.map)},
                        {"min", l.min},
                        {"max", l.max},
-                       {"ticks", {formatTick(l.min), formatTick((l.min + l.max) / 2), formatTick(l.max)}},
+                       {"ticks", legendTicks(l)},
                        {"gradient", cssGradient(l.map)},
                        {"range", s.range == RangeMode::Global ? "global" : s.range == RangeMode::Frame ? "frame" : "fixed"}};
     } else {

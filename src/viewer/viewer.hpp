@@ -123,7 +123,8 @@ struct PickedPlate {
     glm::dvec3 midpoint{0.0};
     bool valid = true;  // false: the state is NaN/Inf in this frame (not drawn)
 };
-// "plate 561 (8.7 mm): strain 2.31e-04, twist 1.0e-03 rad, ..." for a title line or a log.
+// "plate 561 (8.7 mm): strain 2.31e-04, twist 0.001 rad, ..." for a title line or a log, its
+// numbers by io/number_format.hpp's formatValue.
 std::string describePick(const PickedPlate& p);
 
 struct ViewerStatus {

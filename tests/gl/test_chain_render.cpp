@@ -141,7 +141,8 @@ TEST(Legend, DrawsTheColourBarAndText) {
     int dark = 0;
     for (size_t i = 0; i < img.rgba.size(); i += 4) dark += img.rgba[i] < 60 && img.rgba[i + 1] < 60;
     EXPECT_GT(dark, 200);  // text
-    EXPECT_EQ(formatTick(86.1818), "86.18");
-    EXPECT_EQ(formatTick(1.5e-4), "1.50e-04");
+    Legend ticks;
+    ticks.min = 1.5e-4, ticks.max = 86.1818;  // the bar's labels: one style (io/number_format.hpp)
+    EXPECT_EQ(legendTicks(ticks), (std::vector<std::string>{"0.00", "43.09", "86.18"}));
     EXPECT_EQ(textWidth("zoom", 2), 2 * textWidth("zoom", 1));
 }
