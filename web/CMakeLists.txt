@@ -2,7 +2,7 @@
 # index.html, viewer.js, viewer.css (this folder, copied) + stripview.js, stripview.wasm.
 set(STRIPVIEW_WEB_DIR ${PROJECT_BINARY_DIR}/site)
 
-add_executable(stripview_web main.cpp analysis.cpp)
+add_executable(stripview_web main.cpp analysis.cpp format.cpp)
 target_include_directories(stripview_web PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(stripview_web PRIVATE stripview_viewer stripview_platform)
 set_target_properties(stripview_web PROPERTIES

@@ -14,8 +14,9 @@
   let M = null, sv = null;
   const st = { job: 0, info: null, image: null, time: NaN, source: '', width: 0, height: 0, pending: false };
   const ccall = (name, ret, types, args) => M.ccall(name, ret, types, args);
-  const fmt = (v) => (v === null || !Number.isFinite(v) ? '–' :
-    Math.abs(v) !== 0 && (Math.abs(v) < 1e-3 || Math.abs(v) >= 1e5) ? v.toExponential(3) : v.toPrecision(4));
+  // Numbers as text by the C++ formatter (web/format.cpp), as the legend and `stripview map`.
+  const fmt = (v) => ccall('sv_format_value', 'string', ['number', 'number'], [v === null ? NaN : v, 4]);
+  const fixed = (v, decimals) => ccall('sv_format_fixed', 'string', ['number', 'number'], [v, decimals]);
 
   function start() {
     const job = ++st.job;
@@ -84,7 +85,7 @@
 
   function where(c) {
     return st.info.by === 'plate' ? `plate ${c.column}`
-      : `s = ${((c.column + 0.5) * st.info.binWidth).toFixed(4)} m`;
+      : `s = ${fixed((c.column + 0.5) * st.info.binWidth, 4)} m`;
   }
 
   function wire() {
@@ -92,7 +93,7 @@
     const local = (e) => { const r = canvas.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; };
     canvas.addEventListener('mousemove', (e) => {
       const c = cellAt(...local(e));
-      if (c) $('map-readout').textContent = `${where(c)} · t = ${c.time.toFixed(4)} s · ${fmt(c.value)} ${st.info.unit}`;
+      if (c) $('map-readout').textContent = `${where(c)} · t = ${fixed(c.time, 4)} s · ${fmt(c.value)} ${st.info.unit}`;
     });
     canvas.addEventListener('click', (e) => {
       const c = cellAt(...local(e));
@@ -107,7 +108,7 @@
       if (!w) return;
       sv.set('pick', w.plate);
       sv.set('time', w.time);
-      $('map-readout').textContent = `worst: plate ${w.plate}, ${fmt(w.value)} ${st.info.unit} at t = ${w.time.toFixed(4)} s`;
+      $('map-readout').textContent = `worst: plate ${w.plate}, ${fmt(w.value)} ${st.info.unit} at t = ${fixed(w.time, 4)} s`;
     });
   }
 

@@ -73,24 +73,21 @@
     },
   });
 
-  // Tick labels with the digits the step needs, all alike (uPlot's own keep three decimals,
-  // so a strain axis in steps of 0.0005 read 0, 0.001, 0.001, 0.002, 0.002); in powers of ten
-  // where the values are large or small.
-  const decimals = (x) => {
-    let d = 0;
-    while (d < 12 && Math.abs(x * 10 ** d - Math.round(x * 10 ** d)) > 1e-6 * x * 10 ** d) ++d;
-    return d;
-  };
-  function tickLabels(u, splits, axis, space, incr) {
-    const big = Math.max(...splits.map((v) => Math.abs(v ?? 0)));
-    if (!(incr > 0)) return splits.map((v) => (v == null ? '' : String(v)));
-    if (big >= 1e5 || big < 1e-3) {
-      const e = big > 0 ? Math.floor(Math.log10(big)) : 0;
-      const d = decimals(incr / 10 ** e);
-      return splits.map((v) => (v == null ? '' : v === 0 ? '0' : v.toExponential(d)));
+  // Tick labels from the C++ formatter (web/format.cpp: io/number_format.hpp's tickLabels,
+  // the labels of `stripview history`'s PNG and SVG): the digits the step needs, all alike
+  // (uPlot's own keep three decimals, so a strain axis in steps of 0.0005 read 0, 0.001, 0.001,
+  // 0.002, 0.002), in powers of ten where the values are large or small. The ticks go over as
+  // doubles in the module's memory; null (no tick) is NaN there and "" back.
+  function tickLabels(u, splits) {
+    const n = splits.length;
+    if (n === 0) return [];
+    const at = M._malloc(8 * n);
+    try {
+      new Float64Array(M.HEAPU8.buffer, at, n).set(splits.map((v) => (v == null ? NaN : v)));
+      return JSON.parse(ccall('sv_tick_labels', 'string', ['number', 'number'], [at, n]));
+    } finally {
+      M._free(at);
     }
-    const d = decimals(incr);
-    return splits.map((v) => (v == null ? '' : v.toFixed(d)));
   }
 
   // A press or a drag in the plot area sets the viewer's time.

@@ -74,8 +74,13 @@
     m.hidden = !text;
     m.classList.toggle('error', !!isError);
   };
+  // Numbers as text by the C++ formatter (web/format.cpp: io/number_format.hpp), as the
+  // native viewer's: the page formats none itself.
+  const fmt = (v, digits = 4) => M.ccall('sv_format_value', 'string', ['number', 'number'], [v ?? NaN, digits]);
+  const fixed = (v, decimals) => M.ccall('sv_format_fixed', 'string', ['number', 'number'], [v, decimals]);
   const set = (key, value) => {
-    if (M.ccall('sv_set', 'number', ['string', 'string'], [key, String(value)])) {
+    const text = typeof value === 'number' ? M.ccall('sv_exact_number', 'string', ['number'], [value]) : `${value}`;
+    if (M.ccall('sv_set', 'number', ['string', 'string'], [key, text])) {
       message(M.ccall('sv_message', 'string', [], []), true);
       return false;
     }
@@ -92,7 +97,7 @@
   let opening = '';  // the progress line while a file opens
   async function openFile(file) {
     message(`Opening ${file.name} …`);
-    opening = `Opening ${file.name} (${(file.size / 1e6).toFixed(1)} MB)…`;
+    opening = `Opening ${file.name} (${fixed(file.size / 1e6, 1)} MB)…`;
     loading(opening);
     try {
       return await openFileNow(file);
@@ -267,7 +272,7 @@
           fps: Number($('video-fps').value), sweep: Number($('video-sweep').value) || 0,
           onProgress: (done, total) => { status.textContent = `Recording: frame ${done} of ${total}`; },
         });
-        status.textContent = `Recorded ${(blob.size / 1e6).toFixed(1)} MB.`;
+        status.textContent = `Recorded ${fixed(blob.size / 1e6, 1)} MB.`;
         const a = document.createElement('a');
         a.href = URL.createObjectURL(blob);
         a.download = `stripview.${format}`;
@@ -284,8 +289,6 @@
   }
 
   // ---- C++ -> controls ---------------------------------------------------------------------
-  const fmt = (v, digits = 4) => (v === null || v === undefined ? '–' :
-    Math.abs(v) !== 0 && (Math.abs(v) < 1e-3 || Math.abs(v) >= 1e5) ? v.toExponential(digits - 1) : v.toPrecision(digits));
   let lastHash = '', hashTimer = 0;
   const syncHooks = [];  // the analysis panel's (web/plots.js, web/chain-map.js): fn(info) after each sync
 
@@ -313,10 +316,11 @@
     const s = Object.fromEntries(new URLSearchParams(state()));
     const i = info();
     // Auto: the controls show the factor drawn.
-    const zoom = s.zoom === 'auto' ? Number(i.zoom.toPrecision(4)) : Number(s.zoom);
+    const zoomText = s.zoom === 'auto' ? fmt(i.zoom) : s.zoom;
+    const zoom = Number(zoomText);
     setControl('zoom-auto', s.zoom === 'auto' ? '1' : '0');
-    setControl('zoom-value', String(zoom));
-    setControl('zoom', Math.log10(Math.min(1000, Math.max(1, zoom))).toFixed(3));
+    setControl('zoom-value', zoomText);
+    setControl('zoom', Math.log10(Math.min(1000, Math.max(1, zoom))));
     for (const k of ['mode', 'normal', 'rigid', 'overlay', 'field', 'map', 'range', 'loop', 'speed']) setControl(k, s[k]);
     setControl('lod', s.lod === 'off' ? '0' : '1');
     setControl('pins', s.pins === '0' ? '0' : '1');
@@ -327,10 +331,10 @@
     time.min = i.t0;
     time.max = i.t1;
     setControl('time', i.time);
-    $('time-value').textContent = `t = ${i.time.toFixed(4)} s · frame ${i.frame + 1} / ${i.frames}`;
+    $('time-value').textContent = `t = ${fixed(i.time, 4)} s · frame ${i.frame + 1} / ${i.frames}`;
     const play = $('play');
     play.textContent = i.playing ? 'Pause' : 'Play';
-    play.setAttribute('aria-pressed', String(i.playing));
+    play.setAttribute('aria-pressed', i.playing ? 'true' : 'false');
 
     const legend = $('legend');
     legend.hidden = !i.legend;
@@ -371,9 +375,9 @@
     // GPU: EXT_disjoint_timer_query's time of the last frame read back, where the context has it.
     const gpu = M.svGpu;
     const gpuText = !gpu ? '' : !gpu.supported ? 'GPU time n/a (no EXT_disjoint_timer_query) · '
-      : gpu.ms === null ? '' : `${gpu.ms.toFixed(1)} ms GPU · `;
-    let status = `${i.plates} plates · ${st.drawCalls} draw calls · ${st.fps.toFixed(1)} fps · ` +
-                 `${st.ms.toFixed(1)} ms CPU · ${gpuText}` +
+      : gpu.ms === null ? '' : `${fixed(gpu.ms, 1)} ms GPU · `;
+    let status = `${i.plates} plates · ${st.drawCalls} draw calls · ${fixed(st.fps, 1)} fps · ` +
+                 `${fixed(st.ms, 1)} ms CPU · ${gpuText}` +
                  `zoom ${fmt(i.zoom)}× · ${i.batching} · ${i.context}`;
     if (i.lost) status = 'WebGL context lost: waiting for the browser to restore it · ' + status;
     if (i.waiting) status = 'reading the file… · ' + status;
@@ -406,7 +410,7 @@
   // while it loads or when it cannot ---------------------------------------------------------
   function openPanel(open) {
     document.body.classList.toggle('panel-open', open);
-    $('panel-toggle').setAttribute('aria-expanded', String(open));
+    $('panel-toggle').setAttribute('aria-expanded', open ? 'true' : 'false');
     if (open) $('panel').querySelector('button, input, select').focus();
   }
 
@@ -451,7 +455,8 @@
         const counted = response.body.pipeThrough(new TransformStream({
           transform(chunk, out) {
             got += chunk.length;
-            loading(`Loading the viewer: ${(got / 1e6).toFixed(1)} of ${(total / 1e6).toFixed(1)} MB`, got, total);
+            const mb = (n) => (n / 1e6).toFixed(1);  // number-format: before the module exists (its own download)
+            loading(`Loading the viewer: ${mb(got)} of ${mb(total)} MB`, got, total);
             out.enqueue(chunk);
           },
         }));
@@ -473,8 +478,8 @@
     $('time').addEventListener('input', (e) => set('time', e.target.value));
     $('zoom').addEventListener('input', (e) => {
       const z = Math.pow(10, Number(e.target.value));
-      $('zoom-value').value = z.toPrecision(4);
-      set('zoom', z.toPrecision(4));
+      $('zoom-value').value = fmt(z);
+      set('zoom', fmt(z));
     });
     $('zoom-value').addEventListener('change', (e) => set('zoom', e.target.value));
     $('zoom-auto').addEventListener('change', (e) => set('zoom', e.target.checked ? 'auto' : $('zoom-value').value));
@@ -547,7 +552,7 @@
       const gl = document.createElement('canvas').getContext('webgl');
       if (!gl) return null;
       const ext = gl.getExtension('WEBGL_debug_renderer_info');
-      const renderer = String(gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : gl.RENDERER) || '');
+      const renderer = `${gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : gl.RENDERER) || ''}`;  // a string or null
       gl.getExtension('WEBGL_lose_context')?.loseContext();  // browsers cap the live contexts
       return { renderer, software: /swiftshader|llvmpipe|softpipe|swrast|software|basic render/i.test(renderer) };
     } catch {
