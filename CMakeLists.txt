@@ -68,9 +68,10 @@ else()
   find_package(glm REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
   find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)  # Debian libstb-dev
-  # {fmt} header-only (Debian libfmt-dev): the headers are the same for every architecture, so
-  # the cross builds use the host's; nothing is linked.
+  # {fmt} header-only (Debian libfmt-dev) and fast_float (libfast-float-dev): the headers are
+  # the same for every architecture, so the cross builds use the host's; nothing is linked.
   find_path(FMT_INCLUDE_DIR fmt/format.h REQUIRED)
+  find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
 endif()
 
 # Each layer is one folder and one library; its sources are the folder's .cpp files. Each has
@@ -121,6 +122,7 @@ target_compile_definitions(stripview_io PRIVATE FMT_HEADER_ONLY)
 # --- chain: plate meshes, the demo chain, results files ----------------------------------
 stripview_layer(stripview_chain src/chain)
 target_link_libraries(stripview_chain PUBLIC stripview_core stripview_io)
+target_include_directories(stripview_chain PRIVATE ${FAST_FLOAT_INCLUDE_DIR})  # csv_results.cpp's numbers
 
 # --- render + platform: GLES2 renderer, headless EGL, the window backends ------------------
 include(cmake/EmbedShaders.cmake)

@@ -17,7 +17,7 @@ if [ -z "$CROSS" ]; then
 PACKAGES=(
   cmake g++ make pkg-config
   libglm-dev nlohmann-json3-dev libcli11-dev libstb-dev    # core, io, CLI, PNG
-  libfmt-dev                                               # numbers as text (header-only)
+  libfmt-dev libfast-float-dev                             # numbers to and from text (headers)
   libgtest-dev libbenchmark-dev                            # tests, micro-benchmarks
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri      # headless EGL + Mesa llvmpipe
   libavcodec-dev libavformat-dev libavfilter-dev libswscale-dev ffmpeg  # stripview video; ffprobe in its tests
@@ -40,7 +40,7 @@ A=$CROSS
 PACKAGES=(
   cmake make pkg-config ccache "crossbuild-essential-$A"  # the cross compiler, libc, libstdc++
   libglm-dev nlohmann-json3-dev libcli11-dev libstb-dev      # headers, shared with the host
-  libfmt-dev                                                 # headers only, as the host's
+  libfmt-dev libfast-float-dev                               # headers only, as the host's
   "libegl-dev:$A" "libgles-dev:$A" "libdrm-dev:$A" "libgbm-dev:$A" "libgtest-dev:$A"
   qemu-user-static "libegl-mesa0:$A" "libgl1-mesa-dri:$A"   # the tests: llvmpipe under qemu
 )

@@ -5,8 +5,8 @@
 # Debian cross builds use multiarch, not a sysroot: the target's libraries and pkg-config files
 # live in /usr/lib/<triplet> beside the host's (installed as libegl-dev:arm64 and so on by
 # scripts/deps.sh --cross ARCH), and the headers in /usr/include are shared, so the header-only
-# dependencies (GLM, nlohmann-json, CLI11, stb, fmt: Architecture all, or headers only) are
-# the host's.
+# dependencies (GLM, nlohmann-json, CLI11, stb, fmt, fast_float: Architecture all, or headers
+# only) are the host's.
 set(CMAKE_SYSTEM_NAME Linux)
 set(CMAKE_C_COMPILER ${STRIPVIEW_CROSS_TRIPLET}-gcc)
 set(CMAKE_CXX_COMPILER ${STRIPVIEW_CROSS_TRIPLET}-g++)

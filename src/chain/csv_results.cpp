@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <string_view>
+
+#include <fast_float/fast_float.h>
 
 #include "chain/results_file.hpp"
 #include "core/limits.hpp"
@@ -80,15 +81,18 @@ struct Parser {
         throw FormatError(where() + ", column " + column + ": " + msg);
     }
 
-    // The field is a view into a NUL-terminated text and is followed by ',', a space, a line
-    // end or the NUL, none of which continues a number, so strtod stops at its end.
+    // Through fast_float (Debian libfast-float-dev): the field's own bytes, no locale, no hex.
+    // strtod's leading '+' is still taken; an overflow to infinity is refused, "inf" is not.
     double number(Sv field, const std::string& column) const {
         if (field.empty()) failAt(column, "empty, expected a number");
-        char* end = nullptr;
-        errno = 0;
-        const double v = std::strtod(field.data(), &end);
-        if (end != field.data() + field.size()) failAt(column, quoted(field) + " is not a number");
-        if (errno == ERANGE && std::isinf(v)) failAt(column, quoted(field) + " is out of range");
+        const char* first = field.data();
+        const char* const last = first + field.size();
+        if (*first == '+' && last - first > 1 && first[1] != '-' && first[1] != '+') ++first;
+        double v = 0;
+        const auto r = fast_float::from_chars(first, last, v);
+        if (r.ec != std::errc() || r.ptr != last) failAt(column, quoted(field) + " is not a number");
+        if (std::isinf(v) && field.find_first_of("0123456789") != Sv::npos)
+            failAt(column, quoted(field) + " is out of range");
         return v;  // an underflow to 0 or a denormal is fine
     }
     uint64_t index(Sv field, const std::string& column, const char* what) const {

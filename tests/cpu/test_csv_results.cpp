@@ -205,6 +205,14 @@ TEST(CsvResults, GarbageNumbersNameLineAndColumn) {
     expectError(base + "0,1,1,2\n", {"line 8: expected 17 fields, got 4"});
     // A tiny number underflows to a denormal: that is a number.
     EXPECT_NO_THROW(parseCsvResults(base + row(0, 1, 1, -0.004, "1e-310"), "chain.csv"));
+    // Decimal text only (fast_float): no hex; strtod's leading '+' is still a sign.
+    expectError(base + row(0, 1, 1, -0.004, "0x1p3"), {"line 8, column phi1: '0x1p3' is not a number"});
+    expectError(base + row(0, 1, 1, -0.004, "-1e999"), {"line 8, column phi1: '-1e999' is out of range"});
+    expectError(base + row(0, 1, 1, -0.004, "++1"), {"line 8, column phi1: '++1' is not a number"});
+    std::vector<StripState> plus;
+    parseCsvResults(base + row(0, 1, 1, -0.004, "+1.5e-4"), "chain.csv")->readFrame(0, plus);
+    ASSERT_EQ(plus.size(), 2u);
+    EXPECT_EQ(plus[1].phi1, 1.5e-4);
 }
 
 TEST(CsvResults, TypesAndPlateSets) {
