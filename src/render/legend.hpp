@@ -4,6 +4,8 @@
 // draws over the 3D view with GL (viewer/legend_overlay.hpp: the window, `render`, video
 // frames) and drawLegend blends into an image on the CPU. Text uses stb_easy_font (Debian
 // libstb-dev).
+// The colour bar's labels are legendTicks (io/number_format.hpp's tickLabels); the page's
+// HTML legend shows the same.
 #pragma once
 
 #include <string>
@@ -41,6 +43,9 @@ void blendPieces(Image& image, const std::vector<LegendPiece>& pieces, int x0 = 
 // legendPieces for the image's size, blended into it.
 void drawLegend(Image& image, const Legend& legend);
 
+// The colour bar's labels of min, middle and max, in that order: one tick set.
+std::vector<std::string> legendTicks(const Legend& legend);
+
 // Width in pixels of `text` at `scale` (for layout and tests).
 int textWidth(const std::string& text, int scale);
 
@@ -49,8 +54,5 @@ int textWidth(const std::string& text, int scale);
 // its top-left corner at (x, y), stb_easy_font's glyphs (about 7 x 12 pixels) times `scale`.
 void fillRect(Image& img, int x0, int y0, int x1, int y1, const uint8_t rgb[3], uint8_t alpha = 255);
 void drawText(Image& img, int x, int y, const std::string& text, int scale, const uint8_t rgb[3]);
-
-// "1.23e+02"-style short labels for tick values.
-std::string formatTick(double v);
 
 }  // namespace stripview

@@ -206,7 +206,7 @@ TEST(Settings, ASavedViewFileHasLinesAndComments) {
 
 namespace settings_table_test {
 
-std::string readFile(const std::string& path) {
+std::string readWholeFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream s;
     s << in.rdbuf();
@@ -331,7 +331,7 @@ TEST(SettingsTable, TheJsonIsTheTable) {
 TEST(SettingsTable, TheReadmeTableIsTheTables) {
     using namespace settings_table_test;
     const std::string path = std::string(STRIPVIEW_TEST_DATA) + "/../../README.md";
-    std::string readme = readFile(path);
+    std::string readme = readWholeFile(path);
     const size_t begin = readme.find(kBegin), end = readme.find(kEnd);
     ASSERT_NE(begin, std::string::npos) << path << " lacks " << kBegin;
     ASSERT_NE(end, std::string::npos) << path << " lacks " << kEnd;
