@@ -3,6 +3,10 @@
 // stripview. It owns the chain source, time and playback, the camera, every display option,
 // the field-range scan, picking and screenshots; a front end only turns its events into these
 // calls and says where to draw. Knows no window system: it draws into the framebuffer given.
+// It is two parts: the GL-free model of what is shown (viewer/viewer_model.hpp: runs, time,
+// settings, camera, selection, the frames, the change set; tested without GL) and the drawer
+// here (renderers, targets, the legend and chain map overlays), which draws every picture
+// from the model: its frames, screenshots, `render`, video frames.
 //
 // How to use (a GL ES 2 / WebGL context current):
 //   Viewer v(getProcAddress, {});
@@ -65,6 +69,7 @@
 #include "render/strip_renderer.hpp"
 #include "viewer/chain_view.hpp"
 #include "viewer/settings.hpp"
+#include "viewer/viewer_model.hpp"
 
 namespace stripview {
 
@@ -120,9 +125,6 @@ struct DrawTarget {
     int samples = -1;
 };
 
-enum class Command { Play, Pause, Toggle, First, Previous, Next, Last, Fit };
-// "play", "pause", "toggle", "first", "prev", "next", "last", "fit"; throws InputError.
-Command parseCommand(const std::string& name);
 
 // The picked plate at the current time.
 struct PickedPlate {
@@ -203,7 +205,7 @@ public:
     // status().waiting says so until it has arrived and been drawn (a read that fails then
     // is status().error, as for any frame).
     void open(std::unique_ptr<FrameSource> source, const std::string& name);
-    bool hasSource() const { return source_ != nullptr; }
+    bool hasSource() const { return model_.hasSource(); }
     // A second run of the same chain (viewer/compare.hpp), drawn side by side on one clock
     // and one camera (the left half A, the right half B), or, with colorby=diff:Q, A's plates
     // coloured by A - B in one view. Throws InputError (not the same chain) and changes
@@ -211,31 +213,31 @@ public:
     // alone (diff:Q to Q).
     void openCompare(std::unique_ptr<FrameSource> b, const std::string& name);
     void closeCompare();
-    bool comparing() const { return compare_ != nullptr; }
-    const ChainInfo& info() const;  // of the open source (precondition: hasSource())
+    bool comparing() const { return model_.comparing(); }
+    const ChainInfo& info() const { return model_.info(); }  // of the open source (precondition: hasSource())
     // The open source, for analysis beside the view (viewer/analysis_jobs.hpp); opens()
     // counts the sources opened, so a job made from an earlier one can tell it is stale.
-    FrameSource& frameSource();
-    size_t opens() const { return opens_; }
+    FrameSource& frameSource() { return model_.frameSource(); }
+    size_t opens() const { return model_.opens(); }
     // B's source while comparing (else nullptr), for A, B and A - B beside the view;
     // compares() counts openCompare/closeCompare, so a job reading B can tell it is stale.
-    FrameSource* compareSource();
-    size_t compares() const { return compares_; }
+    FrameSource* compareSource() { return model_.compareSource(); }
+    size_t compares() const { return model_.compares(); }
 
     // One key of the settings vocabulary; throws InputError("<key>: ...") and changes nothing.
     void set(const std::string& key, const std::string& value);
     // Many keys ("k=v&k=v", a URL hash or a saved view). Good keys apply; the problems of the
     // others are returned joined ("" when none).
     std::string setState(const std::string& state);
-    std::string state() const;
-    const ViewSettings& settings() const { return settings_; }
+    std::string state() const { return model_.state(); }
+    const ViewSettings& settings() const { return model_.settings(); }
 
     void command(Command c);
 
     // Pointer input, as fractions of the view height (three.js OrbitControls convention).
-    void orbit(double dx, double dy);
-    void pan(double dx, double dy);
-    void dolly(double steps);  // > 0 closer
+    void orbit(double dx, double dy) { model_.orbit(dx, dy); }
+    void pan(double dx, double dy) { model_.pan(dx, dy); }
+    void dolly(double steps) { model_.dolly(steps); }  // > 0 closer
 
     // Advances playback to `now` (seconds on any steady clock) and draws into `target` if
     // anything changed since the last draw (or the target's size did). True when it drew.
@@ -250,13 +252,13 @@ public:
     void drawAtRest(const DrawTarget& target);
     // Reads every remaining frame for the global field range at once (native front ends;
     // the browser scans a slice per tick instead).
-    void finishScan();
+    void finishScan() { model_.finishScan(); }
     // Bytes of a streaming source arrived: draw again if a frame was waiting for them.
-    void dataArrived() { dirty_ = dirty_ || waiting_; }
+    void dataArrived() { model_.dataArrived(); }
     // Whether the frames a picture at `time` reads (the run's, and a compared run's) are ready;
     // asks for those that are not (then dataArrived, and ask again). What a video asks before
     // each frame (viewer/recording.hpp).
-    bool readyAt(double time);
+    bool readyAt(double time) { return model_.readyAt(time); }
 
     // Colour-ID pass at (x, y) pixels of the last draw from the top left; selects that plate
     // (or none on the background). Returns the plate index or -1.
@@ -265,12 +267,14 @@ public:
     ViewerStatus status() const;
     // The camera of the next draw (the tracking camera moved with its plate), near and far
     // set: what a test projects points with.
-    Camera viewCamera() const { return camera(); }
+    Camera viewCamera() const { return model_.camera(); }
     const GlCaps& caps() const { return caps_; }
     // The legend of the picture drawn last (zoom, time, plates; the colour bar when field
     // colours are on), as the viewer draws it over its pictures (setting `legend`): for a
     // front end that shows it itself (ViewerOptions::frameLegend).
-    Legend legend() const { return haveFrame_ ? frame_.legend : Legend{}; }
+    Legend legend() const { return model_.haveFrame() ? model_.frame().legend : Legend{}; }
+    // The GL-free model behind the pictures (viewer/viewer_model.hpp).
+    const ViewerModel& model() const { return model_; }
 
     // The current view as a still picture at any size: the frame at rest, antialiased with
     // options.stillSamples, and, when `overlays`, the legend and text (setting `legend`) and
@@ -287,15 +291,10 @@ public:
     void contextRestored(GetProc getProc);
 
 private:
-    struct Source;
-
     std::unique_ptr<StripRenderer> makeRenderer(const std::vector<SceneMesh>& meshes) const;
     std::unique_ptr<BodyRenderer> makeBodyRenderer(const std::vector<Mesh>& meshes) const;
-    void adopt(ViewSettings next, const std::vector<std::string>& keys);
-    void scanStep();
-    bool rebuildFrame(int width, int height);  // false when a read is pending
-    void compareFrames(const ChainView& view);
-    bool prepare(int width, int height);       // frame + camera of the current state
+    void makeRenderers();  // of the model's meshes (none while the context is lost)
+    void takeChanges();    // the model's change set: renderers remade, levels chosen afresh
     void draw(const DrawTarget& target, bool moving);
     // The picture of the prepared frames into `framebuffer` (width x height): the scenes as the
     // compare layout places them, through `aa` when given (then presented), and the overlays.
@@ -304,7 +303,6 @@ private:
     // The legend(s) and the chain map into the bound framebuffer, whose viewport is a picture
     // of width x height drawn `k` times larger (a supersampled target).
     void drawOverlays(int width, int height, int k, MapOverlay* map, bool legend);
-    CompareLayout layout() const;  // the compare layout drawn (Side, Overlay or Single)
     void setSceneSizes(int width, int height);
     bool softwareGl() const { return options_.softwareGl >= 0 ? options_.softwareGl == 1 : caps_.software; }
     bool replicated() const { return options_.instancing == 0 || (options_.instancing < 0 && softwareGl()); }
@@ -312,24 +310,10 @@ private:
     std::string antialiasMode() const;
     bool coarseLod(bool moving) const;     // this frame drawn at kMovingLodPixels
     std::string lodMode() const;
-    void fit();
-    double shownRadius() const;
-    Camera camera() const;  // what is drawn
-    bool cameraReady() const { return haveCamera_ && !fitRequested_ && !clipPending_; }
-    Orbit& beginOrbit();
-    void prefetchAhead();
-    // The tracking camera (settings `track`): a plate's pose, the one the camera was set at
-    // (the anchor) and the one drawn now; the drawn camera is the set one moved by now * anchor^-1.
-    struct PlatePose {
-        glm::dvec3 origin{0.0};
-        glm::dmat3 axes{1.0};
-        bool operator==(const PlatePose& o) const { return origin == o.origin && axes == o.axes; }
-    };
-    bool platePose(PlatePose& out) const;  // false: no valid state of the plate in this frame
-    std::string trackProblem(const ViewSettings& s) const;
-    void updateTrack();
-    Camera tracked(Camera c) const;
+    void countFrame(double now);
+    bool mapOverlayStep();
 
+    ViewerModel model_;
     ViewerOptions options_;
     GlCaps caps_;
     std::unique_ptr<StripRenderer> renderer_;
@@ -340,51 +324,20 @@ private:
     std::unique_ptr<RenderTarget> aaTarget_;
     std::unique_ptr<ImageOverlay> presenter_;
     int surfaceSamples_ = -1;      // GL_SAMPLES of framebuffer_, -1 before the first draw
-    bool moving_ = false;          // playback, orbit or a time scrub since the last draw
     bool restPending_ = false;     // the frame at rest differs from the last one drawn
     bool lastAntialiased_ = false;
     bool lastCoarse_ = false;      // the last frame was drawn at kMovingLodPixels
     double lastMotion_ = 0;        // `now` of the last frame drawn while moving
     bool lost_ = false;
     int restores_ = 0;
-
-    std::unique_ptr<Source> source_;
-    size_t opens_ = 0;
-    std::unique_ptr<CompareRun> compare_;  // the second run, while comparing
-    size_t compares_ = 0;
-    ChainFrame compareFrame_;              // its frame, drawn with frame_
-    bool sideBySide() const;               // comparing in two views (layout side)
-    double largestDifference_ = 0;         // colorby diff:Q: of the last frame
-    int viewWidth(int width) const;        // of A's view in a target this wide
-    ChainView shownView(ChainView v) const;  // colorby diff:Q as Q while comparing
-    ViewSettings settings_;     // its time is the time shown once a source is open
-    bool playing_ = false;
-    double lastNow_ = -1;
-
-    bool haveFrame_ = false;
-    ChainFrame frame_;
-    // The camera: as given (a state, or the fit), until the first drag makes it an orbit,
-    // which from then on is the state (no conversion back and forth per event).
-    Camera camera_;
-    Orbit orbit_;
-    bool haveCamera_ = false, orbiting_ = false, fitRequested_ = true, clipPending_ = false, radiusPending_ = false;
-    double sceneRadius_ = 0;
-    std::optional<PlatePose> trackAnchor_, trackNow_;
-    bool anchorPending_ = true;  // the next fresh frame is where the camera was set
-
-    bool dirty_ = true, waiting_ = false;
-    std::string error_;
     DrawStats stats_;
     double drawMs_ = 0;
     int width_ = 0, height_ = 0;
     unsigned framebuffer_ = 0;
     int framesDrawn_ = 0;
     std::vector<double> drawTimes_;  // `now` of the recent draws, for framesPerSecond
-    void countFrame(double now);
     // The chain map overlay (settings chainmap=1, viewer/map_overlay.hpp).
     std::unique_ptr<MapOverlay> mapOverlay_;
-    bool mapOverlayStep();
-    std::string mapQuantity() const;
     // What the pictures hold besides the scenes: A's legend (and B's beside it), drawn by GL.
     std::unique_ptr<LegendOverlay> legendOverlay_, compareLegendOverlay_;
     // The still picture's targets (screenshot): its antialiased frame, the picture it is

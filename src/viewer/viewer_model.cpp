@@ -1,0 +1,520 @@
+#include "viewer/viewer_model.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "chain/results_file.hpp"
+#include "io/json_input.hpp"
+#include "io/number_format.hpp"
+#include "io/text.hpp"
+#include "viewer/compare.hpp"
+#include "viewer/draw_scene.hpp"
+#include "viewer/playback.hpp"
+
+namespace stripview {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// The field-range scan of a streamed file gives back control after this long per tick.
+constexpr double kScanSliceMs = 8;
+
+}  // namespace
+
+struct ViewerModel::Source {
+    std::unique_ptr<FrameSource> frames;
+    std::string name;
+    std::vector<SceneMesh> meshes;
+    std::vector<Mesh> bodyMeshes;  // per body type
+    FrameCache cache;
+    BodyCache bodyCache;
+    RunScan run;  // the colour range and the deformation over the frames scanned so far
+    bool scanDone() const { return run.frames >= frames->info().frameCount(); }
+    const std::vector<double>& times() const { return frames->info().frameTimes; }
+};
+
+Command parseCommand(const std::string& name) {
+    static const std::pair<const char*, Command> names[] = {
+        {"play", Command::Play}, {"pause", Command::Pause}, {"toggle", Command::Toggle}, {"first", Command::First},
+        {"prev", Command::Previous}, {"next", Command::Next}, {"last", Command::Last}, {"fit", Command::Fit}};
+    for (const auto& [n, c] : names)
+        if (name == n) return c;
+    throw InputError(name + ": unknown command (play, pause, toggle, first, prev, next, last, fit)");
+}
+
+ViewerModel::ViewerModel() = default;
+ViewerModel::~ViewerModel() = default;
+
+const ChainInfo& ViewerModel::info() const { return source_->frames->info(); }
+
+FrameSource& ViewerModel::frameSource() { return *source_->frames; }
+
+FrameSource* ViewerModel::compareSource() { return compare_ ? compare_->frames.get() : nullptr; }
+
+// --- the source ------------------------------------------------------------------------
+
+void ViewerModel::open(std::unique_ptr<FrameSource> frames, const std::string& name) {
+    auto s = std::make_unique<Source>();
+    const ChainInfo& info = frames->info();
+    validateChainInfo(info, name);
+    s->meshes = plateMeshes(info, settings_.view.tessellation);  // std::invalid_argument for a bad plate
+    s->bodyMeshes = stripview::bodyMeshes(info);
+    checkChainVertices(info, s->meshes, s->bodyMeshes, settings_.view);  // as render's bound, when it opens
+    const double wanted = std::isnan(settings_.time) ? info.frameTimes.front() : settings_.time;
+    const double t = std::clamp(wanted, info.frameTimes.front(), info.frameTimes.back());
+    std::vector<StripState> first;
+    const bool ready = framesReadyAt(*frames, t);
+    if (ready) statesAtTime(*frames, t, first, s->cache);  // FormatError: nothing changed yet
+    else requestFramesAt(*frames, t);                     // streamed: waiting until they came
+    s->frames = std::move(frames);
+    s->name = name;
+
+    const bool firstSource = !source_;
+    if (compare_) {  // B was compared with the chain now replaced
+        settings_.view = shownView(settings_.view);
+        compare_.reset();
+        compareFrame_ = ChainFrame{};
+    }
+    source_ = std::move(s);
+    ++opens_;
+    pending_ |= kMeshes;  // the drawer's renderers take the new meshes
+    settings_.time = t;
+    haveFrame_ = false;
+    waiting_ = !ready;
+    error_.clear();
+    if (!firstSource) {  // a new chain: frame it (the first keeps a camera and pick set before it)
+        fitRequested_ = true;
+        orbiting_ = false;
+        settings_.picked = -1;
+    }
+    if (settings_.picked >= int(info.plateCount())) settings_.picked = -1;
+    if (settings_.track >= int(info.plateCount())) settings_.track = -1;
+    anchorPending_ = true;
+    radiusPending_ = true;
+    dirty_ = true;
+}
+
+void ViewerModel::openCompare(std::unique_ptr<FrameSource> b, const std::string& name) {
+    if (!source_) throw InputError("compare: open a run first");
+    compare_ = openCompareRun(info(), source_->name, std::move(b), name);
+    ++compares_;
+    fitRequested_ = true;  // two views (or the fit to both runs, as render --compare frames them)
+    orbiting_ = false;
+    haveFrame_ = false;
+    dirty_ = true;
+}
+
+void ViewerModel::closeCompare() {
+    settings_.view = shownView(settings_.view);  // while compare_ is there to say diff:Q is Q
+    compare_.reset();
+    ++compares_;
+    compareFrame_ = ChainFrame{};
+    haveFrame_ = false;
+    dirty_ = true;
+}
+
+CompareLayout ViewerModel::layout() const {
+    if (!compare_) return CompareLayout::Single;
+    if (settings_.view.colorBy.rfind("diff:", 0) == 0) return CompareLayout::Single;  // one view, A - B
+    return settings_.layout == CompareLayout::Auto ? CompareLayout::Side : settings_.layout;
+}
+bool ViewerModel::sideBySide() const { return layout() == CompareLayout::Side; }
+int ViewerModel::viewWidth(int width) const { return sideBySide() ? std::max(1, width / 2) : width; }
+ChainView ViewerModel::shownView(ChainView v) const {
+    if (compare_ && v.colorBy.rfind("diff:", 0) == 0) v.colorBy = v.colorBy.substr(5);
+    return v;
+}
+
+// --- settings and commands ---------------------------------------------------------------
+
+// "track: plate N is past the last plate M", or "" when the plate is there (or none is).
+std::string ViewerModel::trackProblem(const ViewSettings& s) const {
+    if (!source_ || s.track < int(info().plateCount())) return "";
+    return "track: plate " + std::to_string(s.track) + " is past the last plate " + std::to_string(info().plateCount() - 1);
+}
+
+void ViewerModel::set(const std::string& key, const std::string& value) {
+    ViewSettings next = settings_;
+    applySetting(next, key, value);
+    checkSettings(next);
+    const std::string problem = trackProblem(next);
+    if (!problem.empty()) throw InputError(problem);
+    adopt(std::move(next), {key});
+}
+
+std::string ViewerModel::setState(const std::string& state) {
+    ViewSettings next = settings_;
+    std::vector<std::string> keys;
+    std::string errors = applySettings(next, state, &keys);
+    const std::string problem = trackProblem(next);
+    if (!problem.empty()) {  // the other keys apply
+        errors += (errors.empty() ? "" : "; ") + problem;
+        next.track = settings_.track;
+    }
+    try {
+        adopt(std::move(next), keys);
+    } catch (const std::exception& e) {
+        return errors + (errors.empty() ? "" : "; ") + e.what();
+    }
+    return errors;
+}
+
+// Takes settings that passed the vocabulary's checks, with what the keys set imply here.
+void ViewerModel::adopt(ViewSettings next, const std::vector<std::string>& keys) {
+    pending_ |= kLevels;  // a new state: its picture, whatever came before
+    // Another plate tracked, or none: the view goes on from where it is drawn now.
+    if ((next.track != settings_.track || next.trackPosition != settings_.trackPosition) && trackAnchor_ &&
+        trackNow_ && haveCamera_) {
+        camera_ = tracked(orbiting_ ? cameraFrom(orbit_) : camera_);
+        orbiting_ = false;
+        trackAnchor_ = trackNow_;
+    }
+    unsigned effects = kRedraw;  // of every key given (settings.hpp's table)
+    for (const std::string& key : keys) effects |= settingEffects(key);
+    if ((effects & kRemesh) && next.view.tessellation != settings_.view.tessellation && source_) {
+        source_->meshes = plateMeshes(info(), next.view.tessellation);
+        pending_ |= kMeshes;
+    }
+    if (effects & kExtent) radiusPending_ = true;  // the near and far planes move with the chain's extent
+    if ((effects & kRescan) && source_ && next.view.colorBy != settings_.view.colorBy) {
+        colorQuantity(info(), shownView(next.view));  // InputError for a name the chain lacks: nothing changes
+        source_->run = RunScan{};                     // the global range of the other quantity
+        if (compare_) compare_->run = RunScan{};
+    }
+    for (const std::string& key : keys) {  // in order: the last of a refit and a camera wins
+        const unsigned e = settingEffects(key);
+        if (e & kRefit) {  // a preset view or a close-up: fitted
+            fitRequested_ = true;
+            orbiting_ = false;
+        } else if ((e & kCamera) && next.camera) {
+            camera_ = *next.camera;
+            haveCamera_ = true;
+            orbiting_ = fitRequested_ = false;
+            clipPending_ = true;  // near and far follow from the scene at the next draw
+        }
+    }
+    if (effects & kAnchor) anchorPending_ = true;
+    if (source_ && !std::isnan(next.time))
+        next.time = std::clamp(next.time, source_->times().front(), source_->times().back());
+    if (source_ && next.picked >= int(info().plateCount())) next.picked = -1;
+    if (keys.size() == 1 && keys[0] == "time") moving_ = true;  // scrubbing: the time alone, again and again
+    settings_ = std::move(next);
+    dirty_ = true;
+}
+
+std::string ViewerModel::state() const {
+    ViewSettings s = settings_;
+    s.camera.reset();
+    if (haveCamera_ && !fitRequested_) s.camera = camera();
+    return formatSettings(s);
+}
+
+void ViewerModel::command(Command c) {
+    if (!source_) return;
+    const std::vector<double>& times = source_->times();
+    double& time = settings_.time;
+    switch (c) {
+        case Command::Play:
+            if (!settings_.loop && time >= times.back()) time = times.front();
+            playing_ = true;
+            moving_ = true;  // its first frame too: no frame at rest before the playback's
+            break;
+        case Command::Pause: playing_ = false; break;
+        case Command::Toggle: command(playing_ ? Command::Pause : Command::Play); return;
+        case Command::First: playing_ = false; time = times.front(); break;
+        case Command::Last: playing_ = false; time = times.back(); break;
+        case Command::Next: playing_ = false; time = nextFrameTime(times, time); break;
+        case Command::Previous: playing_ = false; time = previousFrameTime(times, time); break;
+        case Command::Fit: fitRequested_ = true; orbiting_ = false; break;
+    }
+    lastNow_ = -1;  // playback restarts from now, not from the last tick
+    dirty_ = true;
+}
+
+// --- the camera --------------------------------------------------------------------------
+
+Camera ViewerModel::camera() const {
+    return clippedCamera(tracked(orbiting_ ? cameraFrom(orbit_) : camera_), sceneRadius_);
+}
+
+bool ViewerModel::platePose(PlatePose& out) const {
+    const int p = settings_.track;
+    const Scene& scene = frame_.scene;
+    if (p < 0 || size_t(p) >= scene.strips.states.size()) return false;
+    if (!scene.strips.visible.empty() && !scene.strips.visible[size_t(p)]) return false;  // NaN in this frame
+    const StripState& state = scene.strips.states[size_t(p)];
+    const double l = scene.meshes[scene.strips.meshOfStrip[size_t(p)]].l;
+    // The plate as drawn: zoomed, so the tracked plate stays put at any zoom.
+    const StripFrame<double> f = prepareStrip(state, l, frame_.zoom);
+    out.origin = f.M;
+    out.axes = settings_.trackPosition ? glm::dmat3(1.0) : glm::dmat3(f.chord.tau, f.chord.nu, f.chord.n);
+    return true;
+}
+
+// After a fresh frame: the plate's pose now, and the anchor where the camera was just set.
+void ViewerModel::updateTrack() {
+    if (settings_.track < 0) {
+        trackAnchor_.reset();
+        trackNow_.reset();
+        return;
+    }
+    PlatePose pose;
+    if (!platePose(pose)) return;  // an invalid state: the camera stays where it was
+    trackNow_ = pose;
+    if (anchorPending_ || !trackAnchor_) {
+        trackAnchor_ = pose;
+        anchorPending_ = false;
+    }
+}
+
+Camera ViewerModel::tracked(Camera c) const {
+    if (settings_.track < 0 || !trackAnchor_ || !trackNow_) return c;
+    const glm::dmat3 r = trackNow_->axes * glm::transpose(trackAnchor_->axes);
+    c.eye = r * (c.eye - trackAnchor_->origin) + trackNow_->origin;
+    c.target = r * (c.target - trackAnchor_->origin) + trackNow_->origin;
+    c.up = r * c.up;
+    return c;
+}
+
+Orbit& ViewerModel::beginOrbit() {
+    // Tracking: a drag starts from the camera as drawn now, which becomes the set one.
+    if (trackAnchor_ && trackNow_ && !(*trackAnchor_ == *trackNow_)) {
+        camera_ = tracked(orbiting_ ? cameraFrom(orbit_) : camera_);
+        trackAnchor_ = trackNow_;
+        orbiting_ = false;
+    }
+    if (!orbiting_) {
+        orbit_ = orbitFrom(camera_, sceneRadius_);
+        orbiting_ = true;
+    }
+    dirty_ = true;
+    moving_ = true;
+    return orbit_;
+}
+
+void ViewerModel::orbit(double dx, double dy) {
+    if (cameraReady()) orbitRotate(beginOrbit(), dx, dy);
+}
+
+void ViewerModel::pan(double dx, double dy) {
+    if (cameraReady()) orbitPan(beginOrbit(), dx, dy);
+}
+
+void ViewerModel::dolly(double steps) {
+    if (cameraReady()) orbitDolly(beginOrbit(), steps);
+}
+
+// The radius of what is drawn: near and far planes around both runs when comparing, so that
+// A beside B and B beside A are drawn with the same depth values.
+double ViewerModel::shownRadius() const {
+    Bounds b = sceneBounds(frame_.scene);
+    if (compare_) b.add(sceneBounds(compareFrame_.scene));
+    return b.radius();
+}
+
+void ViewerModel::fit() {
+    sceneRadius_ = shownRadius();
+    camera_ = sceneCamera(frame_.scene);  // the fit `stripview render` makes
+    if (compare_) camera_ = cameraOfBoth(frame_.scene, compareFrame_.scene);  // as render --compare
+    haveCamera_ = true;
+    anchorPending_ = true;
+    orbiting_ = fitRequested_ = radiusPending_ = false;
+}
+
+// --- frames ------------------------------------------------------------------------------
+
+namespace {
+
+// Adds frames of `source` to `run` for about kScanSliceMs from t0; true when the picture
+// depends on what was added (and so is drawn again).
+bool scanSlice(FrameSource& source, const QuantitySpec& q, RunScan& run, const ChainView& view, Clock::time_point t0) {
+    const ChainInfo& info = source.info();
+    const bool uses = view.range == RangeMode::Global || view.autoZoom || q.envelope != Envelope::None;
+    bool changed = false;
+    std::vector<StripState> states;
+    while (run.frames < info.frameCount() && msSince(t0) < kScanSliceMs) {
+        if (!source.readyOrRequest(run.frames)) break;  // dataArrived() brings the next step
+        source.readFrame(run.frames, states, q.field);
+        showQuantity(info, q, states);
+        run.add(info, states, q);
+        if (uses && (run.frames == info.frameCount() || run.frames % 64 == 0)) changed = true;
+    }
+    return changed;
+}
+
+}  // namespace
+
+void ViewerModel::scanStep() {
+    if (!source_) return;
+    const Clock::time_point t0 = Clock::now();
+    const ChainView shown = shownView(settings_.view);
+    // A first, then B (compared runs share one zoom and one colour range: runOfBoth).
+    RunScan& run = !source_->scanDone() ? source_->run : compare_ ? compare_->run : source_->run;
+    if (source_->scanDone() && (!compare_ || compare_->scanDone())) return;
+    try {
+        if (&run == &source_->run) {
+            if (scanSlice(*source_->frames, colorQuantity(info(), shown), run, shown, t0)) dirty_ = true;
+        } else {
+            ChainView b = shown;
+            if (b.colorBy.empty()) b.colorBy = compare_->defaultColour;
+            if (scanSlice(*compare_->frames, colorQuantity(compare_->frames->info(), b), run, shown, t0)) dirty_ = true;
+        }
+    } catch (const std::exception& e) {
+        error_ = e.what();
+        run.frames = &run == &source_->run ? info().frameCount() : compare_->frames->info().frameCount();
+        dirty_ = true;
+    }
+}
+
+// A slice of the chain map overlay's pass; true when its picture changed.
+std::string ViewerModel::mapQuantity() const {
+    QuantitySpec q = colorQuantity(info(), shownView(settings_.view));
+    q.envelope = Envelope::None;  // max:strain maps strain over time
+    q.difference = false;
+    return quantitySpecName(info(), q);
+}
+
+void ViewerModel::finishScan() {
+    const auto scanned = [this] { return source_->run.frames + (compare_ ? compare_->run.frames : 0); };
+    while (source_ && (!source_->scanDone() || (compare_ && !compare_->scanDone()))) {
+        const size_t before = scanned();
+        scanStep();
+        if (scanned() == before) return;  // a streamed source waiting for bytes
+    }
+}
+
+// Both runs at the same time with one zoom and one colour range (runOfBoth, shareRange), each
+// labelled in its legend; by the layout: B beside A, B as A's ghost, or A coloured by A - B.
+void ViewerModel::compareFrames(const ChainView& view) {
+    Source& s = *source_;
+    const RunScan runA = runOfBoth(s.run, compare_->run), runB = runOfBoth(compare_->run, s.run);
+    ChainFrame a = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.meshes, &runA, &s.bodyMeshes,
+                              &s.bodyCache);
+    ChainFrame b = stripview::compareFrame(*compare_, settings_.time, view, &runB, s.meshes, a);
+    const CompareLayout shown = layout();
+    const bool difference = settings_.view.colorBy.rfind("diff:", 0) == 0;
+    largestDifference_ = difference ? colourByDifference(a, b, info(), colorQuantity(info(), view)) : 0;
+    if (!difference) shareRange(a, b);
+    const std::string nameA = printable(s.name, 60), nameB = printable(compare_->name, 60);
+    a.legend.lines.insert(a.legend.lines.begin(), "A: " + nameA);
+    b.legend.lines.insert(b.legend.lines.begin(), "B: " + nameB);
+    if (shown != CompareLayout::Side)
+        a.legend.lines.insert(a.legend.lines.begin() + 1, (shown == CompareLayout::Overlay ? "B (orange): " : "B: ") + nameB);
+    a.warnings.insert(a.warnings.end(), b.warnings.begin(), b.warnings.end());
+    if (shown == CompareLayout::Overlay) b.scene = overlayScene(a.scene, std::move(b.scene));
+    compareFrame_ = std::move(b);
+    frame_ = std::move(a);
+}
+
+bool ViewerModel::readyAt(double time) {
+    if (!source_) return false;
+    bool ready = true;
+    for (FrameSource* f : {source_->frames.get(), compareSource()})
+        if (f && !framesReadyAt(*f, time)) {
+            requestFramesAt(*f, time);
+            ready = false;
+        }
+    return ready;
+}
+
+bool ViewerModel::rebuildFrame(int width, int height) {
+    Source& s = *source_;
+    if (!readyAt(settings_.time)) {  // the last picture stays; dataArrived() draws this one
+        waiting_ = true;
+        return false;
+    }
+    ChainView view = settings_.view;
+    view.width = width;
+    view.height = height;
+    try {
+        view = shownView(view);
+        if (!compare_) {
+            frame_ = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.meshes, &s.run, &s.bodyMeshes,
+                                &s.bodyCache);
+        } else {
+            compareFrames(view);
+        }
+        haveFrame_ = true;
+        waiting_ = false;
+    } catch (const std::exception& e) {  // a frame that cannot be read: keep the last picture
+        error_ = e.what();
+        return false;
+    }
+    if (playing_) prefetchAhead();
+    return true;
+}
+
+void ViewerModel::prefetchAhead() {
+    FrameSource& f = *source_->frames;
+    const std::vector<double>& t = source_->times();
+    const size_t k = size_t(std::upper_bound(t.begin(), t.end(), settings_.time) - t.begin());
+    for (size_t i = k; i < std::min(t.size(), k + 3); ++i) f.readyOrRequest(i);
+    if (settings_.loop && k + 3 > t.size()) f.readyOrRequest(0);
+}
+
+bool ViewerModel::prepare(int width, int height) {
+    const bool fresh = rebuildFrame(width, height);
+    if (!haveFrame_) return false;
+    Scene& scene = frame_.scene;
+    scene.width = width;  // a frame kept while the next one loads may be of the old size
+    scene.height = height;
+    scene.highlight = settings_.picked;
+    if (fresh && (fitRequested_ || !haveCamera_)) fit();
+    if (!haveCamera_) return false;
+    if (fresh) updateTrack();
+    // Near and far come from the scene's radius as the settings now make it, whatever came
+    // before (a camera given as eye/target/up, or a change since the fit), so the same state
+    // gives the same depth values and so the same picture in any viewer.
+    if (clipPending_ || (fresh && radiusPending_)) {
+        sceneRadius_ = shownRadius();
+        clipPending_ = radiusPending_ = false;
+    }
+    if (fresh) error_.clear();
+    return true;
+}
+
+const std::string& ViewerModel::sourceName() const { return source_->name; }
+const std::string& ViewerModel::compareName() const { return compare_->name; }
+const std::vector<SceneMesh>& ViewerModel::meshes() const { return source_->meshes; }
+const std::vector<Mesh>& ViewerModel::bodyMeshes() const { return source_->bodyMeshes; }
+bool ViewerModel::scanDone() const { return source_ && source_->scanDone(); }
+size_t ViewerModel::scannedFrames() const { return source_ ? source_->run.frames : 0; }
+
+// --- playback ---------------------------------------------------------------------------
+
+bool ViewerModel::advance(double now) {
+    bool moved = false;
+    if (source_ && lastNow_ >= 0 && playing_ && !waiting_) {
+        const PlaybackStep step =
+            advancePlayback(source_->times(), settings_.time, now - lastNow_, settings_.speed, settings_.loop);
+        // A new time chooses the levels of detail afresh, as set("time") does: the plates'
+        // own motion changes their errors more than the hysteresis margin, which held on
+        // played frames ratchets them finer (20 % more vertices after two seconds).
+        if (step.time != settings_.time) pending_ |= kLevels;
+        settings_.time = step.time;
+        if (step.stopped) playing_ = false;
+        dirty_ = true;
+        moving_ = true;
+        moved = true;
+    }
+    lastNow_ = now;
+    return moved;
+}
+
+unsigned ViewerModel::takeChanges() {
+    const unsigned c = pending_ | (dirty_ ? kPicture : 0u);
+    pending_ = 0;
+    return c;
+}
+
+void ViewerModel::select(int plate) {
+    settings_.picked = source_ && plate >= 0 && size_t(plate) < info().plateCount() ? plate : -1;
+    frame_.scene.highlight = settings_.picked;
+    dirty_ = true;
+}
+
+}  // namespace stripview

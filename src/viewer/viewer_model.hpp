@@ -1,0 +1,175 @@
+// The GL-free model of what a viewer shows: the chain source (and a second run compared with
+// it), its plate and body meshes, the run-wide scan (colour range, auto zoom, envelopes), time
+// and playback, the settings, the camera (orbit, fit, the tracking camera), the selection and
+// the frames of the current state, and the set of what changed since a drawer last looked.
+// viewer/viewer.hpp's Viewer is this model plus the drawer (GL) that draws it; the model is
+// tested without any GL context (tests/cpu/test_viewer_model.cpp, also as wasm).
+//
+// How to use:
+//   ViewerModel m;
+//   m.setState("zoom=250&mode=simplified");      // the settings vocabulary (viewer/settings.hpp)
+//   m.open(std::make_unique<DemoChain>(DemoParams{}), "demo");
+//   m.command(Command::Play);
+//   m.advance(now);                              // playback to `now` (seconds, any steady clock)
+//   m.scanStep();                                // a slice of the run-wide scan
+//   if (m.prepare(width, height)) {              // the frames and camera for a view this big
+//       draw(m.frame(), m.camera());             // the drawer's part
+//   }
+//   unsigned c = m.takeChanges();                // kPicture | kMeshes | kLevels: what to redo
+//
+// Errors: open() and set() throw (FormatError, InputError, std::invalid_argument) and leave
+// the model as it was; a frame that cannot be read keeps the last one and sets error().
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "chain/chain.hpp"
+#include "render/camera.hpp"
+#include "viewer/chain_view.hpp"
+#include "viewer/settings.hpp"
+
+namespace stripview {
+
+struct CompareRun;
+
+enum class Command { Play, Pause, Toggle, First, Previous, Next, Last, Fit };
+// "play", "pause", "toggle", "first", "prev", "next", "last", "fit"; throws InputError.
+Command parseCommand(const std::string& name);
+
+class ViewerModel {
+public:
+    // What changed since takeChanges() was last asked (the picture is owed until drawn()).
+    enum Change : unsigned {
+        kPicture = 1u << 0,  // something shown changed: draw again
+        kMeshes = 1u << 1,   // the plate or body meshes were replaced: renderers take them anew
+        kLevels = 1u << 2,   // a new state: levels of detail chosen afresh (no hysteresis)
+    };
+
+    ViewerModel();
+    ~ViewerModel();
+    ViewerModel(const ViewerModel&) = delete;
+    ViewerModel& operator=(const ViewerModel&) = delete;
+
+    // --- the runs ---
+    // Replaces the chain; all or nothing (the previous one stays on an exception). A first
+    // frame not read yet (a streamed file) leaves waiting() true until it is.
+    void open(std::unique_ptr<FrameSource> source, const std::string& name);
+    bool hasSource() const { return source_ != nullptr; }
+    void openCompare(std::unique_ptr<FrameSource> b, const std::string& name);  // viewer/compare.hpp
+    void closeCompare();
+    bool comparing() const { return compare_ != nullptr; }
+    const ChainInfo& info() const;  // precondition: hasSource()
+    FrameSource& frameSource();
+    FrameSource* compareSource();
+    size_t opens() const { return opens_; }
+    size_t compares() const { return compares_; }
+    const std::string& sourceName() const;
+    const std::string& compareName() const;
+    const std::vector<SceneMesh>& meshes() const;  // A's plate meshes (B draws with them)
+    const std::vector<Mesh>& bodyMeshes() const;
+
+    // --- settings and commands ---
+    void set(const std::string& key, const std::string& value);  // throws InputError, changes nothing
+    std::string setState(const std::string& state);              // good keys apply; problems returned
+    std::string state() const;                                   // the camera as drawn included
+    const ViewSettings& settings() const { return settings_; }
+    void command(Command c);
+    // Pointer input, as fractions of the view height (three.js OrbitControls convention).
+    void orbit(double dx, double dy);
+    void pan(double dx, double dy);
+    void dolly(double steps);  // > 0 closer
+    // The plate picked (-1: none; past the last plate: none): setting `pick`.
+    void select(int plate);
+
+    // --- time and reading ---
+    // Playback to `now`; true when the time moved.
+    bool advance(double now);
+    bool playing() const { return playing_; }
+    void scanStep();   // a slice of the run-wide scan (A, then B)
+    void finishScan(); // every remaining frame at once (stops where a streamed frame is missing)
+    bool scanDone() const;
+    size_t scannedFrames() const;
+    // Whether the frames the time needs are there (both runs); asks for them when not.
+    bool readyAt(double time);
+    void dataArrived() { dirty_ = dirty_ || waiting_; }
+    bool waiting() const { return waiting_; }
+
+    // --- what is drawn ---
+    // The frames and camera of the current state for a view of width x height (A's view: half
+    // the target side by side, viewWidth). False when there is nothing to show yet.
+    bool prepare(int width, int height);
+    bool haveFrame() const { return haveFrame_; }
+    ChainFrame& frame() { return frame_; }
+    const ChainFrame& frame() const { return frame_; }
+    ChainFrame& compareFrame() { return compareFrame_; }  // B's (a ghost for layout overlay)
+    Camera camera() const;  // the camera of the next draw (tracking applied, near and far set)
+    CompareLayout layout() const;  // Side, Overlay or Single (Single when not comparing)
+    bool sideBySide() const;
+    int viewWidth(int width) const;  // of A's view in a target this wide
+    ChainView shownView(ChainView v) const;  // colorby diff:Q as Q while comparing
+    std::string mapQuantity() const;  // what the chain map overlay maps (its instantaneous form)
+    double largestDifference() const { return largestDifference_; }
+
+    // --- the change set ---
+    unsigned takeChanges();            // the bits above; kPicture stays until drawn()
+    void drawn() { dirty_ = false; moving_ = false; }
+    void redrawOwed() { dirty_ = true; }
+    bool pictureOwed() const { return dirty_; }
+    // Playback, an orbit or a time scrub since the last drawn(): a frame while moving.
+    bool moving() const { return moving_; }
+    const std::string& error() const { return error_; }
+    void setError(const std::string& e) { error_ = e; }
+
+private:
+    struct Source;
+
+    void adopt(ViewSettings next, const std::vector<std::string>& keys);
+    bool rebuildFrame(int width, int height);  // false when a read is pending
+    void compareFrames(const ChainView& view);
+    void fit();
+    double shownRadius() const;
+    bool cameraReady() const { return haveCamera_ && !fitRequested_ && !clipPending_; }
+    Orbit& beginOrbit();
+    void prefetchAhead();
+    // The tracking camera (settings `track`): a plate's pose, the one the camera was set at
+    // (the anchor) and the one drawn now; the drawn camera is the set one moved by now * anchor^-1.
+    struct PlatePose {
+        glm::dvec3 origin{0.0};
+        glm::dmat3 axes{1.0};
+        bool operator==(const PlatePose& o) const { return origin == o.origin && axes == o.axes; }
+    };
+    bool platePose(PlatePose& out) const;  // false: no valid state of the plate in this frame
+    std::string trackProblem(const ViewSettings& s) const;
+    void updateTrack();
+    Camera tracked(Camera c) const;
+
+    std::unique_ptr<Source> source_;
+    size_t opens_ = 0;
+    std::unique_ptr<CompareRun> compare_;  // the second run, while comparing
+    size_t compares_ = 0;
+    ChainFrame compareFrame_;              // its frame, drawn with frame_
+    double largestDifference_ = 0;         // colorby diff:Q: of the last frame
+    ViewSettings settings_;     // its time is the time shown once a source is open
+    bool playing_ = false;
+    double lastNow_ = -1;
+
+    bool haveFrame_ = false;
+    ChainFrame frame_;
+    // The camera: as given (a state, or the fit), until the first drag makes it an orbit,
+    // which from then on is the state (no conversion back and forth per event).
+    Camera camera_;
+    Orbit orbit_;
+    bool haveCamera_ = false, orbiting_ = false, fitRequested_ = true, clipPending_ = false, radiusPending_ = false;
+    double sceneRadius_ = 0;
+    std::optional<PlatePose> trackAnchor_, trackNow_;
+    bool anchorPending_ = true;  // the next fresh frame is where the camera was set
+
+    bool dirty_ = true, waiting_ = false, moving_ = false;
+    unsigned pending_ = 0;  // kMeshes | kLevels since takeChanges
+    std::string error_;
+};
+
+}  // namespace stripview

@@ -1,0 +1,173 @@
+// The viewer's GL-free model (viewer/viewer_model.hpp), driven as a front end drives the
+// viewer, without any GL context: playback, the change set, orbit and the camera in a state,
+// the tracking camera, selection, settings round trip and two compared runs sharing one zoom
+// and one colour range. The drawer's side is tests/gl (test_viewer*.cpp, test_one_picture.cpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "chain/demo_chain.hpp"
+#include "core/strip.hpp"
+#include "support/small_demo.hpp"
+#include "viewer/viewer_model.hpp"
+
+using namespace stripview;
+
+namespace viewer_model_test {
+
+constexpr int kW = 320, kH = 200;
+
+std::unique_ptr<FrameSource> smallRun(double tension = 1500) {
+    DemoParams p = stripview::test::smallDemo(12, true);
+    p.duration = 0.2;
+    p.tightTension = tension;
+    return std::make_unique<DemoChain>(p);
+}
+
+class ViewerModelTest : public ::testing::Test {
+protected:
+    ViewerModel m;
+    void SetUp() override { m.open(smallRun(), "small demo"); }
+    // The midpoint of plate i's chord as drawn.
+    glm::dvec3 midpoint(int i) const {
+        const Scene& s = m.frame().scene;
+        const double l = s.meshes.at(s.strips.meshOfStrip[size_t(i)]).l;
+        return prepareStrip(s.strips.states[size_t(i)], l, m.frame().zoom).M;
+    }
+};
+
+}  // namespace viewer_model_test
+
+using namespace viewer_model_test;
+
+TEST_F(ViewerModelTest, OpeningAskForMeshesAndAPicture) {
+    const unsigned c = m.takeChanges();
+    EXPECT_TRUE(c & ViewerModel::kMeshes);
+    EXPECT_TRUE(c & ViewerModel::kPicture);
+    EXPECT_EQ(m.takeChanges(), unsigned(ViewerModel::kPicture));  // the picture stays owed until drawn
+    ASSERT_TRUE(m.prepare(kW, kH));
+    m.drawn();
+    EXPECT_EQ(m.takeChanges(), 0u);
+}
+
+TEST_F(ViewerModelTest, TheChangeSetSaysWhatToRedo) {
+    ASSERT_TRUE(m.prepare(kW, kH));
+    m.takeChanges();
+    m.drawn();
+    m.set("zoom", "50");
+    EXPECT_EQ(m.takeChanges(), unsigned(ViewerModel::kPicture | ViewerModel::kLevels));
+    m.drawn();
+    m.set("tess", "coarse");  // other meshes: the renderers take them
+    EXPECT_TRUE(m.takeChanges() & ViewerModel::kMeshes);
+    m.drawn();
+    m.set("time", "0.1");     // a time scrub is a frame while moving
+    EXPECT_TRUE(m.moving());
+    EXPECT_THROW(m.set("zoom", "big"), InputError);  // refused: nothing changes
+    EXPECT_EQ(m.settings().view.zoom, 50);
+}
+
+TEST_F(ViewerModelTest, PlaybackStepsTheTimeAndStopsWithoutLoop) {
+    m.set("loop", "0");
+    m.command(Command::Play);
+    EXPECT_TRUE(m.playing());
+    EXPECT_FALSE(m.advance(10.0));  // the first tick only starts the clock
+    EXPECT_TRUE(m.advance(10.05));
+    EXPECT_NEAR(m.settings().time, 0.05, 1e-12);
+    EXPECT_TRUE(m.takeChanges() & ViewerModel::kLevels);
+    m.set("speed", "2");
+    m.advance(10.1);
+    EXPECT_NEAR(m.settings().time, 0.15, 1e-12);
+    m.advance(20.0);  // past the end: the last frame, stopped
+    EXPECT_DOUBLE_EQ(m.settings().time, m.info().frameTimes.back());
+    EXPECT_FALSE(m.playing());
+    m.command(Command::First);
+    EXPECT_DOUBLE_EQ(m.settings().time, m.info().frameTimes.front());
+}
+
+TEST_F(ViewerModelTest, AnOrbitKeepsTheDistanceAndTravelsInTheState) {
+    ASSERT_TRUE(m.prepare(kW, kH));
+    const Camera before = m.camera();
+    m.orbit(0.1, 0.05);
+    const Camera after = m.camera();
+    EXPECT_GT(glm::length(after.eye - before.eye), 1e-6);
+    EXPECT_NEAR(glm::length(after.eye - after.target), glm::length(before.eye - before.target), 1e-9);
+    EXPECT_TRUE(m.moving());
+    // The state carries the camera: another model opened with it shows the same view.
+    ViewerModel other;
+    other.open(smallRun(), "small demo");
+    EXPECT_EQ(other.setState(m.state()), "");
+    ASSERT_TRUE(other.prepare(kW, kH));
+    EXPECT_NEAR(glm::length(other.camera().eye - after.eye), 0, 1e-12);
+    EXPECT_NEAR(glm::length(other.camera().target - after.target), 0, 1e-12);
+}
+
+TEST_F(ViewerModelTest, TheTrackingCameraFollowsThePlate) {
+    m.setState("track=5&follow=position&time=0");
+    ASSERT_TRUE(m.prepare(kW, kH));
+    const glm::dvec3 offset0 = m.camera().eye - midpoint(5);
+    m.set("time", "0.1");
+    ASSERT_TRUE(m.prepare(kW, kH));
+    const glm::dvec3 offset1 = m.camera().eye - midpoint(5);
+    EXPECT_NEAR(glm::length(offset1 - offset0), 0, 1e-9) << "the eye keeps its place relative to the plate";
+    m.set("track", "-1");  // no plate: the camera stays where it is drawn now
+    ASSERT_TRUE(m.prepare(kW, kH));
+    const Camera held = m.camera();
+    m.set("time", "0.15");
+    ASSERT_TRUE(m.prepare(kW, kH));
+    EXPECT_NEAR(glm::length(m.camera().eye - held.eye), 0, 1e-12);
+    EXPECT_THROW(m.set("track", "100000"), InputError);  // past the last plate
+}
+
+TEST_F(ViewerModelTest, SelectionIsThePickSetting) {
+    ASSERT_TRUE(m.prepare(kW, kH));
+    m.select(12);
+    EXPECT_EQ(m.settings().picked, 12);
+    EXPECT_EQ(m.frame().scene.highlight, 12);
+    EXPECT_NE(m.state().find("pick=12"), std::string::npos);
+    m.select(100000);  // past the last plate: none
+    EXPECT_EQ(m.settings().picked, -1);
+    EXPECT_EQ(m.state().find("pick="), std::string::npos);
+}
+
+TEST(ViewerModel, SettingsReadBackThroughTheModel) {
+    ViewerModel m;
+    m.open(smallRun(), "small demo");
+    const std::string text = "zoom=40&time=0.05&mode=simplified&rigid=0&overlay=1&normal=rotated&field=1"
+                             "&map=coolwarm&range=frame&view=top&speed=2&loop=0&tess=coarse&pins=0"
+                             "&pulleys=opaque&lod=fine&pick=3&chainmap=1&layout=overlay&legend=0";
+    EXPECT_EQ(m.setState(text), "");
+    EXPECT_EQ(formatSettings(m.settings()), text);
+    EXPECT_EQ(m.state(), text);  // a preset view is fitted: no cam until one is set
+}
+
+TEST(ViewerModel, ComparedRunsShareOneZoomAndOneColourRange) {
+    ViewerModel m;
+    m.open(smallRun(1500), "a");
+    m.openCompare(smallRun(3000), "b");  // twice the tension: B's stresses are larger
+    m.finishScan();
+    ASSERT_TRUE(m.prepare(kW / 2, kH));
+    EXPECT_EQ(m.layout(), CompareLayout::Side);
+    const ChainFrame &a = m.frame(), &b = m.compareFrame();
+    EXPECT_EQ(a.zoom, b.zoom);
+    EXPECT_EQ(a.fieldRange.min, b.fieldRange.min);
+    EXPECT_EQ(a.fieldRange.max, b.fieldRange.max);
+    // A alone ranges over less: the shared range is B's larger one, so B does not saturate.
+    ViewerModel alone;
+    alone.open(smallRun(1500), "a");
+    alone.finishScan();
+    ASSERT_TRUE(alone.prepare(kW / 2, kH));
+    EXPECT_GT(a.fieldRange.max, alone.frame().fieldRange.max * 1.2);
+    EXPECT_EQ(a.legend.lines.front(), "A: a");
+    EXPECT_EQ(b.legend.lines.front(), "B: b");
+
+    m.set("colorby", "diff:stress");
+    EXPECT_EQ(m.layout(), CompareLayout::Single);
+    ASSERT_TRUE(m.prepare(kW, kH));
+    EXPECT_GT(m.largestDifference(), 0);
+    m.setState("colorby=stress&layout=overlay");
+    EXPECT_EQ(m.layout(), CompareLayout::Overlay);
+    ASSERT_TRUE(m.prepare(kW, kH));
+    ASSERT_EQ(m.compareFrame().scene.layers.size(), 1u);  // B as one ghost layer
+    EXPECT_FALSE(m.compareFrame().scene.layers[0].style.fieldColors);
+}
