@@ -20,9 +20,6 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-// The field-range scan of a streamed file gives back control after this long per tick.
-constexpr double kScanSliceMs = 8;
-
 }  // namespace
 
 struct ViewerModel::Source {

@@ -35,6 +35,10 @@ namespace stripview {
 
 struct CompareRun;
 
+// A slice of reading (the run-wide scan, the chain map) gives back control after this long
+// per tick, so that playing and a streamed file go on meanwhile.
+constexpr double kScanSliceMs = 8;
+
 enum class Command { Play, Pause, Toggle, First, Previous, Next, Last, Fit };
 // "play", "pause", "toggle", "first", "prev", "next", "last", "fit"; throws InputError.
 Command parseCommand(const std::string& name);
