@@ -38,7 +38,6 @@ struct ExportArgs {
     ChainInputArgs chain;  // input, time, zoom, kinematics (shared with render and view)
     std::string output, format;
     bool allFrames = false;
-    std::string range = "global", colormap = "viridis";
     bool noColor = false, ascii = false, verbose = false;
 };
 
@@ -108,15 +107,7 @@ Plan planFrom(const ExportArgs& a) {
 
     p.settings = chainSettings(a.chain);
     p.colors = p.format != MeshFormat::Vtp && !a.noColor;  // ParaView maps the field itself
-    p.map = parseColorMap(a.colormap);
     return p;
-}
-
-// The colour range as chainFrame makes it: never empty, never zero wide.
-FieldRange usable(FieldRange r) {
-    if (r.empty()) r = {0, 1};
-    if (r.max <= r.min) r.max = r.min + 1;
-    return r;
 }
 
 // Plates by their field; rigid bodies (plate index past the plates) steel grey.
@@ -127,38 +118,45 @@ void colorize(DeformedMesh& m, size_t plates, ColorMap map, const FieldRange& r)
                                            : sampleColorMap(map, float((m.field[i] - r.min) / (r.max - r.min)));
 }
 
-// The bodies the view shows: pins (and meshes) unless pins=0, sheaves unless pulleys=off (a
-// cut is the viewers' cut-away; a file gets the whole sheave).
-std::vector<uint8_t> exportedBodies(const ChainInfo& info, const ChainView& v) {
-    std::vector<uint8_t> include(info.bodyCount());
-    for (size_t j = 0; j < include.size(); ++j) {
-        const bool sheave = info.bodyTypes.at(info.bodyType[j]).kind == BodyKind::Sheave;
-        include[j] = sheave ? v.pulleys != PulleyDisplay::Off : v.pins;
-    }
-    return include;
+// The meshes a picture of the view draws (chain_view.hpp plateMeshes, bodyMeshes), and the
+// plates' alone for the CPU deform.
+struct ExportMeshes {
+    std::vector<SceneMesh> scene;
+    std::vector<Mesh> plates, bodies;
+};
+ExportMeshes exportMeshes(const ChainInfo& info, const ChainView& v) {
+    ExportMeshes m{plateMeshes(info, v.tessellation), {}, bodyMeshes(info)};
+    for (const SceneMesh& s : m.scene) m.plates.push_back(s.mesh);
+    return m;
 }
 
-// The plates' mesh at these states, and the bodies at this time.
-DeformedMesh chainMesh(FrameSource& source, const std::vector<Mesh>& meshes, const std::vector<Mesh>& bodies,
-                       const std::vector<StripState>& states, double time, double zoom, const ChainView& v,
+// The frame a picture of the view shows at `time` (chain_view.hpp chainFrame, as render and
+// the viewers build theirs): the states with the quantity shown, the plates skipped, the zoom,
+// the colour range, the bodies shown. `run` (the whole run's scan) gives the zoom and range
+// that need every frame; without one chainFrame reads them itself.
+ChainFrame exportFrame(FrameSource& source, const std::string& name, double time, const ChainView& v,
+                       const ExportMeshes& meshes, const RunScan* run, BodyCache& bodyCache) {
+    FrameCache cache;
+    return chainFrame(source, name, time, v, cache, meshes.scene, run, &meshes.bodies, &bodyCache);
+}
+
+// The frame's plates deformed on the CPU, and its bodies as the picture shows them (a cut
+// sheave whole: the cut-away is the viewers').
+DeformedMesh chainMesh(const ChainInfo& info, const ExportMeshes& meshes, const ChainFrame& f, const ChainView& v,
                        const std::function<void(size_t, size_t)>& progress) {
-    const ChainInfo& info = source.info();
-    DeformedMesh mesh = deformPlates(info, meshes, states, zoom, v.kinematics, progress);
-    if (info.bodyCount() == 0) return mesh;
-    std::vector<BodyPose> poses;
-    BodyCache cache;
-    bodiesAtTime(source, time, poses, cache);
-    appendBodies(mesh, info, bodies, poses, exportedBodies(info, v));
+    DeformedMesh mesh = deformPlates(info, meshes.plates, f.scene.strips.states, f.zoom, v.kinematics, progress);
+    const SceneBodies& b = f.scene.bodies;
+    if (info.bodyCount() == 0 || b.draw.poses.empty()) return mesh;
+    std::vector<uint8_t> shown(b.draw.poses.size());
+    for (size_t i = 0; i < shown.size(); ++i) shown[i] = bodyShown(b, i);
+    appendBodies(mesh, info, meshes.bodies, b.draw.poses, shown);
     return mesh;
 }
 
-// One line per frame however many plates are skipped.
-void warnInvalid(const std::vector<StripState>& states, const std::string& name, size_t frame, Progress& progress) {
-    const std::vector<PlateIssue> issues = findInvalidPlates(states);
-    if (issues.empty()) return;
+void warnFrame(const ChainFrame& f, Progress& progress) {
+    if (f.warnings.empty()) return;
     progress.clear();
-    std::cerr << "stripview export: warning: " << summarizeIssues(name, frame, issues)
-              << (issues.size() > 1 ? " (" + std::to_string(issues.size()) + " plates skipped)" : " (skipped)") << "\n";
+    for (const std::string& w : f.warnings) std::cerr << "stripview export: warning: " << w << "\n";
 }
 
 // A DeformedMesh holds about 44 bytes a vertex (docs/limits.md): 128 M vertices, 5.6 GB.
@@ -171,12 +169,6 @@ void checkExportVertices(const ChainInfo& info, const std::vector<Mesh>& meshes,
     if (n > kMaxExportVertices)
         throw InputError(std::to_string(n) + " vertices in one mesh, more than the " + std::to_string(kMaxExportVertices) +
                          " an export may have (--tessellation coarse)");
-}
-
-std::vector<Mesh> typeMeshes(const ChainInfo& info, const std::string& tessellation) {
-    std::vector<Mesh> meshes;
-    for (SceneMesh& m : plateMeshes(info, tessellation)) meshes.push_back(std::move(m.mesh));
-    return meshes;
 }
 
 MeshExportMeta metaFor(const ChainInfo& info, const std::string& name, double time, double zoom, const QuantitySpec& q) {
@@ -202,26 +194,19 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     const ChainInfo& info = source.info();
     const ChainView& v = p.settings.view;
     const double time = chainTime(info, a.chain, p.settings);
-    const std::vector<Mesh> meshes = typeMeshes(info, v.tessellation), bodies = bodyMeshes(info);
+    const ExportMeshes meshes = exportMeshes(info, v);
     const QuantitySpec q = instantaneousQuantity(info, v);
     const auto start = std::chrono::steady_clock::now();
     Progress progress;
-    std::vector<StripState> states;
-    statesAtTime(source, time, states, q.field);
-    showQuantity(info, q, states);
-    warnInvalid(states, name, nearestFrame(info, time), progress);
-
-    checkExportVertices(info, meshes, states);
-    // The run's zoom and range, as render and the viewers have them (one pass, when needed).
-    const bool needsRun = v.autoZoom || (p.colors && a.range != "frame");
-    const RunScan run = needsRun ? scanRun(source, q) : RunScan{};
-    const double zoom = v.autoZoom ? autoZoomOf(info, std::max(run.deformation, largestDeformation(info, states)), v.autoFraction)
-                                   : v.zoom;
-    DeformedMesh mesh = chainMesh(source, meshes, bodies, states, time, zoom, v,
-                                  [&](size_t done, size_t total) { progress(0.9 * double(done) / double(total)); });
-    if (p.colors)
-        colorize(mesh, info.plateCount(), p.map,
-                 usable(a.range == "frame" ? frameFieldRange(states) : run.range));
+    BodyCache bodyCache;
+    const ChainFrame f = exportFrame(source, name, time, v, meshes, nullptr, bodyCache);
+    warnFrame(f, progress);
+    checkExportVertices(info, meshes.plates, f.scene.strips.states);
+    const double zoom = f.zoom;
+    DeformedMesh mesh = chainMesh(info, meshes, f, v, [&](size_t done, size_t total) {
+        progress(0.9 * double(done) / double(total));
+    });
+    if (p.colors) colorize(mesh, info.plateCount(), f.scene.field.map, f.fieldRange);  // the picture's range
     exportMesh(a.output, p.format, mesh, metaFor(info, name, time, zoom, q), p.encoding, OutputOptions{true});
     progress.clear();
     if (a.verbose)
@@ -239,14 +224,15 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
 int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std::string& name) {
     const ChainInfo& info = source.info();
     const ChainView& v = p.settings.view;
-    const std::vector<Mesh> meshes = typeMeshes(info, v.tessellation), bodies = bodyMeshes(info);
+    const ExportMeshes meshes = exportMeshes(info, v);
     const QuantitySpec q = instantaneousQuantity(info, v);
     const auto start = std::chrono::steady_clock::now();
     Progress progress;
-    std::vector<StripState> states;
+    BodyCache bodyCache;
 
     // One zoom for the whole run, so the animation does not breathe (as in the viewers).
-    const double zoom = v.autoZoom ? autoZoomOf(info, scanRun(source, q).deformation, v.autoFraction) : v.zoom;
+    const RunScan run = v.autoZoom ? scanRun(source, q) : RunScan{};  // VTP: no colours, no range
+    double zoom = v.zoom;
 
     const std::string stem = std::filesystem::path(a.output).stem().string();  // without ".pvd"
     const int digits = int(std::to_string(info.frameCount() - 1).size());
@@ -255,14 +241,13 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     try {
         OutputFolder frames = OutputFolder::create(a.output, stem);
         for (size_t k = 0; k < info.frameCount(); ++k) {
-            source.readFrame(k, states, q.field);
-            showQuantity(info, q, states);
-            warnInvalid(states, name, k, progress);
-            checkExportVertices(info, meshes, states);
-            const DeformedMesh mesh =
-                chainMesh(source, meshes, bodies, states, info.frameTimes[k], zoom, v, [&](size_t done, size_t total) {
-                    progress((double(k) + 0.9 * double(done) / double(total)) / double(info.frameCount()));
-                });
+            const ChainFrame f = exportFrame(source, name, info.frameTimes[k], v, meshes, &run, bodyCache);
+            warnFrame(f, progress);
+            checkExportVertices(info, meshes.plates, f.scene.strips.states);
+            zoom = f.zoom;
+            const DeformedMesh mesh = chainMesh(info, meshes, f, v, [&](size_t done, size_t total) {
+                progress((double(k) + 0.9 * double(done) / double(total)) / double(info.frameCount()));
+            });
             char number[32];
             std::snprintf(number, sizeof number, "_%0*zu.vtp", digits, k);
             const std::string file = frames.stem() + number, path = frames.add(file);
@@ -314,10 +299,8 @@ CommandRun addExportCommand(CLI::App& app) {
                   "vtp: the .pvd collection and one .vtp per frame in a folder beside it (<stem>_frames.<id>/)")
         ->excludes(cmd->get_option("--frame"))
         ->excludes(cmd->get_option("--time"));
-    cmd->add_option("--range", a->range, "ply/obj colours: field range of all frames (global) or this frame")
-        ->check(CLI::IsMember({"global", "frame"}));
-    cmd->add_option("--colormap", a->colormap, "ply/obj colours: viridis | coolwarm")
-        ->check(CLI::IsMember({"viridis", "coolwarm"}));
+    // ply/obj colours: the picture's (settings range, min, max, map: one table, settings.hpp).
+    for (const char* key : {"range", "min", "max", "map"}) addKeyOption(cmd, a->chain, key);
     cmd->add_flag("--no-color", a->noColor, "ply/obj: no vertex colours");
     cmd->add_flag("--ascii", a->ascii, "vtp: ASCII data arrays instead of base64");
     cmd->add_flag("-v,--verbose", a->verbose, "Print counts, zoom and time taken");

@@ -29,11 +29,9 @@ DrawStats drawHighlight(StripRenderer& renderer, const Scene& scene, const ViewP
 // The bodies of one group (pulleys or the rest) as they are shown; empty when hidden.
 BodyDraw bodyGroup(const SceneBodies& b, bool pulleys) {
     BodyDraw d = b.draw;
-    const bool shown = pulleys ? b.pulleys != PulleyDisplay::Off : b.pins;
     d.visible.assign(d.poses.size(), 0);
     for (size_t i = 0; i < d.poses.size(); ++i)
-        d.visible[i] = shown && (i < b.isPulley.size() && b.isPulley[i]) == pulleys &&
-                       (b.draw.visible.empty() || b.draw.visible[i]);
+        d.visible[i] = (i < b.isPulley.size() && b.isPulley[i]) == pulleys && bodyShown(b, i);
     return d;
 }
 

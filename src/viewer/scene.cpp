@@ -210,4 +210,9 @@ Scene loadScene(const std::string& path) {
     return parseScene(parseJson(text, name, limits::kMaxSceneJsonValues), name);
 }
 
+bool bodyShown(const SceneBodies& b, size_t i) {
+    const bool pulley = i < b.isPulley.size() && b.isPulley[i];
+    return (pulley ? b.pulleys != PulleyDisplay::Off : b.pins) && (b.draw.visible.empty() || b.draw.visible[i]);
+}
+
 }  // namespace stripview

@@ -70,6 +70,10 @@ struct SceneBodies {
     glm::dvec3 cutCentre{0.0}, cutNormal{0.0, 0.0, 1.0};
 };
 
+// Whether body i is shown (a picture draws it, an export writes it): a sheave unless
+// pulleys=off, any other body unless pins=0, and only where its pose is valid.
+bool bodyShown(const SceneBodies& b, size_t i);
+
 struct Scene {
     std::vector<SceneMesh> meshes;
     StripDraw strips;

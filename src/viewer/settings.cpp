@@ -215,7 +215,7 @@ std::vector<SettingKey> makeTable() {
     t.push_back(with(choiceKey("map", {{"viridis", "viridis"}, {"coolwarm", "cool to warm"}},
                                [](ViewSettings& s, const std::string& v) { s.view.map = parseColorMap(v); },
                                [](const ViewSettings& s) { return std::string(colorMapName(s.view.map)); }),
-                     "the colour map", "--colormap", "viridis | coolwarm", kDrawing, kRedraw, always));
+                     "the colour map", "--colormap", "viridis | coolwarm", kEveryFrontEnd, kRedraw, always));
     t.push_back(with(choiceKey("range",
                                {{"global", "all frames"}, {"frame", "this frame"}, {"fixed", "fixed (min, max)", false}},
                                [](ViewSettings& s, const std::string& r) {
@@ -226,20 +226,20 @@ std::vector<SettingKey> makeTable() {
                                [](const ViewSettings& s) { return std::string(rangeName(s.view.range)); }),
                      "the field colour range: over all frames, this frame, or `min`..`max` (both given, `min` < "
                      "`max`; the command line refuses bounds without `fixed`)",
-                     "--range", "Field colour range: global (all frames) | frame | fixed", kDrawing, kRedraw, always));
+                     "--range", "Field colour range: global (all frames) | frame | fixed", kEveryFrontEnd, kRedraw, always));
     const auto fixed = [](const ViewSettings& s) { return s.view.range == RangeMode::Fixed; };
     SettingKey min = with(valueKey("min", SettingType::Number,
                                    [](ViewSettings& s, const std::string& v) { s.view.fixedMin = number("min", v); },
                                    [](const ViewSettings& s) { return exactNumber(s.view.fixedMin); }),
                           "the fixed colour range's low end (with `range=fixed`)", "--range-min", "With --range fixed",
-                          kDrawing, kRedraw);
+                          kEveryFrontEnd, kRedraw);
     min.written = fixed;
     t.push_back(min);
     SettingKey max = with(valueKey("max", SettingType::Number,
                                    [](ViewSettings& s, const std::string& v) { s.view.fixedMax = number("max", v); },
                                    [](const ViewSettings& s) { return exactNumber(s.view.fixedMax); }),
                           "the fixed colour range's high end (with `range=fixed`)", "--range-max", "With --range fixed",
-                          kDrawing, kRedraw);
+                          kEveryFrontEnd, kRedraw);
     max.written = fixed;
     t.push_back(max);
     t.push_back(with(choiceKey("view", {{"iso", "Iso"}, {"top", "Top"}, {"front", "Front"}, {"side", "Side"}},

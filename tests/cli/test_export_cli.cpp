@@ -17,6 +17,7 @@
 #include "chain/demo_chain.hpp"
 #include "chain/plate_mesh.hpp"
 #include "chain/results_file.hpp"
+#include "render/colormap.hpp"
 #include "support/mesh_readers.hpp"
 #include "support/run_process.hpp"
 
@@ -328,3 +329,31 @@ TEST(ExportCli, UnwritableOutputExitsWithOneNamingIt) {
 }
 
 // A collection that fails part way: tests/cli/test_collections_cli.cpp.
+
+// The colours are the picture's (chainFrame's range and map, the settings keys range, min,
+// max, map): a fixed range above every value draws every plate vertex in the map's lowest
+// colour, coolwarm's blue; a frame range spans the map from end to end.
+TEST(ExportCli, ColoursFollowThePicturesRangeAndMap) {
+    TempDir d;
+    const std::string svr = smallDemo(d), fixed = d / "fixed.ply", frame = d / "frame.ply";
+    const std::string base = "export " + shellQuote(svr) + " --frame 1 --tessellation coarse --no-pins --pulleys off";
+    ASSERT_EQ(runStripview(base + " --range fixed --range-min 1e6 --range-max 2e6 --colormap coolwarm -o " +
+                           shellQuote(fixed)).status, 0);
+    ASSERT_EQ(runStripview(base + " --range frame -o " + shellQuote(frame)).status, 0);
+    const t::PlyFile a = t::readPly(t::readFile(fixed)), b = t::readPly(t::readFile(frame));
+    ASSERT_EQ(a.error, "");
+    ASSERT_EQ(b.error, "");
+    const glm::vec3 low = sampleColorMap(ColorMap::CoolWarm, 0.0f);
+    size_t off = 0;
+    for (size_t v = 0; v < a.vertex.at("red").size(); ++v)
+        off += std::abs(a.vertex.at("red")[v] - std::round(low.r * 255)) > 1 ||
+               std::abs(a.vertex.at("blue")[v] - std::round(low.b * 255)) > 1;
+    EXPECT_EQ(off, 0u) << "every vertex below the fixed range: the map's low end";
+    // Frame range: the smallest and the largest field values take the map's two ends.
+    const std::vector<double>& field = b.vertex.at("field");
+    const size_t lo = size_t(std::min_element(field.begin(), field.end()) - field.begin());
+    const size_t hi = size_t(std::max_element(field.begin(), field.end()) - field.begin());
+    const glm::vec3 v0 = sampleColorMap(ColorMap::Viridis, 0.0f), v1 = sampleColorMap(ColorMap::Viridis, 1.0f);
+    EXPECT_NEAR(b.vertex.at("red")[lo], std::round(v0.r * 255), 2);
+    EXPECT_NEAR(b.vertex.at("green")[hi], std::round(v1.g * 255), 2);
+}
