@@ -16,6 +16,7 @@
 #include "support/gl_context.hpp"
 #include "support/run_process.hpp"
 #include "support/small_demo.hpp"
+#include "viewer/recording.hpp"
 #include "viewer/viewer.hpp"
 
 using namespace stripview;
@@ -192,4 +193,28 @@ TEST_F(OnePictureViewer, TheChainMapCornerIsInTheScreenshot) {
     EXPECT_GT(changed, 1000);
     const Image noOverlays = viewer.screenshot(kW, kH, false, false);  // the 3D view alone
     EXPECT_EQ(compareImages(noOverlays, without, 0).differingPixels, 0);
+}
+
+// A video frame (viewer/recording.hpp) is the still picture of its time: what a viewer opened
+// at that time with the same settings screenshots, legend and chain map corner included.
+TEST_F(OnePictureViewer, AVideoFrameIsTheStillPictureOfItsTime) {
+    viewer.setState("chainmap=1&zoom=80");
+    VideoPlan plan;
+    plan.from = 0;
+    plan.to = viewer.info().frameTimes.back();
+    plan.fps = 20;
+    Image frame;
+    {
+        VideoRecorder rec(viewer, plan, kW, kH, true);
+        ASSERT_GT(rec.frameCount(), 3);
+        ASSERT_TRUE(rec.ready(3));
+        frame = rec.frame(3);
+    }
+    Viewer other{context.procAddress(), {}};
+    other.open(std::make_unique<DemoChain>(stripview::test::smallDemo(8, true)), "small demo");
+    other.finishScan();
+    EXPECT_EQ(other.setState("chainmap=1&zoom=80&time=" + exactNumber(videoFrameAt(plan, 3).time)), "");
+    const Image shot = other.screenshot(kW, kH, false, true);
+    const ImageDiff d = compareImages(frame, shot, 0);
+    EXPECT_EQ(d.differingPixels, 0) << "max " << d.maxChannelDiff;
 }

@@ -454,6 +454,34 @@ test('a view state from the URL gives the same picture in stripview render --sta
   assert.equal(v.differing, 0, 'view --backend headless --state draws what render --state draws');
 });
 
+// One picture per state (issue 30): the page's still picture of a state, legend and chain map
+// corner included, is native render's of the same state (one drawer: Viewer::screenshot).
+test('view states with the legend and the chain map give native render\'s picture', async () => {
+  const states = [
+    'zoom=150&time=0.05&mode=simplified&map=coolwarm&range=frame&view=top&colorby=tension',
+    'zoom=60&time=0.12&overlay=1&normal=rotated&view=front&pins=0&pulleys=translucent&chainmap=1',
+    'zoom=40&time=0.03&rigid=0&field=0&view=side&pick=7&focus=10:40',
+  ];
+  const page = await openViewer(browser, { query: kCanvas, file: small });
+  for (const [n, s] of states.entries()) {
+    for (const pair of s.split('&')) {
+      const [k, v] = pair.split('=');
+      assert.equal(await set(page, k, v), true, `${k}=${v}`);
+    }
+    await redrawn(page, await info(page));
+    const web = await screenshot(page, W, H, { legend: true });
+    const file = join(outDir, `native-one-picture-${n}.png`);
+    native(['render', small, '--state', s, '-o', file, '--width', String(W), '--height', String(H)], sameContext);
+    const d = compare(decodePng(readFileSync(file)), web, 24);
+    save(`web-one-picture-${n}.png`, web);
+    save(`native-one-picture-${n}-vs-web.diff.png`, d.diff);
+    assert.ok(d.fraction < 0.005, `${s}: ${d.differing} pixels differ (diff: native-one-picture-${n}-vs-web.diff.png)`);
+    assert.ok(d.mean < 1.0, `${s}: mean channel difference ${d.mean}`);
+  }
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
 test('mouse orbit, pan and dolly move the camera; fit and presets bring it back', async () => {
   const page = await openViewer(browser, { query: kCanvas });
   const fitted = await screenshot(page, W, H, { legend: false });
