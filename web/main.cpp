@@ -323,14 +323,16 @@ EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
         vo.ownsContext = true;  // the page's canvas: no state read back in a frame (a wait for the GPU process)
         vo.frameLegend = false;  // the page shows the legend as HTML beside the canvas (web/index.html)
         stripview::DemoParams demo;
-        if (const std::string b = optionValue(opts, "batch"); !b.empty()) vo.caps.maxVertexUniformVectors = std::atoi(b.c_str());
         if (const std::string l = optionValue(opts, "links"); !l.empty()) demo.links = std::atoi(l.c_str());
         if (const std::string a = optionValue(opts, "across"); !a.empty()) demo.platesAcross = std::atoi(a.c_str());
-        if (optionValue(opts, "instancing") == "0") {
-            vo.caps.disableInstancing = true;
-            vo.instancing = 0;
-        } else if (optionValue(opts, "instancing") == "1") {
-            vo.instancing = 1;
+        // The start options that are settings keys (viewer/settings.hpp's table): batch,
+        // instancing (0|1 as older links wrote it: off|on), aa.
+        std::string start;
+        for (const std::string key : {"batch", "instancing", "aa"}) {
+            std::string v = optionValue(opts, key);
+            if (v.empty()) continue;
+            if (key == "instancing" && (v == "0" || v == "1")) v = v == "1" ? "on" : "off";
+            start += (start.empty() ? "" : "&") + key + "=" + v;
         }
         if (const std::string c = optionValue(opts, "canvas"); !c.empty()) {
             if (std::sscanf(c.c_str(), "%dx%d", &app->fixedWidth, &app->fixedHeight) != 2 || app->fixedWidth <= 0 ||
@@ -356,7 +358,8 @@ EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
         };
         app->context = stripview::platform::Surface::create(co);
         app->viewer = std::make_unique<Viewer>(app->context->procAddress(), vo);
-        if (const std::string a = optionValue(opts, "aa"); !a.empty()) app->viewer->set("aa", a);
+        if (const std::string problems = app->viewer->setState(start); !problems.empty())
+            throw std::runtime_error(problems);
         app->viewer->open(std::make_unique<stripview::DemoChain>(demo), "demo chain");
     } catch (const std::exception& e) {
         app->viewer.reset();

@@ -347,13 +347,14 @@ private:
     void openViewer(platform::Surface& ctx, const BenchArgs& a) {
         ViewerOptions o;
         o.caps = overridesOf(spec_);
-        o.instancing = spec_.replicated ? 0 : -1;  // viewer: as `view` draws
+        o.instancing = -1;  // instancing=auto as `view` draws; viewer-replicated sets instancing=off
         o.frustumCulling = !spec_.noCulling;
         viewer_ = std::make_unique<Viewer>(ctx.procAddress(), o);
         viewer_->open(std::make_unique<MemorySource>(*c_.rec->whole), "demo");
         std::string state = "zoom=" + exactNumber(a.zoom) + "&range=frame&tess=" + c_.tessellation +
                             "&lod=" + (!spec_.lod ? "off" : spec_.fine ? "fine" : "auto");
         if (spec_.platesAlone) state += "&pins=off&pulleys=off";
+        if (spec_.replicated) state += "&instancing=off";
         if (!a.focus.empty()) state += "&focus=" + a.focus;
         const std::string problems = viewer_->setState(state);
         if (!problems.empty()) throw std::runtime_error("viewer settings: " + problems);

@@ -24,9 +24,8 @@ namespace {
 struct RenderArgs {
     ChainInputArgs chain;  // input, time, view settings (shared with export and view)
     std::string output;
-    int width = 0, height = 0, samples = 4, maxUniformVectors = 0;
-    std::string deform = "gpu";
-    bool noInstancing = false, noCulling = false, verbose = false, noLegend = false, lowMemory = false;
+    int width = 0, height = 0;  // samples, deform, instancing and the uniform cap: settings keys
+    bool noCulling = false, verbose = false, noLegend = false, lowMemory = false;
     std::string compare;        // --compare B: a second run of the same chain
     std::string compareLayout;  // side | single | overlay (default: single for diff:Q, else side)
 };
@@ -38,14 +37,17 @@ bool endsWith(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// A scene file's drawing, from the same settings keys as a chain's (samples, deform,
+// instancing, batch).
 RenderSettings settingsFrom(const RenderArgs& a) {
+    const ViewSettings v = chainSettings(a.chain);
     RenderSettings s;
-    s.path = a.deform == "cpu" ? DeformPath::Cpu : DeformPath::Gpu;
-    s.samples = a.lowMemory ? 1 : a.samples;
+    s.path = v.deform;
+    s.samples = a.lowMemory ? 1 : v.samples;
     s.flushEveryStrips = a.lowMemory ? kLowMemoryFlushStrips : 0;
-    s.caps.maxVertexUniformVectors = a.maxUniformVectors;
-    s.caps.disableInstancing = a.noInstancing;
-    s.forceReplicated = a.noInstancing;
+    s.caps.maxVertexUniformVectors = v.batch;
+    s.caps.disableInstancing = v.instancing == Instancing::Off;
+    s.forceReplicated = v.instancing == Instancing::Off;
     s.frustumCulling = !a.noCulling;
     return s;
 }
@@ -54,7 +56,7 @@ void printReport(const RenderArgs& a, const RenderReport& r, const Image& image)
     if (!a.verbose) return;
     std::cerr << "context: " << r.context << "\n"
               << "batching: " << r.batching << "\n"
-              << "deform: " << a.deform << ", strips drawn: " << r.stats.strips << ", bodies drawn: " << r.stats.bodies
+              << "deform: " << (chainSettings(a.chain).deform == DeformPath::Cpu ? "cpu" : "gpu") << ", strips drawn: " << r.stats.strips << ", bodies drawn: " << r.stats.bodies
               << " (" << r.stats.culled << " outside the view), draw calls: " << r.stats.drawCalls
               << ", vertices: " << r.stats.vertices << " (" << r.stats.coarser
               << " strips at a coarser level of detail), bytes sent: " << r.stats.bytesUploaded
@@ -77,15 +79,11 @@ int renderSceneFile(const RenderArgs& a) {
 ViewerOptions viewerOptions(const RenderArgs& a) {
     ViewerOptions o;
     o.ownsContext = true;  // nobody else draws in its context
-    o.caps.maxVertexUniformVectors = a.maxUniformVectors;
-    o.caps.disableInstancing = a.noInstancing;
-    // Instanced where the context has them, as render always drew: a replicated batch costs
-    // its strips' copies of the mesh (73 MB more for the demo chain on llvmpipe).
-    o.instancing = a.noInstancing ? 0 : 1;
+    // instancing=auto: instanced where the context has them, as render always drew (a
+    // replicated batch costs its strips' copies of the mesh: 73 MB more for the demo chain).
+    o.instancing = 1;
     o.frustumCulling = !a.noCulling;
     o.flushEveryStrips = a.lowMemory ? kLowMemoryFlushStrips : 0;
-    o.deformPath = a.deform == "cpu" ? DeformPath::Cpu : DeformPath::Gpu;
-    o.stillSamples = a.lowMemory ? 1 : a.samples;
     return o;
 }
 
@@ -135,6 +133,7 @@ int renderChain(const RenderArgs& a) {
     const std::string name = chainInputName(a.chain);
     ViewSettings settings = chainSettings(a.chain);
     if (a.noLegend) settings.legend = false;
+    if (a.lowMemory) settings.samples = 1;  // one sample: no 4-sample target
     if (!a.compareLayout.empty()) applySetting(settings, "layout", a.compareLayout);
     const int width = a.width > 0 ? a.width : settings.view.width, height = a.height > 0 ? a.height : settings.view.height;
     std::unique_ptr<FrameSource> source = openChainInput(a.chain);
@@ -182,17 +181,12 @@ CommandRun addRenderCommand(CLI::App& app) {
     cmd->add_option("-o,--output", a->output, "Output PNG")->required();
     cmd->add_option("--width", a->width, "Image width (default: the scene's; chains 1280)")->check(CLI::Range(1, 16384));
     cmd->add_option("--height", a->height, "Image height (default: the scene's; chains 720)")->check(CLI::Range(1, 16384));
-    CLI::Option* samples =
-        cmd->add_option("--samples", a->samples, "Antialiasing samples (1 = off)")->check(CLI::Range(1, 16));
+    CLI::Option* samples = addKeyOption(cmd, a->chain, "samples");
     cmd->add_flag("--low-memory", a->lowMemory,
                   "For small boards: one sample, and the draws flushed every 100 plates (a software "
                   "rasterizer then holds that many plates' triangles at a time, not the frame's)")
         ->excludes(samples);
-    cmd->add_option("--deform", a->deform, "gpu: strip shader; cpu: C++ core + pass-through shader")
-        ->check(CLI::IsMember({"gpu", "cpu"}));
-    cmd->add_option("--max-uniform-vectors", a->maxUniformVectors,
-                    "Cap GL_MAX_VERTEX_UNIFORM_VECTORS (128 = the GLES2 minimum)")->check(CLI::Range(16, 1 << 20));
-    cmd->add_flag("--no-instancing", a->noInstancing, "Replicate the mesh per slot even where instancing exists");
+    for (const char* key : {"deform", "batch", "instancing"}) addKeyOption(cmd, a->chain, key);
     cmd->add_flag("--no-culling", a->noCulling, kNoCullingHelp);
     cmd->add_flag("-v,--verbose", a->verbose, "Print context, batching, draw calls, zoom and range");
     cmd->add_flag("--no-legend", a->noLegend, "Chains: no legend in the image");

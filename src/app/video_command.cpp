@@ -21,9 +21,9 @@ namespace {
 struct VideoArgs {
     ChainInputArgs chain;  // input, every view setting (shared with render and view)
     std::string output, sweep;
-    int width = 1280, height = 720, fps = 30, crf = -1, maxUniformVectors = 0;
+    int width = 1280, height = 720, fps = 30, crf = -1;  // batch, instancing: settings keys
     double from = NAN, to = NAN, duration = 2;
-    bool noLegend = false, noInstancing = false, noCulling = false, verbose = false;
+    bool noLegend = false, noCulling = false, verbose = false;
 };
 
 // "0:K" -> K; throws InputError.
@@ -90,9 +90,6 @@ int runVideo(const VideoArgs& a) {
         so.backend = platform::Backend::Headless;
         platform::Surface surface = platform::Surface::create(so);
         ViewerOptions options;
-        options.caps.maxVertexUniformVectors = a.maxUniformVectors;
-        options.caps.disableInstancing = a.noInstancing;
-        if (a.noInstancing) options.instancing = 0;
         options.frustumCulling = !a.noCulling;
         Viewer viewer(surface.procAddress(), options);
         viewer.setState(formatSettings(settings));  // checked already: nothing is refused
@@ -144,9 +141,7 @@ CommandRun addVideoCommand(CLI::App& app) {
     cmd->add_option("--height", a->height, "Video height (720)")->check(CLI::Range(16, 16384));
     cmd->add_option("--crf", a->crf, "Quality: constant rate factor, lower is better (H.264 18, VP9 30)")
         ->check(CLI::Range(0, 63));
-    cmd->add_option("--max-uniform-vectors", a->maxUniformVectors,
-                    "Cap GL_MAX_VERTEX_UNIFORM_VECTORS (128 = the GLES2 minimum)")->check(CLI::Range(16, 1 << 20));
-    cmd->add_flag("--no-instancing", a->noInstancing, "Replicate the mesh per slot even where instancing exists");
+    for (const char* key : {"samples", "batch", "instancing"}) addKeyOption(cmd, a->chain, key);
     cmd->add_flag("--no-culling", a->noCulling, kNoCullingHelp);
     cmd->add_flag("--no-legend", a->noLegend, "No legend in the frames");
     cmd->add_flag("-v,--verbose", a->verbose, "Print each frame's time, zoom and camera");

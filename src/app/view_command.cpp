@@ -307,10 +307,9 @@ int runView(const ViewArgs& a) {
         options.ownsContext = true;  // its window or headless surface: nobody else draws there
         options.frustumCulling = !a.noCulling;
         if (a.lowMemory) options.flushEveryStrips = kLowMemoryFlushStrips;
-        if (a.lowMemory) options.stillSamples = 1;  // its screenshot as render --low-memory's
         Viewer viewer(out.surface->procAddress(), options);
         openChain(viewer, a, name);
-        if (a.lowMemory) viewer.set("aa", "off");  // no 4-sample target for the frame at rest
+        if (a.lowMemory) viewer.setState("aa=off&samples=1");  // no 4-sample target, at rest or in a screenshot
         Session session{viewer, out, a, name};
         run(session);
         for (const std::string& w : viewer.status().warnings) std::cerr << "stripview view: warning: " << w << "\n";

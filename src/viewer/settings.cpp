@@ -88,6 +88,15 @@ void parseFocus(ChainView& v, const std::string& value) {
     v.focusCount = last - first + 1;
 }
 
+// A whole number in lo..hi (or 0 where zero is allowed: none).
+int wholeNumber(const std::string& key, const std::string& value, int lo, int hi, bool zero) {
+    const double n = number(key, value);
+    if (n != std::floor(n) || !((n >= lo && n <= hi) || (zero && n == 0)))
+        throw InputError(key + ": expected a whole number " + (zero ? "0 or " : "") + std::to_string(lo) + ".." +
+                         std::to_string(hi) + ", got '" + printable(value, 40) + "'");
+    return int(n);
+}
+
 int plateOrNone(const std::string& key, const std::string& value) {
     const double p = number(key, value);
     if (p != std::floor(p) || p < -1 || p > 1e9) throw InputError(key + ": expected a plate index or -1");
@@ -390,6 +399,39 @@ std::vector<SettingKey> makeTable() {
                      "the legend and text over the view (colour bar, zoom, time, the runs compared), in every "
                      "picture: the window, its screenshots, `render`, video frames (the page shows it as HTML)",
                      "", "", kDrawing, kRedraw));
+    t.push_back(with(valueKey("samples", SettingType::Number,
+                              [](ViewSettings& s, const std::string& v) { s.samples = wholeNumber("samples", v, 1, 16, false); },
+                              [](const ViewSettings& s) { return std::to_string(s.samples); }),
+                     "antialiasing samples of a still picture (`render`, screenshots, video frames; 1 = off): MSAA "
+                     "where the context has it, else supersampling", "--samples", "Antialiasing samples (1 = off)",
+                     kDrawing, kRedraw));
+    t.push_back(with(choiceKey("deform", {{"gpu", "strip shader"}, {"cpu", "C++ core"}},
+                               [](ViewSettings& s, const std::string& v) {
+                                   s.deform = v == "cpu" ? DeformPath::Cpu : DeformPath::Gpu;
+                               },
+                               [](const ViewSettings& s) { return std::string(s.deform == DeformPath::Cpu ? "cpu" : "gpu"); }),
+                     "how the strips are deformed: the strip shader, or the C++ core with a pass-through shader (the "
+                     "same picture by the paper's formulas on the CPU)", "--deform",
+                     "gpu: strip shader; cpu: C++ core + pass-through shader", kDrawing, kRedraw));
+    t.push_back(with(cliFlag(choiceKey("instancing", {{"auto", "auto"}, {"on", "instanced"}, {"off", "replicated"}},
+                                       [](ViewSettings& s, const std::string& v) {
+                                           s.instancing = v == "on" ? Instancing::On : v == "off" ? Instancing::Off : Instancing::Auto;
+                                       },
+                                       [](const ViewSettings& s) {
+                                           return std::string(s.instancing == Instancing::On    ? "on"
+                                                              : s.instancing == Instancing::Off ? "off"
+                                                                                                : "auto");
+                                       }),
+                             "off"),
+                     "instanced draws of the plates' meshes, or the meshes replicated per slot (the same picture); "
+                     "auto: replicated on software GL in the viewers, instanced in `render`", "--no-instancing",
+                     "Replicate the mesh per slot even where instancing exists", kDrawing, kRenderers));
+    t.push_back(with(valueKey("batch", SettingType::Number,
+                              [](ViewSettings& s, const std::string& v) { s.batch = wholeNumber("batch", v, 16, 1 << 20, true); },
+                              [](const ViewSettings& s) { return std::to_string(s.batch); }),
+                     "a cap on GL_MAX_VERTEX_UNIFORM_VECTORS, the plates a batch holds (128: the GLES 2 minimum); 0: the "
+                     "context's", "--max-uniform-vectors", "Cap GL_MAX_VERTEX_UNIFORM_VECTORS (128 = the GLES2 minimum)",
+                     kDrawing, kRenderers));
     t.push_back(with(valueKey("cam", SettingType::Text,
                               [](ViewSettings& s, const std::string& v) { s.camera = parseCamera(v); }, cameraText),
                      "eye, target, up: 9 numbers (and an optional vertical fov in degrees); none: fitted", "", "",
@@ -403,10 +445,11 @@ void applyOne(ViewSettings& s, const std::string& key, const std::string& value)
         std::vector<std::string> names;
         for (const SettingKey& n : settingKeys()) names.push_back(n.name);
         const std::string near = closestName(key, names);
+        // The near name alone when there is one: the list of every key is a long line.
         std::string known;
         for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-        throw InputError(printable(key, 40) + ": unknown key" + (near.empty() ? "" : " (did you mean " + near + "?)") +
-                         " (" + known + ")");
+        throw InputError(printable(key, 40) + ": unknown key" +
+                         (near.empty() ? " (" + known + ")" : " (did you mean " + near + "?)"));
     }
     if (k->type == SettingType::Flag) return k->parse(s, onOff(flag(key, value)));
     if (k->type == SettingType::Choice) {

@@ -52,6 +52,12 @@ const char* antialiasName(Antialias a);  // "auto", "on", "off"
 enum class CompareLayout { Auto, Side, Overlay, Single };
 const char* compareLayoutName(CompareLayout l);  // "auto", "side", "overlay", "single"
 
+// Instanced draws of the plates' meshes, or the meshes replicated per slot of a batch (the
+// same picture; render/strip_renderer.hpp). Auto: what the front end's ViewerOptions::instancing
+// says (the viewers: replicated on software GL, where SwiftShader draws every instance as a
+// draw of its own; render: instanced where the context has them, for memory).
+enum class Instancing { Auto, On, Off };
+
 struct ViewSettings {
     ChainView view;               // zoom, kinematics, colours, camera preset, focus (its size unused)
     double time = NAN;            // s; NaN: the first frame
@@ -67,6 +73,11 @@ struct ViewSettings {
     Antialias antialias = Antialias::Auto;  // viewers only
     CompareLayout layout = CompareLayout::Auto;  // while comparing two runs
     bool legend = true;           // the legend and text over the view, in every picture
+    // How pictures are drawn (the same picture either way, up to the antialiasing):
+    int samples = 4;              // of a still picture (render, screenshots, video frames), 1..16
+    DeformPath deform = DeformPath::Gpu;  // cpu: the C++ core and a pass-through shader
+    Instancing instancing = Instancing::Auto;
+    int batch = 0;                // a cap on GL_MAX_VERTEX_UNIFORM_VECTORS (128: GLES 2's minimum); 0 none
 };
 
 // One key. Throws InputError "<key>: <problem>" for an unknown key or a bad value; `s` is
@@ -103,6 +114,7 @@ enum SettingEffect : unsigned {
     kAnchor = 1u << 3,  // the tracking camera starts again from the view drawn
     kRemesh = 1u << 4,  // the plate meshes made again
     kRescan = 1u << 5,  // the run-wide colour range found again
+    kRenderers = 1u << 6,  // the renderers made again (their capabilities: instancing, the uniform cap)
 };
 
 // The front ends that use a key (all of them parse every key).

@@ -33,8 +33,25 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 
 }  // namespace
 
-Viewer::Viewer(GetProc getProc, const ViewerOptions& options) : options_(options) {
-    caps_ = detectCaps(getProc, options_.caps);
+Viewer::Viewer(GetProc getProc, const ViewerOptions& options) : options_(options), getProc_(getProc) {
+    caps_ = detectCaps(getProc, capsOverrides());
+}
+
+CapsOverrides Viewer::capsOverrides() const {
+    CapsOverrides o = options_.caps;
+    const ViewSettings& s = model_.settings();
+    if (s.batch > 0) o.maxVertexUniformVectors = o.maxVertexUniformVectors > 0 ? std::min(o.maxVertexUniformVectors, s.batch) : s.batch;
+    if (s.instancing == Instancing::Off) o.disableInstancing = true;
+    return o;
+}
+
+bool Viewer::replicated() const {
+    switch (model_.settings().instancing) {
+        case Instancing::On: return false;
+        case Instancing::Off: return true;
+        case Instancing::Auto: break;
+    }
+    return options_.instancing == 0 || (options_.instancing < 0 && softwareGl());
 }
 
 Viewer::~Viewer() = default;
@@ -44,14 +61,16 @@ Viewer::~Viewer() = default;
 void Viewer::makeRenderers() {
     renderer_.reset();
     bodyRenderer_.reset();
-    if (lost_ || !model_.hasSource()) return;
+    if (lost_) return;
+    caps_ = detectCaps(getProc_, capsOverrides());  // the settings' batch and instancing
+    if (!model_.hasSource()) return;
     renderer_ = makeRenderer(model_.meshes());
     bodyRenderer_ = makeBodyRenderer(model_.bodyMeshes());
 }
 
 void Viewer::takeChanges() {
     const unsigned c = model_.takeChanges();
-    if (c & ViewerModel::kMeshes) makeRenderers();
+    if (c & ViewerModel::kRenderers) makeRenderers();
     else if ((c & ViewerModel::kLevels) && renderer_) renderer_->forgetLevels();
 }
 
@@ -259,7 +278,7 @@ void Viewer::draw(const DrawTarget& target, bool moving) {
 }
 
 DrawStats Viewer::drawScenes(const Camera& cam) {
-    const DeformPath path = options_.deformPath;
+    const DeformPath path = model_.settings().deform;
     switch (model_.layout()) {
         case CompareLayout::Side:
             return drawSideBySide(*renderer_, bodyRenderer_.get(), model_.frame().scene, model_.compareFrame().scene, cam, path);
@@ -338,10 +357,12 @@ Image Viewer::screenshot(int width, int height, bool transparent, bool overlays)
         ((model_.pictureOwed() || !model_.haveFrame()) && !model_.prepare(model_.viewWidth(width), height)))  // the state as set
         throw std::runtime_error("screenshot: nothing to show yet (the file is still being read?)");
     setSceneSizes(width, height);
-    if (!shotTarget_ || shotTarget_->width() != width || shotTarget_->height() != height) {
+    const int samples = model_.settings().samples;
+    if (!shotTarget_ || shotTarget_->width() != width || shotTarget_->height() != height || shotSamples_ != samples) {
         shotTarget_ = std::make_unique<RenderTarget>(caps_, width, height, 1);
         shotAa_.reset();
-        if (options_.stillSamples > 1) shotAa_ = std::make_unique<RenderTarget>(caps_, width, height, options_.stillSamples);
+        if (samples > 1) shotAa_ = std::make_unique<RenderTarget>(caps_, width, height, samples);
+        shotSamples_ = samples;
     }
     if (overlays && model_.settings().chainMap) {  // the whole map, at the picture's size
         if (!shotMap_) shotMap_ = std::make_unique<MapOverlay>(options_.ownsContext);
@@ -388,7 +409,7 @@ void Viewer::contextLost() {
 void Viewer::contextRestored(GetProc getProc) {
     for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
     }
-    caps_ = detectCaps(getProc, options_.caps);
+    getProc_ = getProc;
     lost_ = false;
     makeRenderers();
     ++restores_;

@@ -79,12 +79,15 @@ class MapOverlay;
 struct CompareRun;  // viewer/compare.hpp
 
 struct ViewerOptions {
-    CapsOverrides caps;            // e.g. maxVertexUniformVectors = 128 (the GLES2 minimum)
-    // 1: instanced draws where the context has them; 0: meshes replicated per slot; -1 (auto):
-    // replicated on software GL, instanced elsewhere. SwiftShader draws every instance as a
-    // draw of its own, at least one of its 128-triangle batches each, where replicated plates
-    // fill the batches (docs/benchmark-history.md, "Sides turned away from the eye, and
-    // replicated plates on software GL"); llvmpipe is as fast either way.
+    // Capabilities the front end takes away (the settings `batch` and `instancing=off` take
+    // theirs away besides, viewer/settings.hpp).
+    CapsOverrides caps;
+    // What the setting instancing=auto means here. 1: instanced draws where the context has
+    // them; 0: meshes replicated per slot; -1: replicated on software GL, instanced elsewhere.
+    // SwiftShader draws every instance as a draw of its own, at least one of its 128-triangle
+    // batches each, where replicated plates fill the batches (docs/benchmark-history.md, "Sides
+    // turned away from the eye, and replicated plates on software GL"); llvmpipe is as fast
+    // either way, and a replicated batch costs its strips' copies of the mesh (render: 1).
     int instancing = -1;
     bool frustumCulling = true;    // what cannot show is not sent (RendererOptions; same picture)
     // Whether GL is a software rasterizer (for aa=auto): -1 from GL_RENDERER (GlCaps::software);
@@ -94,12 +97,6 @@ struct ViewerOptions {
     // The front end owns the context (its window or canvas; RendererOptions::ownsContext):
     // no GL state is read back in a frame. Off where the viewer draws in a host's frame.
     bool ownsContext = false;
-    // How the strips are deformed: the strip shader, or the C++ core with a pass-through
-    // shader (render --deform cpu: the same picture by the paper's formulas on the CPU).
-    DeformPath deformPath = DeformPath::Gpu;
-    // Samples of a still picture (screenshot: render, video frames, `s`): 4, as render's
-    // default; 1 draws it straight, without a target of its own (render --low-memory).
-    int stillSamples = 4;
     // False: the front end shows the legend beside its frames (the web page's HTML legend), so
     // the frames drawn on its surface have none; screenshots have it as the settings say.
     bool frameLegend = true;
@@ -277,7 +274,7 @@ public:
     const ViewerModel& model() const { return model_; }
 
     // The current view as a still picture at any size: the frame at rest, antialiased with
-    // options.stillSamples, and, when `overlays`, the legend and text (setting `legend`) and
+    // the setting `samples` (1: drawn straight, no target of its own), and, when `overlays`, the legend and text (setting `legend`) and
     // the chain map corner (setting `chainmap`, read to the end first) drawn over it as in the
     // window: what `render`, video frames and the viewers' screenshots are. Needs no draw
     // before it (a headless model drawn at rest). Throws std::runtime_error when there is
@@ -305,7 +302,8 @@ private:
     void drawOverlays(int width, int height, int k, MapOverlay* map, bool legend);
     void setSceneSizes(int width, int height);
     bool softwareGl() const { return options_.softwareGl >= 0 ? options_.softwareGl == 1 : caps_.software; }
-    bool replicated() const { return options_.instancing == 0 || (options_.instancing < 0 && softwareGl()); }
+    bool replicated() const;  // the settings' instancing, auto as options.instancing says
+    CapsOverrides capsOverrides() const;  // the front end's and the settings' (batch, instancing)
     bool ownAntialias(bool moving) const;  // this frame drawn antialiased by the viewer
     std::string antialiasMode() const;
     bool coarseLod(bool moving) const;     // this frame drawn at kMovingLodPixels
@@ -315,6 +313,7 @@ private:
 
     ViewerModel model_;
     ViewerOptions options_;
+    GetProc getProc_;  // the caps are detected again when batch or instancing changes
     GlCaps caps_;
     std::unique_ptr<StripRenderer> renderer_;
     std::unique_ptr<BodyRenderer> bodyRenderer_;
@@ -343,6 +342,7 @@ private:
     // The still picture's targets (screenshot): its antialiased frame, the picture it is
     // presented into and read back from, and its chain map (read to the end, at its size).
     std::unique_ptr<RenderTarget> shotAa_, shotTarget_;
+    int shotSamples_ = 0;
     std::unique_ptr<MapOverlay> shotMap_;
 };
 

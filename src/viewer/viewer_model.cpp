@@ -78,7 +78,7 @@ void ViewerModel::open(std::unique_ptr<FrameSource> frames, const std::string& n
     }
     source_ = std::move(s);
     ++opens_;
-    pending_ |= kMeshes;  // the drawer's renderers take the new meshes
+    pending_ |= kRenderers;  // the drawer's renderers take the new meshes
     settings_.time = t;
     haveFrame_ = false;
     waiting_ = !ready;
@@ -174,8 +174,9 @@ void ViewerModel::adopt(ViewSettings next, const std::vector<std::string>& keys)
     for (const std::string& key : keys) effects |= settingEffects(key);
     if ((effects & kRemesh) && next.view.tessellation != settings_.view.tessellation && source_) {
         source_->meshes = plateMeshes(info(), next.view.tessellation);
-        pending_ |= kMeshes;
+        pending_ |= kRenderers;
     }
+    if (effects & stripview::kRenderers) pending_ |= kRenderers;  // their capabilities change
     if (effects & kExtent) radiusPending_ = true;  // the near and far planes move with the chain's extent
     if ((effects & kRescan) && source_ && next.view.colorBy != settings_.view.colorBy) {
         colorQuantity(info(), shownView(next.view));  // InputError for a name the chain lacks: nothing changes

@@ -15,7 +15,7 @@
 //   if (m.prepare(width, height)) {              // the frames and camera for a view this big
 //       draw(m.frame(), m.camera());             // the drawer's part
 //   }
-//   unsigned c = m.takeChanges();                // kPicture | kMeshes | kLevels: what to redo
+//   unsigned c = m.takeChanges();                // kPicture | kRenderers | kLevels: what to redo
 //
 // Errors: open() and set() throw (FormatError, InputError, std::invalid_argument) and leave
 // the model as it was; a frame that cannot be read keeps the last one and sets error().
@@ -48,7 +48,7 @@ public:
     // What changed since takeChanges() was last asked (the picture is owed until drawn()).
     enum Change : unsigned {
         kPicture = 1u << 0,  // something shown changed: draw again
-        kMeshes = 1u << 1,   // the plate or body meshes were replaced: renderers take them anew
+        kRenderers = 1u << 1,  // renderers made again: other meshes, or instancing or the uniform cap
         kLevels = 1u << 2,   // a new state: levels of detail chosen afresh (no hysteresis)
     };
 
@@ -172,7 +172,7 @@ private:
     bool anchorPending_ = true;  // the next fresh frame is where the camera was set
 
     bool dirty_ = true, waiting_ = false, moving_ = false;
-    unsigned pending_ = 0;  // kMeshes | kLevels since takeChanges
+    unsigned pending_ = 0;  // kRenderers | kLevels since takeChanges
     std::string error_;
 };
 

@@ -42,6 +42,10 @@ ViewSettings randomSettings(std::mt19937_64& rng) {
     applySetting(s, "follow", pick({"frame", "position"}));
     applySetting(s, "layout", pick({"auto", "side", "overlay", "single"}));
     applySetting(s, "legend", pick({"0", "1"}));
+    applySetting(s, "samples", std::to_string(1 + rng() % 16));
+    applySetting(s, "deform", pick({"gpu", "cpu"}));
+    applySetting(s, "instancing", pick({"auto", "on", "off"}));
+    applySetting(s, "batch", pick({"0", "16", "128", "4096"}));
     const double lo = u(rng) * 1e3;
     applySetting(s, "min", exactNumber(lo));
     applySetting(s, "max", exactNumber(lo + 1e-3 + std::abs(u(rng))));
@@ -86,6 +90,10 @@ void expectSame(const ViewSettings& a, const ViewSettings& b) {
     EXPECT_EQ(a.trackPosition, b.trackPosition);
     EXPECT_EQ(a.layout, b.layout);
     EXPECT_EQ(a.legend, b.legend);
+    EXPECT_EQ(a.samples, b.samples);
+    EXPECT_EQ(a.deform, b.deform);
+    EXPECT_EQ(a.instancing, b.instancing);
+    EXPECT_EQ(a.batch, b.batch);
     ASSERT_EQ(bool(a.camera), bool(b.camera));
     if (a.camera) {
         EXPECT_EQ(a.camera->eye, b.camera->eye);
@@ -131,7 +139,7 @@ TEST(Settings, BadValuesNameTheKeyAndChangeNothing) {
         {"time", "inf"}, {"time", ""}, {"time", "1s"}, {"mode", "fast"}, {"rigid", "yes"}, {"normal", "flat"},
         {"overlay", "2"}, {"field", ""}, {"map", "jet"}, {"range", "all"}, {"min", "x"}, {"max", "1e999"},
         {"view", "left"}, {"focus", "5:2"}, {"focus", "-1:3"}, {"focus", "1:2:3"}, {"focus", "a:b"},
-        {"tess", "huge"}, {"lod", "on"}, {"lod", "1"}, {"speed", "0"}, {"speed", "101"}, {"loop", "maybe"}, {"cam", "1,2,3"},
+        {"tess", "huge"}, {"lod", "on"}, {"lod", "1"}, {"speed", "0"}, {"speed", "101"}, {"loop", "maybe"}, {"cam", "1,2,3"}, {"samples", "0"}, {"samples", "17"}, {"samples", "2.5"}, {"deform", "fpga"}, {"instancing", "1"}, {"batch", "8"}, {"batch", "-1"},
         {"cam", "0,0,0,0,0,0,0,0,1"}, {"cam", "0,-1,0,0,0,0,0,-1,0"}, {"cam", "0,-1,0,0,0,0,0,0,1,200"},
         {"cam", "0,-1,0,0,0,0,0,0,1,30,1"}, {"pick", "1.5"}, {"pick", "-2"}, {"track", "0.5"}, {"track", "-3"},
         {"follow", "plate"}, {"zooom", "1"}, {"", "1"}};
@@ -277,20 +285,26 @@ TEST(SettingsTable, FormatSettingsWritesTheTablesOrder) {
     std::string order;
     for (const SettingKey& k : settingKeys()) order += k.name + " ";
     EXPECT_EQ(order, "zoom time mode rigid overlay normal field map range min max view speed loop fraction tess "
-                     "colorby pins pulleys lod focus pick track follow chainmap aa layout legend cam ");
+                     "colorby pins pulleys lod focus pick track follow chainmap aa layout legend samples deform instancing batch cam ");
 }
 
-TEST(SettingsTable, AnUnknownKeyNamesTheClosestAndEveryKey) {
+// A near miss names the key meant, in a short line; a name like none lists every key.
+TEST(SettingsTable, AnUnknownKeyNamesTheClosestOrEveryKey) {
     ViewSettings s;
     try {
         applySetting(s, "pulley", "off");
         ADD_FAILURE() << "pulley was taken";
     } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "pulley: unknown key (did you mean pulleys?)");
+    }
+    try {
+        applySetting(s, "qqqqqqqqq", "off");
+        ADD_FAILURE() << "qqqqqqqqq was taken";
+    } catch (const InputError& e) {
         const std::string m = e.what();
-        EXPECT_EQ(m.rfind("pulley: unknown key (did you mean pulleys?) (zoom, time, mode,", 0), 0u) << m;
         std::string every;
         for (const SettingKey& k : settingKeys()) every += (every.empty() ? "" : ", ") + k.name;
-        EXPECT_EQ(m.substr(m.rfind(" (") + 2), every + ")") << m;
+        EXPECT_EQ(m, "qqqqqqqqq: unknown key (" + every + ")");
     }
 }
 

@@ -43,7 +43,7 @@ using namespace viewer_model_test;
 
 TEST_F(ViewerModelTest, OpeningAskForMeshesAndAPicture) {
     const unsigned c = m.takeChanges();
-    EXPECT_TRUE(c & ViewerModel::kMeshes);
+    EXPECT_TRUE(c & ViewerModel::kRenderers);
     EXPECT_TRUE(c & ViewerModel::kPicture);
     EXPECT_EQ(m.takeChanges(), unsigned(ViewerModel::kPicture));  // the picture stays owed until drawn
     ASSERT_TRUE(m.prepare(kW, kH));
@@ -59,7 +59,7 @@ TEST_F(ViewerModelTest, TheChangeSetSaysWhatToRedo) {
     EXPECT_EQ(m.takeChanges(), unsigned(ViewerModel::kPicture | ViewerModel::kLevels));
     m.drawn();
     m.set("tess", "coarse");  // other meshes: the renderers take them
-    EXPECT_TRUE(m.takeChanges() & ViewerModel::kMeshes);
+    EXPECT_TRUE(m.takeChanges() & ViewerModel::kRenderers);
     m.drawn();
     m.set("time", "0.1");     // a time scrub is a frame while moving
     EXPECT_TRUE(m.moving());

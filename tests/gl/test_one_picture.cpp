@@ -218,3 +218,19 @@ TEST_F(OnePictureViewer, AVideoFrameIsTheStillPictureOfItsTime) {
     const ImageDiff d = compareImages(frame, shot, 0);
     EXPECT_EQ(d.differingPixels, 0) << "max " << d.maxChannelDiff;
 }
+
+// The drawing keys (samples, deform, instancing, batch) are settings like any other: a state
+// changes them in a running viewer (its renderers made again for instancing and the uniform
+// cap), and the picture stays the same up to the CPU core's float rounding.
+TEST_F(OnePictureViewer, TheDrawingKeysChangeTheRenderersNotThePicture) {
+    viewer.setState("legend=0&lod=off");  // the CPU path draws every plate at its finest level
+    const Image before = viewer.screenshot(kW, kH, false, true);
+    EXPECT_EQ(viewer.setState("instancing=off&batch=128&deform=cpu"), "");
+    const ViewerStatus st = viewer.status();
+    EXPECT_EQ(st.maxVertexUniformVectors, 128);
+    EXPECT_FALSE(st.instanced);
+    const Image after = viewer.screenshot(kW, kH, false, true);
+    EXPECT_LE(compareImages(before, after, 8).differingPixels, kW * kH / 200);
+    viewer.set("samples", "1");  // a still picture at one sample: its edges change
+    EXPECT_GT(compareImages(after, viewer.screenshot(kW, kH, false, true), 8).differingPixels, 50);
+}
