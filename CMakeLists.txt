@@ -76,8 +76,9 @@ endif()
 
 # Each layer is one folder and one library; its sources are the folder's .cpp files. Each has
 # an ALIAS stripview::<layer> (what find_package(stripview) gives an embedding program too).
-# Dependencies point one way: app -> viewer -> render -> chain -> core, analysis above render
-# (its CPU side) and below app; platform beside render.
+# Dependencies point one way: app -> viewer -> render -> image -> chain -> io -> core;
+# analysis above image and chain (never render: no GL) and below viewer; platform beside
+# render; video above image.
 # platform/emscripten_*.cpp are the browser's backends: built there alone, never natively.
 set(STRIPVIEW_LAYERS "")
 # stripview_layer(NAME DIR [EXCLUDE file.cpp...]): EXCLUDE leaves files of DIR out.
@@ -124,24 +125,31 @@ stripview_layer(stripview_chain src/chain)
 target_link_libraries(stripview_chain PUBLIC stripview_core stripview_io)
 target_include_directories(stripview_chain PRIVATE ${FAST_FLOAT_INCLUDE_DIR})  # csv_results.cpp's numbers
 
+# --- image: RGBA images and PNG files, colour maps, the legend's layout and raster (CPU only,
+# no GL): what analysis's plots, video's frames and render's overlays share. Below render, so
+# the layers that only need pixels link no GLES.
+stripview_layer(stripview_image src/image)
+target_link_libraries(stripview_image PUBLIC stripview_io glm::glm)  # io/output_file.hpp
+target_include_directories(stripview_image PRIVATE ${STB_INCLUDE_DIR})  # image.cpp, legend.cpp
+
 # --- render + platform: GLES2 renderer, headless EGL, the window backends ------------------
 include(cmake/EmbedShaders.cmake)
 include(cmake/Platform.cmake)
 
 stripview_layer(stripview_render src/render)
-target_include_directories(stripview_render PRIVATE ${STB_INCLUDE_DIR})  # image.cpp, legend.cpp
-target_link_libraries(stripview_render PUBLIC stripview_core stripview_chain stripview_io stripview_shaders
-                                              stripview::GLESv2)
+target_link_libraries(stripview_render PUBLIC stripview_core stripview_chain stripview_io stripview_image
+                                              stripview_shaders stripview::GLESv2)
 
 # --- analysis: envelopes, time histories, chain maps and their plots (CPU only; the PNGs
-# through render's image, colour maps and legend text). Between chain and viewer: the viewers'
-# envelope colouring and plots panel use it, it never sees GL.
+# through image's rasters, colour maps and legend text). Between image and viewer: the
+# viewers' envelope colouring and plots panel use it, it never sees GL.
 stripview_layer(stripview_analysis src/analysis)
-target_link_libraries(stripview_analysis PUBLIC stripview_chain stripview_render stripview_io)
+target_link_libraries(stripview_analysis PUBLIC stripview_chain stripview_image stripview_io)
 
 # --- viewer: the one controller every front end drives (also built by em++) ----------------
 stripview_layer(stripview_viewer src/viewer)
-target_link_libraries(stripview_viewer PUBLIC stripview_render stripview_analysis stripview_chain stripview_io)
+target_link_libraries(stripview_viewer PUBLIC stripview_render stripview_analysis stripview_image stripview_chain
+                                              stripview_io)
 
 # --- video: MP4 (H.264), WebM (VP9), GIF from RGBA frames through Debian's FFmpeg libraries.
 # Native only (the browser records with WebCodecs), and not installed: an embedding program
@@ -157,7 +165,7 @@ if(NOT EMSCRIPTEN)
     add_library(stripview_video STATIC src/video/no_video.cpp)
   endif()
   target_include_directories(stripview_video PUBLIC ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(stripview_video PUBLIC stripview_render stripview_io)
+  target_link_libraries(stripview_video PUBLIC stripview_image stripview_io)  # frames: image.hpp, no GL
 endif()
 
 # --- the command line (native only; STRIPVIEW_APP=OFF for the libraries alone) --------------
@@ -184,7 +192,7 @@ if(NOT EMSCRIPTEN)
   include(CMakePackageConfigHelpers)
   install(TARGETS ${STRIPVIEW_LAYERS} stripview_shaders EXPORT stripviewTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  foreach(dir core io chain render analysis viewer)
+  foreach(dir core io chain image render analysis viewer)
     install(DIRECTORY src/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/${dir} FILES_MATCHING PATTERN "*.hpp")
   endforeach()
   install(FILES platform/surface.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/platform)
@@ -215,4 +223,12 @@ if(STRIPVIEW_BENCHMARKS AND NOT EMSCRIPTEN)
   else()
     message(STATUS "Google Benchmark not found: micro-benchmarks are not built")
   endif()
+endif()
+
+# The CPU layers link no GL (here, after every target_link_libraries): a plot, a PNG or a
+# video encoder needs no GL driver.
+include(cmake/LayerCheck.cmake)
+stripview_check_no_gl(stripview_core stripview_io stripview_chain stripview_image stripview_analysis)
+if(TARGET stripview_video)
+  stripview_check_no_gl(stripview_video)
 endif()

@@ -26,8 +26,8 @@ target_link_libraries(stripview_cpu_tests PRIVATE stripview_io GTest::gtest_main
 if(TARGET stripview_chain)
   target_link_libraries(stripview_cpu_tests PRIVATE stripview_chain)
 endif()
-# render/image.cpp and the viewer's settings and playback: no GL calls.
-target_link_libraries(stripview_cpu_tests PRIVATE stripview_render stripview_analysis stripview_viewer)
+# The camera, culling and LOD of render and the viewer's settings and playback: no GL calls.
+target_link_libraries(stripview_cpu_tests PRIVATE stripview_image stripview_render stripview_analysis stripview_viewer)
 target_compile_definitions(stripview_cpu_tests PRIVATE
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 stripview_unity(stripview_cpu_tests)
@@ -41,7 +41,7 @@ target_link_libraries(stripview_cli_tests PRIVATE stripview_io GTest::gtest_main
 if(TARGET stripview_chain)
   target_link_libraries(stripview_cli_tests PRIVATE stripview_chain)
 endif()
-target_link_libraries(stripview_cli_tests PRIVATE stripview_render)  # readPng: no GL calls
+target_link_libraries(stripview_cli_tests PRIVATE stripview_image)  # readPng
 target_compile_definitions(stripview_cli_tests PRIVATE
   STRIPVIEW_BIN="${STRIPVIEW_TEST_BIN}"
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -111,7 +111,7 @@ find_program(XVFB_RUN xvfb-run)
 find_program(XDOTOOL xdotool)
 if(TARGET stripview_render)
   add_executable(compare_png x11/compare_png.cpp)
-  target_link_libraries(compare_png PRIVATE stripview_render)
+  target_link_libraries(compare_png PRIVATE stripview_image)
   stripview_test_program(COMPARE_PNG_BIN compare_png)
   add_test(NAME view.headless_and_errors
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/x11/view_headless_test.sh ${STRIPVIEW_TEST_BIN} ${COMPARE_PNG_BIN})

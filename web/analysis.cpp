@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/json_input.hpp"
-#include "render/colormap.hpp"
+#include "image/colormap.hpp"
 #include "viewer/analysis_jobs.hpp"
 #include "viewer/viewer.hpp"
 

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "chain/demo_chain.hpp"
-#include "render/image.hpp"
-#include "render/legend.hpp"
+#include "image/image.hpp"
+#include "image/legend.hpp"
 #include "render/render_target.hpp"
 #include "viewer/viewer.hpp"
 

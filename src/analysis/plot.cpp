@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "io/number_format.hpp"
-#include "render/legend.hpp"
+#include "image/legend.hpp"
 
 namespace stripview {
 

@@ -1,6 +1,6 @@
 // Plots burnt into images and written as SVG: line plots (time histories) and heatmaps (chain
 // maps), with axes, tick labels, a legend per curve and a colour bar. CPU only: the PNG side
-// draws with render/legend.hpp's text and rectangles (stb_easy_font), the SVG side writes text.
+// draws with image/legend.hpp's text and rectangles (stb_easy_font), the SVG side writes text.
 //
 // How to use:
 //   LinePlot p;
@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "render/colormap.hpp"
-#include "render/image.hpp"
+#include "image/colormap.hpp"
+#include "image/image.hpp"
 
 namespace stripview {
 

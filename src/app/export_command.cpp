@@ -28,7 +28,7 @@
 #include "io/output_file.hpp"
 #include "io/output_folder.hpp"
 #include "io/text.hpp"
-#include "render/colormap.hpp"
+#include "image/colormap.hpp"
 
 namespace stripview::app {
 

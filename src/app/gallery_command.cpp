@@ -12,7 +12,7 @@
 #include "io/interrupt.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 namespace stripview::app {
 

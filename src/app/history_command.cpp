@@ -18,8 +18,8 @@
 #include "io/number_format.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
-#include "render/image.hpp"
-#include "render/legend.hpp"
+#include "image/image.hpp"
+#include "image/legend.hpp"
 
 namespace stripview::app {
 

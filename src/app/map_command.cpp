@@ -17,7 +17,7 @@
 #include "io/json_input.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 namespace stripview::app {
 

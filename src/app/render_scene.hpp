@@ -8,7 +8,7 @@
 
 #include "viewer/draw_scene.hpp"
 #include "render/gl_caps.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 namespace stripview::app {
 

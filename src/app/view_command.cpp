@@ -34,7 +34,7 @@
 #include "io/output_file.hpp"
 #include "io/text.hpp"
 #include "platform/surface.hpp"
-#include "render/legend.hpp"
+#include "image/legend.hpp"
 #include "render/render_target.hpp"
 #include "viewer/keys.hpp"
 #include "viewer/viewer.hpp"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "chain/mesh.hpp"
-#include "render/colormap.hpp"
+#include "image/colormap.hpp"
 #include "render/culling.hpp"
 #include "render/gl_caps.hpp"
 #include "render/gl_objects.hpp"

@@ -22,7 +22,7 @@
 #include "render/gl_caps.hpp"
 #include "render/gl_objects.hpp"
 #include "render/gl_state.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "render/render_target.hpp"
 
 namespace stripview {

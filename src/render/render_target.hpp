@@ -33,7 +33,7 @@
 
 #include "render/gl_caps.hpp"
 #include "render/gl_objects.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 namespace stripview {
 

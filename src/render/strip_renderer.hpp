@@ -62,7 +62,7 @@
 
 #include "chain/mesh.hpp"
 #include "core/strip.hpp"
-#include "render/colormap.hpp"
+#include "image/colormap.hpp"
 #include "render/culling.hpp"
 #include "render/lod.hpp"
 #include "render/gl_objects.hpp"

@@ -19,7 +19,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 namespace stripview {
 

@@ -33,8 +33,8 @@
 #include "analysis/envelope.hpp"
 #include "analysis/history.hpp"
 #include "analysis/plot.hpp"
-#include "render/colormap.hpp"
-#include "render/image.hpp"
+#include "image/colormap.hpp"
+#include "image/image.hpp"
 
 namespace stripview {
 

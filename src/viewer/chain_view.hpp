@@ -13,7 +13,7 @@
 #include "chain/interpolate.hpp"
 #include "chain/quantity_spec.hpp"
 #include "analysis/envelope.hpp"
-#include "render/legend.hpp"
+#include "image/legend.hpp"
 
 namespace stripview {
 

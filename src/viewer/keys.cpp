@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "io/number_format.hpp"
-#include "render/colormap.hpp"
-#include "render/legend.hpp"
+#include "image/colormap.hpp"
+#include "image/legend.hpp"
 #include "viewer/settings.hpp"
 #include "viewer/viewer.hpp"
 

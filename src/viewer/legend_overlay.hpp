@@ -1,4 +1,4 @@
-// A picture's legend and text drawn over the 3D view with GL (render/legend.hpp lays them
+// A picture's legend and text drawn over the 3D view with GL (image/legend.hpp lays them
 // out): what the viewer draws after the scenes in every picture, the window's frames, its
 // screenshots, `render`, video frames, so that all show the same legend for the same state.
 // The pieces are made and uploaded again only when the legend or the area changes.
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "render/image_overlay.hpp"
-#include "render/legend.hpp"
+#include "image/legend.hpp"
 
 namespace stripview {
 

@@ -23,7 +23,7 @@
 
 #include <memory>
 
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "render/render_target.hpp"
 #include "viewer/viewer.hpp"
 

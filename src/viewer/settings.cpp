@@ -10,7 +10,7 @@
 
 #include "io/json_input.hpp"
 #include "io/text.hpp"
-#include "render/colormap.hpp"
+#include "image/colormap.hpp"
 
 namespace stripview {
 

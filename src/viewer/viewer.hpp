@@ -59,7 +59,7 @@
 #include "chain/demo_chain.hpp"
 #include "render/camera.hpp"
 #include "render/gl_caps.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "render/image_overlay.hpp"
 #include "render/render_target.hpp"
 #include "render/strip_renderer.hpp"

@@ -16,7 +16,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "support/raw_results.hpp"
 #include "support/run_process.hpp"
 

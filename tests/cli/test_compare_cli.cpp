@@ -8,7 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "support/raw_results.hpp"
 #include "support/run_process.hpp"
 

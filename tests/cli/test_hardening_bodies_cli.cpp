@@ -11,7 +11,7 @@
 #include "chain/memory_source.hpp"
 #include "chain/results_file.hpp"
 #include "core/limits.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "support/body_types.hpp"
 #include "support/run_process.hpp"
 #include "support/v2_chain.hpp"

@@ -8,7 +8,7 @@
 
 #include <unistd.h>
 
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "support/temp_dir.hpp"
 
 using namespace stripview;

@@ -13,7 +13,7 @@
 
 #include "analysis/plot.hpp"
 #include "io/number_format.hpp"
-#include "render/legend.hpp"
+#include "image/legend.hpp"
 #include "viewer/viewer.hpp"
 
 using namespace stripview;

@@ -8,7 +8,7 @@
 #include "chain/demo_chain.hpp"
 #include "platform/surface.hpp"
 #include "render/body_renderer.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "render/packing.hpp"
 #include "render/render_target.hpp"
 #include "viewer/chain_view.hpp"

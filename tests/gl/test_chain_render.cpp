@@ -10,8 +10,8 @@
 #include "chain/demo_chain.hpp"
 #include "chain/memory_source.hpp"
 #include "chain/results_file.hpp"
-#include "render/image.hpp"
-#include "render/legend.hpp"
+#include "image/image.hpp"
+#include "image/legend.hpp"
 #include "support/run_process.hpp"
 
 using namespace stripview;

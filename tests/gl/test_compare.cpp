@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "support/run_process.hpp"
 #include "support/pixel_counts.hpp"
 

@@ -17,7 +17,7 @@
 #include "render/gl.hpp"
 #include "render/gl_caps.hpp"
 #include "render/gl_objects.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "render/render_target.hpp"
 #include "shaders/embedded_shaders.hpp"
 #include "support/gl_context.hpp"

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "support/run_process.hpp"
 
 using namespace stripview;

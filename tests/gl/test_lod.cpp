@@ -11,7 +11,7 @@
 #include "app/render_scene.hpp"
 #include "chain/demo_chain.hpp"
 #include "chain/plate_mesh.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "support/run_process.hpp"
 #include "support/temp_dir.hpp"
 #include "viewer/chain_view.hpp"

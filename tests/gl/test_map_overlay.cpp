@@ -8,7 +8,7 @@
 
 #include "chain/demo_chain.hpp"
 #include "platform/surface.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "render/render_target.hpp"
 #include "viewer/keys.hpp"
 #include "viewer/map_overlay.hpp"

@@ -11,7 +11,7 @@
 
 #include "chain/demo_chain.hpp"
 #include "platform/surface.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "render/render_target.hpp"
 #include "support/gl_context.hpp"
 #include "support/run_process.hpp"

@@ -13,7 +13,7 @@
 #include "chain/body_mesh.hpp"
 #include "chain/demo_chain.hpp"
 #include "render/body_renderer.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "render/image_overlay.hpp"
 #include "render/render_target.hpp"
 #include "render/strip_renderer.hpp"

@@ -13,7 +13,7 @@
 
 #include "app/gallery_scenes.hpp"
 #include "app/render_scene.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "support/run_process.hpp"
 #include "support/pixel_counts.hpp"
 

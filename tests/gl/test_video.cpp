@@ -17,7 +17,7 @@
 #include "core/strip.hpp"
 #include "io/output_file.hpp"
 #include "render/camera.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "support/run_process.hpp"
 #include "video/video_encoder.hpp"
 #include "viewer/chain_view.hpp"

@@ -11,7 +11,7 @@
 #include "chain/memory_source.hpp"
 #include "io/json_input.hpp"
 #include "platform/surface.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "render/render_target.hpp"
 #include "viewer/keys.hpp"
 #include "viewer/recording.hpp"

@@ -9,7 +9,7 @@
 #include "chain/demo_chain.hpp"
 #include "io/json_input.hpp"
 #include "platform/surface.hpp"
-#include "render/image.hpp"
+#include "image/image.hpp"
 #include "render/render_target.hpp"
 #include "viewer/viewer.hpp"
 #include "support/pixel_counts.hpp"

@@ -1,9 +1,9 @@
-// Pixel counts the picture tests assert on (RGBA8 images, render/image.hpp).
+// Pixel counts the picture tests assert on (RGBA8 images, image/image.hpp).
 #pragma once
 
 #include <cstdlib>
 
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 namespace stripview::test {
 

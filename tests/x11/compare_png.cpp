@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "render/image.hpp"
+#include "image/image.hpp"
 
 int main(int argc, char** argv) {
     if (argc != 5) {

@@ -1,4 +1,4 @@
-#include "render/legend.hpp"
+#include "image/legend.hpp"
 
 #include <algorithm>
 #include <cmath>

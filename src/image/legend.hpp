@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "render/colormap.hpp"
-#include "render/image.hpp"
+#include "image/colormap.hpp"
+#include "image/image.hpp"
 
 namespace stripview {
 

@@ -1,4 +1,4 @@
-#include "render/colormap.hpp"
+#include "image/colormap.hpp"
 
 #include <algorithm>
 #include <cmath>
