@@ -78,7 +78,7 @@ endif()
 # an ALIAS stripview::<layer> (what find_package(stripview) gives an embedding program too).
 # Dependencies point one way: app -> viewer -> render -> image -> chain -> io -> core;
 # analysis above image and chain (never render: no GL) and below viewer; platform beside
-# render; video above image.
+# render; video above image. tests/layers.sh checks the includes against this order.
 # platform/emscripten_*.cpp are the browser's backends: built there alone, never natively.
 set(STRIPVIEW_LAYERS "")
 # stripview_layer(NAME DIR [EXCLUDE file.cpp...]): EXCLUDE leaves files of DIR out.

@@ -1,7 +1,7 @@
 # stripview_check_no_gl(TARGET...): fails the configure when a target links GLES or EGL,
 # directly or through any library it links (its whole link closure, as CMake will link it).
 # The CPU layers (image, analysis, video) are checked so a CPU program (a plot, an encoder)
-# never needs a GL driver.
+# never needs a GL driver; tests/layers.sh checks their includes the same way.
 
 # _stripview_link_closure(OUT TARGET): every library TARGET links, transitively; generator
 # expressions are reduced to the library they wrap ($<LINK_ONLY:x>, $<BUILD_INTERFACE:x>).

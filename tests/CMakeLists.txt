@@ -33,6 +33,12 @@ target_compile_definitions(stripview_cpu_tests PRIVATE
 stripview_unity(stripview_cpu_tests)
 gtest_discover_tests(stripview_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
+# The include direction of the layers (label cpu): tests/layers.sh names the levels once;
+# its self-test shows each rule fails a tree that breaks it.
+add_test(NAME layers.include_direction COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh --self-test)
+set_tests_properties(layers.include_direction layers.self_test PROPERTIES LABELS cpu)
+
 # CLI tests (label cpu): the real binary with stdin/stdout/stderr and exit status.
 file(GLOB cli_tests CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(stripview_cli_tests ${cli_tests})
