@@ -192,12 +192,33 @@ if(NOT EMSCRIPTEN)
   include(CMakePackageConfigHelpers)
   install(TARGETS ${STRIPVIEW_LAYERS} stripview_shaders EXPORT stripviewTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  foreach(dir core io chain image render analysis viewer)
-    install(DIRECTORY src/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/${dir} FILES_MATCHING PATTERN "*.hpp")
+  # The public headers, and only those: the Viewer facade and every header it includes
+  # (transitively), the sources an embedding program opens or fills (a results file, its own
+  # frames) and the window backends' surface. Internal headers (the CLI's, the viewer's
+  # drawing and analysis jobs, packing, the embedded shaders) are not installed.
+  # scripts/test-embed.sh checks both ways: each installed header compiles on its own against
+  # the prefix (nothing it includes is missing), and each is reached from these entry points.
+  set(STRIPVIEW_PUBLIC_HEADERS
+      viewer/viewer.hpp viewer/chain_view.hpp viewer/scene.hpp viewer/settings.hpp
+      render/body_renderer.hpp render/camera.hpp render/culling.hpp render/gl.hpp render/gl_caps.hpp
+      render/gl_objects.hpp render/gl_pass.hpp render/gl_state.hpp render/image_overlay.hpp render/lod.hpp
+      render/render_target.hpp render/strip_renderer.hpp
+      platform/surface.hpp
+      analysis/envelope.hpp
+      image/colormap.hpp image/image.hpp image/legend.hpp
+      chain/chain.hpp chain/csv_results.hpp chain/demo_chain.hpp chain/interpolate.hpp chain/memory_source.hpp
+      chain/mesh.hpp chain/plate_mesh.hpp chain/quantity_spec.hpp chain/results_file.hpp
+      io/interrupt.hpp io/json_input.hpp io/number_format.hpp io/output_file.hpp
+      core/limits.hpp core/quantity.hpp core/strip.hpp)
+  foreach(header ${STRIPVIEW_PUBLIC_HEADERS})
+    get_filename_component(dir ${header} DIRECTORY)
+    if(dir STREQUAL "platform")
+      set(from ${header})
+    else()
+      set(from src/${header})
+    endif()
+    install(FILES ${from} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/${dir})
   endforeach()
-  install(FILES platform/surface.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/platform)
-  install(FILES ${PROJECT_BINARY_DIR}/generated/shaders/embedded_shaders.hpp
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/shaders)
   set(_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/stripview)
   install(EXPORT stripviewTargets NAMESPACE stripview:: DESTINATION ${_cmake_dir})
   configure_package_config_file(cmake/stripviewConfig.cmake.in ${PROJECT_BINARY_DIR}/stripviewConfig.cmake
