@@ -76,8 +76,9 @@ endif()
 
 # Each layer is one folder and one library; its sources are the folder's .cpp files. Each has
 # an ALIAS stripview::<layer> (what find_package(stripview) gives an embedding program too).
-# Dependencies point one way: app -> viewer -> render -> chain -> core, analysis above render
-# (its CPU side) and below app; platform beside render.
+# Dependencies point one way: app -> viewer -> render -> image -> chain -> io -> core;
+# analysis above image and chain (never render: no GL) and below viewer; platform beside
+# render; video above image. tests/layers.sh checks the includes against this order.
 # platform/emscripten_*.cpp are the browser's backends: built there alone, never natively.
 set(STRIPVIEW_LAYERS "")
 # stripview_layer(NAME DIR [EXCLUDE file.cpp...]): EXCLUDE leaves files of DIR out.
@@ -124,24 +125,31 @@ stripview_layer(stripview_chain src/chain)
 target_link_libraries(stripview_chain PUBLIC stripview_core stripview_io)
 target_include_directories(stripview_chain PRIVATE ${FAST_FLOAT_INCLUDE_DIR})  # csv_results.cpp's numbers
 
+# --- image: RGBA images and PNG files, colour maps, the legend's layout and raster (CPU only,
+# no GL): what analysis's plots, video's frames and render's overlays share. Below render, so
+# the layers that only need pixels link no GLES.
+stripview_layer(stripview_image src/image)
+target_link_libraries(stripview_image PUBLIC stripview_io glm::glm)  # io/output_file.hpp
+target_include_directories(stripview_image PRIVATE ${STB_INCLUDE_DIR})  # image.cpp, legend.cpp
+
 # --- render + platform: GLES2 renderer, headless EGL, the window backends ------------------
 include(cmake/EmbedShaders.cmake)
 include(cmake/Platform.cmake)
 
 stripview_layer(stripview_render src/render)
-target_include_directories(stripview_render PRIVATE ${STB_INCLUDE_DIR})  # image.cpp, legend.cpp
-target_link_libraries(stripview_render PUBLIC stripview_core stripview_chain stripview_io stripview_shaders
-                                              stripview::GLESv2)
+target_link_libraries(stripview_render PUBLIC stripview_core stripview_chain stripview_io stripview_image
+                                              stripview_shaders stripview::GLESv2)
 
 # --- analysis: envelopes, time histories, chain maps and their plots (CPU only; the PNGs
-# through render's image, colour maps and legend text). Between chain and viewer: the viewers'
-# envelope colouring and plots panel use it, it never sees GL.
+# through image's rasters, colour maps and legend text). Between image and viewer: the
+# viewers' envelope colouring and plots panel use it, it never sees GL.
 stripview_layer(stripview_analysis src/analysis)
-target_link_libraries(stripview_analysis PUBLIC stripview_chain stripview_render stripview_io)
+target_link_libraries(stripview_analysis PUBLIC stripview_chain stripview_image stripview_io)
 
 # --- viewer: the one controller every front end drives (also built by em++) ----------------
 stripview_layer(stripview_viewer src/viewer)
-target_link_libraries(stripview_viewer PUBLIC stripview_render stripview_analysis stripview_chain stripview_io)
+target_link_libraries(stripview_viewer PUBLIC stripview_render stripview_analysis stripview_image stripview_chain
+                                              stripview_io)
 
 # --- video: MP4 (H.264), WebM (VP9), GIF from RGBA frames through Debian's FFmpeg libraries.
 # Native only (the browser records with WebCodecs), and not installed: an embedding program
@@ -157,7 +165,7 @@ if(NOT EMSCRIPTEN)
     add_library(stripview_video STATIC src/video/no_video.cpp)
   endif()
   target_include_directories(stripview_video PUBLIC ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(stripview_video PUBLIC stripview_render stripview_io)
+  target_link_libraries(stripview_video PUBLIC stripview_image stripview_io)  # frames: image.hpp, no GL
 endif()
 
 # --- the command line (native only; STRIPVIEW_APP=OFF for the libraries alone) --------------
@@ -184,12 +192,33 @@ if(NOT EMSCRIPTEN)
   include(CMakePackageConfigHelpers)
   install(TARGETS ${STRIPVIEW_LAYERS} stripview_shaders EXPORT stripviewTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  foreach(dir core io chain render analysis viewer)
-    install(DIRECTORY src/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/${dir} FILES_MATCHING PATTERN "*.hpp")
+  # The public headers, and only those: the Viewer facade and every header it includes
+  # (transitively), the sources an embedding program opens or fills (a results file, its own
+  # frames) and the window backends' surface. Internal headers (the CLI's, the viewer's
+  # drawing and analysis jobs, packing, the embedded shaders) are not installed.
+  # scripts/test-embed.sh checks both ways: each installed header compiles on its own against
+  # the prefix (nothing it includes is missing), and each is reached from these entry points.
+  set(STRIPVIEW_PUBLIC_HEADERS
+      viewer/viewer.hpp viewer/chain_view.hpp viewer/scene.hpp viewer/settings.hpp
+      render/body_renderer.hpp render/camera.hpp render/culling.hpp render/gl.hpp render/gl_caps.hpp
+      render/gl_objects.hpp render/gl_pass.hpp render/gl_state.hpp render/image_overlay.hpp render/lod.hpp
+      render/render_target.hpp render/strip_renderer.hpp
+      platform/surface.hpp
+      analysis/envelope.hpp
+      image/colormap.hpp image/image.hpp image/legend.hpp
+      chain/chain.hpp chain/csv_results.hpp chain/demo_chain.hpp chain/interpolate.hpp chain/memory_source.hpp
+      chain/mesh.hpp chain/plate_mesh.hpp chain/quantity_spec.hpp chain/results_file.hpp
+      io/interrupt.hpp io/json_input.hpp io/number_format.hpp io/output_file.hpp
+      core/limits.hpp core/quantity.hpp core/strip.hpp)
+  foreach(header ${STRIPVIEW_PUBLIC_HEADERS})
+    get_filename_component(dir ${header} DIRECTORY)
+    if(dir STREQUAL "platform")
+      set(from ${header})
+    else()
+      set(from src/${header})
+    endif()
+    install(FILES ${from} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/${dir})
   endforeach()
-  install(FILES platform/surface.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/platform)
-  install(FILES ${PROJECT_BINARY_DIR}/generated/shaders/embedded_shaders.hpp
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stripview/shaders)
   set(_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/stripview)
   install(EXPORT stripviewTargets NAMESPACE stripview:: DESTINATION ${_cmake_dir})
   configure_package_config_file(cmake/stripviewConfig.cmake.in ${PROJECT_BINARY_DIR}/stripviewConfig.cmake
@@ -215,4 +244,12 @@ if(STRIPVIEW_BENCHMARKS AND NOT EMSCRIPTEN)
   else()
     message(STATUS "Google Benchmark not found: micro-benchmarks are not built")
   endif()
+endif()
+
+# The CPU layers link no GL (here, after every target_link_libraries): a plot, a PNG or a
+# video encoder needs no GL driver.
+include(cmake/LayerCheck.cmake)
+stripview_check_no_gl(stripview_core stripview_io stripview_chain stripview_image stripview_analysis)
+if(TARGET stripview_video)
+  stripview_check_no_gl(stripview_video)
 endif()
