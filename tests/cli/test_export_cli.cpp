@@ -17,7 +17,7 @@
 #include "chain/demo_chain.hpp"
 #include "chain/plate_mesh.hpp"
 #include "chain/results_file.hpp"
-#include "render/colormap.hpp"
+#include "image/colormap.hpp"
 #include "support/mesh_readers.hpp"
 #include "support/run_process.hpp"
 
