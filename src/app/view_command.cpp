@@ -9,8 +9,9 @@
 //   t track the picked plate: its chord frame, then its midpoint only, then off
 //   v record a video of the whole chain from this view (stripview-N.mp4, as `stripview video`)
 //   q / Esc quit
-//   mouse: left drag orbit, right (or shift + left) drag pan, middle drag or wheel dolly
-//   (three.js convention); a left click without motion picks a plate (title line, --verbose)
+//   mouse: the core's gestures (viewer/gestures.hpp): left drag orbit, right (or shift / ctrl
+//   + left) drag pan, middle drag or wheel dolly; a left click picks a plate (title line,
+//   --verbose), shift-click adds it to the selection
 // Scripted runs: --frames N (quit after N frames), --screenshot out.png (after the last frame),
 // --fps (draw every frame and print its time), --paused, --state, every chain option of render,
 // --aa auto|on|off (the viewer's antialiasing, viewer/viewer.hpp: a window has no samples of
@@ -86,9 +87,6 @@ struct Session {
     std::string name;
     bool quit = false;
     int saved = 0;  // screenshots and views written
-    // The pointer: a left press that does not move is a pick.
-    int button = 0, lastX = 0, lastY = 0, downX = 0, downY = 0;
-    bool shift = false, moved = false;
 };
 
 std::string savedName(Session& s, const char* ext) { return "stripview-" + std::to_string(++s.saved) + ext; }
@@ -143,34 +141,24 @@ void onKey(Session& s, int key) {
     }
 }
 
+// The window's pointer events as the core's (viewer/gestures.hpp decides what they do); X11's
+// buttons 1 2 3 are DOM's 0 1 2.
 void onPointer(Session& s, const platform::InputEvent& e) {
     using E = platform::InputEvent;
-    const double h = std::max(1, s.out.height);
-    if (e.type == E::ButtonDown) {
-        s.button = e.button;
-        s.shift = e.shift;
-        s.lastX = s.downX = e.x;
-        s.lastY = s.downY = e.y;
-        s.moved = false;
-    } else if (e.type == E::ButtonUp) {
-        if (s.button == 1 && !s.moved) {
-            const int plate = s.viewer.pick(e.x, e.y);
-            const ViewerStatus st = s.viewer.status();
-            say(s, st.picked ? describePick(*st.picked) : plate < 0 ? "no plate" : "");
-        }
-        s.button = 0;
-    } else if (e.type == E::Motion && s.button != 0) {
-        if (std::abs(e.x - s.downX) + std::abs(e.y - s.downY) > 3) s.moved = true;
-        if (!s.moved) return;
-        const double dx = (e.x - s.lastX) / h, dy = (e.y - s.lastY) / h;
-        if (s.button == 2) s.viewer.dolly(-dy * 10);
-        else if (s.button == 3 || s.shift) s.viewer.pan(dx, dy);
-        else s.viewer.orbit(dx, dy);
-        s.lastX = e.x;
-        s.lastY = e.y;
-    } else if (e.type == E::Wheel) {
-        s.viewer.dolly(e.wheel);
-    }
+    PointerEvent p;
+    p.kind = e.type == E::ButtonDown ? PointerEvent::Down
+             : e.type == E::ButtonUp ? PointerEvent::Up
+             : e.type == E::Wheel    ? PointerEvent::Wheel
+                                     : PointerEvent::Move;
+    p.x = e.x;
+    p.y = e.y;
+    p.button = e.button - 1;
+    p.shift = e.shift;
+    p.ctrl = e.ctrl;
+    p.wheel = e.wheel;
+    if (!s.viewer.pointer(p, s.out.width, s.out.height)) return;
+    const ViewerStatus st = s.viewer.status();
+    say(s, st.picked ? describePick(*st.picked) : "no plate");
 }
 
 void pollWindow(Session& s) {

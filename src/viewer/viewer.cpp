@@ -901,6 +901,7 @@ ViewerStatus Viewer::status() const {
     st.fieldRange = frame_.fieldRange;
     if (settings_.view.fieldColors) st.legend = frame_.legend;
     const int p = settings_.picked;
+    st.selection = selection();
     if (p >= 0 && size_t(p) < frame_.scene.strips.states.size())
         st.picked = pickedPlate(ci, frame_.scene.strips.states[size_t(p)], p, colorQuantity(ci, shownView(settings_.view)));
     st.bodies = ci.bodyCount();
@@ -1004,6 +1005,7 @@ std::string statusJson(const ViewerStatus& s) {
         j["legend"] = nullptr;
     }
     j["picked"] = s.picked ? pickJson(*s.picked, s.time) : json(nullptr);
+    j["selection"] = s.selection;
     j["bodies"] = s.bodies;
     j["fields"] = s.fields;
     j["colorBy"] = s.colorBy;
@@ -1014,6 +1016,46 @@ std::string statusJson(const ViewerStatus& s) {
     j["pickedBody"] = s.pickedBody < 0 ? json(nullptr)
                                        : json{{"body", s.pickedBody}, {"type", s.pickedBodyType}, {"kind", s.pickedBodyKind}};
     return j.dump();
+}
+
+// --- pointer gestures and the selection (viewer/gestures.hpp) ------------------------------
+
+bool Viewer::pointer(const PointerEvent& e, int viewWidth, int viewHeight) {
+    bool clicked = false;
+    for (const GestureAction& a : gestures_.feed(e, viewHeight)) {
+        switch (a.kind) {
+            case GestureAction::Orbit: orbit(a.dx, a.dy); break;
+            case GestureAction::Pan: pan(a.dx, a.dy); break;
+            case GestureAction::Dolly: dolly(a.steps); break;
+            case GestureAction::Pick: {
+                if (viewWidth <= 0 || viewHeight <= 0) break;
+                followPick(selection_, settings_.picked);
+                // The view's pixels to the last draw's (a canvas drawn at devicePixelRatio).
+                const int plate = pick(int(a.x * width_ / viewWidth), int(a.y * height_ / viewHeight));
+                clickSelection(selection_, plate, a.add);
+                settings_.picked = frame_.scene.highlight = selectionPick(selection_);
+                dirty_ = true;
+                clicked = true;
+                break;
+            }
+        }
+    }
+    return clicked;
+}
+
+const std::vector<int>& Viewer::selection() const {
+    followPick(selection_, settings_.picked);
+    return selection_;
+}
+
+void Viewer::select(const std::vector<int>& plates) {
+    const size_t n = source_ ? info().plateCount() : 0;
+    selection_.clear();
+    for (int p : plates)
+        if (p >= 0 && size_t(p) < n && std::find(selection_.begin(), selection_.end(), p) == selection_.end())
+            selection_.push_back(p);
+    settings_.picked = frame_.scene.highlight = selectionPick(selection_);
+    dirty_ = true;
 }
 
 }  // namespace stripview

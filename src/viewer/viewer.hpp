@@ -64,6 +64,7 @@
 #include "render/render_target.hpp"
 #include "render/strip_renderer.hpp"
 #include "viewer/chain_view.hpp"
+#include "viewer/gestures.hpp"
 #include "viewer/settings.hpp"
 
 namespace stripview {
@@ -167,6 +168,7 @@ struct ViewerStatus {
     std::optional<Legend> legend;  // when field colours are on
     RangeMode range = RangeMode::Global;
     std::optional<PickedPlate> picked;
+    std::vector<int> selection;  // Viewer::selection(): the picked plates, `picked` the last
     // The rigid body under the last pick, when a pick hit one (a pin, a sheave): its index in
     // the chain's bodies, its type's name and kind ("pin", "sheave", "mesh").
     int pickedBody = -1;
@@ -391,6 +393,23 @@ private:
     // presented into and read back from, and its chain map (read to the end, at its size).
     std::unique_ptr<RenderTarget> shotAa_, shotTarget_;
     std::unique_ptr<MapOverlay> shotMap_;
+
+    // --- pointer gestures and the selection (viewer/gestures.hpp) ---
+public:
+    // A raw pointer event of a view viewWidth x viewHeight in the event's unit (CSS pixels, the
+    // window's pixels), drawn last at status().width x height: orbits, pans, dollies, or on a
+    // click picks and changes the selection (the gestures in viewer/gestures.hpp). True when it
+    // was a click (status().picked and selection() say what it picked).
+    bool pointer(const PointerEvent& e, int viewWidth, int viewHeight);
+    // The selected plates in the order added; the last is the `pick` setting. A pick set any
+    // other way (set("pick"), pick(x, y), a new chain) makes it that plate alone.
+    const std::vector<int>& selection() const;
+    // Sets it (plates out of range dropped, each once), the pick its last: the plots panel's.
+    void select(const std::vector<int>& plates);
+
+private:
+    GestureRecognizer gestures_;
+    mutable std::vector<int> selection_;  // followPick'ed to settings_.picked when read
 };
 
 }  // namespace stripview

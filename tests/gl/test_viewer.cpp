@@ -208,6 +208,74 @@ TEST_F(ViewerTest, PicksThePlateUnderAPixelAndHighlightsIt) {
     EXPECT_EQ(viewer.pick(kViewW + 5, 0), -1);  // outside the last draw
 }
 
+// Raw pointer events (Viewer::pointer, viewer/gestures.hpp) in a view half the size of the
+// draw, as a canvas drawn at devicePixelRatio 2: a click picks, a shift-click adds a plate or
+// takes it away, a drag orbits; the selection follows a pick set otherwise.
+TEST_F(ViewerTest, PointerClicksPickAndShiftClicksBuildTheSelection) {
+    viewer.set("pulleys", "off");
+    const Image before = drawn();
+    int xa = -1;
+    for (int i = 0; i < kViewW && xa < 0; ++i) {
+        const uint8_t* p = pixelAt(before, i, kViewH / 2);
+        if (p[0] < 200 || p[1] < 200 || p[2] < 200) xa = i + 2;
+    }
+    ASSERT_GE(xa, 0) << "no chain on the middle row";
+    const int a = viewer.pick(xa, kViewH / 2);
+    ASSERT_GE(a, 0);
+    int xb = -1, b = -1;
+    for (int i = xa + 1; i < kViewW && xb < 0; ++i) {
+        const int p = viewer.pick(i, kViewH / 2);
+        if (p >= 0 && p != a) xb = i, b = p;
+    }
+    ASSERT_GE(b, 0) << "one plate only on the middle row";
+    viewer.pick(0, 0);
+    ASSERT_TRUE(viewer.selection().empty());
+    const auto event = [](PointerEvent::Kind kind, double x, double y, bool shift) {
+        PointerEvent e;
+        e.kind = kind;
+        e.x = x;
+        e.y = y;
+        e.shift = shift;
+        return e;
+    };
+    const auto click = [&](int x, bool shift) {  // at draw pixel (x, the middle row)
+        const bool pressed = viewer.pointer(event(PointerEvent::Down, x / 2.0, kViewH / 4.0, shift), kViewW / 2, kViewH / 2);
+        return !pressed && viewer.pointer(event(PointerEvent::Up, x / 2.0, kViewH / 4.0, shift), kViewW / 2, kViewH / 2);
+    };
+    using Plates = std::vector<int>;
+    EXPECT_TRUE(click(xa, false));
+    EXPECT_EQ(viewer.selection(), Plates{a});
+    ASSERT_TRUE(viewer.status().picked);
+    EXPECT_EQ(viewer.status().picked->plate, a);
+    EXPECT_TRUE(click(xb, true));
+    EXPECT_EQ(viewer.selection(), (Plates{a, b}));
+    EXPECT_EQ(viewer.status().picked->plate, b);  // the last added is the pick
+    EXPECT_NE(statusJson(viewer.status()).find("\"selection\":[" + std::to_string(a) + "," + std::to_string(b) + "]"),
+              std::string::npos);
+    EXPECT_TRUE(click(xb, true));  // in already: taken away, the pick back to a
+    EXPECT_EQ(viewer.selection(), Plates{a});
+    EXPECT_NE(viewer.state().find("&pick=" + std::to_string(a)), std::string::npos);
+    EXPECT_TRUE(click(0, true));  // the background, adding: nothing changes
+    EXPECT_EQ(viewer.selection(), Plates{a});
+
+    // A drag orbits and picks nothing.
+    const std::string still = viewer.state();
+    EXPECT_FALSE(viewer.pointer(event(PointerEvent::Down, 80, 50, false), kViewW / 2, kViewH / 2));
+    EXPECT_FALSE(viewer.pointer(event(PointerEvent::Move, 110, 50, false), kViewW / 2, kViewH / 2));
+    EXPECT_FALSE(viewer.pointer(event(PointerEvent::Up, 110, 50, false), kViewW / 2, kViewH / 2));
+    EXPECT_NE(viewer.state(), still);  // the camera (the pick is the same)
+    EXPECT_NE(viewer.state().find("&pick=" + std::to_string(a)), std::string::npos);
+    EXPECT_EQ(viewer.selection(), Plates{a});
+
+    viewer.set("pick", std::to_string(b));  // the chain map's pick: that plate alone
+    EXPECT_EQ(viewer.selection(), Plates{b});
+    viewer.select({b, a, a, 100000});  // the plots panel's: each once, in range
+    EXPECT_EQ(viewer.selection(), (Plates{b, a}));
+    EXPECT_EQ(viewer.status().picked->plate, a);
+    viewer.select({});
+    EXPECT_FALSE(viewer.status().picked);
+}
+
 // A pick on a pulley sheave names the body; the plates' pick is cleared.
 TEST_F(ViewerTest, PicksARigidBodyAndNamesIt) {
     viewer.set("pulleys", "opaque");
