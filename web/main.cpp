@@ -2,9 +2,9 @@
 // pointer input (html5.h) turned into Viewer calls, the animation-frame loop, results files
 // read from the browser's File by slices, and the C functions web/viewer.js calls (ccall).
 //
-// Pointer convention (three.js OrbitControls): left drag orbits, right drag (or shift / ctrl /
-// meta + left) pans, middle drag and the wheel dolly; one finger orbits, two pinch (dolly) and
-// pan; a click or a tap without motion picks the plate under it.
+// Pointer input: the platform's mouse, wheel and touch events as the core's PointerEvent;
+// what they do (orbit, pan, dolly, pinch, click to pick, shift-click to add to the selection)
+// is the core's (viewer/gestures.hpp), the same as the native window's.
 //
 // Strings returned to JS live until the next call that returns one.
 #include <cmath>
@@ -45,18 +45,6 @@ EM_JS(void, js_console_error, (const char* text), { console.error(UTF8ToString(t
 
 namespace {
 
-struct Pointer {
-    enum Mode { None, Orbit, Pan, Dolly } mode = None;
-    double lastX = 0, lastY = 0, downX = 0, downY = 0;  // client (page) pixels
-    double canvasX = 0, canvasY = 0;                    // the press, canvas pixels
-    bool moved = false;
-};
-
-struct Touch {
-    long id = 0;
-    double x = 0, y = 0;
-};
-
 struct App {
     std::string canvas;
     int fixedWidth = 0, fixedHeight = 0;  // ?canvas=WxH: a drawing buffer of exactly this size
@@ -66,10 +54,7 @@ struct App {
     stripview::Image frame;                              // its last frame
     std::string text, message, lastConsoleError;
     std::vector<uint8_t> png;
-    Pointer pointer;
-    std::vector<Touch> touches;
-    bool tapCandidate = false;
-    double tapX = 0, tapY = 0;
+    double mouseOffsetX = 0, mouseOffsetY = 0;  // the canvas's top left in client pixels, at the press
 };
 
 App* app = nullptr;
@@ -111,89 +96,77 @@ void pickAtCss(double x, double y) {
     }
 }
 
-// Pointer motion in CSS pixels, as fractions of the view height.
-void drag(Pointer::Mode mode, double dx, double dy) {
+// An event in CSS pixels of the canvas to the core (Viewer::pointer: viewer/gestures.hpp
+// decides what it does); the page changes the selection, and so the plots, when it clicked.
+void pointer(stripview::PointerEvent e) {
     double cw = 0, ch = 0;
     cssSize(cw, ch);
-    if (ch <= 0) return;
-    dx /= ch;
-    dy /= ch;
-    switch (mode) {
-        case Pointer::Orbit: app->viewer->orbit(dx, dy); break;
-        case Pointer::Pan: app->viewer->pan(dx, dy); break;
-        case Pointer::Dolly: app->viewer->dolly(-dy * 10); break;
-        case Pointer::None: break;
+    try {
+        if (app->viewer->pointer(e, cw, ch)) js_changed();
+    } catch (const std::exception& ex) {
+        reportError(ex.what());
     }
 }
 
-EM_BOOL onMouseDown(int, const EmscriptenMouseEvent* e, void*) {
-    Pointer& p = app->pointer;
-    const bool modified = e->shiftKey || e->ctrlKey || e->metaKey;
-    p.mode = e->button == 1 ? Pointer::Dolly
-             : e->button == 2 || (e->button == 0 && modified) ? Pointer::Pan
-             : e->button == 0 ? Pointer::Orbit : Pointer::None;
-    p.lastX = p.downX = double(e->clientX);
-    p.lastY = p.downY = double(e->clientY);
-    p.canvasX = double(e->targetX);
-    p.canvasY = double(e->targetY);
-    p.moved = false;
+stripview::PointerEvent mouseEvent(stripview::PointerEvent::Kind kind, const EmscriptenMouseEvent* m) {
+    stripview::PointerEvent e;
+    e.kind = kind;
+    e.button = m->button;
+    e.shift = m->shiftKey;
+    e.ctrl = m->ctrlKey;
+    e.alt = m->altKey;
+    e.meta = m->metaKey;
+    if (kind == stripview::PointerEvent::Down) {  // on the canvas; moves and releases on the window
+        app->mouseOffsetX = double(m->clientX) - double(m->targetX);
+        app->mouseOffsetY = double(m->clientY) - double(m->targetY);
+    }
+    e.x = double(m->clientX) - app->mouseOffsetX;
+    e.y = double(m->clientY) - app->mouseOffsetY;
+    return e;
+}
+
+EM_BOOL onMouseDown(int, const EmscriptenMouseEvent* m, void*) {
+    pointer(mouseEvent(stripview::PointerEvent::Down, m));
     return EM_TRUE;
 }
 
-EM_BOOL onMouseMove(int, const EmscriptenMouseEvent* e, void*) {
-    Pointer& p = app->pointer;
-    if (p.mode == Pointer::None) return EM_FALSE;
-    const double x = double(e->clientX), y = double(e->clientY);
-    if (std::hypot(x - p.downX, y - p.downY) > 3) p.moved = true;
-    if (p.moved) drag(p.mode, x - p.lastX, y - p.lastY);
-    p.lastX = x;
-    p.lastY = y;
-    return EM_TRUE;
+EM_BOOL onMouseMove(int, const EmscriptenMouseEvent* m, void*) {
+    pointer(mouseEvent(stripview::PointerEvent::Move, m));
+    return EM_FALSE;  // the page's own use of the mouse elsewhere goes on
 }
 
-EM_BOOL onMouseUp(int, const EmscriptenMouseEvent*, void*) {
-    Pointer& p = app->pointer;
-    const bool click = p.mode == Pointer::Orbit && !p.moved;
-    p.mode = Pointer::None;
-    if (click) pickAtCss(p.canvasX, p.canvasY);  // no motion: where it was pressed
+EM_BOOL onMouseUp(int, const EmscriptenMouseEvent* m, void*) {
+    pointer(mouseEvent(stripview::PointerEvent::Up, m));
     return EM_FALSE;
 }
 
-EM_BOOL onWheel(int, const EmscriptenWheelEvent* e, void*) {
-    const double perStep = e->deltaMode == DOM_DELTA_PIXEL ? 100 : e->deltaMode == DOM_DELTA_LINE ? 3 : 1;
-    app->viewer->dolly(-e->deltaY / perStep);
+EM_BOOL onWheel(int, const EmscriptenWheelEvent* w, void*) {
+    const double perStep = w->deltaMode == DOM_DELTA_PIXEL ? 100 : w->deltaMode == DOM_DELTA_LINE ? 3 : 1;
+    stripview::PointerEvent e;
+    e.kind = stripview::PointerEvent::Wheel;
+    e.wheel = -w->deltaY / perStep;
+    pointer(e);
     return EM_TRUE;  // the page does not scroll under the canvas
 }
 
-EM_BOOL onTouch(int type, const EmscriptenTouchEvent* e, void*) {
-    std::vector<Touch> now;
-    for (int i = 0; i < e->numTouches; ++i) {
-        const EmscriptenTouchPoint& t = e->touches[i];
-        const bool gone = (type == EMSCRIPTEN_EVENT_TOUCHEND || type == EMSCRIPTEN_EVENT_TOUCHCANCEL) && t.isChanged;
-        if (!gone) now.push_back({t.identifier, double(t.targetX), double(t.targetY)});
+// Each changed touch point is one event of its own contact.
+EM_BOOL onTouch(int type, const EmscriptenTouchEvent* t, void*) {
+    using K = stripview::PointerEvent;
+    const K::Kind kind = type == EMSCRIPTEN_EVENT_TOUCHSTART ? K::Down
+                         : type == EMSCRIPTEN_EVENT_TOUCHMOVE ? K::Move
+                         : type == EMSCRIPTEN_EVENT_TOUCHEND  ? K::Up
+                                                              : K::Cancel;
+    for (int i = 0; i < t->numTouches; ++i) {
+        const EmscriptenTouchPoint& p = t->touches[i];
+        if (!p.isChanged) continue;
+        stripview::PointerEvent e;
+        e.kind = kind;
+        e.id = int(p.identifier);
+        e.touch = true;
+        e.x = double(p.targetX);
+        e.y = double(p.targetY);
+        pointer(e);
     }
-    std::vector<Touch>& before = app->touches;
-    if (type == EMSCRIPTEN_EVENT_TOUCHSTART) {
-        app->tapCandidate = now.size() == 1 && before.empty();
-        if (app->tapCandidate) app->tapX = now[0].x, app->tapY = now[0].y;
-        if (now.size() > 1) app->tapCandidate = false;
-    } else if (type == EMSCRIPTEN_EVENT_TOUCHMOVE && now.size() == before.size() && !now.empty()) {
-        if (now.size() == 1) {
-            if (std::hypot(now[0].x - app->tapX, now[0].y - app->tapY) > 6) app->tapCandidate = false;
-            if (!app->tapCandidate) drag(Pointer::Orbit, now[0].x - before[0].x, now[0].y - before[0].y);
-        } else {
-            app->tapCandidate = false;
-            const double d0 = std::hypot(before[1].x - before[0].x, before[1].y - before[0].y);
-            const double d1 = std::hypot(now[1].x - now[0].x, now[1].y - now[0].y);
-            if (d0 > 0 && d1 > 0) app->viewer->dolly(std::log(d1 / d0) / std::log(1 / 0.9));
-            drag(Pointer::Pan, (now[0].x + now[1].x - before[0].x - before[1].x) / 2,
-                 (now[0].y + now[1].y - before[0].y - before[1].y) / 2);
-        }
-    } else if (type == EMSCRIPTEN_EVENT_TOUCHEND && now.empty() && app->tapCandidate) {
-        app->tapCandidate = false;
-        pickAtCss(app->tapX, app->tapY);
-    }
-    before = now;
     return EM_TRUE;
 }
 
@@ -434,6 +407,19 @@ EMSCRIPTEN_KEEPALIVE int sv_pick(double x, double y) {
     pickAtCss(x, y);
     const auto picked = app->viewer->status().picked;
     return picked ? picked->plate : -1;
+}
+
+// Sets the selection of plates ("3,5,9"; Viewer::select), the last one picked.
+EMSCRIPTEN_KEEPALIVE void sv_select(const char* plates) {
+    std::vector<int> list;
+    for (const char* p = plates; *p;) {
+        char* end = nullptr;
+        const long v = std::strtol(p, &end, 10);
+        if (end == p) break;
+        list.push_back(int(v));
+        p = *end == ',' ? end + 1 : end;
+    }
+    app->viewer->select(list);
 }
 
 // How a file is read, by its name (as `stripview` decides): "csv" whole, "svr" by slices.

@@ -4,8 +4,9 @@
 // this file only asks for them, draws them and links the time both ways: the viewer's time is
 // a magenta line on every chart, a press or drag in a chart sets it.
 //
-// A click on a plate in the 3D view shows its history; shift-click adds a plate (or takes it
-// away again). While two runs are compared (web/compare.js) the C++ side gives A, B and A - B
+// The plates shown are the viewer's selection (sv_info's `selection`, owned by the C++ core:
+// viewer/gestures.hpp): a click on a plate in the 3D view shows its history; shift-click adds
+// a plate (or takes it away again). While two runs are compared (web/compare.js) the C++ side gives A, B and A - B
 // (`stripview history A --compare B`'s columns): A solid and B dashed in one chart per
 // quantity, A - B in its own. window.stripview.plots is the panel's API (the browser tests use it).
 'use strict';
@@ -18,8 +19,8 @@
     '#bcbd22', '#17becf'];
   let M = null, sv = null;
   const st = {
-    plates: [], quantities: ['strain'], charts: [], history: null, job: 0, time: NaN, lastPicked: -1,
-    adding: false, source: '', compare: '', done: false,
+    plates: [], quantities: ['strain'], charts: [], history: null, job: 0, time: NaN,
+    source: '', compare: '', done: false,
   };
 
   const ccall = (name, ret, types, args) => M.ccall(name, ret, types, args);
@@ -206,58 +207,32 @@
   // ---- the viewer -> the panel ------------------------------------------------------------
   function onSync(i) {
     const source = `${i.source}|${i.plates}|${i.frames}|${i.t0}|${i.t1}`;
-    if (source !== st.source) {  // another chain: its quantities, no plates yet
+    const selection = i.selection || [];
+    let again = false;
+    if (source !== st.source) {  // another chain: its quantities
       st.source = source;
       st.compare = i.compare;
-      st.plates = [];
-      st.lastPicked = -1;
       quantityBoxes();
-      refresh();
+      again = true;
     } else if (i.compare !== st.compare) {  // B opened or closed: the same plates, A (B, A - B)
       st.compare = i.compare;
-      refresh();
+      again = true;
     }
-    const picked = i.picked ? i.picked.plate : -1;
-    if (picked !== st.lastPicked) {
-      st.lastPicked = picked;
-      if (picked >= 0) {
-        if (st.adding) {
-          const at = st.plates.indexOf(picked);
-          if (at >= 0) st.plates.splice(at, 1); else st.plates.push(picked);
-        } else if (!(st.plates.length === 1 && st.plates[0] === picked)) {
-          st.plates = [picked];
-        }
-        refresh();
-      }
+    if (selection.join(',') !== st.plates.join(',')) {
+      st.plates = [...selection];
+      again = true;
     }
+    if (again) refresh();
     if (i.time !== st.time) {
       st.time = i.time;
       for (const u of st.charts) u.redraw(false, false);
     }
   }
 
-  // shift-click on the view: pick that plate and add it (the view's shift-drag still pans).
-  function wireShiftClick() {
-    const canvas = $('canvas');
-    let down = null;
-    canvas.addEventListener('pointerdown', (e) => { down = e.shiftKey && e.button === 0 ? { x: e.clientX, y: e.clientY } : null; });
-    canvas.addEventListener('pointerup', (e) => {
-      if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 3) return;
-      const r = canvas.getBoundingClientRect();
-      st.adding = true;
-      try {
-        sv.pick(e.clientX - r.left, e.clientY - r.top);
-      } finally {
-        st.adding = false;
-      }
-    });
-  }
-
   window.stripview.ready.then(() => {
     sv = window.stripview;
     M = sv.module();
     $('plots-csv').addEventListener('click', download);
-    wireShiftClick();
     new ResizeObserver(() => { if (st.charts.length) draw(); }).observe($('plots'));
     sv.onSync(onSync);
     onSync(sv.info());
@@ -265,7 +240,7 @@
 
   window.stripview.plots = {
     plates: () => [...st.plates],
-    setPlates(list) { st.plates = list.map(Number); refresh(); },
+    setPlates(list) { sv.select(list.map(Number)); },  // the viewer's selection, then onSync
     quantities: () => [...st.quantities],
     setQuantities(list) {
       st.quantities = [...list];

@@ -653,6 +653,8 @@
   window.stripview = {
     ready, set, command, state, info, openFile, screenshot, recordVideo, videoFormats,
     pick: (x, y) => { const r = M.ccall('sv_pick', 'number', ['number', 'number'], [x, y]); sync(); return r; },
+    // The selection of plates (the plots panel's): the core owns it (sv_info's selection).
+    select: (plates) => { M.ccall('sv_select', null, ['string'], [plates.join(',')]); sync(); },
     module: () => M,
     onSync: (f) => { syncHooks.push(f); },
     // For web/compare.js: the same reading, and the release of a streamed file's slices.

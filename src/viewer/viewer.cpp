@@ -1020,7 +1020,7 @@ std::string statusJson(const ViewerStatus& s) {
 
 // --- pointer gestures and the selection (viewer/gestures.hpp) ------------------------------
 
-bool Viewer::pointer(const PointerEvent& e, int viewWidth, int viewHeight) {
+bool Viewer::pointer(const PointerEvent& e, double viewWidth, double viewHeight) {
     bool clicked = false;
     for (const GestureAction& a : gestures_.feed(e, viewHeight)) {
         switch (a.kind) {

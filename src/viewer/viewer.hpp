@@ -400,7 +400,7 @@ public:
     // window's pixels), drawn last at status().width x height: orbits, pans, dollies, or on a
     // click picks and changes the selection (the gestures in viewer/gestures.hpp). True when it
     // was a click (status().picked and selection() say what it picked).
-    bool pointer(const PointerEvent& e, int viewWidth, int viewHeight);
+    bool pointer(const PointerEvent& e, double viewWidth, double viewHeight);
     // The selected plates in the order added; the last is the `pick` setting. A pick set any
     // other way (set("pick"), pick(x, y), a new chain) makes it that plate alone.
     const std::vector<int>& selection() const;

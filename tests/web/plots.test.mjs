@@ -151,6 +151,23 @@ test('two picked plates draw two curves per quantity; the CSV download is what s
     got = await page.evaluate(() => window.stripview.plots.csv());
   }
   assertSameCsv(got, readFileSync(want).toString());
+  // The selection is the viewer core's (sv_info): a shift-click on a plate in it takes that
+  // plate away, the last one left is the pick; a shift-drag pans and leaves it.
+  assert.deepEqual((await info(page)).selection, [a.plate, b.plate]);
+  await page.keyboard.down('Shift');
+  await page.mouse.click(box.x + b.x, box.y + b.y);
+  const j = await waitFor(page, (i) => i.selection.length === 1);
+  assert.deepEqual(j.selection, [a.plate]);
+  assert.equal(j.picked.plate, a.plate);
+  assert.deepEqual(await page.evaluate(() => window.stripview.plots.plates()), [a.plate]);
+  const cam = new URLSearchParams(await page.evaluate(() => window.stripview.state())).get('cam');
+  await page.mouse.move(box.x + 20, box.y + 20);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 60, box.y + 40, { steps: 4 });
+  await page.mouse.up();
+  await page.keyboard.up('Shift');
+  assert.notEqual(new URLSearchParams(await page.evaluate(() => window.stripview.state())).get('cam'), cam, 'shift-drag pans');
+  assert.deepEqual((await info(page)).selection, [a.plate]);
   assert.deepEqual(page.problems, []);
   await page.close();
 });
