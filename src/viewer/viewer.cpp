@@ -324,10 +324,18 @@ DrawStats Viewer::drawPicture(unsigned framebuffer, int width, int height, Rende
 }
 
 int Viewer::pick(int x, int y) {
-    if (!model_.hasSource() || lost_ || width_ <= 0 || height_ <= 0 || x < 0 || y < 0 || x >= width_ || y >= height_) return -1;
+    const int plate = plateAt(x, y);
+    if (plate == kNoPick) return -1;  // nothing drawn there: the selection stays
+    model_.select(plate);
+    return model_.settings().picked;
+}
+
+int Viewer::plateAt(int x, int y) {
+    if (!model_.hasSource() || lost_ || width_ <= 0 || height_ <= 0 || x < 0 || y < 0 || x >= width_ || y >= height_)
+        return kNoPick;
     const int w = model_.viewWidth(width_);  // side by side: B's half picks the same place in A
     if (model_.sideBySide() && x >= w) x -= w;
-    if ((model_.pictureOwed() || !model_.haveFrame()) && !model_.prepare(w, height_)) return -1;  // what the next frame shows
+    if ((model_.pictureOwed() || !model_.haveFrame()) && !model_.prepare(w, height_)) return kNoPick;  // what the next frame shows
     if (!pickTarget_ || pickTarget_->width() != w || pickTarget_->height() != height_)
         pickTarget_ = std::make_unique<RenderTarget>(caps_, w, height_, 1);  // exact ids: no antialiasing
     Scene& scene = model_.frame().scene;
@@ -341,9 +349,8 @@ int Viewer::pick(int x, int y) {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     const long id = long(px[0]) + 256L * px[1] + 65536L * px[2];
     const size_t plates = scene.strips.states.size();
-    model_.select(id > 0 && size_t(id) <= plates ? int(id - 1) : -1);
     pickedBody_ = size_t(id) > plates && size_t(id) <= plates + scene.bodies.draw.poses.size() ? int(id - 1 - long(plates)) : -1;
-    return model_.settings().picked;
+    return id > 0 && size_t(id) <= plates ? int(id - 1) : -1;
 }
 
 void Viewer::setSceneSizes(int width, int height) {
@@ -499,6 +506,7 @@ ViewerStatus Viewer::status() const {
     st.fieldRange = model_.frame().fieldRange;
     if (model_.settings().view.fieldColors) st.legend = model_.frame().legend;
     const int p = model_.settings().picked;
+    st.selection = selection();
     if (p >= 0 && size_t(p) < model_.frame().scene.strips.states.size())
         st.picked = pickedPlate(ci, model_.frame().scene.strips.states[size_t(p)], p, colorQuantity(ci, model_.shownView(model_.settings().view)));
     st.bodies = ci.bodyCount();
@@ -602,6 +610,7 @@ std::string statusJson(const ViewerStatus& s) {
         j["legend"] = nullptr;
     }
     j["picked"] = s.picked ? pickJson(*s.picked, s.time) : json(nullptr);
+    j["selection"] = s.selection;
     j["bodies"] = s.bodies;
     j["fields"] = s.fields;
     j["colorBy"] = s.colorBy;
@@ -612,6 +621,28 @@ std::string statusJson(const ViewerStatus& s) {
     j["pickedBody"] = s.pickedBody < 0 ? json(nullptr)
                                        : json{{"body", s.pickedBody}, {"type", s.pickedBodyType}, {"kind", s.pickedBodyKind}};
     return j.dump();
+}
+
+// --- pointer gestures and the selection (viewer/gestures.hpp) ------------------------------
+
+bool Viewer::pointer(const PointerEvent& e, double viewWidth, double viewHeight) {
+    bool clicked = false;
+    for (const GestureAction& a : gestures_.feed(e, viewHeight)) {
+        switch (a.kind) {
+            case GestureAction::Orbit: orbit(a.dx, a.dy); break;
+            case GestureAction::Pan: pan(a.dx, a.dy); break;
+            case GestureAction::Dolly: dolly(a.steps); break;
+            case GestureAction::Pick: {
+                if (viewWidth <= 0 || viewHeight <= 0) break;
+                // The view's pixels to the last draw's (a canvas drawn at devicePixelRatio).
+                const int plate = plateAt(int(a.x * width_ / viewWidth), int(a.y * height_ / viewHeight));
+                if (plate != kNoPick) model_.clickSelect(plate, a.add);
+                clicked = true;
+                break;
+            }
+        }
+    }
+    return clicked;
 }
 
 }  // namespace stripview

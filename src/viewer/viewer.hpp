@@ -68,6 +68,7 @@
 #include "render/render_target.hpp"
 #include "render/strip_renderer.hpp"
 #include "viewer/chain_view.hpp"
+#include "viewer/gestures.hpp"
 #include "viewer/settings.hpp"
 #include "viewer/viewer_model.hpp"
 
@@ -166,6 +167,7 @@ struct ViewerStatus {
     std::optional<Legend> legend;  // when field colours are on
     RangeMode range = RangeMode::Global;
     std::optional<PickedPlate> picked;
+    std::vector<int> selection;  // Viewer::selection(): the picked plates, `picked` the last
     // The rigid body under the last pick, when a pick hit one (a pin, a sheave): its index in
     // the chain's bodies, its type's name and kind ("pin", "sheave", "mesh").
     int pickedBody = -1;
@@ -344,6 +346,26 @@ private:
     std::unique_ptr<RenderTarget> shotAa_, shotTarget_;
     int shotSamples_ = 0;
     std::unique_ptr<MapOverlay> shotMap_;
+
+    // --- pointer gestures and the selection (viewer/gestures.hpp) ---
+public:
+    // A raw pointer event of a view viewWidth x viewHeight in the event's unit (CSS pixels, the
+    // window's pixels), drawn last at status().width x height: orbits, pans, dollies, or on a
+    // click picks and changes the selection (the gestures in viewer/gestures.hpp). True when it
+    // was a click (status().picked and selection() say what it picked).
+    bool pointer(const PointerEvent& e, double viewWidth, double viewHeight);
+    // The selected plates in the order added; the last is the `pick` setting. A pick set any
+    // other way (set("pick"), pick(x, y), a new chain) makes it that plate alone.
+    const std::vector<int>& selection() const { return model_.selection(); }
+    // Sets it (plates out of range dropped, each once), the pick its last: the plots panel's.
+    void select(const std::vector<int>& plates) { model_.selectPlates(plates); }
+
+private:
+    // The colour-ID pass at a pixel of the last draw: a plate, -1 the background, kNoPick when
+    // nothing is drawn there (no frame, outside the view, a lost context).
+    static constexpr int kNoPick = -2;
+    int plateAt(int x, int y);
+    GestureRecognizer gestures_;
 };
 
 }  // namespace stripview

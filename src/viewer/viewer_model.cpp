@@ -10,6 +10,7 @@
 #include "io/text.hpp"
 #include "viewer/compare.hpp"
 #include "viewer/draw_scene.hpp"
+#include "viewer/gestures.hpp"
 #include "viewer/playback.hpp"
 
 namespace stripview {
@@ -512,6 +513,28 @@ unsigned ViewerModel::takeChanges() {
 void ViewerModel::select(int plate) {
     settings_.picked = source_ && plate >= 0 && size_t(plate) < info().plateCount() ? plate : -1;
     frame_.scene.highlight = settings_.picked;
+    dirty_ = true;
+}
+
+const std::vector<int>& ViewerModel::selection() const {
+    followPick(selection_, settings_.picked);
+    return selection_;
+}
+
+void ViewerModel::selectPlates(const std::vector<int>& plates) {
+    const size_t n = source_ ? info().plateCount() : 0;
+    selection_.clear();
+    for (int p : plates)
+        if (p >= 0 && size_t(p) < n && std::find(selection_.begin(), selection_.end(), p) == selection_.end())
+            selection_.push_back(p);
+    settings_.picked = frame_.scene.highlight = selectionPick(selection_);
+    dirty_ = true;
+}
+
+void ViewerModel::clickSelect(int plate, bool add) {
+    followPick(selection_, settings_.picked);
+    clickSelection(selection_, plate, add);
+    settings_.picked = frame_.scene.highlight = selectionPick(selection_);
     dirty_ = true;
 }
 

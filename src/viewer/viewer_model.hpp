@@ -85,8 +85,16 @@ public:
     void orbit(double dx, double dy);
     void pan(double dx, double dy);
     void dolly(double steps);  // > 0 closer
-    // The plate picked (-1: none; past the last plate: none): setting `pick`.
+    // The plate picked (-1: none; past the last plate: none): setting `pick`; the selection
+    // becomes that plate alone.
     void select(int plate);
+    // The selected plates in the order added (viewer/gestures.hpp); the last is the `pick`
+    // setting. A pick set any other way (select, set("pick"), a new chain) makes it that plate
+    // alone.
+    const std::vector<int>& selection() const;
+    void selectPlates(const std::vector<int>& plates);  // out-of-range ones dropped, each once
+    // A click on `plate` (-1: the background): alone, or with `add` (shift) in or out.
+    void clickSelect(int plate, bool add);
 
     // --- time and reading ---
     // Playback to `now`; true when the time moved.
@@ -173,6 +181,7 @@ private:
 
     bool dirty_ = true, waiting_ = false, moving_ = false;
     unsigned pending_ = 0;  // kRenderers | kLevels since takeChanges
+    mutable std::vector<int> selection_;  // followPick'ed to settings_.picked when read
     std::string error_;
 };
 

@@ -171,3 +171,24 @@ TEST(ViewerModel, ComparedRunsShareOneZoomAndOneColourRange) {
     ASSERT_EQ(m.compareFrame().scene.layers.size(), 1u);  // B as one ghost layer
     EXPECT_FALSE(m.compareFrame().scene.layers[0].style.fieldColors);
 }
+
+// The selection is the model's (the gestures' clicks land here, viewer/gestures.hpp).
+TEST_F(ViewerModelTest, ClicksBuildTheSelectionAndItsLastIsThePick) {
+    ASSERT_TRUE(m.prepare(kW, kH));
+    m.clickSelect(3, false);
+    m.clickSelect(5, true);
+    EXPECT_EQ(m.selection(), (std::vector<int>{3, 5}));
+    EXPECT_EQ(m.settings().picked, 5);
+    m.clickSelect(5, true);  // in again: out
+    EXPECT_EQ(m.selection(), (std::vector<int>{3}));
+    EXPECT_EQ(m.settings().picked, 3);
+    m.set("pick", "7");      // a pick set otherwise: that plate alone
+    EXPECT_EQ(m.selection(), (std::vector<int>{7}));
+    m.clickSelect(-1, true);  // an adding click on the background: unchanged
+    EXPECT_EQ(m.selection(), (std::vector<int>{7}));
+    m.clickSelect(-1, false);  // a plain one: none
+    EXPECT_TRUE(m.selection().empty());
+    EXPECT_EQ(m.settings().picked, -1);
+    m.selectPlates({4, 4, 100000, 9});
+    EXPECT_EQ(m.selection(), (std::vector<int>{4, 9}));
+}
