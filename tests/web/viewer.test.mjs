@@ -460,7 +460,7 @@ test('view states with the legend and the chain map give native render\'s pictur
   const states = [
     'zoom=150&time=0.05&mode=simplified&map=coolwarm&range=frame&view=top&colorby=tension',
     'zoom=60&time=0.12&overlay=1&normal=rotated&view=front&pins=0&pulleys=translucent&chainmap=1',
-    'zoom=40&time=0.03&rigid=0&field=0&view=side&pick=7&focus=10:40',
+    'zoom=40&time=0.03&rigid=0&field=0&view=side&pick=7&focus=10:40&overlay=0&chainmap=0',  // no overlay: its rest shape z-fights the plates in a close-up
   ];
   const page = await openViewer(browser, { query: kCanvas, file: small });
   for (const [n, s] of states.entries()) {
@@ -470,8 +470,9 @@ test('view states with the legend and the chain map give native render\'s pictur
     }
     await redrawn(page, await info(page));
     const web = await screenshot(page, W, H, { legend: true });
+    const full = await state(page);  // the keys given and those the states before left set
     const file = join(outDir, `native-one-picture-${n}.png`);
-    native(['render', small, '--state', s, '-o', file, '--width', String(W), '--height', String(H)], sameContext);
+    native(['render', small, '--state', full, '-o', file, '--width', String(W), '--height', String(H)], sameContext);
     const d = compare(decodePng(readFileSync(file)), web, 24);
     save(`web-one-picture-${n}.png`, web);
     save(`native-one-picture-${n}-vs-web.diff.png`, d.diff);
