@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -343,13 +344,19 @@ TEST(LimitsMemoryCli, PicturesCostWhatTheDocSays) {
 // the row's 4.6 GB at 200 000 plates is about 23 KB a plate, the slope measured here.
 TEST(LimitsMemoryCli, BenchCostsWhatTheDocSaysPerPlate) {
     SKIP_UNDER_SANITIZERS();
+    // The least of three runs: alone each gives 22 KB a plate to the kilobyte, but beside
+    // other tests llvmpipe's rasterizer threads peak higher now and then (16 to 28 KB seen).
     const auto peakKb = [](int plates) {
-        const t::Measured m = t::runMeasured("bench --plates " + std::to_string(plates) +
-                                                 " --frames 1 --warmup 0 --min-frames 1 --configs static"
-                                                 " --tessellation coarse --budget 0",
-                                             120);
-        EXPECT_EQ(m.result.status, 0) << m.result.err;
-        return double(m.maxRssKb);
+        double least = 1e300;
+        for (int run = 0; run < 3; ++run) {
+            const t::Measured m = t::runMeasured("bench --plates " + std::to_string(plates) +
+                                                     " --frames 1 --warmup 0 --min-frames 1 --configs static"
+                                                     " --tessellation coarse --budget 0",
+                                                 120);
+            EXPECT_EQ(m.result.status, 0) << m.result.err;
+            least = std::min(least, double(m.maxRssKb));
+        }
+        return least;
     };
     const double perPlateKb = (peakKb(8000) - peakKb(2000)) / 6000;
     std::printf("bench: %.1f KB a plate\n", perPlateKb);
