@@ -11,11 +11,12 @@ OUT=build-fuzz
 mkdir -p "$OUT/corpus"
 
 CXX="${FUZZ_CXX:-clang++}"
+# io/number_format.cpp is {fmt} header-only (FMT_HEADER_ONLY), as CMakeLists.txt builds it.
 "$CXX" -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-  -Isrc -I. -o "$OUT/fuzz_results" \
+  -DFMT_HEADER_ONLY -Isrc -I. -o "$OUT/fuzz_results" \
   tests/fuzz/fuzz_results.cpp src/chain/chain.cpp src/chain/results_file.cpp src/chain/csv_results.cpp \
   src/chain/memory_source.cpp src/chain/interpolate.cpp src/chain/plate_mesh.cpp src/core/strip.cpp \
-  src/io/input_file.cpp src/io/output_file.cpp src/io/interrupt.cpp src/io/text.cpp
+  src/io/input_file.cpp src/io/output_file.cpp src/io/interrupt.cpp src/io/text.cpp src/io/number_format.cpp
 
 # rss/malloc limits: a reader that trusts a count would allocate far beyond them.
 "$OUT/fuzz_results" -max_total_time="$SECONDS_TO_RUN" -rss_limit_mb=1024 -malloc_limit_mb=256 \
