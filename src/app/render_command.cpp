@@ -52,11 +52,11 @@ RenderSettings settingsFrom(const RenderArgs& a) {
     return s;
 }
 
-void printReport(const RenderArgs& a, const RenderReport& r, const Image& image) {
+void printReport(const RenderArgs& a, const RenderReport& r, DeformPath deform, const Image& image) {
     if (!a.verbose) return;
     std::cerr << "context: " << r.context << "\n"
               << "batching: " << r.batching << "\n"
-              << "deform: " << (chainSettings(a.chain).deform == DeformPath::Cpu ? "cpu" : "gpu") << ", strips drawn: " << r.stats.strips << ", bodies drawn: " << r.stats.bodies
+              << "deform: " << (deform == DeformPath::Cpu ? "cpu" : "gpu") << ", strips drawn: " << r.stats.strips << ", bodies drawn: " << r.stats.bodies
               << " (" << r.stats.culled << " outside the view), draw calls: " << r.stats.drawCalls
               << ", vertices: " << r.stats.vertices << " (" << r.stats.coarser
               << " strips at a coarser level of detail), bytes sent: " << r.stats.bytesUploaded
@@ -69,9 +69,10 @@ int renderSceneFile(const RenderArgs& a) {
     if (a.width > 0) scene.width = a.width;
     if (a.height > 0) scene.height = a.height;
     RenderReport report;
-    const Image image = renderSceneOffscreen(scene, settingsFrom(a), &report);
+    const RenderSettings settings = settingsFrom(a);
+    const Image image = renderSceneOffscreen(scene, settings, &report);
     writePng(image, a.output, kPngOutput);
-    printReport(a, report, image);
+    printReport(a, report, settings.path, image);
     return kExitOk;
 }
 
@@ -119,7 +120,7 @@ void printChainReport(const RenderArgs& a, const Viewer& viewer, const Image& im
     const ViewerStatus st = viewer.status();
     for (const std::string& w : st.warnings) std::cerr << "stripview render: warning: " << w << "\n";
     if (!a.verbose) return;
-    printReport(a, {st.context, st.batching, st.stats}, image);
+    printReport(a, {st.context, st.batching, st.stats}, viewer.settings().deform, image);
     std::cerr << "zoom: " << st.zoom << ", field range: " << st.fieldRange.min << " .. " << st.fieldRange.max << "\n";
     if (st.compareLayout == "single" && st.colorBy.rfind("diff:", 0) == 0)
         std::cerr << "largest |A - B|: " << st.largestDifference << "\n";

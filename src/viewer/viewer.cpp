@@ -34,7 +34,9 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 }  // namespace
 
 Viewer::Viewer(GetProc getProc, const ViewerOptions& options) : options_(options), getProc_(getProc) {
-    caps_ = detectCaps(getProc, capsOverrides());
+    capsFor_ = capsOverrides();
+    caps_ = detectCaps(getProc, capsFor_);
+    capsDetected_ = true;
 }
 
 CapsOverrides Viewer::capsOverrides() const {
@@ -62,7 +64,13 @@ void Viewer::makeRenderers() {
     renderer_.reset();
     bodyRenderer_.reset();
     if (lost_) return;
-    caps_ = detectCaps(getProc_, capsOverrides());  // the settings' batch and instancing
+    const CapsOverrides o = capsOverrides();  // the settings' batch and instancing
+    if (!capsDetected_ || o.disableInstancing != capsFor_.disableInstancing || o.disableMsaa != capsFor_.disableMsaa ||
+        o.maxVertexUniformVectors != capsFor_.maxVertexUniformVectors) {
+        caps_ = detectCaps(getProc_, o);
+        capsFor_ = o;
+        capsDetected_ = true;
+    }
     if (!model_.hasSource()) return;
     renderer_ = makeRenderer(model_.meshes());
     bodyRenderer_ = makeBodyRenderer(model_.bodyMeshes());
@@ -417,6 +425,7 @@ void Viewer::contextRestored(GetProc getProc) {
     for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
     }
     getProc_ = getProc;
+    capsDetected_ = false;  // another context: detected anew
     lost_ = false;
     makeRenderers();
     ++restores_;

@@ -316,6 +316,8 @@ private:
     ViewerModel model_;
     ViewerOptions options_;
     GetProc getProc_;  // the caps are detected again when batch or instancing changes
+    CapsOverrides capsFor_;      // what caps_ was detected with
+    bool capsDetected_ = false;  // false: caps_ is to be detected again (a restored context)
     GlCaps caps_;
     std::unique_ptr<StripRenderer> renderer_;
     std::unique_ptr<BodyRenderer> bodyRenderer_;

@@ -352,19 +352,17 @@ void ViewerModel::scanStep() {
     const Clock::time_point t0 = Clock::now();
     const ChainView shown = shownView(settings_.view);
     // A first, then B (compared runs share one zoom and one colour range: runOfBoth).
-    RunScan& run = !source_->scanDone() ? source_->run : compare_ ? compare_->run : source_->run;
-    if (source_->scanDone() && (!compare_ || compare_->scanDone())) return;
+    const bool a = !source_->scanDone();
+    if (!a && (!compare_ || compare_->scanDone())) return;
+    FrameSource& frames = a ? *source_->frames : *compare_->frames;
+    RunScan& run = a ? source_->run : compare_->run;
+    ChainView view = shown;
+    if (!a && view.colorBy.empty()) view.colorBy = compare_->defaultColour;  // B's field by A's name
     try {
-        if (&run == &source_->run) {
-            if (scanSlice(*source_->frames, colorQuantity(info(), shown), run, shown, t0)) dirty_ = true;
-        } else {
-            ChainView b = shown;
-            if (b.colorBy.empty()) b.colorBy = compare_->defaultColour;
-            if (scanSlice(*compare_->frames, colorQuantity(compare_->frames->info(), b), run, shown, t0)) dirty_ = true;
-        }
+        if (scanSlice(frames, colorQuantity(frames.info(), view), run, shown, t0)) dirty_ = true;
     } catch (const std::exception& e) {
         error_ = e.what();
-        run.frames = &run == &source_->run ? info().frameCount() : compare_->frames->info().frameCount();
+        run.frames = frames.info().frameCount();
         dirty_ = true;
     }
 }
