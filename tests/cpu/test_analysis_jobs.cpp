@@ -14,43 +14,19 @@
 #include "analysis/history.hpp"
 #include "chain/demo_chain.hpp"
 #include "io/json_input.hpp"
+#include "support/gated_source.hpp"
 #include "viewer/analysis_jobs.hpp"
 
 using namespace stripview;
 
 namespace {
 
-DemoParams jobsDemo() {
-    DemoParams p;
-    p.links = 50;
-    p.platesAcross = 1;
-    p.frames = 9;
-    p.duration = 0.15;
-    return p;
-}
+DemoParams jobsDemo() { return test::shortDemo(); }
 
 // A frame is ready once it has been asked for, as a browser's File slice is by the next
 // step after its request (the reads check readiness: FrameSource::readFrame).
-class Streamed : public FrameSource {
-public:
-    explicit Streamed(DemoParams p) : demo_(p) {}
-    const ChainInfo& info() const override { return demo_.info(); }
-    bool frameReady(size_t frame) const override { return arrived_.count(frame) > 0; }
-    void requestFrame(size_t frame) override { pending += arrived_.insert(frame).second ? 1 : 0; }
-    int pending = 0;
-
-protected:
-    void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override {
-        demo_.readFrame(frame, out, field);
-    }
-    void readSelected(size_t frame, size_t field, const std::vector<size_t>& plates,
-                      std::vector<StripState>& out) override {
-        demo_.readPlateStates(frame, plates, out, field);
-    }
-
-private:
-    DemoChain demo_;
-    std::set<size_t> arrived_;
+struct Streamed : test::GatedDemo {
+    explicit Streamed(DemoParams p) : GatedDemo(p, Release::WhenAsked) {}
 };
 
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
@@ -62,7 +38,7 @@ TEST(AnalysisJobs, AHistoryOfAStreamedSourceIsTheOneReadInOneGo) {
     HistoryJob job(streamed, {3, 17}, {"strain", "field:tension"});
     int steps = 0;
     while (!job.step(50)) ASSERT_LT(++steps, 1000);
-    EXPECT_GT(streamed.pending, 0);
+    EXPECT_FALSE(streamed.requests.empty());
     DemoChain demo(jobsDemo());
     HistoryRequest q;
     q.plates = {3, 17};

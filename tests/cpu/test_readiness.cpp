@@ -20,6 +20,7 @@
 #include "chain/demo_chain.hpp"
 #include "chain/interpolate.hpp"
 #include "chain/results_file.hpp"
+#include "support/gated_source.hpp"
 #include "support/temp_dir.hpp"
 #include "viewer/analysis_jobs.hpp"
 
@@ -27,40 +28,9 @@ using namespace stripview;
 
 namespace readiness_test {
 
-DemoParams smallDemo() {
-    DemoParams p;
-    p.links = 50;
-    p.platesAcross = 1;
-    p.frames = 9;
-    p.duration = 0.15;
-    return p;
-}
-
-// The demo chain, each frame ready only once released; requests are recorded in order.
-class Gated : public FrameSource {
-public:
-    explicit Gated(DemoParams p) : demo_(p) {}
-    const ChainInfo& info() const override { return demo_.info(); }
-    bool frameReady(size_t frame) const override { return released.count(frame) > 0; }
-    void requestFrame(size_t frame) override { requests.push_back(frame); }
-    // What has been asked for and not released yet becomes ready; how many frames that was.
-    size_t releaseRequested() {
-        size_t n = 0;
-        for (size_t k : requests) n += released.insert(k).second ? 1 : 0;
-        return n;
-    }
-    std::set<size_t> released;
-    std::vector<size_t> requests;
-
-protected:
-    void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override {
-        demo_.readFrame(frame, out, field);
-    }
-    void readBodies(size_t frame, std::vector<BodyPose>& out) override { demo_.readBodyPoses(frame, out); }
-
-private:
-    DemoChain demo_;
-};
+// The demo's short run; its frames ready only once released; requests recorded in order.
+DemoParams smallDemo() { return test::shortDemo(); }
+using Gated = test::GatedDemo;
 
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 

@@ -13,6 +13,7 @@
 #include "viewer/keys.hpp"
 #include "viewer/map_overlay.hpp"
 #include "viewer/viewer.hpp"
+#include "support/small_demo.hpp"
 #include "support/gl_context.hpp"
 
 using namespace stripview;
@@ -22,14 +23,7 @@ namespace {
 
 constexpr int kMapW = 400, kMapH = 300;
 
-DemoParams overlayDemo() {
-    DemoParams p;
-    p.links = 50;
-    p.platesAcross = 1;
-    p.frames = 12;
-    p.duration = 0.2;
-    return p;
-}
+DemoParams overlayDemo() { return test::shortDemo(1, 12, 0.2); }
 
 // Pixels of `a` and `b` that differ (any channel by more than 2) inside / outside rect r.
 struct Split {

@@ -17,6 +17,7 @@
 #include "viewer/recording.hpp"
 #include "viewer/playback.hpp"
 #include "viewer/viewer.hpp"
+#include "support/small_demo.hpp"
 #include "support/gl_context.hpp"
 
 using namespace stripview;
@@ -26,14 +27,7 @@ namespace {
 
 constexpr int kViewW = 320, kViewH = 200;
 
-DemoParams viewerDemo() {
-    DemoParams p;
-    p.links = 50;
-    p.platesAcross = 1;
-    p.frames = 12;
-    p.duration = 0.2;
-    return p;
-}
+DemoParams viewerDemo() { return test::shortDemo(1, 12, 0.2); }
 
 // The small demo's first frames again, at non-uniform times.
 std::unique_ptr<FrameSource> unevenSource(const std::vector<double>& times) {

@@ -16,6 +16,7 @@
 #include "render/render_target.hpp"
 #include "viewer/recording.hpp"
 #include "viewer/viewer.hpp"
+#include "support/gated_source.hpp"
 #include "support/gl_context.hpp"
 
 using namespace stripview;
@@ -24,40 +25,11 @@ namespace viewer_readiness_test {
 
 constexpr int kW = 320, kH = 200;
 
-DemoParams firstDemo() {
-    DemoParams p;
-    p.links = 50;
-    p.platesAcross = 1;
-    p.frames = 12;
-    p.duration = 0.2;
-    return p;
-}
-
-DemoParams streamedDemo() {  // another picture than firstDemo's
-    DemoParams p = firstDemo();
-    p.platesAcross = 2;
-    return p;
-}
+DemoParams firstDemo() { return test::shortDemo(1, 12, 0.2); }
+DemoParams streamedDemo() { return test::shortDemo(2, 12, 0.2); }  // another picture than firstDemo's
 
 // The demo chain, each frame ready only once the test lets the frames asked for in.
-class Gated : public FrameSource {
-public:
-    explicit Gated(DemoParams p) : demo_(p) {}
-    const ChainInfo& info() const override { return demo_.info(); }
-    bool frameReady(size_t frame) const override { return released.count(frame) > 0; }
-    void requestFrame(size_t frame) override { requested.insert(frame); }
-    void releaseRequested() { released.insert(requested.begin(), requested.end()); }
-    std::set<size_t> released, requested;
-
-protected:
-    void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override {
-        demo_.readFrame(frame, out, field);
-    }
-    void readBodies(size_t frame, std::vector<BodyPose>& out) override { demo_.readBodyPoses(frame, out); }
-
-private:
-    DemoChain demo_;
-};
+using Gated = test::GatedDemo;
 
 class ReadinessTest : public ::testing::Test {
 protected:
@@ -100,7 +72,7 @@ TEST_F(ReadinessTest, AChainWhoseFirstFrameIsNotThereOpensWaitsAndKeepsTheLastPi
     viewer_readiness_test::Gated& g = openGated();
     EXPECT_EQ(viewer.status().source, "streamed") << "open succeeds: the new chain is the one open";
     EXPECT_TRUE(viewer.status().waiting);
-    EXPECT_EQ(g.requested, std::set<size_t>{0}) << "its first frame asked for";
+    EXPECT_EQ(g.requested(), std::set<size_t>{0}) << "its first frame asked for";
     viewer.tick(0.1, drawTarget());  // nothing to draw yet
     viewer.tick(0.2, drawTarget());
     viewer.dataArrived();  // bytes of something else: still not this frame
@@ -143,10 +115,10 @@ TEST_F(ReadinessTest, ATimeWhoseFramesAreNotThereWaitsForThemAndPlaybackHolds) {
     const std::vector<double>& t = g.info().frameTimes;
     viewer.set("time", std::to_string(0.5 * (t[5] + t[6])));
     const double between = viewer.status().time;
-    g.requested.clear();
+    g.requests.clear();
     viewer.tick(0.1, drawTarget());  // draws the frame it has again, if at all: the last picture
     EXPECT_TRUE(viewer.status().waiting);
-    EXPECT_TRUE(g.requested.count(5) && g.requested.count(6)) << "the two frames around the time";
+    EXPECT_TRUE(g.requested().count(5) && g.requested().count(6)) << "the two frames around the time";
     viewer.drawAtRest(drawTarget());
     EXPECT_EQ(viewer_readiness_test::differing(target.readPixels(), atZero), 0) << "the last picture";
     viewer.command(Command::Play);
@@ -173,7 +145,7 @@ TEST_F(ReadinessTest, AVideoFrameIsDrawnOnlyOnceItsFramesAreReady) {
     VideoRecorder rec(viewer, plan, viewer_readiness_test::kW, viewer_readiness_test::kH, false);
     ASSERT_GE(rec.frameCount(), 2);
     EXPECT_FALSE(rec.ready(1));
-    EXPECT_FALSE(g.requested.empty()) << "ready asks for what frame 1 needs";
+    EXPECT_FALSE(g.requests.empty()) << "ready asks for what frame 1 needs";
     EXPECT_THROW(rec.frame(1), std::logic_error);
     g.releaseRequested();
     ASSERT_TRUE(rec.ready(1));

@@ -1,4 +1,4 @@
-// The demo chain at its smallest (50 links, 2 plates across: 100 plates), for CPU tests.
+// The demo chain at its smallest (50 links), for the tests.
 #pragma once
 
 #include "chain/demo_chain.hpp"
@@ -12,6 +12,17 @@ inline DemoParams smallDemo(int frames, bool bodies) {
     p.platesAcross = 2;
     p.frames = frames;
     p.pins = p.pulleys = bodies;
+    return p;
+}
+
+// 50 links of `platesAcross` plates, `frames` frames over `duration` s: a run short enough to
+// step through frame by frame.
+inline DemoParams shortDemo(int platesAcross = 1, int frames = 9, double duration = 0.15) {
+    DemoParams p;
+    p.links = 50;
+    p.platesAcross = platesAcross;
+    p.frames = frames;
+    p.duration = duration;
     return p;
 }
 
