@@ -58,10 +58,10 @@ BodyUniforms locateUniforms(const Program& p) {
 }  // namespace
 
 BodyRenderer::BodyRenderer(const GlCaps& caps, const RendererOptions& options)
-    : caps_(caps), options_(options), stateCache_(options.ownsContext) {
-    instanced_ = caps.instancing && !options.forceReplicated;
-    batchSize_ = bodiesPerBatch(caps.maxVertexUniformVectors, options.maxStripsPerBatch);
-}
+    : caps_(caps),
+      options_(options),
+      stateCache_(options.ownsContext),
+      batching_(caps, options.forceReplicated, bodiesPerBatch(caps.maxVertexUniformVectors, options.maxStripsPerBatch)) {}
 
 uint32_t BodyRenderer::addMesh(const Mesh& mesh) {
     if (mesh.vertexCount() == 0 || mesh.indices.empty()) return meshCount_++;  // all degenerate: nothing to draw
@@ -81,26 +81,13 @@ void BodyRenderer::uploadPart(const Mesh& mesh, uint32_t id, bool first, float r
     GpuMesh g;
     g.mesh = id;
     g.firstPart = first;
-    g.vertexCount = mesh.vertexCount();
     g.radius = radius;
     g.patches = meshPatches(mesh);
-    g.copies = instanced_ ? 1 : int(std::min<size_t>(size_t(batchSize_), kMaxShortIndexVertices / g.vertexCount));
-    std::vector<float> vertices;
-    for (int c = 0; c < g.copies; ++c)
-        for (size_t i = 0; i < g.vertexCount; ++i) {
-            const glm::vec3 &p = mesh.positions[i], &n = mesh.normals[i];
-            vertices.insert(vertices.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
-            if (!instanced_) vertices.push_back(float(c));
-        }
-    if (instanced_) {
-        std::vector<float> slots(static_cast<size_t>(batchSize_));
-        for (int i = 0; i < batchSize_; ++i) slots[size_t(i)] = float(i);
-        g.slots = Buffer::create();
-        g.slots.upload(GL_ARRAY_BUFFER, slots.data(), slots.size() * sizeof(float), GL_STATIC_DRAW);
-    }
-    g.vertices = Buffer::create();
-    g.vertices.upload(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float), GL_STATIC_DRAW);
-    g.runs = uploadFaceRuns(mesh, g.copies);
+    g.batch = batching_.upload(mesh.vertexCount(), 6, [&](size_t i, std::vector<float>& out) {
+        const glm::vec3 &p = mesh.positions[i], &n = mesh.normals[i];
+        out.insert(out.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+    });
+    g.batch.runs = uploadFaceRuns(mesh, g.batch.copies);
     meshes_.push_back(std::move(g));
 }
 
@@ -109,7 +96,7 @@ const BodyRenderer::ProgramEntry& BodyRenderer::program(const BodyProgramVariant
     auto it = programs_.find(key);
     if (it != programs_.end()) return it->second;
     ProgramEntry e;
-    e.program = linkVariant(v, batchSize_);
+    e.program = linkVariant(v, batchSize());
     e.uniforms = locateUniforms(e.program);
     return programs_.emplace(key, std::move(e)).first->second;
 }
@@ -211,13 +198,13 @@ DrawStats BodyRenderer::drawMeshPart(const BodyDraw& d, const GpuMesh& g, const 
                 ++stats.culled;  // wholly cut away
                 continue;
             }
-            if (kept.ranges.size() > 1 || kept.ranges[0].count < g.runs.indexCount[0]) {
+            if (kept.ranges.size() > 1 || kept.ranges[0].count < g.batch.runs.indexCount[0]) {
                 parts.push_back({i, std::move(kept)});
                 continue;
             }
         }
         const int v = culls && options_.faceCulling
-                          ? g.runs.variant(bodyFacesShown(d.poses[i], view.modelView, perspective,
+                          ? g.batch.runs.variant(bodyFacesShown(d.poses[i], view.modelView, perspective,
                                                           d.poses[i].position - view.origin, g.radius))
                           : 0;
         std::vector<float>& to = packed_[v];
@@ -226,48 +213,24 @@ DrawStats BodyRenderer::drawMeshPart(const BodyDraw& d, const GpuMesh& g, const 
         ++total;
     }
     if (total == 0 && parts.empty()) return stats;
-    bindMesh(g);
+    batching_.bind(g.batch, {{kPosition, 3}, {kNormal, 3}}, kSlot);
     for (int v = 0; v < kFaceVariants; ++v)
         if (count[v] > 0) stats.add(drawPacked(g, u, v, count[v]));
-    g.runs.indices[0].bind(GL_ELEMENT_ARRAY_BUFFER);
+    g.batch.runs.indices[0].bind(GL_ELEMENT_ARRAY_BUFFER);
     stats.add(drawParts(d, g, u, view, parts));
     return stats;
 }
 
 // The `count` bodies in packed_[variant], whole but for the sides it leaves out, in batches.
 DrawStats BodyRenderer::drawPacked(const GpuMesh& g, const BodyUniforms& u, int variant, size_t count) {
+    const BatchCounts c = batching_.draw(g.batch, variant, {u.bodies, kRowsPerBody}, packed_[variant].data(), count);
     DrawStats stats;
-    g.runs.indices[variant].bind(GL_ELEMENT_ARRAY_BUFFER);
-    const GLsizei indices = GLsizei(g.runs.indexCount[variant]);
-    const size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(g.copies);
-    for (size_t start = 0; start < count; start += perDraw) {
-        const size_t n = std::min(perDraw, count - start);
-        glUniform4fv(u.bodies, GLsizei(n * kRowsPerBody), &packed_[variant][start * kFloatsPerBody]);
-        if (instanced_)
-            caps_.drawElementsInstanced(GL_TRIANGLES, indices, GL_UNSIGNED_SHORT, nullptr, GLsizei(n));
-        else
-            glDrawElements(GL_TRIANGLES, GLsizei(indices * GLsizei(n)), GL_UNSIGNED_SHORT, nullptr);
-        stats.drawCalls += 1;
-        stats.bodies += n;
-        if (variant != 0) stats.oneSided += n;
-        stats.vertices += g.runs.vertexCount[variant] * n;
-        stats.bytesUploaded += n * kFloatsPerBody * sizeof(float);
-    }
+    stats.drawCalls = c.drawCalls;
+    stats.bodies = c.items;
+    if (variant != 0) stats.oneSided = c.items;
+    stats.vertices = c.vertices;
+    stats.bytesUploaded = c.bytes;
     return stats;
-}
-
-void BodyRenderer::bindMesh(const GpuMesh& g) {
-    const GLsizei stride = GLsizei((instanced_ ? 6 : 7) * sizeof(float));
-    g.vertices.bind(GL_ARRAY_BUFFER);
-    setAttribute(kPosition, 3, stride, 0);
-    setAttribute(kNormal, 3, stride, 3);
-    if (instanced_) {
-        g.slots.bind(GL_ARRAY_BUFFER);
-        setAttribute(kSlot, 1, sizeof(float), 0);
-    } else {
-        setAttribute(kSlot, 1, stride, 6);
-    }
-    setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kSlot}, kSlot, instanced_ ? 1 : 0);
 }
 
 // Each body in slot 0, its kept ranges of the first copy's indices (slot 0 in both layouts).
@@ -284,7 +247,7 @@ DrawStats BodyRenderer::drawParts(const BodyDraw& d, const GpuMesh& g, const Bod
             stats.drawCalls += 1;
         }
         stats.bodies += 1;
-        stats.vertices += std::min(part.kept.vertices, g.vertexCount);
+        stats.vertices += std::min(part.kept.vertices, g.batch.vertexCount);
         stats.bytesUploaded += kFloatsPerBody * sizeof(float);
     }
     return stats;

@@ -9,7 +9,7 @@
 //   d.firstPickId = plateCount;                       // body i picks as plateCount + i + 1
 //   r.draw(d, BodyStyle{}, FieldStyle{}, view);
 //
-// Batching is the strips' (strip_renderer.hpp): batchSize() bodies per draw from
+// Batching is the strips' (render/batching.hpp): batchSize() bodies per draw from
 // GL_MAX_VERTEX_UNIFORM_VECTORS (uniform layout in shaders/body.vert); with instancing one mesh
 // copy drawn batchSize() times, without it the mesh replicated once per slot (16-bit indices).
 // A mesh of more than 65535 vertices is drawn in parts that each fit 16-bit indices
@@ -30,6 +30,7 @@
 
 #include "chain/chain.hpp"
 #include "chain/mesh.hpp"
+#include "render/batching.hpp"
 #include "render/culling.hpp"
 #include "render/strip_renderer.hpp"
 
@@ -80,8 +81,8 @@ public:
     // Colour-ID pass: body i drawn as the 24-bit colour firstPickId + i + 1.
     DrawStats drawPickIds(const BodyDraw& bodies, const BodyStyle& style, const ViewParams& view);
 
-    int batchSize() const { return batchSize_; }
-    bool instanced() const { return instanced_; }
+    int batchSize() const { return batching_.batchSize(); }
+    bool instanced() const { return batching_.instanced(); }
 
     // Compiled and located on first use (public for the GL tests).
     struct ProgramEntry {
@@ -95,10 +96,7 @@ private:
     struct GpuMesh {
         uint32_t mesh = 0;        // the addMesh id it is a part of
         bool firstPart = true;    // counts the mesh's bodies in the stats
-        size_t vertexCount = 0;
-        int copies = 1;
-        Buffer vertices, slots;
-        FaceRuns runs;  // index buffers (render/gl_pass.hpp); [0] every triangle
+        BatchedMesh batch;  // vertices and index runs (render/batching.hpp); runs[0] every triangle
         float radius = 0;  // of the sphere about the body origin holding every vertex of the mesh
         std::vector<MeshPatch> patches;  // for a cut-away
     };
@@ -114,8 +112,6 @@ private:
     DrawStats drawMeshPart(const BodyDraw& bodies, const GpuMesh& g, const BodyUniforms& u, const ViewParams& view,
                        const glm::dvec4* cut, bool culls);
     void uploadPart(const Mesh& part, uint32_t mesh, bool first, float radius);
-    // The mesh's vertex buffer and attributes; the index buffer is each draw's own run.
-    void bindMesh(const GpuMesh& g);
     DrawStats drawPacked(const GpuMesh& g, const BodyUniforms& u, int variant, size_t count);
     DrawStats drawParts(const BodyDraw& d, const GpuMesh& g, const BodyUniforms& u, const ViewParams& view,
                         const std::vector<PartBody>& parts);
@@ -125,8 +121,7 @@ private:
     GlCaps caps_;  // a copy, so the renderer outlives the caps it was made from
     RendererOptions options_;
     GlStateCache stateCache_;
-    bool instanced_ = false;
-    int batchSize_ = 1;
+    Batching batching_;
     std::vector<GpuMesh> meshes_;  // the parts of every mesh, in addMesh order
     uint32_t meshCount_ = 0;
     std::map<unsigned, ProgramEntry> programs_;

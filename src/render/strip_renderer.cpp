@@ -29,7 +29,8 @@ double seconds(Clock::time_point since) {
     return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-// Per vertex of the GPU path: position, normal, texcoord (+ slot when replicated).
+// Per vertex of the GPU path: position, normal, texcoord (+ slot when replicated: batching.hpp).
+constexpr int kGpuFloats = 8;
 void appendVertex(std::vector<float>& out, const Mesh& m, size_t i) {
     const glm::vec3& p = m.positions[i];
     const glm::vec3& n = m.normals[i];
@@ -118,41 +119,28 @@ std::string withDefines(const char* source, const std::vector<std::string>& defi
 }
 
 StripRenderer::StripRenderer(const GlCaps& caps, const RendererOptions& options)
-    : caps_(caps), options_(options), stateCache_(options.ownsContext) {
-    instanced_ = caps.instancing && !options.forceReplicated;
-    batchSize_ = stripsPerBatch(caps.maxVertexUniformVectors, options.maxStripsPerBatch);
-}
+    : caps_(caps),
+      options_(options),
+      stateCache_(options.ownsContext),
+      batching_(caps, options.forceReplicated, stripsPerBatch(caps.maxVertexUniformVectors, options.maxStripsPerBatch)) {}
 
 std::string StripRenderer::describe() const {
     std::ostringstream s;
-    s << "batches of up to " << batchSize_ << " strips ("
-      << (instanced_ ? "instanced, " + caps_.instancingSource : std::string("replicated mesh"))
+    s << "batches of up to " << batchSize() << " strips ("
+      << (instanced() ? "instanced, " + caps_.instancingSource : std::string("replicated mesh"))
       << "), " << caps_.maxVertexUniformVectors << " vertex uniform vectors";
     return s.str();
 }
 
-StripRenderer::GpuLevel StripRenderer::uploadLevel(const Mesh& mesh, double l, double outlineError) const {
+StripRenderer::GpuLevel StripRenderer::uploadLevel(const Mesh& mesh, double l, double outlineError) {
     if (mesh.vertexCount() == 0 || mesh.indices.empty()) throw std::invalid_argument("addMesh: empty mesh");
-    GpuLevel lv;
-    lv.vertexCount = mesh.vertexCount();
-    lv.lod = lodLevel(mesh, l, outlineError);
-    if (lv.vertexCount > kMaxShortIndexVertices)
+    if (mesh.vertexCount() > kMaxShortIndexVertices)
         throw std::invalid_argument("addMesh: more than 65535 vertices in one plate mesh");
-    std::vector<float> vertices;
-    if (instanced_) {
-        lv.copies = 1;
-        for (size_t i = 0; i < lv.vertexCount; ++i) appendVertex(vertices, mesh, i);
-    } else {
-        lv.copies = int(std::min<size_t>(size_t(batchSize_), kMaxShortIndexVertices / lv.vertexCount));
-        for (int c = 0; c < lv.copies; ++c)
-            for (size_t i = 0; i < lv.vertexCount; ++i) {
-                appendVertex(vertices, mesh, i);
-                vertices.push_back(float(c));
-            }
-    }
-    lv.vertices = Buffer::create();
-    lv.vertices.upload(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(float), GL_STATIC_DRAW);
-    lv.runs = uploadFaceRuns(mesh, lv.copies);
+    GpuLevel lv;
+    lv.lod = lodLevel(mesh, l, outlineError);
+    lv.batch = batching_.upload(mesh.vertexCount(), kGpuFloats,
+                                [&](size_t i, std::vector<float>& out) { appendVertex(out, mesh, i); });
+    lv.batch.runs = uploadFaceRuns(mesh, lv.batch.copies);
     debugCheckGl("upload strip mesh");
     return lv;
 }
@@ -169,12 +157,6 @@ uint32_t StripRenderer::addMesh(const Mesh& mesh, double l) {
     g.indexCount = mesh.indices.size();
     g.source = mesh;
     g.extent = meshExtent(mesh, l);
-    if (instanced_) {
-        std::vector<float> slots(static_cast<size_t>(batchSize_));
-        for (int i = 0; i < batchSize_; ++i) slots[size_t(i)] = float(i);
-        g.slots = Buffer::create();
-        g.slots.upload(GL_ARRAY_BUFFER, slots.data(), slots.size() * sizeof(float), GL_STATIC_DRAW);
-    }
     meshes_.push_back(std::move(g));
     groupsValid_ = false;  // the groups are sized by the mesh count
     return uint32_t(meshes_.size() - 1);
@@ -199,7 +181,7 @@ const StripProgram& StripRenderer::program(const ProgramVariant& v) {
     auto it = programs_.find(key);
     if (it != programs_.end()) return it->second;
     StripProgram p;
-    p.program = linkVariant(v, batchSize_);
+    p.program = linkVariant(v, batchSize());
     p.uniforms = locateUniforms(p.program);
     return programs_.emplace(key, std::move(p)).first->second;
 }
@@ -341,8 +323,8 @@ int StripRenderer::levelOf(uint8_t& last, const StripFrame<double>& f, double ra
 
 int StripRenderer::shownOf(const StripFrame<double>& f, double radius, const GpuMesh& g, const GpuLevel& lv,
                            const LayerStyle& layer, bool culls, const ViewParams& view) const {
-    if (!culls || !options_.faceCulling || !(lv.runs.faceSides || lv.runs.wallSides)) return 0;
-    return lv.runs.variant(facesShown(f, g.extent, layer.kinematics, view.modelView,
+    if (!culls || !options_.faceCulling || !(lv.batch.runs.faceSides || lv.batch.runs.wallSides)) return 0;
+    return lv.batch.runs.variant(facesShown(f, g.extent, layer.kinematics, view.modelView,
                                       perspectiveProjection(view.projection), f.M - view.origin, radius));
 }
 
@@ -356,39 +338,17 @@ void StripRenderer::flushIfDue(size_t nextStrips, DrawStats& stats) {
     stripsSinceFlush_ += nextStrips;
 }
 
-void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, int variant, const float* rows, size_t kept,
-                              const StripUniforms& u, DrawStats& stats) {
-    const GLsizei stride = GLsizei((instanced_ ? 8 : 9) * sizeof(float));
-    lv.vertices.bind(GL_ARRAY_BUFFER);
-    setAttribute(kPosition, 3, stride, 0);
-    setAttribute(kNormal, 3, stride, 3);
-    setAttribute(kTexcoord, 2, stride, 6);
-    if (instanced_) {
-        g.slots.bind(GL_ARRAY_BUFFER);
-        setAttribute(kSlot, 1, sizeof(float), 0);
-    } else {
-        setAttribute(kSlot, 1, stride, 8);
-    }
-    setDivisors(caps_.vertexAttribDivisor, {kPosition, kNormal, kTexcoord, kSlot}, kSlot, instanced_ ? 1 : 0);
-    lv.runs.indices[variant].bind(GL_ELEMENT_ARRAY_BUFFER);
-
-    size_t perDraw = instanced_ ? size_t(batchSize_) : size_t(lv.copies);
-    if (options_.flushEveryStrips > 0) perDraw = std::min(perDraw, options_.flushEveryStrips);
-    for (size_t start = 0; start < kept; start += perDraw) {
-        const size_t count = std::min(perDraw, kept - start);
-        flushIfDue(count, stats);
-        glUniform4fv(u.strips, GLsizei(count * kRowsPerStrip), rows + start * kFloatsPerStrip);
-        if (instanced_)
-            caps_.drawElementsInstanced(GL_TRIANGLES, GLsizei(lv.runs.indexCount[variant]), GL_UNSIGNED_SHORT, nullptr,
-                                        GLsizei(count));
-        else
-            glDrawElements(GL_TRIANGLES, GLsizei(lv.runs.indexCount[variant] * count), GL_UNSIGNED_SHORT, nullptr);
-        stats.drawCalls += 1;
-        stats.strips += count;
-        stats.vertices += lv.runs.vertexCount[variant] * count;
-        if (variant != 0) stats.oneSided += count;
-        stats.bytesUploaded += count * kFloatsPerStrip * sizeof(float);
-    }
+void StripRenderer::drawLevel(const GpuLevel& lv, int variant, const float* rows, size_t kept, const StripUniforms& u,
+                              DrawStats& stats) {
+    batching_.bind(lv.batch, {{kPosition, 3}, {kNormal, 3}, {kTexcoord, 2}}, kSlot);
+    const size_t maxPerDraw = options_.flushEveryStrips > 0 ? options_.flushEveryStrips : size_t(-1);
+    const BatchCounts c = batching_.draw(lv.batch, variant, {u.strips, kRowsPerStrip}, rows, kept, maxPerDraw,
+                                         [&](size_t n) { flushIfDue(n, stats); });
+    stats.drawCalls += c.drawCalls;
+    stats.strips += c.items;
+    stats.vertices += c.vertices;
+    if (variant != 0) stats.oneSided += c.items;
+    stats.bytesUploaded += c.bytes;
 }
 
 DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
@@ -445,7 +405,7 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         stats.cpuSeconds += seconds(t0);
         for (size_t list = 0; list < lists; ++list)
             if (start[list + 1] > start[list])
-                drawLevel(g, g.levels[list / kFaceVariants], int(list % kFaceVariants),
+                drawLevel(g.levels[list / kFaceVariants], int(list % kFaceVariants),
                           &byList_[start[list] * kFloatsPerStrip], start[list + 1] - start[list], u, stats);
     }
     return stats;

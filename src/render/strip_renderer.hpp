@@ -63,6 +63,7 @@
 #include "chain/mesh.hpp"
 #include "core/strip.hpp"
 #include "image/colormap.hpp"
+#include "render/batching.hpp"
 #include "render/culling.hpp"
 #include "render/lod.hpp"
 #include "render/gl_objects.hpp"
@@ -261,8 +262,8 @@ public:
                          const ViewParams& view);
 
     const RendererOptions& options() const { return options_; }
-    int batchSize() const { return batchSize_; }
-    bool instanced() const { return instanced_; }
+    int batchSize() const { return batching_.batchSize(); }
+    bool instanced() const { return batching_.instanced(); }
     std::string describe() const;
 
     // The program of a variant, compiled, linked and its uniforms located on first use, then
@@ -274,10 +275,7 @@ public:
 private:
     // One tessellation of a mesh in GL buffers.
     struct GpuLevel {
-        size_t vertexCount = 0;                  // of one copy
-        int copies = 1;                          // replicated: slots per draw
-        Buffer vertices;
-        FaceRuns runs;                           // its index buffers (render/gl_pass.hpp)
+        BatchedMesh batch;                       // vertices and index runs (render/batching.hpp)
         LodLevel lod;
         LevelShape shape = LevelShape::Same;
     };
@@ -286,7 +284,6 @@ private:
         std::vector<GpuLevel> levels;            // [0]: the mesh of addMesh, then coarser
         std::vector<LodLevel> lods;              // levels[k].lod, for chooseLevel
         size_t vertexCount = 0, indexCount = 0;  // of levels[0]
-        Buffer slots;                            // instanced: the slot of each instance
         Buffer cpuVertices, cpuIndices;          // CPU path: streamed vertices, indices of cpuCopies
         int cpuCopies = 0;
         Mesh source;                             // undeformed, for the CPU path
@@ -299,7 +296,7 @@ private:
                       const StripUniforms& uniforms, bool culls, const FieldStyle* field = nullptr);
     DrawStats drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view);
     void ensureCpuIndices(GpuMesh& g);
-    GpuLevel uploadLevel(const Mesh& mesh, double l, double outlineError) const;
+    GpuLevel uploadLevel(const Mesh& mesh, double l, double outlineError);
     // The level of a strip; `last` its level in the last frame (255: none), updated.
     // `radius`: the strip's stripBoundRadius, computed once per strip for these three.
     int levelOf(uint8_t& last, const StripFrame<double>& f, double radius, const GpuMesh& g, const LayerStyle& layer,
@@ -311,8 +308,8 @@ private:
     // index run (variant). RendererOptions::flushEveryStrips: flushes the draws so far when
     // the next `nextStrips` would take them past the interval.
     void flushIfDue(size_t nextStrips, DrawStats& stats);
-    void drawLevel(const GpuMesh& g, const GpuLevel& lv, int variant, const float* rows, size_t kept,
-                   const StripUniforms& u, DrawStats& stats);
+    void drawLevel(const GpuLevel& lv, int variant, const float* rows, size_t kept, const StripUniforms& u,
+                   DrawStats& stats);
     // `ids` roughly nearest first for an opaque layer (front to back), else as they are.
     const std::vector<size_t>& drawOrder(const std::vector<size_t>& ids, const StripDraw& strips,
                                          const LayerStyle& layer, const ViewParams& view);
@@ -335,8 +332,7 @@ private:
     GlCaps caps_;  // a copy: `StripRenderer r(detectCaps(p))` must not keep a dangling reference
     RendererOptions options_;
     GlStateCache stateCache_;
-    bool instanced_ = false;
-    int batchSize_ = 1;
+    Batching batching_;
     size_t stripsSinceFlush_ = 0;  // RendererOptions::flushEveryStrips
     std::vector<GpuMesh> meshes_;
     std::map<unsigned, StripProgram> programs_;  // by variantKey()
