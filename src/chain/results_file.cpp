@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <iterator>
+#include <optional>
 
 #include "chain/plate_mesh.hpp"
 #include "core/limits.hpp"
@@ -707,6 +708,59 @@ void decodeKinematics(const unsigned char* p, StripState& s) {
     s.du1 = getF32(p + 48);
 }
 
+// The inverse of decodeKinematics, so that reading a record and writing it again gives its
+// bytes. M = (A + B) / 2 and d = B - A rounded to float32 alone would not: A = M - d/2 and
+// B = M + d/2 are rounded, and their mean may be M's neighbour (on the demo, 354 midpoints
+// moved by one unit in the last place per .svr -> .csv -> .svr, and on with each trip).
+// So the writer stores, of the records that read as A and B, the one nearest to
+// ((A + B) / 2, B - A): that formula itself where it reads back as A and B (nearly always),
+// and a choice made from A and B alone otherwise, so the next trip makes it again. Ends that
+// no record gives (a solver's) are stored as what their mean and chord read as.
+struct Chord {
+    double m = 0;  // midpoint component
+    float d = 0;   // chord component, float32
+};
+// A value and its neighbours outwards, nearest first (the lower first): N values.
+template <int N, class T>
+std::array<T, N> outwards(T x) {
+    std::array<T, N> r;
+    r[0] = x;
+    for (int k = 1; k < N; ++k) r[k] = std::nextafter(r[k < 3 ? 0 : k - 2], k % 2 ? T(-INFINITY) : T(INFINITY));
+    return r;
+}
+// The record nearest ((a + b) / 2, dRounded) that reads as a and b, if one is that near
+// (3 steps each way in the midpoint, 2 in the chord: what random runs need, tested).
+std::optional<Chord> recordOf(double a, double b, float dRounded) {
+    const std::array<double, 7> ms = outwards<7>((a + b) * 0.5);
+    for (float d : outwards<5>(dRounded)) {
+        const double h = 0.5 * double(d);
+        for (double m : ms)
+            if (m - h == a && m + h == b) return Chord{m, d};
+    }
+    return std::nullopt;
+}
+Chord chordOf(double a, double b, float dRounded) {
+    if (const auto c = recordOf(a, b, dRounded)) return *c;
+    const double mean = (a + b) * 0.5, h = 0.5 * double(dRounded);
+    const double readA = mean - h, readB = mean + h;
+    if (std::isfinite(readB - readA))
+        if (const auto c = recordOf(readA, readB, float(readB - readA))) return *c;
+    return {mean, dRounded};
+}
+// The stored twist of a plate whose phi0 is stored as phi0f: of the float32 t whose sum with
+// it is phi1 (what the reader gives), the one nearest phi1 - phi0 rounded; else (a solver's
+// phi1) the one nearest of those whose sum is what that rounded twist reads as.
+float twistOf(float phi0f, double phi1, float tRounded) {
+    for (int pass = 0; pass < 2; ++pass) {
+        for (float t : outwards<5>(tRounded))
+            if (double(phi0f) + double(t) == phi1) return t;
+        phi1 = double(phi0f) + double(tRounded);
+        if (!std::isfinite(phi1)) break;
+        tRounded = float(phi1 - double(phi0f));
+    }
+    return tRounded;
+}
+
 void decodeField(const unsigned char* p, StripState& s) {
     s.f0 = getF32(p);
     s.g0 = getF32(p + 4);
@@ -936,15 +990,15 @@ void writeResults(const std::string& path, FrameSource& source,
             b.reserve(size_t(frameBytesOf(info)));
             for (size_t i = 0; i < plates; ++i) {
                 const StripState& s = states[i];
-                const glm::dvec3 M = (s.A + s.B) * 0.5;
                 const glm::dvec3 d = s.B - s.A;
-                putF64(b, M.x);
-                putF64(b, M.y);
-                putF64(b, M.z);
-                const std::pair<const char*, double> f32[] = {
-                    {"B.x - A.x", d.x}, {"B.y - A.y", d.y}, {"B.z - A.z", d.z}, {"phi0", s.phi0},
-                    {"phi1 - phi0", s.phi1 - s.phi0}, {"du0", s.du0}, {"du1", s.du1}};
-                for (const auto& [name, v] : f32) putF32(b, toF32(v, k, i, name, path));
+                const Chord x = chordOf(s.A.x, s.B.x, toF32(d.x, k, i, "B.x - A.x", path));
+                const Chord y = chordOf(s.A.y, s.B.y, toF32(d.y, k, i, "B.y - A.y", path));
+                const Chord z = chordOf(s.A.z, s.B.z, toF32(d.z, k, i, "B.z - A.z", path));
+                const float phi0 = toF32(s.phi0, k, i, "phi0", path);
+                const float twist = twistOf(phi0, s.phi1, toF32(s.phi1 - s.phi0, k, i, "phi1 - phi0", path));
+                for (double m : {x.m, y.m, z.m}) putF64(b, m);
+                for (float v : {x.d, y.d, z.d, phi0, twist, toF32(s.du0, k, i, "du0", path), toF32(s.du1, k, i, "du1", path)})
+                    putF32(b, v);
             }
             for (size_t c = 0; c < info.fieldCount(); ++c) {
                 if (c > 0) readFrameForWriting(source, k, states, path, c);

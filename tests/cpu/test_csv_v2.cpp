@@ -9,6 +9,10 @@
 
 #include "chain/csv_results.hpp"
 #include "chain/results_file.hpp"
+#include "chain/demo_chain.hpp"
+#include "chain/memory_source.hpp"
+#include "support/random_states.hpp"
+#include "support/small_demo.hpp"
 #include "support/temp_dir.hpp"
 #include "support/v2_chain.hpp"
 #include "support/files.hpp"
@@ -151,6 +155,68 @@ TEST(CsvV2, WriteThenReadIsExactAndSvrThroughCsvKeepsTheBytes) {
     // .csv -> .csv: the same text.
     writeCsvResults(tmp.path + "/c.csv", *csv);
     EXPECT_EQ(readFile(tmp.path + "/b.csv"), readFile(tmp.path + "/c.csv"));
+}
+
+namespace csv_v2_test {
+
+// `source` written, read and written through CSV, twice: the .svr bytes each time.
+std::vector<std::string> svrThroughCsv(FrameSource& source, const std::string& dir) {
+    std::vector<std::string> bytes;
+    writeResults(dir + "/0.svr", source);
+    bytes.push_back(readFile(dir + "/0.svr"));
+    for (int trip = 1; trip <= 2; ++trip) {
+        const std::string from = dir + "/" + std::to_string(trip - 1) + ".svr", csv = dir + "/t.csv",
+                          to = dir + "/" + std::to_string(trip) + ".svr";
+        writeCsvResults(csv, *ResultsFile::open(from));
+        writeResults(to, *readCsvResults(csv));
+        bytes.push_back(readFile(to));
+    }
+    return bytes;
+}
+
+// Random plates where the record's steps are finest against its ends': midpoints near zero
+// (or exactly zero) beside long chords, chord components down to 1e-15 of a midpoint far
+// from the origin, twists down to 1e-12 rad of phi0 ~ 3.
+StripState awkwardState(test::StateGenerator& g, double l) {
+    StripState s = g.state(l);
+    const glm::dvec3 M = (s.A + s.B) * 0.5;
+    glm::dvec3 d = s.B - s.A, m = M * std::pow(10.0, g.uniform(-7, 0));
+    for (int c = 0; c < 3; ++c) {
+        const double u = g.uniform(0, 1);
+        if (u < 0.1) m[c] = 0;
+        else if (u < 0.2) d[c] = 0;
+        else if (u < 0.4) d[c] *= std::pow(10.0, g.uniform(-15, -3));
+    }
+    s.A = m - 0.5 * d;
+    s.B = m + 0.5 * d;
+    if (g.uniform(0, 1) < 0.3) s.phi1 = s.phi0 + std::pow(10.0, g.uniform(-12, -3));
+    return s;
+}
+
+}  // namespace csv_v2_test
+
+// The promise of docs/results-format.md: .svr -> .csv -> .svr gives the same bytes, for the
+// demo (354 midpoints moved by one ulp per trip before) and for random runs whose midpoints,
+// chords and twists are far apart in magnitude (several records read as the same ends).
+TEST(CsvV2, SvrThroughCsvGivesTheSameBytesForTheDemoAndRandomRuns) {
+    test::TempDir tmp;
+    DemoChain demo(test::smallDemo(6, true));
+    const std::vector<std::string> d = csv_v2_test::svrThroughCsv(demo, tmp.path);
+    EXPECT_TRUE(d[1] == d[0]) << "the demo's first trip";
+    EXPECT_TRUE(d[2] == d[0]) << "the demo's second trip";
+
+    const ChainInfo info = DemoChain(test::smallDemo(4, false)).info();
+    for (uint64_t seed = 1; seed <= 8; ++seed) {
+        test::StateGenerator g(seed);
+        std::vector<StripState> states;
+        for (size_t k = 0; k < info.frameCount(); ++k)
+            for (size_t i = 0; i < info.plateCount(); ++i)
+                states.push_back(csv_v2_test::awkwardState(g, info.types[info.plateType[i]].pitch));
+        MemorySource run(info, states, std::vector<glm::dvec4>(states.size() * (info.fieldCount() - 1)), {});
+        const std::vector<std::string> r = csv_v2_test::svrThroughCsv(run, tmp.path);
+        EXPECT_TRUE(r[1] == r[0]) << "seed " << seed << ", first trip";
+        EXPECT_TRUE(r[2] == r[0]) << "seed " << seed << ", second trip";
+    }
 }
 
 TEST(CsvV2, BadBodyTypeLines) {
