@@ -1,11 +1,14 @@
 #include "app/chain_input.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
 #include "chain/csv_results.hpp"
 #include "chain/demo_chain.hpp"
+#include "chain/plausibility.hpp"
+#include "io/text.hpp"
 #include "io/input_file.hpp"
 #include "io/json_input.hpp"
 #include "viewer/playback.hpp"
@@ -122,9 +125,16 @@ std::vector<std::string> chainInputFiles(const ChainInputArgs& a, const std::str
     return {a.input, a.state.empty() || a.state[0] != '@' ? std::string() : a.state.substr(1), compare};
 }
 
+std::unique_ptr<FrameSource> openRun(const std::string& path) {
+    std::unique_ptr<FrameSource> source = openResults(path);
+    for (const std::string& line : firstFrameFindings(*source))
+        std::fprintf(stderr, "stripview: warning: %s: %s\n", printable(path).c_str(), line.c_str());
+    return source;
+}
+
 std::unique_ptr<FrameSource> openChainInput(const ChainInputArgs& a) {
     if (a.input.empty()) return std::make_unique<DemoChain>(DemoParams{});
-    return openResults(a.input);
+    return openRun(a.input);
 }
 
 double chainTime(const ChainInfo& info, const ChainInputArgs& a, const ViewSettings& s) {

@@ -56,8 +56,11 @@ std::string chainInputName(const ChainInputArgs& a);
 // The files the options read (the input, --state @FILE, a --compare run; "" for none): no
 // output may be one of them (checkOutputIsNotInput).
 std::vector<std::string> chainInputFiles(const ChainInputArgs& a, const std::string& compare = "");
-// The demo chain, or the file by its extension; throws FormatError.
+// The demo chain, or the file by its extension (openRun); throws FormatError.
 std::unique_ptr<FrameSource> openChainInput(const ChainInputArgs& a);
+// The results file `path` (openResults), with a line on stderr for each plausibility finding
+// of its first frame (chain/plausibility.hpp): "stripview: warning: FILE: ...".
+std::unique_ptr<FrameSource> openRun(const std::string& path);
 // The time --frame or the settings ask for (the first frame by default); throws InputError
 // naming --frame or --time (or --state) when it is outside the run: no picture labelled with
 // a time it does not show.

@@ -1,5 +1,7 @@
 #include "app/compare_input.hpp"
 
+#include "app/chain_input.hpp"
+
 #include <cstdio>
 
 #include "chain/csv_results.hpp"
@@ -13,7 +15,7 @@ CompareInput openCompare(const char* command, const ChainInfo& a, const std::str
                          TimeWindow& window) {
     CompareInput c;
     if (nameB.empty()) return c;
-    c.source = openResults(nameB);
+    c.source = openRun(nameB);
     const ChainInfo& b = c.source->info();
     checkComparable(a, b, nameA, nameB);
     const size_t asked = framesInWindow(a, window).size();

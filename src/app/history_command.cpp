@@ -11,6 +11,7 @@
 #include "analysis/history.hpp"
 #include "analysis/plot.hpp"
 #include "app/analysis_input.hpp"
+#include "app/chain_input.hpp"
 #include "app/commands.hpp"
 #include "app/compare_input.hpp"
 #include "chain/csv_results.hpp"
@@ -37,7 +38,7 @@ int runHistory(const HistoryArgs& a) {
         checkOutputName(a.output);  // before any work
         checkOutputIsNotInput(a.output, {a.input, a.compare});
         if (a.plates.empty() && a.probe.empty()) throw InputError("give --plates, --probe or both");
-        std::unique_ptr<FrameSource> source = openResults(a.input);
+        std::unique_ptr<FrameSource> source = openRun(a.input);
         const ChainInfo& info = source->info();
         HistoryRequest q;
         if (!a.plates.empty()) q.plates = parsePlateList(info, a.plates);

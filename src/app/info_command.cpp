@@ -1,6 +1,8 @@
-// `stripview info FILE [--json]`: reads every frame of a results file (.svr or .csv), every
-// field and the body poses, checks them and prints what a person wants to know before
-// rendering it, as text or as a JSON summary (the keys: docs/results-format.md).
+// `stripview info FILE [--json] [--strict]`: reads every frame of a results file (.svr or
+// .csv), every field and the body poses, checks them and prints what a person wants to know
+// before rendering it, as text or as a JSON summary (the keys: docs/results-format.md). What
+// is valid but implausible (chain/plausibility.hpp) is a warning line each, errors with
+// --strict.
 #include <unistd.h>
 
 #include <cmath>
@@ -19,6 +21,7 @@
 #include "app/commands.hpp"
 #include "chain/quantity_spec.hpp"
 #include "chain/csv_results.hpp"
+#include "chain/plausibility.hpp"
 #include "chain/results_file.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
@@ -53,6 +56,7 @@ struct Summary {
     std::vector<Range> f0, f1;  // per field
     Range bodyBox[3], bodyField;
     std::vector<EnvelopeResult> envelopes;  // strain, then each field: the worst plates
+    std::vector<std::string> findings;      // chain/plausibility.hpp, over every frame
 };
 
 // What `info` names the worst plate of: strain and every field.
@@ -75,6 +79,7 @@ Summary scan(const std::string& path, FrameSource& source, bool progress) {
     std::vector<StripState> states;
     std::vector<BodyPose> poses;
     EnvelopePass worst(info, worstQuantities(info));  // the same pass: no frame read twice
+    PlausibilityPass plausible(info);
     int shown = -1;
     auto fail = [&](const std::string& message) {
         if (progress) std::fprintf(stderr, "\r%*s\r", 30, "");
@@ -89,6 +94,7 @@ Summary scan(const std::string& path, FrameSource& source, bool progress) {
                      (info.fieldCount() > 1 && (bad.front().field[0] == 'f' || bad.front().field[0] == 'g')
                           ? " (field " + printable(info.fields[c].name) + ")" : ""));
             worst.add(k, c, states);
+            plausible.addPlates(k, c, states);
             for (size_t i = 0; i < states.size(); ++i) {
                 const StripState& s = states[i];
                 m.f0[c].add(s.f0, k, i);
@@ -109,6 +115,7 @@ Summary scan(const std::string& path, FrameSource& source, bool progress) {
         } catch (const FormatError& e) {
             fail(e.what());
         }
+        plausible.addBodies(k, poses);
         for (size_t j = 0; j < poses.size(); ++j) {
             for (int a = 0; a < 3; ++a) m.bodyBox[a].add(poses[j].position[a], k, j);
             m.bodyField.add(poses[j].field, k, j);
@@ -122,6 +129,7 @@ Summary scan(const std::string& path, FrameSource& source, bool progress) {
     }
     if (progress) std::fprintf(stderr, "\r%*s\r", 30, "");
     m.envelopes = worst.results();
+    m.findings = plausible.findings();
     return m;
 }
 
@@ -315,13 +323,17 @@ void jsonReport(Sink& out, const std::string& path, const ChainInfo& info, const
         worst.push_back(item);
     }
     j["worst"] = worst;
+    j["warnings"] = m.findings;  // the plausibility findings (docs/limits.md), one line each
     out += ",\n" + members(j) + "\n}\n";
 }
 
-int runInfo(const std::string& path, bool asJson) {
+int runInfo(const std::string& path, bool asJson, bool strict) {
     try {
         std::unique_ptr<FrameSource> source = openResults(path);
         const Summary m = scan(path, *source, isBigInput(path) && ::isatty(STDERR_FILENO));
+        for (const std::string& line : m.findings)  // before the report: --strict prints none
+            std::cerr << "stripview info: " << (strict ? "" : "warning: ") << printable(path) << ": " << line << "\n";
+        if (strict && !m.findings.empty()) return kExitBadInput;
         Sink out;
         if (asJson) jsonReport(out, path, source->info(), m);
         else textReport(out, path, source->info(), m);
@@ -342,10 +354,13 @@ int runInfo(const std::string& path, bool asJson) {
 CommandRun addInfoCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("info", "Check every frame of a results file (.svr or .csv) and summarize it");
     auto path = std::make_shared<std::string>();
-    auto json = std::make_shared<bool>(false);
+    auto json = std::make_shared<bool>(false), strict = std::make_shared<bool>(false);
     cmd->add_option("FILE", *path, "results file: .svr, or .csv (docs/results-format.md)")->required();
     cmd->add_flag("--json", *json, "print a JSON summary (version, plates, frames, time_range, fields, bodies, ...)");
-    return [path, json] { return runInfo(*path, *json); };
+    cmd->add_flag("--strict", *strict,
+                  "exit 2 when the run is implausible (a strain beyond 5 %, an empty field or body table: "
+                  "docs/limits.md); otherwise each finding is a warning");
+    return [path, json, strict] { return runInfo(*path, *json, *strict); };
 }
 
 }  // namespace stripview::app

@@ -11,6 +11,7 @@
 #include "analysis/compare_runs.hpp"
 #include "analysis/plot.hpp"
 #include "app/analysis_input.hpp"
+#include "app/chain_input.hpp"
 #include "app/commands.hpp"
 #include "app/compare_input.hpp"
 #include "chain/csv_results.hpp"
@@ -41,7 +42,7 @@ int runMap(const MapArgs& a) {
         if (range != MapRange::Fixed && given) throw InputError("--range-min/--range-max: only with --range fixed");
         checkOutputName(a.output);  // before any work
         checkOutputIsNotInput(a.output, {a.input, a.compare});
-        std::unique_ptr<FrameSource> source = openResults(a.input);
+        std::unique_ptr<FrameSource> source = openRun(a.input);
         const ChainInfo& info = source->info();
         const std::vector<QuantitySpec> q = parseQuantityList(info, "--quantity", a.quantity);
         if (q.size() != 1) throw InputError("--quantity: a map shows one quantity, got '" + printable(a.quantity, 60) + "'");

@@ -145,3 +145,51 @@ TEST(ConvertV2Cli, SvrToCsvToSvrKeepsEveryByte) {
     ASSERT_EQ(b.status, 0) << b.err;
     EXPECT_EQ(a.out.substr(a.out.find("\nplates")), b.out.substr(b.out.find("\nplates")));
 }
+
+namespace info_plausibility_test {
+
+// One frame of two plates, positions scaled by `scale` (1000: in mm), and a second field
+// declared whose columns are missing.
+std::string csvRun(double scale) {
+    auto p = [&](double v) { return std::to_string(v * scale); };
+    return "# field,stress,MPa\n# field,temperature,°C\n"
+           "# plate_type,outer,0.0087,0.0137,0.006,0.0014,0.0104,0.003\n"
+           "frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1,stress.f0,stress.g0,stress.f1,stress.g1\n"
+           "0,0,0," + p(-0.00435) + ",0,0," + p(0.00435) + ",0,0,0,0,0,0,10,1,12,2\n"
+           "0,1,0," + p(0.00435) + ",0,0," + p(0.01305) + ",0,0,0,0,0,0,20,1,22,2\n";
+}
+
+}  // namespace info_plausibility_test
+
+// Valid but implausible (chain/plausibility.hpp): a warning line each and exit 0; --strict:
+// the same lines as errors, exit 2, no report; --json lists them; render warns on opening.
+TEST(InfoV2Cli, ImplausibleRunsWarnAndStrictRefuses) {
+    TempDir d;
+    const std::string mm = d.file("mm.csv", info_plausibility_test::csvRun(1000));
+    const auto r = runStripview("info " + shellQuote(mm));
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("plates"), std::string::npos);
+    EXPECT_EQ(r.err,
+              "stripview info: warning: " + mm + ": strain beyond ±5 % in 2 of 2 plate frames (the first: frame 0, plate 0, "
+              "strain 999): the positions look like mm while the plate types are in m\n"
+              "stripview info: warning: " + mm + ": a chord longer than its plate type's outline in 2 plate frames (the "
+              "first: frame 0, plate 0: 8.7 m, type outer is 0.0137 m long)\n"
+              "stripview info: warning: " + mm + ": field temperature is 0 in every plate and frame read (are its columns "
+              "missing?)\n");
+    const auto strict = runStripview("info --strict " + shellQuote(mm));
+    EXPECT_EQ(strict.status, 2);
+    EXPECT_EQ(strict.out, "");
+    EXPECT_EQ(std::count(strict.err.begin(), strict.err.end(), '\n'), 3) << strict.err;
+    EXPECT_EQ(strict.err.find("warning"), std::string::npos) << strict.err;
+    const auto j = runStripview("info --json " + shellQuote(mm));
+    ASSERT_EQ(j.status, 0);
+    EXPECT_EQ(nlohmann::json::parse(j.out)["warnings"].size(), 3u);
+    const auto render = runStripview("render " + shellQuote(mm) + " -o " + shellQuote(d / "mm.png") + " --width 64 --height 48");
+    EXPECT_NE(render.err.find("stripview: warning: " + mm + ": strain beyond"), std::string::npos) << render.err;
+
+    const std::string m = d.file("m.csv", info_plausibility_test::csvRun(1));
+    const auto ok = runStripview("info --strict " + shellQuote(m));
+    EXPECT_EQ(ok.status, 2) << "the missing field still";
+    EXPECT_NE(ok.err.find("field temperature is 0"), std::string::npos) << ok.err;
+    EXPECT_EQ(std::count(ok.err.begin(), ok.err.end(), '\n'), 1) << ok.err;
+}

@@ -31,13 +31,16 @@ using stripview::makeBodyMesh;
 
 // A .svr (version 2, docs/results-format.md) written byte by byte, so that a test can make
 // 2^20 types or frames in a moment: frames of plates only are left as a hole (zero states,
-// sparse), frames with bodies are written (a zero orientation is refused).
+// sparse), frames with bodies are written (a zero orientation is refused). `plausible`: each
+// plate a chord of its pitch with a field (zero states warn, chain/plausibility.hpp), for a
+// test that counts the lines on stderr.
 struct Svr {
     size_t plateTypes = 1;
     std::vector<uint32_t> plateType{0};
     size_t frames = 1;
     size_t sheaveTypes = 0;
     std::vector<uint32_t> bodyType;
+    bool plausible = false;
 
     std::string bytes;
     template <class T>
@@ -74,9 +77,17 @@ struct Svr {
         for (uint32_t y : bodyType) put(y);
         put(uint32_t(0));
         const uint64_t frameBytes = 68 * plateType.size() + 40 * bodyType.size();
-        if (!bodyType.empty()) {
+        if (!bodyType.empty() || plausible) {
             for (size_t k = 0; k < frames; ++k) {
-                bytes.append(68 * plateType.size(), '\0');
+                for (size_t i = 0; i < plateType.size(); ++i) {
+                    if (!plausible) {
+                        bytes.append(68, '\0');
+                        continue;
+                    }
+                    for (double v : {0.0087 * double(i), 0.0, 0.0}) put(v);  // M
+                    for (float v : {0.0087f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f}) put(v);  // d, angles, slopes
+                    for (float v : {1.0f, 0.0f, 1.0f, 0.0f}) put(v);  // the field
+                }
                 for (size_t j = 0; j < bodyType.size(); ++j) {
                     for (double v : {0.3 * double(j), 0.0, 0.0}) put(v);
                     for (float v : {1.0f, 0.0f, 0.0f, 0.0f}) put(v);
@@ -86,7 +97,7 @@ struct Svr {
         const int fd = ::open(path.c_str(), O_CREAT | O_TRUNC | O_WRONLY, 0644);
         ASSERT_GE(fd, 0);
         ASSERT_EQ(::write(fd, bytes.data(), bytes.size()), ssize_t(bytes.size()));
-        const uint64_t header = bytes.size() - (bodyType.empty() ? 0 : frameBytes * frames);
+        const uint64_t header = bytes.size() - (bodyType.empty() && !plausible ? 0 : frameBytes * frames);
         ASSERT_EQ(::ftruncate(fd, off_t(header + frameBytes * frames)), 0);  // the hole: zero states
         ::close(fd);
         std::string().swap(bytes);  // not counted in the runs' peaks (see baselineKb)
@@ -237,6 +248,7 @@ TEST(LimitsMemoryCli, HistoryAndMapCostWhatTheDocSaysPerFrame) {
 TEST(LimitsMemoryCli, AQuantityListIsBounded) {
     TempDir d;
     Svr f;
+    f.plausible = true;
     f.write(d / "one.svr");
     std::string many = "strain";
     for (int i = 1; i < 257; ++i) many += ",strain";
@@ -266,6 +278,7 @@ TEST(LimitsMemoryCli, DrawnBodiesCountInTheVertexBound) {
     Svr f;
     f.sheaveTypes = 1;
     f.bodyType.assign(256000000 / perSheave + 1, 0);
+    f.plausible = true;
     f.write(d / "bodies.svr");
     const auto r = t::runStripview("render " + shellQuote(d / "bodies.svr") + " -o " + shellQuote(d / "x.png"), "", 120);
     t::expectOneLineError(r, "vertices to draw, more than the 256000000 one image may have");
