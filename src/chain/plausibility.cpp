@@ -33,13 +33,14 @@ void PlausibilityPass::addPlates(size_t frame, size_t field, const std::vector<S
     }
 }
 
-void PlausibilityPass::addBodies(size_t, const std::vector<BodyPose>& poses) {
-    if (bodyFieldNonZero_) return;
-    for (const BodyPose& p : poses)
-        if (p.field != 0) {
-            bodyFieldNonZero_ = true;
-            return;
-        }
+void PlausibilityPass::addBodies(size_t frame, const std::vector<BodyPose>& poses) {
+    for (size_t j = 0; j < poses.size(); ++j) {
+        const BodyPose& p = poses[j];
+        bodyFieldNonZero_ = bodyFieldNonZero_ || p.field != 0;
+        const glm::dquat& q = p.orientation;
+        const double length = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+        if (std::fabs(length - 1) > kPlausibleQuaternionError) notUnit_.add(frame, j, length);
+    }
 }
 
 namespace {
@@ -71,6 +72,11 @@ std::vector<std::string> PlausibilityPass::findings() const {
             if (!fieldNonZero_[c])
                 out.push_back("field " + printable(info_.fields[c].name) + " is 0 in every plate and frame read" +
                               " (are its columns missing?)");
+    if (notUnit_.n > 0)
+        out.push_back("an orientation that is not a unit quaternion in " + std::to_string(notUnit_.n) +
+                      " body poses (the first: frame " + std::to_string(notUnit_.frame) + ", body " +
+                      std::to_string(notUnit_.index) + ", length " + formatValue(notUnit_.value) +
+                      "): it is normalised; check that the columns are qw, qx, qy, qz");
     if (!info_.bodyTypes.empty() && info_.bodyCount() == 0)
         out.push_back(std::to_string(info_.bodyTypes.size()) +
                       (info_.bodyTypes.size() == 1 ? " body type is" : " body types are") +

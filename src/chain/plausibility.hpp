@@ -5,6 +5,8 @@
 //   - a chord longer than the plate type's whole outline (its `length`);
 //   - a field that is 0 everywhere, of a run of several (its columns missing in a CSV; a run
 //     of one field of zeros is a run without a field);
+//   - a body orientation whose length is off 1 by more than kPlausibleQuaternionError (the
+//     readers normalise it; a .svr that stripview wrote holds unit ones);
 //   - declared body types but no bodies (the body table missing), or a declared body field
 //     that is 0 everywhere.
 // Plates that are not drawable (NaN, beyond the bounds) are left to their own warning.
@@ -27,6 +29,9 @@ namespace stripview {
 // The strain beyond which a plate is implausible: steel plates yield near 0.2 %; 5 % leaves
 // room for any real run, and is 50 times a zoomed picture's largest.
 constexpr double kPlausibleStrain = 0.05;
+// How far from 1 a body orientation's length may be: a quaternion written with 6 digits is
+// within 1e-5; more is a quaternion of another convention or of the wrong columns.
+constexpr double kPlausibleQuaternionError = 1e-4;
 
 class PlausibilityPass {
 public:
@@ -48,7 +53,7 @@ private:
     };
     const ChainInfo& info_;
     size_t plateFrames_ = 0, framesAdded_ = 0;
-    Count strain_, tooLong_;
+    Count strain_, tooLong_, notUnit_;
     size_t strainNear1000_ = 0, strainNearMinus1_ = 0;  // of strain_.n
     std::vector<uint8_t> fieldNonZero_;
     bool bodyFieldNonZero_ = false;

@@ -125,3 +125,23 @@ TEST(Plausibility, AFieldOfZerosAndBodyTypesWithoutBodiesAreNamed) {
     EXPECT_EQ(f[0], "field temperature is 0 in every plate and frame read (are its columns missing?)");
     EXPECT_EQ(f[1], "1 body type is declared but the run has no bodies (is the body table missing?)");
 }
+
+TEST(Plausibility, AQuaternionFarFromUnitLengthIsNamed) {
+    DemoChain demo(test::smallDemo(2, true));
+    ChainInfo info = demo.info();
+    std::vector<StripState> all, frame;
+    std::vector<BodyPose> poses, pose;
+    for (size_t k = 0; k < info.frameCount(); ++k) {
+        demo.readFrame(k, frame);
+        all.insert(all.end(), frame.begin(), frame.end());
+        demo.readBodyPoses(k, pose);
+        poses.insert(poses.end(), pose.begin(), pose.end());
+    }
+    poses[info.bodyCount() + 3].orientation *= 1.001;  // frame 1, body 3
+    std::vector<glm::dvec4> more;
+    for (size_t n = 0; n < all.size() * (info.fieldCount() - 1); ++n) more.push_back(glm::dvec4(1.0));
+    MemorySource run(info, all, more, poses);
+    const std::vector<std::string> f = findingsOf(run);
+    ASSERT_EQ(f.size(), 1u);
+    EXPECT_TRUE(contains(f[0], "not a unit quaternion in 1 body poses (the first: frame 1, body 3, length 1.001)")) << f[0];
+}
