@@ -34,7 +34,7 @@ struct HistoryArgs {
 
 int runHistory(const HistoryArgs& a) {
     return reportFailures("history", printable(a.input), [&] {
-        const std::string kind = outputKind(a.output, {"csv", "json", "png", "svg"});
+        const std::string kind = outputKind(a.output, {"csv", "json", "png", "jpg", "jpeg", "svg"});
         checkOutputName(a.output);  // before any work
         checkOutputIsNotInput(a.output, {a.input, a.compare});
         if (a.plates.empty() && a.probe.empty()) throw InputError("give --plates, --probe or both");
@@ -65,7 +65,7 @@ int runHistory(const HistoryArgs& a) {
                                                       : plotSvg(plot, a.width, a.height);
             writeFileAtomically(a.output, text.data(), text.size());
         } else {
-            writePng(plotImage(plot, a.width, a.height), a.output);
+            writeImage(plotImage(plot, a.width, a.height), a.output);
         }
         return kExitOk;
     });

@@ -34,7 +34,7 @@ struct MapArgs {
 
 int runMap(const MapArgs& a) {
     return reportFailures("map", printable(a.input), [&] {
-        const std::string kind = outputKind(a.output, {"png", "csv"});
+        const std::string kind = outputKind(a.output, {"png", "jpg", "jpeg", "csv"});
         const MapRange range = a.range == "frame" ? MapRange::Frame : a.range == "fixed" ? MapRange::Fixed : MapRange::Global;
         const bool given = !std::isnan(a.rangeMin) || !std::isnan(a.rangeMax);
         if (range == MapRange::Fixed && !(a.rangeMin < a.rangeMax))
@@ -55,7 +55,7 @@ int runMap(const MapArgs& a) {
         std::error_code ec;
         ProgressLine progress("map", std::filesystem::file_size(a.input, ec) > (16u << 20) && !ec);
         const MapAxis by = a.by == "position" ? MapAxis::Position : MapAxis::Plate;
-        const size_t maxRows = kind == "png" ? size_t(a.height) : 0;  // no more rows than pixels
+        const size_t maxRows = kind != "csv" ? size_t(a.height) : 0;  // a picture: no more rows than pixels
         ChainMap m = computeChainMap(*source, q.front(), by, a.bins, window,
                                      [&](size_t d, size_t t) { return progress(d, t); }, maxRows);
         if (b) {
@@ -70,7 +70,7 @@ int runMap(const MapArgs& a) {
         } else {
             const HeatmapPlot plot = b ? differenceMapPlot(m, info, range, a.rangeMin, a.rangeMax)
                                           : chainMapPlot(m, info, range, parseColorMap(a.colormap), a.rangeMin, a.rangeMax);
-            writePng(heatmapImage(plot, a.width, a.height), a.output);
+            writeImage(heatmapImage(plot, a.width, a.height), a.output);
         }
         return kExitOk;
     });

@@ -28,9 +28,10 @@ struct RenderArgs {
     bool noCulling = false, verbose = false, noLegend = false, lowMemory = false;
     std::string compare;        // --compare B: a second run of the same chain
     std::string compareLayout;  // side | single | overlay (default: single for diff:Q, else side)
+    int quality = kDefaultJpegQuality;  // -o x.jpg
 };
 
-// `-o -` writes the PNG to standard output (e.g. piped into a viewer).
+// `-o -` writes the PNG to standard output (e.g. piped into a viewer); `-o x.jpg` a JPEG.
 constexpr OutputOptions kPngOutput{true};
 
 bool endsWith(const std::string& s, const std::string& suffix) {
@@ -71,7 +72,7 @@ int renderSceneFile(const RenderArgs& a) {
     RenderReport report;
     const RenderSettings settings = settingsFrom(a);
     const Image image = renderSceneOffscreen(scene, settings, &report);
-    writePng(image, a.output, kPngOutput);
+    writeImage(image, a.output, a.quality, kPngOutput);
     printReport(a, report, settings.path, image);
     return kExitOk;
 }
@@ -154,14 +155,15 @@ int renderChain(const RenderArgs& a) {
     viewer.set("time", exactNumber(time));
     viewer.finishScan();  // the global field range and the run's zoom at once
     const Image image = viewer.screenshot(width, height, false, true);
-    writePng(image, a.output, kPngOutput);
+    writeImage(image, a.output, a.quality, kPngOutput);
     printChainReport(a, viewer, image);
     return kExitOk;
 }
 
 int runRender(const RenderArgs& a) {
     return reportFailures("render", printable(chainInputName(a.chain)), [&] {
-        checkOutputName(a.output, kPngOutput);  // before minutes of rendering
+        imageFormatOf(a.output);                // .png, .jpg or .jpeg, before minutes of rendering
+        checkOutputName(a.output, kPngOutput);
         checkOutputIsNotInput(a.output, chainInputFiles(a.chain, a.compare));
         if (endsWith(a.chain.input, ".json")) {
             if (!a.compare.empty()) throw InputError("--compare: compares two chains, not scene files");
@@ -176,10 +178,12 @@ int runRender(const RenderArgs& a) {
 CommandRun addRenderCommand(CLI::App& app) {
     auto a = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand(
-        "render", "Render a scene (.json), a results file (.svr, .csv) or, with no input, the demo chain to a PNG");
+        "render",
+        "Render a scene (.json), a results file (.svr, .csv) or, with no input, the demo chain to a PNG or JPEG");
     addChainInputOptions(cmd, a->chain);
     cmd->get_option("input")->description("Scene (.json), results file (.svr, .csv); none: the built-in demo chain");
-    cmd->add_option("-o,--output", a->output, "Output PNG")->required();
+    cmd->add_option("-o,--output", a->output, "Output picture: .png, or .jpg / .jpeg (JPEG, --quality)")->required();
+    cmd->add_option("--quality", a->quality, "JPEG quality 1..100 (default 92)")->check(CLI::Range(1, 100));
     cmd->add_option("--width", a->width, "Image width (default: the scene's; chains 1280)")->check(CLI::Range(1, 16384));
     cmd->add_option("--height", a->height, "Image height (default: the scene's; chains 720)")->check(CLI::Range(1, 16384));
     CLI::Option* samples = addKeyOption(cmd, a->chain, "samples");

@@ -191,7 +191,7 @@ std::string titleOf(const Session& s, double ms) {
 // (Viewer::screenshot: what `render` draws for the same settings), legend and chain map
 // corner included.
 void writeScreenshot(Session& s) {
-    writePng(s.viewer.screenshot(s.out.width, s.out.height, false, true), s.args.screenshot);
+    writeImage(s.viewer.screenshot(s.out.width, s.out.height, false, true), s.args.screenshot);
     if (s.args.verbose) std::cerr << "wrote " << s.args.screenshot << "\n";
 }
 
@@ -288,6 +288,7 @@ int runView(const ViewArgs& a) {
     }
     return reportFailures("view", printable(name), [&] {
         chainSettings(a.chain);  // bad options are bad input before any window opens
+        if (!a.screenshot.empty()) imageFormatOf(a.screenshot, "--screenshot");  // before any window opens
         checkOutputIsNotInput(a.screenshot, chainInputFiles(a.chain, a.compare));
         GlCaps caps;
         Output out = openOutput(a, caps);
@@ -319,7 +320,7 @@ CommandRun addViewCommand(CLI::App& app) {
         ->check(CLI::IsMember({"auto", "x11", "wayland", "drm", "headless"}));
     cmd->add_option("--frames", a->frames, "Quit after N frames (0: run until closed)")
         ->check(CLI::Range(0, std::numeric_limits<int>::max()));
-    cmd->add_option("--screenshot", a->screenshot, "Write a PNG of the last frame");
+    cmd->add_option("--screenshot", a->screenshot, "Write a picture of the last frame (.png, .jpg or .jpeg)");
     cmd->add_flag("--fps", a->fps, "Draw every frame and print its time");
     cmd->add_flag("--paused", a->paused, "Start paused");
     cmd->add_flag("--no-culling", a->noCulling, kNoCullingHelp);

@@ -665,13 +665,6 @@ std::unique_ptr<MemorySource> parseCsvResults(const std::string& text, const std
     return reader.finish();
 }
 
-bool hasExtension(const std::string& path, const std::string& ext) {
-    if (path.size() < ext.size() + 1 || path[path.size() - ext.size() - 1] != '.') return false;
-    for (size_t i = 0; i < ext.size(); ++i)
-        if (std::tolower(static_cast<unsigned char>(path[path.size() - ext.size() + i])) != ext[i]) return false;
-    return true;
-}
-
 std::unique_ptr<FrameSource> openResults(const std::string& path) {
     if (hasExtension(path, "csv")) return readCsvResults(path);
     return ResultsFile::open(path);

@@ -24,6 +24,7 @@
 
 #include "chain/memory_source.hpp"
 #include "io/output_file.hpp"
+#include "io/text.hpp"  // hasExtension
 
 namespace stripview {
 
@@ -36,8 +37,6 @@ std::unique_ptr<MemorySource> parseCsvResults(const std::string& text, const std
 // Either form by the file name: ".csv" (any case) as CSV, anything else as .svr (whose magic
 // tells when it is neither). Throws FormatError.
 std::unique_ptr<FrameSource> openResults(const std::string& path);
-// True when path ends in ".<ext>", any case (ext without the dot, lower case).
-bool hasExtension(const std::string& path, const std::string& ext);
 
 // Writes every frame of `source` in the CSV form, numbers in the shortest form that reads
 // back to the same double. All or nothing, as writeResults. Throws FormatError when a type

@@ -1,6 +1,8 @@
 #include "image/image.hpp"
 
+#include "io/json_input.hpp"  // InputError
 #include "io/output_file.hpp"
+#include "io/text.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -72,6 +74,39 @@ std::vector<uint8_t> encodePng(const Image& image) {
         throw ImageError("encodePng: stb could not encode a " + std::to_string(image.width) + "x" +
                          std::to_string(image.height) + " image");
     return bytes;
+}
+
+ImageFormat imageFormatOf(const std::string& path, const char* option) {
+    if (path == "-" || hasExtension(path, "png")) return ImageFormat::Png;
+    if (hasExtension(path, "jpg") || hasExtension(path, "jpeg")) return ImageFormat::Jpeg;
+    throw InputError(std::string(option) + ": " + printable(path, 200) +
+                     ": stripview writes pictures as PNG or JPEG: end the name in .png, .jpg or .jpeg");
+}
+
+std::vector<uint8_t> encodeJpeg(const Image& image, int quality) {
+    checkImage(image, "encodeJpeg");
+    if (quality < 1 || quality > 100)
+        throw std::invalid_argument("encodeJpeg: quality " + std::to_string(quality) + " is not 1 .. 100");
+    std::vector<uint8_t> bytes;
+    const auto append = [](void* context, void* data, int size) {
+        auto* out = static_cast<std::vector<uint8_t>*>(context);
+        const auto* p = static_cast<const uint8_t*>(data);
+        out->insert(out->end(), p, p + size);
+    };
+    if (!stbi_write_jpg_to_func(append, &bytes, image.width, image.height, 4, image.rgba.data(), quality))
+        throw ImageError("encodeJpeg: stb could not encode a " + std::to_string(image.width) + "x" +
+                         std::to_string(image.height) + " image");
+    return bytes;
+}
+
+void writeImage(const Image& image, const std::string& path, int jpegQuality, const OutputOptions& options) {
+    if (imageFormatOf(path) == ImageFormat::Png) return writePng(image, path, options);
+    checkImage(image, ("writeImage " + path).c_str());
+    try {
+        writeFileAtomically(path, encodeJpeg(image, jpegQuality), options);
+    } catch (const OutputError& e) {
+        throw ImageError(e.what());
+    }
 }
 
 void writePng(const Image& image, const std::string& path, const OutputOptions& options) {

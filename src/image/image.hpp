@@ -51,6 +51,19 @@ std::vector<uint8_t> encodePng(const Image& image);
 // every write checked, renamed over path; "-" is standard output when options allow it.
 // Throws ImageError for an invalid Image, or naming the path when it cannot be written.
 void writePng(const Image& image, const std::string& path, const OutputOptions& options = {});
+// The picture formats stripview writes, chosen by the output's extension (any case): .png,
+// .jpg and .jpeg (JPEG, baseline, 4:2:0 at quality < 90 else 4:4:4 as stb writes it; alpha
+// is dropped: a picture with a transparent background is composited over black).
+enum class ImageFormat { Png, Jpeg };
+// The format of `path` ("-", standard output, is PNG). Any other extension throws InputError
+// "<option>: <path>: ... end the name in .png, .jpg or .jpeg" (before any work is done).
+ImageFormat imageFormatOf(const std::string& path, const char* option = "-o");
+constexpr int kDefaultJpegQuality = 92;
+// The image as JPEG file bytes at quality 1..100 (std::invalid_argument otherwise).
+std::vector<uint8_t> encodeJpeg(const Image& image, int quality = kDefaultJpegQuality);
+// The image in the format of path's extension, through the one write path (as writePng).
+void writeImage(const Image& image, const std::string& path, int jpegQuality = kDefaultJpegQuality,
+                const OutputOptions& options = {});
 // Any PNG, converted to RGBA8. Throws ImageError with the path and stb's reason.
 Image readPng(const std::string& path);
 

@@ -29,4 +29,7 @@ std::string closestName(std::string_view word, const std::vector<std::string>& n
 // a comma, a quote or a line break, so that a header of such names still has its columns.
 std::string csvCell(std::string_view s);
 
+// True when path ends in ".<ext>", any case (ext without the dot, lower case).
+bool hasExtension(const std::string& path, const std::string& ext);
+
 }  // namespace stripview

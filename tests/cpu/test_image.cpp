@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "image/image.hpp"
+#include "io/json_input.hpp"
 #include "support/temp_dir.hpp"
 
 using namespace stripview;
@@ -163,4 +164,37 @@ TEST(Image, CompareThrowsOnSizeMismatch) {
     const std::string e =
         errorOf([] { compareImages(makeImage(4, 4), makeImage(4, 5), 0); });
     EXPECT_NE(e.find("4x4 vs 4x5"), std::string::npos) << e;
+}
+
+TEST(Image, TheFormatIsTheExtensionsAndOthersAreRefused) {
+    EXPECT_EQ(imageFormatOf("a.png"), ImageFormat::Png);
+    EXPECT_EQ(imageFormatOf("-"), ImageFormat::Png);
+    EXPECT_EQ(imageFormatOf("dir.v2/A.JPG"), ImageFormat::Jpeg);
+    EXPECT_EQ(imageFormatOf("a.jpeg"), ImageFormat::Jpeg);
+    for (const char* bad : {"a.tiff", "a.png.gz", "jpg", "a.", "a.pdf"}) {
+        try {
+            imageFormatOf(bad, "--screenshot");
+            ADD_FAILURE() << bad << " was taken";
+        } catch (const InputError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind(std::string("--screenshot: ") + bad + ": ", 0), 0u) << e.what();
+        }
+    }
+}
+
+TEST(Image, JpegBytesAreAJpegOfTheImagesSize) {
+    Image img = makeImage(37, 21, 200, 30, 10, 255);
+    const std::vector<uint8_t> j = encodeJpeg(img, 90);
+    ASSERT_GT(j.size(), 20u);
+    EXPECT_EQ(j[0], 0xFF);
+    EXPECT_EQ(j[1], 0xD8);
+    EXPECT_EQ(j[j.size() - 2], 0xFF);
+    EXPECT_EQ(j[j.size() - 1], 0xD9) << "end of image";
+    // The baseline frame header (SOF0): height then width, big-endian, after its length and precision.
+    size_t sof = 2;
+    while (sof + 9 < j.size() && !(j[sof] == 0xFF && j[sof + 1] == 0xC0)) ++sof;
+    ASSERT_LT(sof + 9, j.size());
+    EXPECT_EQ(j[sof + 5] * 256 + j[sof + 6], 21);
+    EXPECT_EQ(j[sof + 7] * 256 + j[sof + 8], 37);
+    EXPECT_THROW(encodeJpeg(img, 0), std::invalid_argument);
+    EXPECT_THROW(encodeJpeg(img, 101), std::invalid_argument);
 }

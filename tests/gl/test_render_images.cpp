@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -223,6 +226,39 @@ TEST(RenderCli, LowMemoryIsTheOneSamplePicture) {
     r = runStripview("render --low-memory --samples 4 -o " + scratch("never.png"));
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_NE(r.err.find("--samples"), std::string::npos) << r.err;
+}
+
+// Outputs by extension: -o x.jpg is a JPEG (its bytes, and another decoder than ours, ffmpeg,
+// reads it back within JPEG's error of the PNG); --quality trades size; any other extension
+// is refused with one line before any rendering, and nothing is written.
+TEST(RenderCli, AJpegByItsExtensionAndNoOtherFormat) {
+    const std::string png = scratch("demo-320.png"), jpg = scratch("demo-320.jpg"), low = scratch("demo-320-q30.JPEG");
+    ASSERT_EQ(runStripview("render --width 320 --height 180 -o " + png).status, 0);
+    auto r = runStripview("render --width 320 --height 180 -o " + jpg);
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream in(jpg, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(bytes.size(), 3u);
+    EXPECT_EQ(bytes.substr(0, 3), std::string("\xFF\xD8\xFF")) << "a JPEG's start of image";
+    const std::string decoded = scratch("demo-320-from-jpeg.png");
+    ASSERT_EQ(std::system(("ffmpeg -v error -y -i " + shellQuote(jpg) + " " + shellQuote(decoded)).c_str()), 0);
+    const ImageDiff d = compareImages(readPng(png), readPng(decoded), 48);
+    EXPECT_LT(d.meanChannelDiff, 3.0);
+    EXPECT_LT(d.differingPixels, 320 * 180 / 100) << "pixels off by more than 48";
+    r = runStripview("render --width 320 --height 180 --quality 30 -o " + low);
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream lowIn(low, std::ios::binary | std::ios::ate);
+    EXPECT_LT(size_t(lowIn.tellg()), bytes.size()) << "quality 30 is smaller than the default 92";
+    for (const char* name : {"demo.tiff", "demo.bmp", "demo"}) {
+        SCOPED_TRACE(name);
+        const std::string out = scratch(name);
+        r = runStripview("render --width 320 --height 180 -o " + out);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_NE(r.err.find("end the name in .png, .jpg or .jpeg"), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_NE(::access(out.c_str(), F_OK), 0) << "nothing written";
+    }
+    EXPECT_EQ(runStripview("render --quality 0 -o " + jpg).status, 2);
 }
 
 TEST(RenderCli, BadScenesNameFileAndKeyAndWriteNothing) {
