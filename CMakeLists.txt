@@ -200,7 +200,7 @@ if(NOT EMSCRIPTEN)
   # the prefix (nothing it includes is missing), and each is reached from these entry points.
   set(STRIPVIEW_PUBLIC_HEADERS
       viewer/viewer.hpp viewer/viewer_model.hpp viewer/gestures.hpp viewer/chain_view.hpp viewer/scene.hpp viewer/settings.hpp
-      render/body_renderer.hpp render/camera.hpp render/culling.hpp render/gl.hpp render/gl_caps.hpp
+      render/render_types.hpp render/body_renderer.hpp render/camera.hpp render/culling.hpp render/gl.hpp render/gl_caps.hpp
       render/gl_objects.hpp render/gl_pass.hpp render/gl_state.hpp render/image_overlay.hpp render/lod.hpp
       render/render_target.hpp render/strip_renderer.hpp
       platform/surface.hpp

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "render/gl.hpp"
+#include "render/render_types.hpp"
 
 namespace stripview {
 
@@ -69,11 +70,7 @@ void debugCheckGl(const char* what);
 // bound to `target` is complete.
 void checkFramebufferComplete(const char* what, GLenum target = GL_FRAMEBUFFER);
 
-struct CapsOverrides {
-    bool disableInstancing = false, disableMsaa = false;
-    int maxVertexUniformVectors = 0;  // 0 = driver value
-};
-
+// CapsOverrides: render/render_types.hpp (GL-free: ViewerOptions holds it).
 struct GlCaps {
     std::string version;  // GL_VERSION, e.g. "OpenGL ES 3.2 Mesa 22.3.6"
     std::string renderer, vendor, shadingLanguageVersion;

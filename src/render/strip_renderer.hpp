@@ -64,6 +64,7 @@
 #include "core/strip.hpp"
 #include "image/colormap.hpp"
 #include "render/culling.hpp"
+#include "render/render_types.hpp"
 #include "render/lod.hpp"
 #include "render/gl_objects.hpp"
 #include "render/gl_pass.hpp"
@@ -188,34 +189,7 @@ struct StripProgram {
     StripUniforms uniforms;
 };
 
-struct DrawStats {
-    int drawCalls = 0;
-    size_t strips = 0;
-    size_t vertices = 0;        // vertices processed by the vertex stage
-    size_t bytesUploaded = 0;   // uniform + buffer bytes sent to GL by this draw
-    size_t culled = 0;          // strips (or bodies) left out as wholly outside the view (or cut away)
-    size_t bodies = 0;          // rigid bodies drawn (render/body_renderer.hpp)
-    size_t coarser = 0;         // strips drawn at a coarser level than their mesh's finest
-    size_t oneSided = 0;        // strips and bodies drawn without a side turned away (faceCulling)
-    int flushes = 0;            // glFlush calls of RendererOptions::flushEveryStrips
-    // Wall time (steady_clock) of the renderer's own CPU work inside the draw, GL calls
-    // excluded: grouping by mesh, zoom + chord frame + packing on the GPU path; grouping,
-    // zoom and every vertex's deformation on the CPU path. For `stripview bench`.
-    double cpuSeconds = 0;
-    void add(const DrawStats& o) {
-        drawCalls += o.drawCalls;
-        strips += o.strips;
-        vertices += o.vertices;
-        bytesUploaded += o.bytesUploaded;
-        culled += o.culled;
-        bodies += o.bodies;
-        coarser += o.coarser;
-        oneSided += o.oneSided;
-        flushes += o.flushes;
-        cpuSeconds += o.cpuSeconds;
-    }
-};
-
+// DrawStats: render/render_types.hpp (GL-free: the viewer's status shows it).
 // Strips deformed once on the CPU and kept in GL vertex buffers (StripRenderer::bakeStatic),
 // drawn by passthrough.vert with nothing sent per frame. Move-only: it owns the buffers.
 struct StaticStrips {
