@@ -192,24 +192,22 @@ if(NOT EMSCRIPTEN)
   include(CMakePackageConfigHelpers)
   install(TARGETS ${STRIPVIEW_LAYERS} stripview_shaders EXPORT stripviewTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  # The public headers, and only those: the Viewer facade and every header it includes
-  # (transitively), the sources an embedding program opens or fills (a results file, its own
-  # frames) and the window backends' surface. Internal headers (the CLI's, the viewer's
-  # drawing and analysis jobs, packing, the embedded shaders) are not installed.
-  # scripts/test-embed.sh checks both ways: each installed header compiles on its own against
-  # the prefix (nothing it includes is missing), and each is reached from these entry points.
+  # The public headers, and only those, under one include root (include/stripview): the Viewer
+  # facade and every header it includes (transitively), the sources an embedding program opens
+  # or fills (the demo chain, a results file, its own frames) and the window backends'
+  # surface. None includes GL or a renderer: the model, the drawer, the renderers, the
+  # settings table's internals, the CLI's, packing and the embedded shaders are internal.
+  # Checked both ways: cmake/PublicHeaders.cmake (ctest public_headers, label cpu) compiles
+  # each alone from a copy of this set, and scripts/test-embed.sh against the installed prefix,
+  # where each must also be reached from these entry points.
   set(STRIPVIEW_PUBLIC_HEADERS
-      viewer/viewer.hpp viewer/viewer_model.hpp viewer/gestures.hpp viewer/chain_view.hpp viewer/scene.hpp viewer/settings.hpp
-      render/render_types.hpp render/body_renderer.hpp render/camera.hpp render/culling.hpp render/gl.hpp render/gl_caps.hpp
-      render/gl_objects.hpp render/gl_pass.hpp render/gl_state.hpp render/image_overlay.hpp render/lod.hpp
-      render/render_target.hpp render/strip_renderer.hpp
+      viewer/viewer.hpp viewer/viewer_types.hpp viewer/gestures.hpp
+      render/render_types.hpp
       platform/surface.hpp
-      analysis/envelope.hpp
       image/colormap.hpp image/image.hpp image/legend.hpp
-      chain/chain.hpp chain/csv_results.hpp chain/demo_chain.hpp chain/interpolate.hpp chain/memory_source.hpp
-      chain/mesh.hpp chain/plate_mesh.hpp chain/quantity_spec.hpp chain/results_file.hpp
-      io/interrupt.hpp io/json_input.hpp io/number_format.hpp io/output_file.hpp
-      core/limits.hpp core/quantity.hpp core/strip.hpp)
+      chain/chain.hpp chain/csv_results.hpp chain/demo_chain.hpp chain/memory_source.hpp chain/results_file.hpp
+      io/interrupt.hpp io/output_file.hpp
+      core/strip.hpp)
   foreach(header ${STRIPVIEW_PUBLIC_HEADERS})
     get_filename_component(dir ${header} DIRECTORY)
     if(dir STREQUAL "platform")
@@ -235,6 +233,12 @@ if(STRIPVIEW_TESTS)
     add_subdirectory(tests/web)  # the CPU tests compiled to WebAssembly, run under Node
   else()
     add_subdirectory(tests)
+    # The public headers compile alone, each from a copy of the public set only (no GL).
+    add_test(NAME public_headers
+             COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DSOURCE=${PROJECT_SOURCE_DIR}
+                     "-DHEADERS=${STRIPVIEW_PUBLIC_HEADERS}" -DOUT=${PROJECT_BINARY_DIR}/public_headers
+                     -P ${PROJECT_SOURCE_DIR}/cmake/PublicHeaders.cmake)
+    set_tests_properties(public_headers PROPERTIES LABELS cpu)
   endif()
 endif()
 if(STRIPVIEW_BENCHMARKS AND NOT EMSCRIPTEN)

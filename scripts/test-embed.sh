@@ -14,10 +14,10 @@ echo "== embed: install into $work/prefix, build examples/embed against it"
 cmake --install build --prefix "$work/prefix" > "$work/install.log"
 
 # The installed headers are the public ones (CMakeLists.txt STRIPVIEW_PUBLIC_HEADERS): each is
-# reached from the entry points below through includes, and each compiles on its own against
-# the prefix, so nothing it includes was left out.
+# reached from the entry points below through includes, none includes GL or a renderer's
+# header, and each compiles on its own against the prefix, so nothing it includes was left out.
 inc="$work/prefix/include/stripview"
-entry="viewer/viewer.hpp chain/csv_results.hpp chain/results_file.hpp chain/memory_source.hpp platform/surface.hpp"
+entry="viewer/viewer.hpp chain/demo_chain.hpp chain/csv_results.hpp chain/results_file.hpp chain/memory_source.hpp platform/surface.hpp"
 entry="$entry $(sed -n 's/^#[[:space:]]*include "\([a-z_]*\/[^"]*\)".*/\1/p' examples/embed/main.cpp)"
 declare -A reached=()
 todo=($entry)
@@ -29,6 +29,9 @@ while ((${#todo[@]})); do
   todo+=($(sed -n 's/^#[[:space:]]*include "\([a-z_]*\/[^"]*\)".*/\1/p' "$inc/$h"))
 done
 installed=$(cd "$inc" && find . -name '*.[hc]pp' | sed 's|^\./||' | sort)
+if gl=$(cd "$inc" && grep -lE '^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"](GLES[23]?|EGL|GL)/' $installed); then
+  echo "FAIL: installed headers include GL: $gl"; exit 1
+fi
 for h in $installed; do
   [[ -n ${reached[$h]+x} ]] || { echo "FAIL: $h is installed, but no public header includes it (an internal header?)"; exit 1; }
 done

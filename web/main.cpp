@@ -26,6 +26,7 @@
 #include "platform/surface.hpp"
 #include "viewer/keys.hpp"
 #include "viewer/recording.hpp"
+#include "viewer/settings.hpp"
 #include "viewer/viewer.hpp"
 
 using stripview::Viewer;

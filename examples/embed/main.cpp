@@ -14,7 +14,6 @@
 #include "chain/demo_chain.hpp"
 #include "image/image.hpp"
 #include "image/legend.hpp"
-#include "render/render_target.hpp"
 #include "viewer/viewer.hpp"
 
 namespace {
@@ -88,8 +87,9 @@ int main(int argc, char** argv) {
         viewer.finishScan();      // the colour range over every frame
         // The still picture: redraw would draw what a front end shows after a time change,
         // which on software GL is a frame while moving (coarser, viewer/viewer.hpp).
-        viewer.drawAtRest({fbo, kWidth, kHeight});
-        stripview::Image image = stripview::readFramebuffer(fbo, kWidth, kHeight);  // legend drawn in
+        const stripview::DrawTarget target{fbo, kWidth, kHeight};
+        viewer.drawAtRest(target);
+        stripview::Image image = stripview::readTarget(target);  // legend drawn in
         stripview::writePng(image, argv[1]);
         const stripview::ViewerStatus st = viewer.status();
         std::printf("embed_chain: %zu plates at t = %g s, zoom %g, %d draw calls -> %s\n", st.plates, st.time, st.zoom,

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "io/json_input.hpp"
+#include "render/camera.hpp"
 
 namespace stripview::app {
 

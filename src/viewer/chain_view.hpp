@@ -14,10 +14,11 @@
 #include "chain/quantity_spec.hpp"
 #include "analysis/envelope.hpp"
 #include "image/legend.hpp"
+#include "viewer/viewer_types.hpp"
 
 namespace stripview {
 
-enum class RangeMode { Frame, Global, Fixed };
+// RangeMode, FieldRange: viewer/viewer_types.hpp (the viewer's status shows them).
 
 // The level of detail (lod=...). Auto and Fine draw each plate at the coarsest level that
 // looks the same; Auto also lets the viewers draw the frames while moving on software GL at a
@@ -51,12 +52,6 @@ struct ChainView {
 QuantitySpec colorQuantity(const ChainInfo& info, const ChainView& view);
 // The field to read with the states for it.
 inline size_t colorField(const ChainInfo& info, const ChainView& view) { return colorQuantity(info, view).field; }
-
-struct FieldRange {
-    double min = 1e300, max = -1e300;
-    void add(double v) { min = std::min(min, v); max = std::max(max, v); }
-    bool empty() const { return min > max; }
-};
 
 // Over the end values f0, f1 of the valid plates (the Hermite curve between stays close).
 FieldRange frameFieldRange(const std::vector<StripState>& states);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "io/json_input.hpp"
+#include "io/number_format.hpp"
 
 namespace stripview {
 

@@ -30,6 +30,7 @@
 #include "render/camera.hpp"
 #include "viewer/chain_view.hpp"
 #include "viewer/settings.hpp"
+#include "viewer/viewer_types.hpp"
 
 namespace stripview {
 
@@ -39,9 +40,7 @@ struct CompareRun;
 // per tick, so that playing and a streamed file go on meanwhile.
 constexpr double kScanSliceMs = 8;
 
-enum class Command { Play, Pause, Toggle, First, Previous, Next, Last, Fit };
-// "play", "pause", "toggle", "first", "prev", "next", "last", "fit"; throws InputError.
-Command parseCommand(const std::string& name);
+// Command, parseCommand: viewer/viewer_types.hpp.
 
 class ViewerModel {
 public:

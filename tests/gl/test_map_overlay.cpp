@@ -12,6 +12,7 @@
 #include "render/render_target.hpp"
 #include "viewer/keys.hpp"
 #include "viewer/map_overlay.hpp"
+#include "viewer/settings.hpp"
 #include "viewer/viewer.hpp"
 #include "support/gl_context.hpp"
 

@@ -17,6 +17,7 @@
 #include "support/run_process.hpp"
 #include "support/small_demo.hpp"
 #include "viewer/recording.hpp"
+#include "viewer/settings.hpp"
 #include "viewer/viewer.hpp"
 
 using namespace stripview;

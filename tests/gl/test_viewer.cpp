@@ -16,6 +16,8 @@
 #include "viewer/keys.hpp"
 #include "viewer/recording.hpp"
 #include "viewer/playback.hpp"
+#include "render/camera.hpp"
+#include "viewer/settings.hpp"
 #include "viewer/viewer.hpp"
 #include "support/gl_context.hpp"
 
