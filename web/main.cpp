@@ -26,7 +26,6 @@
 #include "platform/surface.hpp"
 #include "viewer/keys.hpp"
 #include "viewer/recording.hpp"
-#include "viewer/settings.hpp"
 #include "viewer/viewer.hpp"
 
 using stripview::Viewer;
@@ -362,10 +361,10 @@ EMSCRIPTEN_KEEPALIVE const char* sv_state() { return keep(app->viewer->state());
 // Applies a URL hash; returns the problems of the keys it skipped ("" when none).
 EMSCRIPTEN_KEEPALIVE const char* sv_set_state(const char* state) { return keep(app->viewer->setState(state)); }
 
-// The settings vocabulary as JSON (viewer/settings.hpp settingsJson): the page's menus and the
+// The settings vocabulary as JSON (Viewer::settingsTable): the page's menus and the
 // defaults of its controls are made from it. Callable before sv_start.
 EMSCRIPTEN_KEEPALIVE const char* sv_settings_table() {
-    static const std::string table = stripview::settingsJson();
+    static const std::string table = Viewer::settingsTable();
     return table.c_str();
 }
 

@@ -13,6 +13,7 @@
 #include "render/render_target.hpp"
 #include "viewer/drawer.hpp"
 #include "viewer/playback.hpp"
+#include "viewer/settings.hpp"
 #include "viewer/viewer_model.hpp"
 
 namespace stripview {
@@ -66,6 +67,7 @@ size_t Viewer::opens() const { return model_->opens(); }
 FrameSource* Viewer::compareSource() { return model_->compareSource(); }
 size_t Viewer::compares() const { return model_->compares(); }
 std::string Viewer::state() const { return model_->state(); }
+std::string Viewer::settingsTable() { return settingsJson(); }
 const ViewSettings& Viewer::settings() const { return model_->settings(); }
 Camera Viewer::viewCamera() const { return model_->camera(); }
 void Viewer::orbit(double dx, double dy) { model_->orbit(dx, dy); }

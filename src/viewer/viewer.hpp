@@ -121,6 +121,10 @@ public:
     // others are returned joined ("" when none).
     std::string setState(const std::string& state);
     std::string state() const;
+    // The vocabulary itself as JSON: per key its name, type, default, choices with their labels,
+    // CLI option, meaning and front ends (README's settings table), what a host builds its
+    // controls from, as the web page does. Needs no context.
+    static std::string settingsTable();
 
     void command(Command c);
 
