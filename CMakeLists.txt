@@ -209,7 +209,7 @@ if(NOT EMSCRIPTEN)
       chain/chain.hpp chain/csv_results.hpp chain/demo_chain.hpp chain/interpolate.hpp chain/memory_source.hpp
       chain/mesh.hpp chain/plate_mesh.hpp chain/quantity_spec.hpp chain/results_file.hpp
       io/interrupt.hpp io/json_input.hpp io/number_format.hpp io/output_file.hpp
-      core/limits.hpp core/quantity.hpp core/strip.hpp)
+      core/limits.hpp core/prepared_strips.hpp core/quantity.hpp core/strip.hpp)
   foreach(header ${STRIPVIEW_PUBLIC_HEADERS})
     get_filename_component(dir ${header} DIRECTORY)
     if(dir STREQUAL "platform")

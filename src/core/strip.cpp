@@ -169,7 +169,14 @@ StripState zoomState(const StripState& s, double l, double zoom) {
     return zoomWithChord(s, l, zoom, chordFrame(s.A, s.B));
 }
 
+namespace {
+thread_local unsigned long long preparedOnThisThread = 0;
+}  // namespace
+
+unsigned long long prepareStripCalls() { return preparedOnThisThread; }
+
 StripFrame<double> prepareStrip(const StripState& s, double l, double zoom) {
+    ++preparedOnThisThread;
     // The direction comes from the unzoomed chord, so a zoom that shrinks L_K to 0 keeps it.
     const ChordFrame<double> c = chordFrame(s.A, s.B);
     const StripState z = zoomWithChord(s, l, zoom, c);

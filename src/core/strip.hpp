@@ -70,6 +70,9 @@ struct StripFrame {
 
 // Zoom then chord frame. The chord direction comes from the unzoomed state (see zoomState).
 StripFrame<double> prepareStrip(const StripState& s, double l, double zoom = 1.0);
+// prepareStrip calls made on the calling thread so far: for the tests that a picture prepares
+// each strip once per layer (core/prepared_strips.hpp; a thread's own count, nothing shared).
+unsigned long long prepareStripCalls();
 StripFrame<float> toFloat(const StripFrame<double>& f);
 
 // The cross-section at axial coordinate p: axis point, rotation P = [tau nu_f n_f] Q

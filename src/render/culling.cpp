@@ -39,17 +39,6 @@ MeshExtent meshExtent(const Mesh& mesh, double l) {
     return e;
 }
 
-double stripBoundRadius(const StripFrame<double>& f, const MeshExtent& e, const DeformOptions& k) {
-    // A vertex = axis point + its offset in the cross-section (rotated, so no longer than
-    // sectionRadius). The axis point: along the chord within L/2 of M (L (1/2 + a) where the
-    // cubic runs on past the pins), plus the deflection |u| <= L (|du0| + |du1|) hermite;
-    // rigid ends leave the pins (where u = 0) along a rigid end at most `overhang` long.
-    const double L = f.chord.L, slopes = std::abs(f.du0) + std::abs(f.du1);
-    const double a = e.overhang / e.l;
-    const double along = k.rigidEnds ? L / 2 + e.overhang : L * (0.5 + a);
-    return along + L * slopes * e.hermite + e.sectionRadius;
-}
-
 Frustum frustumOf(const glm::mat4& projection, const glm::mat4& modelView) {
     const glm::mat4 c = projection * modelView;
     // Gribb & Hartmann: the planes are row 4 +- rows 1..3 of the clip matrix.

@@ -6,8 +6,8 @@
 //
 //   const MeshExtent e = meshExtent(mesh, l);                  // once per mesh
 //   const Frustum fr = frustumOf(view.projection, view.modelView);   // once per draw
-//   const StripFrame<double> f = prepareStrip(state, l, zoom); // the packing pass's own
-//   if (sphereOutside(fr, glm::vec3(f.M - origin), stripBoundRadius(f, e, kinematics))) skip;
+//   const PreparedStrips p = prepareStrips(...);  // once per frame (core/prepared_strips.hpp)
+//   if (sphereOutside(fr, glm::vec3(p.frames[i].M - origin), float(p.radius[i]))) skip;
 #pragma once
 
 #include <glm/glm.hpp>
@@ -17,21 +17,14 @@
 
 #include "chain/chain.hpp"
 #include "chain/mesh.hpp"
+#include "core/prepared_strips.hpp"
 #include "core/strip.hpp"
 
 namespace stripview {
 
-// What of a mesh the bound needs, in its undeformed object frame (x along the strip).
-struct MeshExtent {
-    double l = 1;
-    double overhang = 0;       // largest |x| beyond the pins: max(|x|) - l/2, >= 0
-    double sectionRadius = 0;  // largest distance of a vertex from the x axis
-    double hermite = 0;        // max |H1(p)|, |H3(p)| over the mesh's p range (the ends included)
-};
+// The extent of a mesh of middle length l (MeshExtent, core/prepared_strips.hpp, with
+// stripBoundRadius: every deformed vertex of the strip lies within it of f.M).
 MeshExtent meshExtent(const Mesh& mesh, double l);
-
-// Every deformed vertex of the strip lies within this distance of f.M.
-double stripBoundRadius(const StripFrame<double>& f, const MeshExtent& e, const DeformOptions& kinematics);
 
 // The six planes (inside: dot(n, p) + d >= 0), normalised, in the space modelView maps from.
 struct Frustum {

@@ -175,6 +175,7 @@ uint32_t StripRenderer::addMesh(const Mesh& mesh, double l) {
         g.slots = Buffer::create();
         g.slots.upload(GL_ARRAY_BUFFER, slots.data(), slots.size() * sizeof(float), GL_STATIC_DRAW);
     }
+    extents_.push_back(g.extent);
     meshes_.push_back(std::move(g));
     groupsValid_ = false;  // the groups are sized by the mesh count
     return uint32_t(meshes_.size() - 1);
@@ -254,8 +255,30 @@ void StripRenderer::setShading(const StripUniforms& u, const LayerStyle& layer, 
     }
 }
 
+const PreparedStrips& StripRenderer::prepareOwn(const StripDraw& strips, const LayerStyle& layer) {
+    stripsByMesh(strips);  // its checks (sizes, mesh ids) first
+    prepareStrips(prepared_, strips.states, strips.meshOfStrip, strips.visible, extents_, layer.zoom, layer.kinematics);
+    return prepared_;
+}
+
+void StripRenderer::checkPrepared(const StripDraw& strips, const PreparedStrips& prepared, const LayerStyle& layer) {
+    if (!prepared.matches(strips.states.size(), layer.zoom, layer.kinematics))
+        throw std::invalid_argument("draw: the prepared strips are not those of this draw (count, zoom or ends)");
+}
+
 DrawStats StripRenderer::draw(const StripDraw& strips, const LayerStyle& layer, const FieldStyle& field,
                               const ViewParams& view, DeformPath path) {
+    const auto t0 = Clock::now();
+    const PreparedStrips& prepared = prepareOwn(strips, layer);
+    const double preparing = seconds(t0);
+    DrawStats s = draw(strips, prepared, layer, field, view, path);
+    s.cpuSeconds += preparing;
+    return s;
+}
+
+DrawStats StripRenderer::draw(const StripDraw& strips, const PreparedStrips& prepared, const LayerStyle& layer,
+                              const FieldStyle& field, const ViewParams& view, DeformPath path) {
+    checkPrepared(strips, prepared, layer);
     const bool cpu = path == DeformPath::Cpu;
     DrawStats s;
     {
@@ -267,13 +290,19 @@ DrawStats StripRenderer::draw(const StripDraw& strips, const LayerStyle& layer, 
         // Translucent layers cull too (gl_pass.hpp), but one-sided strips would be drawn apart
         // from the rest, out of the order their blending depends on.
         const bool culls = layer.cullBackFaces && layer.color.a >= 1.0f;
-        s = cpu ? drawCpu(strips, layer, view) : drawGpu(strips, layer, view, p.uniforms, culls, &field);
+        s = cpu ? drawCpu(strips, prepared, layer, view) : drawGpu(strips, prepared, layer, view, p.uniforms, culls, &field);
     }
     debugCheckGl(cpu ? "draw strips (CPU deform)" : "draw strips");
     return s;
 }
 
 DrawStats StripRenderer::drawPickIds(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view) {
+    return drawPickIds(strips, prepareOwn(strips, layer), layer, view);
+}
+
+DrawStats StripRenderer::drawPickIds(const StripDraw& strips, const PreparedStrips& prepared, const LayerStyle& layer,
+                                     const ViewParams& view) {
+    checkPrepared(strips, prepared, layer);
     ProgramVariant v;
     v.kinematics = layer.kinematics;
     v.pass = ShaderPass::Pick;
@@ -285,7 +314,7 @@ DrawStats StripRenderer::drawPickIds(const StripDraw& strips, const LayerStyle& 
         glUniformMatrix4fv(p.uniforms.modelView, 1, GL_FALSE, glm::value_ptr(view.modelView));
         glUniformMatrix4fv(p.uniforms.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
         setPassState(false, layer.cullBackFaces);  // ids are never blended
-        s = drawGpu(strips, layer, view, p.uniforms, layer.cullBackFaces);
+        s = drawGpu(strips, prepared, layer, view, p.uniforms, layer.cullBackFaces);
     }
     debugCheckGl("draw pick ids");
     return s;
@@ -391,8 +420,8 @@ void StripRenderer::drawLevel(const GpuMesh& g, const GpuLevel& lv, int variant,
     }
 }
 
-DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                                 const StripUniforms& u, bool culls, const FieldStyle* field) {
+DrawStats StripRenderer::drawGpu(const StripDraw& strips, const PreparedStrips& prepared, const LayerStyle& layer,
+                                 const ViewParams& view, const StripUniforms& u, bool culls, const FieldStyle* field) {
     DrawStats stats;
     const double fieldRange = field && layer.fieldColors ? std::abs(field->max - field->min) : 0;
     const Frustum frustum = frustumOf(view.projection, view.modelView);
@@ -407,9 +436,9 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         glUniform4f(u.mesh, float(g.l), 0, 0, 0);
         stats.bytesUploaded += 16;
 
-        // Zoom + chord frame in double, then float rows (the only per-frame data) of the
-        // strips in view, each with its list: kFaceVariants k + FacesShown::variant() for
-        // level k.
+        // The prepared zoom + chord frames in double, then float rows (the only per-frame
+        // data) of the strips in view, each with its list: kFaceVariants k +
+        // FacesShown::variant() for level k.
         const auto t0 = Clock::now();
         const bool lod = layer.levelOfDetail && g.levels.size() > 1 && scale.valid;
         const size_t lists = kFaceVariants * (lod ? g.levels.size() : 1);
@@ -424,8 +453,8 @@ DrawStats StripRenderer::drawGpu(const StripDraw& strips, const LayerStyle& laye
         size_t start[kFaceVariants * kMaxLevels + 1] = {};
         size_t keptAll = 0;
         for (size_t id : drawOrder(ids, strips, layer, view)) {
-            const StripFrame<double> f = prepareStrip(strips.states[id], g.l, layer.zoom);
-            const double radius = stripBoundRadius(f, g.extent, layer.kinematics);  // culling, level, sides
+            const StripFrame<double>& f = prepared.frames[id];
+            const double radius = prepared.radius[id];  // culling, level, sides
             if (culledStrip(f, radius, g, view, frustum)) continue;
             const size_t k = lod ? size_t(levelOf((*last)[id], f, radius, g, layer, scale, view, fieldRange)) : 0;
             const size_t list = kFaceVariants * k + size_t(shownOf(f, radius, g, g.levels[k], layer, culls, view));
@@ -460,13 +489,13 @@ void StripRenderer::ensureCpuIndices(GpuMesh& g) {
     g.cpuVertices = Buffer::create();
 }
 
-void StripRenderer::deformChunk(const GpuMesh& g, const StripDraw& strips, const size_t* ids, size_t count,
+void StripRenderer::deformChunk(const GpuMesh& g, const PreparedStrips& prepared, const size_t* ids, size_t count,
                                 const LayerStyle& layer, const glm::dvec3& origin) {
     const float l = float(g.l);
     cpuScratch_.resize(count * g.vertexCount * kCpuFloats);
     float* out = cpuScratch_.data();
     for (size_t k = 0; k < count; ++k) {
-        StripFrame<double> fd = prepareStrip(strips.states[ids[k]], g.l, layer.zoom);
+        StripFrame<double> fd = prepared.frames[ids[k]];
         fd.M -= origin;
         const StripFrame<float> f = toFloat(fd);
         const float pick = float(ids[k] + 1);
@@ -492,7 +521,8 @@ void StripRenderer::drawCpuChunk(const GpuMesh& g, size_t count) {
     glDrawElements(GL_TRIANGLES, GLsizei(g.indexCount * count), GL_UNSIGNED_SHORT, nullptr);
 }
 
-DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view) {
+DrawStats StripRenderer::drawCpu(const StripDraw& strips, const PreparedStrips& prepared, const LayerStyle& layer,
+                                 const ViewParams& view) {
     DrawStats stats;
     const auto tg = Clock::now();
     const auto& groups = stripsByMesh(strips);
@@ -501,17 +531,15 @@ DrawStats StripRenderer::drawCpu(const StripDraw& strips, const LayerStyle& laye
     for (size_t m = 0; m < groups.size(); ++m) {
         GpuMesh& g = meshes_[m];
         std::vector<size_t> ids;  // the strips of this mesh in view
-        for (size_t id : groups[m]) {
-            const StripFrame<double> f = prepareStrip(strips.states[id], g.l, layer.zoom);
-            if (!culledStrip(f, stripBoundRadius(f, g.extent, layer.kinematics), g, view, frustum)) ids.push_back(id);
-        }
+        for (size_t id : groups[m])
+            if (!culledStrip(prepared.frames[id], prepared.radius[id], g, view, frustum)) ids.push_back(id);
         stats.culled += groups[m].size() - ids.size();
         if (ids.empty()) continue;
         ensureCpuIndices(g);
         for (size_t start = 0; start < ids.size(); start += size_t(g.cpuCopies)) {
             const size_t count = std::min(size_t(g.cpuCopies), ids.size() - start);
             const auto t0 = Clock::now();
-            deformChunk(g, strips, &ids[start], count, layer, view.origin);
+            deformChunk(g, prepared, &ids[start], count, layer, view.origin);
             stats.cpuSeconds += seconds(t0);
             const size_t bytes = cpuScratch_.size() * sizeof(float);
             g.cpuVertices.upload(GL_ARRAY_BUFFER, cpuScratch_.data(), bytes, GL_STREAM_DRAW);
@@ -529,6 +557,7 @@ StaticStrips StripRenderer::bakeStatic(const StripDraw& strips, const LayerStyle
     StaticStrips snap;
     snap.origin = view.origin;
     GlBufferBackup saved;
+    const PreparedStrips& prepared = prepareOwn(strips, layer);
     const auto& groups = stripsByMesh(strips);
     for (size_t m = 0; m < groups.size(); ++m) {
         const std::vector<size_t>& ids = groups[m];
@@ -539,7 +568,7 @@ StaticStrips StripRenderer::bakeStatic(const StripDraw& strips, const LayerStyle
             StaticStrips::Chunk c;
             c.mesh = uint32_t(m);
             c.strips = std::min(size_t(g.cpuCopies), ids.size() - start);
-            deformChunk(g, strips, &ids[start], c.strips, layer, view.origin);
+            deformChunk(g, prepared, &ids[start], c.strips, layer, view.origin);
             const size_t bytes = cpuScratch_.size() * sizeof(float);
             c.vertices = Buffer::create();
             c.vertices.upload(GL_ARRAY_BUFFER, cpuScratch_.data(), bytes, GL_STATIC_DRAW);

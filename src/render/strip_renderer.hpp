@@ -8,6 +8,9 @@
 //   StripDraw d{states, meshOfStrip};     // per frame: states[i] is drawn with mesh meshOfStrip[i]
 //   ViewParams v = ...;                   // camera matrices relative to v.origin
 //   DrawStats s = r.draw(d, LayerStyle{}, FieldStyle{}, v);
+//   // or, the frame prepared once for every pass (core/prepared_strips.hpp):
+//   PreparedStrips p = prepareStrips(states, meshOfStrip, {}, r.extents(), layer.zoom, layer.kinematics);
+//   r.draw(d, p, layer, FieldStyle{}, v);  r.drawPickIds(d, p, layer, v);
 //
 // Level of detail (render/lod.hpp): coarser tessellations of a mesh, coarsest last, drawn by
 // the same strip shader; a layer with levelOfDetail draws each strip at the coarsest level
@@ -61,6 +64,7 @@
 #include <vector>
 
 #include "chain/mesh.hpp"
+#include "core/prepared_strips.hpp"
 #include "core/strip.hpp"
 #include "image/colormap.hpp"
 #include "render/culling.hpp"
@@ -250,8 +254,20 @@ public:
 
     DrawStats draw(const StripDraw& strips, const LayerStyle& layer, const FieldStyle& field,
                    const ViewParams& view, DeformPath path = DeformPath::Gpu);
+    // The same with the strips prepared already (core/prepared_strips.hpp: their frames and
+    // bounds at layer.zoom, once per frame for every pass and reader): culling, the level of
+    // detail, packing and the CPU path read `prepared` and call prepareStrip for none. The
+    // strips drawn are still those of strips.visible. Throws std::invalid_argument when
+    // prepared.matches(states, layer.zoom, layer.kinematics) does not hold. The draw without
+    // it prepares the strips once itself (prepareStrips with the meshes' extents).
+    DrawStats draw(const StripDraw& strips, const PreparedStrips& prepared, const LayerStyle& layer,
+                   const FieldStyle& field, const ViewParams& view, DeformPath path = DeformPath::Gpu);
     // Colour-ID pass (pick.frag): strip i is drawn as the 24-bit colour i + 1.
     DrawStats drawPickIds(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view);
+    DrawStats drawPickIds(const StripDraw& strips, const PreparedStrips& prepared, const LayerStyle& layer,
+                          const ViewParams& view);
+    // The extent of each mesh (addMesh's order): what prepareStrips needs to prepare a draw.
+    const std::vector<MeshExtent>& extents() const { return extents_; }
 
     // The CPU path's vertices of every visible strip at this layer's zoom, uploaded once.
     StaticStrips bakeStatic(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view);
@@ -295,9 +311,14 @@ private:
 
     // field: the colour range (for the level of detail) where the layer has field colours.
     // culls: the pass culls back faces (a face wholly turned away may then be left out).
-    DrawStats drawGpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view,
-                      const StripUniforms& uniforms, bool culls, const FieldStyle* field = nullptr);
-    DrawStats drawCpu(const StripDraw& strips, const LayerStyle& layer, const ViewParams& view);
+    DrawStats drawGpu(const StripDraw& strips, const PreparedStrips& prepared, const LayerStyle& layer,
+                      const ViewParams& view, const StripUniforms& uniforms, bool culls,
+                      const FieldStyle* field = nullptr);
+    DrawStats drawCpu(const StripDraw& strips, const PreparedStrips& prepared, const LayerStyle& layer,
+                      const ViewParams& view);
+    // The strips of a draw prepared into prepared_ (a draw not given them); throws as draw.
+    const PreparedStrips& prepareOwn(const StripDraw& strips, const LayerStyle& layer);
+    static void checkPrepared(const StripDraw& strips, const PreparedStrips& prepared, const LayerStyle& layer);
     void ensureCpuIndices(GpuMesh& g);
     GpuLevel uploadLevel(const Mesh& mesh, double l, double outlineError) const;
     // The level of a strip; `last` its level in the last frame (255: none), updated.
@@ -320,7 +341,7 @@ private:
     bool culledStrip(const StripFrame<double>& f, double radius, const GpuMesh& g, const ViewParams& view,
                      const Frustum& frustum) const;
     // Fills cpuScratch_ with the deformed vertices of strips ids[0..count) (CPU path layout).
-    void deformChunk(const GpuMesh& g, const StripDraw& strips, const size_t* ids, size_t count,
+    void deformChunk(const GpuMesh& g, const PreparedStrips& prepared, const size_t* ids, size_t count,
                      const LayerStyle& layer, const glm::dvec3& origin);
     // Draws `count` copies of g from the bound CPU-layout vertex buffer.
     void drawCpuChunk(const GpuMesh& g, size_t count);
@@ -339,6 +360,8 @@ private:
     int batchSize_ = 1;
     size_t stripsSinceFlush_ = 0;  // RendererOptions::flushEveryStrips
     std::vector<GpuMesh> meshes_;
+    std::vector<MeshExtent> extents_;  // meshes_[m].extent
+    PreparedStrips prepared_;          // a draw's own (prepareOwn)
     std::map<unsigned, StripProgram> programs_;  // by variantKey()
     std::map<ColorMap, Texture> colorMaps_;
     // Per draw: 16 floats per strip in the draw order, its list (level and faces shown), and

@@ -13,7 +13,10 @@ namespace {
 // towards the eye, so it wins the depth test on the plate itself).
 constexpr glm::vec4 kHighlight{1.0f, 0.42f, 0.05f, 0.6f};
 
-DrawStats drawHighlight(StripRenderer& renderer, const Scene& scene, const ViewParams& view, DeformPath path) {
+// `first`: the first layer's prepared strips, whose style and frame the highlight takes (the
+// states, even where that layer draws the rest shape: then the draw prepares its one strip).
+DrawStats drawHighlight(StripRenderer& renderer, const Scene& scene, const PreparedStrips& first,
+                        const ViewParams& view, DeformPath path) {
     const size_t i = size_t(scene.highlight);
     if (i >= scene.strips.states.size() || scene.layers.empty()) return {};
     if (!scene.strips.visible.empty() && !scene.strips.visible[i]) return {};
@@ -23,7 +26,8 @@ DrawStats drawHighlight(StripRenderer& renderer, const Scene& scene, const ViewP
     LayerStyle style = scene.layers.front().style;
     style.fieldColors = false;
     style.color = kHighlight;
-    return renderer.draw(one, style, scene.field, view, path);
+    if (scene.layers.front().rest) return renderer.draw(one, style, scene.field, view, path);
+    return renderer.draw(one, preparedStrip(first, i), style, scene.field, view, path);
 }
 
 // The bodies of one group (pulleys or the rest) as they are shown; empty when hidden.
@@ -101,17 +105,19 @@ Bounds sceneBounds(const Scene& scene) {
                 b.add(placePoint(d.poses[i], glm::dvec3(m.positions[v])));
         }
     }
+    if (scene.layers.empty()) return b;
+    std::vector<PreparedStrips> scratch;
+    const std::vector<PreparedStrips>& prepared = preparedLayers(scene, scratch);
     for (size_t i = 0; i < scene.strips.states.size(); ++i) {
         // Only what is drawn: a skipped (NaN, Inf or absurd) plate must not stretch the fit.
-        if (i < scene.strips.visible.size() && !scene.strips.visible[i]) continue;
+        if (!prepared.front().valid[i]) continue;
         const SceneMesh& m = scene.meshes.at(scene.strips.meshOfStrip[i]);
         const size_t n = m.mesh.vertexCount();
         const size_t step = std::max<size_t>(1, n / 64);
-        for (const SceneLayer& layer : scene.layers) {
-            const StripState& state = layer.rest ? restState(m.l) : scene.strips.states[i];
-            const StripFrame<double> f = prepareStrip(state, m.l, layer.style.zoom);
+        for (size_t k = 0; k < scene.layers.size(); ++k) {
+            const StripFrame<double>& f = prepared[k].frames[i];
             for (size_t v = 0; v < n; v += step)
-                b.add(deformPosition(f, m.l, glm::dvec3(m.mesh.positions[v]), layer.style.kinematics));
+                b.add(deformPosition(f, m.l, glm::dvec3(m.mesh.positions[v]), scene.layers[k].style.kinematics));
         }
     }
     return b;
@@ -156,8 +162,14 @@ DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& c
     glGetIntegerv(GL_VIEWPORT, viewport);
     if (viewport[2] > 0 && viewport[3] > 0) view.viewport = {viewport[2], viewport[3]};
     if (clear == SceneClear::Background) clearToBackground(scene.background, renderer.options().ownsContext);
-    StripDraw rest = scene.strips;
-    for (size_t i = 0; i < rest.states.size(); ++i) rest.states[i] = restState(scene.meshes.at(rest.meshOfStrip[i]).l);
+    std::vector<PreparedStrips> scratch;
+    const std::vector<PreparedStrips>& prepared = preparedLayers(scene, scratch);
+    StripDraw rest;
+    for (const SceneLayer& layer : scene.layers)
+        if (layer.rest && rest.states.empty()) {
+            rest = scene.strips;
+            rest.states = restStates(scene);
+        }
     BodyDraw groups[2];
     BodyStyle styles[2];
     if (bodies)
@@ -168,21 +180,32 @@ DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& c
     DrawStats stats;
     // Opaque layers first: translucent ones blend over them without writing depth.
     for (int translucent = 0; translucent < 2; ++translucent) {
-        for (const SceneLayer& layer : scene.layers)
+        for (size_t k = 0; k < scene.layers.size(); ++k) {
+            const SceneLayer& layer = scene.layers[k];
             if ((layer.style.color.a < 1.0f) == bool(translucent))
-                stats.add(renderer.draw(layer.rest ? rest : scene.strips, layer.style, scene.field, view, path));
+                stats.add(renderer.draw(layer.rest ? rest : scene.strips, prepared[k], layer.style, scene.field, view,
+                                        path));
+        }
         for (int g = 0; g < 2 && bodies; ++g)
             if ((styles[g].color.a < 1.0f) == bool(translucent) && !groups[g].poses.empty())
                 stats.add(bodies->draw(groups[g], styles[g], scene.field, view));
     }
-    if (scene.highlight >= 0) stats.add(drawHighlight(renderer, scene, view, path));
+    if (scene.highlight >= 0 && !prepared.empty()) stats.add(drawHighlight(renderer, scene, prepared.front(), view, path));
     return stats;
 }
 
 void drawScenePickIds(StripRenderer& renderer, BodyRenderer* bodies, const Scene& scene, const Camera& camera) {
     const ViewParams view = sceneView(scene, camera);
     clearToBackground(glm::vec4(0.0f), renderer.options().ownsContext);
-    if (!scene.layers.empty()) renderer.drawPickIds(scene.strips, scene.layers.front().style, view);
+    if (!scene.layers.empty()) {
+        std::vector<PreparedStrips> scratch;
+        const std::vector<PreparedStrips>& prepared = preparedLayers(scene, scratch);
+        const SceneLayer& first = scene.layers.front();
+        // A first layer of the rest shape picks the plates where they are drawn (as before:
+        // the states, at its zoom).
+        if (first.rest) renderer.drawPickIds(scene.strips, first.style, view);
+        else renderer.drawPickIds(scene.strips, prepared.front(), first.style, view);
+    }
     if (!bodies) return;
     for (int pulleys = 0; pulleys < 2; ++pulleys) {
         const BodyStyle style = bodyStyle(scene, bool(pulleys), camera);

@@ -6,6 +6,7 @@
 #include "core/limits.hpp"
 #include "io/input_file.hpp"
 #include "io/text.hpp"
+#include "render/culling.hpp"
 
 namespace stripview {
 
@@ -213,6 +214,52 @@ Scene loadScene(const std::string& path) {
 bool bodyShown(const SceneBodies& b, size_t i) {
     const bool pulley = i < b.isPulley.size() && b.isPulley[i];
     return (pulley ? b.pulleys != PulleyDisplay::Off : b.pins) && (b.draw.visible.empty() || b.draw.visible[i]);
+}
+
+std::vector<MeshExtent> sceneExtents(const Scene& scene) {
+    std::vector<MeshExtent> e;
+    e.reserve(scene.meshes.size());
+    for (const SceneMesh& m : scene.meshes) e.push_back(meshExtent(m.mesh, m.l));
+    return e;
+}
+
+std::vector<StripState> restStates(const Scene& scene) {
+    std::vector<StripState> rest(scene.strips.states.size());
+    for (size_t i = 0; i < rest.size(); ++i) rest[i] = restState(scene.meshes.at(scene.strips.meshOfStrip.at(i)).l);
+    return rest;
+}
+
+namespace {
+
+void prepareLayers(const Scene& scene, std::vector<PreparedStrips>& out) {
+    const std::vector<MeshExtent> extents = sceneExtents(scene);
+    std::vector<StripState> rest;
+    out.resize(scene.layers.size());
+    for (size_t k = 0; k < scene.layers.size(); ++k) {
+        const SceneLayer& layer = scene.layers[k];
+        if (layer.rest && rest.empty()) rest = restStates(scene);
+        prepareStrips(out[k], layer.rest ? rest : scene.strips.states, scene.strips.meshOfStrip, scene.strips.visible,
+                      extents, layer.style.zoom, layer.style.kinematics);
+    }
+}
+
+}  // namespace
+
+void prepareScene(Scene& scene) { prepareLayers(scene, scene.prepared); }
+
+bool scenePrepared(const Scene& scene) {
+    if (scene.prepared.size() != scene.layers.size()) return false;
+    for (size_t k = 0; k < scene.layers.size(); ++k)
+        if (!scene.prepared[k].matches(scene.strips.states.size(), scene.layers[k].style.zoom,
+                                       scene.layers[k].style.kinematics))
+            return false;
+    return true;
+}
+
+const std::vector<PreparedStrips>& preparedLayers(const Scene& scene, std::vector<PreparedStrips>& scratch) {
+    if (scenePrepared(scene)) return scene.prepared;
+    prepareLayers(scene, scratch);
+    return scratch;
 }
 
 }  // namespace stripview

@@ -23,6 +23,7 @@
 #include "chain/chain.hpp"
 #include "chain/mesh.hpp"
 #include "chain/plate_mesh.hpp"
+#include "core/prepared_strips.hpp"
 #include "io/json_input.hpp"
 #include "render/camera.hpp"
 #include "render/body_renderer.hpp"
@@ -84,7 +85,25 @@ struct Scene {
     glm::vec4 background{1, 1, 1, 1};
     int width = 640, height = 400;
     int highlight = -1;  // a strip drawn once more over the layers, translucent orange (picked)
+    // Per layer, its strips prepared (prepareScene): the states of the layer (the rest shape
+    // for a "rest" layer) at its zoom, read by the fit, the draws, picking and tracking.
+    // Empty, or made before the states changed (a count or zoom that no longer matches):
+    // each reader prepares its own.
+    std::vector<PreparedStrips> prepared;
 };
+
+// Prepares every layer of the scene once (Scene::prepared), from its states as they are now:
+// call it after the last change of the states, the visibility or the layers.
+void prepareScene(Scene& scene);
+// Whether scene.prepared is that of its layers (count, zoom and ends of each).
+bool scenePrepared(const Scene& scene);
+// The prepared strips of every layer: scene.prepared when scenePrepared, else made into
+// `scratch` (prepareStrip once per strip and layer) and that returned.
+const std::vector<PreparedStrips>& preparedLayers(const Scene& scene, std::vector<PreparedStrips>& scratch);
+// The extent of each of the scene's meshes (render/culling.hpp meshExtent), for prepareStrips.
+std::vector<MeshExtent> sceneExtents(const Scene& scene);
+// Every strip's undeformed state (restState of its mesh's l): what a "rest" layer draws.
+std::vector<StripState> restStates(const Scene& scene);
 
 // The bounds of a scene (docs/limits.md): strips, segments of a box mesh, and the vertices of
 // one mesh (the renderer draws a mesh with 16-bit indices). Unknown keys are refused.

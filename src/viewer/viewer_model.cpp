@@ -245,10 +245,10 @@ bool ViewerModel::platePose(PlatePose& out) const {
     const Scene& scene = frame_.scene;
     if (p < 0 || size_t(p) >= scene.strips.states.size()) return false;
     if (!scene.strips.visible.empty() && !scene.strips.visible[size_t(p)]) return false;  // NaN in this frame
-    const StripState& state = scene.strips.states[size_t(p)];
-    const double l = scene.meshes[scene.strips.meshOfStrip[size_t(p)]].l;
-    // The plate as drawn: zoomed, so the tracked plate stays put at any zoom.
-    const StripFrame<double> f = prepareStrip(state, l, frame_.zoom);
+    if (!scenePrepared(scene) || scene.layers.empty() || scene.layers.front().rest) return false;
+    // The plate as drawn (the deformed layer's frame): zoomed, so the tracked plate stays put
+    // at any zoom.
+    const StripFrame<double>& f = scene.prepared.front().frames[size_t(p)];
     out.origin = f.M;
     out.axes = settings_.trackPosition ? glm::dmat3(1.0) : glm::dmat3(f.chord.tau, f.chord.nu, f.chord.n);
     return true;
@@ -434,7 +434,9 @@ bool ViewerModel::rebuildFrame(int width, int height) {
                                 &s.bodyCache);
         } else {
             compareFrames(view);
+            prepareScene(compareFrame_.scene);
         }
+        prepareScene(frame_.scene);  // once per frame: the fit, tracking, the draws and picks read it
         haveFrame_ = true;
         waiting_ = false;
     } catch (const std::exception& e) {  // a frame that cannot be read: keep the last picture

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "chain/demo_chain.hpp"
+#include "core/prepared_strips.hpp"
 #include "core/strip.hpp"
 #include "support/small_demo.hpp"
 #include "viewer/viewer_model.hpp"
@@ -117,6 +118,29 @@ TEST_F(ViewerModelTest, TheTrackingCameraFollowsThePlate) {
     ASSERT_TRUE(m.prepare(kW, kH));
     EXPECT_NEAR(glm::length(m.camera().eye - held.eye), 0, 1e-12);
     EXPECT_THROW(m.set("track", "100000"), InputError);  // past the last plate
+}
+
+// One frame prepares each drawn plate once per layer (core/prepared_strips.hpp), for the fit,
+// the tracking camera and the draws alike: nothing computed again per reader.
+TEST_F(ViewerModelTest, AFramePreparesEachPlateOncePerLayer) {
+    m.setState("track=5&overlay=1&time=0.05");
+    const unsigned long long before = prepareStripCalls();
+    ASSERT_TRUE(m.prepare(kW, kH));  // the frame, the fit, the tracked plate's pose
+    const Scene& s = m.frame().scene;
+    ASSERT_EQ(s.layers.size(), 2u);  // deformed + the rest shape
+    ASSERT_TRUE(scenePrepared(s));
+    size_t drawn = 0;
+    for (size_t i = 0; i < s.strips.states.size(); ++i) drawn += s.strips.visible.empty() || s.strips.visible[i];
+    ASSERT_GT(drawn, 0u);
+    EXPECT_EQ(prepareStripCalls() - before, drawn * s.layers.size());
+    for (size_t i = 0; i < s.strips.states.size(); ++i) {
+        if (!s.prepared[0].valid[i]) continue;
+        const double l = s.meshes.at(s.strips.meshOfStrip[i]).l;
+        const StripFrame<double> f = prepareStrip(s.strips.states[i], l, m.frame().zoom);
+        EXPECT_EQ(s.prepared[0].frames[i].M, f.M) << "plate " << i;
+        EXPECT_EQ(s.prepared[0].frames[i].chord.L, f.chord.L) << "plate " << i;
+        EXPECT_EQ(s.prepared[1].frames[i].chord.L, l) << "the rest shape at zoom 0, plate " << i;
+    }
 }
 
 TEST_F(ViewerModelTest, SelectionIsThePickSetting) {

@@ -240,3 +240,58 @@ TEST(Culling, CutPulleysLookTheSameWithTheirCutAwayPartsLeftOut) {
     }
     EXPECT_EQ(fewer, 12u) << "every camera sees a cut, and the sheaves beyond it lose their discs";
 }
+
+// The frame prepared once (core/prepared_strips.hpp, viewer/scene.hpp prepareScene): drawScene
+// reads it for culling, the level of detail, packing and the CPU deform, so a draw of a
+// prepared scene calls prepareStrip for no plate and gives the same pixels as a draw that
+// prepares its own; frames that are not the states' are what gets drawn.
+TEST(Culling, APreparedFrameDrawsTheSamePictureAndPreparesNothing) {
+    platform::Surface surface = makeSurface();
+    const GlCaps caps = detectCaps(surface.procAddress());
+    DemoChain demo(cullingDemo());
+    FrameCache cache;
+    ChainView view = smallView();
+    view.undeformedOverlay = true;  // a second layer, translucent
+    for (DeformPath path : {DeformPath::Gpu, DeformPath::Cpu}) {
+        const char* name = path == DeformPath::Gpu ? "GPU path" : "CPU path";
+        ChainFrame frame = chainFrame(demo, "demo", 0, view, cache, plateMeshes(demo.info(), "coarse"));
+        frame.scene.highlight = 7;
+        ASSERT_EQ(frame.scene.layers.size(), 2u);
+        StripRenderer r(caps);
+        addSceneMeshes(r, frame.scene.meshes);
+        RenderTarget target(caps, kCullW, kCullH, 1);
+        const Camera c = sceneCamera(frame.scene);
+        target.bind();
+        ASSERT_FALSE(scenePrepared(frame.scene));
+        const unsigned long long own = prepareStripCalls();
+        drawScene(r, frame.scene, c, path);
+        EXPECT_GT(prepareStripCalls() - own, 0u) << name << ": a scene not prepared prepares its own";
+        const Image a = target.readPixels();
+
+        prepareScene(frame.scene);
+        ASSERT_TRUE(scenePrepared(frame.scene));
+        r.forgetLevels();
+        target.bind();
+        const unsigned long long before = prepareStripCalls();
+        const DrawStats s = drawScene(r, frame.scene, c, path);
+        EXPECT_EQ(prepareStripCalls(), before) << name << ": the draws read the prepared frame";
+        const Image b = target.readPixels();
+        EXPECT_GT(s.strips, 0u);
+        EXPECT_EQ(compareImages(a, b, 0).differingPixels, 0) << name;
+
+        // Prepared frames moved aside are drawn where they say, not where the states are.
+        for (PreparedStrips& p : frame.scene.prepared)
+            for (StripFrame<double>& f : p.frames) f.M += glm::dvec3(0.02, 0, 0);
+        r.forgetLevels();
+        target.bind();
+        drawScene(r, frame.scene, c, path);
+        EXPECT_GT(compareImages(a, target.readPixels(), 0).differingPixels, 100) << name;
+
+        // A prepared frame of another zoom is refused, not drawn.
+        LayerStyle other = frame.scene.layers[0].style;
+        other.zoom *= 2;
+        EXPECT_THROW(r.draw(frame.scene.strips, frame.scene.prepared[0], other, frame.scene.field,
+                            sceneView(frame.scene, c), path),
+                     std::invalid_argument);
+    }
+}

@@ -642,3 +642,25 @@ TEST_F(ViewerTest, AVideoFrameIsTheStillPictureEvenOnSoftwareGl) {
     const Image shot = viewer.screenshot(kViewW, kViewH, false, false);
     EXPECT_LE(compareImages(frame, shot, 8).differingPixels, int(0.002 * kViewW * kViewH));
 }
+
+// A picture prepares each plate once per layer (core/prepared_strips.hpp): the fit, the
+// tracking camera, both layers' draws, the highlight, a pick and a screenshot all read the
+// model's prepared frame (before it, each computed its own: three to four times a plate).
+TEST_F(ViewerTest, APicturePreparesEachPlateOncePerLayer) {
+    ASSERT_EQ(viewer.setState("overlay=1&pick=3&track=4"), "");
+    drawn();
+    const unsigned long long plates = viewer.info().plateCount();
+    unsigned long long before = prepareStripCalls();
+    viewer.set("time", "0.1");
+    const Image moved = drawn();
+    EXPECT_EQ(prepareStripCalls() - before, 2 * plates) << "a new frame: the deformed layer and the rest shape";
+    before = prepareStripCalls();
+    const Image shot = viewer.screenshot(kViewW, kViewH, false, false);
+    EXPECT_EQ(prepareStripCalls(), before) << "the frame drawn again: nothing prepared";
+    drawn();  // (a screenshot owes the window a picture)
+    before = prepareStripCalls();
+    viewer.pick(kViewW / 2, kViewH / 2);
+    EXPECT_EQ(prepareStripCalls(), before) << "a pick of the frame drawn: nothing prepared";
+    EXPECT_EQ(shot.width, kViewW);
+    EXPECT_GT(moved.width, 0);
+}
