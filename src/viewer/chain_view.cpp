@@ -7,6 +7,7 @@
 #include "chain/plate_mesh.hpp"
 #include "io/number_format.hpp"
 #include "io/text.hpp"
+#include "render/culling.hpp"
 #include "viewer/draw_scene.hpp"
 #include "viewer/playback.hpp"
 #include "chain/results_file.hpp"
@@ -264,15 +265,15 @@ void chainMidPlane(SceneBodies& b, const std::vector<StripState>& states, const 
     if (glm::length(area) > 0) b.cutNormal = glm::normalize(area);
 }
 
-void addBodies(ChainFrame& f, FrameSource& source, const ChainView& view, const std::vector<Mesh>& meshes,
+void addBodies(ChainFrame& f, FrameSource& source, const ChainView& view, const RunMeshes& meshes,
                BodyCache* cache) {
     const ChainInfo& info = source.info();
     if (info.bodyCount() == 0) return;
     SceneBodies& b = f.scene.bodies;
     BodyCache local;
     bodiesAtTime(source, f.time, b.draw.poses, cache ? *cache : local);
-    b.draw.meshOfBody = info.bodyType;
-    b.meshes = usedMeshes(meshes, b.draw.meshOfBody);
+    b.draw.meshOfBody = meshes.meshOfBody;
+    b.meshes = meshes.bodies;
     b.draw.firstPickId = uint32_t(info.plateCount());
     b.isPulley.resize(info.bodyCount());
     for (size_t i = 0; i < info.bodyCount(); ++i)
@@ -316,9 +317,29 @@ void showEnvelope(ChainFrame& f, const RunScan& run, const QuantitySpec& q, Fiel
 
 }  // namespace
 
+RunMeshes runMeshes(const ChainInfo& info, const std::vector<SceneMesh>& plates, const std::vector<Mesh>* bodies) {
+    RunMeshes m;
+    m.meshOfPlate = info.plateType;
+    m.plates = usedMeshes(plates, m.meshOfPlate);
+    std::vector<MeshExtent> extents;
+    for (const SceneMesh& p : m.plates) extents.push_back(meshExtent(p.mesh, p.l));
+    m.extents = std::move(extents);
+    if (bodies) {
+        m.meshOfBody = info.bodyType;
+        m.bodies = usedMeshes(*bodies, m.meshOfBody);
+        m.haveBodies = true;
+    }
+    return m;
+}
+
 ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double time, const ChainView& view,
                       FrameCache& cache, const std::vector<SceneMesh>& meshes, const RunScan* run,
                       const std::vector<Mesh>* bodies, BodyCache* bodyCache) {
+    return chainFrame(source, sourceName, time, view, cache, runMeshes(source.info(), meshes, bodies), run, bodyCache);
+}
+
+ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double time, const ChainView& view,
+                      FrameCache& cache, const RunMeshes& meshes, const RunScan* run, BodyCache* bodyCache) {
     const ChainInfo& info = source.info();
     ChainFrame f;
     f.time = time;
@@ -328,10 +349,11 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
     const QuantitySpec q = colorQuantity(info, view);
     statesAtTime(source, time, s.strips.states, cache, q.field);
     showQuantity(info, q, s.strips.states);
-    s.strips.meshOfStrip = info.plateType;
-    s.meshes = usedMeshes(meshes, s.strips.meshOfStrip);
+    s.strips.meshOfStrip = meshes.meshOfPlate;
+    s.meshes = meshes.plates;  // the run's: no mesh copied
+    s.extents = meshes.extents;
     skipInvalidPlates(f, info, sourceName);
-    if (bodies) addBodies(f, source, view, *bodies, bodyCache);
+    if (meshes.haveBodies) addBodies(f, source, view, meshes, bodyCache);
     RunScan local;
     if (!run && (view.autoZoom || view.range == RangeMode::Global || q.envelope != Envelope::None)) {
         local = scanRun(source, q);

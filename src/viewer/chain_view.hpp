@@ -124,6 +124,22 @@ constexpr size_t kMaxDrawnVertices = 256000000;
 void checkChainVertices(const ChainInfo& info, const std::vector<SceneMesh>& meshes, const std::vector<Mesh>& bodies,
                         const ChainView& view);
 
+// The meshes of a run as its frames hold them, made once per run (and tessellation): the
+// used plate and body types' alone (plateMeshes and bodyMeshes leave the others empty), held
+// in SharedList so that a frame refers to them and copies none, and per plate (body) its
+// mesh's index among them. Renderers take the per-type lists (addSceneMeshes skips the empty
+// ones), so their mesh ids are these indices.
+struct RunMeshes {
+    SharedList<SceneMesh> plates;
+    SharedList<MeshExtent> extents;  // meshExtent of each of `plates` (Scene::extents)
+    std::vector<uint32_t> meshOfPlate;
+    SharedList<Mesh> bodies;
+    std::vector<uint32_t> meshOfBody;
+    bool haveBodies = false;  // made with the bodies' meshes: the frames show the bodies
+};
+// `bodies`: bodyMeshes of the source, or none (the frames without their bodies).
+RunMeshes runMeshes(const ChainInfo& info, const std::vector<SceneMesh>& plates, const std::vector<Mesh>* bodies);
+
 // `sourceName` leads warnings; `run` (optional; partial while a scan goes on) is the run's
 // range and deformation: without it, a view that needs them (global range, auto zoom) reads
 // every frame. With
@@ -132,6 +148,10 @@ void checkChainVertices(const ChainInfo& info, const std::vector<SceneMesh>& mes
 ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double time, const ChainView& view,
                       FrameCache& cache, const std::vector<SceneMesh>& meshes,
                       const RunScan* run = nullptr, const std::vector<Mesh>* bodies = nullptr,
+                      BodyCache* bodyCache = nullptr);
+// The same with the run's meshes made once (runMeshes): the frame's scene refers to them.
+ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double time, const ChainView& view,
+                      FrameCache& cache, const RunMeshes& meshes, const RunScan* run = nullptr,
                       BodyCache* bodyCache = nullptr);
 
 }  // namespace stripview

@@ -108,6 +108,7 @@ double colourByDifference(ChainFrame& a, const ChainFrame& b, const ChainInfo& i
 
 Scene overlayScene(const Scene& a, Scene b, const glm::vec4& colour) {
     b.meshes = a.meshes;
+    b.extents = a.extents;
     b.strips.meshOfStrip = a.strips.meshOfStrip;
     b.bodies = SceneBodies{};
     b.highlight = -1;
@@ -153,13 +154,16 @@ std::unique_ptr<CompareRun> openCompareRun(const ChainInfo& a, const std::string
 }
 
 ChainFrame compareFrame(CompareRun& b, double time, const ChainView& view, const RunScan* runOfA,
-                        const std::vector<SceneMesh>& meshesOfA, const ChainFrame& frameOfA) {
+                        const RunMeshes& meshesOfA) {
     ChainView shown = view;
     if (shown.colorBy.empty()) shown.colorBy = b.defaultColour;
-    ChainFrame f = chainFrame(*b.frames, b.name, time, shown, b.cache, meshesOfA, runOfA,
-                              b.sameBodies ? &b.bodyMeshes : nullptr, &b.bodyCache);
-    f.scene.strips.meshOfStrip = frameOfA.scene.strips.meshOfStrip;
-    f.scene.meshes = frameOfA.scene.meshes;
+    if (!b.meshes.plates.sameAs(meshesOfA.plates)) {  // once per A's meshes (a tessellation)
+        b.meshes = b.sameBodies ? runMeshes(b.frames->info(), {}, &b.bodyMeshes) : RunMeshes{};
+        b.meshes.plates = meshesOfA.plates;
+        b.meshes.extents = meshesOfA.extents;
+        b.meshes.meshOfPlate = meshesOfA.meshOfPlate;
+    }
+    ChainFrame f = chainFrame(*b.frames, b.name, time, shown, b.cache, b.meshes, runOfA, &b.bodyCache);
     const std::vector<double>& t = b.frames->info().frameTimes;
     if (time < t.front() || time > t.back())
         f.warnings.push_back("compare: t = " + exactNumber(time) + " s is outside " + printable(b.name, 80) +

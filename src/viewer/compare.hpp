@@ -66,6 +66,7 @@ struct CompareRun {
     FrameCache cache;
     BodyCache bodyCache;
     RunScan run;  // B's own scan (range, deformation, envelope), joined with A's (runOfBoth)
+    RunMeshes meshes;  // A's plate meshes and B's bodies (compareFrame makes it once per A's)
     bool scanDone() const { return run.frames >= frames->info().frameCount(); }
 };
 // A's scan joined with B's for the frames of both: one zoom (the larger deformation) and one
@@ -81,7 +82,7 @@ std::unique_ptr<CompareRun> openCompareRun(const ChainInfo& a, const std::string
 // B's frame drawn with A's meshes and renderers: `meshesOfA` (plate i has A's mesh of plate i,
 // checkComparable), B's bodies only where they are of A's body types.
 ChainFrame compareFrame(CompareRun& b, double time, const ChainView& view, const RunScan* runOfA,
-                        const std::vector<SceneMesh>& meshesOfA, const ChainFrame& frameOfA);
+                        const RunMeshes& meshesOfA);
 
 // Both runs into the bound framebuffer: the viewport the caller set split in two, A in the
 // left half and B in the right, each cleared to its background inside its half only (the

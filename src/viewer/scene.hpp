@@ -62,7 +62,7 @@ enum class PulleyDisplay {
 // The rigid bodies of a chain (pins, sheaves, meshes): one mesh per body type, the poses at
 // this time, and how they are shown.
 struct SceneBodies {
-    std::vector<Mesh> meshes;      // per body type some body uses (chain/body_mesh.hpp)
+    SharedList<Mesh> meshes;       // per body type some body uses (chain/body_mesh.hpp); the run's
     BodyDraw draw;                 // meshOfBody indexes `meshes`; firstPickId = plate count
     std::vector<uint8_t> isPulley; // per body: a sheave (drawn per `pulleys`, the rest per `pins`)
     bool pins = true;
@@ -76,7 +76,11 @@ struct SceneBodies {
 bool bodyShown(const SceneBodies& b, size_t i);
 
 struct Scene {
-    std::vector<SceneMesh> meshes;
+    SharedList<SceneMesh> meshes;  // a chain frame's are its run's (RunMeshes), not copies
+    // meshExtent of each of `meshes` where the run measured them once (RunMeshes); empty (or
+    // not one per mesh): sceneExtents measures them. Whoever gives the scene other meshes
+    // gives it their extents or none.
+    SharedList<MeshExtent> extents;
     StripDraw strips;
     SceneBodies bodies;
     std::vector<SceneLayer> layers;
@@ -100,7 +104,8 @@ bool scenePrepared(const Scene& scene);
 // The prepared strips of every layer: scene.prepared when scenePrepared, else made into
 // `scratch` (prepareStrip once per strip and layer) and that returned.
 const std::vector<PreparedStrips>& preparedLayers(const Scene& scene, std::vector<PreparedStrips>& scratch);
-// The extent of each of the scene's meshes (render/culling.hpp meshExtent), for prepareStrips.
+// The extent of each of the scene's meshes (render/culling.hpp meshExtent), for prepareStrips:
+// scene.extents where it has one per mesh, else measured.
 std::vector<MeshExtent> sceneExtents(const Scene& scene);
 // Every strip's undeformed state (restState of its mesh's l): what a "rest" layer draws.
 std::vector<StripState> restStates(const Scene& scene);

@@ -28,6 +28,7 @@ struct ViewerModel::Source {
     std::string name;
     std::vector<SceneMesh> meshes;
     std::vector<Mesh> bodyMeshes;  // per body type
+    RunMeshes used;                // the used ones, which every frame refers to (runMeshes)
     FrameCache cache;
     BodyCache bodyCache;
     RunScan run;  // the colour range and the deformation over the frames scanned so far
@@ -62,6 +63,7 @@ void ViewerModel::open(std::unique_ptr<FrameSource> frames, const std::string& n
     s->meshes = plateMeshes(info, settings_.view.tessellation);  // std::invalid_argument for a bad plate
     s->bodyMeshes = stripview::bodyMeshes(info);
     checkChainVertices(info, s->meshes, s->bodyMeshes, settings_.view);  // as render's bound, when it opens
+    s->used = runMeshes(info, s->meshes, &s->bodyMeshes);
     const double wanted = std::isnan(settings_.time) ? info.frameTimes.front() : settings_.time;
     const double t = std::clamp(wanted, info.frameTimes.front(), info.frameTimes.back());
     std::vector<StripState> first;
@@ -175,6 +177,7 @@ void ViewerModel::adopt(ViewSettings next, const std::vector<std::string>& keys)
     for (const std::string& key : keys) effects |= settingEffects(key);
     if ((effects & kRemesh) && next.view.tessellation != settings_.view.tessellation && source_) {
         source_->meshes = plateMeshes(info(), next.view.tessellation);
+        source_->used = runMeshes(info(), source_->meshes, &source_->bodyMeshes);
         pending_ |= kRenderers;
     }
     if (effects & stripview::kRenderers) pending_ |= kRenderers;  // their capabilities change
@@ -389,9 +392,8 @@ void ViewerModel::finishScan() {
 void ViewerModel::compareFrames(const ChainView& view) {
     Source& s = *source_;
     const RunScan runA = runOfBoth(s.run, compare_->run), runB = runOfBoth(compare_->run, s.run);
-    ChainFrame a = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.meshes, &runA, &s.bodyMeshes,
-                              &s.bodyCache);
-    ChainFrame b = stripview::compareFrame(*compare_, settings_.time, view, &runB, s.meshes, a);
+    ChainFrame a = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.used, &runA, &s.bodyCache);
+    ChainFrame b = stripview::compareFrame(*compare_, settings_.time, view, &runB, s.used);
     const CompareLayout shown = layout();
     const bool difference = settings_.view.colorBy.rfind("diff:", 0) == 0;
     largestDifference_ = difference ? colourByDifference(a, b, info(), colorQuantity(info(), view)) : 0;
@@ -430,8 +432,7 @@ bool ViewerModel::rebuildFrame(int width, int height) {
     try {
         view = shownView(view);
         if (!compare_) {
-            frame_ = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.meshes, &s.run, &s.bodyMeshes,
-                                &s.bodyCache);
+            frame_ = chainFrame(*s.frames, s.name, settings_.time, view, s.cache, s.used, &s.run, &s.bodyCache);
         } else {
             compareFrames(view);
             prepareScene(compareFrame_.scene);

@@ -10,6 +10,7 @@
 #include "chain/demo_chain.hpp"
 #include "core/prepared_strips.hpp"
 #include "core/strip.hpp"
+#include "render/culling.hpp"
 #include "support/small_demo.hpp"
 #include "viewer/viewer_model.hpp"
 
@@ -141,6 +142,50 @@ TEST_F(ViewerModelTest, AFramePreparesEachPlateOncePerLayer) {
         EXPECT_EQ(s.prepared[0].frames[i].chord.L, f.chord.L) << "plate " << i;
         EXPECT_EQ(s.prepared[1].frames[i].chord.L, l) << "the rest shape at zoom 0, plate " << i;
     }
+}
+
+// The frames refer to the meshes the run holds (RunMeshes, SharedList): a new frame, the
+// compared run's and its ghost copy none; another tessellation gives the run other meshes.
+TEST(ViewerModel, FramesReferToTheRunsMeshesAndCopyNone) {
+    ViewerModel m;
+    m.open(smallRun(1500), "a");
+    ASSERT_TRUE(m.prepare(kW, kH));
+    const std::vector<SceneMesh>* plates = &m.frame().scene.meshes.list();
+    const std::vector<Mesh>* bodies = &m.frame().scene.bodies.meshes.list();
+    ASSERT_FALSE(plates->empty());
+    ASSERT_FALSE(bodies->empty());
+    m.set("time", "0.1");
+    ASSERT_TRUE(m.prepare(kW, kH));
+    EXPECT_EQ(&m.frame().scene.meshes.list(), plates) << "the next frame holds the same plate meshes";
+    EXPECT_EQ(&m.frame().scene.bodies.meshes.list(), bodies);
+    m.openCompare(smallRun(3000), "b");
+    for (const char* layout : {"side", "overlay"}) {
+        m.set("layout", layout);
+        ASSERT_TRUE(m.prepare(kW, kH));
+        EXPECT_EQ(&m.frame().scene.meshes.list(), plates) << layout;
+        EXPECT_TRUE(m.compareFrame().scene.meshes.sameAs(m.frame().scene.meshes)) << layout << ": B draws A's";
+    }
+    m.set("layout", "side");
+    ASSERT_TRUE(m.prepare(kW, kH));
+    EXPECT_EQ(m.compareFrame().scene.bodies.meshes.size(), m.frame().scene.bodies.meshes.size());
+    EXPECT_FALSE(m.compareFrame().scene.bodies.meshes.sameAs(m.frame().scene.bodies.meshes)) << "B's own bodies";
+    const std::vector<Mesh>* bodiesOfB = &m.compareFrame().scene.bodies.meshes.list();
+    m.set("time", "0.05");
+    ASSERT_TRUE(m.prepare(kW, kH));
+    EXPECT_EQ(&m.compareFrame().scene.bodies.meshes.list(), bodiesOfB) << "held by B's run, not made per frame";
+    m.set("tess", "coarse");
+    ASSERT_TRUE(m.prepare(kW, kH));
+    EXPECT_NE(&m.frame().scene.meshes.list(), plates) << "other meshes for another tessellation";
+    EXPECT_TRUE(m.compareFrame().scene.meshes.sameAs(m.frame().scene.meshes));
+    const Scene& now = m.frame().scene;
+    ASSERT_EQ(now.extents.size(), now.meshes.size());  // measured once with them, for prepareScene
+    for (size_t k = 0; k < now.meshes.size(); ++k) {
+        const MeshExtent e = meshExtent(now.meshes[k].mesh, now.meshes[k].l);
+        EXPECT_EQ(now.extents[k].sectionRadius, e.sectionRadius);
+        EXPECT_EQ(now.extents[k].overhang, e.overhang);
+    }
+    EXPECT_EQ(now.meshes.at(now.strips.meshOfStrip[0]).mesh.vertexCount(),
+              m.meshes().at(m.info().plateType[0]).mesh.vertexCount());
 }
 
 TEST_F(ViewerModelTest, SelectionIsThePickSetting) {

@@ -187,9 +187,12 @@ TEST(Lod, AFrameWhileMovingIsCoarserButKeepsTheWindows) {
     auto stripVertices = [&](double floorPixels, bool markedSimpler) {
         ChainFrame f = smallFrame(-1, true, 640, 360, 100);
         for (SceneLayer& layer : f.scene.layers) layer.style.lodFloorPixels = floorPixels;
-        if (!markedSimpler)
-            for (SceneMesh& m : f.scene.meshes)
+        if (!markedSimpler) {
+            std::vector<SceneMesh> meshes = f.scene.meshes;  // the run's are shared: a list of its own
+            for (SceneMesh& m : meshes)
                 for (PlateLevel& lv : m.coarser) lv.options.outline = PlateOutlineKind::Exact;
+            f.scene.meshes = std::move(meshes);
+        }
         RenderReport r;
         renderSceneOffscreen(f.scene, s, &r);
         RenderReport bodies;  // the same without strips: what the pins add
