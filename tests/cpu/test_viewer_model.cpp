@@ -8,7 +8,9 @@
 #include <memory>
 
 #include "chain/demo_chain.hpp"
+#include "core/prepared_strips.hpp"
 #include "core/strip.hpp"
+#include "render/culling.hpp"
 #include "support/small_demo.hpp"
 #include "viewer/viewer_model.hpp"
 
@@ -117,6 +119,73 @@ TEST_F(ViewerModelTest, TheTrackingCameraFollowsThePlate) {
     ASSERT_TRUE(m.prepare(kW, kH));
     EXPECT_NEAR(glm::length(m.camera().eye - held.eye), 0, 1e-12);
     EXPECT_THROW(m.set("track", "100000"), InputError);  // past the last plate
+}
+
+// One frame prepares each drawn plate once per layer (core/prepared_strips.hpp), for the fit,
+// the tracking camera and the draws alike: nothing computed again per reader.
+TEST_F(ViewerModelTest, AFramePreparesEachPlateOncePerLayer) {
+    m.setState("track=5&overlay=1&time=0.05");
+    const unsigned long long before = prepareStripCalls();
+    ASSERT_TRUE(m.prepare(kW, kH));  // the frame, the fit, the tracked plate's pose
+    const Scene& s = m.frame().scene;
+    ASSERT_EQ(s.layers.size(), 2u);  // deformed + the rest shape
+    ASSERT_TRUE(scenePrepared(s));
+    size_t drawn = 0;
+    for (size_t i = 0; i < s.strips.states.size(); ++i) drawn += s.strips.visible.empty() || s.strips.visible[i];
+    ASSERT_GT(drawn, 0u);
+    EXPECT_EQ(prepareStripCalls() - before, drawn * s.layers.size());
+    for (size_t i = 0; i < s.strips.states.size(); ++i) {
+        if (!s.prepared[0].valid[i]) continue;
+        const double l = s.meshes.at(s.strips.meshOfStrip[i]).l;
+        const StripFrame<double> f = prepareStrip(s.strips.states[i], l, m.frame().zoom);
+        EXPECT_EQ(s.prepared[0].frames[i].M, f.M) << "plate " << i;
+        EXPECT_EQ(s.prepared[0].frames[i].chord.L, f.chord.L) << "plate " << i;
+        EXPECT_EQ(s.prepared[1].frames[i].chord.L, l) << "the rest shape at zoom 0, plate " << i;
+    }
+}
+
+// The frames refer to the meshes the run holds (RunMeshes, SharedList): a new frame, the
+// compared run's and its ghost copy none; another tessellation gives the run other meshes.
+TEST(ViewerModel, FramesReferToTheRunsMeshesAndCopyNone) {
+    ViewerModel m;
+    m.open(smallRun(1500), "a");
+    ASSERT_TRUE(m.prepare(kW, kH));
+    const std::vector<SceneMesh>* plates = &m.frame().scene.meshes.list();
+    const std::vector<Mesh>* bodies = &m.frame().scene.bodies.meshes.list();
+    ASSERT_FALSE(plates->empty());
+    ASSERT_FALSE(bodies->empty());
+    m.set("time", "0.1");
+    ASSERT_TRUE(m.prepare(kW, kH));
+    EXPECT_EQ(&m.frame().scene.meshes.list(), plates) << "the next frame holds the same plate meshes";
+    EXPECT_EQ(&m.frame().scene.bodies.meshes.list(), bodies);
+    m.openCompare(smallRun(3000), "b");
+    for (const char* layout : {"side", "overlay"}) {
+        m.set("layout", layout);
+        ASSERT_TRUE(m.prepare(kW, kH));
+        EXPECT_EQ(&m.frame().scene.meshes.list(), plates) << layout;
+        EXPECT_TRUE(m.compareFrame().scene.meshes.sameAs(m.frame().scene.meshes)) << layout << ": B draws A's";
+    }
+    m.set("layout", "side");
+    ASSERT_TRUE(m.prepare(kW, kH));
+    EXPECT_EQ(m.compareFrame().scene.bodies.meshes.size(), m.frame().scene.bodies.meshes.size());
+    EXPECT_FALSE(m.compareFrame().scene.bodies.meshes.sameAs(m.frame().scene.bodies.meshes)) << "B's own bodies";
+    const std::vector<Mesh>* bodiesOfB = &m.compareFrame().scene.bodies.meshes.list();
+    m.set("time", "0.05");
+    ASSERT_TRUE(m.prepare(kW, kH));
+    EXPECT_EQ(&m.compareFrame().scene.bodies.meshes.list(), bodiesOfB) << "held by B's run, not made per frame";
+    m.set("tess", "coarse");
+    ASSERT_TRUE(m.prepare(kW, kH));
+    EXPECT_NE(&m.frame().scene.meshes.list(), plates) << "other meshes for another tessellation";
+    EXPECT_TRUE(m.compareFrame().scene.meshes.sameAs(m.frame().scene.meshes));
+    const Scene& now = m.frame().scene;
+    ASSERT_EQ(now.extents.size(), now.meshes.size());  // measured once with them, for prepareScene
+    for (size_t k = 0; k < now.meshes.size(); ++k) {
+        const MeshExtent e = meshExtent(now.meshes[k].mesh, now.meshes[k].l);
+        EXPECT_EQ(now.extents[k].sectionRadius, e.sectionRadius);
+        EXPECT_EQ(now.extents[k].overhang, e.overhang);
+    }
+    EXPECT_EQ(now.meshes.at(now.strips.meshOfStrip[0]).mesh.vertexCount(),
+              m.meshes().at(m.info().plateType[0]).mesh.vertexCount());
 }
 
 TEST_F(ViewerModelTest, SelectionIsThePickSetting) {
