@@ -26,6 +26,7 @@
 #include "platform/surface.hpp"
 #include "viewer/keys.hpp"
 #include "viewer/recording.hpp"
+#include "viewer/settings.hpp"
 #include "viewer/viewer.hpp"
 
 using stripview::Viewer;
@@ -47,7 +48,8 @@ namespace {
 
 struct App {
     std::string canvas;
-    int fixedWidth = 0, fixedHeight = 0;  // ?canvas=WxH: a drawing buffer of exactly this size
+    int fixedWidth = 0, fixedHeight = 0;  // canvas=WxH: a drawing buffer of exactly this size
+    std::string startProblems;            // the URL query's keys that were not applied
     std::optional<stripview::platform::Surface> context;
     std::unique_ptr<Viewer> viewer;
     std::unique_ptr<stripview::VideoRecorder> recorder;  // Record video, while it runs
@@ -227,15 +229,17 @@ EM_BOOL onFrame(double timeMs, void*) {
     return EM_TRUE;
 }
 
-std::string optionValue(const std::string& options, const std::string& key) {
-    const std::string k = key + "=";
-    size_t at = 0;
-    while (at < options.size()) {
-        const size_t end = std::min(options.find('&', at), options.size());
-        if (options.compare(at, k.size(), k) == 0) return options.substr(at + k.size(), end - at - k.size());
+// instancing=0|1, as older links wrote it: the key's off|on.
+std::string legacyInstancing(const std::string& text) {
+    std::string out;
+    for (size_t at = 0; at <= text.size();) {
+        const size_t end = std::min(text.find('&', at), text.size());
+        std::string pair = text.substr(at, end - at);
+        if (pair == "instancing=0" || pair == "instancing=1") pair = pair.back() == '1' ? "instancing=on" : "instancing=off";
+        out += (at ? "&" : "") + pair;
         at = end + 1;
     }
-    return "";
+    return out;
 }
 
 const char* keep(std::string s) {
@@ -278,46 +282,38 @@ stripview::Viewer* webViewer() { return app ? app->viewer.get() : nullptr; }
 extern "C" {
 
 // Creates the context on `canvas` (a CSS selector) and the viewer on the demo chain, and
-// starts drawing. options: "batch=N" (cap GL_MAX_VERTEX_UNIFORM_VECTORS, 128 = the GLES2
-// minimum), "instancing=0", "webgl=2" (try WebGL 2 first), "canvas=WxH" (a fixed drawing
-// buffer), "links=N", "across=N" (the demo chain's size, as `stripview demo`), "softgl=0|1"
-// (the page's finding: WebGL runs on a software rasterizer), "canvasaa=0|1" (the canvas's own
-// multisampling; the page asks for none on software GL), "aa=auto|on|off" (the setting, before
-// the hash's). Returns 0; 2 when
-// the browser gives no WebGL context (the page says what to try); 1 for any other failure;
-// sv_message() says why.
-EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
+// starts drawing. `query` and `hash` are the page's URL's (percent-decoded), in the settings
+// vocabulary (viewer/settings.hpp): its start options (PageStart: canvas, webgl, links,
+// across, from the query, then the hash) are read here, before the context is made; the
+// query's keys are the viewer's first state (batch, instancing: 0|1 as older links wrote it,
+// aa, any view key), the hash's come after (sv_set_state). softgl: the page's finding that
+// WebGL runs on a software rasterizer (there the canvas is made without multisampling).
+// Returns 0 (the query's problems, if any, in sv_info's start.problems); 2 when the browser
+// gives no WebGL context (the page says what to try); 1 for any other failure; sv_message()
+// says why.
+EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* query, const char* hash, int softgl) {
     if (app && app->viewer) return fail("sv_start: already started");
     if (!app) app = new App;
     app->canvas = canvas;
-    const std::string opts = options ? options : "";
     try {
+        const std::string first = legacyInstancing(query ? query : "");
+        stripview::ViewSettings start;  // the start options: the query's, then the hash's
+        stripview::applySettings(start, first);
+        stripview::applySettings(start, hash ? hash : "");  // its problems: sv_set_state's, later
+        const stripview::PageStart& page = start.page;
+        app->fixedWidth = page.canvasWidth;
+        app->fixedHeight = page.canvasHeight;
         stripview::ViewerOptions vo;
         vo.ownsContext = true;  // the page's canvas: no state read back in a frame (a wait for the GPU process)
         vo.frameLegend = false;  // the page shows the legend as HTML beside the canvas (web/index.html)
-        stripview::DemoParams demo;
-        if (const std::string l = optionValue(opts, "links"); !l.empty()) demo.links = std::atoi(l.c_str());
-        if (const std::string a = optionValue(opts, "across"); !a.empty()) demo.platesAcross = std::atoi(a.c_str());
-        // The start options that are settings keys (viewer/settings.hpp's table): batch,
-        // instancing (0|1 as older links wrote it: off|on), aa.
-        std::string start;
-        for (const std::string key : {"batch", "instancing", "aa"}) {
-            std::string v = optionValue(opts, key);
-            if (v.empty()) continue;
-            if (key == "instancing" && (v == "0" || v == "1")) v = v == "1" ? "on" : "off";
-            start += (start.empty() ? "" : "&") + key + "=" + v;
-        }
-        if (const std::string c = optionValue(opts, "canvas"); !c.empty()) {
-            if (std::sscanf(c.c_str(), "%dx%d", &app->fixedWidth, &app->fixedHeight) != 2 || app->fixedWidth <= 0 ||
-                app->fixedHeight <= 0 || app->fixedWidth > 8192 || app->fixedHeight > 8192)
-                throw std::runtime_error("canvas: expected WxH, got '" + c + "'");
-        }
+        vo.softwareGl = softgl ? 1 : 0;
         stripview::platform::SurfaceOptions co;
         co.backend = stripview::platform::Backend::Emscripten;
         co.canvas = app->canvas;
-        co.preferWebGl2 = optionValue(opts, "webgl") == "2";
-        co.antialias = optionValue(opts, "canvasaa") != "0";
-        if (const std::string g = optionValue(opts, "softgl"); !g.empty()) vo.softwareGl = g == "1" ? 1 : 0;
+        co.preferWebGl2 = page.webgl == 2;
+        // The canvas's own multisampling is fixed when it is made: none on software GL (it
+        // costs 2.3x a frame; the viewer antialiases the picture at rest) or with aa=off.
+        co.antialias = !softgl && start.antialias != stripview::Antialias::Off;
         bufferSize(co.width, co.height);
         co.onEvent = [](stripview::platform::ContextEvent ev) {
             if (!app || !app->viewer) return;
@@ -331,9 +327,8 @@ EMSCRIPTEN_KEEPALIVE int sv_start(const char* canvas, const char* options) {
         };
         app->context = stripview::platform::Surface::create(co);
         app->viewer = std::make_unique<Viewer>(app->context->procAddress(), vo);
-        if (const std::string problems = app->viewer->setState(start); !problems.empty())
-            throw std::runtime_error(problems);
-        app->viewer->open(std::make_unique<stripview::DemoChain>(demo), "demo chain");
+        app->startProblems = app->viewer->setState(first);
+        app->viewer->open(std::make_unique<stripview::DemoChain>(page.demo), "demo chain");
     } catch (const std::exception& e) {
         app->viewer.reset();
         app->context.reset();
@@ -402,6 +397,8 @@ EMSCRIPTEN_KEEPALIVE const char* sv_info() {
     nlohmann::json j = nlohmann::json::parse(stripview::statusJson(app->viewer->status()));
     j["platform"] = app->context->describe();
     j["consoleError"] = app->lastConsoleError;
+    j["start"] = {{"canvas", app->fixedWidth > 0 ? nlohmann::json{app->fixedWidth, app->fixedHeight} : nlohmann::json()},
+                  {"problems", app->startProblems}};
     return keep(j.dump());
 }
 

@@ -1,14 +1,14 @@
 // The page glue: HTML controls -> the C++ viewer (web/main.cpp, through ccall) and back.
 // Every decision lives in C++; this file moves values, files and bytes.
 //
-// URL: ?batch=128 (the GLES2 minimum of vertex uniform vectors), ?instancing=0|1, ?webgl=2, ?aa=,
-// ?canvas=WxH (a fixed drawing buffer), ?links=N&across=N (the demo's size) start the viewer;
-// #zoom=..&time=..&cam=.. is the view state (sv_state / sv_set_state), kept up to date while
-// you work, so a link shares a view. aa=auto|on|off (hash or query) is the antialiasing:
-// before the context is made, a throwaway canvas's WEBGL_debug_renderer_info says whether
-// WebGL runs on a software rasterizer (SwiftShader, llvmpipe, ...); there the canvas is made
-// without multisampling (it costs 2.3x a frame) and the viewer antialiases the picture at
-// rest (viewer/viewer.hpp); on a GPU the canvas antialiases as before (aa=off: it does not).
+// URL: query and hash are in the settings vocabulary (viewer/settings.hpp). The query's keys
+// start the viewer: the page's start options (canvas=WxH, webgl=2, links=N, across=N: read
+// before the context is made, also from the hash) and any other key (batch=128, instancing,
+// aa, a view); #zoom=..&time=..&cam=.. is the view state (sv_state / sv_set_state), kept up to
+// date while you work, so a link shares a view. Before the context is made, a throwaway
+// canvas's WEBGL_debug_renderer_info says whether WebGL runs on a software rasterizer
+// (SwiftShader, llvmpipe, ...); there the canvas is made without multisampling (it costs 2.3x
+// a frame) and the viewer antialiases the picture at rest (the aa key, viewer/viewer.hpp).
 //
 // window.stripview is the page's API (the browser tests use it too): ready (a promise),
 // set(key, value), command(name), state(), info(), pick(x, y), screenshot(w, h, options),
@@ -19,7 +19,6 @@
 
 (() => {
   const $ = (id) => document.getElementById(id);
-  const params = new URLSearchParams(location.search);
   let M = null;  // the Emscripten module
 
   // ---- streaming results files (C++ asks through js_arrived / js_read_at / js_request) ----
@@ -600,14 +599,6 @@
   }
 
   const ready = (async () => {
-    const canvasSize = params.get('canvas');
-    if (canvasSize && /^\d+x\d+$/.test(canvasSize)) {
-      const [w, h] = canvasSize.split('x').map(Number);
-      const c = $('canvas');
-      c.classList.add('fixed');
-      c.style.width = `${w}px`;
-      c.style.height = `${h}px`;
-    }
     loading('Loading the viewer…');
     try {
       let failed;
@@ -622,16 +613,14 @@
     // The browser's reason for refusing a context (Firefox and Chromium give one), for the status line.
     let refused = '';
     $('canvas').addEventListener('webglcontextcreationerror', (e) => { refused = e.statusMessage || ''; });
-    // The canvas's own antialiasing is fixed when its context is made: aa from the URL first.
+    // The URL's query and hash in the settings vocabulary: sv_start reads the start options
+    // (canvas, webgl, links, across) from them, and makes the canvas without multisampling on
+    // a software rasterizer (probeRenderer) or with aa=off.
     const probe = probeRenderer();
-    const hashAa = new URLSearchParams(location.hash.slice(1)).get('aa');
     buildControls();
-    const aa = params.get('aa') || hashAa || table.aa.default;
-    const software = probe ? probe.software : false;
-    const options = ['batch', 'instancing', 'webgl', 'canvas', 'links', 'across', 'aa']
-      .filter((k) => params.has(k)).map((k) => `${k}=${params.get(k)}`)
-      .concat([`softgl=${software ? 1 : 0}`, `canvasaa=${!software && aa !== 'off' ? 1 : 0}`]).join('&');
-    const rc = M.ccall('sv_start', 'number', ['string', 'string'], ['#canvas', options]);
+    const rc = M.ccall('sv_start', 'number', ['string', 'string', 'string', 'number'],
+      ['#canvas', decodeURIComponent(location.search.slice(1)), decodeURIComponent(location.hash.slice(1)),
+       probe?.software ? 1 : 0]);
     if (rc) {
       const why = M.ccall('sv_message', 'string', [], []);
       if (rc === 2) {
@@ -644,6 +633,14 @@
       throw new Error(why);
     }
     loading('');
+    const start = info().start;
+    if (start.canvas) {  // canvas=WxH: the drawing buffer's size, on the page as well
+      const c = $('canvas');
+      c.classList.add('fixed');
+      c.style.width = `${start.canvas[0]}px`;
+      c.style.height = `${start.canvas[1]}px`;
+    }
+    if (start.problems) message(`Some of the start options in the URL were not applied: ${start.problems}`, true);
     wire();
     if (location.hash.length > 1) applyHash();  // before anything awaits: sync() rewrites the hash
     sync();

@@ -113,6 +113,36 @@ std::string cameraText(const ViewSettings& s) {
     return t;
 }
 
+// canvas=WxH, each 1..8192.
+void parseCanvas(ViewSettings& s, const std::string& value) {
+    const size_t x = value.find('x');
+    size_t w = 0, h = 0;
+    if (x == std::string::npos || !plateIndex(value.substr(0, x), w) || !plateIndex(value.substr(x + 1), h) ||
+        w < 1 || h < 1 || w > 8192 || h > 8192)
+        throw InputError("canvas: expected WxH, each 1..8192, got '" + printable(value, 40) + "'");
+    s.page.canvasWidth = int(w);
+    s.page.canvasHeight = int(h);
+}
+
+// A whole number for the demo chain (its own check, checkDemo, says which are taken).
+int demoNumber(const std::string& key, const std::string& value) {
+    const double n = number(key, value);
+    if (n != std::floor(n) || std::abs(n) > 1e9)
+        throw InputError(key + ": expected a whole number, got '" + printable(value, 40) + "'");
+    return int(n);
+}
+
+// The demo chain's own check (chain/demo_chain.hpp), its message under the key's name.
+void checkDemo(const std::string& key, const DemoParams& d) {
+    try {
+        validateDemoParams(d);
+    } catch (const std::invalid_argument& e) {
+        const std::string why = e.what();
+        const size_t colon = why.find(": ");
+        throw InputError(key + ": " + (colon == std::string::npos ? why : why.substr(colon + 2)));
+    }
+}
+
 using Parse = std::function<void(ViewSettings&, const std::string&)>;
 using Text = std::function<std::string(const ViewSettings&)>;
 
@@ -436,6 +466,47 @@ std::vector<SettingKey> makeTable() {
                               [](ViewSettings& s, const std::string& v) { s.camera = parseCamera(v); }, cameraText),
                      "eye, target, up: 9 numbers (and an optional vertical fov in degrees); none: fitted", "", "",
                      kDrawing, kCamera | kAnchor));
+    // The web page's start options (PageStart), last: never written.
+    const auto start = [](SettingKey k) {
+        k.start = true;
+        k.written = [](const ViewSettings&) { return false; };
+        return k;
+    };
+    t.push_back(start(with(valueKey("canvas", SettingType::Text, parseCanvas,
+                                    [](const ViewSettings& s) {
+                                        const PageStart& p = s.page;
+                                        return p.canvasWidth > 0 ? std::to_string(p.canvasWidth) + "x" +
+                                                                       std::to_string(p.canvasHeight)
+                                                                 : std::string();
+                                    }),
+                           "`WxH`: a drawing buffer of exactly this size (1..8192 each; the tests' and benchmarks' "
+                           "fixed pictures); none: the canvas's CSS size times the pixel ratio",
+                           "", "", kWeb, kRedraw)));
+    t.push_back(start(with(choiceKey("webgl", {{"1", "WebGL 1"}, {"2", "WebGL 2"}},
+                                     [](ViewSettings& s, const std::string& v) { s.page.webgl = v == "2" ? 2 : 1; },
+                                     [](const ViewSettings& s) { return std::to_string(s.page.webgl); }),
+                           "the WebGL version asked first (2: WebGL 1 where the browser has no 2)", "", "", kWeb,
+                           kRedraw)));
+    t.push_back(start(with(valueKey("links", SettingType::Number,
+                                    [](ViewSettings& s, const std::string& v) {
+                                        DemoParams d = s.page.demo;
+                                        d.links = demoNumber("links", v);
+                                        checkDemo("links", d);
+                                        s.page.demo = d;
+                                    },
+                                    [](const ViewSettings& s) { return std::to_string(s.page.demo.links); }),
+                           "the demo chain's links (even, 50..20000, as `stripview demo --links`), shown until a "
+                           "file opens", "", "", kWeb, kRedraw)));
+    t.push_back(start(with(valueKey("across", SettingType::Number,
+                                    [](ViewSettings& s, const std::string& v) {
+                                        DemoParams d = s.page.demo;
+                                        d.platesAcross = demoNumber("across", v);
+                                        checkDemo("across", d);
+                                        s.page.demo = d;
+                                    },
+                                    [](const ViewSettings& s) { return std::to_string(s.page.demo.platesAcross); }),
+                           "the demo chain's plates per link across (1..64, as `stripview demo --across`)", "", "",
+                           kWeb, kRedraw)));
     return t;
 }
 
@@ -634,7 +705,7 @@ std::string settingsMarkdown() {
         }
         t += "| `" + k.name + "` | " + values + (values.empty() ? "" : ": ") + k.about + " | " +
              (d.empty() ? "-" : "`" + d + "`") + " | " + (cli.empty() ? "-" : cli) + " | " + frontEndNames(k.frontEnds) +
-             " |\n";
+             (k.start ? " (at start)" : "") + " |\n";
     }
     return t;
 }
@@ -651,7 +722,7 @@ std::string settingsJson() {
             if (k.effects & bit) effects.push_back(name);
         keys.push_back({{"name", k.name}, {"type", settingTypeName(k.type)}, {"default", settingDefault(k)},
                         {"choices", choices}, {"about", k.about}, {"cli", k.cli}, {"frontEnds", frontEnds},
-                        {"effects", effects}});
+                        {"effects", effects}, {"start", k.start}});
     }
     return keys.dump();
 }

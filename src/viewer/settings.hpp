@@ -17,7 +17,8 @@
 // (settingsMarkdown(), checked by tests/cpu/test_settings.cpp) and the web page's controls
 // (settingsJson(), web/main.cpp sv_settings_table) are made from it. formatSettings writes the
 // keys in the table's order: zoom..loop always (time, min and max when they apply), the rest
-// only when not at their defaults, cam last. Booleans also take true/false/on/off.
+// only when not at their defaults, cam last; the page's start options (canvas, webgl, links,
+// across: PageStart) never. Booleans also take true/false/on/off.
 //
 //   for (const SettingKey& k : settingKeys()) std::cout << k.name << " " << settingDefault(k);
 //   const unsigned e = settingEffects("tess");        // kRemesh | kExtent: what a viewer redoes
@@ -30,6 +31,7 @@
 #include <string_view>
 #include <vector>
 
+#include "chain/demo_chain.hpp"  // DemoParams: the web page's demo chain
 #include "io/number_format.hpp"  // exactNumber: the numbers of a state
 #include "render/camera.hpp"
 #include "viewer/chain_view.hpp"
@@ -58,6 +60,15 @@ const char* compareLayoutName(CompareLayout l);  // "auto", "side", "overlay", "
 // draw of its own; render: instanced where the context has them, for memory).
 enum class Instancing { Auto, On, Off };
 
+// The web page's start options: read from its URL (query, then hash) once, when it starts,
+// before its WebGL context is made, so a later change does nothing; not a view, so
+// formatSettings never writes them (a link keeps them in its query).
+struct PageStart {
+    int canvasWidth = 0, canvasHeight = 0;  // canvas=WxH: a fixed drawing buffer; 0: CSS size x pixel ratio
+    int webgl = 1;                          // 2: WebGL 2 where the browser has it, else 1
+    DemoParams demo;                        // links, across: the chain shown before a file opens
+};
+
 struct ViewSettings {
     ChainView view;               // zoom, kinematics, colours, camera preset, focus (its size unused)
     double time = NAN;            // s; NaN: the first frame
@@ -78,6 +89,7 @@ struct ViewSettings {
     DeformPath deform = DeformPath::Gpu;  // cpu: the C++ core and a pass-through shader
     Instancing instancing = Instancing::Auto;
     int batch = 0;                // a cap on GL_MAX_VERTEX_UNIFORM_VECTORS (128: GLES 2's minimum); 0 none
+    PageStart page;               // the web page's start (canvas, webgl, links, across)
 };
 
 // One key. Throws InputError "<key>: <problem>" for an unknown key or a bad value; `s` is
@@ -155,6 +167,8 @@ struct SettingKey {
     // default; `written` decides instead where set (min, max: with range=fixed).
     bool always = false;
     std::function<bool(const ViewSettings&)> written;
+    // A start option (PageStart): read when the front end starts, never written.
+    bool start = false;
 };
 
 // Every key, in the order formatSettings writes them.
@@ -172,7 +186,7 @@ std::string frontEndNames(unsigned frontEnds);
 // <!-- /settings-table -->; tests/cpu/test_settings.cpp compares the two.
 std::string settingsMarkdown();
 // The table as JSON for the web page's controls: [{"name", "type", "default", "choices":
-// [{"value", "label", "menu"}], "cli", "about", "frontEnds": [...], "effects": [...]}].
+// [{"value", "label", "menu"}], "cli", "about", "frontEnds": [...], "effects": [...], "start"}].
 std::string settingsJson();
 
 }  // namespace stripview

@@ -157,6 +157,66 @@ TEST(Settings, BadValuesNameTheKeyAndChangeNothing) {
     }
 }
 
+// The web page's start options (PageStart): parsed as every key, checked as the demo chain
+// checks itself, never written (a link keeps them in its query, not in the view).
+TEST(Settings, TheWebPagesStartOptionsAreKeys) {
+    ViewSettings s;
+    EXPECT_EQ(s.page.demo.links, DemoParams{}.links);
+    EXPECT_EQ(s.page.demo.platesAcross, DemoParams{}.platesAcross);
+    const std::string before = formatSettings(s);
+    EXPECT_EQ(applySettings(s, "canvas=640x480&webgl=2&links=60&across=3"), "");
+    EXPECT_EQ(s.page.canvasWidth, 640);
+    EXPECT_EQ(s.page.canvasHeight, 480);
+    EXPECT_EQ(s.page.webgl, 2);
+    EXPECT_EQ(s.page.demo.links, 60);
+    EXPECT_EQ(s.page.demo.platesAcross, 3);
+    EXPECT_EQ(formatSettings(s), before);
+    for (const char* name : {"canvas", "webgl", "links", "across"}) {
+        const SettingKey* k = findSettingKey(name);
+        ASSERT_NE(k, nullptr) << name;
+        EXPECT_TRUE(k->start) << name;
+        EXPECT_EQ(k->frontEnds, unsigned(kWeb)) << name;
+    }
+    EXPECT_EQ(settingDefault(*findSettingKey("canvas")), "");
+    EXPECT_EQ(findSettingKey("canvas")->text(s), "640x480");
+    EXPECT_EQ(settingDefault(*findSettingKey("links")), "100");
+    // Bad values: one line naming the key; nothing changes.
+    const std::pair<const char*, const char*> bad[] = {
+        {"canvas", "big"},      {"canvas", "0x10"},  {"canvas", "10x9000"}, {"canvas", "-5x5"}, {"canvas", "5x"},
+        {"canvas", "5x5x5"},    {"webgl", "3"},      {"links", "51"},       {"links", "10"},    {"links", "1e5"},
+        {"links", "60.5"},      {"across", "0"},     {"across", "65"},      {"across", "x"}};
+    for (const auto& [key, value] : bad) {
+        ViewSettings t = s;
+        try {
+            applySetting(t, key, value);
+            ADD_FAILURE() << key << "=" << value << " was taken";
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(what.rfind(std::string(key) + ": ", 0), 0u) << what;
+            EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+        }
+        EXPECT_EQ(t.page.canvasWidth, 640);
+        EXPECT_EQ(t.page.webgl, 2);
+        EXPECT_EQ(t.page.demo.links, 60);
+        EXPECT_EQ(t.page.demo.platesAcross, 3);
+    }
+    try {
+        applySetting(s, "links", "51");
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("links: must be even", 0), 0u) << e.what();
+    }
+    try {
+        applySetting(s, "across", "65");
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "across: must be in [1, 64] (got 65)");
+    }
+    try {
+        applySetting(s, "canvas", "big");
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "canvas: expected WxH, each 1..8192, got 'big'");
+    }
+}
+
 TEST(Settings, ManyKeysApplyTheGoodOnesAndReportTheBad) {
     ViewSettings s;
     const std::string problems = applySettings(s, "zoom=250&mode=odd&time=0.5&zooom=1&map=coolwarm");
@@ -255,7 +315,7 @@ TEST(SettingsTable, EveryChoiceReadsBackAndIsWrittenUnlessTheDefault) {
             EXPECT_EQ(k.text(s), c.value) << k.name;
             const std::string text = formatSettings(s);
             const bool written = ("&" + text + "&").find("&" + k.name + "=" + c.value + "&") != std::string::npos;
-            EXPECT_EQ(written, k.always || c.value != settingDefault(k)) << text;
+            EXPECT_EQ(written, !k.start && (k.always || c.value != settingDefault(k))) << text;
             EXPECT_FALSE(c.label.empty()) << k.name << "=" << c.value;
         }
         // A value that is none of them: the message lists them in the table's order.
@@ -285,7 +345,8 @@ TEST(SettingsTable, FormatSettingsWritesTheTablesOrder) {
     std::string order;
     for (const SettingKey& k : settingKeys()) order += k.name + " ";
     EXPECT_EQ(order, "zoom time mode rigid overlay normal field map range min max view speed loop fraction tess "
-                     "colorby pins pulleys lod focus pick track follow chainmap aa layout legend samples deform instancing batch cam ");
+                     "colorby pins pulleys lod focus pick track follow chainmap aa layout legend samples deform instancing batch cam "
+                     "canvas webgl links across ");
 }
 
 // A near miss names the key meant, in a short line; a name like none lists every key.
@@ -338,6 +399,7 @@ TEST(SettingsTable, TheJsonIsTheTable) {
     }
     EXPECT_EQ(j[size_t(findSettingKey("range") - settingKeys().data())]["choices"][2]["menu"], false);
     EXPECT_EQ(j[size_t(findSettingKey("tess") - settingKeys().data())]["effects"], nlohmann::json({"extent", "remesh"}));
+    for (size_t i = 0; i < j.size(); ++i) EXPECT_EQ(j[i]["start"], settingKeys()[i].start) << settingKeys()[i].name;
 }
 
 // README's table is settingsMarkdown()'s text. To update it: run this test with

@@ -6,7 +6,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 
-import { engine, openViewer, repo, startBrowser } from './support.mjs';
+import { engine, info, openViewer, repo, startBrowser } from './support.mjs';
 
 let browser;
 
@@ -84,4 +84,41 @@ test('web/index.html holds no <option> list or default of a setting', () => {
     assert.doesNotMatch(html, new RegExp(`id="${id}"[^>]*checked`), `#${id} has no default of its own`);
   }
   assert.doesNotMatch(html, /data-view=/, 'the preset views come from the table');
+});
+
+// The page's start options are keys of the table too (PageStart, read by sv_start through the
+// same parser): set in the URL's query they size the canvas, pick the WebGL version and the
+// demo chain; they are never written to the view state.
+test(`${engine}: the start options in the URL are the table's keys and take effect`, async () => {
+  const page = await openViewer(browser, { query: 'canvas=320x200&links=60&across=3&webgl=2' });
+  const got = await page.evaluate(() => {
+    const c = document.getElementById('canvas');
+    return { width: c.width, height: c.height, css: c.getBoundingClientRect().width, state: window.stripview.state() };
+  });
+  const { table } = await readPage(page);
+  const i = await info(page);
+  for (const key of ['canvas', 'webgl', 'links', 'across']) {
+    assert.equal(table[key]?.start, true, `${key} is a start key of the table`);
+    assert.deepEqual(table[key].frontEnds, ['web'], `${key} is the page's only`);
+  }
+  assert.deepEqual([got.width, got.height], [320, 200], 'canvas=320x200: the drawing buffer');
+  assert.equal(got.css, 320, 'and its size on the page');
+  assert.equal(i.plates, 180, 'links=60&across=3: a demo of 60 links, 3 plates across');
+  assert.match(i.context, /WebGL 2\.0/, 'webgl=2');
+  assert.doesNotMatch(got.state, /canvas=|webgl=|links=|across=/, 'start options are not a view');
+  assert.equal(await page.evaluate(() => document.getElementById('message').hidden), true);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+// A bad start option: one line naming the key, as the hash's; the good ones still apply.
+test(`${engine}: a bad start option is one clear message; the viewer starts with the rest`, async () => {
+  const page = await openViewer(browser, { query: 'canvas=big&links=50&across=2&webgl=3' });
+  const text = await page.evaluate(() => document.getElementById('message').textContent);
+  assert.match(text, /^Some of the start options in the URL were not applied: canvas: expected WxH, each 1\.\.8192, got 'big'; webgl: expected 1 \| 2, got '3'$/);
+  const i = await info(page);
+  assert.equal(i.plates, 100, 'links=50&across=2 applied');
+  assert.match(i.context, /WebGL 1\.0/, 'the default WebGL');
+  assert.deepEqual(page.problems, []);
+  await page.close();
 });
