@@ -22,7 +22,7 @@ target_link_options(stripview_web PRIVATE
   "-sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,HEAPU8")
 
 # The page: copied on every build when changed (configure_file would need a re-configure).
-set(_web_assets index.html viewer.js viewer.css plots.js chain-map.js plots.css compare.js)
+set(_web_assets index.html viewer.js files.js controls.js video.js viewer.css plots.js chain-map.js plots.css compare.js)
 set(_web_copies "")
 foreach(asset ${_web_assets})
   add_custom_command(

@@ -1,0 +1,163 @@
+// The page's controls and readouts, both ways: the settings' controls made from the settings
+// table (sv_settings_table, viewer/settings.hpp: menus, labels, defaults; web/index.html holds
+// only the elements), the settings and sv_info shown on them (time, legend, the picked plate,
+// the status line; every number by the C++ formatter), and the controls' changes sent back as
+// settings and commands. Put together by web/viewer.js:
+//
+//   const controls = stripviewPage.controls({ module: () => M, set, command, message, sync, info, fmt, fixed });
+//   controls.build();       // once the module is made, before the viewer starts
+//   controls.wire();        // once it has started
+//   controls.show(s, i);    // s: state()'s keys, i: info(), after every change
+'use strict';
+
+(window.stripviewPage = window.stripviewPage || {}).controls = ({ module, set, command, message, sync, info, fmt, fixed }) => {
+  const $ = (id) => document.getElementById(id);
+  let table = {};  // key -> {type, default, choices: [{value, label, menu}], ...}
+  const kMenus = ['mode', 'normal', 'map', 'range', 'pulleys', 'speed'];  // <select id=KEY>
+  const kFlags = ['rigid', 'overlay', 'field', 'loop', 'pins'];         // <input type=checkbox id=KEY>
+  const settingOf = (s, k) => s[k] ?? table[k].default;  // state() leaves out what is at its default
+
+  function buildControls() {
+    const keys = JSON.parse(module().ccall('sv_settings_table', 'string', [], []));
+    table = Object.fromEntries(keys.map((k) => [k.name, k]));
+    const options = (k) => table[k].choices.filter((c) => c.menu).map((c) => new Option(c.label, c.value));
+    for (const k of kMenus) $(k).replaceChildren(...options(k));
+    // Tracking: none (track=-1), or the picked plate with one of follow's choices.
+    $('track').replaceChildren(new Option(table.track.choices[0].label, 'off'), ...options('follow'));
+    for (const c of table.view.choices) {  // the preset views, before Fit
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.dataset.view = c.value;
+      b.textContent = c.label;
+      $('fit').before(b);
+    }
+    showSettings({});
+  }
+
+  // The settings `s` (state()'s keys) on the controls, the defaults where `s` has none.
+  function showSettings(s) {
+    for (const k of [...kMenus, ...kFlags]) setControl(k, settingOf(s, k));
+    setControl('lod', settingOf(s, 'lod') === 'off' ? '0' : '1');
+    setControl('track', settingOf(s, 'track') === '-1' ? 'off' : settingOf(s, 'follow'));
+    setControl('zoom-auto', settingOf(s, 'zoom') === 'auto' ? '1' : '0');
+  }
+
+  function setControl(id, value) {
+    const el = $(id);
+    if (!el || el === document.activeElement) return;  // never fight the user's hand
+    if (el.type === 'checkbox') el.checked = value === '1';
+    else el.value = value;
+  }
+
+  // The fields and the kinematic quantities of the open chain, the shown one selected.
+  function colorMenu(i) {
+    const menu = $('colorby');
+    const options = i.colorOptions || [];
+    const key = options.map((o) => o.value).join('\n');
+    if (menu.dataset.options !== key) {
+      menu.replaceChildren(...options.map((o) => new Option(o.label, o.value)));
+      menu.dataset.options = key;
+    }
+    if (i.colorBy) menu.value = i.colorBy;
+  }
+
+  // The settings `s` and the viewer's info `i` on the controls and readouts.
+  function show(s, i) {
+    // Auto: the controls show the factor drawn.
+    const zoomText = s.zoom === 'auto' ? fmt(i.zoom) : s.zoom;
+    const zoom = Number(zoomText);
+    setControl('zoom-value', zoomText);
+    setControl('zoom', Math.log10(Math.min(1000, Math.max(1, zoom))));
+    showSettings(s);
+    colorMenu(i);
+    const time = $('time');
+    time.min = i.t0;
+    time.max = i.t1;
+    setControl('time', i.time);
+    $('time-value').textContent = `t = ${fixed(i.time, 4)} s · frame ${i.frame + 1} / ${i.frames}`;
+    const play = $('play');
+    play.textContent = i.playing ? 'Pause' : 'Play';
+    play.setAttribute('aria-pressed', i.playing ? 'true' : 'false');
+
+    const legend = $('legend');
+    legend.hidden = !i.legend;
+    if (i.legend) {
+      $('legend-title').textContent = i.legend.title;
+      $('legend-bar').style.background = i.legend.gradient;
+      const ticks = $('legend-ticks').children;
+      for (let k = 0; k < 3; ++k) ticks[k].textContent = i.legend.ticks[k];
+      $('legend-range').textContent = i.legend.range === 'global'
+        ? (i.scan.done ? 'range over all frames' : `range over ${i.scan.frames} of ${i.frames} frames so far`)
+        : 'range of this frame';
+    }
+
+    const dl = $('picked');
+    dl.replaceChildren();
+    const row = (k, v) => {
+      const dt = document.createElement('dt'); dt.textContent = k;
+      const dd = document.createElement('dd'); dd.textContent = v;
+      dl.append(dt, dd);
+    };
+    const p = i.picked;
+    const b = i.pickedBody;
+    if (b) {
+      row(b.kind, `${b.body} (${b.type})`);
+    } else if (!p) {
+      row('none', 'click a plate');
+    } else {
+      row('plate', `${p.plate} (${p.type})`);
+      row('strain', fmt(p.strain));
+      row('twist', `${fmt(p.twist)} rad`);
+      row('slopes', `${fmt(p.du0)}, ${fmt(p.du1)} rad`);
+      row(p.field || 'field', `${fmt(p.f0)} … ${fmt(p.f1)} ${p.unit}`);
+      if (!p.valid) row('note', 'not finite in this frame (not drawn)');
+    }
+
+    const st = i.stats;
+    // fps: frames the page presented over the last second; ms: the CPU side of the last one.
+    // GPU: EXT_disjoint_timer_query's time of the last frame read back, where the context has it.
+    const gpu = module().svGpu;
+    const gpuText = !gpu ? '' : !gpu.supported ? 'GPU time n/a (no EXT_disjoint_timer_query) · '
+      : gpu.ms === null ? '' : `${fixed(gpu.ms, 1)} ms GPU · `;
+    let status = `${i.plates} plates · ${st.drawCalls} draw calls · ${fixed(st.fps, 1)} fps · ` +
+                 `${fixed(st.ms, 1)} ms CPU · ${gpuText}` +
+                 `zoom ${fmt(i.zoom)}× · ${i.batching} · ${i.context}`;
+    if (i.lost) status = 'WebGL context lost: waiting for the browser to restore it · ' + status;
+    if (i.waiting) status = 'reading the file… · ' + status;
+    if (i.restores) status += ` · context restored ${i.restores}×`;
+    if (i.antialias) status += ` · antialias: ${i.antialias.mode}`;
+    if (i.lod) status += ` · level of detail: ${i.lod.mode}`;
+    $('status').textContent = status;
+  }
+
+  // The controls -> the viewer: each is a settings key or a command (viewer/keys.hpp's names).
+  function wire() {
+    for (const id of ['first', 'prev', 'next', 'last', 'fit']) $(id).addEventListener('click', () => command(id));
+    $('play').addEventListener('click', () => command('toggle'));
+    for (const b of document.querySelectorAll('[data-view]')) b.addEventListener('click', () => set('view', b.dataset.view));
+    $('time').addEventListener('input', (e) => set('time', e.target.value));
+    $('zoom').addEventListener('input', (e) => {
+      const z = Math.pow(10, Number(e.target.value));
+      $('zoom-value').value = fmt(z);
+      set('zoom', fmt(z));
+    });
+    $('zoom-value').addEventListener('change', (e) => set('zoom', e.target.value));
+    $('zoom-auto').addEventListener('change', (e) => set('zoom', e.target.checked ? 'auto' : $('zoom-value').value));
+    $('track').addEventListener('change', (e) => {  // the tracking camera: settings track, follow
+      const picked = info().picked;
+      if (e.target.value !== 'off' && !picked) message('Pick a plate to track first.', true);
+      const problems = module().ccall('sv_set_state', 'string', ['string'], [e.target.value === 'off' || !picked
+        ? 'track=-1' : `track=${picked.plate}&follow=${e.target.value}`]);
+      if (problems) message(problems, true);
+      sync();
+    });
+    for (const id of ['mode', 'normal', 'map', 'range', 'speed']) $(id).addEventListener('change', (e) => set(id, e.target.value));
+    for (const id of ['rigid', 'overlay', 'field', 'loop']) $(id).addEventListener('change', (e) => set(id, e.target.checked ? 1 : 0));
+    $('lod').addEventListener('change', (e) => set('lod', e.target.checked ? 'auto' : 'off'));
+    $('pins').addEventListener('change', (e) => set('pins', e.target.checked ? 1 : 0));
+    $('pulleys').addEventListener('change', (e) => set('pulleys', e.target.value));
+    $('colorby').addEventListener('change', (e) => set('colorby', e.target.value));
+  }
+
+  return { build: buildControls, show, wire };
+};
