@@ -1,5 +1,5 @@
 // The page's numbers as text (web/plots.js's uPlot axes, web/chain-map.js's readout,
-// web/viewer.js's status line): io/number_format.hpp, the formatter of the legend, the PNG and
+// web/controls.js's status line): io/number_format.hpp, the formatter of the legend, the PNG and
 // SVG plots and every native readout, so the page formats no number in JavaScript. Numbers
 // come in as doubles (arguments, or a Float64Array in the module's memory), never as text.
 //

@@ -31,7 +31,7 @@
 
 using stripview::Viewer;
 
-// The page side of streaming (web/viewer.js, Module.svFiles): whether a range has arrived,
+// The page side of streaming (web/files.js, Module.svFiles): whether a range has arrived,
 // copy bytes that have into the heap (-1 when they have not: never asked for), and ask for a
 // range to be read from the File (sv_data_arrived() once it is).
 EM_JS(int, js_arrived, (int file, double offset, double n), { return Module.svFiles.arrived(file, offset, n) ? 1 : 0; });
@@ -252,7 +252,7 @@ int fail(const std::string& what) {
     return 1;
 }
 
-// sv_open_svr and sv_compare_svr: the file read by slices through viewer.js, a streamed
+// sv_open_svr and sv_compare_svr: the file read by slices through web/files.js, a streamed
 // ResultsFile (its frames ready as their slices arrive: FrameSource::frameReady).
 int openSvr(int file, const char* name, double size, bool compare) {
     stripview::ReadAt readAt = [file](uint64_t offset, void* dst, size_t n) -> size_t {
@@ -438,7 +438,7 @@ EMSCRIPTEN_KEEPALIVE int sv_open_csv(const char* name, const char* data, int siz
     }
 }
 
-// A .svr results file of `size` bytes that viewer.js holds as file number `file` and reads by
+// A .svr results file of `size` bytes that web/files.js holds as file number `file` and reads by
 // slices. 0: open (its first frame may still be on its way: sv_info's `waiting`); 1: bad
 // file (sv_message()), the previous chain stays; 2: the header's bytes requested, call again
 // once they arrived.
