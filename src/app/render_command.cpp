@@ -162,9 +162,9 @@ int renderChain(const RenderArgs& a) {
 
 int runRender(const RenderArgs& a) {
     return reportFailures("render", printable(chainInputName(a.chain)), [&] {
-        imageFormatOf(a.output);                // .png, .jpg or .jpeg, before minutes of rendering
-        checkOutputName(a.output, kPngOutput);
+        checkOutputName(a.output, kPngOutput);  // before minutes of rendering
         checkOutputIsNotInput(a.output, chainInputFiles(a.chain, a.compare));
+        imageFormatOf(a.output);                // .png, .jpg or .jpeg
         if (endsWith(a.chain.input, ".json")) {
             if (!a.compare.empty()) throw InputError("--compare: compares two chains, not scene files");
             return renderSceneFile(a);

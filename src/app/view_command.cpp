@@ -288,8 +288,8 @@ int runView(const ViewArgs& a) {
     }
     return reportFailures("view", printable(name), [&] {
         chainSettings(a.chain);  // bad options are bad input before any window opens
-        if (!a.screenshot.empty()) imageFormatOf(a.screenshot, "--screenshot");  // before any window opens
         checkOutputIsNotInput(a.screenshot, chainInputFiles(a.chain, a.compare));
+        if (!a.screenshot.empty()) imageFormatOf(a.screenshot, "--screenshot");  // before any window opens
         GlCaps caps;
         Output out = openOutput(a, caps);
         ViewerOptions options;

@@ -210,11 +210,11 @@ TEST(AnalysisCli, BadInputIsOneLineAndNoFile) {
     expectRefusedRun("history " + f + " --plates 1 --quantity max:strain -o " + out, "an envelope has no time history", d);
     expectRefusedRun("history " + f + " --probe 1,2 -o " + out, "--probe: expected X,Y,Z", d);
     expectRefusedRun("history " + f + " --probe 1,2,nan -o " + out, "--probe: expected X,Y,Z", d);
-    expectRefusedRun("history " + f + " --plates 1 -o " + shellQuote(d / "h.txt"), "end the name in .csv, .json, .png or .svg", d);
+    expectRefusedRun("history " + f + " --plates 1 -o " + shellQuote(d / "h.txt"), "end the name in .csv, .json, .png, .jpg, .jpeg or .svg", d);
     expectRefusedRun("history " + f + " -o " + out, "give --plates, --probe or both", d);
     expectRefusedRun("history " + shellQuote(d / "missing.svr") + " --plates 1 -o " + out, "missing.svr", d);
     expectRefusedRun("map " + f + " --quantity stres -o " + shellQuote(d / "m.png"), "no field or quantity 'stres'", d);
-    expectRefusedRun("map " + f + " -o " + shellQuote(d / "m.jpg"), "end the name in .png or .csv", d);
+    expectRefusedRun("map " + f + " -o " + shellQuote(d / "m.tiff"), "end the name in .png, .jpg, .jpeg or .csv", d);
     expectRefusedRun("map " + f + " --range fixed -o " + shellQuote(d / "m.png"), "--range-min < --range-max", d);
     expectRefusedRun("map " + f + " --by time -o " + shellQuote(d / "m.png"), "--by", d);
 }
