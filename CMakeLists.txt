@@ -52,7 +52,12 @@ endfunction()
 if(STRIPVIEW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # stb's JPEG writer shifts a negative int left (src/image/stb_implementation.cpp): that file
+  # alone is exempt from the shift check; every other check holds there too.
+  set_source_files_properties(src/image/stb_implementation.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=shift)
 endif()
+# stb's implementations stay out of the unity batches (their static helpers).
+set_source_files_properties(src/image/stb_implementation.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra -Wpedantic)
   # No fused multiply-add contraction: GCC fuses a*b+c by default where the target has FMA
