@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -145,6 +146,19 @@ void checkDemo(const std::string& key, const DemoParams& d) {
 
 using Parse = std::function<void(ViewSettings&, const std::string&)>;
 using Text = std::function<std::string(const ViewSettings&)>;
+
+// A whole-number key of the page's demo chain (links, across): `field` of its DemoParams, set
+// only when the demo chain's own check takes the whole.
+template <int DemoParams::*field>
+std::pair<Parse, Text> demoKeyParts(const char* key) {
+    return {[key](ViewSettings& s, const std::string& v) {
+                DemoParams d = s.page.demo;
+                d.*field = demoNumber(key, v);
+                checkDemo(key, d);
+                s.page.demo = d;
+            },
+            [](const ViewSettings& s) { return std::to_string(s.page.demo.*field); }};
+}
 
 SettingKey named(const char* name, SettingType type) {
     SettingKey k;
@@ -487,24 +501,12 @@ std::vector<SettingKey> makeTable() {
                                      [](const ViewSettings& s) { return std::to_string(s.page.webgl); }),
                            "the WebGL version asked first (2: WebGL 1 where the browser has no 2)", "", "", kWeb,
                            kRedraw)));
-    t.push_back(start(with(valueKey("links", SettingType::Number,
-                                    [](ViewSettings& s, const std::string& v) {
-                                        DemoParams d = s.page.demo;
-                                        d.links = demoNumber("links", v);
-                                        checkDemo("links", d);
-                                        s.page.demo = d;
-                                    },
-                                    [](const ViewSettings& s) { return std::to_string(s.page.demo.links); }),
+    const auto links = demoKeyParts<&DemoParams::links>("links");
+    t.push_back(start(with(valueKey("links", SettingType::Number, links.first, links.second),
                            "the demo chain's links (even, 50..20000, as `stripview demo --links`), shown until a "
                            "file opens", "", "", kWeb, kRedraw)));
-    t.push_back(start(with(valueKey("across", SettingType::Number,
-                                    [](ViewSettings& s, const std::string& v) {
-                                        DemoParams d = s.page.demo;
-                                        d.platesAcross = demoNumber("across", v);
-                                        checkDemo("across", d);
-                                        s.page.demo = d;
-                                    },
-                                    [](const ViewSettings& s) { return std::to_string(s.page.demo.platesAcross); }),
+    const auto across = demoKeyParts<&DemoParams::platesAcross>("across");
+    t.push_back(start(with(valueKey("across", SettingType::Number, across.first, across.second),
                            "the demo chain's plates per link across (1..64, as `stripview demo --across`)", "", "",
                            kWeb, kRedraw)));
     return t;
