@@ -37,8 +37,7 @@ void PlausibilityPass::addBodies(size_t frame, const std::vector<BodyPose>& pose
     for (size_t j = 0; j < poses.size(); ++j) {
         const BodyPose& p = poses[j];
         bodyFieldNonZero_ = bodyFieldNonZero_ || p.field != 0;
-        const glm::dquat& q = p.orientation;
-        const double length = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+        const double length = glm::length(p.orientation);
         if (std::fabs(length - 1) > kPlausibleQuaternionError) notUnit_.add(frame, j, length);
     }
 }

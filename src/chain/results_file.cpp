@@ -731,11 +731,13 @@ std::array<T, N> outwards(T x) {
 // The record nearest ((a + b) / 2, dRounded) that reads as a and b, if one is that near
 // (3 steps each way in the midpoint, 2 in the chord: what random runs need, tested).
 std::optional<Chord> recordOf(double a, double b, float dRounded) {
-    const std::array<double, 7> ms = outwards<7>((a + b) * 0.5);
+    const double mean = (a + b) * 0.5, h = 0.5 * double(dRounded);
+    if (mean - h == a && mean + h == b) return Chord{mean, dRounded};  // nearly always: no search
+    const std::array<double, 7> ms = outwards<7>(mean);
     for (float d : outwards<5>(dRounded)) {
-        const double h = 0.5 * double(d);
+        const double hd = 0.5 * double(d);
         for (double m : ms)
-            if (m - h == a && m + h == b) return Chord{m, d};
+            if (m - hd == a && m + hd == b) return Chord{m, d};
     }
     return std::nullopt;
 }
@@ -751,6 +753,7 @@ Chord chordOf(double a, double b, float dRounded) {
 // it is phi1 (what the reader gives), the one nearest phi1 - phi0 rounded; else (a solver's
 // phi1) the one nearest of those whose sum is what that rounded twist reads as.
 float twistOf(float phi0f, double phi1, float tRounded) {
+    if (double(phi0f) + double(tRounded) == phi1) return tRounded;  // nearly always: no search
     for (int pass = 0; pass < 2; ++pass) {
         for (float t : outwards<5>(tRounded))
             if (double(phi0f) + double(t) == phi1) return t;
