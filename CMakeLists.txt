@@ -206,8 +206,8 @@ if(NOT EMSCRIPTEN)
   # each alone from a copy of this set, and scripts/test-embed.sh against the installed prefix,
   # where each must also be reached from these entry points.
   set(STRIPVIEW_PUBLIC_HEADERS
-      viewer/viewer.hpp viewer/viewer_types.hpp viewer/gestures.hpp
-      render/render_types.hpp
+      viewer/viewer.hpp viewer/viewer_types.hpp viewer/gestures.hpp viewer/settings.hpp
+      render/render_types.hpp render/camera.hpp
       platform/surface.hpp
       image/colormap.hpp image/image.hpp image/legend.hpp
       chain/chain.hpp chain/csv_results.hpp chain/demo_chain.hpp chain/memory_source.hpp chain/results_file.hpp

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tests/layers.sh [ROOT]: the include direction of stripview's layers (ctest layers.*, label
 # cpu). Every #include "X/..." in a layer's .hpp/.cpp must name its own folder or a layer of
-# a lower level below; the CPU layers include no GL header. ROOT: the source tree (default:
+# a lower level below; the CPU layers include no GL header, nor does the viewer's model
+# (kViewerModel), which of render/ takes only its GL-free headers. ROOT: the source tree (default:
 # this one). tests/layers.sh --self-test: shows that a tree breaking each rule fails.
 #
 # The levels, lowest first; the layers of one level do not include each other (platform
@@ -18,6 +19,10 @@ kLevels=(
   "app web embed"
 )
 kGlFree="core io chain image analysis video"  # no <GLES2/...>, <EGL/...>, <GL/...>
+# The viewer's GL-free model (the scene, settings, ViewerModel and what they are made of,
+# tested in the CPU suite): of render/ they include only its GL-free headers.
+kViewerModel="scene settings chain_view compare viewer_model viewer_types gestures playback analysis_jobs"
+kGlFreeRender="render_types camera culling"
 
 # folderOf LAYER: where the layer's files are, relative to ROOT.
 folderOf() {
@@ -50,13 +55,17 @@ check() {
     local folder
     folder=$(folderOf "$layer")
     [[ -n $folder && -d $root/$folder ]] || continue
-    local gl_free=0
-    [[ " $kGlFree " == *" $layer "* ]] && gl_free=1
+    local layer_gl_free=0
+    [[ " $kGlFree " == *" $layer "* ]] && layer_gl_free=1
     local file
     for file in "$root/$folder"/*.hpp "$root/$folder"/*.cpp; do
       [[ -f $file ]] || continue
       files=$((files + 1))
-      local rel=${file#"$root"/} n line target
+      local rel=${file#"$root"/} n line target gl_free=$layer_gl_free model=0 stem
+      stem=$(basename "${file%.*}")
+      if [[ $layer == viewer && " $kViewerModel " == *" $stem "* ]]; then
+        gl_free=1 model=1
+      fi
       while IFS=: read -r n line; do
         includes=$((includes + 1))
         if [[ $line =~ ^[[:space:]]*#[[:space:]]*include[[:space:]]*\"([^\"]+)\" ]]; then
@@ -68,6 +77,12 @@ check() {
             failures=$((failures + 1))
           elif [[ $to != "$layer" && ${levelOf[$to]} -ge ${levelOf[$layer]} ]]; then
             echo "FAIL: $rel:$n includes \"$target\": $layer (level ${levelOf[$layer]}) may not include $to (level ${levelOf[$to]})"
+            failures=$((failures + 1))
+          elif [[ $model == 1 && $to == render && " $kGlFreeRender " != *" $(basename "$target" .hpp) "* ]]; then
+            echo "FAIL: $rel:$n includes \"$target\": the viewer's model is GL-free (of render/: $kGlFreeRender)"
+            failures=$((failures + 1))
+          elif [[ $model == 1 && $to == viewer && " $kViewerModel " != *" $(basename "$target" .hpp) "* ]]; then
+            echo "FAIL: $rel:$n includes \"$target\": the viewer's model includes only the model (tests/layers.sh kViewerModel)"
             failures=$((failures + 1))
           fi
         elif [[ $gl_free == 1 && $line =~ ^[[:space:]]*#[[:space:]]*include[[:space:]]*\<((GLES[23]?|EGL|GL)/[^>]+)\> ]]; then
@@ -124,7 +139,13 @@ selfTest() {
   mkTree "$work/unknown"
   printf '#include "scene/s.hpp"\n' >> "$work/unknown/src/viewer/v.hpp"
   expect unknown 'scene/ is no layer'
-  ((status == 0)) && echo "layers self-test: 6 trees, all judged as expected"
+  mkTree "$work/model"
+  printf '#include "render/r.hpp"\n' > "$work/model/src/viewer/scene.hpp"
+  expect model 'src/viewer/scene.hpp:1 includes "render/r.hpp": the viewer'"'"'s model is GL-free'
+  mkTree "$work/drawer"
+  printf '#include "viewer/v.hpp"\n' > "$work/drawer/src/viewer/settings.cpp"
+  expect drawer 'src/viewer/settings.cpp:1 includes "viewer/v.hpp": the viewer'"'"'s model includes only the model'
+  ((status == 0)) && echo "layers self-test: 8 trees, all judged as expected"
   return $status
 }
 

@@ -62,6 +62,7 @@
 #include <sstream>
 
 #include "viewer/chain_view.hpp"
+#include "io/number_format.hpp"
 #include "viewer/settings.hpp"
 #include "app/commands.hpp"
 #include "app/render_scene.hpp"

@@ -8,6 +8,7 @@
 #include "chain/csv_results.hpp"
 #include "chain/demo_chain.hpp"
 #include "chain/plausibility.hpp"
+#include "io/number_format.hpp"
 #include "io/text.hpp"
 #include "io/input_file.hpp"
 #include "io/json_input.hpp"

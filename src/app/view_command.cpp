@@ -37,6 +37,8 @@
 #include "platform/surface.hpp"
 #include "image/legend.hpp"
 #include "render/render_target.hpp"
+#include "render/strip_renderer.hpp"  // kLowMemoryFlushStrips
+#include "viewer/chain_view.hpp"
 #include "viewer/keys.hpp"
 #include "viewer/viewer.hpp"
 

@@ -36,23 +36,6 @@
 
 namespace stripview {
 
-struct BodyDraw {
-    std::vector<BodyPose> poses;
-    std::vector<uint32_t> meshOfBody;  // per body: an addMesh id
-    std::vector<uint8_t> visible;      // optional, same size: 0 leaves the body out
-    uint32_t firstPickId = 0;          // body i has the pick id firstPickId + i + 1
-};
-
-struct BodyStyle {
-    glm::vec4 color{0.62f, 0.64f, 0.68f, 1.0f};       // alpha < 1: translucent
-    glm::vec4 material{0.25f, 0.7f, 0.6f, 60.0f};     // ambient, diffuse, specular, shininess
-    bool fieldColors = false;                          // by BodyPose::field
-    bool cullBackFaces = true;                         // the meshes are closed (not when cut)
-    // A cut-away: only what lies where dot(clipPlane.xyz, p) + clipPlane.w >= 0 (world
-    // coordinates) is drawn and picked.
-    bool clip = false;
-    glm::dvec4 clipPlane{0.0, 0.0, 1.0, 0.0};
-};
 
 enum class BodyPass { Shade, Pick, Parity };
 enum class BodyParityOutput { Position, Normal };

@@ -118,37 +118,6 @@ struct RendererOptions {
 // The flush interval of the low-memory mode (render/view --low-memory).
 constexpr size_t kLowMemoryFlushStrips = 100;
 
-// What to draw: states[i] with mesh meshOfStrip[i]; visible (optional, same size) skips
-// strips whose state is invalid in this frame.
-struct StripDraw {
-    std::vector<StripState> states;
-    std::vector<uint32_t> meshOfStrip;
-    std::vector<uint8_t> visible;
-};
-
-// One pass over the strips: how they are deformed and shaded.
-struct LayerStyle {
-    DeformOptions kinematics;
-    double zoom = 1.0;
-    glm::vec4 color{0.72f, 0.72f, 0.74f, 1.0f};  // alpha < 1: translucent (blended, no depth write)
-    glm::vec4 material{0.22f, 0.78f, 0.45f, 40.0f};  // ambient, diffuse, specular, shininess
-    bool fieldColors = false;
-    // Opaque layers: cull back faces (the plates are closed; half the triangles). Off by
-    // default: cut views see inside. Translucent layers always cull.
-    bool cullBackFaces = false;
-    // Each strip at the coarsest of its mesh's levels (addLevel) that looks the same to a
-    // pixel; off: always the finest. The GPU path only (the CPU path deforms the finest).
-    bool levelOfDetail = false;
-    // With levelOfDetail: the tolerance is at least this many pixels, whatever lodTolerance
-    // gives (0: no floor). The viewers' frames while moving on software GL take
-    // kMovingLodPixels (viewer/viewer.hpp); a still picture takes none.
-    double lodFloorPixels = 0;
-};
-
-struct FieldStyle {
-    ColorMap map = ColorMap::Viridis;
-    double min = 0, max = 1;
-};
 
 struct ViewParams {
     glm::mat4 modelView{1.0f};   // world -> eye, with the scene origin moved to 0
@@ -158,10 +127,6 @@ struct ViewParams {
     glm::ivec2 viewport{0};      // pixels the projection maps to; 0: unknown, no level of detail
 };
 
-enum class DeformPath {
-    Gpu,  // strip.vert: the paper's approach
-    Cpu,  // the C++ core deforms every vertex, uploaded each draw, drawn by passthrough.vert
-};
 
 // Which fragment stage a program has, and so which pass it draws.
 enum class ShaderPass {

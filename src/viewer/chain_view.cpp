@@ -8,7 +8,7 @@
 #include "io/number_format.hpp"
 #include "io/text.hpp"
 #include "render/culling.hpp"
-#include "viewer/draw_scene.hpp"
+#include "viewer/scene.hpp"
 #include "viewer/playback.hpp"
 #include "chain/results_file.hpp"
 

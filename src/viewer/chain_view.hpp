@@ -20,32 +20,7 @@ namespace stripview {
 
 // RangeMode, FieldRange: viewer/viewer_types.hpp (the viewer's status shows them).
 
-// The level of detail (lod=...). Auto and Fine draw each plate at the coarsest level that
-// looks the same; Auto also lets the viewers draw the frames while moving on software GL at a
-// coarser tolerance (viewer/viewer.hpp, kMovingLodPixels), where Fine keeps every frame at the
-// still picture's. Off: every plate at its finest level.
-enum class LodMode { Auto, Fine, Off };
 
-struct ChainView {
-    double zoom = 100;            // deformation zoom K when not autoZoom
-    // The default: K such that the run's largest deformation is autoFraction of a pitch.
-    bool autoZoom = true;
-    double autoFraction = 0.2;    // ~ zoom 100 on the demo chain, the paper's factor
-    DeformOptions kinematics;
-    bool undeformedOverlay = false;  // the rigidly placed rest shape (zoom 0), translucent green
-    bool fieldColors = true;
-    RangeMode range = RangeMode::Global;
-    double fixedMin = 0, fixedMax = 1;
-    ColorMap map = ColorMap::Viridis;
-    std::string tessellation = "default";
-    LodMode lod = LodMode::Auto;
-    std::string view = "iso";     // iso | top | front | side
-    size_t focusFirst = 0, focusCount = 0;  // > 0: the camera frames only these plates
-    int width = 1280, height = 720;
-    std::string colorBy;          // what the colours show (chain/quantity_spec.hpp); "" the first field
-    bool pins = true;             // rigid bodies other than pulleys (pins, meshes)
-    PulleyDisplay pulleys = PulleyDisplay::Cut;
-};
 
 // What `view.colorBy` names in `info` (the first field when empty); throws InputError
 // "color-by: no field or quantity 'X' (fields: stress, tension; quantities: ...)".

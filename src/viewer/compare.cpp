@@ -6,10 +6,9 @@
 
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
+#include "io/number_format.hpp"
 #include "io/text.hpp"
 #include "viewer/settings.hpp"
-#include "viewer/draw_scene.hpp"
-#include "render/gl.hpp"
 
 namespace stripview {
 
@@ -126,13 +125,6 @@ Scene overlayScene(const Scene& a, Scene b, const glm::vec4& colour) {
     return b;
 }
 
-DrawStats drawOverlay(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& ghost,
-                      const Camera& camera, DeformPath path, SceneClear clear) {
-    DrawStats stats = drawScene(renderer, a, camera, path, clear, bodies);
-    stats.add(drawScene(renderer, ghost, camera, path, SceneClear::None, nullptr));
-    return stats;
-}
-
 std::unique_ptr<CompareRun> openCompareRun(const ChainInfo& a, const std::string& nameA,
                                            std::unique_ptr<FrameSource> b, const std::string& nameB) {
     checkComparable(a, b->info(), nameA, nameB);
@@ -170,31 +162,6 @@ ChainFrame compareFrame(CompareRun& b, double time, const ChainView& view, const
                              "'s run (" + exactNumber(t.front()) + " .. " + exactNumber(t.back()) +
                              " s): B shows its nearest end");
     return f;
-}
-
-DrawStats drawSideBySide(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& b,
-                         const Camera& camera, DeformPath path) {
-    GLint viewport[4], scissor[4];
-    glGetIntegerv(GL_VIEWPORT, viewport);  // the area to split: a supersampled target's is k times the image
-    glGetIntegerv(GL_SCISSOR_BOX, scissor);
-    const GLboolean scissorOn = glIsEnabled(GL_SCISSOR_TEST);
-    const int x = viewport[0], y = viewport[1], width = viewport[2], height = viewport[3];
-    const int half = std::max(1, width / 2);
-    glEnable(GL_SCISSOR_TEST);
-    DrawStats stats;
-    const struct {
-        const Scene& scene;
-        int x, w;
-    } sides[] = {{a, x, half}, {b, x + half, std::max(1, width - half)}};
-    for (const auto& side : sides) {
-        glViewport(side.x, y, side.w, height);
-        glScissor(side.x, y, side.w, height);
-        stats.add(drawScene(renderer, side.scene, camera, path, SceneClear::Background, bodies));
-    }
-    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-    glScissor(scissor[0], scissor[1], scissor[2], scissor[3]);
-    if (!scissorOn) glDisable(GL_SCISSOR_TEST);
-    return stats;
 }
 
 }  // namespace stripview

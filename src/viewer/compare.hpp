@@ -8,7 +8,7 @@
 //   shareRange(fa, fb);                          // side by side: one colour scale
 //   colourByDifference(fa, fb, info, q);         // or: A's plates coloured by A - B
 //   Scene ghost = overlayScene(fa.scene, fb.scene);   // or: B as a translucent ghost over A
-//   drawOverlay(renderer, &bodies, fa.scene, ghost, camera, DeformPath::Gpu);
+//   drawOverlay(renderer, &bodies, fa.scene, ghost, camera, DeformPath::Gpu);  // viewer/draw_scene.hpp
 // The Viewer draws every compared picture through these (its layout setting): `view
 // --compare`, `render --compare` (a headless viewer), the page.
 #pragma once
@@ -20,7 +20,6 @@
 #include "chain/interpolate.hpp"
 #include "chain/quantity_spec.hpp"
 #include "viewer/chain_view.hpp"
-#include "viewer/draw_scene.hpp"
 
 namespace stripview {
 
@@ -48,10 +47,6 @@ double colourByDifference(ChainFrame& a, const ChainFrame& b, const ChainInfo& i
 constexpr glm::vec4 kGhostColour{0.95f, 0.45f, 0.10f, 0.45f};
 Scene overlayScene(const Scene& a, Scene b, const glm::vec4& colour = kGhostColour);
 
-// A's scene (cleared as `clear` says, with `bodies`), then the ghost over it, into the bound
-// framebuffer with A's camera; the GL state left as drawScene leaves it.
-DrawStats drawOverlay(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& ghost,
-                      const Camera& camera, DeformPath path, SceneClear clear = SceneClear::Background);
 
 // The second run of a viewer comparing two (Viewer::openCompare, `view A --compare B`, the
 // web page's "Compare with"): B's source with its meshes and caches. Its frames take A's view,
@@ -83,12 +78,5 @@ std::unique_ptr<CompareRun> openCompareRun(const ChainInfo& a, const std::string
 // checkComparable), B's bodies only where they are of A's body types.
 ChainFrame compareFrame(CompareRun& b, double time, const ChainView& view, const RunScan* runOfA,
                         const RunMeshes& meshesOfA);
-
-// Both runs into the bound framebuffer: the viewport the caller set split in two, A in the
-// left half and B in the right, each cleared to its background inside its half only (the
-// scissor test), one camera; the viewport and scissor are put back as the caller had them.
-// The scenes' sizes are their halves' (their aspect).
-DrawStats drawSideBySide(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& b,
-                         const Camera& camera, DeformPath path = DeformPath::Gpu);
 
 }  // namespace stripview

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "chain/body_mesh.hpp"
 
 
 namespace stripview {
@@ -30,15 +29,6 @@ DrawStats drawHighlight(StripRenderer& renderer, const Scene& scene, const Prepa
     return renderer.draw(one, preparedStrip(first, i), style, scene.field, view, path);
 }
 
-// The bodies of one group (pulleys or the rest) as they are shown; empty when hidden.
-BodyDraw bodyGroup(const SceneBodies& b, bool pulleys) {
-    BodyDraw d = b.draw;
-    d.visible.assign(d.poses.size(), 0);
-    for (size_t i = 0; i < d.poses.size(); ++i)
-        d.visible[i] = (i < b.isPulley.size() && b.isPulley[i]) == pulleys && bodyShown(b, i);
-    return d;
-}
-
 // Puts the host's clear colour back, unless the renderer's context is the front end's own
 // (RendererOptions::ownsContext): the query would wait for the GPU in a browser.
 void clearToBackground(const glm::vec4& background, bool ownsContext) {
@@ -51,22 +41,6 @@ void clearToBackground(const glm::vec4& background, bool ownsContext) {
 
 }  // namespace
 
-BodyStyle bodyStyle(const Scene& scene, bool pulleys, const Camera& camera) {
-    BodyStyle style;
-    if (!pulleys) return style;  // pins: steel, opaque
-    style.color = {0.46f, 0.52f, 0.6f, 1.0f};
-    const SceneBodies& b = scene.bodies;
-    if (b.pulleys == PulleyDisplay::Translucent) style.color.a = 0.3f;
-    if (b.pulleys == PulleyDisplay::Cut) {
-        // Keep the side of the mid-plane away from the eye.
-        glm::dvec3 n = glm::normalize(b.cutNormal);
-        if (glm::dot(n, b.cutCentre - camera.eye) < 0) n = -n;
-        style.clip = true;
-        style.clipPlane = glm::dvec4(n, -glm::dot(n, b.cutCentre));
-    }
-    return style;
-}
-
 void addSceneMeshes(StripRenderer& renderer, const std::vector<SceneMesh>& meshes) {
     for (const SceneMesh& m : meshes) {
         if (m.mesh.vertexCount() == 0) continue;  // a type no plate uses (plateMeshes): not in the scene
@@ -76,72 +50,6 @@ void addSceneMeshes(StripRenderer& renderer, const std::vector<SceneMesh>& meshe
                               lv.options.outline == PlateOutlineKind::NoWindowPolygon ? StripRenderer::LevelShape::Simpler
                                                                                      : StripRenderer::LevelShape::Same);
     }
-}
-
-size_t drawnVertices(const Scene& scene) {
-    size_t strips = 0;
-    for (size_t i = 0; i < scene.strips.states.size(); ++i)
-        if (scene.strips.visible.empty() || scene.strips.visible[i])
-            strips += scene.meshes.at(scene.strips.meshOfStrip[i]).mesh.vertexCount();
-    size_t bodies = 0;
-    for (int pulleys = 0; pulleys < 2; ++pulleys) {
-        const BodyDraw d = bodyGroup(scene.bodies, bool(pulleys));
-        for (size_t i = 0; i < d.poses.size(); ++i)
-            if (d.visible[i]) bodies += scene.bodies.meshes.at(d.meshOfBody[i]).vertexCount();
-    }
-    return strips * scene.layers.size() + bodies;
-}
-
-Bounds sceneBounds(const Scene& scene) {
-    Bounds b;
-    const SceneBodies& bodies = scene.bodies;
-    for (int pulleys = 0; pulleys < 2; ++pulleys) {
-        const BodyDraw d = bodyGroup(bodies, bool(pulleys));
-        for (size_t i = 0; i < d.poses.size(); ++i) {
-            if (!d.visible[i]) continue;
-            const Mesh& m = bodies.meshes.at(d.meshOfBody[i]);
-            const size_t step = std::max<size_t>(1, m.vertexCount() / 256);
-            for (size_t v = 0; v < m.vertexCount(); v += step)
-                b.add(placePoint(d.poses[i], glm::dvec3(m.positions[v])));
-        }
-    }
-    if (scene.layers.empty()) return b;
-    std::vector<PreparedStrips> scratch;
-    const std::vector<PreparedStrips>& prepared = preparedLayers(scene, scratch);
-    for (size_t i = 0; i < scene.strips.states.size(); ++i) {
-        // Only what is drawn: a skipped (NaN, Inf or absurd) plate must not stretch the fit.
-        if (!prepared.front().valid[i]) continue;
-        const SceneMesh& m = scene.meshes.at(scene.strips.meshOfStrip[i]);
-        const size_t n = m.mesh.vertexCount();
-        const size_t step = std::max<size_t>(1, n / 64);
-        for (size_t k = 0; k < scene.layers.size(); ++k) {
-            const StripFrame<double>& f = prepared[k].frames[i];
-            for (size_t v = 0; v < n; v += step)
-                b.add(deformPosition(f, m.l, glm::dvec3(m.mesh.positions[v]), scene.layers[k].style.kinematics));
-        }
-    }
-    return b;
-}
-
-Camera sceneCamera(const Scene& scene) {
-    if (!scene.camera.fit) return scene.camera.camera;
-    return fitCamera(sceneBounds(scene), scene.camera.direction, scene.camera.up, scene.camera.camera.fovY,
-                     double(scene.width) / scene.height);
-}
-
-Camera clippedCamera(Camera c, double sceneRadius) {
-    const double d = glm::length(c.eye - c.target), r = std::max(sceneRadius, 1e-12);
-    c.nearPlane = std::max(d - 2 * r, d * 1e-3);
-    c.farPlane = d + 2 * r;
-    return c;
-}
-
-void applyViewCamera(Scene& scene, const ViewSettings& s) {
-    if (s.camera) {
-        scene.camera.fit = false;
-        scene.camera.camera = clippedCamera(*s.camera, sceneBounds(scene).radius());
-    }
-    if (s.picked >= 0 && size_t(s.picked) < scene.strips.states.size()) scene.highlight = s.picked;
 }
 
 ViewParams sceneView(const Scene& scene, const Camera& camera) {
@@ -213,6 +121,38 @@ void drawScenePickIds(StripRenderer& renderer, BodyRenderer* bodies, const Scene
         const BodyDraw d = bodyGroup(scene.bodies, bool(pulleys));
         if (!d.poses.empty()) bodies->drawPickIds(d, style, view);
     }
+}
+
+DrawStats drawOverlay(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& ghost,
+                      const Camera& camera, DeformPath path, SceneClear clear) {
+    DrawStats stats = drawScene(renderer, a, camera, path, clear, bodies);
+    stats.add(drawScene(renderer, ghost, camera, path, SceneClear::None, nullptr));
+    return stats;
+}
+
+DrawStats drawSideBySide(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& b,
+                         const Camera& camera, DeformPath path) {
+    GLint viewport[4], scissor[4];
+    glGetIntegerv(GL_VIEWPORT, viewport);  // the area to split: a supersampled target's is k times the image
+    glGetIntegerv(GL_SCISSOR_BOX, scissor);
+    const GLboolean scissorOn = glIsEnabled(GL_SCISSOR_TEST);
+    const int x = viewport[0], y = viewport[1], width = viewport[2], height = viewport[3];
+    const int half = std::max(1, width / 2);
+    glEnable(GL_SCISSOR_TEST);
+    DrawStats stats;
+    const struct {
+        const Scene& scene;
+        int x, w;
+    } sides[] = {{a, x, half}, {b, x + half, std::max(1, width - half)}};
+    for (const auto& side : sides) {
+        glViewport(side.x, y, side.w, height);
+        glScissor(side.x, y, side.w, height);
+        stats.add(drawScene(renderer, side.scene, camera, path, SceneClear::Background, bodies));
+    }
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    glScissor(scissor[0], scissor[1], scissor[2], scissor[3]);
+    if (!scissorOn) glDisable(GL_SCISSOR_TEST);
+    return stats;
 }
 
 }  // namespace stripview

@@ -11,28 +11,10 @@
 
 namespace stripview {
 
-// The vertices a draw of the scene sends: every shown strip's mesh per layer, and every shown
-// body's (pins and pulleys as the scene shows them). What a picture costs grows with it.
-size_t drawnVertices(const Scene& scene);
-
 // Uploads the scene's meshes with their levels of detail; mesh i of the scene is mesh i of
 // the renderer when it had none before. Empty meshes (plateMeshes' unused types) are left
 // out, as chainFrame leaves them out of its scene.
 void addSceneMeshes(StripRenderer& renderer, const std::vector<SceneMesh>& meshes);
-
-// The bounds of the deformed strips of every layer (vertices sampled from the mesh).
-Bounds sceneBounds(const Scene& scene);
-
-// The camera the scene asks for at its image aspect (fitted, or as given).
-Camera sceneCamera(const Scene& scene);
-
-// `camera` with near and far planes around a scene of this radius, as cameraFrom(Orbit) sets
-// them: what a camera given as eye/target/up (a view state) is drawn with.
-Camera clippedCamera(Camera camera, double sceneRadius);
-
-// A view state's camera (clipped to the scene) and picked plate applied to a chain frame's
-// scene, as the viewer draws them: what `stripview render --state` renders.
-void applyViewCamera(Scene& scene, const ViewSettings& s);
 
 // The renderer's view of `camera` at the scene's aspect, origin at the camera target: what
 // drawScene draws with, for extra passes over the same picture (picking, a highlight).
@@ -60,7 +42,16 @@ DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& c
 // i + 1, body j as plateCount + j + 1, as drawScene shows them.
 void drawScenePickIds(StripRenderer& renderer, BodyRenderer* bodies, const Scene& scene, const Camera& camera);
 
-// The style of the pins or the pulleys of a scene (BodyStyle) for this camera.
-BodyStyle bodyStyle(const Scene& scene, bool pulleys, const Camera& camera);
+// The compare layouts (viewer/compare.hpp makes their scenes). Overlay: A's scene (cleared as `clear` says, with `bodies`), then the ghost over it, into the bound
+// framebuffer with A's camera; the GL state left as drawScene leaves it.
+DrawStats drawOverlay(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& ghost,
+                      const Camera& camera, DeformPath path, SceneClear clear = SceneClear::Background);
+
+// Both runs into the bound framebuffer: the viewport the caller set split in two, A in the
+// left half and B in the right, each cleared to its background inside its half only (the
+// scissor test), one camera; the viewport and scissor are put back as the caller had them.
+// The scenes' sizes are their halves' (their aspect).
+DrawStats drawSideBySide(StripRenderer& renderer, BodyRenderer* bodies, const Scene& a, const Scene& b,
+                         const Camera& camera, DeformPath path = DeformPath::Gpu);
 
 }  // namespace stripview

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "image/image.hpp"
+#include "render/body_renderer.hpp"
 #include "render/camera.hpp"
 #include "render/gl_caps.hpp"
 #include "render/image_overlay.hpp"

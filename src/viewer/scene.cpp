@@ -2,11 +2,13 @@
 
 #include <cmath>
 
+#include "chain/body_mesh.hpp"
 #include "chain/plate_mesh.hpp"
 #include "core/limits.hpp"
 #include "io/input_file.hpp"
 #include "io/text.hpp"
 #include "render/culling.hpp"
+#include "viewer/settings.hpp"
 
 namespace stripview {
 
@@ -261,6 +263,96 @@ const std::vector<PreparedStrips>& preparedLayers(const Scene& scene, std::vecto
     if (scenePrepared(scene)) return scene.prepared;
     prepareLayers(scene, scratch);
     return scratch;
+}
+
+BodyDraw bodyGroup(const SceneBodies& b, bool pulleys) {
+    BodyDraw d = b.draw;
+    d.visible.assign(d.poses.size(), 0);
+    for (size_t i = 0; i < d.poses.size(); ++i)
+        d.visible[i] = (i < b.isPulley.size() && b.isPulley[i]) == pulleys && bodyShown(b, i);
+    return d;
+}
+
+BodyStyle bodyStyle(const Scene& scene, bool pulleys, const Camera& camera) {
+    BodyStyle style;
+    if (!pulleys) return style;  // pins: steel, opaque
+    style.color = {0.46f, 0.52f, 0.6f, 1.0f};
+    const SceneBodies& b = scene.bodies;
+    if (b.pulleys == PulleyDisplay::Translucent) style.color.a = 0.3f;
+    if (b.pulleys == PulleyDisplay::Cut) {
+        // Keep the side of the mid-plane away from the eye.
+        glm::dvec3 n = glm::normalize(b.cutNormal);
+        if (glm::dot(n, b.cutCentre - camera.eye) < 0) n = -n;
+        style.clip = true;
+        style.clipPlane = glm::dvec4(n, -glm::dot(n, b.cutCentre));
+    }
+    return style;
+}
+
+size_t drawnVertices(const Scene& scene) {
+    size_t strips = 0;
+    for (size_t i = 0; i < scene.strips.states.size(); ++i)
+        if (scene.strips.visible.empty() || scene.strips.visible[i])
+            strips += scene.meshes.at(scene.strips.meshOfStrip[i]).mesh.vertexCount();
+    size_t bodies = 0;
+    for (int pulleys = 0; pulleys < 2; ++pulleys) {
+        const BodyDraw d = bodyGroup(scene.bodies, bool(pulleys));
+        for (size_t i = 0; i < d.poses.size(); ++i)
+            if (d.visible[i]) bodies += scene.bodies.meshes.at(d.meshOfBody[i]).vertexCount();
+    }
+    return strips * scene.layers.size() + bodies;
+}
+
+Bounds sceneBounds(const Scene& scene) {
+    Bounds b;
+    const SceneBodies& bodies = scene.bodies;
+    for (int pulleys = 0; pulleys < 2; ++pulleys) {
+        const BodyDraw d = bodyGroup(bodies, bool(pulleys));
+        for (size_t i = 0; i < d.poses.size(); ++i) {
+            if (!d.visible[i]) continue;
+            const Mesh& m = bodies.meshes.at(d.meshOfBody[i]);
+            const size_t step = std::max<size_t>(1, m.vertexCount() / 256);
+            for (size_t v = 0; v < m.vertexCount(); v += step)
+                b.add(placePoint(d.poses[i], glm::dvec3(m.positions[v])));
+        }
+    }
+    if (scene.layers.empty()) return b;
+    std::vector<PreparedStrips> scratch;
+    const std::vector<PreparedStrips>& prepared = preparedLayers(scene, scratch);
+    for (size_t i = 0; i < scene.strips.states.size(); ++i) {
+        // Only what is drawn: a skipped (NaN, Inf or absurd) plate must not stretch the fit.
+        if (!prepared.front().valid[i]) continue;
+        const SceneMesh& m = scene.meshes.at(scene.strips.meshOfStrip[i]);
+        const size_t n = m.mesh.vertexCount();
+        const size_t step = std::max<size_t>(1, n / 64);
+        for (size_t k = 0; k < scene.layers.size(); ++k) {
+            const StripFrame<double>& f = prepared[k].frames[i];
+            for (size_t v = 0; v < n; v += step)
+                b.add(deformPosition(f, m.l, glm::dvec3(m.mesh.positions[v]), scene.layers[k].style.kinematics));
+        }
+    }
+    return b;
+}
+
+Camera sceneCamera(const Scene& scene) {
+    if (!scene.camera.fit) return scene.camera.camera;
+    return fitCamera(sceneBounds(scene), scene.camera.direction, scene.camera.up, scene.camera.camera.fovY,
+                     double(scene.width) / scene.height);
+}
+
+Camera clippedCamera(Camera c, double sceneRadius) {
+    const double d = glm::length(c.eye - c.target), r = std::max(sceneRadius, 1e-12);
+    c.nearPlane = std::max(d - 2 * r, d * 1e-3);
+    c.farPlane = d + 2 * r;
+    return c;
+}
+
+void applyViewCamera(Scene& scene, const ViewSettings& s) {
+    if (s.camera) {
+        scene.camera.fit = false;
+        scene.camera.camera = clippedCamera(*s.camera, sceneBounds(scene).radius());
+    }
+    if (s.picked >= 0 && size_t(s.picked) < scene.strips.states.size()) scene.highlight = s.picked;
 }
 
 }  // namespace stripview

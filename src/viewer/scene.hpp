@@ -26,10 +26,12 @@
 #include "core/prepared_strips.hpp"
 #include "io/json_input.hpp"
 #include "render/camera.hpp"
-#include "render/body_renderer.hpp"
-#include "render/strip_renderer.hpp"
+#include "render/render_types.hpp"  // StripDraw, LayerStyle, FieldStyle, BodyDraw, BodyStyle
+#include "viewer/viewer_types.hpp"  // PulleyDisplay
 
 namespace stripview {
+
+struct ViewSettings;  // viewer/settings.hpp
 
 struct SceneMesh {
     Mesh mesh;
@@ -50,14 +52,6 @@ struct SceneLayer {
     bool rest = false;
 };
 
-// How the pulley sheaves are drawn.
-enum class PulleyDisplay {
-    Off,
-    Translucent,  // see-through: the wrapped chain shows
-    Opaque,
-    Cut,          // only the half behind the chain's mid-plane, as the camera sees it, so the
-                  // wrapped chain lies on the far sheaves in full view (the default)
-};
 
 // The rigid bodies of a chain (pins, sheaves, meshes): one mesh per body type, the poses at
 // this time, and how they are shown.
@@ -109,6 +103,31 @@ const std::vector<PreparedStrips>& preparedLayers(const Scene& scene, std::vecto
 std::vector<MeshExtent> sceneExtents(const Scene& scene);
 // Every strip's undeformed state (restState of its mesh's l): what a "rest" layer draws.
 std::vector<StripState> restStates(const Scene& scene);
+
+// The bodies of one group (pulleys, or the others) as the scene shows them (bodyShown): the
+// scene's draw with visible set; what drawScene draws, and the fit and the vertex count read.
+BodyDraw bodyGroup(const SceneBodies& b, bool pulleys);
+
+// The vertices a draw of the scene sends: every shown strip's mesh per layer, and every shown
+// body's (pins and pulleys as the scene shows them). What a picture costs grows with it.
+size_t drawnVertices(const Scene& scene);
+
+// The bounds of the deformed strips of every layer (vertices sampled from the mesh).
+Bounds sceneBounds(const Scene& scene);
+
+// The camera the scene asks for at its image aspect (fitted, or as given).
+Camera sceneCamera(const Scene& scene);
+
+// `camera` with near and far planes around a scene of this radius, as cameraFrom(Orbit) sets
+// them: what a camera given as eye/target/up (a view state) is drawn with.
+Camera clippedCamera(Camera camera, double sceneRadius);
+
+// A view state's camera (clipped to the scene) and picked plate applied to a chain frame's
+// scene, as the viewer draws them: what `stripview render --state` renders.
+void applyViewCamera(Scene& scene, const ViewSettings& s);
+
+// The style of the pins or the pulleys of a scene (BodyStyle) for this camera.
+BodyStyle bodyStyle(const Scene& scene, bool pulleys, const Camera& camera);
 
 // The bounds of a scene (docs/limits.md): strips, segments of a box mesh, and the vertices of
 // one mesh (the renderer draws a mesh with 16-bit indices). Unknown keys are refused.

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/json_input.hpp"
+#include "io/number_format.hpp"
 #include "io/text.hpp"
 #include "image/colormap.hpp"
 

@@ -32,9 +32,8 @@
 #include <vector>
 
 #include "chain/demo_chain.hpp"  // DemoParams: the web page's demo chain
-#include "io/number_format.hpp"  // exactNumber: the numbers of a state
 #include "render/camera.hpp"
-#include "viewer/chain_view.hpp"
+#include "viewer/viewer_types.hpp"  // ChainView
 
 namespace stripview {
 

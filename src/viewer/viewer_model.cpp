@@ -9,7 +9,7 @@
 #include "io/number_format.hpp"
 #include "io/text.hpp"
 #include "viewer/compare.hpp"
-#include "viewer/draw_scene.hpp"
+#include "viewer/scene.hpp"
 #include "viewer/gestures.hpp"
 #include "viewer/playback.hpp"
 

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "io/json_input.hpp"
+#include "io/number_format.hpp"
 #include "viewer/settings.hpp"
 
 using namespace stripview;

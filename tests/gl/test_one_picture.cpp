@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "chain/demo_chain.hpp"
+#include "io/number_format.hpp"
 #include "platform/surface.hpp"
 #include "image/image.hpp"
 #include "render/render_target.hpp"

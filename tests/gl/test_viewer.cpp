@@ -10,6 +10,7 @@
 #include "chain/demo_chain.hpp"
 #include "chain/memory_source.hpp"
 #include "io/json_input.hpp"
+#include "io/number_format.hpp"
 #include "platform/surface.hpp"
 #include "image/image.hpp"
 #include "render/render_target.hpp"
