@@ -13,7 +13,7 @@
 //
 // The keys, their values, defaults, CLI options, front ends and effects are one table,
 // settingKeys() below; the parser, the formatter, the unknown-key message, the CLI options of
-// src/app/chain_input.cpp, the key cycles of viewer/keys.cpp, README's settings table
+// src/app/chain_input.cpp, the key cycles of viewer/keys.cpp, docs/settings.md's table
 // (settingsMarkdown(), checked by tests/cpu/test_settings.cpp) and the web page's controls
 // (settingsJson(), web/main.cpp sv_settings_table) are made from it. formatSettings writes the
 // keys in the table's order: zoom..loop always (time, min and max when they apply), the rest
@@ -152,7 +152,7 @@ struct SettingKey {
     // Choice: the values taken, in the order of the error message and of a key's cycle;
     // Number: the page's presets (speed), else none.
     std::vector<SettingChoice> choices;
-    std::string about;    // what it means (README); a choice's or flag's values are put before it
+    std::string about;    // what it means (docs/settings.md); a choice's or flag's values are put before it
     std::string cli;      // CLI11 names ("--field,--color-by"), "" none
     std::string cliValue; // a flag's value ("--no-pins": "0"), "" an option with a VALUE
     std::string help;     // the CLI option's help
@@ -182,7 +182,7 @@ unsigned settingEffects(std::string_view name);
 // "render, view, video, web".
 std::string frontEndNames(unsigned frontEnds);
 
-// README's settings table (markdown), between its markers <!-- settings-table --> and
+// docs/settings.md's settings table (markdown), between its markers <!-- settings-table --> and
 // <!-- /settings-table -->; tests/cpu/test_settings.cpp compares the two.
 std::string settingsMarkdown();
 // The table as JSON for the web page's controls: [{"name", "type", "default", "choices":

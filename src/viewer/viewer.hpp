@@ -14,7 +14,7 @@
 // How to use (a GL ES 2 / WebGL context current):
 //   Viewer v(getProcAddress, {});
 //   v.open(std::make_unique<DemoChain>(DemoParams{}), "demo");   // or any FrameSource
-//   v.setState("zoom=250&mode=simplified");      // the settings vocabulary (README's settings table)
+//   v.setState("zoom=250&mode=simplified");      // the settings vocabulary (docs/settings.md)
 //   v.command(Command::Play);                    // play, pause, step over the real frame times
 //   while (running) {
 //       v.orbit(dx, dy);                          // pointer input, as fractions of the height
@@ -114,7 +114,7 @@ public:
     FrameSource* compareSource();
     size_t compares() const;
 
-    // One key of the settings vocabulary (viewer/settings.hpp: the table of keys, the README's
+    // One key of the settings vocabulary (viewer/settings.hpp: the table of keys, docs/settings.md's
     // settings table); throws InputError("<key>: ...") and changes nothing.
     void set(const std::string& key, const std::string& value);
     // Many keys ("k=v&k=v", a URL hash or a saved view). Good keys apply; the problems of the
@@ -122,7 +122,7 @@ public:
     std::string setState(const std::string& state);
     std::string state() const;
     // The vocabulary itself as JSON: per key its name, type, default, choices with their labels,
-    // CLI option, meaning and front ends (README's settings table), what a host builds its
+    // CLI option, meaning and front ends (docs/settings.md's table), what a host builds its
     // controls from, as the web page does. Needs no context.
     static std::string settingsTable();
 

@@ -402,25 +402,25 @@ TEST(SettingsTable, TheJsonIsTheTable) {
     for (size_t i = 0; i < j.size(); ++i) EXPECT_EQ(j[i]["start"], settingKeys()[i].start) << settingKeys()[i].name;
 }
 
-// README's table is settingsMarkdown()'s text. To update it: run this test with
-// STRIPVIEW_UPDATE_README=1, which writes the section between the markers.
-TEST(SettingsTable, TheReadmeTableIsTheTables) {
+// docs/settings.md's table is settingsMarkdown()'s text. To update it: run this test with
+// STRIPVIEW_UPDATE_DOCS=1, which writes the section between the markers.
+TEST(SettingsTable, TheDocsTableIsTheTables) {
     using namespace settings_table_test;
-    const std::string path = std::string(STRIPVIEW_TEST_DATA) + "/../../README.md";
-    std::string readme = readWholeFile(path);
-    const size_t begin = readme.find(kBegin), end = readme.find(kEnd);
+    const std::string path = std::string(STRIPVIEW_TEST_DATA) + "/../../docs/settings.md";
+    std::string page = readWholeFile(path);
+    const size_t begin = page.find(kBegin), end = page.find(kEnd);
     ASSERT_NE(begin, std::string::npos) << path << " lacks " << kBegin;
     ASSERT_NE(end, std::string::npos) << path << " lacks " << kEnd;
     ASSERT_LT(begin, end);
     const size_t from = begin + std::strlen(kBegin);
     const std::string want = settingsMarkdown();
-    if (std::getenv("STRIPVIEW_UPDATE_README")) {
-        readme.replace(from, end - from, want);
-        std::ofstream(path, std::ios::binary) << readme;
+    if (std::getenv("STRIPVIEW_UPDATE_DOCS")) {
+        page.replace(from, end - from, want);
+        std::ofstream(path, std::ios::binary) << page;
         return;
     }
-    EXPECT_EQ(readme.substr(from, end - from), want)
-        << "README.md's settings table is not settingsMarkdown()'s: run stripview_cpu_tests "
-           "--gtest_filter=SettingsTable.TheReadmeTableIsTheTables with STRIPVIEW_UPDATE_README=1";
+    EXPECT_EQ(page.substr(from, end - from), want)
+        << "docs/settings.md's settings table is not settingsMarkdown()'s: run stripview_cpu_tests "
+           "--gtest_filter=SettingsTable.TheDocsTableIsTheTables with STRIPVIEW_UPDATE_DOCS=1";
     for (const SettingKey& k : settingKeys()) EXPECT_NE(want.find("| `" + k.name + "` |"), std::string::npos) << k.name;
 }
