@@ -1,4 +1,4 @@
-// Takes the README's picture of the web viewer's plots panel (docs/images/web-viewer-plots.png):
+// Takes docs/web-viewer.md's picture of the web viewer's plots panel (docs/images/web-viewer-plots.png):
 // the demo chain coloured by strain, three plates' strain and stress over the run (one picked
 // by a click on the view, two added from the chain map), the chain map of strain by plate and
 // the time line in both. Not a test; run by hand after building the viewer:

@@ -146,7 +146,7 @@ int runDeform() {
 
 CommandRun addDeformCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
-        "deform", "Deform points by one strip state: JSON on stdin, JSON on stdout (see README)");
+        "deform", "Deform points by one strip state: JSON on stdin, JSON on stdout (see docs/cli.md)");
     (void)cmd;
     return [] { return runDeform(); };
 }

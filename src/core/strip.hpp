@@ -43,7 +43,7 @@ struct DeformOptions {
 };
 
 // Deformation zoom K (spec section 9), in double. K = 1 returns the state unchanged, K = 0
-// the rigidly placed rest shape. Limits that keep every K finite (documented in the README):
+// the rigidly placed rest shape. Limits that keep every K finite (docs/choices.md, "Zoom limits"):
 // K is clamped to 1e6, the zoomed slopes to +-1e6 and the zoomed chord length at 0 (a strip cannot pass through itself) and the
 // chord direction is that of the unzoomed state, so it survives L_K = 0.
 StripState zoomState(const StripState& s, double l, double zoom);

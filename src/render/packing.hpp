@@ -1,6 +1,6 @@
 // The uniform-array layout of strip.vert: what one strip costs in uniform rows, how many
 // strips fit a batch under GL_MAX_VERTEX_UNIFORM_VECTORS, and packing a strip's zoomed state
-// into its 4 vec4 rows (layout documented in shaders/strip.vert and the README).
+// into its 4 vec4 rows (layout documented in shaders/strip.vert and docs/rendering.md).
 //
 //   StripFrame<double> f = prepareStrip(state, l, zoom);   // zoom in double (core)
 //   packStrip(f, sceneOrigin, plateIndex + 1, rows);        // 16 floats

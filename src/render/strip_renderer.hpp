@@ -24,7 +24,7 @@
 //   StaticStrips snap = r.bakeStatic(d, layer, v);
 //   r.drawStatic(snap, layer, FieldStyle{}, v);   // v.origin must be the one baked with
 //
-// Batching (README, "Uniform-array layout"): strips are drawn in batches of batchSize(), which
+// Batching (docs/rendering.md, "The uniform-array layout"): strips are drawn in batches of batchSize(), which
 // comes from GL_MAX_VERTEX_UNIFORM_VECTORS at run time. With instancing (ES 3, or
 // EXT/ANGLE_instanced_arrays) one mesh copy is drawn batchSize() times with a per-instance
 // slot; without it the mesh is replicated once per slot in one vertex buffer (16-bit

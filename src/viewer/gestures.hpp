@@ -4,7 +4,7 @@
 // pick, and how a click changes the selection. GL-free: the CPU tests drive it with made-up
 // event streams (tests/cpu/test_gestures.cpp); Viewer::pointer applies what it gives.
 //
-// The gestures (three.js OrbitControls, as the README lists them):
+// The gestures (three.js OrbitControls, as docs/native-viewer.md lists them):
 //   left drag orbits; right drag, or shift / ctrl / meta + left drag, pans; middle drag and
 //   the wheel dolly; one finger orbits, two pinch (dolly) and pan by their midpoint;
 //   a click (a left press released within kClickSlop of where it was pressed, every motion

@@ -13,8 +13,8 @@
 // The top-level deformation and colour keys make the first layer; "overlay" (same keys,
 // missing ones taken from the first layer) is drawn after it, translucent when its alpha < 1;
 // "layers" (a list) replaces both for full control. "camera" with "eye"/"target" is used as
-// given, with "direction" it is fitted to the deformed scene. Every key is documented in the
-// README; every error names the file and the key path.
+// given, with "direction" it is fitted to the deformed scene. Every key is documented in
+// docs/cli.md ("Scene files"); every error names the file and the key path.
 #pragma once
 
 #include <string>
