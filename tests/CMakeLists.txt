@@ -39,6 +39,12 @@ add_test(NAME layers.include_direction COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layer
 add_test(NAME layers.self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh --self-test)
 set_tests_properties(layers.include_direction layers.self_test PROPERTIES LABELS cpu)
 
+# The docs hold together (label cpu): every relative link and picture of README.md and docs/
+# resolves, with its #anchor, and README.md stays a front page (tests/docs_links.sh).
+add_test(NAME docs.links COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_links.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.links_self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_links.sh --self-test)
+set_tests_properties(docs.links docs.links_self_test PROPERTIES LABELS cpu)
+
 # CLI tests (label cpu): the real binary with stdin/stdout/stderr and exit status.
 file(GLOB cli_tests CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(stripview_cli_tests ${cli_tests})
