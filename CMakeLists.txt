@@ -25,6 +25,13 @@ option(STRIPVIEW_WITH_DRM "The DRM/KMS backend (GBM + EGL, evdev keys)" ON)
 # The video layer (FFmpeg): `stripview video` and the viewer's record key. Off for a board
 # build that has no FFmpeg for its architecture or no room for it; both then say so.
 option(STRIPVIEW_WITH_VIDEO "The video layer: stripview video and the record key (FFmpeg)" ON)
+# The Python package (python/: pybind11 over the libraries, numpy arrays), built into
+# build/python/stripview and tested by pytest under ctest. Needs pybind11-dev, python3-dev,
+# python3-numpy; its libraries are then compiled position independent.
+option(STRIPVIEW_PYTHON "The Python package (pybind11, numpy)" OFF)
+if(STRIPVIEW_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 if(STRIPVIEW_TESTS AND NOT STRIPVIEW_APP AND NOT EMSCRIPTEN)
   message(FATAL_ERROR "STRIPVIEW_TESTS needs STRIPVIEW_APP (the tests run the stripview binary)")
 endif()
@@ -152,9 +159,15 @@ stripview_layer(stripview_analysis src/analysis)
 target_link_libraries(stripview_analysis PUBLIC stripview_chain stripview_image stripview_io)
 
 # --- viewer: the one controller every front end drives (also built by em++) ----------------
-stripview_layer(stripview_viewer src/viewer)
+stripview_layer(stripview_viewer src/viewer EXCLUDE still.cpp)
 target_link_libraries(stripview_viewer PUBLIC stripview_render stripview_analysis stripview_image stripview_chain
                                               stripview_io)
+# A still picture in a headless context of its own (viewer/still.hpp): native front ends
+# only (render, the Python package); the page draws into its canvas.
+if(NOT EMSCRIPTEN)
+  add_library(stripview_still STATIC src/viewer/still.cpp)
+  target_link_libraries(stripview_still PUBLIC stripview_viewer stripview_platform)
+endif()
 
 # --- video: MP4 (H.264), WebM (VP9), GIF from RGBA frames through Debian's FFmpeg libraries.
 # Native only (the browser records with WebCodecs), and not installed: an embedding program
@@ -182,7 +195,8 @@ if(STRIPVIEW_APP AND NOT EMSCRIPTEN)
   # The app minus main() is a library, so the tests call the very code the CLI runs.
   add_library(stripview_app STATIC ${app_sources} ${PROJECT_BINARY_DIR}/generated/gallery_scenes.cpp)
   target_include_directories(stripview_app PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-  target_link_libraries(stripview_app PUBLIC stripview_viewer stripview_analysis stripview_platform stripview_video CLI11::CLI11)
+  target_link_libraries(stripview_app PUBLIC stripview_viewer stripview_still stripview_analysis stripview_platform stripview_video
+                                           CLI11::CLI11)
   stripview_unity(stripview_app)
   add_executable(stripview src/app/main.cpp)
   target_link_libraries(stripview PRIVATE stripview_app)
@@ -245,6 +259,9 @@ if(STRIPVIEW_TESTS)
                      -P ${PROJECT_SOURCE_DIR}/cmake/PublicHeaders.cmake)
     set_tests_properties(public_headers PROPERTIES LABELS cpu)
   endif()
+endif()
+if(STRIPVIEW_PYTHON AND NOT EMSCRIPTEN)
+  add_subdirectory(python)  # the Python package (pybind11); its pytest run is a test
 endif()
 if(STRIPVIEW_BENCHMARKS AND NOT EMSCRIPTEN)
   find_package(benchmark QUIET)

@@ -28,6 +28,8 @@ PACKAGES=(
   clang libfuzzer-14-dev                                   # scripts/fuzz.sh (libFuzzer)
   emscripten chromium                                      # the web viewer and its browser tests
   firefox-esr                                              # the browser tests' second engine (under xvfb)
+  pybind11-dev python3-dev python3-numpy python3-pytest    # the Python package and its tests
+  python3-nbclient python3-nbformat python3-ipykernel      # its example notebook, run by the tests
 )
 # npm installs the browser tests' drivers (playwright-core for chromium, puppeteer-core for
 # firefox-esr over WebDriver BiDi); a Node from elsewhere brings its own.

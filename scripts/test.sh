@@ -6,7 +6,7 @@ bash scripts/deps.sh
 JOBS=$(nproc)
 
 echo "== build (Release) and run all tests"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSTRIPVIEW_UNITY_BUILD=ON  # batches: CMakeLists.txt
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSTRIPVIEW_UNITY_BUILD=ON -DSTRIPVIEW_PYTHON=ON  # batches: CMakeLists.txt
 cmake --build build -j"$JOBS"
 ctest --test-dir build --output-on-failure -j"$JOBS"
 bash scripts/test-embed.sh  # cmake --install, then examples/embed through find_package(stripview)

@@ -16,7 +16,7 @@ kLevels=(
   "image shaders"
   "render platform analysis video"
   "viewer"
-  "app web embed"
+  "app web embed python"
 )
 kGlFree="core io chain image analysis video"  # no <GLES2/...>, <EGL/...>, <GL/...>
 # The viewer's GL-free model (the scene, settings, ViewerModel and what they are made of,
@@ -30,6 +30,7 @@ folderOf() {
     platform) echo platform ;;
     web) echo web ;;
     embed) echo examples/embed ;;
+    python) echo python/src ;;
     shaders) echo "" ;;  # generated into the build tree
     *) echo "src/$1" ;;
   esac

@@ -12,6 +12,7 @@
 #include "app/render_scene.hpp"
 #include "chain/results_file.hpp"
 #include "viewer/compare.hpp"
+#include "viewer/still.hpp"
 #include "viewer/viewer.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
@@ -77,18 +78,6 @@ int renderSceneFile(const RenderArgs& a) {
     return kExitOk;
 }
 
-// The viewer of a chain: a headless context of its own, the options render takes.
-ViewerOptions viewerOptions(const RenderArgs& a) {
-    ViewerOptions o;
-    o.ownsContext = true;  // nobody else draws in its context
-    // instancing=auto: instanced where the context has them, as render always drew (a
-    // replicated batch costs its strips' copies of the mesh: 73 MB more for the demo chain).
-    o.instancing = 1;
-    o.frustumCulling = !a.noCulling;
-    o.flushEveryStrips = a.lowMemory ? kLowMemoryFlushStrips : 0;
-    return o;
-}
-
 // B opened as A is, checked against A before any GL: the same chain, the time in its run,
 // A's colour quantity in it, a layout that can show what the colours say.
 std::unique_ptr<FrameSource> openComparison(const RenderArgs& a, const FrameSource& sourceA, const ViewSettings& settings,
@@ -117,20 +106,21 @@ std::unique_ptr<FrameSource> openComparison(const RenderArgs& a, const FrameSour
     return b;
 }
 
-void printChainReport(const RenderArgs& a, const Viewer& viewer, const Image& image) {
-    const ViewerStatus st = viewer.status();
+void printChainReport(const RenderArgs& a, const StillPicture& p) {
+    const ViewerStatus& st = p.status;
     for (const std::string& w : st.warnings) std::cerr << "stripview render: warning: " << w << "\n";
     if (!a.verbose) return;
-    printReport(a, {st.context, st.batching, st.stats}, viewer.settings().deform, image);
+    printReport(a, {st.context, st.batching, st.stats}, p.deform, p.image);
     std::cerr << "zoom: " << st.zoom << ", field range: " << st.fieldRange.min << " .. " << st.fieldRange.max << "\n";
     if (st.compareLayout == "single" && st.colorBy.rfind("diff:", 0) == 0)
         std::cerr << "largest |A - B|: " << st.largestDifference << "\n";
 }
 
 // A chain (and `--compare B`, a second run of it): the viewer's still picture of a headless
-// model drawn at rest, the one `view --screenshot`, video frames and the page show for the
-// same settings. Both runs at the same simulation time, each interpolated between its own
-// frames; side by side, B as a ghost over A, or A coloured by A - B (the layout).
+// model drawn at rest (viewer/still.hpp), the one `view --screenshot`, video frames, the page
+// and the Python package's render() show for the same settings. Both runs at the same
+// simulation time, each interpolated between its own frames; side by side, B as a ghost over
+// A, or A coloured by A - B (the layout).
 int renderChain(const RenderArgs& a) {
     const std::string name = chainInputName(a.chain);
     ViewSettings settings = chainSettings(a.chain);
@@ -144,19 +134,10 @@ int renderChain(const RenderArgs& a) {
     if (a.compare.empty()) colorQuantity(source->info(), settings.view);  // diff:Q needs --compare B
     std::unique_ptr<FrameSource> b = a.compare.empty() ? nullptr : openComparison(a, *source, settings, time);
 
-    platform::SurfaceOptions so;
-    so.width = width;
-    so.height = height;
-    platform::Surface context = platform::Surface::create(so);
-    Viewer viewer(context.procAddress(), viewerOptions(a));
-    viewer.setState(formatSettings(settings));  // checked already: nothing is skipped
-    viewer.open(std::move(source), name);
-    if (b) viewer.openCompare(std::move(b), a.compare);
-    viewer.set("time", exactNumber(time));
-    viewer.finishScan();  // the global field range and the run's zoom at once
-    const Image image = viewer.screenshot(width, height, false, true);
-    writeImage(image, a.output, a.quality, kPngOutput);
-    printChainReport(a, viewer, image);
+    const StillPicture p = renderStill(std::move(source), name, std::move(b), a.compare, settings, time, width,
+                                       height, stillViewerOptions(!a.noCulling, a.lowMemory));
+    writeImage(p.image, a.output, a.quality, kPngOutput);
+    printChainReport(a, p);
     return kExitOk;
 }
 

@@ -1,0 +1,233 @@
+"""stripview: CVT chain results in and out of Python, with numpy arrays.
+
+    import numpy as np, stripview
+
+    stripview.write("run.svr", times, plate_types, plate_type, kinematics,
+                    fields=[("stress", "MPa", stress)])
+    run = stripview.open("run.svr")            # the header only; frames are read when asked for
+    run.times, run.fields, run.plate_count     # (frames,), [("stress", "MPa")], 1000
+    k = run.kinematics(12)                     # (plates, 10) of frame 12
+    s = run.field(12, "stress")                # (plates, 4): f0 g0 f1 g1
+    h = stripview.history(run, [560], ["strain"])        # {"time", "columns", "values"}
+    m = stripview.chain_map(run, "field:stress")         # {"values": (frames, plates), ...}
+    e = stripview.envelope(run, "strain")                # {"max", "min", ...} per plate
+    img = stripview.render("run.svr", "zoom=100&view=top", 1280, 720)   # (720, 1280, 4) uint8
+
+Array layouts (docs/python.md):
+    kinematics  (frames, plates, 10): A.x A.y A.z B.x B.y B.z phi0 phi1 du0 du1, in metres and
+                radians: A, B the deformed pin contact points (p = 0, 1), phi the twist
+                angles, du the bending slopes at the ends
+    a field     (frames, plates, 4): f0 g0 f1 g1, the value and its derivative per unit p at
+                each end (a Hermite curve along the plate)
+    body poses  (bodies, 8): position x y z, orientation quaternion w x y z, the body field
+
+Bad arguments raise TypeError or ValueError naming the argument and what was expected,
+before a byte is written; a bad file raises ValueError with the CLI's one line (file, frame,
+plate, field).
+"""
+
+import numbers
+import os
+
+import numpy as np
+
+from . import _stripview
+
+__all__ = ["write", "open", "Run", "Picture", "history", "chain_map", "envelope", "render"]
+
+KINEMATICS = ("A.x", "A.y", "A.z", "B.x", "B.y", "B.z", "phi0", "phi1", "du0", "du1")
+FIELD_NUMBERS = ("f0", "g0", "f1", "g1")
+
+
+def _array(name, value, ndim, last=None):
+    """value as a C-contiguous float64 array of ndim dimensions (the last of size `last`)."""
+    if isinstance(value, (str, bytes)) or value is None:
+        raise TypeError(f"{name}: expected an array of numbers, got {type(value).__name__}")
+    try:
+        a = np.ascontiguousarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name}: expected an array of numbers") from None
+    if a.ndim != ndim:
+        raise ValueError(f"{name}: expected {ndim} dimensions, got shape {a.shape}")
+    if last is not None and a.shape[-1] != last:
+        raise ValueError(f"{name}: expected the last dimension {last}, got shape {a.shape}")
+    return a
+
+
+def _finite(name, a):
+    if not np.isfinite(a).all():
+        where = np.argwhere(~np.isfinite(a))[0]
+        raise ValueError(f"{name}: not finite at index {tuple(int(i) for i in where)} ({a[tuple(where)]})")
+
+
+def _plate_types(plate_types):
+    if isinstance(plate_types, dict) or not isinstance(plate_types, (list, tuple)) or not plate_types:
+        raise TypeError("plate_types: expected a non-empty list of dicts (name, pitch, length, height, "
+                        "thickness, window_length, window_height)")
+    known = {"name", "pitch", "length", "height", "thickness", "window_length", "window_height"}
+    for i, t in enumerate(plate_types):
+        if not isinstance(t, dict):
+            raise TypeError(f"plate_types[{i}]: expected a dict, got {type(t).__name__}")
+        unknown = set(t) - known
+        if unknown:
+            raise ValueError(f"plate_types[{i}]: unknown keys {sorted(unknown)} (known: {sorted(known)})")
+        for k, v in t.items():
+            if k != "name" and (not isinstance(v, numbers.Real) or not np.isfinite(v) or v <= 0):
+                raise ValueError(f"plate_types[{i}]['{k}']: expected a positive number in metres, got {v!r}")
+    return list(plate_types)
+
+
+def write(path, times, plate_types, plate_type, kinematics, fields):
+    """Writes a results file (.svr, or .csv by its extension), all or nothing.
+
+    times       (frames,) seconds, strictly increasing
+    plate_types list of dicts: name, pitch, length, height, thickness, window_length,
+                window_height (metres; missing keys take the demo plate's)
+    plate_type  (plates,) int: each plate's index into plate_types
+    kinematics  (frames, plates, 10): see the module's docstring
+    fields      list of (name, unit, (frames, plates, 4)), at least one
+    """
+    path = os.fspath(path)
+    t = _array("times", times, 1)
+    if t.size == 0:
+        raise ValueError("times: expected at least one frame")
+    _finite("times", t)
+    if t.size > 1 and not (np.diff(t) > 0).all():
+        i = int(np.argmax(np.diff(t) <= 0))
+        raise ValueError(f"times: expected strictly increasing times; times[{i + 1}] = {t[i + 1]} "
+                         f"follows times[{i}] = {t[i]}")
+    types = _plate_types(plate_types)
+    pt = np.asarray(plate_type)
+    if pt.ndim != 1 or pt.size == 0 or not np.issubdtype(pt.dtype, np.integer):
+        raise TypeError(f"plate_type: expected a 1-dimensional array of ints, got {pt.dtype} of shape {pt.shape}")
+    if pt.min() < 0 or pt.max() >= len(types):
+        i = int(np.argmax((pt < 0) | (pt >= len(types))))
+        raise ValueError(f"plate_type[{i}]: {int(pt[i])} is no index into plate_types ({len(types)} types)")
+    k = _array("kinematics", kinematics, 3, len(KINEMATICS))
+    if k.shape[:2] != (t.size, pt.size):
+        raise ValueError(f"kinematics: expected shape ({t.size}, {pt.size}, 10) (frames, plates, 10), got {k.shape}")
+    _finite("kinematics", k)
+    if not isinstance(fields, (list, tuple)) or not fields:
+        raise TypeError("fields: expected a non-empty list of (name, unit, array) tuples")
+    checked = []
+    for i, f in enumerate(fields):
+        if not isinstance(f, (list, tuple)) or len(f) != 3 or not isinstance(f[0], str) or not isinstance(f[1], str):
+            raise TypeError(f"fields[{i}]: expected a (name, unit, array) tuple")
+        v = _array(f"fields[{i}] ({f[0]})", f[2], 3, len(FIELD_NUMBERS))
+        if v.shape[:2] != (t.size, pt.size):
+            raise ValueError(f"fields[{i}] ({f[0]}): expected shape ({t.size}, {pt.size}, 4), got {v.shape}")
+        _finite(f"fields[{i}] ({f[0]})", v)
+        checked.append((f[0], f[1], v))
+    names = [f[0] for f in checked]
+    if len(set(names)) != len(names):
+        raise ValueError(f"fields: the names {names} are not distinct")
+    _stripview.write(path, t, types, pt.astype(np.uint32).tolist(), k, checked)
+
+
+class Run:
+    """An open results file: its header now, a frame's numbers when asked for."""
+
+    def __init__(self, path):
+        self._run = _stripview.Run(os.fspath(path))
+        h = self._run.header()
+        self.path = self._run.path
+        self.version = h["version"]
+        self.times = h["times"]
+        self.plate_types = h["plate_types"]
+        self.plate_type = h["plate_type"]
+        self.fields = [tuple(f) for f in h["fields"]]
+        self.body_type = h["body_type"]
+        self.body_field = h["body_field"]
+        self.warnings = list(self._run.warnings)  # plausibility findings on the first frame
+
+    @property
+    def frame_count(self):
+        return int(self.times.size)
+
+    @property
+    def plate_count(self):
+        return int(self.plate_type.size)
+
+    @property
+    def body_count(self):
+        return int(self.body_type.size)
+
+    def kinematics(self, frame):
+        """(plates, 10) of frame `frame`: A, B, phi0, phi1, du0, du1."""
+        return self._run.kinematics(int(frame))
+
+    def field(self, frame, field=0):
+        """(plates, 4) f0 g0 f1 g1 of a field (its name or index) in frame `frame`."""
+        return self._run.field(int(frame), field)
+
+    def bodies(self, frame):
+        """(bodies, 8): position, orientation w x y z and field of each rigid body."""
+        return self._run.bodies(int(frame))
+
+    def __repr__(self):
+        return (f"<stripview.Run {self.path!r}: {self.plate_count} plates, {self.frame_count} frames, "
+                f"fields {[f[0] for f in self.fields]}>")
+
+
+def open(path):  # noqa: A001 (the package's verb, as io.open)
+    """Opens a results file (.svr or .csv): the header is read and checked, no frame yet."""
+    return Run(path)
+
+
+def _run(run):
+    if isinstance(run, Run):
+        return run
+    if isinstance(run, (str, os.PathLike)):
+        return Run(run)
+    raise TypeError(f"run: expected a stripview.Run or a path, got {type(run).__name__}")
+
+
+def history(run, plates, quantities, probe=None):
+    """Per frame the quantities of plates (and of a probe point): {"time", "columns", "values"
+    (frames, columns)}, as `stripview history` writes them."""
+    r = _run(run)
+    plates = [int(p) for p in np.atleast_1d(plates)]
+    if isinstance(quantities, str):
+        quantities = [quantities]
+    if probe is not None:
+        probe = [float(x) for x in _array("probe", probe, 1, 3)]
+    return _stripview.history(r._run, plates, list(quantities), probe)
+
+
+def chain_map(run, quantity, by="plate", bins=400):
+    """The quantity over time and plates (by="plate") or positions along the chain
+    (by="position", `bins` columns): {"values" (frames, columns), "time", ...}."""
+    return _stripview.chain_map(_run(run)._run, quantity, by, int(bins))
+
+
+def envelope(run, quantity):
+    """Per plate the largest and smallest value of the quantity over the run, and when."""
+    return _stripview.envelope(_run(run)._run, quantity)
+
+
+class Picture(np.ndarray):
+    """An RGBA image, (height, width, 4) uint8, that Jupyter shows inline."""
+
+    def _repr_png_(self):
+        return _stripview.png(np.ascontiguousarray(self, dtype=np.uint8))
+
+    def save(self, path, quality=92):
+        """Writes the picture as PNG or JPEG by the extension, all or nothing (as `render -o`)."""
+        _stripview.save(np.ascontiguousarray(self, dtype=np.uint8), os.fspath(path), int(quality))
+
+
+def render(path, state="", width=1280, height=720, time=None, compare=None):
+    """The picture `stripview render PATH --state STATE` draws, as a Picture (height, width, 4).
+
+    state   the settings vocabulary ("zoom=100&view=top&colorby=strain", docs/settings.md)
+    time    seconds (default: the state's time, else the first frame)
+    compare a second run of the same chain, drawn as the state's layout says
+    """
+    for name, v in (("width", width), ("height", height)):
+        if not isinstance(v, numbers.Integral) or not 16 <= v <= 8192:
+            raise ValueError(f"{name}: expected an int in 16..8192, got {v!r}")
+    if not isinstance(state, str):
+        raise TypeError(f"state: expected a str, got {type(state).__name__}")
+    image = _stripview.render(os.fspath(path), state, int(width), int(height),
+                              None if time is None else float(time), "" if compare is None else os.fspath(compare))
+    return image.view(Picture)

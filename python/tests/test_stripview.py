@@ -1,0 +1,191 @@
+"""The Python package against the CLI: files written here read by `stripview convert` (its
+CSV parsed by numpy), runs opened here compared with `stripview info --json`, `history`, and
+pictures with `stripview render` decoded by ffmpeg (a decoder other than ours)."""
+
+import json
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+import stripview
+
+BIN = os.environ.get("STRIPVIEW_BIN", "stripview")
+TYPE = {"name": "p", "pitch": 0.0087, "length": 0.0137, "height": 0.006, "thickness": 0.0014,
+        "window_length": 0.0104, "window_height": 0.003}
+
+
+def cli(*args):
+    return subprocess.run([BIN, *map(str, args)], check=True, capture_output=True, text=True).stdout
+
+
+def straight_run(frames=3, plates=5, seed=1):
+    """A straight row of plates, pitch apart, with small random deformations."""
+    rng = np.random.default_rng(seed)
+    times = np.arange(frames) * 0.01
+    k = np.zeros((frames, plates, 10))
+    x = np.arange(plates) * TYPE["pitch"]
+    k[:, :, 0] = x
+    k[:, :, 3] = x + TYPE["pitch"] * (1 + 1e-3 * rng.standard_normal((frames, plates)))
+    k[:, :, 6:10] = 1e-3 * rng.standard_normal((frames, plates, 4))
+    stress = np.zeros((frames, plates, 4))
+    stress[:, :, 0] = 100 + 10 * rng.standard_normal((frames, plates))
+    stress[:, :, 2] = stress[:, :, 0] + 1
+    temp = np.zeros((frames, plates, 4))
+    temp[:, :, 0] = temp[:, :, 2] = 20 + rng.random((frames, plates))
+    return times, k, [("stress", "MPa", stress), ("temperatur", "°C", temp)]
+
+
+@pytest.fixture(scope="module")
+def demo(tmp_path_factory):
+    path = tmp_path_factory.mktemp("demo") / "demo.svr"
+    cli("demo", "-o", path)
+    return path
+
+
+def decode(path):
+    """RGBA pixels of an image file through ffmpeg."""
+    out = subprocess.run(["ffmpeg", "-v", "error", "-i", str(path), "-f", "rawvideo", "-pix_fmt", "rgba", "-"],
+                         check=True, capture_output=True).stdout
+    return np.frombuffer(out, dtype=np.uint8)
+
+
+def test_written_run_reads_back_through_the_cli(tmp_path):
+    times, k, fields = straight_run()
+    path = tmp_path / "run.svr"
+    stripview.write(path, times, [TYPE], np.zeros(5, dtype=int), k, fields)
+    cli("convert", path, "-o", tmp_path / "run.csv")
+    rows = [line for line in (tmp_path / "run.csv").read_text(encoding="utf-8").splitlines()
+            if line and not line.startswith("#")]
+    header = rows[0].split(",")
+    table = np.array([[float(v) for v in r.split(",")] for r in rows[1:]])
+    assert table.shape[0] == 3 * 5
+    col = {name: i for i, name in enumerate(header)}
+    got = table[:, [col[c] for c in ("Ax", "Ay", "Az", "Bx", "By", "Bz", "phi0", "phi1", "du0", "du1")]]
+    np.testing.assert_allclose(got, k.reshape(-1, 10), rtol=1e-6, atol=1e-9)
+    info = json.loads(cli("info", path, "--json"))
+    assert info["plates"] == 5 and info["frames"] == 3
+    assert [(f["name"], f["unit"]) for f in info["fields"]] == [("stress", "MPa"), ("temperatur", "°C")]
+    assert info["fields"][0]["max"] == pytest.approx(fields[0][2][:, :, [0, 2]].max(), rel=1e-6)
+
+
+def test_open_gives_the_header_and_frames_info_gives(demo):
+    run = stripview.open(demo)
+    info = json.loads(cli("info", demo, "--json"))
+    assert (run.plate_count, run.frame_count, run.body_count) == (info["plates"], info["frames"], info["body_count"])
+    assert run.times[0] == info["time_range"][0] and run.times[-1] == info["time_range"][1]
+    assert [f[0] for f in run.fields] == [f["name"] for f in info["fields"]]
+    assert [t["pitch"] for t in run.plate_types] == [t["pitch"] for t in info["plate_types"]]
+    k = run.kinematics(10)
+    assert k.shape == (1000, 10)
+    chord = np.linalg.norm(k[:, 3:6] - k[:, 0:3], axis=1)
+    pitch = np.array([t["pitch"] for t in run.plate_types])[run.plate_type]
+    assert np.abs(chord / pitch - 1).max() < 0.01  # a working chain: strains of a few per mille
+    stress = run.field(10, "stress")
+    assert stress.shape == (1000, 4)
+    assert run.bodies(0).shape == (204, 8)
+    np.testing.assert_allclose(np.linalg.norm(run.bodies(0)[:, 3:7], axis=1), 1, atol=1e-6)
+
+
+def test_envelope_and_history_equal_the_cli(demo, tmp_path):
+    info = json.loads(cli("info", demo, "--json"))
+    worst = {w["quantity"]: w for w in info["worst"]}
+    e = stripview.envelope(demo, "field:stress")
+    w = worst["field:stress"]
+    assert int(np.nanargmax(e["max"])) == w["plate"]
+    assert e["global_max"] == pytest.approx(w["value"])
+    h = stripview.history(demo, [560], ["strain"])
+    cli("history", demo, "--plates", "560", "--quantity", "strain", "-o", tmp_path / "h.csv")
+    table = np.loadtxt(tmp_path / "h.csv", delimiter=",", skiprows=1)
+    np.testing.assert_allclose(h["time"], table[:, 0], rtol=1e-15)
+    np.testing.assert_allclose(h["values"][:, 0], table[:, 1], rtol=1e-12)
+    m = stripview.chain_map(demo, "field:stress")
+    assert m["values"].shape == (120, 1000)
+    assert np.nanmax(m["values"]) == pytest.approx(w["value"], rel=1e-6)
+
+
+def test_render_is_the_clis_picture(demo, tmp_path):
+    state = "zoom=100&view=top&time=0.5"
+    img = stripview.render(demo, state, 320, 180)
+    assert img.shape == (180, 320, 4) and img.dtype == np.uint8
+    cli("render", demo, "--state", state, "--width", 320, "--height", 180, "-o", tmp_path / "cli.png")
+    assert np.array_equal(decode(tmp_path / "cli.png"), img.reshape(-1))
+    (tmp_path / "repr.png").write_bytes(img._repr_png_())
+    assert np.array_equal(decode(tmp_path / "repr.png"), img.reshape(-1))
+    img.save(tmp_path / "saved.jpg")
+    assert (tmp_path / "saved.jpg").read_bytes()[:3] == b"\xff\xd8\xff"
+
+
+BAD_WRITES = [
+    # (what is changed, the exception, words the message must hold)
+    ("times", lambda a: a.update(times=np.array([0.0, 0.02, 0.01])), ValueError, "times: expected strictly increasing"),
+    ("times", lambda a: a.update(times=np.array([0.0, np.nan, 0.02])), ValueError, "times: not finite"),
+    ("times", lambda a: a.update(times="0,1,2"), TypeError, "times: expected an array"),
+    ("kinematics", lambda a: a.update(kinematics=a["kinematics"][:, :4]), ValueError, "kinematics: expected shape (3, 5, 10)"),
+    ("kinematics", lambda a: a["kinematics"].__setitem__((1, 2, 7), np.inf), ValueError, "kinematics: not finite at index (1, 2, 7)"),
+    ("plate_type", lambda a: a.update(plate_type=np.array([0, 0, 1, 0, 0])), ValueError, "plate_type[2]: 1 is no index"),
+    ("plate_type", lambda a: a.update(plate_type=np.zeros(5)), TypeError, "plate_type: expected a 1-dimensional array of ints"),
+    ("plate_types", lambda a: a.update(plate_types=[dict(TYPE, pitch=-1)]), ValueError, "plate_types[0]['pitch']"),
+    ("plate_types", lambda a: a.update(plate_types=[dict(TYPE, colour=1)]), ValueError, "unknown keys ['colour']"),
+    ("fields", lambda a: a.update(fields=[]), TypeError, "fields: expected a non-empty list"),
+    ("fields", lambda a: a["fields"].append(("stress", "MPa", a["fields"][0][2])), ValueError, "not distinct"),
+    ("fields", lambda a: a.update(fields=[("s", "MPa", np.zeros((3, 5, 3)))]), ValueError, "fields[0] (s): expected the last dimension 4"),
+]
+
+
+@pytest.mark.parametrize("what,change,error,words", BAD_WRITES, ids=[f"{b[0]}-{i}" for i, b in enumerate(BAD_WRITES)])
+def test_bad_arguments_name_themselves_and_write_nothing(tmp_path, what, change, error, words):
+    times, k, fields = straight_run()
+    args = dict(times=times, plate_types=[TYPE], plate_type=np.zeros(5, dtype=int), kinematics=k, fields=fields)
+    change(args)
+    path = tmp_path / "run.svr"
+    with pytest.raises(error) as e:
+        stripview.write(path, **args)
+    assert words in str(e.value)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_plate_longer_than_its_type_is_refused_by_the_library(tmp_path):
+    times, k, fields = straight_run()
+    with pytest.raises(ValueError) as e:
+        stripview.write(tmp_path / "run.svr", times, [dict(TYPE, length=0.005)], np.zeros(5, dtype=int), k, fields)
+    assert "run.svr" in str(e.value)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_bad_files_and_requests_are_one_line_errors(demo, tmp_path):
+    broken = tmp_path / "broken.svr"
+    broken.write_bytes(demo.read_bytes()[:4000])
+    with pytest.raises(ValueError, match="broken.svr"):
+        stripview.open(broken)
+    run = stripview.open(demo)
+    with pytest.raises(IndexError, match="frame 120 is out of range"):
+        run.kinematics(120)
+    with pytest.raises(KeyError, match="no field 'heat'"):
+        run.field(0, "heat")
+    with pytest.raises(ValueError, match="quantity"):
+        stripview.envelope(run, "nonsense")
+    with pytest.raises(ValueError, match="zoom"):
+        stripview.render(demo, "zoom=-3", 64, 64)
+    with pytest.raises(ValueError, match="width"):
+        stripview.render(demo, "", 4, 64)
+    with pytest.raises(ValueError, match=".tiff"):
+        stripview.render(demo, "", 64, 64).save(tmp_path / "x.tiff")
+    assert not (tmp_path / "x.tiff").exists()
+
+
+def test_the_example_notebook_runs(demo, tmp_path):
+    import nbclient  # Debian's python3-nbclient (scripts/deps.sh): the notebook runs in CI
+    import nbformat
+    here = os.path.dirname(os.path.abspath(__file__))
+    nb = nbformat.read(os.path.join(here, "..", "examples", "quickstart.ipynb"), as_version=4)
+    os.environ["STRIPVIEW_DEMO"] = str(demo)
+    os.environ.setdefault("PYDEVD_DISABLE_FILE_VALIDATION", "1")  # ipykernel 6 on Python 3.11: a debugger note
+    nbclient.NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
+    outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])]
+    assert not [o for o in outputs if o.output_type == "error"]
+    pictures = [o for o in outputs if "image/png" in o.get("data", {})]
+    assert len(pictures) == 1  # the render, shown inline by _repr_png_
+    assert (tmp_path / "wave.svr").exists()
