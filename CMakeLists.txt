@@ -135,7 +135,9 @@ target_include_directories(stripview_chain PRIVATE ${FAST_FLOAT_INCLUDE_DIR})  #
 # the layers that only need pixels link no GLES.
 stripview_layer(stripview_image src/image)
 target_link_libraries(stripview_image PUBLIC stripview_io glm::glm)  # io/output_file.hpp
-target_include_directories(stripview_image PRIVATE ${STB_INCLUDE_DIR})  # image.cpp, legend.cpp
+target_include_directories(stripview_image PRIVATE ${STB_INCLUDE_DIR})  # image.cpp, font.cpp
+include(cmake/EmbedFont.cmake)  # the text's font and rasteriser (image/font.hpp)
+stripview_font(stripview_image)
 
 # --- render + platform: GLES2 renderer, headless EGL, the window backends ------------------
 include(cmake/EmbedShaders.cmake)
@@ -209,7 +211,7 @@ if(NOT EMSCRIPTEN)
       viewer/viewer.hpp viewer/viewer_types.hpp viewer/gestures.hpp
       render/render_types.hpp
       platform/surface.hpp
-      image/colormap.hpp image/image.hpp image/legend.hpp
+      image/colormap.hpp image/font.hpp image/image.hpp image/legend.hpp
       chain/chain.hpp chain/csv_results.hpp chain/demo_chain.hpp chain/memory_source.hpp chain/results_file.hpp
       io/interrupt.hpp io/output_file.hpp io/text.hpp
       core/strip.hpp)

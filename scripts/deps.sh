@@ -18,6 +18,7 @@ PACKAGES=(
   cmake g++ make pkg-config
   libglm-dev nlohmann-json3-dev libcli11-dev libstb-dev    # core, io, CLI, PNG
   libfmt-dev libfast-float-dev                             # numbers to and from text (headers)
+  libfreetype-dev fonts-dejavu-core                        # the pictures' text (image/font.hpp)
   libgtest-dev libbenchmark-dev                            # tests, micro-benchmarks
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri      # headless EGL + Mesa llvmpipe
   libavcodec-dev libavformat-dev libavfilter-dev libswscale-dev ffmpeg  # stripview video; ffprobe in its tests
@@ -41,6 +42,7 @@ PACKAGES=(
   cmake make pkg-config ccache "crossbuild-essential-$A"  # the cross compiler, libc, libstdc++
   libglm-dev nlohmann-json3-dev libcli11-dev libstb-dev      # headers, shared with the host
   libfmt-dev libfast-float-dev                               # headers only, as the host's
+  fonts-dejavu-core                                          # the font, embedded (text by stb_truetype)
   "libegl-dev:$A" "libgles-dev:$A" "libdrm-dev:$A" "libgbm-dev:$A" "libgtest-dev:$A"
   qemu-user-static "libegl-mesa0:$A" "libgl1-mesa-dri:$A"   # the tests: llvmpipe under qemu
 )

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "io/number_format.hpp"
+#include "image/font.hpp"
 #include "image/legend.hpp"
 
 namespace stripview {
@@ -21,7 +22,22 @@ void checkSize(int width, int height) {
                                     " out of range (160x120 .. 8192x8192)");
 }
 
-int textScale(int width, int height) { return std::min(width, height) >= 1000 ? 2 : 1; }
+// A plot's text size and the spacings and strokes that go with it: proportional to the
+// picture's smaller side (640 px: 13 px text), s the unit of strokes (1 per 10 px of text).
+struct PlotText {
+    float px;
+    int s, lineH, pad, middle;  // middle: a line's top to the middle of its digits
+};
+PlotText plotText(int width, int height) {
+    PlotText t;
+    t.px = std::max(10.0f, float(std::min(width, height)) / 48.0f);
+    const FontMetrics m = fontMetrics(t.px);
+    t.s = std::max(1, int(std::lround(t.px / 10)));
+    t.lineH = int(std::ceil(m.lineHeight + t.px * 0.15f));
+    t.pad = std::max(2, int(std::lround(t.px / 2)));
+    t.middle = int(std::lround(m.ascent - m.capHeight / 2));
+    return t;
+}
 
 struct Range {
     double lo = 0, hi = 1;
@@ -78,15 +94,19 @@ struct PanelBox {
 };
 
 struct LineLayout {
-    int scale, lineH, pad;
+    int scale, lineH, pad, middle;
+    float px;  // text size
     std::vector<PanelBox> panels;
 };
 
 LineLayout layoutLines(const LinePlot& plot, int width, int height) {
     LineLayout L;
-    L.scale = textScale(width, height);
-    L.lineH = 12 * L.scale;
-    L.pad = 6 * L.scale;
+    const PlotText t = plotText(width, height);
+    L.scale = t.s;
+    L.lineH = t.lineH;
+    L.pad = t.pad;
+    L.middle = t.middle;
+    L.px = t.px;
     std::vector<const std::vector<double>*> xs;
     for (const PlotPanel& p : plot.panels)
         for (const PlotSeries& s : p.series) xs.push_back(&s.x);
@@ -98,7 +118,7 @@ LineLayout layoutLines(const LinePlot& plot, int width, int height) {
         for (const PlotSeries& s : p.series) y.push_back(&s.y);
         ys.push_back(extent(y, true));
         for (const std::string& l : axisTicks(ys.back().lo, ys.back().hi, 6).labels)
-            tickW = std::max(tickW, textWidth(l, L.scale));
+            tickW = std::max(tickW, textWidth(l, L.px));
     }
     const int left = tickW + 3 * L.pad, right = width - 2 * L.pad;
     const int top = L.pad + (plot.title.empty() ? 0 : L.lineH + L.pad);
@@ -124,13 +144,15 @@ LineLayout layoutLines(const LinePlot& plot, int width, int height) {
 double toX(const PanelBox& b, double v) { return b.x0 + (v - b.x.lo) / (b.x.hi - b.x.lo) * (b.x1 - 1 - b.x0); }
 double toY(const PanelBox& b, double v) { return b.y1 - 1 - (v - b.y.lo) / (b.y.hi - b.y.lo) * (b.y1 - 1 - b.y0); }
 
-std::string svgEscape(const std::string& s) {
+// The text as valid UTF-8 (invalid bytes: U+FFFD), XML's five special characters escaped.
+std::string svgEscape(const std::string& text) {
     std::string out;
-    for (char c : s) {
+    for (char c : validUtf8(text)) {
         if (c == '<') out += "&lt;";
         else if (c == '>') out += "&gt;";
         else if (c == '&') out += "&amp;";
         else if (c == '"') out += "&quot;";
+        else if (c == '\'') out += "&apos;";
         else out += c;
     }
     return out;
@@ -177,18 +199,18 @@ Image plotImage(const LinePlot& plot, int width, int height) {
     const LineLayout L = layoutLines(plot, width, height);
     Image img = makeImage(width, height, 255, 255, 255, 255);
     const int s = L.scale;
-    if (!plot.title.empty()) drawText(img, L.pad, L.pad, plot.title, s, kInk);
+    if (!plot.title.empty()) drawText(img, L.pad, L.pad, plot.title, L.px, kInk);
     for (size_t i = 0; i < plot.panels.size(); ++i) {
         const PanelBox& b = L.panels[i];
         const PlotPanel& panel = plot.panels[i];
-        drawText(img, b.x0, b.y0 - L.lineH, panel.yLabel, s, kInk);
+        drawText(img, b.x0, b.y0 - L.lineH, panel.yLabel, L.px, kInk);
         const Ticks yt = axisTicks(b.y.lo, b.y.hi, 6), xt = axisTicks(b.x.lo, b.x.hi, 8);
         for (size_t k = 0; k < yt.at.size(); ++k) {
             const int y = int(std::lround(toY(b, yt.at[k])));
             fillRect(img, b.x0, y, b.x1, y + 1, kGrid);
             fillRect(img, b.x0 - L.pad / 2, y, b.x0, y + 1, kFrame);
             const std::string& t = yt.labels[k];
-            drawText(img, b.x0 - L.pad - textWidth(t, s), y - 3 * s, t, s, kInk);
+            drawText(img, b.x0 - L.pad - textWidth(t, L.px), y - L.middle, t, L.px, kInk);
         }
         for (size_t k = 0; k < xt.at.size(); ++k) {
             const int x = int(std::lround(toX(b, xt.at[k])));
@@ -196,7 +218,7 @@ Image plotImage(const LinePlot& plot, int width, int height) {
             fillRect(img, x, b.y1, x + 1, b.y1 + L.pad / 2, kFrame);
             if (i + 1 == plot.panels.size()) {
                 const std::string& t = xt.labels[k];
-                drawText(img, x - textWidth(t, s) / 2, b.y1 + L.pad, t, s, kInk);
+                drawText(img, x - textWidth(t, L.px) / 2, b.y1 + L.pad, t, L.px, kInk);
             }
         }
         // The frame of the axes.
@@ -218,7 +240,7 @@ Image plotImage(const LinePlot& plot, int width, int height) {
         }
         // The legend: top right inside the axes, a swatch and the label per curve.
         int w = 0;
-        for (const PlotSeries& ser : panel.series) w = std::max(w, textWidth(ser.label, s));
+        for (const PlotSeries& ser : panel.series) w = std::max(w, textWidth(ser.label, L.px));
         const int lx1 = b.x1 - L.pad, lx0 = lx1 - w - 5 * L.pad, ly0 = b.y0 + L.pad;
         fillRect(img, lx0, ly0, lx1, ly0 + int(panel.series.size()) * L.lineH + L.pad, kPaper, 220);
         for (size_t k = 0; k < panel.series.size(); ++k) {
@@ -226,12 +248,12 @@ Image plotImage(const LinePlot& plot, int width, int height) {
             seriesColor(k, c);
             const int y = ly0 + L.pad / 2 + int(k) * L.lineH;
             fillRect(img, lx0 + L.pad, y + 4 * s, lx0 + 3 * L.pad, y + 6 * s, c);
-            drawText(img, lx0 + 4 * L.pad, y, panel.series[k].label, s, kInk);
+            drawText(img, lx0 + 4 * L.pad, y, panel.series[k].label, L.px, kInk);
         }
     }
     if (!L.panels.empty()) {
         const PanelBox& b = L.panels.back();
-        drawText(img, (b.x0 + b.x1 - textWidth(plot.xLabel, s)) / 2, b.y1 + L.pad + L.lineH, plot.xLabel, s, kInk);
+        drawText(img, (b.x0 + b.x1 - textWidth(plot.xLabel, L.px)) / 2, b.y1 + L.pad + L.lineH, plot.xLabel, L.px, kInk);
     }
     return img;
 }
@@ -239,11 +261,11 @@ Image plotImage(const LinePlot& plot, int width, int height) {
 std::string plotSvg(const LinePlot& plot, int width, int height) {
     checkSize(width, height);
     const LineLayout L = layoutLines(plot, width, height);
-    const int fs = 10 * L.scale;
+    const double fs = L.px;
     std::string o = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
                     std::to_string(width) + "\" height=\"" + std::to_string(height) + "\" viewBox=\"0 0 " +
-                    std::to_string(width) + " " + std::to_string(height) + "\" font-family=\"sans-serif\" font-size=\"" +
-                    std::to_string(fs) + "\">\n<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+                    std::to_string(width) + " " + std::to_string(height) + "\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"" +
+                    num(fs) + "\">\n<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
     auto text = [&](double x, double y, const std::string& t, const char* anchor) {
         o += "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\" text-anchor=\"" + anchor + "\" fill=\"" +
              hexColor(kInk) + "\">" + svgEscape(t) + "</text>\n";
@@ -291,7 +313,7 @@ std::string plotSvg(const LinePlot& plot, int width, int height) {
             flush();
         }
         int w = 0;
-        for (const PlotSeries& ser : panel.series) w = std::max(w, textWidth(ser.label, L.scale));
+        for (const PlotSeries& ser : panel.series) w = std::max(w, textWidth(ser.label, L.px));
         const int lx1 = b.x1 - L.pad, lx0 = lx1 - w - 5 * L.pad, ly0 = b.y0 + L.pad;
         o += "<rect x=\"" + num(lx0) + "\" y=\"" + num(ly0) + "\" width=\"" + num(lx1 - lx0) + "\" height=\"" +
              num(int(panel.series.size()) * L.lineH + L.pad) + "\" fill=\"#ffffff\" fill-opacity=\"0.86\"/>\n";
@@ -314,12 +336,14 @@ std::string plotSvg(const LinePlot& plot, int width, int height) {
 }
 
 PlotArea heatmapArea(const HeatmapPlot& map, int width, int height) {
-    const int s = textScale(width, height), lineH = 12 * s, pad = 6 * s;
-    int tickW = textWidth("0", s);
+    const PlotText pt = plotText(width, height);
+    const int s = pt.s, lineH = pt.lineH, pad = pt.pad;
+    const float px = pt.px;
+    int tickW = textWidth("0", px);
     for (const std::string& l : axisTicks(std::min(map.yMin, map.yMax), std::max(map.yMin, map.yMax), 8).labels)
-        tickW = std::max(tickW, textWidth(l, s));
-    int barLabelW = textWidth("row max", s);
-    for (const std::string& t : barTicks(map)) barLabelW = std::max(barLabelW, textWidth(t, s));
+        tickW = std::max(tickW, textWidth(l, px));
+    int barLabelW = textWidth("row max", px);
+    for (const std::string& t : barTicks(map)) barLabelW = std::max(barLabelW, textWidth(t, px));
     PlotArea a;
     a.x0 = tickW + 3 * pad;
     a.y0 = pad + (map.title.empty() ? 0 : lineH + pad) + lineH + pad / 2;
@@ -337,7 +361,9 @@ Image heatmapImage(const HeatmapPlot& map, int width, int height) {
         throw std::invalid_argument("heatmap: " + std::to_string(map.values.size()) + " values for " +
                                     std::to_string(map.rows) + " x " + std::to_string(map.columns) + " cells");
     const PlotArea a = heatmapArea(map, width, height);
-    const int s = textScale(width, height), lineH = 12 * s, pad = 6 * s;
+    const PlotText pt = plotText(width, height);
+    const int s = pt.s, lineH = pt.lineH, pad = pt.pad;
+    const float px = pt.px;
     Image img = makeImage(width, height, 255, 255, 255, 255);
     const bool perRow = !map.rowMin.empty();
     for (int py = a.y0; py < a.y1; ++py) {
@@ -356,8 +382,8 @@ Image heatmapImage(const HeatmapPlot& map, int width, int height) {
             p[0] = uint8_t(col.r * 255 + 0.5f), p[1] = uint8_t(col.g * 255 + 0.5f), p[2] = uint8_t(col.b * 255 + 0.5f);
         }
     }
-    if (!map.title.empty()) drawText(img, pad, pad, map.title, s, kInk);
-    drawText(img, a.x0, a.y0 - lineH, map.yLabel, s, kInk);
+    if (!map.title.empty()) drawText(img, pad, pad, map.title, px, kInk);
+    drawText(img, a.x0, a.y0 - lineH, map.yLabel, px, kInk);
     // Axes: y (time) on the left, x (plate or position) below.
     const double ylo = map.yMin, yhi = map.yMax;
     const Ticks yt = axisTicks(std::min(ylo, yhi), std::max(ylo, yhi), 8);
@@ -365,16 +391,16 @@ Image heatmapImage(const HeatmapPlot& map, int width, int height) {
         const int y = a.y0 + int(std::lround((yt.at[k] - ylo) / (yhi - ylo) * (a.y1 - 1 - a.y0)));
         fillRect(img, a.x0 - pad / 2, y, a.x0, y + 1, kFrame);
         const std::string& t = yt.labels[k];
-        drawText(img, a.x0 - pad - textWidth(t, s), y - 3 * s, t, s, kInk);
+        drawText(img, a.x0 - pad - textWidth(t, px), y - pt.middle, t, px, kInk);
     }
     const Ticks xt = axisTicks(map.xMin, map.xMax, 8);
     for (size_t k = 0; k < xt.at.size(); ++k) {
         const int x = a.x0 + int(std::lround((xt.at[k] - map.xMin) / (map.xMax - map.xMin) * (a.x1 - 1 - a.x0)));
         fillRect(img, x, a.y1, x + 1, a.y1 + pad / 2, kFrame);
         const std::string& t = xt.labels[k];
-        drawText(img, x - textWidth(t, s) / 2, a.y1 + pad, t, s, kInk);
+        drawText(img, x - textWidth(t, px) / 2, a.y1 + pad, t, px, kInk);
     }
-    drawText(img, (a.x0 + a.x1 - textWidth(map.xLabel, s)) / 2, a.y1 + pad + lineH, map.xLabel, s, kInk);
+    drawText(img, (a.x0 + a.x1 - textWidth(map.xLabel, px)) / 2, a.y1 + pad + lineH, map.xLabel, px, kInk);
     fillRect(img, a.x0 - 1, a.y0 - 1, a.x1 + 1, a.y0, kFrame);
     fillRect(img, a.x0 - 1, a.y1, a.x1 + 1, a.y1 + 1, kFrame);
     fillRect(img, a.x0 - 1, a.y0, a.x0, a.y1, kFrame);
@@ -392,7 +418,7 @@ Image heatmapImage(const HeatmapPlot& map, int width, int height) {
         const int ty = by0 + i * (by1 - 1 - by0) / 2;
         if (labels[i].empty()) continue;
         fillRect(img, bx1, ty, bx1 + pad / 2, ty + 1, kInk);
-        drawText(img, bx1 + pad, ty - 3 * s, labels[i], s, kInk);
+        drawText(img, bx1 + pad, ty - pt.middle, labels[i], px, kInk);
     }
     return img;
 }

@@ -4,9 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#define STB_EASY_FONT_IMPLEMENTATION
-#include <stb_easy_font.h>
-
 #include "io/number_format.hpp"
 
 namespace stripview {
@@ -22,21 +19,6 @@ void fillRect(Image& img, int x0, int y0, int x1, int y1, const uint8_t rgb[3], 
             for (int c = 0; c < 3; ++c) p[c] = uint8_t((rgb[c] * alpha + p[c] * (255 - alpha)) / 255);
             p[3] = std::max(p[3], alpha);
         }
-}
-
-// stb_easy_font emits axis-aligned quads (4 vertices of 16 bytes); fill them scaled.
-void drawText(Image& img, int x, int y, const std::string& text, int scale, const uint8_t rgb[3]) {
-    static char buffer[64 * 1024];
-    const int quads = stb_easy_font_print(0, 0, const_cast<char*>(text.c_str()), nullptr, buffer, sizeof buffer);
-    for (int q = 0; q < quads; ++q) {
-        const float* v = reinterpret_cast<const float*>(buffer + q * 64);
-        const float qx0 = v[0], qy0 = v[1], qx1 = v[8], qy1 = v[9];  // corners 0 and 2
-        fillRect(img, x + int(qx0 * scale), y + int(qy0 * scale), x + int(qx1 * scale), y + int(qy1 * scale), rgb);
-    }
-}
-
-int textWidth(const std::string& text, int scale) {
-    return stb_easy_font_width(const_cast<char*>(text.c_str())) * scale;
 }
 
 std::vector<std::string> legendTicks(const Legend& legend) {
@@ -56,28 +38,47 @@ LegendPiece piece(int x0, int y0, int x1, int y1) {
 
 const uint8_t kInk[3] = {20, 20, 24}, kPaper[3] = {255, 255, 255};
 
+// The legend's text size for a picture and the spacings that go with it.
+struct TextBox {
+    float px;        // text size (image/font.hpp)
+    int lineHeight;  // one line of text
+    int pad;         // a third of a line: margins
+    int middle;      // from a line's top to the middle of its digits (labels centred on ticks)
+};
+TextBox textBox(const Legend& legend, int width, int height) {
+    TextBox t;
+    t.px = textSize(width, height, legend.fontScale);
+    const FontMetrics m = fontMetrics(t.px);
+    t.lineHeight = int(std::ceil(m.lineHeight));
+    t.pad = std::max(1, int(std::lround(t.lineHeight / 3.0)));
+    t.middle = int(std::lround(m.ascent - m.capHeight / 2));
+    return t;
+}
+
 // The text lines, top-left, on a light box so they read on any background.
-void linesPiece(const Legend& legend, std::vector<LegendPiece>& out) {
+void linesPiece(const Legend& legend, int width, int height, std::vector<LegendPiece>& out) {
     if (legend.lines.empty()) return;
-    const int s = std::max(1, legend.scale), lineHeight = 12 * s, pad = 4 * s;
+    const TextBox t = textBox(legend, width, height);
+    const int lineHeight = t.lineHeight, pad = t.pad;
     int w = 0;
-    for (const std::string& l : legend.lines) w = std::max(w, textWidth(l, s));
+    for (const std::string& l : legend.lines) w = std::max(w, textWidth(l, t.px));
     LegendPiece p = piece(pad, pad, pad + w + 2 * pad, pad + int(legend.lines.size()) * lineHeight + pad);
     fillRect(p.image, 0, 0, p.image.width, p.image.height, kPaper, 200);
     for (size_t i = 0; i < legend.lines.size(); ++i)
-        drawText(p.image, pad, pad + int(i) * lineHeight, legend.lines[i], s, kInk);
+        drawText(p.image, pad, pad + int(i) * lineHeight, legend.lines[i], t.px, kInk);
     out.push_back(std::move(p));
 }
 
 // The colour bar on the right: max at the top, with min, middle and max labelled.
 void barPiece(const Legend& legend, int width, int height, std::vector<LegendPiece>& out) {
     if (legend.title.empty()) return;
-    const int s = std::max(1, legend.scale), lineHeight = 12 * s, pad = 4 * s;
-    const int barW = 10 * s, barH = std::min(height - 8 * lineHeight, 120 * s);
+    const TextBox t = textBox(legend, width, height);
+    const int lineHeight = t.lineHeight, pad = t.pad;
+    const int barW = int(std::lround(t.px)), barH = std::min(height - 8 * lineHeight, 10 * lineHeight);
     const std::vector<std::string> ticks = legendTicks(legend);
     const std::string labels[3] = {ticks[2], ticks[1], ticks[0]};  // max at the top
-    int labelW = textWidth(legend.title, s) - barW - pad;
-    for (const std::string& l : labels) labelW = std::max(labelW, textWidth(l, s));
+    int labelW = textWidth(legend.title, t.px) - barW - pad;
+    for (const std::string& l : labels) labelW = std::max(labelW, textWidth(l, t.px));
     const int x1 = width - pad, x0 = x1 - barW - pad - labelW - 2 * pad;
     const int y0 = pad + lineHeight + pad, yBar = y0 + pad;
     if (barH < 4 * lineHeight || x0 < 0) return;  // too small a picture for a legend
@@ -85,7 +86,7 @@ void barPiece(const Legend& legend, int width, int height, std::vector<LegendPie
     Image& img = p.image;
     const int ox = x0, oy = pad;  // the piece's origin in the picture
     fillRect(img, 0, 0, img.width, img.height, kPaper, 200);
-    drawText(img, x0 + pad - ox, pad + pad / 2 - oy, legend.title, s, kInk);
+    drawText(img, x0 + pad - ox, pad + pad / 2 - oy, legend.title, t.px, kInk);
     for (int y = 0; y < barH; ++y) {
         const glm::vec3 c = sampleColorMap(legend.map, 1.0f - float(y) / float(barH - 1));
         const uint8_t rgb[3] = {uint8_t(c.r * 255 + 0.5f), uint8_t(c.g * 255 + 0.5f), uint8_t(c.b * 255 + 0.5f)};
@@ -93,8 +94,8 @@ void barPiece(const Legend& legend, int width, int height, std::vector<LegendPie
     }
     for (int i = 0; i < 3; ++i) {
         const int ty = yBar + i * (barH - 1) / 2 - oy;
-        fillRect(img, x0 + pad + barW - ox, ty, x0 + pad + barW + pad - ox, ty + std::max(1, s / 2), kInk);
-        drawText(img, x0 + 2 * pad + barW + pad / 2 - ox, ty - 3 * s, labels[i], s, kInk);
+        fillRect(img, x0 + pad + barW - ox, ty, x0 + pad + barW + pad - ox, ty + std::max(1, pad / 6), kInk);
+        drawText(img, x0 + 2 * pad + barW + pad / 2 - ox, ty - t.middle, labels[i], t.px, kInk);
     }
     out.push_back(std::move(p));
 }
@@ -103,7 +104,7 @@ void barPiece(const Legend& legend, int width, int height, std::vector<LegendPie
 
 std::vector<LegendPiece> legendPieces(const Legend& legend, int width, int height) {
     std::vector<LegendPiece> pieces;
-    linesPiece(legend, pieces);
+    linesPiece(legend, width, height, pieces);
     barPiece(legend, width, height, pieces);
     return pieces;
 }

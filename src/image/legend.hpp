@@ -2,8 +2,8 @@
 // such as the zoom factor and the time, so a picture says what it shows. Laid out and drawn
 // here once, as pieces (premultiplied RGBA images placed in the picture) that the viewer
 // draws over the 3D view with GL (viewer/legend_overlay.hpp: the window, `render`, video
-// frames) and drawLegend blends into an image on the CPU. Text uses stb_easy_font (Debian
-// libstb-dev).
+// frames) and drawLegend blends into an image on the CPU. Its text is image/font.hpp's, sized
+// by the picture (textSize) times Legend::fontScale.
 // The colour bar's labels are legendTicks (io/number_format.hpp's tickLabels); the page's
 // HTML legend shows the same.
 #pragma once
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "image/colormap.hpp"
+#include "image/font.hpp"
 #include "image/image.hpp"
 
 namespace stripview {
@@ -21,9 +22,10 @@ struct Legend {
     ColorMap map = ColorMap::Viridis;
     double min = 0, max = 1;
     std::vector<std::string> lines;  // drawn top-left, e.g. "zoom 100x", "t = 0.250 s"
-    int scale = 2;                   // text pixel size
+    float fontScale = 1;             // times the picture's text size (image/font.hpp textSize)
     bool operator==(const Legend& o) const {
-        return title == o.title && map == o.map && min == o.min && max == o.max && lines == o.lines && scale == o.scale;
+        return title == o.title && map == o.map && min == o.min && max == o.max && lines == o.lines &&
+               fontScale == o.fontScale;
     }
     bool operator!=(const Legend& o) const { return !(*this == o); }
 };
@@ -46,13 +48,9 @@ void drawLegend(Image& image, const Legend& legend);
 // The colour bar's labels of min, middle and max, in that order: one tick set.
 std::vector<std::string> legendTicks(const Legend& legend);
 
-// Width in pixels of `text` at `scale` (for layout and tests).
-int textWidth(const std::string& text, int scale);
-
 // The drawing the legend is made of, for other burnt-in pictures (analysis/plot.hpp): a
-// rectangle [x0, x1) x [y0, y1) blended over the image at `alpha`, clipped to it; `text` with
-// its top-left corner at (x, y), stb_easy_font's glyphs (about 7 x 12 pixels) times `scale`.
+// rectangle [x0, x1) x [y0, y1) blended over the image at `alpha`, clipped to it (the text:
+// image/font.hpp's drawText and textWidth).
 void fillRect(Image& img, int x0, int y0, int x1, int y1, const uint8_t rgb[3], uint8_t alpha = 255);
-void drawText(Image& img, int x, int y, const std::string& text, int scale, const uint8_t rgb[3]);
 
 }  // namespace stripview

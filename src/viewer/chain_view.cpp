@@ -285,6 +285,7 @@ void addBodies(ChainFrame& f, FrameSource& source, const ChainView& view, const 
 
 Legend legendOf(const ChainFrame& f, const ChainInfo& info, const ChainView& view) {
     Legend l;
+    l.fontScale = float(view.fontScale);
     l.lines.push_back("zoom " + formatValue(f.zoom) + "x" + (view.autoZoom ? " (auto)" : ""));
     l.lines.push_back("t = " + formatFixed(f.time, 4) + " s");
     l.lines.push_back(std::to_string(f.scene.strips.states.size()) + " plates" +

@@ -42,6 +42,7 @@ struct ChainView {
     std::string view = "iso";     // iso | top | front | side
     size_t focusFirst = 0, focusCount = 0;  // > 0: the camera frames only these plates
     int width = 1280, height = 720;
+    double fontScale = 1;         // the legend's text size factor (image/font.hpp textSize)
     std::string colorBy;          // what the colours show (chain/quantity_spec.hpp); "" the first field
     bool pins = true;             // rigid bodies other than pulleys (pins, meshes)
     PulleyDisplay pulleys = PulleyDisplay::Cut;

@@ -443,6 +443,17 @@ std::vector<SettingKey> makeTable() {
                      "the legend and text over the view (colour bar, zoom, time, the runs compared), in every "
                      "picture: the window, its screenshots, `render`, video frames (the page shows it as HTML)",
                      "", "", kDrawing, kRedraw));
+    t.push_back(with(valueKey("fontScale", SettingType::Number,
+                              [](ViewSettings& s, const std::string& v) {
+                                  const double k = number("fontScale", v);
+                                  if (!(k >= 0.25 && k <= 8))
+                                      throw InputError("fontScale: expected a factor 0.25..8, got '" + printable(v, 40) + "'");
+                                  s.view.fontScale = k;
+                              },
+                              [](const ViewSettings& s) { return exactNumber(s.view.fontScale); }),
+                     "the burnt-in text's size (legend, text lines) times the picture's own (its smaller side / 26 "
+                     "pixels), 0.25..8", "--font-scale", "Text size factor, 0.25..8 (1: the picture's smaller side / 26)",
+                     kDrawing, kRedraw));
     t.push_back(with(valueKey("samples", SettingType::Number,
                               [](ViewSettings& s, const std::string& v) { s.samples = wholeNumber("samples", v, 1, 16, false); },
                               [](const ViewSettings& s) { return std::to_string(s.samples); }),

@@ -345,7 +345,7 @@ TEST(SettingsTable, FormatSettingsWritesTheTablesOrder) {
     std::string order;
     for (const SettingKey& k : settingKeys()) order += k.name + " ";
     EXPECT_EQ(order, "zoom time mode rigid overlay normal field map range min max view speed loop fraction tess "
-                     "colorby pins pulleys lod focus pick track follow chainmap aa layout legend samples deform instancing batch cam "
+                     "colorby pins pulleys lod focus pick track follow chainmap aa layout legend fontScale samples deform instancing batch cam "
                      "canvas webgl links across ");
 }
 
