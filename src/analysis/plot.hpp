@@ -1,6 +1,6 @@
 // Plots burnt into images and written as SVG: line plots (time histories) and heatmaps (chain
 // maps), with axes, tick labels, a legend per curve and a colour bar. CPU only: the PNG side
-// draws with image/legend.hpp's text and rectangles (stb_easy_font), the SVG side writes text.
+// draws with image/font.hpp's text and legend.hpp's rectangles, the SVG side writes UTF-8 text.
 //
 // How to use:
 //   LinePlot p;

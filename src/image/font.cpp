@@ -161,7 +161,7 @@ private:
 const char* fontBackend() { return kBackend; }
 
 float textSize(int width, int height, float fontScale) {
-    return std::max(6.0f, float(std::min(width, height)) / 26.0f * fontScale);
+    return std::max(8.0f, float(std::min(width, height)) / 26.0f * fontScale);
 }
 
 FontMetrics fontMetrics(float px) {

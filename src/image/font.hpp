@@ -23,7 +23,8 @@
 namespace stripview {
 
 // The text size (pixels per em) of a picture of width x height: proportional to its smaller
-// side (360 px: 14 px text; 2160 px: 83 px), times `fontScale` (--font-scale), at least 6 px.
+// side (360 px: 14 px text; 2160 px: 83 px), times `fontScale` (--font-scale), at least 8 px
+// (legible; below 208 px the text no longer shrinks).
 float textSize(int width, int height, float fontScale = 1);
 
 struct FontMetrics {

@@ -161,7 +161,7 @@ protected:
         for (int y = 10; y < 40; ++y)
             for (int x = 10; x < 60; ++x) {
                 const uint8_t* p = pixelAt(img, x, y);
-                ink += p[0] < 80 && p[1] < 80 && p[2] < 80;  // the text's near-black ink
+                ink += p[0] < 160 && p[1] < 160 && p[2] < 160;  // the text's ink (antialiased: grey at 8 px)
             }
         return ink;
     }
