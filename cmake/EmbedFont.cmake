@@ -8,8 +8,8 @@
 find_file(STRIPVIEW_FONT DejaVuSans.ttf
           PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/TTF /usr/share/fonts/dejavu
           NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH DOC "The TrueType font of the pictures' text")
-if(NOT STRIPVIEW_FONT)
-  message(FATAL_ERROR "stripview: font DejaVuSans.ttf not found: install Debian's fonts-dejavu-core (scripts/deps.sh) or pass -DSTRIPVIEW_FONT=/path/to/font.ttf")
+if(NOT STRIPVIEW_FONT OR NOT EXISTS "${STRIPVIEW_FONT}")
+  message(FATAL_ERROR "DejaVuSans.ttf not found: install fonts-dejavu-core or set STRIPVIEW_FONT")
 endif()
 if(EMSCRIPTEN OR CMAKE_CROSSCOMPILING)
   set(_font_backend stb)
