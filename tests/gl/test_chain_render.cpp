@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "viewer/chain_view.hpp"
 #include "chain/demo_chain.hpp"
@@ -144,5 +145,54 @@ TEST(Legend, DrawsTheColourBarAndText) {
     Legend ticks;
     ticks.min = 1.5e-4, ticks.max = 86.1818;  // the bar's labels: one style (io/number_format.hpp)
     EXPECT_EQ(legendTicks(ticks), (std::vector<std::string>{"0.00", "43.09", "86.18"}));
-    EXPECT_EQ(textWidth("zoom", 2), 2 * textWidth("zoom", 1));
+    EXPECT_NEAR(textWidth("zoom", 40), 2 * textWidth("zoom", 20), 1);  // sizes in pixels (image/font.hpp)
+}
+
+namespace chain_render_font {
+
+// Two plates, one frame, one field `temperatur` in `unit`.
+std::string temperatureRun(const std::string& unit) {
+    return "# field,temperatur," + unit + "\n"
+           "# plate_type,outer,0.0087,0.0137,0.006,0.0014,0.0104,0.003\n"
+           "frame_time,plate,type,Ax,Ay,Az,Bx,By,Bz,phi0,phi1,du0,du1,temperatur.f0,temperatur.g0,temperatur.f1,temperatur.g1\n"
+           "0,0,0,-0.00435,0,0,0.00435,0,0,0,0,0,0,20,1,22,2\n"
+           "0,1,0,0.00435,0,0,0.01305,0,0,0,0,0,0,30,1,32,2\n";
+}
+
+}  // namespace chain_render_font
+
+// A user's unit in °C, from a file whose name has a ü: the legend's title has the degree
+// sign's own glyph (not U+FFFD's box, not a missing character), and is the same text as
+// image/font.hpp draws it.
+TEST(ChainRender, AUnitInDegreesCelsiusIsDrawnWithItsOwnGlyph) {
+    const auto render = [](const std::string& unit, const std::string& name) {
+        const std::string csv = scratch(name), out = scratch(name + ".png");
+        std::ofstream(csv) << chain_render_font::temperatureRun(unit);
+        const auto r = runStripview("render " + stripview::test::shellQuote(csv) + " --width 640 --height 360 -o " +
+                                    stripview::test::shellQuote(out));
+        EXPECT_EQ(r.status, 0) << r.err;
+        return readPng(out);
+    };
+    const Image degrees = render("\xC2\xB0" "C", "Pr\xC3\xBC" "fstand.csv");
+    const Image replaced = render("\xEF\xBF\xBD" "C", "replaced.csv");
+    ASSERT_EQ(degrees.width, 640);
+    // The legend's colour bar piece (top right) is where they differ, and only there.
+    int differ = 0, left = 0;
+    for (int y = 0; y < 360; ++y)
+        for (int x = 0; x < 640; ++x) {
+            const bool d = std::abs(pixelAt(degrees, x, y)[0] - pixelAt(replaced, x, y)[0]) > 60;
+            differ += d;
+            left += d && x < 320;
+        }
+    EXPECT_GT(differ, 20) << "the degree sign is not U+FFFD's glyph";
+    EXPECT_EQ(left, 0) << "only the colour bar's title differs";
+    // The title in the picture is the font's own text: the legend drawn on the CPU for the
+    // same title at the same size has the same pieces.
+    Legend l;
+    l.title = "temperatur [\xC2\xB0" "C]";
+    const LegendPiece bar = legendPieces(l, 640, 360).back();
+    int ink = 0;
+    for (int y = 0; y < bar.image.height; ++y)
+        for (int x = 0; x < bar.image.width; ++x) ink += pixelAt(degrees, bar.x + x, bar.y + y)[0] < 100;
+    EXPECT_GT(ink, 50) << "the title and tick labels lie where the legend's layout puts them";
 }
