@@ -89,6 +89,7 @@ void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a) {
     for (const char* key : {"overlay", "field", "range", "min", "max", "map"}) addKeyOption(cmd, a, key);
     addBodyOptions(cmd, a);
     for (const char* key : {"view", "focus", "lod", "track", "follow"}) addKeyOption(cmd, a, key);
+    addKeyOption(cmd, a, "fontScale");
 }
 
 ViewSettings chainSettings(const ChainInputArgs& a) {

@@ -196,3 +196,24 @@ TEST(ChainRender, AUnitInDegreesCelsiusIsDrawnWithItsOwnGlyph) {
         for (int x = 0; x < bar.image.width; ++x) ink += pixelAt(degrees, bar.x + x, bar.y + y)[0] < 100;
     EXPECT_GT(ink, 50) << "the title and tick labels lie where the legend's layout puts them";
 }
+
+// --font-scale 2: the top-left text lines reach twice as far down (and the picture's own size
+// sets the rest: tests/cpu/test_font.cpp).
+TEST(ChainRender, FontScaleSizesTheLegendText) {
+    const auto lowestInk = [](const std::string& extra) {
+        const std::string out = scratch("font-scale" + extra.substr(extra.size() - 1) + ".png");
+        const auto r = runStripview("render --width 640 --height 360 --no-field" + extra + " -o " + out);
+        EXPECT_EQ(r.status, 0) << r.err;
+        const Image img = readPng(out);
+        int lowest = 0;
+        for (int y = 0; y < 180; ++y)
+            for (int x = 0; x < 100; ++x) {
+                const uint8_t* p = pixelAt(img, x, y);
+                if (p[0] < 60 && p[1] < 60 && p[2] < 60) lowest = y;
+            }
+        return lowest;
+    };
+    const int one = lowestInk(" --font-scale 1"), two = lowestInk(" --font-scale 2");
+    EXPECT_GT(one, 20);
+    EXPECT_NEAR(double(two) / one, 2.0, 0.25) << one << " " << two;
+}
