@@ -18,9 +18,7 @@
 
 namespace stripview {
 
-// RangeMode, FieldRange: viewer/viewer_types.hpp (the viewer's status shows them).
-
-
+// RangeMode, FieldRange, LodMode, ChainView: viewer/viewer_types.hpp (GL-free, public).
 
 // What `view.colorBy` names in `info` (the first field when empty); throws InputError
 // "color-by: no field or quantity 'X' (fields: stress, tension; quantities: ...)".
