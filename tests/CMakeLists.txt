@@ -44,6 +44,11 @@ set_tests_properties(layers.include_direction layers.self_test PROPERTIES LABELS
 add_test(NAME docs.links COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_links.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.links_self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_links.sh --self-test)
 set_tests_properties(docs.links docs.links_self_test PROPERTIES LABELS cpu)
+# Every picture of the docs has its line in scripts/docs-images.sh (tests/docs_images.sh reads
+# the script's --list, drawing nothing): a picture added without one fails.
+add_test(NAME docs.images COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_images.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.images_self_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_images.sh --self-test)
+set_tests_properties(docs.images docs.images_self_test PROPERTIES LABELS cpu)
 
 # CLI tests (label cpu): the real binary with stdin/stdout/stderr and exit status.
 file(GLOB cli_tests CONFIGURE_DEPENDS cli/*.cpp)
