@@ -30,9 +30,9 @@ done
 
 images=docs/images
 # The web pictures need the Emscripten build: say so before drawing anything else.
-if [[ $list == 0 && $web == 1 && ! -f build-web/site/index.html ]] &&
+if [[ $list == 0 && $web == 1 && ! -f build-web/site/stripview.js ]] &&
    [[ -z $only || web-viewer.png == *"$only"* || web-viewer-plots.png == *"$only"* ]]; then
-  echo "docs-images.sh: no build-web/site (build it as scripts/test-web.sh does, or pass --no-web)" >&2
+  echo "docs-images.sh: no build-web/site/stripview.js (emcmake cmake -S . -B build-web, then cmake --build build-web --target stripview_web stripview_web_page, as scripts/test-web.sh does; or pass --no-web)" >&2
   exit 2
 fi
 work=
@@ -130,7 +130,7 @@ web_picture() {
     [[ -z $only || $name == *"$only"* ]] && echo "$images/$name  (web, skipped: --no-web): node $script"
     return 0
   fi
-  picture web "$name" env NODE_PATH=/usr/share/nodejs STRIPVIEW_BIN=@BIN node "$PWD/$script" @OUT
+  show="node $script OUT (chromium, build-web/site)" picture web "$name" env NODE_PATH=/usr/share/nodejs STRIPVIEW_BIN=@BIN node "$PWD/$script" @OUT
 }
 web_picture web-viewer.png scripts/readme-screenshot.mjs
 web_picture web-viewer-plots.png scripts/readme-plots-screenshot.mjs
