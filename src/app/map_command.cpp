@@ -91,7 +91,7 @@ CommandRun addMapCommand(CLI::App& app) {
         ->check(CLI::IsMember({"global", "frame", "fixed"}))->capture_default_str();
     cmd->add_option("--range-min", a->rangeMin, "--range fixed: the low end");
     cmd->add_option("--range-max", a->rangeMax, "--range fixed: the high end");
-    cmd->add_option("--colormap", a->colormap, "viridis | coolwarm (--compare: always coolwarm, centred at zero)")->check(CLI::IsMember({"viridis", "coolwarm"}))->capture_default_str();
+    cmd->add_option("--colormap", a->colormap, "viridis | cividis | batlow | coolwarm | vik | roma (--compare: always coolwarm, centred at zero)")->check(CLI::IsMember(colorMapList()))->capture_default_str();
     cmd->add_option("--compare", a->compare,
                     "B: a second run of the same chain; the map of A - B (coolwarm, centred at zero), B interpolated "
                     "at A's frame times (rows: A's frames inside B's run)");

@@ -166,7 +166,7 @@ Scene parseScene(const Json& doc, const std::string& fileName) {
             if (!f.is_object()) throw InputError("field: expected an object");
             requireKnownKeys(f, {"colormap", "range"}, "field");
             try {
-                s.field.map = parseColorMap(optionalChoice(f, "colormap", {"viridis", "coolwarm"}, "field"));
+                s.field.map = parseColorMap(optionalChoice(f, "colormap", colorMapList(), "field"));
             } catch (const std::invalid_argument& e) {
                 throw InputError(std::string("field.colormap: ") + e.what());
             }

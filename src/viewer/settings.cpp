@@ -265,10 +265,14 @@ std::vector<SettingKey> makeTable() {
     t.push_back(with(cliFlag(flagKey("field", [](ViewSettings& s) -> bool& { return s.view.fieldColors; }), "0"),
                      "field colours (else plain grey)", "--no-field", "Plain grey, no field colours", kDrawing, kRedraw,
                      always));
-    t.push_back(with(choiceKey("map", {{"viridis", "viridis"}, {"coolwarm", "cool to warm"}},
+    std::vector<SettingChoice> maps;
+    for (ColorMap m : colorMaps()) maps.push_back({colorMapName(m), colorMapLabel(m)});
+    t.push_back(with(choiceKey("map", maps,
                                [](ViewSettings& s, const std::string& v) { s.view.map = parseColorMap(v); },
                                [](const ViewSettings& s) { return std::string(colorMapName(s.view.map)); }),
-                     "the colour map", "--colormap", "viridis | coolwarm", kEveryFrontEnd, kRedraw, always));
+                     "the colour map: sequential viridis, cividis, batlow; diverging coolwarm, vik, roma (for a signed "
+                     "quantity: `range=auto` centres them at zero)",
+                     "--colormap", "viridis | cividis | batlow | coolwarm | vik | roma", kEveryFrontEnd, kRedraw, always));
     t.push_back(with(choiceKey("range",
                                {{"global", "all frames"}, {"frame", "this frame"}, {"fixed", "fixed (min, max)", false}},
                                [](ViewSettings& s, const std::string& r) {
