@@ -84,11 +84,19 @@
     if (i.legend) {
       $('legend-title').textContent = i.legend.title;
       $('legend-bar').style.background = i.legend.gradient;
-      const ticks = $('legend-ticks').children;
-      for (let k = 0; k < 3; ++k) ticks[k].textContent = i.legend.ticks[k];
-      $('legend-range').textContent = i.legend.range === 'global'
-        ? (i.scan.done ? 'range over all frames' : `range over ${i.scan.frames} of ${i.frames} frames so far`)
-        : 'range of this frame';
+      // The round ticks the C++ legend has (image/legend.hpp), each at its place along the bar.
+      const box = $('legend-ticks');
+      while (box.children.length < i.legend.ticks.length) box.append(document.createElement('span'));
+      while (box.children.length > i.legend.ticks.length) box.lastChild.remove();
+      i.legend.ticks.forEach((label, k) => {
+        box.children[k].textContent = label;
+        box.children[k].style.left = `${100 * i.legend.at[k]}%`;
+      });
+      const ofRun = i.legend.range === 'global' || i.legend.range === 'symmetric';
+      const centred = i.legend.range === 'symmetric' ? ', centred at 0' : '';
+      $('legend-range').textContent = ofRun
+        ? (i.scan.done ? `range over all frames${centred}` : `range over ${i.scan.frames} of ${i.frames} frames so far${centred}`)
+        : i.legend.range === 'fixed' ? 'fixed range' : 'range of this frame';
     }
 
     const dl = $('picked');

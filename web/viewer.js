@@ -110,7 +110,7 @@
     // first frame is drawn before it ends: the legend says how far it got).
     if (opening) loading(opening);
     else if (i.waiting) loading(`Reading ${i.source}…`);
-    else if (!i.scan.done && i.legend && i.legend.range === 'global') {
+    else if (!i.scan.done && i.legend && (i.legend.range === 'global' || i.legend.range === 'symmetric')) {
       loading(`Finding the field range: frame ${i.scan.frames} of ${i.frames}`, i.scan.frames, i.frames);
     } else loading('');
 

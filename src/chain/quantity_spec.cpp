@@ -5,6 +5,12 @@
 
 namespace stripview {
 
+bool quantitySigned(const QuantitySpec& q) {
+    if (q.difference) return true;
+    if (q.envelope == Envelope::Range) return false;
+    return quantityInfo(q.quantity).signedValue;
+}
+
 namespace {
 
 std::string knownNames(const ChainInfo& info) {

@@ -43,6 +43,11 @@ std::string quantitySpecName(const ChainInfo& info, const QuantitySpec& q);
 std::string quantityUnit(const ChainInfo& info, const QuantitySpec& q);
 std::string quantityTitle(const ChainInfo& info, const QuantitySpec& q);
 
+// A quantity whose sign is a direction, centred at zero on a diverging map: a signed kinematic
+// quantity (QuantityInfo::signedValue), its max:Q or min:Q, and every diff:Q; not a stored
+// field (its sign says nothing the file declares) nor range:Q (never negative).
+bool quantitySigned(const QuantitySpec& q);
+
 // Every instantaneous choice as {name, title}: the fields first, then the kinematic quantities;
 // with `envelopes`, then max:Q, min:Q and range:Q of each of them (a viewer's colour menu).
 std::vector<std::pair<std::string, std::string>> quantityChoices(const ChainInfo& info, bool envelopes = false);

@@ -8,11 +8,11 @@ namespace stripview {
 namespace {
 
 const QuantityInfo kKinematic[] = {
-    {Quantity::Strain, "strain", "", "stretch of the chord, L/l - 1"},
-    {Quantity::Twist, "twist", "rad", "twist of one pin line against the other, phi1 - phi0"},
-    {Quantity::TwistRate, "twist_rate", "rad/m", "twist per length, (phi1 - phi0) / l"},
-    {Quantity::Curvature, "curvature", "1/m", "bending curvature of the axis, d2u/ds2 (varies along the plate)"},
-    {Quantity::Slope, "slope", "", "bending slope of the axis, du/ds (varies along the plate)"},
+    {Quantity::Strain, "strain", "", "stretch of the chord, L/l - 1", true},
+    {Quantity::Twist, "twist", "rad", "twist of one pin line against the other, phi1 - phi0", true},
+    {Quantity::TwistRate, "twist_rate", "rad/m", "twist per length, (phi1 - phi0) / l", true},
+    {Quantity::Curvature, "curvature", "1/m", "bending curvature of the axis, d2u/ds2 (varies along the plate)", true},
+    {Quantity::Slope, "slope", "", "bending slope of the axis, du/ds (varies along the plate)", true},
 };
 const QuantityInfo kField{Quantity::Field, "field", "", "a stored field of the plates"};
 

@@ -34,6 +34,9 @@ struct QuantityInfo {
     const char* name;         // as typed: "strain", "twist_rate", ...
     const char* unit;         // "" when dimensionless
     const char* description;  // for --help and the web viewer's menu
+    // Its sign is a direction (stretched or compressed, bent or twisted either way): zero is
+    // its natural middle, where a diverging colour map centres it (range=auto).
+    bool signedValue = false;
 };
 
 // The kinematic quantities (every Quantity but Field), in menu order.

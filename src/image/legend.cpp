@@ -39,9 +39,9 @@ int textWidth(const std::string& text, int scale) {
     return stb_easy_font_width(const_cast<char*>(text.c_str())) * scale;
 }
 
-std::vector<std::string> legendTicks(const Legend& legend) {
-    return tickLabels({legend.min, (legend.min + legend.max) / 2, legend.max});
-}
+AxisTicks legendTicks(const Legend& legend) { return ticksInside(legend.min, legend.max, legend.ticks); }
+
+std::string legendTitle(const Legend& legend) { return scaledTitle(legend.title, legendTicks(legend).exponent); }
 
 namespace {
 
@@ -69,15 +69,15 @@ void linesPiece(const Legend& legend, std::vector<LegendPiece>& out) {
     out.push_back(std::move(p));
 }
 
-// The colour bar on the right: max at the top, with min, middle and max labelled.
+// The colour bar on the right: max at the top, its round ticks labelled.
 void barPiece(const Legend& legend, int width, int height, std::vector<LegendPiece>& out) {
     if (legend.title.empty()) return;
     const int s = std::max(1, legend.scale), lineHeight = 12 * s, pad = 4 * s;
     const int barW = 10 * s, barH = std::min(height - 8 * lineHeight, 120 * s);
-    const std::vector<std::string> ticks = legendTicks(legend);
-    const std::string labels[3] = {ticks[2], ticks[1], ticks[0]};  // max at the top
-    int labelW = textWidth(legend.title, s) - barW - pad;
-    for (const std::string& l : labels) labelW = std::max(labelW, textWidth(l, s));
+    const AxisTicks ticks = legendTicks(legend);
+    const std::string title = scaledTitle(legend.title, ticks.exponent);
+    int labelW = textWidth(title, s) - barW - pad;
+    for (const std::string& l : ticks.labels) labelW = std::max(labelW, textWidth(l, s));
     const int x1 = width - pad, x0 = x1 - barW - pad - labelW - 2 * pad;
     const int y0 = pad + lineHeight + pad, yBar = y0 + pad;
     if (barH < 4 * lineHeight || x0 < 0) return;  // too small a picture for a legend
@@ -85,16 +85,17 @@ void barPiece(const Legend& legend, int width, int height, std::vector<LegendPie
     Image& img = p.image;
     const int ox = x0, oy = pad;  // the piece's origin in the picture
     fillRect(img, 0, 0, img.width, img.height, kPaper, 200);
-    drawText(img, x0 + pad - ox, pad + pad / 2 - oy, legend.title, s, kInk);
+    drawText(img, x0 + pad - ox, pad + pad / 2 - oy, title, s, kInk);
     for (int y = 0; y < barH; ++y) {
         const glm::vec3 c = sampleColorMap(legend.map, 1.0f - float(y) / float(barH - 1));
         const uint8_t rgb[3] = {uint8_t(c.r * 255 + 0.5f), uint8_t(c.g * 255 + 0.5f), uint8_t(c.b * 255 + 0.5f)};
         fillRect(img, x0 + pad - ox, yBar + y - oy, x0 + pad + barW - ox, yBar + y + 1 - oy, rgb);
     }
-    for (int i = 0; i < 3; ++i) {
-        const int ty = yBar + i * (barH - 1) / 2 - oy;
+    for (size_t i = 0; i < ticks.values.size(); ++i) {
+        const std::string& label = ticks.labels[i];
+        const int ty = yBar + int(std::lround((1 - legendFraction(legend, ticks.values[i])) * (barH - 1))) - oy;
         fillRect(img, x0 + pad + barW - ox, ty, x0 + pad + barW + pad - ox, ty + std::max(1, s / 2), kInk);
-        drawText(img, x0 + 2 * pad + barW + pad / 2 - ox, ty - 3 * s, labels[i], s, kInk);
+        drawText(img, x0 + 2 * pad + barW + pad / 2 - ox, ty - 3 * s, label, s, kInk);
     }
     out.push_back(std::move(p));
 }

@@ -4,8 +4,8 @@
 // draws over the 3D view with GL (viewer/legend_overlay.hpp: the window, `render`, video
 // frames) and drawLegend blends into an image on the CPU. Text uses stb_easy_font (Debian
 // libstb-dev).
-// The colour bar's labels are legendTicks (io/number_format.hpp's tickLabels); the page's
-// HTML legend shows the same.
+// The colour bar's labels are legendTicks (io/ticks.hpp: round 1-2-5 ticks inside the range,
+// the power of ten in the title, legendTitle); the page's HTML legend shows the same.
 #pragma once
 
 #include <string>
@@ -13,6 +13,7 @@
 
 #include "image/colormap.hpp"
 #include "image/image.hpp"
+#include "io/ticks.hpp"
 
 namespace stripview {
 
@@ -22,8 +23,10 @@ struct Legend {
     double min = 0, max = 1;
     std::vector<std::string> lines;  // drawn top-left, e.g. "zoom 100x", "t = 0.250 s"
     int scale = 2;                   // text pixel size
+    TickOptions ticks;               // the colour bar's tick count and number format
     bool operator==(const Legend& o) const {
-        return title == o.title && map == o.map && min == o.min && max == o.max && lines == o.lines && scale == o.scale;
+        return title == o.title && map == o.map && min == o.min && max == o.max && lines == o.lines &&
+               scale == o.scale && ticks == o.ticks;
     }
     bool operator!=(const Legend& o) const { return !(*this == o); }
 };
@@ -43,8 +46,13 @@ void blendPieces(Image& image, const std::vector<LegendPiece>& pieces, int x0 = 
 // legendPieces for the image's size, blended into it.
 void drawLegend(Image& image, const Legend& legend);
 
-// The colour bar's labels of min, middle and max, in that order: one tick set.
-std::vector<std::string> legendTicks(const Legend& legend);
+// The colour bar's ticks: round ones inside min..max (ticksInside: the ends themselves where
+// the range was widened to ticks, as chain views do), ascending, labels in one notation.
+AxisTicks legendTicks(const Legend& legend);
+// The title with the ticks' power of ten: "curvature [×10⁻⁸ 1/m]".
+std::string legendTitle(const Legend& legend);
+// Where tick value v lies along the bar, 0 at min to 1 at max.
+inline double legendFraction(const Legend& legend, double v) { return (v - legend.min) / (legend.max - legend.min); }
 
 // Width in pixels of `text` at `scale` (for layout and tests).
 int textWidth(const std::string& text, int scale);

@@ -219,16 +219,10 @@ void addLayers(Scene& s, const ChainView& view, double zoom) {
 }
 
 // What the colours map: never empty, never zero wide (a constant field).
-FieldRange colourRange(const std::vector<StripState>& states, const ChainView& view, const FieldRange& globalRange) {
-    FieldRange r;
-    switch (view.range) {
-        case RangeMode::Fixed: r.min = view.fixedMin; r.max = view.fixedMax; break;
-        case RangeMode::Frame: r = frameFieldRange(states); break;
-        case RangeMode::Global: r = globalRange; break;
-    }
-    if (r.empty()) r = {0, 1};
-    if (r.max <= r.min) r.max = r.min + 1;
-    return r;
+FieldRange colourRange(const std::vector<StripState>& states, const ChainView& view, const QuantitySpec& q,
+                       const FieldRange& globalRange) {
+    const RangeMode mode = effectiveRange(view, q);
+    return colourRangeOf(mode == RangeMode::Frame ? frameFieldRange(states) : globalRange, mode, view);
 }
 
 // The camera of the preset view, fitted to the whole chain when drawn or, for a close-up, to
@@ -283,6 +277,29 @@ void addBodies(ChainFrame& f, FrameSource& source, const ChainView& view, const 
     chainMidPlane(b, f.scene.strips.states, f.scene.strips.visible);
 }
 
+}  // namespace
+
+RangeMode effectiveRange(const ChainView& view, const QuantitySpec& q) {
+    if (view.range != RangeMode::Auto) return view.range;
+    return isDiverging(view.map) && quantitySigned(q) ? RangeMode::Symmetric : RangeMode::Global;
+}
+
+FieldRange colourRangeOf(const FieldRange& values, RangeMode mode, const ChainView& view) {
+    FieldRange r = values;
+    if (mode == RangeMode::Fixed) r.min = view.fixedMin, r.max = view.fixedMax;
+    if (r.empty()) r = {0, 1};
+    if (mode == RangeMode::Symmetric) {
+        const double m = std::max(std::abs(r.min), std::abs(r.max));
+        r = {-m, m};
+    }
+    if (r.max <= r.min) r.max = r.min + (r.min != 0 ? std::abs(r.min) * 0.1 : 1);
+    if (mode == RangeMode::Fixed) return r;
+    const AxisTicks t = widenedTicks(r.min, r.max, view.ticks);
+    return {t.lo, t.hi};
+}
+
+namespace {
+
 Legend legendOf(const ChainFrame& f, const ChainInfo& info, const ChainView& view) {
     Legend l;
     l.lines.push_back("zoom " + formatValue(f.zoom) + "x" + (view.autoZoom ? " (auto)" : ""));
@@ -294,6 +311,7 @@ Legend legendOf(const ChainFrame& f, const ChainInfo& info, const ChainView& vie
         l.map = view.map;
         l.min = f.fieldRange.min;
         l.max = f.fieldRange.max;
+        l.ticks = view.ticks;
     }
     return l;
 }
@@ -355,7 +373,7 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
     skipInvalidPlates(f, info, sourceName);
     if (meshes.haveBodies) addBodies(f, source, view, meshes, bodyCache);
     RunScan local;
-    if (!run && (view.autoZoom || view.range == RangeMode::Global || q.envelope != Envelope::None)) {
+    if (!run && (view.autoZoom || rangeOfRun(effectiveRange(view, q)) || q.envelope != Envelope::None)) {
         local = scanRun(source, q);
         run = &local;
     }
@@ -367,7 +385,7 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
     else
         f.zoom = view.zoom;
     addLayers(s, view, f.zoom);
-    f.fieldRange = colourRange(s.strips.states, view,
+    f.fieldRange = colourRange(s.strips.states, view, q,
                                q.envelope != Envelope::None ? envelopeValues : run ? run->range : FieldRange{});
     s.field = {view.map, f.fieldRange.min, f.fieldRange.max};
     chooseCamera(s, view);

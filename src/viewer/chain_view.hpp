@@ -34,8 +34,11 @@ struct ChainView {
     DeformOptions kinematics;
     bool undeformedOverlay = false;  // the rigidly placed rest shape (zoom 0), translucent green
     bool fieldColors = true;
-    RangeMode range = RangeMode::Global;
+    // Auto, Global, Symmetric and Frame ranges are widened to the enclosing round ticks of the
+    // legend (io/ticks.hpp's widenedTicks), a fixed one is kept.
+    RangeMode range = RangeMode::Auto;
     double fixedMin = 0, fixedMax = 1;
+    TickOptions ticks;            // the legend's tick count and number format
     ColorMap map = ColorMap::Viridis;
     std::string tessellation = "default";
     LodMode lod = LodMode::Auto;
@@ -50,6 +53,15 @@ struct ChainView {
 // What `view.colorBy` names in `info` (the first field when empty); throws InputError
 // "color-by: no field or quantity 'X' (fields: stress, tension; quantities: ...)".
 QuantitySpec colorQuantity(const ChainInfo& info, const ChainView& view);
+// The range mode drawn: Auto resolved (Symmetric for a signed quantity on a diverging map, else
+// Global), the others as they are.
+RangeMode effectiveRange(const ChainView& view, const QuantitySpec& q);
+// Whether a range mode needs the whole run read (Global, Symmetric, Auto).
+inline bool rangeOfRun(RangeMode m) { return m != RangeMode::Frame && m != RangeMode::Fixed; }
+// The colour range of `values` (a frame's or the run's) in `mode`, widened to round ticks;
+// Fixed: view.fixedMin..fixedMax as given. Never empty, never zero wide.
+FieldRange colourRangeOf(const FieldRange& values, RangeMode mode, const ChainView& view);
+
 // The field to read with the states for it.
 inline size_t colorField(const ChainInfo& info, const ChainView& view) { return colorQuantity(info, view).field; }
 

@@ -45,9 +45,22 @@ const char* onOff(bool b) { return b ? "1" : "0"; }
 
 const char* lodName(LodMode m) { return m == LodMode::Off ? "off" : m == LodMode::Fine ? "fine" : "auto"; }
 
-const char* rangeName(RangeMode m) {
-    return m == RangeMode::Global ? "global" : m == RangeMode::Frame ? "frame" : "fixed";
+const char* rangeName(RangeMode m) { return rangeModeName(m); }
+
+}  // namespace
+
+const char* rangeModeName(RangeMode m) {
+    switch (m) {
+        case RangeMode::Auto: return "auto";
+        case RangeMode::Global: return "global";
+        case RangeMode::Symmetric: return "symmetric";
+        case RangeMode::Frame: return "frame";
+        case RangeMode::Fixed: return "fixed";
+    }
+    return "auto";
 }
+
+namespace {
 
 Camera parseCamera(const std::string& value) {
     std::vector<double> c;
@@ -274,16 +287,26 @@ std::vector<SettingKey> makeTable() {
                      "quantity: `range=auto` centres them at zero)",
                      "--colormap", "viridis | cividis | batlow | coolwarm | vik | roma", kEveryFrontEnd, kRedraw, always));
     t.push_back(with(choiceKey("range",
-                               {{"global", "all frames"}, {"frame", "this frame"}, {"fixed", "fixed (min, max)", false}},
+                               {{"auto", "auto"},
+                                {"global", "all frames"},
+                                {"symmetric", "all frames, centred at 0"},
+                                {"frame", "this frame"},
+                                {"fixed", "fixed (min, max)", false}},
                                [](ViewSettings& s, const std::string& r) {
-                                   s.view.range = r == "global" ? RangeMode::Global
-                                                : r == "frame"  ? RangeMode::Frame
-                                                                : RangeMode::Fixed;
+                                   s.view.range = r == "auto"        ? RangeMode::Auto
+                                                : r == "global"    ? RangeMode::Global
+                                                : r == "symmetric" ? RangeMode::Symmetric
+                                                : r == "frame"     ? RangeMode::Frame
+                                                                   : RangeMode::Fixed;
                                },
                                [](const ViewSettings& s) { return std::string(rangeName(s.view.range)); }),
-                     "the field colour range: over all frames, this frame, or `min`..`max` (both given, `min` < "
-                     "`max`; the command line refuses bounds without `fixed`)",
-                     "--range", "Field colour range: global (all frames) | frame | fixed", kEveryFrontEnd, kRedraw, always));
+                     "the field colour range: over all frames; the same centred at zero (-m..m, m the largest "
+                     "magnitude); this frame; or `min`..`max` (both given, `min` < `max`; the command line refuses "
+                     "bounds without `fixed`). `auto`: `symmetric` for a signed quantity (strain, twist, "
+                     "twist_rate, curvature, slope, their max: and min:, diff:) on a diverging map, else `global`. "
+                     "All but `fixed` are widened to the legend's enclosing round ticks",
+                     "--range", "Field colour range: auto | global (all frames) | symmetric (centred at 0) | frame | fixed",
+                     kEveryFrontEnd, kRedraw, always));
     const auto fixed = [](const ViewSettings& s) { return s.view.range == RangeMode::Fixed; };
     SettingKey min = with(valueKey("min", SettingType::Number,
                                    [](ViewSettings& s, const std::string& v) { s.view.fixedMin = number("min", v); },
@@ -299,6 +322,22 @@ std::vector<SettingKey> makeTable() {
                           kEveryFrontEnd, kRedraw);
     max.written = fixed;
     t.push_back(max);
+    t.push_back(with(valueKey("ticks", SettingType::Number,
+                              [](ViewSettings& s, const std::string& v) { s.view.ticks.count = wholeNumber("ticks", v, 3, 15, false); },
+                              [](const ViewSettings& s) { return std::to_string(s.view.ticks.count); }),
+                     "the legend's ticks wanted, 3..15, give or take one (round, on a 1-2-5 step)", "--ticks",
+                     "Legend ticks wanted, 3..15 (6: 5 to 7 round ticks)", kEveryFrontEnd, kRedraw));
+    t.push_back(with(choiceKey("notation", {{"auto", "auto"}, {"fixed", "fixed"}, {"scientific", "scientific"}},
+                               [](ViewSettings& s, const std::string& v) {
+                                   s.view.ticks.format = v == "fixed"        ? NumberFormat::Fixed
+                                                       : v == "scientific" ? NumberFormat::Scientific
+                                                                           : NumberFormat::Auto;
+                               },
+                               [](const ViewSettings& s) { return std::string(numberFormatName(s.view.ticks.format)); }),
+                     "the legend's numbers: plain, with the power of ten in the title when the ticks are below 1e-3 "
+                     "or from 1e5 on (`auto`), always plain (`fixed`), always with the largest tick's power of ten "
+                     "(`scientific`)",
+                     "--notation", "Legend numbers: auto | fixed | scientific", kEveryFrontEnd, kRedraw));
     t.push_back(with(choiceKey("view", {{"iso", "Iso"}, {"top", "Top"}, {"front", "Front"}, {"side", "Side"}},
                                [](ViewSettings& s, const std::string& v) {
                                    s.view.view = v;

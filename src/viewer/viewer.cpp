@@ -142,6 +142,10 @@ ViewerStatus Viewer::status() const {
     st.range = model_->settings().view.range;
     if (!model_->hasSource()) return st;
     const ChainInfo& ci = model_->info();
+    try {  // the range drawn: auto resolved for the quantity shown
+        st.range = effectiveRange(model_->settings().view, colorQuantity(ci, model_->settings().view));
+    } catch (const InputError&) {
+    }
     const std::vector<double>& t = ci.frameTimes;
     st.source = model_->sourceName();
     st.plates = ci.plateCount();
@@ -259,13 +263,19 @@ std::string statusJson(const ViewerStatus& s) {
     j["maxVertexUniformVectors"] = s.maxVertexUniformVectors;
     if (s.legend) {
         const Legend& l = *s.legend;
-        j["legend"] = {{"title", l.title},
+        const AxisTicks t = legendTicks(l);
+        std::vector<double> at;  // each tick's place along the bar, 0 (min) .. 1 (max)
+        for (double v : t.values) at.push_back(legendFraction(l, v));
+        j["legend"] = {{"title", scaledTitle(l.title, t.exponent)},
                        {"map", colorMapName(l.map)},
                        {"min", l.min},
                        {"max", l.max},
-                       {"ticks", legendTicks(l)},
+                       {"ticks", t.labels},
+                       {"values", t.values},
+                       {"at", at},
+                       {"exponent", t.exponent},
                        {"gradient", cssGradient(l.map)},
-                       {"range", s.range == RangeMode::Global ? "global" : s.range == RangeMode::Frame ? "frame" : "fixed"}};
+                       {"range", rangeModeName(s.range)}};
     } else {
         j["legend"] = nullptr;
     }

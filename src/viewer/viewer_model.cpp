@@ -335,7 +335,7 @@ namespace {
 // depends on what was added (and so is drawn again).
 bool scanSlice(FrameSource& source, const QuantitySpec& q, RunScan& run, const ChainView& view, Clock::time_point t0) {
     const ChainInfo& info = source.info();
-    const bool uses = view.range == RangeMode::Global || view.autoZoom || q.envelope != Envelope::None;
+    const bool uses = rangeOfRun(effectiveRange(view, q)) || view.autoZoom || q.envelope != Envelope::None;
     bool changed = false;
     std::vector<StripState> states;
     while (run.frames < info.frameCount() && msSince(t0) < kScanSliceMs) {

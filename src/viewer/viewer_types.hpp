@@ -24,9 +24,11 @@
 
 namespace stripview {
 
-// How the colour range is set: per frame, over every frame of the run, or fixed (settings
-// `range`; viewer/chain_view.hpp).
-enum class RangeMode { Frame, Global, Fixed };
+// How the colour range is set (settings `range`; viewer/chain_view.hpp): per frame, over every
+// frame of the run, over every frame and centred at zero (-m..m, m the largest magnitude),
+// fixed, or Auto: Symmetric for a signed quantity on a diverging map, else Global.
+enum class RangeMode { Frame, Global, Fixed, Symmetric, Auto };
+const char* rangeModeName(RangeMode m);  // "frame", "global", "fixed", "symmetric", "auto"
 
 struct FieldRange {
     double min = 1e300, max = -1e300;

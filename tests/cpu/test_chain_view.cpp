@@ -8,6 +8,7 @@
 #include "chain/memory_source.hpp"
 #include "io/json_input.hpp"
 #include "viewer/chain_view.hpp"
+#include "viewer/settings.hpp"
 #include "support/small_demo.hpp"
 
 using namespace stripview;
@@ -70,17 +71,23 @@ TEST(ChainView, FieldRangeModes) {
     const std::vector<SceneMesh> meshes = plateMeshes(demo.info(), "coarse");
     const FieldRange global = sourceFieldRange(demo);
     ASSERT_FALSE(global.empty());
+    // Automatic ranges are widened to the legend's enclosing round ticks (io/ticks.hpp).
+    const AxisTicks g = widenedTicks(global.min, global.max, v.ticks);
     ChainFrame f = chainFrame(demo, "demo", 0, v, cache, meshes);
-    EXPECT_EQ(f.fieldRange.min, global.min);
-    EXPECT_EQ(f.fieldRange.max, global.max);
+    EXPECT_EQ(f.fieldRange.min, g.lo);
+    EXPECT_EQ(f.fieldRange.max, g.hi);
+    EXPECT_LE(f.fieldRange.min, global.min);
+    EXPECT_GE(f.fieldRange.max, global.max);
+    EXPECT_EQ(legendTicks(f.legend).values.front(), g.lo);  // the bar's ends are ticks
+    EXPECT_EQ(legendTicks(f.legend).values.back(), g.hi);
     v.range = RangeMode::Frame;
     f = chainFrame(demo, "demo", 0, v, cache, meshes);
     std::vector<StripState> s;
     demo.readFrame(0, s);
     const FieldRange frame = frameFieldRange(s);
-    EXPECT_EQ(f.fieldRange.min, frame.min);
-    EXPECT_GE(f.fieldRange.min, global.min);
-    EXPECT_LE(f.fieldRange.max, global.max);
+    EXPECT_EQ(f.fieldRange.min, widenedTicks(frame.min, frame.max, v.ticks).lo);
+    EXPECT_GE(f.fieldRange.min, g.lo);
+    EXPECT_LE(f.fieldRange.max, g.hi);
     v.range = RangeMode::Fixed;
     v.fixedMin = -5;
     v.fixedMax = 7;
@@ -89,6 +96,44 @@ TEST(ChainView, FieldRangeModes) {
     EXPECT_EQ(f.scene.field.max, 7);
     EXPECT_EQ(f.legend.min, -5);
     EXPECT_EQ(f.legend.title, "stress [MPa]");
+}
+
+// range=auto: a signed quantity on a diverging map is centred at zero; on a sequential map, or
+// a stored field, it is the run's range; range=symmetric centres any quantity.
+TEST(ChainView, ASignedQuantityOnADivergingMapIsCentredAtZero) {
+    DemoChain demo(viewDemo());
+    FrameCache cache;
+    const std::vector<SceneMesh> meshes = plateMeshes(demo.info(), "coarse");
+    for (const char* name : {"curvature", "twist", "slope", "max:curvature"}) {
+        SCOPED_TRACE(name);
+        ChainView v;
+        v.colorBy = name;
+        v.map = ColorMap::Vik;
+        EXPECT_EQ(v.range, RangeMode::Auto);  // the default
+        const QuantitySpec q = parseQuantitySpec(demo.info(), name);
+        EXPECT_TRUE(quantitySigned(q));
+        EXPECT_EQ(effectiveRange(v, q), RangeMode::Symmetric);
+        ChainFrame f = chainFrame(demo, "demo", 0, v, cache, meshes);
+        EXPECT_EQ(f.fieldRange.min, -f.fieldRange.max);
+        EXPECT_GT(f.fieldRange.max, 0);
+        const AxisTicks t = legendTicks(f.legend);
+        ASSERT_EQ(t.values.size() % 2, 1u);
+        EXPECT_EQ(t.values[t.values.size() / 2], 0.0);  // zero is the middle tick, the map's centre
+        EXPECT_GE(t.values.size(), 5u);
+        EXPECT_LE(t.values.size(), 7u);
+        v.map = ColorMap::Viridis;  // a sequential map: the run's range
+        EXPECT_EQ(effectiveRange(v, q), RangeMode::Global);
+    }
+    ChainView v;  // a stored field is not declared signed: global even on a diverging map
+    v.map = ColorMap::CoolWarm;
+    EXPECT_EQ(effectiveRange(v, parseQuantitySpec(demo.info(), "")), RangeMode::Global);
+    EXPECT_FALSE(quantitySigned(parseQuantitySpec(demo.info(), "range:curvature")));
+    v.range = RangeMode::Symmetric;  // asked for: centred whatever the quantity
+    const ChainFrame f = chainFrame(demo, "demo", 0, v, cache, meshes);
+    EXPECT_EQ(f.fieldRange.min, -f.fieldRange.max);
+    ViewSettings s;  // the settings key takes it, as the CLI and the page do
+    applySetting(s, "range", "symmetric");
+    EXPECT_EQ(s.view.range, RangeMode::Symmetric);
 }
 
 TEST(ChainView, InvalidPlatesAreSkippedWithOneWarningEach) {

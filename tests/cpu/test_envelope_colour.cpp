@@ -41,8 +41,12 @@ TEST(EnvelopeColour, EachPlateShowsItsEnvelopeOverTheRun) {
             EXPECT_EQ(s[i].g1, 0);
             lo = std::min(lo, want), hi = std::max(hi, want);
         }
-        EXPECT_EQ(f.fieldRange.min, lo);
-        EXPECT_EQ(f.fieldRange.max, hi);
+        // The envelope's range, widened to round ticks (a viridis map: no centring).
+        const AxisTicks t = widenedTicks(lo, hi, v.ticks);
+        EXPECT_EQ(f.fieldRange.min, t.lo);
+        EXPECT_EQ(f.fieldRange.max, t.hi);
+        EXPECT_LE(f.fieldRange.min, lo);
+        EXPECT_GE(f.fieldRange.max, hi);
         EXPECT_EQ(f.legend.title, quantityTitle(info, q));
         // The picture is the same at any time: only the kinematics move.
         const ChainFrame g = chainFrame(demo, "demo", info.frameTimes[11], v, cache, meshes);

@@ -124,17 +124,24 @@ TEST(NumberFormat, NotFiniteHasOneText) {
     EXPECT_EQ(tickLabels({0, NAN, 1, INFINITY}), (Labels{"0", "nan", "1", "inf"}));
 }
 
-TEST(NumberFormat, LegendAndStatusJsonTicksAreTheTickLabelsOfMinMiddleMax) {
+// The legend's ticks are round ones inside its range, the power of ten in the title, and the
+// status JSON (the page's HTML legend) has the same labels, title and places along the bar.
+TEST(NumberFormat, LegendAndStatusJsonTicksAreTheRoundTicksOfTheRange) {
     Legend l;
     l.title = "strain";
     l.min = -2.5e-4, l.max = 7.5e-4;
-    const Labels want = tickLabels({l.min, (l.min + l.max) / 2, l.max});
-    EXPECT_EQ(want, (Labels{"-2.5e-04", "2.5e-04", "7.5e-04"}));
-    EXPECT_EQ(legendTicks(l), want);
+    const AxisTicks t = legendTicks(l);
+    EXPECT_EQ(t.labels, (Labels{"-2", "0", "2", "4", "6"}));
+    EXPECT_EQ(t.exponent, -4);
+    EXPECT_EQ(legendTitle(l), "strain [×10⁻⁴]");
     ViewerStatus st;
     st.legend = l;
     const nlohmann::json j = nlohmann::json::parse(statusJson(st));
-    EXPECT_EQ(j["legend"]["ticks"].get<Labels>(), want);
+    EXPECT_EQ(j["legend"]["ticks"].get<Labels>(), t.labels);
+    EXPECT_EQ(j["legend"]["title"], "strain [×10⁻⁴]");
+    ASSERT_EQ(j["legend"]["at"].size(), 5u);
+    EXPECT_DOUBLE_EQ(j["legend"]["at"][0].get<double>(), 0.05);  // -2e-4 in -2.5e-4 .. 7.5e-4
+    EXPECT_DOUBLE_EQ(j["legend"]["at"][1].get<double>(), 0.25);
 }
 
 TEST(NumberFormat, PickReadoutUsesTheFormatter) {

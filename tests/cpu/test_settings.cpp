@@ -49,7 +49,9 @@ ViewSettings randomSettings(std::mt19937_64& rng) {
     const double lo = u(rng) * 1e3;
     applySetting(s, "min", exactNumber(lo));
     applySetting(s, "max", exactNumber(lo + 1e-3 + std::abs(u(rng))));
-    applySetting(s, "range", pick({"global", "frame", "fixed"}));
+    applySetting(s, "range", pick({"auto", "global", "symmetric", "frame", "fixed"}));
+    applySetting(s, "ticks", std::to_string(3 + rng() % 13));
+    applySetting(s, "notation", pick({"auto", "fixed", "scientific"}));
     if (rng() % 3) {
         std::string cam;
         for (int i = 0; i < 6; ++i) cam += exactNumber(u(rng) * 0.3) + ",";
@@ -108,7 +110,7 @@ void expectSame(const ViewSettings& a, const ViewSettings& b) {
 TEST(Settings, DefaultsAreTheViewersDefaults) {
     const ViewSettings s;
     EXPECT_EQ(formatSettings(s),
-              "zoom=auto&mode=exact&rigid=1&overlay=0&normal=exact&field=1&map=viridis&range=global&view=iso"
+              "zoom=auto&mode=exact&rigid=1&overlay=0&normal=exact&field=1&map=viridis&range=auto&view=iso"
               "&speed=1&loop=1");
 }
 
@@ -237,11 +239,11 @@ TEST(Settings, AFixedRangeIsCheckedOnceAllKeysAreIn) {
     ViewSettings t;
     const std::string problems = applySettings(t, "range=fixed&min=5&max=1&zoom=3");
     EXPECT_NE(problems.find("range: fixed needs min < max"), std::string::npos) << problems;
-    EXPECT_EQ(t.view.range, RangeMode::Global);  // the range stays; the other keys apply
+    EXPECT_EQ(t.view.range, RangeMode::Auto);  // the range stays; the other keys apply
     EXPECT_EQ(t.view.zoom, 3);
     ViewSettings u;
     EXPECT_THROW(applySettingsStrict(u, "range=fixed&min=2&max=2", "--state"), InputError);
-    EXPECT_EQ(u.view.range, RangeMode::Global);
+    EXPECT_EQ(u.view.range, RangeMode::Auto);
 }
 
 TEST(Settings, APresetViewOrACloseUpReplacesTheCamera) {
@@ -344,7 +346,7 @@ TEST(SettingsTable, FormatSettingsWritesTheTablesOrder) {
               "&lod=fine&focus=1:4&pick=2&track=3&follow=position&chainmap=1&aa=on&layout=side&cam=0,-1,0,0,0,0,0,0,1");
     std::string order;
     for (const SettingKey& k : settingKeys()) order += k.name + " ";
-    EXPECT_EQ(order, "zoom time mode rigid overlay normal field map range min max view speed loop fraction tess "
+    EXPECT_EQ(order, "zoom time mode rigid overlay normal field map range min max ticks notation view speed loop fraction tess "
                      "colorby pins pulleys lod focus pick track follow chainmap aa layout legend samples deform instancing batch cam "
                      "canvas webgl links across ");
 }
@@ -397,7 +399,7 @@ TEST(SettingsTable, TheJsonIsTheTable) {
             EXPECT_EQ(j[i]["choices"][c]["label"], k.choices[c].label);
         }
     }
-    EXPECT_EQ(j[size_t(findSettingKey("range") - settingKeys().data())]["choices"][2]["menu"], false);
+    EXPECT_EQ(j[size_t(findSettingKey("range") - settingKeys().data())]["choices"][4]["menu"], false);  // fixed
     EXPECT_EQ(j[size_t(findSettingKey("tess") - settingKeys().data())]["effects"], nlohmann::json({"extent", "remesh"}));
     for (size_t i = 0; i < j.size(); ++i) EXPECT_EQ(j[i]["start"], settingKeys()[i].start) << settingKeys()[i].name;
 }

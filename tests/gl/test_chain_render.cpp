@@ -142,7 +142,8 @@ TEST(Legend, DrawsTheColourBarAndText) {
     for (size_t i = 0; i < img.rgba.size(); i += 4) dark += img.rgba[i] < 60 && img.rgba[i + 1] < 60;
     EXPECT_GT(dark, 200);  // text
     Legend ticks;
-    ticks.min = 1.5e-4, ticks.max = 86.1818;  // the bar's labels: one style (io/number_format.hpp)
-    EXPECT_EQ(legendTicks(ticks), (std::vector<std::string>{"0.00", "43.09", "86.18"}));
+    ticks.min = 1.5e-4, ticks.max = 86.1818;  // the bar's labels: round ticks inside (io/ticks.hpp)
+    // By 10: 8 ticks, by 20: 4; neither 5..7, the finer step of the two (io/ticks.hpp).
+    EXPECT_EQ(legendTicks(ticks).labels, (std::vector<std::string>{"10", "20", "30", "40", "50", "60", "70", "80"}));
     EXPECT_EQ(textWidth("zoom", 2), 2 * textWidth("zoom", 1));
 }
