@@ -5,12 +5,14 @@
 //
 // Strings returned live until the next call of this file that returns one.
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include <emscripten.h>
 #include <nlohmann/json.hpp>
 
+#include "analysis/plot.hpp"
 #include "io/number_format.hpp"
 
 namespace {
@@ -46,6 +48,19 @@ EMSCRIPTEN_KEEPALIVE const char* sv_format_value(double v, int significant) {
 // `v` with `decimals` digits after the point (times, sizes, rates): formatFixed.
 EMSCRIPTEN_KEEPALIVE const char* sv_format_fixed(double v, int decimals) {
     return keep(stripview::formatFixed(v, decimals));
+}
+
+// The curves' colours (analysis/plot.hpp's seriesColor: Okabe-Ito) as a JSON array of "#rrggbb".
+EMSCRIPTEN_KEEPALIVE const char* sv_series_colors() {
+    nlohmann::json out = nlohmann::json::array();
+    for (size_t i = 0; i < size_t(stripview::kCategoricalColors); ++i) {
+        uint8_t c[3];
+        stripview::seriesColor(i, c);
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "#%02x%02x%02x", c[0], c[1], c[2]);
+        out.push_back(hex);
+    }
+    return keep(out.dump());
 }
 
 // The shortest text that reads back to `v` exactly (exactNumber): a number the page sets

@@ -14,9 +14,8 @@
 (() => {
   const $ = (id) => document.getElementById(id);
   const kCursor = '#ff00ff';  // the time line: no curve of the palette below comes near it
-  // matplotlib's tab10, as analysis/plot.hpp's seriesColor.
-  const kPalette = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f',
-    '#bcbd22', '#17becf'];
+  // The curves' colours: analysis/plot.hpp's seriesColor (Okabe-Ito), from C++ once the module is up.
+  let kPalette = ['#000000'];
   let M = null, sv = null;
   const st = {
     plates: [], quantities: ['strain'], charts: [], history: null, job: 0, time: NaN,
@@ -232,6 +231,7 @@
   window.stripview.ready.then(() => {
     sv = window.stripview;
     M = sv.module();
+    kPalette = JSON.parse(ccall('sv_series_colors', 'string', [], []));
     $('plots-csv').addEventListener('click', download);
     new ResizeObserver(() => { if (st.charts.length) draw(); }).observe($('plots'));
     sv.onSync(onSync);

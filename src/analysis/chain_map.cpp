@@ -7,6 +7,7 @@
 
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
+#include "io/ticks.hpp"
 #include "io/text.hpp"
 
 namespace stripview {
@@ -202,6 +203,7 @@ HeatmapPlot chainMapPlot(const ChainMap& m, const ChainInfo& info, MapRange rang
     HeatmapPlot p;
     p.title = quantityTitle(info, m.quantity) + (m.by == MapAxis::Plate ? ", by plate" : ", by position") +
               (range == MapRange::Frame ? " (range per frame)" : range == MapRange::Fixed ? " (fixed range)" : "");
+    p.barLabel = quantityTitle(info, m.quantity);
     p.yLabel = "time [s]";
     p.xLabel = m.by == MapAxis::Plate ? "plate" : "position along the chain [m]";
     p.rows = m.rows;
@@ -225,7 +227,12 @@ HeatmapPlot chainMapPlot(const ChainMap& m, const ChainInfo& info, MapRange rang
         if (hi <= lo) hi = lo + (lo == 0 ? 1 : std::abs(lo) * 1e-6);
     };
     switch (range) {
-        case MapRange::Global: rangeOf(m.values.data(), m.values.size(), p.min, p.max); break;
+        case MapRange::Global: {  // widened to the colour bar's enclosing round ticks, as legends are
+            rangeOf(m.values.data(), m.values.size(), p.min, p.max);
+            const AxisTicks t = widenedTicks(p.min, p.max);
+            p.min = t.lo, p.max = t.hi;
+            break;
+        }
         case MapRange::Fixed: p.min = fixedMin, p.max = fixedMax; break;
         case MapRange::Frame:
             p.rowMin.resize(m.rows);

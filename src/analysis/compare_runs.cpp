@@ -9,6 +9,7 @@
 
 #include "chain/interpolate.hpp"
 #include "io/json_input.hpp"
+#include "io/ticks.hpp"
 #include "io/text.hpp"
 
 namespace stripview {
@@ -217,6 +218,8 @@ HeatmapPlot differenceMapPlot(const ChainMap& d, const ChainInfo& info, MapRange
     };
     if (range == MapRange::Fixed) return p;
     centre(d.values.data(), d.values.size(), p.min, p.max);
+    const AxisTicks t = widenedTicks(p.min, p.max);  // symmetric still, zero the middle tick
+    p.min = t.lo, p.max = t.hi;
     for (size_t r = 0; r < p.rowMin.size(); ++r) centre(&d.values[r * d.columns], d.columns, p.rowMin[r], p.rowMax[r]);
     return p;
 }

@@ -42,23 +42,23 @@ Range extent(const std::vector<const std::vector<double>*>& lists, bool pad) {
     return {lo - m, hi + m};
 }
 
-// An axis's ticks and their labels (io/number_format.hpp: one style for the set).
+// An axis's round ticks inside its range and their labels (io/ticks.hpp: one notation for the
+// set, a power of ten in the axis's label rather than on every tick: axisLabel).
 struct Ticks {
     std::vector<double> at;
     std::vector<std::string> labels;
+    int exponent = 0;
 };
 
-Ticks axisTicks(double lo, double hi, int maxTicks) {
-    Ticks t;
-    t.at = niceTicks(lo, hi, maxTicks);
-    t.labels = tickLabels(t.at);
-    return t;
+Ticks axisTicks(double lo, double hi, int count) {
+    const AxisTicks a = ticksInside(lo, hi, {count});
+    return {a.values, a.labels, a.exponent};
 }
 
-// The colour bar's labels of min, middle and max: one tick set, as the legend's.
-std::vector<std::string> barTicks(const HeatmapPlot& map) {
-    return tickLabels({map.min, (map.min + map.max) / 2, map.max});
-}
+std::string axisLabel(const std::string& label, const Ticks& t) { return scaledTitle(label, t.exponent); }
+
+// The colour bar's round ticks inside its range, as the legend's (io/ticks.hpp).
+AxisTicks barTicks(const HeatmapPlot& map) { return ticksInside(map.min, map.max); }
 
 // A line of about `thickness` pixels: squares stepped along the longer axis.
 void drawLine(Image& img, double x0, double y0, double x1, double y1, const uint8_t rgb[3], int thickness) {
@@ -166,10 +166,8 @@ std::vector<double> niceTicks(double lo, double hi, int maxTicks) {
 }
 
 void seriesColor(size_t i, uint8_t rgb[3]) {
-    static const uint8_t palette[10][3] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
-                                           {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
-                                           {188, 189, 34}, {23, 190, 207}};
-    for (int c = 0; c < 3; ++c) rgb[c] = palette[i % 10][c];
+    const glm::vec3 c = categoricalColor(int(i % kCategoricalColors));
+    for (int k = 0; k < 3; ++k) rgb[k] = uint8_t(std::lround(c[k] * 255));
 }
 
 Image plotImage(const LinePlot& plot, int width, int height) {
@@ -181,8 +179,8 @@ Image plotImage(const LinePlot& plot, int width, int height) {
     for (size_t i = 0; i < plot.panels.size(); ++i) {
         const PanelBox& b = L.panels[i];
         const PlotPanel& panel = plot.panels[i];
-        drawText(img, b.x0, b.y0 - L.lineH, panel.yLabel, s, kInk);
         const Ticks yt = axisTicks(b.y.lo, b.y.hi, 6), xt = axisTicks(b.x.lo, b.x.hi, 8);
+        drawText(img, b.x0, b.y0 - L.lineH, axisLabel(panel.yLabel, yt), s, kInk);
         for (size_t k = 0; k < yt.at.size(); ++k) {
             const int y = int(std::lround(toY(b, yt.at[k])));
             fillRect(img, b.x0, y, b.x1, y + 1, kGrid);
@@ -231,7 +229,8 @@ Image plotImage(const LinePlot& plot, int width, int height) {
     }
     if (!L.panels.empty()) {
         const PanelBox& b = L.panels.back();
-        drawText(img, (b.x0 + b.x1 - textWidth(plot.xLabel, s)) / 2, b.y1 + L.pad + L.lineH, plot.xLabel, s, kInk);
+        const std::string xLabel = axisLabel(plot.xLabel, axisTicks(b.x.lo, b.x.hi, 8));
+        drawText(img, (b.x0 + b.x1 - textWidth(xLabel, s)) / 2, b.y1 + L.pad + L.lineH, xLabel, s, kInk);
     }
     return img;
 }
@@ -253,8 +252,8 @@ std::string plotSvg(const LinePlot& plot, int width, int height) {
         const PanelBox& b = L.panels[i];
         const PlotPanel& panel = plot.panels[i];
         o += "<g class=\"panel\">\n";
-        text(b.x0, b.y0 - L.pad / 2, panel.yLabel, "start");
         const Ticks yt = axisTicks(b.y.lo, b.y.hi, 6), xt = axisTicks(b.x.lo, b.x.hi, 8);
+        text(b.x0, b.y0 - L.pad / 2, axisLabel(panel.yLabel, yt), "start");
         for (size_t k = 0; k < yt.at.size(); ++k) {
             const double y = toY(b, yt.at[k]);
             o += "<line x1=\"" + num(b.x0) + "\" y1=\"" + num(y) + "\" x2=\"" + num(b.x1) + "\" y2=\"" + num(y) +
@@ -308,7 +307,8 @@ std::string plotSvg(const LinePlot& plot, int width, int height) {
     }
     if (!L.panels.empty()) {
         const PanelBox& b = L.panels.back();
-        text((b.x0 + b.x1) / 2.0, b.y1 + L.pad + L.lineH + fs, plot.xLabel, "middle");
+        text((b.x0 + b.x1) / 2.0, b.y1 + L.pad + L.lineH + fs, axisLabel(plot.xLabel, axisTicks(b.x.lo, b.x.hi, 8)),
+             "middle");
     }
     return o + "</svg>\n";
 }
@@ -319,7 +319,11 @@ PlotArea heatmapArea(const HeatmapPlot& map, int width, int height) {
     for (const std::string& l : axisTicks(std::min(map.yMin, map.yMax), std::max(map.yMin, map.yMax), 8).labels)
         tickW = std::max(tickW, textWidth(l, s));
     int barLabelW = textWidth("row max", s);
-    for (const std::string& t : barTicks(map)) barLabelW = std::max(barLabelW, textWidth(t, s));
+    const AxisTicks ticks = barTicks(map);
+    for (const std::string& t : ticks.labels) barLabelW = std::max(barLabelW, textWidth(t, s));
+    // The bar's label over it and its ticks' labels (right of the bar) fit in the picture.
+    const std::string label = scaledTitle(map.barLabel, map.rowMin.empty() ? ticks.exponent : 0);
+    barLabelW = std::max(barLabelW, textWidth(label, s) - 10 * s - 3 * pad);
     PlotArea a;
     a.x0 = tickW + 3 * pad;
     a.y0 = pad + (map.title.empty() ? 0 : lineH + pad) + lineH + pad / 2;
@@ -357,10 +361,10 @@ Image heatmapImage(const HeatmapPlot& map, int width, int height) {
         }
     }
     if (!map.title.empty()) drawText(img, pad, pad, map.title, s, kInk);
-    drawText(img, a.x0, a.y0 - lineH, map.yLabel, s, kInk);
     // Axes: y (time) on the left, x (plate or position) below.
     const double ylo = map.yMin, yhi = map.yMax;
     const Ticks yt = axisTicks(std::min(ylo, yhi), std::max(ylo, yhi), 8);
+    drawText(img, a.x0, a.y0 - lineH, axisLabel(map.yLabel, yt), s, kInk);
     for (size_t k = 0; k < yt.at.size(); ++k) {
         const int y = a.y0 + int(std::lround((yt.at[k] - ylo) / (yhi - ylo) * (a.y1 - 1 - a.y0)));
         fillRect(img, a.x0 - pad / 2, y, a.x0, y + 1, kFrame);
@@ -374,7 +378,8 @@ Image heatmapImage(const HeatmapPlot& map, int width, int height) {
         const std::string& t = xt.labels[k];
         drawText(img, x - textWidth(t, s) / 2, a.y1 + pad, t, s, kInk);
     }
-    drawText(img, (a.x0 + a.x1 - textWidth(map.xLabel, s)) / 2, a.y1 + pad + lineH, map.xLabel, s, kInk);
+    const std::string xLabel = axisLabel(map.xLabel, xt);
+    drawText(img, (a.x0 + a.x1 - textWidth(xLabel, s)) / 2, a.y1 + pad + lineH, xLabel, s, kInk);
     fillRect(img, a.x0 - 1, a.y0 - 1, a.x1 + 1, a.y0, kFrame);
     fillRect(img, a.x0 - 1, a.y1, a.x1 + 1, a.y1 + 1, kFrame);
     fillRect(img, a.x0 - 1, a.y0, a.x0, a.y1, kFrame);
@@ -386,13 +391,21 @@ Image heatmapImage(const HeatmapPlot& map, int width, int height) {
         const uint8_t rgb[3] = {uint8_t(c.r * 255 + 0.5f), uint8_t(c.g * 255 + 0.5f), uint8_t(c.b * 255 + 0.5f)};
         fillRect(img, bx0, y, bx1, y + 1, rgb);
     }
-    const std::vector<std::string> ticks = barTicks(map);  // min, middle, max
-    const std::string labels[3] = {perRow ? "row max" : ticks[2], perRow ? "" : ticks[1], perRow ? "row min" : ticks[0]};
-    for (int i = 0; i < 3; ++i) {
-        const int ty = by0 + i * (by1 - 1 - by0) / 2;
-        if (labels[i].empty()) continue;
+    // Its label above it, right-aligned to the picture (the power of ten of the ticks in it).
+    const AxisTicks ticks = barTicks(map);
+    const std::string label = scaledTitle(map.barLabel, perRow ? 0 : ticks.exponent);
+    if (!label.empty()) drawText(img, std::max(a.x1 + pad, width - pad - textWidth(label, s)), a.y0 - lineH, label, s, kInk);
+    const auto tick = [&](double at, const std::string& text) {  // at: 0 bottom .. 1 top
+        const int ty = by0 + int(std::lround((1 - at) * (by1 - 1 - by0)));
         fillRect(img, bx1, ty, bx1 + pad / 2, ty + 1, kInk);
-        drawText(img, bx1 + pad, ty - 3 * s, labels[i], s, kInk);
+        drawText(img, bx1 + pad, ty - 3 * s, text, s, kInk);
+    };
+    if (perRow) {
+        tick(1, "row max");
+        tick(0, "row min");
+    } else {
+        for (size_t i = 0; i < ticks.values.size(); ++i)
+            tick((ticks.values[i] - map.min) / (map.max - map.min), ticks.labels[i]);
     }
     return img;
 }

@@ -44,7 +44,9 @@ struct LinePlot {
 // about maxTicks of them, all inside [lo, hi].
 std::vector<double> niceTicks(double lo, double hi, int maxTicks);
 
-// The colour of curve i (a ten-colour qualitative palette, as matplotlib's tab10), sRGB bytes.
+// The colour of curve i: Okabe-Ito's 8 colour-blind safe colours (image/colormap.hpp's
+// categoricalColor), round again from the ninth; sRGB bytes. The page's plots take the same
+// (web/format.cpp's sv_series_colors).
 void seriesColor(size_t i, uint8_t rgb[3]);
 
 // Throws std::invalid_argument when the size is below 160 x 120 or above 8192 x 8192.
@@ -59,6 +61,7 @@ struct HeatmapPlot {
     double yMin = 0, yMax = 1;       // the top edge of row 0 and the bottom edge of the last
     ColorMap map = ColorMap::Viridis;
     double min = 0, max = 1;         // the colour range (when rowRanges is empty)
+    std::string barLabel;            // over the colour bar: what it shows, "strain", "stress [MPa]"
     // Per row its own colour range (a "frame" range): rowMin/rowMax, the colour bar then
     // runs from "row min" to "row max".
     std::vector<double> rowMin, rowMax;

@@ -121,9 +121,10 @@ AxisTicks ticksInside(double lo, double hi, const TickOptions& options) {
     for (const Step& s : stepsFor(hi - lo)) {
         const long long a = (long long)std::ceil(inSteps(lo, s.value())), b = (long long)std::floor(inSteps(hi, s.value()));
         const long long n = b - a + 1;
-        // Outside the band: how far; inside: how far from the count wanted, after any miss.
+        // Outside the band: how far; inside: how far from the count wanted. Steps go from fine
+        // to coarse: a tie goes to the coarser step (fewer labels to crowd an axis).
         const long long miss = n < fewest ? (fewest - n) * 100 : n > most ? (n - most) * 100 : std::llabs(n - count);
-        if (bestMiss < 0 || miss < bestMiss) best = s, bestA = a, bestB = b, bestMiss = miss;
+        if (bestMiss < 0 || miss <= bestMiss) best = s, bestA = a, bestB = b, bestMiss = miss;
     }
     return make(lo, hi, best, bestA, bestB, options.format);
 }

@@ -10,7 +10,8 @@
 //                  zero (0..14.5 becomes 0..20 by 5: 0..16 by 2 is 9 ticks, 0..15 by 5 only 4).
 //   ticksInside    a range the user gave (range=fixed): kept as it is, the ticks inside it or
 //                  at its ends; count +- 1 of them where a 1-2-5 step gives that, else the
-//                  count nearest to it (a range 3.9 steps wide has 4 or 9, never 5..7).
+//                  count nearest to it (a range 3.9 steps wide has 4 or 9, never 5..7), the
+//                  coarser step of two as near.
 //
 // Labels: one notation and one number of decimals for all ticks, never "-0". With
 // NumberFormat::Auto, when the largest tick is below 1e-3 or from 1e5 on, the labels are

@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "analysis/chain_map.hpp"
 #include "chain/demo_chain.hpp"
 #include "chain/memory_source.hpp"
+#include "io/ticks.hpp"
 #include "support/small_demo.hpp"
 
 using namespace stripview;
@@ -81,4 +83,33 @@ TEST(ChainMap, PathPositionsOnACircleAreArcLengthsFromTheReference) {
     }
     const std::vector<double> later = pathPositions(moved, f, loop);
     for (size_t i = 0; i + 1 < n; ++i) EXPECT_NEAR(later[i], pos[i] + side / 3, 0.01 * side) << "plate " << i;
+}
+
+// The map's colour bar says what it shows and has the legend's round ticks: a global range is
+// widened to them (as a chain view's), and the label is drawn over the bar.
+TEST(ChainMap, TheColourBarHasItsLabelAndRoundTicks) {
+    DemoChain demo(mapDemo());
+    const ChainInfo& info = demo.info();
+    const QuantitySpec q = parseQuantitySpec(info, "field:stress");
+    const ChainMap m = computeChainMap(demo, q, MapAxis::Plate);
+    HeatmapPlot p = chainMapPlot(m, info, MapRange::Global, ColorMap::Batlow);
+    EXPECT_EQ(p.barLabel, "stress [MPa]");
+    double lo = INFINITY, hi = -INFINITY;
+    for (double v : m.values) lo = std::min(lo, v), hi = std::max(hi, v);
+    const AxisTicks t = widenedTicks(lo, hi);
+    EXPECT_EQ(p.min, t.lo);
+    EXPECT_EQ(p.max, t.hi);
+    // The label's pixels: the picture with it against the same without, above the bar only.
+    const Image with = heatmapImage(p, 480, 300);
+    p.barLabel.clear();
+    const Image without = heatmapImage(p, 480, 300);
+    const PlotArea a = heatmapArea(p, 480, 300);
+    int changed = 0, elsewhere = 0;
+    for (int y = 0; y < 300; ++y)
+        for (int x = 0; x < 480; ++x) {
+            const bool differs = std::memcmp(pixelAt(with, x, y), pixelAt(without, x, y), 4) != 0;
+            (y < a.y0 && x > a.x1 ? changed : elsewhere) += differs;
+        }
+    EXPECT_GT(changed, 20);
+    EXPECT_EQ(elsewhere, 0);
 }

@@ -159,7 +159,9 @@ TEST(NumberFormat, SvgPlotTicksAreTheTickLabelsOfTheirAxis) {
     plot.xLabel = "time [s]";
     plot.panels.push_back({"strain", {{"plate 1", {0, 0.5, 1, 1.5, 2}, {0, 2e-4, 5e-4, 3e-4, 1e-4}}}});
     const std::string svg = plotSvg(plot, 900, 600);
-    for (const std::string& t : tickLabels(niceTicks(0, 2, 8))) EXPECT_NE(svg.find(">" + t + "</text>"), std::string::npos) << t;
+    for (const std::string& t : ticksInside(0, 2, {8}).labels) EXPECT_NE(svg.find(">" + t + "</text>"), std::string::npos) << t;
     EXPECT_NE(svg.find(">1.0</text>"), std::string::npos);  // x ticks 0.0 .. 2.0 in steps of 0.5 look alike
-    EXPECT_EQ(svg.find(">1</text>"), std::string::npos);
+    // The y axis (0, 1e-4, .., 5e-4 reads 0, 1, .., 5): its power of ten once, in its label, not on every tick.
+    EXPECT_NE(svg.find(">strain [×10⁻⁴]</text>"), std::string::npos);
+    EXPECT_EQ(svg.find("e-0"), std::string::npos);
 }

@@ -143,7 +143,7 @@ TEST(Legend, DrawsTheColourBarAndText) {
     EXPECT_GT(dark, 200);  // text
     Legend ticks;
     ticks.min = 1.5e-4, ticks.max = 86.1818;  // the bar's labels: round ticks inside (io/ticks.hpp)
-    // By 10: 8 ticks, by 20: 4; neither 5..7, the finer step of the two (io/ticks.hpp).
-    EXPECT_EQ(legendTicks(ticks).labels, (std::vector<std::string>{"10", "20", "30", "40", "50", "60", "70", "80"}));
+    // By 10: 8 ticks, by 20: 4; neither 5..7, the coarser step of the two (io/ticks.hpp).
+    EXPECT_EQ(legendTicks(ticks).labels, (std::vector<std::string>{"20", "40", "60", "80"}));
     EXPECT_EQ(textWidth("zoom", 2), 2 * textWidth("zoom", 1));
 }
