@@ -166,7 +166,7 @@ std::vector<double> niceTicks(double lo, double hi, int maxTicks) {
 }
 
 void seriesColor(size_t i, uint8_t rgb[3]) {
-    const glm::vec3 c = categoricalColor(int(i % kCategoricalColors));
+    const glm::vec3 c = categoricalColor(int((i + 1) % kCategoricalColors));  // black, the ink's colour, last
     for (int k = 0; k < 3; ++k) rgb[k] = uint8_t(std::lround(c[k] * 255));
 }
 

@@ -45,7 +45,8 @@ struct LinePlot {
 std::vector<double> niceTicks(double lo, double hi, int maxTicks);
 
 // The colour of curve i: Okabe-Ito's 8 colour-blind safe colours (image/colormap.hpp's
-// categoricalColor), round again from the ninth; sRGB bytes. The page's plots take the same
+// categoricalColor) from orange on, black (the text's colour) the eighth, round again from the
+// ninth; sRGB bytes. The page's plots take the same
 // (web/format.cpp's sv_series_colors).
 void seriesColor(size_t i, uint8_t rgb[3]);
 

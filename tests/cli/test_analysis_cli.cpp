@@ -113,11 +113,11 @@ TEST(HistoryCli, PlotsArePngAndSvgWithACurvePerPlate) {
     const stripview::Image img = stripview::readPng(d / "h.png");
     EXPECT_EQ(img.width, 700);
     EXPECT_EQ(img.height, 500);
-    // The first two palette colours (the two plates' curves) are in the picture.
+    // The first two palette colours (the two plates' curves: Okabe-Ito's orange, sky blue).
     size_t blue = 0, orange = 0;
     for (size_t p = 0; p < img.rgba.size(); p += 4) {
-        blue += img.rgba[p] == 31 && img.rgba[p + 1] == 119 && img.rgba[p + 2] == 180;
-        orange += img.rgba[p] == 255 && img.rgba[p + 1] == 127 && img.rgba[p + 2] == 14;
+        blue += img.rgba[p] == 86 && img.rgba[p + 1] == 180 && img.rgba[p + 2] == 233;
+        orange += img.rgba[p] == 230 && img.rgba[p + 1] == 159 && img.rgba[p + 2] == 0;
     }
     EXPECT_GT(blue, 200u);
     EXPECT_GT(orange, 200u);

@@ -134,7 +134,7 @@ test('two picked plates draw two curves per quantity; the CSV download is what s
   assert.deepEqual(await page.evaluate(() => window.stripview.plots.curves()), [2, 2]);
   const shot = await chartShot(page);
   writeFileSync(join(outDir, 'plots-chart.png'), encodePng(shot));
-  for (const colour of ['#1f77b4', '#ff7f0e'])  // the first two curves' colours, drawn
+  for (const colour of ['#e69f00', '#56b4e9'])  // the first two curves' colours (Okabe-Ito), drawn
     assert.ok(colourPixels(shot, colour) > 30, `${colour}: ${colourPixels(shot, colour)} pixels`);
   const want = join(outDir, 'plots-history.csv');
   const quantities = await page.evaluate(() => window.stripview.plots.quantities());
