@@ -227,7 +227,7 @@ if(NOT EMSCRIPTEN)
       platform/surface.hpp
       image/colormap.hpp image/font.hpp image/image.hpp image/legend.hpp
       chain/chain.hpp chain/csv_results.hpp chain/demo_chain.hpp chain/memory_source.hpp chain/results_file.hpp
-      io/interrupt.hpp io/output_file.hpp io/text.hpp
+      io/interrupt.hpp io/output_file.hpp io/text.hpp io/ticks.hpp
       core/strip.hpp)
   foreach(header ${STRIPVIEW_PUBLIC_HEADERS})
     get_filename_component(dir ${header} DIRECTORY)

@@ -21,9 +21,9 @@ void fillRect(Image& img, int x0, int y0, int x1, int y1, const uint8_t rgb[3], 
         }
 }
 
-std::vector<std::string> legendTicks(const Legend& legend) {
-    return tickLabels({legend.min, (legend.min + legend.max) / 2, legend.max});
-}
+AxisTicks legendTicks(const Legend& legend) { return ticksInside(legend.min, legend.max, legend.ticks); }
+
+std::string legendTitle(const Legend& legend) { return scaledTitle(legend.title, legendTicks(legend).exponent); }
 
 namespace {
 
@@ -69,16 +69,16 @@ void linesPiece(const Legend& legend, int width, int height, std::vector<LegendP
     out.push_back(std::move(p));
 }
 
-// The colour bar on the right: max at the top, with min, middle and max labelled.
+// The colour bar on the right: max at the top, its round ticks labelled.
 void barPiece(const Legend& legend, int width, int height, std::vector<LegendPiece>& out) {
     if (legend.title.empty()) return;
     const TextBox t = textBox(legend, width, height);
     const int lineHeight = t.lineHeight, pad = t.pad;
     const int barW = int(std::lround(t.px)), barH = std::min(height - 8 * lineHeight, 10 * lineHeight);
-    const std::vector<std::string> ticks = legendTicks(legend);
-    const std::string labels[3] = {ticks[2], ticks[1], ticks[0]};  // max at the top
-    int labelW = textWidth(legend.title, t.px) - barW - pad;
-    for (const std::string& l : labels) labelW = std::max(labelW, textWidth(l, t.px));
+    const AxisTicks ticks = legendTicks(legend);
+    const std::string title = scaledTitle(legend.title, ticks.exponent);
+    int labelW = textWidth(title, t.px) - barW - pad;
+    for (const std::string& l : ticks.labels) labelW = std::max(labelW, textWidth(l, t.px));
     const int x1 = width - pad, x0 = x1 - barW - pad - labelW - 2 * pad;
     const int y0 = pad + lineHeight + pad, yBar = y0 + pad;
     if (barH < 4 * lineHeight || x0 < 0) return;  // too small a picture for a legend
@@ -86,16 +86,17 @@ void barPiece(const Legend& legend, int width, int height, std::vector<LegendPie
     Image& img = p.image;
     const int ox = x0, oy = pad;  // the piece's origin in the picture
     fillRect(img, 0, 0, img.width, img.height, kPaper, 200);
-    drawText(img, x0 + pad - ox, pad + pad / 2 - oy, legend.title, t.px, kInk);
+    drawText(img, x0 + pad - ox, pad + pad / 2 - oy, title, t.px, kInk);
     for (int y = 0; y < barH; ++y) {
         const glm::vec3 c = sampleColorMap(legend.map, 1.0f - float(y) / float(barH - 1));
         const uint8_t rgb[3] = {uint8_t(c.r * 255 + 0.5f), uint8_t(c.g * 255 + 0.5f), uint8_t(c.b * 255 + 0.5f)};
         fillRect(img, x0 + pad - ox, yBar + y - oy, x0 + pad + barW - ox, yBar + y + 1 - oy, rgb);
     }
-    for (int i = 0; i < 3; ++i) {
-        const int ty = yBar + i * (barH - 1) / 2 - oy;
+    for (size_t i = 0; i < ticks.values.size(); ++i) {
+        const std::string& label = ticks.labels[i];
+        const int ty = yBar + int(std::lround((1 - legendFraction(legend, ticks.values[i])) * (barH - 1))) - oy;
         fillRect(img, x0 + pad + barW - ox, ty, x0 + pad + barW + pad - ox, ty + std::max(1, pad / 6), kInk);
-        drawText(img, x0 + 2 * pad + barW + pad / 2 - ox, ty - t.middle, labels[i], t.px, kInk);
+        drawText(img, x0 + 2 * pad + barW + pad / 2 - ox, ty - t.middle, label, t.px, kInk);
     }
     out.push_back(std::move(p));
 }

@@ -4,8 +4,8 @@
 // draws over the 3D view with GL (viewer/legend_overlay.hpp: the window, `render`, video
 // frames) and drawLegend blends into an image on the CPU. Its text is image/font.hpp's, sized
 // by the picture (textSize) times Legend::fontScale.
-// The colour bar's labels are legendTicks (io/number_format.hpp's tickLabels); the page's
-// HTML legend shows the same.
+// The colour bar's labels are legendTicks (io/ticks.hpp: round 1-2-5 ticks inside the range,
+// the power of ten in the title, legendTitle); the page's HTML legend shows the same.
 #pragma once
 
 #include <string>
@@ -14,6 +14,7 @@
 #include "image/colormap.hpp"
 #include "image/font.hpp"
 #include "image/image.hpp"
+#include "io/ticks.hpp"
 
 namespace stripview {
 
@@ -23,9 +24,10 @@ struct Legend {
     double min = 0, max = 1;
     std::vector<std::string> lines;  // drawn top-left, e.g. "zoom 100x", "t = 0.250 s"
     float fontScale = 1;             // times the picture's text size (image/font.hpp textSize)
+    TickOptions ticks;               // the colour bar's tick count and number format
     bool operator==(const Legend& o) const {
         return title == o.title && map == o.map && min == o.min && max == o.max && lines == o.lines &&
-               fontScale == o.fontScale;
+               fontScale == o.fontScale && ticks == o.ticks;
     }
     bool operator!=(const Legend& o) const { return !(*this == o); }
 };
@@ -45,8 +47,13 @@ void blendPieces(Image& image, const std::vector<LegendPiece>& pieces, int x0 = 
 // legendPieces for the image's size, blended into it.
 void drawLegend(Image& image, const Legend& legend);
 
-// The colour bar's labels of min, middle and max, in that order: one tick set.
-std::vector<std::string> legendTicks(const Legend& legend);
+// The colour bar's ticks: round ones inside min..max (ticksInside: the ends themselves where
+// the range was widened to ticks, as chain views do), ascending, labels in one notation.
+AxisTicks legendTicks(const Legend& legend);
+// The title with the ticks' power of ten: "curvature [×10⁻⁸ 1/m]".
+std::string legendTitle(const Legend& legend);
+// Where tick value v lies along the bar, 0 at min to 1 at max.
+inline double legendFraction(const Legend& legend, double v) { return (v - legend.min) / (legend.max - legend.min); }
 
 // The drawing the legend is made of, for other burnt-in pictures (analysis/plot.hpp): a
 // rectangle [x0, x1) x [y0, y1) blended over the image at `alpha`, clipped to it (the text:

@@ -143,8 +143,9 @@ TEST(Legend, DrawsTheColourBarAndText) {
     for (size_t i = 0; i < img.rgba.size(); i += 4) dark += img.rgba[i] < 60 && img.rgba[i + 1] < 60;
     EXPECT_GT(dark, 200);  // text
     Legend ticks;
-    ticks.min = 1.5e-4, ticks.max = 86.1818;  // the bar's labels: one style (io/number_format.hpp)
-    EXPECT_EQ(legendTicks(ticks), (std::vector<std::string>{"0.00", "43.09", "86.18"}));
+    ticks.min = 1.5e-4, ticks.max = 86.1818;  // the bar's labels: round ticks inside (io/ticks.hpp)
+    // By 10: 8 ticks, by 20: 4; neither 5..7, the coarser step of the two (io/ticks.hpp).
+    EXPECT_EQ(legendTicks(ticks).labels, (std::vector<std::string>{"20", "40", "60", "80"}));
     EXPECT_NEAR(textWidth("zoom", 40), 2 * textWidth("zoom", 20), 1);  // sizes in pixels (image/font.hpp)
 }
 
