@@ -16,6 +16,8 @@
   const kMenus = ['mode', 'normal', 'map', 'range', 'pulleys', 'speed'];  // <select id=KEY>
   const kFlags = ['rigid', 'overlay', 'field', 'loop', 'pins'];         // <input type=checkbox id=KEY>
   const settingOf = (s, k) => s[k] ?? table[k].default;  // state() leaves out what is at its default
+  const box = (k) => table[k].checkbox;  // {on, off}: the values the key's checkbox sets
+  const noTrack = () => table.track.choices[0].value;  // track's one choice: no plate
 
   function buildControls() {
     const keys = JSON.parse(module().ccall('sv_settings_table', 'string', [], []));
@@ -23,7 +25,7 @@
     const options = (k) => table[k].choices.filter((c) => c.menu).map((c) => new Option(c.label, c.value));
     for (const k of kMenus) $(k).replaceChildren(...options(k));
     // Tracking: none (track=-1), or the picked plate with one of follow's choices.
-    $('track').replaceChildren(new Option(table.track.choices[0].label, 'off'), ...options('follow'));
+    $('track').replaceChildren(new Option(table.track.choices[0].label, noTrack()), ...options('follow'));
     for (const c of table.view.choices) {  // the preset views, before Fit
       const b = document.createElement('button');
       b.type = 'button';
@@ -37,9 +39,9 @@
   // The settings `s` (state()'s keys) on the controls, the defaults where `s` has none.
   function showSettings(s) {
     for (const k of [...kMenus, ...kFlags]) setControl(k, settingOf(s, k));
-    setControl('lod', settingOf(s, 'lod') === 'off' ? '0' : '1');
-    setControl('track', settingOf(s, 'track') === '-1' ? 'off' : settingOf(s, 'follow'));
-    setControl('zoom-auto', settingOf(s, 'zoom') === 'auto' ? '1' : '0');
+    setControl('lod', settingOf(s, 'lod') === box('lod').off ? '0' : '1');
+    setControl('track', settingOf(s, 'track') === noTrack() ? noTrack() : settingOf(s, 'follow'));
+    setControl('zoom-auto', settingOf(s, 'zoom') === box('zoom').on ? '1' : '0');
   }
 
   function setControl(id, value) {
@@ -64,7 +66,7 @@
   // The settings `s` and the viewer's info `i` on the controls and readouts.
   function show(s, i) {
     // Auto: the controls show the factor drawn.
-    const zoomText = s.zoom === 'auto' ? fmt(i.zoom) : s.zoom;
+    const zoomText = s.zoom === box('zoom').on ? fmt(i.zoom) : s.zoom;
     const zoom = Number(zoomText);
     setControl('zoom-value', zoomText);
     setControl('zoom', Math.log10(Math.min(1000, Math.max(1, zoom))));
@@ -150,18 +152,19 @@
       set('zoom', fmt(z));
     });
     $('zoom-value').addEventListener('change', (e) => set('zoom', e.target.value));
-    $('zoom-auto').addEventListener('change', (e) => set('zoom', e.target.checked ? 'auto' : $('zoom-value').value));
+    $('zoom-auto').addEventListener('change', (e) => set('zoom', e.target.checked ? box('zoom').on : $('zoom-value').value));
     $('track').addEventListener('change', (e) => {  // the tracking camera: settings track, follow
       const picked = info().picked;
-      if (e.target.value !== 'off' && !picked) message('Pick a plate to track first.', true);
-      const problems = module().ccall('sv_set_state', 'string', ['string'], [e.target.value === 'off' || !picked
-        ? 'track=-1' : `track=${picked.plate}&follow=${e.target.value}`]);
+      const off = e.target.value === noTrack();
+      if (!off && !picked) message('Pick a plate to track first.', true);
+      const problems = module().ccall('sv_set_state', 'string', ['string'], [off || !picked
+        ? `track=${noTrack()}` : `track=${picked.plate}&follow=${e.target.value}`]);
       if (problems) message(problems, true);
       sync();
     });
     for (const id of ['mode', 'normal', 'map', 'range', 'speed']) $(id).addEventListener('change', (e) => set(id, e.target.value));
     for (const id of ['rigid', 'overlay', 'field', 'loop']) $(id).addEventListener('change', (e) => set(id, e.target.checked ? 1 : 0));
-    $('lod').addEventListener('change', (e) => set('lod', e.target.checked ? 'auto' : 'off'));
+    $('lod').addEventListener('change', (e) => set('lod', e.target.checked ? box('lod').on : box('lod').off));
     $('pins').addEventListener('change', (e) => set('pins', e.target.checked ? 1 : 0));
     $('pulleys').addEventListener('change', (e) => set('pulleys', e.target.value));
     $('colorby').addEventListener('change', (e) => set('colorby', e.target.value));

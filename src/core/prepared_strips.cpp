@@ -49,14 +49,18 @@ PreparedStrips prepareStrips(const std::vector<StripState>& states, const std::v
     return p;
 }
 
-PreparedStrips preparedStrip(const PreparedStrips& p, size_t i) {
-    PreparedStrips one;
-    one.zoom = p.zoom;
-    one.rigidEnds = p.rigidEnds;
-    one.frames = {p.frames.at(i)};
-    one.radius = {p.radius.at(i)};
-    one.valid = {p.valid.at(i)};
-    return one;
+PreparedStrips preparedStrip(const PreparedStrips& p, size_t i) { return preparedSubset(p, {i}); }
+
+PreparedStrips preparedSubset(const PreparedStrips& p, const std::vector<size_t>& which) {
+    PreparedStrips some;
+    some.zoom = p.zoom;
+    some.rigidEnds = p.rigidEnds;
+    for (size_t i : which) {
+        some.frames.push_back(p.frames.at(i));
+        some.radius.push_back(p.radius.at(i));
+        some.valid.push_back(p.valid.at(i));
+    }
+    return some;
 }
 
 }  // namespace stripview

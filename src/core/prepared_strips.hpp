@@ -53,7 +53,10 @@ void prepareStrips(PreparedStrips& out, const std::vector<StripState>& states, c
                    const std::vector<uint8_t>& visible, const std::vector<MeshExtent>& extents, double zoom,
                    const DeformOptions& kinematics);
 
-// Strip i of `p` alone (a one-strip draw of it: the highlight), nothing computed again.
+// Strip i of `p` alone (a one-strip draw of it), nothing computed again.
 PreparedStrips preparedStrip(const PreparedStrips& p, size_t i);
+// Strips `which` of `p`, in that order (a draw of a few of them: the highlighted selection).
+// Throws std::out_of_range for an index past p's strips.
+PreparedStrips preparedSubset(const PreparedStrips& p, const std::vector<size_t>& which);
 
 }  // namespace stripview

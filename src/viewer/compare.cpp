@@ -110,7 +110,7 @@ Scene overlayScene(const Scene& a, Scene b, const glm::vec4& colour) {
     b.extents = a.extents;
     b.strips.meshOfStrip = a.strips.meshOfStrip;
     b.bodies = SceneBodies{};
-    b.highlight = -1;
+    b.highlights.clear();
     b.camera = a.camera;
     b.width = a.width, b.height = a.height;
     std::vector<SceneLayer> layers;

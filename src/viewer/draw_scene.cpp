@@ -8,25 +8,31 @@ namespace stripview {
 
 namespace {
 
-// The picked strip: drawn over itself, translucent (StripRenderer offsets translucent layers
+// The selected strips: each drawn over itself, translucent (StripRenderer offsets translucent layers
 // towards the eye, so it wins the depth test on the plate itself).
 constexpr glm::vec4 kHighlight{1.0f, 0.42f, 0.05f, 0.6f};
 
-// `first`: the first layer's prepared strips, whose style and frame the highlight takes (the
-// states, even where that layer draws the rest shape: then the draw prepares its one strip).
-DrawStats drawHighlight(StripRenderer& renderer, const Scene& scene, const PreparedStrips& first,
-                        const ViewParams& view, DeformPath path) {
-    const size_t i = size_t(scene.highlight);
-    if (i >= scene.strips.states.size() || scene.layers.empty()) return {};
-    if (!scene.strips.visible.empty() && !scene.strips.visible[i]) return {};
-    StripDraw one;
-    one.states = {scene.strips.states[i]};
-    one.meshOfStrip = {scene.strips.meshOfStrip[i]};
+// `first`: the first layer's prepared strips, whose style and frames the highlights take (the
+// states, even where that layer draws the rest shape: then the draw prepares its strips).
+DrawStats drawHighlights(StripRenderer& renderer, const Scene& scene, const PreparedStrips& first,
+                         const ViewParams& view, DeformPath path) {
+    if (scene.layers.empty()) return {};
+    StripDraw some;
+    std::vector<size_t> which;
+    for (int h : scene.highlights) {
+        const size_t i = size_t(h);
+        if (h < 0 || i >= scene.strips.states.size()) continue;
+        if (!scene.strips.visible.empty() && !scene.strips.visible[i]) continue;
+        which.push_back(i);
+        some.states.push_back(scene.strips.states[i]);
+        some.meshOfStrip.push_back(scene.strips.meshOfStrip[i]);
+    }
+    if (which.empty()) return {};
     LayerStyle style = scene.layers.front().style;
     style.fieldColors = false;
     style.color = kHighlight;
-    if (scene.layers.front().rest) return renderer.draw(one, style, scene.field, view, path);
-    return renderer.draw(one, preparedStrip(first, i), style, scene.field, view, path);
+    if (scene.layers.front().rest) return renderer.draw(some, style, scene.field, view, path);
+    return renderer.draw(some, preparedSubset(first, which), style, scene.field, view, path);
 }
 
 // Puts the host's clear colour back, unless the renderer's context is the front end's own
@@ -98,7 +104,7 @@ DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& c
             if ((styles[g].color.a < 1.0f) == bool(translucent) && !groups[g].poses.empty())
                 stats.add(bodies->draw(groups[g], styles[g], scene.field, view));
     }
-    if (scene.highlight >= 0 && !prepared.empty()) stats.add(drawHighlight(renderer, scene, prepared.front(), view, path));
+    if (!scene.highlights.empty() && !prepared.empty()) stats.add(drawHighlights(renderer, scene, prepared.front(), view, path));
     return stats;
 }
 

@@ -352,7 +352,7 @@ void applyViewCamera(Scene& scene, const ViewSettings& s) {
         scene.camera.fit = false;
         scene.camera.camera = clippedCamera(*s.camera, sceneBounds(scene).radius());
     }
-    if (s.picked >= 0 && size_t(s.picked) < scene.strips.states.size()) scene.highlight = s.picked;
+    if (s.picked >= 0 && size_t(s.picked) < scene.strips.states.size()) scene.highlights = {s.picked};
 }
 
 }  // namespace stripview

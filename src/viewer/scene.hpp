@@ -82,7 +82,9 @@ struct Scene {
     CameraSpec camera;
     glm::vec4 background{1, 1, 1, 1};
     int width = 640, height = 400;
-    int highlight = -1;  // a strip drawn once more over the layers, translucent orange (picked)
+    // Strips drawn once more over the layers, translucent orange: the selected plates (the
+    // last one the picked). Past the strips' count or not visible: not drawn.
+    std::vector<int> highlights;
     // Per layer, its strips prepared (prepareScene): the states of the layer (the rest shape
     // for a "rest" layer) at its zoom, read by the fit, the draws, picking and tracking.
     // Empty, or made before the states changed (a count or zoom that no longer matches):

@@ -249,6 +249,7 @@ std::vector<SettingKey> makeTable() {
                      "a factor 0..1e6, or `auto` (from the run's largest deformation, `fraction`)", "--zoom",
                      "Deformation zoom factor, or 'auto' (the default: from the run's largest deformation)",
                      kEveryFrontEnd, kExtent, always));
+    t.back().checkbox = SettingKey::Checkbox{"auto", ""};  // the page's "auto" box beside its zoom
     t.push_back(with(valueKey("time", SettingType::Number,
                               [](ViewSettings& s, const std::string& value) { s.time = number("time", value); },
                               [](const ViewSettings& s) { return std::isnan(s.time) ? "" : exactNumber(s.time); }),
@@ -422,6 +423,7 @@ std::vector<SettingKey> makeTable() {
                      "auto | fine | off: each plate at the coarsest level of detail that looks the same (auto; the "
                      "viewers coarser while moving on software GL, fine: not), or always the finest",
                      kDrawing, kRedraw));
+    t.back().checkbox = SettingKey::Checkbox{"auto", "off"};  // the page's "level of detail" box
     t.push_back(with(valueKey("focus", SettingType::Text,
                               [](ViewSettings& s, const std::string& value) {
                                   parseFocus(s.view, value);
@@ -780,6 +782,7 @@ std::string settingsJson() {
         keys.push_back({{"name", k.name}, {"type", settingTypeName(k.type)}, {"default", settingDefault(k)},
                         {"choices", choices}, {"about", k.about}, {"cli", k.cli}, {"frontEnds", frontEnds},
                         {"effects", effects}, {"start", k.start}});
+        if (k.checkbox) keys.back()["checkbox"] = {{"on", k.checkbox->on}, {"off", k.checkbox->off}};
     }
     return keys.dump();
 }

@@ -168,6 +168,12 @@ struct SettingKey {
     std::function<bool(const ViewSettings&)> written;
     // A start option (PageStart): read when the front end starts, never written.
     bool start = false;
+    // The web page's checkbox of this key, when it has one: the value it sets checked and
+    // unchecked ("" for unchecked: the page's number box beside it gives the value).
+    struct Checkbox {
+        std::string on, off;
+    };
+    std::optional<Checkbox> checkbox;
 };
 
 // Every key, in the order formatSettings writes them.

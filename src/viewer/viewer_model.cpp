@@ -462,7 +462,7 @@ bool ViewerModel::prepare(int width, int height) {
     Scene& scene = frame_.scene;
     scene.width = width;  // a frame kept while the next one loads may be of the old size
     scene.height = height;
-    scene.highlight = settings_.picked;
+    scene.highlights = selection();
     if (fresh && (fitRequested_ || !haveCamera_)) fit();
     if (!haveCamera_) return false;
     if (fresh) updateTrack();
@@ -513,7 +513,7 @@ unsigned ViewerModel::takeChanges() {
 
 void ViewerModel::select(int plate) {
     settings_.picked = source_ && plate >= 0 && size_t(plate) < info().plateCount() ? plate : -1;
-    frame_.scene.highlight = settings_.picked;
+    frame_.scene.highlights = selection();
     dirty_ = true;
 }
 
@@ -528,14 +528,16 @@ void ViewerModel::selectPlates(const std::vector<int>& plates) {
     for (int p : plates)
         if (p >= 0 && size_t(p) < n && std::find(selection_.begin(), selection_.end(), p) == selection_.end())
             selection_.push_back(p);
-    settings_.picked = frame_.scene.highlight = selectionPick(selection_);
+    settings_.picked = selectionPick(selection_);
+    frame_.scene.highlights = selection_;
     dirty_ = true;
 }
 
 void ViewerModel::clickSelect(int plate, bool add) {
     followPick(selection_, settings_.picked);
     clickSelection(selection_, plate, add);
-    settings_.picked = frame_.scene.highlight = selectionPick(selection_);
+    settings_.picked = selectionPick(selection_);
+    frame_.scene.highlights = selection_;
     dirty_ = true;
 }
 

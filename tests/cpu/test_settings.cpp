@@ -405,6 +405,29 @@ TEST(SettingsTable, TheJsonIsTheTable) {
     for (size_t i = 0; i < j.size(); ++i) EXPECT_EQ(j[i]["start"], settingKeys()[i].start) << settingKeys()[i].name;
 }
 
+// A page checkbox's values are values of its key: checked and unchecked each parse and read
+// back (unchecked "" leaves the value to the number box beside it).
+TEST(SettingsTable, ACheckboxSetsValuesOfItsKey) {
+    const nlohmann::json j = nlohmann::json::parse(settingsJson());
+    int boxes = 0;
+    for (size_t i = 0; i < j.size(); ++i) {
+        const SettingKey& k = settingKeys()[i];
+        ASSERT_EQ(j[i].contains("checkbox"), k.checkbox.has_value()) << k.name;
+        if (!k.checkbox) continue;
+        ++boxes;
+        EXPECT_EQ(j[i]["checkbox"]["on"], k.checkbox->on);
+        EXPECT_EQ(j[i]["checkbox"]["off"], k.checkbox->off);
+        for (const std::string& v : {k.checkbox->on, k.checkbox->off}) {
+            if (v.empty()) continue;
+            ViewSettings s;
+            applySetting(s, k.name, v);
+            EXPECT_EQ(k.text(s), v) << k.name;
+        }
+    }
+    EXPECT_EQ(boxes, 2);  // zoom's auto, lod
+    EXPECT_EQ(findSettingKey("lod")->checkbox->off, "off");
+}
+
 // docs/settings.md's table is settingsMarkdown()'s text. To update it: run this test with
 // STRIPVIEW_UPDATE_DOCS=1, which writes the section between the markers.
 TEST(SettingsTable, TheDocsTableIsTheTables) {

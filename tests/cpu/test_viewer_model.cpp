@@ -192,11 +192,16 @@ TEST_F(ViewerModelTest, SelectionIsThePickSetting) {
     ASSERT_TRUE(m.prepare(kW, kH));
     m.select(12);
     EXPECT_EQ(m.settings().picked, 12);
-    EXPECT_EQ(m.frame().scene.highlight, 12);
+    EXPECT_EQ(m.frame().scene.highlights, std::vector<int>{12});
     EXPECT_NE(m.state().find("pick=12"), std::string::npos);
     m.select(100000);  // past the last plate: none
     EXPECT_EQ(m.settings().picked, -1);
     EXPECT_EQ(m.state().find("pick="), std::string::npos);
+    m.selectPlates({3, 12, 3});  // each plate once, every one highlighted, the last the pick
+    EXPECT_EQ(m.frame().scene.highlights, (std::vector<int>{3, 12}));
+    EXPECT_EQ(m.settings().picked, 12);
+    ASSERT_TRUE(m.prepare(kW, kH));
+    EXPECT_EQ(m.frame().scene.highlights, (std::vector<int>{3, 12}));
 }
 
 TEST(ViewerModel, SettingsReadBackThroughTheModel) {

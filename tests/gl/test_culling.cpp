@@ -255,7 +255,7 @@ TEST(Culling, APreparedFrameDrawsTheSamePictureAndPreparesNothing) {
     for (DeformPath path : {DeformPath::Gpu, DeformPath::Cpu}) {
         const char* name = path == DeformPath::Gpu ? "GPU path" : "CPU path";
         ChainFrame frame = chainFrame(demo, "demo", 0, view, cache, plateMeshes(demo.info(), "coarse"));
-        frame.scene.highlight = 7;
+        frame.scene.highlights = {7};
         ASSERT_EQ(frame.scene.layers.size(), 2u);
         StripRenderer r(caps);
         addSceneMeshes(r, frame.scene.meshes);

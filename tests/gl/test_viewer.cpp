@@ -246,6 +246,15 @@ TEST_F(ViewerTest, PointerClicksPickAndShiftClicksBuildTheSelection) {
     EXPECT_EQ(viewer.status().picked->plate, a);
     EXPECT_TRUE(click(xb, true));
     EXPECT_EQ(viewer.selection(), (Plates{a, b}));
+    // Every selected plate is highlighted, not the pick alone: b's highlight joins a's.
+    viewer.select({a});
+    const Image withA = drawn();
+    viewer.select({b});
+    const Image withB = drawn();
+    viewer.select({a, b});
+    const Image withBoth = drawn();
+    EXPECT_GT(differing(withA, withBoth), 20);  // b's highlight added
+    EXPECT_GT(differing(withB, withBoth), 20);  // a's kept
     EXPECT_EQ(viewer.status().picked->plate, b);  // the last added is the pick
     EXPECT_NE(statusJson(viewer.status()).find("\"selection\":[" + std::to_string(a) + "," + std::to_string(b) + "]"),
               std::string::npos);

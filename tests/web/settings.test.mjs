@@ -43,16 +43,19 @@ test(`${engine}: the page's menus, labels and defaults are the settings table's`
   }
   assert.ok(!menus.range.options.some((o) => o.value === 'fixed'), 'range=fixed is not in the menu (no min, max fields)');
   assert.equal(menus.pulleys.options.find((o) => o.value === 'cut').label, 'cut in half');
-  // Tracking: the track key's "off", then follow's choices.
-  assert.deepEqual(menus.track.options, [{ value: 'off', label: table.track.choices[0].label }, ...menuOf(table.follow)]);
+  // Tracking: the track key's "off" (its one choice, -1), then follow's choices.
+  assert.deepEqual(menus.track.options, [{ value: '-1', label: table.track.choices[0].label }, ...menuOf(table.follow)]);
   assert.equal(table.track.default, '-1');
-  assert.equal(menus.track.value, 'off');
+  assert.equal(menus.track.value, '-1');
   for (const key of ['rigid', 'overlay', 'field', 'loop', 'pins']) {
     assert.equal(table[key].type, 'flag');
     assert.equal(checks[key], table[key].default === '1', `${key}'s default`);
   }
-  assert.equal(checks.lod, table.lod.default !== 'off');
-  assert.equal(checks['zoom-auto'], table.zoom.default === 'auto');
+  // The two checkboxes of choice and number keys set the values the table gives them.
+  assert.deepEqual(table.lod.checkbox, { on: 'auto', off: 'off' });
+  assert.deepEqual(table.zoom.checkbox, { on: 'auto', off: '' });
+  assert.equal(checks.lod, table.lod.default !== table.lod.checkbox.off);
+  assert.equal(checks['zoom-auto'], table.zoom.default === table.zoom.checkbox.on);
   assert.deepEqual(views, menuOf(table.view));
   assert.deepEqual(page.problems, []);
   await page.close();
