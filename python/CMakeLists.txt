@@ -3,8 +3,10 @@
 # ${PROJECT_BINARY_DIR}/python/stripview, where PYTHONPATH=build/python imports it. pytest
 # runs python/tests under ctest (label python).
 # Debian's Python (its numpy, pytest and nbclient), not another one first on PATH (pyenv).
+# The interpreter's own path (python3.11), as python/setup.py passes it from a venv.
 if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the package is built for")
+  file(REAL_PATH /usr/bin/python3 _debian_python)
+  set(PYTHON_EXECUTABLE ${_debian_python} CACHE FILEPATH "The Python the package is built for")
 endif()
 set(PYBIND11_PYTHON_VERSION 3)
 find_package(pybind11 CONFIG REQUIRED)
@@ -27,4 +29,9 @@ if(STRIPVIEW_TESTS)
            COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES LABELS python
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;STRIPVIEW_BIN=$<TARGET_FILE:stripview>")
+  # pip install ./python, offline, into a fresh virtual environment; then imported from
+  # elsewhere. It builds in this build tree (a no-op: built already), so alone (RUN_SERIAL).
+  add_test(NAME python.pip_install
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip-install.sh ${PYTHON_EXECUTABLE} ${PROJECT_BINARY_DIR})
+  set_tests_properties(python.pip_install PROPERTIES LABELS python RUN_SERIAL TRUE)
 endif()

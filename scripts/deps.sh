@@ -31,6 +31,7 @@ PACKAGES=(
   firefox-esr                                              # the browser tests' second engine (under xvfb)
   pybind11-dev python3-dev python3-numpy python3-pytest    # the Python package and its tests
   python3-nbclient python3-nbformat python3-ipykernel      # its example notebook, run by the tests
+  python3-venv python3-pip                                 # pip install ./python, offline, in its test
 )
 # npm installs the browser tests' drivers (playwright-core for chromium, puppeteer-core for
 # firefox-esr over WebDriver BiDi); a Node from elsewhere brings its own.

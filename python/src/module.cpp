@@ -68,6 +68,58 @@ py::dict plateTypeDict(const PlateType& t) {
     return d;
 }
 
+BodyType bodyTypeOf(const py::dict& d) {
+    BodyType t;
+    const auto number = [&](const char* key, double& into) {
+        if (d.contains(key)) into = d[key].cast<double>();
+    };
+    if (d.contains("name")) t.name = d["name"].cast<std::string>();
+    const std::string kind = d["kind"].cast<std::string>();
+    t.kind = kind == "pin" ? BodyKind::Pin : kind == "sheave" ? BodyKind::Sheave : BodyKind::Mesh;
+    if (t.kind == BodyKind::Pin) {
+        const Doubles o = d["outline"].cast<Doubles>();
+        for (py::ssize_t i = 0; i < o.shape(0); ++i) t.outline.emplace_back(o.at(i, 0), o.at(i, 1));
+        number("length", t.length);
+    } else if (t.kind == BodyKind::Sheave) {
+        number("cone_half_angle", t.coneHalfAngle);
+        number("inner_radius", t.innerRadius);
+        number("outer_radius", t.outerRadius);
+        number("hub_radius", t.hubRadius);
+        number("hub_length", t.hubLength);
+    } else {
+        const Doubles v = d["vertices"].cast<Doubles>();
+        for (py::ssize_t i = 0; i < v.shape(0); ++i) t.vertices.emplace_back(v.at(i, 0), v.at(i, 1), v.at(i, 2));
+        t.triangles = d["triangles"].cast<py::array_t<uint32_t, py::array::c_style | py::array::forcecast>>()
+                          .cast<std::vector<uint32_t>>();
+    }
+    return t;
+}
+
+py::dict bodyTypeDict(const BodyType& t) {
+    py::dict d;
+    d["name"] = t.name;
+    d["kind"] = bodyKindName(t.kind);
+    if (t.kind == BodyKind::Pin) {
+        py::array_t<double> o({t.outline.size(), size_t(2)});
+        for (size_t i = 0; i < t.outline.size(); ++i) o.mutable_at(i, 0) = t.outline[i].x, o.mutable_at(i, 1) = t.outline[i].y;
+        d["outline"] = o;
+        d["length"] = t.length;
+    } else if (t.kind == BodyKind::Sheave) {
+        d["cone_half_angle"] = t.coneHalfAngle;
+        d["inner_radius"] = t.innerRadius;
+        d["outer_radius"] = t.outerRadius;
+        d["hub_radius"] = t.hubRadius;
+        d["hub_length"] = t.hubLength;
+    } else {
+        py::array_t<double> v({t.vertices.size(), size_t(3)});
+        for (size_t i = 0; i < t.vertices.size(); ++i)
+            for (int c = 0; c < 3; ++c) v.mutable_at(i, c) = t.vertices[i][c];
+        d["vertices"] = v;
+        d["triangles"] = py::array_t<uint32_t>({t.triangles.size() / 3, size_t(3)}, t.triangles.data());
+    }
+    return d;
+}
+
 StripState stateOf(const double* k, const double* f) {
     StripState s;
     s.A = {k[0], k[1], k[2]};
@@ -78,8 +130,10 @@ StripState stateOf(const double* k, const double* f) {
 }
 
 // `fields`: (name, unit, (frames, plates, 4)) each, at least one; shapes checked by the caller.
+// `bodies`: None, or {"types": [dict], "type": [B] ints, "poses": (frames, B, 7) x y z w qx qy
+// qz, "field": None or (name, unit, (frames, B))}, checked by the caller.
 void writeRun(const std::string& path, const Doubles& times, const py::list& types, const std::vector<uint32_t>& plateType,
-           const Doubles& kinematics, const py::list& fields) {
+              const Doubles& kinematics, const py::list& fields, const py::object& bodies) {
     ChainInfo info;
     for (const py::handle& t : types) info.types.push_back(plateTypeOf(t.cast<py::dict>()));
     info.plateType = plateType;
@@ -90,6 +144,29 @@ void writeRun(const std::string& path, const Doubles& times, const py::list& typ
         const py::tuple t = f.cast<py::tuple>();
         info.fields.push_back({t[0].cast<std::string>(), t[1].cast<std::string>()});
         values.push_back(t[2].cast<Doubles>());
+    }
+    std::vector<BodyPose> poses;
+    if (!bodies.is_none()) {
+        const py::dict b = bodies.cast<py::dict>();
+        for (const py::handle& t : b["types"].cast<py::list>()) info.bodyTypes.push_back(bodyTypeOf(t.cast<py::dict>()));
+        info.bodyType = b["type"].cast<std::vector<uint32_t>>();
+        const Doubles p = b["poses"].cast<Doubles>();
+        const bool field = !b["field"].is_none();
+        Doubles values;
+        if (field) {
+            const py::tuple f = b["field"].cast<py::tuple>();
+            info.bodiesHaveField = true;
+            info.bodyField = {f[0].cast<std::string>(), f[1].cast<std::string>()};
+            values = f[2].cast<Doubles>();
+        }
+        const size_t n = size_t(p.shape(0)) * size_t(p.shape(1));
+        poses.resize(n);
+        for (size_t i = 0; i < n; ++i) {
+            const double* v = p.data() + i * 7;
+            poses[i].position = {v[0], v[1], v[2]};
+            poses[i].orientation = glm::dquat(v[3], v[4], v[5], v[6]);
+            poses[i].field = field ? values.data()[i] : 0;
+        }
     }
     validateChainInfo(info, path);
     const size_t frames = info.frameCount(), plates = info.plateCount();
@@ -105,7 +182,7 @@ void writeRun(const std::string& path, const Doubles& times, const py::list& typ
                 more.emplace_back(v[0], v[1], v[2], v[3]);
             }
         }
-    MemorySource source(info, std::move(states), std::move(more), {});
+    MemorySource source(info, std::move(states), std::move(more), std::move(poses));
     py::gil_scoped_release unlocked;
     writeResults(path, source);
 }
@@ -196,6 +273,9 @@ py::dict header(const Run& run) {
     py::list fields;
     for (const FieldInfo& f : info.fields) fields.append(py::make_tuple(f.name, f.unit));
     d["fields"] = fields;
+    py::list bodyTypes;
+    for (const BodyType& t : info.bodyTypes) bodyTypes.append(bodyTypeDict(t));
+    d["body_types"] = bodyTypes;
     d["body_count"] = info.bodyCount();
     d["body_type"] = py::array_t<uint32_t>(info.bodyType.size(), info.bodyType.data());
     d["body_field"] = info.bodiesHaveField ? py::object(py::make_tuple(info.bodyField.name, info.bodyField.unit))

@@ -77,7 +77,51 @@ def _plate_types(plate_types):
     return list(plate_types)
 
 
-def write(path, times, plate_types, plate_type, kinematics, fields):
+def _bodies(bodies, frames):
+    """bodies checked: {"types", "type", "poses" (frames, bodies, 7), "field" (optional)}."""
+    if not isinstance(bodies, dict):
+        raise TypeError(f"bodies: expected a dict (types, type, poses, field), got {type(bodies).__name__}")
+    unknown = set(bodies) - {"types", "type", "poses", "field"}
+    if unknown:
+        raise ValueError(f"bodies: unknown keys {sorted(unknown)} (known: field, poses, type, types)")
+    types = bodies.get("types")
+    if not isinstance(types, (list, tuple)) or not types:
+        raise TypeError("bodies['types']: expected a non-empty list of dicts")
+    kinds = {"pin": {"outline", "length"},
+             "sheave": {"cone_half_angle", "inner_radius", "outer_radius", "hub_radius", "hub_length"},
+             "mesh": {"vertices", "triangles"}}
+    for i, t in enumerate(types):
+        if not isinstance(t, dict) or t.get("kind") not in kinds:
+            raise ValueError(f"bodies['types'][{i}]: expected a dict with kind 'pin', 'sheave' or 'mesh'")
+        unknown = set(t) - kinds[t["kind"]] - {"name", "kind"}
+        if unknown:
+            raise ValueError(f"bodies['types'][{i}] ({t['kind']}): unknown keys {sorted(unknown)}")
+    bt = np.asarray(bodies.get("type"))
+    if bt.ndim != 1 or bt.size == 0 or not np.issubdtype(bt.dtype, np.integer):
+        raise TypeError("bodies['type']: expected a 1-dimensional array of ints")
+    if bt.min() < 0 or bt.max() >= len(types):
+        raise ValueError(f"bodies['type']: indices must be in 0..{len(types) - 1}")
+    poses = _array("bodies['poses']", bodies.get("poses"), 3, 7)
+    if poses.shape[:2] != (frames, bt.size):
+        raise ValueError(f"bodies['poses']: expected shape ({frames}, {bt.size}, 7), got {poses.shape}")
+    _finite("bodies['poses']", poses)
+    norms = np.linalg.norm(poses[:, :, 3:7], axis=2)
+    if (norms == 0).any():
+        f, b = (int(i) for i in np.argwhere(norms == 0)[0])
+        raise ValueError(f"bodies['poses']: frame {f}, body {b}: the orientation quaternion is zero")
+    field = bodies.get("field")
+    if field is not None:
+        if not isinstance(field, (list, tuple)) or len(field) != 3:
+            raise TypeError("bodies['field']: expected a (name, unit, array) tuple")
+        v = _array("bodies['field']", field[2], 2)
+        if v.shape != (frames, bt.size):
+            raise ValueError(f"bodies['field']: expected shape ({frames}, {bt.size}), got {v.shape}")
+        _finite("bodies['field']", v)
+        field = (str(field[0]), str(field[1]), v)
+    return {"types": list(types), "type": bt.astype(np.uint32).tolist(), "poses": poses, "field": field}
+
+
+def write(path, times, plate_types, plate_type, kinematics, fields, bodies=None):
     """Writes a results file (.svr, or .csv by its extension), all or nothing.
 
     times       (frames,) seconds, strictly increasing
@@ -86,6 +130,12 @@ def write(path, times, plate_types, plate_type, kinematics, fields):
     plate_type  (plates,) int: each plate's index into plate_types
     kinematics  (frames, plates, 10): see the module's docstring
     fields      list of (name, unit, (frames, plates, 4)), at least one
+    bodies      optional rigid bodies: {"types": [{"kind": "pin", "name", "outline" (N, 2),
+                "length"} | {"kind": "sheave", "cone_half_angle", "inner_radius",
+                "outer_radius", "hub_radius", "hub_length"} | {"kind": "mesh", "vertices"
+                (N, 3), "triangles" (M, 3)}], "type": (bodies,) ints, "poses": (frames,
+                bodies, 7) position x y z and orientation w x y z, "field": optional (name,
+                unit, (frames, bodies))}; docs/results-format.md draws each kind's frame
     """
     path = os.fspath(path)
     t = _array("times", times, 1)
@@ -121,7 +171,8 @@ def write(path, times, plate_types, plate_type, kinematics, fields):
     names = [f[0] for f in checked]
     if len(set(names)) != len(names):
         raise ValueError(f"fields: the names {names} are not distinct")
-    _stripview.write(path, t, types, pt.astype(np.uint32).tolist(), k, checked)
+    b = None if bodies is None else _bodies(bodies, t.size)
+    _stripview.write(path, t, types, pt.astype(np.uint32).tolist(), k, checked, b)
 
 
 class Run:
@@ -136,6 +187,7 @@ class Run:
         self.plate_types = h["plate_types"]
         self.plate_type = h["plate_type"]
         self.fields = [tuple(f) for f in h["fields"]]
+        self.body_types = h["body_types"]
         self.body_type = h["body_type"]
         self.body_field = h["body_field"]
         self.warnings = list(self._run.warnings)  # plausibility findings on the first frame
@@ -169,9 +221,17 @@ class Run:
                 f"fields {[f[0] for f in self.fields]}>")
 
 
-def open(path):  # noqa: A001 (the package's verb, as io.open)
-    """Opens a results file (.svr or .csv): the header is read and checked, no frame yet."""
-    return Run(path)
+def open(path, strict=False):  # noqa: A001 (the package's verb, as io.open)
+    """Opens a results file (.svr or .csv): the header is read and checked, no frame yet.
+
+    The plausibility checks of the first frame (`stripview info`'s warnings: strains past 5 %,
+    a chord longer than its plate, ...) are in Run.warnings; strict=True makes them a
+    ValueError, as `info --strict` exits 2.
+    """
+    run = Run(path)
+    if strict and run.warnings:
+        raise ValueError(f"{os.fspath(path)}: " + "; ".join(run.warnings))
+    return run
 
 
 def _run(run):

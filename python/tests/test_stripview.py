@@ -89,6 +89,46 @@ def test_open_gives_the_header_and_frames_info_gives(demo):
     np.testing.assert_allclose(np.linalg.norm(run.bodies(0)[:, 3:7], axis=1), 1, atol=1e-6)
 
 
+def test_the_demo_read_and_written_again_is_the_same_file(demo, tmp_path):
+    """Every plate field, the pins and sheaves: write(open(demo)) gives the demo's bytes."""
+    run = stripview.open(demo)
+    frames = range(run.frame_count)
+    kinematics = np.stack([run.kinematics(k) for k in frames])
+    fields = [(name, unit, np.stack([run.field(k, i) for k in frames])) for i, (name, unit) in enumerate(run.fields)]
+    poses = np.stack([run.bodies(k) for k in frames])
+    bodies = {"types": run.body_types, "type": run.body_type, "poses": poses[:, :, :7]}
+    assert [t["kind"] for t in run.body_types] == ["sheave", "sheave", "pin"]
+    again = tmp_path / "again.svr"
+    stripview.write(again, run.times, run.plate_types, run.plate_type, kinematics, fields, bodies=bodies)
+    assert again.read_bytes() == demo.read_bytes()
+    # and the same run through CSV and convert, as the docs promise
+    cli("convert", again, "-o", tmp_path / "again.csv")
+    cli("convert", tmp_path / "again.csv", "-o", tmp_path / "through-csv.svr")
+    assert (tmp_path / "through-csv.svr").read_bytes() == demo.read_bytes()
+
+
+def test_a_body_field_is_written_and_read(tmp_path):
+    times, k, fields = straight_run()
+    pin = {"kind": "pin", "name": "pin", "outline": [[0, 0], [0.001, 0], [0.001, 0.002], [0, 0.002]], "length": 0.02}
+    poses = np.zeros((3, 2, 7))
+    poses[:, :, 3] = 1  # identity orientations
+    poses[:, 1, 0] = 0.01
+    force = np.arange(6.0).reshape(3, 2) * 100
+    bodies = {"types": [pin], "type": [0, 0], "poses": poses, "field": ("contact force", "N", force)}
+    path = tmp_path / "pins.svr"
+    stripview.write(path, times, [TYPE], np.zeros(5, dtype=int), k, fields, bodies=bodies)
+    run = stripview.open(path)
+    assert run.body_count == 2 and run.body_field == ("contact force", "N")
+    np.testing.assert_allclose(run.bodies(2)[:, 7], force[2], rtol=1e-6)
+    np.testing.assert_allclose(run.bodies(1)[:, :3], poses[1, :, :3], atol=1e-7)
+    info = json.loads(cli("info", path, "--json"))
+    assert info["body_field"]["name"] == "contact force" and info["body_count"] == 2
+    bad = dict(bodies, poses=np.zeros((3, 2, 7)))
+    with pytest.raises(ValueError, match=r"frame 0, body 0: the orientation quaternion is zero"):
+        stripview.write(tmp_path / "bad.svr", times, [TYPE], np.zeros(5, dtype=int), k, fields, bodies=bad)
+    assert not (tmp_path / "bad.svr").exists()
+
+
 def test_envelope_and_history_equal_the_cli(demo, tmp_path):
     info = json.loads(cli("info", demo, "--json"))
     worst = {w["quantity"]: w for w in info["worst"]}
@@ -153,6 +193,22 @@ def test_a_plate_longer_than_its_type_is_refused_by_the_library(tmp_path):
         stripview.write(tmp_path / "run.svr", times, [dict(TYPE, length=0.005)], np.zeros(5, dtype=int), k, fields)
     assert "run.svr" in str(e.value)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_implausible_runs_warn_and_strict_refuses(tmp_path):
+    times, k, fields = straight_run()
+    good = tmp_path / "good.svr"
+    stripview.write(good, times, [TYPE], np.zeros(5, dtype=int), k, fields)
+    assert stripview.open(good, strict=True).warnings == []
+    k[:, :, 3:6] *= 1000  # B in mm, the plate type in m: strains of about 1000
+    bad = tmp_path / "mm.svr"
+    stripview.write(bad, times, [TYPE], np.zeros(5, dtype=int), k, fields)
+    run = stripview.open(bad)
+    assert any("strain" in w for w in run.warnings), run.warnings
+    info = json.loads(cli("info", bad, "--json"))
+    assert run.warnings and len(info["warnings"]) >= 1
+    with pytest.raises(ValueError, match="mm.svr: .*strain"):
+        stripview.open(bad, strict=True)
 
 
 def test_bad_files_and_requests_are_one_line_errors(demo, tmp_path):
