@@ -32,9 +32,8 @@ add_custom_command(
   COMMENT "Embedding the font ${STRIPVIEW_FONT}"
   VERBATIM)
 
-# stripview_font(TARGET): the font's bytes and the backend into the image layer.
-function(stripview_font target)
-  target_sources(${target} PRIVATE ${STRIPVIEW_FONT_CPP})
+# stripview_font_backend(TARGET): the backend's library and its define (STRIPVIEW_FONT_FREETYPE).
+function(stripview_font_backend target)
   if(STRIPVIEW_FONT_BACKEND STREQUAL "freetype")
     target_link_libraries(${target} PRIVATE Freetype::Freetype)
     target_compile_definitions(${target} PRIVATE STRIPVIEW_FONT_FREETYPE=1)
@@ -42,13 +41,13 @@ function(stripview_font target)
     target_compile_definitions(${target} PRIVATE STRIPVIEW_FONT_FREETYPE=0)
   endif()
 endfunction()
+# stripview_font(TARGET): the font's bytes and the backend into the image layer.
+function(stripview_font target)
+  target_sources(${target} PRIVATE ${STRIPVIEW_FONT_CPP})
+  stripview_font_backend(${target})
+endfunction()
 # stripview_font_test(TARGET): a test that rasterises with the backend's library directly.
 function(stripview_font_test target)
   target_include_directories(${target} PRIVATE ${STB_INCLUDE_DIR})
-  if(STRIPVIEW_FONT_BACKEND STREQUAL "freetype")
-    target_link_libraries(${target} PRIVATE Freetype::Freetype)
-    target_compile_definitions(${target} PRIVATE STRIPVIEW_FONT_FREETYPE=1)
-  else()
-    target_compile_definitions(${target} PRIVATE STRIPVIEW_FONT_FREETYPE=0)
-  endif()
+  stripview_font_backend(${target})
 endfunction()
