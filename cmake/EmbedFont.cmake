@@ -1,22 +1,21 @@
 # The text font (image/font.hpp): DejaVu Sans (Debian fonts-dejavu-core), found at configure
 # time and embedded into stripview_image at build time, so no binary (native, board, wasm)
 # looks for a font file at run time. -DSTRIPVIEW_FONT=/path/to/font.ttf takes another.
-# The text backend: FreeType natively (Debian libfreetype-dev); stb_truetype (libstb-dev, a
-# header) in the browser build (no Emscripten port can be downloaded here) and the board
-# cross builds (no multiarch FreeType to keep in step with the host's). Same API, same
-# unhinted outlines and metrics: -DSTRIPVIEW_FONT_BACKEND=freetype|stb.
+# The text backend: stb_truetype (libstb-dev, a header) by default everywhere, so that the
+# browser (no Emscripten port can be downloaded here), the boards and the native binaries
+# draw the same text pixels: with FreeType natively, the page's picture of a state with the
+# legend and the chain map differed from native render's in 0.68 % of its pixels (986 of
+# 480x300 over 24, the text's edges; the goal is 0.5 %), with stb on both in none of the
+# test's count. -DSTRIPVIEW_FONT_BACKEND=freetype (Debian libfreetype-dev) draws the same
+# API, outlines and metrics through FreeType; scripts/test.sh's sanitizer build uses it, so
+# both are tested.
 find_file(STRIPVIEW_FONT DejaVuSans.ttf
           PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/TTF /usr/share/fonts/dejavu
           NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH DOC "The TrueType font of the pictures' text")
 if(NOT STRIPVIEW_FONT OR NOT EXISTS "${STRIPVIEW_FONT}")
   message(FATAL_ERROR "DejaVuSans.ttf not found: install fonts-dejavu-core or set STRIPVIEW_FONT")
 endif()
-if(EMSCRIPTEN OR CMAKE_CROSSCOMPILING)
-  set(_font_backend stb)
-else()
-  set(_font_backend freetype)
-endif()
-set(STRIPVIEW_FONT_BACKEND ${_font_backend} CACHE STRING "Text rasteriser: freetype or stb (stb_truetype)")
+set(STRIPVIEW_FONT_BACKEND stb CACHE STRING "Text rasteriser: freetype or stb (stb_truetype)")
 set_property(CACHE STRIPVIEW_FONT_BACKEND PROPERTY STRINGS freetype stb)
 if(STRIPVIEW_FONT_BACKEND STREQUAL "freetype")
   find_package(Freetype REQUIRED)

@@ -13,7 +13,8 @@ bash scripts/test-embed.sh  # cmake --install, then examples/embed through find_
 bash scripts/test-web.sh  # the web viewer: Emscripten build, CPU tests as wasm, chromium and firefox-esr
 
 echo "== CPU and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSTRIPVIEW_SANITIZE=ON -DSTRIPVIEW_BENCHMARKS=OFF -DSTRIPVIEW_UNITY_BUILD=ON
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSTRIPVIEW_SANITIZE=ON -DSTRIPVIEW_BENCHMARKS=OFF -DSTRIPVIEW_UNITY_BUILD=ON \
+  -DSTRIPVIEW_FONT_BACKEND=freetype  # the other text backend (cmake/EmbedFont.cmake): its tests too
 cmake --build build-asan -j"$JOBS" --target stripview stripview_cpu_tests stripview_cli_tests
 ctest --test-dir build-asan --output-on-failure -j"$JOBS" -L cpu
 

@@ -70,7 +70,7 @@ test(`${engine}: the native viewer's keys work on the focused canvas, not on a f
   assert.equal((await press('o')).overlay, '1', 'o: the undeformed overlay');
   assert.equal((await press('i')).pins, '0', 'i: no pins');
   assert.equal((await press('p')).pulleys, 'off', 'p: pulleys cut -> off');
-  assert.equal((await press('m')).map, 'coolwarm', 'm: the other colour map');
+  assert.equal((await press('m')).map, 'cividis', 'm: the next colour map (the table: viridis, cividis, batlow, ...)');
   assert.equal((await press('l')).loop, '0', 'l: loop off');
   assert.equal(await page.locator('#mode').inputValue(), 'simplified', 'the controls follow');
   assert.equal(await page.locator('#pins').isChecked(), false);
