@@ -17,7 +17,7 @@ cmake --install build --prefix "$work/prefix" > "$work/install.log"
 # reached from the entry points below through includes, none includes GL or a renderer's
 # header, and each compiles on its own against the prefix, so nothing it includes was left out.
 inc="$work/prefix/include/stripview"
-entry="viewer/viewer.hpp chain/demo_chain.hpp chain/csv_results.hpp chain/results_file.hpp chain/memory_source.hpp platform/surface.hpp"
+entry="viewer/viewer.hpp viewer/settings.hpp chain/demo_chain.hpp chain/csv_results.hpp chain/results_file.hpp chain/memory_source.hpp platform/surface.hpp"
 entry="$entry $(sed -n 's/^#[[:space:]]*include "\([a-z_]*\/[^"]*\)".*/\1/p' examples/embed/main.cpp)"
 declare -A reached=()
 todo=($entry)
