@@ -462,8 +462,14 @@ test('view states with the legend and the chain map give native render\'s pictur
     'zoom=60&time=0.12&overlay=1&normal=rotated&view=front&pins=0&pulleys=translucent&chainmap=1',
     'zoom=40&time=0.03&rigid=0&field=0&view=side&pick=7&focus=10:40&overlay=0&chainmap=0',  // no overlay: its rest shape z-fights the plates in a close-up
   ];
+  // WebGL 2 draws a still picture into a 4x MSAA renderbuffer whose sample positions are
+  // SwiftShader's, not llvmpipe's: state 0 then differed at 822 edge pixels (0.57 %; WebGL 1,
+  // supersampled, passes at 4 samples). At one sample both follow GL's rasterization rules, so
+  // there the comparison is of our drawing, not of two MSAA patterns.
+  const samples = process.env.STRIPVIEW_WEBGL === '2' ? '&samples=1' : '';
   const page = await openViewer(browser, { query: kCanvas, file: small });
-  for (const [n, s] of states.entries()) {
+  for (const [n, given] of states.entries()) {
+    const s = given + samples;
     for (const pair of s.split('&')) {
       const [k, v] = pair.split('=');
       assert.equal(await set(page, k, v), true, `${k}=${v}`);
