@@ -6,6 +6,7 @@
 //   kinematics (frames, plates, 10): A.x A.y A.z B.x B.y B.z phi0 phi1 du0 du1 (core/strip.hpp)
 //   a field    (frames, plates, 4):  f0 g0 f1 g1 (g: derivatives per unit p)
 //   body poses (bodies, 8):          position x y z, orientation w x y z, field
+#include <array>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -120,6 +121,11 @@ py::dict bodyTypeDict(const BodyType& t) {
     return d;
 }
 
+// A plate's kinematics in the array layout above, and back (with a field's four numbers).
+std::array<double, kKinematics> kinematicsOf(const StripState& p) {
+    return {p.A.x, p.A.y, p.A.z, p.B.x, p.B.y, p.B.z, p.phi0, p.phi1, p.du0, p.du1};
+}
+
 StripState stateOf(const double* k, const double* f) {
     StripState s;
     s.A = {k[0], k[1], k[2]};
@@ -226,8 +232,8 @@ public:
         py::array_t<double> out({s.size(), kKinematics});
         double* o = out.mutable_data();
         for (const StripState& p : s) {
-            const double v[kKinematics] = {p.A.x, p.A.y, p.A.z, p.B.x, p.B.y, p.B.z, p.phi0, p.phi1, p.du0, p.du1};
-            o = std::copy(v, v + kKinematics, o);
+            const std::array<double, kKinematics> v = kinematicsOf(p);
+            o = std::copy(v.begin(), v.end(), o);
         }
         return out;
     }

@@ -60,18 +60,9 @@ Range extent(const std::vector<const std::vector<double>*>& lists, bool pad) {
 
 // An axis's round ticks inside its range and their labels (io/ticks.hpp: one notation for the
 // set, a power of ten in the axis's label rather than on every tick: axisLabel).
-struct Ticks {
-    std::vector<double> at;
-    std::vector<std::string> labels;
-    int exponent = 0;
-};
+AxisTicks axisTicks(double lo, double hi, int count) { return ticksInside(lo, hi, {count}); }
 
-Ticks axisTicks(double lo, double hi, int count) {
-    const AxisTicks a = ticksInside(lo, hi, {count});
-    return {a.values, a.labels, a.exponent};
-}
-
-std::string axisLabel(const std::string& label, const Ticks& t) { return scaledTitle(label, t.exponent); }
+std::string axisLabel(const std::string& label, const AxisTicks& t) { return scaledTitle(label, t.exponent); }
 
 // The colour bar's round ticks inside its range, as the legend's (io/ticks.hpp).
 AxisTicks barTicks(const HeatmapPlot& map) { return ticksInside(map.min, map.max); }
@@ -172,21 +163,6 @@ std::string num(double v) {
 
 }  // namespace
 
-std::vector<double> niceTicks(double lo, double hi, int maxTicks) {
-    std::vector<double> ticks;
-    if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi) || maxTicks < 2) return ticks;
-    const double raw = (hi - lo) / (maxTicks - 1);
-    const double p = std::pow(10.0, std::floor(std::log10(raw)));
-    double step = 10 * p;
-    for (double m : {1.0, 2.0, 5.0})
-        if (m * p >= raw) {
-            step = m * p;
-            break;
-        }
-    for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + step * 1e-9; t += step) ticks.push_back(t);
-    return ticks;
-}
-
 void seriesColor(size_t i, uint8_t rgb[3]) {
     const glm::vec3 c = categoricalColor(int((i + 1) % kCategoricalColors));  // black, the ink's colour, last
     for (int k = 0; k < 3; ++k) rgb[k] = uint8_t(std::lround(c[k] * 255));
@@ -201,17 +177,17 @@ Image plotImage(const LinePlot& plot, int width, int height) {
     for (size_t i = 0; i < plot.panels.size(); ++i) {
         const PanelBox& b = L.panels[i];
         const PlotPanel& panel = plot.panels[i];
-        const Ticks yt = axisTicks(b.y.lo, b.y.hi, 6), xt = axisTicks(b.x.lo, b.x.hi, 8);
+        const AxisTicks yt = axisTicks(b.y.lo, b.y.hi, 6), xt = axisTicks(b.x.lo, b.x.hi, 8);
         drawText(img, b.x0, b.y0 - L.lineH, axisLabel(panel.yLabel, yt), L.px, kInk);
-        for (size_t k = 0; k < yt.at.size(); ++k) {
-            const int y = int(std::lround(toY(b, yt.at[k])));
+        for (size_t k = 0; k < yt.values.size(); ++k) {
+            const int y = int(std::lround(toY(b, yt.values[k])));
             fillRect(img, b.x0, y, b.x1, y + 1, kGrid);
             fillRect(img, b.x0 - L.pad / 2, y, b.x0, y + 1, kFrame);
             const std::string& t = yt.labels[k];
             drawText(img, b.x0 - L.pad - textWidth(t, L.px), y - L.middle, t, L.px, kInk);
         }
-        for (size_t k = 0; k < xt.at.size(); ++k) {
-            const int x = int(std::lround(toX(b, xt.at[k])));
+        for (size_t k = 0; k < xt.values.size(); ++k) {
+            const int x = int(std::lround(toX(b, xt.values[k])));
             fillRect(img, x, b.y0, x + 1, b.y1, kGrid);
             fillRect(img, x, b.y1, x + 1, b.y1 + L.pad / 2, kFrame);
             if (i + 1 == plot.panels.size()) {
@@ -274,16 +250,16 @@ std::string plotSvg(const LinePlot& plot, int width, int height) {
         const PanelBox& b = L.panels[i];
         const PlotPanel& panel = plot.panels[i];
         o += "<g class=\"panel\">\n";
-        const Ticks yt = axisTicks(b.y.lo, b.y.hi, 6), xt = axisTicks(b.x.lo, b.x.hi, 8);
+        const AxisTicks yt = axisTicks(b.y.lo, b.y.hi, 6), xt = axisTicks(b.x.lo, b.x.hi, 8);
         text(b.x0, b.y0 - L.pad / 2, axisLabel(panel.yLabel, yt), "start");
-        for (size_t k = 0; k < yt.at.size(); ++k) {
-            const double y = toY(b, yt.at[k]);
+        for (size_t k = 0; k < yt.values.size(); ++k) {
+            const double y = toY(b, yt.values[k]);
             o += "<line x1=\"" + num(b.x0) + "\" y1=\"" + num(y) + "\" x2=\"" + num(b.x1) + "\" y2=\"" + num(y) +
                  "\" stroke=\"" + hexColor(kGrid) + "\"/>\n";
             text(b.x0 - L.pad, y + fs / 3.0, yt.labels[k], "end");
         }
-        for (size_t k = 0; k < xt.at.size(); ++k) {
-            const double x = toX(b, xt.at[k]);
+        for (size_t k = 0; k < xt.values.size(); ++k) {
+            const double x = toX(b, xt.values[k]);
             o += "<line x1=\"" + num(x) + "\" y1=\"" + num(b.y0) + "\" x2=\"" + num(x) + "\" y2=\"" + num(b.y1) +
                  "\" stroke=\"" + hexColor(kGrid) + "\"/>\n";
             if (i + 1 == plot.panels.size()) text(x, b.y1 + L.pad + fs, xt.labels[k], "middle");
@@ -389,17 +365,17 @@ Image heatmapImage(const HeatmapPlot& map, int width, int height) {
     if (!map.title.empty()) drawText(img, pad, pad, map.title, px, kInk);
     // Axes: y (time) on the left, x (plate or position) below.
     const double ylo = map.yMin, yhi = map.yMax;
-    const Ticks yt = axisTicks(std::min(ylo, yhi), std::max(ylo, yhi), 8);
+    const AxisTicks yt = axisTicks(std::min(ylo, yhi), std::max(ylo, yhi), 8);
     drawText(img, a.x0, a.y0 - lineH, axisLabel(map.yLabel, yt), px, kInk);
-    for (size_t k = 0; k < yt.at.size(); ++k) {
-        const int y = a.y0 + int(std::lround((yt.at[k] - ylo) / (yhi - ylo) * (a.y1 - 1 - a.y0)));
+    for (size_t k = 0; k < yt.values.size(); ++k) {
+        const int y = a.y0 + int(std::lround((yt.values[k] - ylo) / (yhi - ylo) * (a.y1 - 1 - a.y0)));
         fillRect(img, a.x0 - pad / 2, y, a.x0, y + 1, kFrame);
         const std::string& t = yt.labels[k];
         drawText(img, a.x0 - pad - textWidth(t, px), y - pt.middle, t, px, kInk);
     }
-    const Ticks xt = axisTicks(map.xMin, map.xMax, 8);
-    for (size_t k = 0; k < xt.at.size(); ++k) {
-        const int x = a.x0 + int(std::lround((xt.at[k] - map.xMin) / (map.xMax - map.xMin) * (a.x1 - 1 - a.x0)));
+    const AxisTicks xt = axisTicks(map.xMin, map.xMax, 8);
+    for (size_t k = 0; k < xt.values.size(); ++k) {
+        const int x = a.x0 + int(std::lround((xt.values[k] - map.xMin) / (map.xMax - map.xMin) * (a.x1 - 1 - a.x0)));
         fillRect(img, x, a.y1, x + 1, a.y1 + pad / 2, kFrame);
         const std::string& t = xt.labels[k];
         drawText(img, x - textWidth(t, px) / 2, a.y1 + pad, t, px, kInk);

@@ -40,10 +40,6 @@ struct LinePlot {
     std::vector<PlotPanel> panels;
 };
 
-// Round tick positions covering [lo, hi]: steps of 1, 2 or 5 times a power of ten, at most
-// about maxTicks of them, all inside [lo, hi].
-std::vector<double> niceTicks(double lo, double hi, int maxTicks);
-
 // The colour of curve i: Okabe-Ito's 8 colour-blind safe colours (image/colormap.hpp's
 // categoricalColor) from orange on, black (the text's colour) the eighth, round again from the
 // ninth; sRGB bytes. The page's plots take the same
