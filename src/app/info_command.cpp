@@ -170,7 +170,17 @@ private:
     std::string buffer_;
 };
 
-void textReport(Sink& out, const std::string& path, const ChainInfo& info, const Summary& m) {
+// What the file says of its writer (format v3): still appending, and the room it has.
+struct Writing {
+    bool growing = false;
+    uint64_t capacity = 0;
+};
+
+std::string parameterText(const RunParameter& p) {
+    return printable(p.name, 40) + " = " + formatted("%.9g", p.value) + (p.unit.empty() ? "" : " " + printable(p.unit, 40));
+}
+
+void textReport(Sink& out, const std::string& path, const ChainInfo& info, const Summary& m, const Writing& w) {
     const bool csv = hasExtension(path, "csv");
     std::error_code ec;
     const uintmax_t bytes = std::filesystem::file_size(path, ec);
@@ -181,6 +191,14 @@ void textReport(Sink& out, const std::string& path, const ChainInfo& info, const
     out += formatted("plates        %zu\n", info.plateCount());
     out += formatted("frames        %zu, time %.9g .. %.9g s\n", info.frameCount(), info.frameTimes.front(),
                info.frameTimes.back());
+    if (w.growing)
+        out += formatted("being written %zu frames so far, room for %ju: its writer has not marked it complete "
+                         "(still running, or stopped)\n", info.frameCount(), uintmax_t(w.capacity));
+    if (!info.parameters.empty()) {
+        out += formatted("parameters    %zu:", info.parameters.size());
+        for (size_t i = 0; i < info.parameters.size(); ++i) out += (i ? ", " : " ") + parameterText(info.parameters[i]);
+        out += "\n";
+    }
     if (info.fieldCount() == 1) {
         out += "field         " + unitOf(info.fields[0]) + "\n";
     } else {
@@ -264,7 +282,7 @@ void jsonArray(Sink& out, const char* key, size_t n, const std::function<nlohman
 
 // The JSON summary: the keys are documented in docs/results-format.md ("stripview info"),
 // written as nlohmann's dump(2) of the whole would be.
-void jsonReport(Sink& out, const std::string& path, const ChainInfo& info, const Summary& m) {
+void jsonReport(Sink& out, const std::string& path, const ChainInfo& info, const Summary& m, const Writing& w) {
     using json = nlohmann::ordered_json;  // the keys in the order a person reads them
     std::error_code ec;
     const uintmax_t bytes = std::filesystem::file_size(path, ec);
@@ -276,6 +294,12 @@ void jsonReport(Sink& out, const std::string& path, const ChainInfo& info, const
     j["plates"] = info.plateCount();
     j["frames"] = info.frameCount();
     j["time_range"] = {info.frameTimes.front(), info.frameTimes.back()};
+    j["being_written"] = w.growing;
+    j["frame_capacity"] = w.growing ? json(w.capacity) : json();
+    json parameters = json::object();
+    for (const RunParameter& p : info.parameters)
+        parameters[printable(p.name)] = {{"value", p.value}, {"unit", printable(p.unit)}};
+    j["parameters"] = parameters;
     out += "{\n" + members(j) + ",\n";
     std::vector<size_t> plates(info.types.size());
     for (uint32_t t : info.plateType) ++plates[t];
@@ -334,9 +358,12 @@ int runInfo(const std::string& path, bool asJson, bool strict) {
         for (const std::string& line : m.findings)  // before the report: --strict prints none
             std::cerr << "stripview info: " << (strict ? "" : "warning: ") << printable(path) << ": " << line << "\n";
         if (strict && !m.findings.empty()) return kExitBadInput;
+        Writing w;
+        if (const auto* file = dynamic_cast<const ResultsFile*>(source.get()))
+            w = {file->growing(), file->frameCapacity()};
         Sink out;
-        if (asJson) jsonReport(out, path, source->info(), m);
-        else textReport(out, path, source->info(), m);
+        if (asJson) jsonReport(out, path, source->info(), m, w);
+        else textReport(out, path, source->info(), m, w);
         out.flush();
         return kExitOk;
     } catch (const FormatError& e) {

@@ -88,9 +88,17 @@ struct BodyPose {
     double field = 0;
 };
 
+// A named number a run was made with (format v3): {"tension", 1200, "N"}. A study compares
+// runs by them (`stripview study --x tension`).
+struct RunParameter {
+    std::string name;   // distinct within a run; not empty
+    double value = 0;   // finite
+    std::string unit;   // may be empty
+};
+
 // Everything about a chain that does not change over time.
 struct ChainInfo {
-    uint32_t version = 2;  // of the file format it came from (1 or 2; 2 for generated sources)
+    uint32_t version = 3;  // of the file format it came from (1 .. 3; 3 for generated sources)
     std::vector<PlateType> types;
     std::vector<uint32_t> plateType;  // per plate: index into types
     std::vector<double> frameTimes;   // seconds, strictly increasing
@@ -99,6 +107,7 @@ struct ChainInfo {
     std::vector<uint32_t> bodyType;   // per body: index into bodyTypes
     bool bodiesHaveField = false;     // whether BodyPose::field carries a value
     FieldInfo bodyField{"", ""};      // its name and unit when it does
+    std::vector<RunParameter> parameters;  // what the run was made with (may be empty)
 
     size_t plateCount() const { return plateType.size(); }
     size_t frameCount() const { return frameTimes.size(); }
@@ -109,6 +118,12 @@ struct ChainInfo {
         for (size_t i = 0; i < fields.size(); ++i)
             if (fields[i].name == name) return i;
         return fields.size();
+    }
+    // The parameter called `name`, or nullptr.
+    const RunParameter* parameter(const std::string& name) const {
+        for (const RunParameter& p : parameters)
+            if (p.name == name) return &p;
+        return nullptr;
     }
 };
 

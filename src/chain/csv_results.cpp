@@ -195,7 +195,8 @@ private:
     // other '#' line is a comment.
     void metaLine(Sv text) {
         const Sv kind = trim(text.substr(0, text.find(',')));
-        if (kind != "plate_type" && kind != "field" && kind != "body_type" && kind != "body_field") return;
+        if (kind != "plate_type" && kind != "field" && kind != "body_type" && kind != "body_field" && kind != "param")
+            return;
         if (haveHeader_) P.fail(std::string(kind) + " lines must come before the column names");
         // Counted before the split: a line's fields are views of 16 bytes each.
         const size_t fields = fieldCount(text);
@@ -205,9 +206,12 @@ private:
         if ((kind == "field" || kind == "body_field") && fields != 3)
             P.fail(std::string(kind) + ": expected 3 fields (" + std::string(kind) + ",name,unit), got " +
                    std::to_string(fields));
+        if (kind == "param" && fields != 4)
+            P.fail("param: expected 4 fields (param,name,value,unit), got " + std::to_string(fields));
         if (kind == "body_type") refuseBeyond(fields, kMaxBodyTypeFields, "a body_type line (the largest mesh)");
         split(text, f_);
         if (kind == "plate_type") return plateType();
+        if (kind == "param") return parameter();
         if (kind == "body_type") return bodyType();
         const char* const legend[] = {"name", "unit"};
         if (isLegend(f_, legend, 2)) return;
@@ -225,6 +229,23 @@ private:
                 P.fail("field " + quoted(field.name) + " is defined twice (field " + std::to_string(c) +
                        "): names pick a field, they must differ");
         fieldLines_.push_back(field);
+    }
+
+    // # param,NAME,VALUE,UNIT: a parameter the run was made with (format v3).
+    void parameter() {
+        const char* const legend[] = {"name", "value", "unit"};
+        if (isLegend(f_, legend, 3)) return;
+        if (info_.parameters.size() >= limits::kMaxParameters)
+            P.fail("more than " + std::to_string(limits::kMaxParameters) + " param lines (docs/limits.md)");
+        RunParameter r{std::string(f_[1]), P.number(f_[2], "param value"), std::string(f_[3])};
+        info_.parameters.push_back(r);
+        try {  // this line's rules (and a name given twice) with this line in the message
+            validateParameters(info_.parameters, P.where());
+        } catch (const FormatError& e) {
+            std::string m = e.what();
+            info_.parameters.pop_back();
+            throw FormatError(m);
+        }
     }
 
     void refuseBeyond(size_t fields, size_t most, const std::string& what) const {
@@ -692,6 +713,10 @@ void writeCsvResults(const std::string& path, FrameSource& source,
         writable(info.bodyField.name, "body field name");
         writable(info.bodyField.unit, "body field unit");
     }
+    for (size_t i = 0; i < info.parameters.size(); ++i) {
+        writable(info.parameters[i].name, "parameter " + std::to_string(i) + " name");
+        writable(info.parameters[i].unit, "parameter " + std::to_string(i) + " unit");
+    }
 
     std::string b = "# stripview results, CSV form (docs/results-format.md)\n# field,name,unit\n";
     for (const FieldInfo& f : info.fields) b += "# field," + f.name + "," + f.unit + "\n";
@@ -723,6 +748,10 @@ void writeCsvResults(const std::string& path, FrameSource& source,
         }
     }
     if (info.bodiesHaveField) b += "# body_field,name,unit\n# body_field," + info.bodyField.name + "," + info.bodyField.unit + "\n";
+    if (!info.parameters.empty()) {
+        b += "# param,name,value,unit\n";
+        for (const RunParameter& r : info.parameters) b += "# param," + r.name + "," + shortest(r.value) + "," + r.unit + "\n";
+    }
     b += "frame_time,plate,type";
     for (int c = 0; c < kFirstOptional; ++c) b += std::string(",") + kStateColumns[c];
     for (const FieldInfo& f : info.fields)

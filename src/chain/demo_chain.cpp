@@ -403,6 +403,15 @@ DemoChain::DemoChain(const DemoParams& params) : params_(params) {
     for (int f = 0; f < params_.frames; ++f)
         info_.frameTimes.push_back(params_.duration * f / params_.frames);
     info_.fields = {FieldInfo{"stress", "MPa"}, FieldInfo{"stress_minus_z", "MPa"}, FieldInfo{"tension", "N"}};
+    // What a study compares demo runs by: the options of `stripview demo` that vary the run.
+    info_.parameters = {{"links", double(links), ""},
+                        {"plates_across", double(params_.platesAcross), ""},
+                        {"ratio", params_.ratio, ""},
+                        {"misalignment", params_.misalignment, "m"},
+                        {"tension", params_.tightTension, "N"},
+                        {"slack_tension", params_.slackTension, "N"},
+                        {"stiffness", params_.youngModulus, "Pa"},
+                        {"seed", double(params_.seed), ""}};
     pinLength_ = 2 * (zMax + 0.5 * shortPlate.thickness + kPinOverhang);
 
     // Radii: R2 = ratio R1 and the loaded chain closes at t = 0. The smooth belt length

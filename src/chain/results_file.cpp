@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "chain/plate_mesh.hpp"
+#include "chain/results_encoding.hpp"
 #include "core/limits.hpp"
 #include "io/input_file.hpp"
 #include "io/output_file.hpp"
@@ -115,6 +116,11 @@ struct HeaderReader {
         if (n > left()) truncated(what, n);
         if (readAt(pos, dst, size_t(n)) != n) truncated(what, n);
         pos += n;
+    }
+    // Steps over n bytes that are not read (they need not have arrived); the caller checked
+    // that they fit.
+    void skip(uint64_t n) {
+        if (!waiting) pos += std::min(n, left());
     }
     uint32_t u32(const std::string& what) {
         unsigned char b[4];
@@ -465,6 +471,29 @@ void validateChainInfo(const ChainInfo& info, const std::string& source) {
         checkString(info.bodyField.name, "body field name", source);
         checkString(info.bodyField.unit, "body field unit", source);
     }
+    validateParameters(info.parameters, source);
+}
+
+void validateParameters(const std::vector<RunParameter>& parameters, const std::string& source) {
+    if (parameters.size() > limits::kMaxParameters)
+        throw FormatError(source + ": " + std::to_string(parameters.size()) + " parameters, beyond the bound of " +
+                          std::to_string(limits::kMaxParameters) + " (docs/limits.md)");
+    for (size_t i = 0; i < parameters.size(); ++i) {
+        const RunParameter& p = parameters[i];
+        const std::string what = "parameter " + std::to_string(i);
+        if (p.name.empty()) throw FormatError(source + ": " + what + ": the name is empty");
+        checkString(p.name, what + " name", source);
+        checkString(p.unit, what + " (" + printable(p.name) + ") unit", source);
+        if (p.name.find(',') != std::string::npos || p.name.find('"') != std::string::npos)
+            throw FormatError(source + ": " + what + " (" + printable(p.name) +
+                              "): a name may not contain ',' or '\"' (it is a CSV column and a --x choice)");
+        if (!std::isfinite(p.value))
+            throw FormatError(source + ": " + what + " (" + printable(p.name) + "): value is " + num(p.value));
+        for (size_t j = 0; j < i; ++j)
+            if (parameters[j].name == p.name)
+                throw FormatError(source + ": " + what + ": name '" + printable(p.name) + "' is parameter " +
+                                  std::to_string(j) + "'s too (names must differ)");
+    }
 }
 
 namespace {
@@ -559,6 +588,49 @@ void readVersion2Header(HeaderReader& h, ChainInfo& info) {
     }
 }
 
+// Version 3's header after version 2's: the run's parameters.
+void readParameters(HeaderReader& h, ChainInfo& info) {
+    const uint32_t count = h.u32("parameter count");
+    if (h.waiting) return;
+    checkCount(h, count, 16, limits::kMaxParameters, "parameter count");
+    info.parameters.resize(count);
+    for (uint32_t i = 0; i < count; ++i) {
+        RunParameter& p = info.parameters[i];
+        const std::string what = "parameter " + std::to_string(i);
+        p.name = h.str(what + " name");
+        p.value = h.f64(what + " value");
+        p.unit = h.str(what + " unit");
+    }
+}
+
+// Version 3's published frame count and its check (docs/results-format.md, "Appending"):
+// `count` and its bitwise complement, written by one store after the frame's bytes. A reader
+// that sees them disagree read while the writer stored them: it reads again.
+struct Published {
+    uint32_t state = 0;  // 0 complete, 1 being written
+    uint64_t frames = 0;
+};
+constexpr uint64_t kPublishedBytes = 20;  // state u32, count u64, ~count u64
+std::optional<Published> decodePublished(const unsigned char* p) {
+    const Published r{getU32(p), getU64(p + 4)};
+    if (getU64(p + 12) != ~r.frames) return std::nullopt;
+    return r;
+}
+// Reads them in the header (at kPublishedOffset), reading again a few times while they disagree.
+std::optional<Published> readPublished(HeaderReader& h) {
+    unsigned char p[kPublishedBytes];
+    h.read(p, kPublishedBytes, "frame count");
+    if (h.waiting) return Published{};
+    std::optional<Published> got = decodePublished(p);
+    for (int again = 0; !got && again < 100 && !h.arrival; ++again)
+        if (h.readAt(kPublishedOffset, p, kPublishedBytes) == kPublishedBytes) got = decodePublished(p);
+    if (!got) throw FormatError(h.name + ": the frame count and its check disagree (a corrupt header)");
+    if (got->state > 1)
+        throw FormatError(h.name + ": state " + std::to_string(got->state) +
+                          ", must be 0 (complete) or 1 (being written)");
+    return got;
+}
+
 }  // namespace
 
 std::unique_ptr<ResultsFile> ResultsFile::open(const std::string& path) {
@@ -583,7 +655,59 @@ std::unique_ptr<ResultsFile> ResultsFile::open(const std::string& path) {
         }
         return done;
     };
-    return open(std::move(readAt), size, printable(path));
+    std::unique_ptr<ResultsFile> file = open(std::move(readAt), size, printable(path));
+    file->sizeNow_ = [owner]() -> uint64_t {
+        struct stat st {};
+        return ::fstat(owner->fd, &st) == 0 ? uint64_t(st.st_size) : 0;
+    };
+    return file;
+}
+
+size_t ResultsFile::refresh() {
+    if (!growing_) return 0;
+    if (!sizeNow_) throw std::logic_error("ResultsFile::refresh(): a streamed file is told its size");
+    return refresh(sizeNow_());
+}
+
+size_t ResultsFile::refresh(uint64_t sizeNow) {
+    if (!growing_) return 0;
+    unsigned char p[kPublishedBytes];
+    std::optional<Published> got;
+    for (int again = 0; !got && again < 100; ++again) {
+        if (readAt_(kPublishedOffset, p, kPublishedBytes) != kPublishedBytes)
+            throw FormatError(name_ + ": truncated (the file shrank?)");
+        got = decodePublished(p);
+    }
+    if (!got) return 0;  // the writer stores them this instant: the next refresh reads them
+    const uint64_t had = info_.frameCount(), frames = got->frames;
+    if (got->state > 1 || frames > capacity_)
+        throw FormatError(name_ + ": the header changed (state " + std::to_string(got->state) + ", " +
+                          std::to_string(frames) + " frames of room for " + std::to_string(capacity_) + ")");
+    if (frames < had)
+        throw FormatError(name_ + ": the frame count went down from " + std::to_string(had) + " to " +
+                          std::to_string(frames) + " (the file was replaced?)");
+    // The frames are published to this reader when their last byte reads too: the size a
+    // reader is told may trail the count (a file system that caches sizes, as gVisor's
+    // does; an HTTP length fetched before). Until then the follower keeps what it has.
+    const uint64_t end = headerBytes_ + frameBytes_ * frames;
+    if (frames > had && sizeNow < end) {
+        unsigned char last;
+        if (arrival_.arrived || readAt_(end - 1, &last, 1) != 1) return 0;
+        sizeNow = end;
+    }
+    std::vector<unsigned char> raw(size_t(8 * (frames - had)));
+    if (!raw.empty() && readAt_(timesOffset_ + 8 * had, raw.data(), raw.size()) != raw.size())
+        throw FormatError(name_ + ": truncated header (the file shrank?)");
+    for (uint64_t k = had; k < frames; ++k) {
+        const double t = getF64(&raw[8 * (k - had)]);
+        if (!std::isfinite(t) || !(t > info_.frameTimes.back()))
+            throw FormatError(name_ + ": frame " + std::to_string(k) + ": time " + num(t) + " is not after frame " +
+                              std::to_string(k - 1) + "'s " + num(info_.frameTimes.back()));
+        info_.frameTimes.push_back(t);
+    }
+    size_ = sizeNow;
+    growing_ = got->state == 1;
+    return size_t(frames - had);
 }
 
 std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, uint64_t size, std::string name) {
@@ -608,9 +732,15 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, ByteArrival arriva
         throw FormatError(n + ": not a stripview results file (wrong magic; expected \"STRIPVWR\"; a CSV must be named *.csv)");
     const uint32_t version = h.u32("version");
     if (h.waiting) return nullptr;
-    if (version != 1 && version != 2)
-        throw FormatError(n + ": unknown version " + std::to_string(version) + " (this stripview reads versions 1 and " +
+    if (version < 1 || version > kResultsVersion)
+        throw FormatError(n + ": unknown version " + std::to_string(version) + " (this stripview reads versions 1 to " +
                           std::to_string(kResultsVersion) + ")");
+    Published published;
+    if (version >= 3) {
+        const std::optional<Published> p = readPublished(h);
+        if (h.waiting) return nullptr;
+        published = *p;
+    }
 
     const uint32_t typeCount = h.u32("plate type count");
     if (h.waiting) return nullptr;
@@ -643,19 +773,29 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, ByteArrival arriva
     info.plateType.resize(size_t(plates));
     for (size_t i = 0; i < plates; ++i) info.plateType[i] = getU32(raw.data() + 4 * i);
 
-    const uint64_t frames = h.u64("frame count");
+    // Version 3: the frame time table has `slots` entries, the first `frames` published.
+    const uint64_t slots = h.u64(version >= 3 ? "frame capacity" : "frame count");
     if (h.waiting) return nullptr;
+    const uint64_t frames = version >= 3 ? published.frames : slots;
     if (frames == 0) throw FormatError(n + ": no frames");
+    if (frames > slots)
+        throw FormatError(n + ": frame count " + std::to_string(frames) + " is beyond the frame capacity " +
+                          std::to_string(slots) + " (a corrupt header)");
     // 68 * plates * frames (the least a frame holds, in either version) must not overflow
     // before it is compared with the file size.
     if (plates > kMaxBytes / kStateBytes || frames > (kMaxBytes - h.pos) / (kStateBytes * plates))
         throw FormatError(n + ": counts overflow: " + std::to_string(plates) + " plates x " + std::to_string(frames) +
                           " frames exceed 2^63 bytes");
-    if (frames > h.left() / 8)
-        throw FormatError(n + ": frame count " + std::to_string(frames) + " does not fit the file (" +
-                          std::to_string(size) + " bytes; truncated, or a corrupt count)");
+    if (slots > h.left() / 8)
+        throw FormatError(n + ": " + (version >= 3 ? "frame capacity " : "frame count ") + std::to_string(slots) +
+                          " does not fit the file (" + std::to_string(size) + " bytes; truncated, or a corrupt count)");
+    if (slots > limits::kMaxFrameCapacity && version >= 3)
+        throw FormatError(n + ": frame capacity " + std::to_string(slots) + " is beyond the bound of " +
+                          std::to_string(limits::kMaxFrameCapacity) + " (docs/limits.md)");
+    file->timesOffset_ = h.pos;
     raw.resize(size_t(frames) * 8);
     h.read(raw.data(), raw.size(), "frame times");
+    h.skip((slots - frames) * 8);  // the room of a file being written: not read
     info.frameTimes.resize(size_t(frames));
     for (size_t k = 0; k < frames; ++k) info.frameTimes[k] = getF64(raw.data() + 8 * k);
 
@@ -666,8 +806,11 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, ByteArrival arriva
         info.fields[0].unit = h.str("field unit");
     } else {
         readVersion2Header(h, info);
+        if (version >= 3) readParameters(h, info);
     }
     if (h.waiting) return nullptr;
+    file->growing_ = published.state == 1;
+    file->capacity_ = slots;
     file->headerBytes_ = h.pos;
     validateChainInfo(info, n);
 
@@ -675,19 +818,33 @@ std::unique_ptr<ResultsFile> ResultsFile::open(ReadAt readAt, ByteArrival arriva
     // that no corrupt count can wrap around before the comparison with the file size.
     const uint64_t plateBytes = version == 1 ? kStateBytes : kKinematicsBytes + kFieldBytes * info.fieldCount();
     const uint64_t frameBytes = satAdd(satMul(plateBytes, plates), satMul(file->bodyPoseBytes(), info.bodyCount()));
-    const uint64_t need = satMul(frameBytes, frames);
+    uint64_t need = satMul(frameBytes, frames);
     if (need > kMaxBytes)
         throw FormatError(n + ": counts overflow: " + std::to_string(plates) + " plates, " +
                           std::to_string(info.fieldCount()) + " fields, " + std::to_string(info.bodyCount()) +
                           " bodies x " + std::to_string(frames) + " frames exceed 2^63 bytes");
-    const uint64_t have = size - h.pos;
+    uint64_t have = size - h.pos;
+    if (have < need && file->growing_ && frameBytes > 0) {
+        // A growing file's size as told may trail its count (a size read before the count,
+        // a file system that caches sizes): the frames are published when their last byte
+        // reads; else those that fit the size told are.
+        unsigned char last;
+        const uint64_t end = h.pos + need;
+        if (!file->arrival_.arrived && file->readAt_(end - 1, &last, 1) == 1) {
+            file->size_ = end;
+            have = need;
+        } else if (have >= frameBytes) {
+            info.frameTimes.resize(size_t(have / frameBytes));
+            have = need = frameBytes * (have / frameBytes);
+        }
+    }
     if (have < need)
         throw FormatError(n + ": truncated: " + std::to_string(frames) + " frames of " + std::to_string(plates) +
                           " plates" + (info.fieldCount() > 1 ? ", " + std::to_string(info.fieldCount()) + " fields" : "") +
                           (info.bodyCount() ? ", " + std::to_string(info.bodyCount()) + " bodies" : "") + " need " +
                           std::to_string(need) + " bytes after the header, the file has " + std::to_string(have) +
                           " (frame " + std::to_string(have / frameBytes) + " is incomplete)");
-    if (have > need)
+    if (have > need && !file->growing_)  // a file being written may hold the next frame's first bytes
         throw FormatError(n + ": " + std::to_string(have - need) +
                           " bytes after the last frame (counts disagree with the file size)");
     file->frameBytes_ = frameBytes;
@@ -933,9 +1090,19 @@ void putBodyType(std::string& b, const BodyType& t) {
     }
 }
 
-std::string header(const ChainInfo& info) {
+}  // namespace
+
+uint64_t frameBytesOf(const ChainInfo& info) {
+    return (kKinematicsBytes + kFieldBytes * info.fieldCount()) * info.plateCount() +
+           (kBodyPoseBytes + (info.bodiesHaveField ? kBodyFieldBytes : 0)) * info.bodyCount();
+}
+
+std::string encodeHeader(const ChainInfo& info, uint64_t capacity, bool growing, uint64_t* timesOffset) {
     std::string b(kResultsMagic, 8);
     putU32(b, kResultsVersion);
+    putU32(b, growing ? 1 : 0);
+    putU64(b, info.frameCount());
+    putU64(b, ~uint64_t(info.frameCount()));
     putU32(b, uint32_t(info.types.size()));
     for (const PlateType& p : info.types) {
         putString(b, p.name);
@@ -943,8 +1110,10 @@ std::string header(const ChainInfo& info) {
     }
     putU64(b, info.plateCount());
     for (uint32_t t : info.plateType) putU32(b, t);
-    putU64(b, info.frameCount());
+    putU64(b, capacity);
+    if (timesOffset) *timesOffset = b.size();
     for (double t : info.frameTimes) putF64(b, t);
+    b.append(size_t(8 * (capacity - info.frameCount())), '\0');  // room for the times to come
     putU32(b, uint32_t(info.fieldCount()));
     for (const FieldInfo& f : info.fields) putString(b, f.name), putString(b, f.unit);
     putU32(b, uint32_t(info.bodyTypes.size()));
@@ -953,24 +1122,81 @@ std::string header(const ChainInfo& info) {
     for (uint32_t t : info.bodyType) putU32(b, t);
     putU32(b, info.bodiesHaveField ? 1 : 0);
     if (info.bodiesHaveField) putString(b, info.bodyField.name), putString(b, info.bodyField.unit);
+    putU32(b, uint32_t(info.parameters.size()));
+    for (const RunParameter& p : info.parameters) putString(b, p.name), putF64(b, p.value), putString(b, p.unit);
     return b;
 }
 
-uint64_t frameBytesOf(const ChainInfo& info) {
-    return (kKinematicsBytes + kFieldBytes * info.fieldCount()) * info.plateCount() +
-           (kBodyPoseBytes + (info.bodiesHaveField ? kBodyFieldBytes : 0)) * info.bodyCount();
+std::string encodePublished(uint64_t frames, bool growing) {
+    std::string b;
+    putU32(b, growing ? 1 : 0);
+    putU64(b, frames);
+    putU64(b, ~frames);
+    return b;
 }
 
-}  // namespace
+std::string encodeTime(double t) {
+    std::string b;
+    putF64(b, t);
+    return b;
+}
+
+void encodeFrame(FrameSource& source, size_t k, const ChainInfo& info, size_t frameIndex, const std::string& path,
+                 std::string& b) {
+    std::vector<StripState> states;
+    std::vector<BodyPose> poses;
+    const size_t plates = info.plateCount();
+    readFrameForWriting(source, k, states, path);
+    const size_t f = frameIndex;  // what the messages call the frame: its index in the file
+    for (size_t i = 0; i < plates; ++i) {
+        const StripState& s = states[i];
+        const glm::dvec3 d = s.B - s.A;
+        const Chord x = chordOf(s.A.x, s.B.x, toF32(d.x, f, i, "B.x - A.x", path));
+        const Chord y = chordOf(s.A.y, s.B.y, toF32(d.y, f, i, "B.y - A.y", path));
+        const Chord z = chordOf(s.A.z, s.B.z, toF32(d.z, f, i, "B.z - A.z", path));
+        const float phi0 = toF32(s.phi0, f, i, "phi0", path);
+        const float twist = twistOf(phi0, s.phi1, toF32(s.phi1 - s.phi0, f, i, "phi1 - phi0", path));
+        for (double m : {x.m, y.m, z.m}) putF64(b, m);
+        for (float v : {x.d, y.d, z.d, phi0, twist, toF32(s.du0, f, i, "du0", path), toF32(s.du1, f, i, "du1", path)})
+            putF32(b, v);
+    }
+    for (size_t c = 0; c < info.fieldCount(); ++c) {
+        if (c > 0) readFrameForWriting(source, k, states, path, c);
+        for (size_t i = 0; i < plates; ++i) {
+            const StripState& s = states[i];
+            const std::pair<const char*, double> f32[] = {{"f0", s.f0}, {"g0", s.g0}, {"f1", s.f1}, {"g1", s.g1}};
+            for (const auto& [name, v] : f32) {
+                if (std::isfinite(v) && std::fabs(v) > double(FLT_MAX))  // the message names the field
+                    toF32(v, f, i, (info.fieldCount() > 1 ? info.fields[c].name + "." + name : name).c_str(), path);
+                putF32(b, float(v));
+            }
+        }
+    }
+    readBodiesForWriting(source, k, poses, path);
+    for (size_t i = 0; i < poses.size(); ++i) {
+        const BodyPose& p = poses[i];
+        putF64(b, p.position.x);
+        putF64(b, p.position.y);
+        putF64(b, p.position.z);
+        for (float v : storedOrientation(p.orientation)) putF32(b, v);
+        if (info.bodiesHaveField) {
+            if (std::fabs(p.field) > double(FLT_MAX))
+                throw FormatError(path + ": frame " + std::to_string(f) + ", body " + std::to_string(i) +
+                                  ": field = " + num(p.field) + " does not fit the file's float32");
+            putF32(b, float(p.field));
+        }
+    }
+}
 
 uint64_t resultsFileBytes(const ChainInfo& info) {
-    uint64_t b = 8 + 4 + 4 + 8 + 8 + 4 + 4 + 8 + 4;  // magic .. counts and the body field flag
+    uint64_t b = 8 + 4 + 4 + 8 + 8 + 4 + 8 + 8 + 4 + 4 + 8 + 4 + 4;  // magic .. counts, flags, parameter count
     for (const PlateType& p : info.types) b += 4 + p.name.size() + 6 * 8;
     b += 4 * uint64_t(info.plateCount()) + 8 * uint64_t(info.frameCount());
     for (const FieldInfo& f : info.fields) b += 4 + f.name.size() + 4 + f.unit.size();
     for (const BodyType& t : info.bodyTypes) b += bodyTypeBytes(t);
     b += 4 * uint64_t(info.bodyCount());
     if (info.bodiesHaveField) b += 4 + info.bodyField.name.size() + 4 + info.bodyField.unit.size();
+    for (const RunParameter& p : info.parameters) b += 4 + p.name.size() + 8 + 4 + p.unit.size();
     return b + frameBytesOf(info) * uint64_t(info.frameCount());
 }
 
@@ -978,57 +1204,16 @@ void writeResults(const std::string& path, FrameSource& source,
                   const std::function<void(size_t done, size_t total)>& progress, const OutputOptions& options) {
     const ChainInfo& info = source.info();
     validateChainInfo(info, path);
-    std::string b = header(info);
+    std::string b = encodeHeader(info, info.frameCount(), false);
 
     checkOutputName(path, options);
     requireFreeSpace(path, resultsFileBytes(info));  // a run of hours must not end at ENOSPC
     writeAtomically(path, [&](const PutBytes& put) {
         put(b);
-        std::vector<StripState> states;
-        std::vector<BodyPose> poses;
-        const size_t plates = info.plateCount();
         for (size_t k = 0; k < info.frameCount(); ++k) {
-            readFrameForWriting(source, k, states, path);
             b.clear();
             b.reserve(size_t(frameBytesOf(info)));
-            for (size_t i = 0; i < plates; ++i) {
-                const StripState& s = states[i];
-                const glm::dvec3 d = s.B - s.A;
-                const Chord x = chordOf(s.A.x, s.B.x, toF32(d.x, k, i, "B.x - A.x", path));
-                const Chord y = chordOf(s.A.y, s.B.y, toF32(d.y, k, i, "B.y - A.y", path));
-                const Chord z = chordOf(s.A.z, s.B.z, toF32(d.z, k, i, "B.z - A.z", path));
-                const float phi0 = toF32(s.phi0, k, i, "phi0", path);
-                const float twist = twistOf(phi0, s.phi1, toF32(s.phi1 - s.phi0, k, i, "phi1 - phi0", path));
-                for (double m : {x.m, y.m, z.m}) putF64(b, m);
-                for (float v : {x.d, y.d, z.d, phi0, twist, toF32(s.du0, k, i, "du0", path), toF32(s.du1, k, i, "du1", path)})
-                    putF32(b, v);
-            }
-            for (size_t c = 0; c < info.fieldCount(); ++c) {
-                if (c > 0) readFrameForWriting(source, k, states, path, c);
-                for (size_t i = 0; i < plates; ++i) {
-                    const StripState& s = states[i];
-                    const std::pair<const char*, double> f32[] = {{"f0", s.f0}, {"g0", s.g0}, {"f1", s.f1}, {"g1", s.g1}};
-                    for (const auto& [name, v] : f32) {
-                        if (std::isfinite(v) && std::fabs(v) > double(FLT_MAX))  // the message names the field
-                            toF32(v, k, i, (info.fieldCount() > 1 ? info.fields[c].name + "." + name : name).c_str(), path);
-                        putF32(b, float(v));
-                    }
-                }
-            }
-            readBodiesForWriting(source, k, poses, path);
-            for (size_t i = 0; i < poses.size(); ++i) {
-                const BodyPose& p = poses[i];
-                putF64(b, p.position.x);
-                putF64(b, p.position.y);
-                putF64(b, p.position.z);
-                for (float v : storedOrientation(p.orientation)) putF32(b, v);
-                if (info.bodiesHaveField) {
-                    if (std::fabs(p.field) > double(FLT_MAX))
-                        throw FormatError(path + ": frame " + std::to_string(k) + ", body " + std::to_string(i) +
-                                          ": field = " + num(p.field) + " does not fit the file's float32");
-                    putF32(b, float(p.field));
-                }
-            }
+            encodeFrame(source, k, info, k, path, b);
             put(b);
             if (progress) progress(k + 1, info.frameCount());
         }

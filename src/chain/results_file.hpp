@@ -1,9 +1,9 @@
 // The binary results file (.svr): a chain's plate types, plates, fields, rigid bodies and
 // frames, laid out so that frame k sits at a computable offset and is read on its own
-// (byte layout: docs/results-format.md). Version 2 is written; versions 1 and 2 are read.
+// (byte layout: docs/results-format.md). Version 3 is written; versions 1 to 3 are read.
 //
 // How to use:
-//   writeResults("chain.svr", source);                  // any FrameSource -> file (version 2)
+//   writeResults("chain.svr", source);                  // any FrameSource -> file (version 3)
 //   auto file = ResultsFile::open("chain.svr");          // reads and checks the header only
 //   std::vector<StripState> states;
 //   file->readFrame(k, states);                          // field 0: one read of frame k
@@ -52,7 +52,7 @@ struct FormatError : std::runtime_error {
 };
 
 constexpr char kResultsMagic[8] = {'S', 'T', 'R', 'I', 'P', 'V', 'W', 'R'};
-constexpr uint32_t kResultsVersion = 2;       // what writeResults writes; 1 and 2 are read
+constexpr uint32_t kResultsVersion = 3;       // what writeResults writes; 1 to 3 are read
 constexpr uint64_t kStateBytes = 68;          // version 1: one plate in one frame
 constexpr uint64_t kKinematicsBytes = 52;     // version 2: one plate's kinematics in a frame
 constexpr uint64_t kFieldBytes = 16;          // version 2: one plate's f0 g0 f1 g1 of one field
@@ -88,6 +88,10 @@ std::string summarizeIssues(const std::string& source, size_t frame, const std::
 // 1 .. kMaxFields fields with distinct names; body types (validateBodyType), at most
 // kMaxBodyTypes of them and kMaxBodies bodies, every body's type index in range.
 void validateChainInfo(const ChainInfo& info, const std::string& source);
+
+// A run's parameters: at most kMaxParameters, each with a name that is not empty, distinct,
+// without ',' or '"' (a CSV column, a `--x` choice), a finite value, strings as above.
+void validateParameters(const std::vector<RunParameter>& parameters, const std::string& source);
 
 // The rules of chain.hpp's BodyType, per kind, with the bounds of core/limits.hpp; throws
 // std::invalid_argument with the broken rule ("outline has 2 points, at least 3").
@@ -155,6 +159,21 @@ public:
     // body for a pose bodyPoseIssue refuses.
     void readBodies(size_t frame, std::vector<BodyPose>& out) override;
 
+    // Version 3, appended (ResultsAppender): the writer has not marked the file complete, so
+    // frames may still be added (or its writer stopped: the frames published are whole).
+    bool growing() const { return growing_; }
+    // Frames the file's time table has room for (frameCount() where it is complete and
+    // written whole, more for an appended file).
+    uint64_t frameCapacity() const { return capacity_; }
+    // A growing file: reads the published frame count again and the times of the frames
+    // added since; returns how many were added (0 for a complete file, or none new). Notices
+    // the writer finishing (growing() turns false). Frames count as added when their last
+    // byte reads (the size told may trail the count). A file on disk only (open(path)); the
+    // other overload is told the data's size now. Throws FormatError when the file no longer
+    // agrees with its header (the count went down, a time not after the last).
+    size_t refresh();
+    size_t refresh(uint64_t sizeNow);
+
     const std::string& name() const { return name_; }
     uint64_t fileBytes() const { return size_; }
     uint64_t headerBytes() const { return headerBytes_; }
@@ -172,7 +191,10 @@ private:
     ResultsFile() = default;
     ReadAt readAt_;
     ByteArrival arrival_;  // empty: every byte is there (a file on disk, memory)
+    std::function<uint64_t()> sizeNow_;  // a file on disk: its size now (fstat)
     uint64_t size_ = 0, headerBytes_ = 0, frameBytes_ = 0;
+    uint64_t timesOffset_ = 0, capacity_ = 0;
+    bool growing_ = false;
     std::string name_;
     ChainInfo info_;
     std::vector<unsigned char> buffer_;  // one frame, reused
@@ -188,10 +210,10 @@ void readFrameForWriting(FrameSource& source, size_t k, std::vector<StripState>&
 void readBodiesForWriting(FrameSource& source, size_t k, std::vector<BodyPose>& poses,
                           const std::string& destination);
 
-// The exact size writeResults gives `info` (header and every frame, version 2).
+// The exact size writeResults gives `info` (header and every frame, version 3).
 uint64_t resultsFileBytes(const ChainInfo& info);
 
-// Writes every frame of `source` to `path` (version 2: every field, the bodies from
+// Writes every frame of `source` to `path` (version 3: every field, the bodies from
 // readBodyPoses) through writeAtomically, so a failure never leaves a partial file.
 // Non-finite plate states are written as they are. Orientations are stored as a unit
 // quaternion (unitOrientation; a nonzero quaternion of any length is accepted). Checks the output name and the free space

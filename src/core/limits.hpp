@@ -27,6 +27,9 @@ constexpr size_t kMaxFields = 256;           // plate fields: each costs 16 byte
 constexpr size_t kMaxPlateTypes = 65536;
 constexpr size_t kMaxBodyTypes = 65536;
 constexpr size_t kMaxBodies = size_t(1) << 24;
+constexpr size_t kMaxParameters = 1024;        // a run's named parameters (format v3)
+// Frames an appended file (format v3) has room for: its time table is 8 bytes per frame.
+constexpr size_t kMaxFrameCapacity = size_t(1) << 24;
 constexpr size_t kMaxOutlinePoints = 1024;   // a pin's cross-section (tens of points in practice)
 // All pin outlines together: the simplicity check is n^2 per outline, so this bounds what a
 // hostile file costs to open (64 outlines of 1024 points, 3.4e7 edge pairs: 0.25 s measured,

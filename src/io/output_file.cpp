@@ -192,6 +192,17 @@ void OutputFile::commit() {
     published();
 }
 
+int OutputFile::commitKeepingOpen() {
+    if (committed_) throw OutputError(printable(path_) + ": committed twice");
+    if (toStdout_) throw OutputError("standard output: cannot be kept open");
+    if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS) fail("cannot write", errno);
+    if (::rename(temp_.c_str(), path_.c_str()) != 0) fail("cannot rename the temporary file onto it", errno);
+    published();
+    const int fd = fd_;
+    fd_ = -1;
+    return fd;
+}
+
 std::string OutputFile::commitExchanging() {
     if (committed_) throw OutputError(printable(path_) + ": committed twice");
     if (toStdout_) throw OutputError("standard output: cannot exchange");

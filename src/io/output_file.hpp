@@ -63,6 +63,10 @@ public:
     // committing to one name this way each get a different previous file, so each can clean
     // up what it displaced. Not for standard output.
     std::string commitExchanging();
+    // As commit(), but keeps the file open for writing and returns its descriptor (the
+    // caller closes it): a file published whole and then extended in place (an appended
+    // results file, chain/results_appender.hpp). Not for standard output.
+    int commitKeepingOpen();
     // Moves the write position (lseek(2) whence): a container whose header is filled in at
     // the end (MP4, WebM). Not for standard output. Returns the new offset; throws OutputError.
     int64_t seek(int64_t offset, int whence);

@@ -413,9 +413,10 @@ TEST(HardeningCli, ThousandNaNPlatesAreOneWarning) {
 TEST(HardeningCli, InvalidUtf8NamesAreRefusedOnRead) {
     TempDir d;
     std::string bytes = readFile(demoSvr(d));
-    // The first type's name follows magic (8), version (4), type count (4), its length (4).
-    ASSERT_GT(bytes.size(), 21u);
-    bytes[20] = char(0xff);
+    // The first type's name follows magic (8), version (4), state and frame count (20), type
+    // count (4), its length (4).
+    ASSERT_GT(bytes.size(), 41u);
+    bytes[40] = char(0xff);
     const auto r = runStripview("info " + shellQuote(d.file("bad.svr", bytes)));
     expectOneLine(r, 2, "plate type 0 name is not valid UTF-8 (\\xFF");
 }

@@ -65,7 +65,7 @@ TEST(ConvertCli, CsvToSvrToCsvRoundTrip) {
     // The same chain, to float32 precision of the chord and angles.
     r = runStripview("info " + shellQuote(svr));
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.out.find("version 2"), std::string::npos);
+    EXPECT_NE(r.out.find("version 3"), std::string::npos);
     const auto a = runStripview("info " + shellQuote(csv)), b = runStripview("info " + shellQuote(back));
     ASSERT_EQ(b.status, 0) << b.err;
     auto body = [](const std::string& s) { return s.substr(s.find("\nplates")); };

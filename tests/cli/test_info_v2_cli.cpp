@@ -39,12 +39,15 @@ TEST(InfoV2Cli, JsonSummaryOfFieldsAndBodies) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "");
     const nlohmann::json j = nlohmann::json::parse(r.out);
-    EXPECT_EQ(j["version"], 2);
+    EXPECT_EQ(j["version"], 3);
+    EXPECT_EQ(j["being_written"], false);
+    EXPECT_TRUE(j["frame_capacity"].is_null());
+    EXPECT_EQ(j["parameters"], nlohmann::json::object());
     EXPECT_EQ(j["form"], "svr");
     EXPECT_EQ(j["plates"], 3);
     EXPECT_EQ(j["frames"], 3);
     EXPECT_EQ(j["time_range"], nlohmann::json({0.25, 0.252}));
-    EXPECT_EQ(j["bytes"], 1982);
+    EXPECT_EQ(j["bytes"], 2006);
     ASSERT_EQ(j["fields"].size(), 3u);
     // test::v2State: f0 = 100 + 10 k + i, f1 = 200 + 10 k + i; test::v2Field(c): f0 = 1000 c +
     // 10 k + i, f1 = f0 + 0.5, for frames k and plates i in 0..2.
@@ -68,7 +71,7 @@ TEST(InfoV2Cli, TextListsFieldsAndBodies) {
     const std::string svr = writeV2(d, "chain.svr");
     const auto r = runStripview("info " + shellQuote(svr));
     ASSERT_EQ(r.status, 0) << r.err;
-    for (const char* part : {"stripview results, version 2, 1982 bytes", "fields        3: stress [MPa], contact [N], bending [MPa]",
+    for (const char* part : {"stripview results, version 3, 2006 bytes", "fields        3: stress [MPa], contact [N], bending [MPa]",
                              "bodies        4 of 3 types, field force [N]", "rocker pin   pin            2  outline of 4 points, length 0.025",
                              "fixed sheave sheave         1  cone half angle 0.19 rad, radii 0.03 .. 0.1, hub 0.02 x 0.03",
                              "block        mesh           1  4 vertices, 4 triangles",
@@ -100,8 +103,9 @@ TEST(InfoV2Cli, AVersion1FileOfTheLastV1ReleaseStillOpens) {
 TEST(InfoV2Cli, BadV2InputIsOneLineAndExit2) {
     TempDir d;
     const std::string good = readFile(writeV2(d, "good.svr"));
-    // Offsets of test::v2Chain()'s file (tests/cpu/test_results_v2.cpp works them out).
-    const size_t header = 554, frameBytes = 476, bodies = 300, fieldCount = 182, bodyIndices = 520;
+    // Offsets of test::v2Chain()'s file (tests/cpu/test_results_v2.cpp works them out for
+    // version 2; version 3 puts 20 bytes after the version and 4 at the end of the header).
+    const size_t header = 554 + 24, frameBytes = 476, bodies = 300, fieldCount = 182 + 20, bodyIndices = 520 + 20;
     std::string b = good;
     std::memset(&b[header + frameBytes * 1 + bodies + 44 * 2 + 24], 0, 16);  // frame 1, body 2: (0, 0, 0, 0)
     const std::string zero = d.file("zero.svr", b);
@@ -122,7 +126,7 @@ TEST(InfoV2Cli, BadV2InputIsOneLineAndExit2) {
     std::memcpy(&b[fieldCount], &many, 4);
     const std::string fields = d.file("fields.svr", b);
     expectOneLineError(runStripview("info " + shellQuote(fields) + " --json"),
-                       fields + ": field count 250 does not fit the file (1982 bytes");
+                       fields + ": field count 250 does not fit the file (2006 bytes");
 }
 
 TEST(ConvertV2Cli, SvrToCsvToSvrKeepsEveryByte) {

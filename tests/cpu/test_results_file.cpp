@@ -74,16 +74,19 @@ MemorySource randomChain(size_t plates, size_t frames, uint64_t seed, std::vecto
     return MemorySource(info, states);
 }
 
-// A valid version 2 file of 3 plates, 4 frames, 2 types ("outer", "inner"), one field and no
-// bodies, as bytes, and where each header field starts (computed from the layout in
-// docs/results-format.md: version 1's header up to the frame times, then the field count, the
-// field "stress" [MPa], 0 body types, 0 bodies, the body field flag 0).
+// A valid version 3 file of 3 plates, 4 frames, 2 types ("outer", "inner"), one field, no
+// bodies and no parameters, as bytes, and where each header field starts (computed from the
+// layout in docs/results-format.md: magic, version, state, the published frame count and its
+// complement, version 1's header up to the frame times with the capacity where the frame
+// count was, then the field count, the field "stress" [MPa], 0 body types, 0 bodies, the body
+// field flag 0, the parameter count 0).
 struct Small {
     std::string bytes;
-    size_t version = 8, typeCount = 12, type0Name = 16, type0Pitch = 25, type1Name = 73, type1Pitch = 82,
-           type1Thickness = 82 + 24, plateCount = 130, indices = 138, frameCount = 150, times = 158,
-           fieldCount = 190, fieldName = 194, fieldUnit = 204, bodyTypeCount = 211, bodyCount = 215,
-           bodyFieldFlag = 223, header = 227;
+    size_t version = 8, stateFlag = 12, published = 16, complement = 24, typeCount = 32, type0Name = 36,
+           type0Pitch = 45, type1Name = 93, type1Pitch = 102, type1Thickness = 102 + 24, plateCount = 150,
+           indices = 158, frameCount = 170 /* the capacity */, times = 178, fieldCount = 210, fieldName = 214,
+           fieldUnit = 224, bodyTypeCount = 231, bodyCount = 235, bodyFieldFlag = 243, parameterCount = 247,
+           header = 251;
     size_t frameBytes = 3 * 68;
     // A plate's kinematics record (52 bytes) and its field 0 record (16 bytes) in a frame.
     size_t state(size_t frame, size_t plate) const { return header + frame * frameBytes + plate * 52; }
@@ -103,6 +106,11 @@ Small smallFile() {
 template <class T>
 void poke(std::string& b, size_t at, T v) {
     std::memcpy(&b[at], &v, sizeof v);  // the tests run on little-endian hosts, as the file is
+}
+// The published frame count and its complement (they must agree).
+void publish(std::string& b, uint64_t frames) {
+    poke(b, 16, frames);
+    poke(b, 24, ~frames);
 }
 
 ReadAt memoryReader(const std::string& bytes, size_t* bytesRead = nullptr, size_t* calls = nullptr,
@@ -149,14 +157,24 @@ TEST(ResultsFile, SmallFileLayoutIsAsDocumented) {
     double pitch;
     std::memcpy(&pitch, &s.bytes[s.type1Pitch], 8);
     EXPECT_EQ(pitch, 0.0081);
-    uint32_t version = 0, fieldCount = 0, bodyTypes = 9, flag = 9;
-    uint64_t bodies = 9;
+    uint32_t version = 0, fieldCount = 0, bodyTypes = 9, flag = 9, state = 9, parameters = 9;
+    uint64_t bodies = 9, published = 0, complement = 0, capacity = 0;
+    std::memcpy(&state, &s.bytes[s.stateFlag], 4);
+    std::memcpy(&published, &s.bytes[s.published], 8);
+    std::memcpy(&complement, &s.bytes[s.complement], 8);
+    std::memcpy(&capacity, &s.bytes[s.frameCount], 8);
+    std::memcpy(&parameters, &s.bytes[s.parameterCount], 4);
+    EXPECT_EQ(state, 0u);
+    EXPECT_EQ(published, 4u);
+    EXPECT_EQ(complement, ~uint64_t(4));
+    EXPECT_EQ(capacity, 4u);
+    EXPECT_EQ(parameters, 0u);
     std::memcpy(&version, &s.bytes[s.version], 4);
     std::memcpy(&fieldCount, &s.bytes[s.fieldCount], 4);
     std::memcpy(&bodyTypes, &s.bytes[s.bodyTypeCount], 4);
     std::memcpy(&bodies, &s.bytes[s.bodyCount], 8);
     std::memcpy(&flag, &s.bytes[s.bodyFieldFlag], 4);
-    EXPECT_EQ(version, 2u);
+    EXPECT_EQ(version, 3u);
     EXPECT_EQ(fieldCount, 1u);
     EXPECT_EQ(bodyTypes, 0u);
     EXPECT_EQ(bodies, 0u);
@@ -164,7 +182,8 @@ TEST(ResultsFile, SmallFileLayoutIsAsDocumented) {
     EXPECT_EQ(s.bytes.substr(s.fieldName + 4, 6), "stress");
     EXPECT_EQ(s.bytes.substr(s.fieldUnit + 4, 3), "MPa");
     EXPECT_EQ(f->info().fields[0].unit, "MPa");
-    EXPECT_EQ(f->info().version, 2u);
+    EXPECT_EQ(f->info().version, 3u);
+    EXPECT_FALSE(f->growing());
     EXPECT_EQ(resultsFileBytes(f->info()), s.bytes.size());
     // Frame 2, plate 1 at its documented offsets: midpoint x (f64) and f1 of field 0 (f32).
     std::vector<StripState> states;
@@ -376,8 +395,8 @@ TEST(ResultsFile, WrongMagicAndVersion) {
     b[3] = 'X';
     expectFormatError(b, {"not a stripview results file", "magic"});
     b = s.bytes;
-    poke(b, s.version, uint32_t(3));
-    expectFormatError(b, {"unknown version 3", "reads versions 1 and 2"});
+    poke(b, s.version, uint32_t(4));
+    expectFormatError(b, {"unknown version 4", "reads versions 1 to 3"});
     expectFormatError("a,b,c\n1,2,3\n", {"magic"});
 }
 
@@ -395,8 +414,9 @@ TEST(ResultsFile, EveryTruncationIsAFormatError) {
         }
     }
     expectFormatError(s.bytes.substr(0, 100), {"plate type count 2 does not fit the file (100 bytes; truncated"});
-    expectFormatError(s.bytes.substr(0, 190), {"truncated header: field count needs 4 bytes at offset 190"});
-    expectFormatError(s.bytes.substr(0, 194), {"field count 1 does not fit the file (194 bytes; truncated"});
+    expectFormatError(s.bytes.substr(0, 20), {"truncated header: frame count needs 20 bytes at offset 12"});
+    expectFormatError(s.bytes.substr(0, 210), {"truncated header: field count needs 4 bytes at offset 210"});
+    expectFormatError(s.bytes.substr(0, 214), {"field count 1 does not fit the file (214 bytes; truncated"});
     expectFormatError(s.bytes.substr(0, s.header + 2 * s.frameBytes + 10),
                       {"truncated", "frame 2 is incomplete"});
     expectFormatError(s.bytes + "12345", {"5 bytes after the last frame", "counts disagree with the file size"});
@@ -412,13 +432,30 @@ TEST(ResultsFile, CountsThatDoNotFitOrOverflow) {
     expectFormatError(b, {"no plates"});
     b = s.bytes;
     poke(b, s.frameCount, uint64_t(1) << 62);
+    publish(b, uint64_t(1) << 62);
     expectFormatError(b, {"counts overflow", "exceed 2^63"});
     b = s.bytes;
     poke(b, s.frameCount, uint64_t(1) << 55);
-    expectFormatError(b, {"frame count 36028797018963968 does not fit the file"});
+    publish(b, uint64_t(1) << 55);
+    expectFormatError(b, {"frame capacity 36028797018963968 does not fit the file"});
     b = s.bytes;
-    poke(b, s.frameCount, uint64_t(0));
+    publish(b, 0);
     expectFormatError(b, {"no frames"});
+    b = s.bytes;
+    publish(b, 5);  // more than the time table has room for
+    expectFormatError(b, {"frame count 5 is beyond the frame capacity 4"});
+    b = s.bytes;
+    poke(b, s.complement, uint64_t(3));
+    expectFormatError(b, {"the frame count and its check disagree"});
+    b = s.bytes;
+    poke(b, s.stateFlag, uint32_t(2));
+    expectFormatError(b, {"state 2, must be 0 (complete) or 1 (being written)"});
+    b = s.bytes;
+    poke(b, s.parameterCount, uint32_t(5000));
+    expectFormatError(b, {"parameter count 5000 is beyond the bound of 1024"});
+    b = s.bytes;
+    poke(b, s.parameterCount, uint32_t(1000));
+    expectFormatError(b, {"parameter count 1000 does not fit the file"});
     b = s.bytes;
     poke(b, s.typeCount, uint32_t(0xffffffff));
     expectFormatError(b, {"plate type count 4294967295 does not fit"});

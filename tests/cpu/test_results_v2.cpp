@@ -47,12 +47,22 @@ struct V2 {
     static size_t body(size_t k, size_t j) { return frame(k) + (52 + 16 * C) * N + 44 * j; }
 };
 
+// The chain as a version 2 file: what writeResults writes (version 3) less what version 3
+// added (docs/results-format.md): the state and published count (bytes 12 .. 31) and the
+// parameter count at the end of the header; version 2's frame count stands where version 3's
+// capacity is, which is the frame count in a file written whole.
 std::string v2Bytes(const MemorySource& src) {
     const test::TempDir tmp;
     const std::string path = tmp.path + "/chain.svr";
     MemorySource copy = src;
     writeResults(path, copy);
-    return readFile(path);
+    const std::string v3 = readFile(path);
+    const uint64_t header = ResultsFile::open(path)->headerBytes();
+    EXPECT_EQ(at<uint32_t>(v3, 8), 3u);
+    EXPECT_EQ(at<uint32_t>(v3, header - 4), 0u) << "no parameters";
+    std::string v2 = v3.substr(0, 12) + v3.substr(32, header - 4 - 32) + v3.substr(header);
+    pokeV2(v2, 8, uint32_t(2));
+    return v2;
 }
 
 std::string v2Bytes() { return v2Bytes(test::v2Chain()); }
@@ -97,7 +107,7 @@ void expectOpenError(const std::string& bytes, std::initializer_list<std::string
 TEST(ResultsV2, HeaderBytesAreAsDocumented) {
     const std::string b = v2Bytes();
     EXPECT_EQ(b.size(), V2::header + 3 * V2::frameBytes);
-    EXPECT_EQ(b.size(), resultsFileBytes(test::v2ChainInfo()));
+    EXPECT_EQ(b.size() + 24, resultsFileBytes(test::v2ChainInfo())) << "version 3 adds 24 bytes";
     EXPECT_EQ(at<uint32_t>(b, 8), 2u);
     EXPECT_EQ(at<uint64_t>(b, 150), 3u) << "frame count";
     EXPECT_EQ(at<double>(b, V2::times + 16), 0.252);
@@ -210,10 +220,12 @@ TEST(ResultsV2, RoundTripOfEveryFieldAndBody) {
             EXPECT_EQ(poses[j].field, p.field);  // multiples of 1/8: exact in float32
         }
     }
-    // Read and written again: the same bytes (the quaternions stay as stored).
+    // Read and written again: the same bytes (the quaternions stay as stored), as version 3.
     const test::TempDir tmp;
     writeResults(tmp.path + "/again.svr", *f);
-    EXPECT_TRUE(readFile(tmp.path + "/again.svr") == bytes);
+    MemorySource copy = src;
+    writeResults(tmp.path + "/direct.svr", copy);
+    EXPECT_TRUE(readFile(tmp.path + "/again.svr") == readFile(tmp.path + "/direct.svr"));
     EXPECT_THROW(f->readFrame(0, out, 3), std::out_of_range);
     EXPECT_THROW(f->readBodyPoses(3, poses), std::out_of_range);
 }
@@ -503,11 +515,11 @@ TEST(ResultsV1, AFileOfTheLastVersion1ReleaseReadsAsItDid) {
             ASSERT_EQ(std::memcmp(&states[i], &expected[i], sizeof states[i]), 0) << "frame " << k << ", plate " << i;
     }
 
-    // Rewritten as version 2, the states stay (float32 parts exactly, doubles to an ulp or two).
+    // Rewritten (as version 3), the states stay (float32 parts exactly, doubles to an ulp or two).
     const test::TempDir tmp;
     writeResults(tmp.path + "/v2.svr", *f);
     const auto v2 = ResultsFile::open(tmp.path + "/v2.svr");
-    EXPECT_EQ(v2->info().version, 2u);
+    EXPECT_EQ(v2->info().version, 3u);
     std::vector<StripState> again;
     for (size_t k = 0; k < 4; ++k) {
         f->readFrame(k, states);

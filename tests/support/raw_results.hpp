@@ -1,4 +1,4 @@
-// A .svr (version 2) read by docs/results-format.md's layout alone, not through the reader,
+// A .svr (version 3) read by docs/results-format.md's layout alone, not through the reader,
 // for tests that check the commands' numbers against the file's bytes; CSV split by commas.
 #pragma once
 
@@ -17,13 +17,14 @@
 
 namespace stripview::test {
 
-// A .svr (version 2) parsed by the documented layout alone.
+// A .svr (version 3, complete, without bodies) parsed by the documented layout alone.
 struct RawFile {
     std::string bytes;
     std::vector<double> pitch;     // per type
     std::vector<uint32_t> type;    // per plate
     std::vector<double> times;
     std::vector<std::string> fields;
+    std::vector<std::pair<std::string, double>> parameters;  // name, value
     uint64_t header = 0, frameBytes = 0, plates = 0, bodies = 0;
 
     template <class T>
@@ -57,8 +58,11 @@ inline RawFile parseRaw(const std::string& path) {
     RawFile f;
     f.bytes = readFile(path);
     EXPECT_EQ(f.bytes.substr(0, 8), "STRIPVWR");
-    EXPECT_EQ(f.get<uint32_t>(8), 2u);
-    uint64_t at = 12;
+    EXPECT_EQ(f.get<uint32_t>(8), 3u);
+    EXPECT_EQ(f.get<uint32_t>(12), 0u) << "complete, not being written";
+    const uint64_t published = f.get<uint64_t>(16);
+    EXPECT_EQ(f.get<uint64_t>(24), ~published) << "the frame count's check";
+    uint64_t at = 32;
     const uint32_t types = f.get<uint32_t>(at);
     at += 4;
     for (uint32_t t = 0; t < types; ++t) {
@@ -69,7 +73,8 @@ inline RawFile parseRaw(const std::string& path) {
     f.plates = f.get<uint64_t>(at);
     at += 8;
     for (uint64_t i = 0; i < f.plates; ++i, at += 4) f.type.push_back(f.get<uint32_t>(at));
-    const uint64_t frames = f.get<uint64_t>(at);
+    const uint64_t frames = f.get<uint64_t>(at);  // the capacity: as many as published, written whole
+    EXPECT_EQ(frames, published);
     at += 8;
     for (uint64_t k = 0; k < frames; ++k, at += 8) f.times.push_back(f.get<double>(at));
     const uint32_t fields = f.get<uint32_t>(at);
@@ -84,6 +89,15 @@ inline RawFile parseRaw(const std::string& path) {
     at += 8 + 4 * f.bodies;
     EXPECT_EQ(f.get<uint32_t>(at), 0u);  // no body field
     at += 4;
+    const uint32_t parameters = f.get<uint32_t>(at);
+    at += 4;
+    for (uint32_t i = 0; i < parameters; ++i) {
+        std::string name = f.str(at);
+        const double value = f.get<double>(at);
+        at += 8;
+        f.str(at);  // unit
+        f.parameters.emplace_back(name, value);
+    }
     f.header = at;
     f.frameBytes = (52 + 16 * fields) * f.plates + 40 * f.bodies;
     EXPECT_EQ(f.bytes.size(), f.header + f.frameBytes * frames);
