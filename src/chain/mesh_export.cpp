@@ -5,8 +5,12 @@
 #include "io/number_format.hpp"
 #include "io/text.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cstring>
+#include <map>
+#include <tuple>
 #include <limits>
 #include <stdexcept>
 #include <string_view>
@@ -163,11 +167,32 @@ void check(const DeformedMesh& m, const char* writer) {
     if (m.normals.size() != n || m.field.size() != n || m.plate.size() != n)
         fail("normals, field and plate must have one entry per vertex");
     if (!m.colors.empty() && m.colors.size() != n) fail("colors must be empty or one per vertex");
+    for (const PointArray& a : m.arrays)
+        if (a.values.size() != n) fail("array " + a.name + " must have one value per vertex");
     if (m.triangles.size() % 3 != 0) fail("triangles must hold 3 indices each");
     if (n > kMaxVertices) fail(std::to_string(n) + " vertices are more than 2^31 - 1");
     if (m.triangles.size() > kMaxVertices) fail("more than 2^31 - 1 triangle indices");
     for (uint32_t i : m.triangles)
         if (i >= n) fail("triangle index " + std::to_string(i) + " past the last vertex");
+}
+
+// A PLY property name: letters, digits and '_' (a space would end it), never empty.
+std::string propertyName(const std::string& name) {
+    std::string r;
+    for (char c : name) r += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    return r.empty() ? "array" : r;
+}
+
+// The arrays' property names, each unlike the fixed properties and the others ("_" appended).
+std::vector<std::string> arrayProperties(const DeformedMesh& m, const std::string& part) {
+    std::vector<std::string> taken = {"x", "y", "z", "nx", "ny", "nz", "field", part, "red", "green", "blue"}, names;
+    for (const PointArray& a : m.arrays) {
+        std::string n = propertyName(a.name);
+        while (std::find(taken.begin(), taken.end(), n) != taken.end()) n += '_';
+        taken.push_back(n);
+        names.push_back(n);
+    }
+    return names;
 }
 
 uint8_t colorByte(float c) {
@@ -201,6 +226,64 @@ void dataArray(Out& o, const char* type, const std::string& name, int components
 }
 
 }  // namespace
+
+std::string arrayLabel(const std::string& name, const std::string& unit) {
+    return name + " [" + (unit.empty() ? "-" : unit) + "]";
+}
+
+Mesh weldVertices(const Mesh& mesh) {
+    // Exact equality of every float: the generators compute a shared corner by one formula,
+    // and a vertex that differs in any bit keeps its own (never a wrong merge).
+    using Key = std::tuple<float, float, float, float, float, float, float, float>;
+    std::map<Key, uint32_t> index;
+    std::vector<uint32_t> remap(mesh.vertexCount());
+    const bool uv = mesh.texcoords.size() == mesh.vertexCount();
+    Mesh out;
+    for (size_t v = 0; v < mesh.vertexCount(); ++v) {
+        const glm::vec3& p = mesh.positions[v];
+        const glm::vec3& n = mesh.normals[v];
+        const glm::vec2 t = uv ? mesh.texcoords[v] : glm::vec2(0);
+        const auto [it, added] = index.emplace(Key{p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y}, uint32_t(out.vertexCount()));
+        if (added) {
+            out.positions.push_back(p);
+            out.normals.push_back(n);
+            if (uv) out.texcoords.push_back(t);
+        }
+        remap[v] = it->second;
+    }
+    out.indices.reserve(mesh.indices.size());
+    for (uint32_t i : mesh.indices) out.indices.push_back(remap.at(i));
+    return out;
+}
+
+std::vector<float> plateValues(const ChainInfo& info, const std::vector<Mesh>& typeMeshes,
+                               const std::vector<StripState>& states, const std::vector<HermiteValues>& perPlate,
+                               const DeformOptions& options) {
+    if (states.size() != info.plateCount() || perPlate.size() != info.plateCount() ||
+        typeMeshes.size() != info.types.size())
+        throw std::invalid_argument("plateValues: " + std::to_string(perPlate.size()) + " values and " +
+                                    std::to_string(states.size()) + " states for " +
+                                    std::to_string(info.plateCount()) + " plates");
+    std::vector<float> values;
+    for (size_t i = 0; i < states.size(); ++i) {
+        if (!isDrawable(states[i])) continue;
+        const Mesh& mesh = typeMeshes.at(info.plateType[i]);
+        const double l = info.types[info.plateType[i]].pitch;
+        for (const glm::vec3& r : mesh.positions) {
+            const double x = options.rigidEnds ? std::clamp(double(r.x), -l / 2, l / 2) : double(r.x);
+            values.push_back(float(hermiteAt(perPlate[i], axialCoordinate(x, l))));
+        }
+    }
+    return values;
+}
+
+DeformedMesh placeBodies(const ChainInfo& info, const std::vector<Mesh>& bodyMeshes,
+                         const std::vector<BodyPose>& poses, const std::vector<uint8_t>& include) {
+    DeformedMesh m;
+    appendBodies(m, info, bodyMeshes, poses, include);
+    for (uint32_t& j : m.plate) j -= uint32_t(info.plateCount());
+    return m;
+}
 
 void appendBodies(DeformedMesh& m, const ChainInfo& info, const std::vector<Mesh>& bodyMeshes,
                   const std::vector<BodyPose>& poses, const std::vector<uint8_t>& include) {
@@ -277,7 +360,8 @@ MeshFormat parseMeshFormat(const std::string& name) {
     if (name == "ply") return MeshFormat::Ply;
     if (name == "obj") return MeshFormat::Obj;
     if (name == "vtp") return MeshFormat::Vtp;
-    throw std::invalid_argument("expected ply|obj|vtp, got '" + name + "'");
+    if (name == "vtm") return MeshFormat::Vtm;
+    throw std::invalid_argument("expected ply|obj|vtp|vtm, got '" + name + "'");
 }
 
 const char* meshFormatName(MeshFormat format) {
@@ -285,6 +369,7 @@ const char* meshFormatName(MeshFormat format) {
         case MeshFormat::Ply: return "ply";
         case MeshFormat::Obj: return "obj";
         case MeshFormat::Vtp: return "vtp";
+        case MeshFormat::Vtm: return "vtm";
     }
     return "?";
 }
@@ -294,11 +379,16 @@ void writePly(const DeformedMesh& m, const MeshExportMeta& meta, const PutBytes&
     const bool colors = !m.colors.empty();
     Out o(put);
     o.text("ply\nformat binary_little_endian 1.0\ncomment stripview: " + describe(meta) + "\ncomment field: " +
-           fieldLabel(meta) + " (the vertex property \"field\")\nelement vertex " +
-           std::to_string(m.vertexCount()) +
+           fieldLabel(meta) + " (the vertex property \"field\")\n");
+    const std::string part = propertyName(meta.partName.empty() ? "plate" : meta.partName);
+    const std::vector<std::string> names = arrayProperties(m, part);
+    for (size_t a = 0; a < names.size(); ++a)
+        o.text("comment array " + names[a] + ": " + oneLine(arrayLabel(m.arrays[a].name, m.arrays[a].unit)) + "\n");
+    o.text("element vertex " + std::to_string(m.vertexCount()) +
            "\nproperty float x\nproperty float y\nproperty float z\n"
            "property float nx\nproperty float ny\nproperty float nz\n"
-           "property float field\nproperty int plate\n");
+           "property float field\nproperty int " + part + "\n");
+    for (const std::string& n : names) o.text("property float " + n + "\n");
     if (colors) o.text("property uchar red\nproperty uchar green\nproperty uchar blue\n");
     o.text("element face " + std::to_string(m.triangleCount()) +
            "\nproperty list uchar int vertex_indices\nend_header\n");
@@ -307,6 +397,7 @@ void writePly(const DeformedMesh& m, const MeshExportMeta& meta, const PutBytes&
         for (int k = 0; k < 3; ++k) o.f32(m.normals[i][k]);
         o.f32(m.field[i]);
         o.u32(m.plate[i]);
+        for (const PointArray& a : m.arrays) o.f32(a.values[i]);
         if (colors)
             for (int k = 0; k < 3; ++k) o.byte(colorByte(m.colors[i][k]));
         o.endRecord();
@@ -319,14 +410,13 @@ void writePly(const DeformedMesh& m, const MeshExportMeta& meta, const PutBytes&
     o.flush();
 }
 
-void writeObj(const DeformedMesh& m, const MeshExportMeta& meta, const PutBytes& put) {
-    check(m, "writeObj");
+namespace {
+
+// One object of an OBJ file: its vertices, normals and faces, numbered on after `base` vertices
+// of the objects before it, a "g <group>_<i>" line where the part index changes.
+void objObject(Out& o, const DeformedMesh& m, const char* object, const char* group, size_t base) {
     const bool colors = !m.colors.empty();
-    Out o(put);
-    o.text("# stripview: " + describe(meta) + "\n# field: " + fieldLabel(meta) +
-           (colors ? " in the vertex colours (v x y z r g b)\n" : " (not written: OBJ has no vertex scalars)\n") +
-           "# " + std::to_string(m.vertexCount()) + " vertices, " + std::to_string(m.triangleCount()) +
-           " triangles, one group per plate\no stripview\n");
+    o.text(std::string("o ") + object + "\n");
     for (size_t i = 0; i < m.vertexCount(); ++i) {
         o.text("v");
         for (int k = 0; k < 3; ++k) o.byte(' '), o.num(m.positions[i][k]);
@@ -343,13 +433,13 @@ void writeObj(const DeformedMesh& m, const MeshExportMeta& meta, const PutBytes&
     }
     for (size_t t = 0; t < m.triangleCount(); ++t) {
         if (t == 0 || m.trianglePlate(t) != m.trianglePlate(t - 1)) {
-            o.text("g plate_");
+            o.text(std::string("g ") + group + "_");
             o.num(m.trianglePlate(t));
             o.byte('\n');
         }
         o.byte('f');
         for (int k = 0; k < 3; ++k) {
-            const uint32_t v = m.triangles[3 * t + size_t(k)] + 1;
+            const size_t v = m.triangles[3 * t + size_t(k)] + base + 1;
             o.byte(' ');
             o.num(v);
             o.text("//");
@@ -358,12 +448,39 @@ void writeObj(const DeformedMesh& m, const MeshExportMeta& meta, const PutBytes&
         o.byte('\n');
         o.endRecord();
     }
+}
+
+}  // namespace
+
+void writeObj(const DeformedMesh& m, const MeshExportMeta& meta, const PutBytes& put, const DeformedMesh* bodies) {
+    check(m, "writeObj");
+    if (bodies) check(*bodies, "writeObj");
+    if (bodies && m.colors.empty() != bodies->colors.empty())
+        throw std::invalid_argument("writeObj: plates and bodies must both have colours or neither");
+    if (bodies && m.vertexCount() + bodies->vertexCount() > kMaxVertices)
+        throw std::invalid_argument("writeObj: more than 2^31 - 1 vertices");
+    const bool colors = !m.colors.empty();
+    Out o(put);
+    o.text("# stripview: " + describe(meta) + "\n# field: " + fieldLabel(meta) +
+           (colors ? " in the vertex colours (v x y z r g b)\n" : " (not written: OBJ has no vertex scalars)\n") +
+           "# " + std::to_string(m.vertexCount()) + " vertices, " + std::to_string(m.triangleCount()) +
+           " triangles, one group per plate\n");
+    if (bodies)
+        o.text("# bodies: " + std::to_string(bodies->vertexCount()) + " vertices, " +
+               std::to_string(bodies->triangleCount()) + " triangles, one group per body\n");
+    objObject(o, m, "plates", "plate", 0);
+    if (bodies) objObject(o, *bodies, "bodies", "body", m.vertexCount());
     o.flush();
 }
 
 void writeVtp(const DeformedMesh& m, const MeshExportMeta& meta, const PutBytes& put, VtpEncoding enc) {
     check(m, "writeVtp");
-    const std::string field = meta.fieldName.empty() ? "field" : meta.fieldName;
+    // Without arrays the `field` under meta.fieldName, or no scalars at all where it is "".
+    const std::string& field = meta.fieldName;
+    const std::string scalars = !m.arrays.empty() ? (meta.scalars.empty() ? arrayLabel(m.arrays[0].name, m.arrays[0].unit)
+                                                                         : meta.scalars)
+                                                  : field;
+    const std::string part = meta.partName.empty() ? "plate" : meta.partName;
     const size_t nv = m.vertexCount(), nt = m.triangleCount();
     Out o(put);
     o.text("<?xml version=\"1.0\"?>\n<!-- stripview: " + xmlComment(describe(meta) + "; field: " + fieldLabel(meta)) +
@@ -374,11 +491,14 @@ void writeVtp(const DeformedMesh& m, const MeshExportMeta& meta, const PutBytes&
            "</DataArray>\n    </FieldData>\n"
            "    <Piece NumberOfPoints=\"" + std::to_string(nv) +
            "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" + std::to_string(nt) +
-           "\">\n      <PointData Scalars=\"" + xmlEscape(field) + "\" Normals=\"Normals\">\n");
+           "\">\n      <PointData" + (scalars.empty() ? "" : " Scalars=\"" + xmlEscape(scalars) + "\"") +
+           " Normals=\"Normals\">\n");
     dataArray<float>(o, "Float32", "Normals", 3, 3 * nv, enc, [&](size_t i) { return m.normals[i / 3][int(i % 3)]; });
-    dataArray<float>(o, "Float32", field, 1, nv, enc, [&](size_t i) { return m.field[i]; });
-    o.text("      </PointData>\n      <CellData Scalars=\"plate\">\n");
-    dataArray<int32_t>(o, "Int32", "plate", 1, nt, enc, [&](size_t t) { return m.trianglePlate(t); });
+    if (m.arrays.empty() && !field.empty()) dataArray<float>(o, "Float32", field, 1, nv, enc, [&](size_t i) { return m.field[i]; });
+    for (const PointArray& a : m.arrays)
+        dataArray<float>(o, "Float32", arrayLabel(a.name, a.unit), 1, nv, enc, [&](size_t i) { return a.values[i]; });
+    o.text("      </PointData>\n      <CellData Scalars=\"" + xmlEscape(part) + "\">\n");
+    dataArray<int32_t>(o, "Int32", part, 1, nt, enc, [&](size_t t) { return m.trianglePlate(t); });
     o.text("      </CellData>\n      <Points>\n");
     dataArray<float>(o, "Float32", "Points", 3, 3 * nv, enc, [&](size_t i) { return m.positions[i / 3][int(i % 3)]; });
     o.text("      </Points>\n      <Polys>\n");
@@ -386,6 +506,24 @@ void writeVtp(const DeformedMesh& m, const MeshExportMeta& meta, const PutBytes&
     dataArray<int32_t>(o, "Int32", "offsets", 1, nt, enc, [&](size_t t) { return 3 * (t + 1); });
     o.text("      </Polys>\n    </Piece>\n  </PolyData>\n</VTKFile>\n");
     o.flush();
+}
+
+uint64_t textBytesBound(MeshFormat format, const DeformedMesh& m, const DeformedMesh* bodies) {
+    constexpr uint64_t kFloat = 18, kInt = 11;  // "-1.23456789e-38 " at most, a 32-bit int and a space
+    const auto groups = [](const DeformedMesh& d) {
+        uint64_t n = 0;
+        for (size_t t = 0; t < d.triangleCount(); ++t) n += t == 0 || d.trianglePlate(t) != d.trianglePlate(t - 1);
+        return n;
+    };
+    const auto obj = [&](const DeformedMesh& d) {
+        const uint64_t v = d.vertexCount(), t = d.triangleCount();
+        return 64 + v * (2 + 3 * kFloat + (d.colors.empty() ? 0 : 3 * kFloat)) + v * (3 + 3 * kFloat) +
+               t * (2 + 3 * (1 + 2 * kInt + 2)) + groups(d) * (12 + kInt);
+    };
+    if (format == MeshFormat::Obj) return 1024 + obj(m) + (bodies ? obj(*bodies) : 0);
+    const uint64_t v = m.vertexCount(), t = m.triangleCount();
+    const uint64_t arrays = m.arrays.empty() ? 1 : m.arrays.size();
+    return 4096 + 256 * (arrays + 6) + v * (6 + arrays) * kFloat + t * 5 * kInt;
 }
 
 void writePvd(const std::vector<PvdEntry>& entries, const PutBytes& put) {
@@ -399,6 +537,17 @@ void writePvd(const std::vector<PvdEntry>& entries, const PutBytes& put) {
     o.flush();
 }
 
+void writeVtm(const std::vector<VtmBlock>& blocks, const MeshExportMeta& meta, const PutBytes& put) {
+    Out o(put);
+    o.text("<?xml version=\"1.0\"?>\n<!-- stripview: " + xmlComment(describe(meta)) + " -->\n<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\" "
+           "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <vtkMultiBlockDataSet>\n");
+    for (size_t i = 0; i < blocks.size(); ++i)
+        o.text("    <DataSet index=\"" + std::to_string(i) + "\" name=\"" + xmlEscape(blocks[i].name) + "\" file=\"" +
+               xmlEscape(blocks[i].file) + "\"/>\n");
+    o.text("  </vtkMultiBlockDataSet>\n</VTKFile>\n");
+    o.flush();
+}
+
 void exportMesh(const std::string& path, MeshFormat format, const DeformedMesh& mesh, const MeshExportMeta& meta,
                 VtpEncoding encoding, const OutputOptions& options) {
     writeAtomically(path, [&](const PutBytes& put) {
@@ -406,6 +555,7 @@ void exportMesh(const std::string& path, MeshFormat format, const DeformedMesh& 
             case MeshFormat::Ply: writePly(mesh, meta, put); break;
             case MeshFormat::Obj: writeObj(mesh, meta, put); break;
             case MeshFormat::Vtp: writeVtp(mesh, meta, put, encoding); break;
+            case MeshFormat::Vtm: throw std::invalid_argument("exportMesh: a .vtm's blocks are files of their own");
         }
     }, options);
 }

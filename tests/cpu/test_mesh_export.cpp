@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "chain/body_mesh.hpp"
 #include "chain/demo_chain.hpp"
 #include "chain/mesh_export.hpp"
 #include "chain/plate_mesh.hpp"
@@ -266,7 +267,7 @@ TEST(MeshExport, ObjReadsBack) {
         ASSERT_EQ(obj.v.size(), m.vertexCount());
         ASSERT_EQ(obj.vn.size(), m.vertexCount());
         ASSERT_EQ(obj.faceV.size(), m.triangles.size());
-        EXPECT_EQ(obj.objects, std::vector<std::string>{"stripview"});
+        EXPECT_EQ(obj.objects, std::vector<std::string>{"plates"});
         for (size_t i = 0; i < m.vertexCount(); ++i) {
             ASSERT_EQ(obj.v[i].size(), colors ? 6u : 3u);
             for (int k = 0; k < 3; ++k) {
@@ -378,6 +379,147 @@ TEST(MeshExport, VtpIsWellFormedWithEveryArray) {
         MeshExportMeta odd = meta();
         odd.fieldName = "von <Mises> & \"co\"";
         checkVtp(tinyMesh(3, false), odd, enc);
+    }
+}
+
+// Named arrays: each under "<name> [<unit>]" ("[-]" without a unit), Scalars the one meta
+// names, the per-triangle index under the meta's part name; no `field` array beside them.
+TEST(MeshExport, VtpWritesEveryArrayWithItsUnit) {
+    DeformedMesh m = tinyMesh(4, false);
+    m.arrays = {{"stress", "MPa", {1, 2, 3, 4}}, {"strain", "", {-1e-4f, 0, 1e-4f, 2e-4f}}};
+    MeshExportMeta info = meta();
+    info.partName = "body";
+    info.scalars = "strain [-]";
+    for (VtpEncoding enc : {VtpEncoding::Base64, VtpEncoding::Ascii}) {
+        XmlElement root;
+        ASSERT_EQ(parseXml(collect([&](const PutBytes& put) { writeVtp(m, info, put, enc); }), root), "");
+        const XmlElement& piece = *root.child("PolyData")->child("Piece");
+        const auto point = vtpArrays(*piece.child("PointData"));
+        std::set<std::string> names;
+        for (const auto& [name, values] : point) names.insert(name);
+        EXPECT_EQ(names, (std::set<std::string>{"Normals", "stress [MPa]", "strain [-]"}));
+        EXPECT_EQ(piece.child("PointData")->attr("Scalars"), "strain [-]");
+        EXPECT_EQ(point.at("stress [MPa]"), (std::vector<double>{1, 2, 3, 4}));
+        EXPECT_EQ(float(point.at("strain [-]")[3]), 2e-4f);
+        const auto cell = vtpArrays(*piece.child("CellData"));
+        EXPECT_EQ(cell.count("body"), 1u);
+        EXPECT_EQ(cell.count("plate"), 0u);
+    }
+    // A mesh with neither arrays nor a field name (bodies without a field): no scalars at all.
+    MeshExportMeta bare = meta();
+    bare.fieldName = "";
+    XmlElement root;
+    ASSERT_EQ(parseXml(collect([&](const PutBytes& put) { writeVtp(tinyMesh(3, false), bare, put); }), root), "");
+    const XmlElement& pd = *root.child("PolyData")->child("Piece")->child("PointData");
+    EXPECT_EQ(pd.attr("Scalars"), "");
+    EXPECT_EQ(vtpArrays(pd).size(), 1u) << "Normals alone";
+    EXPECT_EQ(arrayLabel("curvature", "1/m"), "curvature [1/m]");
+}
+
+TEST(MeshExport, PlyWritesEveryArrayAsAProperty) {
+    DeformedMesh m = tinyMesh(3, true);
+    // A field called "field" and one whose name has a space: properties of their own names.
+    m.arrays = {{"field", "", {1, 2, 3}}, {"von Mises", "MPa", {4, 5, 6}}};
+    const PlyFile f = readPly(collect([&](const PutBytes& put) { writePly(m, meta(), put); }));
+    ASSERT_EQ(f.error, "");
+    EXPECT_EQ(f.vertex.at("field_"), (std::vector<double>{1, 2, 3}));
+    EXPECT_EQ(f.vertex.at("von_Mises"), (std::vector<double>{4, 5, 6}));
+    EXPECT_EQ(f.vertex.at("field").at(0), -3.5);
+    EXPECT_NE(std::find(f.comments.begin(), f.comments.end(), "array von_Mises: von Mises [MPa]"), f.comments.end());
+    EXPECT_EQ(f.vertex.at("red").size(), 3u);
+}
+
+TEST(MeshExport, VtmNamesEveryBlockInOrder) {
+    XmlElement root;
+    ASSERT_EQ(parseXml(collect([&](const PutBytes& put) {
+                  writeVtm({{"plates", "f/a_plates.vtp"}, {"pins", "f/a_pins.vtp"}, {"a&b", "x.vtp"}}, meta(), put);
+              }),
+                       root),
+              "");
+    EXPECT_EQ(root.attr("type"), "vtkMultiBlockDataSet");
+    ASSERT_NE(root.child("vtkMultiBlockDataSet"), nullptr);
+    const auto sets = root.child("vtkMultiBlockDataSet")->all("DataSet");
+    ASSERT_EQ(sets.size(), 3u);
+    EXPECT_EQ(sets[1]->attr("index"), "1");
+    EXPECT_EQ(sets[1]->attr("name"), "pins");
+    EXPECT_EQ(sets[1]->attr("file"), "f/a_pins.vtp");
+    EXPECT_EQ(sets[2]->attr("name"), "a&b");
+}
+
+// Welding merges the vertices a smooth surface shares and keeps the ones of a crease apart.
+TEST(MeshExport, WeldSharesSmoothVerticesOnly) {
+    // Two coplanar triangles with their own corners (6 vertices) and a third folded up at the
+    // shared edge x = 1: the flat pair welds to 4, the folded one keeps its 3.
+    Mesh m;
+    const glm::vec3 up(0, 0, 1), side = glm::normalize(glm::vec3(1, 0, 1));
+    const glm::vec3 corners[] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    for (const glm::vec3& c : corners) m.positions.push_back(c), m.normals.push_back(up);
+    for (const glm::vec3& c : {glm::vec3(1, 0, 0), glm::vec3(1.5f, 0.5f, -0.5f), glm::vec3(1, 1, 0)})
+        m.positions.push_back(c), m.normals.push_back(side);
+    m.indices = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+    const Mesh w = weldVertices(m);
+    EXPECT_EQ(w.vertexCount(), 4u + 3u);
+    ASSERT_EQ(w.indices.size(), m.indices.size());
+    for (size_t i = 0; i < m.indices.size(); ++i) {
+        EXPECT_EQ(w.positions[w.indices[i]], m.positions[m.indices[i]]) << i;
+        EXPECT_EQ(w.normals[w.indices[i]], m.normals[m.indices[i]]) << i;
+    }
+    // The generators already share theirs: welding changes no vertex count of a plate.
+    for (const Mesh& plate : fixture().meshes) EXPECT_EQ(weldVertices(plate).vertexCount(), plate.vertexCount());
+}
+
+// plateValues is the core's field evaluation: with each plate's own field numbers it gives the
+// field deformVertex gives, vertex for vertex (the rigid ends clamped alike).
+TEST(MeshExport, PlateValuesAreTheCoresField) {
+    const Fixture& f = fixture();
+    const ChainInfo& info = f.chain.info();
+    std::vector<StripState> states = f.states;
+    states[3].phi0 = NAN;  // skipped by both
+    const DeformedMesh m = deformPlates(info, f.meshes, states, 100, {});
+    std::vector<HermiteValues> h;
+    for (const StripState& s : states) h.push_back(fieldHermite(s));
+    const std::vector<float> v = plateValues(info, f.meshes, states, h, {});
+    ASSERT_EQ(v.size(), m.vertexCount());
+    size_t off = 0;
+    for (size_t i = 0; i < v.size(); ++i) off += std::abs(v[i] - m.field[i]) > 1e-5f * std::max(1.0f, std::abs(m.field[i]));
+    EXPECT_EQ(off, 0u);
+    EXPECT_THROW(plateValues(info, f.meshes, states, {}, {}), std::invalid_argument);
+}
+
+TEST(MeshExport, PlacedBodiesAreNumberedAmongTheBodies) {
+    DemoChain demo{DemoParams{}};
+    const ChainInfo& info = demo.info();
+    ASSERT_GT(info.bodyCount(), 2u);
+    std::vector<BodyPose> poses;
+    demo.readBodyPoses(0, poses);
+    std::vector<Mesh> meshes;
+    for (const BodyType& t : info.bodyTypes) meshes.push_back(makeBodyMesh(t));
+    std::vector<uint8_t> include(info.bodyCount(), 0);
+    include[1] = include[2] = 1;
+    const DeformedMesh m = placeBodies(info, meshes, poses, include);
+    EXPECT_EQ(m.vertexCount(), meshes[info.bodyType[1]].vertexCount() + meshes[info.bodyType[2]].vertexCount());
+    EXPECT_EQ(std::set<uint32_t>(m.plate.begin(), m.plate.end()), (std::set<uint32_t>{1, 2}));
+}
+
+// The text formats' bound (what export checks --max-size against without formatting twice):
+// never below what the writer writes, and not far above it.
+TEST(MeshExport, TextBoundHoldsEveryTextWrite) {
+    const Fixture& f = fixture();
+    DeformedMesh chain = deformPlates(f.chain.info(), f.meshes, f.states, 100, {});
+    chain.arrays = {{"stress", "MPa", chain.field}, {"strain", "", chain.field}};
+    DeformedMesh odd = tinyMesh(5, true);
+    odd.positions[1] = {-1.17549435e-38f, 3.40282347e38f, -1.0e-7f};  // the longest numbers
+    for (const DeformedMesh* m : {&chain, &odd}) {
+        const uint64_t vtp = collect([&](const PutBytes& put) { writeVtp(*m, meta(), put, VtpEncoding::Ascii); }).size();
+        EXPECT_GE(textBytesBound(MeshFormat::Vtp, *m), vtp);
+        DeformedMesh colored = *m;
+        colored.colors.assign(colored.vertexCount(), glm::vec3(0.123456789f, 1, 0));
+        const uint64_t obj = collect([&](const PutBytes& put) { writeObj(colored, meta(), put, &colored); }).size();
+        EXPECT_GE(textBytesBound(MeshFormat::Obj, colored, &colored), obj);
+        if (m == &chain) {
+            EXPECT_LT(textBytesBound(MeshFormat::Vtp, *m), 3 * vtp);
+            EXPECT_LT(textBytesBound(MeshFormat::Obj, colored, &colored), 3 * obj);
+        }
     }
 }
 
