@@ -32,6 +32,8 @@ PACKAGES=(
   pybind11-dev python3-dev python3-numpy python3-pytest    # the Python package and its tests
   python3-nbclient python3-nbformat python3-ipykernel      # its example notebook, run by the tests
   python3-venv python3-pip                                 # pip install ./python, offline, in its test
+  python3-paraview                                         # pvpython (and paraview): reads the exports in a test;
+                                                           # it replaces python3-vtk9 (the two conflict)
 )
 # npm installs the browser tests' drivers (playwright-core for chromium, puppeteer-core for
 # firefox-esr over WebDriver BiDi); a Node from elsewhere brings its own.

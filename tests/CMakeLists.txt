@@ -77,6 +77,22 @@ add_dependencies(stripview_cli_tests stripview)
 stripview_unity(stripview_cli_tests)
 gtest_discover_tests(stripview_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
+# Exports read by real clients (label cpu): cli/export_vtk_check.py runs `stripview export`
+# and reads the .pvd, its .vtm and their blocks with ParaView's pvpython (Debian's
+# python3-paraview: its PVD reader and VTK's XML readers); without pvpython, with the VTK of
+# /usr/bin/python3 (python3-vtk9) alone, skipped (77) where that has none. About 5 s.
+if(NOT CMAKE_CROSSCOMPILING)
+  find_program(PVPYTHON pvpython)
+  if(PVPYTHON)
+    set(_vtk_check ${PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_vtk_check.py ${STRIPVIEW_TEST_BIN})
+  else()
+    message(WARNING "pvpython not found (Debian python3-paraview): the export test reads with python3's VTK alone")
+    set(_vtk_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_vtk_check.py ${STRIPVIEW_TEST_BIN} --vtk-only)
+  endif()
+  add_test(NAME export.vtk_readers COMMAND ${_vtk_check})
+  set_tests_properties(export.vtk_readers PROPERTIES LABELS cpu TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()
+
 # GL tests (label gl): Mesa llvmpipe through headless EGL, run twice: in the default context
 # (ES 3.2 on Mesa, instancing and MSAA available) and in a true ES 2.0 context
 # (MESA_GLES_VERSION_OVERRIDE=2.0: no instancing, so the replicated batches are exercised).

@@ -38,7 +38,7 @@ bool isOurFolderName(const std::string& name) {
     return name.find('/') == std::string::npos && name[0] != '.';
 }
 
-// The .vtp files of one of our folders and then the folder (left where anything else is in
+// The .vtp and .vtm files of one of our folders and then the folder (left where anything else is in
 // it). std::filesystem, not lstat/readdir: a 32-bit build without large-file stat gets
 // EOVERFLOW for a 64-bit inode (armhf).
 void removeOurFolder(const std::string& path) {
@@ -47,7 +47,7 @@ void removeOurFolder(const std::string& path) {
     if (!fs::is_directory(fs::symlink_status(path, ec))) return;
     std::vector<fs::path> members;
     for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
-        if (it->path().extension() == ".vtp" && fs::is_regular_file(it->symlink_status(ec))) members.push_back(it->path());
+        if ((it->path().extension() == ".vtp" || it->path().extension() == ".vtm") && fs::is_regular_file(it->symlink_status(ec))) members.push_back(it->path());
     for (const fs::path& m : members) fs::remove(m, ec);
     ::rmdir(path.c_str());
 }

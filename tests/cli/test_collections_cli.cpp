@@ -53,7 +53,7 @@ std::vector<std::string> listedFiles(const std::string& pvd) {
     return files;
 }
 
-// The source named in a .vtp's header comment ("x.svr, t = ... s, zoom ..."): which run wrote it.
+// The source named in a .vtm's (.vtp's) header comment ("x.svr, t = ... s, zoom ..."): which run wrote it.
 std::string sourceOf(const std::string& vtp) {
     const std::string text = t::readFile(vtp);
     for (const char* run : {"a.svr", "b.svr"})
@@ -79,7 +79,7 @@ std::string expectWholeCollection(const TempDir& d, const std::string& pvd, size
         EXPECT_EQ(n.find(".tmp"), std::string::npos) << n;
         if (std::filesystem::is_directory(d / n)) {
             EXPECT_EQ(folders.count(n), 1u) << "a folder left over: " << n;
-            EXPECT_EQ(TempDir::namesIn(d / n).size(), files.size()) << n;
+            EXPECT_EQ(TempDir::namesIn(d / n).size(), 2 * files.size()) << n;  // a .vtm and its plates' .vtp
         }
     }
     return run;

@@ -15,6 +15,7 @@
 
 #include "chain/body_mesh.hpp"
 #include "chain/demo_chain.hpp"
+#include "chain/mesh_export.hpp"
 #include "chain/plate_mesh.hpp"
 #include "chain/results_file.hpp"
 #include "image/colormap.hpp"
@@ -52,7 +53,8 @@ std::string smallDemo(const TempDir& d, bool bodies = false) {
 
 size_t meshVertices(const ChainInfo& info, const char* preset) {
     std::vector<size_t> perType;
-    for (const PlateType& type : info.types) perType.push_back(makePlateMesh(type, tessellation(preset)).vertexCount());
+    for (const PlateType& type : info.types)
+        perType.push_back(weldVertices(makePlateMesh(type, tessellation(preset))).vertexCount());
     size_t n = 0;
     for (uint32_t type : info.plateType) n += perType[type];
     return n;
@@ -84,21 +86,25 @@ double timeValue(const t::XmlElement& vtp) {
 TEST(ExportCli, PlyOfAResultsFileIsTheCoreResult) {
     TempDir d;
     const std::string svr = smallDemo(d), ply = d / "a.ply";
-    const auto r = runStripview("export " + shellQuote(svr) + " --frame 1 --zoom 50 --tessellation coarse -o " +
-                                shellQuote(ply));
+    const auto r = runStripview("export " + shellQuote(svr) + " --frame 1 --zoom 50 --tessellation coarse "
+                                "--quantities strain,curvature -o " + shellQuote(ply));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out, "");
     EXPECT_EQ(r.err, "");
     EXPECT_FALSE(exists(ply + ".tmp"));
+    EXPECT_FALSE(exists(d / "a_bodies.ply")) << "no bodies: no file of theirs";
 
     auto file = ResultsFile::open(svr);
     const ChainInfo& info = file->info();
     std::vector<StripState> states;
     file->readFrame(1, states);
     std::vector<Mesh> meshes;
-    for (const PlateType& type : info.types) meshes.push_back(makePlateMesh(type, tessellation("coarse")));
+    for (const PlateType& type : info.types) meshes.push_back(weldVertices(makePlateMesh(type, tessellation("coarse"))));
 
     const t::PlyFile f = t::readPly(t::readFile(ply));
+    // Every field and each quantity asked for: a property, its unit in a comment.
+    for (const char* c : {"array stress: stress [MPa]", "array strain: strain [-]", "array curvature: curvature [1/m]"})
+        EXPECT_NE(std::find(f.comments.begin(), f.comments.end(), c), f.comments.end()) << c;
     ASSERT_EQ(f.error, "");
     EXPECT_EQ(f.bytesLeft, 0u);
     ASSERT_EQ(f.elements.size(), 2u);
@@ -120,15 +126,19 @@ TEST(ExportCli, PlyOfAResultsFileIsTheCoreResult) {
             ASSERT_EQ(float(f.vertex.at("nx")[v]), float(c.normal.x));
             ASSERT_EQ(float(f.vertex.at("field")[v]), float(c.field));
             ASSERT_EQ(f.vertex.at("plate")[v], double(p));
+            ASSERT_NEAR(f.vertex.at("stress")[v], c.field, 1e-5 * std::max(1.0, std::abs(c.field))) << p << " " << i;
+            const double strain = glm::length(states[p].B - states[p].A) / l - 1;
+            ASSERT_NEAR(f.vertex.at("strain")[v], strain, 1e-9) << p;  // constant along the plate
         }
         faces += mesh.triangleCount();
     }
     EXPECT_EQ(f.elements[1].count, faces);
 }
 
-// The rigid bodies follow the plates in the mesh: body j as `plate` plateCount + j, its mesh
-// placed at the pose the file holds for that frame; --no-pins and --pulleys off leave them out.
-TEST(ExportCli, PinsAndPulleysFollowThePlates) {
+// The rigid bodies are a mesh of their own: in a PLY beside the plates' (<stem>_bodies.ply), body
+// j as `body` j, its mesh placed at the pose the file holds for that frame; the plates' PLY
+// holds the plates alone; --no-pins and --pulleys off leave the bodies out.
+TEST(ExportCli, PinsAndPulleysAreAMeshOfTheirOwn) {
     TempDir d;
     const std::string svr = smallDemo(d, true), ply = d / "a.ply";
     auto r = runStripview("export " + shellQuote(svr) + " --frame 1 --tessellation coarse -o " + shellQuote(ply));
@@ -138,14 +148,22 @@ TEST(ExportCli, PinsAndPulleysFollowThePlates) {
     ASSERT_EQ(info.bodyCount(), 4u + 2u * 50u);
     std::vector<BodyPose> poses;
     file->readBodyPoses(1, poses);
-    const t::PlyFile f = t::readPly(t::readFile(ply));
+    EXPECT_EQ(t::readPly(t::readFile(ply)).vertex.at("x").size(), meshVertices(info, "coarse"));
+    const t::PlyFile f = t::readPly(t::readFile(d / "a_bodies.ply"));
     ASSERT_EQ(f.error, "");
-    size_t v = meshVertices(info, "coarse");
-    for (size_t j = 0; j < info.bodyCount(); ++j) {
-        const Mesh mesh = makeBodyMesh(info.bodyTypes[info.bodyType[j]]);
+    ASSERT_EQ(f.vertex.count("plate"), 0u);
+    ASSERT_EQ(f.vertex.count("stress"), 0u) << "no plate field on the bodies";
+    size_t v = 0;
+    std::vector<size_t> order;  // the pins first, then the sheaves (a block each in a .vtm)
+    for (BodyKind kind : {BodyKind::Pin, BodyKind::Sheave})
+        for (size_t j = 0; j < info.bodyCount(); ++j)
+            if (info.bodyTypes[info.bodyType[j]].kind == kind) order.push_back(j);
+    ASSERT_EQ(order.size(), info.bodyCount());
+    for (size_t j : order) {
+        const Mesh mesh = weldVertices(makeBodyMesh(info.bodyTypes[info.bodyType[j]]));
         for (size_t i = 0; i < mesh.vertexCount(); ++i, ++v) {
             ASSERT_LT(v, f.vertex.at("x").size());
-            ASSERT_EQ(f.vertex.at("plate")[v], double(info.plateCount() + j)) << "vertex " << v;
+            ASSERT_EQ(f.vertex.at("body")[v], double(j)) << "vertex " << v;
             const glm::dvec3 p = placePoint(poses[j], glm::dvec3(mesh.positions[i]));
             const glm::dvec3 got(f.vertex.at("x")[v], f.vertex.at("y")[v], f.vertex.at("z")[v]);
             ASSERT_LT(glm::length(got - p), 1e-7) << "body " << j << " vertex " << i;
@@ -156,6 +174,52 @@ TEST(ExportCli, PinsAndPulleysFollowThePlates) {
                      shellQuote(d / "b.ply"));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(t::readPly(t::readFile(d / "b.ply")).vertex.at("x").size(), meshVertices(info, "coarse"));
+    EXPECT_FALSE(exists(d / "b_bodies.ply"));
+    // OBJ: one file, the bodies an object after the plates'.
+    r = runStripview("export " + shellQuote(svr) + " --frame 1 --tessellation coarse -o " + shellQuote(d / "a.obj"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const t::ObjFile obj = t::readObj(t::readFile(d / "a.obj"));
+    ASSERT_EQ(obj.error, "");
+    EXPECT_EQ(obj.objects, (std::vector<std::string>{"plates", "bodies"}));
+    EXPECT_EQ(obj.v.size(), meshVertices(info, "coarse") + v);
+    EXPECT_EQ(obj.groups.back(), "body_" + std::to_string(order.back()));
+}
+
+// A .vtm: the plates, pins and sheaves as blocks of their own, each a .vtp in a folder beside it
+// (read by ParaView and VTK in cli/export_vtk_check.py).
+TEST(ExportCli, VtmHasABlockPerKindOfPart) {
+    TempDir d;
+    const std::string svr = smallDemo(d, true), vtm = d / "chain.vtm";
+    const auto r = runStripview("export " + shellQuote(svr) + " --tessellation coarse --quantities twist -o " +
+                                shellQuote(vtm));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    const t::XmlElement root = readXmlFile(vtm);
+    EXPECT_EQ(root.attr("type"), "vtkMultiBlockDataSet");
+    ASSERT_NE(root.child("vtkMultiBlockDataSet"), nullptr);
+    const auto sets = root.child("vtkMultiBlockDataSet")->all("DataSet");
+    ASSERT_EQ(sets.size(), 3u);
+    const std::string folder = sets[0]->attr("file").substr(0, sets[0]->attr("file").find('/'));
+    EXPECT_EQ(d.names(), (std::set<std::string>{"x.svr", "chain.vtm", folder}));
+    EXPECT_EQ(TempDir::namesIn(d / folder),
+              (std::set<std::string>{"chain_plates.vtp", "chain_pins.vtp", "chain_sheaves.vtp"}));
+    const char* names[] = {"plates", "pins", "sheaves"};
+    for (size_t i = 0; i < 3; ++i) {
+        SCOPED_TRACE(names[i]);
+        EXPECT_EQ(sets[i]->attr("name"), names[i]);
+        const t::XmlElement vtp = readXmlFile(d / sets[i]->attr("file"));
+        std::set<std::string> point;
+        for (const t::XmlElement* a : piece(vtp).child("PointData")->all("DataArray")) point.insert(a->attr("Name"));
+        const std::string cell = piece(vtp).child("CellData")->child("DataArray")->attr("Name");
+        if (i == 0) {
+            EXPECT_EQ(point, (std::set<std::string>{"Normals", "stress [MPa]", "stress_minus_z [MPa]", "tension [N]",
+                                                    "twist [rad]"}));
+            EXPECT_EQ(cell, "plate");
+        } else {
+            EXPECT_EQ(point, std::set<std::string>{"Normals"}) << "the demo's bodies carry no field";
+            EXPECT_EQ(cell, "body");
+        }
+    }
 }
 
 TEST(ExportCli, ObjAndVtpOfOneTime) {
@@ -193,7 +257,8 @@ TEST(ExportCli, ObjAndVtpOfOneTime) {
             names.insert(a->attr("Name"));
             EXPECT_EQ(a->attr("format"), *extra ? "ascii" : "binary");
         }
-        EXPECT_EQ(names, (std::set<std::string>{"Normals", "stress"}));
+        EXPECT_EQ(names, (std::set<std::string>{"Normals", "stress [MPa]", "stress_minus_z [MPa]", "tension [N]"}))
+            << "every field, each with its unit";
     }
     // --format names the format whatever the file is called.
     r = runStripview("export " + shellQuote(svr) + " --format vtp --tessellation coarse -o " + shellQuote(d / "mesh.xml"));
@@ -208,10 +273,12 @@ TEST(ExportCli, NoInputIsTheDemoChain) {
     const t::XmlElement vtp = readXmlFile(d / "demo.vtp");
     const DemoChain demo{DemoParams{}};
     EXPECT_EQ(demo.info().plateCount(), 1000u);
-    size_t bodies = 0;  // its pins and sheaves follow the plates
-    for (uint32_t type : demo.info().bodyType) bodies += makeBodyMesh(demo.info().bodyTypes[type]).vertexCount();
-    EXPECT_GT(bodies, 0u);
-    EXPECT_EQ(piece(vtp).attr("NumberOfPoints"), std::to_string(meshVertices(demo.info(), "coarse") + bodies));
+    EXPECT_EQ(demo.info().bodyCount(), 204u);
+    // A .vtp holds the plates; the bodies are the .vtm's (said, not dropped without a word).
+    EXPECT_EQ(piece(vtp).attr("NumberOfPoints"), std::to_string(meshVertices(demo.info(), "coarse")));
+    EXPECT_NE(r.err.find("warning: " + (d / "demo.vtp") + " holds the plates; the 204 bodies are written to a .vtm"),
+              std::string::npos)
+        << r.err;
 }
 
 TEST(ExportCli, AllFramesWritesOneVtpPerFrameAndTheCollection) {
@@ -229,7 +296,8 @@ TEST(ExportCli, AllFramesWritesOneVtpPerFrameAndTheCollection) {
     for (const std::string& n : names)
         if (n.rfind("run_frames.", 0) == 0) folder = n;
     ASSERT_EQ(folder.size(), std::string("run_frames.").size() + 12) << *names.begin();
-    EXPECT_EQ(TempDir::namesIn(d / folder), (std::set<std::string>{"run_0.vtp", "run_1.vtp", "run_2.vtp"}));
+    EXPECT_EQ(TempDir::namesIn(d / folder), (std::set<std::string>{"run_0.vtm", "run_0_plates.vtp", "run_1.vtm",
+                                                                   "run_1_plates.vtp", "run_2.vtm", "run_2_plates.vtp"}));
 
     const ChainInfo info = ResultsFile::open(svr)->info();
     const t::XmlElement root = readXmlFile(pvd);
@@ -245,9 +313,16 @@ TEST(ExportCli, AllFramesWritesOneVtpPerFrameAndTheCollection) {
         if (k > 0) {
             EXPECT_GT(time, std::stod(sets[k - 1]->attr("timestep")));
         }
-        EXPECT_EQ(sets[k]->attr("file"), folder + "/run_" + std::to_string(k) + ".vtp");
-        const std::string text = t::readFile(d / sets[k]->attr("file"));
-        const t::XmlElement vtp = readXmlFile(d / sets[k]->attr("file"));
+        EXPECT_EQ(sets[k]->attr("file"), folder + "/run_" + std::to_string(k) + ".vtm");
+        const t::XmlElement vtm = readXmlFile(d / sets[k]->attr("file"));
+        ASSERT_NE(vtm.child("vtkMultiBlockDataSet"), nullptr);
+        const auto blocks = vtm.child("vtkMultiBlockDataSet")->all("DataSet");
+        ASSERT_EQ(blocks.size(), 1u) << "plates only";
+        EXPECT_EQ(blocks[0]->attr("name"), "plates");
+        EXPECT_EQ(blocks[0]->attr("file"), "run_" + std::to_string(k) + "_plates.vtp") << "beside the .vtm";
+        const std::string plates = d / (folder + "/" + blocks[0]->attr("file"));
+        const std::string text = t::readFile(plates);
+        const t::XmlElement vtp = readXmlFile(plates);
         EXPECT_EQ(piece(vtp).attr("NumberOfPoints"), std::to_string(meshVertices(info, "coarse")));
         EXPECT_EQ(timeValue(vtp), info.frameTimes[k]);
         const size_t z = text.find("zoom ");
@@ -256,6 +331,33 @@ TEST(ExportCli, AllFramesWritesOneVtpPerFrameAndTheCollection) {
     // One zoom for the whole run (the auto zoom of the most deformed frame), not 100.
     EXPECT_EQ(zooms.size(), 1u);
     EXPECT_EQ(zooms.count("zoom 100"), 0u);
+}
+
+// --every 2 of 3 frames: frames 0 and 2; -v prints the estimate before writing, and the
+// estimate is close to what was written (the first frame's size times the frames).
+TEST(ExportCli, EveryNthFrameWithTheSizeEstimateFirst) {
+    TempDir d;
+    const std::string svr = smallDemo(d, true), pvd = d / "run.pvd";
+    const auto r = runStripview("export " + shellQuote(svr) + " --all-frames --every 2 -v --tessellation coarse -o " +
+                                shellQuote(pvd));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const ChainInfo info = ResultsFile::open(svr)->info();
+    const t::XmlElement root = readXmlFile(pvd);
+    ASSERT_NE(root.child("Collection"), nullptr);
+    const auto sets = root.child("Collection")->all("DataSet");
+    ASSERT_EQ(sets.size(), 2u);
+    EXPECT_EQ(std::stod(sets[0]->attr("timestep")), info.frameTimes[0]);
+    EXPECT_EQ(std::stod(sets[1]->attr("timestep")), info.frameTimes[2]);
+    const size_t at = r.err.find("stripview export: writing about ");
+    ASSERT_EQ(at, 0u) << r.err;
+    EXPECT_NE(r.err.find(" (2 frames of "), std::string::npos) << r.err;
+    const double estimate = std::stod(r.err.substr(at + 32));  // "123 kB" or "1.23 MB"
+    const std::string unit = r.err.substr(r.err.find(' ', at + 32) + 1, 2);
+    uint64_t bytes = std::filesystem::file_size(pvd);
+    const std::string folder = sets[0]->attr("file").substr(0, sets[0]->attr("file").find('/'));
+    for (const auto& e : std::filesystem::directory_iterator(d / folder)) bytes += e.file_size();
+    const double written = double(bytes) / (unit == "MB" ? 1e6 : unit == "kB" ? 1e3 : 1);
+    EXPECT_NEAR(estimate, written, 0.05 * written) << r.err;
 }
 
 TEST(ExportCli, PlatesThatAreNotFiniteAreSkippedWithAWarning) {
@@ -279,16 +381,23 @@ TEST(ExportCli, BadInputExitsWithTwoAndWritesNothing) {
     const std::string svr = smallDemo(d), csv = d.file("bad.csv", "not,a,results,file\n");
     const std::string in = shellQuote(svr);
     const std::pair<std::string, std::string> cases[] = {
-        {in + " --format stl -o " + shellQuote(d / "a.ply"), "--format: expected ply|obj|vtp, got 'stl'"},
-        {in + " --all-frames -o " + shellQuote(d / "a.ply"), "--all-frames: writes .vtp files and a .pvd collection, not --format ply"},
-        {in + " --all-frames --format ply -o " + shellQuote(d / "a.pvd"), "--all-frames: writes .vtp files"},
-        {in + " --all-frames -o " + shellQuote(d / "a.vtp"), "--all-frames: -o names the .pvd collection"},
+        {in + " --format stl -o " + shellQuote(d / "a.ply"), "--format: expected ply|obj|vtp|vtm, got 'stl'"},
+        {in + " --all-frames -o " + shellQuote(d / "a.ply"), "--all-frames: writes .vtm files and a .pvd collection, not --format ply"},
+        {in + " --all-frames --format ply -o " + shellQuote(d / "a.pvd"), "--all-frames: writes .vtm files"},
+        {in + " --all-frames -o " + shellQuote(d / "a.vtp"), "--all-frames: writes .vtm files and a .pvd collection, not --format vtp"},
+        {in + " --all-frames -o " + shellQuote(d / "a.vtm"), "--all-frames: -o names the .pvd collection"},
         {in + " -o " + shellQuote(d / "a.pvd"), "a.pvd: a .pvd collection needs --all-frames"},
         {in + " -o " + shellQuote(d / "a.stl"), "a.stl: cannot tell the format"},
         {in + " --format ply -o " + shellQuote(d / "a.obj"), "a.obj does not end in .ply (--format ply)"},
         {in + " --frame 3 -o " + shellQuote(d / "a.ply"), "--frame: 3 is past the last frame 2"},
         {in + " --zoom big -o " + shellQuote(d / "a.ply"), "--zoom: expected a factor 0..1e6 or 'auto', got 'big'"},
-        {in + " --ascii -o " + shellQuote(d / "a.ply"), "--ascii: only for vtp"},
+        {in + " --ascii -o " + shellQuote(d / "a.ply"), "--ascii: only for vtp and vtm"},
+        {in + " --every 2 -o " + shellQuote(d / "a.ply"), "--every: only with --all-frames"},
+        {in + " --max-size lots -o " + shellQuote(d / "a.ply"), "--max-size: expected a size like 500M, 2G or 0 (no limit), got 'lots'"},
+        {in + " --quantities strain,bogus -o " + shellQuote(d / "a.ply"), "--quantities: no field or quantity 'bogus'"},
+        {in + " --quantities max:strain -o " + shellQuote(d / "a.ply"), "--quantities: max:strain: export writes instantaneous quantities"},
+        {in + " --max-size 10k -o " + shellQuote(d / "a.vtm"), "--max-size: " + d / "a.vtm" + " would take about"},
+        {in + " --all-frames --max-size 1M -o " + shellQuote(d / "a.pvd"), "(3 frames of "},
         {in + " --auto-fraction 2 --zoom auto -o " + shellQuote(d / "a.ply"), "--auto-fraction: must be in (0, 1]"},
         {shellQuote(d / "missing.svr") + " -o " + shellQuote(d / "a.ply"), "missing.svr: cannot open"},
         {shellQuote(d.file("junk.svr", "not a results file")) + " -o " + shellQuote(d / "a.vtp"),
@@ -301,7 +410,8 @@ TEST(ExportCli, BadInputExitsWithTwoAndWritesNothing) {
         EXPECT_EQ(d.names(), (std::set<std::string>{"x.svr", "bad.csv", "junk.svr"}));
     }
     // CLI11's own checks: exit 2 naming the option.
-    for (const char* args : {"--frame 1 --time 0.1", "--all-frames --frame 1", "--tessellation huge", "--mode odd"}) {
+    for (const char* args : {"--frame 1 --time 0.1", "--all-frames --frame 1", "--tessellation huge", "--mode odd",
+                             "--every 0 --all-frames"}) {
         SCOPED_TRACE(args);
         const auto r = runStripview("export " + in + " " + args + " -o " + shellQuote(d / "a.ply"));
         EXPECT_EQ(r.status, 2);

@@ -207,13 +207,14 @@ TEST(HardeningCli, InterruptedAllFramesExportLeavesNoFrames) {
     TempDir d;
     const std::string svr = d / "x.svr";
     ASSERT_EQ(runStripview("demo -o " + shellQuote(svr) + " --links 200 --across 4 --frames 60").status, 0);
-    const t::Background b = t::startStripview("export " + shellQuote(svr) + " --all-frames --tessellation coarse -o " +
-                                              shellQuote(d / "x.pvd"));
-    bool frames = false;  // a frame written in the run's folder (x_frames.<hex>/x_00.vtp)
+    // 2.1 GB in all, past the default --max-size: this run is interrupted after its first frame.
+    const t::Background b = t::startStripview("export " + shellQuote(svr) +
+                                              " --all-frames --max-size 0 --tessellation coarse -o " + shellQuote(d / "x.pvd"));
+    bool frames = false;  // a frame written in the run's folder (x_frames.<hex>/x_00_plates.vtp)
     for (int i = 0; i < 6000 && !frames; ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
         for (const std::string& n : d.names())
-            if (n.rfind("x_frames.", 0) == 0) frames = frames || std::filesystem::exists(d / n + "/x_00.vtp");
+            if (n.rfind("x_frames.", 0) == 0) frames = frames || std::filesystem::exists(d / n + "/x_00_plates.vtp");
     }
     ASSERT_TRUE(frames) << "no frame appeared";
     ::kill(b.pid, SIGINT);
