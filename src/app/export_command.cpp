@@ -380,12 +380,7 @@ std::string besideOutput(const std::string& output, const std::string& name) {
     return (std::filesystem::path(output).parent_path() / name).string();
 }
 // The stem as OutputFolder makes it safe (io/output_folder.hpp), for members' names.
-std::string safeStem(const std::string& output) {
-    std::string s = stemOf(output);
-    for (char& c : s)
-        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '+' && c != '_') c = '_';
-    return s;
-}
+std::string safeStem(const std::string& output) { return safeOutputStem(stemOf(output)); }
 
 // Where PLY puts the bodies: "chain.ply" -> "chain_bodies.ply" beside it.
 std::string bodiesPly(const std::string& output) { return besideOutput(output, stemOf(output) + "_bodies.ply"); }
@@ -487,6 +482,7 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
         // The estimate with a folder name of the same length: nothing is made before the check.
         const std::string placeholder(safeStem(a.output).size() + std::string("_frames.").size() + 12, 'x');
         const std::vector<Member> estimate = frameMembers(e, f, bodies, a.output, placeholder + "/");
+        e.progress.clear();
         checkSize(a, p, bytesOf(estimate), " in " + std::to_string(estimate.size()) + " files", anyBound(estimate));
         OutputFolder blocks = OutputFolder::create(a.output, safeStem(a.output));
         const std::string folder = std::filesystem::path(blocks.path()).filename().string() + "/";
@@ -499,6 +495,7 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
         blocks.publishWith(out);
     } else {
         const std::vector<Member> members = frameMembers(e, f, bodies, a.output, "");
+        e.progress.clear();
         checkSize(a, p, bytesOf(members), members.size() > 1 ? " in " + std::to_string(members.size()) + " files" : "",
                   anyBound(members));
         // Every file to its temporary first, then renamed: a failure leaves none of them.
@@ -554,6 +551,7 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
         // One frame of many: counted exactly, text or not.
         const uint64_t perFrame =
             bytesOf(vtmMembers(e, first, prefixOf(frames[0]), "", prefixOf(frames[0]) + ".vtm"), true);
+        e.progress.clear();
         checkSize(a, p, perFrame * frames.size() + 128 * frames.size(),
                   " (" + std::to_string(frames.size()) + " frames of " + sizeText(perFrame) + ")");
         OutputFolder folder = OutputFolder::create(a.output, stem);

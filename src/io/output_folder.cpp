@@ -65,6 +65,8 @@ std::string headOf(const std::string& path) {
 
 }  // namespace
 
+std::string safeOutputStem(const std::string& stem) { return safeStem(stem); }
+
 std::string collectionFolderOf(const std::string& indexText) {
     const size_t at = indexText.find("file=\"");
     if (at == std::string::npos) return "";

@@ -59,6 +59,9 @@ private:
     bool published_ = false;
 };
 
+// `stem` made safe as create() makes it (its folder's name and its members' start with it).
+std::string safeOutputStem(const std::string& stem);
+
 // The folder a displaced index named, where it is one of OutputFolder's beside it (the text
 // up to the first '/' of its first file="..." attribute); "" otherwise. For tests and cleanup.
 std::string collectionFolderOf(const std::string& indexText);
