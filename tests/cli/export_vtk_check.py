@@ -9,7 +9,8 @@
 #     no array in both (only Normals);
 #   - over the run, each array's range equal to what `stripview info --json` reports;
 #   - the .pvd's times equal to the run's frame times.
-# And the demo's .vtm (bodies without a field) with its blocks of the same names.
+# And the demo's .vtm (bodies without a field) with its blocks of the same names, opened by
+# VTK's reader and by ParaView as a user opens a file.
 #
 #   pvpython tests/cli/export_vtk_check.py build/stripview
 #   /usr/bin/python3 tests/cli/export_vtk_check.py build/stripview --vtk-only
@@ -190,6 +191,15 @@ def checks(binary, tmp):
             check((lo, hi) == (820, 1020), f"ParaView: pins' contact force at t = 0.001: {lo} .. {hi}")
         if "plates" in b:
             check(b["plates"].GetPointData().GetArray("contact_force [N]") is None, "ParaView: no body field on plates")
+        # The demo's .vtm as ParaView opens a file by its name.
+        demo_reader = pvs.OpenDataFile(demo)
+        check(demo_reader is not None, "ParaView cannot open the demo's .vtm")
+        if demo_reader is not None:
+            b = blocks(servermanager.Fetch(demo_reader))
+            check(sorted(b) == ["pins", "plates", "sheaves"], f"ParaView: demo blocks {sorted(b)}")
+            if "plates" in b:
+                names = set(arrays(b["plates"].GetPointData()))
+                check({"stress [MPa]", "stress_minus_z [MPa]", "tension [N]"} <= names, f"ParaView: demo arrays {names}")
     print(f"{'ParaView ' + servermanager.vtkSMProxyManager.GetParaViewSourceVersion() if pvs else 'VTK'}"
           f" (VTK {vtkVersion.GetVTKVersion()}): {len(failures)} failures, {time.monotonic() - start:.1f} s; ranges: {ranges}")
     return 1 if failures else 0
