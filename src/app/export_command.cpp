@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "app/chain_input.hpp"
+#include "app/export_glb.hpp"
 #include "viewer/chain_view.hpp"
 #include "app/commands.hpp"
 #include "chain/csv_results.hpp"
@@ -39,6 +40,7 @@ struct ExportArgs {
     std::string output, format;
     bool allFrames = false;
     bool noColor = false, ascii = false, verbose = false;
+    int every = 1;  // --every N (.glb)
 };
 
 // "stripview export: 42%" on a terminal, over the whole export.
@@ -276,6 +278,8 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
 }
 
 int runExport(const ExportArgs& a) {
+    if (hasExtension(a.output, "glb"))  // the animated glTF: export_glb.cpp
+        return exportGlb(a.chain, a.output, GlbExportArgs{a.format, a.allFrames, a.ascii, a.noColor, a.every, a.verbose});
     const std::string name = printable(chainInputName(a.chain));
     return reportFailures("export", name, [&] {
         const Plan plan = planFrom(a);
@@ -291,9 +295,9 @@ int runExport(const ExportArgs& a) {
 CommandRun addExportCommand(CLI::App& app) {
     auto a = std::make_shared<ExportArgs>();
     CLI::App* cmd = app.add_subcommand(
-        "export", "Write the deformed chain as a mesh: PLY/OBJ (Blender), VTP or a .pvd of every frame (ParaView)");
+        "export", "Write the deformed chain as a mesh: PLY/OBJ (Blender), VTP or a .pvd of every frame (ParaView), or the run animated as glTF (.glb)");
     addChainInputOptions(cmd, a->chain);
-    cmd->add_option("-o,--output", a->output, "Output .ply, .obj, .vtp, or .pvd with --all-frames")->required();
+    cmd->add_option("-o,--output", a->output, "Output .ply, .obj, .vtp, .glb (animated glTF), or .pvd with --all-frames")->required();
     cmd->add_option("--format", a->format, "ply | obj | vtp (default: from the output name)");
     cmd->add_flag("--all-frames", a->allFrames,
                   "vtp: the .pvd collection and one .vtp per frame in a folder beside it (<stem>_frames.<id>/)")
@@ -304,6 +308,7 @@ CommandRun addExportCommand(CLI::App& app) {
     cmd->add_flag("--no-color", a->noColor, "ply/obj: no vertex colours");
     cmd->add_flag("--ascii", a->ascii, "vtp: ASCII data arrays instead of base64");
     cmd->add_flag("-v,--verbose", a->verbose, "Print counts, zoom and time taken");
+    cmd->add_option("--every", a->every, "glb: every Nth frame of the run (0, N, 2N, ...; default 1)");
     addBodyOptions(cmd, a->chain);
     return [a] { return runExport(*a); };
 }

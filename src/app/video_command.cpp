@@ -10,6 +10,7 @@
 #include "app/commands.hpp"
 #include "app/video_output.hpp"
 #include "io/json_input.hpp"
+#include "io/number_format.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
 #include "platform/surface.hpp"
