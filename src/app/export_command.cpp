@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "app/chain_input.hpp"
+#include "app/export_glb.hpp"
 #include "viewer/chain_view.hpp"
 #include "app/commands.hpp"
 #include "chain/csv_results.hpp"
@@ -50,7 +51,7 @@ struct ExportArgs {
     ChainInputArgs chain;  // input, time, zoom, kinematics (shared with render and view)
     std::string output, format, quantities, maxSize = kDefaultMaxSize;
     bool allFrames = false;
-    size_t every = 1;
+    size_t every = 1;  // --every N: with --all-frames, and for a .glb
     bool noColor = false, ascii = false, verbose = false;
 };
 
@@ -147,6 +148,7 @@ Plan planFrom(const ExportArgs& a) {
         throw InputError("-o: " + a.output +
                          ": cannot tell the format (end the name in .ply, .obj, .vtp, .vtm or .pvd, or give --format)");
     }
+    if (a.every < 1) throw InputError("--every: expected a whole number >= 1, got " + std::to_string(a.every));
     if (a.allFrames) {
         if (p.format != MeshFormat::Vtm)
             throw InputError(std::string("--all-frames: writes .vtm files and a .pvd collection, not --format ") +
@@ -155,7 +157,7 @@ Plan planFrom(const ExportArgs& a) {
     } else if (pvd) {
         throw InputError("-o: " + a.output + ": a .pvd collection needs --all-frames");
     }
-    if (a.every != 1 && !a.allFrames) throw InputError("--every: only with --all-frames");
+    if (a.every != 1 && !a.allFrames) throw InputError("--every: only with --all-frames or a .glb");
     if (a.ascii && p.format != MeshFormat::Vtp && p.format != MeshFormat::Vtm)
         throw InputError("--ascii: only for vtp and vtm");
     p.encoding = a.ascii ? VtpEncoding::Ascii : VtpEncoding::Base64;
@@ -580,6 +582,8 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
 }
 
 int runExport(const ExportArgs& a) {
+    if (hasExtension(a.output, "glb"))  // the animated glTF: export_glb.cpp
+        return exportGlb(a.chain, a.output, GlbExportArgs{a.format, a.allFrames, a.ascii, a.noColor, int(a.every), a.verbose});
     const std::string name = printable(chainInputName(a.chain));
     return reportFailures("export", name, [&] {
         const Plan plan = planFrom(a);
@@ -597,16 +601,16 @@ int runExport(const ExportArgs& a) {
 CommandRun addExportCommand(CLI::App& app) {
     auto a = std::make_shared<ExportArgs>();
     CLI::App* cmd = app.add_subcommand(
-        "export", "Write the deformed chain as meshes: PLY/OBJ (Blender), VTP, a VTM of plates and bodies, or a .pvd "
-                  "of every frame (ParaView)");
+        "export", "Write the deformed chain as meshes: PLY/OBJ (Blender), VTP, a VTM of plates and bodies, a .pvd "
+                  "of every frame (ParaView), or the run animated as glTF (.glb)");
     addChainInputOptions(cmd, a->chain);
-    cmd->add_option("-o,--output", a->output, "Output .ply, .obj, .vtp, .vtm, or .pvd with --all-frames")->required();
+    cmd->add_option("-o,--output", a->output, "Output .ply, .obj, .vtp, .vtm, .glb (animated glTF), or .pvd with --all-frames")->required();
     cmd->add_option("--format", a->format, "ply | obj | vtp | vtm (default: from the output name)");
     cmd->add_flag("--all-frames", a->allFrames,
                   "The .pvd collection and one .vtm per frame in a folder beside it (<stem>_frames.<id>/)")
         ->excludes(cmd->get_option("--frame"))
         ->excludes(cmd->get_option("--time"));
-    cmd->add_option("--every", a->every, "--all-frames: every Nth frame (0, N, 2N, ...)")->check(CLI::PositiveNumber);
+    cmd->add_option("--every", a->every, "--all-frames and .glb: every Nth frame (0, N, 2N, ...)");
     cmd->add_option("--quantities", a->quantities,
                     "Kinematic quantities written as arrays besides every field: strain,twist,twist_rate,curvature,"
                     "slope or all");
