@@ -25,6 +25,13 @@ option(STRIPVIEW_WITH_DRM "The DRM/KMS backend (GBM + EGL, evdev keys)" ON)
 # The video layer (FFmpeg): `stripview video` and the viewer's record key. Off for a board
 # build that has no FFmpeg for its architecture or no room for it; both then say so.
 option(STRIPVIEW_WITH_VIDEO "The video layer: stripview video and the record key (FFmpeg)" ON)
+# The plots' drawer (analysis/plot_cairo.cpp): Cairo draws them to PNG, SVG and PDF. Off (the
+# browser build always; a board build without Cairo for its architecture): image/'s
+# primitives draw PNG and JPEG plots, and .svg/.pdf are refused before any work.
+option(STRIPVIEW_WITH_CAIRO "Plots drawn by Cairo: PNG, SVG and PDF (libcairo2-dev)" ON)
+if(EMSCRIPTEN)
+  set(STRIPVIEW_WITH_CAIRO OFF)
+endif()
 # The Python package (python/: pybind11 over the libraries, numpy arrays), built into
 # build/python/stripview and tested by pytest under ctest. Needs pybind11-dev, python3-dev,
 # python3-numpy; its libraries are then compiled position independent.
@@ -157,7 +164,20 @@ target_link_libraries(stripview_render PUBLIC stripview_core stripview_chain str
 # --- analysis: envelopes, time histories, chain maps and their plots (CPU only; the PNGs
 # through image's rasters, colour maps and legend text). Between image and viewer: the
 # viewers' envelope colouring and plots panel use it, it never sees GL.
-stripview_layer(stripview_analysis src/analysis)
+# Its plots are laid out once (analysis/plot.hpp) and drawn by one drawer per build: Cairo
+# natively (PNG, SVG, PDF with the embedded font through cairo-ft: plot_cairo.cpp), image/'s
+# rectangles and text where there is no Cairo (the browser; STRIPVIEW_WITH_CAIRO=OFF:
+# plot_raster.cpp, built natively too for the test that holds the two drawers alike).
+if(NOT STRIPVIEW_WITH_CAIRO)
+  stripview_layer(stripview_analysis src/analysis EXCLUDE plot_cairo.cpp)
+  target_compile_definitions(stripview_analysis PRIVATE STRIPVIEW_WITH_CAIRO=0)
+else()
+  stripview_layer(stripview_analysis src/analysis)
+  target_compile_definitions(stripview_analysis PRIVATE STRIPVIEW_WITH_CAIRO=1)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf cairo-svg freetype2)
+  target_link_libraries(stripview_analysis PRIVATE PkgConfig::CAIRO)
+endif()
 target_link_libraries(stripview_analysis PUBLIC stripview_chain stripview_image stripview_io)
 
 # --- viewer: the one controller every front end drives (also built by em++) ----------------

@@ -19,6 +19,7 @@ PACKAGES=(
   libglm-dev nlohmann-json3-dev libcli11-dev libstb-dev    # core, io, CLI, PNG
   libfmt-dev libfast-float-dev                             # numbers to and from text (headers)
   libfreetype-dev fonts-dejavu-core                        # the pictures' text (image/font.hpp)
+  libcairo2-dev poppler-utils                              # plots to PNG/SVG/PDF (plot_cairo.cpp); pdftoppm in their tests
   libgtest-dev libbenchmark-dev                            # tests, micro-benchmarks
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri      # headless EGL + Mesa llvmpipe
   libavcodec-dev libavformat-dev libavfilter-dev libswscale-dev ffmpeg  # stripview video; ffprobe in its tests

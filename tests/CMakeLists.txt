@@ -29,7 +29,8 @@ endif()
 # The camera, culling and LOD of render and the viewer's settings and playback: no GL calls.
 target_link_libraries(stripview_cpu_tests PRIVATE stripview_image stripview_render stripview_analysis stripview_viewer)
 target_compile_definitions(stripview_cpu_tests PRIVATE
-  STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  STRIPVIEW_WITH_CAIRO=$<BOOL:${STRIPVIEW_WITH_CAIRO}>)  # SVG and PDF plots
 stripview_font_test(stripview_cpu_tests)  # test_font.cpp rasterises with the font library too
 stripview_unity(stripview_cpu_tests)
 gtest_discover_tests(stripview_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
@@ -63,7 +64,8 @@ target_link_libraries(stripview_cli_tests PRIVATE stripview_image)  # readPng
 target_compile_definitions(stripview_cli_tests PRIVATE
   STRIPVIEW_BIN="${STRIPVIEW_TEST_BIN}"
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  STRIPVIEW_WITH_VIDEO=$<BOOL:${STRIPVIEW_WITH_VIDEO}>)  # test_no_video_cli.cpp
+  STRIPVIEW_WITH_VIDEO=$<BOOL:${STRIPVIEW_WITH_VIDEO}>  # test_no_video_cli.cpp
+  STRIPVIEW_WITH_CAIRO=$<BOOL:${STRIPVIEW_WITH_CAIRO}>)  # SVG and PDF plots
 # support/run_process.hpp kNativeRelease: runs drawn with GL to the end and peak memory are
 # judged in the native Release build only (ASan reports Mesa's allocations as leaks and has
 # RSS of its own; the board builds' tests run under qemu, whose RSS is the emulator's).

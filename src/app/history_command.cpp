@@ -1,15 +1,17 @@
 // `stripview history FILE --plates 560,561 --quantity strain,field:stress -o h.csv`: per frame
 // the quantities of the plates (and of a probe's nearest plate), as CSV, JSON, or a plot
-// (PNG, SVG). Reads only the asked plates' bytes per frame from a .svr (analysis/history.hpp).
+// (PNG, JPEG, SVG, PDF). Reads only the asked plates' bytes per frame from a .svr (analysis/history.hpp).
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "analysis/compare_runs.hpp"
 #include "analysis/history.hpp"
 #include "analysis/plot.hpp"
+#include "analysis/plot_file.hpp"
 #include "app/analysis_input.hpp"
 #include "app/chain_input.hpp"
 #include "app/commands.hpp"
@@ -34,7 +36,9 @@ struct HistoryArgs {
 
 int runHistory(const HistoryArgs& a) {
     return reportFailures("history", printable(a.input), [&] {
-        const std::string kind = outputKind(a.output, {"csv", "json", "png", "jpg", "jpeg", "svg"});
+        std::vector<std::string> kinds = {"csv", "json"};
+        for (const std::string& k : plotFileKinds()) kinds.push_back(k);
+        const std::string kind = outputKind(a.output, kinds);
         checkOutputName(a.output);  // before any work
         checkOutputIsNotInput(a.output, {a.input, a.compare});
         if (a.plates.empty() && a.probe.empty()) throw InputError("give --plates, --probe or both");
@@ -59,13 +63,12 @@ int runHistory(const HistoryArgs& a) {
         std::string title = std::filesystem::path(a.input).filename().string();
         if (b) title = "A: " + title + ", B: " + std::filesystem::path(a.compare).filename().string();
         const LinePlot plot = b ? compareHistoryPlot(h, printable(title)) : historyPlot(h, printable(title));
-        if (kind == "csv" || kind == "json" || kind == "svg") {
-            const std::string text = kind == "csv"    ? historyCsv(h)
-                                     : kind == "json" ? (b ? compareHistoryJson(h, a.input, a.compare) : historyJson(h, a.input))
-                                                      : plotSvg(plot, a.width, a.height);
+        if (kind == "csv" || kind == "json") {
+            const std::string text = kind == "csv" ? historyCsv(h)
+                                                   : (b ? compareHistoryJson(h, a.input, a.compare) : historyJson(h, a.input));
             writeFileAtomically(a.output, text.data(), text.size());
         } else {
-            writeImage(plotImage(plot, a.width, a.height), a.output);
+            writePlot(linePlotLayout(plot, a.width, a.height), a.output);
         }
         return kExitOk;
     });
@@ -75,9 +78,9 @@ int runHistory(const HistoryArgs& a) {
 
 CommandRun addHistoryCommand(CLI::App& app) {
     auto a = std::make_shared<HistoryArgs>();
-    CLI::App* cmd = app.add_subcommand("history", "Time histories of plates' quantities (and of a probe fixed in space): CSV, JSON, PNG or SVG");
+    CLI::App* cmd = app.add_subcommand("history", "Time histories of plates' quantities (and of a probe fixed in space): CSV, JSON, or a plot (PNG, JPEG, SVG, PDF)");
     cmd->add_option("FILE", a->input, "results file: .svr or .csv")->required();
-    cmd->add_option("-o,--output", a->output, "output: .csv, .json, .png or .svg (a plot), written whole or not at all")->required();
+    cmd->add_option("-o,--output", a->output, "output: .csv, .json, or a plot: .png, .jpg, .svg or .pdf; written whole or not at all")->required();
     cmd->add_option("--plates", a->plates, "plates, e.g. 560,561 or 600:603");
     cmd->add_option("--quantity", a->quantity, "quantities, comma separated: strain, twist, twist_rate, curvature, slope, field:NAME")
         ->capture_default_str();
@@ -87,8 +90,8 @@ CommandRun addHistoryCommand(CLI::App& app) {
                     "(rows: A's frames inside B's run)");
     cmd->add_option("--from", a->from, "first time, s (default: the first frame)");
     cmd->add_option("--to", a->to, "last time, s (default: the last frame)");
-    cmd->add_option("--width", a->width, "plot width, pixels (png, svg)")->capture_default_str()->check(CLI::Range(160, 8192));
-    cmd->add_option("--height", a->height, "plot height, pixels (png, svg)")->capture_default_str()->check(CLI::Range(120, 8192));
+    cmd->add_option("--width", a->width, "plot width, pixels (PDF: points)")->capture_default_str()->check(CLI::Range(160, 8192));
+    cmd->add_option("--height", a->height, "plot height, pixels (PDF: points)")->capture_default_str()->check(CLI::Range(120, 8192));
     return [a] { return runHistory(*a); };
 }
 

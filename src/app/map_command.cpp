@@ -1,15 +1,17 @@
 // `stripview map FILE --quantity strain --by plate|position -o map.png`: a chain map, time
 // down and plates (or positions along the chain's path) across, as a PNG heatmap with axes and
-// colour bar, or as CSV (analysis/chain_map.hpp).
+// colour bar (PNG, JPEG, SVG, PDF), or as CSV (analysis/chain_map.hpp).
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "analysis/chain_map.hpp"
 #include "analysis/compare_runs.hpp"
 #include "analysis/plot.hpp"
+#include "analysis/plot_file.hpp"
 #include "app/analysis_input.hpp"
 #include "app/chain_input.hpp"
 #include "app/commands.hpp"
@@ -34,7 +36,9 @@ struct MapArgs {
 
 int runMap(const MapArgs& a) {
     return reportFailures("map", printable(a.input), [&] {
-        const std::string kind = outputKind(a.output, {"png", "jpg", "jpeg", "csv"});
+        std::vector<std::string> kinds = plotFileKinds();
+        kinds.push_back("csv");
+        const std::string kind = outputKind(a.output, kinds);
         const MapRange range = a.range == "frame" ? MapRange::Frame : a.range == "fixed" ? MapRange::Fixed : MapRange::Global;
         const bool given = !std::isnan(a.rangeMin) || !std::isnan(a.rangeMax);
         if (range == MapRange::Fixed && !(a.rangeMin < a.rangeMax))
@@ -70,7 +74,7 @@ int runMap(const MapArgs& a) {
         } else {
             const HeatmapPlot plot = b ? differenceMapPlot(m, info, range, a.rangeMin, a.rangeMax)
                                           : chainMapPlot(m, info, range, parseColorMap(a.colormap), a.rangeMin, a.rangeMax);
-            writeImage(heatmapImage(plot, a.width, a.height), a.output);
+            writePlot(heatmapLayout(plot, a.width, a.height), a.output);
         }
         return kExitOk;
     });
@@ -80,9 +84,9 @@ int runMap(const MapArgs& a) {
 
 CommandRun addMapCommand(CLI::App& app) {
     auto a = std::make_shared<MapArgs>();
-    CLI::App* cmd = app.add_subcommand("map", "A chain map: a quantity over time (down) and plates or positions along the chain (across), PNG or CSV");
+    CLI::App* cmd = app.add_subcommand("map", "A chain map: a quantity over time (down) and plates or positions along the chain (across): PNG, JPEG, SVG, PDF or CSV");
     cmd->add_option("FILE", a->input, "results file: .svr or .csv")->required();
-    cmd->add_option("-o,--output", a->output, "output: .png (heatmap with axes and colour bar) or .csv")->required();
+    cmd->add_option("-o,--output", a->output, "output: .png, .jpg, .svg or .pdf (heatmap with axes and colour bar) or .csv")->required();
     cmd->add_option("--quantity", a->quantity, "strain, twist, twist_rate, curvature, slope or field:NAME")->capture_default_str();
     cmd->add_option("--by", a->by, "plate: a column per plate; position: bins along the chain path, fixed in space")
         ->check(CLI::IsMember({"plate", "position"}))->capture_default_str();
@@ -97,8 +101,8 @@ CommandRun addMapCommand(CLI::App& app) {
                     "at A's frame times (rows: A's frames inside B's run)");
     cmd->add_option("--from", a->from, "first time, s");
     cmd->add_option("--to", a->to, "last time, s");
-    cmd->add_option("--width", a->width, "image width, pixels")->capture_default_str()->check(CLI::Range(160, 8192));
-    cmd->add_option("--height", a->height, "image height, pixels")->capture_default_str()->check(CLI::Range(120, 8192));
+    cmd->add_option("--width", a->width, "image width, pixels (PDF: points)")->capture_default_str()->check(CLI::Range(160, 8192));
+    cmd->add_option("--height", a->height, "image height, pixels (PDF: points)")->capture_default_str()->check(CLI::Range(120, 8192));
     return [a] { return runMap(*a); };
 }
 

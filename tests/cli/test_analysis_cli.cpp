@@ -113,21 +113,28 @@ TEST(HistoryCli, PlotsArePngAndSvgWithACurvePerPlate) {
     const stripview::Image img = stripview::readPng(d / "h.png");
     EXPECT_EQ(img.width, 700);
     EXPECT_EQ(img.height, 500);
-    // The first two palette colours (the two plates' curves: Okabe-Ito's orange, sky blue).
+    // The first two palette colours (the two plates' curves: Okabe-Ito's orange, sky blue;
+    // antialiased, so by hue: plate 4's curve lies over most of plate 3's, the legend's
+    // swatches alone are some 50 orange pixels).
     size_t blue = 0, orange = 0;
     for (size_t p = 0; p < img.rgba.size(); p += 4) {
-        blue += img.rgba[p] == 86 && img.rgba[p + 1] == 180 && img.rgba[p + 2] == 233;
-        orange += img.rgba[p] == 230 && img.rgba[p + 1] == 159 && img.rgba[p + 2] == 0;
+        const int r = img.rgba[p], g = img.rgba[p + 1], b = img.rgba[p + 2];
+        blue += b - r > 100;
+        orange += r - b > 100 && r > g;
     }
     EXPECT_GT(blue, 200u);
-    EXPECT_GT(orange, 200u);
+    EXPECT_GT(orange, 100u);
+    if (!STRIPVIEW_WITH_CAIRO) return;  // no SVG (test_plot_files_cli.cpp)
     r = runStripview("history " + shellQuote(svr) + " --plates 3,4 --quantity strain,field:stress -o " + shellQuote(d / "h.svg"));
     ASSERT_EQ(r.status, 0) << r.err;
     const std::string svg = readFile(d / "h.svg");
     EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
-    size_t polylines = 0;
-    for (size_t at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++polylines;
-    EXPECT_EQ(polylines, 4u);  // 2 plates x 2 quantities
+    // Cairo's paths: a curve is a stroked path in its colour (2 plates x 2 quantities).
+    size_t orangePaths = 0, bluePaths = 0;
+    for (size_t at = svg.find("stroke:rgb(90.196"); at != std::string::npos; at = svg.find("stroke:rgb(90.196", at + 1)) ++orangePaths;
+    for (size_t at = svg.find("stroke:rgb(33.725"); at != std::string::npos; at = svg.find("stroke:rgb(33.725", at + 1)) ++bluePaths;
+    EXPECT_EQ(orangePaths, 2u);
+    EXPECT_EQ(bluePaths, 2u);
     EXPECT_NE(svg.find(">plate 3<"), std::string::npos);
     EXPECT_NE(svg.find(">stress [MPa]<"), std::string::npos);
 }
@@ -210,11 +217,11 @@ TEST(AnalysisCli, BadInputIsOneLineAndNoFile) {
     expectRefusedRun("history " + f + " --plates 1 --quantity max:strain -o " + out, "an envelope has no time history", d);
     expectRefusedRun("history " + f + " --probe 1,2 -o " + out, "--probe: expected X,Y,Z", d);
     expectRefusedRun("history " + f + " --probe 1,2,nan -o " + out, "--probe: expected X,Y,Z", d);
-    expectRefusedRun("history " + f + " --plates 1 -o " + shellQuote(d / "h.txt"), "end the name in .csv, .json, .png, .jpg, .jpeg or .svg", d);
+    expectRefusedRun("history " + f + " --plates 1 -o " + shellQuote(d / "h.txt"), STRIPVIEW_WITH_CAIRO ? "end the name in .csv, .json, .png, .jpg, .jpeg, .svg or .pdf" : "end the name in .csv, .json, .png, .jpg or .jpeg", d);
     expectRefusedRun("history " + f + " -o " + out, "give --plates, --probe or both", d);
     expectRefusedRun("history " + shellQuote(d / "missing.svr") + " --plates 1 -o " + out, "missing.svr", d);
     expectRefusedRun("map " + f + " --quantity stres -o " + shellQuote(d / "m.png"), "no field or quantity 'stres'", d);
-    expectRefusedRun("map " + f + " -o " + shellQuote(d / "m.tiff"), "end the name in .png, .jpg, .jpeg or .csv", d);
+    expectRefusedRun("map " + f + " -o " + shellQuote(d / "m.tiff"), STRIPVIEW_WITH_CAIRO ? "end the name in .png, .jpg, .jpeg, .svg, .pdf or .csv" : "end the name in .png, .jpg, .jpeg or .csv", d);
     expectRefusedRun("map " + f + " --range fixed -o " + shellQuote(d / "m.png"), "--range-min < --range-max", d);
     expectRefusedRun("map " + f + " --by time -o " + shellQuote(d / "m.png"), "--by", d);
 }

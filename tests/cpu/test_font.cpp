@@ -10,6 +10,7 @@
 #include <string>
 
 #include "analysis/plot.hpp"
+#include "analysis/plot_file.hpp"
 #include "image/font.hpp"
 #include "image/legend.hpp"
 
@@ -239,15 +240,16 @@ TEST(Font, SvgTextIsValidEscapedUtf8) {
     panel.yLabel = "temperatur [\xC2\xB0" "C]";
     panel.series.push_back({"Pr\xC3\xBC" "fstand", {0, 1, 2}, {1, 3, 2}});
     plot.panels.push_back(panel);
-    const std::string svg = plotSvg(plot, 800, 500);
-    EXPECT_NE(svg.find("Verformung [\xC2\xB5m] &lt;A &amp; B&gt; \xEF\xBF\xBD</text>"), std::string::npos);
-    EXPECT_NE(svg.find(">temperatur [\xC2\xB0" "C]</text>"), std::string::npos);
-    EXPECT_NE(svg.find(">Pr\xC3\xBC" "fstand</text>"), std::string::npos);
-    EXPECT_EQ(validUtf8(svg), svg) << "the whole file is valid UTF-8";
     // The PNG of the same plot draws the title's µ (its own glyph, not a box).
     LinePlot box = plot;
     box.title = "Verformung [\xEF\xBF\xBDm] <A & B> \xFF";
     EXPECT_GT(compare(plotImage(plot, 800, 500), plotImage(box, 800, 500)).worst, 100);
+    if (!STRIPVIEW_WITH_CAIRO) return;  // no SVG
+    const std::string svg = plotDocument(linePlotLayout(plot, 800, 500), PlotDocument::Svg);
+    EXPECT_NE(svg.find("Verformung [\xC2\xB5m] &lt;A &amp; B&gt; \xEF\xBF\xBD</text>"), std::string::npos);
+    EXPECT_NE(svg.find(">temperatur [\xC2\xB0" "C]</text>"), std::string::npos);
+    EXPECT_NE(svg.find(">Pr\xC3\xBC" "fstand</text>"), std::string::npos);
+    EXPECT_EQ(validUtf8(svg), svg) << "the whole file is valid UTF-8";
 }
 
 }  // namespace font_test

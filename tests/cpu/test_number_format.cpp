@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/plot.hpp"
+#include "analysis/plot_file.hpp"
 #include "io/number_format.hpp"
 #include "image/legend.hpp"
 #include "viewer/viewer.hpp"
@@ -158,7 +159,8 @@ TEST(NumberFormat, SvgPlotTicksAreTheTickLabelsOfTheirAxis) {
     LinePlot plot;
     plot.xLabel = "time [s]";
     plot.panels.push_back({"strain", {{"plate 1", {0, 0.5, 1, 1.5, 2}, {0, 2e-4, 5e-4, 3e-4, 1e-4}}}});
-    const std::string svg = plotSvg(plot, 900, 600);
+    if (!STRIPVIEW_WITH_CAIRO) GTEST_SKIP() << "built without Cairo: no SVG";
+    const std::string svg = plotDocument(linePlotLayout(plot, 900, 600), PlotDocument::Svg);
     for (const std::string& t : ticksInside(0, 2, {8}).labels) EXPECT_NE(svg.find(">" + t + "</text>"), std::string::npos) << t;
     EXPECT_NE(svg.find(">1.0</text>"), std::string::npos);  // x ticks 0.0 .. 2.0 in steps of 0.5 look alike
     // The y axis (0, 1e-4, .., 5e-4 reads 0, 1, .., 5): its power of ten once, in its label, not on every tick.
