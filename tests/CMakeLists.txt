@@ -29,8 +29,7 @@ endif()
 # The camera, culling and LOD of render and the viewer's settings and playback: no GL calls.
 target_link_libraries(stripview_cpu_tests PRIVATE stripview_image stripview_render stripview_analysis stripview_viewer)
 target_compile_definitions(stripview_cpu_tests PRIVATE
-  STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  STRIPVIEW_WITH_CAIRO=$<BOOL:${STRIPVIEW_WITH_CAIRO}>)  # SVG and PDF plots
+  STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 stripview_font_test(stripview_cpu_tests)  # test_font.cpp rasterises with the font library too
 stripview_unity(stripview_cpu_tests)
 gtest_discover_tests(stripview_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)

@@ -158,10 +158,28 @@ struct Items {
     }
 };
 
-// A curve's strokes: one per run of finite points (NaN: a gap), a lone point a dot.
+// A curve's strokes: one per run of finite points (NaN: a gap), a lone point a dot. Of the
+// points that fall into one pixel column only the first, the lowest, the highest and the last
+// are kept (in their order): the same line drawn, at most 4 points per pixel column however
+// long the run (2^18 frames in 1000 px: 4000 points, not 262144).
 void addCurve(std::vector<PlotItem>& out, const PanelBox& b, const PlotSeries& s, PlotRgba c, double width) {
     PlotStroke stroke{{}, c, width};
+    struct Point {
+        size_t i;  // its index in the series: the kept points' order
+        double x, y;
+    };
+    Point keep[4];  // the open column's first, lowest, highest (y grows downwards) and last
+    bool open = false;
+    long column = 0;
+    const auto closeColumn = [&] {
+        if (!open) return;
+        std::sort(keep, keep + 4, [](const Point& p, const Point& q) { return p.i < q.i; });
+        for (int k = 0; k < 4; ++k)
+            if (k == 0 || keep[k].i != keep[k - 1].i) stroke.xy.push_back(keep[k].x), stroke.xy.push_back(keep[k].y);
+        open = false;
+    };
     const auto flush = [&] {
+        closeColumn();
         if (!stroke.xy.empty()) out.push_back(stroke);
         stroke.xy.clear();
     };
@@ -170,8 +188,17 @@ void addCurve(std::vector<PlotItem>& out, const PanelBox& b, const PlotSeries& s
             flush();
             continue;
         }
-        stroke.xy.push_back(toX(b, s.x[j]));
-        stroke.xy.push_back(toY(b, s.y[j]));
+        const Point p{j, toX(b, s.x[j]), toY(b, s.y[j])};
+        if (!open || long(std::floor(p.x)) != column) {
+            closeColumn();
+            column = long(std::floor(p.x));
+            keep[0] = keep[1] = keep[2] = keep[3] = p;
+            open = true;
+            continue;
+        }
+        keep[3] = p;
+        if (p.y > keep[1].y) keep[1] = p;
+        if (p.y < keep[2].y) keep[2] = p;
     }
     flush();
 }

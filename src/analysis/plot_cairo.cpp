@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 
@@ -189,21 +190,23 @@ std::string svgTextLayer(const PlotLayout& layout) {
 }  // namespace
 
 Image drawPlot(const PlotLayout& layout) {
-    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, layout.width, layout.height);
+    // Cairo draws into the picture's own bytes (ARGB32 rows of width * 4 bytes: the Image's
+    // stride), which then only swap red and blue: no second buffer of the picture's size.
+    if (cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, layout.width) != layout.width * 4)
+        throw std::logic_error("plot: Cairo's ARGB32 rows are not width * 4 bytes");
+    Image img = makeImage(layout.width, layout.height);
+    cairo_surface_t* s = cairo_image_surface_create_for_data(img.rgba.data(), CAIRO_FORMAT_ARGB32, layout.width,
+                                                             layout.height, layout.width * 4);
     cairo_t* cr = cairo_create(s);
-    std::unique_ptr<cairo_t, void (*)(cairo_t*)> ownCr(cr, cairo_destroy);
     std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> ownS(s, cairo_surface_destroy);
+    std::unique_ptr<cairo_t, void (*)(cairo_t*)> ownCr(cr, cairo_destroy);
     paint(cr, layout);
     cairo_surface_flush(s);
-    Image img = makeImage(layout.width, layout.height);
-    const unsigned char* data = cairo_image_surface_get_data(s);
-    const int stride = cairo_image_surface_get_stride(s);
-    for (int y = 0; y < layout.height; ++y) {
-        const auto* row = reinterpret_cast<const uint32_t*>(data + size_t(y) * size_t(stride));
-        for (int x = 0; x < layout.width; ++x) {
-            uint8_t* p = pixelAt(img, x, y);  // opaque: painted on white
-            p[0] = uint8_t(row[x] >> 16), p[1] = uint8_t(row[x] >> 8), p[2] = uint8_t(row[x]), p[3] = 255;
-        }
+    for (size_t p = 0; p < img.rgba.size(); p += 4) {  // opaque (painted on white): no unpremultiplying
+        uint32_t argb;
+        std::memcpy(&argb, &img.rgba[p], 4);
+        img.rgba[p] = uint8_t(argb >> 16), img.rgba[p + 1] = uint8_t(argb >> 8), img.rgba[p + 2] = uint8_t(argb);
+        img.rgba[p + 3] = 255;
     }
     return img;
 }

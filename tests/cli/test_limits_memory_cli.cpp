@@ -225,12 +225,14 @@ TEST(LimitsMemoryCli, HistoryAndMapCostWhatTheDocSaysPerFrame) {
     };
     const Case cases[] = {
         // One column: CSV 60 + 24 B, JSON 75 + 40 B, PNG 45 + 23 B (measured 85, 115, 67; before
-        // 103, 211, 74); map to a CSV 70 B (before 93), to a PNG 25 B.
+        // 103, 211, 74); map to a CSV 70 B (before 93), to a PNG 25 B. A plot drawn by Cairo
+        // adds some 2 MB whatever the frames (its libraries' pages, the glyph cache, the
+        // picture's surface): 8 B a frame of these 2^18 (measured: history PNG 75, map PNG 32).
         {"history " + in + " --plates 0 -o " + shellQuote(d / "h.csv"), 100},
         {"history " + in + " --plates 0 -o " + shellQuote(d / "h.json"), 130},
         {"history " + in + " --plates 0 -o " + shellQuote(d / "h.png"), 80},
         {"map " + in + " -o " + shellQuote(d / "m.csv"), 80},
-        {"map " + in + " -o " + shellQuote(d / "m.png"), 30},
+        {"map " + in + " -o " + shellQuote(d / "m.png"), 40},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.args);

@@ -244,7 +244,7 @@ TEST(Font, SvgTextIsValidEscapedUtf8) {
     LinePlot box = plot;
     box.title = "Verformung [\xEF\xBF\xBDm] <A & B> \xFF";
     EXPECT_GT(compare(plotImage(plot, 800, 500), plotImage(box, 800, 500)).worst, 100);
-    if (!STRIPVIEW_WITH_CAIRO) return;  // no SVG
+    if (!drawsPlotDocuments()) return;  // no SVG (built without Cairo)
     const std::string svg = plotDocument(linePlotLayout(plot, 800, 500), PlotDocument::Svg);
     EXPECT_NE(svg.find("Verformung [\xC2\xB5m] &lt;A &amp; B&gt; \xEF\xBF\xBD</text>"), std::string::npos);
     EXPECT_NE(svg.find(">temperatur [\xC2\xB0" "C]</text>"), std::string::npos);

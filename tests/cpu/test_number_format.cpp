@@ -159,7 +159,7 @@ TEST(NumberFormat, SvgPlotTicksAreTheTickLabelsOfTheirAxis) {
     LinePlot plot;
     plot.xLabel = "time [s]";
     plot.panels.push_back({"strain", {{"plate 1", {0, 0.5, 1, 1.5, 2}, {0, 2e-4, 5e-4, 3e-4, 1e-4}}}});
-    if (!STRIPVIEW_WITH_CAIRO) GTEST_SKIP() << "built without Cairo: no SVG";
+    if (!drawsPlotDocuments()) GTEST_SKIP() << "built without Cairo: no SVG";
     const std::string svg = plotDocument(linePlotLayout(plot, 900, 600), PlotDocument::Svg);
     for (const std::string& t : ticksInside(0, 2, {8}).labels) EXPECT_NE(svg.find(">" + t + "</text>"), std::string::npos) << t;
     EXPECT_NE(svg.find(">1.0</text>"), std::string::npos);  // x ticks 0.0 .. 2.0 in steps of 0.5 look alike

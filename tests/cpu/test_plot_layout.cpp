@@ -69,6 +69,32 @@ TEST(PlotLayout, ACurveBreaksAtGapsAndALonePointIsADot) {
     EXPECT_EQ(points, (std::vector<size_t>{2, 2, 1}));
 }
 
+// A run of many more points than pixel columns keeps per column its first, lowest, highest and
+// last point: at most 4 per column, the same extremes.
+TEST(PlotLayout, ALongCurveKeepsFourPointsPerPixelColumn) {
+    PlotSeries s{"a", {}, {}};
+    for (int i = 0; i < 200000; ++i) s.x.push_back(i), s.y.push_back(std::sin(i * 0.001) + (i == 123457 ? 5 : 0));
+    LinePlot p;
+    p.panels.push_back({"y", {s}});
+    const PlotLayout L = linePlotLayout(p, 800, 400);
+    const PlotStroke* stroke = nullptr;
+    for (const PlotItem& item : L.items)
+        if (std::holds_alternative<PlotStroke>(item)) stroke = &std::get<PlotStroke>(item);
+    ASSERT_NE(stroke, nullptr);
+    const size_t n = stroke->xy.size() / 2;
+    EXPECT_LE(n, 4u * 800);
+    EXPECT_GT(n, 2u * 600);
+    double top = INFINITY, bottom = -INFINITY, lastX = -INFINITY;
+    for (size_t i = 0; i < n; ++i) {
+        top = std::min(top, stroke->xy[2 * i + 1]), bottom = std::max(bottom, stroke->xy[2 * i + 1]);
+        EXPECT_GE(stroke->xy[2 * i], lastX) << "in order";
+        lastX = stroke->xy[2 * i];
+    }
+    // The one-point spike (5 over a sine of amplitude 1) is kept: the curve spans most of the
+    // axes' height (without it, about 2 / 6 of it).
+    EXPECT_GT(bottom - top, 200);
+}
+
 TEST(PlotLayout, TheHeatmapCellsCoverItsArea) {
     HeatmapPlot m;
     m.rows = 3, m.columns = 4;
