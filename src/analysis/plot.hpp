@@ -2,8 +2,9 @@
 // (io/ticks.hpp), labels, a legend per curve beside the axes and a colour bar. Each plot is
 // laid out once, here, as data (PlotLayout: rectangles, strokes, text, cell images in
 // pixels, GL-free and library-free); one drawer paints a layout: Cairo natively (PNG, SVG,
-// PDF: analysis/plot_file.hpp), image/'s rectangles and text in the browser build, which has
-// no Cairo (the page's plots panel draws its curves with uPlot from the C++ ticks instead).
+// PDF: analysis/plot_file.hpp), image/'s rectangles and text where there is no Cairo (the
+// browser build, whose plots panel draws its curves with uPlot from the C++ ticks instead;
+// -DSTRIPVIEW_WITH_CAIRO=OFF, the board builds).
 //
 // How to use:
 //   LinePlot p;
@@ -62,7 +63,7 @@ struct PlotFill {
     PlotRgba color;
 };
 // A polyline through xy (x0, y0, x1, y1, ...) of `width` pixels, round joins and caps; a
-// single point is a dot.
+// single point is a dot. A curve's layout keeps at most 4 points per pixel column.
 struct PlotStroke {
     std::vector<double> xy;
     PlotRgba color;
@@ -94,8 +95,8 @@ struct PlotLayout {
 // Throws std::invalid_argument when the size is below 160 x 120 or above 8192 x 8192, or
 // too small for the panels. The legend of each panel sits right of its axes, never over a curve.
 PlotLayout linePlotLayout(const LinePlot& plot, int width, int height);
-// The layout drawn into an RGBA picture (opaque): Cairo natively, image/'s primitives in
-// the browser build (analysis/plot_raster.cpp).
+// The layout drawn into an RGBA picture (opaque): Cairo natively (analysis/plot_cairo.cpp),
+// rasterPlot where there is no Cairo.
 Image drawPlot(const PlotLayout& layout);
 inline Image plotImage(const LinePlot& plot, int width, int height) { return drawPlot(linePlotLayout(plot, width, height)); }
 // The drawer of builds without Cairo (the browser's): image/'s rectangles and text, strokes
