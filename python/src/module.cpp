@@ -23,6 +23,7 @@
 #include "chain/memory_source.hpp"
 #include "chain/plausibility.hpp"
 #include "chain/quantity_spec.hpp"
+#include "chain/results_appender.hpp"
 #include "chain/results_file.hpp"
 #include "image/image.hpp"
 #include "io/json_input.hpp"
@@ -135,63 +136,141 @@ StripState stateOf(const double* k, const double* f) {
     return s;
 }
 
-// `fields`: (name, unit, (frames, plates, 4)) each, at least one; shapes checked by the caller.
-// `bodies`: None, or {"types": [dict], "type": [B] ints, "poses": (frames, B, 7) x y z w qx qy
-// qz, "field": None or (name, unit, (frames, B))}, checked by the caller.
-void writeRun(const std::string& path, const Doubles& times, const py::list& types, const std::vector<uint32_t>& plateType,
-              const Doubles& kinematics, const py::list& fields, const py::object& bodies) {
+std::vector<RunParameter> parametersOf(const py::list& parameters) {
+    std::vector<RunParameter> out;
+    for (const py::handle& p : parameters) {
+        const py::tuple t = p.cast<py::tuple>();
+        out.push_back({t[0].cast<std::string>(), t[1].cast<double>(), t[2].cast<std::string>()});
+    }
+    return out;
+}
+
+// The chain without its frames. `fields`: (name, unit, ...) each, at least one. `bodies`:
+// None, or {"types": [dict], "type": [B] ints, "field": None or (name, unit, ...)}.
+// `parameters`: (name, value, unit) each. Shapes and types checked by the caller.
+ChainInfo headerOf(const py::list& types, const std::vector<uint32_t>& plateType, const py::list& fields,
+                   const py::object& bodies, const py::list& parameters) {
     ChainInfo info;
     for (const py::handle& t : types) info.types.push_back(plateTypeOf(t.cast<py::dict>()));
     info.plateType = plateType;
-    info.frameTimes.assign(times.data(), times.data() + times.size());
     info.fields.clear();
-    std::vector<Doubles> values;
     for (const py::handle& f : fields) {
         const py::tuple t = f.cast<py::tuple>();
         info.fields.push_back({t[0].cast<std::string>(), t[1].cast<std::string>()});
-        values.push_back(t[2].cast<Doubles>());
     }
-    std::vector<BodyPose> poses;
     if (!bodies.is_none()) {
         const py::dict b = bodies.cast<py::dict>();
         for (const py::handle& t : b["types"].cast<py::list>()) info.bodyTypes.push_back(bodyTypeOf(t.cast<py::dict>()));
         info.bodyType = b["type"].cast<std::vector<uint32_t>>();
-        const Doubles p = b["poses"].cast<Doubles>();
-        const bool field = !b["field"].is_none();
-        Doubles values;
-        if (field) {
+        if (!b["field"].is_none()) {
             const py::tuple f = b["field"].cast<py::tuple>();
             info.bodiesHaveField = true;
             info.bodyField = {f[0].cast<std::string>(), f[1].cast<std::string>()};
-            values = f[2].cast<Doubles>();
         }
-        const size_t n = size_t(p.shape(0)) * size_t(p.shape(1));
-        poses.resize(n);
-        for (size_t i = 0; i < n; ++i) {
-            const double* v = p.data() + i * 7;
-            poses[i].position = {v[0], v[1], v[2]};
-            poses[i].orientation = glm::dquat(v[3], v[4], v[5], v[6]);
-            poses[i].field = field ? values.data()[i] : 0;
+    }
+    info.parameters = parametersOf(parameters);
+    return info;
+}
+
+// `count` body poses from (count, 7) rows x y z w qx qy qz, with the field's values or 0.
+std::vector<BodyPose> posesOf(const double* rows, const double* field, size_t count) {
+    std::vector<BodyPose> poses(count);
+    for (size_t i = 0; i < count; ++i) {
+        const double* v = rows + i * 7;
+        poses[i].position = {v[0], v[1], v[2]};
+        poses[i].orientation = glm::dquat(v[3], v[4], v[5], v[6]);
+        poses[i].field = field ? field[i] : 0;
+    }
+    return poses;
+}
+
+// `count` plates' states from (count, 10) kinematics and field 0's (count, 4), and the other
+// fields' (f0, g0, f1, g1) appended to `more` plate after plate, field after field.
+void statesOf(const double* kinematics, const std::vector<const double*>& fields, size_t count,
+              std::vector<StripState>& states, std::vector<glm::dvec4>& more) {
+    for (size_t i = 0; i < count; ++i) {
+        states.push_back(stateOf(kinematics + i * kKinematics, fields[0] + i * kFieldNumbers));
+        for (size_t f = 1; f < fields.size(); ++f) {
+            const double* v = fields[f] + i * kFieldNumbers;
+            more.emplace_back(v[0], v[1], v[2], v[3]);
         }
+    }
+}
+
+// `fields`: (name, unit, (frames, plates, 4)) each, at least one; shapes checked by the caller.
+// `bodies`: None, or {"types": [dict], "type": [B] ints, "poses": (frames, B, 7) x y z w qx qy
+// qz, "field": None or (name, unit, (frames, B))}, checked by the caller.
+void writeRun(const std::string& path, const Doubles& times, const py::list& types, const std::vector<uint32_t>& plateType,
+              const Doubles& kinematics, const py::list& fields, const py::object& bodies,
+              const py::list& parameters) {
+    ChainInfo info = headerOf(types, plateType, fields, bodies, parameters);
+    info.frameTimes.assign(times.data(), times.data() + times.size());
+    std::vector<Doubles> values;
+    for (const py::handle& f : fields) values.push_back(f.cast<py::tuple>()[2].cast<Doubles>());
+    std::vector<BodyPose> poses;
+    if (!bodies.is_none()) {
+        const py::dict b = bodies.cast<py::dict>();
+        const Doubles p = b["poses"].cast<Doubles>();
+        Doubles field;
+        if (info.bodiesHaveField) field = b["field"].cast<py::tuple>()[2].cast<Doubles>();
+        poses = posesOf(p.data(), info.bodiesHaveField ? field.data() : nullptr,
+                        size_t(p.shape(0)) * size_t(p.shape(1)));
     }
     validateChainInfo(info, path);
     const size_t frames = info.frameCount(), plates = info.plateCount();
-    std::vector<StripState> states(frames * plates);
+    std::vector<StripState> states;
     std::vector<glm::dvec4> more;
+    states.reserve(frames * plates);
     more.reserve(frames * plates * (values.size() - 1));
-    for (size_t k = 0; k < frames; ++k)
-        for (size_t i = 0; i < plates; ++i) {
-            const size_t at = k * plates + i;
-            states[at] = stateOf(kinematics.data() + at * kKinematics, values[0].data() + at * kFieldNumbers);
-            for (size_t f = 1; f < values.size(); ++f) {
-                const double* v = values[f].data() + at * kFieldNumbers;
-                more.emplace_back(v[0], v[1], v[2], v[3]);
-            }
-        }
+    for (size_t k = 0; k < frames; ++k) {
+        std::vector<const double*> at;
+        for (const Doubles& v : values) at.push_back(v.data() + k * plates * kFieldNumbers);
+        statesOf(kinematics.data() + k * plates * kKinematics, at, plates, states, more);
+    }
     MemorySource source(info, std::move(states), std::move(more), std::move(poses));
     py::gil_scoped_release unlocked;
     writeResults(path, source);
 }
+
+// A file written frame by frame (chain/results_appender.hpp): stripview.Writer's C++ half.
+class Appender {
+public:
+    Appender(const std::string& path, const py::list& types, const std::vector<uint32_t>& plateType,
+             const py::list& fields, const py::object& bodies, const py::list& parameters, uint64_t capacity)
+        : chain_(headerOf(types, plateType, fields, bodies, parameters)), out_(path, chain_, capacity) {}
+
+    // One frame: kinematics (plates, 10), fields [(plates, 4)], poses (bodies, 7) or None,
+    // the body field (bodies,) or None; checked by the caller.
+    void append(double time, const Doubles& kinematics, const py::list& fields, const py::object& poses,
+                const py::object& bodyField) {
+        ChainInfo info = chain_;
+        info.frameTimes = {time};
+        std::vector<Doubles> values;
+        for (const py::handle& f : fields) values.push_back(f.cast<Doubles>());
+        std::vector<const double*> at;
+        for (const Doubles& v : values) at.push_back(v.data());
+        std::vector<StripState> states;
+        std::vector<glm::dvec4> more;
+        statesOf(kinematics.data(), at, info.plateCount(), states, more);
+        std::vector<BodyPose> bodyPoses;
+        if (!poses.is_none()) {
+            const Doubles p = poses.cast<Doubles>();
+            Doubles field;
+            if (!bodyField.is_none()) field = bodyField.cast<Doubles>();
+            bodyPoses = posesOf(p.data(), bodyField.is_none() ? nullptr : field.data(), size_t(p.shape(0)));
+        }
+        MemorySource frame(std::move(info), std::move(states), std::move(more), std::move(bodyPoses));
+        py::gil_scoped_release unlocked;
+        out_.append(frame, 0);
+    }
+    void finish() { out_.finish(); }
+    size_t frames() const { return out_.frames(); }
+    uint64_t capacity() const { return out_.capacity(); }
+
+private:
+    ChainInfo chain_;
+    ResultsAppender out_;
+};
 
 // --- reading ----------------------------------------------------------------------------
 
@@ -205,6 +284,16 @@ public:
     FrameSource& source() { return *source_; }
     const std::string& path() const { return path_; }
     const std::vector<std::string>& warnings() const { return warnings_; }
+    // A file being written (format v3): whether its writer has not finished, and reading the
+    // frames it published since (their count).
+    bool beingWritten() const {
+        const auto* file = dynamic_cast<const ResultsFile*>(source_.get());
+        return file && file->growing();
+    }
+    size_t refresh() {
+        auto* file = dynamic_cast<ResultsFile*>(source_.get());
+        return file ? file->refresh() : 0;
+    }
 
     size_t checkedFrame(long frame) const {
         if (frame < 0 || size_t(frame) >= info().frameCount())
@@ -286,6 +375,9 @@ py::dict header(const Run& run) {
     d["body_type"] = py::array_t<uint32_t>(info.bodyType.size(), info.bodyType.data());
     d["body_field"] = info.bodiesHaveField ? py::object(py::make_tuple(info.bodyField.name, info.bodyField.unit))
                                            : py::object(py::none());
+    py::list parameters;
+    for (const RunParameter& p : info.parameters) parameters.append(py::make_tuple(p.name, p.value, p.unit));
+    d["parameters"] = parameters;
     return d;
 }
 
@@ -434,10 +526,19 @@ PYBIND11_MODULE(_stripview, m) {
         }
     });
     m.def("write", &writeRun);
+    py::class_<Appender>(m, "Appender")
+        .def(py::init<const std::string&, const py::list&, const std::vector<uint32_t>&, const py::list&,
+                      const py::object&, const py::list&, uint64_t>())
+        .def("append", &Appender::append)
+        .def("finish", &Appender::finish)
+        .def_property_readonly("frames", &Appender::frames)
+        .def_property_readonly("capacity", &Appender::capacity);
     py::class_<Run>(m, "Run")
         .def(py::init<const std::string&>())
         .def_property_readonly("path", &Run::path)
         .def_property_readonly("warnings", &Run::warnings)
+        .def_property_readonly("being_written", &Run::beingWritten)
+        .def("refresh", &Run::refresh)
         .def("header", &header)
         .def("kinematics", &Run::kinematics)
         .def("field", &Run::field)

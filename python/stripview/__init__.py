@@ -3,7 +3,10 @@
     import numpy as np, stripview
 
     stripview.write("run.svr", times, plate_types, plate_type, kinematics,
-                    fields=[("stress", "MPa", stress)])
+                    fields=[("stress", "MPa", stress)], parameters={"tension": (1500, "N")})
+    with stripview.Writer("run.svr", plate_types, plate_type, fields=[("stress", "MPa")]) as w:
+        for t, k, s in solver():               # a solver's output loop: readers follow the file
+            w.append(t, k, [s])                # (plates, 10), [(plates, 4)]
     run = stripview.open("run.svr")            # the header only; frames are read when asked for
     run.times, run.fields, run.plate_count     # (frames,), [("stress", "MPa")], 1000
     k = run.kinematics(12)                     # (plates, 10) of frame 12
@@ -33,7 +36,7 @@ import numpy as np
 
 from . import _stripview
 
-__all__ = ["write", "open", "Run", "Picture", "history", "chain_map", "envelope", "render"]
+__all__ = ["write", "Writer", "open", "Run", "Picture", "history", "chain_map", "envelope", "render"]
 
 KINEMATICS = ("A.x", "A.y", "A.z", "B.x", "B.y", "B.z", "phi0", "phi1", "du0", "du1")
 FIELD_NUMBERS = ("f0", "g0", "f1", "g1")
@@ -121,7 +124,43 @@ def _bodies(bodies, frames):
     return {"types": list(types), "type": bt.astype(np.uint32).tolist(), "poses": poses, "field": field}
 
 
-def write(path, times, plate_types, plate_type, kinematics, fields, bodies=None):
+def _parameters(parameters):
+    """parameters as [(name, value, unit)]: a dict of name -> value or (value, unit), or None."""
+    if parameters is None:
+        return []
+    if not isinstance(parameters, dict):
+        raise TypeError(f"parameters: expected a dict of name -> value or (value, unit), got {type(parameters).__name__}")
+    out = []
+    for name, v in parameters.items():
+        if not isinstance(name, str) or not name:
+            raise TypeError(f"parameters: expected names that are non-empty str, got {name!r}")
+        if isinstance(v, (tuple, list)):
+            if len(v) != 2:
+                raise TypeError(f"parameters['{name}']: expected a number or a (value, unit) pair, got {v!r}")
+            value, unit = v
+        else:
+            value, unit = v, ""
+        if not isinstance(value, numbers.Real) or isinstance(value, bool) or not np.isfinite(value):
+            raise ValueError(f"parameters['{name}']: expected a finite number, got {value!r}")
+        if not isinstance(unit, str):
+            raise TypeError(f"parameters['{name}']: expected the unit as a str, got {unit!r}")
+        out.append((name, float(value), unit))
+    return out
+
+
+def _chain(plate_types, plate_type):
+    """plate_types and plate_type checked: (types, plate_type as a uint32 list, plate count)."""
+    types = _plate_types(plate_types)
+    pt = np.asarray(plate_type)
+    if pt.ndim != 1 or pt.size == 0 or not np.issubdtype(pt.dtype, np.integer):
+        raise TypeError(f"plate_type: expected a 1-dimensional array of ints, got {pt.dtype} of shape {pt.shape}")
+    if pt.min() < 0 or pt.max() >= len(types):
+        i = int(np.argmax((pt < 0) | (pt >= len(types))))
+        raise ValueError(f"plate_type[{i}]: {int(pt[i])} is no index into plate_types ({len(types)} types)")
+    return types, pt.astype(np.uint32).tolist(), int(pt.size)
+
+
+def write(path, times, plate_types, plate_type, kinematics, fields, bodies=None, parameters=None):
     """Writes a results file (.svr, or .csv by its extension), all or nothing.
 
     times       (frames,) seconds, strictly increasing
@@ -136,6 +175,7 @@ def write(path, times, plate_types, plate_type, kinematics, fields, bodies=None)
                 (N, 3), "triangles" (M, 3)}], "type": (bodies,) ints, "poses": (frames,
                 bodies, 7) position x y z and orientation w x y z, "field": optional (name,
                 unit, (frames, bodies))}; docs/results-format.md draws each kind's frame
+    parameters  optional: what the run was made with, {"tension": (1500, "N"), "ratio": 1.6}
     """
     path = os.fspath(path)
     t = _array("times", times, 1)
@@ -146,16 +186,11 @@ def write(path, times, plate_types, plate_type, kinematics, fields, bodies=None)
         i = int(np.argmax(np.diff(t) <= 0))
         raise ValueError(f"times: expected strictly increasing times; times[{i + 1}] = {t[i + 1]} "
                          f"follows times[{i}] = {t[i]}")
-    types = _plate_types(plate_types)
-    pt = np.asarray(plate_type)
-    if pt.ndim != 1 or pt.size == 0 or not np.issubdtype(pt.dtype, np.integer):
-        raise TypeError(f"plate_type: expected a 1-dimensional array of ints, got {pt.dtype} of shape {pt.shape}")
-    if pt.min() < 0 or pt.max() >= len(types):
-        i = int(np.argmax((pt < 0) | (pt >= len(types))))
-        raise ValueError(f"plate_type[{i}]: {int(pt[i])} is no index into plate_types ({len(types)} types)")
+    types, pt, plates = _chain(plate_types, plate_type)
+    params = _parameters(parameters)
     k = _array("kinematics", kinematics, 3, len(KINEMATICS))
-    if k.shape[:2] != (t.size, pt.size):
-        raise ValueError(f"kinematics: expected shape ({t.size}, {pt.size}, 10) (frames, plates, 10), got {k.shape}")
+    if k.shape[:2] != (t.size, plates):
+        raise ValueError(f"kinematics: expected shape ({t.size}, {plates}, 10) (frames, plates, 10), got {k.shape}")
     _finite("kinematics", k)
     if not isinstance(fields, (list, tuple)) or not fields:
         raise TypeError("fields: expected a non-empty list of (name, unit, array) tuples")
@@ -164,15 +199,124 @@ def write(path, times, plate_types, plate_type, kinematics, fields, bodies=None)
         if not isinstance(f, (list, tuple)) or len(f) != 3 or not isinstance(f[0], str) or not isinstance(f[1], str):
             raise TypeError(f"fields[{i}]: expected a (name, unit, array) tuple")
         v = _array(f"fields[{i}] ({f[0]})", f[2], 3, len(FIELD_NUMBERS))
-        if v.shape[:2] != (t.size, pt.size):
-            raise ValueError(f"fields[{i}] ({f[0]}): expected shape ({t.size}, {pt.size}, 4), got {v.shape}")
+        if v.shape[:2] != (t.size, plates):
+            raise ValueError(f"fields[{i}] ({f[0]}): expected shape ({t.size}, {plates}, 4), got {v.shape}")
         _finite(f"fields[{i}] ({f[0]})", v)
         checked.append((f[0], f[1], v))
     names = [f[0] for f in checked]
     if len(set(names)) != len(names):
         raise ValueError(f"fields: the names {names} are not distinct")
     b = None if bodies is None else _bodies(bodies, t.size)
-    _stripview.write(path, t, types, pt.astype(np.uint32).tolist(), k, checked, b)
+    _stripview.write(path, t, types, pt, k, checked, b, params)
+
+
+class Writer:
+    """A results file (.svr) written frame by frame, for a solver's output loop.
+
+        with stripview.Writer("run.svr", plate_types, plate_type, [("stress", "MPa")],
+                              parameters={"tension": (1500, "N")}, capacity=10000) as w:
+            for t, k, s in solver():
+                w.append(t, k, [s])     # kinematics (plates, 10), one (plates, 4) per field
+
+    Readers follow the file while it grows (`stripview view --follow`, `open(...).refresh()`):
+    each frame is published only once all its bytes are written. The file appears with its
+    first frame. Leaving the `with` normally marks it complete; an exception (or a crash of
+    the solver) leaves it with the frames appended, and `stripview info` says its writer did
+    not finish. `capacity` is the most frames the file will hold (8 bytes each in its header).
+
+    fields  list of (name, unit), at least one
+    bodies  optional: {"types": [...], "type": (bodies,) ints, "field": optional (name, unit)},
+            as write()'s without the poses, which come with each frame
+    """
+
+    def __init__(self, path, plate_types, plate_type, fields, bodies=None, parameters=None, capacity=100000):
+        self.path = os.fspath(path)
+        types, pt, self._plates = _chain(plate_types, plate_type)
+        if not isinstance(fields, (list, tuple)) or not fields:
+            raise TypeError("fields: expected a non-empty list of (name, unit) tuples")
+        for i, f in enumerate(fields):
+            if not isinstance(f, (list, tuple)) or len(f) != 2 or not all(isinstance(x, str) for x in f):
+                raise TypeError(f"fields[{i}]: expected a (name, unit) tuple of str")
+        names = [f[0] for f in fields]
+        if len(set(names)) != len(names):
+            raise ValueError(f"fields: the names {names} are not distinct")
+        self._fields = [tuple(f) for f in fields]
+        self._bodies = None
+        if bodies is not None:
+            if not isinstance(bodies, dict) or "poses" in bodies:
+                raise TypeError("bodies: expected a dict (types, type, field) without poses: they come with append()")
+            field = bodies.get("field")
+            if field is not None and (not isinstance(field, (list, tuple)) or len(field) != 2):
+                raise TypeError("bodies['field']: expected a (name, unit) tuple")
+            count = np.asarray(bodies.get("type")).size
+            b = _bodies({**bodies, "poses": np.tile([0, 0, 0, 1, 0, 0, 0], (1, max(count, 1), 1)),
+                         "field": None if field is None else (field[0], field[1], np.zeros((1, max(count, 1))))}, 1)
+            self._bodies = b
+        if not isinstance(capacity, numbers.Integral) or not 1 <= capacity <= 1 << 24:
+            raise ValueError(f"capacity: expected an int in 1..{1 << 24}, got {capacity!r}")
+        self._last = None
+        self._writer = _stripview.Appender(self.path, types, pt, [(n, u, None) for n, u in self._fields],
+                                           self._bodies, _parameters(parameters), int(capacity))
+
+    @property
+    def frames(self):
+        """Frames appended so far."""
+        return self._writer.frames
+
+    def append(self, time, kinematics, fields, body_poses=None, body_field=None):
+        """Appends one frame at `time` (s, after the last frame's): kinematics (plates, 10),
+        fields one (plates, 4) per field, body_poses (bodies, 7) x y z w qx qy qz and
+        body_field (bodies,) where the file has bodies (and a body field)."""
+        if not isinstance(time, numbers.Real) or not np.isfinite(time):
+            raise ValueError(f"time: expected a finite number, got {time!r}")
+        if self._last is not None and not time > self._last:
+            raise ValueError(f"time: {time} is not after the last frame's {self._last} (times must increase)")
+        k = _array("kinematics", kinematics, 2, len(KINEMATICS))
+        if k.shape[0] != self._plates:
+            raise ValueError(f"kinematics: expected shape ({self._plates}, 10), got {k.shape}")
+        _finite("kinematics", k)
+        if not isinstance(fields, (list, tuple)) or len(fields) != len(self._fields):
+            raise TypeError(f"fields: expected a list of {len(self._fields)} arrays (plates, 4), one per field")
+        values = []
+        for i, v in enumerate(fields):
+            a = _array(f"fields[{i}] ({self._fields[i][0]})", v, 2, len(FIELD_NUMBERS))
+            if a.shape[0] != self._plates:
+                raise ValueError(f"fields[{i}] ({self._fields[i][0]}): expected shape ({self._plates}, 4), got {a.shape}")
+            _finite(f"fields[{i}] ({self._fields[i][0]})", a)
+            values.append(a)
+        poses = field = None
+        if self._bodies is not None:
+            n = len(self._bodies["type"])
+            poses = _array("body_poses", body_poses, 2, 7)
+            if poses.shape[0] != n:
+                raise ValueError(f"body_poses: expected shape ({n}, 7), got {poses.shape}")
+            _finite("body_poses", poses)
+            if (np.linalg.norm(poses[:, 3:7], axis=1) == 0).any():
+                b = int(np.argmax(np.linalg.norm(poses[:, 3:7], axis=1) == 0))
+                raise ValueError(f"body_poses: body {b}: the orientation quaternion is zero")
+            if self._bodies["field"] is not None:
+                field = _array("body_field", body_field, 1)
+                if field.shape != (n,):
+                    raise ValueError(f"body_field: expected shape ({n},), got {field.shape}")
+                _finite("body_field", field)
+            elif body_field is not None:
+                raise ValueError("body_field: the file's bodies carry no field")
+        elif body_poses is not None:
+            raise ValueError("body_poses: the file has no bodies")
+        self._writer.append(float(time), k, values, poses, field)
+        self._last = float(time)
+
+    def finish(self):
+        """Marks the file complete: followers stop waiting for frames."""
+        self._writer.finish()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, value, traceback):
+        if kind is None:
+            self.finish()
+        return False
 
 
 class Run:
@@ -190,7 +334,21 @@ class Run:
         self.body_types = h["body_types"]
         self.body_type = h["body_type"]
         self.body_field = h["body_field"]
+        self.parameters = {name: value for name, value, _ in h["parameters"]}  # what it was made with
+        self.parameter_units = {name: unit for name, _, unit in h["parameters"]}
         self.warnings = list(self._run.warnings)  # plausibility findings on the first frame
+
+    @property
+    def being_written(self):
+        """True for a file whose writer has not finished (still appending, or stopped)."""
+        return self._run.being_written
+
+    def refresh(self):
+        """A file being written: reads the frames published since; returns how many."""
+        added = self._run.refresh()
+        if added:
+            self.times = self._run.header()["times"]
+        return added
 
     @property
     def frame_count(self):

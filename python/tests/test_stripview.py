@@ -98,8 +98,11 @@ def test_the_demo_read_and_written_again_is_the_same_file(demo, tmp_path):
     poses = np.stack([run.bodies(k) for k in frames])
     bodies = {"types": run.body_types, "type": run.body_type, "poses": poses[:, :, :7]}
     assert [t["kind"] for t in run.body_types] == ["sheave", "sheave", "pin"]
+    assert run.parameters["tension"] == 1500 and run.parameter_units["tension"] == "N"
+    parameters = {name: (value, run.parameter_units[name]) for name, value in run.parameters.items()}
     again = tmp_path / "again.svr"
-    stripview.write(again, run.times, run.plate_types, run.plate_type, kinematics, fields, bodies=bodies)
+    stripview.write(again, run.times, run.plate_types, run.plate_type, kinematics, fields, bodies=bodies,
+                    parameters=parameters)
     assert again.read_bytes() == demo.read_bytes()
     # and the same run through CSV and convert, as the docs promise
     cli("convert", again, "-o", tmp_path / "again.csv")
@@ -245,3 +248,80 @@ def test_the_example_notebook_runs(demo, tmp_path):
     pictures = [o for o in outputs if "image/png" in o.get("data", {})]
     assert len(pictures) == 1  # the render, shown inline by _repr_png_
     assert (tmp_path / "wave.svr").exists()
+
+
+def test_parameters_are_written_and_info_lists_them(tmp_path):
+    times, k, fields = straight_run()
+    path = tmp_path / "run.svr"
+    stripview.write(path, times, [TYPE], np.zeros(5, dtype=int), k, fields,
+                    parameters={"tension": (1200, "N"), "ratio": 1.8})
+    info = json.loads(cli("info", path, "--json"))
+    assert info["parameters"] == {"tension": {"value": 1200, "unit": "N"}, "ratio": {"value": 1.8, "unit": ""}}
+    run = stripview.open(path)
+    assert run.parameters == {"tension": 1200.0, "ratio": 1.8}
+    for bad, error in (({"": 1}, TypeError), ({"t": float("nan")}, ValueError), ({"t": (1, 2, 3)}, TypeError),
+                       ({"t": "high"}, ValueError), ([("t", 1)], TypeError)):
+        with pytest.raises(error, match="parameters"):
+            stripview.write(tmp_path / "bad.svr", times, [TYPE], np.zeros(5, dtype=int), k, fields, parameters=bad)
+    assert not (tmp_path / "bad.svr").exists()
+
+
+def _append_all(writer, times, k, fields):
+    for f in range(times.size):
+        writer.append(float(times[f]), k[f], [v[f] for _, _, v in fields])
+
+
+def test_the_writer_appends_frames_that_a_reader_follows(tmp_path):
+    times, k, fields = straight_run(frames=6)
+    path = tmp_path / "appended.svr"
+    with stripview.Writer(path, [TYPE], np.zeros(5, dtype=int), [(n, u) for n, u, _ in fields],
+                          parameters={"tension": (1200, "N")}, capacity=6) as w:
+        assert not path.exists()  # nothing at the name before the first frame
+        w.append(float(times[0]), k[0], [v[0] for _, _, v in fields])
+        run = stripview.open(path)
+        assert run.being_written and run.frame_count == 1
+        assert json.loads(cli("info", path, "--json"))["being_written"] is True
+        for f in range(1, 6):
+            w.append(float(times[f]), k[f], [v[f] for _, _, v in fields])
+            assert run.refresh() == 1 and run.frame_count == f + 1
+            np.testing.assert_allclose(run.field(f, "stress"), fields[0][2][f], rtol=1e-6)
+    assert run.refresh() == 0 and not run.being_written
+    # Finished with every slot used: the same bytes as write() of the whole run.
+    stripview.write(tmp_path / "whole.svr", times, [TYPE], np.zeros(5, dtype=int), k, fields,
+                    parameters={"tension": (1200, "N")})
+    assert path.read_bytes() == (tmp_path / "whole.svr").read_bytes()
+
+
+def test_a_writer_stopped_by_an_exception_leaves_its_frames(tmp_path):
+    times, k, fields = straight_run(frames=4)
+    path = tmp_path / "stopped.svr"
+    with pytest.raises(RuntimeError, match="solver diverged"):
+        with stripview.Writer(path, [TYPE], np.zeros(5, dtype=int), [(n, u) for n, u, _ in fields]) as w:
+            _append_all(w, times[:3], k, fields)
+            raise RuntimeError("solver diverged")
+    info = json.loads(cli("info", path, "--json"))
+    assert info["frames"] == 3 and info["being_written"] is True and info["frame_capacity"] == 100000
+    assert "being written" in cli("info", path)
+
+
+def test_bad_appends_name_the_argument_and_publish_nothing(tmp_path):
+    times, k, fields = straight_run(frames=2)
+    path = tmp_path / "run.svr"
+    w = stripview.Writer(path, [TYPE], np.zeros(5, dtype=int), [(n, u) for n, u, _ in fields], capacity=2)
+    w.append(0.0, k[0], [v[0] for _, _, v in fields])
+    for args, error, words in (
+            ((0.0, k[1], [v[1] for _, _, v in fields]), ValueError, "not after the last"),
+            ((1.0, k[1][:4], [v[1] for _, _, v in fields]), ValueError, "kinematics: expected shape"),
+            ((1.0, k[1], [fields[0][2][1]]), TypeError, "fields: expected a list of 2"),
+            ((1.0, k[1], [v[1] for _, _, v in fields], np.zeros((1, 7))), ValueError, "body_poses"),
+            ((float("inf"), k[1], [v[1] for _, _, v in fields]), ValueError, "time")):
+        with pytest.raises(error, match=words):
+            w.append(*args)
+    assert stripview.open(path).frame_count == 1
+    w.append(1.0, k[1], [v[1] for _, _, v in fields])
+    with pytest.raises(ValueError, match="room for 2 frames"):
+        w.append(2.0, k[1], [v[1] for _, _, v in fields])
+    w.finish()
+    assert stripview.open(path).frame_count == 2
+    with pytest.raises(ValueError, match="capacity"):
+        stripview.Writer(tmp_path / "x.svr", [TYPE], np.zeros(5, dtype=int), [("s", "MPa")], capacity=0)
