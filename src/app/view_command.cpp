@@ -12,6 +12,7 @@
 //   mouse: the core's gestures (viewer/gestures.hpp): left drag orbit, right (or shift / ctrl
 //   + left) drag pan, middle drag or wheel dolly; a left click picks a plate (title line,
 //   --verbose), shift-click adds it to the selection
+// --follow: a run being written, its frames taken as they come (docs/native-viewer.md).
 // Scripted runs: --frames N (quit after N frames), --screenshot out.png (after the last frame),
 // --fps (draw every frame and print its time), --paused, --state, every chain option of render,
 // --aa auto|on|off (the viewer's antialiasing, viewer/viewer.hpp: a window has no samples of
@@ -52,6 +53,7 @@ struct ViewArgs {
     std::string compare;  // --compare B: a second run, side by side or (diff:Q) as A - B
     int frames = 0, width = 1280, height = 720;
     bool fps = false, paused = false, verbose = false, noCulling = false, lowMemory = false;
+    bool follow = false;  // --follow: a run being written, its frames taken as they come
 };
 
 // --- keys --------------------------------------------------------------------------------
@@ -197,12 +199,30 @@ void writeScreenshot(Session& s) {
     if (s.args.verbose) std::cerr << "wrote " << s.args.screenshot << "\n";
 }
 
+// --follow: every kFollowSeconds, the frames the writer published since; a line for each
+// arrival with -v, and one when the writer finishes.
+constexpr double kFollowSeconds = 0.2;
+void follow(Session& s, double now, double& lastPoll, bool& wasGrowing) {
+    if (!s.args.follow || now - lastPoll < kFollowSeconds) return;
+    lastPoll = now;
+    const size_t added = s.viewer.follow();
+    const FrameSource& source = s.viewer.frameSource();
+    const bool growing = source.growing();
+    if ((added && s.args.verbose) || (wasGrowing && !growing))
+        std::cerr << "stripview view: " << printable(s.name) << ": " << source.info().frameCount() << " frames"
+                  << (growing ? " (being written)" : " (complete)") << "\n";
+    wasGrowing = growing;
+}
+
 void run(Session& s) {
     using Clock = std::chrono::steady_clock;
     const Clock::time_point start = Clock::now();
     std::vector<double> frameMs;
+    double lastPoll = -1;
+    bool wasGrowing = s.viewer.frameSource().growing();
     for (int n = 0; !s.quit && (s.args.frames == 0 || n < s.args.frames); ++n) {
         pollWindow(s);
+        follow(s, std::chrono::duration<double>(Clock::now() - start).count(), lastPoll, wasGrowing);
         const Clock::time_point t0 = Clock::now();
         const double now = std::chrono::duration<double>(t0 - start).count();
         bool drew = s.viewer.tick(now, s.out.target());
@@ -216,8 +236,8 @@ void run(Session& s) {
             s.out.surface->setTitle(titleOf(s, ms));
             s.out.surface->present();
             if (n == 0) say(s, "showing " + s.name);
-        } else if (!drew && s.out.window()) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(15));  // nothing changed: wait for input
+        } else if (!drew && (s.out.window() || s.args.follow)) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(15));  // nothing changed: wait for input or frames
         }
         if (drew && s.args.fps) {
             frameMs.push_back(ms);
@@ -279,7 +299,8 @@ void openChain(Viewer& viewer, const ViewArgs& a, const std::string& name) {
     }
     viewer.set("time", exactNumber(time));
     viewer.finishScan();  // local files: the global field range at once
-    if (!a.paused) viewer.command(Command::Play);
+    if (a.follow) viewer.command(Command::Last);  // the newest frame, and on with each new one
+    else if (!a.paused) viewer.command(Command::Play);
 }
 
 int runView(const ViewArgs& a) {
@@ -325,6 +346,9 @@ CommandRun addViewCommand(CLI::App& app) {
     cmd->add_option("--screenshot", a->screenshot, "Write a picture of the last frame (.png, .jpg or .jpeg)");
     cmd->add_flag("--fps", a->fps, "Draw every frame and print its time");
     cmd->add_flag("--paused", a->paused, "Start paused");
+    cmd->add_flag("--follow", a->follow,
+                  "A run being written (.svr appended by a solver): take its frames as they come, staying on the "
+                  "newest while the time is at the last frame");
     cmd->add_flag("--no-culling", a->noCulling, kNoCullingHelp);
     addKeyOption(cmd, a->chain, "speed");
     CLI::Option* aa = addKeyOption(cmd, a->chain, "aa");

@@ -144,6 +144,11 @@ public:
     // Asks for a frame that is not ready to be fetched; nothing for a source always ready.
     // Cheap to repeat: a frame asked for already is not fetched twice.
     virtual void requestFrame(size_t /*frame*/) {}
+    // A source still being written (an appended .svr, format v3): whether its writer has not
+    // finished, and reading the frames it published since, which extend info().frameTimes;
+    // returns how many. A source that cannot grow: false and 0.
+    virtual bool growing() const { return false; }
+    virtual size_t refresh() { return 0; }
     // frameReady, and when not, requestFrame: what a consumer that waits does.
     bool readyOrRequest(size_t frame) {
         if (frameReady(frame)) return true;

@@ -161,7 +161,7 @@ public:
 
     // Version 3, appended (ResultsAppender): the writer has not marked the file complete, so
     // frames may still be added (or its writer stopped: the frames published are whole).
-    bool growing() const { return growing_; }
+    bool growing() const override { return growing_; }
     // Frames the file's time table has room for (frameCount() where it is complete and
     // written whole, more for an appended file).
     uint64_t frameCapacity() const { return capacity_; }
@@ -171,7 +171,7 @@ public:
     // byte reads (the size told may trail the count). A file on disk only (open(path)); the
     // other overload is told the data's size now. Throws FormatError when the file no longer
     // agrees with its header (the count went down, a time not after the last).
-    size_t refresh();
+    size_t refresh() override;
     size_t refresh(uint64_t sizeNow);
 
     const std::string& name() const { return name_; }

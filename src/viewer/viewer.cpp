@@ -74,6 +74,11 @@ void Viewer::orbit(double dx, double dy) { model_->orbit(dx, dy); }
 void Viewer::pan(double dx, double dy) { model_->pan(dx, dy); }
 void Viewer::dolly(double steps) { model_->dolly(steps); }
 void Viewer::finishScan() { model_->finishScan(); }
+size_t Viewer::follow() {
+    const size_t added = model_->follow();
+    if (added) model_->finishScan();  // native front ends: the new frames' range at once
+    return added;
+}
 void Viewer::dataArrived() { model_->dataArrived(); }
 bool Viewer::readyAt(double time) { return model_->readyAt(time); }
 Legend Viewer::legend() const { return model_->haveFrame() ? model_->frame().legend : Legend{}; }

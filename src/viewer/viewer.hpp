@@ -147,6 +147,9 @@ public:
     // Reads every remaining frame for the global field range at once (native front ends;
     // the browser scans a slice per tick instead).
     void finishScan();
+    // A run being written (`view --follow`): takes the frames it published since and returns
+    // how many; a picture at the last frame moves on to the new last one.
+    size_t follow();
     // Bytes of a streaming source arrived: draw again if a frame was waiting for them.
     void dataArrived();
     // Whether the frames a picture at `time` reads (the run's, and a compared run's) are ready;

@@ -370,6 +370,23 @@ void ViewerModel::scanStep() {
     }
 }
 
+size_t ViewerModel::follow() {
+    if (!source_) return 0;
+    const bool atEnd = settings_.time >= source_->times().back();
+    size_t added = 0;
+    try {
+        added = source_->frames->refresh();
+    } catch (const std::exception& e) {  // the file was replaced or cut: keep what was read
+        error_ = e.what();
+        dirty_ = true;
+        return 0;
+    }
+    if (added == 0) return 0;
+    if (atEnd) command(Command::Last);  // stays on the newest frame
+    dirty_ = true;
+    return added;
+}
+
 // A slice of the chain map overlay's pass; true when its picture changed.
 std::string ViewerModel::mapQuantity() const {
     QuantitySpec q = colorQuantity(info(), shownView(settings_.view));

@@ -101,6 +101,9 @@ public:
     bool playing() const { return playing_; }
     void scanStep();   // a slice of the run-wide scan (A, then B)
     void finishScan(); // every remaining frame at once (stops where a streamed frame is missing)
+    // A run being written: takes the frames its source published since (FrameSource::refresh)
+    // and returns how many; a time at the last frame moves to the new last (as `tail -f`).
+    size_t follow();
     bool scanDone() const;
     size_t scannedFrames() const;
     // Whether the frames the time needs are there (both runs); asks for them when not.

@@ -9,6 +9,7 @@
 
 #include "chain/demo_chain.hpp"
 #include "chain/memory_source.hpp"
+#include "viewer/chain_view.hpp"
 #include "io/json_input.hpp"
 #include "io/number_format.hpp"
 #include "platform/surface.hpp"
