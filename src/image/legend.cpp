@@ -55,37 +55,60 @@ TextBox textBox(const Legend& legend, int width, int height) {
     return t;
 }
 
-// The text lines, top-left, on a light box so they read on any background.
-void linesPiece(const Legend& legend, int width, int height, std::vector<LegendPiece>& out) {
-    if (legend.lines.empty()) return;
-    const TextBox t = textBox(legend, width, height);
-    const int lineHeight = t.lineHeight, pad = t.pad;
+// The text lines' box, top-left; empty without lines.
+LegendBox linesBox(const Legend& legend, const TextBox& t) {
+    if (legend.lines.empty()) return {};
     int w = 0;
     for (const std::string& l : legend.lines) w = std::max(w, textWidth(l, t.px));
-    LegendPiece p = piece(pad, pad, pad + w + 2 * pad, pad + int(legend.lines.size()) * lineHeight + pad);
-    fillRect(p.image, 0, 0, p.image.width, p.image.height, kPaper, 200);
+    return {t.pad, t.pad, t.pad + w + 2 * t.pad, t.pad + int(legend.lines.size()) * t.lineHeight + t.pad};
+}
+
+// The colour bar's box, top-right, and its bar's height; empty without a title or room.
+struct BarBox {
+    LegendBox box;
+    int barW = 0, barH = 0, yBar = 0;
+};
+BarBox barBox(const Legend& legend, const TextBox& t, int width, int height) {
+    if (legend.title.empty()) return {};
+    const int lineHeight = t.lineHeight, pad = t.pad;
+    BarBox b;
+    b.barW = int(std::lround(t.px));
+    b.barH = std::min(height - 8 * lineHeight, 10 * lineHeight);
+    const AxisTicks ticks = legendTicks(legend);
+    int labelW = textWidth(scaledTitle(legend.title, ticks.exponent), t.px) - b.barW - pad;
+    for (const std::string& l : ticks.labels) labelW = std::max(labelW, textWidth(l, t.px));
+    const int x1 = width - pad, x0 = x1 - b.barW - pad - labelW - 2 * pad;
+    b.yBar = pad + lineHeight + pad + pad;
+    if (b.barH < 4 * lineHeight || x0 < 0) return {};  // too small a picture for a legend
+    b.box = {x0, pad, x1, b.yBar + b.barH + pad + lineHeight / 2};
+    return b;
+}
+
+// The text lines, top-left, on a paper box of their own (opaque: what lies behind the legend
+// never shows through its text).
+void linesPiece(const Legend& legend, int width, int height, std::vector<LegendPiece>& out) {
+    const TextBox t = textBox(legend, width, height);
+    const LegendBox box = linesBox(legend, t);
+    if (box.empty()) return;
+    LegendPiece p = piece(box.x0, box.y0, box.x1, box.y1);
+    fillRect(p.image, 0, 0, p.image.width, p.image.height, kPaper, 255);
     for (size_t i = 0; i < legend.lines.size(); ++i)
-        drawText(p.image, pad, pad + int(i) * lineHeight, legend.lines[i], t.px, kInk);
+        drawText(p.image, t.pad, t.pad + int(i) * t.lineHeight, legend.lines[i], t.px, kInk);
     out.push_back(std::move(p));
 }
 
 // The colour bar on the right: max at the top, its round ticks labelled.
 void barPiece(const Legend& legend, int width, int height, std::vector<LegendPiece>& out) {
-    if (legend.title.empty()) return;
     const TextBox t = textBox(legend, width, height);
-    const int lineHeight = t.lineHeight, pad = t.pad;
-    const int barW = int(std::lround(t.px)), barH = std::min(height - 8 * lineHeight, 10 * lineHeight);
+    const BarBox b = barBox(legend, t, width, height);
+    if (b.box.empty()) return;
+    const int pad = t.pad, barW = b.barW, barH = b.barH, yBar = b.yBar, x0 = b.box.x0;
     const AxisTicks ticks = legendTicks(legend);
     const std::string title = scaledTitle(legend.title, ticks.exponent);
-    int labelW = textWidth(title, t.px) - barW - pad;
-    for (const std::string& l : ticks.labels) labelW = std::max(labelW, textWidth(l, t.px));
-    const int x1 = width - pad, x0 = x1 - barW - pad - labelW - 2 * pad;
-    const int y0 = pad + lineHeight + pad, yBar = y0 + pad;
-    if (barH < 4 * lineHeight || x0 < 0) return;  // too small a picture for a legend
-    LegendPiece p = piece(x0, pad, x1, yBar + barH + pad + lineHeight / 2);
+    LegendPiece p = piece(b.box.x0, b.box.y0, b.box.x1, b.box.y1);
     Image& img = p.image;
     const int ox = x0, oy = pad;  // the piece's origin in the picture
-    fillRect(img, 0, 0, img.width, img.height, kPaper, 200);
+    fillRect(img, 0, 0, img.width, img.height, kPaper, 255);
     drawText(img, x0 + pad - ox, pad + pad / 2 - oy, title, t.px, kInk);
     for (int y = 0; y < barH; ++y) {
         const glm::vec3 c = sampleColorMap(legend.map, 1.0f - float(y) / float(barH - 1));
@@ -102,6 +125,21 @@ void barPiece(const Legend& legend, int width, int height, std::vector<LegendPie
 }
 
 }  // namespace
+
+std::vector<LegendBox> legendBoxes(const Legend& legend, int width, int height) {
+    const TextBox t = textBox(legend, width, height);
+    std::vector<LegendBox> boxes;
+    for (const LegendBox& b : {linesBox(legend, t), barBox(legend, t, width, height).box})
+        if (!b.empty()) boxes.push_back(b);
+    return boxes;
+}
+
+Legend shrunkLegend(Legend legend, const LegendFit& fit) {
+    legend.fontScale *= fit.scale;
+    if (!fit.lines) legend.lines.clear();
+    if (!fit.bar) legend.title.clear();
+    return legend;
+}
 
 std::vector<LegendPiece> legendPieces(const Legend& legend, int width, int height) {
     std::vector<LegendPiece> pieces;

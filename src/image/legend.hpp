@@ -42,6 +42,23 @@ struct LegendPiece {
 // The text lines' box (top left) and the colour bar's box (top right, when the legend has a
 // title and the picture room for it), for a picture of width x height.
 std::vector<LegendPiece> legendPieces(const Legend& legend, int width, int height);
+// The boxes legendPieces fills, [x0, x1) x [y0, y1) in the picture, without drawing them:
+// what a camera fit leaves free (viewer/picture_layout.hpp).
+struct LegendBox {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+};
+std::vector<LegendBox> legendBoxes(const Legend& legend, int width, int height);
+
+// How a legend is shown in a picture too small for all of it beside the model: its text
+// smaller, its lines or its colour bar left out (viewer/picture_layout.hpp chooses).
+struct LegendFit {
+    float scale = 1;          // times Legend::fontScale
+    bool lines = true, bar = true;
+    bool operator==(const LegendFit& o) const { return scale == o.scale && lines == o.lines && bar == o.bar; }
+};
+Legend shrunkLegend(Legend legend, const LegendFit& fit);
+
 // The pieces blended into `image` at (x0, y0) (its left edge and top by default).
 void blendPieces(Image& image, const std::vector<LegendPiece>& pieces, int x0 = 0, int y0 = 0);
 // legendPieces for the image's size, blended into it.

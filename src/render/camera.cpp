@@ -47,6 +47,102 @@ Camera fitCamera(const Bounds& b, const glm::dvec3& direction, const glm::dvec3&
     return c;
 }
 
+namespace {
+
+// fitCamera's margin: the scene's extent shrunk by this inside the rectangle.
+constexpr double kFitMargin = 1.06;
+
+// Of one picture axis: the distance at which the points' across coordinates a (and towards
+// the eye w) fit between NDC n0 < n1 (tanHalf: of that axis' half field of view), and the
+// camera's offset across there. A point at depth z = d - w lies at NDC (a - s) / (z tanHalf):
+// n0 z T <= a - s <= n1 z T is linear in (s, d), so the least d is in closed form.
+struct AxisFit {
+    double distance = 0, lo = 0, hi = 0;  // hi, lo: the offsets at `distance` are in [lo - n1 T d, hi - n0 T d]
+};
+AxisFit axisFit(const std::vector<glm::dvec3>& local, int axis, double tanHalf, double n0, double n1) {
+    AxisFit r;
+    double hi = -1e300, lo = 1e300;  // max(a + n1 T w), min(a + n0 T w)
+    for (const glm::dvec3& v : local) {
+        hi = std::max(hi, v[axis] + n1 * tanHalf * v.z);
+        lo = std::min(lo, v[axis] + n0 * tanHalf * v.z);
+    }
+    r.distance = (hi - lo) / ((n1 - n0) * tanHalf);
+    r.hi = hi;
+    r.lo = lo;
+    return r;
+}
+
+// The rectangle as NDC ranges (y up), shrunk by the margin about its centre.
+void ndcRange(const PictureRect& rect, double& x0, double& x1, double& y0, double& y1) {
+    const double cx = rect.x0 + rect.x1 - 1, cy = 1 - (rect.y0 + rect.y1);
+    const double hx = (rect.x1 - rect.x0) / kFitMargin, hy = (rect.y1 - rect.y0) / kFitMargin;
+    x0 = cx - hx, x1 = cx + hx, y0 = cy - hy, y1 = cy + hy;
+}
+
+}  // namespace
+
+FitPoints fitPoints(const std::vector<glm::dvec3>& points, const glm::dvec3& direction, const glm::dvec3& up) {
+    FitPoints p;
+    p.up = up;
+    p.f = glm::normalize(direction);
+    glm::dvec3 right = glm::cross(-p.f, up);
+    if (glm::length(right) < 1e-9) right = glm::cross(-p.f, glm::dvec3(0, 1, 0));
+    p.right = glm::normalize(right);
+    p.upView = glm::cross(p.right, -p.f);
+    Bounds b;
+    for (const glm::dvec3& q : points) b.add(q);
+    p.origin = b.empty() ? glm::dvec3(0.0) : b.centre();
+    p.local.reserve(points.size());
+    for (const glm::dvec3& q : points) {
+        const glm::dvec3 v = q - p.origin;
+        p.local.push_back({glm::dot(v, p.right), glm::dot(v, p.upView), glm::dot(v, p.f)});
+    }
+    return p;
+}
+
+double fitDistance(const FitPoints& p, double fovY, double aspect, const PictureRect& rect) {
+    if (rect.x1 <= rect.x0 || rect.y1 <= rect.y0) return 1e300;
+    if (p.local.empty()) return 0;
+    double x0, x1, y0, y1;
+    ndcRange(rect, x0, x1, y0, y1);
+    const double tanY = std::tan(glm::radians(fovY) / 2), tanX = tanY * aspect;
+    double front = -1e300;  // the nearest point must stay in front of the eye
+    for (const glm::dvec3& v : p.local) front = std::max(front, v.z);
+    return std::max({axisFit(p.local, 0, tanX, x0, x1).distance, axisFit(p.local, 1, tanY, y0, y1).distance,
+                     front + 1e-9 * (1 + std::abs(front))});
+}
+
+Camera fitCameraInto(const FitPoints& p, double fovY, double aspect, const PictureRect& rect, double radius) {
+    Camera c;
+    c.fovY = fovY;
+    c.up = p.up;
+    const double d = std::max(fitDistance(p, fovY, aspect, rect), 1e-9);
+    double x0, x1, y0, y1;
+    ndcRange(rect, x0, x1, y0, y1);
+    const double tanY = std::tan(glm::radians(fovY) / 2), tanX = tanY * aspect;
+    // The offsets allowed at d: [hi - n1 T d, lo - n0 T d] per axis; the middle of each.
+    const AxisFit ax = axisFit(p.local, 0, tanX, x0, x1), ay = axisFit(p.local, 1, tanY, y0, y1);
+    const double s = 0.5 * ((ax.hi - x1 * tanX * d) + (ax.lo - x0 * tanX * d));
+    const double t = 0.5 * ((ay.hi - y1 * tanY * d) + (ay.lo - y0 * tanY * d));
+    c.target = p.origin + p.right * s + p.upView * t;
+    c.eye = c.target + p.f * d;
+    const double r = std::max(radius, 1e-9);
+    c.nearPlane = std::max(d - 2 * r, d * 1e-3);
+    c.farPlane = d + 2 * r;
+    return c;
+}
+
+bool projectToPicture(const Camera& c, double aspect, const glm::dvec3& point, glm::dvec2& at) {
+    const glm::dvec3 f = glm::normalize(c.target - c.eye);
+    const glm::dvec3 right = glm::normalize(glm::cross(f, c.up)), up = glm::cross(right, f);
+    const glm::dvec3 v = point - c.eye;
+    const double z = glm::dot(v, f);
+    if (z <= 0) return false;
+    const double tanY = std::tan(glm::radians(c.fovY) / 2), tanX = tanY * aspect;
+    at = {0.5 + 0.5 * glm::dot(v, right) / (z * tanX), 0.5 - 0.5 * glm::dot(v, up) / (z * tanY)};
+    return true;
+}
+
 Orbit orbitFrom(const Camera& c, double sceneRadius) {
     Orbit o;
     const glm::dvec3 d = c.eye - c.target;

@@ -236,13 +236,8 @@ void chooseCamera(Scene& s, const ChainView& view) {
     if (end > s.strips.states.size())
         throw InputError("focus: plates " + std::to_string(first) + ".." + std::to_string(end - 1) +
                          " past the last plate " + std::to_string(s.strips.states.size() - 1));
-    Scene part = s;
-    part.bodies = SceneBodies{};  // the plates only
-    part.strips.states.assign(s.strips.states.begin() + long(first), s.strips.states.begin() + long(end));
-    part.strips.meshOfStrip.assign(s.strips.meshOfStrip.begin() + long(first), s.strips.meshOfStrip.begin() + long(end));
-    part.strips.visible.assign(s.strips.visible.begin() + long(first), s.strips.visible.begin() + long(end));
-    s.camera.camera = fitCamera(sceneBounds(part), s.camera.direction, s.camera.up, 30, double(s.width) / s.height);
-    s.camera.fit = false;
+    s.camera.focusFirst = first;  // the fit (sceneCamera, viewer/picture_layout.hpp) frames these plates
+    s.camera.focusCount = view.focusCount;
 }
 
 // The chain's mid-plane for cut pulleys: through the centroid of the plate midpoints, normal to

@@ -52,8 +52,8 @@ void checkTimeInRun(const ChainInfo& b, double time, const std::string& nameB) {
 Camera cameraOfBoth(const Scene& a, const Scene& b) {
     const CameraSpec& c = a.camera;
     if (!c.fit) return c.camera;
-    Bounds both = sceneBounds(a);
-    both.add(sceneBounds(b));
+    Bounds both = sceneFitBounds(a);
+    both.add(sceneFitBounds(b));
     return fitCamera(both, c.direction, c.up, c.camera.fovY, double(a.width) / a.height);
 }
 

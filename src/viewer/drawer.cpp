@@ -27,6 +27,7 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 
 Drawer::Drawer(ViewerModel& model, GetProc getProc, const ViewerOptions& options)
     : model_(model), options_(options), getProc_(getProc) {
+    model_.setLegendDrawn(options.frameLegend);  // the fit leaves room for what the frames draw
     capsFor_ = capsOverrides();
     caps_ = detectCaps(getProc, capsFor_);
     capsDetected_ = true;
@@ -101,7 +102,8 @@ bool Drawer::mapOverlayStep() {
     if (!model_.hasSource() || width_ <= 0 || height_ <= 0) return false;
     if (!mapOverlay_) mapOverlay_ = std::make_unique<MapOverlay>(options_.ownsContext);
     try {
-        return mapOverlay_->update(model_.frameSource(), model_.opens(), model_.mapQuantity(), width_, height_, kScanSliceMs);
+        return mapOverlay_->update(model_.frameSource(), model_.opens(), model_.mapQuantity(), model_.settings().view.map, width_,
+                                   height_, kScanSliceMs);
     } catch (const std::exception& e) {
         model_.setError(e.what());
         return false;
@@ -267,8 +269,9 @@ void Drawer::drawOverlays(int width, int height, int k, MapOverlay* map, bool le
             if (!o) o = std::make_unique<LegendOverlay>(options_.ownsContext);
             o->draw(caps_, legend, {x, 0, w, height}, width, height, k);
         };
-        draw(legendOverlay_, model_.frame().legend, 0, half);
-        if (model_.sideBySide()) draw(compareLegendOverlay_, model_.compareFrame().legend, half, width - half);
+        draw(legendOverlay_, model_.drawnLegend(model_.frame().legend), 0, half);
+        if (model_.sideBySide())
+            draw(compareLegendOverlay_, model_.drawnLegend(model_.compareFrame().legend), half, width - half);
     }
     if (model_.settings().chainMap && map) map->draw(caps_, width, height, model_.settings().time, k);
 }
@@ -337,7 +340,8 @@ Image Drawer::screenshot(int width, int height, bool transparent, bool overlays)
         if (!shotMap_) shotMap_ = std::make_unique<MapOverlay>(options_.ownsContext);
         for (size_t before = size_t(-1); !shotMap_->done() && shotMap_->framesDone() != before;) {
             before = shotMap_->framesDone();
-            shotMap_->update(model_.frameSource(), model_.opens(), model_.mapQuantity(), width, height, 50);
+            shotMap_->update(model_.frameSource(), model_.opens(), model_.mapQuantity(), model_.settings().view.map, width,
+                             height, 50);
         }
     }
     const glm::vec4 background = model_.frame().scene.background, backgroundB = model_.compareFrame().scene.background;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "viewer/picture_layout.hpp"
+
 namespace stripview {
 
 namespace {
@@ -12,12 +14,12 @@ constexpr size_t kFramesPerPicture = 32;
 }  // namespace
 
 OverlayRect MapOverlay::placement(int width, int height) {
-    if (width < 200 || height < 150) return {};
-    const int w = std::clamp(int(width * 0.45), 160, 640), h = std::clamp(int(height * 0.4), 120, 400);
-    return {8, height - h - 8, w, h};
+    const LegendBox b = chainMapBox(width, height);  // the picture layout's (it leaves the box free)
+    return {b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0};
 }
 
-bool MapOverlay::update(FrameSource& source, size_t opens, const std::string& quantity, int width, int height, double ms) {
+bool MapOverlay::update(FrameSource& source, size_t opens, const std::string& quantity, ColorMap colors, int width,
+                        int height, double ms) {
     const OverlayRect r = placement(width, height);
     if (r.width == 0) return false;
     const bool resized = r.width != rect_.width || r.height != rect_.height;
@@ -32,9 +34,10 @@ bool MapOverlay::update(FrameSource& source, size_t opens, const std::string& qu
     if (!job_->done()) job_->step(ms);
     const size_t frames = job_->framesDone();
     const bool picture = frames > 0 && (image_.width == 0 || (job_->done() && frames != imageFrames_) ||
-                                        frames >= imageFrames_ + kFramesPerPicture);
+                                        frames >= imageFrames_ + kFramesPerPicture || colors != colors_);
     if (!picture) return false;
-    image_ = job_->image(r.width, r.height, ColorMap::Viridis);
+    image_ = job_->image(r.width, r.height, colors);
+    colors_ = colors;
     area_ = job_->area(r.width, r.height);
     imageFrames_ = frames;
     uploaded_ = false;

@@ -26,7 +26,9 @@ public:
     static OverlayRect placement(int width, int height);
     // Reads the map for about `ms` (a new job for another source, quantity or size); true when
     // the picture changed and the view needs drawing again.
-    bool update(FrameSource& source, size_t opens, const std::string& quantity, int width, int height, double ms);
+    // `colors`: the view's colour map (settings `map`), as the chain's own colours.
+    bool update(FrameSource& source, size_t opens, const std::string& quantity, ColorMap colors, int width, int height,
+                double ms);
     bool done() const { return job_ && job_->done(); }
     size_t framesDone() const { return job_ ? job_->framesDone() : 0; }
     // Into the bound framebuffer, whose viewport is the view of width x height drawn k times
@@ -38,6 +40,7 @@ private:
     std::unique_ptr<ChainMapJob> job_;
     size_t opens_ = 0;
     std::string quantity_;
+    ColorMap colors_ = ColorMap::Viridis;  // of image_
     OverlayRect rect_;
     Image image_;
     PlotArea area_{0, 0, 0, 0};  // the cells in image_

@@ -303,40 +303,73 @@ size_t drawnVertices(const Scene& scene) {
     return strips * scene.layers.size() + bodies;
 }
 
-Bounds sceneBounds(const Scene& scene) {
-    Bounds b;
-    const SceneBodies& bodies = scene.bodies;
-    for (int pulleys = 0; pulleys < 2; ++pulleys) {
-        const BodyDraw d = bodyGroup(bodies, bool(pulleys));
-        for (size_t i = 0; i < d.poses.size(); ++i) {
-            if (!d.visible[i]) continue;
-            const Mesh& m = bodies.meshes.at(d.meshOfBody[i]);
-            const size_t step = std::max<size_t>(1, m.vertexCount() / 256);
-            for (size_t v = 0; v < m.vertexCount(); v += step)
-                b.add(placePoint(d.poses[i], glm::dvec3(m.positions[v])));
+namespace {
+
+// Each point the bounds and fits sample (`add(point)`): vertices of the shown bodies (unless
+// `plates` is set, a close-up's plates alone) and of the deformed strips of every layer.
+// A plate's vertices are sampled every n / perPlate (a close-up of a few plates: each one's
+// outline matters; a whole chain: its many plates are small).
+template <class Add>
+void samplePoints(const Scene& scene, const CameraSpec* plates, size_t perPlate, Add add) {
+    if (!plates) {
+        const SceneBodies& bodies = scene.bodies;
+        for (int pulleys = 0; pulleys < 2; ++pulleys) {
+            const BodyDraw d = bodyGroup(bodies, bool(pulleys));
+            for (size_t i = 0; i < d.poses.size(); ++i) {
+                if (!d.visible[i]) continue;
+                const Mesh& m = bodies.meshes.at(d.meshOfBody[i]);
+                const size_t step = std::max<size_t>(1, m.vertexCount() / 256);
+                for (size_t v = 0; v < m.vertexCount(); v += step) add(placePoint(d.poses[i], glm::dvec3(m.positions[v])));
+            }
         }
     }
-    if (scene.layers.empty()) return b;
+    if (scene.layers.empty()) return;
     std::vector<PreparedStrips> scratch;
     const std::vector<PreparedStrips>& prepared = preparedLayers(scene, scratch);
-    for (size_t i = 0; i < scene.strips.states.size(); ++i) {
+    const size_t first = plates ? plates->focusFirst : 0;
+    const size_t end = plates ? std::min(scene.strips.states.size(), first + plates->focusCount) : scene.strips.states.size();
+    for (size_t i = first; i < end; ++i) {
         // Only what is drawn: a skipped (NaN, Inf or absurd) plate must not stretch the fit.
         if (!prepared.front().valid[i]) continue;
+        if (plates && !scene.strips.visible.empty() && !scene.strips.visible[i]) continue;
         const SceneMesh& m = scene.meshes.at(scene.strips.meshOfStrip[i]);
         const size_t n = m.mesh.vertexCount();
-        const size_t step = std::max<size_t>(1, n / 64);
+        const size_t step = std::max<size_t>(1, n / perPlate);
         for (size_t k = 0; k < scene.layers.size(); ++k) {
             const StripFrame<double>& f = prepared[k].frames[i];
             for (size_t v = 0; v < n; v += step)
-                b.add(deformPosition(f, m.l, glm::dvec3(m.mesh.positions[v]), scene.layers[k].style.kinematics));
+                add(deformPosition(f, m.l, glm::dvec3(m.mesh.positions[v]), scene.layers[k].style.kinematics));
         }
     }
+}
+
+}  // namespace
+
+Bounds sceneBounds(const Scene& scene) {
+    Bounds b;
+    samplePoints(scene, nullptr, 64, [&](const glm::dvec3& p) { b.add(p); });
+    return b;
+}
+
+std::vector<glm::dvec3> sceneFitPoints(const Scene& scene) {
+    std::vector<glm::dvec3> points;
+    const size_t plates = scene.camera.focusCount > 0 ? scene.camera.focusCount : scene.strips.states.size();
+    const size_t perPlate = std::max<size_t>(64, 65536 / std::max<size_t>(1, plates));  // about 64k points in all
+    samplePoints(scene, scene.camera.focusCount > 0 ? &scene.camera : nullptr, perPlate,
+                 [&](const glm::dvec3& p) { points.push_back(p); });
+    return points;
+}
+
+Bounds sceneFitBounds(const Scene& scene) {
+    if (scene.camera.focusCount == 0) return sceneBounds(scene);
+    Bounds b;
+    samplePoints(scene, &scene.camera, 64, [&](const glm::dvec3& p) { b.add(p); });
     return b;
 }
 
 Camera sceneCamera(const Scene& scene) {
     if (!scene.camera.fit) return scene.camera.camera;
-    return fitCamera(sceneBounds(scene), scene.camera.direction, scene.camera.up, scene.camera.camera.fovY,
+    return fitCamera(sceneFitBounds(scene), scene.camera.direction, scene.camera.up, scene.camera.camera.fovY,
                      double(scene.width) / scene.height);
 }
 

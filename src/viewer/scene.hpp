@@ -43,6 +43,8 @@ struct CameraSpec {
     bool fit = true;  // fit to the scene from `direction`
     glm::dvec3 direction{0.35, -1.0, 0.75}, up{0, 0, 1};
     Camera camera;    // when !fit
+    // A close-up (ChainView focus): the fit frames plates focusFirst .. +focusCount alone.
+    size_t focusFirst = 0, focusCount = 0;
 };
 
 // A layer draws every strip with its style; "shape": "rest" draws the undeformed mesh in
@@ -116,6 +118,11 @@ size_t drawnVertices(const Scene& scene);
 
 // The bounds of the deformed strips of every layer (vertices sampled from the mesh).
 Bounds sceneBounds(const Scene& scene);
+
+// What a fit frames: the points sceneBounds samples, or a close-up's plates alone (points
+// and their bounds).
+std::vector<glm::dvec3> sceneFitPoints(const Scene& scene);
+Bounds sceneFitBounds(const Scene& scene);
 
 // The camera the scene asks for at its image aspect (fitted, or as given).
 Camera sceneCamera(const Scene& scene);

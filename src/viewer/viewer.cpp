@@ -79,6 +79,7 @@ bool Viewer::readyAt(double time) { return model_->readyAt(time); }
 Legend Viewer::legend() const { return model_->haveFrame() ? model_->frame().legend : Legend{}; }
 const std::vector<int>& Viewer::selection() const { return model_->selection(); }
 void Viewer::select(const std::vector<int>& plates) { model_->selectPlates(plates); }
+void Viewer::reserve(const std::vector<LegendBox>& boxes) { model_->setReserved(boxes); }
 
 // --- drawing: the drawer's -----------------------------------------------------------------
 

@@ -189,6 +189,10 @@ public:
     const std::vector<int>& selection() const;
     // Sets it (plates out of range dropped, each once), the pick its last: the plots panel's.
     void select(const std::vector<int>& plates);
+    // Boxes of the picture (pixels from its top left) a front end covers with its own
+    // overlays (the page's HTML legend): the camera fit leaves them free
+    // (ViewerModel::setReserved, viewer/picture_layout.hpp).
+    void reserve(const std::vector<LegendBox>& boxes);
 
     // --- internal: the parts behind the facade, their types in headers not installed ---
     // The settings as parsed (viewer/settings.hpp).

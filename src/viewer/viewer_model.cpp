@@ -11,6 +11,7 @@
 #include "viewer/compare.hpp"
 #include "viewer/scene.hpp"
 #include "viewer/gestures.hpp"
+#include "viewer/picture_layout.hpp"
 #include "viewer/playback.hpp"
 
 namespace stripview {
@@ -195,7 +196,7 @@ void ViewerModel::adopt(ViewSettings next, const std::vector<std::string>& keys)
         } else if ((e & kCamera) && next.camera) {
             camera_ = *next.camera;
             haveCamera_ = true;
-            orbiting_ = fitRequested_ = false;
+            orbiting_ = fitRequested_ = fitted_ = false;
             clipPending_ = true;  // near and far follow from the scene at the next draw
         }
     }
@@ -322,9 +323,56 @@ void ViewerModel::fit() {
     sceneRadius_ = shownRadius();
     camera_ = sceneCamera(frame_.scene);  // the fit `stripview render` makes
     if (compare_) camera_ = cameraOfBoth(frame_.scene, compareFrame_.scene);  // as render --compare
+    // Room for the legend and the text (viewer/picture_layout.hpp): the model fitted beside them.
+    legendFit_ = LegendFit{};
+    const Scene& scene = frame_.scene;
+    const bool legends = settings_.legend && legendDrawn_;
+    std::vector<LegendBox> reserved = reserved_;
+    if (settings_.chainMap) {  // the corner is drawn over the whole picture (both halves side by side)
+        const int whole = sideBySide() ? 2 * scene.width : scene.width;
+        LegendBox b = chainMapBox(whole, scene.height);
+        b.x1 = std::min(b.x1, scene.width);
+        if (!b.empty()) reserved.push_back(b);
+    }
+    if (scene.camera.fit && (legends || !reserved.empty())) {
+        LayoutInput in;
+        in.points = sceneFitPoints(scene);
+        if (compare_) {
+            const std::vector<glm::dvec3> b = sceneFitPoints(compareFrame_.scene);
+            in.points.insert(in.points.end(), b.begin(), b.end());
+        }
+        in.direction = scene.camera.direction;
+        in.up = scene.camera.up;
+        in.fovY = scene.camera.camera.fovY;
+        in.radius = sceneRadius_;
+        in.width = scene.width;
+        in.height = scene.height;
+        if (legends) in.legends.push_back(&frame_.legend);
+        if (legends && sideBySide()) in.legends.push_back(&compareFrame_.legend);
+        in.reserved = reserved;
+        in.plain = camera_;
+        const PictureLayout l = layoutPicture(in);
+        camera_ = l.camera;
+        legendFit_ = l.legend;
+        modelScale_ = l.modelScale;
+    }
     haveCamera_ = true;
+    fitted_ = true;
     anchorPending_ = true;
     orbiting_ = fitRequested_ = radiusPending_ = false;
+}
+
+void ViewerModel::setReserved(const std::vector<LegendBox>& boxes) {
+    const auto same = [](const LegendBox& a, const LegendBox& b) {
+        return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1;
+    };
+    if (std::equal(boxes.begin(), boxes.end(), reserved_.begin(), reserved_.end(), same)) return;
+    reserved_ = boxes;
+    // A camera still as fitted is fitted again beside the new room; an orbited or given one stays.
+    if (fitted_ && !orbiting_) {
+        fitRequested_ = true;
+        dirty_ = true;
+    }
 }
 
 // --- frames ------------------------------------------------------------------------------

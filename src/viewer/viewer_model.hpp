@@ -123,6 +123,18 @@ public:
     ChainView shownView(ChainView v) const;  // colorby diff:Q as Q while comparing
     std::string mapQuantity() const;  // what the chain map overlay maps (its instantaneous form)
     double largestDifference() const { return largestDifference_; }
+    // The legend as the pictures draw it: shrunk or in part left out where the last fit found
+    // too little room beside the model for all of it (viewer/picture_layout.hpp).
+    Legend drawnLegend(const Legend& legend) const { return shrunkLegend(legend, legendFit_); }
+    const LegendFit& legendFit() const { return legendFit_; }
+    double modelScale() const { return modelScale_; }  // of the last fit, against one without overlays
+    // What the fit leaves room for: the legend when the pictures draw it (not where the front
+    // end shows its own, ViewerOptions::frameLegend), and boxes of the view (pixels from its
+    // top left at the size drawn) a front end covers (the page's HTML legend). The next fit
+    // (a new chain, a preset view, Command::Fit) uses them; other boxes refit a camera that
+    // is still the fit (not orbited, not given by a state).
+    void setLegendDrawn(bool drawn) { legendDrawn_ = drawn; }
+    void setReserved(const std::vector<LegendBox>& boxes);
 
     // --- the change set ---
     unsigned takeChanges();            // the bits above; kPicture stays until drawn()
@@ -175,6 +187,11 @@ private:
     Orbit orbit_;
     bool haveCamera_ = false, orbiting_ = false, fitRequested_ = true, clipPending_ = false, radiusPending_ = false;
     double sceneRadius_ = 0;
+    LegendFit legendFit_;             // of the last fit
+    double modelScale_ = 1;
+    bool legendDrawn_ = true;
+    bool fitted_ = false;             // camera_ is the last fit's (no state's camera since)
+    std::vector<LegendBox> reserved_;
     std::optional<PlatePose> trackAnchor_, trackNow_;
     bool anchorPending_ = true;  // the next fresh frame is where the camera was set
 

@@ -164,9 +164,10 @@ TEST(ChainView, ACloseUpFramesItsPlatesAndAWrongOneNamesThem) {
     v.focusFirst = 10;
     v.focusCount = 4;
     const ChainFrame part = chainFrame(demo, "demo", 0, v, cache, meshes);
-    ASSERT_FALSE(part.scene.camera.fit);
+    ASSERT_EQ(part.scene.camera.focusFirst, 10u);
+    ASSERT_EQ(part.scene.camera.focusCount, 4u);
     const glm::dvec3 m = (part.scene.strips.states[11].A + part.scene.strips.states[12].B) * 0.5;
-    EXPECT_LT(glm::length(part.scene.camera.camera.target - m), 0.02);  // looks at plates 10..13
+    EXPECT_LT(glm::length(sceneCamera(part.scene).target - m), 0.02);  // looks at plates 10..13
     v.focusFirst = 95;
     v.focusCount = 10;
     try {

@@ -14,6 +14,7 @@
 #include "platform/surface.hpp"
 #include "image/image.hpp"
 #include "render/render_target.hpp"
+#include "viewer/chain_view.hpp"  // plateMeshes
 #include "viewer/keys.hpp"
 #include "viewer/recording.hpp"
 #include "viewer/playback.hpp"
