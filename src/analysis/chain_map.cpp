@@ -198,11 +198,20 @@ PathFrame sourcePathFrame(FrameSource& source) {
     return path;
 }
 
+MapRange effectiveMapRange(MapRange range, const QuantitySpec& q, ColorMap map) {
+    if (range != MapRange::Auto) return range;
+    return isDiverging(map) && quantitySigned(q) ? MapRange::Symmetric : MapRange::Global;
+}
+
 HeatmapPlot chainMapPlot(const ChainMap& m, const ChainInfo& info, MapRange range, ColorMap map, double fixedMin,
                          double fixedMax) {
+    range = effectiveMapRange(range, m.quantity, map);
     HeatmapPlot p;
     p.title = quantityTitle(info, m.quantity) + (m.by == MapAxis::Plate ? ", by plate" : ", by position") +
-              (range == MapRange::Frame ? " (range per frame)" : range == MapRange::Fixed ? " (fixed range)" : "");
+              (range == MapRange::Frame       ? " (range per frame)"
+               : range == MapRange::Fixed     ? " (fixed range)"
+               : range == MapRange::Symmetric ? " (centred at 0)"
+                                              : "");
     p.barLabel = quantityTitle(info, m.quantity);
     p.yLabel = "time [s]";
     p.xLabel = m.by == MapAxis::Plate ? "plate" : "position along the chain [m]";
@@ -233,6 +242,15 @@ HeatmapPlot chainMapPlot(const ChainMap& m, const ChainInfo& info, MapRange rang
             p.min = t.lo, p.max = t.hi;
             break;
         }
+        case MapRange::Symmetric: {  // -m..m widened to round ticks: zero the middle one
+            rangeOf(m.values.data(), m.values.size(), p.min, p.max);
+            const double largest = std::max(std::abs(p.min), std::abs(p.max));
+            const AxisTicks t = widenedTicks(-largest, largest);
+            p.max = std::max(std::abs(t.lo), std::abs(t.hi));
+            p.min = -p.max;
+            break;
+        }
+        case MapRange::Auto:  // resolved above
         case MapRange::Fixed: p.min = fixedMin, p.max = fixedMax; break;
         case MapRange::Frame:
             p.rowMin.resize(m.rows);

@@ -35,8 +35,11 @@
 namespace stripview {
 
 enum class MapAxis { Plate, Position };
-// The colour range, as render's --range: over every value of the map, per row (frame), or given.
-enum class MapRange { Global, Frame, Fixed };
+// The colour range, as render's --range: over every value of the map, per row (frame), given,
+// centred at zero over every value (-m..m, m the largest magnitude), or Auto: Symmetric for a
+// signed quantity on a diverging map, else Global (effectiveMapRange).
+enum class MapRange { Global, Frame, Fixed, Symmetric, Auto };
+MapRange effectiveMapRange(MapRange range, const QuantitySpec& q, ColorMap map);
 
 struct ChainMap {
     MapAxis by = MapAxis::Plate;

@@ -25,7 +25,7 @@ namespace stripview::app {
 namespace {
 
 struct MapArgs {
-    std::string input, output, quantity = "strain", by = "plate", range = "global", colormap = "viridis", compare;
+    std::string input, output, quantity = "strain", by = "plate", range = "auto", colormap = "viridis", compare;
     double rangeMin = std::numeric_limits<double>::quiet_NaN(), rangeMax = std::numeric_limits<double>::quiet_NaN();
     double from = -std::numeric_limits<double>::infinity(), to = std::numeric_limits<double>::infinity();
     int width = 1000, height = 700;
@@ -35,7 +35,11 @@ struct MapArgs {
 int runMap(const MapArgs& a) {
     return reportFailures("map", printable(a.input), [&] {
         const std::string kind = outputKind(a.output, {"png", "jpg", "jpeg", "csv"});
-        const MapRange range = a.range == "frame" ? MapRange::Frame : a.range == "fixed" ? MapRange::Fixed : MapRange::Global;
+        const MapRange range = a.range == "frame"       ? MapRange::Frame
+                               : a.range == "fixed"     ? MapRange::Fixed
+                               : a.range == "symmetric" ? MapRange::Symmetric
+                               : a.range == "auto"      ? MapRange::Auto
+                                                        : MapRange::Global;
         const bool given = !std::isnan(a.rangeMin) || !std::isnan(a.rangeMax);
         if (range == MapRange::Fixed && !(a.rangeMin < a.rangeMax))
             throw InputError("--range fixed: needs --range-min < --range-max");
@@ -87,8 +91,10 @@ CommandRun addMapCommand(CLI::App& app) {
     cmd->add_option("--by", a->by, "plate: a column per plate; position: bins along the chain path, fixed in space")
         ->check(CLI::IsMember({"plate", "position"}))->capture_default_str();
     cmd->add_option("--bins", a->bins, "--by position: bins along the path")->capture_default_str()->check(CLI::Range(1, 100000));
-    cmd->add_option("--range", a->range, "colour range: global (all frames), frame (per row), fixed")
-        ->check(CLI::IsMember({"global", "frame", "fixed"}))->capture_default_str();
+    cmd->add_option("--range", a->range,
+                    "colour range: global (all frames), frame (per row), fixed, symmetric (centred at zero), auto "
+                    "(symmetric for a signed quantity on a diverging map, else global)")
+        ->check(CLI::IsMember({"auto", "global", "frame", "fixed", "symmetric"}))->capture_default_str();
     cmd->add_option("--range-min", a->rangeMin, "--range fixed: the low end");
     cmd->add_option("--range-max", a->rangeMax, "--range fixed: the high end");
     cmd->add_option("--colormap", a->colormap, "viridis | cividis | batlow | coolwarm | vik | roma (--compare: always coolwarm, centred at zero)")->check(CLI::IsMember(colorMapList()))->capture_default_str();

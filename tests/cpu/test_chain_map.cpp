@@ -113,3 +113,31 @@ TEST(ChainMap, TheColourBarHasItsLabelAndRoundTicks) {
     EXPECT_GT(changed, 20);
     EXPECT_EQ(elsewhere, 0);
 }
+
+// --range symmetric and auto, as render's: a signed quantity (twist) on a diverging map is
+// centred at zero by default (auto); on a sequential one auto is the global range.
+TEST(ChainMap, AutoCentresASignedQuantityOnADivergingMap) {
+    DemoChain demo(mapDemo());
+    const ChainInfo& info = demo.info();
+    ChainMap m;  // a twist map from -1 to 3
+    m.quantity = parseQuantitySpec(info, "twist");
+    m.rows = m.columns = 2;
+    m.values = {-1, 3, 0.5, 2};
+    m.time = {0, 1};
+    m.frame = {0, 1};
+    const HeatmapPlot global = chainMapPlot(m, info, MapRange::Global, ColorMap::Viridis);
+    ASSERT_NE(global.min, -global.max);
+    const HeatmapPlot centred = chainMapPlot(m, info, MapRange::Auto, ColorMap::CoolWarm);
+    EXPECT_EQ(centred.min, -centred.max);
+    EXPECT_GE(centred.max, 3);
+    EXPECT_NE(centred.title.find("centred at 0"), std::string::npos) << centred.title;
+    const HeatmapPlot sym = chainMapPlot(m, info, MapRange::Symmetric, ColorMap::Viridis);
+    EXPECT_EQ(sym.min, centred.min);
+    EXPECT_EQ(sym.max, centred.max);
+    const HeatmapPlot autoSeq = chainMapPlot(m, info, MapRange::Auto, ColorMap::Viridis);
+    EXPECT_EQ(autoSeq.min, global.min);
+    EXPECT_EQ(autoSeq.max, global.max);
+    m.quantity = parseQuantitySpec(info, "field:stress");  // unsigned: global on any map
+    const HeatmapPlot unsignedAuto = chainMapPlot(m, info, MapRange::Auto, ColorMap::CoolWarm);
+    EXPECT_EQ(unsignedAuto.min, global.min);
+}
