@@ -327,7 +327,18 @@ void ViewerModel::fit() {
     legendFit_ = LegendFit{};
     const Scene& scene = frame_.scene;
     const bool legends = settings_.legend && legendDrawn_;
-    std::vector<LegendBox> reserved = reserved_;
+    // Boxes of the whole picture; side by side, each half's part in that half (one camera).
+    std::vector<LegendBox> reserved;
+    for (const LegendBox& b : reserved_) {
+        if (!sideBySide()) {
+            reserved.push_back(b);
+            continue;
+        }
+        const int w = scene.width;
+        const LegendBox left{b.x0, b.y0, std::min(b.x1, w), b.y1}, right{std::max(b.x0, w) - w, b.y0, b.x1 - w, b.y1};
+        for (const LegendBox& part : {left, right})
+            if (!part.empty()) reserved.push_back(part);
+    }
     if (settings_.chainMap) {  // the corner is drawn over the whole picture (both halves side by side)
         const int whole = sideBySide() ? 2 * scene.width : scene.width;
         LegendBox b = chainMapBox(whole, scene.height);

@@ -129,8 +129,9 @@ public:
     const LegendFit& legendFit() const { return legendFit_; }
     double modelScale() const { return modelScale_; }  // of the last fit, against one without overlays
     // What the fit leaves room for: the legend when the pictures draw it (not where the front
-    // end shows its own, ViewerOptions::frameLegend), and boxes of the view (pixels from its
-    // top left at the size drawn) a front end covers (the page's HTML legend). The next fit
+    // end shows its own, ViewerOptions::frameLegend), and boxes of the picture (pixels from
+    // its top left at the size drawn; side by side, each half's part of them) a front end
+    // covers (the page's HTML legend). The next fit
     // (a new chain, a preset view, Command::Fit) uses them; other boxes refit a camera that
     // is still the fit (not orbited, not given by a state).
     void setLegendDrawn(bool drawn) { legendDrawn_ = drawn; }

@@ -12,6 +12,7 @@
 #include "core/strip.hpp"
 #include "render/culling.hpp"
 #include "support/small_demo.hpp"
+#include "viewer/scene.hpp"
 #include "viewer/viewer_model.hpp"
 
 using namespace stripview;
@@ -265,4 +266,32 @@ TEST_F(ViewerModelTest, ClicksBuildTheSelectionAndItsLastIsThePick) {
     EXPECT_EQ(m.settings().picked, -1);
     m.selectPlates({4, 4, 100000, 9});
     EXPECT_EQ(m.selection(), (std::vector<int>{4, 9}));
+}
+
+// A box a front end covers (the page's HTML legend, Viewer::reserve) refits a camera that is
+// still the fit, beside the box; an orbited camera stays where it is.
+TEST(ViewerModelReserve, ABoxRefitsTheFittedCameraBesideItAndLeavesAnOrbitedOne) {
+    ViewerModel m;
+    m.setState("legend=0");
+    m.open(viewer_model_test::smallRun(), "demo");
+    m.finishScan();
+    ASSERT_TRUE(m.prepare(640, 360));
+    const Camera whole = m.camera();
+    m.setReserved({{320, 0, 640, 360}});  // the right half
+    EXPECT_TRUE(m.pictureOwed());
+    ASSERT_TRUE(m.prepare(640, 360));
+    const Camera beside = m.camera();
+    EXPECT_NE(beside.eye, whole.eye);
+    for (const glm::dvec3& p : sceneFitPoints(m.frame().scene)) {
+        glm::dvec2 at;
+        ASSERT_TRUE(projectToPicture(beside, 640.0 / 360, p, at));
+        EXPECT_LT(at.x * 640, 320) << "a point of the model under the reserved box";
+    }
+    EXPECT_LT(m.modelScale(), 1);
+    m.orbit(0.1, 0);
+    ASSERT_TRUE(m.prepare(640, 360));
+    const Camera orbited = m.camera();
+    m.setReserved({});
+    ASSERT_TRUE(m.prepare(640, 360));
+    EXPECT_EQ(m.camera().eye, orbited.eye);
 }

@@ -169,7 +169,10 @@ TEST(ChainRender, AUnitInDegreesCelsiusIsDrawnWithItsOwnGlyph) {
     const auto render = [](const std::string& unit, const std::string& name) {
         const std::string csv = scratch(name), out = scratch(name + ".png");
         std::ofstream(csv) << chain_render_font::temperatureRun(unit);
-        const auto r = runStripview("render " + stripview::test::shellQuote(csv) + " --width 640 --height 360 -o " +
+        // One camera for both (the fit leaves the legend room, and the titles differ in width):
+        // the plates small in the middle, clear of the legend.
+        const auto r = runStripview("render " + stripview::test::shellQuote(csv) +
+                                    " --state 'cam=0.0043,-0.06,0.03,0.0043,0,0,0,0,1,30' --width 640 --height 360 -o " +
                                     stripview::test::shellQuote(out));
         EXPECT_EQ(r.status, 0) << r.err;
         return readPng(out);
@@ -203,7 +206,10 @@ TEST(ChainRender, AUnitInDegreesCelsiusIsDrawnWithItsOwnGlyph) {
 TEST(ChainRender, FontScaleSizesTheLegendText) {
     const auto lowestInk = [](const std::string& extra) {
         const std::string out = scratch("font-scale" + extra.substr(extra.size() - 1) + ".png");
-        const auto r = runStripview("render --width 640 --height 360 --no-field" + extra + " -o " + out);
+        // From the front: the chain a band below the text, which the fit then need not shrink
+        // (viewer/picture_layout.hpp); no pins or pulleys, whose dark pixels are not text.
+        const auto r = runStripview("render --width 640 --height 360 --view front --no-field --no-pins --pulleys off" +
+                                    extra + " -o " + out);
         EXPECT_EQ(r.status, 0) << r.err;
         const Image img = readPng(out);
         int lowest = 0;
