@@ -57,7 +57,7 @@ constexpr double kFitMargin = 1.06;
 // camera's offset across there. A point at depth z = d - w lies at NDC (a - s) / (z tanHalf):
 // n0 z T <= a - s <= n1 z T is linear in (s, d), so the least d is in closed form.
 struct AxisFit {
-    double distance = 0, lo = 0, hi = 0;  // hi, lo: the offsets at `distance` are in [lo - n1 T d, hi - n0 T d]
+    double distance = 0, lo = 0, hi = 0;  // at a distance d the offset s may lie in [hi - n1 T d, lo - n0 T d]
 };
 AxisFit axisFit(const std::vector<glm::dvec3>& local, int axis, double tanHalf, double n0, double n1) {
     AxisFit r;
