@@ -48,7 +48,8 @@
   }
 
   function picture() {
-    const ptr = ccall('sv_map_image', 'number', ['number', 'number', 'string'], [st.width, st.height, 'viridis']);
+    const ptr = ccall('sv_map_image', 'number', ['number', 'number', 'string'],
+                      [st.width, st.height, new URLSearchParams(ccall('sv_state', 'string', [], [])).get('map') || 'viridis']);
     if (!ptr) { $('map-readout').textContent = ccall('sv_analysis_message', 'string', [], []); return; }
     st.image = new ImageData(new Uint8ClampedArray(M.HEAPU8.slice(ptr, ptr + st.width * st.height * 4).buffer),
                              st.width, st.height);

@@ -64,6 +64,23 @@
   }
 
   // The settings `s` and the viewer's info `i` on the controls and readouts.
+  // The camera fit leaves the HTML legend's box free (viewer/picture_layout.hpp): the box in
+  // the canvas's pixels from its top left, none while hidden; told again when it moves.
+  let reserved = '';
+  function reserveLegend(legend) {
+    const canvas = $('canvas');
+    let box = [0, 0, 0, 0];
+    const c = canvas.getBoundingClientRect();
+    if (!legend.hidden && c.width > 0 && c.height > 0) {
+      const l = legend.getBoundingClientRect();
+      const kx = canvas.width / c.width, ky = canvas.height / c.height;
+      box = [(l.left - c.left) * kx, (l.top - c.top) * ky, (l.right - c.left) * kx, (l.bottom - c.top) * ky].map(Math.round);
+    }
+    if (box.join(',') === reserved) return;
+    reserved = box.join(',');
+    module().ccall('sv_reserve', null, ['number', 'number', 'number', 'number'], box);
+  }
+
   function show(s, i) {
     // Auto: the controls show the factor drawn.
     const zoomText = s.zoom === box('zoom').on ? fmt(i.zoom) : s.zoom;
@@ -100,6 +117,7 @@
         ? (i.scan.done ? `range over all frames${centred}` : `range over ${i.scan.frames} of ${i.frames} frames so far${centred}`)
         : i.legend.range === 'fixed' ? 'fixed range' : 'range of this frame';
     }
+    reserveLegend(legend);
 
     const dl = $('picked');
     dl.replaceChildren();

@@ -422,6 +422,13 @@ EMSCRIPTEN_KEEPALIVE void sv_select(const char* plates) {
     app->viewer->select(list);
 }
 
+// The box of the canvas (its pixels from the top left, x1 <= x0: none) the page's HTML legend
+// covers: the camera fit leaves it free (Viewer::reserve, viewer/picture_layout.hpp).
+EMSCRIPTEN_KEEPALIVE void sv_reserve(int x0, int y0, int x1, int y1) {
+    if (x1 > x0 && y1 > y0) app->viewer->reserve({{x0, y0, x1, y1}});
+    else app->viewer->reserve({});
+}
+
 // How a file is read, by its name (as `stripview` decides): "csv" whole, "svr" by slices.
 EMSCRIPTEN_KEEPALIVE const char* sv_file_kind(const char* name) {
     return stripview::hasExtension(name, "csv") ? "csv" : "svr";

@@ -124,6 +124,39 @@ test('matches the native render of the same view', async () => {
   await page.close();
 });
 
+// The camera fit leaves the HTML legend's box free (sv_reserve, viewer/picture_layout.hpp):
+// in a small canvas, where the box takes a good part of it, no pixel of the model lies under it.
+test('the fit leaves the HTML legend box free', async () => {
+  const page = await openViewer(browser, { query: 'links=50&across=2', file: small });
+  await page.setViewportSize({ width: 900, height: 560 });  // the canvas fills the view, the legend over it
+  await waitFor(page, (k) => k.scan.done && k.height > 200 && !k.dirty);
+  await set(page, 'view', 'top');  // fitted again beside the box
+  await redrawn(page, await info(page));
+  const [w, h] = await page.evaluate(() => [document.getElementById('canvas').width, document.getElementById('canvas').height]);
+  const box = await page.evaluate(() => {
+    const c = document.getElementById('canvas'), l = document.getElementById('legend');
+    const a = c.getBoundingClientRect(), b = l.getBoundingClientRect();
+    const kx = c.width / a.width, ky = c.height / a.height;
+    return [b.left - a.left, b.top - a.top, b.right - a.left, b.bottom - a.top]
+      .map((v, i) => Math.round(v * (i % 2 ? ky : kx)));
+  });
+  assert.ok(box[0] >= 0 && box[2] <= w && box[3] <= h && box[2] - box[0] > w / 5, `the legend's box ${box} in ${w}x${h}`);
+  const shot = await screenshot(page, w, h, { legend: false });
+  save('legend-room.png', shot);
+  let under = 0, model = 0;
+  for (let y = 0; y < h; ++y)
+    for (let x = 0; x < w; ++x) {
+      const i = 4 * (y * w + x);
+      const fg = shot.data[i] < 250 || shot.data[i + 1] < 250 || shot.data[i + 2] < 250;
+      model += fg;
+      if (fg && x >= box[0] && x < box[2] && y >= box[1] && y < box[3]) ++under;
+    }
+  assert.ok(model > 0.05 * w * h, `${model} model pixels`);
+  assert.equal(under, 0, `${under} model pixels under the legend's box ${box} (${outDir}/legend-room.png)`);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
 // On a software rasterizer (SwiftShader here; llvmpipe under Firefox) the page makes the
 // canvas without multisampling and the viewer antialiases the picture at rest itself
 // (viewer/viewer.hpp, settings aa): what the page shows, paused, is native render's picture;
