@@ -36,6 +36,13 @@ bool differs(const Image& a, const Image& b, size_t i) {
 }
 bool background(const Image& a, size_t i) { return a.rgba[i] > 252 && a.rgba[i + 1] > 252 && a.rgba[i + 2] > 252; }
 
+// The layout is GL-free: the ES 2 run of the GL tests (MESA_GLES_VERSION_OVERRIDE=2.0) would
+// add nothing to these but their time (24 s).
+bool es2Run() {
+    const char* v = std::getenv("MESA_GLES_VERSION_OVERRIDE");
+    return v && std::string(v) == "2.0";
+}
+
 struct Count {
     int overlay = 0, model = 0, onModel = 0;
 };
@@ -84,9 +91,7 @@ const char* const kViews[] = {"iso", "top", "front", "side"};
 using namespace picture_layout;
 
 TEST(PictureLayout, NoLegendOrTextPixelLiesOnTheModel) {
-    // The layout is GL-free: the ES 2 run of the GL tests adds nothing to it but 14 s.
-    if (const char* v = std::getenv("MESA_GLES_VERSION_OVERRIDE"); v && std::string(v) == "2.0")
-        GTEST_SKIP() << "the layout checked in the ES 3 run";
+    if (es2Run()) GTEST_SKIP() << "the layout checked in the ES 3 run";
     const auto t0 = std::chrono::steady_clock::now();
     platform::Surface context = stripview::test::headlessContext(64, 64);
     Viewer viewer(context.procAddress(), {});
@@ -126,6 +131,7 @@ TEST(PictureLayout, NoLegendOrTextPixelLiesOnTheModel) {
 // same options are that picture, and its legend lies on none of the model (the mask: `render`
 // of the same camera, given as the state the model fitted, with --no-legend).
 TEST(PictureLayout, RenderTheHeadlessViewerAndVideoShareTheLayout) {
+    if (es2Run()) GTEST_SKIP() << "checked in the ES 3 run";
     const std::string size = " --width 640 --height 360";
     const std::string a = scratch("layout-render.png"), b = scratch("layout-bare.png"), v = scratch("layout-view.png");
     auto r = runStripview("render --view top" + size + " -o " + a);
