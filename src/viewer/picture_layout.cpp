@@ -83,7 +83,11 @@ PictureLayout layoutPicture(const LayoutInput& in) {
     out.camera = in.plain;
     if (in.width <= 0 || in.height <= 0 || in.points.empty()) return out;
     const FitPoints points = fitPoints(in.points, in.direction, in.up);
-    const double whole = fitDistance(points, in.fovY, double(in.width) / in.height, {});
+    // The size to keep is the model's beside what cannot shrink (the reserved boxes, the chain
+    // map corner): the legend gives way to the model, not to them.
+    double whole = fitDistance(points, in.fovY, double(in.width) / in.height, {});
+    const std::vector<LegendBox> fixed = boxesOf(in, {0.5f, false, false}, nullptr);
+    if (!fixed.empty()) freeArea(points, in.fovY, in.width, in.height, fixed, &whole);
     // Largest first: the legend at its size, smaller text, without the lines, without the bar.
     static const LegendFit kFits[] = {{1, true, true}, {0.75f, true, true}, {0.5f, true, true}, {0.5f, false, true},
                                       {0.5f, false, false}};

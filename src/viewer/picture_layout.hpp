@@ -7,8 +7,9 @@
 // The rule (docs/rendering.md, "Legend and text"): the fit into the whole picture is kept
 // when no point of the model lies under an overlay; else the model is fitted into the
 // largest free rectangle beside the overlays, if it keeps at least kKeepModel of its size
-// there; else the text is drawn smaller (3/4, then 1/2), then without the text lines, then
-// without the colour bar, until it does.
+// there (against its fit beside the reserved boxes alone, which do not shrink); else the
+// text is drawn smaller (3/4, then 1/2), then without the text lines, then without the
+// colour bar, until it does.
 //
 // How to use:
 //   LayoutInput in;
@@ -44,7 +45,8 @@ struct PictureLayout {
     Camera camera;
     LegendFit legend;        // how the legends are drawn (shrunkLegend)
     PictureRect area;        // where the model was fitted (whole: `plain` kept)
-    double modelScale = 1;   // the model's size against the fit into the whole picture
+    double modelScale = 1;   // the model's size against its fit beside the reserved boxes alone
+                             // (into the whole picture without any)
     std::vector<LegendBox> boxes;  // what the overlays take, as drawn
 };
 PictureLayout layoutPicture(const LayoutInput& in);

@@ -97,8 +97,10 @@ TEST(PictureLayout, TheModelIsFittedBesideWhatCoversIt) {
     const PictureLayout l = layoutPicture(in);
     EXPECT_FALSE(l.area.whole());
     EXPECT_FALSE(anyUnder(in.points, l.camera, 640, 360, in.reserved));
-    EXPECT_GE(l.modelScale, kKeepModel);
-    EXPECT_LT(l.modelScale, 1);
+    // Smaller than in the whole picture: the distance of the fit beside the box is larger.
+    const FitPoints p = fitPoints(in.points, in.direction, in.up);
+    EXPECT_GT(glm::length(l.camera.eye - l.camera.target), fitDistance(p, 30, 640.0 / 360, {}));
+    EXPECT_EQ(l.modelScale, 1) << "a reserved box does not shrink: nothing gave way";
 }
 
 TEST(PictureLayout, ALegendTooBigForThePictureShrinksOrLeavesPartsOut) {

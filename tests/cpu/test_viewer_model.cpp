@@ -287,7 +287,6 @@ TEST(ViewerModelReserve, ABoxRefitsTheFittedCameraBesideItAndLeavesAnOrbitedOne)
         ASSERT_TRUE(projectToPicture(beside, 640.0 / 360, p, at));
         EXPECT_LT(at.x * 640, 320) << "a point of the model under the reserved box";
     }
-    EXPECT_LT(m.modelScale(), 1);
     m.orbit(0.1, 0);
     ASSERT_TRUE(m.prepare(640, 360));
     const Camera orbited = m.camera();
