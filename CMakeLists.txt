@@ -32,6 +32,13 @@ option(STRIPVIEW_WITH_CAIRO "Plots drawn by Cairo: PNG, SVG and PDF (libcairo2-d
 if(EMSCRIPTEN)
   set(STRIPVIEW_WITH_CAIRO OFF)
 endif()
+# Results at a URL (io/http_file.cpp): `stripview render https://host/run.svr` reads by HTTP
+# range requests through libcurl (libcurl4-openssl-dev). Off (the browser build, which
+# fetches itself; a board without libcurl): a URL is refused with one line.
+option(STRIPVIEW_WITH_CURL "Results read from http(s) URLs by range requests (libcurl)" ON)
+if(EMSCRIPTEN)
+  set(STRIPVIEW_WITH_CURL OFF)
+endif()
 # The Python package (python/: pybind11 over the libraries, numpy arrays), built into
 # build/python/stripview and tested by pytest under ctest. Needs pybind11-dev, python3-dev,
 # python3-numpy; its libraries are then compiled position independent.
@@ -133,7 +140,13 @@ stripview_layer(stripview_core src/core)
 target_link_libraries(stripview_core PUBLIC glm::glm)
 
 # --- io: JSON inputs shared by the CLI, scenes and tests ---------------------------------
-stripview_layer(stripview_io src/io)
+if(STRIPVIEW_WITH_CURL)
+  stripview_layer(stripview_io src/io)
+  find_package(CURL REQUIRED)
+  target_link_libraries(stripview_io PRIVATE CURL::libcurl)
+else()
+  stripview_layer(stripview_io src/io EXCLUDE http_file.cpp)
+endif()
 target_link_libraries(stripview_io PUBLIC stripview_core nlohmann_json::nlohmann_json)
 # io/number_format.cpp alone includes {fmt}; its header does not, so users need no fmt.
 target_include_directories(stripview_io PRIVATE ${FMT_INCLUDE_DIR})
@@ -143,6 +156,7 @@ target_compile_definitions(stripview_io PRIVATE FMT_HEADER_ONLY)
 stripview_layer(stripview_chain src/chain)
 target_link_libraries(stripview_chain PUBLIC stripview_core stripview_io)
 target_include_directories(stripview_chain PRIVATE ${FAST_FLOAT_INCLUDE_DIR})  # csv_results.cpp's numbers
+target_compile_definitions(stripview_chain PRIVATE STRIPVIEW_WITH_CURL=$<BOOL:${STRIPVIEW_WITH_CURL}>)
 
 # --- image: RGBA images and PNG files, colour maps, the legend's layout and raster (CPU only,
 # no GL): what analysis's plots, video's frames and render's overlays share. Below render, so

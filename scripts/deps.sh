@@ -20,6 +20,7 @@ PACKAGES=(
   libfmt-dev libfast-float-dev                             # numbers to and from text (headers)
   libfreetype-dev fonts-dejavu-core                        # the pictures' text (image/font.hpp)
   libcairo2-dev poppler-utils                              # plots to PNG/SVG/PDF (plot_cairo.cpp); pdftoppm in their tests
+  libcurl4-openssl-dev nginx-light                         # results at URLs (io/http_file.cpp); serve-web.sh and its tests
   libgtest-dev libbenchmark-dev                            # tests, micro-benchmarks
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri      # headless EGL + Mesa llvmpipe
   libavcodec-dev libavformat-dev libavfilter-dev libswscale-dev ffmpeg  # stripview video; ffprobe in its tests

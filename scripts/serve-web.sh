@@ -1,7 +1,37 @@
 #!/usr/bin/env bash
-# Serves the built web viewer on 127.0.0.1 only (never the network): http://127.0.0.1:8080/
-#   emcmake cmake -S . -B build-web && cmake --build build-web -j2   # build it first
-#   scripts/serve-web.sh [DIR]        # DIR: build-web/site; PORT=... picks another port
+# Serves the web viewer and a folder of results files with Debian's nginx, in the foreground,
+# with byte ranges and CORS (scripts/nginx/stripview.conf; docs/web-viewer.md, "Serving"):
+#   scripts/serve-web.sh [--site build-web/web] [--results DIR] [--listen 127.0.0.1:8080]
+#                        [--prefix DIR] [--no-ranges]
+# The results are at http://HOST/runs/NAME.svr; open the viewer at /?src=runs/NAME.svr.
+# --prefix keeps nginx's pid, logs (access.log: one line per request with its bytes) and
+# temporaries (default: a new temporary folder); --no-ranges serves without byte ranges (what
+# a server that ignores Range does: the tests use it).
 set -euo pipefail
-cd "$(dirname "$0")/.."
-exec node web/serve.mjs "${1:-build-web/site}" "${PORT:-8080}"
+HERE=$(cd "$(dirname "$0")" && pwd)
+SITE="$HERE/../build-web/web" RESULTS="$PWD" LISTEN=127.0.0.1:8080 PREFIX="" RANGES=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --site) SITE=$2; shift 2 ;;
+    --results) RESULTS=$2; shift 2 ;;
+    --listen) LISTEN=$2; shift 2 ;;
+    --prefix) PREFIX=$2; shift 2 ;;
+    --no-ranges) RANGES="max_ranges 0;"; shift ;;
+    *) echo "serve-web.sh: unknown option '$1' (--site, --results, --listen, --prefix, --no-ranges)" >&2; exit 2 ;;
+  esac
+done
+NGINX=$(command -v nginx || echo /usr/sbin/nginx)
+[ -x "$NGINX" ] || { echo "serve-web.sh: nginx not found (Debian: apt-get install nginx-light)" >&2; exit 2; }
+[ -d "$RESULTS" ] || { echo "serve-web.sh: --results $RESULTS is not a folder" >&2; exit 2; }
+mkdir -p "$SITE" 2>/dev/null || true
+[ -n "$PREFIX" ] || PREFIX=$(mktemp -d "${TMPDIR:-/tmp}/stripview-nginx-XXXXXX")
+mkdir -p "$PREFIX/tmp"
+abs() { (cd "$1" && pwd); }
+# Run by root (a container, CI), nginx's workers would be nobody and could not read a private
+# folder: they stay the invoking user. Anyone else: nginx runs as that user anyway.
+USER_LINE=""
+[ "$(id -u)" -ne 0 ] || USER_LINE="user root;"
+sed -e "s|@PREFIX@|$(abs "$PREFIX")|g" -e "s|@SITE@|$(abs "$SITE")|g" -e "s|@RESULTS@|$(abs "$RESULTS")|g" \
+    -e "s|@LISTEN@|$LISTEN|g" -e "s|@USER@|$USER_LINE|g" -e "s|@RANGES@|$RANGES|g" "$HERE/nginx/stripview.conf" > "$PREFIX/nginx.conf"
+echo "serve-web.sh: http://$LISTEN/ (results: $RESULTS at /runs/; logs in $PREFIX)" >&2
+exec "$NGINX" -p "$PREFIX" -c "$PREFIX/nginx.conf" -e "$PREFIX/error.log" -g "daemon off;"

@@ -28,7 +28,7 @@ echo "== $ARCH: board build (DRM/KMS + headless, no video), cross-compiled"
 # turns the per-draw GL error checks on for the whole binary).
 gl_files="test_gl_plumbing.cpp;test_strip_shader.cpp;test_render_images.cpp;test_renderer_guest.cpp"
 cmake -S . -B "$BUILD" --toolchain "cmake/toolchains/$TOOLCHAIN.cmake" -DCMAKE_BUILD_TYPE=Release \
-  -DSTRIPVIEW_WITH_X11=OFF -DSTRIPVIEW_WITH_WAYLAND=OFF -DSTRIPVIEW_WITH_VIDEO=OFF -DSTRIPVIEW_WITH_CAIRO=OFF -DSTRIPVIEW_BENCHMARKS=OFF -DSTRIPVIEW_UNITY_BUILD=ON \
+  -DSTRIPVIEW_WITH_X11=OFF -DSTRIPVIEW_WITH_WAYLAND=OFF -DSTRIPVIEW_WITH_VIDEO=OFF -DSTRIPVIEW_WITH_CAIRO=OFF -DSTRIPVIEW_WITH_CURL=OFF -DSTRIPVIEW_BENCHMARKS=OFF -DSTRIPVIEW_UNITY_BUILD=ON \
   -DSTRIPVIEW_GL_TEST_FILES="$gl_files" "${launcher[@]}"
 targets=(stripview stripview_cpu_tests stripview_cli_tests)
 [ "$ARCH" = arm64 ] && targets+=(stripview_gl_tests)

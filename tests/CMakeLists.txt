@@ -64,7 +64,9 @@ target_compile_definitions(stripview_cli_tests PRIVATE
   STRIPVIEW_BIN="${STRIPVIEW_TEST_BIN}"
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STRIPVIEW_WITH_VIDEO=$<BOOL:${STRIPVIEW_WITH_VIDEO}>  # test_no_video_cli.cpp
-  STRIPVIEW_WITH_CAIRO=$<BOOL:${STRIPVIEW_WITH_CAIRO}>)  # SVG and PDF plots
+  STRIPVIEW_WITH_CAIRO=$<BOOL:${STRIPVIEW_WITH_CAIRO}>  # SVG and PDF plots
+  STRIPVIEW_WITH_CURL=$<BOOL:${STRIPVIEW_WITH_CURL}>    # results at URLs (test_http_cli.cpp)
+  STRIPVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")         # scripts/serve-web.sh
 # support/run_process.hpp kNativeRelease: runs drawn with GL to the end and peak memory are
 # judged in the native Release build only (ASan reports Mesa's allocations as leaks and has
 # RSS of its own; the board builds' tests run under qemu, whose RSS is the emulator's).

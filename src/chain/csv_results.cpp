@@ -12,6 +12,7 @@
 
 #include "chain/results_file.hpp"
 #include "core/limits.hpp"
+#include "io/http_file.hpp"
 #include "io/input_file.hpp"
 #include "io/number_format.hpp"
 #include "io/text.hpp"
@@ -686,7 +687,40 @@ std::unique_ptr<MemorySource> parseCsvResults(const std::string& text, const std
     return reader.finish();
 }
 
+namespace {
+
+// A results file at an http(s) URL (io/http_file.hpp): a .svr by range requests, a .csv read
+// whole. HttpError becomes FormatError (exit 2) for a URL that names nothing readable, and
+// stays a failure (exit 1) for the network's or the server's.
+std::unique_ptr<FrameSource> openUrl(const std::string& url) {
+#if STRIPVIEW_WITH_CURL
+    try {
+        std::shared_ptr<HttpFile> http = HttpFile::open(url);
+        const std::string path = url.substr(0, url.find_first_of("?#"));
+        if (hasExtension(path, "csv")) {
+            if (http->size() > kMaxCsvBytes)
+                throw FormatError(printable(url) + ": " + std::to_string(http->size()) + " bytes, more than the " +
+                                  std::to_string(kMaxCsvBytes) + " a CSV may have (docs/limits.md)");
+            std::string text(size_t(http->size()), '\0');
+            http->readAt(0, text.data(), text.size());
+            return parseCsvResults(text, printable(url));
+        }
+        const uint64_t size = http->size();
+        return ResultsFile::open([http](uint64_t offset, void* dst, size_t n) { return http->readAt(offset, dst, n); },
+                                 size, printable(url));
+    } catch (const HttpError& e) {
+        if (e.badInput) throw FormatError(e.what());
+        throw;
+    }
+#else
+    throw FormatError(printable(url) + ": this build of stripview reads no URLs (built without libcurl)");
+#endif
+}
+
+}  // namespace
+
 std::unique_ptr<FrameSource> openResults(const std::string& path) {
+    if (isUrl(path)) return openUrl(path);
     if (hasExtension(path, "csv")) return readCsvResults(path);
     return ResultsFile::open(path);
 }

@@ -35,7 +35,9 @@ std::unique_ptr<MemorySource> readCsvResults(const std::string& path);
 std::unique_ptr<MemorySource> parseCsvResults(const std::string& text, const std::string& name);
 
 // Either form by the file name: ".csv" (any case) as CSV, anything else as .svr (whose magic
-// tells when it is neither). Throws FormatError.
+// tells when it is neither). An http:// or https:// URL is read over HTTP: a .svr by range
+// requests (io/http_file.hpp), a .csv whole. Throws FormatError (also for a URL that names
+// nothing readable: HTTP 4xx), HttpError for the network's or the server's failures.
 std::unique_ptr<FrameSource> openResults(const std::string& path);
 
 // Writes every frame of `source` in the CSV form, numbers in the shortest form that reads

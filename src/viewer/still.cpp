@@ -30,7 +30,9 @@ StillPicture renderStill(std::unique_ptr<FrameSource> a, const std::string& name
     viewer.open(std::move(a), nameA);
     if (b) viewer.openCompare(std::move(b), nameB);
     viewer.set("time", exactNumber(time));
-    viewer.finishScan();  // the global field range and the run's zoom at once
+    // The global field range and the run's zoom at once, where the picture uses them: a fixed
+    // zoom and range read only the frames at the time (a run at a URL: a few blocks of it).
+    if (viewer.pictureUsesScan()) viewer.finishScan();
     StillPicture p;
     p.image = viewer.screenshot(width, height, false, true);
     p.status = viewer.status();

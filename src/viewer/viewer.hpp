@@ -147,6 +147,8 @@ public:
     // Reads every remaining frame for the global field range at once (native front ends;
     // the browser scans a slice per tick instead).
     void finishScan();
+    // Whether the picture depends on that scan (ViewerModel::pictureUsesScan).
+    bool pictureUsesScan() const;
     // A run being written (`view --follow`): takes the frames it published since and returns
     // how many; a picture at the last frame moves on to the new last one.
     size_t follow();

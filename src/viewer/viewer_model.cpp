@@ -390,11 +390,17 @@ void ViewerModel::setReserved(const std::vector<LegendBox>& boxes) {
 
 namespace {
 
+// Whether a picture of `view` depends on the run-wide scan: a range over the run, the run's
+// auto zoom, an envelope.
+bool usesScan(const ChainView& view, const QuantitySpec& q) {
+    return rangeOfRun(effectiveRange(view, q)) || view.autoZoom || q.envelope != Envelope::None;
+}
+
 // Adds frames of `source` to `run` for about kScanSliceMs from t0; true when the picture
 // depends on what was added (and so is drawn again).
 bool scanSlice(FrameSource& source, const QuantitySpec& q, RunScan& run, const ChainView& view, Clock::time_point t0) {
     const ChainInfo& info = source.info();
-    const bool uses = rangeOfRun(effectiveRange(view, q)) || view.autoZoom || q.envelope != Envelope::None;
+    const bool uses = usesScan(view, q);
     bool changed = false;
     std::vector<StripState> states;
     while (run.frames < info.frameCount() && msSince(t0) < kScanSliceMs) {
@@ -408,6 +414,12 @@ bool scanSlice(FrameSource& source, const QuantitySpec& q, RunScan& run, const C
 }
 
 }  // namespace
+
+bool ViewerModel::pictureUsesScan() const {
+    if (!source_) return false;
+    const ChainView shown = shownView(settings_.view);
+    return usesScan(shown, colorQuantity(info(), shown));
+}
 
 void ViewerModel::scanStep() {
     if (!source_) return;

@@ -105,6 +105,9 @@ public:
     // and returns how many; a time at the last frame moves to the new last (as `tail -f`).
     size_t follow();
     bool scanDone() const;
+    // Whether the picture depends on the run-wide scan (a range over the run, auto zoom, an
+    // envelope): a still picture that does not reads only the frames at its time.
+    bool pictureUsesScan() const;
     size_t scannedFrames() const;
     // Whether the frames the time needs are there (both runs); asks for them when not.
     bool readyAt(double time);
