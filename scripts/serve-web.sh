@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
 # Serves the web viewer and a folder of results files with Debian's nginx, in the foreground,
 # with byte ranges and CORS (scripts/nginx/stripview.conf; docs/web-viewer.md, "Serving"):
-#   scripts/serve-web.sh [--site build-web/web] [--results DIR] [--listen 127.0.0.1:8080]
+#   emcmake cmake -S . -B build-web && cmake --build build-web -j2   # build the viewer first
+#   scripts/serve-web.sh [DIR | --site DIR] [--results RUNS] [--listen 127.0.0.1:8080]
 #                        [--prefix DIR] [--no-ranges]
-# The results are at http://HOST/runs/NAME.svr; open the viewer at /?src=runs/NAME.svr.
+# DIR: the site (default build-web/site), at http://127.0.0.1:8080/ (127.0.0.1 only unless
+# --listen says otherwise); RUNS: a folder of results files at /runs/NAME.svr (default: none,
+# /runs/ is the site). Without nginx: the site alone through node (web/serve.mjs).
 # --prefix keeps nginx's pid, logs (access.log: one line per request with its bytes) and
 # temporaries (default: a new temporary folder); --no-ranges serves without byte ranges (what
 # a server that ignores Range does: the tests use it).
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
-SITE="$HERE/../build-web/web" RESULTS="$PWD" LISTEN=127.0.0.1:8080 PREFIX="" RANGES=""
+SITE="$HERE/../build-web/site" RESULTS="" LISTEN=127.0.0.1:${PORT:-8080} PREFIX="" RANGES=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --site) SITE=$2; shift 2 ;;
@@ -17,13 +20,19 @@ while [ $# -gt 0 ]; do
     --listen) LISTEN=$2; shift 2 ;;
     --prefix) PREFIX=$2; shift 2 ;;
     --no-ranges) RANGES="max_ranges 0;"; shift ;;
-    *) echo "serve-web.sh: unknown option '$1' (--site, --results, --listen, --prefix, --no-ranges)" >&2; exit 2 ;;
+    -*) echo "serve-web.sh: unknown option '$1' (--site, --results, --listen, --prefix, --no-ranges)" >&2; exit 2 ;;
+    *) SITE=$1; shift ;;
   esac
 done
 NGINX=$(command -v nginx || echo /usr/sbin/nginx)
-[ -x "$NGINX" ] || { echo "serve-web.sh: nginx not found (Debian: apt-get install nginx-light)" >&2; exit 2; }
+if [ ! -x "$NGINX" ]; then
+  [ -z "$RESULTS" ] || { echo "serve-web.sh: nginx not found (Debian: apt-get install nginx-light)" >&2; exit 2; }
+  echo "serve-web.sh: no nginx: the site alone, through node" >&2
+  exec node "$HERE/../web/serve.mjs" "$SITE" "${LISTEN##*:}"
+fi
+[ -d "$SITE" ] || { echo "serve-web.sh: $SITE is not a folder (build the viewer first)" >&2; exit 2; }
+[ -n "$RESULTS" ] || RESULTS=$SITE
 [ -d "$RESULTS" ] || { echo "serve-web.sh: --results $RESULTS is not a folder" >&2; exit 2; }
-mkdir -p "$SITE" 2>/dev/null || true
 [ -n "$PREFIX" ] || PREFIX=$(mktemp -d "${TMPDIR:-/tmp}/stripview-nginx-XXXXXX")
 mkdir -p "$PREFIX/tmp"
 abs() { (cd "$1" && pwd); }
