@@ -36,7 +36,7 @@ timed() {  # timed NAME command...: runs the command, then says how long it took
 }
 echo "== web: chromium (headless), WebGL 1"
 timed chromium timeout 1800 node --test $T/viewer.test.mjs $T/video.test.mjs $T/no-webgl.test.mjs $T/keys.test.mjs $T/settings.test.mjs \
-  $T/screens.test.mjs $T/loading.test.mjs $T/plots.test.mjs $T/compare.test.mjs $T/gltf.test.mjs
+  $T/screens.test.mjs $T/loading.test.mjs $T/plots.test.mjs $T/compare.test.mjs $T/gltf.test.mjs $T/url.test.mjs
 echo "== web: chromium (headless), WebGL 2"
 timed chromium-webgl2 env STRIPVIEW_WEBGL=2 timeout 900 node --test --test-name-pattern="$kWebGl2" $T/viewer.test.mjs
 echo "== web: firefox-esr (windowed, xvfb-run), WebGL 1 and 2"

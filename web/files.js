@@ -11,6 +11,8 @@
 
 (window.stripviewPage = window.stripviewPage || {}).files = (module) => {
   const kChunk = 1 << 20;          // each File slice reads at least this much (header, frames ahead)
+  const kUrlChunk = 1 << 18;       // a run at a URL: each range request at least this much
+  const kWholeLimit = 256 * 1024 * 1024;  // a server without Range: read whole up to this
   const kBudget = 256 * 1024 * 1024;  // bytes of File slices kept in JS memory
   const files = new Map();         // id -> {file, size, chunks: [{offset, bytes, used}], inflight}
   let nextFile = 1, useTick = 0;
@@ -39,7 +41,7 @@
     request(id, offset, n) {
       const f = files.get(id);
       if (!f || offset >= f.size) return;
-      const end = Math.min(f.size, offset + Math.max(n, kChunk));
+      const end = Math.min(f.size, offset + Math.max(n, f.file.chunk || kChunk));
       const want = Math.min(f.size, offset + n);
       for (const c of f.chunks) if (c.offset <= offset && want <= c.offset + c.bytes.length) return;
       for (const r of f.inflight) if (r.offset <= offset && want <= r.end) return;
@@ -91,8 +93,65 @@
     }
   }
 
+  // A results file at a URL as the File the readers take ({name, size, slice(a, b)
+  // .arrayBuffer(), arrayBuffer()}), read by HTTP range requests of kUrlChunk or more: the
+  // header's first, then what the view and the scan ask for. A server that answers 200 (no
+  // ranges) is found at the first response: read whole up to kWholeLimit, else refused. The
+  // ETag (or Last-Modified) of every response must be the first's: a file replaced under the
+  // reader is an error, not a mix. Throws an Error of one line; `bytes` counts what came.
+  async function urlFile(url) {
+    const href = new URL(url, location.href).href;
+    const name = decodeURIComponent(new URL(href).pathname.split('/').pop() || href);
+    const counter = { bytes: 0, requests: 0 };
+    const get = async (first, last) => {
+      let r;
+      try {
+        r = await fetch(href, { headers: { Range: `bytes=${first}-${last}` }, cache: 'no-store' });
+      } catch (e) {  // the browser tells the page nothing more: a network error or CORS refused
+        throw new Error(`${href}: could not be fetched (the server cannot be reached, or refuses this page: CORS)`);
+      }
+      ++counter.requests;
+      if (!r.ok) throw new Error(`${href}: HTTP ${r.status}${r.statusText ? ' ' + r.statusText : ''}`);
+      return r;
+    };
+    const first = await get(0, kUrlChunk - 1);
+    const validator = first.headers.get('ETag') || first.headers.get('Last-Modified') || '';
+    let size, whole = null, head;
+    if (first.status === 206) {
+      size = Number((first.headers.get('Content-Range') || '').split('/')[1]);
+      if (!(size >= 0)) throw new Error(`${href}: the server gave no size (Content-Range)`);
+      head = new Uint8Array(await first.arrayBuffer());
+      counter.bytes += head.length;
+    } else {  // 200: the whole file is coming
+      const length = Number(first.headers.get('Content-Length'));
+      if (length > kWholeLimit) {
+        first.body?.cancel();
+        throw new Error(`${href}: the server ignores Range requests and the file is ${(length / 1e6).toFixed(0)} MB, ` +
+                        `more than the ${kWholeLimit >> 20} MB read whole: serve it with range support`);
+      }
+      whole = new Uint8Array(await first.arrayBuffer());
+      counter.bytes += whole.length;
+      size = whole.length;
+      counter.whole = true;
+    }
+    const slice = (a, b) => ({
+      async arrayBuffer() {
+        if (whole) return whole.slice(a, b).buffer;
+        if (b <= head.length) return head.slice(a, b).buffer;
+        const r = await get(a, b - 1);
+        const v = r.headers.get('ETag') || r.headers.get('Last-Modified') || '';
+        if (r.status !== 206 || v !== validator)
+          throw new Error(`${href}: the file changed on the server while it was read (${validator} -> ${v || r.status})`);
+        const buf = await r.arrayBuffer();
+        counter.bytes += buf.byteLength;
+        return buf;
+      },
+    });
+    return { name, size, url: href, chunk: kUrlChunk, counter, slice, arrayBuffer: () => slice(0, size).arrayBuffer() };
+  }
+
   return {
-    callbacks, load: loadResults,
+    callbacks, load: loadResults, urlFile,
     release: (id) => { files.delete(id); },
     keepOnly: (id) => { for (const old of [...files.keys()]) if (old !== id) files.delete(old); },
   };

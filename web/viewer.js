@@ -83,6 +83,23 @@
       return fail(file.name, e);
     }
   }
+  // A run at a URL (?src=URL, window.stripview.openUrl): read by range requests (web/files.js).
+  let remote = null;  // the File-like of the run at a URL shown, for its byte counter
+  async function openUrl(url) {
+    message(`Opening ${url} …`);
+    loading(`Opening ${url} …`);
+    try {
+      const file = await files.urlFile(url);
+      const ok = await openFileNow(file);
+      if (ok) remote = file;
+      return ok;
+    } catch (e) {
+      return fail(url, e);
+    } finally {
+      loading('');
+      sync();
+    }
+  }
   function fail(name, error) {
     const why = error?.viewer ? error.message : error ? `${name}: ${error.message || error}`
                                                      : M.ccall('sv_message', 'string', [], []);
@@ -106,6 +123,9 @@
     const i = info();
     controls.show(Object.fromEntries(new URLSearchParams(state())), i);  // state() leaves out the defaults
     if (i.error) message(i.error, true);
+    // A run at a URL: what it had fetched when its first frame was drawn (the tests read it).
+    if (remote && remote.counter.atFirstDraw === undefined && i.stats.frames > 0 && !i.waiting)
+      remote.counter.atFirstDraw = remote.counter.bytes;
     // Progress over the view: a file's bytes on their way, then the global range scan (the
     // first frame is drawn before it ends: the legend says how far it got).
     if (opening) loading(opening);
@@ -283,7 +303,7 @@
     const probe = probeRenderer();
     controls.build();
     const rc = M.ccall('sv_start', 'number', ['string', 'string', 'string', 'number'],
-      ['#canvas', decodeURIComponent(location.search.slice(1)), decodeURIComponent(location.hash.slice(1)),
+      ['#canvas', decodeURIComponent(startQuery()), decodeURIComponent(location.hash.slice(1)),
        probe?.software ? 1 : 0]);
     if (rc) {
       const why = M.ccall('sv_message', 'string', [], []);
@@ -308,11 +328,22 @@
     wire();
     if (location.hash.length > 1) applyHash();  // before anything awaits: sync() rewrites the hash
     sync();
+    const src = new URLSearchParams(location.search).get('src');
+    if (src) await openUrl(src);
     await video.wire();
   })();
 
+  // The query as sv_start reads it: the start options, without the run's ?src= (the page's).
+  function startQuery() {
+    const q = new URLSearchParams(location.search);
+    q.delete('src');
+    return q.toString();
+  }
+
   window.stripview = {
-    ready, set, command, state, info, openFile, screenshot, recordVideo: video.record, videoFormats: video.formats,
+    ready, set, command, state, info, openFile, openUrl, screenshot,
+    // What a run at a URL fetched so far: {bytes, requests, whole, atFirstDraw} (null for a local run).
+    fetched: () => (remote ? { ...remote.counter } : null), recordVideo: video.record, videoFormats: video.formats,
     pick: (x, y) => { const r = M.ccall('sv_pick', 'number', ['number', 'number'], [x, y]); sync(); return r; },
     // The selection of plates (the plots panel's): the core owns it (sv_info's selection).
     select: (plates) => { M.ccall('sv_select', null, ['string'], [plates.join(',')]); sync(); },
