@@ -18,6 +18,8 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/envelope.hpp"
+#include "analysis/run_summary.hpp"
+#include "app/analysis_input.hpp"
 #include "app/commands.hpp"
 #include "chain/quantity_spec.hpp"
 #include "chain/csv_results.hpp"
@@ -30,16 +32,6 @@ namespace stripview::app {
 
 namespace {
 
-// Minimum and maximum of one quantity and where they are.
-struct Range {
-    double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
-    size_t loFrame = 0, loPlate = 0, hiFrame = 0, hiPlate = 0;
-    void add(double v, size_t frame, size_t plate) {
-        if (v < lo) lo = v, loFrame = frame, loPlate = plate;
-        if (v > hi) hi = v, hiFrame = frame, hiPlate = plate;
-    }
-};
-
 std::string formatted(const char* f, ...) __attribute__((format(printf, 1, 2)));
 std::string formatted(const char* f, ...) {
     char buf[512];
@@ -50,88 +42,8 @@ std::string formatted(const char* f, ...) {
     return buf;
 }
 
-// Everything one streamed pass over the frames finds.
-struct Summary {
-    Range box[3], strain, twist, du0, du1;
-    std::vector<Range> f0, f1;  // per field
-    Range bodyBox[3], bodyField;
-    std::vector<EnvelopeResult> envelopes;  // strain, then each field: the worst plates
-    std::vector<std::string> findings;      // chain/plausibility.hpp, over every frame
-};
-
-// What `info` names the worst plate of: strain and every field.
-std::vector<QuantitySpec> worstQuantities(const ChainInfo& info) {
-    std::vector<QuantitySpec> q;
-    q.push_back(parseQuantitySpec(info, "strain"));
-    for (size_t c = 0; c < info.fieldCount(); ++c) {
-        QuantitySpec f;
-        f.field = c;
-        q.push_back(f);
-    }
-    return q;
-}
-
-Summary scan(const std::string& path, FrameSource& source, bool progress) {
-    const ChainInfo& info = source.info();
-    Summary m;
-    m.f0.resize(info.fieldCount());
-    m.f1.resize(info.fieldCount());
-    std::vector<StripState> states;
-    std::vector<BodyPose> poses;
-    EnvelopePass worst(info, worstQuantities(info));  // the same pass: no frame read twice
-    PlausibilityPass plausible(info);
-    int shown = -1;
-    auto fail = [&](const std::string& message) {
-        if (progress) std::fprintf(stderr, "\r%*s\r", 30, "");
-        throw FormatError(message);
-    };
-    for (size_t k = 0; k < info.frameCount(); ++k) {
-        for (size_t c = 0; c < info.fieldCount(); ++c) {
-            source.readFrame(k, states, c);
-            const std::vector<PlateIssue> bad = findInvalidPlates(states);
-            if (!bad.empty())
-                fail(describeIssue(printable(path), k, bad.front()) +
-                     (info.fieldCount() > 1 && (bad.front().field[0] == 'f' || bad.front().field[0] == 'g')
-                          ? " (field " + printable(info.fields[c].name) + ")" : ""));
-            worst.add(k, c, states);
-            plausible.addPlates(k, c, states);
-            for (size_t i = 0; i < states.size(); ++i) {
-                const StripState& s = states[i];
-                m.f0[c].add(s.f0, k, i);
-                m.f1[c].add(s.f1, k, i);
-                if (c > 0) continue;  // the kinematics are the same in every field's read
-                for (int a = 0; a < 3; ++a) {
-                    m.box[a].add(s.A[a], k, i);
-                    m.box[a].add(s.B[a], k, i);
-                }
-                m.strain.add(glm::length(s.B - s.A) / info.types[info.plateType[i]].pitch - 1, k, i);
-                m.twist.add(s.phi1 - s.phi0, k, i);
-                m.du0.add(s.du0, k, i);
-                m.du1.add(s.du1, k, i);
-            }
-        }
-        try {
-            source.readBodyPoses(k, poses);  // a bad pose is a FormatError naming frame and body
-        } catch (const FormatError& e) {
-            fail(e.what());
-        }
-        plausible.addBodies(k, poses);
-        for (size_t j = 0; j < poses.size(); ++j) {
-            for (int a = 0; a < 3; ++a) m.bodyBox[a].add(poses[j].position[a], k, j);
-            m.bodyField.add(poses[j].field, k, j);
-        }
-        const int percent = int(100 * (k + 1) / info.frameCount());
-        if (progress && percent != shown) {
-            std::fprintf(stderr, "\rstripview info: %d%%", percent);
-            std::fflush(stderr);
-            shown = percent;
-        }
-    }
-    if (progress) std::fprintf(stderr, "\r%*s\r", 30, "");
-    m.envelopes = worst.results();
-    m.findings = plausible.findings();
-    return m;
-}
+using Range = ValueRange;
+using Summary = RunSummary;
 
 std::string unitOf(const FieldInfo& f) { return printable(f.name) + " [" + printable(f.unit) + "]"; }
 
@@ -354,7 +266,11 @@ void jsonReport(Sink& out, const std::string& path, const ChainInfo& info, const
 int runInfo(const std::string& path, bool asJson, bool strict) {
     try {
         std::unique_ptr<FrameSource> source = openResults(path);
-        const Summary m = scan(path, *source, isBigInput(path) && ::isatty(STDERR_FILENO));
+        Summary m;
+        {
+            ProgressLine progress("info", isBigInput(path));  // cleared before any message
+            m = summarizeRun(path, *source, [&](size_t d, size_t t) { return progress(d, t); });
+        }
         for (const std::string& line : m.findings)  // before the report: --strict prints none
             std::cerr << "stripview info: " << (strict ? "" : "warning: ") << printable(path) << ": " << line << "\n";
         if (strict && !m.findings.empty()) return kExitBadInput;
