@@ -49,5 +49,6 @@ CommandRun addBenchCommand(CLI::App& app);    // bench_command.cpp
 CommandRun addVideoCommand(CLI::App& app);    // video_command.cpp
 CommandRun addHistoryCommand(CLI::App& app);  // history_command.cpp
 CommandRun addMapCommand(CLI::App& app);      // map_command.cpp
+CommandRun addStudyCommand(CLI::App& app);    // study_command.cpp
 
 }  // namespace stripview::app

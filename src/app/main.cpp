@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     commands["video"] = addVideoCommand(app);
     commands["history"] = addHistoryCommand(app);
     commands["map"] = addMapCommand(app);
+    commands["study"] = addStudyCommand(app);
     checkNumberOptions(app);  // nan, inf, -1 into unsigned: refused alike everywhere
     try {
         app.parse(argc, argv);

@@ -1,0 +1,288 @@
+#include "analysis/study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <memory>
+
+#include "chain/csv_results.hpp"
+#include "io/json_input.hpp"
+#include "io/text.hpp"
+
+namespace stripview {
+
+RunNumbers runNumbers(const std::string& file, const ChainInfo& info, const RunSummary& m) {
+    RunNumbers r;
+    r.file = file;
+    r.parameters = info.parameters;
+    r.frames = info.frameCount();
+    r.plates = info.plateCount();
+    r.warnings = m.findings.size();
+    r.ranges.push_back({"strain", "", m.strain.lo, m.strain.hi});
+    for (size_t c = 0; c < info.fieldCount(); ++c)  // as `info --json`'s fields: over f0 and f1
+        r.ranges.push_back({"field:" + info.fields[c].name, info.fields[c].unit, std::min(m.f0[c].lo, m.f1[c].lo),
+                            std::max(m.f0[c].hi, m.f1[c].hi)});
+    for (const EnvelopeResult& e : m.envelopes) {
+        const WorstPlate w = worstPlate(e, info);
+        r.worst.push_back({quantitySpecName(info, e.quantity), quantityUnit(info, e.quantity), w.found, w.plate, w.frame,
+                           w.value, w.time});
+    }
+    return r;
+}
+
+RunNumbers studyRun(const std::string& path, const PassProgress& progress) {
+    try {
+        std::unique_ptr<FrameSource> source = openResults(path);
+        return runNumbers(path, source->info(), summarizeRun(path, *source, progress));
+    } catch (const std::exception& e) {
+        RunNumbers r;
+        r.file = path;
+        r.error = e.what();
+        if (r.error.empty()) r.error = "cannot be read";
+        return r;
+    }
+}
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json finiteOrNull(double v) { return std::isfinite(v) ? json(v) : json(); }
+double numberOrNan(const json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
+
+}  // namespace
+
+std::string runNumbersJson(const RunNumbers& r) {
+    json j;
+    j["file"] = r.file;
+    j["error"] = r.error;
+    json p = json::array();
+    for (const RunParameter& x : r.parameters) p.push_back({{"name", x.name}, {"value", x.value}, {"unit", x.unit}});
+    j["parameters"] = p;
+    j["frames"] = r.frames;
+    j["plates"] = r.plates;
+    j["warnings"] = r.warnings;
+    json ranges = json::array();
+    for (const RunNumbers::Range& x : r.ranges)
+        ranges.push_back({{"quantity", x.quantity}, {"unit", x.unit}, {"min", finiteOrNull(x.min)}, {"max", finiteOrNull(x.max)}});
+    j["ranges"] = ranges;
+    json worst = json::array();
+    for (const RunNumbers::Worst& x : r.worst)
+        worst.push_back({{"quantity", x.quantity}, {"unit", x.unit}, {"found", x.found}, {"plate", x.plate},
+                         {"frame", x.frame}, {"value", x.value}, {"time", x.time}});
+    j["worst"] = worst;
+    return j.dump();
+}
+
+RunNumbers runNumbersFromJson(const std::string& text) {
+    const json j = json::parse(text);
+    RunNumbers r;
+    r.file = j.at("file").get<std::string>();
+    r.error = j.at("error").get<std::string>();
+    for (const json& x : j.at("parameters"))
+        r.parameters.push_back({x.at("name").get<std::string>(), x.at("value").get<double>(), x.at("unit").get<std::string>()});
+    r.frames = j.at("frames").get<size_t>();
+    r.plates = j.at("plates").get<size_t>();
+    r.warnings = j.at("warnings").get<size_t>();
+    for (const json& x : j.at("ranges"))
+        r.ranges.push_back({x.at("quantity").get<std::string>(), x.at("unit").get<std::string>(), numberOrNan(x.at("min")),
+                            numberOrNan(x.at("max"))});
+    for (const json& x : j.at("worst"))
+        r.worst.push_back({x.at("quantity").get<std::string>(), x.at("unit").get<std::string>(), x.at("found").get<bool>(),
+                           x.at("plate").get<size_t>(), x.at("frame").get<size_t>(), x.at("value").get<double>(),
+                           x.at("time").get<double>()});
+    return r;
+}
+
+std::vector<StudyNumber> parseStudyNumbers(const std::string& text) {
+    std::vector<StudyNumber> out;
+    if (text.empty()) return out;
+    size_t at = 0;
+    for (;;) {
+        const size_t comma = text.find(',', at);
+        const std::string item = text.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+        const auto quantity = [&](size_t skip) {
+            const std::string q = item.substr(skip);
+            return q == "strain" || (q.rfind("field:", 0) == 0 && q.size() > 6) ? q : std::string();
+        };
+        StudyNumber n;
+        if (item == "frames") n.kind = StudyNumber::Frames;
+        else if (item == "plates") n.kind = StudyNumber::Plates;
+        else if (item == "warnings") n.kind = StudyNumber::Warnings;
+        else if (item.rfind("range:", 0) == 0 && !quantity(6).empty()) n = {StudyNumber::Range, quantity(6)};
+        else if (item.rfind("worst:", 0) == 0 && !quantity(6).empty()) n = {StudyNumber::Worst, quantity(6)};
+        else
+            throw InputError("--numbers: '" + printable(item, 80) +
+                             "' is no number of a study (frames, plates, warnings, range:Q, worst:Q; Q: strain or field:NAME)");
+        out.push_back(n);
+        if (comma == std::string::npos) break;
+        at = comma + 1;
+    }
+    return out;
+}
+
+namespace {
+
+// "strain", "field:stress" -> "strain", "stress"
+std::string shownName(const std::string& quantity) {
+    return quantity.rfind("field:", 0) == 0 ? quantity.substr(6) : quantity;
+}
+std::string withUnit(const std::string& name, const std::string& unit) { return unit.empty() ? name : name + " [" + unit + "]"; }
+
+template <class T>
+const T* find(const std::vector<T>& v, const std::string& quantity) {
+    for (const T& x : v)
+        if (x.quantity == quantity) return &x;
+    return nullptr;
+}
+
+// The default list, against the fields the runs have.
+std::vector<StudyNumber> defaultNumbers(const std::vector<RunNumbers>& runs) {
+    std::vector<StudyNumber> n = {{StudyNumber::Frames, ""}, {StudyNumber::Plates, ""}, {StudyNumber::Range, "strain"},
+                                  {StudyNumber::Worst, "strain"}};
+    std::vector<std::string> fields;
+    for (const RunNumbers& r : runs)
+        for (const RunNumbers::Range& x : r.ranges)
+            if (x.quantity != "strain" && std::find(fields.begin(), fields.end(), x.quantity) == fields.end())
+                fields.push_back(x.quantity);
+    for (const std::string& f : fields) {
+        n.push_back({StudyNumber::Range, f});
+        n.push_back({StudyNumber::Worst, f});
+    }
+    n.push_back({StudyNumber::Warnings, ""});
+    return n;
+}
+
+// The unit of a quantity in the first run that has it.
+std::string unitOf(const std::vector<RunNumbers>& runs, const std::string& quantity) {
+    for (const RunNumbers& r : runs)
+        if (const RunNumbers::Range* x = find(r.ranges, quantity)) return x->unit;
+    return "";
+}
+
+}  // namespace
+
+StudyTable studyTable(const std::vector<RunNumbers>& runs, const std::vector<StudyNumber>& asked) {
+    const std::vector<StudyNumber> numbers = asked.empty() ? defaultNumbers(runs) : asked;
+    StudyTable t;
+    t.columns.push_back({"file", "file", "", ""});
+    std::vector<RunParameter> params;  // the union, first appearance (its unit)
+    for (const RunNumbers& r : runs)
+        for (const RunParameter& p : r.parameters)
+            if (std::none_of(params.begin(), params.end(), [&](const RunParameter& q) { return q.name == p.name; }))
+                params.push_back(p);
+    for (const RunParameter& p : params) t.columns.push_back({withUnit(p.name, p.unit), "parameter", p.name, p.unit});
+    // Per number its columns and how a run fills them.
+    using Fill = std::function<json(const RunNumbers&)>;
+    std::vector<Fill> fills;
+    const auto add = [&](const std::string& name, const std::string& key, const std::string& unit, Fill f) {
+        t.columns.push_back({name, "number", key, unit});
+        fills.push_back(std::move(f));
+    };
+    for (const StudyNumber& n : numbers) {
+        const std::string q = n.quantity, shown = shownName(q), unit = unitOf(runs, q);
+        switch (n.kind) {
+            case StudyNumber::Frames: add("frames", "frames", "", [](const RunNumbers& r) { return json(r.frames); }); break;
+            case StudyNumber::Plates: add("plates", "plates", "", [](const RunNumbers& r) { return json(r.plates); }); break;
+            case StudyNumber::Warnings:
+                add("warnings", "warnings", "", [](const RunNumbers& r) { return json(r.warnings); });
+                break;
+            case StudyNumber::Range:
+                add(withUnit(shown + " min", unit), "range:" + q, unit, [q](const RunNumbers& r) {
+                    const RunNumbers::Range* x = find(r.ranges, q);
+                    return x ? finiteOrNull(x->min) : json();
+                });
+                add(withUnit(shown + " max", unit), "range:" + q, unit, [q](const RunNumbers& r) {
+                    const RunNumbers::Range* x = find(r.ranges, q);
+                    return x ? finiteOrNull(x->max) : json();
+                });
+                break;
+            case StudyNumber::Worst: {
+                const auto worst = [q](const RunNumbers& r) {
+                    const RunNumbers::Worst* x = find(r.worst, q);
+                    return x && x->found ? x : nullptr;
+                };
+                add(withUnit("worst " + shown, unit), "worst:" + q, unit, [worst](const RunNumbers& r) {
+                    const auto* x = worst(r);
+                    return x ? json(x->value) : json();
+                });
+                add("worst " + shown + " plate", "worst:" + q, "", [worst](const RunNumbers& r) {
+                    const auto* x = worst(r);
+                    return x ? json(x->plate) : json();
+                });
+                add("worst " + shown + " frame", "worst:" + q, "", [worst](const RunNumbers& r) {
+                    const auto* x = worst(r);
+                    return x ? json(x->frame) : json();
+                });
+                add("worst " + shown + " time [s]", "worst:" + q, "s", [worst](const RunNumbers& r) {
+                    const auto* x = worst(r);
+                    return x ? json(x->time) : json();
+                });
+                break;
+            }
+        }
+    }
+    t.columns.push_back({"error", "error", "", ""});
+    for (const RunNumbers& r : runs) {
+        std::vector<json> row;
+        row.push_back(r.file);
+        for (const RunParameter& p : params) {
+            const auto it = std::find_if(r.parameters.begin(), r.parameters.end(),
+                                         [&](const RunParameter& x) { return x.name == p.name; });
+            row.push_back(it == r.parameters.end() ? json() : json(it->value));
+        }
+        for (const Fill& f : fills) row.push_back(r.error.empty() ? f(r) : json());
+        row.push_back(r.error.empty() ? json() : json(r.error));
+        t.rows.push_back(std::move(row));
+    }
+    return t;
+}
+
+namespace {
+
+std::string csvNumber(const json& c) {
+    if (c.is_number_unsigned()) return std::to_string(c.get<uint64_t>());
+    if (c.is_number_integer()) return std::to_string(c.get<int64_t>());
+    if (c.is_number()) {
+        const double v = c.get<double>();
+        if (!std::isfinite(v)) return "";
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.17g", v);
+        return buf;
+    }
+    return c.is_string() ? csvCell(printable(c.get<std::string>())) : "";
+}
+
+}  // namespace
+
+std::string studyCsv(const StudyTable& t) {
+    std::string out;
+    for (size_t i = 0; i < t.columns.size(); ++i) out += (i ? "," : "") + csvCell(printable(t.columns[i].name));
+    out += "\n";
+    for (const std::vector<json>& row : t.rows) {
+        for (size_t i = 0; i < row.size(); ++i) out += (i ? "," : "") + csvNumber(row[i]);
+        out += "\n";
+    }
+    return out;
+}
+
+std::string studyJson(const StudyTable& t) {
+    json j;
+    json columns = json::array();
+    for (const StudyColumn& c : t.columns)
+        columns.push_back({{"name", printable(c.name)}, {"kind", c.kind}, {"quantity", printable(c.quantity)},
+                           {"unit", printable(c.unit)}});
+    j["columns"] = columns;
+    json rows = json::array();
+    for (const std::vector<json>& row : t.rows) {
+        json r = json::object();
+        for (size_t i = 0; i < row.size(); ++i)
+            r[printable(t.columns[i].name)] = row[i].is_string() ? json(printable(row[i].get<std::string>())) : row[i];
+        rows.push_back(r);
+    }
+    j["rows"] = rows;
+    return j.dump(1) + "\n";
+}
+
+}  // namespace stripview

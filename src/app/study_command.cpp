@@ -1,0 +1,129 @@
+// `stripview study FILES|DIR -o study.csv|study.json [--numbers LIST] [--jobs N]`: a parameter
+// study. Each run is read in one streamed pass (analysis/run_summary.hpp, the pass of `info`),
+// a job per run on the machine's cores; the table of run against its parameters and key
+// numbers (analysis/study.hpp, docs/study.md) is written whole or not at all. A run that
+// cannot be read is its row with an error and a line on stderr; the others go on. Exit 0
+// when every run was read, 2 when some were not (the table is written all the same).
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "analysis/study.hpp"
+#include "app/analysis_input.hpp"
+#include "app/commands.hpp"
+#include "io/json_input.hpp"
+#include "io/output_file.hpp"
+#include "io/text.hpp"
+
+namespace stripview::app {
+
+namespace {
+
+struct StudyArgs {
+    std::vector<std::string> inputs;
+    std::string output, numbers;
+    unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+};
+
+bool isRunName(const std::filesystem::path& p) { return hasExtension(p.string(), "svr") || hasExtension(p.string(), "csv"); }
+
+bool sameFile(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    return std::filesystem::equivalent(a, b, ec) && !ec;
+}
+
+// FILES as given; a DIR as its .svr and .csv files by name (not the output: a study written
+// into the folder of its runs is no run of the next).
+std::vector<std::string> runFiles(const StudyArgs& a) {
+    std::vector<std::string> files;
+    for (const std::string& in : a.inputs) {
+        std::error_code ec;
+        if (!std::filesystem::is_directory(in, ec)) {
+            files.push_back(in);
+            continue;
+        }
+        std::vector<std::string> found;
+        for (const auto& e : std::filesystem::directory_iterator(in, ec))
+            if (isRunName(e.path()) && !e.is_directory() && !sameFile(e.path().string(), a.output))
+                found.push_back(e.path().string());
+        if (ec) throw InputError(printable(in) + ": cannot list it: " + ec.message());
+        if (found.empty()) throw InputError(printable(in) + ": no .svr or .csv file in it");
+        std::sort(found.begin(), found.end());
+        files.insert(files.end(), found.begin(), found.end());
+    }
+    return files;
+}
+
+// Reads the runs on `jobs` threads, a run at a time each; "3/20 runs" on a terminal.
+std::vector<RunNumbers> readRuns(const std::vector<std::string>& files, unsigned jobs) {
+    std::vector<RunNumbers> runs(files.size());
+    std::atomic<size_t> next{0}, done{0};
+    std::mutex say;
+    const bool progress = ::isatty(STDERR_FILENO);
+    const auto work = [&] {
+        for (size_t i; (i = next++) < files.size();) {
+            runs[i] = studyRun(files[i]);
+            const size_t d = ++done;
+            if (!progress) continue;
+            std::lock_guard<std::mutex> lock(say);
+            std::fprintf(stderr, "\rstripview study: %zu/%zu runs", d, files.size());
+            std::fflush(stderr);
+        }
+    };
+    std::vector<std::thread> threads;
+    for (unsigned t = 1; t < std::min<size_t>(jobs, files.size()); ++t) threads.emplace_back(work);
+    work();
+    for (std::thread& t : threads) t.join();
+    if (progress) std::fprintf(stderr, "\r%*s\r", 40, "");
+    return runs;
+}
+
+int runStudy(const StudyArgs& a) {
+    return reportFailures("study", "", [&] {
+        outputKind(a.output, {"csv", "json"});
+        checkOutputName(a.output);  // before any work
+        const std::vector<StudyNumber> numbers = parseStudyNumbers(a.numbers);
+        const std::vector<std::string> files = runFiles(a);
+        checkOutputIsNotInput(a.output, files);
+        const std::vector<RunNumbers> runs = readRuns(files, a.jobs);
+        const StudyTable table = studyTable(runs, numbers);
+        const std::string text = hasExtension(a.output, "csv") ? studyCsv(table) : studyJson(table);
+        writeFileAtomically(a.output, text.data(), text.size());
+        size_t failed = 0;
+        for (const RunNumbers& r : runs) {
+            if (r.error.empty()) continue;
+            ++failed;
+            const std::string file = printable(r.file);
+            std::cerr << "stripview study: " << (r.error.find(file) == std::string::npos ? file + ": " : "")
+                      << printable(r.error, 300) << "\n";
+        }
+        return failed ? kExitBadInput : kExitOk;
+    });
+}
+
+}  // namespace
+
+CommandRun addStudyCommand(CLI::App& app) {
+    auto a = std::make_shared<StudyArgs>();
+    CLI::App* cmd = app.add_subcommand("study", "A parameter study: many runs' parameters and key numbers in one table (CSV or JSON)");
+    cmd->add_option("RUNS", a->inputs, "results files (.svr, .csv), or folders: their .svr and .csv files")->required();
+    cmd->add_option("-o,--output", a->output, "output: .csv or .json; written whole or not at all")->required();
+    cmd->add_option("--numbers", a->numbers,
+                    "numbers, comma separated: frames, plates, warnings, range:Q, worst:Q (Q: strain or field:NAME); "
+                    "default: frames, plates, range and worst of strain and of every field, warnings (docs/study.md)");
+    cmd->add_option("--jobs", a->jobs, "runs read at once (default: the machine's cores)")
+        ->capture_default_str()
+        ->check(CLI::Range(1u, 1024u));
+    return [a] { return runStudy(*a); };
+}
+
+}  // namespace stripview::app
