@@ -33,6 +33,7 @@ PACKAGES=(
   pybind11-dev python3-dev python3-numpy python3-pytest    # the Python package and its tests
   python3-nbclient python3-nbformat python3-ipykernel      # its example notebook, run by the tests
   python3-venv python3-pip                                 # pip install ./python, offline, in its test
+  python3-distributed                                      # stripview.study on a Dask LocalCluster (its test)
   python3-paraview                                         # pvpython (and paraview): reads the exports in a test;
                                                            # it replaces python3-vtk9 (the two conflict)
 )

@@ -19,6 +19,7 @@
 #include "analysis/chain_map.hpp"
 #include "analysis/envelope.hpp"
 #include "analysis/history.hpp"
+#include "analysis/study.hpp"
 #include "chain/csv_results.hpp"
 #include "chain/memory_source.hpp"
 #include "chain/plausibility.hpp"
@@ -505,6 +506,20 @@ void save(const Pixels& p, const std::string& path, int quality) {
     writeImage(imageOf(p), path, quality);
 }
 
+// One run of a study (analysis/study.hpp): its numbers as JSON, what a Dask worker returns
+// (a string pickles anywhere); a run that cannot be read is its error, not an exception.
+std::string studyRunJson(const std::string& path) {
+    py::gil_scoped_release free;  // the pass reads the whole run: other threads go on
+    return runNumbersJson(studyRun(path));
+}
+
+// The table of the runs' JSON, as `stripview study -o study.json` writes it.
+std::string studyTableJson(const std::vector<std::string>& runs, const std::string& numbers) {
+    std::vector<RunNumbers> r;
+    for (const std::string& j : runs) r.push_back(runNumbersFromJson(j));
+    return studyJson(studyTable(r, parseStudyNumbers(numbers)));
+}
+
 }  // namespace stripview_python
 
 PYBIND11_MODULE(_stripview, m) {
@@ -549,4 +564,6 @@ PYBIND11_MODULE(_stripview, m) {
     m.def("render", &render);
     m.def("png", &png);
     m.def("save", &save);
+    m.def("study_run", &studyRunJson);
+    m.def("study_table", &studyTableJson);
 }

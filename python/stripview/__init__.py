@@ -15,6 +15,7 @@
     m = stripview.chain_map(run, "field:stress")         # {"values": (frames, plates), ...}
     e = stripview.envelope(run, "strain")                # {"max", "min", ...} per plate
     img = stripview.render("run.svr", "zoom=100&view=top", 1280, 720)   # (720, 1280, 4) uint8
+    t = stripview.study("runs/", client=None)            # `stripview study`'s table; client: Dask
 
 Array layouts (docs/python.md):
     kinematics  (frames, plates, 10): A.x A.y A.z B.x B.y B.z phi0 phi1 du0 du1, in metres and
@@ -36,7 +37,7 @@ import numpy as np
 
 from . import _stripview
 
-__all__ = ["write", "Writer", "open", "Run", "Picture", "history", "chain_map", "envelope", "render"]
+__all__ = ["write", "Writer", "open", "Run", "Picture", "history", "chain_map", "envelope", "render", "study"]
 
 KINEMATICS = ("A.x", "A.y", "A.z", "B.x", "B.y", "B.z", "phi0", "phi1", "du0", "du1")
 FIELD_NUMBERS = ("f0", "g0", "f1", "g1")
@@ -449,3 +450,55 @@ def render(path, state="", width=1280, height=720, time=None, compare=None):
     image = _stripview.render(os.fspath(path), state, int(width), int(height),
                               None if time is None else float(time), "" if compare is None else os.fspath(compare))
     return image.view(Picture)
+
+
+def _study_files(paths):
+    """A path, a folder or a list of them -> the runs: a folder's .svr and .csv files by name,
+    in the order `stripview study` takes them."""
+    if isinstance(paths, (str, os.PathLike)):
+        paths = [paths]
+    if isinstance(paths, (bytes, dict)) or not hasattr(paths, "__iter__"):
+        raise TypeError(f"paths: expected a path or a list of paths, got {type(paths).__name__}")
+    files = []
+    for p in paths:
+        if not isinstance(p, (str, os.PathLike)):
+            raise TypeError(f"paths: expected a path, got {type(p).__name__}")
+        p = os.fspath(p)
+        if not os.path.isdir(p):
+            files.append(p)
+            continue
+        found = sorted(os.path.join(p, n) for n in os.listdir(p)
+                       if n.lower().endswith((".svr", ".csv")) and not os.path.isdir(os.path.join(p, n)))
+        if not found:
+            raise ValueError(f"{p}: no .svr or .csv file in it")
+        files += found
+    if not files:
+        raise ValueError("paths: no run given")
+    return files
+
+
+def _study_run(path):
+    """One run's key numbers as JSON (what a worker hands back); its error when unreadable."""
+    return _stripview.study_run(path)
+
+
+def study(paths, client=None, numbers=""):
+    """The table of `stripview study` (docs/study.md) over runs: files, folders or both.
+
+    Each run is read in one streamed pass (`stripview info`'s) where it is stored: here, one
+    after the other, or with client (a dask.distributed Client) on the cluster's workers
+    (client.map; the workers must reach the files under the same paths and import stripview).
+    numbers: as --numbers ("" the default list). Returns the JSON table as a dict:
+    {"columns": [{"name", "kind", "quantity", "unit"}...], "rows": [{name: value}...]}; a run
+    that cannot be read is its row with "error" set, the others are there.
+    """
+    import json
+
+    if not isinstance(numbers, str):
+        raise TypeError(f"numbers: expected a string, got {type(numbers).__name__}")
+    files = _study_files(paths)
+    if client is None:
+        runs = [_study_run(f) for f in files]
+    else:
+        runs = client.gather(client.map(_study_run, files, pure=False))
+    return json.loads(_stripview.study_table(runs, numbers))
