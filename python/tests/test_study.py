@@ -59,3 +59,19 @@ def test_a_dask_cluster_gives_the_same_table(runs):
         # the passes ran in the 2 worker processes, not here
         assert len(set(client.run(os.getpid).values()) - {os.getpid()}) == 2
         assert "study_run" in cluster.scheduler.task_prefixes  # dask's name of _study_run's tasks
+
+
+def test_a_parameter_named_as_a_number_keeps_its_own_column(tmp_path):
+    import numpy as np
+
+    k = np.zeros((2, 3, 10))
+    k[:, :, 0] = np.arange(3) * 0.0087
+    k[:, :, 3] = k[:, :, 0] + 0.0087 * 1.001
+    stress = np.zeros((2, 3, 4))
+    stress[:, :, 0] = stress[:, :, 2] = 5
+    path = str(tmp_path / "p.svr")
+    stripview.write(path, [0.0, 0.01], [{"pitch": 0.0087}], np.zeros(3, dtype=int), k,
+                    [("stress", "MPa", stress)], parameters={"frames": (7, ""), "load": (2, "kN")})
+    row = stripview.study(path)["rows"][0]
+    assert row["parameter frames"] == 7 and row["frames"] == 2 and row["load [kN]"] == 2
+    assert row["strain max"] == pytest.approx(0.001, rel=1e-4) and row["stress max [MPa]"] == 5

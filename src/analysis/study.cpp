@@ -224,6 +224,16 @@ StudyTable studyTable(const std::vector<RunNumbers>& runs, const std::vector<Stu
         }
     }
     t.columns.push_back({"error", "error", "", ""});
+    // A parameter named as a number's column ("frames") or file/error: "parameter frames",
+    // so that no JSON row has a key twice.
+    for (StudyColumn& p : t.columns) {
+        if (p.kind != "parameter") continue;
+        for (const StudyColumn& c : t.columns)
+            if (c.kind != "parameter" && c.name == p.name) {
+                p.name = "parameter " + p.name;
+                break;
+            }
+    }
     for (const RunNumbers& r : runs) {
         std::vector<json> row;
         row.push_back(r.file);
