@@ -8,6 +8,7 @@
 
 #include "chain/csv_results.hpp"
 #include "io/json_input.hpp"
+#include "io/number_format.hpp"
 #include "io/text.hpp"
 
 namespace stripview {
@@ -176,8 +177,9 @@ StudyTable studyTable(const std::vector<RunNumbers>& runs, const std::vector<Stu
     // Per number its columns and how a run fills them.
     using Fill = std::function<json(const RunNumbers&)>;
     std::vector<Fill> fills;
-    const auto add = [&](const std::string& name, const std::string& key, const std::string& unit, Fill f) {
-        t.columns.push_back({name, "number", key, unit});
+    const auto add = [&](const std::string& name, const std::string& key, const std::string& unit, Fill f,
+                         bool trend = false) {
+        t.columns.push_back({name, "number", key, unit, trend});
         fills.push_back(std::move(f));
     };
     for (const StudyNumber& n : numbers) {
@@ -192,11 +194,11 @@ StudyTable studyTable(const std::vector<RunNumbers>& runs, const std::vector<Stu
                 add(withUnit(shown + " min", unit), "range:" + q, unit, [q](const RunNumbers& r) {
                     const RunNumbers::Range* x = find(r.ranges, q);
                     return x ? finiteOrNull(x->min) : json();
-                });
+                }, true);
                 add(withUnit(shown + " max", unit), "range:" + q, unit, [q](const RunNumbers& r) {
                     const RunNumbers::Range* x = find(r.ranges, q);
                     return x ? finiteOrNull(x->max) : json();
-                });
+                }, true);
                 break;
             case StudyNumber::Worst: {
                 const auto worst = [q](const RunNumbers& r) {
@@ -206,7 +208,7 @@ StudyTable studyTable(const std::vector<RunNumbers>& runs, const std::vector<Stu
                 add(withUnit("worst " + shown, unit), "worst:" + q, unit, [worst](const RunNumbers& r) {
                     const auto* x = worst(r);
                     return x ? json(x->value) : json();
-                });
+                }, true);
                 add("worst " + shown + " plate", "worst:" + q, "", [worst](const RunNumbers& r) {
                     const auto* x = worst(r);
                     return x ? json(x->plate) : json();
@@ -293,6 +295,64 @@ std::string studyJson(const StudyTable& t) {
     }
     j["rows"] = rows;
     return j.dump(1) + "\n";
+}
+
+LinePlot studyTrendPlot(const StudyTable& t, const std::string& x, bool worstOnly, const std::string& title) {
+    size_t xc = t.columns.size();
+    for (size_t c = 0; c < t.columns.size(); ++c)
+        if (t.columns[c].kind == "parameter" && t.columns[c].quantity == x) xc = c;
+    if (xc == t.columns.size()) {
+        std::string names;
+        for (const StudyColumn& c : t.columns)
+            if (c.kind == "parameter") names += (names.empty() ? "" : ", ") + c.quantity;
+        throw InputError("--x: no run has the parameter '" + printable(x, 80) + "' (parameters: " +
+                         (names.empty() ? "none" : printable(names)) + ")");
+    }
+    // The runs read that have x, in the order of x.
+    std::vector<size_t> order;
+    for (size_t r = 0; r < t.rows.size(); ++r)
+        if (t.rows[r][xc].is_number() && t.rows[r].back().is_null()) order.push_back(r);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return t.rows[a][xc].get<double>() < t.rows[b][xc].get<double>(); });
+    std::vector<size_t> others;  // the other parameters that vary among them: a curve per combination
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+        if (t.columns[c].kind != "parameter" || c == xc) continue;
+        std::vector<json> seen;
+        for (size_t r : order)
+            if (std::find(seen.begin(), seen.end(), t.rows[r][c]) == seen.end()) seen.push_back(t.rows[r][c]);
+        if (seen.size() > 1) others.push_back(c);
+    }
+    std::vector<std::string> labels;
+    std::vector<size_t> curveOf(t.rows.size());
+    for (size_t r : order) {
+        std::string label;
+        for (size_t c : others) {
+            const json& v = t.rows[r][c];
+            label += (label.empty() ? "" : ", ") + t.columns[c].quantity + " " +
+                     (v.is_number() ? formatValue(v.get<double>()) : std::string("-")) +
+                     (t.columns[c].unit.empty() ? "" : " " + t.columns[c].unit);
+        }
+        const auto it = std::find(labels.begin(), labels.end(), label);
+        curveOf[r] = size_t(it - labels.begin());
+        if (it == labels.end()) labels.push_back(label);
+    }
+    LinePlot plot;
+    plot.title = title;
+    plot.xLabel = printable(t.columns[xc].name);
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+        const StudyColumn& col = t.columns[c];
+        if (!col.trend || (worstOnly && col.quantity.rfind("worst:", 0) != 0)) continue;
+        PlotPanel panel;
+        panel.yLabel = printable(col.name);
+        for (const std::string& l : labels) panel.series.push_back({printable(l.empty() ? "runs" : l), {}, {}});
+        for (size_t r : order) {
+            PlotSeries& s = panel.series[curveOf[r]];
+            s.x.push_back(t.rows[r][xc].get<double>());
+            s.y.push_back(t.rows[r][c].is_number() ? t.rows[r][c].get<double>() : std::nan(""));
+        }
+        plot.panels.push_back(std::move(panel));
+    }
+    return plot;
 }
 
 }  // namespace stripview

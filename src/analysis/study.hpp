@@ -6,6 +6,7 @@
 //   for (const std::string& p : paths) runs.push_back(studyRun(p));   // never throws: error
 //   StudyTable t = studyTable(runs, parseStudyNumbers(""));           // the default numbers
 //   std::string csv = studyCsv(t), json = studyJson(t);
+//   LinePlot p = studyTrendPlot(t, "tension", true, "study");      // --x tension -o trend.svg
 //   // a run as JSON and back (what a worker of a cluster hands back):
 //   RunNumbers again = runNumbersFromJson(runNumbersJson(runs[0]));
 //
@@ -28,6 +29,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/envelope.hpp"
+#include "analysis/plot.hpp"
 #include "analysis/run_summary.hpp"
 #include "chain/chain.hpp"
 
@@ -76,6 +78,7 @@ struct StudyColumn {
     std::string kind;      // "file", "parameter", "number", "error"
     std::string quantity;  // parameters: the parameter's name; numbers: their key ("worst:field:stress")
     std::string unit;
+    bool trend = false;    // a value a trend plot shows: a min, a max, a worst plate's value
 };
 struct StudyTable {
     std::vector<StudyColumn> columns;
@@ -88,5 +91,11 @@ StudyTable studyTable(const std::vector<RunNumbers>& runs, const std::vector<Stu
 std::string studyCsv(const StudyTable& t);
 // {"columns": [{"name", "kind", "quantity", "unit"}...], "rows": [{column name: cell}...]}.
 std::string studyJson(const StudyTable& t);
+
+// The trend of the numbers over parameter `x` (its name): a panel per trend column (the
+// worst values when `worstOnly`), a curve per combination of the other parameters that vary
+// ("misalignment 0.001 m"), its points in the order of x. Runs without x or unread are left
+// out. Throws InputError "--x: ..." when no run has the parameter.
+LinePlot studyTrendPlot(const StudyTable& t, const std::string& x, bool worstOnly, const std::string& title);
 
 }  // namespace stripview

@@ -1,5 +1,5 @@
-// `stripview study FILES|DIR -o study.csv|study.json [--numbers LIST] [--jobs N]`: a parameter
-// study. Each run is read in one streamed pass (analysis/run_summary.hpp, the pass of `info`),
+// `stripview study FILES|DIR -o study.csv|study.json [--numbers LIST] [--jobs N]`, or
+// `-o trend.svg --x PARAMETER` for the numbers' trend over a parameter: a parameter study. Each run is read in one streamed pass (analysis/run_summary.hpp, the pass of `info`),
 // a job per run on the machine's cores; the table of run against its parameters and key
 // numbers (analysis/study.hpp, docs/study.md) is written whole or not at all. A run that
 // cannot be read is its row with an error and a line on stderr; the others go on. Exit 0
@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "analysis/plot_file.hpp"
 #include "analysis/study.hpp"
 #include "app/analysis_input.hpp"
 #include "app/commands.hpp"
@@ -30,7 +31,8 @@ namespace {
 
 struct StudyArgs {
     std::vector<std::string> inputs;
-    std::string output, numbers;
+    std::string output, numbers, x;
+    int width = 1000, height = 640;
     unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
 };
 
@@ -89,15 +91,26 @@ std::vector<RunNumbers> readRuns(const std::vector<std::string>& files, unsigned
 
 int runStudy(const StudyArgs& a) {
     return reportFailures("study", "", [&] {
-        outputKind(a.output, {"csv", "json"});
+        std::vector<std::string> kinds = {"csv", "json"};
+        for (const std::string& k : plotFileKinds()) kinds.push_back(k);
+        const std::string kind = outputKind(a.output, kinds);
+        const bool table = kind == "csv" || kind == "json";
+        if (table && !a.x.empty()) throw InputError("--x: a trend plot is a .png, .jpg, .svg or .pdf output");
+        if (!table && a.x.empty()) throw InputError("-o " + printable(a.output) + ": a trend plot needs --x PARAMETER");
         checkOutputName(a.output);  // before any work
         const std::vector<StudyNumber> numbers = parseStudyNumbers(a.numbers);
         const std::vector<std::string> files = runFiles(a);
         checkOutputIsNotInput(a.output, files);
         const std::vector<RunNumbers> runs = readRuns(files, a.jobs);
-        const StudyTable table = studyTable(runs, numbers);
-        const std::string text = hasExtension(a.output, "csv") ? studyCsv(table) : studyJson(table);
-        writeFileAtomically(a.output, text.data(), text.size());
+        const StudyTable t = studyTable(runs, numbers);
+        if (kind == "csv" || kind == "json") {
+            const std::string text = kind == "csv" ? studyCsv(t) : studyJson(t);
+            writeFileAtomically(a.output, text.data(), text.size());
+        } else {  // a panel per number: the worst values by default, what --numbers names
+            const LinePlot plot = studyTrendPlot(t, a.x, a.numbers.empty(), "study of " + std::to_string(runs.size()) + " runs");
+            if (plot.panels.empty()) throw InputError("--x: no number to plot (range:Q or worst:Q in --numbers)");
+            writePlot(linePlotLayout(plot, a.width, a.height), a.output);
+        }
         size_t failed = 0;
         for (const RunNumbers& r : runs) {
             if (r.error.empty()) continue;
@@ -116,13 +129,17 @@ CommandRun addStudyCommand(CLI::App& app) {
     auto a = std::make_shared<StudyArgs>();
     CLI::App* cmd = app.add_subcommand("study", "A parameter study: many runs' parameters and key numbers in one table (CSV or JSON)");
     cmd->add_option("RUNS", a->inputs, "results files (.svr, .csv), or folders: their .svr and .csv files")->required();
-    cmd->add_option("-o,--output", a->output, "output: .csv or .json; written whole or not at all")->required();
+    cmd->add_option("-o,--output", a->output, "output: .csv or .json, or a trend plot (--x): .png, .jpg, .svg or .pdf; written whole or not at all")->required();
     cmd->add_option("--numbers", a->numbers,
                     "numbers, comma separated: frames, plates, warnings, range:Q, worst:Q (Q: strain or field:NAME); "
                     "default: frames, plates, range and worst of strain and of every field, warnings (docs/study.md)");
     cmd->add_option("--jobs", a->jobs, "runs read at once (default: the machine's cores)")
         ->capture_default_str()
         ->check(CLI::Range(1u, 1024u));
+    cmd->add_option("--x", a->x, "PARAMETER: -o trend.png|.jpg|.svg|.pdf plots the numbers over it, a curve per value "
+                                 "of the other parameters that vary (default numbers: the worst plates' values)");
+    cmd->add_option("--width", a->width, "plot width, pixels (PDF: points)")->capture_default_str()->check(CLI::Range(160, 8192));
+    cmd->add_option("--height", a->height, "plot height, pixels (PDF: points)")->capture_default_str()->check(CLI::Range(120, 8192));
     return [a] { return runStudy(*a); };
 }
 

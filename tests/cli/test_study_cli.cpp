@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "image/image.hpp"
 #include "support/raw_results.hpp"
 #include "support/run_process.hpp"
 
@@ -118,6 +119,26 @@ TEST(StudyCli, TableEqualsEachRunsInfoAndACorruptRunIsOneRow) {
     for (auto a = peakAtTension.begin(), b = std::next(a); b != peakAtTension.end(); ++a, ++b)
         EXPECT_GT(b->second, a->second) << "tension " << a->first << " -> " << b->first;
 
+    // The trend over the tension: a panel per worst value, a curve per misalignment (SVG's
+    // <text> read by Python's XML parser); a PNG of the asked size where there is no Cairo.
+    const std::string trend = STRIPVIEW_WITH_CAIRO ? "trend.svg" : "trend.png";
+    r = runStripview("study " + shellQuote(d / "runs") + " --x tension --width 900 -o " + shellQuote(d / trend), "", 60);
+    EXPECT_EQ(r.status, 2) << r.err;  // the corrupt run, again
+    if (STRIPVIEW_WITH_CAIRO) {
+        const std::string script =
+            "import sys, xml.etree.ElementTree as E\n"
+            "for t in E.parse(sys.argv[1]).getroot().iter('{http://www.w3.org/2000/svg}text'): print(t.text)\n";
+        ASSERT_EQ(runShell("/usr/bin/python3 -c " + shellQuote(script) + " " + shellQuote(d / trend) + " > " +
+                           shellQuote(d / "words.txt")), 0);
+        const std::string words = readFile(d / "words.txt");
+        for (const char* w : {"tension [N]", "worst stress [MPa]", "worst strain", "misalignment 0 m",
+                              "misalignment 0.001 m", "study of 21 runs"})
+            EXPECT_NE(words.find(std::string(w) + "\n"), std::string::npos) << w << " in\n" << words;
+        EXPECT_EQ(words.find("worst stress plate"), std::string::npos);  // a plate's index is no trend
+    } else {
+        EXPECT_EQ(stripview::readPng(d / trend).width, 900);
+    }
+
     // The same table serial and as CSV: the rows in the folder's order, the same numbers.
     r = runStripview("study " + shellQuote(d / "runs") + " -o " + shellQuote(d / "s1.json") + " --jobs 1", "", 60);
     EXPECT_EQ(r.status, 2) << r.err;
@@ -174,4 +195,8 @@ TEST(StudyCli, BadOptionsAreOneLineAndNoFile) {
     expectRefusedRun("study " + shellQuote(a) + " -o " + shellQuote(d / "s.txt"), "-o", d);
     runShell("mkdir " + shellQuote(d / "empty"));
     expectRefusedRun("study " + shellQuote(d / "empty") + " -o " + shellQuote(d / "s.csv"), "no .svr or .csv", d);
+    expectRefusedRun("study " + shellQuote(a) + " -o " + shellQuote(d / "t.png"), "--x", d);
+    expectRefusedRun("study " + in + " --x tension", "--x", d);
+    expectRefusedRun("study " + shellQuote(a) + " --x bogus -o " + shellQuote(d / "t.png"), "no run has the parameter 'bogus'", d);
+    expectRefusedRun("study " + shellQuote(a) + " --x tension --numbers frames -o " + shellQuote(d / "t.png"), "no number to plot", d);
 }
