@@ -4,7 +4,8 @@
 // one camera; the colour menu's diff:Q (or #colorby=diff:Q) shows A - B in one view instead.
 // Every decision is the C++ viewer's; this file moves the file and the button's state.
 //
-// window.stripview.compareFile(file) and .closeCompare() (the browser tests use them too).
+// window.stripview.compareFile(file), .compareUrl(url) (?compare=URL) and .closeCompare() (the
+// browser tests use them too).
 'use strict';
 
 (() => {
@@ -37,6 +38,19 @@
     }
   }
 
+  // A run at a URL to compare with (?compare=URL): read by range requests, as ?src= is.
+  async function compareUrl(url) {
+    await sv.ready;
+    let file;
+    try {
+      file = await sv.urlFile(url);
+    } catch (e) {
+      sv.message(`Could not compare with ${url}: ${e.message || e}`, true);
+      return false;
+    }
+    return compareFile(file);
+  }
+
   function closeCompare() {
     sv.module()._sv_compare_close();
     if (shown) sv.releaseFile(shown);
@@ -53,5 +67,11 @@
   // Another run opened as A: the viewer has dropped B (Viewer::open), and viewer.js its file.
   document.addEventListener('stripview-opened', () => { shown = 0; showCompared(''); });
 
-  Object.assign(sv, { compareFile, closeCompare });
+  // ?compare=URL: once the run shown (?src=, or the demo) is open.
+  sv.ready.then(() => {
+    const url = new URLSearchParams(location.search).get('compare');
+    if (url) compareUrl(url);
+  });
+
+  Object.assign(sv, { compareFile, compareUrl, closeCompare });
 })();

@@ -333,10 +333,12 @@
     await video.wire();
   })();
 
-  // The query as sv_start reads it: the start options, without the run's ?src= (the page's).
+  // The query as sv_start reads it: the start options, without the runs' ?src= and ?compare=
+  // (the page's, and compare.js's).
   function startQuery() {
     const q = new URLSearchParams(location.search);
     q.delete('src');
+    q.delete('compare');
     return q.toString();
   }
 
@@ -350,6 +352,6 @@
     module: () => M,
     onSync: (f) => { syncHooks.push(f); },
     // For web/compare.js: the same reading, and the release of a streamed file's slices.
-    loadResults: files.load, releaseFile: files.release, message, sync,
+    loadResults: files.load, releaseFile: files.release, urlFile: files.urlFile, message, sync,
   };
 })();

@@ -45,6 +45,8 @@ async function startNginx(results, extra = []) {
 const runs = mkdtempSync(join(tmpdir(), 'stripview-runs-'));
 execFileSync(nativeBin, ['demo', '--links', '300', '--across', '8', '--frames', '60', '-o', join(runs, 'big.svr')]);
 execFileSync(nativeBin, ['demo', '--links', '60', '--across', '2', '--frames', '10', '-o', join(runs, 'small.svr')]);
+execFileSync(nativeBin, ['demo', '--links', '60', '--across', '2', '--frames', '10', '--tension', '2500', '-o',
+                         join(runs, 'small-b.svr')]);
 writeFileSync(join(runs, 'notes.svr'), 'not results\n');
 const native = JSON.parse(execFileSync(nativeBin, ['info', join(runs, 'big.svr'), '--json']).toString());
 const bigBytes = readFileSync(join(runs, 'big.svr')).length;
@@ -80,6 +82,21 @@ test(`${engine}: ?src= opens a run at a URL by range requests, counted by the pa
     assert.ok(served.bytes <= bigBytes * 1.05, `the scan read the file about once: ${served.bytes} of ${bigBytes}`);
     console.log(`the whole scan: ${served.bytes} bytes in ${served.requests} requests (file ${bigBytes})`);
     assert.deepEqual(page.problems, []);
+  } finally {
+    await browser.close();
+    server.stop();
+  }
+});
+
+test(`${engine}: ?compare= reads the second run at a URL too`, async () => {
+  const server = await startNginx(runs);
+  const browser = await launch(engine);
+  try {
+    const page = await pageAt(browser, server, 'src=runs/small.svr&compare=runs/small-b.svr');
+    await waitFor(page, (i) => i.source === 'small.svr' && i.compare === 'small-b.svr' &&
+                               i.stats.frames > 0 && !i.waiting);
+    assert.ok(server.served('small-b.svr').requests >= 1);
+    assert.deepEqual(server.served('small-b.svr').statuses, ['206']);
   } finally {
     await browser.close();
     server.stop();
