@@ -126,8 +126,8 @@
       const length = Number(first.headers.get('Content-Length'));
       if (length > kWholeLimit) {
         first.body?.cancel();
-        throw new Error(`${href}: the server ignores Range requests and the file is ${(length / 1e6).toFixed(0)} MB, ` +
-                        `more than the ${kWholeLimit >> 20} MB read whole: serve it with range support`);
+        throw new Error(`${href}: the server ignores Range requests and the file is ${length} bytes, ` +
+                        `more than the ${kWholeLimit} read whole: serve it with range support`);
       }
       whole = new Uint8Array(await first.arrayBuffer());
       counter.bytes += whole.length;

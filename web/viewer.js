@@ -339,7 +339,7 @@
     const q = new URLSearchParams(location.search);
     q.delete('src');
     q.delete('compare');
-    return q.toString();
+    return `${q}`;
   }
 
   window.stripview = {
