@@ -64,12 +64,12 @@ TEST(Follow, TheHeadlessViewerTakesFramesAsTheyArriveAndEndsOnTheLast) {
     ASSERT_EQ(r.status, 0) << r.err;
     // One line per arrival: growing counts while being written, then the whole run, complete.
     std::istringstream lines(r.err);
-    std::vector<int> counts;
+    std::vector<int> counts;  // of the "(being written)" lines
     std::string line, last;
     for (; std::getline(lines, line);) {
         const size_t at = line.find("growing.svr: ");
         if (at == std::string::npos || line.find(" frames (") == std::string::npos) continue;
-        counts.push_back(std::stoi(line.substr(at + 13)));
+        if (line.find("(being written)") != std::string::npos) counts.push_back(std::stoi(line.substr(at + 13)));
         last = line;
     }
     ASSERT_GE(counts.size(), 3u) << r.err;
