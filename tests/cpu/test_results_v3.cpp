@@ -185,6 +185,8 @@ TEST(ResultsV3, AGrowingFileOpensWithWhatIsPublishedAndRefreshFindsTheRest) {
     EXPECT_EQ(again->fileBytes(), again->headerBytes() + 7 * again->frameBytes());
 }
 
+// A writer and a reader in two processes (fork): not in the WebAssembly build, which has none.
+#ifndef __EMSCRIPTEN__
 TEST(ResultsV3, AFollowerInAnotherProcessNeverReadsHalfAFrameOver1000Appends) {
     const test::TempDir d;
     const std::string path = d / "run.svr";
@@ -257,12 +259,14 @@ TEST(ResultsV3, AWriterKilledMidRunLeavesTheFramesItPublished) {
     for (size_t k = 0; k < after->info().frameCount(); ++k) ASSERT_TRUE(frameIsWhole(*after, k));
 }
 
+#endif  // __EMSCRIPTEN__
+
 TEST(ResultsV3, RefusalsLeaveTheFramesBefore) {
     const test::TempDir d;
     const std::string path = d / "run.svr";
     ResultsAppender out(path, withFrames(1), 3);
     appendFrames(out, 0, 2);
-    // A second writer on the same name, while the first holds it.
+#ifndef __EMSCRIPTEN__  // flock: a second writer on the same name, while the first holds it
     ResultsAppender second(path, withFrames(1), 3);
     try {
         appendFrames(second, 0, 1);
@@ -270,6 +274,7 @@ TEST(ResultsV3, RefusalsLeaveTheFramesBefore) {
     } catch (const OutputError& e) {
         EXPECT_NE(std::string(e.what()).find("another writer is appending to it"), std::string::npos) << e.what();
     }
+#endif
     // Time not after the last frame's; the wrong chain; the time table full.
     MemorySource early = oneFrame(1);
     EXPECT_NE(formatErrorOf([&] { out.append(early, 0); }).find("frame 2: time 0.251 is not after frame 1's 0.251"),
