@@ -100,7 +100,8 @@ PlotLayout linePlotLayout(const LinePlot& plot, int width, int height);
 Image drawPlot(const PlotLayout& layout);
 inline Image plotImage(const LinePlot& plot, int width, int height) { return drawPlot(linePlotLayout(plot, width, height)); }
 // The drawer of builds without Cairo (the browser's): image/'s rectangles and text, strokes
-// as stepped squares; drawPlot there. Natively only for tests that hold the two alike.
+// as stepped squares; drawPlot there. In every build it draws the chain map corner of the 3D
+// picture (viewer/analysis_jobs.hpp), so that the window, render and the page agree.
 Image rasterPlot(const PlotLayout& layout);
 
 struct HeatmapPlot {

@@ -79,7 +79,12 @@ public:
     WorstPlate worst() const;
     // The global range, as `map --range global`; comparing, differenceMapPlot's (colors unused).
     HeatmapPlot plot(ColorMap colors) const;
-    Image image(int width, int height, ColorMap colors) const { return heatmapImage(plot(colors), width, height); }
+    // Drawn by image/'s raster (rasterPlot) in every build, as the legend's text is: the
+    // corner is part of the 3D picture, which the window, render and the page draw alike
+    // (Cairo, natively only, would differ from the page's on every text edge).
+    Image image(int width, int height, ColorMap colors) const {
+        return rasterPlot(heatmapLayout(plot(colors), width, height));
+    }
     PlotArea area(int width, int height) const { return heatmapArea(plot(ColorMap::Viridis), width, height); }
 
 private:
