@@ -15,7 +15,7 @@ import { PNG } from 'pngjs';
 
 import {
   compare, decodePng, encodePng, foregroundPixels, info, nativeBin, openViewer, outDir, screenshot,
-  startBrowser, waitFor, webgl,
+  engine, startBrowser, waitFor, webgl,
 } from './support.mjs';
 
 // SwiftShader draws the 1000-plate demo (1.8 M vertices) in seconds on a small CI machine,
@@ -126,7 +126,9 @@ test('matches the native render of the same view', async () => {
 
 // The camera fit leaves the HTML legend's box free (sv_reserve, viewer/picture_layout.hpp):
 // in a small canvas, where the box takes a good part of it, no pixel of the model lies under it.
-test('the fit leaves the HTML legend box free', async () => {
+// Chromium only: under Firefox (puppeteer, BiDi, windowed in xvfb) the page's viewport does not
+// follow a resize here, so the canvas never reaches the size the check needs (to do).
+test('the fit leaves the HTML legend box free', { skip: engine === 'firefox' && 'no viewport resize under firefox here' }, async () => {
   const page = await openViewer(browser, { query: 'links=50&across=2', file: small });
   await page.setViewportSize({ width: 900, height: 560 });  // the canvas fills the view, the legend over it
   await waitFor(page, (k) => k.scan.done && k.height > 200 && !k.dirty);
