@@ -39,6 +39,7 @@ using namespace http_cli_test;
 
 TEST(HttpCli, ARunAtAUrlGivesTheLocalPictureAndSummaryFromAFractionOfItsBytes) {
     SKIP_WITHOUT_CURL();
+    STRIPVIEW_NATIVE_RELEASE_ONLY();  // render draws with GL to the end
     const test::TempDir d;
     ASSERT_EQ(runStripview("demo --links 100 --across 4 --frames 120 -o " + shellQuote(d / "run.svr")).status, 0);
     const uint64_t size = test::readFile(d / "run.svr").size();
