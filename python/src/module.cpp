@@ -287,14 +287,8 @@ public:
     const std::vector<std::string>& warnings() const { return warnings_; }
     // A file being written (format v3): whether its writer has not finished, and reading the
     // frames it published since (their count).
-    bool beingWritten() const {
-        const auto* file = dynamic_cast<const ResultsFile*>(source_.get());
-        return file && file->growing();
-    }
-    size_t refresh() {
-        auto* file = dynamic_cast<ResultsFile*>(source_.get());
-        return file ? file->refresh() : 0;
-    }
+    bool beingWritten() const { return source_->growing(); }
+    size_t refresh() { return source_->refresh(); }
 
     size_t checkedFrame(long frame) const {
         if (frame < 0 || size_t(frame) >= info().frameCount())

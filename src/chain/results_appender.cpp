@@ -11,17 +11,12 @@
 #include "chain/results_encoding.hpp"
 #include "chain/results_file.hpp"
 #include "core/limits.hpp"
+#include "io/number_format.hpp"
 #include "io/text.hpp"
 
 namespace stripview {
 
 namespace {
-
-std::string num(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.17g", v);
-    return b;
-}
 
 // Refuses a path another appender holds (its flock), before this one replaces it.
 void checkNotBeingAppended(const std::string& path) {
@@ -64,10 +59,10 @@ void ResultsAppender::append(FrameSource& source, size_t k) {
     if (k >= in.frameCount()) throw std::out_of_range(name + ": the source has no frame " + std::to_string(k));
     const double t = in.frameTimes[k];
     if (!std::isfinite(t))
-        throw FormatError(name + ": frame " + std::to_string(frames_) + ": time is " + num(t));
+        throw FormatError(name + ": frame " + std::to_string(frames_) + ": time is " + exactNumber(t));
     if (frames_ > 0 && !(t > lastTime_))
-        throw FormatError(name + ": frame " + std::to_string(frames_) + ": time " + num(t) + " is not after frame " +
-                          std::to_string(frames_ - 1) + "'s " + num(lastTime_) + " (times must increase strictly)");
+        throw FormatError(name + ": frame " + std::to_string(frames_) + ": time " + exactNumber(t) + " is not after frame " +
+                          std::to_string(frames_ - 1) + "'s " + exactNumber(lastTime_) + " (times must increase strictly)");
     if (frames_ >= capacity_)
         throw FormatError(name + ": frame " + std::to_string(frames_) + ": the file has room for " +
                           std::to_string(capacity_) + " frames (the capacity it was made with)");
