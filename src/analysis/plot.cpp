@@ -62,6 +62,20 @@ AxisTicks axisTicks(double lo, double hi, int count) { return ticksInside(lo, hi
 
 std::string axisLabel(const std::string& label, const AxisTicks& t) { return scaledTitle(label, t.exponent); }
 
+// A heatmap axis's ticks: 8 wanted, fewer where their labels would touch on an axis `length`
+// pixels long (a small map); `along`: a label's extent along the axis.
+template <class Along>
+AxisTicks fittedTicks(double lo, double hi, int length, Along along) {
+    AxisTicks t;
+    for (int count = 8; count >= 3; --count) {
+        t = axisTicks(lo, hi, count);
+        int need = 0;
+        for (const std::string& l : t.labels) need = std::max(need, along(l));
+        if (need * int(t.values.size()) <= length) break;
+    }
+    return t;
+}
+
 // The colour bar's round ticks inside its range, as the legend's (io/ticks.hpp).
 AxisTicks barTicks(const HeatmapPlot& map) { return ticksInside(map.min, map.max); }
 
@@ -251,24 +265,33 @@ PlotLayout linePlotLayout(const LinePlot& plot, int width, int height) {
     return out;
 }
 
+namespace {
+
+// The time axis's ticks, a line of text apart at least.
+AxisTicks heatmapYTicks(const HeatmapPlot& map, int length, int lineH) {
+    return fittedTicks(std::min(map.yMin, map.yMax), std::max(map.yMin, map.yMax), length,
+                       [&](const std::string&) { return lineH; });
+}
+
+}  // namespace
+
 PlotArea heatmapArea(const HeatmapPlot& map, int width, int height) {
     const TextSizes pt = plotText(width, height);
     const int s = pt.s, lineH = pt.lineH, pad = pt.pad;
     const float px = pt.px;
+    PlotArea a;
+    a.y0 = pad + (map.title.empty() ? 0 : lineH + pad) + lineH + pad / 2;
+    a.y1 = height - (2 * lineH + 2 * pad);
     int tickW = textWidth("0", px);
-    for (const std::string& l : axisTicks(std::min(map.yMin, map.yMax), std::max(map.yMin, map.yMax), 8).labels)
-        tickW = std::max(tickW, textWidth(l, px));
+    for (const std::string& l : heatmapYTicks(map, a.y1 - a.y0, lineH).labels) tickW = std::max(tickW, textWidth(l, px));
     int barLabelW = textWidth("row max", px);
     const AxisTicks ticks = barTicks(map);
     for (const std::string& t : ticks.labels) barLabelW = std::max(barLabelW, textWidth(t, px));
     // The bar's label over it and its ticks' labels (right of the bar) fit in the picture.
     const std::string label = scaledTitle(map.barLabel, map.rowMin.empty() ? ticks.exponent : 0);
     barLabelW = std::max(barLabelW, textWidth(label, px) - 10 * s - 3 * pad);
-    PlotArea a;
     a.x0 = tickW + 3 * pad;
-    a.y0 = pad + (map.title.empty() ? 0 : lineH + pad) + lineH + pad / 2;
     a.x1 = width - (pad + 10 * s + pad + barLabelW + 3 * pad);
-    a.y1 = height - (2 * lineH + 2 * pad);
     if (a.x1 - a.x0 < 40 || a.y1 - a.y0 < 40)
         throw std::invalid_argument("map size " + std::to_string(width) + "x" + std::to_string(height) +
                                     " too small for its axes and colour bar");
@@ -305,14 +328,15 @@ PlotLayout heatmapLayout(const HeatmapPlot& map, int width, int height) {
     d.text(t.pad, t.pad, map.title);
     // Axes: y (time) on the left, x (plate or position) below.
     const double ylo = map.yMin, yhi = map.yMax;
-    const AxisTicks yt = axisTicks(std::min(ylo, yhi), std::max(ylo, yhi), 8);
+    const AxisTicks yt = heatmapYTicks(map, a.y1 - a.y0, t.lineH);
     d.text(a.x0, a.y0 - t.lineH, axisLabel(map.yLabel, yt));
     for (size_t k = 0; k < yt.values.size(); ++k) {
         const int y = a.y0 + int(std::lround((yt.values[k] - ylo) / (yhi - ylo) * (a.y1 - 1 - a.y0)));
         d.fill(a.x0 - t.pad / 2, y, a.x0, y + 1, kFrame);
         d.text(a.x0 - t.pad, y - t.middle, yt.labels[k], TextAnchor::End);
     }
-    const AxisTicks xt = axisTicks(map.xMin, map.xMax, 8);
+    const AxisTicks xt = fittedTicks(map.xMin, map.xMax, a.x1 - a.x0,
+                                     [&](const std::string& l) { return textWidth(l, t.px) + 2 * t.pad; });
     for (size_t k = 0; k < xt.values.size(); ++k) {
         const int x = a.x0 + int(std::lround((xt.values[k] - map.xMin) / (map.xMax - map.xMin) * (a.x1 - 1 - a.x0)));
         d.fill(x, a.y1, x + 1, a.y1 + t.pad / 2, kFrame);
