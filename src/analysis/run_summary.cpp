@@ -19,7 +19,8 @@ std::vector<QuantitySpec> worstQuantities(const ChainInfo& info) {
     return q;
 }
 
-RunSummary summarizeRun(const std::string& name, FrameSource& source, const PassProgress& progress) {
+RunSummary summarizeRun(const std::string& name, FrameSource& source, const PassProgress& progress,
+                        const FrameHook& onFrame) {
     const ChainInfo& info = source.info();
     RunSummary m;
     m.f0.resize(info.fieldCount());
@@ -37,6 +38,7 @@ RunSummary summarizeRun(const std::string& name, FrameSource& source, const Pass
                                   (info.fieldCount() > 1 && (bad.front().field[0] == 'f' || bad.front().field[0] == 'g')
                                        ? " (field " + printable(info.fields[c].name) + ")" : ""));
             worst.add(k, c, states);
+            if (onFrame) onFrame(k, c, states);
             plausible.addPlates(k, c, states);
             for (size_t i = 0; i < states.size(); ++i) {
                 const StripState& s = states[i];

@@ -9,12 +9,15 @@
 //   m.strain.hi;                                      // largest L/pitch - 1, m.strain.hiPlate
 //   WorstPlate w = worstPlate(m.envelopes[1], source->info());   // field 0's worst plate
 //   m.findings;                                       // chain/plausibility.hpp, one line each
+//   // more from the same pass (a study's chain map): each frame's states as each field reads them
+//   summarizeRun(path, *source, {}, [&](size_t frame, size_t field, const std::vector<StripState>& s) { ... });
 //
 // A plate whose state is NaN or Inf, or a bad body pose, is a FormatError naming the file
 // (`name`), the frame and the plate.
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -47,8 +50,13 @@ struct RunSummary {
 // What the summary names the worst plate of: strain, then every field in the file's order.
 std::vector<QuantitySpec> worstQuantities(const ChainInfo& info);
 
+// What else a pass does with the states it reads: frame k's, read with field `field` (checked).
+using FrameHook = std::function<void(size_t frame, size_t field, const std::vector<StripState>& states)>;
+
 // Reads every frame of `source` once (each field, then the body poses). progress (optional)
-// after each frame; it cannot stop the pass (its return value is ignored). Throws FormatError.
-RunSummary summarizeRun(const std::string& name, FrameSource& source, const PassProgress& progress = {});
+// after each frame; it cannot stop the pass (its return value is ignored). onFrame
+// (optional) sees every read. Throws FormatError.
+RunSummary summarizeRun(const std::string& name, FrameSource& source, const PassProgress& progress = {},
+                        const FrameHook& onFrame = {});
 
 }  // namespace stripview

@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "chain/csv_results.hpp"
 #include "io/json_input.hpp"
 #include "io/number_format.hpp"
+#include "io/ticks.hpp"
 #include "io/text.hpp"
 
 namespace stripview {
@@ -32,16 +34,92 @@ RunNumbers runNumbers(const std::string& file, const ChainInfo& info, const RunS
     return r;
 }
 
+namespace {
+
+RunNumbers unread(const std::string& path, const std::exception& e) {
+    RunNumbers r;
+    r.file = path;
+    r.error = e.what();
+    if (r.error.empty()) r.error = "cannot be read";
+    return r;
+}
+
+// The last part of a path or URL: a map's title.
+std::string fileName(const std::string& path) {
+    const size_t slash = path.find_last_of("/\\");
+    return printable(slash == std::string::npos ? path : path.substr(slash + 1), 80);
+}
+
+}  // namespace
+
 RunNumbers studyRun(const std::string& path, const PassProgress& progress) {
     try {
         std::unique_ptr<FrameSource> source = openResults(path);
         return runNumbers(path, source->info(), summarizeRun(path, *source, progress));
     } catch (const std::exception& e) {
-        RunNumbers r;
-        r.file = path;
-        r.error = e.what();
-        if (r.error.empty()) r.error = "cannot be read";
+        return unread(path, e);
+    }
+}
+
+RunNumbers studyRun(const std::string& path, const StudyMapSpec& spec, RunMap& map, const PassProgress& progress) {
+    map = {};
+    try {
+        std::unique_ptr<FrameSource> source = openResults(path);
+        const ChainInfo& info = source->info();
+        std::optional<ChainMapReader> reader;
+        QuantitySpec q;
+        try {
+            q = parseQuantitySpec(info, spec.quantity);
+            reader.emplace(info, q, spec.by, spec.bins, TimeWindow{}, spec.rows);
+        } catch (const InputError& e) {
+            map.error = e.what();
+        }
+        // The pass reads frames in order, every field of each: frame 0 first gives the path.
+        const auto feed = [&](size_t k, size_t field, const std::vector<StripState>& states) {
+            if (!reader || field != q.field || reader->done()) return;
+            if (reader->needsPath()) reader->setPath(states);
+            if (reader->nextFrame() == k) reader->add(states);
+        };
+        RunNumbers r = runNumbers(path, info, summarizeRun(path, *source, progress, feed));
+        if (reader && reader->map().rows > 0) {
+            map.plot = chainMapPlot(reader->map(), info, MapRange::Auto, spec.colormap);
+            map.plot.title = fileName(path);
+            map.symmetric = effectiveMapRange(MapRange::Auto, q, spec.colormap) == MapRange::Symmetric;
+        } else if (reader) {
+            map.error = "no frames";
+        }
         return r;
+    } catch (const std::exception& e) {
+        map = {};
+        map.error = e.what();
+        return unread(path, e);
+    }
+}
+
+void shareMapRange(std::vector<RunMap>& maps) {
+    double lo = INFINITY, hi = -INFINITY;
+    bool symmetric = true, any = false;
+    for (const RunMap& m : maps) {
+        if (m.plot.rows == 0) continue;
+        any = true;
+        symmetric = symmetric && m.symmetric;
+        for (double v : m.plot.values)
+            if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    if (!any) return;
+    AxisTicks t;
+    if (symmetric) {
+        const double largest = std::isfinite(lo) ? std::max(std::abs(lo), std::abs(hi)) : 1;
+        t = widenedTicks(-largest, largest);
+        t.hi = std::max(std::abs(t.lo), std::abs(t.hi));
+        t.lo = -t.hi;
+    } else {
+        t = widenedTicks(lo, hi);
+    }
+    for (RunMap& m : maps) {
+        if (m.plot.rows == 0) continue;
+        m.plot.min = t.lo, m.plot.max = t.hi;
+        m.plot.rowMin.clear(), m.plot.rowMax.clear();
     }
 }
 

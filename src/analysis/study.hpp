@@ -9,6 +9,10 @@
 //   LinePlot p = studyTrendPlot(t, "tension", true, "study");      // --x tension -o trend.svg
 //   // a run as JSON and back (what a worker of a cluster hands back):
 //   RunNumbers again = runNumbersFromJson(runNumbersJson(runs[0]));
+//   // the small multiples: each run's chain map from the same pass, on one colour range
+//   std::vector<RunMap> maps(paths.size());
+//   runs[i] = studyRun(paths[i], StudyMapSpec{}, maps[i]);
+//   shareMapRange(maps);                   // then heatmapLayout(maps[i].plot, w, h): study_html.hpp
 //
 // The numbers (--numbers, comma separated; Q is strain or field:NAME):
 //   frames, plates, warnings (plausibility findings), range:Q (min and max: of strain over
@@ -28,6 +32,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/chain_map.hpp"
 #include "analysis/envelope.hpp"
 #include "analysis/plot.hpp"
 #include "analysis/run_summary.hpp"
@@ -59,6 +64,26 @@ RunNumbers runNumbers(const std::string& file, const ChainInfo& info, const RunS
 // Opens `path` (openResults), summarizes it and keeps its numbers; a failure to read is the
 // result's error (its message), never an exception.
 RunNumbers studyRun(const std::string& path, const PassProgress& progress = {});
+
+// The chain map a study draws of each run (its small multiples): --by position (a bin keeps its
+// plates' peak, so no plate is lost in a small picture), at most `rows` rows.
+struct StudyMapSpec {
+    std::string quantity;  // parseQuantitySpec's: "" is the run's first field
+    MapAxis by = MapAxis::Position;
+    size_t bins = 200, rows = 150;
+    ColorMap colormap = ColorMap::Viridis;
+};
+struct RunMap {
+    HeatmapPlot plot;    // chainMapPlot's, titled with the run's file name; rows 0: none
+    bool symmetric = false;  // centred at zero (chainMapPlot's Auto range)
+    std::string error;   // why there is none: the run's error, or its quantity's
+};
+// studyRun, and the run's chain map fed the same pass's frames (no frame read twice). A
+// quantity the run lacks is the map's error only: its numbers are read all the same.
+RunNumbers studyRun(const std::string& path, const StudyMapSpec& spec, RunMap& map, const PassProgress& progress = {});
+// One colour range for all the maps (the values' range widened to round ticks, centred at
+// zero when every map is), so that the small multiples compare by colour.
+void shareMapRange(std::vector<RunMap>& maps);
 
 // A run's numbers as JSON and back (what a cluster's worker returns); throws on bad JSON.
 std::string runNumbersJson(const RunNumbers& r);
