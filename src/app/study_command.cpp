@@ -1,9 +1,12 @@
-// `stripview study FILES|DIR -o study.csv|study.json [--numbers LIST] [--jobs N]`, or
-// `-o trend.svg --x PARAMETER` for the numbers' trend over a parameter: a parameter study. Each run is read in one streamed pass (analysis/run_summary.hpp, the pass of `info`),
-// a job per run on the machine's cores; the table of run against its parameters and key
-// numbers (analysis/study.hpp, docs/study.md) is written whole or not at all. A run that
-// cannot be read is its row with an error and a line on stderr; the others go on. Exit 0
-// when every run was read, 2 when some were not (the table is written all the same).
+// `stripview study FILES|DIR -o study.csv|study.json|study.html [--numbers LIST] [--jobs N]`, or
+// `-o trend.svg --x PARAMETER` for the numbers' trend over a parameter: a parameter study. The
+// HTML report (analysis/study_html.hpp) adds the trend plots and each run's chain map, made
+// in the same pass, and links every run into the web viewer (--viewer). Each run is read in
+// one streamed pass (analysis/run_summary.hpp, the pass of `info`), a job per run on the
+// machine's cores; the table of run against its parameters and key numbers
+// (analysis/study.hpp, docs/study.md) is written whole or not at all. A run that cannot be
+// read is its row with an error and a line on stderr; the others go on. Exit 0 when every
+// run was read, 2 when some were not (the table is written all the same).
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,8 +22,10 @@
 
 #include "analysis/plot_file.hpp"
 #include "analysis/study.hpp"
+#include "analysis/study_html.hpp"
 #include "app/analysis_input.hpp"
 #include "app/commands.hpp"
+#include "io/http_file.hpp"
 #include "io/json_input.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
@@ -31,7 +36,7 @@ namespace {
 
 struct StudyArgs {
     std::vector<std::string> inputs;
-    std::string output, numbers, x;
+    std::string output, numbers, x, viewer = "../index.html", map;
     int width = 1000, height = 640;
     unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
 };
@@ -65,15 +70,18 @@ std::vector<std::string> runFiles(const StudyArgs& a) {
     return files;
 }
 
-// Reads the runs on `jobs` threads, a run at a time each; "3/20 runs" on a terminal.
-std::vector<RunNumbers> readRuns(const std::vector<std::string>& files, unsigned jobs) {
+// Reads the runs on `jobs` threads, a run at a time each; "3/20 runs" on a terminal. With
+// `maps`, each run's chain map too (the HTML report's small multiples), from the same pass.
+std::vector<RunNumbers> readRuns(const std::vector<std::string>& files, unsigned jobs, const StudyMapSpec* spec = nullptr,
+                                 std::vector<RunMap>* maps = nullptr) {
     std::vector<RunNumbers> runs(files.size());
+    if (maps) maps->assign(files.size(), RunMap{});
     std::atomic<size_t> next{0}, done{0};
     std::mutex say;
     const bool progress = ::isatty(STDERR_FILENO);
     const auto work = [&] {
         for (size_t i; (i = next++) < files.size();) {
-            runs[i] = studyRun(files[i]);
+            runs[i] = maps ? studyRun(files[i], *spec, (*maps)[i]) : studyRun(files[i]);
             const size_t d = ++done;
             if (!progress) continue;
             std::lock_guard<std::mutex> lock(say);
@@ -89,21 +97,68 @@ std::vector<RunNumbers> readRuns(const std::vector<std::string>& files, unsigned
     return runs;
 }
 
+// The parameters that take more than one value among the runs read: the report's trend plots.
+std::vector<std::string> varyingParameters(const StudyTable& t) {
+    std::vector<std::string> out;
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+        if (t.columns[c].kind != "parameter") continue;
+        std::vector<double> seen;
+        for (const auto& row : t.rows)
+            if (row[c].is_number() && row.back().is_null() &&
+                std::find(seen.begin(), seen.end(), row[c].get<double>()) == seen.end())
+                seen.push_back(row[c].get<double>());
+        if (seen.size() > 1) out.push_back(t.columns[c].quantity);
+    }
+    return out;
+}
+
+// A run's link from the report: a URL as it is, a file by its path from the report's folder.
+std::string runUrl(const std::string& file, const std::string& output) {
+    if (isUrl(file)) return file;
+    std::error_code ec;
+    const std::filesystem::path from = std::filesystem::absolute(output, ec).parent_path();
+    const std::filesystem::path rel = std::filesystem::absolute(file, ec).lexically_normal().lexically_relative(from.lexically_normal());
+    return urlPathOf((rel.empty() ? std::filesystem::path(file) : rel).generic_string());
+}
+
+std::string studyReport(const StudyArgs& a, const StudyTable& t, const std::vector<RunMap>& maps, size_t runs) {
+    StudyHtml h;
+    h.title = "study of " + std::to_string(runs) + " runs";
+    h.viewer = a.viewer;
+    for (const auto& row : t.rows) h.runUrls.push_back(runUrl(row[0].get<std::string>(), a.output));
+    const std::vector<std::string> xs = a.x.empty() ? varyingParameters(t) : std::vector<std::string>{a.x};
+    for (const std::string& x : xs) {
+        const LinePlot plot = studyTrendPlot(t, x, a.numbers.empty(), "over " + x);
+        if (!plot.panels.empty()) h.trends.push_back(linePlotLayout(plot, a.width, a.height));
+    }
+    h.maps = maps;
+    shareMapRange(h.maps);
+    return studyHtml(t, h);
+}
+
 int runStudy(const StudyArgs& a) {
     return reportFailures("study", "", [&] {
-        std::vector<std::string> kinds = {"csv", "json"};
+        std::vector<std::string> kinds = {"csv", "json", "html"};
         for (const std::string& k : plotFileKinds()) kinds.push_back(k);
         const std::string kind = outputKind(a.output, kinds);
-        const bool table = kind == "csv" || kind == "json";
-        if (table && !a.x.empty()) throw InputError("--x: a trend plot is a .png, .jpg, .svg or .pdf output");
-        if (!table && a.x.empty()) throw InputError("-o " + printable(a.output) + ": a trend plot needs --x PARAMETER");
+        const bool table = kind == "csv" || kind == "json", html = kind == "html";
+        if (table && !a.x.empty()) throw InputError("--x: a trend plot is a .png, .jpg, .svg, .pdf or .html output");
+        if (!table && !html && a.x.empty()) throw InputError("-o " + printable(a.output) + ": a trend plot needs --x PARAMETER");
+        if (!html && !a.map.empty()) throw InputError("--map: the chain maps are the .html output's");
+        if (a.viewer.empty()) throw InputError("--viewer: the web viewer's URL is empty");
         checkOutputName(a.output);  // before any work
         const std::vector<StudyNumber> numbers = parseStudyNumbers(a.numbers);
         const std::vector<std::string> files = runFiles(a);
         checkOutputIsNotInput(a.output, files);
-        const std::vector<RunNumbers> runs = readRuns(files, a.jobs);
+        StudyMapSpec spec;
+        spec.quantity = a.map;
+        std::vector<RunMap> maps;
+        const std::vector<RunNumbers> runs = readRuns(files, a.jobs, html ? &spec : nullptr, html ? &maps : nullptr);
         const StudyTable t = studyTable(runs, numbers);
-        if (kind == "csv" || kind == "json") {
+        if (html) {
+            const std::string page = studyReport(a, t, maps, runs.size());
+            writeFileAtomically(a.output, page.data(), page.size());
+        } else if (table) {
             const std::string text = kind == "csv" ? studyCsv(t) : studyJson(t);
             writeFileAtomically(a.output, text.data(), text.size());
         } else {  // a panel per number: the worst values by default, what --numbers names
@@ -127,9 +182,11 @@ int runStudy(const StudyArgs& a) {
 
 CommandRun addStudyCommand(CLI::App& app) {
     auto a = std::make_shared<StudyArgs>();
-    CLI::App* cmd = app.add_subcommand("study", "A parameter study: many runs' parameters and key numbers in one table (CSV or JSON)");
+    CLI::App* cmd = app.add_subcommand("study", "A parameter study: many runs' parameters and key numbers in one table (CSV, JSON or an HTML report)");
     cmd->add_option("RUNS", a->inputs, "results files (.svr, .csv), or folders: their .svr and .csv files")->required();
-    cmd->add_option("-o,--output", a->output, "output: .csv or .json, or a trend plot (--x): .png, .jpg, .svg or .pdf; written whole or not at all")->required();
+    cmd->add_option("-o,--output", a->output, "output: .csv or .json, .html (the table, sortable, trend plots and chain maps; "
+                                              "a click opens a run in the web viewer), or a trend plot (--x): .png, .jpg, .svg or .pdf; "
+                                              "written whole or not at all")->required();
     cmd->add_option("--numbers", a->numbers,
                     "numbers, comma separated: frames, plates, warnings, range:Q, worst:Q (Q: strain or field:NAME); "
                     "default: frames, plates, range and worst of strain and of every field, warnings (docs/study.md)");
@@ -137,7 +194,12 @@ CommandRun addStudyCommand(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::Range(1u, 1024u));
     cmd->add_option("--x", a->x, "PARAMETER: -o trend.png|.jpg|.svg|.pdf plots the numbers over it, a curve per value "
-                                 "of the other parameters that vary (default numbers: the worst plates' values)");
+                                 "of the other parameters that vary (default numbers: the worst plates' values); "
+                                 ".html: its one trend plot (default: one per parameter that varies)");
+    cmd->add_option("--viewer", a->viewer, ".html: the web viewer's page, a URL relative to the report or absolute "
+                                           "(default: ../index.html, the report in the results folder of scripts/serve-web.sh)")
+        ->capture_default_str();
+    cmd->add_option("--map", a->map, ".html: the chain maps' quantity: strain, twist, ... or field:NAME (default: each run's first field)");
     cmd->add_option("--width", a->width, "plot width, pixels (PDF: points)")->capture_default_str()->check(CLI::Range(160, 8192));
     cmd->add_option("--height", a->height, "plot height, pixels (PDF: points)")->capture_default_str()->check(CLI::Range(120, 8192));
     return [a] { return runStudy(*a); };
