@@ -2,6 +2,10 @@
 // firefox: engines.mjs, never a downloaded browser), the WebGL version asked
 // (STRIPVIEW_WEBGL=2: every page opens with ?webgl=2), the viewer served from 127.0.0.1, PNG
 // decoding and image comparison.
+import { spawn } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
+import net from 'node:net';
+import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 
 import { PNG } from 'pngjs';
@@ -55,6 +59,36 @@ export async function openViewer(browser, { query = '', hash = '', file = '' } =
                            !i.dirty);
   }
   return page;
+}
+
+const freePort = () => new Promise((done) => {
+  const s = net.createServer().listen(0, '127.0.0.1', () => { const p = s.address().port; s.close(() => done(p)); });
+});
+const accepting = (port) => new Promise((done) => {
+  const c = net.connect(port, '127.0.0.1', () => { c.end(); done(true); }).on('error', () => done(false));
+});
+
+// A real nginx (scripts/serve-web.sh, the configuration users run) over the site and the
+// folder `results` (at /runs/); `extra`: more options of the script. stop() ends it.
+export async function startNginx(results, extra = []) {
+  const port = await freePort();
+  const prefix = mkdtempSync(join(tmpdir(), 'stripview-nginx-'));
+  const child = spawn('bash', [join(repo, 'scripts/serve-web.sh'), '--site', siteDir, '--results', results,
+                               '--listen', `127.0.0.1:${port}`, '--prefix', prefix, ...extra],
+                      { stdio: 'ignore', detached: true });
+  for (let i = 0; i < 200 && !(await accepting(port)); ++i) await new Promise((r) => setTimeout(r, 25));
+  return {
+    url: `http://127.0.0.1:${port}/`,
+    // Body bytes and requests nginx served for /runs/NAME, and their statuses.
+    served(name) {
+      const log = existsSync(join(prefix, 'access.log')) ? readFileSync(join(prefix, 'access.log'), 'utf8') : '';
+      const lines = log.split('\n').filter((l) => l.includes(`"GET /runs/${name} `));
+      const fields = lines.map((l) => l.slice(l.indexOf('" ', l.indexOf('GET')) + 2).split(' '));
+      return { bytes: fields.reduce((s, f) => s + Number(f[2]), 0), requests: lines.length,
+               statuses: [...new Set(fields.map((f) => f[0]))] };
+    },
+    stop() { try { process.kill(-child.pid, 'SIGTERM'); } catch { /* gone */ } },
+  };
 }
 
 export const info = (page) => page.evaluate(() => window.stripview.info());

@@ -1,46 +1,16 @@
-// The page opens a run at a URL (?src=): a real nginx (scripts/serve-web.sh, the configuration
-// users run) serves the site and a results folder; the page reads the run by range requests,
-// and what it fetched is counted twice, by the page and in nginx's access log. A 404 and a
-// server without range support, too.
+// The page opens a run at a URL (?src=): a real nginx (support.mjs's startNginx) serves the
+// site and a results folder; the page reads the run by range requests, and what it fetched
+// is counted twice, by the page and in nginx's access log. A 404 and a server without range
+// support, too.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync, spawn } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
-import net from 'node:net';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
 import { launch } from './engines.mjs';
-import { engine, info, nativeBin, repo, siteDir, waitFor, webgl } from './support.mjs';
-
-const freePort = () => new Promise((done) => {
-  const s = net.createServer().listen(0, '127.0.0.1', () => { const p = s.address().port; s.close(() => done(p)); });
-});
-const accepting = (port) => new Promise((done) => {
-  const c = net.connect(port, '127.0.0.1', () => { c.end(); done(true); }).on('error', () => done(false));
-});
-
-// nginx over `results` (at /runs/) and the site; stop() ends it.
-async function startNginx(results, extra = []) {
-  const port = await freePort();
-  const prefix = mkdtempSync(join(tmpdir(), 'stripview-nginx-'));
-  const child = spawn('bash', [join(repo, 'scripts/serve-web.sh'), '--site', siteDir, '--results', results,
-                               '--listen', `127.0.0.1:${port}`, '--prefix', prefix, ...extra],
-                      { stdio: 'ignore', detached: true });
-  for (let i = 0; i < 200 && !(await accepting(port)); ++i) await new Promise((r) => setTimeout(r, 25));
-  return {
-    url: `http://127.0.0.1:${port}/`,
-    // Body bytes and requests nginx served for /runs/NAME, and their statuses.
-    served(name) {
-      const log = existsSync(join(prefix, 'access.log')) ? readFileSync(join(prefix, 'access.log'), 'utf8') : '';
-      const lines = log.split('\n').filter((l) => l.includes(`"GET /runs/${name} `));
-      const fields = lines.map((l) => l.slice(l.indexOf('" ', l.indexOf('GET')) + 2).split(' '));
-      return { bytes: fields.reduce((s, f) => s + Number(f[2]), 0), requests: lines.length,
-               statuses: [...new Set(fields.map((f) => f[0]))] };
-    },
-    stop() { try { process.kill(-child.pid, 'SIGTERM'); } catch { /* gone */ } },
-  };
-}
+import { engine, info, nativeBin, startNginx, waitFor, webgl } from './support.mjs';
 
 const runs = mkdtempSync(join(tmpdir(), 'stripview-runs-'));
 execFileSync(nativeBin, ['demo', '--links', '300', '--across', '8', '--frames', '60', '-o', join(runs, 'big.svr')]);
