@@ -1,7 +1,8 @@
 // `stripview study ... -o study.html`: the page's table, read back from the file, is the CSV
 // output's (every run's row, every number exactly, shown as io/number_format writes it), the
 // corrupt run's error line is in its row, each run links to itself from the report, and the
-// trend plot and a small chain map per run read are in it, with no element id twice.
+// trend plot and a small chain map per run read are in it, with no element id twice. A run
+// at a URL (a real nginx) is linked by its URL, with the numbers of the file on disk.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/number_format.hpp"
+#include "support/nginx.hpp"
 #include "support/raw_results.hpp"
 #include "support/run_process.hpp"
 
@@ -181,4 +183,20 @@ TEST(StudyHtmlCli, MapAndViewerAreTheHtmlsOptions) {
     EXPECT_EQ(count(page, "no map: "), 1u);
     EXPECT_NE(page.find("bogus"), std::string::npos);
     EXPECT_EQ(rows(page).size(), 1u);
+}
+
+TEST(StudyHtmlCli, ARunAtAUrlIsLinkedByItsUrl) {
+    if (!STRIPVIEW_WITH_CURL) GTEST_SKIP() << "built without libcurl: URLs refused";
+    TempDir d;
+    ASSERT_EQ(runStripview("demo --links 50 --across 2 --frames 4 --no-pins --no-pulleys -o " + shellQuote(d / "a.svr")).status, 0);
+    stripview::test::Nginx web(d.path);
+    if (!web.skip.empty()) GTEST_SKIP() << web.skip;
+    const auto r = runStripview("study " + web.url("a.svr") + " " + shellQuote(d / "a.svr") + " -o " + shellQuote(d / "s.html"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::vector<HtmlRow> t = rows(readFile(d / "s.html"));
+    ASSERT_EQ(t.size(), 2u);
+    EXPECT_EQ(t[0].run, web.url("a.svr"));
+    EXPECT_EQ(t[1].run, "a.svr");
+    ASSERT_EQ(t[0].cells.size(), t[1].cells.size());
+    for (size_t c = 1; c < t[0].cells.size(); ++c) EXPECT_EQ(t[0].cells[c].value, t[1].cells[c].value) << c;
 }
