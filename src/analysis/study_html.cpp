@@ -113,6 +113,7 @@ div.table { max-width: 100%; max-height: 75vh; overflow: auto; border: 1px solid
 table { border-collapse: collapse; font-variant-numeric: tabular-nums; }
 th, td { border: 1px solid #ccc; padding: 0.2em 0.5em; white-space: nowrap; }
 th { background: #f2f2f2; cursor: pointer; user-select: none; position: sticky; top: 0; }
+th:focus-visible { outline: 2px solid #0072b2; outline-offset: -2px; }
 th[aria-sort=ascending]::after { content: " \25B2"; } th[aria-sort=descending]::after { content: " \25BC"; }
 td[data-v] { text-align: right; } td:first-child, td:last-child { text-align: left; }
 tr.failed td { background: #fdecea; } tr.failed td:last-child { white-space: normal; color: #a00; }
@@ -132,9 +133,7 @@ constexpr const char* kScript = R"js(
   const open = (a, b) => `${new URL(viewer, location.href).href}?src=${encodeURIComponent(abs(a))}` +
     (b ? `&compare=${encodeURIComponent(abs(b))}` : '');
   for (const a of document.querySelectorAll('a[data-run]')) a.href = open(a.dataset.run);
-  table.tHead.addEventListener('click', (e) => {
-    const th = e.target.closest('th');
-    if (!th) return;
+  const sortBy = (th) => {
     const col = th.cellIndex, numeric = th.dataset.sort === 'number';
     const dir = th.getAttribute('aria-sort') === 'ascending' ? -1 : 1;
     for (const h of th.parentNode.cells) h.removeAttribute('aria-sort');
@@ -146,6 +145,13 @@ constexpr const char* kScript = R"js(
       return d * dir || order;
     });
     rows.append(...sorted);
+  };
+  table.tHead.addEventListener('click', (e) => { if (e.target.closest('th')) sortBy(e.target.closest('th')); });
+  table.tHead.addEventListener('keydown', (e) => {  // the keyboard's click: Enter or Space on a focused name
+    if ((e.key === 'Enter' || e.key === ' ') && e.target.closest('th')) {
+      e.preventDefault();
+      sortBy(e.target.closest('th'));
+    }
   });
   const button = document.getElementById('compare');
   let picked = [];
@@ -185,7 +191,8 @@ std::string studyHtml(const StudyTable& t, const StudyHtml& h) {
     o += "<div class=\"table\"><table id=\"study\">\n<thead><tr>";
     for (const StudyColumn& c : t.columns)
         o += "<th data-kind=\"" + c.kind + "\" data-sort=\"" +
-             (c.kind == "parameter" || c.kind == "number" ? "number" : "text") + "\">" + escape(printable(c.name)) + "</th>";
+             (c.kind == "parameter" || c.kind == "number" ? "number" : "text") + "\" scope=\"col\" tabindex=\"0\">" +
+             escape(printable(c.name)) + "</th>";
     o += "</tr></thead>\n<tbody>\n";
     for (size_t r = 0; r < t.rows.size(); ++r) {
         const auto& row = t.rows[r];

@@ -48,7 +48,7 @@ std::string decode(std::string s) {
 // The columns' names, and their kinds (file, parameter, number, error).
 std::vector<std::string> headers(const std::string& html, std::vector<std::string>* kinds = nullptr) {
     std::vector<std::string> out;
-    const std::regex th("<th data-kind=\"([a-z]+)\" data-sort=\"[a-z]+\">([^<]*)</th>");
+    const std::regex th("<th data-kind=\"([a-z]+)\" data-sort=\"[a-z]+\"[^>]*>([^<]*)</th>");
     for (std::sregex_iterator i(html.begin(), html.end(), th), end; i != end; ++i) {
         out.push_back(decode((*i)[2]));
         if (kinds) kinds->push_back((*i)[1]);

@@ -64,13 +64,16 @@ const header = async (page, name) => {
 
 test(`${engine}: a click on a column sorts the runs by its numbers; the maps and the trends are drawn`, async () => {
   const page = await studyPage();
-  assert.deepEqual((await column(page, 'file')).map((r) => r[0]), ['t1200.svr', 't2500.svr', 't600.svr']);  // by name
+  const names = async () => (await column(page, 'file')).map((r) => r[0]);
+  assert.deepEqual(await names(), ['t1200.svr', 't2500.svr', 't600.svr']);  // the folder's order, by name
   await (await header(page, 'tension [N]')).click();
   const rows = await column(page, 'tension [N]');
   assert.deepEqual(rows.map((r) => r[0]), ['t600.svr', 't1200.svr', 't2500.svr']);
   assert.deepEqual(rows.map((r) => Number(r[1])), [600, 1200, 2500]);
   await (await header(page, 'tension [N]')).click();  // again: descending
   assert.deepEqual((await column(page, 'tension [N]')).map((r) => r[0]), ['t2500.svr', 't1200.svr', 't600.svr']);
+  await (await header(page, 'file')).press('Enter');  // the keyboard sorts too; a file's name as text
+  assert.deepEqual(await names(), ['t1200.svr', 't2500.svr', 't600.svr']);
   const pictures = await page.evaluate(() => ({
     maps: [...document.querySelectorAll('.maps img')].map((i) => i.complete && i.naturalWidth),
     trend: [...document.querySelectorAll('figure.trend svg, figure.trend img')].map((e) => e.getBoundingClientRect().width),
