@@ -21,10 +21,12 @@ for (const [name, t] of Object.entries(tensions))
                            '--tension', `${t}`, '-o', join(runs, name)]);
 execFileSync(nativeBin, ['study', runs, '--jobs', '1', '-o', join(runs, 'study.html')]);  // --viewer ../index.html
 
-let server, browser;
+let server, browser, page;  // one page for the tests (a new page costs seconds on a loaded machine)
 before(async () => {
   server = await startNginx(runs);
   browser = await launch(engine);
+  page = await browser.newPage();
+  page.on('pageerror', (e) => page.problems.push(`page error: ${e.message}`));
 });
 after(async () => {
   await browser?.close();
@@ -33,15 +35,13 @@ after(async () => {
 });
 
 async function studyPage() {
-  const page = await browser.newPage();
   page.problems = [];
-  page.on('pageerror', (e) => page.problems.push(`page error: ${e.message}`));
   await page.goto(`${server.url}runs/study.html`);
   return page;
 }
 
 // After a click that leaves the study: the viewer's page, drawn once its runs are read.
-async function viewerAfterClick(page) {
+async function viewerAfterClick() {
   for (let i = 0; i < 400; ++i) {
     const there = await page.evaluate(() => location.pathname === '/index.html' && !!window.stripview).catch(() => false);
     if (there) break;
@@ -63,7 +63,7 @@ const header = async (page, name) => {
 };
 
 test(`${engine}: a click on a column sorts the runs by its numbers; the maps and the trends are drawn`, async () => {
-  const page = await studyPage();
+  await studyPage();
   const names = async () => (await column(page, 'file')).map((r) => r[0]);
   assert.deepEqual(await names(), ['t1200.svr', 't2500.svr', 't600.svr']);  // the folder's order, by name
   await (await header(page, 'tension [N]')).click();
@@ -81,32 +81,29 @@ test(`${engine}: a click on a column sorts the runs by its numbers; the maps and
   assert.deepEqual(pictures.maps, [300, 300, 300], 'three chain maps, decoded');
   assert.ok(pictures.trend.length === 1 && pictures.trend[0] > 300, JSON.stringify(pictures.trend));
   assert.deepEqual(page.problems, []);
-  await page.close();
 });
 
 test(`${engine}: a click on a run opens it in the viewer, read from where it is`, async () => {
-  const page = await studyPage();
+  await studyPage();
   await page.locator('#study a[data-run="t2500.svr"]').click();
-  await viewerAfterClick(page);
+  await viewerAfterClick();
   const i = await waitFor(page, (x) => x.source === 't2500.svr' && x.stats.frames > 0 && x.scan.done && !x.waiting);
   assert.equal(i.frames, 6);
   assert.equal(i.plates, 100);
   assert.ok(server.served('t2500.svr').requests >= 1);
   assert.deepEqual(page.problems, []);
-  await page.close();
 });
 
 test(`${engine}: two checked runs open in compare`, async () => {
-  const page = await studyPage();
+  await studyPage();
   assert.equal(await page.evaluate(() => document.getElementById('compare').disabled), true);
   await page.locator('#study tr[data-run="t600.svr"] input.pick').check();
   await page.locator('#study tr[data-run="t1200.svr"] input.pick').check();
   assert.equal(await page.evaluate(() => document.getElementById('compare').disabled), false);
   await page.locator('#compare').click();
-  await viewerAfterClick(page);
+  await viewerAfterClick();
   const i = await waitFor(page, (x) => x.source === 't600.svr' && x.compare === 't1200.svr' && x.stats.frames > 0 &&
                                       !x.waiting);
   assert.equal(i.frames, 6);
   assert.deepEqual(page.problems, []);
-  await page.close();
 });
