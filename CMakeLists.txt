@@ -69,6 +69,18 @@ function(stripview_unity)
     endif()
   endif()
 endfunction()
+# stripview_test_code(TARGET...): a test program's own code at -O1 in the optimised build types.
+# The tests check the libraries, which keep the build type's -O3; a batch of tests compiles in
+# 60 % of the CPU time at -O1 (tests/cpu batch 4: 13.0 s against 21.9 s with g++ 12), and the
+# test programs are compiled in five builds of scripts/test.sh.
+function(stripview_test_code)
+  foreach(t ${ARGN})
+    target_compile_options(${t} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+    if(EMSCRIPTEN)  # and no -O3 pass of Binaryen over the whole test program at its link
+      target_link_options(${t} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+    endif()
+  endforeach()
+endfunction()
 
 if(STRIPVIEW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -120,6 +132,7 @@ function(stripview_layer name dir)
     list(FILTER sources EXCLUDE REGEX "/${f}$")
   endforeach()
   add_library(${name} STATIC ${sources})
+  stripview_unity(${name})
   string(REPLACE "stripview_" "" short ${name})
   add_library(stripview::${short} ALIAS ${name})
   set_target_properties(${name} PROPERTIES EXPORT_NAME ${short})
@@ -288,12 +301,15 @@ if(STRIPVIEW_TESTS)
     add_subdirectory(tests/web)  # the CPU tests compiled to WebAssembly, run under Node
   else()
     add_subdirectory(tests)
-    # The public headers compile alone, each from a copy of the public set only (no GL).
-    add_test(NAME public_headers
-             COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DSOURCE=${PROJECT_SOURCE_DIR}
-                     "-DHEADERS=${STRIPVIEW_PUBLIC_HEADERS}" -DOUT=${PROJECT_BINARY_DIR}/public_headers
-                     -P ${PROJECT_SOURCE_DIR}/cmake/PublicHeaders.cmake)
-    set_tests_properties(public_headers PROPERTIES LABELS cpu)
+    # The public headers compile alone, each from a copy of the public set only (no GL): in
+    # the host's own build (the sanitizer and board builds would only compile them again).
+    if(NOT CMAKE_CROSSCOMPILING AND NOT STRIPVIEW_SANITIZE)
+      add_test(NAME public_headers
+               COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DSOURCE=${PROJECT_SOURCE_DIR}
+                       "-DHEADERS=${STRIPVIEW_PUBLIC_HEADERS}" -DOUT=${PROJECT_BINARY_DIR}/public_headers
+                       -P ${PROJECT_SOURCE_DIR}/cmake/PublicHeaders.cmake)
+      set_tests_properties(public_headers PROPERTIES LABELS cpu)
+    endif()
   endif()
 endif()
 if(STRIPVIEW_PYTHON AND NOT EMSCRIPTEN)

@@ -32,6 +32,7 @@ target_compile_definitions(stripview_cpu_tests PRIVATE
   STRIPVIEW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 stripview_font_test(stripview_cpu_tests)  # test_font.cpp rasterises with the font library too
 stripview_unity(stripview_cpu_tests)
+stripview_test_code(stripview_cpu_tests)
 gtest_discover_tests(stripview_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
 # The include direction of the layers (label cpu): tests/layers.sh names the levels once;
@@ -78,6 +79,7 @@ if(CMAKE_CROSSCOMPILING)
 endif()
 add_dependencies(stripview_cli_tests stripview)
 stripview_unity(stripview_cli_tests)
+stripview_test_code(stripview_cli_tests)
 gtest_discover_tests(stripview_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
 # Exports read by real clients (label cpu): cli/export_vtk_check.py runs `stripview export`
@@ -123,6 +125,7 @@ if(gl_tests AND TARGET stripview_render AND TARGET stripview_platform)
     STRIPVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(stripview_gl_tests stripview)
   stripview_unity(stripview_gl_tests)
+  stripview_test_code(stripview_gl_tests)
   gtest_discover_tests(stripview_gl_tests DISCOVERY_TIMEOUT 120 TEST_SUFFIX ".es3"
                        PROPERTIES LABELS gl)
   gtest_discover_tests(stripview_gl_tests DISCOVERY_TIMEOUT 120 TEST_SUFFIX ".es2"

@@ -21,7 +21,7 @@ kLevels=(
 kGlFree="core io chain image analysis video"  # no <GLES2/...>, <EGL/...>, <GL/...>
 # The viewer's GL-free model (the scene, settings, ViewerModel and what they are made of,
 # tested in the CPU suite): of render/ they include only its GL-free headers.
-kViewerModel="scene settings chain_view compare viewer_model viewer_types gestures playback analysis_jobs picture_layout"
+kViewerModel="scene settings chain_view compare viewer_model viewer_types gestures playback analysis_jobs picture_layout stopwatch"
 kGlFreeRender="render_types camera culling"
 
 # folderOf LAYER: where the layer's files are, relative to ROOT.

@@ -16,7 +16,7 @@ namespace stripview {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();  // a cell without a number
 
 std::string columnName(const std::string& who, const ChainInfo& info, const QuantitySpec& q) {
     return who + " " + quantityTitle(info, q);
@@ -93,15 +93,15 @@ void HistoryReader::step(FrameSource& source, size_t frames) {
         for (size_t j = 0; j < q_.plates.size(); ++j)
             for (const QuantitySpec& q : q_.quantities) {
                 const StripState& s = byField_[q.field][j];
-                row.push_back(isDrawable(s) ? plateQuantity(info_, q_.plates[j], s, q) : kNaN);
+                row.push_back(isDrawable(s) ? plateQuantity(info_, q_.plates[j], s, q) : kNoValue);
             }
         long probe = -1;
         if (q_.hasProbe) {
             source.readFrame(k, all_, 0);
             probe = nearestPlate(all_, q_.probe);
-            row.push_back(probe < 0 ? kNaN : double(probe));
+            row.push_back(probe < 0 ? kNoValue : double(probe));
             for (const QuantitySpec& q : q_.quantities) {
-                double v = kNaN;
+                double v = kNoValue;
                 if (probe >= 0) {
                     const StripState s = q.field == 0 ? all_[size_t(probe)] : source.readPlate(k, size_t(probe), q.field);
                     if (isDrawable(s)) v = plateQuantity(info_, size_t(probe), s, q);

@@ -1,16 +1,14 @@
 #include "viewer/analysis_jobs.hpp"
 
-#include <chrono>
 #include <cmath>
 
+#include "viewer/stopwatch.hpp"
 
 namespace stripview {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+using Clock = SteadyClock;
 
 // All of A's run, or, comparing, its part inside B's run (as `history/map --compare`).
 TimeWindow windowOf(FrameSource& a, FrameSource* b) {

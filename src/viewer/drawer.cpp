@@ -13,15 +13,14 @@
 #include "viewer/draw_scene.hpp"
 #include "viewer/legend_overlay.hpp"
 #include "viewer/map_overlay.hpp"
+#include "viewer/stopwatch.hpp"
 #include "core/strip.hpp"
 
 namespace stripview {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+using Clock = SteadyClock;
 
 }  // namespace
 

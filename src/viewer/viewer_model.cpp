@@ -13,14 +13,13 @@
 #include "viewer/gestures.hpp"
 #include "viewer/picture_layout.hpp"
 #include "viewer/playback.hpp"
+#include "viewer/stopwatch.hpp"
 
 namespace stripview {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+using Clock = SteadyClock;
 
 }  // namespace
 

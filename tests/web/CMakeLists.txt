@@ -18,6 +18,7 @@ add_executable(stripview_cpu_tests_wasm ${cpu_tests})
 target_include_directories(stripview_cpu_tests_wasm PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(stripview_cpu_tests_wasm PRIVATE stripview_io stripview_chain stripview_render stripview_viewer gtest_main)
 stripview_unity(stripview_cpu_tests_wasm)
+stripview_test_code(stripview_cpu_tests_wasm)
 stripview_font_test(stripview_cpu_tests_wasm)  # test_font.cpp: stb_truetype directly
 target_compile_definitions(stripview_cpu_tests_wasm PRIVATE
   STRIPVIEW_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
