@@ -274,9 +274,7 @@ int runInfo(const std::string& path, bool asJson, bool strict) {
         for (const std::string& line : m.findings)  // before the report: --strict prints none
             std::cerr << "stripview info: " << (strict ? "" : "warning: ") << printable(path) << ": " << line << "\n";
         if (strict && !m.findings.empty()) return kExitBadInput;
-        Writing w;
-        if (const auto* file = dynamic_cast<const ResultsFile*>(source.get()))
-            w = {file->growing(), file->frameCapacity()};
+        const Writing w{source->growing(), source->frameCapacity()};
         Sink out;
         if (asJson) jsonReport(out, path, source->info(), m, w);
         else textReport(out, path, source->info(), m, w);

@@ -149,6 +149,8 @@ public:
     // returns how many. A source that cannot grow: false and 0.
     virtual bool growing() const { return false; }
     virtual size_t refresh() { return 0; }
+    // Frames the source has room for: frameCount(), more for a file still being appended.
+    virtual uint64_t frameCapacity() const { return info().frameCount(); }
     // frameReady, and when not, requestFrame: what a consumer that waits does.
     bool readyOrRequest(size_t frame) {
         if (frameReady(frame)) return true;

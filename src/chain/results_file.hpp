@@ -164,7 +164,7 @@ public:
     bool growing() const override { return growing_; }
     // Frames the file's time table has room for (frameCount() where it is complete and
     // written whole, more for an appended file).
-    uint64_t frameCapacity() const { return capacity_; }
+    uint64_t frameCapacity() const override { return capacity_; }
     // A growing file: reads the published frame count again and the times of the frames
     // added since; returns how many were added (0 for a complete file, or none new). Notices
     // the writer finishing (growing() turns false). Frames count as added when their last
