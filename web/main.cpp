@@ -39,6 +39,7 @@ EM_JS(int, js_read_at, (int file, double offset, void* dst, int n), {
     return Module.svFiles.readAt(file, offset, dst, n);
 });
 EM_JS(void, js_request, (int file, double offset, double n), { Module.svFiles.request(file, offset, n); });
+EM_JS(double, js_size, (int file), { return Module.svFiles.size(file); });  // a followed file's size now
 EM_JS(void, js_changed, (), {
     if (Module.svChanged) Module.svChanged();
 });
@@ -57,6 +58,7 @@ struct App {
     std::string text, message, lastConsoleError;
     std::vector<uint8_t> png;
     double mouseOffsetX = 0, mouseOffsetY = 0;  // the canvas's top left in client pixels, at the press
+    stripview::ResultsFile* shown = nullptr;    // the .svr shown (the viewer owns it), for following
 };
 
 App* app = nullptr;
@@ -262,12 +264,18 @@ int openSvr(int file, const char* name, double size, bool compare) {
     };
     stripview::ByteArrival arrival{
         [file](uint64_t offset, uint64_t n) { return js_arrived(file, double(offset), double(n)) != 0; },
-        [file](uint64_t offset, uint64_t n) { js_request(file, double(offset), double(n)); }};
+        [file](uint64_t offset, uint64_t n) { js_request(file, double(offset), double(n)); },
+        [file] { return uint64_t(js_size(file)); }};
     try {
         auto results = stripview::ResultsFile::open(readAt, arrival, uint64_t(size), name);
         if (!results) return 2;  // the header's bytes are asked for
-        if (compare) app->viewer->openCompare(std::move(results), name);
-        else app->viewer->open(std::move(results), name);  // waiting (status) until frame 0 came
+        stripview::ResultsFile* opened = results.get();
+        if (compare) {
+            app->viewer->openCompare(std::move(results), name);
+        } else {
+            app->viewer->open(std::move(results), name);  // waiting (status) until frame 0 came
+            app->shown = opened;
+        }
         return 0;
     } catch (const std::exception& e) {
         return fail(e.what());
@@ -395,6 +403,8 @@ EMSCRIPTEN_KEEPALIVE int sv_key(const char* key) {
 
 EMSCRIPTEN_KEEPALIVE const char* sv_info() {
     nlohmann::json j = nlohmann::json::parse(stripview::statusJson(app->viewer->status()));
+    const stripview::FieldRange scanned = app->viewer->scannedRange();  // the scan's, unwidened
+    if (!scanned.empty()) j["scan"]["range"] = {scanned.min, scanned.max};
     j["platform"] = app->context->describe();
     j["consoleError"] = app->lastConsoleError;
     j["start"] = {{"canvas", app->fixedWidth > 0 ? nlohmann::json{app->fixedWidth, app->fixedHeight} : nlohmann::json()},
@@ -439,6 +449,7 @@ EMSCRIPTEN_KEEPALIVE int sv_open_csv(const char* name, const char* data, int siz
     try {
         auto source = stripview::parseCsvResults(std::string(data, size_t(size)), name);
         app->viewer->open(std::move(source), name);
+        app->shown = nullptr;
         return 0;
     } catch (const std::exception& e) {
         return fail(e.what());
@@ -465,6 +476,31 @@ EMSCRIPTEN_KEEPALIVE int sv_compare_csv(const char* name, const char* data, int 
 EMSCRIPTEN_KEEPALIVE void sv_compare_close() { app->viewer->closeCompare(); }
 
 EMSCRIPTEN_KEEPALIVE void sv_data_arrived() { app->viewer->dataArrived(); }
+// 1 for a run at a URL: the run-wide scan fetches frames only while the view uses it (a range
+// over the run, auto zoom, an envelope), so scrubbing a fixed view fetches only its frames.
+EMSCRIPTEN_KEEPALIVE void sv_scan_when_used(int on) { app->viewer->scanOnlyWhenUsed(on != 0); }
+
+// Following a run being written (?follow=1, web/viewer.js): what the page fetches before each
+// sv_follow(), as JSON {"growing", "frames", "timesOffset"}: while growing, the header's bytes
+// 12..31 (state, count, complement) and the time table's entries from `frames` on, at
+// timesOffset + 8 frames (docs/results-format.md, "Appending"). growing is false for a
+// complete file, a CSV, or none.
+EMSCRIPTEN_KEEPALIVE const char* sv_follow_layout() {
+    const stripview::ResultsFile* f = app->shown;
+    nlohmann::json j = {{"growing", f && f->growing()},
+                        {"frames", f ? f->info().frameCount() : 0},
+                        {"timesOffset", f ? f->timesOffset() : 0}};
+    return keep(j.dump());
+}
+// Takes the frames published since (Viewer::follow: a time on the last frame moves on to the
+// new last; the scan goes on with the new frames only). The frames added; -1 when the file no
+// longer agrees with what was read (sv_info's error says why).
+EMSCRIPTEN_KEEPALIVE int sv_follow() {
+    const std::string before = app->viewer->status().error;
+    const size_t added = app->viewer->follow();
+    if (!added && app->viewer->status().error != before) return -1;
+    return int(added);
+}
 
 // PNG bytes of the current view at width x height (antialiased offscreen render); their
 // address, 0 on failure (sv_message()). sv_screenshot_size() is their count.

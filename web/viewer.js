@@ -70,10 +70,17 @@
       sync();
     }
   }
-  async function openFileNow(file) {
+  let shownId = 0;  // web/files.js's id of the .svr shown (0: a CSV or the demo)
+  let local = false;  // the run shown is a local file (no link carries it)
+  async function openFileNow(file, url = '', follow = false) {
     try {
       const id = await files.load(file, 'sv_open_svr', 'sv_open_csv');
       files.keepOnly(id);  // the new chain is the only one: a second run compared with the old one is closed too
+      shownId = id;
+      M._sv_scan_when_used(url ? 1 : 0);  // a run at a URL: its scan fetches frames only when the view uses it
+      remote = url ? file : null;
+      local = !url;
+      addressOf(url, follow);
       message('');
       $('source').textContent = file.name;
       document.dispatchEvent(new CustomEvent('stripview-opened'));
@@ -85,13 +92,14 @@
   }
   // A run at a URL (?src=URL, window.stripview.openUrl): read by range requests (web/files.js).
   let remote = null;  // the File-like of the run at a URL shown, for its byte counter
-  async function openUrl(url) {
+  // options.follow: a run being written (?follow=1): its new frames taken as they come.
+  async function openUrl(url, options = {}) {
     message(`Opening ${url} …`);
     loading(`Opening ${url} …`);
     try {
-      const file = await files.urlFile(url);
-      const ok = await openFileNow(file);
-      if (ok) remote = file;
+      const file = await files.urlFile(url, { follow: !!options.follow });
+      const ok = await openFileNow(file, url, !!options.follow);
+      if (ok && options.follow) follow(shownId, file.name);
       return ok;
     } catch (e) {
       return fail(url, e);
@@ -100,6 +108,66 @@
       sync();
     }
   }
+  // Following a run at a URL being written: every kFollowMs the header's count (a range
+  // request of 32 bytes; the new times when it grew), then sv_follow takes the new frames: the
+  // time range grows, a time on the last frame moves on to the new last, the scan goes on
+  // with the new frames only. Stops when the writer finishes, another run opens, or on an error
+  // (one line; the frames read stay shown).
+  const kFollowMs = 250;
+  let followed = 0;  // the id followed
+  function follow(id, name) {
+    followed = id;
+    const tick = async () => {
+      if (followed !== id || shownId !== id) return;
+      const layout = JSON.parse(M.ccall('sv_follow_layout', 'string', [], []));
+      if (!layout.growing) { followed = 0; sync(); return; }
+      try {
+        await files.poll(id, layout);
+      } catch (e) {
+        followed = 0;
+        message(`Stopped following ${name}: ${e.message || e} — still showing the frames read.`, true);
+        return;
+      }
+      if (followed !== id || shownId !== id) return;
+      if (M._sv_follow() < 0) { followed = 0; sync(); return; }  // sv_info's error says why
+      sync();
+      setTimeout(tick, kFollowMs);
+    };
+    setTimeout(tick, kFollowMs);
+  }
+  // A slice that failed after its file opened (a file changed on the server): one line.
+  files.onError((name, e) => message(`${name}: ${e.message || e} — still showing what was read.`, true));
+
+  // The address bar says which run is shown: ?src=URL (and follow=1) for a run at a URL,
+  // neither for a local file (no link can carry it); the hash is the view (sync()).
+  function addressOf(url, following) {
+    const q = new URLSearchParams(location.search);
+    if (url) q.set('src', url); else q.delete('src');
+    if (following) q.set('follow', '1'); else if (q.get('follow') === '1') q.delete('follow');
+    const search = `${q}` ? `?${q}` : '';
+    if (search !== location.search) history.replaceState(null, '', `${location.pathname}${search}${location.hash}`);
+  }
+  // The link to this run and view: ?src= (and ?compare=) and the view state as the hash. null,
+  // and one line, when the run shown is a local file.
+  function link() {
+    if (local) {
+      message('This run was opened from this computer: a link cannot carry it. Open it by URL (Open URL…) to share it.', true);
+      return null;
+    }
+    return `${location.origin}${location.pathname}${location.search}#${state()}`;
+  }
+  async function copyLink() {
+    const l = link();
+    if (!l) return null;
+    try {
+      await navigator.clipboard.writeText(l);
+      message(`Link copied: ${l}`);
+    } catch {  // no clipboard here (not a secure context, or refused): the link to copy by hand
+      message(`Link: ${l}`);
+    }
+    return l;
+  }
+
   function fail(name, error) {
     const why = error?.viewer ? error.message : error ? `${name}: ${error.message || error}`
                                                      : M.ccall('sv_message', 'string', [], []);
@@ -226,6 +294,19 @@
         message(e.message, true);
       }
     });
+    $('open-url').addEventListener('click', () => {
+      const form = $('url-form');
+      form.hidden = !form.hidden;
+      $('open-url').setAttribute('aria-expanded', form.hidden ? 'false' : 'true');
+      if (!form.hidden) $('url-input').focus();
+    });
+    $('url-form').addEventListener('submit', (e) => {
+      e.preventDefault();
+      $('url-form').hidden = true;
+      $('open-url').setAttribute('aria-expanded', 'false');
+      openUrl($('url-input').value.trim(), { follow: $('url-follow').checked });
+    });
+    $('copy-link').addEventListener('click', () => { copyLink(); });
     $('file').addEventListener('change', (e) => { if (e.target.files[0]) openFile(e.target.files[0]); e.target.value = ''; });
 
     const overlay = $('drop-overlay');
@@ -328,24 +409,27 @@
     wire();
     if (location.hash.length > 1) applyHash();  // before anything awaits: sync() rewrites the hash
     sync();
-    const src = new URLSearchParams(location.search).get('src');
-    if (src) await openUrl(src);
+    const query = new URLSearchParams(location.search);
+    if (query.get('src')) await openUrl(query.get('src'), { follow: query.get('follow') === '1' });
     await video.wire();
   })();
 
   // The query as sv_start reads it: the start options, without the runs' ?src= and ?compare=
-  // (the page's, and compare.js's).
+  // (the page's, and compare.js's) and follow=1 (following ?src=; the view key `follow` takes
+  // frame or position, never 1).
   function startQuery() {
     const q = new URLSearchParams(location.search);
     q.delete('src');
     q.delete('compare');
+    if (q.get('follow') === '1') q.delete('follow');
     return `${q}`;
   }
 
   window.stripview = {
-    ready, set, command, state, info, openFile, openUrl, screenshot,
+    ready, set, command, state, info, openFile, openUrl, screenshot, link, copyLink,
     // What a run at a URL fetched so far: {bytes, requests, whole, atFirstDraw} (null for a local run).
-    fetched: () => (remote ? { ...remote.counter } : null), recordVideo: video.record, videoFormats: video.formats,
+    fetched: () => (remote ? { ...remote.counter } : null),
+    following: () => followed !== 0, recordVideo: video.record, videoFormats: video.formats,
     pick: (x, y) => { const r = M.ccall('sv_pick', 'number', ['number', 'number'], [x, y]); sync(); return r; },
     // The selection of plates (the plots panel's): the core owns it (sv_info's selection).
     select: (plates) => { M.ccall('sv_select', null, ['string'], [plates.join(',')]); sync(); },

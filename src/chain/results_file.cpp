@@ -665,8 +665,9 @@ std::unique_ptr<ResultsFile> ResultsFile::open(const std::string& path) {
 
 size_t ResultsFile::refresh() {
     if (!growing_) return 0;
-    if (!sizeNow_) throw std::logic_error("ResultsFile::refresh(): a streamed file is told its size");
-    return refresh(sizeNow_());
+    if (sizeNow_) return refresh(sizeNow_());
+    if (arrival_.size) return refresh(arrival_.size());
+    throw std::logic_error("ResultsFile::refresh(): a streamed file is told its size");
 }
 
 size_t ResultsFile::refresh(uint64_t sizeNow) {

@@ -125,6 +125,9 @@ using ReadAt = std::function<size_t(uint64_t offset, void* dst, size_t n)>;
 struct ByteArrival {
     std::function<bool(uint64_t offset, uint64_t n)> arrived;
     std::function<void(uint64_t offset, uint64_t n)> request;
+    // A file that may grow (at a URL, followed): its size now, as the last response told it,
+    // for refresh(). Empty: refresh() of a streamed file is refused.
+    std::function<uint64_t()> size;
 };
 
 // A results file opened for reading. Holds the header; frames are read on request.
@@ -159,6 +162,8 @@ public:
     // body for a pose bodyPoseIssue refuses.
     void readBodies(size_t frame, std::vector<BodyPose>& out) override;
 
+    // Where the frame time table starts (version 3: a follower fetches its new entries).
+    uint64_t timesOffset() const { return timesOffset_; }
     // Version 3, appended (ResultsAppender): the writer has not marked the file complete, so
     // frames may still be added (or its writer stopped: the frames published are whole).
     bool growing() const override { return growing_; }
@@ -168,8 +173,8 @@ public:
     // A growing file: reads the published frame count again and the times of the frames
     // added since; returns how many were added (0 for a complete file, or none new). Notices
     // the writer finishing (growing() turns false). Frames count as added when their last
-    // byte reads (the size told may trail the count). A file on disk only (open(path)); the
-    // other overload is told the data's size now. Throws FormatError when the file no longer
+    // byte reads (the size told may trail the count). A file on disk (open(path)) or a streamed
+    // one whose ByteArrival tells its size; the other overload is told the data's size now. Throws FormatError when the file no longer
     // agrees with its header (the count went down, a time not after the last).
     size_t refresh() override;
     size_t refresh(uint64_t sizeNow);

@@ -74,6 +74,8 @@ void Viewer::orbit(double dx, double dy) { model_->orbit(dx, dy); }
 void Viewer::pan(double dx, double dy) { model_->pan(dx, dy); }
 void Viewer::dolly(double steps) { model_->dolly(steps); }
 void Viewer::finishScan() { model_->finishScan(); }
+void Viewer::scanOnlyWhenUsed(bool on) { model_->scanOnlyWhenUsed(on); }
+FieldRange Viewer::scannedRange() const { return model_->scannedRange(); }
 bool Viewer::pictureUsesScan() const { return model_->pictureUsesScan(); }
 size_t Viewer::follow() {
     const size_t added = model_->follow();

@@ -147,6 +147,11 @@ public:
     // Reads every remaining frame for the global field range at once (native front ends;
     // the browser scans a slice per tick instead).
     void finishScan();
+    // A run at a URL (the page): the scan reads frames only while the picture uses it.
+    void scanOnlyWhenUsed(bool on);
+    // The run-wide scan's field range over the frames it read (before the legend's ticks
+    // widen it): `info`'s range of that field once the scan is done.
+    FieldRange scannedRange() const;
     // Whether the picture depends on that scan (ViewerModel::pictureUsesScan).
     bool pictureUsesScan() const;
     // A run being written (`view --follow`): takes the frames it published since and returns

@@ -422,7 +422,7 @@ bool ViewerModel::pictureUsesScan() const {
 }
 
 void ViewerModel::scanStep() {
-    if (!source_) return;
+    if (!source_ || (scanOnlyWhenUsed_ && !pictureUsesScan())) return;
     const Clock::time_point t0 = Clock::now();
     const ChainView shown = shownView(settings_.view);
     // A first, then B (compared runs share one zoom and one colour range: runOfBoth).
@@ -571,6 +571,7 @@ const std::vector<SceneMesh>& ViewerModel::meshes() const { return source_->mesh
 const std::vector<Mesh>& ViewerModel::bodyMeshes() const { return source_->bodyMeshes; }
 bool ViewerModel::scanDone() const { return source_ && source_->scanDone(); }
 size_t ViewerModel::scannedFrames() const { return source_ ? source_->run.frames : 0; }
+FieldRange ViewerModel::scannedRange() const { return source_ ? source_->run.range : FieldRange{}; }
 
 // --- playback ---------------------------------------------------------------------------
 

@@ -100,6 +100,9 @@ public:
     bool advance(double now);
     bool playing() const { return playing_; }
     void scanStep();   // a slice of the run-wide scan (A, then B)
+    // A run at a URL (the page): the scan reads frames only while the picture uses it
+    // (pictureUsesScan), so a view of one frame at a time fetches only its frames.
+    void scanOnlyWhenUsed(bool on) { scanOnlyWhenUsed_ = on; }
     void finishScan(); // every remaining frame at once (stops where a streamed frame is missing)
     // A run being written: takes the frames its source published since (FrameSource::refresh)
     // and returns how many; a time at the last frame moves to the new last (as `tail -f`).
@@ -109,6 +112,8 @@ public:
     // envelope): a still picture that does not reads only the frames at its time.
     bool pictureUsesScan() const;
     size_t scannedFrames() const;
+    // The scan's range of the quantity it reads, over the frames scanned (empty before).
+    FieldRange scannedRange() const;
     // Whether the frames the time needs are there (both runs); asks for them when not.
     bool readyAt(double time);
     void dataArrived() { dirty_ = dirty_ || waiting_; }
@@ -184,6 +189,7 @@ private:
     double largestDifference_ = 0;         // colorby diff:Q: of the last frame
     ViewSettings settings_;     // its time is the time shown once a source is open
     bool playing_ = false;
+    bool scanOnlyWhenUsed_ = false;
     double lastNow_ = -1;
 
     bool haveFrame_ = false;
