@@ -1,6 +1,7 @@
 #include "app/chain_input.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "io/number_format.hpp"
 #include "io/text.hpp"
 #include "io/input_file.hpp"
+#include "io/http_file.hpp"
 #include "io/json_input.hpp"
 #include "viewer/playback.hpp"
 
@@ -78,8 +80,70 @@ void addChainInputOptions(CLI::App* cmd, ChainInputArgs& a) {
     addKeyOption(cmd, a, "time")->excludes(frame);
     for (const char* key : {"zoom", "fraction", "mode", "rigid", "normal", "tess"}) addKeyOption(cmd, a, key);
     cmd->add_option("--state", a.state,
-                    "View settings 'zoom=250&mode=simplified&cam=...' (a web viewer link's #hash), or @FILE "
-                    "(a saved view); options given beside it win");
+                    "View settings 'zoom=250&mode=simplified&cam=...' (a web viewer link's #hash), @FILE "
+                    "(a saved view), or the web viewer's whole link 'https://host/?src=run.svr#zoom=...' "
+                    "(its run unless an input is given); options given beside it win");
+    cmd->parse_complete_callback([&a] { resolveLink(a); });
+}
+
+std::string percentDecoded(const std::string& text, bool query) {
+    std::string out;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const auto hex = [&](size_t k) { return std::isxdigit(static_cast<unsigned char>(text[k])) != 0; };
+        if (text[i] == '%' && i + 2 < text.size() && hex(i + 1) && hex(i + 2)) {
+            out += char(std::stoi(text.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+        } else {
+            out += query && text[i] == '+' ? ' ' : text[i];
+        }
+    }
+    return out;
+}
+
+namespace {
+
+// `ref` (the link's src) against the link `base`: absolute as it is, "/path" on base's origin,
+// anything else beside base's last "/" (as the page's new URL(src, location) does for them).
+std::string resolvedAgainst(const std::string& base, const std::string& ref) {
+    if (ref.find("://") != std::string::npos || base.find("://") == std::string::npos) return ref;
+    const size_t origin = base.find('/', base.find("://") + 3);
+    if (!ref.empty() && ref[0] == '/') return base.substr(0, origin) + ref;
+    const size_t dir = base.rfind('/');
+    return (origin == std::string::npos ? base + "/" : base.substr(0, dir + 1)) + ref;
+}
+
+}  // namespace
+
+void resolveLink(ChainInputArgs& a) {
+    const std::string& link = a.state;
+    if (!(isUrl(link) || (!link.empty() && link[0] == '?'))) return;
+    const size_t hash = link.find('#'), query = link.find('?');
+    const std::string base = link.substr(0, std::min(query, hash));
+    std::string state, src;
+    if (query != std::string::npos && query < hash) {
+        const std::string q = link.substr(query + 1, hash == std::string::npos ? std::string::npos : hash - query - 1);
+        for (size_t at = 0; at <= q.size();) {
+            const size_t end = std::min(q.find('&', at), q.size());
+            const std::string pair = q.substr(at, end - at);
+            at = end + 1;
+            const size_t eq = pair.find('=');
+            const std::string key = percentDecoded(pair.substr(0, eq), true);
+            const std::string value = eq == std::string::npos ? "" : percentDecoded(pair.substr(eq + 1), true);
+            if (key.empty()) continue;
+            if (key == "src") src = value;
+            else if (key == "compare") a.linkCompare = resolvedAgainst(base, value);
+            else if (key == "canvas" || key == "webgl" || key == "links" || key == "across" ||
+                     (key == "follow" && value == "1"))
+                continue;  // the page's start options: render's are --width and --height
+            else state += (state.empty() ? "" : "&") + key + "=" + value;
+        }
+    }
+    if (hash != std::string::npos) {
+        const std::string view = percentDecoded(link.substr(hash + 1), false);
+        if (!view.empty()) state += (state.empty() ? "" : "&") + view;
+    }
+    a.state = state;
+    if (a.input.empty() && !src.empty()) a.input = resolvedAgainst(base, src);
 }
 
 void addBodyOptions(CLI::App* cmd, ChainInputArgs& a) {

@@ -19,7 +19,8 @@ namespace stripview::app {
 struct ChainInputArgs {
     std::string input;  // empty: the demo chain
     int frame = -1;     // --frame: a stored frame, in place of the settings' time
-    std::string state;  // --state: "k=v&k=v", or @FILE for a saved view
+    std::string state;  // --state: "k=v&k=v", @FILE for a saved view, or the page's link
+    std::string linkCompare;  // --state LINK's ?compare= run (render takes it when --compare is not given)
     struct Given {
         std::string option, key, value;  // "--zoom", "zoom", "250"
     };
@@ -27,7 +28,12 @@ struct ChainInputArgs {
 };
 
 // input, --frame, --time, --zoom, --auto-fraction, --mode, --no-rigid-ends, --normal,
-// --tessellation, --state.
+// --tessellation, --state. --state also takes the web page's link (Copy link:
+// 'https://host/index.html?src=runs/a.svr#zoom=250&...'): its ?src= (resolved against the
+// link) is the input unless one is given (a local copy), its other query keys and then its
+// hash the state (as the page applies them), ?compare= the second run (resolveLink).
+// The page's own start keys (canvas, webgl, links, across, follow=1) are left out: the
+// picture's size is --width and --height.
 void addChainInputOptions(CLI::App* cmd, ChainInputArgs& a);
 // The display options of the pictures (render, view): --overlay, --no-field, --range,
 // --range-min, --range-max, --colormap, --view, --focus, --lod, --track, --track-position,
@@ -44,6 +50,13 @@ CLI::Option* addSettingOption(CLI::App* cmd, ChainInputArgs& a, const std::strin
 // The option of settings key `key` as the settings table has it (viewer/settings.hpp: its names
 // and help; a flag that sets the key's cliValue where it has one), e.g. view's --speed.
 CLI::Option* addKeyOption(CLI::App* cmd, ChainInputArgs& a, const std::string& key);
+
+// A --state that is a link ("http(s)://...?...#..." or "?src=...#..."): a.state made its view
+// state, a.input its src when no input is given, a.linkCompare its compare. Called once the
+// command line is parsed (addChainInputOptions does).
+void resolveLink(ChainInputArgs& a);
+// "%2F" and "+" (a query's space) decoded; a bad escape stays as it is.
+std::string percentDecoded(const std::string& text, bool query);
 
 // The settings the options say: the defaults, then --state, then every option given. Throws InputError naming the option (or --state) and the problem.
 ViewSettings chainSettings(const ChainInputArgs& a);

@@ -184,7 +184,10 @@ CommandRun addRenderCommand(CLI::App& app) {
                     "orange ghost over A, one camera; single: A alone (for diff:Q)")
         ->check(CLI::IsMember({"side", "single", "overlay"}));
     addChainDisplayOptions(cmd, a->chain);
-    return [a] { return runRender(*a); };
+    return [a] {
+        if (a->compare.empty()) a->compare = a->chain.linkCompare;  // --state LINK with ?compare=
+        return runRender(*a);
+    };
 }
 
 }  // namespace stripview::app

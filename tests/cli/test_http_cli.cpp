@@ -99,3 +99,44 @@ TEST(HttpCli, EveryFailureIsOneLine) {
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_NE(r.err.find(closed + ": "), std::string::npos) << r.err;
 }
+
+// The web page's link (Copy link: ?src= relative to the page, start keys, the view as the
+// hash, percent-encoded as a browser may write it): `render --state LINK` reads the run at
+// its URL and draws what the view state says, the same pixels as the local file with the same
+// state; with an input given, the link's view over that local copy.
+TEST(HttpCli, RenderTakesThePagesLinkWithItsRunAndView) {
+    SKIP_WITHOUT_CURL();
+    STRIPVIEW_NATIVE_RELEASE_ONLY();  // render draws with GL to the end
+    const test::TempDir d;
+    ASSERT_EQ(runStripview("demo --links 60 --across 2 --frames 10 -o " + shellQuote(d / "run.svr")).status, 0);
+    test::Nginx web(d.path);
+    if (!web.skip.empty()) GTEST_SKIP() << web.skip;
+    const std::string page = web.url("run.svr").substr(0, web.url("run.svr").find("/runs/")) + "/index.html";
+    const std::string link = page + "?src=runs%2Frun.svr&canvas=640x360&range=frame#zoom=120&time=0.3&mode=simplified&map=coolwarm";
+    const std::string size = " --width 320 --height 180";
+    const auto local = runStripview("render " + shellQuote(d / "run.svr") +
+                                    " --state 'range=frame&zoom=120&time=0.3&mode=simplified&map=coolwarm'" + size +
+                                    " -o " + shellQuote(d / "local.png"));
+    ASSERT_EQ(local.status, 0) << local.err;
+    const auto linked = runStripview("render --state " + shellQuote(link) + size + " -o " + shellQuote(d / "link.png"));
+    ASSERT_EQ(linked.status, 0) << linked.err;
+    const auto copy = runStripview("render " + shellQuote(d / "run.svr") + " --state " + shellQuote(link) + size +
+                                   " -o " + shellQuote(d / "copy.png"));
+    ASSERT_EQ(copy.status, 0) << copy.err;
+    const Image a = readPng(d / "local.png"), b = readPng(d / "link.png"), c = readPng(d / "copy.png");
+    const Image demo = [&] {
+        EXPECT_EQ(runStripview("render --state 'range=frame&zoom=120&time=0.3&mode=simplified&map=coolwarm'" + size +
+                               " -o " + shellQuote(d / "demo.png")).status, 0);
+        return readPng(d / "demo.png");
+    }();
+    EXPECT_TRUE(a.rgba == b.rgba && a.width == 320) << "the link's run and view";
+    EXPECT_TRUE(a.rgba == c.rgba) << "the link's view over a local copy";
+    EXPECT_FALSE(a.rgba == demo.rgba) << "not the demo chain";
+    size_t requests = 0;
+    EXPECT_GT(web.bytesSent("run.svr", &requests), 0u) << "read from the link's src";
+    // A bad view key in the link: one line naming it.
+    const auto bad = runStripview("render --state " + shellQuote(page + "?src=runs/run.svr#zoom=oops") + size + " -o " +
+                                  shellQuote(d / "bad.png"));
+    EXPECT_EQ(bad.status, 2) << bad.err;
+    EXPECT_NE(bad.err.find("zoom"), std::string::npos) << bad.err;
+}
