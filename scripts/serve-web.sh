@@ -3,16 +3,17 @@
 # with byte ranges and CORS (scripts/nginx/stripview.conf; docs/web-viewer.md, "Serving"):
 #   emcmake cmake -S . -B build-web && cmake --build build-web -j2   # build the viewer first
 #   scripts/serve-web.sh [DIR | --site DIR] [--results RUNS] [--listen 127.0.0.1:8080]
-#                        [--prefix DIR] [--no-ranges]
+#                        [--prefix DIR] [--no-ranges] [--no-cors]
 # DIR: the site (default build-web/site), at http://127.0.0.1:8080/ (127.0.0.1 only unless
 # --listen says otherwise); RUNS: a folder of results files at /runs/NAME.svr (default: none,
 # /runs/ is the site). Without nginx: the site alone through node (web/serve.mjs).
 # --prefix keeps nginx's pid, logs (access.log: one line per request with its bytes) and
 # temporaries (default: a new temporary folder); --no-ranges serves without byte ranges (what
-# a server that ignores Range does: the tests use it).
+# a server that ignores Range does: the tests use it); --no-cors leaves out the CORS headers (a
+# server that refuses pages of other origins: the tests use it too).
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
-SITE="$HERE/../build-web/site" RESULTS="" LISTEN=127.0.0.1:${PORT:-8080} PREFIX="" RANGES=""
+SITE="$HERE/../build-web/site" RESULTS="" LISTEN=127.0.0.1:${PORT:-8080} PREFIX="" RANGES="" CORS=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --site) SITE=$2; shift 2 ;;
@@ -20,7 +21,8 @@ while [ $# -gt 0 ]; do
     --listen) LISTEN=$2; shift 2 ;;
     --prefix) PREFIX=$2; shift 2 ;;
     --no-ranges) RANGES="max_ranges 0;"; shift ;;
-    -*) echo "serve-web.sh: unknown option '$1' (--site, --results, --listen, --prefix, --no-ranges)" >&2; exit 2 ;;
+    --no-cors) CORS=1; shift ;;
+    -*) echo "serve-web.sh: unknown option '$1' (--site, --results, --listen, --prefix, --no-ranges, --no-cors)" >&2; exit 2 ;;
     *) SITE=$1; shift ;;
   esac
 done
@@ -41,6 +43,8 @@ abs() { (cd "$1" && pwd); }
 USER_LINE=""
 [ "$(id -u)" -ne 0 ] || USER_LINE="user root;"
 sed -e "s|@PREFIX@|$(abs "$PREFIX")|g" -e "s|@SITE@|$(abs "$SITE")|g" -e "s|@RESULTS@|$(abs "$RESULTS")|g" \
-    -e "s|@LISTEN@|$LISTEN|g" -e "s|@USER@|$USER_LINE|g" -e "s|@RANGES@|$RANGES|g" "$HERE/nginx/stripview.conf" > "$PREFIX/nginx.conf"
+    -e "s|@LISTEN@|$LISTEN|g" -e "s|@USER@|$USER_LINE|g" -e "s|@RANGES@|$RANGES|g" \
+    -e "${CORS:+/@CORS_START@/,/@CORS_END@/d}" -e "/@CORS_START@\|@CORS_END@/d" \
+    "$HERE/nginx/stripview.conf" > "$PREFIX/nginx.conf"
 echo "serve-web.sh: http://$LISTEN/ (results: $RESULTS at /runs/; logs in $PREFIX)" >&2
 exec "$NGINX" -p "$PREFIX" -c "$PREFIX/nginx.conf" -e "$PREFIX/error.log" -g "daemon off;"
