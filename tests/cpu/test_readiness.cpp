@@ -199,7 +199,8 @@ TEST(Readiness, AStreamedResultsFileOpensOnceItsHeaderArrivedAndReadsAsTheWholeF
         return got;
     };
     ByteArrival arrival{[&](uint64_t offset, uint64_t n) { return offset + n <= arrivedUpTo; },
-                        [&](uint64_t offset, uint64_t n) { requests.push_back({offset, n}); }};
+                        [&](uint64_t offset, uint64_t n) { requests.push_back({offset, n}); },
+                        {}};  // no size: a file that does not grow
     EXPECT_EQ(ResultsFile::open(readAt, arrival, bytes.size(), "chain.svr"), nullptr);
     ASSERT_EQ(requests.size(), 1u);
     EXPECT_EQ(requests[0].first, 0u) << "the magic first";

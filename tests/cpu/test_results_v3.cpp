@@ -185,6 +185,49 @@ TEST(ResultsV3, AGrowingFileOpensWithWhatIsPublishedAndRefreshFindsTheRest) {
     EXPECT_EQ(again->fileBytes(), again->headerBytes() + 7 * again->frameBytes());
 }
 
+// The page's follower (web/files.js): a streamed file whose bytes are what was fetched last and
+// whose size is what the last response told (ByteArrival::size). refresh() takes new frames
+// only once fetched bytes say so, and waits while the size told trails the count.
+TEST(ResultsV3, AStreamedFileRefreshesFromTheBytesAndSizeItIsTold) {
+    const test::TempDir d;
+    const std::string path = d / "run.svr";
+    ResultsAppender out(path, withFrames(1), 100);
+    appendFrames(out, 0, 3);
+    std::string fetched = readFile(path);
+    uint64_t told = fetched.size();
+    const ReadAt readAt = [&fetched](uint64_t offset, void* dst, size_t n) -> size_t {
+        if (offset >= fetched.size()) return 0;
+        const size_t got = std::min<size_t>(n, size_t(fetched.size() - offset));
+        std::memcpy(dst, fetched.data() + offset, got);
+        return got;
+    };
+    const ByteArrival arrival{[&fetched](uint64_t offset, uint64_t n) { return offset + n <= fetched.size(); },
+                              [](uint64_t, uint64_t) {}, [&told] { return told; }};
+    const auto f = ResultsFile::open(readAt, arrival, told, "run.svr");
+    ASSERT_TRUE(f);
+    ASSERT_EQ(f->info().frameCount(), 3u);
+    appendFrames(out, 3, 7);
+    EXPECT_EQ(f->refresh(), 0u) << "nothing new fetched";
+    fetched = readFile(path);
+    told = fetched.size();
+    EXPECT_EQ(f->refresh(), 4u);
+    EXPECT_EQ(f->info().frameCount(), 7u);
+    for (size_t k = 0; k < 7; ++k) EXPECT_TRUE(frameIsWhole(*f, k));
+    appendFrames(out, 7, 9);
+    fetched = readFile(path);  // the new count, but a size told before the frames
+    EXPECT_EQ(f->refresh(), 0u) << "waits while the size told trails the count";
+    told = fetched.size();
+    EXPECT_EQ(f->refresh(), 2u);
+    // Without a size to be told, a streamed file being written cannot refresh.
+    const auto blind = ResultsFile::open(readAt, ByteArrival{arrival.arrived, arrival.request, {}}, told, "run.svr");
+    ASSERT_TRUE(blind && blind->growing());
+    EXPECT_THROW(blind->refresh(), std::logic_error);
+    out.finish();
+    fetched = readFile(path);
+    EXPECT_EQ(f->refresh(), 0u);
+    EXPECT_FALSE(f->growing()) << "the writer's finish is seen";
+}
+
 // A writer and a reader in two processes (fork): not in the WebAssembly build, which has none.
 #ifndef __EMSCRIPTEN__
 TEST(ResultsV3, AFollowerInAnotherProcessNeverReadsHalfAFrameOver1000Appends) {
