@@ -430,3 +430,24 @@ TEST(HardeningOptionsCli, OutOfRangeOptionsAreOneShortLine) {
     }
     EXPECT_EQ(d.names(), std::set<std::string>{});
 }
+
+// demo --append-every: the demo appended frame by frame (ResultsAppender), finished at the
+// end: the same frames as the demo written whole; a CSV or standard output is refused.
+TEST(HardeningOptionsCli, DemoAppendEveryAppendsTheDemoAndFinishes) {
+    const TempDir d;
+    const std::string demo = "demo --links 50 --across 2 --frames 6 --no-pins --no-pulleys -o ";
+    const auto appended = runStripview(demo + shellQuote(d / "a.svr") + " --append-every 5");
+    ASSERT_EQ(appended.status, 0) << appended.err;
+    ASSERT_EQ(runStripview(demo + shellQuote(d / "w.svr")).status, 0);
+    const auto a = ResultsFile::open(d / "a.svr"), w = ResultsFile::open(d / "w.svr");
+    EXPECT_FALSE(a->growing()) << "finished";
+    ASSERT_EQ(a->info().frameCount(), 6u);
+    EXPECT_EQ(a->info().frameTimes, w->info().frameTimes);
+    std::vector<StripState> sa, sw;
+    a->readFrame(5, sa);
+    w->readFrame(5, sw);
+    EXPECT_EQ(sa.size(), sw.size());
+    EXPECT_EQ(sa.back().A, sw.back().A);
+    expectOneLineError(runStripview(demo + shellQuote(d / "a.csv") + " --append-every 5"), "appends to a .svr file only");
+    expectOneLineError(runStripview(demo + "- --append-every 5"), "not standard output");
+}
