@@ -104,6 +104,8 @@ CommandRun addDemoCommand(CLI::App& app) {
     cmd->add_option("--seed", p->seed, "seed of the pitch sequence and the pin scatter")->capture_default_str();
     cmd->add_flag("!--no-pins", p->pins, "no rocker pins (rigid bodies) in the file");
     cmd->add_flag("!--no-pulleys", p->pulleys, "no pulley sheaves (rigid bodies) in the file");
+    cmd->add_flag("--pin-forces", p->pinForces,
+                  "the bodies carry a field: each rocker pin its contact force in N (the chain tension at its joint)");
     return [out, p] { return runDemo(*out, *p); };
 }
 

@@ -273,6 +273,7 @@ double layLinks(const Path& p, const LinkModel& m, double s0, double time, std::
             pin.segment = DemoSegment(at.seg);
             pin.lateralSlope = lat.dwds;
             pin.tilt = wrapTiltAt(p, s, m.params.pinTilt);
+            pin.tension = tensionAt(p, s, tight, slack);
             pins->push_back(pin);
         }
         if (strains) strains->push_back(strain);
@@ -474,6 +475,10 @@ void DemoChain::addBodyTypes() {
         pinType_ = uint32_t(info_.bodyTypes.size());
         info_.bodyTypes.push_back(pin);
         info_.bodyType.insert(info_.bodyType.end(), 2 * size_t(params_.links), pinType_);
+        if (params_.pinForces) {
+            info_.bodiesHaveField = true;
+            info_.bodyField = FieldInfo{"contact force", "N"};
+        }
     }
 }
 
@@ -568,6 +573,7 @@ void DemoChain::bodiesFromPose(const DemoPose& pose, std::vector<BodyPose>& out)
         const glm::dquat frame = glm::angleAxis(along, glm::dvec3(0, 0, 1)) * glm::angleAxis(pin.tilt, glm::dvec3(1, 0, 0));
         for (int side = 0; side < 2; ++side) {  // the pair back to back across the joint
             BodyPose b;
+            if (info_.bodiesHaveField) b.field = float(pin.tension * params_.platesAcross);
             b.position = pin.position;
             b.orientation = side == 0 ? frame : frame * glm::angleAxis(M_PI, glm::dvec3(0, 1, 0));
             out.push_back(b);

@@ -94,6 +94,11 @@ struct DemoParams {
     double longFraction = 0.4;     // share of 9.5 mm links when mixedPitch, 0..1
     bool pins = true;              // rigid bodies: a rocker pin pair in every joint
     bool pulleys = true;           // rigid bodies: the fixed and moving sheave of both pulleys
+    // The bodies carry a field (ChainInfo::bodyField "contact force" [N]): each pin of a pair
+    // the force it carries across its joint, the chain tension there (the tension of one
+    // plate at the pin's place on the pitch line times platesAcross); a sheave 0. Off by
+    // default: the demo's files and pictures stay those without it (`demo --pin-forces`).
+    bool pinForces = false;
 };
 
 // Throws std::invalid_argument whose message starts with the parameter's name ("ratio: ...")
@@ -127,6 +132,7 @@ struct DemoPin {
     DemoSegment segment = DemoSegment::SlackSpan;
     double lateralSlope = 0;   // dz/ds of the elastic line at the pin
     double tilt = 0;           // rad about the chain direction: the twist of its plates
+    double tension = 0;        // N per plate at the pin (the pitch line's tension there)
 };
 
 struct DemoPose {

@@ -84,6 +84,11 @@ std::string quantityTitle(const ChainInfo& info, const QuantitySpec& q) {
     return unit.empty() ? t : t + " [" + unit + "]";
 }
 
+std::string bodyFieldTitle(const ChainInfo& info) {
+    const std::string name = info.bodyField.name.empty() ? "body field" : printable(info.bodyField.name);
+    return info.bodyField.unit.empty() ? name : name + " [" + printable(info.bodyField.unit) + "]";
+}
+
 std::vector<std::pair<std::string, std::string>> quantityChoices(const ChainInfo& info, bool envelopes) {
     std::vector<std::pair<std::string, std::string>> out;
     QuantitySpec q;

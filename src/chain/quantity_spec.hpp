@@ -42,6 +42,9 @@ std::string quantitySpecName(const ChainInfo& info, const QuantitySpec& q);
 // The unit ("" when dimensionless) and the legend's title: "stress [MPa]", "max strain".
 std::string quantityUnit(const ChainInfo& info, const QuantitySpec& q);
 std::string quantityTitle(const ChainInfo& info, const QuantitySpec& q);
+// The bodies' field as a title: "contact force [N]" (the name alone without a unit, "body
+// field" without a name).
+std::string bodyFieldTitle(const ChainInfo& info);
 
 // A quantity whose sign is a direction, centred at zero on a diverging map: a signed kinematic
 // quantity (QuantityInfo::signedValue), its max:Q or min:Q, and every diff:Q; not a stored
