@@ -87,7 +87,8 @@ void addBodyOptions(CLI::App* cmd, ChainInputArgs& a) {
 }
 
 void addChainDisplayOptions(CLI::App* cmd, ChainInputArgs& a) {
-    for (const char* key : {"overlay", "field", "range", "min", "max", "map", "ticks", "notation"}) addKeyOption(cmd, a, key);
+    for (const char* key : {"overlay", "field", "bodyfield", "range", "min", "max", "map", "ticks", "notation"})
+        addKeyOption(cmd, a, key);
     addBodyOptions(cmd, a);
     for (const char* key : {"view", "focus", "lod", "track", "follow"}) addKeyOption(cmd, a, key);
     addKeyOption(cmd, a, "fontScale");

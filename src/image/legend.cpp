@@ -68,7 +68,8 @@ struct BarBox {
     LegendBox box;
     int barW = 0, barH = 0, yBar = 0;
 };
-BarBox barBox(const Legend& legend, const TextBox& t, int width, int height) {
+// `right`: the box's right edge (the picture's, less a margin, by default).
+BarBox barBox(const Legend& legend, const TextBox& t, int width, int height, int right = -1) {
     if (legend.title.empty()) return {};
     const int lineHeight = t.lineHeight, pad = t.pad;
     BarBox b;
@@ -77,7 +78,7 @@ BarBox barBox(const Legend& legend, const TextBox& t, int width, int height) {
     const AxisTicks ticks = legendTicks(legend);
     int labelW = textWidth(scaledTitle(legend.title, ticks.exponent), t.px) - b.barW - pad;
     for (const std::string& l : ticks.labels) labelW = std::max(labelW, textWidth(l, t.px));
-    const int x1 = width - pad, x0 = x1 - b.barW - pad - labelW - 2 * pad;
+    const int x1 = right < 0 ? width - pad : right, x0 = x1 - b.barW - pad - labelW - 2 * pad;
     b.yBar = pad + lineHeight + pad + pad;
     if (b.barH < 4 * lineHeight || x0 < 0) return {};  // too small a picture for a legend
     b.box = {x0, pad, x1, b.yBar + b.barH + pad + lineHeight / 2};
@@ -97,10 +98,16 @@ void linesPiece(const Legend& legend, int width, int height, std::vector<LegendP
     out.push_back(std::move(p));
 }
 
-// The colour bar on the right: max at the top, its round ticks labelled.
-void barPiece(const Legend& legend, int width, int height, std::vector<LegendPiece>& out) {
-    const TextBox t = textBox(legend, width, height);
-    const BarBox b = barBox(legend, t, width, height);
+// The bodies' bar's box: left of the first bar, a margin between (the top right without one);
+// `bar` is bodyBarLegend(legend).
+BarBox bodyBarBox(const Legend& legend, const Legend& bar, const TextBox& t, int width, int height) {
+    const BarBox first = barBox(legend, t, width, height);
+    if (!legend.title.empty() && first.box.empty()) return {};  // no room for the first: none for both
+    return barBox(bar, t, width, height, first.box.empty() ? -1 : first.box.x0 - t.pad);
+}
+
+// A colour bar in box `b`: max at the top, its round ticks labelled.
+void barPiece(const Legend& legend, const TextBox& t, const BarBox& b, std::vector<LegendPiece>& out) {
     if (b.box.empty()) return;
     const int pad = t.pad, barW = b.barW, barH = b.barH, yBar = b.yBar, x0 = b.box.x0;
     const AxisTicks ticks = legendTicks(legend);
@@ -126,10 +133,22 @@ void barPiece(const Legend& legend, int width, int height, std::vector<LegendPie
 
 }  // namespace
 
+Legend bodyBarLegend(const Legend& legend) {
+    Legend l;
+    l.title = legend.bodies.title;
+    l.map = legend.bodies.map;
+    l.min = legend.bodies.min;
+    l.max = legend.bodies.max;
+    l.fontScale = legend.fontScale;
+    l.ticks = legend.ticks;
+    return l;
+}
+
 std::vector<LegendBox> legendBoxes(const Legend& legend, int width, int height) {
     const TextBox t = textBox(legend, width, height);
     std::vector<LegendBox> boxes;
-    for (const LegendBox& b : {linesBox(legend, t), barBox(legend, t, width, height).box})
+    for (const LegendBox& b : {linesBox(legend, t), barBox(legend, t, width, height).box,
+                               bodyBarBox(legend, bodyBarLegend(legend), t, width, height).box})
         if (!b.empty()) boxes.push_back(b);
     return boxes;
 }
@@ -137,14 +156,17 @@ std::vector<LegendBox> legendBoxes(const Legend& legend, int width, int height) 
 Legend shrunkLegend(Legend legend, const LegendFit& fit) {
     legend.fontScale *= fit.scale;
     if (!fit.lines) legend.lines.clear();
-    if (!fit.bar) legend.title.clear();
+    if (!fit.bar) legend.title.clear(), legend.bodies.title.clear();
     return legend;
 }
 
 std::vector<LegendPiece> legendPieces(const Legend& legend, int width, int height) {
     std::vector<LegendPiece> pieces;
     linesPiece(legend, width, height, pieces);
-    barPiece(legend, width, height, pieces);
+    const TextBox t = textBox(legend, width, height);
+    barPiece(legend, t, barBox(legend, t, width, height), pieces);
+    const Legend bodies = bodyBarLegend(legend);
+    barPiece(bodies, t, bodyBarBox(legend, bodies, t, width, height), pieces);
     return pieces;
 }
 

@@ -18,6 +18,16 @@
 
 namespace stripview {
 
+// A second colour bar's field: the rigid bodies' (settings `bodyfield`), e.g. the pins'
+// contact force. Drawn left of the first bar (at the top right without one), with its own
+// ticks (legendTicks of bodyBarLegend), in the same tick count and notation.
+struct LegendBar {
+    std::string title;  // e.g. "contact force [N]"; empty: none
+    ColorMap map = ColorMap::Viridis;
+    double min = 0, max = 1;
+    bool operator==(const LegendBar& o) const { return title == o.title && map == o.map && min == o.min && max == o.max; }
+};
+
 struct Legend {
     std::string title;               // e.g. "stress [MPa]"; empty: no colour bar
     ColorMap map = ColorMap::Viridis;
@@ -25,9 +35,10 @@ struct Legend {
     std::vector<std::string> lines;  // drawn top-left, e.g. "zoom 100x", "t = 0.250 s"
     float fontScale = 1;             // times the picture's text size (image/font.hpp textSize)
     TickOptions ticks;               // the colour bar's tick count and number format
+    LegendBar bodies;                // the bodies' colour bar (none without a title)
     bool operator==(const Legend& o) const {
         return title == o.title && map == o.map && min == o.min && max == o.max && lines == o.lines &&
-               fontScale == o.fontScale && ticks == o.ticks;
+               fontScale == o.fontScale && ticks == o.ticks && bodies == o.bodies;
     }
     bool operator!=(const Legend& o) const { return !(*this == o); }
 };
@@ -39,8 +50,9 @@ struct LegendPiece {
     int x = 0, y = 0;
     Image image;
 };
-// The text lines' box (top left) and the colour bar's box (top right, when the legend has a
-// title and the picture room for it), for a picture of width x height.
+// The text lines' box (top left), the colour bar's box (top right, when the legend has a
+// title and the picture room for it) and the bodies' bar's box (left of it), for a picture
+// of width x height.
 std::vector<LegendPiece> legendPieces(const Legend& legend, int width, int height);
 // The boxes legendPieces fills, [x0, x1) x [y0, y1) in the picture, without drawing them:
 // what a camera fit leaves free (viewer/picture_layout.hpp).
@@ -69,6 +81,9 @@ void drawLegend(Image& image, const Legend& legend);
 AxisTicks legendTicks(const Legend& legend);
 // The title with the ticks' power of ten: "curvature [×10⁻⁸ 1/m]".
 std::string legendTitle(const Legend& legend);
+// The bodies' bar as a legend of its own (its title, map and range; no lines, no second
+// bar): legendTicks and legendTitle of it label that bar.
+Legend bodyBarLegend(const Legend& legend);
 // Where tick value v lies along the bar, 0 at min to 1 at max.
 inline double legendFraction(const Legend& legend, double v) { return (v - legend.min) / (legend.max - legend.min); }
 

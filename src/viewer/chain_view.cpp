@@ -51,15 +51,44 @@ void RunScan::add(const ChainInfo& info, const std::vector<StripState>& shown, c
     add(info, shown);
 }
 
-RunScan scanRun(FrameSource& source, const QuantitySpec& q) {
+void RunScan::addBodies(const std::vector<BodyPose>& poses) {
+    const FieldRange f = bodyFieldRange(poses);
+    if (!f.empty()) bodyRange.add(f.min), bodyRange.add(f.max);
+    ++bodyFrames;
+}
+
+RunScan scanRun(FrameSource& source, const QuantitySpec& q, bool bodies) {
     RunScan r;
+    r.withBodies = bodies;
     std::vector<StripState> states;
+    std::vector<BodyPose> poses;
     for (size_t k = 0; k < source.info().frameCount(); ++k) {
         source.readFrame(k, states, q.field);
         showQuantity(source.info(), q, states);
+        if (bodies) {
+            source.readBodyPoses(k, poses);
+            r.addBodies(poses);
+        }
         r.add(source.info(), states, q);
     }
     return r;
+}
+
+FieldRange bodyFieldRange(const std::vector<BodyPose>& poses) {
+    FieldRange r;
+    for (const BodyPose& p : poses)
+        if (std::isfinite(p.field)) r.add(p.field);
+    return r;
+}
+
+FieldRange bodyColourRange(const FieldRange& frame, const FieldRange& run, const ChainView& view) {
+    RangeMode mode = view.range == RangeMode::Fixed ? RangeMode::Global : view.range;
+    FieldRange values = run;
+    if (!frame.empty()) values.add(frame.min), values.add(frame.max);  // a scan on its way has not seen it
+    if (mode == RangeMode::Auto)
+        mode = isDiverging(view.map) && !values.empty() && values.min < 0 && values.max > 0 ? RangeMode::Symmetric
+                                                                                           : RangeMode::Global;
+    return colourRangeOf(mode == RangeMode::Frame ? frame : values, mode, view);
 }
 
 double largestDeformation(const ChainInfo& info, const std::vector<StripState>& states) {
@@ -309,6 +338,13 @@ Legend legendOf(const ChainFrame& f, const ChainInfo& info, const ChainView& vie
         l.max = f.fieldRange.max;
         l.ticks = view.ticks;
     }
+    if (f.scene.bodies.fieldColors) {
+        l.bodies.title = bodyFieldTitle(info);
+        l.bodies.map = f.scene.bodies.field.map;
+        l.bodies.min = f.scene.bodies.field.min;
+        l.bodies.max = f.scene.bodies.field.max;
+        l.ticks = view.ticks;
+    }
     return l;
 }
 
@@ -368,10 +404,18 @@ ChainFrame chainFrame(FrameSource& source, const std::string& sourceName, double
     s.extents = meshes.extents;
     skipInvalidPlates(f, info, sourceName);
     if (meshes.haveBodies) addBodies(f, source, view, meshes, bodyCache);
+    const bool bodyColours = meshes.haveBodies && bodyFieldShown(info, view);
     RunScan local;
-    if (!run && (view.autoZoom || rangeOfRun(effectiveRange(view, q)) || q.envelope != Envelope::None)) {
-        local = scanRun(source, q);
+    if ((!run && (view.autoZoom || rangeOfRun(effectiveRange(view, q)) || q.envelope != Envelope::None)) ||
+        (bodyColours && view.range != RangeMode::Frame && (!run || !run->withBodies))) {
+        local = scanRun(source, q, bodyColours);
         run = &local;
+    }
+    if (bodyColours) {
+        SceneBodies& b = f.scene.bodies;
+        const FieldRange r = bodyColourRange(bodyFieldRange(b.draw.poses), run ? run->bodyRange : FieldRange{}, view);
+        b.fieldColors = true;
+        b.field = {view.map, r.min, r.max};
     }
     FieldRange envelopeValues;
     if (q.envelope != Envelope::None) showEnvelope(f, *run, q, envelopeValues);

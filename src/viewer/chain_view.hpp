@@ -62,14 +62,32 @@ struct RunScan {
     // Colouring by an envelope (max:Q, min:Q, range:Q): per plate the envelope of Q over the
     // frames added so far (analysis/envelope.hpp), made by the first add with such a quantity.
     std::shared_ptr<EnvelopePass> envelope;
+    // The bodies' field (settings `bodyfield`) over the frames given to addBodies: a scan made
+    // withBodies gives each frame's poses (bodiesShown says when a view needs them).
+    bool withBodies = false;
+    FieldRange bodyRange;
+    size_t bodyFrames = 0;
+    void addBodies(const std::vector<BodyPose>& poses);
     // One frame's states, read with the quantity's field and shown (showQuantity).
     void add(const ChainInfo& info, const std::vector<StripState>& shown);
     // The same, and the envelope of q's quantity when q is one (frames are added in order
     // from frame 0: the scan's frame count is the frame's index).
     void add(const ChainInfo& info, const std::vector<StripState>& shown, const QuantitySpec& q);
 };
-// Every frame of the source, once.
-RunScan scanRun(FrameSource& source, const QuantitySpec& q);
+// Every frame of the source, once; `bodies`: the bodies' field too (RunScan::withBodies).
+RunScan scanRun(FrameSource& source, const QuantitySpec& q, bool bodies = false);
+
+// Whether `view` colours the bodies of a run by their field: bodyfield=1 and a run whose
+// bodies carry one (ChainInfo::bodiesHaveField).
+inline bool bodyFieldShown(const ChainInfo& info, const ChainView& view) {
+    return view.bodyField && info.bodiesHaveField && info.bodyCount() > 0;
+}
+// The range of the bodies' field (finite values) in one frame's poses.
+FieldRange bodyFieldRange(const std::vector<BodyPose>& poses);
+// The body field's colour range: `range` over the bodies' values (`values` the frame's or
+// the run's); Auto: Symmetric on a diverging map where the values take both signs, else
+// Global; Fixed: the run's (the fixed bounds are the plates'). Widened to round ticks.
+FieldRange bodyColourRange(const FieldRange& frame, const FieldRange& run, const ChainView& view);
 
 // The iso/top/front/side view directions and up vectors; throws InputError for others.
 void viewDirection(const std::string& view, glm::dvec3& direction, glm::dvec3& up);

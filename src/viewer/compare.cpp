@@ -60,6 +60,7 @@ Camera cameraOfBoth(const Scene& a, const Scene& b) {
 RunScan runOfBoth(const RunScan& own, const RunScan& other) {
     RunScan both = own;
     addRange(both.range, other.range);
+    addRange(both.bodyRange, other.bodyRange);
     both.deformation = std::max(own.deformation, other.deformation);
     return both;
 }
@@ -73,6 +74,14 @@ void shareRange(ChainFrame& a, ChainFrame& b) {
         f->scene.field.max = r.max;
         f->legend.min = r.min;
         f->legend.max = r.max;
+    }
+    // The bodies' colour bar too, where both colour them.
+    if (!a.scene.bodies.fieldColors || !b.scene.bodies.fieldColors) return;
+    FieldRange body{a.scene.bodies.field.min, a.scene.bodies.field.max};
+    addRange(body, {b.scene.bodies.field.min, b.scene.bodies.field.max});
+    for (ChainFrame* f : {&a, &b}) {
+        f->scene.bodies.field.min = f->legend.bodies.min = body.min;
+        f->scene.bodies.field.max = f->legend.bodies.max = body.max;
     }
 }
 

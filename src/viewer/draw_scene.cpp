@@ -102,7 +102,7 @@ DrawStats drawScene(StripRenderer& renderer, const Scene& scene, const Camera& c
         }
         for (int g = 0; g < 2 && bodies; ++g)
             if ((styles[g].color.a < 1.0f) == bool(translucent) && !groups[g].poses.empty())
-                stats.add(bodies->draw(groups[g], styles[g], scene.field, view));
+                stats.add(bodies->draw(groups[g], styles[g], scene.bodies.field, view));
     }
     if (!scene.highlights.empty() && !prepared.empty()) stats.add(drawHighlights(renderer, scene, prepared.front(), view, path));
     return stats;

@@ -275,6 +275,7 @@ BodyDraw bodyGroup(const SceneBodies& b, bool pulleys) {
 
 BodyStyle bodyStyle(const Scene& scene, bool pulleys, const Camera& camera) {
     BodyStyle style;
+    style.fieldColors = scene.bodies.fieldColors;
     if (!pulleys) return style;  // pins: steel, opaque
     style.color = {0.46f, 0.52f, 0.6f, 1.0f};
     const SceneBodies& b = scene.bodies;

@@ -63,6 +63,9 @@ struct SceneBodies {
     std::vector<uint8_t> isPulley; // per body: a sheave (drawn per `pulleys`, the rest per `pins`)
     bool pins = true;
     PulleyDisplay pulleys = PulleyDisplay::Cut;
+    // Coloured by BodyPose::field through `field` (settings `bodyfield`), else plain steel.
+    bool fieldColors = false;
+    FieldStyle field;
     // The chain's mid-plane (Cut keeps what lies beyond it from the camera).
     glm::dvec3 cutCentre{0.0}, cutNormal{0.0, 0.0, 1.0};
 };

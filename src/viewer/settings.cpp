@@ -280,6 +280,12 @@ std::vector<SettingKey> makeTable() {
     t.push_back(with(cliFlag(flagKey("field", [](ViewSettings& s) -> bool& { return s.view.fieldColors; }), "0"),
                      "field colours (else plain grey)", "--no-field", "Plain grey, no field colours", kDrawing, kRedraw,
                      always));
+    t.push_back(with(cliFlag(flagKey("bodyfield", [](ViewSettings& s) -> bool& { return s.view.bodyField; }), "1"),
+                     "the pins and sheaves coloured by the bodies' own field (the results' body field, e.g. the "
+                     "demo pins' contact force in N), with a second colour bar; its range follows `range` over the "
+                     "bodies' values (`fixed`: over all frames); plain where the run's bodies have no field",
+                     "--body-field", "Colour the pins and sheaves by the bodies' field (second colour bar)",
+                     kDrawing, kRescan));
     std::vector<SettingChoice> maps;
     for (ColorMap m : colorMaps()) maps.push_back({colorMapName(m), colorMapLabel(m)});
     t.push_back(with(choiceKey("map", maps,

@@ -174,12 +174,14 @@ ViewerStatus Viewer::status() const {
     if (!model_->haveFrame()) return st;
     st.warnings = model_->frame().warnings;
     st.fieldRange = model_->frame().fieldRange;
-    if (model_->settings().view.fieldColors) st.legend = model_->frame().legend;
+    if (model_->settings().view.fieldColors || !model_->frame().legend.bodies.title.empty())
+        st.legend = model_->frame().legend;
     const int p = model_->settings().picked;
     st.selection = selection();
     if (p >= 0 && size_t(p) < model_->frame().scene.strips.states.size())
         st.picked = pickedPlate(ci, model_->frame().scene.strips.states[size_t(p)], p, colorQuantity(ci, model_->shownView(model_->settings().view)));
     st.bodies = ci.bodyCount();
+    if (ci.bodiesHaveField && ci.bodyCount() > 0) st.bodyField = bodyFieldTitle(ci);
     const int body = drawer_->pickedBody();
     if (body >= 0 && size_t(body) < ci.bodyCount()) {
         const BodyType& t = ci.bodyTypes.at(ci.bodyType[size_t(body)]);
@@ -268,27 +270,23 @@ std::string statusJson(const ViewerStatus& s) {
     j["instanced"] = s.instanced;
     j["context"] = s.context;
     j["maxVertexUniformVectors"] = s.maxVertexUniformVectors;
-    if (s.legend) {
-        const Legend& l = *s.legend;
+    // A colour bar for the page's HTML legend: its title with the ticks' power of ten, the
+    // labels and their places along it (0 at min .. 1 at max), its map as a CSS gradient.
+    const auto bar = [&](const Legend& l) {
         const AxisTicks t = legendTicks(l);
-        std::vector<double> at;  // each tick's place along the bar, 0 (min) .. 1 (max)
+        std::vector<double> at;
         for (double v : t.values) at.push_back(legendFraction(l, v));
-        j["legend"] = {{"title", scaledTitle(l.title, t.exponent)},
-                       {"map", colorMapName(l.map)},
-                       {"min", l.min},
-                       {"max", l.max},
-                       {"ticks", t.labels},
-                       {"values", t.values},
-                       {"at", at},
-                       {"exponent", t.exponent},
-                       {"gradient", cssGradient(l.map)},
-                       {"range", rangeModeName(s.range)}};
-    } else {
-        j["legend"] = nullptr;
-    }
+        return json{{"title", scaledTitle(l.title, t.exponent)}, {"map", colorMapName(l.map)}, {"min", l.min},
+                    {"max", l.max}, {"ticks", t.labels}, {"values", t.values}, {"at", at},
+                    {"exponent", t.exponent}, {"gradient", cssGradient(l.map)}, {"range", rangeModeName(s.range)}};
+    };
+    j["legend"] = s.legend && !s.legend->title.empty() ? bar(*s.legend) : json(nullptr);
+    // The bodies' bar (settings `bodyfield`): their field's range, the same range mode.
+    j["bodyLegend"] = s.legend && !s.legend->bodies.title.empty() ? bar(bodyBarLegend(*s.legend)) : json(nullptr);
     j["picked"] = s.picked ? pickJson(*s.picked, s.time) : json(nullptr);
     j["selection"] = s.selection;
     j["bodies"] = s.bodies;
+    j["bodyField"] = s.bodyField.empty() ? json(nullptr) : json(s.bodyField);
     j["fields"] = s.fields;
     j["colorBy"] = s.colorBy;
     j["compare"] = s.compare;

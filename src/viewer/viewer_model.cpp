@@ -65,6 +65,7 @@ void ViewerModel::open(std::unique_ptr<FrameSource> frames, const std::string& n
     s->bodyMeshes = stripview::bodyMeshes(info);
     checkChainVertices(info, s->meshes, s->bodyMeshes, settings_.view);  // as render's bound, when it opens
     s->used = runMeshes(info, s->meshes, &s->bodyMeshes);
+    s->run.withBodies = settings_.view.bodyField;  // the bodies' field range scanned with the plates'
     const double wanted = std::isnan(settings_.time) ? info.frameTimes.front() : settings_.time;
     const double t = std::clamp(wanted, info.frameTimes.front(), info.frameTimes.back());
     std::vector<StripState> first;
@@ -188,6 +189,13 @@ void ViewerModel::adopt(ViewSettings next, const std::vector<std::string>& keys)
         source_->run = RunScan{};                     // the global range of the other quantity
         if (compare_) compare_->run = RunScan{};
     }
+    // The bodies' field asked for by a scan made without it: scanned again with it.
+    if (source_ && next.view.bodyField && !source_->run.withBodies) {
+        source_->run = RunScan{};
+        if (compare_) compare_->run = RunScan{};
+    }
+    if (source_) source_->run.withBodies = source_->run.withBodies || next.view.bodyField;
+    if (compare_) compare_->run.withBodies = compare_->run.withBodies || next.view.bodyField;
     for (const std::string& key : keys) {  // in order: the last of a refit and a camera wins
         const unsigned e = settingEffects(key);
         if (e & kRefit) {  // a preset view or a close-up: fitted
@@ -393,7 +401,8 @@ namespace {
 // Whether a picture of `view` depends on the run-wide scan: a range over the run, the run's
 // auto zoom, an envelope.
 bool usesScan(const ChainView& view, const QuantitySpec& q) {
-    return rangeOfRun(effectiveRange(view, q)) || view.autoZoom || q.envelope != Envelope::None;
+    return rangeOfRun(effectiveRange(view, q)) || view.autoZoom || q.envelope != Envelope::None ||
+           (view.bodyField && view.range != RangeMode::Frame);
 }
 
 // Adds frames of `source` to `run` for about kScanSliceMs from t0; true when the picture
@@ -403,10 +412,16 @@ bool scanSlice(FrameSource& source, const QuantitySpec& q, RunScan& run, const C
     const bool uses = usesScan(view, q);
     bool changed = false;
     std::vector<StripState> states;
+    std::vector<BodyPose> poses;
+    const bool bodies = run.withBodies && info.bodiesHaveField && info.bodyCount() > 0;
     while (run.frames < info.frameCount() && msSince(t0) < kScanSliceMs) {
         if (!source.readyOrRequest(run.frames)) break;  // dataArrived() brings the next step
         source.readFrame(run.frames, states, q.field);
         showQuantity(info, q, states);
+        if (bodies) {
+            source.readBodyPoses(run.frames, poses);
+            run.addBodies(poses);
+        }
         run.add(info, states, q);
         if (uses && (run.frames == info.frameCount() || run.frames % 64 == 0)) changed = true;
     }

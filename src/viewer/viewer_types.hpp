@@ -61,6 +61,11 @@ struct ChainView {
     DeformOptions kinematics;
     bool undeformedOverlay = false;  // the rigidly placed rest shape (zoom 0), translucent green
     bool fieldColors = true;
+    // The rigid bodies (pins, sheaves) coloured by their own field (the results' body field,
+    // e.g. the demo pins' contact force in N) with a second colour bar: settings `bodyfield`.
+    // Its range follows `range` over the bodies' values (fixed: over the run, as the fixed
+    // bounds are the plates'); a run whose bodies carry no field draws them plain.
+    bool bodyField = false;
     // Auto, Global, Symmetric and Frame ranges are widened to the enclosing round ticks of the
     // legend (io/ticks.hpp's widenedTicks), a fixed one is kept.
     RangeMode range = RangeMode::Auto;
@@ -167,13 +172,14 @@ struct ViewerStatus {
     std::string batching, context;
     int batchSize = 0, maxVertexUniformVectors = 0;
     bool instanced = false;
-    std::optional<Legend> legend;  // when field colours are on
+    std::optional<Legend> legend;  // when field colours (or the bodies' field colours) are on
     RangeMode range = RangeMode::Global;
     std::optional<PickedPlate> picked;
     std::vector<int> selection;  // Viewer::selection(): the picked plates, `picked` the last
     // The rigid body under the last pick, when a pick hit one (a pin, a sheave): its index in
     // the chain's bodies, its type's name and kind ("pin", "sheave", "mesh").
     int pickedBody = -1;
+    std::string bodyField;  // the bodies' field as a title ("contact force [N]"), "" when they carry none
     std::string pickedBodyType, pickedBodyKind;
     size_t bodies = 0;  // rigid bodies in the chain
     std::vector<std::string> fields;  // the plates' field names, the shown (or read) one first

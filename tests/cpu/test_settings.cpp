@@ -347,7 +347,8 @@ TEST(SettingsTable, FormatSettingsWritesTheTablesOrder) {
               "&lod=fine&focus=1:4&pick=2&track=3&follow=position&chainmap=1&aa=on&layout=side&cam=0,-1,0,0,0,0,0,0,1");
     std::string order;
     for (const SettingKey& k : settingKeys()) order += k.name + " ";
-    EXPECT_EQ(order, "zoom time mode rigid overlay normal field map range min max ticks notation view speed loop fraction tess "
+    EXPECT_EQ(order, "zoom time mode rigid overlay normal field bodyfield map range min max ticks notation view speed loop "
+                     "fraction tess "
                      "colorby pins pulleys lod focus pick track follow chainmap aa layout legend fontScale samples deform instancing batch cam "
                      "canvas webgl links across ");
 }
