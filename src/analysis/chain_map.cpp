@@ -112,9 +112,11 @@ ChainMapReader::ChainMapReader(const ChainInfo& info, const QuantitySpec& quanti
         throw InputError(quantitySpecName(info, quantity) + ": an envelope has one value per plate, not a map over time");
     if (by == MapAxis::Position && (bins < 1 || bins > 100000))
         throw InputError("bins: " + std::to_string(bins) + " out of range (1 .. 100000)");
+    if (by == MapAxis::Body && (!info.bodiesHaveField || info.bodyCount() == 0))
+        throw InputError(info.bodyCount() == 0 ? "body-field: the run has no bodies" : "body-field: the run's bodies carry no field");
     m_.by = by;
     m_.quantity = quantity;
-    m_.columns = by == MapAxis::Plate ? info.plateCount() : bins;
+    m_.columns = by == MapAxis::Plate ? info.plateCount() : by == MapAxis::Body ? info.bodyCount() : bins;
     frames_ = framesInWindow(info, window);
     group_ = maxRows > 0 && frames_.size() > maxRows ? (frames_.size() + maxRows - 1) / maxRows : 1;
     const size_t rows = (frames_.size() + group_ - 1) / group_;
@@ -136,14 +138,31 @@ void ChainMapReader::setPath(const std::vector<StripState>& frame0, const PathFr
     havePath_ = true;
 }
 
+namespace {
+
+// Starts a row of `m` at frame k when `first` (the first frame of a group of rows taken together).
+void startRow(ChainMap& m, size_t k, double time, bool first) {
+    if (!first) return;
+    m.time.push_back(time);
+    m.frame.push_back(k);
+    m.values.resize(m.values.size() + m.columns, kNaN);
+    ++m.rows;
+}
+
+}  // namespace
+
+void ChainMapReader::addBodies(const std::vector<BodyPose>& poses) {
+    const size_t k = frames_[next_];
+    startRow(m_, k, info_.frameTimes[k], next_ % group_ == 0);
+    double* r = &m_.values[(m_.rows - 1) * m_.columns];
+    for (size_t i = 0; i < poses.size() && i < m_.columns; ++i)
+        if (std::isfinite(poses[i].field)) r[i] = peak(r[i], double(poses[i].field));
+    ++next_;
+}
+
 void ChainMapReader::add(const std::vector<StripState>& states) {
     const size_t k = frames_[next_];
-    if (next_ % group_ == 0) {
-        m_.time.push_back(info_.frameTimes[k]);
-        m_.frame.push_back(k);
-        m_.values.resize(m_.values.size() + m_.columns, kNaN);
-        ++m_.rows;
-    }
+    startRow(m_, k, info_.frameTimes[k], next_ % group_ == 0);
     std::fill(row_.begin(), row_.end(), kNaN);
     std::vector<double> pos;
     double loop = 0;
@@ -169,6 +188,11 @@ void ChainMapReader::step(FrameSource& source, size_t frames) {
     }
     for (size_t n = 0; n < frames && !done(); ++n) {
         if (!source.readyOrRequest(nextFrame())) return;
+        if (by_ == MapAxis::Body) {
+            source.readBodyPoses(nextFrame(), poses_);
+            addBodies(poses_);
+            continue;
+        }
         source.readFrame(nextFrame(), states_, m_.quantity.field);
         add(states_);
     }
@@ -205,21 +229,23 @@ MapRange effectiveMapRange(MapRange range, const QuantitySpec& q, ColorMap map) 
 
 HeatmapPlot chainMapPlot(const ChainMap& m, const ChainInfo& info, MapRange range, ColorMap map, double fixedMin,
                          double fixedMax) {
-    range = effectiveMapRange(range, m.quantity, map);
+    // The bodies' field: a plain field (Auto is Global), by body.
+    range = m.by == MapAxis::Body && range == MapRange::Auto ? MapRange::Global : effectiveMapRange(range, m.quantity, map);
+    const std::string what = m.by == MapAxis::Body ? bodyFieldTitle(info) : quantityTitle(info, m.quantity);
     HeatmapPlot p;
-    p.title = quantityTitle(info, m.quantity) + (m.by == MapAxis::Plate ? ", by plate" : ", by position") +
+    p.title = what + (m.by == MapAxis::Plate ? ", by plate" : m.by == MapAxis::Body ? ", by body" : ", by position") +
               (range == MapRange::Frame       ? " (range per frame)"
                : range == MapRange::Fixed     ? " (fixed range)"
                : range == MapRange::Symmetric ? " (centred at 0)"
                                               : "");
-    p.barLabel = quantityTitle(info, m.quantity);
+    p.barLabel = what;
     p.yLabel = "time [s]";
-    p.xLabel = m.by == MapAxis::Plate ? "plate" : "position along the chain [m]";
+    p.xLabel = m.by == MapAxis::Plate ? "plate" : m.by == MapAxis::Body ? "body" : "position along the chain [m]";
     p.rows = m.rows;
     p.columns = m.columns;
     p.values = m.values;
     p.map = map;
-    if (m.by == MapAxis::Plate) p.xMin = -0.5, p.xMax = double(m.columns) - 0.5;
+    if (m.by != MapAxis::Position) p.xMin = -0.5, p.xMax = double(m.columns) - 0.5;
     else p.xMin = 0, p.xMax = m.binWidth * double(m.columns);
     if (!m.time.empty()) {
         // Rows are frames: row r covers its time +- half a step to the neighbours.
@@ -264,10 +290,11 @@ HeatmapPlot chainMapPlot(const ChainMap& m, const ChainInfo& info, MapRange rang
 
 std::string chainMapCsv(const ChainMap& m, const ChainInfo& info) {
     char buf[64];
-    const std::string q = quantityTitle(info, m.quantity);
+    const std::string q = m.by == MapAxis::Body ? bodyFieldTitle(info) : quantityTitle(info, m.quantity);
     std::string out = "time [s]";
     for (size_t c = 0; c < m.columns; ++c) {
         if (m.by == MapAxis::Plate) std::snprintf(buf, sizeof buf, " @ plate %zu", c);
+        else if (m.by == MapAxis::Body) std::snprintf(buf, sizeof buf, " @ body %zu", c);
         else std::snprintf(buf, sizeof buf, " @ s %.9g m", (double(c) + 0.5) * m.binWidth);
         out += "," + csvCell(q + buf);  // RFC 4180: a name may hold a comma
     }

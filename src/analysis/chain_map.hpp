@@ -1,7 +1,8 @@
 // Chain maps: a quantity over time (rows, one per frame) and across the chain (columns),
 // either per plate (--by plate: column i follows plate i as it runs round) or per position
 // along the chain's path (--by position: fixed in space, so the spans and the wraps are
-// stationary bands while the plates move through them).
+// stationary bands while the plates move through them); or the bodies' field over time, a
+// column per body (MapAxis::Body, `map --body-field`).
 //
 // How to use:
 //   ChainMap m = computeChainMap(source, parseQuantitySpec(info, "strain"), MapAxis::Position, 400);
@@ -34,7 +35,9 @@
 
 namespace stripview {
 
-enum class MapAxis { Plate, Position };
+// Body: a column per rigid body (pins, sheaves), the bodies' own field (ChainInfo::bodyField;
+// the quantity is not used); InputError for a run whose bodies carry none.
+enum class MapAxis { Plate, Position, Body };
 // The colour range, as render's --range: over every value of the map, per row (frame), given,
 // centred at zero over every value (-m..m, m the largest magnitude), or Auto: Symmetric for a
 // signed quantity on a diverging map, else Global (effectiveMapRange).
@@ -113,6 +116,8 @@ private:
     ChainMap m_;
     std::vector<double> row_;
     std::vector<StripState> states_;
+    std::vector<BodyPose> poses_;
+    void addBodies(const std::vector<BodyPose>& poses);
 };
 
 // The map as a heatmap with its axes named ("plate", "position along the chain [m]", "time

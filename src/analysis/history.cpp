@@ -51,8 +51,14 @@ HistoryReader::HistoryReader(const ChainInfo& info, HistoryRequest request) : in
     for (const QuantitySpec& q : q_.quantities)
         if (q.envelope != Envelope::None)
             throw InputError(quantitySpecName(info, q) + ": an envelope has no time history (use the quantity itself)");
-    if (q_.quantities.empty()) throw InputError("no quantity asked");
-    if (q_.plates.empty() && !q_.hasProbe) throw InputError("no plate and no probe asked");
+    for (size_t b : q_.bodies)
+        if (b >= info.bodyCount())
+            throw InputError("body " + std::to_string(b) + " out of range (" + std::to_string(info.bodyCount()) +
+                             " bodies" + (info.bodyCount() ? ", 0 .. " + std::to_string(info.bodyCount() - 1) : "") + ")");
+    if (!q_.bodies.empty() && !info.bodiesHaveField)
+        throw InputError("bodies: the run's bodies carry no field (info: \"bodies ..., no field\")");
+    if (q_.quantities.empty() && (!q_.plates.empty() || q_.hasProbe)) throw InputError("no quantity asked");
+    if (q_.plates.empty() && !q_.hasProbe && q_.bodies.empty()) throw InputError("no plate, no probe and no body asked");
 
     for (size_t p : q_.plates)
         for (const QuantitySpec& q : q_.quantities)
@@ -63,6 +69,9 @@ HistoryReader::HistoryReader(const ChainInfo& info, HistoryRequest request) : in
         for (const QuantitySpec& q : q_.quantities)
             h_.columns.push_back({columnName("probe", info, q), quantitySpecName(info, q), quantityUnit(info, q), -1});
     }
+    for (size_t b : q_.bodies)
+        h_.columns.push_back({"body " + std::to_string(b) + " " + bodyFieldTitle(info), "body_field",
+                              printable(info.bodyField.unit), -1, long(b)});
     h_.values.resize(h_.columns.size());
     for (const QuantitySpec& q : q_.quantities)
         if (std::find(fields_.begin(), fields_.end(), q.field) == fields_.end()) fields_.push_back(q.field);
@@ -108,6 +117,10 @@ void HistoryReader::step(FrameSource& source, size_t frames) {
                 }
                 row.push_back(v);
             }
+        }
+        if (!q_.bodies.empty()) {
+            source.readBodyPoses(k, poses_);
+            for (size_t b : q_.bodies) row.push_back(b < poses_.size() ? double(poses_[b].field) : kNaN);
         }
         h_.time.push_back(info_.frameTimes[k]);
         h_.frame.push_back(k);
@@ -167,9 +180,11 @@ std::string historyJson(const History& h, const std::string& source) {
     json j;
     j["source"] = printable(source);
     json columns = json::array();
-    for (const HistoryColumn& c : h.columns)
+    for (const HistoryColumn& c : h.columns) {
         columns.push_back({{"name", printable(c.name)}, {"quantity", printable(c.quantity)}, {"unit", printable(c.unit)},
                            {"plate", c.plate < 0 ? json() : json(c.plate)}});
+        if (c.body >= 0) columns.back()["body"] = c.body;
+    }
     j["columns"] = columns;
     std::string out = j.dump(1);
     out.resize(out.size() - 2);  // "\n}"
@@ -202,11 +217,15 @@ LinePlot historyPlot(const History& h, const std::string& title) {
             const HistoryColumn& c = h.columns[i];
             if (c.quantity != q) continue;
             if (panel.yLabel.empty()) {
-                // "plate 560 stress [MPa]" -> "stress [MPa]": the part after the plate's name.
-                const size_t at = c.plate < 0 ? 6 : c.name.find(' ', 6) + 1;
+                // "plate 560 stress [MPa]" -> "stress [MPa]": the part after the plate's (body's) name.
+                const size_t name = c.name.find(' ') + 1;  // "probe ", or "plate 560 " and "body 3 "
+                const size_t at = c.plate < 0 && c.body < 0 ? name : c.name.find(' ', name) + 1;
                 panel.yLabel = c.name.substr(at);
             }
-            panel.series.push_back({c.plate < 0 ? "probe" : "plate " + std::to_string(c.plate), h.time, h.values[i]});
+            const std::string who = c.body >= 0    ? "body " + std::to_string(c.body)
+                                    : c.plate < 0 ? "probe"
+                                                  : "plate " + std::to_string(c.plate);
+            panel.series.push_back({who, h.time, h.values[i]});
         }
         plot.panels.push_back(std::move(panel));
     }

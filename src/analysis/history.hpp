@@ -39,6 +39,9 @@ struct HistoryRequest {
     std::vector<QuantitySpec> quantities;  // instantaneous (an envelope is refused)
     bool hasProbe = false;
     glm::dvec3 probe{0.0};
+    // The bodies' field (ChainInfo::bodiesHaveField) of these bodies: a column each, after
+    // the plates' and the probe's ("body 3 contact force [N]", quantity "body_field").
+    std::vector<size_t> bodies;
     TimeWindow window;
 };
 
@@ -46,7 +49,8 @@ struct HistoryColumn {
     std::string name;      // "plate 560 stress [MPa]", "probe plate", "probe strain"
     std::string quantity;  // quantitySpecName: "field:stress", "strain"; "plate" for the probe's index
     std::string unit;
-    long plate = -1;       // -1: the probe's
+    long plate = -1;       // -1: the probe's (or a body's)
+    long body = -1;        // a body's field column: the body
 };
 
 struct History {
@@ -61,7 +65,8 @@ struct History {
 // 400 MB, as a map's cells; each row's time and frame are 16 B more).
 constexpr size_t kMaxHistoryValues = 50000000;
 
-// Throws InputError naming the plate ("plate 5000 out of range (1000 plates)"), the
+// Throws InputError naming the plate ("plate 5000 out of range (1000 plates)"), the body
+// ("body 5000 out of range (2002 bodies, 0 .. 2001)", "bodies: the run's bodies carry no field"), the
 // quantity ("max:strain: an envelope has no time history"), or rows past kMaxHistoryValues.
 History readHistory(FrameSource& source, const HistoryRequest& request, const PassProgress& progress = {});
 
@@ -86,6 +91,7 @@ private:
     History h_;
     std::vector<std::vector<StripState>> byField_;
     std::vector<StripState> all_;
+    std::vector<BodyPose> poses_;
 };
 
 // The nearest drawable plate's index to `point` among `states` (chord midpoints), -1 if none;
@@ -95,9 +101,10 @@ long nearestPlate(const std::vector<StripState>& states, const glm::dvec3& point
 // "time [s]" then the columns' names; numbers as %.17g (NaN: empty).
 std::string historyCsv(const History& h);
 // {"columns": [{"name", "quantity", "unit", "plate"}...], "time": [...], "frame": [...],
+//  (a body's column has "body" too, its "plate" null)
 //  "values": [[column 0 per row], ...]} (NaN: null).
 std::string historyJson(const History& h, const std::string& source);
-// One panel per quantity, one curve per plate (the probe's as "probe").
+// One panel per quantity, one curve per plate (the probe's as "probe", a body's "body 3").
 LinePlot historyPlot(const History& h, const std::string& title);
 // The quantities of the columns (not "plate"), in the order the columns first name them:
 // one plot panel each.

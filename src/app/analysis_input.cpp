@@ -36,9 +36,12 @@ bool parseIndex(const std::string& s, unsigned long long& out) {
 
 }  // namespace
 
-std::vector<size_t> parsePlateList(const ChainInfo& info, const std::string& text) {
-    std::vector<size_t> plates;
-    const size_t n = info.plateCount();
+namespace {
+
+// "560,561,600:603" of `what` ("plate", "body") below n, for option `option`.
+std::vector<size_t> parseIndexList(const std::string& option, const char* what, size_t n, const std::string& text) {
+    std::vector<size_t> out;
+    const std::string many = std::string(what) == "body" ? "bodies" : std::string(what) + "s";
     for (const std::string& part : splitCommas(text)) {
         const size_t colon = part.find(':');
         unsigned long long a = 0, b = 0;
@@ -46,14 +49,26 @@ std::vector<size_t> parsePlateList(const ChainInfo& info, const std::string& tex
                                                    : parseIndex(part.substr(0, colon), a) &&
                                                          parseIndex(part.substr(colon + 1), b) && a <= b;
         if (!ok)
-            throw InputError("--plates: '" + printable(part, 40) + "' is not a plate index or FIRST:LAST (e.g. 560,561,600:603)");
+            throw InputError(option + ": '" + printable(part, 40) + "' is not a " + what +
+                             " index or FIRST:LAST (e.g. " + (std::string(what) == "body" ? "3,7,10:12" : "560,561,600:603") + ")");
         if (b >= n)
-            throw InputError("--plates: plate " + std::to_string(b) + " out of range (" + std::to_string(n) +
-                             " plates, 0 .. " + std::to_string(n - 1) + ")");
-        if (b - a + plates.size() >= 10000) throw InputError("--plates: more than 10000 plates");
-        for (unsigned long long i = a; i <= b; ++i) plates.push_back(size_t(i));
+            throw InputError(option + ": " + what + " " + std::to_string(b) + " out of range (" + std::to_string(n) +
+                             " " + many + (n ? ", 0 .. " + std::to_string(n - 1) : std::string()) + ")");
+        if (b - a + out.size() >= 10000) throw InputError(option + ": more than 10000 " + many);
+        for (unsigned long long i = a; i <= b; ++i) out.push_back(size_t(i));
     }
-    return plates;
+    return out;
+}
+
+}  // namespace
+
+std::vector<size_t> parsePlateList(const ChainInfo& info, const std::string& text) {
+    return parseIndexList("--plates", "plate", info.plateCount(), text);
+}
+
+std::vector<size_t> parseBodyList(const ChainInfo& info, const std::string& text) {
+    if (info.bodyCount() == 0) throw InputError("--bodies: the run has no bodies");
+    return parseIndexList("--bodies", "body", info.bodyCount(), text);
 }
 
 std::vector<QuantitySpec> parseQuantityList(const ChainInfo& info, const std::string& option, const std::string& text) {

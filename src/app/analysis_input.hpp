@@ -16,6 +16,8 @@ namespace stripview::app {
 
 // "560,561,600:603" -> {560, 561, 600, 601, 602, 603}; each < the chain's plate count.
 std::vector<size_t> parsePlateList(const ChainInfo& info, const std::string& text);
+// The same for --bodies: each < the chain's body count (InputError for a run without bodies).
+std::vector<size_t> parseBodyList(const ChainInfo& info, const std::string& text);
 // "strain,field:stress" -> the specs (chain/quantity_spec.hpp), in that order; at most
 // kMaxQuantities (as many as a chain has fields), or InputError naming the option.
 constexpr size_t kMaxQuantities = 256;

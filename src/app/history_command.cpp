@@ -1,5 +1,6 @@
 // `stripview history FILE --plates 560,561 --quantity strain,field:stress -o h.csv`: per frame
-// the quantities of the plates (and of a probe's nearest plate), as CSV, JSON, or a plot
+// the quantities of the plates (and of a probe's nearest plate, and with `--body-field
+// --bodies 3,7` the bodies' field of those bodies), as CSV, JSON, or a plot
 // (PNG, JPEG, SVG, PDF). Reads only the asked plates' bytes per frame from a .svr (analysis/history.hpp).
 #include <cmath>
 #include <filesystem>
@@ -29,7 +30,8 @@ namespace stripview::app {
 namespace {
 
 struct HistoryArgs {
-    std::string input, output, plates, quantity = "strain", probe, compare;
+    std::string input, output, plates, quantity = "strain", probe, compare, bodies;
+    bool bodyField = false;
     double from = -std::numeric_limits<double>::infinity(), to = std::numeric_limits<double>::infinity();
     int width = 1000, height = 640;
 };
@@ -41,11 +43,17 @@ int runHistory(const HistoryArgs& a) {
         const std::string kind = outputKind(a.output, kinds);
         checkOutputName(a.output);  // before any work
         checkOutputIsNotInput(a.output, {a.input, a.compare});
-        if (a.plates.empty() && a.probe.empty()) throw InputError("give --plates, --probe or both");
+        if (a.bodyField && a.bodies.empty()) throw InputError("--body-field: give --bodies (e.g. --bodies 3,7)");
+        if (a.plates.empty() && a.probe.empty() && a.bodies.empty())
+            throw InputError("give --plates, --probe or both (or --bodies with --body-field)");
         std::unique_ptr<FrameSource> source = openRun(a.input);
         const ChainInfo& info = source->info();
         HistoryRequest q;
         if (!a.plates.empty()) q.plates = parsePlateList(info, a.plates);
+        if (!a.bodies.empty()) {
+            q.bodies = parseBodyList(info, a.bodies);
+            if (!info.bodiesHaveField) throw InputError("--bodies: the run's bodies carry no field");
+        }
         q.quantities = parseQuantityList(info, "--quantity", a.quantity);
         refuseDifference(q.quantities, info, "--quantity");
         if (!a.probe.empty()) q.probe = parsePoint("--probe", a.probe), q.hasProbe = true;
@@ -85,6 +93,9 @@ CommandRun addHistoryCommand(CLI::App& app) {
     cmd->add_option("--quantity", a->quantity, "quantities, comma separated: strain, twist, twist_rate, curvature, slope, field:NAME")
         ->capture_default_str();
     cmd->add_option("--probe", a->probe, "X,Y,Z in m: at each frame the plate whose chord midpoint is nearest");
+    cmd->add_option("--bodies", a->bodies, "bodies (pins, sheaves), e.g. 3,7 or 10:12: a column each of the bodies' field");
+    cmd->add_flag("--body-field", a->bodyField,
+                  "the bodies' own field (the results' body field, e.g. the demo pins' contact force in N) of --bodies");
     cmd->add_option("--compare", a->compare,
                     "B: a second run of the same chain; columns A, B and A - B, B interpolated at A's frame times "
                     "(rows: A's frames inside B's run)");

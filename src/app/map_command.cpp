@@ -1,6 +1,7 @@
 // `stripview map FILE --quantity strain --by plate|position -o map.png`: a chain map, time
 // down and plates (or positions along the chain's path) across, as a PNG heatmap with axes and
-// colour bar (PNG, JPEG, SVG, PDF), or as CSV (analysis/chain_map.hpp).
+// colour bar (PNG, JPEG, SVG, PDF), or as CSV (analysis/chain_map.hpp). `--body-field`: the
+// bodies' own field, a column per body.
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -32,6 +33,7 @@ struct MapArgs {
     double from = -std::numeric_limits<double>::infinity(), to = std::numeric_limits<double>::infinity();
     int width = 1000, height = 700;
     size_t bins = 400;
+    bool bodyField = false;
 };
 
 int runMap(const MapArgs& a) {
@@ -48,6 +50,8 @@ int runMap(const MapArgs& a) {
         if (range == MapRange::Fixed && !(a.rangeMin < a.rangeMax))
             throw InputError("--range fixed: needs --range-min < --range-max");
         if (range != MapRange::Fixed && given) throw InputError("--range-min/--range-max: only with --range fixed");
+        if (a.bodyField && a.by != "plate") throw InputError("--body-field: a column per body, not with --by " + a.by);
+        if (a.bodyField && !a.compare.empty()) throw InputError("--body-field: not with --compare");
         checkOutputName(a.output);  // before any work
         checkOutputIsNotInput(a.output, {a.input, a.compare});
         std::unique_ptr<FrameSource> source = openRun(a.input);
@@ -62,7 +66,7 @@ int runMap(const MapArgs& a) {
         const QuantitySpec qb = b ? quantitiesOfB(info, b.atA->info(), q, a.compare).front() : q.front();  // by name
         std::error_code ec;
         ProgressLine progress("map", std::filesystem::file_size(a.input, ec) > (16u << 20) && !ec);
-        const MapAxis by = a.by == "position" ? MapAxis::Position : MapAxis::Plate;
+        const MapAxis by = a.bodyField ? MapAxis::Body : a.by == "position" ? MapAxis::Position : MapAxis::Plate;
         const size_t maxRows = kind != "csv" ? size_t(a.height) : 0;  // a picture: no more rows than pixels
         ChainMap m = computeChainMap(*source, q.front(), by, a.bins, window,
                                      [&](size_t d, size_t t) { return progress(d, t); }, maxRows);
@@ -94,6 +98,9 @@ CommandRun addMapCommand(CLI::App& app) {
     cmd->add_option("--quantity", a->quantity, "strain, twist, twist_rate, curvature, slope or field:NAME")->capture_default_str();
     cmd->add_option("--by", a->by, "plate: a column per plate; position: bins along the chain path, fixed in space")
         ->check(CLI::IsMember({"plate", "position"}))->capture_default_str();
+    cmd->add_flag("--body-field", a->bodyField,
+                  "the bodies' own field instead (the results' body field, e.g. the demo pins' contact force in N): "
+                  "a column per body (pins, sheaves)");
     cmd->add_option("--bins", a->bins, "--by position: bins along the path")->capture_default_str()->check(CLI::Range(1, 100000));
     cmd->add_option("--range", a->range,
                     "colour range: global (all frames), frame (per row), fixed, symmetric (centred at zero), auto "
