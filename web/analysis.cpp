@@ -89,15 +89,23 @@ EMSCRIPTEN_KEEPALIVE const char* sv_quantities() {
 
 // Starts the histories of `plates` ("12,560") in `quantities` ("strain,field:stress");
 // 0, or 1 with sv_analysis_message() (a plate out of range, an unknown quantity).
-EMSCRIPTEN_KEEPALIVE int sv_history_start(const char* plates, const char* quantities) {
+// `bodies`: the bodies whose field is shown too (a picked pin's: `history --body-field --bodies`).
+EMSCRIPTEN_KEEPALIVE int sv_history_start(const char* plates, const char* quantities, const char* bodies) {
     Analysis& a = analysis();
     a.history.reset();
     stripview::Viewer* v = webViewer();
     try {
         if (!v || !v->hasSource()) throw stripview::InputError("no results open");
-        std::vector<size_t> list;
-        for (const std::string& p : split(plates)) list.push_back(size_t(std::strtoull(p.c_str(), nullptr, 10)));
-        a.history = std::make_unique<stripview::HistoryJob>(v->frameSource(), list, split(quantities), v->compareSource());
+        const auto indices = [](const char* text) {
+            std::vector<size_t> list;
+            for (const std::string& p : split(text)) list.push_back(size_t(std::strtoull(p.c_str(), nullptr, 10)));
+            return list;
+        };
+        // Plates alone: the quantities are theirs (a body's field needs none).
+        const std::vector<size_t> list = indices(plates);
+        a.history = std::make_unique<stripview::HistoryJob>(v->frameSource(), list,
+                                                            list.empty() ? std::vector<std::string>{"strain"} : split(quantities),
+                                                            v->compareSource(), indices(bodies));
         a.historyOpens = v->opens();
         a.historyCompares = v->compares();
         return 0;

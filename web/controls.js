@@ -14,7 +14,7 @@
   const $ = (id) => document.getElementById(id);
   let table = {};  // key -> {type, default, choices: [{value, label, menu}], ...}
   const kMenus = ['mode', 'normal', 'map', 'range', 'pulleys', 'speed'];  // <select id=KEY>
-  const kFlags = ['rigid', 'overlay', 'field', 'loop', 'pins'];         // <input type=checkbox id=KEY>
+  const kFlags = ['rigid', 'overlay', 'field', 'bodyfield', 'loop', 'pins'];  // <input type=checkbox id=KEY>
   const settingOf = (s, k) => s[k] ?? table[k].default;  // state() leaves out what is at its default
   const box = (k) => table[k].checkbox;  // {on, off}: the values the key's checkbox sets
   const noTrack = () => table.track.choices[0].value;  // track's one choice: no plate
@@ -98,19 +98,25 @@
     play.textContent = i.playing ? 'Pause' : 'Play';
     play.setAttribute('aria-pressed', i.playing ? 'true' : 'false');
 
-    const legend = $('legend');
-    legend.hidden = !i.legend;
-    if (i.legend) {
-      $('legend-title').textContent = i.legend.title;
-      $('legend-bar').style.background = i.legend.gradient;
-      // The round ticks the C++ legend has (image/legend.hpp), each at its place along the bar.
-      const box = $('legend-ticks');
-      while (box.children.length < i.legend.ticks.length) box.append(document.createElement('span'));
-      while (box.children.length > i.legend.ticks.length) box.lastChild.remove();
-      i.legend.ticks.forEach((label, k) => {
+    // The round ticks the C++ legend has (image/legend.hpp), each at its place along the bar.
+    const bar = (prefix, l) => {
+      $(`${prefix}-title`).textContent = l.title;
+      $(`${prefix}-bar`).style.background = l.gradient;
+      const box = $(`${prefix}-ticks`);
+      while (box.children.length < l.ticks.length) box.append(document.createElement('span'));
+      while (box.children.length > l.ticks.length) box.lastChild.remove();
+      l.ticks.forEach((label, k) => {
         box.children[k].textContent = label;
-        box.children[k].style.left = `${100 * i.legend.at[k]}%`;
+        box.children[k].style.left = `${100 * l.at[k]}%`;
       });
+    };
+    const legend = $('legend');
+    legend.hidden = !i.legend && !i.bodyLegend;
+    $('legend-field').hidden = !i.legend;
+    $('body-legend').hidden = !i.bodyLegend;
+    if (i.bodyLegend) bar('body-legend', i.bodyLegend);  // the pins' and sheaves' field (bodyfield=1)
+    if (i.legend) {
+      bar('legend', i.legend);
       const ofRun = i.legend.range === 'global' || i.legend.range === 'symmetric';
       const centred = i.legend.range === 'symmetric' ? ', centred at 0' : '';
       $('legend-range').textContent = ofRun
@@ -181,7 +187,7 @@
       sync();
     });
     for (const id of ['mode', 'normal', 'map', 'range', 'speed']) $(id).addEventListener('change', (e) => set(id, e.target.value));
-    for (const id of ['rigid', 'overlay', 'field', 'loop']) $(id).addEventListener('change', (e) => set(id, e.target.checked ? 1 : 0));
+    for (const id of ['rigid', 'overlay', 'field', 'bodyfield', 'loop']) $(id).addEventListener('change', (e) => set(id, e.target.checked ? 1 : 0));
     $('lod').addEventListener('change', (e) => set('lod', e.target.checked ? box('lod').on : box('lod').off));
     $('pins').addEventListener('change', (e) => set('pins', e.target.checked ? 1 : 0));
     $('pulleys').addEventListener('change', (e) => set('pulleys', e.target.value));

@@ -6,7 +6,8 @@
 //
 // The plates shown are the viewer's selection (sv_info's `selection`, owned by the C++ core:
 // viewer/gestures.hpp): a click on a plate in the 3D view shows its history; shift-click adds
-// a plate (or takes it away again). While two runs are compared (web/compare.js) the C++ side gives A, B and A - B
+// a plate (or takes it away again). A click on a pin or sheave of a run whose bodies carry a
+// field adds its field over time (`stripview history --body-field --bodies N`'s column). While two runs are compared (web/compare.js) the C++ side gives A, B and A - B
 // (`stripview history A --compare B`'s columns): A solid and B dashed in one chart per
 // quantity, A - B in its own. window.stripview.plots is the panel's API (the browser tests use it).
 'use strict';
@@ -18,7 +19,7 @@
   let kPalette = ['#000000'];
   let M = null, sv = null;
   const st = {
-    plates: [], quantities: ['strain'], charts: [], history: null, job: 0, time: NaN,
+    plates: [], bodies: [], picked: null, quantities: ['strain'], charts: [], history: null, job: 0, time: NaN,
     source: '', compare: '', done: false,
   };
 
@@ -29,13 +30,15 @@
   function refresh() {
     const job = ++st.job;
     st.done = false;
-    if (st.plates.length === 0 || st.quantities.length === 0) {
+    const plates = st.quantities.length ? st.plates : [];
+    if (plates.length === 0 && st.bodies.length === 0) {
       st.history = null;
       draw();
-      status(st.plates.length ? 'tick a quantity' : 'click a plate in the view (shift-click adds one)');
+      status(st.plates.length ? 'tick a quantity' : 'click a plate in the view (shift-click adds one), or a pin');
       return;
     }
-    if (ccall('sv_history_start', 'number', ['string', 'string'], [st.plates.join(','), st.quantities.join(',')])) {
+    if (ccall('sv_history_start', 'number', ['string', 'string', 'string'],
+              [plates.join(','), st.quantities.join(','), st.bodies.join(',')])) {
       status(ccall('sv_analysis_message', 'string', [], []));
       return;
     }
@@ -114,7 +117,7 @@
     // One chart per quantity, in the columns' order; curves per plate.
     const order = [];
     for (const c of h.columns) if (!order.includes(c.quantity)) order.push(c.quantity);
-    const plates = [...new Set(h.columns.map((c) => c.plate))];
+    const plates = [...new Set(h.columns.map(who))];
     const run = (c) => (c.name.match(/^(A - B |A |B )/) || [''])[0];  // comparing: whose column
     const width = Math.max(200, box.clientWidth - 4);
     const height = Math.max(90, Math.floor((box.clientHeight - 4) / order.length));
@@ -131,8 +134,8 @@
         axes: [{ values: tickLabels, ...(q === order[order.length - 1] ? { label: 'time [s]', size: 34, labelSize: 16 } : { size: 28 }) },
                { label, size: 64, labelSize: 16, values: tickLabels }],
         series: [{ label: 'time [s]' },
-                 ...cols.map((c) => ({ label: `${run(c)}plate ${c.plate}`, width: 1.5, spanGaps: false,
-                                       stroke: kPalette[plates.indexOf(c.plate) % kPalette.length],
+                 ...cols.map((c) => ({ label: `${run(c)}${who(c)}`, width: 1.5, spanGaps: false,
+                                       stroke: kPalette[plates.indexOf(who(c)) % kPalette.length],
                                        dash: run(c) === 'B ' ? [6, 4] : undefined, points: { show: false } }))],
         plugins: [cursorPlugin()],
       };
@@ -147,13 +150,16 @@
     }
   }
 
-  // The plates' colours, once for every chart.
+  // A column's curve: its plate's, or its body's (the bodies' field, `history --body-field`).
+  const who = (c) => (c.body != null ? `body ${c.body}` : `plate ${c.plate}`);
+
+  // The plates' (and bodies') colours, once for every chart.
   function legend(h) {
-    const plates = [...new Set(h.columns.map((c) => c.plate))];
+    const plates = [...new Set(h.columns.map(who))];
     const spans = plates.map((p, k) => {
       const span = document.createElement('span');
       span.style.color = kPalette[k % kPalette.length];
-      span.textContent = `\u25a0 plate ${p}`;
+      span.textContent = `\u25a0 ${p}`;
       return span;
     });
     if (h.columns.some((c) => c.name.startsWith('B '))) {
@@ -221,6 +227,13 @@
       st.plates = [...selection];
       again = true;
     }
+    // A picked pin or sheave of a run whose bodies carry a field: its field over time.
+    const picked = i.bodyField && i.pickedBody ? i.pickedBody.body : null;
+    if (picked !== st.picked) {
+      st.picked = picked;
+      st.bodies = picked === null ? [] : [picked];
+      again = true;
+    }
     if (again) refresh();
     if (i.time !== st.time) {
       st.time = i.time;
@@ -240,6 +253,7 @@
 
   window.stripview.plots = {
     plates: () => [...st.plates],
+    bodies: () => [...st.bodies],
     setPlates(list) { sv.select(list.map(Number)); },  // the viewer's selection, then onSync
     quantities: () => [...st.quantities],
     setQuantities(list) {

@@ -22,9 +22,10 @@ std::unique_ptr<ResampledSource> resampled(FrameSource& a, FrameSource* b) {
 }
 
 HistoryRequest historyRequest(const ChainInfo& info, std::vector<size_t> plates, const std::vector<std::string>& names,
-                              const TimeWindow& window) {
+                              const TimeWindow& window, const std::vector<size_t>& bodies) {
     HistoryRequest q;
     q.plates = std::move(plates);
+    q.bodies = bodies;
     q.window = window;
     for (const std::string& n : names) q.quantities.push_back(parseQuantitySpec(info, n));
     return q;
@@ -44,11 +45,12 @@ bool readFor(HistoryReader& r, FrameSource& source, Clock::time_point t0, double
 }  // namespace
 
 HistoryJob::HistoryJob(FrameSource& source, std::vector<size_t> plates, const std::vector<std::string>& quantities,
-                       FrameSource* compareWith)
+                       FrameSource* compareWith, const std::vector<size_t>& bodies)
     : source_(source),
       bAtA_(resampled(source, compareWith)),
-      reader_(source.info(), historyRequest(source.info(), plates, quantities, windowOf(source, compareWith))) {
-    if (bAtA_) readerB_ = std::make_unique<HistoryReader>(bAtA_->info(), historyRequest(source.info(), plates, quantities, {}));
+      reader_(source.info(), historyRequest(source.info(), plates, quantities, windowOf(source, compareWith), bodies)) {
+    if (bAtA_)
+        readerB_ = std::make_unique<HistoryReader>(bAtA_->info(), historyRequest(source.info(), plates, quantities, {}, bodies));
 }
 
 bool HistoryJob::step(double ms) {

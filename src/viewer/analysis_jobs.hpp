@@ -40,9 +40,10 @@ namespace stripview {
 
 class HistoryJob {
 public:
-    // compareWith: B (InputError when no frame of A is inside B's run).
+    // compareWith: B (InputError when no frame of A is inside B's run). bodies: columns of
+    // the bodies' field too (HistoryRequest::bodies; InputError as readHistory's).
     HistoryJob(FrameSource& source, std::vector<size_t> plates, const std::vector<std::string>& quantities,
-               FrameSource* compareWith = nullptr);
+               FrameSource* compareWith = nullptr, const std::vector<size_t>& bodies = {});
     // Reads frames for about `ms` milliseconds (at least one frame when its bytes are there);
     // true when the history is complete. A frame not ready yet ends the slice (it is asked for).
     bool step(double ms);

@@ -172,6 +172,38 @@ test('two picked plates draw two curves per quantity; the CSV download is what s
   await page.close();
 });
 
+// A picked pin's contact force over time (issue 32, item 5): a click on a pin of a run whose
+// bodies carry a field shows its field's history, the numbers `history --body-field`'s.
+test('a clicked pin shows its contact force over time, as stripview history --body-field', async () => {
+  const pins = join(outDir, 'plots-pins.svr');
+  native(['demo', '-o', pins, '--links', '50', '--across', '2', '--frames', '12', '--duration', '0.2', '--pin-forces']);
+  const page = await openViewer(browser, { query: kCanvas, hash: 'pulleys=off&field=0&bodyfield=1&view=top', file: pins });
+  // The pins are the only colourful pixels (grey plates, no sheaves): a spot inside one.
+  const shot = await screenshot(page, W, H, { legend: false });
+  const colourful = (x, y) => {
+    const o = 4 * (y * W + x), c = [shot.data[o], shot.data[o + 1], shot.data[o + 2]];
+    return Math.max(...c) - Math.min(...c) > 40;
+  };
+  const box = await page.locator('#canvas').boundingBox();
+  let body = null;
+  for (let y = 3; y < H - 3 && body === null; y += 2)
+    for (let x = 3; x < W - 3 && body === null; x += 2) {
+      if (!colourful(x, y) || !colourful(x - 1, y) || !colourful(x + 1, y) || !colourful(x, y - 1) || !colourful(x, y + 1)) continue;
+      await page.mouse.click(box.x + x + 0.5, box.y + y + 0.5);
+      const i = await info(page);
+      if (i.pickedBody && i.pickedBody.kind === 'pin') body = i.pickedBody.body;
+    }
+  assert.notEqual(body, null, 'a pin clicked');
+  await page.waitForFunction((b) => window.stripview.plots.bodies().join() === String(b), body);
+  await plotsDone(page);
+  assert.deepEqual(await page.evaluate(() => window.stripview.plots.curves()), [1]);
+  const want = join(outDir, 'plots-pin-history.csv');
+  native(['history', pins, '--body-field', '--bodies', String(body), '-o', want]);
+  assertSameCsv(await page.evaluate(() => window.stripview.plots.csv()), readFileSync(want).toString());
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
 test('playing moves the time cursor in the plots; a press in a plot sets the time', async () => {
   const page = await openViewer(browser, { query: kCanvas, file: small });
   await page.evaluate(() => window.stripview.set('pick', 12));

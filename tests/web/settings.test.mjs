@@ -25,7 +25,7 @@ const readPage = (page) => page.evaluate(() => {
   const menu = (id) => ({ value: document.getElementById(id).value,
     options: [...document.getElementById(id).options].map((o) => ({ value: o.value, label: o.textContent })) });
   const menus = Object.fromEntries(['mode', 'normal', 'map', 'range', 'pulleys', 'speed', 'track'].map((id) => [id, menu(id)]));
-  const checks = Object.fromEntries(['rigid', 'overlay', 'field', 'loop', 'pins', 'lod', 'zoom-auto']
+  const checks = Object.fromEntries(['rigid', 'overlay', 'field', 'bodyfield', 'loop', 'pins', 'lod', 'zoom-auto']
     .map((id) => [id, document.getElementById(id).checked]));
   const views = [...document.querySelectorAll('[data-view]')].map((b) => ({ value: b.dataset.view, label: b.textContent }));
   return { table, menus, checks, views };
@@ -47,7 +47,7 @@ test(`${engine}: the page's menus, labels and defaults are the settings table's`
   assert.deepEqual(menus.track.options, [{ value: '-1', label: table.track.choices[0].label }, ...menuOf(table.follow)]);
   assert.equal(table.track.default, '-1');
   assert.equal(menus.track.value, '-1');
-  for (const key of ['rigid', 'overlay', 'field', 'loop', 'pins']) {
+  for (const key of ['rigid', 'overlay', 'field', 'bodyfield', 'loop', 'pins']) {
     assert.equal(table[key].type, 'flag');
     assert.equal(checks[key], table[key].default === '1', `${key}'s default`);
   }

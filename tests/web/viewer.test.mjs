@@ -524,6 +524,38 @@ test('view states with the legend and the chain map give native render\'s pictur
   await page.close();
 });
 
+// The pins coloured by their own field (issue 32, item 5): the checkbox sets bodyfield=1, the
+// HTML legend gets the bodies' bar (title and unit from the file), and the still picture with
+// both bars is native render's of the same state.
+test('the pins coloured by their contact force: a second bar, and the picture stripview render makes', async () => {
+  const pins = join(outDir, 'pins.svr');
+  native(['demo', '-o', pins, '--links', '50', '--across', '2', '--frames', '12', '--duration', '0.2', '--pin-forces']);
+  const page = await openViewer(browser, { query: kCanvas, file: pins });
+  assert.equal(await set(page, 'pulleys', 'off'), true);
+  await redrawn(page, await info(page));
+  const plain = await screenshot(page, W, H, { legend: false });
+  assert.equal((await info(page)).bodyLegend, null, 'no bodies\' bar while off');
+  await page.locator('#bodyfield').check();
+  await redrawn(page, await info(page));
+  const i = await info(page);
+  assert.match(await state(page), /bodyfield=1/);
+  assert.equal(i.bodyLegend.title, 'contact force [N]');
+  assert.equal(await page.locator('#body-legend').isVisible(), true);
+  assert.equal(await page.locator('#body-legend-title').textContent(), 'contact force [N]');
+  const coloured = await screenshot(page, W, H, { legend: false });
+  assert.ok(compare(plain, coloured, 24).differing > 100, 'the pins changed colour');
+  const web = await screenshot(page, W, H, { legend: true });
+  const file = join(outDir, 'native-body-field.png');
+  native(['render', pins, '--state', await state(page), '-o', file, '--width', String(W), '--height', String(H)], sameContext);
+  const d = compare(decodePng(readFileSync(file)), web, 24);
+  save('web-body-field.png', web);
+  save('native-body-field-vs-web.diff.png', d.diff);
+  assert.ok(d.fraction < 0.005, `${d.differing} pixels differ (diff: native-body-field-vs-web.diff.png)`);
+  assert.ok(d.mean < 1.0, `mean channel difference ${d.mean}`);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
 test('mouse orbit, pan and dolly move the camera; fit and presets bring it back', async () => {
   const page = await openViewer(browser, { query: kCanvas });
   const fitted = await screenshot(page, W, H, { legend: false });
