@@ -82,6 +82,9 @@ const KeyAction kKeys[] = {
     {"o", [](Viewer& v) { return toggle(v, "overlay", v.settings().view.undeformedOverlay, "overlay", "no overlay"); }},
     {"n", [](Viewer& v) { return cycle(v, "normal") + " normals"; }},
     {"c", [](Viewer& v) { return toggle(v, "field", v.settings().view.fieldColors, "field colours", "no field colours"); }},
+    {"b", [](Viewer& v) {
+         return toggle(v, "bodyfield", v.settings().view.bodyField, "bodies by their field", "plain bodies");
+     }},
     {"m", [](Viewer& v) { return cycle(v, "map"); }},
     {"d", [](Viewer& v) {
          const bool lod = v.settings().view.lod != LodMode::Off;

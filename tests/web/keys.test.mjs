@@ -68,6 +68,8 @@ test(`${engine}: the native viewer's keys work on the focused canvas, not on a f
   await waitFor(page, (j) => j.zoom === zoom);
   assert.equal((await press('e')).mode, 'simplified', 'e: simplified kinematics');
   assert.equal((await press('o')).overlay, '1', 'o: the undeformed overlay');
+  assert.equal((await press('b')).bodyfield, '1', 'b: the bodies by their field');
+  assert.equal(await page.locator('#bodyfield').isChecked(), true);
   assert.equal((await press('i')).pins, '0', 'i: no pins');
   assert.equal((await press('p')).pulleys, 'off', 'p: pulleys cut -> off');
   assert.equal((await press('m')).map, 'cividis', 'm: the next colour map (the table: viridis, cividis, batlow, ...)');
