@@ -132,6 +132,8 @@ CommandRun addDemoCommand(CLI::App& app) {
     cmd->add_option("--seed", p->seed, "seed of the pitch sequence and the pin scatter")->capture_default_str();
     cmd->add_flag("!--no-pins", p->pins, "no rocker pins (rigid bodies) in the file");
     cmd->add_flag("!--no-pulleys", p->pulleys, "no pulley sheaves (rigid bodies) in the file");
+    cmd->add_flag("--pin-forces", p->pinForces,
+                  "the bodies carry a field: each rocker pin its contact force in N (the chain tension at its joint)");
     cmd->add_option("--append-every", *every,
                     "ms: append the frames one at a time, this far apart, as a solver writes a run "
                     "(a file being written that view --follow and the web page's ?follow=1 follow)")
