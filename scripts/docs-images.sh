@@ -112,6 +112,13 @@ picture compare compare-overlay.png @BIN render a.svr --compare b.svr --compare-
 picture compare compare-map.png @BIN map a.svr --compare b.svr --quantity field:stress -o @OUT \
   --width 800 --height 500
 
+# --- solver: docs/solver-writer.md, SVG drawn from the demo's bodies and a small run's export
+# (scripts/solver-drawings.py: the same script's --check is the ctest docs.solver_frames) ---
+for drawing in plate field sheave pins; do
+  picture solver "solver-$drawing.svg" /usr/bin/python3 "$PWD/scripts/solver-drawings.py" --bin @BIN \
+    --drawing "$drawing" -o @OUT
+done
+
 # --- gallery: docs/cli.md "Gallery: the paper's figures", `stripview gallery -o DIR` (one run
 # draws all of scenes/gallery/; each is then moved into place like the others) ---
 gallery_picture() {

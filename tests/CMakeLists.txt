@@ -94,6 +94,11 @@ if(NOT CMAKE_CROSSCOMPILING)
   endif()
   add_test(NAME export.vtk_readers COMMAND ${_vtk_check})
   set_tests_properties(export.vtk_readers PROPERTIES LABELS cpu TIMEOUT 120 SKIP_RETURN_CODE 77)
+  # docs/solver-writer.md's facts (a sheave's origin and cone, the facing sheave, the pin pair,
+  # the plate's axes, g per unit p) against `stripview demo`, `export` and `deform`: about 3 s.
+  add_test(NAME docs.solver_frames
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/solver-drawings.py --bin ${STRIPVIEW_TEST_BIN} --check)
+  set_tests_properties(docs.solver_frames PROPERTIES LABELS cpu TIMEOUT 60)
 endif()
 
 # GL tests (label gl): Mesa llvmpipe through headless EGL, run twice: in the default context

@@ -175,7 +175,7 @@ def write(path, times, plate_types, plate_type, kinematics, fields, bodies=None,
                 "outer_radius", "hub_radius", "hub_length"} | {"kind": "mesh", "vertices"
                 (N, 3), "triangles" (M, 3)}], "type": (bodies,) ints, "poses": (frames,
                 bodies, 7) position x y z and orientation w x y z, "field": optional (name,
-                unit, (frames, bodies))}; docs/results-format.md draws each kind's frame
+                unit, (frames, bodies))}; docs/solver-writer.md draws each kind's frame
     parameters  optional: what the run was made with, {"tension": (1500, "N"), "ratio": 1.6}
     """
     path = os.fspath(path)
