@@ -467,10 +467,14 @@ EMSCRIPTEN_KEEPALIVE void sv_compare_close() { app->viewer->closeCompare(); }
 EMSCRIPTEN_KEEPALIVE void sv_data_arrived() { app->viewer->dataArrived(); }
 
 // PNG bytes of the current view at width x height (antialiased offscreen render); their
-// address, 0 on failure (sv_message()). sv_screenshot_size() is their count.
+// address, 0 on failure (sv_message()). sv_screenshot_size() is their count. The picture and
+// its camera are native render's at that size, not the canvas's beside the HTML legend:
+// `legend` 1, the legend and text burnt in; 0, neither, fitted as render --no-legend; 2,
+// neither, the model where 1 has it (stripview::ShotFit::ForLegend).
 EMSCRIPTEN_KEEPALIVE const uint8_t* sv_screenshot(int width, int height, int transparent, int legend) {
     try {
-        app->png = app->viewer->screenshotPng(width, height, transparent != 0, legend != 0);
+        app->png = app->viewer->screenshotPng(width, height, transparent != 0, legend == 1,
+                                              legend == 2 ? stripview::ShotFit::ForLegend : stripview::ShotFit::AsDrawn);
         return app->png.data();
     } catch (const std::exception& e) {
         fail(e.what());

@@ -14,7 +14,9 @@
 // a frame) and the viewer antialiases the picture at rest (the aa key, viewer/viewer.hpp).
 //
 // window.stripview is the page's API (the browser tests use it too): ready (a promise),
-// set(key, value), command(name), state(), info(), pick(x, y), screenshot(w, h, options),
+// set(key, value), command(name), state(), info(), pick(x, y), screenshot(w, h, options)
+// (PNG bytes: native render's picture at w x h, options transparent, legend true (burnt in),
+// false (none, fitted without it) or 'room' (none, the model where `true` has it)),
 // openFile(file), recordVideo(options) (a Blob), videoFormats() (which the browser encodes),
 // onSync(fn) (fn(info) after every update: the analysis panel, web/plots.js); plots and
 // chainMap are web/plots.js's and web/chain-map.js's.
@@ -109,7 +111,8 @@
 
   function screenshot(width, height, options = {}) {
     const ptr = M.ccall('sv_screenshot', 'number', ['number', 'number', 'number', 'number'],
-                        [width, height, options.transparent ? 1 : 0, options.legend === false ? 0 : 1]);
+                        [width, height, options.transparent ? 1 : 0,
+                         options.legend === 'room' ? 2 : options.legend === false ? 0 : 1]);
     if (!ptr) throw new Error(M.ccall('sv_message', 'string', [], []));
     return M.HEAPU8.slice(ptr, ptr + M._sv_screenshot_size());
   }

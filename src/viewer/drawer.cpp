@@ -323,12 +323,18 @@ void Drawer::setSceneSizes(int width, int height) {
     model_.frame().scene.height = model_.compareFrame().scene.height = height;
 }
 
-Image Drawer::screenshot(int width, int height, bool transparent, bool overlays) {
+Image Drawer::screenshot(int width, int height, bool transparent, bool overlays, ShotFit fit) {
     if (lost_) throw std::runtime_error("screenshot: the GL context is lost; try again once it is restored");
     if (!model_.hasSource() ||
         ((model_.pictureOwed() || !model_.haveFrame()) && !model_.prepare(model_.viewWidth(width), height)))  // the state as set
         throw std::runtime_error("screenshot: nothing to show yet (the file is still being read?)");
     setSceneSizes(width, height);
+    // The camera render fits at this size for what is drawn; the front end's back after.
+    struct Shot {
+        ViewerModel& m;
+        Shot(ViewerModel& model, bool legend) : m(model) { m.beginShot(legend); }
+        ~Shot() { m.endShot(); }
+    } shot(model_, overlays || fit == ShotFit::ForLegend);
     const int samples = model_.settings().samples;
     if (!shotTarget_ || shotTarget_->width() != width || shotTarget_->height() != height || shotSamples_ != samples) {
         shotTarget_ = std::make_unique<RenderTarget>(caps_, width, height, 1);

@@ -58,7 +58,7 @@ public:
     int plateAt(int x, int y);
     int pickedBody() const { return pickedBody_; }  // the body under the last pick, or -1
 
-    Image screenshot(int width, int height, bool transparent, bool overlays);
+    Image screenshot(int width, int height, bool transparent, bool overlays, ShotFit fit = ShotFit::AsDrawn);
 
     void contextLost();
     void contextRestored(GetProc getProc);

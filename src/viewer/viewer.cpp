@@ -95,12 +95,12 @@ void Viewer::drawAtRest(const DrawTarget& target) { drawer_->drawAtRest(target);
 void Viewer::contextLost() { drawer_->contextLost(); }
 void Viewer::contextRestored(GetProc getProc) { drawer_->contextRestored(getProc); }
 
-Image Viewer::screenshot(int width, int height, bool transparent, bool overlays) {
-    return drawer_->screenshot(width, height, transparent, overlays);
+Image Viewer::screenshot(int width, int height, bool transparent, bool overlays, ShotFit fit) {
+    return drawer_->screenshot(width, height, transparent, overlays, fit);
 }
 
-std::vector<uint8_t> Viewer::screenshotPng(int width, int height, bool transparent, bool overlays) {
-    return encodePng(screenshot(width, height, transparent, overlays));
+std::vector<uint8_t> Viewer::screenshotPng(int width, int height, bool transparent, bool overlays, ShotFit fit) {
+    return encodePng(screenshot(width, height, transparent, overlays, fit));
 }
 
 int Viewer::pick(int x, int y) {

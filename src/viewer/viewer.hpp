@@ -174,9 +174,11 @@ public:
     // the legend and text (setting `legend`) and the chain map corner (setting `chainmap`,
     // read to the end first) drawn over it as in the window: what `render`, video frames and
     // the viewers' screenshots are. Needs no draw before it (a headless model drawn at rest).
-    // Throws std::runtime_error when there is nothing to show yet.
-    Image screenshot(int width, int height, bool transparent, bool overlays);
-    std::vector<uint8_t> screenshotPng(int width, int height, bool transparent, bool overlays);
+    // Throws std::runtime_error when there is nothing to show yet. With the page's own legend
+    // (ViewerOptions::frameLegend off, reserve): the camera `render` fits (ShotFit).
+    Image screenshot(int width, int height, bool transparent, bool overlays, ShotFit fit = ShotFit::AsDrawn);
+    std::vector<uint8_t> screenshotPng(int width, int height, bool transparent, bool overlays,
+                                       ShotFit fit = ShotFit::AsDrawn);
 
     // WebGL context loss: drop every GL object (the calls are no-ops on a lost context);
     // restore: detect the caps again and rebuild them all.

@@ -373,6 +373,30 @@ void ViewerModel::fit() {
     orbiting_ = fitRequested_ = radiusPending_ = false;
 }
 
+void ViewerModel::beginShot(bool legend) {
+    shot_.reset();
+    if (legendDrawn_ && reserved_.empty()) return;                        // render, video, view
+    if (!haveCamera_ || !fitted_ || orbiting_ || fitRequested_) return;  // a camera of the user's
+    shot_ = ShotSaved{camera_, legendFit_, modelScale_, sceneRadius_, legendDrawn_, anchorPending_, radiusPending_, reserved_};
+    legendDrawn_ = legend;
+    reserved_.clear();
+    fit();  // at the scene's size, which the shot set
+    anchorPending_ = shot_->anchorPending;  // the tracking anchor is the front end's camera's
+}
+
+void ViewerModel::endShot() {
+    if (!shot_) return;
+    camera_ = shot_->camera;
+    legendFit_ = shot_->legendFit;
+    modelScale_ = shot_->modelScale;
+    sceneRadius_ = shot_->sceneRadius;
+    legendDrawn_ = shot_->legendDrawn;
+    anchorPending_ = shot_->anchorPending;
+    radiusPending_ = shot_->radiusPending;
+    reserved_ = std::move(shot_->reserved);
+    shot_.reset();
+}
+
 void ViewerModel::setReserved(const std::vector<LegendBox>& boxes) {
     const auto same = [](const LegendBox& a, const LegendBox& b) {
         return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1;

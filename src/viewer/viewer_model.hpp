@@ -142,6 +142,15 @@ public:
     // is still the fit (not orbited, not given by a state).
     void setLegendDrawn(bool drawn) { legendDrawn_ = drawn; }
     void setReserved(const std::vector<LegendBox>& boxes);
+    // A picture where the front end shows its own legend (the page's Save PNG, its recorded
+    // video): between beginShot and endShot the camera and the legend's fit are those
+    // `stripview render` fits at the frame's size as set, with no front-end boxes: beside the
+    // legend (as the settings say) when `legend`, else without it (`render --no-legend`).
+    // Only while the camera is still the fit (an orbited or given one stays) and only where
+    // the pictures do not draw the legend or boxes are reserved: for render, video and the
+    // native viewers nothing changes. endShot gives the front end's camera back.
+    void beginShot(bool legend);
+    void endShot();
 
     // --- the change set ---
     unsigned takeChanges();            // the bits above; kPicture stays until drawn()
@@ -199,6 +208,14 @@ private:
     bool legendDrawn_ = true;
     bool fitted_ = false;             // camera_ is the last fit's (no state's camera since)
     std::vector<LegendBox> reserved_;
+    struct ShotSaved {  // what beginShot changed
+        Camera camera;
+        LegendFit legendFit;
+        double modelScale, sceneRadius;
+        bool legendDrawn, anchorPending, radiusPending;
+        std::vector<LegendBox> reserved;
+    };
+    std::optional<ShotSaved> shot_;
     std::optional<PlatePose> trackAnchor_, trackNow_;
     bool anchorPending_ = true;  // the next fresh frame is where the camera was set
 

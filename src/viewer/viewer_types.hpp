@@ -24,6 +24,15 @@
 
 namespace stripview {
 
+// The camera of a screenshot where the front end shows its own legend beside the canvas (the
+// page; ViewerModel::beginShot): AsDrawn, `render`'s fit for what the picture draws (beside
+// the legend with the overlays, the fit without them as `render --no-legend`); ForLegend,
+// the fit beside the legend though the overlays are left out (the model where the picture
+// with the legend has it: its mask, or a picture to lay one's own legend on). Where the
+// pictures draw the legend themselves (render, video, the native viewers) both are the camera
+// as it is.
+enum class ShotFit { AsDrawn, ForLegend };
+
 // How the colour range is set (settings `range`; viewer/chain_view.hpp): per frame, over every
 // frame of the run, over every frame and centred at zero (-m..m, m the largest magnitude),
 // fixed, or Auto: Symmetric for a signed quantity on a diverging map, else Global.

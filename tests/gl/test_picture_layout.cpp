@@ -15,6 +15,7 @@
 #include "app/chain_input.hpp"
 #include "chain/demo_chain.hpp"
 #include "image/image.hpp"
+#include "render/render_target.hpp"
 #include "support/gl_context.hpp"
 #include "support/run_process.hpp"
 #include "support/small_demo.hpp"
@@ -171,4 +172,46 @@ TEST(PictureLayout, RenderTheHeadlessViewerAndVideoShareTheLayout) {
     const ImageDiff d = compareImages(withLegend, readPng(frame), 24);
     EXPECT_LE(d.meanChannelDiff, 1.0);
     EXPECT_LE(double(d.differingPixels) / (640 * 360), 0.02);
+}
+
+// The page's Save PNG (web/main.cpp: a viewer whose frames leave the legend to the page,
+// frameLegend off, with the HTML legend's box reserved) is render's picture: the camera fitted
+// at the picture's size for the burnt-in legend, not the canvas's beside the HTML box; left
+// without the overlays (ShotFit::ForLegend) it is the same camera, the model's mask, which no
+// legend pixel touches; without them (AsDrawn) it is render --no-legend's. The canvas's camera
+// is back after each.
+TEST(PictureLayout, ThePagesSaveIsRendersPicture) {
+    if (es2Run()) GTEST_SKIP() << "checked in the ES 3 run";
+    platform::Surface context = stripview::test::headlessContext(900, 560);
+    ViewerOptions pageOptions;
+    pageOptions.frameLegend = false;
+    Viewer still(context.procAddress(), {}), bare(context.procAddress(), {}), page(context.procAddress(), pageOptions);
+    const std::string state = "samples=1&view=top";
+    for (Viewer* v : {&still, &bare, &page}) {
+        v->setState(v == &bare ? state + "&legend=0" : state);
+        v->open(std::make_unique<DemoChain>(stripview::test::smallDemo(3, true)), "demo");
+        v->finishScan();
+    }
+    page.reserve({{620, 0, 900, 180}});  // the HTML legend over the canvas's top right
+    RenderTarget canvasTarget(detectCaps(context.procAddress()), 900, 560, 1);
+    page.drawAtRest({canvasTarget.framebuffer(), 900, 560});  // the canvas's frame: fitted beside the box
+    const std::string canvas = page.state();
+    const int w = 320, h = 180;
+    const Image rendered = still.screenshot(w, h, false, true);
+    EXPECT_LT(still.model().modelScale(), 1) << "the fit left room for the legend: this picture tests the layout";
+    const Image saved = page.screenshot(w, h, false, true);
+    EXPECT_EQ(page.state(), canvas) << "the canvas's camera back after the save";
+    EXPECT_EQ(saved.rgba, rendered.rgba) << "the page's save is render's picture";
+    const Image mask = page.screenshot(w, h, false, false, ShotFit::ForLegend);
+    Count n;
+    for (size_t i = 0; i < saved.rgba.size(); i += 4) {
+        const bool model = !background(mask, i), overlay = differs(saved, mask, i);
+        n.model += model, n.overlay += overlay, n.onModel += model && overlay;
+    }
+    EXPECT_GT(n.model, w * h / 20);
+    EXPECT_GT(n.overlay, w * h / 50) << "the legend is burnt in";
+    EXPECT_EQ(n.onModel, 0) << n.onModel << " legend pixels on the model";
+    EXPECT_EQ(page.screenshot(w, h, false, false).rgba, bare.screenshot(w, h, false, true).rgba)
+        << "without the legend: render --no-legend's picture";
+    EXPECT_EQ(page.state(), canvas);
 }

@@ -143,7 +143,12 @@ test('the fit leaves the HTML legend box free', { skip: engine === 'firefox' && 
       .map((v, i) => Math.round(v * (i % 2 ? ky : kx)));
   });
   assert.ok(box[0] >= 0 && box[2] <= w && box[3] <= h && box[2] - box[0] > w / 5, `the legend's box ${box} in ${w}x${h}`);
-  const shot = await screenshot(page, w, h, { legend: false });
+  // The canvas as shown (a Save PNG has the layout of native render, not the canvas's), with
+  // the HTML legend made invisible (its box, and so the fit, unchanged), cut to w x h.
+  await page.evaluate(() => { document.getElementById('legend').style.visibility = 'hidden'; });
+  const seen = await canvasPixels(page);
+  const shot = new PNG({ width: w, height: h });
+  for (let y = 0; y < h; ++y) seen.data.copy(shot.data, y * w * 4, y * seen.width * 4, (y * seen.width + w) * 4);
   save('legend-room.png', shot);
   let under = 0, model = 0;
   for (let y = 0; y < h; ++y)
@@ -155,6 +160,50 @@ test('the fit leaves the HTML legend box free', { skip: engine === 'firefox' && 
     }
   assert.ok(model > 0.05 * w * h, `${model} model pixels`);
   assert.equal(under, 0, `${under} model pixels under the legend's box ${box} (${outDir}/legend-room.png)`);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+// The page's Save PNG burns the legend and the text into the picture: its camera is the one
+// native `render` fits for them at the picture's size (viewer/picture_layout.hpp), not the
+// canvas's beside the HTML legend, so no legend or text pixel lies on the model (the mask:
+// the same save without the legend, the camera kept: legend 'room'), as
+// tests/gl/test_picture_layout.cpp checks natively; and the save is render's picture of the
+// same state. Chromium only, as above.
+test('Save PNG fits the model beside the burnt-in legend, as render does', { skip: engine === 'firefox' && 'no viewport resize under firefox here' }, async () => {
+  const page = await openViewer(browser, { query: 'links=50&across=2', file: small });
+  await page.setViewportSize({ width: 900, height: 560 });  // the HTML legend over the canvas
+  await waitFor(page, (k) => k.scan.done && k.height > 200 && !k.dirty);
+  for (const [view, w, h] of [['top', 640, 360], ['iso', 320, 180]]) {
+    await set(page, 'view', view);
+    await redrawn(page, await info(page));
+    const a = await screenshot(page, w, h, { legend: true });
+    const b = await screenshot(page, w, h, { legend: 'room' });
+    let overlay = 0, model = 0, onModel = 0;
+    for (let i = 0; i < a.data.length; i += 4) {
+      const fg = b.data[i] < 250 || b.data[i + 1] < 250 || b.data[i + 2] < 250;
+      const over = [0, 1, 2].some((c) => Math.abs(a.data[i + c] - b.data[i + c]) > 2);
+      model += fg;
+      overlay += over;
+      onModel += fg && over;
+    }
+    save(`save-png-${view}-${w}x${h}.png`, a);
+    assert.ok(model > 0.02 * w * h && overlay > 0.01 * w * h, `${view} ${w}x${h}: ${model} model, ${overlay} overlay pixels`);
+    assert.equal(onModel, 0, `${view} ${w}x${h}: ${onModel} legend or text pixels on the model (${outDir}/save-png-${view}-${w}x${h}.png)`);
+    if (view === 'top') {  // the same picture as native render of the same state and size
+      const file = join(outDir, 'native-save-png.png');
+      // Without the canvas's camera: render fits its own, as the save does.
+      const fitted = (await state(page)).split('&').filter((kv) => !kv.startsWith('cam=')).join('&');
+      native(['render', small, '--state', fitted, '-o', file, '--width', String(w), '--height', String(h)], sameContext);
+      const d = compare(decodePng(readFileSync(file)), a, 24);
+      save('native-vs-save-png.diff.png', d.diff);
+      assert.ok(d.fraction < 0.005, `against native render: ${d.differing} pixels differ (native-vs-save-png.diff.png)`);
+      // Without the legend: render --no-legend's fit, the HTML legend's box not kept either.
+      native(['render', small, '--state', fitted, '--no-legend', '-o', file, '--width', String(w), '--height', String(h)], sameContext);
+      const plain = compare(decodePng(readFileSync(file)), await screenshot(page, w, h, { legend: false }), 24);
+      assert.ok(plain.fraction < 0.005, `against native render --no-legend: ${plain.differing} pixels differ`);
+    }
+  }
   assert.deepEqual(page.problems, []);
   await page.close();
 });
@@ -511,7 +560,9 @@ test('view states with the legend and the chain map give native render\'s pictur
     }
     await redrawn(page, await info(page));
     const web = await screenshot(page, W, H, { legend: true });
-    const full = await state(page);  // the keys given and those the states before left set
+    // The keys given and those the states before left set, without the canvas's camera: the
+    // save fits its own beside the burnt-in legend (the view is a preset's fit), as render does.
+    const full = (await state(page)).split('&').filter((kv) => !kv.startsWith('cam=')).join('&');
     const file = join(outDir, `native-one-picture-${n}.png`);
     native(['render', small, '--state', full, '-o', file, '--width', String(W), '--height', String(H)], sameContext);
     const d = compare(decodePng(readFileSync(file)), web, 24);
