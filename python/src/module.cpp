@@ -198,6 +198,47 @@ void statesOf(const double* kinematics, const std::vector<const double*>& fields
     }
 }
 
+// The frames of stripview.write's arrays as a FrameSource, read in place: a frame's states are
+// made when the writer asks for them, so writing a run never holds a second copy of it (the
+// copy of every state first cost more than the writing; BENCHMARKS.md, "The Python package").
+// The arrays are held, and only read (no reference counting) while the GIL is released.
+class ArraySource final : public FrameSource {
+public:
+    ArraySource(ChainInfo info, Doubles kinematics, std::vector<Doubles> fields, std::vector<BodyPose> poses)
+        : info_(std::move(info)), kinematics_(std::move(kinematics)), fields_(std::move(fields)), poses_(std::move(poses)) {
+        kin_ = kinematics_.data();
+        for (const Doubles& f : fields_) field_.push_back(f.data());
+    }
+    const ChainInfo& info() const override { return info_; }
+
+protected:
+    void readPlates(size_t frame, size_t field, std::vector<StripState>& out) override {
+        check(frame, field);
+        const size_t plates = info_.plateCount();
+        out.resize(plates);
+        const double* k = kin_ + frame * plates * kKinematics;
+        const double* f = field_[field] + frame * plates * kFieldNumbers;
+        for (size_t i = 0; i < plates; ++i) out[i] = stateOf(k + i * kKinematics, f + i * kFieldNumbers);
+    }
+    void readBodies(size_t frame, std::vector<BodyPose>& out) override {
+        check(frame, 0);
+        const size_t n = info_.bodyCount();
+        out.assign(poses_.begin() + long(frame * n), poses_.begin() + long((frame + 1) * n));
+    }
+
+private:
+    void check(size_t frame, size_t field) const {
+        if (frame >= info_.frameCount() || field >= info_.fieldCount())
+            throw std::out_of_range("stripview.write: frame " + std::to_string(frame) + ", field " + std::to_string(field));
+    }
+    ChainInfo info_;
+    Doubles kinematics_;
+    std::vector<Doubles> fields_;
+    std::vector<BodyPose> poses_;
+    const double* kin_ = nullptr;
+    std::vector<const double*> field_;
+};
+
 // `fields`: (name, unit, (frames, plates, 4)) each, at least one; shapes checked by the caller.
 // `bodies`: None, or {"types": [dict], "type": [B] ints, "poses": (frames, B, 7) x y z w qx qy
 // qz, "field": None or (name, unit, (frames, B))}, checked by the caller.
@@ -218,18 +259,8 @@ void writeRun(const std::string& path, const Doubles& times, const py::list& typ
                         size_t(p.shape(0)) * size_t(p.shape(1)));
     }
     validateChainInfo(info, path);
-    const size_t frames = info.frameCount(), plates = info.plateCount();
-    std::vector<StripState> states;
-    std::vector<glm::dvec4> more;
-    states.reserve(frames * plates);
-    more.reserve(frames * plates * (values.size() - 1));
-    for (size_t k = 0; k < frames; ++k) {
-        std::vector<const double*> at;
-        for (const Doubles& v : values) at.push_back(v.data() + k * plates * kFieldNumbers);
-        statesOf(kinematics.data() + k * plates * kKinematics, at, plates, states, more);
-    }
-    MemorySource source(info, std::move(states), std::move(more), std::move(poses));
-    py::gil_scoped_release unlocked;
+    ArraySource source(std::move(info), kinematics, std::move(values), std::move(poses));
+    py::gil_scoped_release unlocked;  // ends before the source lets go of the arrays
     writeResults(path, source);
 }
 

@@ -59,9 +59,14 @@ def _array(name, value, ndim, last=None):
 
 
 def _finite(name, a):
-    if not np.isfinite(a).all():
-        where = np.argwhere(~np.isfinite(a))[0]
-        raise ValueError(f"{name}: not finite at index {tuple(int(i) for i in where)} ({a[tuple(where)]})")
+    # By slices of a million numbers: a mask of the whole run is a fresh allocation its size,
+    # whose page faults cost more than the check.
+    flat = a.reshape(-1)
+    for start in range(0, flat.size, 1 << 20):
+        part = flat[start:start + (1 << 20)]
+        if not np.isfinite(part).all():
+            where = np.unravel_index(start + int(np.argmax(~np.isfinite(part))), a.shape)
+            raise ValueError(f"{name}: not finite at index {tuple(int(i) for i in where)} ({a[where]})")
 
 
 def _plate_types(plate_types):

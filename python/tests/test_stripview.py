@@ -190,6 +190,18 @@ def test_bad_arguments_name_themselves_and_write_nothing(tmp_path, what, change,
     assert list(tmp_path.iterdir()) == []
 
 
+def test_a_number_past_the_first_slice_of_the_finite_check_is_named(tmp_path):
+    # The check goes by slices of 2^20 numbers: a NaN in a later one, at its index.
+    k = np.zeros((300, 1000, 10))
+    k[:, :, 3] = 0.0087
+    k[250, 7, 3] = np.nan
+    fields = [("stress", "MPa", np.zeros((300, 1000, 4)))]
+    with pytest.raises(ValueError) as e:
+        stripview.write(tmp_path / "run.svr", np.arange(300) * 1e-3, [TYPE], np.zeros(1000, dtype=int), k, fields)
+    assert "kinematics: not finite at index (250, 7, 3) (nan)" in str(e.value)
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_a_plate_longer_than_its_type_is_refused_by_the_library(tmp_path):
     times, k, fields = straight_run()
     with pytest.raises(ValueError) as e:

@@ -34,12 +34,17 @@ std::string num(double v) {
     return buf;
 }
 
-// Little-endian by shifts, so the file reads the same on any host.
+// Little-endian by shifts, so the file reads the same on any host; one append per number
+// (a byte at a time was most of a frame's encoding).
 void putU32(std::string& b, uint32_t v) {
-    for (int i = 0; i < 4; ++i) b += char((v >> (8 * i)) & 0xff);
+    char c[4];
+    for (int i = 0; i < 4; ++i) c[i] = char((v >> (8 * i)) & 0xff);
+    b.append(c, 4);
 }
 void putU64(std::string& b, uint64_t v) {
-    for (int i = 0; i < 8; ++i) b += char((v >> (8 * i)) & 0xff);
+    char c[8];
+    for (int i = 0; i < 8; ++i) c[i] = char((v >> (8 * i)) & 0xff);
+    b.append(c, 8);
 }
 void putF64(std::string& b, double v) {
     uint64_t u;
@@ -890,6 +895,13 @@ std::array<T, N> outwards(T x) {
 std::optional<Chord> recordOf(double a, double b, float dRounded) {
     const double mean = (a + b) * 0.5, h = 0.5 * double(dRounded);
     if (mean - h == a && mean + h == b) return Chord{mean, dRounded};  // nearly always: no search
+    // A record reads as ends whose difference is its chord but for the rounding of the two
+    // sums: ends farther from every chord searched (2 float steps each way) are no record's
+    // (a solver's doubles, every plate of them), and the search would find nothing.
+    const float d = std::fabs(dRounded);
+    const double step = double(std::nextafter(d, INFINITY)) - double(d);  // the larger of its two steps
+    const double reach = 3 * step + 8 * DBL_EPSILON * std::max(std::fabs(a), std::fabs(b));
+    if (!(std::fabs((b - a) - double(dRounded)) <= reach)) return std::nullopt;
     const std::array<double, 7> ms = outwards<7>(mean);
     for (float d : outwards<5>(dRounded)) {
         const double hd = 0.5 * double(d);
