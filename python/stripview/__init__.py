@@ -59,9 +59,14 @@ def _array(name, value, ndim, last=None):
 
 
 def _finite(name, a):
-    if not np.isfinite(a).all():
-        where = np.argwhere(~np.isfinite(a))[0]
-        raise ValueError(f"{name}: not finite at index {tuple(int(i) for i in where)} ({a[tuple(where)]})")
+    # By slices of a million numbers: a mask of the whole run is a fresh allocation its size,
+    # whose page faults cost more than the check.
+    flat = a.reshape(-1)
+    for start in range(0, flat.size, 1 << 20):
+        part = flat[start:start + (1 << 20)]
+        if not np.isfinite(part).all():
+            where = np.unravel_index(start + int(np.argmax(~np.isfinite(part))), a.shape)
+            raise ValueError(f"{name}: not finite at index {tuple(int(i) for i in where)} ({a[where]})")
 
 
 def _plate_types(plate_types):
@@ -175,7 +180,7 @@ def write(path, times, plate_types, plate_type, kinematics, fields, bodies=None,
                 "outer_radius", "hub_radius", "hub_length"} | {"kind": "mesh", "vertices"
                 (N, 3), "triangles" (M, 3)}], "type": (bodies,) ints, "poses": (frames,
                 bodies, 7) position x y z and orientation w x y z, "field": optional (name,
-                unit, (frames, bodies))}; docs/results-format.md draws each kind's frame
+                unit, (frames, bodies))}; docs/solver-writer.md draws each kind's frame
     parameters  optional: what the run was made with, {"tension": (1500, "N"), "ratio": 1.6}
     """
     path = os.fspath(path)
