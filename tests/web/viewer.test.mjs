@@ -597,7 +597,9 @@ test('the pins coloured by their contact force: a second bar, and the picture st
   assert.ok(compare(plain, coloured, 24).differing > 100, 'the pins changed colour');
   const web = await screenshot(page, W, H, { legend: true });
   const file = join(outDir, 'native-body-field.png');
-  native(['render', pins, '--state', await state(page), '-o', file, '--width', String(W), '--height', String(H)], sameContext);
+  // Without the canvas's camera: the save fits its own beside the burnt-in legend, as render does.
+  const fitted = (await state(page)).split('&').filter((kv) => !kv.startsWith('cam=')).join('&');
+  native(['render', pins, '--state', fitted, '-o', file, '--width', String(W), '--height', String(H)], sameContext);
   const d = compare(decodePng(readFileSync(file)), web, 24);
   save('web-body-field.png', web);
   save('native-body-field-vs-web.diff.png', d.diff);
