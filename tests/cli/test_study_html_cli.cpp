@@ -167,7 +167,8 @@ TEST(StudyHtmlCli, TableEqualsTheCsvAndACorruptRunIsItsLine) {
     const std::regex id(" id=\"([^\"]*)\"");
     for (std::sregex_iterator i(page.begin(), page.end(), id), end; i != end; ++i)
         EXPECT_TRUE(ids.insert((*i)[1]).second) << "id twice: " << (*i)[1];
-    EXPECT_GT(ids.size(), 10u);
+    // The page's own ids, and with Cairo the trend SVGs' glyph and clip ids, prefixed per plot.
+    EXPECT_GT(ids.size(), STRIPVIEW_WITH_CAIRO ? 10u : 1u);
 }
 
 TEST(StudyHtmlCli, MapAndViewerAreTheHtmlsOptions) {
