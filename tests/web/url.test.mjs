@@ -264,13 +264,12 @@ test(`${engine}: Open URL…, Copy link, and the link in a new page and in strip
   }
 });
 
-// The issue's large run: a run of STRIPVIEW_URL_TEST_MB megabytes (the issue's 200; CI's
-// default 40 keeps the test short: generating and scanning 200 MB take minutes there) made
-// by `stripview demo` at test time. A view of one frame at a time (fixed zoom, range=frame)
-// draws its first frame after under 1 MB; scrubbing to 10 random times fetches only the
-// frames those times need (nginx's access log); then range=global scans the whole run once,
-// equal to native `info`.
-const bigMb = Number(process.env.STRIPVIEW_URL_TEST_MB || 40);
+// The issue's large run: a run of STRIPVIEW_URL_TEST_MB megabytes (default the issue's 200)
+// made by `stripview demo` at test time. A view of one frame at a time (fixed zoom,
+// range=frame) draws its first frame after under 1 MB; scrubbing to 10 random times fetches
+// only the frames those times need (nginx's access log); then range=global scans the whole
+// run once, equal to native `info`.
+const bigMb = Number(process.env.STRIPVIEW_URL_TEST_MB || 200);
 test(`${engine}: a ${bigMb} MB run at a URL: first frame under 1 MB, scrubbing fetches only its frames, the scan equals info`, async () => {
   const dir = mkdtempSync(join(tmpdir(), 'stripview-large-'));
   const path = join(dir, 'large.svr');
