@@ -304,9 +304,31 @@ test(`${engine}: a ${bigMb} MB run at a URL: first frame under 1 MB, scrubbing f
     // Each time needs the frames around it: at most 2, each one request of at least 256 KiB.
     assert.ok(scrubRequests <= 20 && scrubBytes <= 20 * Math.max(frameBytes, 1 << 18), 'only the frames needed');
     assert.ok(scrubRequests >= 5, 'the scrubs fetched their frames');
+    // The main thread's long tasks (over 50 ms, Chromium's longtask entries) while the scan
+    // fetches and reads the run, against the same view at rest: what a Worker could take away.
+    const longTasks = () => page.evaluate(() => {
+      window.svLong = [];
+      new PerformanceObserver((l) => { for (const e of l.getEntries()) window.svLong.push(e.duration); })
+        .observe({ type: 'longtask', buffered: false });
+    });
+    const longTaskSummary = () => page.evaluate(() => {
+      const d = window.svLong || [];
+      return { count: d.length, max: Math.round(Math.max(0, ...d)), total: Math.round(d.reduce((a, b) => a + b, 0)) };
+    });
+    if (engine === 'chromium') await longTasks();
     t0 = Date.now();
     await page.evaluate(() => window.stripview.set('range', 'global'));
     const i = await waitFor(page, (x) => x.scan.done && !x.waiting && !x.dirty, 240000);
+    if (engine === 'chromium') {
+      const scanMs = Date.now() - t0, busy = await longTaskSummary();
+      await longTasks();
+      await page.waitForTimeout(3000);
+      const rest = await longTaskSummary();
+      console.log(`long tasks during the ${scanMs} ms scan: ${JSON.stringify(busy)}; in 3 s at rest: ${JSON.stringify(rest)}`);
+      // The scan goes in time slices and the fetches are asynchronous: no task holds the page
+      // for long (here none over 50 ms in 14 s; the bound leaves room for a loaded machine).
+      assert.ok(busy.max < 250, `the longest main-thread task while scanning: ${busy.max} ms`);
+    }
     const served = server.served('large.svr');
     console.log(`the scan: ${Date.now() - t0} ms; ${served.bytes} bytes in ${served.requests} requests in all`);
     assert.equal(i.frames, native.frames);
