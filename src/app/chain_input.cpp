@@ -112,6 +112,14 @@ std::string resolvedAgainst(const std::string& base, const std::string& ref) {
     return (origin == std::string::npos ? base + "/" : base.substr(0, dir + 1)) + ref;
 }
 
+// The page's start options (the settings table's start keys, and its follow=1 beside the
+// view key follow=frame|position): they set up the page, not the picture.
+bool isPageStart(const std::string& key, const std::string& value) {
+    if (key == "follow") return value == "1";
+    const SettingKey* k = findSettingKey(key);
+    return k && k->start;
+}
+
 }  // namespace
 
 void resolveLink(ChainInputArgs& a) {
@@ -132,9 +140,8 @@ void resolveLink(ChainInputArgs& a) {
             if (key.empty()) continue;
             if (key == "src") src = value;
             else if (key == "compare") a.linkCompare = resolvedAgainst(base, value);
-            else if (key == "canvas" || key == "webgl" || key == "links" || key == "across" ||
-                     (key == "follow" && value == "1"))
-                continue;  // the page's start options: render's are --width and --height
+            else if (isPageStart(key, value))
+                continue;  // render's are --width and --height
             else state += (state.empty() ? "" : "&") + key + "=" + value;
         }
     }
