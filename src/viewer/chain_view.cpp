@@ -54,7 +54,18 @@ void RunScan::add(const ChainInfo& info, const std::vector<StripState>& shown, c
 void RunScan::addBodies(const std::vector<BodyPose>& poses) {
     const FieldRange f = bodyFieldRange(poses);
     if (!f.empty()) bodyRange.add(f.min), bodyRange.add(f.max);
-    ++bodyFrames;
+}
+
+void scanNextFrame(FrameSource& source, const QuantitySpec& q, RunScan& run, std::vector<StripState>& states,
+                   std::vector<BodyPose>& poses) {
+    const ChainInfo& info = source.info();
+    source.readFrame(run.frames, states, q.field);
+    showQuantity(info, q, states);
+    if (run.withBodies && info.bodiesHaveField && info.bodyCount() > 0) {
+        source.readBodyPoses(run.frames, poses);
+        run.addBodies(poses);
+    }
+    run.add(info, states, q);  // the frame counted last: it is the index read above
 }
 
 RunScan scanRun(FrameSource& source, const QuantitySpec& q, bool bodies) {
@@ -62,15 +73,7 @@ RunScan scanRun(FrameSource& source, const QuantitySpec& q, bool bodies) {
     r.withBodies = bodies;
     std::vector<StripState> states;
     std::vector<BodyPose> poses;
-    for (size_t k = 0; k < source.info().frameCount(); ++k) {
-        source.readFrame(k, states, q.field);
-        showQuantity(source.info(), q, states);
-        if (bodies) {
-            source.readBodyPoses(k, poses);
-            r.addBodies(poses);
-        }
-        r.add(source.info(), states, q);
-    }
+    while (r.frames < source.info().frameCount()) scanNextFrame(source, q, r, states, poses);
     return r;
 }
 

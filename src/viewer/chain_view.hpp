@@ -66,7 +66,6 @@ struct RunScan {
     // withBodies gives each frame's poses (bodiesShown says when a view needs them).
     bool withBodies = false;
     FieldRange bodyRange;
-    size_t bodyFrames = 0;
     void addBodies(const std::vector<BodyPose>& poses);
     // One frame's states, read with the quantity's field and shown (showQuantity).
     void add(const ChainInfo& info, const std::vector<StripState>& shown);
@@ -74,6 +73,11 @@ struct RunScan {
     // from frame 0: the scan's frame count is the frame's index).
     void add(const ChainInfo& info, const std::vector<StripState>& shown, const QuantitySpec& q);
 };
+// Adds the next frame (run.frames) of the source to `run`: its states read with q's field and
+// shown, and the bodies' field when run.withBodies and the bodies carry one. `states` and
+// `poses` are the caller's buffers, kept between frames.
+void scanNextFrame(FrameSource& source, const QuantitySpec& q, RunScan& run, std::vector<StripState>& states,
+                   std::vector<BodyPose>& poses);
 // Every frame of the source, once; `bodies`: the bodies' field too (RunScan::withBodies).
 RunScan scanRun(FrameSource& source, const QuantitySpec& q, bool bodies = false);
 

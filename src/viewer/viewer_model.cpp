@@ -436,16 +436,9 @@ bool scanSlice(FrameSource& source, const QuantitySpec& q, RunScan& run, const C
     bool changed = false;
     std::vector<StripState> states;
     std::vector<BodyPose> poses;
-    const bool bodies = run.withBodies && info.bodiesHaveField && info.bodyCount() > 0;
     while (run.frames < info.frameCount() && msSince(t0) < kScanSliceMs) {
         if (!source.readyOrRequest(run.frames)) break;  // dataArrived() brings the next step
-        source.readFrame(run.frames, states, q.field);
-        showQuantity(info, q, states);
-        if (bodies) {
-            source.readBodyPoses(run.frames, poses);
-            run.addBodies(poses);
-        }
-        run.add(info, states, q);
+        scanNextFrame(source, q, run, states, poses);
         if (uses && (run.frames == info.frameCount() || run.frames % 64 == 0)) changed = true;
     }
     return changed;
