@@ -246,6 +246,9 @@ if(STRIPVIEW_APP AND NOT EMSCRIPTEN)
   target_include_directories(stripview_app PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
   target_link_libraries(stripview_app PUBLIC stripview_viewer stripview_still stripview_analysis stripview_platform stripview_video
                                            CLI11::CLI11)
+  # {fmt} lays out the CLI's reports (info's columns); their numbers are io/number_format's.
+  target_include_directories(stripview_app PRIVATE ${FMT_INCLUDE_DIR})
+  target_compile_definitions(stripview_app PRIVATE FMT_HEADER_ONLY)
   stripview_unity(stripview_app)
   add_executable(stripview src/app/main.cpp)
   target_link_libraries(stripview PRIVATE stripview_app)

@@ -9,6 +9,7 @@
 #include "io/json_input.hpp"
 #include "io/ticks.hpp"
 #include "io/text.hpp"
+#include "io/number_format.hpp"
 
 namespace stripview {
 
@@ -289,24 +290,21 @@ HeatmapPlot chainMapPlot(const ChainMap& m, const ChainInfo& info, MapRange rang
 }
 
 std::string chainMapCsv(const ChainMap& m, const ChainInfo& info) {
-    char buf[64];
     const std::string q = m.by == MapAxis::Body ? bodyFieldTitle(info) : quantityTitle(info, m.quantity);
     std::string out = "time [s]";
     for (size_t c = 0; c < m.columns; ++c) {
-        if (m.by == MapAxis::Plate) std::snprintf(buf, sizeof buf, " @ plate %zu", c);
-        else if (m.by == MapAxis::Body) std::snprintf(buf, sizeof buf, " @ body %zu", c);
-        else std::snprintf(buf, sizeof buf, " @ s %.9g m", (double(c) + 0.5) * m.binWidth);
-        out += "," + csvCell(q + buf);  // RFC 4180: a name may hold a comma
+        const std::string at = m.by == MapAxis::Plate  ? " @ plate " + std::to_string(c)
+                               : m.by == MapAxis::Body ? " @ body " + std::to_string(c)
+                                                       : " @ s " + formatValue((double(c) + 0.5) * m.binWidth, 9) + " m";
+        out += "," + csvCell(q + at);  // RFC 4180: a name may hold a comma
     }
     out += "\n";
     for (size_t r = 0; r < m.rows; ++r) {
-        std::snprintf(buf, sizeof buf, "%.17g", m.time[r]);
-        out += buf;
+        appendExact(out, m.time[r]);
         for (size_t c = 0; c < m.columns; ++c) {
             const double v = m.at(r, c);
-            if (std::isfinite(v)) std::snprintf(buf, sizeof buf, ",%.17g", v);
-            else std::snprintf(buf, sizeof buf, ",");
-            out += buf;
+            out += ",";
+            if (std::isfinite(v)) appendExact(out, v);
         }
         out += "\n";
     }

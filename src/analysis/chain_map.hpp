@@ -127,7 +127,7 @@ HeatmapPlot chainMapPlot(const ChainMap& m, const ChainInfo& info, MapRange rang
                          double fixedMin = 0, double fixedMax = 1);
 
 // "time [s]" then one column per plate or bin ("strain @ plate 12" / "strain @ s 0.0123 m", the
-// bin's centre), one row per frame; numbers as %.17g, empty where no plate was drawable.
+// bin's centre), one row per frame; numbers exactly (exactNumber: they read back to the same double), empty where no plate was drawable.
 std::string chainMapCsv(const ChainMap& m, const ChainInfo& info);
 
 }  // namespace stripview

@@ -10,16 +10,13 @@
 #include "io/json_input.hpp"
 #include "io/ticks.hpp"
 #include "io/text.hpp"
+#include "io/number_format.hpp"
 
 namespace stripview {
 
 namespace {
 
-std::string seconds(double t) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", t);
-    return buf;
-}
+std::string seconds(double t) { return formatValue(t, 6); }
 
 }  // namespace
 

@@ -11,6 +11,7 @@
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
 #include "io/text.hpp"
+#include "io/number_format.hpp"
 
 namespace stripview {
 
@@ -22,12 +23,7 @@ std::string columnName(const std::string& who, const ChainInfo& info, const Quan
     return who + " " + quantityTitle(info, q);
 }
 
-std::string number(double v) {
-    if (!std::isfinite(v)) return "";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
-}
+std::string number(double v) { return std::isfinite(v) ? exactNumber(v) : ""; }
 
 }  // namespace
 

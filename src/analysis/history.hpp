@@ -98,7 +98,7 @@ private:
 // ties go to the lower index.
 long nearestPlate(const std::vector<StripState>& states, const glm::dvec3& point);
 
-// "time [s]" then the columns' names; numbers as %.17g (NaN: empty).
+// "time [s]" then the columns' names; numbers exactly (exactNumber; NaN: empty).
 std::string historyCsv(const History& h);
 // {"columns": [{"name", "quantity", "unit", "plate"}...], "time": [...], "frame": [...],
 //  (a body's column has "body" too, its "plate" null)

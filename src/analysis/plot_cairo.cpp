@@ -18,6 +18,7 @@
 #include "image/font.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
+#include "io/number_format.hpp"
 
 namespace stripview {
 
@@ -180,9 +181,8 @@ std::string svgTextLayer(const PlotLayout& layout) {
         if (!t) continue;
         const std::string text = drawable(t->text);
         const Pen p = penOf(*t);
-        char at[96];
-        std::snprintf(at, sizeof at, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"%.2f\">", p.x, p.y, double(t->px));
-        o += at + xmlEscaped(text) + "</text>\n";
+        o += "<text x=\"" + formatFixed(p.x, 2) + "\" y=\"" + formatFixed(p.y, 2) + "\" font-size=\"" +
+             formatFixed(double(t->px), 2) + "\">" + xmlEscaped(text) + "</text>\n";
     }
     return o + "</g>\n";
 }

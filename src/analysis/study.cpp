@@ -336,10 +336,7 @@ std::string csvNumber(const json& c) {
     if (c.is_number_integer()) return std::to_string(c.get<int64_t>());
     if (c.is_number()) {
         const double v = c.get<double>();
-        if (!std::isfinite(v)) return "";
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.17g", v);
-        return buf;
+        return std::isfinite(v) ? exactNumber(v) : "";
     }
     return c.is_string() ? csvCell(printable(c.get<std::string>())) : "";
 }

@@ -8,6 +8,7 @@
 #include "io/json_input.hpp"
 #include "io/text.hpp"
 #include "viewer/compare.hpp"
+#include "io/number_format.hpp"
 
 namespace stripview::app {
 
@@ -22,9 +23,10 @@ CompareInput openCompare(const char* command, const ChainInfo& a, const std::str
     window = commonWindow(a, b, window, nameA, nameB);
     const size_t kept = framesInWindow(a, window).size();
     if (kept < asked)
-        std::fprintf(stderr, "stripview %s: note: %zu of %s's %zu frames are outside %s's run (%g .. %g s), left out\n",
-                     command, asked - kept, printable(nameA, 80).c_str(), asked, printable(nameB, 80).c_str(),
-                     b.frameTimes.front(), b.frameTimes.back());
+        std::cerr << "stripview " << command << ": note: " << asked - kept << " of " << printable(nameA, 80) << "'s "
+                  << asked << " frames are outside " << printable(nameB, 80) << "'s run ("
+                  << formatValue(b.frameTimes.front(), 6) << " .. " << formatValue(b.frameTimes.back(), 6)
+                  << " s), left out\n";
     c.atA = std::make_unique<ResampledSource>(*c.source, frameTimesIn(a, window));
     return c;
 }

@@ -13,6 +13,7 @@
 #include "io/input_file.hpp"
 #include "io/json_input.hpp"
 #include "io/output_file.hpp"
+#include "io/number_format.hpp"
 
 namespace stripview::app {
 
@@ -67,14 +68,12 @@ DeformRequest parseRequest(const Json& doc) {
 }
 
 void printVec3List(std::string& out, const char* key, const std::vector<glm::dvec3>& v) {
-    char buf[96];
     out += "\"";
     out += key;
     out += "\": [";
-    for (size_t i = 0; i < v.size(); ++i) {
-        std::snprintf(buf, sizeof buf, "%s[%.17g, %.17g, %.17g]", i ? ", " : "", v[i].x, v[i].y, v[i].z);
-        out += buf;
-    }
+    for (size_t i = 0; i < v.size(); ++i)
+        out += std::string(i ? ", " : "") + "[" + exactNumber(v[i].x) + ", " + exactNumber(v[i].y) + ", " +
+               exactNumber(v[i].z) + "]";
     out += "]";
 }
 
@@ -127,11 +126,7 @@ int runDeform() {
         printVec3List(out, "normals", normals);
     }
     out += ", \"field\": [";
-    char buf[32];
-    for (size_t i = 0; i < field.size(); ++i) {
-        std::snprintf(buf, sizeof buf, "%s%.17g", i ? ", " : "", field[i]);
-        out += buf;
-    }
+    for (size_t i = 0; i < field.size(); ++i) out += (i ? ", " : "") + exactNumber(field[i]);
     out += "]}\n";
     try {
         writeStandardOutput(out);  // `>/dev/full` is a failure, not a silent success

@@ -35,6 +35,8 @@
 #include "io/output_folder.hpp"
 #include "io/text.hpp"
 #include "image/colormap.hpp"
+#include "io/number_format.hpp"
+#include "viewer/stopwatch.hpp"
 
 namespace stripview::app {
 
@@ -110,9 +112,7 @@ std::string sizeText(uint64_t bytes) {
     double v = double(bytes);
     int u = 0;
     while (v >= 1000 && u < 4) v /= 1000, ++u;
-    char b[32];
-    std::snprintf(b, sizeof b, u == 0 ? "%.0f %s" : "%.3g %s", v, units[u]);
-    return b;
+    return (u == 0 ? formatFixed(v, 0) : formatValue(v, 3)) + " " + units[u];
 }
 
 // The extensions export writes, each with its format ("pvd": a collection of .vtm, --all-frames).
@@ -512,8 +512,8 @@ int exportOne(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     if (a.verbose)
         std::cerr << "stripview export: wrote " << a.output << ": " << info.plateCount() << " plates, "
                   << f.plates.vertexCount() << " vertices, " << f.plates.triangleCount() << " triangles, "
-                  << f.bodyCount() << " bodies, t = " << time << " s, zoom " << f.zoom << ", "
-                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+                  << f.bodyCount() << " bodies, t = " << formatValue(time, 9) << " s, zoom " << formatValue(f.zoom, 6)
+                  << ", " << formatFixed(msSince(start) / 1e3, 1) << " s\n";
     return kExitOk;
 }
 
@@ -576,8 +576,8 @@ int exportAll(const ExportArgs& a, const Plan& p, FrameSource& source, const std
     e.progress.clear();
     if (a.verbose)
         std::cerr << "stripview export: wrote " << a.output << " and " << entries.size() << " .vtm files: "
-                  << info.plateCount() << " plates, " << vertices << " plate vertices in all, zoom " << zoom << ", "
-                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+                  << info.plateCount() << " plates, " << vertices << " plate vertices in all, zoom "
+                  << formatValue(zoom, 6) << ", " << formatFixed(msSince(start) / 1e3, 1) << " s\n";
     return kExitOk;
 }
 

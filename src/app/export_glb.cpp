@@ -12,6 +12,7 @@
 #include "io/text.hpp"
 #include "viewer/chain_view.hpp"
 #include "viewer/scene.hpp"
+#include "io/number_format.hpp"
 
 namespace stripview::app {
 
@@ -32,11 +33,7 @@ void checkOptions(const ChainInputArgs& chain, const GlbExportArgs& a) {
     if (a.every < 1) throw InputError("--every: expected a whole number >= 1, got " + std::to_string(a.every));
 }
 
-std::string megabytes(uint64_t bytes) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f MB", double(bytes) / 1e6);
-    return text;
-}
+std::string megabytes(uint64_t bytes) { return formatFixed(double(bytes) / 1e6, 1) + " MB"; }
 
 }  // namespace
 
@@ -100,13 +97,11 @@ int exportGlb(const ChainInputArgs& chain, const std::string& output, const GlbE
         GltfStats stats;
         writeAtomically(output, [&](const PutBytes& put) { stats = writeGlb(info, plates, bodies, frames, o, put); });
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        char line[256];
-        std::snprintf(line, sizeof line,
-                      "%zu plates, %zu bodies, %zu frames, %s; largest deviation from the CPU kinematics %.3g m, "
-                      "colour %.3g; zoom %g, %.1f s",
-                      stats.plateNodes, stats.bodyNodes, stats.frames, megabytes(stats.bytes).c_str(), stats.maxDeviation,
-                      stats.maxColorDeviation, o.zoom, seconds);
-        std::cerr << "stripview export: wrote " << output << ": " << line << "\n";
+        std::cerr << "stripview export: wrote " << output << ": " << stats.plateNodes << " plates, " << stats.bodyNodes
+                  << " bodies, " << stats.frames << " frames, " << megabytes(stats.bytes)
+                  << "; largest deviation from the CPU kinematics " << formatValue(stats.maxDeviation, 3) << " m, colour "
+                  << formatValue(stats.maxColorDeviation, 3) << "; zoom " << formatValue(o.zoom, 6) << ", "
+                  << formatFixed(seconds, 1) << " s\n";
         return kExitOk;
     });
 }

@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -15,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "analysis/envelope.hpp"
@@ -25,6 +25,7 @@
 #include "chain/csv_results.hpp"
 #include "chain/plausibility.hpp"
 #include "chain/results_file.hpp"
+#include "io/number_format.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
 
@@ -32,15 +33,10 @@ namespace stripview::app {
 
 namespace {
 
-std::string formatted(const char* f, ...) __attribute__((format(printf, 1, 2)));
-std::string formatted(const char* f, ...) {
-    char buf[512];
-    va_list ap;
-    va_start(ap, f);
-    std::vsnprintf(buf, sizeof buf, f, ap);
-    va_end(ap);
-    return buf;
-}
+// The report's columns are laid out by {fmt}; each number is written by io/number_format as
+// everywhere else (g6: 6 significant digits, a readout; g9: 9, a time or a coordinate).
+std::string g6(double v) { return formatValue(v, 6); }
+std::string g9(double v) { return formatValue(v, 9); }
 
 using Range = ValueRange;
 using Summary = RunSummary;
@@ -49,18 +45,18 @@ std::string unitOf(const FieldInfo& f) { return printable(f.name) + " [" + print
 
 std::string bodyGeometry(const BodyType& t) {
     switch (t.kind) {
-        case BodyKind::Pin: return formatted("outline of %zu points, length %.6g", t.outline.size(), t.length);
+        case BodyKind::Pin: return fmt::format("outline of {} points, length {}", t.outline.size(), g6(t.length));
         case BodyKind::Sheave:
-            return formatted("cone half angle %.6g rad, radii %.6g .. %.6g, hub %.6g x %.6g", t.coneHalfAngle, t.innerRadius,
-                       t.outerRadius, t.hubRadius, t.hubLength);
-        case BodyKind::Mesh: return formatted("%zu vertices, %zu triangles", t.vertices.size(), t.triangles.size() / 3);
+            return fmt::format("cone half angle {} rad, radii {} .. {}, hub {} x {}", g6(t.coneHalfAngle), g6(t.innerRadius),
+                              g6(t.outerRadius), g6(t.hubRadius), g6(t.hubLength));
+        case BodyKind::Mesh: return fmt::format("{} vertices, {} triangles", t.vertices.size(), t.triangles.size() / 3);
     }
     return "";
 }
 
 std::string rangeRow(const std::string& name, const Range& r) {
-    return formatted("  %-25s %14.6g %-16s %14.6g %s\n", printable(name, 25).c_str(), r.lo,
-               formatted("(%zu, %zu)", r.loFrame, r.loPlate).c_str(), r.hi, formatted("(%zu, %zu)", r.hiFrame, r.hiPlate).c_str());
+    return fmt::format("  {:<25} {:>14} {:<16} {:>14} ({}, {})\n", printable(name, 25), g6(r.lo),
+                       fmt::format("({}, {})", r.loFrame, r.loPlate), g6(r.hi), r.hiFrame, r.hiPlate);
 }
 
 // What a report writes to: standard output in pieces of about 1 MiB, so that a file of 2^20
@@ -89,7 +85,7 @@ struct Writing {
 };
 
 std::string parameterText(const RunParameter& p) {
-    return printable(p.name, 40) + " = " + formatted("%.9g", p.value) + (p.unit.empty() ? "" : " " + printable(p.unit, 40));
+    return printable(p.name, 40) + " = " + g9(p.value) + (p.unit.empty() ? "" : " " + printable(p.unit, 40));
 }
 
 void textReport(Sink& out, const std::string& path, const ChainInfo& info, const Summary& m, const Writing& w) {
@@ -97,60 +93,60 @@ void textReport(Sink& out, const std::string& path, const ChainInfo& info, const
     std::error_code ec;
     const uintmax_t bytes = std::filesystem::file_size(path, ec);
     out += printable(path) + ": " +
-           (csv ? std::string("stripview results, CSV form") : formatted("stripview results, version %u", info.version));
-    if (!ec) out += formatted(", %ju bytes", bytes);
+           (csv ? std::string("stripview results, CSV form") : "stripview results, version " + std::to_string(info.version));
+    if (!ec) out += ", " + std::to_string(bytes) + " bytes";
     out += "\n";
-    out += formatted("plates        %zu\n", info.plateCount());
-    out += formatted("frames        %zu, time %.9g .. %.9g s\n", info.frameCount(), info.frameTimes.front(),
-               info.frameTimes.back());
+    out += fmt::format("plates        {}\n", info.plateCount());
+    out += fmt::format("frames        {}, time {} .. {} s\n", info.frameCount(), g9(info.frameTimes.front()),
+                       g9(info.frameTimes.back()));
     if (w.growing)
-        out += formatted("being written %zu frames so far, room for %ju: its writer has not marked it complete "
-                         "(still running, or stopped)\n", info.frameCount(), uintmax_t(w.capacity));
+        out += fmt::format("being written {} frames so far, room for {}: its writer has not marked it complete "
+                           "(still running, or stopped)\n", info.frameCount(), w.capacity);
     if (!info.parameters.empty()) {
-        out += formatted("parameters    %zu:", info.parameters.size());
+        out += fmt::format("parameters    {}:", info.parameters.size());
         for (size_t i = 0; i < info.parameters.size(); ++i) out += (i ? ", " : " ") + parameterText(info.parameters[i]);
         out += "\n";
     }
     if (info.fieldCount() == 1) {
         out += "field         " + unitOf(info.fields[0]) + "\n";
     } else {
-        out += formatted("fields        %zu:", info.fieldCount());
+        out += fmt::format("fields        {}:", info.fieldCount());
         for (size_t c = 0; c < info.fieldCount(); ++c) out += (c ? ", " : " ") + unitOf(info.fields[c]);
         out += "\n";
     }
-    out += formatted("plate types   %zu (lengths in m)\n", info.types.size());
-    out += formatted("  %-4s %-12s %10s %10s %10s %10s %10s %10s %8s\n", "#", "name", "pitch", "length", "height",
-               "thickness", "window_l", "window_h", "plates");
+    out += fmt::format("plate types   {} (lengths in m)\n", info.types.size());
+    out += fmt::format("  {:<4} {:<12} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8}\n", "#", "name", "pitch", "length",
+                       "height", "thickness", "window_l", "window_h", "plates");
     std::vector<size_t> count(info.types.size());
     for (uint32_t t : info.plateType) ++count[t];
     for (size_t t = 0; t < info.types.size(); ++t) {
         const PlateType& p = info.types[t];
-        out += formatted("  %-4zu %-12s %10.6g %10.6g %10.6g %10.6g %10.6g %10.6g %8zu\n", t,
-                   p.name.empty() ? "-" : printable(p.name, 40).c_str(), p.pitch, p.length, p.height, p.thickness,
-                   p.windowLength, p.windowHeight, count[t]);
+        out += fmt::format("  {:<4} {:<12} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8}\n", t,
+                           p.name.empty() ? "-" : printable(p.name, 40), g6(p.pitch), g6(p.length), g6(p.height),
+                           g6(p.thickness), g6(p.windowLength), g6(p.windowHeight), count[t]);
     }
     if (info.bodyTypes.empty() && info.bodyType.empty()) {
         out += "bodies        none\n";
     } else {
-        out += formatted("bodies        %zu of %zu types", info.bodyCount(), info.bodyTypes.size());
+        out += fmt::format("bodies        {} of {} types", info.bodyCount(), info.bodyTypes.size());
         out += info.bodiesHaveField ? ", field " + unitOf(info.bodyField) + "\n" : ", no field\n";
-        out += formatted("  %-4s %-12s %-7s %8s  %s\n", "#", "name", "kind", "bodies", "geometry (m, rad)");
+        out += fmt::format("  {:<4} {:<12} {:<7} {:>8}  {}\n", "#", "name", "kind", "bodies", "geometry (m, rad)");
         std::vector<size_t> n(info.bodyTypes.size());
         for (uint32_t t : info.bodyType) ++n[t];
         for (size_t t = 0; t < info.bodyTypes.size(); ++t) {
             const BodyType& b = info.bodyTypes[t];
-            out += formatted("  %-4zu %-12s %-7s %8zu  %s\n", t, b.name.empty() ? "-" : printable(b.name, 40).c_str(),
-                       bodyKindName(b.kind), n[t], bodyGeometry(b).c_str());
+            out += fmt::format("  {:<4} {:<12} {:<7} {:>8}  {}\n", t, b.name.empty() ? "-" : printable(b.name, 40),
+                               bodyKindName(b.kind), n[t], bodyGeometry(b));
         }
     }
     out += "bounding box of A and B (m)\n";
     const char* axis[] = {"x", "y", "z"};
-    for (int c = 0; c < 3; ++c) out += formatted("  %s  %.9g .. %.9g\n", axis[c], m.box[c].lo, m.box[c].hi);
+    for (int c = 0; c < 3; ++c) out += fmt::format("  {}  {} .. {}\n", axis[c], g9(m.box[c].lo), g9(m.box[c].hi));
     if (info.bodyCount()) {
         out += "bounding box of the body positions (m)\n";
-        for (int c = 0; c < 3; ++c) out += formatted("  %s  %.9g .. %.9g\n", axis[c], m.bodyBox[c].lo, m.bodyBox[c].hi);
+        for (int c = 0; c < 3; ++c) out += fmt::format("  {}  {} .. {}\n", axis[c], g9(m.bodyBox[c].lo), g9(m.bodyBox[c].hi));
     }
-    out += formatted("over all frames and plates  %14s %-16s %14s %s\n", "min", "(frame, plate)", "max", "(frame, plate)");
+    out += fmt::format("over all frames and plates  {:>14} {:<16} {:>14} {}\n", "min", "(frame, plate)", "max", "(frame, plate)");
     out += rangeRow("strain L/pitch - 1", m.strain) + rangeRow("twist phi1 - phi0", m.twist) +
            rangeRow("slope du0", m.du0) + rangeRow("slope du1", m.du1);
     for (size_t c = 0; c < info.fieldCount(); ++c) {
@@ -163,13 +159,13 @@ void textReport(Sink& out, const std::string& path, const ChainInfo& info, const
         const std::string name = e.quantity.quantity == Quantity::Field ? printable(info.fields[e.quantity.field].name)
                                                                         : "strain";
         if (w.found)
-            out += formatted("worst %s: plate %zu, %.6g%s%s at t = %.6g s (frame %zu)\n", name.c_str(), w.plate, w.value,
-                       unit.empty() ? "" : " ", unit.c_str(), w.time, w.frame);
+            out += fmt::format("worst {}: plate {}, {}{}{} at t = {} s (frame {})\n", name, w.plate, g6(w.value),
+                               unit.empty() ? "" : " ", unit, g6(w.time), w.frame);
         else
             out += "worst " + name + ": no valid plate\n";
     }
     if (info.bodiesHaveField && info.bodyCount()) {
-        out += formatted("over all frames and bodies  %14s %-16s %14s %s\n", "min", "(frame, body)", "max", "(frame, body)");
+        out += fmt::format("over all frames and bodies  {:>14} {:<16} {:>14} {}\n", "min", "(frame, body)", "max", "(frame, body)");
         out += rangeRow(info.bodyField.name.empty() ? "body field" : info.bodyField.name, m.bodyField);
     }
 }

@@ -118,7 +118,7 @@ int runVideo(const VideoArgs& a) {
         for (const std::string& w : viewer.status().warnings) std::cerr << "stripview video: warning: " << w << "\n";
         if (a.verbose)
             std::cerr << "wrote " << printable(a.output) << " (" << videoFrameCount(plan) << " frames, " << a.width
-                      << "x" << a.height << ", " << plan.fps << " fps, " << videoCodecName(videoFormatOf(a.output))
+                      << "x" << a.height << ", " << formatValue(plan.fps, 6) << " fps, " << videoCodecName(videoFormatOf(a.output))
                       << ")\n";
         return kExitOk;
     });

@@ -241,13 +241,13 @@ void run(Session& s) {
         }
         if (drew && s.args.fps) {
             frameMs.push_back(ms);
-            std::cout << "frame " << n << ": " << ms << " ms" << std::endl;
+            std::cout << "frame " << n << ": " << formatFixed(ms, 2) << " ms" << std::endl;
         }
     }
     if (!s.args.screenshot.empty()) writeScreenshot(s);
     if (!frameMs.empty()) {
         std::sort(frameMs.begin(), frameMs.end());
-        std::cout << "median frame time: " << frameMs[frameMs.size() / 2] << " ms over " << frameMs.size()
+        std::cout << "median frame time: " << formatFixed(frameMs[frameMs.size() / 2], 2) << " ms over " << frameMs.size()
                   << " frames (antialias: " << s.viewer.status().antialias
                   << "; level of detail: " << s.viewer.status().levelOfDetail << ")" << std::endl;
     }

@@ -1,4 +1,5 @@
 #include "chain/demo_chain.hpp"
+#include "io/number_format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -57,11 +58,7 @@ glm::dquat sheaveOrientation(double turn, bool facingMinusZ) {
     throw std::invalid_argument(name + ": " + why);
 }
 
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
+std::string num(double v) { return formatValue(v, 6); }
 
 // Written so that NaN fails too.
 void requireRange(const char* name, double v, double lo, double hi) {

@@ -1,4 +1,5 @@
 #include "chain/plate_mesh.hpp"
+#include "io/number_format.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -210,11 +211,7 @@ PlateMeshOptions tessellation(std::string_view name) {
 
 namespace {
 
-std::string num9(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    return buf;
-}
+std::string num9(double v) { return formatValue(v, 9); }
 
 // The outline of a type validatePlateType accepted, with its last rule (the ligament).
 PlateOutline outlineOf(const PlateType& t) {

@@ -21,6 +21,7 @@
 #include "io/input_file.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
+#include "io/number_format.hpp"
 
 namespace stripview {
 
@@ -28,11 +29,7 @@ namespace {
 
 constexpr uint64_t kMaxBytes = uint64_t(1) << 63;
 
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    return buf;
-}
+std::string num(double v) { return formatValue(v, 9); }
 
 // Little-endian by shifts, so the file reads the same on any host; one append per number
 // (a byte at a time was most of a frame's encoding).
@@ -377,11 +374,9 @@ std::vector<PlateIssue> findInvalidPlates(const std::vector<StripState>& states)
 std::string describeIssue(const std::string& source, size_t frame, const PlateIssue& issue) {
     std::string what = std::isnan(issue.value) ? "NaN" : std::isinf(issue.value) ? (issue.value > 0 ? "Inf" : "-Inf") : "";
     if (what.empty()) {  // finite but past its bound (core/limits.hpp)
-        char buf[64];
         const int k = int(std::find_if(std::begin(kStateFields), std::end(kStateFields),
                                        [&](const char* f) { return f == issue.field; }) - std::begin(kStateFields));
-        std::snprintf(buf, sizeof buf, "%.6g, beyond the bound of %g", issue.value, boundOf(k < 14 ? k : 13));
-        what = buf;
+        what = formatValue(issue.value, 6) + ", beyond the bound of " + formatValue(boundOf(k < 14 ? k : 13), 6);
     }
     return source + ": frame " + std::to_string(frame) + ", plate " + std::to_string(issue.plate) + ": " +
            issue.field + " is " + what;

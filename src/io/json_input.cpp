@@ -5,6 +5,7 @@
 
 #include "core/limits.hpp"
 #include "io/text.hpp"
+#include "io/number_format.hpp"
 
 namespace stripview {
 
@@ -40,9 +41,8 @@ const Json& require(const Json& obj, const char* key, const std::string& path) {
 // |value| <= bound, checked on a number already known to be finite.
 double bounded(double v, double bound, const std::string& where, const char* unit) {
     if (std::fabs(v) > bound) {
-        char buf[96];
-        std::snprintf(buf, sizeof buf, ": %.6g is beyond the bound of %g%s (docs/limits.md)", v, bound, unit);
-        throw InputError(where + buf);
+        throw InputError(where + ": " + formatValue(v, 6) + " is beyond the bound of " + formatValue(bound, 6) + unit +
+                         " (docs/limits.md)");
     }
     return v;
 }

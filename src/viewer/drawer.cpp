@@ -15,6 +15,7 @@
 #include "viewer/map_overlay.hpp"
 #include "viewer/stopwatch.hpp"
 #include "core/strip.hpp"
+#include "io/number_format.hpp"
 
 namespace stripview {
 
@@ -178,9 +179,7 @@ std::string Drawer::lodMode() const {
     if (model_.settings().view.lod == LodMode::Off) return "off";
     if (model_.settings().view.lod == LodMode::Fine) return "fine";
     if (!softwareGl()) return "auto";
-    std::ostringstream s;
-    s << "auto (" << kMovingLodPixels << " px while moving: software GL)";
-    return s.str();
+    return "auto (" + formatValue(kMovingLodPixels) + " px while moving: software GL)";
 }
 
 namespace {

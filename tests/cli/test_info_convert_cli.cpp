@@ -37,18 +37,19 @@ TEST(InfoCli, SummarizesACsvFile) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "");
     for (const char* part : {"CSV form", "plates        2", "frames        2, time 0 .. 0.001 s", "stress [MPa]",
-                             "outer", "inner", "0.0081", "x  -0.00435 .. 0.012450405", "y  0 .. 0.0001"})
+                             "outer", "inner", "0.0081", "x  -0.00435 .. 0.012450405", "y  0 .. 1e-04"})
         EXPECT_NE(r.out.find(part), std::string::npos) << part << " in\n" << r.out;
+    // Numbers as every readout writes them (io/number_format.hpp): 1e-4 is "1e-04".
     // strain: +1e-4 at frame 0 plate 0, +5e-5 at (0, 1) and (1, 0), -1e-4 at (1, 1).
     const size_t strain = r.out.find("strain L/pitch - 1");
     ASSERT_NE(strain, std::string::npos) << r.out;
     const std::string line = r.out.substr(strain, r.out.find('\n', strain) - strain);
-    EXPECT_NE(line.find("-0.0001 (1, 1)"), std::string::npos) << line;
-    EXPECT_NE(line.find("0.0001 (0, 0)"), std::string::npos) << line;
+    EXPECT_NE(line.find("-1e-04 (1, 1)"), std::string::npos) << line;
+    EXPECT_NE(line.find(" 1e-04 (0, 0)"), std::string::npos) << line;
     const size_t twist = r.out.find("twist phi1 - phi0");
-    EXPECT_NE(r.out.substr(twist, 80).find("-0.0001 (1, 1)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.substr(twist, 80).find("-1e-04 (1, 1)"), std::string::npos) << r.out;
     const size_t du1 = r.out.find("slope du1");
-    EXPECT_NE(r.out.substr(du1, 80).find("0.0002 (0, 1)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.substr(du1, 80).find(" 2e-04 (0, 1)"), std::string::npos) << r.out;
 }
 
 TEST(ConvertCli, CsvToSvrToCsvRoundTrip) {

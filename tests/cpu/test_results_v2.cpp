@@ -288,7 +288,7 @@ TEST(ResultsV2, WriterRefusesBadPosesAndNamesFrameAndBody) {
     const Case cases[] = {
         {1, 2, zero, path + ": frame 1, body 2: orientation (0, 0, 0, 0) has zero length"},
         {2, 0, nanQ, path + ": frame 2, body 0: orientation (1, nan, 0, 0) is not finite"},
-        {0, 3, farAway, path + ": frame 0, body 3: position.y is 2000000, beyond the bound of 1e+06"},
+        {0, 3, farAway, path + ": frame 0, body 3: position.y is 2e+06, beyond the bound of 1e+06"},
         {2, 1, infField, path + ": frame 2, body 1: field is inf"},
     };
     for (const Case& c : cases) {
