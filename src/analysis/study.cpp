@@ -343,6 +343,8 @@ std::string csvNumber(const json& c) {
 
 }  // namespace
 
+bool isStudyCsvHeader(const std::string& firstLine) { return firstLine.rfind("file,", 0) == 0; }
+
 std::string studyCsv(const StudyTable& t) {
     std::string out;
     for (size_t i = 0; i < t.columns.size(); ++i) out += (i ? "," : "") + csvCell(printable(t.columns[i].name));

@@ -112,8 +112,11 @@ struct StudyTable {
 // The table of the runs, in their order; `numbers` empty: the default list.
 StudyTable studyTable(const std::vector<RunNumbers>& runs, const std::vector<StudyNumber>& numbers);
 
-// RFC 4180: the columns' names, then a line per run; numbers as %.17g, an empty cell for null.
+// RFC 4180: the columns' names, then a line per run; numbers exactly (exactNumber), an empty cell for null.
 std::string studyCsv(const StudyTable& t);
+// Whether a CSV file's first line is a study's table (studyCsv's "file,..." column names), not
+// a run: a study written into its runs' folder is no run of the next study of that folder.
+bool isStudyCsvHeader(const std::string& firstLine);
 // {"columns": [{"name", "kind", "quantity", "unit"}...], "rows": [{column name: cell}...]}.
 std::string studyJson(const StudyTable& t);
 

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -37,19 +38,31 @@ namespace {
 struct StudyArgs {
     std::vector<std::string> inputs;
     std::string output, numbers, x, viewer = "../index.html", map;
+    bool viewerGiven = false;
     int width = 1000, height = 640;
     unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
 };
 
 bool isRunName(const std::filesystem::path& p) { return hasExtension(p.string(), "svr") || hasExtension(p.string(), "csv"); }
 
+// A .csv in a folder whose first line is a study's table (an earlier study's output).
+bool isStudyTable(const std::filesystem::path& p) {
+    if (!hasExtension(p.string(), "csv")) return false;
+    std::ifstream in(p);
+    std::string first(64, '\0');
+    in.read(&first[0], std::streamsize(first.size()));
+    first.resize(size_t(in.gcount()));
+    return isStudyCsvHeader(first);
+}
+
 bool sameFile(const std::string& a, const std::string& b) {
     std::error_code ec;
     return std::filesystem::equivalent(a, b, ec) && !ec;
 }
 
-// FILES as given; a DIR as its .svr and .csv files by name (not the output: a study written
-// into the folder of its runs is no run of the next).
+// FILES as given; a DIR as its .svr and .csv files by name, but the output and the tables of
+// earlier studies (a note each): a study written into the folder of its runs is no run of
+// the next.
 std::vector<std::string> runFiles(const StudyArgs& a) {
     std::vector<std::string> files;
     for (const std::string& in : a.inputs) {
@@ -60,8 +73,13 @@ std::vector<std::string> runFiles(const StudyArgs& a) {
         }
         std::vector<std::string> found;
         for (const auto& e : std::filesystem::directory_iterator(in, ec))
-            if (isRunName(e.path()) && !e.is_directory() && !sameFile(e.path().string(), a.output))
-                found.push_back(e.path().string());
+            if (isRunName(e.path()) && !e.is_directory() && !sameFile(e.path().string(), a.output)) {
+                if (!isStudyTable(e.path()))
+                    found.push_back(e.path().string());
+                else
+                    std::cerr << "stripview study: note: " << printable(e.path().string())
+                              << ": left out, a study's table, not a run\n";
+            }
         if (ec) throw InputError(printable(in) + ": cannot list it: " + ec.message());
         if (found.empty()) throw InputError(printable(in) + ": no .svr or .csv file in it");
         std::sort(found.begin(), found.end());
@@ -145,6 +163,7 @@ int runStudy(const StudyArgs& a) {
         if (table && !a.x.empty()) throw InputError("--x: a trend plot is a .png, .jpg, .svg, .pdf or .html output");
         if (!table && !html && a.x.empty()) throw InputError("-o " + printable(a.output) + ": a trend plot needs --x PARAMETER");
         if (!html && !a.map.empty()) throw InputError("--map: the chain maps are the .html output's");
+        if (!html && a.viewerGiven) throw InputError("--viewer: only the .html output links its runs into the viewer");
         if (a.viewer.empty()) throw InputError("--viewer: the web viewer's URL is empty");
         checkOutputName(a.output);  // before any work
         const std::vector<StudyNumber> numbers = parseStudyNumbers(a.numbers);
@@ -198,7 +217,8 @@ CommandRun addStudyCommand(CLI::App& app) {
                                  ".html: its one trend plot (default: one per parameter that varies)");
     cmd->add_option("--viewer", a->viewer, ".html: the web viewer's page, a URL relative to the report or absolute "
                                            "(default: ../index.html, the report in the results folder of scripts/serve-web.sh)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->each([a](const std::string&) { a->viewerGiven = true; });
     cmd->add_option("--map", a->map, ".html: the chain maps' quantity: strain, twist, ... or field:NAME (default: each run's first field)");
     cmd->add_option("--width", a->width, "plot width, pixels (PDF: points)")->capture_default_str()->check(CLI::Range(160, 8192));
     cmd->add_option("--height", a->height, "plot height, pixels (PDF: points)")->capture_default_str()->check(CLI::Range(120, 8192));

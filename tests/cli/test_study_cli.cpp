@@ -185,6 +185,27 @@ TEST(StudyCli, NumbersPicksTheColumnsAndAllReadIsExitZero) {
     EXPECT_EQ(csv[1][at - head.begin()], "4");
 }
 
+// A study's table left in the runs' folder is no run of the next study of that folder: it is
+// left out with a note, and the runs are read as before. A CSV run beside it stays a run.
+TEST(StudyCli, AnEarlierStudysTableInTheFolderIsNoRun) {
+    TempDir d;
+    runShell("mkdir -p " + shellQuote(d / "runs"));
+    const std::string a = d / "runs/a.svr", b = d / "runs/b.csv";
+    ASSERT_EQ(runStripview("demo --links 50 --across 2 --frames 3 --no-pins --no-pulleys -o " + shellQuote(a)).status, 0);
+    ASSERT_EQ(runStripview("demo --links 50 --across 2 --frames 3 --no-pins --no-pulleys --tension 900 -o " + shellQuote(b)).status, 0);
+    const std::string first = d / "runs/study.csv";
+    const auto r1 = runStripview("study " + shellQuote(d / "runs") + " -o " + shellQuote(first));
+    ASSERT_EQ(r1.status, 0) << r1.err;
+    const auto r2 = runStripview("study " + shellQuote(d / "runs") + " -o " + shellQuote(d / "runs/again.json"));
+    ASSERT_EQ(r2.status, 0) << r2.err;
+    EXPECT_EQ(r2.err, "stripview study: note: " + first + ": left out, a study's table, not a run\n");
+    const auto table = nlohmann::json::parse(readFile(d / "runs/again.json"));
+    ASSERT_EQ(table["rows"].size(), 2u);
+    EXPECT_EQ(table["rows"][0]["file"], a);
+    EXPECT_EQ(table["rows"][1]["file"], b);
+    EXPECT_EQ(readCsv(readFile(first)).size(), 3u) << "the earlier table is left as it was";
+}
+
 TEST(StudyCli, BadOptionsAreOneLineAndNoFile) {
     TempDir d;
     const std::string a = d / "a.svr";

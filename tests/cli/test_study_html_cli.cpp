@@ -177,6 +177,8 @@ TEST(StudyHtmlCli, MapAndViewerAreTheHtmlsOptions) {
     ASSERT_EQ(runStripview("demo --links 50 --across 2 --frames 3 --no-pins --no-pulleys -o " + shellQuote(a)).status, 0);
     stripview::test::expectRefusedRun("study " + shellQuote(a) + " --map strain -o " + shellQuote(d / "s.csv"), "--map", d);
     stripview::test::expectRefusedRun("study " + shellQuote(a) + " --viewer '' -o " + shellQuote(d / "s.html"), "--viewer", d);
+    stripview::test::expectRefusedRun("study " + shellQuote(a) + " --viewer v.html -o " + shellQuote(d / "s.csv"),
+                                      "--viewer: only the .html output", d);
     // A quantity the run lacks: no map, the numbers all the same (exit 0).
     const auto r = runStripview("study " + shellQuote(a) + " --map field:bogus -o " + shellQuote(d / "s.html"));
     ASSERT_EQ(r.status, 0) << r.err;
