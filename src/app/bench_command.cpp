@@ -21,11 +21,15 @@
 //                        Viewer class, on the whole demo chain as they show it (plates, rocker
 //                        pins, the pulleys cut in half): the time set, interpolation, the chain
 //                        frame, camera, packing, level of detail (lod=auto: on software GL the
-//                        frames while moving, as these are, at kMovingLodPixels), culling, the draw
+//                        frames while moving, as these are, at kMovingLodPixels), culling, the draw;
+//                        its interp column is all it does outside packing, of which the model's
+//                        frame (chain frame, prepared strips, camera) is printed below the row
 //   viewer-fine          viewer with lod=fine: every frame at the still picture's tolerance
 //   viewer-nolod         viewer with lod=off: every plate at the finest level
 //   viewer-plates        viewer with pins=off&pulleys=off: the plates alone, as the gpu configs
 //   viewer-replicated    viewer with the meshes replicated per slot (no instancing)
+//   viewer-orbit         viewer at one time, the camera orbited a little each frame (a drag at
+//                        rest in time): what the viewer redoes when only the camera moves
 //
 // --focus A:B frames the camera on plates A..B (a close-up, as `render --focus`).
 //
@@ -61,6 +65,8 @@
 #include <optional>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "viewer/chain_view.hpp"
 #include "io/number_format.hpp"
 #include "viewer/settings.hpp"
@@ -95,7 +101,7 @@ const std::vector<std::string> kConfigs = {"gpu", "gpu-replicated", "gpu-128", "
 const std::vector<std::string> kAllConfigs = {"gpu",          "gpu-replicated", "gpu-128", "gpu-replicated-128",
                                               "cpu",          "static",         "gpu-nocull", "gpu-unsorted",
                                               "gpu-lod",      "viewer",         "viewer-fine", "viewer-nolod",
-                                              "viewer-plates", "viewer-replicated"};
+                                              "viewer-plates", "viewer-replicated", "viewer-orbit"};
 
 struct BenchArgs {
     int frames = 30, warmup = 3, minFrames = 3;
@@ -131,6 +137,7 @@ struct Result {
     int frames = 0, warmupFrames = 0;
     bool cappedByBudget = false;
     Spread frameMs, processMs, interpolateUs, packUs;  // processMs: process CPU time; packUs: zoom + packing (gpu), + deform (cpu)
+    Spread modelUs;  // viewer configs: of interpolateUs, the model's frame (ViewerStatus::prepareMs)
     double cpuUs = 0;                       // median of interpolate + pack per frame
     DrawStats perFrame;                     // of the last measured frame (the same every frame)
     size_t staticBytes = 0;                 // static: uploaded once, before the frames
@@ -184,6 +191,7 @@ struct ConfigSpec {
     bool viewer = false;  // through the Viewer class (lod: lod=auto, or lod=fine with fine)
     bool fine = false;
     bool platesAlone = false;  // viewer with pins=off&pulleys=off
+    bool orbit = false;        // viewer at one time, the camera orbiting
     DeformPath path = DeformPath::Gpu;
     int maxUniformVectors = 0;
 };
@@ -199,6 +207,7 @@ ConfigSpec specOf(const std::string& name) {
     s.lod = name == "gpu-lod" || (s.viewer && name != "viewer-nolod");  // every viewer config but nolod
     s.fine = name == "viewer-fine";
     s.platesAlone = name == "viewer-plates";
+    s.orbit = name == "viewer-orbit";
     if (name.size() > 4 && name.compare(name.size() - 4, 4, "-128") == 0) s.maxUniformVectors = 128;
     return s;
 }
@@ -278,7 +287,10 @@ public:
         const auto t0 = Clock::now();
         double interp = 0;
         DrawStats s;
-        if (spec_.viewer) {
+        if (spec_.orbit) {
+            viewer_->orbit(0.002, 0.0);  // about 0.6 degrees a frame
+            viewer_->redraw({target.framebuffer(), target.drawWidth(), target.drawHeight(), a.samples});
+        } else if (spec_.viewer) {
             viewer_->set("time", exactNumber(t));
             viewer_->redraw({target.framebuffer(), target.drawWidth(), target.drawHeight(), a.samples});
         } else if (spec_.staticPath) {
@@ -300,6 +312,7 @@ public:
             if (!st.error.empty()) throw std::runtime_error("viewer: " + st.error);
             s = st.stats;
             interp = std::max(0.0, st.drawMs * 1e-3 - s.cpuSeconds);
+            if (measure) modelUs_.push_back(st.prepareMs * 1e3);
         }
         if (!measure) {
             r_.warmupFrames += 1;
@@ -321,6 +334,7 @@ public:
         r_.frameMs = spreadOf(frameMs_);
         r_.processMs = spreadOf(processMs_);
         r_.interpolateUs = spreadOf(interpUs_);
+        if (!modelUs_.empty()) r_.modelUs = spreadOf(modelUs_);
         r_.packUs = spreadOf(packUs_);
         r_.cpuUs = quantile(cpuUs_, 0.5);
         r_.verticesPerSecond =
@@ -370,7 +384,7 @@ private:
     std::optional<StaticStrips> snapshot_;
     FrameCache cache_;
     Result r_;
-    std::vector<double> frameMs_, processMs_, interpUs_, packUs_, cpuUs_;
+    std::vector<double> frameMs_, processMs_, interpUs_, packUs_, cpuUs_, modelUs_;
 };
 
 // Every configuration of a case, frame by frame in turn (gpu, cpu, static, gpu, ...), so
@@ -445,20 +459,13 @@ const Ratios* findRatios(const std::vector<Ratios>& rs, int plates, const std::s
     return nullptr;
 }
 
-std::string fmt(const char* format, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, format, v);
-    return b;
-}
-
-std::string opt(const std::optional<double>& v, const char* format = "%.2f") { return v ? fmt(format, *v) : "-"; }
+std::string opt(const std::optional<double>& v, int decimals = 2) { return v ? formatFixed(*v, decimals) : "-"; }
 
 void printTable(std::ostream& out, const std::vector<Result>& rs, const std::vector<Ratios>& ratios,
                 const std::string& context, const BenchArgs& a, double runS) {
     out << "stripview bench: " << context << ", " << a.width << "x" << a.height << ", samples " << a.samples
-        << ", zoom " << a.zoom << "\n";
+        << ", zoom " << formatValue(a.zoom, 6) << "\n";
     std::string lastCase;
-    char line[256];
     for (const Result& r : rs) {
         const std::string key = std::to_string(r.plates) + "/" + r.tessellation;
         if (key != lastCase) {
@@ -466,36 +473,37 @@ void printTable(std::ostream& out, const std::vector<Result>& rs, const std::vec
             out << "\n" << r.plates << " plates (" << r.links << " links x " << r.platesAcross << "), " << r.tessellation
                 << " tessellation, " << r.verticesPerPlate << " vertices and " << r.trianglesPerPlate
                 << " triangles per plate\n";
-            std::snprintf(line, sizeof line, "  %-19s %6s %9s %9s %9s %9s %9s %9s %11s %6s %8s\n", "config",
-                          "frames", "median ms", "p10 ms", "p90 ms", "proc ms", "interp us", "pack us",
-                          "bytes/frame", "draws", "Mvert/s");
-            out << line;
+            out << fmt::format("  {:<19} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>11} {:>6} {:>8}\n", "config",
+                               "frames", "median ms", "p10 ms", "p90 ms", "proc ms", "interp us", "pack us",
+                               "bytes/frame", "draws", "Mvert/s");
         }
-        std::snprintf(line, sizeof line, "  %-19s %5d%s %9.3f %9.3f %9.3f %9.3f %9.1f %9.1f %11zu %6d %8.2f\n",
-                      r.config.c_str(), r.frames, r.cappedByBudget ? "*" : " ", r.frameMs.median, r.frameMs.p10,
-                      r.frameMs.p90, r.processMs.median, r.interpolateUs.median, r.packUs.median, r.perFrame.bytesUploaded,
-                      r.perFrame.drawCalls, r.verticesPerSecond / 1e6);
-        out << line;
+        const auto f = [](double v, int decimals) { return formatFixed(v, decimals); };
+        out << fmt::format("  {:<19} {:>5}{} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>11} {:>6} {:>8}\n", r.config, r.frames,
+                           r.cappedByBudget ? "*" : " ", f(r.frameMs.median, 3), f(r.frameMs.p10, 3), f(r.frameMs.p90, 3),
+                           f(r.processMs.median, 3), f(r.interpolateUs.median, 1), f(r.packUs.median, 1),
+                           r.perFrame.bytesUploaded, r.perFrame.drawCalls, f(r.verticesPerSecond / 1e6, 2));
+        if (r.config.rfind("viewer", 0) == 0)  // what of the viewer's interp column its model takes
+            out << "      of its interp: the model's frame " << f(r.modelUs.median, 1) << " us\n";
         if (const Ratios* q = findRatios(ratios, r.plates, r.tessellation);
             q && (&r == &rs.back() || (&r + 1)->plates != r.plates || (&r + 1)->tessellation != r.tessellation))
             out << "  gpu/static " << opt(q->gpuOverStatic) << " (process CPU " << opt(q->gpuOverStaticProcess)
                 << "), cpu/gpu " << opt(q->cpuOverGpu) << " (process CPU " << opt(q->cpuOverGpuProcess)
-                << "), bytes cpu/gpu " << opt(q->bytesCpuOverGpu, "%.0f") << ", gpu bytes/plate "
-                << opt(q->gpuBytesPerPlate, "%.1f") << "\n";
+                << "), bytes cpu/gpu " << opt(q->bytesCpuOverGpu, 0) << ", gpu bytes/plate "
+                << opt(q->gpuBytesPerPlate, 1) << "\n";
     }
-    out << "\n* fewer frames than --frames: stopped by the time budget (" << a.budget
+    out << "\n* fewer frames than --frames: stopped by the time budget (" << formatValue(a.budget, 6)
         << " s of measured frames per case, twice that at 1000 plates, default)\n";
-    out << "run: " << fmt("%.1f", runS) << " s\n";
+    out << "run: " << formatFixed(runS, 1) << " s\n";
 }
 
 // The figures as Markdown tables, for BENCHMARKS.md (scripts/bench.sh splices them in).
 void writeMarkdown(std::ostream& out, const std::vector<Result>& rs, const std::vector<Ratios>& ratios,
                    const std::string& context, const BenchArgs& a, double runS) {
     out << "Context: " << context << "; " << a.width << "x" << a.height << ", samples " << a.samples << ", zoom "
-        << a.zoom << ", time step " << fmt("%.5f", a.timeStep) << " s, back-face culling " << (a.cull ? "on" : "off")
+        << formatValue(a.zoom, 6) << ", time step " << formatFixed(a.timeStep, 5) << " s, back-face culling " << (a.cull ? "on" : "off")
         << "; up to " << a.frames << " frames per configuration (at least " << a.minFrames << "; a budget of "
-        << a.budget << " s of measured frames per case, twice that at 1000 plates, default), up to " << a.warmup
-        << " warm-up; the whole run took " << fmt("%.0f", runS)
+        << formatValue(a.budget, 6) << " s of measured frames per case, twice that at 1000 plates, default), up to " << a.warmup
+        << " warm-up; the whole run took " << formatFixed(runS, 0)
         << " s.\n";
     std::string lastCase;
     for (const Result& r : rs) {
@@ -509,17 +517,17 @@ void writeMarkdown(std::ostream& out, const std::vector<Result>& rs, const std::
                    "bytes / frame | draws | M vertices / s |\n"
                 << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
         }
-        out << "| " << r.config << " | " << r.frames << " | " << fmt("%.1f", r.frameMs.median) << " | "
-            << fmt("%.1f", r.frameMs.p10) << " | " << fmt("%.1f", r.frameMs.p90) << " | "
-            << fmt("%.1f", r.processMs.median) << " | " << fmt("%.0f", r.interpolateUs.median) << " | "
-            << fmt(r.config == "cpu" ? "%.0f" : "%.0f", r.packUs.median) << " | " << r.perFrame.bytesUploaded << " | "
-            << r.perFrame.drawCalls << " | " << fmt("%.2f", r.verticesPerSecond / 1e6) << " |\n";
+        out << "| " << r.config << " | " << r.frames << " | " << formatFixed(r.frameMs.median, 1) << " | "
+            << formatFixed(r.frameMs.p10, 1) << " | " << formatFixed(r.frameMs.p90, 1) << " | "
+            << formatFixed(r.processMs.median, 1) << " | " << formatFixed(r.interpolateUs.median, 0) << " | "
+            << formatFixed(r.packUs.median, 0) << " | " << r.perFrame.bytesUploaded << " | "
+            << r.perFrame.drawCalls << " | " << formatFixed(r.verticesPerSecond / 1e6, 2) << " |\n";
         const bool last = &r == &rs.back() || (&r + 1)->plates != r.plates || (&r + 1)->tessellation != r.tessellation;
         if (const Ratios* q = findRatios(ratios, r.plates, r.tessellation); q && last)
             out << "\nRatios: gpu / static " << opt(q->gpuOverStatic) << " (process CPU "
                 << opt(q->gpuOverStaticProcess) << "), cpu / gpu " << opt(q->cpuOverGpu) << " (process CPU "
-                << opt(q->cpuOverGpuProcess) << "), bytes per frame cpu / gpu " << opt(q->bytesCpuOverGpu, "%.0f")
-                << ", gpu bytes per plate " << opt(q->gpuBytesPerPlate, "%.2f") << ".\n";
+                << opt(q->cpuOverGpuProcess) << "), bytes per frame cpu / gpu " << opt(q->bytesCpuOverGpu, 0)
+                << ", gpu bytes per plate " << opt(q->gpuBytesPerPlate, 2) << ".\n";
     }
 }
 
@@ -553,6 +561,7 @@ Json toJson(const std::vector<Result>& rs, const std::vector<Ratios>& ratios, co
                 {"process_cpu_ms", spreadJson(r.processMs)},
                                 {"interpolate_us", spreadJson(r.interpolateUs)},
                                 {"pack_us", spreadJson(r.packUs)},
+                                {"model_frame_us", spreadJson(r.modelUs)},
                                 {"cpu_us", r.cpuUs},
                                 {"bytes_per_frame", r.perFrame.bytesUploaded},
                                 {"static_bytes", r.staticBytes},
@@ -692,7 +701,7 @@ CommandRun addBenchCommand(CLI::App& app) {
         ->check(CLI::IsMember({"coarse", "default", "fine"}));
     cmd->add_option("--configs", a->configs, "gpu,gpu-replicated,gpu-128,gpu-replicated-128,cpu,static,viewer (these by default); "
                                           "gpu-nocull, gpu-unsorted, gpu-lod, viewer-fine, viewer-nolod, viewer-plates, "
-                                          "viewer-replicated")
+                                          "viewer-replicated, viewer-orbit")
         ->delimiter(',')
         ->check(CLI::IsMember(kAllConfigs));
     cmd->add_option("--width", a->width, "Target width (640)")->check(CLI::Range(1, 16384));

@@ -219,7 +219,10 @@ void Drawer::draw(const DrawTarget& target, bool moving) {
     width_ = target.width;
     height_ = target.height;
     framebuffer_ = target.framebuffer;
-    if (!model_.prepare(model_.viewWidth(target.width), target.height)) return;
+    const Clock::time_point p0 = Clock::now();
+    const bool prepared = model_.prepare(model_.viewWidth(target.width), target.height);
+    prepareMs_ = msSince(p0);
+    if (!prepared) return;
     const bool own = ownAntialias(moving);
     const bool coarse = coarseLod(moving);
     restPending_ = moving && (ownAntialias(false) != own || coarse);
@@ -405,6 +408,7 @@ void Drawer::status(ViewerStatus& st) const {
     st.height = height_;
     st.stats = stats_;
     st.drawMs = drawMs_;
+    st.prepareMs = prepareMs_;
     st.framesDrawn = framesDrawn_;
     if (drawTimes_.size() >= 2 && drawTimes_.back() > drawTimes_.front())
         st.framesPerSecond = double(drawTimes_.size() - 1) / (drawTimes_.back() - drawTimes_.front());

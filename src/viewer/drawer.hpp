@@ -114,7 +114,7 @@ private:
     bool lost_ = false;
     int restores_ = 0;
     DrawStats stats_;
-    double drawMs_ = 0;
+    double drawMs_ = 0, prepareMs_ = 0;
     int width_ = 0, height_ = 0;
     unsigned framebuffer_ = 0;
     int framesDrawn_ = 0;

@@ -174,6 +174,9 @@ struct ViewerStatus {
     int surfaceSamples = 0;        // GL_SAMPLES of the last draw's target framebuffer
     DrawStats stats;
     double drawMs = 0;             // CPU side of the last draw
+    // Of drawMs, the model's part (ViewerModel::prepare: the chain frame at the time, its
+    // prepared strips, the fit or tracking camera); the rest is the renderers' and GL's.
+    double prepareMs = 0;
     int framesDrawn = 0;
     // Frames drawn per second over about the last second of ticks (0 until two): what the
     // screen showed, whatever the GL work behind each cost.
