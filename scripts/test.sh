@@ -23,7 +23,9 @@ bash scripts/test-web.sh  # the web viewer: Emscripten build, CPU tests as wasm,
 took "web (build and browsers)"
 
 echo "== CPU and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSTRIPVIEW_SANITIZE=ON -DSTRIPVIEW_BENCHMARKS=OFF -DSTRIPVIEW_UNITY_BUILD=ON \
+# Without unity batches: each file compiled alone, as the README's plain build does, so a file
+# that leans on a name or an include of its batch-mates fails here (the other builds batch).
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSTRIPVIEW_SANITIZE=ON -DSTRIPVIEW_BENCHMARKS=OFF -DSTRIPVIEW_UNITY_BUILD=OFF \
   -DSTRIPVIEW_FONT_BACKEND=freetype  # the other text backend (cmake/EmbedFont.cmake): its tests too
 cmake --build build-asan -j"$JOBS" --target stripview stripview_cpu_tests stripview_cli_tests
 ctest --test-dir build-asan --output-on-failure -j"$JOBS" -L cpu

@@ -116,7 +116,7 @@ void HistoryReader::step(FrameSource& source, size_t frames) {
         }
         if (!q_.bodies.empty()) {
             source.readBodyPoses(k, poses_);
-            for (size_t b : q_.bodies) row.push_back(b < poses_.size() ? double(poses_[b].field) : kNaN);
+            for (size_t b : q_.bodies) row.push_back(b < poses_.size() ? double(poses_[b].field) : std::numeric_limits<double>::quiet_NaN());
         }
         h_.time.push_back(info_.frameTimes[k]);
         h_.frame.push_back(k);

@@ -1,5 +1,6 @@
 // `stripview gallery -o DIR`: the paper's comparison figures (Fig. 5, 7, 9a-f) as PNGs.
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
