@@ -40,7 +40,7 @@ section=$OUT/section.md
   echo
   echo "Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores," \
        "$(free -g | awk '/^Mem:/ {print $2}') GiB, Linux $(uname -r), $(c++ --version | head -1)," \
-       "Mesa $(dpkg-query -W -f='${Version}' libgl1-mesa-dri 2>/dev/null)." \
+       "Mesa $(dpkg-query -W -f='${Version}\n' libgl1-mesa-dri 2>/dev/null | head -1)." \
        "Load average (1, 5, 15 min) before the run: $load_before; after: $load_after."
   echo
   echo "### stripview bench"
