@@ -55,8 +55,18 @@ option(STRIPVIEW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSaniti
 # and GoogleTest, most of a clean build's time. Batches of 8 files make one translation unit
 # each. For clean builds (scripts/test.sh, the board builds); a developer's incremental build
 # is quicker without (one changed file recompiles its batch).
-option(STRIPVIEW_UNITY_BUILD "Compile the command line and the tests in batches of files" OFF)
-# stripview_unity(TARGET...): STRIPVIEW_UNITY_BUILD for these targets.
+option(STRIPVIEW_UNITY_BUILD "Compile the libraries, the command line and the tests in batches of files" OFF)
+# OFF: with STRIPVIEW_UNITY_BUILD, the test programs alone are batched and the libraries and the
+# command line compiled file by file, as the plain build compiles them (the native build of
+# scripts/test.sh: a file that compiles only beside its batch-mates fails there).
+option(STRIPVIEW_UNITY_LIBRARIES "With STRIPVIEW_UNITY_BUILD, batch the libraries and the command line too" ON)
+# stripview_unity(TARGET...): STRIPVIEW_UNITY_BUILD for these test targets;
+# stripview_unity_code(TARGET...): for the libraries and the command line.
+function(stripview_unity_code)
+  if(STRIPVIEW_UNITY_LIBRARIES)
+    stripview_unity(${ARGN})
+  endif()
+endfunction()
 function(stripview_unity)
   if(STRIPVIEW_UNITY_BUILD)
     set_target_properties(${ARGN} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
@@ -132,7 +142,7 @@ function(stripview_layer name dir)
     list(FILTER sources EXCLUDE REGEX "/${f}$")
   endforeach()
   add_library(${name} STATIC ${sources})
-  stripview_unity(${name})
+  stripview_unity_code(${name})
   string(REPLACE "stripview_" "" short ${name})
   add_library(stripview::${short} ALIAS ${name})
   set_target_properties(${name} PROPERTIES EXPORT_NAME ${short})
@@ -249,7 +259,7 @@ if(STRIPVIEW_APP AND NOT EMSCRIPTEN)
   # {fmt} lays out the CLI's reports (info's columns); their numbers are io/number_format's.
   target_include_directories(stripview_app PRIVATE ${FMT_INCLUDE_DIR})
   target_compile_definitions(stripview_app PRIVATE FMT_HEADER_ONLY)
-  stripview_unity(stripview_app)
+  stripview_unity_code(stripview_app)
   add_executable(stripview src/app/main.cpp)
   target_link_libraries(stripview PRIVATE stripview_app)
   install(TARGETS stripview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

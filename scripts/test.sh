@@ -12,7 +12,9 @@ bash scripts/deps.sh
 took "deps"
 
 echo "== build (Release) and run all tests"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSTRIPVIEW_UNITY_BUILD=ON -DSTRIPVIEW_PYTHON=ON  # batches: CMakeLists.txt
+# The tests batched (CMakeLists.txt), the libraries and the CLI file by file as the README's plain
+# build compiles them: a file that compiles only beside its batch-mates fails here.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSTRIPVIEW_UNITY_BUILD=ON -DSTRIPVIEW_UNITY_LIBRARIES=OFF -DSTRIPVIEW_PYTHON=ON
 cmake --build build -j"$JOBS"
 took "native build"
 ctest --test-dir build --output-on-failure -j"$JOBS"
@@ -23,9 +25,7 @@ bash scripts/test-web.sh  # the web viewer: Emscripten build, CPU tests as wasm,
 took "web (build and browsers)"
 
 echo "== CPU and CLI tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-# Without unity batches: each file compiled alone, as the README's plain build does, so a file
-# that leans on a name or an include of its batch-mates fails here (the other builds batch).
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSTRIPVIEW_SANITIZE=ON -DSTRIPVIEW_BENCHMARKS=OFF -DSTRIPVIEW_UNITY_BUILD=OFF \
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSTRIPVIEW_SANITIZE=ON -DSTRIPVIEW_BENCHMARKS=OFF -DSTRIPVIEW_UNITY_BUILD=ON \
   -DSTRIPVIEW_FONT_BACKEND=freetype  # the other text backend (cmake/EmbedFont.cmake): its tests too
 cmake --build build-asan -j"$JOBS" --target stripview stripview_cpu_tests stripview_cli_tests
 ctest --test-dir build-asan --output-on-failure -j"$JOBS" -L cpu

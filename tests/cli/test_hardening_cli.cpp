@@ -273,7 +273,10 @@ TEST(HardeningCli, DevZeroAsTextInputIsOneLineNotBadAlloc) {
     ::close(fd);
     const t::Measured m = t::runMeasured("info " + shellQuote(big), 30);
     expectOneLine(m.result, 2, "more than the 1024 MiB this input may have");
-    EXPECT_LT(m.maxRssKb, 200 * 1024);
+    // Against the process's own start (a sanitizer build's is about 245 MB, Release's 10 MB):
+    // reading the file would add its 1 GiB.
+    const t::Measured idle = t::runMeasured("--help", 30);
+    EXPECT_LT(m.maxRssKb, idle.maxRssKb + 64 * 1024) << "at start: " << idle.maxRssKb << " KB";
 }
 
 TEST(HardeningCli, UnusedPlateTypesCostNoMeshes) {
