@@ -7,9 +7,9 @@
 
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
+#include "io/number_format.hpp"
 #include "io/ticks.hpp"
 #include "io/text.hpp"
-#include "io/number_format.hpp"
 
 namespace stripview {
 

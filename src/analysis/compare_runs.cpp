@@ -8,9 +8,9 @@
 
 #include "chain/interpolate.hpp"
 #include "io/json_input.hpp"
+#include "io/number_format.hpp"
 #include "io/ticks.hpp"
 #include "io/text.hpp"
-#include "io/number_format.hpp"
 
 namespace stripview {
 

@@ -10,8 +10,8 @@
 
 #include "chain/results_file.hpp"
 #include "io/json_input.hpp"
-#include "io/text.hpp"
 #include "io/number_format.hpp"
+#include "io/text.hpp"
 
 namespace stripview {
 

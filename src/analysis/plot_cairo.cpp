@@ -16,9 +16,9 @@
 #include "analysis/plot.hpp"
 #include "analysis/plot_file.hpp"
 #include "image/font.hpp"
+#include "io/number_format.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
-#include "io/number_format.hpp"
 
 namespace stripview {
 

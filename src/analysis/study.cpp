@@ -36,6 +36,9 @@ RunNumbers runNumbers(const std::string& file, const ChainInfo& info, const RunS
 
 namespace {
 
+// The table's first column (its runs' files): what a study's CSV starts with.
+constexpr const char* kFileColumn = "file";
+
 RunNumbers unread(const std::string& path, const std::exception& e) {
     RunNumbers r;
     r.file = path;
@@ -245,7 +248,7 @@ std::string unitOf(const std::vector<RunNumbers>& runs, const std::string& quant
 StudyTable studyTable(const std::vector<RunNumbers>& runs, const std::vector<StudyNumber>& asked) {
     const std::vector<StudyNumber> numbers = asked.empty() ? defaultNumbers(runs) : asked;
     StudyTable t;
-    t.columns.push_back({"file", "file", "", ""});
+    t.columns.push_back({kFileColumn, "file", "", ""});
     std::vector<RunParameter> params;  // the union, first appearance (its unit)
     for (const RunNumbers& r : runs)
         for (const RunParameter& p : r.parameters)
@@ -343,7 +346,7 @@ std::string csvNumber(const json& c) {
 
 }  // namespace
 
-bool isStudyCsvHeader(const std::string& firstLine) { return firstLine.rfind("file,", 0) == 0; }
+bool isStudyCsvHeader(const std::string& firstLine) { return firstLine.rfind(std::string(kFileColumn) + ",", 0) == 0; }
 
 std::string studyCsv(const StudyTable& t) {
     std::string out;

@@ -287,11 +287,11 @@ public:
         const auto t0 = Clock::now();
         double interp = 0;
         DrawStats s;
-        if (spec_.orbit) {
-            viewer_->orbit(0.002, 0.0);  // about 0.6 degrees a frame
-            viewer_->redraw({target.framebuffer(), target.drawWidth(), target.drawHeight(), a.samples});
-        } else if (spec_.viewer) {
-            viewer_->set("time", exactNumber(t));
+        if (spec_.viewer) {
+            if (spec_.orbit)
+                viewer_->orbit(0.002, 0.0);  // about 0.6 degrees a frame, the time held
+            else
+                viewer_->set("time", exactNumber(t));
             viewer_->redraw({target.framebuffer(), target.drawWidth(), target.drawHeight(), a.samples});
         } else if (spec_.staticPath) {
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -477,13 +477,13 @@ void printTable(std::ostream& out, const std::vector<Result>& rs, const std::vec
                                "frames", "median ms", "p10 ms", "p90 ms", "proc ms", "interp us", "pack us",
                                "bytes/frame", "draws", "Mvert/s");
         }
-        const auto f = [](double v, int decimals) { return formatFixed(v, decimals); };
         out << fmt::format("  {:<19} {:>5}{} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>11} {:>6} {:>8}\n", r.config, r.frames,
-                           r.cappedByBudget ? "*" : " ", f(r.frameMs.median, 3), f(r.frameMs.p10, 3), f(r.frameMs.p90, 3),
-                           f(r.processMs.median, 3), f(r.interpolateUs.median, 1), f(r.packUs.median, 1),
-                           r.perFrame.bytesUploaded, r.perFrame.drawCalls, f(r.verticesPerSecond / 1e6, 2));
+                           r.cappedByBudget ? "*" : " ", formatFixed(r.frameMs.median, 3), formatFixed(r.frameMs.p10, 3),
+                           formatFixed(r.frameMs.p90, 3), formatFixed(r.processMs.median, 3),
+                           formatFixed(r.interpolateUs.median, 1), formatFixed(r.packUs.median, 1),
+                           r.perFrame.bytesUploaded, r.perFrame.drawCalls, formatFixed(r.verticesPerSecond / 1e6, 2));
         if (r.config.rfind("viewer", 0) == 0)  // what of the viewer's interp column its model takes
-            out << "      of its interp: the model's frame " << f(r.modelUs.median, 1) << " us\n";
+            out << "      of its interp: the model's frame " << formatFixed(r.modelUs.median, 1) << " us\n";
         if (const Ratios* q = findRatios(ratios, r.plates, r.tessellation);
             q && (&r == &rs.back() || (&r + 1)->plates != r.plates || (&r + 1)->tessellation != r.tessellation))
             out << "  gpu/static " << opt(q->gpuOverStatic) << " (process CPU " << opt(q->gpuOverStaticProcess)

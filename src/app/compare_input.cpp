@@ -6,9 +6,9 @@
 
 #include "chain/csv_results.hpp"
 #include "io/json_input.hpp"
+#include "io/number_format.hpp"
 #include "io/text.hpp"
 #include "viewer/compare.hpp"
-#include "io/number_format.hpp"
 
 namespace stripview::app {
 

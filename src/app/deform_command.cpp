@@ -12,8 +12,8 @@
 #include "core/limits.hpp"
 #include "io/input_file.hpp"
 #include "io/json_input.hpp"
-#include "io/output_file.hpp"
 #include "io/number_format.hpp"
+#include "io/output_file.hpp"
 
 namespace stripview::app {
 

@@ -31,11 +31,11 @@
 #include "chain/quantity_spec.hpp"
 #include "chain/results_file.hpp"
 #include "io/interrupt.hpp"
+#include "io/number_format.hpp"
 #include "io/output_file.hpp"
 #include "io/output_folder.hpp"
 #include "io/text.hpp"
 #include "image/colormap.hpp"
-#include "io/number_format.hpp"
 #include "viewer/stopwatch.hpp"
 
 namespace stripview::app {

@@ -8,11 +8,12 @@
 #include "app/commands.hpp"
 #include "chain/gltf_export.hpp"
 #include "image/colormap.hpp"
+#include "io/number_format.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
 #include "viewer/chain_view.hpp"
 #include "viewer/scene.hpp"
-#include "io/number_format.hpp"
+#include "viewer/stopwatch.hpp"
 
 namespace stripview::app {
 
@@ -96,12 +97,11 @@ int exportGlb(const ChainInputArgs& chain, const std::string& output, const GlbE
         o.fieldUnit = quantityUnit(info, q);
         GltfStats stats;
         writeAtomically(output, [&](const PutBytes& put) { stats = writeGlb(info, plates, bodies, frames, o, put); });
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::cerr << "stripview export: wrote " << output << ": " << stats.plateNodes << " plates, " << stats.bodyNodes
                   << " bodies, " << stats.frames << " frames, " << megabytes(stats.bytes)
                   << "; largest deviation from the CPU kinematics " << formatValue(stats.maxDeviation, 3) << " m, colour "
                   << formatValue(stats.maxColorDeviation, 3) << "; zoom " << formatValue(o.zoom, 6) << ", "
-                  << formatFixed(seconds, 1) << " s\n";
+                  << formatFixed(msSince(start) / 1e3, 1) << " s\n";
         return kExitOk;
     });
 }

@@ -1,11 +1,12 @@
 #include "chain/demo_chain.hpp"
-#include "io/number_format.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+
+#include "io/number_format.hpp"
 
 namespace stripview {
 

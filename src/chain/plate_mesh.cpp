@@ -1,5 +1,4 @@
 #include "chain/plate_mesh.hpp"
-#include "io/number_format.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -11,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "io/number_format.hpp"
 
 namespace stripview {
 namespace {

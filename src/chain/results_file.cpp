@@ -19,9 +19,9 @@
 #include "chain/results_encoding.hpp"
 #include "core/limits.hpp"
 #include "io/input_file.hpp"
+#include "io/number_format.hpp"
 #include "io/output_file.hpp"
 #include "io/text.hpp"
-#include "io/number_format.hpp"
 
 namespace stripview {
 

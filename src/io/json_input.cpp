@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "core/limits.hpp"
-#include "io/text.hpp"
 #include "io/number_format.hpp"
+#include "io/text.hpp"
 
 namespace stripview {
 

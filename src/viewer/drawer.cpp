@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include "image/legend.hpp"
 #include "viewer/compare.hpp"
